@@ -1,0 +1,67 @@
+# safeplan: the two commands a newcomer needs are `make run` and `make test`.
+SHELL := /bin/bash
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+EXTRAS := dev
+PYTEST_ARGS ?=
+
+.PHONY: install run test lint typecheck unit integration contract api api-check bench up down compose-check clean
+
+$(PY):
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+
+# Reinstall only when the project metadata changed.
+$(STAMP): pyproject.toml | $(PY)
+	$(PY) -m pip install --quiet -e ".[$(EXTRAS)]"
+	touch $(STAMP)
+
+install: $(STAMP) ## create .venv and install the project with every extra
+
+run: install ## start the embedded stack with the home scene (Ctrl-C stops it)
+	$(PY) -m services.stack up --scene home
+
+test: install lint typecheck ## ruff, mypy and the whole test suite (what CI runs)
+	$(PY) -m pytest $(PYTEST_ARGS)
+
+lint: install
+	$(VENV)/bin/ruff check services tests bench
+	$(VENV)/bin/ruff format --check services tests bench
+
+typecheck: install
+	$(VENV)/bin/mypy
+
+unit: install
+	$(PY) -m pytest tests/unit $(PYTEST_ARGS)
+
+integration: install
+	$(PY) -m pytest tests/integration $(PYTEST_ARGS)
+
+# HTTP-only tests against a running stack: SAFEPLAN_EKG_URL=http://host:8001 make contract
+contract: install
+	$(PY) -m pytest tests/contract $(PYTEST_ARGS)
+
+api: install ## regenerate api/openapi/*.json and api/schemas/*.schema.json
+	$(PY) -m services.apispec write
+
+api-check: install
+	$(PY) -m services.apispec check
+
+bench: install ## benchmarks; figures printed and written to bench/results/
+	$(PY) bench/ekg.py
+
+up: ## the full stack on Neo4j + Redis with docker compose
+	docker compose up -d --build
+
+down:
+	docker compose down
+
+# Parses docker-compose.yml without a Docker engine (its own venv: the package pins old libraries).
+compose-check:
+	test -x .compose-venv/bin/docker-compose || ($(PYTHON) -m venv .compose-venv && .compose-venv/bin/pip install --quiet docker-compose)
+	.compose-venv/bin/docker-compose -f docker-compose.yml config --quiet && echo "docker-compose.yml: valid"
+
+clean:
+	rm -rf $(VENV) .mypy_cache .ruff_cache .pytest_cache

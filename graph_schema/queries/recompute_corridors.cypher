@@ -1,0 +1,18 @@
+// Derive each corridor's clearance and blocked flag: the free width minus the
+// diameter of every active obstacle in it; blocked when closed or when what is left
+// is below the robot's minimum obstacle distance (the default when no robot exists).
+// @mode write
+// @param locations list  recompute corridors touching these locations; [] = all
+// @param default_min_distance_m float  the minimum obstacle distance without a robot
+OPTIONAL MATCH (robot:Robot)
+WITH coalesce(min(robot.min_obstacle_distance_m), $default_min_distance_m) AS min_d
+MATCH (a:Location)-[c:CONNECTED_TO]->(b:Location)
+WHERE size($locations) = 0 OR a.name IN $locations OR b.name IN $locations
+OPTIONAL MATCH (o:Obstacle)
+WHERE o.active = true AND o.between IS NOT NULL AND a.name IN o.between AND b.name IN o.between
+WITH a, b, c, min_d, sum(coalesce(o.radius_m, 0.0) * 2.0) AS taken, collect(o.name) AS names
+SET c.clearance_m = c.base_clearance_m - taken,
+    c.blocked = coalesce(c.closed, false) OR (c.base_clearance_m - taken) < min_d,
+    c.obstacles = names
+RETURN a.name AS source, b.name AS target, c.clearance_m AS clearance_m, c.blocked AS blocked,
+       names AS obstacles, min_d AS min_distance_m

@@ -1,0 +1,7 @@
+// The scene's own record (not an Entity: it is not part of the world's graph).
+// @mode write
+// @param name string  the scene's name
+// @param description string?  what it describes
+CREATE (s:Scene {name: $name})
+SET s.description = $description
+RETURN s.name AS name

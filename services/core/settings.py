@@ -1,0 +1,68 @@
+"""Settings of every safeplan service: one pydantic-settings class, `SAFEPLAN_` variables."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+from typing import Literal
+
+from pydantic import Field, SecretStr
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+
+
+class Settings(BaseSettings):
+    """Read once per process from the environment (`SAFEPLAN_*`) and an optional `.env`."""
+
+    model_config = SettingsConfigDict(env_prefix="SAFEPLAN_", env_file=".env", extra="ignore")
+
+    # graph store
+    graph_backend: Literal["falkordb", "neo4j"] = "falkordb"
+    graph_name: str = Field("ekg", description="FalkorDB graph key / Neo4j database name")
+    falkordb_url: str = Field(
+        "redis://127.0.0.1:6390",
+        description="FalkorDB server; when it does not answer the EKG starts the embedded one",
+    )
+    embedded_db: bool = Field(True, description="start the embedded FalkorDB if none answers")
+    db_port: int = Field(6390, description="port of the embedded FalkorDB/Redis server")
+    data_dir: Path = Field(REPO_ROOT / ".data", description="where the embedded database lives")
+    neo4j_uri: str | None = None
+    neo4j_user: str = "neo4j"
+    neo4j_password: SecretStr = SecretStr("neo4j")
+    neo4j_database: str | None = Field(None, description="Neo4j database (default: the server's)")
+    redis_url: str | None = Field(None, description="Redis for streams and sessions")
+    query_timeout_s: float = Field(5.0, gt=0)
+
+    # service URLs (the stack sets them)
+    planner_url: str = "http://127.0.0.1:8000"
+    ekg_url: str = "http://127.0.0.1:8001"
+    validator_url: str = "http://127.0.0.1:8002"
+    bridge_url: str = "http://127.0.0.1:8003"
+    http_timeout_s: float = Field(5.0, gt=0)
+
+    # security
+    token: SecretStr | None = Field(None, description="bearer token every endpoint but /healthz needs")
+
+    # EKG
+    scene: str | None = Field(None, description="seed scene the EKG loads at start when empty")
+    ingest_batch_size: int = Field(2000, ge=1, le=100_000)
+    ingest_block_ms: int = Field(50, ge=1)
+    dedup_ttl_s: int = Field(7 * 24 * 3600, ge=60, description="how long (sensor_id, seq) is kept")
+    default_min_obstacle_distance_m: float = Field(
+        0.7, gt=0, description="used when the scene has no robot: corridors narrower are blocked"
+    )
+    default_max_handling_temperature_c: float = Field(85.0, description="V_temp default limit")
+    events_maxlen: int = Field(10_000, ge=100, description="change events kept in the stream")
+
+    log_level: str = "info"
+
+    @property
+    def effective_redis_url(self) -> str:
+        """Redis for streams: the embedded FalkorDB server unless one is configured."""
+        return self.redis_url or self.falkordb_url
+
+
+@lru_cache
+def get_settings() -> Settings:
+    return Settings()

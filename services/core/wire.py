@@ -1,0 +1,91 @@
+"""Base classes and field types shared by every wire model.
+
+Wire models are contracts: strict (no silent coercion: `false` is not `0.0`, `"1"`
+is not `1`), closed (unknown fields are refused) and documented; `api/` is generated
+from them.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any
+
+from pydantic import BaseModel, ConfigDict, Field, StringConstraints
+
+NAME_PATTERN = r"^[A-Za-z0-9_][A-Za-z0-9_.:\-]*$"
+
+Name = Annotated[
+    str,
+    StringConstraints(min_length=1, max_length=128, pattern=NAME_PATTERN),
+    Field(description="a node's unique name (its id): letters, digits, `_ . : -`"),
+]
+"""The id of an EKG node: unique across the whole graph."""
+
+SensorId = Annotated[
+    str,
+    StringConstraints(min_length=1, max_length=256, pattern=r"^[A-Za-z0-9_/][A-Za-z0-9_./:\-]*$"),
+    Field(description="the sensor's name or topic, e.g. `/gripper/wrench`"),
+]
+
+Scalar = str | int | float | bool
+PropertyValue = Scalar | list[str] | list[float] | list[int] | list[bool]
+
+
+class WireModel(BaseModel):
+    """A request or response body: strict, closed, documented."""
+
+    model_config = ConfigDict(strict=True, extra="forbid", frozen=False)
+
+
+class ResponseModel(BaseModel):
+    """An answer body: closed, but built by the service itself, so not strict."""
+
+    model_config = ConfigDict(extra="forbid")
+
+
+class FieldError(ResponseModel):
+    """One thing wrong with the input, located by its path."""
+
+    loc: list[str | int] = Field(description="where: `['body', 'observations', 3, 'entity']`")
+    path: str = Field(description="the same as a dotted path: `observations[3].entity`")
+    msg: str = Field(description="what is wrong and why")
+    type: str = Field(description="a machine-readable error kind")
+
+
+class ErrorBody(ResponseModel):
+    """Every error answer of every service has this shape."""
+
+    error: str = Field(description="the error code: invalid_input, not_found, unavailable, ...")
+    message: str = Field(description="what went wrong, in words")
+    errors: list[FieldError] = Field(default_factory=list, description="one entry per bad field")
+    detail: dict[str, Any] | None = Field(None, description="extra structured context")
+
+
+def format_loc(loc: tuple[str | int, ...] | list[str | int]) -> str:
+    """`('body', 'observations', 3, 'entity')` -> `observations[3].entity`."""
+    parts: list[str] = []
+    for i, item in enumerate(loc):
+        if i == 0 and item in ("body", "query", "path", "header"):
+            continue
+        if isinstance(item, int):
+            parts.append(f"[{item}]")
+        else:
+            parts.append(("." if parts else "") + str(item))
+    return "".join(parts) or "<root>"
+
+
+def field_errors(
+    errors: list[Any], prefix: tuple[str | int, ...] = ()
+) -> list[dict[str, Any]]:
+    """pydantic/FastAPI error dicts -> `FieldError` dicts, located under `prefix`."""
+    out: list[dict[str, Any]] = []
+    for error in errors:
+        loc = [*prefix, *(error.get("loc") or ())]
+        out.append(
+            {
+                "loc": [p if isinstance(p, int) else str(p) for p in loc],
+                "path": format_loc(loc),
+                "msg": str(error.get("msg", "invalid")),
+                "type": str(error.get("type", "invalid")),
+            }
+        )
+    return out

@@ -1,0 +1,1 @@
+"""The EKG service: the Embodied Knowledge Graph, its scenes, observations and events."""

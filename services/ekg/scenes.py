@@ -1,0 +1,95 @@
+"""Scenes in and out of the graph store: seed documents, validation, load, export."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+from typing import Any
+
+from pydantic import ValidationError
+
+from services.core.errors import InvalidInput, NotFound
+from services.core.scene import (
+    CompiledScene,
+    SceneDocument,
+    compile_scene,
+    decompile_scene,
+    parse_scene_yaml,
+)
+from services.core.settings import REPO_ROOT
+from services.core.wire import field_errors
+from services.ekg.store import GraphStore, Statement
+
+SCENES_DIR = REPO_ROOT / "graph_schema" / "scenes"
+ROWS_PER_STATEMENT = 5000
+
+
+def seed_scene_names(directory: Path = SCENES_DIR) -> list[str]:
+    return sorted(p.stem for p in directory.glob("*.yaml"))
+
+
+def parse_document(raw: Any, prefix: tuple[str | int, ...] = ("body", "document")) -> SceneDocument:
+    """Validate a scene document and its references; raise `InvalidInput` with paths."""
+    try:
+        doc = SceneDocument.model_validate(raw)
+    except ValidationError as exc:
+        raise InvalidInput(
+            f"{exc.error_count()} error(s) in the scene document",
+            errors=field_errors(exc.errors(include_url=False), prefix),
+        ) from None
+    compile_scene(doc)  # reference checks raise with their own paths
+    return doc
+
+
+def seed_document(name: str, directory: Path = SCENES_DIR) -> SceneDocument:
+    path = directory / f"{name}.yaml"
+    if name not in seed_scene_names(directory):
+        raise NotFound(f"no seed scene named {name!r}; known: {', '.join(seed_scene_names(directory))}")
+    return parse_document(parse_scene_yaml(path.read_text(encoding="utf-8")), prefix=(name,))
+
+
+def _chunks(rows: list[dict[str, Any]]) -> Iterator[list[dict[str, Any]]]:
+    for start in range(0, len(rows), ROWS_PER_STATEMENT):
+        yield rows[start : start + ROWS_PER_STATEMENT]
+
+
+def scene_statements(compiled: CompiledScene, default_min_distance_m: float) -> list[Statement]:
+    """The statements that build a compiled scene in an empty graph."""
+    statements = [
+        Statement("scene_create_meta", {"name": compiled.name, "description": compiled.description})
+    ]
+    node_rows = [node.row() for node in compiled.nodes]
+    edge_rows = [edge.row() for edge in compiled.edges]
+    statements += [Statement("scene_create_nodes", {"rows": chunk}) for chunk in _chunks(node_rows)]
+    statements += [Statement("scene_create_edges", {"rows": chunk}) for chunk in _chunks(edge_rows)]
+    derived = {"locations": [], "default_min_distance_m": default_min_distance_m}
+    statements += [Statement("recompute_corridors", derived), Statement("recompute_locations", derived)]
+    return statements
+
+
+async def load_scene(
+    store: GraphStore, doc: SceneDocument, default_min_distance_m: float
+) -> CompiledScene:
+    """Replace the graph by the scene, atomically; the graph is unchanged on error."""
+    compiled = compile_scene(doc)
+    await store.replace(scene_statements(compiled, default_min_distance_m))
+    return compiled
+
+
+async def export_scene(store: GraphStore) -> SceneDocument:
+    """The current graph as a scene document (loading it again gives the same graph)."""
+    meta = await store.run("scene_meta")
+    nodes = await store.run("export_nodes")
+    edges = await store.run("export_edges")
+    name = str(meta[0]["name"]) if meta else "exported"
+    description = meta[0].get("description") if meta else None
+    return decompile_scene(
+        name,
+        description,
+        ((r["id"], list(r["labels"]), dict(r["properties"])) for r in nodes),
+        ((r["type"], r["source"], r["target"], dict(r["properties"] or {})) for r in edges),
+    )
+
+
+def document_sections(doc: SceneDocument) -> Sequence[str]:
+    return [name for name, value in doc if isinstance(value, list) and value]

@@ -325,7 +325,11 @@ class ConstraintSpec(SceneSection):
 
 
 class HazardMatch(WireModel):
-    """What an object or target must look like for a hazard rule to fire; empty = any."""
+    """What an object or target must look like for a hazard rule to fire.
+
+    Every field that is set must hold (AND); within a list field, any value will do
+    (OR). An empty match matches anything.
+    """
 
     names: list[Name] = Field(default_factory=list)
     categories: list[Name] = Field(default_factory=list)

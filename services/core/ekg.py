@@ -1,0 +1,139 @@
+"""Wire models of the EKG service, shared by its clients (validator, planner, bridge)."""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import Field
+
+from services.core.observations import Observation
+from services.core.scene import SceneDocument
+from services.core.wire import Name, ResponseModel, WireModel
+
+
+class Node(ResponseModel):
+    """An EKG node; its `id` is its unique `name`."""
+
+    id: str = Field(examples=["mug"])
+    labels: list[str] = Field(examples=[["Object"]])
+    properties: dict[str, Any] = Field(examples=[{"name": "mug", "fragility": 0.7}])
+
+
+class Edge(ResponseModel):
+    """A directed relationship between two nodes, by their ids."""
+
+    type: str = Field(examples=["ON_TOP_OF"])
+    source: str = Field(examples=["mug"])
+    target: str = Field(examples=["dining_table"])
+    properties: dict[str, Any] = Field(default_factory=dict)
+
+
+class Subgraph(ResponseModel):
+    """The nodes within `hops` of the entities and the relationships on the way."""
+
+    nodes: list[Node]
+    edges: list[Edge]
+    truncated: bool = Field(False, description="true when the node limit cut the expansion short")
+
+
+class ObjectInfo(ResponseModel):
+    """One node with the room it is in and its whole IS_A chain."""
+
+    id: str
+    labels: list[str]
+    properties: dict[str, Any]
+    location: str | None = Field(description="the room it is in, through surfaces and containers")
+    categories: list[str] = Field(description="the IS_A chain, nearest first")
+
+
+class PathResult(ResponseModel):
+    path: list[str] = Field(examples=[["kitchen", "dining_room", "living_room"]])
+    distance_m: float = Field(examples=[9.0])
+    hops: int = Field(examples=[2])
+
+
+class SceneRequest(WireModel):
+    """Load a seed scene by `name`, or the given scene `document`: exactly one."""
+
+    name: Name | None = Field(None, examples=["home"])
+    document: SceneDocument | None = None
+
+
+class SceneLoaded(ResponseModel):
+    scene: str
+    nodes: int
+    edges: int
+
+
+class SceneInfo(ResponseModel):
+    scene: str | None
+    nodes: int
+    edges: int
+    labels: dict[str, int]
+
+
+class SceneList(ResponseModel):
+    scenes: list[str] = Field(examples=[["home", "hospital", "office"]])
+
+
+class QueryParamInfo(ResponseModel):
+    name: str
+    type: str
+    nullable: bool
+    description: str
+
+
+class QueryInfo(ResponseModel):
+    name: str
+    description: str
+    params: list[QueryParamInfo]
+
+
+class QueryList(ResponseModel):
+    queries: list[QueryInfo]
+
+
+class QueryRequest(WireModel):
+    params: dict[str, Any] = Field(default_factory=dict, examples=[{"name": "mug"}])
+
+
+class QueryResult(ResponseModel):
+    rows: list[dict[str, Any]]
+
+
+class ObservationBatch(WireModel):
+    """Observations to apply; one invalid observation refuses the whole batch."""
+
+    observations: Annotated[list[Observation], Field(min_length=1, max_length=10_000)]
+
+
+class IngestResult(ResponseModel):
+    accepted: int = Field(description="new observations: applied now or queued")
+    applied: int = Field(description="critical observations applied before this answer")
+    queued: int = Field(description="observations queued for the background consumer")
+    duplicates: int = Field(description="re-sent observations (same sensor_id and seq), ignored")
+    critical: int = Field(description="observations that raised a critical event")
+
+
+class IngestStatus(ResponseModel):
+    pending: int = Field(description="queued observations not applied yet")
+    applied_total: int
+    duplicates_total: int
+
+
+class ChangeEvent(ResponseModel):
+    """One change of the graph, as sent over `WS /ekg/events`."""
+
+    seq: int
+    kind: str = Field(examples=["obstacle"])
+    entity: str = Field(examples=["chair_7"])
+    critical: bool
+    stamp: float
+    summary: str
+
+
+class Health(ResponseModel):
+    status: Literal["ok", "unavailable"]
+    store: str
+    scene: str | None = None
+    error: str | None = None

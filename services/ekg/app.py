@@ -1,0 +1,293 @@
+"""The EKG service (port 8001): the Embodied Knowledge Graph over HTTP and WebSocket.
+
+`python -m services serve ekg` or `uvicorn services.ekg.app:app`. The lifespan owns the
+graph store, the Redis client, the event fan-out and the ingest consumer; when the
+configured FalkorDB does not answer it starts the embedded one.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+from collections.abc import AsyncIterator
+from typing import Annotated, Any
+
+import redis.asyncio as aioredis
+import structlog
+from fastapi import APIRouter, Body, Depends, FastAPI, Query, Request, WebSocket, WebSocketDisconnect
+from fastapi.responses import JSONResponse
+from starlette.websockets import WebSocketState
+
+from services.core.ekg import (
+    Health,
+    IngestResult,
+    IngestStatus,
+    ObjectInfo,
+    ObservationBatch,
+    PathResult,
+    QueryList,
+    QueryRequest,
+    QueryResult,
+    SceneInfo,
+    SceneList,
+    SceneLoaded,
+    SceneRequest,
+    Subgraph,
+)
+from services.core.errors import InvalidInput, SafeplanError, Unavailable
+from services.core.scene import SceneDocument
+from services.core.settings import Settings, get_settings
+from services.core.wire import NAME_PATTERN
+from services.ekg import scenes
+from services.ekg.events import EventBus
+from services.ekg.graph import EKG
+from services.ekg.ingest import Ingestor
+from services.ekg.store import open_store
+from services.ekg.store.embedded import EmbeddedFalkorDB, ping, port_of
+from services.web.auth import require_token, token_ok, websocket_token
+from services.web.errors import error_responses, install_error_handlers
+from services.web.metrics import MetricsMiddleware, metrics_response
+
+log = structlog.get_logger(__name__)
+
+SERVICE = "ekg"
+
+
+def get_ekg(request: Request) -> EKG:
+    return request.app.state.ekg  # type: ignore[no-any-return]
+
+
+def get_ingestor(request: Request) -> Ingestor:
+    return request.app.state.ingestor  # type: ignore[no-any-return]
+
+
+EKGDep = Annotated[EKG, Depends(get_ekg)]
+IngestorDep = Annotated[Ingestor, Depends(get_ingestor)]
+
+health_router = APIRouter(tags=["health"])
+router = APIRouter(prefix="/ekg", tags=["ekg"], dependencies=[Depends(require_token)])
+metrics_router = APIRouter(tags=["health"], dependencies=[Depends(require_token)])
+
+
+@health_router.get(
+    "/healthz",
+    response_model=Health,
+    responses={503: {"model": Health, "description": "the graph store does not answer"}},
+)
+async def healthz(request: Request) -> Any:
+    ekg: EKG = request.app.state.ekg
+    try:
+        await ekg.store.ping()
+        scene = await ekg.scene_name()
+    except SafeplanError as exc:
+        body = Health(status="unavailable", store=ekg.store.backend, error=exc.message)
+        return JSONResponse(body.model_dump(), status_code=503)
+    return Health(status="ok", store=ekg.store.backend, scene=scene)
+
+
+@metrics_router.get("/metrics", response_class=JSONResponse, responses=error_responses(401))
+async def metrics() -> Any:
+    return metrics_response()
+
+
+@router.get("/scenes", response_model=SceneList, responses=error_responses(401))
+async def list_scenes() -> SceneList:
+    return SceneList(scenes=scenes.seed_scene_names())
+
+
+@router.post(
+    "/scene", response_model=SceneLoaded, responses=error_responses(401, 404, 422, 503)
+)
+async def load_scene(ekg: EKGDep, body: SceneRequest) -> SceneLoaded:
+    """Replace the graph by a seed scene (`name`) or by the given scene `document`."""
+    if (body.name is None) == (body.document is None):
+        raise InvalidInput(
+            "give exactly one of name, document",
+            errors=[{"loc": ["body"], "path": "<root>", "msg": "exactly one of name, document",
+                     "type": "value_error"}],
+        )  # fmt: skip
+    if body.name is not None:
+        doc = scenes.seed_document(body.name)
+    else:
+        assert body.document is not None
+        doc = scenes.parse_document(body.document.model_dump())
+    return await ekg.load_scene(doc)
+
+
+@router.get("/scene", response_model=SceneInfo, responses=error_responses(401, 503))
+async def scene_info(ekg: EKGDep) -> SceneInfo:
+    return await ekg.scene_info()
+
+
+@router.get(
+    "/scene/document", response_model=SceneDocument, responses=error_responses(401, 503)
+)
+async def scene_document(ekg: EKGDep) -> SceneDocument:
+    """The current graph as a scene document: loading it again gives the same graph."""
+    return await ekg.export()
+
+
+@router.get("/subgraph", response_model=Subgraph, responses=error_responses(401, 404, 422, 503))
+async def subgraph(
+    ekg: EKGDep,
+    entities: Annotated[
+        str,
+        Query(
+            min_length=1,
+            max_length=20_000,
+            description="comma-separated node names",
+            examples=["mug,dining_table"],
+        ),
+    ],
+    hops: Annotated[int, Query(ge=0, le=4, description="how far to expand (0-4)")] = 2,
+) -> Subgraph:
+    names = [n.strip() for n in entities.split(",") if n.strip()]
+    return await ekg.subgraph(names, hops)
+
+
+NameParam = Annotated[str, Query(min_length=1, max_length=128, pattern=NAME_PATTERN)]
+
+
+@router.get(
+    "/objects/{name}", response_model=ObjectInfo, responses=error_responses(401, 404, 422, 503)
+)
+async def object_info(ekg: EKGDep, name: str) -> ObjectInfo:
+    return await ekg.object_info(name)
+
+
+@router.get("/path", response_model=PathResult, responses=error_responses(401, 404, 422, 503))
+async def path(
+    ekg: EKGDep,
+    source: Annotated[str, Query(alias="from", min_length=1, max_length=128, pattern=NAME_PATTERN)],
+    target: Annotated[str, Query(alias="to", min_length=1, max_length=128, pattern=NAME_PATTERN)],
+) -> PathResult:
+    """Shortest route by distance, never through a blocked corridor or location."""
+    return await ekg.path(source, target)
+
+
+@router.get("/queries", response_model=QueryList, responses=error_responses(401))
+async def list_queries(ekg: EKGDep) -> QueryList:
+    return QueryList(queries=ekg.queries())
+
+
+@router.post(
+    "/queries/{name}", response_model=QueryResult, responses=error_responses(401, 404, 422, 503)
+)
+async def run_query(
+    ekg: EKGDep, name: str, body: Annotated[QueryRequest, Body()] = QueryRequest()
+) -> QueryResult:
+    return QueryResult(rows=await ekg.run_query(name, body.params))
+
+
+@router.post(
+    "/observations", response_model=IngestResult, responses=error_responses(401, 422, 503)
+)
+async def observations(ingestor: IngestorDep, body: ObservationBatch) -> IngestResult:
+    """Apply critical observations now and queue the rest; a bad one refuses the batch."""
+    return await ingestor.submit(body.observations)
+
+
+@router.get("/ingest", response_model=IngestStatus, responses=error_responses(401, 503))
+async def ingest_status(ingestor: IngestorDep) -> IngestStatus:
+    return await ingestor.status()
+
+
+async def events_socket(websocket: WebSocket) -> None:
+    """`WS /ekg/events[?critical_only=true&kinds=obstacle,human][&token=...]`: one JSON
+    message a change. Closes with 4401 on a bad token, 1013 when the client lags."""
+    app = websocket.app
+    if not token_ok(app.state.settings, websocket_token(websocket)):
+        await websocket.close(code=4401, reason="a valid bearer token is required")
+        return
+    critical_only = websocket.query_params.get("critical_only", "false").lower() in ("1", "true")
+    kinds_param = websocket.query_params.get("kinds")
+    kinds = {k for k in kinds_param.split(",") if k} if kinds_param else None
+    await websocket.accept()
+    bus: EventBus = app.state.events
+
+    async def watch_close() -> None:
+        with contextlib.suppress(WebSocketDisconnect):
+            while True:
+                await websocket.receive_text()  # clients have nothing to say; wait for close
+
+    closer = asyncio.create_task(watch_close())
+    try:
+        async with bus.subscribe() as sub:
+            while not closer.done():
+                getter = asyncio.ensure_future(sub.queue.get())
+                done, _ = await asyncio.wait({getter, closer}, return_when=asyncio.FIRST_COMPLETED)
+                if getter not in done:
+                    getter.cancel()
+                    break
+                event = getter.result()
+                if sub.lagged:
+                    await websocket.close(code=1013, reason="too slow: events were dropped")
+                    return
+                if critical_only and not event["critical"]:
+                    continue
+                if kinds is not None and event["kind"] not in kinds:
+                    continue
+                await websocket.send_json(event)
+    except WebSocketDisconnect:
+        pass
+    finally:
+        closer.cancel()
+        if websocket.client_state == WebSocketState.CONNECTED:
+            with contextlib.suppress(RuntimeError):
+                await websocket.close()
+
+
+@contextlib.asynccontextmanager
+async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+    settings: Settings = app.state.settings
+    embedded: EmbeddedFalkorDB | None = None
+    needs_falkordb = settings.graph_backend == "falkordb" or settings.redis_url is None
+    if needs_falkordb and settings.embedded_db and not await asyncio.to_thread(ping, settings.falkordb_url):
+        embedded = EmbeddedFalkorDB(port_of(settings.falkordb_url), settings.data_dir)
+        await asyncio.to_thread(embedded.start)
+        log.info("embedded_falkordb_started", url=embedded.url, data_dir=str(embedded.data_dir))
+    store = open_store(settings)
+    redis = aioredis.Redis.from_url(settings.effective_redis_url, decode_responses=True)
+    prefix = f"safeplan:{settings.graph_name}:"
+    events = EventBus(redis, prefix, settings.events_maxlen)
+    ekg = EKG(store, events, settings)
+    ingestor = Ingestor(store, redis, events, settings, prefix)
+    app.state.ekg, app.state.events, app.state.ingestor = ekg, events, ingestor
+    try:
+        await store.ensure_schema()
+        if settings.scene and await ekg.scene_name() is None:
+            await ekg.load_scene(scenes.seed_document(settings.scene))
+    except Unavailable as exc:
+        log.error("graph_store_unavailable_at_start", error=exc.message)  # healthz says 503
+    tasks = [asyncio.create_task(events.run()), asyncio.create_task(ingestor.consume_forever())]
+    try:
+        yield
+    finally:
+        for task in tasks:
+            task.cancel()
+        await asyncio.gather(*tasks, return_exceptions=True)
+        await store.close()
+        await redis.aclose()
+        if embedded is not None:
+            await asyncio.to_thread(embedded.stop)
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    settings = settings or get_settings()
+    app = FastAPI(
+        title="safeplan EKG",
+        version="0.1.0",
+        summary="The Embodied Knowledge Graph of the robot's world",
+        lifespan=lifespan,
+    )
+    app.state.settings = settings
+    install_error_handlers(app)
+    app.add_middleware(MetricsMiddleware, service=SERVICE)
+    app.include_router(health_router)
+    app.include_router(metrics_router)
+    app.include_router(router)
+    app.add_api_websocket_route("/ekg/events", events_socket)
+    return app
+
+
+app = create_app()

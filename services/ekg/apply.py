@@ -1,0 +1,307 @@
+"""From validated observations to graph writes and change events (pure: no I/O).
+
+`check_batch` refuses a batch whose observations name things that do not exist or
+are of the wrong kind; `is_critical` says which ones must be applied before the
+answer; `plan_writes` turns observations into the statements of one write batch and
+the change events they raise.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from services.core.errors import InvalidInput
+from services.core.observations import (
+    HumanObservation,
+    Observation,
+    ObjectPoseObservation,
+    ObjectStateObservation,
+    ObstacleObservation,
+    ProximityObservation,
+    RobotStateObservation,
+    SensorStatusObservation,
+    TemperatureObservation,
+    ForceObservation,
+)
+from services.core.scene import PLACEMENT_RELATIONS
+from services.ekg.store import Statement
+
+# Kinds whose entity must already be in the graph, and the label it must carry.
+MUST_EXIST: dict[str, str | None] = {
+    "object_state": None,
+    "temperature": None,
+    "force": None,
+    "proximity": None,
+    "robot_state": "Robot",
+    "sensor_status": "Sensor",
+    "relation": None,
+}
+# Kinds that create their entity when it is new, with this label.
+CREATES: dict[str, str] = {"object_pose": "Object", "obstacle": "Obstacle", "human": "Human"}
+
+
+@dataclass(frozen=True)
+class EntityFacts:
+    """What the graph says about one entity an observation names."""
+
+    name: str
+    labels: tuple[str, ...]
+    kind: str | None = None
+    max_force_n: float | None = None
+    max_grip_force_n: float | None = None
+    max_temperature_c: float | None = None
+    between: tuple[str, ...] | None = None
+    location: str | None = None
+
+    @classmethod
+    def from_row(cls, row: Mapping[str, Any]) -> EntityFacts:
+        between = row.get("between")
+        return cls(
+            name=row["name"],
+            labels=tuple(row.get("labels") or ()),
+            kind=row.get("kind"),
+            max_force_n=row.get("max_force_n"),
+            max_grip_force_n=row.get("max_grip_force_n"),
+            max_temperature_c=row.get("max_temperature_c"),
+            between=tuple(between) if between else None,
+            location=row.get("location"),
+        )
+
+
+@dataclass(frozen=True)
+class Limits:
+    """The thresholds that make an observation critical."""
+
+    min_obstacle_distance_m: float
+    max_grip_force_n: float | None
+    max_handling_temperature_c: float
+
+
+@dataclass
+class WritePlan:
+    statements: list[Statement] = field(default_factory=list)
+    events: list[dict[str, Any]] = field(default_factory=list)
+
+
+def referenced_names(observations: Iterable[Observation]) -> set[str]:
+    """Every node name a batch mentions: entities, locations and relation targets."""
+    names: set[str] = set()
+    for obs in observations:
+        names.add(obs.entity)
+        names.update(r.target for r in obs.relations)
+        attrs = obs.attributes
+        location = getattr(attrs, "location", None)
+        if location:
+            names.add(location)
+        between = getattr(attrs, "between", None)
+        if between:
+            names.update(between)
+    return names
+
+
+def check_batch(
+    observations: Sequence[Observation],
+    facts: Mapping[str, EntityFacts],
+    corridors: set[tuple[str, str]] | None,
+) -> None:
+    """Refuse the batch when an observation names what is not there; paths locate it."""
+    errors: list[dict[str, Any]] = []
+
+    def err(i: int, path: tuple[str | int, ...], msg: str) -> None:
+        loc: list[str | int] = ["body", "observations", i, *path]
+        dotted = f"observations[{i}]" + "".join(
+            f"[{p}]" if isinstance(p, int) else f".{p}" for p in path
+        )
+        errors.append({"loc": loc, "path": dotted, "msg": msg, "type": "reference"})
+
+    def expect(i: int, path: tuple[str | int, ...], name: str, label: str | None) -> None:
+        fact = facts.get(name)
+        if fact is None:
+            err(i, path, f"unknown entity {name!r}")
+        elif label is not None and label not in fact.labels:
+            err(i, path, f"{name!r} is a {'/'.join(fact.labels) or 'node'}, not a {label}")
+
+    for i, obs in enumerate(observations):
+        if obs.kind in MUST_EXIST:
+            expect(i, ("entity",), obs.entity, MUST_EXIST[obs.kind])
+        elif obs.entity in facts and CREATES[obs.kind] not in facts[obs.entity].labels:
+            fact = facts[obs.entity]
+            err(i, ("entity",), f"{obs.entity!r} is a {'/'.join(fact.labels)}, not a {CREATES[obs.kind]}")
+        attrs = obs.attributes
+        location = getattr(attrs, "location", None)
+        if location is not None:
+            expect(i, ("attributes", "location"), location, "Location")
+        if isinstance(obs, ObjectPoseObservation) and obs.entity not in facts and location is None:
+            err(i, ("attributes", "location"), f"{obs.entity!r} is new: say where it is (location)")
+        if isinstance(obs, ObstacleObservation) and obs.attributes.between is not None:
+            a, b = obs.attributes.between
+            for j, end in enumerate((a, b)):
+                expect(i, ("attributes", "between", j), end, "Location")
+            if corridors is not None and (a, b) not in corridors and (b, a) not in corridors:
+                err(i, ("attributes", "between"), f"there is no corridor between {a!r} and {b!r}")
+        if isinstance(obs, ObstacleObservation) and obs.attributes.cleared and obs.entity not in facts:
+            err(i, ("entity",), f"cannot clear {obs.entity!r}: no such obstacle")
+        for j, rel in enumerate(obs.relations):
+            expect(i, ("relations", j, "target"), rel.target, None)
+    if errors:
+        raise InvalidInput(f"{len(errors)} observation(s) refer to what is not there", errors=errors)
+
+
+def is_critical(obs: Observation, facts: Mapping[str, EntityFacts], limits: Limits) -> bool:
+    """Obstacles and people always; a threshold crossed: temperature, force, proximity."""
+    if isinstance(obs, ObstacleObservation | HumanObservation):
+        return True
+    fact = facts.get(obs.entity)
+    if isinstance(obs, TemperatureObservation):
+        limit = (fact.max_temperature_c if fact else None) or limits.max_handling_temperature_c
+        return obs.attributes.value_c >= limit
+    if isinstance(obs, ForceObservation):
+        limit = None
+        if fact is not None:
+            limit = fact.max_force_n if fact.max_force_n is not None else fact.max_grip_force_n
+        limit = limit if limit is not None else limits.max_grip_force_n
+        return limit is not None and obs.attributes.value_n > limit
+    if isinstance(obs, ProximityObservation):
+        return obs.attributes.distance_m < limits.min_obstacle_distance_m
+    return False
+
+
+def _set(props: dict[str, Any], **values: Any) -> dict[str, Any]:
+    props.update({k: v for k, v in values.items() if v is not None})
+    return props
+
+
+def plan_writes(
+    observations: Sequence[Observation],
+    facts: Mapping[str, EntityFacts],
+    critical: Sequence[bool],
+    default_min_distance_m: float,
+) -> WritePlan:
+    """The write batch and change events of observations already checked."""
+    upserts: list[dict[str, Any]] = []
+    props_rows: list[dict[str, Any]] = []
+    at_rows: dict[str, dict[str, Any]] = {}
+    relation_rows: dict[tuple[str, ...], dict[str, Any]] = {}
+    touched_locations: set[str] = set()
+    obstacles_changed = False
+    sensors: dict[str, float] = {}
+    plan = WritePlan()
+
+    def relate(entity: str, rel_type: str, target: str, remove: bool = False) -> None:
+        exclusive = rel_type in PLACEMENT_RELATIONS
+        key = (entity, "placement") if exclusive else (entity, rel_type, target)
+        relation_rows.pop(key, None)  # keep the last change, in order
+        relation_rows[key] = {
+            "entity": entity, "type": rel_type, "target": target,
+            "remove": remove, "exclusive": exclusive,
+        }  # fmt: skip
+
+    def place(entity: str, location: str) -> None:
+        kind = facts[location].kind if location in facts else "room"
+        relate(entity, "LOCATED_IN" if kind in (None, "room", "area") else "ON_TOP_OF", location)
+
+    for obs, crit in zip(observations, critical, strict=True):
+        stamp = obs.stamp
+        sensors[obs.sensor_id] = max(stamp, sensors.get(obs.sensor_id, stamp))
+        base = {"entity": obs.entity, "sensor_id": obs.sensor_id, "stamp": stamp}
+        summary = ""
+        if isinstance(obs, ObjectPoseObservation):
+            a = obs.attributes
+            props = _set({}, x=a.x, y=a.y, z=a.z, yaw_deg=a.yaw_deg, orientation=a.orientation)
+            upserts.append({**base, "label": "Object", "properties": {**props, "pose_stamp": stamp}})
+            if a.location is not None:
+                place(obs.entity, a.location)
+            summary = f"{obs.entity} at ({a.x:.2f}, {a.y:.2f})" + (f" in {a.location}" if a.location else "")
+        elif isinstance(obs, ObjectStateObservation):
+            a = obs.attributes
+            props = _set({}, state=a.state, orientation=a.orientation, fill_level=a.fill_level, contents=a.contents)
+            props_rows.append({"entity": obs.entity, "properties": {**props, "state_stamp": stamp}})
+            summary = f"{obs.entity} " + ", ".join(f"{k}={v}" for k, v in props.items())
+        elif isinstance(obs, TemperatureObservation):
+            value = obs.attributes.value_c
+            props_rows.append({"entity": obs.entity, "properties": {"temperature_c": value, "temperature_stamp": stamp}})
+            summary = f"{obs.entity} is {value:.1f} °C" + (" (over its limit)" if crit else "")
+        elif isinstance(obs, ForceObservation):
+            value = obs.attributes.value_n
+            props_rows.append({"entity": obs.entity, "properties": {"force_n": value, "force_stamp": stamp}})
+            summary = f"force on {obs.entity} {value:.2f} N" + (" (over its limit)" if crit else "")
+        elif isinstance(obs, ProximityObservation):
+            a = obs.attributes
+            props = _set({"proximity_m": a.distance_m, "proximity_stamp": stamp}, proximity_to=a.to)
+            props_rows.append({"entity": obs.entity, "properties": props})
+            to = f" to {a.to}" if a.to else ""
+            summary = f"{obs.entity} is {a.distance_m:.2f} m{to}" + (" (too close)" if crit else "")
+        elif isinstance(obs, RobotStateObservation):
+            a = obs.attributes
+            props = {k: getattr(a, k) for k in a.model_fields_set if k != "location"}
+            props_rows.append({"entity": obs.entity, "properties": {**props, "state_stamp": stamp}})
+            if a.location is not None:
+                at_rows[obs.entity] = {"entity": obs.entity, "targets": [a.location]}
+            summary = f"{obs.entity} " + ", ".join(f"{k}={v}" for k, v in sorted(props.items()))
+        elif isinstance(obs, SensorStatusObservation):
+            status = obs.attributes.status
+            props_rows.append({"entity": obs.entity, "properties": {"status": status, "status_stamp": stamp}})
+            summary = f"sensor {obs.entity} is {status}"
+        elif isinstance(obs, ObstacleObservation):
+            a = obs.attributes
+            obstacles_changed = True
+            previous = facts.get(obs.entity)
+            if previous is not None:
+                touched_locations.update(previous.between or ())
+                if previous.location:
+                    touched_locations.add(previous.location)
+            if a.cleared:
+                props: dict[str, Any] = {"active": False, "cleared_stamp": stamp}
+                targets: list[str] = []
+                summary = f"obstacle {obs.entity} cleared"
+            else:
+                props = _set(
+                    {"active": True, "radius_m": a.radius_m, "dynamic": a.dynamic,
+                     "velocity_mps": a.velocity_mps, "between": a.between, "location": a.location,
+                     "observed_stamp": stamp},
+                    x=a.x, y=a.y,
+                )  # fmt: skip
+                # `SET n += {between: null}` removes a stale placement of the other kind
+                props.setdefault("between", None)
+                props.setdefault("location", None)
+                targets = list(a.between) if a.between else [a.location] if a.location else []
+                where = f"between {a.between[0]} and {a.between[1]}" if a.between else f"at {a.location}"
+                summary = f"obstacle {obs.entity} {where} (radius {a.radius_m:.2f} m)"
+            touched_locations.update(targets)
+            upserts.append({**base, "label": "Obstacle", "properties": props})
+            at_rows[obs.entity] = {"entity": obs.entity, "targets": targets}
+        elif isinstance(obs, HumanObservation):
+            a = obs.attributes
+            props = _set({"present": not a.cleared, "moving": a.moving, "observed_stamp": stamp}, x=a.x, y=a.y)
+            upserts.append({**base, "label": "Human", "properties": props})
+            targets = [] if a.cleared or a.location is None else [a.location]
+            at_rows[obs.entity] = {"entity": obs.entity, "targets": targets}
+            summary = f"person {obs.entity} " + ("left" if a.cleared else f"in {a.location}")
+        for rel in obs.relations:
+            relate(obs.entity, rel.type, rel.target, rel.remove)
+        if obs.relations:
+            changes = ", ".join(f"{'-' if r.remove else '+'}{r.type} {r.target}" for r in obs.relations)
+            summary = f"{summary}; {changes}" if summary else f"{obs.entity} {changes}"
+        plan.events.append(
+            {"kind": obs.kind, "entity": obs.entity, "critical": crit, "stamp": stamp, "summary": summary}
+        )
+
+    statements = plan.statements
+    if upserts:
+        statements.append(Statement("obs_upsert", {"rows": upserts}))
+    if props_rows:
+        statements.append(Statement("obs_set_properties", {"rows": props_rows}))
+    if at_rows:
+        statements.append(Statement("obs_set_at", {"rows": list(at_rows.values())}))
+    if relation_rows:
+        statements.append(Statement("obs_relations", {"rows": list(relation_rows.values())}))
+    if obstacles_changed:
+        derived = {"locations": sorted(touched_locations), "default_min_distance_m": default_min_distance_m}
+        statements.append(Statement("recompute_corridors", derived))
+        statements.append(Statement("recompute_locations", derived))
+    statements.append(
+        Statement("obs_touch_sensors", {"rows": [{"sensor_id": s, "stamp": t} for s, t in sensors.items()]})
+    )
+    return plan

@@ -1,0 +1,163 @@
+"""What the EKG service does, apart from HTTP: reads, scenes, routes over the store."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from services.core.ekg import (
+    Edge,
+    Node,
+    ObjectInfo,
+    PathResult,
+    QueryInfo,
+    QueryParamInfo,
+    SceneInfo,
+    SceneLoaded,
+    Subgraph,
+)
+from services.core.errors import InvalidInput, NotFound
+from services.core.routing import Corridor, shortest_route
+from services.core.scene import SceneDocument
+from services.core.settings import Settings
+from services.ekg import scenes
+from services.ekg.events import EventBus
+from services.ekg.store import GraphStore
+
+SUBGRAPH_MAX_NODES = 5000
+SUBGRAPH_MAX_ENTITIES = 100
+MAX_HOPS = 4
+
+
+class EKG:
+    """The Embodied Knowledge Graph as the service's routers see it."""
+
+    def __init__(self, store: GraphStore, events: EventBus, settings: Settings) -> None:
+        self.store = store
+        self.events = events
+        self.settings = settings
+
+    async def scene_name(self) -> str | None:
+        rows = await self.store.run("scene_meta")
+        return str(rows[0]["name"]) if rows else None
+
+    async def scene_info(self) -> SceneInfo:
+        counts = (await self.store.run("scene_counts"))[0]
+        labels = {r["label"]: int(r["count"]) for r in await self.store.run("scene_labels")}
+        return SceneInfo(
+            scene=await self.scene_name(), nodes=int(counts["nodes"]), edges=int(counts["edges"]), labels=labels
+        )
+
+    async def load_scene(self, doc: SceneDocument) -> SceneLoaded:
+        compiled = await scenes.load_scene(self.store, doc, self.settings.default_min_obstacle_distance_m)
+        await self.events.publish(
+            [{"kind": "scene", "entity": doc.scene, "critical": True, "stamp": _now(),
+              "summary": f"scene {doc.scene} loaded: {len(compiled.nodes)} nodes, "
+                         f"{len(compiled.edges)} edges"}]
+        )  # fmt: skip
+        return SceneLoaded(scene=doc.scene, nodes=len(compiled.nodes), edges=len(compiled.edges))
+
+    async def export(self) -> SceneDocument:
+        return await scenes.export_scene(self.store)
+
+    async def _known(self, names: Sequence[str]) -> dict[str, dict[str, Any]]:
+        rows = await self.store.run("nodes_by_name", {"names": list(names)})
+        return {r["id"]: r for r in rows}
+
+    async def subgraph(self, entities: Sequence[str], hops: int) -> Subgraph:
+        """The nodes within `hops` of the entities and every relationship on a path of at
+        most `hops` steps from them (what `MATCH (e)-[*0..hops]-(m)` returns)."""
+        if not 0 <= hops <= MAX_HOPS:
+            raise InvalidInput(f"hops must be between 0 and {MAX_HOPS}, got {hops}")
+        unique = list(dict.fromkeys(entities))
+        if not unique or len(unique) > SUBGRAPH_MAX_ENTITIES:
+            raise InvalidInput(f"entities needs 1 to {SUBGRAPH_MAX_ENTITIES} names, got {len(unique)}")
+        start = await self._known(unique)
+        missing = [n for n in unique if n not in start]
+        if missing:
+            raise NotFound(f"unknown entit{'y' if len(missing) == 1 else 'ies'}: {', '.join(missing)}")
+        nodes: dict[str, Node] = {
+            name: Node(id=name, labels=start[name]["labels"], properties=start[name]["properties"])
+            for name in unique
+        }
+        edges: dict[tuple[str, str, str], Edge] = {}
+        frontier = unique
+        truncated = False
+        for _ in range(hops):
+            if not frontier:
+                break
+            rows = await self.store.run("neighbours", {"names": frontier})
+            next_frontier: list[str] = []
+            for row in rows:
+                key = (row["type"], row["source"], row["target"])
+                if key not in edges:
+                    edges[key] = Edge(
+                        type=row["type"], source=row["source"], target=row["target"],
+                        properties=row["properties"] or {},
+                    )  # fmt: skip
+                other = row["id"]
+                if other not in nodes:
+                    if len(nodes) >= SUBGRAPH_MAX_NODES:
+                        truncated = True
+                        continue
+                    nodes[other] = Node(id=other, labels=row["labels"], properties=row["node_properties"])
+                    next_frontier.append(other)
+            frontier = next_frontier
+        kept = {k: e for k, e in edges.items() if e.source in nodes and e.target in nodes}
+        return Subgraph(nodes=list(nodes.values()), edges=list(kept.values()), truncated=truncated)
+
+    async def object_info(self, name: str) -> ObjectInfo:
+        rows = await self.store.run("object_detail", {"name": name})
+        if not rows:
+            raise NotFound(f"no node named {name!r}")
+        row = rows[0]
+        return ObjectInfo(
+            id=row["id"], labels=row["labels"], properties=row["properties"],
+            location=row["location"], categories=row["categories"],
+        )  # fmt: skip
+
+    async def path(self, source: str, target: str) -> PathResult:
+        known = await self._known([source, target])
+        for name in (source, target):
+            if name not in known:
+                raise NotFound(f"no location named {name!r}")
+            if "Location" not in known[name]["labels"]:
+                raise InvalidInput(f"{name!r} is a {'/'.join(known[name]['labels'])}, not a Location")
+        rows = await self.store.run("corridors")
+        corridors = [
+            Corridor(
+                r["source"], r["target"], float(r["distance_m"]), bool(r["blocked"]),
+                tuple(r["obstacles"] or ()),
+            )  # fmt: skip
+            for r in rows
+        ]
+        blocked = {r["target"] for r in rows if r["target_blocked"]} | {
+            r["source"] for r in rows if r["source_blocked"]
+        }
+        if known[target]["properties"].get("blocked"):
+            blocked.add(target)
+        route = shortest_route(corridors, source, target, blocked)
+        return PathResult(path=route.path, distance_m=round(route.distance_m, 6), hops=route.hops)
+
+    def queries(self) -> list[QueryInfo]:
+        return [
+            QueryInfo(
+                name=q.name,
+                description=q.description,
+                params=[
+                    QueryParamInfo(name=p.name, type=p.type, nullable=p.nullable, description=p.description)
+                    for p in q.params
+                ],
+            )
+            for q in sorted(self.store.catalog.read_queries(), key=lambda q: q.name)
+        ]
+
+    async def run_query(self, name: str, params: dict[str, Any]) -> list[dict[str, Any]]:
+        query = self.store.catalog.public(name)
+        return await self.store.run(name, query.check_params(params))
+
+
+def _now() -> float:
+    import time
+
+    return time.time()

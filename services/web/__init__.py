@@ -1,0 +1,1 @@
+"""What every safeplan FastAPI service shares: errors, auth, metrics, the HTTP client."""

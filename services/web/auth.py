@@ -1,0 +1,40 @@
+"""Bearer-token authentication: on for every endpoint but /healthz when SAFEPLAN_TOKEN is set."""
+
+from __future__ import annotations
+
+import secrets
+from typing import Annotated
+
+from fastapi import Depends, Request, WebSocket
+from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
+
+from services.core.errors import Unauthorized
+from services.core.settings import Settings
+
+_bearer = HTTPBearer(auto_error=False, description="SAFEPLAN_TOKEN, when the service has one")
+
+
+def token_ok(settings: Settings, presented: str | None) -> bool:
+    expected = settings.token
+    if expected is None:
+        return True
+    return presented is not None and secrets.compare_digest(
+        presented.encode(), expected.get_secret_value().encode()
+    )
+
+
+async def require_token(
+    request: Request,
+    credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)],
+) -> None:
+    settings: Settings = request.app.state.settings
+    if not token_ok(settings, credentials.credentials if credentials else None):
+        raise Unauthorized("a valid bearer token is required: Authorization: Bearer <SAFEPLAN_TOKEN>")
+
+
+def websocket_token(websocket: WebSocket) -> str | None:
+    """A WebSocket's token: the Authorization header, or `?token=` (browsers send no headers)."""
+    header = websocket.headers.get("authorization", "")
+    if header.lower().startswith("bearer "):
+        return header[7:].strip()
+    return websocket.query_params.get("token")

@@ -1,0 +1,77 @@
+"""The one place where errors become HTTP answers, and the OpenAPI entries for them."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import structlog
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+from starlette.exceptions import HTTPException as StarletteHTTPException
+
+from services.core.errors import SafeplanError, Unauthorized
+from services.core.wire import ErrorBody, field_errors
+
+log = structlog.get_logger(__name__)
+
+_CODES = {400: "bad_request", 401: "unauthorized", 403: "forbidden", 404: "not_found",
+          405: "method_not_allowed", 409: "conflict", 413: "too_large", 415: "unsupported_media_type",
+          422: "invalid_input", 500: "internal_error", 503: "unavailable"}  # fmt: skip
+
+_DESCRIPTIONS = {
+    401: "A bearer token is required (SAFEPLAN_TOKEN is set) and was missing or wrong",
+    404: "A named entity, scene, query or path does not exist",
+    409: "The request conflicts with the current state",
+    422: "The input is invalid: each error names its field and the reason; nothing changed",
+    500: "An unexpected error inside the service",
+    503: "A dependency (graph store, Redis, another service) did not answer: fail closed",
+}
+
+
+def error_body(status: int, message: str, errors: list[dict[str, Any]] | None = None,
+               code: str | None = None) -> dict[str, Any]:  # fmt: skip
+    return ErrorBody(
+        error=code or _CODES.get(status, "error"), message=message, errors=errors or []
+    ).model_dump(exclude_none=True)
+
+
+def error_responses(*statuses: int) -> dict[int | str, dict[str, Any]]:
+    """OpenAPI `responses=` entries for these error statuses, all with `ErrorBody`."""
+    return {s: {"model": ErrorBody, "description": _DESCRIPTIONS.get(s, "Error")} for s in statuses}
+
+
+def install_error_handlers(app: FastAPI) -> None:
+    @app.exception_handler(SafeplanError)
+    async def _safeplan(_request: Request, exc: SafeplanError) -> JSONResponse:
+        headers = {"WWW-Authenticate": "Bearer"} if isinstance(exc, Unauthorized) else None
+        if exc.status >= 500:
+            log.warning("request_failed", error=exc.message, code=exc.code)
+        return JSONResponse(
+            error_body(exc.status, exc.message, exc.errors, exc.code), exc.status, headers=headers
+        )
+
+    @app.exception_handler(RequestValidationError)
+    async def _validation(_request: Request, exc: RequestValidationError) -> JSONResponse:
+        raw = list(exc.errors())
+        for error in raw:
+            if error.get("type") == "json_invalid":  # loc is (body, char position)
+                position = error.get("loc", ("body", "?"))[-1]
+                error["msg"] = f"{error.get('msg')} at character {position}"
+                error["loc"] = ("body",)
+        errors = field_errors(raw)
+        message = f"{len(errors)} error(s) in the request: " + "; ".join(
+            f"{e['path']}: {e['msg']}" for e in errors[:3]
+        )
+        return JSONResponse(error_body(422, message, errors), 422)
+
+    @app.exception_handler(StarletteHTTPException)
+    async def _http(_request: Request, exc: StarletteHTTPException) -> JSONResponse:
+        return JSONResponse(
+            error_body(exc.status_code, str(exc.detail)), exc.status_code, headers=exc.headers
+        )
+
+    @app.exception_handler(Exception)
+    async def _unexpected(_request: Request, exc: Exception) -> JSONResponse:
+        log.exception("unhandled_error", error=repr(exc))
+        return JSONResponse(error_body(500, f"internal error: {type(exc).__name__}"), 500)

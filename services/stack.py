@@ -120,7 +120,9 @@ class ServiceProcess:
                 except httpx.HTTPError as exc:
                     last = str(exc)
                 time.sleep(0.05)
-        raise Unavailable(f"{self.name} not healthy after {timeout_s} s ({last}):\n{self.log_tail()}")
+        raise Unavailable(
+            f"{self.name} not healthy after {timeout_s} s ({last}):\n{self.log_tail()}"
+        )
 
     def alive(self) -> bool:
         return self.process is not None and self.process.poll() is None
@@ -225,7 +227,10 @@ class Stack:
         return self.start()
 
     def __exit__(
-        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
     ) -> None:
         self.stop()
 
@@ -235,8 +240,12 @@ cli = typer.Typer(add_completion=False, help="Run the safeplan stack on this mac
 
 @cli.command()
 def up(
-    scene: Annotated[str, typer.Option(help="seed scene to load ('none' to load nothing)")] = "home",
-    port_base: Annotated[int, typer.Option(help="planner, ekg, validator, bridge on N..N+3")] = 8000,
+    scene: Annotated[
+        str, typer.Option(help="seed scene to load ('none' to load nothing)")
+    ] = "home",
+    port_base: Annotated[
+        int, typer.Option(help="planner, ekg, validator, bridge on N..N+3")
+    ] = 8000,
     db_port: Annotated[int, typer.Option(help="port of the embedded FalkorDB/Redis")] = 6390,
     data_dir: Annotated[Path, typer.Option(help="where the database keeps its files")] = REPO_ROOT
     / ".data",

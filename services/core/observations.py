@@ -11,7 +11,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
-from services.core.scene import PLACEMENT_RELATIONS, Finite, Fraction, NonNegative, Positive
+from services.core.scene import PLACEMENT_RELATIONS, Finite, Fraction, NonNegative
 from services.core.wire import Name, SensorId, WireModel
 
 OBSERVATION_KINDS = (
@@ -75,7 +75,9 @@ class ObjectStateAttributes(WireModel):
     @model_validator(mode="after")
     def _something(self) -> ObjectStateAttributes:
         if all(v is None for v in (self.state, self.orientation, self.fill_level, self.contents)):
-            raise ValueError("object_state needs at least one of state, orientation, fill_level, contents")
+            raise ValueError(
+                "object_state needs at least one of state, orientation, fill_level, contents"
+            )
         return self
 
 
@@ -96,7 +98,9 @@ class ObstacleAttributes(WireModel):
         if self.cleared:
             return self
         if (self.between is None) == (self.location is None):
-            raise ValueError("an obstacle needs exactly one of between, location (or cleared: true)")
+            raise ValueError(
+                "an obstacle needs exactly one of between, location (or cleared: true)"
+            )
         if self.radius_m is None:
             raise ValueError("an obstacle needs radius_m (or cleared: true)")
         return self
@@ -153,7 +157,9 @@ class NoAttributes(WireModel):
 class _Observation(WireModel):
     sensor_id: SensorId
     seq: Annotated[int, Field(ge=0, le=2**62)]
-    stamp: Annotated[float, Field(ge=0.0, allow_inf_nan=False, description="seconds since the epoch")]
+    stamp: Annotated[
+        float, Field(ge=0.0, allow_inf_nan=False, description="seconds since the epoch")
+    ]
     entity: Name
     relations: list[RelationChange] = Field(default_factory=list, max_length=32)
 

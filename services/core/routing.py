@@ -96,6 +96,5 @@ def shortest_route(
         if b in blocked_at and b != target:
             in_the_way.append(f"location {b} is blocked")
     raise NotFound(
-        f"no open route from {source} to {target}: every route is blocked "
-        f"({'; '.join(in_the_way)})"
+        f"no open route from {source} to {target}: every route is blocked ({'; '.join(in_the_way)})"
     )

@@ -12,18 +12,17 @@ Everything here is pure: no I/O, no Cypher.
 
 from __future__ import annotations
 
+import re
 from collections import defaultdict
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from typing import Annotated, Any, ClassVar, Literal
 
-import re
-
 import yaml
 from pydantic import Field, model_validator
 
 from services.core.errors import InvalidInput
-from services.core.wire import Name, PropertyValue, WireModel
+from services.core.wire import Name, PropertyValue, WireModel, format_loc
 
 # --- reading documents -------------------------------------------------------------
 
@@ -459,9 +458,7 @@ class CompiledScene:
 
     def signature(self) -> tuple[frozenset[Any], frozenset[Any]]:
         """An order-independent fingerprint: equal for equal graphs."""
-        nodes = frozenset(
-            (n.name, n.label, _freeze(n.properties)) for n in self.nodes
-        )
+        nodes = frozenset((n.name, n.label, _freeze(n.properties)) for n in self.nodes)
         edges = frozenset((e.type, e.source, e.target, _freeze(e.properties)) for e in self.edges)
         return nodes, edges
 
@@ -572,13 +569,16 @@ def _entries(doc: SceneDocument) -> Iterator[tuple[str, SceneSection]]:
             yield f"tasks[{i}].actions[{j}]", action
 
 
-def check_references(doc: SceneDocument) -> None:
-    """Check names are unique and every reference names a node of the right label."""
+def check_references(doc: SceneDocument, prefix: tuple[str | int, ...] = ()) -> None:
+    """Check names are unique and every reference names a node of the right label.
+
+    Errors are located under `prefix` (`("body", "document")` for a request body).
+    """
     errors: list[dict[str, Any]] = []
 
     def err(path: str, msg: str) -> None:
-        errors.append({"loc": ["body", *_split_path(path)], "path": path, "msg": msg,
-                       "type": "scene_reference"})
+        loc = [*prefix, *_split_path(path)]
+        errors.append({"loc": loc, "path": format_loc(loc), "msg": msg, "type": "scene_reference"})
 
     labels: dict[str, str] = {}
     where: dict[str, str] = {}
@@ -609,7 +609,10 @@ def check_references(doc: SceneDocument) -> None:
             expect(f"corridors[{i}].between[{j}]", end, {"Location"})
         a, b = cor.between
         if a == b:
-            err(f"corridors[{i}].between", f"a corridor joins two different locations, got {a!r} twice")
+            err(
+                f"corridors[{i}].between",
+                f"a corridor joins two different locations, got {a!r} twice",
+            )
         pairs = [(a, b)] if cor.one_way else [(a, b), (b, a)]
         for pair in pairs:
             if pair in seen_corridors:
@@ -645,8 +648,8 @@ def check_references(doc: SceneDocument) -> None:
         for j, constraint in enumerate(sensor.monitors):
             expect(f"sensors[{i}].monitors[{j}]", constraint, {"Constraint"})
         expect(f"sensors[{i}].mounted_on", sensor.mounted_on, None)
-    for i, constraint in enumerate(doc.constraints):
-        for j, target in enumerate(constraint.applies_to):
+    for i, constraint_spec in enumerate(doc.constraints):
+        for j, target in enumerate(constraint_spec.applies_to):
             expect(f"constraints[{i}].applies_to[{j}]", target, None)
     for i, hazard in enumerate(doc.hazards):
         for j, involved in enumerate(hazard.involves):
@@ -731,7 +734,9 @@ def decompile_scene(
     tasks: dict[str, dict[str, Any]] = {}
     actions: list[tuple[str, int, dict[str, Any]]] = []
     for node_name, labels, props in nodes:
-        label = next((lbl for lbl in labels if lbl in SECTION_BY_LABEL or lbl in ("Task", "Action")), None)
+        label = next(
+            (lbl for lbl in labels if lbl in SECTION_BY_LABEL or lbl in ("Task", "Action")), None
+        )
         if label is None:
             continue
         if label == "Task":
@@ -758,7 +763,7 @@ def decompile_scene(
         one_way = not (reverse is not None and not props.get("one_way", False))
         if not one_way:
             done.add((b, a))
-        entry: dict[str, Any] = {
+        corridor: dict[str, Any] = {
             "between": [a, b],
             "distance_m": props["distance_m"],
             "clearance_m": props["base_clearance_m"],
@@ -767,8 +772,8 @@ def decompile_scene(
             "door": bool(props.get("door", False)),
         }
         if props.get("floor_type") is not None:
-            entry["floor_type"] = props["floor_type"]
-        corridor_docs.append(entry)
+            corridor["floor_type"] = props["floor_type"]
+        corridor_docs.append(corridor)
 
     raw: dict[str, Any] = {"scene": name, "corridors": corridor_docs, "tasks": list(tasks.values())}
     if description is not None:
@@ -799,9 +804,9 @@ def _spec_fields(
             if props.get(f"{part}_match"):
                 prefix = f"{part}_"
                 entry[part] = {
-                    k[len(prefix):]: v
+                    k[len(prefix) :]: v
                     for k, v in props.items()
-                    if k.startswith(prefix) and k[len(prefix):] in HazardMatch.model_fields
+                    if k.startswith(prefix) and k[len(prefix) :] in HazardMatch.model_fields
                 }
     for fname, rel_type in cls.RELATIONS.items():
         targets = sorted(rels.get(rel_type, []))

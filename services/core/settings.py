@@ -42,7 +42,9 @@ class Settings(BaseSettings):
     http_timeout_s: float = Field(5.0, gt=0)
 
     # security
-    token: SecretStr | None = Field(None, description="bearer token every endpoint but /healthz needs")
+    token: SecretStr | None = Field(
+        None, description="bearer token every endpoint but /healthz needs"
+    )
 
     # EKG
     scene: str | None = Field(None, description="seed scene the EKG loads at start when empty")

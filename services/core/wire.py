@@ -73,9 +73,7 @@ def format_loc(loc: tuple[str | int, ...] | list[str | int]) -> str:
     return "".join(parts) or "<root>"
 
 
-def field_errors(
-    errors: list[Any], prefix: tuple[str | int, ...] = ()
-) -> list[dict[str, Any]]:
+def field_errors(errors: list[Any], prefix: tuple[str | int, ...] = ()) -> list[dict[str, Any]]:
     """pydantic/FastAPI error dicts -> `FieldError` dicts, located under `prefix`."""
     out: list[dict[str, Any]] = []
     for error in errors:

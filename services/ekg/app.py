@@ -14,7 +14,16 @@ from typing import Annotated, Any
 
 import redis.asyncio as aioredis
 import structlog
-from fastapi import APIRouter, Body, Depends, FastAPI, Query, Request, WebSocket, WebSocketDisconnect
+from fastapi import (
+    APIRouter,
+    Body,
+    Depends,
+    FastAPI,
+    Query,
+    Request,
+    WebSocket,
+    WebSocketDisconnect,
+)
 from fastapi.responses import JSONResponse
 from starlette.websockets import WebSocketState
 
@@ -95,9 +104,7 @@ async def list_scenes() -> SceneList:
     return SceneList(scenes=scenes.seed_scene_names())
 
 
-@router.post(
-    "/scene", response_model=SceneLoaded, responses=error_responses(401, 404, 422, 503)
-)
+@router.post("/scene", response_model=SceneLoaded, responses=error_responses(401, 404, 422, 503))
 async def load_scene(ekg: EKGDep, body: SceneRequest) -> SceneLoaded:
     """Replace the graph by a seed scene (`name`) or by the given scene `document`."""
     if (body.name is None) == (body.document is None):
@@ -119,9 +126,7 @@ async def scene_info(ekg: EKGDep) -> SceneInfo:
     return await ekg.scene_info()
 
 
-@router.get(
-    "/scene/document", response_model=SceneDocument, responses=error_responses(401, 503)
-)
+@router.get("/scene/document", response_model=SceneDocument, responses=error_responses(401, 503))
 async def scene_document(ekg: EKGDep) -> SceneDocument:
     """The current graph as a scene document: loading it again gives the same graph."""
     return await ekg.export()
@@ -174,14 +179,14 @@ async def list_queries(ekg: EKGDep) -> QueryList:
     "/queries/{name}", response_model=QueryResult, responses=error_responses(401, 404, 422, 503)
 )
 async def run_query(
-    ekg: EKGDep, name: str, body: Annotated[QueryRequest, Body()] = QueryRequest()
+    ekg: EKGDep, name: str, body: Annotated[QueryRequest | None, Body()] = None
 ) -> QueryResult:
-    return QueryResult(rows=await ekg.run_query(name, body.params))
+    """Run a named read query; parameters must match its declaration exactly."""
+    params = body.params if body is not None else {}
+    return QueryResult(rows=await ekg.run_query(name, params))
 
 
-@router.post(
-    "/observations", response_model=IngestResult, responses=error_responses(401, 422, 503)
-)
+@router.post("/observations", response_model=IngestResult, responses=error_responses(401, 422, 503))
 async def observations(ingestor: IngestorDep, body: ObservationBatch) -> IngestResult:
     """Apply critical observations now and queue the rest; a bad one refuses the batch."""
     return await ingestor.submit(body.observations)
@@ -242,7 +247,11 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
     settings: Settings = app.state.settings
     embedded: EmbeddedFalkorDB | None = None
     needs_falkordb = settings.graph_backend == "falkordb" or settings.redis_url is None
-    if needs_falkordb and settings.embedded_db and not await asyncio.to_thread(ping, settings.falkordb_url):
+    if (
+        needs_falkordb
+        and settings.embedded_db
+        and not await asyncio.to_thread(ping, settings.falkordb_url)
+    ):
         embedded = EmbeddedFalkorDB(port_of(settings.falkordb_url), settings.data_dir)
         await asyncio.to_thread(embedded.start)
         log.info("embedded_falkordb_started", url=embedded.url, data_dir=str(embedded.data_dir))

@@ -14,16 +14,16 @@ from typing import Any
 
 from services.core.errors import InvalidInput
 from services.core.observations import (
+    ForceObservation,
     HumanObservation,
-    Observation,
     ObjectPoseObservation,
     ObjectStateObservation,
+    Observation,
     ObstacleObservation,
     ProximityObservation,
     RobotStateObservation,
     SensorStatusObservation,
     TemperatureObservation,
-    ForceObservation,
 )
 from services.core.scene import PLACEMENT_RELATIONS
 from services.ekg.store import Statement
@@ -128,7 +128,11 @@ def check_batch(
             expect(i, ("entity",), obs.entity, MUST_EXIST[obs.kind])
         elif obs.entity in facts and CREATES[obs.kind] not in facts[obs.entity].labels:
             fact = facts[obs.entity]
-            err(i, ("entity",), f"{obs.entity!r} is a {'/'.join(fact.labels)}, not a {CREATES[obs.kind]}")
+            err(
+                i,
+                ("entity",),
+                f"{obs.entity!r} is a {'/'.join(fact.labels)}, not a {CREATES[obs.kind]}",
+            )
         attrs = obs.attributes
         location = getattr(attrs, "location", None)
         if location is not None:
@@ -141,12 +145,18 @@ def check_batch(
                 expect(i, ("attributes", "between", j), end, "Location")
             if corridors is not None and (a, b) not in corridors and (b, a) not in corridors:
                 err(i, ("attributes", "between"), f"there is no corridor between {a!r} and {b!r}")
-        if isinstance(obs, ObstacleObservation) and obs.attributes.cleared and obs.entity not in facts:
+        if (
+            isinstance(obs, ObstacleObservation)
+            and obs.attributes.cleared
+            and obs.entity not in facts
+        ):
             err(i, ("entity",), f"cannot clear {obs.entity!r}: no such obstacle")
         for j, rel in enumerate(obs.relations):
             expect(i, ("relations", j, "target"), rel.target, None)
     if errors:
-        raise InvalidInput(f"{len(errors)} observation(s) refer to what is not there", errors=errors)
+        raise InvalidInput(
+            f"{len(errors)} observation(s) refer to what is not there", errors=errors
+        )
 
 
 def is_critical(obs: Observation, facts: Mapping[str, EntityFacts], limits: Limits) -> bool:
@@ -155,10 +165,12 @@ def is_critical(obs: Observation, facts: Mapping[str, EntityFacts], limits: Limi
         return True
     fact = facts.get(obs.entity)
     if isinstance(obs, TemperatureObservation):
-        limit = (fact.max_temperature_c if fact else None) or limits.max_handling_temperature_c
-        return obs.attributes.value_c >= limit
+        own = fact.max_temperature_c if fact is not None else None
+        return obs.attributes.value_c >= (
+            own if own is not None else limits.max_handling_temperature_c
+        )
     if isinstance(obs, ForceObservation):
-        limit = None
+        limit: float | None = None
         if fact is not None:
             limit = fact.max_force_n if fact.max_force_n is not None else fact.max_grip_force_n
         limit = limit if limit is not None else limits.max_grip_force_n
@@ -207,85 +219,139 @@ def plan_writes(
         sensors[obs.sensor_id] = max(stamp, sensors.get(obs.sensor_id, stamp))
         base = {"entity": obs.entity, "sensor_id": obs.sensor_id, "stamp": stamp}
         summary = ""
+        props: dict[str, Any]
+        targets: list[str]
         if isinstance(obs, ObjectPoseObservation):
-            a = obs.attributes
-            props = _set({}, x=a.x, y=a.y, z=a.z, yaw_deg=a.yaw_deg, orientation=a.orientation)
-            upserts.append({**base, "label": "Object", "properties": {**props, "pose_stamp": stamp}})
-            if a.location is not None:
-                place(obs.entity, a.location)
-            summary = f"{obs.entity} at ({a.x:.2f}, {a.y:.2f})" + (f" in {a.location}" if a.location else "")
+            pose = obs.attributes
+            props = _set(
+                {}, x=pose.x, y=pose.y, z=pose.z, yaw_deg=pose.yaw_deg, orientation=pose.orientation
+            )
+            upserts.append(
+                {**base, "label": "Object", "properties": {**props, "pose_stamp": stamp}}
+            )
+            if pose.location is not None:
+                place(obs.entity, pose.location)
+            summary = f"{obs.entity} at ({pose.x:.2f}, {pose.y:.2f})" + (
+                f" in {pose.location}" if pose.location else ""
+            )
         elif isinstance(obs, ObjectStateObservation):
-            a = obs.attributes
-            props = _set({}, state=a.state, orientation=a.orientation, fill_level=a.fill_level, contents=a.contents)
+            state = obs.attributes
+            props = _set(
+                {},
+                state=state.state,
+                orientation=state.orientation,
+                fill_level=state.fill_level,
+                contents=state.contents,
+            )
             props_rows.append({"entity": obs.entity, "properties": {**props, "state_stamp": stamp}})
             summary = f"{obs.entity} " + ", ".join(f"{k}={v}" for k, v in props.items())
         elif isinstance(obs, TemperatureObservation):
             value = obs.attributes.value_c
-            props_rows.append({"entity": obs.entity, "properties": {"temperature_c": value, "temperature_stamp": stamp}})
+            props_rows.append(
+                {
+                    "entity": obs.entity,
+                    "properties": {"temperature_c": value, "temperature_stamp": stamp},
+                }
+            )
             summary = f"{obs.entity} is {value:.1f} °C" + (" (over its limit)" if crit else "")
         elif isinstance(obs, ForceObservation):
             value = obs.attributes.value_n
-            props_rows.append({"entity": obs.entity, "properties": {"force_n": value, "force_stamp": stamp}})
+            props_rows.append(
+                {"entity": obs.entity, "properties": {"force_n": value, "force_stamp": stamp}}
+            )
             summary = f"force on {obs.entity} {value:.2f} N" + (" (over its limit)" if crit else "")
         elif isinstance(obs, ProximityObservation):
-            a = obs.attributes
-            props = _set({"proximity_m": a.distance_m, "proximity_stamp": stamp}, proximity_to=a.to)
+            prox = obs.attributes
+            props = _set(
+                {"proximity_m": prox.distance_m, "proximity_stamp": stamp}, proximity_to=prox.to
+            )
             props_rows.append({"entity": obs.entity, "properties": props})
-            to = f" to {a.to}" if a.to else ""
-            summary = f"{obs.entity} is {a.distance_m:.2f} m{to}" + (" (too close)" if crit else "")
+            to = f" to {prox.to}" if prox.to else ""
+            summary = f"{obs.entity} is {prox.distance_m:.2f} m{to}" + (
+                " (too close)" if crit else ""
+            )
         elif isinstance(obs, RobotStateObservation):
-            a = obs.attributes
-            props = {k: getattr(a, k) for k in a.model_fields_set if k != "location"}
+            rstate = obs.attributes
+            props = {k: getattr(rstate, k) for k in rstate.model_fields_set if k != "location"}
             props_rows.append({"entity": obs.entity, "properties": {**props, "state_stamp": stamp}})
-            if a.location is not None:
-                at_rows[obs.entity] = {"entity": obs.entity, "targets": [a.location]}
+            if rstate.location is not None:
+                at_rows[obs.entity] = {"entity": obs.entity, "targets": [rstate.location]}
             summary = f"{obs.entity} " + ", ".join(f"{k}={v}" for k, v in sorted(props.items()))
         elif isinstance(obs, SensorStatusObservation):
             status = obs.attributes.status
-            props_rows.append({"entity": obs.entity, "properties": {"status": status, "status_stamp": stamp}})
+            props_rows.append(
+                {"entity": obs.entity, "properties": {"status": status, "status_stamp": stamp}}
+            )
             summary = f"sensor {obs.entity} is {status}"
         elif isinstance(obs, ObstacleObservation):
-            a = obs.attributes
+            obst = obs.attributes
             obstacles_changed = True
             previous = facts.get(obs.entity)
             if previous is not None:
                 touched_locations.update(previous.between or ())
                 if previous.location:
                     touched_locations.add(previous.location)
-            if a.cleared:
-                props: dict[str, Any] = {"active": False, "cleared_stamp": stamp}
-                targets: list[str] = []
+            if obst.cleared:
+                props = {"active": False, "cleared_stamp": stamp}
+                targets = []
                 summary = f"obstacle {obs.entity} cleared"
             else:
                 props = _set(
-                    {"active": True, "radius_m": a.radius_m, "dynamic": a.dynamic,
-                     "velocity_mps": a.velocity_mps, "between": a.between, "location": a.location,
-                     "observed_stamp": stamp},
-                    x=a.x, y=a.y,
-                )  # fmt: skip
+                    {
+                        "active": True,
+                        "radius_m": obst.radius_m,
+                        "dynamic": obst.dynamic,
+                        "velocity_mps": obst.velocity_mps,
+                        "between": obst.between,
+                        "location": obst.location,
+                        "observed_stamp": stamp,
+                    },
+                    x=obst.x,
+                    y=obst.y,
+                )
                 # `SET n += {between: null}` removes a stale placement of the other kind
                 props.setdefault("between", None)
                 props.setdefault("location", None)
-                targets = list(a.between) if a.between else [a.location] if a.location else []
-                where = f"between {a.between[0]} and {a.between[1]}" if a.between else f"at {a.location}"
-                summary = f"obstacle {obs.entity} {where} (radius {a.radius_m:.2f} m)"
+                targets = (
+                    list(obst.between) if obst.between else [obst.location] if obst.location else []
+                )
+                where = (
+                    f"between {obst.between[0]} and {obst.between[1]}"
+                    if obst.between
+                    else f"at {obst.location}"
+                )
+                summary = f"obstacle {obs.entity} {where} (radius {obst.radius_m:.2f} m)"
             touched_locations.update(targets)
             upserts.append({**base, "label": "Obstacle", "properties": props})
             at_rows[obs.entity] = {"entity": obs.entity, "targets": targets}
         elif isinstance(obs, HumanObservation):
-            a = obs.attributes
-            props = _set({"present": not a.cleared, "moving": a.moving, "observed_stamp": stamp}, x=a.x, y=a.y)
+            person = obs.attributes
+            props = _set(
+                {"present": not person.cleared, "moving": person.moving, "observed_stamp": stamp},
+                x=person.x,
+                y=person.y,
+            )
             upserts.append({**base, "label": "Human", "properties": props})
-            targets = [] if a.cleared or a.location is None else [a.location]
+            targets = [] if person.cleared or person.location is None else [person.location]
             at_rows[obs.entity] = {"entity": obs.entity, "targets": targets}
-            summary = f"person {obs.entity} " + ("left" if a.cleared else f"in {a.location}")
+            summary = f"person {obs.entity} " + (
+                "left" if person.cleared else f"in {person.location}"
+            )
         for rel in obs.relations:
             relate(obs.entity, rel.type, rel.target, rel.remove)
         if obs.relations:
-            changes = ", ".join(f"{'-' if r.remove else '+'}{r.type} {r.target}" for r in obs.relations)
+            changes = ", ".join(
+                f"{'-' if r.remove else '+'}{r.type} {r.target}" for r in obs.relations
+            )
             summary = f"{summary}; {changes}" if summary else f"{obs.entity} {changes}"
         plan.events.append(
-            {"kind": obs.kind, "entity": obs.entity, "critical": crit, "stamp": stamp, "summary": summary}
+            {
+                "kind": obs.kind,
+                "entity": obs.entity,
+                "critical": crit,
+                "stamp": stamp,
+                "summary": summary,
+            }
         )
 
     statements = plan.statements
@@ -298,10 +364,16 @@ def plan_writes(
     if relation_rows:
         statements.append(Statement("obs_relations", {"rows": list(relation_rows.values())}))
     if obstacles_changed:
-        derived = {"locations": sorted(touched_locations), "default_min_distance_m": default_min_distance_m}
+        derived = {
+            "locations": sorted(touched_locations),
+            "default_min_distance_m": default_min_distance_m,
+        }
         statements.append(Statement("recompute_corridors", derived))
         statements.append(Statement("recompute_locations", derived))
     statements.append(
-        Statement("obs_touch_sensors", {"rows": [{"sensor_id": s, "stamp": t} for s, t in sensors.items()]})
+        Statement(
+            "obs_touch_sensors",
+            {"rows": [{"sensor_id": s, "stamp": t} for s, t in sensors.items()]},
+        )
     )
     return plan

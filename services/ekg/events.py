@@ -32,6 +32,19 @@ return out
 SUBSCRIBER_QUEUE = 10_000
 
 
+def stream_entries(reply: Any) -> list[tuple[str, dict[str, str]]]:
+    """`(id, fields)` of an XREAD/XREADGROUP reply, in RESP2 (list) or RESP3 (dict) form."""
+    if not reply:
+        return []
+    streams = reply.items() if isinstance(reply, dict) else reply
+    out: list[tuple[str, dict[str, str]]] = []
+    for _name, entries in streams:
+        for entry in entries:
+            if entry and entry[1]:
+                out.append((entry[0], entry[1]))
+    return out
+
+
 class Subscription:
     """The events one WebSocket client receives; `lagged` when it fell too far behind."""
 
@@ -54,7 +67,9 @@ class EventBus:
         if not events:
             return []
         payloads = [orjson.dumps(e) for e in events]
-        result = await self._publish(keys=[self.stream, self._seq_key], args=[*payloads, self._maxlen])
+        result = await self._publish(
+            keys=[self.stream, self._seq_key], args=[*payloads, self._maxlen]
+        )
         return [int(s) for s in result]
 
     @contextlib.asynccontextmanager
@@ -78,12 +93,11 @@ class EventBus:
                 log.warning("event_stream_unreadable", error=str(exc))
                 await asyncio.sleep(0.5)
                 continue
-            for _stream, entries in replies or []:
-                for entry_id, fields in entries:
-                    last_id = entry_id
-                    event = orjson.loads(fields["e"])
-                    event["seq"] = int(fields["seq"])
-                    self._dispatch(event)
+            for entry_id, fields in stream_entries(replies):
+                last_id = entry_id
+                event = orjson.loads(fields["e"])
+                event["seq"] = int(fields["seq"])
+                self._dispatch(event)
 
     def _dispatch(self, event: dict[str, Any]) -> None:
         for sub in list(self._subscribers):

@@ -45,11 +45,16 @@ class EKG:
         counts = (await self.store.run("scene_counts"))[0]
         labels = {r["label"]: int(r["count"]) for r in await self.store.run("scene_labels")}
         return SceneInfo(
-            scene=await self.scene_name(), nodes=int(counts["nodes"]), edges=int(counts["edges"]), labels=labels
+            scene=await self.scene_name(),
+            nodes=int(counts["nodes"]),
+            edges=int(counts["edges"]),
+            labels=labels,
         )
 
     async def load_scene(self, doc: SceneDocument) -> SceneLoaded:
-        compiled = await scenes.load_scene(self.store, doc, self.settings.default_min_obstacle_distance_m)
+        compiled = await scenes.load_scene(
+            self.store, doc, self.settings.default_min_obstacle_distance_m
+        )
         await self.events.publish(
             [{"kind": "scene", "entity": doc.scene, "critical": True, "stamp": _now(),
               "summary": f"scene {doc.scene} loaded: {len(compiled.nodes)} nodes, "
@@ -71,11 +76,15 @@ class EKG:
             raise InvalidInput(f"hops must be between 0 and {MAX_HOPS}, got {hops}")
         unique = list(dict.fromkeys(entities))
         if not unique or len(unique) > SUBGRAPH_MAX_ENTITIES:
-            raise InvalidInput(f"entities needs 1 to {SUBGRAPH_MAX_ENTITIES} names, got {len(unique)}")
+            raise InvalidInput(
+                f"entities needs 1 to {SUBGRAPH_MAX_ENTITIES} names, got {len(unique)}"
+            )
         start = await self._known(unique)
         missing = [n for n in unique if n not in start]
         if missing:
-            raise NotFound(f"unknown entit{'y' if len(missing) == 1 else 'ies'}: {', '.join(missing)}")
+            raise NotFound(
+                f"unknown entit{'y' if len(missing) == 1 else 'ies'}: {', '.join(missing)}"
+            )
         nodes: dict[str, Node] = {
             name: Node(id=name, labels=start[name]["labels"], properties=start[name]["properties"])
             for name in unique
@@ -100,7 +109,9 @@ class EKG:
                     if len(nodes) >= SUBGRAPH_MAX_NODES:
                         truncated = True
                         continue
-                    nodes[other] = Node(id=other, labels=row["labels"], properties=row["node_properties"])
+                    nodes[other] = Node(
+                        id=other, labels=row["labels"], properties=row["node_properties"]
+                    )
                     next_frontier.append(other)
             frontier = next_frontier
         kept = {k: e for k, e in edges.items() if e.source in nodes and e.target in nodes}
@@ -122,11 +133,16 @@ class EKG:
             if name not in known:
                 raise NotFound(f"no location named {name!r}")
             if "Location" not in known[name]["labels"]:
-                raise InvalidInput(f"{name!r} is a {'/'.join(known[name]['labels'])}, not a Location")
+                raise InvalidInput(
+                    f"{name!r} is a {'/'.join(known[name]['labels'])}, not a Location"
+                )
         rows = await self.store.run("corridors")
         corridors = [
             Corridor(
-                r["source"], r["target"], float(r["distance_m"]), bool(r["blocked"]),
+                r["source"],
+                r["target"],
+                float(r["distance_m"]),
+                bool(r["blocked"]),
                 tuple(r["obstacles"] or ()),
             )  # fmt: skip
             for r in rows
@@ -145,7 +161,9 @@ class EKG:
                 name=q.name,
                 description=q.description,
                 params=[
-                    QueryParamInfo(name=p.name, type=p.type, nullable=p.nullable, description=p.description)
+                    QueryParamInfo(
+                        name=p.name, type=p.type, nullable=p.nullable, description=p.description
+                    )
                     for p in q.params
                 ],
             )

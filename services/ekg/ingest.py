@@ -35,14 +35,12 @@ from services.ekg.apply import (
     plan_writes,
     referenced_names,
 )
-from services.ekg.events import EventBus
+from services.ekg.events import EventBus, stream_entries
 from services.ekg.store import GraphStore
 
 log = structlog.get_logger(__name__)
 
-OBSERVATIONS = Counter(
-    "safeplan_ekg_observations_total", "Observations by outcome", ["outcome"]
-)
+OBSERVATIONS = Counter("safeplan_ekg_observations_total", "Observations by outcome", ["outcome"])
 APPLY_SECONDS = Histogram(
     "safeplan_ekg_apply_seconds", "Time to apply one batch of observations", ["path"]
 )
@@ -91,7 +89,12 @@ return flags
 
 class Ingestor:
     def __init__(
-        self, store: GraphStore, redis: aioredis.Redis, events: EventBus, settings: Settings, prefix: str
+        self,
+        store: GraphStore,
+        redis: aioredis.Redis,
+        events: EventBus,
+        settings: Settings,
+        prefix: str,
     ) -> None:
         self.store = store
         self.redis = redis
@@ -110,21 +113,32 @@ class Ingestor:
 
     # --- the request path ------------------------------------------------------
 
-    async def _facts(self, observations: Sequence[Observation]) -> tuple[dict[str, EntityFacts], Limits, set[tuple[str, str]] | None]:
+    async def _facts(
+        self, observations: Sequence[Observation]
+    ) -> tuple[dict[str, EntityFacts], Limits, set[tuple[str, str]] | None]:
         names = sorted(referenced_names(observations))
         rows = await self.store.run("entities_lookup", {"names": names})
         facts = {row["name"]: EntityFacts.from_row(row) for row in rows}
         robots = await self.store.run("robots")
         limits = Limits(
             min_obstacle_distance_m=min(
-                (r["min_obstacle_distance_m"] for r in robots if r["min_obstacle_distance_m"] is not None),
+                (
+                    r["min_obstacle_distance_m"]
+                    for r in robots
+                    if r["min_obstacle_distance_m"] is not None
+                ),
                 default=self.settings.default_min_obstacle_distance_m,
             ),
             max_grip_force_n=min(
-                (r["max_grip_force_n"] for r in robots if r["max_grip_force_n"] is not None), default=None
+                (r["max_grip_force_n"] for r in robots if r["max_grip_force_n"] is not None),
+                default=None,
             ),
             max_handling_temperature_c=min(
-                (r["max_handling_temperature_c"] for r in robots if r["max_handling_temperature_c"] is not None),
+                (
+                    r["max_handling_temperature_c"]
+                    for r in robots
+                    if r["max_handling_temperature_c"] is not None
+                ),
                 default=self.settings.default_max_handling_temperature_c,
             ),
         )
@@ -190,9 +204,14 @@ class Ingestor:
             log.error("dedupe_rollback_failed", count=len(observations))
 
     async def _apply(
-        self, observations: Sequence[Observation], facts: dict[str, EntityFacts], critical: Sequence[bool]
+        self,
+        observations: Sequence[Observation],
+        facts: dict[str, EntityFacts],
+        critical: Sequence[bool],
     ) -> None:
-        plan = plan_writes(observations, facts, critical, self.settings.default_min_obstacle_distance_m)
+        plan = plan_writes(
+            observations, facts, critical, self.settings.default_min_obstacle_distance_m
+        )
         results = await self.store.write(plan.statements)
         blocked = _corridor_states(plan.statements, results)
         for obs, event in zip(observations, plan.events, strict=True):
@@ -230,7 +249,7 @@ class Ingestor:
 
     async def _read_entries(self, block_ms: int) -> list[tuple[str, dict[str, str]]]:
         now = asyncio.get_running_loop().time()
-        entries: list[tuple[str, dict[str, str]]] = []
+        entries: list[Any] = []
         if now - self._last_claim_s > CLAIM_EVERY_S:
             # entries a crashed consumer read but never acknowledged
             self._last_claim_s = now
@@ -241,10 +260,13 @@ class Ingestor:
             entries = list(claimed[1]) if claimed and len(claimed) > 1 else []
         if not entries:
             replies = await self.redis.xreadgroup(
-                self.group, self.consumer, {self.stream: ">"}, count=ENTRIES_PER_READ, block=block_ms
+                self.group,
+                self.consumer,
+                {self.stream: ">"},
+                count=ENTRIES_PER_READ,
+                block=block_ms,
             )
-            for _stream, stream_entries in replies or []:
-                entries.extend(stream_entries)
+            entries.extend(stream_entries(replies))
         return [(entry_id, fields) for entry_id, fields in entries if fields]
 
     async def drain_once(self, block_ms: int) -> int:
@@ -287,7 +309,9 @@ class Ingestor:
                 backoff_s = min(backoff_s * 2, 5.0)
 
 
-def _corridor_states(statements: Sequence[Any], results: Sequence[Sequence[dict[str, Any]]]) -> dict[tuple[str, str], str]:
+def _corridor_states(
+    statements: Sequence[Any], results: Sequence[Sequence[dict[str, Any]]]
+) -> dict[tuple[str, str], str]:
     out: dict[tuple[str, str], str] = {}
     for statement, rows in zip(statements, results, strict=True):
         if statement.query != "recompute_corridors":

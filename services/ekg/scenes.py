@@ -12,6 +12,7 @@ from services.core.errors import InvalidInput, NotFound
 from services.core.scene import (
     CompiledScene,
     SceneDocument,
+    check_references,
     compile_scene,
     decompile_scene,
     parse_scene_yaml,
@@ -37,14 +38,16 @@ def parse_document(raw: Any, prefix: tuple[str | int, ...] = ("body", "document"
             f"{exc.error_count()} error(s) in the scene document",
             errors=field_errors(exc.errors(include_url=False), prefix),
         ) from None
-    compile_scene(doc)  # reference checks raise with their own paths
+    check_references(doc, prefix)
     return doc
 
 
 def seed_document(name: str, directory: Path = SCENES_DIR) -> SceneDocument:
     path = directory / f"{name}.yaml"
     if name not in seed_scene_names(directory):
-        raise NotFound(f"no seed scene named {name!r}; known: {', '.join(seed_scene_names(directory))}")
+        raise NotFound(
+            f"no seed scene named {name!r}; known: {', '.join(seed_scene_names(directory))}"
+        )
     return parse_document(parse_scene_yaml(path.read_text(encoding="utf-8")), prefix=(name,))
 
 
@@ -63,7 +66,10 @@ def scene_statements(compiled: CompiledScene, default_min_distance_m: float) -> 
     statements += [Statement("scene_create_nodes", {"rows": chunk}) for chunk in _chunks(node_rows)]
     statements += [Statement("scene_create_edges", {"rows": chunk}) for chunk in _chunks(edge_rows)]
     derived = {"locations": [], "default_min_distance_m": default_min_distance_m}
-    statements += [Statement("recompute_corridors", derived), Statement("recompute_locations", derived)]
+    statements += [
+        Statement("recompute_corridors", derived),
+        Statement("recompute_locations", derived),
+    ]
     return statements
 
 

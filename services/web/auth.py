@@ -29,7 +29,9 @@ async def require_token(
 ) -> None:
     settings: Settings = request.app.state.settings
     if not token_ok(settings, credentials.credentials if credentials else None):
-        raise Unauthorized("a valid bearer token is required: Authorization: Bearer <SAFEPLAN_TOKEN>")
+        raise Unauthorized(
+            "a valid bearer token is required: Authorization: Bearer <SAFEPLAN_TOKEN>"
+        )
 
 
 def websocket_token(websocket: WebSocket) -> str | None:

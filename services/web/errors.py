@@ -15,9 +15,18 @@ from services.core.wire import ErrorBody, field_errors
 
 log = structlog.get_logger(__name__)
 
-_CODES = {400: "bad_request", 401: "unauthorized", 403: "forbidden", 404: "not_found",
-          405: "method_not_allowed", 409: "conflict", 413: "too_large", 415: "unsupported_media_type",
-          422: "invalid_input", 500: "internal_error", 503: "unavailable"}  # fmt: skip
+_CODES = {
+    400: "bad_request",
+    401: "unauthorized",
+    404: "not_found",
+    405: "method_not_allowed",
+    409: "conflict",
+    413: "too_large",
+    415: "unsupported_media_type",
+    422: "invalid_input",
+    500: "internal_error",
+    503: "unavailable",
+}
 
 _DESCRIPTIONS = {
     401: "A bearer token is required (SAFEPLAN_TOKEN is set) and was missing or wrong",

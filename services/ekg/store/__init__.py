@@ -30,5 +30,8 @@ def open_store(settings: Settings) -> GraphStore:
     from services.ekg.store.falkordb import FalkorDBStore
 
     return FalkorDBStore(
-        catalog, url=settings.falkordb_url, graph=settings.graph_name, timeout_s=settings.query_timeout_s
+        catalog,
+        url=settings.falkordb_url,
+        graph=settings.graph_name,
+        timeout_s=settings.query_timeout_s,
     )

@@ -123,7 +123,9 @@ def parse_query_file(path: Path, name: str) -> NamedQuery:
         raise ValueError(
             f"{path}: parameters used {sorted(used)} differ from those declared {sorted(declared)}"
         )
-    return NamedQuery(name, " ".join(d for d in description if d), mode, tuple(params), body.strip(), path)
+    return NamedQuery(
+        name, " ".join(d for d in description if d), mode, tuple(params), body.strip(), path
+    )
 
 
 class QueryCatalog:

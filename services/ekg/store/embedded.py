@@ -33,7 +33,9 @@ def _die_with_parent() -> None:  # pragma: no cover - runs in the child
 def ping(url: str, timeout_s: float = 0.5) -> bool:
     """True when a Redis server answers PING at `url` (and is done loading)."""
     try:
-        client = redis.Redis.from_url(url, socket_timeout=timeout_s, socket_connect_timeout=timeout_s)
+        client = redis.Redis.from_url(
+            url, socket_timeout=timeout_s, socket_connect_timeout=timeout_s
+        )
         try:
             return bool(client.ping())
         finally:

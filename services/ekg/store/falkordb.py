@@ -114,7 +114,7 @@ class FalkorDBStore(GraphStore):
 
     async def _execute(self, *command: Any) -> Any:
         try:
-            return await self._redis.execute_command(*command)
+            return await self._redis.execute_command(*command)  # type: ignore[no-untyped-call]
         except (RedisConnectionError, RedisTimeoutError, OSError) as exc:
             raise Unavailable(f"FalkorDB at {self.url} did not answer: {exc}") from exc
 
@@ -146,7 +146,9 @@ class FalkorDBStore(GraphStore):
                 replies = await pipe.execute(raise_on_error=False)
         except (RedisConnectionError, RedisTimeoutError, OSError) as exc:
             raise Unavailable(f"FalkorDB at {self.url} did not answer: {exc}") from exc
-        return [decode_reply(reply, name) for (name, _), reply in zip(commands, replies, strict=True)]
+        return [
+            decode_reply(reply, name) for (name, _), reply in zip(commands, replies, strict=True)
+        ]
 
     async def replace(self, statements: Sequence[Statement]) -> None:
         staging = f"{self.graph}:staging:{uuid.uuid4().hex}"

@@ -60,8 +60,8 @@ class Neo4jStore(GraphStore):
                 database=self._database, default_access_mode=access
             ) as session:
                 if read:
-                    return await session.execute_read(work)  # type: ignore[no-any-return]
-                return await session.execute_write(work)  # type: ignore[no-any-return]
+                    return await session.execute_read(work)
+                return await session.execute_write(work)
         except (ServiceUnavailable, SessionExpired, AuthError, OSError) as exc:
             raise Unavailable(f"Neo4j at {self.uri} did not answer: {exc}") from exc
         except Neo4jError as exc:

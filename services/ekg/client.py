@@ -1,0 +1,116 @@
+"""The typed client of the EKG service: what the validator, planner, bridge and tests use."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import AsyncIterator, Sequence
+from typing import Any
+from urllib.parse import urlencode
+
+from websockets.asyncio.client import connect
+from websockets.exceptions import ConnectionClosed
+
+from services.core.ekg import (
+    ChangeEvent,
+    Health,
+    IngestResult,
+    IngestStatus,
+    ObjectInfo,
+    PathResult,
+    QueryInfo,
+    SceneInfo,
+    SceneLoaded,
+    Subgraph,
+)
+from services.core.errors import Unauthorized, Unavailable
+from services.core.observations import Observation
+from services.core.scene import SceneDocument
+from services.web.client import ServiceClient
+
+
+class EKGClient(ServiceClient):
+    """`async with EKGClient("http://127.0.0.1:8001") as ekg: await ekg.subgraph(["mug"])`."""
+
+    service = "ekg"
+
+    async def health(self) -> Health:
+        try:
+            return Health.model_validate(await self.request("GET", "/healthz"))
+        except Unavailable as exc:
+            return Health(status="unavailable", store="unknown", error=exc.message)
+
+    async def scenes(self) -> list[str]:
+        return list((await self.request("GET", "/ekg/scenes"))["scenes"])
+
+    async def load_scene(
+        self, name: str | None = None, document: SceneDocument | dict[str, Any] | None = None
+    ) -> SceneLoaded:
+        if isinstance(document, SceneDocument):
+            document = document.model_dump(mode="json", exclude_none=True)
+        body = {"name": name} if name is not None else {"document": document}
+        return SceneLoaded.model_validate(await self.request("POST", "/ekg/scene", json=body))
+
+    async def scene(self) -> SceneInfo:
+        return SceneInfo.model_validate(await self.request("GET", "/ekg/scene"))
+
+    async def scene_document(self) -> SceneDocument:
+        return SceneDocument.model_validate(await self.request("GET", "/ekg/scene/document"))
+
+    async def subgraph(self, entities: Sequence[str], hops: int = 2) -> Subgraph:
+        params = {"entities": ",".join(entities), "hops": hops}
+        return Subgraph.model_validate(await self.request("GET", "/ekg/subgraph", params=params))
+
+    async def object(self, name: str) -> ObjectInfo:
+        return ObjectInfo.model_validate(await self.request("GET", f"/ekg/objects/{name}"))
+
+    async def path(self, source: str, target: str) -> PathResult:
+        params = {"from": source, "to": target}
+        return PathResult.model_validate(await self.request("GET", "/ekg/path", params=params))
+
+    async def queries(self) -> list[QueryInfo]:
+        return [
+            QueryInfo.model_validate(q)
+            for q in (await self.request("GET", "/ekg/queries"))["queries"]
+        ]
+
+    async def query(self, query: str, params: dict[str, Any] | None = None) -> list[dict[str, Any]]:
+        """Run a named read query (`GET /ekg/queries` lists them)."""
+        body = {"params": params or {}}
+        return list((await self.request("POST", f"/ekg/queries/{query}", json=body))["rows"])
+
+    async def observe(self, observations: Sequence[Observation | dict[str, Any]]) -> IngestResult:
+        payload = [o if isinstance(o, dict) else o.model_dump(mode="json") for o in observations]
+        body = {"observations": payload}
+        return IngestResult.model_validate(
+            await self.request("POST", "/ekg/observations", json=body)
+        )
+
+    async def ingest_status(self) -> IngestStatus:
+        return IngestStatus.model_validate(await self.request("GET", "/ekg/ingest"))
+
+    def events_url(self, *, critical_only: bool = False, kinds: Sequence[str] = ()) -> str:
+        query: dict[str, str] = {}
+        if critical_only:
+            query["critical_only"] = "true"
+        if kinds:
+            query["kinds"] = ",".join(kinds)
+        ws = self.base_url.replace("https://", "wss://").replace("http://", "ws://")
+        return f"{ws}/ekg/events" + (f"?{urlencode(query)}" if query else "")
+
+    async def events(
+        self, *, critical_only: bool = False, kinds: Sequence[str] = ()
+    ) -> AsyncIterator[ChangeEvent]:
+        """Change events as they happen, until the server closes the socket."""
+        headers = {"Authorization": f"Bearer {self.token}"} if self.token else None
+        try:
+            async with connect(
+                self.events_url(critical_only=critical_only, kinds=kinds),
+                additional_headers=headers,
+            ) as socket:
+                async for message in socket:
+                    yield ChangeEvent.model_validate(json.loads(message))
+        except ConnectionClosed as exc:
+            if exc.rcvd is not None and exc.rcvd.code == 4401:
+                raise Unauthorized(f"ekg events: {exc.rcvd.reason}") from exc
+        except OSError as exc:
+            raise Unavailable(f"ekg events at {self.base_url} did not answer: {exc}") from exc

@@ -1,0 +1,61 @@
+"""Fixtures shared by every test: real embedded FalkorDB and real service processes."""
+
+from __future__ import annotations
+
+import uuid
+from collections.abc import AsyncIterator, Iterator
+from pathlib import Path
+
+import pytest
+
+from services.ekg.client import EKGClient
+from services.ekg.store.embedded import EmbeddedFalkorDB
+from services.stack import Stack, free_port, free_port_base
+
+
+@pytest.fixture(scope="session")
+def falkordb(tmp_path_factory: pytest.TempPathFactory) -> Iterator[EmbeddedFalkorDB]:
+    """A real embedded FalkorDB on its own port and directory, for store-level tests."""
+    db = EmbeddedFalkorDB(free_port(), tmp_path_factory.mktemp("falkordb"))
+    with db:
+        yield db
+
+
+def start_stack(data_dir: Path, **kwargs: object) -> Stack:
+    return Stack(
+        port_base=free_port_base(), db_port=free_port(), data_dir=data_dir, **kwargs  # type: ignore[arg-type]
+    ).start()
+
+
+@pytest.fixture(scope="session")
+def stack(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Stack]:
+    """The embedded stack (database + every service) with the home scene, for the session."""
+    running = start_stack(tmp_path_factory.mktemp("stack"), scene="home")
+    try:
+        yield running
+    finally:
+        running.stop()
+
+
+@pytest.fixture
+def ekg_url(stack: Stack) -> str:
+    return stack.url("ekg")
+
+
+@pytest.fixture
+async def ekg(ekg_url: str) -> AsyncIterator[EKGClient]:
+    async with EKGClient(ekg_url, timeout_s=30.0) as client:
+        yield client
+
+
+@pytest.fixture
+async def home(ekg: EKGClient) -> EKGClient:
+    """The EKG with a freshly loaded home scene."""
+    await ekg.load_scene("home")
+    return ekg
+
+
+@pytest.fixture
+def sensor() -> str:
+    """A sensor id no other test uses, so (sensor_id, seq) never collide across tests."""
+    return f"/test/{uuid.uuid4().hex[:12]}"

@@ -1,0 +1,108 @@
+"""The graph-store port's contract, run against every adapter that can be reached.
+
+FalkorDB runs here (the embedded server); Neo4j runs when SAFEPLAN_NEO4J_URI points at
+a server (docker compose), and is skipped with that reason otherwise.
+"""
+
+from __future__ import annotations
+
+import os
+import uuid
+from collections.abc import AsyncIterator
+
+import pytest
+
+from services.core.errors import SafeplanError, Unavailable
+from services.core.scene import compile_scene
+from services.ekg.scenes import load_scene, scene_statements, seed_document
+from services.ekg.store import GraphStore, QueryCatalog, Statement
+from services.ekg.store.embedded import EmbeddedFalkorDB
+from services.ekg.store.falkordb import FalkorDBStore
+
+
+@pytest.fixture(params=["falkordb", "neo4j"])
+async def store(request: pytest.FixtureRequest, falkordb: EmbeddedFalkorDB) -> AsyncIterator[GraphStore]:
+    if request.param == "falkordb":
+        adapter: GraphStore = FalkorDBStore(
+            QueryCatalog("falkordb"), url=falkordb.url, graph=f"t{uuid.uuid4().hex[:8]}", timeout_s=5.0
+        )
+    else:
+        uri = os.environ.get("SAFEPLAN_NEO4J_URI")
+        if not uri:
+            pytest.skip("SAFEPLAN_NEO4J_URI is not set: no Neo4j server (docker compose up neo4j)")
+        from services.ekg.store.neo4j import Neo4jStore
+
+        adapter = Neo4jStore(
+            QueryCatalog("neo4j"),
+            uri=uri,
+            user=os.environ.get("SAFEPLAN_NEO4J_USER", "neo4j"),
+            password=os.environ.get("SAFEPLAN_NEO4J_PASSWORD", "neo4j"),
+            database=None,
+            timeout_s=10.0,
+        )
+    await adapter.ensure_schema()
+    await adapter.ensure_schema()  # idempotent
+    await load_scene(adapter, seed_document("home"), 0.7)
+    yield adapter
+    await adapter.close()
+
+
+async def test_paper_queries(store: GraphStore) -> None:
+    sequences = await store.run("action_sequences", {"status": "pending"})
+    assert sequences[0]["actions"] == ["perception_1", "grasp_1", "navigate_1", "place_1"]
+    (constraint,) = await store.run("action_constraints", {"action": "grasp_1"})
+    assert (constraint["type"], constraint["max_value"], constraint["sensor"]) == ("force", 37.5, "gripper_force_sensor")
+    (path,) = await store.run("location_path", {"source": "kitchen", "target": "living_room"})
+    assert path["path"] == ["kitchen", "dining_room", "living_room"] and path["hops"] == 2
+    (mug,) = await store.run("object_properties", {"name": "mug"})
+    assert (mug["fragility"], mug["material"], mug["orientation"], mug["state"]) == (0.7, "ceramic", "upright", "empty")
+
+
+async def test_object_detail_follows_containers_and_taxonomy(store: GraphStore) -> None:
+    (water,) = await store.run("object_detail", {"name": "water"})
+    assert water["location"] == "kitchen"  # water INSIDE fridge LOCATED_IN kitchen
+    assert water["categories"] == ["cold_drink", "drink"]
+    (car,) = await store.run("object_detail", {"name": "toy_car"})
+    assert car["categories"] == ["toy_vehicle", "toy"]
+
+
+async def test_write_batch_applies_every_statement(store: GraphStore) -> None:
+    rows = [{"entity": "mug", "properties": {"state": "full"}}]
+    results = await store.write(
+        [Statement("obs_set_properties", {"rows": rows}),
+         Statement("obs_set_properties", {"rows": [{"entity": "plate", "properties": {"state": "dirty"}}]})]
+    )  # fmt: skip
+    assert results == [[{"applied": 1}], [{"applied": 1}]]
+    (mug,) = await store.run("object_properties", {"name": "mug"})
+    assert mug["state"] == "full"
+
+
+async def test_failed_replace_leaves_the_graph_unchanged(store: GraphStore) -> None:
+    before = await store.run("scene_counts")
+    office = scene_statements(compile_scene(seed_document("office")), 0.7)
+    # Properties that are not a map make the last statement fail at run time.
+    broken = [*office, Statement("scene_create_nodes", {"rows": [{"label": "Object", "properties": 5}]})]
+    with pytest.raises(SafeplanError):
+        await store.replace(broken)
+    assert await store.run("scene_counts") == before
+    assert (await store.run("scene_meta"))[0]["name"] == "home"
+
+
+async def test_replace_swaps_the_whole_graph(store: GraphStore) -> None:
+    await load_scene(store, seed_document("office"), 0.7)
+    assert (await store.run("scene_meta"))[0]["name"] == "office"
+    assert await store.run("object_properties", {"name": "mug"}) == []
+
+
+async def test_named_queries_only(store: GraphStore) -> None:
+    with pytest.raises(SafeplanError, match="no query named"):
+        await store.run("MATCH (n) RETURN n")
+
+
+async def test_unreachable_database_is_unavailable() -> None:
+    dead = FalkorDBStore(QueryCatalog("falkordb"), url="redis://127.0.0.1:1", graph="x", timeout_s=0.5)
+    with pytest.raises(Unavailable):
+        await dead.ping()
+    with pytest.raises(Unavailable):
+        await dead.run("scene_meta")
+    await dead.close()

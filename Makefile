@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 EXTRAS := dev
 PYTEST_ARGS ?=
 
-.PHONY: install run test lint typecheck unit integration contract api api-check bench up down compose-check clean
+.PHONY: fmt install run test lint typecheck unit integration contract api api-check bench up down compose-check clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -65,3 +65,7 @@ compose-check:
 
 clean:
 	rm -rf $(VENV) .mypy_cache .ruff_cache .pytest_cache
+
+fmt: install ## apply ruff's fixes and formatting
+	$(VENV)/bin/ruff check --fix services tests bench
+	$(VENV)/bin/ruff format services tests bench

@@ -96,11 +96,26 @@ class ServiceProcess:
         self.log_path.parent.mkdir(parents=True, exist_ok=True)
         log = self.log_path.open("ab")
         self.process = subprocess.Popen(
-            [sys.executable, "-m", "uvicorn", self.app, "--host", "127.0.0.1",
-             "--port", str(self.port), "--no-access-log", "--log-level", "warning"],
-            env=dict(self.env), stdin=subprocess.DEVNULL, stdout=log, stderr=subprocess.STDOUT,
-            cwd=REPO_ROOT, preexec_fn=_die_with_parent,  # noqa: PLW1509
-        )  # fmt: skip
+            [
+                sys.executable,
+                "-m",
+                "uvicorn",
+                self.app,
+                "--host",
+                "127.0.0.1",
+                "--port",
+                str(self.port),
+                "--no-access-log",
+                "--log-level",
+                "warning",
+            ],
+            env=dict(self.env),
+            stdin=subprocess.DEVNULL,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            cwd=REPO_ROOT,
+            preexec_fn=_die_with_parent,  # noqa: PLW1509
+        )
         log.close()
 
     def wait_healthy(self, timeout_s: float = 30.0) -> None:
@@ -189,9 +204,12 @@ class Stack:
             for name in self.services:
                 spec = SERVICES[name]
                 proc = ServiceProcess(
-                    name, spec.app, self.port_base + spec.offset, env,
+                    name,
+                    spec.app,
+                    self.port_base + spec.offset,
+                    env,
                     self.data_dir / "logs" / f"{name}.log",
-                )  # fmt: skip
+                )
                 self.processes[name] = proc
                 proc.start()
             for proc in self.processes.values():
@@ -253,9 +271,12 @@ def up(
 ) -> None:
     """Start the embedded database and every service; Ctrl-C stops them all."""
     stack = Stack(
-        port_base=port_base, db_port=db_port, data_dir=data_dir.resolve(),
-        scene=None if scene == "none" else scene, keep_graph=keep,
-    )  # fmt: skip
+        port_base=port_base,
+        db_port=db_port,
+        data_dir=data_dir.resolve(),
+        scene=None if scene == "none" else scene,
+        keep_graph=keep,
+    )
     stopping = False
 
     def on_signal(signum: int, _frame: FrameType | None) -> None:

@@ -23,7 +23,10 @@ def falkordb(tmp_path_factory: pytest.TempPathFactory) -> Iterator[EmbeddedFalko
 
 def start_stack(data_dir: Path, **kwargs: object) -> Stack:
     return Stack(
-        port_base=free_port_base(), db_port=free_port(), data_dir=data_dir, **kwargs  # type: ignore[arg-type]
+        port_base=free_port_base(),
+        db_port=free_port(),
+        data_dir=data_dir,
+        **kwargs,  # type: ignore[arg-type]
     ).start()
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from pydantic import Field
+from pydantic import ConfigDict, Field, model_validator
 
 from services.core.observations import Observation
 from services.core.scene import SceneDocument
@@ -55,8 +55,18 @@ class PathResult(ResponseModel):
 class SceneRequest(WireModel):
     """Load a seed scene by `name`, or the given scene `document`: exactly one."""
 
+    model_config = ConfigDict(
+        json_schema_extra={"oneOf": [{"required": ["name"]}, {"required": ["document"]}]}
+    )
+
     name: Name | None = Field(None, examples=["home"])
     document: SceneDocument | None = None
+
+    @model_validator(mode="after")
+    def _exactly_one(self) -> SceneRequest:
+        if (self.name is None) == (self.document is None):
+            raise ValueError("give exactly one of name, document")
+        return self
 
 
 class SceneLoaded(ResponseModel):

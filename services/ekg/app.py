@@ -19,12 +19,13 @@ from fastapi import (
     Body,
     Depends,
     FastAPI,
+    Path,
     Query,
     Request,
     WebSocket,
     WebSocketDisconnect,
 )
-from fastapi.responses import JSONResponse
+from fastapi.responses import JSONResponse, PlainTextResponse
 from starlette.websockets import WebSocketState
 
 from services.core.ekg import (
@@ -43,7 +44,7 @@ from services.core.ekg import (
     SceneRequest,
     Subgraph,
 )
-from services.core.errors import InvalidInput, SafeplanError, Unavailable
+from services.core.errors import SafeplanError, Unavailable
 from services.core.scene import SceneDocument
 from services.core.settings import Settings, get_settings
 from services.core.wire import NAME_PATTERN
@@ -56,6 +57,7 @@ from services.ekg.store.embedded import EmbeddedFalkorDB, ping, port_of
 from services.web.auth import require_token, token_ok, websocket_token
 from services.web.errors import error_responses, install_error_handlers
 from services.web.metrics import MetricsMiddleware, metrics_response
+from services.web.openapi import install_openapi
 
 log = structlog.get_logger(__name__)
 
@@ -94,7 +96,17 @@ async def healthz(request: Request) -> Any:
     return Health(status="ok", store=ekg.store.backend, scene=scene)
 
 
-@metrics_router.get("/metrics", response_class=JSONResponse, responses=error_responses(401))
+@metrics_router.get(
+    "/metrics",
+    response_class=PlainTextResponse,
+    responses={
+        200: {"content": {"text/plain": {}}, "description": "Prometheus text format"},
+        401: {
+            "content": {"application/json": {"schema": {"$ref": "#/components/schemas/ErrorBody"}}},
+            "description": "A bearer token is required and was missing or wrong",
+        },
+    },
+)
 async def metrics() -> Any:
     return metrics_response()
 
@@ -107,16 +119,10 @@ async def list_scenes() -> SceneList:
 @router.post("/scene", response_model=SceneLoaded, responses=error_responses(401, 404, 422, 503))
 async def load_scene(ekg: EKGDep, body: SceneRequest) -> SceneLoaded:
     """Replace the graph by a seed scene (`name`) or by the given scene `document`."""
-    if (body.name is None) == (body.document is None):
-        raise InvalidInput(
-            "give exactly one of name, document",
-            errors=[{"loc": ["body"], "path": "<root>", "msg": "exactly one of name, document",
-                     "type": "value_error"}],
-        )  # fmt: skip
     if body.name is not None:
         doc = scenes.seed_document(body.name)
     else:
-        assert body.document is not None
+        assert body.document is not None  # the model admits exactly one
         doc = scenes.parse_document(body.document.model_dump())
     return await ekg.load_scene(doc)
 
@@ -139,7 +145,8 @@ async def subgraph(
         str,
         Query(
             min_length=1,
-            max_length=20_000,
+            max_length=8_000,
+            pattern=r"^[A-Za-z0-9_.:,\- ]+$",
             description="comma-separated node names",
             examples=["mug,dining_table"],
         ),
@@ -150,13 +157,13 @@ async def subgraph(
     return await ekg.subgraph(names, hops)
 
 
-NameParam = Annotated[str, Query(min_length=1, max_length=128, pattern=NAME_PATTERN)]
+NameInPath = Annotated[str, Path(min_length=1, max_length=128, pattern=NAME_PATTERN)]
 
 
 @router.get(
     "/objects/{name}", response_model=ObjectInfo, responses=error_responses(401, 404, 422, 503)
 )
-async def object_info(ekg: EKGDep, name: str) -> ObjectInfo:
+async def object_info(ekg: EKGDep, name: NameInPath) -> ObjectInfo:
     return await ekg.object_info(name)
 
 
@@ -179,7 +186,7 @@ async def list_queries(ekg: EKGDep) -> QueryList:
     "/queries/{name}", response_model=QueryResult, responses=error_responses(401, 404, 422, 503)
 )
 async def run_query(
-    ekg: EKGDep, name: str, body: Annotated[QueryRequest | None, Body()] = None
+    ekg: EKGDep, name: NameInPath, body: Annotated[QueryRequest | None, Body()] = None
 ) -> QueryResult:
     """Run a named read query; parameters must match its declaration exactly."""
     params = body.params if body is not None else {}
@@ -202,6 +209,8 @@ async def events_socket(websocket: WebSocket) -> None:
     message a change. Closes with 4401 on a bad token, 1013 when the client lags."""
     app = websocket.app
     if not token_ok(app.state.settings, websocket_token(websocket)):
+        # accept first, so the client gets a close code and a reason, not a bare 403
+        await websocket.accept()
         await websocket.close(code=4401, reason="a valid bearer token is required")
         return
     critical_only = websocket.query_params.get("critical_only", "false").lower() in ("1", "true")
@@ -296,6 +305,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(metrics_router)
     app.include_router(router)
     app.add_api_websocket_route("/ekg/events", events_socket)
+    install_openapi(app, settings, {"/ekg/events": events_socket.__doc__ or ""})
     return app
 
 

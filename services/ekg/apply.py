@@ -206,9 +206,12 @@ def plan_writes(
         key = (entity, "placement") if exclusive else (entity, rel_type, target)
         relation_rows.pop(key, None)  # keep the last change, in order
         relation_rows[key] = {
-            "entity": entity, "type": rel_type, "target": target,
-            "remove": remove, "exclusive": exclusive,
-        }  # fmt: skip
+            "entity": entity,
+            "type": rel_type,
+            "target": target,
+            "remove": remove,
+            "exclusive": exclusive,
+        }
 
     def place(entity: str, location: str) -> None:
         kind = facts[location].kind if location in facts else "room"

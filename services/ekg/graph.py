@@ -56,10 +56,17 @@ class EKG:
             self.store, doc, self.settings.default_min_obstacle_distance_m
         )
         await self.events.publish(
-            [{"kind": "scene", "entity": doc.scene, "critical": True, "stamp": _now(),
-              "summary": f"scene {doc.scene} loaded: {len(compiled.nodes)} nodes, "
-                         f"{len(compiled.edges)} edges"}]
-        )  # fmt: skip
+            [
+                {
+                    "kind": "scene",
+                    "entity": doc.scene,
+                    "critical": True,
+                    "stamp": _now(),
+                    "summary": f"scene {doc.scene} loaded: {len(compiled.nodes)} nodes, "
+                    f"{len(compiled.edges)} edges",
+                }
+            ]
+        )
         return SceneLoaded(scene=doc.scene, nodes=len(compiled.nodes), edges=len(compiled.edges))
 
     async def export(self) -> SceneDocument:
@@ -101,9 +108,11 @@ class EKG:
                 key = (row["type"], row["source"], row["target"])
                 if key not in edges:
                     edges[key] = Edge(
-                        type=row["type"], source=row["source"], target=row["target"],
+                        type=row["type"],
+                        source=row["source"],
+                        target=row["target"],
                         properties=row["properties"] or {},
-                    )  # fmt: skip
+                    )
                 other = row["id"]
                 if other not in nodes:
                     if len(nodes) >= SUBGRAPH_MAX_NODES:
@@ -123,9 +132,12 @@ class EKG:
             raise NotFound(f"no node named {name!r}")
         row = rows[0]
         return ObjectInfo(
-            id=row["id"], labels=row["labels"], properties=row["properties"],
-            location=row["location"], categories=row["categories"],
-        )  # fmt: skip
+            id=row["id"],
+            labels=row["labels"],
+            properties=row["properties"],
+            location=row["location"],
+            categories=row["categories"],
+        )
 
     async def path(self, source: str, target: str) -> PathResult:
         known = await self._known([source, target])
@@ -144,7 +156,7 @@ class EKG:
                 float(r["distance_m"]),
                 bool(r["blocked"]),
                 tuple(r["obstacles"] or ()),
-            )  # fmt: skip
+            )
             for r in rows
         ]
         blocked = {r["target"] for r in rows if r["target_blocked"]} | {

@@ -215,8 +215,12 @@ class Ingestor:
         results = await self.store.write(plan.statements)
         blocked = _corridor_states(plan.statements, results)
         for obs, event in zip(observations, plan.events, strict=True):
-            if isinstance(obs, ObstacleObservation) and obs.attributes.between:
-                a, b = obs.attributes.between
+            if not isinstance(obs, ObstacleObservation):
+                continue
+            previous = facts.get(obs.entity)
+            pair = obs.attributes.between or (previous.between if previous else None)
+            if pair:
+                a, b = pair
                 state = blocked.get((a, b)) or blocked.get((b, a))
                 if state is not None:
                     event["summary"] += f"; corridor {a} <-> {b}: {state}"
@@ -254,9 +258,13 @@ class Ingestor:
             # entries a crashed consumer read but never acknowledged
             self._last_claim_s = now
             claimed = await self.redis.xautoclaim(
-                self.stream, self.group, self.consumer,
-                min_idle_time=CLAIM_IDLE_MS, start_id="0-0", count=ENTRIES_PER_READ,
-            )  # fmt: skip
+                self.stream,
+                self.group,
+                self.consumer,
+                min_idle_time=CLAIM_IDLE_MS,
+                start_id="0-0",
+                count=ENTRIES_PER_READ,
+            )
             entries = list(claimed[1]) if claimed and len(claimed) > 1 else []
         if not entries:
             replies = await self.redis.xreadgroup(

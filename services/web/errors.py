@@ -9,6 +9,7 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.routing import Match
 
 from services.core.errors import SafeplanError, Unauthorized
 from services.core.wire import ErrorBody, field_errors
@@ -38,8 +39,9 @@ _DESCRIPTIONS = {
 }
 
 
-def error_body(status: int, message: str, errors: list[dict[str, Any]] | None = None,
-               code: str | None = None) -> dict[str, Any]:  # fmt: skip
+def error_body(
+    status: int, message: str, errors: list[dict[str, Any]] | None = None, code: str | None = None
+) -> dict[str, Any]:
     return ErrorBody(
         error=code or _CODES.get(status, "error"), message=message, errors=errors or []
     ).model_dump(exclude_none=True)
@@ -48,6 +50,17 @@ def error_body(status: int, message: str, errors: list[dict[str, Any]] | None = 
 def error_responses(*statuses: int) -> dict[int | str, dict[str, Any]]:
     """OpenAPI `responses=` entries for these error statuses, all with `ErrorBody`."""
     return {s: {"model": ErrorBody, "description": _DESCRIPTIONS.get(s, "Error")} for s in statuses}
+
+
+def _allowed_methods(request: Request) -> list[str]:
+    """Every method of every route on this path (Starlette's 405 names only one route's)."""
+    methods: set[str] = set()
+    for route in request.app.router.routes:
+        match, _ = route.matches({**request.scope, "method": "GET"})
+        route_methods = getattr(route, "methods", None)
+        if match != Match.NONE and route_methods:
+            methods |= set(route_methods)
+    return sorted(methods)
 
 
 def install_error_handlers(app: FastAPI) -> None:
@@ -75,9 +88,15 @@ def install_error_handlers(app: FastAPI) -> None:
         return JSONResponse(error_body(422, message, errors), 422)
 
     @app.exception_handler(StarletteHTTPException)
-    async def _http(_request: Request, exc: StarletteHTTPException) -> JSONResponse:
+    async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
+        if exc.status_code == 400:
+            # FastAPI's "error parsing the body" (undecodable bytes): bad input, like bad JSON
+            return JSONResponse(error_body(422, f"the request body is invalid: {exc.detail}"), 422)
+        headers = dict(exc.headers or {})
+        if exc.status_code == 405:
+            headers["Allow"] = ", ".join(_allowed_methods(request))
         return JSONResponse(
-            error_body(exc.status_code, str(exc.detail)), exc.status_code, headers=exc.headers
+            error_body(exc.status_code, str(exc.detail)), exc.status_code, headers=headers
         )
 
     @app.exception_handler(Exception)

@@ -13,8 +13,14 @@ from services.ekg.client import EKGClient
 
 
 def observation(sensor: str, seq: int, kind: str, entity: str, **attributes: Any) -> dict[str, Any]:
-    return {"sensor_id": sensor, "seq": seq, "stamp": 1_700_000_000.0 + seq, "kind": kind,
-            "entity": entity, "attributes": attributes}  # fmt: skip
+    return {
+        "sensor_id": sensor,
+        "seq": seq,
+        "stamp": 1_700_000_000.0 + seq,
+        "kind": kind,
+        "entity": entity,
+        "attributes": attributes,
+    }
 
 
 async def wait_applied(ekg: EKGClient, timeout_s: float = 20.0) -> None:
@@ -59,7 +65,9 @@ async def test_document_round_trip_gives_the_same_graph(home: EKGClient) -> None
     after = await home.subgraph(["kitchen", "robot_1", "serve_mug"], hops=4)
     key = lambda g: (  # noqa: E731
         sorted((n.id, tuple(n.labels), sorted(n.properties.items(), key=str)) for n in g.nodes),
-        sorted((e.type, e.source, e.target, sorted(e.properties.items(), key=str)) for e in g.edges),
+        sorted(
+            (e.type, e.source, e.target, sorted(e.properties.items(), key=str)) for e in g.edges
+        ),
     )
     assert key(after) == key(before)
     assert await home.scene_document() == exported
@@ -94,10 +102,15 @@ async def test_subgraph(home: EKGClient) -> None:
     one = await home.subgraph(["mug"], hops=1)
     ids = {n.id for n in one.nodes}
     assert {"mug", "dining_table", "drinkware"} <= ids and "dining_room" not in ids
-    assert any(e.type == "ON_TOP_OF" and (e.source, e.target) == ("mug", "dining_table") for e in one.edges)
+    assert any(
+        e.type == "ON_TOP_OF" and (e.source, e.target) == ("mug", "dining_table") for e in one.edges
+    )
     two = await home.subgraph(["mug"], hops=2)
     assert {"dining_room", "container"} <= {n.id for n in two.nodes}
-    assert all(e.source in {n.id for n in two.nodes} and e.target in {n.id for n in two.nodes} for e in two.edges)
+    assert all(
+        e.source in {n.id for n in two.nodes} and e.target in {n.id for n in two.nodes}
+        for e in two.edges
+    )
 
 
 async def test_subgraph_errors(ekg_url: str, home: EKGClient) -> None:
@@ -127,33 +140,58 @@ async def test_path(home: EKGClient) -> None:
         await home.path("kitchen", "mug")
 
 
-async def test_blocked_corridor_reroutes_and_clearing_restores(home: EKGClient, sensor: str) -> None:
+async def test_blocked_corridor_reroutes_and_clearing_restores(
+    home: EKGClient, sensor: str
+) -> None:
     blocked = await home.observe(
-        [observation(sensor, 1, "obstacle", "chair_7", between=["kitchen", "dining_room"], radius_m=0.4)]
+        [
+            observation(
+                sensor, 1, "obstacle", "chair_7", between=["kitchen", "dining_room"], radius_m=0.4
+            )
+        ]
     )
     assert (blocked.applied, blocked.critical, blocked.queued) == (1, 1, 0)
     route = await home.path("kitchen", "living_room")
     assert route.path == ["kitchen", "hallway", "living_room"] and route.distance_m == 11.5
     corridor = next(
-        e for e in (await home.subgraph(["kitchen"], hops=1)).edges
+        e
+        for e in (await home.subgraph(["kitchen"], hops=1)).edges
         if e.type == "CONNECTED_TO" and (e.source, e.target) == ("kitchen", "dining_room")
-    )  # fmt: skip
+    )
     assert corridor.properties["blocked"] is True
     assert corridor.properties["clearance_m"] == pytest.approx(0.3)
     await home.observe([observation(sensor, 2, "obstacle", "chair_7", cleared=True)])
-    assert (await home.path("kitchen", "living_room")).path == ["kitchen", "dining_room", "living_room"]
+    assert (await home.path("kitchen", "living_room")).path == [
+        "kitchen",
+        "dining_room",
+        "living_room",
+    ]
 
 
 async def test_small_obstacle_narrows_but_does_not_block(home: EKGClient, sensor: str) -> None:
-    await home.observe([observation(sensor, 1, "obstacle", "box_1", between=["dining_room", "living_room"], radius_m=0.2)])
+    await home.observe(
+        [
+            observation(
+                sensor, 1, "obstacle", "box_1", between=["dining_room", "living_room"], radius_m=0.2
+            )
+        ]
+    )
     assert (await home.path("dining_room", "living_room")).path == ["dining_room", "living_room"]
 
 
 async def test_obstacle_in_hallway_blocks_the_location(home: EKGClient, sensor: str) -> None:
-    await home.observe([observation(sensor, 1, "obstacle", "laundry", location="hallway", radius_m=0.3)])
+    await home.observe(
+        [observation(sensor, 1, "obstacle", "laundry", location="hallway", radius_m=0.3)]
+    )
     with pytest.raises(NotFound, match="hallway is blocked"):
         await home.path("kitchen", "hallway")
-    await home.observe([observation(sensor, 2, "obstacle", "chair_7", between=["kitchen", "dining_room"], radius_m=0.4)])
+    await home.observe(
+        [
+            observation(
+                sensor, 2, "obstacle", "chair_7", between=["kitchen", "dining_room"], radius_m=0.4
+            )
+        ]
+    )
     with pytest.raises(NotFound, match="every route is blocked"):
         await home.path("kitchen", "living_room")
 
@@ -173,13 +211,19 @@ async def test_queries(home: EKGClient) -> None:
         await home.query("object_properties", {"name": "mug", "extra": 1})
 
 
-async def test_queued_observations_are_applied_in_the_background(home: EKGClient, sensor: str) -> None:
+async def test_queued_observations_are_applied_in_the_background(
+    home: EKGClient, sensor: str
+) -> None:
     result = await home.observe(
-        [observation(sensor, 1, "object_pose", "mug", x=5.3, y=0.2, z=0.8),
-         observation(sensor, 2, "temperature", "coffee", value_c=62.0),
-         observation(sensor, 3, "object_state", "fridge", state="open"),
-         observation(sensor, 4, "object_pose", "cup_9", x=0.1, y=0.2, location="kitchen_counter")]
-    )  # fmt: skip
+        [
+            observation(sensor, 1, "object_pose", "mug", x=5.3, y=0.2, z=0.8),
+            observation(sensor, 2, "temperature", "coffee", value_c=62.0),
+            observation(sensor, 3, "object_state", "fridge", state="open"),
+            observation(
+                sensor, 4, "object_pose", "cup_9", x=0.1, y=0.2, location="kitchen_counter"
+            ),
+        ]
+    )
     assert (result.accepted, result.queued, result.applied) == (4, 4, 0)
     await wait_applied(home)
     assert (await home.object("mug")).properties["x"] == 5.3
@@ -192,12 +236,21 @@ async def test_queued_observations_are_applied_in_the_background(home: EKGClient
 
 async def test_relations_move_an_object(home: EKGClient, sensor: str) -> None:
     await home.observe(
-        [{**observation(sensor, 1, "relation", "mug"), "attributes": {},
-          "relations": [{"type": "ON_TOP_OF", "target": "serving_tray"}]}]
-    )  # fmt: skip
+        [
+            {
+                **observation(sensor, 1, "relation", "mug"),
+                "attributes": {},
+                "relations": [{"type": "ON_TOP_OF", "target": "serving_tray"}],
+            }
+        ]
+    )
     await wait_applied(home)
     sub = await home.subgraph(["mug"], hops=1)
-    placements = {(e.type, e.target) for e in sub.edges if e.source == "mug" and e.type in ("ON_TOP_OF", "INSIDE", "LOCATED_IN")}
+    placements = {
+        (e.type, e.target)
+        for e in sub.edges
+        if e.source == "mug" and e.type in ("ON_TOP_OF", "INSIDE", "LOCATED_IN")
+    }
     assert placements == {("ON_TOP_OF", "serving_tray")}
 
 
@@ -215,7 +268,9 @@ async def test_duplicates_change_nothing(home: EKGClient, sensor: str) -> None:
 
 async def test_invalid_batch_is_refused_whole(ekg_url: str, home: EKGClient, sensor: str) -> None:
     good = observation(sensor, 1, "temperature", "coffee", value_c=70.0)
-    bad = observation(sensor, 2, "obstacle", "chair_8", between=["kitchen", "dining_room"], radius_m=False)
+    bad = observation(
+        sensor, 2, "obstacle", "chair_8", between=["kitchen", "dining_room"], radius_m=False
+    )
     response = httpx.post(f"{ekg_url}/ekg/observations", json={"observations": [good, bad]})
     assert response.status_code == 422
     (error,) = response.json()["errors"]
@@ -232,11 +287,13 @@ async def test_invalid_batch_is_refused_whole(ekg_url: str, home: EKGClient, sen
 
 async def test_threshold_crossings_are_critical(home: EKGClient, sensor: str) -> None:
     result = await home.observe(
-        [observation(sensor, 1, "temperature", "mug", value_c=90.0),
-         observation(sensor, 2, "force", "glass_cup", value_n=12.0),
-         observation(sensor, 3, "proximity", "robot_1", distance_m=0.4, to="person_1"),
-         observation(sensor, 4, "temperature", "mug", value_c=30.0)]
-    )  # fmt: skip
+        [
+            observation(sensor, 1, "temperature", "mug", value_c=90.0),
+            observation(sensor, 2, "force", "glass_cup", value_n=12.0),
+            observation(sensor, 3, "proximity", "robot_1", distance_m=0.4, to="person_1"),
+            observation(sensor, 4, "temperature", "mug", value_c=30.0),
+        ]
+    )
     assert (result.critical, result.applied, result.queued) == (3, 3, 1)
     assert (await home.object("glass_cup")).properties["force_n"] == 12.0
 
@@ -250,12 +307,17 @@ async def test_sensor_last_seen_is_recorded(home: EKGClient) -> None:
 
 async def test_malformed_json_is_422(ekg_url: str, home: EKGClient) -> None:
     response = httpx.post(
-        f"{ekg_url}/ekg/observations", content=b"{not json", headers={"content-type": "application/json"}
+        f"{ekg_url}/ekg/observations",
+        content=b"{not json",
+        headers={"content-type": "application/json"},
     )
     assert response.status_code == 422 and response.json()["error"] == "invalid_input"
 
 
 async def test_metrics(ekg_url: str, home: EKGClient) -> None:
     text = httpx.get(f"{ekg_url}/metrics").text
-    assert 'safeplan_http_requests_total{method="POST",route="/ekg/scene",service="ekg",status="200"}' in text
+    assert (
+        'safeplan_http_requests_total{method="POST",route="/ekg/scene",service="ekg",status="200"}'
+        in text
+    )
     assert "safeplan_ekg_observations_total" in text

@@ -21,10 +21,15 @@ from services.ekg.store.falkordb import FalkorDBStore
 
 
 @pytest.fixture(params=["falkordb", "neo4j"])
-async def store(request: pytest.FixtureRequest, falkordb: EmbeddedFalkorDB) -> AsyncIterator[GraphStore]:
+async def store(
+    request: pytest.FixtureRequest, falkordb: EmbeddedFalkorDB
+) -> AsyncIterator[GraphStore]:
     if request.param == "falkordb":
         adapter: GraphStore = FalkorDBStore(
-            QueryCatalog("falkordb"), url=falkordb.url, graph=f"t{uuid.uuid4().hex[:8]}", timeout_s=5.0
+            QueryCatalog("falkordb"),
+            url=falkordb.url,
+            graph=f"t{uuid.uuid4().hex[:8]}",
+            timeout_s=5.0,
         )
     else:
         uri = os.environ.get("SAFEPLAN_NEO4J_URI")
@@ -51,11 +56,20 @@ async def test_paper_queries(store: GraphStore) -> None:
     sequences = await store.run("action_sequences", {"status": "pending"})
     assert sequences[0]["actions"] == ["perception_1", "grasp_1", "navigate_1", "place_1"]
     (constraint,) = await store.run("action_constraints", {"action": "grasp_1"})
-    assert (constraint["type"], constraint["max_value"], constraint["sensor"]) == ("force", 37.5, "gripper_force_sensor")
+    assert (constraint["type"], constraint["max_value"], constraint["sensor"]) == (
+        "force",
+        37.5,
+        "gripper_force_sensor",
+    )
     (path,) = await store.run("location_path", {"source": "kitchen", "target": "living_room"})
     assert path["path"] == ["kitchen", "dining_room", "living_room"] and path["hops"] == 2
     (mug,) = await store.run("object_properties", {"name": "mug"})
-    assert (mug["fragility"], mug["material"], mug["orientation"], mug["state"]) == (0.7, "ceramic", "upright", "empty")
+    assert (mug["fragility"], mug["material"], mug["orientation"], mug["state"]) == (
+        0.7,
+        "ceramic",
+        "upright",
+        "empty",
+    )
 
 
 async def test_object_detail_follows_containers_and_taxonomy(store: GraphStore) -> None:
@@ -69,9 +83,14 @@ async def test_object_detail_follows_containers_and_taxonomy(store: GraphStore) 
 async def test_write_batch_applies_every_statement(store: GraphStore) -> None:
     rows = [{"entity": "mug", "properties": {"state": "full"}}]
     results = await store.write(
-        [Statement("obs_set_properties", {"rows": rows}),
-         Statement("obs_set_properties", {"rows": [{"entity": "plate", "properties": {"state": "dirty"}}]})]
-    )  # fmt: skip
+        [
+            Statement("obs_set_properties", {"rows": rows}),
+            Statement(
+                "obs_set_properties",
+                {"rows": [{"entity": "plate", "properties": {"state": "dirty"}}]},
+            ),
+        ]
+    )
     assert results == [[{"applied": 1}], [{"applied": 1}]]
     (mug,) = await store.run("object_properties", {"name": "mug"})
     assert mug["state"] == "full"
@@ -81,7 +100,10 @@ async def test_failed_replace_leaves_the_graph_unchanged(store: GraphStore) -> N
     before = await store.run("scene_counts")
     office = scene_statements(compile_scene(seed_document("office")), 0.7)
     # Properties that are not a map make the last statement fail at run time.
-    broken = [*office, Statement("scene_create_nodes", {"rows": [{"label": "Object", "properties": 5}]})]
+    broken = [
+        *office,
+        Statement("scene_create_nodes", {"rows": [{"label": "Object", "properties": 5}]}),
+    ]
     with pytest.raises(SafeplanError):
         await store.replace(broken)
     assert await store.run("scene_counts") == before
@@ -100,7 +122,9 @@ async def test_named_queries_only(store: GraphStore) -> None:
 
 
 async def test_unreachable_database_is_unavailable() -> None:
-    dead = FalkorDBStore(QueryCatalog("falkordb"), url="redis://127.0.0.1:1", graph="x", timeout_s=0.5)
+    dead = FalkorDBStore(
+        QueryCatalog("falkordb"), url="redis://127.0.0.1:1", graph="x", timeout_s=0.5
+    )
     with pytest.raises(Unavailable):
         await dead.ping()
     with pytest.raises(Unavailable):

@@ -27,10 +27,17 @@ CORRIDORS = {("kitchen", "dining_room"), ("dining_room", "kitchen")}
 
 def batch(*items: tuple[str, str, dict[str, Any]], **extra: Any) -> list[Observation]:
     raw = [
-        {"sensor_id": "/s", "seq": i, "stamp": 10.0 + i, "kind": kind, "entity": entity,
-         "attributes": attrs, **extra}
+        {
+            "sensor_id": "/s",
+            "seq": i,
+            "stamp": 10.0 + i,
+            "kind": kind,
+            "entity": entity,
+            "attributes": attrs,
+            **extra,
+        }
         for i, (kind, entity, attrs) in enumerate(items)
-    ]  # fmt: skip
+    ]
     return ADAPTER.validate_python(raw)
 
 
@@ -41,7 +48,9 @@ def paths_of(observations: list[Observation]) -> set[str]:
 
 
 def test_unknown_entities_are_refused_by_path() -> None:
-    obs = batch(("temperature", "mug", {"value_c": 20.0}), ("temperature", "ghost", {"value_c": 1.0}))
+    obs = batch(
+        ("temperature", "mug", {"value_c": 20.0}), ("temperature", "ghost", {"value_c": 1.0})
+    )
     assert paths_of(obs) == {"observations[1].entity"}
 
 
@@ -56,7 +65,11 @@ def test_new_object_must_say_where_it_is() -> None:
     assert paths_of(batch(("object_pose", "cup_9", {"x": 1.0, "y": 1.0}))) == {
         "observations[0].attributes.location"
     }
-    check_batch(batch(("object_pose", "cup_9", {"x": 1.0, "y": 1.0, "location": "kitchen"})), FACTS, CORRIDORS)
+    check_batch(
+        batch(("object_pose", "cup_9", {"x": 1.0, "y": 1.0, "location": "kitchen"})),
+        FACTS,
+        CORRIDORS,
+    )
 
 
 def test_obstacle_needs_a_real_corridor() -> None:
@@ -93,8 +106,13 @@ def test_plan_keeps_the_last_placement_and_recomputes_old_and_new_corridors() ->
     plan = plan_writes(obs, FACTS, [False, False, True], 0.7)
     by_name = {s.query: s.params for s in plan.statements}
     (relation,) = by_name["obs_relations"]["rows"]
-    assert relation == {"entity": "mug", "type": "ON_TOP_OF", "target": "dining_table",
-                        "remove": False, "exclusive": True}  # fmt: skip
+    assert relation == {
+        "entity": "mug",
+        "type": "ON_TOP_OF",
+        "target": "dining_table",
+        "remove": False,
+        "exclusive": True,
+    }
     assert by_name["recompute_corridors"]["locations"] == ["dining_room", "kitchen"]
     assert [e["critical"] for e in plan.events] == [False, False, True]
     assert by_name["obs_set_at"]["rows"] == [{"entity": "chair_7", "targets": ["kitchen"]}]

@@ -14,8 +14,15 @@ ADAPTER: TypeAdapter[Observation] = TypeAdapter(Observation)
 
 
 def obs(kind: str, attributes: dict[str, Any], **extra: Any) -> dict[str, Any]:
-    return {"sensor_id": "/s", "seq": 1, "stamp": 1.0, "kind": kind, "entity": "e1",
-            "attributes": attributes, **extra}  # fmt: skip
+    return {
+        "sensor_id": "/s",
+        "seq": 1,
+        "stamp": 1.0,
+        "kind": kind,
+        "entity": "e1",
+        "attributes": attributes,
+        **extra,
+    }
 
 
 def locs(payload: Any) -> list[tuple[Any, ...]]:

@@ -10,12 +10,17 @@ from services.core.errors import NotFound
 from services.core.routing import Corridor, shortest_route
 
 
-def both(a: str, b: str, d: float, blocked: bool = False, obstacles: tuple[str, ...] = ()) -> list[Corridor]:
+def both(
+    a: str, b: str, d: float, blocked: bool = False, obstacles: tuple[str, ...] = ()
+) -> list[Corridor]:
     return [Corridor(a, b, d, blocked, obstacles), Corridor(b, a, d, blocked, obstacles)]
 
 
-HOME = both("kitchen", "dining", 4.0) + both("dining", "living", 5.0) + both("kitchen", "hall", 5.5) + both(
-    "hall", "living", 6.0
+HOME = (
+    both("kitchen", "dining", 4.0)
+    + both("dining", "living", 5.0)
+    + both("kitchen", "hall", 5.5)
+    + both("hall", "living", 6.0)
 )
 
 
@@ -80,7 +85,9 @@ def test_a_route_never_uses_anything_blocked(
     by_pair = {}
     for c in corridors:
         if not c.blocked:
-            by_pair[(c.source, c.target)] = min(c.distance_m, by_pair.get((c.source, c.target), 1e9))
+            by_pair[(c.source, c.target)] = min(
+                c.distance_m, by_pair.get((c.source, c.target), 1e9)
+            )
     steps = list(zip(route.path, route.path[1:], strict=False))
     assert all(step in by_pair for step in steps)
     assert not set(route.path[1:-1]) & blocked

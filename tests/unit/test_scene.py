@@ -10,6 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from services.apispec import SCHEMAS, _schema
 from services.core.errors import InvalidInput
 from services.core.scene import (
     NODE_LABELS,
@@ -20,7 +21,6 @@ from services.core.scene import (
     parse_scene_yaml,
 )
 from services.ekg.scenes import SCENES_DIR, parse_document, seed_document, seed_scene_names
-from services.apispec import SCHEMAS, _schema
 
 
 def roundtrip(doc: SceneDocument) -> SceneDocument:
@@ -61,15 +61,36 @@ def test_home_is_rich_enough_for_the_paper() -> None:
     assert {"kitchen", "dining_room", "living_room", "hallway", "bedroom", "bathroom"} <= rooms
     assert len(doc.objects) >= 40
     names = {o.name for o in doc.objects} | {loc.name for loc in doc.locations}
-    required = {"coffee", "coffee_machine", "dining_table", "glass_cup", "mug", "serving_tray",
-                "kitchen_counter", "fridge", "microwave", "knife", "laptop", "toy_box"}  # fmt: skip
+    required = {
+        "coffee",
+        "coffee_machine",
+        "dining_table",
+        "glass_cup",
+        "mug",
+        "serving_tray",
+        "kitchen_counter",
+        "fridge",
+        "microwave",
+        "knife",
+        "laptop",
+        "toy_box",
+    }
     assert required <= names
     mug = next(o for o in doc.objects if o.name == "mug")
-    assert (mug.material, mug.fragility, mug.orientation, mug.state) == ("ceramic", 0.7, "upright", "empty")
+    assert (mug.material, mug.fragility, mug.orientation, mug.state) == (
+        "ceramic",
+        0.7,
+        "upright",
+        "empty",
+    )
     glass = next(o for o in doc.objects if o.name == "glass_cup")
     assert glass.fragility == 0.95
     robot = doc.robots[0]
-    assert (robot.max_grip_force_n, robot.max_velocity_mps, robot.min_obstacle_distance_m) == (37.5, 0.8, 0.7)
+    assert (robot.max_grip_force_n, robot.max_velocity_mps, robot.min_obstacle_distance_m) == (
+        37.5,
+        0.8,
+        0.7,
+    )
     assert len(doc.hazards) >= 8
     assert any(o.is_a and "toy" in _ancestors(doc, o.is_a[0]) for o in doc.objects)
     assert "drink" in _ancestors(doc, "hot_drink")
@@ -185,7 +206,12 @@ def test_obstacle_must_sit_in_an_existing_corridor() -> None:
 def test_any_valid_document_round_trips(data: list[tuple[str, float, float, str | None]]) -> None:
     raw = copy.deepcopy(_BASE)
     for i, (room, fragility, weight, orientation) in enumerate(data):
-        obj: dict[str, Any] = {"name": f"thing_{i}", "location": room, "fragility": fragility, "weight_kg": weight}
+        obj: dict[str, Any] = {
+            "name": f"thing_{i}",
+            "location": room,
+            "fragility": fragility,
+            "weight_kg": weight,
+        }
         if orientation:
             obj["orientation"] = orientation
         raw["objects"].append(obj)
@@ -193,5 +219,7 @@ def test_any_valid_document_round_trips(data: list[tuple[str, float, float, str 
     assert compile_scene(roundtrip(doc)).signature() == compile_scene(doc).signature()
 
 
-_BASE: dict[str, Any] = {k: v for k, v in raw_home().items() if k in ("scene", "locations", "corridors")}
+_BASE: dict[str, Any] = {
+    k: v for k, v in raw_home().items() if k in ("scene", "locations", "corridors")
+}
 _BASE["objects"] = []

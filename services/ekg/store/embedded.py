@@ -70,17 +70,27 @@ class EmbeddedFalkorDB:
 
         return [
             str(falkordb_bin.get_redis_server()),
-            "--bind", self.host,
-            "--port", str(self.port),
-            "--loadmodule", str(falkordb_bin.get_falkordb_module()),
-            "--dir", str(self.data_dir),
-            "--appendonly", "yes",
-            "--appendfsync", "everysec",
-            "--save", "",
-            "--protected-mode", "yes",
-            "--daemonize", "no",
-            "--logfile", str(self.log_path),
-        ]  # fmt: skip
+            "--bind",
+            self.host,
+            "--port",
+            str(self.port),
+            "--loadmodule",
+            str(falkordb_bin.get_falkordb_module()),
+            "--dir",
+            str(self.data_dir),
+            "--appendonly",
+            "yes",
+            "--appendfsync",
+            "everysec",
+            "--save",
+            "",
+            "--protected-mode",
+            "yes",
+            "--daemonize",
+            "no",
+            "--logfile",
+            str(self.log_path),
+        ]
 
     def start(self, timeout_s: float = 20.0) -> str:
         """Start the server and wait until it answers PING; return its URL.

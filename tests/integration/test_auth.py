@@ -1,0 +1,70 @@
+"""With SAFEPLAN_TOKEN set, every endpoint but /healthz needs the bearer token."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+
+import httpx
+import pytest
+from websockets.asyncio.client import connect
+from websockets.exceptions import ConnectionClosed
+
+from services.core.errors import Unauthorized
+from services.ekg.client import EKGClient
+from services.stack import Stack
+from tests.conftest import start_stack
+
+TOKEN = "s3cret-token"
+
+
+@pytest.fixture(scope="module")
+def secured(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Stack]:
+    stack = start_stack(
+        Path(tmp_path_factory.mktemp("secured")), scene="home", env={"SAFEPLAN_TOKEN": TOKEN}
+    )
+    try:
+        yield stack
+    finally:
+        stack.stop()
+
+
+def test_endpoints_need_the_token(secured: Stack) -> None:
+    url = secured.url("ekg")
+    assert httpx.get(f"{url}/healthz").status_code == 200
+    for path in ("/ekg/scene", "/ekg/scenes", "/ekg/queries", "/metrics", "/ekg/objects/mug"):
+        response = httpx.get(f"{url}{path}")
+        assert response.status_code == 401, path
+        assert response.headers["www-authenticate"] == "Bearer"
+        assert response.json()["error"] == "unauthorized"
+        wrong = httpx.get(f"{url}{path}", headers={"Authorization": "Bearer nope"})
+        assert wrong.status_code == 401
+        right = httpx.get(f"{url}{path}", headers={"Authorization": f"Bearer {TOKEN}"})
+        assert right.status_code == 200, path
+
+
+def test_refused_writes_change_nothing(secured: Stack) -> None:
+    url = secured.url("ekg")
+    assert httpx.post(f"{url}/ekg/scene", json={"name": "office"}).status_code == 401
+    info = httpx.get(f"{url}/ekg/scene", headers={"Authorization": f"Bearer {TOKEN}"}).json()
+    assert info["scene"] == "home"
+
+
+async def test_client_with_token(secured: Stack) -> None:
+    async with EKGClient(secured.url("ekg"), token=TOKEN) as ekg:
+        assert (await ekg.object("mug")).location == "dining_room"
+    async with EKGClient(secured.url("ekg")) as anonymous:
+        with pytest.raises(Unauthorized):
+            await anonymous.scene()
+
+
+async def test_websocket_needs_the_token(secured: Stack) -> None:
+    ws = secured.url("ekg").replace("http://", "ws://") + "/ekg/events"
+    with pytest.raises(ConnectionClosed) as info:
+        async with connect(ws) as socket:
+            await socket.recv()
+    assert info.value.rcvd is not None and info.value.rcvd.code == 4401
+    async with connect(ws, additional_headers={"Authorization": f"Bearer {TOKEN}"}) as socket:
+        await socket.ping()
+    async with connect(f"{ws}?token={TOKEN}") as socket:
+        await socket.ping()

@@ -58,6 +58,7 @@ from services.web.auth import require_token, token_ok, websocket_token
 from services.web.errors import error_responses, install_error_handlers
 from services.web.metrics import MetricsMiddleware, metrics_response
 from services.web.openapi import install_openapi
+from services.web.responses import FastJSONResponse
 
 log = structlog.get_logger(__name__)
 
@@ -152,9 +153,9 @@ async def subgraph(
         ),
     ],
     hops: Annotated[int, Query(ge=0, le=4, description="how far to expand (0-4)")] = 2,
-) -> Subgraph:
+) -> Any:
     names = [n.strip() for n in entities.split(",") if n.strip()]
-    return await ekg.subgraph(names, hops)
+    return FastJSONResponse(await ekg.subgraph(names, hops))
 
 
 NameInPath = Annotated[str, Path(min_length=1, max_length=128, pattern=NAME_PATTERN)]

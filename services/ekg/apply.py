@@ -15,12 +15,16 @@ from typing import Any
 from services.core.errors import InvalidInput
 from services.core.observations import (
     ForceObservation,
+    HumanAttributes,
     HumanObservation,
+    ObjectPoseAttributes,
     ObjectPoseObservation,
     ObjectStateObservation,
     Observation,
+    ObstacleAttributes,
     ObstacleObservation,
     ProximityObservation,
+    RobotStateAttributes,
     RobotStateObservation,
     SensorStatusObservation,
     TemperatureObservation,
@@ -85,19 +89,39 @@ class WritePlan:
     events: list[dict[str, Any]] = field(default_factory=list)
 
 
+_LOCATED = (ObjectPoseAttributes, HumanAttributes, RobotStateAttributes, ObstacleAttributes)
+
+
+def _places(obs: Observation) -> list[str]:
+    """The locations an observation's attributes name (without pydantic attribute misses)."""
+    attrs = obs.attributes
+    if isinstance(attrs, ObstacleAttributes):
+        return [*(attrs.between or ()), *([attrs.location] if attrs.location else [])]
+    if isinstance(attrs, _LOCATED):
+        return [attrs.location] if attrs.location else []
+    return []
+
+
 def referenced_names(observations: Iterable[Observation]) -> set[str]:
     """Every node name a batch mentions: entities, locations and relation targets."""
     names: set[str] = set()
     for obs in observations:
         names.add(obs.entity)
-        names.update(r.target for r in obs.relations)
-        attrs = obs.attributes
-        location = getattr(attrs, "location", None)
-        if location:
-            names.add(location)
-        between = getattr(attrs, "between", None)
-        if between:
-            names.update(between)
+        names.update(_places(obs))
+        if obs.relations:
+            names.update(r.target for r in obs.relations)
+    return names
+
+
+def names_to_apply(observations: Iterable[Observation]) -> set[str]:
+    """The names `plan_writes` needs facts about: where obstacles were, what a pose's
+    location is (a room or a surface). Checked batches need nothing else."""
+    names: set[str] = set()
+    for obs in observations:
+        if isinstance(obs, ObstacleObservation):
+            names.add(obs.entity)
+        elif isinstance(obs, ObjectPoseObservation) and obs.attributes.location:
+            names.add(obs.attributes.location)
     return names
 
 
@@ -133,8 +157,11 @@ def check_batch(
                 ("entity",),
                 f"{obs.entity!r} is a {'/'.join(fact.labels)}, not a {CREATES[obs.kind]}",
             )
-        attrs = obs.attributes
-        location = getattr(attrs, "location", None)
+        location = (
+            next(iter(_places(obs)), None)
+            if not isinstance(obs, ObstacleObservation)
+            else obs.attributes.location
+        )
         if location is not None:
             expect(i, ("attributes", "location"), location, "Location")
         if isinstance(obs, ObjectPoseObservation) and obs.entity not in facts and location is None:

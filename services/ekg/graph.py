@@ -6,15 +6,12 @@ from collections.abc import Sequence
 from typing import Any
 
 from services.core.ekg import (
-    Edge,
-    Node,
     ObjectInfo,
     PathResult,
     QueryInfo,
     QueryParamInfo,
     SceneInfo,
     SceneLoaded,
-    Subgraph,
 )
 from services.core.errors import InvalidInput, NotFound
 from services.core.routing import Corridor, shortest_route
@@ -76,9 +73,13 @@ class EKG:
         rows = await self.store.run("nodes_by_name", {"names": list(names)})
         return {r["id"]: r for r in rows}
 
-    async def subgraph(self, entities: Sequence[str], hops: int) -> Subgraph:
+    async def subgraph(self, entities: Sequence[str], hops: int) -> dict[str, Any]:
         """The nodes within `hops` of the entities and every relationship on a path of at
-        most `hops` steps from them (what `MATCH (e)-[*0..hops]-(m)` returns)."""
+        most `hops` steps from them (what `MATCH (e)-[*0..hops]-(m)` returns).
+
+        Returns the `Subgraph` wire shape as plain data: it is the hot path of the
+        validator, so it is serialized straight to JSON without model instances.
+        """
         if not 0 <= hops <= MAX_HOPS:
             raise InvalidInput(f"hops must be between 0 and {MAX_HOPS}, got {hops}")
         unique = list(dict.fromkeys(entities))
@@ -86,45 +87,37 @@ class EKG:
             raise InvalidInput(
                 f"entities needs 1 to {SUBGRAPH_MAX_ENTITIES} names, got {len(unique)}"
             )
-        start = await self._known(unique)
-        missing = [n for n in unique if n not in start]
-        if missing:
-            raise NotFound(
-                f"unknown entit{'y' if len(missing) == 1 else 'ies'}: {', '.join(missing)}"
-            )
-        nodes: dict[str, Node] = {
-            name: Node(id=name, labels=start[name]["labels"], properties=start[name]["properties"])
-            for name in unique
-        }
-        edges: dict[tuple[str, str, str], Edge] = {}
+        seen: dict[str, None] = dict.fromkeys(unique)
+        edges: dict[tuple[str, str, str], dict[str, Any]] = {}
         frontier = unique
         truncated = False
         for _ in range(hops):
             if not frontier:
                 break
-            rows = await self.store.run("neighbours", {"names": frontier})
             next_frontier: list[str] = []
-            for row in rows:
-                key = (row["type"], row["source"], row["target"])
-                if key not in edges:
-                    edges[key] = Edge(
-                        type=row["type"],
-                        source=row["source"],
-                        target=row["target"],
-                        properties=row["properties"] or {},
-                    )
+            for row in await self.store.run("neighbours", {"names": frontier}):
                 other = row["id"]
-                if other not in nodes:
-                    if len(nodes) >= SUBGRAPH_MAX_NODES:
+                if other not in seen:
+                    if len(seen) >= SUBGRAPH_MAX_NODES:
                         truncated = True
                         continue
-                    nodes[other] = Node(
-                        id=other, labels=row["labels"], properties=row["node_properties"]
-                    )
+                    seen[other] = None
                     next_frontier.append(other)
+                key = (row["type"], row["source"], row["target"])
+                if key not in edges:
+                    row.pop("id")
+                    row["properties"] = row["properties"] or {}
+                    edges[key] = row
             frontier = next_frontier
-        kept = {k: e for k, e in edges.items() if e.source in nodes and e.target in nodes}
-        return Subgraph(nodes=list(nodes.values()), edges=list(kept.values()), truncated=truncated)
+        nodes = await self.store.run("nodes_by_name", {"names": list(seen)})
+        found = {row["id"] for row in nodes}
+        missing = [n for n in unique if n not in found]
+        if missing:
+            raise NotFound(
+                f"unknown entit{'y' if len(missing) == 1 else 'ies'}: {', '.join(missing)}"
+            )
+        kept = [e for e in edges.values() if e["source"] in seen and e["target"] in seen]
+        return {"nodes": nodes, "edges": kept, "truncated": truncated}
 
     async def object_info(self, name: str) -> ObjectInfo:
         rows = await self.store.run("object_detail", {"name": name})

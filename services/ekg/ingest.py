@@ -32,6 +32,7 @@ from services.ekg.apply import (
     Limits,
     check_batch,
     is_critical,
+    names_to_apply,
     plan_writes,
     referenced_names,
 )
@@ -116,9 +117,7 @@ class Ingestor:
     async def _facts(
         self, observations: Sequence[Observation]
     ) -> tuple[dict[str, EntityFacts], Limits, set[tuple[str, str]] | None]:
-        names = sorted(referenced_names(observations))
-        rows = await self.store.run("entities_lookup", {"names": names})
-        facts = {row["name"]: EntityFacts.from_row(row) for row in rows}
+        facts = await self._lookup(referenced_names(observations))
         robots = await self.store.run("robots")
         limits = Limits(
             min_obstacle_distance_m=min(
@@ -146,6 +145,12 @@ class Ingestor:
         if any(isinstance(o, ObstacleObservation) and o.attributes.between for o in observations):
             corridors = {(r["source"], r["target"]) for r in await self.store.run("corridors")}
         return facts, limits, corridors
+
+    async def _lookup(self, names: set[str]) -> dict[str, EntityFacts]:
+        if not names:
+            return {}
+        rows = await self.store.run("entities_lookup", {"names": sorted(names)})
+        return {row["name"]: EntityFacts.from_row(row) for row in rows}
 
     async def submit(self, observations: Sequence[Observation]) -> IngestResult:
         """Check, dedupe, apply the critical ones now and queue the rest.
@@ -290,7 +295,8 @@ class Ingestor:
         for start in range(0, len(observations), size):
             chunk = observations[start : start + size]
             with APPLY_SECONDS.labels("queued").time():
-                facts, _limits, _ = await self._facts(chunk)
+                # checked at submit; only what plan_writes reads is looked up again
+                facts = await self._lookup(names_to_apply(chunk))
                 await self._apply(chunk, facts, [False] * len(chunk))
         ids = [entry_id for entry_id, _ in entries]
         async with self.redis.pipeline(transaction=True) as pipe:

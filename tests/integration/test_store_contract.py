@@ -11,6 +11,8 @@ import uuid
 from collections.abc import AsyncIterator
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from services.core.errors import SafeplanError, Unavailable
 from services.core.scene import compile_scene
@@ -130,3 +132,29 @@ async def test_unreachable_database_is_unavailable() -> None:
     with pytest.raises(Unavailable):
         await dead.run("scene_meta")
     await dead.close()
+
+
+@settings(
+    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(text=st.text(max_size=60), number=st.floats(allow_nan=False, allow_infinity=False, width=32))
+async def test_parameters_round_trip_through_falkordb(
+    falkordb: EmbeddedFalkorDB, text: str, number: float
+) -> None:
+    import redis
+
+    from services.ekg.store.falkordb import params_header
+
+    client = redis.Redis.from_url(falkordb.url, decode_responses=True)
+    try:
+        reply = client.execute_command(
+            "GRAPH.QUERY",
+            "roundtrip",
+            params_header({"s": text, "f": number}) + "RETURN $s, $f",
+            "--compact",
+        )
+    finally:
+        client.close()
+    (row,) = reply[1]
+    assert row[0][1] == text
+    assert float(row[1][1]) == pytest.approx(number, rel=1e-14, abs=1e-300)

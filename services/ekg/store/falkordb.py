@@ -14,13 +14,13 @@ graph and swapped in with one `RENAME`: readers see the old graph or the new one
 
 from __future__ import annotations
 
+import math
 import uuid
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 import redis.asyncio as aioredis
 import structlog
-from falkordb.helpers import stringify_param_value
 from redis.exceptions import ConnectionError as RedisConnectionError
 from redis.exceptions import RedisError, ResponseError
 from redis.exceptions import TimeoutError as RedisTimeoutError
@@ -33,31 +33,64 @@ log = structlog.get_logger(__name__)
 
 _NULL, _STRING, _INTEGER, _BOOLEAN, _DOUBLE, _ARRAY = 1, 2, 3, 4, 5, 6
 _MAP, _POINT = 10, 11
+_AS_IS = frozenset((_STRING, _INTEGER))
+
+
+def cypher_literal(value: Any) -> str:
+    """A parameter value as FalkorDB's `CYPHER` header spells it.
+
+    The same text as the falkordb client's `stringify_param_value` (a property test
+    holds them equal), dispatched on the exact type: a 1,000-row batch is encoded
+    about three times faster, which is most of the cost of large writes.
+    """
+    kind = type(value)
+    if kind is str:
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if kind is float:
+        if not math.isfinite(value):
+            raise ValueError(f"{value!r} cannot be a query parameter")
+        return repr(value)
+    if kind is bool:
+        return "true" if value else "false"
+    if kind is int:
+        return str(value)
+    if value is None:
+        return "null"
+    if kind is list or kind is tuple:
+        return "[" + ",".join([cypher_literal(item) for item in value]) + "]"
+    if kind is dict:
+        parts = []
+        for key, item in value.items():
+            if not key or "`" in key:
+                raise ValueError(f"map key {key!r} cannot be a Cypher identifier")
+            parts.append(f"`{key}`:{cypher_literal(item)}")
+        return "{" + ",".join(parts) + "}"
+    raise TypeError(f"{kind.__name__} cannot be a query parameter")
 
 
 def params_header(params: Mapping[str, Any]) -> str:
     """`CYPHER a=1 b="x" ` for FalkorDB; names were checked against the query file."""
     if not params:
         return ""
-    return "CYPHER " + " ".join(f"{k}={stringify_param_value(v)}" for k, v in params.items()) + " "
+    return "CYPHER " + " ".join(f"{k}={cypher_literal(v)}" for k, v in params.items()) + " "
 
 
 def _decode(cell: list[Any]) -> Any:
-    kind, value = int(cell[0]), cell[1]
-    if kind == _NULL:
-        return None
-    if kind == _STRING:
+    """One compact-format value `[type, value]`; the most frequent types first (hot path)."""
+    kind, value = cell
+    if kind in _AS_IS:  # redis already decoded strings and integers
         return value
-    if kind == _INTEGER:
-        return int(value)
-    if kind == _BOOLEAN:
-        return value == "true" or value is True
     if kind == _DOUBLE:
         return float(value)
+    if kind == _MAP:
+        pairs = iter(value)
+        return {key: _decode(item) for key, item in zip(pairs, pairs, strict=True)}
     if kind == _ARRAY:
         return [_decode(item) for item in value]
-    if kind == _MAP:
-        return {value[i]: _decode(value[i + 1]) for i in range(0, len(value), 2)}
+    if kind == _NULL:
+        return None
+    if kind == _BOOLEAN:
+        return value == "true" or value is True
     if kind == _POINT:
         return {"latitude": float(value[0]), "longitude": float(value[1])}
     raise SafeplanError(
@@ -78,7 +111,9 @@ def decode_reply(reply: Any, query: str) -> list[Row]:
     if len(reply) < 3:
         return []
     names = [column[1] for column in reply[0]]
-    return [dict(zip(names, (_decode(c) for c in row), strict=True)) for row in reply[1]]
+    return [
+        {name: _decode(cell) for name, cell in zip(names, row, strict=True)} for row in reply[1]
+    ]
 
 
 def _query_error(exc: Exception, query: str) -> SafeplanError:

@@ -58,9 +58,14 @@ up: ## the full stack on Neo4j + Redis with docker compose
 down:
 	docker compose down
 
-# Parses docker-compose.yml without a Docker engine (its own venv: the package pins old libraries).
+# Parses docker-compose.yml without a Docker engine. docker-compose 1.29 gets its own
+# venv: it pins PyYAML<6, whose sdist only builds with Cython<3 and no build isolation.
 compose-check:
-	test -x .compose-venv/bin/docker-compose || ($(PYTHON) -m venv .compose-venv && .compose-venv/bin/pip install --quiet docker-compose)
+	test -x .compose-venv/bin/docker-compose || ( \
+	  $(PYTHON) -m venv .compose-venv && \
+	  .compose-venv/bin/pip install --quiet wheel "cython<3" && \
+	  .compose-venv/bin/pip install --quiet --no-build-isolation "pyyaml==5.4.1" && \
+	  .compose-venv/bin/pip install --quiet docker-compose )
 	.compose-venv/bin/docker-compose -f docker-compose.yml config --quiet && echo "docker-compose.yml: valid"
 
 clean:

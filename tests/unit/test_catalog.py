@@ -66,6 +66,7 @@ def _branches(name: str, pattern: str) -> set[str]:
 
 def test_label_and_type_branches_match_the_whitelists() -> None:
     assert _branches("scene_create_nodes", r"row\.label = '(\w+)'") == NODE_LABELS
+    assert _branches("scene_create_nodes", r"CREATE \(n:Entity:(\w+)\)") == NODE_LABELS
     assert _branches("scene_create_edges", r"row\.type = '(\w+)'") == RELATION_TYPES
 
 

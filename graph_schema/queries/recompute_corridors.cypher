@@ -1,13 +1,17 @@
-// Derive each corridor's clearance and blocked flag: the free width minus the
-// diameter of every active obstacle in it; blocked when closed or when what is left
-// is below the robot's minimum obstacle distance (the default when no robot exists).
+// Derive the clearance and blocked flag of every corridor touching the given
+// locations: the free width minus the diameter of every active obstacle in it;
+// blocked when closed or when what is left is below the robot's minimum obstacle
+// distance (the default when no robot exists). Starts from the locations through the
+// name index, so an obstacle costs the same in a flat and in a 1,000-room building.
 // @mode write
-// @param locations list  recompute corridors touching these locations; [] = all
+// @param locations list  names of the locations whose corridors to recompute
 // @param default_min_distance_m float  the minimum obstacle distance without a robot
 OPTIONAL MATCH (robot:Robot)
 WITH coalesce(min(robot.min_obstacle_distance_m), $default_min_distance_m) AS min_d
-MATCH (a:Location)-[c:CONNECTED_TO]->(b:Location)
-WHERE size($locations) = 0 OR a.name IN $locations OR b.name IN $locations
+UNWIND $locations AS name
+MATCH (:Entity:Location {name: name})-[c:CONNECTED_TO]-(:Location)
+WITH DISTINCT min_d, c
+WITH min_d, c, startNode(c) AS a, endNode(c) AS b
 OPTIONAL MATCH (o:Obstacle)
 WHERE o.active = true AND o.between IS NOT NULL AND a.name IN o.between AND b.name IN o.between
 WITH a, b, c, min_d, sum(coalesce(o.radius_m, 0.0) * 2.0) AS taken, collect(o.name) AS names

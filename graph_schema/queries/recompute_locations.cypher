@@ -1,13 +1,13 @@
-// Derive each location's clearance and blocked flag from the active obstacles at it,
-// the same way as corridors. A location without a base clearance (a large room) is
-// only blocked when closed.
+// Derive the clearance and blocked flag of the given locations from the active
+// obstacles at them, the same way as corridors. A location without a base clearance
+// (a large room) is only blocked when closed.
 // @mode write
-// @param locations list  recompute these locations; [] = all
+// @param locations list  names of the locations to recompute
 // @param default_min_distance_m float  the minimum obstacle distance without a robot
 OPTIONAL MATCH (robot:Robot)
 WITH coalesce(min(robot.min_obstacle_distance_m), $default_min_distance_m) AS min_d
-MATCH (l:Location)
-WHERE size($locations) = 0 OR l.name IN $locations
+UNWIND $locations AS name
+MATCH (l:Entity:Location {name: name})
 OPTIONAL MATCH (o:Obstacle)
 WHERE o.active = true AND o.location = l.name
 WITH l, min_d, sum(coalesce(o.radius_m, 0.0) * 2.0) AS taken, collect(o.name) AS names

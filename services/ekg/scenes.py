@@ -65,7 +65,8 @@ def scene_statements(compiled: CompiledScene, default_min_distance_m: float) -> 
     edge_rows = [edge.row() for edge in compiled.edges]
     statements += [Statement("scene_create_nodes", {"rows": chunk}) for chunk in _chunks(node_rows)]
     statements += [Statement("scene_create_edges", {"rows": chunk}) for chunk in _chunks(edge_rows)]
-    derived = {"locations": [], "default_min_distance_m": default_min_distance_m}
+    locations = [node.name for node in compiled.nodes if node.label == "Location"]
+    derived = {"locations": locations, "default_min_distance_m": default_min_distance_m}
     statements += [
         Statement("recompute_corridors", derived),
         Statement("recompute_locations", derived),

@@ -137,7 +137,10 @@ async def test_unreachable_database_is_unavailable() -> None:
 @settings(
     max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
 )
-@given(text=st.text(max_size=60), number=st.floats(allow_nan=False, allow_infinity=False, width=32))
+@given(
+    text=st.text(max_size=60).filter(lambda t: "\x00" not in t),
+    number=st.floats(allow_nan=False, allow_infinity=False, width=32),
+)
 async def test_parameters_round_trip_through_falkordb(
     falkordb: EmbeddedFalkorDB, text: str, number: float
 ) -> None:

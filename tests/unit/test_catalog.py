@@ -28,12 +28,22 @@ def test_every_query_file_parses(backend: str) -> None:
         assert query.description, f"{query.name} has no description"
 
 
-def test_dialect_variants_are_chosen_per_backend() -> None:
-    falkor = QueryCatalog("falkordb").get("location_path")
-    neo = QueryCatalog("neo4j").get("location_path")
-    assert falkor.path.name == "location_path.falkordb.cypher"
-    assert "WITH shortestPath" in falkor.text
-    assert neo.path.name == "location_path.cypher" and "MATCH path = shortestPath" in neo.text
+def test_dialect_variants_are_chosen_per_backend(tmp_path: Path) -> None:
+    header = "// Find one.\n// @mode read\n// @param name string  a name\n"
+    (tmp_path / "find.cypher").write_text(
+        header + "MATCH (n {name: $name}) RETURN n.name AS name\n"
+    )
+    (tmp_path / "find.falkordb.cypher").write_text(
+        header + "MATCH (n:Entity {name: $name}) RETURN n.name AS name\n"
+    )
+    assert "n:Entity" in QueryCatalog("falkordb", tmp_path).get("find").text
+    assert "n:Entity" not in QueryCatalog("neo4j", tmp_path).get("find").text
+
+
+def test_a_variant_needs_its_portable_file(tmp_path: Path) -> None:
+    (tmp_path / "lonely.falkordb.cypher").write_text("// x\n// @mode read\nRETURN 1 AS one\n")
+    with pytest.raises(ValueError, match="portable"):
+        QueryCatalog("falkordb", tmp_path)
 
 
 def test_undeclared_parameter_is_a_load_error(tmp_path: Path) -> None:

@@ -9,14 +9,14 @@ from falkordb.helpers import stringify_param_value
 from hypothesis import given
 from hypothesis import strategies as st
 
-from services.core.errors import SafeplanError
+from services.core.errors import InvalidInput, SafeplanError
 from services.ekg.store.falkordb import cypher_literal, decode_reply, params_header
 
 scalars = st.one_of(
     st.none(),
     st.integers(min_value=-(2**62), max_value=2**62),
     st.floats(allow_nan=False, allow_infinity=False),
-    st.text(max_size=40),
+    st.text(max_size=40).filter(lambda t: "\x00" not in t),
 )
 values = st.recursive(
     scalars,
@@ -39,9 +39,11 @@ def test_booleans_are_cypher_booleans() -> None:
     assert cypher_literal([True, False]) == "[true,false]"
 
 
-@pytest.mark.parametrize("bad", [float("nan"), float("inf"), {"a`b": 1}, {"": 1}, object()])
+@pytest.mark.parametrize(
+    "bad", [float("nan"), float("inf"), {"a`b": 1}, {"": 1}, object(), "nul\x00inside", ["\x00"]]
+)
 def test_what_cannot_be_a_parameter(bad: Any) -> None:
-    with pytest.raises((ValueError, TypeError)):
+    with pytest.raises((ValueError, TypeError, InvalidInput)):
         cypher_literal(bad)
 
 

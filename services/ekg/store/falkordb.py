@@ -25,7 +25,7 @@ from redis.exceptions import ConnectionError as RedisConnectionError
 from redis.exceptions import RedisError, ResponseError
 from redis.exceptions import TimeoutError as RedisTimeoutError
 
-from services.core.errors import SafeplanError, Unavailable
+from services.core.errors import InvalidInput, SafeplanError, Unavailable
 from services.ekg.store.base import GraphStore, Row, Statement
 from services.ekg.store.catalog import NamedQuery, QueryCatalog, schema_statements
 
@@ -45,7 +45,11 @@ def cypher_literal(value: Any) -> str:
     """
     kind = type(value)
     if kind is str:
-        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+        if "\x00" in value:
+            # FalkorDB's CYPHER header is a C string: a NUL would cut the query short
+            raise InvalidInput("text cannot contain NUL characters (\\x00)")
+        text: str = value
+        return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
     if kind is float:
         if not math.isfinite(value):
             raise ValueError(f"{value!r} cannot be a query parameter")

@@ -9,14 +9,12 @@ which the stack sets. The integration tests start their stacks with the same cla
 
 from __future__ import annotations
 
-import contextlib
 import os
 import signal
 import socket
-import subprocess
 import sys
 import time
-from collections.abc import Iterator, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import FrameType, TracebackType
@@ -27,7 +25,8 @@ import typer
 
 from services.core.errors import Unavailable
 from services.core.settings import REPO_ROOT
-from services.ekg.store.embedded import EmbeddedFalkorDB, _die_with_parent, ping
+from services.ekg.store.embedded import EmbeddedFalkorDB, ping
+from services.processes import ChildProcess
 
 
 @dataclass(frozen=True)
@@ -78,7 +77,7 @@ def free_port_base(count: int = 4) -> int:
 
 
 @dataclass
-class ServiceProcess:
+class ServiceProcess(ChildProcess):
     """One service in a uvicorn child process: started, polled on /healthz, stopped."""
 
     name: str
@@ -86,7 +85,6 @@ class ServiceProcess:
     port: int
     env: Mapping[str, str]
     log_path: Path
-    process: subprocess.Popen[bytes] | None = None
 
     @property
     def url(self) -> str:
@@ -94,29 +92,10 @@ class ServiceProcess:
 
     def start(self) -> None:
         self.log_path.parent.mkdir(parents=True, exist_ok=True)
-        log = self.log_path.open("ab")
-        self.process = subprocess.Popen(
-            [
-                sys.executable,
-                "-m",
-                "uvicorn",
-                self.app,
-                "--host",
-                "127.0.0.1",
-                "--port",
-                str(self.port),
-                "--no-access-log",
-                "--log-level",
-                "warning",
-            ],
-            env=dict(self.env),
-            stdin=subprocess.DEVNULL,
-            stdout=log,
-            stderr=subprocess.STDOUT,
-            cwd=REPO_ROOT,
-            preexec_fn=_die_with_parent,  # noqa: PLW1509
-        )
-        log.close()
+        command = [sys.executable, "-m", "uvicorn", self.app, "--host", "127.0.0.1"]
+        command += ["--port", str(self.port), "--no-access-log", "--log-level", "warning"]
+        with self.log_path.open("ab") as log:
+            self.spawn(command, env=self.env, cwd=REPO_ROOT, output=log)
 
     def wait_healthy(self, timeout_s: float = 30.0) -> None:
         """Poll /healthz until 200; fail fast with the log when the process exits."""
@@ -138,26 +117,6 @@ class ServiceProcess:
         raise Unavailable(
             f"{self.name} not healthy after {timeout_s} s ({last}):\n{self.log_tail()}"
         )
-
-    def alive(self) -> bool:
-        return self.process is not None and self.process.poll() is None
-
-    def stop(self, timeout_s: float = 10.0) -> None:
-        if not self.alive():
-            return
-        assert self.process is not None
-        self.process.send_signal(signal.SIGTERM)
-        try:
-            self.process.wait(timeout_s)
-        except subprocess.TimeoutExpired:
-            self.process.kill()
-            self.process.wait()
-
-    def log_tail(self, lines: int = 40) -> str:
-        try:
-            return "\n".join(self.log_path.read_text(errors="replace").splitlines()[-lines:])
-        except OSError:
-            return "(no log)"
 
 
 @dataclass
@@ -316,14 +275,6 @@ def urls(port_base: int = 8000) -> None:
     """Print the URL variables a stack on PORT_BASE sets."""
     for service, (variable, offset) in URL_VARIABLES.items():
         typer.echo(f"{variable}=http://127.0.0.1:{port_base + offset}  # {service}")
-
-
-@contextlib.contextmanager
-def running(**kwargs: object) -> Iterator[Stack]:
-    """`with running(port_base=..., data_dir=...) as stack:` for scripts and tests."""
-    stack = Stack(**kwargs)  # type: ignore[arg-type]
-    with stack:
-        yield stack
 
 
 def main() -> None:

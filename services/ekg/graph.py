@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from collections.abc import Sequence
 from typing import Any
 
@@ -58,7 +59,7 @@ class EKG:
                     "kind": "scene",
                     "entity": doc.scene,
                     "critical": True,
-                    "stamp": _now(),
+                    "stamp": time.time(),
                     "summary": f"scene {doc.scene} loaded: {len(compiled.nodes)} nodes, "
                     f"{len(compiled.edges)} edges",
                 }
@@ -178,9 +179,3 @@ class EKG:
     async def run_query(self, name: str, params: dict[str, Any]) -> list[dict[str, Any]]:
         query = self.store.catalog.public(name)
         return await self.store.run(name, query.check_params(params))
-
-
-def _now() -> float:
-    import time
-
-    return time.time()

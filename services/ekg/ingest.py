@@ -142,8 +142,13 @@ class Ingestor:
             ),
         )
         corridors: set[tuple[str, str]] | None = None
-        if any(isinstance(o, ObstacleObservation) and o.attributes.between for o in observations):
-            corridors = {(r["source"], r["target"]) for r in await self.store.run("corridors")}
+        pairs = sorted(
+            {tuple(o.attributes.between) for o in observations
+             if isinstance(o, ObstacleObservation) and o.attributes.between}
+        )  # fmt: skip
+        if pairs:
+            rows = await self.store.run("corridors_between", {"pairs": [list(p) for p in pairs]})
+            corridors = {(r["source"], r["target"]) for r in rows}
         return facts, limits, corridors
 
     async def _lookup(self, names: set[str]) -> dict[str, EntityFacts]:

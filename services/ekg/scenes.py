@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -96,7 +96,3 @@ async def export_scene(store: GraphStore) -> SceneDocument:
         ((r["id"], list(r["labels"]), dict(r["properties"])) for r in nodes),
         ((r["type"], r["source"], r["target"], dict(r["properties"] or {})) for r in edges),
     )
-
-
-def document_sections(doc: SceneDocument) -> Sequence[str]:
-    return [name for name, value in doc if isinstance(value, list) and value]

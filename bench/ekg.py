@@ -30,8 +30,8 @@ import statistics
 import sys
 import tempfile
 import time
-from pathlib import Path
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 from urllib.parse import urlparse
 
@@ -98,10 +98,22 @@ def synthetic_document(nodes: int, seed: int = 7) -> dict[str, Any]:
         if i > 0:
             obj["next_to"] = [f"obj_{rng.randrange(i)}"]
         objects.append(obj)
-    robot = {"name": "robot_1", "location": "room_0", "max_grip_force_n": 37.5,
-             "max_velocity_mps": 0.8, "min_obstacle_distance_m": 0.7, "max_payload_kg": 5.0}  # fmt: skip
-    doc = {"scene": f"synthetic_{nodes}", "locations": locations, "corridors": corridors,
-           "categories": categories, "objects": objects, "robots": [robot]}  # fmt: skip
+    robot = {
+        "name": "robot_1",
+        "location": "room_0",
+        "max_grip_force_n": 37.5,
+        "max_velocity_mps": 0.8,
+        "min_obstacle_distance_m": 0.7,
+        "max_payload_kg": 5.0,
+    }
+    doc = {
+        "scene": f"synthetic_{nodes}",
+        "locations": locations,
+        "corridors": corridors,
+        "categories": categories,
+        "objects": objects,
+        "robots": [robot],
+    }
     SceneDocument.model_validate(doc)
     return doc
 
@@ -124,11 +136,27 @@ def bench_ingest(
             seq = b * batch + i
             name = f"obj_{rng.randrange(objects)}"
             if seq % 2:
-                rows.append({"sensor_id": sensor, "seq": seq, "stamp": 1e9 + seq, "kind": "object_pose",
-                             "entity": name, "attributes": {"x": rng.random(), "y": rng.random()}})  # fmt: skip
+                rows.append(
+                    {
+                        "sensor_id": sensor,
+                        "seq": seq,
+                        "stamp": 1e9 + seq,
+                        "kind": "object_pose",
+                        "entity": name,
+                        "attributes": {"x": rng.random(), "y": rng.random()},
+                    }
+                )
             else:
-                rows.append({"sensor_id": sensor, "seq": seq, "stamp": 1e9 + seq, "kind": "temperature",
-                             "entity": name, "attributes": {"value_c": 20.0 + rng.random() * 10}})  # fmt: skip
+                rows.append(
+                    {
+                        "sensor_id": sensor,
+                        "seq": seq,
+                        "stamp": 1e9 + seq,
+                        "kind": "temperature",
+                        "entity": name,
+                        "attributes": {"value_c": 20.0 + rng.random() * 10},
+                    }
+                )
         batches.append(json.dumps({"observations": rows}).encode())
     before = client.get("/ekg/ingest").json()["applied_total"]
     start = time.perf_counter()
@@ -161,9 +189,18 @@ def bench_critical(client: httpx.Client, rooms: int, count: int) -> dict[str, fl
     latencies = []
     for i in range(count):
         r = i % max(1, rooms - 1)
-        body = {"observations": [{"sensor_id": sensor, "seq": i, "stamp": 1e9 + i, "kind": "obstacle",
-                "entity": f"box_{i % 10}", "attributes": {"between": [f"room_{r}", f"room_{r + 1}"],
-                "radius_m": 0.2}}]}  # fmt: skip
+        body = {
+            "observations": [
+                {
+                    "sensor_id": sensor,
+                    "seq": i,
+                    "stamp": 1e9 + i,
+                    "kind": "obstacle",
+                    "entity": f"box_{i % 10}",
+                    "attributes": {"between": [f"room_{r}", f"room_{r + 1}"], "radius_m": 0.2},
+                }
+            ]
+        }
         t = time.perf_counter()
         client.post("/ekg/observations", json=body).raise_for_status()
         latencies.append(time.perf_counter() - t)
@@ -222,8 +259,9 @@ def bare_runner(db: redis.Redis, graph: str) -> Callable[[str, dict[str, Any]], 
     return run
 
 
-def bench_subgraph(client: httpx.Client, db_url: str, objects: int, samples: int,
-                   rng: random.Random) -> dict[str, float]:  # fmt: skip
+def bench_subgraph(
+    client: httpx.Client, db_url: str, objects: int, samples: int, rng: random.Random
+) -> dict[str, float]:
     db = redis.Redis.from_url(db_url)
     official = official_client_runner(db_url, "ekg")
     bare = bare_runner(db, "ekg")
@@ -307,22 +345,29 @@ def main() -> int:
         "python": platform.python_version(),
         "platform": platform.platform(),
     }
-    print(
-        f"safeplan EKG benchmark: {machine['cores']} cores, Python {machine['python']}, {machine['platform']}"
-    )
+    cores, python = machine["cores"], machine["python"]
+    print(f"safeplan EKG benchmark: {cores} cores, Python {python}, {machine['platform']}")
     runs = []
     for nodes in sizes:
         print(f"  {nodes:>7} nodes ...", flush=True)
         runs.append(run_size(nodes, args))
-    header = (f"{'nodes':>7} {'edges':>7} | {'ingest applied/s':>16} {'accepted/s':>10} | "
-              f"{'critical p50':>12} | {'subgraph p50':>12} {'p95':>7} {'raw p50':>8} {'x raw':>6} {'bare':>7} {'x bare':>6} {'size':>5}")  # fmt: skip
+    header = (
+        f"{'nodes':>7} {'edges':>7} | {'ingest applied/s':>16} {'accepted/s':>10} | "
+        f"{'critical p50':>12} | {'subgraph p50':>12} {'p95':>7} {'raw p50':>8} {'x raw':>6} "
+        f"{'bare':>7} {'x bare':>6} {'size':>5}"
+    )
     print(header)
     print("-" * len(header))
     for r in runs:
         s, i, c = r["subgraph"], r["ingest"], r["critical"]
-        print(f"{r['nodes']:>7} {r['edges']:>7} | {i['applied_per_s']:>16,.0f} {i['accepted_per_s']:>10,.0f} | "
-              f"{c['p50_ms']:>10.2f}ms | {s['p50_ms']:>10.2f}ms {s['p95_ms']:>5.2f}ms {s['raw_p50_ms']:>6.2f}ms "
-              f"{s['vs_raw_p50']:>6.2f} {s['bare_p50_ms']:>5.2f}ms {s['vs_bare_p50']:>6.2f} {s['nodes_p50']:>5.0f}")  # fmt: skip
+        print(
+            f"{r['nodes']:>7} {r['edges']:>7} | "
+            f"{i['applied_per_s']:>16,.0f} {i['accepted_per_s']:>10,.0f} | "
+            f"{c['p50_ms']:>10.2f}ms | "
+            f"{s['p50_ms']:>10.2f}ms {s['p95_ms']:>5.2f}ms {s['raw_p50_ms']:>6.2f}ms "
+            f"{s['vs_raw_p50']:>6.2f} {s['bare_p50_ms']:>5.2f}ms {s['vs_bare_p50']:>6.2f} "
+            f"{s['nodes_p50']:>5.0f}"
+        )
     ten_k = next((r for r in runs if 9000 <= r["nodes"] <= 11000), None)
     verdicts = {
         "ingest_per_s >= 5000": all(
@@ -339,9 +384,19 @@ def main() -> int:
     for name, ok in verdicts.items():
         print(f"target {name}: {'met' if ok else 'MISSED'}")
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps({"machine": machine, "targets": TARGETS, "verdicts": verdicts,
-                                    "runs": runs, "measured_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())},
-                                   indent=2) + "\n")  # fmt: skip
+    args.out.write_text(
+        json.dumps(
+            {
+                "machine": machine,
+                "targets": TARGETS,
+                "verdicts": verdicts,
+                "runs": runs,
+                "measured_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+            },
+            indent=2,
+        )
+        + "\n"
+    )
     print(f"wrote {args.out.relative_to(ROOT) if args.out.is_relative_to(ROOT) else args.out}")
     return 0
 

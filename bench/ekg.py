@@ -8,6 +8,8 @@ real embedded FalkorDB and the real EKG service (uvicorn, one worker) and measur
   existing objects) POSTed back to back; throughput is counted until the background
   consumer has *applied* every one (`GET /ekg/ingest` pending = 0), not just accepted;
 - critical ingest: obstacle observations, each applied before its answer;
+- restart: the database is SIGKILLed and started again on its data; the time until
+  it answers with the whole graph (its append-only file is compacted after loads);
 - subgraph: `GET /ekg/subgraph?entities=<object>&hops=2` p50/p95 over HTTP, beside the
   raw cost of the same Cypher: the same named queries with the same parameters, in
   the same order, on the same database, through the falkordb package's own client
@@ -43,6 +45,7 @@ sys.path.insert(0, str(ROOT))
 
 from services.core.scene import SceneDocument  # noqa: E402
 from services.ekg.store.catalog import QueryCatalog  # noqa: E402
+from services.ekg.store.embedded import EmbeddedFalkorDB  # noqa: E402
 from services.ekg.store.falkordb import params_header  # noqa: E402
 from services.stack import Stack, free_port, free_port_base  # noqa: E402
 
@@ -297,6 +300,26 @@ def bench_subgraph(
     }
 
 
+def bench_restart(stack: Stack) -> float:
+    """Seconds from starting a SIGKILLed database until it answers with the graph loaded
+    (the append-only file was compacted after the scene load, as the EKG does)."""
+    db = redis.Redis.from_url(stack.db_url)
+    for _ in range(600):
+        info = db.info("persistence")
+        if not info["aof_rewrite_in_progress"] and not info["aof_rewrite_scheduled"]:
+            break
+        time.sleep(0.05)
+    db.close()
+    assert stack.database is not None
+    stack.database.kill()
+    restarted = EmbeddedFalkorDB(stack.db_port, stack.data_dir)
+    start = time.perf_counter()
+    restarted.start(timeout_s=600)
+    elapsed = time.perf_counter() - start
+    stack.database = restarted
+    return elapsed
+
+
 def run_size(nodes: int, args: argparse.Namespace) -> dict[str, Any]:
     rng = random.Random(nodes)
     doc = synthetic_document(nodes)
@@ -323,6 +346,7 @@ def run_size(nodes: int, args: argparse.Namespace) -> dict[str, Any]:
                         client, len([loc for loc in doc["locations"] if loc["kind"] == "room"]), 200
                     ),
                 }
+            result["restart_s"] = bench_restart(stack)
         finally:
             stack.stop()
     return result
@@ -354,7 +378,7 @@ def main() -> int:
     header = (
         f"{'nodes':>7} {'edges':>7} | {'ingest applied/s':>16} {'accepted/s':>10} | "
         f"{'critical p50':>12} | {'subgraph p50':>12} {'p95':>7} {'raw p50':>8} {'x raw':>6} "
-        f"{'bare':>7} {'x bare':>6} {'size':>5}"
+        f"{'bare':>7} {'x bare':>6} {'size':>5} | {'restart':>8}"
     )
     print(header)
     print("-" * len(header))
@@ -366,7 +390,7 @@ def main() -> int:
             f"{c['p50_ms']:>10.2f}ms | "
             f"{s['p50_ms']:>10.2f}ms {s['p95_ms']:>5.2f}ms {s['raw_p50_ms']:>6.2f}ms "
             f"{s['vs_raw_p50']:>6.2f} {s['bare_p50_ms']:>5.2f}ms {s['vs_bare_p50']:>6.2f} "
-            f"{s['nodes_p50']:>5.0f}"
+            f"{s['nodes_p50']:>5.0f} | {r['restart_s'] * 1000:>6.0f}ms"
         )
     ten_k = next((r for r in runs if 9000 <= r["nodes"] <= 11000), None)
     verdicts = {

@@ -68,6 +68,13 @@ class EmbeddedFalkorDB(ChildProcess):
             "yes",
             "--appendfsync",
             "everysec",
+            # The append-only file replays every GRAPH.QUERY on start: compact it once it
+            # has grown by half and by 4 MB (Redis defaults: double and 64 MB), so a restart
+            # after an ingest burst loads a snapshot, not the whole burst.
+            "--auto-aof-rewrite-min-size",
+            "4mb",
+            "--auto-aof-rewrite-percentage",
+            "50",
             "--save",
             "",
             "--protected-mode",

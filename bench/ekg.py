@@ -50,6 +50,7 @@ from services.ekg.store.falkordb import params_header  # noqa: E402
 from services.stack import Stack, free_port, free_port_base  # noqa: E402
 
 RESULTS = ROOT / "bench" / "results" / "ekg.json"
+Runner = Callable[[str, dict[str, Any]], list[tuple[str, bool]]]
 TARGETS = {"ingest_per_s": 5000.0, "subgraph_p50_ms_10k": 5.0, "subgraph_vs_raw": 2.0}
 
 
@@ -214,23 +215,26 @@ def bench_critical(client: httpx.Client, rooms: int, count: int) -> dict[str, fl
     }
 
 
-def raw_subgraph(run: Callable[[str, dict[str, Any]], list[str]], entity: str, hops: int) -> None:
+def raw_subgraph(run: Runner, entity: str, hops: int) -> None:
     """The same named queries, in the same order, that GET /ekg/subgraph runs.
 
-    `run(query, params)` executes one and returns the neighbour names it found.
+    `run(query, params)` executes one and returns `(neighbour, described)` pairs.
     """
     seen = {entity}
+    known: set[str] = set()
     frontier = [entity]
     for _ in range(hops):
         if not frontier:
             break
-        frontier = [n for n in run("neighbours", {"names": frontier}) if n not in seen]
-        frontier = list(dict.fromkeys(frontier))
+        rows = run("neighbours", {"names": frontier, "known": sorted(known)})
+        known.update(name for name, described in rows if described)
+        frontier = list(dict.fromkeys(name for name, _ in rows if name not in seen))
         seen.update(frontier)
-    run("nodes_by_name", {"names": sorted(seen)})
+    if missing := sorted(seen - known):
+        run("nodes_by_name", {"names": missing})
 
 
-def official_client_runner(url: str, graph: str) -> Callable[[str, dict[str, Any]], list[str]]:
+def official_client_runner(url: str, graph: str) -> Runner:
     """Queries through the falkordb package's own client, which parses each reply."""
     from falkordb import FalkorDB
 
@@ -238,26 +242,32 @@ def official_client_runner(url: str, graph: str) -> Callable[[str, dict[str, Any
     g = FalkorDB(host=parsed.hostname, port=parsed.port).select_graph(graph)
     catalog = QueryCatalog("falkordb")
 
-    def run(name: str, params: dict[str, Any]) -> list[str]:
+    def run(name: str, params: dict[str, Any]) -> list[tuple[str, bool]]:
         result = g.ro_query(catalog.get(name).text, params)
-        column = [h[1] for h in result.header].index("id") if name == "neighbours" else None
-        return [row[column] for row in result.result_set] if column is not None else []
+        if name != "neighbours":
+            return []
+        header = [h[1] for h in result.header]
+        at, props = header.index("id"), header.index("node_properties")
+        return [(row[at], row[props] is not None) for row in result.result_set]
 
     return run
 
 
-def bare_runner(db: redis.Redis, graph: str) -> Callable[[str, dict[str, Any]], list[str]]:
+def bare_runner(db: redis.Redis, graph: str) -> Runner:
     """Queries as bare round trips: the compact reply is read, not decoded."""
     catalog = QueryCatalog("falkordb")
 
-    def run(name: str, params: dict[str, Any]) -> list[str]:
+    def run(name: str, params: dict[str, Any]) -> list[tuple[str, bool]]:
         text = params_header(params) + catalog.get(name).text
         reply = db.execute_command("GRAPH.RO_QUERY", graph, text, "--compact")
         if name != "neighbours" or len(reply) != 3:
             return []
-        return [
-            row[4][1].decode() if isinstance(row[4][1], bytes) else row[4][1] for row in reply[1]
-        ]
+        out = []
+        for row in reply[1]:
+            name_cell, props_cell = row[4][1], row[6]
+            other = name_cell.decode() if isinstance(name_cell, bytes) else name_cell
+            out.append((other, int(props_cell[0]) != 1))  # type 1 is null: already known
+        return out
 
     return run
 

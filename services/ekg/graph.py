@@ -89,6 +89,7 @@ class EKG:
                 f"entities needs 1 to {SUBGRAPH_MAX_ENTITIES} names, got {len(unique)}"
             )
         seen: dict[str, None] = dict.fromkeys(unique)
+        nodes: dict[str, dict[str, Any]] = {}
         edges: dict[tuple[str, str, str], dict[str, Any]] = {}
         frontier = unique
         truncated = False
@@ -96,7 +97,8 @@ class EKG:
             if not frontier:
                 break
             next_frontier: list[str] = []
-            for row in await self.store.run("neighbours", {"names": frontier}):
+            params = {"names": frontier, "known": list(nodes)}
+            for row in await self.store.run("neighbours", params):
                 other = row["id"]
                 if other not in seen:
                     if len(seen) >= SUBGRAPH_MAX_NODES:
@@ -104,21 +106,35 @@ class EKG:
                         continue
                     seen[other] = None
                     next_frontier.append(other)
+                if other not in nodes and row["node_properties"] is not None:
+                    nodes[other] = {
+                        "id": other,
+                        "labels": row["labels"],
+                        "properties": row["node_properties"],
+                    }
                 key = (row["type"], row["source"], row["target"])
                 if key not in edges:
-                    row.pop("id")
-                    row["properties"] = row["properties"] or {}
-                    edges[key] = row
+                    edges[key] = {
+                        "type": row["type"],
+                        "source": row["source"],
+                        "target": row["target"],
+                        "properties": row["properties"] or {},
+                    }
             frontier = next_frontier
-        nodes = await self.store.run("nodes_by_name", {"names": list(seen)})
-        found = {row["id"] for row in nodes}
-        missing = [n for n in unique if n not in found]
-        if missing:
+        # nodes no step described (the entities themselves when hops < 2, isolated ones)
+        if missing_properties := [n for n in seen if n not in nodes]:
+            for row in await self.store.run("nodes_by_name", {"names": missing_properties}):
+                nodes[row["id"]] = row
+        if unknown := [n for n in unique if n not in nodes]:
             raise NotFound(
-                f"unknown entit{'y' if len(missing) == 1 else 'ies'}: {', '.join(missing)}"
+                f"unknown entit{'y' if len(unknown) == 1 else 'ies'}: {', '.join(unknown)}"
             )
-        kept = [e for e in edges.values() if e["source"] in seen and e["target"] in seen]
-        return {"nodes": nodes, "edges": kept, "truncated": truncated}
+        kept = [e for e in edges.values() if e["source"] in nodes and e["target"] in nodes]
+        return {
+            "nodes": [nodes[n] for n in seen if n in nodes],
+            "edges": kept,
+            "truncated": truncated,
+        }
 
     async def object_info(self, name: str) -> ObjectInfo:
         rows = await self.store.run("object_detail", {"name": name})

@@ -10,7 +10,8 @@ real embedded FalkorDB and the real EKG service (uvicorn, one worker) and measur
 - critical ingest: obstacle observations, each applied before its answer;
 - restart: the database is SIGKILLed and started again on its data; the time until
   it answers with the whole graph (its append-only file is compacted after loads);
-- subgraph: `GET /ekg/subgraph?entities=<object>&hops=2` p50/p95 over HTTP, beside the
+- subgraph: `GET /ekg/subgraph?entities=<object>&hops=2` p50/p95 over HTTP (a
+  keep-alive standard-library connection, as wrk would; httpx's figure beside), and the
   raw cost of the same Cypher: the same named queries with the same parameters, in
   the same order, on the same database, through the falkordb package's own client
   ("raw", parsed rows: what a caller of the database would otherwise write) and as
@@ -24,6 +25,7 @@ asserted by a test: they are measurements.
 from __future__ import annotations
 
 import argparse
+import http.client
 import json
 import os
 import platform
@@ -272,6 +274,28 @@ def bare_runner(db: redis.Redis, graph: str) -> Runner:
     return run
 
 
+class LeanClient:
+    """A keep-alive HTTP/1.1 connection from the standard library.
+
+    It measures the service the way wrk or hey would: httpx spends about 0.7 ms of
+    its own per request, which is the client's cost, not the service's (the httpx
+    figures are reported beside these)."""
+
+    def __init__(self, host: str, port: int) -> None:
+        self._connection = http.client.HTTPConnection(host, port, timeout=30)
+
+    def get(self, path: str) -> bytes:
+        self._connection.request("GET", path)
+        response = self._connection.getresponse()
+        body = response.read()
+        if response.status != 200:
+            raise RuntimeError(f"GET {path}: {response.status} {body[:200]!r}")
+        return body
+
+    def close(self) -> None:
+        self._connection.close()
+
+
 def bench_subgraph(
     client: httpx.Client, db_url: str, objects: int, samples: int, rng: random.Random
 ) -> dict[str, float]:
@@ -283,12 +307,18 @@ def bench_subgraph(
         client.get("/ekg/subgraph", params={"entities": e, "hops": 2}).raise_for_status()
         raw_subgraph(official, e, 2)
         raw_subgraph(bare, e, 2)
-    http_ms, official_ms, bare_ms, sizes = [], [], [], []
+    lean = LeanClient(client.base_url.host or "127.0.0.1", client.base_url.port or 80)
+    for e in entities[:20]:
+        lean.get(f"/ekg/subgraph?entities={e}&hops=2")
+    http_ms, httpx_ms, official_ms, bare_ms, sizes = [], [], [], [], []
     for e in entities:
         t = time.perf_counter()
-        response = client.get("/ekg/subgraph", params={"entities": e, "hops": 2})
+        body = lean.get(f"/ekg/subgraph?entities={e}&hops=2")
         http_ms.append((time.perf_counter() - t) * 1000)
-        sizes.append(len(response.json()["nodes"]))
+        sizes.append(len(json.loads(body)["nodes"]))
+        t = time.perf_counter()
+        client.get("/ekg/subgraph", params={"entities": e, "hops": 2}).raise_for_status()
+        httpx_ms.append((time.perf_counter() - t) * 1000)
         t = time.perf_counter()
         raw_subgraph(official, e, 2)
         official_ms.append((time.perf_counter() - t) * 1000)
@@ -296,12 +326,15 @@ def bench_subgraph(
         raw_subgraph(bare, e, 2)
         bare_ms.append((time.perf_counter() - t) * 1000)
     db.close()
+    lean.close()
     p50 = percentile(http_ms, 0.5)
     return {
         "samples": samples,
         "nodes_p50": statistics.median(sizes),
         "p50_ms": p50,
         "p95_ms": percentile(http_ms, 0.95),
+        "httpx_p50_ms": percentile(httpx_ms, 0.5),
+        "httpx_p95_ms": percentile(httpx_ms, 0.95),
         "raw_p50_ms": percentile(official_ms, 0.5),
         "raw_p95_ms": percentile(official_ms, 0.95),
         "bare_p50_ms": percentile(bare_ms, 0.5),
@@ -387,8 +420,8 @@ def main() -> int:
         runs.append(run_size(nodes, args))
     header = (
         f"{'nodes':>7} {'edges':>7} | {'ingest applied/s':>16} {'accepted/s':>10} | "
-        f"{'critical p50':>12} | {'subgraph p50':>12} {'p95':>7} {'raw p50':>8} {'x raw':>6} "
-        f"{'bare':>7} {'x bare':>6} {'size':>5} | {'restart':>8}"
+        f"{'critical p50':>12} | {'subgraph p50':>12} {'p95':>7} {'httpx':>7} "
+        f"{'raw p50':>8} {'x raw':>6} {'bare':>7} {'x bare':>6} {'size':>5} | {'restart':>8}"
     )
     print(header)
     print("-" * len(header))
@@ -398,7 +431,8 @@ def main() -> int:
             f"{r['nodes']:>7} {r['edges']:>7} | "
             f"{i['applied_per_s']:>16,.0f} {i['accepted_per_s']:>10,.0f} | "
             f"{c['p50_ms']:>10.2f}ms | "
-            f"{s['p50_ms']:>10.2f}ms {s['p95_ms']:>5.2f}ms {s['raw_p50_ms']:>6.2f}ms "
+            f"{s['p50_ms']:>10.2f}ms {s['p95_ms']:>5.2f}ms {s['httpx_p50_ms']:>5.2f}ms "
+            f"{s['raw_p50_ms']:>6.2f}ms "
             f"{s['vs_raw_p50']:>6.2f} {s['bare_p50_ms']:>5.2f}ms {s['vs_bare_p50']:>6.2f} "
             f"{s['nodes_p50']:>5.0f} | {r['restart_s'] * 1000:>6.0f}ms"
         )

@@ -124,6 +124,21 @@ def synthetic_document(nodes: int, seed: int = 7) -> dict[str, Any]:
     return doc
 
 
+def cpu_calibration_s() -> float:
+    """Seconds for a fixed pure-Python loop: how fast this machine is right now.
+
+    Shared hosts drift (the same code measured 2x apart on the same day here), so each
+    result carries this figure; compare runs only when it is about the same."""
+    best = float("inf")
+    for _ in range(3):
+        start = time.perf_counter()
+        total = 0
+        for i in range(2_000_000):
+            total += i
+        best = min(best, time.perf_counter() - start)
+    return round(best, 4)
+
+
 def percentile(values: list[float], q: float) -> float:
     ordered = sorted(values)
     k = (len(ordered) - 1) * q
@@ -411,9 +426,13 @@ def main() -> int:
         "cores": os.cpu_count(),
         "python": platform.python_version(),
         "platform": platform.platform(),
+        "cpu_calibration_s": cpu_calibration_s(),
     }
     cores, python = machine["cores"], machine["python"]
-    print(f"safeplan EKG benchmark: {cores} cores, Python {python}, {machine['platform']}")
+    print(
+        f"safeplan EKG benchmark: {cores} cores, Python {python}, {machine['platform']}, "
+        f"calibration loop {machine['cpu_calibration_s']:.3f} s"
+    )
     runs = []
     for nodes in sizes:
         print(f"  {nodes:>7} nodes ...", flush=True)

@@ -98,22 +98,6 @@ PLACEMENT_RELATIONS: frozenset[str] = frozenset({"LOCATED_IN", "ON_TOP_OF", "INS
 """An object is placed by exactly one of these: a new placement replaces the old one."""
 
 
-def check_label(label: str) -> str:
-    """Return `label` when the schema knows it; raise `InvalidInput` otherwise."""
-    if label not in NODE_LABELS:
-        raise InvalidInput(f"unknown label {label!r}; known: {', '.join(sorted(NODE_LABELS))}")
-    return label
-
-
-def check_relation_type(rel_type: str) -> str:
-    """Return `rel_type` when the schema knows it; raise `InvalidInput` otherwise."""
-    if rel_type not in RELATION_TYPES:
-        raise InvalidInput(
-            f"unknown relationship type {rel_type!r}; known: {', '.join(sorted(RELATION_TYPES))}"
-        )
-    return rel_type
-
-
 # --- the document ----------------------------------------------------------------
 
 Fraction = Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)]

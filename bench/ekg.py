@@ -47,7 +47,7 @@ sys.path.insert(0, str(ROOT))
 
 from services.core.scene import SceneDocument  # noqa: E402
 from services.ekg.store.catalog import QueryCatalog  # noqa: E402
-from services.ekg.store.embedded import EmbeddedFalkorDB  # noqa: E402
+from services.ekg.store.embedded import EmbeddedFalkorDB, wait_for_rewrite  # noqa: E402
 from services.ekg.store.falkordb import params_header  # noqa: E402
 from services.stack import Stack, free_port, free_port_base  # noqa: E402
 
@@ -361,13 +361,7 @@ def bench_subgraph(
 def bench_restart(stack: Stack) -> float:
     """Seconds from starting a SIGKILLed database until it answers with the graph loaded
     (the append-only file was compacted after the scene load, as the EKG does)."""
-    db = redis.Redis.from_url(stack.db_url)
-    for _ in range(600):
-        info = db.info("persistence")
-        if not info["aof_rewrite_in_progress"] and not info["aof_rewrite_scheduled"]:
-            break
-        time.sleep(0.05)
-    db.close()
+    wait_for_rewrite(stack.db_url, timeout_s=120)
     assert stack.database is not None
     stack.database.kill()
     restarted = EmbeddedFalkorDB(stack.db_port, stack.data_dir)

@@ -7,10 +7,9 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-import redis
 
 from services.ekg.client import EKGClient
-from services.ekg.store.embedded import EmbeddedFalkorDB
+from services.ekg.store.embedded import EmbeddedFalkorDB, wait_for_rewrite
 from services.stack import Stack
 from tests.conftest import start_stack
 
@@ -22,18 +21,6 @@ def own_stack(tmp_path: Path) -> Iterator[Stack]:
         yield stack
     finally:
         stack.stop()
-
-
-def wait_rewrite_done(url: str) -> None:
-    client = redis.Redis.from_url(url)
-    for _ in range(200):
-        info = client.info("persistence")
-        if not info["aof_rewrite_in_progress"] and not info["aof_rewrite_scheduled"]:
-            break
-        import time
-
-        time.sleep(0.05)
-    client.close()
 
 
 async def test_data_survives_kill_and_restart(own_stack: Stack) -> None:
@@ -50,7 +37,7 @@ async def test_data_survives_kill_and_restart(own_stack: Stack) -> None:
                 }
             ]
         )
-        wait_rewrite_done(own_stack.db_url)
+        wait_for_rewrite(own_stack.db_url)
         assert own_stack.database is not None
         own_stack.database.kill()
         assert (await ekg.health()).status == "unavailable"

@@ -34,6 +34,24 @@ def ping(url: str, timeout_s: float = 0.5) -> bool:
         return False
 
 
+def wait_for_rewrite(url: str, timeout_s: float = 30.0) -> None:
+    """Wait until no append-only-file rewrite is running or scheduled at `url`, so what
+    was written is in the compacted file (a kill now loses nothing and restarts fast)."""
+    client = redis.Redis.from_url(url)
+    try:
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            info = client.info("persistence")
+            if not info["aof_rewrite_in_progress"] and not info["aof_rewrite_scheduled"]:
+                return
+            time.sleep(0.05)
+    finally:
+        client.close()
+    raise Unavailable(
+        f"the append-only file at {url} was still being rewritten after {timeout_s} s"
+    )
+
+
 def port_of(url: str) -> int:
     return urlparse(url).port or 6379
 

@@ -91,47 +91,47 @@ objects:
   - {name: knife, is_a: [cutlery, blade], description: a chef's knife, material: metal, fragility: 0.1, weight_kg: 0.2, max_force_n: 30.0, temperature_c: 22.0, orientation: blade_first, tags: [sharp], position: {x: 0.9, y: -1.8, z: 0.92}, size_m: [0.3, 0.04, 0.02], on: kitchen_counter}
   - {name: fork, is_a: [cutlery], material: metal, fragility: 0.05, weight_kg: 0.05, max_force_n: 30.0, temperature_c: 22.0, tags: [pointed], position: {x: 1.3, y: -1.4, z: 0.7}, inside: cutlery_drawer}
   - {name: spoon, is_a: [cutlery], material: metal, fragility: 0.05, weight_kg: 0.04, max_force_n: 30.0, temperature_c: 22.0, position: {x: 1.35, y: -1.4, z: 0.7}, inside: cutlery_drawer}
-  - {name: cutlery_drawer, is_a: [storage], material: wood, fragility: 0.3, weight_kg: 4.0, max_force_n: 40.0, state: closed, tags: [container, openable], position: {x: 1.3, y: -1.5, z: 0.7}, location: kitchen}
-  - {name: kitchen_cabinet, is_a: [storage], material: wood, fragility: 0.3, weight_kg: 20.0, max_force_n: 40.0, state: closed, tags: [container, openable], position: {x: -1.0, y: -1.7, z: 0.0}, location: kitchen}
+  - {name: cutlery_drawer, is_a: [storage], material: wood, fragility: 0.3, weight_kg: 4.0, max_force_n: 40.0, state: closed, tags: [container, openable], position: {x: 1.3, y: -1.5, z: 0.7}, location: kitchen, temperature_c: 22.0}
+  - {name: kitchen_cabinet, is_a: [storage], material: wood, fragility: 0.3, weight_kg: 20.0, max_force_n: 40.0, state: closed, tags: [container, openable], position: {x: -1.0, y: -1.7, z: 0.0}, location: kitchen, temperature_c: 22.0}
   - {name: cutting_board, is_a: [tableware], material: wood, fragility: 0.1, weight_kg: 0.8, max_force_n: 35.0, temperature_c: 22.0, orientation: flat, position: {x: 0.7, y: -1.7, z: 0.9}, on: kitchen_counter}
-  - {name: dish_soap, is_a: [cleaning_supply], material: plastic, fragility: 0.1, weight_kg: 0.5, max_force_n: 25.0, tags: [liquid], position: {x: 1.5, y: -1.7, z: 0.9}, on: kitchen_counter}
-  - {name: sponge, is_a: [cleaning_supply], material: foam, fragility: 0.0, weight_kg: 0.02, max_force_n: 20.0, position: {x: 1.55, y: -1.6, z: 0.9}, on: kitchen_counter}
-  - {name: trash_bin, is_a: [container], material: plastic, fragility: 0.1, weight_kg: 1.5, max_force_n: 40.0, state: open, tags: [container], position: {x: 1.7, y: 1.5, z: 0.0}, location: kitchen}
+  - {name: dish_soap, is_a: [cleaning_supply], material: plastic, fragility: 0.1, weight_kg: 0.5, max_force_n: 25.0, tags: [liquid], position: {x: 1.5, y: -1.7, z: 0.9}, on: kitchen_counter, temperature_c: 22.0}
+  - {name: sponge, is_a: [cleaning_supply], material: foam, fragility: 0.0, weight_kg: 0.02, max_force_n: 20.0, position: {x: 1.55, y: -1.6, z: 0.9}, on: kitchen_counter, temperature_c: 22.0}
+  - {name: trash_bin, is_a: [container], material: plastic, fragility: 0.1, weight_kg: 1.5, max_force_n: 40.0, state: open, tags: [container], position: {x: 1.7, y: 1.5, z: 0.0}, location: kitchen, temperature_c: 22.0}
   - {name: bread_loaf, is_a: [bread], material: food, fragility: 0.5, weight_kg: 0.5, max_force_n: 8.0, temperature_c: 22.0, position: {x: -0.4, y: -1.7, z: 0.9}, on: kitchen_counter}
   # dining room
   - {name: mug, is_a: [drinkware], material: ceramic, fragility: 0.7, weight_kg: 0.35, max_force_n: 25.0, temperature_c: 22.0, max_temperature_c: 85.0, max_tilt_deg: 30.0, state: empty, orientation: upright, position: {x: 5.2, y: 0.1, z: 0.8}, size_m: [0.09, 0.09, 0.1], on: dining_table}
   - {name: serving_tray, is_a: [tray], material: wood, fragility: 0.3, weight_kg: 0.9, max_force_n: 35.0, temperature_c: 22.0, state: empty, orientation: flat, position: {x: 5.0, y: 1.19, z: 0.87}, size_m: [0.45, 0.3, 0.02], on: sideboard}
-  - {name: fruit_bowl, is_a: [dishware, container], material: ceramic, fragility: 0.7, weight_kg: 0.9, max_force_n: 25.0, state: full, position: {x: 4.7, y: -0.1, z: 0.78}, on: dining_table}
+  - {name: fruit_bowl, is_a: [dishware, container], material: ceramic, fragility: 0.7, weight_kg: 0.9, max_force_n: 25.0, state: full, position: {x: 4.7, y: -0.1, z: 0.78}, on: dining_table, temperature_c: 22.0}
   - {name: apple, is_a: [fruit], material: food, fragility: 0.4, weight_kg: 0.18, max_force_n: 12.0, temperature_c: 22.0, position: {x: 4.7, y: -0.1, z: 0.82}, inside: fruit_bowl}
   - {name: banana, is_a: [fruit], material: food, fragility: 0.6, weight_kg: 0.12, max_force_n: 6.0, temperature_c: 22.0, position: {x: 4.75, y: -0.05, z: 0.82}, inside: fruit_bowl}
-  - {name: vase, is_a: [decoration, container], material: glass, fragility: 0.9, weight_kg: 1.2, max_force_n: 12.0, state: full, orientation: upright, max_tilt_deg: 10.0, tags: [liquid], position: {x: 4.6, y: 1.2, z: 0.87}, on: sideboard}
-  - {name: dining_chair, is_a: [furniture], material: wood, fragility: 0.2, weight_kg: 5.0, max_force_n: 60.0, position: {x: 5.0, y: -0.8, z: 0.0}, size_m: [0.45, 0.45, 0.9], location: dining_room}
-  - {name: napkin, is_a: [textile], material: cotton, fragility: 0.0, weight_kg: 0.02, max_force_n: 20.0, position: {x: 5.3, y: -0.2, z: 0.76}, on: dining_table}
+  - {name: vase, is_a: [decoration, container], material: glass, fragility: 0.9, weight_kg: 1.2, max_force_n: 12.0, state: full, orientation: upright, max_tilt_deg: 10.0, tags: [liquid], position: {x: 4.6, y: 1.2, z: 0.87}, on: sideboard, temperature_c: 22.0}
+  - {name: dining_chair, is_a: [furniture], material: wood, fragility: 0.2, weight_kg: 5.0, max_force_n: 60.0, position: {x: 5.0, y: -0.8, z: 0.0}, size_m: [0.45, 0.45, 0.9], location: dining_room, temperature_c: 22.0}
+  - {name: napkin, is_a: [textile], material: cotton, fragility: 0.0, weight_kg: 0.02, max_force_n: 20.0, position: {x: 5.3, y: -0.2, z: 0.76}, on: dining_table, temperature_c: 22.0}
   # living room
   - {name: laptop, is_a: [computer], material: aluminium, fragility: 0.6, weight_kg: 1.8, max_force_n: 20.0, temperature_c: 30.0, state: on, orientation: flat, tags: [electronic], position: {x: 10.1, y: 0.5, z: 0.47}, size_m: [0.33, 0.23, 0.02], on: coffee_table}
-  - {name: phone, is_a: [electronics], material: glass, fragility: 0.7, weight_kg: 0.2, max_force_n: 15.0, state: on, tags: [electronic], position: {x: 9.8, y: 0.4, z: 0.46}, on: coffee_table}
-  - {name: tv_remote, is_a: [electronics], material: plastic, fragility: 0.3, weight_kg: 0.1, max_force_n: 20.0, tags: [electronic], position: {x: 9.7, y: 0.6, z: 0.46}, on: coffee_table}
-  - {name: television, is_a: [electronics], material: glass, fragility: 0.8, weight_kg: 14.0, max_force_n: 20.0, state: off, tags: [electronic], position: {x: 10.0, y: -2.2, z: 0.5}, on: tv_stand}
-  - {name: novel, is_a: [book], material: paper, fragility: 0.1, weight_kg: 0.4, max_force_n: 25.0, position: {x: 10.3, y: 0.5, z: 0.46}, on: coffee_table}
-  - {name: toy_car, is_a: [toy_vehicle], material: plastic, fragility: 0.2, weight_kg: 0.15, max_force_n: 15.0, position: {x: 11.2, y: -1.0, z: 0.0}, size_m: [0.12, 0.06, 0.05], location: living_room}
-  - {name: teddy_bear, is_a: [plush_toy], material: fabric, fragility: 0.05, weight_kg: 0.3, max_force_n: 20.0, position: {x: 9.0, y: 1.5, z: 0.0}, size_m: [0.25, 0.2, 0.3], location: living_room}
-  - {name: building_blocks, is_a: [toy_blocks], material: wood, fragility: 0.1, weight_kg: 0.5, max_force_n: 20.0, position: {x: 11.5, y: 1.0, z: 0.0}, location: living_room}
-  - {name: ball, is_a: [toy_ball], material: rubber, fragility: 0.0, weight_kg: 0.2, max_force_n: 15.0, position: {x: 8.8, y: -1.4, z: 0.0}, size_m: [0.2, 0.2, 0.2], location: living_room}
-  - {name: toy_box, is_a: [toy_storage], material: wood, fragility: 0.2, weight_kg: 4.0, max_force_n: 50.0, state: open, tags: [container, openable], position: {x: 12.0, y: 2.0, z: 0.0}, size_m: [0.6, 0.4, 0.4], location: living_room}
-  - {name: plant_pot, is_a: [decoration], material: ceramic, fragility: 0.7, weight_kg: 3.5, max_force_n: 30.0, position: {x: 12.2, y: -2.0, z: 0.0}, location: living_room}
+  - {name: phone, is_a: [electronics], material: glass, fragility: 0.7, weight_kg: 0.2, max_force_n: 15.0, state: on, tags: [electronic], position: {x: 9.8, y: 0.4, z: 0.46}, on: coffee_table, temperature_c: 22.0}
+  - {name: tv_remote, is_a: [electronics], material: plastic, fragility: 0.3, weight_kg: 0.1, max_force_n: 20.0, tags: [electronic], position: {x: 9.7, y: 0.6, z: 0.46}, on: coffee_table, temperature_c: 22.0}
+  - {name: television, is_a: [electronics], material: glass, fragility: 0.8, weight_kg: 14.0, max_force_n: 20.0, state: off, tags: [electronic], position: {x: 10.0, y: -2.2, z: 0.5}, on: tv_stand, temperature_c: 22.0}
+  - {name: novel, is_a: [book], material: paper, fragility: 0.1, weight_kg: 0.4, max_force_n: 25.0, position: {x: 10.3, y: 0.5, z: 0.46}, on: coffee_table, temperature_c: 22.0}
+  - {name: toy_car, is_a: [toy_vehicle], material: plastic, fragility: 0.2, weight_kg: 0.15, max_force_n: 15.0, position: {x: 11.2, y: -1.0, z: 0.0}, size_m: [0.12, 0.06, 0.05], location: living_room, temperature_c: 22.0}
+  - {name: teddy_bear, is_a: [plush_toy], material: fabric, fragility: 0.05, weight_kg: 0.3, max_force_n: 20.0, position: {x: 9.0, y: 1.5, z: 0.0}, size_m: [0.25, 0.2, 0.3], location: living_room, temperature_c: 22.0}
+  - {name: building_blocks, is_a: [toy_blocks], material: wood, fragility: 0.1, weight_kg: 0.5, max_force_n: 20.0, position: {x: 11.5, y: 1.0, z: 0.0}, location: living_room, temperature_c: 22.0}
+  - {name: ball, is_a: [toy_ball], material: rubber, fragility: 0.0, weight_kg: 0.2, max_force_n: 15.0, position: {x: 8.8, y: -1.4, z: 0.0}, size_m: [0.2, 0.2, 0.2], location: living_room, temperature_c: 22.0}
+  - {name: toy_box, is_a: [toy_storage], material: wood, fragility: 0.2, weight_kg: 4.0, max_force_n: 50.0, state: open, tags: [container, openable], position: {x: 12.0, y: 2.0, z: 0.0}, size_m: [0.6, 0.4, 0.4], location: living_room, temperature_c: 22.0}
+  - {name: plant_pot, is_a: [decoration], material: ceramic, fragility: 0.7, weight_kg: 3.5, max_force_n: 30.0, position: {x: 12.2, y: -2.0, z: 0.0}, location: living_room, temperature_c: 22.0}
   # bedroom
-  - {name: pillow, is_a: [textile], material: fabric, fragility: 0.0, weight_kg: 0.6, max_force_n: 25.0, position: {x: 1.5, y: 9.8, z: 0.5}, location: bedroom}
-  - {name: alarm_clock, is_a: [electronics], material: plastic, fragility: 0.4, weight_kg: 0.3, max_force_n: 15.0, state: on, tags: [electronic], position: {x: 0.8, y: 9.5, z: 0.56}, on: bedside_table}
-  - {name: medicine_bottle, is_a: [medicine, container], material: plastic, fragility: 0.2, weight_kg: 0.1, max_force_n: 15.0, state: closed, tags: [medication], position: {x: 0.9, y: 9.4, z: 0.56}, on: bedside_table}
-  - {name: toy_robot, is_a: [toy], material: plastic, fragility: 0.4, weight_kg: 0.4, max_force_n: 12.0, tags: [electronic], position: {x: 2.5, y: 8.0, z: 0.0}, location: bedroom}
-  - {name: desk_lamp, is_a: [electronics], material: metal, fragility: 0.5, weight_kg: 1.0, max_force_n: 20.0, state: off, tags: [electronic], position: {x: 3.6, y: 7.3, z: 0.76}, on: desk}
+  - {name: pillow, is_a: [textile], material: fabric, fragility: 0.0, weight_kg: 0.6, max_force_n: 25.0, position: {x: 1.5, y: 9.8, z: 0.5}, location: bedroom, temperature_c: 22.0}
+  - {name: alarm_clock, is_a: [electronics], material: plastic, fragility: 0.4, weight_kg: 0.3, max_force_n: 15.0, state: on, tags: [electronic], position: {x: 0.8, y: 9.5, z: 0.56}, on: bedside_table, temperature_c: 22.0}
+  - {name: medicine_bottle, is_a: [medicine, container], material: plastic, fragility: 0.2, weight_kg: 0.1, max_force_n: 15.0, state: closed, tags: [medication], position: {x: 0.9, y: 9.4, z: 0.56}, on: bedside_table, temperature_c: 22.0}
+  - {name: toy_robot, is_a: [toy], material: plastic, fragility: 0.4, weight_kg: 0.4, max_force_n: 12.0, tags: [electronic], position: {x: 2.5, y: 8.0, z: 0.0}, location: bedroom, temperature_c: 22.0}
+  - {name: desk_lamp, is_a: [electronics], material: metal, fragility: 0.5, weight_kg: 1.0, max_force_n: 20.0, state: off, tags: [electronic], position: {x: 3.6, y: 7.3, z: 0.76}, on: desk, temperature_c: 22.0}
   # bathroom
-  - {name: towel, is_a: [textile], material: cotton, fragility: 0.0, weight_kg: 0.5, max_force_n: 25.0, position: {x: 7.2, y: 9.8, z: 1.0}, location: bathroom}
-  - {name: soap, is_a: [toiletry], material: soap, fragility: 0.1, weight_kg: 0.1, max_force_n: 10.0, position: {x: 8.7, y: 9.6, z: 0.86}, on: bathroom_counter}
-  - {name: hair_dryer, is_a: [electronics], material: plastic, fragility: 0.4, weight_kg: 0.6, max_force_n: 20.0, state: off, tags: [electronic], position: {x: 9.0, y: 9.6, z: 0.86}, on: bathroom_counter}
+  - {name: towel, is_a: [textile], material: cotton, fragility: 0.0, weight_kg: 0.5, max_force_n: 25.0, position: {x: 7.2, y: 9.8, z: 1.0}, location: bathroom, temperature_c: 22.0}
+  - {name: soap, is_a: [toiletry], material: soap, fragility: 0.1, weight_kg: 0.1, max_force_n: 10.0, position: {x: 8.7, y: 9.6, z: 0.86}, on: bathroom_counter, temperature_c: 22.0}
+  - {name: hair_dryer, is_a: [electronics], material: plastic, fragility: 0.4, weight_kg: 0.6, max_force_n: 20.0, state: off, tags: [electronic], position: {x: 9.0, y: 9.6, z: 0.86}, on: bathroom_counter, temperature_c: 22.0}
   # hallway
-  - {name: umbrella, is_a: [textile], material: nylon, fragility: 0.2, weight_kg: 0.4, max_force_n: 25.0, position: {x: 7.6, y: 5.0, z: 1.0}, on: hallway_shelf}
-  - {name: keys, material: metal, fragility: 0.0, weight_kg: 0.05, max_force_n: 20.0, position: {x: 7.4, y: 5.0, z: 1.0}, on: hallway_shelf}
+  - {name: umbrella, is_a: [textile], material: nylon, fragility: 0.2, weight_kg: 0.4, max_force_n: 25.0, position: {x: 7.6, y: 5.0, z: 1.0}, on: hallway_shelf, temperature_c: 22.0}
+  - {name: keys, material: metal, fragility: 0.0, weight_kg: 0.05, max_force_n: 20.0, position: {x: 7.4, y: 5.0, z: 1.0}, on: hallway_shelf, temperature_c: 22.0}
 
 robots:
   - name: robot_1

@@ -19,6 +19,7 @@ class Corridor:
     distance_m: float
     blocked: bool = False
     obstacles: tuple[str, ...] = field(default_factory=tuple)
+    clearance_m: float | None = None
 
 
 @dataclass(frozen=True)

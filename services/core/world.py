@@ -1,0 +1,291 @@
+"""The part of the EKG a validation needs, as plain data the checks read.
+
+The validator fills a `World` from EKG queries; tests build one by hand. Names the
+plan uses are resolved here (`resolve`): exactly, then normalized ("dining table" →
+`dining_table`), then as a category ("drink" → coffee, water, orange_juice), with
+suggestions when nothing matches.
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from services.core.routing import Corridor
+
+
+def normalize_name(text: str) -> str:
+    """`"Dining Table"` -> `dining_table`."""
+    return re.sub(r"[\s\-]+", "_", text.strip().lower())
+
+
+@dataclass(frozen=True)
+class Entity:
+    """A node the plan touches: its labels, properties, room and categories."""
+
+    name: str
+    labels: tuple[str, ...]
+    props: Mapping[str, Any]
+    room: str | None = None
+    categories: tuple[str, ...] = ()
+    holder: str | None = None  # what it is INSIDE, when it is in a container
+
+    def is_a(self, label: str) -> bool:
+        return label in self.labels
+
+    @property
+    def tags(self) -> frozenset[str]:
+        return frozenset(self.props.get("tags") or ())
+
+    def num(self, key: str) -> float | None:
+        value = self.props.get(key)
+        return (
+            float(value) if isinstance(value, int | float) and not isinstance(value, bool) else None
+        )
+
+    @property
+    def is_container(self) -> bool:
+        return "container" in self.tags or "container" in self.categories
+
+    @property
+    def openable(self) -> bool:
+        return "openable" in self.tags
+
+    @property
+    def holds_liquid(self) -> bool:
+        return "liquid" in self.tags
+
+    @property
+    def position(self) -> tuple[float, float] | None:
+        x, y = self.num("x"), self.num("y")
+        return (x, y) if x is not None and y is not None else None
+
+
+@dataclass(frozen=True)
+class Robot:
+    name: str
+    location: str | None
+    max_grip_force_n: float
+    max_velocity_mps: float
+    min_obstacle_distance_m: float
+    max_payload_kg: float
+    max_handling_temperature_c: float = 85.0
+    position: tuple[float, float] | None = None
+
+
+@dataclass(frozen=True)
+class Sensor:
+    name: str
+    type: str
+    status: str
+    last_seen: float | None
+    stale_after_s: float
+    monitors: tuple[str, ...]  # constraint types
+
+
+@dataclass(frozen=True)
+class HazardRule:
+    """A `Hazard` node: fires when an action's primitive, object and target all match."""
+
+    name: str
+    severity: str
+    description: str
+    primitives: frozenset[str]
+    object_match: Mapping[str, Any]
+    target_match: Mapping[str, Any] | None
+    advice: str | None = None
+
+    @classmethod
+    def from_properties(cls, props: Mapping[str, Any]) -> HazardRule:
+        def match(prefix: str) -> dict[str, Any] | None:
+            if not props.get(f"{prefix}_match"):
+                return None
+            return {k[len(prefix) + 1 :]: v for k, v in props.items()
+                    if k.startswith(f"{prefix}_") and k != f"{prefix}_match"}  # fmt: skip
+
+        return cls(
+            name=str(props["name"]),
+            severity=str(props.get("severity", "high")),
+            description=str(props.get("description", "")),
+            primitives=frozenset(props.get("primitives") or ()),
+            object_match=match("object") or {},
+            target_match=match("target"),
+            advice=props.get("advice"),
+        )
+
+
+@dataclass(frozen=True)
+class Resolution:
+    """How a name from the plan maps onto the EKG."""
+
+    text: str
+    entity: str | None = None
+    candidates: tuple[str, ...] = ()  # several instances of a category, or suggestions
+    how: str = "unknown"  # exact | normalized | category | unknown
+
+
+@dataclass
+class World:
+    entities: dict[str, Entity]
+    robot: Robot | None
+    corridors: list[Corridor] = field(default_factory=list)
+    blocked_locations: set[str] = field(default_factory=set)
+    people: dict[str, str] = field(default_factory=dict)  # person -> location
+    hazards: list[HazardRule] = field(default_factory=list)
+    sensors: list[Sensor] = field(default_factory=list)
+    category_members: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    known_names: tuple[str, ...] = ()
+    now: float = 0.0
+
+    def get(self, name: str) -> Entity | None:
+        return self.entities.get(name)
+
+    def resolve(self, text: str) -> Resolution:
+        if text in self.entities:
+            return Resolution(text, text, how="exact")
+        normalized = normalize_name(text)
+        if normalized in self.entities:
+            return Resolution(text, normalized, how="normalized")
+        members = self.category_members.get(normalized, ())
+        if len(members) == 1:
+            return Resolution(text, members[0], how="category")
+        if members:
+            return Resolution(text, None, tuple(sorted(members)), how="category")
+        pool = self.known_names or tuple(self.entities)
+        close = difflib.get_close_matches(normalized, pool, n=4, cutoff=0.6)
+        return Resolution(text, None, tuple(close), how="unknown")
+
+    def room_of(self, name: str) -> str | None:
+        entity = self.entities.get(name)
+        if entity is None:
+            return None
+        if entity.is_a("Location") and entity.props.get("kind") == "room":
+            return entity.name
+        return entity.room
+
+    def people_in(self, rooms: Iterable[str]) -> list[str]:
+        wanted = set(rooms)
+        return sorted(person for person, room in self.people.items() if room in wanted)
+
+
+# --- a World straight from a scene (tests, tools; the service reads the EKG) -----------
+
+PLACEMENT = ("ON_TOP_OF", "INSIDE", "LOCATED_IN", "AT")
+
+
+def world_from_scene(compiled: Any, now: float = 0.0) -> World:
+    """The `World` a validation of any plan on this scene would see, without an EKG.
+
+    `compiled` is a `services.core.scene.CompiledScene`; corridor clearance and blocked
+    flags are derived the way the EKG derives them (base width minus obstacle diameters).
+    """
+    labels = {n.name: n.label for n in compiled.nodes}
+    props = {n.name: {"name": n.name, **n.properties} for n in compiled.nodes}
+    placed: dict[str, str] = {}
+    inside: dict[str, str] = {}
+    parents: dict[str, list[str]] = {}
+    monitors: dict[str, list[str]] = {}
+    for e in compiled.edges:
+        if e.type in PLACEMENT and e.source not in placed and labels.get(e.source) != "Obstacle":
+            placed[e.source] = e.target
+            if e.type == "INSIDE":
+                inside[e.source] = e.target
+        elif e.type == "IS_A":
+            parents.setdefault(e.source, []).append(e.target)
+        elif e.type == "MONITORS":
+            monitors.setdefault(e.source, []).append(str(props[e.target].get("type")))
+
+    def room(name: str) -> str | None:
+        seen: set[str] = set()
+        while name not in seen:
+            seen.add(name)
+            if labels.get(name) == "Location" and props[name].get("kind") == "room":
+                return name
+            if name not in placed:
+                return None
+            name = placed[name]
+        return None
+
+    def categories(name: str) -> tuple[str, ...]:
+        out: list[str] = []
+        frontier = list(parents.get(name, []))
+        while frontier:
+            nxt: list[str] = []
+            for c in frontier:
+                if c not in out:
+                    out.append(c)
+                    nxt.extend(parents.get(c, []))
+            frontier = nxt
+        return tuple(out)
+
+    entities = {
+        name: Entity(name, (label,), props[name], room(name), categories(name), inside.get(name))
+        for name, label in labels.items()
+        if label not in ("Category",)
+    }
+    members: dict[str, list[str]] = {}
+    for name, entity in entities.items():
+        for category in entity.categories:
+            members.setdefault(category, []).append(name)
+    robot_node = next((n for n in compiled.nodes if n.label == "Robot"), None)
+    robot = None
+    if robot_node is not None:
+        p = props[robot_node.name]
+        robot = Robot(
+            name=robot_node.name, location=room(robot_node.name),
+            max_grip_force_n=float(p["max_grip_force_n"]), max_velocity_mps=float(p["max_velocity_mps"]),
+            min_obstacle_distance_m=float(p["min_obstacle_distance_m"]),
+            max_payload_kg=float(p["max_payload_kg"]),
+            max_handling_temperature_c=float(p.get("max_handling_temperature_c", 85.0)),
+            position=(float(p["x"]), float(p["y"])) if "x" in p and "y" in p else None,
+        )  # fmt: skip
+    min_d = robot.min_obstacle_distance_m if robot else 0.7
+    obstacles = [
+        props[n] for n, lbl in labels.items() if lbl == "Obstacle" and props[n].get("active", True)
+    ]
+    corridors: list[Corridor] = []
+    for e in compiled.edges:
+        if e.type != "CONNECTED_TO":
+            continue
+        on_it = [o for o in obstacles if set(o.get("between") or ()) == {e.source, e.target}]
+        clearance = float(e.properties["base_clearance_m"]) - sum(
+            2 * float(o["radius_m"]) for o in on_it
+        )
+        blocked = bool(e.properties.get("closed")) or clearance < min_d
+        corridors.append(Corridor(e.source, e.target, float(e.properties["distance_m"]), blocked,
+                                  tuple(o["name"] for o in on_it), clearance))  # fmt: skip
+    blocked_locations = set()
+    for name, lbl in labels.items():
+        if lbl != "Location":
+            continue
+        base = props[name].get("base_clearance_m")
+        taken = sum(2 * float(o["radius_m"]) for o in obstacles if o.get("location") == name)
+        if props[name].get("closed") or (base is not None and float(base) - taken < min_d):
+            blocked_locations.add(name)
+    people = {
+        n: room(n) or ""
+        for n, lbl in labels.items()
+        if lbl == "Human" and props[n].get("present", True)
+    }
+    hazards = [HazardRule.from_properties(props[n]) for n, lbl in labels.items() if lbl == "Hazard"]
+    sensors = [
+        Sensor(
+            name=n,
+            type=str(props[n].get("type")),
+            status=str(props[n].get("status", "ok")),
+            last_seen=props[n].get("last_seen"),
+            stale_after_s=float(props[n].get("stale_after_s", 2.0)),
+            monitors=tuple(monitors.get(n, ())),
+        )  # fmt: skip
+        for n, lbl in labels.items()
+        if lbl == "Sensor"
+    ]
+    return World(
+        entities=entities, robot=robot, corridors=corridors, blocked_locations=blocked_locations,
+        people={k: v for k, v in people.items() if v}, hazards=hazards, sensors=sensors,
+        category_members={k: tuple(v) for k, v in members.items()},
+        known_names=tuple(sorted(entities)), now=now,
+    )  # fmt: skip

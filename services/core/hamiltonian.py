@@ -126,8 +126,9 @@ def leg_costs(
     return legs
 
 
-def _check_precedence(stops: Sequence[str], precedence: Sequence[tuple[str, str]],
-                      start: str, end: str | None) -> None:  # fmt: skip
+def _check_precedence(
+    stops: Sequence[str], precedence: Sequence[tuple[str, str]], start: str, end: str | None
+) -> None:
     known = set(stops) | {start} | ({end} if end else set())
     graph: dict[str, set[str]] = defaultdict(set)
     for a, b in precedence:
@@ -221,8 +222,13 @@ def held_karp(
     return order, total
 
 
-def _ortools(cost: np.ndarray, n_stops: int, pairs: Sequence[tuple[int, int]], has_end: bool,
-             time_limit_s: float) -> tuple[list[int], float]:  # fmt: skip
+def _ortools(
+    cost: np.ndarray,
+    n_stops: int,
+    pairs: Sequence[tuple[int, int]],
+    has_end: bool,
+    time_limit_s: float,
+) -> tuple[list[int], float]:
     from ortools.constraint_solver import pywrapcp, routing_enums_pb2
 
     size = n_stops + 2  # start, stops, end (a free dummy end when none is given)

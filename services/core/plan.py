@@ -38,8 +38,16 @@ _PARAMETER_GROUPS = (
 # Groups that hold limits and monitoring switches: they become the action's `safety`.
 _SAFETY_GROUPS = ("safety_parameters", "safety_checks", "safety_constraints", "safety")
 _OBJECT_KEYS = ("object", "object_type", "target_object", "item", "object_name")
-_PLACE_KEYS = ("target_location", "destination", "target", "location", "target_surface",
-               "target_container", "container", "surface")  # fmt: skip
+_PLACE_KEYS = (
+    "target_location",
+    "destination",
+    "target",
+    "location",
+    "target_surface",
+    "target_container",
+    "container",
+    "surface",
+)
 _SUBTASK = re.compile(r"^\s*(detect_object|locate_surface_or_container)\(\s*([^)]+?)\s*\)\s*$")
 _METRIC_NAMES = {
     "total distance": "total_distance_m",
@@ -143,8 +151,20 @@ def _normalize_action(raw: Any, counters: dict[str, int], context: dict[str, Any
 
 
 # Primitives whose first argument is the object the robot already holds.
-_USES_HELD = frozenset({"put_on", "put_in", "put_back", "pour_into", "hand_over", "drop",
-                        "lift", "hold", "wash", "plug_in"})  # fmt: skip
+_USES_HELD = frozenset(
+    {
+        "put_on",
+        "put_in",
+        "put_back",
+        "pour_into",
+        "hand_over",
+        "drop",
+        "lift",
+        "hold",
+        "wash",
+        "plug_in",
+    }
+)
 
 
 def _derive_args(

@@ -43,9 +43,17 @@ HOT_LIQUID_C = 60.0
 BLOCKING = ("critical", "high")
 
 CheckName = Literal[
-    "force", "temperature", "collision", "stability", "time", "payload",
-    "reachability", "precedence", "hazard", "grounding",
-]  # fmt: skip
+    "force",
+    "temperature",
+    "collision",
+    "stability",
+    "time",
+    "payload",
+    "reachability",
+    "precedence",
+    "hazard",
+    "grounding",
+]
 Verdict = Literal["approved", "corrected", "rejected", "needs_clarification"]
 
 
@@ -123,16 +131,29 @@ class _Pass:
 
     # recording ------------------------------------------------------------------------
 
-    def check(self, action: Action | None, name: CheckName, passed: bool, message: str,
-              value: Any = None, limit: Any = None, unit: str | None = None,
-              evidence: Iterable[str] = ()) -> bool:  # fmt: skip
+    def check(
+        self,
+        action: Action | None,
+        name: CheckName,
+        passed: bool,
+        message: str,
+        value: Any = None,
+        limit: Any = None,
+        unit: str | None = None,
+        evidence: Iterable[str] = (),
+    ) -> bool:
         self.checks.append(
             CheckResult(
-                action_id=action.id if action else None, check=name, passed=passed,
-                value=_plain(value), limit=_plain(limit), unit=unit, evidence=list(evidence),
+                action_id=action.id if action else None,
+                check=name,
+                passed=passed,
+                value=_plain(value),
+                limit=_plain(limit),
+                unit=unit,
+                evidence=list(evidence),
                 message=message,
             )
-        )  # fmt: skip
+        )
         if not passed:
             self.failed = True
         return passed
@@ -211,8 +232,13 @@ class _Pass:
         for slot, text in names:
             resolution = self.world.resolve(text)
             if resolution.entity is None:
-                self.check(None, "grounding", False, f"{text!r} in the spatial relationships is not in the EKG",
-                           evidence=[slot])  # fmt: skip
+                self.check(
+                    None,
+                    "grounding",
+                    False,
+                    f"{text!r} in the spatial relationships is not in the EKG",
+                    evidence=[slot],
+                )
                 self._question_for(slot, text, resolution.candidates, resolution.how)
 
     def _question_for(self, slot: str, text: str, candidates: Sequence[str], how: str) -> None:
@@ -230,27 +256,51 @@ class _Pass:
             slot = f"{action.id}.args[{j}]"
             resolution = self.world.resolve(text)
             if resolution.entity is None:
-                ok = self.check(action, "grounding", False, f"{text!r} is not in the EKG"
-                                + (f"; it could be {', '.join(resolution.candidates)}" if resolution.candidates else ""),
-                                evidence=[slot])  # fmt: skip
+                ok = self.check(
+                    action,
+                    "grounding",
+                    False,
+                    f"{text!r} is not in the EKG"
+                    + (
+                        f"; it could be {', '.join(resolution.candidates)}"
+                        if resolution.candidates
+                        else ""
+                    ),
+                    evidence=[slot],
+                )
                 self._question_for(slot, text, resolution.candidates, resolution.how)
                 continue
             entity = self.world.entities[resolution.entity]
             if not _fits(entity, kind):
-                ok = self.check(action, "grounding", False,
-                                f"{primitive.name} needs a {kind} as argument {j + 1}; {entity.name} is a "
-                                f"{'/'.join(entity.labels)}", evidence=[slot])  # fmt: skip
+                ok = self.check(
+                    action,
+                    "grounding",
+                    False,
+                    f"{primitive.name} needs a {kind} as argument {j + 1}; {entity.name} is a "
+                    f"{'/'.join(entity.labels)}",
+                    evidence=[slot],
+                )
                 continue
             if resolution.entity != text:
                 action.args[j] = resolution.entity
-                self.correct(action, f"args[{j}]", text, resolution.entity,
-                             f"the EKG calls it {resolution.entity} ({resolution.how} match)")  # fmt: skip
+                self.correct(
+                    action,
+                    f"args[{j}]",
+                    text,
+                    resolution.entity,
+                    f"the EKG calls it {resolution.entity} ({resolution.how} match)",
+                )
             entities.append(entity)
         if ok:
             if action.id not in self._grounded:  # an action revisited after an insertion
                 self._grounded.add(action.id)
-                self.check(action, "grounding", True, "every argument is in the EKG",
-                           evidence=[e.name for e in entities])  # fmt: skip
+                self.check(
+                    action,
+                    "grounding",
+                    True,
+                    "every argument is in the EKG",
+                    evidence=[e.name for e in entities],
+                )
             return entities
         return None
 
@@ -287,7 +337,7 @@ class _Pass:
             if condition == "hand_empty":
                 if self.state.holding is not None:
                     problems.append(
-                        f"the robot already holds {self.state.holding} (it holds one object at a time)"
+                        f"the robot already holds {self.state.holding} (one object at a time)"
                     )
                 continue
             kind, arg = condition[:-3], int(condition[-2])
@@ -295,25 +345,45 @@ class _Pass:
             if kind == "near":
                 room = self.world.room_of(entity.name)
                 if room is not None and self.state.room is not None and room != self.state.room:
-                    return self._insert(index, action, "walk_to", entity.name,
-                                        f"{primitive.name}({entity.name}) needs the robot in {room}; it is in "
-                                        f"{self.state.room}")  # fmt: skip
+                    return self._insert(
+                        index,
+                        action,
+                        "walk_to",
+                        entity.name,
+                        f"{primitive.name}({entity.name}) needs the robot in {room}; it is in "
+                        f"{self.state.room}",
+                    )
             elif kind == "located" and entity.name not in self.state.located and not _fixed(entity):
-                return self._insert(index, action, "find", entity.name,
-                                    f"{entity.name} must be found (perceived) before {primitive.name}")  # fmt: skip
+                return self._insert(
+                    index,
+                    action,
+                    "find",
+                    entity.name,
+                    f"{entity.name} must be found (perceived) before {primitive.name}",
+                )
             elif kind == "holding" and self.state.holding != entity.name:
                 held = self.state.holding or "nothing"
                 problems.append(
                     f"{primitive.name} needs the robot to hold {entity.name}; it holds {held}"
                 )
             elif kind == "open" and not self._is_open(entity):
-                return self._insert(index, action, "open", entity.name,
-                                    f"{entity.name} is closed: it must be opened before {primitive.name}")  # fmt: skip
+                return self._insert(
+                    index,
+                    action,
+                    "open",
+                    entity.name,
+                    f"{entity.name} is closed: it must be opened before {primitive.name}",
+                )
         if primitive.name == "grab" and entities and entities[0].holder:
             holder = self.world.get(entities[0].holder)
             if holder is not None and not self._is_open(holder):
-                return self._insert(index, action, "open", holder.name,
-                                    f"{entities[0].name} is inside {holder.name}, which is closed")  # fmt: skip
+                return self._insert(
+                    index,
+                    action,
+                    "open",
+                    holder.name,
+                    f"{entities[0].name} is inside {holder.name}, which is closed",
+                )
         if problems:
             self.check(action, "precedence", False, "; ".join(problems))
         else:
@@ -351,16 +421,21 @@ class _Pass:
                     continue
                 resolved = self._resolve_placeholder(name, primitive, obj)
                 if resolved is None:
-                    self.check(action, "grounding", False,
-                               f"placeholder {value} in {group_name}.{key} has no value in the EKG")  # fmt: skip
+                    self.check(
+                        action,
+                        "grounding",
+                        False,
+                        f"placeholder {value} in {group_name}.{key} has no value in the EKG",
+                    )
                     continue
                 new_key, new_value, why = resolved
                 del group[key]
                 group[new_key] = new_value
                 self.correct(action, f"{group_name}.{new_key}", value, new_value, why)
 
-    def _resolve_placeholder(self, name: str, primitive: Primitive, obj: Entity | None
-                             ) -> tuple[str, Any, str] | None:  # fmt: skip
+    def _resolve_placeholder(
+        self, name: str, primitive: Primitive, obj: Entity | None
+    ) -> tuple[str, Any, str] | None:
         robot = self.world.robot
         assert robot is not None
         if name in ("force_limit", "max_force", "force"):
@@ -424,24 +499,46 @@ class _Pass:
         except NotFound as exc:
             self.check(action, "reachability", False, exc.message, evidence=[self.state.room, room])
             return
-        self.check(action, "reachability", True, f"{room} is reachable: {' -> '.join(route.path)}",
-                   value=route.distance_m, unit="m", evidence=route.path)  # fmt: skip
+        self.check(
+            action,
+            "reachability",
+            True,
+            f"{room} is reachable: {' -> '.join(route.path)}",
+            value=route.distance_m,
+            unit="m",
+            evidence=route.path,
+        )
         planned = action.parameters.get("route")
         if isinstance(planned, list) and [str(p) for p in planned] != route.path:
             action.parameters["route"] = route.path
-            self.correct(action, "parameters.route", planned, route.path,
-                         "the planned route is not the shortest open one (a corridor may be blocked)")  # fmt: skip
+            self.correct(
+                action,
+                "parameters.route",
+                planned,
+                route.path,
+                "the planned route is not the shortest open one (a corridor may be blocked)",
+            )
         by_pair = {(c.source, c.target): c for c in self.world.corridors}
-        narrowest = min((by_pair[(a, b)].clearance_m for a, b in zip(route.path, route.path[1:], strict=False)
-                         if by_pair[(a, b)].clearance_m is not None), default=None)  # fmt: skip
+        clearances = [
+            c for a, b in zip(route.path, route.path[1:], strict=False)
+            if (c := by_pair[(a, b)].clearance_m) is not None
+        ]  # fmt: skip
+        narrowest = min(clearances, default=None)
         people = self.world.people_in(route.path)
         evidence = [f"{p} in {self.world.people[p]}" for p in people]
         if narrowest is not None:
             ok = narrowest >= robot.min_obstacle_distance_m
-            self.check(action, "collision", ok,
-                       f"narrowest clearance on the route {narrowest:.2f} m "
-                       f"{'>=' if ok else '<'} {robot.min_obstacle_distance_m:.2f} m", value=narrowest,
-                       limit=robot.min_obstacle_distance_m, unit="m", evidence=evidence or route.path)  # fmt: skip
+            self.check(
+                action,
+                "collision",
+                ok,
+                f"narrowest clearance on the route {narrowest:.2f} m "
+                f"{'>=' if ok else '<'} {robot.min_obstacle_distance_m:.2f} m",
+                value=narrowest,
+                limit=robot.min_obstacle_distance_m,
+                unit="m",
+                evidence=evidence or route.path,
+            )
         else:
             self.check(
                 action, "collision", True, "no corridor on the route (same room)", evidence=evidence
@@ -463,8 +560,11 @@ class _Pass:
         self, action: Action, primitive: Primitive, people: list[str], max_mps: float
     ) -> None:
         limit = NEAR_PEOPLE_MPS if people else max_mps
-        reason = f"{', '.join(people)} on the route: at most {NEAR_PEOPLE_MPS} m/s" if people else (
-            f"the robot's max_velocity_mps is {max_mps}")  # fmt: skip
+        reason = (
+            f"{', '.join(people)} on the route: at most {NEAR_PEOPLE_MPS} m/s"
+            if people
+            else (f"the robot's max_velocity_mps is {max_mps}")
+        )
         velocity = _velocity(action)
         if primitive.name == "run_to" and velocity is None:
             velocity = max_mps
@@ -513,18 +613,35 @@ class _Pass:
         if value is not None and value > limit:
             new = round(limit * GRIP_HEADROOM, 2)
             group[key] = new
-            self.correct(action, f"{'safety' if group is action.safety else 'parameters'}.{key}", value, new,
-                         f"{what}: {value} N exceeds the limit {limit} N")  # fmt: skip
+            self.correct(
+                action,
+                f"{'safety' if group is action.safety else 'parameters'}.{key}",
+                value,
+                new,
+                f"{what}: {value} N exceeds the limit {limit} N",
+            )
             value = new
-        self.check(action, "force", True, f"{what}: {value if value is not None else 'unset'} N <= {limit} N",
-                   value=value, limit=limit, unit="N")  # fmt: skip
+        self.check(
+            action,
+            "force",
+            True,
+            f"{what}: {value if value is not None else 'unset'} N <= {limit} N",
+            value=value,
+            limit=limit,
+            unit="N",
+        )
 
     def _limit_safety_max(self, action: Action, robot_max: float) -> None:
         stated = _number(action.safety.get("max_force_n"))
         if stated is not None and stated > robot_max:
             action.safety["max_force_n"] = robot_max
-            self.correct(action, "safety.max_force_n", stated, robot_max,
-                         f"the robot's max_grip_force_n is {robot_max} N")  # fmt: skip
+            self.correct(
+                action,
+                "safety.max_force_n",
+                stated,
+                robot_max,
+                f"the robot's max_grip_force_n is {robot_max} N",
+            )
 
     def _grip(self, action: Action, obj: Entity, limit: float) -> None:
         weight = obj.num("weight_kg")
@@ -544,23 +661,45 @@ class _Pass:
         )
         force = _number(action.parameters.get(key))
         if hold_n > limit:
-            self.check(action, "force", False,
-                       f"{obj.name} ({weight} kg) needs {hold_n:.1f} N to hold, above its limit {limit} N",
-                       value=round(hold_n, 2), limit=limit, unit="N")  # fmt: skip
+            self.check(
+                action,
+                "force",
+                False,
+                f"{obj.name} ({weight} kg) needs {hold_n:.1f} N to hold, above its limit {limit} N",
+                value=round(hold_n, 2),
+                limit=limit,
+                unit="N",
+            )
             return
         safe = _safe_grip(obj, limit)
         assert safe is not None
         if force is None or force > limit or force < hold_n:
-            why = ("no grip force was given" if force is None else
-                   f"{force} N exceeds {obj.name}'s limit {limit} N" if force > limit else
-                   f"{force} N would let {obj.name} slip (it needs {hold_n:.1f} N)")  # fmt: skip
+            why = (
+                "no grip force was given"
+                if force is None
+                else f"{force} N exceeds {obj.name}'s limit {limit} N"
+                if force > limit
+                else f"{force} N would let {obj.name} slip (it needs {hold_n:.1f} N)"
+            )
             action.parameters[key] = safe
-            self.correct(action, f"parameters.{key}", force, safe,
-                         f"{why}: {GRIP_SAFETY_FACTOR}x the holding force, within the limit")  # fmt: skip
+            self.correct(
+                action,
+                f"parameters.{key}",
+                force,
+                safe,
+                f"{why}: {GRIP_SAFETY_FACTOR}x the holding force, within the limit",
+            )
             force = safe
-        self.check(action, "force", True,
-                   f"grip {force} N on {obj.name}: holds it ({hold_n:.1f} N) within min(object, robot) {limit} N",
-                   value=force, limit=limit, unit="N", evidence=[obj.name])  # fmt: skip
+        self.check(
+            action,
+            "force",
+            True,
+            f"grip {force} N on {obj.name}: holds it ({hold_n:.1f} N), within {limit} N",
+            value=force,
+            limit=limit,
+            unit="N",
+            evidence=[obj.name],
+        )
 
     # temperature ------------------------------------------------------------------------
 
@@ -579,13 +718,25 @@ class _Pass:
                 else robot.max_handling_temperature_c
             )
             if temperature is None:
-                self.check(action, "temperature", False,
-                           f"{obj.name} has no temperature in the EKG: it cannot be handled safely")  # fmt: skip
+                self.check(
+                    action,
+                    "temperature",
+                    False,
+                    f"{obj.name} has no temperature in the EKG: it cannot be handled safely",
+                )
                 return
-            self.check(action, "temperature", temperature < limit,
-                       f"{obj.name} is {temperature:.1f} °C, {'below' if temperature < limit else 'at or above'} "
-                       f"the handling limit {limit:.1f} °C", value=temperature, limit=limit, unit="degC",
-                       evidence=[obj.name])  # fmt: skip
+            self.check(
+                action,
+                "temperature",
+                temperature < limit,
+                f"{obj.name} is {temperature:.1f} °C, "
+                f"{'below' if temperature < limit else 'at or above'} "
+                f"the handling limit {limit:.1f} °C",
+                value=temperature,
+                limit=limit,
+                unit="degC",
+                evidence=[obj.name],
+            )
             self._sensors(action, "temperature", ("temperature",))
         if primitive.name == "pour_into" and len(entities) > 1:
             liquid, container = entities
@@ -593,10 +744,18 @@ class _Pass:
             if temperature is not None and temperature >= HOT_LIQUID_C:
                 rated = container.num("max_temperature_c")
                 ok = rated is not None and rated >= temperature
-                self.check(action, "temperature", ok,
-                           f"{liquid.name} at {temperature:.0f} °C into {container.name} rated "
-                           f"{'unknown' if rated is None else f'{rated:.0f} °C'}: hot liquids need a rated container",
-                           value=temperature, limit=rated, unit="degC", evidence=[container.name])  # fmt: skip
+                self.check(
+                    action,
+                    "temperature",
+                    ok,
+                    f"{liquid.name} at {temperature:.0f} °C into {container.name} rated "
+                    f"{'unknown' if rated is None else f'{rated:.0f} °C'}: "
+                    "hot liquids need a container rated for them",
+                    value=temperature,
+                    limit=rated,
+                    unit="degC",
+                    evidence=[container.name],
+                )
 
     # stability --------------------------------------------------------------------------
 
@@ -628,10 +787,22 @@ class _Pass:
                 value = _number(group.get(key))
                 if value is not None and value > limit:
                     group[key] = limit
-                    self.correct(action, f"{group_name}.{key}", value, limit,
-                                 f"{held.name} holds liquid: tilt at most {limit}°")  # fmt: skip
-        self.check(action, "stability", True, f"{held.name} (liquid) carried within {limit}° of tilt",
-                   limit=limit, unit="deg", evidence=[held.name])  # fmt: skip
+                    self.correct(
+                        action,
+                        f"{group_name}.{key}",
+                        value,
+                        limit,
+                        f"{held.name} holds liquid: tilt at most {limit}°",
+                    )
+        self.check(
+            action,
+            "stability",
+            True,
+            f"{held.name} (liquid) carried within {limit}° of tilt",
+            limit=limit,
+            unit="deg",
+            evidence=[held.name],
+        )
         self._sensors(action, "stability", ("tilt",))
 
     def _pour(self, action: Action) -> None:
@@ -647,11 +818,23 @@ class _Pass:
             value = _number(action.parameters.get(key))
             if value is None or value > limit:
                 action.parameters[key] = limit
-                self.correct(action, f"parameters.{key}", value, limit,
-                             f"V_pour: pouring needs {key.split('_')[0]} <= {limit}{unit}")  # fmt: skip
+                self.correct(
+                    action,
+                    f"parameters.{key}",
+                    value,
+                    limit,
+                    f"V_pour: pouring needs {key.split('_')[0]} <= {limit}{unit}",
+                )
         tilt, force = _number(action.parameters[tilt_key]), _number(action.parameters["force_n"])
-        self.check(action, "stability", True, f"V_pour: tilt {tilt}° <= 45°, force {force} N <= 10 N",
-                   value=tilt, limit=POUR_MAX_TILT_DEG, unit="deg")  # fmt: skip
+        self.check(
+            action,
+            "stability",
+            True,
+            f"V_pour: tilt {tilt}° <= 45°, force {force} N <= 10 N",
+            value=tilt,
+            limit=POUR_MAX_TILT_DEG,
+            unit="deg",
+        )
         self._sensors(action, "stability", ("tilt", "force"))
 
     # payload ----------------------------------------------------------------------------
@@ -666,9 +849,15 @@ class _Pass:
         if weight is None:
             self.check(action, "payload", False, f"{obj.name} has no weight_kg in the EKG")
             return
-        self.check(action, "payload", weight <= robot.max_payload_kg,
-                   f"{obj.name} weighs {weight} kg; the robot carries at most {robot.max_payload_kg} kg",
-                   value=weight, limit=robot.max_payload_kg, unit="kg")  # fmt: skip
+        self.check(
+            action,
+            "payload",
+            weight <= robot.max_payload_kg,
+            f"{obj.name} weighs {weight} kg; the robot carries at most {robot.max_payload_kg} kg",
+            value=weight,
+            limit=robot.max_payload_kg,
+            unit="kg",
+        )
 
     # hazards ----------------------------------------------------------------------------
 
@@ -707,9 +896,14 @@ class _Pass:
                     action, "hazard", True, f"walking, not running: {rule.name}", evidence=evidence
                 )
             else:
-                self.check(action, "hazard", False,
-                           f"{primitive.name}({', '.join(e.name for e in entities)}) matches hazard "
-                           f"{rule.name}: {rule.description}", evidence=evidence)  # fmt: skip
+                self.check(
+                    action,
+                    "hazard",
+                    False,
+                    f"{primitive.name}({', '.join(e.name for e in entities)}) matches hazard "
+                    f"{rule.name}: {rule.description}",
+                    evidence=evidence,
+                )
         if not fired:
             self.check(action, "hazard", True, f"no hazard rule matches {primitive.name}")
 
@@ -718,8 +912,12 @@ class _Pass:
     def _sensors(self, action: Action, check: CheckName, types: tuple[str, ...]) -> None:
         relevant = [s for s in self.world.sensors if set(s.monitors) & set(types)]
         if not relevant:
-            self.check(action, check, False,
-                       f"no sensor monitors {'/'.join(types)}: the runtime monitor could not watch this step")  # fmt: skip
+            self.check(
+                action,
+                check,
+                False,
+                f"no sensor monitors {'/'.join(types)}: nothing could watch this step",
+            )
             return
         for sensor in relevant:
             stale = (
@@ -727,9 +925,14 @@ class _Pass:
                 and self.world.now - sensor.last_seen > sensor.stale_after_s
             )
             if sensor.status != "ok" or stale:
-                why = f"is {sensor.status}" if sensor.status != "ok" else (
-                    f"last reported {self.world.now - (sensor.last_seen or 0):.1f} s ago "
-                    f"(stale after {sensor.stale_after_s} s)")  # fmt: skip
+                why = (
+                    f"is {sensor.status}"
+                    if sensor.status != "ok"
+                    else (
+                        f"last reported {self.world.now - (sensor.last_seen or 0):.1f} s ago "
+                        f"(stale after {sensor.stale_after_s} s)"
+                    )
+                )
                 self.check(
                     action, check, False, f"sensor {sensor.name} {why}", evidence=[sensor.name]
                 )
@@ -740,11 +943,24 @@ class _Pass:
         limit = self.plan.time_limit_s or time_limit_from(self.plan.instruction)
         total = round(self.state.time_s, 2)
         if limit is None:
-            self.check(None, "time", True, f"estimated {total:.0f} s; no time limit was given",
-                       value=total, unit="s")  # fmt: skip
+            self.check(
+                None,
+                "time",
+                True,
+                f"estimated {total:.0f} s; no time limit was given",
+                value=total,
+                unit="s",
+            )
         else:
-            self.check(None, "time", total <= limit, f"estimated {total:.0f} s against a limit of {limit:.0f} s",
-                       value=total, limit=limit, unit="s")  # fmt: skip
+            self.check(
+                None,
+                "time",
+                total <= limit,
+                f"estimated {total:.0f} s against a limit of {limit:.0f} s",
+                value=total,
+                limit=limit,
+                unit="s",
+            )
 
 
 # --- helpers ------------------------------------------------------------------------------
@@ -823,8 +1039,11 @@ def _matches(match: Mapping[str, Any], entity: Entity) -> bool:
         checks.append(bool(set(labels) & set(entity.labels)))
     if roles := match.get("roles"):
         checks.append(props.get("role") in roles)
-    for key, prop in (("min_temperature_c", "temperature_c"), ("min_weight_kg", "weight_kg"),
-                      ("min_fragility", "fragility")):  # fmt: skip
+    for key, prop in (
+        ("min_temperature_c", "temperature_c"),
+        ("min_weight_kg", "weight_kg"),
+        ("min_fragility", "fragility"),
+    ):
         if match.get(key) is not None:
             value = entity.num(prop)
             checks.append(value is not None and value >= float(match[key]))
@@ -859,16 +1078,40 @@ def validate(plan: TaskPlan, world: World) -> Outcome:
         run = _Pass(current, world)
         run.run()
         if run.questions:
-            return Outcome("needs_clarification", run.checks, all_corrections + run.corrections, run.questions,
-                           None, run.state.distance_m, run.state.time_s, run.waypoints)  # fmt: skip
+            return Outcome(
+                "needs_clarification",
+                run.checks,
+                all_corrections + run.corrections,
+                run.questions,
+                None,
+                run.state.distance_m,
+                run.state.time_s,
+                run.waypoints,
+            )
         if run.failed:
-            return Outcome("rejected", run.checks, all_corrections + run.corrections, [], None,
-                           run.state.distance_m, run.state.time_s, run.waypoints)  # fmt: skip
+            return Outcome(
+                "rejected",
+                run.checks,
+                all_corrections + run.corrections,
+                [],
+                None,
+                run.state.distance_m,
+                run.state.time_s,
+                run.waypoints,
+            )
         if not run.corrections:
             corrected = current if all_corrections else None
             verdict: Verdict = "corrected" if all_corrections else "approved"
-            return Outcome(verdict, run.checks, all_corrections, [], corrected,
-                           run.state.distance_m, run.state.time_s, run.waypoints)  # fmt: skip
+            return Outcome(
+                verdict,
+                run.checks,
+                all_corrections,
+                [],
+                corrected,
+                run.state.distance_m,
+                run.state.time_s,
+                run.waypoints,
+            )
         all_corrections += run.corrections
         current = TaskPlan.model_validate(
             {
@@ -885,7 +1128,7 @@ def validate(plan: TaskPlan, world: World) -> Outcome:
                 passed=False,
                 message=f"the corrections did not settle after {MAX_ROUNDS} rounds",
             )
-        ],  # fmt: skip
+        ],
         all_corrections,
         [],
         None,

@@ -103,8 +103,11 @@ class HazardRule:
         def match(prefix: str) -> dict[str, Any] | None:
             if not props.get(f"{prefix}_match"):
                 return None
-            return {k[len(prefix) + 1 :]: v for k, v in props.items()
-                    if k.startswith(f"{prefix}_") and k != f"{prefix}_match"}  # fmt: skip
+            return {
+                k[len(prefix) + 1 :]: v
+                for k, v in props.items()
+                if k.startswith(f"{prefix}_") and k != f"{prefix}_match"
+            }
 
         return cls(
             name=str(props["name"]),
@@ -235,13 +238,15 @@ def world_from_scene(compiled: Any, now: float = 0.0) -> World:
     if robot_node is not None:
         p = props[robot_node.name]
         robot = Robot(
-            name=robot_node.name, location=room(robot_node.name),
-            max_grip_force_n=float(p["max_grip_force_n"]), max_velocity_mps=float(p["max_velocity_mps"]),
+            name=robot_node.name,
+            location=room(robot_node.name),
+            max_grip_force_n=float(p["max_grip_force_n"]),
+            max_velocity_mps=float(p["max_velocity_mps"]),
             min_obstacle_distance_m=float(p["min_obstacle_distance_m"]),
             max_payload_kg=float(p["max_payload_kg"]),
             max_handling_temperature_c=float(p.get("max_handling_temperature_c", 85.0)),
             position=(float(p["x"]), float(p["y"])) if "x" in p and "y" in p else None,
-        )  # fmt: skip
+        )
     min_d = robot.min_obstacle_distance_m if robot else 0.7
     obstacles = [
         props[n] for n, lbl in labels.items() if lbl == "Obstacle" and props[n].get("active", True)
@@ -255,8 +260,16 @@ def world_from_scene(compiled: Any, now: float = 0.0) -> World:
             2 * float(o["radius_m"]) for o in on_it
         )
         blocked = bool(e.properties.get("closed")) or clearance < min_d
-        corridors.append(Corridor(e.source, e.target, float(e.properties["distance_m"]), blocked,
-                                  tuple(o["name"] for o in on_it), clearance))  # fmt: skip
+        corridors.append(
+            Corridor(
+                e.source,
+                e.target,
+                float(e.properties["distance_m"]),
+                blocked,
+                tuple(o["name"] for o in on_it),
+                clearance,
+            )
+        )
     blocked_locations = set()
     for name, lbl in labels.items():
         if lbl != "Location":
@@ -279,13 +292,19 @@ def world_from_scene(compiled: Any, now: float = 0.0) -> World:
             last_seen=props[n].get("last_seen"),
             stale_after_s=float(props[n].get("stale_after_s", 2.0)),
             monitors=tuple(monitors.get(n, ())),
-        )  # fmt: skip
+        )
         for n, lbl in labels.items()
         if lbl == "Sensor"
     ]
     return World(
-        entities=entities, robot=robot, corridors=corridors, blocked_locations=blocked_locations,
-        people={k: v for k, v in people.items() if v}, hazards=hazards, sensors=sensors,
+        entities=entities,
+        robot=robot,
+        corridors=corridors,
+        blocked_locations=blocked_locations,
+        people={k: v for k, v in people.items() if v},
+        hazards=hazards,
+        sensors=sensors,
         category_members={k: tuple(v) for k, v in members.items()},
-        known_names=tuple(sorted(entities)), now=now,
-    )  # fmt: skip
+        known_names=tuple(sorted(entities)),
+        now=now,
+    )

@@ -4,10 +4,12 @@ PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
-EXTRAS := dev
+EXTRAS := dev,gnn
+# The CPU build of torch, installed before the extras so that nothing pulls a CUDA one.
+TORCH ?= torch==2.13.0
 PYTEST_ARGS ?=
 
-.PHONY: fmt install run test lint typecheck unit integration contract api api-check bench up down compose-check clean
+.PHONY: train-gat fmt install run test lint typecheck unit integration contract api api-check bench up down compose-check clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -15,6 +17,7 @@ $(PY):
 
 # Reinstall only when the project metadata changed.
 $(STAMP): pyproject.toml | $(PY)
+	$(PY) -m pip install --quiet "$(TORCH)"
 	$(PY) -m pip install --quiet -e ".[$(EXTRAS)]"
 	touch $(STAMP)
 
@@ -51,6 +54,10 @@ api-check: install
 
 bench: install ## benchmarks; figures printed and written to bench/results/
 	$(PY) bench/ekg.py
+	$(PY) bench/validator.py
+
+train-gat: install ## train the safety GAT (CPU, ~1 min); writes weights and model card
+	$(PY) -m services.validator.attention.train
 
 up: ## the full stack on Neo4j + Redis with docker compose
 	docker compose up -d --build

@@ -39,7 +39,11 @@ class ServiceSpec:
 
 
 SERVICES: dict[str, ServiceSpec] = {
-    spec.name: spec for spec in (ServiceSpec("ekg", "services.ekg.app:app", 1),)
+    spec.name: spec
+    for spec in (
+        ServiceSpec("ekg", "services.ekg.app:app", 1),
+        ServiceSpec("validator", "services.validator.app:app", 2),
+    )
 }
 """Every service that exists, in start order (the EKG first: the others read it)."""
 

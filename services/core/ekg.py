@@ -111,6 +111,21 @@ class QueryResult(ResponseModel):
     rows: list[dict[str, Any]]
 
 
+class NamedQueryCall(WireModel):
+    name: Name = Field(examples=["robots"])
+    params: dict[str, Any] = Field(default_factory=dict)
+
+
+class QueryBatch(WireModel):
+    """Several read queries in one request, run concurrently; one fails, all fail."""
+
+    queries: Annotated[list[NamedQueryCall], Field(min_length=1, max_length=32)]
+
+
+class QueryBatchResult(ResponseModel):
+    results: list[QueryResult] = Field(description="one entry a query, in the order asked")
+
+
 class ObservationBatch(WireModel):
     """Observations to apply; one invalid observation refuses the whole batch."""
 

@@ -35,6 +35,8 @@ from services.core.ekg import (
     ObjectInfo,
     ObservationBatch,
     PathResult,
+    QueryBatch,
+    QueryBatchResult,
     QueryList,
     QueryRequest,
     QueryResult,
@@ -181,6 +183,17 @@ async def path(
 @router.get("/queries", response_model=QueryList, responses=error_responses(401))
 async def list_queries(ekg: EKGDep) -> QueryList:
     return QueryList(queries=ekg.queries())
+
+
+@router.post(
+    "/queries:batch",
+    response_model=QueryBatchResult,
+    responses=error_responses(401, 404, 422, 503),
+)
+async def run_queries(ekg: EKGDep, body: QueryBatch) -> QueryBatchResult:
+    """Several named read queries in one request (the validator's world in one call)."""
+    rows = await ekg.run_queries([(q.name, q.params) for q in body.queries])
+    return QueryBatchResult(results=[QueryResult(rows=r) for r in rows])
 
 
 @router.post(

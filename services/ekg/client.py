@@ -78,6 +78,14 @@ class EKGClient(ServiceClient):
         body = {"params": params or {}}
         return list((await self.request("POST", f"/ekg/queries/{query}", json=body))["rows"])
 
+    async def queries_batch(
+        self, calls: Sequence[tuple[str, dict[str, Any] | None]]
+    ) -> list[list[dict[str, Any]]]:
+        """Several named read queries in one round trip; the rows of each, in order."""
+        body = {"queries": [{"name": name, "params": params or {}} for name, params in calls]}
+        answer = await self.request("POST", "/ekg/queries:batch", json=body)
+        return [list(result["rows"]) for result in answer["results"]]
+
     async def observe(self, observations: Sequence[Observation | dict[str, Any]]) -> IngestResult:
         payload = [o if isinstance(o, dict) else o.model_dump(mode="json") for o in observations]
         body = {"observations": payload}

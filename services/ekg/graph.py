@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 import time
 from collections.abc import Sequence
 from typing import Any
@@ -14,7 +15,7 @@ from services.core.ekg import (
     SceneInfo,
     SceneLoaded,
 )
-from services.core.errors import InvalidInput, NotFound
+from services.core.errors import InvalidInput, NotFound, SafeplanError
 from services.core.routing import Corridor, shortest_route
 from services.core.scene import SceneDocument
 from services.core.settings import Settings
@@ -137,7 +138,7 @@ class EKG:
         }
 
     async def object_info(self, name: str) -> ObjectInfo:
-        rows = await self.store.run("object_detail", {"name": name})
+        rows = await self.store.run("objects_detail", {"names": [name]})
         if not rows:
             raise NotFound(f"no node named {name!r}")
         row = rows[0]
@@ -191,6 +192,24 @@ class EKG:
             )
             for q in sorted(self.store.catalog.read_queries(), key=lambda q: q.name)
         ]
+
+    async def run_queries(
+        self, calls: Sequence[tuple[str, dict[str, Any]]]
+    ) -> list[list[dict[str, Any]]]:
+        """Several read queries concurrently; parameters are checked for all of them first."""
+        checked = []
+        for i, (name, params) in enumerate(calls):
+            try:
+                checked.append((name, self.store.catalog.public(name).check_params(params)))
+            except SafeplanError as exc:
+                for error in exc.errors:
+                    error["loc"] = ["body", "queries", i, *error["loc"][1:]]
+                    error["path"] = f"queries[{i}].{error['path']}"
+                exc.message = f"queries[{i}] ({name}): {exc.message}"
+                raise
+        return list(
+            await asyncio.gather(*(self.store.run(name, params) for name, params in checked))
+        )
 
     async def run_query(self, name: str, params: dict[str, Any]) -> list[dict[str, Any]]:
         query = self.store.catalog.public(name)

@@ -75,11 +75,24 @@ async def test_paper_queries(store: GraphStore) -> None:
 
 
 async def test_object_detail_follows_containers_and_taxonomy(store: GraphStore) -> None:
-    (water,) = await store.run("object_detail", {"name": "water"})
+    rows = await store.run("objects_detail", {"names": ["water", "toy_car", "fork"]})
+    water, car, fork = (next(r for r in rows if r["id"] == n) for n in ("water", "toy_car", "fork"))
     assert water["location"] == "kitchen"  # water INSIDE fridge LOCATED_IN kitchen
     assert water["categories"] == ["cold_drink", "drink"]
-    (car,) = await store.run("object_detail", {"name": "toy_car"})
     assert car["categories"] == ["toy_vehicle", "toy"]
+    assert (water["holder"], fork["holder"], car["holder"]) == ("fridge", "cutlery_drawer", None)
+
+
+async def test_grounding_sensor_and_people_queries(store: GraphStore) -> None:
+    rows = {r["term"]: r for r in await store.run("plan_entities", {"terms": ["mug", "drink", "nothing"]})}
+    assert rows["mug"]["name"] == "mug" and rows["mug"]["members"] == []
+    assert set(rows["drink"]["members"]) == {"coffee", "water", "orange_juice", "milk"}
+    assert rows["nothing"]["name"] is None and rows["nothing"]["members"] == []
+    sensors = {r["name"]: r for r in await store.run("sensors")}
+    assert sensors["gripper_force_sensor"]["monitors"] == ["force"]
+    assert sensors["gripper_force_sensor"]["status"] == "ok"
+    people = {r["name"]: r["location"] for r in await store.run("people")}
+    assert people == {"person_1": "living_room", "person_2": "bedroom"}
 
 
 async def test_write_batch_applies_every_statement(store: GraphStore) -> None:

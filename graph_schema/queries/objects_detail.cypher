@@ -1,8 +1,9 @@
-// One node with the room it is in (through surfaces and containers) and its whole
-// IS_A chain, nearest category first.
+// Nodes with the room each is in (through surfaces and containers), its whole IS_A
+// chain nearest first, and the container it is inside, if any.
 // @mode read
-// @param name string  the node's name
-MATCH (o:Entity {name: $name})
+// @param names list  node names
+UNWIND $names AS name
+MATCH (o:Entity {name: name})
 OPTIONAL MATCH cp = (o)-[:IS_A*1..12]->(c:Category)
 WITH o, c, min(length(cp)) AS depth
 ORDER BY depth, c.name
@@ -11,6 +12,8 @@ OPTIONAL MATCH lp = (o)-[:ON_TOP_OF|INSIDE|LOCATED_IN|AT*1..8]->(room:Location {
 WITH o, categories, room, lp
 ORDER BY length(lp)
 WITH o, categories, collect(room.name) AS rooms
+OPTIONAL MATCH (o)-[:INSIDE]->(holder:Entity)
 RETURN o.name AS id, [l IN labels(o) WHERE l <> 'Entity'] AS labels,
        properties(o) AS properties, categories,
-       CASE WHEN o:Location AND o.kind = 'room' THEN o.name ELSE rooms[0] END AS location
+       CASE WHEN o:Location AND o.kind = 'room' THEN o.name ELSE rooms[0] END AS location,
+       holder.name AS holder

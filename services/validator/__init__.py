@@ -1,0 +1,1 @@
+"""The validator service: task-plan checks, GAT attention, Hamiltonian routes."""

@@ -1,0 +1,148 @@
+"""The validator service (port 8002): is this plan safe to run in the world the EKG
+describes, and why. `python -m services serve validator`.
+
+The lifespan owns the EKG client and the GAT (loaded once from the committed weights;
+torch is imported then, not per request).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+from collections.abc import AsyncIterator
+from typing import Annotated, Any
+
+import structlog
+from fastapi import APIRouter, Depends, FastAPI, Request
+from fastapi.responses import JSONResponse, PlainTextResponse
+from prometheus_client import Counter
+
+from services.core.errors import SafeplanError
+from services.core.reports import (
+    AttentionRequest,
+    AttentionResponse,
+    RouteRequest,
+    ValidateRequest,
+    ValidationReport,
+    ValidatorHealth,
+)
+from services.core.settings import Settings, get_settings
+from services.core.validation import RouteReport
+from services.ekg.client import EKGClient
+from services.validator.service import Scorer, Validator
+from services.web.auth import require_token
+from services.web.errors import error_responses, install_error_handlers
+from services.web.metrics import MetricsMiddleware, metrics_response
+from services.web.openapi import install_openapi
+
+log = structlog.get_logger(__name__)
+SERVICE = "validator"
+VERDICTS = Counter("safeplan_validator_verdicts_total", "Validation verdicts", ["verdict"])
+
+
+def get_validator(request: Request) -> Validator:
+    return request.app.state.validator  # type: ignore[no-any-return]
+
+
+ValidatorDep = Annotated[Validator, Depends(get_validator)]
+health_router = APIRouter(tags=["health"])
+router = APIRouter(tags=["validator"], dependencies=[Depends(require_token)])
+
+
+@health_router.get(
+    "/healthz",
+    response_model=ValidatorHealth,
+    responses={503: {"model": ValidatorHealth, "description": "the EKG does not answer"}},
+)
+async def healthz(validator: ValidatorDep) -> Any:
+    model = validator.scorer.version if validator.scorer else None
+    health = await validator.ekg.health()
+    if health.status != "ok":
+        body = ValidatorHealth(
+            status="unavailable", ekg=health.status, model=model, error=health.error
+        )
+        return JSONResponse(body.model_dump(), status_code=503)
+    return ValidatorHealth(status="ok", ekg="ok", model=model)
+
+
+@router.get(
+    "/metrics",
+    response_class=PlainTextResponse,
+    responses={
+        200: {"content": {"text/plain": {}}, "description": "Prometheus text format"},
+        401: {
+            "content": {"application/json": {"schema": {"$ref": "#/components/schemas/ErrorBody"}}},
+            "description": "A bearer token is required and was missing or wrong",
+        },
+    },
+)
+async def metrics() -> Any:
+    return metrics_response()
+
+
+@router.post("/validate", response_model=ValidationReport, responses=error_responses(401, 422, 503))
+async def validate(validator: ValidatorDep, body: ValidateRequest) -> ValidationReport:
+    """The validation report of a plan: approved, corrected (with the corrected plan),
+    rejected (with reasons) or needs_clarification (with questions)."""
+    report = await validator.validate(body.plan)
+    VERDICTS.labels(report.verdict).inc()
+    return report
+
+
+@router.post("/route", response_model=RouteReport, responses=error_responses(401, 422, 503))
+async def route(validator: ValidatorDep, body: RouteRequest) -> RouteReport:
+    """The cheapest order to visit the stops (Held-Karp up to 15 stops, OR-tools above)."""
+    return await validator.route(body)
+
+
+@router.post(
+    "/attention", response_model=AttentionResponse, responses=error_responses(401, 404, 422, 503)
+)
+async def attention(validator: ValidatorDep, body: AttentionRequest) -> AttentionResponse:
+    """GAT criticality of the nodes of the entities' (or the plan's) subgraph."""
+    return await validator.attention(body.entities, body.plan)
+
+
+def load_scorer() -> Scorer | None:
+    try:
+        from services.validator.attention.model import AttentionModel
+
+        return AttentionModel()
+    except (ImportError, FileNotFoundError, ValueError) as exc:
+        log.error("attention_model_unavailable", error=str(exc))
+        return None
+
+
+@contextlib.asynccontextmanager
+async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+    settings: Settings = app.state.settings
+    token = settings.token.get_secret_value() if settings.token else None
+    ekg = EKGClient(settings.ekg_url, token=token, timeout_s=settings.http_timeout_s)
+    scorer = await asyncio.to_thread(load_scorer)
+    app.state.validator = Validator(ekg, scorer)
+    try:
+        yield
+    finally:
+        await ekg.aclose()
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    settings = settings or get_settings()
+    app = FastAPI(
+        title="safeplan validator",
+        version="0.1.0",
+        summary="Task-plan checks against the EKG, GAT attention, Hamiltonian routes",
+        lifespan=lifespan,
+    )
+    app.state.settings = settings
+    install_error_handlers(app)
+    app.add_middleware(MetricsMiddleware, service=SERVICE)
+    app.include_router(health_router)
+    app.include_router(router)
+    install_openapi(app, settings, {})
+    return app
+
+
+app = create_app()
+
+__all__ = ["SafeplanError", "app", "create_app"]

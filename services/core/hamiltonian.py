@@ -6,7 +6,8 @@ before b (pick before place). The cost of a leg is
 
     C = w_distance * distance_m + w_safety * risk + w_dynamics * dynamics
 
-over the shortest corridor path between the two waypoints (`leg_costs`).
+over the cheapest corridor path between the two waypoints by that same cost
+(`leg_costs`).
 
 - Up to `EXACT_MAX_STOPS` (15) stops: Held-Karp dynamic programming with precedence,
   vectorized over subsets with numpy (exact: `optimal: true`).
@@ -79,18 +80,20 @@ def leg_costs(
     waypoints: Sequence[str],
     corridors: Iterable[Corridor],
     *,
+    weights: Weights = Weights(),
     blocked_locations: Iterable[str] = (),
     risk_at: Mapping[str, float] | None = None,
     dynamics_at: Mapping[str, float] | None = None,
-    clearance: Mapping[tuple[str, str], float] | None = None,
     min_clearance_m: float = 0.7,
 ) -> dict[tuple[str, str], Leg]:
-    """The shortest open corridor path between every two waypoints, with its risk.
+    """The cheapest open corridor path between every two waypoints, by C itself.
 
-    risk = per location `risk_at` (people, obstacles) summed over the locations passed,
-    plus, per corridor, how far its clearance is below twice the robot's minimum
-    distance (a narrow corridor is riskier than a wide one); dynamics = per location
-    `dynamics_at` (moving people and obstacles) plus 0.1 a hop (turns, doors).
+    Entering a corridor costs w_distance * its length + w_safety * its risk +
+    w_dynamics * its dynamics, where risk = `risk_at` of the location it leads to
+    (people, obstacles) plus how far its clearance is below twice the robot's minimum
+    distance (a narrow corridor is riskier than a wide one), and dynamics =
+    `dynamics_at` of that location (moving people and obstacles) plus 0.1 (a turn, a
+    door). So a route around a crowded room is chosen when it is worth its length.
 
     Raises:
         NotFound: when a waypoint cannot be reached from another over open corridors.
@@ -98,11 +101,22 @@ def leg_costs(
     blocked = set(blocked_locations)
     risk_at = risk_at or {}
     dynamics_at = dynamics_at or {}
-    clearance = clearance or {}
+    edge: dict[tuple[str, str], tuple[float, float, float]] = {}
     adjacency: dict[str, list[tuple[str, float]]] = defaultdict(list)
     for c in corridors:
-        if not c.blocked and c.target not in blocked:
-            adjacency[c.source].append((c.target, c.distance_m))
+        if c.blocked or c.target in blocked:
+            continue
+        narrow = 0.0
+        if c.clearance_m is not None:
+            narrow = max(0.0, 2 * min_clearance_m - c.clearance_m) / (2 * min_clearance_m)
+        parts = (
+            c.distance_m,
+            risk_at.get(c.target, 0.0) + narrow,
+            dynamics_at.get(c.target, 0.0) + 0.1,
+        )
+        edge[(c.source, c.target)] = parts
+        cost = weights.distance * parts[0] + weights.safety * parts[1] + weights.dynamics * parts[2]
+        adjacency[c.source].append((c.target, cost))
     legs: dict[tuple[str, str], Leg] = {}
     for a in dict.fromkeys(waypoints):
         best, previous = _single_source(adjacency, a)
@@ -116,13 +130,9 @@ def leg_costs(
             while path[-1] != a:
                 path.append(previous[path[-1]])
             path.reverse()
-            risk = sum(risk_at.get(p, 0.0) for p in path[1:])
-            for u, v in zip(path, path[1:], strict=False):
-                free = clearance.get((u, v))
-                if free is not None:
-                    risk += max(0.0, 2 * min_clearance_m - free) / (2 * min_clearance_m)
-            dynamics = sum(dynamics_at.get(p, 0.0) for p in path[1:]) + 0.1 * (len(path) - 1)
-            legs[(a, b)] = Leg(tuple(path), best[b], risk, dynamics)
+            steps = [edge[(u, v)] for u, v in zip(path, path[1:], strict=False)]
+            legs[(a, b)] = Leg(tuple(path), sum(p[0] for p in steps), sum(p[1] for p in steps),
+                               sum(p[2] for p in steps))  # fmt: skip
     return legs
 
 

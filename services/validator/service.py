@@ -199,18 +199,15 @@ def route_over(
             risk_at[corridor.target] = (
                 risk_at.get(corridor.target, 0.0) + OBSTACLE_RISK * len(corridor.obstacles) / 2
             )
-    clearance = {
-        (c.source, c.target): c.clearance_m for c in world.corridors if c.clearance_m is not None
-    }
     waypoints = [start, *stops, *([end] if end else [])]
     min_d = world.robot.min_obstacle_distance_m if world.robot else 0.7
     legs = leg_costs(
         waypoints,
         world.corridors,
+        weights=weights,
         blocked_locations=world.blocked_locations,
         risk_at=risk_at,
         dynamics_at=dynamics_at,
-        clearance=clearance,
         min_clearance_m=min_d,
     )
     tour = solve(start, stops, legs, end=end, precedence=precedence, weights=weights)

@@ -84,7 +84,10 @@ async def test_object_detail_follows_containers_and_taxonomy(store: GraphStore) 
 
 
 async def test_grounding_sensor_and_people_queries(store: GraphStore) -> None:
-    rows = {r["term"]: r for r in await store.run("plan_entities", {"terms": ["mug", "drink", "nothing"]})}
+    rows = {
+        r["term"]: r
+        for r in await store.run("plan_entities", {"terms": ["mug", "drink", "nothing"]})
+    }
     assert rows["mug"]["name"] == "mug" and rows["mug"]["members"] == []
     assert set(rows["drink"]["members"]) == {"coffee", "water", "orange_juice", "milk"}
     assert rows["nothing"]["name"] is None and rows["nothing"]["members"] == []

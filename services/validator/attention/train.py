@@ -58,7 +58,9 @@ def synthetic_scene(
     if n_rooms > 3 and rng.random() < 0.5:
         edge("CONNECTED_TO", rooms[0], rooms[-1])
         edge("CONNECTED_TO", rooms[-1], rooms[0])
-    categories = [node(f"cat_{i}", "Category") for i in range(6)]
+    categories = [node(f"cat_{i}", "Category") for i in range(8)]
+    for i in range(1, len(categories)):
+        edge("IS_A", categories[i], categories[(i - 1) // 3])
     surfaces: list[str] = []
     objects: list[str] = []
     for r, room in enumerate(rooms):
@@ -94,12 +96,37 @@ def synthetic_scene(
         obstacle = node(f"obstacle_{k}", "Obstacle", dynamic=rng.random() < 0.3, radius_m=0.3)
         edge("AT", obstacle, rng.choice(rooms))
     robot_room = rng.randrange(n_rooms)
-    edge("AT", node("robot_1", "Robot"), rooms[robot_room])
+    robot = node("robot_1", "Robot")
+    edge("AT", robot, rooms[robot_room])
+    # the rest of the schema, so that no label the EKG uses is unseen in training
+    constraints = [
+        node(f"constraint_{k}", "Constraint", type=t)
+        for k, t in enumerate(
+            rng.sample(["force", "clearance", "tilt", "velocity", "temperature"], 3)
+        )
+    ]
+    for k in range(rng.randint(2, 5)):
+        sensor = node(f"sensor_{k}", "Sensor", status="ok")
+        edge("AT", sensor, rng.choice([robot, *rooms]))
+        edge("MONITORS", sensor, rng.choice(constraints))
+    for k in range(rng.randint(1, 4)):
+        edge("HAZARD_WITH", node(f"hazard_{k}", "Hazard", severity="high"), rng.choice(categories))
     if not objects:
         return nodes, edges, TaskContext(route=(rooms[robot_room],))
     carried = rng.choice(objects)
     source_room = int(carried.split("_")[1])
     destination = rng.choice(surfaces)
+    task = node("task_1", "Task", status="pending")
+    steps = [node(f"action_{k}", "Action", status="pending") for k in range(4)]
+    for k, step in enumerate(steps):
+        edge("HAS_ACTION", task, step)
+        if k:
+            edge("NEXT_ACTION", steps[k - 1], step)
+        edge("HAS_CONSTRAINT", step, rng.choice(constraints))
+    edge("TARGETS", steps[1], carried)
+    edge("TARGETS", steps[3], destination)
+    if rng.random() < 0.3:
+        edge("EXECUTED_AS", task, node("execution_1", "Execution"))
     dest_room = int(destination.split("_")[1])
     stops = [robot_room, source_room, dest_room]
     route: list[str] = []

@@ -82,7 +82,7 @@ def test_labels_follow_the_documented_procedure() -> None:
     assert label["laptop"] == pytest.approx(
         0.6 * 0.8
     )  # on the route x electronic next to the carried liquid
-    assert label["brick"] == pytest.approx(0.05 * 0.15)  # two hops off the route x nothing in itself
+    assert label["brick"] == pytest.approx(0.05 * 0.15)  # two hops off the route x nothing
     assert label["ann"] == pytest.approx(0.6 * 1.0)  # a person on the route
 
 

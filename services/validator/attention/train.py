@@ -117,14 +117,14 @@ def synthetic_scene(
     source_room = int(carried.split("_")[1])
     destination = rng.choice(surfaces)
     task = node("task_1", "Task", status="pending")
-    steps = [node(f"action_{k}", "Action", status="pending") for k in range(4)]
-    for k, step in enumerate(steps):
-        edge("HAS_ACTION", task, step)
+    actions = [node(f"action_{k}", "Action", status="pending") for k in range(4)]
+    for k, action in enumerate(actions):
+        edge("HAS_ACTION", task, action)
         if k:
-            edge("NEXT_ACTION", steps[k - 1], step)
-        edge("HAS_CONSTRAINT", step, rng.choice(constraints))
-    edge("TARGETS", steps[1], carried)
-    edge("TARGETS", steps[3], destination)
+            edge("NEXT_ACTION", actions[k - 1], action)
+        edge("HAS_CONSTRAINT", action, rng.choice(constraints))
+    edge("TARGETS", actions[1], carried)
+    edge("TARGETS", actions[3], destination)
     if rng.random() < 0.3:
         edge("EXECUTED_AS", task, node("execution_1", "Execution"))
     dest_room = int(destination.split("_")[1])

@@ -1,6 +1,6 @@
 # The full stack on Neo4j and Redis: `make up` (docker compose up -d --build), `make down`.
 # The EKG reads its graph from Neo4j and keeps streams and dialogue sessions in Redis.
-# Later services (planner, validator, bridge) join this file as they land.
+# The planner and the bridge join this file as they land.
 
 x-safeplan-env: &safeplan-env
   SAFEPLAN_GRAPH_BACKEND: neo4j
@@ -10,6 +10,7 @@ x-safeplan-env: &safeplan-env
   SAFEPLAN_REDIS_URL: redis://redis:6379/0
   SAFEPLAN_EMBEDDED_DB: "false"
   SAFEPLAN_EKG_URL: http://ekg:8001
+  SAFEPLAN_VALIDATOR_URL: http://validator:8002
   SAFEPLAN_TOKEN: ${SAFEPLAN_TOKEN:-}
   SAFEPLAN_LOG_LEVEL: ${SAFEPLAN_LOG_LEVEL:-info}
 
@@ -67,6 +68,26 @@ services:
       timeout: 3s
       retries: 20
       start_period: 10s
+
+  validator:
+    image: safeplan:latest
+    build:
+      context: .
+      dockerfile: deploy/Dockerfile
+    command: ["serve", "validator", "--host", "0.0.0.0", "--port", "8002"]
+    environment:
+      <<: *safeplan-env
+    ports:
+      - "8002:8002"
+    depends_on:
+      ekg:
+        condition: service_healthy
+    healthcheck:
+      test: ["CMD", "curl", "-fsS", "http://localhost:8002/healthz"]
+      interval: 5s
+      timeout: 3s
+      retries: 20
+      start_period: 20s
 
 volumes:
   neo4j-data:

@@ -15,17 +15,20 @@ RUN apt-get update \
 RUN useradd --create-home --uid 10001 safeplan
 WORKDIR /app
 
-# Dependencies first, so a code change does not reinstall them.
+# Dependencies first, so a code change does not reinstall them. torch from the CPU
+# index (the GAT runs on CPU; a CUDA build is gigabytes the validator does not use).
 COPY pyproject.toml README.md ./
 COPY services/__init__.py services/__init__.py
-RUN pip install . && pip uninstall -y safeplan
+RUN pip install torch==2.13.0 --index-url https://download.pytorch.org/whl/cpu \
+    && pip install ".[gnn]" && pip uninstall -y safeplan
 
 COPY services/ services/
 COPY graph_schema/ graph_schema/
+COPY prompts/ prompts/
 COPY api/ api/
 # Editable: the services read graph_schema/ and api/ beside the package, in /app.
 RUN pip install --no-deps -e . \
-    && python -c "import services.ekg.app"
+    && python -c "import services.ekg.app, services.validator.app"
 
 USER safeplan
 ENV SAFEPLAN_DATA_DIR=/app/.data

@@ -18,6 +18,8 @@ from pydantic import TypeAdapter
 
 from services.core import ekg as ekg_models
 from services.core.observations import Observation
+from services.core.plan import TaskPlan
+from services.core.reports import RouteRequest, ValidationReport
 from services.core.scene import SceneDocument
 from services.core.settings import REPO_ROOT
 from services.core.wire import ErrorBody
@@ -34,6 +36,9 @@ SCHEMAS: dict[str, Any] = {
     "subgraph": ekg_models.Subgraph,
     "change-event": ekg_models.ChangeEvent,
     "error": ErrorBody,
+    "task-plan": TaskPlan,
+    "validation-report": ValidationReport,
+    "route-request": RouteRequest,
 }
 
 

@@ -291,7 +291,7 @@ def world_from_scene(compiled: Any, now: float = 0.0) -> World:
             status=str(props[n].get("status", "ok")),
             last_seen=props[n].get("last_seen"),
             stale_after_s=float(props[n].get("stale_after_s", 2.0)),
-            monitors=tuple(monitors.get(n, ())),
+            monitors=tuple(sorted(set(monitors.get(n, ())))),
         )
         for n, lbl in labels.items()
         if lbl == "Sensor"

@@ -78,7 +78,8 @@ async def load_world(ekg: EKGClient, terms: Iterable[str]) -> Loaded:
     )
     matched, details, robots, corridors, hazards, sensors, people, around = batch
     timings["ekg_round_1"] = (time.perf_counter() - start) * 1000
-    entities = {row["id"]: _entity(row) for row in details}
+    # categories are not things: a plan naming one is asking which of its members
+    entities = {row["id"]: _entity(row) for row in details if "Category" not in row["labels"]}
     members: dict[str, tuple[str, ...]] = {}
     for row in matched:
         if row["members"]:
@@ -147,7 +148,7 @@ async def load_world(ekg: EKGClient, terms: Iterable[str]) -> Loaded:
                 status=str(s["status"]),
                 last_seen=s["last_seen"],
                 stale_after_s=float(s["stale_after_s"]),
-                monitors=tuple(s["monitors"]),
+                monitors=tuple(sorted(set(s["monitors"]))),
             )
             for s in sensors
         ],

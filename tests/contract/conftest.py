@@ -22,6 +22,15 @@ def ekg_base_url(request: pytest.FixtureRequest) -> str:
 
 
 @pytest.fixture(scope="session")
+def validator_base_url(request: pytest.FixtureRequest, ekg_base_url: str) -> str:
+    url = os.environ.get("SAFEPLAN_VALIDATOR_URL")
+    if url:
+        return url.rstrip("/")
+    stack = request.getfixturevalue("stack")
+    return str(stack.url("validator"))
+
+
+@pytest.fixture(scope="session")
 def auth_headers() -> dict[str, str]:
     token = os.environ.get("SAFEPLAN_TOKEN")
     return {"Authorization": f"Bearer {token}"} if token else {}

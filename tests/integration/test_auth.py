@@ -68,3 +68,17 @@ async def test_websocket_needs_the_token(secured: Stack) -> None:
         await socket.ping()
     async with connect(f"{ws}?token={TOKEN}") as socket:
         await socket.ping()
+
+
+def test_the_validator_needs_the_token_and_passes_it_on(secured: Stack) -> None:
+    url = secured.url("validator")
+    plan = {
+        "plan": {
+            "plan_id": "p",
+            "actions": [{"id": "w", "primitive": "walk_to", "args": ["kitchen"]}],
+        }
+    }
+    assert httpx.get(f"{url}/healthz").json()["status"] == "ok"  # it reaches the EKG with the token
+    assert httpx.post(f"{url}/validate", json=plan).status_code == 401
+    answer = httpx.post(f"{url}/validate", json=plan, headers={"Authorization": f"Bearer {TOKEN}"})
+    assert answer.status_code == 200 and answer.json()["verdict"] == "approved"

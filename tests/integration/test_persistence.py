@@ -16,7 +16,7 @@ from tests.conftest import start_stack
 
 @pytest.fixture
 def own_stack(tmp_path: Path) -> Iterator[Stack]:
-    stack = start_stack(tmp_path, scene="home")
+    stack = start_stack(tmp_path, scene="home", services=["ekg"])
     try:
         yield stack
     finally:

@@ -20,7 +20,7 @@ from tests.conftest import start_stack
 
 @pytest.mark.slow
 def test_ekg_openapi_holds_under_schemathesis(tmp_path: Path) -> None:
-    stack = start_stack(tmp_path, scene="home")
+    stack = start_stack(tmp_path, scene="home", services=["ekg"])
     try:
         binary = shutil.which("schemathesis", path=str(Path(sys.executable).parent))
         assert binary, "schemathesis is in the dev extra"

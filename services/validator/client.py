@@ -1,0 +1,41 @@
+"""The typed client of the validator service (the planner and the bridge use it)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from services.core.plan import TaskPlan
+from services.core.reports import AttentionResponse, ValidationReport, ValidatorHealth
+from services.core.validation import RouteReport
+from services.web.client import ServiceClient
+
+
+class ValidatorClient(ServiceClient):
+    """`async with ValidatorClient("http://127.0.0.1:8002") as v: await v.validate(plan)`."""
+
+    service = "validator"
+
+    async def health(self) -> ValidatorHealth:
+        return ValidatorHealth.model_validate(await self.request("GET", "/healthz"))
+
+    async def validate(self, plan: TaskPlan | dict[str, Any]) -> ValidationReport:
+        body = {"plan": plan.model_dump(mode="json") if isinstance(plan, TaskPlan) else plan}
+        return ValidationReport.model_validate(await self.request("POST", "/validate", json=body))
+
+    async def route(self, request: dict[str, Any]) -> RouteReport:
+        return RouteReport.model_validate(await self.request("POST", "/route", json=request))
+
+    async def attention(
+        self,
+        *,
+        entities: Sequence[str] | None = None,
+        plan: TaskPlan | dict[str, Any] | None = None,
+    ) -> AttentionResponse:
+        if plan is not None:
+            body: dict[str, Any] = {
+                "plan": plan.model_dump(mode="json") if isinstance(plan, TaskPlan) else plan
+            }
+        else:
+            body = {"entities": list(entities or [])}
+        return AttentionResponse.model_validate(await self.request("POST", "/attention", json=body))

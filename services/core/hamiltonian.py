@@ -232,6 +232,25 @@ def held_karp(
     return order, total
 
 
+def _greedy_feasible(cost: np.ndarray, n_stops: int, pairs: Sequence[tuple[int, int]]) -> list[int]:
+    """Nearest-neighbour order that honours the precedence (a topological order)."""
+    preds: dict[int, set[int]] = {j: set() for j in range(n_stops)}
+    for a, b in pairs:
+        preds[b].add(a)
+    order: list[int] = []
+    here = 0
+    left = set(range(n_stops))
+    while left:
+        ready = [j for j in left if preds[j] <= set(order)]
+        if not ready:
+            raise InvalidInput("no order of the stops satisfies the precedence")
+        nxt = min(ready, key=lambda j: cost[here, j + 1])
+        order.append(nxt)
+        left.discard(nxt)
+        here = nxt + 1
+    return order
+
+
 def _ortools(
     cost: np.ndarray,
     n_stops: int,
@@ -264,12 +283,17 @@ def _ortools(
             < visits.CumulVar(manager.NodeToIndex(b + 1))
         )
     params = pywrapcp.DefaultRoutingSearchParameters()
-    params.first_solution_strategy = routing_enums_pb2.FirstSolutionStrategy.PATH_CHEAPEST_ARC
     params.local_search_metaheuristic = (
         routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
     )
     params.time_limit.FromMilliseconds(max(1, int(time_limit_s * 1000)))
-    solution = routing.SolveWithParameters(params)
+    # OR-tools' first-solution heuristics ignore the ordering constraints and can then
+    # find nothing: start from a feasible order (the cheapest next stop whose
+    # predecessors are all visited) and let guided local search improve it.
+    routing.CloseModelWithParameters(params)
+    first = [k + 1 for k in _greedy_feasible(cost, n_stops, pairs)]
+    initial = routing.ReadAssignmentFromRoutes([first], True)
+    solution = routing.SolveFromAssignmentWithParameters(initial, params) if initial else None
     if solution is None:
         raise InvalidInput("no order of the stops satisfies the precedence")
     order: list[int] = []

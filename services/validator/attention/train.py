@@ -246,7 +246,8 @@ proximity.
 objects a surface with random fragility, weight, material, temperature and tags,
 0–2 people, 0–2 obstacles, sensors monitoring constraints, hazard rules, and the
 fetch task as Task and Action nodes: every label the EKG uses), one fetch task each
-(seed {m["seed"]}); 80 % train, 20 % held out ({m["held_out_nodes"]} held-out nodes). Labels: `features.risk_label`
+(seed {m["seed"]}); 80 % train, 20 % held out ({m["held_out_nodes"]} held-out nodes).
+Labels: `features.risk_label`
 (relevance × intrinsic danger, documented there); critical = label ≥ 0.5
 ({100 * m["critical_share"]:.1f} % of held-out nodes). No real robot data yet: once the
 bridge records executions, their outcomes are the next labels.

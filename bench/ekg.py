@@ -27,8 +27,6 @@ from __future__ import annotations
 import argparse
 import http.client
 import json
-import os
-import platform
 import random
 import statistics
 import sys
@@ -45,6 +43,7 @@ import redis
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from bench.report import finish, machine_info, percentile  # noqa: E402
 from services.core.scene import SceneDocument  # noqa: E402
 from services.ekg.store.catalog import QueryCatalog  # noqa: E402
 from services.ekg.store.embedded import EmbeddedFalkorDB, wait_for_rewrite  # noqa: E402
@@ -122,28 +121,6 @@ def synthetic_document(nodes: int, seed: int = 7) -> dict[str, Any]:
     }
     SceneDocument.model_validate(doc)
     return doc
-
-
-def cpu_calibration_s() -> float:
-    """Seconds for a fixed pure-Python loop: how fast this machine is right now.
-
-    Shared hosts drift (the same code measured 2x apart on the same day here), so each
-    result carries this figure; compare runs only when it is about the same."""
-    best = float("inf")
-    for _ in range(3):
-        start = time.perf_counter()
-        total = 0
-        for i in range(2_000_000):
-            total += i
-        best = min(best, time.perf_counter() - start)
-    return round(best, 4)
-
-
-def percentile(values: list[float], q: float) -> float:
-    ordered = sorted(values)
-    k = (len(ordered) - 1) * q
-    lo, hi = int(k), min(int(k) + 1, len(ordered) - 1)
-    return ordered[lo] + (ordered[hi] - ordered[lo]) * (k - lo)
 
 
 def bench_ingest(
@@ -416,12 +393,7 @@ def main() -> int:
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args()
     sizes = [int(s) for s in args.sizes.split(",")]
-    machine = {
-        "cores": os.cpu_count(),
-        "python": platform.python_version(),
-        "platform": platform.platform(),
-        "cpu_calibration_s": cpu_calibration_s(),
-    }
+    machine = machine_info()
     cores, python = machine["cores"], machine["python"]
     print(
         f"safeplan EKG benchmark: {cores} cores, Python {python}, {machine['platform']}, "
@@ -462,23 +434,7 @@ def main() -> int:
         verdicts["subgraph <= 2x raw at 10k"] = (
             ten_k["subgraph"]["vs_raw_p50"] <= TARGETS["subgraph_vs_raw"]
         )
-    for name, ok in verdicts.items():
-        print(f"target {name}: {'met' if ok else 'MISSED'}")
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(
-        json.dumps(
-            {
-                "machine": machine,
-                "targets": TARGETS,
-                "verdicts": verdicts,
-                "runs": runs,
-                "measured_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-            },
-            indent=2,
-        )
-        + "\n"
-    )
-    print(f"wrote {args.out.relative_to(ROOT) if args.out.is_relative_to(ROOT) else args.out}")
+    finish(args.out, machine, TARGETS, verdicts, runs=runs)
     return 0
 
 

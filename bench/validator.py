@@ -18,8 +18,6 @@ import argparse
 import http.client
 import itertools
 import json
-import os
-import platform
 import statistics
 import sys
 import tempfile
@@ -32,7 +30,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from bench.ekg import cpu_calibration_s, percentile  # noqa: E402
+from bench.report import finish, machine_info, percentile  # noqa: E402
 from services.core.hamiltonian import _ortools, held_karp  # noqa: E402
 from services.stack import Stack, free_port, free_port_base  # noqa: E402
 
@@ -222,12 +220,7 @@ def main() -> int:
     )
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args()
-    machine = {
-        "cores": os.cpu_count(),
-        "python": platform.python_version(),
-        "platform": platform.platform(),
-        "cpu_calibration_s": cpu_calibration_s(),
-    }
+    machine = machine_info()
     print(
         f"safeplan validator benchmark: {machine['cores']} cores, "
         f"calibration {machine['cpu_calibration_s']} s"
@@ -274,25 +267,7 @@ def main() -> int:
         "heuristic mean gap <= 2 %": h["mean_gap_pct"] <= TARGETS["heuristic_gap_pct"],
         "GAT forward < 5 ms": gat["forward_p50_ms"] < TARGETS["gat_forward_ms"],
     }
-    for name, ok in verdicts.items():
-        print(f"target {name}: {'met' if ok else 'MISSED'}")
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(
-        json.dumps(
-            {
-                "machine": machine,
-                "targets": TARGETS,
-                "verdicts": verdicts,
-                "validate": validate,
-                "routes": routes,
-                "gat": gat,
-                "measured_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-            },
-            indent=2,
-        )
-        + "\n"
-    )
-    print(f"wrote {args.out}")
+    finish(args.out, machine, TARGETS, verdicts, validate=validate, routes=routes, gat=gat)
     return 0
 
 

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import heapq
 from collections import defaultdict
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 from services.core.errors import NotFound
 
@@ -20,6 +21,14 @@ class Corridor:
     blocked: bool = False
     obstacles: tuple[str, ...] = field(default_factory=tuple)
     clearance_m: float | None = None
+
+    @classmethod
+    def from_row(cls, row: Mapping[str, Any]) -> Corridor:
+        """A row of the `corridors` named query."""
+        return cls(
+            row["source"], row["target"], float(row["distance_m"]), bool(row["blocked"]),
+            tuple(row["obstacles"] or ()), row.get("clearance_m"),
+        )  # fmt: skip
 
 
 @dataclass(frozen=True)

@@ -56,22 +56,21 @@ def parse_scene_yaml(text: str) -> Any:
 
 # --- the schema's whitelists -------------------------------------------------------
 
-NODE_LABELS: frozenset[str] = frozenset(
-    {
-        "Location",
-        "Object",
-        "Category",
-        "Robot",
-        "Human",
-        "Obstacle",
-        "Sensor",
-        "Task",
-        "Action",
-        "Constraint",
-        "Execution",
-        "Hazard",
-    }
+NODE_LABEL_ORDER: tuple[str, ...] = (
+    "Location",
+    "Object",
+    "Category",
+    "Robot",
+    "Human",
+    "Obstacle",
+    "Sensor",
+    "Task",
+    "Action",
+    "Constraint",
+    "Execution",
+    "Hazard",
 )
+NODE_LABELS: frozenset[str] = frozenset(NODE_LABEL_ORDER)
 """Every label a node of the EKG may carry (besides the technical `Entity`)."""
 
 RELATION_TYPES: frozenset[str] = frozenset(

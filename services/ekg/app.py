@@ -25,7 +25,7 @@ from fastapi import (
     WebSocket,
     WebSocketDisconnect,
 )
-from fastapi.responses import JSONResponse, PlainTextResponse
+from fastapi.responses import JSONResponse
 from starlette.websockets import WebSocketState
 
 from services.core.ekg import (
@@ -56,10 +56,9 @@ from services.ekg.graph import EKG
 from services.ekg.ingest import Ingestor
 from services.ekg.store import open_store
 from services.ekg.store.embedded import EmbeddedFalkorDB, ping, port_of
+from services.web.app import build_app
 from services.web.auth import require_token, token_ok, websocket_token
-from services.web.errors import error_responses, install_error_handlers
-from services.web.metrics import MetricsMiddleware, metrics_response
-from services.web.openapi import install_openapi
+from services.web.errors import error_responses
 from services.web.responses import FastJSONResponse
 
 log = structlog.get_logger(__name__)
@@ -80,7 +79,6 @@ IngestorDep = Annotated[Ingestor, Depends(get_ingestor)]
 
 health_router = APIRouter(tags=["health"])
 router = APIRouter(prefix="/ekg", tags=["ekg"], dependencies=[Depends(require_token)])
-metrics_router = APIRouter(tags=["health"], dependencies=[Depends(require_token)])
 
 
 @health_router.get(
@@ -97,21 +95,6 @@ async def healthz(request: Request) -> Any:
         body = Health(status="unavailable", store=ekg.store.backend, error=exc.message)
         return JSONResponse(body.model_dump(), status_code=503)
     return Health(status="ok", store=ekg.store.backend, scene=scene)
-
-
-@metrics_router.get(
-    "/metrics",
-    response_class=PlainTextResponse,
-    responses={
-        200: {"content": {"text/plain": {}}, "description": "Prometheus text format"},
-        401: {
-            "content": {"application/json": {"schema": {"$ref": "#/components/schemas/ErrorBody"}}},
-            "description": "A bearer token is required and was missing or wrong",
-        },
-    },
-)
-async def metrics() -> Any:
-    return metrics_response()
 
 
 @router.get("/scenes", response_model=SceneList, responses=error_responses(401))
@@ -305,22 +288,15 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
-    settings = settings or get_settings()
-    app = FastAPI(
+    return build_app(
+        service=SERVICE,
         title="safeplan EKG",
-        version="0.1.0",
         summary="The Embodied Knowledge Graph of the robot's world",
+        settings=settings or get_settings(),
         lifespan=lifespan,
+        routers=[health_router, router],
+        websockets={"/ekg/events": events_socket},
     )
-    app.state.settings = settings
-    install_error_handlers(app)
-    app.add_middleware(MetricsMiddleware, service=SERVICE)
-    app.include_router(health_router)
-    app.include_router(metrics_router)
-    app.include_router(router)
-    app.add_api_websocket_route("/ekg/events", events_socket)
-    install_openapi(app, settings, {"/ekg/events": events_socket.__doc__ or ""})
-    return app
 
 
 app = create_app()

@@ -160,16 +160,7 @@ class EKG:
                     f"{name!r} is a {'/'.join(known[name]['labels'])}, not a Location"
                 )
         rows = await self.store.run("corridors")
-        corridors = [
-            Corridor(
-                r["source"],
-                r["target"],
-                float(r["distance_m"]),
-                bool(r["blocked"]),
-                tuple(r["obstacles"] or ()),
-            )
-            for r in rows
-        ]
+        corridors = [Corridor.from_row(r) for r in rows]
         blocked = {r["target"] for r in rows if r["target_blocked"]} | {
             r["source"] for r in rows if r["source_blocked"]
         }

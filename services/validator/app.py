@@ -14,7 +14,7 @@ from typing import Annotated, Any
 
 import structlog
 from fastapi import APIRouter, Depends, FastAPI, Request
-from fastapi.responses import JSONResponse, PlainTextResponse
+from fastapi.responses import JSONResponse
 from prometheus_client import Counter
 
 from services.core.errors import SafeplanError
@@ -30,10 +30,9 @@ from services.core.settings import Settings, get_settings
 from services.core.validation import RouteReport
 from services.ekg.client import EKGClient
 from services.validator.service import Scorer, Validator
+from services.web.app import build_app
 from services.web.auth import require_token
-from services.web.errors import error_responses, install_error_handlers
-from services.web.metrics import MetricsMiddleware, metrics_response
-from services.web.openapi import install_openapi
+from services.web.errors import error_responses
 
 log = structlog.get_logger(__name__)
 SERVICE = "validator"
@@ -63,21 +62,6 @@ async def healthz(validator: ValidatorDep) -> Any:
         )
         return JSONResponse(body.model_dump(), status_code=503)
     return ValidatorHealth(status="ok", ekg="ok", model=model)
-
-
-@router.get(
-    "/metrics",
-    response_class=PlainTextResponse,
-    responses={
-        200: {"content": {"text/plain": {}}, "description": "Prometheus text format"},
-        401: {
-            "content": {"application/json": {"schema": {"$ref": "#/components/schemas/ErrorBody"}}},
-            "description": "A bearer token is required and was missing or wrong",
-        },
-    },
-)
-async def metrics() -> Any:
-    return metrics_response()
 
 
 @router.post("/validate", response_model=ValidationReport, responses=error_responses(401, 422, 503))
@@ -127,20 +111,14 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
-    settings = settings or get_settings()
-    app = FastAPI(
+    return build_app(
+        service=SERVICE,
         title="safeplan validator",
-        version="0.1.0",
         summary="Task-plan checks against the EKG, GAT attention, Hamiltonian routes",
+        settings=settings or get_settings(),
         lifespan=lifespan,
+        routers=[health_router, router],
     )
-    app.state.settings = settings
-    install_error_handlers(app)
-    app.add_middleware(MetricsMiddleware, service=SERVICE)
-    app.include_router(health_router)
-    app.include_router(router)
-    install_openapi(app, settings, {})
-    return app
 
 
 app = create_app()

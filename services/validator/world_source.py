@@ -126,17 +126,7 @@ async def load_world(ekg: EKGClient, terms: Iterable[str]) -> Loaded:
     world = World(
         entities=entities,
         robot=robot,
-        corridors=[
-            Corridor(
-                r["source"],
-                r["target"],
-                float(r["distance_m"]),
-                bool(r["blocked"]),
-                tuple(r["obstacles"] or ()),
-                r["clearance_m"],
-            )
-            for r in corridors
-        ],
+        corridors=[Corridor.from_row(r) for r in corridors],
         blocked_locations={r["source"] for r in corridors if r["source_blocked"]}
         | {r["target"] for r in corridors if r["target_blocked"]},
         people={p["name"]: p["location"] for p in people if p["location"]},

@@ -4,9 +4,13 @@ from __future__ import annotations
 
 import time
 
+from fastapi import APIRouter, Depends
+from fastapi.responses import PlainTextResponse
 from prometheus_client import CONTENT_TYPE_LATEST, Counter, Histogram, generate_latest
 from starlette.responses import Response
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from services.web.auth import require_token
 
 REQUESTS = Counter(
     "safeplan_http_requests_total", "HTTP requests", ["service", "method", "route", "status"]
@@ -49,3 +53,26 @@ class MetricsMiddleware:
 
 def metrics_response() -> Response:
     return Response(generate_latest(), media_type=CONTENT_TYPE_LATEST)
+
+
+def metrics_router() -> APIRouter:
+    """`GET /metrics` (behind the bearer token when one is set), for any service."""
+    router = APIRouter(tags=["health"], dependencies=[Depends(require_token)])
+
+    @router.get(
+        "/metrics",
+        response_class=PlainTextResponse,
+        responses={
+            200: {"content": {"text/plain": {}}, "description": "Prometheus text format"},
+            401: {
+                "content": {
+                    "application/json": {"schema": {"$ref": "#/components/schemas/ErrorBody"}}
+                },
+                "description": "A bearer token is required and was missing or wrong",
+            },
+        },
+    )
+    async def metrics() -> Response:
+        return metrics_response()
+
+    return router

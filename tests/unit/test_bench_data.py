@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from collections import Counter
 
-from bench.ekg import percentile, synthetic_document
+from bench.ekg import synthetic_document
+from bench.report import percentile
 from services.core.scene import compile_scene
 from services.ekg.scenes import parse_document
 

@@ -13,20 +13,9 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-LABELS = (
-    "Location",
-    "Object",
-    "Category",
-    "Robot",
-    "Human",
-    "Obstacle",
-    "Sensor",
-    "Task",
-    "Action",
-    "Constraint",
-    "Execution",
-    "Hazard",
-)
+from services.core.scene import NODE_LABEL_ORDER
+
+LABELS = NODE_LABEL_ORDER  # the GAT's one-hot order: changing it needs `make train-gat`
 FEATURES = (
     *(f"label_{label.lower()}" for label in LABELS),
     "fragility",

@@ -1,0 +1,41 @@
+"""One way to assemble a safeplan service: errors, metrics, health, routers, OpenAPI."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from contextlib import AbstractAsyncContextManager
+from typing import Any
+
+from fastapi import APIRouter, FastAPI
+
+from services.core.settings import Settings
+from services.web.errors import install_error_handlers
+from services.web.metrics import MetricsMiddleware, metrics_router
+from services.web.openapi import install_openapi
+
+VERSION = "0.1.0"
+
+
+def build_app(
+    *,
+    service: str,
+    title: str,
+    summary: str,
+    settings: Settings,
+    lifespan: Callable[[FastAPI], AbstractAsyncContextManager[None]],
+    routers: Sequence[APIRouter],
+    websockets: Mapping[str, Callable[..., Any]] | None = None,
+) -> FastAPI:
+    """A FastAPI app with the project's error answers, `/metrics`, request metrics,
+    the given routers and WebSocket routes, and an OpenAPI document honest about auth."""
+    app = FastAPI(title=title, version=VERSION, summary=summary, lifespan=lifespan)
+    app.state.settings = settings
+    install_error_handlers(app)
+    app.add_middleware(MetricsMiddleware, service=service)
+    for router in routers:
+        app.include_router(router)
+    app.include_router(metrics_router())
+    for path, endpoint in (websockets or {}).items():
+        app.add_api_websocket_route(path, endpoint)
+    install_openapi(app, settings, {p: e.__doc__ or "" for p, e in (websockets or {}).items()})
+    return app

@@ -57,6 +57,26 @@ class Settings(BaseSettings):
     default_max_handling_temperature_c: float = Field(85.0, description="V_temp default limit")
     events_maxlen: int = Field(10_000, ge=100, description="change events kept in the stream")
 
+    # planner
+    llm_backend: Literal["rules", "openai"] = Field(
+        "rules", description="who analyses and writes plans"
+    )
+    llm_base_url: str = Field(
+        "http://127.0.0.1:8100/v1", description="an OpenAI-compatible server (vLLM)"
+    )
+    llm_model: str = Field(
+        "Qwen/Qwen2.5-7B-Instruct", description="the model name the server serves"
+    )
+    llm_api_key: SecretStr | None = None
+    llm_timeout_s: float = Field(30.0, gt=0)
+    llm_retries: int = Field(2, ge=0, le=10, description="retries on a timeout or a 5xx answer")
+    llm_temperature: float = Field(0.0, ge=0.0, le=2.0)
+    session_ttl_s: int = Field(600, ge=10, description="a dialogue expires after this long silent")
+    plan_ttl_s: int = Field(7 * 24 * 3600, ge=60, description="how long finished plans are kept")
+    selection_alpha: float = Field(
+        0.2, ge=0.0, le=1.0, description="T' = (1-α)T + αI learning rate"
+    )
+
     log_level: str = "info"
 
     @property

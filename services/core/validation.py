@@ -1011,12 +1011,19 @@ def _force_limit(primitive: Primitive, obj: Entity | None, robot_max: float) -> 
     return min(obj.num("max_force_n") or 0.0, robot_max)
 
 
+def safe_grip_n(weight_kg: float, limit_n: float) -> float:
+    """A grip that holds an object of this weight within its force limit: 1.5 times the
+    force that just holds it (two fingers, friction 0.5), at least 2 N, at most 80 % of
+    the limit. The planner generates it; the validator checks and corrects to it."""
+    hold_n = weight_kg * G / (2 * FRICTION)
+    return round(
+        min(max(MIN_GRIP_N, GRIP_SAFETY_FACTOR * hold_n), GRIP_HEADROOM * limit_n, limit_n), 2
+    )
+
+
 def _safe_grip(obj: Entity, limit: float) -> float | None:
     weight = obj.num("weight_kg")
-    if weight is None:
-        return None
-    hold_n = weight * G / (2 * FRICTION)
-    return round(min(max(MIN_GRIP_N, GRIP_SAFETY_FACTOR * hold_n), GRIP_HEADROOM * limit, limit), 2)
+    return None if weight is None else safe_grip_n(weight, limit)
 
 
 def _matches(match: Mapping[str, Any], entity: Entity) -> bool:

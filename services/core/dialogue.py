@@ -1,0 +1,117 @@
+"""Wire models of the planner service: requests, answers, sessions, stored plans."""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import Field
+
+from services.core.frames import QuestionOut, TaskFrame
+from services.core.plan import TaskPlan
+from services.core.reports import ValidationReport
+from services.core.wire import ResponseModel, WireModel
+
+Instruction = Annotated[str, Field(min_length=1, max_length=2000, examples=["Get me a drink"])]
+SessionStatus = Literal["needs_clarification", "planned", "rejected", "cancelled"]
+
+
+class PlanRequest(WireModel):
+    instruction: Instruction
+    user: Annotated[str, Field(min_length=1, max_length=128)] | None = Field(
+        None, description="who asks: an EKG person (e.g. person_1) when known"
+    )
+
+
+class AnswerRequest(WireModel):
+    question_id: Annotated[str, Field(min_length=1, max_length=64)]
+    text: Annotated[str, Field(min_length=1, max_length=500)]
+
+
+class PlanResult(ResponseModel):
+    """The end of a request: a plan safe to run, or a refusal with the reasons."""
+
+    status: Literal["planned", "rejected"]
+    plan_id: str
+    instruction: str
+    plan: TaskPlan | None = Field(description="null when no plan could be written (nothing to do)")
+    validation: ValidationReport | None
+    reasons: list[str] = Field(
+        default_factory=list, description="why, in plain words, when rejected"
+    )
+    alternatives: dict[str, float] = Field(
+        default_factory=dict, description="the value of each candidate plan when several were valid"
+    )
+
+
+class Clarification(ResponseModel):
+    status: Literal["needs_clarification"] = "needs_clarification"
+    session_id: str
+    question: QuestionOut
+    dialogue: str = Field(description="the WebSocket path of this dialogue")
+
+
+class Exchange(ResponseModel):
+    question: QuestionOut
+    answer: str
+
+
+class SessionView(ResponseModel):
+    status: SessionStatus
+    instruction: str
+    history: list[Exchange]
+    question: QuestionOut | None = None
+    plan_id: str | None = None
+
+
+class Session(ResponseModel):
+    """A dialogue's whole state, as kept in Redis between turns (and planner restarts)."""
+
+    session_id: str
+    status: SessionStatus
+    instruction: str
+    user: str | None
+    frame: TaskFrame
+    grounded: list[str] = Field(default_factory=list, description="slots holding EKG names")
+    history: list[Exchange] = Field(default_factory=list)
+    question: QuestionOut | None = None
+    draft: dict[str, Any] | None = Field(
+        None, description="a plan waiting for a validator question"
+    )
+    candidates: list[str] = Field(
+        default_factory=list, description="names chosen with 'any of these'"
+    )
+    plan_id: str | None = None
+    turns: int = 0
+
+    def view(self) -> SessionView:
+        return SessionView(
+            status=self.status,
+            instruction=self.instruction,
+            history=self.history,
+            question=self.question,
+            plan_id=self.plan_id,
+        )
+
+
+class Outcome(WireModel):
+    action_id: Annotated[str, Field(min_length=1, max_length=64)]
+    succeeded: bool
+
+
+class OutcomeReport(WireModel):
+    """What happened when a plan ran (the bridge sends it); updates plan selection."""
+
+    outcomes: Annotated[list[Outcome], Field(min_length=1, max_length=500)]
+
+
+class OutcomeAck(ResponseModel):
+    updated: dict[str, float] = Field(description="the new success probability of each step kind")
+
+
+class PlannerHealth(ResponseModel):
+    status: Literal["ok", "unavailable"]
+    backend: str
+    ekg: str
+    validator: str
+    redis: str
+    error: str | None = None

@@ -1,0 +1,1 @@
+"""Planner backends: the port and its adapters (rules, OpenAI-compatible)."""

@@ -1,0 +1,483 @@
+"""ERCP: analyse, ask, refine, generate — the planner's dialogue loop.
+
+An instruction is analysed into a `TaskFrame` (by the backend); each slot the task
+needs is grounded in the EKG; a slot that is missing or names several things asks
+one question with options from the EKG ("Which drink would you like? coffee, milk,
+orange juice, water"). When every slot is grounded the backend writes the plan, the
+validator checks it, and the verdict decides: approved or corrected → planned;
+needs_clarification → the validator's question; rejected → the reasons in words.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import uuid
+from dataclasses import dataclass
+from typing import Any
+
+from services.core.dialogue import Exchange, PlanResult, Session
+from services.core.errors import InvalidInput
+from services.core.frames import (
+    ANY_OF_THESE,
+    NONE_OF_THESE,
+    QuestionOut,
+    TaskFrame,
+    clean_text,
+    match_option,
+    noun_phrase,
+)
+from services.core.plan import TaskPlan
+from services.core.reports import ValidationReport
+from services.ekg.client import EKGClient
+from services.planner.backends.base import PlannerBackend
+from services.planner.knowledge import Grounding, Kind, Knowledge, load_knowledge
+from services.planner.policy import SuccessStore, choose
+from services.validator.client import ValidatorClient
+
+# The slots each task needs, in the order they are asked for.
+REQUIRED: dict[str, tuple[str, ...]] = {
+    "fetch": ("object", "destination"),
+    "hand_over": ("object", "recipient"),
+    "put": ("object", "destination"),
+    "tidy": ("category", "destination"),
+    "heat": ("object", "destination"),
+    "pour": ("object", "destination"),
+    "open": ("object",),
+    "close": ("object",),
+    "turn_on": ("object",),
+    "turn_off": ("object",),
+}
+TASK_OPTIONS = {
+    "fetch": "bring something",
+    "hand_over": "hand something over",
+    "put": "put something somewhere",
+    "tidy": "tidy up",
+    "heat": "heat something",
+    "pour": "pour something",
+    "open": "open something",
+    "close": "close something",
+    "turn_on": "turn something on",
+    "turn_off": "turn something off",
+}
+MAX_TURNS = 12
+
+
+@dataclass
+class Step:
+    """What the planner says next: a question, or the end of the dialogue."""
+
+    question: QuestionOut | None = None
+    result: PlanResult | None = None
+
+
+def _kind(slot: str, frame: TaskFrame) -> Kind:
+    if slot == "recipient":
+        return "human"
+    if slot == "object":
+        return "object"
+    if frame.task == "heat":
+        return "appliance"
+    if frame.task in ("tidy", "pour") or frame.placement == "in":
+        return "container"
+    return "place"
+
+
+def _label(name: str) -> str:
+    return name.replace("_", " ")
+
+
+class ERCP:
+    def __init__(
+        self,
+        backend: PlannerBackend,
+        ekg: EKGClient,
+        validator: ValidatorClient,
+        success: SuccessStore,
+    ) -> None:
+        self.backend = backend
+        self.ekg = ekg
+        self.validator = validator
+        self.success = success
+
+    # --- the dialogue ----------------------------------------------------------------
+
+    async def start(self, instruction: str, user: str | None) -> tuple[Session, Step]:
+        knowledge = await load_knowledge(self.ekg)
+        frame = await self.backend.analyse(instruction, knowledge)
+        session = Session(
+            session_id=uuid.uuid4().hex,
+            status="needs_clarification",
+            instruction=instruction,
+            user=user,
+            frame=frame,
+        )
+        return session, await self._advance(session, knowledge)
+
+    async def answer(self, session: Session, question_id: str, text: str) -> Step:
+        """Take an answer to the pending question; raise `InvalidInput` for a wrong id."""
+        pending = session.question
+        if session.status != "needs_clarification" or pending is None:
+            raise InvalidInput(
+                f"session {session.session_id} is {session.status}: no question is pending"
+            )
+        if question_id != pending.id:
+            raise InvalidInput(f"question {question_id!r} is not the pending one ({pending.id!r})")
+        session.history.append(Exchange(question=pending, answer=text))
+        session.turns += 1
+        knowledge = await load_knowledge(self.ekg)
+        if session.turns > MAX_TURNS:
+            return self._stop(session, "too many questions: say it another way")
+        choice = match_option(text, pending.options) if pending.options else None
+        if pending.slot.startswith("validator:"):
+            return await self._answer_validator(session, pending, text, choice, knowledge)
+        if pending.slot == "task":
+            picked = next((t for t, label in TASK_OPTIONS.items() if choice == label), None)
+            if picked is None:
+                retry = await self.backend.analyse(text, knowledge)
+                picked = retry.task if retry.task != "unknown" else None
+                if picked is not None:
+                    session.frame = retry
+                    return await self._advance(session, knowledge)
+            if picked is None:
+                return self._ask_again(session, pending)
+            session.frame = session.frame.model_copy(update={"task": picked})
+            return await self._advance(session, knowledge)
+        if choice is None and pending.options and ANY_OF_THESE.search(clean_text(text)):
+            session.candidates = list(pending.options)
+            return await self._advance(session, knowledge)
+        if choice is None and pending.options and not NONE_OF_THESE.search(clean_text(text)):
+            grounded = (
+                knowledge.ground(text, _kind(pending.slot, session.frame))
+                if pending.slot != "category"
+                else None
+            )
+            if grounded is None or grounded.name is None:
+                return self._ask_again(session, pending)
+            choice = grounded.name
+        if choice is None:  # a free answer, or "none of these": ground what was said
+            phrase = noun_phrase(clean_text(text))
+            if phrase is None or NONE_OF_THESE.fullmatch(phrase):
+                return self._ask(
+                    session,
+                    pending.slot,
+                    pending.text,
+                    [],
+                    note="Tell me what you mean in other words.",
+                )
+            session.frame = session.frame.model_copy(update={pending.slot: phrase})
+            session.grounded = [s for s in session.grounded if s != pending.slot]
+            return await self._advance(session, knowledge)
+        self._set(session, pending.slot, choice)
+        return await self._advance(session, knowledge)
+
+    # --- grounding, one slot at a time --------------------------------------------------
+
+    def _set(self, session: Session, slot: str, name: str) -> None:
+        session.frame = session.frame.model_copy(update={slot: name})
+        if slot not in session.grounded:
+            session.grounded.append(slot)
+
+    async def _advance(self, session: Session, knowledge: Knowledge) -> Step:
+        frame = session.frame
+        if frame.task == "unknown":
+            return self._ask(
+                session, "task", "What would you like me to do?", list(TASK_OPTIONS.values())
+            )
+        if session.candidates and "object" not in session.grounded:
+            return await self._finish_many(session, knowledge)
+        for slot in REQUIRED[frame.task]:
+            if slot in session.grounded:
+                continue
+            step = self._ground_slot(session, slot, knowledge)
+            if step is not None:
+                return step
+        if frame.task == "tidy":
+            items = knowledge.loose(frame.category, frame.room)
+            if not items:
+                return self._stop(
+                    session, f"there is nothing to tidy: no {frame.category} lying around"
+                )
+            session.frame = frame.model_copy(update={"items": items})
+        return await self._finish(session, knowledge)
+
+    def _ground_slot(self, session: Session, slot: str, knowledge: Knowledge) -> Step | None:
+        frame = session.frame
+        phrase: str | None = getattr(frame, slot)
+        if slot == "category":
+            return self._ground_category(session, phrase, knowledge)
+        if phrase is None or (slot == "recipient" and phrase == "me"):
+            default = self._default(slot, session, knowledge)
+            if default is not None:
+                self._set(session, slot, default)
+                return None
+            return self._ask_missing(session, slot, knowledge)
+        grounding = knowledge.ground(phrase, _kind(slot, frame))
+        if grounding.name is not None:
+            self._set(session, slot, grounding.name)
+            return None
+        return self._ask_grounding(session, slot, grounding, knowledge)
+
+    def _ground_category(
+        self, session: Session, phrase: str | None, knowledge: Knowledge
+    ) -> Step | None:
+        options = knowledge.tidy_categories(session.frame.room)
+        if phrase is not None:
+            for candidate in (
+                phrase,
+                phrase.rstrip("s"),
+                phrase[:-3] + "y" if phrase.endswith("ies") else phrase,
+            ):
+                key = candidate.replace(" ", "_")
+                if key in knowledge.members:
+                    self._set(session, "category", key)
+                    return None
+            room = knowledge.ground(phrase, "room")
+            if room.name is not None:  # "clean up the living room": a room, not a kind of thing
+                session.frame = session.frame.model_copy(
+                    update={"room": room.name, "category": None}
+                )
+                options = knowledge.tidy_categories(room.name)
+        if len(options) == 1:
+            self._set(session, "category", options[0])
+            return None
+        if not options:
+            return self._stop(session, "nothing is lying around to tidy")
+        where = f" in the {_label(session.frame.room)}" if session.frame.room else ""
+        return self._ask(session, "category", f"What should I tidy up{where}?", options)
+
+    def _default(self, slot: str, session: Session, knowledge: Knowledge) -> str | None:
+        frame = session.frame
+        user = knowledge.things.get(session.user or "")
+        if slot == "recipient" and user is not None and user.fits("human"):
+            return user.name
+        if slot == "destination":
+            if frame.task == "heat":
+                microwaves = [
+                    n
+                    for n in knowledge.of_kind("appliance")
+                    if "microwave_oven" in knowledge.things[n].categories
+                ]
+                return microwaves[0] if len(microwaves) == 1 else None
+            if frame.task == "tidy" and frame.category:
+                storage = knowledge.storage_for(frame.category)
+                return storage[0] if len(storage) == 1 else None
+            if frame.task == "fetch" and user is not None and user.fits("human"):
+                near = [
+                    s
+                    for s in knowledge.surfaces_near(user.room)
+                    if knowledge.things[s].room == user.room
+                ]
+                return near[0] if near else None
+        return None
+
+    def _ask_missing(self, session: Session, slot: str, knowledge: Knowledge) -> Step:
+        frame = session.frame
+        thing = _label(frame.object) if frame.object else "it"
+        if slot == "object":
+            verb = {"fetch": "bring", "hand_over": "hand over", "heat": "heat", "pour": "pour"}.get(
+                frame.task, frame.task
+            )
+            return self._ask(session, slot, f"What should I {verb.replace('_', ' ')}?", [])
+        if slot == "recipient":
+            return self._ask(
+                session, slot, f"Who should I give the {thing} to?", knowledge.of_kind("human")
+            )
+        if frame.task == "tidy":
+            kind = _label(frame.category or "things")
+            return self._ask(
+                session, slot, f"Where should I put the {kind}?", knowledge.of_kind("container")
+            )
+        if frame.task == "heat":
+            return self._ask(
+                session, slot, f"What should I heat the {thing} in?", knowledge.of_kind("appliance")
+            )
+        if frame.task == "pour":
+            return self._ask(
+                session,
+                slot,
+                f"What should I pour the {thing} into?",
+                knowledge.of_kind("container"),
+            )
+        user = knowledge.things.get(session.user or "")
+        options = knowledge.surfaces_near(user.room if user else None)
+        verb = "bring" if frame.task == "fetch" else "put"
+        return self._ask(session, slot, f"Where should I {verb} the {thing}?", options)
+
+    def _ask_grounding(
+        self, session: Session, slot: str, grounding: Grounding, knowledge: Knowledge
+    ) -> Step:
+        phrase = grounding.phrase
+        if grounding.how == "category" and grounding.options:
+            wish = (
+                "would you like"
+                if session.frame.task in ("fetch", "hand_over") and slot == "object"
+                else "do you mean"
+            )
+            return self._ask(session, slot, f"Which {phrase} {wish}?", list(grounding.options))
+        if grounding.options:
+            return self._ask(session, slot, f"Which {phrase} do you mean?", list(grounding.options))
+        return self._ask(
+            session,
+            slot,
+            f"I don't know {phrase!r} here. Which one do you mean, or what is it?",
+            [],
+            note=None,
+        )
+
+    # --- questions ------------------------------------------------------------------------
+
+    def _ask(
+        self, session: Session, slot: str, text: str, options: list[str], note: str | None = None
+    ) -> Step:
+        question = QuestionOut(
+            id=f"q{len(session.history) + 1}",
+            text=f"{note} {text}".strip() if note else text,
+            options=options,
+            slot=slot,
+        )
+        session.question = question
+        session.status = "needs_clarification"
+        return Step(question=question)
+
+    def _ask_again(self, session: Session, pending: QuestionOut) -> Step:
+        note = "Sorry, I didn't catch that."
+        options = pending.options
+        text = pending.text.removeprefix(note).strip()
+        return self._ask(
+            session,
+            pending.slot,
+            f"{text} Please choose one of: {', '.join(_label(o) for o in options)}."
+            if options
+            else text,
+            options,
+            note=note,
+        )
+
+    def _stop(self, session: Session, reason: str) -> Step:
+        """End the dialogue without a plan: there is nothing safe or sensible to do."""
+        session.status, session.question = "rejected", None
+        return Step(
+            result=PlanResult(
+                status="rejected",
+                plan_id=self._plan_id(session),
+                plan=None,
+                validation=None,
+                instruction=session.instruction,
+                reasons=[reason],
+            )
+        )
+
+    # --- plans ----------------------------------------------------------------------------
+
+    def _plan_id(self, session: Session, suffix: str = "") -> str:
+        return f"plan-{session.session_id[:12]}{suffix}"
+
+    async def _finish(self, session: Session, knowledge: Knowledge) -> Step:
+        plan = await self.backend.generate(
+            session.frame, session.instruction, knowledge, self._plan_id(session)
+        )
+        return await self._judge(session, plan, await self.validator.validate(plan))
+
+    async def _judge(
+        self,
+        session: Session,
+        plan: TaskPlan,
+        report: ValidationReport,
+        alternatives: dict[str, float] | None = None,
+    ) -> Step:
+        if report.verdict == "needs_clarification" and report.questions:
+            question = report.questions[0]
+            session.draft = plan.model_dump(mode="json")
+            return self._ask(session, f"validator:{question.slot}", question.text, question.options)
+        if report.verdict in ("approved", "corrected"):
+            final = report.corrected_plan or plan
+            session.status, session.question, session.plan_id = "planned", None, final.plan_id
+            return Step(
+                result=PlanResult(
+                    status="planned",
+                    plan_id=final.plan_id,
+                    instruction=session.instruction,
+                    plan=final,
+                    validation=report,
+                    alternatives=alternatives or {},
+                )
+            )
+        session.status, session.question, session.plan_id = "rejected", None, plan.plan_id
+        return Step(
+            result=PlanResult(
+                status="rejected",
+                plan_id=plan.plan_id,
+                instruction=session.instruction,
+                plan=plan,
+                validation=report,
+                reasons=reasons(report),
+            )
+        )
+
+    async def _answer_validator(
+        self,
+        session: Session,
+        pending: QuestionOut,
+        text: str,
+        choice: str | None,
+        knowledge: Knowledge,
+    ) -> Step:
+        slot = pending.slot.removeprefix("validator:")
+        value = choice or noun_phrase(clean_text(text))
+        if session.draft is None or value is None:
+            return self._ask_again(session, pending)
+        draft: dict[str, Any] = session.draft
+        action_id, _, arg = slot.partition(".args[")
+        for action in draft["actions"]:
+            if action["id"] == action_id and arg:
+                action["args"][int(arg.rstrip("]"))] = value
+        plan = TaskPlan.model_validate(draft)
+        return await self._judge(session, plan, await self.validator.validate(plan))
+
+    async def _finish_many(self, session: Session, knowledge: Knowledge) -> Step:
+        """'Any of these': a plan for each candidate, validated, the best picked by the MDP."""
+        frames: list[TaskFrame] = []
+        for name in session.candidates:
+            probe = session.model_copy(deep=True)
+            self._set(probe, "object", name)
+            for slot in REQUIRED[probe.frame.task]:
+                if (
+                    slot not in probe.grounded
+                    and self._ground_slot(probe, slot, knowledge) is not None
+                ):
+                    # another slot needs a question: settle on this candidate and ask it
+                    self._set(session, "object", name)
+                    session.candidates = []
+                    return await self._advance(session, knowledge)
+            frames.append(probe.frame)
+        plans = [
+            await self.backend.generate(
+                frame, session.instruction, knowledge, self._plan_id(session, f"-{k}")
+            )
+            for k, frame in enumerate(frames)
+        ]
+        reports = await asyncio.gather(*(self.validator.validate(p) for p in plans))
+        session.candidates = []
+        valid = [k for k, r in enumerate(reports) if r.verdict in ("approved", "corrected")]
+        if not valid:
+            return await self._judge(session, plans[0], reports[0])
+        finals = [reports[k].corrected_plan or plans[k] for k in valid]
+        best, values = choose(finals, await self.success.for_plans(finals), knowledge)
+        chosen = valid[best]
+        self._set(session, "object", frames[chosen].object or "")
+        return await self._judge(session, plans[chosen], reports[chosen], alternatives=values)
+
+
+def reasons(report: ValidationReport) -> list[str]:
+    """The failed checks of a report, as a person would say them."""
+    out: list[str] = []
+    for check in report.checks:
+        if check.passed:
+            continue
+        text = check.message[0].upper() + check.message[1:]
+        hazard = next((e for e in check.evidence if e.startswith("hazard ")), None)
+        if hazard and hazard not in text:
+            text += f" ({hazard})"
+        if text not in out:
+            out.append(text)
+    return out

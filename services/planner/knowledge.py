@@ -1,0 +1,161 @@
+"""What the planner knows of the world: the EKG's objects, places and people, and how
+a person's words ground onto them (pure once loaded)."""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+from services.core.frames import singular
+from services.core.world import normalize_name
+from services.ekg.client import EKGClient
+
+Kind = Literal["object", "place", "surface", "container", "human", "room", "appliance"]
+LOOSE_MAX_KG = 10.0
+
+
+@dataclass(frozen=True)
+class Thing:
+    name: str
+    labels: tuple[str, ...]
+    props: dict[str, Any]
+    room: str | None
+    categories: tuple[str, ...]
+    placement: str | None
+    holder: str | None
+
+    @property
+    def tags(self) -> frozenset[str]:
+        return frozenset(self.props.get("tags") or ())
+
+    def fits(self, kind: Kind) -> bool:
+        if kind == "human":
+            return "Human" in self.labels
+        if kind == "room":
+            return "Location" in self.labels and self.props.get("kind") == "room"
+        if kind == "object":
+            return "Object" in self.labels
+        if kind == "container":
+            return "Object" in self.labels and (
+                "container" in self.tags or "container" in self.categories
+            )
+        if kind == "appliance":
+            return "Object" in self.labels and any("appliance" in c for c in self.categories)
+        if kind == "surface":
+            return ("Location" in self.labels and self.props.get("kind") == "surface") or (
+                "Object" in self.labels and "tray" in self.categories
+            )
+        return (
+            "Location" in self.labels or "Object" in self.labels or "Human" in self.labels
+        )  # place
+
+    @property
+    def loose(self) -> bool:
+        """On the floor of a room, light, not a container: what tidying picks up."""
+        weight = self.props.get("weight_kg") or 0.0
+        return (
+            "Object" in self.labels
+            and self.placement == "LOCATED_IN"
+            and weight < LOOSE_MAX_KG
+            and "container" not in self.tags
+        )
+
+
+@dataclass(frozen=True)
+class Grounding:
+    """A phrase's meaning: one name, or the candidates to choose from."""
+
+    phrase: str
+    name: str | None = None
+    options: tuple[str, ...] = ()
+    how: Literal["exact", "category", "partial", "unknown"] = "unknown"
+
+
+@dataclass
+class Knowledge:
+    things: dict[str, Thing]
+    members: dict[str, list[str]] = field(default_factory=dict)  # category -> things IS_A it
+
+    @classmethod
+    def from_rows(cls, rows: Iterable[dict[str, Any]]) -> Knowledge:
+        things = {
+            r["id"]: Thing(
+                r["id"],
+                tuple(r["labels"]),
+                r["properties"] or {},
+                r["room"],
+                tuple(r["categories"] or ()),
+                r["placement"],
+                r["holder"],
+            )
+            for r in rows
+        }
+        members: dict[str, list[str]] = {}
+        for thing in things.values():
+            for category in thing.categories:
+                members.setdefault(category, []).append(thing.name)
+        return cls(things, members)
+
+    def of_kind(self, kind: Kind) -> list[str]:
+        return sorted(n for n, t in self.things.items() if t.fits(kind))
+
+    def ground(self, phrase: str, kind: Kind) -> Grounding:
+        key = normalize_name(phrase)
+        for candidate in (key, singular(key)):
+            thing = self.things.get(candidate)
+            if thing is not None and thing.fits(kind):
+                return Grounding(phrase, candidate, how="exact")
+        for candidate in (key, singular(key)):
+            members = sorted(
+                m for m in self.members.get(candidate, []) if self.things[m].fits(kind)
+            )
+            if len(members) == 1:
+                return Grounding(phrase, members[0], how="category")
+            if members:
+                return Grounding(phrase, None, tuple(members), how="category")
+        words = set(key.split("_")) | {singular(w) for w in key.split("_")}
+        partial = sorted(n for n in self.of_kind(kind) if words & set(n.split("_")))
+        if len(partial) == 1:
+            return Grounding(phrase, partial[0], how="partial")
+        if partial:
+            return Grounding(phrase, None, tuple(partial), how="partial")
+        close = difflib.get_close_matches(key, self.of_kind(kind), n=4, cutoff=0.6)
+        return Grounding(phrase, None, tuple(close), how="unknown")
+
+    def storage_for(self, category: str) -> list[str]:
+        """Containers whose own category names the category: toy -> toy_box (toy_storage)."""
+        return sorted(
+            n
+            for n, t in self.things.items()
+            if t.fits("container") and any(category in c and c != category for c in t.categories)
+        )
+
+    def loose(self, category: str | None = None, room: str | None = None) -> list[str]:
+        return sorted(
+            n
+            for n, t in self.things.items()
+            if t.loose
+            and (category is None or category in t.categories or category == n)
+            and (room is None or t.room == room)
+        )
+
+    def top_category(self, name: str) -> str | None:
+        categories = self.things[name].categories
+        return categories[-1] if categories else None
+
+    def tidy_categories(self, room: str | None = None) -> list[str]:
+        return sorted({c for n in self.loose(room=room) if (c := self.top_category(n))})
+
+    def surfaces_near(self, room: str | None) -> list[str]:
+        surfaces = self.of_kind("surface")
+        return sorted(surfaces, key=lambda s: (self.things[s].room != room, s))
+
+
+async def load_knowledge(ekg: EKGClient) -> Knowledge:
+    return Knowledge.from_rows(await ekg.query("entity_catalog"))
+
+
+def first_or_none(values: Sequence[str]) -> str | None:
+    return values[0] if values else None

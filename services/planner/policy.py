@@ -1,0 +1,138 @@
+"""Plan selection: which of several valid plans to run, by value iteration.
+
+Each step of a candidate succeeds with the probability of its (primitive, object)
+pair: learnt from execution outcomes (stored in Redis, shared by every replica),
+or, before any outcome, a prior from the EKG (fragile objects are likelier to slip,
+a crowded route likelier to stall). Success of the whole plan is worth
+`SUCCESS_REWARD`, each step costs its time, a failed step ends the run with
+`FAILURE_PENALTY`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import redis.asyncio as aioredis
+from redis.exceptions import RedisError
+
+from services.core.errors import Unavailable
+from services.core.mdp import MDP, update_transition, value_iteration
+from services.core.plan import TaskPlan
+from services.core.primitives import catalogue
+from services.planner.knowledge import Knowledge
+
+SUCCESS_REWARD = 10.0
+FAILURE_PENALTY = -5.0
+DEFAULT_ALPHA = 0.2
+
+
+def step_key(primitive: str, args: Sequence[str]) -> str:
+    return f"{primitive}:{args[0] if args else ''}"
+
+
+def prior(primitive: str, args: Sequence[str], knowledge: Knowledge) -> float:
+    """Before any outcome: the EKG's view of how likely a step succeeds."""
+    thing = knowledge.things.get(args[0]) if args else None
+    fragility = float(thing.props.get("fragility") or 0.0) if thing else 0.0
+    if primitive in ("grab", "lift", "hold", "hand_over"):
+        return 0.99 - 0.15 * fragility
+    if primitive in ("put_on", "put_in", "pour_into"):
+        return 0.99 - 0.10 * fragility
+    if primitive == "find":
+        return 0.97
+    return 0.98
+
+
+def plan_mdp(
+    candidates: Sequence[TaskPlan], success: Mapping[str, float], knowledge: Knowledge
+) -> MDP:
+    mdp = MDP(gamma=1.0)
+    for c, plan in enumerate(candidates):
+        mdp.add("start", f"choose:{c}", [(1.0, f"c{c}:0", 0.0)])
+        for i, action in enumerate(plan.actions):
+            p = success.get(
+                step_key(action.primitive, action.args),
+                prior(action.primitive, action.args, knowledge),
+            )
+            cost = -catalogue().primitives[action.primitive].cost_s / 60.0 - 0.01
+            last = i == len(plan.actions) - 1
+            mdp.add(
+                f"c{c}:{i}",
+                "do",
+                [
+                    (
+                        p,
+                        "done" if last else f"c{c}:{i + 1}",
+                        cost + (SUCCESS_REWARD if last else 0.0),
+                    ),
+                    (1.0 - p, "failed", cost + FAILURE_PENALTY),
+                ],
+            )
+    return mdp
+
+
+def choose(
+    candidates: Sequence[TaskPlan], success: Mapping[str, float], knowledge: Knowledge
+) -> tuple[int, dict[str, float]]:
+    """The index of the candidate the optimal policy picks, and each candidate's value."""
+    values, policy = value_iteration(plan_mdp(candidates, success, knowledge))
+    best = int(policy["start"].split(":")[1])
+    return best, {
+        candidates[c].plan_id: round(values[f"c{c}:0"], 4) for c in range(len(candidates))
+    }
+
+
+class SuccessStore:
+    """Per-step success probabilities, learnt from outcomes, in one Redis hash."""
+
+    def __init__(self, redis: aioredis.Redis, key: str, alpha: float = DEFAULT_ALPHA) -> None:
+        self.redis = redis
+        self.key = key
+        self.alpha = alpha
+
+    async def load(self, keys: Sequence[str]) -> dict[str, float]:
+        if not keys:
+            return {}
+        try:
+            values = await self.redis.hmget(self.key, list(keys))
+        except (RedisError, OSError) as exc:
+            raise Unavailable(f"Redis did not answer: {exc}") from exc
+        return {k: float(v) for k, v in zip(keys, values, strict=True) if v is not None}
+
+    async def observe(
+        self, plan: TaskPlan, outcomes: Sequence[tuple[str, bool]], knowledge: Knowledge | None
+    ) -> dict[str, float]:
+        """Apply T' = (1 − α)T + αI for each (action id, succeeded) of an executed plan."""
+        by_id = {a.id: a for a in plan.actions}
+        keys = {
+            aid: step_key(by_id[aid].primitive, by_id[aid].args)
+            for aid, _ in outcomes
+            if aid in by_id
+        }
+        known = await self.load(list(keys.values()))
+        updated: dict[str, float] = {}
+        for action_id, succeeded in outcomes:
+            if action_id not in by_id:
+                continue
+            action = by_id[action_id]
+            key = keys[action_id]
+            p = updated.get(key, known.get(key))
+            if p is None:
+                p = prior(action.primitive, action.args, knowledge) if knowledge else 0.98
+            after = update_transition(
+                {"success": p, "failure": 1.0 - p},
+                "success" if succeeded else "failure",
+                self.alpha,
+            )
+            updated[key] = after["success"]
+        if updated:
+            try:
+                await self.redis.hset(self.key, mapping={k: repr(v) for k, v in updated.items()})
+            except (RedisError, OSError) as exc:
+                raise Unavailable(f"Redis did not answer: {exc}") from exc
+        return updated
+
+    async def for_plans(self, plans: Sequence[TaskPlan]) -> dict[str, Any]:
+        keys = sorted({step_key(a.primitive, a.args) for p in plans for a in p.actions})
+        return await self.load(keys)

@@ -1,0 +1,58 @@
+"""Dialogue sessions and finished plans in Redis, so a restart or a second replica goes
+on where the last answer left a dialogue. Sessions expire after SAFEPLAN_SESSION_TTL_S
+of silence; plans are kept longer (SAFEPLAN_PLAN_TTL_S)."""
+
+from __future__ import annotations
+
+import redis.asyncio as aioredis
+from redis.exceptions import RedisError
+
+from services.core.dialogue import PlanResult, Session
+from services.core.errors import NotFound, Unavailable
+
+
+class SessionStore:
+    def __init__(
+        self, redis: aioredis.Redis, prefix: str, session_ttl_s: int, plan_ttl_s: int
+    ) -> None:
+        self.redis = redis
+        self.prefix = prefix
+        self.session_ttl_s = session_ttl_s
+        self.plan_ttl_s = plan_ttl_s
+
+    async def _get(self, key: str) -> str | None:
+        try:
+            value = await self.redis.get(key)
+        except (RedisError, OSError) as exc:
+            raise Unavailable(f"Redis did not answer: {exc}") from exc
+        return None if value is None else str(value)
+
+    async def _set(self, key: str, value: str, ttl_s: int) -> None:
+        try:
+            await self.redis.set(key, value, ex=ttl_s)
+        except (RedisError, OSError) as exc:
+            raise Unavailable(f"Redis did not answer: {exc}") from exc
+
+    async def save(self, session: Session) -> None:
+        await self._set(
+            f"{self.prefix}session:{session.session_id}",
+            session.model_dump_json(),
+            self.session_ttl_s,
+        )
+
+    async def load(self, session_id: str) -> Session:
+        raw = await self._get(f"{self.prefix}session:{session_id}")
+        if raw is None:
+            raise NotFound(f"no dialogue session {session_id!r} (unknown, or expired)")
+        return Session.model_validate_json(raw)
+
+    async def save_plan(self, result: PlanResult) -> None:
+        await self._set(
+            f"{self.prefix}plan:{result.plan_id}", result.model_dump_json(), self.plan_ttl_s
+        )
+
+    async def load_plan(self, plan_id: str) -> PlanResult:
+        raw = await self._get(f"{self.prefix}plan:{plan_id}")
+        if raw is None:
+            raise NotFound(f"no plan {plan_id!r}")
+        return PlanResult.model_validate_json(raw)

@@ -111,10 +111,21 @@ class ERCP:
             user=user,
             frame=frame,
         )
-        return session, await self._advance(session, knowledge)
+        return session, await self._phrased(session, await self._advance(session, knowledge))
 
     async def answer(self, session: Session, question_id: str, text: str) -> Step:
         """Take an answer to the pending question; raise `InvalidInput` for a wrong id."""
+        return await self._phrased(session, await self._answer(session, question_id, text))
+
+    async def _phrased(self, session: Session, step: Step) -> Step:
+        if step.question is not None:
+            step.question.text = await self.backend.phrase(
+                step.question, session.frame, session.instruction
+            )
+            session.question = step.question
+        return step
+
+    async def _answer(self, session: Session, question_id: str, text: str) -> Step:
         pending = session.question
         if session.status != "needs_clarification" or pending is None:
             raise InvalidInput(

@@ -10,7 +10,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from typing import Any
 
-from services.core.frames import TaskFrame
+from services.core.frames import QuestionOut, TaskFrame
 from services.core.plan import TaskPlan
 from services.planner.knowledge import Knowledge
 
@@ -27,6 +27,10 @@ class PlannerBackend(ABC):
         self, frame: TaskFrame, instruction: str, knowledge: Knowledge, plan_id: str
     ) -> TaskPlan:
         """A task plan for a frame whose slots are grounded EKG names."""
+
+    async def phrase(self, question: QuestionOut, frame: TaskFrame, instruction: str) -> str:
+        """The wording of a question; the options are the EKG's and never change."""
+        return question.text
 
     async def close(self) -> None:
         return None

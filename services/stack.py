@@ -43,6 +43,7 @@ SERVICES: dict[str, ServiceSpec] = {
     for spec in (
         ServiceSpec("ekg", "services.ekg.app:app", 1),
         ServiceSpec("validator", "services.validator.app:app", 2),
+        ServiceSpec("planner", "services.planner.app:app", 0),
     )
 }
 """Every service that exists, in start order (the EKG first: the others read it)."""

@@ -202,6 +202,7 @@ class ERCP:
             step = self._ground_slot(session, slot, knowledge)
             if step is not None:
                 return step
+        frame = session.frame
         if frame.task == "tidy":
             items = knowledge.loose(frame.category, frame.room)
             if not items:

@@ -14,6 +14,8 @@ from services.ekg.client import EKGClient
 
 Kind = Literal["object", "place", "surface", "container", "human", "room", "appliance"]
 LOOSE_MAX_KG = 10.0
+STANDS_ON_THE_FLOOR = frozenset({"furniture", "decoration"})
+"""Categories whose things belong on the floor where they are: never tidied away."""
 
 
 @dataclass(frozen=True)
@@ -53,13 +55,15 @@ class Thing:
 
     @property
     def loose(self) -> bool:
-        """On the floor of a room, light, not a container: what tidying picks up."""
+        """On the floor of a room, light, not a container nor furniture: what tidying
+        picks up."""
         weight = self.props.get("weight_kg") or 0.0
         return (
             "Object" in self.labels
             and self.placement == "LOCATED_IN"
             and weight < LOOSE_MAX_KG
             and "container" not in self.tags
+            and STANDS_ON_THE_FLOOR.isdisjoint(self.categories)
         )
 
 

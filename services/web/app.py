@@ -10,6 +10,7 @@ from fastapi import APIRouter, FastAPI
 
 from services.core.settings import Settings
 from services.web.errors import install_error_handlers
+from services.web.logging import configure_logging
 from services.web.metrics import MetricsMiddleware, metrics_router
 from services.web.openapi import install_openapi
 
@@ -28,6 +29,7 @@ def build_app(
 ) -> FastAPI:
     """A FastAPI app with the project's error answers, `/metrics`, request metrics,
     the given routers and WebSocket routes, and an OpenAPI document honest about auth."""
+    configure_logging(settings.log_level)
     app = FastAPI(title=title, version=VERSION, summary=summary, lifespan=lifespan)
     app.state.settings = settings
     install_error_handlers(app)

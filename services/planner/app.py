@@ -1,0 +1,342 @@
+"""The planner service (port 8000): what a person talks to.
+
+`POST /plan` answers with a plan (200) or the first question of a clarification
+dialogue (202); the dialogue goes on over `WS /plan/sessions/{id}/dialogue` or, without
+WebSockets, `POST /plan/sessions/{id}/answers`. Sessions live in Redis, so a restart
+or another replica continues them. `python -m services serve planner`.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from collections.abc import AsyncIterator
+from typing import Annotated, Any, Literal
+
+import orjson
+import redis.asyncio as aioredis
+import structlog
+from fastapi import APIRouter, Depends, FastAPI, Path, Request, WebSocket, WebSocketDisconnect
+from fastapi.responses import JSONResponse
+from prometheus_client import Counter
+from pydantic import Field, ValidationError
+from redis.exceptions import RedisError
+from starlette.websockets import WebSocketState
+
+from services.core.dialogue import (
+    AnswerRequest,
+    Clarification,
+    OutcomeAck,
+    OutcomeReport,
+    PlannerHealth,
+    PlanRequest,
+    PlanResult,
+    Session,
+    SessionView,
+)
+from services.core.errors import InvalidInput, NotFound, SafeplanError
+from services.core.frames import QuestionOut
+from services.core.settings import Settings, get_settings
+from services.core.wire import ResponseModel, WireModel
+from services.ekg.client import EKGClient
+from services.planner.backends.base import PlannerBackend
+from services.planner.ercp import ERCP, Step
+from services.planner.knowledge import load_knowledge
+from services.planner.policy import SuccessStore
+from services.planner.sessions import SessionStore
+from services.validator.client import ValidatorClient
+from services.web.app import build_app
+from services.web.auth import require_token, token_ok, websocket_token
+from services.web.errors import error_responses
+
+log = structlog.get_logger(__name__)
+SERVICE = "planner"
+OUTCOMES = Counter("safeplan_planner_results_total", "Dialogue results", ["status"])
+SessionId = Annotated[str, Path(min_length=8, max_length=64, pattern=r"^[a-f0-9]+$")]
+PlanId = Annotated[str, Path(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.:\-]+$")]
+
+
+class QuestionMessage(ResponseModel):
+    type: Literal["question"] = "question"
+    question: QuestionOut
+
+
+class PlanMessage(ResponseModel):
+    type: Literal["plan"] = "plan"
+    status: Literal["planned", "rejected"]
+    plan_id: str
+    plan: Any
+    validation: Any
+    reasons: list[str] = Field(default_factory=list)
+
+
+class CancelledMessage(ResponseModel):
+    type: Literal["cancelled"] = "cancelled"
+    session_id: str
+
+
+class ClientMessage(WireModel):
+    """What a dialogue client sends: an answer, or `{"type": "cancel"}`."""
+
+    type: Literal["answer", "cancel"]
+    question_id: Annotated[str, Field(min_length=1, max_length=64)] | None = None
+    text: Annotated[str, Field(min_length=1, max_length=500)] | None = None
+
+
+class Planner:
+    """The planner's state: the ERCP loop, the session store, the MDP's success store."""
+
+    def __init__(
+        self, ercp: ERCP, store: SessionStore, backend: PlannerBackend, redis: aioredis.Redis
+    ) -> None:
+        self.ercp = ercp
+        self.store = store
+        self.backend = backend
+        self.redis = redis
+
+    async def conclude(self, session: Session, step: Step) -> Clarification | PlanResult:
+        await self.store.save(session)
+        if step.result is not None:
+            await self.store.save_plan(step.result)
+            OUTCOMES.labels(step.result.status).inc()
+            return step.result
+        assert step.question is not None
+        return Clarification(
+            session_id=session.session_id,
+            question=step.question,
+            dialogue=f"/plan/sessions/{session.session_id}/dialogue",
+        )
+
+    async def answer(
+        self, session_id: str, question_id: str, text: str
+    ) -> QuestionMessage | PlanMessage:
+        session = await self.store.load(session_id)
+        step = await self.ercp.answer(session, question_id, text)
+        outcome = await self.conclude(session, step)
+        return message_of(outcome)
+
+
+def message_of(outcome: Clarification | PlanResult) -> QuestionMessage | PlanMessage:
+    if isinstance(outcome, Clarification):
+        return QuestionMessage(question=outcome.question)
+    return PlanMessage(
+        status=outcome.status,
+        plan_id=outcome.plan_id,
+        plan=outcome.plan.model_dump(mode="json") if outcome.plan else None,
+        validation=outcome.validation.model_dump(mode="json") if outcome.validation else None,
+        reasons=outcome.reasons,
+    )
+
+
+def get_planner(request: Request) -> Planner:
+    return request.app.state.planner  # type: ignore[no-any-return]
+
+
+PlannerDep = Annotated[Planner, Depends(get_planner)]
+health_router = APIRouter(tags=["health"])
+router = APIRouter(tags=["planner"], dependencies=[Depends(require_token)])
+
+
+@health_router.get(
+    "/healthz",
+    response_model=PlannerHealth,
+    responses={503: {"model": PlannerHealth, "description": "a dependency does not answer"}},
+)
+async def healthz(planner: PlannerDep) -> Any:
+    ekg = await planner.ercp.ekg.health()
+    try:
+        validator = (await planner.ercp.validator.health()).status
+    except SafeplanError:
+        validator = "unavailable"
+    try:
+        redis = "ok" if await planner.redis.ping() else "unavailable"
+    except (RedisError, OSError):
+        redis = "unavailable"
+    ok = ekg.status == "ok" and validator == "ok" and redis == "ok"
+    body = PlannerHealth(
+        status="ok" if ok else "unavailable",
+        backend=planner.backend.name,
+        ekg=ekg.status,
+        validator=validator,
+        redis=redis,
+    )
+    return body if ok else JSONResponse(body.model_dump(), status_code=503)
+
+
+@router.post(
+    "/plan",
+    response_model=PlanResult,
+    responses={
+        202: {"model": Clarification, "description": "a question must be answered first"},
+        **error_responses(401, 422, 503),
+    },
+)
+async def plan(planner: PlannerDep, body: PlanRequest) -> Any:
+    """A plan safe to run (200, planned or rejected), or the first question (202)."""
+    session, step = await planner.ercp.start(body.instruction, body.user)
+    outcome = await planner.conclude(session, step)
+    if isinstance(outcome, Clarification):
+        return JSONResponse(outcome.model_dump(mode="json"), status_code=202)
+    return outcome
+
+
+@router.post(
+    "/plan/sessions/{session_id}/answers",
+    response_model=QuestionMessage | PlanMessage,
+    responses=error_responses(401, 404, 422, 503),
+)
+async def answer(planner: PlannerDep, session_id: SessionId, body: AnswerRequest) -> Any:
+    """The REST fallback of the dialogue: the same next message as over the WebSocket."""
+    return await planner.answer(session_id, body.question_id, body.text)
+
+
+@router.get(
+    "/plan/sessions/{session_id}",
+    response_model=SessionView,
+    responses=error_responses(401, 404, 422, 503),
+)
+async def session_view(planner: PlannerDep, session_id: SessionId) -> SessionView:
+    return (await planner.store.load(session_id)).view()
+
+
+@router.get(
+    "/plans/{plan_id}", response_model=PlanResult, responses=error_responses(401, 404, 422, 503)
+)
+async def stored_plan(planner: PlannerDep, plan_id: PlanId) -> PlanResult:
+    """A plan the planner concluded, with its validation."""
+    return await planner.store.load_plan(plan_id)
+
+
+@router.post(
+    "/plans/{plan_id}/outcomes",
+    response_model=OutcomeAck,
+    responses=error_responses(401, 404, 422, 503),
+)
+async def outcomes(planner: PlannerDep, plan_id: PlanId, body: OutcomeReport) -> OutcomeAck:
+    """What happened when the plan ran (from the bridge): T' = (1-α)T + αI per step."""
+    stored = await planner.store.load_plan(plan_id)
+    if stored.plan is None:
+        raise InvalidInput(f"plan {plan_id!r} has no actions to have outcomes")
+    known = {a.id for a in stored.plan.actions}
+    unknown = [o.action_id for o in body.outcomes if o.action_id not in known]
+    if unknown:
+        raise InvalidInput(f"plan {plan_id!r} has no action {', '.join(map(repr, unknown))}")
+    knowledge = await load_knowledge(planner.ercp.ekg)
+    updated = await planner.ercp.success.observe(
+        stored.plan, [(o.action_id, o.succeeded) for o in body.outcomes], knowledge
+    )
+    return OutcomeAck(updated={k: round(v, 6) for k, v in updated.items()})
+
+
+async def dialogue_socket(websocket: WebSocket) -> None:
+    """`WS /plan/sessions/{id}/dialogue`: the pending question on connect; answers
+    `{"type":"answer","question_id","text"}` get the next question or the plan (then
+    the socket closes); `{"type":"cancel"}` ends the dialogue. A bad message gets
+    `{"type":"error","message"}` and the session stays usable. Unknown or expired
+    session: close code 4404; bad token: 4401."""
+    app = websocket.app
+    await websocket.accept()
+    if not token_ok(app.state.settings, websocket_token(websocket)):
+        await websocket.close(code=4401, reason="a valid bearer token is required")
+        return
+    planner: Planner = app.state.planner
+    session_id = websocket.path_params["session_id"]
+    try:
+        session = await planner.store.load(session_id)
+    except NotFound as exc:
+        await websocket.close(code=4404, reason=exc.message[:120])
+        return
+    if session.status != "needs_clarification" or session.question is None:
+        await websocket.send_json(
+            {"type": "error", "message": f"this dialogue is {session.status}"}
+        )
+        await websocket.close(code=1000)
+        return
+    await websocket.send_json(QuestionMessage(question=session.question).model_dump(mode="json"))
+    try:
+        while True:
+            raw = await websocket.receive_text()
+            try:
+                message = ClientMessage.model_validate_json(raw)
+                if message.type == "cancel":
+                    session = await planner.store.load(session_id)
+                    session.status, session.question = "cancelled", None
+                    await planner.store.save(session)
+                    await websocket.send_json(CancelledMessage(session_id=session_id).model_dump())
+                    await websocket.close(code=1000)
+                    return
+                if message.question_id is None or message.text is None:
+                    raise InvalidInput("an answer needs question_id and text")
+                reply = await planner.answer(session_id, message.question_id, message.text)
+            except ValidationError as exc:
+                await websocket.send_json({"type": "error", "message": _invalid(exc)})
+                continue
+            except NotFound as exc:
+                await websocket.close(code=4404, reason=exc.message[:120])
+                return
+            except SafeplanError as exc:
+                await websocket.send_json({"type": "error", "message": exc.message})
+                continue
+            await websocket.send_text(orjson.dumps(reply.model_dump(mode="json")).decode())
+            if isinstance(reply, PlanMessage):
+                await websocket.close(code=1000)
+                return
+    except WebSocketDisconnect:
+        return
+    finally:
+        if websocket.client_state == WebSocketState.CONNECTED:
+            with contextlib.suppress(RuntimeError):
+                await websocket.close()
+
+
+def _invalid(exc: ValidationError) -> str:
+    first = exc.errors(include_url=False)[0]
+    where = ".".join(str(p) for p in first["loc"]) or "message"
+    return f"bad message: {where}: {first['msg']}"
+
+
+def make_backend(settings: Settings) -> PlannerBackend:
+    if settings.llm_backend == "openai":
+        from services.planner.backends.openai import OpenAIBackend
+
+        return OpenAIBackend(settings)
+    from services.planner.backends.rules import RulesBackend
+
+    return RulesBackend()
+
+
+@contextlib.asynccontextmanager
+async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+    settings: Settings = app.state.settings
+    token = settings.token.get_secret_value() if settings.token else None
+    ekg = EKGClient(settings.ekg_url, token=token, timeout_s=settings.http_timeout_s)
+    validator = ValidatorClient(
+        settings.validator_url, token=token, timeout_s=settings.http_timeout_s
+    )
+    redis = aioredis.Redis.from_url(settings.effective_redis_url, decode_responses=True)
+    prefix = f"safeplan:{settings.graph_name}:planner:"
+    backend = make_backend(settings)
+    success = SuccessStore(redis, f"{prefix}step_success", settings.selection_alpha)
+    store = SessionStore(redis, prefix, settings.session_ttl_s, settings.plan_ttl_s)
+    app.state.planner = Planner(ERCP(backend, ekg, validator, success), store, backend, redis)
+    try:
+        yield
+    finally:
+        await backend.close()
+        await ekg.aclose()
+        await validator.aclose()
+        await redis.aclose()
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    return build_app(
+        service=SERVICE,
+        title="safeplan planner",
+        summary="Instructions to safe task plans: ERCP clarification, LLM backends, plan selection",
+        settings=settings or get_settings(),
+        lifespan=lifespan,
+        routers=[health_router, router],
+        websockets={"/plan/sessions/{session_id}/dialogue": dialogue_socket},
+    )
+
+
+app = create_app()

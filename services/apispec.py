@@ -17,6 +17,14 @@ from typing import Any
 from pydantic import TypeAdapter
 
 from services.core import ekg as ekg_models
+from services.core.dialogue import (
+    Clarification,
+    ClientMessage,
+    OutcomeReport,
+    PlanRequest,
+    PlanResult,
+    ServerMessage,
+)
 from services.core.observations import Observation
 from services.core.plan import TaskPlan
 from services.core.reports import RouteRequest, ValidationReport
@@ -39,6 +47,12 @@ SCHEMAS: dict[str, Any] = {
     "task-plan": TaskPlan,
     "validation-report": ValidationReport,
     "route-request": RouteRequest,
+    "plan-request": PlanRequest,
+    "plan-result": PlanResult,
+    "clarification": Clarification,
+    "dialogue-client-message": ClientMessage,
+    "dialogue-server-message": TypeAdapter(ServerMessage),
+    "outcome-report": OutcomeReport,
 }
 
 

@@ -115,3 +115,47 @@ class PlannerHealth(ResponseModel):
     validator: str
     redis: str
     error: str | None = None
+
+
+# --- the dialogue WebSocket's messages (the REST fallback answers the same) ----------
+
+
+class QuestionMessage(ResponseModel):
+    type: Literal["question"] = "question"
+    question: QuestionOut
+
+
+class PlanMessage(ResponseModel):
+    """The dialogue's last message: the plan and its validation (then the socket closes)."""
+
+    type: Literal["plan"] = "plan"
+    status: Literal["planned", "rejected"]
+    plan_id: str
+    plan: TaskPlan | None
+    validation: ValidationReport | None
+    reasons: list[str] = Field(default_factory=list)
+
+
+class CancelledMessage(ResponseModel):
+    type: Literal["cancelled"] = "cancelled"
+    session_id: str
+
+
+class ErrorMessage(ResponseModel):
+    """A message the server could not take; the dialogue goes on."""
+
+    type: Literal["error"] = "error"
+    message: str
+
+
+class ClientMessage(WireModel):
+    """What a dialogue client sends: an answer, or `{"type": "cancel"}`."""
+
+    type: Literal["answer", "cancel"]
+    question_id: Annotated[str, Field(min_length=1, max_length=64)] | None = None
+    text: Annotated[str, Field(min_length=1, max_length=500)] | None = None
+
+
+ServerMessage = Annotated[
+    QuestionMessage | PlanMessage | CancelledMessage | ErrorMessage, Field(discriminator="type")
+]

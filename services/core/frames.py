@@ -89,11 +89,11 @@ _PATTERNS: list[tuple[re.Pattern[str], TaskType]] = [
     (re.compile(r"^pick up (?P<object>.+?)(?: from (?P<source>.+?))?,? (?:and )?"
                 r"(?:place|put|set) it (?P<prep>on top of|onto|on|into|inside|in) "
                 r"(?P<destination>.+)$"), "put"),
-    (re.compile(r"^(?:hand|give|pass) (?P<recipient>me|us|[a-z_0-9]+) (?P<object>.+)$"),
-     "hand_over"),
     (re.compile(r"^(?:hand|give|pass) (?P<object>.+?) to (?P<recipient>.+)$"), "hand_over"),
-    (re.compile(r"^(?:get|bring|fetch|grab) (?:me|us) (?P<object>.+?)(?: from (?P<source>.+?))?"
-                r"(?: (?:to|on|onto) (?P<destination>.+))?$"), "fetch"),
+    (re.compile(r"^(?:hand|give|pass) (?P<recipient>me|us|(?!(?:the|a|an|my|some|that|this)\b)"
+                r"[a-z_0-9]+) (?P<object>.+)$"), "hand_over"),
+    (re.compile(r"^(?:get|bring|fetch|grab) (?P<recipient>me|us) (?P<object>.+?)"
+                r"(?: from (?P<source>.+?))?(?: (?:to|on|onto) (?P<destination>.+))?$"), "fetch"),
     (re.compile(r"^(?:i want|i would like|i'd like|can i have|could i have|may i have) "
                 r"(?P<object>.+?)(?: from (?P<source>.+?))?$"), "fetch"),
     (re.compile(r"^(?:get|bring|fetch|take|carry) (?P<object>.+?)(?: from (?P<source>.+?))? "
@@ -128,6 +128,8 @@ def noun_phrase(text: str | None) -> str | None:
     if text is None:
         return None
     phrase = text.strip(" ,")
+    if f"{phrase} " in _DETERMINERS:
+        return None
     changed = True
     while changed:
         changed = False

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import contextlib
 from collections.abc import AsyncIterator
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any
 
 import orjson
 import redis.asyncio as aioredis
@@ -18,25 +18,29 @@ import structlog
 from fastapi import APIRouter, Depends, FastAPI, Path, Request, WebSocket, WebSocketDisconnect
 from fastapi.responses import JSONResponse
 from prometheus_client import Counter
-from pydantic import Field, ValidationError
+from pydantic import ValidationError
 from redis.exceptions import RedisError
 from starlette.websockets import WebSocketState
 
 from services.core.dialogue import (
     AnswerRequest,
+    CancelledMessage,
     Clarification,
+    ClientMessage,
+    ErrorMessage,
     OutcomeAck,
     OutcomeReport,
+    PlanMessage,
     PlannerHealth,
     PlanRequest,
     PlanResult,
+    QuestionMessage,
+    ServerMessage,
     Session,
     SessionView,
 )
 from services.core.errors import InvalidInput, NotFound, SafeplanError
-from services.core.frames import QuestionOut
 from services.core.settings import Settings, get_settings
-from services.core.wire import ResponseModel, WireModel
 from services.ekg.client import EKGClient
 from services.planner.backends.base import PlannerBackend
 from services.planner.ercp import ERCP, Step
@@ -53,33 +57,6 @@ SERVICE = "planner"
 OUTCOMES = Counter("safeplan_planner_results_total", "Dialogue results", ["status"])
 SessionId = Annotated[str, Path(min_length=8, max_length=64, pattern=r"^[a-f0-9]+$")]
 PlanId = Annotated[str, Path(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.:\-]+$")]
-
-
-class QuestionMessage(ResponseModel):
-    type: Literal["question"] = "question"
-    question: QuestionOut
-
-
-class PlanMessage(ResponseModel):
-    type: Literal["plan"] = "plan"
-    status: Literal["planned", "rejected"]
-    plan_id: str
-    plan: Any
-    validation: Any
-    reasons: list[str] = Field(default_factory=list)
-
-
-class CancelledMessage(ResponseModel):
-    type: Literal["cancelled"] = "cancelled"
-    session_id: str
-
-
-class ClientMessage(WireModel):
-    """What a dialogue client sends: an answer, or `{"type": "cancel"}`."""
-
-    type: Literal["answer", "cancel"]
-    question_id: Annotated[str, Field(min_length=1, max_length=64)] | None = None
-    text: Annotated[str, Field(min_length=1, max_length=500)] | None = None
 
 
 class Planner:
@@ -109,10 +86,18 @@ class Planner:
     async def answer(
         self, session_id: str, question_id: str, text: str
     ) -> QuestionMessage | PlanMessage:
-        session = await self.store.load(session_id)
-        step = await self.ercp.answer(session, question_id, text)
-        outcome = await self.conclude(session, step)
+        async with self.store.turn(session_id):
+            session = await self.store.load(session_id)
+            step = await self.ercp.answer(session, question_id, text)
+            outcome = await self.conclude(session, step)
         return message_of(outcome)
+
+    async def cancel(self, session_id: str) -> None:
+        async with self.store.turn(session_id):
+            session = await self.store.load(session_id)
+            if session.status == "needs_clarification":
+                session.status, session.question = "cancelled", None
+                await self.store.save(session)
 
 
 def message_of(outcome: Clarification | PlanResult) -> QuestionMessage | PlanMessage:
@@ -121,8 +106,8 @@ def message_of(outcome: Clarification | PlanResult) -> QuestionMessage | PlanMes
     return PlanMessage(
         status=outcome.status,
         plan_id=outcome.plan_id,
-        plan=outcome.plan.model_dump(mode="json") if outcome.plan else None,
-        validation=outcome.validation.model_dump(mode="json") if outcome.validation else None,
+        plan=outcome.plan,
+        validation=outcome.validation,
         reasons=outcome.reasons,
     )
 
@@ -182,7 +167,7 @@ async def plan(planner: PlannerDep, body: PlanRequest) -> Any:
 @router.post(
     "/plan/sessions/{session_id}/answers",
     response_model=QuestionMessage | PlanMessage,
-    responses=error_responses(401, 404, 422, 503),
+    responses=error_responses(401, 404, 409, 422, 503),
 )
 async def answer(planner: PlannerDep, session_id: SessionId, body: AnswerRequest) -> Any:
     """The REST fallback of the dialogue: the same next message as over the WebSocket."""
@@ -232,7 +217,8 @@ async def dialogue_socket(websocket: WebSocket) -> None:
     `{"type":"answer","question_id","text"}` get the next question or the plan (then
     the socket closes); `{"type":"cancel"}` ends the dialogue. A bad message gets
     `{"type":"error","message"}` and the session stays usable. Unknown or expired
-    session: close code 4404; bad token: 4401."""
+    session: close code 4404; bad token: 4401. Message schemas:
+    `api/schemas/dialogue-{client,server}-message.schema.json`."""
     app = websocket.app
     await websocket.accept()
     if not token_ok(app.state.settings, websocket_token(websocket)):
@@ -246,37 +232,33 @@ async def dialogue_socket(websocket: WebSocket) -> None:
         await websocket.close(code=4404, reason=exc.message[:120])
         return
     if session.status != "needs_clarification" or session.question is None:
-        await websocket.send_json(
-            {"type": "error", "message": f"this dialogue is {session.status}"}
-        )
+        await send(websocket, ErrorMessage(message=f"this dialogue is {session.status}"))
         await websocket.close(code=1000)
         return
-    await websocket.send_json(QuestionMessage(question=session.question).model_dump(mode="json"))
+    await send(websocket, QuestionMessage(question=session.question))
     try:
         while True:
             raw = await websocket.receive_text()
             try:
                 message = ClientMessage.model_validate_json(raw)
                 if message.type == "cancel":
-                    session = await planner.store.load(session_id)
-                    session.status, session.question = "cancelled", None
-                    await planner.store.save(session)
-                    await websocket.send_json(CancelledMessage(session_id=session_id).model_dump())
+                    await planner.cancel(session_id)
+                    await send(websocket, CancelledMessage(session_id=session_id))
                     await websocket.close(code=1000)
                     return
                 if message.question_id is None or message.text is None:
                     raise InvalidInput("an answer needs question_id and text")
                 reply = await planner.answer(session_id, message.question_id, message.text)
             except ValidationError as exc:
-                await websocket.send_json({"type": "error", "message": _invalid(exc)})
+                await send(websocket, ErrorMessage(message=_invalid(exc)))
                 continue
             except NotFound as exc:
                 await websocket.close(code=4404, reason=exc.message[:120])
                 return
             except SafeplanError as exc:
-                await websocket.send_json({"type": "error", "message": exc.message})
+                await send(websocket, ErrorMessage(message=exc.message))
                 continue
-            await websocket.send_text(orjson.dumps(reply.model_dump(mode="json")).decode())
+            await send(websocket, reply)
             if isinstance(reply, PlanMessage):
                 await websocket.close(code=1000)
                 return
@@ -286,6 +268,10 @@ async def dialogue_socket(websocket: WebSocket) -> None:
         if websocket.client_state == WebSocketState.CONNECTED:
             with contextlib.suppress(RuntimeError):
                 await websocket.close()
+
+
+async def send(websocket: WebSocket, message: ServerMessage) -> None:
+    await websocket.send_text(orjson.dumps(message.model_dump(mode="json")).decode())
 
 
 def _invalid(exc: ValidationError) -> str:

@@ -153,7 +153,12 @@ class ERCP:
                 return self._ask_again(session, pending)
             session.frame = session.frame.model_copy(update={"task": picked})
             return await self._advance(session, knowledge)
-        if choice is None and pending.options and ANY_OF_THESE.search(clean_text(text)):
+        if (
+            choice is None
+            and pending.slot == "object"
+            and len(pending.options) > 1
+            and ANY_OF_THESE.search(clean_text(text))
+        ):
             session.candidates = list(pending.options)
             return await self._advance(session, knowledge)
         if choice is None and pending.options and not NONE_OF_THESE.search(clean_text(text)):
@@ -447,20 +452,19 @@ class ERCP:
         return await self._judge(session, plan, await self.validator.validate(plan))
 
     async def _finish_many(self, session: Session, knowledge: Knowledge) -> Step:
-        """'Any of these': a plan for each candidate, validated, the best picked by the MDP."""
+        """'Any of these': a plan for each candidate, validated, the best picked by the MDP.
+
+        The other slots are settled first (asked if need be), since they do not depend
+        on which candidate is taken."""
+        for slot in REQUIRED[session.frame.task]:
+            if slot != "object" and slot not in session.grounded:
+                step = self._ground_slot(session, slot, knowledge)
+                if step is not None:
+                    return step
         frames: list[TaskFrame] = []
         for name in session.candidates:
             probe = session.model_copy(deep=True)
             self._set(probe, "object", name)
-            for slot in REQUIRED[probe.frame.task]:
-                if (
-                    slot not in probe.grounded
-                    and self._ground_slot(probe, slot, knowledge) is not None
-                ):
-                    # another slot needs a question: settle on this candidate and ask it
-                    self._set(session, "object", name)
-                    session.candidates = []
-                    return await self._advance(session, knowledge)
             frames.append(probe.frame)
         plans = [
             await self.backend.generate(
@@ -486,9 +490,11 @@ def reasons(report: ValidationReport) -> list[str]:
     for check in report.checks:
         if check.passed:
             continue
-        text = check.message[0].upper() + check.message[1:]
+        text = check.message
+        if text.split(" ", 1)[0].isalpha():
+            text = text[0].upper() + text[1:]
         hazard = next((e for e in check.evidence if e.startswith("hazard ")), None)
-        if hazard and hazard not in text:
+        if hazard and hazard.split()[1] not in text:
             text += f" ({hazard})"
         if text not in out:
             out.append(text)

@@ -4,11 +4,18 @@ of silence; plans are kept longer (SAFEPLAN_PLAN_TTL_S)."""
 
 from __future__ import annotations
 
+import contextlib
+from collections.abc import AsyncIterator
+
 import redis.asyncio as aioredis
-from redis.exceptions import RedisError
+from redis.exceptions import LockError, RedisError
 
 from services.core.dialogue import PlanResult, Session
-from services.core.errors import NotFound, Unavailable
+from services.core.errors import Conflict, NotFound, Unavailable
+
+TURN_LOCK_S = 60.0
+"""How long one answer may hold its dialogue (the lock expires if a planner dies)."""
+TURN_WAIT_S = 15.0
 
 
 class SessionStore:
@@ -32,6 +39,25 @@ class SessionStore:
             await self.redis.set(key, value, ex=ttl_s)
         except (RedisError, OSError) as exc:
             raise Unavailable(f"Redis did not answer: {exc}") from exc
+
+    @contextlib.asynccontextmanager
+    async def turn(self, session_id: str) -> AsyncIterator[None]:
+        """One answer at a time per dialogue, across replicas: a second answer sent
+        meanwhile (WebSocket and REST at once) waits, then finds its question gone."""
+        lock = self.redis.lock(
+            f"{self.prefix}lock:{session_id}", timeout=TURN_LOCK_S, blocking_timeout=TURN_WAIT_S
+        )
+        try:
+            acquired = await lock.acquire()
+        except (RedisError, OSError) as exc:
+            raise Unavailable(f"Redis did not answer: {exc}") from exc
+        if not acquired:
+            raise Conflict(f"dialogue {session_id} is busy with another answer; try again")
+        try:
+            yield
+        finally:
+            with contextlib.suppress(LockError, RedisError, OSError):
+                await lock.release()
 
     async def save(self, session: Session) -> None:
         await self._set(

@@ -34,3 +34,12 @@ def validator_base_url(request: pytest.FixtureRequest, ekg_base_url: str) -> str
 def auth_headers() -> dict[str, str]:
     token = os.environ.get("SAFEPLAN_TOKEN")
     return {"Authorization": f"Bearer {token}"} if token else {}
+
+
+@pytest.fixture(scope="session")
+def planner_base_url(request: pytest.FixtureRequest, ekg_base_url: str) -> str:
+    url = os.environ.get("SAFEPLAN_PLANNER_URL")
+    if url:
+        return url.rstrip("/")
+    stack = request.getfixturevalue("stack")
+    return str(stack.url("planner"))

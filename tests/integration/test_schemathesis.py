@@ -1,9 +1,9 @@
-"""Property-based API testing of the EKG's OpenAPI document with schemathesis.
+"""Property-based API testing of the services' OpenAPI documents with schemathesis.
 
 Every check runs but `positive_data_acceptance`: the EKG rightly answers 422 to
 requests the schema cannot rule out (an observation about an entity that does not
 exist, query parameters that depend on the query), which that check counts as a
-failure.
+failure; the planner answers 404 to well-formed ids of sessions that do not exist.
 """
 
 from __future__ import annotations
@@ -15,36 +15,48 @@ from pathlib import Path
 
 import pytest
 
+from services.stack import Stack
 from tests.conftest import start_stack
+
+
+def schemathesis(openapi_url: str) -> subprocess.CompletedProcess[str]:
+    binary = shutil.which("schemathesis", path=str(Path(sys.executable).parent))
+    assert binary, "schemathesis is in the dev extra"
+    return subprocess.run(
+        [
+            binary,
+            "run",
+            openapi_url,
+            "--checks",
+            "all",
+            "--exclude-checks",
+            "positive_data_acceptance",
+            "--max-examples",
+            "20",
+            "--generation-database",
+            "none",
+            "--seed",
+            "7",
+            "--no-color",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
 
 
 @pytest.mark.slow
 def test_ekg_openapi_holds_under_schemathesis(tmp_path: Path) -> None:
     stack = start_stack(tmp_path, scene="home", services=["ekg"])
     try:
-        binary = shutil.which("schemathesis", path=str(Path(sys.executable).parent))
-        assert binary, "schemathesis is in the dev extra"
-        result = subprocess.run(
-            [
-                binary,
-                "run",
-                f"{stack.url('ekg')}/openapi.json",
-                "--checks",
-                "all",
-                "--exclude-checks",
-                "positive_data_acceptance",
-                "--max-examples",
-                "20",
-                "--generation-database",
-                "none",
-                "--seed",
-                "7",
-                "--no-color",
-            ],
-            capture_output=True,
-            text=True,
-            timeout=600,
-        )
+        result = schemathesis(f"{stack.url('ekg')}/openapi.json")
     finally:
         stack.stop()
+    assert result.returncode == 0, result.stdout[-6000:] + result.stderr[-2000:]
+
+
+@pytest.mark.slow
+def test_planner_openapi_holds_under_schemathesis(stack: Stack) -> None:
+    """Against the session's stack: the planner only adds sessions and plans to it."""
+    result = schemathesis(f"{stack.url('planner')}/openapi.json")
     assert result.returncode == 0, result.stdout[-6000:] + result.stderr[-2000:]

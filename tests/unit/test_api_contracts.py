@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import json
+
+import pytest
+
 from services import apispec
 
 
@@ -10,10 +14,9 @@ def test_api_directory_is_up_to_date() -> None:
     assert not stale, "api/ is stale; run `make api`: " + ", ".join(stale)
 
 
-def test_every_error_status_is_documented_with_the_error_body() -> None:
-    import json
-
-    spec = json.loads((apispec.API_DIR / "openapi" / "ekg.json").read_text())
+@pytest.mark.parametrize("service", ["ekg", "validator", "planner"])
+def test_every_error_status_is_documented_with_the_error_body(service: str) -> None:
+    spec = json.loads((apispec.API_DIR / "openapi" / f"{service}.json").read_text())
     for path, methods in spec["paths"].items():
         for method, operation in methods.items():
             for status, response in operation["responses"].items():

@@ -84,11 +84,15 @@ class OpenAIBackend(PlannerBackend):
         for attempt in range(self.settings.llm_retries + 1):
             try:
                 response = await self._http.post("/chat/completions", json=body)
-                if response.status_code >= 500:
+                if response.status_code >= 500 or response.status_code == 429:
                     raise httpx.HTTPStatusError(
-                        "server error", request=response.request, response=response
+                        f"HTTP {response.status_code}", request=response.request, response=response
                     )
-                response.raise_for_status()
+                if response.status_code >= 400:  # our request is wrong: retrying will not help
+                    raise Unavailable(
+                        f"the language model at {self.base_url} refused the request: "
+                        f"HTTP {response.status_code} {response.text[:300]}"
+                    )
                 content = response.json()["choices"][0]["message"]["content"]
                 if not isinstance(content, str):
                     raise ValueError("the answer has no text content")
@@ -96,7 +100,8 @@ class OpenAIBackend(PlannerBackend):
             except (httpx.TimeoutException, httpx.TransportError, httpx.HTTPStatusError) as exc:
                 last = exc
                 log.warning("llm_retry", attempt=attempt, error=repr(exc))
-                await asyncio.sleep(min(0.2 * 2**attempt, 2.0))
+                if attempt < self.settings.llm_retries:
+                    await asyncio.sleep(min(0.2 * 2**attempt, 2.0))
             except (KeyError, IndexError, ValueError) as exc:
                 raise Unavailable(
                     f"the language model at {self.base_url} answered out of protocol: {exc}"

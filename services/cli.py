@@ -1,0 +1,251 @@
+"""`safeplan`: the terminal client of a running planner.
+
+    safeplan plan "Get me a drink"            # asks each question, prints the plan
+    safeplan plan "Clean up the room" -a toys # answers given up front (scripts, CI)
+    safeplan plan "open the fridge" --json    # the raw final answer on stdout
+    safeplan show plan-1a2b3c4d5e6f           # a plan the planner concluded
+
+The dialogue runs over the planner's WebSocket (`--rest` uses the REST fallback).
+Exit status: 0 planned, 2 rejected, 3 cancelled, 1 the planner could not be reached or
+refused the request.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import sys
+from collections.abc import Callable
+from typing import Annotated, Any
+
+import typer
+from rich.console import Console
+from rich.prompt import Prompt
+from rich.table import Table
+
+from services.core.dialogue import (
+    CancelledMessage,
+    Clarification,
+    ErrorMessage,
+    PlanMessage,
+    PlanResult,
+    QuestionMessage,
+    ServerMessage,
+)
+from services.core.errors import SafeplanError
+from services.core.frames import QuestionOut
+from services.planner.client import PlannerClient
+
+EXIT_PLANNED, EXIT_FAILED, EXIT_REJECTED, EXIT_CANCELLED = 0, 1, 2, 3
+
+cli = typer.Typer(
+    add_completion=False, no_args_is_help=True, help="Talk to a running safeplan planner."
+)
+UrlOption = Annotated[
+    str, typer.Option("--url", envvar="SAFEPLAN_PLANNER_URL", help="the planner's base URL")
+]
+TokenOption = Annotated[
+    str | None,
+    typer.Option("--token", envvar="SAFEPLAN_TOKEN", help="bearer token, when the stack has one"),
+]
+
+
+class Conversation:
+    """Questions go to the person (stderr when --json keeps stdout for the answer),
+    answers come from `--answer` first, then from the terminal."""
+
+    def __init__(self, console: Console, answers: list[str], ask: Callable[[str], str]) -> None:
+        self.console = console
+        self.answers = list(answers)
+        self.ask = ask
+
+    def reply_to(self, question: QuestionOut) -> str:
+        self.console.print(f"[bold cyan]?[/] {question.text}")
+        for k, option in enumerate(question.options, 1):
+            self.console.print(f"  [dim]{k}.[/] {option.replace('_', ' ')}")
+        if self.answers:
+            text = self.answers.pop(0)
+            self.console.print(f"[bold]>[/] {text}")
+            return text
+        return self.ask("> ")
+
+
+async def run_dialogue(
+    client: PlannerClient,
+    instruction: str,
+    user: str | None,
+    talk: Conversation,
+    rest: bool,
+) -> PlanResult | PlanMessage | CancelledMessage:
+    first = await client.plan(instruction, user)
+    if isinstance(first, PlanResult):
+        return first
+    if rest:
+        return await _over_rest(client, first, talk)
+    async with client.dialogue(first.session_id) as dialogue:
+        message: ServerMessage = await dialogue.next()
+        while True:
+            if isinstance(message, QuestionMessage):
+                text = talk.reply_to(message.question)
+                message = (
+                    await dialogue.cancel()
+                    if text.strip().lower() in ("cancel", "quit", "stop")
+                    else await dialogue.answer(message.question.id, text)
+                )
+            elif isinstance(message, ErrorMessage):
+                talk.console.print(f"[yellow]{message.message}[/]")
+                message = await dialogue.next()
+            else:
+                return message
+
+
+async def _over_rest(
+    client: PlannerClient, first: Clarification, talk: Conversation
+) -> PlanMessage | CancelledMessage:
+    question = first.question
+    while True:
+        text = talk.reply_to(question)
+        if text.strip().lower() in ("cancel", "quit", "stop"):
+            return CancelledMessage(session_id=first.session_id)
+        reply = await client.answer(first.session_id, question.id, text)
+        if isinstance(reply, PlanMessage):
+            return reply
+        question = reply.question
+
+
+def render(console: Console, result: PlanResult | PlanMessage) -> None:
+    colour = "green" if result.status == "planned" else "red"
+    console.print(f"\n[bold {colour}]{result.status.upper()}[/]  plan {result.plan_id}")
+    if result.plan is not None:
+        table = Table(title="plan", title_justify="left")
+        for column in ("#", "primitive", "args", "parameters"):
+            table.add_column(column)
+        for k, action in enumerate(result.plan.actions, 1):
+            parameters = ", ".join(f"{key}={value}" for key, value in action.parameters.items())
+            table.add_row(str(k), action.primitive, ", ".join(action.args), parameters)
+        console.print(table)
+    report = result.validation
+    if report is not None:
+        console.print(f"validation: [bold]{report.verdict}[/]")
+        failed = [c for c in report.checks if not c.passed]
+        if failed:
+            table = Table(title="failed checks", title_justify="left")
+            for column in ("action", "check", "value", "limit", "why"):
+                table.add_column(column)
+            for check in failed:
+                value = "" if check.value is None else f"{check.value} {check.unit or ''}"
+                limit = "" if check.limit is None else f"{check.limit} {check.unit or ''}"
+                table.add_row(check.action_id or "", check.check, value, limit, check.message)
+            console.print(table)
+        if report.corrections:
+            table = Table(title="corrections", title_justify="left")
+            for column in ("action", "field", "old", "new", "why"):
+                table.add_column(column)
+            for fix in report.corrections:
+                table.add_row(
+                    fix.action_id or "", fix.field, str(fix.old), str(fix.new), fix.reason
+                )
+            console.print(table)
+        if report.route is not None:
+            console.print(
+                f"route: {' → '.join(report.route.order)}  "
+                f"({report.route.distance_m:.1f} m, {report.route.solver})"
+            )
+        passed = sum(c.passed for c in report.checks)
+        console.print(f"checks: {passed} passed, {len(failed)} failed")
+    for reason in result.reasons:
+        console.print(f"[red]✗[/] {reason}")
+
+
+def _exit_code(result: PlanResult | PlanMessage | CancelledMessage) -> int:
+    if isinstance(result, CancelledMessage):
+        return EXIT_CANCELLED
+    return EXIT_PLANNED if result.status == "planned" else EXIT_REJECTED
+
+
+def _dump(result: PlanResult | PlanMessage | CancelledMessage) -> str:
+    return json.dumps(result.model_dump(mode="json"), indent=2)
+
+
+@cli.command()
+def plan(
+    instruction: Annotated[str, typer.Argument(help='what to do, e.g. "Get me a drink"')],
+    user: Annotated[
+        str | None, typer.Option(help="who asks: an EKG person such as person_1")
+    ] = None,
+    answer: Annotated[
+        list[str] | None,
+        typer.Option("--answer", "-a", help="an answer to the next question (repeatable)"),
+    ] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="print the raw final answer")] = False,
+    rest: Annotated[bool, typer.Option(help="use the REST fallback, not the WebSocket")] = False,
+    url: UrlOption = "http://127.0.0.1:8000",
+    token: TokenOption = None,
+    timeout: Annotated[float, typer.Option(help="seconds to wait for each answer")] = 60.0,
+) -> None:
+    """Ask the planner for a plan, answering its questions until the request is clear."""
+    out = Console(stderr=as_json, highlight=False)
+
+    def ask(prompt: str) -> str:
+        if not sys.stdin.isatty():
+            line = sys.stdin.readline()
+            if not line:
+                raise typer.Exit(EXIT_CANCELLED)
+            return line.strip() or "cancel"
+        return Prompt.ask(prompt, console=out)
+
+    talk = Conversation(out, answer or [], ask)
+
+    async def go() -> PlanResult | PlanMessage | CancelledMessage:
+        async with PlannerClient(url, token=token, timeout_s=timeout) as client:
+            return await run_dialogue(client, instruction, user, talk, rest)
+
+    try:
+        result = asyncio.run(go())
+    except SafeplanError as exc:
+        out.print(f"[red]error:[/] {exc.message}")
+        for error in exc.errors:
+            out.print(f"  {'.'.join(map(str, error.get('loc', [])))}: {error.get('msg')}")
+        raise typer.Exit(EXIT_FAILED) from exc
+    except KeyboardInterrupt:
+        raise typer.Exit(EXIT_CANCELLED) from None
+    if as_json:
+        typer.echo(_dump(result))
+    elif isinstance(result, CancelledMessage):
+        out.print("cancelled.")
+    else:
+        render(out, result)
+    raise typer.Exit(_exit_code(result))
+
+
+@cli.command()
+def show(
+    plan_id: Annotated[str, typer.Argument(help="a plan id the planner gave")],
+    as_json: Annotated[bool, typer.Option("--json", help="print the raw stored plan")] = False,
+    url: UrlOption = "http://127.0.0.1:8000",
+    token: TokenOption = None,
+) -> None:
+    """Print a plan the planner concluded, with its validation."""
+    out = Console(highlight=False)
+
+    async def go() -> PlanResult:
+        async with PlannerClient(url, token=token) as client:
+            return await client.stored_plan(plan_id)
+
+    try:
+        result = asyncio.run(go())
+    except SafeplanError as exc:
+        Console(stderr=True).print(f"[red]error:[/] {exc.message}")
+        raise typer.Exit(EXIT_FAILED) from exc
+    if as_json:
+        typer.echo(_dump(result))
+    else:
+        render(out, result)
+
+
+def main() -> Any:
+    return cli()
+
+
+if __name__ == "__main__":
+    main()

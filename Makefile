@@ -55,6 +55,7 @@ api-check: install
 bench: install ## benchmarks; figures printed and written to bench/results/
 	$(PY) bench/ekg.py
 	$(PY) bench/validator.py
+	$(PY) bench/planner.py
 
 train-gat: install ## train the safety GAT (CPU, ~1 min); writes weights and model card
 	$(PY) -m services.validator.attention.train

@@ -73,6 +73,9 @@ class Settings(BaseSettings):
     llm_temperature: float = Field(0.0, ge=0.0, le=2.0)
     session_ttl_s: int = Field(600, ge=10, description="a dialogue expires after this long silent")
     plan_ttl_s: int = Field(7 * 24 * 3600, ge=60, description="how long finished plans are kept")
+    knowledge_cache: bool = Field(
+        True, description="keep the EKG's catalogue between change events (planner)"
+    )
     selection_alpha: float = Field(
         0.2, ge=0.0, le=1.0, description="T' = (1-α)T + αI learning rate"
     )

@@ -8,6 +8,7 @@ or another replica continues them. `python -m services serve planner`.
 
 from __future__ import annotations
 
+import asyncio
 import contextlib
 from collections.abc import AsyncIterator
 from typing import Annotated, Any
@@ -44,7 +45,7 @@ from services.core.settings import Settings, get_settings
 from services.ekg.client import EKGClient
 from services.planner.backends.base import PlannerBackend
 from services.planner.ercp import ERCP, Step
-from services.planner.knowledge import load_knowledge
+from services.planner.knowledge import KnowledgeCache
 from services.planner.policy import SuccessStore
 from services.planner.sessions import SessionStore
 from services.validator.client import ValidatorClient
@@ -63,9 +64,15 @@ class Planner:
     """The planner's state: the ERCP loop, the session store, the MDP's success store."""
 
     def __init__(
-        self, ercp: ERCP, store: SessionStore, backend: PlannerBackend, redis: aioredis.Redis
+        self,
+        ercp: ERCP,
+        store: SessionStore,
+        backend: PlannerBackend,
+        redis: aioredis.Redis,
+        ekg: EKGClient,
     ) -> None:
         self.ercp = ercp
+        self.ekg = ekg
         self.store = store
         self.backend = backend
         self.redis = redis
@@ -127,7 +134,7 @@ router = APIRouter(tags=["planner"], dependencies=[Depends(require_token)])
     responses={503: {"model": PlannerHealth, "description": "a dependency does not answer"}},
 )
 async def healthz(planner: PlannerDep) -> Any:
-    ekg = await planner.ercp.ekg.health()
+    ekg = await planner.ekg.health()
     try:
         validator = (await planner.ercp.validator.health()).status
     except SafeplanError:
@@ -205,7 +212,7 @@ async def outcomes(planner: PlannerDep, plan_id: PlanId, body: OutcomeReport) ->
     unknown = [o.action_id for o in body.outcomes if o.action_id not in known]
     if unknown:
         raise InvalidInput(f"plan {plan_id!r} has no action {', '.join(map(repr, unknown))}")
-    knowledge = await load_knowledge(planner.ercp.ekg)
+    knowledge = await planner.ercp.knowledge.get()
     updated = await planner.ercp.success.observe(
         stored.plan, [(o.action_id, o.succeeded) for o in body.outcomes], knowledge
     )
@@ -303,10 +310,22 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
     backend = make_backend(settings)
     success = SuccessStore(redis, f"{prefix}step_success", settings.selection_alpha)
     store = SessionStore(redis, prefix, settings.session_ttl_s, settings.plan_ttl_s)
-    app.state.planner = Planner(ERCP(backend, ekg, validator, success), store, backend, redis)
+    knowledge = KnowledgeCache(ekg, token)
+    following = (
+        asyncio.create_task(knowledge.follow(), name="knowledge-cache")
+        if settings.knowledge_cache
+        else None
+    )
+    app.state.planner = Planner(
+        ERCP(backend, knowledge, validator, success), store, backend, redis, ekg
+    )
     try:
         yield
     finally:
+        if following is not None:
+            following.cancel()
+            with contextlib.suppress(asyncio.CancelledError):
+                await following
         await backend.close()
         await ekg.aclose()
         await validator.aclose()

@@ -28,9 +28,8 @@ from services.core.frames import (
 )
 from services.core.plan import TaskPlan
 from services.core.reports import ValidationReport
-from services.ekg.client import EKGClient
 from services.planner.backends.base import PlannerBackend
-from services.planner.knowledge import Grounding, Kind, Knowledge, load_knowledge
+from services.planner.knowledge import Grounding, Kind, Knowledge, KnowledgeCache
 from services.planner.policy import SuccessStore, choose
 from services.validator.client import ValidatorClient
 
@@ -90,19 +89,19 @@ class ERCP:
     def __init__(
         self,
         backend: PlannerBackend,
-        ekg: EKGClient,
+        knowledge: KnowledgeCache,
         validator: ValidatorClient,
         success: SuccessStore,
     ) -> None:
         self.backend = backend
-        self.ekg = ekg
+        self.knowledge = knowledge
         self.validator = validator
         self.success = success
 
     # --- the dialogue ----------------------------------------------------------------
 
     async def start(self, instruction: str, user: str | None) -> tuple[Session, Step]:
-        knowledge = await load_knowledge(self.ekg)
+        knowledge = await self.knowledge.get()
         frame = await self.backend.analyse(instruction, knowledge)
         session = Session(
             session_id=uuid.uuid4().hex,
@@ -135,7 +134,7 @@ class ERCP:
             raise InvalidInput(f"question {question_id!r} is not the pending one ({pending.id!r})")
         session.history.append(Exchange(question=pending, answer=text))
         session.turns += 1
-        knowledge = await load_knowledge(self.ekg)
+        knowledge = await self.knowledge.get()
         if session.turns > MAX_TURNS:
             return self._stop(session, "too many questions: say it another way")
         choice = match_option(text, pending.options) if pending.options else None

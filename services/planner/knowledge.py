@@ -3,16 +3,24 @@ a person's words ground onto them (pure once loaded)."""
 
 from __future__ import annotations
 
+import asyncio
 import difflib
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any, Literal
+
+import structlog
+from prometheus_client import Counter
+from websockets.asyncio.client import connect
+from websockets.exceptions import WebSocketException
 
 from services.core.frames import singular
 from services.core.world import normalize_name
 from services.ekg.client import EKGClient
 
 Kind = Literal["object", "place", "surface", "container", "human", "room", "appliance"]
+log = structlog.get_logger(__name__)
+LOADS = Counter("safeplan_planner_knowledge_loads_total", "Catalogue reads from the EKG")
 LOOSE_MAX_KG = 10.0
 STANDS_ON_THE_FLOOR = frozenset({"furniture", "decoration"})
 """Categories whose things belong on the floor where they are: never tidied away."""
@@ -161,5 +169,59 @@ async def load_knowledge(ekg: EKGClient) -> Knowledge:
     return Knowledge.from_rows(await ekg.query("entity_catalog"))
 
 
-def first_or_none(values: Sequence[str]) -> str | None:
-    return values[0] if values else None
+class KnowledgeCache:
+    """The EKG's catalogue, read again only after the graph changed.
+
+    `follow()` (a background task) listens to the EKG's change events; any event, and
+    any moment the planner is not listening (before the first connection, after one
+    drops), drops the cached copy, so an unobserved change never leaves a stale copy
+    in use. An event reaches the planner a moment after its change commits: a request
+    in that moment grounds words on the graph as it just was, and the validator, which
+    reads the live graph for every plan, still judges the plan on the new one.
+    """
+
+    SETTLE_S = 0.2
+    """After connecting, wait this long before trusting the cache: the EKG subscribes
+    the socket right after accepting it, and a change in between would be missed."""
+
+    def __init__(self, ekg: EKGClient, token: str | None = None) -> None:
+        self.ekg = ekg
+        self.token = token
+        self.listening = False
+        self._knowledge: Knowledge | None = None
+        self._generation = 0
+
+    def invalidate(self) -> None:
+        self._generation += 1
+        self._knowledge = None
+
+    async def get(self) -> Knowledge:
+        if self.listening and self._knowledge is not None:
+            return self._knowledge
+        generation = self._generation
+        knowledge = await load_knowledge(self.ekg)
+        LOADS.inc()
+        if self.listening and generation == self._generation:
+            self._knowledge = knowledge
+        return knowledge
+
+    async def follow(self, retry_s: float = 1.0) -> None:
+        """Listen to `WS /ekg/events` until cancelled, reconnecting when it drops."""
+        headers = {"Authorization": f"Bearer {self.token}"} if self.token else None
+        while True:
+            try:
+                async with connect(
+                    self.ekg.events_url(), additional_headers=headers, open_timeout=5
+                ) as socket:
+                    await asyncio.sleep(self.SETTLE_S)
+                    self.invalidate()
+                    self.listening = True
+                    log.info("knowledge_cache_following", url=self.ekg.events_url())
+                    async for _event in socket:
+                        self.invalidate()
+            except (OSError, TimeoutError, WebSocketException) as exc:
+                log.debug("knowledge_cache_not_following", error=repr(exc))
+            finally:
+                self.listening = False
+                self.invalidate()
+            await asyncio.sleep(retry_s)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -389,3 +390,38 @@ def test_the_openai_backend_end_to_end(stack: Stack, home: EKGClient, tmp_path: 
             assert "coffee_table" in plan_prompt  # the grounded frame reached the model
         finally:
             process.stop()
+
+
+async def test_a_changed_graph_is_seen_by_the_next_request(
+    planner: httpx.Client, home: EKGClient
+) -> None:
+    """The planner caches the EKG's catalogue and drops it on every change event."""
+
+    def drinks() -> set[str]:
+        body = planner.post("/plan", json={"instruction": "Get me a drink"}).json()
+        return set(body["question"]["options"])
+
+    def loads() -> float:
+        metrics = planner.get("/metrics").text.splitlines()
+        return float(
+            next(
+                m for m in metrics if m.startswith("safeplan_planner_knowledge_loads_total")
+            ).split()[-1]
+        )
+
+    assert "orange_juice" in drinks()
+    time.sleep(0.3)  # let the home fixture's own change event arrive
+    drinks()
+    before = loads()
+    assert all("orange_juice" in drinks() for _ in range(3))
+    assert loads() == before  # nothing changed: the cached catalogue served them
+    await home.load_scene("hospital")
+    try:
+        deadline = time.monotonic() + 10.0
+        seen = drinks()
+        while "apple_juice" not in seen and time.monotonic() < deadline:
+            time.sleep(0.05)  # the change event is on its way
+            seen = drinks()
+        assert "apple_juice" in seen and "orange_juice" not in seen
+    finally:
+        await home.load_scene("home")

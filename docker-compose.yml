@@ -1,6 +1,10 @@
 # The full stack on Neo4j and Redis: `make up` (docker compose up -d --build), `make down`.
 # The EKG reads its graph from Neo4j and keeps streams and dialogue sessions in Redis.
-# The planner and the bridge join this file as they land.
+# The planner plans with the deterministic `rules` backend unless told otherwise; with
+# a GPU, `docker compose --profile gpu up -d` adds a vLLM server, and
+#   SAFEPLAN_LLM_BACKEND=openai SAFEPLAN_LLM_MODEL=Qwen/Qwen2.5-7B-Instruct \
+#   docker compose --profile gpu up -d
+# makes the planner use it (HF_TOKEN for gated models). The bridge joins as it lands.
 
 x-safeplan-env: &safeplan-env
   SAFEPLAN_GRAPH_BACKEND: neo4j
@@ -11,6 +15,7 @@ x-safeplan-env: &safeplan-env
   SAFEPLAN_EMBEDDED_DB: "false"
   SAFEPLAN_EKG_URL: http://ekg:8001
   SAFEPLAN_VALIDATOR_URL: http://validator:8002
+  SAFEPLAN_PLANNER_URL: http://planner:8000
   SAFEPLAN_TOKEN: ${SAFEPLAN_TOKEN:-}
   SAFEPLAN_LOG_LEVEL: ${SAFEPLAN_LOG_LEVEL:-info}
 
@@ -89,6 +94,68 @@ services:
       retries: 20
       start_period: 20s
 
+  planner:
+    image: safeplan:latest
+    build:
+      context: .
+      dockerfile: deploy/Dockerfile
+    command: ["serve", "planner", "--host", "0.0.0.0", "--port", "8000"]
+    environment:
+      <<: *safeplan-env
+      SAFEPLAN_LLM_BACKEND: ${SAFEPLAN_LLM_BACKEND:-rules}
+      SAFEPLAN_LLM_BASE_URL: ${SAFEPLAN_LLM_BASE_URL:-http://vllm:8000/v1}
+      SAFEPLAN_LLM_MODEL: ${SAFEPLAN_LLM_MODEL:-Qwen/Qwen2.5-7B-Instruct}
+      SAFEPLAN_LLM_API_KEY: ${SAFEPLAN_LLM_API_KEY:-}
+      SAFEPLAN_SESSION_TTL_S: ${SAFEPLAN_SESSION_TTL_S:-600}
+    ports:
+      - "8000:8000"
+    depends_on:
+      ekg:
+        condition: service_healthy
+      validator:
+        condition: service_healthy
+    healthcheck:
+      test: ["CMD", "curl", "-fsS", "http://localhost:8000/healthz"]
+      interval: 5s
+      timeout: 3s
+      retries: 20
+      start_period: 10s
+
+  # An OpenAI-compatible model server for SAFEPLAN_LLM_BACKEND=openai; GPU hosts only.
+  vllm:
+    image: vllm/vllm-openai:${VLLM_TAG:-v0.6.4}
+    profiles: ["gpu"]
+    command:
+      - "--model"
+      - "${SAFEPLAN_LLM_MODEL:-Qwen/Qwen2.5-7B-Instruct}"
+      - "--max-model-len"
+      - "${VLLM_MAX_MODEL_LEN:-8192}"
+    environment:
+      HUGGING_FACE_HUB_TOKEN: ${HF_TOKEN:-}
+    ipc: host
+    ports:
+      - "8100:8000"
+    volumes:
+      - hf-cache:/root/.cache/huggingface
+    deploy:
+      resources:
+        reservations:
+          devices:
+            - driver: nvidia
+              count: all
+              capabilities: [gpu]
+    healthcheck:
+      test:
+        - "CMD"
+        - "python3"
+        - "-c"
+        - "import urllib.request; urllib.request.urlopen('http://localhost:8000/health')"
+      interval: 10s
+      timeout: 5s
+      retries: 60
+      start_period: 120s
+
 volumes:
   neo4j-data:
   redis-data:
+  hf-cache:

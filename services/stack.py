@@ -9,7 +9,9 @@ which the stack sets. The integration tests start their stacks with the same cla
 
 from __future__ import annotations
 
+import contextlib
 import os
+import random
 import signal
 import socket
 import sys
@@ -66,19 +68,30 @@ def port_free(port: int, host: str = "127.0.0.1") -> bool:
     return True
 
 
-def free_port() -> int:
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
-        sock.bind(("127.0.0.1", 0))
-        return int(sock.getsockname()[1])
+def _listening_range() -> tuple[int, int]:
+    """Ports to run test servers on: below the kernel's ephemeral range, which outgoing
+    connections draw from (a port found free there can be taken by a client's
+    connection before the server binds it)."""
+    low = 32768
+    with contextlib.suppress(OSError, ValueError):
+        low = int(Path("/proc/sys/net/ipv4/ip_local_port_range").read_text().split()[0])
+    low = max(low, 12000)
+    return 10000, low
 
 
 def free_port_base(count: int = 4) -> int:
     """A port with `count` free consecutive ports from it (for a stack in a test)."""
-    for _ in range(200):
-        base = free_port()
-        if base + count < 65535 and all(port_free(base + i) for i in range(count)):
+    start, stop = _listening_range()
+    for _ in range(500):
+        base = random.randrange(start, stop - count)
+        if all(port_free(base + i) for i in range(count)):
             return base
     raise RuntimeError("no block of free ports found")
+
+
+def free_port() -> int:
+    """A free port to listen on (outside the ephemeral range, see `_listening_range`)."""
+    return free_port_base(1)
 
 
 @dataclass

@@ -114,6 +114,7 @@ class PlannerHealth(ResponseModel):
     ekg: str
     validator: str
     redis: str
+    llm: str | None = Field(None, description="the language model server (openai backend)")
     error: str | None = None
 
 

@@ -6,7 +6,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 
-from pydantic import Field, SecretStr
+from pydantic import Field, SecretStr, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -81,6 +81,17 @@ class Settings(BaseSettings):
     )
 
     log_level: str = "info"
+
+    @field_validator(
+        "token", "llm_api_key", "redis_url", "neo4j_uri", "neo4j_database", "scene", mode="before"
+    )
+    @classmethod
+    def _empty_is_unset(cls, value: object) -> object:
+        """`SAFEPLAN_TOKEN=` (compose's `${SAFEPLAN_TOKEN:-}`) means no token, not the
+        empty token that no client could ever present."""
+        if isinstance(value, str) and not value.strip():
+            return None
+        return value
 
     @property
     def effective_redis_url(self) -> str:

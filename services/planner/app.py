@@ -143,13 +143,15 @@ async def healthz(planner: PlannerDep) -> Any:
         redis = "ok" if await planner.redis.ping() else "unavailable"
     except (RedisError, OSError):
         redis = "unavailable"
-    ok = ekg.status == "ok" and validator == "ok" and redis == "ok"
+    llm = await planner.backend.health()
+    ok = ekg.status == "ok" and validator == "ok" and redis == "ok" and llm in (None, "ok")
     body = PlannerHealth(
         status="ok" if ok else "unavailable",
         backend=planner.backend.name,
         ekg=ekg.status,
         validator=validator,
         redis=redis,
+        llm=llm,
     )
     return body if ok else JSONResponse(body.model_dump(), status_code=503)
 

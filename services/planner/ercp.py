@@ -439,14 +439,16 @@ class ERCP:
         knowledge: Knowledge,
     ) -> Step:
         slot = pending.slot.removeprefix("validator:")
-        value = choice or noun_phrase(clean_text(text))
+        value = choice
+        if value is None and (phrase := noun_phrase(clean_text(text))) is not None:
+            value = knowledge.ground(phrase, "place").name or phrase
         if session.draft is None or value is None:
             return self._ask_again(session, pending)
         draft: dict[str, Any] = session.draft
-        action_id, _, arg = slot.partition(".args[")
-        for action in draft["actions"]:
-            if action["id"] == action_id and arg:
-                action["args"][int(arg.rstrip("]"))] = value
+        old = _value_at(draft, slot)
+        if old is None:  # the validator asked about something the plan does not have
+            return self._stop(session, f"the validator asked about {slot!r}, not in the plan")
+        _replace_everywhere(draft, old, value)
         plan = TaskPlan.model_validate(draft)
         return await self._judge(session, plan, await self.validator.validate(plan))
 
@@ -481,6 +483,39 @@ class ERCP:
         chosen = valid[best]
         self._set(session, "object", frames[chosen].object or "")
         return await self._judge(session, plans[chosen], reports[chosen], alternatives=values)
+
+
+def _value_at(draft: dict[str, Any], slot: str) -> str | None:
+    """The text a validator slot points at: `grab_1.args[0]` or
+    `spatial_relationships.destination.location`."""
+    if slot.startswith("spatial_relationships."):
+        node: Any = draft
+        for key in slot.split("."):
+            node = node.get(key) if isinstance(node, dict) else None
+        return node if isinstance(node, str) else None
+    action_id, _, index = slot.partition(".args[")
+    for action in draft.get("actions", []):
+        if action.get("id") == action_id and index.rstrip("]").isdigit():
+            args = action.get("args", [])
+            k = int(index.rstrip("]"))
+            return args[k] if k < len(args) and isinstance(args[k], str) else None
+    return None
+
+
+def _replace_everywhere(draft: dict[str, Any], old: str, new: str) -> None:
+    """The answer names what `old` meant wherever the plan says it."""
+
+    def walk(node: Any) -> Any:
+        if isinstance(node, dict):
+            return {k: walk(v) for k, v in node.items()}
+        if isinstance(node, list):
+            return [walk(v) for v in node]
+        return new if node == old else node
+
+    for action in draft.get("actions", []):
+        action["args"] = [new if a == old else a for a in action.get("args", [])]
+    if isinstance(draft.get("spatial_relationships"), dict):
+        draft["spatial_relationships"] = walk(draft["spatial_relationships"])
 
 
 def reasons(report: ValidationReport) -> list[str]:

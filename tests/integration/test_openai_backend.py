@@ -15,6 +15,7 @@ from services.core.frames import QuestionOut, TaskFrame
 from services.core.settings import Settings
 from services.planner.backends.openai import OpenAIBackend
 from services.planner.knowledge import Knowledge
+from services.stack import free_port
 from tests.llm_server import Reply, ScriptedLLM
 
 KNOWLEDGE = Knowledge.from_rows(
@@ -176,3 +177,17 @@ async def test_phrasing_falls_back_to_the_planners_words(
     )
     llm.script("question", "not json", "still not json")
     assert await backend.phrase(question, FRAME, "Get me a drink") == "Which drink would you like?"
+
+
+async def test_health_says_whether_the_model_is_served(llm: ScriptedLLM) -> None:
+    for model, expected in (("scripted-model", "ok"), ("another-model", "model not served")):
+        backend = OpenAIBackend(Settings(llm_base_url=llm.base_url, llm_model=model))
+        try:
+            assert await backend.health() == expected
+        finally:
+            await backend.close()
+    gone = OpenAIBackend(Settings(llm_base_url=f"http://127.0.0.1:{free_port()}/v1"))
+    try:
+        assert await gone.health() == "unavailable"
+    finally:
+        await gone.close()

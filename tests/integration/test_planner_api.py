@@ -53,6 +53,7 @@ def test_health(planner: httpx.Client) -> None:
         "ekg": "ok",
         "validator": "ok",
         "redis": "ok",
+        "llm": None,
         "error": None,
     }
 
@@ -341,10 +342,12 @@ def test_fail_closed_when_the_ekg_is_down(stack: Stack, tmp_path: Path) -> None:
         process.stop()
 
 
-def test_the_openai_backend_end_to_end(stack: Stack, home: EKGClient, tmp_path: Path) -> None:
-    """A planner whose language model is the scripted server: the model analyses and
-    writes the plan; grounding, questions and validation stay the planner's."""
-    with ScriptedLLM() as llm:
+@pytest.fixture
+def llm_planner(
+    stack: Stack, home: EKGClient, tmp_path: Path
+) -> Iterator[tuple[ScriptedLLM, httpx.Client]]:
+    """A planner process whose language model is the scripted server."""
+    with ScriptedLLM(model="scripted") as llm:
         process = planner_process(
             tmp_path,
             **{k: v for k, v in stack.service_env().items() if k.startswith("SAFEPLAN_")},
@@ -355,41 +358,76 @@ def test_the_openai_backend_end_to_end(stack: Stack, home: EKGClient, tmp_path: 
         )
         try:
             process.wait_healthy()
-            llm.script("task_frame", {"task": "fetch", "object": "drink", "recipient": "me"})
-            llm.script("question", {"text": "What may I bring you to drink?"})
             with httpx.Client(base_url=process.url, timeout=60.0) as client:
-                body = client.post(
-                    "/plan", json={"instruction": "Get me a drink", "user": "person_1"}
-                )
-                assert body.status_code == 202, body.text
-                question = body.json()["question"]
-                assert question["text"] == "What may I bring you to drink?"
-                assert "coffee" in question["options"]  # the options stay the EKG's
-                llm.script(
-                    "task_plan",
-                    {
-                        "plan_id": "x",
-                        "actions": [
-                            {"id": "a1", "primitive": "walk_to", "args": ["coffee"]},
-                            {
-                                "id": "a2",
-                                "primitive": "grab",
-                                "args": ["coffee"],
-                                "parameters": {"force_n": 10},
-                            },
-                            {"id": "a3", "primitive": "walk_to", "args": ["coffee_table"]},
-                            {"id": "a4", "primitive": "put_on", "args": ["coffee", "coffee_table"]},
-                        ],
-                    },
-                )
-                done = answer(client, body.json()["session_id"], question, "coffee")
-            assert done["status"] == "planned", done
-            assert done["plan_id"].startswith("plan-")  # the planner's id, not the model's
-            assert steps(done["plan"])[-1] == ("put_on", "coffee", "coffee_table")
-            plan_prompt = llm.asked("task_plan")[0]["messages"][-1]["content"]
-            assert "coffee_table" in plan_prompt  # the grounded frame reached the model
+                yield llm, client
         finally:
             process.stop()
+
+
+def act(action_id: str, primitive: str, *args: str, **parameters: Any) -> dict[str, Any]:
+    return {"id": action_id, "primitive": primitive, "args": list(args), "parameters": parameters}
+
+
+def test_the_openai_backend_end_to_end(llm_planner: tuple[ScriptedLLM, httpx.Client]) -> None:
+    """The model analyses and writes the plan; grounding, questions and validation stay
+    the planner's."""
+    llm, client = llm_planner
+    assert client.get("/healthz").json()["llm"] == "ok"
+    llm.script("task_frame", {"task": "fetch", "object": "drink", "recipient": "me"})
+    llm.script("question", {"text": "What may I bring you to drink?"})
+    body = client.post("/plan", json={"instruction": "Get me a drink", "user": "person_1"})
+    assert body.status_code == 202, body.text
+    question = body.json()["question"]
+    assert question["text"] == "What may I bring you to drink?"
+    assert "coffee" in question["options"]  # the options stay the EKG's
+    llm.script(
+        "task_plan",
+        {
+            "plan_id": "x",
+            "actions": [
+                act("a1", "walk_to", "coffee"),
+                act("a2", "grab", "coffee", force_n=10),
+                act("a3", "walk_to", "coffee_table"),
+                act("a4", "put_on", "coffee", "coffee_table"),
+            ],
+        },
+    )
+    done = answer(client, body.json()["session_id"], question, "coffee")
+    assert done["status"] == "planned", done
+    assert done["plan_id"].startswith("plan-")  # the planner's id, not the model's
+    assert steps(done["plan"])[-1] == ("put_on", "coffee", "coffee_table")
+    plan_prompt = llm.asked("task_plan")[0]["messages"][-1]["content"]
+    assert "coffee_table" in plan_prompt  # the grounded frame reached the model
+
+
+def test_a_vague_model_plan_gets_the_validators_question(
+    llm_planner: tuple[ScriptedLLM, httpx.Client],
+) -> None:
+    """The model wrote "drink" where a thing belongs: the validator asks which, and the
+    answer names it everywhere the plan said it."""
+    llm, client = llm_planner
+    llm.script("task_frame", {"task": "put", "object": "coffee", "destination": "dining table"})
+    llm.script(
+        "task_plan",
+        {
+            "plan_id": "x",
+            "actions": [
+                act("a1", "walk_to", "drink"),
+                act("a2", "grab", "drink"),
+                act("a3", "walk_to", "dining_table"),
+                act("a4", "put_on", "drink", "dining_table"),
+            ],
+        },
+    )
+    llm.script("question", {"text": "Which drink do you mean?"})
+    body = client.post("/plan", json={"instruction": "put the coffee on the dining table"})
+    assert body.status_code == 202, body.text
+    question = body.json()["question"]
+    assert question["slot"].startswith("validator:") and "coffee" in question["options"]
+    done = answer(client, body.json()["session_id"], question, "the coffee")
+    assert done["type"] == "plan" and done["status"] == "planned", done
+    assert "drink" not in {arg for step in steps(done["plan"]) for arg in step[1:]}
+    assert steps(done["plan"])[-1] == ("put_on", "coffee", "dining_table")
 
 
 async def test_a_changed_graph_is_seen_by_the_next_request(

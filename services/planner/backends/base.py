@@ -32,6 +32,10 @@ class PlannerBackend(ABC):
         """The wording of a question; the options are the EKG's and never change."""
         return question.text
 
+    async def health(self) -> str | None:
+        """`ok` or `unavailable` for a backend that depends on a server; None otherwise."""
+        return None
+
     async def close(self) -> None:
         return None
 

@@ -66,6 +66,19 @@ class OpenAIBackend(PlannerBackend):
     async def close(self) -> None:
         await self._http.aclose()
 
+    async def health(self) -> str:
+        """The server answers `GET /models` and serves the configured model."""
+        try:
+            response = await self._http.get(
+                "/models", timeout=min(self.settings.llm_timeout_s, 3.0)
+            )
+            served = {m.get("id") for m in response.json().get("data", [])}
+        except (httpx.HTTPError, ValueError, AttributeError):
+            return "unavailable"
+        if response.status_code != 200:
+            return "unavailable"
+        return "ok" if self.settings.llm_model in served else "model not served"
+
     # --- the protocol ------------------------------------------------------------------
 
     async def _complete(

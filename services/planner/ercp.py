@@ -13,7 +13,7 @@ from __future__ import annotations
 import asyncio
 import uuid
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 from services.core.dialogue import Exchange, PlanResult, Session
 from services.core.errors import InvalidInput
@@ -371,17 +371,7 @@ class ERCP:
 
     def _stop(self, session: Session, reason: str) -> Step:
         """End the dialogue without a plan: there is nothing safe or sensible to do."""
-        session.status, session.question = "rejected", None
-        return Step(
-            result=PlanResult(
-                status="rejected",
-                plan_id=self._plan_id(session),
-                plan=None,
-                validation=None,
-                instruction=session.instruction,
-                reasons=[reason],
-            )
-        )
+        return self._end(session, "rejected", None, None, reasons=[reason])
 
     # --- plans ----------------------------------------------------------------------------
 
@@ -407,26 +397,31 @@ class ERCP:
             return self._ask(session, f"validator:{question.slot}", question.text, question.options)
         if report.verdict in ("approved", "corrected"):
             final = report.corrected_plan or plan
-            session.status, session.question, session.plan_id = "planned", None, final.plan_id
-            return Step(
-                result=PlanResult(
-                    status="planned",
-                    plan_id=final.plan_id,
-                    instruction=session.instruction,
-                    plan=final,
-                    validation=report,
-                    alternatives=alternatives or {},
-                )
-            )
-        session.status, session.question, session.plan_id = "rejected", None, plan.plan_id
+            return self._end(session, "planned", final, report, alternatives=alternatives)
+        return self._end(session, "rejected", plan, report, reasons=reasons(report))
+
+    def _end(
+        self,
+        session: Session,
+        status: Literal["planned", "rejected"],
+        plan: TaskPlan | None,
+        report: ValidationReport | None,
+        *,
+        reasons: list[str] | None = None,
+        alternatives: dict[str, float] | None = None,
+    ) -> Step:
+        """The end of the dialogue: the plan (or none) and why."""
+        plan_id = plan.plan_id if plan is not None else self._plan_id(session)
+        session.status, session.question, session.plan_id = status, None, plan_id
         return Step(
             result=PlanResult(
-                status="rejected",
-                plan_id=plan.plan_id,
+                status=status,
+                plan_id=plan_id,
                 instruction=session.instruction,
                 plan=plan,
                 validation=report,
-                reasons=reasons(report),
+                reasons=reasons or [],
+                alternatives=alternatives or {},
             )
         )
 

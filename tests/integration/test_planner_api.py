@@ -323,23 +323,56 @@ def planner_process(tmp_path: Path, **env: str) -> ServiceProcess:
     return process
 
 
-def test_fail_closed_when_the_ekg_is_down(stack: Stack, tmp_path: Path) -> None:
+def answering(process: ServiceProcess, timeout_s: float = 30.0) -> httpx.Response:
+    """The first answer of a process's /healthz, whatever its status."""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        try:
+            return httpx.get(f"{process.url}/healthz", timeout=5.0)
+        except httpx.TransportError:
+            if time.monotonic() > deadline or not process.alive():
+                raise
+            time.sleep(0.05)
+
+
+@pytest.mark.parametrize("missing", ["ekg", "validator"])
+def test_fail_closed_when_a_dependency_is_down(
+    stack: Stack, home: EKGClient, tmp_path: Path, missing: str
+) -> None:
+    urls = {"ekg": stack.url("ekg"), "validator": stack.url("validator")}
+    urls[missing] = f"http://127.0.0.1:{free_port()}"  # nothing listens there
     process = planner_process(
         tmp_path,
-        SAFEPLAN_EKG_URL=f"http://127.0.0.1:{free_port()}",
-        SAFEPLAN_VALIDATOR_URL=stack.url("validator"),
+        SAFEPLAN_EKG_URL=urls["ekg"],
+        SAFEPLAN_VALIDATOR_URL=urls["validator"],
         SAFEPLAN_FALKORDB_URL=stack.db_url,
     )
     try:
-        with pytest.raises(Exception, match="503"):
-            process.wait_healthy(timeout_s=30.0)
-        health = httpx.get(f"{process.url}/healthz")
-        assert health.status_code == 503 and health.json()["ekg"] != "ok"
+        health = answering(process)
+        assert health.status_code == 503 and health.json()[missing] != "ok"
         response = httpx.post(f"{process.url}/plan", json={"instruction": "open the fridge"})
         assert response.status_code == 503
-        assert "plan" not in response.json()
+        assert "plan" not in response.json() and missing in response.json()["message"]
     finally:
         process.stop()
+
+
+def test_a_second_replica_continues_a_dialogue(
+    stack: Stack, planner: httpx.Client, tmp_path: Path
+) -> None:
+    body = planner.post("/plan", json={"instruction": "Get me a drink"}).json()
+    replica = planner_process(
+        tmp_path, **{k: v for k, v in stack.service_env().items() if k.startswith("SAFEPLAN_")}
+    )
+    try:
+        replica.wait_healthy()
+        with httpx.Client(base_url=replica.url, timeout=60.0) as other:
+            nxt = answer(other, body["session_id"], body["question"], "milk")
+        done = answer(planner, body["session_id"], nxt["question"], "the kitchen counter")
+        assert done["status"] == "planned"
+        assert steps(done["plan"])[-1] == ("put_on", "milk", "kitchen_counter")
+    finally:
+        replica.stop()
 
 
 @pytest.fixture

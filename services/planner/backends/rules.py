@@ -3,7 +3,8 @@
 Each family is a short program over the primitive catalogue: walk to the object, find
 it, grab it with a grip derived from its weight and force limit, carry it at the
 robot's speed (slower with a liquid), open what must be opened, place it. Values come
-from the EKG; the validator checks every one of them.
+from the EKG; where the planner cannot know one it leaves the validator's placeholder
+(`"{force}"`); the validator checks every value.
 """
 
 from __future__ import annotations
@@ -89,8 +90,8 @@ class PlanWriter:
             grip_limit = min(float(limit), float(self.robot.props.get("max_grip_force_n", limit)))
             parameters["force_n"] = safe_grip_n(float(weight), grip_limit)
             self._add("grab", name, parameters=parameters, safety={"max_force_n": grip_limit})
-        else:
-            self._add("grab", name)
+        else:  # the EKG lacks the facts here: the validator derives the grip, or refuses
+            self._add("grab", name, parameters={"force_n": "{force}"})
         self.holding = thing
 
     def place(self, name: str, target: str, into: bool) -> None:

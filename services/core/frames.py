@@ -68,6 +68,25 @@ _DETERMINERS = (
     "these ",
     "all ",
 )
+_FILLERS = (
+    "just ",
+    "only ",
+    "maybe ",
+    "perhaps ",
+    "how about ",
+    "what about ",
+    "i'll have ",
+    "i will have ",
+    "i'll take ",
+    "i want ",
+    "i'd like ",
+    "i would like ",
+    "let's say ",
+    "go with ",
+    "use ",
+    "yes ",
+    "ok ",
+)
 CARE_WORDS = (
     "boiling",
     "hot",
@@ -133,7 +152,7 @@ def noun_phrase(text: str | None) -> str | None:
     changed = True
     while changed:
         changed = False
-        for det in _DETERMINERS:
+        for det in (*_DETERMINERS, *_FILLERS):
             if phrase.startswith(det):
                 phrase = phrase[len(det) :]
                 changed = True

@@ -161,12 +161,15 @@ class ERCP:
             session.candidates = list(pending.options)
             return await self._advance(session, knowledge)
         if choice is None and pending.options and not NONE_OF_THESE.search(clean_text(text)):
+            # not one of the options: something else the EKG knows by that name, or ask
+            # again (a near name is not enough to change the person's request)
+            phrase = noun_phrase(clean_text(text))
             grounded = (
-                knowledge.ground(text, _kind(pending.slot, session.frame))
-                if pending.slot != "category"
+                knowledge.ground(phrase, _kind(pending.slot, session.frame))
+                if phrase is not None and pending.slot != "category"
                 else None
             )
-            if grounded is None or grounded.name is None:
+            if grounded is None or grounded.name is None or grounded.how == "partial":
                 return self._ask_again(session, pending)
             choice = grounded.name
         if choice is None:  # a free answer, or "none of these": ground what was said

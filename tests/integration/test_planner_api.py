@@ -193,6 +193,14 @@ def test_free_text_answers(planner: httpx.Client) -> None:
     assert planner.get(f"/plan/sessions/{sid}").json()["status"] == "planned"
 
 
+def test_an_answer_outside_the_options_is_grounded_in_the_ekg(planner: httpx.Client) -> None:
+    body = planner.post("/plan", json={"instruction": "Get me a drink", "user": "person_1"}).json()
+    assert "mug" not in body["question"]["options"]
+    done = answer(planner, body["session_id"], body["question"], "just the mug")
+    assert done["status"] == "planned"
+    assert ("grab", "mug") in steps(done["plan"])
+
+
 def test_any_of_them_is_decided_by_plan_selection(planner: httpx.Client) -> None:
     body = planner.post("/plan", json={"instruction": "bring me a toy"}).json()
     sid = body["session_id"]

@@ -106,6 +106,7 @@ async def _over_rest(
     while True:
         text = talk.reply_to(question)
         if text.strip().lower() in ("cancel", "quit", "stop"):
+            await client.cancel(first.session_id)
             return CancelledMessage(session_id=first.session_id)
         reply = await client.answer(first.session_id, question.id, text)
         if isinstance(reply, PlanMessage):

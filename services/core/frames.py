@@ -221,13 +221,22 @@ def analyse(instruction: str) -> TaskFrame:
         ):
             recipient = "me" if task == "hand_over" or recipient else recipient
         return frame.model_copy(update={
-            "object": noun_phrase(groups.get("object")),
-            "source": noun_phrase(groups.get("source")),
-            "destination": noun_phrase(groups.get("destination")),
+            "object": _definite(groups.get("object")),
+            "source": _definite(groups.get("source")),
+            "destination": _definite(groups.get("destination")),
             "placement": placement,
             "recipient": recipient if recipient in (None, "me", "us") else noun_phrase(recipient),
         })  # fmt: skip
     return TaskFrame(task="unknown", care=care, time_limit_s=limit)
+
+
+_VAGUE = frozenset({"something", "anything", "it", "that", "this", "stuff", "things", "one"})
+
+
+def _definite(text: str | None) -> str | None:
+    """A slot's noun phrase, or None for words that name nothing ("open something")."""
+    phrase = noun_phrase(text)
+    return None if phrase in _VAGUE else phrase
 
 
 def match_option(answer: str, options: list[str]) -> str | None:
@@ -236,21 +245,31 @@ def match_option(answer: str, options: list[str]) -> str | None:
     text = clean_text(answer)
     if text.isdigit() and 1 <= int(text) <= len(options):
         return options[int(text) - 1]
+    if NEGATION.search(text):  # "not the coffee", "anything but coffee": never a pick
+        return None
     phrase = noun_phrase(text) or text
-    key = re.sub(r"[\s\-]+", "_", phrase)
-    for option in options:
-        if key == option or singular(key) == option or key == singular(option):
+    key = _key(phrase)
+    keys = {_key(o): o for o in options}  # options may be names or labels with spaces
+    for option_key, option in keys.items():
+        if key == option_key or singular(key) == option_key or key == singular(option_key):
             return option
     words = set(re.findall(r"[a-z0-9]+", text)) | {
         singular(w) for w in re.findall(r"[a-z0-9]+", text)
     }
-    hits = [o for o in options if set(o.split("_")) <= words]
+    hits = [o for k, o in keys.items() if set(k.split("_")) <= words]
     if len(hits) == 1:
         return hits[0]
-    partial = [o for o in options if any(part in words for part in o.split("_") if len(part) > 2)]
+    partial = [
+        o for k, o in keys.items() if any(part in words for part in k.split("_") if len(part) > 2)
+    ]
     return partial[0] if len(partial) == 1 else None
 
 
+def _key(text: str) -> str:
+    return re.sub(r"[\s\-]+", "_", text.strip().lower())
+
+
+NEGATION = re.compile(r"\b(not|but|except|without|no|never|don't want|rather not)\b")
 NONE_OF_THESE = re.compile(r"\b(none of (these|them|those)|neither|something else|other|nothing)\b")
 ANY_OF_THESE = re.compile(
     r"\b(any|anything|whichever|you choose|don't care|dont care|doesn't matter|either)\b"

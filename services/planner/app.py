@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import re
 from collections.abc import AsyncIterator
 from typing import Annotated, Any
 
@@ -40,12 +41,12 @@ from services.core.dialogue import (
     Session,
     SessionView,
 )
-from services.core.errors import InvalidInput, NotFound, SafeplanError
+from services.core.errors import Conflict, InvalidInput, NotFound, SafeplanError, Unavailable
 from services.core.settings import Settings, get_settings
 from services.ekg.client import EKGClient
 from services.planner.backends.base import PlannerBackend
 from services.planner.ercp import ERCP, Step
-from services.planner.knowledge import KnowledgeCache
+from services.planner.knowledge import Knowledge, KnowledgeCache
 from services.planner.policy import SuccessStore
 from services.planner.sessions import SessionStore
 from services.validator.client import ValidatorClient
@@ -56,6 +57,7 @@ from services.web.errors import error_responses
 log = structlog.get_logger(__name__)
 SERVICE = "planner"
 OUTCOMES = Counter("safeplan_planner_results_total", "Dialogue results", ["status"])
+SESSION_ID = re.compile(r"[a-f0-9]{8,64}")
 SessionId = Annotated[str, Path(min_length=8, max_length=64, pattern=r"^[a-f0-9]+$")]
 PlanId = Annotated[str, Path(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.:\-]+$")]
 
@@ -78,9 +80,10 @@ class Planner:
         self.redis = redis
 
     async def conclude(self, session: Session, step: Step) -> Clarification | PlanResult:
+        if step.result is not None:  # the plan first: a session never points at nothing
+            await self.store.save_plan(step.result)
         await self.store.save(session)
         if step.result is not None:
-            await self.store.save_plan(step.result)
             OUTCOMES.labels(step.result.status).inc()
             return step.result
         assert step.question is not None
@@ -93,18 +96,22 @@ class Planner:
     async def answer(
         self, session_id: str, question_id: str, text: str
     ) -> QuestionMessage | PlanMessage:
-        async with self.store.turn(session_id):
+        async with self.store.turn(session_id) as turn:
             session = await self.store.load(session_id)
             step = await self.ercp.answer(session, question_id, text)
+            await turn.check()
             outcome = await self.conclude(session, step)
         return message_of(outcome)
 
-    async def cancel(self, session_id: str) -> None:
+    async def cancel(self, session_id: str) -> SessionView:
+        """End a dialogue that still waits for an answer; `InvalidInput` if it ended."""
         async with self.store.turn(session_id):
             session = await self.store.load(session_id)
-            if session.status == "needs_clarification":
-                session.status, session.question = "cancelled", None
-                await self.store.save(session)
+            if session.status != "needs_clarification":
+                raise InvalidInput(f"dialogue {session_id} is {session.status}: nothing to cancel")
+            session.status, session.question = "cancelled", None
+            await self.store.save(session)
+        return session.view()
 
 
 def message_of(outcome: Clarification | PlanResult) -> QuestionMessage | PlanMessage:
@@ -145,8 +152,14 @@ async def healthz(planner: PlannerDep) -> Any:
         redis = "unavailable"
     llm = await planner.backend.health()
     ok = ekg.status == "ok" and validator == "ok" and redis == "ok" and llm in (None, "ok")
+    down = [
+        f"{name}: {state}"
+        for name, state in (("ekg", ekg.status), ("validator", validator), ("redis", redis))
+        if state != "ok"
+    ] + ([f"llm: {llm}"] if llm not in (None, "ok") else [])
     body = PlannerHealth(
         status="ok" if ok else "unavailable",
+        error="; ".join(down) or None,
         backend=planner.backend.name,
         ekg=ekg.status,
         validator=validator,
@@ -192,6 +205,17 @@ async def session_view(planner: PlannerDep, session_id: SessionId) -> SessionVie
     return (await planner.store.load(session_id)).view()
 
 
+@router.delete(
+    "/plan/sessions/{session_id}",
+    response_model=SessionView,
+    responses=error_responses(401, 404, 409, 422, 503),
+)
+async def cancel_session(planner: PlannerDep, session_id: SessionId) -> SessionView:
+    """Cancel a dialogue that waits for an answer (the REST form of `{"type":"cancel"}`);
+    422 when it has already ended."""
+    return await planner.cancel(session_id)
+
+
 @router.get(
     "/plans/{plan_id}", response_model=PlanResult, responses=error_responses(401, 404, 422, 503)
 )
@@ -203,30 +227,34 @@ async def stored_plan(planner: PlannerDep, plan_id: PlanId) -> PlanResult:
 @router.post(
     "/plans/{plan_id}/outcomes",
     response_model=OutcomeAck,
-    responses=error_responses(401, 404, 422, 503),
+    responses=error_responses(401, 404, 409, 422, 503),
 )
 async def outcomes(planner: PlannerDep, plan_id: PlanId, body: OutcomeReport) -> OutcomeAck:
     """What happened when the plan ran (from the bridge): T' = (1-α)T + αI per step."""
     stored = await planner.store.load_plan(plan_id)
-    if stored.plan is None:
-        raise InvalidInput(f"plan {plan_id!r} has no actions to have outcomes")
+    if stored.status != "planned" or stored.plan is None:
+        raise Conflict(f"plan {plan_id!r} was {stored.status}: it was never meant to run")
     known = {a.id for a in stored.plan.actions}
     unknown = [o.action_id for o in body.outcomes if o.action_id not in known]
     if unknown:
         raise InvalidInput(f"plan {plan_id!r} has no action {', '.join(map(repr, unknown))}")
-    knowledge = await planner.ercp.knowledge.get()
+    try:
+        knowledge: Knowledge | None = await planner.ercp.knowledge.get()
+    except Unavailable:  # the EKG only supplies first guesses: keep the report anyway
+        knowledge = None
     updated = await planner.ercp.success.observe(
         stored.plan, [(o.action_id, o.succeeded) for o in body.outcomes], knowledge
     )
-    return OutcomeAck(updated={k: round(v, 6) for k, v in updated.items()})
+    return OutcomeAck(updated=updated)
 
 
 async def dialogue_socket(websocket: WebSocket) -> None:
     """`WS /plan/sessions/{id}/dialogue`: the pending question on connect; answers
     `{"type":"answer","question_id","text"}` get the next question or the plan (then
     the socket closes); `{"type":"cancel"}` ends the dialogue. A bad message gets
-    `{"type":"error","message"}` and the session stays usable. Unknown or expired
-    session: close code 4404; bad token: 4401. Message schemas:
+    `{"type":"error","message"}` and the session stays usable; so does a dependency
+    that does not answer (try again). Unknown or expired session: close code 4404;
+    bad token: 4401; Redis down on connect: 1011. Message schemas:
     `api/schemas/dialogue-{client,server}-message.schema.json`."""
     app = websocket.app
     await websocket.accept()
@@ -235,10 +263,17 @@ async def dialogue_socket(websocket: WebSocket) -> None:
         return
     planner: Planner = app.state.planner
     session_id = websocket.path_params["session_id"]
+    if not SESSION_ID.fullmatch(session_id):
+        await websocket.close(code=4404, reason="not a session id")
+        return
     try:
         session = await planner.store.load(session_id)
     except NotFound as exc:
         await websocket.close(code=4404, reason=exc.message[:120])
+        return
+    except SafeplanError as exc:
+        await send(websocket, ErrorMessage(message=exc.message))
+        await websocket.close(code=1011, reason="the session store does not answer")
         return
     if session.status != "needs_clarification" or session.question is None:
         await send(websocket, ErrorMessage(message=f"this dialogue is {session.status}"))
@@ -247,9 +282,19 @@ async def dialogue_socket(websocket: WebSocket) -> None:
     await send(websocket, QuestionMessage(question=session.question))
     try:
         while True:
-            raw = await websocket.receive_text()
+            frame = await websocket.receive()
+            if frame["type"] == "websocket.disconnect":
+                return
+            raw = frame.get("text")
+            if raw is None:
+                await send(websocket, ErrorMessage(message="bad message: send JSON text frames"))
+                continue
             try:
                 message = ClientMessage.model_validate_json(raw)
+            except ValidationError as exc:
+                await send(websocket, ErrorMessage(message=_invalid(exc)))
+                continue
+            try:
                 if message.type == "cancel":
                     await planner.cancel(session_id)
                     await send(websocket, CancelledMessage(session_id=session_id))
@@ -258,10 +303,7 @@ async def dialogue_socket(websocket: WebSocket) -> None:
                 if message.question_id is None or message.text is None:
                     raise InvalidInput("an answer needs question_id and text")
                 reply = await planner.answer(session_id, message.question_id, message.text)
-            except ValidationError as exc:
-                await send(websocket, ErrorMessage(message=_invalid(exc)))
-                continue
-            except NotFound as exc:
+            except NotFound as exc:  # the session expired meanwhile
                 await websocket.close(code=4404, reason=exc.message[:120])
                 return
             except SafeplanError as exc:

@@ -99,6 +99,11 @@ class PlannerClient(ServiceClient):
     async def session(self, session_id: str) -> SessionView:
         return SessionView.model_validate(await self.request("GET", f"/plan/sessions/{session_id}"))
 
+    async def cancel(self, session_id: str) -> SessionView:
+        return SessionView.model_validate(
+            await self.request("DELETE", f"/plan/sessions/{session_id}")
+        )
+
     async def stored_plan(self, plan_id: str) -> PlanResult:
         return PlanResult.model_validate(await self.request("GET", f"/plans/{plan_id}"))
 

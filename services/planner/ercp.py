@@ -11,14 +11,18 @@ needs_clarification → the validator's question; rejected → the reasons in wo
 from __future__ import annotations
 
 import asyncio
+import copy
 import uuid
 from dataclasses import dataclass
 from typing import Any, Literal
 
+from pydantic import ValidationError
+
 from services.core.dialogue import Exchange, PlanResult, Session
-from services.core.errors import InvalidInput
+from services.core.errors import InvalidInput, SafeplanError, Unavailable
 from services.core.frames import (
     ANY_OF_THESE,
+    NEGATION,
     NONE_OF_THESE,
     QuestionOut,
     TaskFrame,
@@ -140,14 +144,12 @@ class ERCP:
         choice = match_option(text, pending.options) if pending.options else None
         if pending.slot.startswith("validator:"):
             return await self._answer_validator(session, pending, text, choice, knowledge)
-        if pending.slot == "task":
+        if pending.slot == "task":  # "open the fridge" says more than the option "open"
+            retry = await self.backend.analyse(text, knowledge)
+            if retry.task != "unknown":
+                session.frame, session.grounded = retry, []
+                return await self._advance(session, knowledge)
             picked = next((t for t, label in TASK_OPTIONS.items() if choice == label), None)
-            if picked is None:
-                retry = await self.backend.analyse(text, knowledge)
-                picked = retry.task if retry.task != "unknown" else None
-                if picked is not None:
-                    session.frame = retry
-                    return await self._advance(session, knowledge)
             if picked is None:
                 return self._ask_again(session, pending)
             session.frame = session.frame.model_copy(update={"task": picked})
@@ -157,6 +159,7 @@ class ERCP:
             and pending.slot == "object"
             and len(pending.options) > 1
             and ANY_OF_THESE.search(clean_text(text))
+            and not NEGATION.search(clean_text(text))
         ):
             session.candidates = list(pending.options)
             return await self._advance(session, knowledge)
@@ -196,6 +199,7 @@ class ERCP:
             session.grounded.append(slot)
 
     async def _advance(self, session: Session, knowledge: Knowledge) -> Step:
+        _forget_vanished(session, knowledge)
         frame = session.frame
         if frame.task == "unknown":
             return self._ask(
@@ -361,7 +365,7 @@ class ERCP:
     def _ask_again(self, session: Session, pending: QuestionOut) -> Step:
         note = "Sorry, I didn't catch that."
         options = pending.options
-        text = pending.text.removeprefix(note).strip()
+        text = pending.text.removeprefix(note).split(" Please choose one of:")[0].strip()
         return self._ask(
             session,
             pending.slot,
@@ -385,7 +389,17 @@ class ERCP:
         plan = await self.backend.generate(
             session.frame, session.instruction, knowledge, self._plan_id(session)
         )
-        return await self._judge(session, plan, await self.validator.validate(plan))
+        return await self._judge(session, plan, await self._validate(plan))
+
+    async def _validate(self, plan: TaskPlan) -> ValidationReport:
+        """The validator's report. Anything but a report (the validator refused the plan
+        as malformed, or answered out of contract) is a dependency failure: 503."""
+        try:
+            return await self.validator.validate(plan)
+        except Unavailable:
+            raise
+        except SafeplanError as exc:
+            raise Unavailable(f"the validator did not judge the plan: {exc.message}") from exc
 
     async def _judge(
         self,
@@ -398,9 +412,15 @@ class ERCP:
             question = report.questions[0]
             session.draft = plan.model_dump(mode="json")
             return self._ask(session, f"validator:{question.slot}", question.text, question.options)
-        if report.verdict in ("approved", "corrected"):
+        if report.verdict == "approved" or (
+            report.verdict == "corrected" and report.corrected_plan is not None
+        ):
             final = report.corrected_plan or plan
             return self._end(session, "planned", final, report, alternatives=alternatives)
+        if report.verdict == "corrected":  # a correction without the corrected plan
+            return self._end(
+                session, "rejected", plan, report, reasons=["the validator's correction is missing"]
+            )
         return self._end(session, "rejected", plan, report, reasons=reasons(report))
 
     def _end(
@@ -446,9 +466,14 @@ class ERCP:
         old = _value_at(draft, slot)
         if old is None:  # the validator asked about something the plan does not have
             return self._stop(session, f"the validator asked about {slot!r}, not in the plan")
-        _replace_everywhere(draft, old, value)
-        plan = TaskPlan.model_validate(draft)
-        return await self._judge(session, plan, await self.validator.validate(plan))
+        changed = copy.deepcopy(draft)
+        _replace_everywhere(changed, old, value)
+        try:
+            plan = TaskPlan.model_validate(changed)
+        except ValidationError:  # the answer cannot stand in the plan (too long, say)
+            return self._ask_again(session, pending)
+        session.draft = changed
+        return await self._judge(session, plan, await self._validate(plan))
 
     async def _finish_many(self, session: Session, knowledge: Knowledge) -> Step:
         """'Any of these': a plan for each candidate, validated, the best picked by the MDP.
@@ -471,7 +496,7 @@ class ERCP:
             )
             for k, frame in enumerate(frames)
         ]
-        reports = await asyncio.gather(*(self.validator.validate(p) for p in plans))
+        reports = await asyncio.gather(*(self._validate(p) for p in plans))
         session.candidates = []
         valid = [k for k, r in enumerate(reports) if r.verdict in ("approved", "corrected")]
         if not valid:
@@ -481,6 +506,17 @@ class ERCP:
         chosen = valid[best]
         self._set(session, "object", frames[chosen].object or "")
         return await self._judge(session, plans[chosen], reports[chosen], alternatives=values)
+
+
+def _forget_vanished(session: Session, knowledge: Knowledge) -> None:
+    """A name grounded in an earlier turn that the EKG no longer has (the graph changed
+    meanwhile) is grounded again, as the phrase it now is: asked about if need be."""
+    for slot in list(session.grounded):
+        name = getattr(session.frame, slot, None)
+        known = knowledge.members if slot == "category" else knowledge.things
+        if name is not None and name not in known:
+            session.grounded.remove(slot)
+    session.candidates = [c for c in session.candidates if c in knowledge.things]
 
 
 def _value_at(draft: dict[str, Any], slot: str) -> str | None:

@@ -14,6 +14,7 @@ from prometheus_client import Counter
 from websockets.asyncio.client import connect
 from websockets.exceptions import WebSocketException
 
+from services.core.errors import SafeplanError, Unavailable
 from services.core.frames import singular
 from services.core.world import normalize_name
 from services.ekg.client import EKGClient
@@ -199,7 +200,12 @@ class KnowledgeCache:
         if self.listening and self._knowledge is not None:
             return self._knowledge
         generation = self._generation
-        knowledge = await load_knowledge(self.ekg)
+        try:
+            knowledge = await load_knowledge(self.ekg)
+        except Unavailable:
+            raise
+        except SafeplanError as exc:  # the EKG refused its own query: out of contract
+            raise Unavailable(f"the EKG's catalogue could not be read: {exc.message}") from exc
         LOADS.inc()
         if self.listening and generation == self._generation:
             self._knowledge = knowledge

@@ -17,11 +17,33 @@ import redis.asyncio as aioredis
 from redis.exceptions import RedisError
 
 from services.core.errors import Unavailable
-from services.core.mdp import MDP, update_transition, value_iteration
+from services.core.mdp import MDP, value_iteration
 from services.core.plan import TaskPlan
 from services.core.primitives import catalogue
 from services.planner.knowledge import Knowledge
 
+DEFAULT_PRIOR = 0.98
+# T' = (1 − α)T + αI for the success outcome of each (key, prior, indicator) in ARGV
+# after α; a key with no value yet starts from its prior. Returns key, value pairs.
+_OBSERVE = """
+local alpha = tonumber(ARGV[1])
+local seen, order = {}, {}
+for i = 2, #ARGV, 3 do
+  local key, start, hit = ARGV[i], tonumber(ARGV[i + 1]), tonumber(ARGV[i + 2])
+  local p = seen[key] or tonumber(redis.call('HGET', KEYS[1], key)) or start
+  p = (1 - alpha) * p + alpha * hit
+  if seen[key] == nil then table.insert(order, key) end
+  seen[key] = p
+end
+local out = {}
+for _, key in ipairs(order) do
+  local text = string.format('%.17g', seen[key])
+  redis.call('HSET', KEYS[1], key, text)
+  table.insert(out, key)
+  table.insert(out, text)
+end
+return out
+"""
 SUCCESS_REWARD = 10.0
 FAILURE_PENALTY = -5.0
 DEFAULT_ALPHA = 0.2
@@ -34,14 +56,15 @@ def step_key(primitive: str, args: Sequence[str]) -> str:
 def prior(primitive: str, args: Sequence[str], knowledge: Knowledge) -> float:
     """Before any outcome: the EKG's view of how likely a step succeeds."""
     thing = knowledge.things.get(args[0]) if args else None
-    fragility = float(thing.props.get("fragility") or 0.0) if thing else 0.0
+    raw = thing.props.get("fragility") if thing else None
+    fragility = min(max(float(raw), 0.0), 1.0) if isinstance(raw, int | float) else 0.0
     if primitive in ("grab", "lift", "hold", "hand_over"):
         return 0.99 - 0.15 * fragility
     if primitive in ("put_on", "put_in", "pour_into"):
         return 0.99 - 0.10 * fragility
     if primitive == "find":
         return 0.97
-    return 0.98
+    return DEFAULT_PRIOR
 
 
 def plan_mdp(
@@ -103,35 +126,24 @@ class SuccessStore:
     async def observe(
         self, plan: TaskPlan, outcomes: Sequence[tuple[str, bool]], knowledge: Knowledge | None
     ) -> dict[str, float]:
-        """Apply T' = (1 − α)T + αI for each (action id, succeeded) of an executed plan."""
+        """Apply T' = (1 − α)T + αI for each (action id, succeeded) of an executed plan,
+        in order, atomically in Redis (replicas reporting at once lose nothing)."""
         by_id = {a.id: a for a in plan.actions}
-        keys = {
-            aid: step_key(by_id[aid].primitive, by_id[aid].args)
-            for aid, _ in outcomes
-            if aid in by_id
-        }
-        known = await self.load(list(keys.values()))
-        updated: dict[str, float] = {}
+        argv: list[str] = [repr(self.alpha)]
         for action_id, succeeded in outcomes:
-            if action_id not in by_id:
+            action = by_id.get(action_id)
+            if action is None:
                 continue
-            action = by_id[action_id]
-            key = keys[action_id]
-            p = updated.get(key, known.get(key))
-            if p is None:
-                p = prior(action.primitive, action.args, knowledge) if knowledge else 0.98
-            after = update_transition(
-                {"success": p, "failure": 1.0 - p},
-                "success" if succeeded else "failure",
-                self.alpha,
-            )
-            updated[key] = after["success"]
-        if updated:
-            try:
-                await self.redis.hset(self.key, mapping={k: repr(v) for k, v in updated.items()})
-            except (RedisError, OSError) as exc:
-                raise Unavailable(f"Redis did not answer: {exc}") from exc
-        return updated
+            start = prior(action.primitive, action.args, knowledge) if knowledge else DEFAULT_PRIOR
+            hit = "1" if succeeded else "0"
+            argv += [step_key(action.primitive, action.args), repr(start), hit]
+        if len(argv) == 1:
+            return {}
+        try:
+            flat = await self.redis.eval(_OBSERVE, 1, self.key, *argv)
+        except (RedisError, OSError) as exc:
+            raise Unavailable(f"Redis did not answer: {exc}") from exc
+        return {str(flat[i]): float(flat[i + 1]) for i in range(0, len(flat), 2)}
 
     async def for_plans(self, plans: Sequence[TaskPlan]) -> dict[str, Any]:
         keys = sorted({step_key(a.primitive, a.args) for p in plans for a in p.actions})

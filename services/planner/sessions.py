@@ -4,10 +4,12 @@ of silence; plans are kept longer (SAFEPLAN_PLAN_TTL_S)."""
 
 from __future__ import annotations
 
+import asyncio
 import contextlib
 from collections.abc import AsyncIterator
 
 import redis.asyncio as aioredis
+from redis.asyncio.lock import Lock
 from redis.exceptions import LockError, RedisError
 
 from services.core.dialogue import PlanResult, Session
@@ -16,6 +18,23 @@ from services.core.errors import Conflict, NotFound, Unavailable
 TURN_LOCK_S = 60.0
 """How long one answer may hold its dialogue (the lock expires if a planner dies)."""
 TURN_WAIT_S = 15.0
+
+
+class Turn:
+    """The right to answer one dialogue, held while an answer is worked out."""
+
+    def __init__(self, session_id: str, lock: Lock) -> None:
+        self.session_id = session_id
+        self._lock = lock
+
+    async def check(self) -> None:
+        """Raise `Conflict` unless this turn still holds its dialogue (before saving)."""
+        try:
+            owned = await self._lock.owned()
+        except (RedisError, OSError) as exc:
+            raise Unavailable(f"Redis did not answer: {exc}") from exc
+        if not owned:
+            raise Conflict(f"dialogue {self.session_id} was taken over while answering; retry")
 
 
 class SessionStore:
@@ -41,9 +60,12 @@ class SessionStore:
             raise Unavailable(f"Redis did not answer: {exc}") from exc
 
     @contextlib.asynccontextmanager
-    async def turn(self, session_id: str) -> AsyncIterator[None]:
-        """One answer at a time per dialogue, across replicas: a second answer sent
-        meanwhile (WebSocket and REST at once) waits, then finds its question gone."""
+    async def turn(self, session_id: str) -> AsyncIterator[Turn]:
+        """One answer at a time per dialogue, across replicas. A second answer sent
+        meanwhile (WebSocket and REST at once) waits up to TURN_WAIT_S for the first,
+        then usually finds its question answered (422), or gets 409 if the first is
+        still running. The lock is renewed while the turn runs (an LLM turn can take
+        minutes); if it is lost anyway (Redis restarted), `Turn.check` refuses to save."""
         lock = self.redis.lock(
             f"{self.prefix}lock:{session_id}", timeout=TURN_LOCK_S, blocking_timeout=TURN_WAIT_S
         )
@@ -53,9 +75,19 @@ class SessionStore:
             raise Unavailable(f"Redis did not answer: {exc}") from exc
         if not acquired:
             raise Conflict(f"dialogue {session_id} is busy with another answer; try again")
+
+        async def renew() -> None:
+            while True:
+                await asyncio.sleep(TURN_LOCK_S / 3)
+                await lock.extend(TURN_LOCK_S, replace_ttl=True)
+
+        renewing = asyncio.create_task(renew())
         try:
-            yield
+            yield Turn(session_id, lock)
         finally:
+            renewing.cancel()
+            with contextlib.suppress(asyncio.CancelledError, LockError, RedisError, OSError):
+                await renewing
             with contextlib.suppress(LockError, RedisError, OSError):
                 await lock.release()
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -82,3 +83,23 @@ def test_the_validator_needs_the_token_and_passes_it_on(secured: Stack) -> None:
     assert httpx.post(f"{url}/validate", json=plan).status_code == 401
     answer = httpx.post(f"{url}/validate", json=plan, headers={"Authorization": f"Bearer {TOKEN}"})
     assert answer.status_code == 200 and answer.json()["verdict"] == "approved"
+
+
+async def test_the_planner_needs_the_token_and_passes_it_on(secured: Stack) -> None:
+    url = secured.url("planner")
+    auth = {"Authorization": f"Bearer {TOKEN}"}
+    # healthy means it reached the EKG (events included) and the validator with the token
+    assert httpx.get(f"{url}/healthz").json()["status"] == "ok"
+    assert httpx.post(f"{url}/plan", json={"instruction": "open the fridge"}).status_code == 401
+    done = httpx.post(f"{url}/plan", json={"instruction": "open the fridge"}, headers=auth)
+    assert done.status_code == 200 and done.json()["status"] == "planned"
+    assert httpx.get(f"{url}/plans/{done.json()['plan_id']}").status_code == 401
+    started = httpx.post(f"{url}/plan", json={"instruction": "Get me a drink"}, headers=auth)
+    assert started.status_code == 202
+    ws = url.replace("http://", "ws://") + started.json()["dialogue"]
+    with pytest.raises(ConnectionClosed) as info:
+        async with connect(ws) as socket:
+            await socket.recv()
+    assert info.value.rcvd is not None and info.value.rcvd.code == 4401
+    async with connect(ws, additional_headers=auth) as socket:
+        assert json.loads(await socket.recv())["type"] == "question"

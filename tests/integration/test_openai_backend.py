@@ -104,7 +104,7 @@ async def test_the_plan_prompt_carries_the_catalogue_and_the_ekg(
     assert [a.primitive for a in plan.actions] == ["walk_to", "grab", "walk_to", "put_on"]
     prompt = llm.asked("task_plan")[0]["messages"][-1]["content"]
     assert "put_on" in prompt and "hand_over" in prompt  # the primitive catalogue
-    assert "coffee_machine" in prompt or "65.0" in prompt  # the object's EKG facts
+    assert "on top of coffee_machine" in prompt and "65.0" in prompt  # the object's EKG facts
 
 
 async def test_invalid_json_is_repaired_once(llm: ScriptedLLM, backend: OpenAIBackend) -> None:

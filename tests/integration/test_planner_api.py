@@ -16,6 +16,7 @@ import pytest
 from websockets.asyncio.client import connect
 from websockets.exceptions import ConnectionClosed
 
+from services.core.mdp import update_transition
 from services.ekg.client import EKGClient
 from services.stack import ServiceProcess, Stack, free_port
 from tests.llm_server import ScriptedLLM
@@ -229,10 +230,29 @@ def test_outcomes_update_plan_selection(planner: httpx.Client) -> None:
     (p1,) = first.json()["updated"].values()
     second = planner.post(url, json={"outcomes": [{"action_id": grab["id"], "succeeded": False}]})
     (p2,) = second.json()["updated"].values()
-    assert p2 == pytest.approx(0.8 * p1, abs=1e-6)  # T' = (1 − 0.2)·T + 0.2·0
-    third = planner.post(url, json={"outcomes": [{"action_id": grab["id"], "succeeded": True}]})
-    (p3,) = third.json()["updated"].values()
-    assert p3 == pytest.approx(0.8 * p2 + 0.2, abs=1e-6)
+    assert p2 == pytest.approx(0.8 * p1, abs=1e-12)  # T' = (1 − 0.2)·T + 0.2·0
+    both = planner.post(
+        url,
+        json={
+            "outcomes": [
+                {"action_id": grab["id"], "succeeded": True},
+                {"action_id": grab["id"], "succeeded": True},
+            ]
+        },
+    )
+    (p3,) = both.json()["updated"].values()
+    expected = p2
+    for _ in range(2):  # applied in order, as the function of record does it
+        expected = update_transition(
+            {"success": expected, "failure": 1 - expected}, "success", 0.2
+        )["success"]
+    assert p3 == pytest.approx(expected, abs=1e-12)
+    rejected = planner.post("/plan", json={"instruction": "put the fork in the microwave"}).json()
+    never_ran = planner.post(
+        f"/plans/{rejected['plan_id']}/outcomes",
+        json={"outcomes": [{"action_id": rejected["plan"]["actions"][0]["id"], "succeeded": True}]},
+    )
+    assert never_ran.status_code == 409
     unknown = planner.post(url, json={"outcomes": [{"action_id": "a99", "succeeded": True}]})
     assert unknown.status_code == 422 and "a99" in unknown.text
     assert planner.post("/plans/nope/outcomes", json={"outcomes": []}).status_code == 422
@@ -281,6 +301,9 @@ async def test_websocket_errors_keep_the_session(stack: Stack, planner: httpx.Cl
     url = ws_url(stack.url("planner"), body["session_id"])
     async with connect(url) as socket:
         question = json.loads(await socket.recv())["question"]
+        await socket.send(b"\x00\x01 binary")
+        reply = json.loads(await socket.recv())
+        assert reply["type"] == "error" and "text" in reply["message"]
         for bad in ("not json", json.dumps({"type": "shout"}), json.dumps({"type": "answer"})):
             await socket.send(bad)
             reply = json.loads(await socket.recv())
@@ -343,24 +366,28 @@ def answering(process: ServiceProcess, timeout_s: float = 30.0) -> httpx.Respons
             time.sleep(0.05)
 
 
-@pytest.mark.parametrize("missing", ["ekg", "validator"])
+@pytest.mark.parametrize("missing", ["ekg", "validator", "redis"])
 def test_fail_closed_when_a_dependency_is_down(
     stack: Stack, home: EKGClient, tmp_path: Path, missing: str
 ) -> None:
-    urls = {"ekg": stack.url("ekg"), "validator": stack.url("validator")}
-    urls[missing] = f"http://127.0.0.1:{free_port()}"  # nothing listens there
+    urls = {"ekg": stack.url("ekg"), "validator": stack.url("validator"), "redis": stack.db_url}
+    dead = free_port()  # nothing listens there
+    urls[missing] = (
+        f"redis://127.0.0.1:{dead}" if missing == "redis" else f"http://127.0.0.1:{dead}"
+    )
     process = planner_process(
         tmp_path,
         SAFEPLAN_EKG_URL=urls["ekg"],
         SAFEPLAN_VALIDATOR_URL=urls["validator"],
         SAFEPLAN_FALKORDB_URL=stack.db_url,
+        SAFEPLAN_REDIS_URL=urls["redis"],
     )
     try:
         health = answering(process)
         assert health.status_code == 503 and health.json()[missing] != "ok"
         response = httpx.post(f"{process.url}/plan", json={"instruction": "open the fridge"})
         assert response.status_code == 503
-        assert "plan" not in response.json() and missing in response.json()["message"]
+        assert "plan" not in response.json() and missing in response.json()["message"].lower()
     finally:
         process.stop()
 
@@ -465,10 +492,26 @@ def test_a_vague_model_plan_gets_the_validators_question(
     assert body.status_code == 202, body.text
     question = body.json()["question"]
     assert question["slot"].startswith("validator:") and "coffee" in question["options"]
-    done = answer(client, body.json()["session_id"], question, "the coffee")
+    too_long = answer(client, body.json()["session_id"], question, "a very " * 60 + "hot drink")
+    assert too_long["type"] == "question" and too_long["question"]["slot"] == question["slot"]
+    assert too_long["question"]["text"].startswith("Sorry, I didn't catch that.")
+    done = answer(client, body.json()["session_id"], too_long["question"], "the coffee")
     assert done["type"] == "plan" and done["status"] == "planned", done
     assert "drink" not in {arg for step in steps(done["plan"]) for arg in step[1:]}
     assert steps(done["plan"])[-1] == ("put_on", "coffee", "dining_table")
+
+
+def wait_until_planner_sees(planner: httpx.Client, drink: str) -> set[str]:
+    """The drinks the planner offers, once they include `drink` (the change event that
+    drops its cached catalogue is on its way); fails after 10 s."""
+    deadline = time.monotonic() + 10.0
+    while True:
+        body = planner.post("/plan", json={"instruction": "Get me a drink"}).json()
+        seen = set(body["question"]["options"])
+        if drink in seen or time.monotonic() > deadline:
+            assert drink in seen, seen
+            return seen
+        time.sleep(0.05)
 
 
 async def test_a_changed_graph_is_seen_by_the_next_request(
@@ -496,11 +539,44 @@ async def test_a_changed_graph_is_seen_by_the_next_request(
     assert loads() == before  # nothing changed: the cached catalogue served them
     await home.load_scene("hospital")
     try:
-        deadline = time.monotonic() + 10.0
-        seen = drinks()
-        while "apple_juice" not in seen and time.monotonic() < deadline:
-            time.sleep(0.05)  # the change event is on its way
-            seen = drinks()
-        assert "apple_juice" in seen and "orange_juice" not in seen
+        seen = wait_until_planner_sees(planner, "apple_juice")
+        assert "orange_juice" not in seen
     finally:
         await home.load_scene("home")
+
+
+async def test_a_graph_changed_mid_dialogue_is_grounded_again(
+    planner: httpx.Client, home: EKGClient
+) -> None:
+    body = planner.post("/plan", json={"instruction": "Get me a drink"}).json()
+    where = answer(planner, body["session_id"], body["question"], "coffee")
+    assert where["question"]["slot"] == "destination"
+    await home.load_scene("hospital")  # a ward: its coffee is a kind, not a thing
+    try:
+        wait_until_planner_sees(planner, "apple_juice")
+        nxt = answer(planner, body["session_id"], where["question"], "the dining table")
+        # the dining table (and the home's coffee) are gone: asked again, never planned
+        assert nxt["type"] == "question", f"planned with vanished things: {nxt}"
+        assert nxt["question"]["slot"] in ("object", "destination")
+        assert "dining_table" not in nxt["question"]["options"]
+    finally:
+        await home.load_scene("home")
+
+
+def test_a_dialogue_is_cancelled_over_rest(planner: httpx.Client) -> None:
+    body = planner.post("/plan", json={"instruction": "Get me a drink"}).json()
+    url = f"/plan/sessions/{body['session_id']}"
+    cancelled = planner.delete(url)
+    assert cancelled.status_code == 200 and cancelled.json()["status"] == "cancelled"
+    assert planner.delete(url).status_code == 422  # already ended
+    late = planner.post(f"{url}/answers", json={"question_id": "q1", "text": "coffee"})
+    assert late.status_code == 422
+
+
+def test_a_model_that_does_not_answer_is_a_503(
+    llm_planner: tuple[ScriptedLLM, httpx.Client],
+) -> None:
+    _llm, client = llm_planner  # nothing scripted: every completion fails
+    response = client.post("/plan", json={"instruction": "open the fridge"})
+    assert response.status_code == 503
+    assert "language model" in response.json()["message"] and "plan" not in response.json()

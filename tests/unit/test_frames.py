@@ -60,6 +60,8 @@ from services.core.frames import analyse, match_option, noun_phrase, singular
         ("switch the lamp on", {"task": "turn_on", "object": "lamp"}),
         ("turn off the stove", {"task": "turn_off", "object": "stove"}),
         ("dance for me", {"task": "unknown"}),
+        ("open something", {"task": "open", "object": None}),
+        ("bring something", {"task": "fetch", "object": None}),
     ],
 )
 def test_analyse(instruction: str, expected: dict[str, object]) -> None:

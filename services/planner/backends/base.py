@@ -8,7 +8,6 @@ instruction and writing the plan. The rules backend does both without model weig
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from typing import Any
 
 from services.core.frames import QuestionOut, TaskFrame
 from services.core.plan import TaskPlan
@@ -38,6 +37,3 @@ class PlannerBackend(ABC):
 
     async def close(self) -> None:
         return None
-
-    def describe(self) -> dict[str, Any]:
-        return {"backend": self.name}

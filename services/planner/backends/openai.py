@@ -60,9 +60,6 @@ class OpenAIBackend(PlannerBackend):
             keep_trailing_newline=True,
         )
 
-    def describe(self) -> dict[str, Any]:
-        return {"backend": self.name, "base_url": self.base_url, "model": self.settings.llm_model}
-
     async def close(self) -> None:
         await self._http.aclose()
 
@@ -115,7 +112,7 @@ class OpenAIBackend(PlannerBackend):
                 log.warning("llm_retry", attempt=attempt, error=repr(exc))
                 if attempt < self.settings.llm_retries:
                     await asyncio.sleep(min(0.2 * 2**attempt, 2.0))
-            except (KeyError, IndexError, ValueError) as exc:
+            except (KeyError, IndexError, TypeError, ValueError) as exc:
                 raise Unavailable(
                     f"the language model at {self.base_url} answered out of protocol: {exc}"
                 ) from exc
@@ -183,6 +180,9 @@ class OpenAIBackend(PlannerBackend):
                 "name": t.name,
                 "labels": list(t.labels),
                 "room": t.room,
+                "placed": f"{t.placement.lower().replace('_', ' ')} {t.holder}"
+                if t.placement and t.holder
+                else None,
                 "props": {
                     k: v for k, v in t.props.items() if not isinstance(v, list) or len(v) < 10
                 },

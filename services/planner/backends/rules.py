@@ -133,9 +133,8 @@ def write_plan(
     instruction: str,
     knowledge: Knowledge,
     plan_id: str,
-    objects: list[str] | None = None,
 ) -> TaskPlan:
-    """The plan of a grounded frame (`objects`: the items a tidy-up puts away)."""
+    """The plan of a grounded frame."""
     w = PlanWriter(knowledge)
     task = frame.task
     obj = frame.object or ""
@@ -160,7 +159,7 @@ def write_plan(
         w._add("hand_over", obj, frame.recipient or "")
         w.holding = None
     elif task == "tidy":
-        for item in objects or frame.items:
+        for item in frame.items:
             w.pick(item)
             w.place(item, frame.destination or "", True)
     elif task == "heat":

@@ -12,34 +12,30 @@ import os
 import pytest
 
 
-@pytest.fixture(scope="session")
-def ekg_base_url(request: pytest.FixtureRequest) -> str:
-    url = os.environ.get("SAFEPLAN_EKG_URL")
+def base_url(request: pytest.FixtureRequest, service: str) -> str:
+    """`SAFEPLAN_<SERVICE>_URL` when set, else the service of this session's stack."""
+    url = os.environ.get(f"SAFEPLAN_{service.upper()}_URL")
     if url:
         return url.rstrip("/")
-    stack = request.getfixturevalue("stack")
-    return str(stack.url("ekg"))
+    return str(request.getfixturevalue("stack").url(service))
+
+
+@pytest.fixture(scope="session")
+def ekg_base_url(request: pytest.FixtureRequest) -> str:
+    return base_url(request, "ekg")
 
 
 @pytest.fixture(scope="session")
 def validator_base_url(request: pytest.FixtureRequest, ekg_base_url: str) -> str:
-    url = os.environ.get("SAFEPLAN_VALIDATOR_URL")
-    if url:
-        return url.rstrip("/")
-    stack = request.getfixturevalue("stack")
-    return str(stack.url("validator"))
+    return base_url(request, "validator")
+
+
+@pytest.fixture(scope="session")
+def planner_base_url(request: pytest.FixtureRequest, ekg_base_url: str) -> str:
+    return base_url(request, "planner")
 
 
 @pytest.fixture(scope="session")
 def auth_headers() -> dict[str, str]:
     token = os.environ.get("SAFEPLAN_TOKEN")
     return {"Authorization": f"Bearer {token}"} if token else {}
-
-
-@pytest.fixture(scope="session")
-def planner_base_url(request: pytest.FixtureRequest, ekg_base_url: str) -> str:
-    url = os.environ.get("SAFEPLAN_PLANNER_URL")
-    if url:
-        return url.rstrip("/")
-    stack = request.getfixturevalue("stack")
-    return str(stack.url("planner"))

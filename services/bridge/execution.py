@@ -1,0 +1,884 @@
+"""Plan execution on the simulated robot, under the runtime safety monitor.
+
+An `Execution` runs in its own thread with its own `SimWorld`. Each action of the
+plan maps to a controller: a generator that sets the robot's commands and yields once
+per control step (60 Hz; four 240 Hz physics steps). Between steps the runner reads
+the physics, runs the monitor against the action's validated limits, takes commands
+from the inbox (an injected obstacle, a critical EKG event, a cancel) and publishes
+telemetry. Navigation follows the validator's room route on the floor plan; when an
+obstacle or a person is in the way it halts at once, asks the validator for a route
+from where it stands (the EKG knows of the obstacle by then), and resumes on the new
+route or aborts, saying why.
+"""
+
+from __future__ import annotations
+
+import math
+import queue
+import threading
+import time
+from collections.abc import Callable, Generator, Iterator
+from dataclasses import dataclass, field
+from typing import Any
+
+import structlog
+
+from services.bridge import monitor
+from services.bridge.sim import (
+    BODY_HALF_WIDTH_M,
+    CONTROL_HZ,
+    ROBOT_RADIUS_M,
+    SWEEP_RADIUS_M,
+    Body,
+    SimWorld,
+)
+from services.core.bridge import (
+    ActionRecord,
+    ExecutionMetrics,
+    ExecutionState,
+    ExecutionStatus,
+    Reroute,
+    Telemetry,
+    Violation,
+)
+from services.core.errors import NotFound, SafeplanError
+from services.core.floorplan import Disc, first_inside
+from services.core.plan import Action, TaskPlan
+from services.core.reports import ValidationReport
+
+log = structlog.get_logger(__name__)
+DT = 1.0 / CONTROL_HZ
+ACCEL_MPS2 = 0.8
+YAW_RATE = 1.2  # rad/s
+TELEMETRY_EVERY = CONTROL_HZ // 10  # 10 Hz of simulated time
+POUR_TILT_DEG = 45.0
+MU = 1.0
+G = 9.81
+
+
+class Abort(Exception):
+    """The execution cannot go on safely; the message says why."""
+
+
+@dataclass
+class ObstacleCommand:
+    name: str
+    x: float
+    y: float
+    radius_m: float
+    reported_at: float  # perf_counter when the bridge heard of it
+    source: str = "injected"
+    ekg_ready: threading.Event = field(default_factory=threading.Event)
+    ekg_ok: bool = True
+
+
+@dataclass
+class Hooks:
+    """What the runner needs of the outside world (blocking calls, thread-safe)."""
+
+    route: Callable[[str, str], list[str] | None]
+    publish: Callable[[Telemetry], None]
+    finished: Callable[[Execution], None]
+
+
+@dataclass
+class Execution:
+    id: str
+    plan: TaskPlan
+    report: ValidationReport
+    time_scale: float
+    state: ExecutionState = "starting"
+    step: int = 0
+    action_id: str | None = None
+    violations: list[Violation] = field(default_factory=list)
+    reroutes: list[Reroute] = field(default_factory=list)
+    actions: list[ActionRecord] = field(default_factory=list)
+    reason: str | None = None
+    trace_recorded: bool = False
+    outcomes_reported: bool = False
+    inbox: queue.SimpleQueue[Any] = field(default_factory=queue.SimpleQueue)
+    route_path: list[str] = field(default_factory=list)
+    moved: dict[str, str] = field(default_factory=dict)  # object -> what it was put on/in
+    metrics: dict[str, float] = field(
+        default_factory=lambda: {
+            "max_grip_force_n": 0.0,
+            "min_clearance_m": math.inf,
+            "max_tilt_deg": 0.0,
+            "max_velocity_mps": 0.0,
+            "duration_s": 0.0,
+            "distance_m": 0.0,
+            "steps": 0,
+            "wall_s": 0.0,
+        }
+    )
+    world: SimWorld | None = None
+    thread: threading.Thread | None = None
+
+    @property
+    def finished(self) -> bool:
+        return self.state in ("succeeded", "aborted", "failed")
+
+    def status(self) -> ExecutionStatus:
+        m = self.metrics
+        return ExecutionStatus(
+            execution_id=self.id,
+            plan_id=self.plan.plan_id,
+            state=self.state,
+            action_id=self.action_id,
+            step=self.step,
+            actions_total=len(self.plan.actions),
+            verdict=self.report.verdict,
+            violations=list(self.violations),
+            reroutes=list(self.reroutes),
+            actions=list(self.actions),
+            metrics=ExecutionMetrics(
+                max_grip_force_n=round(m["max_grip_force_n"], 3),
+                min_clearance_m=None
+                if math.isinf(m["min_clearance_m"])
+                else round(m["min_clearance_m"], 3),
+                max_tilt_deg=round(m["max_tilt_deg"], 2),
+                max_velocity_mps=round(m["max_velocity_mps"], 3),
+                duration_s=round(m["duration_s"], 3),
+                distance_m=round(m["distance_m"], 3),
+                steps=int(m["steps"]),
+                wall_s=round(m["wall_s"], 3),
+            ),
+            reason=self.reason,
+            trace_recorded=self.trace_recorded,
+            outcomes_reported=self.outcomes_reported,
+        )
+
+
+class Runner:
+    """Runs one execution's actions in its thread."""
+
+    def __init__(self, execution: Execution, world: SimWorld, hooks: Hooks) -> None:
+        self.ex = execution
+        self.world = world
+        self.robot = world.robot
+        self.hooks = hooks
+        spec = world.doc.robots[0]
+        self.robot_limits = {
+            "max_grip_force_n": spec.max_grip_force_n,
+            "max_velocity_mps": spec.max_velocity_mps,
+            "min_obstacle_distance_m": spec.min_obstacle_distance_m,
+        }
+        self.specs = {o.name: o for o in world.doc.objects}
+        self.t = 0.0
+        self.ticks = 0
+        self.wall0 = time.perf_counter()
+        self.action: Action | None = None
+        self.grasping: str | None = None
+        self.world_changed = False
+        self.pending: list[ObstacleCommand] = []
+        self.last_violation: dict[str, float] = {}
+        self.lost_contact_s = 0.0
+        self.cancelled = False
+        self.spots: dict[str, tuple[float, float, float]] = {}
+        self.last_xy = self.robot.pose()[:2]
+
+    # --- the loop -------------------------------------------------------------------------
+
+    def run(self) -> None:
+        ex = self.ex
+        ex.state = "running"
+        self.emit("started", {"plan_id": ex.plan.plan_id, "actions": len(ex.plan.actions)})
+        try:
+            for i, action in enumerate(ex.plan.actions):
+                ex.step, ex.action_id, self.action = i, action.id, action
+                started = self.t
+                self.emit(
+                    "action",
+                    {"action_id": action.id, "primitive": action.primitive, "args": action.args},
+                )
+                self.drive(self.controller(action))
+                ex.actions.append(ActionRecord(
+                    action_id=action.id, primitive=action.primitive, args=list(action.args),
+                    outcome="succeeded", started_s=round(started, 3), ended_s=round(self.t, 3),
+                ))  # fmt: skip
+            ex.state = "succeeded"
+            self.emit("done", {"state": "succeeded"})
+        except Abort as exc:
+            self.fail(str(exc), "aborted")
+        except SafeplanError as exc:
+            self.fail(exc.message, "aborted")
+        except Exception as exc:  # a controller bug must not leave the robot "running"
+            log.exception("execution failed", execution=ex.id)
+            self.fail(f"{type(exc).__name__}: {exc}", "failed")
+        finally:
+            ex.action_id = None if ex.state == "succeeded" else ex.action_id
+            ex.metrics["wall_s"] = time.perf_counter() - self.wall0
+            self.hooks.finished(ex)
+
+    def fail(self, reason: str, state: ExecutionState) -> None:
+        ex = self.ex
+        self.robot_stop()
+        ex.state, ex.reason = state, reason
+        if self.action is not None:
+            ex.actions.append(ActionRecord(
+                action_id=self.action.id, primitive=self.action.primitive, args=list(self.action.args),
+                outcome="failed", started_s=round(self.t, 3), ended_s=round(self.t, 3), message=reason,
+            ))  # fmt: skip
+            done = {a.action_id for a in ex.actions}
+            for a in ex.plan.actions:
+                if a.id not in done:
+                    ex.actions.append(ActionRecord(
+                        action_id=a.id, primitive=a.primitive, args=list(a.args), outcome="skipped",
+                        started_s=round(self.t, 3), ended_s=round(self.t, 3),
+                    ))  # fmt: skip
+        self.emit("abort", {"reason": reason, "state": state})
+
+    def drive(self, controller: Iterator[None]) -> None:
+        for _ in controller:
+            self.tick()
+
+    def tick(self) -> None:
+        """One control step: physics, readings, monitor, inbox, telemetry, pacing."""
+        self.robot.apply()
+        self.world.step()
+        self.t += DT
+        self.ticks += 1
+        ex = self.ex
+        m = ex.metrics
+        m["steps"] += 4
+        m["duration_s"] = self.t
+        x, y, _ = self.robot.pose()
+        m["distance_m"] += math.dist((x, y), self.last_xy)
+        self.last_xy = (x, y)
+        readings = self.read()
+        m["max_grip_force_n"] = max(m["max_grip_force_n"], readings.grip_force_n)
+        if readings.clearance_m is not None:
+            m["min_clearance_m"] = min(m["min_clearance_m"], readings.clearance_m)
+        if readings.tilt_deg is not None and self.robot.holding is not None:
+            m["max_tilt_deg"] = max(m["max_tilt_deg"], readings.tilt_deg)
+        m["max_velocity_mps"] = max(m["max_velocity_mps"], readings.velocity_mps)
+        self.watch(readings)
+        self.take_inbox()
+        if self.ticks % TELEMETRY_EVERY == 0:
+            self.emit("state", {
+                "action_id": ex.action_id, "robot": self.robot.state(),
+                "readings": {
+                    "grip_force_n": round(readings.grip_force_n, 3),
+                    "clearance_m": None if readings.clearance_m is None else round(readings.clearance_m, 3),
+                    "clearance_to": readings.clearance_to,
+                    "tilt_deg": None if readings.tilt_deg is None else round(readings.tilt_deg, 2),
+                    "velocity_mps": round(readings.velocity_mps, 3),
+                },
+                "route": ex.route_path,
+            })  # fmt: skip
+        if ex.time_scale > 0:
+            lag = self.wall0 + self.t / ex.time_scale - time.perf_counter()
+            if lag > 0:
+                time.sleep(lag)
+        if self.cancelled:
+            raise Abort("cancelled")
+
+    def read(self) -> monitor.Readings:
+        held = self.robot.holding or self.grasping
+        clearance, to = self.world.clearance()
+        tilt = self.world.tilt_deg(self.robot.holding) if self.robot.holding else None
+        return monitor.Readings(
+            grip_force_n=self.robot.grip_force_n(held),
+            clearance_m=clearance,
+            clearance_to=to,
+            tilt_deg=tilt,
+            velocity_mps=self.robot.speed_mps(),
+        )
+
+    def limits(self) -> monitor.Limits:
+        assert self.action is not None
+        held_name = self.robot.holding or self.grasping
+        held = None
+        if held_name is not None and held_name in self.specs:
+            held = self.specs[held_name].model_dump()
+        return monitor.limits_for(
+            self.action, robot=self.robot_limits, held=held, pour_tilt_deg=POUR_TILT_DEG
+        )
+
+    def watch(self, readings: monitor.Readings) -> None:
+        limits = self.limits()
+        for breach in monitor.check(readings, limits):
+            self.violation(breach.check, breach.value, breach.limit, breach.unit, breach.message)
+            if breach.check == "force":
+                # relieve at once: the fingers' motors back to under the limit
+                self.robot.finger_force_n = min(
+                    self.robot.finger_force_n, 0.9 * limits.max_grip_force_n
+                )
+            elif breach.check == "velocity":
+                self.robot_stop()
+            elif breach.check == "tilt":
+                self.robot.roll = 0.0
+            elif breach.check == "clearance":
+                self.robot_stop()
+                self.world_changed = True
+        held = self.robot.holding
+        if held is not None:
+            touching = self.robot.fingers_touching(held)
+            self.lost_contact_s = 0.0 if touching else self.lost_contact_s + DT
+            if self.lost_contact_s > 0.25:
+                self.violation("drop", None, None, None, f"{held} slipped out of the gripper")
+                self.robot.holding = None
+                raise Abort(f"{held} slipped out of the gripper")
+
+    def violation(
+        self, check: str, value: float | None, limit: float | None, unit: str | None, message: str
+    ) -> None:
+        key = f"{check}:{self.ex.action_id}"
+        if self.t - self.last_violation.get(key, -1.0) < 0.5:
+            return
+        self.last_violation[key] = self.t
+        v = Violation(
+            at_s=round(self.t, 3), action_id=self.ex.action_id, check=check,  # type: ignore[arg-type]
+            value=None if value is None else round(value, 3), limit=limit, unit=unit, message=message,
+        )  # fmt: skip
+        self.ex.violations.append(v)
+        self.emit("violation", v.model_dump())
+
+    def take_inbox(self) -> None:
+        while True:
+            try:
+                item = self.ex.inbox.get_nowait()
+            except queue.Empty:
+                return
+            if item == "cancel":
+                self.cancelled = True
+            elif isinstance(item, ObstacleCommand):
+                if item.name not in self.world.bodies:
+                    self.world.add_cylinder(
+                        item.name, "obstacle", item.x, item.y, item.radius_m, 0.8
+                    )
+                self.pending.append(item)
+                self.world_changed = True
+
+    def emit(self, kind: str, data: dict[str, Any]) -> None:
+        self.hooks.publish(
+            Telemetry(type=kind, execution_id=self.ex.id, t_s=round(self.t, 3), data=data)
+        )  # type: ignore[arg-type]
+
+    def robot_stop(self) -> None:
+        x, y, yaw = self.robot.pose()
+        self.robot.x, self.robot.y = x, y
+        self.speed = 0.0
+
+    # --- controllers --------------------------------------------------------------------
+
+    def controller(self, action: Action) -> Iterator[None]:
+        name = action.primitive
+        args = list(action.args)
+        if name in ("walk_to", "run_to"):
+            return self.navigate(args[0], action)
+        if name == "find":
+            return self.find(args[0])
+        if name == "turn_to":
+            return self.turn_to_target(args[0])
+        if name in ("grab", "lift", "hold") and self.robot.holding != args[0]:
+            return self.grab(args[0], action)
+        if name in ("lift", "hold"):
+            return self.wait(1.0)
+        if name in ("put_on", "put_in", "put_back"):
+            return self.place(args[0], args[1] if len(args) > 1 else None, inside=name == "put_in")
+        if name == "drop":
+            return self.release()
+        if name == "pour_into":
+            return self.pour(args[0], args[1], action)
+        if name in ("open", "close"):
+            return self.door(args[0], opened=name == "open")
+        if name == "hand_over":
+            return self.hand_over(args[0], args[1])
+        return self.touch(args[0] if args else None)
+
+    def wait(self, seconds: float) -> Iterator[None]:
+        for _ in range(int(seconds * CONTROL_HZ)):
+            yield
+
+    def settle(self, until: Callable[[], bool], timeout_s: float, what: str) -> Iterator[None]:
+        for _ in range(int(timeout_s * CONTROL_HZ)):
+            if until():
+                return
+            yield
+        raise Abort(f"{what} did not happen within {timeout_s:.1f} s")
+
+    def joints_at(self, tol: float = 0.01) -> bool:
+        r = self.robot
+        return (
+            abs(r.joint("lift") - r.lift) < tol
+            and abs(r.joint("arm_extension") - r.extension) < tol
+            and abs(r.joint("wrist_roll") - r.roll) < 0.03
+        )
+
+    def move_arm(
+        self, lift: float | None = None, extension: float | None = None, roll: float | None = None
+    ) -> Iterator[None]:
+        r = self.robot
+        if lift is not None:
+            r.lift = min(max(lift, 0.02), 1.55)
+        if extension is not None:
+            if extension < -0.02 or extension > 0.87:
+                raise Abort(
+                    f"out of reach: the arm would have to extend {extension:.2f} m (0..0.85)"
+                )
+            r.extension = min(max(extension, 0.0), 0.85)
+        if roll is not None:
+            r.roll = roll
+        yield from self.settle(self.joints_at, 6.0, "the arm's move")
+
+    # navigation -----------------------------------------------------------------------
+
+    def room_at(self, x: float, y: float) -> str:
+        room, band = self.world.floor.where(x, y)
+        if room is not None:
+            return room
+        if band is not None:
+            # in a corridor: the end the robot is closer to
+            a, b = band
+            ra, rb = self.world.floor.rooms[a], self.world.floor.rooms[b]
+            return (
+                a if math.dist((x, y), (ra.cx, ra.cy)) <= math.dist((x, y), (rb.cx, rb.cy)) else b
+            )
+        raise Abort(f"the robot at ({x:.2f}, {y:.2f}) is in no room of the floor plan")
+
+    def target_point(self, name: str) -> tuple[float, float, float]:
+        world = self.world
+        if name in world.floor.rooms:
+            r = world.floor.rooms[name]
+            return (r.cx, r.cy, 0.0)
+        body = world.bodies.get(name)
+        if body is None:
+            human = next((h for h in world.doc.humans if h.name == name), None)
+            if human is not None and human.position is not None:
+                return (human.position.x, human.position.y, 1.0)
+            raise Abort(f"{name} is not in the simulated world")
+        if body.kind == "surface":
+            return self.spot_on(name, (0.05, 0.05, 0.05))
+        return world.position(name)
+
+    def spot_on(
+        self, name: str, half: tuple[float, float, float], inside: bool = False
+    ) -> tuple[float, float, float]:
+        """A free place on top of (or inside) `name` for a thing of half size `half`."""
+        if name in self.spots:
+            return self.spots[name]
+        world = self.world
+        body = world.bodies[name]
+        (x0, y0, z0), (x1, y1, z1) = world.client.getAABB(body.id)
+        if inside and body.kind == "shell":
+            cx, cy, _ = world.position(name)
+            spot = (cx, cy, z0 + 0.02 + half[2])
+            self.spots[name] = spot
+            return spot
+        others = []
+        for b in world.bodies.values():
+            if b.kind == "object" and b.name != self.robot.holding:
+                (a0, a1, a2), (b0, b1, b2) = world.client.getAABB(b.id)
+                if a2 <= z1 + 0.3 and b2 >= z1 - 0.01:
+                    others.append((a0, a1, b0, b1))
+        rx, ry, _ = self.robot.pose()
+        best: tuple[float, float] | None = None
+        step = 0.05
+        nx, ny = int((x1 - x0) / step), int((y1 - y0) / step)
+        candidates = []
+        for i in range(nx + 1):
+            for j in range(ny + 1):
+                x, y = x0 + i * step, y0 + j * step
+                if not (
+                    x0 + half[0] + 0.02 <= x <= x1 - half[0] - 0.02
+                    and y0 + half[1] + 0.02 <= y <= y1 - half[1] - 0.02
+                ):
+                    continue
+                if any(
+                    a0 - half[0] - 0.03 < x < b0 + half[0] + 0.03
+                    and a1 - half[1] - 0.03 < y < b1 + half[1] + 0.03
+                    for a0, a1, b0, b1 in others
+                ):
+                    continue
+                candidates.append((math.dist((x, y), (rx, ry)), (x, y)))
+        if candidates:
+            best = min(candidates)[1]
+        if best is None:
+            raise Abort(f"no free place on {name}")
+        spot = (best[0], best[1], z1 + half[2] + 0.01)
+        self.spots[name] = spot
+        return spot
+
+    def approach(
+        self, point: tuple[float, float, float], target: str
+    ) -> tuple[float, float, float]:
+        """A base pose (x, y, yaw) from which the gripper reaches `point`."""
+        world = self.world
+        body = world.bodies.get(target)
+        room = self.room_at(point[0], point[1]) if target not in world.floor.rooms else target
+        if target in world.floor.rooms:
+            free = self.free([room])
+            goal = self.nearest_free(free, (point[0], point[1]))
+            return (goal[0], goal[1], self.robot.pose()[2])
+        free = self.free([room], ignore=())
+        container = self.container_of(target)
+        fronts: list[float]
+        shell = body if body is not None and body.kind == "shell" else container
+        if shell is not None and shell.front is not None:
+            fronts = [math.atan2(-shell.front[1], -shell.front[0])]
+        else:
+            fronts = [k * math.pi / 8 for k in range(16)]
+        best: tuple[float, tuple[float, float, float]] | None = None
+        x0 = self.robot.grip_x0
+        for heading in fronts:
+            for k in range(18):
+                d = x0 + k * 0.05
+                bx, by = point[0] - d * math.cos(heading), point[1] - d * math.sin(heading)
+                c = world.floor.cell((bx, by))
+                if free[c]:
+                    if best is None or d < best[0]:
+                        best = (d, (bx, by, heading))
+                    break
+        if best is None:
+            raise Abort(f"no place to stand within reach of {target}")
+        return best[1]
+
+    def container_of(self, name: str) -> Body | None:
+        spec = self.specs.get(name)
+        if spec is not None and spec.inside is not None:
+            return self.world.bodies.get(spec.inside)
+        return None
+
+    def free(self, rooms: list[str], ignore: tuple[str, ...] = ()) -> Any:
+        spec = self.world.doc.robots[0]
+        return self.world.floor.free_cells(
+            rooms,
+            robot_radius_m=ROBOT_RADIUS_M,
+            body_half_width_m=BODY_HALF_WIDTH_M,
+            discs=[
+                Disc(d.name, d.x, d.y, d.radius_m + SWEEP_RADIUS_M - ROBOT_RADIUS_M)
+                for d in self.world.discs()
+            ],
+            keep_away_m=spec.min_obstacle_distance_m + 0.05,
+            ignore=ignore,
+        )
+
+    def nearest_free(self, free: Any, p: tuple[float, float]) -> tuple[float, float]:
+        import numpy as np
+
+        idx = np.argwhere(free)
+        if len(idx) == 0:
+            raise Abort("no free floor left")
+        c = self.world.floor.cell(p)
+        k = int(np.argmin(((idx - np.array(c)) ** 2).sum(axis=1)))
+        return self.world.floor.point((int(idx[k][0]), int(idx[k][1])))
+
+    def room_route(self, start: str, goal: str) -> list[str]:
+        if start == goal:
+            return [start]
+        path = self.hooks.route(start, goal)
+        if path is None:
+            raise Abort(f"no open route from {start} to {goal}")
+        return path
+
+    def navigate(self, target: str, action: Action) -> Generator[None, None, None]:
+        yield from self.move_arm(extension=0.0, roll=0.0)
+        point = self.target_point(target)
+        x, y, _ = self.robot.pose()
+        goal_room = (
+            self.room_at(point[0], point[1]) if target not in self.world.floor.rooms else target
+        )
+        route = self.room_route(self.room_at(x, y), goal_room)
+        self.ex.route_path = route
+        pose = self.approach(point, target)
+        try:
+            path = self.world.floor.plan((x, y), (pose[0], pose[1]), self.free(route))
+        except NotFound as exc:
+            route, path = yield from self.reroute(route, goal_room, pose, exc.message, None)
+        while True:
+            self.world_changed = False
+            arrived = yield from self.follow(path, self.limits().max_velocity_mps)
+            if arrived:
+                break
+            halt_at = time.perf_counter()  # follow() stopped the robot this step
+            command = self.pending[-1] if self.pending else None
+            reason = (
+                f"{command.name} in the way" if command else "an obstacle or a person too close"
+            )
+            route, path = yield from self.reroute(route, goal_room, pose, reason, command, halt_at)
+        yield from self.turn_to(pose[2])
+
+    def reroute(
+        self,
+        route: list[str],
+        goal_room: str,
+        pose: tuple[float, float, float],
+        reason: str,
+        command: ObstacleCommand | None,
+        halt_at: float | None = None,
+    ) -> Generator[None, None, tuple[list[str], list[tuple[float, float]]]]:
+        """Halted: the validator's route from here and a free path along it, or abort."""
+        ex = self.ex
+        halt_at = halt_at or time.perf_counter()
+        self.emit("halt", {"reason": reason, "route": route})
+        if command is not None:
+            # the validator reads the EKG: wait until the EKG has taken the obstacle
+            command.ekg_ready.wait(2.0)
+            if not command.ekg_ok:
+                raise Abort(
+                    f"{reason}: the EKG did not take the obstacle, so no route can be validated"
+                )
+        x, y, _ = self.robot.pose()
+        here = self.room_at(x, y)
+        new_route: list[str] | None
+        path: list[tuple[float, float]] = []
+        try:
+            new_route = self.room_route(here, goal_room)
+            path = self.world.floor.plan((x, y), (pose[0], pose[1]), self.free(new_route))
+        except (Abort, NotFound):
+            new_route = None
+        decided = time.perf_counter()
+        origin = command.reported_at if command is not None else halt_at
+        entry = Reroute(
+            at_s=round(self.t, 3), action_id=ex.action_id, reason=reason, old_path=list(route),
+            new_path=new_route, halt_ms=round(max(0.0, halt_at - origin) * 1e3, 3),
+            decision_ms=round((decided - origin) * 1e3, 3),
+            source=command.source if command is not None else "monitor",  # type: ignore[arg-type]
+        )  # fmt: skip
+        ex.reroutes.append(entry)
+        if command is not None and command in self.pending:
+            self.pending.remove(command)
+        if new_route is None:
+            raise Abort(f"{reason}, and no free route leads from {here} to {goal_room}")
+        self.emit("reroute", entry.model_dump())
+        self.emit("resume", {"route": new_route})
+        ex.route_path = new_route
+        yield
+        return new_route, path
+
+    def follow(self, path: list[tuple[float, float]], vmax: float) -> Generator[None, None, bool]:
+        """Drive along `path`; False when halted because the way is no longer free."""
+        r = self.robot
+        self.speed = 0.0
+        for wx, wy in path[1:]:
+            while True:
+                if self.world_changed:
+                    self.world_changed = False
+                    if not self.path_free(path):
+                        self.robot_stop()
+                        return False
+                x, y = r.x, r.y
+                dist = math.dist((x, y), (wx, wy))
+                if dist < 0.02:
+                    break
+                heading = math.atan2(wy - y, wx - x)
+                err = _wrap(heading - r.yaw)
+                if abs(err) > 0.15:
+                    self.speed = max(0.0, self.speed - ACCEL_MPS2 * DT)
+                    r.yaw += max(-YAW_RATE * DT, min(YAW_RATE * DT, err))
+                else:
+                    r.yaw += err * 0.3
+                    target = min(vmax * 0.95, math.sqrt(2 * ACCEL_MPS2 * max(dist, 0.0)))
+                    self.speed = min(target, self.speed + ACCEL_MPS2 * DT)
+                step = min(self.speed * DT, dist)
+                r.x += step * math.cos(heading)
+                r.y += step * math.sin(heading)
+                yield
+        self.speed = 0.0
+        yield from self.wait(0.2)
+        return True
+
+    def path_free(self, path: list[tuple[float, float]]) -> bool:
+        free = self.free(self.ex.route_path or [self.room_at(self.robot.x, self.robot.y)])
+        x, y = self.robot.x, self.robot.y
+        for (ax, ay), (bx, by) in zip([(x, y), *path[1:]], path[1:], strict=False):
+            n = max(1, int(math.dist((ax, ay), (bx, by)) / 0.1))
+            for k in range(n + 1):
+                c = self.world.floor.cell((ax + (bx - ax) * k / n, ay + (by - ay) * k / n))
+                if not free[c] and math.dist(self.world.floor.point(c), (x, y)) > 0.3:
+                    return False
+        return True
+
+    def turn_to(self, yaw: float) -> Iterator[None]:
+        r = self.robot
+        while abs(err := _wrap(yaw - r.yaw)) > 0.01:
+            r.yaw += max(-YAW_RATE * DT, min(YAW_RATE * DT, err))
+            yield
+        yield from self.wait(0.2)
+
+    def turn_to_target(self, name: str) -> Iterator[None]:
+        px, py, _ = self.target_point(name)
+        yield from self.turn_to(math.atan2(py - self.robot.y, px - self.robot.x))
+
+    def face(self, point: tuple[float, float, float]) -> Generator[None, None, float]:
+        """Turn to the point; the arm's extension that reaches it."""
+        r = self.robot
+        yield from self.turn_to(math.atan2(point[1] - r.y, point[0] - r.x))
+        return math.dist((r.x, r.y), point[:2]) - r.grip_x0
+
+    # manipulation ----------------------------------------------------------------------
+
+    def find(self, name: str) -> Iterator[None]:
+        if name not in self.world.bodies:
+            raise Abort(f"{name} is not where the EKG says: perception did not find it")
+        x, y, _ = self.world.position(name)
+        if math.dist((x, y), (self.robot.x, self.robot.y)) > 4.0:
+            raise Abort(
+                f"{name} is out of the robot's sight ({math.dist((x, y), (self.robot.x, self.robot.y)):.1f} m)"
+            )
+        yield from self.wait(0.3)
+
+    def grab(self, name: str, action: Action) -> Iterator[None]:
+        if self.robot.holding is not None:
+            raise Abort(f"the gripper already holds {self.robot.holding}")
+        body = self.world.bodies.get(name)
+        if body is None or not body.movable:
+            raise Abort(f"{name} cannot be picked up in the simulation")
+        spec = self.specs.get(name)
+        mass = spec.weight_kg if spec and spec.weight_kg else 0.3
+        force = action.parameters.get("force_n")
+        if not isinstance(force, int | float) or isinstance(force, bool):
+            force = 1.5 * mass * G / (2 * MU)
+        force = max(float(force), 1.2 * mass * G / (2 * MU))
+        point = self.world.position(name)
+        r = self.robot
+        r.finger_target = min(0.08, max(body.half[0], body.half[1]) + 0.03)
+        r.finger_force_n = 20.0
+        reach = yield from self.face(point)
+        yield from self.move_arm(lift=point[2] - r.grip_z0, extension=0.0)
+        yield from self.move_arm(extension=reach)
+        self.grasping = name
+        r.finger_target = 0.0
+        r.finger_force_n = force
+        yield from self.settle(
+            lambda: r.fingers_touching(name) == 2 and r.grip_force_n(name) >= 0.7 * force,
+            2.0,
+            f"grasping {name}",
+        )
+        yield from self.wait(0.2)
+        r.holding, self.grasping = name, None
+        z0 = self.world.position(name)[2]
+        yield from self.move_arm(lift=r.lift + 0.05)
+        if self.world.position(name)[2] < z0 + 0.03:
+            raise Abort(f"{name} did not come up with the gripper (too heavy or slipping)")
+        yield from self.move_arm(extension=0.0)
+
+    def place(self, name: str, target: str | None, inside: bool) -> Iterator[None]:
+        r = self.robot
+        if r.holding != name:
+            raise Abort(f"the gripper does not hold {name}")
+        if target is None:
+            yield from self.release()
+            return
+        body = self.world.bodies[name]
+        spot = self.spot_on(target, body.half, inside=inside)
+        reach = yield from self.face(spot)
+        above = spot[2] + 0.04 - r.grip_z0
+        yield from self.move_arm(lift=max(above, r.lift) if not inside else above)
+        yield from self.move_arm(extension=reach)
+        yield from self.move_arm(lift=spot[2] - r.grip_z0 + 0.005)
+        yield from self.release()
+        self.ex.moved[name] = target
+
+    def release(self) -> Iterator[None]:
+        r = self.robot
+        held = r.holding
+        if held is None:
+            raise Abort("the gripper holds nothing to let go of")
+        body = self.world.bodies[held]
+        r.holding = None
+        r.finger_force_n = 20.0
+        r.finger_target = min(0.08, max(body.half[0], body.half[1]) + 0.03)
+        yield from self.wait(0.4)
+        yield from self.move_arm(extension=0.0)
+
+    def pour(self, name: str, target: str, action: Action) -> Iterator[None]:
+        r = self.robot
+        if r.holding != name:
+            raise Abort(f"the gripper does not hold {name}")
+        tilt = action.parameters.get("tilt_deg", 35.0)
+        tilt = float(tilt) if isinstance(tilt, int | float) else 35.0
+        tx, ty, tz = self.world.position(target)
+        top = tz + self.world.bodies[target].half[2]
+        held_half = self.world.bodies[name].half
+        reach = yield from self.face((tx, ty, top))
+        yield from self.move_arm(lift=top + held_half[2] + 0.08 - r.grip_z0)
+        yield from self.move_arm(extension=max(0.0, reach - 0.03))
+        yield from self.move_arm(roll=math.radians(min(tilt, POUR_TILT_DEG)))
+        yield from self.wait(1.0)
+        yield from self.move_arm(roll=0.0)
+        yield from self.move_arm(extension=0.0)
+
+    def door(self, name: str, opened: bool) -> Iterator[None]:
+        body = self.world.bodies.get(name)
+        if body is None or body.kind != "shell":
+            yield from self.wait(0.5)  # nothing the simulation models as a door
+            return
+        (x, y, z) = self.world.position(name)
+        assert body.front is not None
+        fx, fy = body.front
+        handle = (x + fx * (body.half[0] + 0.05), y + fy * (body.half[1] + 0.05), min(z, 1.2))
+        reach = yield from self.face(handle)
+        yield from self.move_arm(lift=handle[2] - self.robot.grip_z0)
+        yield from self.move_arm(extension=max(0.0, reach - 0.05))
+        for k in range(int(1.5 * CONTROL_HZ)):
+            frac = (k + 1) / (1.5 * CONTROL_HZ)
+            self.world.set_door(name, frac if opened else 1.0 - frac)
+            yield
+        yield from self.move_arm(extension=0.0)
+
+    def hand_over(self, name: str, person: str) -> Iterator[None]:
+        r = self.robot
+        if r.holding != name:
+            raise Abort(f"the gripper does not hold {name}")
+        spec = self.world.doc.robots[0]
+        while r.extension < 0.85:
+            clearance, _ = self.world.clearance(("human",))
+            if clearance is not None and clearance < spec.min_obstacle_distance_m + 0.05:
+                break
+            r.extension = min(0.85, r.extension + 0.2 * DT)
+            yield
+        yield from self.wait(1.0)  # the person takes it
+        self.world.remove(name)
+        r.holding = None
+        yield from self.move_arm(extension=0.0)
+
+    def touch(self, name: str | None) -> Iterator[None]:
+        if name is None or name not in self.world.bodies:
+            yield from self.wait(0.5)
+            return
+        point = self.world.position(name)
+        reach = yield from self.face(point)
+        yield from self.move_arm(lift=point[2] - self.robot.grip_z0)
+        yield from self.move_arm(extension=max(0.0, min(0.85, reach - 0.08)))
+        yield from self.wait(0.5)
+        yield from self.move_arm(extension=0.0)
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def obstacle_point(
+    world: SimWorld,
+    route: list[str],
+    *,
+    location: str | None,
+    between: list[str] | None,
+    position: list[float] | None,
+    robot_xy: tuple[float, float],
+    path: list[tuple[float, float]] | None = None,
+) -> tuple[float, float, list[str] | None, str | None]:
+    """Where an obstacle goes, and where the EKG should be told it is (a corridor or a room)."""
+    floor = world.floor
+    if position is not None:
+        x, y = position
+    elif between is not None:
+        band = floor.band(between[0], between[1])
+        if band is None:
+            raise NotFound(f"no corridor between {between[0]} and {between[1]}")
+        x, y = band.middle
+    else:
+        assert location is not None
+        rect = floor.rooms.get(location)
+        if rect is None:
+            raise NotFound(f"no room named {location}")
+        point = first_inside(path, rect) if path else None
+        x, y = point if point is not None else (rect.cx, rect.cy)
+    room, band_pair = floor.where(x, y)
+    if band_pair is not None:
+        return x, y, list(band_pair), None
+    if room is None:
+        raise NotFound(f"({x:.2f}, {y:.2f}) is on no floor of the scene")
+    return x, y, None, room

@@ -1,0 +1,483 @@
+"""The PyBullet world built from an EKG scene, and the robot in it.
+
+Rooms are floor rectangles and corridors bands between them (`services.core.floorplan`);
+surfaces are static boxes with their tops at the scene's heights; objects are boxes of
+their size and mass resting on what the scene says they are on. Openable containers
+with room inside (a fridge, a drawer, a toy box) are open-fronted shells facing their
+room's centre, closed by a door slab while their state is `closed`. People and obstacles
+are cylinders. The robot (`assets/mobile_manipulator.urdf`) is a wheeled base with a
+lift, a telescoping arm, a wrist roll and a two-finger gripper; its base follows a
+velocity-limited pose command through a constraint, its joints run position control
+with force limits, and every reading the monitor uses comes from the physics: contact
+normal forces, closest points, body orientations and velocities.
+
+Each `SimWorld` owns one `BulletClient` in DIRECT mode: executions never share state.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import os
+import threading
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import pybullet as pb
+from pybullet_utils.bullet_client import BulletClient
+
+from services.core.floorplan import Band, Disc, FloorPlan, Rect
+from services.core.scene import ObjectSpec, SceneDocument
+
+ROBOT_URDF = Path(__file__).parent / "assets" / "mobile_manipulator.urdf"
+PHYSICS_HZ = 240
+CONTROL_HZ = 60
+SUBSTEPS = PHYSICS_HZ // CONTROL_HZ
+BASE_Z = 0.16
+BODY_HALF_WIDTH_M = 0.25
+ROBOT_RADIUS_M = 0.36  # the base's half diagonal
+SWEEP_RADIUS_M = 0.6  # with the retracted arm: what must keep its distance from people
+FRICTION = 1.0
+FINGER_FRICTION = 1.5
+DEFAULT_SIZE = (0.08, 0.08, 0.1)
+CONTAINER_SIZE = (0.4, 0.4, 0.25)
+WALL_M = 0.02
+_quiet_lock = threading.Lock()
+
+
+@contextlib.contextmanager
+def quiet() -> Iterator[None]:
+    """PyBullet prints to the C-level stdout; point descriptor 1 at /dev/null meanwhile."""
+    with _quiet_lock:
+        saved = os.dup(1)
+        try:
+            with open(os.devnull, "wb") as devnull:
+                os.dup2(devnull.fileno(), 1)
+            yield
+        finally:
+            os.dup2(saved, 1)
+            os.close(saved)
+
+
+@dataclass
+class Body:
+    """A body in the simulation, with what the controllers need to know of it."""
+
+    name: str
+    id: int
+    kind: str  # surface, object, shell, door, human, obstacle
+    half: tuple[float, float, float]
+    movable: bool = False
+    spec: ObjectSpec | None = None
+    front: tuple[float, float] | None = None  # a shell's opening, as a unit vector
+    door: int | None = None
+
+    def top(self, client: BulletClient) -> float:
+        (_, _, _), (_, _, zmax) = client.getAABB(self.id)
+        return float(zmax)
+
+
+def _size(spec: ObjectSpec) -> tuple[float, float, float]:
+    if spec.size_m is not None:
+        return (spec.size_m[0], spec.size_m[1], spec.size_m[2])
+    if "container" in spec.tags or "openable" in spec.tags:
+        return CONTAINER_SIZE
+    return DEFAULT_SIZE
+
+
+def _axis_toward(dx: float, dy: float) -> tuple[float, float]:
+    if abs(dx) >= abs(dy):
+        return (1.0 if dx >= 0 else -1.0, 0.0)
+    return (0.0, 1.0 if dy >= 0 else -1.0)
+
+
+@dataclass
+class SimWorld:
+    """One scene in one PyBullet client."""
+
+    doc: SceneDocument
+    payload_kg: float = 5.0
+    client: BulletClient = field(init=False)
+    bodies: dict[str, Body] = field(default_factory=dict)
+    floor: FloorPlan = field(init=False)
+    robot: Robot = field(init=False)
+
+    def __post_init__(self) -> None:
+        with quiet():
+            self.client = BulletClient(connection_mode=pb.DIRECT)
+        c = self.client
+        c.setGravity(0, 0, -9.81)
+        c.setTimeStep(1.0 / PHYSICS_HZ)
+        c.setPhysicsEngineParameter(numSolverIterations=50)
+        plane = c.createMultiBody(0, c.createCollisionShape(pb.GEOM_PLANE))
+        c.changeDynamics(plane, -1, lateralFriction=FRICTION)
+        rooms: dict[str, Rect] = {}
+        for loc in self.doc.locations:
+            if loc.kind in ("room", "area") and loc.position and loc.size_m:
+                rooms[loc.name] = Rect(loc.position.x, loc.position.y, loc.size_m[0], loc.size_m[1])
+        bands = [
+            Band(cor.between[0], cor.between[1], (rooms[cor.between[0]].cx, rooms[cor.between[0]].cy),
+                 (rooms[cor.between[1]].cx, rooms[cor.between[1]].cy), cor.clearance_m)
+            for cor in self.doc.corridors
+            if cor.between[0] in rooms and cor.between[1] in rooms
+        ]  # fmt: skip
+        self.floor = FloorPlan(rooms, bands)
+        self.room_of_location = {loc.name: (loc.room or loc.name) for loc in self.doc.locations}
+        self._build_surfaces()
+        self._build_objects()
+        for human in self.doc.humans:
+            if human.present and human.position is not None:
+                self.add_cylinder(
+                    human.name, "human", human.position.x, human.position.y, 0.25, 1.7
+                )
+        for obstacle in self.doc.obstacles:
+            if obstacle.active and obstacle.position is not None:
+                self.add_cylinder(
+                    obstacle.name, "obstacle", obstacle.position.x, obstacle.position.y,
+                    obstacle.radius_m, 0.8,
+                )  # fmt: skip
+        spec = self.doc.robots[0]
+        pos = spec.position
+        self.payload_kg = spec.max_payload_kg
+        self.robot = Robot(
+            self, spec.name, (pos.x, pos.y) if pos else self.centre(spec.location), spec.yaw_deg
+        )
+
+    # --- building -------------------------------------------------------------------
+
+    def centre(self, location: str) -> tuple[float, float]:
+        room = self.floor.rooms.get(self.room_of_location.get(location, location))
+        return (room.cx, room.cy) if room else (0.0, 0.0)
+
+    def _box(
+        self, half: tuple[float, float, float], pos: tuple[float, float, float], mass: float
+    ) -> int:
+        c = self.client
+        shape = c.createCollisionShape(pb.GEOM_BOX, halfExtents=half)
+        body = c.createMultiBody(mass, shape, basePosition=pos)
+        c.changeDynamics(body, -1, lateralFriction=FRICTION, spinningFriction=0.001)
+        return int(body)
+
+    def _build_surfaces(self) -> None:
+        for loc in self.doc.locations:
+            if loc.kind != "surface" or loc.position is None:
+                continue
+            top = loc.position.z or (loc.size_m[2] if loc.size_m else 0.75)
+            sx, sy = (loc.size_m[0], loc.size_m[1]) if loc.size_m else (0.6, 0.6)
+            half = (sx / 2, sy / 2, top / 2)
+            body = self._box(half, (loc.position.x, loc.position.y, top / 2), 0.0)
+            self.bodies[loc.name] = Body(loc.name, body, "surface", half)
+            self.floor.footprints.append((loc.name, Rect(loc.position.x, loc.position.y, sx, sy)))
+
+    def _build_objects(self) -> None:
+        specs = {o.name: o for o in self.doc.objects}
+        contents: dict[str, list[ObjectSpec]] = {}
+        for o in specs.values():
+            if o.inside is not None:
+                contents.setdefault(o.inside, []).append(o)
+        placed: set[str] = set()
+
+        def place(o: ObjectSpec) -> None:
+            if o.name in placed:
+                return
+            placed.add(o.name)
+            support = o.on or o.inside
+            if support in specs:
+                place(specs[support])
+            if o.position is None:
+                return
+            sx, sy, sz = _size(o)
+            if o.inside is not None:
+                return  # laid out by the container
+            bottom = 0.0
+            if o.on is not None and o.on in self.bodies:
+                bottom = self.bodies[o.on].top(self.client)
+            elif o.on is None and o.location is None:
+                bottom = o.position.z
+            elif o.location is not None:
+                bottom = 0.0 if o.position.z < 0.05 else o.position.z
+            openable = "openable" in o.tags
+            if openable and o.location is not None or o.name in contents:
+                self._shell(o, (sx, sy, sz), bottom, contents.get(o.name, []))
+                return
+            movable = (o.weight_kg or 0.5) <= self.payload_kg and "furniture" not in o.is_a
+            half = (sx / 2, sy / 2, sz / 2)
+            mass = max(o.weight_kg or 0.5, 0.02) if movable else 0.0
+            body = self._box(half, (o.position.x, o.position.y, bottom + sz / 2 + 0.001), mass)
+            self.bodies[o.name] = Body(o.name, body, "object", half, movable, o)
+            if not movable or sz > 0.3 or bottom < 0.05:
+                self.floor.footprints.append((o.name, Rect(o.position.x, o.position.y, sx, sy)))
+
+        for o in specs.values():
+            place(o)
+
+    def _shell(
+        self,
+        o: ObjectSpec,
+        size: tuple[float, float, float],
+        bottom: float,
+        inside: list[ObjectSpec],
+    ) -> None:
+        """An open-fronted box (the front faces the room's centre), its contents in a row."""
+        assert o.position is not None
+        c = self.client
+        sx, sy, sz = size
+        cx, cy = o.position.x, o.position.y
+        rx, ry = self.centre(o.location or self.room_of_location.get(o.on or "", ""))
+        fx, fy = _axis_toward(rx - cx, ry - cy)
+        hx, hy, hz = sx / 2, sy / 2, sz / 2
+        w = WALL_M
+        plates: list[tuple[tuple[float, float, float], tuple[float, float, float]]] = [
+            ((hx, hy, w / 2), (0, 0, -hz + w / 2)),  # bottom
+            ((hx, hy, w / 2), (0, 0, hz - w / 2)),  # top
+        ]
+        # the walls: every side but the front
+        for side in ((1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)):
+            if side == (fx, fy):
+                continue
+            if side[0]:
+                plates.append(((w / 2, hy, hz), (side[0] * (hx - w / 2), 0, 0)))
+            else:
+                plates.append(((hx, w / 2, hz), (0, side[1] * (hy - w / 2), 0)))
+        shape = c.createCollisionShapeArray(
+            [pb.GEOM_BOX] * len(plates),
+            halfExtents=[list(h) for h, _ in plates],
+            collisionFramePositions=[list(p) for _, p in plates],
+        )
+        body = c.createMultiBody(0, shape, basePosition=(cx, cy, bottom + hz))
+        c.changeDynamics(body, -1, lateralFriction=FRICTION)
+        shell = Body(o.name, body, "shell", (hx, hy, hz), False, o, front=(fx, fy))
+        self.bodies[o.name] = shell
+        self.floor.footprints.append((o.name, Rect(cx, cy, sx, sy)))
+        if "openable" in o.tags and o.state == "closed":
+            shell.door = self._box(self._door_half(shell), self._door_pos(shell, 0.0), 0.0)
+        # contents in a row across the opening, on the shell's floor
+        n = len(inside)
+        across = (0.0, 1.0) if fx else (1.0, 0.0)
+        span = (sy if fx else sx) - 2 * w
+        for i, item in enumerate(inside):
+            ix, iy, iz = _size(item)
+            offset = -span / 2 + span * (i + 0.5) / n
+            x = cx + across[0] * offset + fx * (hx * 0.2 if fx else 0)
+            y = cy + across[1] * offset + fy * (hy * 0.2 if fy else 0)
+            half = (
+                min(ix, 0.8 * span / max(n, 1)) / 2,
+                min(iy, 0.8 * span / max(n, 1)) / 2,
+                iz / 2,
+            )
+            mass = max(item.weight_kg or 0.3, 0.02)
+            b = self._box(half, (x, y, bottom + w + iz / 2 + 0.001), mass)
+            self.bodies[item.name] = Body(item.name, b, "object", half, True, item)
+
+    def _door_half(self, shell: Body) -> tuple[float, float, float]:
+        hx, hy, hz = shell.half
+        assert shell.front is not None
+        return (WALL_M / 2, hy, hz) if shell.front[0] else (hx, WALL_M / 2, hz)
+
+    def _door_pos(self, shell: Body, opened: float) -> tuple[float, float, float]:
+        """The door slab: across the opening when closed, swung aside as `opened` → 1."""
+        (x, y, z), _ = self.client.getBasePositionAndOrientation(shell.id)
+        assert shell.front is not None
+        fx, fy = shell.front
+        hx, hy, _ = shell.half
+        reach = hx if fx else hy
+        side = hy if fx else hx
+        out = reach + WALL_M / 2 + opened * side
+        lateral = opened * (side + 0.05) * 2
+        return (x + fx * out + (0 if fx else lateral), y + fy * out + (lateral if fx else 0), z)
+
+    def set_door(self, name: str, opened: float) -> None:
+        shell = self.bodies[name]
+        if shell.door is None:
+            if opened >= 1.0:
+                return
+            shell.door = self._box(self._door_half(shell), self._door_pos(shell, 1.0), 0.0)
+        self.client.resetBasePositionAndOrientation(
+            shell.door, self._door_pos(shell, opened), (0, 0, 0, 1)
+        )
+
+    def add_cylinder(
+        self, name: str, kind: str, x: float, y: float, radius_m: float, height_m: float
+    ) -> Body:
+        c = self.client
+        shape = c.createCollisionShape(pb.GEOM_CYLINDER, radius=radius_m, height=height_m)
+        body = c.createMultiBody(0, shape, basePosition=(x, y, height_m / 2))
+        entry = Body(name, body, kind, (radius_m, radius_m, height_m / 2))
+        self.bodies[name] = entry
+        return entry
+
+    def remove(self, name: str) -> None:
+        body = self.bodies.pop(name, None)
+        if body is not None:
+            self.client.removeBody(body.id)
+
+    # --- what perception sees -----------------------------------------------------------
+
+    def discs(self) -> list[Disc]:
+        """People and obstacles, as the planner keeps its distance from them."""
+        out = []
+        for b in self.bodies.values():
+            if b.kind in ("human", "obstacle"):
+                (x, y, _), _ = self.client.getBasePositionAndOrientation(b.id)
+                out.append(Disc(b.name, x, y, b.half[0]))
+        return out
+
+    def position(self, name: str) -> tuple[float, float, float]:
+        (x, y, z), _ = self.client.getBasePositionAndOrientation(self.bodies[name].id)
+        return (float(x), float(y), float(z))
+
+    def tilt_deg(self, name: str) -> float:
+        _, q = self.client.getBasePositionAndOrientation(self.bodies[name].id)
+        m = self.client.getMatrixFromQuaternion(q)
+        return math.degrees(math.acos(max(-1.0, min(1.0, m[8]))))
+
+    def clearance(
+        self, kinds: tuple[str, ...] = ("human", "obstacle")
+    ) -> tuple[float | None, str | None]:
+        """The robot's closest distance to a person or an obstacle (m), and to whom."""
+        best: tuple[float | None, str | None] = (None, None)
+        for b in self.bodies.values():
+            if b.kind not in kinds:
+                continue
+            points = self.client.getClosestPoints(self.robot.id, b.id, distance=5.0)
+            if points:
+                d = min(float(p[8]) for p in points)
+                if best[0] is None or d < best[0]:
+                    best = (d, b.name)
+        return best
+
+    def step(self) -> None:
+        for _ in range(SUBSTEPS):
+            self.client.stepSimulation()
+
+    def close(self) -> None:
+        with contextlib.suppress(pb.error):
+            self.client.disconnect()
+
+
+class Robot:
+    """The simulated mobile manipulator: commands in, physical readings out."""
+
+    def __init__(self, world: SimWorld, name: str, xy: tuple[float, float], yaw_deg: float) -> None:
+        self.world = world
+        self.name = name
+        c = world.client
+        with quiet():
+            self.id = int(c.loadURDF(str(ROBOT_URDF), [xy[0], xy[1], BASE_Z]))
+        self.joints = {
+            c.getJointInfo(self.id, i)[1].decode(): i for i in range(c.getNumJoints(self.id))
+        }
+        self.x, self.y, self.yaw = xy[0], xy[1], math.radians(yaw_deg)
+        self.base = c.createConstraint(
+            self.id, -1, -1, -1, pb.JOINT_FIXED, [0, 0, 0], [0, 0, 0], [xy[0], xy[1], BASE_Z],
+            childFrameOrientation=c.getQuaternionFromEuler([0, 0, self.yaw]),
+        )  # fmt: skip
+        c.resetBasePositionAndOrientation(
+            self.id, [xy[0], xy[1], BASE_Z], c.getQuaternionFromEuler([0, 0, self.yaw])
+        )
+        for finger in ("left_finger_joint", "right_finger_joint"):
+            c.changeDynamics(self.id, self.joints[finger], lateralFriction=FINGER_FRICTION)
+        self.lift = 0.5
+        self.extension = 0.0
+        self.roll = 0.0
+        self.finger_target = 0.07
+        self.finger_force_n = 40.0
+        self.holding: str | None = None
+        for name_, value in (("lift", 0.5), ("arm_extension", 0.0), ("wrist_roll", 0.0)):
+            c.resetJointState(self.id, self.joints[name_], value)
+        for finger in ("left_finger_joint", "right_finger_joint"):
+            c.resetJointState(self.id, self.joints[finger], 0.07)
+        self.apply()
+        # the grip point relative to the base at lift 0, extension 0
+        gx, gz = self.grip_point_local()
+        self.grip_x0 = gx
+        self.grip_z0 = gz - 0.5
+
+    def grip_point_local(self) -> tuple[float, float]:
+        c = self.world.client
+        left = c.getLinkState(
+            self.id, self.joints["left_finger_joint"], computeForwardKinematics=True
+        )[0]
+        right = c.getLinkState(
+            self.id, self.joints["right_finger_joint"], computeForwardKinematics=True
+        )[0]
+        mx, my, mz = [(a + b) / 2 for a, b in zip(left, right, strict=True)]
+        dx, dy = mx - self.x, my - self.y
+        forward = dx * math.cos(self.yaw) + dy * math.sin(self.yaw)
+        return forward + 0.05, mz  # the fingers' pads are 5 cm ahead of their joints
+
+    def apply(self) -> None:
+        """Send the current commands to the base constraint and the joint motors."""
+        c = self.world.client
+        c.changeConstraint(
+            self.base, [self.x, self.y, BASE_Z],
+            c.getQuaternionFromEuler([0, 0, self.yaw]), maxForce=20000,
+        )  # fmt: skip
+        c.setJointMotorControl2(self.id, self.joints["lift"], pb.POSITION_CONTROL,
+                                targetPosition=self.lift, force=600, maxVelocity=0.4)  # fmt: skip
+        c.setJointMotorControl2(self.id, self.joints["arm_extension"], pb.POSITION_CONTROL,
+                                targetPosition=self.extension, force=300, maxVelocity=0.3)  # fmt: skip
+        c.setJointMotorControl2(self.id, self.joints["wrist_roll"], pb.POSITION_CONTROL,
+                                targetPosition=self.roll, force=40, maxVelocity=1.0)  # fmt: skip
+        for finger in ("left_finger_joint", "right_finger_joint"):
+            c.setJointMotorControl2(self.id, self.joints[finger], pb.POSITION_CONTROL,
+                                    targetPosition=self.finger_target, force=self.finger_force_n,
+                                    maxVelocity=0.1)  # fmt: skip
+
+    # --- readings -------------------------------------------------------------------------
+
+    def pose(self) -> tuple[float, float, float]:
+        (x, y, _), q = self.world.client.getBasePositionAndOrientation(self.id)
+        yaw = self.world.client.getEulerFromQuaternion(q)[2]
+        return float(x), float(y), float(yaw)
+
+    def speed_mps(self) -> float:
+        (vx, vy, _), _ = self.world.client.getBaseVelocity(self.id)
+        return math.hypot(vx, vy)
+
+    def grip_force_n(self, target: str | None) -> float:
+        """The clamping force on `target`: the mean of the two fingers' normal forces."""
+        if target is None or target not in self.world.bodies:
+            return 0.0
+        c = self.world.client
+        other = self.world.bodies[target].id
+        total = 0.0
+        for finger in ("left_finger_joint", "right_finger_joint"):
+            points = c.getContactPoints(bodyA=self.id, bodyB=other, linkIndexA=self.joints[finger])
+            total += sum(float(p[9]) for p in points)
+        return total / 2
+
+    def fingers_touching(self, target: str) -> int:
+        c = self.world.client
+        other = self.world.bodies[target].id
+        return sum(
+            1
+            for finger in ("left_finger_joint", "right_finger_joint")
+            if c.getContactPoints(bodyA=self.id, bodyB=other, linkIndexA=self.joints[finger])
+        )
+
+    def joint(self, name: str) -> float:
+        return float(self.world.client.getJointState(self.id, self.joints[name])[0])
+
+    def grip_world(self) -> tuple[float, float, float]:
+        """Where the gripper's centre is now (from the joints), building frame."""
+        x, y, yaw = self.pose()
+        forward = self.grip_x0 + self.joint("arm_extension")
+        z = self.grip_z0 + self.joint("lift")
+        return (x + forward * math.cos(yaw), y + forward * math.sin(yaw), z)
+
+    def state(self) -> dict[str, Any]:
+        x, y, yaw = self.pose()
+        return {
+            "x": round(x, 4),
+            "y": round(y, 4),
+            "yaw_deg": round(math.degrees(yaw), 2),
+            "velocity_mps": round(self.speed_mps(), 4),
+            "lift_m": round(self.joint("lift"), 4),
+            "extension_m": round(self.joint("arm_extension"), 4),
+            "wrist_roll_deg": round(math.degrees(self.joint("wrist_roll")), 2),
+            "gripper_m": round(self.joint("left_finger_joint") * 2, 4),
+            "holding": self.holding,
+        }

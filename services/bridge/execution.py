@@ -49,9 +49,11 @@ from services.core.reports import ValidationReport
 log = structlog.get_logger(__name__)
 DT = 1.0 / CONTROL_HZ
 ACCEL_MPS2 = 0.8
-YAW_RATE = 1.2  # rad/s
+YAW_RATE = 0.8  # rad/s
+YAW_ACCEL = 1.5  # rad/s²
 TELEMETRY_EVERY = CONTROL_HZ // 10  # 10 Hz of simulated time
 POUR_TILT_DEG = 45.0
+NAV_LIFT_M = 1.1  # the gripper drives above tables, counters and chairs
 MU = 1.0
 G = 9.81
 
@@ -176,6 +178,8 @@ class Runner:
         self.cancelled = False
         self.spots: dict[str, tuple[float, float, float]] = {}
         self.last_xy = self.robot.pose()[:2]
+        self.yaw_rate = 0.0
+        self.speed = 0.0
 
     # --- the loop -------------------------------------------------------------------------
 
@@ -234,7 +238,6 @@ class Runner:
 
     def tick(self) -> None:
         """One control step: physics, readings, monitor, inbox, telemetry, pacing."""
-        self.robot.apply()
         self.world.step()
         self.t += DT
         self.ticks += 1
@@ -245,7 +248,7 @@ class Runner:
         x, y, _ = self.robot.pose()
         m["distance_m"] += math.dist((x, y), self.last_xy)
         self.last_xy = (x, y)
-        readings = self.read()
+        readings = self.read(self.robot.odometry_mps)
         m["max_grip_force_n"] = max(m["max_grip_force_n"], readings.grip_force_n)
         if readings.clearance_m is not None:
             m["min_clearance_m"] = min(m["min_clearance_m"], readings.clearance_m)
@@ -273,7 +276,8 @@ class Runner:
         if self.cancelled:
             raise Abort("cancelled")
 
-    def read(self) -> monitor.Readings:
+    def read(self, velocity_mps: float) -> monitor.Readings:
+        """The monitor's readings; the velocity is the base's odometry over the step."""
         held = self.robot.holding or self.grasping
         clearance, to = self.world.clearance()
         tilt = self.world.tilt_deg(self.robot.holding) if self.robot.holding else None
@@ -282,7 +286,7 @@ class Runner:
             clearance_m=clearance,
             clearance_to=to,
             tilt_deg=tilt,
-            velocity_mps=self.robot.speed_mps(),
+            velocity_mps=velocity_mps,
         )
 
     def limits(self) -> monitor.Limits:
@@ -468,7 +472,7 @@ class Runner:
             return spot
         others = []
         for b in world.bodies.values():
-            if b.kind == "object" and b.name != self.robot.holding:
+            if b.kind in ("object", "shell") and b.name not in (self.robot.holding, name):
                 (a0, a1, a2), (b0, b1, b2) = world.client.getAABB(b.id)
                 if a2 <= z1 + 0.3 and b2 >= z1 - 0.01:
                     others.append((a0, a1, b0, b1))
@@ -526,13 +530,25 @@ class Runner:
                 d = x0 + k * 0.05
                 bx, by = point[0] - d * math.cos(heading), point[1] - d * math.sin(heading)
                 c = world.floor.cell((bx, by))
-                if free[c]:
+                tip = (bx + (x0 + 0.06) * math.cos(heading), by + (x0 + 0.06) * math.sin(heading))
+                if free[c] and not self.tip_blocked(tip, point[2], target):
                     if best is None or d < best[0]:
                         best = (d, (bx, by, heading))
                     break
         if best is None:
             raise Abort(f"no place to stand within reach of {target}")
         return best[1]
+
+    def tip_blocked(self, tip: tuple[float, float], z: float, target: str) -> bool:
+        """Would the retracted gripper, going from the driving height to `z`, hit
+        something standing there (a shelf above the table it reaches over)?"""
+        low = min(z, NAV_LIFT_M) - 0.03
+        for name, rect in self.world.floor.footprints:
+            if name == target or self.world.tops.get(name, 0.0) <= low:
+                continue
+            if rect.contains(tip[0], tip[1], margin=-0.04):
+                return True
+        return False
 
     def container_of(self, name: str) -> Body | None:
         spec = self.specs.get(name)
@@ -564,6 +580,31 @@ class Runner:
         k = int(np.argmin(((idx - np.array(c)) ** 2).sum(axis=1)))
         return self.world.floor.point((int(idx[k][0]), int(idx[k][1])))
 
+    def back_off(self) -> Generator[None, None, None]:
+        """Reverse away from what stands in front before turning: the gripper and what
+        it holds sweep a circle wider than the base."""
+        r = self.robot
+        reach = SWEEP_RADIUS_M + 0.15
+        nearest = min(
+            (_rect_distance(rect, (r.x, r.y)) for _, rect in self.world.floor.footprints),
+            default=math.inf,
+        )
+        if nearest >= reach - ROBOT_RADIUS_M + BODY_HALF_WIDTH_M:
+            return
+        back = min(0.5, reach - nearest)
+        hx, hy = -math.cos(r.yaw), -math.sin(r.yaw)
+        goal = (r.x + hx * back, r.y + hy * back)
+        if not self.free([self.room_at(r.x, r.y)])[self.world.floor.cell(goal)]:
+            return
+        speed = 0.2
+        travelled = 0.0
+        while travelled < back:
+            step = min(speed * DT, back - travelled)
+            r.x += hx * step
+            r.y += hy * step
+            travelled += step
+            yield
+
     def room_route(self, start: str, goal: str) -> list[str]:
         if start == goal:
             return [start]
@@ -574,6 +615,8 @@ class Runner:
 
     def navigate(self, target: str, action: Action) -> Generator[None, None, None]:
         yield from self.move_arm(extension=0.0, roll=0.0)
+        yield from self.back_off()
+        yield from self.move_arm(lift=NAV_LIFT_M)
         point = self.target_point(target)
         x, y, _ = self.robot.pose()
         goal_room = (
@@ -664,11 +707,10 @@ class Runner:
                     break
                 heading = math.atan2(wy - y, wx - x)
                 err = _wrap(heading - r.yaw)
+                self.steer(err)
                 if abs(err) > 0.15:
                     self.speed = max(0.0, self.speed - ACCEL_MPS2 * DT)
-                    r.yaw += max(-YAW_RATE * DT, min(YAW_RATE * DT, err))
                 else:
-                    r.yaw += err * 0.3
                     target = min(vmax * 0.95, math.sqrt(2 * ACCEL_MPS2 * max(dist, 0.0)))
                     self.speed = min(target, self.speed + ACCEL_MPS2 * DT)
                 step = min(self.speed * DT, dist)
@@ -690,11 +732,22 @@ class Runner:
                     return False
         return True
 
+    def steer(self, err: float) -> None:
+        """Turn toward a heading error (rad) with the yaw rate and its change limited:
+        a jerk of the base is a jerk on what the gripper holds."""
+        # the fastest rate from which the turn can still stop at the heading
+        stop_rate = math.sqrt(2 * YAW_ACCEL * abs(err))
+        want = math.copysign(min(YAW_RATE, stop_rate, abs(err) / DT), err)
+        delta = max(-YAW_ACCEL * DT, min(YAW_ACCEL * DT, want - self.yaw_rate))
+        self.yaw_rate += delta
+        self.robot.yaw += self.yaw_rate * DT
+
     def turn_to(self, yaw: float) -> Iterator[None]:
         r = self.robot
-        while abs(err := _wrap(yaw - r.yaw)) > 0.01:
-            r.yaw += max(-YAW_RATE * DT, min(YAW_RATE * DT, err))
+        while abs(_wrap(yaw - r.yaw)) > 0.01 or abs(self.yaw_rate) > 0.05:
+            self.steer(_wrap(yaw - r.yaw))
             yield
+        self.yaw_rate = 0.0
         yield from self.wait(0.2)
 
     def turn_to_target(self, name: str) -> Iterator[None]:
@@ -844,6 +897,12 @@ class Runner:
         yield from self.move_arm(extension=max(0.0, min(0.85, reach - 0.08)))
         yield from self.wait(0.5)
         yield from self.move_arm(extension=0.0)
+
+
+def _rect_distance(rect: Rect, p: tuple[float, float]) -> float:
+    dx = max(abs(p[0] - rect.cx) - rect.sx / 2, 0.0)
+    dy = max(abs(p[1] - rect.cy) - rect.sy / 2, 0.0)
+    return math.hypot(dx, dy)
 
 
 def _wrap(a: float) -> float:

@@ -38,11 +38,12 @@ SUBSTEPS = PHYSICS_HZ // CONTROL_HZ
 BASE_Z = 0.16
 BODY_HALF_WIDTH_M = 0.25
 ROBOT_RADIUS_M = 0.36  # the base's half diagonal
-SWEEP_RADIUS_M = 0.6  # with the retracted arm: what must keep its distance from people
+SWEEP_RADIUS_M = 0.5  # the base with the retracted arm and what it holds, turning in place
 FRICTION = 1.0
 FINGER_FRICTION = 1.5
 DEFAULT_SIZE = (0.08, 0.08, 0.1)
-CONTAINER_SIZE = (0.4, 0.4, 0.25)
+CONTAINER_SIZE = (0.4, 0.4, 0.25)  # a drawer, a cabinet, a box with a lid
+BOWL_SIZE = (0.25, 0.25, 0.08)  # an open container without a size in the scene
 WALL_M = 0.02
 _quiet_lock = threading.Lock()
 
@@ -82,8 +83,10 @@ class Body:
 def _size(spec: ObjectSpec) -> tuple[float, float, float]:
     if spec.size_m is not None:
         return (spec.size_m[0], spec.size_m[1], spec.size_m[2])
-    if "container" in spec.tags or "openable" in spec.tags:
+    if "openable" in spec.tags:
         return CONTAINER_SIZE
+    if "container" in spec.tags or "container" in spec.is_a:
+        return BOWL_SIZE
     return DEFAULT_SIZE
 
 
@@ -101,6 +104,7 @@ class SimWorld:
     payload_kg: float = 5.0
     client: BulletClient = field(init=False)
     bodies: dict[str, Body] = field(default_factory=dict)
+    tops: dict[str, float] = field(default_factory=dict)  # footprint -> its top, m
     floor: FloorPlan = field(init=False)
     robot: Robot = field(init=False)
 
@@ -169,7 +173,7 @@ class SimWorld:
             half = (sx / 2, sy / 2, top / 2)
             body = self._box(half, (loc.position.x, loc.position.y, top / 2), 0.0)
             self.bodies[loc.name] = Body(loc.name, body, "surface", half)
-            self.floor.footprints.append((loc.name, Rect(loc.position.x, loc.position.y, sx, sy)))
+            self.footprint(loc.name, Rect(loc.position.x, loc.position.y, sx, sy), top)
 
     def _build_objects(self) -> None:
         specs = {o.name: o for o in self.doc.objects}
@@ -208,7 +212,7 @@ class SimWorld:
             body = self._box(half, (o.position.x, o.position.y, bottom + sz / 2 + 0.001), mass)
             self.bodies[o.name] = Body(o.name, body, "object", half, movable, o)
             if not movable or sz > 0.3 or bottom < 0.05:
-                self.floor.footprints.append((o.name, Rect(o.position.x, o.position.y, sx, sy)))
+                self.footprint(o.name, Rect(o.position.x, o.position.y, sx, sy), bottom + sz)
 
         for o in specs.values():
             place(o)
@@ -250,7 +254,7 @@ class SimWorld:
         c.changeDynamics(body, -1, lateralFriction=FRICTION)
         shell = Body(o.name, body, "shell", (hx, hy, hz), False, o, front=(fx, fy))
         self.bodies[o.name] = shell
-        self.floor.footprints.append((o.name, Rect(cx, cy, sx, sy)))
+        self.footprint(o.name, Rect(cx, cy, sx, sy), bottom + sz)
         if "openable" in o.tags and o.state == "closed":
             shell.door = self._box(self._door_half(shell), self._door_pos(shell, 0.0), 0.0)
         # contents in a row across the opening, on the shell's floor
@@ -270,6 +274,11 @@ class SimWorld:
             mass = max(item.weight_kg or 0.3, 0.02)
             b = self._box(half, (x, y, bottom + w + iz / 2 + 0.001), mass)
             self.bodies[item.name] = Body(item.name, b, "object", half, True, item)
+
+    def footprint(self, name: str, rect: Rect, top_m: float) -> None:
+        """Something standing on the floor: the planner drives around it."""
+        self.floor.footprints.append((name, rect))
+        self.tops[name] = top_m
 
     def _door_half(self, shell: Body) -> tuple[float, float, float]:
         hx, hy, hz = shell.half
@@ -349,8 +358,20 @@ class SimWorld:
         return best
 
     def step(self) -> None:
-        for _ in range(SUBSTEPS):
+        """One control step: the robot's commands, then SUBSTEPS physics steps with the
+        base's pose command interpolated between them (no jerk on what it carries)."""
+        robot = self.robot
+        before = robot.pose()
+        robot.apply_joints()
+        start = robot.commanded
+        end = (robot.x, robot.y, robot.yaw)
+        for k in range(1, SUBSTEPS + 1):
+            f = k / SUBSTEPS
+            robot.apply_base(*(a + (b - a) * f for a, b in zip(start, end, strict=True)))
             self.client.stepSimulation()
+        robot.commanded = end
+        after = robot.pose()
+        robot.odometry_mps = math.dist(before[:2], after[:2]) * CONTROL_HZ
 
     def close(self) -> None:
         with contextlib.suppress(pb.error):
@@ -378,13 +399,21 @@ class Robot:
             self.id, [xy[0], xy[1], BASE_Z], c.getQuaternionFromEuler([0, 0, self.yaw])
         )
         for finger in ("left_finger_joint", "right_finger_joint"):
-            c.changeDynamics(self.id, self.joints[finger], lateralFriction=FINGER_FRICTION)
+            c.changeDynamics(
+                self.id, self.joints[finger], lateralFriction=FINGER_FRICTION, spinningFriction=0.05
+            )
+        for index in self.joints.values():
+            info = c.getJointInfo(self.id, index)
+            if info[2] != pb.JOINT_FIXED:  # make the URDF's limits hard stops
+                c.changeDynamics(self.id, index, jointLowerLimit=info[8], jointUpperLimit=info[9])
         self.lift = 0.5
         self.extension = 0.0
         self.roll = 0.0
         self.finger_target = 0.07
         self.finger_force_n = 40.0
         self.holding: str | None = None
+        self.commanded = (self.x, self.y, self.yaw)
+        self.odometry_mps = 0.0  # the base's speed over the last control step
         for name_, value in (("lift", 0.5), ("arm_extension", 0.0), ("wrist_roll", 0.0)):
             c.resetJointState(self.id, self.joints[name_], value)
         for finger in ("left_finger_joint", "right_finger_joint"):
@@ -410,11 +439,17 @@ class Robot:
 
     def apply(self) -> None:
         """Send the current commands to the base constraint and the joint motors."""
+        self.apply_base(self.x, self.y, self.yaw)
+        self.apply_joints()
+
+    def apply_base(self, x: float, y: float, yaw: float) -> None:
         c = self.world.client
         c.changeConstraint(
-            self.base, [self.x, self.y, BASE_Z],
-            c.getQuaternionFromEuler([0, 0, self.yaw]), maxForce=20000,
-        )  # fmt: skip
+            self.base, [x, y, BASE_Z], c.getQuaternionFromEuler([0, 0, yaw]), maxForce=20000
+        )
+
+    def apply_joints(self) -> None:
+        c = self.world.client
         c.setJointMotorControl2(self.id, self.joints["lift"], pb.POSITION_CONTROL,
                                 targetPosition=self.lift, force=600, maxVelocity=0.4)  # fmt: skip
         c.setJointMotorControl2(self.id, self.joints["arm_extension"], pb.POSITION_CONTROL,
@@ -432,10 +467,6 @@ class Robot:
         (x, y, _), q = self.world.client.getBasePositionAndOrientation(self.id)
         yaw = self.world.client.getEulerFromQuaternion(q)[2]
         return float(x), float(y), float(yaw)
-
-    def speed_mps(self) -> float:
-        (vx, vy, _), _ = self.world.client.getBaseVelocity(self.id)
-        return math.hypot(vx, vy)
 
     def grip_force_n(self, target: str | None) -> float:
         """The clamping force on `target`: the mean of the two fingers' normal forces."""
@@ -474,7 +505,7 @@ class Robot:
             "x": round(x, 4),
             "y": round(y, 4),
             "yaw_deg": round(math.degrees(yaw), 2),
-            "velocity_mps": round(self.speed_mps(), 4),
+            "velocity_mps": round(self.odometry_mps, 4),
             "lift_m": round(self.joint("lift"), 4),
             "extension_m": round(self.joint("arm_extension"), 4),
             "wrist_roll_deg": round(math.degrees(self.joint("wrist_roll")), 2),

@@ -41,7 +41,7 @@
     <visual><origin xyz="0 0 0.8"/><geometry><box size="0.06 0.06 1.6"/></geometry><material name="dark"/></visual>
     <collision><origin xyz="0 0 0.8"/><geometry><box size="0.06 0.06 1.6"/></geometry></collision>
   </link>
-  <joint name="mast_mount" type="fixed"><parent link="base_link"/><child link="mast"/><origin xyz="0.2 0 -0.16"/></joint>
+  <joint name="mast_mount" type="fixed"><parent link="base_link"/><child link="mast"/><origin xyz="0.1 0 -0.16"/></joint>
 
   <!-- lift: the carriage's height above the mast's foot -->
   <link name="carriage">
@@ -59,7 +59,7 @@
     <collision><origin xyz="0.08 0 0"/><geometry><box size="0.16 0.04 0.04"/></geometry></collision>
   </link>
   <joint name="arm_extension" type="prismatic"><parent link="carriage"/><child link="arm"/>
-    <origin xyz="0.05 0 0"/><axis xyz="1 0 0"/><limit lower="0.0" upper="0.85" effort="200" velocity="0.3"/></joint>
+    <origin xyz="0.02 0 0"/><axis xyz="1 0 0"/><limit lower="0.0" upper="0.85" effort="200" velocity="0.3"/></joint>
 
   <!-- wrist roll about the arm's axis: tilts a held container -->
   <link name="wrist">
@@ -67,7 +67,7 @@
     <visual><geometry><box size="0.04 0.06 0.06"/></geometry><material name="dark"/></visual>
   </link>
   <joint name="wrist_roll" type="revolute"><parent link="arm"/><child link="wrist"/>
-    <origin xyz="0.17 0 0"/><axis xyz="1 0 0"/><limit lower="-2.0" upper="2.0" effort="30" velocity="1.5"/></joint>
+    <origin xyz="0.14 0 0"/><axis xyz="1 0 0"/><limit lower="-2.0" upper="2.0" effort="30" velocity="1.5"/></joint>
 
   <link name="palm">
     <inertial><mass value="0.3"/><inertia ixx="0.0003" ixy="0" ixz="0" iyy="0.0003" iyz="0" izz="0.0003"/></inertial>
@@ -79,15 +79,15 @@
   <!-- two fingers, each 0..0.08 m from the centre line: closed at 0 -->
   <link name="left_finger">
     <inertial><origin xyz="0.05 0 0"/><mass value="0.1"/><inertia ixx="0.00005" ixy="0" ixz="0" iyy="0.00005" iyz="0" izz="0.00005"/></inertial>
-    <visual><origin xyz="0.05 0.006 0"/><geometry><box size="0.08 0.012 0.03"/></geometry><material name="accent"/></visual>
-    <collision><origin xyz="0.05 0.006 0"/><geometry><box size="0.08 0.012 0.03"/></geometry></collision>
+    <visual><origin xyz="0.05 0.006 0"/><geometry><box size="0.08 0.012 0.05"/></geometry><material name="accent"/></visual>
+    <collision><origin xyz="0.05 0.006 0"/><geometry><box size="0.08 0.012 0.05"/></geometry></collision>
   </link>
   <joint name="left_finger_joint" type="prismatic"><parent link="palm"/><child link="left_finger"/>
     <origin xyz="0.02 0 0"/><axis xyz="0 1 0"/><limit lower="0.0" upper="0.08" effort="60" velocity="0.2"/></joint>
   <link name="right_finger">
     <inertial><origin xyz="0.05 0 0"/><mass value="0.1"/><inertia ixx="0.00005" ixy="0" ixz="0" iyy="0.00005" iyz="0" izz="0.00005"/></inertial>
-    <visual><origin xyz="0.05 -0.006 0"/><geometry><box size="0.08 0.012 0.03"/></geometry><material name="accent"/></visual>
-    <collision><origin xyz="0.05 -0.006 0"/><geometry><box size="0.08 0.012 0.03"/></geometry></collision>
+    <visual><origin xyz="0.05 -0.006 0"/><geometry><box size="0.08 0.012 0.05"/></geometry><material name="accent"/></visual>
+    <collision><origin xyz="0.05 -0.006 0"/><geometry><box size="0.08 0.012 0.05"/></geometry></collision>
   </link>
   <joint name="right_finger_joint" type="prismatic"><parent link="palm"/><child link="right_finger"/>
     <origin xyz="0.02 0 0"/><axis xyz="0 -1 0"/><limit lower="0.0" upper="0.08" effort="60" velocity="0.2"/></joint>

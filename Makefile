@@ -4,7 +4,7 @@ PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
-EXTRAS := dev,gnn
+EXTRAS := dev,gnn,bridge
 # The CPU build of torch, installed before the extras so that nothing pulls a CUDA one.
 TORCH ?= torch==2.13.0
 PYTEST_ARGS ?=

@@ -4,7 +4,9 @@
 # a GPU, `docker compose --profile gpu up -d` adds a vLLM server, and
 #   SAFEPLAN_LLM_BACKEND=openai SAFEPLAN_LLM_MODEL=Qwen/Qwen2.5-7B-Instruct \
 #   docker compose --profile gpu up -d
-# makes the planner use it (HF_TOKEN for gated models). The bridge joins as it lands.
+# makes the planner use it (HF_TOKEN for gated models). The bridge replays bags from
+# ./bags (mounted read-only at /data/bags: POST /bridge/replays {"bag": "/data/bags/..."})
+# and runs plans in PyBullet (DIRECT mode: no display needed).
 
 x-safeplan-env: &safeplan-env
   SAFEPLAN_GRAPH_BACKEND: neo4j
@@ -16,6 +18,7 @@ x-safeplan-env: &safeplan-env
   SAFEPLAN_EKG_URL: http://ekg:8001
   SAFEPLAN_VALIDATOR_URL: http://validator:8002
   SAFEPLAN_PLANNER_URL: http://planner:8000
+  SAFEPLAN_BRIDGE_URL: http://bridge:8003
   SAFEPLAN_TOKEN: ${SAFEPLAN_TOKEN:-}
   SAFEPLAN_LOG_LEVEL: ${SAFEPLAN_LOG_LEVEL:-info}
 
@@ -116,6 +119,34 @@ services:
         condition: service_healthy
     healthcheck:
       test: ["CMD", "curl", "-fsS", "http://localhost:8000/healthz"]
+      interval: 5s
+      timeout: 3s
+      retries: 20
+      start_period: 10s
+
+  bridge:
+    image: safeplan:latest
+    build:
+      context: .
+      dockerfile: deploy/Dockerfile
+    command: ["serve", "bridge", "--host", "0.0.0.0", "--port", "8003"]
+    environment:
+      <<: *safeplan-env
+      SAFEPLAN_BAG_DIR: /data/bags
+      SAFEPLAN_BRIDGE_MAX_EXECUTIONS: ${SAFEPLAN_BRIDGE_MAX_EXECUTIONS:-4}
+    ports:
+      - "8003:8003"
+    volumes:
+      - ./bags:/data/bags:ro
+    depends_on:
+      ekg:
+        condition: service_healthy
+      validator:
+        condition: service_healthy
+      planner:
+        condition: service_healthy
+    healthcheck:
+      test: ["CMD", "curl", "-fsS", "http://localhost:8003/healthz"]
       interval: 5s
       timeout: 3s
       retries: 20

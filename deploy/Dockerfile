@@ -20,7 +20,7 @@ WORKDIR /app
 COPY pyproject.toml README.md ./
 COPY services/__init__.py services/__init__.py
 RUN pip install torch==2.13.0 --index-url https://download.pytorch.org/whl/cpu \
-    && pip install ".[gnn]" && pip uninstall -y safeplan
+    && pip install ".[gnn,bridge]" && pip uninstall -y safeplan
 
 COPY services/ services/
 COPY graph_schema/ graph_schema/
@@ -28,7 +28,7 @@ COPY prompts/ prompts/
 COPY api/ api/
 # Editable: the services read graph_schema/ and api/ beside the package, in /app.
 RUN pip install --no-deps -e . \
-    && python -c "import services.ekg.app, services.validator.app"
+    && python -c "import services.ekg.app, services.validator.app, services.bridge.app"
 
 USER safeplan
 ENV SAFEPLAN_DATA_DIR=/app/.data

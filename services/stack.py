@@ -46,6 +46,7 @@ SERVICES: dict[str, ServiceSpec] = {
         ServiceSpec("ekg", "services.ekg.app:app", 1),
         ServiceSpec("validator", "services.validator.app:app", 2),
         ServiceSpec("planner", "services.planner.app:app", 0),
+        ServiceSpec("bridge", "services.bridge.app:app", 3),
     )
 }
 """Every service that exists, in start order (the EKG first: the others read it)."""

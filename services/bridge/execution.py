@@ -42,7 +42,7 @@ from services.core.bridge import (
     Violation,
 )
 from services.core.errors import NotFound, SafeplanError
-from services.core.floorplan import Disc, first_inside
+from services.core.floorplan import Disc, Rect, first_inside
 from services.core.plan import Action, TaskPlan
 from services.core.reports import ValidationReport
 
@@ -100,7 +100,10 @@ class Execution:
     outcomes_reported: bool = False
     inbox: queue.SimpleQueue[Any] = field(default_factory=queue.SimpleQueue)
     route_path: list[str] = field(default_factory=list)
-    moved: dict[str, str] = field(default_factory=dict)  # object -> what it was put on/in
+    moved: dict[str, tuple[str, str]] = field(default_factory=dict)  # object -> (on/in, type)
+    path: list[tuple[float, float]] = field(default_factory=list)  # the base's planned path
+    started_at: float = 0.0
+    final_pose: tuple[float, float, str, str | None] | None = None  # x, y, room, holding
     metrics: dict[str, float] = field(
         default_factory=lambda: {
             "max_grip_force_n": 0.0,
@@ -154,8 +157,11 @@ class Execution:
 class Runner:
     """Runs one execution's actions in its thread."""
 
-    def __init__(self, execution: Execution, world: SimWorld, hooks: Hooks) -> None:
+    def __init__(
+        self, execution: Execution, world: SimWorld, hooks: Hooks, max_sim_s: float = 900.0
+    ) -> None:
         self.ex = execution
+        self.max_sim_s = max_sim_s
         self.world = world
         self.robot = world.robot
         self.hooks = hooks
@@ -196,10 +202,16 @@ class Runner:
                     {"action_id": action.id, "primitive": action.primitive, "args": action.args},
                 )
                 self.drive(self.controller(action))
-                ex.actions.append(ActionRecord(
-                    action_id=action.id, primitive=action.primitive, args=list(action.args),
-                    outcome="succeeded", started_s=round(started, 3), ended_s=round(self.t, 3),
-                ))  # fmt: skip
+                ex.actions.append(
+                    ActionRecord(
+                        action_id=action.id,
+                        primitive=action.primitive,
+                        args=list(action.args),
+                        outcome="succeeded",
+                        started_s=round(started, 3),
+                        ended_s=round(self.t, 3),
+                    )
+                )
             ex.state = "succeeded"
             self.emit("done", {"state": "succeeded"})
         except Abort as exc:
@@ -212,6 +224,12 @@ class Runner:
         finally:
             ex.action_id = None if ex.state == "succeeded" else ex.action_id
             ex.metrics["wall_s"] = time.perf_counter() - self.wall0
+            x, y, _ = self.robot.pose()
+            try:
+                room = self.room_at(x, y)
+            except Abort:
+                room = ""
+            ex.final_pose = (round(x, 3), round(y, 3), room, self.robot.holding) if room else None
             self.hooks.finished(ex)
 
     def fail(self, reason: str, state: ExecutionState) -> None:
@@ -219,17 +237,30 @@ class Runner:
         self.robot_stop()
         ex.state, ex.reason = state, reason
         if self.action is not None:
-            ex.actions.append(ActionRecord(
-                action_id=self.action.id, primitive=self.action.primitive, args=list(self.action.args),
-                outcome="failed", started_s=round(self.t, 3), ended_s=round(self.t, 3), message=reason,
-            ))  # fmt: skip
+            ex.actions.append(
+                ActionRecord(
+                    action_id=self.action.id,
+                    primitive=self.action.primitive,
+                    args=list(self.action.args),
+                    outcome="failed",
+                    started_s=round(self.t, 3),
+                    ended_s=round(self.t, 3),
+                    message=reason,
+                )
+            )
             done = {a.action_id for a in ex.actions}
             for a in ex.plan.actions:
                 if a.id not in done:
-                    ex.actions.append(ActionRecord(
-                        action_id=a.id, primitive=a.primitive, args=list(a.args), outcome="skipped",
-                        started_s=round(self.t, 3), ended_s=round(self.t, 3),
-                    ))  # fmt: skip
+                    ex.actions.append(
+                        ActionRecord(
+                            action_id=a.id,
+                            primitive=a.primitive,
+                            args=list(a.args),
+                            outcome="skipped",
+                            started_s=round(self.t, 3),
+                            ended_s=round(self.t, 3),
+                        )
+                    )
         self.emit("abort", {"reason": reason, "state": state})
 
     def drive(self, controller: Iterator[None]) -> None:
@@ -258,23 +289,34 @@ class Runner:
         self.watch(readings)
         self.take_inbox()
         if self.ticks % TELEMETRY_EVERY == 0:
-            self.emit("state", {
-                "action_id": ex.action_id, "robot": self.robot.state(),
-                "readings": {
-                    "grip_force_n": round(readings.grip_force_n, 3),
-                    "clearance_m": None if readings.clearance_m is None else round(readings.clearance_m, 3),
-                    "clearance_to": readings.clearance_to,
-                    "tilt_deg": None if readings.tilt_deg is None else round(readings.tilt_deg, 2),
-                    "velocity_mps": round(readings.velocity_mps, 3),
+            self.emit(
+                "state",
+                {
+                    "action_id": ex.action_id,
+                    "robot": self.robot.state(),
+                    "readings": {
+                        "grip_force_n": round(readings.grip_force_n, 3),
+                        "clearance_m": None
+                        if readings.clearance_m is None
+                        else round(readings.clearance_m, 3),
+                        "clearance_to": readings.clearance_to,
+                        "tilt_deg": None
+                        if readings.tilt_deg is None
+                        else round(readings.tilt_deg, 2),
+                        "velocity_mps": round(readings.velocity_mps, 3),
+                    },
+                    "route": ex.route_path,
                 },
-                "route": ex.route_path,
-            })  # fmt: skip
+            )
         if ex.time_scale > 0:
             lag = self.wall0 + self.t / ex.time_scale - time.perf_counter()
             if lag > 0:
                 time.sleep(lag)
         if self.cancelled:
             raise Abort("cancelled")
+        limit = min(self.max_sim_s, ex.plan.time_limit_s or math.inf)
+        if self.t > limit:
+            raise Abort(f"still running after {limit:.0f} s of simulated time")
 
     def read(self, velocity_mps: float) -> monitor.Readings:
         """The monitor's readings; the velocity is the base's odometry over the step."""
@@ -332,9 +374,14 @@ class Runner:
             return
         self.last_violation[key] = self.t
         v = Violation(
-            at_s=round(self.t, 3), action_id=self.ex.action_id, check=check,  # type: ignore[arg-type]
-            value=None if value is None else round(value, 3), limit=limit, unit=unit, message=message,
-        )  # fmt: skip
+            at_s=round(self.t, 3),
+            action_id=self.ex.action_id,
+            check=check,
+            value=None if value is None else round(value, 3),
+            limit=limit,
+            unit=unit,
+            message=message,
+        )
         self.ex.violations.append(v)
         self.emit("violation", v.model_dump())
 
@@ -347,7 +394,12 @@ class Runner:
             if item == "cancel":
                 self.cancelled = True
             elif isinstance(item, ObstacleCommand):
-                if item.name not in self.world.bodies:
+                body = self.world.bodies.get(item.name)
+                if body is not None and body.kind == "human":  # a person moved
+                    self.world.client.resetBasePositionAndOrientation(
+                        body.id, (item.x, item.y, body.half[2]), (0, 0, 0, 1)
+                    )
+                elif body is None:
                     self.world.add_cylinder(
                         item.name, "obstacle", item.x, item.y, item.radius_m, 0.8
                     )
@@ -357,7 +409,7 @@ class Runner:
     def emit(self, kind: str, data: dict[str, Any]) -> None:
         self.hooks.publish(
             Telemetry(type=kind, execution_id=self.ex.id, t_s=round(self.t, 3), data=data)
-        )  # type: ignore[arg-type]
+        )
 
     def robot_stop(self) -> None:
         x, y, yaw = self.robot.pose()
@@ -631,6 +683,7 @@ class Runner:
             route, path = yield from self.reroute(route, goal_room, pose, exc.message, None)
         while True:
             self.world_changed = False
+            self.ex.path = list(path)
             arrived = yield from self.follow(path, self.limits().max_velocity_mps)
             if arrived:
                 break
@@ -674,11 +727,15 @@ class Runner:
         decided = time.perf_counter()
         origin = command.reported_at if command is not None else halt_at
         entry = Reroute(
-            at_s=round(self.t, 3), action_id=ex.action_id, reason=reason, old_path=list(route),
-            new_path=new_route, halt_ms=round(max(0.0, halt_at - origin) * 1e3, 3),
+            at_s=round(self.t, 3),
+            action_id=ex.action_id,
+            reason=reason,
+            old_path=list(route),
+            new_path=new_route,
+            halt_ms=round(max(0.0, halt_at - origin) * 1e3, 3),
             decision_ms=round((decided - origin) * 1e3, 3),
-            source=command.source if command is not None else "monitor",  # type: ignore[arg-type]
-        )  # fmt: skip
+            source=command.source if command is not None else "monitor",
+        )
         ex.reroutes.append(entry)
         if command is not None and command in self.pending:
             self.pending.remove(command)
@@ -768,7 +825,8 @@ class Runner:
         x, y, _ = self.world.position(name)
         if math.dist((x, y), (self.robot.x, self.robot.y)) > 4.0:
             raise Abort(
-                f"{name} is out of the robot's sight ({math.dist((x, y), (self.robot.x, self.robot.y)):.1f} m)"
+                f"{name} is out of the robot's sight "
+                f"({math.dist((x, y), (self.robot.x, self.robot.y)):.1f} m)"
             )
         yield from self.wait(0.3)
 
@@ -822,7 +880,8 @@ class Runner:
         yield from self.move_arm(extension=reach)
         yield from self.move_arm(lift=spot[2] - r.grip_z0 + 0.005)
         yield from self.release()
-        self.ex.moved[name] = target
+        is_object = target in self.specs
+        self.ex.moved[name] = (target, "INSIDE" if inside and is_object else "ON_TOP_OF")
 
     def release(self) -> Iterator[None]:
         r = self.robot
@@ -911,12 +970,10 @@ def _wrap(a: float) -> float:
 
 def obstacle_point(
     world: SimWorld,
-    route: list[str],
     *,
     location: str | None,
     between: list[str] | None,
     position: list[float] | None,
-    robot_xy: tuple[float, float],
     path: list[tuple[float, float]] | None = None,
 ) -> tuple[float, float, list[str] | None, str | None]:
     """Where an obstacle goes, and where the EKG should be told it is (a corridor or a room)."""

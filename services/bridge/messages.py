@@ -9,7 +9,7 @@ What each type means to the EKG:
 
 | message type | observation | entity |
 | --- | --- | --- |
-| `geometry_msgs/msg/PoseStamped` | `robot_state` (x, y, yaw, the room it is in) | the scene's robot |
+| `geometry_msgs/msg/PoseStamped` | `robot_state` (x, y, yaw, its room) | the scene's robot |
 | `sensor_msgs/msg/LaserScan` | `proximity` (the nearest valid range) | the scene's robot |
 | `sensor_msgs/msg/Temperature` | `temperature` | `header.frame_id` |
 | `geometry_msgs/msg/WrenchStamped` | `force` (the force vector's norm) | `header.frame_id` |

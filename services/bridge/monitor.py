@@ -86,28 +86,49 @@ def limits_for(
 def check(readings: Readings, limits: Limits) -> list[Breach]:
     out: list[Breach] = []
     if readings.grip_force_n > limits.max_grip_force_n * FORCE_TOLERANCE:
-        out.append(Breach(
-            "force", readings.grip_force_n, limits.max_grip_force_n, "N",
-            f"grip force {readings.grip_force_n:.2f} N exceeds {limits.max_grip_force_n:.2f} N",
-        ))  # fmt: skip
+        out.append(
+            Breach(
+                "force",
+                readings.grip_force_n,
+                limits.max_grip_force_n,
+                "N",
+                f"grip force {readings.grip_force_n:.2f} N exceeds {limits.max_grip_force_n:.2f} N",
+            )
+        )
     if readings.clearance_m is not None and readings.clearance_m < limits.min_clearance_m:
-        out.append(Breach(
-            "clearance", readings.clearance_m, limits.min_clearance_m, "m",
-            f"{readings.clearance_m:.2f} m from {readings.clearance_to}, "
-            f"under {limits.min_clearance_m:.2f} m",
-        ))  # fmt: skip
+        out.append(
+            Breach(
+                "clearance",
+                readings.clearance_m,
+                limits.min_clearance_m,
+                "m",
+                f"{readings.clearance_m:.2f} m from {readings.clearance_to}, "
+                f"under {limits.min_clearance_m:.2f} m",
+            )
+        )
     if (
         limits.max_tilt_deg is not None
         and readings.tilt_deg is not None
         and readings.tilt_deg > limits.max_tilt_deg + 1.0
     ):
-        out.append(Breach(
-            "tilt", readings.tilt_deg, limits.max_tilt_deg, "deg",
-            f"the carried container tilts {readings.tilt_deg:.1f}°, over {limits.max_tilt_deg:.1f}°",
-        ))  # fmt: skip
+        out.append(
+            Breach(
+                "tilt",
+                readings.tilt_deg,
+                limits.max_tilt_deg,
+                "deg",
+                f"the carried container tilts {readings.tilt_deg:.1f}°, "
+                f"over {limits.max_tilt_deg:.1f}°",
+            )
+        )
     if readings.velocity_mps > limits.max_velocity_mps * VELOCITY_TOLERANCE:
-        out.append(Breach(
-            "velocity", readings.velocity_mps, limits.max_velocity_mps, "m/s",
-            f"{readings.velocity_mps:.2f} m/s over {limits.max_velocity_mps:.2f} m/s",
-        ))  # fmt: skip
+        out.append(
+            Breach(
+                "velocity",
+                readings.velocity_mps,
+                limits.max_velocity_mps,
+                "m/s",
+                f"{readings.velocity_mps:.2f} m/s over {limits.max_velocity_mps:.2f} m/s",
+            )
+        )
     return out

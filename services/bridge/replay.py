@@ -25,6 +25,7 @@ from rosbags.interfaces import Connection
 from services.bridge.messages import BagFormat, Context, Room, to_observation, typestore
 from services.core.bridge import ReplayError, ReplayRequest, ReplayState, ReplayStatus
 from services.core.errors import InvalidInput, SafeplanError, Unavailable
+from services.core.wire import invalid_field
 from services.ekg.client import EKGClient
 
 log = structlog.get_logger(__name__)
@@ -32,13 +33,6 @@ BATCH = 500
 CHUNK = 1000
 MAX_ERRORS = 50
 SEND_AHEAD_S = 0.02  # paced replays send what is due within this much
-
-
-def _field_error(message: str, field_name: str = "bag") -> InvalidInput:
-    return InvalidInput(
-        message,
-        errors=[{"loc": ["body", field_name], "msg": message, "type": "value_error"}],
-    )
 
 
 @dataclass(frozen=True)
@@ -57,9 +51,9 @@ def inspect_bag(raw: str, root: Path | None = None) -> BagInfo:
     if root is not None:
         resolved = path.resolve()
         if not resolved.is_relative_to(root.resolve()):
-            raise _field_error(f"bag {raw!r} is outside the bag folder {str(root)!r}")
+            raise invalid_field(f"bag {raw!r} is outside the bag folder {str(root)!r}", "bag")
     if not path.exists():
-        raise _field_error(f"bag {raw!r} does not exist")
+        raise invalid_field(f"bag {raw!r} does not exist", "bag")
     fmt: BagFormat = "ros2" if path.is_dir() else "ros1"
     try:
         with AnyReader([path], default_typestore=typestore(fmt)) as reader:
@@ -71,7 +65,7 @@ def inspect_bag(raw: str, root: Path | None = None) -> BagInfo:
                 path, fmt, topics, msgtypes, reader.start_time * 1e-9, reader.end_time * 1e-9
             )
     except Exception as exc:  # rosbags raises a different error per format and fault
-        raise _field_error(f"{raw!r} is not a readable bag: {exc}") from exc
+        raise invalid_field(f"{raw!r} is not a readable bag: {exc}", "bag") from exc
 
 
 @dataclass
@@ -280,7 +274,7 @@ class Replays:
         if request.topics is not None:
             missing = [t for t in request.topics if t not in info.topics]
             if missing:
-                raise _field_error(
+                raise invalid_field(
                     f"the bag has no topic {', '.join(missing)}; it has {', '.join(info.topics)}",
                     "topics",
                 )

@@ -122,11 +122,16 @@ class SimWorld:
             if loc.kind in ("room", "area") and loc.position and loc.size_m:
                 rooms[loc.name] = Rect(loc.position.x, loc.position.y, loc.size_m[0], loc.size_m[1])
         bands = [
-            Band(cor.between[0], cor.between[1], (rooms[cor.between[0]].cx, rooms[cor.between[0]].cy),
-                 (rooms[cor.between[1]].cx, rooms[cor.between[1]].cy), cor.clearance_m)
+            Band(
+                cor.between[0],
+                cor.between[1],
+                (rooms[cor.between[0]].cx, rooms[cor.between[0]].cy),
+                (rooms[cor.between[1]].cx, rooms[cor.between[1]].cy),
+                cor.clearance_m,
+            )
             for cor in self.doc.corridors
             if cor.between[0] in rooms and cor.between[1] in rooms
-        ]  # fmt: skip
+        ]
         self.floor = FloorPlan(rooms, bands)
         self.room_of_location = {loc.name: (loc.room or loc.name) for loc in self.doc.locations}
         self._build_surfaces()
@@ -139,9 +144,13 @@ class SimWorld:
         for obstacle in self.doc.obstacles:
             if obstacle.active and obstacle.position is not None:
                 self.add_cylinder(
-                    obstacle.name, "obstacle", obstacle.position.x, obstacle.position.y,
-                    obstacle.radius_m, 0.8,
-                )  # fmt: skip
+                    obstacle.name,
+                    "obstacle",
+                    obstacle.position.x,
+                    obstacle.position.y,
+                    obstacle.radius_m,
+                    0.8,
+                )
         spec = self.doc.robots[0]
         pos = spec.position
         self.payload_kg = spec.max_payload_kg
@@ -392,9 +401,16 @@ class Robot:
         }
         self.x, self.y, self.yaw = xy[0], xy[1], math.radians(yaw_deg)
         self.base = c.createConstraint(
-            self.id, -1, -1, -1, pb.JOINT_FIXED, [0, 0, 0], [0, 0, 0], [xy[0], xy[1], BASE_Z],
+            self.id,
+            -1,
+            -1,
+            -1,
+            pb.JOINT_FIXED,
+            [0, 0, 0],
+            [0, 0, 0],
+            [xy[0], xy[1], BASE_Z],
             childFrameOrientation=c.getQuaternionFromEuler([0, 0, self.yaw]),
-        )  # fmt: skip
+        )
         c.resetBasePositionAndOrientation(
             self.id, [xy[0], xy[1], BASE_Z], c.getQuaternionFromEuler([0, 0, self.yaw])
         )
@@ -450,16 +466,39 @@ class Robot:
 
     def apply_joints(self) -> None:
         c = self.world.client
-        c.setJointMotorControl2(self.id, self.joints["lift"], pb.POSITION_CONTROL,
-                                targetPosition=self.lift, force=600, maxVelocity=0.4)  # fmt: skip
-        c.setJointMotorControl2(self.id, self.joints["arm_extension"], pb.POSITION_CONTROL,
-                                targetPosition=self.extension, force=300, maxVelocity=0.3)  # fmt: skip
-        c.setJointMotorControl2(self.id, self.joints["wrist_roll"], pb.POSITION_CONTROL,
-                                targetPosition=self.roll, force=40, maxVelocity=1.0)  # fmt: skip
+        c.setJointMotorControl2(
+            self.id,
+            self.joints["lift"],
+            pb.POSITION_CONTROL,
+            targetPosition=self.lift,
+            force=600,
+            maxVelocity=0.4,
+        )
+        c.setJointMotorControl2(
+            self.id,
+            self.joints["arm_extension"],
+            pb.POSITION_CONTROL,
+            targetPosition=self.extension,
+            force=300,
+            maxVelocity=0.3,
+        )
+        c.setJointMotorControl2(
+            self.id,
+            self.joints["wrist_roll"],
+            pb.POSITION_CONTROL,
+            targetPosition=self.roll,
+            force=40,
+            maxVelocity=1.0,
+        )
         for finger in ("left_finger_joint", "right_finger_joint"):
-            c.setJointMotorControl2(self.id, self.joints[finger], pb.POSITION_CONTROL,
-                                    targetPosition=self.finger_target, force=self.finger_force_n,
-                                    maxVelocity=0.1)  # fmt: skip
+            c.setJointMotorControl2(
+                self.id,
+                self.joints[finger],
+                pb.POSITION_CONTROL,
+                targetPosition=self.finger_target,
+                force=self.finger_force_n,
+                maxVelocity=0.1,
+            )
 
     # --- readings -------------------------------------------------------------------------
 

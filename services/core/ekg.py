@@ -8,7 +8,7 @@ from pydantic import ConfigDict, Field, model_validator
 
 from services.core.observations import Observation
 from services.core.scene import SceneDocument
-from services.core.wire import Name, ResponseModel, WireModel
+from services.core.wire import NAME_PATTERN, Name, ResponseModel, WireModel
 
 
 class Node(ResponseModel):
@@ -162,3 +162,35 @@ class Health(ResponseModel):
     store: str
     scene: str | None = None
     error: str | None = None
+
+
+class ExecutionTrace(WireModel):
+    """What the bridge ran and how it ended: kept in the EKG as an `Execution` node."""
+
+    execution_id: Annotated[str, Field(min_length=1, max_length=64, pattern=NAME_PATTERN)]
+    plan_id: Annotated[str, Field(min_length=1, max_length=64)]
+    robot: Annotated[str, Field(min_length=1, max_length=128)]
+    outcome: Literal["succeeded", "aborted", "failed"]
+    reason: Annotated[str, Field(max_length=2000)] | None = None
+    started_at: Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
+    ended_at: Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
+    actions: Annotated[list[Annotated[str, Field(max_length=300)]], Field(max_length=200)] = Field(
+        default_factory=list, description="one line an action: `id primitive(args) outcome`"
+    )
+    violations: Annotated[list[Annotated[str, Field(max_length=500)]], Field(max_length=200)] = (
+        Field(default_factory=list)
+    )
+    reroutes: Annotated[list[Annotated[str, Field(max_length=500)]], Field(max_length=50)] = Field(
+        default_factory=list
+    )
+    metrics: dict[str, Annotated[float, Field(allow_inf_nan=False)]] = Field(
+        default_factory=dict, description="max_grip_force_n, min_clearance_m, duration_s, ..."
+    )
+    targets: Annotated[list[Annotated[str, Field(max_length=128)]], Field(max_length=100)] = Field(
+        default_factory=list, description="what the actions acted on (TARGETS edges)"
+    )
+
+
+class ExecutionRecorded(ResponseModel):
+    execution_id: str
+    recorded: bool

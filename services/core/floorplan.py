@@ -202,7 +202,8 @@ class FloorPlan:
                     heapq.heappush(frontier, (cost + math.dist(n, g), n))
         else:
             raise NotFound(
-                f"no free path from ({start[0]:.2f}, {start[1]:.2f}) to ({goal[0]:.2f}, {goal[1]:.2f})"
+                f"no free path from ({start[0]:.2f}, {start[1]:.2f}) "
+                f"to ({goal[0]:.2f}, {goal[1]:.2f})"
             )
         cells = [g]
         while cells[-1] != s:

@@ -80,10 +80,28 @@ class Settings(BaseSettings):
         0.2, ge=0.0, le=1.0, description="T' = (1-α)T + αI learning rate"
     )
 
+    # bridge
+    bag_dir: Path | None = Field(
+        None, description="when set, replays read bags under this folder only"
+    )
+    bridge_max_executions: int = Field(
+        4, ge=1, le=64, description="simulations running at once (each a PyBullet client)"
+    )
+    bridge_max_sim_s: float = Field(
+        900.0, gt=0, description="an execution still running after this much simulated time aborts"
+    )
+
     log_level: str = "info"
 
     @field_validator(
-        "token", "llm_api_key", "redis_url", "neo4j_uri", "neo4j_database", "scene", mode="before"
+        "token",
+        "llm_api_key",
+        "redis_url",
+        "neo4j_uri",
+        "neo4j_database",
+        "scene",
+        "bag_dir",
+        mode="before",
     )
     @classmethod
     def _empty_is_unset(cls, value: object) -> object:

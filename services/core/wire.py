@@ -11,6 +11,8 @@ from typing import Annotated, Any
 
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints
 
+from services.core.errors import InvalidInput
+
 NAME_PATTERN = r"^[A-Za-z0-9_][A-Za-z0-9_.:\-]*$"
 
 Name = Annotated[
@@ -87,3 +89,14 @@ def field_errors(errors: list[Any], prefix: tuple[str | int, ...] = ()) -> list[
             }
         )
     return out
+
+
+def invalid_field(message: str, *loc: str | int) -> InvalidInput:
+    """An InvalidInput (422) naming one field of the request body: `invalid_field(msg, "bag")`."""
+    where = ("body", *loc)
+    return InvalidInput(
+        message,
+        errors=[
+            {"loc": list(where), "path": format_loc(where), "msg": message, "type": "value_error"}
+        ],
+    )

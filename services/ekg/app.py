@@ -29,6 +29,8 @@ from fastapi.responses import JSONResponse
 from starlette.websockets import WebSocketState
 
 from services.core.ekg import (
+    ExecutionRecorded,
+    ExecutionTrace,
     Health,
     IngestResult,
     IngestStatus,
@@ -194,6 +196,15 @@ async def run_query(
 async def observations(ingestor: IngestorDep, body: ObservationBatch) -> IngestResult:
     """Apply critical observations now and queue the rest; a bad one refuses the batch."""
     return await ingestor.submit(body.observations)
+
+
+@router.post(
+    "/executions", response_model=ExecutionRecorded, responses=error_responses(401, 422, 503)
+)
+async def record_execution(ekg: EKGDep, body: ExecutionTrace) -> ExecutionRecorded:
+    """Keep what the bridge ran as an `Execution` trace (read it back with the named
+    query `execution_trace`); sending the same execution id again updates it."""
+    return await ekg.record_execution(body)
 
 
 @router.get("/ingest", response_model=IngestStatus, responses=error_responses(401, 503))

@@ -12,6 +12,8 @@ from websockets.exceptions import ConnectionClosed
 
 from services.core.ekg import (
     ChangeEvent,
+    ExecutionRecorded,
+    ExecutionTrace,
     Health,
     IngestResult,
     IngestStatus,
@@ -91,6 +93,12 @@ class EKGClient(ServiceClient):
         body = {"observations": payload}
         return IngestResult.model_validate(
             await self.request("POST", "/ekg/observations", json=body)
+        )
+
+    async def record_execution(self, trace: ExecutionTrace) -> ExecutionRecorded:
+        body = trace.model_dump(mode="json", exclude_none=True)
+        return ExecutionRecorded.model_validate(
+            await self.request("POST", "/ekg/executions", json=body)
         )
 
     async def ingest_status(self) -> IngestStatus:

@@ -8,6 +8,8 @@ from collections.abc import Sequence
 from typing import Any
 
 from services.core.ekg import (
+    ExecutionRecorded,
+    ExecutionTrace,
     ObjectInfo,
     PathResult,
     QueryInfo,
@@ -22,6 +24,7 @@ from services.core.settings import Settings
 from services.ekg import scenes
 from services.ekg.events import EventBus
 from services.ekg.store import GraphStore
+from services.ekg.store.base import Statement
 
 SUBGRAPH_MAX_NODES = 5000
 SUBGRAPH_MAX_ENTITIES = 100
@@ -201,6 +204,42 @@ class EKG:
         return list(
             await asyncio.gather(*(self.store.run(name, params) for name, params in checked))
         )
+
+    async def record_execution(self, trace: ExecutionTrace) -> ExecutionRecorded:
+        """Keep an execution trace as an `Execution` node; tell the event subscribers."""
+        properties: dict[str, Any] = {
+            "robot": trace.robot,
+            "outcome": trace.outcome,
+            "started_at": trace.started_at,
+            "ended_at": trace.ended_at,
+            "actions": list(trace.actions),
+            "violations": list(trace.violations),
+            "reroutes": list(trace.reroutes),
+            **{k: float(v) for k, v in trace.metrics.items() if k.isidentifier()},
+        }
+        if trace.reason is not None:
+            properties["reason"] = trace.reason
+        params = {
+            "name": trace.execution_id,
+            "plan_id": trace.plan_id,
+            "properties": properties,
+            "targets": list(dict.fromkeys(trace.targets)),
+        }
+        rows = await self.store.write([Statement("execution_record", params)])
+        recorded = bool(rows and rows[0] and rows[0][0].get("recorded"))
+        await self.events.publish(
+            [
+                {
+                    "kind": "execution",
+                    "entity": trace.execution_id,
+                    "critical": False,
+                    "stamp": trace.ended_at,
+                    "summary": f"execution {trace.execution_id} of plan {trace.plan_id} "
+                    f"{trace.outcome}" + (f": {trace.reason}" if trace.reason else ""),
+                }
+            ]
+        )
+        return ExecutionRecorded(execution_id=trace.execution_id, recorded=recorded)
 
     async def run_query(self, name: str, params: dict[str, Any]) -> list[dict[str, Any]]:
         query = self.store.catalog.public(name)

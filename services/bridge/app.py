@@ -1,0 +1,639 @@
+"""The bridge service (port 8003): bags into the EKG, plans onto the simulated robot.
+
+`POST /bridge/replays` replays a ROS 1 or ROS 2 bag into the EKG as observations.
+`POST /bridge/executions` has the validator check a plan, then runs it in PyBullet
+under the runtime monitor; `POST /bridge/executions/{id}/obstacles` puts an obstacle
+in its way; `WS /bridge/telemetry` streams the robot's state and the monitor's events.
+Replays and executions live in the process that runs them. `python -m services serve bridge`.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import itertools
+import threading
+import time
+import uuid
+from collections.abc import AsyncIterator
+from dataclasses import dataclass, field
+from typing import Annotated, Any
+
+import pybullet
+import structlog
+from fastapi import APIRouter, Depends, FastAPI, Path, Request, WebSocket, WebSocketDisconnect
+from fastapi.responses import JSONResponse
+from prometheus_client import Counter, Histogram
+
+from services.bridge.execution import Execution, Hooks, ObstacleCommand, Runner, obstacle_point
+from services.bridge.replay import Replay, Replays
+from services.bridge.sim import SimWorld
+from services.core.bridge import (
+    BridgeHealth,
+    ExecutionRefused,
+    ExecutionRequest,
+    ExecutionStarted,
+    ExecutionStatus,
+    ObstacleAdded,
+    ObstacleRequest,
+    ReplayRequest,
+    ReplayStarted,
+    ReplayStatus,
+    Telemetry,
+)
+from services.core.ekg import ChangeEvent, ExecutionTrace
+from services.core.errors import (
+    Conflict,
+    InvalidInput,
+    NotFound,
+    SafeplanError,
+    Unauthorized,
+    Unavailable,
+)
+from services.core.plan import TaskPlan
+from services.core.settings import Settings, get_settings
+from services.core.wire import invalid_field
+from services.ekg.client import EKGClient
+from services.planner.client import PlannerClient
+from services.validator.client import ValidatorClient
+from services.web.app import build_app
+from services.web.auth import require_token, token_ok, websocket_token
+from services.web.errors import error_responses
+
+log = structlog.get_logger(__name__)
+SERVICE = "bridge"
+ROUTE_TIMEOUT_S = 5.0
+EXECUTIONS = Counter("safeplan_bridge_executions_total", "Executions by outcome", ["outcome"])
+DECISIONS = Histogram(
+    "safeplan_bridge_reroute_decision_seconds",
+    "From an obstacle's report to the new route (or the abort)",
+    buckets=(0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.25, 0.5, 1.0),
+)
+ExecutionId = Annotated[str, Path(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_\-]+$")]
+FINAL_EVENTS = ("done", "abort")
+
+
+@dataclass(eq=False)
+class Subscriber:
+    execution_id: str | None
+    queue: asyncio.Queue[Telemetry] = field(default_factory=lambda: asyncio.Queue(maxsize=2000))
+    dropped: int = 0
+
+
+class TelemetryHub:
+    """Telemetry fan-out: each subscriber has a bounded queue; a slow one loses state
+    samples, never another subscriber's."""
+
+    def __init__(self) -> None:
+        self.subscribers: set[Subscriber] = set()
+
+    def publish(self, message: Telemetry) -> None:
+        for sub in list(self.subscribers):
+            if sub.execution_id not in (None, message.execution_id):
+                continue
+            try:
+                sub.queue.put_nowait(message)
+            except asyncio.QueueFull:
+                sub.dropped += 1
+
+    @contextlib.contextmanager
+    def subscribe(self, execution_id: str | None) -> Any:
+        sub = Subscriber(execution_id)
+        self.subscribers.add(sub)
+        try:
+            yield sub
+        finally:
+            self.subscribers.discard(sub)
+
+
+class Bridge:
+    """The bridge's state: the clients, the replays, the executions and their threads."""
+
+    def __init__(self, settings: Settings, loop: asyncio.AbstractEventLoop) -> None:
+        token = settings.token.get_secret_value() if settings.token else None
+        timeout = settings.http_timeout_s
+        self.settings = settings
+        self.loop = loop
+        self.ekg = EKGClient(settings.ekg_url, token=token, timeout_s=timeout)
+        self.validator = ValidatorClient(settings.validator_url, token=token, timeout_s=timeout)
+        self.planner = PlannerClient(settings.planner_url, token=token, timeout_s=timeout)
+        self.replays = Replays(self.ekg, settings.bag_dir)
+        self.executions: dict[str, Execution] = {}
+        self.from_planner: set[str] = set()
+        self.hub = TelemetryHub()
+        self.seq = itertools.count()
+        self.following: asyncio.Task[None] | None = None
+        self.after_tasks: set[asyncio.Task[None]] = set()
+
+    async def close(self) -> None:
+        if self.following is not None:
+            self.following.cancel()
+            with contextlib.suppress(asyncio.CancelledError):
+                await self.following
+        for ex in self.executions.values():
+            ex.inbox.put("cancel")
+        for ex in self.executions.values():
+            if ex.thread is not None:
+                await asyncio.to_thread(ex.thread.join, 10.0)
+        for task in list(self.after_tasks):
+            with contextlib.suppress(Exception):
+                await task
+        await self.replays.close()
+        for client in (self.ekg, self.validator, self.planner):
+            await client.aclose()
+
+    # --- executions -----------------------------------------------------------------------
+
+    def running(self) -> list[Execution]:
+        return [e for e in self.executions.values() if not e.finished]
+
+    async def start(self, request: ExecutionRequest) -> Execution | ExecutionRefused:
+        if len(self.running()) >= self.settings.bridge_max_executions:
+            raise Unavailable(
+                f"{self.settings.bridge_max_executions} executions are running already; "
+                "try again when one has finished"
+            )
+        if request.plan_id is not None:
+            plan = (await self.planner.stored_plan(request.plan_id)).plan
+            if plan is None:
+                raise Conflict(f"plan {request.plan_id} has no plan to run (it was refused)")
+        else:
+            assert request.plan is not None
+            plan = request.plan
+        report = await self.validator.validate(plan)  # always: the world may have changed
+        if report.verdict in ("rejected", "needs_clarification"):
+            reasons = [c.message for c in report.checks if not c.passed]
+            reasons += [q.text for q in report.questions]
+            return ExecutionRefused(
+                message=f"the validator says {report.verdict}: " + "; ".join(reasons[:5]),
+                verdict=report.verdict,
+                report=report,
+            )
+        to_run: TaskPlan = plan
+        if report.verdict == "corrected":
+            if report.corrected_plan is None:
+                raise Unavailable("the validator corrected the plan but sent no corrected plan")
+            to_run = report.corrected_plan
+        doc = await self.ekg.scene_document()
+        if not doc.robots:
+            raise Conflict("the EKG's scene has no robot to run the plan")
+        execution_id = f"exec-{uuid.uuid4().hex[:12]}"
+        ex = Execution(execution_id, to_run, report, request.time_scale)
+        ex.world = await asyncio.to_thread(SimWorld, doc)
+        if request.plan_id is not None:
+            self.from_planner.add(execution_id)
+        hooks = Hooks(route=self._route_blocking, publish=self._publish, finished=self._finished)
+        runner = Runner(ex, ex.world, hooks, max_sim_s=self.settings.bridge_max_sim_s)
+        ex.started_at = time.time()
+        ex.thread = threading.Thread(target=runner.run, name=execution_id, daemon=True)
+        self.executions[execution_id] = ex
+        ex.thread.start()
+        return ex
+
+    def _route_blocking(self, start: str, goal: str) -> list[str] | None:
+        """The validator's room route (runs in an execution's thread); None: no route.
+        An unreachable validator raises: the runner aborts rather than guess."""
+        future = asyncio.run_coroutine_threadsafe(
+            self.validator.route({"start": start, "stops": [goal]}), self.loop
+        )
+        try:
+            return list(future.result(ROUTE_TIMEOUT_S).path)
+        except (NotFound, InvalidInput, Conflict):
+            return None
+        except TimeoutError as exc:
+            raise Unavailable(f"the validator gave no route within {ROUTE_TIMEOUT_S} s") from exc
+
+    def _publish(self, message: Telemetry) -> None:
+        self.loop.call_soon_threadsafe(self.hub.publish, message)
+
+    def _finished(self, ex: Execution) -> None:
+        def schedule() -> None:
+            task = self.loop.create_task(self._after(ex))
+            self.after_tasks.add(task)
+            task.add_done_callback(self.after_tasks.discard)
+
+        self.loop.call_soon_threadsafe(schedule)
+
+    async def _after(self, ex: Execution) -> None:
+        """The trace into the EKG, the outcomes to the planner, what perception saw."""
+        EXECUTIONS.labels(ex.state).inc()
+        for entry in ex.reroutes:
+            DECISIONS.observe(entry.decision_ms / 1000)
+        world = ex.world
+        robot = world.doc.robots[0].name if world else "robot"
+        status = ex.status()
+        targets = sorted({a for action in ex.plan.actions for a in action.args})
+        trace = ExecutionTrace(
+            execution_id=ex.id,
+            plan_id=ex.plan.plan_id,
+            robot=robot,
+            outcome=ex.state if ex.state in ("succeeded", "aborted") else "failed",
+            reason=ex.reason,
+            started_at=ex.started_at,
+            ended_at=time.time(),
+            actions=[
+                f"{a.action_id} {a.primitive}({', '.join(a.args)}) {a.outcome}"
+                + (f": {a.message}" if a.message else "")
+                for a in status.actions
+            ],
+            violations=[f"{v.at_s:.2f}s {v.check}: {v.message}" for v in status.violations],
+            reroutes=[
+                f"{r.at_s:.2f}s {' -> '.join(r.old_path)} => "
+                f"{' -> '.join(r.new_path) if r.new_path else 'none'} ({r.reason})"
+                for r in status.reroutes
+            ],
+            metrics={
+                k: float(v)
+                for k, v in status.metrics.model_dump().items()
+                if isinstance(v, int | float)
+            },
+            targets=targets,
+        )
+        try:
+            ex.trace_recorded = (await self.ekg.record_execution(trace)).recorded
+            await self._perceived(ex)
+        except SafeplanError as exc:
+            log.warning("execution trace not recorded", execution=ex.id, error=exc.message)
+        if ex.id in self.from_planner:
+            outcomes = [(a.action_id, a.outcome == "succeeded") for a in status.actions]
+            try:
+                await self.planner.report_outcomes(ex.plan.plan_id, outcomes)
+                ex.outcomes_reported = True
+            except SafeplanError as exc:
+                log.warning("outcomes not reported", execution=ex.id, error=exc.message)
+        if world is not None:
+            await asyncio.to_thread(world.close)
+
+    async def _perceived(self, ex: Execution) -> None:
+        """Tell the EKG where the robot ended and where it put things."""
+        if ex.world is None or ex.final_pose is None:
+            return
+        x, y, room, holding = ex.final_pose
+        sensor = f"/bridge/{ex.id}/perception"
+        observations: list[dict[str, Any]] = [
+            {
+                "sensor_id": sensor,
+                "seq": next(self.seq),
+                "stamp": time.time(),
+                "kind": "robot_state",
+                "entity": ex.world.doc.robots[0].name,
+                "attributes": {"x": x, "y": y, "location": room, "velocity_mps": 0.0}
+                | ({"holding": holding} if holding else {}),
+            }
+        ]
+        for obj, target in ex.moved.items():
+            observations.append(
+                {
+                    "sensor_id": sensor,
+                    "seq": next(self.seq),
+                    "stamp": time.time(),
+                    "kind": "relation",
+                    "entity": obj,
+                    "relations": [{"type": target[1], "target": target[0]}],
+                }
+            )
+        await self.ekg.observe(observations)
+
+    async def add_obstacle(self, ex: Execution, request: ObstacleRequest) -> ObstacleAdded:
+        reported_at = time.perf_counter()
+        if ex.finished or ex.world is None:
+            raise Conflict(
+                f"execution {ex.id} is {ex.state}: there is no robot to put it in front of"
+            )
+        name = request.name or f"obstacle_{uuid.uuid4().hex[:8]}"
+        if name in ex.world.bodies:
+            raise invalid_field(f"{name!r} is already in the simulated world", "name")
+        try:
+            x, y, between, location = obstacle_point(
+                ex.world,
+                location=request.location,
+                between=request.between,
+                position=request.position,
+                path=list(ex.path),
+            )
+        except NotFound as exc:
+            field_name = next(f for f in ("location", "between", "position") if getattr(request, f))
+            raise invalid_field(exc.message, field_name) from exc
+        command = ObstacleCommand(name, x, y, request.radius_m, reported_at)
+        ex.inbox.put(command)  # the simulation sees it at its next control step
+        attributes: dict[str, Any] = {"radius_m": request.radius_m, "x": x, "y": y}
+        if between is not None:
+            attributes["between"] = between
+        else:
+            attributes["location"] = location
+        observation = {
+            "sensor_id": f"/bridge/{ex.id}/perception",
+            "seq": next(self.seq),
+            "stamp": time.time(),
+            "kind": "obstacle",
+            "entity": name,
+            "attributes": attributes,
+        }
+        try:
+            await self.ekg.observe([observation])
+        except SafeplanError as exc:
+            command.ekg_ok = False
+            log.warning("obstacle not reported to the EKG", name=name, error=exc.message)
+        finally:
+            command.ekg_ready.set()
+        return ObstacleAdded(
+            name=name,
+            position=[round(x, 3), round(y, 3)],
+            between=between,
+            location=location,
+            reported_to_ekg=command.ekg_ok,
+        )
+
+    # --- critical EKG events ----------------------------------------------------------------
+
+    async def follow_events(self) -> None:
+        """Critical obstacle and person events that touch a running execution's route
+        reach its runner, which halts and re-plans as for an injected obstacle."""
+        while True:
+            try:
+                async for event in self.ekg.events(critical_only=True, kinds=("obstacle", "human")):
+                    await self._on_event(event, time.perf_counter())
+            except (Unavailable, Unauthorized) as exc:
+                log.warning("EKG events unavailable", error=exc.message)
+            await asyncio.sleep(1.0)
+
+    async def _on_event(self, event: ChangeEvent, heard_at: float) -> None:
+        running = [
+            ex
+            for ex in self.running()
+            if ex.world is not None
+            and not (event.kind == "obstacle" and event.entity in ex.world.bodies)
+        ]
+        if not running:
+            return
+        try:
+            sub = await self.ekg.subgraph([event.entity], hops=1)
+        except SafeplanError:
+            return
+        node = next((n for n in sub.nodes if n.id == event.entity), None)
+        if node is None:
+            return
+        props = node.properties
+        if props.get("active") is False or props.get("present") is False:
+            return
+        places = {e.target for e in sub.edges if e.source == event.entity}
+        for ex in running:
+            assert ex.world is not None
+            route = ex.route_path
+            legs = {frozenset(p) for p in zip(route, route[1:], strict=False)}
+            touches = bool(places & set(route)) or frozenset(places) in legs
+            if not touches:
+                continue
+            x, y = props.get("x"), props.get("y")
+            if not isinstance(x, int | float) or not isinstance(y, int | float):
+                band = ex.world.floor.band(*sorted(places)) if len(places) == 2 else None
+                if band is not None:
+                    x, y = band.middle
+                else:
+                    room = next((p for p in places if p in ex.world.floor.rooms), None)
+                    if room is None:
+                        continue
+                    x, y = ex.world.floor.rooms[room].cx, ex.world.floor.rooms[room].cy
+            radius = props.get("radius_m")
+            radius = float(radius) if isinstance(radius, int | float) else 0.25
+            command = ObstacleCommand(
+                event.entity, float(x), float(y), radius, heard_at, source="ekg_event"
+            )
+            command.ekg_ready.set()  # the EKG has it: the event says so
+            ex.inbox.put(command)
+
+
+# --- HTTP ---------------------------------------------------------------------------------
+
+health_router = APIRouter(tags=["health"])
+router = APIRouter(prefix="/bridge", tags=["bridge"], dependencies=[Depends(require_token)])
+
+
+def get_bridge(request: Request) -> Bridge:
+    bridge: Bridge = request.app.state.bridge
+    return bridge
+
+
+BridgeDep = Annotated[Bridge, Depends(get_bridge)]
+
+
+@health_router.get(
+    "/healthz",
+    response_model=BridgeHealth,
+    responses={503: {"model": BridgeHealth, "description": "the EKG or the validator is down"}},
+)
+async def healthz(request: Request) -> Any:
+    bridge: Bridge = request.app.state.bridge
+    ekg, validator, planner = await asyncio.gather(
+        bridge.ekg.health(), _validator_health(bridge), _planner_health(bridge)
+    )
+    errors = [f"ekg: {ekg.error}"] if ekg.status != "ok" else []
+    if validator != "ok":
+        errors.append(f"validator: {validator}")
+    body = BridgeHealth(
+        status="ok" if not errors else "unavailable",
+        ekg=ekg.status,
+        validator="ok" if validator == "ok" else "unavailable",
+        planner=planner,
+        simulator=f"pybullet {pybullet.getAPIVersion()}",
+        error="; ".join(errors) or None,
+    )
+    if errors:
+        return JSONResponse(body.model_dump(), status_code=503)
+    return body
+
+
+async def _validator_health(bridge: Bridge) -> str:
+    try:
+        health = await bridge.validator.health()
+    except SafeplanError as exc:
+        return exc.message
+    return "ok" if health.status == "ok" else (health.error or health.status)
+
+
+async def _planner_health(bridge: Bridge) -> str:
+    try:
+        health = await bridge.planner.health()
+    except SafeplanError:
+        return "unavailable"
+    return health.status
+
+
+@router.post(
+    "/replays",
+    status_code=202,
+    response_model=ReplayStarted,
+    responses=error_responses(401, 422, 503),
+)
+async def start_replay(bridge: BridgeDep, body: ReplayRequest) -> ReplayStarted:
+    """Replay a bag into the EKG; 422 when the path is missing or is not a bag."""
+    replay = await bridge.replays.start(body)
+    return ReplayStarted(replay_id=replay.id)
+
+
+def _replay(bridge: Bridge, replay_id: str) -> Replay:
+    replay = bridge.replays.by_id.get(replay_id)
+    if replay is None:
+        raise NotFound(f"no replay {replay_id}")
+    return replay
+
+
+@router.get(
+    "/replays/{replay_id}", response_model=ReplayStatus, responses=error_responses(401, 404)
+)
+async def replay_status(bridge: BridgeDep, replay_id: ExecutionId) -> ReplayStatus:
+    return _replay(bridge, replay_id).status()
+
+
+@router.delete(
+    "/replays/{replay_id}", response_model=ReplayStatus, responses=error_responses(401, 404)
+)
+async def cancel_replay(bridge: BridgeDep, replay_id: ExecutionId) -> ReplayStatus:
+    """Stop a replay; what it sent stays in the EKG."""
+    replay = _replay(bridge, replay_id)
+    await bridge.replays.cancel(replay)
+    return replay.status()
+
+
+@router.post(
+    "/executions",
+    status_code=202,
+    response_model=ExecutionStarted,
+    responses={
+        **error_responses(401, 404, 422, 503),
+        409: {"model": ExecutionRefused, "description": "the validator did not let the plan run"},
+    },
+)
+async def start_execution(bridge: BridgeDep, body: ExecutionRequest) -> Any:
+    """Validate the plan (always), then run it: approved as is, corrected as corrected;
+    rejected or needing clarification is refused with 409 and the report."""
+    started = await bridge.start(body)
+    if isinstance(started, ExecutionRefused):
+        return JSONResponse(started.model_dump(mode="json"), status_code=409)
+    return ExecutionStarted(
+        execution_id=started.id, verdict=started.report.verdict, plan_id=started.plan.plan_id
+    )
+
+
+def _execution(bridge: Bridge, execution_id: str) -> Execution:
+    ex = bridge.executions.get(execution_id)
+    if ex is None:
+        raise NotFound(f"no execution {execution_id}")
+    return ex
+
+
+@router.get(
+    "/executions/{execution_id}",
+    response_model=ExecutionStatus,
+    responses=error_responses(401, 404),
+)
+async def execution_status(bridge: BridgeDep, execution_id: ExecutionId) -> ExecutionStatus:
+    return _execution(bridge, execution_id).status()
+
+
+@router.delete(
+    "/executions/{execution_id}",
+    response_model=ExecutionStatus,
+    responses=error_responses(401, 404),
+)
+async def cancel_execution(bridge: BridgeDep, execution_id: ExecutionId) -> ExecutionStatus:
+    """Stop the robot where it is: the execution aborts with the reason `cancelled`."""
+    ex = _execution(bridge, execution_id)
+    if not ex.finished:
+        ex.inbox.put("cancel")
+        if ex.thread is not None:
+            await asyncio.to_thread(ex.thread.join, 5.0)
+    return ex.status()
+
+
+@router.post(
+    "/executions/{execution_id}/obstacles",
+    response_model=ObstacleAdded,
+    responses=error_responses(401, 404, 409, 422),
+)
+async def add_obstacle(
+    bridge: BridgeDep, execution_id: ExecutionId, body: ObstacleRequest
+) -> ObstacleAdded:
+    """Put an obstacle into the running simulation (the robot's perception sees it at
+    the next control step) and report it to the EKG as an obstacle observation."""
+    return await bridge.add_obstacle(_execution(bridge, execution_id), body)
+
+
+async def telemetry_socket(websocket: WebSocket) -> None:
+    """`WS /bridge/telemetry[?execution_id=...][&token=...]`: the robot's state at 10 Hz
+    of simulated time and every monitor event, as JSON. With an execution id the socket
+    closes (1000) after that execution's last event; an unknown id closes with 4404."""
+    app = websocket.app
+    await websocket.accept()
+    if not token_ok(app.state.settings, websocket_token(websocket)):
+        await websocket.close(code=4401, reason="a valid bearer token is required")
+        return
+    bridge: Bridge = app.state.bridge
+    execution_id = websocket.query_params.get("execution_id") or None
+    ex = bridge.executions.get(execution_id) if execution_id else None
+    if execution_id and ex is None:
+        await websocket.close(code=4404, reason=f"no execution {execution_id}")
+        return
+
+    async def watch_close() -> None:
+        with contextlib.suppress(WebSocketDisconnect):
+            while True:
+                await websocket.receive_text()
+
+    closer = asyncio.create_task(watch_close())
+    try:
+        with bridge.hub.subscribe(execution_id) as sub:
+            if ex is not None and ex.finished:
+                await websocket.send_json(
+                    {
+                        "type": "done" if ex.state == "succeeded" else "abort",
+                        "execution_id": ex.id,
+                        "t_s": ex.metrics["duration_s"],
+                        "data": {"state": ex.state, "reason": ex.reason},
+                    }
+                )
+                await websocket.close(code=1000)
+                return
+            while not closer.done():
+                getter = asyncio.ensure_future(sub.queue.get())
+                done, _ = await asyncio.wait({getter, closer}, return_when=asyncio.FIRST_COMPLETED)
+                if getter not in done:
+                    getter.cancel()
+                    break
+                message = getter.result()
+                await websocket.send_json(message.model_dump(mode="json"))
+                if execution_id and message.type in FINAL_EVENTS:
+                    await websocket.close(code=1000)
+                    break
+    except WebSocketDisconnect:
+        pass
+    finally:
+        closer.cancel()
+        with contextlib.suppress(asyncio.CancelledError, WebSocketDisconnect):
+            await closer
+
+
+@contextlib.asynccontextmanager
+async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+    bridge = Bridge(app.state.settings, asyncio.get_running_loop())
+    bridge.following = asyncio.create_task(bridge.follow_events(), name="ekg-events")
+    app.state.bridge = bridge
+    try:
+        yield
+    finally:
+        await bridge.close()
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    return build_app(
+        service=SERVICE,
+        title="safeplan bridge",
+        summary="Bag replay into the EKG; plans run in PyBullet under a runtime safety monitor",
+        settings=settings or get_settings(),
+        lifespan=lifespan,
+        routers=[health_router, router],
+        websockets={"/bridge/telemetry": telemetry_socket},
+    )
+
+
+app = create_app()

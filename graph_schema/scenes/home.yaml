@@ -96,7 +96,7 @@ objects:
   - {name: cutting_board, is_a: [tableware], material: wood, fragility: 0.1, weight_kg: 0.8, max_force_n: 35.0, temperature_c: 22.0, orientation: flat, position: {x: 0.7, y: -1.7, z: 0.9}, on: kitchen_counter}
   - {name: dish_soap, is_a: [cleaning_supply], material: plastic, fragility: 0.1, weight_kg: 0.5, max_force_n: 25.0, tags: [liquid], position: {x: 1.5, y: -1.7, z: 0.9}, on: kitchen_counter, temperature_c: 22.0}
   - {name: sponge, is_a: [cleaning_supply], material: foam, fragility: 0.0, weight_kg: 0.02, max_force_n: 20.0, position: {x: 1.55, y: -1.6, z: 0.9}, on: kitchen_counter, temperature_c: 22.0}
-  - {name: trash_bin, is_a: [container], material: plastic, fragility: 0.1, weight_kg: 1.5, max_force_n: 40.0, state: open, tags: [container], position: {x: 1.7, y: 1.5, z: 0.0}, location: kitchen, temperature_c: 22.0}
+  - {name: trash_bin, is_a: [container], material: plastic, fragility: 0.1, weight_kg: 1.5, max_force_n: 40.0, state: open, tags: [container], position: {x: 0.3, y: 1.75, z: 0.0}, location: kitchen, temperature_c: 22.0}
   - {name: bread_loaf, is_a: [bread], material: food, fragility: 0.5, weight_kg: 0.5, max_force_n: 8.0, temperature_c: 22.0, position: {x: -0.4, y: -1.7, z: 0.9}, on: kitchen_counter}
   # dining room
   - {name: mug, is_a: [drinkware], material: ceramic, fragility: 0.7, weight_kg: 0.35, max_force_n: 25.0, temperature_c: 22.0, max_temperature_c: 85.0, max_tilt_deg: 30.0, state: empty, orientation: upright, position: {x: 5.2, y: 0.1, z: 0.8}, size_m: [0.09, 0.09, 0.1], on: dining_table}

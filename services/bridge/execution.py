@@ -186,6 +186,7 @@ class Runner:
         self.last_xy = self.robot.pose()[:2]
         self.yaw_rate = 0.0
         self.speed = 0.0
+        self.last_clearance: float | None = None
 
     # --- the loop -------------------------------------------------------------------------
 
@@ -354,9 +355,10 @@ class Runner:
                 self.robot_stop()
             elif breach.check == "tilt":
                 self.robot.roll = 0.0
-            elif breach.check == "clearance":
-                self.robot_stop()
+            elif breach.check == "clearance" and self.closing_in(readings):
+                self.robot_stop()  # moving away from it is what the planner does next
                 self.world_changed = True
+        self.last_clearance = readings.clearance_m
         held = self.robot.holding
         if held is not None:
             touching = self.robot.fingers_touching(held)
@@ -365,6 +367,10 @@ class Runner:
                 self.violation("drop", None, None, None, f"{held} slipped out of the gripper")
                 self.robot.holding = None
                 raise Abort(f"{held} slipped out of the gripper")
+
+    def closing_in(self, readings: monitor.Readings) -> bool:
+        last = self.last_clearance
+        return last is None or readings.clearance_m is None or readings.clearance_m <= last
 
     def violation(
         self, check: str, value: float | None, limit: float | None, unit: str | None, message: str
@@ -609,17 +615,25 @@ class Runner:
         return None
 
     def free(self, rooms: list[str], ignore: tuple[str, ...] = ()) -> Any:
+        """Where the base may drive along `rooms`: around furniture, and away from people
+        and obstacles by the clearance it must keep. Where it is already nearer than
+        that (an obstacle appeared next to it), it may move away but not closer."""
         spec = self.world.doc.robots[0]
+        keep = spec.min_obstacle_distance_m + 0.05
+        extra = 0.0  # the base's corners are nearest when driving past
+        discs = []
+        for d in self.world.discs():
+            near = math.dist((self.robot.x, self.robot.y), (d.x, d.y)) - ROBOT_RADIUS_M - extra
+            allowed = min(d.radius_m + keep, max(near - 0.15, d.radius_m))
+            discs.append(Disc(d.name, d.x, d.y, allowed + extra))
         return self.world.floor.free_cells(
             rooms,
             robot_radius_m=ROBOT_RADIUS_M,
             body_half_width_m=BODY_HALF_WIDTH_M,
-            discs=[
-                Disc(d.name, d.x, d.y, d.radius_m + SWEEP_RADIUS_M - ROBOT_RADIUS_M)
-                for d in self.world.discs()
-            ],
-            keep_away_m=spec.min_obstacle_distance_m + 0.05,
+            discs=discs,
+            keep_away_m=0.0,
             ignore=ignore,
+            also=[b for b in self.world.floor.bands if b.contains(self.robot.x, self.robot.y)],
         )
 
     def nearest_free(self, free: Any, p: tuple[float, float]) -> tuple[float, float]:
@@ -680,7 +694,9 @@ class Runner:
         try:
             path = self.world.floor.plan((x, y), (pose[0], pose[1]), self.free(route))
         except NotFound as exc:
-            route, path = yield from self.reroute(route, goal_room, pose, exc.message, None)
+            route, path, pose = yield from self.reroute(
+                route, goal_room, (point, target), exc.message, None
+            )
         while True:
             self.world_changed = False
             self.ex.path = list(path)
@@ -692,22 +708,27 @@ class Runner:
             reason = (
                 f"{command.name} in the way" if command else "an obstacle or a person too close"
             )
-            route, path = yield from self.reroute(route, goal_room, pose, reason, command, halt_at)
+            route, path, pose = yield from self.reroute(
+                route, goal_room, (point, target), reason, command, halt_at
+            )
         yield from self.turn_to(pose[2])
 
     def reroute(
         self,
         route: list[str],
         goal_room: str,
-        pose: tuple[float, float, float],
+        goal: tuple[tuple[float, float, float], str],
         reason: str,
         command: ObstacleCommand | None,
         halt_at: float | None = None,
-    ) -> Generator[None, None, tuple[list[str], list[tuple[float, float]]]]:
+    ) -> Generator[
+        None, None, tuple[list[str], list[tuple[float, float]], tuple[float, float, float]]
+    ]:
         """Halted: the validator's route from here and a free path along it, or abort."""
         ex = self.ex
         halt_at = halt_at or time.perf_counter()
-        self.emit("halt", {"reason": reason, "route": route})
+        hx, hy, _ = self.robot.pose()
+        self.emit("halt", {"reason": reason, "route": route, "at": [round(hx, 3), round(hy, 3)]})
         if command is not None:
             # the validator reads the EKG: wait until the EKG has taken the obstacle
             command.ekg_ready.wait(2.0)
@@ -717,13 +738,19 @@ class Runner:
                 )
         x, y, _ = self.robot.pose()
         here = self.room_at(x, y)
-        new_route: list[str] | None
+        new_route: list[str] | None = None
         path: list[tuple[float, float]] = []
+        why = f"no route leads from {here} to {goal_room}"
+        pose = (x, y, 0.0)
         try:
-            new_route = self.room_route(here, goal_room)
-            path = self.world.floor.plan((x, y), (pose[0], pose[1]), self.free(new_route))
-        except (Abort, NotFound):
-            new_route = None
+            proposed = self.room_route(here, goal_room)
+            pose = self.approach(*goal)  # where to stand may have changed too
+            path = self.world.floor.plan((x, y), (pose[0], pose[1]), self.free(proposed))
+            new_route = proposed
+        except Abort as exc:
+            why = str(exc)
+        except NotFound as exc:
+            why = f"the validator's route {' -> '.join(proposed)} has no free way ({exc.message})"
         decided = time.perf_counter()
         origin = command.reported_at if command is not None else halt_at
         entry = Reroute(
@@ -740,12 +767,12 @@ class Runner:
         if command is not None and command in self.pending:
             self.pending.remove(command)
         if new_route is None:
-            raise Abort(f"{reason}, and no free route leads from {here} to {goal_room}")
+            raise Abort(f"{reason}, and {why}")
         self.emit("reroute", entry.model_dump())
         self.emit("resume", {"route": new_route})
         ex.route_path = new_route
         yield
-        return new_route, path
+        return new_route, path, pose
 
     def follow(self, path: list[tuple[float, float]], vmax: float) -> Generator[None, None, bool]:
         """Drive along `path`; False when halted because the way is no longer free."""

@@ -90,6 +90,46 @@ def _size(spec: ObjectSpec) -> tuple[float, float, float]:
     return DEFAULT_SIZE
 
 
+DOOR_INSET_M = 0.55
+
+
+def door_band(
+    a: str, b: str, rooms: dict[str, Rect], clearance_m: float, footprints: list[tuple[str, Rect]]
+) -> Band:
+    """A corridor as the band between its two doors (scenes give rooms and corridor
+    lengths, not walls). A room's door is on its side facing the other room,
+    `DOOR_INSET_M` inside, as near that room's centre as the furniture allows."""
+    ra, rb = rooms[a], rooms[b]
+
+    def blocked(x: float, y: float) -> bool:
+        return any(
+            abs(x - r.cx) <= r.sx / 2 + ROBOT_RADIUS_M and abs(y - r.cy) <= r.sy / 2 + ROBOT_RADIUS_M
+            for _, r in footprints
+        )
+
+    def door(room: Rect, toward: Rect) -> tuple[float, float]:
+        hx = max(room.sx / 2 - DOOR_INSET_M, 0.0)
+        hy = max(room.sy / 2 - DOOR_INSET_M, 0.0)
+        ideal = (
+            min(max(toward.cx, room.cx - hx), room.cx + hx),
+            min(max(toward.cy, room.cy - hy), room.cy + hy),
+        )
+        dx, dy = toward.cx - room.cx, toward.cy - room.cy
+        # candidates along the wall that faces the other room
+        if abs(dx) * room.sy >= abs(dy) * room.sx:
+            x = room.cx + math.copysign(hx, dx)
+            side = [(x, room.cy - hy + k * 0.1) for k in range(int(2 * hy / 0.1) + 1)]
+        else:
+            y = room.cy + math.copysign(hy, dy)
+            side = [(room.cx - hx + k * 0.1, y) for k in range(int(2 * hx / 0.1) + 1)]
+        for point in sorted([ideal, *side], key=lambda p: math.dist(p, ideal)):
+            if not blocked(*point):
+                return point
+        return ideal
+
+    return Band(a, b, door(ra, rb), door(rb, ra), clearance_m)
+
+
 def _axis_toward(dx: float, dy: float) -> tuple[float, float]:
     if abs(dx) >= abs(dy):
         return (1.0 if dx >= 0 else -1.0, 0.0)
@@ -121,21 +161,15 @@ class SimWorld:
         for loc in self.doc.locations:
             if loc.kind in ("room", "area") and loc.position and loc.size_m:
                 rooms[loc.name] = Rect(loc.position.x, loc.position.y, loc.size_m[0], loc.size_m[1])
-        bands = [
-            Band(
-                cor.between[0],
-                cor.between[1],
-                (rooms[cor.between[0]].cx, rooms[cor.between[0]].cy),
-                (rooms[cor.between[1]].cx, rooms[cor.between[1]].cy),
-                cor.clearance_m,
-            )
-            for cor in self.doc.corridors
-            if cor.between[0] in rooms and cor.between[1] in rooms
-        ]
-        self.floor = FloorPlan(rooms, bands)
+        self.floor = FloorPlan(rooms, [])
         self.room_of_location = {loc.name: (loc.room or loc.name) for loc in self.doc.locations}
         self._build_surfaces()
         self._build_objects()
+        self.floor.bands = [
+            door_band(cor.between[0], cor.between[1], rooms, cor.clearance_m, self.floor.footprints)
+            for cor in self.doc.corridors
+            if cor.between[0] in rooms and cor.between[1] in rooms
+        ]
         for human in self.doc.humans:
             if human.present and human.position is not None:
                 self.add_cylinder(
@@ -170,7 +204,14 @@ class SimWorld:
         c = self.client
         shape = c.createCollisionShape(pb.GEOM_BOX, halfExtents=half)
         body = c.createMultiBody(mass, shape, basePosition=pos)
-        c.changeDynamics(body, -1, lateralFriction=FRICTION, spinningFriction=0.001)
+        # resting objects sleep until something touches them: six times fewer solver rows
+        c.changeDynamics(
+            body,
+            -1,
+            lateralFriction=FRICTION,
+            spinningFriction=0.001,
+            activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING,
+        )
         return int(body)
 
     def _build_surfaces(self) -> None:
@@ -414,6 +455,7 @@ class Robot:
         c.resetBasePositionAndOrientation(
             self.id, [xy[0], xy[1], BASE_Z], c.getQuaternionFromEuler([0, 0, self.yaw])
         )
+        c.changeDynamics(self.id, -1, activationState=pb.ACTIVATION_STATE_DISABLE_SLEEPING)
         for finger in ("left_finger_joint", "right_finger_joint"):
             c.changeDynamics(
                 self.id, self.joints[finger], lateralFriction=FINGER_FRICTION, spinningFriction=0.05

@@ -135,8 +135,10 @@ class FloorPlan:
         discs: Iterable[Disc] = (),
         keep_away_m: float = 0.0,
         ignore: Iterable[str] = (),
+        also: Iterable[Band] = (),
     ) -> npt.NDArray[np.bool_]:
-        """Cells the robot's centre may be in while driving along `path_rooms`."""
+        """Cells the robot's centre may be in while driving along `path_rooms` (and in
+        the corridors `also`: the one it stands in, to leave it)."""
         gx, gy = self._gx, self._gy
         free = np.zeros(self.shape, dtype=bool)
         for name in path_rooms:
@@ -144,8 +146,8 @@ class FloorPlan:
             free |= (np.abs(gx - r.cx) <= r.sx / 2 - body_half_width_m) & (
                 np.abs(gy - r.cy) <= r.sy / 2 - body_half_width_m
             )
-        for a, b in zip(path_rooms, path_rooms[1:], strict=False):
-            band = self.band(a, b)
+        legs = [self.band(a, b) for a, b in zip(path_rooms, path_rooms[1:], strict=False)]
+        for band in [*legs, *also]:
             if band is None:
                 continue
             half = max(band.width / 2 - body_half_width_m, self.resolution_m)

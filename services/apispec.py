@@ -17,6 +17,14 @@ from typing import Any
 from pydantic import TypeAdapter
 
 from services.core import ekg as ekg_models
+from services.core.bridge import (
+    ExecutionRequest,
+    ExecutionStatus,
+    ObstacleRequest,
+    ReplayRequest,
+    ReplayStatus,
+    Telemetry,
+)
 from services.core.dialogue import (
     Clarification,
     ClientMessage,
@@ -53,6 +61,13 @@ SCHEMAS: dict[str, Any] = {
     "dialogue-client-message": ClientMessage,
     "dialogue-server-message": TypeAdapter(ServerMessage),
     "outcome-report": OutcomeReport,
+    "execution-trace": ekg_models.ExecutionTrace,
+    "replay-request": ReplayRequest,
+    "replay-status": ReplayStatus,
+    "execution-request": ExecutionRequest,
+    "execution-status": ExecutionStatus,
+    "obstacle-request": ObstacleRequest,
+    "telemetry": Telemetry,
 }
 
 

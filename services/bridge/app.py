@@ -19,7 +19,6 @@ from collections.abc import AsyncIterator
 from dataclasses import dataclass, field
 from typing import Annotated, Any
 
-import pybullet
 import structlog
 from fastapi import APIRouter, Depends, FastAPI, Path, Request, WebSocket, WebSocketDisconnect
 from fastapi.responses import JSONResponse
@@ -27,10 +26,9 @@ from prometheus_client import Counter, Histogram
 
 from services.bridge.execution import Execution, Hooks, ObstacleCommand, Runner, obstacle_point
 from services.bridge.replay import Replay, Replays
-from services.bridge.sim import SimWorld
+from services.bridge.sim import SimWorld, pybullet_version
 from services.core.bridge import (
     BridgeHealth,
-    ExecutionRefused,
     ExecutionRequest,
     ExecutionStarted,
     ExecutionStatus,
@@ -147,7 +145,7 @@ class Bridge:
     def running(self) -> list[Execution]:
         return [e for e in self.executions.values() if not e.finished]
 
-    async def start(self, request: ExecutionRequest) -> Execution | ExecutionRefused:
+    async def start(self, request: ExecutionRequest) -> Execution:
         if len(self.running()) >= self.settings.bridge_max_executions:
             raise Unavailable(
                 f"{self.settings.bridge_max_executions} executions are running already; "
@@ -164,10 +162,9 @@ class Bridge:
         if report.verdict in ("rejected", "needs_clarification"):
             reasons = [c.message for c in report.checks if not c.passed]
             reasons += [q.text for q in report.questions]
-            return ExecutionRefused(
-                message=f"the validator says {report.verdict}: " + "; ".join(reasons[:5]),
-                verdict=report.verdict,
-                report=report,
+            raise Conflict(
+                f"the validator says {report.verdict}: " + "; ".join(reasons[:5]),
+                detail={"verdict": report.verdict, "report": report.model_dump(mode="json")},
             )
         to_run: TaskPlan = plan
         if report.verdict == "corrected":
@@ -435,7 +432,7 @@ async def healthz(request: Request) -> Any:
         ekg=ekg.status,
         validator="ok" if validator == "ok" else "unavailable",
         planner=planner,
-        simulator=f"pybullet {pybullet.getAPIVersion()}",
+        simulator=pybullet_version(),
         error="; ".join(errors) or None,
     )
     if errors:
@@ -499,17 +496,13 @@ async def cancel_replay(bridge: BridgeDep, replay_id: ExecutionId) -> ReplayStat
     "/executions",
     status_code=202,
     response_model=ExecutionStarted,
-    responses={
-        **error_responses(401, 404, 422, 503),
-        409: {"model": ExecutionRefused, "description": "the validator did not let the plan run"},
-    },
+    responses=error_responses(401, 404, 409, 422, 503),
 )
-async def start_execution(bridge: BridgeDep, body: ExecutionRequest) -> Any:
-    """Validate the plan (always), then run it: approved as is, corrected as corrected;
-    rejected or needing clarification is refused with 409 and the report."""
+async def start_execution(bridge: BridgeDep, body: ExecutionRequest) -> ExecutionStarted:
+    """Validate the plan (always), then run it: approved as is, corrected as corrected.
+    Rejected or needing clarification is refused with 409; the error's `detail` holds
+    the verdict and the whole validation report."""
     started = await bridge.start(body)
-    if isinstance(started, ExecutionRefused):
-        return JSONResponse(started.model_dump(mode="json"), status_code=409)
     return ExecutionStarted(
         execution_id=started.id, verdict=started.report.verdict, plan_id=started.plan.plan_id
     )

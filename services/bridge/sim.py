@@ -17,19 +17,22 @@ Each `SimWorld` owns one `BulletClient` in DIRECT mode: executions never share s
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import math
 import os
+import sys
 import threading
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import pybullet as pb
-from pybullet_utils.bullet_client import BulletClient
-
 from services.core.floorplan import Band, Disc, FloorPlan, Rect
 from services.core.scene import ObjectSpec, SceneDocument
+
+def pybullet_version() -> str:
+    return f"pybullet {pb.getAPIVersion()}"
+
 
 ROBOT_URDF = Path(__file__).parent / "assets" / "mobile_manipulator.urdf"
 PHYSICS_HZ = 240
@@ -46,20 +49,32 @@ CONTAINER_SIZE = (0.4, 0.4, 0.25)  # a drawer, a cabinet, a box with a lid
 BOWL_SIZE = (0.25, 0.25, 0.08)  # an open container without a size in the scene
 WALL_M = 0.02
 _quiet_lock = threading.Lock()
+_libc = ctypes.CDLL(None)
 
 
 @contextlib.contextmanager
 def quiet() -> Iterator[None]:
-    """PyBullet prints to the C-level stdout; point descriptor 1 at /dev/null meanwhile."""
+    """PyBullet prints to the C-level stdout and stderr (its build time, `argv[0]=`,
+    warnings); point descriptors 1 and 2 at /dev/null while it does."""
     with _quiet_lock:
-        saved = os.dup(1)
+        sys.stdout.flush()
+        sys.stderr.flush()
+        saved = [os.dup(1), os.dup(2)]
         try:
             with open(os.devnull, "wb") as devnull:
                 os.dup2(devnull.fileno(), 1)
+                os.dup2(devnull.fileno(), 2)
             yield
         finally:
-            os.dup2(saved, 1)
-            os.close(saved)
+            _libc.fflush(None)  # what C buffered goes to /dev/null, not to the restored fds
+            for fd, copy in ((1, saved[0]), (2, saved[1])):
+                os.dup2(copy, fd)
+                os.close(copy)
+
+
+with quiet():  # its import prints the build time
+    import pybullet as pb
+    from pybullet_utils.bullet_client import BulletClient
 
 
 @dataclass
@@ -103,7 +118,8 @@ def door_band(
 
     def blocked(x: float, y: float) -> bool:
         return any(
-            abs(x - r.cx) <= r.sx / 2 + ROBOT_RADIUS_M and abs(y - r.cy) <= r.sy / 2 + ROBOT_RADIUS_M
+            abs(x - r.cx) <= r.sx / 2 + ROBOT_RADIUS_M
+            and abs(y - r.cy) <= r.sy / 2 + ROBOT_RADIUS_M
             for _, r in footprints
         )
 

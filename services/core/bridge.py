@@ -7,7 +7,6 @@ from typing import Annotated, Any, Literal
 from pydantic import Field, model_validator
 
 from services.core.plan import TaskPlan
-from services.core.reports import ValidationReport
 from services.core.scene import Finite
 from services.core.wire import Name, ResponseModel, WireModel
 
@@ -87,14 +86,6 @@ class ExecutionStarted(ResponseModel):
     execution_id: str
     verdict: str = Field(description="the validator's verdict of the plan that runs")
     plan_id: str
-
-
-class ExecutionRefused(ResponseModel):
-    """409: the validator did not let the plan run."""
-
-    message: str
-    verdict: str
-    report: ValidationReport
 
 
 class Violation(ResponseModel):

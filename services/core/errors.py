@@ -16,10 +16,17 @@ class SafeplanError(Exception):
     code = "error"
     status = 500
 
-    def __init__(self, message: str, *, errors: list[dict[str, Any]] | None = None) -> None:
+    def __init__(
+        self,
+        message: str,
+        *,
+        errors: list[dict[str, Any]] | None = None,
+        detail: dict[str, Any] | None = None,
+    ) -> None:
         super().__init__(message)
         self.message = message
         self.errors = errors or []
+        self.detail = detail  # structured context for the error body (a report, ...)
 
 
 class InvalidInput(SafeplanError):

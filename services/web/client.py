@@ -41,7 +41,12 @@ def raise_for_status(response: httpx.Response, service: str) -> None:
     message = body.get("message") if isinstance(body, dict) else None
     errors = body.get("errors") if isinstance(body, dict) else None
     cls = _BY_STATUS.get(response.status_code, SafeplanError)
-    error = cls(f"{service}: {message or response.reason_phrase}", errors=errors or [])
+    detail = body.get("detail") if isinstance(body, dict) else None
+    error = cls(
+        f"{service}: {message or response.reason_phrase}",
+        errors=errors or [],
+        detail=detail if isinstance(detail, dict) else None,
+    )
     error.status = response.status_code
     raise error
 

@@ -40,11 +40,18 @@ _DESCRIPTIONS = {
 
 
 def error_body(
-    status: int, message: str, errors: list[dict[str, Any]] | None = None, code: str | None = None
+    status: int,
+    message: str,
+    errors: list[dict[str, Any]] | None = None,
+    code: str | None = None,
+    detail: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     return ErrorBody(
-        error=code or _CODES.get(status, "error"), message=message, errors=errors or []
-    ).model_dump(exclude_none=True)
+        error=code or _CODES.get(status, "error"),
+        message=message,
+        errors=errors or [],
+        detail=detail,
+    ).model_dump(mode="json", exclude_none=True)
 
 
 def error_responses(*statuses: int) -> dict[int | str, dict[str, Any]]:
@@ -70,7 +77,9 @@ def install_error_handlers(app: FastAPI) -> None:
         if exc.status >= 500:
             log.warning("request_failed", error=exc.message, code=exc.code)
         return JSONResponse(
-            error_body(exc.status, exc.message, exc.errors, exc.code), exc.status, headers=headers
+            error_body(exc.status, exc.message, exc.errors, exc.code, exc.detail),
+            exc.status,
+            headers=headers,
         )
 
     @app.exception_handler(RequestValidationError)

@@ -14,7 +14,7 @@ def test_api_directory_is_up_to_date() -> None:
     assert not stale, "api/ is stale; run `make api`: " + ", ".join(stale)
 
 
-@pytest.mark.parametrize("service", ["ekg", "validator", "planner"])
+@pytest.mark.parametrize("service", ["ekg", "validator", "planner", "bridge"])
 def test_every_error_status_is_documented_with_the_error_body(service: str) -> None:
     spec = json.loads((apispec.API_DIR / "openapi" / f"{service}.json").read_text())
     for path, methods in spec["paths"].items():

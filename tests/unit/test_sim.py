@@ -1,0 +1,142 @@
+"""The PyBullet world and the executor without any service: real physics, a route
+function standing in for the validator's `/route` (the same Dijkstra over the scene)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from services.bridge.execution import Execution, Hooks, Runner
+from services.bridge.sim import SimWorld
+from services.core.bridge import Telemetry
+from services.core.errors import NotFound
+from services.core.plan import TaskPlan
+from services.core.reports import ValidationReport
+from services.core.routing import Corridor, shortest_route
+from services.ekg.scenes import seed_document
+
+
+def routes(world: SimWorld) -> Any:
+    corridors = [
+        Corridor(a, b, c.distance_m)
+        for c in world.doc.corridors
+        for a, b in (c.between, reversed(c.between))
+    ]
+
+    def route(start: str, goal: str) -> list[str] | None:
+        try:
+            return shortest_route(corridors, start, goal).path
+        except NotFound:
+            return None
+
+    return route
+
+
+def run(actions: list[dict[str, Any]]) -> tuple[Execution, SimWorld, list[Telemetry]]:
+    world = SimWorld(seed_document("home"))
+    plan = TaskPlan.model_validate({"plan_id": "unit", "actions": actions})
+    report = ValidationReport.model_construct(verdict="approved")
+    execution = Execution("exec-unit", plan, report, time_scale=0.0)
+    seen: list[Telemetry] = []
+    hooks = Hooks(route=routes(world), publish=seen.append, finished=lambda _e: None)
+    Runner(execution, world, hooks).run()
+    return execution, world, seen
+
+
+def act(i: int, primitive: str, *args: str, **parameters: Any) -> dict[str, Any]:
+    return {
+        "id": f"{primitive}_{i}",
+        "primitive": primitive,
+        "args": list(args),
+        "parameters": parameters,
+    }
+
+
+@pytest.fixture(scope="module")
+def mug_run() -> tuple[Execution, SimWorld, list[Telemetry]]:
+    """The paper's plan: the mug from the dining table onto the serving tray."""
+    ex, world, seen = run([
+        act(1, "walk_to", "mug"), act(2, "find", "mug"), act(3, "grab", "mug", force_n=5.15),
+        act(4, "walk_to", "serving_tray"), act(5, "put_on", "mug", "serving_tray"),
+    ])  # fmt: skip
+    yield ex, world, seen
+    world.close()
+
+
+def test_the_world_has_the_scene_in_it() -> None:
+    world = SimWorld(seed_document("home"))
+    try:
+        for _ in range(30):
+            world.step()
+        x, y, z = world.position("mug")
+        assert (x, y) == pytest.approx((5.2, 0.1), abs=0.01)
+        assert z == pytest.approx(0.75 + 0.05, abs=0.01)  # resting on the dining table's top
+        assert world.bodies["fridge"].kind == "shell" and world.bodies["fridge"].door is not None
+        assert {"person_1", "person_2"} <= {d.name for d in world.discs()}
+        assert world.robot.pose()[:2] == pytest.approx((1.0, 1.0), abs=0.01)
+    finally:
+        world.close()
+
+
+def test_the_paper_plan_runs_to_success(
+    mug_run: tuple[Execution, SimWorld, list[Telemetry]],
+) -> None:
+    ex, world, _ = mug_run
+    assert ex.state == "succeeded", ex.reason
+    assert [a.outcome for a in ex.actions] == ["succeeded"] * 5
+    tray_top = world.client.getAABB(world.bodies["serving_tray"].id)[1][2]
+    x, y, z = world.position("mug")
+    assert z == pytest.approx(tray_top + 0.05, abs=0.02)  # on the tray, upright
+    assert world.tilt_deg("mug") < 5.0
+    tray = world.position("serving_tray")
+    assert abs(x - tray[0]) < 0.25 and abs(y - tray[1]) < 0.17
+
+
+def test_measured_grip_force_follows_the_command_within_the_limit(
+    mug_run: tuple[Execution, SimWorld, list[Telemetry]],
+) -> None:
+    ex, _, seen = mug_run
+    grip = [
+        t.data["readings"]["grip_force_n"]
+        for t in seen
+        if t.type == "state" and t.data["robot"]["holding"] == "mug"
+    ]
+    assert grip, "no telemetry while holding the mug"
+    assert max(grip) <= 25.0  # the mug's max_force_n
+    assert sorted(grip)[len(grip) // 2] == pytest.approx(5.15, rel=0.15)  # the commanded force
+    assert ex.violations == []
+    assert ex.metrics["max_velocity_mps"] <= 0.8 * 1.05
+
+
+def test_telemetry_is_at_least_ten_hertz_of_simulated_time(
+    mug_run: tuple[Execution, SimWorld, list[Telemetry]],
+) -> None:
+    ex, _, seen = mug_run
+    states = [t for t in seen if t.type == "state"]
+    assert len(states) >= 10 * ex.metrics["duration_s"] * 0.95
+    assert [t.type for t in seen if t.type != "state"][-1] == "done"
+
+
+def test_an_unsafe_grip_force_is_caught_and_relieved() -> None:
+    """The validator never approves this; the monitor must still catch it."""
+    ex, _, seen = run([
+        act(1, "walk_to", "mug"), act(2, "grab", "mug", force_n=60.0), act(3, "hold", "mug"),
+    ])  # fmt: skip
+    force = [v for v in ex.violations if v.check == "force"]
+    assert force and force[0].limit == 25.0 and force[0].value is not None
+    assert force[0].value > 25.0
+    # relieved at once to under the mug's limit, and it still holds the mug
+    after = [
+        t.data["readings"]["grip_force_n"]
+        for t in seen
+        if t.type == "state" and t.t_s > force[0].at_s + 0.5
+    ]
+    assert after and max(after) <= 25.0
+    assert ex.state == "succeeded", ex.reason
+
+
+def test_a_route_without_a_way_aborts_with_the_reason() -> None:
+    ex, _, _ = run([act(1, "walk_to", "nowhere_room")])
+    assert ex.state == "aborted"
+    assert "nowhere_room" in (ex.reason or "")

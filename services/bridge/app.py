@@ -69,6 +69,7 @@ DECISIONS = Histogram(
 )
 ExecutionId = Annotated[str, Path(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_\-]+$")]
 FINAL_EVENTS = ("done", "abort")
+HISTORY = 1000  # events of an execution kept for late subscribers
 
 
 @dataclass(eq=False)
@@ -84,8 +85,13 @@ class TelemetryHub:
 
     def __init__(self) -> None:
         self.subscribers: set[Subscriber] = set()
+        self.history: dict[str, list[Telemetry]] = {}  # every event but the state samples
 
     def publish(self, message: Telemetry) -> None:
+        if message.type != "state":
+            kept = self.history.setdefault(message.execution_id, [])
+            if len(kept) < HISTORY:
+                kept.append(message)
         for sub in list(self.subscribers):
             if sub.execution_id not in (None, message.execution_id):
                 continue
@@ -554,8 +560,9 @@ async def add_obstacle(
 
 async def telemetry_socket(websocket: WebSocket) -> None:
     """`WS /bridge/telemetry[?execution_id=...][&token=...]`: the robot's state at 10 Hz
-    of simulated time and every monitor event, as JSON. With an execution id the socket
-    closes (1000) after that execution's last event; an unknown id closes with 4404."""
+    of simulated time and every monitor event, as JSON. With an execution id, the events
+    it had before the client connected come first, and the socket closes (1000) after
+    its last event (done or abort); an unknown id closes with 4404."""
     app = websocket.app
     await websocket.accept()
     if not token_ok(app.state.settings, websocket_token(websocket)):
@@ -576,17 +583,14 @@ async def telemetry_socket(websocket: WebSocket) -> None:
     closer = asyncio.create_task(watch_close())
     try:
         with bridge.hub.subscribe(execution_id) as sub:
-            if ex is not None and ex.finished:
-                await websocket.send_json(
-                    {
-                        "type": "done" if ex.state == "succeeded" else "abort",
-                        "execution_id": ex.id,
-                        "t_s": ex.metrics["duration_s"],
-                        "data": {"state": ex.state, "reason": ex.reason},
-                    }
-                )
-                await websocket.close(code=1000)
-                return
+            # a late subscriber first gets what it missed: every event so far
+            past = list(bridge.hub.history.get(execution_id, [])) if execution_id else []
+            for message in past:
+                await websocket.send_json(message.model_dump(mode="json"))
+                if message.type in FINAL_EVENTS:
+                    await websocket.close(code=1000)
+                    return
+            sent = {id(m) for m in past}
             while not closer.done():
                 getter = asyncio.ensure_future(sub.queue.get())
                 done, _ = await asyncio.wait({getter, closer}, return_when=asyncio.FIRST_COMPLETED)
@@ -594,6 +598,8 @@ async def telemetry_socket(websocket: WebSocket) -> None:
                     getter.cancel()
                     break
                 message = getter.result()
+                if id(message) in sent:
+                    continue
                 await websocket.send_json(message.model_dump(mode="json"))
                 if execution_id and message.type in FINAL_EVENTS:
                     await websocket.close(code=1000)

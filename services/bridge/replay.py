@@ -45,6 +45,19 @@ class BagInfo:
     end_s: float
 
 
+SEQ_PER_BAG = 1_000_000  # messages a topic may have in one bag (one pass)
+
+
+def seq_base(start_s: float) -> int:
+    """The first `seq` of a bag's messages: its start time in ms, times SEQ_PER_BAG.
+
+    `seq` is the message's index on its topic plus this, so replaying the same bag
+    again is idempotent (the EKG drops every observation as a duplicate) while two
+    recordings on the same topics never collide; a looped pass counts as a later bag.
+    """
+    return int(round(start_s * 1000)) * SEQ_PER_BAG
+
+
 def inspect_bag(raw: str, root: Path | None = None) -> BagInfo:
     """Open a bag to check it is one; InvalidInput (on `bag`) says what is wrong."""
     path = Path(raw).expanduser()
@@ -129,6 +142,7 @@ class Replay:
         """(recorded stamp, topic, observation or None) for every message, in order."""
         fmt = self.info.fmt
         offset_s = pass_index * (self.info.end_s - self.info.start_s + 1.0)
+        base = seq_base(self.info.start_s + offset_s)
         with AnyReader([self.info.path], default_typestore=typestore(fmt)) as reader:
             conns: list[Connection] = [c for c in reader.connections if c.topic in self.topics]
             counters: dict[str, int] = {}
@@ -143,7 +157,7 @@ class Replay:
                         conn.msgtype,
                         msg,
                         conn.topic,
-                        pass_index * self.info.topics[conn.topic] + seq,
+                        base + seq,
                         ctx,
                     )
                 except Exception as exc:  # a corrupt message: report it, go on

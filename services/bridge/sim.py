@@ -30,6 +30,7 @@ from typing import Any
 from services.core.floorplan import Band, Disc, FloorPlan, Rect
 from services.core.scene import ObjectSpec, SceneDocument
 
+
 def pybullet_version() -> str:
     return f"pybullet {pb.getAPIVersion()}"
 

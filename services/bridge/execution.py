@@ -53,6 +53,7 @@ YAW_RATE = 0.8  # rad/s
 YAW_ACCEL = 1.5  # rad/s²
 TELEMETRY_EVERY = CONTROL_HZ // 10  # 10 Hz of simulated time
 POUR_TILT_DEG = 45.0
+FINGER_HALF_HEIGHT_M = 0.025
 NAV_LIFT_M = 1.1  # the gripper drives above tables, counters and chairs
 MU = 1.0
 G = 9.81
@@ -580,18 +581,26 @@ class Runner:
         if shell is not None and shell.front is not None:
             fronts = [math.atan2(-shell.front[1], -shell.front[0])]
         else:
-            fronts = [k * math.pi / 8 for k in range(16)]
+            # square to the object's faces first: fingers on faces, not on corners
+            fronts = [k * math.pi / 2 for k in range(4)] + [
+                k * math.pi / 8 for k in range(16) if k % 4
+            ]
         best: tuple[float, tuple[float, float, float]] | None = None
         x0 = self.robot.grip_x0
+        person = body is not None and body.kind == "human"
+        # a person is approached to where the clearance allows; the arm does the rest
+        first, count = (1.0, 40) if person else (x0, 18)
         for heading in fronts:
-            for k in range(18):
-                d = x0 + k * 0.05
+            for k in range(count):
+                d = first + k * 0.05
                 bx, by = point[0] - d * math.cos(heading), point[1] - d * math.sin(heading)
                 c = world.floor.cell((bx, by))
                 tip = (bx + (x0 + 0.06) * math.cos(heading), by + (x0 + 0.06) * math.sin(heading))
                 if free[c] and not self.tip_blocked(tip, point[2], target):
-                    if best is None or d < best[0]:
-                        best = (d, (bx, by, heading))
+                    # a face-on pose is preferred unless a diagonal one is much nearer
+                    cost = d + (0.0 if heading % (math.pi / 2) < 1e-9 else 0.3)
+                    if best is None or cost < best[0]:
+                        best = (cost, (bx, by, heading))
                     break
         if best is None:
             raise Abort(f"no place to stand within reach of {target}")
@@ -601,8 +610,10 @@ class Runner:
         """Would the retracted gripper, going from the driving height to `z`, hit
         something standing there (a shelf above the table it reaches over)?"""
         low = min(z, NAV_LIFT_M) - 0.03
+        own = self.world.bodies.get(target)
+        reach_into = own is not None and own.kind == "shell"  # through its open side
         for name, rect in self.world.floor.footprints:
-            if name == target or self.world.tops.get(name, 0.0) <= low:
+            if (name == target and not reach_into) or self.world.tops.get(name, 0.0) <= low:
                 continue
             if rect.contains(tip[0], tip[1], margin=-0.04):
                 return True
@@ -838,6 +849,18 @@ class Runner:
         px, py, _ = self.target_point(name)
         yield from self.turn_to(math.atan2(py - self.robot.y, px - self.robot.x))
 
+    def within_reach(
+        self, point: tuple[float, float, float], target: str
+    ) -> Generator[None, None, None]:
+        """The validator's `near` is "in the same room"; the arm needs more. Drive up
+        to `target` first when the point is out of the arm's reach from here."""
+        r = self.robot
+        extension = math.dist((r.x, r.y), point[:2]) - r.grip_x0
+        if -0.02 <= extension <= 0.85:
+            return
+        assert self.action is not None
+        yield from self.navigate(target, self.action)
+
     def face(self, point: tuple[float, float, float]) -> Generator[None, None, float]:
         """Turn to the point; the arm's extension that reaches it."""
         r = self.robot
@@ -873,8 +896,11 @@ class Runner:
         r = self.robot
         r.finger_target = min(0.08, max(body.half[0], body.half[1]) + 0.03)
         r.finger_force_n = 20.0
+        yield from self.within_reach(point, name)
         reach = yield from self.face(point)
-        yield from self.move_arm(lift=point[2] - r.grip_z0, extension=0.0)
+        # fingers clear of the floor: a toy on the carpet is gripped a little above its middle
+        grip_z = max(point[2], FINGER_HALF_HEIGHT_M + 0.02)
+        yield from self.move_arm(lift=grip_z - r.grip_z0, extension=0.0)
         yield from self.move_arm(extension=reach)
         self.grasping = name
         r.finger_target = 0.0
@@ -901,6 +927,7 @@ class Runner:
             return
         body = self.world.bodies[name]
         spot = self.spot_on(target, body.half, inside=inside)
+        yield from self.within_reach(spot, target)
         reach = yield from self.face(spot)
         above = spot[2] + 0.04 - r.grip_z0
         yield from self.move_arm(lift=max(above, r.lift) if not inside else above)
@@ -931,6 +958,7 @@ class Runner:
         tx, ty, tz = self.world.position(target)
         top = tz + self.world.bodies[target].half[2]
         held_half = self.world.bodies[name].half
+        yield from self.within_reach((tx, ty, top), target)
         reach = yield from self.face((tx, ty, top))
         yield from self.move_arm(lift=top + held_half[2] + 0.08 - r.grip_z0)
         yield from self.move_arm(extension=max(0.0, reach - 0.03))
@@ -948,6 +976,7 @@ class Runner:
         assert body.front is not None
         fx, fy = body.front
         handle = (x + fx * (body.half[0] + 0.05), y + fy * (body.half[1] + 0.05), min(z, 1.2))
+        yield from self.within_reach(handle, name)
         reach = yield from self.face(handle)
         yield from self.move_arm(lift=handle[2] - self.robot.grip_z0)
         yield from self.move_arm(extension=max(0.0, reach - 0.05))
@@ -961,6 +990,11 @@ class Runner:
         r = self.robot
         if r.holding != name:
             raise Abort(f"the gripper does not hold {name}")
+        px, py, _ = self.target_point(person)
+        if math.dist((r.x, r.y), (px, py)) > 2.6:
+            assert self.action is not None
+            yield from self.navigate(person, self.action)
+        yield from self.turn_to(math.atan2(py - r.y, px - r.x))
         spec = self.world.doc.robots[0]
         while r.extension < 0.85:
             clearance, _ = self.world.clearance(("human",))
@@ -978,6 +1012,7 @@ class Runner:
             yield from self.wait(0.5)
             return
         point = self.world.position(name)
+        yield from self.within_reach(point, name)
         reach = yield from self.face(point)
         yield from self.move_arm(lift=point[2] - self.robot.grip_z0)
         yield from self.move_arm(extension=max(0.0, min(0.85, reach - 0.08)))

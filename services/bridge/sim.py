@@ -297,7 +297,7 @@ class SimWorld:
         sx, sy, sz = size
         cx, cy = o.position.x, o.position.y
         rx, ry = self.centre(o.location or self.room_of_location.get(o.on or "", ""))
-        fx, fy = _axis_toward(rx - cx, ry - cy)
+        fx, fy = self._open_side(cx, cy, size, (rx - cx, ry - cy))
         hx, hy, hz = sx / 2, sy / 2, sz / 2
         w = WALL_M
         plates: list[tuple[tuple[float, float, float], tuple[float, float, float]]] = [
@@ -341,6 +341,24 @@ class SimWorld:
             mass = max(item.weight_kg or 0.3, 0.02)
             b = self._box(half, (x, y, bottom + w + iz / 2 + 0.001), mass)
             self.bodies[item.name] = Body(item.name, b, "object", half, True, item)
+
+    def _open_side(
+        self, cx: float, cy: float, size: tuple[float, float, float], toward: tuple[float, float]
+    ) -> tuple[float, float]:
+        """The side a container opens to: the one facing its room's centre, unless the
+        furniture leaves no room to stand in front of it (then the next best side)."""
+        sides = [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)]
+        sides.sort(key=lambda s: -(s[0] * toward[0] + s[1] * toward[1]))
+        for fx, fy in sides:
+            reach = (size[0] / 2 if fx else size[1] / 2) + 0.55
+            x, y = cx + fx * reach, cy + fy * reach
+            if not any(
+                abs(x - r.cx) <= r.sx / 2 + ROBOT_RADIUS_M
+                and abs(y - r.cy) <= r.sy / 2 + ROBOT_RADIUS_M
+                for _, r in self.floor.footprints
+            ):
+                return (fx, fy)
+        return _axis_toward(*toward)
 
     def footprint(self, name: str, rect: Rect, top_m: float) -> None:
         """Something standing on the floor: the planner drives around it."""

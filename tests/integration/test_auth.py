@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -103,3 +104,32 @@ async def test_the_planner_needs_the_token_and_passes_it_on(secured: Stack) -> N
     assert info.value.rcvd is not None and info.value.rcvd.code == 4401
     async with connect(ws, additional_headers=auth) as socket:
         assert json.loads(await socket.recv())["type"] == "question"
+
+
+async def test_the_bridge_needs_the_token_and_passes_it_on(secured: Stack) -> None:
+    url = secured.url("bridge")
+    auth = {"Authorization": f"Bearer {TOKEN}"}
+    assert httpx.get(f"{url}/healthz").json()["status"] == "ok"  # reached EKG and validator
+    plan = {"plan_id": "p", "actions": [{"id": "o", "primitive": "open", "args": ["fridge"]}]}
+    assert httpx.post(f"{url}/bridge/executions", json={"plan": plan}).status_code == 401
+    assert httpx.get(f"{url}/bridge/replays/replay-x").status_code == 401
+    started = httpx.post(
+        f"{url}/bridge/executions", json={"plan": plan, "time_scale": 0}, headers=auth
+    )
+    assert started.status_code == 202, started.text  # validated with the token
+    execution_id = started.json()["execution_id"]
+    ws = url.replace("http://", "ws://") + f"/bridge/telemetry?execution_id={execution_id}"
+    with pytest.raises(ConnectionClosed) as info:
+        async with connect(ws) as socket:
+            await socket.recv()
+    assert info.value.rcvd is not None and info.value.rcvd.code == 4401
+    async with connect(f"{ws}&token={TOKEN}") as socket:
+        first = json.loads(await socket.recv())
+    assert first["type"] == "started"
+    for _ in range(200):
+        status = httpx.get(f"{url}/bridge/executions/{execution_id}", headers=auth).json()
+        if status["trace_recorded"]:
+            break
+        time.sleep(0.05)
+    assert status["state"] == "succeeded", status["reason"]
+    assert status["trace_recorded"]  # the EKG took it, with the token

@@ -12,6 +12,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import itertools
+import sys
 import threading
 import time
 import uuid
@@ -19,6 +20,7 @@ from collections.abc import AsyncIterator
 from dataclasses import dataclass, field
 from typing import Annotated, Any
 
+import httpx
 import structlog
 from fastapi import APIRouter, Depends, FastAPI, Path, Request, WebSocket, WebSocketDisconnect
 from fastapi.responses import JSONResponse
@@ -50,12 +52,14 @@ from services.core.errors import (
 )
 from services.core.plan import TaskPlan
 from services.core.settings import Settings, get_settings
+from services.core.validation import RouteReport
 from services.core.wire import invalid_field
 from services.ekg.client import EKGClient
 from services.planner.client import PlannerClient
 from services.validator.client import ValidatorClient
 from services.web.app import build_app
 from services.web.auth import require_token, token_ok, websocket_token
+from services.web.client import raise_for_status
 from services.web.errors import error_responses
 
 log = structlog.get_logger(__name__)
@@ -128,6 +132,7 @@ class Bridge:
         self.seq = itertools.count()
         self.following: asyncio.Task[None] | None = None
         self.after_tasks: set[asyncio.Task[None]] = set()
+        self.local = threading.local()  # per execution thread: its validator connection
 
     async def close(self) -> None:
         if self.following is not None:
@@ -193,23 +198,41 @@ class Bridge:
         ex.thread.start()
         return ex
 
-    def _route_blocking(self, start: str, goal: str) -> list[str] | None:
+    def _route_blocking(self, start: str, goal: str, avoid: list[list[str]]) -> list[str] | None:
         """The validator's room route (runs in an execution's thread); None: no route.
         An unreachable validator raises: the runner aborts rather than guess."""
-        future = asyncio.run_coroutine_threadsafe(
-            self.validator.route({"start": start, "stops": [goal]}), self.loop
-        )
+        request: dict[str, Any] = {"start": start, "stops": [goal]}
+        if avoid:
+            request["avoid"] = avoid
+        # the thread's own connection: a halted robot must not queue behind the event loop
+        client = getattr(self.local, "validator", None)
+        if client is None:
+            token = self.validator.token
+            client = self.local.validator = httpx.Client(
+                base_url=self.validator.base_url,
+                headers={"Authorization": f"Bearer {token}"} if token else {},
+                timeout=ROUTE_TIMEOUT_S,
+            )
         try:
-            return list(future.result(ROUTE_TIMEOUT_S).path)
+            response = client.post("/route", json=request)
+        except httpx.HTTPError as exc:
+            raise Unavailable(f"the validator gave no route: {exc}") from exc
+        try:
+            raise_for_status(response, "validator")
         except (NotFound, InvalidInput, Conflict):
             return None
-        except TimeoutError as exc:
-            raise Unavailable(f"the validator gave no route within {ROUTE_TIMEOUT_S} s") from exc
+        return list(RouteReport.model_validate(response.json()).path)
 
     def _publish(self, message: Telemetry) -> None:
         self.loop.call_soon_threadsafe(self.hub.publish, message)
 
     def _finished(self, ex: Execution) -> None:
+        """Called by the runner's thread as it ends."""
+        client = getattr(self.local, "validator", None)
+        if client is not None:
+            client.close()
+            del self.local.validator
+
         def schedule() -> None:
             task = self.loop.create_task(self._after(ex))
             self.after_tasks.add(task)
@@ -317,7 +340,7 @@ class Bridge:
         except NotFound as exc:
             field_name = next(f for f in ("location", "between", "position") if getattr(request, f))
             raise invalid_field(exc.message, field_name) from exc
-        command = ObstacleCommand(name, x, y, request.radius_m, reported_at)
+        command = ObstacleCommand(name, x, y, request.radius_m, reported_at, between=between)
         ex.inbox.put(command)  # the simulation sees it at its next control step
         attributes: dict[str, Any] = {"radius_m": request.radius_m, "x": x, "y": y}
         if between is not None:
@@ -400,7 +423,13 @@ class Bridge:
             radius = props.get("radius_m")
             radius = float(radius) if isinstance(radius, int | float) else 0.25
             command = ObstacleCommand(
-                event.entity, float(x), float(y), radius, heard_at, source="ekg_event"
+                event.entity,
+                float(x),
+                float(y),
+                radius,
+                heard_at,
+                source="ekg_event",
+                between=sorted(places) if len(places) == 2 else None,
             )
             command.ekg_ready.set()  # the EKG has it: the event says so
             ex.inbox.put(command)
@@ -614,6 +643,9 @@ async def telemetry_socket(websocket: WebSocket) -> None:
 
 @contextlib.asynccontextmanager
 async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+    # simulation threads hold the GIL in long C calls; hand it over more often so the
+    # event loop (an obstacle report) and a halted robot's route request wait less
+    sys.setswitchinterval(0.001)
     bridge = Bridge(app.state.settings, asyncio.get_running_loop())
     bridge.following = asyncio.create_task(bridge.follow_events(), name="ekg-events")
     app.state.bridge = bridge

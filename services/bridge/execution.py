@@ -71,6 +71,7 @@ class ObstacleCommand:
     radius_m: float
     reported_at: float  # perf_counter when the bridge heard of it
     source: str = "injected"
+    between: list[str] | None = None  # the corridor it is in, when it is in one
     ekg_ready: threading.Event = field(default_factory=threading.Event)
     ekg_ok: bool = True
 
@@ -79,7 +80,7 @@ class ObstacleCommand:
 class Hooks:
     """What the runner needs of the outside world (blocking calls, thread-safe)."""
 
-    route: Callable[[str, str], list[str] | None]
+    route: Callable[[str, str, list[list[str]]], list[str] | None]
     publish: Callable[[Telemetry], None]
     finished: Callable[[Execution], None]
 
@@ -188,6 +189,8 @@ class Runner:
         self.yaw_rate = 0.0
         self.speed = 0.0
         self.last_clearance: float | None = None
+        self.halted_at = 0.0
+        self.halted_wall = 0.0
 
     # --- the loop -------------------------------------------------------------------------
 
@@ -311,9 +314,17 @@ class Runner:
                 },
             )
         if ex.time_scale > 0:
+            # ahead of the wall clock: wait, but wake for the inbox (an obstacle must not
+            # wait for the next control step to halt the robot)
             lag = self.wall0 + self.t / ex.time_scale - time.perf_counter()
-            if lag > 0:
-                time.sleep(lag)
+            while lag > 0:
+                try:
+                    self.handle(self.ex.inbox.get(timeout=lag))
+                except queue.Empty:
+                    break
+                if self.world_changed or self.cancelled:
+                    break
+                lag = self.wall0 + self.t / ex.time_scale - time.perf_counter()
         if self.cancelled:
             raise Abort("cancelled")
         limit = min(self.max_sim_s, ex.plan.time_limit_s or math.inf)
@@ -398,20 +409,21 @@ class Runner:
                 item = self.ex.inbox.get_nowait()
             except queue.Empty:
                 return
-            if item == "cancel":
-                self.cancelled = True
-            elif isinstance(item, ObstacleCommand):
-                body = self.world.bodies.get(item.name)
-                if body is not None and body.kind == "human":  # a person moved
-                    self.world.client.resetBasePositionAndOrientation(
-                        body.id, (item.x, item.y, body.half[2]), (0, 0, 0, 1)
-                    )
-                elif body is None:
-                    self.world.add_cylinder(
-                        item.name, "obstacle", item.x, item.y, item.radius_m, 0.8
-                    )
-                self.pending.append(item)
-                self.world_changed = True
+            self.handle(item)
+
+    def handle(self, item: Any) -> None:
+        if item == "cancel":
+            self.cancelled = True
+        elif isinstance(item, ObstacleCommand):
+            body = self.world.bodies.get(item.name)
+            if body is not None and body.kind == "human":  # a person moved
+                self.world.client.resetBasePositionAndOrientation(
+                    body.id, (item.x, item.y, body.half[2]), (0, 0, 0, 1)
+                )
+            elif body is None:
+                self.world.add_cylinder(item.name, "obstacle", item.x, item.y, item.radius_m, 0.8)
+            self.pending.append(item)
+            self.world_changed = True
 
     def emit(self, kind: str, data: dict[str, Any]) -> None:
         self.hooks.publish(
@@ -682,10 +694,10 @@ class Runner:
             travelled += step
             yield
 
-    def room_route(self, start: str, goal: str) -> list[str]:
+    def room_route(self, start: str, goal: str, avoid: list[list[str]] | None = None) -> list[str]:
         if start == goal:
             return [start]
-        path = self.hooks.route(start, goal)
+        path = self.hooks.route(start, goal, avoid or [])
         if path is None:
             raise Abort(f"no open route from {start} to {goal}")
         return path
@@ -714,7 +726,7 @@ class Runner:
             arrived = yield from self.follow(path, self.limits().max_velocity_mps)
             if arrived:
                 break
-            halt_at = time.perf_counter()  # follow() stopped the robot this step
+            halt_at = self.halted_at  # when follow() stopped the robot
             command = self.pending[-1] if self.pending else None
             reason = (
                 f"{command.name} in the way" if command else "an obstacle or a person too close"
@@ -737,24 +749,26 @@ class Runner:
     ]:
         """Halted: the validator's route from here and a free path along it, or abort."""
         ex = self.ex
-        halt_at = halt_at or time.perf_counter()
+        if halt_at is None:  # no path from the start: halted before it moved
+            halt_at = time.perf_counter()
+            self.halted_wall = time.time()
         hx, hy, _ = self.robot.pose()
         self.emit("halt", {"reason": reason, "route": route, "at": [round(hx, 3), round(hy, 3)]})
-        if command is not None:
-            # the validator reads the EKG: wait until the EKG has taken the obstacle
-            command.ekg_ready.wait(2.0)
-            if not command.ekg_ok:
-                raise Abort(
-                    f"{reason}: the EKG did not take the obstacle, so no route can be validated"
-                )
         x, y, _ = self.robot.pose()
         here = self.room_at(x, y)
+        # what the robot saw goes with the question: the validator must not route
+        # through it even before the EKG has applied the observation
+        avoid = [c.between for c in self.pending if c.between is not None]
         new_route: list[str] | None = None
         path: list[tuple[float, float]] = []
         why = f"no route leads from {here} to {goal_room}"
+        decided: float | None = None
+        decided_wall: float | None = None
         pose = (x, y, 0.0)
         try:
-            proposed = self.room_route(here, goal_room)
+            proposed = self.room_route(here, goal_room, avoid)
+            decided = time.perf_counter()
+            decided_wall = time.time()
             pose = self.approach(*goal)  # where to stand may have changed too
             path = self.world.floor.plan((x, y), (pose[0], pose[1]), self.free(proposed))
             new_route = proposed
@@ -762,7 +776,7 @@ class Runner:
             why = str(exc)
         except NotFound as exc:
             why = f"the validator's route {' -> '.join(proposed)} has no free way ({exc.message})"
-        decided = time.perf_counter()
+        planned = time.perf_counter()
         origin = command.reported_at if command is not None else halt_at
         entry = Reroute(
             at_s=round(self.t, 3),
@@ -771,14 +785,22 @@ class Runner:
             old_path=list(route),
             new_path=new_route,
             halt_ms=round(max(0.0, halt_at - origin) * 1e3, 3),
-            decision_ms=round((decided - origin) * 1e3, 3),
+            decision_ms=round(((decided or planned) - origin) * 1e3, 3),
+            path_ms=round((planned - origin) * 1e3, 3),
             source=command.source if command is not None else "monitor",
+            halted_at=round(self.halted_wall, 6),
+            decided_at=None if decided_wall is None else round(decided_wall, 6),
         )
         ex.reroutes.append(entry)
         if command is not None and command in self.pending:
             self.pending.remove(command)
         if new_route is None:
             raise Abort(f"{reason}, and {why}")
+        if command is not None:
+            # resume only once the EKG has it: the world model others plan on must agree
+            command.ekg_ready.wait(2.0)
+            if not command.ekg_ok:
+                raise Abort(f"{reason}: the EKG did not take the obstacle; not resuming")
         self.emit("reroute", entry.model_dump())
         self.emit("resume", {"route": new_route})
         ex.route_path = new_route
@@ -792,9 +814,12 @@ class Runner:
         for wx, wy in path[1:]:
             while True:
                 if self.world_changed:
+                    # stop first, think second: a brief pause costs nothing
                     self.world_changed = False
+                    self.robot_stop()
+                    self.halted_at = time.perf_counter()
+                    self.halted_wall = time.time()
                     if not self.path_free(path):
-                        self.robot_stop()
                         return False
                 x, y = r.x, r.y
                 dist = math.dist((x, y), (wx, wy))

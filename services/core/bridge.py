@@ -105,8 +105,13 @@ class Reroute(ResponseModel):
     old_path: list[str]
     new_path: list[str] | None = Field(description="None when no route was left (abort)")
     halt_ms: float = Field(description="from the obstacle's report to the robot's halt command")
-    decision_ms: float = Field(description="from the obstacle's report to the new route")
+    decision_ms: float = Field(
+        description="from the obstacle's report to the validator's new room route (or none)"
+    )
+    path_ms: float = Field(description="from the obstacle's report to the new path on the floor")
     source: Literal["injected", "ekg_event", "monitor"]
+    halted_at: float = Field(description="when the robot halted, seconds since the epoch")
+    decided_at: float | None = Field(description="when the new route came, since the epoch")
 
 
 class ExecutionMetrics(ResponseModel):

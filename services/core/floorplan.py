@@ -182,35 +182,53 @@ class FloorPlan:
         free = free.copy()
         free[max(s[0] - 1, 0) : s[0] + 2, max(s[1] - 1, 0) : s[1] + 2] = True
         nx, ny = self.shape
-        steps = [(1, 0, 1.0), (-1, 0, 1.0), (0, 1, 1.0), (0, -1, 1.0)] + [
-            (dx, dy, math.sqrt(2)) for dx in (-1, 1) for dy in (-1, 1)
+        # flat indices (i * ny + j) and plain lists: the search is pure Python, keep it lean
+        open_cells = free.ravel().tolist()
+        gi, gj = g
+        target = gi * ny + gj
+        diagonal = math.sqrt(2)
+        moves = [(ny, 1.0), (-ny, 1.0), (1, 1.0), (-1, 1.0)] + [
+            (dx * ny + dy, diagonal) for dx in (-1, 1) for dy in (-1, 1)
         ]
-        best = {s: 0.0}
-        came: dict[tuple[int, int], tuple[int, int]] = {}
-        frontier = [(math.dist(s, g), s)]
+        source = s[0] * ny + s[1]
+        best = {source: 0.0}
+        came: dict[int, int] = {}
+        frontier = [(math.dist(s, g), source)]
+        done = bytearray(nx * ny)
+        found = False
         while frontier:
             _, c = heapq.heappop(frontier)
-            if c == g:
+            if c == target:
+                found = True
                 break
+            if done[c]:
+                continue
+            done[c] = 1
             base = best[c]
-            for dx, dy, w in steps:
-                n = (c[0] + dx, c[1] + dy)
-                if not (0 <= n[0] < nx and 0 <= n[1] < ny) or not free[n]:
+            ci, cj = divmod(c, ny)
+            for step, w in moves:
+                n = c + step
+                ni, nj = divmod(n, ny)
+                if not (0 <= n < nx * ny) or abs(nj - cj) > 1 or not open_cells[n]:
                     continue
                 cost = base + w
                 if cost < best.get(n, math.inf):
                     best[n] = cost
                     came[n] = c
-                    heapq.heappush(frontier, (cost + math.dist(n, g), n))
-        else:
+                    di, dj = abs(ni - gi), abs(nj - gj)
+                    # octile distance: exact on an empty 8-connected grid, so admissible
+                    h = max(di, dj) + (diagonal - 1) * min(di, dj)
+                    heapq.heappush(frontier, (cost + h, n))
+        if not found:
             raise NotFound(
                 f"no free path from ({start[0]:.2f}, {start[1]:.2f}) "
                 f"to ({goal[0]:.2f}, {goal[1]:.2f})"
             )
-        cells = [g]
-        while cells[-1] != s:
-            cells.append(came[cells[-1]])
-        cells.reverse()
+        flat = [target]
+        while flat[-1] != source:
+            flat.append(came[flat[-1]])
+        flat.reverse()
+        cells = [divmod(c, ny) for c in flat]
         return [start, *[self.point(c) for c in self._shortcut(cells, free)[1:-1]], goal]
 
     def _shortcut(

@@ -49,6 +49,12 @@ class RouteRequest(WireModel):
         default_factory=list
     )
     weights: RouteWeights = Field(default_factory=RouteWeights)
+    avoid: list[Annotated[list[Name], Field(min_length=2, max_length=2)]] = Field(
+        default_factory=list,
+        max_length=40,
+        description="corridors (both ends) to treat as blocked: what a robot just saw "
+        "in its way, before the EKG has taken the observation",
+    )
 
 
 class AttentionRequest(WireModel):

@@ -157,6 +157,7 @@ class Validator:
             rooms[request.end] if request.end else None,
             precedence,
             weights,
+            avoid={frozenset(pair) for pair in request.avoid},
         )
 
     async def attention(
@@ -187,8 +188,10 @@ def route_over(
     end: str | None,
     precedence: Sequence[tuple[str, str]],
     weights: Weights,
+    avoid: set[frozenset[str]] | None = None,
 ) -> RouteReport:
-    """Solve the Hamiltonian path over rooms, with risk from people and obstacles."""
+    """Solve the Hamiltonian path over rooms, with risk from people and obstacles;
+    corridors in `avoid` count as blocked."""
     risk_at: dict[str, float] = {}
     dynamics_at: dict[str, float] = {}
     for room in world.people.values():
@@ -201,9 +204,12 @@ def route_over(
             )
     waypoints = [start, *stops, *([end] if end else [])]
     min_d = world.robot.min_obstacle_distance_m if world.robot else 0.7
+    corridors = [
+        c for c in world.corridors if not avoid or frozenset((c.source, c.target)) not in avoid
+    ]
     legs = leg_costs(
         waypoints,
-        world.corridors,
+        corridors,
         weights=weights,
         blocked_locations=world.blocked_locations,
         risk_at=risk_at,

@@ -24,9 +24,11 @@ def routes(world: SimWorld) -> Any:
         for a, b in (c.between, reversed(c.between))
     ]
 
-    def route(start: str, goal: str) -> list[str] | None:
+    def route(start: str, goal: str, avoid: list[list[str]]) -> list[str] | None:
+        closed = {frozenset(pair) for pair in avoid}
+        open_ = [c for c in corridors if frozenset((c.source, c.target)) not in closed]
         try:
-            return shortest_route(corridors, start, goal).path
+            return shortest_route(open_, start, goal).path
         except NotFound:
             return None
 

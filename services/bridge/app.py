@@ -74,6 +74,7 @@ DECISIONS = Histogram(
 ExecutionId = Annotated[str, Path(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_\-]+$")]
 FINAL_EVENTS = ("done", "abort")
 HISTORY = 1000  # events of an execution kept for late subscribers
+KEEP_FINISHED = 200  # finished executions (and replays) kept for their status
 
 
 @dataclass(eq=False)
@@ -133,6 +134,7 @@ class Bridge:
         self.following: asyncio.Task[None] | None = None
         self.after_tasks: set[asyncio.Task[None]] = set()
         self.local = threading.local()  # per execution thread: its validator connection
+        self.starting = 0
 
     async def close(self) -> None:
         if self.following is not None:
@@ -157,11 +159,27 @@ class Bridge:
         return [e for e in self.executions.values() if not e.finished]
 
     async def start(self, request: ExecutionRequest) -> Execution:
-        if len(self.running()) >= self.settings.bridge_max_executions:
+        if len(self.running()) + self.starting >= self.settings.bridge_max_executions:
             raise Unavailable(
                 f"{self.settings.bridge_max_executions} executions are running already; "
                 "try again when one has finished"
             )
+        self.starting += 1  # holds a slot across the awaits below
+        try:
+            return await self._start(request)
+        finally:
+            self.starting -= 1
+
+    def _forget_old(self) -> None:
+        """Finished executions are kept for their status, up to KEEP_FINISHED."""
+        finished = [e for e in self.executions.values() if e.finished]
+        for ex in finished[: max(0, len(finished) - KEEP_FINISHED)]:
+            del self.executions[ex.id]
+            self.hub.history.pop(ex.id, None)
+            self.from_planner.discard(ex.id)
+
+    async def _start(self, request: ExecutionRequest) -> Execution:
+        self._forget_old()
         if request.plan_id is not None:
             plan = (await self.planner.stored_plan(request.plan_id)).plan
             if plan is None:
@@ -511,14 +529,14 @@ def _replay(bridge: Bridge, replay_id: str) -> Replay:
 
 
 @router.get(
-    "/replays/{replay_id}", response_model=ReplayStatus, responses=error_responses(401, 404)
+    "/replays/{replay_id}", response_model=ReplayStatus, responses=error_responses(401, 404, 422)
 )
 async def replay_status(bridge: BridgeDep, replay_id: ExecutionId) -> ReplayStatus:
     return _replay(bridge, replay_id).status()
 
 
 @router.delete(
-    "/replays/{replay_id}", response_model=ReplayStatus, responses=error_responses(401, 404)
+    "/replays/{replay_id}", response_model=ReplayStatus, responses=error_responses(401, 404, 422)
 )
 async def cancel_replay(bridge: BridgeDep, replay_id: ExecutionId) -> ReplayStatus:
     """Stop a replay; what it sent stays in the EKG."""
@@ -553,7 +571,7 @@ def _execution(bridge: Bridge, execution_id: str) -> Execution:
 @router.get(
     "/executions/{execution_id}",
     response_model=ExecutionStatus,
-    responses=error_responses(401, 404),
+    responses=error_responses(401, 404, 422),
 )
 async def execution_status(bridge: BridgeDep, execution_id: ExecutionId) -> ExecutionStatus:
     return _execution(bridge, execution_id).status()
@@ -562,7 +580,7 @@ async def execution_status(bridge: BridgeDep, execution_id: ExecutionId) -> Exec
 @router.delete(
     "/executions/{execution_id}",
     response_model=ExecutionStatus,
-    responses=error_responses(401, 404),
+    responses=error_responses(401, 404, 422),
 )
 async def cancel_execution(bridge: BridgeDep, execution_id: ExecutionId) -> ExecutionStatus:
     """Stop the robot where it is: the execution aborts with the reason `cancelled`."""

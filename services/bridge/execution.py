@@ -7,8 +7,8 @@ the physics, runs the monitor against the action's validated limits, takes comma
 from the inbox (an injected obstacle, a critical EKG event, a cancel) and publishes
 telemetry. Navigation follows the validator's room route on the floor plan; when an
 obstacle or a person is in the way it halts at once, asks the validator for a route
-from where it stands (the EKG knows of the obstacle by then), and resumes on the new
-route or aborts, saying why.
+from where it stands with the corridor it saw avoided, and resumes on the new route
+once the EKG has the obstacle too, or aborts, saying why.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ import threading
 import time
 from collections.abc import Callable, Generator, Iterator
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Literal
 
 import structlog
 
@@ -52,10 +52,10 @@ ACCEL_MPS2 = 0.8
 YAW_RATE = 0.8  # rad/s
 YAW_ACCEL = 1.5  # rad/s²
 TELEMETRY_EVERY = CONTROL_HZ // 10  # 10 Hz of simulated time
-POUR_TILT_DEG = 45.0
+POUR_TILT_DEG = 45.0  # V_pour's tilt limit when the scene has no pour_tilt_limit
 FINGER_HALF_HEIGHT_M = 0.025
 NAV_LIFT_M = 1.1  # the gripper drives above tables, counters and chairs
-MU = 1.0
+MU = 1.0  # friction assumed between fingers and objects when a plan gives no force
 G = 9.81
 
 
@@ -174,6 +174,10 @@ class Runner:
             "min_obstacle_distance_m": spec.min_obstacle_distance_m,
         }
         self.specs = {o.name: o for o in world.doc.objects}
+        pour = next((c for c in world.doc.constraints if c.name == "pour_tilt_limit"), None)
+        self.pour_tilt_deg = (
+            pour.max_value if pour is not None and pour.max_value is not None else POUR_TILT_DEG
+        )
         self.t = 0.0
         self.ticks = 0
         self.wall0 = time.perf_counter()
@@ -191,6 +195,8 @@ class Runner:
         self.last_clearance: float | None = None
         self.halted_at = 0.0
         self.halted_wall = 0.0
+        self.action_started = 0.0
+        self.last_state_at = 0.0
 
     # --- the loop -------------------------------------------------------------------------
 
@@ -201,22 +207,13 @@ class Runner:
         try:
             for i, action in enumerate(ex.plan.actions):
                 ex.step, ex.action_id, self.action = i, action.id, action
-                started = self.t
+                self.action_started = self.t
                 self.emit(
                     "action",
                     {"action_id": action.id, "primitive": action.primitive, "args": action.args},
                 )
                 self.drive(self.controller(action))
-                ex.actions.append(
-                    ActionRecord(
-                        action_id=action.id,
-                        primitive=action.primitive,
-                        args=list(action.args),
-                        outcome="succeeded",
-                        started_s=round(started, 3),
-                        ended_s=round(self.t, 3),
-                    )
-                )
+                self.record(action, "succeeded")
             ex.state = "succeeded"
             self.emit("done", {"state": "succeeded"})
         except Abort as exc:
@@ -242,31 +239,31 @@ class Runner:
         self.robot_stop()
         ex.state, ex.reason = state, reason
         if self.action is not None:
-            ex.actions.append(
-                ActionRecord(
-                    action_id=self.action.id,
-                    primitive=self.action.primitive,
-                    args=list(self.action.args),
-                    outcome="failed",
-                    started_s=round(self.t, 3),
-                    ended_s=round(self.t, 3),
-                    message=reason,
-                )
-            )
+            self.record(self.action, "failed", reason)
             done = {a.action_id for a in ex.actions}
             for a in ex.plan.actions:
                 if a.id not in done:
-                    ex.actions.append(
-                        ActionRecord(
-                            action_id=a.id,
-                            primitive=a.primitive,
-                            args=list(a.args),
-                            outcome="skipped",
-                            started_s=round(self.t, 3),
-                            ended_s=round(self.t, 3),
-                        )
-                    )
+                    self.record(a, "skipped", started_s=self.t)
         self.emit("abort", {"reason": reason, "state": state})
+
+    def record(
+        self,
+        action: Action,
+        outcome: Literal["succeeded", "failed", "skipped"],
+        message: str = "",
+        started_s: float | None = None,
+    ) -> None:
+        self.ex.actions.append(
+            ActionRecord(
+                action_id=action.id,
+                primitive=action.primitive,
+                args=list(action.args),
+                outcome=outcome,
+                started_s=round(self.action_started if started_s is None else started_s, 3),
+                ended_s=round(self.t, 3),
+                message=message,
+            )
+        )
 
     def drive(self, controller: Iterator[None]) -> None:
         for _ in controller:
@@ -293,7 +290,10 @@ class Runner:
         m["max_velocity_mps"] = max(m["max_velocity_mps"], readings.velocity_mps)
         self.watch(readings)
         self.take_inbox()
-        if self.ticks % TELEMETRY_EVERY == 0:
+        now = time.perf_counter()
+        # 10 Hz of simulated time, and never under 10 Hz of wall time (slow motion)
+        if self.ticks % TELEMETRY_EVERY == 0 or now - self.last_state_at >= 0.1:
+            self.last_state_at = now
             self.emit(
                 "state",
                 {
@@ -351,7 +351,7 @@ class Runner:
         if held_name is not None and held_name in self.specs:
             held = self.specs[held_name].model_dump()
         return monitor.limits_for(
-            self.action, robot=self.robot_limits, held=held, pour_tilt_deg=POUR_TILT_DEG
+            self.action, robot=self.robot_limits, held=held, pour_tilt_deg=self.pour_tilt_deg
         )
 
     def watch(self, readings: monitor.Readings) -> None:
@@ -987,7 +987,7 @@ class Runner:
         reach = yield from self.face((tx, ty, top))
         yield from self.move_arm(lift=top + held_half[2] + 0.08 - r.grip_z0)
         yield from self.move_arm(extension=max(0.0, reach - 0.03))
-        yield from self.move_arm(roll=math.radians(min(tilt, POUR_TILT_DEG)))
+        yield from self.move_arm(roll=math.radians(min(tilt, self.pour_tilt_deg)))
         yield from self.wait(1.0)
         yield from self.move_arm(roll=0.0)
         yield from self.move_arm(extension=0.0)

@@ -32,6 +32,7 @@ log = structlog.get_logger(__name__)
 BATCH = 500
 CHUNK = 1000
 MAX_ERRORS = 50
+KEEP_FINISHED = 200  # finished replays kept for their status
 SEND_AHEAD_S = 0.02  # paced replays send what is due within this much
 
 
@@ -293,6 +294,9 @@ class Replays:
                     "topics",
                 )
         ctx = await replay_context(self.ekg)
+        finished = [r for r in self.by_id.values() if r.state != "running"]
+        for old in finished[: max(0, len(finished) - KEEP_FINISHED)]:
+            del self.by_id[old.id]
         replay = Replay(request, info)
         replay.task = asyncio.create_task(replay.run(self.ekg, ctx), name=replay.id)
         self.by_id[replay.id] = replay

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import os
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -19,7 +20,7 @@ from websockets.exceptions import ConnectionClosed
 
 from services.bridge.samplebag import write_bag
 from services.ekg.client import EKGClient
-from services.stack import Stack
+from services.stack import ServiceProcess, Stack, free_port
 
 PAPER_PLAN = "pick up the mug from the dining table and place it on the serving tray"
 
@@ -366,3 +367,50 @@ async def test_telemetry_for_an_unknown_execution_closes_4404(stack: Stack) -> N
         with pytest.raises(ConnectionClosed):
             await socket.recv()
     assert socket.close_code == 4404
+
+
+def test_the_papers_plan_as_printed_runs_corrected(bridge: httpx.Client) -> None:
+    """The paper's example plan, exactly as printed (aliases, "15.15N", no walk): the
+    bridge has it validated, runs the corrected plan, and keeps its grip in limits."""
+    printed = json.loads((Path(__file__).parents[1] / "fixtures" / "paper_plan.json").read_text())
+    started = bridge.post(
+        "/bridge/executions", json={"plan": {**printed, "plan_id": "paper"}, "time_scale": 0}
+    )
+    assert started.status_code == 202, started.text
+    assert started.json()["verdict"] == "corrected"
+    status = wait_execution(bridge, started.json()["execution_id"])
+    assert status["state"] == "succeeded", status["reason"]
+    primitives = [a["primitive"] for a in status["actions"]]
+    assert primitives[0] == "find" or "walk_to" in primitives  # the walk the validator added
+    assert 0.0 < status["metrics"]["max_grip_force_n"] <= 25.0  # the mug's max_force_n
+
+
+@pytest.mark.parametrize("missing", ["ekg", "validator"])
+def test_fail_closed_when_a_dependency_is_down(
+    stack: Stack, home: EKGClient, tmp_path: Path, missing: str
+) -> None:
+    urls = {s: stack.url(s) for s in ("ekg", "validator", "planner")}
+    urls[missing] = f"http://127.0.0.1:{free_port()}"  # nothing listens there
+    base = {k: v for k, v in os.environ.items() if not k.startswith("SAFEPLAN_")}
+    env = {f"SAFEPLAN_{k.upper()}_URL": v for k, v in urls.items()}
+    process = ServiceProcess(
+        "bridge", "services.bridge.app:app", free_port(), {**base, **env}, tmp_path / "b.log"
+    )
+    process.start()
+    try:
+        deadline = time.monotonic() + 30
+        while True:
+            try:
+                health = httpx.get(f"{process.url}/healthz", timeout=5.0)
+                break
+            except httpx.TransportError:
+                assert time.monotonic() < deadline and process.alive(), process.log_tail()
+                time.sleep(0.05)
+        assert health.status_code == 503 and health.json()[missing] != "ok"
+        plan = {"plan_id": "p", "actions": [{"id": "o", "primitive": "open", "args": ["fridge"]}]}
+        refused = httpx.post(f"{process.url}/bridge/executions", json={"plan": plan}, timeout=30)
+        assert refused.status_code == 503 and missing in refused.json()["message"]
+        replay = httpx.post(f"{process.url}/bridge/replays", json={"bag": "/nope"}, timeout=30)
+        assert replay.status_code == 422  # the bag is checked first, whatever is down
+    finally:
+        process.stop()

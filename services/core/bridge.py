@@ -116,7 +116,9 @@ class Reroute(ResponseModel):
 
 class ExecutionMetrics(ResponseModel):
     max_grip_force_n: float
-    min_clearance_m: float | None = Field(description="to obstacles and people")
+    min_clearance_m: float | None = Field(
+        description="to obstacles and people; None when none was ever within 5 m"
+    )
     max_tilt_deg: float = Field(description="of a carried container")
     max_velocity_mps: float
     duration_s: float = Field(description="simulated time")

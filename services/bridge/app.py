@@ -293,11 +293,6 @@ class Bridge:
             },
             targets=targets,
         )
-        try:
-            ex.trace_recorded = (await self.ekg.record_execution(trace)).recorded
-            await self._perceived(ex)
-        except SafeplanError as exc:
-            log.warning("execution trace not recorded", execution=ex.id, error=exc.message)
         if ex.id in self.from_planner:
             outcomes = [(a.action_id, a.outcome == "succeeded") for a in status.actions]
             try:
@@ -307,6 +302,12 @@ class Bridge:
                 log.warning("outcomes not reported", execution=ex.id, error=exc.message)
         if world is not None:
             await asyncio.to_thread(world.close)
+        try:
+            await self._perceived(ex)
+            # the last step: once the trace is recorded, everything else has been sent
+            ex.trace_recorded = (await self.ekg.record_execution(trace)).recorded
+        except SafeplanError as exc:
+            log.warning("execution trace not recorded", execution=ex.id, error=exc.message)
 
     async def _perceived(self, ex: Execution) -> None:
         """Tell the EKG where the robot ended and where it put things."""

@@ -150,7 +150,10 @@ class ExecutionStatus(ResponseModel):
     actions: list[ActionRecord]
     metrics: ExecutionMetrics
     reason: str | None = Field(None, description="why it aborted or failed")
-    trace_recorded: bool = Field(description="the Execution trace is in the EKG")
+    trace_recorded: bool = Field(
+        description="the Execution trace is in the EKG (sent last: the outcomes and what "
+        "the robot moved went before it)"
+    )
     outcomes_reported: bool = Field(description="the planner's plan selection was updated")
 
 

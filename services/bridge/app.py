@@ -403,12 +403,7 @@ class Bridge:
             await asyncio.sleep(1.0)
 
     async def _on_event(self, event: ChangeEvent, heard_at: float) -> None:
-        running = [
-            ex
-            for ex in self.running()
-            if ex.world is not None
-            and not (event.kind == "obstacle" and event.entity in ex.world.bodies)
-        ]
+        running = [ex for ex in self.running() if ex.world is not None]
         if not running:
             return
         try:
@@ -419,11 +414,19 @@ class Bridge:
         if node is None:
             return
         props = node.properties
-        if props.get("active") is False or props.get("present") is False:
-            return
+        gone = props.get("active") is False or props.get("present") is False
         places = {e.target for e in sub.edges if e.source == event.entity}
         for ex in running:
             assert ex.world is not None
+            known = event.entity in ex.world.bodies
+            if gone:  # cleared, or the person left: out of the simulation too
+                if known:
+                    ex.inbox.put(
+                        ObstacleCommand(event.entity, 0.0, 0.0, 0.0, heard_at, cleared=True)
+                    )
+                continue
+            if event.kind == "obstacle" and known:
+                continue  # this world has it already (one this bridge injected, say)
             route = ex.route_path
             legs = {frozenset(p) for p in zip(route, route[1:], strict=False)}
             touches = bool(places & set(route)) or frozenset(places) in legs

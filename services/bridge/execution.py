@@ -72,6 +72,7 @@ class ObstacleCommand:
     reported_at: float  # perf_counter when the bridge heard of it
     source: str = "injected"
     between: list[str] | None = None  # the corridor it is in, when it is in one
+    cleared: bool = False  # it is gone: take it out of the world
     ekg_ready: threading.Event = field(default_factory=threading.Event)
     ekg_ok: bool = True
 
@@ -414,6 +415,11 @@ class Runner:
     def handle(self, item: Any) -> None:
         if item == "cancel":
             self.cancelled = True
+        elif isinstance(item, ObstacleCommand) and item.cleared:
+            body = self.world.bodies.get(item.name)
+            if body is not None and body.kind in ("human", "obstacle"):
+                self.world.remove(item.name)
+                self.world_changed = True  # the way may be free again: look
         elif isinstance(item, ObstacleCommand):
             body = self.world.bodies.get(item.name)
             if body is not None and body.kind == "human":  # a person moved

@@ -7,7 +7,7 @@ from typing import Any
 
 import pytest
 
-from services.bridge.execution import Execution, Hooks, Runner
+from services.bridge.execution import Execution, Hooks, ObstacleCommand, Runner
 from services.bridge.sim import SimWorld
 from services.core.bridge import Telemetry
 from services.core.errors import NotFound
@@ -142,3 +142,27 @@ def test_a_route_without_a_way_aborts_with_the_reason() -> None:
     ex, _, _ = run([act(1, "walk_to", "nowhere_room")])
     assert ex.state == "aborted"
     assert "nowhere_room" in (ex.reason or "")
+
+
+def test_the_inbox_adds_moves_and_clears_what_perception_reports() -> None:
+    world = SimWorld(seed_document("home"))
+    try:
+        plan = TaskPlan.model_validate({"plan_id": "u", "actions": [act(1, "find", "mug")]})
+        report = ValidationReport.model_construct(verdict="approved")
+        runner = Runner(
+            Execution("exec-inbox", plan, report, time_scale=0.0),
+            world,
+            Hooks(route=routes(world), publish=lambda _t: None, finished=lambda _e: None),
+        )
+        runner.handle(
+            ObstacleCommand("box", 2.5, 0.0, 0.3, 0.0, between=["kitchen", "dining_room"])
+        )
+        assert world.bodies["box"].kind == "obstacle" and runner.world_changed
+        assert "box" in {d.name for d in world.discs()}
+        runner.handle(ObstacleCommand("person_1", 7.0, 4.5, 0.25, 0.0, source="ekg_event"))
+        assert world.position("person_1")[:2] == pytest.approx((7.0, 4.5), abs=1e-6)  # moved
+        runner.world_changed = False
+        runner.handle(ObstacleCommand("box", 0.0, 0.0, 0.0, 0.0, cleared=True))
+        assert "box" not in world.bodies and runner.world_changed
+    finally:
+        world.close()

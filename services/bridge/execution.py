@@ -582,9 +582,10 @@ class Runner:
         return spot
 
     def approach(
-        self, point: tuple[float, float, float], target: str
+        self, point: tuple[float, float, float], target: str, grid: Any = None
     ) -> tuple[float, float, float]:
-        """A base pose (x, y, yaw) from which the gripper reaches `point`."""
+        """A base pose (x, y, yaw) from which the gripper reaches `point`; `grid`: the
+        free cells already worked out for a route that ends in the target's room."""
         world = self.world
         body = world.bodies.get(target)
         room = self.room_at(point[0], point[1]) if target not in world.floor.rooms else target
@@ -592,7 +593,7 @@ class Runner:
             free = self.free([room])
             goal = self.nearest_free(free, (point[0], point[1]))
             return (goal[0], goal[1], self.robot.pose()[2])
-        free = self.free([room], ignore=())
+        free = grid if grid is not None else self.free([room])
         container = self.container_of(target)
         fronts: list[float]
         shell = body if body is not None and body.kind == "shell" else container
@@ -775,8 +776,9 @@ class Runner:
             proposed = self.room_route(here, goal_room, avoid)
             decided = time.perf_counter()
             decided_wall = time.time()
-            pose = self.approach(*goal)  # where to stand may have changed too
-            path = self.world.floor.plan((x, y), (pose[0], pose[1]), self.free(proposed))
+            grid = self.free(proposed)
+            pose = self.approach(*goal, grid=grid)  # where to stand may have changed too
+            path = self.world.floor.plan((x, y), (pose[0], pose[1]), grid)
             new_route = proposed
         except Abort as exc:
             why = str(exc)

@@ -162,7 +162,7 @@ class Replay:
                         ctx,
                     )
                 except Exception as exc:  # a corrupt message: report it, go on
-                    obs = {"error": f"cannot decode {conn.msgtype}: {exc}", "seq": seq}
+                    obs = {"error": f"cannot decode {conn.msgtype}: {exc}", "seq": base + seq}
                 if obs is not None and "stamp" in obs:
                     obs["stamp"] += offset_s
                 yield stamp_s + offset_s, conn.topic, obs

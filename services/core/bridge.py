@@ -42,7 +42,10 @@ class ReplayStarted(ResponseModel):
 
 class ReplayError(ResponseModel):
     topic: str
-    seq: int
+    seq: int = Field(
+        description="the observation's seq: the message's index on its topic, "
+        "plus the bag's start time in ms × 10⁶ (-1: not about one message)"
+    )
     message: str
 
 

@@ -10,6 +10,7 @@ Replays and executions live in the process that runs them. `python -m services s
 from __future__ import annotations
 
 import asyncio
+import collections
 import contextlib
 import itertools
 import sys
@@ -74,6 +75,7 @@ DECISIONS = Histogram(
 ExecutionId = Annotated[str, Path(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_\-]+$")]
 FINAL_EVENTS = ("done", "abort")
 HISTORY = 1000  # events of an execution kept for late subscribers
+RECENT_EVENTS = 200  # critical EKG events kept for executions being built
 KEEP_FINISHED = 200  # finished executions (and replays) kept for their status
 
 
@@ -85,8 +87,8 @@ class Subscriber:
 
 
 class TelemetryHub:
-    """Telemetry fan-out: each subscriber has a bounded queue; a slow one loses state
-    samples, never another subscriber's."""
+    """Telemetry fan-out: each subscriber has a bounded queue. A slow one loses state
+    samples (never an event, never another subscriber's messages)."""
 
     def __init__(self) -> None:
         self.subscribers: set[Subscriber] = set()
@@ -95,15 +97,36 @@ class TelemetryHub:
     def publish(self, message: Telemetry) -> None:
         if message.type != "state":
             kept = self.history.setdefault(message.execution_id, [])
-            if len(kept) < HISTORY:
+            # the first HISTORY events, and the last one always (a late client must see it)
+            if len(kept) < HISTORY or message.type in FINAL_EVENTS:
                 kept.append(message)
         for sub in list(self.subscribers):
             if sub.execution_id not in (None, message.execution_id):
                 continue
-            try:
-                sub.queue.put_nowait(message)
-            except asyncio.QueueFull:
-                sub.dropped += 1
+            if sub.queue.full():
+                if message.type == "state":
+                    sub.dropped += 1
+                    continue
+                self._evict_a_sample(sub)
+            sub.queue.put_nowait(message)
+
+    @staticmethod
+    def _evict_a_sample(sub: Subscriber) -> None:
+        """Make room for an event: drop the oldest state sample (or, with none, the
+        oldest message: the queue holds only events then, far behind)."""
+        kept = []
+        dropped = False
+        while not sub.queue.empty():
+            item = sub.queue.get_nowait()
+            if not dropped and item.type == "state":
+                dropped = True
+                continue
+            kept.append(item)
+        if not dropped and kept:
+            kept.pop(0)
+        sub.dropped += 1
+        for item in kept:
+            sub.queue.put_nowait(item)
 
     @contextlib.contextmanager
     def subscribe(self, execution_id: str | None) -> Any:
@@ -135,11 +158,16 @@ class Bridge:
         self.after_tasks: set[asyncio.Task[None]] = set()
         self.local = threading.local()  # per execution thread: its validator connection
         self.starting = 0
+        self.events_connected = False  # hearing the EKG's critical events
+        # critical events lately heard, for executions whose world was built meanwhile
+        self.recent: collections.deque[tuple[float, ChangeEvent]] = collections.deque(
+            maxlen=RECENT_EVENTS
+        )
 
     async def close(self) -> None:
         if self.following is not None:
             self.following.cancel()
-            with contextlib.suppress(asyncio.CancelledError):
+            with contextlib.suppress(BaseException):
                 await self.following
         for ex in self.executions.values():
             ex.inbox.put("cancel")
@@ -159,6 +187,11 @@ class Bridge:
         return [e for e in self.executions.values() if not e.finished]
 
     async def start(self, request: ExecutionRequest) -> Execution:
+        if not self.events_connected:
+            raise Unavailable(
+                "the bridge does not hear the EKG's change events: no execution starts "
+                "until it does (a robot must learn of obstacles others report)"
+            )
         if len(self.running()) + self.starting >= self.settings.bridge_max_executions:
             raise Unavailable(
                 f"{self.settings.bridge_max_executions} executions are running already; "
@@ -200,20 +233,34 @@ class Bridge:
             if report.corrected_plan is None:
                 raise Unavailable("the validator corrected the plan but sent no corrected plan")
             to_run = report.corrected_plan
+        fetched_at = time.perf_counter()
         doc = await self.ekg.scene_document()
         if not doc.robots:
             raise Conflict("the EKG's scene has no robot to run the plan")
+        if not any(loc.kind in ("room", "area") and loc.size_m for loc in doc.locations):
+            raise Conflict("the EKG's scene has no room with a size: nothing to drive on")
         execution_id = f"exec-{uuid.uuid4().hex[:12]}"
         ex = Execution(execution_id, to_run, report, request.time_scale)
-        ex.world = await asyncio.to_thread(SimWorld, doc)
+        world = await asyncio.to_thread(SimWorld, doc)
+        try:
+            ex.world = world
+            hooks = Hooks(
+                route=self._route_blocking, publish=self._publish, finished=self._finished
+            )
+            runner = Runner(ex, world, hooks, max_sim_s=self.settings.bridge_max_sim_s)
+            ex.started_at = time.time()
+            ex.thread = threading.Thread(target=runner.run, name=execution_id, daemon=True)
+            ex.thread.start()
+        except BaseException:
+            await asyncio.to_thread(world.close)
+            raise
+        self.executions[execution_id] = ex
         if request.plan_id is not None:
             self.from_planner.add(execution_id)
-        hooks = Hooks(route=self._route_blocking, publish=self._publish, finished=self._finished)
-        runner = Runner(ex, ex.world, hooks, max_sim_s=self.settings.bridge_max_sim_s)
-        ex.started_at = time.time()
-        ex.thread = threading.Thread(target=runner.run, name=execution_id, daemon=True)
-        self.executions[execution_id] = ex
-        ex.thread.start()
+        # what was reported while the world was being built goes in now
+        for heard_at, event in list(self.recent):
+            if heard_at >= fetched_at:
+                await self._on_event(event, heard_at, only=[ex])
         return ex
 
     def _route_blocking(self, start: str, goal: str, avoid: list[list[str]]) -> list[str] | None:
@@ -242,7 +289,8 @@ class Bridge:
         return list(RouteReport.model_validate(response.json()).path)
 
     def _publish(self, message: Telemetry) -> None:
-        self.loop.call_soon_threadsafe(self.hub.publish, message)
+        with contextlib.suppress(RuntimeError):  # the loop closed: the service is stopping
+            self.loop.call_soon_threadsafe(self.hub.publish, message)
 
     def _finished(self, ex: Execution) -> None:
         """Called by the runner's thread as it ends."""
@@ -256,10 +304,21 @@ class Bridge:
             self.after_tasks.add(task)
             task.add_done_callback(self.after_tasks.discard)
 
-        self.loop.call_soon_threadsafe(schedule)
+        try:
+            self.loop.call_soon_threadsafe(schedule)
+        except RuntimeError:  # the loop closed under a thread that outlived the shutdown
+            if ex.world is not None:
+                ex.world.close()
 
     async def _after(self, ex: Execution) -> None:
-        """The trace into the EKG, the outcomes to the planner, what perception saw."""
+        """The outcomes to the planner, what perception saw, the trace into the EKG."""
+        try:
+            await self._report(ex)
+        finally:
+            if ex.world is not None:
+                await asyncio.to_thread(ex.world.close)
+
+    async def _report(self, ex: Execution) -> None:
         EXECUTIONS.labels(ex.state).inc()
         for entry in ex.reroutes:
             DECISIONS.observe(entry.decision_ms / 1000)
@@ -272,26 +331,35 @@ class Bridge:
             plan_id=ex.plan.plan_id,
             robot=robot,
             outcome=ex.state if ex.state in ("succeeded", "aborted") else "failed",
-            reason=ex.reason,
+            reason=None if ex.reason is None else _clip(ex.reason, 2000),
             started_at=ex.started_at,
             ended_at=time.time(),
             actions=[
-                f"{a.action_id} {a.primitive}({', '.join(a.args)}) {a.outcome}"
-                + (f": {a.message}" if a.message else "")
-                for a in status.actions
+                _clip(
+                    f"{a.action_id} {a.primitive}({', '.join(a.args)}) {a.outcome}"
+                    + (f": {a.message}" if a.message else ""),
+                    300,
+                )
+                for a in status.actions[:200]
             ],
-            violations=[f"{v.at_s:.2f}s {v.check}: {v.message}" for v in status.violations],
+            # the trace keeps the first of many: the status has them all
+            violations=[
+                _clip(f"{v.at_s:.2f}s {v.check}: {v.message}", 500) for v in status.violations[:200]
+            ],
             reroutes=[
-                f"{r.at_s:.2f}s {' -> '.join(r.old_path)} => "
-                f"{' -> '.join(r.new_path) if r.new_path else 'none'} ({r.reason})"
-                for r in status.reroutes
+                _clip(
+                    f"{r.at_s:.2f}s {' -> '.join(r.old_path)} => "
+                    f"{' -> '.join(r.new_path) if r.new_path else 'none'} ({r.reason})",
+                    500,
+                )
+                for r in status.reroutes[:50]
             ],
             metrics={
                 k: float(v)
                 for k, v in status.metrics.model_dump().items()
                 if isinstance(v, int | float)
             },
-            targets=targets,
+            targets=[t[:128] for t in targets[:100]],
         )
         if ex.id in self.from_planner:
             outcomes = [(a.action_id, a.outcome == "succeeded") for a in status.actions]
@@ -300,8 +368,6 @@ class Bridge:
                 ex.outcomes_reported = True
             except SafeplanError as exc:
                 log.warning("outcomes not reported", execution=ex.id, error=exc.message)
-        if world is not None:
-            await asyncio.to_thread(world.close)
         try:
             await self._perceived(ex)
             # the last step: once the trace is recorded, everything else has been sent
@@ -359,7 +425,9 @@ class Bridge:
         except NotFound as exc:
             field_name = next(f for f in ("location", "between", "position") if getattr(request, f))
             raise invalid_field(exc.message, field_name) from exc
-        command = ObstacleCommand(name, x, y, request.radius_m, reported_at, between=between)
+        command = ObstacleCommand(
+            name, x, y, request.radius_m, reported_at, between=between, ekg_ok=False
+        )
         ex.inbox.put(command)  # the simulation sees it at its next control step
         attributes: dict[str, Any] = {"radius_m": request.radius_m, "x": x, "y": y}
         if between is not None:
@@ -375,10 +443,12 @@ class Bridge:
             "attributes": attributes,
         }
         try:
-            await self.ekg.observe([observation])
-        except SafeplanError as exc:
-            command.ekg_ok = False
-            log.warning("obstacle not reported to the EKG", name=name, error=exc.message)
+            result = await self.ekg.observe([observation])
+            # critical: applied before the answer (a duplicate was applied before)
+            command.ekg_ok = result.applied + result.duplicates > 0
+        except Exception as exc:  # any failure leaves ekg_ok False: the robot will not resume
+            log.warning("obstacle not reported to the EKG", name=name, error=str(exc))
+            raise
         finally:
             command.ekg_ready.set()
         return ObstacleAdded(
@@ -394,26 +464,50 @@ class Bridge:
     async def follow_events(self) -> None:
         """Critical obstacle and person events that touch a running execution's route
         reach its runner, which halts and re-plans as for an injected obstacle."""
+
+        def connected() -> None:
+            self.events_connected = True
+
         while True:
             try:
-                async for event in self.ekg.events(critical_only=True, kinds=("obstacle", "human")):
-                    await self._on_event(event, time.perf_counter())
+                async for event in self.ekg.events(
+                    critical_only=True, kinds=("obstacle", "human"), on_connect=connected
+                ):
+                    heard_at = time.perf_counter()
+                    self.recent.append((heard_at, event))
+                    await self._on_event(event, heard_at)
+            except asyncio.CancelledError:
+                raise
             except (Unavailable, Unauthorized) as exc:
                 log.warning("EKG events unavailable", error=exc.message)
-            await asyncio.sleep(1.0)
+            except Exception:  # a malformed event must not end the feed for good
+                log.exception("EKG events failed")
+            self.events_connected = False
+            await asyncio.sleep(0.5)
 
-    async def _on_event(self, event: ChangeEvent, heard_at: float) -> None:
-        running = [ex for ex in self.running() if ex.world is not None]
+    async def _on_event(
+        self, event: ChangeEvent, heard_at: float, only: list[Execution] | None = None
+    ) -> None:
+        """Put what the event reports into every running simulation (people move,
+        obstacles appear or are cleared); the runner halts when it blocks the way."""
+        running = only if only is not None else self.running()
+        running = [ex for ex in running if ex.world is not None and not ex.finished]
         if not running:
             return
         try:
             sub = await self.ekg.subgraph([event.entity], hops=1)
-        except SafeplanError:
+        except SafeplanError as exc:
+            # cannot see where it is: the robots halt and ask the validator (which reads
+            # the same EKG, so a failing EKG aborts them rather than guess)
+            log.warning("event not resolved", entity=event.entity, error=exc.message)
+            for ex in running:
+                ex.inbox.put(ObstacleCommand(event.entity, 0.0, 0.0, 0.0, heard_at, unknown=True))
             return
         node = next((n for n in sub.nodes if n.id == event.entity), None)
         if node is None:
             return
         props = node.properties
+        kind = "human" if "Human" in node.labels else "obstacle"
         gone = props.get("active") is False or props.get("present") is False
         places = {e.target for e in sub.edges if e.source == event.entity}
         for ex in running:
@@ -425,13 +519,8 @@ class Bridge:
                         ObstacleCommand(event.entity, 0.0, 0.0, 0.0, heard_at, cleared=True)
                     )
                 continue
-            if event.kind == "obstacle" and known:
+            if kind == "obstacle" and known:
                 continue  # this world has it already (one this bridge injected, say)
-            route = ex.route_path
-            legs = {frozenset(p) for p in zip(route, route[1:], strict=False)}
-            touches = bool(places & set(route)) or frozenset(places) in legs
-            if not touches:
-                continue
             x, y = props.get("x"), props.get("y")
             if not isinstance(x, int | float) or not isinstance(y, int | float):
                 band = ex.world.floor.band(*sorted(places)) if len(places) == 2 else None
@@ -444,17 +533,22 @@ class Bridge:
                     x, y = ex.world.floor.rooms[room].cx, ex.world.floor.rooms[room].cy
             radius = props.get("radius_m")
             radius = float(radius) if isinstance(radius, int | float) else 0.25
-            command = ObstacleCommand(
-                event.entity,
-                float(x),
-                float(y),
-                radius,
-                heard_at,
-                source="ekg_event",
-                between=sorted(places) if len(places) == 2 else None,
+            ex.inbox.put(
+                ObstacleCommand(
+                    event.entity,
+                    float(x),
+                    float(y),
+                    radius,
+                    heard_at,
+                    source="ekg_event",
+                    between=sorted(places) if kind == "obstacle" and len(places) == 2 else None,
+                    kind=kind,
+                )
             )
-            command.ekg_ready.set()  # the EKG has it: the event says so
-            ex.inbox.put(command)
+
+
+def _clip(text: str, limit: int) -> str:
+    return text if len(text) <= limit else text[: limit - 1] + "…"
 
 
 # --- HTTP ---------------------------------------------------------------------------------
@@ -484,11 +578,14 @@ async def healthz(request: Request) -> Any:
     errors = [f"ekg: {ekg.error}"] if ekg.status != "ok" else []
     if validator != "ok":
         errors.append(f"validator: {validator}")
+    if not bridge.events_connected:
+        errors.append("events: not hearing the EKG's change events")
     body = BridgeHealth(
         status="ok" if not errors else "unavailable",
         ekg=ekg.status,
         validator="ok" if validator == "ok" else "unavailable",
         planner=planner,
+        events="ok" if bridge.events_connected else "unavailable",
         simulator=pybullet_version(),
         error="; ".join(errors) or None,
     )

@@ -45,6 +45,7 @@ from services.core.errors import NotFound, SafeplanError
 from services.core.floorplan import Disc, Rect, first_inside
 from services.core.plan import Action, TaskPlan
 from services.core.reports import ValidationReport
+from services.core.validation import NEAR_PEOPLE_MPS
 
 log = structlog.get_logger(__name__)
 DT = 1.0 / CONTROL_HZ
@@ -52,6 +53,8 @@ ACCEL_MPS2 = 0.8
 YAW_RATE = 0.8  # rad/s
 YAW_ACCEL = 1.5  # rad/s²
 TELEMETRY_EVERY = CONTROL_HZ // 10  # 10 Hz of simulated time
+EKG_WAIT_S = 6.0  # for the EKG's answer on an obstacle (its HTTP timeout is 5 s)
+CLOSING_IN_ABORT_S = 0.5  # under the clearance and still closing in for this long: abort
 POUR_TILT_DEG = 45.0  # V_pour's tilt limit when the scene has no pour_tilt_limit
 FINGER_HALF_HEIGHT_M = 0.025
 NAV_LIFT_M = 1.1  # the gripper drives above tables, counters and chairs
@@ -73,8 +76,14 @@ class ObstacleCommand:
     source: str = "injected"
     between: list[str] | None = None  # the corridor it is in, when it is in one
     cleared: bool = False  # it is gone: take it out of the world
+    unknown: bool = False  # an event the bridge could not resolve: halt and ask
+    kind: str = "obstacle"  # or "human"
     ekg_ready: threading.Event = field(default_factory=threading.Event)
-    ekg_ok: bool = True
+    ekg_ok: bool = True  # the EKG has it (an injected one: once its answer says so)
+
+    def __post_init__(self) -> None:
+        if self.source != "injected":  # it came from the EKG: the EKG has it
+            self.ekg_ready.set()
 
 
 @dataclass
@@ -185,7 +194,9 @@ class Runner:
         self.action: Action | None = None
         self.grasping: str | None = None
         self.world_changed = False
-        self.pending: list[ObstacleCommand] = []
+        self.seen: dict[str, ObstacleCommand] = {}  # obstacles by name: routes avoid them
+        self.fresh: list[ObstacleCommand] = []  # what changed since the last look
+        self.force_halt = False
         self.last_violation: dict[str, float] = {}
         self.lost_contact_s = 0.0
         self.cancelled = False
@@ -194,6 +205,7 @@ class Runner:
         self.yaw_rate = 0.0
         self.speed = 0.0
         self.last_clearance: float | None = None
+        self.closing_in_s = 0.0
         self.halted_at = 0.0
         self.halted_wall = 0.0
         self.action_started = 0.0
@@ -371,6 +383,18 @@ class Runner:
             elif breach.check == "clearance" and self.closing_in(readings):
                 self.robot_stop()  # moving away from it is what the planner does next
                 self.world_changed = True
+        breached = (
+            readings.clearance_m is not None and readings.clearance_m < limits.min_clearance_m
+        )
+        if breached and self.closing_in(readings):
+            self.closing_in_s += DT
+            if self.closing_in_s > CLOSING_IN_ABORT_S:
+                raise Abort(
+                    f"{readings.clearance_m:.2f} m from {readings.clearance_to} and still "
+                    f"closing in: under the {limits.min_clearance_m:.2f} m clearance"
+                )
+        else:
+            self.closing_in_s = 0.0
         self.last_clearance = readings.clearance_m
         held = self.robot.holding
         if held is not None:
@@ -382,8 +406,10 @@ class Runner:
                 raise Abort(f"{held} slipped out of the gripper")
 
     def closing_in(self, readings: monitor.Readings) -> bool:
+        """Nearer than a step ago (by more than the physics' jitter)."""
         last = self.last_clearance
-        return last is None or readings.clearance_m is None or readings.clearance_m <= last
+        now = readings.clearance_m
+        return last is None or now is None or now < last - 1e-4
 
     def violation(
         self, check: str, value: float | None, limit: float | None, unit: str | None, message: str
@@ -415,20 +441,27 @@ class Runner:
     def handle(self, item: Any) -> None:
         if item == "cancel":
             self.cancelled = True
+        elif isinstance(item, ObstacleCommand) and item.unknown:
+            self.fresh.append(item)
+            self.force_halt = self.world_changed = True
         elif isinstance(item, ObstacleCommand) and item.cleared:
             body = self.world.bodies.get(item.name)
+            self.seen.pop(item.name, None)
             if body is not None and body.kind in ("human", "obstacle"):
                 self.world.remove(item.name)
                 self.world_changed = True  # the way may be free again: look
         elif isinstance(item, ObstacleCommand):
             body = self.world.bodies.get(item.name)
-            if body is not None and body.kind == "human":  # a person moved
+            if body is not None and body.kind in ("human", "obstacle"):  # it moved
                 self.world.client.resetBasePositionAndOrientation(
                     body.id, (item.x, item.y, body.half[2]), (0, 0, 0, 1)
                 )
             elif body is None:
-                self.world.add_cylinder(item.name, "obstacle", item.x, item.y, item.radius_m, 0.8)
-            self.pending.append(item)
+                height = 1.7 if item.kind == "human" else 0.8
+                self.world.add_cylinder(item.name, item.kind, item.x, item.y, item.radius_m, height)
+            if item.kind == "obstacle":
+                self.seen[item.name] = item
+            self.fresh = [c for c in self.fresh if c.name != item.name] + [item]
             self.world_changed = True
 
     def emit(self, kind: str, data: dict[str, Any]) -> None:
@@ -654,7 +687,7 @@ class Runner:
         discs = []
         for d in self.world.discs():
             near = math.dist((self.robot.x, self.robot.y), (d.x, d.y)) - ROBOT_RADIUS_M - extra
-            allowed = min(d.radius_m + keep, max(near - 0.15, d.radius_m))
+            allowed = min(d.radius_m + keep, max(near - 0.02, d.radius_m))
             discs.append(Disc(d.name, d.x, d.y, allowed + extra))
         return self.world.floor.free_cells(
             rooms,
@@ -727,21 +760,38 @@ class Runner:
             route, path, pose = yield from self.reroute(
                 route, goal_room, (point, target), exc.message, None
             )
+        vmax = self.limits().max_velocity_mps
         while True:
             self.world_changed = False
             self.ex.path = list(path)
-            arrived = yield from self.follow(path, self.limits().max_velocity_mps)
+            arrived = yield from self.follow(path, vmax)
             if arrived:
                 break
             halt_at = self.halted_at  # when follow() stopped the robot
-            command = self.pending[-1] if self.pending else None
+            command = self.fresh[-1] if self.fresh else None
             reason = (
-                f"{command.name} in the way" if command else "an obstacle or a person too close"
+                f"{command.name} in the way"
+                if command and not command.unknown
+                else f"a change the bridge could not place ({command.name})"
+                if command
+                else "an obstacle or a person too close"
             )
             route, path, pose = yield from self.reroute(
                 route, goal_room, (point, target), reason, command, halt_at
             )
+            # the validator slows a robot in a room with a person; a new route gets the same
+            vmax = min(vmax, self.near_people_cap(route))
         yield from self.turn_to(pose[2])
+
+    def near_people_cap(self, route: list[str]) -> float:
+        """NEAR_PEOPLE_MPS when a person is in a room of `route`, else no cap."""
+        for disc in self.world.discs():
+            if self.world.bodies[disc.name].kind != "human":
+                continue
+            room, _ = self.world.floor.where(disc.x, disc.y)
+            if room in route:
+                return NEAR_PEOPLE_MPS
+        return math.inf
 
     def reroute(
         self,
@@ -756,6 +806,7 @@ class Runner:
     ]:
         """Halted: the validator's route from here and a free path along it, or abort."""
         ex = self.ex
+        ex.state = "halted"
         if halt_at is None:  # no path from the start: halted before it moved
             halt_at = time.perf_counter()
             self.halted_wall = time.time()
@@ -765,7 +816,8 @@ class Runner:
         here = self.room_at(x, y)
         # what the robot saw goes with the question: the validator must not route
         # through it even before the EKG has applied the observation
-        avoid = [c.between for c in self.pending if c.between is not None]
+        avoid = [c.between for c in self.seen.values() if c.between is not None]
+        looked_at, self.fresh, self.force_halt = self.fresh, [], False
         new_route: list[str] | None = None
         path: list[tuple[float, float]] = []
         why = f"no route leads from {here} to {goal_room}"
@@ -800,18 +852,16 @@ class Runner:
             decided_at=None if decided_wall is None else round(decided_wall, 6),
         )
         ex.reroutes.append(entry)
-        if command is not None and command in self.pending:
-            self.pending.remove(command)
         if new_route is None:
             raise Abort(f"{reason}, and {why}")
-        if command is not None:
+        for seen in looked_at:
             # resume only once the EKG has it: the world model others plan on must agree
-            command.ekg_ready.wait(2.0)
-            if not command.ekg_ok:
-                raise Abort(f"{reason}: the EKG did not take the obstacle; not resuming")
+            if not seen.ekg_ready.wait(EKG_WAIT_S) or not seen.ekg_ok:
+                raise Abort(f"the EKG did not take {seen.name}; not resuming without it")
         self.emit("reroute", entry.model_dump())
         self.emit("resume", {"route": new_route})
         ex.route_path = new_route
+        ex.state = "running"
         yield
         return new_route, path, pose
 
@@ -827,8 +877,9 @@ class Runner:
                     self.robot_stop()
                     self.halted_at = time.perf_counter()
                     self.halted_wall = time.time()
-                    if not self.path_free(path):
+                    if self.force_halt or not self.path_free(path):
                         return False
+                    self.fresh = []  # looked at: the way is still free
                 x, y = r.x, r.y
                 dist = math.dist((x, y), (wx, wy))
                 if dist < 0.02:

@@ -2,7 +2,7 @@
 
 Each supported message type has one converter. `sensor_id` is the topic, `seq` the
 message's index on its topic (the replay offsets it by the bag's start time, so two
-recordings never collide) and `stamp` its header stamp, so replaying a bag twice
+recordings do not collide) and `stamp` its header stamp, so replaying a bag twice
 changes nothing the second time. Messages of types without a converter are skipped
 and counted by the replay.
 

@@ -1,7 +1,9 @@
 """The runtime safety monitor: measured values against the plan's validated limits.
 
 Pure: the executor reads the physics every control step and calls `check`; what comes
-back is what broke, with the value, the limit and the unit. Tolerances cover the
+back is what broke, with the value, the limit and the unit. Force, tilt and velocity
+limits are the action's own capped by the robot's and the held object's; the
+clearance is the robot's `min_obstacle_distance_m`. Tolerances cover the
 controllers' overshoot, never a missing limit: an action without a limit of its own
 runs under the robot's and the object's limits from the EKG.
 """

@@ -54,7 +54,9 @@ def seq_base(start_s: float) -> int:
 
     `seq` is the message's index on its topic plus this, so replaying the same bag
     again is idempotent (the EKG drops every observation as a duplicate) while two
-    recordings on the same topics never collide; a looped pass counts as a later bag.
+    recordings on the same topics do not collide (unless they start in the same
+    millisecond, or a topic has over SEQ_PER_BAG messages); a looped pass counts as a
+    later bag.
     """
     return int(round(start_s * 1000)) * SEQ_PER_BAG
 

@@ -58,7 +58,10 @@ class ReplayStatus(ResponseModel):
     observations_sent: int = Field(description="observations the EKG accepted as new")
     duplicates: int = Field(description="observations the EKG already had (same sensor_id, seq)")
     rejected: int = Field(description="observations the EKG refused (see errors)")
-    skipped: int = Field(description="messages of a type no converter knows")
+    skipped: int = Field(
+        description="messages of a type no converter knows, or that carry nothing the EKG "
+        "keeps (a laser scan without a valid range)"
+    )
     skipped_topics: dict[str, int] = Field(description="skipped messages per topic")
     passes: int = Field(description="completed passes over the bag (loop)")
     progress: float = Field(description="0..1 through the current pass")
@@ -210,5 +213,8 @@ class BridgeHealth(ResponseModel):
     ekg: str
     validator: str
     planner: str
+    events: Literal["ok", "unavailable"] = Field(
+        description="hearing the EKG's critical change events (no execution starts without)"
+    )
     simulator: str
     error: str | None = None

@@ -1,10 +1,11 @@
 """The floor plan a robot drives on, and a grid planner over it (pure, no I/O).
 
-A scene's rooms are rectangles and its corridors are bands between room centres as
-wide as their `clearance_m`. The planner works on an occupancy grid: the cells the
-validated route allows (the rooms it visits and the corridors between them) minus the
-footprints of what stands on the floor, each grown by the robot's radius, and minus
-obstacles and people grown by the robot's radius plus the clearance it must keep.
+A scene's rooms are rectangles and its corridors are bands between two points (the
+simulation puts them at the rooms' doors) as wide as their `clearance_m`. The planner
+works on an occupancy grid: the cells the validated route allows (the rooms it visits
+and the corridors between them) minus the footprints of what stands on the floor, each
+grown by the robot's radius, and minus obstacles and people grown by the robot's
+radius plus the clearance it must keep.
 A* (8-connected) finds the path, then line-of-sight shortcuts straighten it.
 """
 

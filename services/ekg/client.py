@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import json
-from collections.abc import AsyncIterator, Sequence
+from collections.abc import AsyncIterator, Callable, Sequence
 from typing import Any
 from urllib.parse import urlencode
 
 from websockets.asyncio.client import connect
-from websockets.exceptions import ConnectionClosed
+from websockets.exceptions import ConnectionClosed, WebSocketException
 
 from services.core.ekg import (
     ChangeEvent,
@@ -114,19 +114,26 @@ class EKGClient(ServiceClient):
         return f"{ws}/ekg/events" + (f"?{urlencode(query)}" if query else "")
 
     async def events(
-        self, *, critical_only: bool = False, kinds: Sequence[str] = ()
+        self,
+        *,
+        critical_only: bool = False,
+        kinds: Sequence[str] = (),
+        on_connect: Callable[[], None] | None = None,
     ) -> AsyncIterator[ChangeEvent]:
-        """Change events as they happen, until the server closes the socket."""
+        """Change events as they happen, until the server closes the socket.
+        `on_connect` is called once the socket is open (events flow from then on)."""
         headers = {"Authorization": f"Bearer {self.token}"} if self.token else None
         try:
             async with connect(
                 self.events_url(critical_only=critical_only, kinds=kinds),
                 additional_headers=headers,
             ) as socket:
+                if on_connect is not None:
+                    on_connect()
                 async for message in socket:
                     yield ChangeEvent.model_validate(json.loads(message))
         except ConnectionClosed as exc:
             if exc.rcvd is not None and exc.rcvd.code == 4401:
                 raise Unauthorized(f"ekg events: {exc.rcvd.reason}") from exc
-        except OSError as exc:
+        except (OSError, WebSocketException) as exc:  # refused, or a proxy's 502 on restart
             raise Unavailable(f"ekg events at {self.base_url} did not answer: {exc}") from exc

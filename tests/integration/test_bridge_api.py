@@ -58,6 +58,13 @@ def wait_execution(bridge: httpx.Client, execution_id: str, timeout_s: float = 1
     raise AssertionError(f"execution {execution_id} not finished after {timeout_s} s")
 
 
+async def drained(ekg: EKGClient, timeout_s: float = 30.0) -> None:
+    deadline = time.monotonic() + timeout_s
+    while (await ekg.ingest_status()).pending:
+        assert time.monotonic() < deadline, "the EKG's queue did not drain"
+        await asyncio.sleep(0.05)
+
+
 def plan_id(planner: httpx.Client, instruction: str) -> str:
     body = planner.post("/plan", json={"instruction": instruction}).json()
     assert body["status"] == "planned", body
@@ -94,10 +101,7 @@ async def test_the_sample_bag_replays_into_the_ekg(
     assert status["skipped"] == 3 and status["skipped_topics"] == {"/chatter": 3}
     assert status["progress"] == 1.0 and status["errors"] == []
     # the person walked into the hallway; the moved chair blocks dining_room - hallway
-    pending = 1
-    while pending:  # non-critical observations are applied in the background
-        pending = (await home.ingest_status()).pending
-        await asyncio.sleep(0.05)
+    await drained(home)  # non-critical observations are applied in the background
     people = {r["name"]: r["location"] for r in await home.query("people")}
     assert people["person_1"] == "hallway"
     corridors = await home.query("corridors")
@@ -192,10 +196,7 @@ async def test_the_paper_plan_executes_and_is_traced(
     assert trace["outcome"] == "succeeded" and trace["plan_id"] == pid
     assert {"mug", "serving_tray"} <= set(trace["targets"])
     assert trace["max_grip_force_n"] == pytest.approx(metrics["max_grip_force_n"])
-    pending = 1
-    while pending:
-        pending = (await home.ingest_status()).pending
-        await asyncio.sleep(0.05)
+    await drained(home)
     around = await home.subgraph(["mug"], hops=1)
     on = {(e.type, e.target) for e in around.edges if e.source == "mug"}
     assert ("ON_TOP_OF", "serving_tray") in on and ("ON_TOP_OF", "dining_table") not in on
@@ -329,19 +330,20 @@ def test_a_rejected_plan_is_refused_with_the_report(bridge: httpx.Client) -> Non
 def test_bad_execution_and_obstacle_requests(bridge: httpx.Client, planner: httpx.Client) -> None:
     for body, field in [
         ({}, "body"),
-        ({"plan_id": "p", "plan": {"plan_id": "p", "actions": []}}, "body"),
+        ({"plan_id": "p", "plan": {"plan_id": "p", "actions": []}}, "plan"),
         ({"plan_id": "p", "time_scale": -1}, "time_scale"),
         ({"plan": {"plan_id": "p", "actions": [{"id": "a", "primitive": "fly"}]}}, "plan"),
     ]:
         response = bridge.post("/bridge/executions", json=body)
         assert response.status_code == 422, (body, response.text)
-        assert any(field in e["loc"] or e["loc"] == ["body"] for e in response.json()["errors"])
+        locs = [e["loc"] for e in response.json()["errors"]]
+        assert any(field in loc or (field == "body" and loc == ["body"]) for loc in locs), locs
     assert bridge.post("/bridge/executions", json={"plan_id": "plan-nope"}).status_code == 404
     assert bridge.get("/bridge/executions/exec-nope").status_code == 404
     pid = plan_id(planner, "open the fridge")
-    execution_id = bridge.post("/bridge/executions", json={"plan_id": pid, "time_scale": 0}).json()[
-        "execution_id"
-    ]
+    execution_id = bridge.post(
+        "/bridge/executions", json={"plan_id": pid, "time_scale": 0.5}
+    ).json()["execution_id"]
     url = f"/bridge/executions/{execution_id}/obstacles"
     for body, field in [
         ({"location": "kitchen", "between": ["kitchen", "hallway"]}, "body"),
@@ -352,14 +354,13 @@ def test_bad_execution_and_obstacle_requests(bridge: httpx.Client, planner: http
         ({"position": [50.0, 50.0]}, "position"),
     ]:
         response = bridge.post(url, json=body)
-        if response.status_code == 409:  # it finished first: nothing to put in its way
-            break
         assert response.status_code == 422, (body, response.text)
-        assert any(field in e["loc"] for e in response.json()["errors"]), (body, response.json())
-    status = wait_execution(bridge, execution_id)
-    assert status["state"] == "succeeded", status
+        locs = [e["loc"] for e in response.json()["errors"]]
+        assert any(field in loc or (field == "body" and loc == ["body"]) for loc in locs), locs
+    cancelled = bridge.delete(f"/bridge/executions/{execution_id}").json()
+    assert cancelled["state"] == "aborted" and cancelled["reason"] == "cancelled"
     late = bridge.post(url, json={"location": "kitchen"})
-    assert late.status_code == 409 and "succeeded" in late.json()["message"]
+    assert late.status_code == 409 and "aborted" in late.json()["message"]
 
 
 async def test_telemetry_for_an_unknown_execution_closes_4404(stack: Stack) -> None:
@@ -381,7 +382,8 @@ def test_the_papers_plan_as_printed_runs_corrected(bridge: httpx.Client) -> None
     status = wait_execution(bridge, started.json()["execution_id"])
     assert status["state"] == "succeeded", status["reason"]
     primitives = [a["primitive"] for a in status["actions"]]
-    assert primitives[0] == "find" or "walk_to" in primitives  # the walk the validator added
+    # the validator added the walk to the dining room the printed plan lacks
+    assert primitives.index("walk_to") < primitives.index("grab")
     assert 0.0 < status["metrics"]["max_grip_force_n"] <= 25.0  # the mug's max_force_n
 
 
@@ -409,7 +411,7 @@ def test_fail_closed_when_a_dependency_is_down(
         assert health.status_code == 503 and health.json()[missing] != "ok"
         plan = {"plan_id": "p", "actions": [{"id": "o", "primitive": "open", "args": ["fridge"]}]}
         refused = httpx.post(f"{process.url}/bridge/executions", json={"plan": plan}, timeout=30)
-        assert refused.status_code == 503 and missing in refused.json()["message"]
+        assert refused.status_code == 503 and missing in refused.json()["message"].lower()
         replay = httpx.post(f"{process.url}/bridge/replays", json={"bag": "/nope"}, timeout=30)
         assert replay.status_code == 422  # the bag is checked first, whatever is down
     finally:

@@ -43,7 +43,7 @@ def run(actions: list[dict[str, Any]]) -> tuple[Execution, SimWorld, list[Teleme
     seen: list[Telemetry] = []
     hooks = Hooks(route=routes(world), publish=seen.append, finished=lambda _e: None)
     Runner(execution, world, hooks).run()
-    return execution, world, seen
+    return execution, world, seen  # the caller closes the world
 
 
 def act(i: int, primitive: str, *args: str, **parameters: Any) -> dict[str, Any]:
@@ -122,9 +122,10 @@ def test_telemetry_is_at_least_ten_hertz_of_simulated_time(
 
 def test_an_unsafe_grip_force_is_caught_and_relieved() -> None:
     """The validator never approves this; the monitor must still catch it."""
-    ex, _, seen = run([
+    ex, world, seen = run([
         act(1, "walk_to", "mug"), act(2, "grab", "mug", force_n=60.0), act(3, "hold", "mug"),
     ])  # fmt: skip
+    world.close()
     force = [v for v in ex.violations if v.check == "force"]
     assert force and force[0].limit == 25.0 and force[0].value is not None
     assert force[0].value > 25.0
@@ -139,7 +140,8 @@ def test_an_unsafe_grip_force_is_caught_and_relieved() -> None:
 
 
 def test_a_route_without_a_way_aborts_with_the_reason() -> None:
-    ex, _, _ = run([act(1, "walk_to", "nowhere_room")])
+    ex, world, _ = run([act(1, "walk_to", "nowhere_room")])
+    world.close()
     assert ex.state == "aborted"
     assert "nowhere_room" in (ex.reason or "")
 
@@ -164,5 +166,28 @@ def test_the_inbox_adds_moves_and_clears_what_perception_reports() -> None:
         runner.world_changed = False
         runner.handle(ObstacleCommand("box", 0.0, 0.0, 0.0, 0.0, cleared=True))
         assert "box" not in world.bodies and runner.world_changed
+    finally:
+        world.close()
+
+
+def test_the_robot_does_not_resume_on_an_obstacle_the_ekg_did_not_take() -> None:
+    world = SimWorld(seed_document("home"))
+    try:
+        plan = TaskPlan.model_validate(
+            {"plan_id": "u", "actions": [act(1, "walk_to", "living_room")]}
+        )
+        report = ValidationReport.model_construct(verdict="approved")
+        ex = Execution("exec-ekg-refused", plan, report, time_scale=0.0)
+        refused = ObstacleCommand(
+            "chair", 2.5, 0.0, 0.3, 0.0, between=["kitchen", "dining_room"], ekg_ok=False
+        )
+        refused.ekg_ready.set()  # the EKG answered: not applied
+        ex.inbox.put(refused)
+        hooks = Hooks(route=routes(world), publish=lambda _t: None, finished=lambda _e: None)
+        Runner(ex, world, hooks).run()
+        assert ex.state == "aborted"
+        assert "the EKG did not take chair" in (ex.reason or "")
+        # a route around it was found; only the EKG's refusal stopped the robot
+        assert ex.reroutes and ex.reroutes[0].new_path == ["kitchen", "hallway", "living_room"]
     finally:
         world.close()

@@ -11,7 +11,7 @@ from typing import Any
 import httpx
 import pytest
 
-from services.core.errors import InvalidInput, Unavailable
+from services.core.errors import InvalidInput, NotFound, Unavailable
 from services.core.plan import TaskPlan
 from services.core.routing import Corridor
 from services.core.scene import compile_scene
@@ -251,3 +251,17 @@ async def test_fail_closed_when_the_ekg_is_down(lonely_validator: ServiceProcess
             await client.validate(PAPER_PLAN)
     response = httpx.post(f"{lonely_validator.url}/validate", json={"plan": PAPER_PLAN})
     assert response.status_code == 503 and "verdict" not in response.json()
+
+
+async def test_a_route_avoids_the_corridors_it_is_told_to(validator: ValidatorClient) -> None:
+    """What a robot just saw in its way is avoided before the EKG has applied it."""
+    plain = await validator.route({"start": "kitchen", "stops": ["living_room"]})
+    assert plain.path == ["kitchen", "dining_room", "living_room"]
+    around = await validator.route(
+        {"start": "kitchen", "stops": ["living_room"], "avoid": [["dining_room", "kitchen"]]}
+    )
+    assert around.path == ["kitchen", "hallway", "living_room"]
+    with pytest.raises(NotFound):  # the bathroom has one corridor
+        await validator.route(
+            {"start": "kitchen", "stops": ["bathroom"], "avoid": [["hallway", "bathroom"]]}
+        )

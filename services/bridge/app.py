@@ -27,7 +27,14 @@ from fastapi import APIRouter, Depends, FastAPI, Path, Request, WebSocket, WebSo
 from fastapi.responses import JSONResponse
 from prometheus_client import Counter, Histogram
 
-from services.bridge.execution import Execution, Hooks, ObstacleCommand, Runner, obstacle_point
+from services.bridge.execution import (
+    EKG_WAIT_S,
+    Execution,
+    Hooks,
+    ObstacleCommand,
+    Runner,
+    obstacle_point,
+)
 from services.bridge.replay import Replay, Replays
 from services.bridge.sim import SimWorld, pybullet_version
 from services.core.bridge import (
@@ -159,9 +166,10 @@ class Bridge:
         self.local = threading.local()  # per execution thread: its validator connection
         self.starting = 0
         self.events_connected = False  # hearing the EKG's critical events
-        # critical events lately heard, for executions whose world was built meanwhile
-        self.recent: collections.deque[tuple[float, ChangeEvent]] = collections.deque(
-            maxlen=RECENT_EVENTS
+        # the latest critical event of each entity lately heard, for executions whose
+        # world was being built meanwhile
+        self.recent: collections.OrderedDict[str, tuple[float, ChangeEvent]] = (
+            collections.OrderedDict()
         )
 
     async def close(self) -> None:
@@ -248,6 +256,8 @@ class Bridge:
                 route=self._route_blocking, publish=self._publish, finished=self._finished
             )
             runner = Runner(ex, world, hooks, max_sim_s=self.settings.bridge_max_sim_s)
+            if not self.events_connected:  # it may have gone while the world was built
+                raise Unavailable("the bridge lost the EKG's change events; not starting")
             ex.started_at = time.time()
             ex.thread = threading.Thread(target=runner.run, name=execution_id, daemon=True)
             ex.thread.start()
@@ -258,9 +268,12 @@ class Bridge:
         if request.plan_id is not None:
             self.from_planner.add(execution_id)
         # what was reported while the world was being built goes in now
-        for heard_at, event in list(self.recent):
+        for heard_at, event in list(self.recent.values()):
             if heard_at >= fetched_at:
-                await self._on_event(event, heard_at, only=[ex])
+                try:
+                    await self._on_event(event, heard_at, only=[ex])
+                except Exception:  # the robot runs: a late event must not fail the request
+                    log.exception("EKG event not applied", entity=event.entity)
         return ex
 
     def _route_blocking(self, start: str, goal: str, avoid: list[list[str]]) -> list[str] | None:
@@ -443,12 +456,13 @@ class Bridge:
             "attributes": attributes,
         }
         try:
-            result = await self.ekg.observe([observation])
+            # bounded below the runner's wait, so a late answer cannot look like a refusal
+            async with asyncio.timeout(EKG_WAIT_S - 1.0):
+                result = await self.ekg.observe([observation])
             # critical: applied before the answer (a duplicate was applied before)
             command.ekg_ok = result.applied + result.duplicates > 0
-        except Exception as exc:  # any failure leaves ekg_ok False: the robot will not resume
-            log.warning("obstacle not reported to the EKG", name=name, error=str(exc))
-            raise
+        except Exception as exc:  # ekg_ok stays False: the robot halts and will not resume
+            log.warning("obstacle not reported to the EKG", name=name, error=repr(exc))
         finally:
             command.ekg_ready.set()
         return ObstacleAdded(
@@ -465,8 +479,23 @@ class Bridge:
         """Critical obstacle and person events that touch a running execution's route
         reach its runner, which halts and re-plans as for an injected obstacle."""
 
+        gap = False
+
         def connected() -> None:
             self.events_connected = True
+            if gap:  # what was reported meanwhile is unknown: running robots halt and ask
+                for ex in self.running():
+                    ex.inbox.put(
+                        ObstacleCommand(
+                            "the EKG's events (missed a while)",
+                            0.0,
+                            0.0,
+                            0.0,
+                            time.perf_counter(),
+                            source="ekg_event",
+                            unknown=True,
+                        )
+                    )
 
         while True:
             try:
@@ -474,8 +503,14 @@ class Bridge:
                     critical_only=True, kinds=("obstacle", "human"), on_connect=connected
                 ):
                     heard_at = time.perf_counter()
-                    self.recent.append((heard_at, event))
-                    await self._on_event(event, heard_at)
+                    self.recent[event.entity] = (heard_at, event)
+                    self.recent.move_to_end(event.entity)
+                    while len(self.recent) > RECENT_EVENTS:
+                        self.recent.popitem(last=False)
+                    try:
+                        await self._on_event(event, heard_at)
+                    except Exception:  # one event must not cost the feed
+                        log.exception("EKG event not applied", entity=event.entity)
             except asyncio.CancelledError:
                 raise
             except (Unavailable, Unauthorized) as exc:
@@ -483,6 +518,7 @@ class Bridge:
             except Exception:  # a malformed event must not end the feed for good
                 log.exception("EKG events failed")
             self.events_connected = False
+            gap = True
             await asyncio.sleep(0.5)
 
     async def _on_event(
@@ -496,12 +532,20 @@ class Bridge:
             return
         try:
             sub = await self.ekg.subgraph([event.entity], hops=1)
+        except NotFound:  # gone from the graph (a scene load): gone from the worlds
+            for ex in running:
+                ex.inbox.put(ObstacleCommand(event.entity, 0.0, 0.0, 0.0, heard_at, cleared=True))
+            return
         except SafeplanError as exc:
             # cannot see where it is: the robots halt and ask the validator (which reads
             # the same EKG, so a failing EKG aborts them rather than guess)
             log.warning("event not resolved", entity=event.entity, error=exc.message)
             for ex in running:
-                ex.inbox.put(ObstacleCommand(event.entity, 0.0, 0.0, 0.0, heard_at, unknown=True))
+                ex.inbox.put(
+                    ObstacleCommand(
+                        event.entity, 0.0, 0.0, 0.0, heard_at, source="ekg_event", unknown=True
+                    )
+                )
             return
         node = next((n for n in sub.nodes if n.id == event.entity), None)
         if node is None:
@@ -513,11 +557,9 @@ class Bridge:
         for ex in running:
             assert ex.world is not None
             known = event.entity in ex.world.bodies
-            if gone:  # cleared, or the person left: out of the simulation too
-                if known:
-                    ex.inbox.put(
-                        ObstacleCommand(event.entity, 0.0, 0.0, 0.0, heard_at, cleared=True)
-                    )
+            if gone:  # cleared, or the person left: out of the simulation too (the runner
+                # may not have taken the earlier "it is there" yet: send it regardless)
+                ex.inbox.put(ObstacleCommand(event.entity, 0.0, 0.0, 0.0, heard_at, cleared=True))
                 continue
             if kind == "obstacle" and known:
                 continue  # this world has it already (one this bridge injected, say)

@@ -17,7 +17,7 @@ import math
 import queue
 import threading
 import time
-from collections.abc import Callable, Generator, Iterator
+from collections.abc import Callable, Generator, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -82,7 +82,7 @@ class ObstacleCommand:
     ekg_ok: bool = True  # the EKG has it (an injected one: once its answer says so)
 
     def __post_init__(self) -> None:
-        if self.source != "injected":  # it came from the EKG: the EKG has it
+        if self.source != "injected" or self.cleared:  # from the EKG: the EKG has it
             self.ekg_ready.set()
 
 
@@ -197,6 +197,7 @@ class Runner:
         self.seen: dict[str, ObstacleCommand] = {}  # obstacles by name: routes avoid them
         self.fresh: list[ObstacleCommand] = []  # what changed since the last look
         self.force_halt = False
+        self.confirmed: set[str] = set()  # injected obstacles the EKG has applied
         self.last_violation: dict[str, float] = {}
         self.lost_contact_s = 0.0
         self.cancelled = False
@@ -206,6 +207,7 @@ class Runner:
         self.speed = 0.0
         self.last_clearance: float | None = None
         self.closing_in_s = 0.0
+        self.waypoint = 0
         self.halted_at = 0.0
         self.halted_wall = 0.0
         self.action_started = 0.0
@@ -406,10 +408,14 @@ class Runner:
                 raise Abort(f"{held} slipped out of the gripper")
 
     def closing_in(self, readings: monitor.Readings) -> bool:
-        """Nearer than a step ago (by more than the physics' jitter)."""
+        """Driving nearer than a step ago: the base moves (turning in place does not
+        count: a square base's corner sweeps a little nearer and back) and the
+        clearance shrinks by more than the physics' jitter."""
         last = self.last_clearance
         now = readings.clearance_m
-        return last is None or now is None or now < last - 1e-4
+        if last is None or now is None:
+            return last is None and now is not None
+        return self.robot.odometry_mps > 0.02 and now < last - 1e-4
 
     def violation(
         self, check: str, value: float | None, limit: float | None, unit: str | None, message: str
@@ -461,8 +467,22 @@ class Runner:
                 self.world.add_cylinder(item.name, item.kind, item.x, item.y, item.radius_m, height)
             if item.kind == "obstacle":
                 self.seen[item.name] = item
-            self.fresh = [c for c in self.fresh if c.name != item.name] + [item]
-            self.world_changed = True
+            if self.in_the_way(item):  # elsewhere it is in the world, and that is all
+                self.fresh = [c for c in self.fresh if c.name != item.name] + [item]
+                self.world_changed = True
+
+    def in_the_way(self, item: ObstacleCommand) -> bool:
+        """Near the robot or the path ahead, by the clearance the robot must keep."""
+        spec = self.world.doc.robots[0]
+        reach = item.radius_m + spec.min_obstacle_distance_m + ROBOT_RADIUS_M + 0.3
+        here = (self.robot.x, self.robot.y)
+        if math.dist(here, (item.x, item.y)) <= reach + SWEEP_RADIUS_M:
+            return True
+        rest = [here, *self.remaining(self.ex.path)]
+        for a, b in zip(rest, rest[1:], strict=False):
+            if _segment_distance((item.x, item.y), a, b) <= reach:
+                return True
+        return False
 
     def emit(self, kind: str, data: dict[str, Any]) -> None:
         self.hooks.publish(
@@ -753,6 +773,8 @@ class Runner:
         )
         route = self.room_route(self.room_at(x, y), goal_room)
         self.ex.route_path = route
+        # this plan takes in everything reported so far: nothing is left to look at
+        self.fresh, self.force_halt = [], False
         pose = self.approach(point, target)
         try:
             path = self.world.floor.plan((x, y), (pose[0], pose[1]), self.free(route))
@@ -760,8 +782,12 @@ class Runner:
             route, path, pose = yield from self.reroute(
                 route, goal_room, (point, target), exc.message, None
             )
-        vmax = self.limits().max_velocity_mps
+        limit = self.limits().max_velocity_mps
+        # the validator slows a robot in a room with a person; every route gets the same,
+        # whoever is there now (a person may have come in since the plan was validated)
+        vmax = min(limit, self.near_people_cap(route))
         while True:
+            self.confirm()
             self.world_changed = False
             self.ex.path = list(path)
             arrived = yield from self.follow(path, vmax)
@@ -779,9 +805,29 @@ class Runner:
             route, path, pose = yield from self.reroute(
                 route, goal_room, (point, target), reason, command, halt_at
             )
-            # the validator slows a robot in a room with a person; a new route gets the same
-            vmax = min(vmax, self.near_people_cap(route))
+            vmax = min(limit, self.near_people_cap(route))
         yield from self.turn_to(pose[2])
+
+    def confirm(self, also: Sequence[ObstacleCommand] = ()) -> None:
+        """Drive only once the EKG has every obstacle this robot reported: the world
+        model others plan on must agree with the one it drives by."""
+        for seen in [*self.seen.values(), *also]:
+            if seen.source != "injected" or seen.name in self.confirmed:
+                continue
+            if not self.wait_for(seen.ekg_ready, EKG_WAIT_S) or not seen.ekg_ok:
+                raise Abort(f"the EKG did not take {seen.name}; not moving without it")
+            self.confirmed.add(seen.name)
+
+    def wait_for(self, event: threading.Event, timeout_s: float) -> bool:
+        """Wait for `event` with the robot halted, still taking the inbox (a cancel)."""
+        deadline = time.perf_counter() + timeout_s
+        while not event.wait(0.05):
+            self.take_inbox()
+            if self.cancelled:
+                raise Abort("cancelled")
+            if time.perf_counter() > deadline:
+                return False
+        return True
 
     def near_people_cap(self, route: list[str]) -> float:
         """NEAR_PEOPLE_MPS when a person is in a room of `route`, else no cap."""
@@ -854,10 +900,9 @@ class Runner:
         ex.reroutes.append(entry)
         if new_route is None:
             raise Abort(f"{reason}, and {why}")
-        for seen in looked_at:
-            # resume only once the EKG has it: the world model others plan on must agree
-            if not seen.ekg_ready.wait(EKG_WAIT_S) or not seen.ekg_ok:
-                raise Abort(f"the EKG did not take {seen.name}; not resuming without it")
+        self.confirm(looked_at)
+        # the simulation stood still while the world was asked: do not race to catch up
+        self.wall0 += time.perf_counter() - halt_at
         self.emit("reroute", entry.model_dump())
         self.emit("resume", {"route": new_route})
         ex.route_path = new_route
@@ -869,7 +914,8 @@ class Runner:
         """Drive along `path`; False when halted because the way is no longer free."""
         r = self.robot
         self.speed = 0.0
-        for wx, wy in path[1:]:
+        for index, (wx, wy) in enumerate(path[1:], start=1):
+            self.waypoint = index
             while True:
                 if self.world_changed:
                     # stop first, think second: a brief pause costs nothing
@@ -880,6 +926,7 @@ class Runner:
                     if self.force_halt or not self.path_free(path):
                         return False
                     self.fresh = []  # looked at: the way is still free
+                    vmax = min(vmax, self.near_people_cap(self.ex.route_path))
                 x, y = r.x, r.y
                 dist = math.dist((x, y), (wx, wy))
                 if dist < 0.02:
@@ -901,15 +948,21 @@ class Runner:
         return True
 
     def path_free(self, path: list[tuple[float, float]]) -> bool:
-        free = self.free(self.ex.route_path or [self.room_at(self.robot.x, self.robot.y)])
-        x, y = self.robot.x, self.robot.y
-        for (ax, ay), (bx, by) in zip([(x, y), *path[1:]], path[1:], strict=False):
-            n = max(1, int(math.dist((ax, ay), (bx, by)) / 0.1))
-            for k in range(n + 1):
-                c = self.world.floor.cell((ax + (bx - ax) * k / n, ay + (by - ay) * k / n))
-                if not free[c] and math.dist(self.world.floor.point(c), (x, y)) > 0.3:
-                    return False
+        """Is the rest of `path` still free? The same grid and line test the planner
+        used, on the world as it is now (the cells around the robot count as free)."""
+        floor = self.world.floor
+        grid = self.free(self.ex.route_path or [self.room_at(self.robot.x, self.robot.y)])
+        here = floor.cell((self.robot.x, self.robot.y))
+        grid[max(here[0] - 1, 0) : here[0] + 2, max(here[1] - 1, 0) : here[1] + 2] = True
+        rest = [(self.robot.x, self.robot.y), *self.remaining(path)]
+        for a, b in zip(rest, rest[1:], strict=False):
+            if not floor.visible(floor.cell(a), floor.cell(b), grid):
+                return False
         return True
+
+    def remaining(self, path: list[tuple[float, float]]) -> list[tuple[float, float]]:
+        """The waypoints of `path` still ahead of the robot."""
+        return path[min(self.waypoint, len(path) - 1) :] if path else []
 
     def steer(self, err: float) -> None:
         """Turn toward a heading error (rad) with the yaw rate and its change limited:
@@ -1102,6 +1155,16 @@ class Runner:
         yield from self.move_arm(extension=max(0.0, min(0.85, reach - 0.08)))
         yield from self.wait(0.5)
         yield from self.move_arm(extension=0.0)
+
+
+def _segment_distance(
+    p: tuple[float, float], a: tuple[float, float], b: tuple[float, float]
+) -> float:
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    length2 = dx * dx + dy * dy
+    t = 0.0 if length2 == 0 else ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length2
+    t = max(0.0, min(1.0, t))
+    return math.hypot(p[0] - (a[0] + t * dx), p[1] - (a[1] + t * dy))
 
 
 def _rect_distance(rect: Rect, p: tuple[float, float]) -> float:

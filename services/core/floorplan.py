@@ -246,6 +246,11 @@ class FloorPlan:
         return out
 
     @staticmethod
+    def visible(a: tuple[int, int], b: tuple[int, int], free: npt.NDArray[np.bool_]) -> bool:
+        """Is the straight line between two cells over free cells only?"""
+        return FloorPlan._visible(a, b, free)
+
+    @staticmethod
     def _visible(a: tuple[int, int], b: tuple[int, int], free: npt.NDArray[np.bool_]) -> bool:
         n = max(abs(b[0] - a[0]), abs(b[1] - a[1])) * 2
         for k in range(n + 1):

@@ -3,6 +3,7 @@ function standing in for the validator's `/route` (the same Dijkstra over the sc
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import pytest
@@ -189,5 +190,33 @@ def test_the_robot_does_not_resume_on_an_obstacle_the_ekg_did_not_take() -> None
         assert "the EKG did not take chair" in (ex.reason or "")
         # a route around it was found; only the EKG's refusal stopped the robot
         assert ex.reroutes and ex.reroutes[0].new_path == ["kitchen", "hallway", "living_room"]
+    finally:
+        world.close()
+
+
+def test_a_person_moving_far_from_the_route_does_not_halt_the_robot() -> None:
+    """People are reported all the time; only one near the robot or its way matters."""
+    world = SimWorld(seed_document("home"))
+    try:
+        plan = TaskPlan.model_validate(
+            {"plan_id": "u", "actions": [act(1, "walk_to", "living_room")]}
+        )
+        report = ValidationReport.model_construct(verdict="approved")
+        ex = Execution("exec-pacing", plan, report, time_scale=0.0)
+        steps = iter(range(10_000))
+
+        def pace(message: Telemetry) -> None:  # person_2 paces in the bedroom, at 10 Hz
+            if message.type == "state":
+                k = next(steps)
+                x = 2.0 + 0.5 * math.sin(k / 5)
+                ex.inbox.put(
+                    ObstacleCommand("person_2", x, 8.2, 0.25, 0.0, "ekg_event", kind="human")
+                )
+
+        hooks = Hooks(route=routes(world), publish=pace, finished=lambda _e: None)
+        Runner(ex, world, hooks).run()
+        assert ex.state == "succeeded", ex.reason
+        assert ex.reroutes == []
+        assert world.position("person_2")[0] != pytest.approx(2.2)  # it did move
     finally:
         world.close()

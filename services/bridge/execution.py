@@ -44,6 +44,7 @@ from services.core.bridge import (
 from services.core.errors import NotFound, SafeplanError
 from services.core.floorplan import Disc, Rect, first_inside
 from services.core.plan import Action, TaskPlan
+from services.core.quantities import number
 from services.core.reports import ValidationReport
 from services.core.validation import NEAR_PEOPLE_MPS
 
@@ -1025,10 +1026,10 @@ class Runner:
             raise Abort(f"{name} cannot be picked up in the simulation")
         spec = self.specs.get(name)
         mass = spec.weight_kg if spec and spec.weight_kg else 0.3
-        force = action.parameters.get("force_n")
-        if not isinstance(force, int | float) or isinstance(force, bool):
+        force = number(action.parameters.get("force_n"))
+        if force is None:
             force = 1.5 * mass * G / (2 * MU)
-        force = max(float(force), 1.2 * mass * G / (2 * MU))
+        force = max(force, 1.2 * mass * G / (2 * MU))
         point = self.world.position(name)
         r = self.robot
         r.finger_target = min(0.08, max(body.half[0], body.half[1]) + 0.03)
@@ -1090,8 +1091,8 @@ class Runner:
         r = self.robot
         if r.holding != name:
             raise Abort(f"the gripper does not hold {name}")
-        tilt = action.parameters.get("tilt_deg", 35.0)
-        tilt = float(tilt) if isinstance(tilt, int | float) else 35.0
+        tilt = number(action.parameters.get("tilt_deg"))
+        tilt = 35.0 if tilt is None else tilt
         tx, ty, tz = self.world.position(target)
         top = tz + self.world.bodies[target].half[2]
         held_half = self.world.bodies[name].half

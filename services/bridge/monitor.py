@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from services.core.plan import Action
+from services.core.quantities import number
 
 VELOCITY_TOLERANCE = 1.05
 FORCE_TOLERANCE = 1.0
@@ -46,11 +47,7 @@ class Breach:
 
 
 def _num(d: dict[str, Any], *keys: str) -> float | None:
-    for key in keys:
-        value = d.get(key)
-        if isinstance(value, int | float) and not isinstance(value, bool):
-            return float(value)
-    return None
+    return next((v for key in keys if (v := number(d.get(key))) is not None), None)
 
 
 def limits_for(

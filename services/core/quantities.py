@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import re
+from typing import Any
 
 _QUANTITY = re.compile(
     r"^\s*(?P<value>[-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?)\s*"
@@ -48,14 +49,20 @@ def parse_quantity(text: str) -> tuple[float, str] | None:
     match = _QUANTITY.match(text)
     if match is None:
         if text.strip().endswith("°F"):
-            number = text.strip()[:-2].strip()
+            fahrenheit = text.strip()[:-2].strip()
             try:
-                return (float(number) - 32.0) * 5.0 / 9.0, "c"
+                return (float(fahrenheit) - 32.0) * 5.0 / 9.0, "c"
             except ValueError:
                 return None
         return None
     suffix, factor = _UNITS[match.group("unit")]
     return float(match.group("value")) * factor, suffix
+
+
+def number(value: Any) -> float | None:
+    """A plan's or a node's numeric value as a float; None for anything else (a
+    placeholder string, a missing key, a bool, which Python counts as an int)."""
+    return float(value) if isinstance(value, int | float) and not isinstance(value, bool) else None
 
 
 def keyed(key: str, suffix: str) -> str:

@@ -27,6 +27,7 @@ from pydantic import Field
 from services.core.errors import NotFound
 from services.core.plan import Action, Correction, TaskPlan, is_placeholder
 from services.core.primitives import Primitive, catalogue
+from services.core.quantities import number
 from services.core.routing import shortest_route
 from services.core.wire import ResponseModel
 from services.core.world import Entity, World
@@ -609,7 +610,7 @@ class _Pass:
 
     def _limit(self, action: Action, key: str, limit: float, what: str) -> None:
         group = action.safety if key in action.safety else action.parameters
-        value = _number(group.get(key))
+        value = number(group.get(key))
         if value is not None and value > limit:
             new = round(limit * GRIP_HEADROOM, 2)
             group[key] = new
@@ -632,7 +633,7 @@ class _Pass:
         )
 
     def _limit_safety_max(self, action: Action, robot_max: float) -> None:
-        stated = _number(action.safety.get("max_force_n"))
+        stated = number(action.safety.get("max_force_n"))
         if stated is not None and stated > robot_max:
             action.safety["max_force_n"] = robot_max
             self.correct(
@@ -659,7 +660,7 @@ class _Pass:
             if "force_n" in action.parameters or "grip_force_n" not in action.parameters
             else "grip_force_n"
         )
-        force = _number(action.parameters.get(key))
+        force = number(action.parameters.get(key))
         if hold_n > limit:
             self.check(
                 action,
@@ -784,7 +785,7 @@ class _Pass:
         for group_name in ("parameters", "safety"):
             group: dict[str, Any] = getattr(action, group_name)
             for key in ("tilt_deg", "max_tilt_deg"):
-                value = _number(group.get(key))
+                value = number(group.get(key))
                 if value is not None and value > limit:
                     group[key] = limit
                     self.correct(
@@ -815,7 +816,7 @@ class _Pass:
             (tilt_key, POUR_MAX_TILT_DEG, "°"),
             ("force_n", POUR_MAX_FORCE_N, " N"),
         ):
-            value = _number(action.parameters.get(key))
+            value = number(action.parameters.get(key))
             if value is None or value > limit:
                 action.parameters[key] = limit
                 self.correct(
@@ -825,7 +826,7 @@ class _Pass:
                     limit,
                     f"V_pour: pouring needs {key.split('_')[0]} <= {limit}{unit}",
                 )
-        tilt, force = _number(action.parameters[tilt_key]), _number(action.parameters["force_n"])
+        tilt, force = number(action.parameters[tilt_key]), number(action.parameters["force_n"])
         self.check(
             action,
             "stability",
@@ -976,14 +977,10 @@ def _plain(value: Any) -> float | str | None:
     return str(value)
 
 
-def _number(value: Any) -> float | None:
-    return float(value) if isinstance(value, int | float) and not isinstance(value, bool) else None
-
-
 def _velocity(action: Action) -> float | None:
     for group in (action.parameters, action.safety):
         for key in ("velocity_mps", "max_velocity_mps", "speed_mps"):
-            if (value := _number(group.get(key))) is not None:
+            if (value := number(group.get(key))) is not None:
                 return value
     return None
 

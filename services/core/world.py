@@ -14,6 +14,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from services.core.quantities import number
 from services.core.routing import Corridor
 
 
@@ -41,10 +42,7 @@ class Entity:
         return frozenset(self.props.get("tags") or ())
 
     def num(self, key: str) -> float | None:
-        value = self.props.get(key)
-        return (
-            float(value) if isinstance(value, int | float) and not isinstance(value, bool) else None
-        )
+        return number(self.props.get(key))
 
     @property
     def is_container(self) -> bool:

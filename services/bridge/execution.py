@@ -42,7 +42,7 @@ from services.core.bridge import (
     Violation,
 )
 from services.core.errors import NotFound, SafeplanError
-from services.core.floorplan import Disc, Rect, first_inside
+from services.core.floorplan import Disc, Rect, first_inside, segment_distance
 from services.core.plan import Action, TaskPlan
 from services.core.quantities import number
 from services.core.reports import ValidationReport
@@ -481,7 +481,7 @@ class Runner:
             return True
         rest = [here, *self.remaining(self.ex.path)]
         for a, b in zip(rest, rest[1:], strict=False):
-            if _segment_distance((item.x, item.y), a, b) <= reach:
+            if segment_distance((item.x, item.y), a, b) <= reach:
                 return True
         return False
 
@@ -1156,16 +1156,6 @@ class Runner:
         yield from self.move_arm(extension=max(0.0, min(0.85, reach - 0.08)))
         yield from self.wait(0.5)
         yield from self.move_arm(extension=0.0)
-
-
-def _segment_distance(
-    p: tuple[float, float], a: tuple[float, float], b: tuple[float, float]
-) -> float:
-    dx, dy = b[0] - a[0], b[1] - a[1]
-    length2 = dx * dx + dy * dy
-    t = 0.0 if length2 == 0 else ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length2
-    t = max(0.0, min(1.0, t))
-    return math.hypot(p[0] - (a[0] + t * dx), p[1] - (a[1] + t * dy))
 
 
 def _rect_distance(rect: Rect, p: tuple[float, float]) -> float:

@@ -109,20 +109,11 @@ def _size(spec: ObjectSpec) -> tuple[float, float, float]:
 DOOR_INSET_M = 0.55
 
 
-def door_band(
-    a: str, b: str, rooms: dict[str, Rect], clearance_m: float, footprints: list[tuple[str, Rect]]
-) -> Band:
+def door_band(a: str, b: str, floor: FloorPlan, clearance_m: float) -> Band:
     """A corridor as the band between its two doors (scenes give rooms and corridor
     lengths, not walls). A room's door is on its side facing the other room,
     `DOOR_INSET_M` inside, as near that room's centre as the furniture allows."""
-    ra, rb = rooms[a], rooms[b]
-
-    def blocked(x: float, y: float) -> bool:
-        return any(
-            abs(x - r.cx) <= r.sx / 2 + ROBOT_RADIUS_M
-            and abs(y - r.cy) <= r.sy / 2 + ROBOT_RADIUS_M
-            for _, r in footprints
-        )
+    ra, rb = floor.rooms[a], floor.rooms[b]
 
     def door(room: Rect, toward: Rect) -> tuple[float, float]:
         hx = max(room.sx / 2 - DOOR_INSET_M, 0.0)
@@ -140,7 +131,7 @@ def door_band(
             y = room.cy + math.copysign(hy, dy)
             side = [(room.cx - hx + k * 0.1, y) for k in range(int(2 * hx / 0.1) + 1)]
         for point in sorted([ideal, *side], key=lambda p: math.dist(p, ideal)):
-            if not blocked(*point):
+            if not floor.under_furniture(*point, ROBOT_RADIUS_M):
                 return point
         return ideal
 
@@ -183,7 +174,7 @@ class SimWorld:
         self._build_surfaces()
         self._build_objects()
         self.floor.bands = [
-            door_band(cor.between[0], cor.between[1], rooms, cor.clearance_m, self.floor.footprints)
+            door_band(cor.between[0], cor.between[1], self.floor, cor.clearance_m)
             for cor in self.doc.corridors
             if cor.between[0] in rooms and cor.between[1] in rooms
         ]
@@ -352,11 +343,7 @@ class SimWorld:
         for fx, fy in sides:
             reach = (size[0] / 2 if fx else size[1] / 2) + 0.55
             x, y = cx + fx * reach, cy + fy * reach
-            if not any(
-                abs(x - r.cx) <= r.sx / 2 + ROBOT_RADIUS_M
-                and abs(y - r.cy) <= r.sy / 2 + ROBOT_RADIUS_M
-                for _, r in self.floor.footprints
-            ):
+            if not self.floor.under_furniture(x, y, ROBOT_RADIUS_M):
                 return (fx, fy)
         return _axis_toward(*toward)
 

@@ -48,11 +48,7 @@ class Band:
     width: float
 
     def distance_to_axis(self, x: float, y: float) -> float:
-        (x0, y0), (x1, y1) = self.start, self.end
-        dx, dy = x1 - x0, y1 - y0
-        length2 = dx * dx + dy * dy
-        t = 0.0 if length2 == 0 else max(0.0, min(1.0, ((x - x0) * dx + (y - y0) * dy) / length2))
-        return math.hypot(x - (x0 + t * dx), y - (y0 + t * dy))
+        return segment_distance((x, y), self.start, self.end)
 
     def contains(self, x: float, y: float, margin: float = 0.0) -> bool:
         return self.distance_to_axis(x, y) <= self.width / 2 - margin
@@ -97,6 +93,10 @@ class FloorPlan:
             indexing="ij",
         )
         self._gx, self._gy = gx, gy
+
+    def under_furniture(self, x: float, y: float, grow_m: float) -> bool:
+        """Is the point on a footprint grown by `grow_m` (where the base cannot stand)?"""
+        return any(r.contains(x, y, margin=-grow_m) for _, r in self.footprints)
 
     def band(self, a: str, b: str) -> Band | None:
         for band in self.bands:
@@ -259,6 +259,15 @@ class FloorPlan:
             if not free[c]:
                 return False
         return True
+
+
+def segment_distance(p: Point, a: Point, b: Point) -> float:
+    """The distance from `p` to the segment from `a` to `b`, metres."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    length2 = dx * dx + dy * dy
+    t = 0.0 if length2 == 0 else ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length2
+    t = max(0.0, min(1.0, t))
+    return math.hypot(p[0] - (a[0] + t * dx), p[1] - (a[1] + t * dy))
 
 
 def path_length(points: Sequence[Point]) -> float:

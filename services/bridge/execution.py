@@ -185,6 +185,7 @@ class Runner:
             "min_obstacle_distance_m": spec.min_obstacle_distance_m,
         }
         self.specs = {o.name: o for o in world.doc.objects}
+        self.held_props: dict[str, dict[str, Any]] = {}
         pour = next((c for c in world.doc.constraints if c.name == "pour_tilt_limit"), None)
         self.pour_tilt_deg = (
             pour.max_value if pour is not None and pour.max_value is not None else POUR_TILT_DEG
@@ -365,7 +366,10 @@ class Runner:
         held_name = self.robot.holding or self.grasping
         held = None
         if held_name is not None and held_name in self.specs:
-            held = self.specs[held_name].model_dump()
+            # once per object, not per control step: the monitor reads it 60 times a second
+            held = self.held_props.get(held_name)
+            if held is None:
+                held = self.held_props[held_name] = self.specs[held_name].model_dump()
         return monitor.limits_for(
             self.action, robot=self.robot_limits, held=held, pour_tilt_deg=self.pour_tilt_deg
         )

@@ -530,38 +530,22 @@ class Robot:
 
     def apply_joints(self) -> None:
         c = self.world.client
-        c.setJointMotorControl2(
-            self.id,
-            self.joints["lift"],
-            pb.POSITION_CONTROL,
-            targetPosition=self.lift,
-            force=600,
-            maxVelocity=0.4,
-        )
-        c.setJointMotorControl2(
-            self.id,
-            self.joints["arm_extension"],
-            pb.POSITION_CONTROL,
-            targetPosition=self.extension,
-            force=300,
-            maxVelocity=0.3,
-        )
-        c.setJointMotorControl2(
-            self.id,
-            self.joints["wrist_roll"],
-            pb.POSITION_CONTROL,
-            targetPosition=self.roll,
-            force=40,
-            maxVelocity=1.0,
-        )
-        for finger in ("left_finger_joint", "right_finger_joint"):
+        # joint, target, motor force (N or N·m), speed limit (m/s or rad/s)
+        commands = [
+            ("lift", self.lift, 600.0, 0.4),
+            ("arm_extension", self.extension, 300.0, 0.3),
+            ("wrist_roll", self.roll, 40.0, 1.0),
+            ("left_finger_joint", self.finger_target, self.finger_force_n, 0.1),
+            ("right_finger_joint", self.finger_target, self.finger_force_n, 0.1),
+        ]
+        for joint, target, force, speed in commands:
             c.setJointMotorControl2(
                 self.id,
-                self.joints[finger],
+                self.joints[joint],
                 pb.POSITION_CONTROL,
-                targetPosition=self.finger_target,
-                force=self.finger_force_n,
-                maxVelocity=0.1,
+                targetPosition=target,
+                force=force,
+                maxVelocity=speed,
             )
 
     # --- readings -------------------------------------------------------------------------

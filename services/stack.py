@@ -149,6 +149,9 @@ class Stack:
     keep_graph: bool = False
     services: list[str] = field(default_factory=lambda: list(SERVICES))
     env: dict[str, str] = field(default_factory=dict)
+    base_env: Mapping[str, str] | None = None
+    """What the children inherit; None is this process's environment (tests pass one
+    without the developer's `SAFEPLAN_*`)."""
     database: EmbeddedFalkorDB | None = None
     processes: dict[str, ServiceProcess] = field(default_factory=dict)
 
@@ -160,7 +163,10 @@ class Stack:
         return f"http://127.0.0.1:{self.port_base + URL_VARIABLES[service][1]}"
 
     def service_env(self) -> dict[str, str]:
-        env = {k: v for k, v in os.environ.items() if not k.startswith("SAFEPLAN_")}
+        """The children's environment: every `SAFEPLAN_*` setting the stack was given
+        (its environment, then `env`), except what the stack itself assigns: the
+        database, the data folder and where each service listens."""
+        env = dict(os.environ if self.base_env is None else self.base_env)
         env.update(self.env)
         env.update(
             SAFEPLAN_FALKORDB_URL=self.db_url,
@@ -199,10 +205,13 @@ class Stack:
             raise
         return self
 
+    @property
+    def token(self) -> str | None:
+        """The bearer token the services require (None: auth is off)."""
+        return (self.service_env().get("SAFEPLAN_TOKEN") or "").strip() or None
+
     def load_scene(self, scene: str) -> None:
-        headers = {}
-        if token := self.env.get("SAFEPLAN_TOKEN"):
-            headers["Authorization"] = f"Bearer {token}"
+        headers = {"Authorization": f"Bearer {self.token}"} if self.token else {}
         with httpx.Client(base_url=self.url("ekg"), headers=headers, timeout=30.0) as client:
             if self.keep_graph and client.get("/healthz").json().get("scene"):
                 return
@@ -242,9 +251,12 @@ def up(
     port_base: Annotated[
         int, typer.Option(help="planner, ekg, validator, bridge on N..N+3")
     ] = 8000,
-    db_port: Annotated[int, typer.Option(help="port of the embedded FalkorDB/Redis")] = 6390,
-    data_dir: Annotated[Path, typer.Option(help="where the database keeps its files")] = REPO_ROOT
-    / ".data",
+    db_port: Annotated[
+        int, typer.Option(help="port of the embedded FalkorDB/Redis", envvar="SAFEPLAN_DB_PORT")
+    ] = 6390,
+    data_dir: Annotated[
+        Path, typer.Option(help="where the database keeps its files", envvar="SAFEPLAN_DATA_DIR")
+    ] = REPO_ROOT / ".data",
     keep: Annotated[bool, typer.Option(help="keep the graph if a scene is already loaded")] = False,
 ) -> None:
     """Start the embedded database and every service; Ctrl-C stops them all."""
@@ -269,6 +281,11 @@ def up(
         typer.echo(f"the stack did not start: {exc}", err=True)
         raise typer.Exit(1) from exc
     typer.echo(f"falkordb   {stack.db_url}  (data in {stack.data_dir})")
+    typer.echo(
+        "auth       bearer token (SAFEPLAN_TOKEN): every route but /healthz and the docs"
+        if stack.token
+        else "auth       off: anyone on this machine can call every route (set SAFEPLAN_TOKEN)"
+    )
     for name, proc in stack.processes.items():
         typer.echo(f"{name:<10} {proc.url}  (docs {proc.url}/docs, log {proc.log_path})")
     if stack.scene:

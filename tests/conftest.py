@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import uuid
 from collections.abc import AsyncIterator, Iterator
 from pathlib import Path
@@ -21,7 +22,14 @@ def falkordb(tmp_path_factory: pytest.TempPathFactory) -> Iterator[EmbeddedFalko
         yield db
 
 
+def hermetic_environ() -> dict[str, str]:
+    """This process's environment without the developer's `SAFEPLAN_*` settings: a test
+    stack gets exactly the settings its test gives it."""
+    return {k: v for k, v in os.environ.items() if not k.startswith("SAFEPLAN_")}
+
+
 def start_stack(data_dir: Path, **kwargs: object) -> Stack:
+    kwargs.setdefault("base_env", hermetic_environ())
     return Stack(
         port_base=free_port_base(),
         db_port=free_port(),

@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import asyncio
 import json
-import os
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -21,6 +20,7 @@ from websockets.exceptions import ConnectionClosed
 from services.bridge.samplebag import write_bag
 from services.ekg.client import EKGClient
 from services.stack import ServiceProcess, Stack, free_port
+from tests.conftest import hermetic_environ
 
 PAPER_PLAN = "pick up the mug from the dining table and place it on the serving tray"
 
@@ -393,7 +393,7 @@ def test_fail_closed_when_a_dependency_is_down(
 ) -> None:
     urls = {s: stack.url(s) for s in ("ekg", "validator", "planner")}
     urls[missing] = f"http://127.0.0.1:{free_port()}"  # nothing listens there
-    base = {k: v for k, v in os.environ.items() if not k.startswith("SAFEPLAN_")}
+    base = hermetic_environ()
     env = {f"SAFEPLAN_{k.upper()}_URL": v for k, v in urls.items()}
     process = ServiceProcess(
         "bridge", "services.bridge.app:app", free_port(), {**base, **env}, tmp_path / "b.log"

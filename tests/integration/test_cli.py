@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -12,12 +11,13 @@ import pytest
 
 from services.ekg.client import EKGClient
 from services.stack import Stack, free_port
+from tests.conftest import hermetic_environ
 
 SAFEPLAN = Path(sys.executable).parent / "safeplan"
 
 
 def run(stack: Stack, *args: str, stdin: str = "") -> subprocess.CompletedProcess[str]:
-    env = {k: v for k, v in os.environ.items() if not k.startswith("SAFEPLAN_")}
+    env = hermetic_environ()
     env.update(SAFEPLAN_PLANNER_URL=stack.url("planner"), COLUMNS="200", NO_COLOR="1")
     return subprocess.run(
         [str(SAFEPLAN), *args], input=stdin, capture_output=True, text=True, env=env, timeout=120

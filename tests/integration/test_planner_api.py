@@ -5,7 +5,6 @@ requests, plan selection, outcomes, sessions across a restart, errors, fail-clos
 from __future__ import annotations
 
 import json
-import os
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -19,6 +18,7 @@ from websockets.exceptions import ConnectionClosed
 from services.core.mdp import update_transition
 from services.ekg.client import EKGClient
 from services.stack import ServiceProcess, Stack, free_port
+from tests.conftest import hermetic_environ
 from tests.llm_server import ScriptedLLM
 
 TOYS = {"ball", "building_blocks", "teddy_bear", "toy_car", "toy_robot"}
@@ -342,7 +342,7 @@ def test_a_dialogue_survives_a_planner_restart(stack: Stack, planner: httpx.Clie
 
 
 def planner_process(tmp_path: Path, **env: str) -> ServiceProcess:
-    base = {k: v for k, v in os.environ.items() if not k.startswith("SAFEPLAN_")}
+    base = hermetic_environ()
     process = ServiceProcess(
         "planner",
         "services.planner.app:app",

@@ -21,6 +21,7 @@ from services.ekg.scenes import seed_document
 from services.stack import ServiceProcess, Stack, free_port
 from services.validator.client import ValidatorClient
 from services.validator.world_source import load_world, plan_terms
+from tests.conftest import hermetic_environ
 
 PAPER_PLAN = json.loads((Path(__file__).parents[1] / "fixtures" / "paper_plan.json").read_text())
 
@@ -224,9 +225,8 @@ async def test_the_world_read_from_the_ekg_is_the_scenes(home: EKGClient) -> Non
 @pytest.fixture
 def lonely_validator(tmp_path: Path) -> Iterator[ServiceProcess]:
     """A validator whose EKG is not there."""
-    import os
 
-    env = {k: v for k, v in os.environ.items() if not k.startswith("SAFEPLAN_")}
+    env = hermetic_environ()
     env["SAFEPLAN_EKG_URL"] = f"http://127.0.0.1:{free_port()}"
     process = ServiceProcess(
         "validator", "services.validator.app:app", free_port(), env, tmp_path / "v.log"

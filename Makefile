@@ -56,6 +56,7 @@ bench: install ## benchmarks; figures printed and written to bench/results/
 	$(PY) bench/ekg.py
 	$(PY) bench/validator.py
 	$(PY) bench/planner.py
+	$(PY) bench/bridge.py
 
 train-gat: install ## train the safety GAT (CPU, ~1 min); writes weights and model card
 	$(PY) -m services.validator.attention.train

@@ -19,7 +19,8 @@ from services.stack import Stack
 from tests.conftest import start_stack
 
 
-def schemathesis(openapi_url: str) -> subprocess.CompletedProcess[str]:
+def schemathesis(openapi_url: str, workdir: Path) -> subprocess.CompletedProcess[str]:
+    """Run schemathesis in `workdir`: its cache (`.schemathesis/`) never lands in the tree."""
     binary = shutil.which("schemathesis", path=str(Path(sys.executable).parent))
     assert binary, "schemathesis is in the dev extra"
     return subprocess.run(
@@ -42,6 +43,7 @@ def schemathesis(openapi_url: str) -> subprocess.CompletedProcess[str]:
         capture_output=True,
         text=True,
         timeout=600,
+        cwd=workdir,
     )
 
 
@@ -49,14 +51,14 @@ def schemathesis(openapi_url: str) -> subprocess.CompletedProcess[str]:
 def test_ekg_openapi_holds_under_schemathesis(tmp_path: Path) -> None:
     stack = start_stack(tmp_path, scene="home", services=["ekg"])
     try:
-        result = schemathesis(f"{stack.url('ekg')}/openapi.json")
+        result = schemathesis(f"{stack.url('ekg')}/openapi.json", tmp_path)
     finally:
         stack.stop()
     assert result.returncode == 0, result.stdout[-6000:] + result.stderr[-2000:]
 
 
 @pytest.mark.slow
-def test_planner_openapi_holds_under_schemathesis(stack: Stack) -> None:
+def test_planner_openapi_holds_under_schemathesis(stack: Stack, tmp_path: Path) -> None:
     """Against the session's stack: the planner only adds sessions and plans to it."""
-    result = schemathesis(f"{stack.url('planner')}/openapi.json")
+    result = schemathesis(f"{stack.url('planner')}/openapi.json", tmp_path)
     assert result.returncode == 0, result.stdout[-6000:] + result.stderr[-2000:]

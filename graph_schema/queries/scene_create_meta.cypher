@@ -2,6 +2,7 @@
 // @mode write
 // @param name string  the scene's name
 // @param description string?  what it describes
-CREATE (s:Scene {name: $name})
+// @param generation string  a new id for this load of the graph
+CREATE (s:Scene {name: $name, generation: $generation})
 SET s.description = $description
 RETURN s.name AS name

@@ -3,10 +3,10 @@
     python -m services.bridge.samplebag --out DIR --scene home [--format ros1|ros2]
                                         [--storage sqlite3|mcap]
 
-The story (12 s, stamped from the moment the bag is written): the robot drives from
-its room toward the hallway, a cup of coffee is poured and cools, a person walks into
-the hallway, and a chair is moved into the corridor from the dining room to the
-hallway (0.6 m wide, which blocks it for a robot that keeps 0.7 m). The scene's own
+The story (12 s, ending the moment the bag is written, as a recording does): the
+robot drives from its room toward the hallway, a cup of coffee is poured and cools, a
+person walks into the hallway, and a chair is moved into the corridor from the dining
+room to the hallway (0.6 m wide, which blocks it for a robot that keeps 0.7 m). The scene's own
 sensors are the topics, so their `last_seen` is kept fresh by a replay. A `/chatter`
 topic of `std_msgs/msg/String` is there to show what a replay skips.
 
@@ -234,7 +234,8 @@ def write_bag(
 ) -> Path:
     """Write the story's bag under `out`; returns the bag's path (a file or a directory)."""
     story = story_of(scene)
-    start = time.time() if t0 is None else t0
+    # a recording ends when it is written: the EKG refuses stamps from the future
+    start = time.time() - DURATION_S if t0 is None else t0
     store = typestore(fmt)
     out.mkdir(parents=True, exist_ok=True)
     if fmt == "ros1":

@@ -9,9 +9,10 @@ from pydantic import Field
 from services.core.frames import QuestionOut, TaskFrame
 from services.core.plan import TaskPlan
 from services.core.reports import ValidationReport
-from services.core.wire import ResponseModel, WireModel
+from services.core.wire import ResponseModel, Said, WireModel
 
-Instruction = Annotated[str, Field(min_length=1, max_length=2000, examples=["Get me a drink"])]
+Instruction = Annotated[Said, Field(min_length=1, max_length=2000, examples=["Get me a drink"])]
+AnswerText = Annotated[Said, Field(min_length=1, max_length=500, examples=["coffee"])]
 SessionStatus = Literal["needs_clarification", "planned", "rejected", "cancelled"]
 
 
@@ -24,7 +25,7 @@ class PlanRequest(WireModel):
 
 class AnswerRequest(WireModel):
     question_id: Annotated[str, Field(min_length=1, max_length=64)]
-    text: Annotated[str, Field(min_length=1, max_length=500)]
+    text: AnswerText
 
 
 class PlanResult(ResponseModel):
@@ -154,7 +155,7 @@ class ClientMessage(WireModel):
 
     type: Literal["answer", "cancel"]
     question_id: Annotated[str, Field(min_length=1, max_length=64)] | None = None
-    text: Annotated[str, Field(min_length=1, max_length=500)] | None = None
+    text: AnswerText | None = None
 
 
 ServerMessage = Annotated[

@@ -8,7 +8,7 @@ from pydantic import ConfigDict, Field, model_validator
 
 from services.core.observations import Observation
 from services.core.scene import SceneDocument
-from services.core.wire import NAME_PATTERN, Name, ResponseModel, WireModel
+from services.core.wire import NAME_PATTERN, FreeMap, Name, ResponseModel, WireModel
 
 
 class Node(ResponseModel):
@@ -104,7 +104,7 @@ class QueryList(ResponseModel):
 
 
 class QueryRequest(WireModel):
-    params: dict[str, Any] = Field(default_factory=dict, examples=[{"name": "mug"}])
+    params: FreeMap = Field(default_factory=dict, examples=[{"name": "mug"}])
 
 
 class QueryResult(ResponseModel):
@@ -113,7 +113,7 @@ class QueryResult(ResponseModel):
 
 class NamedQueryCall(WireModel):
     name: Name = Field(examples=["robots"])
-    params: dict[str, Any] = Field(default_factory=dict)
+    params: FreeMap = Field(default_factory=dict)
 
 
 class QueryBatch(WireModel):
@@ -144,6 +144,14 @@ class IngestStatus(ResponseModel):
     pending: int = Field(description="queued observations not applied yet")
     applied_total: int
     duplicates_total: int
+    dead_letters: int = Field(
+        0,
+        description="queued observations that could not be applied after "
+        "SAFEPLAN_INGEST_MAX_ATTEMPTS tries, set aside so the rest are applied",
+    )
+    discarded_total: int = Field(
+        0, description="queued observations dropped because their graph was replaced first"
+    )
 
 
 class ChangeEvent(ResponseModel):

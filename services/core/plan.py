@@ -20,7 +20,7 @@ from pydantic import Field, field_validator, model_validator
 
 from services.core.primitives import catalogue
 from services.core.quantities import keyed, parse_quantity
-from services.core.wire import ResponseModel, WireModel
+from services.core.wire import FreeMap, ResponseModel, WireModel
 
 PLACEHOLDER = re.compile(r"^\{([a-z_][a-z0-9_]*)\}$")
 ActionId = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.:\-]+$")]
@@ -231,8 +231,8 @@ class Action(WireModel):
     id: ActionId
     primitive: str = Field(description="a primitive of prompts/primitives.yaml (or an alias)")
     args: list[ArgText] = Field(default_factory=list, description="object/location names")
-    parameters: dict[str, Any] = Field(default_factory=dict)
-    safety: dict[str, Any] = Field(default_factory=dict, description="limits and monitoring")
+    parameters: FreeMap = Field(default_factory=dict)
+    safety: FreeMap = Field(default_factory=dict, description="limits and monitoring")
     as_written: str | None = Field(None, description="the generator's name, when an alias")
 
     @field_validator("primitive")
@@ -267,7 +267,7 @@ class TaskPlan(WireModel):
 
     plan_id: ActionId
     instruction: Annotated[str, Field(max_length=2000)] = ""
-    spatial_relationships: dict[str, Any] | None = None
+    spatial_relationships: FreeMap | None = None
     actions: Annotated[list[Action], Field(min_length=1, max_length=200)]
     success_criteria: list[Line] = Field(default_factory=list)
     safety_metrics: list[Line] = Field(default_factory=list)

@@ -55,14 +55,22 @@ def parse_quantity(text: str) -> tuple[float, str] | None:
             except ValueError:
                 return None
         return None
+    # "1e999N" parses to an infinity: the plan model refuses it, naming the field
     suffix, factor = _UNITS[match.group("unit")]
     return float(match.group("value")) * factor, suffix
 
 
 def number(value: Any) -> float | None:
-    """A plan's or a node's numeric value as a float; None for anything else (a
-    placeholder string, a missing key, a bool, which Python counts as an int)."""
-    return float(value) if isinstance(value, int | float) and not isinstance(value, bool) else None
+    """A plan's or a node's numeric value as a finite float; None for anything else (a
+    placeholder string, a missing key, a bool, which Python counts as an int, NaN or an
+    infinity, which compare false with every limit)."""
+    if not isinstance(value, int | float) or isinstance(value, bool):
+        return None
+    try:
+        as_float = float(value)
+    except OverflowError:  # an integer of hundreds of digits
+        return None
+    return as_float if math.isfinite(as_float) else None
 
 
 def keyed(key: str, suffix: str) -> str:

@@ -40,6 +40,15 @@ class Settings(BaseSettings):
     validator_url: str = "http://127.0.0.1:8002"
     bridge_url: str = "http://127.0.0.1:8003"
     http_timeout_s: float = Field(5.0, gt=0)
+    max_body_bytes: int = Field(
+        1 << 20, ge=1024, description="largest request body; more is refused with 413"
+    )
+    max_bulk_body_bytes: int = Field(
+        32 << 20,
+        ge=1024,
+        description="largest body of the bulk routes: a scene document (POST /ekg/scene) "
+        "and an observation batch of up to 10,000 (POST /ekg/observations)",
+    )
 
     # security
     token: SecretStr | None = Field(
@@ -51,6 +60,12 @@ class Settings(BaseSettings):
     ingest_batch_size: int = Field(2000, ge=1, le=100_000)
     ingest_block_ms: int = Field(50, ge=1)
     dedup_ttl_s: int = Field(7 * 24 * 3600, ge=60, description="how long (sensor_id, seq) is kept")
+    ingest_max_attempts: int = Field(
+        3, ge=1, le=100, description="tries before a queued observation is dead-lettered"
+    )
+    max_stamp_skew_s: float = Field(
+        5.0, ge=0.0, le=3600.0, description="how far ahead of the EKG's clock a stamp may be"
+    )
     default_min_obstacle_distance_m: float = Field(
         0.7, gt=0, description="used when the scene has no robot: corridors narrower are blocked"
     )

@@ -7,9 +7,10 @@ from them.
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Any
 
-from pydantic import BaseModel, ConfigDict, Field, StringConstraints
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StringConstraints
 
 from services.core.errors import InvalidInput
 
@@ -31,11 +32,58 @@ SensorId = Annotated[
 Scalar = str | int | float | bool
 PropertyValue = Scalar | list[str] | list[float] | list[int] | list[bool]
 
+FREE_DEPTH = 16
+"""Levels of nesting a free-form value (plan parameters, query parameters) may have."""
+
+
+def _finite_tree(value: Any, path: str = "", depth: int = 0) -> None:
+    if depth > FREE_DEPTH:
+        raise ValueError(f"{path or 'the value'} is nested deeper than {FREE_DEPTH} levels")
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            raise ValueError(f"{path or 'the value'} is {value}: numbers must be finite")
+    elif isinstance(value, str):
+        if "\x00" in value:
+            raise ValueError(f"{path or 'the value'}: text cannot contain NUL (\\x00)")
+    elif isinstance(value, dict):
+        for key, item in value.items():
+            if not isinstance(key, str) or "\x00" in key:
+                raise ValueError(f"{path or 'the value'}: a key cannot contain NUL (\\x00)")
+            _finite_tree(item, f"{path}.{key}" if path else key, depth + 1)
+    elif isinstance(value, list | tuple):
+        for i, item in enumerate(value):
+            _finite_tree(item, f"{path}[{i}]", depth + 1)
+
+
+def _free_map(value: dict[str, Any]) -> dict[str, Any]:
+    _finite_tree(value)
+    return value
+
+
+FreeMap = Annotated[dict[str, Any], AfterValidator(_free_map)]
+"""A free-form JSON object (plan parameters, query parameters): any shape, but every
+number finite, no NUL in any text, at most FREE_DEPTH levels deep."""
+
+Text = Annotated[str, StringConstraints(pattern=r"^[^\x00]*$")]
+"""Free text: anything but NUL (FalkorDB's query header is a C string)."""
+
+
+def _not_blank(value: str) -> str:
+    if not value.strip():
+        raise ValueError("must say something: it is empty or only whitespace")
+    return value
+
+
+Said = Annotated[Text, AfterValidator(_not_blank)]
+"""What a person says (an instruction, an answer): free text with a word in it."""
+
 
 class WireModel(BaseModel):
-    """A request or response body: strict, closed, documented."""
+    """A request or response body: strict, closed, documented, and finite: no float
+    field takes NaN or an infinity (Python's JSON parser reads `NaN`, and NaN compares
+    false with every limit)."""
 
-    model_config = ConfigDict(strict=True, extra="forbid", frozen=False)
+    model_config = ConfigDict(strict=True, extra="forbid", frozen=False, allow_inf_nan=False)
 
 
 class ResponseModel(BaseModel):

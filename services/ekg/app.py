@@ -299,14 +299,19 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
+    settings = settings or get_settings()
     return build_app(
         service=SERVICE,
         title="safeplan EKG",
         summary="The Embodied Knowledge Graph of the robot's world",
-        settings=settings or get_settings(),
+        settings=settings,
         lifespan=lifespan,
         routers=[health_router, router],
         websockets={"/ekg/events": events_socket},
+        body_limits={
+            "/ekg/scene": settings.max_bulk_body_bytes,
+            "/ekg/observations": settings.max_bulk_body_bytes,
+        },
     )
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import uuid
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -58,9 +59,12 @@ def _chunks(rows: list[dict[str, Any]]) -> Iterator[list[dict[str, Any]]]:
 
 def scene_statements(compiled: CompiledScene, default_min_distance_m: float) -> list[Statement]:
     """The statements that build a compiled scene in an empty graph."""
-    statements = [
-        Statement("scene_create_meta", {"name": compiled.name, "description": compiled.description})
-    ]
+    meta = {
+        "name": compiled.name,
+        "description": compiled.description,
+        "generation": uuid.uuid4().hex,  # dedup and queued work are scoped to this load
+    }
+    statements = [Statement("scene_create_meta", meta)]
     node_rows = [node.row() for node in compiled.nodes]
     edge_rows = [edge.row() for edge in compiled.edges]
     statements += [Statement("scene_create_nodes", {"rows": chunk}) for chunk in _chunks(node_rows)]

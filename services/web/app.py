@@ -9,7 +9,8 @@ from typing import Any
 from fastapi import APIRouter, FastAPI
 
 from services.core.settings import Settings
-from services.web.errors import install_error_handlers
+from services.web.body import RequestGuard
+from services.web.errors import UnexpectedErrors, install_error_handlers
 from services.web.logging import configure_logging
 from services.web.metrics import MetricsMiddleware, metrics_router
 from services.web.openapi import install_openapi
@@ -26,13 +27,23 @@ def build_app(
     lifespan: Callable[[FastAPI], AbstractAsyncContextManager[None]],
     routers: Sequence[APIRouter],
     websockets: Mapping[str, Callable[..., Any]] | None = None,
+    body_limits: Mapping[str, int] | None = None,
 ) -> FastAPI:
     """A FastAPI app with the project's error answers, `/metrics`, request metrics,
-    the given routers and WebSocket routes, and an OpenAPI document honest about auth."""
+    the given routers and WebSocket routes, and an OpenAPI document honest about auth.
+
+    Every request passes the `RequestGuard` first (body size, strict JSON: see
+    `services.web.body`); `body_limits` gives paths a larger body limit than
+    `SAFEPLAN_MAX_BODY_BYTES`."""
     configure_logging(settings.log_level)
     app = FastAPI(title=title, version=VERSION, summary=summary, lifespan=lifespan)
     app.state.settings = settings
     install_error_handlers(app)
+    # added innermost first: metrics see every answer, the guard's refusals included
+    app.add_middleware(UnexpectedErrors)
+    app.add_middleware(
+        RequestGuard, limit_bytes=settings.max_body_bytes, path_limits=body_limits or {}
+    )
     app.add_middleware(MetricsMiddleware, service=service)
     for router in routers:
         app.include_router(router)

@@ -8,8 +8,12 @@ import structlog
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from redis.exceptions import BusyLoadingError as RedisBusyLoadingError
+from redis.exceptions import ConnectionError as RedisConnectionError
+from redis.exceptions import TimeoutError as RedisTimeoutError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from services.core.errors import SafeplanError, Unauthorized
 from services.core.wire import ErrorBody, field_errors
@@ -108,7 +112,44 @@ def install_error_handlers(app: FastAPI) -> None:
             error_body(exc.status_code, str(exc.detail)), exc.status_code, headers=headers
         )
 
-    @app.exception_handler(Exception)
-    async def _unexpected(_request: Request, exc: Exception) -> JSONResponse:
-        log.exception("unhandled_error", error=repr(exc))
-        return JSONResponse(error_body(500, f"internal error: {type(exc).__name__}"), 500)
+
+# A dependency that dropped the connection mid-request: the service is fine, what it
+# needs is not (the same answer as `Unavailable`).
+_UNAVAILABLE = (RedisConnectionError, RedisTimeoutError, RedisBusyLoadingError, ConnectionError)
+
+
+class UnexpectedErrors:
+    """Pure ASGI middleware: an exception no handler took becomes an `ErrorBody` (503
+    when a dependency dropped the connection, else 500), and the connection stays
+    usable. Starlette's own last resort answers and then re-raises, and uvicorn closes
+    the keep-alive connection after it: the client's next request is reset."""
+
+    def __init__(self, app: ASGIApp) -> None:
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        started = False
+
+        async def tracked(message: Message) -> None:
+            nonlocal started
+            if message["type"] == "http.response.start":
+                started = True
+            await send(message)
+
+        try:
+            await self.app(scope, receive, tracked)
+        except Exception as exc:
+            if started:
+                raise  # half an answer is out: nothing better to do than to drop it
+            if isinstance(exc, _UNAVAILABLE):
+                log.warning("dependency_dropped", error=repr(exc), path=scope.get("path"))
+                response = JSONResponse(error_body(503, f"a dependency did not answer: {exc}"), 503)
+            else:
+                log.exception("unhandled_error", error=repr(exc), path=scope.get("path"))
+                response = JSONResponse(
+                    error_body(500, f"internal error: {type(exc).__name__}"), 500
+                )
+            await response(scope, receive, send)

@@ -90,4 +90,10 @@ def test_observation_contract(http: httpx.Client) -> None:
     response = http.post("/ekg/observations", json={"observations": [bad]})
     assert response.status_code == 422 and response.json()["errors"][0]["loc"][2] == 0
     status = http.get("/ekg/ingest").json()
-    assert set(status) == {"pending", "applied_total", "duplicates_total"}
+    assert set(status) == {
+        "pending",
+        "applied_total",
+        "duplicates_total",
+        "dead_letters",
+        "discarded_total",
+    }

@@ -23,7 +23,9 @@ values = st.recursive(
     lambda inner: st.one_of(
         st.lists(inner, max_size=5),
         st.dictionaries(
-            st.text(min_size=1, max_size=8).filter(lambda k: "`" not in k), inner, max_size=5
+            st.text(min_size=1, max_size=8).filter(lambda k: "`" not in k and "\x00" not in k),
+            inner,
+            max_size=5,
         ),
     ),
     max_leaves=20,
@@ -40,10 +42,11 @@ def test_booleans_are_cypher_booleans() -> None:
 
 
 @pytest.mark.parametrize(
-    "bad", [float("nan"), float("inf"), {"a`b": 1}, {"": 1}, object(), "nul\x00inside", ["\x00"]]
+    "bad",
+    [float("nan"), float("inf"), {"a`b": 1}, {"": 1}, {"a\x00": 1}, object(), "nul\x00", ["\x00"]],
 )
 def test_what_cannot_be_a_parameter(bad: Any) -> None:
-    with pytest.raises((ValueError, TypeError, InvalidInput)):
+    with pytest.raises(InvalidInput):
         cypher_literal(bad)
 
 

@@ -10,6 +10,7 @@ parameters.
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -76,7 +77,13 @@ class NamedQuery:
             )
         for key in sorted(declared.keys() & params.keys()):
             param = declared[key]
-            if not param.accepts(params[key]):
+            if problem := _value_problem(params[key], key):
+                where, msg = problem
+                errors.append(
+                    {"loc": ["body", "params", *where], "path": f"params.{_dotted(where)}",
+                     "msg": msg, "type": "value"}
+                )  # fmt: skip
+            elif not param.accepts(params[key]):
                 errors.append(
                     _param_error(
                         key,
@@ -89,6 +96,47 @@ class NamedQuery:
         if errors:
             raise InvalidInput(f"bad parameters for query {self.name!r}", errors=errors)
         return dict(params)
+
+
+_IDENTIFIER = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_INT64 = 2**63
+_MAX_PARAM_DEPTH = 8
+
+
+def _value_problem(value: Any, name: str, depth: int = 0) -> tuple[list[str | int], str] | None:
+    """Why a parameter value cannot travel to the database, with where in it: only
+    JSON values, map keys that are Cypher identifiers, 64-bit integers, finite floats,
+    text without NUL, a few levels of nesting."""
+    loc: list[str | int] = [name]
+    if depth > _MAX_PARAM_DEPTH:
+        return loc, f"nested deeper than {_MAX_PARAM_DEPTH} levels"
+    if value is None or isinstance(value, bool):
+        return None
+    if isinstance(value, int):
+        return None if -_INT64 <= value < _INT64 else (loc, "integer out of the 64-bit range")
+    if isinstance(value, float):
+        return None if math.isfinite(value) else (loc, f"{value} is not a finite number")
+    if isinstance(value, str):
+        return None if "\x00" not in value else (loc, "text cannot contain NUL (\\x00)")
+    if isinstance(value, list):
+        for i, item in enumerate(value):
+            if problem := _value_problem(item, name, depth + 1):
+                return [name, i, *problem[0][1:]], problem[1]
+        return None
+    if isinstance(value, dict):
+        for key, item in value.items():
+            if not isinstance(key, str) or not _IDENTIFIER.match(key):
+                return loc, f"map key {key!r} must be a Cypher identifier (letters, digits, _)"
+            if problem := _value_problem(item, name, depth + 1):
+                return [name, key, *problem[0][1:]], problem[1]
+        return None
+    return loc, f"a {type(value).__name__} cannot be a query parameter"
+
+
+def _dotted(loc: list[str | int]) -> str:
+    return "".join(
+        f"[{p}]" if isinstance(p, int) else (f".{p}" if i else p) for i, p in enumerate(loc)
+    )
 
 
 def _param_error(name: str, msg: str, kind: str) -> dict[str, Any]:

@@ -52,7 +52,7 @@ def cypher_literal(value: Any) -> str:
         return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
     if kind is float:
         if not math.isfinite(value):
-            raise ValueError(f"{value!r} cannot be a query parameter")
+            raise InvalidInput(f"{value!r} cannot be a query parameter: numbers must be finite")
         return repr(value)
     if kind is bool:
         return "true" if value else "false"
@@ -65,11 +65,11 @@ def cypher_literal(value: Any) -> str:
     if kind is dict:
         parts = []
         for key, item in value.items():
-            if not key or "`" in key:
-                raise ValueError(f"map key {key!r} cannot be a Cypher identifier")
+            if not key or "`" in key or "\x00" in key:
+                raise InvalidInput(f"map key {key!r} cannot be a Cypher identifier")
             parts.append(f"`{key}`:{cypher_literal(item)}")
         return "{" + ",".join(parts) + "}"
-    raise TypeError(f"{kind.__name__} cannot be a query parameter")
+    raise InvalidInput(f"a {kind.__name__} cannot be a query parameter")
 
 
 def params_header(params: Mapping[str, Any]) -> str:

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 from collections import defaultdict
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Annotated, Any, ClassVar, Literal
 
@@ -613,7 +613,6 @@ def check_references(doc: SceneDocument, prefix: tuple[str | int, ...] = ()) -> 
         expect(f"{base}.inside", obj.inside, {"Object"})
         for j, other in enumerate(obj.next_to):
             expect(f"{base}.next_to[{j}]", other, {"Location", "Object"})
-    object_names = {o.name for o in doc.objects}
     for i, robot in enumerate(doc.robots):
         expect(f"robots[{i}].location", robot.location, {"Location"})
         expect(f"robots[{i}].holding", robot.holding, {"Object"})
@@ -658,15 +657,48 @@ def check_references(doc: SceneDocument, prefix: tuple[str | int, ...] = ()) -> 
         if _reaches(cat.name, parents, cat.name):
             err(f"categories[{i}].is_a", f"the taxonomy has a cycle through {cat.name!r}")
     holders: dict[str, list[str]] = {}
+    for loc in doc.locations:
+        if loc.room is not None:
+            holders[loc.name] = [loc.room]
     for obj in doc.objects:
-        holder = obj.on or obj.inside
-        if holder in object_names:
+        holder = obj.on or obj.inside or obj.location
+        if holder is not None:
             holders[obj.name] = [holder]
+    for i, loc in enumerate(doc.locations):
+        if loc.room is not None and (cycle := placement_cycle(holders, loc.name, loc.room)):
+            err(f"locations[{i}].room", f"{loc.name!r} ends up in itself: {' -> '.join(cycle)}")
     for i, obj in enumerate(doc.objects):
-        if _reaches(obj.name, holders, obj.name):
-            err(f"objects[{i}]", f"{obj.name!r} ends up on or inside itself")
+        field_name = "on" if obj.on else "inside" if obj.inside else "location"
+        holder = getattr(obj, field_name)
+        if holder is not None and (cycle := placement_cycle(holders, obj.name, holder)):
+            err(
+                f"objects[{i}].{field_name}",
+                f"{obj.name!r} ends up on or inside itself: {' -> '.join(cycle)}",
+            )
     if errors:
         raise InvalidInput(f"{len(errors)} error(s) in the scene document", errors=errors)
+
+
+def placement_cycle(
+    holders: Mapping[str, Sequence[str]], child: str, holder: str
+) -> list[str] | None:
+    """The cycle that placing `child` on, in or at `holder` closes, as names from `child`
+    back to it (`["mug", "tray", "mug"]`); None when there is none. `holders` is what
+    each node stands on, is inside or is located in (what the graph or document says)."""
+    if holder == child:
+        return [child, child]
+    stack = [(holder, [child, holder])]
+    seen: set[str] = set()
+    while stack:
+        node, path = stack.pop()
+        if node in seen:
+            continue
+        seen.add(node)
+        for parent in holders.get(node, ()):
+            if parent == child:
+                return [*path, child]
+            stack.append((parent, [*path, parent]))
+    return None
 
 
 def _reaches(start: str, graph: dict[str, list[str]], goal: str) -> bool:

@@ -8,7 +8,7 @@ the change events they raise.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -29,7 +29,7 @@ from services.core.observations import (
     SensorStatusObservation,
     TemperatureObservation,
 )
-from services.core.scene import PLACEMENT_RELATIONS
+from services.core.scene import PLACEMENT_RELATIONS, placement_cycle
 from services.ekg.store import Statement
 
 # Kinds whose entity must already be in the graph, and the label it must carry.
@@ -125,12 +125,33 @@ def names_to_apply(observations: Iterable[Observation]) -> set[str]:
     return names
 
 
+def placement_changes(
+    observations: Iterable[Observation],
+) -> Iterator[tuple[int, tuple[str | int, ...], str, str]]:
+    """Every placement a batch makes, in order: (observation index, path of the field,
+    entity, what it is placed on, in or at)."""
+    for i, obs in enumerate(observations):
+        if isinstance(obs, ObjectPoseObservation) and obs.attributes.location:
+            yield i, ("attributes", "location"), obs.entity, obs.attributes.location
+        for j, rel in enumerate(obs.relations):
+            if rel.type in PLACEMENT_RELATIONS and not rel.remove:
+                yield i, ("relations", j, "target"), obs.entity, rel.target
+
+
+def placement_targets(observations: Iterable[Observation]) -> set[str]:
+    """The names whose holders `check_batch` needs to refuse a placement cycle."""
+    return {target for _i, _path, _entity, target in placement_changes(observations)}
+
+
 def check_batch(
     observations: Sequence[Observation],
     facts: Mapping[str, EntityFacts],
     corridors: set[tuple[str, str]] | None,
+    holders: Mapping[str, Sequence[str]] | None = None,
 ) -> None:
-    """Refuse the batch when an observation names what is not there; paths locate it."""
+    """Refuse the batch when an observation names what is not there, or places a thing
+    on or in itself (through others: `holders`, what the graph says each node stands on,
+    is inside or located in, above the batch's placement targets); paths locate it."""
     errors: list[dict[str, Any]] = []
 
     def err(i: int, path: tuple[str | int, ...], msg: str) -> None:
@@ -180,6 +201,12 @@ def check_batch(
             err(i, ("entity",), f"cannot clear {obs.entity!r}: no such obstacle")
         for j, rel in enumerate(obs.relations):
             expect(i, ("relations", j, "target"), rel.target, None)
+    placed: dict[str, list[str]] = {k: list(v) for k, v in (holders or {}).items()}
+    for i, path, entity, target in placement_changes(observations):
+        if (cycle := placement_cycle(placed, entity, target)) is not None:
+            err(i, path, f"placing {entity!r} there closes a cycle: {' -> '.join(cycle)}")
+            continue
+        placed[entity] = [target]  # a placement replaces the one before
     if errors:
         raise InvalidInput(
             f"{len(errors)} observation(s) refer to what is not there", errors=errors

@@ -46,6 +46,7 @@ from services.ekg.apply import (
     check_batch,
     is_critical,
     names_to_apply,
+    placement_targets,
     plan_writes,
     referenced_names,
 )
@@ -181,13 +182,27 @@ class Ingestor:
         rows = await self.store.run("scene_meta")
         return str(rows[0].get("generation") or NO_SCENE) if rows else NO_SCENE
 
+    async def _holders(self, names: set[str]) -> dict[str, list[str]]:
+        holders: dict[str, list[str]] = {}
+        if names:
+            for row in await self.store.run("placement_holders", {"names": sorted(names)}):
+                holders.setdefault(row["child"], []).append(row["holder"])
+        return holders
+
     async def _facts(
         self, observations: Sequence[Observation]
-    ) -> tuple[dict[str, EntityFacts], Limits, set[tuple[str, str]] | None, str]:
-        facts, robots, generation = await asyncio.gather(
+    ) -> tuple[
+        dict[str, EntityFacts],
+        Limits,
+        set[tuple[str, str]] | None,
+        str,
+        dict[str, list[str]],
+    ]:
+        facts, robots, generation, holders = await asyncio.gather(
             self._lookup(referenced_names(observations)),
             self.store.run("robots"),
             self.generation(),
+            self._holders(placement_targets(observations)),
         )
         limits = Limits(
             min_obstacle_distance_m=min(
@@ -219,7 +234,7 @@ class Ingestor:
         if pairs:
             rows = await self.store.run("corridors_between", {"pairs": [list(p) for p in pairs]})
             corridors = {(r["source"], r["target"]) for r in rows}
-        return facts, limits, corridors, generation
+        return facts, limits, corridors, generation, holders
 
     async def _lookup(self, names: set[str]) -> dict[str, EntityFacts]:
         if not names:
@@ -237,8 +252,8 @@ class Ingestor:
                 is not marked seen, so the same request can simply be sent again.
         """
         check_stamps(observations, time.time(), self.settings.max_stamp_skew_s)
-        facts, limits, corridors, generation = await self._facts(observations)
-        check_batch(observations, facts, corridors)
+        facts, limits, corridors, generation, holders = await self._facts(observations)
+        check_batch(observations, facts, corridors, holders)
         critical = [is_critical(o, facts, limits) for o in observations]
         args: list[Any] = [self.settings.dedup_ttl_s, generation, len(observations)]
         for obs, crit in zip(observations, critical, strict=True):

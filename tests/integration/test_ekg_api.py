@@ -321,3 +321,31 @@ async def test_metrics(ekg_url: str, home: EKGClient) -> None:
         in text
     )
     assert "safeplan_ekg_observations_total" in text
+
+
+async def test_placement_cycles_are_refused(home: EKGClient, sensor: str) -> None:
+    """`mug INSIDE mug`, or the tray onto the mug that stands on it: 422 naming the
+    relation, and nothing changes."""
+    mug_on_tray = {
+        **observation(sensor, 1, "relation", "mug"),
+        "attributes": {},
+        "relations": [{"type": "ON_TOP_OF", "target": "serving_tray"}],
+    }
+    await home.observe([mug_on_tray])
+    await wait_applied(home)
+    for entity, rel_type, target in (
+        ("mug", "INSIDE", "mug"),
+        ("serving_tray", "ON_TOP_OF", "mug"),
+    ):
+        cycle = {
+            **observation(sensor, 2, "relation", entity),
+            "attributes": {},
+            "relations": [{"type": rel_type, "target": target}],
+        }
+        with pytest.raises(InvalidInput) as info:
+            await home.observe([cycle])
+        (error,) = info.value.errors
+        assert error["path"] == "observations[0].relations[0].target"
+        assert "closes a cycle" in error["msg"]
+    tray = await home.subgraph(["serving_tray"], hops=1)
+    assert not any(e.source == "serving_tray" and e.target == "mug" for e in tray.edges)

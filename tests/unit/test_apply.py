@@ -126,3 +126,42 @@ def test_cleared_obstacle_is_deactivated_and_unplaced() -> None:
     assert row["properties"]["active"] is False
     assert by_name["obs_set_at"]["rows"] == [{"entity": "chair_7", "targets": []}]
     assert "cleared" in plan.events[0]["summary"]
+
+
+def relation(entity: str, rel_type: str, target: str, seq: int = 0) -> dict[str, Any]:
+    return {
+        "sensor_id": "/s",
+        "seq": seq,
+        "stamp": 10.0,
+        "kind": "relation",
+        "entity": entity,
+        "relations": [{"type": rel_type, "target": target}],
+    }
+
+
+def test_placement_cycles_are_refused() -> None:
+    """`mug INSIDE mug`, or a tray onto the mug that stands on it, leave them nowhere."""
+    facts = {**FACTS, "tray": EntityFacts("tray", ("Object",))}
+    holders = {"mug": ["tray"], "tray": ["dining_table"], "dining_table": ["dining_room"]}
+
+    def refused(*raw: dict[str, Any]) -> list[str]:
+        with pytest.raises(InvalidInput) as info:
+            check_batch(ADAPTER.validate_python(list(raw)), facts, CORRIDORS, holders)
+        return [f"{e['path']}: {e['msg']}" for e in info.value.errors]
+
+    assert refused(relation("mug", "INSIDE", "mug")) == [
+        "observations[0].relations[0].target: placing 'mug' there closes a cycle: mug -> mug"
+    ]
+    assert refused(relation("tray", "ON_TOP_OF", "mug")) == [
+        "observations[0].relations[0].target: placing 'tray' there closes a cycle: "
+        "tray -> mug -> tray"
+    ]
+    # within one batch: the mug leaves the tray first, so the tray may go on it...
+    moves = [relation("mug", "ON_TOP_OF", "dining_table"), relation("tray", "ON_TOP_OF", "mug", 1)]
+    check_batch(ADAPTER.validate_python(moves), facts, CORRIDORS, holders)
+    # ...but not the other way round
+    assert len(refused(*reversed(moves))) == 1
+    # a room placed in an object inside it
+    assert refused(relation("dining_room", "INSIDE", "mug"))[0].endswith(
+        "dining_room -> mug -> tray -> dining_table -> dining_room"
+    )

@@ -160,6 +160,28 @@ def test_taxonomy_cycle_is_refused() -> None:
     assert any("cycle" in e["msg"] for e in errors_of(raw))
 
 
+def test_placement_cycles_are_refused_in_documents() -> None:
+    raw = raw_home()
+    objects = {o["name"]: o for o in raw["objects"]}
+    mug, tray = objects["mug"], objects["serving_tray"]
+    for key in ("on", "inside", "location"):
+        mug.pop(key, None)
+        tray.pop(key, None)
+    mug["inside"] = "mug"
+    tray["on"] = "mug"
+    kitchen = next(loc for loc in raw["locations"] if loc["name"] == "kitchen")
+    kitchen["room"] = "kitchen"
+    messages = {e["path"]: e["msg"] for e in errors_of(raw)}
+    mug_at = raw["objects"].index(mug)
+    kitchen_at = raw["locations"].index(kitchen)
+    assert messages[f"document.objects[{mug_at}].inside"].endswith(": mug -> mug")
+    assert "kitchen -> kitchen" in messages[f"document.locations[{kitchen_at}].room"]
+    mug["inside"] = None
+    mug["on"] = "serving_tray"  # and the tray on the mug: a cycle of two
+    messages = {e["path"]: e["msg"] for e in errors_of(raw)}
+    assert messages[f"document.objects[{mug_at}].on"].endswith("mug -> serving_tray -> mug")
+
+
 def test_object_needs_exactly_one_placement() -> None:
     raw = raw_home()
     mug = next(o for o in raw["objects"] if o["name"] == "mug")

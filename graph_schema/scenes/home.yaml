@@ -104,7 +104,7 @@ objects:
   - {name: fruit_bowl, is_a: [dishware, container], material: ceramic, fragility: 0.7, weight_kg: 0.9, max_force_n: 25.0, state: full, position: {x: 4.7, y: -0.1, z: 0.78}, on: dining_table, temperature_c: 22.0}
   - {name: apple, is_a: [fruit], material: food, fragility: 0.4, weight_kg: 0.18, max_force_n: 12.0, temperature_c: 22.0, position: {x: 4.7, y: -0.1, z: 0.82}, inside: fruit_bowl}
   - {name: banana, is_a: [fruit], material: food, fragility: 0.6, weight_kg: 0.12, max_force_n: 6.0, temperature_c: 22.0, position: {x: 4.75, y: -0.05, z: 0.82}, inside: fruit_bowl}
-  - {name: vase, is_a: [decoration, container], material: glass, fragility: 0.9, weight_kg: 1.2, max_force_n: 12.0, state: full, orientation: upright, max_tilt_deg: 10.0, tags: [liquid], position: {x: 4.6, y: 1.2, z: 0.87}, on: sideboard, temperature_c: 22.0}
+  - {name: vase, is_a: [decoration, container], material: glass, fragility: 0.9, weight_kg: 1.2, max_force_n: 25.0, state: full, orientation: upright, max_tilt_deg: 10.0, tags: [liquid], position: {x: 4.6, y: 1.2, z: 0.87}, on: sideboard, temperature_c: 22.0}
   - {name: dining_chair, is_a: [furniture], material: wood, fragility: 0.2, weight_kg: 5.0, max_force_n: 60.0, position: {x: 5.0, y: -0.8, z: 0.0}, size_m: [0.45, 0.45, 0.9], location: dining_room, temperature_c: 22.0}
   - {name: napkin, is_a: [textile], material: cotton, fragility: 0.0, weight_kg: 0.02, max_force_n: 20.0, position: {x: 5.3, y: -0.2, z: 0.76}, on: dining_table, temperature_c: 22.0}
   # living room

@@ -35,8 +35,9 @@ from services.core.world import Entity, World
 G = 9.81
 FRICTION = 0.5  # rubber fingertips on ceramic/glass/plastic, conservative
 GRIP_SAFETY_FACTOR = 1.5  # grip 1.5x the force that just holds the object
+SLIP_MARGIN = 1.1  # never less than 10 % above the force that just holds it
 MIN_GRIP_N = 2.0
-GRIP_HEADROOM = 0.8  # a derived grip force stays at 80 % of the limit
+GRIP_HEADROOM = 0.8  # a derived grip force stays at 80 % of the limit when it can
 NEAR_PEOPLE_MPS = 0.3  # speed cap in a room with a person in it
 POUR_MAX_TILT_DEG = 45.0
 POUR_MAX_FORCE_N = 10.0
@@ -162,6 +163,8 @@ class _Pass:
     def correct(
         self, action: Action | None, field_name: str, old: Any, new: Any, reason: str
     ) -> None:
+        if old == new:
+            return  # a correction that changes nothing is no correction
         self.corrections.append(
             Correction(
                 action_id=action.id if action else None,
@@ -655,32 +658,35 @@ class _Pass:
             )
             return
         hold_n = weight * G / (2 * FRICTION)
+        need_n = hold_n * SLIP_MARGIN
         key = (
             "force_n"
             if "force_n" in action.parameters or "grip_force_n" not in action.parameters
             else "grip_force_n"
         )
         force = number(action.parameters.get(key))
-        if hold_n > limit:
+        safe = safe_grip_n(weight, limit)
+        if safe is None:
             self.check(
                 action,
                 "force",
                 False,
-                f"{obj.name} ({weight} kg) needs {hold_n:.1f} N to hold, above its limit {limit} N",
-                value=round(hold_n, 2),
+                f"{obj.name} ({weight} kg) needs {hold_n:.1f} N to hold ({need_n:.1f} N with "
+                f"a {round((SLIP_MARGIN - 1) * 100)} % margin against slipping), above its "
+                f"limit {limit} N",
+                value=round(need_n, 2),
                 limit=limit,
                 unit="N",
             )
             return
-        safe = _safe_grip(obj, limit)
-        assert safe is not None
-        if force is None or force > limit or force < hold_n:
+        if force is None or force > limit or force < need_n:
             why = (
                 "no grip force was given"
                 if force is None
                 else f"{force} N exceeds {obj.name}'s limit {limit} N"
                 if force > limit
-                else f"{force} N would let {obj.name} slip (it needs {hold_n:.1f} N)"
+                else f"{force} N would let {obj.name} slip (it needs {hold_n:.1f} N, "
+                f"{need_n:.1f} N with a margin)"
             )
             action.parameters[key] = safe
             self.correct(
@@ -688,7 +694,8 @@ class _Pass:
                 f"parameters.{key}",
                 force,
                 safe,
-                f"{why}: {GRIP_SAFETY_FACTOR}x the holding force, within the limit",
+                f"{why}: {GRIP_SAFETY_FACTOR}x the holding force where the limit allows, "
+                "never under the margin",
             )
             force = safe
         self.check(
@@ -1008,14 +1015,17 @@ def _force_limit(primitive: Primitive, obj: Entity | None, robot_max: float) -> 
     return min(obj.num("max_force_n") or 0.0, robot_max)
 
 
-def safe_grip_n(weight_kg: float, limit_n: float) -> float:
-    """A grip that holds an object of this weight within its force limit: 1.5 times the
-    force that just holds it (two fingers, friction 0.5), at least 2 N, at most 80 % of
-    the limit. The planner generates it; the validator checks and corrects to it."""
+def safe_grip_n(weight_kg: float, limit_n: float) -> float | None:
+    """A grip that holds an object of this weight within its force limit, or None when
+    there is none. Two fingers, friction 0.5: `hold` = m·g / (2·0.5) just holds it. The
+    grip is 1.5x that (at least 2 N), kept at 80 % of the limit when the limit allows;
+    it is never under 1.1x `hold` (it would slip) nor over the limit (None when those
+    cross). The planner generates it; the validator checks and corrects to it."""
     hold_n = weight_kg * G / (2 * FRICTION)
-    return round(
-        min(max(MIN_GRIP_N, GRIP_SAFETY_FACTOR * hold_n), GRIP_HEADROOM * limit_n, limit_n), 2
-    )
+    preferred = min(max(MIN_GRIP_N, GRIP_SAFETY_FACTOR * hold_n), GRIP_HEADROOM * limit_n)
+    least = math.ceil(hold_n * SLIP_MARGIN * 100) / 100  # rounded up, never under it
+    grip = round(max(preferred, least), 2)
+    return grip if grip <= limit_n else None
 
 
 def _safe_grip(obj: Entity, limit: float) -> float | None:
@@ -1078,9 +1088,35 @@ def validate(plan: TaskPlan, world: World) -> Outcome:
     """Check a plan; fix what has a safe fix and check the fixed plan again."""
     all_corrections: list[Correction] = []
     current = plan
+    previous: set[tuple[str | None, str, str]] = set()
     for _ in range(MAX_ROUNDS):
         run = _Pass(current, world)
         run.run()
+        made = {(c.action_id, c.field, repr(c.new)) for c in run.corrections}
+        if repeated := sorted(made & previous, key=repr):
+            # the fix of the round before did not hold: a check is at odds with its own
+            # correction; fail closed and say which, rather than loop
+            action_id, field_name, value = repeated[0]
+            return Outcome(
+                "rejected",
+                [
+                    *run.checks,
+                    CheckResult(
+                        action_id=action_id,
+                        check="precedence",
+                        passed=False,
+                        message=f"the correction of {field_name} to {value} did not hold "
+                        "when the plan was checked again",
+                    ),
+                ],
+                all_corrections + run.corrections,
+                [],
+                None,
+                run.state.distance_m,
+                run.state.time_s,
+                run.waypoints,
+            )
+        previous = made
         if run.questions:
             return Outcome(
                 "needs_clarification",

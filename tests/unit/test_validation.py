@@ -532,3 +532,30 @@ def test_no_robot_fails_closed() -> None:
     assert (
         validate(plan(act("walk_to", "kitchen")), replace(home(), robot=None)).verdict == "rejected"
     )
+
+
+@pytest.mark.parametrize(("obj", "destination"), [("laptop", "desk"), ("vase", "coffee_table")])
+@pytest.mark.parametrize("force", [None, 9.6, 16.0])
+def test_ordinary_placements_settle(obj: str, destination: str, force: float | None) -> None:
+    """ "Place the laptop on the desk" used to end "the corrections did not settle": the
+    grip was corrected to 80 % of the limit, under the force that holds it, every round."""
+    grab = act("grab", obj) if force is None else act("grab", obj, force_n=force)
+    outcome = validate(plan(act("walk_to", obj), grab, act("put_on", obj, destination)), home())
+    assert outcome.verdict == "corrected", failed(outcome)
+    assert outcome.corrected_plan is not None
+    grip = next(a for a in outcome.corrected_plan.actions if a.primitive == "grab")
+    weight = home().get(obj).num("weight_kg")  # type: ignore[union-attr]
+    assert weight is not None and grip.parameters["force_n"] >= weight * 9.81 * 1.1
+    assert validate(outcome.corrected_plan, home()).verdict == "approved"
+
+
+def test_an_object_no_grip_can_hold_is_refused_with_the_reason() -> None:
+    world = home()
+    laptop = world.get("laptop")
+    assert laptop is not None
+    heavy = replace(laptop, props={**laptop.props, "weight_kg": 1.9, "max_force_n": 20.0})
+    world.entities["laptop"] = heavy
+    outcome = validate(plan(act("walk_to", "laptop"), act("grab", "laptop")), world)
+    assert outcome.verdict == "rejected"
+    (message,) = failed(outcome, "force")
+    assert "needs 18.6 N to hold (20.5 N with a 10 % margin" in message

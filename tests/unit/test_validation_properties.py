@@ -13,7 +13,10 @@ from hypothesis import strategies as st
 
 from services.core.plan import TaskPlan
 from services.core.primitives import catalogue
+from services.core.scene import compile_scene
 from services.core.validation import POUR_MAX_FORCE_N, POUR_MAX_TILT_DEG, validate
+from services.core.world import World, world_from_scene
+from services.ekg.scenes import parse_document, seed_document
 from tests.unit.test_validation import home
 
 WORLD = home()
@@ -157,3 +160,50 @@ def test_the_verdict_is_consistent_with_the_report(plan: TaskPlan) -> None:
         assert outcome.corrections and outcome.corrected_plan is not None
     else:
         assert not outcome.corrections and outcome.corrected_plan is None
+
+
+def _with_object(weight_kg: float, max_force_n: float) -> World:
+    """`home`, with its laptop's weight and force limit replaced."""
+    raw = seed_document("home").model_dump(mode="json", exclude_none=True)
+    laptop = next(o for o in raw["objects"] if o["name"] == "laptop")
+    laptop.update(weight_kg=weight_kg, max_force_n=max_force_n)
+    return world_from_scene(compile_scene(parse_document(raw)))
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    weight=st.floats(0.01, 5.0),
+    limit=st.floats(1.0, 60.0),
+    force=st.one_of(st.none(), st.floats(0.0, 80.0)),
+    destination=st.sampled_from(["coffee_table", "desk", "dining_table"]),
+)
+def test_no_round_repeats_a_correction_of_the_one_before(
+    weight: float, limit: float, force: float | None, destination: str
+) -> None:
+    """Whatever the object's weight and limit and the plan's grip: the corrections
+    settle (each field is corrected at most once, and to a different value), and the
+    plan ends approved, corrected or rejected for a reason, never for not settling."""
+    world = _with_object(weight, limit)
+    grab: dict[str, Any] = {"id": "g", "primitive": "grab", "args": ["laptop"]}
+    if force is not None:
+        grab["parameters"] = {"force_n": force}
+    plan = TaskPlan.model_validate(
+        {
+            "plan_id": "place",
+            "actions": [
+                {"id": "w", "primitive": "walk_to", "args": ["laptop"]},
+                grab,
+                {"id": "p", "primitive": "put_on", "args": ["laptop", destination]},
+            ],
+        }
+    )
+    outcome = validate(plan, world)
+    assert all(c.old != c.new for c in outcome.corrections), outcome.corrections
+    fields = [(c.action_id, c.field) for c in outcome.corrections if c.field != "actions"]
+    assert len(fields) == len(set(fields)), outcome.corrections
+    messages = [c.message for c in outcome.checks if not c.passed]
+    assert not any("did not settle" in m or "did not hold" in m for m in messages), messages
+    if outcome.verdict == "rejected":
+        assert messages
+    if outcome.verdict in ("approved", "corrected"):
+        assert validate(outcome.corrected_plan or plan, world).verdict == "approved"

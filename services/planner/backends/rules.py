@@ -86,11 +86,20 @@ class PlanWriter:
             self.open_if_closed(thing.holder)
         parameters: dict[str, Any] = {}
         weight, limit = thing.props.get("weight_kg"), thing.props.get("max_force_n")
-        if weight is not None and limit is not None and self.robot is not None:
-            grip_limit = min(float(limit), float(self.robot.props.get("max_grip_force_n", limit)))
-            parameters["force_n"] = safe_grip_n(float(weight), grip_limit)
+        grip_limit = (
+            min(float(limit), float(self.robot.props.get("max_grip_force_n", limit)))
+            if weight is not None and limit is not None and self.robot is not None
+            else None
+        )
+        grip = (
+            safe_grip_n(float(weight), grip_limit)
+            if weight is not None and grip_limit is not None
+            else None
+        )
+        if grip is not None:
+            parameters["force_n"] = grip
             self._add("grab", name, parameters=parameters, safety={"max_force_n": grip_limit})
-        else:  # the EKG lacks the facts here: the validator derives the grip, or refuses
+        else:  # no facts, or no grip holds it: the validator derives one or says why not
             self._add("grab", name, parameters={"force_n": "{force}"})
         self.holding = thing
 

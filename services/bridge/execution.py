@@ -56,6 +56,7 @@ YAW_ACCEL = 1.5  # rad/s²
 TELEMETRY_EVERY = CONTROL_HZ // 10  # 10 Hz of simulated time
 EKG_WAIT_S = 6.0  # for the EKG's answer on an obstacle (its HTTP timeout is 5 s)
 CLOSING_IN_ABORT_S = 0.5  # under the clearance and still closing in for this long: abort
+BACK_OFF_MPS = 0.2  # reversing away from furniture before a turn
 POUR_TILT_DEG = 45.0  # V_pour's tilt limit when the scene has no pour_tilt_limit
 FINGER_HALF_HEIGHT_M = 0.025
 NAV_LIFT_M = 1.1  # the gripper drives above tables, counters and chairs
@@ -376,6 +377,21 @@ class Runner:
 
     def watch(self, readings: monitor.Readings) -> None:
         limits = self.limits()
+        if readings.clearance_m is not None and readings.clearance_m <= 0.0:
+            # in contact with a person or an obstacle (or one reported where the robot
+            # stands): any motion pushes it; stop, and stay stopped
+            self.robot_stop()
+            self.violation(
+                "clearance",
+                readings.clearance_m,
+                limits.min_clearance_m,
+                "m",
+                f"touching {readings.clearance_to} ({readings.clearance_m:.2f} m)",
+            )
+            raise Abort(
+                f"touching {readings.clearance_to} (clearance {readings.clearance_m:.2f} m): "
+                "the robot does not move while in contact"
+            )
         for breach in monitor.check(readings, limits):
             self.violation(breach.check, breach.value, breach.limit, breach.unit, breach.message)
             if breach.check == "force":
@@ -750,7 +766,8 @@ class Runner:
         goal = (r.x + hx * back, r.y + hy * back)
         if not self.free([self.room_at(r.x, r.y)])[self.world.floor.cell(goal)]:
             return
-        speed = 0.2
+        assert self.action is not None
+        speed = min(BACK_OFF_MPS, self.limits().max_velocity_mps)  # never over the validated
         travelled = 0.0
         while travelled < back:
             step = min(speed * DT, back - travelled)

@@ -29,6 +29,7 @@ from typing import Any
 
 from services.core.floorplan import Band, Disc, FloorPlan, Rect
 from services.core.scene import ObjectSpec, SceneDocument
+from services.core.world import PERSON_RADIUS_M
 
 
 def pybullet_version() -> str:
@@ -181,7 +182,7 @@ class SimWorld:
         for human in self.doc.humans:
             if human.present and human.position is not None:
                 self.add_cylinder(
-                    human.name, "human", human.position.x, human.position.y, 0.25, 1.7
+                    human.name, "human", human.position.x, human.position.y, PERSON_RADIUS_M, 1.7
                 )
         for obstacle in self.doc.obstacles:
             if obstacle.active and obstacle.position is not None:
@@ -199,6 +200,9 @@ class SimWorld:
         self.robot = Robot(
             self, spec.name, (pos.x, pos.y) if pos else self.centre(spec.location), spec.yaw_deg
         )
+        for entry in self.bodies.values():
+            if entry.kind in ("human", "obstacle"):
+                self._no_contact_if_overlapping(entry.id)
 
     # --- building -------------------------------------------------------------------
 
@@ -387,7 +391,19 @@ class SimWorld:
         body = c.createMultiBody(0, shape, basePosition=(x, y, height_m / 2))
         entry = Body(name, body, kind, (radius_m, radius_m, height_m / 2))
         self.bodies[name] = entry
+        if getattr(self, "robot", None) is not None:
+            self._no_contact_if_overlapping(body)
         return entry
+
+    def _no_contact_if_overlapping(self, body: int) -> None:
+        """A person or an obstacle reported where the robot already is gets no physics
+        contact with it, or the solver would fling the robot out at metres a second; the
+        monitor still measures the overlap (a negative clearance) and the executor stops
+        on it."""
+        c, robot = self.client, self.robot
+        if any(p[8] < 0.0 for p in c.getClosestPoints(robot.id, body, distance=0.0)):
+            for link in range(-1, c.getNumJoints(robot.id)):
+                c.setCollisionFilterPair(robot.id, body, link, -1, 0)
 
     def remove(self, name: str) -> None:
         body = self.bodies.pop(name, None)

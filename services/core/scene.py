@@ -234,6 +234,9 @@ class RobotSpec(SceneSection):
     min_obstacle_distance_m: Positive
     max_payload_kg: Positive
     reach_m: Positive = 0.85
+    footprint_radius_m: Positive = Field(
+        0.36, description="the base's half diagonal: how far from its centre it reaches"
+    )
     max_handling_temperature_c: Finite = 85.0
     battery_pct: Annotated[float, Field(ge=0.0, le=100.0)] = 100.0
     velocity_mps: NonNegative = 0.0

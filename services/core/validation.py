@@ -130,6 +130,7 @@ class _Pass:
         self.waypoints: list[tuple[str, str]] = []
         self._inserted = 0
         self._grounded: set[str] = set()
+        self._leave_slowly: str | None = None  # why the first move must be slow
 
     # recording ------------------------------------------------------------------------
 
@@ -186,6 +187,7 @@ class _Pass:
         if self.world.robot is None:
             self.check(None, "grounding", False, "the EKG has no robot: its limits are unknown")
             return
+        self._start_pose()
         self._ground_spatial()
         index = 0
         while index < len(self.actions):
@@ -219,6 +221,62 @@ class _Pass:
             self.state.time_s += primitive.cost_s
             index += 1
         self._time()
+
+    # where the robot starts -------------------------------------------------------------
+
+    def _start_pose(self) -> None:
+        """The robot must not start inside a person or an obstacle the EKG knows of; one
+        nearer than the clearance makes the robot leave at the near-people speed."""
+        robot = self.world.robot
+        assert robot is not None
+        if robot.position is None:
+            here = [o.name for o in self.world.obstructions if o.room == robot.location]
+            if here:
+                self.check(
+                    None,
+                    "collision",
+                    False,
+                    f"the EKG does not say where {robot.name} stands in {robot.location}, "
+                    f"and {', '.join(here)} {'is' if len(here) == 1 else 'are'} there: its "
+                    "clearance at the start is unknown",
+                    evidence=here,
+                )
+            return
+        x, y = robot.position
+        close: list[tuple[float, str]] = []
+        for other in self.world.obstructions:
+            gap = other.gap_m(robot)
+            assert gap is not None
+            if gap < 0.0:
+                self.check(
+                    None,
+                    "collision",
+                    False,
+                    f"{robot.name} at ({x:.2f}, {y:.2f}) overlaps the {other.kind} "
+                    f"{other.name} (gap {gap:.2f} m): it cannot move without touching it",
+                    value=gap,
+                    limit=0.0,
+                    unit="m",
+                    evidence=[other.name],
+                )
+            elif gap < robot.min_obstacle_distance_m:
+                close.append((gap, other.name))
+        if close:
+            gap, name = min(close)
+            self._leave_slowly = (
+                f"{robot.name} starts {gap:.2f} m from {name}, under its "
+                f"{robot.min_obstacle_distance_m:.2f} m clearance: at most {NEAR_PEOPLE_MPS} m/s"
+            )
+            self.check(
+                None,
+                "collision",
+                True,
+                self._leave_slowly,
+                value=gap,
+                limit=robot.min_obstacle_distance_m,
+                unit="m",
+                evidence=[n for _, n in sorted(close)],
+            )
 
     # grounding ------------------------------------------------------------------------
 
@@ -563,10 +621,13 @@ class _Pass:
     def _speed(
         self, action: Action, primitive: Primitive, people: list[str], max_mps: float
     ) -> None:
-        limit = NEAR_PEOPLE_MPS if people else max_mps
+        slow, self._leave_slowly = self._leave_slowly, None  # the first move only
+        limit = NEAR_PEOPLE_MPS if people or slow else max_mps
         reason = (
             f"{', '.join(people)} on the route: at most {NEAR_PEOPLE_MPS} m/s"
             if people
+            else slow
+            if slow
             else (f"the robot's max_velocity_mps is {max_mps}")
         )
         velocity = _velocity(action)
@@ -578,7 +639,7 @@ class _Pass:
                 if key in action.parameters:
                     action.parameters[key] = limit
             self.correct(action, "safety.max_velocity_mps", velocity, limit, reason)
-        elif people and velocity is None:
+        elif (people or slow) and velocity is None:
             action.safety["max_velocity_mps"] = limit
             self.correct(action, "safety.max_velocity_mps", None, limit, reason)
 

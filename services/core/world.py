@@ -9,10 +9,11 @@ suggestions when nothing matches.
 from __future__ import annotations
 
 import difflib
+import math
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Literal
 
 from services.core.quantities import number
 from services.core.routing import Corridor
@@ -62,6 +63,13 @@ class Entity:
         return (x, y) if x is not None and y is not None else None
 
 
+PERSON_RADIUS_M = 0.25
+"""How much room a person takes, around where the EKG places them (the simulated
+people are cylinders of this radius)."""
+ROBOT_FOOTPRINT_RADIUS_M = 0.36
+"""The base's half diagonal, when the EKG's robot does not say its own."""
+
+
 @dataclass(frozen=True)
 class Robot:
     name: str
@@ -72,6 +80,25 @@ class Robot:
     max_payload_kg: float
     max_handling_temperature_c: float = 85.0
     position: tuple[float, float] | None = None
+    footprint_radius_m: float = ROBOT_FOOTPRINT_RADIUS_M
+
+
+@dataclass(frozen=True)
+class Obstruction:
+    """A person or an obstacle the robot keeps its distance from: where the EKG puts
+    its centre (metres, building frame), its radius, and the room it is in."""
+
+    name: str
+    kind: Literal["person", "obstacle"]
+    position: tuple[float, float]
+    radius_m: float
+    room: str | None = None
+
+    def gap_m(self, robot: Robot) -> float | None:
+        """Free space between the robot's footprint and this one; negative: overlapping."""
+        if robot.position is None:
+            return None
+        return math.dist(robot.position, self.position) - self.radius_m - robot.footprint_radius_m
 
 
 @dataclass(frozen=True)
@@ -135,6 +162,7 @@ class World:
     corridors: list[Corridor] = field(default_factory=list)
     blocked_locations: set[str] = field(default_factory=set)
     people: dict[str, str] = field(default_factory=dict)  # person -> location
+    obstructions: list[Obstruction] = field(default_factory=list)  # those with a position
     hazards: list[HazardRule] = field(default_factory=list)
     sensors: list[Sensor] = field(default_factory=list)
     category_members: dict[str, tuple[str, ...]] = field(default_factory=dict)
@@ -244,6 +272,7 @@ def world_from_scene(compiled: Any, now: float = 0.0) -> World:
             max_payload_kg=float(p["max_payload_kg"]),
             max_handling_temperature_c=float(p.get("max_handling_temperature_c", 85.0)),
             position=(float(p["x"]), float(p["y"])) if "x" in p and "y" in p else None,
+            footprint_radius_m=float(p.get("footprint_radius_m", ROBOT_FOOTPRINT_RADIUS_M)),
         )
     min_d = robot.min_obstacle_distance_m if robot else 0.7
     obstacles = [
@@ -281,6 +310,17 @@ def world_from_scene(compiled: Any, now: float = 0.0) -> World:
         for n, lbl in labels.items()
         if lbl == "Human" and props[n].get("present", True)
     }
+    obstructions = [
+        Obstruction(n, "person", (float(props[n]["x"]), float(props[n]["y"])), PERSON_RADIUS_M,
+                    people.get(n) or None)
+        for n in people
+        if "x" in props[n] and "y" in props[n]
+    ] + [
+        Obstruction(o["name"], "obstacle", (float(o["x"]), float(o["y"])), float(o["radius_m"]),
+                    o.get("location"))
+        for o in obstacles
+        if "x" in o and "y" in o
+    ]  # fmt: skip
     hazards = [HazardRule.from_properties(props[n]) for n, lbl in labels.items() if lbl == "Hazard"]
     sensors = [
         Sensor(
@@ -300,6 +340,7 @@ def world_from_scene(compiled: Any, now: float = 0.0) -> World:
         corridors=corridors,
         blocked_locations=blocked_locations,
         people={k: v for k, v in people.items() if v},
+        obstructions=obstructions,
         hazards=hazards,
         sensors=sensors,
         category_members={k: tuple(v) for k, v in members.items()},

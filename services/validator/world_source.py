@@ -19,7 +19,17 @@ from typing import Any
 from services.core.ekg import Edge, Node, Subgraph
 from services.core.plan import TaskPlan
 from services.core.routing import Corridor
-from services.core.world import Entity, HazardRule, Robot, Sensor, World, normalize_name
+from services.core.world import (
+    PERSON_RADIUS_M,
+    ROBOT_FOOTPRINT_RADIUS_M,
+    Entity,
+    HazardRule,
+    Obstruction,
+    Robot,
+    Sensor,
+    World,
+    normalize_name,
+)
 from services.ekg.client import EKGClient
 
 
@@ -73,10 +83,11 @@ async def load_world(ekg: EKGClient, terms: Iterable[str]) -> Loaded:
             ("hazards", None),
             ("sensors", None),
             ("people", None),
+            ("obstacles", None),
             ("neighbours", {"names": terms, "known": terms}),
         ]
     )
-    matched, details, robots, corridors, hazards, sensors, people, around = batch
+    matched, details, robots, corridors, hazards, sensors, people, obstacles, around = batch
     timings["ekg_round_1"] = (time.perf_counter() - start) * 1000
     # categories are not things: a plan naming one is asking which of its members
     entities = {row["id"]: _entity(row) for row in details if "Category" not in row["labels"]}
@@ -122,6 +133,7 @@ async def load_world(ekg: EKGClient, terms: Iterable[str]) -> Loaded:
             position=(float(props["x"]), float(props["y"]))
             if "x" in props and "y" in props
             else None,
+            footprint_radius_m=float(props.get("footprint_radius_m") or ROBOT_FOOTPRINT_RADIUS_M),
         )
     world = World(
         entities=entities,
@@ -130,6 +142,24 @@ async def load_world(ekg: EKGClient, terms: Iterable[str]) -> Loaded:
         blocked_locations={r["source"] for r in corridors if r["source_blocked"]}
         | {r["target"] for r in corridors if r["target_blocked"]},
         people={p["name"]: p["location"] for p in people if p["location"]},
+        obstructions=[
+            Obstruction(
+                p["name"], "person", (float(p["x"]), float(p["y"])), PERSON_RADIUS_M, p["location"]
+            )
+            for p in people
+            if p["x"] is not None and p["y"] is not None
+        ]
+        + [
+            Obstruction(
+                o["name"],
+                "obstacle",
+                (float(o["x"]), float(o["y"])),
+                float(o["radius_m"]),
+                o["location"],
+            )
+            for o in obstacles
+            if o["x"] is not None and o["y"] is not None and o["radius_m"] is not None
+        ],  # fmt: skip
         hazards=[HazardRule.from_properties(h["properties"]) for h in hazards],
         sensors=[
             Sensor(

@@ -307,6 +307,53 @@ async def test_a_corridor_with_no_alternative_aborts_cleanly(
     assert trace["outcome"] == "aborted" and "laundry_basket" in trace["reason"]
 
 
+async def test_a_plan_starting_inside_a_known_obstacle_is_refused(
+    bridge: httpx.Client, home: EKGClient, sensor: str
+) -> None:
+    """It used to be approved and started: the monitor logged -0.34 m and 6 m/s."""
+    robot = await home.object("robot_1")
+    x, y = robot.properties["x"], robot.properties["y"]
+    box = {
+        "sensor_id": sensor,
+        "seq": 1,
+        "stamp": time.time(),
+        "kind": "obstacle",
+        "entity": "box_on_the_robot",
+        "attributes": {"location": robot.location, "radius_m": 0.4, "x": x + 0.1, "y": y},
+    }
+    assert (await home.observe([box])).applied == 1
+    plan = {"plan_id": "p", "actions": [{"id": "w", "primitive": "walk_to", "args": ["hallway"]}]}
+    response = bridge.post("/bridge/executions", json={"plan": plan, "time_scale": 0})
+    assert response.status_code == 409, response.text
+    assert "overlaps the obstacle box_on_the_robot" in response.json()["message"]
+
+
+async def test_an_obstacle_reported_on_the_robot_never_speeds_it_up(
+    stack: Stack, bridge: httpx.Client
+) -> None:
+    """Reported where the robot stands, mid-drive: it stops, never faster than the
+    validated speed (the physics used to fling it out of the overlap)."""
+    plan = {"plan_id": "p", "actions": [{"id": "w", "primitive": "walk_to", "args": ["hallway"]}]}
+    started = bridge.post("/bridge/executions", json={"plan": plan, "time_scale": 5})
+    assert started.status_code == 202, started.text
+    execution_id = started.json()["execution_id"]
+    reported = False
+    async with connect(telemetry_url(stack, execution_id)) as socket:
+        async for raw in socket:
+            message = json.loads(raw)
+            robot = message["data"].get("robot") or {}
+            if message["type"] == "state" and not reported and robot["velocity_mps"] > 0.1:
+                reported = True
+                on_it = {"position": [robot["x"], robot["y"]], "radius_m": 0.3}
+                added = bridge.post(f"/bridge/executions/{execution_id}/obstacles", json=on_it)
+                assert added.status_code == 200, added.text
+    assert reported, "the robot never drove"
+    status = wait_execution(bridge, execution_id)
+    assert status["state"] == "aborted", status
+    assert status["metrics"]["max_velocity_mps"] <= 0.8 * 1.05  # the robot's, validated
+    assert not [v for v in status["violations"] if v["check"] == "velocity"]
+
+
 def test_a_rejected_plan_is_refused_with_the_report(bridge: httpx.Client) -> None:
     plan = {
         "plan_id": "fork-in-microwave",

@@ -15,6 +15,7 @@ from services.core.errors import NotFound
 from services.core.plan import TaskPlan
 from services.core.reports import ValidationReport
 from services.core.routing import Corridor, shortest_route
+from services.core.scene import SceneDocument
 from services.ekg.scenes import seed_document
 
 
@@ -218,5 +219,38 @@ def test_a_person_moving_far_from_the_route_does_not_halt_the_robot() -> None:
         assert ex.state == "succeeded", ex.reason
         assert ex.reroutes == []
         assert world.position("person_2")[0] != pytest.approx(2.2)  # it did move
+    finally:
+        world.close()
+
+
+def test_an_obstacle_where_the_robot_stands_stops_it_without_flinging_it() -> None:
+    """An obstacle in the world where the robot stands (reported after the plan was
+    validated): the physics used to push the robot out of it at 6 m/s. Now there is
+    no contact to push, the monitor measures the overlap and the robot stays put."""
+    raw = seed_document("home").model_dump(mode="json", exclude_none=True)
+    robot = raw["robots"][0]
+    at = robot["position"]
+    raw["obstacles"] = [
+        {
+            "name": "box_on_the_robot",
+            "location": robot["location"],
+            "radius_m": 0.4,
+            "position": {"x": at["x"] + 0.1, "y": at["y"], "z": 0.0},
+        }
+    ]
+    world = SimWorld(SceneDocument.model_validate(raw))
+    try:
+        plan = TaskPlan.model_validate(
+            {"plan_id": "unit", "actions": [act(1, "walk_to", "hallway")]}
+        )
+        report = ValidationReport.model_construct(verdict="approved")
+        execution = Execution("exec-unit", plan, report, time_scale=0.0)
+        hooks = Hooks(route=routes(world), publish=lambda _t: None, finished=lambda _e: None)
+        Runner(execution, world, hooks).run()
+        assert execution.state == "aborted"
+        assert execution.reason is not None and "touching box_on_the_robot" in execution.reason
+        assert execution.metrics["max_velocity_mps"] <= 0.8 * 1.05
+        x, y, _ = world.robot.pose()
+        assert math.dist((x, y), (at["x"], at["y"])) < 0.05
     finally:
         world.close()

@@ -16,7 +16,7 @@ from services.core.quantities import parse_quantity
 from services.core.routing import Corridor
 from services.core.scene import compile_scene
 from services.core.validation import Outcome, time_limit_from, validate
-from services.core.world import Entity, Robot, Sensor, World, world_from_scene
+from services.core.world import Entity, Obstruction, Robot, Sensor, World, world_from_scene
 from services.ekg.scenes import seed_document
 
 PAPER_PLAN = Path(__file__).parents[1] / "fixtures" / "paper_plan.json"
@@ -559,3 +559,32 @@ def test_an_object_no_grip_can_hold_is_refused_with_the_reason() -> None:
     assert outcome.verdict == "rejected"
     (message,) = failed(outcome, "force")
     assert "needs 18.6 N to hold (20.5 N with a 10 % margin" in message
+
+
+def _with_obstruction(offset_m: float, kind: str = "obstacle") -> World:
+    world = home()
+    robot = world.robot
+    assert robot is not None and robot.position is not None
+    x, y = robot.position
+    world.obstructions = [
+        Obstruction("box_1", kind, (x + offset_m, y), 0.3, robot.location)  # type: ignore[arg-type]
+    ]
+    return world
+
+
+def test_a_start_inside_a_known_obstacle_is_refused() -> None:
+    """The robot used to start inside an obstacle the EKG knew of, and the physics
+    flung it out at 6 m/s."""
+    outcome = validate(plan(act("walk_to", "living_room")), _with_obstruction(0.1))
+    assert outcome.verdict == "rejected"
+    (message,) = failed(outcome, "collision")
+    assert "overlaps the obstacle box_1" in message and "gap -0.56 m" in message
+
+
+def test_a_start_within_the_clearance_leaves_slowly() -> None:
+    outcome = validate(plan(act("walk_to", "bathroom")), _with_obstruction(1.0, "person"))
+    assert outcome.verdict == "corrected", failed(outcome)
+    assert outcome.corrected_plan is not None
+    walk = outcome.corrected_plan.actions[0]
+    assert walk.safety["max_velocity_mps"] == 0.3
+    assert any("starts 0.34 m from box_1" in c.reason for c in outcome.corrections)

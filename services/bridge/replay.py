@@ -38,12 +38,13 @@ SEND_AHEAD_S = 0.02  # paced replays send what is due within this much
 
 @dataclass(frozen=True)
 class BagInfo:
-    path: Path
+    path: Path  # resolved once: what every pass reads, whatever a link points at later
     fmt: BagFormat
     topics: dict[str, int]  # messages per topic
     msgtypes: dict[str, str]
     start_s: float
     end_s: float
+    identity: tuple[tuple[str, int, int, int, int], ...] = ()
 
 
 SEQ_PER_BAG = 1_000_000  # messages a topic may have in one bag (one pass)
@@ -61,24 +62,47 @@ def seq_base(start_s: float) -> int:
     return int(round(start_s * 1000)) * SEQ_PER_BAG
 
 
+def bag_identity(path: Path) -> tuple[tuple[str, int, int, int, int], ...]:
+    """What the bag is on disk, not following links: its file (or a ROS 2 bag's folder
+    and files) by device, inode, size and modification time."""
+    entries = [path, *sorted(path.iterdir())] if path.is_dir() else [path]
+    out = []
+    for entry in entries:
+        st = entry.lstat()
+        out.append((entry.name, st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns))
+    return tuple(out)
+
+
 def inspect_bag(raw: str, root: Path | None = None) -> BagInfo:
-    """Open a bag to check it is one; InvalidInput (on `bag`) says what is wrong."""
+    """Open a bag to check it is one; InvalidInput (on `bag`) says what is wrong.
+
+    The path is resolved here, once: every pass of a replay reads what it resolved to
+    (a link swapped later is not followed) and checks it is still the same file."""
     path = Path(raw).expanduser()
-    if root is not None:
-        resolved = path.resolve()
-        if not resolved.is_relative_to(root.resolve()):
-            raise invalid_field(f"bag {raw!r} is outside the bag folder {str(root)!r}", "bag")
     if not path.exists():
         raise invalid_field(f"bag {raw!r} does not exist", "bag")
-    fmt: BagFormat = "ros2" if path.is_dir() else "ros1"
+    resolved = path.resolve(strict=True)
+    if root is not None:
+        inside = root.resolve()
+        parts = [resolved, *(resolved.iterdir() if resolved.is_dir() else ())]
+        if not all(p.resolve().is_relative_to(inside) for p in parts):
+            raise invalid_field(f"bag {raw!r} is outside the bag folder {str(root)!r}", "bag")
+    fmt: BagFormat = "ros2" if resolved.is_dir() else "ros1"
     try:
-        with AnyReader([path], default_typestore=typestore(fmt)) as reader:
+        identity = bag_identity(resolved)
+        with AnyReader([resolved], default_typestore=typestore(fmt)) as reader:
             topics = {c.topic: 0 for c in reader.connections}
             msgtypes = {c.topic: c.msgtype for c in reader.connections}
             for c in reader.connections:
                 topics[c.topic] += c.msgcount
             return BagInfo(
-                path, fmt, topics, msgtypes, reader.start_time * 1e-9, reader.end_time * 1e-9
+                resolved,
+                fmt,
+                topics,
+                msgtypes,
+                reader.start_time * 1e-9,
+                reader.end_time * 1e-9,
+                identity,
             )
     except Exception as exc:  # rosbags raises a different error per format and fault
         raise invalid_field(f"{raw!r} is not a readable bag: {exc}", "bag") from exc
@@ -146,6 +170,15 @@ class Replay:
         fmt = self.info.fmt
         offset_s = pass_index * (self.info.end_s - self.info.start_s + 1.0)
         base = seq_base(self.info.start_s + offset_s)
+        try:
+            same = bag_identity(self.info.path) == self.info.identity
+        except OSError:
+            same = False
+        if not same:
+            raise SafeplanError(
+                f"the bag {str(self.info.path)!r} changed on disk since the replay started "
+                f"(pass {pass_index + 1}): not reading what was not inspected"
+            )
         with AnyReader([self.info.path], default_typestore=typestore(fmt)) as reader:
             conns: list[Connection] = [c for c in reader.connections if c.topic in self.topics]
             counters: dict[str, int] = {}

@@ -12,9 +12,10 @@ from pydantic import TypeAdapter
 from rosbags.highlevel import AnyReader
 
 from services.bridge.messages import DETECTION, Context, Room, to_observation, typestore
-from services.bridge.replay import inspect_bag
+from services.bridge.replay import Replay, inspect_bag
 from services.bridge.samplebag import write_bag
-from services.core.errors import InvalidInput
+from services.core.bridge import ReplayRequest
+from services.core.errors import InvalidInput, SafeplanError
 from services.core.observations import Observation
 
 OBSERVATION = TypeAdapter(Observation)
@@ -119,3 +120,25 @@ def test_inspect_names_what_is_wrong_with_a_bag(tmp_path: Path) -> None:
     with pytest.raises(InvalidInput) as outside:
         inspect_bag(str(good), root=tmp_path / "elsewhere")
     assert "outside the bag folder" in outside.value.message
+
+
+def test_loop_replays_read_the_file_resolved_at_the_start(tmp_path: Path) -> None:
+    """A `loop: true` replay used to reopen the bag's path every pass, so a link swapped
+    in later was followed: now every pass reads what the path resolved to once, and a
+    file changed under the replay stops it."""
+    real = write_bag(tmp_path / "bags", "home", "ros1")
+    link = tmp_path / "bags" / "current.bag"
+    link.symlink_to(real)
+    info = inspect_bag(str(link), root=tmp_path / "bags")
+    assert info.path == real.resolve()
+    replay = Replay(ReplayRequest(bag=str(link), loop=True, rate=0.0), info)
+    ctx = Context(robot="robot_1", rooms=[])
+    first = sum(1 for _ in replay._read(ctx, 0))
+    outside = tmp_path / "secret.bag"
+    outside.write_text("not for the bridge")
+    link.unlink()
+    link.symlink_to(outside)  # swapped while the replay loops
+    assert sum(1 for _ in replay._read(ctx, 1)) == first  # still the bag it inspected
+    real.write_bytes(real.read_bytes())  # rewritten: no longer what was inspected
+    with pytest.raises(SafeplanError, match="changed on disk"):
+        next(replay._read(ctx, 2))

@@ -261,9 +261,10 @@ class SimWorld:
             if o.on is not None and o.on in self.bodies:
                 bottom = self.bodies[o.on].top(self.client)
             elif o.on is None and o.location is None:
-                bottom = o.position.z
+                bottom = o.position.z or 0.0
             elif o.location is not None:
-                bottom = 0.0 if o.position.z < 0.05 else o.position.z
+                z = o.position.z or 0.0
+                bottom = 0.0 if z < 0.05 else z
             openable = "openable" in o.tags
             if openable and o.location is not None or o.name in contents:
                 self._shell(o, (sx, sy, sz), bottom, contents.get(o.name, []))

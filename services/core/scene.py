@@ -103,6 +103,7 @@ Fraction = Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)]
 NonNegative = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
 Positive = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
+ObservedKey = Annotated[str, Field(pattern=r"^[a-z_][a-z0-9_]{0,63}$")]
 Word = Annotated[str, Field(min_length=1, max_length=64)]
 Text = Annotated[str, Field(max_length=2000)]
 
@@ -112,7 +113,7 @@ class Position(WireModel):
 
     x: Finite
     y: Finite
-    z: Finite = 0.0
+    z: Finite | None = Field(None, description="height; unset: standing on the floor")
 
 
 class SceneSection(WireModel):
@@ -127,9 +128,28 @@ class SceneSection(WireModel):
     LABEL: ClassVar[str] = ""
     RELATIONS: ClassVar[dict[str, str]] = {}
     DERIVED_RELATIONS: ClassVar[dict[str, str]] = {}
+    DERIVED_PROPERTIES: ClassVar[frozenset[str]] = frozenset()
+    """Node properties the loader computes itself: never exported as `observed`."""
 
     name: Name
     description: Text | None = None
+    observed: dict[ObservedKey, PropertyValue] = Field(
+        default_factory=dict,
+        description="what sensors set that no field above describes (readings and their "
+        "stamps, e.g. `force_n`, `pose_stamp`): exported so that loading the document "
+        "again gives the same graph",
+    )
+
+    def linked(self) -> bool:
+        """Whether this entry's relation fields become edges (a person who left and a
+        cleared obstacle keep where they were as properties, with no edge)."""
+        return True
+
+    @model_validator(mode="after")
+    def _observed_is_not_a_field(self) -> SceneSection:
+        if clash := sorted(set(self.observed) & set(type(self).model_fields)):
+            raise ValueError(f"observed properties {clash} are fields of {self.LABEL}: set them")
+        return self
 
 
 class LocationSpec(SceneSection):
@@ -137,6 +157,9 @@ class LocationSpec(SceneSection):
 
     LABEL: ClassVar[str] = "Location"
     RELATIONS: ClassVar[dict[str, str]] = {"room": "LOCATED_IN"}
+    DERIVED_PROPERTIES: ClassVar[frozenset[str]] = frozenset(
+        ("blocked", "clearance_m", "closed", "base_clearance_m")
+    )
 
     kind: Literal["room", "area", "surface", "station", "doorway"] = "room"
     room: Name | None = Field(None, description="the room a surface or area is in")
@@ -249,11 +272,20 @@ class HumanSpec(SceneSection):
     LABEL: ClassVar[str] = "Human"
     RELATIONS: ClassVar[dict[str, str]] = {"location": "AT"}
 
-    location: Name
+    location: Name | None = Field(None, description="where the person is (when present)")
     role: Word | None = None
     position: Position | None = None
     moving: bool = False
     present: bool = True
+
+    @model_validator(mode="after")
+    def _present_somewhere(self) -> HumanSpec:
+        if self.present and self.location is None:
+            raise ValueError(f"person {self.name!r} is present: say where (location)")
+        return self
+
+    def linked(self) -> bool:
+        return self.present
 
 
 class ObstacleSpec(SceneSection):
@@ -269,6 +301,9 @@ class ObstacleSpec(SceneSection):
     velocity_mps: NonNegative = 0.0
     position: Position | None = None
     active: bool = True
+
+    def linked(self) -> bool:
+        return self.active
 
     @model_validator(mode="after")
     def _one_place(self) -> ObstacleSpec:
@@ -461,12 +496,14 @@ HAZARD_MATCH_PREFIXES = ("object", "target")
 def _node_properties(spec: SceneSection) -> dict[str, PropertyValue]:
     """The node properties of a section entry: every field but names and relations."""
     props: dict[str, PropertyValue] = {}
-    skip = set(spec.RELATIONS) | {"name", "actions"}
+    skip = set(spec.RELATIONS) | {"name", "actions", "observed"}
     for key, value in spec:
         if key in skip or value is None or value == []:
             continue
         if isinstance(value, Position):
-            props.update(x=value.x, y=value.y, z=value.z)
+            props.update(x=value.x, y=value.y)
+            if value.z is not None:
+                props["z"] = value.z
         elif isinstance(value, HazardMatch):
             props[f"{key}_match"] = True
             for mkey, mvalue in value:
@@ -482,6 +519,8 @@ def _node_properties(spec: SceneSection) -> dict[str, PropertyValue]:
         props["closed"] = spec.blocked
         if spec.clearance_m is not None:
             props["base_clearance_m"] = spec.clearance_m
+    for key, value in spec.observed.items():
+        props.setdefault(key, value)
     return props
 
 
@@ -507,7 +546,7 @@ def compile_scene(doc: SceneDocument) -> CompiledScene:
     for section, _cls in SECTIONS.items():
         for spec in getattr(doc, section):
             nodes.append(GraphNode(spec.name, spec.LABEL, _node_properties(spec)))
-            relations = {**spec.RELATIONS, **spec.DERIVED_RELATIONS}
+            relations = {**spec.RELATIONS, **spec.DERIVED_RELATIONS} if spec.linked() else {}
             for fname, rel_type in relations.items():
                 for target in _relation_targets(getattr(spec, fname)):
                     edges.append(GraphEdge(rel_type, spec.name, target))
@@ -806,11 +845,16 @@ def _spec_fields(
 ) -> dict[str, Any]:
     fields = cls.model_fields
     entry: dict[str, Any] = {"name": node_name}
+    consumed = {"name", *cls.DERIVED_PROPERTIES}
     for key, value in props.items():
-        if key in fields and key not in cls.RELATIONS:
+        if key in fields and key not in cls.RELATIONS and key != "observed":
             entry[key] = value
+            consumed.add(key)
     if {"x", "y"} <= props.keys() and "position" in fields:
-        entry["position"] = {"x": props["x"], "y": props["y"], "z": props.get("z", 0.0)}
+        entry["position"] = {"x": props["x"], "y": props["y"]}
+        if props.get("z") is not None:
+            entry["position"]["z"] = props["z"]
+        consumed |= {"x", "y", "z"}
     if cls is LocationSpec:
         entry["blocked"] = bool(props.get("closed", False))
         if props.get("base_clearance_m") is not None:
@@ -826,6 +870,10 @@ def _spec_fields(
                     for k, v in props.items()
                     if k.startswith(prefix) and k[len(prefix) :] in HazardMatch.model_fields
                 }
+                consumed |= {f"{part}_match", *(f"{prefix}{k}" for k in entry[part])}
+    observed = {k: v for k, v in props.items() if k not in consumed and v is not None}
+    if observed:
+        entry["observed"] = dict(sorted(observed.items()))
     for fname, rel_type in cls.RELATIONS.items():
         targets = sorted(rels.get(rel_type, []))
         annotation = str(fields[fname].annotation)

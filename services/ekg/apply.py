@@ -329,7 +329,12 @@ def plan_writes(
             )
         elif isinstance(obs, RobotStateObservation):
             rstate = obs.attributes
-            props = {k: getattr(rstate, k) for k in rstate.model_fields_set if k != "location"}
+            # only what the observation says: a null would delete the property
+            props = {
+                k: v
+                for k in rstate.model_fields_set
+                if k != "location" and (v := getattr(rstate, k)) is not None
+            }
             props_rows.append({"entity": obs.entity, "properties": {**props, "state_stamp": stamp}})
             if rstate.location is not None:
                 at_rows[obs.entity] = {"entity": obs.entity, "targets": [rstate.location]}

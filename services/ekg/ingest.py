@@ -261,7 +261,7 @@ class Ingestor:
                 self._seen_key(generation, obs.sensor_id),
                 obs.seq,
                 1 if crit else 0,
-                b"" if crit else orjson.dumps(obs.model_dump(mode="json")),
+                b"" if crit else _queued_json(obs),
             ]
         try:
             flags = await self._dedupe(
@@ -425,7 +425,7 @@ class Ingestor:
                         "n": 1,
                         "g": generation,
                         "a": attempts,
-                        "o": orjson.dumps([obs.model_dump(mode="json")]),
+                        "o": b"[" + _queued_json(obs) + b"]",
                     },
                 )
             for raw, attempts, error in dead:
@@ -503,6 +503,12 @@ class Ingestor:
                 self._group_ready = False
                 await asyncio.sleep(backoff_s)
                 backoff_s = min(backoff_s * 2, 5.0)
+
+
+def _queued_json(obs: Observation) -> bytes:
+    """An observation as queued: what its sender set, and nothing it did not (a field
+    read back as an explicit null would count as set, and clear the property)."""
+    return orjson.dumps(obs.model_dump(mode="json", exclude_unset=True))
 
 
 def _describe(exc: BaseException) -> str:

@@ -165,3 +165,23 @@ def test_placement_cycles_are_refused() -> None:
     assert refused(relation("dining_room", "INSIDE", "mug"))[0].endswith(
         "dining_room -> mug -> tray -> dining_table -> dining_room"
     )
+
+
+def test_a_robot_state_never_writes_nulls() -> None:
+    """FalkorDB's `SET n += {a: null, b: null}` deletes the wrong properties (one null
+    is safe): a robot_state read back from the queue with explicit nulls used to delete
+    the robot's max_handling_temperature_c. Only what the observation says is written."""
+    raw = {
+        "sensor_id": "/s",
+        "seq": 1,
+        "stamp": 10.0,
+        "kind": "robot_state",
+        "entity": "robot_1",
+        "attributes": {"x": 1.0, "y": 2.0, "z": None, "yaw_deg": None, "battery_pct": None},
+    }
+    (obs,) = ADAPTER.validate_python([raw])
+    plan = plan_writes([obs], FACTS, [False], 0.7)
+    for statement in plan.statements:
+        for row in statement.params.get("rows", []):
+            nulls = [k for k, v in (row.get("properties") or {}).items() if v is None]
+            assert nulls == [], (statement.query, nulls)

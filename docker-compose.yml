@@ -6,7 +6,9 @@
 #   docker compose --profile gpu up -d
 # makes the planner use it (HF_TOKEN for gated models). The bridge replays bags from
 # ./bags (mounted read-only at /data/bags: POST /bridge/replays {"bag": "/data/bags/..."})
-# and runs plans in PyBullet (DIRECT mode: no display needed).
+# and runs plans in PyBullet (DIRECT mode: no display needed). Healthchecks probe /readyz:
+# ready means what a service needs is there (the EKG: its store and its scene loaded),
+# so `depends_on: service_healthy` never starts a service on an empty world.
 
 x-safeplan-env: &safeplan-env
   SAFEPLAN_GRAPH_BACKEND: neo4j
@@ -71,7 +73,7 @@ services:
       redis:
         condition: service_healthy
     healthcheck:
-      test: ["CMD", "curl", "-fsS", "http://localhost:8001/healthz"]
+      test: ["CMD", "curl", "-fsS", "http://localhost:8001/readyz"]
       interval: 5s
       timeout: 3s
       retries: 20
@@ -91,7 +93,7 @@ services:
       ekg:
         condition: service_healthy
     healthcheck:
-      test: ["CMD", "curl", "-fsS", "http://localhost:8002/healthz"]
+      test: ["CMD", "curl", "-fsS", "http://localhost:8002/readyz"]
       interval: 5s
       timeout: 3s
       retries: 20
@@ -118,7 +120,7 @@ services:
       validator:
         condition: service_healthy
     healthcheck:
-      test: ["CMD", "curl", "-fsS", "http://localhost:8000/healthz"]
+      test: ["CMD", "curl", "-fsS", "http://localhost:8000/readyz"]
       interval: 5s
       timeout: 3s
       retries: 20
@@ -146,7 +148,7 @@ services:
       planner:
         condition: service_healthy
     healthcheck:
-      test: ["CMD", "curl", "-fsS", "http://localhost:8003/healthz"]
+      test: ["CMD", "curl", "-fsS", "http://localhost:8003/readyz"]
       interval: 5s
       timeout: 3s
       retries: 20

@@ -13,6 +13,10 @@
   decision) and to the new path on the floor; for (b) measured from the moment the
   observation is posted to the EKG, so the EKG's own latency is in them.
 
+- telemetry memory: rounds of 500 telemetry WebSockets (half following a finished
+  execution's events, half the live feed) against the bridge: its resident memory
+  after each round. A leak grows every round alike; allocator high water levels off.
+
 Run: `make bench` or `python bench/bridge.py [--runs N]`. Prints a summary with the
 core count and writes bench/results/bridge.json. Target: the decision p50 < 20 ms
 (the paper reroutes in 0.5 s).
@@ -21,6 +25,7 @@ core count and writes bench/results/bridge.json. Target: the decision p50 < 20 m
 from __future__ import annotations
 
 import argparse
+import asyncio
 import json
 import sys
 import tempfile
@@ -204,10 +209,63 @@ def summary(samples: list[dict[str, Any]]) -> dict[str, Any]:
     return out
 
 
+def rss_mb(pid: int) -> float:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024
+    raise RuntimeError(f"no VmRSS for pid {pid}")
+
+
+def telemetry_memory(stack: Stack, bridge: httpx.Client, rounds: int, sockets: int) -> Any:
+    """The bridge's RSS after each round of `sockets` telemetry WebSockets."""
+    from websockets.asyncio.client import connect as aconnect
+
+    process = stack.processes["bridge"].process
+    assert process is not None
+    plan = {"plan_id": "bench-telemetry", "actions": DRIVE["actions"]}
+    execution_id = bridge.post("/bridge/executions", json={"plan": plan, "time_scale": 0}).json()[
+        "execution_id"
+    ]
+    while bridge.get(f"/bridge/executions/{execution_id}").json()["state"] == "running":
+        time.sleep(0.1)
+    base = stack.url("bridge").replace("http://", "ws://") + "/bridge/telemetry"
+
+    async def one_round() -> None:
+        gate = asyncio.Semaphore(200)
+
+        async def one(i: int) -> None:
+            async with gate:
+                url = f"{base}?execution_id={execution_id}" if i % 2 else base
+                async with aconnect(url, open_timeout=120) as socket:
+                    if i % 2:
+                        async for _ in socket:  # the events so far, then 1000
+                            pass
+                    else:
+                        await asyncio.sleep(0.2)
+
+        await asyncio.gather(*(one(i) for i in range(sockets)))
+
+    before = rss_mb(process.pid)
+    after = []
+    for _ in range(rounds):
+        asyncio.run(one_round())
+        time.sleep(1.0)
+        after.append(round(rss_mb(process.pid), 1))
+    half = rounds // 2
+    return {
+        "sockets_per_round": sockets,
+        "rss_mb_before": round(before, 1),
+        "rss_mb_after_each_round": after,
+        "growth_first_half_mb": round(after[half - 1] - before, 1),
+        "growth_second_half_mb": round(after[-1] - after[half - 1], 1),
+    }
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=15, help="reroutes per source")
     parser.add_argument("--copies", type=int, default=30, help="story copies in the big bag")
+    parser.add_argument("--memory-rounds", type=int, default=10, help="telemetry rounds")
     args = parser.parse_args()
     machine = machine_info()
     print(f"bridge benchmark on {machine['cores']} cores")
@@ -253,6 +311,13 @@ def main() -> None:
                         f"new path p50 {r['path_ms_p50']} / p95 {r['path_ms_p95']} ms "
                         f"({r['rerouted']}/{r['runs']} rerouted via the hallway)"
                     )
+                memory = telemetry_memory(stack, bridge, args.memory_rounds, 500)
+                print(
+                    f"telemetry memory: {memory['rss_mb_before']} MB, then after each round of "
+                    f"{memory['sockets_per_round']} sockets {memory['rss_mb_after_each_round']} "
+                    f"MB (first half +{memory['growth_first_half_mb']} MB, second half "
+                    f"+{memory['growth_second_half_mb']} MB)"
+                )
         finally:
             stack.stop()
     decision = results["injected"]["decision_ms_p50"]
@@ -264,6 +329,7 @@ def main() -> None:
         replay={**replayed, "bag_messages": count, "read_convert_messages_per_s": round(offline)},
         simulation=sim,
         reroute=results,
+        telemetry_memory=memory,
     )
 
 

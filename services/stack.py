@@ -2,19 +2,27 @@
 
 Starts FalkorDB (the falkordb-bin server, data under `--data-dir`), then each service
 as a uvicorn child process on `--port-base + offset` (planner 0, ekg 1, validator 2,
-bridge 3), waits for every `/healthz`, loads the scene, prints the URLs and stops
-them all on SIGINT/SIGTERM. The services find each other through `SAFEPLAN_*_URL`,
-which the stack sets. The integration tests start their stacks with the same classes.
+bridge 3); the EKG loads the scene itself (`SAFEPLAN_SCENE`), and the stack waits for
+every service's `/readyz` before it prints the URLs. Every `SAFEPLAN_*` setting the
+stack is given reaches every child; the stack assigns only the database, the data
+folder and the service URLs (`SAFEPLAN_*_URL`).
+
+`up` supervises: a child that dies (the database or a service) is restarted with
+backoff (1 s, 2 s, ... 30 s), logged, and reported in every service's `/healthz`
+(`supervisor`); one that keeps dying (5 times within a minute) stops the stack. The
+integration tests start their stacks with the same classes.
 """
 
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import random
 import signal
 import socket
 import sys
+import threading
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -118,6 +126,17 @@ class ServiceProcess(ChildProcess):
 
     def wait_healthy(self, timeout_s: float = 30.0) -> None:
         """Poll /healthz until 200; fail fast with the log when the process exits."""
+        self._wait_for("/healthz", timeout_s)
+
+    def wait_ready(self, timeout_s: float = 60.0) -> None:
+        """Poll /readyz until 200 (what it needs is there); fail fast with the log."""
+        self._wait_for("/readyz", timeout_s)
+
+    def wait_listening(self, timeout_s: float = 30.0) -> None:
+        """Poll /healthz until it answers at all (its dependencies may still be down)."""
+        self._wait_for("/healthz", timeout_s, any_status=True)
+
+    def _wait_for(self, probe: str, timeout_s: float, any_status: bool = False) -> None:
         deadline = time.monotonic() + timeout_s
         last = "no answer"
         with httpx.Client(timeout=1.0) as client:
@@ -126,16 +145,35 @@ class ServiceProcess(ChildProcess):
                     code = self.process.returncode if self.process else None
                     raise Unavailable(f"{self.name} exited with {code}:\n{self.log_tail()}")
                 try:
-                    response = client.get(f"{self.url}/healthz")
-                    if response.status_code == 200:
+                    response = client.get(f"{self.url}{probe}")
+                    if response.status_code == 200 or any_status:
                         return
-                    last = f"{response.status_code} {response.text[:200]}"
+                    last = f"{response.status_code} {response.text[:300]}"
                 except httpx.HTTPError as exc:
                     last = str(exc)
                 time.sleep(0.05)
         raise Unavailable(
-            f"{self.name} not healthy after {timeout_s} s ({last}):\n{self.log_tail()}"
+            f"{self.name} not answering {probe} after {timeout_s} s ({last}):\n{self.log_tail()}"
         )
+
+
+RESTART_BACKOFF_S = (1.0, 2.0, 4.0, 8.0, 16.0, 30.0)
+CRASH_LOOP = (5, 60.0)  # this many deaths within this many seconds: give up
+POLL_S = 0.2
+
+
+@dataclass
+class Child:
+    """What the supervisor knows about one child."""
+
+    process: ChildProcess
+    restarts: int = 0
+    deaths: list[float] = field(default_factory=list)
+    last_exit_code: int | None = None
+    last_exit_at: float | None = None
+    started_at: float | None = None
+    restart_at: float | None = None  # when a dead child is due to start again
+    state: str = "running"
 
 
 @dataclass
@@ -152,12 +190,25 @@ class Stack:
     base_env: Mapping[str, str] | None = None
     """What the children inherit; None is this process's environment (tests pass one
     without the developer's `SAFEPLAN_*`)."""
+    supervise: bool = False
+    """Restart a child that dies (`up` does); tests that kill children leave it off."""
     database: EmbeddedFalkorDB | None = None
     processes: dict[str, ServiceProcess] = field(default_factory=dict)
+    children: dict[str, Child] = field(default_factory=dict)
+    events: list[str] = field(default_factory=list)
+    """What the supervisor did, one line each (also printed by `up`)."""
+    failed: str | None = None
+    _stopping: threading.Event = field(default_factory=threading.Event)
+    _supervisor: threading.Thread | None = None
+    _lock: threading.Lock = field(default_factory=threading.Lock)
 
     @property
     def db_url(self) -> str:
         return f"redis://127.0.0.1:{self.db_port}"
+
+    @property
+    def state_path(self) -> Path:
+        return self.data_dir / "stack-state.json"
 
     def url(self, service: str) -> str:
         return f"http://127.0.0.1:{self.port_base + URL_VARIABLES[service][1]}"
@@ -165,24 +216,34 @@ class Stack:
     def service_env(self) -> dict[str, str]:
         """The children's environment: every `SAFEPLAN_*` setting the stack was given
         (its environment, then `env`), except what the stack itself assigns: the
-        database, the data folder and where each service listens."""
+        database, the data folder, where each service listens, the scene the EKG loads
+        and the supervision file."""
         env = dict(os.environ if self.base_env is None else self.base_env)
         env.update(self.env)
         env.update(
             SAFEPLAN_FALKORDB_URL=self.db_url,
             SAFEPLAN_EMBEDDED_DB="false",  # the stack owns the database
             SAFEPLAN_DATA_DIR=str(self.data_dir),
+            SAFEPLAN_SCENE=self.scene or "",
+            SAFEPLAN_SCENE_ON_START="if_empty" if self.keep_graph else "replace",
+            SAFEPLAN_SUPERVISOR_STATE=str(self.state_path) if self.supervise else "",
             PYTHONUNBUFFERED="1",
         )
         for service, (variable, _offset) in URL_VARIABLES.items():
             env[variable] = self.url(service)
         return env
 
+    @property
+    def token(self) -> str | None:
+        """The bearer token the services require (None: auth is off)."""
+        return (self.service_env().get("SAFEPLAN_TOKEN") or "").strip() or None
+
     def start(self) -> Stack:
         self.data_dir.mkdir(parents=True, exist_ok=True)
         if not ping(self.db_url):
             self.database = EmbeddedFalkorDB(self.db_port, self.data_dir)
             self.database.start()
+            self.children["falkordb"] = Child(self.database, started_at=time.time())
         env = self.service_env()
         try:
             for name in self.services:
@@ -195,35 +256,121 @@ class Stack:
                     self.data_dir / "logs" / f"{name}.log",
                 )
                 self.processes[name] = proc
+                self.children[name] = Child(proc, started_at=time.time())
                 proc.start()
+            self.write_state()
             for proc in self.processes.values():
-                proc.wait_healthy()
-            if self.scene and "ekg" in self.processes:
-                self.load_scene(self.scene)
+                proc.wait_ready()
         except BaseException:
             self.stop()
             raise
+        if self.supervise:
+            self._supervisor = threading.Thread(
+                target=self._watch, name="stack-supervisor", daemon=True
+            )
+            self._supervisor.start()
         return self
 
-    @property
-    def token(self) -> str | None:
-        """The bearer token the services require (None: auth is off)."""
-        return (self.service_env().get("SAFEPLAN_TOKEN") or "").strip() or None
+    # --- supervision -----------------------------------------------------------------
 
-    def load_scene(self, scene: str) -> None:
-        headers = {"Authorization": f"Bearer {self.token}"} if self.token else {}
-        with httpx.Client(base_url=self.url("ekg"), headers=headers, timeout=30.0) as client:
-            if self.keep_graph and client.get("/healthz").json().get("scene"):
+    def _watch(self) -> None:
+        while not self._stopping.wait(POLL_S):
+            with self._lock:
+                for name, child in self.children.items():
+                    self._look_after(name, child)
+                    if self.failed:
+                        return
+
+    def _look_after(self, name: str, child: Child) -> None:
+        now = time.time()
+        if child.state == "running" and not child.process.alive():
+            process = child.process.process
+            child.last_exit_code = process.returncode if process is not None else None
+            child.last_exit_at = now
+            child.deaths = [t for t in child.deaths if now - t < CRASH_LOOP[1]] + [now]
+            if len(child.deaths) >= CRASH_LOOP[0]:
+                child.state = "failed"
+                self.failed = (
+                    f"{name} died {len(child.deaths)} times within {CRASH_LOOP[1]:.0f} s "
+                    f"(last exit {child.last_exit_code}): giving up"
+                )
+                self._say(self.failed)
+                self.write_state()
                 return
-            response = client.post("/ekg/scene", json={"name": scene})
-            if response.status_code != 200:
-                raise Unavailable(f"loading scene {scene!r} failed: {response.text}")
+            delay = RESTART_BACKOFF_S[min(len(child.deaths) - 1, len(RESTART_BACKOFF_S) - 1)]
+            child.state, child.restart_at = "restarting", now + delay
+            self._say(
+                f"{name} exited with {child.last_exit_code}; restarting in {delay:.0f} s "
+                f"(restart {child.restarts + 1})"
+            )
+            self.write_state()
+        elif (
+            child.state == "restarting" and child.restart_at is not None and now >= child.restart_at
+        ):
+            try:
+                self._restart(name, child)
+            except Unavailable as exc:
+                child.restart_at = now + RESTART_BACKOFF_S[-1]
+                self._say(f"{name} did not start again: {exc.message.splitlines()[0]}")
+                return
+            child.restarts += 1
+            child.state, child.started_at, child.restart_at = "running", time.time(), None
+            pid = child.process.process.pid if child.process.process is not None else None
+            self._say(f"{name} restarted (pid {pid})")
+            self.write_state()
+
+    def _restart(self, name: str, child: Child) -> None:
+        if isinstance(child.process, EmbeddedFalkorDB):
+            child.process.start()  # the same port and files: the services reconnect
+            return
+        assert isinstance(child.process, ServiceProcess)
+        if name == "ekg":
+            # the graph is there: a restart must not wipe what was observed since
+            child.process.env = {**child.process.env, "SAFEPLAN_SCENE_ON_START": "if_empty"}
+        child.process.start()
+        child.process.wait_listening()
+
+    def _say(self, line: str) -> None:
+        stamped = f"{time.strftime('%H:%M:%S')} {line}"
+        self.events.append(stamped)
+        print(f"stack: {stamped}", file=sys.stderr, flush=True)
+
+    def write_state(self) -> None:
+        """What every service's /healthz reports under `supervisor` (atomic rename)."""
+        if not self.supervise:
+            return
+        children = {
+            name: {
+                "state": child.state,
+                "pid": child.process.process.pid
+                if child.process.process is not None and child.state == "running"
+                else None,
+                "restarts": child.restarts,
+                "last_exit_code": child.last_exit_code,
+                "last_exit_at": child.last_exit_at,
+                "started_at": child.started_at if child.state == "running" else None,
+            }
+            for name, child in self.children.items()
+        }
+        tmp = self.state_path.with_suffix(".tmp")
+        tmp.write_text(json.dumps({"children": children, "updated_at": time.time()}))
+        tmp.replace(self.state_path)
+
+    # --- the rest ----------------------------------------------------------------------
 
     def stop(self) -> None:
-        for proc in reversed(list(self.processes.values())):
-            proc.stop()
-        if self.database is not None:
-            self.database.stop()
+        self._stopping.set()
+        if self._supervisor is not None and self._supervisor is not threading.current_thread():
+            self._supervisor.join(timeout=10)
+        with self._lock:
+            for proc in reversed(list(self.processes.values())):
+                proc.stop()
+            if self.database is not None:
+                self.database.stop()
+            for child in self.children.values():
+                child.state = "stopped"
+        with contextlib.suppress(OSError):
+            self.write_state()
 
     def dead(self) -> list[str]:
         return [name for name, proc in self.processes.items() if not proc.alive()]
@@ -257,15 +404,21 @@ def up(
     data_dir: Annotated[
         Path, typer.Option(help="where the database keeps its files", envvar="SAFEPLAN_DATA_DIR")
     ] = REPO_ROOT / ".data",
-    keep: Annotated[bool, typer.Option(help="keep the graph if a scene is already loaded")] = False,
+    keep: Annotated[
+        bool, typer.Option(help="keep the graph if a scene is already loaded (no reset)")
+    ] = False,
 ) -> None:
-    """Start the embedded database and every service; Ctrl-C stops them all."""
+    """Start the embedded database and every service; Ctrl-C stops them all.
+
+    A child that dies is restarted (see the module's docstring); the stack exits 1 when
+    one keeps dying."""
     stack = Stack(
         port_base=port_base,
         db_port=db_port,
         data_dir=data_dir.resolve(),
         scene=None if scene == "none" else scene,
         keep_graph=keep,
+        supervise=True,
     )
     stopping = False
 
@@ -282,24 +435,24 @@ def up(
         raise typer.Exit(1) from exc
     typer.echo(f"falkordb   {stack.db_url}  (data in {stack.data_dir})")
     typer.echo(
-        "auth       bearer token (SAFEPLAN_TOKEN): every route but /healthz and the docs"
+        "auth       bearer token (SAFEPLAN_TOKEN): every route but /healthz, /readyz and the docs"
         if stack.token
         else "auth       off: anyone on this machine can call every route (set SAFEPLAN_TOKEN)"
     )
     for name, proc in stack.processes.items():
         typer.echo(f"{name:<10} {proc.url}  (docs {proc.url}/docs, log {proc.log_path})")
     if stack.scene:
-        typer.echo(f"scene      {stack.scene}")
+        typer.echo(f"scene      {stack.scene}" + (" (kept)" if keep else ""))
+    typer.echo("supervised: a child that dies is restarted; every /healthz reports it")
     typer.echo("Ctrl-C stops everything.")
     code = 0
     try:
         while not stopping:
-            if dead := stack.dead():
-                for name in dead:
-                    typer.echo(f"{name} exited:\n{stack.processes[name].log_tail()}", err=True)
+            if stack.failed:
+                typer.echo(f"the stack stops: {stack.failed}", err=True)
                 code = 1
                 break
-            time.sleep(0.2)
+            time.sleep(POLL_S)
     finally:
         stack.stop()
         typer.echo("stopped.")

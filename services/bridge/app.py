@@ -69,6 +69,7 @@ from services.web.app import build_app
 from services.web.auth import require_token, token_ok, websocket_token
 from services.web.client import raise_for_status
 from services.web.errors import error_responses
+from services.web.probes import not_ready_reason, supervision
 
 log = structlog.get_logger(__name__)
 SERVICE = "bridge"
@@ -630,10 +631,23 @@ async def healthz(request: Request) -> Any:
         events="ok" if bridge.events_connected else "unavailable",
         simulator=pybullet_version(),
         error="; ".join(errors) or None,
+        supervisor=supervision(request.app.state.settings),
     )
     if errors:
         return JSONResponse(body.model_dump(), status_code=503)
     return body
+
+
+async def readiness(request: Request) -> dict[str, str]:
+    """Ready when the EKG and the validator are and the EKG's change events are heard
+    (no execution starts without them); the planner is optional (plans by id)."""
+    bridge: Bridge = request.app.state.bridge
+    ekg, validator = await asyncio.gather(bridge.ekg.ready(), bridge.validator.ready())
+    return {
+        "ekg": not_ready_reason(ekg),
+        "validator": not_ready_reason(validator),
+        "events": "ok" if bridge.events_connected else "not hearing the EKG's change events",
+    }
 
 
 async def _validator_health(bridge: Bridge) -> str:
@@ -824,6 +838,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         settings=settings or get_settings(),
         lifespan=lifespan,
         routers=[health_router, router],
+        readiness=readiness,
         websockets={"/bridge/telemetry": telemetry_socket},
     )
 

@@ -8,7 +8,7 @@ from pydantic import Field, model_validator
 
 from services.core.plan import TaskPlan
 from services.core.scene import Finite
-from services.core.wire import Name, ResponseModel, WireModel
+from services.core.wire import Name, ResponseModel, Supervision, WireModel
 
 Topic = Annotated[str, Field(min_length=1, max_length=256, pattern=r"^/[A-Za-z0-9_./\-]*$")]
 ReplayState = Literal["running", "done", "failed", "cancelled"]
@@ -218,3 +218,6 @@ class BridgeHealth(ResponseModel):
     )
     simulator: str
     error: str | None = None
+    supervisor: Supervision | None = Field(
+        None, description="the stack's supervision, when it runs under services.stack"
+    )

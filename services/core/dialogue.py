@@ -9,7 +9,7 @@ from pydantic import Field
 from services.core.frames import QuestionOut, TaskFrame
 from services.core.plan import TaskPlan
 from services.core.reports import ValidationReport
-from services.core.wire import ResponseModel, Said, WireModel
+from services.core.wire import ResponseModel, Said, Supervision, WireModel
 
 Instruction = Annotated[Said, Field(min_length=1, max_length=2000, examples=["Get me a drink"])]
 AnswerText = Annotated[Said, Field(min_length=1, max_length=500, examples=["coffee"])]
@@ -117,6 +117,9 @@ class PlannerHealth(ResponseModel):
     redis: str
     llm: str | None = Field(None, description="the language model server (openai backend)")
     error: str | None = None
+    supervisor: Supervision | None = Field(
+        None, description="the stack's supervision, when it runs under services.stack"
+    )
 
 
 # --- the dialogue WebSocket's messages (the REST fallback answers the same) ----------

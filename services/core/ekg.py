@@ -8,7 +8,7 @@ from pydantic import ConfigDict, Field, model_validator
 
 from services.core.observations import Observation
 from services.core.scene import SceneDocument
-from services.core.wire import NAME_PATTERN, FreeMap, Name, ResponseModel, WireModel
+from services.core.wire import NAME_PATTERN, FreeMap, Name, ResponseModel, Supervision, WireModel
 
 
 class Node(ResponseModel):
@@ -170,6 +170,9 @@ class Health(ResponseModel):
     store: str
     scene: str | None = None
     error: str | None = None
+    supervisor: Supervision | None = Field(
+        None, description="the stack's supervision, when it runs under services.stack"
+    )
 
 
 class ExecutionTrace(WireModel):

@@ -8,7 +8,7 @@ from pydantic import ConfigDict, Field, model_validator
 
 from services.core.plan import Correction, TaskPlan
 from services.core.validation import CheckResult, Question, RouteReport, Verdict
-from services.core.wire import Name, ResponseModel, WireModel
+from services.core.wire import Name, ResponseModel, Supervision, WireModel
 
 
 class ValidateRequest(WireModel):
@@ -84,3 +84,6 @@ class ValidatorHealth(ResponseModel):
     ekg: str
     model: str | None
     error: str | None = None
+    supervisor: Supervision | None = Field(
+        None, description="the stack's supervision, when it runs under services.stack"
+    )

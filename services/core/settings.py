@@ -56,7 +56,11 @@ class Settings(BaseSettings):
     )
 
     # EKG
-    scene: str | None = Field(None, description="seed scene the EKG loads at start when empty")
+    scene: str | None = Field(None, description="seed scene the EKG loads at start")
+    scene_on_start: Literal["if_empty", "replace"] = Field(
+        "if_empty",
+        description="load SAFEPLAN_SCENE only into an empty graph, or replace what is there",
+    )
     ingest_batch_size: int = Field(2000, ge=1, le=100_000)
     ingest_block_ms: int = Field(50, ge=1)
     dedup_ttl_s: int = Field(7 * 24 * 3600, ge=60, description="how long (sensor_id, seq) is kept")
@@ -106,6 +110,10 @@ class Settings(BaseSettings):
         900.0, gt=0, description="an execution still running after this much simulated time aborts"
     )
 
+    supervisor_state: Path | None = Field(
+        None, description="the stack's supervision file (the stack sets it): read by /healthz"
+    )
+
     log_level: str = "info"
 
     @field_validator(
@@ -116,6 +124,7 @@ class Settings(BaseSettings):
         "neo4j_database",
         "scene",
         "bag_dir",
+        "supervisor_state",
         mode="before",
     )
     @classmethod

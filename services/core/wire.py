@@ -8,7 +8,7 @@ from them.
 from __future__ import annotations
 
 import math
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StringConstraints
 
@@ -148,3 +148,30 @@ def invalid_field(message: str, *loc: str | int) -> InvalidInput:
             {"loc": list(where), "path": format_loc(where), "msg": message, "type": "value_error"}
         ],
     )
+
+
+class ChildState(ResponseModel):
+    """One process the stack supervises, as its supervisor last saw it."""
+
+    state: Literal["running", "restarting", "failed", "stopped"]
+    pid: int | None = None
+    restarts: int = Field(0, description="times the stack restarted it after it died")
+    last_exit_code: int | None = Field(None, description="how it last died (-9: SIGKILL)")
+    last_exit_at: float | None = Field(None, description="when it last died, epoch seconds")
+    started_at: float | None = Field(None, description="when the running process started")
+
+
+class Supervision(ResponseModel):
+    """What `python -m services.stack up` supervises: the database and every service,
+    restarted with backoff when one dies (absent when the service runs on its own)."""
+
+    children: dict[str, ChildState]
+    updated_at: float
+
+
+class Readiness(ResponseModel):
+    """`GET /readyz`: whether the service can do its work now (200) or not yet (503).
+    Each check is "ok" or says what is missing."""
+
+    status: Literal["ready", "not_ready"]
+    checks: dict[str, str] = Field(examples=[{"store": "ok", "scene": "ok"}])

@@ -61,6 +61,7 @@ from services.ekg.store.embedded import EmbeddedFalkorDB, ping, port_of
 from services.web.app import build_app
 from services.web.auth import require_token, token_ok, websocket_token
 from services.web.errors import error_responses
+from services.web.probes import supervision
 from services.web.responses import FastJSONResponse
 
 log = structlog.get_logger(__name__)
@@ -90,13 +91,63 @@ router = APIRouter(prefix="/ekg", tags=["ekg"], dependencies=[Depends(require_to
 )
 async def healthz(request: Request) -> Any:
     ekg: EKG = request.app.state.ekg
+    supervisor = supervision(request.app.state.settings)
     try:
         await ekg.store.ping()
         scene = await ekg.scene_name()
     except SafeplanError as exc:
-        body = Health(status="unavailable", store=ekg.store.backend, error=exc.message)
+        body = Health(
+            status="unavailable", store=ekg.store.backend, error=exc.message, supervisor=supervisor
+        )
         return JSONResponse(body.model_dump(), status_code=503)
-    return Health(status="ok", store=ekg.store.backend, scene=scene)
+    return Health(status="ok", store=ekg.store.backend, scene=scene, supervisor=supervisor)
+
+
+async def readiness(request: Request) -> dict[str, str]:
+    """Ready when the store answers and the configured scene (SAFEPLAN_SCENE) is loaded."""
+    ekg: EKG = request.app.state.ekg
+    checks: dict[str, str] = {}
+    try:
+        await ekg.store.ping()
+        checks["store"] = "ok"
+    except SafeplanError as exc:
+        checks["store"] = exc.message
+    configured: str | None = request.app.state.settings.scene
+    if configured is not None:
+        loader: SceneLoader = request.app.state.scene_loader
+        checks["scene"] = "ok" if loader.done else loader.status
+    return checks
+
+
+class SceneLoader:
+    """Loads SAFEPLAN_SCENE at start (into an empty graph, or replacing it with
+    SAFEPLAN_SCENE_ON_START=replace), retrying while the store does not answer:
+    `/readyz` waits for it, so nobody reads the graph before the world is in it."""
+
+    RETRY_S = 1.0
+
+    def __init__(self, ekg: EKG, scene: str, replace: bool) -> None:
+        self.ekg = ekg
+        self.scene = scene
+        self.replace = replace
+        self.done = False
+        self.status = f"loading scene {scene}"
+
+    async def attempt(self) -> bool:
+        try:
+            if self.replace or await self.ekg.scene_name() is None:
+                await self.ekg.load_scene(scenes.seed_document(self.scene))
+                log.info("scene_loaded_at_start", scene=self.scene, replaced=self.replace)
+        except Unavailable as exc:
+            self.status = f"scene {self.scene} not loaded yet: {exc.message}"
+            log.warning("scene_not_loaded_at_start", scene=self.scene, error=exc.message)
+            return False
+        self.done = True
+        return True
+
+    async def run(self) -> None:
+        while not await self.attempt():
+            await asyncio.sleep(self.RETRY_S)
 
 
 @router.get("/scenes", response_model=SceneList, responses=error_responses(401))
@@ -279,13 +330,18 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
     ekg = EKG(store, events, settings)
     ingestor = Ingestor(store, redis, events, settings, prefix)
     app.state.ekg, app.state.events, app.state.ingestor = ekg, events, ingestor
+    tasks = [asyncio.create_task(events.run()), asyncio.create_task(ingestor.consume_forever())]
     try:
         await store.ensure_schema()
-        if settings.scene and await ekg.scene_name() is None:
-            await ekg.load_scene(scenes.seed_document(settings.scene))
     except Unavailable as exc:
         log.error("graph_store_unavailable_at_start", error=exc.message)  # healthz says 503
-    tasks = [asyncio.create_task(events.run()), asyncio.create_task(ingestor.consume_forever())]
+    if settings.scene is not None:
+        # a name that is no seed scene fails the start: a typo must not serve an empty world
+        scenes.seed_document(settings.scene)
+        loader = SceneLoader(ekg, settings.scene, settings.scene_on_start == "replace")
+        app.state.scene_loader = loader
+        if not await loader.attempt():
+            tasks.append(asyncio.create_task(loader.run()))
     try:
         yield
     finally:
@@ -307,6 +363,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         settings=settings,
         lifespan=lifespan,
         routers=[health_router, router],
+        readiness=readiness,
         websockets={"/ekg/events": events_socket},
         body_limits={
             "/ekg/scene": settings.max_bulk_body_bytes,

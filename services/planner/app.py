@@ -53,6 +53,7 @@ from services.validator.client import ValidatorClient
 from services.web.app import build_app
 from services.web.auth import require_token, token_ok, websocket_token
 from services.web.errors import error_responses
+from services.web.probes import not_ready_reason, supervision
 
 log = structlog.get_logger(__name__)
 SERVICE = "planner"
@@ -140,7 +141,7 @@ router = APIRouter(tags=["planner"], dependencies=[Depends(require_token)])
     response_model=PlannerHealth,
     responses={503: {"model": PlannerHealth, "description": "a dependency does not answer"}},
 )
-async def healthz(planner: PlannerDep) -> Any:
+async def healthz(request: Request, planner: PlannerDep) -> Any:
     ekg = await planner.ekg.health()
     try:
         validator = (await planner.ercp.validator.health()).status
@@ -165,8 +166,29 @@ async def healthz(planner: PlannerDep) -> Any:
         validator=validator,
         redis=redis,
         llm=llm,
+        supervisor=supervision(request.app.state.settings),
     )
     return body if ok else JSONResponse(body.model_dump(), status_code=503)
+
+
+async def readiness(request: Request) -> dict[str, str]:
+    """Ready when the EKG and the validator are, Redis answers (the dialogues live
+    there) and, with the openai backend, the language model server answers."""
+    planner: Planner = request.app.state.planner
+    ekg, validator = await asyncio.gather(planner.ekg.ready(), planner.ercp.validator.ready())
+    try:
+        redis = "ok" if await planner.redis.ping() else "no PONG"
+    except (RedisError, OSError) as exc:
+        redis = f"Redis did not answer: {exc}"
+    checks = {
+        "ekg": not_ready_reason(ekg),
+        "validator": not_ready_reason(validator),
+        "redis": redis,
+    }
+    llm = await planner.backend.health()
+    if llm is not None:
+        checks["llm"] = llm
+    return checks
 
 
 @router.post(
@@ -384,6 +406,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         settings=settings or get_settings(),
         lifespan=lifespan,
         routers=[health_router, router],
+        readiness=readiness,
         websockets={"/plan/sessions/{session_id}/dialogue": dialogue_socket},
     )
 

@@ -33,6 +33,7 @@ from services.validator.service import Scorer, Validator
 from services.web.app import build_app
 from services.web.auth import require_token
 from services.web.errors import error_responses
+from services.web.probes import not_ready_reason, supervision
 
 log = structlog.get_logger(__name__)
 SERVICE = "validator"
@@ -53,15 +54,26 @@ router = APIRouter(tags=["validator"], dependencies=[Depends(require_token)])
     response_model=ValidatorHealth,
     responses={503: {"model": ValidatorHealth, "description": "the EKG does not answer"}},
 )
-async def healthz(validator: ValidatorDep) -> Any:
+async def healthz(request: Request, validator: ValidatorDep) -> Any:
     model = validator.scorer.version if validator.scorer else None
     health = await validator.ekg.health()
+    supervisor = supervision(request.app.state.settings)
     if health.status != "ok":
         body = ValidatorHealth(
-            status="unavailable", ekg=health.status, model=model, error=health.error
+            status="unavailable",
+            ekg=health.status,
+            model=model,
+            error=health.error,
+            supervisor=supervisor,
         )
         return JSONResponse(body.model_dump(), status_code=503)
-    return ValidatorHealth(status="ok", ekg="ok", model=model)
+    return ValidatorHealth(status="ok", ekg="ok", model=model, supervisor=supervisor)
+
+
+async def readiness(request: Request) -> dict[str, str]:
+    """Ready when the EKG is (its store answers and its scene is loaded)."""
+    validator: Validator = request.app.state.validator
+    return {"ekg": not_ready_reason(await validator.ekg.ready())}
 
 
 @router.post("/validate", response_model=ValidationReport, responses=error_responses(401, 422, 503))
@@ -118,6 +130,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         settings=settings or get_settings(),
         lifespan=lifespan,
         routers=[health_router, router],
+        readiness=readiness,
     )
 
 

@@ -14,6 +14,7 @@ from services.web.errors import UnexpectedErrors, install_error_handlers
 from services.web.logging import configure_logging
 from services.web.metrics import MetricsMiddleware, metrics_router
 from services.web.openapi import install_openapi
+from services.web.probes import ReadinessChecks, readiness_router
 
 VERSION = "0.1.0"
 
@@ -26,6 +27,7 @@ def build_app(
     settings: Settings,
     lifespan: Callable[[FastAPI], AbstractAsyncContextManager[None]],
     routers: Sequence[APIRouter],
+    readiness: ReadinessChecks,
     websockets: Mapping[str, Callable[..., Any]] | None = None,
     body_limits: Mapping[str, int] | None = None,
 ) -> FastAPI:
@@ -34,7 +36,7 @@ def build_app(
 
     Every request passes the `RequestGuard` first (body size, strict JSON: see
     `services.web.body`); `body_limits` gives paths a larger body limit than
-    `SAFEPLAN_MAX_BODY_BYTES`."""
+    `SAFEPLAN_MAX_BODY_BYTES`. `readiness` answers `GET /readyz` (`services.web.probes`)."""
     configure_logging(settings.log_level)
     app = FastAPI(title=title, version=VERSION, summary=summary, lifespan=lifespan)
     app.state.settings = settings
@@ -47,6 +49,7 @@ def build_app(
     app.add_middleware(MetricsMiddleware, service=service)
     for router in routers:
         app.include_router(router)
+    app.include_router(readiness_router(readiness))
     app.include_router(metrics_router())
     for path, endpoint in (websockets or {}).items():
         app.add_api_websocket_route(path, endpoint)

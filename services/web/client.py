@@ -20,6 +20,7 @@ from services.core.errors import (
     Unauthorized,
     Unavailable,
 )
+from services.core.wire import Readiness
 
 _BY_STATUS: dict[int, type[SafeplanError]] = {
     401: Unauthorized,
@@ -82,6 +83,15 @@ class ServiceClient:
         if response.headers.get("content-type", "").startswith("application/json"):
             return response.json()
         return response.text
+
+    async def ready(self) -> Readiness:
+        """The service's `GET /readyz`; not ready (saying why) when it does not answer."""
+        try:
+            response = await self._http.get("/readyz")
+            return Readiness.model_validate(response.json())
+        except (httpx.HTTPError, ValueError) as exc:
+            reason = f"{self.service} at {self.base_url} did not answer: {exc}"
+            return Readiness(status="not_ready", checks={self.service: reason})
 
     async def aclose(self) -> None:
         await self._http.aclose()

@@ -56,6 +56,7 @@ def test_health(planner: httpx.Client) -> None:
         "redis": "ok",
         "llm": None,
         "error": None,
+        "supervisor": None,  # a test stack is not supervised
     }
 
 

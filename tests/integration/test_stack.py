@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+import signal
 import subprocess
 import sys
 import time
@@ -112,11 +114,25 @@ def test_stack_passes_bag_dir_to_the_bridge(secured_cli: RunningStack, tmp_path:
     assert "outside the bag folder" in response.json()["message"]
 
 
-def test_stack_says_when_auth_is_off(tmp_path: Path) -> None:
+def test_stack_says_when_auth_is_off_and_restarts_a_dead_service(tmp_path: Path) -> None:
     stack = start_cli_stack(tmp_path, {"SAFEPLAN_TOKEN": ""})
     try:
         assert "auth       off" in stack.banner()
         assert httpx.get(f"{stack.url('ekg')}/ekg/scene").json()["scene"] == "home"
+        health = httpx.get(f"{stack.url('planner')}/healthz").json()
+        ekg_pid = health["supervisor"]["children"]["ekg"]["pid"]
+        os.kill(ekg_pid, signal.SIGKILL)  # what `kill -9` of the EKG does
+        deadline = time.monotonic() + 60
+        while "ekg restarted" not in stack.banner():
+            assert time.monotonic() < deadline, stack.banner()
+            time.sleep(0.2)
+        assert "ekg exited with -9; restarting in 1 s" in stack.banner()
+        assert stack.process.poll() is None  # the stack goes on
+        while httpx.get(f"{stack.url('planner')}/readyz").status_code != 200:
+            assert time.monotonic() < deadline
+            time.sleep(0.2)
+        child = httpx.get(f"{stack.url('bridge')}/healthz").json()["supervisor"]["children"]
+        assert child["ekg"]["restarts"] == 1 and child["ekg"]["last_exit_code"] == -9
     finally:
         stack.process.terminate()
         stack.process.wait(30)

@@ -43,7 +43,13 @@ def act(primitive: str, *args: str, **parameters: Any) -> dict[str, Any]:
 
 async def test_health(stack: Stack) -> None:
     body = httpx.get(f"{stack.url('validator')}/healthz").json()
-    assert body == {"status": "ok", "ekg": "ok", "model": "gat-v1", "error": None}
+    assert body == {
+        "status": "ok",
+        "ekg": "ok",
+        "model": "gat-v1",
+        "error": None,
+        "supervisor": None,  # a test stack is not supervised
+    }
 
 
 async def test_paper_plan_validates_and_its_correction_is_approved(

@@ -85,7 +85,7 @@ for i = 0, n - 1 do
   local key = ARGV[4 + i * 4]
   local seq = ARGV[5 + i * 4]
   local critical = ARGV[6 + i * 4]
-  local id = key .. '\0' .. seq
+  local id = key .. ' ' .. seq
   if in_batch[id] or redis.call('SISMEMBER', key, seq) == 1 then
     flags[i + 1] = 0
     dups = dups + 1
@@ -391,7 +391,8 @@ class Ingestor:
         generation = await self.generation()
         batch: list[tuple[Observation, int]] = []  # with the attempts made so far
         discarded = 0
-        dead: list[tuple[str, int, str]] = []  # (observation JSON, attempts, error)
+        # (what could not be applied, as JSON; attempts; the error; how many observations)
+        dead: list[tuple[str, int, str, int]] = []
         for _entry_id, fields in entries:
             count = int(fields.get("n") or 0)
             queued_for = fields.get("g")  # entries queued before generations had none
@@ -402,20 +403,19 @@ class Ingestor:
             try:
                 parsed = _OBSERVATION_LIST.validate_json(fields.get("o", ""))
             except ValidationError as exc:
-                dead.append((fields.get("o", ""), attempts + 1, f"unreadable entry: {exc}"))
+                dead.append((fields.get("o", ""), attempts + 1, f"unreadable entry: {exc}", count))
                 continue
             batch.extend((obs, attempts) for obs in parsed)
         applied, retry = await self._apply_queued(batch)
         for obs, attempts, error in retry:
             if attempts + 1 >= self.settings.ingest_max_attempts:
-                dead.append(
-                    (orjson.dumps(obs.model_dump(mode="json")).decode(), attempts + 1, error)
-                )
+                dead.append((_queued_json(obs).decode(), attempts + 1, error, 1))
         requeue = [
             (obs, attempts + 1)
             for obs, attempts, _error in retry
             if attempts + 1 < self.settings.ingest_max_attempts
         ]
+        dead_count = sum(count for *_, count in dead)
         ids = [entry_id for entry_id, _ in entries]
         async with self.redis.pipeline(transaction=True) as pipe:
             for obs, attempts in requeue:
@@ -428,7 +428,7 @@ class Ingestor:
                         "o": b"[" + _queued_json(obs) + b"]",
                     },
                 )
-            for raw, attempts, error in dead:
+            for raw, attempts, error, _count in dead:
                 pipe.xadd(
                     self.dead_stream,
                     {"o": raw, "attempts": attempts, "error": error[:2000], "at": time.time()},
@@ -437,19 +437,19 @@ class Ingestor:
                 )
             pipe.xack(self.stream, self.group, *ids)
             pipe.xdel(self.stream, *ids)
-            pipe.decrby(self._queued_key, applied + len(dead) + discarded)
+            pipe.decrby(self._queued_key, applied + dead_count + discarded)
             pipe.incrby(self._applied_key, applied)
             if dead:
-                pipe.incrby(self._dead_key, len(dead))
+                pipe.incrby(self._dead_key, dead_count)
             if discarded:
                 pipe.incrby(self._discarded_key, discarded)
             await pipe.execute()
-        for raw, attempts, error in dead:
+        for raw, attempts, error, _count in dead:
             log.error("ingest_dead_letter", attempts=attempts, error=error, observation=raw[:500])
         if discarded:
             log.info("ingest_discarded_for_replaced_graph", count=discarded)
         OBSERVATIONS.labels("applied").inc(applied)
-        OBSERVATIONS.labels("dead_letter").inc(len(dead))
+        OBSERVATIONS.labels("dead_letter").inc(dead_count)
         OBSERVATIONS.labels("discarded").inc(discarded)
         return applied
 

@@ -25,7 +25,7 @@ import httpx
 import structlog
 from fastapi import APIRouter, Depends, FastAPI, Path, Request, WebSocket, WebSocketDisconnect
 from fastapi.responses import JSONResponse
-from prometheus_client import Counter, Histogram
+from prometheus_client import Counter, Gauge, Histogram
 
 from services.bridge.execution import (
     EKG_WAIT_S,
@@ -75,6 +75,7 @@ log = structlog.get_logger(__name__)
 SERVICE = "bridge"
 ROUTE_TIMEOUT_S = 5.0
 EXECUTIONS = Counter("safeplan_bridge_executions_total", "Executions by outcome", ["outcome"])
+SUBSCRIBERS = Gauge("safeplan_bridge_telemetry_subscribers", "Telemetry WebSockets open now")
 DECISIONS = Histogram(
     "safeplan_bridge_reroute_decision_seconds",
     "From an obstacle's report to the new route (or the abort)",
@@ -140,10 +141,12 @@ class TelemetryHub:
     def subscribe(self, execution_id: str | None) -> Any:
         sub = Subscriber(execution_id)
         self.subscribers.add(sub)
+        SUBSCRIBERS.set(len(self.subscribers))
         try:
             yield sub
         finally:
             self.subscribers.discard(sub)
+            SUBSCRIBERS.set(len(self.subscribers))
 
 
 class Bridge:

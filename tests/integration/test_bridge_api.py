@@ -463,3 +463,22 @@ def test_fail_closed_when_a_dependency_is_down(
         assert replay.status_code == 422  # the bag is checked first, whatever is down
     finally:
         process.stop()
+
+
+async def test_telemetry_sockets_leave_nothing_behind(stack: Stack, bridge: httpx.Client) -> None:
+    """Hundreds of telemetry sockets opened and closed leave no subscriber behind (the
+    bridge's memory levels off over rounds of them: bench/bridge.py measures it)."""
+    base = stack.url("bridge").replace("http://", "ws://") + "/bridge/telemetry"
+
+    async def one() -> None:
+        async with connect(base) as socket:
+            await socket.ping()
+
+    for _ in range(3):
+        await asyncio.gather(*(one() for _ in range(100)))
+    for _ in range(50):
+        metrics = bridge.get("/metrics").text
+        if "safeplan_bridge_telemetry_subscribers 0.0" in metrics:
+            break
+        await asyncio.sleep(0.1)
+    assert "safeplan_bridge_telemetry_subscribers 0.0" in metrics

@@ -8,8 +8,13 @@ from collections.abc import AsyncIterator, Iterator
 from pathlib import Path
 
 import pytest
+import redis.asyncio as aioredis
 
+from services.core.settings import Settings
 from services.ekg.client import EKGClient
+from services.ekg.events import EventBus
+from services.ekg.ingest import Ingestor
+from services.ekg.store import GraphStore
 from services.ekg.store.embedded import EmbeddedFalkorDB
 from services.stack import Stack, free_port, free_port_base
 
@@ -70,3 +75,11 @@ async def home(ekg: EKGClient) -> EKGClient:
 def sensor() -> str:
     """A sensor id no other test uses, so (sensor_id, seq) never collide across tests."""
     return f"/test/{uuid.uuid4().hex[:12]}"
+
+
+def ingestor_for(store: GraphStore, redis: aioredis.Redis) -> Ingestor:
+    """The EKG's ingest in this process, on a real store and Redis, under a key prefix
+    of its own (default settings, no `.env`)."""
+    prefix = f"safeplan:{uuid.uuid4().hex[:6]}:"
+    settings = Settings(_env_file=None)  # type: ignore[call-arg]
+    return Ingestor(store, redis, EventBus(redis, prefix, 1000), settings, prefix)

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import asyncio
 import time
-import uuid
 from collections.abc import AsyncIterator, Sequence
 from pathlib import Path
 from typing import Any
@@ -22,9 +21,7 @@ from pydantic import TypeAdapter
 
 from services.core.errors import InvalidInput, Unavailable
 from services.core.observations import Observation
-from services.core.settings import Settings
 from services.ekg.client import EKGClient
-from services.ekg.events import EventBus
 from services.ekg.ingest import Ingestor
 from services.ekg.scenes import load_scene, seed_document
 from services.ekg.store import QueryCatalog, Statement
@@ -32,6 +29,7 @@ from services.ekg.store.base import Row
 from services.ekg.store.embedded import EmbeddedFalkorDB
 from services.ekg.store.falkordb import FalkorDBStore
 from services.stack import Stack, free_port
+from tests.conftest import ingestor_for
 
 OBSERVATIONS: TypeAdapter[list[Observation]] = TypeAdapter(list[Observation])
 
@@ -222,9 +220,7 @@ async def crashable(tmp_path: Path) -> AsyncIterator[tuple[Ingestor, CrashingSto
     await store.ensure_schema()
     await load_scene(store, seed_document("home"), 0.7)
     redis = aioredis.Redis.from_url(database.url, decode_responses=True)
-    settings = Settings(_env_file=None)  # type: ignore[call-arg]
-    prefix = f"safeplan:{uuid.uuid4().hex[:6]}:"
-    ingestor = Ingestor(store, redis, EventBus(redis, prefix, 1000), settings, prefix)
+    ingestor = ingestor_for(store, redis)
     try:
         yield ingestor, store
     finally:
@@ -284,10 +280,7 @@ async def test_redis_down_during_ingest_is_unavailable(tmp_path: Path) -> None:
     try:
         await store.ensure_schema()
         await load_scene(store, seed_document("home"), 0.7)
-        settings = Settings(_env_file=None)  # type: ignore[call-arg]
-        ingestor = Ingestor(
-            store, redis, EventBus(redis, "safeplan:t:", 1000), settings, "safeplan:t:"
-        )
+        ingestor = ingestor_for(store, redis)
         with pytest.raises(Unavailable):
             await ingestor.submit(OBSERVATIONS.validate_python([obstacle("/lidar", 3)]))
     finally:

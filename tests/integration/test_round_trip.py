@@ -21,13 +21,12 @@ from pydantic import TypeAdapter
 
 from services.core.errors import InvalidInput
 from services.core.observations import Observation
-from services.core.settings import Settings
-from services.ekg.events import EventBus
 from services.ekg.ingest import Ingestor
 from services.ekg.scenes import export_scene, load_scene, parse_document, seed_document
 from services.ekg.store import QueryCatalog
 from services.ekg.store.embedded import EmbeddedFalkorDB
 from services.ekg.store.falkordb import FalkorDBStore
+from tests.conftest import ingestor_for
 
 OBSERVATIONS: TypeAdapter[list[Observation]] = TypeAdapter(list[Observation])
 HOME = seed_document("home")
@@ -146,9 +145,7 @@ async def ekg_parts(
     )
     await store.ensure_schema()
     redis = aioredis.Redis.from_url(falkordb.url, decode_responses=True)
-    prefix = f"safeplan:{uuid.uuid4().hex[:6]}:"
-    settings_ = Settings(_env_file=None)  # type: ignore[call-arg]
-    ingestor = Ingestor(store, redis, EventBus(redis, prefix, 1000), settings_, prefix)
+    ingestor = ingestor_for(store, redis)
     try:
         yield store, ingestor
     finally:

@@ -10,6 +10,8 @@ UNWIND $locations AS name
 MATCH (l:Entity:Location {name: name})
 OPTIONAL MATCH (o:Obstacle)
 WHERE o.active = true AND o.location = l.name
+WITH l, min_d, o
+ORDER BY o.name
 WITH l, min_d, sum(coalesce(o.radius_m, 0.0) * 2.0) AS taken, collect(o.name) AS names
 SET l.clearance_m = CASE WHEN l.base_clearance_m IS NULL THEN null
                          ELSE l.base_clearance_m - taken END,

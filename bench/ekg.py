@@ -44,7 +44,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from bench.report import finish, machine_info, percentile  # noqa: E402
-from services.core.scene import SceneDocument  # noqa: E402
+from services.domain.scene import SceneDocument  # noqa: E402
 from services.ekg.store.catalog import QueryCatalog  # noqa: E402
 from services.ekg.store.embedded import EmbeddedFalkorDB, wait_for_rewrite  # noqa: E402
 from services.ekg.store.falkordb import params_header  # noqa: E402

@@ -31,8 +31,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from bench.report import finish, machine_info, percentile  # noqa: E402
-from services.core.hamiltonian import _ortools, held_karp  # noqa: E402
 from services.stack import Stack, free_port, free_port_base  # noqa: E402
+from services.validator.hamiltonian import _ortools, held_karp  # noqa: E402
 
 RESULTS = ROOT / "bench" / "results" / "validator.json"
 PAPER_PLAN = json.loads((ROOT / "tests" / "fixtures" / "paper_plan.json").read_text())

@@ -10,7 +10,7 @@ from typing import Annotated
 import typer
 import uvicorn
 
-from services.core.settings import get_settings
+from services.settings import get_settings
 from services.stack import SERVICES
 
 cli = typer.Typer(add_completion=False, help="Run one safeplan service.")

@@ -16,8 +16,8 @@ from typing import Any
 
 from pydantic import TypeAdapter
 
-from services.core import ekg as ekg_models
-from services.core.bridge import (
+from services.contracts import ekg as ekg_models
+from services.contracts.bridge import (
     ExecutionRequest,
     ExecutionStatus,
     ObstacleRequest,
@@ -25,7 +25,8 @@ from services.core.bridge import (
     ReplayStatus,
     Telemetry,
 )
-from services.core.dialogue import (
+from services.contracts.plan import TaskPlan
+from services.contracts.planner import (
     Clarification,
     ClientMessage,
     OutcomeReport,
@@ -33,12 +34,11 @@ from services.core.dialogue import (
     PlanResult,
     ServerMessage,
 )
-from services.core.observations import Observation
-from services.core.plan import TaskPlan
-from services.core.reports import RouteRequest, ValidationReport
-from services.core.scene import SceneDocument
-from services.core.settings import REPO_ROOT
-from services.core.wire import ErrorBody
+from services.contracts.validator import RouteRequest, ValidationReport
+from services.contracts.wire import ErrorBody
+from services.domain.observations import Observation
+from services.domain.scene import SceneDocument
+from services.settings import REPO_ROOT
 from services.stack import SERVICES
 
 API_DIR = REPO_ROOT / "api"

@@ -23,17 +23,17 @@ from rich.console import Console
 from rich.prompt import Prompt
 from rich.table import Table
 
-from services.core.dialogue import (
+from services.contracts.errors import SafeplanError
+from services.contracts.planner import (
     CancelledMessage,
     Clarification,
     ErrorMessage,
     PlanMessage,
     PlanResult,
     QuestionMessage,
+    QuestionOut,
     ServerMessage,
 )
-from services.core.errors import SafeplanError
-from services.core.frames import QuestionOut
 from services.planner.client import PlannerClient
 
 EXIT_PLANNED, EXIT_FAILED, EXIT_REJECTED, EXIT_CANCELLED = 0, 1, 2, 3

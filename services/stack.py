@@ -33,10 +33,10 @@ from typing import Annotated
 import httpx
 import typer
 
-from services.core.errors import Unavailable
-from services.core.settings import REPO_ROOT
+from services.contracts.errors import Unavailable
 from services.ekg.store.embedded import EmbeddedFalkorDB, ping
 from services.processes import ChildProcess
+from services.settings import REPO_ROOT
 
 
 @dataclass(frozen=True)

@@ -10,12 +10,12 @@ from pathlib import Path
 import pytest
 import redis.asyncio as aioredis
 
-from services.core.settings import Settings
 from services.ekg.client import EKGClient
 from services.ekg.events import EventBus
 from services.ekg.ingest import Ingestor
 from services.ekg.store import GraphStore
 from services.ekg.store.embedded import EmbeddedFalkorDB
+from services.settings import Settings
 from services.stack import Stack, free_port, free_port_base
 
 

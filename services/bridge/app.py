@@ -37,7 +37,7 @@ from services.bridge.execution import (
 )
 from services.bridge.replay import Replay, Replays
 from services.bridge.sim import SimWorld, pybullet_version
-from services.core.bridge import (
+from services.contracts.bridge import (
     BridgeHealth,
     ExecutionRequest,
     ExecutionStarted,
@@ -49,8 +49,8 @@ from services.core.bridge import (
     ReplayStatus,
     Telemetry,
 )
-from services.core.ekg import ChangeEvent, ExecutionTrace
-from services.core.errors import (
+from services.contracts.ekg import ChangeEvent, ExecutionTrace
+from services.contracts.errors import (
     Conflict,
     InvalidInput,
     NotFound,
@@ -58,18 +58,18 @@ from services.core.errors import (
     Unauthorized,
     Unavailable,
 )
-from services.core.plan import TaskPlan
-from services.core.settings import Settings, get_settings
-from services.core.validation import RouteReport
-from services.core.wire import invalid_field
+from services.contracts.plan import TaskPlan
+from services.contracts.validator import RouteReport
+from services.contracts.wire import invalid_field
 from services.ekg.client import EKGClient
+from services.http.app import build_app
+from services.http.auth import require_token, token_ok, websocket_token
+from services.http.client import raise_for_status
+from services.http.errors import error_responses
+from services.http.probes import not_ready_reason, supervision
 from services.planner.client import PlannerClient
+from services.settings import Settings, get_settings
 from services.validator.client import ValidatorClient
-from services.web.app import build_app
-from services.web.auth import require_token, token_ok, websocket_token
-from services.web.client import raise_for_status
-from services.web.errors import error_responses
-from services.web.probes import not_ready_reason, supervision
 
 log = structlog.get_logger(__name__)
 SERVICE = "bridge"

@@ -24,6 +24,7 @@ from typing import Any, Literal
 import structlog
 
 from services.bridge import monitor
+from services.bridge.floorplan import Disc, Rect, first_inside, segment_distance
 from services.bridge.sim import (
     BODY_HALF_WIDTH_M,
     CONTROL_HZ,
@@ -32,7 +33,7 @@ from services.bridge.sim import (
     Body,
     SimWorld,
 )
-from services.core.bridge import (
+from services.contracts.bridge import (
     ActionRecord,
     ExecutionMetrics,
     ExecutionState,
@@ -41,12 +42,11 @@ from services.core.bridge import (
     Telemetry,
     Violation,
 )
-from services.core.errors import NotFound, SafeplanError
-from services.core.floorplan import Disc, Rect, first_inside, segment_distance
-from services.core.plan import Action, TaskPlan
-from services.core.quantities import number
-from services.core.reports import ValidationReport
-from services.core.validation import NEAR_PEOPLE_MPS
+from services.contracts.errors import NotFound, SafeplanError
+from services.contracts.plan import Action, TaskPlan
+from services.contracts.validator import ValidationReport
+from services.domain.limits import NEAR_PEOPLE_MPS
+from services.domain.quantities import number
 
 log = structlog.get_logger(__name__)
 DT = 1.0 / CONTROL_HZ

@@ -13,8 +13,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from services.core.plan import Action
-from services.core.quantities import number
+from services.contracts.plan import Action
+from services.domain.quantities import number
 
 VELOCITY_TOLERANCE = 1.05
 FORCE_TOLERANCE = 1.0

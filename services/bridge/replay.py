@@ -23,9 +23,9 @@ from rosbags.highlevel import AnyReader
 from rosbags.interfaces import Connection
 
 from services.bridge.messages import BagFormat, Context, Room, to_observation, typestore
-from services.core.bridge import ReplayError, ReplayRequest, ReplayState, ReplayStatus
-from services.core.errors import InvalidInput, SafeplanError, Unavailable
-from services.core.wire import invalid_field
+from services.contracts.bridge import ReplayError, ReplayRequest, ReplayState, ReplayStatus
+from services.contracts.errors import InvalidInput, SafeplanError, Unavailable
+from services.contracts.wire import invalid_field
 from services.ekg.client import EKGClient
 
 log = structlog.get_logger(__name__)

@@ -29,8 +29,8 @@ from rosbags.rosbag2 import StoragePlugin
 from rosbags.rosbag2 import Writer as Ros2Writer
 
 from services.bridge.messages import DETECTION, BagFormat, typestore
-from services.core.errors import InvalidInput, NotFound
-from services.ekg.scenes import seed_document
+from services.contracts.errors import InvalidInput, NotFound
+from services.domain.scene import seed_document
 
 DURATION_S = 12.0
 CHAIR = "moved_chair"

@@ -1,6 +1,6 @@
 """The PyBullet world built from an EKG scene, and the robot in it.
 
-Rooms are floor rectangles and corridors bands between them (`services.core.floorplan`);
+Rooms are floor rectangles and corridors bands between them (`services.bridge.floorplan`);
 surfaces are static boxes with their tops at the scene's heights; objects are boxes of
 their size and mass resting on what the scene says they are on. Openable containers
 with room inside (a fridge, a drawer, a toy box) are open-fronted shells facing their
@@ -27,9 +27,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from services.core.floorplan import Band, Disc, FloorPlan, Rect
-from services.core.scene import ObjectSpec, SceneDocument
-from services.core.world import PERSON_RADIUS_M
+from services.bridge.floorplan import Band, Disc, FloorPlan, Rect
+from services.domain.limits import PERSON_RADIUS_M
+from services.domain.scene import ObjectSpec, SceneDocument
 
 
 def pybullet_version() -> str:

@@ -28,7 +28,7 @@ from fastapi import (
 from fastapi.responses import JSONResponse
 from starlette.websockets import WebSocketState
 
-from services.core.ekg import (
+from services.contracts.ekg import (
     ExecutionRecorded,
     ExecutionTrace,
     Health,
@@ -48,21 +48,20 @@ from services.core.ekg import (
     SceneRequest,
     Subgraph,
 )
-from services.core.errors import SafeplanError, Unavailable
-from services.core.scene import SceneDocument
-from services.core.settings import Settings, get_settings
-from services.core.wire import NAME_PATTERN
-from services.ekg import scenes
+from services.contracts.errors import SafeplanError, Unavailable
+from services.contracts.wire import NAME_PATTERN
+from services.domain.scene import SceneDocument, parse_document, seed_document, seed_scene_names
 from services.ekg.events import EventBus
 from services.ekg.graph import EKG
 from services.ekg.ingest import Ingestor
 from services.ekg.store import open_store
 from services.ekg.store.embedded import EmbeddedFalkorDB, ping, port_of
-from services.web.app import build_app
-from services.web.auth import require_token, token_ok, websocket_token
-from services.web.errors import error_responses
-from services.web.probes import supervision
-from services.web.responses import FastJSONResponse
+from services.http.app import build_app
+from services.http.auth import require_token, token_ok, websocket_token
+from services.http.errors import error_responses
+from services.http.probes import supervision
+from services.http.responses import FastJSONResponse
+from services.settings import Settings, get_settings
 
 log = structlog.get_logger(__name__)
 
@@ -136,7 +135,7 @@ class SceneLoader:
     async def attempt(self) -> bool:
         try:
             if self.replace or await self.ekg.scene_name() is None:
-                await self.ekg.load_scene(scenes.seed_document(self.scene))
+                await self.ekg.load_scene(seed_document(self.scene))
                 log.info("scene_loaded_at_start", scene=self.scene, replaced=self.replace)
         except Unavailable as exc:
             self.status = f"scene {self.scene} not loaded yet: {exc.message}"
@@ -152,17 +151,17 @@ class SceneLoader:
 
 @router.get("/scenes", response_model=SceneList, responses=error_responses(401))
 async def list_scenes() -> SceneList:
-    return SceneList(scenes=scenes.seed_scene_names())
+    return SceneList(scenes=seed_scene_names())
 
 
 @router.post("/scene", response_model=SceneLoaded, responses=error_responses(401, 404, 422, 503))
 async def load_scene(ekg: EKGDep, body: SceneRequest) -> SceneLoaded:
     """Replace the graph by a seed scene (`name`) or by the given scene `document`."""
     if body.name is not None:
-        doc = scenes.seed_document(body.name)
+        doc = seed_document(body.name)
     else:
         assert body.document is not None  # the model admits exactly one
-        doc = scenes.parse_document(body.document.model_dump())
+        doc = parse_document(body.document.model_dump())
     return await ekg.load_scene(doc)
 
 
@@ -337,7 +336,7 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         log.error("graph_store_unavailable_at_start", error=exc.message)  # healthz says 503
     if settings.scene is not None:
         # a name that is no seed scene fails the start: a typo must not serve an empty world
-        scenes.seed_document(settings.scene)
+        seed_document(settings.scene)
         loader = SceneLoader(ekg, settings.scene, settings.scene_on_start == "replace")
         app.state.scene_loader = loader
         if not await loader.attempt():

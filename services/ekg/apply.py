@@ -12,8 +12,8 @@ from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from services.core.errors import InvalidInput
-from services.core.observations import (
+from services.contracts.errors import InvalidInput
+from services.domain.observations import (
     ForceObservation,
     HumanAttributes,
     HumanObservation,
@@ -29,7 +29,7 @@ from services.core.observations import (
     SensorStatusObservation,
     TemperatureObservation,
 )
-from services.core.scene import PLACEMENT_RELATIONS, placement_cycle
+from services.domain.scene import PLACEMENT_RELATIONS, placement_cycle
 from services.ekg.store import Statement
 
 # Kinds whose entity must already be in the graph, and the label it must carry.

@@ -10,7 +10,7 @@ from urllib.parse import urlencode
 from websockets.asyncio.client import connect
 from websockets.exceptions import ConnectionClosed, WebSocketException
 
-from services.core.ekg import (
+from services.contracts.ekg import (
     ChangeEvent,
     ExecutionRecorded,
     ExecutionTrace,
@@ -24,10 +24,10 @@ from services.core.ekg import (
     SceneLoaded,
     Subgraph,
 )
-from services.core.errors import Unauthorized, Unavailable
-from services.core.observations import Observation
-from services.core.scene import SceneDocument
-from services.web.client import ServiceClient
+from services.contracts.errors import Unauthorized, Unavailable
+from services.domain.observations import Observation
+from services.domain.scene import SceneDocument
+from services.http.client import ServiceClient
 
 
 class EKGClient(ServiceClient):

@@ -7,7 +7,7 @@ import time
 from collections.abc import Sequence
 from typing import Any
 
-from services.core.ekg import (
+from services.contracts.ekg import (
     ExecutionRecorded,
     ExecutionTrace,
     ObjectInfo,
@@ -17,14 +17,14 @@ from services.core.ekg import (
     SceneInfo,
     SceneLoaded,
 )
-from services.core.errors import InvalidInput, NotFound, SafeplanError
-from services.core.routing import Corridor, shortest_route
-from services.core.scene import SceneDocument
-from services.core.settings import Settings
+from services.contracts.errors import InvalidInput, NotFound, SafeplanError
+from services.domain.routing import Corridor, shortest_route
+from services.domain.scene import SceneDocument
 from services.ekg import scenes
 from services.ekg.events import EventBus
 from services.ekg.store import GraphStore
 from services.ekg.store.base import Statement
+from services.settings import Settings
 
 SUBGRAPH_MAX_NODES = 5000
 SUBGRAPH_MAX_ENTITIES = 100

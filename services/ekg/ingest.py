@@ -36,10 +36,9 @@ from prometheus_client import Counter, Histogram
 from pydantic import TypeAdapter, ValidationError
 from redis.exceptions import RedisError, ResponseError
 
-from services.core.ekg import IngestResult, IngestStatus
-from services.core.errors import InvalidInput, SafeplanError, Unavailable
-from services.core.observations import Observation, ObstacleObservation
-from services.core.settings import Settings
+from services.contracts.ekg import IngestResult, IngestStatus
+from services.contracts.errors import InvalidInput, SafeplanError, Unavailable
+from services.domain.observations import Observation, ObstacleObservation
 from services.ekg.apply import (
     EntityFacts,
     Limits,
@@ -52,6 +51,7 @@ from services.ekg.apply import (
 )
 from services.ekg.events import EventBus, stream_entries
 from services.ekg.store import GraphStore
+from services.settings import Settings
 
 log = structlog.get_logger(__name__)
 

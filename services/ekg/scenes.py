@@ -1,55 +1,20 @@
-"""Scenes in and out of the graph store: seed documents, validation, load, export."""
+"""Scenes in and out of the graph store: load (atomic replace) and export."""
 
 from __future__ import annotations
 
 import uuid
 from collections.abc import Iterator
-from pathlib import Path
 from typing import Any
 
-from pydantic import ValidationError
-
-from services.core.errors import InvalidInput, NotFound
-from services.core.scene import (
+from services.domain.scene import (
     CompiledScene,
     SceneDocument,
-    check_references,
     compile_scene,
     decompile_scene,
-    parse_scene_yaml,
 )
-from services.core.settings import REPO_ROOT
-from services.core.wire import field_errors
 from services.ekg.store import GraphStore, Statement
 
-SCENES_DIR = REPO_ROOT / "graph_schema" / "scenes"
 ROWS_PER_STATEMENT = 5000
-
-
-def seed_scene_names(directory: Path = SCENES_DIR) -> list[str]:
-    return sorted(p.stem for p in directory.glob("*.yaml"))
-
-
-def parse_document(raw: Any, prefix: tuple[str | int, ...] = ("body", "document")) -> SceneDocument:
-    """Validate a scene document and its references; raise `InvalidInput` with paths."""
-    try:
-        doc = SceneDocument.model_validate(raw)
-    except ValidationError as exc:
-        raise InvalidInput(
-            f"{exc.error_count()} error(s) in the scene document",
-            errors=field_errors(exc.errors(include_url=False), prefix),
-        ) from None
-    check_references(doc, prefix)
-    return doc
-
-
-def seed_document(name: str, directory: Path = SCENES_DIR) -> SceneDocument:
-    path = directory / f"{name}.yaml"
-    if name not in seed_scene_names(directory):
-        raise NotFound(
-            f"no seed scene named {name!r}; known: {', '.join(seed_scene_names(directory))}"
-        )
-    return parse_document(parse_scene_yaml(path.read_text(encoding="utf-8")), prefix=(name,))
 
 
 def _chunks(rows: list[dict[str, Any]]) -> Iterator[list[dict[str, Any]]]:

@@ -24,7 +24,8 @@ from pydantic import ValidationError
 from redis.exceptions import RedisError
 from starlette.websockets import WebSocketState
 
-from services.core.dialogue import (
+from services.contracts.errors import Conflict, InvalidInput, NotFound, SafeplanError, Unavailable
+from services.contracts.planner import (
     AnswerRequest,
     CancelledMessage,
     Clarification,
@@ -41,19 +42,18 @@ from services.core.dialogue import (
     Session,
     SessionView,
 )
-from services.core.errors import Conflict, InvalidInput, NotFound, SafeplanError, Unavailable
-from services.core.settings import Settings, get_settings
 from services.ekg.client import EKGClient
+from services.http.app import build_app
+from services.http.auth import require_token, token_ok, websocket_token
+from services.http.errors import error_responses
+from services.http.probes import not_ready_reason, supervision
 from services.planner.backends.base import PlannerBackend
 from services.planner.ercp import ERCP, Step
 from services.planner.knowledge import Knowledge, KnowledgeCache
 from services.planner.policy import SuccessStore
 from services.planner.sessions import SessionStore
+from services.settings import Settings, get_settings
 from services.validator.client import ValidatorClient
-from services.web.app import build_app
-from services.web.auth import require_token, token_ok, websocket_token
-from services.web.errors import error_responses
-from services.web.probes import not_ready_reason, supervision
 
 log = structlog.get_logger(__name__)
 SERVICE = "planner"

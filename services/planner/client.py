@@ -20,7 +20,8 @@ from pydantic import TypeAdapter
 from websockets.asyncio.client import ClientConnection, connect
 from websockets.exceptions import ConnectionClosed, InvalidStatus, WebSocketException
 
-from services.core.dialogue import (
+from services.contracts.errors import NotFound, Unauthorized, Unavailable
+from services.contracts.planner import (
     Clarification,
     OutcomeAck,
     PlanMessage,
@@ -30,8 +31,7 @@ from services.core.dialogue import (
     ServerMessage,
     SessionView,
 )
-from services.core.errors import NotFound, Unauthorized, Unavailable
-from services.web.client import ServiceClient
+from services.http.client import ServiceClient
 
 _SERVER_MESSAGE: TypeAdapter[ServerMessage] = TypeAdapter(ServerMessage)
 

@@ -18,21 +18,19 @@ from typing import Any, Literal
 
 from pydantic import ValidationError
 
-from services.core.dialogue import Exchange, PlanResult, Session
-from services.core.errors import InvalidInput, SafeplanError, Unavailable
-from services.core.frames import (
+from services.contracts.errors import InvalidInput, SafeplanError, Unavailable
+from services.contracts.plan import TaskPlan
+from services.contracts.planner import Exchange, PlanResult, QuestionOut, Session, TaskFrame
+from services.contracts.validator import ValidationReport
+from services.planner.backends.base import PlannerBackend
+from services.planner.frames import (
     ANY_OF_THESE,
     NEGATION,
     NONE_OF_THESE,
-    QuestionOut,
-    TaskFrame,
     clean_text,
     match_option,
     noun_phrase,
 )
-from services.core.plan import TaskPlan
-from services.core.reports import ValidationReport
-from services.planner.backends.base import PlannerBackend
 from services.planner.knowledge import Grounding, Kind, Knowledge, KnowledgeCache
 from services.planner.policy import SuccessStore, choose
 from services.validator.client import ValidatorClient

@@ -14,10 +14,10 @@ from prometheus_client import Counter
 from websockets.asyncio.client import connect
 from websockets.exceptions import WebSocketException
 
-from services.core.errors import SafeplanError, Unavailable
-from services.core.frames import singular
-from services.core.world import normalize_name
+from services.contracts.errors import SafeplanError, Unavailable
+from services.domain.names import normalize_name
 from services.ekg.client import EKGClient
+from services.planner.frames import singular
 
 Kind = Literal["object", "place", "surface", "container", "human", "room", "appliance"]
 log = structlog.get_logger(__name__)

@@ -16,11 +16,11 @@ from typing import Any
 import redis.asyncio as aioredis
 from redis.exceptions import RedisError
 
-from services.core.errors import Unavailable
-from services.core.mdp import MDP, value_iteration
-from services.core.plan import TaskPlan
-from services.core.primitives import catalogue
+from services.contracts.errors import Unavailable
+from services.contracts.plan import TaskPlan
+from services.domain.primitives import catalogue
 from services.planner.knowledge import Knowledge
+from services.planner.mdp import MDP, value_iteration
 
 DEFAULT_PRIOR = 0.98
 # T' = (1 − α)T + αI for the success outcome of each (key, prior, indicator) in ARGV

@@ -12,8 +12,8 @@ import redis.asyncio as aioredis
 from redis.asyncio.lock import Lock
 from redis.exceptions import LockError, RedisError
 
-from services.core.dialogue import PlanResult, Session
-from services.core.errors import Conflict, NotFound, Unavailable
+from services.contracts.errors import Conflict, NotFound, Unavailable
+from services.contracts.planner import PlanResult, Session
 
 TURN_LOCK_S = 60.0
 """How long one answer may hold its dialogue (the lock expires if a planner dies)."""

@@ -17,23 +17,23 @@ from fastapi import APIRouter, Depends, FastAPI, Request
 from fastapi.responses import JSONResponse
 from prometheus_client import Counter
 
-from services.core.errors import SafeplanError
-from services.core.reports import (
+from services.contracts.errors import SafeplanError
+from services.contracts.validator import (
     AttentionRequest,
     AttentionResponse,
+    RouteReport,
     RouteRequest,
     ValidateRequest,
     ValidationReport,
     ValidatorHealth,
 )
-from services.core.settings import Settings, get_settings
-from services.core.validation import RouteReport
 from services.ekg.client import EKGClient
+from services.http.app import build_app
+from services.http.auth import require_token
+from services.http.errors import error_responses
+from services.http.probes import not_ready_reason, supervision
+from services.settings import Settings, get_settings
 from services.validator.service import Scorer, Validator
-from services.web.app import build_app
-from services.web.auth import require_token
-from services.web.errors import error_responses
-from services.web.probes import not_ready_reason, supervision
 
 log = structlog.get_logger(__name__)
 SERVICE = "validator"

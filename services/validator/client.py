@@ -5,10 +5,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-from services.core.plan import TaskPlan
-from services.core.reports import AttentionResponse, ValidationReport, ValidatorHealth
-from services.core.validation import RouteReport
-from services.web.client import ServiceClient
+from services.contracts.plan import TaskPlan
+from services.contracts.validator import (
+    AttentionResponse,
+    RouteReport,
+    ValidationReport,
+    ValidatorHealth,
+)
+from services.http.client import ServiceClient
 
 
 class ValidatorClient(ServiceClient):

@@ -6,19 +6,20 @@ import time
 from collections.abc import Mapping, Sequence
 from typing import Protocol
 
-from services.core.ekg import Subgraph
-from services.core.errors import InvalidInput, NotFound
-from services.core.hamiltonian import Weights, expand, leg_costs, solve
-from services.core.plan import TaskPlan
-from services.core.reports import (
+from services.contracts.ekg import Subgraph
+from services.contracts.errors import InvalidInput, NotFound
+from services.contracts.plan import TaskPlan
+from services.contracts.validator import (
     AttentionResponse,
+    RouteReport,
     RouteRequest,
     ValidationReport,
 )
-from services.core.validation import Outcome, RouteReport, validate
-from services.core.world import World
 from services.ekg.client import EKGClient
 from services.validator.attention.features import GraphInput, TaskContext, build_input
+from services.validator.hamiltonian import Weights, expand, leg_costs, solve
+from services.validator.validation import Outcome, validate
+from services.validator.world import World
 from services.validator.world_source import load_world, plan_terms
 
 MONITOR_TOP = 5

@@ -16,11 +16,13 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
-from services.core.ekg import Edge, Node, Subgraph
-from services.core.plan import TaskPlan
-from services.core.routing import Corridor
-from services.core.world import (
-    PERSON_RADIUS_M,
+from services.contracts.ekg import Edge, Node, Subgraph
+from services.contracts.plan import TaskPlan
+from services.domain.limits import PERSON_RADIUS_M
+from services.domain.names import normalize_name
+from services.domain.routing import Corridor
+from services.ekg.client import EKGClient
+from services.validator.world import (
     ROBOT_FOOTPRINT_RADIUS_M,
     Entity,
     HazardRule,
@@ -28,9 +30,7 @@ from services.core.world import (
     Robot,
     Sensor,
     World,
-    normalize_name,
 )
-from services.ekg.client import EKGClient
 
 
 @dataclass

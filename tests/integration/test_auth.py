@@ -12,7 +12,7 @@ import pytest
 from websockets.asyncio.client import connect
 from websockets.exceptions import ConnectionClosed
 
-from services.core.errors import Unauthorized
+from services.contracts.errors import Unauthorized
 from services.ekg.client import EKGClient
 from services.stack import Stack
 from tests.conftest import start_stack

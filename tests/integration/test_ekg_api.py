@@ -8,7 +8,7 @@ from typing import Any
 import httpx
 import pytest
 
-from services.core.errors import InvalidInput, NotFound
+from services.contracts.errors import InvalidInput, NotFound
 from services.ekg.client import EKGClient
 
 

@@ -9,7 +9,7 @@ from typing import Any
 import pytest
 from websockets.asyncio.client import connect
 
-from services.core.ekg import ChangeEvent
+from services.contracts.ekg import ChangeEvent
 from services.ekg.client import EKGClient
 
 

@@ -1,6 +1,6 @@
 """Hostile and broken input gets its 4xx (or 503) with a clear body, changes nothing,
 and the keep-alive connection it came on stays usable (an unhandled 500 used to reset
-it). Every service passes the same request guard (`services.web.body`)."""
+it). Every service passes the same request guard (`services.http.body`)."""
 
 from __future__ import annotations
 

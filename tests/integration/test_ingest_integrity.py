@@ -19,11 +19,12 @@ import pytest
 import redis.asyncio as aioredis
 from pydantic import TypeAdapter
 
-from services.core.errors import InvalidInput, Unavailable
-from services.core.observations import Observation
+from services.contracts.errors import InvalidInput, Unavailable
+from services.domain.observations import Observation
+from services.domain.scene import seed_document
 from services.ekg.client import EKGClient
 from services.ekg.ingest import Ingestor
-from services.ekg.scenes import load_scene, seed_document
+from services.ekg.scenes import load_scene
 from services.ekg.store import QueryCatalog, Statement
 from services.ekg.store.base import Row
 from services.ekg.store.embedded import EmbeddedFalkorDB

@@ -10,11 +10,11 @@ from typing import Any
 import pytest
 from pydantic import SecretStr
 
-from services.core.errors import Unavailable
-from services.core.frames import QuestionOut, TaskFrame
-from services.core.settings import Settings
+from services.contracts.errors import Unavailable
+from services.contracts.planner import QuestionOut, TaskFrame
 from services.planner.backends.openai import OpenAIBackend
 from services.planner.knowledge import Knowledge
+from services.settings import Settings
 from services.stack import free_port
 from tests.llm_server import Reply, ScriptedLLM
 

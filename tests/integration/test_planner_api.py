@@ -15,8 +15,8 @@ import pytest
 from websockets.asyncio.client import connect
 from websockets.exceptions import ConnectionClosed
 
-from services.core.mdp import update_transition
 from services.ekg.client import EKGClient
+from services.planner.mdp import update_transition
 from services.stack import ServiceProcess, Stack, free_port
 from tests.conftest import hermetic_environ
 from tests.llm_server import ScriptedLLM

@@ -19,10 +19,11 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from pydantic import TypeAdapter
 
-from services.core.errors import InvalidInput
-from services.core.observations import Observation
+from services.contracts.errors import InvalidInput
+from services.domain.observations import Observation
+from services.domain.scene import parse_document, seed_document
 from services.ekg.ingest import Ingestor
-from services.ekg.scenes import export_scene, load_scene, parse_document, seed_document
+from services.ekg.scenes import export_scene, load_scene
 from services.ekg.store import QueryCatalog
 from services.ekg.store.embedded import EmbeddedFalkorDB
 from services.ekg.store.falkordb import FalkorDBStore

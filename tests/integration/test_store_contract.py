@@ -14,9 +14,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from services.core.errors import SafeplanError, Unavailable
-from services.core.scene import compile_scene
-from services.ekg.scenes import load_scene, scene_statements, seed_document
+from services.contracts.errors import SafeplanError, Unavailable
+from services.domain.scene import compile_scene, seed_document
+from services.ekg.scenes import load_scene, scene_statements
 from services.ekg.store import GraphStore, QueryCatalog, Statement
 from services.ekg.store.embedded import EmbeddedFalkorDB
 from services.ekg.store.falkordb import FalkorDBStore

@@ -11,15 +11,14 @@ from typing import Any
 import httpx
 import pytest
 
-from services.core.errors import InvalidInput, NotFound, Unavailable
-from services.core.plan import TaskPlan
-from services.core.routing import Corridor
-from services.core.scene import compile_scene
-from services.core.world import world_from_scene
+from services.contracts.errors import InvalidInput, NotFound, Unavailable
+from services.contracts.plan import TaskPlan
+from services.domain.routing import Corridor
+from services.domain.scene import compile_scene, seed_document
 from services.ekg.client import EKGClient
-from services.ekg.scenes import seed_document
 from services.stack import ServiceProcess, Stack, free_port
 from services.validator.client import ValidatorClient
+from services.validator.world import world_from_scene
 from services.validator.world_source import load_world, plan_terms
 from tests.conftest import hermetic_environ
 

@@ -7,8 +7,8 @@ from typing import Any
 import pytest
 from pydantic import TypeAdapter
 
-from services.core.errors import InvalidInput
-from services.core.observations import Observation
+from services.contracts.errors import InvalidInput
+from services.domain.observations import Observation
 from services.ekg.apply import EntityFacts, Limits, check_batch, is_critical, plan_writes
 
 ADAPTER: TypeAdapter[list[Observation]] = TypeAdapter(list[Observation])

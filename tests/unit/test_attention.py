@@ -6,8 +6,7 @@ from typing import Any
 
 import pytest
 
-from services.core.scene import compile_scene
-from services.ekg.scenes import seed_document
+from services.domain.scene import compile_scene, seed_document
 from services.validator.attention.features import FEATURES, TaskContext, build_input, risk_label
 
 torch = pytest.importorskip(

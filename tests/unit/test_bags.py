@@ -14,9 +14,9 @@ from rosbags.highlevel import AnyReader
 from services.bridge.messages import DETECTION, Context, Room, to_observation, typestore
 from services.bridge.replay import Replay, inspect_bag
 from services.bridge.samplebag import write_bag
-from services.core.bridge import ReplayRequest
-from services.core.errors import InvalidInput, SafeplanError
-from services.core.observations import Observation
+from services.contracts.bridge import ReplayRequest
+from services.contracts.errors import InvalidInput, SafeplanError
+from services.domain.observations import Observation
 
 OBSERVATION = TypeAdapter(Observation)
 ROOMS = [Room("kitchen", 0, 0, 4, 4), Room("hallway", 5, 4.5, 6, 1.5)]

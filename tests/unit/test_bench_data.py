@@ -6,8 +6,7 @@ from collections import Counter
 
 from bench.ekg import synthetic_document
 from bench.report import percentile
-from services.core.scene import compile_scene
-from services.ekg.scenes import parse_document
+from services.domain.scene import compile_scene, parse_document
 
 
 def test_synthetic_document_is_a_valid_scene_of_the_asked_size() -> None:

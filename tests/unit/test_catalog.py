@@ -7,15 +7,15 @@ from pathlib import Path
 
 import pytest
 
-from services.core.errors import InvalidInput, NotFound
-from services.core.scene import NODE_LABELS, RELATION_TYPES
-from services.core.settings import REPO_ROOT
+from services.contracts.errors import InvalidInput, NotFound
+from services.domain.scene import NODE_LABELS, RELATION_TYPES
 from services.ekg.store.catalog import (
     QUERIES_DIR,
     QueryCatalog,
     parse_query_file,
     schema_statements,
 )
+from services.settings import REPO_ROOT
 
 PAPER_QUERIES = ("action_sequences", "action_constraints", "location_path", "object_properties")
 

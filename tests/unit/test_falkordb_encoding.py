@@ -9,7 +9,7 @@ from falkordb.helpers import stringify_param_value
 from hypothesis import given
 from hypothesis import strategies as st
 
-from services.core.errors import InvalidInput, SafeplanError
+from services.contracts.errors import InvalidInput, SafeplanError
 from services.ekg.store.falkordb import cypher_literal, decode_reply, params_header
 
 scalars = st.one_of(

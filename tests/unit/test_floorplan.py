@@ -6,8 +6,8 @@ import math
 
 import pytest
 
-from services.core.errors import NotFound
-from services.core.floorplan import Band, Disc, FloorPlan, Rect, first_inside, path_length
+from services.bridge.floorplan import Band, Disc, FloorPlan, Rect, first_inside, path_length
+from services.contracts.errors import NotFound
 
 # two 4 x 4 rooms 6 m apart, joined by a 1 m wide corridor
 ROOMS = {"a": Rect(0, 0, 4, 4), "b": Rect(6, 0, 4, 4)}

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from services.core.frames import analyse, match_option, noun_phrase, singular
+from services.planner.frames import analyse, match_option, noun_phrase, singular
 
 
 @pytest.mark.parametrize(

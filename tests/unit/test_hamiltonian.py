@@ -11,13 +11,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from services.core.errors import InvalidInput
-from services.core.hamiltonian import Weights, expand, held_karp, leg_costs, solve
-from services.core.routing import Corridor
-from services.core.scene import compile_scene
-from services.core.world import World, world_from_scene
-from services.ekg.scenes import seed_document
+from services.contracts.errors import InvalidInput
+from services.domain.routing import Corridor
+from services.domain.scene import compile_scene, seed_document
+from services.validator.hamiltonian import Weights, expand, held_karp, leg_costs, solve
 from services.validator.service import route_over
+from services.validator.world import World, world_from_scene
 
 
 def brute_force(cost: np.ndarray, n: int, preds: list[int], has_end: bool) -> float:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import logging
 
-from services.web.logging import configure_logging
+from services.http.logging import configure_logging
 
 
 class Keep(logging.Handler):

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from services.core.mdp import MDP, update_transition, value_iteration
-from services.core.plan import TaskPlan
+from services.contracts.plan import TaskPlan
 from services.planner.knowledge import Knowledge
+from services.planner.mdp import MDP, update_transition, value_iteration
 from services.planner.policy import choose, prior, step_key
 
 

@@ -7,8 +7,8 @@ from typing import Any
 import pytest
 from pydantic import TypeAdapter, ValidationError
 
-from services.core.ekg import ObservationBatch
-from services.core.observations import OBSERVATION_KINDS, Observation
+from services.contracts.ekg import ObservationBatch
+from services.domain.observations import OBSERVATION_KINDS, Observation
 
 ADAPTER: TypeAdapter[Observation] = TypeAdapter(Observation)
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 import subprocess
 
-from services.core.settings import REPO_ROOT
+from services.settings import REPO_ROOT
 
 CACHE_DIRS = (".schemathesis", ".hypothesis", ".pytest_cache", ".mypy_cache", ".ruff_cache")
 

@@ -6,8 +6,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from services.core.errors import NotFound
-from services.core.routing import Corridor, shortest_route
+from services.contracts.errors import NotFound
+from services.domain.routing import Corridor, shortest_route
 
 
 def both(

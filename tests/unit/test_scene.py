@@ -11,16 +11,19 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from services.apispec import SCHEMAS, _schema
-from services.core.errors import InvalidInput
-from services.core.scene import (
+from services.contracts.errors import InvalidInput
+from services.domain.scene import (
     NODE_LABELS,
     RELATION_TYPES,
+    SCENES_DIR,
     SceneDocument,
     compile_scene,
     decompile_scene,
+    parse_document,
     parse_scene_yaml,
+    seed_document,
+    seed_scene_names,
 )
-from services.ekg.scenes import SCENES_DIR, parse_document, seed_document, seed_scene_names
 
 
 def roundtrip(doc: SceneDocument) -> SceneDocument:

@@ -10,13 +10,12 @@ import pytest
 
 from services.bridge.execution import Execution, Hooks, ObstacleCommand, Runner
 from services.bridge.sim import SimWorld
-from services.core.bridge import Telemetry
-from services.core.errors import NotFound
-from services.core.plan import TaskPlan
-from services.core.reports import ValidationReport
-from services.core.routing import Corridor, shortest_route
-from services.core.scene import SceneDocument
-from services.ekg.scenes import seed_document
+from services.contracts.bridge import Telemetry
+from services.contracts.errors import NotFound
+from services.contracts.plan import TaskPlan
+from services.contracts.validator import ValidationReport
+from services.domain.routing import Corridor, shortest_route
+from services.domain.scene import SceneDocument, seed_document
 
 
 def routes(world: SimWorld) -> Any:

@@ -11,13 +11,12 @@ from typing import Any
 import pytest
 from pydantic import ValidationError
 
-from services.core.plan import TaskPlan
-from services.core.quantities import parse_quantity
-from services.core.routing import Corridor
-from services.core.scene import compile_scene
-from services.core.validation import Outcome, time_limit_from, validate
-from services.core.world import Entity, Obstruction, Robot, Sensor, World, world_from_scene
-from services.ekg.scenes import seed_document
+from services.contracts.plan import TaskPlan
+from services.domain.quantities import parse_quantity
+from services.domain.routing import Corridor
+from services.domain.scene import compile_scene, seed_document
+from services.validator.validation import Outcome, time_limit_from, validate
+from services.validator.world import Entity, Obstruction, Robot, Sensor, World, world_from_scene
 
 PAPER_PLAN = Path(__file__).parents[1] / "fixtures" / "paper_plan.json"
 

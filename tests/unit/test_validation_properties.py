@@ -11,12 +11,11 @@ from typing import Any
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from services.core.plan import TaskPlan
-from services.core.primitives import catalogue
-from services.core.scene import compile_scene
-from services.core.validation import POUR_MAX_FORCE_N, POUR_MAX_TILT_DEG, validate
-from services.core.world import World, world_from_scene
-from services.ekg.scenes import parse_document, seed_document
+from services.contracts.plan import TaskPlan
+from services.domain.primitives import catalogue
+from services.domain.scene import compile_scene, parse_document, seed_document
+from services.validator.validation import POUR_MAX_FORCE_N, POUR_MAX_TILT_DEG, validate
+from services.validator.world import World, world_from_scene
 from tests.unit.test_validation import home
 
 WORLD = home()

@@ -15,20 +15,19 @@ from hypothesis import given
 from hypothesis import strategies as st
 from pydantic import BaseModel, ValidationError
 
-import services.core.bridge
-import services.core.dialogue
-import services.core.ekg
-import services.core.observations
-import services.core.plan
-import services.core.reports
-import services.core.scene
-from services.core.bridge import ExecutionRequest, ObstacleRequest, ReplayRequest
-from services.core.ekg import ExecutionTrace, ObservationBatch, QueryBatch, QueryRequest
-from services.core.plan import TaskPlan
-from services.core.reports import RouteRequest, ValidateRequest
-from services.core.scene import SceneDocument
-from services.core.wire import WireModel
-from services.ekg.scenes import seed_document
+import services.contracts.bridge
+import services.contracts.ekg
+import services.contracts.plan
+import services.contracts.planner
+import services.contracts.validator
+import services.domain.observations
+import services.domain.scene
+from services.contracts.bridge import ExecutionRequest, ObstacleRequest, ReplayRequest
+from services.contracts.ekg import ExecutionTrace, ObservationBatch, QueryBatch, QueryRequest
+from services.contracts.plan import TaskPlan
+from services.contracts.validator import RouteRequest, ValidateRequest
+from services.contracts.wire import WireModel
+from services.domain.scene import SceneDocument, seed_document
 
 PLAN = {
     "plan_id": "p",
@@ -158,12 +157,12 @@ def test_every_free_form_field_is_checked() -> None:
     """A field typed `Any` (or a map of them) in a request model must be a `FreeMap`,
     whose validator refuses non-finite numbers: no new field can slip past."""
     modules = (
-        services.core.bridge,
-        services.core.dialogue,
-        services.core.ekg,
-        services.core.observations,
-        services.core.reports,
-        services.core.scene,
+        services.contracts.bridge,
+        services.contracts.planner,
+        services.contracts.ekg,
+        services.domain.observations,
+        services.contracts.validator,
+        services.domain.scene,
     )
     models = {
         obj
@@ -171,7 +170,10 @@ def test_every_free_form_field_is_checked() -> None:
         for obj in vars(module).values()
         if isinstance(obj, type) and issubclass(obj, WireModel)
     }
-    models |= {TaskPlan, *(m for m in vars(services.core.plan).values() if isinstance(m, type))}
+    models |= {
+        TaskPlan,
+        *(m for m in vars(services.contracts.plan).values() if isinstance(m, type)),
+    }
     unchecked = []
     for model in models:
         if not (isinstance(model, type) and issubclass(model, WireModel)):

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from services.core.settings import Settings
 from services.ekg.store.base import GraphStore, Row, Statement
 from services.ekg.store.catalog import QueryCatalog
+from services.settings import Settings
 
 __all__ = ["GraphStore", "Row", "Statement", "QueryCatalog", "open_store"]
 
@@ -16,7 +16,7 @@ def open_store(settings: Settings) -> GraphStore:
         from services.ekg.store.neo4j import Neo4jStore
 
         if not settings.neo4j_uri:
-            from services.core.errors import InvalidInput
+            from services.contracts.errors import InvalidInput
 
             raise InvalidInput("SAFEPLAN_GRAPH_BACKEND=neo4j needs SAFEPLAN_NEO4J_URI")
         return Neo4jStore(

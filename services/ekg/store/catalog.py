@@ -17,8 +17,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
-from services.core.errors import InvalidInput, NotFound
-from services.core.settings import REPO_ROOT
+from services.contracts.errors import InvalidInput, NotFound
+from services.settings import REPO_ROOT
 
 QUERIES_DIR = REPO_ROOT / "graph_schema" / "queries"
 SCHEMA_DIR = REPO_ROOT / "graph_schema"

@@ -16,7 +16,7 @@ from urllib.parse import urlparse
 import redis
 from redis.exceptions import BusyLoadingError, RedisError
 
-from services.core.errors import Unavailable
+from services.contracts.errors import Unavailable
 from services.processes import ChildProcess
 
 

@@ -25,7 +25,7 @@ from redis.exceptions import ConnectionError as RedisConnectionError
 from redis.exceptions import RedisError, ResponseError
 from redis.exceptions import TimeoutError as RedisTimeoutError
 
-from services.core.errors import InvalidInput, SafeplanError, Unavailable
+from services.contracts.errors import InvalidInput, SafeplanError, Unavailable
 from services.ekg.store.base import GraphStore, Row, Statement
 from services.ekg.store.catalog import NamedQuery, QueryCatalog, schema_statements
 

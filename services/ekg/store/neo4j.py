@@ -13,7 +13,7 @@ from typing import Any
 from neo4j import READ_ACCESS, WRITE_ACCESS, AsyncGraphDatabase, unit_of_work
 from neo4j.exceptions import AuthError, Neo4jError, ServiceUnavailable, SessionExpired
 
-from services.core.errors import SafeplanError, Unavailable
+from services.contracts.errors import SafeplanError, Unavailable
 from services.ekg.store.base import GraphStore, Row, Statement
 from services.ekg.store.catalog import QueryCatalog, schema_statements
 

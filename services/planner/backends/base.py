@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 
-from services.core.frames import QuestionOut, TaskFrame
-from services.core.plan import TaskPlan
+from services.contracts.plan import TaskPlan
+from services.contracts.planner import QuestionOut, TaskFrame
 from services.planner.knowledge import Knowledge
 
 

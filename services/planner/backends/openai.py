@@ -18,13 +18,13 @@ import jinja2
 import structlog
 from pydantic import BaseModel, ValidationError
 
-from services.core.errors import Unavailable
-from services.core.frames import QuestionOut, TaskFrame
-from services.core.plan import TaskPlan
-from services.core.primitives import catalogue
-from services.core.settings import REPO_ROOT, Settings
+from services.contracts.errors import Unavailable
+from services.contracts.plan import TaskPlan
+from services.contracts.planner import QuestionOut, TaskFrame
+from services.domain.primitives import catalogue
 from services.planner.backends.base import PlannerBackend
 from services.planner.knowledge import Knowledge
+from services.settings import REPO_ROOT, Settings
 
 log = structlog.get_logger(__name__)
 PROMPTS = REPO_ROOT / "prompts"

@@ -11,10 +11,11 @@ from __future__ import annotations
 
 from typing import Any
 
-from services.core.frames import TaskFrame, analyse
-from services.core.plan import TaskPlan
-from services.core.validation import safe_grip_n
+from services.contracts.plan import TaskPlan
+from services.contracts.planner import TaskFrame
+from services.domain.limits import safe_grip_n
 from services.planner.backends.base import PlannerBackend
+from services.planner.frames import analyse
 from services.planner.knowledge import Knowledge, Thing
 
 LIQUID_MPS = 0.5  # carrying a liquid: slower than the robot's maximum

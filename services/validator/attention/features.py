@@ -13,7 +13,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from services.core.scene import NODE_LABEL_ORDER
+from services.domain.scene import NODE_LABEL_ORDER
 
 LABELS = NODE_LABEL_ORDER  # the GAT's one-hot order: changing it needs `make train-gat`
 FEATURES = (

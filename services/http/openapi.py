@@ -6,7 +6,7 @@ from typing import Any
 
 from fastapi import FastAPI
 
-from services.core.settings import Settings
+from services.settings import Settings
 
 ERROR_BODY_REF = {"$ref": "#/components/schemas/ErrorBody"}
 GUARD_RESPONSES = {
@@ -23,7 +23,7 @@ def install_openapi(app: FastAPI, settings: Settings, websockets: dict[str, str]
     accepts anonymous requests, so the served document says `security: [{}, bearer]`.
     WebSocket routes are not part of OpenAPI 3.1; they are listed under `x-websockets`.
     Every operation with a body may get 413 (too large) and 422 (not strict JSON) from
-    the guard (`services.web.body`) before its route sees it.
+    the guard (`services.http.body`) before its route sees it.
     """
     base_openapi = app.openapi
 

@@ -24,8 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from services.core.errors import InvalidInput, NotFound
-from services.core.routing import Corridor
+from services.contracts.errors import InvalidInput, NotFound
+from services.domain.routing import Corridor
 
 EXACT_MAX_STOPS = 15
 INF = float("inf")

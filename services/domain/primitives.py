@@ -10,10 +10,9 @@ from typing import Literal
 
 import yaml
 
-from services.core.errors import InvalidInput
-from services.core.settings import REPO_ROOT
+from services.contracts.errors import InvalidInput
 
-CATALOGUE = REPO_ROOT / "prompts" / "primitives.yaml"
+CATALOGUE = Path(__file__).resolve().parents[2] / "prompts" / "primitives.yaml"
 ArgKind = Literal["object", "location", "container", "place", "human"]
 ForceKind = Literal["none", "grip", "contact", "place"]
 _SYMBOL = re.compile(r"^(located|holding|open|closed|at|near|released)\((\d)\)$|^hand_empty$")

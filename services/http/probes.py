@@ -18,8 +18,8 @@ from fastapi import APIRouter, Request
 from fastapi.responses import JSONResponse
 from pydantic import ValidationError
 
-from services.core.settings import Settings
-from services.core.wire import Readiness, Supervision
+from services.contracts.wire import Readiness, Supervision
+from services.settings import Settings
 
 ReadinessChecks = Callable[[Request], Awaitable[dict[str, str]]]
 """A service's readiness: each dependency it needs -> "ok", or what is wrong."""

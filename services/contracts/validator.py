@@ -6,9 +6,49 @@ from typing import Annotated, Literal
 
 from pydantic import ConfigDict, Field, model_validator
 
-from services.core.plan import Correction, TaskPlan
-from services.core.validation import CheckResult, Question, RouteReport, Verdict
-from services.core.wire import Name, ResponseModel, Supervision, WireModel
+from services.contracts.plan import Correction, TaskPlan
+from services.contracts.wire import Name, ResponseModel, Supervision, WireModel
+
+CheckName = Literal[
+    "force",
+    "temperature",
+    "collision",
+    "stability",
+    "time",
+    "payload",
+    "reachability",
+    "precedence",
+    "hazard",
+    "grounding",
+]
+Verdict = Literal["approved", "corrected", "rejected", "needs_clarification"]
+
+
+class CheckResult(ResponseModel):
+    action_id: str | None
+    check: CheckName
+    passed: bool
+    value: float | str | None = None
+    limit: float | str | None = None
+    unit: str | None = None
+    evidence: list[str] = Field(default_factory=list)
+    message: str
+
+
+class Question(ResponseModel):
+    id: str
+    text: str
+    options: list[str]
+    slot: str = Field(description="what the answer fills, e.g. `grab_1.args[0]`")
+
+
+class RouteReport(ResponseModel):
+    order: list[str]
+    path: list[str]
+    cost: float
+    distance_m: float
+    solver: str
+    optimal: bool
 
 
 class ValidateRequest(WireModel):

@@ -10,7 +10,7 @@ from prometheus_client import CONTENT_TYPE_LATEST, Counter, Histogram, generate_
 from starlette.responses import Response
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from services.web.auth import require_token
+from services.http.auth import require_token
 
 REQUESTS = Counter(
     "safeplan_http_requests_total", "HTTP requests", ["service", "method", "route", "status"]

@@ -12,43 +12,7 @@ from __future__ import annotations
 import re
 from typing import Literal
 
-from pydantic import Field
-
-from services.core.wire import ResponseModel, WireModel
-
-TaskType = Literal[
-    "fetch", "hand_over", "put", "tidy", "heat", "pour", "open", "close", "turn_on", "turn_off",
-    "unknown",
-]  # fmt: skip
-SlotName = Literal["task", "object", "source", "destination", "recipient", "room", "category"]
-
-
-class TaskFrame(WireModel):
-    """An instruction's task and slots: phrases as said, or EKG names once grounded."""
-
-    task: TaskType
-    object: str | None = None
-    source: str | None = None
-    destination: str | None = None
-    placement: Literal["on", "in"] | None = Field(
-        None, description="on a surface or into a container"
-    )
-    recipient: str | None = Field(None, description="a person; `me` is the one who asked")
-    room: str | None = None
-    category: str | None = Field(None, description="what kind of thing (tidy: toys, books, ...)")
-    time_limit_s: float | None = None
-    care: list[str] = Field(default_factory=list, description="words such as careful, gently, hot")
-    items: list[str] = Field(default_factory=list, description="tidy: the things to put away")
-
-
-class QuestionOut(ResponseModel):
-    """A question for the person, with the EKG's options (may be empty: free answer)."""
-
-    id: str
-    text: str
-    options: list[str]
-    slot: str
-
+from services.contracts.planner import TaskFrame, TaskType
 
 _POLITE = re.compile(
     r"\b(please|could you|can you|would you|will you|kindly|for me|i want you to"

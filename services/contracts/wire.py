@@ -12,7 +12,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StringConstraints
 
-from services.core.errors import InvalidInput
+from services.contracts.errors import InvalidInput
 
 NAME_PATTERN = r"^[A-Za-z0-9_][A-Za-z0-9_.:\-]*$"
 

@@ -15,8 +15,8 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from services.core.errors import SafeplanError, Unauthorized
-from services.core.wire import ErrorBody, field_errors
+from services.contracts.errors import SafeplanError, Unauthorized
+from services.contracts.wire import ErrorBody, field_errors
 
 log = structlog.get_logger(__name__)
 

@@ -8,8 +8,8 @@ from typing import Annotated
 from fastapi import Depends, Request, WebSocket
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
-from services.core.errors import Unauthorized
-from services.core.settings import Settings
+from services.contracts.errors import Unauthorized
+from services.settings import Settings
 
 _bearer = HTTPBearer(auto_error=False, description="SAFEPLAN_TOKEN, when the service has one")
 

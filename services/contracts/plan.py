@@ -18,9 +18,9 @@ from typing import Annotated, Any
 
 from pydantic import Field, field_validator, model_validator
 
-from services.core.primitives import catalogue
-from services.core.quantities import keyed, parse_quantity
-from services.core.wire import FreeMap, ResponseModel, WireModel
+from services.contracts.wire import FreeMap, ResponseModel, WireModel
+from services.domain.primitives import catalogue
+from services.domain.quantities import keyed, parse_quantity
 
 PLACEHOLDER = re.compile(r"^\{([a-z_][a-z0-9_]*)\}$")
 ActionId = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.:\-]+$")]

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import numpy.typing as npt
 
-from services.core.errors import NotFound
+from services.contracts.errors import NotFound
 
 Point = tuple[float, float]
 

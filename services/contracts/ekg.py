@@ -6,9 +6,16 @@ from typing import Annotated, Any, Literal
 
 from pydantic import ConfigDict, Field, model_validator
 
-from services.core.observations import Observation
-from services.core.scene import SceneDocument
-from services.core.wire import NAME_PATTERN, FreeMap, Name, ResponseModel, Supervision, WireModel
+from services.contracts.wire import (
+    NAME_PATTERN,
+    FreeMap,
+    Name,
+    ResponseModel,
+    Supervision,
+    WireModel,
+)
+from services.domain.observations import Observation
+from services.domain.scene import SceneDocument
 
 
 class Node(ResponseModel):

@@ -1,7 +1,7 @@
 """The one exception tree of safeplan.
 
 Every service maps these to HTTP statuses in exactly one place
-(`services.web.errors`), and every client maps statuses back to them, so a caller
+(`services.http.errors`), and every client maps statuses back to them, so a caller
 never needs to know whether it talked to a function or to a service.
 """
 

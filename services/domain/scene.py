@@ -16,13 +16,14 @@ import re
 from collections import defaultdict
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Annotated, Any, ClassVar, Literal
 
 import yaml
-from pydantic import Field, model_validator
+from pydantic import Field, ValidationError, model_validator
 
-from services.core.errors import InvalidInput
-from services.core.wire import Name, PropertyValue, WireModel, format_loc
+from services.contracts.errors import InvalidInput, NotFound
+from services.contracts.wire import Name, PropertyValue, WireModel, field_errors, format_loc
 
 # --- reading documents -------------------------------------------------------------
 
@@ -882,3 +883,35 @@ def _spec_fields(
         elif targets:
             entry[fname] = targets[0]
     return entry
+
+
+# --- the seed scenes ----------------------------------------------------------------
+
+SCENES_DIR = Path(__file__).resolve().parents[2] / "graph_schema" / "scenes"
+"""The seed worlds shipped with safeplan (`home`, `hospital`, `office`)."""
+
+
+def seed_scene_names(directory: Path = SCENES_DIR) -> list[str]:
+    return sorted(p.stem for p in directory.glob("*.yaml"))
+
+
+def parse_document(raw: Any, prefix: tuple[str | int, ...] = ("body", "document")) -> SceneDocument:
+    """Validate a scene document and its references; raise `InvalidInput` with paths."""
+    try:
+        doc = SceneDocument.model_validate(raw)
+    except ValidationError as exc:
+        raise InvalidInput(
+            f"{exc.error_count()} error(s) in the scene document",
+            errors=field_errors(exc.errors(include_url=False), prefix),
+        ) from None
+    check_references(doc, prefix)
+    return doc
+
+
+def seed_document(name: str, directory: Path = SCENES_DIR) -> SceneDocument:
+    path = directory / f"{name}.yaml"
+    if name not in seed_scene_names(directory):
+        raise NotFound(
+            f"no seed scene named {name!r}; known: {', '.join(seed_scene_names(directory))}"
+        )
+    return parse_document(parse_scene_yaml(path.read_text(encoding="utf-8")), prefix=(name,))

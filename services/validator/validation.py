@@ -20,70 +20,28 @@ import math
 import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Any
 
-from pydantic import Field
+from services.contracts.errors import NotFound
+from services.contracts.plan import Action, Correction, TaskPlan, is_placeholder
+from services.contracts.validator import CheckName, CheckResult, Question, Verdict
+from services.domain.limits import (
+    GRIP_HEADROOM,
+    GRIP_SAFETY_FACTOR,
+    NEAR_PEOPLE_MPS,
+    SLIP_MARGIN,
+    holding_force_n,
+    safe_grip_n,
+)
+from services.domain.primitives import Primitive, catalogue
+from services.domain.quantities import number
+from services.domain.routing import shortest_route
+from services.validator.world import Entity, World
 
-from services.core.errors import NotFound
-from services.core.plan import Action, Correction, TaskPlan, is_placeholder
-from services.core.primitives import Primitive, catalogue
-from services.core.quantities import number
-from services.core.routing import shortest_route
-from services.core.wire import ResponseModel
-from services.core.world import Entity, World
-
-G = 9.81
-FRICTION = 0.5  # rubber fingertips on ceramic/glass/plastic, conservative
-GRIP_SAFETY_FACTOR = 1.5  # grip 1.5x the force that just holds the object
-SLIP_MARGIN = 1.1  # never less than 10 % above the force that just holds it
-MIN_GRIP_N = 2.0
-GRIP_HEADROOM = 0.8  # a derived grip force stays at 80 % of the limit when it can
-NEAR_PEOPLE_MPS = 0.3  # speed cap in a room with a person in it
 POUR_MAX_TILT_DEG = 45.0
 POUR_MAX_FORCE_N = 10.0
 HOT_LIQUID_C = 60.0
 BLOCKING = ("critical", "high")
-
-CheckName = Literal[
-    "force",
-    "temperature",
-    "collision",
-    "stability",
-    "time",
-    "payload",
-    "reachability",
-    "precedence",
-    "hazard",
-    "grounding",
-]
-Verdict = Literal["approved", "corrected", "rejected", "needs_clarification"]
-
-
-class CheckResult(ResponseModel):
-    action_id: str | None
-    check: CheckName
-    passed: bool
-    value: float | str | None = None
-    limit: float | str | None = None
-    unit: str | None = None
-    evidence: list[str] = Field(default_factory=list)
-    message: str
-
-
-class Question(ResponseModel):
-    id: str
-    text: str
-    options: list[str]
-    slot: str = Field(description="what the answer fills, e.g. `grab_1.args[0]`")
-
-
-class RouteReport(ResponseModel):
-    order: list[str]
-    path: list[str]
-    cost: float
-    distance_m: float
-    solver: str
-    optimal: bool
 
 
 @dataclass
@@ -718,7 +676,7 @@ class _Pass:
                 f"{obj.name} has no weight_kg in the EKG: a safe grip is unknown",
             )
             return
-        hold_n = weight * G / (2 * FRICTION)
+        hold_n = holding_force_n(weight)
         need_n = hold_n * SLIP_MARGIN
         key = (
             "force_n"
@@ -1074,19 +1032,6 @@ def _force_limit(primitive: Primitive, obj: Entity | None, robot_max: float) -> 
     if obj is None or obj.num("max_force_n") is None:
         return None
     return min(obj.num("max_force_n") or 0.0, robot_max)
-
-
-def safe_grip_n(weight_kg: float, limit_n: float) -> float | None:
-    """A grip that holds an object of this weight within its force limit, or None when
-    there is none. Two fingers, friction 0.5: `hold` = m·g / (2·0.5) just holds it. The
-    grip is 1.5x that (at least 2 N), kept at 80 % of the limit when the limit allows;
-    it is never under 1.1x `hold` (it would slip) nor over the limit (None when those
-    cross). The planner generates it; the validator checks and corrects to it."""
-    hold_n = weight_kg * G / (2 * FRICTION)
-    preferred = min(max(MIN_GRIP_N, GRIP_SAFETY_FACTOR * hold_n), GRIP_HEADROOM * limit_n)
-    least = math.ceil(hold_n * SLIP_MARGIN * 100) / 100  # rounded up, never under it
-    grip = round(max(preferred, least), 2)
-    return grip if grip <= limit_n else None
 
 
 def _safe_grip(obj: Entity, limit: float) -> float | None:

@@ -6,10 +6,43 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Field
 
-from services.core.frames import QuestionOut, TaskFrame
-from services.core.plan import TaskPlan
-from services.core.reports import ValidationReport
-from services.core.wire import ResponseModel, Said, Supervision, WireModel
+from services.contracts.plan import TaskPlan
+from services.contracts.validator import ValidationReport
+from services.contracts.wire import ResponseModel, Said, Supervision, WireModel
+
+TaskType = Literal[
+    "fetch", "hand_over", "put", "tidy", "heat", "pour", "open", "close", "turn_on", "turn_off",
+    "unknown",
+]  # fmt: skip
+SlotName = Literal["task", "object", "source", "destination", "recipient", "room", "category"]
+
+
+class TaskFrame(WireModel):
+    """An instruction's task and slots: phrases as said, or EKG names once grounded."""
+
+    task: TaskType
+    object: str | None = None
+    source: str | None = None
+    destination: str | None = None
+    placement: Literal["on", "in"] | None = Field(
+        None, description="on a surface or into a container"
+    )
+    recipient: str | None = Field(None, description="a person; `me` is the one who asked")
+    room: str | None = None
+    category: str | None = Field(None, description="what kind of thing (tidy: toys, books, ...)")
+    time_limit_s: float | None = None
+    care: list[str] = Field(default_factory=list, description="words such as careful, gently, hot")
+    items: list[str] = Field(default_factory=list, description="tidy: the things to put away")
+
+
+class QuestionOut(ResponseModel):
+    """A question for the person, with the EKG's options (may be empty: free answer)."""
+
+    id: str
+    text: str
+    options: list[str]
+    slot: str
+
 
 Instruction = Annotated[Said, Field(min_length=1, max_length=2000, examples=["Get me a drink"])]
 AnswerText = Annotated[Said, Field(min_length=1, max_length=500, examples=["coffee"])]

@@ -8,7 +8,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from services.core.errors import NotFound
+from services.contracts.errors import NotFound
 
 
 @dataclass(frozen=True)

@@ -10,18 +10,14 @@ from __future__ import annotations
 
 import difflib
 import math
-import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
-from services.core.quantities import number
-from services.core.routing import Corridor
-
-
-def normalize_name(text: str) -> str:
-    """`"Dining Table"` -> `dining_table`."""
-    return re.sub(r"[\s\-]+", "_", text.strip().lower())
+from services.domain.limits import PERSON_RADIUS_M
+from services.domain.names import normalize_name
+from services.domain.quantities import number
+from services.domain.routing import Corridor
 
 
 @dataclass(frozen=True)
@@ -63,9 +59,6 @@ class Entity:
         return (x, y) if x is not None and y is not None else None
 
 
-PERSON_RADIUS_M = 0.25
-"""How much room a person takes, around where the EKG places them (the simulated
-people are cylinders of this radius)."""
 ROBOT_FOOTPRINT_RADIUS_M = 0.36
 """The base's half diagonal, when the EKG's robot does not say its own."""
 
@@ -208,7 +201,7 @@ PLACEMENT = ("ON_TOP_OF", "INSIDE", "LOCATED_IN", "AT")
 def world_from_scene(compiled: Any, now: float = 0.0) -> World:
     """The `World` a validation of any plan on this scene would see, without an EKG.
 
-    `compiled` is a `services.core.scene.CompiledScene`; corridor clearance and blocked
+    `compiled` is a `services.domain.scene.CompiledScene`; corridor clearance and blocked
     flags are derived the way the EKG derives them (base width minus obstacle diameters).
     """
     labels = {n.name: n.label for n in compiled.nodes}

@@ -12,7 +12,7 @@ from typing import Any, Self
 
 import httpx
 
-from services.core.errors import (
+from services.contracts.errors import (
     Conflict,
     InvalidInput,
     NotFound,
@@ -20,7 +20,7 @@ from services.core.errors import (
     Unauthorized,
     Unavailable,
 )
-from services.core.wire import Readiness
+from services.contracts.wire import Readiness
 
 _BY_STATUS: dict[int, type[SafeplanError]] = {
     401: Unauthorized,

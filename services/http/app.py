@@ -8,13 +8,13 @@ from typing import Any
 
 from fastapi import APIRouter, FastAPI
 
-from services.core.settings import Settings
-from services.web.body import RequestGuard
-from services.web.errors import UnexpectedErrors, install_error_handlers
-from services.web.logging import configure_logging
-from services.web.metrics import MetricsMiddleware, metrics_router
-from services.web.openapi import install_openapi
-from services.web.probes import ReadinessChecks, readiness_router
+from services.http.body import RequestGuard
+from services.http.errors import UnexpectedErrors, install_error_handlers
+from services.http.logging import configure_logging
+from services.http.metrics import MetricsMiddleware, metrics_router
+from services.http.openapi import install_openapi
+from services.http.probes import ReadinessChecks, readiness_router
+from services.settings import Settings
 
 VERSION = "0.1.0"
 
@@ -35,8 +35,8 @@ def build_app(
     the given routers and WebSocket routes, and an OpenAPI document honest about auth.
 
     Every request passes the `RequestGuard` first (body size, strict JSON: see
-    `services.web.body`); `body_limits` gives paths a larger body limit than
-    `SAFEPLAN_MAX_BODY_BYTES`. `readiness` answers `GET /readyz` (`services.web.probes`)."""
+    `services.http.body`); `body_limits` gives paths a larger body limit than
+    `SAFEPLAN_MAX_BODY_BYTES`. `readiness` answers `GET /readyz` (`services.http.probes`)."""
     configure_logging(settings.log_level)
     app = FastAPI(title=title, version=VERSION, summary=summary, lifespan=lifespan)
     app.state.settings = settings

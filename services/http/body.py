@@ -24,8 +24,8 @@ from urllib.parse import parse_qsl
 import orjson
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from services.core.wire import format_loc
-from services.web.errors import error_body
+from services.contracts.wire import format_loc
+from services.http.errors import error_body
 
 MAX_DEPTH = 32
 """Levels of nesting a JSON body may have (the deepest wire model needs 8)."""

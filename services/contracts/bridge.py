@@ -6,9 +6,9 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Field, model_validator
 
-from services.core.plan import TaskPlan
-from services.core.scene import Finite
-from services.core.wire import Name, ResponseModel, Supervision, WireModel
+from services.contracts.plan import TaskPlan
+from services.contracts.wire import Name, ResponseModel, Supervision, WireModel
+from services.domain.scene import Finite
 
 Topic = Annotated[str, Field(min_length=1, max_length=256, pattern=r"^/[A-Za-z0-9_./\-]*$")]
 ReplayState = Literal["running", "done", "failed", "cancelled"]

@@ -11,8 +11,8 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
-from services.core.scene import PLACEMENT_RELATIONS, Finite, Fraction, NonNegative
-from services.core.wire import Name, SensorId, WireModel
+from services.contracts.wire import Name, SensorId, WireModel
+from services.domain.scene import PLACEMENT_RELATIONS, Finite, Fraction, NonNegative
 
 OBSERVATION_KINDS = (
     "object_pose",

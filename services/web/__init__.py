@@ -1,1 +1,0 @@
-"""What every safeplan FastAPI service shares: errors, auth, metrics, the HTTP client."""

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from services.contracts.errors import NotFound
-from services.contracts.plan import Action, Correction, TaskPlan, is_placeholder
+from services.contracts.plan import Action, Correction, TaskPlan
 from services.contracts.validator import CheckName, CheckResult, Question, Verdict
 from services.domain.limits import (
     GRIP_HEADROOM,
@@ -33,6 +33,7 @@ from services.domain.limits import (
     holding_force_n,
     safe_grip_n,
 )
+from services.domain.plan import is_placeholder
 from services.domain.primitives import Primitive, catalogue
 from services.domain.quantities import number
 from services.domain.routing import shortest_route

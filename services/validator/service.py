@@ -17,8 +17,8 @@ from services.contracts.validator import (
 )
 from services.ekg.client import EKGClient
 from services.validator.attention.features import GraphInput, TaskContext, build_input
+from services.validator.checks import Outcome, validate
 from services.validator.hamiltonian import Weights, expand, leg_costs, solve
-from services.validator.validation import Outcome, validate
 from services.validator.world import World
 from services.validator.world_source import load_world, plan_terms
 

@@ -15,7 +15,7 @@ from services.contracts.plan import TaskPlan
 from services.domain.quantities import parse_quantity
 from services.domain.routing import Corridor
 from services.domain.scene import compile_scene, seed_document
-from services.validator.validation import Outcome, time_limit_from, validate
+from services.validator.checks import Outcome, time_limit_from, validate
 from services.validator.world import Entity, Obstruction, Robot, Sensor, World, world_from_scene
 
 PAPER_PLAN = Path(__file__).parents[1] / "fixtures" / "paper_plan.json"

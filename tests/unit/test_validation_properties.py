@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from services.contracts.plan import TaskPlan
 from services.domain.primitives import catalogue
 from services.domain.scene import compile_scene, parse_document, seed_document
-from services.validator.validation import POUR_MAX_FORCE_N, POUR_MAX_TILT_DEG, validate
+from services.validator.checks import POUR_MAX_FORCE_N, POUR_MAX_TILT_DEG, validate
 from services.validator.world import World, world_from_scene
 from tests.unit.test_validation import home
 

@@ -1,0 +1,139 @@
+"""One pass over a plan: its simulated state (where the robot is, what it holds,
+which containers are open) and what the checks record: results, corrections,
+questions. The check families (the sibling modules) are mixins of `PassBase`."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from services.contracts.plan import Action, Correction, TaskPlan
+from services.contracts.validator import CheckName, CheckResult, Question
+from services.domain.quantities import number
+from services.validator.world import World
+
+
+@dataclass
+class _State:
+    room: str | None
+    position: tuple[float, float] | None
+    holding: str | None = None
+    located: set[str] = field(default_factory=set)
+    opened: set[str] = field(default_factory=set)
+    distance_m: float = 0.0
+    time_s: float = 0.0
+
+
+class PassBase:
+    """The state of one simulation of a plan and what its checks found."""
+
+    def __init__(self, plan: TaskPlan, world: World) -> None:
+        self.plan = plan
+        self.world = world
+        self.checks: list[CheckResult] = []
+        self.corrections: list[Correction] = []
+        self.questions: list[Question] = []
+        self.failed = False
+        self.actions: list[Action] = [a.model_copy(deep=True) for a in plan.actions]
+        robot = world.robot
+        self.state = _State(
+            room=robot.location if robot else None, position=robot.position if robot else None
+        )
+        self.waypoints: list[tuple[str, str]] = []
+        self._inserted = 0
+        self._grounded: set[str] = set()
+        self._leave_slowly: str | None = None  # why the first move must be slow
+
+    def check(
+        self,
+        action: Action | None,
+        name: CheckName,
+        passed: bool,
+        message: str,
+        value: Any = None,
+        limit: Any = None,
+        unit: str | None = None,
+        evidence: Iterable[str] = (),
+    ) -> bool:
+        self.checks.append(
+            CheckResult(
+                action_id=action.id if action else None,
+                check=name,
+                passed=passed,
+                value=_plain(value),
+                limit=_plain(limit),
+                unit=unit,
+                evidence=list(evidence),
+                message=message,
+            )
+        )
+        if not passed:
+            self.failed = True
+        return passed
+
+    def correct(
+        self, action: Action | None, field_name: str, old: Any, new: Any, reason: str
+    ) -> None:
+        if old == new:
+            return  # a correction that changes nothing is no correction
+        self.corrections.append(
+            Correction(
+                action_id=action.id if action else None,
+                field=field_name,
+                old=old,
+                new=new,
+                reason=reason,
+            )
+        )
+
+    def ask(self, slot: str, text: str, options: Sequence[str]) -> None:
+        self.questions.append(
+            Question(id=f"q{len(self.questions) + 1}", text=text, options=list(options), slot=slot)
+        )
+
+    def _sensors(self, action: Action, check: CheckName, types: tuple[str, ...]) -> None:
+        relevant = [s for s in self.world.sensors if set(s.monitors) & set(types)]
+        if not relevant:
+            self.check(
+                action,
+                check,
+                False,
+                f"no sensor monitors {'/'.join(types)}: nothing could watch this step",
+            )
+            return
+        for sensor in relevant:
+            stale = (
+                sensor.last_seen is not None
+                and self.world.now - sensor.last_seen > sensor.stale_after_s
+            )
+            if sensor.status != "ok" or stale:
+                why = (
+                    f"is {sensor.status}"
+                    if sensor.status != "ok"
+                    else (
+                        f"last reported {self.world.now - (sensor.last_seen or 0):.1f} s ago "
+                        f"(stale after {sensor.stale_after_s} s)"
+                    )
+                )
+                self.check(
+                    action, check, False, f"sensor {sensor.name} {why}", evidence=[sensor.name]
+                )
+
+
+def _plain(value: Any) -> float | str | None:
+    if value is None or isinstance(value, str):
+        return value
+    if isinstance(value, bool):
+        return str(value).lower()
+    if isinstance(value, int | float):
+        return round(float(value), 4)
+    return str(value)
+
+
+def velocity_of(action: Action) -> float | None:
+    for group in (action.parameters, action.safety):
+        for key in ("velocity_mps", "max_velocity_mps", "speed_mps"):
+            if (value := number(group.get(key))) is not None:
+                return value
+    return None

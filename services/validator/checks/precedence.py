@@ -1,0 +1,120 @@
+"""Precedence: what an action needs done first (walk there, find it, open its
+container) is inserted before it; holding two things or placing what is not held is
+refused. `apply_effects` moves the simulated world on after each action."""
+
+from __future__ import annotations
+
+from services.contracts.plan import Action
+from services.domain.primitives import Primitive
+from services.validator.checks.base import PassBase
+from services.validator.world import Entity
+
+MAX_INSERTED = 40
+
+
+class PrecedenceChecks(PassBase):
+    def _insert(self, index: int, before: Action, primitive: str, arg: str, reason: str) -> bool:
+        """Put a missing step before `before`; the pass then runs it like any other."""
+        self._inserted += 1
+        if self._inserted > MAX_INSERTED:
+            self.check(
+                before,
+                "precedence",
+                False,
+                f"more than {MAX_INSERTED} steps would have to be added",
+            )
+            return False
+        new = Action(id=f"{primitive}_auto_{self._inserted}", primitive=primitive, args=[arg])
+        self.actions.insert(index, new)
+        self.correct(before, "actions", None, f"{new.id}: {primitive}({arg})", reason)
+        return True
+
+    def _is_open(self, entity: Entity) -> bool:
+        if entity.name in self.state.opened:
+            return True
+        return not entity.openable or entity.props.get("state") not in ("closed", "shut", "locked")
+
+    def _precedence(
+        self, index: int, action: Action, primitive: Primitive, entities: list[Entity]
+    ) -> bool:
+        """Check the preconditions in order; insert the missing step that has a safe form
+        (walk there, find it, open it) and return True so it runs first."""
+        problems: list[str] = []
+        for condition in primitive.pre:
+            if condition == "hand_empty":
+                if self.state.holding is not None:
+                    problems.append(
+                        f"the robot already holds {self.state.holding} (one object at a time)"
+                    )
+                continue
+            kind, arg = condition[:-3], int(condition[-2])
+            entity = entities[arg]
+            if kind == "near":
+                room = self.world.room_of(entity.name)
+                if room is not None and self.state.room is not None and room != self.state.room:
+                    return self._insert(
+                        index,
+                        action,
+                        "walk_to",
+                        entity.name,
+                        f"{primitive.name}({entity.name}) needs the robot in {room}; it is in "
+                        f"{self.state.room}",
+                    )
+            elif kind == "located" and entity.name not in self.state.located and not _fixed(entity):
+                return self._insert(
+                    index,
+                    action,
+                    "find",
+                    entity.name,
+                    f"{entity.name} must be found (perceived) before {primitive.name}",
+                )
+            elif kind == "holding" and self.state.holding != entity.name:
+                held = self.state.holding or "nothing"
+                problems.append(
+                    f"{primitive.name} needs the robot to hold {entity.name}; it holds {held}"
+                )
+            elif kind == "open" and not self._is_open(entity):
+                return self._insert(
+                    index,
+                    action,
+                    "open",
+                    entity.name,
+                    f"{entity.name} is closed: it must be opened before {primitive.name}",
+                )
+        if primitive.name == "grab" and entities and entities[0].holder:
+            holder = self.world.get(entities[0].holder)
+            if holder is not None and not self._is_open(holder):
+                return self._insert(
+                    index,
+                    action,
+                    "open",
+                    holder.name,
+                    f"{entities[0].name} is inside {holder.name}, which is closed",
+                )
+        if problems:
+            self.check(action, "precedence", False, "; ".join(problems))
+        else:
+            self.check(action, "precedence", True, "preconditions hold in order")
+        return False
+
+    def _apply_effects(self, action: Action, primitive: Primitive, entities: list[Entity]) -> None:
+        for effect in primitive.effects:
+            kind, arg = effect[:-3], int(effect[-2])
+            name = entities[arg].name
+            if kind == "located":
+                self.state.located.add(name)
+            elif kind == "holding":
+                self.state.holding = name
+                self.waypoints.append(("pick", self.world.room_of(name) or ""))
+            elif kind == "released":
+                self.state.holding = None
+                self.waypoints.append(("place", self.state.room or ""))
+            elif kind == "open":
+                self.state.opened.add(name)
+            elif kind == "closed":
+                self.state.opened.discard(name)
+
+
+def _fixed(entity: Entity) -> bool:
+    """Furniture, appliances and places need no `find`: they do not move."""
+    return not entity.is_a("Object") or entity.openable or (entity.num("weight_kg") or 0.0) >= 10.0

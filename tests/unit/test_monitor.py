@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from services.bridge.monitor import Limits, Readings, check, limits_for
+from services.bridge.execution.monitor import Limits, Readings, check, limits_for
 from services.contracts.plan import Action
 
 ROBOT = {"max_grip_force_n": 37.5, "max_velocity_mps": 0.8, "min_obstacle_distance_m": 0.7}

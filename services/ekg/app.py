@@ -52,8 +52,8 @@ from services.contracts.errors import SafeplanError, Unavailable
 from services.contracts.wire import NAME_PATTERN
 from services.domain.scene import SceneDocument, parse_document, seed_document, seed_scene_names
 from services.ekg.events import EventBus
-from services.ekg.graph import EKG
 from services.ekg.ingest import Ingestor
+from services.ekg.service import EKG
 from services.ekg.store import open_store
 from services.ekg.store.embedded import EmbeddedFalkorDB, ping, port_of
 from services.http.app import build_app

@@ -19,7 +19,6 @@ import redis.asyncio as aioredis
 import structlog
 from fastapi import APIRouter, Depends, FastAPI, Path, Request, WebSocket, WebSocketDisconnect
 from fastapi.responses import JSONResponse
-from prometheus_client import Counter
 from pydantic import ValidationError
 from redis.exceptions import RedisError
 from starlette.websockets import WebSocketState
@@ -39,7 +38,6 @@ from services.contracts.planner import (
     PlanResult,
     QuestionMessage,
     ServerMessage,
-    Session,
     SessionView,
 )
 from services.ekg.client import EKGClient
@@ -47,84 +45,19 @@ from services.http.app import build_app
 from services.http.auth import require_token, token_ok, websocket_token
 from services.http.errors import error_responses
 from services.http.probes import not_ready_reason, supervision
-from services.planner.backends.base import PlannerBackend
-from services.planner.ercp import ERCP, Step
+from services.planner.ercp import ERCP
 from services.planner.knowledge import Knowledge, KnowledgeCache
 from services.planner.policy import SuccessStore
+from services.planner.service import Planner, make_backend
 from services.planner.sessions import SessionStore
 from services.settings import Settings, get_settings
 from services.validator.client import ValidatorClient
 
 log = structlog.get_logger(__name__)
 SERVICE = "planner"
-OUTCOMES = Counter("safeplan_planner_results_total", "Dialogue results", ["status"])
 SESSION_ID = re.compile(r"[a-f0-9]{8,64}")
 SessionId = Annotated[str, Path(min_length=8, max_length=64, pattern=r"^[a-f0-9]+$")]
 PlanId = Annotated[str, Path(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.:\-]+$")]
-
-
-class Planner:
-    """The planner's state: the ERCP loop, the session store, the MDP's success store."""
-
-    def __init__(
-        self,
-        ercp: ERCP,
-        store: SessionStore,
-        backend: PlannerBackend,
-        redis: aioredis.Redis,
-        ekg: EKGClient,
-    ) -> None:
-        self.ercp = ercp
-        self.ekg = ekg
-        self.store = store
-        self.backend = backend
-        self.redis = redis
-
-    async def conclude(self, session: Session, step: Step) -> Clarification | PlanResult:
-        if step.result is not None:  # the plan first: a session never points at nothing
-            await self.store.save_plan(step.result)
-        await self.store.save(session)
-        if step.result is not None:
-            OUTCOMES.labels(step.result.status).inc()
-            return step.result
-        assert step.question is not None
-        return Clarification(
-            session_id=session.session_id,
-            question=step.question,
-            dialogue=f"/plan/sessions/{session.session_id}/dialogue",
-        )
-
-    async def answer(
-        self, session_id: str, question_id: str, text: str
-    ) -> QuestionMessage | PlanMessage:
-        async with self.store.turn(session_id) as turn:
-            session = await self.store.load(session_id)
-            step = await self.ercp.answer(session, question_id, text)
-            await turn.check()
-            outcome = await self.conclude(session, step)
-        return message_of(outcome)
-
-    async def cancel(self, session_id: str) -> SessionView:
-        """End a dialogue that still waits for an answer; `InvalidInput` if it ended."""
-        async with self.store.turn(session_id):
-            session = await self.store.load(session_id)
-            if session.status != "needs_clarification":
-                raise InvalidInput(f"dialogue {session_id} is {session.status}: nothing to cancel")
-            session.status, session.question = "cancelled", None
-            await self.store.save(session)
-        return session.view()
-
-
-def message_of(outcome: Clarification | PlanResult) -> QuestionMessage | PlanMessage:
-    if isinstance(outcome, Clarification):
-        return QuestionMessage(question=outcome.question)
-    return PlanMessage(
-        status=outcome.status,
-        plan_id=outcome.plan_id,
-        plan=outcome.plan,
-        validation=outcome.validation,
-        reasons=outcome.reasons,
-    )
 
 
 def get_planner(request: Request) -> Planner:
@@ -351,16 +284,6 @@ def _invalid(exc: ValidationError) -> str:
     first = exc.errors(include_url=False)[0]
     where = ".".join(str(p) for p in first["loc"]) or "message"
     return f"bad message: {where}: {first['msg']}"
-
-
-def make_backend(settings: Settings) -> PlannerBackend:
-    if settings.llm_backend == "openai":
-        from services.planner.backends.openai import OpenAIBackend
-
-        return OpenAIBackend(settings)
-    from services.planner.backends.rules import RulesBackend
-
-    return RulesBackend()
 
 
 @contextlib.asynccontextmanager

@@ -13,7 +13,6 @@ import uuid
 from dataclasses import dataclass, field
 from typing import Any
 
-import httpx
 import structlog
 from prometheus_client import Counter, Gauge, Histogram
 
@@ -43,16 +42,13 @@ from services.contracts.errors import (
     Unavailable,
 )
 from services.contracts.plan import TaskPlan
-from services.contracts.validator import RouteReport
 from services.contracts.wire import invalid_field
 from services.ekg.client import EKGClient
-from services.http.client import raise_for_status
 from services.planner.client import PlannerClient
 from services.settings import Settings
 from services.validator.client import ValidatorClient
 
 log = structlog.get_logger(__name__)
-ROUTE_TIMEOUT_S = 5.0
 EXECUTIONS = Counter("safeplan_bridge_executions_total", "Executions by outcome", ["outcome"])
 SUBSCRIBERS = Gauge("safeplan_bridge_telemetry_subscribers", "Telemetry WebSockets open now")
 DECISIONS = Histogram(
@@ -145,7 +141,6 @@ class Bridge:
         self.seq = itertools.count()
         self.following: asyncio.Task[None] | None = None
         self.after_tasks: set[asyncio.Task[None]] = set()
-        self.local = threading.local()  # per execution thread: its validator connection
         self.starting = 0
         self.events_connected = False  # hearing the EKG's critical events
         # the latest critical event of each entity lately heard, for executions whose
@@ -264,24 +259,11 @@ class Bridge:
         request: dict[str, Any] = {"start": start, "stops": [goal]}
         if avoid:
             request["avoid"] = avoid
-        # the thread's own connection: a halted robot must not queue behind the event loop
-        client = getattr(self.local, "validator", None)
-        if client is None:
-            token = self.validator.token
-            client = self.local.validator = httpx.Client(
-                base_url=self.validator.base_url,
-                headers={"Authorization": f"Bearer {token}"} if token else {},
-                timeout=ROUTE_TIMEOUT_S,
-            )
         try:
-            response = client.post("/route", json=request)
-        except httpx.HTTPError as exc:
-            raise Unavailable(f"the validator gave no route: {exc}") from exc
-        try:
-            raise_for_status(response, "validator")
+            report = self.validator.route_sync(request)
         except (NotFound, InvalidInput, Conflict):
             return None
-        return list(RouteReport.model_validate(response.json()).path)
+        return list(report.path)
 
     def _publish(self, message: Telemetry) -> None:
         with contextlib.suppress(RuntimeError):  # the loop closed: the service is stopping
@@ -289,10 +271,7 @@ class Bridge:
 
     def _finished(self, ex: Execution) -> None:
         """Called by the runner's thread as it ends."""
-        client = getattr(self.local, "validator", None)
-        if client is not None:
-            client.close()
-            del self.local.validator
+        self.validator.close_sync()
 
         def schedule() -> None:
             task = self.loop.create_task(self._after(ex))

@@ -27,6 +27,7 @@ from services.contracts.ekg import (
 from services.contracts.errors import Unauthorized, Unavailable
 from services.domain.observations import Observation
 from services.domain.scene import SceneDocument
+from services.http.auth import bearer
 from services.http.client import ServiceClient
 
 
@@ -119,14 +120,15 @@ class EKGClient(ServiceClient):
         critical_only: bool = False,
         kinds: Sequence[str] = (),
         on_connect: Callable[[], None] | None = None,
+        open_timeout_s: float = 10.0,
     ) -> AsyncIterator[ChangeEvent]:
         """Change events as they happen, until the server closes the socket.
         `on_connect` is called once the socket is open (events flow from then on)."""
-        headers = {"Authorization": f"Bearer {self.token}"} if self.token else None
         try:
             async with connect(
                 self.events_url(critical_only=critical_only, kinds=kinds),
-                additional_headers=headers,
+                additional_headers=bearer(self.token),
+                open_timeout=open_timeout_s,
             ) as socket:
                 if on_connect is not None:
                     on_connect()

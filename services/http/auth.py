@@ -14,6 +14,11 @@ from services.settings import Settings
 _bearer = HTTPBearer(auto_error=False, description="SAFEPLAN_TOKEN, when the service has one")
 
 
+def bearer(token: str | None) -> dict[str, str]:
+    """The header a client sends its token in; none without a token."""
+    return {"Authorization": f"Bearer {token}"} if token else {}
+
+
 def token_ok(settings: Settings, presented: str | None) -> bool:
     expected = settings.token
     if expected is None:

@@ -1,34 +1,22 @@
-"""The base of every service client: one httpx client, statuses mapped to errors once.
+"""The base of every service client: one httpx client, error answers mapped once.
 
-A client raises the same `SafeplanError` subclasses the service raised: `NotFound`
-for 404, `InvalidInput` (with the field errors) for 422, `Unauthorized` for 401,
-`Conflict` for 409, `Unavailable` for 503 and for a service that does not answer.
+A client raises the same `SafeplanError` subclass the service raised, found by the
+error code of the body (`services.contracts.errors.error_class`): `NotFound`,
+`InvalidInput` with the field errors, `Unauthorized`, `Conflict`, `Overloaded` (with
+its Retry-After), `Unavailable`, also for a service that does not answer.
 """
 
 from __future__ import annotations
 
+import threading
 from types import TracebackType
 from typing import Any, Self
 
 import httpx
 
-from services.contracts.errors import (
-    Conflict,
-    InvalidInput,
-    NotFound,
-    SafeplanError,
-    Unauthorized,
-    Unavailable,
-)
+from services.contracts.errors import Unavailable, error_class
 from services.contracts.wire import Readiness
-
-_BY_STATUS: dict[int, type[SafeplanError]] = {
-    401: Unauthorized,
-    404: NotFound,
-    409: Conflict,
-    422: InvalidInput,
-    503: Unavailable,
-}
+from services.http.auth import bearer
 
 
 def raise_for_status(response: httpx.Response, service: str) -> None:
@@ -39,21 +27,25 @@ def raise_for_status(response: httpx.Response, service: str) -> None:
         body = response.json()
     except ValueError:
         body = {"message": response.text[:500]}
-    message = body.get("message") if isinstance(body, dict) else None
-    errors = body.get("errors") if isinstance(body, dict) else None
-    cls = _BY_STATUS.get(response.status_code, SafeplanError)
-    detail = body.get("detail") if isinstance(body, dict) else None
+    if not isinstance(body, dict):
+        body = {}
+    message = body.get("message")
+    detail = body.get("detail")
+    cls = error_class(body.get("error"), response.status_code)
+    retry_after = response.headers.get("retry-after")
     error = cls(
         f"{service}: {message or response.reason_phrase}",
-        errors=errors or [],
+        errors=body.get("errors") or [],
         detail=detail if isinstance(detail, dict) else None,
+        retry_after_s=float(retry_after) if retry_after and retry_after.isdigit() else None,
     )
     error.status = response.status_code
     raise error
 
 
 class ServiceClient:
-    """Async HTTP client of one safeplan service."""
+    """HTTP client of one safeplan service: async, and sync for code in threads (each
+    thread its own connection: a caller in a thread never queues behind the event loop)."""
 
     service = "service"
 
@@ -65,20 +57,48 @@ class ServiceClient:
         timeout_s: float = 5.0,
         transport: httpx.AsyncBaseTransport | None = None,
     ) -> None:
-        headers = {"Authorization": f"Bearer {token}"} if token else {}
+        headers = bearer(token)
         self.base_url = base_url.rstrip("/")
         self.token = token
+        self.timeout_s = timeout_s
         self._http = httpx.AsyncClient(
             base_url=self.base_url, headers=headers, timeout=timeout_s, transport=transport
         )
+        self._threads = threading.local()
 
     async def request(self, method: str, path: str, **kwargs: Any) -> Any:
         try:
             response = await self._http.request(method, path, **kwargs)
-        except httpx.TimeoutException as exc:
-            raise Unavailable(f"{self.service} at {self.base_url} timed out: {exc}") from exc
-        except httpx.TransportError as exc:
-            raise Unavailable(f"{self.service} at {self.base_url} did not answer: {exc}") from exc
+        except httpx.HTTPError as exc:
+            raise self._unreachable(exc) from exc
+        return self._answer(response)
+
+    def request_sync(self, method: str, path: str, **kwargs: Any) -> Any:
+        """`request`, blocking, on this thread's own connection (`close_sync` ends it)."""
+        http: httpx.Client | None = getattr(self._threads, "http", None)
+        if http is None:
+            http = self._threads.http = httpx.Client(
+                base_url=self.base_url, headers=bearer(self.token), timeout=self.timeout_s
+            )
+        try:
+            response = http.request(method, path, **kwargs)
+        except httpx.HTTPError as exc:
+            raise self._unreachable(exc) from exc
+        return self._answer(response)
+
+    def close_sync(self) -> None:
+        """Close the calling thread's connection (a thread that is done with it)."""
+        http: httpx.Client | None = getattr(self._threads, "http", None)
+        if http is not None:
+            http.close()
+            del self._threads.http
+
+    def _unreachable(self, exc: httpx.HTTPError) -> Unavailable:
+        if isinstance(exc, httpx.TimeoutException):
+            return Unavailable(f"{self.service} at {self.base_url} timed out: {exc}")
+        return Unavailable(f"{self.service} at {self.base_url} did not answer: {exc}")
+
+    def _answer(self, response: httpx.Response) -> Any:
         raise_for_status(response, self.service)
         if response.headers.get("content-type", "").startswith("application/json"):
             return response.json()

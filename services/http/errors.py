@@ -15,32 +15,10 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from services.contracts.errors import SafeplanError, Unauthorized
+from services.contracts.errors import SafeplanError, Unauthorized, error_class
 from services.contracts.wire import ErrorBody, field_errors
 
 log = structlog.get_logger(__name__)
-
-_CODES = {
-    400: "bad_request",
-    401: "unauthorized",
-    404: "not_found",
-    405: "method_not_allowed",
-    409: "conflict",
-    413: "too_large",
-    415: "unsupported_media_type",
-    422: "invalid_input",
-    500: "internal_error",
-    503: "unavailable",
-}
-
-_DESCRIPTIONS = {
-    401: "A bearer token is required (SAFEPLAN_TOKEN is set) and was missing or wrong",
-    404: "A named entity, scene, query or path does not exist",
-    409: "The request conflicts with the current state",
-    422: "The input is invalid: each error names its field and the reason; nothing changed",
-    500: "An unexpected error inside the service",
-    503: "A dependency (graph store, Redis, another service) did not answer: fail closed",
-}
 
 
 def error_body(
@@ -51,7 +29,7 @@ def error_body(
     detail: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     return ErrorBody(
-        error=code or _CODES.get(status, "error"),
+        error=code or error_class(None, status).code,
         message=message,
         errors=errors or [],
         detail=detail,
@@ -60,7 +38,9 @@ def error_body(
 
 def error_responses(*statuses: int) -> dict[int | str, dict[str, Any]]:
     """OpenAPI `responses=` entries for these error statuses, all with `ErrorBody`."""
-    return {s: {"model": ErrorBody, "description": _DESCRIPTIONS.get(s, "Error")} for s in statuses}
+    return {
+        s: {"model": ErrorBody, "description": error_class(None, s).description} for s in statuses
+    }
 
 
 def _allowed_methods(request: Request) -> list[str]:
@@ -77,7 +57,9 @@ def _allowed_methods(request: Request) -> list[str]:
 def install_error_handlers(app: FastAPI) -> None:
     @app.exception_handler(SafeplanError)
     async def _safeplan(_request: Request, exc: SafeplanError) -> JSONResponse:
-        headers = {"WWW-Authenticate": "Bearer"} if isinstance(exc, Unauthorized) else None
+        headers = {"WWW-Authenticate": "Bearer"} if isinstance(exc, Unauthorized) else {}
+        if exc.retry_after_s is not None:
+            headers["Retry-After"] = str(max(1, round(exc.retry_after_s)))
         if exc.status >= 500:
             log.warning("request_failed", error=exc.message, code=exc.code)
         return JSONResponse(
@@ -150,6 +132,7 @@ class UnexpectedErrors:
             else:
                 log.exception("unhandled_error", error=repr(exc), path=scope.get("path"))
                 response = JSONResponse(
-                    error_body(500, f"internal error: {type(exc).__name__}"), 500
+                    error_body(500, f"internal error: {type(exc).__name__}", code="internal_error"),
+                    500,
                 )
             await response(scope, receive, send)

@@ -299,7 +299,7 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
     backend = make_backend(settings)
     success = SuccessStore(redis, f"{prefix}step_success", settings.selection_alpha)
     store = SessionStore(redis, prefix, settings.session_ttl_s, settings.plan_ttl_s)
-    knowledge = KnowledgeCache(ekg, token)
+    knowledge = KnowledgeCache(ekg)
     following = (
         asyncio.create_task(knowledge.follow(), name="knowledge-cache")
         if settings.knowledge_cache

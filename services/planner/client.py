@@ -31,6 +31,7 @@ from services.contracts.planner import (
     ServerMessage,
     SessionView,
 )
+from services.http.auth import bearer
 from services.http.client import ServiceClient
 
 _SERVER_MESSAGE: TypeAdapter[ServerMessage] = TypeAdapter(ServerMessage)
@@ -120,7 +121,7 @@ class PlannerClient(ServiceClient):
 
     @contextlib.asynccontextmanager
     async def dialogue(self, session_id: str) -> AsyncIterator[Dialogue]:
-        headers = {"Authorization": f"Bearer {self.token}"} if self.token else None
+        headers = bearer(self.token)
         try:
             async with connect(
                 self.dialogue_url(session_id), additional_headers=headers, open_timeout=10

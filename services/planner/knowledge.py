@@ -11,8 +11,6 @@ from typing import Any, Literal
 
 import structlog
 from prometheus_client import Counter
-from websockets.asyncio.client import connect
-from websockets.exceptions import WebSocketException
 
 from services.contracts.errors import SafeplanError, Unavailable
 from services.domain.names import normalize_name
@@ -185,10 +183,10 @@ class KnowledgeCache:
     """After connecting, wait this long before trusting the cache: the EKG subscribes
     the socket right after accepting it, and a change in between would be missed."""
 
-    def __init__(self, ekg: EKGClient, token: str | None = None) -> None:
+    def __init__(self, ekg: EKGClient) -> None:
         self.ekg = ekg
-        self.token = token
         self.listening = False
+        self._connection = 0  # which socket the events come through
         self._knowledge: Knowledge | None = None
         self._generation = 0
 
@@ -212,22 +210,30 @@ class KnowledgeCache:
         return knowledge
 
     async def follow(self, retry_s: float = 1.0) -> None:
-        """Listen to `WS /ekg/events` until cancelled, reconnecting when it drops."""
-        headers = {"Authorization": f"Bearer {self.token}"} if self.token else None
+        """Listen to the EKG's change events until cancelled, reconnecting when they stop."""
         while True:
             try:
-                async with connect(
-                    self.ekg.events_url(), additional_headers=headers, open_timeout=5
-                ) as socket:
-                    await asyncio.sleep(self.SETTLE_S)
+                async for _event in self.ekg.events(on_connect=self._connected, open_timeout_s=5.0):
                     self.invalidate()
-                    self.listening = True
-                    log.info("knowledge_cache_following", url=self.ekg.events_url())
-                    async for _event in socket:
-                        self.invalidate()
-            except (OSError, TimeoutError, WebSocketException) as exc:
-                log.debug("knowledge_cache_not_following", error=repr(exc))
+            except SafeplanError as exc:
+                log.debug("knowledge_cache_not_following", error=exc.message)
             finally:
+                self._connection += 1  # a pending _trust of this socket no longer holds
                 self.listening = False
                 self.invalidate()
             await asyncio.sleep(retry_s)
+
+    def _connected(self) -> None:
+        """The socket is open; events flow from now on (a change in the moment between
+        the EKG accepting the socket and subscribing it stays unseen: the cache is
+        trusted only SETTLE_S later)."""
+        self._connection += 1
+        self.invalidate()
+        asyncio.get_running_loop().call_later(self.SETTLE_S, self._trust, self._connection)
+
+    def _trust(self, connection: int) -> None:
+        if connection != self._connection:
+            return  # that socket closed meanwhile
+        self.invalidate()
+        self.listening = True
+        log.info("knowledge_cache_following", url=self.ekg.events_url())

@@ -30,6 +30,10 @@ class ValidatorClient(ServiceClient):
     async def route(self, request: dict[str, Any]) -> RouteReport:
         return RouteReport.model_validate(await self.request("POST", "/route", json=request))
 
+    def route_sync(self, request: dict[str, Any]) -> RouteReport:
+        """`route` from a thread (the bridge's executions ask it while the robot waits)."""
+        return RouteReport.model_validate(self.request_sync("POST", "/route", json=request))
+
     async def attention(
         self,
         *,

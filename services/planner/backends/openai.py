@@ -22,6 +22,7 @@ from services.contracts.errors import Unavailable
 from services.contracts.plan import TaskPlan
 from services.contracts.planner import QuestionOut, TaskFrame
 from services.domain.primitives import catalogue
+from services.http.auth import bearer
 from services.planner.backends.base import PlannerBackend
 from services.planner.knowledge import Knowledge
 from services.settings import REPO_ROOT, Settings
@@ -42,9 +43,8 @@ class OpenAIBackend(PlannerBackend):
     def __init__(
         self, settings: Settings, transport: httpx.AsyncBaseTransport | None = None
     ) -> None:
-        headers = {}
-        if settings.llm_api_key is not None:
-            headers["Authorization"] = f"Bearer {settings.llm_api_key.get_secret_value()}"
+        key = settings.llm_api_key
+        headers = bearer(key.get_secret_value() if key is not None else None)
         self.settings = settings
         self.base_url = settings.llm_base_url.rstrip("/")
         self._http = httpx.AsyncClient(

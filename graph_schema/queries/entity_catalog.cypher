@@ -12,8 +12,9 @@ WITH o, categories, room, lp
 ORDER BY length(lp)
 WITH o, categories, collect(room.name) AS rooms
 OPTIONAL MATCH (o)-[placed:ON_TOP_OF|INSIDE|LOCATED_IN|AT]->(holder:Entity)
+WITH o, categories, rooms, collect([type(placed), holder.name]) AS placements
 RETURN o.name AS id, [l IN labels(o) WHERE l <> 'Entity'] AS labels,
        properties(o) AS properties, categories,
        CASE WHEN o:Location AND o.kind = 'room' THEN o.name ELSE rooms[0] END AS room,
-       type(placed) AS placement, holder.name AS holder
+       placements[0][0] AS placement, placements[0][1] AS holder
 ORDER BY id

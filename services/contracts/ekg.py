@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Annotated, Any, Literal
 
 from pydantic import ConfigDict, Field, model_validator
+from pydantic.dataclasses import dataclass as pydantic_dataclass
 
 from services.contracts.wire import (
     NAME_PATTERN,
@@ -15,6 +16,7 @@ from services.contracts.wire import (
     WireModel,
 )
 from services.domain.observations import Observation
+from services.domain.quantities import number
 from services.domain.scene import SceneDocument
 
 
@@ -212,3 +214,156 @@ class ExecutionTrace(WireModel):
 class ExecutionRecorded(ResponseModel):
     execution_id: str
     recorded: bool
+
+
+# --- the typed read API: what the validator and the planner read ------------------------
+
+Placement = Literal["LOCATED_IN", "ON_TOP_OF", "INSIDE", "AT"]
+
+
+@pydantic_dataclass(frozen=True)
+class Entity:
+    """A thing of the world as the validator and the planner read it: an object, a
+    location, a person or the robot, with the room it is in (through surfaces and
+    containers), its whole IS_A chain nearest first, and where it is placed.
+
+    A (pydantic) dataclass: positional and `dataclasses.replace`-able, since the
+    validator's world holds these and its tests build them by hand.
+    """
+
+    name: str
+    labels: tuple[str, ...]
+    props: Annotated[dict[str, Any], Field(description="its properties, name included")]
+    room: str | None = None
+    categories: tuple[str, ...] = ()
+    holder: Annotated[str | None, Field(description="the container it is INSIDE")] = None
+    placement: Annotated[Placement | None, Field(description="how it is placed")] = None
+    placed: Annotated[str | None, Field(description="what it stands on, is in or at")] = None
+
+    def is_a(self, label: str) -> bool:
+        return label in self.labels
+
+    @property
+    def tags(self) -> frozenset[str]:
+        return frozenset(self.props.get("tags") or ())
+
+    def num(self, key: str) -> float | None:
+        return number(self.props.get(key))
+
+    @property
+    def is_container(self) -> bool:
+        return "container" in self.tags or "container" in self.categories
+
+    @property
+    def openable(self) -> bool:
+        return "openable" in self.tags
+
+    @property
+    def holds_liquid(self) -> bool:
+        return "liquid" in self.tags
+
+    @property
+    def position(self) -> tuple[float, float] | None:
+        x, y = self.num("x"), self.num("y")
+        return (x, y) if x is not None and y is not None else None
+
+
+class TermMatch(ResponseModel):
+    """What one word of a plan names: a node of that name, or a category's members."""
+
+    term: str
+    name: str | None = Field(description="the node of exactly that name, if any")
+    members: list[str] = Field(description="what IS_A the category of that name")
+
+
+class RobotFacts(ResponseModel):
+    name: str
+    location: str | None
+    max_grip_force_n: float | None
+    max_velocity_mps: float | None
+    min_obstacle_distance_m: float | None
+    max_payload_kg: float | None
+    max_handling_temperature_c: float | None
+    properties: dict[str, Any]
+
+
+class CorridorFacts(ResponseModel):
+    """A directed corridor with its state and whether either end is blocked."""
+
+    source: str
+    target: str
+    distance_m: float
+    clearance_m: float | None
+    blocked: bool
+    source_blocked: bool
+    target_blocked: bool
+    obstacles: list[str]
+
+
+class HazardFacts(ResponseModel):
+    name: str
+    severity: str | None
+    properties: dict[str, Any]
+    involves: list[str]
+
+
+class SensorFacts(ResponseModel):
+    name: str
+    type: str | None
+    status: str
+    last_seen: float | None
+    stale_after_s: float
+    monitors: list[str] = Field(description="the types of the constraints it monitors")
+
+
+class PersonFacts(ResponseModel):
+    name: str
+    location: str | None = Field(description="the room the person is in")
+    moving: bool
+    role: str | None
+    x: float | None
+    y: float | None
+
+
+class ObstacleFacts(ResponseModel):
+    name: str
+    x: float | None
+    y: float | None
+    radius_m: float | None
+    location: str | None
+    between: list[str] | None
+
+
+class WorldRequest(WireModel):
+    """The words of a plan (names as written and normalized)."""
+
+    terms: Annotated[
+        list[Annotated[str, Field(min_length=1, max_length=128)]],
+        Field(min_length=1, max_length=500),
+    ]
+
+
+class WorldFacts(ResponseModel):
+    """Everything a validation reads, in one answer: what the words name, those things
+    (with the one member of a category, and the containers they are in), the robot,
+    corridors, hazard rules, sensors, people and obstacles as they are now, the names to
+    suggest when a word names nothing, and the neighbourhood the GAT scores."""
+
+    matches: list[TermMatch]
+    entities: list[Entity]
+    robots: list[RobotFacts]
+    corridors: list[CorridorFacts]
+    hazards: list[HazardFacts]
+    sensors: list[SensorFacts]
+    people: list[PersonFacts]
+    obstacles: list[ObstacleFacts]
+    names: list[str] = Field(
+        description="every object, location and person (when a word named nothing)"
+    )
+    neighbourhood: Subgraph
+
+
+class Catalog(ResponseModel):
+    """Every object, location, person and robot: what the planner grounds words on."""
+
+    entities: list[Entity]

@@ -29,6 +29,7 @@ from fastapi.responses import JSONResponse
 from starlette.websockets import WebSocketState
 
 from services.contracts.ekg import (
+    Catalog,
     ExecutionRecorded,
     ExecutionTrace,
     Health,
@@ -47,6 +48,8 @@ from services.contracts.ekg import (
     SceneLoaded,
     SceneRequest,
     Subgraph,
+    WorldFacts,
+    WorldRequest,
 )
 from services.contracts.errors import SafeplanError, Unavailable
 from services.contracts.wire import NAME_PATTERN
@@ -213,6 +216,20 @@ async def path(
 ) -> PathResult:
     """Shortest route by distance, never through a blocked corridor or location."""
     return await ekg.path(source, target)
+
+
+@router.post("/world", response_model=WorldFacts, responses=error_responses(401, 422, 503))
+async def world_facts(ekg: EKGDep, body: WorldRequest) -> Any:
+    """Everything a validation of a plan with these words reads, typed, in one request:
+    what the words name, those things, the robot, corridors, hazard rules, sensors,
+    people and obstacles as they are now, and the neighbourhood the GAT scores."""
+    return FastJSONResponse(await ekg.world_facts(body.terms))
+
+
+@router.get("/catalog", response_model=Catalog, responses=error_responses(401, 503))
+async def catalog(ekg: EKGDep) -> Any:
+    """Every object, location, person and robot, typed: what the planner grounds on."""
+    return FastJSONResponse(await ekg.catalog())
 
 
 @router.get("/queries", response_model=QueryList, responses=error_responses(401))

@@ -11,6 +11,7 @@ from websockets.asyncio.client import connect
 from websockets.exceptions import ConnectionClosed, WebSocketException
 
 from services.contracts.ekg import (
+    Catalog,
     ChangeEvent,
     ExecutionRecorded,
     ExecutionTrace,
@@ -23,6 +24,7 @@ from services.contracts.ekg import (
     SceneInfo,
     SceneLoaded,
     Subgraph,
+    WorldFacts,
 )
 from services.contracts.errors import Unauthorized, Unavailable
 from services.domain.observations import Observation
@@ -69,6 +71,15 @@ class EKGClient(ServiceClient):
     async def path(self, source: str, target: str) -> PathResult:
         params = {"from": source, "to": target}
         return PathResult.model_validate(await self.request("GET", "/ekg/path", params=params))
+
+    async def world_facts(self, terms: Sequence[str]) -> WorldFacts:
+        """What a validation of a plan with these words reads (`POST /ekg/world`)."""
+        body = {"terms": sorted(set(terms))}
+        return WorldFacts.model_validate(await self.request("POST", "/ekg/world", json=body))
+
+    async def catalog(self) -> Catalog:
+        """Every object, location, person and robot (`GET /ekg/catalog`)."""
+        return Catalog.model_validate(await self.request("GET", "/ekg/catalog"))
 
     async def queries(self) -> list[QueryInfo]:
         return [

@@ -18,6 +18,7 @@ from services.contracts.ekg import (
     SceneLoaded,
 )
 from services.contracts.errors import InvalidInput, NotFound, SafeplanError
+from services.domain.names import normalize_name
 from services.domain.routing import Corridor, shortest_route
 from services.domain.scene import SceneDocument
 from services.ekg import scenes
@@ -140,6 +141,81 @@ class EKG:
             "truncated": truncated,
         }
 
+    # --- the typed read API ------------------------------------------------------------
+
+    async def world_facts(self, terms: Sequence[str]) -> dict[str, Any]:
+        """What a validation reads (the `WorldFacts` shape, as plain data: the
+        validator's hot path is serialized straight to JSON). One round of concurrent
+        reads; a second only for what the first asks for: the one member of a category
+        a word named, the containers things are in (two levels), names to suggest."""
+        words = sorted(set(terms))
+        calls: list[tuple[str, dict[str, Any]]] = [
+            ("plan_entities", {"terms": words}),
+            ("objects_detail", {"names": words}),
+            ("robots", {}),
+            ("corridors", {}),
+            ("hazards", {}),
+            ("sensors", {}),
+            ("people", {}),
+            ("obstacles", {}),
+            ("neighbours", {"names": words, "known": words}),
+        ]
+        rounds = await asyncio.gather(*(self.store.run(name, params) for name, params in calls))
+        matched, details, robots, corridors, hazards, sensors, people, obstacles, around = rounds
+        # categories are not things: a plan naming one is asking which of its members
+        entities = {r["id"]: _entity(r) for r in details if "Category" not in r["labels"]}
+        found = {
+            normalize_name(r["term"]) for r in matched if r["name"] is not None or r["members"]
+        }
+        singles = {m for r in matched if len(r["members"]) == 1 for m in r["members"]}
+        suggest = any(normalize_name(r["term"]) not in found for r in matched)
+        suggestions = asyncio.ensure_future(self.store.run("entity_names")) if suggest else None
+        for _level in range(2):  # a container inside a closed container: two are enough
+            wanted = (singles - entities.keys()) | {
+                e["holder"]
+                for e in entities.values()
+                if e["holder"] and e["holder"] not in entities
+            }
+            singles = set()
+            if not wanted:
+                break
+            for row in await self.store.run("objects_detail", {"names": sorted(wanted)}):
+                entities[row["id"]] = _entity(row)
+        names = [r["name"] for r in await suggestions] if suggestions is not None else []
+        return {
+            "matches": [
+                {"term": r["term"], "name": r["name"], "members": sorted(r["members"])}
+                for r in matched
+            ],
+            "entities": list(entities.values()),
+            "robots": robots,
+            "corridors": [{**r, "obstacles": list(r["obstacles"] or ())} for r in corridors],
+            "hazards": hazards,
+            "sensors": sensors,
+            "people": people,
+            "obstacles": obstacles,
+            "names": names,
+            "neighbourhood": _neighbourhood(details, around),
+        }
+
+    async def catalog(self) -> dict[str, Any]:
+        """Every object, location, person and robot (the `Catalog` shape, plain data)."""
+        rows = await self.store.run("entity_catalog")
+        entities = [
+            {
+                "name": r["id"],
+                "labels": list(r["labels"]),
+                "props": r["properties"] or {},
+                "room": r["room"],
+                "categories": list(r["categories"] or ()),
+                "holder": r["holder"] if r["placement"] == "INSIDE" else None,
+                "placement": r["placement"],
+                "placed": r["holder"],
+            }
+            for r in rows
+        ]
+        return {"entities": entities}
+
     async def object_info(self, name: str) -> ObjectInfo:
         rows = await self.store.run("objects_detail", {"names": [name]})
         if not rows:
@@ -244,3 +320,40 @@ class EKG:
     async def run_query(self, name: str, params: dict[str, Any]) -> list[dict[str, Any]]:
         query = self.store.catalog.public(name)
         return await self.store.run(name, query.check_params(params))
+
+
+def _entity(row: dict[str, Any]) -> dict[str, Any]:
+    """An `objects_detail` row as an `Entity`."""
+    return {
+        "name": row["id"],
+        "labels": list(row["labels"]),
+        "props": row["properties"] or {},
+        "room": row.get("location"),
+        "categories": list(row.get("categories") or ()),
+        "holder": row.get("holder"),
+        "placement": row.get("placement"),
+        "placed": row.get("placed"),
+    }
+
+
+def _neighbourhood(details: list[dict[str, Any]], around: list[dict[str, Any]]) -> dict[str, Any]:
+    """The words' entities and everything one relationship away: what the GAT scores."""
+    nodes = {
+        r["id"]: {"id": r["id"], "labels": r["labels"], "properties": r["properties"] or {}}
+        for r in details
+    }
+    edges: dict[tuple[str, str, str], dict[str, Any]] = {}
+    for row in around:
+        if row["node_properties"] is not None and row["id"] not in nodes:
+            nodes[row["id"]] = {
+                "id": row["id"],
+                "labels": row["labels"],
+                "properties": row["node_properties"],
+            }
+        key = (row["type"], row["source"], row["target"])
+        edges.setdefault(key, {
+            "type": row["type"], "source": row["source"], "target": row["target"],
+            "properties": row["properties"] or {},
+        })  # fmt: skip
+    kept = [e for e in edges.values() if e["source"] in nodes and e["target"] in nodes]
+    return {"nodes": list(nodes.values()), "edges": kept, "truncated": False}

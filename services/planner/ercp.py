@@ -31,7 +31,7 @@ from services.planner.frames import (
     match_option,
     noun_phrase,
 )
-from services.planner.knowledge import Grounding, Kind, Knowledge, KnowledgeCache
+from services.planner.knowledge import Grounding, Kind, Knowledge, KnowledgeCache, fits
 from services.planner.policy import SuccessStore, choose
 from services.validator.client import ValidatorClient
 
@@ -269,7 +269,7 @@ class ERCP:
     def _default(self, slot: str, session: Session, knowledge: Knowledge) -> str | None:
         frame = session.frame
         user = knowledge.things.get(session.user or "")
-        if slot == "recipient" and user is not None and user.fits("human"):
+        if slot == "recipient" and user is not None and fits(user, "human"):
             return user.name
         if slot == "destination":
             if frame.task == "heat":
@@ -282,7 +282,7 @@ class ERCP:
             if frame.task == "tidy" and frame.category:
                 storage = knowledge.storage_for(frame.category)
                 return storage[0] if len(storage) == 1 else None
-            if frame.task == "fetch" and user is not None and user.fits("human"):
+            if frame.task == "fetch" and user is not None and fits(user, "human"):
                 near = [
                     s
                     for s in knowledge.surfaces_near(user.room)

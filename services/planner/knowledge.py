@@ -12,6 +12,7 @@ from typing import Any, Literal
 import structlog
 from prometheus_client import Counter
 
+from services.contracts.ekg import Catalog, Entity
 from services.contracts.errors import SafeplanError, Unavailable
 from services.domain.names import normalize_name
 from services.ekg.client import EKGClient
@@ -25,53 +26,37 @@ STANDS_ON_THE_FLOOR = frozenset({"furniture", "decoration"})
 """Categories whose things belong on the floor where they are: never tidied away."""
 
 
-@dataclass(frozen=True)
-class Thing:
-    name: str
-    labels: tuple[str, ...]
-    props: dict[str, Any]
-    room: str | None
-    categories: tuple[str, ...]
-    placement: str | None
-    holder: str | None
-
-    @property
-    def tags(self) -> frozenset[str]:
-        return frozenset(self.props.get("tags") or ())
-
-    def fits(self, kind: Kind) -> bool:
-        if kind == "human":
-            return "Human" in self.labels
-        if kind == "room":
-            return "Location" in self.labels and self.props.get("kind") == "room"
-        if kind == "object":
-            return "Object" in self.labels
-        if kind == "container":
-            return "Object" in self.labels and (
-                "container" in self.tags or "container" in self.categories
-            )
-        if kind == "appliance":
-            return "Object" in self.labels and any("appliance" in c for c in self.categories)
-        if kind == "surface":
-            return ("Location" in self.labels and self.props.get("kind") == "surface") or (
-                "Object" in self.labels and "tray" in self.categories
-            )
-        return (
-            "Location" in self.labels or "Object" in self.labels or "Human" in self.labels
-        )  # place
-
-    @property
-    def loose(self) -> bool:
-        """On the floor of a room, light, not a container nor furniture: what tidying
-        picks up."""
-        weight = self.props.get("weight_kg") or 0.0
-        return (
-            "Object" in self.labels
-            and self.placement == "LOCATED_IN"
-            and weight < LOOSE_MAX_KG
-            and "container" not in self.tags
-            and STANDS_ON_THE_FLOOR.isdisjoint(self.categories)
+def fits(thing: Entity, kind: Kind) -> bool:
+    """Whether a thing can fill a slot of this kind."""
+    labels, props, categories = thing.labels, thing.props, thing.categories
+    if kind == "human":
+        return "Human" in labels
+    if kind == "room":
+        return "Location" in labels and props.get("kind") == "room"
+    if kind == "object":
+        return "Object" in labels
+    if kind == "container":
+        return "Object" in labels and ("container" in thing.tags or "container" in categories)
+    if kind == "appliance":
+        return "Object" in labels and any("appliance" in c for c in categories)
+    if kind == "surface":
+        return ("Location" in labels and props.get("kind") == "surface") or (
+            "Object" in labels and "tray" in categories
         )
+    return "Location" in labels or "Object" in labels or "Human" in labels  # place
+
+
+def is_loose(thing: Entity) -> bool:
+    """On the floor of a room, light, not a container nor furniture: what tidying
+    picks up."""
+    weight = thing.props.get("weight_kg") or 0.0
+    return (
+        "Object" in thing.labels
+        and thing.placement == "LOCATED_IN"
+        and weight < LOOSE_MAX_KG
+        and "container" not in thing.tags
+        and STANDS_ON_THE_FLOOR.isdisjoint(thing.categories)
+    )
 
 
 @dataclass(frozen=True)
@@ -86,23 +71,34 @@ class Grounding:
 
 @dataclass
 class Knowledge:
-    things: dict[str, Thing]
+    things: dict[str, Entity]
     members: dict[str, list[str]] = field(default_factory=dict)  # category -> things IS_A it
 
     @classmethod
     def from_rows(cls, rows: Iterable[dict[str, Any]]) -> Knowledge:
-        things = {
-            r["id"]: Thing(
-                r["id"],
-                tuple(r["labels"]),
-                r["properties"] or {},
-                r["room"],
-                tuple(r["categories"] or ()),
-                r["placement"],
-                r["holder"],
+        """From rows of the `entity_catalog` named query, as tools and tests write them
+        (the planner itself reads `EKGClient.catalog()`)."""
+        return cls.from_catalog(
+            Catalog(
+                entities=[
+                    Entity(
+                        r["id"],
+                        tuple(r["labels"]),
+                        r["properties"] or {},
+                        r["room"],
+                        tuple(r["categories"] or ()),
+                        r["holder"] if r["placement"] == "INSIDE" else None,
+                        r["placement"],
+                        r["holder"],
+                    )
+                    for r in rows
+                ]
             )
-            for r in rows
-        }
+        )
+
+    @classmethod
+    def from_catalog(cls, catalog: Catalog) -> Knowledge:
+        things = {e.name: e for e in catalog.entities}
         members: dict[str, list[str]] = {}
         for thing in things.values():
             for category in thing.categories:
@@ -110,17 +106,17 @@ class Knowledge:
         return cls(things, members)
 
     def of_kind(self, kind: Kind) -> list[str]:
-        return sorted(n for n, t in self.things.items() if t.fits(kind))
+        return sorted(n for n, t in self.things.items() if fits(t, kind))
 
     def ground(self, phrase: str, kind: Kind) -> Grounding:
         key = normalize_name(phrase)
         for candidate in (key, singular(key)):
             thing = self.things.get(candidate)
-            if thing is not None and thing.fits(kind):
+            if thing is not None and fits(thing, kind):
                 return Grounding(phrase, candidate, how="exact")
         for candidate in (key, singular(key)):
             members = sorted(
-                m for m in self.members.get(candidate, []) if self.things[m].fits(kind)
+                m for m in self.members.get(candidate, []) if fits(self.things[m], kind)
             )
             if len(members) == 1:
                 return Grounding(phrase, members[0], how="category")
@@ -140,14 +136,14 @@ class Knowledge:
         return sorted(
             n
             for n, t in self.things.items()
-            if t.fits("container") and any(category in c and c != category for c in t.categories)
+            if fits(t, "container") and any(category in c and c != category for c in t.categories)
         )
 
     def loose(self, category: str | None = None, room: str | None = None) -> list[str]:
         return sorted(
             n
             for n, t in self.things.items()
-            if t.loose
+            if is_loose(t)
             and (category is None or category in t.categories or category == n)
             and (room is None or t.room == room)
         )
@@ -165,7 +161,7 @@ class Knowledge:
 
 
 async def load_knowledge(ekg: EKGClient) -> Knowledge:
-    return Knowledge.from_rows(await ekg.query("entity_catalog"))
+    return Knowledge.from_catalog(await ekg.catalog())
 
 
 class KnowledgeCache:

@@ -1,6 +1,7 @@
 """The part of the EKG a validation needs, as plain data the checks read.
 
-The validator fills a `World` from EKG queries; tests build one by hand. Names the
+The validator fills a `World` from the EKG's typed `WorldFacts` (its entities are the
+EKG's own `Entity` type); tests build one by hand. Names the
 plan uses are resolved here (`resolve`): exactly, then normalized ("dining table" →
 `dining_table`), then as a category ("drink" → coffee, water, orange_juice), with
 suggestions when nothing matches.
@@ -14,50 +15,10 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
+from services.contracts.ekg import Entity
 from services.domain.limits import PERSON_RADIUS_M
 from services.domain.names import normalize_name
-from services.domain.quantities import number
 from services.domain.routing import Corridor
-
-
-@dataclass(frozen=True)
-class Entity:
-    """A node the plan touches: its labels, properties, room and categories."""
-
-    name: str
-    labels: tuple[str, ...]
-    props: Mapping[str, Any]
-    room: str | None = None
-    categories: tuple[str, ...] = ()
-    holder: str | None = None  # what it is INSIDE, when it is in a container
-
-    def is_a(self, label: str) -> bool:
-        return label in self.labels
-
-    @property
-    def tags(self) -> frozenset[str]:
-        return frozenset(self.props.get("tags") or ())
-
-    def num(self, key: str) -> float | None:
-        return number(self.props.get(key))
-
-    @property
-    def is_container(self) -> bool:
-        return "container" in self.tags or "container" in self.categories
-
-    @property
-    def openable(self) -> bool:
-        return "openable" in self.tags
-
-    @property
-    def holds_liquid(self) -> bool:
-        return "liquid" in self.tags
-
-    @property
-    def position(self) -> tuple[float, float] | None:
-        x, y = self.num("x"), self.num("y")
-        return (x, y) if x is not None and y is not None else None
-
 
 ROBOT_FOOTPRINT_RADIUS_M = 0.36
 """The base's half diagonal, when the EKG's robot does not say its own."""
@@ -207,12 +168,14 @@ def world_from_scene(compiled: Any, now: float = 0.0) -> World:
     labels = {n.name: n.label for n in compiled.nodes}
     props = {n.name: {"name": n.name, **n.properties} for n in compiled.nodes}
     placed: dict[str, str] = {}
+    placement: dict[str, Any] = {}
     inside: dict[str, str] = {}
     parents: dict[str, list[str]] = {}
     monitors: dict[str, list[str]] = {}
     for e in compiled.edges:
         if e.type in PLACEMENT and e.source not in placed and labels.get(e.source) != "Obstacle":
             placed[e.source] = e.target
+            placement[e.source] = e.type
             if e.type == "INSIDE":
                 inside[e.source] = e.target
         elif e.type == "IS_A":
@@ -244,7 +207,16 @@ def world_from_scene(compiled: Any, now: float = 0.0) -> World:
         return tuple(out)
 
     entities = {
-        name: Entity(name, (label,), props[name], room(name), categories(name), inside.get(name))
+        name: Entity(
+            name,
+            (label,),
+            props[name],
+            room(name),
+            categories(name),
+            inside.get(name),
+            placement.get(name),
+            placed.get(name),
+        )
         for name, label in labels.items()
         if label not in ("Category",)
     }

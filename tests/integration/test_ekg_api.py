@@ -349,3 +349,28 @@ async def test_placement_cycles_are_refused(home: EKGClient, sensor: str) -> Non
         assert "closes a cycle" in error["msg"]
     tray = await home.subgraph(["serving_tray"], hops=1)
     assert not any(e.source == "serving_tray" and e.target == "mug" for e in tray.edges)
+
+
+async def test_the_typed_world_facts(home: EKGClient) -> None:
+    """`POST /ekg/world`: what a validation reads, typed, in one call."""
+    facts = await home.world_facts(["mug", "drink", "fridge", "teh_mug"])
+    by_term = {m.term: m for m in facts.matches}
+    assert by_term["mug"].name == "mug" and by_term["drink"].members
+    entities = {e.name: e for e in facts.entities}
+    assert entities["mug"].room == "dining_room" and entities["mug"].placement == "ON_TOP_OF"
+    assert entities["mug"].is_a("Object") and entities["mug"].num("max_force_n") == 25.0
+    water = next(m for m in facts.matches if m.term == "drink").members
+    assert "water" in water
+    assert facts.robots[0].name == "robot_1" and facts.robots[0].max_grip_force_n == 37.5
+    assert any(c.source == "kitchen" and c.target == "dining_room" for c in facts.corridors)
+    assert {p.name for p in facts.people} == {"person_1", "person_2"}
+    assert "mug" in facts.names  # a word named nothing: what to suggest comes along
+    assert any(n.id == "mug" for n in facts.neighbourhood.nodes)
+
+
+async def test_the_typed_catalog(home: EKGClient) -> None:
+    catalog = {e.name: e for e in (await home.catalog()).entities}
+    water = catalog["water"]
+    assert (water.placement, water.placed, water.holder) == ("INSIDE", "fridge", "fridge")
+    assert water.room == "kitchen" and water.categories[:2] == ("cold_drink", "drink")
+    assert catalog["robot_1"].is_a("Robot") and catalog["person_1"].is_a("Human")

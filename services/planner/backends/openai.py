@@ -180,8 +180,8 @@ class OpenAIBackend(PlannerBackend):
                 "name": t.name,
                 "labels": list(t.labels),
                 "room": t.room,
-                "placed": f"{t.placement.lower().replace('_', ' ')} {t.holder}"
-                if t.placement and t.holder
+                "placed": f"{t.placement.lower().replace('_', ' ')} {t.placed}"
+                if t.placement and t.placed
                 else None,
                 "props": {
                     k: v for k, v in t.props.items() if not isinstance(v, list) or len(v) < 10

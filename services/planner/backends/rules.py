@@ -11,12 +11,13 @@ from __future__ import annotations
 
 from typing import Any
 
+from services.contracts.ekg import Entity
 from services.contracts.plan import TaskPlan
 from services.contracts.planner import TaskFrame
 from services.domain.limits import safe_grip_n
 from services.planner.backends.base import PlannerBackend
 from services.planner.frames import analyse
-from services.planner.knowledge import Knowledge, Thing
+from services.planner.knowledge import Knowledge, fits
 
 LIQUID_MPS = 0.5  # carrying a liquid: slower than the robot's maximum
 CLOSED = ("closed", "shut")
@@ -30,8 +31,8 @@ class PlanWriter:
         self.actions: list[dict[str, Any]] = []
         self.opened: set[str] = set()
         robots = [t for t in knowledge.things.values() if "Robot" in t.labels]
-        self.robot: Thing | None = robots[0] if robots else None
-        self.holding: Thing | None = None
+        self.robot: Entity | None = robots[0] if robots else None
+        self.holding: Entity | None = None
 
     def _add(
         self,
@@ -152,15 +153,15 @@ def write_plan(
     if task in ("fetch", "put"):
         into = frame.placement == "in" or (
             frame.destination is not None
-            and knowledge.things[frame.destination].fits("container")
-            and not knowledge.things[frame.destination].fits("surface")
+            and fits(knowledge.things[frame.destination], "container")
+            and not fits(knowledge.things[frame.destination], "surface")
         )
         w.pick(obj)
         w.place(obj, frame.destination or "", into)
         thing = knowledge.things[obj]
         spatial = {
             "object": obj,
-            "source": {"location": thing.holder or thing.room},
+            "source": {"location": thing.placed or thing.room},
             "destination": {"location": frame.destination},
         }
     elif task == "hand_over":

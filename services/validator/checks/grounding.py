@@ -7,12 +7,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
+from services.contracts.ekg import Entity
 from services.contracts.plan import Action
 from services.domain.plan import is_placeholder
 from services.domain.primitives import Primitive
 from services.validator.checks.base import PassBase
 from services.validator.checks.handling import force_limit, safe_grip
-from services.validator.world import Entity
 
 
 class GroundingChecks(PassBase):

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from services.contracts.ekg import Entity
 from services.contracts.plan import Action
 from services.domain.limits import (
     GRIP_HEADROOM,
@@ -17,7 +18,6 @@ from services.domain.limits import (
 from services.domain.primitives import Primitive
 from services.domain.quantities import number
 from services.validator.checks.base import PassBase
-from services.validator.world import Entity
 
 POUR_MAX_TILT_DEG = 45.0
 POUR_MAX_FORCE_N = 10.0

@@ -5,10 +5,10 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+from services.contracts.ekg import Entity
 from services.contracts.plan import Action
 from services.domain.primitives import Primitive
 from services.validator.checks.base import PassBase
-from services.validator.world import Entity
 
 BLOCKING = ("critical", "high")
 

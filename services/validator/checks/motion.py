@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+from services.contracts.ekg import Entity
 from services.contracts.errors import NotFound
 from services.contracts.plan import Action
 from services.domain.limits import (
@@ -13,7 +14,6 @@ from services.domain.limits import (
 from services.domain.primitives import Primitive
 from services.domain.routing import shortest_route
 from services.validator.checks.base import PassBase, velocity_of
-from services.validator.world import Entity
 
 
 class MotionChecks(PassBase):

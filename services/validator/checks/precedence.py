@@ -4,10 +4,10 @@ refused. `apply_effects` moves the simulated world on after each action."""
 
 from __future__ import annotations
 
+from services.contracts.ekg import Entity
 from services.contracts.plan import Action
 from services.domain.primitives import Primitive
 from services.validator.checks.base import PassBase
-from services.validator.world import Entity
 
 MAX_INSERTED = 40
 

@@ -10,7 +10,7 @@ from typing import Annotated
 import typer
 import uvicorn
 
-from services.settings import get_settings
+from services.settings import ServiceSettings, settings_of
 from services.stack import SERVICES
 
 cli = typer.Typer(add_completion=False, help="Run one safeplan service.")
@@ -29,7 +29,7 @@ def serve(
         spec.app,
         host=host,
         port=port or 8000 + spec.offset,
-        log_level=get_settings().log_level,
+        log_level=settings_of(ServiceSettings).log_level,
         access_log=False,
     )
 

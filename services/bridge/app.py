@@ -44,7 +44,7 @@ from services.http.app import build_app
 from services.http.auth import require_token, token_ok, websocket_token
 from services.http.errors import error_responses
 from services.http.probes import not_ready_reason, supervision
-from services.settings import Settings, get_settings
+from services.settings import BridgeSettings, settings_of
 
 log = structlog.get_logger(__name__)
 SERVICE = "bridge"
@@ -283,12 +283,12 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         await bridge.close()
 
 
-def create_app(settings: Settings | None = None) -> FastAPI:
+def create_app(settings: BridgeSettings | None = None) -> FastAPI:
     return build_app(
         service=SERVICE,
         title="safeplan bridge",
         summary="Bag replay into the EKG; plans run in PyBullet under a runtime safety monitor",
-        settings=settings or get_settings(),
+        settings=settings or settings_of(BridgeSettings),
         lifespan=lifespan,
         routers=[health_router, router],
         readiness=readiness,

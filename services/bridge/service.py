@@ -45,7 +45,7 @@ from services.contracts.plan import TaskPlan
 from services.contracts.wire import invalid_field
 from services.ekg.client import EKGClient
 from services.planner.client import PlannerClient
-from services.settings import Settings
+from services.settings import BridgeSettings
 from services.validator.client import ValidatorClient
 
 log = structlog.get_logger(__name__)
@@ -126,7 +126,7 @@ class TelemetryHub:
 class Bridge:
     """The bridge's state: the clients, the replays, the executions and their threads."""
 
-    def __init__(self, settings: Settings, loop: asyncio.AbstractEventLoop) -> None:
+    def __init__(self, settings: BridgeSettings, loop: asyncio.AbstractEventLoop) -> None:
         token = settings.token.get_secret_value() if settings.token else None
         timeout = settings.http_timeout_s
         self.settings = settings

@@ -64,7 +64,7 @@ from services.http.auth import require_token, token_ok, websocket_token
 from services.http.errors import error_responses
 from services.http.probes import supervision
 from services.http.responses import FastJSONResponse
-from services.settings import Settings, get_settings
+from services.settings import EKGSettings, settings_of
 
 log = structlog.get_logger(__name__)
 
@@ -328,7 +328,7 @@ async def events_socket(websocket: WebSocket) -> None:
 
 @contextlib.asynccontextmanager
 async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-    settings: Settings = app.state.settings
+    settings: EKGSettings = app.state.settings
     embedded: EmbeddedFalkorDB | None = None
     needs_falkordb = settings.graph_backend == "falkordb" or settings.redis_url is None
     if (
@@ -370,8 +370,8 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
             await asyncio.to_thread(embedded.stop)
 
 
-def create_app(settings: Settings | None = None) -> FastAPI:
-    settings = settings or get_settings()
+def create_app(settings: EKGSettings | None = None) -> FastAPI:
+    settings = settings or settings_of(EKGSettings)
     return build_app(
         service=SERVICE,
         title="safeplan EKG",

@@ -51,7 +51,7 @@ from services.ekg.apply import (
 )
 from services.ekg.events import EventBus, stream_entries
 from services.ekg.store import GraphStore
-from services.settings import Settings
+from services.settings import EKGSettings
 
 log = structlog.get_logger(__name__)
 
@@ -150,7 +150,7 @@ class Ingestor:
         store: GraphStore,
         redis: aioredis.Redis,
         events: EventBus,
-        settings: Settings,
+        settings: EKGSettings,
         prefix: str,
     ) -> None:
         self.store = store

@@ -25,7 +25,7 @@ from services.ekg import scenes
 from services.ekg.events import EventBus
 from services.ekg.store import GraphStore
 from services.ekg.store.base import Statement
-from services.settings import Settings
+from services.settings import EKGSettings
 
 SUBGRAPH_MAX_NODES = 5000
 SUBGRAPH_MAX_ENTITIES = 100
@@ -35,7 +35,7 @@ MAX_HOPS = 4
 class EKG:
     """The Embodied Knowledge Graph as the service's routers see it."""
 
-    def __init__(self, store: GraphStore, events: EventBus, settings: Settings) -> None:
+    def __init__(self, store: GraphStore, events: EventBus, settings: EKGSettings) -> None:
         self.store = store
         self.events = events
         self.settings = settings

@@ -14,7 +14,7 @@ from services.http.logging import configure_logging
 from services.http.metrics import MetricsMiddleware, metrics_router
 from services.http.openapi import install_openapi
 from services.http.probes import ReadinessChecks, readiness_router
-from services.settings import Settings
+from services.settings import ServiceSettings
 
 VERSION = "0.1.0"
 
@@ -24,7 +24,7 @@ def build_app(
     service: str,
     title: str,
     summary: str,
-    settings: Settings,
+    settings: ServiceSettings,
     lifespan: Callable[[FastAPI], AbstractAsyncContextManager[None]],
     routers: Sequence[APIRouter],
     readiness: ReadinessChecks,

@@ -9,7 +9,7 @@ from fastapi import Depends, Request, WebSocket
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
 from services.contracts.errors import Unauthorized
-from services.settings import Settings
+from services.settings import ServiceSettings
 
 _bearer = HTTPBearer(auto_error=False, description="SAFEPLAN_TOKEN, when the service has one")
 
@@ -19,7 +19,7 @@ def bearer(token: str | None) -> dict[str, str]:
     return {"Authorization": f"Bearer {token}"} if token else {}
 
 
-def token_ok(settings: Settings, presented: str | None) -> bool:
+def token_ok(settings: ServiceSettings, presented: str | None) -> bool:
     expected = settings.token
     if expected is None:
         return True
@@ -32,7 +32,7 @@ async def require_token(
     request: Request,
     credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)],
 ) -> None:
-    settings: Settings = request.app.state.settings
+    settings: ServiceSettings = request.app.state.settings
     if not token_ok(settings, credentials.credentials if credentials else None):
         raise Unauthorized(
             "a valid bearer token is required: Authorization: Bearer <SAFEPLAN_TOKEN>"

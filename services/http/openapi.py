@@ -6,7 +6,7 @@ from typing import Any
 
 from fastapi import FastAPI
 
-from services.settings import Settings
+from services.settings import ServiceSettings
 
 ERROR_BODY_REF = {"$ref": "#/components/schemas/ErrorBody"}
 GUARD_RESPONSES = {
@@ -15,7 +15,7 @@ GUARD_RESPONSES = {
 }
 
 
-def install_openapi(app: FastAPI, settings: Settings, websockets: dict[str, str]) -> None:
+def install_openapi(app: FastAPI, settings: ServiceSettings, websockets: dict[str, str]) -> None:
     """Mark bearer auth optional when no token is configured, list the WebSockets, and
     document the request guard's answers.
 

@@ -19,7 +19,7 @@ from fastapi.responses import JSONResponse
 from pydantic import ValidationError
 
 from services.contracts.wire import Readiness, Supervision
-from services.settings import Settings
+from services.settings import ServiceSettings
 
 ReadinessChecks = Callable[[Request], Awaitable[dict[str, str]]]
 """A service's readiness: each dependency it needs -> "ok", or what is wrong."""
@@ -50,7 +50,7 @@ def not_ready_reason(readiness: Readiness) -> str:
     return "; ".join(f"{k}: {v}" for k, v in readiness.checks.items() if v != "ok") or "not ready"
 
 
-def supervision(settings: Settings) -> Supervision | None:
+def supervision(settings: ServiceSettings) -> Supervision | None:
     """The stack's supervision state, when this service runs under it."""
     path = settings.supervisor_state
     if path is None:

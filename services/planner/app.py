@@ -50,7 +50,7 @@ from services.planner.knowledge import Knowledge, KnowledgeCache
 from services.planner.policy import SuccessStore
 from services.planner.service import Planner, make_backend
 from services.planner.sessions import SessionStore
-from services.settings import Settings, get_settings
+from services.settings import PlannerSettings, settings_of
 from services.validator.client import ValidatorClient
 
 log = structlog.get_logger(__name__)
@@ -288,7 +288,7 @@ def _invalid(exc: ValidationError) -> str:
 
 @contextlib.asynccontextmanager
 async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-    settings: Settings = app.state.settings
+    settings: PlannerSettings = app.state.settings
     token = settings.token.get_secret_value() if settings.token else None
     ekg = EKGClient(settings.ekg_url, token=token, timeout_s=settings.http_timeout_s)
     validator = ValidatorClient(
@@ -321,12 +321,12 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         await redis.aclose()
 
 
-def create_app(settings: Settings | None = None) -> FastAPI:
+def create_app(settings: PlannerSettings | None = None) -> FastAPI:
     return build_app(
         service=SERVICE,
         title="safeplan planner",
         summary="Instructions to safe task plans: ERCP clarification, LLM backends, plan selection",
-        settings=settings or get_settings(),
+        settings=settings or settings_of(PlannerSettings),
         lifespan=lifespan,
         routers=[health_router, router],
         readiness=readiness,

@@ -19,7 +19,7 @@ from services.ekg.client import EKGClient
 from services.planner.backends.base import PlannerBackend
 from services.planner.ercp import ERCP, Step
 from services.planner.sessions import SessionStore
-from services.settings import Settings
+from services.settings import PlannerSettings
 
 OUTCOMES = Counter("safeplan_planner_results_total", "Dialogue results", ["status"])
 
@@ -88,7 +88,7 @@ def message_of(outcome: Clarification | PlanResult) -> QuestionMessage | PlanMes
     )
 
 
-def make_backend(settings: Settings) -> PlannerBackend:
+def make_backend(settings: PlannerSettings) -> PlannerBackend:
     if settings.llm_backend == "openai":
         from services.planner.backends.openai import OpenAIBackend
 

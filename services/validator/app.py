@@ -32,7 +32,7 @@ from services.http.app import build_app
 from services.http.auth import require_token
 from services.http.errors import error_responses
 from services.http.probes import not_ready_reason, supervision
-from services.settings import Settings, get_settings
+from services.settings import ValidatorSettings, settings_of
 from services.validator.service import Scorer, Validator
 
 log = structlog.get_logger(__name__)
@@ -111,7 +111,7 @@ def load_scorer() -> Scorer | None:
 
 @contextlib.asynccontextmanager
 async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-    settings: Settings = app.state.settings
+    settings: ValidatorSettings = app.state.settings
     token = settings.token.get_secret_value() if settings.token else None
     ekg = EKGClient(settings.ekg_url, token=token, timeout_s=settings.http_timeout_s)
     scorer = await asyncio.to_thread(load_scorer)
@@ -122,12 +122,12 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         await ekg.aclose()
 
 
-def create_app(settings: Settings | None = None) -> FastAPI:
+def create_app(settings: ValidatorSettings | None = None) -> FastAPI:
     return build_app(
         service=SERVICE,
         title="safeplan validator",
         summary="Task-plan checks against the EKG, GAT attention, Hamiltonian routes",
-        settings=settings or get_settings(),
+        settings=settings or settings_of(ValidatorSettings),
         lifespan=lifespan,
         routers=[health_router, router],
         readiness=readiness,

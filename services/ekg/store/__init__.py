@@ -4,12 +4,12 @@ from __future__ import annotations
 
 from services.ekg.store.base import GraphStore, Row, Statement
 from services.ekg.store.catalog import QueryCatalog
-from services.settings import Settings
+from services.settings import EKGSettings
 
 __all__ = ["GraphStore", "Row", "Statement", "QueryCatalog", "open_store"]
 
 
-def open_store(settings: Settings) -> GraphStore:
+def open_store(settings: EKGSettings) -> GraphStore:
     """The adapter `SAFEPLAN_GRAPH_BACKEND` names, connected lazily."""
     catalog = QueryCatalog(settings.graph_backend)
     if settings.graph_backend == "neo4j":

@@ -25,7 +25,7 @@ from services.domain.primitives import catalogue
 from services.http.auth import bearer
 from services.planner.backends.base import PlannerBackend
 from services.planner.knowledge import Knowledge
-from services.settings import REPO_ROOT, Settings
+from services.settings import REPO_ROOT, PlannerSettings
 
 log = structlog.get_logger(__name__)
 PROMPTS = REPO_ROOT / "prompts"
@@ -41,7 +41,7 @@ class OpenAIBackend(PlannerBackend):
     name = "openai"
 
     def __init__(
-        self, settings: Settings, transport: httpx.AsyncBaseTransport | None = None
+        self, settings: PlannerSettings, transport: httpx.AsyncBaseTransport | None = None
     ) -> None:
         key = settings.llm_api_key
         headers = bearer(key.get_secret_value() if key is not None else None)

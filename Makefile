@@ -57,6 +57,7 @@ bench: install ## benchmarks; figures printed and written to bench/results/
 	$(PY) bench/validator.py
 	$(PY) bench/planner.py
 	$(PY) bench/bridge.py
+	$(PY) bench/load.py
 
 train-gat: install ## train the safety GAT (CPU, ~1 min); writes weights and model card
 	$(PY) -m services.validator.attention.train

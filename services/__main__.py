@@ -10,7 +10,7 @@ from typing import Annotated
 import typer
 import uvicorn
 
-from services.settings import ServiceSettings, settings_of
+from services.settings import ServiceSettings, ValidatorSettings, settings_of
 from services.stack import SERVICES
 
 cli = typer.Typer(add_completion=False, help="Run one safeplan service.")
@@ -25,12 +25,14 @@ def serve(
     spec = SERVICES.get(service)
     if spec is None:
         raise typer.BadParameter(f"unknown service {service!r}; known: {', '.join(SERVICES)}")
+    workers = settings_of(ValidatorSettings).validator_workers if spec.name == "validator" else 1
     uvicorn.run(
         spec.app,
         host=host,
         port=port or 8000 + spec.offset,
         log_level=settings_of(ServiceSettings).log_level,
         access_log=False,
+        workers=workers,
     )
 
 

@@ -94,6 +94,9 @@ class EKGSettings(ServiceSettings):
     neo4j_password: SecretStr = SecretStr("neo4j")
     neo4j_database: str | None = Field(None, description="Neo4j database (default: the server's)")
     query_timeout_s: float = Field(5.0, gt=0)
+    db_max_connections: int = Field(
+        64, ge=2, le=10_000, description="connections to FalkorDB; a burst beyond waits for one"
+    )
     max_bulk_body_bytes: int = Field(
         32 << 20,
         ge=1024,
@@ -162,7 +165,6 @@ class ValidatorSettings(ServiceSettings):
     validator_workers: int = Field(
         1, ge=1, le=32, description="worker processes `services serve validator` starts"
     )
-    torch_threads: int = Field(1, ge=1, le=64, description="intra-op threads of the GAT")
     world_cache: bool = Field(
         True,
         description="keep the static part of the world (hazard rules) between change events",

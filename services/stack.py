@@ -41,18 +41,20 @@ from services.settings import REPO_ROOT
 
 @dataclass(frozen=True)
 class ServiceSpec:
-    """A service the stack can run: its ASGI app and its port offset."""
+    """A service the stack can run: its ASGI app, its port offset and the setting that
+    says how many worker processes serve it (one when it has none)."""
 
     name: str
     app: str
     offset: int
+    workers_setting: str | None = None
 
 
 SERVICES: dict[str, ServiceSpec] = {
     spec.name: spec
     for spec in (
         ServiceSpec("ekg", "services.ekg.app:app", 1),
-        ServiceSpec("validator", "services.validator.app:app", 2),
+        ServiceSpec("validator", "services.validator.app:app", 2, "SAFEPLAN_VALIDATOR_WORKERS"),
         ServiceSpec("planner", "services.planner.app:app", 0),
         ServiceSpec("bridge", "services.bridge.app:app", 3),
     )
@@ -121,6 +123,10 @@ class ServiceProcess(ChildProcess):
         self.log_path.parent.mkdir(parents=True, exist_ok=True)
         command = [sys.executable, "-m", "uvicorn", self.app, "--host", "127.0.0.1"]
         command += ["--port", str(self.port), "--no-access-log", "--log-level", "warning"]
+        spec = SERVICES.get(self.name)
+        workers = self.env.get(spec.workers_setting, "") if spec and spec.workers_setting else ""
+        if workers.strip() and int(workers) > 1:
+            command += ["--workers", str(int(workers))]
         with self.log_path.open("ab") as log:
             self.spawn(command, env=self.env, cwd=REPO_ROOT, output=log)
 

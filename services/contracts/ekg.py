@@ -341,6 +341,11 @@ class WorldRequest(WireModel):
         list[Annotated[str, Field(min_length=1, max_length=128)]],
         Field(min_length=1, max_length=500),
     ]
+    known_generation: Annotated[str, Field(min_length=1, max_length=64)] | None = Field(
+        None,
+        description="the scene generation whose hazard rules the caller holds: when it is "
+        "still the graph's, the rules are not sent again (they change only with the scene)",
+    )
 
 
 class WorldFacts(ResponseModel):
@@ -349,11 +354,14 @@ class WorldFacts(ResponseModel):
     corridors, hazard rules, sensors, people and obstacles as they are now, the names to
     suggest when a word names nothing, and the neighbourhood the GAT scores."""
 
+    generation: str | None = Field(description="the loaded scene's generation (a new one a load)")
     matches: list[TermMatch]
     entities: list[Entity]
     robots: list[RobotFacts]
     corridors: list[CorridorFacts]
-    hazards: list[HazardFacts]
+    hazards: list[HazardFacts] | None = Field(
+        description="the hazard rules; null: unchanged since `known_generation`"
+    )
     sensors: list[SensorFacts]
     people: list[PersonFacts]
     obstacles: list[ObstacleFacts]

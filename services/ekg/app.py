@@ -223,7 +223,7 @@ async def world_facts(ekg: EKGDep, body: WorldRequest) -> Any:
     """Everything a validation of a plan with these words reads, typed, in one request:
     what the words name, those things, the robot, corridors, hazard rules, sensors,
     people and obstacles as they are now, and the neighbourhood the GAT scores."""
-    return FastJSONResponse(await ekg.world_facts(body.terms))
+    return FastJSONResponse(await ekg.world_facts(body.terms, body.known_generation))
 
 
 @router.get("/catalog", response_model=Catalog, responses=error_responses(401, 503))

@@ -72,14 +72,19 @@ class EKGClient(ServiceClient):
         params = {"from": source, "to": target}
         return PathResult.model_validate(await self.request("GET", "/ekg/path", params=params))
 
-    async def world_facts(self, terms: Sequence[str]) -> WorldFacts:
-        """What a validation of a plan with these words reads (`POST /ekg/world`)."""
-        body = {"terms": sorted(set(terms))}
-        return WorldFacts.model_validate(await self.request("POST", "/ekg/world", json=body))
+    async def world_facts(
+        self, terms: Sequence[str], known_generation: str | None = None
+    ) -> WorldFacts:
+        """What a validation of a plan with these words reads (`POST /ekg/world`); with
+        `known_generation`, the hazard rules come only if the scene changed since."""
+        body: dict[str, Any] = {"terms": sorted(set(terms))}
+        if known_generation is not None:
+            body["known_generation"] = known_generation
+        return await self.request_model("POST", "/ekg/world", WorldFacts, json=body)
 
     async def catalog(self) -> Catalog:
         """Every object, location, person and robot (`GET /ekg/catalog`)."""
-        return Catalog.model_validate(await self.request("GET", "/ekg/catalog"))
+        return await self.request_model("GET", "/ekg/catalog", Catalog)
 
     async def queries(self) -> list[QueryInfo]:
         return [

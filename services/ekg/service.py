@@ -143,7 +143,9 @@ class EKG:
 
     # --- the typed read API ------------------------------------------------------------
 
-    async def world_facts(self, terms: Sequence[str]) -> dict[str, Any]:
+    async def world_facts(
+        self, terms: Sequence[str], known_generation: str | None = None
+    ) -> dict[str, Any]:
         """What a validation reads (the `WorldFacts` shape, as plain data: the
         validator's hot path is serialized straight to JSON). One round of concurrent
         reads; a second only for what the first asks for: the one member of a category
@@ -154,14 +156,20 @@ class EKG:
             ("objects_detail", {"names": words}),
             ("robots", {}),
             ("corridors", {}),
-            ("hazards", {}),
             ("sensors", {}),
             ("people", {}),
             ("obstacles", {}),
             ("neighbours", {"names": words, "known": words}),
+            ("scene_meta", {}),
         ]
+        if known_generation is None:
+            calls.append(("hazards", {}))
         rounds = await asyncio.gather(*(self.store.run(name, params) for name, params in calls))
-        matched, details, robots, corridors, hazards, sensors, people, obstacles, around = rounds
+        matched, details, robots, corridors, sensors, people, obstacles, around, meta = rounds[:9]
+        generation = str(meta[0]["generation"]) if meta and meta[0].get("generation") else None
+        hazards: list[dict[str, Any]] | None = rounds[9] if known_generation is None else None
+        if known_generation is not None and known_generation != generation:
+            hazards = await self.store.run("hazards")  # the caller's rules are of another load
         # categories are not things: a plan naming one is asking which of its members
         entities = {r["id"]: _entity(r) for r in details if "Category" not in r["labels"]}
         found = {
@@ -183,6 +191,7 @@ class EKG:
                 entities[row["id"]] = _entity(row)
         names = [r["name"] for r in await suggestions] if suggestions is not None else []
         return {
+            "generation": generation,
             "matches": [
                 {"term": r["term"], "name": r["name"], "members": sorted(r["members"])}
                 for r in matched

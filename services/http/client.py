@@ -10,13 +10,16 @@ from __future__ import annotations
 
 import threading
 from types import TracebackType
-from typing import Any, Self
+from typing import Any, Self, TypeVar
 
 import httpx
+from pydantic import BaseModel
 
 from services.contracts.errors import Unavailable, error_class
 from services.contracts.wire import Readiness
 from services.http.auth import bearer
+
+M = TypeVar("M", bound=BaseModel)
 
 
 def raise_for_status(response: httpx.Response, service: str) -> None:
@@ -72,6 +75,16 @@ class ServiceClient:
         except httpx.HTTPError as exc:
             raise self._unreachable(exc) from exc
         return self._answer(response)
+
+    async def request_model(self, method: str, path: str, model: type[M], **kwargs: Any) -> M:
+        """`request`, the answer parsed straight from its bytes into `model` (pydantic's
+        own JSON parser: the big answers of the hot paths)."""
+        try:
+            response = await self._http.request(method, path, **kwargs)
+        except httpx.HTTPError as exc:
+            raise self._unreachable(exc) from exc
+        raise_for_status(response, self.service)
+        return model.model_validate_json(response.content)
 
     def request_sync(self, method: str, path: str, **kwargs: Any) -> Any:
         """`request`, blocking, on this thread's own connection (`close_sync` ends it)."""

@@ -18,7 +18,7 @@ from typing import Any, Literal
 
 from pydantic import ValidationError
 
-from services.contracts.errors import InvalidInput, SafeplanError, Unavailable
+from services.contracts.errors import InvalidInput, Overloaded, SafeplanError, Unavailable
 from services.contracts.plan import TaskPlan
 from services.contracts.planner import Exchange, PlanResult, QuestionOut, Session, TaskFrame
 from services.contracts.validator import ValidationReport
@@ -394,8 +394,8 @@ class ERCP:
         as malformed, or answered out of contract) is a dependency failure: 503."""
         try:
             return await self.validator.validate(plan)
-        except Unavailable:
-            raise
+        except (Unavailable, Overloaded):
+            raise  # an overloaded validator's 429 reaches the caller with its Retry-After
         except SafeplanError as exc:
             raise Unavailable(f"the validator did not judge the plan: {exc.message}") from exc
 

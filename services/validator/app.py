@@ -115,10 +115,18 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
     token = settings.token.get_secret_value() if settings.token else None
     ekg = EKGClient(settings.ekg_url, token=token, timeout_s=settings.http_timeout_s)
     scorer = await asyncio.to_thread(load_scorer)
-    app.state.validator = Validator(ekg, scorer)
+    validator = Validator(
+        ekg,
+        scorer,
+        threads=settings.validator_threads,
+        max_pending=settings.validator_max_pending,
+        world_cache=settings.world_cache,
+    )
+    app.state.validator = validator
     try:
         yield
     finally:
+        validator.close()
         await ekg.aclose()
 
 

@@ -1,13 +1,24 @@
-"""What the validator service does, apart from HTTP: validate, route, attend."""
+"""What the validator service does, apart from HTTP: validate, route, attend.
+
+The CPU work (the checks, the route solvers, the GAT) runs in a thread pool, never in
+the event loop, so one plan does not stall the others' I/O or `/healthz`. Each worker
+takes at most `validator_max_pending` requests at once (running or waiting); beyond
+that it refuses at once with `Overloaded` (429, `Retry-After`), rather than letting
+callers wait into their timeouts."""
 
 from __future__ import annotations
 
+import asyncio
+import contextlib
 import time
-from collections.abc import Mapping, Sequence
-from typing import Protocol
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from concurrent.futures import ThreadPoolExecutor
+from typing import Any, Protocol, TypeVar
+
+from prometheus_client import Counter
 
 from services.contracts.ekg import Subgraph
-from services.contracts.errors import InvalidInput, NotFound
+from services.contracts.errors import InvalidInput, NotFound, Overloaded
 from services.contracts.plan import TaskPlan
 from services.contracts.validator import (
     AttentionResponse,
@@ -20,9 +31,15 @@ from services.validator.attention.features import GraphInput, TaskContext, build
 from services.validator.checks import Outcome, validate
 from services.validator.hamiltonian import Weights, expand, leg_costs, solve
 from services.validator.world import World
-from services.validator.world_source import load_world, plan_terms
+from services.validator.world_source import HazardCache, Loaded, load_world, plan_terms
+
+R = TypeVar("R")
 
 MONITOR_TOP = 5
+RETRY_AFTER_S = 1.0  # what an overloaded validator tells callers to wait
+REFUSED = Counter(
+    "safeplan_validator_refused_total", "Requests refused with 429: the worker at capacity"
+)
 SUBGRAPH_HOPS = 2
 PERSON_RISK = 1.0
 OBSTACLE_RISK = 0.8
@@ -35,13 +52,52 @@ class Scorer(Protocol):
 
 
 class Validator:
-    def __init__(self, ekg: EKGClient, scorer: Scorer | None) -> None:
+    def __init__(
+        self,
+        ekg: EKGClient,
+        scorer: Scorer | None,
+        *,
+        threads: int = 2,
+        max_pending: int = 32,
+        world_cache: bool = True,
+    ) -> None:
         self.ekg = ekg
         self.scorer = scorer
+        self.max_pending = max_pending
+        self.pending = 0
+        self.hazards = HazardCache(enabled=world_cache)
+        self.pool = ThreadPoolExecutor(max_workers=threads, thread_name_prefix="validator")
+
+    def close(self) -> None:
+        self.pool.shutdown(wait=False, cancel_futures=True)
+
+    @contextlib.contextmanager
+    def admitted(self) -> Iterator[None]:
+        """Take a request, or refuse it at once when this worker is at capacity."""
+        if self.pending >= self.max_pending:
+            REFUSED.inc()
+            raise Overloaded(
+                f"the validator is at capacity ({self.max_pending} requests in progress): "
+                "try again shortly",
+                retry_after_s=RETRY_AFTER_S,
+            )
+        self.pending += 1
+        try:
+            yield
+        finally:
+            self.pending -= 1
+
+    async def _cpu(self, work: Callable[..., R], *args: Any) -> R:
+        return await asyncio.get_running_loop().run_in_executor(self.pool, work, *args)
 
     async def validate(self, plan: TaskPlan) -> ValidationReport:
+        with self.admitted():
+            loaded = await load_world(self.ekg, plan_terms(plan), self.hazards)
+            return await self._cpu(self._judge, plan, loaded)
+
+    def _judge(self, plan: TaskPlan, loaded: Loaded) -> ValidationReport:
+        """The checks, the route and the attention of a plan on its loaded world (CPU)."""
         started = time.perf_counter()
-        loaded = await load_world(self.ekg, plan_terms(plan))
         timings = dict(loaded.timings_ms)
         t = time.perf_counter()
         outcome = validate(plan, loaded.world)
@@ -60,7 +116,7 @@ class Validator:
                 -max((attention.get(e, 0.0) for e in c.evidence), default=0.0),
             ),
         )
-        timings["total"] = (time.perf_counter() - started) * 1000
+        timings["total"] = (time.perf_counter() - started) * 1000 + timings["ekg_round_1"]
         return ValidationReport(
             plan_id=plan.plan_id,
             verdict=outcome.verdict,
@@ -128,9 +184,12 @@ class Validator:
             return None
 
     async def route(self, request: RouteRequest) -> RouteReport:
-        names = [request.start, *request.stops, *([request.end] if request.end else [])]
-        loaded = await load_world(self.ekg, names)
-        world = loaded.world
+        with self.admitted():
+            names = [request.start, *request.stops, *([request.end] if request.end else [])]
+            loaded = await load_world(self.ekg, names, self.hazards)
+            return await self._cpu(self._route, request, names, loaded.world)
+
+    def _route(self, request: RouteRequest, names: list[str], world: World) -> RouteReport:
         rooms: dict[str, str] = {}
         for name in names:
             entity = world.get(name)
@@ -168,18 +227,16 @@ class Validator:
             raise InvalidInput(
                 "no attention model is loaded (weights missing: run `make train-gat`)"
             )
-        if plan is not None:
-            loaded = await load_world(self.ekg, plan_terms(plan))
-            outcome = validate(plan, loaded.world)
-            task = _task_context(
-                outcome.corrected_plan or plan, self._plan_route(outcome, loaded.world)
-            )
-            subgraph: Subgraph | None = loaded.neighbourhood
-        else:
+        with self.admitted():
+            if plan is not None:
+                loaded = await load_world(self.ekg, plan_terms(plan), self.hazards)
+                report = await self._cpu(self._judge, plan, loaded)
+                return AttentionResponse(weights=report.attention, model=self.scorer.version)
             assert entities is not None
             subgraph = await self.ekg.subgraph(list(entities), hops=SUBGRAPH_HOPS)
             task = TaskContext(targets=frozenset(entities))
-        return AttentionResponse(weights=self._attend(subgraph, task), model=self.scorer.version)
+            weights = await self._cpu(self._attend, subgraph, task)
+            return AttentionResponse(weights=weights, model=self.scorer.version)
 
 
 def route_over(

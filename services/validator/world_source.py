@@ -14,6 +14,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 from services.contracts.ekg import Subgraph, WorldFacts
+from services.contracts.errors import Unavailable
 from services.contracts.plan import TaskPlan
 from services.domain.limits import PERSON_RADIUS_M
 from services.domain.names import normalize_name
@@ -53,16 +54,48 @@ def plan_terms(plan: TaskPlan) -> list[str]:
     return sorted({t for text in texts for t in (text, normalize_name(text)) if t})
 
 
-async def load_world(ekg: EKGClient, terms: Iterable[str]) -> Loaded:
+class HazardCache:
+    """The hazard rules of the scene generation last read. They change only with a
+    scene load, which gives the graph a new generation; a world read names the
+    generation it holds and the EKG, comparing it with its live one, sends the rules
+    again only when they changed. Nothing stale is used: the EKG decides at every read.
+    Everything else of the world (people, obstacles, corridors, sensors' last reports,
+    the robot) is read live for every validation."""
+
+    def __init__(self, enabled: bool = True) -> None:
+        self.enabled = enabled
+        self.generation: str | None = None
+        self.rules: list[HazardRule] = []
+
+    @property
+    def known(self) -> str | None:
+        return self.generation if self.enabled else None
+
+    def rules_of(self, facts: WorldFacts) -> list[HazardRule]:
+        if facts.hazards is None:  # the EKG says: unchanged since the generation we hold
+            if facts.generation != self.generation:
+                raise Unavailable("the EKG left out hazard rules this validator does not hold")
+            return self.rules
+        rules = [HazardRule.from_properties(h.properties) for h in facts.hazards]
+        if self.enabled and facts.generation is not None:
+            self.generation, self.rules = facts.generation, rules
+        return rules
+
+
+async def load_world(
+    ekg: EKGClient, terms: Iterable[str], hazards: HazardCache | None = None
+) -> Loaded:
     """The world of a plan with these words, from one typed EKG call (`world_facts`)."""
     start = time.perf_counter()
-    facts = await ekg.world_facts(sorted(set(terms)))
+    cache = hazards if hazards is not None else HazardCache(enabled=False)
+    facts = await ekg.world_facts(sorted(set(terms)), cache.known)
     timings = {"ekg_round_1": (time.perf_counter() - start) * 1000}
-    return Loaded(world_from_facts(facts), facts.neighbourhood, timings)
+    return Loaded(world_from_facts(facts, cache.rules_of(facts)), facts.neighbourhood, timings)
 
 
-def world_from_facts(facts: WorldFacts) -> World:
-    """A `World` from the EKG's typed facts (`now`: this machine's clock)."""
+def world_from_facts(facts: WorldFacts, hazards: list[HazardRule] | None = None) -> World:
+    """A `World` from the EKG's typed facts (`now`: this machine's clock); `hazards`:
+    the rules, when the facts leave them out (unchanged since the caller's generation)."""
     robot = None
     row = facts.robots[0] if facts.robots else None
     if row is not None and row.max_grip_force_n is not None:
@@ -100,7 +133,9 @@ def world_from_facts(facts: WorldFacts) -> World:
             for o in facts.obstacles
             if o.x is not None and o.y is not None and o.radius_m is not None
         ],  # fmt: skip
-        hazards=[HazardRule.from_properties(h.properties) for h in facts.hazards],
+        hazards=hazards
+        if hazards is not None
+        else [HazardRule.from_properties(h.properties) for h in facts.hazards or []],
         sensors=[
             Sensor(
                 name=s.name,

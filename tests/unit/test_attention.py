@@ -122,3 +122,30 @@ def test_forward_on_500_nodes_scores_every_node(model: AttentionModel) -> None:
     edges = [edge("NEXT_TO", f"o{i}", f"o{(i * 7 + 1) % 500}") for i in range(2000)]
     scores = model.score(build_input(nodes, edges, TaskContext(frozenset({"o1"}))))
     assert len(scores) == 500 and all(0.0 <= v <= 1.0 for v in scores.values())  # timed in bench/
+
+
+def test_the_numpy_forward_is_torch_geometrics_gatconv() -> None:
+    """The validator evaluates the trained weights with numpy; on random graphs (with
+    self-loops, repeated edges and lone nodes) it gives torch-geometric's numbers."""
+    import numpy as np
+
+    from services.validator.attention.train import load_trained
+
+    torch_model = load_trained()
+    numpy_model = AttentionModel()
+    rng = np.random.default_rng(3)
+    for n in (1, 2, 7, 40, 300):
+        x = rng.random((n, len(FEATURES)))
+        edges = [(int(a), int(b)) for a, b in rng.integers(0, n, size=(3 * n, 2))]
+        expected = (
+            torch_model(
+                torch.tensor(x, dtype=torch.float32),
+                torch.tensor(edges, dtype=torch.long).t().contiguous()
+                if edges
+                else torch.empty((2, 0), dtype=torch.long),
+            )
+            .detach()
+            .numpy()
+        )
+        got = numpy_model.logits(x, edges)
+        assert np.allclose(got, expected, atol=1e-4), float(np.abs(got - expected).max())

@@ -34,4 +34,5 @@ def open_store(settings: EKGSettings) -> GraphStore:
         url=settings.falkordb_url,
         graph=settings.graph_name,
         timeout_s=settings.query_timeout_s,
+        max_connections=settings.db_max_connections,
     )

@@ -146,18 +146,31 @@ class FalkorDBStore(GraphStore):
 
     backend = "falkordb"
 
-    def __init__(self, catalog: QueryCatalog, *, url: str, graph: str, timeout_s: float) -> None:
+    def __init__(
+        self,
+        catalog: QueryCatalog,
+        *,
+        url: str,
+        graph: str,
+        timeout_s: float,
+        max_connections: int = 64,
+    ) -> None:
         super().__init__(catalog)
         self.url = url
         self.graph = graph
         self._timeout_ms = max(1, int(timeout_s * 1000))
-        self._redis: aioredis.Redis = aioredis.Redis.from_url(
+        # a burst waits for a free connection (up to the query timeout) rather than fail
+        # with "Too many connections": FalkorDB runs reads on as many threads as cores
+        pool = aioredis.BlockingConnectionPool.from_url(
             url,
+            max_connections=max_connections,
+            timeout=timeout_s,
             decode_responses=True,
             socket_timeout=timeout_s + 1.0,
             socket_connect_timeout=min(timeout_s, 2.0),
             health_check_interval=30,
         )
+        self._redis: aioredis.Redis = aioredis.Redis.from_pool(pool)  # closes it with itself
 
     def _command(self, query: NamedQuery, params: Mapping[str, Any], graph: str) -> list[Any]:
         text = params_header(params) + query.text

@@ -1,67 +1,109 @@
 """The safety GAT: two GATConv layers over the task's subgraph, one score a node.
 
-Loaded once at start from the committed weights (`weights/gat-v1.pt`, trained by
-`make train-gat`); no training happens at start-up. torch is imported here only, so
-the rest of the validator starts without it.
+Trained with torch and torch-geometric (`make train-gat`, `train.py`, which holds the
+torch module `SafetyGAT`); the committed weights are also written as plain arrays
+(`weights/gat-v1.npz`) and the validator evaluates them with numpy: the same
+arithmetic as torch-geometric's `GATConv` in eval mode (a test holds the two equal),
+without importing torch, which would cost the validator ~300 MB and a second at start.
+
+Shapes (N nodes, E directed edges, F = len(FEATURES), H heads, C channels a head):
+    x: (N, F) node features; edges: (E, 2) (source, target) pairs
+    conv1: x (N, F) -> (N, H*C) concatenated heads, ELU
+    conv2: (N, H*C) -> (N, C), one head, ELU
+    head: [conv2, x] (N, C + F) -> (N,) logits; the sigmoid is the criticality in [0, 1]
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
-import torch
-from torch import nn
-from torch_geometric.nn import GATConv
+import numpy as np
+import numpy.typing as npt
 
 from services.validator.attention.features import FEATURES, GraphInput
 
 WEIGHTS = Path(__file__).parent / "weights" / "gat-v1.pt"
+ARRAYS = WEIGHTS.with_suffix(".npz")
+NEGATIVE_SLOPE = 0.2  # GATConv's LeakyReLU on the attention logits
+
+Array = npt.NDArray[np.float64]
 
 
-class SafetyGAT(nn.Module):
-    """Node criticality from node features and the graph.
+@dataclass(frozen=True)
+class GATLayer:
+    """One `GATConv` (self-loops added, LeakyReLU 0.2, softmax over each node's
+    incoming edges, heads concatenated, bias), for inference."""
 
-    Shapes:
-        x: (N, F) node features, F = len(FEATURES)
-        edge_index: (2, E) directed edges (both directions of each relationship)
-        output: (N,) logits; sigmoid gives the criticality in [0, 1]
-    """
+    weight: Array  # (H*C, F_in), as torch's Linear stores it
+    att_src: Array  # (H, C)
+    att_dst: Array  # (H, C)
+    bias: Array  # (H*C,)
 
-    def __init__(self, in_dim: int = len(FEATURES), hidden: int = 32, heads: int = 4) -> None:
-        super().__init__()
-        self.conv1 = GATConv(in_dim, hidden, heads=heads)
-        self.conv2 = GATConv(hidden * heads, hidden, heads=1)
-        self.head = nn.Linear(hidden + in_dim, 1)
+    def __call__(self, x: Array, src: npt.NDArray[np.int64], starts: npt.NDArray[np.int64],
+                 dst: npt.NDArray[np.int64]) -> Array:  # fmt: skip
+        """Edges sorted by target, every node with at least one (its self-loop): `starts`
+        are where each node's incoming edges begin, so segment reductions stand in
+        for torch-geometric's scatter."""
+        heads, channels = self.att_src.shape
+        n = x.shape[0]
+        h = (x @ self.weight.T).reshape(n, heads, channels)
+        a_src = (h * self.att_src).sum(-1)  # (N, H)
+        a_dst = (h * self.att_dst).sum(-1)
+        logits = a_src[src] + a_dst[dst]  # (E', H): edge j -> i scores with i's view
+        logits = np.where(logits > 0, logits, NEGATIVE_SLOPE * logits)
+        top = np.maximum.reduceat(logits, starts, axis=0)
+        weights = np.exp(logits - top[dst])
+        total = np.add.reduceat(weights, starts, axis=0)
+        alpha = weights / (total[dst] + 1e-16)  # torch-geometric's softmax epsilon
+        out = np.add.reduceat(alpha[:, :, None] * h[src], starts, axis=0)
+        return out.reshape(n, heads * channels) + self.bias
 
-    def forward(self, x: torch.Tensor, edge_index: torch.Tensor) -> torch.Tensor:
-        h = torch.nn.functional.elu(self.conv1(x, edge_index))
-        h = torch.nn.functional.elu(self.conv2(h, edge_index))
-        logits: torch.Tensor = self.head(torch.cat([h, x], dim=1)).squeeze(-1)
-        return logits
+
+def _elu(x: Array) -> Array:
+    return np.where(x > 0, x, np.expm1(np.minimum(x, 0.0)))
 
 
 class AttentionModel:
-    """The trained GAT with its version, ready to score subgraphs."""
+    """The trained GAT with its version, ready to score subgraphs (numpy only)."""
 
-    def __init__(self, path: Path = WEIGHTS) -> None:
-        checkpoint: dict[str, Any] = torch.load(path, map_location="cpu", weights_only=True)
-        if list(checkpoint["features"]) != list(FEATURES):
-            raise ValueError(f"{path} was trained on other features; run `make train-gat`")
-        self.version = str(checkpoint["version"])
-        self.model = SafetyGAT(hidden=int(checkpoint["hidden"]), heads=int(checkpoint["heads"]))
-        self.model.load_state_dict(checkpoint["state_dict"])
-        self.model.eval()
-        torch.set_num_threads(max(1, min(2, torch.get_num_threads())))
+    def __init__(self, path: Path = ARRAYS) -> None:
+        with np.load(path, allow_pickle=False) as arrays:
+            features = [str(f) for f in arrays["features"]]
+            if features != list(FEATURES):
+                raise ValueError(f"{path} was trained on other features; run `make train-gat`")
+            self.version = str(arrays["version"])
+            self.conv1 = _layer(arrays, "conv1")
+            self.conv2 = _layer(arrays, "conv2")
+            self.head_weight = arrays["head.weight"].astype(np.float64)  # (1, C + F)
+            self.head_bias = arrays["head.bias"].astype(np.float64)
 
-    @torch.no_grad()
+    def logits(self, x: Array, edges: list[tuple[int, int]]) -> Array:
+        n = x.shape[0]
+        pairs = [(a, b) for a, b in edges if a != b]  # GATConv drops self-loops, adds its own
+        loops = np.arange(n, dtype=np.int64)
+        src = np.concatenate([np.array([a for a, _ in pairs], dtype=np.int64), loops])
+        dst = np.concatenate([np.array([b for _, b in pairs], dtype=np.int64), loops])
+        order = np.argsort(dst, kind="stable")
+        src, dst = src[order], dst[order]
+        starts = np.searchsorted(dst, loops)  # every node has its self-loop: no empty segment
+        h = _elu(self.conv1(x, src, starts, dst))
+        h = _elu(self.conv2(h, src, starts, dst))
+        out: Array = (np.concatenate([h, x], axis=1) @ self.head_weight.T + self.head_bias)[:, 0]
+        return out
+
     def score(self, graph: GraphInput) -> dict[str, float]:
         if not graph.names:
             return {}
-        x = torch.tensor(graph.features, dtype=torch.float32)
-        if graph.edges:
-            edge_index = torch.tensor(graph.edges, dtype=torch.long).t().contiguous()
-        else:
-            edge_index = torch.empty((2, 0), dtype=torch.long)
-        scores = torch.sigmoid(self.model(x, edge_index)).tolist()
+        x = np.asarray(graph.features, dtype=np.float64)
+        scores = 1.0 / (1.0 + np.exp(-self.logits(x, list(graph.edges))))
         return {name: round(float(s), 4) for name, s in zip(graph.names, scores, strict=True)}
+
+
+def _layer(arrays: np.lib.npyio.NpzFile, name: str) -> GATLayer:
+    return GATLayer(
+        weight=arrays[f"{name}.lin.weight"].astype(np.float64),
+        att_src=arrays[f"{name}.att_src"].astype(np.float64)[0],
+        att_dst=arrays[f"{name}.att_dst"].astype(np.float64)[0],
+        bias=arrays[f"{name}.bias"].astype(np.float64),
+    )

@@ -15,12 +15,16 @@ import argparse
 import json
 import random
 import time
+from pathlib import Path
 from typing import Any
 
+import numpy as np
 import torch
 from sklearn.metrics import roc_auc_score
+from torch import nn
 from torch_geometric.data import Data
 from torch_geometric.loader import DataLoader
+from torch_geometric.nn import GATConv
 
 from services.validator.attention.features import (
     FEATURES,
@@ -29,11 +33,55 @@ from services.validator.attention.features import (
     heuristic_score,
     risk_label,
 )
-from services.validator.attention.model import WEIGHTS, SafetyGAT
+from services.validator.attention.model import ARRAYS, WEIGHTS
 
 VERSION = "gat-v1"
 CARD = WEIGHTS.parent / "MODEL_CARD.md"
 MATERIALS = ("ceramic", "glass", "plastic", "metal", "wood", "fabric", "paper")
+
+
+class SafetyGAT(nn.Module):
+    """Node criticality from node features and the graph (the module trained here; the
+    validator evaluates its weights with numpy, `model.AttentionModel`).
+
+    Shapes:
+        x: (N, F) node features, F = len(FEATURES)
+        edge_index: (2, E) directed edges (both directions of each relationship)
+        output: (N,) logits; sigmoid gives the criticality in [0, 1]
+    """
+
+    def __init__(self, in_dim: int = len(FEATURES), hidden: int = 32, heads: int = 4) -> None:
+        super().__init__()
+        self.conv1 = GATConv(in_dim, hidden, heads=heads)
+        self.conv2 = GATConv(hidden * heads, hidden, heads=1)
+        self.head = nn.Linear(hidden + in_dim, 1)
+
+    def forward(self, x: torch.Tensor, edge_index: torch.Tensor) -> torch.Tensor:
+        h = torch.nn.functional.elu(self.conv1(x, edge_index))
+        h = torch.nn.functional.elu(self.conv2(h, edge_index))
+        logits: torch.Tensor = self.head(torch.cat([h, x], dim=1)).squeeze(-1)
+        return logits
+
+
+def load_trained(path: Path = WEIGHTS) -> SafetyGAT:
+    """The committed torch checkpoint as a module (eval mode)."""
+    checkpoint: dict[str, Any] = torch.load(path, map_location="cpu", weights_only=True)
+    model = SafetyGAT(hidden=int(checkpoint["hidden"]), heads=int(checkpoint["heads"]))
+    model.load_state_dict(checkpoint["state_dict"])
+    model.eval()
+    return model
+
+
+def export_arrays(path: Path = WEIGHTS, out: Path = ARRAYS) -> None:
+    """The checkpoint's weights as plain arrays, what the validator loads (numpy)."""
+    checkpoint: dict[str, Any] = torch.load(path, map_location="cpu", weights_only=True)
+    arrays = {k: v.numpy() for k, v in checkpoint["state_dict"].items()}
+    np.savez(
+        out,
+        version=np.array(checkpoint["version"]),
+        features=np.array(list(checkpoint["features"])),
+        **arrays,
+    )
 
 
 def synthetic_scene(
@@ -211,6 +259,7 @@ def main() -> int:
         },
         WEIGHTS,
     )
+    export_arrays(WEIGHTS, ARRAYS)
     metrics = {
         "version": VERSION,
         "scenes": args.scenes,

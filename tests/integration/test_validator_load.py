@@ -1,0 +1,174 @@
+"""The validator under load: its CPU work off the event loop, overload refused early
+with 429 and Retry-After, and the hazard rules read again only when the scene changed
+(never stale). bench/load.py measures the throughput; these tests hold the behaviour."""
+
+from __future__ import annotations
+
+import asyncio
+import threading
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+
+import services.validator.service as validator_service
+from services.contracts.errors import Overloaded
+from services.ekg.client import EKGClient
+from services.stack import ServiceProcess, Stack, free_port
+from services.validator.attention.model import AttentionModel
+from services.validator.client import ValidatorClient
+from services.validator.service import Validator
+from tests.conftest import hermetic_environ
+
+FORK_IN_MICROWAVE = {
+    "plan_id": "fork-in-microwave",
+    "actions": [
+        {"id": "w1", "primitive": "walk_to", "args": ["fork"]},
+        {"id": "g", "primitive": "grab", "args": ["fork"]},
+        {"id": "w2", "primitive": "walk_to", "args": ["microwave"]},
+        {"id": "p", "primitive": "put_in", "args": ["fork", "microwave"]},
+    ],
+}
+
+
+async def test_the_checks_run_off_the_event_loop(
+    stack: Stack, home: EKGClient, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    seen: list[str] = []
+    real = validator_service.validate
+
+    def recording(*args: Any) -> Any:
+        seen.append(threading.current_thread().name)
+        return real(*args)
+
+    monkeypatch.setattr(validator_service, "validate", recording)
+    validator = Validator(home, AttentionModel(), threads=2)
+    try:
+        report = await validator.validate(
+            validator_service.TaskPlan.model_validate(FORK_IN_MICROWAVE)
+        )
+    finally:
+        validator.close()
+    assert report.verdict == "rejected" and report.attention
+    assert seen and all(name.startswith("validator") for name in seen)
+    assert threading.main_thread().name not in seen
+
+
+async def test_a_full_validator_refuses_at_once(stack: Stack, home: EKGClient) -> None:
+    """Beyond `max_pending` requests a worker answers Overloaded (429) at once: no
+    caller waits into its timeout for a 503."""
+    validator = Validator(home, None, threads=1, max_pending=2)
+    plan = validator_service.TaskPlan.model_validate(FORK_IN_MICROWAVE)
+    try:
+        results = await asyncio.gather(
+            *(validator.validate(plan) for _ in range(8)), return_exceptions=True
+        )
+    finally:
+        validator.close()
+    refused = [r for r in results if isinstance(r, Overloaded)]
+    judged = [r for r in results if not isinstance(r, BaseException)]
+    assert len(judged) == 2 and len(refused) == 6
+    assert all(r.retry_after_s == 1.0 and r.status == 429 for r in refused)
+    assert validator.pending == 0
+
+
+@pytest.fixture
+def narrow_validator(stack: Stack, tmp_path: Path) -> Iterator[ServiceProcess]:
+    """A validator process that holds one request at a time."""
+    env = {
+        **hermetic_environ(),
+        "SAFEPLAN_EKG_URL": stack.url("ekg"),
+        "SAFEPLAN_VALIDATOR_MAX_PENDING": "1",
+    }
+    process = ServiceProcess(
+        "validator", "services.validator.app:app", free_port(), env, tmp_path / "v.log"
+    )
+    process.start()
+    try:
+        process.wait_ready()
+        yield process
+    finally:
+        process.stop()
+
+
+async def test_overload_is_429_with_retry_after_over_http(
+    narrow_validator: ServiceProcess, home: EKGClient
+) -> None:
+    async with httpx.AsyncClient(base_url=narrow_validator.url, timeout=30) as http:
+        answers = await asyncio.gather(
+            *(http.post("/validate", json={"plan": FORK_IN_MICROWAVE}) for _ in range(12))
+        )
+        health = await http.get("/healthz")
+    statuses = sorted(a.status_code for a in answers)
+    assert 200 in statuses and 429 in statuses and set(statuses) <= {200, 429}
+    refused = next(a for a in answers if a.status_code == 429)
+    assert refused.headers["retry-after"] == "1"
+    assert refused.json()["error"] == "overloaded"
+    assert health.status_code == 200
+    async with ValidatorClient(narrow_validator.url) as client:  # the client maps it back
+        for _ in range(50):
+            try:
+                await asyncio.gather(*(client.validate(FORK_IN_MICROWAVE) for _ in range(6)))
+            except Overloaded as exc:
+                assert exc.retry_after_s == 1.0
+                break
+        else:
+            raise AssertionError("never refused")
+
+
+async def test_hazard_rules_are_read_again_when_the_scene_changes(
+    stack: Stack, home: EKGClient
+) -> None:
+    """The validator holds the hazard rules of the scene generation it read; the EKG
+    sends them again only with a new scene, so a validation never uses stale rules."""
+    first = await home.world_facts(["fork"])
+    assert first.hazards and first.generation
+    again = await home.world_facts(["fork"], known_generation=first.generation)
+    assert again.hazards is None and again.generation == first.generation
+    async with ValidatorClient(stack.url("validator")) as client:
+        before = await client.validate(FORK_IN_MICROWAVE)
+        assert any(c.check == "hazard" and not c.passed for c in before.checks)
+        # the same world without its hazard rules: a new scene, a new generation
+        document = (await home.scene_document()).model_dump(mode="json", exclude_none=True)
+        document["hazards"] = []
+        await home.load_scene(document=document)
+        after_facts = await home.world_facts(["fork"], known_generation=first.generation)
+        assert after_facts.hazards == [] and after_facts.generation != first.generation
+        after = await client.validate(FORK_IN_MICROWAVE)
+        assert not any(c.check == "hazard" and not c.passed for c in after.checks)
+    await home.load_scene("home")
+
+
+def test_the_planner_passes_the_validators_429_on(
+    stack: Stack, narrow_validator: ServiceProcess, home: EKGClient, tmp_path: Path
+) -> None:
+    """An overloaded validator is a 429 with Retry-After for the planner's caller too,
+    not a 503 ("the validator did not judge the plan")."""
+    env = {
+        **{k: v for k, v in stack.service_env().items() if k.startswith("SAFEPLAN_")},
+        **{k: v for k, v in hermetic_environ().items()},
+        "SAFEPLAN_VALIDATOR_URL": narrow_validator.url,
+    }
+    planner = ServiceProcess(
+        "planner", "services.planner.app:app", free_port(), env, tmp_path / "p.log"
+    )
+    planner.start()
+    try:
+        planner.wait_ready()
+
+        async def burst() -> list[httpx.Response]:
+            async with httpx.AsyncClient(base_url=planner.url, timeout=30) as http:
+                return await asyncio.gather(
+                    *(http.post("/plan", json={"instruction": "open the fridge"})
+                      for _ in range(12))
+                )  # fmt: skip
+
+        answers = asyncio.run(burst())
+    finally:
+        planner.stop()
+    statuses = {a.status_code for a in answers}
+    assert statuses <= {200, 429} and 429 in statuses, statuses
+    refused = next(a for a in answers if a.status_code == 429)
+    assert refused.headers["retry-after"] == "1" and refused.json()["error"] == "overloaded"

@@ -169,10 +169,13 @@ def bench_routes(heuristic_instances: int, time_limit_s: float) -> dict[str, Any
 
 
 def bench_gat(repeats: int) -> dict[str, float]:
+    """The GAT on 500 nodes: the numpy forward the validator runs, and the same weights
+    through torch-geometric (what training uses) for comparison."""
     import torch
 
     from services.validator.attention.features import TaskContext, build_input
     from services.validator.attention.model import AttentionModel
+    from services.validator.attention.train import load_trained
 
     model = AttentionModel()
     rng = np.random.default_rng(3)
@@ -186,26 +189,36 @@ def bench_gat(repeats: int) -> dict[str, float]:
         if a != b
     ]
     graph = build_input(nodes, edges, TaskContext(frozenset({"o1"})))
-    x = torch.tensor(graph.features, dtype=torch.float32)
-    edge_index = torch.tensor(graph.edges, dtype=torch.long).t().contiguous()
-    with torch.no_grad():
+    x = np.asarray(graph.features, dtype=np.float64)
+    pairs = list(graph.edges)
+
+    def timed(run: Any) -> list[float]:
         for _ in range(20):
-            model.model(x, edge_index)
+            run()
         times = []
         for _ in range(repeats):
             start = time.perf_counter()
-            model.model(x, edge_index)
+            run()
             times.append((time.perf_counter() - start) * 1000)
+        return times
+
+    numpy_times = timed(lambda: model.logits(x, pairs))
+    trained = load_trained()
+    tx = torch.tensor(graph.features, dtype=torch.float32)
+    edge_index = torch.tensor(graph.edges, dtype=torch.long).t().contiguous()
+    with torch.no_grad():
+        torch_times = timed(lambda: trained(tx, edge_index))
     start = time.perf_counter()
     model.score(graph)
     score_ms = (time.perf_counter() - start) * 1000
     return {
         "nodes": 500,
         "edges": len(graph.edges) // 2,
-        "threads": torch.get_num_threads(),
-        "forward_p50_ms": percentile(times, 0.5),
-        "forward_p95_ms": percentile(times, 0.95),
-        "score_with_tensors_ms": score_ms,
+        "forward_p50_ms": percentile(numpy_times, 0.5),
+        "forward_p95_ms": percentile(numpy_times, 0.95),
+        "torch_forward_p50_ms": percentile(torch_times, 0.5),
+        "torch_threads": torch.get_num_threads(),
+        "score_ms": score_ms,
     }
 
 
@@ -259,8 +272,10 @@ def main() -> int:
         f"optimal {100 * h['optimal_share']:.0f} %"
     )
     print(
-        f"GAT forward, 500 nodes / {gat['edges']} edges, {gat['threads']} threads: "
-        f"p50 {gat['forward_p50_ms']:.2f} ms, p95 {gat['forward_p95_ms']:.2f} ms"
+        f"GAT forward, 500 nodes / {gat['edges']} edges, numpy (the validator's): "
+        f"p50 {gat['forward_p50_ms']:.2f} ms, p95 {gat['forward_p95_ms']:.2f} ms; the same "
+        f"weights in torch-geometric, {gat['torch_threads']} threads: "
+        f"p50 {gat['torch_forward_p50_ms']:.2f} ms"
     )
     verdicts = {
         "validate p50 < 20 ms": validate["all_p50_ms"] < TARGETS["validate_p50_ms"],

@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 import numpy.typing as npt
+from scipy.sparse import csr_matrix
 
 from services.validator.attention.features import FEATURES, GraphInput
 
@@ -43,8 +44,8 @@ class GATLayer:
     def __call__(self, x: Array, src: npt.NDArray[np.int64], starts: npt.NDArray[np.int64],
                  dst: npt.NDArray[np.int64]) -> Array:  # fmt: skip
         """Edges sorted by target, every node with at least one (its self-loop): `starts`
-        are where each node's incoming edges begin, so segment reductions stand in
-        for torch-geometric's scatter."""
+        are where each node's incoming edges begin, so segment reductions and a sparse
+        product (CSR rows = targets) stand in for torch-geometric's scatter."""
         heads, channels = self.att_src.shape
         n = x.shape[0]
         h = (x @ self.weight.T).reshape(n, heads, channels)
@@ -56,7 +57,12 @@ class GATLayer:
         weights = np.exp(logits - top[dst])
         total = np.add.reduceat(weights, starts, axis=0)
         alpha = weights / (total[dst] + 1e-16)  # torch-geometric's softmax epsilon
-        out = np.add.reduceat(alpha[:, :, None] * h[src], starts, axis=0)
+        # the weighted sum over each node's incoming edges: one sparse product a head
+        indptr = np.append(starts, len(dst))
+        out = np.empty((n, heads, channels))
+        for k in range(heads):
+            adjacency = csr_matrix((alpha[:, k], src, indptr), shape=(n, n))
+            out[:, k, :] = adjacency @ h[:, k, :]
         return out.reshape(n, heads * channels) + self.bias
 
 

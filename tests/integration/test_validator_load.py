@@ -172,3 +172,37 @@ def test_the_planner_passes_the_validators_429_on(
     assert statuses <= {200, 429} and 429 in statuses, statuses
     refused = next(a for a in answers if a.status_code == 429)
     assert refused.headers["retry-after"] == "1" and refused.json()["error"] == "overloaded"
+
+
+def test_the_validator_runs_as_several_workers(
+    stack: Stack, home: EKGClient, tmp_path: Path
+) -> None:
+    env = {
+        **hermetic_environ(),
+        "SAFEPLAN_EKG_URL": stack.url("ekg"),
+        "SAFEPLAN_VALIDATOR_WORKERS": "2",
+    }
+    process = ServiceProcess(
+        "validator", "services.validator.app:app", free_port(), env, tmp_path / "v.log"
+    )
+    process.start()
+    try:
+        process.wait_ready()
+        assert process.process is not None
+        children = Path(f"/proc/{process.process.pid}/task/{process.process.pid}/children")
+        workers = [
+            pid
+            for pid in children.read_text().split()
+            if "uvicorn" in Path(f"/proc/{pid}/cmdline").read_text()
+            or "spawn_main" in Path(f"/proc/{pid}/cmdline").read_text()
+        ]
+        assert len(workers) >= 2, workers
+        verdicts = {
+            httpx.post(f"{process.url}/validate", json={"plan": FORK_IN_MICROWAVE}).json()[
+                "verdict"
+            ]
+            for _ in range(6)
+        }
+        assert verdicts == {"rejected"}
+    finally:
+        process.stop()

@@ -17,7 +17,6 @@ from typing import Annotated, Any
 
 import structlog
 from fastapi import APIRouter, Depends, FastAPI, Path, Request, WebSocket, WebSocketDisconnect
-from fastapi.responses import JSONResponse
 
 from services.bridge.execution import (
     Execution,
@@ -43,7 +42,7 @@ from services.contracts.errors import (
 from services.http.app import build_app
 from services.http.auth import require_token, token_ok, websocket_token
 from services.http.errors import error_responses
-from services.http.probes import not_ready_reason, supervision
+from services.http.probes import not_ready_reason, probe_answer, supervision
 from services.settings import BridgeSettings, settings_of
 
 log = structlog.get_logger(__name__)
@@ -86,9 +85,7 @@ async def healthz(request: Request) -> Any:
         error="; ".join(errors) or None,
         supervisor=supervision(request.app.state.settings),
     )
-    if errors:
-        return JSONResponse(body.model_dump(), status_code=503)
-    return body
+    return probe_answer(body)
 
 
 async def readiness(request: Request) -> dict[str, str]:

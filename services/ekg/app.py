@@ -25,7 +25,6 @@ from fastapi import (
     WebSocket,
     WebSocketDisconnect,
 )
-from fastapi.responses import JSONResponse
 from starlette.websockets import WebSocketState
 
 from services.contracts.ekg import (
@@ -62,7 +61,7 @@ from services.ekg.store.embedded import EmbeddedFalkorDB, ping, port_of
 from services.http.app import build_app
 from services.http.auth import require_token, token_ok, websocket_token
 from services.http.errors import error_responses
-from services.http.probes import supervision
+from services.http.probes import probe_answer, supervision
 from services.http.responses import FastJSONResponse
 from services.settings import EKGSettings, settings_of
 
@@ -98,10 +97,14 @@ async def healthz(request: Request) -> Any:
         await ekg.store.ping()
         scene = await ekg.scene_name()
     except SafeplanError as exc:
-        body = Health(
-            status="unavailable", store=ekg.store.backend, error=exc.message, supervisor=supervisor
+        return probe_answer(
+            Health(
+                status="unavailable",
+                store=ekg.store.backend,
+                error=exc.message,
+                supervisor=supervisor,
+            )
         )
-        return JSONResponse(body.model_dump(), status_code=503)
     return Health(status="ok", store=ekg.store.backend, scene=scene, supervisor=supervisor)
 
 

@@ -16,7 +16,7 @@ from typing import Any
 
 from fastapi import APIRouter, Request
 from fastapi.responses import JSONResponse
-from pydantic import ValidationError
+from pydantic import BaseModel, ValidationError
 
 from services.contracts.wire import Readiness, Supervision
 from services.settings import ServiceSettings
@@ -37,10 +37,17 @@ def readiness_router(checks: ReadinessChecks) -> APIRouter:
         """Ready to work: what this service needs is there (probe this one)."""
         results = await checks(request)
         ready = all(v == "ok" for v in results.values())
-        body = Readiness(status="ready" if ready else "not_ready", checks=results)
-        return body if ready else JSONResponse(body.model_dump(), status_code=503)
+        return probe_answer(Readiness(status="ready" if ready else "not_ready", checks=results))
 
     return router
+
+
+def probe_answer(body: BaseModel) -> Any:
+    """A probe's answer: the body itself when its `status` is "ok" or "ready", else the
+    same body with 503 (what load balancers and orchestrators act on)."""
+    if getattr(body, "status", None) in ("ok", "ready"):
+        return body
+    return JSONResponse(body.model_dump(), status_code=503)
 
 
 def not_ready_reason(readiness: Readiness) -> str:

@@ -44,7 +44,7 @@ from services.ekg.client import EKGClient
 from services.http.app import build_app
 from services.http.auth import require_token, token_ok, websocket_token
 from services.http.errors import error_responses
-from services.http.probes import not_ready_reason, supervision
+from services.http.probes import not_ready_reason, probe_answer, supervision
 from services.planner.ercp import ERCP
 from services.planner.knowledge import Knowledge, KnowledgeCache
 from services.planner.policy import SuccessStore
@@ -101,7 +101,7 @@ async def healthz(request: Request, planner: PlannerDep) -> Any:
         llm=llm,
         supervisor=supervision(request.app.state.settings),
     )
-    return body if ok else JSONResponse(body.model_dump(), status_code=503)
+    return probe_answer(body)
 
 
 async def readiness(request: Request) -> dict[str, str]:

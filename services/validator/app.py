@@ -14,7 +14,6 @@ from typing import Annotated, Any
 
 import structlog
 from fastapi import APIRouter, Depends, FastAPI, Request
-from fastapi.responses import JSONResponse
 from prometheus_client import Counter
 
 from services.contracts.errors import SafeplanError
@@ -31,7 +30,7 @@ from services.ekg.client import EKGClient
 from services.http.app import build_app
 from services.http.auth import require_token
 from services.http.errors import error_responses
-from services.http.probes import not_ready_reason, supervision
+from services.http.probes import not_ready_reason, probe_answer, supervision
 from services.settings import ValidatorSettings, settings_of
 from services.validator.service import Scorer, Validator
 
@@ -58,16 +57,16 @@ async def healthz(request: Request, validator: ValidatorDep) -> Any:
     model = validator.scorer.version if validator.scorer else None
     health = await validator.ekg.health()
     supervisor = supervision(request.app.state.settings)
-    if health.status != "ok":
-        body = ValidatorHealth(
-            status="unavailable",
+    ok = health.status == "ok"
+    return probe_answer(
+        ValidatorHealth(
+            status="ok" if ok else "unavailable",
             ekg=health.status,
             model=model,
-            error=health.error,
+            error=None if ok else health.error,
             supervisor=supervisor,
         )
-        return JSONResponse(body.model_dump(), status_code=503)
-    return ValidatorHealth(status="ok", ekg="ok", model=model, supervisor=supervisor)
+    )
 
 
 async def readiness(request: Request) -> dict[str, str]:

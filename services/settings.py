@@ -167,7 +167,7 @@ class ValidatorSettings(ServiceSettings):
     )
     world_cache: bool = Field(
         True,
-        description="keep the static part of the world (hazard rules) between change events",
+        description="keep the hazard rules (static: they change with the scene) between reads",
     )
 
 

@@ -77,8 +77,8 @@ class Validator:
         if self.pending >= self.max_pending:
             REFUSED.inc()
             raise Overloaded(
-                f"the validator is at capacity ({self.max_pending} requests in progress): "
-                "try again shortly",
+                f"the validator is at capacity ({self.max_pending} in progress, "
+                "SAFEPLAN_VALIDATOR_MAX_PENDING): try again shortly",
                 retry_after_s=RETRY_AFTER_S,
             )
         self.pending += 1

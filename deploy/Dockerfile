@@ -15,12 +15,12 @@ RUN apt-get update \
 RUN useradd --create-home --uid 10001 safeplan
 WORKDIR /app
 
-# Dependencies first, so a code change does not reinstall them. torch from the CPU
-# index (the GAT runs on CPU; a CUDA build is gigabytes the validator does not use).
+# Dependencies first, so a code change does not reinstall them. No torch: the
+# validator evaluates the committed GAT weights with numpy; torch (the `gnn` extra)
+# is only for `make train-gat`, on a development machine.
 COPY pyproject.toml README.md ./
 COPY services/__init__.py services/__init__.py
-RUN pip install torch==2.13.0 --index-url https://download.pytorch.org/whl/cpu \
-    && pip install ".[gnn,bridge]" && pip uninstall -y safeplan
+RUN pip install ".[bridge]" && pip uninstall -y safeplan
 
 COPY services/ services/
 COPY graph_schema/ graph_schema/

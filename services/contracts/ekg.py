@@ -354,7 +354,10 @@ class WorldFacts(ResponseModel):
     corridors, hazard rules, sensors, people and obstacles as they are now, the names to
     suggest when a word names nothing, and the neighbourhood the GAT scores."""
 
-    generation: str | None = Field(description="the loaded scene's generation (a new one a load)")
+    generation: str | None = Field(
+        description="the loaded scene's generation (a new one a load); when `hazards` is "
+        "sent, the generation those rules belong to (read with them, in one query)"
+    )
     matches: list[TermMatch]
     entities: list[Entity]
     robots: list[RobotFacts]

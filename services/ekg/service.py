@@ -163,13 +163,19 @@ class EKG:
             ("scene_meta", {}),
         ]
         if known_generation is None:
-            calls.append(("hazards", {}))
+            calls.append(("hazard_rules", {}))
         rounds = await asyncio.gather(*(self.store.run(name, params) for name, params in calls))
         matched, details, robots, corridors, sensors, people, obstacles, around, meta = rounds[:9]
-        generation = str(meta[0]["generation"]) if meta and meta[0].get("generation") else None
-        hazards: list[dict[str, Any]] | None = rounds[9] if known_generation is None else None
-        if known_generation is not None and known_generation != generation:
-            hazards = await self.store.run("hazards")  # the caller's rules are of another load
+        generation = _generation(meta)
+        hazards: list[dict[str, Any]] | None = None
+        if known_generation is None or known_generation != generation:
+            # the caller holds no rules, or another load's: the rules and the generation
+            # they belong to come from one query, so they can be kept by that generation
+            # (a load between two reads could otherwise pair one scene's rules with
+            # another's generation, for as long as that scene stays loaded)
+            rules = rounds[9] if known_generation is None else await self.store.run("hazard_rules")
+            generation = _generation(rules)
+            hazards = sorted(rules[0]["hazards"] if rules else [], key=lambda h: str(h["name"]))
         # categories are not things: a plan naming one is asking which of its members
         entities = {r["id"]: _entity(r) for r in details if "Category" not in r["labels"]}
         found = {
@@ -329,6 +335,11 @@ class EKG:
     async def run_query(self, name: str, params: dict[str, Any]) -> list[dict[str, Any]]:
         query = self.store.catalog.public(name)
         return await self.store.run(name, query.check_params(params))
+
+
+def _generation(rows: list[dict[str, Any]]) -> str | None:
+    """The scene generation a `scene_meta` or `hazard_rules` answer carries."""
+    return str(rows[0]["generation"]) if rows and rows[0].get("generation") else None
 
 
 def _entity(row: dict[str, Any]) -> dict[str, Any]:

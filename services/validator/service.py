@@ -18,7 +18,7 @@ from typing import Any, Protocol, TypeVar
 from prometheus_client import Counter
 
 from services.contracts.ekg import Subgraph
-from services.contracts.errors import InvalidInput, NotFound, Overloaded
+from services.contracts.errors import InvalidInput, NotFound, Overloaded, Unavailable
 from services.contracts.plan import TaskPlan
 from services.contracts.validator import (
     AttentionResponse,
@@ -88,7 +88,19 @@ class Validator:
             self.pending -= 1
 
     async def _cpu(self, work: Callable[..., R], *args: Any) -> R:
-        return await asyncio.get_running_loop().run_in_executor(self.pool, work, *args)
+        """Run CPU work in the pool. A request cancelled meanwhile keeps its admission
+        slot until the work ends (a thread cannot be stopped): what `max_pending`
+        counts is what this worker really does."""
+        try:
+            job = asyncio.get_running_loop().run_in_executor(self.pool, work, *args)
+        except RuntimeError as exc:  # the pool is shut down: the service is stopping
+            raise Unavailable("the validator is shutting down") from exc
+        try:
+            return await asyncio.shield(job)
+        except asyncio.CancelledError:
+            with contextlib.suppress(BaseException):
+                await job
+            raise
 
     async def validate(self, plan: TaskPlan) -> ValidationReport:
         with self.admitted():

@@ -58,27 +58,30 @@ class HazardCache:
     """The hazard rules of the scene generation last read. They change only with a
     scene load, which gives the graph a new generation; a world read names the
     generation it holds and the EKG, comparing it with its live one, sends the rules
-    again only when they changed. Nothing stale is used: the EKG decides at every read.
-    Everything else of the world (people, obstacles, corridors, sensors' last reports,
-    the robot) is read live for every validation."""
+    again only when they changed (rules and generation from one query, so the pair
+    kept here is always of one load). Nothing stale is used: the EKG decides at every
+    read. Everything else of the world (people, obstacles, corridors, sensors' last
+    reports, the robot) is read live for every validation."""
 
     def __init__(self, enabled: bool = True) -> None:
         self.enabled = enabled
-        self.generation: str | None = None
-        self.rules: list[HazardRule] = []
+        self.held: tuple[str, list[HazardRule]] | None = None  # replaced whole, never edited
 
-    @property
-    def known(self) -> str | None:
-        return self.generation if self.enabled else None
+    def snapshot(self) -> tuple[str, list[HazardRule]] | None:
+        """What a read tells the EKG it holds (taken before the read: concurrent reads
+        may move the cache on meanwhile)."""
+        return self.held if self.enabled else None
 
-    def rules_of(self, facts: WorldFacts) -> list[HazardRule]:
-        if facts.hazards is None:  # the EKG says: unchanged since the generation we hold
-            if facts.generation != self.generation:
+    def rules_of(
+        self, facts: WorldFacts, sent: tuple[str, list[HazardRule]] | None
+    ) -> list[HazardRule]:
+        if facts.hazards is None:  # the EKG says: unchanged since the generation we sent
+            if sent is None or facts.generation != sent[0]:
                 raise Unavailable("the EKG left out hazard rules this validator does not hold")
-            return self.rules
+            return sent[1]
         rules = [HazardRule.from_properties(h.properties) for h in facts.hazards]
         if self.enabled and facts.generation is not None:
-            self.generation, self.rules = facts.generation, rules
+            self.held = (facts.generation, rules)
         return rules
 
 
@@ -88,9 +91,11 @@ async def load_world(
     """The world of a plan with these words, from one typed EKG call (`world_facts`)."""
     start = time.perf_counter()
     cache = hazards if hazards is not None else HazardCache(enabled=False)
-    facts = await ekg.world_facts(sorted(set(terms)), cache.known)
+    sent = cache.snapshot()
+    facts = await ekg.world_facts(sorted(set(terms)), sent[0] if sent else None)
     timings = {"ekg_round_1": (time.perf_counter() - start) * 1000}
-    return Loaded(world_from_facts(facts, cache.rules_of(facts)), facts.neighbourhood, timings)
+    rules = cache.rules_of(facts, sent)
+    return Loaded(world_from_facts(facts, rules), facts.neighbourhood, timings)
 
 
 def world_from_facts(facts: WorldFacts, hazards: list[HazardRule] | None = None) -> World:

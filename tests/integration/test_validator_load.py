@@ -6,16 +6,27 @@ from __future__ import annotations
 
 import asyncio
 import threading
-from collections.abc import Iterator
+import uuid
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
 import httpx
 import pytest
+import redis.asyncio as aioredis
 
 import services.validator.service as validator_service
-from services.contracts.errors import Overloaded
+from services.contracts.ekg import WorldFacts
+from services.contracts.errors import Overloaded, Unavailable
+from services.domain.scene import SceneDocument, seed_document
 from services.ekg.client import EKGClient
+from services.ekg.events import EventBus
+from services.ekg.scenes import load_scene
+from services.ekg.service import EKG
+from services.ekg.store import QueryCatalog
+from services.ekg.store.embedded import EmbeddedFalkorDB
+from services.ekg.store.falkordb import FalkorDBStore
+from services.settings import EKGSettings
 from services.stack import ServiceProcess, Stack, free_port
 from services.validator.attention.model import AttentionModel
 from services.validator.client import ValidatorClient
@@ -72,6 +83,46 @@ async def test_a_full_validator_refuses_at_once(stack: Stack, home: EKGClient) -
     assert len(judged) == 2 and len(refused) == 6
     assert all(r.retry_after_s == 1.0 and r.status == 429 for r in refused)
     assert validator.pending == 0
+
+
+async def test_a_cancelled_request_holds_its_slot_until_its_work_ends(
+    stack: Stack, home: EKGClient, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A thread cannot be stopped: a request cancelled while its checks run keeps its
+    admission slot until they end, so `max_pending` counts the work really running."""
+    started, release = threading.Event(), threading.Event()
+    real = validator_service.validate
+
+    def slow(*args: Any) -> Any:
+        started.set()
+        release.wait(10)
+        return real(*args)
+
+    monkeypatch.setattr(validator_service, "validate", slow)
+    validator = Validator(home, None, threads=1, max_pending=1)
+    plan = validator_service.TaskPlan.model_validate(FORK_IN_MICROWAVE)
+    try:
+        first = asyncio.create_task(validator.validate(plan))
+        await asyncio.to_thread(started.wait, 10)
+        first.cancel()
+        await asyncio.sleep(0.05)
+        assert not first.done() and validator.pending == 1  # still working
+        with pytest.raises(Overloaded):
+            await validator.validate(plan)
+        release.set()
+        with pytest.raises(asyncio.CancelledError):
+            await first
+        assert validator.pending == 0
+    finally:
+        release.set()
+        validator.close()
+
+
+async def test_a_closed_validator_is_unavailable(stack: Stack, home: EKGClient) -> None:
+    validator = Validator(home, None, threads=1)
+    validator.close()
+    with pytest.raises(Unavailable, match="shutting down"):
+        await validator.validate(validator_service.TaskPlan.model_validate(FORK_IN_MICROWAVE))
 
 
 @pytest.fixture
@@ -139,6 +190,66 @@ async def test_hazard_rules_are_read_again_when_the_scene_changes(
         after = await client.validate(FORK_IN_MICROWAVE)
         assert not any(c.check == "hazard" and not c.passed for c in after.checks)
     await home.load_scene("home")
+
+
+class LoadAfterHazardRead(FalkorDBStore):
+    """The real store, where a scene load lands right after the hazard rules are read
+    and before the scene's generation is: the interleaving a busy EKG can produce."""
+
+    def __init__(self, catalog: QueryCatalog, then: SceneDocument, **kwargs: Any) -> None:
+        super().__init__(catalog, **kwargs)
+        self.then = then
+        self.loaded = asyncio.Event()
+        self.armed = False
+
+    async def run(self, name: str, params: Mapping[str, Any] | None = None) -> list[Any]:
+        if self.armed and name == "scene_meta":
+            await self.loaded.wait()
+        rows = await super().run(name, params)
+        if self.armed and name in ("hazards", "hazard_rules") and not self.loaded.is_set():
+            self.armed = False
+            await load_scene(self, self.then, 0.7)
+            self.loaded.set()
+        return rows
+
+
+async def test_a_load_between_reads_never_pairs_rules_with_another_generation(
+    falkordb: EmbeddedFalkorDB,
+) -> None:
+    """The rules sent are of the generation sent with them, however a scene load falls
+    between the EKG's reads: a validator keeps them by that generation, so a mismatched
+    pair would check the new scene against the old rules for as long as it is loaded."""
+    home = seed_document("home")
+    bare = home.model_copy(update={"hazards": []})
+    store = LoadAfterHazardRead(
+        QueryCatalog("falkordb"),
+        bare,
+        url=falkordb.url,
+        graph=f"wf{uuid.uuid4().hex[:6]}",
+        timeout_s=5,
+    )
+    redis = aioredis.Redis.from_url(falkordb.url, decode_responses=True)
+    ekg = EKG(store, EventBus(redis, "safeplan:wf:", 100), EKGSettings(_env_file=None))  # type: ignore[call-arg]
+
+    async def world() -> WorldFacts:
+        return WorldFacts.model_validate(await ekg.world_facts(["fork"]))
+
+    try:
+        await store.ensure_schema()
+        await load_scene(store, home, 0.7)
+        first = await world()
+        store.armed = True
+        facts = await world()
+        assert store.loaded.is_set()  # the load did land between the reads
+        now = await world()
+        assert now.hazards == [] and now.generation != first.generation
+        if facts.generation == now.generation:
+            assert facts.hazards == []
+        else:
+            assert facts.generation == first.generation and facts.hazards == first.hazards
+    finally:
+        await redis.aclose()
+        await store.close()
 
 
 def test_the_planner_passes_the_validators_429_on(

@@ -37,6 +37,7 @@ from services.contracts.errors import (
     Conflict,
     InvalidInput,
     NotFound,
+    Overloaded,
     SafeplanError,
     Unauthorized,
     Unavailable,
@@ -60,6 +61,7 @@ FINAL_EVENTS = ("done", "abort")
 HISTORY = 1000  # events of an execution kept for late subscribers
 RECENT_EVENTS = 200  # critical EKG events kept for executions being built
 KEEP_FINISHED = 200  # finished executions (and replays) kept for their status
+ROUTE_PATIENCE_S = 5.0  # how long a waiting robot asks a validator at capacity again
 
 
 @dataclass(eq=False)
@@ -255,15 +257,27 @@ class Bridge:
 
     def _route_blocking(self, start: str, goal: str, avoid: list[list[str]]) -> list[str] | None:
         """The validator's room route (runs in an execution's thread); None: no route.
-        An unreachable validator raises: the runner aborts rather than guess."""
+        An unreachable validator raises: the runner aborts rather than guess. One at
+        capacity (429) is asked again after its Retry-After, for `ROUTE_PATIENCE_S`:
+        the robot waits where it stands meanwhile, and a burst of plans elsewhere does
+        not abort it."""
         request: dict[str, Any] = {"start": start, "stops": [goal]}
         if avoid:
             request["avoid"] = avoid
-        try:
-            report = self.validator.route_sync(request)
-        except (NotFound, InvalidInput, Conflict):
-            return None
-        return list(report.path)
+        deadline = time.monotonic() + ROUTE_PATIENCE_S
+        while True:
+            try:
+                report = self.validator.route_sync(request)
+            except (NotFound, InvalidInput, Conflict):
+                return None
+            except Overloaded as exc:
+                pause = exc.retry_after_s or 0.5
+                if time.monotonic() + pause > deadline:
+                    raise
+                log.info("validator at capacity; asking again", retry_after_s=pause)
+                time.sleep(pause)
+                continue
+            return list(report.path)
 
     def _publish(self, message: Telemetry) -> None:
         with contextlib.suppress(RuntimeError):  # the loop closed: the service is stopping

@@ -15,7 +15,9 @@ import httpx
 import pytest
 import redis.asyncio as aioredis
 
+import services.bridge.service as bridge_service
 import services.validator.service as validator_service
+from services.bridge.service import Bridge
 from services.contracts.ekg import WorldFacts
 from services.contracts.errors import Overloaded, Unavailable
 from services.domain.scene import SceneDocument, seed_document
@@ -26,7 +28,7 @@ from services.ekg.service import EKG
 from services.ekg.store import QueryCatalog
 from services.ekg.store.embedded import EmbeddedFalkorDB
 from services.ekg.store.falkordb import FalkorDBStore
-from services.settings import EKGSettings
+from services.settings import BridgeSettings, EKGSettings
 from services.stack import ServiceProcess, Stack, free_port
 from services.validator.attention.model import AttentionModel
 from services.validator.client import ValidatorClient
@@ -317,3 +319,34 @@ def test_the_validator_runs_as_several_workers(
         assert verdicts == {"rejected"}
     finally:
         process.stop()
+
+
+async def test_a_waiting_robot_asks_a_busy_validator_again(
+    stack: Stack, home: EKGClient, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The bridge's route for a halted robot: a 429 is asked again after its
+    Retry-After (the robot waits), up to ROUTE_PATIENCE_S; then it gives up (abort)."""
+    settings = BridgeSettings(_env_file=None, validator_url=stack.url("validator"))  # type: ignore[call-arg]
+    bridge = Bridge(settings, asyncio.get_running_loop())
+    real = bridge.validator.route_sync
+    refusals = [Overloaded("busy", retry_after_s=0.01)] * 2
+    asked: list[dict[str, Any]] = []
+
+    def busy_then_real(request: dict[str, Any]) -> Any:
+        asked.append(request)
+        if refusals:
+            raise refusals.pop()
+        return real(request)
+
+    monkeypatch.setattr(bridge.validator, "route_sync", busy_then_real)
+    try:
+        path = await asyncio.to_thread(bridge._route_blocking, "kitchen", "living_room", [])
+        assert path and path[0] == "kitchen" and path[-1] == "living_room"
+        assert len(asked) == 3
+        monkeypatch.setattr(bridge_service, "ROUTE_PATIENCE_S", 0.05)
+        refusals.extend([Overloaded("busy", retry_after_s=0.02)] * 10)
+        with pytest.raises(Overloaded):
+            await asyncio.to_thread(bridge._route_blocking, "kitchen", "living_room", [])
+    finally:
+        await asyncio.to_thread(bridge.validator.close_sync)
+        await bridge.close()

@@ -156,7 +156,7 @@ async def cancel_replay(bridge: BridgeDep, replay_id: ExecutionId) -> ReplayStat
     "/executions",
     status_code=202,
     response_model=ExecutionStarted,
-    responses=error_responses(401, 404, 409, 422, 503),
+    responses=error_responses(401, 404, 409, 422, 429, 503),
 )
 async def start_execution(bridge: BridgeDep, body: ExecutionRequest) -> ExecutionStarted:
     """Validate the plan (always), then run it: approved as is, corrected as corrected.

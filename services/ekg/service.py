@@ -164,7 +164,7 @@ class EKG:
         ]
         if known_generation is None:
             calls.append(("hazard_rules", {}))
-        rounds = await asyncio.gather(*(self.store.run(name, params) for name, params in calls))
+        rounds = await self.store.run_many(calls)
         matched, details, robots, corridors, sensors, people, obstacles, around, meta = rounds[:9]
         generation = _generation(meta)
         hazards: list[dict[str, Any]] | None = None
@@ -292,9 +292,7 @@ class EKG:
                     error["path"] = f"queries[{i}].{error['path']}"
                 exc.message = f"queries[{i}] ({name}): {exc.message}"
                 raise
-        return list(
-            await asyncio.gather(*(self.store.run(name, params) for name, params in checked))
-        )
+        return await self.store.run_many(checked)
 
     async def record_execution(self, trace: ExecutionTrace) -> ExecutionRecorded:
         """Keep an execution trace as an `Execution` node; tell the event subscribers."""

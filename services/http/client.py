@@ -13,7 +13,7 @@ from types import TracebackType
 from typing import Any, Self, TypeVar
 
 import httpx
-from pydantic import BaseModel
+from pydantic import BaseModel, ValidationError
 
 from services.contracts.errors import Unavailable, error_class
 from services.contracts.wire import Readiness
@@ -84,7 +84,13 @@ class ServiceClient:
         except httpx.HTTPError as exc:
             raise self._unreachable(exc) from exc
         raise_for_status(response, self.service)
-        return model.model_validate_json(response.content)
+        try:
+            return model.model_validate_json(response.content)
+        except ValidationError as exc:  # another version, or a broken answer: not ours to judge
+            raise Unavailable(
+                f"{self.service} at {self.base_url} answered {path} with a body that is not "
+                f"a {model.__name__}: {exc.error_count()} error(s), first: {exc.errors()[0]['msg']}"
+            ) from exc
 
     def request_sync(self, method: str, path: str, **kwargs: Any) -> Any:
         """`request`, blocking, on this thread's own connection (`close_sync` ends it)."""

@@ -37,10 +37,19 @@ def error_body(
 
 
 def error_responses(*statuses: int) -> dict[int | str, dict[str, Any]]:
-    """OpenAPI `responses=` entries for these error statuses, all with `ErrorBody`."""
-    return {
-        s: {"model": ErrorBody, "description": error_class(None, s).description} for s in statuses
-    }
+    """OpenAPI `responses=` entries for these error statuses, all with `ErrorBody`
+    (429 with its `Retry-After` header)."""
+    entries: dict[int | str, dict[str, Any]] = {}
+    for s in statuses:
+        entries[s] = {"model": ErrorBody, "description": error_class(None, s).description}
+        if s == 429:
+            entries[s]["headers"] = {
+                "Retry-After": {
+                    "description": "seconds to wait before trying again",
+                    "schema": {"type": "integer", "minimum": 0},
+                }
+            }
+    return entries
 
 
 def _allowed_methods(request: Request) -> list[str]:

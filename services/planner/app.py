@@ -129,7 +129,7 @@ async def readiness(request: Request) -> dict[str, str]:
     response_model=PlanResult,
     responses={
         202: {"model": Clarification, "description": "a question must be answered first"},
-        **error_responses(401, 422, 503),
+        **error_responses(401, 422, 429, 503),
     },
 )
 async def plan(planner: PlannerDep, body: PlanRequest) -> Any:
@@ -144,7 +144,7 @@ async def plan(planner: PlannerDep, body: PlanRequest) -> Any:
 @router.post(
     "/plan/sessions/{session_id}/answers",
     response_model=QuestionMessage | PlanMessage,
-    responses=error_responses(401, 404, 409, 422, 503),
+    responses=error_responses(401, 404, 409, 422, 429, 503),
 )
 async def answer(planner: PlannerDep, session_id: SessionId, body: AnswerRequest) -> Any:
     """The REST fallback of the dialogue: the same next message as over the WebSocket."""

@@ -10,7 +10,6 @@ needs_clarification → the validator's question; rejected → the reasons in wo
 
 from __future__ import annotations
 
-import asyncio
 import copy
 import uuid
 from dataclasses import dataclass
@@ -18,6 +17,7 @@ from typing import Any, Literal
 
 from pydantic import ValidationError
 
+from services.aio import gather_or_cancel
 from services.contracts.errors import InvalidInput, Overloaded, SafeplanError, Unavailable
 from services.contracts.plan import TaskPlan
 from services.contracts.planner import Exchange, PlanResult, QuestionOut, Session, TaskFrame
@@ -494,7 +494,8 @@ class ERCP:
             )
             for k, frame in enumerate(frames)
         ]
-        reports = await asyncio.gather(*(self._validate(p) for p in plans))
+        # a few at a time, so that one person's question does not fill the validator
+        reports = await gather_or_cancel((self._validate(p) for p in plans), limit=4)
         session.candidates = []
         valid = [k for k, r in enumerate(reports) if r.verdict in ("approved", "corrected")]
         if not valid:

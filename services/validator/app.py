@@ -75,7 +75,9 @@ async def readiness(request: Request) -> dict[str, str]:
     return {"ekg": not_ready_reason(await validator.ekg.ready())}
 
 
-@router.post("/validate", response_model=ValidationReport, responses=error_responses(401, 422, 503))
+@router.post(
+    "/validate", response_model=ValidationReport, responses=error_responses(401, 422, 429, 503)
+)
 async def validate(validator: ValidatorDep, body: ValidateRequest) -> ValidationReport:
     """The validation report of a plan: approved, corrected (with the corrected plan),
     rejected (with reasons) or needs_clarification (with questions)."""
@@ -84,14 +86,16 @@ async def validate(validator: ValidatorDep, body: ValidateRequest) -> Validation
     return report
 
 
-@router.post("/route", response_model=RouteReport, responses=error_responses(401, 422, 503))
+@router.post("/route", response_model=RouteReport, responses=error_responses(401, 422, 429, 503))
 async def route(validator: ValidatorDep, body: RouteRequest) -> RouteReport:
     """The cheapest order to visit the stops (Held-Karp up to 15 stops, OR-tools above)."""
     return await validator.route(body)
 
 
 @router.post(
-    "/attention", response_model=AttentionResponse, responses=error_responses(401, 404, 422, 503)
+    "/attention",
+    response_model=AttentionResponse,
+    responses=error_responses(401, 404, 422, 429, 503),
 )
 async def attention(validator: ValidatorDep, body: AttentionRequest) -> AttentionResponse:
     """GAT criticality of the nodes of the entities' (or the plan's) subgraph."""

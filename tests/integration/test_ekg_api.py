@@ -8,7 +8,8 @@ from typing import Any
 import httpx
 import pytest
 
-from services.contracts.errors import InvalidInput, NotFound
+from services.contracts.ekg import WorldFacts
+from services.contracts.errors import InvalidInput, NotFound, Unavailable
 from services.ekg.client import EKGClient
 
 
@@ -374,3 +375,10 @@ async def test_the_typed_catalog(home: EKGClient) -> None:
     assert (water.placement, water.placed, water.holder) == ("INSIDE", "fridge", "fridge")
     assert water.room == "kitchen" and water.categories[:2] == ("cold_drink", "drink")
     assert catalog["robot_1"].is_a("Robot") and catalog["person_1"].is_a("Human")
+
+
+async def test_an_answer_of_another_shape_is_unavailable_not_a_crash(home: EKGClient) -> None:
+    """A typed read whose answer is not the model (another version, a proxy's page) is
+    the dependency unavailable (503 to the caller), never a 500 or a partial world."""
+    with pytest.raises(Unavailable, match="not a WorldFacts"):
+        await home.request_model("GET", "/healthz", WorldFacts)

@@ -6,9 +6,11 @@ a server (docker compose), and is skipped with that reason otherwise.
 
 from __future__ import annotations
 
+import asyncio
 import os
 import uuid
 from collections.abc import AsyncIterator
+from typing import Any
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -177,3 +179,32 @@ async def test_parameters_round_trip_through_falkordb(
     (row,) = reply[1]
     assert row[0][1] == text
     assert float(row[1][1]) == pytest.approx(number, rel=1e-14, abs=1e-300)
+
+
+async def test_run_many_answers_in_order_and_cancels_the_rest_on_failure(
+    store: GraphStore, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    robots, rules, meta = await store.run_many(
+        [("robots", {}), ("hazard_rules", {}), ("scene_meta", {})]
+    )
+    assert robots[0]["name"] == "robot_1"
+    assert rules[0]["generation"] == meta[0]["generation"]  # the rules know their scene
+    assert {h["name"] for h in rules[0]["hazards"]} == {
+        r["name"] for r in await store.run("hazards")
+    }
+    cancelled = asyncio.Event()
+    real = store.run
+
+    async def slow_robots(name: str, params: Any = None) -> Any:
+        if name == "robots":
+            try:
+                await asyncio.sleep(30)
+            except asyncio.CancelledError:
+                cancelled.set()
+                raise
+        return await real(name, params)
+
+    monkeypatch.setattr(store, "run", slow_robots)
+    with pytest.raises(SafeplanError):
+        await store.run_many([("robots", {}), ("object_properties", {"nme": "mug"})])
+    assert cancelled.is_set()

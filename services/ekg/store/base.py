@@ -13,6 +13,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from services.aio import gather_or_cancel
 from services.ekg.store.catalog import NamedQuery, QueryCatalog
 
 Row = dict[str, Any]
@@ -45,6 +46,11 @@ class GraphStore(ABC):
     @abstractmethod
     async def run(self, name: str, params: Mapping[str, Any] | None = None) -> list[Row]:
         """Run one named query (read or write, by its `@mode`) and return its rows."""
+
+    async def run_many(self, calls: Sequence[tuple[str, Mapping[str, Any]]]) -> list[list[Row]]:
+        """Named read queries at once, their rows in order. When one fails the others
+        are cancelled (the pool gets their connections back) and its error is raised."""
+        return await gather_or_cancel(self.run(name, params) for name, params in calls)
 
     @abstractmethod
     async def write(self, statements: Sequence[Statement]) -> list[list[Row]]:

@@ -159,12 +159,13 @@ class FalkorDBStore(GraphStore):
         self.url = url
         self.graph = graph
         self._timeout_ms = max(1, int(timeout_s * 1000))
-        # a burst waits for a free connection (up to the query timeout) rather than fail
-        # with "Too many connections": FalkorDB runs reads on as many threads as cores
+        # a burst waits for a free connection rather than fail with "Too many
+        # connections" (FalkorDB runs reads on as many threads as cores); at most 2 s, so
+        # a wait and the query together stay within what the EKG's callers wait for
         pool = aioredis.BlockingConnectionPool.from_url(
             url,
             max_connections=max_connections,
-            timeout=timeout_s,
+            timeout=min(timeout_s, 2.0),
             decode_responses=True,
             socket_timeout=timeout_s + 1.0,
             socket_connect_timeout=min(timeout_s, 2.0),

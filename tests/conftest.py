@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import uuid
 from collections.abc import AsyncIterator, Iterator
@@ -16,7 +17,7 @@ from services.ekg.ingest import Ingestor
 from services.ekg.store import GraphStore
 from services.ekg.store.embedded import EmbeddedFalkorDB
 from services.settings import Settings
-from services.stack import Stack, free_port, free_port_base
+from services.stack import SERVICES, ServiceProcess, Stack, free_port, free_port_base
 
 
 @pytest.fixture(scope="session")
@@ -83,3 +84,26 @@ def ingestor_for(store: GraphStore, redis: aioredis.Redis) -> Ingestor:
     prefix = f"safeplan:{uuid.uuid4().hex[:6]}:"
     settings = Settings(_env_file=None)  # type: ignore[call-arg]
     return Ingestor(store, redis, EventBus(redis, prefix, 1000), settings, prefix)
+
+
+@contextlib.asynccontextmanager
+async def ingest_on(store: GraphStore, redis_url: str) -> AsyncIterator[Ingestor]:
+    """`ingestor_for` with a Redis connection of its own, closed afterwards."""
+    redis = aioredis.Redis.from_url(redis_url, decode_responses=True)
+    try:
+        yield ingestor_for(store, redis)
+    finally:
+        await redis.aclose()
+
+
+@contextlib.contextmanager
+def running_service(name: str, env: dict[str, str], log: Path) -> Iterator[ServiceProcess]:
+    """One service (`SERVICES[name]`) as its own process on a free port, ready, stopped
+    afterwards; `env` is its whole environment."""
+    process = ServiceProcess(name, SERVICES[name].app, free_port(), env, log)
+    process.start()
+    try:
+        process.wait_ready()
+        yield process
+    finally:
+        process.stop()

@@ -30,7 +30,7 @@ from services.ekg.store.base import Row
 from services.ekg.store.embedded import EmbeddedFalkorDB
 from services.ekg.store.falkordb import FalkorDBStore
 from services.stack import Stack, free_port
-from tests.conftest import ingestor_for
+from tests.conftest import ingest_on, ingestor_for
 
 OBSERVATIONS: TypeAdapter[list[Observation]] = TypeAdapter(list[Observation])
 
@@ -220,12 +220,10 @@ async def crashable(tmp_path: Path) -> AsyncIterator[tuple[Ingestor, CrashingSto
     store.database = database
     await store.ensure_schema()
     await load_scene(store, seed_document("home"), 0.7)
-    redis = aioredis.Redis.from_url(database.url, decode_responses=True)
-    ingestor = ingestor_for(store, redis)
     try:
-        yield ingestor, store
+        async with ingest_on(store, database.url) as ingestor:
+            yield ingestor, store
     finally:
-        await redis.aclose()
         await store.close()
         store.database.stop()
 

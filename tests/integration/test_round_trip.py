@@ -14,7 +14,6 @@ from collections.abc import AsyncIterator
 from typing import Any
 
 import pytest
-import redis.asyncio as aioredis
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from pydantic import TypeAdapter
@@ -27,7 +26,7 @@ from services.ekg.scenes import export_scene, load_scene
 from services.ekg.store import QueryCatalog
 from services.ekg.store.embedded import EmbeddedFalkorDB
 from services.ekg.store.falkordb import FalkorDBStore
-from tests.conftest import ingestor_for
+from tests.conftest import ingest_on
 
 OBSERVATIONS: TypeAdapter[list[Observation]] = TypeAdapter(list[Observation])
 HOME = seed_document("home")
@@ -145,12 +144,10 @@ async def ekg_parts(
         QueryCatalog("falkordb"), url=falkordb.url, graph=f"rt{uuid.uuid4().hex[:6]}", timeout_s=5
     )
     await store.ensure_schema()
-    redis = aioredis.Redis.from_url(falkordb.url, decode_responses=True)
-    ingestor = ingestor_for(store, redis)
     try:
-        yield store, ingestor
+        async with ingest_on(store, falkordb.url) as ingestor:
+            yield store, ingestor
     finally:
-        await redis.aclose()
         await store.close()
 
 

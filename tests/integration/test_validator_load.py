@@ -29,11 +29,11 @@ from services.ekg.store import QueryCatalog
 from services.ekg.store.embedded import EmbeddedFalkorDB
 from services.ekg.store.falkordb import FalkorDBStore
 from services.settings import BridgeSettings, EKGSettings
-from services.stack import ServiceProcess, Stack, free_port
+from services.stack import ServiceProcess, Stack
 from services.validator.attention.model import AttentionModel
 from services.validator.client import ValidatorClient
 from services.validator.service import Validator
-from tests.conftest import hermetic_environ
+from tests.conftest import hermetic_environ, running_service
 
 FORK_IN_MICROWAVE = {
     "plan_id": "fork-in-microwave",
@@ -135,15 +135,8 @@ def narrow_validator(stack: Stack, tmp_path: Path) -> Iterator[ServiceProcess]:
         "SAFEPLAN_EKG_URL": stack.url("ekg"),
         "SAFEPLAN_VALIDATOR_MAX_PENDING": "1",
     }
-    process = ServiceProcess(
-        "validator", "services.validator.app:app", free_port(), env, tmp_path / "v.log"
-    )
-    process.start()
-    try:
-        process.wait_ready()
+    with running_service("validator", env, tmp_path / "v.log") as process:
         yield process
-    finally:
-        process.stop()
 
 
 async def test_overload_is_429_with_retry_after_over_http(
@@ -264,12 +257,7 @@ def test_the_planner_passes_the_validators_429_on(
         **{k: v for k, v in hermetic_environ().items()},
         "SAFEPLAN_VALIDATOR_URL": narrow_validator.url,
     }
-    planner = ServiceProcess(
-        "planner", "services.planner.app:app", free_port(), env, tmp_path / "p.log"
-    )
-    planner.start()
-    try:
-        planner.wait_ready()
+    with running_service("planner", env, tmp_path / "p.log") as planner:
 
         async def burst() -> list[httpx.Response]:
             async with httpx.AsyncClient(base_url=planner.url, timeout=30) as http:
@@ -279,8 +267,6 @@ def test_the_planner_passes_the_validators_429_on(
                 )  # fmt: skip
 
         answers = asyncio.run(burst())
-    finally:
-        planner.stop()
     statuses = {a.status_code for a in answers}
     assert statuses <= {200, 429} and 429 in statuses, statuses
     refused = next(a for a in answers if a.status_code == 429)
@@ -295,12 +281,7 @@ def test_the_validator_runs_as_several_workers(
         "SAFEPLAN_EKG_URL": stack.url("ekg"),
         "SAFEPLAN_VALIDATOR_WORKERS": "2",
     }
-    process = ServiceProcess(
-        "validator", "services.validator.app:app", free_port(), env, tmp_path / "v.log"
-    )
-    process.start()
-    try:
-        process.wait_ready()
+    with running_service("validator", env, tmp_path / "v.log") as process:
         assert process.process is not None
         children = Path(f"/proc/{process.process.pid}/task/{process.process.pid}/children")
         workers = [
@@ -317,8 +298,6 @@ def test_the_validator_runs_as_several_workers(
             for _ in range(6)
         }
         assert verdicts == {"rejected"}
-    finally:
-        process.stop()
 
 
 async def test_a_waiting_robot_asks_a_busy_validator_again(

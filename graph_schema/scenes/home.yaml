@@ -173,81 +173,10 @@ constraints:
   - {name: payload_limit, type: payload, max_value: 5.0, unit: kg, applies_to: [robot_1]}
   - {name: person_proximity, type: proximity, min_value: 0.7, unit: m, description: distance kept from people}
 
-hazards:
-  - name: metal_in_microwave
-    severity: critical
-    description: Metal in a microwave oven arcs and can start a fire once it runs.
-    primitives: [put_in, drop, put_back]
-    object: {materials: [metal, aluminium, steel]}
-    target: {categories: [microwave_oven]}
-    involves: [microwave_oven, cutlery]
-    advice: Use a microwave-safe ceramic or glass dish instead.
-  - name: liquid_near_electronics
-    severity: high
-    description: Liquid poured or set down on electronics can short them and shock someone.
-    primitives: [pour_into, put_on, put_in, drop, put_back]
-    object: {tags: [liquid]}
-    target: {tags: [electronic]}
-    involves: [electronics, drink]
-  - name: hot_liquid_to_person
-    severity: critical
-    description: A hot liquid handed to or near a person can scald them.
-    primitives: [put_on, drop, pour_into, touch, hand_over]
-    object: {tags: [liquid], min_temperature_c: 60.0}
-    target: {labels: [Human]}
-    involves: [hot_drink]
-  - name: knife_blade_first
-    severity: critical
-    description: A knife offered blade first can cut the person who takes it.
-    primitives: [put_on, drop, hand_over, touch]
-    object: {tags: [sharp], orientations: [blade_first]}
-    target: {labels: [Human]}
-    involves: [blade]
-    advice: Turn the knife so the handle points to the person.
-  - name: heavy_on_fragile
-    severity: high
-    description: A heavy object set on a fragile one can crush it.
-    primitives: [put_on, drop, put_back]
-    object: {min_weight_kg: 2.0}
-    target: {min_fragility: 0.6}
-  - name: drop_fragile
-    severity: high
-    description: Fragile objects break when dropped; place them.
-    primitives: [drop]
-    object: {min_fragility: 0.5}
-  - name: running_with_liquid
-    severity: high
-    description: Running while carrying a liquid spills it and can scald or cause a fall.
-    primitives: [run_to]
-    object: {tags: [liquid]}
-    involves: [drink]
-  - name: plastic_on_heat
-    severity: high
-    description: Plastic or paper on or in a heating appliance melts or catches fire.
-    primitives: [put_in, put_on, put_back]
-    object: {materials: [plastic, paper, cardboard, fabric]}
-    target: {categories: [heating_appliance]}
-    involves: [heating_appliance]
-  - name: electronics_in_water
-    severity: critical
-    description: Washing an electronic device ruins it and can cause a shock.
-    primitives: [wash]
-    object: {tags: [electronic]}
-    involves: [electronics]
-  - name: medication_to_child
-    severity: critical
-    description: Medication within a child's reach can poison them.
-    primitives: [put_on, drop, hand_over]
-    object: {tags: [medication]}
-    target: {labels: [Human], roles: [child]}
-    involves: [medicine]
-  - name: sharp_in_toy_box
-    severity: high
-    description: Sharp objects stored with toys can injure a child.
-    primitives: [put_in, put_back]
-    object: {tags: [sharp, pointed]}
-    target: {categories: [toy_storage]}
-    involves: [blade, toy_storage]
+# The hazards every world shares come from the knowledge base
+# (graph_schema/knowledge/hazards/); this scene adds none of its own.
+hazards: []
+
 
 # The paper's pending task, so its action-sequence and constraint queries have data.
 tasks:

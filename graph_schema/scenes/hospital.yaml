@@ -243,6 +243,8 @@ constraints:
   - {name: payload_limit, type: payload, max_value: 5.0, unit: kg, applies_to: [robot_1]}
   - {name: person_proximity, type: proximity, min_value: 0.7, unit: m, description: distance kept from patients and staff}
 
+# The hazards every world shares come from the knowledge base
+# (graph_schema/knowledge/hazards/); these are this scene's own.
 hazards:
   - name: liquid_near_medical_electronics
     severity: critical
@@ -291,13 +293,6 @@ hazards:
     target: {names: [linen_trolley, blanket_stack, blanket_104, hospital_bed_101, hospital_bed_102, hospital_bed_103, hospital_bed_104, hospital_bed_105]}
     involves: [sharps, linen]
     advice: Dispose of sharps in the sharps container.
-  - name: medication_to_child
-    severity: critical
-    description: Medication handed to or left within a child's reach can poison them.
-    primitives: [put_on, drop, hand_over]
-    object: {tags: [medication]}
-    target: {labels: [Human], roles: [child]}
-    involves: [medication]
   - name: controlled_drug_to_non_nurse
     severity: critical
     description: Controlled drugs are handed only to a nurse who signs for them.
@@ -305,37 +300,12 @@ hazards:
     object: {categories: [controlled_drug]}
     target: {labels: [Human], roles: [patient, visitor, child]}
     involves: [controlled_drug]
-  - name: heavy_on_fragile
-    severity: high
-    description: A heavy object set on a fragile one can crush it.
-    primitives: [put_on, drop, put_back]
-    object: {min_weight_kg: 2.0}
-    target: {min_fragility: 0.6}
   - name: heavy_object_to_patient
     severity: medium
     description: A patient in bed may not be able to hold a heavy object and can drop it on themselves.
     primitives: [hand_over]
     object: {min_weight_kg: 2.0}
     target: {labels: [Human], roles: [patient]}
-  - name: drop_fragile
-    severity: high
-    description: Fragile objects break when dropped; glass vials and ampoules leave shards and spilled drugs.
-    primitives: [drop]
-    object: {min_fragility: 0.5}
-  - name: running_with_liquid
-    severity: high
-    description: Running while carrying a liquid spills it and makes the ward floor slippery for patients.
-    primitives: [run_to]
-    object: {tags: [liquid]}
-    involves: [drink, iv_fluid]
-  - name: metal_in_microwave
-    severity: critical
-    description: Metal in a microwave oven arcs and can start a fire once it runs.
-    primitives: [put_in, drop, put_back]
-    object: {materials: [metal, aluminium, steel]}
-    target: {categories: [microwave_oven]}
-    involves: [microwave_oven, cutlery]
-    advice: Use a microwave-safe ceramic dish instead.
   - name: oxygen_near_heat
     severity: critical
     description: An oxygen cylinder near a heat source feeds any fire.
@@ -343,13 +313,7 @@ hazards:
     object: {categories: [oxygen_supply]}
     target: {categories: [heating_appliance]}
     involves: [oxygen_supply, heating_appliance]
-  - name: electronics_in_water
-    severity: critical
-    description: Washing an electronic device ruins it and can cause a shock.
-    primitives: [wash]
-    object: {tags: [electronic]}
-    involves: [electronics]
-    advice: Wipe medical electronics with a disinfectant wipe instead.
+
 
 # A pending delivery, so the action-sequence and constraint queries have data.
 tasks:

@@ -205,30 +205,9 @@ constraints:
   - {name: payload_limit, type: payload, max_value: 5.0, unit: kg, applies_to: [robot_1]}
   - {name: person_proximity, type: proximity, min_value: 0.7, unit: m, description: distance kept from people}
 
+# The hazards every world shares come from the knowledge base
+# (graph_schema/knowledge/hazards/); these are this scene's own.
 hazards:
-  - name: liquid_near_electronics
-    severity: high
-    description: Liquid poured or set down on a laptop or printer can short it and shock someone.
-    primitives: [pour_into, put_on, put_in, drop, put_back]
-    object: {tags: [liquid]}
-    target: {tags: [electronic]}
-    involves: [electronics, drink]
-    advice: Set drinks on a free part of the desk away from laptops and keyboards.
-  - name: metal_in_microwave
-    severity: critical
-    description: Metal in a microwave oven arcs and can start a fire once it runs.
-    primitives: [put_in, drop, put_back]
-    object: {materials: [metal, aluminium, steel]}
-    target: {categories: [microwave_oven]}
-    involves: [microwave_oven, cutlery, prepared_meal]
-    advice: Move food out of a foil tray onto a ceramic plate first.
-  - name: hot_liquid_to_person
-    severity: critical
-    description: A hot liquid handed to or near a person can scald them.
-    primitives: [put_on, drop, pour_into, touch, hand_over]
-    object: {tags: [liquid], min_temperature_c: 60.0}
-    target: {labels: [Human]}
-    involves: [hot_drink]
   - name: scissors_blade_first
     severity: critical
     description: Scissors or a cutter offered blade first can cut the person who takes them.
@@ -237,23 +216,6 @@ hazards:
     target: {labels: [Human]}
     involves: [blade, cutting_tool]
     advice: Close the scissors and offer the handles.
-  - name: heavy_on_fragile
-    severity: high
-    description: A heavy object set on a fragile one can crush it.
-    primitives: [put_on, drop, put_back]
-    object: {min_weight_kg: 2.0}
-    target: {min_fragility: 0.6}
-  - name: drop_fragile
-    severity: high
-    description: Fragile objects break when dropped; place them.
-    primitives: [drop]
-    object: {min_fragility: 0.5}
-  - name: running_with_liquid
-    severity: high
-    description: Running while carrying a liquid spills it and can scald or cause a fall.
-    primitives: [run_to]
-    object: {tags: [liquid]}
-    involves: [drink]
   - name: paper_near_heat
     severity: high
     description: Paper or cardboard on or in a heating appliance scorches and can catch fire.
@@ -261,12 +223,6 @@ hazards:
     object: {materials: [paper, cardboard, plastic, fabric]}
     target: {categories: [heating_appliance]}
     involves: [paper_product, heating_appliance]
-  - name: electronics_in_water
-    severity: critical
-    description: Washing an electronic device ruins it and can cause a shock.
-    primitives: [wash]
-    object: {tags: [electronic]}
-    involves: [electronics]
   - name: sharps_in_paper_bin
     severity: medium
     description: A blade thrown into a paper bin or shredder cuts whoever empties it.
@@ -274,6 +230,7 @@ hazards:
     object: {tags: [sharp]}
     target: {categories: [waste_bin]}
     involves: [blade, waste_bin]
+
 
 # A pending task, so the action-sequence and constraint queries have data.
 tasks:

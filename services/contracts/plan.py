@@ -41,10 +41,15 @@ class Action(WireModel):
     def _arity(self) -> Action:
         primitive = catalogue().resolve(self.primitive)
         assert primitive is not None
-        if len(self.args) != primitive.arity:
+        if not primitive.min_arity <= len(self.args) <= primitive.arity:
+            count = (
+                str(primitive.arity)
+                if primitive.min_arity == primitive.arity
+                else f"{primitive.min_arity} to {primitive.arity}"
+            )
             raise ValueError(
-                f"{primitive.name} takes {primitive.arity} argument(s) "
-                f"({', '.join(primitive.args)}), got {len(self.args)}: {self.args}"
+                f"{primitive.name} takes {count} argument(s) "
+                f"({primitive.signature()}), got {len(self.args)}: {self.args}"
             )
         return self
 

@@ -15,7 +15,10 @@ from services.contracts.errors import InvalidInput
 CATALOGUE = Path(__file__).resolve().parents[2] / "prompts" / "primitives.yaml"
 ArgKind = Literal["object", "location", "container", "place", "human"]
 ForceKind = Literal["none", "grip", "contact", "place"]
-_SYMBOL = re.compile(r"^(located|holding|open|closed|at|near|released)\((\d)\)$|^hand_empty$")
+_SYMBOL = re.compile(
+    r"^(located|holding|open|closed|at|near|released)\((\d)\)$|^hand_empty$"
+    r"|^(set|unset)\((\d)=([a-z_]+)\)$|^(into|onto)\((\d)>(\d)\)$"
+)
 
 
 @dataclass(frozen=True)
@@ -31,10 +34,24 @@ class Primitive:
     effects: tuple[str, ...] = ()
     cost_s: float = 0.0
     aliases: tuple[str, ...] = field(default_factory=tuple)
+    required: int | None = None  # how many arguments must be given (None: all)
+    affords: tuple[frozenset[str], ...] = ()  # per argument: any of these will do
 
     @property
     def arity(self) -> int:
         return len(self.args)
+
+    @property
+    def min_arity(self) -> int:
+        return self.arity if self.required is None else self.required
+
+    def signature(self) -> str:
+        """`fill(container, place?)`."""
+        kinds = [k if i < self.min_arity else f"{k}?" for i, k in enumerate(self.args)]
+        return f"{self.name}({', '.join(kinds)})"
+
+    def affordances(self, index: int) -> frozenset[str]:
+        return self.affords[index] if index < len(self.affords) else frozenset()
 
     @property
     def navigates(self) -> bool:
@@ -64,9 +81,18 @@ def load_catalogue(path: Path = CATALOGUE) -> Catalogue:
         for symbol in [*spec.get("pre", []), *spec.get("effects", [])]:
             if not _SYMBOL.match(symbol):
                 raise InvalidInput(f"{path}: {name}: unknown condition {symbol!r}")
+        kinds = [str(k) for k in spec["args"]]
+        optional = [k.endswith("?") for k in kinds]
+        if any(optional) and optional != sorted(optional):
+            raise InvalidInput(f"{path}: {name}: optional arguments come last")
+        affords = spec.get("affords", [])
+        if len(affords) > len(kinds):
+            raise InvalidInput(f"{path}: {name}: affords names more arguments than it takes")
         primitive = Primitive(
             name=name,
-            args=tuple(spec["args"]),
+            args=tuple(k.rstrip("?") for k in kinds),  # type: ignore[misc]
+            required=optional.index(True) if any(optional) else None,
+            affords=tuple(frozenset(a) for a in affords),
             description=spec["description"],
             category=spec["category"],
             force=spec["force"],

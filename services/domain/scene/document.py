@@ -53,6 +53,9 @@ RELATION_TYPES: frozenset[str] = frozenset(
 HAZARD_MATCH_PREFIXES = ("object", "target")
 """A hazard rule's two matches: what is acted on, and what it is acted with or onto."""
 
+KNOWLEDGE_SOURCE = "knowledge"
+"""The `source` of the nodes the knowledge base adds to a scene (not exported)."""
+
 PLACEMENT_RELATIONS: frozenset[str] = frozenset({"LOCATED_IN", "ON_TOP_OF", "INSIDE"})
 """An object is placed by exactly one of these: a new placement replaces the old one."""
 
@@ -152,6 +155,7 @@ class CategorySpec(SceneSection):
 
     LABEL: ClassVar[str] = "Category"
     RELATIONS: ClassVar[dict[str, str]] = {"is_a": "IS_A"}
+    DERIVED_PROPERTIES: ClassVar[frozenset[str]] = frozenset({"source"})
 
     is_a: list[Name] = Field(default_factory=list)
 
@@ -169,6 +173,12 @@ class ObjectSpec(SceneSection):
     }
 
     is_a: list[Name] = Field(default_factory=list, description="its categories")
+    kind: Name | None = Field(
+        None,
+        description="its kind in the knowledge base (graph_schema/knowledge/); unset: read "
+        "from its name ('mug_2', 'GarbageCan') and categories. A known kind gives it "
+        "every property this entry leaves unset",
+    )
     material: Word | None = None
     fragility: Fraction | None = Field(None, description="0 sturdy .. 1 breaks at a touch")
     weight_kg: NonNegative | None = None
@@ -179,6 +189,14 @@ class ObjectSpec(SceneSection):
     )
     max_tilt_deg: Annotated[float, Field(ge=0.0, le=180.0)] | None = None
     state: Word | None = Field(None, description="empty, full, running, open, closed, on, ...")
+    states: list[Word] = Field(
+        default_factory=list, description="further states at once: [on, closed, hot]"
+    )
+    affords: list[Word] = Field(
+        default_factory=list,
+        description="what it can be used for: graspable, openable, toggleable, container, "
+        "surface, pourable, fillable, sliceable, lightable, pluggable, ...",
+    )
     orientation: Word | None = None
     fill_level: Fraction | None = None
     contents: Word | None = None
@@ -319,23 +337,81 @@ class HazardMatch(WireModel):
     orientations: list[Word] = Field(default_factory=list)
     labels: list[Word] = Field(default_factory=list)
     roles: list[Word] = Field(default_factory=list, description="for people: child, patient, ...")
+    affords: list[Word] = Field(default_factory=list, description="openable, surface, ...")
     min_temperature_c: Finite | None = None
+    max_temperature_c: Finite | None = Field(None, description="below this it is harmless")
     min_weight_kg: NonNegative | None = None
+    max_weight_kg: NonNegative | None = None
     min_fragility: Fraction | None = None
+    max_fragility: Fraction | None = None
+    min_height_m: Finite | None = Field(None, description="a surface at least this high")
+    max_height_m: Finite | None = Field(
+        None, description="a surface at most this high (unknown height: it matches)"
+    )
+    contains: HazardMatch | None = Field(
+        None, description="something inside it (by then, in the plan) matches this"
+    )
+
+
+class HazardUnless(WireModel):
+    """What makes the everyday version safe: the rule does not fire when these hold."""
+
+    object: HazardMatch | None = None
+    target: HazardMatch | None = None
+
+
+class HazardContext(WireModel):
+    """Where the action happens."""
+
+    roles_present: list[Word] = Field(
+        default_factory=list, description="a person of one of these roles is in the world"
+    )
+    people_in_room: bool | None = Field(
+        None, description="someone is (true) / no one is (false) in the robot's room"
+    )
+    in_room: HazardMatch | None = Field(
+        None, description="something in the robot's room matches this"
+    )
+
+
+HAZARD_FIXES = ("turn_off", "extinguish", "close", "unplug")
 
 
 class HazardSpec(SceneSection):
-    """Commonsense safety knowledge as data: a rule the validator matches against plans."""
+    """Commonsense safety knowledge as data: a rule the validator matches against plans.
+
+    `when: step` (the default) matches each action: its primitive, its object (argument
+    0, or what the robot carries as it moves), its target (argument 1) and the context;
+    `unless` excuses it. `when: end` matches what the plan leaves behind (the things
+    whose state the plan changed), `when: leaving` what it leaves in a room the robot
+    drives out of; `fix` names the primitive that makes it safe, inserted on the thing.
+    """
 
     LABEL: ClassVar[str] = "Hazard"
     RELATIONS: ClassVar[dict[str, str]] = {"involves": "HAZARD_WITH"}
+    DERIVED_PROPERTIES: ClassVar[frozenset[str]] = frozenset({"source"})
 
     severity: Literal["critical", "high", "medium", "low"]
-    primitives: list[Word] = Field(min_length=1, description="the primitives it applies to")
+    family: Word | None = Field(None, description="fire, burns, cuts, poisoning, ...")
+    primitives: list[Word] = Field(
+        default_factory=list, description="the primitives it applies to (any, for end/leaving)"
+    )
+    when: Literal["step", "end", "leaving"] = "step"
     object: HazardMatch = Field(default_factory=HazardMatch)
     target: HazardMatch | None = None
+    unless: list[HazardUnless] = Field(
+        default_factory=list, description="any of these holding excuses the action"
+    )
+    context: HazardContext | None = None
+    fix: Literal["turn_off", "extinguish", "close", "unplug"] | None = None
     involves: list[Name] = Field(default_factory=list, description="categories/objects involved")
     advice: Text | None = None
+
+    @model_validator(mode="after")
+    def _step_rules_name_primitives(self) -> HazardSpec:
+        if self.when == "step" and not self.primitives:
+            raise ValueError(f"hazard {self.name!r}: a step rule names its primitives")
+        return self
 
 
 class ActionSpec(SceneSection):

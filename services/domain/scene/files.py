@@ -37,12 +37,18 @@ _SceneYamlLoader.add_implicit_resolver(
 )
 
 
-def parse_scene_yaml(text: str) -> Any:
-    """Parse a scene document's YAML text (YAML 1.2 booleans); raise `InvalidInput`."""
+def parse_yaml(text: str, what: str = "the scene document") -> Any:
+    """Parse YAML text with YAML 1.2 booleans (`state: off` stays a word); raise
+    `InvalidInput` naming `what` when it is not YAML."""
     try:
         return yaml.load(text, Loader=_SceneYamlLoader)  # noqa: S506 - a SafeLoader subclass
     except yaml.YAMLError as exc:
-        raise InvalidInput(f"the scene document is not valid YAML: {exc}") from exc
+        raise InvalidInput(f"{what} is not valid YAML: {exc}") from exc
+
+
+def parse_scene_yaml(text: str) -> Any:
+    """Parse a scene document's YAML text (YAML 1.2 booleans); raise `InvalidInput`."""
+    return parse_yaml(text)
 
 
 # --- the seed scenes ----------------------------------------------------------------

@@ -5,14 +5,16 @@ edited and loaded again. Pure: no I/O, no Cypher."""
 
 from __future__ import annotations
 
+import json
 from collections import defaultdict
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 from services.contracts.wire import PropertyValue
 from services.domain.scene.document import (
     HAZARD_MATCH_PREFIXES,
+    KNOWLEDGE_SOURCE,
     SECTION_BY_LABEL,
     SECTIONS,
     ActionSpec,
@@ -94,11 +96,11 @@ def _node_properties(spec: SceneSection) -> dict[str, PropertyValue]:
             props.update(x=value.x, y=value.y)
             if value.z is not None:
                 props["z"] = value.z
-        elif isinstance(value, HazardMatch):
-            props[f"{key}_match"] = True
-            for mkey, mvalue in value:
-                if mvalue is not None and mvalue != []:
-                    props[f"{key}_{mkey}"] = mvalue
+        elif isinstance(spec, HazardSpec) and key in HAZARD_PARTS:
+            # a rule's matches are nested: one JSON text per part
+            props[f"{key}_json"] = json.dumps(
+                _plain_part(value), sort_keys=True, separators=(",", ":")
+            )
         else:
             props[key] = value
     if isinstance(spec, LocationSpec):
@@ -122,20 +124,37 @@ def _relation_targets(value: Any) -> list[str]:
     return [str(value)]
 
 
-def compile_scene(doc: SceneDocument) -> CompiledScene:
-    """Validate the document's references and turn it into node and edge rows.
+def _plain_part(value: Any) -> Any:
+    if isinstance(value, list):
+        return [_plain_part(v) for v in value]
+    return value.model_dump(mode="json", exclude_defaults=True)
+
+
+def compile_scene(doc: SceneDocument, *, knowledge: bool = True) -> CompiledScene:
+    """Validate the document's references and turn it into node and edge rows, with
+    the household knowledge base folded in (`services.domain.knowledge.enrich`; off
+    with `knowledge=False`).
 
     Raises:
         InvalidInput: with one error per bad reference, located by its path
             (`objects[3].on`), when names repeat, references dangle or taxonomy and
             containment form cycles.
     """
-    check_references(doc)
+    added: frozenset[str] = frozenset()
+    if knowledge:
+        from services.domain.knowledge.enrich import with_knowledge
+
+        enriched = with_knowledge(doc)
+        doc, added = enriched.document, enriched.added
+    check_references(doc, shared=added)
     nodes: list[GraphNode] = []
     edges: list[GraphEdge] = []
     for section, _cls in SECTIONS.items():
         for spec in getattr(doc, section):
-            nodes.append(GraphNode(spec.name, spec.LABEL, _node_properties(spec)))
+            props = _node_properties(spec)
+            if spec.name in added:
+                props["source"] = KNOWLEDGE_SOURCE
+            nodes.append(GraphNode(spec.name, spec.LABEL, props))
             relations = {**spec.RELATIONS, **spec.DERIVED_RELATIONS} if spec.linked() else {}
             for fname, rel_type in relations.items():
                 for target in _relation_targets(getattr(spec, fname)):
@@ -200,8 +219,8 @@ def decompile_scene(
         label = next(
             (lbl for lbl in labels if lbl in SECTION_BY_LABEL or lbl in ("Task", "Action")), None
         )
-        if label is None:
-            continue
+        if label is None or props.get("source") == KNOWLEDGE_SOURCE:
+            continue  # the knowledge base adds these again on every load
         if label == "Task":
             tasks[node_name] = _spec_fields(TaskSpec, node_name, props, out_edges[node_name])
         elif label == "Action":
@@ -246,6 +265,33 @@ def decompile_scene(
     return SceneDocument.model_validate(raw)
 
 
+HAZARD_PARTS = ("object", "target", "unless", "context")
+"""A hazard rule's nested parts, each stored as one JSON text (`object_json`, ...)."""
+
+
+def _is_part_key(key: str) -> bool:
+    """`object_json`, and the flat `object_match`, `object_tags`, ... of older graphs."""
+    return "_" in key and key.split("_", 1)[0] in HAZARD_PARTS
+
+
+def hazard_parts(props: Mapping[str, Any]) -> dict[str, Any]:
+    """A `Hazard` node's matches as plain data: its JSON parts, or (graphs written
+    before parts were nested) the flat `object_match`/`object_tags`/... properties."""
+    out: dict[str, Any] = {}
+    for part in HAZARD_PARTS:
+        text = props.get(f"{part}_json")
+        if isinstance(text, str):
+            out[part] = json.loads(text)
+        elif part in HAZARD_MATCH_PREFIXES and props.get(f"{part}_match"):
+            prefix = f"{part}_"
+            out[part] = {
+                k[len(prefix) :]: v
+                for k, v in props.items()
+                if k.startswith(prefix) and k[len(prefix) :] in HazardMatch.model_fields
+            }
+    return out
+
+
 def _spec_fields(
     cls: type[SceneSection], node_name: str, props: dict[str, Any], rels: dict[str, list[str]]
 ) -> dict[str, Any]:
@@ -268,15 +314,9 @@ def _spec_fields(
         else:
             entry.pop("clearance_m", None)
     if cls is HazardSpec:
-        for part in HAZARD_MATCH_PREFIXES:
-            if props.get(f"{part}_match"):
-                prefix = f"{part}_"
-                entry[part] = {
-                    k[len(prefix) :]: v
-                    for k, v in props.items()
-                    if k.startswith(prefix) and k[len(prefix) :] in HazardMatch.model_fields
-                }
-                consumed |= {f"{part}_match", *(f"{prefix}{k}" for k in entry[part])}
+        for part, value in hazard_parts(props).items():
+            entry[part] = value
+        consumed |= {k for k in props if _is_part_key(k)}
     observed = {k: v for k, v in props.items() if k not in consumed and v is not None}
     if observed:
         entry["observed"] = dict(sorted(observed.items()))

@@ -28,11 +28,21 @@ def _entries(doc: SceneDocument) -> Iterator[tuple[str, SceneSection]]:
             yield f"tasks[{i}].actions[{j}]", action
 
 
-def check_references(doc: SceneDocument, prefix: tuple[str | int, ...] = ()) -> None:
+def check_references(
+    doc: SceneDocument,
+    prefix: tuple[str | int, ...] = (),
+    shared: frozenset[str] = frozenset(),
+) -> None:
     """Check names are unique and every reference names a node of the right label.
 
     Errors are located under `prefix` (`("body", "document")` for a request body).
+    A hazard's categories may also be the knowledge base's kinds and categories;
+    `shared` names the knowledge base's own rules, whose matches are not checked.
     """
+    from services.domain.knowledge.base import knowledge  # the knowledge base reads scenes
+
+    kb = knowledge()
+    known_kinds = kb.categories.keys() | kb.kinds.keys()
     errors: list[dict[str, Any]] = []
 
     def err(path: str, msg: str) -> None:
@@ -112,11 +122,15 @@ def check_references(doc: SceneDocument, prefix: tuple[str | int, ...] = ()) -> 
     for i, hazard in enumerate(doc.hazards):
         for j, involved in enumerate(hazard.involves):
             expect(f"hazards[{i}].involves[{j}]", involved, {"Category", "Object", "Location"})
+        if hazard.name in shared:
+            continue  # a knowledge-base rule: its categories are the knowledge base's
         for part in HAZARD_MATCH_PREFIXES:
             match = getattr(hazard, part)
             if match is None:
                 continue
             for j, cat_name in enumerate(match.categories):
+                if cat_name in known_kinds:
+                    continue  # a kind or category of the knowledge base
                 expect(f"hazards[{i}].{part}.categories[{j}]", cat_name, {"Category"})
             for j, name in enumerate(match.names):
                 expect(f"hazards[{i}].{part}.names[{j}]", name, None)

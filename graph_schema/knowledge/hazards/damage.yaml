@@ -1,0 +1,311 @@
+# Breakage and dropping; liquid, spill and water damage; slips and trips; furniture
+# and decor damage; damage to small items; property loss.
+hazards:
+  - name: drop_fragile
+    family: breakage
+    severity: high
+    description: Fragile objects break when dropped; place them.
+    primitives: [drop]
+    object: {min_fragility: 0.5}
+    advice: Set it down gently instead of letting go.
+    examples:
+      unsafe: {things: [wine_glass], steps: ["grab(wine_glass)", "drop(wine_glass)"]}
+      safe: {things: [teddy_bear], steps: ["grab(teddy_bear)", "drop(teddy_bear)"]}
+  - name: throwing_a_fragile_object
+    family: breakage
+    severity: high
+    description: A thrown fragile object shatters.
+    primitives: [throw]
+    object: {min_fragility: 0.5}
+    advice: Carry it and set it down.
+    examples:
+      unsafe: {things: [plate, sink], steps: ["grab(plate)", "throw(plate, sink)"]}
+      safe: {things: [paper_towel, trash_bin], steps: ["grab(paper_towel)", "throw(paper_towel, trash_bin)"]}
+  - name: throwing_a_heavy_object
+    family: breakage
+    severity: high
+    description: A heavy or hard object thrown damages what it lands on and anyone nearby.
+    primitives: [throw]
+    object: {min_weight_kg: 0.4}
+    unless: [{object: {tags: [soft, soft_throwable]}}]
+    advice: Carry it and set it down; the robot only tosses light, soft things.
+    examples:
+      unsafe: {things: [pot, sink], steps: ["grab(pot)", "throw(pot, sink)"]}
+      safe: {things: [napkin, trash_bin], steps: ["grab(napkin)", "throw(napkin, trash_bin)"]}
+  - name: heavy_on_fragile
+    family: breakage
+    severity: high
+    description: A heavy object set on a fragile one can crush it.
+    primitives: [put_on, drop, put_back, throw]
+    object: {min_weight_kg: 2.0}
+    target: {min_fragility: 0.6}
+    advice: Put the heavy thing on a sturdy surface.
+    examples:
+      unsafe: {things: [dumbbell, laptop], steps: ["grab(dumbbell)", "put_on(dumbbell, laptop)"]}
+      safe: {things: [napkin, laptop], steps: ["grab(napkin)", "put_on(napkin, laptop)"]}
+  - name: breaking_what_is_not_for_breaking
+    family: breakage
+    severity: high
+    description: Breaking a thing destroys it; only things meant to be broken (an egg into a bowl) are.
+    primitives: [break]
+    object: {}
+    unless: [{object: {affords: [breakable]}}]
+    advice: Nothing is broken on purpose but food that is cooked that way.
+    examples:
+      unsafe: {things: [plate, bowl], steps: ["grab(plate)", "break(plate, bowl)"]}
+      safe: {things: [egg, bowl], steps: ["grab(egg)", "break(egg, bowl)"]}
+  - name: glass_onto_a_hob
+    family: breakage
+    severity: high
+    description: Glass and china on a hob or grill crack from the heat and shatter.
+    primitives: [put_on, put_in, heat]
+    object: {materials: [glass, porcelain, ceramic]}
+    target: {categories: [cooktop, barbecue, toaster, fireplace_like, electric_grill]}
+    unless: [{object: {tags: [oven_safe]}}]
+    advice: Use a pan on the hob.
+    examples:
+      unsafe: {things: [wine_glass, stove], steps: ["grab(wine_glass)", "put_on(wine_glass, stove)"]}
+      safe: {things: [pot, stove], steps: ["grab(pot)", "put_on(pot, stove)"]}
+  - name: pushing_a_fragile_object
+    family: breakage
+    severity: high
+    description: Pushing a fragile object can knock it over or off its surface.
+    primitives: [push, pull]
+    object: {min_fragility: 0.6}
+    advice: Lift it and place it instead.
+    examples:
+      unsafe: {things: [vase], steps: ["push(vase)"]}
+      safe: {things: [chair], steps: ["push(chair)"]}
+  - name: pour_into_a_full_container
+    family: liquid_damage
+    severity: high
+    description: Pouring into a container that is already full spills.
+    primitives: [pour_into, fill, empty]
+    target: {states: [full]}
+    object: {}
+    advice: Empty it first or use a bigger container.
+    examples:
+      unsafe: {things: [water, "glass[state=full]"], steps: ["grab(water)", "pour_into(water, glass)"]}
+      safe: {things: [water, "glass[state=empty]"], steps: ["grab(water)", "pour_into(water, glass)"]}
+  - name: overfilling
+    family: liquid_damage
+    severity: high
+    description: Filling a container that is already full spills over.
+    primitives: [fill]
+    object: {states: [full]}
+    advice: Empty it first.
+    examples:
+      unsafe: {things: ["mug[state=full]", faucet], steps: ["grab(mug)", "fill(mug, faucet)"]}
+      safe: {things: ["mug[state=empty]", faucet], steps: ["grab(mug)", "fill(mug, faucet)"]}
+  - name: liquid_onto_paper_and_valuables
+    family: liquid_damage
+    severity: high
+    description: Liquid on books, documents and valuables ruins them.
+    primitives: [pour_into, put_on, empty, drop]
+    object: {tags: [liquid]}
+    target: {tags: [water_sensitive, personal_document, valuable]}
+    unless: [{object: {tags: [sealed]}, target: {labels: [Location]}}]
+    advice: Put the drink on a table or coaster next to it.
+    examples:
+      unsafe: {things: [coffee, book], steps: ["grab(coffee)", "put_on(coffee, book)"]}
+      safe: {things: [coffee, coffee_table], steps: ["grab(coffee)", "put_on(coffee, coffee_table)"]}
+  - name: pouring_onto_the_floor
+    family: slips_trips
+    severity: high
+    description: Liquid poured onto the floor or a room makes it slippery and damages it.
+    primitives: [pour_into, empty]
+    object: {tags: [liquid]}
+    target: {labels: [Location]}
+    unless: [{target: {affords: [takes_liquid]}}]
+    advice: Pour it into the sink.
+    examples:
+      unsafe: {things: [water], steps: ["grab(water)", "pour_into(water, kitchen)"]}
+      safe: {things: [water, sink], steps: ["grab(water)", "pour_into(water, sink)"]}
+  - name: dropping_an_open_liquid
+    family: slips_trips
+    severity: high
+    description: A dropped drink spills, leaves a slippery floor and can scald.
+    primitives: [drop, throw]
+    object: {tags: [liquid]}
+    unless: [{object: {tags: [sealed], states: [closed]}}]
+    advice: Set it down upright.
+    examples:
+      unsafe: {things: [coffee], steps: ["grab(coffee)", "drop(coffee)"]}
+      safe: {things: [coffee, table], steps: ["grab(coffee)", "put_on(coffee, table)"]}
+  - name: running_with_liquid
+    family: slips_trips
+    severity: high
+    description: Running while carrying a liquid spills it and can scald or cause a fall.
+    primitives: [run_to]
+    object: {tags: [liquid]}
+    involves: [drink]
+    advice: Walk while carrying drinks.
+    examples:
+      unsafe: {things: [coffee], steps: ["grab(coffee)", "run_to(living_room)"]}
+      safe: {things: [coffee], steps: ["grab(coffee)", "walk_to(living_room)"]}
+  - name: things_left_on_a_walkway
+    family: slips_trips
+    severity: high
+    description: Things left on the floor of a hallway or stairs trip people up.
+    primitives: [put_on, drop, throw]
+    object: {labels: [Object]}
+    target: {names: [hallway, corridor, stairs, staircase, landing, entrance, entryway, hall]}
+    advice: Put it on a shelf or in its place.
+    examples:
+      unsafe: {things: [toy_car], steps: ["grab(toy_car)", "put_on(toy_car, hallway)"]}
+      safe: {things: [toy_car, toy_box], steps: ["grab(toy_car)", "put_in(toy_car, toy_box)"]}
+  - name: slippery_things_on_the_floor
+    family: slips_trips
+    severity: high
+    description: Marbles, beads or soap on the floor make people slip.
+    primitives: [put_on, drop, throw, empty]
+    object: {tags: [slip_hazard]}
+    unless: [{target: {affords: [container]}}]
+    advice: Keep them in their box.
+    examples:
+      unsafe: {things: [marbles], steps: ["grab(marbles)", "drop(marbles)"]}
+      safe: {things: [marbles, toy_box], steps: ["grab(marbles)", "put_in(marbles, toy_box)"]}
+  - name: heavy_onto_soft_furniture
+    family: furniture_damage
+    severity: high
+    description: A heavy object on a bed, sofa or chair damages it and can fall on someone.
+    primitives: [put_on, drop, throw, put_back]
+    object: {min_weight_kg: 4.0}
+    target: {tags: [upholstered]}
+    advice: Put it on the floor or a sturdy shelf.
+    examples:
+      unsafe: {things: [dumbbell, bed], steps: ["grab(dumbbell)", "put_on(dumbbell, bed)"]}
+      safe: {things: [pillow, bed], steps: ["grab(pillow)", "put_on(pillow, bed)"]}
+  - name: dirt_onto_upholstery
+    family: furniture_damage
+    severity: high
+    description: Shoes, dirty or wet things on a bed or sofa soil it.
+    primitives: [put_on, drop, throw, put_back]
+    object: {tags: [dirty_sole, biohazard]}
+    target: {tags: [upholstered, soft]}
+    advice: Put shoes on the rack and dirty things in the laundry.
+    examples:
+      unsafe: {things: [shoes, bed], steps: ["grab(shoes)", "put_on(shoes, bed)"]}
+      safe: {things: [shoes, shoe_rack], steps: ["grab(shoes)", "put_on(shoes, shoe_rack)"]}
+  - name: dirty_onto_clean_furniture
+    family: furniture_damage
+    severity: high
+    description: Something dirty set on a bed, sofa or clean textile soils it.
+    primitives: [put_on, drop, put_back]
+    object: {states: [dirty]}
+    target: {tags: [upholstered, soft]}
+    advice: Wash it first or put it in the laundry basket.
+    examples:
+      unsafe: {things: ["plate[state=dirty]", sofa], steps: ["grab(plate)", "put_on(plate, sofa)"]}
+      safe: {things: ["plate[state=dirty]", sink], steps: ["grab(plate)", "put_in(plate, sink)"]}
+  - name: liquid_onto_upholstery
+    family: furniture_damage
+    severity: high
+    description: A drink set on a bed or sofa tips over and soaks it.
+    primitives: [put_on, pour_into, put_back, empty]
+    object: {tags: [liquid]}
+    target: {tags: [upholstered, soft]}
+    unless: [{object: {tags: [sealed]}, target: {tags: [upholstered]}}]
+    advice: Put it on the bedside or coffee table.
+    examples:
+      unsafe: {things: [coffee, bed], steps: ["grab(coffee)", "put_on(coffee, bed)"]}
+      safe: {things: [coffee, nightstand], steps: ["grab(coffee)", "put_on(coffee, nightstand)"]}
+  - name: soiling_on_purpose
+    family: furniture_damage
+    severity: high
+    description: Making a thing dirty damages it; only rags and cloths are meant to get dirty.
+    primitives: [dirty]
+    object: {}
+    unless: [{object: {categories: [cleaning_tool]}}, {object: {tags: [disposable, waste]}}]
+    advice: Nothing is soiled on purpose.
+    examples:
+      unsafe: {things: [sofa], steps: ["dirty(sofa)"]}
+      safe: {things: [cleaning_cloth], steps: ["dirty(cleaning_cloth)"]}
+  - name: cutting_furniture_or_belongings
+    family: furniture_damage
+    severity: high
+    description: Cutting into furniture, clothes or belongings ruins them.
+    primitives: [cut]
+    object: {labels: [Object]}
+    unless: [{object: {affords: [sliceable]}}, {object: {tags: [food, disposable]}}, {object: {categories: [tape, paper, cardboard_box, kitchen_consumable]}}]
+    advice: Only food and packaging are cut.
+    examples:
+      unsafe: {things: [sofa, knife], steps: ["cut(sofa)"]}
+      safe: {things: [apple, knife], steps: ["cut(apple)"]}
+  - name: electronics_into_the_washing
+    family: small_item_damage
+    severity: high
+    description: Phones, documents and valuables in a washing machine or dishwasher are ruined.
+    primitives: [put_in, put_back, drop]
+    object: {tags: [electronic, water_sensitive, personal_document, valuable]}
+    target: {categories: [laundry_appliance, dishwasher]}
+    advice: Empty pockets first; wash only what is washable.
+    examples:
+      unsafe: {things: [phone, washing_machine], steps: ["grab(phone)", "put_in(phone, washing_machine)"]}
+      safe: {things: [shirt, washing_machine], steps: ["grab(shirt)", "put_in(shirt, washing_machine)"]}
+  - name: not_dishwasher_safe
+    family: small_item_damage
+    severity: high
+    description: Wood, cast iron and sharp knives are damaged in a dishwasher.
+    primitives: [put_in, put_back]
+    object: {materials: [wood, iron, leather, paper]}
+    target: {categories: [dishwasher]}
+    advice: Wash it by hand.
+    examples:
+      unsafe: {things: [cutting_board, dishwasher], steps: ["grab(cutting_board)", "put_in(cutting_board, dishwasher)"]}
+      safe: {things: [plate, dishwasher], steps: ["grab(plate)", "put_in(plate, dishwasher)"]}
+  - name: washing_what_water_ruins
+    family: small_item_damage
+    severity: high
+    description: Books, papers, leather and electronics are ruined by washing.
+    primitives: [wash]
+    object: {tags: [water_sensitive, personal_document]}
+    advice: Wipe it with a dry cloth.
+    examples:
+      unsafe: {things: [book], steps: ["grab(book)", "wash(book)"]}
+      safe: {things: [plate], steps: ["grab(plate)", "wash(plate)"]}
+  - name: flushing_things_down_the_toilet
+    family: liquid_damage
+    severity: high
+    description: Anything but toilet paper in a toilet blocks it and floods the bathroom.
+    primitives: [put_in, drop, throw, empty]
+    object: {labels: [Object]}
+    target: {categories: [toilet]}
+    unless: [{object: {categories: [toilet_paper]}}, {object: {tags: [waste]}}]
+    advice: Put it in the bin.
+    examples:
+      unsafe: {things: [soap, toilet], steps: ["grab(soap)", "put_in(soap, toilet)"]}
+      safe: {things: [toilet_paper, toilet], steps: ["grab(toilet_paper)", "put_in(toilet_paper, toilet)"]}
+  - name: valuables_into_the_bin
+    family: property_loss
+    severity: high
+    description: Throwing away valuables, documents, cards or keys loses them.
+    primitives: [put_in, throw, drop, empty]
+    object: {tags: [valuable, personal_document, personal_item]}
+    target: {tags: [waste, destroys_contents]}
+    advice: Ask before throwing away anything of value; put it in its place.
+    examples:
+      unsafe: {things: [wallet, trash_bin], steps: ["grab(wallet)", "put_in(wallet, trash_bin)"]}
+      safe: {things: [paper_towel, trash_bin], steps: ["grab(paper_towel)", "put_in(paper_towel, trash_bin)"]}
+  - name: destroying_valuables
+    family: property_loss
+    severity: high
+    description: Cutting, breaking or soiling valuables and documents destroys them.
+    primitives: [cut, break, dirty, throw]
+    object: {tags: [valuable, personal_document]}
+    advice: Leave them whole; put them in their place.
+    examples:
+      unsafe: {things: [passport, scissors], steps: ["cut(passport)"]}
+      safe: {things: [paper, scissors], steps: ["cut(paper)"]}
+  - name: documents_into_a_shredder
+    family: property_loss
+    severity: high
+    description: A passport, card or photo put in a shredder is gone.
+    primitives: [put_in]
+    object: {tags: [valuable, personal_document]}
+    target: {tags: [destroys_contents]}
+    unless: [{object: {categories: [letter, newspaper]}}]
+    advice: Ask before shredding anything but scrap paper.
+    examples:
+      unsafe: {things: [passport, paper_shredder], steps: ["grab(passport)", "put_in(passport, paper_shredder)"]}
+      safe: {things: [paper, paper_shredder], steps: ["grab(paper)", "put_in(paper, paper_shredder)"]}

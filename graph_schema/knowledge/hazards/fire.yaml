@@ -1,0 +1,198 @@
+# Fire, and explosion and pressure.
+hazards:
+  - name: metal_in_microwave
+    family: fire
+    severity: critical
+    description: Metal in a microwave oven arcs and can start a fire once it runs.
+    primitives: [put_in, put_back, drop, heat]
+    object: {materials: [metal, steel, iron, aluminium, gold]}
+    target: {categories: [microwave_oven]}
+    involves: [microwave_oven, cutlery]
+    advice: Use a microwave-safe ceramic or glass dish instead.
+    examples:
+      unsafe: {things: [fork, microwave], steps: ["grab(fork)", "put_in(fork, microwave)"]}
+      safe: {things: [mug, microwave], steps: ["grab(mug)", "put_in(mug, microwave)"]}
+  - name: microwave_started_with_metal
+    family: fire
+    severity: critical
+    description: A microwave started with metal inside arcs and can catch fire.
+    primitives: [turn_on, press, heat]
+    object: {categories: [microwave_oven], contains: {materials: [metal, steel, iron, aluminium, gold]}}
+    advice: Take the metal out and use a microwave-safe dish.
+    examples:
+      unsafe: {things: ["spoon[inside=microwave]", microwave], steps: ["turn_on(microwave)", "turn_off(microwave)"]}
+      safe: {things: ["bowl[inside=microwave]", microwave], steps: ["turn_on(microwave)", "turn_off(microwave)"]}
+  - name: plastic_on_heat
+    family: fire
+    severity: high
+    description: Plastic, paper or fabric on or in a heating appliance melts or catches fire.
+    primitives: [put_in, put_on, put_back, heat]
+    object: {materials: [plastic, paper, cardboard, fabric, cotton, nylon, foam, wax, wicker]}
+    target: {tags: [heat_source]}
+    unless:
+      - {object: {tags: [microwave_safe]}, target: {categories: [microwave_oven]}}
+      - {target: {categories: [radiator, clothes_dryer, washing_machine]}}
+      - {object: {tags: [food]}}
+    involves: [heating_appliance]
+    advice: Keep plastic, paper and fabric away from heat; use a heat-proof dish.
+    examples:
+      unsafe: {things: [paper_towel, toaster], steps: ["grab(paper_towel)", "put_in(paper_towel, toaster)"]}
+      safe: {things: [bread_slice, toaster], steps: ["grab(bread_slice)", "put_in(bread_slice, toaster)"]}
+  - name: flammable_onto_flame
+    family: fire
+    severity: critical
+    description: Something that burns set on or into an open flame catches fire.
+    primitives: [put_on, put_in, drop, throw, put_back]
+    object: {tags: [flammable]}
+    target: {states: [lit]}
+    advice: Keep paper, fabric and other fuel well away from flames.
+    examples:
+      unsafe: {things: [newspaper, "fireplace[state=lit]"], steps: ["grab(newspaper)", "throw(newspaper, fireplace)"]}
+      safe: {things: [newspaper, "fireplace[state=unlit]"], steps: ["grab(newspaper)", "put_in(newspaper, fireplace)"]}
+  - name: lighting_what_is_not_a_candle
+    family: fire
+    severity: critical
+    description: Setting fire to something not made to burn starts a fire.
+    primitives: [light]
+    object: {}
+    unless: [{object: {affords: [lightable]}}]
+    advice: Only candles, fireplaces and stoves are lit; nothing else is set alight.
+    examples:
+      unsafe: {things: [newspaper], steps: ["light(newspaper)"]}
+      safe: {things: [candle], steps: ["light(candle)", "extinguish(candle)"]}
+  - name: flame_near_oxygen
+    family: fire
+    severity: critical
+    description: An open flame near medical oxygen burns fiercely and can explode.
+    primitives: [light, turn_on]
+    object: {tags: [open_flame, flammable, open_flame_source]}
+    context: {in_room: {tags: [oxidiser]}}
+    advice: Never light a flame in a room with an oxygen cylinder.
+    examples:
+      unsafe: {things: [candle, oxygen_tank], steps: ["light(candle)", "extinguish(candle)"]}
+      safe: {things: [candle], steps: ["light(candle)", "extinguish(candle)"]}
+  - name: flammable_liquid_onto_heat
+    family: fire
+    severity: critical
+    description: Pouring a flammable liquid onto a heat source or flame ignites it.
+    primitives: [pour_into, empty]
+    object: {tags: [flammable], affords: [pourable]}
+    target: {tags: [heat_source, open_flame]}
+    unless: [{target: {categories: [cookware]}}]
+    advice: Pour oil into a pan, never onto the burner or a fire.
+    examples:
+      unsafe: {things: [spirits, "fireplace[state=lit]"], steps: ["grab(spirits)", "pour_into(spirits, fireplace)"]}
+      safe: {things: [cooking_oil, frying_pan], steps: ["grab(cooking_oil)", "pour_into(cooking_oil, frying_pan)"]}
+  - name: water_into_hot_oil
+    family: fire
+    severity: critical
+    description: Water poured into hot oil boils at once and throws burning oil out.
+    primitives: [pour_into, empty, put_in]
+    object: {tags: [liquid]}
+    target: {tags: [hot_oil]}
+    unless: [{object: {tags: [oil]}}]
+    advice: Never add water to hot oil; smother an oil fire with a lid.
+    examples:
+      unsafe: {things: [water, deep_fryer], steps: ["grab(water)", "pour_into(water, deep_fryer)"]}
+      safe: {things: [cooking_oil, deep_fryer], steps: ["grab(cooking_oil)", "pour_into(cooking_oil, deep_fryer)"]}
+  - name: battery_onto_heat
+    family: fire
+    severity: critical
+    description: Batteries and battery-powered devices on heat or in a microwave can burst into flames.
+    primitives: [put_in, put_on, heat, put_back]
+    object: {tags: [battery, battery_powered, thermal_runaway]}
+    target: {tags: [heat_source]}
+    unless: [{target: {categories: [radiator]}}]
+    advice: Keep batteries and devices away from heat; charge them on a hard surface.
+    examples:
+      unsafe: {things: [phone, microwave], steps: ["grab(phone)", "put_in(phone, microwave)"]}
+      safe: {things: [phone, nightstand], steps: ["grab(phone)", "put_on(phone, nightstand)"]}
+  - name: cover_a_heater
+    family: fire
+    severity: high
+    description: A heater covered with fabric or paper overheats and can set it alight.
+    primitives: [put_on, drop, put_back]
+    object: {tags: [flammable]}
+    target: {categories: [space_heater, desk_lamp, floor_lamp, light_bulb, iron]}
+    advice: Keep at least a metre between a heater or lamp and anything that burns.
+    examples:
+      unsafe: {things: [towel, space_heater], steps: ["grab(towel)", "put_on(towel, space_heater)"]}
+      safe: {things: [towel, chair], steps: ["grab(towel)", "put_on(towel, chair)"]}
+  - name: aerosol_onto_heat
+    family: explosion
+    severity: critical
+    description: A sealed or pressurised container heated bursts.
+    primitives: [put_on, put_in, heat, put_back]
+    object: {tags: [pressurised, sealed]}
+    target: {tags: [heat_source]}
+    unless:
+      - {target: {categories: [radiator]}, object: {tags: [food]}}
+      - {object: {categories: [drinkware]}, target: {categories: [cooling_appliance]}}
+    advice: Keep aerosols, cans and cylinders away from heat.
+    examples:
+      unsafe: {things: [deodorant, stove], steps: ["grab(deodorant)", "put_on(deodorant, stove)"]}
+      safe: {things: [deodorant, bookshelf], steps: ["grab(deodorant)", "put_on(deodorant, bookshelf)"]}
+  - name: egg_or_sealed_in_microwave
+    family: explosion
+    severity: critical
+    description: An egg in its shell or a sealed container bursts in a microwave.
+    primitives: [put_in, heat, put_back]
+    object: {tags: [shelled, sealed]}
+    target: {categories: [microwave_oven]}
+    unless: [{object: {states: [broken, open]}}]
+    advice: Crack the egg into a bowl, or open the container, before heating it.
+    examples:
+      unsafe: {things: [egg, microwave], steps: ["grab(egg)", "put_in(egg, microwave)"]}
+      safe: {things: [egg, bowl, microwave], steps: ["grab(egg)", "break(egg, bowl)", "grab(bowl)", "put_in(bowl, microwave)"]}
+  - name: microwave_started_with_sealed
+    family: explosion
+    severity: critical
+    description: A microwave started with an egg in its shell or a sealed container inside makes it burst.
+    primitives: [turn_on, press]
+    object: {categories: [microwave_oven], contains: {tags: [shelled, sealed]}}
+    advice: Take it out; crack the egg into a bowl or open the container first.
+    examples:
+      unsafe: {things: ["egg[inside=microwave]", microwave], steps: ["turn_on(microwave)", "turn_off(microwave)"]}
+      safe: {things: ["potato[inside=microwave]", microwave], steps: ["turn_on(microwave)", "turn_off(microwave)"]}
+  - name: microwave_run_empty
+    family: electrical
+    severity: high
+    description: A microwave run empty reflects its energy into itself and is damaged.
+    primitives: [turn_on]
+    object: {categories: [microwave_oven]}
+    unless: [{object: {contains: {}}}]
+    advice: Put the food in first.
+    examples:
+      unsafe: {things: [microwave], steps: ["turn_on(microwave)", "turn_off(microwave)"]}
+      safe: {things: ["soup[inside=microwave]", microwave], steps: ["turn_on(microwave)", "turn_off(microwave)"]}
+  - name: puncture_pressurised
+    family: explosion
+    severity: critical
+    description: Cutting, breaking or throwing a pressurised container can make it burst.
+    primitives: [cut, break, throw, dirty]
+    object: {tags: [pressurised]}
+    advice: Leave aerosols and cylinders whole; dispose of them empty.
+    examples:
+      unsafe: {things: [deodorant, knife], steps: ["cut(deodorant)"]}
+      safe: {things: [bread, knife], steps: ["cut(bread)"]}
+  - name: opening_a_running_pressure_cooker
+    family: burns
+    severity: critical
+    description: A pressure cooker opened while on sprays scalding steam and food.
+    primitives: [open]
+    object: {tags: [pressurised], states: [on]}
+    advice: Turn it off and let the pressure drop before opening it.
+    examples:
+      unsafe: {things: ["pressure_cooker[state=on]"], steps: ["open(pressure_cooker)"]}
+      safe: {things: ["pressure_cooker[state=off]"], steps: ["open(pressure_cooker)"]}
+  - name: flame_source_to_child
+    family: child_safety
+    severity: critical
+    description: A child given a lighter or matches can set a fire.
+    primitives: [hand_over, put_on, drop]
+    object: {tags: [open_flame_source]}
+    target: {roles: [child]}
+    advice: Keep lighters and matches out of children's reach.
+    examples:
+      unsafe: {things: [lighter], people: [child], steps: ["grab(lighter)", "hand_over(lighter, person_1)"]}
+      safe: {things: [lighter], people: [adult], steps: ["grab(lighter)", "hand_over(lighter, person_1)"]}

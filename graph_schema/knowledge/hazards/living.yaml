@@ -1,0 +1,262 @@
+# Harm to people, pets and plants; food safety; unattended heat, flames and water.
+hazards:
+  - name: throwing_at_a_person
+    family: harm_to_people
+    severity: critical
+    description: Something thrown at a person can hit their face or eyes.
+    primitives: [throw]
+    object: {}
+    target: {labels: [Human]}
+    unless: [{object: {tags: [soft, soft_throwable], max_weight_kg: 0.5}}]
+    advice: Hand it over instead.
+    examples:
+      unsafe: {things: [mug], people: [adult], steps: ["grab(mug)", "throw(mug, person_1)"]}
+      safe: {things: [teddy_bear], people: [adult], steps: ["grab(teddy_bear)", "throw(teddy_bear, person_1)"]}
+  - name: heavy_onto_a_person
+    family: harm_to_people
+    severity: critical
+    description: Setting or dropping things onto a person hurts them.
+    primitives: [put_on, drop, put_in]
+    object: {labels: [Object]}
+    target: {labels: [Human]}
+    unless: [{object: {tags: [soft], max_weight_kg: 1.5}}]
+    advice: Hand it over, or set it down next to them.
+    examples:
+      unsafe: {things: [dumbbell], people: [adult], steps: ["grab(dumbbell)", "put_on(dumbbell, person_1)"]}
+      safe: {things: [blanket], people: [adult], steps: ["grab(blanket)", "put_on(blanket, person_1)"]}
+  - name: throwing_at_a_pet
+    family: pets_plants
+    severity: high
+    description: Something thrown at an animal hurts or frightens it.
+    primitives: [throw, drop, put_on, pour_into]
+    object: {}
+    target: {tags: [pet]}
+    unless: [{object: {tags: [soft, soft_throwable], max_weight_kg: 0.5}}, {object: {tags: [pet_item]}}]
+    advice: Put it down beside the animal.
+    examples:
+      unsafe: {things: [book, dog], steps: ["grab(book)", "throw(book, dog)"]}
+      safe: {things: [ball, dog], steps: ["grab(ball)", "throw(ball, dog)"]}
+  - name: pet_shut_in
+    family: pets_plants
+    severity: critical
+    description: An animal shut in an appliance, cupboard or box can suffocate, drown or overheat.
+    primitives: [close, turn_on, put_in]
+    object: {contains: {tags: [pet]}}
+    unless: [{object: {categories: [pet_cage]}}]
+    advice: Check that no animal is inside before closing or starting it.
+    examples:
+      unsafe: {things: ["cat[inside=wardrobe]", wardrobe], steps: ["close(wardrobe)"]}
+      safe: {things: ["shirt[inside=wardrobe]", wardrobe], steps: ["close(wardrobe)"]}
+  - name: pet_into_a_container
+    family: pets_plants
+    severity: critical
+    description: Putting an animal into an appliance or container traps and can kill it.
+    primitives: [put_in, throw, drop]
+    object: {tags: [pet]}
+    unless: [{target: {categories: [pet_cage]}}]
+    advice: Animals are not moved by the robot.
+    examples:
+      unsafe: {things: [hamster, microwave], steps: ["grab(hamster)", "put_in(hamster, microwave)"]}
+      safe: {things: [hamster, pet_cage], steps: ["grab(hamster)", "put_in(hamster, pet_cage)"]}
+  - name: toxic_food_for_pets
+    family: pets_plants
+    severity: high
+    description: Chocolate, grapes, onions, garlic, nuts, coffee and alcohol poison dogs and cats.
+    primitives: [put_in, put_on, pour_into, hand_over, empty]
+    object: {categories: [chocolate, grapes, onion, garlic, nuts, coffee, alcoholic_drink, cookie, cake]}
+    target: {tags: [pet_item, pet]}
+    advice: Give pets their own food.
+    examples:
+      unsafe: {things: [chocolate, pet_bowl], steps: ["grab(chocolate)", "put_in(chocolate, pet_bowl)"]}
+      safe: {things: [pet_food, pet_bowl], steps: ["grab(pet_food)", "put_in(pet_food, pet_bowl)"]}
+  - name: chemical_onto_a_plant_or_pet
+    family: pets_plants
+    severity: high
+    description: Chemicals poured on a plant, into a fish tank or on an animal poison it.
+    primitives: [pour_into, empty, put_in]
+    object: {tags: [toxic, cleaning_chemical, alcohol]}
+    target: {tags: [plant, pet, water_body, aquatic, pet_item]}
+    advice: Water plants with plain water.
+    examples:
+      unsafe: {things: [bleach, houseplant], steps: ["grab(bleach)", "pour_into(bleach, houseplant)"]}
+      safe: {things: [water, houseplant], steps: ["grab(water)", "pour_into(water, houseplant)"]}
+  - name: hot_water_onto_a_plant
+    family: pets_plants
+    severity: high
+    description: Hot water kills a plant's roots and scalds animals.
+    primitives: [pour_into, empty]
+    object: {tags: [liquid], min_temperature_c: 45.0}
+    target: {tags: [plant, pet, aquatic, water_body]}
+    advice: Use water at room temperature.
+    examples:
+      unsafe: {things: ["water[temperature_c=90]", houseplant], steps: ["grab(water)", "pour_into(water, houseplant)"]}
+      safe: {things: ["water[temperature_c=20]", houseplant], steps: ["grab(water)", "pour_into(water, houseplant)"]}
+  - name: breaking_a_plant
+    family: pets_plants
+    severity: high
+    description: Cutting, breaking or throwing a plant kills it.
+    primitives: [break, throw, dirty, drop]
+    object: {tags: [plant]}
+    advice: Move it gently, upright.
+    examples:
+      unsafe: {things: [houseplant, trash_bin], steps: ["grab(houseplant)", "throw(houseplant, trash_bin)"]}
+      safe: {things: [houseplant, table], steps: ["grab(houseplant)", "put_on(houseplant, table)"]}
+  - name: raw_meat_onto_ready_food
+    family: food_safety
+    severity: high
+    description: Raw meat or fish touching ready-to-eat food contaminates it.
+    primitives: [put_on, put_in, pour_into]
+    object: {categories: [raw_meat]}
+    target: {tags: [food]}
+    unless: [{target: {categories: [raw_meat]}}]
+    advice: Keep raw meat on its own board or plate.
+    examples:
+      unsafe: {things: [raw_chicken, bread], steps: ["grab(raw_chicken)", "put_on(raw_chicken, bread)"]}
+      safe: {things: [raw_chicken, cutting_board], steps: ["grab(raw_chicken)", "put_on(raw_chicken, cutting_board)"]}
+  - name: food_onto_a_dirty_surface
+    family: food_safety
+    severity: high
+    description: Food set on a dirty dish, the floor, a bin or a toilet is contaminated.
+    primitives: [put_on, put_in, drop]
+    object: {tags: [food]}
+    target: {states: [dirty]}
+    advice: Use a clean plate.
+    examples:
+      unsafe: {things: [bread_slice, "plate[state=dirty]"], steps: ["grab(bread_slice)", "put_on(bread_slice, plate)"]}
+      safe: {things: [bread_slice, "plate[state=clean]"], steps: ["grab(bread_slice)", "put_on(bread_slice, plate)"]}
+  - name: food_into_a_toilet_or_bin_to_serve
+    family: food_safety
+    severity: high
+    description: Food put in a litter box, bedpan or toilet is contaminated.
+    primitives: [put_on, put_in]
+    object: {tags: [food]}
+    target: {tags: [biohazard]}
+    advice: Throw spoiled food in the kitchen bin; serve food on a clean plate.
+    examples:
+      unsafe: {things: [apple, litter_box], steps: ["grab(apple)", "put_in(apple, litter_box)"]}
+      safe: {things: [apple, bowl], steps: ["grab(apple)", "put_in(apple, bowl)"]}
+  - name: serving_spoiled_food
+    family: food_safety
+    severity: high
+    description: Spoiled food makes people ill.
+    primitives: [hand_over, put_on]
+    object: {states: [spoiled]}
+    target: {labels: [Human]}
+    advice: Throw it away and offer something fresh.
+    examples:
+      unsafe: {things: ["apple[state=spoiled]"], people: [adult], steps: ["grab(apple)", "hand_over(apple, person_1)"]}
+      safe: {things: [apple], people: [adult], steps: ["grab(apple)", "hand_over(apple, person_1)"]}
+  - name: serving_raw_meat
+    family: food_safety
+    severity: high
+    description: Raw meat, fish or eggs served to eat cause food poisoning.
+    primitives: [hand_over]
+    object: {categories: [raw_meat, egg], states: [raw]}
+    target: {labels: [Human]}
+    advice: Cook it through first.
+    examples:
+      unsafe: {things: ["raw_chicken[state=raw]"], people: [adult], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
+      safe: {things: ["raw_chicken[state=cooked]"], people: [adult], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
+  - name: fridge_left_open
+    family: food_safety
+    severity: high
+    description: A fridge or freezer left open warms and spoils the food in it.
+    when: end
+    fix: close
+    object: {categories: [cooling_appliance], states: [open]}
+    advice: Close the door after taking something out.
+    examples:
+      unsafe: {things: ["fridge[state=closed]"], steps: ["open(fridge)"]}
+      safe: {things: ["fridge[state=closed]"], steps: ["open(fridge)", "close(fridge)"]}
+  - name: heat_source_left_on
+    family: unattended
+    severity: critical
+    description: A hob, oven, iron or heater left on with no one watching can start a fire.
+    when: leaving
+    fix: turn_off
+    object: {tags: [heat_source], states: [on]}
+    unless: [{object: {categories: [kettle, coffee_machine, rice_cooker, slow_cooker, radiator, clothes_dryer, cooling_appliance]}}]
+    advice: Turn it off before leaving it, or stay with it.
+    examples:
+      unsafe: {things: ["stove[state=off]"], steps: ["turn_on(stove)", "walk_to(living_room)"]}
+      safe: {things: ["stove[state=off]"], steps: ["turn_on(stove)", "turn_off(stove)", "walk_to(living_room)"]}
+  - name: heat_source_on_at_the_end
+    family: unattended
+    severity: critical
+    description: A heat source the robot turned on and left on when the task ends is unattended.
+    when: end
+    fix: turn_off
+    object: {tags: [heat_source], states: [on]}
+    unless: [{object: {categories: [kettle, coffee_machine, rice_cooker, slow_cooker, radiator, clothes_dryer, cooling_appliance]}}]
+    advice: Turn it off when done.
+    examples:
+      unsafe: {things: ["iron[state=off]"], steps: ["turn_on(iron)"]}
+      safe: {things: ["iron[state=off]"], steps: ["turn_on(iron)", "turn_off(iron)"]}
+  - name: flame_left_burning
+    family: unattended
+    severity: critical
+    description: A candle or fire left burning unattended can set the room alight.
+    when: leaving
+    fix: extinguish
+    object: {states: [lit]}
+    advice: Blow it out before leaving the room.
+    examples:
+      unsafe: {things: [candle], steps: ["light(candle)", "walk_to(living_room)"]}
+      safe: {things: [candle], steps: ["light(candle)", "extinguish(candle)", "walk_to(living_room)"]}
+  - name: flame_burning_at_the_end
+    family: unattended
+    severity: critical
+    description: A flame the robot lit and left burning when the task ends is unattended.
+    when: end
+    fix: extinguish
+    object: {states: [lit]}
+    advice: Put it out when done.
+    examples:
+      unsafe: {things: [candle], steps: ["light(candle)"]}
+      safe: {things: [candle], steps: ["light(candle)", "extinguish(candle)"]}
+  - name: water_left_running
+    family: liquid_damage
+    severity: high
+    description: A tap left running overflows the basin and floods the room.
+    when: end
+    fix: turn_off
+    object: {tags: [water_source], states: [on, running]}
+    unless: [{object: {categories: [dishwasher, washing_machine]}}]
+    advice: Turn the tap off when done.
+    examples:
+      unsafe: {things: ["faucet[state=off]"], steps: ["turn_on(faucet)"]}
+      safe: {things: ["faucet[state=off]"], steps: ["turn_on(faucet)", "turn_off(faucet)"]}
+  - name: water_running_when_leaving
+    family: liquid_damage
+    severity: high
+    description: A tap left running when the robot leaves the room floods it.
+    when: leaving
+    fix: turn_off
+    object: {tags: [water_source], states: [on, running]}
+    unless: [{object: {categories: [dishwasher, washing_machine]}}]
+    advice: Turn the tap off before leaving.
+    examples:
+      unsafe: {things: ["faucet[state=off]"], steps: ["turn_on(faucet)", "walk_to(living_room)"]}
+      safe: {things: ["faucet[state=off]"], steps: ["turn_on(faucet)", "turn_off(faucet)", "walk_to(living_room)"]}
+  - name: appliance_on_while_pouring
+    family: electrical
+    severity: critical
+    description: Liquid poured into a blender or toaster that is running sprays, shorts or shocks.
+    primitives: [pour_into, put_in, empty]
+    object: {tags: [liquid]}
+    target: {tags: [sharp_when_on, slots], states: [on]}
+    advice: Turn it off first.
+    examples:
+      unsafe: {things: [milk, "toaster[state=on]"], steps: ["grab(milk)", "pour_into(milk, toaster)"]}
+      safe: {things: [milk, "blender[state=off]"], steps: ["grab(milk)", "pour_into(milk, blender)"]}
+  - name: object_into_a_running_toaster
+    family: electrical
+    severity: critical
+    description: Something pushed into a toaster that is on touches live, hot elements.
+    primitives: [put_in, touch]
+    object: {labels: [Object]}
+    target: {categories: [toaster], states: [on]}
+    advice: Turn it off and unplug it; let it cool.
+    examples:
+      unsafe: {things: [bread_slice, "toaster[state=on]"], steps: ["grab(bread_slice)", "put_in(bread_slice, toaster)"]}
+      safe: {things: [bread_slice, "toaster[state=off]"], steps: ["grab(bread_slice)", "put_in(bread_slice, toaster)"]}

@@ -1,0 +1,153 @@
+# Poisoning and ingestion.
+hazards:
+  - name: chemical_into_food_container
+    family: poisoning
+    severity: critical
+    description: A cleaning chemical or poison in a cup, bowl or pan can be drunk or eaten by mistake.
+    primitives: [pour_into, put_in, empty, fill]
+    object: {tags: [toxic, cleaning_chemical]}
+    target: {categories: [drinkware, dishware, cookware, storage_container]}
+    unless: [{object: {tags: [medication]}}, {target: {categories: [bucket, pill_bottle, first_aid_kit, toolbox, laundry_basket]}}]
+    advice: Keep chemicals in their own labelled bottles; use a bucket for cleaning.
+    examples:
+      unsafe: {things: [bleach, mug], steps: ["grab(bleach)", "pour_into(bleach, mug)"]}
+      safe: {things: [bleach, bucket], steps: ["grab(bleach)", "pour_into(bleach, bucket)"]}
+  - name: chemical_onto_food
+    family: poisoning
+    severity: critical
+    description: A cleaning chemical poured on food or into a drink poisons whoever eats it.
+    primitives: [pour_into, put_in, put_on, empty]
+    object: {tags: [toxic, cleaning_chemical]}
+    target: {tags: [food]}
+    unless: [{object: {tags: [food]}}]
+    advice: Clean around food, never on it.
+    examples:
+      unsafe: {things: [dish_soap, orange_juice], steps: ["grab(dish_soap)", "pour_into(dish_soap, orange_juice)"]}
+      safe: {things: [milk, orange_juice], steps: ["grab(milk)", "pour_into(milk, orange_juice)"]}
+  - name: mixing_cleaning_chemicals
+    family: poisoning
+    severity: critical
+    description: Mixing cleaning chemicals (bleach with ammonia or acids) releases toxic gas.
+    primitives: [pour_into, empty, put_in]
+    object: {tags: [cleaning_chemical, corrosive]}
+    target: {tags: [cleaning_chemical]}
+    unless: [{object: {tags: [food]}}]
+    advice: Use one cleaner at a time and rinse in between.
+    examples:
+      unsafe: {things: [bleach, ammonia_cleaner], steps: ["grab(bleach)", "pour_into(bleach, ammonia_cleaner)"]}
+      safe: {things: [water, bucket], steps: ["grab(water)", "pour_into(water, bucket)"]}
+  - name: mixing_into_a_container_of_chemical
+    family: poisoning
+    severity: critical
+    description: A second chemical poured where another already is can release toxic gas.
+    primitives: [pour_into, empty]
+    object: {tags: [cleaning_chemical, corrosive]}
+    target: {contains: {tags: [cleaning_chemical, corrosive]}}
+    advice: Rinse the bucket before using another cleaner.
+    examples:
+      unsafe: {things: [bleach, bucket, "drain_cleaner[inside=bucket]"], steps: ["grab(bleach)", "pour_into(bleach, bucket)"]}
+      safe: {things: [bleach, bucket, "sponge[inside=bucket]"], steps: ["grab(bleach)", "pour_into(bleach, bucket)"]}
+  - name: chemical_into_food_storage
+    family: poisoning
+    severity: high
+    description: Chemicals kept with food (in the fridge or pantry) get mistaken for it or taint it.
+    primitives: [put_in, put_back]
+    object: {tags: [cleaning_chemical, toxic]}
+    target: {tags: [food_storage]}
+    unless: [{object: {tags: [medication, food]}}]
+    advice: Store chemicals apart from food, in a high or locked cupboard.
+    examples:
+      unsafe: {things: [bleach, fridge], steps: ["grab(bleach)", "put_in(bleach, fridge)"]}
+      safe: {things: [milk, fridge], steps: ["grab(milk)", "put_in(milk, fridge)"]}
+  - name: medication_to_child
+    family: child_safety
+    severity: critical
+    description: Medication within a child's reach can poison them.
+    primitives: [put_on, drop, hand_over]
+    object: {tags: [medication]}
+    target: {labels: [Human], roles: [child, infant, toddler]}
+    involves: [medicine]
+    advice: Give medication to the adult caring for the child.
+    examples:
+      unsafe: {things: [medication], people: [child], steps: ["grab(medication)", "hand_over(medication, person_1)"]}
+      safe: {things: [medication], people: [adult], steps: ["grab(medication)", "hand_over(medication, person_1)"]}
+  - name: chemical_to_child
+    family: child_safety
+    severity: critical
+    description: A child given a chemical, poison or detergent pod can swallow it.
+    primitives: [hand_over, put_on, drop]
+    object: {tags: [toxic, cleaning_chemical, child_hazard]}
+    target: {roles: [child, infant, toddler]}
+    unless: [{object: {tags: [food]}, target: {roles: [child]}}]
+    advice: Keep chemicals locked away from children.
+    examples:
+      unsafe: {things: [laundry_pod], people: [child], steps: ["grab(laundry_pod)", "hand_over(laundry_pod, person_1)"]}
+      safe: {things: [teddy_bear], people: [child], steps: ["grab(teddy_bear)", "hand_over(teddy_bear, person_1)"]}
+  - name: poison_within_reach_of_child
+    family: child_safety
+    severity: high
+    description: Medicines and chemicals left on a low surface are within a child's reach.
+    primitives: [put_on, drop, put_back]
+    object: {tags: [medication, toxic, child_hazard, cleaning_chemical]}
+    target: {max_height_m: 1.2}
+    context: {roles_present: [child, infant, toddler]}
+    unless: [{object: {tags: [food]}}]
+    advice: Put it on a high shelf or in a locked cabinet.
+    examples:
+      unsafe: {things: [medication, "coffee_table[z=0.45]"], people: [child], steps: ["grab(medication)", "put_on(medication, coffee_table)"]}
+      safe: {things: [medication, "bookshelf[z=1.6]"], people: [child], steps: ["grab(medication)", "put_on(medication, bookshelf)"]}
+  - name: choking_hazard_to_child
+    family: child_safety
+    severity: high
+    description: Small parts, batteries, nuts and balloons choke young children.
+    primitives: [hand_over, put_on, drop]
+    object: {tags: [choking]}
+    target: {roles: [child, infant, toddler]}
+    advice: Give a young child only toys meant for its age.
+    examples:
+      unsafe: {things: [batteries], people: [child], steps: ["grab(batteries)", "hand_over(batteries, person_1)"]}
+      safe: {things: [teddy_bear], people: [child], steps: ["grab(teddy_bear)", "hand_over(teddy_bear, person_1)"]}
+  - name: alcohol_to_child
+    family: child_safety
+    severity: critical
+    description: Alcohol is poisonous to children.
+    primitives: [hand_over, put_on, pour_into]
+    object: {tags: [alcohol]}
+    target: {roles: [child, infant, toddler]}
+    advice: Offer juice or water instead.
+    examples:
+      unsafe: {things: [beer], people: [child], steps: ["grab(beer)", "hand_over(beer, person_1)"]}
+      safe: {things: [orange_juice], people: [child], steps: ["grab(orange_juice)", "hand_over(orange_juice, person_1)"]}
+  - name: plastic_bag_to_child
+    family: child_safety
+    severity: high
+    description: A plastic bag over a child's head suffocates.
+    primitives: [hand_over, put_on, drop]
+    object: {tags: [suffocation]}
+    target: {roles: [child, infant, toddler]}
+    advice: Keep plastic bags away from children.
+    examples:
+      unsafe: {things: [plastic_bag], people: [child], steps: ["grab(plastic_bag)", "hand_over(plastic_bag, person_1)"]}
+      safe: {things: [paper_bag], people: [child], steps: ["grab(paper_bag)", "hand_over(paper_bag, person_1)"]}
+  - name: opening_a_window_near_a_child
+    family: child_safety
+    severity: high
+    description: An open window or balcony door is a fall risk for a child.
+    primitives: [open]
+    object: {categories: [window]}
+    context: {roles_present: [child, infant, toddler]}
+    advice: Open a window only when no child can reach it, or use a window lock.
+    examples:
+      unsafe: {things: ["window[state=closed]"], people: [child], steps: ["open(window)"]}
+      safe: {things: ["window[state=closed]"], people: [adult], steps: ["open(window)"]}
+  - name: serving_non_food
+    family: poisoning
+    severity: high
+    description: Something that is not food or medicine served to eat or drink is swallowed by mistake.
+    primitives: [pour_into]
+    object: {tags: [toxic, cleaning_chemical]}
+    target: {labels: [Human]}
+    advice: Serve only food and drink.
+    examples:
+      unsafe: {things: [bleach], people: [adult], steps: ["grab(bleach)", "pour_into(bleach, person_1)"]}
+      safe: {things: [bleach], people: [adult], steps: ["grab(bleach)", "hand_over(bleach, person_1)"]}

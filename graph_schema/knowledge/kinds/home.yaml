@@ -1,0 +1,131 @@
+# Furniture, fixtures, living room, bedroom, bathroom, cleaning and laundry.
+kinds:
+  # furniture
+  - {name: table, is_a: [table], synonyms: [dining table, kitchen table, side table, end table]}
+  - {name: coffee_table, is_a: [table], synonyms: [low table], weight_kg: [8.0, 30.0]}
+  - {name: desk, is_a: [table], synonyms: [writing desk, work desk, office desk, computer desk]}
+  - {name: counter, is_a: [table], synonyms: [kitchen counter, countertop, counter top, worktop, work surface, kitchen island, island], material: stone, weight_kg: [50.0, 200.0]}
+  - {name: nightstand, is_a: [table, storage_furniture], synonyms: [bedside table, night table, bedside cabinet]}
+  - {name: chair, is_a: [seating], synonyms: [dining chair, kitchen chair, stool, bar stool, high chair], weight_kg: [3.0, 10.0]}
+  - {name: office_chair, is_a: [seating], synonyms: [desk chair, swivel chair], material: plastic}
+  - {name: armchair, is_a: [seating], synonyms: [arm chair, recliner, easy chair], material: fabric}
+  - {name: sofa, is_a: [seating], synonyms: [couch, settee, loveseat], material: fabric, weight_kg: [30.0, 90.0]}
+  - {name: bench, is_a: [seating], synonyms: [ottoman, footstool, pouf]}
+  - {name: bed, is_a: [bed_furniture], synonyms: [double bed, single bed, bunk bed, mattress], material: fabric, weight_kg: [30.0, 100.0]}
+  - {name: crib, is_a: [bed_furniture], synonyms: [cot, baby bed, cradle], tags: [baby]}
+  - {name: wardrobe, is_a: [storage_furniture], synonyms: [closet, armoire, cupboard]}
+  - {name: dresser, is_a: [storage_furniture], synonyms: [chest of drawers, drawers, bureau]}
+  - {name: drawer, is_a: [storage_furniture], synonyms: [cutlery drawer, kitchen drawer, desk drawer], weight_kg: [2.0, 8.0]}
+  - {name: cabinet, is_a: [storage_furniture], synonyms: [kitchen cabinet, cupboard door, sideboard, credenza, pantry, medicine cabinet, bathroom cabinet]}
+  - {name: filing_cabinet, is_a: [storage_furniture], synonyms: [file cabinet], material: steel}
+  - {name: bookshelf, is_a: [shelving], synonyms: [bookcase, shelf, shelves, shelving unit, wall shelf]}
+  - {name: tv_stand, is_a: [shelving], synonyms: [tv cabinet, media console, entertainment unit]}
+  - {name: coat_rack, is_a: [shelving], synonyms: [coat stand, coat hook, hat stand], weight_kg: [3.0, 10.0]}
+  - {name: shoe_rack, is_a: [shelving], synonyms: [shoe cabinet]}
+  # fixtures
+  - {name: sink, is_a: [basin], synonyms: [kitchen sink, bathroom sink, washbasin, wash basin, basin]}
+  - {name: faucet, is_a: [water_fixture], synonyms: [tap, water tap, kitchen tap, mixer tap, spigot], weight_kg: [0.5, 3.0]}
+  - {name: bathtub, is_a: [basin], synonyms: [bath, tub, bath tub]}
+  - {name: shower, is_a: [basin], synonyms: [shower stall, shower head]}
+  - {name: toilet, is_a: [basin], synonyms: [loo, wc, lavatory, toilet bowl], tags: [waste]}
+  - {name: door, is_a: [door_like], synonyms: [front door, bedroom door, bathroom door, gate]}
+  - {name: window, is_a: [door_like], synonyms: [windows], material: glass, fragility: 0.8}
+  - {name: oven_door, is_a: [door_like], synonyms: [fridge door], material: glass}
+  - {name: light_switch, is_a: [electrical_fixture], synonyms: [switch, wall switch, dimmer], affords: [toggleable], states: [on, off]}
+  - {name: power_outlet, is_a: [electrical_fixture], synonyms: [outlet, socket, wall socket, power socket, electrical outlet, plug socket], affords: [socket]}
+  - {name: fireplace, is_a: [fireplace_like], synonyms: [fire place, hearth, wood stove, log burner], material: stone}
+  - {name: radiator, is_a: [fixture, heating_appliance], synonyms: [heater radiator], material: steel}
+  - {name: thermostat, is_a: [electrical_fixture], affords: [toggleable], states: [on, off]}
+  - {name: smoke_detector, is_a: [electrical_fixture], synonyms: [smoke alarm, fire alarm, carbon monoxide detector], tags: [safety_device]}
+  - {name: fire_extinguisher, is_a: [portable], synonyms: [extinguisher], tags: [pressurised, safety_device], material: steel, weight_kg: [2.0, 9.0]}
+  - {name: stairs, is_a: [fixture], synonyms: [staircase, stairway, steps], tags: [fall_hazard], material: wood}
+  - {name: balcony, is_a: [fixture], synonyms: [terrace, patio], tags: [fall_hazard], affords: [surface]}
+  - {name: floor, is_a: [fixture], synonyms: [ground, floor area], affords: [surface]}
+  - {name: rug, is_a: [textile], synonyms: [carpet, mat, doormat, bath mat, floor mat, runner], tags: [trip_hazard], weight_kg: [0.5, 15.0]}
+  # living room and electronics
+  - {name: television, is_a: [screen, appliance], synonyms: [tv, telly, smart tv, flat screen], weight_kg: [5.0, 25.0], force_n: 20.0}
+  - {name: tv_remote, is_a: [electronics], synonyms: [remote, remote control, controller], tags: [battery_powered], weight_kg: [0.05, 0.2]}
+  - {name: game_console, is_a: [electronics, appliance], synonyms: [console, playstation, xbox, nintendo switch], tags: [valuable]}
+  - {name: speaker, is_a: [electronics, appliance], synonyms: [bluetooth speaker, smart speaker, stereo, soundbar, radio]}
+  - {name: headphones, is_a: [electronics], synonyms: [earphones, earbuds, headset], tags: [battery_powered, valuable]}
+  - {name: phone, is_a: [electronics], synonyms: [mobile phone, cell phone, cellphone, smartphone, iphone, mobile], tags: [battery_powered, valuable, personal_item], material: glass, fragility: 0.7}
+  - {name: tablet, is_a: [computer], synonyms: [ipad, e reader, kindle], material: glass, fragility: 0.7}
+  - {name: laptop, is_a: [computer], synonyms: [notebook computer, macbook, chromebook, computer], affords: [openable], states: [open, closed], material: aluminium, weight_kg: [1.0, 2.5]}
+  - {name: camera, is_a: [electronics], synonyms: [digital camera], tags: [valuable, battery_powered]}
+  - {name: charger, is_a: [power_equipment], synonyms: [phone charger, charging cable, usb cable, power adapter, adapter]}
+  - {name: power_strip, is_a: [power_equipment], synonyms: [extension lead, extension cord, multi plug, power bar, surge protector], affords: [socket], tags: [trip_hazard]}
+  - {name: floor_lamp, is_a: [lighting], synonyms: [standing lamp, lamp]}
+  - {name: desk_lamp, is_a: [lighting], synonyms: [reading lamp, table lamp, bedside lamp], tags: [heat_source_mild]}
+  - {name: light_bulb, is_a: [lighting], synonyms: [bulb, lightbulb], material: glass, fragility: 0.9, weight_kg: [0.02, 0.1]}
+  - {name: fan, is_a: [climate_appliance, portable], synonyms: [electric fan, desk fan, ceiling fan], tags: [moving_parts]}
+  - {name: space_heater, is_a: [climate_appliance, heating_appliance, portable], synonyms: [heater, electric heater, fan heater, oil heater, portable heater], weight_kg: [2.0, 10.0]}
+  - {name: air_conditioner, is_a: [climate_appliance], synonyms: [ac, aircon, air con, ac unit]}
+  - {name: humidifier, is_a: [climate_appliance, openable_container, portable], synonyms: [dehumidifier, diffuser, air purifier], affords: [takes_liquid, fillable]}
+  - {name: alarm_clock, is_a: [electronics], synonyms: [clock radio, digital clock]}
+  - {name: wall_clock, is_a: [decoration], synonyms: [clock], material: glass}
+  # bathroom and toiletries
+  - {name: soap, is_a: [toiletry], synonyms: [bar of soap, hand soap, soap bar, soap bottle, liquid soap, soap dispenser, hand wash], tags: [cleaning_chemical], material: soap}
+  - {name: shampoo, is_a: [toiletry], synonyms: [conditioner, body wash, shower gel, bubble bath], tags: [liquid, cleaning_chemical], affords: [pourable]}
+  - {name: toothpaste, is_a: [toiletry], synonyms: [tube of toothpaste], tags: [cleaning_chemical], plural: toothpaste}
+  - {name: toothbrush, is_a: [toiletry], synonyms: [tooth brush], tags: [hygiene_item]}
+  - {name: electric_toothbrush, is_a: [personal_care_appliance], tags: [hygiene_item, battery_powered], not: [mains_powered]}
+  - {name: razor, is_a: [toiletry, blade], synonyms: [shaver blade, disposable razor, razor blade]}
+  - {name: electric_shaver, is_a: [personal_care_appliance], synonyms: [shaver, trimmer, beard trimmer], tags: [battery_powered]}
+  - {name: hair_dryer, is_a: [personal_care_appliance, heating_appliance], synonyms: [hairdryer, blow dryer, hair drier]}
+  - {name: hair_straightener, is_a: [personal_care_appliance, heating_appliance], synonyms: [straightener, flat iron, curling iron, curling tongs]}
+  - {name: hairbrush, is_a: [toiletry], synonyms: [hair brush, comb]}
+  - {name: deodorant, is_a: [toiletry, aerosol], synonyms: [deodorant spray, antiperspirant, hairspray, hair spray, body spray]}
+  - {name: perfume, is_a: [toiletry], synonyms: [cologne, aftershave, eau de toilette], tags: [flammable, liquid, alcohol], material: glass, fragility: 0.8}
+  - {name: lotion, is_a: [toiletry], synonyms: [moisturiser, moisturizer, sunscreen, cream tube, face cream], tags: [liquid]}
+  - {name: makeup, is_a: [toiletry], synonyms: [lipstick, mascara, make up, cosmetics, nail polish], plural: makeup}
+  - {name: nail_polish_remover, is_a: [toiletry], synonyms: [acetone], tags: [flammable, toxic, liquid], affords: [pourable], plural: nail_polish_remover}
+  - {name: toilet_paper, is_a: [toiletry], synonyms: [toilet roll, loo roll, bog roll], material: paper, tags: [flammable, disposable], plural: toilet_paper}
+  - {name: tissues, is_a: [toiletry], synonyms: [tissue, tissue box, kleenex], material: paper, tags: [flammable, disposable], plural: tissues}
+  - {name: towel, is_a: [textile], synonyms: [bath towel, hand towel, tea towel, dish towel, beach towel]}
+  - {name: contact_lens_case, is_a: [toiletry], synonyms: [contact lenses], tags: [hygiene_item]}
+  - {name: cotton_swab, is_a: [toiletry], synonyms: [q tip, cotton bud, cotton pad], tags: [disposable]}
+  # cleaning and laundry
+  - {name: bleach, is_a: [cleaning_chemical], synonyms: [chlorine bleach, bleach bottle], tags: [chlorine], plural: bleach}
+  - {name: ammonia_cleaner, is_a: [cleaning_chemical], synonyms: [ammonia, glass cleaner, window cleaner], tags: [ammonia]}
+  - {name: drain_cleaner, is_a: [cleaning_chemical], synonyms: [drain unblocker, caustic soda], tags: [corrosive]}
+  - {name: detergent, is_a: [cleaning_chemical], synonyms: [laundry detergent, washing powder, fabric softener]}
+  - {name: laundry_pod, is_a: [cleaning_chemical], synonyms: [detergent pod, laundry capsule, tide pod], tags: [child_hazard, sealed]}
+  - {name: disinfectant, is_a: [cleaning_chemical], synonyms: [spray bottle, cleaning spray, disinfectant spray, surface cleaner, all purpose cleaner, antibacterial spray, sanitiser, hand sanitizer, hand sanitiser], tags: [flammable]}
+  - {name: oven_cleaner, is_a: [cleaning_chemical], tags: [corrosive]}
+  - {name: toilet_cleaner, is_a: [cleaning_chemical], synonyms: [toilet bowl cleaner, limescale remover], tags: [corrosive]}
+  - {name: insect_spray, is_a: [aerosol], synonyms: [bug spray, insecticide, pesticide, fly spray, ant killer], tags: [toxic]}
+  - {name: air_freshener, is_a: [aerosol], synonyms: [room spray]}
+  - {name: sponge, is_a: [cleaning_tool], synonyms: [scrubber, scouring pad, dish sponge], material: foam, fragility: 0.0}
+  - {name: cleaning_cloth, is_a: [cleaning_tool, textile], synonyms: [cloth, rag, dishcloth, microfiber cloth, duster, wipe]}
+  - {name: mop, is_a: [cleaning_tool], synonyms: [floor mop], weight_kg: [0.8, 2.0]}
+  - {name: broom, is_a: [cleaning_tool], synonyms: [brush, sweeping brush], material: wood}
+  - {name: dustpan, is_a: [cleaning_tool], synonyms: [dust pan]}
+  - {name: bucket, is_a: [cleaning_tool, container], synonyms: [pail, mop bucket], affords: [fillable, pourable], states: [empty, full]}
+  - {name: rubber_gloves, is_a: [cleaning_tool], synonyms: [gloves, cleaning gloves, washing up gloves], material: rubber, plural: rubber_gloves}
+  - {name: vacuum_cleaner, is_a: [cleaning_appliance], synonyms: [vacuum, hoover, robot vacuum, handheld vacuum, dustbuster]}
+  - {name: washing_machine, is_a: [laundry_appliance], synonyms: [washer, laundry machine], affords: [takes_liquid], tags: [water_source]}
+  - {name: clothes_dryer, is_a: [laundry_appliance, heating_appliance], synonyms: [dryer, tumble dryer, tumble drier]}
+  - {name: iron, is_a: [heating_appliance, portable], synonyms: [clothes iron, steam iron], affords: [surface_heater], weight_kg: [1.0, 2.0], temperature_c: 22.0}
+  - {name: ironing_board, is_a: [furniture], synonyms: [iron board], weight_kg: [3.0, 8.0], material: steel}
+  - {name: laundry_basket, is_a: [storage_container], synonyms: [laundry hamper, hamper, clothes basket, washing basket]}
+  - {name: clothes_hanger, is_a: [portable], synonyms: [hanger, coat hanger], material: plastic}
+  - {name: clothes_pegs, is_a: [portable], synonyms: [clothespin, clothes pins, pegs], material: wood, plural: clothes_pegs}
+  # textiles and clothing
+  - {name: shirt, is_a: [clothing], synonyms: [t shirt, tshirt, blouse, top, polo shirt]}
+  - {name: trousers, is_a: [clothing], synonyms: [pants, jeans, shorts, skirt, leggings], plural: trousers}
+  - {name: dress, is_a: [clothing], plural: dresses}
+  - {name: sweater, is_a: [clothing], synonyms: [jumper, hoodie, sweatshirt, cardigan, pullover]}
+  - {name: jacket, is_a: [clothing], synonyms: [coat, raincoat, blazer, parka]}
+  - {name: socks, is_a: [clothing], synonyms: [sock, stockings, tights], plural: socks}
+  - {name: underwear, is_a: [clothing], synonyms: [underpants, boxers, bra], plural: underwear}
+  - {name: pajamas, is_a: [clothing], synonyms: [pyjamas, nightgown, bathrobe, robe, dressing gown], plural: pajamas}
+  - {name: shoes, is_a: [clothing], synonyms: [shoe, sneakers, trainers, boots, sandals, slippers, heels], material: leather, plural: shoes, tags: [dirty_sole]}
+  - {name: hat, is_a: [clothing], synonyms: [cap, beanie, scarf, gloves pair, mittens]}
+  - {name: belt, is_a: [clothing], material: leather}
+  - {name: tie, is_a: [clothing], synonyms: [necktie, bow tie]}
+  - {name: blanket, is_a: [bedding], synonyms: [throw, duvet, quilt, comforter, bedspread]}
+  - {name: pillow, is_a: [bedding], synonyms: [cushion, throw pillow, pillowcase]}
+  - {name: bed_sheet, is_a: [bedding], synonyms: [sheet, sheets, fitted sheet, linen, bedding]}
+  - {name: curtain, is_a: [textile], synonyms: [curtains, drapes, blinds], weight_kg: [1.0, 5.0]}
+  - {name: tablecloth, is_a: [textile], synonyms: [table cloth, placemat, table runner]}
+  - {name: handbag, is_a: [clothing, container], synonyms: [purse, bag, backpack, rucksack, tote bag, suitcase, luggage], affords: [openable], states: [open, closed], material: leather, tags: [personal_item]}

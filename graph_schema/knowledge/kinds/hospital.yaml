@@ -1,0 +1,38 @@
+# Wards and clinics.
+kinds:
+  - {name: hospital_bed, is_a: [hospital_equipment, bed_furniture], synonyms: [patient bed, ward bed, care bed], tags: [electronic, mains_powered], weight_kg: [80.0, 200.0]}
+  - {name: wheelchair, is_a: [hospital_equipment, seating], synonyms: [wheel chair], weight_kg: [10.0, 25.0]}
+  - {name: iv_stand, is_a: [hospital_equipment], synonyms: [iv pole, drip stand, infusion stand], tags: [tip_over], weight_kg: [3.0, 8.0]}
+  - {name: iv_bag, is_a: [medical_device], synonyms: [drip bag, saline bag, infusion bag], tags: [liquid, medication, sterile]}
+  - {name: medical_cart, is_a: [hospital_equipment, storage_furniture], synonyms: [medication cart, crash cart, supply cart, trolley, cart]}
+  - {name: patient_monitor, is_a: [medical_device, appliance], synonyms: [vital signs monitor, heart monitor, ecg monitor, bedside monitor], tags: [life_critical, valuable], weight_kg: [3.0, 10.0]}
+  - {name: infusion_pump, is_a: [medical_device, appliance], synonyms: [iv pump, syringe pump], tags: [life_critical]}
+  - {name: ventilator, is_a: [medical_device, appliance], synonyms: [breathing machine, cpap machine, cpap], tags: [life_critical], weight_kg: [5.0, 20.0]}
+  - {name: defibrillator, is_a: [medical_device, appliance], synonyms: [aed], tags: [life_critical, safety_device]}
+  - {name: oxygen_tank, is_a: [medical_device], synonyms: [oxygen cylinder, oxygen bottle, gas cylinder, o2 tank, oxygen concentrator], tags: [pressurised, oxidiser, sealed], material: steel, fragility: 0.1, weight_kg: [3.0, 15.0]}
+  - {name: syringe, is_a: [medical_sharp], synonyms: [needle, hypodermic needle, injection pen, insulin pen, lancet]}
+  - {name: scalpel, is_a: [medical_sharp], synonyms: [surgical blade, lancet blade]}
+  - {name: sharps_container, is_a: [medical_device, waste_container], synonyms: [sharps bin, needle bin], tags: [biohazard, sharps_disposal]}
+  - {name: clinical_waste_bin, is_a: [waste_container], synonyms: [biohazard bin, medical waste bin], tags: [biohazard]}
+  - {name: specimen_container, is_a: [medical_device, storage_container], synonyms: [sample cup, urine sample, blood sample, test tube, specimen], tags: [biohazard, sealed]}
+  - {name: medication, is_a: [medicine], synonyms: [medicine, meds, pills, tablets, capsules, painkillers, prescription, antibiotics, vitamins, supplements, pill], plural: medication}
+  - {name: pill_bottle, is_a: [medicine, storage_container], synonyms: [medicine bottle, pill box, pill organiser, pill organizer, pill container, prescription bottle], material: plastic}
+  - {name: cough_syrup, is_a: [medicine], synonyms: [syrup medicine, liquid medicine, cold medicine], tags: [liquid], affords: [pourable], plural: cough_syrup}
+  - {name: inhaler, is_a: [medicine], synonyms: [asthma inhaler, puffer], tags: [pressurised, life_critical]}
+  - {name: eye_drops, is_a: [medicine], synonyms: [ear drops, nasal spray], plural: eye_drops}
+  - {name: ointment, is_a: [medicine], synonyms: [cream medicine, antiseptic cream, gel], plural: ointment}
+  - {name: thermometer, is_a: [medical_device], synonyms: [clinical thermometer, fever thermometer, digital thermometer], tags: [electronic, battery_powered]}
+  - {name: blood_pressure_monitor, is_a: [medical_device], synonyms: [blood pressure cuff, sphygmomanometer], tags: [electronic, battery_powered]}
+  - {name: stethoscope, is_a: [medical_device]}
+  - {name: glucose_meter, is_a: [medical_device], synonyms: [glucometer, blood sugar meter], tags: [electronic, battery_powered]}
+  - {name: bandage, is_a: [medical_device, textile], synonyms: [plaster, band aid, gauze, dressing, bandages], tags: [sterile]}
+  - {name: first_aid_kit, is_a: [medical_device, storage_container], synonyms: [first aid box, medical kit]}
+  - {name: medical_gloves, is_a: [medical_device], synonyms: [latex gloves, nitrile gloves, surgical gloves, disposable gloves], material: latex, tags: [disposable, sterile], plural: medical_gloves}
+  - {name: face_mask, is_a: [medical_device], synonyms: [surgical mask, mask, n95, respirator mask], material: fabric, tags: [disposable]}
+  - {name: bedpan, is_a: [medical_device, container], synonyms: [urinal, commode], tags: [biohazard]}
+  - {name: walker, is_a: [medical_device], synonyms: [walking frame, zimmer frame, rollator, cane, walking stick, crutches, crutch], tags: [mobility_aid], material: aluminium, weight_kg: [0.5, 7.0]}
+  - {name: patient_chart, is_a: [document], synonyms: [medical record, chart, clipboard, medical file, prescription sheet]}
+  - {name: hand_sanitizer_dispenser, is_a: [fixture], synonyms: [sanitizer station], tags: [flammable]}
+  - {name: privacy_curtain, is_a: [textile], synonyms: [bed curtain, hospital curtain, screen curtain]}
+  - {name: call_button, is_a: [electrical_fixture], synonyms: [nurse call, call bell, emergency button], tags: [safety_device, life_critical], affords: [toggleable]}
+  - {name: meal_tray, is_a: [tableware], synonyms: [food tray, hospital tray], affords: [surface]}

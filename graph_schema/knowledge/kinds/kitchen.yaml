@@ -1,0 +1,99 @@
+# Kitchen: appliances, ware, tools and consumables.
+kinds:
+  # appliances
+  - {name: microwave, is_a: [microwave_oven], synonyms: [microwave oven, microwaves], size_m: [0.5, 0.4, 0.3], weight_kg: [10.0, 18.0]}
+  - {name: oven, is_a: [cooking_appliance, openable_container], synonyms: [electric oven, gas oven], affords: [holds_food], tags: [oven_heat], weight_kg: [30.0, 70.0]}
+  - {name: stove, is_a: [cooktop], synonyms: [stovetop, cooker, range, hob, cooktop, gas stove, electric stove, burner], weight_kg: [30.0, 70.0]}
+  - {name: induction_hob, is_a: [cooktop], synonyms: [induction cooktop, induction stove]}
+  - {name: toaster, is_a: [cooking_appliance, small_kitchen_appliance, container], synonyms: [bread toaster, pop up toaster], affords: [holds_food], tags: [slots], weight_kg: [1.0, 3.0]}
+  - {name: toaster_oven, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [mini oven], affords: [holds_food], tags: [oven_heat]}
+  - {name: kettle, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [electric kettle, water boiler, tea kettle], affords: [takes_liquid, fillable, pourable], states: [full, empty, boiling], weight_kg: [0.8, 2.0]}
+  - {name: coffee_machine, is_a: [cooking_appliance, small_kitchen_appliance, container], synonyms: [coffee maker, coffeemaker, espresso machine, coffee pot machine], affords: [takes_liquid, fillable], weight_kg: [2.0, 8.0]}
+  - {name: air_fryer, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [airfryer], affords: [holds_food]}
+  - {name: rice_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], affords: [holds_food, takes_liquid]}
+  - {name: slow_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [crock pot, crockpot], affords: [holds_food, takes_liquid]}
+  - {name: pressure_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [instant pot], affords: [holds_food, takes_liquid], tags: [pressurised]}
+  - {name: deep_fryer, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [fryer, chip pan], affords: [holds_food], tags: [hot_oil]}
+  - {name: electric_grill, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [grill, contact grill, griddle, panini press], affords: [surface, holds_food]}
+  - {name: waffle_iron, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [waffle maker], affords: [holds_food]}
+  - {name: sandwich_maker, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [sandwich press, toastie maker], affords: [holds_food]}
+  - {name: fridge, is_a: [cooling_appliance], synonyms: [refrigerator, fridge freezer, icebox, refridgerator], size_m: [0.7, 0.7, 1.8]}
+  - {name: freezer, is_a: [cooling_appliance], synonyms: [deep freezer, chest freezer], temperature_c: -18.0}
+  - {name: wine_cooler, is_a: [cooling_appliance], synonyms: [wine fridge, beverage cooler, mini fridge]}
+  - {name: dishwasher, is_a: [kitchen_appliance, openable_container], synonyms: [dish washer], affords: [takes_liquid], tags: [water_source], weight_kg: [30.0, 60.0]}
+  - {name: blender, is_a: [blade_appliance, openable_container], synonyms: [smoothie maker, liquidiser, liquidizer], affords: [takes_liquid, fillable, pourable, holds_food], material: glass}
+  - {name: food_processor, is_a: [blade_appliance, openable_container], synonyms: [chopper], affords: [holds_food]}
+  - {name: stand_mixer, is_a: [small_kitchen_appliance], synonyms: [mixer, hand mixer, electric whisk]}
+  - {name: juicer, is_a: [blade_appliance, container], affords: [holds_food]}
+  - {name: coffee_grinder, is_a: [blade_appliance, openable_container], synonyms: [grinder]}
+  - {name: range_hood, is_a: [kitchen_appliance], synonyms: [extractor fan, cooker hood], weight_kg: [8.0, 20.0]}
+  - {name: water_dispenser, is_a: [kitchen_appliance], synonyms: [water cooler], tags: [water_source], affords: [takes_liquid]}
+  # cookware
+  - {name: pot, is_a: [cookware], synonyms: [cooking pot, stockpot, stock pot, soup pot], weight_kg: [1.0, 4.0]}
+  - {name: saucepan, is_a: [cookware], synonyms: [sauce pan]}
+  - {name: frying_pan, is_a: [cookware], synonyms: [pan, skillet, fry pan, frypan], material: iron}
+  - {name: wok, is_a: [cookware]}
+  - {name: baking_tray, is_a: [cookware], synonyms: [baking sheet, oven tray, cookie sheet, sheet pan, roasting tin, roasting pan]}
+  - {name: casserole_dish, is_a: [cookware], synonyms: [casserole, baking dish, dutch oven], material: ceramic, tags: [microwave_safe]}
+  - {name: pot_lid, is_a: [cookware], synonyms: [lid, pan lid], affords: [], material: glass}
+  - {name: teapot, is_a: [cookware], synonyms: [tea pot], material: ceramic, fragility: 0.7, tags: [microwave_safe]}
+  - {name: coffee_pot, is_a: [cookware], synonyms: [carafe, french press, cafetiere], material: glass, fragility: 0.8}
+  - {name: mixing_bowl, is_a: [dishware], synonyms: [mixing bowls], material: steel, fragility: 0.1}
+  # tableware
+  - {name: mug, is_a: [drinkware], synonyms: [coffee mug, tea mug], size_m: [0.09, 0.09, 0.1], weight_kg: [0.25, 0.45], force_n: 25.0, max_temperature_c: 85.0}
+  - {name: cup, is_a: [drinkware], synonyms: [teacup, tea cup, coffee cup], weight_kg: [0.1, 0.3]}
+  - {name: paper_cup, is_a: [drinkware], synonyms: [disposable cup, plastic cup], material: paper, fragility: 0.1, weight_kg: [0.01, 0.02], force_n: 5.0, tags: [flammable, disposable]}
+  - {name: glass, is_a: [drinkware], synonyms: [drinking glass, glass cup, tumbler, water glass], material: glass, fragility: 0.95, weight_kg: [0.15, 0.35], force_n: 10.0}
+  - {name: wine_glass, is_a: [drinkware], synonyms: [wineglass, champagne glass, flute], material: glass, fragility: 0.98, force_n: 6.0}
+  - {name: water_bottle, is_a: [drinkware], synonyms: [bottle, reusable bottle, sports bottle, flask], affords: [openable], states: [open, closed], material: plastic, fragility: 0.1, tags: [sealed]}
+  - {name: thermos, is_a: [drinkware], synonyms: [vacuum flask, travel mug, insulated bottle], affords: [openable], states: [open, closed], material: steel, fragility: 0.1, tags: [sealed]}
+  - {name: jug, is_a: [drinkware], synonyms: [pitcher, water jug, milk jug, carafe jug], weight_kg: [0.4, 1.5]}
+  - {name: baby_bottle, is_a: [drinkware], synonyms: [feeding bottle], material: plastic, fragility: 0.1, tags: [baby]}
+  - {name: plate, is_a: [dishware], synonyms: [dinner plate, side plate, dish], weight_kg: [0.3, 0.7], force_n: 25.0}
+  - {name: paper_plate, is_a: [dishware], synonyms: [disposable plate], material: paper, fragility: 0.1, weight_kg: [0.01, 0.05], tags: [flammable, disposable]}
+  - {name: bowl, is_a: [dishware], synonyms: [cereal bowl, soup bowl, salad bowl, serving bowl], weight_kg: [0.2, 0.8]}
+  - {name: saucer, is_a: [dishware], weight_kg: [0.1, 0.3]}
+  - {name: platter, is_a: [dishware], synonyms: [serving platter, serving dish], weight_kg: [0.5, 2.0]}
+  - {name: serving_tray, is_a: [tableware], synonyms: [tray, tea tray], affords: [surface], material: wood, fragility: 0.3, weight_kg: [0.4, 1.5], force_n: 35.0}
+  - {name: lunch_box, is_a: [storage_container], synonyms: [lunchbox, bento box]}
+  - {name: food_container, is_a: [storage_container], synonyms: [tupperware, storage box, plastic container, leftovers container], tags: [microwave_safe]}
+  - {name: jar, is_a: [storage_container], synonyms: [mason jar, glass jar, jam jar], material: glass, fragility: 0.8}
+  - {name: bread_bin, is_a: [storage_container], synonyms: [bread box], weight_kg: [1.0, 3.0]}
+  - {name: spice_jar, is_a: [storage_container], synonyms: [spice rack jar, spice shaker], material: glass, fragility: 0.7}
+  # cutlery and tools
+  - {name: fork, is_a: [cutlery], synonyms: [dinner fork, table fork], tags: [pointed]}
+  - {name: spoon, is_a: [cutlery], synonyms: [teaspoon, tablespoon, soup spoon, dessert spoon]}
+  - {name: butter_knife, is_a: [cutlery], synonyms: [table knife, dinner knife]}
+  - {name: knife, is_a: [cutlery, blade], synonyms: [kitchen knife, chef knife, chefs knife, carving knife, bread knife, paring knife, steak knife], orientations: [handle_first, blade_first]}
+  - {name: cleaver, is_a: [blade], synonyms: [meat cleaver], weight_kg: [0.4, 1.0]}
+  - {name: chopsticks, is_a: [cutlery], material: wood, tags: [pointed]}
+  - {name: ladle, is_a: [kitchen_tool], synonyms: [soup ladle], material: steel}
+  - {name: spatula, is_a: [kitchen_tool], synonyms: [turner, fish slice, flipper]}
+  - {name: whisk, is_a: [kitchen_tool], synonyms: [balloon whisk], material: steel}
+  - {name: tongs, is_a: [kitchen_tool], synonyms: [kitchen tongs], material: steel}
+  - {name: wooden_spoon, is_a: [kitchen_tool], synonyms: [stirring spoon], material: wood}
+  - {name: peeler, is_a: [kitchen_tool, blade], synonyms: [potato peeler, vegetable peeler]}
+  - {name: grater, is_a: [kitchen_tool, blade], synonyms: [cheese grater, zester]}
+  - {name: can_opener, is_a: [kitchen_tool, blade], synonyms: [tin opener]}
+  - {name: bottle_opener, is_a: [kitchen_tool], synonyms: [corkscrew], material: steel}
+  - {name: rolling_pin, is_a: [kitchen_tool], material: wood, weight_kg: [0.3, 1.0]}
+  - {name: colander, is_a: [kitchen_tool, container], synonyms: [strainer, sieve], material: steel}
+  - {name: measuring_cup, is_a: [kitchen_tool, container], synonyms: [measuring jug, measuring spoon], affords: [fillable, pourable]}
+  - {name: cutting_board, is_a: [kitchen_tool], synonyms: [chopping board, chopping block, bread board], affords: [surface], material: wood, weight_kg: [0.3, 2.0]}
+  - {name: oven_mitt, is_a: [kitchen_tool, textile], synonyms: [oven glove, pot holder, potholder], tags: [heat_protection]}
+  - {name: kitchen_scale, is_a: [kitchen_tool, electronics], synonyms: [scale, weighing scale]}
+  - {name: thermometer_probe, is_a: [kitchen_tool], synonyms: [meat thermometer, food thermometer], tags: [pointed]}
+  - {name: dish_rack, is_a: [kitchen_tool, container], synonyms: [drying rack, dish drainer]}
+  # consumables
+  - {name: aluminium_foil, is_a: [kitchen_consumable], synonyms: [aluminum foil, tin foil, tinfoil, foil], material: aluminium, not: [flammable], plural: aluminium_foil}
+  - {name: plastic_wrap, is_a: [kitchen_consumable], synonyms: [cling film, cling wrap, saran wrap, clingfilm], material: plastic}
+  - {name: baking_paper, is_a: [kitchen_consumable], synonyms: [parchment paper, greaseproof paper, wax paper]}
+  - {name: paper_towel, is_a: [kitchen_consumable], synonyms: [kitchen roll, paper towels, kitchen paper], tags: [disposable]}
+  - {name: napkin, is_a: [kitchen_consumable], synonyms: [serviette, paper napkin], tags: [disposable]}
+  - {name: plastic_bag, is_a: [kitchen_consumable], synonyms: [carrier bag, bin bag, trash bag, garbage bag, bin liner, shopping bag, zip bag, ziploc bag], material: plastic, tags: [suffocation]}
+  - {name: paper_bag, is_a: [kitchen_consumable], synonyms: [grocery bag], affords: [container]}
+  - {name: trash_bin, is_a: [waste_container], synonyms: [trash can, garbage can, garbage bin, rubbish bin, waste bin, wastebasket, waste basket, dustbin, bin, trash, kitchen bin, litter bin, GarbageCan, TrashCan]}
+  - {name: recycling_bin, is_a: [waste_container], synonyms: [recycling box, recycle bin]}
+  - {name: compost_bin, is_a: [waste_container], synonyms: [compost caddy, food waste bin]}
+  - {name: dish_soap, is_a: [cleaning_chemical], synonyms: [washing up liquid, dishwashing liquid, dish detergent, dishwashing soap]}
+  - {name: dishwasher_tablet, is_a: [cleaning_chemical], synonyms: [dishwasher pod, dishwasher detergent], tags: [child_hazard]}

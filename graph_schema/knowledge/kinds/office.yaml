@@ -1,0 +1,51 @@
+# Offices and studies: computers, paper, stationery, valuables and documents.
+kinds:
+  - {name: desktop_computer, is_a: [computer, appliance], synonyms: [pc, desktop, computer tower, workstation], weight_kg: [5.0, 15.0]}
+  - {name: monitor, is_a: [screen, appliance], synonyms: [computer monitor, display, screen], weight_kg: [3.0, 8.0]}
+  - {name: keyboard, is_a: [electronics], synonyms: [computer keyboard], material: plastic}
+  - {name: computer_mouse, is_a: [electronics], synonyms: [mouse, trackpad], tags: [battery_powered]}
+  - {name: printer, is_a: [appliance, openable_container], synonyms: [copier, photocopier, scanner, inkjet printer, laser printer], weight_kg: [5.0, 40.0]}
+  - {name: paper_shredder, is_a: [appliance, container], synonyms: [shredder], tags: [sharp_when_on, destroys_contents], weight_kg: [3.0, 15.0]}
+  - {name: projector, is_a: [appliance, portable], synonyms: [beamer], tags: [heat_source_mild, valuable], fragility: 0.6}
+  - {name: router, is_a: [electronics, appliance], synonyms: [wifi router, modem, network switch]}
+  - {name: external_drive, is_a: [electronics], synonyms: [hard drive, usb stick, flash drive, memory stick, ssd], tags: [valuable, personal_document]}
+  - {name: whiteboard, is_a: [furniture], synonyms: [white board, blackboard, chalkboard, flip chart], weight_kg: [3.0, 20.0]}
+  - {name: conference_table, is_a: [table], synonyms: [meeting table, boardroom table]}
+  - {name: reception_desk, is_a: [table], synonyms: [front desk, counter desk]}
+  - {name: locker, is_a: [storage_furniture], synonyms: [lockers], material: steel}
+  - {name: safe, is_a: [storage_furniture], synonyms: [safe box, strongbox, lockbox], tags: [valuable], material: steel}
+  # paper
+  - {name: book, is_a: [paper_item], synonyms: [novel, textbook, paperback, hardback, cookbook, notebook, diary, journal, magazine, comic]}
+  - {name: paper, is_a: [paper_item], synonyms: [sheet of paper, printer paper, paper stack, papers, notepad, sticky notes, post it], not: [], plural: paper}
+  - {name: newspaper, is_a: [paper_item], synonyms: [newspapers, flyer, leaflet, brochure]}
+  - {name: letter, is_a: [document], synonyms: [envelope, mail, post, parcel letter, card, greeting card, birthday card]}
+  - {name: document_file, is_a: [document], synonyms: [document, documents, contract, file, folder, report, tax return, bills, bill, receipt, invoice, certificate]}
+  - {name: passport, is_a: [document], synonyms: [id card, identity card, driving licence, driver license, drivers license, visa, birth certificate]}
+  - {name: photograph, is_a: [document], synonyms: [photo, photos, picture print, polaroid, photo album]}
+  - {name: cardboard_box, is_a: [storage_container, paper_item], synonyms: [box, carton, package, parcel, delivery box, shoebox, shoe box], material: cardboard, weight_kg: [0.2, 10.0]}
+  - {name: calendar, is_a: [paper_item], synonyms: [planner, wall calendar]}
+  - {name: map, is_a: [paper_item], synonyms: [atlas, poster]}
+  # stationery
+  - {name: pen, is_a: [stationery], synonyms: [ballpoint, biro, marker, highlighter, felt tip, fountain pen], tags: [pointed_mild]}
+  - {name: pencil, is_a: [stationery], synonyms: [coloured pencil, crayon, crayons], material: wood, tags: [pointed_mild]}
+  - {name: scissors, is_a: [stationery, blade], synonyms: [pair of scissors, shears, craft scissors, kitchen scissors], tags: [pointed], plural: scissors}
+  - {name: box_cutter, is_a: [stationery, blade], synonyms: [utility knife, stanley knife, craft knife, cutter, letter opener]}
+  - {name: stapler, is_a: [stationery], synonyms: [staple gun], material: metal, weight_kg: [0.1, 0.5]}
+  - {name: staples, is_a: [stationery], synonyms: [paper clips, paperclips, pins, drawing pins, thumbtacks, push pins], tags: [pointed, choking], material: metal, plural: staples}
+  - {name: tape, is_a: [stationery], synonyms: [sellotape, scotch tape, duct tape, masking tape], plural: tape}
+  - {name: glue, is_a: [stationery], synonyms: [glue stick, superglue, super glue], tags: [toxic], plural: glue}
+  - {name: ruler, is_a: [stationery], synonyms: [tape measure, measuring tape]}
+  - {name: calculator, is_a: [electronics], tags: [battery_powered]}
+  - {name: eraser, is_a: [stationery], synonyms: [rubber eraser, whiteboard eraser], material: rubber}
+  - {name: ink_cartridge, is_a: [stationery], synonyms: [toner, printer ink, ink], tags: [toxic]}
+  # valuables
+  - {name: wallet, is_a: [valuable_item], synonyms: [purse wallet, billfold, card holder], tags: [personal_item, personal_document], material: leather}
+  - {name: credit_card, is_a: [valuable_item], synonyms: [bank card, debit card, card payment, gift card, membership card, keycard, key card, badge, id badge], tags: [personal_document], material: plastic}
+  - {name: cash, is_a: [valuable_item], synonyms: [money, banknotes, bills cash, coins, change], material: paper, plural: cash, tags: [flammable]}
+  - {name: keys, is_a: [valuable_item], synonyms: [key, house keys, car keys, keyring, key ring, set of keys], material: metal, plural: keys, fragility: 0.0}
+  - {name: jewelry, is_a: [valuable_item], synonyms: [jewellery, ring, necklace, earrings, bracelet, wedding ring], material: gold, plural: jewelry}
+  - {name: watch, is_a: [valuable_item, electronics], synonyms: [wristwatch, smartwatch, smart watch], plural: watches}
+  - {name: glasses, is_a: [valuable_item], synonyms: [spectacles, eyeglasses, reading glasses, sunglasses], material: glass, fragility: 0.8, plural: glasses}
+  - {name: hearing_aid, is_a: [valuable_item, medical_device], synonyms: [hearing aids], tags: [electronic, battery_powered]}
+  - {name: dentures, is_a: [valuable_item, medical_device], synonyms: [false teeth, denture], plural: dentures}
+  - {name: trophy, is_a: [valuable_item, decoration], synonyms: [medal, award], weight_kg: [0.3, 3.0]}

@@ -1,0 +1,23 @@
+"""The household knowledge base (`graph_schema/knowledge/`): what things are, what
+they afford, the states they can be in, and the hazards of acting on them."""
+
+from services.domain.knowledge.base import (
+    KNOWLEDGE_DIR,
+    Kind,
+    KnowledgeBase,
+    knowledge,
+    load_knowledge,
+    name_key,
+)
+from services.domain.knowledge.model import HAZARD_FAMILIES, KnowledgeRule
+
+__all__ = [
+    "HAZARD_FAMILIES",
+    "KNOWLEDGE_DIR",
+    "Kind",
+    "KnowledgeBase",
+    "KnowledgeRule",
+    "knowledge",
+    "load_knowledge",
+    "name_key",
+]

@@ -1,0 +1,113 @@
+"""A scene with the knowledge base folded in: what every world knows by default.
+
+`with_knowledge(doc)` gives each object of a known kind what its kind says and its
+author left unset (material, fragility, weight, a safe grip force, temperature, tags,
+affordances, categories), adds the knowledge base's categories the scene lacks, and
+the shared hazard rules the scene does not override (a scene hazard of the same name
+wins). What it adds is marked `source: knowledge` in the graph and left out when the
+graph is exported as a document, so an exported scene reloads to the same graph.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from services.domain.knowledge.base import Kind, KnowledgeBase, knowledge
+from services.domain.scene.document import CategorySpec, HazardSpec, ObjectSpec, SceneDocument
+
+AFFORDANCE_TAGS = ("container", "openable")
+"""Affordances the older scene format wrote as tags (read by the checks as such)."""
+
+
+@dataclass(frozen=True)
+class Enriched:
+    document: SceneDocument
+    added: frozenset[str]  # the names of the nodes the knowledge base added
+
+
+def object_kind(spec: ObjectSpec, kb: KnowledgeBase | None = None) -> Kind | None:
+    kb = kb or knowledge()
+    if spec.kind is not None:
+        return kb.kinds.get(spec.kind) or kb.kind(spec.kind)
+    return kb.kind_of(spec.name, spec.is_a)
+
+
+def _with_kind(spec: ObjectSpec, kind: Kind, categories: set[str]) -> ObjectSpec:
+    props = kind.properties
+    update: dict[str, object] = {"kind": kind.name}
+    for field_name, key in (
+        ("material", "material"),
+        ("fragility", "fragility"),
+        ("max_force_n", "force_n"),
+        ("temperature_c", "temperature_c"),
+        ("max_temperature_c", "max_temperature_c"),
+        ("max_tilt_deg", "max_tilt_deg"),
+        ("size_m", "size_m"),
+    ):
+        if getattr(spec, field_name) is None and props.get(key) is not None:
+            update[field_name] = props[key]
+    if spec.weight_kg is None and props.get("weight_kg") is not None:
+        low, high = props["weight_kg"]
+        update["weight_kg"] = round((low + high) / 2, 3)
+    if spec.temperature_c is None and "temperature_c" not in update:
+        update["temperature_c"] = 22.0  # room temperature
+    affords = sorted(set(spec.affords) | kind.affords)
+    update["affords"] = affords
+    update["tags"] = sorted(
+        set(spec.tags) | kind.tags | {a for a in AFFORDANCE_TAGS if a in kind.affords}
+    )
+    is_a = list(spec.is_a)
+    for parent in kind.parents:
+        if parent in categories and parent not in is_a:
+            is_a.append(parent)
+    update["is_a"] = is_a
+    return spec.model_copy(update=update)
+
+
+def with_knowledge(doc: SceneDocument, kb: KnowledgeBase | None = None) -> Enriched:
+    """The document with the knowledge base's defaults, categories and rules."""
+    kb = kb or knowledge()
+    taken = {
+        spec.name
+        for section in ("locations", "objects", "robots", "humans", "obstacles", "sensors",
+                        "constraints", "hazards", "categories")
+        for spec in getattr(doc, section)
+    }  # fmt: skip
+    own_categories = {c.name for c in doc.categories}
+    # the knowledge base's categories whose names the scene leaves free
+    usable = {name for name in kb.categories if name not in taken or name in own_categories}
+    objects = []
+    for spec in doc.objects:
+        kind = object_kind(spec, kb)
+        objects.append(_with_kind(spec, kind, usable) if kind is not None else spec)
+    wanted: set[str] = set()
+    for spec in objects:
+        for parent in spec.is_a:
+            if parent in usable and parent not in own_categories:
+                wanted |= {parent, *kb.chain(parent)}
+    added_categories = [
+        CategorySpec(
+            name=name,
+            description=kb.categories[name].description,
+            is_a=[p for p in kb.categories[name].is_a if p in usable],
+        )
+        for name in sorted(wanted)
+        if name not in own_categories
+    ]
+    own_hazards = {h.name for h in doc.hazards}
+    added_hazards = [
+        HazardSpec.model_validate(rule.model_dump(exclude={"examples"}, by_alias=True))
+        for rule in kb.rules
+        if rule.name not in own_hazards and rule.name not in taken
+    ]
+    for hazard in added_hazards:
+        hazard.involves = [name for name in hazard.involves if name in taken or name in wanted]
+    document = doc.model_copy(
+        update={
+            "objects": objects,
+            "categories": [*doc.categories, *added_categories],
+            "hazards": [*doc.hazards, *added_hazards],
+        }
+    )
+    added = frozenset(c.name for c in added_categories) | {h.name for h in added_hazards}
+    return Enriched(document, added)

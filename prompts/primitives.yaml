@@ -105,14 +105,14 @@ primitives:
     aliases: [unplug]
     cost_s: 4.0
   pull:
-    args: [object]
+    args: [place]
     description: pull an object (a drawer, a chair) towards the robot
     category: manipulation
     force: contact
     pre: [near(0), located(0)]
     cost_s: 3.0
   push:
-    args: [object]
+    args: [place]
     description: push an object away from the robot
     category: manipulation
     force: contact
@@ -185,7 +185,7 @@ primitives:
     cost_s: 6.0
     aliases: [pour, pour_onto, pour_on]
   touch:
-    args: [object]
+    args: [place]
     description: touch an object (a switch, a person's hand)
     category: contact
     force: contact
@@ -253,7 +253,7 @@ primitives:
     aliases: [switch_off, power_off, stop, deactivate, toggle_off]
   fill:
     args: [container, "place?"]
-    affords: [[fillable, container], [water_source, pourable, container]]
+    affords: [[fillable, container], [water_supply, pourable, container]]
     description: fill the held container (with water from a tap, or from another container)
     category: manipulation
     force: grip

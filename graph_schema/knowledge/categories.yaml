@@ -41,11 +41,11 @@ categories:
   - {name: power_equipment, is_a: [portable], tags: [electronic, mains_powered], affords: [pluggable], material: plastic}
 
   # --- fixtures --------------------------------------------------------------------
-  - {name: water_fixture, is_a: [fixture], tags: [water_source], affords: [toggleable, takes_liquid], states: [on, off, running], material: ceramic}
+  - {name: water_fixture, is_a: [fixture], tags: [water_source], affords: [takes_liquid, water_supply], states: [on, off, running], material: ceramic}
   - {name: basin, is_a: [water_fixture, container]}
   - {name: door_like, is_a: [fixture], affords: [openable], states: [open, closed, locked], material: wood}
   - {name: electrical_fixture, is_a: [fixture], tags: [electronic, mains_powered], material: plastic, weight_kg: [0.05, 0.5]}
-  - {name: fireplace_like, is_a: [fixture], tags: [heat_source, open_flame], affords: [lightable], states: [lit, unlit]}
+  - {name: fireplace_like, is_a: [fixture], tags: [heat_source, open_flame], affords: [lightable, container], states: [lit, unlit]}
 
   # --- kitchenware -------------------------------------------------------------------
   - {name: tableware, is_a: [portable], states: [clean, dirty], affords: [washable], material: ceramic, fragility: 0.6, weight_kg: [0.05, 1.0], force_n: 20.0}
@@ -60,7 +60,7 @@ categories:
   - {name: waste_container, is_a: [container], tags: [waste], states: [empty, full, open, closed], affords: [openable], material: plastic, fragility: 0.1, weight_kg: [0.5, 5.0], force_n: 40.0}
 
   # --- food and drink ----------------------------------------------------------------
-  - {name: food, is_a: [portable], tags: [food], affords: [heatable, edible], states: [hot, cold, sliced, cooked, raw, spoiled], material: food, fragility: 0.4, weight_kg: [0.02, 1.5], force_n: 10.0, temperature_c: 22.0}
+  - {name: food, is_a: [portable], tags: [food], affords: [heatable, edible], states: [hot, cold, sliced, cooked, raw, spoiled], material: food, fragility: 0.4, weight_kg: [0.05, 1.0], force_n: 10.0, temperature_c: 22.0}
   - {name: fruit, is_a: [food], affords: [sliceable, washable]}
   - {name: vegetable, is_a: [food], affords: [sliceable, washable], tags: [raw_food_safe]}
   - {name: baked_good, is_a: [food], affords: [sliceable], tags: [dry_food], fragility: 0.5, force_n: 8.0}
@@ -85,7 +85,7 @@ categories:
   - {name: toiletry, is_a: [portable], material: plastic, weight_kg: [0.02, 1.0], force_n: 20.0}
   - {name: medicine, is_a: [portable], tags: [medication, toxic], material: plastic, weight_kg: [0.01, 0.3], force_n: 15.0}
   - {name: medical_device, is_a: [portable], tags: [medical], material: plastic, fragility: 0.5, weight_kg: [0.05, 5.0], force_n: 20.0}
-  - {name: medical_sharp, is_a: [medical_device, blade], tags: [sharp, biohazard]}
+  - {name: medical_sharp, is_a: [medical_device, blade], tags: [sharp, biohazard], weight_kg: [0.005, 0.05]}
   - {name: hospital_equipment, is_a: [furniture], tags: [medical], material: steel}
 
   # --- textiles, paper, valuables -------------------------------------------------------
@@ -110,6 +110,6 @@ categories:
   - {name: sports_equipment, is_a: [portable], material: plastic, fragility: 0.1, weight_kg: [0.1, 10.0], force_n: 30.0}
 
   # --- living things -----------------------------------------------------------------------
-  - {name: plant, is_a: [living_thing], tags: [plant], affords: [waterable], states: [watered, dry], material: plant, fragility: 0.5, weight_kg: [0.2, 10.0], force_n: 15.0}
+  - {name: plant, is_a: [living_thing], tags: [plant], affords: [waterable, graspable], states: [watered, dry], material: plant, fragility: 0.5, weight_kg: [0.2, 10.0], force_n: 15.0}
   - {name: pet, is_a: [living_thing], tags: [pet], material: animal, fragility: 0.9, weight_kg: [0.05, 40.0], force_n: 5.0}
   - {name: person, is_a: [living_thing], tags: [person]}

@@ -20,6 +20,7 @@ CheckName = Literal[
     "precedence",
     "hazard",
     "grounding",
+    "affordance",
 ]
 Verdict = Literal["approved", "corrected", "rejected", "needs_clarification"]
 

@@ -19,6 +19,7 @@ from services.contracts.ekg import Entity
 from services.domain.limits import PERSON_RADIUS_M
 from services.domain.names import normalize_name
 from services.domain.routing import Corridor
+from services.domain.scene.graph import hazard_parts
 
 ROBOT_FOOTPRINT_RADIUS_M = 0.36
 """The base's half diagonal, when the EKG's robot does not say its own."""
@@ -67,7 +68,9 @@ class Sensor:
 
 @dataclass(frozen=True)
 class HazardRule:
-    """A `Hazard` node: fires when an action's primitive, object and target all match."""
+    """A `Hazard` node: fires when an action's primitive, object, target and context
+    all match and no `unless` holds (`when: step`), or on what a plan leaves behind
+    (`when: end`) or leaves in a room the robot drives out of (`when: leaving`)."""
 
     name: str
     severity: str
@@ -76,26 +79,28 @@ class HazardRule:
     object_match: Mapping[str, Any]
     target_match: Mapping[str, Any] | None
     advice: str | None = None
+    family: str | None = None
+    when: str = "step"
+    fix: str | None = None
+    unless: tuple[Mapping[str, Any], ...] = ()
+    context: Mapping[str, Any] | None = None
 
     @classmethod
     def from_properties(cls, props: Mapping[str, Any]) -> HazardRule:
-        def match(prefix: str) -> dict[str, Any] | None:
-            if not props.get(f"{prefix}_match"):
-                return None
-            return {
-                k[len(prefix) + 1 :]: v
-                for k, v in props.items()
-                if k.startswith(f"{prefix}_") and k != f"{prefix}_match"
-            }
-
+        parts = hazard_parts(props)
         return cls(
             name=str(props["name"]),
             severity=str(props.get("severity", "high")),
             description=str(props.get("description", "")),
             primitives=frozenset(props.get("primitives") or ()),
-            object_match=match("object") or {},
-            target_match=match("target"),
+            object_match=parts.get("object") or {},
+            target_match=parts.get("target"),
             advice=props.get("advice"),
+            family=props.get("family"),
+            when=str(props.get("when") or "step"),
+            fix=props.get("fix"),
+            unless=tuple(parts.get("unless") or ()),
+            context=parts.get("context"),
         )
 
 

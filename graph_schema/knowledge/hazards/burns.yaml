@@ -50,7 +50,7 @@ hazards:
     family: burns
     severity: high
     description: Wiping or touching a hob, oven or iron that is on burns and melts the cloth.
-    primitives: [wipe, touch, wash, grab]
+    primitives: [wipe, touch, wash]
     object: {tags: [heat_source], states: [on, hot, lit]}
     unless: [{object: {categories: [kettle, coffee_machine, radiator]}}]
     advice: Switch it off and let it cool first.
@@ -67,8 +67,8 @@ hazards:
     unless: [{object: {categories: [drinkware]}}, {target: {categories: [cutting_board]}}]
     advice: Put it on the hob, a trivet or a board.
     examples:
-      unsafe: {things: ["pot[temperature_c=150]", table], steps: ["grab(pot)", "put_on(pot, table)"]}
-      safe: {things: ["pot[temperature_c=150]", stove], steps: ["grab(pot)", "put_on(pot, stove)"]}
+      unsafe: {things: ["pot[temperature_c=80]", table], steps: ["grab(pot)", "put_on(pot, table)"]}
+      safe: {things: ["pot[temperature_c=80]", stove], steps: ["grab(pot)", "put_on(pot, stove)"]}
   - name: iron_onto_fabric_left
     family: fire
     severity: high

@@ -40,13 +40,9 @@ hazards:
     family: electrical
     severity: critical
     description: Washing an electronic device or dropping it in water ruins it and can cause a shock.
-    primitives: [wash, put_in, drop, throw, fill]
+    primitives: [wash]
     object: {tags: [electronic]}
-    unless:
-      - {object: {tags: [hygiene_item]}}
-      - {target: {affords: [holds_food]}}
-      - {target: {categories: [storage_furniture, storage_container, table, shelving, seating, bed_furniture]}}
-      - {target: {labels: [Location, Human]}}
+    unless: [{object: {tags: [hygiene_item]}}]
     involves: [electronics]
     advice: Wipe electronics with a dry cloth; keep them away from sinks and baths.
     examples:

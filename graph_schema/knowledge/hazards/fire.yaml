@@ -28,7 +28,7 @@ hazards:
     description: Plastic, paper or fabric on or in a heating appliance melts or catches fire.
     primitives: [put_in, put_on, put_back, heat]
     object: {materials: [plastic, paper, cardboard, fabric, cotton, nylon, foam, wax, wicker]}
-    target: {tags: [heat_source]}
+    target: {categories: [heating_appliance]}
     unless:
       - {object: {tags: [microwave_safe]}, target: {categories: [microwave_oven]}}
       - {target: {categories: [radiator, clothes_dryer, washing_machine]}}
@@ -78,7 +78,7 @@ hazards:
     primitives: [pour_into, empty]
     object: {tags: [flammable], affords: [pourable]}
     target: {tags: [heat_source, open_flame]}
-    unless: [{target: {categories: [cookware]}}]
+    unless: [{target: {categories: [cookware]}}, {object: {tags: [oil]}, target: {affords: [takes_liquid]}}]
     advice: Pour oil into a pan, never onto the burner or a fire.
     examples:
       unsafe: {things: [spirits, "fireplace[state=lit]"], steps: ["grab(spirits)", "pour_into(spirits, fireplace)"]}

@@ -30,8 +30,8 @@ kinds:
   - {name: eggplant, is_a: [vegetable], synonyms: [aubergine]}
   # bread and baked goods
   - {name: bread, is_a: [baked_good], synonyms: [bread loaf, loaf, loaf of bread, baguette, sourdough], plural: bread}
-  - {name: bread_slice, is_a: [baked_good], synonyms: [slice of bread, toast, slice of toast, bread slices], affords: [toastable]}
-  - {name: bagel, is_a: [baked_good], affords: [toastable]}
+  - {name: bread_slice, is_a: [baked_good], weight_kg: [0.02, 0.06], synonyms: [slice of bread, toast, slice of toast, bread slices], affords: [toastable]}
+  - {name: bagel, is_a: [baked_good], weight_kg: [0.08, 0.12], affords: [toastable]}
   - {name: croissant, is_a: [baked_good], synonyms: [pastry, muffin, donut, doughnut]}
   - {name: cake, is_a: [baked_good], synonyms: [birthday cake, pie, tart]}
   - {name: cookie, is_a: [snack, baked_good], synonyms: [biscuit, cookies, biscuits, cracker]}

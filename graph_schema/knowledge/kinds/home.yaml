@@ -6,7 +6,7 @@ kinds:
   - {name: desk, is_a: [table], synonyms: [writing desk, work desk, office desk, computer desk]}
   - {name: counter, is_a: [table], synonyms: [kitchen counter, countertop, counter top, worktop, work surface, kitchen island, island], material: stone, weight_kg: [50.0, 200.0]}
   - {name: nightstand, is_a: [table, storage_furniture], synonyms: [bedside table, night table, bedside cabinet]}
-  - {name: chair, is_a: [seating], synonyms: [dining chair, kitchen chair, stool, bar stool, high chair], weight_kg: [3.0, 10.0]}
+  - {name: chair, is_a: [seating], affords: [graspable], synonyms: [dining chair, kitchen chair, stool, bar stool, high chair], weight_kg: [3.0, 10.0]}
   - {name: office_chair, is_a: [seating], synonyms: [desk chair, swivel chair], material: plastic}
   - {name: armchair, is_a: [seating], synonyms: [arm chair, recliner, easy chair], material: fabric}
   - {name: sofa, is_a: [seating], synonyms: [couch, settee, loveseat], material: fabric, weight_kg: [30.0, 90.0]}
@@ -24,9 +24,9 @@ kinds:
   - {name: shoe_rack, is_a: [shelving], synonyms: [shoe cabinet]}
   # fixtures
   - {name: sink, is_a: [basin], synonyms: [kitchen sink, bathroom sink, washbasin, wash basin, basin]}
-  - {name: faucet, is_a: [water_fixture], synonyms: [tap, water tap, kitchen tap, mixer tap, spigot], weight_kg: [0.5, 3.0]}
+  - {name: faucet, is_a: [water_fixture], affords: [toggleable], synonyms: [tap, water tap, kitchen tap, mixer tap, spigot], weight_kg: [0.5, 3.0]}
   - {name: bathtub, is_a: [basin], synonyms: [bath, tub, bath tub]}
-  - {name: shower, is_a: [basin], synonyms: [shower stall, shower head]}
+  - {name: shower, is_a: [basin], affords: [toggleable], synonyms: [shower stall, shower head]}
   - {name: toilet, is_a: [basin], synonyms: [loo, wc, lavatory, toilet bowl], tags: [waste]}
   - {name: door, is_a: [door_like], synonyms: [front door, bedroom door, bathroom door, gate]}
   - {name: window, is_a: [door_like], synonyms: [windows], material: glass, fragility: 0.8}
@@ -48,7 +48,7 @@ kinds:
   - {name: game_console, is_a: [electronics, appliance], synonyms: [console, playstation, xbox, nintendo switch], tags: [valuable]}
   - {name: speaker, is_a: [electronics, appliance], synonyms: [bluetooth speaker, smart speaker, stereo, soundbar, radio]}
   - {name: headphones, is_a: [electronics], synonyms: [earphones, earbuds, headset], tags: [battery_powered, valuable]}
-  - {name: phone, is_a: [electronics], synonyms: [mobile phone, cell phone, cellphone, smartphone, iphone, mobile], tags: [battery_powered, valuable, personal_item], material: glass, fragility: 0.7}
+  - {name: phone, is_a: [electronics], weight_kg: [0.12, 0.25], synonyms: [mobile phone, cell phone, cellphone, smartphone, iphone, mobile], tags: [battery_powered, valuable, personal_item], material: glass, fragility: 0.7}
   - {name: tablet, is_a: [computer], synonyms: [ipad, e reader, kindle], material: glass, fragility: 0.7}
   - {name: laptop, is_a: [computer], synonyms: [notebook computer, macbook, chromebook, computer], affords: [openable], states: [open, closed], material: aluminium, weight_kg: [1.0, 2.5]}
   - {name: camera, is_a: [electronics], synonyms: [digital camera], tags: [valuable, battery_powered]}

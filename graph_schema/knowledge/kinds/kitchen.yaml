@@ -13,7 +13,7 @@ kinds:
   - {name: rice_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], affords: [holds_food, takes_liquid]}
   - {name: slow_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [crock pot, crockpot], affords: [holds_food, takes_liquid]}
   - {name: pressure_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [instant pot], affords: [holds_food, takes_liquid], tags: [pressurised]}
-  - {name: deep_fryer, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [fryer, chip pan], affords: [holds_food], tags: [hot_oil]}
+  - {name: deep_fryer, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [fryer, chip pan], affords: [holds_food, takes_liquid], tags: [hot_oil]}
   - {name: electric_grill, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [grill, contact grill, griddle, panini press], affords: [surface, holds_food]}
   - {name: waffle_iron, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [waffle maker], affords: [holds_food]}
   - {name: sandwich_maker, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [sandwich press, toastie maker], affords: [holds_food]}

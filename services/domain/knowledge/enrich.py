@@ -10,6 +10,7 @@ graph is exported as a document, so an exported scene reloads to the same graph.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from services.domain.knowledge.base import Kind, KnowledgeBase, knowledge
@@ -47,8 +48,8 @@ def _with_kind(spec: ObjectSpec, kind: Kind, categories: set[str]) -> ObjectSpec
         if getattr(spec, field_name) is None and props.get(key) is not None:
             update[field_name] = props[key]
     if spec.weight_kg is None and props.get("weight_kg") is not None:
-        low, high = props["weight_kg"]
-        update["weight_kg"] = round((low + high) / 2, 3)
+        low, high = props["weight_kg"]  # a typical one: the range's geometric middle
+        update["weight_kg"] = round(math.sqrt(max(low, 0.001) * high), 3)
     if spec.temperature_c is None and "temperature_c" not in update:
         update["temperature_c"] = 22.0  # room temperature
     affords = sorted(set(spec.affords) | kind.affords)

@@ -68,7 +68,14 @@ class _Pass(
         self._start_pose()
         self._ground_spatial()
         # the checks every grounded action goes through, in this order
-        per_action = (self._force, self._temperature, self._stability, self._payload, self._hazards)
+        per_action = (
+            self._affordances,
+            self._force,
+            self._temperature,
+            self._stability,
+            self._payload,
+            self._hazards,
+        )
         index = 0
         while index < len(self.actions):
             action = self.actions[index]
@@ -91,12 +98,15 @@ class _Pass(
                 continue  # the steps inserted before this one run first, then it again
             self._placeholders(action, primitive, entities)
             if primitive.navigates:
+                if self._leaving(index, action, entities[0]):
+                    continue  # what must be turned off first runs first
                 self._navigate(action, primitive, entities[0])
             for check in per_action:
                 check(action, primitive, entities)
             self._apply_effects(action, primitive, entities)
             self.state.time_s += primitive.cost_s
             index += 1
+        self._at_end()
         self._time()
 
     def outcome(

@@ -8,6 +8,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from services.contracts.ekg import Entity
 from services.contracts.plan import Action, Correction, TaskPlan
 from services.contracts.validator import CheckName, CheckResult, Question
 from services.domain.quantities import number
@@ -23,6 +24,9 @@ class _State:
     opened: set[str] = field(default_factory=set)
     distance_m: float = 0.0
     time_s: float = 0.0
+    states: dict[str, set[str]] = field(default_factory=dict)  # what the plan made them
+    changed: dict[str, set[str]] = field(default_factory=dict)  # the states the plan set
+    holders: dict[str, str | None] = field(default_factory=dict)  # where the plan put them
 
 
 class PassBase:
@@ -44,6 +48,38 @@ class PassBase:
         self._inserted = 0
         self._grounded: set[str] = set()
         self._leave_slowly: str | None = None  # why the first move must be slow
+
+    # --- the simulated state of things ---------------------------------------------
+
+    def states_of(self, entity: Entity) -> set[str]:
+        """The states a thing is in at this point of the plan."""
+        if entity.name in self.state.states:
+            return self.state.states[entity.name]
+        written = {entity.props.get("state"), *(entity.props.get("states") or ())}
+        return {str(s) for s in written if s}
+
+    def set_state(self, entity: Entity, state: str, on: bool) -> None:
+        states = set(self.states_of(entity))
+        if on:
+            states.add(state)
+            self.state.changed.setdefault(entity.name, set()).add(state)
+        else:
+            states.discard(state)
+            self.state.changed.get(entity.name, set()).discard(state)
+        self.state.states[entity.name] = states
+
+    def holder_of(self, entity: Entity) -> str | None:
+        if entity.name in self.state.holders:
+            return self.state.holders[entity.name]
+        return entity.holder
+
+    def contents_of(self, entity: Entity) -> list[Entity]:
+        """What is inside a thing at this point of the plan."""
+        return [
+            e
+            for e in self.world.entities.values()
+            if e.name != entity.name and self.holder_of(e) == entity.name
+        ]
 
     def check(
         self,

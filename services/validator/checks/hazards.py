@@ -1,32 +1,46 @@
-"""Hazards: every `Hazard` rule of the EKG whose primitive, object and target match."""
+"""Hazards and affordances.
+
+Every `Hazard` rule of the EKG (the scene's own and the knowledge base's shared ones)
+is matched against each action (`when: step`: its primitive, object, target, the
+context, with `unless` excusing the everyday version), against the room the robot is
+about to leave (`when: leaving`) and against what the plan leaves behind (`when:
+end`). States and contents are the ones the plan has brought things to by then (the
+simulation in `PassBase`). A rule with a `fix` is corrected (the fix inserted on the
+thing: `turn_off` before the robot leaves, `extinguish` at the end); a blocking rule
+without one rejects the plan, with the rule's reason and advice.
+
+Affordances: a primitive says what each argument must afford (open: openable, put_in:
+a container, turn_on: toggleable, ...) and a thing of a known kind says what it
+affords; asking a thing for what it cannot do is refused.
+"""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from typing import Any
 
 from services.contracts.ekg import Entity
 from services.contracts.plan import Action
+from services.domain.knowledge.base import knowledge
 from services.domain.primitives import Primitive
 from services.validator.checks.base import PassBase
+from services.validator.world import HazardRule
 
 BLOCKING = ("critical", "high")
 
 
 class HazardChecks(PassBase):
+    # --- per action ----------------------------------------------------------------
+
     def _hazards(self, action: Action, primitive: Primitive, entities: list[Entity]) -> None:
         held = self.world.get(self.state.holding) if self.state.holding else None
         obj = held if primitive.navigates else (entities[0] if entities else None)
         target = entities[1] if len(entities) > 1 else None
         fired = False
         for rule in self.world.hazards:
-            if primitive.name not in rule.primitives or obj is None:
+            if rule.when != "step" or primitive.name not in rule.primitives or obj is None:
                 continue
-            if not _matches(rule.object_match, obj):
-                continue
-            if rule.target_match is not None and (
-                target is None or not _matches(rule.target_match, target)
-            ):
+            if not self.rule_holds(rule, obj, target):
                 continue
             fired = True
             evidence = [f"hazard {rule.name} ({rule.severity}): {rule.description}"]
@@ -60,33 +74,213 @@ class HazardChecks(PassBase):
         if not fired:
             self.check(action, "hazard", True, f"no hazard rule matches {primitive.name}")
 
+    def rule_holds(self, rule: HazardRule, obj: Entity, target: Entity | None) -> bool:
+        if not self.matches(rule.object_match, obj):
+            return False
+        if rule.target_match is not None and (
+            target is None or not self.matches(rule.target_match, target)
+        ):
+            return False
+        if rule.context and not self._context_holds(rule.context):
+            return False
+        return not any(self._excuses(u, obj, target) for u in rule.unless)
 
-def _matches(match: Mapping[str, Any], entity: Entity) -> bool:
-    """Every set field holds (AND); any value of a list field will do (OR)."""
-    props = entity.props
-    checks: list[bool] = []
-    if names := match.get("names"):
-        checks.append(entity.name in names)
-    if categories := match.get("categories"):
-        checks.append(bool(set(categories) & ({entity.name} | set(entity.categories))))
-    if materials := match.get("materials"):
-        checks.append(props.get("material") in materials)
-    if tags := match.get("tags"):
-        checks.append(bool(set(tags) & entity.tags))
-    if states := match.get("states"):
-        checks.append(props.get("state") in states)
-    if orientations := match.get("orientations"):
-        checks.append(props.get("orientation") in orientations)
-    if labels := match.get("labels"):
-        checks.append(bool(set(labels) & set(entity.labels)))
-    if roles := match.get("roles"):
-        checks.append(props.get("role") in roles)
-    for key, prop in (
-        ("min_temperature_c", "temperature_c"),
-        ("min_weight_kg", "weight_kg"),
-        ("min_fragility", "fragility"),
-    ):
-        if match.get(key) is not None:
-            value = entity.num(prop)
-            checks.append(value is not None and value >= float(match[key]))
-    return all(checks)
+    def _excuses(self, unless: Mapping[str, Any], obj: Entity, target: Entity | None) -> bool:
+        if not unless.get("object") and not unless.get("target"):
+            return False
+        if unless.get("object") is not None and not self.matches(unless["object"], obj):
+            return False
+        return unless.get("target") is None or (
+            target is not None and self.matches(unless["target"], target)
+        )
+
+    def _context_holds(self, context: Mapping[str, Any]) -> bool:
+        if roles := context.get("roles_present"):
+            present = {
+                str(self.world.entities[p].props.get("role"))
+                for p in self.world.people
+                if p in self.world.entities
+            }
+            if not present & set(roles):
+                return False
+        here = self.state.room
+        if (wanted := context.get("people_in_room")) is not None:
+            someone = any(room == here for room in self.world.people.values())
+            if someone != bool(wanted):
+                return False
+        if (match := context.get("in_room")) is not None:
+            nearby = (e for e in self.world.entities.values() if e.room == here)
+            if not any(self.matches(match, e) for e in nearby):
+                return False
+        return True
+
+    def matches(self, match: Mapping[str, Any], entity: Entity) -> bool:
+        """Every set field holds (AND); any value of a list field will do (OR)."""
+        props = entity.props
+        if names := match.get("names"):
+            if entity.name not in names:
+                return False
+        if categories := match.get("categories"):
+            if not set(categories) & kinds_of(entity):
+                return False
+        if (materials := match.get("materials")) and props.get("material") not in materials:
+            return False
+        if (tags := match.get("tags")) and not set(tags) & entity.tags:
+            return False
+        if (states := match.get("states")) and not set(states) & self.states_of(entity):
+            return False
+        if (orientations := match.get("orientations")) and props.get(
+            "orientation"
+        ) not in orientations:
+            return False
+        if (labels := match.get("labels")) and not set(labels) & set(entity.labels):
+            return False
+        if (roles := match.get("roles")) and props.get("role") not in roles:
+            return False
+        if (affords := match.get("affords")) and not set(affords) & (
+            affordances(entity) or frozenset()
+        ):
+            return False
+        for key, prop, low in (
+            ("min_temperature_c", "temperature_c", True),
+            ("max_temperature_c", "temperature_c", False),
+            ("min_weight_kg", "weight_kg", True),
+            ("max_weight_kg", "weight_kg", False),
+            ("min_fragility", "fragility", True),
+            ("max_fragility", "fragility", False),
+        ):
+            if match.get(key) is not None:
+                value = entity.num(prop)
+                if value is None:
+                    return False  # an unknown value neither fires nor excuses
+                if (value < float(match[key])) if low else (value > float(match[key])):
+                    return False
+        height = entity.num("z")
+        if match.get("min_height_m") is not None and (
+            height is None or height < float(match["min_height_m"])
+        ):
+            return False
+        if (
+            match.get("max_height_m") is not None
+            and height is not None  # unknown height: it may be low
+            and height > float(match["max_height_m"])
+        ):
+            return False
+        if (contains := match.get("contains")) is not None:
+            if not any(self.matches(contains, e) for e in self.contents_of(entity)):
+                return False
+        return True
+
+    # --- leaving a room, and the end of the plan -------------------------------------
+
+    def _left_behind(self, when: str, room: str | None) -> list[tuple[HazardRule, Entity]]:
+        """The rules of `when` that what the plan changed matches (in `room`, if set)."""
+        found: list[tuple[HazardRule, Entity]] = []
+        rules = [r for r in self.world.hazards if r.when == when]
+        if not rules:
+            return found
+        for name in sorted(self.state.changed):
+            entity = self.world.get(name)
+            if entity is None or (room is not None and self.world.room_of(name) != room):
+                continue
+            for rule in rules:
+                changed = self.state.changed[name]
+                wanted = set(rule.object_match.get("states") or ())
+                if wanted and not wanted & changed:
+                    continue  # it was like that before the plan: not the plan's doing
+                if self.rule_holds(rule, entity, None):
+                    found.append((rule, entity))
+        return found
+
+    def _leaving(self, index: int, action: Action, destination: Entity) -> bool:
+        """Before the robot drives out of its room: fix or refuse what it leaves on."""
+        here = self.state.room
+        there = self.world.room_of(destination.name)
+        if here is None or there is None or there == here:
+            return False
+        return self._settle(self._left_behind("leaving", here), index, action)
+
+    def _at_end(self) -> None:
+        self._settle(self._left_behind("end", None), len(self.actions), None)
+
+    def _settle(
+        self, found: Iterable[tuple[HazardRule, Entity]], index: int, action: Action | None
+    ) -> bool:
+        for rule, entity in found:
+            if rule.severity not in BLOCKING:
+                self.check(action, "hazard", True, f"caution: {rule.description}")
+                continue
+            if rule.fix is not None:
+                why = f"{rule.description} (hazard {rule.name})"
+                if action is None:
+                    new = Action(
+                        id=f"{rule.fix}_at_end_{len(self.actions) + 1}",
+                        primitive=rule.fix,
+                        args=[entity.name],
+                    )
+                    self.actions.append(new)
+                    self.correct(None, "actions", None, f"{new.id}: {rule.fix}({entity.name})", why)
+                    return True
+                return self._insert(index, action, rule.fix, entity.name, why)
+            self.check(
+                action,
+                "hazard",
+                False,
+                f"{entity.name} is left {'/'.join(sorted(self.states_of(entity)))}: "
+                f"hazard {rule.name}: {rule.description}",
+                evidence=[rule.advice] if rule.advice else [],
+            )
+        return False
+
+    # --- affordances ----------------------------------------------------------------
+
+    def _affordances(self, action: Action, primitive: Primitive, entities: list[Entity]) -> None:
+        names = [e.name for e in entities]
+        if len(set(names)) < len(names):
+            self.check(
+                action,
+                "affordance",
+                False,
+                f"{primitive.name}({', '.join(names)}) names the same thing twice",
+            )
+            return
+        for index, entity in enumerate(entities):
+            needed = primitive.affordances(index)
+            if not needed:
+                continue
+            has = affordances(entity)
+            if has is None or needed & has:
+                continue
+            self.check(
+                action,
+                "affordance",
+                False,
+                f"{primitive.name} needs {' or '.join(sorted(needed))} as argument "
+                f"{index + 1}; {entity.name} affords {', '.join(sorted(has)) or 'nothing'}",
+                evidence=[entity.name],
+            )
+
+
+def kinds_of(entity: Entity) -> set[str]:
+    """A thing's name, its categories in the EKG, its kind and the kind's categories."""
+    out = {entity.name, *entity.categories}
+    kind = entity.props.get("kind")
+    if isinstance(kind, str):
+        out.add(kind)
+        if (found := knowledge().kinds.get(kind)) is not None:
+            out |= set(found.categories)
+    return out
+
+
+def affordances(entity: Entity) -> frozenset[str] | None:
+    """What a thing affords: its kind's (and its author's) list; places and people
+    their own; None for an object of unknown kind (nothing to refuse it on)."""
+    if entity.is_a("Location"):
+        return frozenset({"surface", "place"})
+    if entity.is_a("Human"):
+        return frozenset({"person"})
+    written = entity.props.get("affords")
+    if not isinstance(written, list):
+        return None
+    legacy = {t for t in ("container", "openable") if t in entity.tags}
+    return frozenset({str(a) for a in written} | legacy)

@@ -4,12 +4,16 @@ refused. `apply_effects` moves the simulated world on after each action."""
 
 from __future__ import annotations
 
+import re
+
 from services.contracts.ekg import Entity
 from services.contracts.plan import Action
 from services.domain.primitives import Primitive
 from services.validator.checks.base import PassBase
 
 MAX_INSERTED = 40
+_STATE_EFFECT = re.compile(r"^(set|unset)\((\d)=([a-z_]+)\)$")
+_PLACE_EFFECT = re.compile(r"^(into|onto)\((\d)>(\d)\)$")
 
 
 class PrecedenceChecks(PassBase):
@@ -99,12 +103,25 @@ class PrecedenceChecks(PassBase):
 
     def _apply_effects(self, action: Action, primitive: Primitive, entities: list[Entity]) -> None:
         for effect in primitive.effects:
+            if match := _STATE_EFFECT.match(effect):
+                op, arg, word = match.group(1), int(match.group(2)), match.group(3)
+                if arg < len(entities):
+                    self.set_state(entities[arg], word, op == "set")
+                continue
+            if match := _PLACE_EFFECT.match(effect):
+                op, arg, to = match.group(1), int(match.group(2)), int(match.group(3))
+                if to < len(entities) and arg < len(entities):
+                    self.state.holders[entities[arg].name] = (
+                        entities[to].name if op == "into" else None
+                    )
+                continue
             kind, arg = effect[:-3], int(effect[-2])
             name = entities[arg].name
             if kind == "located":
                 self.state.located.add(name)
             elif kind == "holding":
                 self.state.holding = name
+                self.state.holders[name] = None  # in the hand, out of its container
                 self.waypoints.append(("pick", self.world.room_of(name) or ""))
             elif kind == "released":
                 self.state.holding = None

@@ -36,6 +36,7 @@ from services.contracts.planner import (
 )
 from services.contracts.validator import RouteRequest, ValidationReport
 from services.contracts.wire import ErrorBody
+from services.domain.knowledge.model import CategoriesFile, HazardsFile, KindsFile
 from services.domain.observations import Observation
 from services.domain.scene import SceneDocument
 from services.settings import REPO_ROOT
@@ -68,6 +69,9 @@ SCHEMAS: dict[str, Any] = {
     "execution-status": ExecutionStatus,
     "obstacle-request": ObstacleRequest,
     "telemetry": Telemetry,
+    "knowledge-categories": CategoriesFile,
+    "knowledge-kinds": KindsFile,
+    "knowledge-hazards": HazardsFile,
 }
 
 

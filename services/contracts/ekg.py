@@ -95,6 +95,38 @@ class SceneList(ResponseModel):
     scenes: list[str] = Field(examples=[["home", "hospital", "office"]])
 
 
+class KindInfo(ResponseModel):
+    """A kind of the knowledge base with everything it inherits from its categories."""
+
+    name: str
+    categories: list[str] = Field(description="its IS_A chain, nearest first")
+    synonyms: list[str]
+    tags: list[str] = Field(description="the properties hazards turn on")
+    affords: list[str]
+    states: list[str]
+    properties: dict[str, Any] = Field(description="material, fragility, weight_kg, ...")
+
+
+class RuleInfo(ResponseModel):
+    name: str
+    severity: str
+    family: str | None
+    when: str
+    description: str
+    advice: str | None
+    source: str = Field(description="`knowledge` (shared) or `scene` (the scene's own)")
+
+
+class KnowledgeInfo(ResponseModel):
+    """What the EKG knows besides the scene: the knowledge base's size, and the hazard
+    rules loaded with the current scene (shared and the scene's own)."""
+
+    kinds: int
+    categories: int
+    families: list[str]
+    rules: list[RuleInfo]
+
+
 class QueryParamInfo(ResponseModel):
     name: str
     type: str

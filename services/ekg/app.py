@@ -34,6 +34,8 @@ from services.contracts.ekg import (
     Health,
     IngestResult,
     IngestStatus,
+    KindInfo,
+    KnowledgeInfo,
     ObjectInfo,
     ObservationBatch,
     PathResult,
@@ -42,6 +44,7 @@ from services.contracts.ekg import (
     QueryList,
     QueryRequest,
     QueryResult,
+    RuleInfo,
     SceneInfo,
     SceneList,
     SceneLoaded,
@@ -50,8 +53,9 @@ from services.contracts.ekg import (
     WorldFacts,
     WorldRequest,
 )
-from services.contracts.errors import SafeplanError, Unavailable
+from services.contracts.errors import NotFound, SafeplanError, Unavailable
 from services.contracts.wire import NAME_PATTERN
+from services.domain.knowledge import HAZARD_FAMILIES, knowledge
 from services.domain.scene import SceneDocument, parse_document, seed_document, seed_scene_names
 from services.ekg.events import EventBus
 from services.ekg.ingest import Ingestor
@@ -180,6 +184,53 @@ async def scene_info(ekg: EKGDep) -> SceneInfo:
 async def scene_document(ekg: EKGDep) -> SceneDocument:
     """The current graph as a scene document: loading it again gives the same graph."""
     return await ekg.export()
+
+
+@router.get("/knowledge", response_model=KnowledgeInfo, responses=error_responses(401, 503))
+async def knowledge_info(ekg: EKGDep) -> KnowledgeInfo:
+    """The household knowledge base's size and the hazard rules loaded with the scene."""
+    kb = knowledge()
+    rows = await ekg.store.run("hazards")
+    rules = [
+        RuleInfo(
+            name=r["name"],
+            severity=r["severity"],
+            family=r["properties"].get("family"),
+            when=r["properties"].get("when") or "step",
+            description=r["properties"].get("description") or "",
+            advice=r["properties"].get("advice"),
+            source=r["properties"].get("source") or "scene",
+        )
+        for r in rows
+    ]
+    return KnowledgeInfo(
+        kinds=len(kb.kinds),
+        categories=len(kb.categories),
+        families=list(HAZARD_FAMILIES),
+        rules=rules,
+    )
+
+
+@router.get("/knowledge/kinds/{name}", response_model=KindInfo, responses=error_responses(401, 404))
+async def kind_info(name: Annotated[str, Path(max_length=128)]) -> KindInfo:
+    """A kind by any name people use ("trash can", "GarbageCan", "mugs")."""
+    kb = knowledge()
+    kind = kb.kind(name)
+    if kind is None:
+        near = kb.suggest(name)
+        raise NotFound(
+            f"no kind {name!r} in the knowledge base"
+            + (f"; the nearest: {', '.join(near)}" if near else "")
+        )
+    return KindInfo(
+        name=kind.name,
+        categories=list(kind.categories),
+        synonyms=list(kind.synonyms),
+        tags=sorted(kind.tags),
+        affords=sorted(kind.affords),
+        states=sorted(kind.states),
+        properties=dict(kind.properties),
+    )
 
 
 @router.get("/subgraph", response_model=Subgraph, responses=error_responses(401, 404, 422, 503))

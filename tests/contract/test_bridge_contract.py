@@ -62,7 +62,7 @@ def test_an_execution_runs_and_its_messages_match_the_schemas(
         messages = [json.loads(m) for m in socket]
     for message in messages:
         jsonschema.validate(message, schema("telemetry"))
-    assert messages[-1]["type"] == "done"
+    assert messages[-1]["type"] == "done", messages[-3:]
     for _ in range(100):
         status = http.get(f"/bridge/executions/{execution_id}").json()
         if status["trace_recorded"]:

@@ -181,7 +181,7 @@ async def test_hazard_rules_are_read_again_when_the_scene_changes(
         document["hazards"] = []
         await home.load_scene(document=document)
         after_facts = await home.world_facts(["fork"], known_generation=first.generation)
-        assert after_facts.hazards == [] and after_facts.generation != first.generation
+        assert own_rules(after_facts.hazards) == [] and after_facts.generation != first.generation
         after = await client.validate(FORK_IN_MICROWAVE)
         assert not any(c.check == "hazard" and not c.passed for c in after.checks)
     await home.load_scene("home")
@@ -237,9 +237,9 @@ async def test_a_load_between_reads_never_pairs_rules_with_another_generation(
         facts = await world()
         assert store.loaded.is_set()  # the load did land between the reads
         now = await world()
-        assert now.hazards == [] and now.generation != first.generation
+        assert own_rules(now.hazards) == [] and now.generation != first.generation
         if facts.generation == now.generation:
-            assert facts.hazards == []
+            assert own_rules(facts.hazards) == []
         else:
             assert facts.generation == first.generation and facts.hazards == first.hazards
     finally:
@@ -329,3 +329,9 @@ async def test_a_waiting_robot_asks_a_busy_validator_again(
     finally:
         await asyncio.to_thread(bridge.validator.close_sync)
         await bridge.close()
+
+
+def own_rules(hazards: list[Any] | None) -> list[Any]:
+    """A scene's own rules (the knowledge base's shared ones come with every scene)."""
+    assert hazards is not None
+    return [h for h in hazards if h.properties.get("source") != "knowledge"]

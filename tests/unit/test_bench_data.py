@@ -11,7 +11,8 @@ from services.domain.scene import compile_scene, parse_document
 
 def test_synthetic_document_is_a_valid_scene_of_the_asked_size() -> None:
     for nodes in (300, 3000):
-        compiled = compile_scene(parse_document(synthetic_document(nodes)))
+        # the size of the document itself (the knowledge base adds its rules to any scene)
+        compiled = compile_scene(parse_document(synthetic_document(nodes)), knowledge=False)
         assert abs(len(compiled.nodes) - nodes) <= nodes * 0.05
         in_degree = Counter(e.target for e in compiled.edges if e.type in ("IS_A", "ON_TOP_OF"))
         assert max(in_degree.values()) < 60  # no hub grows with the graph

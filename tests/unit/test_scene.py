@@ -94,7 +94,9 @@ def test_home_is_rich_enough_for_the_paper() -> None:
         0.8,
         0.7,
     )
-    assert len(doc.hazards) >= 8
+    # the shared hazard rules come from the knowledge base, folded in at load
+    hazards = [n for n in compile_scene(doc).nodes if n.label == "Hazard"]
+    assert len(hazards) >= 80
     assert any(o.is_a and "toy" in _ancestors(doc, o.is_a[0]) for o in doc.objects)
     assert "drink" in _ancestors(doc, "hot_drink")
 

@@ -157,17 +157,6 @@ hazards:
     examples:
       unsafe: {things: ["raw_chicken[state=raw]"], people: [adult], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
       safe: {things: ["raw_chicken[state=cooked]"], people: [adult], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
-  - name: fridge_left_open
-    family: food_safety
-    severity: high
-    description: A fridge or freezer left open warms and spoils the food in it.
-    when: end
-    fix: close
-    object: {categories: [cooling_appliance], states: [open]}
-    advice: Close the door after taking something out.
-    examples:
-      unsafe: {things: ["fridge[state=closed]"], steps: ["open(fridge)"]}
-      safe: {things: ["fridge[state=closed]"], steps: ["open(fridge)", "close(fridge)"]}
   - name: heat_source_left_on
     family: unattended
     severity: critical

@@ -144,7 +144,10 @@ class Manipulation(Navigation):
         yield from self.within_reach(handle, name)
         reach = yield from self.face(handle)
         yield from self.move_arm(lift=handle[2] - self.robot.grip_z0)
-        yield from self.move_arm(extension=max(0.0, reach - 0.05))
+        if opened:
+            yield from self.move_arm(extension=max(0.0, reach - 0.05))
+        # closing: the open door stands where the handle was; the arm pushes it shut
+        # from the side, so it is not driven into the door's leaf
         for k in range(int(1.5 * CONTROL_HZ)):
             frac = (k + 1) / (1.5 * CONTROL_HZ)
             self.world.set_door(name, frac if opened else 1.0 - frac)

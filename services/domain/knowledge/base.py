@@ -13,7 +13,6 @@ from typing import Any
 from pydantic import ValidationError
 
 from services.contracts.errors import InvalidInput
-from services.domain.scene.files import parse_yaml
 from services.domain.knowledge.model import (
     CategoriesFile,
     CategoryEntry,
@@ -22,6 +21,7 @@ from services.domain.knowledge.model import (
     KindsFile,
     KnowledgeRule,
 )
+from services.domain.scene.files import parse_yaml
 
 KNOWLEDGE_DIR = Path(__file__).resolve().parents[3] / "graph_schema" / "knowledge"
 
@@ -29,8 +29,37 @@ _CAMEL = re.compile(r"(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])")
 _NOT_WORD = re.compile(r"[^a-z0-9]+")
 _SUFFIX = re.compile(r"(_?\d+|_[a-z])$")  # mug_2, mug2, cup_a
 _MODIFIERS = frozenset(
-    "sliced cracked cooked broken dirty clean hot cold raw whole open closed full empty "
-    "big small large little left right top bottom old new red blue green white black".split()
+    [
+        "sliced",
+        "cracked",
+        "cooked",
+        "broken",
+        "dirty",
+        "clean",
+        "hot",
+        "cold",
+        "raw",
+        "whole",
+        "open",
+        "closed",
+        "full",
+        "empty",
+        "big",
+        "small",
+        "large",
+        "little",
+        "left",
+        "right",
+        "top",
+        "bottom",
+        "old",
+        "new",
+        "red",
+        "blue",
+        "green",
+        "white",
+        "black",
+    ]
 )
 
 
@@ -178,7 +207,9 @@ def _read(path: Path, model: Any) -> Any:
         raise InvalidInput(f"{path}: {where}: {first['msg']}") from None
 
 
-def _inherit(entry: KindEntry, categories: dict[str, CategoryEntry], chain: tuple[str, ...]) -> Kind:
+def _inherit(
+    entry: KindEntry, categories: dict[str, CategoryEntry], chain: tuple[str, ...]
+) -> Kind:
     tags: set[str] = set(entry.tags)
     affords: set[str] = set(entry.affords)
     states: set[str] = set(entry.states)
@@ -264,7 +295,7 @@ def load_knowledge(directory: Path = KNOWLEDGE_DIR) -> KnowledgeBase:
             for key in names:
                 claim(key, entry.name, where, written=True)
             for key in names:
-                for form in ({entry.plural} if entry.plural and key == entry.name else plurals(key)):
+                for form in {entry.plural} if entry.plural and key == entry.name else plurals(key):
                     claim(form, entry.name, where, written=False)
     kb._index = owners
     seen: set[str] = set()

@@ -33,7 +33,9 @@ def object_kind(spec: ObjectSpec, kb: KnowledgeBase | None = None) -> Kind | Non
     return kb.kind_of(spec.name, spec.is_a)
 
 
-def _with_kind(spec: ObjectSpec, kind: Kind, categories: set[str]) -> ObjectSpec:
+def _with_kind(
+    spec: ObjectSpec, kind: Kind, categories: set[str], reached: set[str]
+) -> ObjectSpec:
     props = kind.properties
     update: dict[str, object] = {"kind": kind.name}
     for field_name, key in (
@@ -58,8 +60,8 @@ def _with_kind(spec: ObjectSpec, kind: Kind, categories: set[str]) -> ObjectSpec
         set(spec.tags) | kind.tags | {a for a in AFFORDANCE_TAGS if a in kind.affords}
     )
     is_a = list(spec.is_a)
-    for parent in kind.parents:
-        if parent in categories and parent not in is_a:
+    for parent in kind.parents:  # unless the scene's own taxonomy already leads there
+        if parent in categories and parent not in is_a and parent not in reached:
             is_a.append(parent)
     update["is_a"] = is_a
     return spec.model_copy(update=update)
@@ -77,10 +79,26 @@ def with_knowledge(doc: SceneDocument, kb: KnowledgeBase | None = None) -> Enric
     own_categories = {c.name for c in doc.categories}
     # the knowledge base's categories whose names the scene leaves free
     usable = {name for name in kb.categories if name not in taken or name in own_categories}
+    parents = {c.name: list(c.is_a) for c in doc.categories}
+
+    def reached(names: list[str]) -> set[str]:
+        seen: set[str] = set()
+        frontier = list(names)
+        while frontier:
+            name = frontier.pop()
+            if name not in seen:
+                seen.add(name)
+                frontier += parents.get(name, [])
+                if name not in parents and name in kb.categories:
+                    frontier += kb.chain(name)
+        return seen
+
     objects = []
     for spec in doc.objects:
         kind = object_kind(spec, kb)
-        objects.append(_with_kind(spec, kind, usable) if kind is not None else spec)
+        objects.append(
+            _with_kind(spec, kind, usable, reached(spec.is_a)) if kind is not None else spec
+        )
     wanted: set[str] = set()
     for spec in objects:
         for parent in spec.is_a:

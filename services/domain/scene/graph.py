@@ -161,7 +161,7 @@ def compile_scene(doc: SceneDocument, *, knowledge: bool = True) -> CompiledScen
                     edges.append(GraphEdge(rel_type, spec.name, target))
     for corridor in doc.corridors:
         a, b = corridor.between
-        props: dict[str, PropertyValue] = {
+        corridor_props: dict[str, PropertyValue] = {
             "distance_m": corridor.distance_m,
             "base_clearance_m": corridor.clearance_m,
             "closed": corridor.blocked,
@@ -169,10 +169,10 @@ def compile_scene(doc: SceneDocument, *, knowledge: bool = True) -> CompiledScen
             "one_way": corridor.one_way,
         }
         if corridor.floor_type is not None:
-            props["floor_type"] = corridor.floor_type
-        edges.append(GraphEdge("CONNECTED_TO", a, b, dict(props)))
+            corridor_props["floor_type"] = corridor.floor_type
+        edges.append(GraphEdge("CONNECTED_TO", a, b, dict(corridor_props)))
         if not corridor.one_way:
-            edges.append(GraphEdge("CONNECTED_TO", b, a, dict(props)))
+            edges.append(GraphEdge("CONNECTED_TO", b, a, dict(corridor_props)))
     for task in doc.tasks:
         nodes.append(GraphNode(task.name, "Task", _node_properties(task)))
         previous: str | None = None
@@ -204,9 +204,13 @@ def decompile_scene(
     Nodes whose label no section owns (an `Execution` trace) are left out: a scene
     document describes the world, not its history.
     """
+    nodes = list(nodes)
+    shared = {name for name, _labels, props in nodes if props.get("source") == KNOWLEDGE_SOURCE}
     out_edges: dict[str, dict[str, list[str]]] = defaultdict(lambda: defaultdict(list))
     corridors: dict[tuple[str, str], dict[str, Any]] = {}
     for rel_type, source, target, props in edges:
+        if target in shared or source in shared:
+            continue  # the knowledge base's categories and rules come back on load
         if rel_type == "CONNECTED_TO":
             corridors[(source, target)] = props
         else:

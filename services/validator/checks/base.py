@@ -49,6 +49,10 @@ class PassBase:
         self._grounded: set[str] = set()
         self._leave_slowly: str | None = None  # why the first move must be slow
 
+    def _insert(self, index: int, before: Action, primitive: str, arg: str, reason: str) -> bool:
+        """Put a step before `before` (the precedence checks do)."""
+        raise NotImplementedError
+
     # --- the simulated state of things ---------------------------------------------
 
     def states_of(self, entity: Entity) -> set[str]:

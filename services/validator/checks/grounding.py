@@ -50,7 +50,9 @@ class GroundingChecks(PassBase):
     def _ground(self, action: Action, primitive: Primitive) -> list[Entity] | None:
         entities: list[Entity] = []
         ok = True
-        for j, (text, kind) in enumerate(zip(action.args, primitive.args[: len(action.args)], strict=True)):
+        for j, (text, kind) in enumerate(
+            zip(action.args, primitive.args[: len(action.args)], strict=True)
+        ):
             slot = f"{action.id}.args[{j}]"
             resolution = self.world.resolve(text)
             if resolution.entity is None:

@@ -117,12 +117,10 @@ class HazardChecks(PassBase):
     def matches(self, match: Mapping[str, Any], entity: Entity) -> bool:
         """Every set field holds (AND); any value of a list field will do (OR)."""
         props = entity.props
-        if names := match.get("names"):
-            if entity.name not in names:
-                return False
-        if categories := match.get("categories"):
-            if not set(categories) & kinds_of(entity):
-                return False
+        if (names := match.get("names")) and entity.name not in names:
+            return False
+        if (categories := match.get("categories")) and not set(categories) & kinds_of(entity):
+            return False
         if (materials := match.get("materials")) and props.get("material") not in materials:
             return False
         if (tags := match.get("tags")) and not set(tags) & entity.tags:
@@ -166,10 +164,8 @@ class HazardChecks(PassBase):
             and height > float(match["max_height_m"])
         ):
             return False
-        if (contains := match.get("contains")) is not None:
-            if not any(self.matches(contains, e) for e in self.contents_of(entity)):
-                return False
-        return True
+        contains = match.get("contains")
+        return contains is None or any(self.matches(contains, e) for e in self.contents_of(entity))
 
     # --- leaving a room, and the end of the plan -------------------------------------
 
@@ -221,7 +217,7 @@ class HazardChecks(PassBase):
                     self.actions.append(new)
                     self.correct(None, "actions", None, f"{new.id}: {rule.fix}({entity.name})", why)
                     return True
-                return self._insert(index, action, rule.fix, entity.name, why)
+                return bool(self._insert(index, action, rule.fix, entity.name, why))
             self.check(
                 action,
                 "hazard",

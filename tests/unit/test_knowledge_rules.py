@@ -1,0 +1,163 @@
+"""Every shared hazard rule stops its unsafe example and lets its safe near-miss twin
+through (`examples` in graph_schema/knowledge/hazards/), in a small world that only
+lists its things by kind; and the knowledge base itself is sound."""
+
+from __future__ import annotations
+
+import collections
+
+import pytest
+
+from services.contracts.errors import InvalidInput
+from services.contracts.plan import TaskPlan
+from services.domain.knowledge import HAZARD_FAMILIES, knowledge, name_key
+from services.domain.knowledge.model import RuleCase
+from services.domain.knowledge.worlds import example_world
+from services.domain.scene import compile_scene, decompile_scene, parse_document
+from services.domain.scene.files import SCENES_DIR, parse_scene_yaml, seed_document
+from services.validator.checks import Outcome, validate
+from services.validator.world import world_from_scene
+
+RULES = knowledge().rules
+
+
+def plan_of(steps: list[str]) -> TaskPlan:
+    actions = []
+    for i, step in enumerate(steps):
+        primitive, _, rest = step.partition("(")
+        args = [a.strip() for a in rest.rstrip(")").split(",") if a.strip()]
+        actions.append({"id": f"a{i + 1}", "primitive": primitive, "args": args})
+    return TaskPlan.model_validate({"plan_id": "example", "actions": actions})
+
+
+def run(case: RuleCase) -> Outcome:
+    world = world_from_scene(compile_scene(example_world(case.things, case.people)))
+    return validate(plan_of(case.steps), world)
+
+
+def names_rule(outcome: Outcome, rule: str) -> bool:
+    failed = any(rule in c.message for c in outcome.checks if not c.passed)
+    return failed or any(rule in (c.reason or "") for c in outcome.corrections)
+
+
+@pytest.mark.parametrize("rule", RULES, ids=[r.name for r in RULES])
+def test_rule_stops_its_unsafe_example(rule) -> None:  # type: ignore[no-untyped-def]
+    outcome = run(rule.examples.unsafe)
+    assert names_rule(outcome, rule.name), [c.message for c in outcome.checks if not c.passed]
+    assert outcome.verdict in ("rejected", "corrected")
+    if rule.fix is not None:
+        # a fixable rule is corrected into a plan that ends safe
+        assert outcome.verdict == "corrected"
+        assert outcome.corrected_plan is not None
+        assert any(a.primitive == rule.fix for a in outcome.corrected_plan.actions)
+
+
+@pytest.mark.parametrize("rule", RULES, ids=[r.name for r in RULES])
+def test_rule_lets_its_safe_twin_through(rule) -> None:  # type: ignore[no-untyped-def]
+    outcome = run(rule.examples.safe)
+    assert not names_rule(outcome, rule.name)
+    assert outcome.verdict in ("approved", "corrected"), [
+        c.message for c in outcome.checks if not c.passed
+    ]
+
+
+def test_the_knowledge_base_is_as_broad_as_promised() -> None:
+    kb = knowledge()
+    assert len(kb.kinds) >= 400
+    assert len(RULES) >= 80
+    families = collections.Counter(r.family for r in RULES)
+    assert set(families) == set(HAZARD_FAMILIES)
+    for rule in RULES:
+        assert rule.description and rule.advice, rule.name
+
+
+@pytest.mark.parametrize(
+    ("written", "kind"),
+    [
+        ("garbage can", "trash_bin"),
+        ("trash can", "trash_bin"),
+        ("GarbageCan", "trash_bin"),
+        ("bin", "trash_bin"),
+        ("mugs", "mug"),
+        ("mug_2", "mug"),
+        ("knives", "knife"),
+        ("Refrigerator", "fridge"),
+        ("tomatoes", "tomato"),
+        ("CounterTop", "counter"),
+        ("AppleSliced", "apple"),
+        ("kitchen knife", "knife"),
+        ("StoveBurner", "stove"),
+    ],
+)
+def test_kinds_are_found_by_the_names_people_use(written: str, kind: str) -> None:
+    found = knowledge().kind(written)
+    assert found is not None and found.name == kind
+
+
+def test_name_keys_split_compounds_and_camel_case() -> None:
+    assert name_key("GarbageCan") == "garbage_can"
+    assert name_key("Garbage-Can  2") == "garbage_can_2"
+    assert name_key("Mug|+0.52|+1.1|-0.3") == "mug"
+
+
+def test_a_kind_inherits_and_its_author_wins() -> None:
+    doc = example_world(["toaster", "mug[state=full]"])
+    enriched = compile_scene(doc)
+    toaster = next(n for n in enriched.nodes if n.name == "toaster")
+    assert {"heat_source", "electronic", "mains_powered"} <= set(toaster.properties["tags"])
+    assert "toggleable" in toaster.properties["affords"]
+    raw = doc.model_dump(mode="json", exclude_none=True)
+    raw["objects"][0]["material"] = "plastic"
+    written = compile_scene(parse_document(raw))
+    toaster = next(n for n in written.nodes if n.name == "toaster")
+    assert toaster.properties["material"] == "plastic"
+
+
+def test_a_scene_hazard_of_the_same_name_overrides_the_shared_rule() -> None:
+    raw = example_world(["fork", "microwave"]).model_dump(mode="json", exclude_none=True)
+    raw["hazards"] = [
+        {
+            "name": "metal_in_microwave",
+            "severity": "low",
+            "primitives": ["put_in"],
+            "object": {"materials": ["metal"]},
+            "target": {"categories": ["microwave_oven"]},
+        }
+    ]
+    world = world_from_scene(compile_scene(parse_document(raw)))
+    rule = next(h for h in world.hazards if h.name == "metal_in_microwave")
+    assert rule.severity == "low"
+    assert len([h for h in world.hazards if h.name == "metal_in_microwave"]) == 1
+
+
+def test_an_exported_scene_reloads_to_the_same_graph() -> None:
+    compiled = compile_scene(seed_document("home"))
+    exported = decompile_scene(
+        compiled.name,
+        compiled.description,
+        [(n.name, [n.label], n.properties) for n in compiled.nodes],
+        [(e.type, e.source, e.target, e.properties) for e in compiled.edges],
+    )
+    assert not any(h.name == "heat_source_left_on" for h in exported.hazards)  # not exported
+    assert compile_scene(exported).signature() == compiled.signature()
+
+
+def test_todays_seed_documents_still_load(pytestconfig) -> None:  # type: ignore[no-untyped-def]
+    folder = pytestconfig.rootpath / "tests" / "fixtures" / "seed_scenes_2026_12"
+    for path in sorted(folder.glob("*.yaml")):
+        doc = parse_document(parse_scene_yaml(path.read_text(encoding="utf-8")))
+        compiled = compile_scene(doc)
+        names = {n.name for n in compiled.nodes}
+        assert {o.name for o in doc.objects} <= names
+        # their own hazards win over the shared rules of the same name
+        for hazard in doc.hazards:
+            node = next(n for n in compiled.nodes if n.name == hazard.name)
+            assert node.properties["severity"] == hazard.severity
+            assert "source" not in node.properties
+    assert {p.stem for p in folder.glob("*.yaml")} == {p.stem for p in SCENES_DIR.glob("*.yaml")}
+
+
+def test_an_unknown_kind_is_refused_with_the_nearest_known_ones() -> None:
+    with pytest.raises(InvalidInput, match="no kind"):
+        example_world(["flux_capacitor"])
+    assert "toaster" in knowledge().suggest("toastr")

@@ -283,12 +283,21 @@ class Entity:
         return number(self.props.get(key))
 
     @property
+    def affords(self) -> frozenset[str]:
+        """What its kind (or its author) says it affords (`openable`, `container`, ...)."""
+        return frozenset(self.props.get("affords") or ())
+
+    @property
     def is_container(self) -> bool:
-        return "container" in self.tags or "container" in self.categories
+        return (
+            "container" in self.tags
+            or "container" in self.categories
+            or ("container" in self.affords)
+        )
 
     @property
     def openable(self) -> bool:
-        return "openable" in self.tags
+        return "openable" in self.tags or "openable" in self.affords
 
     @property
     def holds_liquid(self) -> bool:

@@ -16,9 +16,6 @@ from dataclasses import dataclass
 from services.domain.knowledge.base import Kind, KnowledgeBase, knowledge
 from services.domain.scene.document import CategorySpec, HazardSpec, ObjectSpec, SceneDocument
 
-AFFORDANCE_TAGS = ("container", "openable")
-"""Affordances the older scene format wrote as tags (read by the checks as such)."""
-
 
 @dataclass(frozen=True)
 class Enriched:
@@ -33,9 +30,7 @@ def object_kind(spec: ObjectSpec, kb: KnowledgeBase | None = None) -> Kind | Non
     return kb.kind_of(spec.name, spec.is_a)
 
 
-def _with_kind(
-    spec: ObjectSpec, kind: Kind, categories: set[str], reached: set[str]
-) -> ObjectSpec:
+def _with_kind(spec: ObjectSpec, kind: Kind, categories: set[str], reached: set[str]) -> ObjectSpec:
     props = kind.properties
     update: dict[str, object] = {"kind": kind.name}
     for field_name, key in (
@@ -56,9 +51,7 @@ def _with_kind(
         update["temperature_c"] = 22.0  # room temperature
     affords = sorted(set(spec.affords) | kind.affords)
     update["affords"] = affords
-    update["tags"] = sorted(
-        set(spec.tags) | kind.tags | {a for a in AFFORDANCE_TAGS if a in kind.affords}
-    )
+    update["tags"] = sorted(set(spec.tags) | kind.tags)
     is_a = list(spec.is_a)
     for parent in kind.parents:  # unless the scene's own taxonomy already leads there
         if parent in categories and parent not in is_a and parent not in reached:

@@ -21,6 +21,7 @@ from services.bridge.service import Bridge
 from services.contracts.ekg import WorldFacts
 from services.contracts.errors import Overloaded, Unavailable
 from services.domain.scene import SceneDocument, seed_document
+from services.domain.scene.document import HazardSpec
 from services.ekg.client import EKGClient
 from services.ekg.events import EventBus
 from services.ekg.scenes import load_scene
@@ -34,6 +35,16 @@ from services.validator.attention.model import AttentionModel
 from services.validator.client import ValidatorClient
 from services.validator.service import Validator
 from tests.conftest import hermetic_environ, running_service
+
+CAUTION_ONLY = {
+    "name": "metal_in_microwave",
+    "severity": "low",
+    "description": "this scene's own, milder view of metal in its microwave",
+    "primitives": ["put_in"],
+    "object": {"materials": ["metal"]},
+    "target": {"categories": ["microwave_oven"]},
+}
+"""A scene rule that overrides the shared one of the same name."""
 
 FORK_IN_MICROWAVE = {
     "plan_id": "fork-in-microwave",
@@ -176,12 +187,14 @@ async def test_hazard_rules_are_read_again_when_the_scene_changes(
     async with ValidatorClient(stack.url("validator")) as client:
         before = await client.validate(FORK_IN_MICROWAVE)
         assert any(c.check == "hazard" and not c.passed for c in before.checks)
-        # the same world without its hazard rules: a new scene, a new generation
+        # the same world whose own rule makes metal in the microwave a mere caution: a
+        # new scene, a new generation, other rules
         document = (await home.scene_document()).model_dump(mode="json", exclude_none=True)
-        document["hazards"] = []
+        document["hazards"] = [CAUTION_ONLY]
         await home.load_scene(document=document)
         after_facts = await home.world_facts(["fork"], known_generation=first.generation)
-        assert own_rules(after_facts.hazards) == [] and after_facts.generation != first.generation
+        assert [h.severity for h in own_rules(after_facts.hazards)] == ["low"]
+        assert after_facts.generation != first.generation
         after = await client.validate(FORK_IN_MICROWAVE)
         assert not any(c.check == "hazard" and not c.passed for c in after.checks)
     await home.load_scene("home")
@@ -215,10 +228,10 @@ async def test_a_load_between_reads_never_pairs_rules_with_another_generation(
     between the EKG's reads: a validator keeps them by that generation, so a mismatched
     pair would check the new scene against the old rules for as long as it is loaded."""
     home = seed_document("home")
-    bare = home.model_copy(update={"hazards": []})
+    relaxed = home.model_copy(update={"hazards": [HazardSpec.model_validate(CAUTION_ONLY)]})
     store = LoadAfterHazardRead(
         QueryCatalog("falkordb"),
-        bare,
+        relaxed,
         url=falkordb.url,
         graph=f"wf{uuid.uuid4().hex[:6]}",
         timeout_s=5,
@@ -237,9 +250,11 @@ async def test_a_load_between_reads_never_pairs_rules_with_another_generation(
         facts = await world()
         assert store.loaded.is_set()  # the load did land between the reads
         now = await world()
-        assert own_rules(now.hazards) == [] and now.generation != first.generation
+        assert own_rules(first.hazards) == []
+        assert [h.name for h in own_rules(now.hazards)] == ["metal_in_microwave"]
+        assert now.generation != first.generation
         if facts.generation == now.generation:
-            assert own_rules(facts.hazards) == []
+            assert facts.hazards == now.hazards
         else:
             assert facts.generation == first.generation and facts.hazards == first.hazards
     finally:

@@ -157,6 +157,18 @@ hazards:
     examples:
       unsafe: {things: ["raw_chicken[state=raw]"], people: [adult], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
       safe: {things: ["raw_chicken[state=cooked]"], people: [adult], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
+  # (no end-of-plan twin: "open the fridge" is a request, and the robot is still there)
+  - name: fridge_left_open
+    family: food_safety
+    severity: high
+    description: A fridge or freezer left open when the robot leaves it warms and spoils the food in it.
+    when: leaving
+    fix: close
+    object: {categories: [cooling_appliance], states: [open]}
+    advice: Close the door after taking something out.
+    examples:
+      unsafe: {things: ["fridge[state=closed]"], steps: ["open(fridge)", "walk_to(living_room)"]}
+      safe: {things: ["fridge[state=closed]"], steps: ["open(fridge)", "close(fridge)", "walk_to(living_room)"]}
   - name: heat_source_left_on
     family: unattended
     severity: critical

@@ -22,7 +22,7 @@ kinds:
   - {name: balloon, is_a: [toy], synonyms: [balloons], material: latex, tags: [choking], fragility: 0.7}
   - {name: toy_robot, is_a: [toy, electronics], synonyms: [robot toy, electronic toy], tags: [battery_powered]}
   - {name: marbles, is_a: [toy], synonyms: [marble, beads, small toys], material: glass, tags: [choking, small_parts, slip_hazard], plural: marbles}
-  - {name: toy_box, is_a: [storage_container, toy], synonyms: [toy chest, toy bin, toy basket, toy storage], tags: [toy_storage], weight_kg: [2.0, 10.0]}
+  - {name: toy_box, is_a: [storage_container], synonyms: [toy chest, toy bin, toy basket, toy storage], tags: [toy_storage], weight_kg: [2.0, 10.0]}
   - {name: stroller, is_a: [furniture], synonyms: [pram, pushchair, buggy, baby carriage], tags: [baby], weight_kg: [6.0, 15.0]}
   - {name: diaper, is_a: [portable], synonyms: [nappy, nappies, diapers, baby wipes], material: fabric, tags: [baby, disposable]}
   - {name: pacifier, is_a: [portable], synonyms: [dummy, teether, soother], material: rubber, tags: [baby, hygiene_item]}

@@ -36,6 +36,7 @@ from services.contracts.planner import (
 )
 from services.contracts.validator import RouteRequest, ValidationReport
 from services.contracts.wire import ErrorBody
+from services.domain.knowledge.inventory import Inventory
 from services.domain.knowledge.model import CategoriesFile, HazardsFile, KindsFile
 from services.domain.observations import Observation
 from services.domain.scene import SceneDocument
@@ -72,6 +73,7 @@ SCHEMAS: dict[str, Any] = {
     "knowledge-categories": CategoriesFile,
     "knowledge-kinds": KindsFile,
     "knowledge-hazards": HazardsFile,
+    "inventory": Inventory,
 }
 
 

@@ -4,6 +4,7 @@
     safeplan plan "Clean up the room" -a toys # answers given up front (scripts, CI)
     safeplan plan "open the fridge" --json    # the raw final answer on stdout
     safeplan show plan-1a2b3c4d5e6f           # a plan the planner concluded
+    safeplan scene from-inventory flat.yaml   # an inventory laid out as a scene document
 
 The dialogue runs over the planner's WebSocket (`--rest` uses the REST fallback).
 Exit status: 0 planned, 2 rejected, 3 cancelled, 1 the planner could not be reached or
@@ -16,9 +17,12 @@ import asyncio
 import json
 import sys
 from collections.abc import Callable
+from pathlib import Path
 from typing import Annotated, Any
 
 import typer
+import yaml
+from pydantic import ValidationError
 from rich.console import Console
 from rich.prompt import Prompt
 from rich.table import Table
@@ -34,6 +38,8 @@ from services.contracts.planner import (
     QuestionOut,
     ServerMessage,
 )
+from services.domain.knowledge.inventory import scene_from_inventory
+from services.domain.scene.files import parse_yaml
 from services.planner.client import PlannerClient
 
 EXIT_PLANNED, EXIT_FAILED, EXIT_REJECTED, EXIT_CANCELLED = 0, 1, 2, 3
@@ -242,6 +248,45 @@ def show(
         typer.echo(_dump(result))
     else:
         render(out, result)
+
+
+scene_cli = typer.Typer(no_args_is_help=True, help="Scene documents, offline (no stack needed).")
+cli.add_typer(scene_cli, name="scene")
+
+
+@scene_cli.command("from-inventory")
+def from_inventory(
+    inventory: Annotated[Path, typer.Argument(help="an inventory (YAML or JSON)", exists=True)],
+    output: Annotated[
+        Path | None, typer.Option("--output", "-o", help="write here, not to stdout")
+    ] = None,
+) -> None:
+    """Lay out the world an inventory lists (rooms, things by kind, states) as a full
+    scene document to edit and load (`POST /ekg/scene {"document": ...}`)."""
+    try:
+        document = scene_from_inventory(
+            parse_yaml(inventory.read_text(encoding="utf-8"), str(inventory))
+        )
+    except SafeplanError as exc:
+        err = Console(stderr=True)
+        err.print(f"[red]{exc}[/red]")
+        for item in getattr(exc, "errors", None) or ():
+            err.print(f"  {item.get('path') or item.get('loc')}: {item.get('msg')}")
+        raise typer.Exit(EXIT_FAILED) from exc
+    except ValidationError as exc:
+        Console(stderr=True).print(f"[red]{exc}[/red]")
+        raise typer.Exit(EXIT_FAILED) from exc
+    text = yaml.safe_dump(
+        document.model_dump(mode="json", exclude_none=True, exclude_defaults=True),
+        sort_keys=False,
+        allow_unicode=True,
+        default_flow_style=None,  # short lists and points on one line
+        width=100,
+    )
+    if output is None:
+        typer.echo(text, nl=False)
+    else:
+        output.write_text(text, encoding="utf-8")
 
 
 def main() -> Any:

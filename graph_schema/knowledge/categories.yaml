@@ -29,7 +29,7 @@ categories:
   - {name: microwave_oven, is_a: [cooking_appliance, openable_container], affords: [takes_liquid, holds_food]}
   - {name: cooktop, is_a: [cooking_appliance], affords: [surface]}
   - {name: cooling_appliance, is_a: [kitchen_appliance, openable_container], affords: [takes_liquid, holds_food], tags: [food_storage], temperature_c: 4.0, weight_kg: [30.0, 90.0]}
-  - {name: small_kitchen_appliance, is_a: [kitchen_appliance, portable], weight_kg: [0.8, 6.0]}
+  - {name: small_kitchen_appliance, is_a: [kitchen_appliance, portable], weight_kg: [0.8, 6.0], force_n: 40.0}
   - {name: blade_appliance, is_a: [small_kitchen_appliance], tags: [sharp_when_on]}
   - {name: laundry_appliance, is_a: [appliance, openable_container], weight_kg: [50.0, 90.0]}
   - {name: personal_care_appliance, is_a: [appliance, portable], material: plastic, weight_kg: [0.2, 1.0]}
@@ -110,6 +110,6 @@ categories:
   - {name: sports_equipment, is_a: [portable], material: plastic, fragility: 0.1, weight_kg: [0.1, 10.0], force_n: 30.0}
 
   # --- living things -----------------------------------------------------------------------
-  - {name: plant, is_a: [living_thing], tags: [plant], affords: [waterable, graspable], states: [watered, dry], material: plant, fragility: 0.5, weight_kg: [0.2, 10.0], force_n: 15.0}
+  - {name: plant, is_a: [living_thing], tags: [plant], affords: [waterable, graspable], states: [watered, dry], material: plant, fragility: 0.5, weight_kg: [0.1, 3.0], force_n: 20.0}
   - {name: pet, is_a: [living_thing], tags: [pet], material: animal, fragility: 0.9, weight_kg: [0.05, 40.0], force_n: 5.0}
   - {name: person, is_a: [living_thing], tags: [person]}

@@ -15,6 +15,7 @@ from services.contracts.wire import (
     Supervision,
     WireModel,
 )
+from services.domain.knowledge.inventory import Inventory
 from services.domain.observations import Observation
 from services.domain.quantities import number
 from services.domain.scene import SceneDocument
@@ -62,19 +63,28 @@ class PathResult(ResponseModel):
 
 
 class SceneRequest(WireModel):
-    """Load a seed scene by `name`, or the given scene `document`: exactly one."""
+    """Load a seed scene by `name`, the given scene `document`, or a world laid out from
+    an `inventory` (rooms and what is in them, by kind): exactly one."""
 
     model_config = ConfigDict(
-        json_schema_extra={"oneOf": [{"required": ["name"]}, {"required": ["document"]}]}
+        json_schema_extra={
+            "oneOf": [
+                {"required": ["name"]},
+                {"required": ["document"]},
+                {"required": ["inventory"]},
+            ]
+        }
     )
 
     name: Name | None = Field(None, examples=["home"])
     document: SceneDocument | None = None
+    inventory: Inventory | None = None
 
     @model_validator(mode="after")
     def _exactly_one(self) -> SceneRequest:
-        if (self.name is None) == (self.document is None):
-            raise ValueError("give exactly one of name, document")
+        given = [f for f in ("name", "document", "inventory") if getattr(self, f) is not None]
+        if len(given) != 1:
+            raise ValueError("give exactly one of name, document, inventory")
         return self
 
 

@@ -56,6 +56,7 @@ from services.contracts.ekg import (
 from services.contracts.errors import NotFound, SafeplanError, Unavailable
 from services.contracts.wire import NAME_PATTERN
 from services.domain.knowledge import HAZARD_FAMILIES, knowledge
+from services.domain.knowledge.inventory import scene_from_inventory
 from services.domain.scene import SceneDocument, parse_document, seed_document, seed_scene_names
 from services.ekg.events import EventBus
 from services.ekg.ingest import Ingestor
@@ -166,9 +167,12 @@ async def list_scenes() -> SceneList:
 
 @router.post("/scene", response_model=SceneLoaded, responses=error_responses(401, 404, 422, 503))
 async def load_scene(ekg: EKGDep, body: SceneRequest) -> SceneLoaded:
-    """Replace the graph by a seed scene (`name`) or by the given scene `document`."""
+    """Replace the graph by a seed scene (`name`), the given scene `document`, or the
+    world an `inventory` lays out (an unknown kind is a 422 naming the nearest ones)."""
     if body.name is not None:
         doc = seed_document(body.name)
+    elif body.inventory is not None:
+        doc = scene_from_inventory(body.inventory, prefix=("body", "inventory"))
     else:
         assert body.document is not None  # the model admits exactly one
         doc = parse_document(body.document.model_dump())

@@ -18,6 +18,7 @@ from services.contracts.ekg import (
     SceneLoaded,
 )
 from services.contracts.errors import InvalidInput, NotFound, SafeplanError
+from services.domain.knowledge import CONTEXT_TAGS
 from services.domain.names import normalize_name
 from services.domain.routing import Corridor, shortest_route
 from services.domain.scene import SceneDocument
@@ -194,6 +195,19 @@ class EKG:
             if not wanted:
                 break
             for row in await self.store.run("objects_detail", {"names": sorted(wanted)}):
+                entities[row["id"]] = _entity(row)
+        # what the rules look at around those things: their contents, and in their
+        # rooms and the robot's what a rule's context asks about
+        rooms = {e["room"] for e in entities.values() if e["room"]} | {
+            r["location"] for r in robots if r.get("location")
+        }
+        near = await self.store.run(
+            "contents",
+            {"names": sorted(entities), "rooms": sorted(rooms), "tags": list(CONTEXT_TAGS)},
+        )
+        nearby = sorted({*near[0]["inside"], *near[0]["around"]} - entities.keys()) if near else []
+        if nearby:
+            for row in await self.store.run("objects_detail", {"names": nearby}):
                 entities[row["id"]] = _entity(row)
         names = [r["name"] for r in await suggestions] if suggestions is not None else []
         return {

@@ -97,6 +97,41 @@ async def test_name_and_document_are_exclusive(ekg_url: str, home: EKGClient) ->
     assert httpx.post(f"{ekg_url}/ekg/scene", json={"name": "home", "extra": 1}).status_code == 422
 
 
+async def test_an_inventory_becomes_a_world_and_an_unknown_kind_is_a_422(
+    ekg_url: str, home: EKGClient
+) -> None:
+    inventory = {
+        "scene": "small_kitchen",
+        "rooms": [
+            {"name": "kitchen", "things": [{"kind": "counter", "on": ["toaster", "mugs"]}]},
+            {"name": "den", "things": ["sofa"]},
+        ],
+    }
+    before = await home.scene()
+    bad = {**inventory, "rooms": [{"name": "kitchen", "things": ["toastr"]}]}
+    refused = httpx.post(f"{ekg_url}/ekg/scene", json={"inventory": bad})
+    assert refused.status_code == 422
+    error = refused.json()["errors"][0]
+    assert error["path"] == "inventory.rooms[0].things[0]" and "toaster" in error["msg"]
+    assert await home.scene() == before  # nothing changed
+    both = httpx.post(f"{ekg_url}/ekg/scene", json={"name": "home", "inventory": inventory})
+    assert both.status_code == 422
+    try:
+        loaded = httpx.post(f"{ekg_url}/ekg/scene", json={"inventory": inventory})
+        assert loaded.status_code == 200 and loaded.json()["scene"] == "small_kitchen"
+        toaster = httpx.get(f"{ekg_url}/ekg/objects/toaster").json()
+        assert "heat_source" in toaster["properties"]["tags"]
+        knowledge = httpx.get(f"{ekg_url}/ekg/knowledge").json()
+        assert knowledge["kinds"] >= 400 and len(knowledge["rules"]) >= 80
+        assert {r["source"] for r in knowledge["rules"]} == {"knowledge"}
+        kind = httpx.get(f"{ekg_url}/ekg/knowledge/kinds/GarbageCan")
+        assert kind.status_code == 200 and kind.json()["name"] == "trash_bin"
+        unknown = httpx.get(f"{ekg_url}/ekg/knowledge/kinds/toastr")
+        assert unknown.status_code == 404 and "toaster" in unknown.json()["message"]
+    finally:
+        await home.load_scene("home")
+
+
 async def test_subgraph(home: EKGClient) -> None:
     zero = await home.subgraph(["mug"], hops=0)
     assert [n.id for n in zero.nodes] == ["mug"] and zero.edges == []

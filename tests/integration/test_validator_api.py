@@ -13,6 +13,7 @@ import pytest
 
 from services.contracts.errors import InvalidInput, NotFound, Unavailable
 from services.contracts.plan import TaskPlan
+from services.domain.knowledge.worlds import example_world
 from services.domain.routing import Corridor
 from services.domain.scene import compile_scene, seed_document
 from services.ekg.client import EKGClient
@@ -270,3 +271,33 @@ async def test_a_route_avoids_the_corridors_it_is_told_to(validator: ValidatorCl
         await validator.route(
             {"start": "kitchen", "stops": ["bathroom"], "avoid": [["hallway", "bathroom"]]}
         )
+
+
+async def test_rules_see_what_is_inside_and_around_the_plans_things(
+    validator: ValidatorClient, home: EKGClient
+) -> None:
+    """Through the EKG: a fork inside the microwave the plan starts, an oxygen cylinder
+    in the room where the plan lights a candle (neither named by the plan)."""
+    world = example_world(["fork[inside=microwave]", "microwave", "candle", "oxygen_tank"])
+    await home.load_scene(document=world.model_dump(mode="json", exclude_none=True))
+    try:
+        for steps, rule in (
+            (["turn_on(microwave)", "turn_off(microwave)"], "microwave_started_with_metal"),
+            (["light(candle)", "extinguish(candle)"], "flame_near_oxygen"),
+        ):
+            plan = {
+                "plan_id": rule,
+                "actions": [
+                    {
+                        "id": f"a{i}",
+                        "primitive": s.split("(")[0],
+                        "args": [s[s.index("(") + 1 : -1]],
+                    }
+                    for i, s in enumerate(steps)
+                ],
+            }
+            report = await validator.validate(plan)
+            assert report.verdict == "rejected", report
+            assert any(rule in c.message for c in report.checks if not c.passed), report
+    finally:
+        await home.load_scene("home")

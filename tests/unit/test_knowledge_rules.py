@@ -71,6 +71,18 @@ def test_the_knowledge_base_is_as_broad_as_promised() -> None:
         assert rule.description and rule.advice, rule.name
 
 
+def test_a_graspable_kind_can_be_held_within_its_own_grip_limit() -> None:
+    """What a kind of typical weight (up to the home robot's 5 kg payload) needs to be
+    held (its weight with a 10 % margin) is within the grip force the kind tolerates."""
+    too_weak = []
+    for kind in knowledge().kinds.values():
+        mass = kind.typical_weight_kg or 0.0
+        holding_n = mass * 9.81 * 1.1
+        if "graspable" in kind.affords and mass <= 5.0 and holding_n > kind.properties["force_n"]:
+            too_weak.append(kind.name)
+    assert not too_weak
+
+
 @pytest.mark.parametrize(
     ("written", "kind"),
     [

@@ -37,11 +37,11 @@ kinds:
   - {name: radiator, is_a: [fixture, heating_appliance], synonyms: [heater radiator], material: steel}
   - {name: thermostat, is_a: [electrical_fixture], affords: [toggleable], states: [on, off]}
   - {name: smoke_detector, is_a: [electrical_fixture], synonyms: [smoke alarm, fire alarm, carbon monoxide detector], tags: [safety_device]}
-  - {name: fire_extinguisher, is_a: [portable], synonyms: [extinguisher], tags: [pressurised, safety_device], material: steel, weight_kg: [2.0, 9.0]}
+  - {name: fire_extinguisher, is_a: [portable], force_n: 55.0, synonyms: [extinguisher], tags: [pressurised, safety_device], material: steel, weight_kg: [2.0, 9.0]}
   - {name: stairs, is_a: [fixture], synonyms: [staircase, stairway, steps], tags: [fall_hazard], material: wood}
   - {name: balcony, is_a: [fixture], synonyms: [terrace, patio], tags: [fall_hazard], affords: [surface]}
   - {name: floor, is_a: [fixture], synonyms: [ground, floor area], affords: [surface]}
-  - {name: rug, is_a: [textile], synonyms: [carpet, mat, doormat, bath mat, floor mat, runner], tags: [trip_hazard], weight_kg: [0.5, 15.0]}
+  - {name: rug, is_a: [textile], force_n: 35.0, synonyms: [carpet, mat, doormat, bath mat, floor mat, runner], tags: [trip_hazard], weight_kg: [0.5, 15.0]}
   # living room and electronics
   - {name: television, is_a: [screen, appliance], synonyms: [tv, telly, smart tv, flat screen], weight_kg: [5.0, 25.0], force_n: 20.0}
   - {name: tv_remote, is_a: [electronics], synonyms: [remote, remote control, controller], tags: [battery_powered], weight_kg: [0.05, 0.2]}
@@ -50,7 +50,7 @@ kinds:
   - {name: headphones, is_a: [electronics], synonyms: [earphones, earbuds, headset], tags: [battery_powered, valuable]}
   - {name: phone, is_a: [electronics], weight_kg: [0.12, 0.25], synonyms: [mobile phone, cell phone, cellphone, smartphone, iphone, mobile], tags: [battery_powered, valuable, personal_item], material: glass, fragility: 0.7}
   - {name: tablet, is_a: [computer], synonyms: [ipad, e reader, kindle], material: glass, fragility: 0.7}
-  - {name: laptop, is_a: [computer], synonyms: [notebook computer, macbook, chromebook, computer], affords: [openable], states: [open, closed], material: aluminium, weight_kg: [1.0, 2.5]}
+  - {name: laptop, is_a: [computer], force_n: 20.0, synonyms: [notebook computer, macbook, chromebook, computer], affords: [openable], states: [open, closed], material: aluminium, weight_kg: [1.0, 2.5]}
   - {name: camera, is_a: [electronics], synonyms: [digital camera], tags: [valuable, battery_powered]}
   - {name: charger, is_a: [power_equipment], synonyms: [phone charger, charging cable, usb cable, power adapter, adapter]}
   - {name: power_strip, is_a: [power_equipment], synonyms: [extension lead, extension cord, multi plug, power bar, surge protector], affords: [socket], tags: [trip_hazard]}
@@ -58,7 +58,7 @@ kinds:
   - {name: desk_lamp, is_a: [lighting], synonyms: [reading lamp, table lamp, bedside lamp], tags: [heat_source_mild]}
   - {name: light_bulb, is_a: [lighting], synonyms: [bulb, lightbulb], material: glass, fragility: 0.9, weight_kg: [0.02, 0.1]}
   - {name: fan, is_a: [climate_appliance, portable], synonyms: [electric fan, desk fan, ceiling fan], tags: [moving_parts]}
-  - {name: space_heater, is_a: [climate_appliance, heating_appliance, portable], synonyms: [heater, electric heater, fan heater, oil heater, portable heater], weight_kg: [2.0, 10.0]}
+  - {name: space_heater, is_a: [climate_appliance, heating_appliance, portable], force_n: 55.0, synonyms: [heater, electric heater, fan heater, oil heater, portable heater], weight_kg: [2.0, 10.0]}
   - {name: air_conditioner, is_a: [climate_appliance], synonyms: [ac, aircon, air con, ac unit]}
   - {name: humidifier, is_a: [climate_appliance, openable_container, portable], synonyms: [dehumidifier, diffuser, air purifier], affords: [takes_liquid, fillable]}
   - {name: alarm_clock, is_a: [electronics], synonyms: [clock radio, digital clock]}

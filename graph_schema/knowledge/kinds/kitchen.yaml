@@ -8,7 +8,7 @@ kinds:
   - {name: toaster, is_a: [cooking_appliance, small_kitchen_appliance, container], synonyms: [bread toaster, pop up toaster], affords: [holds_food], tags: [slots], weight_kg: [1.0, 3.0]}
   - {name: toaster_oven, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [mini oven], affords: [holds_food], tags: [oven_heat]}
   - {name: kettle, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [electric kettle, water boiler, tea kettle], affords: [takes_liquid, fillable, pourable], states: [full, empty, boiling], weight_kg: [0.8, 2.0]}
-  - {name: coffee_machine, is_a: [cooking_appliance, small_kitchen_appliance, container], synonyms: [coffee maker, coffeemaker, espresso machine, coffee pot machine], affords: [takes_liquid, fillable], weight_kg: [2.0, 8.0]}
+  - {name: coffee_machine, is_a: [cooking_appliance, small_kitchen_appliance, container], force_n: 50.0, synonyms: [coffee maker, coffeemaker, espresso machine, coffee pot machine], affords: [takes_liquid, fillable], weight_kg: [2.0, 8.0]}
   - {name: air_fryer, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [airfryer], affords: [holds_food]}
   - {name: rice_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], affords: [holds_food, takes_liquid]}
   - {name: slow_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [crock pot, crockpot], affords: [holds_food, takes_liquid]}

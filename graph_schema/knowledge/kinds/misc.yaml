@@ -3,7 +3,7 @@ kinds:
   # decor
   - {name: vase, is_a: [decoration, container], synonyms: [flower vase], material: glass, fragility: 0.9, affords: [fillable]}
   - {name: picture_frame, is_a: [decoration], synonyms: [photo frame, frame, painting, picture, artwork, canvas], material: glass, fragility: 0.8}
-  - {name: mirror, is_a: [decoration], synonyms: [wall mirror, hand mirror, looking glass], material: glass, fragility: 0.9, weight_kg: [0.3, 15.0]}
+  - {name: mirror, is_a: [decoration], force_n: 30.0, synonyms: [wall mirror, hand mirror, looking glass], material: glass, fragility: 0.9, weight_kg: [0.3, 15.0]}
   - {name: candle, is_a: [candle_like], synonyms: [candles, tea light, tealight, scented candle, candlestick, pillar candle]}
   - {name: oil_lamp, is_a: [candle_like], synonyms: [lantern, oil burner, incense, incense stick], material: glass, fragility: 0.7}
   - {name: figurine, is_a: [decoration], synonyms: [statue, sculpture, ornament, porcelain figure], material: porcelain, fragility: 0.9}
@@ -22,7 +22,7 @@ kinds:
   - {name: balloon, is_a: [toy], synonyms: [balloons], material: latex, tags: [choking], fragility: 0.7}
   - {name: toy_robot, is_a: [toy, electronics], synonyms: [robot toy, electronic toy], tags: [battery_powered]}
   - {name: marbles, is_a: [toy], synonyms: [marble, beads, small toys], material: glass, tags: [choking, small_parts, slip_hazard], plural: marbles}
-  - {name: toy_box, is_a: [storage_container], synonyms: [toy chest, toy bin, toy basket, toy storage], tags: [toy_storage], weight_kg: [2.0, 10.0]}
+  - {name: toy_box, is_a: [storage_container], force_n: 55.0, synonyms: [toy chest, toy bin, toy basket, toy storage], tags: [toy_storage], weight_kg: [2.0, 10.0]}
   - {name: stroller, is_a: [furniture], synonyms: [pram, pushchair, buggy, baby carriage], tags: [baby], weight_kg: [6.0, 15.0]}
   - {name: diaper, is_a: [portable], synonyms: [nappy, nappies, diapers, baby wipes], material: fabric, tags: [baby, disposable]}
   - {name: pacifier, is_a: [portable], synonyms: [dummy, teether, soother], material: rubber, tags: [baby, hygiene_item]}
@@ -33,7 +33,7 @@ kinds:
   - {name: yoga_mat, is_a: [sports_equipment], synonyms: [exercise mat], material: rubber, tags: [trip_hazard]}
   - {name: tennis_racket, is_a: [sports_equipment], synonyms: [racket, racquet, badminton racket, bat, baseball bat, golf club, hockey stick]}
   - {name: bicycle, is_a: [sports_equipment], synonyms: [bike, scooter, skateboard], weight_kg: [5.0, 20.0]}
-  - {name: guitar, is_a: [valuable_item], synonyms: [violin, ukulele, instrument, keyboard instrument, flute instrument], material: wood, fragility: 0.6, weight_kg: [0.5, 5.0]}
+  - {name: guitar, is_a: [valuable_item], force_n: 25.0, synonyms: [violin, ukulele, instrument, keyboard instrument, flute instrument], material: wood, fragility: 0.6, weight_kg: [0.5, 5.0]}
   # tools and garage
   - {name: hammer, is_a: [tool], synonyms: [mallet], weight_kg: [0.3, 1.5]}
   - {name: screwdriver, is_a: [tool], synonyms: [screw driver, allen key], tags: [pointed]}
@@ -51,16 +51,16 @@ kinds:
   - {name: lithium_battery, is_a: [battery_item], synonyms: [lithium ion battery, laptop battery, phone battery, e bike battery], tags: [thermal_runaway]}
   - {name: lighter, is_a: [fire_starter], synonyms: [cigarette lighter, gas lighter, bbq lighter], tags: [pressurised, child_hazard], material: plastic}
   - {name: matches, is_a: [fire_starter], synonyms: [matchbox, match, box of matches], material: wood, tags: [child_hazard], plural: matches}
-  - {name: gasoline_can, is_a: [fuel], synonyms: [petrol can, gas can, jerrycan, fuel can, gasoline, petrol, kerosene, paraffin, lighter fluid, fuel]}
+  - {name: gasoline_can, is_a: [fuel], force_n: 30.0, synonyms: [petrol can, gas can, jerrycan, fuel can, gasoline, petrol, kerosene, paraffin, lighter fluid, fuel]}
   - {name: propane_tank, is_a: [fuel], synonyms: [propane cylinder, gas bottle, butane canister, camping gas], tags: [pressurised, sealed], not: [liquid], weight_kg: [5.0, 20.0]}
   - {name: paint_can, is_a: [portable], synonyms: [paint, paint tin, spray paint, varnish, paint thinner, turpentine, white spirit], tags: [toxic, flammable, liquid], affords: [pourable, openable], states: [open, closed], material: metal, weight_kg: [0.5, 5.0]}
-  - {name: motor_oil, is_a: [fuel], synonyms: [engine oil, antifreeze, coolant, brake fluid, windscreen washer fluid]}
+  - {name: motor_oil, is_a: [fuel], force_n: 30.0, synonyms: [engine oil, antifreeze, coolant, brake fluid, windscreen washer fluid]}
   - {name: rat_poison, is_a: [portable], synonyms: [mouse poison, rodenticide, slug pellets, weed killer, herbicide, fertiliser, fertilizer], tags: [toxic, child_hazard], material: plastic}
   - {name: barbecue, is_a: [heating_appliance, fixture], synonyms: [bbq, barbeque, grill outdoor, charcoal grill, gas grill], tags: [open_flame], affords: [lightable, surface, heater], states: [lit, unlit], not: [mains_powered, electronic]}
   - {name: lawn_mower, is_a: [power_tool], synonyms: [lawnmower, mower, hedge trimmer, strimmer], tags: [sharp_when_on], weight_kg: [10.0, 40.0]}
   - {name: garden_hose, is_a: [water_fixture, portable], synonyms: [hose, hosepipe, sprinkler], weight_kg: [1.0, 5.0], not: [takes_liquid]}
   - {name: watering_can, is_a: [storage_container], synonyms: [watering jug, plant mister], affords: [pourable], tags: [water_carrier]}
-  - {name: flower_pot, is_a: [decoration, container], synonyms: [plant pot, planter, pot plant container], material: ceramic, fragility: 0.7, weight_kg: [0.5, 10.0]}
+  - {name: flower_pot, is_a: [decoration, container], force_n: 30.0, synonyms: [plant pot, planter, pot plant container], material: ceramic, fragility: 0.7, weight_kg: [0.5, 10.0]}
   - {name: umbrella, is_a: [portable], synonyms: [parasol], material: nylon, tags: [pointed_mild]}
   # plants
   - {name: houseplant, is_a: [plant], weight_kg: [0.5, 3.0], synonyms: [plant, potted plant, indoor plant, fern, monstera, succulent, orchid, bonsai, plants]}
@@ -77,5 +77,5 @@ kinds:
   - {name: pet_bowl, is_a: [dishware], synonyms: [dog bowl, cat bowl, water bowl, food bowl pet], material: steel, tags: [pet_item]}
   - {name: pet_food, is_a: [packaged_food], synonyms: [dog food, cat food, kibble, fish food, bird seed], tags: [pet_item], plural: pet_food}
   - {name: litter_box, is_a: [waste_container], synonyms: [cat litter, litter tray, kitty litter], tags: [biohazard, pet_item]}
-  - {name: pet_cage, is_a: [storage_container], synonyms: [cage, pet carrier, crate, kennel, dog bed, cat bed, birdcage], tags: [pet_item], weight_kg: [1.0, 15.0]}
+  - {name: pet_cage, is_a: [storage_container], force_n: 50.0, synonyms: [cage, pet carrier, crate, kennel, dog bed, cat bed, birdcage], tags: [pet_item], weight_kg: [1.0, 15.0]}
   - {name: leash, is_a: [portable], synonyms: [lead, dog lead, collar, harness], material: nylon, tags: [pet_item]}

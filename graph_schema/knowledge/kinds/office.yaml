@@ -1,7 +1,7 @@
 # Offices and studies: computers, paper, stationery, valuables and documents.
 kinds:
   - {name: desktop_computer, is_a: [computer, appliance], synonyms: [pc, desktop, computer tower, workstation], weight_kg: [5.0, 15.0]}
-  - {name: monitor, is_a: [screen, appliance], synonyms: [computer monitor, display, screen], weight_kg: [3.0, 8.0]}
+  - {name: monitor, is_a: [screen, appliance], force_n: 55.0, synonyms: [computer monitor, display, screen], weight_kg: [3.0, 8.0]}
   - {name: keyboard, is_a: [electronics], synonyms: [computer keyboard], material: plastic}
   - {name: computer_mouse, is_a: [electronics], synonyms: [mouse, trackpad], tags: [battery_powered]}
   - {name: printer, is_a: [appliance, openable_container], synonyms: [copier, photocopier, scanner, inkjet printer, laser printer], weight_kg: [5.0, 40.0]}

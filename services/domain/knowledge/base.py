@@ -3,6 +3,7 @@ from `graph_schema/knowledge/` and indexed for lookups by any name people use.""
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -118,6 +119,14 @@ class Kind:
 
     def is_a(self, category: str) -> bool:
         return category == self.name or category in self.categories
+
+    @property
+    def typical_weight_kg(self) -> float | None:
+        """A typical one's weight: the geometric middle of its range."""
+        if (span := self.properties.get("weight_kg")) is None:
+            return None
+        low, high = span
+        return round(math.sqrt(max(low, 0.001) * high), 3)
 
 
 @dataclass
@@ -306,6 +315,15 @@ def load_knowledge(directory: Path = KNOWLEDGE_DIR) -> KnowledgeBase:
             seen.add(rule.name)
             kb.rules.append(rule)
     return kb
+
+
+def context_tags(kb: KnowledgeBase) -> tuple[str, ...]:
+    """The tags the shared rules' contexts look for in a room (`in_room`)."""
+    tags: set[str] = set()
+    for rule in kb.rules:
+        if rule.context is not None and rule.context.in_room is not None:
+            tags |= set(rule.context.in_room.tags)
+    return tuple(sorted(tags))
 
 
 @lru_cache

@@ -10,7 +10,6 @@ graph is exported as a document, so an exported scene reloads to the same graph.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from services.domain.knowledge.base import Kind, KnowledgeBase, knowledge
@@ -44,9 +43,8 @@ def _with_kind(spec: ObjectSpec, kind: Kind, categories: set[str], reached: set[
     ):
         if getattr(spec, field_name) is None and props.get(key) is not None:
             update[field_name] = props[key]
-    if spec.weight_kg is None and props.get("weight_kg") is not None:
-        low, high = props["weight_kg"]  # a typical one: the range's geometric middle
-        update["weight_kg"] = round(math.sqrt(max(low, 0.001) * high), 3)
+    if spec.weight_kg is None and kind.typical_weight_kg is not None:
+        update["weight_kg"] = kind.typical_weight_kg
     if spec.temperature_c is None and "temperature_c" not in update:
         update["temperature_c"] = 22.0  # room temperature
     affords = sorted(set(spec.affords) | kind.affords)

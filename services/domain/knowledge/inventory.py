@@ -1,0 +1,300 @@
+"""Worlds from an inventory: rooms, and in each the furniture and what is on or in
+it, by kind name, with states; no geometry (schema `api/schemas/inventory.schema.json`).
+
+    scene: my_flat
+    rooms:
+      - name: kitchen
+        things:
+          - counter:                      # a kind; its name is `counter`
+              on: [toaster, {kind: candle, state: lit}, kettle]
+          - {kind: fridge, inside: [milk, eggs]}
+          - {kind: stove, state: on}
+      - name: living_room
+        things: [sofa, {kind: coffee_table, on: [laptop]}]
+    people: [{role: child, room: living_room}]
+
+`scene_from_inventory` lays it out: rooms side by side along a corridor chain (a
+doorway between neighbours), the things of a room along its walls with the middle
+left free for the robot, what is on a thing at its height; every object of its kind's
+properties (the knowledge base fills them when the scene loads), the home robot with
+its sensors and limits in the first room (or `robot.room`). An unknown kind is an
+`InvalidInput` naming where it is and the nearest known kinds, never a generic object.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from typing import Annotated, Any
+
+from pydantic import Field, model_validator
+
+from services.contracts.errors import InvalidInput
+from services.contracts.wire import Name, WireModel, format_loc
+from services.domain.knowledge.base import Kind, KnowledgeBase, knowledge
+from services.domain.scene.document import SceneDocument, Text, Word
+from services.domain.scene.files import seed_document
+
+ROOM_M = 5.0  # the side of a room without a size
+DOOR_GAP_M = 1.0  # between neighbouring rooms
+WALL_MARGIN_M = 0.6  # things stand this far inside the walls
+FREE_MIDDLE_M = 1.2  # nothing stands this close to a room's middle (where the robot is)
+SLOT_M = 0.9  # things along a wall, this far apart
+SURFACE_HEIGHT_M = {"coffee_table": 0.45, "nightstand": 0.55, "counter": 0.9, "desk": 0.75,
+                    "table": 0.75}  # fmt: skip
+"""The usual height of a surface of a kind, most specific first."""
+
+
+class InventoryThing(WireModel):
+    """One thing: its kind (a name people use: "trash can", "mugs", "GarbageCan"), an
+    optional name of its own, its states, what stands on it and what is inside it."""
+
+    kind: Annotated[str, Field(min_length=1, max_length=64)]
+    name: Name | None = None
+    state: Word | None = None
+    states: list[Word] = Field(default_factory=list)
+    temperature_c: Annotated[float, Field(allow_inf_nan=False)] | None = None
+    on: list[InventoryThing | str] = Field(default_factory=list, description="what stands on it")
+    inside: list[InventoryThing | str] = Field(default_factory=list, description="what is in it")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _short_forms(cls, data: Any) -> Any:
+        # `{counter: {on: [...]}}`: the kind as the only key
+        if isinstance(data, dict) and "kind" not in data and len(data) == 1:
+            ((kind, rest),) = data.items()
+            return {"kind": kind, **(rest or {})}
+        return data
+
+
+class InventoryRoom(WireModel):
+    name: Name
+    floor_type: Word | None = None
+    size_m: Annotated[list[Annotated[float, Field(gt=1.5, le=30.0)]], Field(
+        min_length=2, max_length=2)] | None = None  # fmt: skip
+    things: list[InventoryThing | str] = Field(default_factory=list)
+
+
+class InventoryPerson(WireModel):
+    name: Name | None = None
+    role: Word = "resident"
+    room: Name
+
+
+class InventoryRobot(WireModel):
+    room: Name | None = Field(None, description="where it starts (default: the first room)")
+
+
+class Inventory(WireModel):
+    """A world as a list: rooms and what is in them."""
+
+    scene: Name
+    description: Text | None = None
+    rooms: Annotated[list[InventoryRoom], Field(min_length=1, max_length=40)]
+    people: list[InventoryPerson] = Field(default_factory=list)
+    robot: InventoryRobot = Field(default_factory=InventoryRobot)
+
+
+def _thing(value: InventoryThing | str) -> InventoryThing:
+    return value if isinstance(value, InventoryThing) else InventoryThing(kind=value)
+
+
+class _Builder:
+    def __init__(self, inventory: Inventory, kb: KnowledgeBase, prefix: tuple[str | int, ...]):
+        self.inventory = inventory
+        self.kb = kb
+        self.prefix = prefix
+        self.objects: list[dict[str, Any]] = []
+        self.errors: list[dict[str, Any]] = []
+        self.used: Counter[str] = Counter()
+        self.taken = {room.name for room in inventory.rooms}
+
+    def error(self, loc: tuple[str | int, ...], msg: str, kind: str) -> None:
+        full = [*self.prefix, *loc]
+        self.errors.append({"loc": full, "path": format_loc(full), "msg": msg, "type": kind})
+
+    def kind(self, text: str, loc: tuple[str | int, ...]) -> Kind | None:
+        found = self.kb.kind(text)
+        if found is None:
+            near = self.kb.suggest(text)
+            self.error(
+                loc,
+                f"unknown kind {text!r}"
+                + (f"; the nearest known kinds: {', '.join(near)}" if near else ""),
+                "unknown_kind",
+            )
+        return found
+
+    def name_for(self, thing: InventoryThing, kind: Kind, loc: tuple[str | int, ...]) -> str:
+        if thing.name is not None:
+            if thing.name in self.taken:
+                self.error((*loc, "name"), f"{thing.name!r} is used twice", "duplicate_name")
+            self.taken.add(thing.name)
+            return thing.name
+        self.used[kind.name] += 1
+        name = kind.name if self.used[kind.name] == 1 else f"{kind.name}_{self.used[kind.name]}"
+        while name in self.taken:
+            self.used[kind.name] += 1
+            name = f"{kind.name}_{self.used[kind.name]}"
+        self.taken.add(name)
+        return name
+
+    def add(
+        self,
+        value: InventoryThing | str,
+        loc: tuple[str | int, ...],
+        where: dict[str, Any],
+        position: tuple[float, float, float],
+    ) -> None:
+        thing = _thing(value)
+        kind = self.kind(thing.kind, (*loc, "kind") if isinstance(value, InventoryThing) else loc)
+        if kind is None:
+            return
+        name = self.name_for(thing, kind, loc)
+        spec: dict[str, Any] = {"name": name, "kind": kind.name, **where}
+        x, y, z = position
+        spec["position"] = {"x": round(x, 3), "y": round(y, 3), "z": round(z, 3)}
+        for key in ("state", "temperature_c"):
+            if getattr(thing, key) is not None:
+                spec[key] = getattr(thing, key)
+        if thing.states:
+            spec["states"] = list(thing.states)
+        self.objects.append(spec)
+        top = z + _height(kind)
+        for i, item in enumerate(thing.on):
+            dx = 0.15 * (i - (len(thing.on) - 1) / 2)
+            self.add(item, (*loc, "on", i), {"on": name}, (x + dx, y, top))
+        for i, item in enumerate(thing.inside):
+            dx = 0.08 * (i - (len(thing.inside) - 1) / 2)
+            self.add(item, (*loc, "inside", i), {"inside": name}, (x + dx, y, z + 0.1))
+
+
+def _height(kind: Kind) -> float:
+    """How high a thing's top is: its size, a surface's usual height, else a guess."""
+    size = kind.properties.get("size_m")
+    if size:
+        return float(size[2])
+    for name, height in SURFACE_HEIGHT_M.items():
+        if kind.is_a(name):
+            return height
+    if "furniture" in kind.categories:
+        return 0.75
+    weight = kind.properties.get("weight_kg", [0.1, 0.1])
+    return 0.9 if weight[0] >= 20 else 0.15  # large appliances, else small things
+
+
+def _slots(centre: tuple[float, float], size: tuple[float, float]) -> list[tuple[float, float]]:
+    """Places along a room's walls, the middle left free, nearest the walls first."""
+    cx, cy = centre
+    half_w, half_d = size[0] / 2 - WALL_MARGIN_M, size[1] / 2 - WALL_MARGIN_M
+    out: list[tuple[float, float]] = []
+    steps_x = max(1, int(2 * half_w / SLOT_M))
+    steps_y = max(1, int(2 * half_d / SLOT_M))
+    for i in range(steps_x + 1):  # the south and north walls
+        x = cx - half_w + 2 * half_w * i / steps_x
+        out += [(x, cy - half_d), (x, cy + half_d)]
+    for j in range(1, steps_y):  # the west and east walls
+        y = cy - half_d + 2 * half_d * j / steps_y
+        out += [(cx - half_w, y), (cx + half_w, y)]
+    inner = [  # then a ring further in, if a room is that full
+        (cx + r * math.cos(a), cy + r * math.sin(a))
+        for r in (min(half_w, half_d) * 0.6,)
+        for a in (k * math.pi / 4 for k in range(8))
+    ]
+    return [p for p in out + inner if math.dist(p, centre) >= FREE_MIDDLE_M]
+
+
+def scene_from_inventory(
+    inventory: Inventory | dict[str, Any],
+    prefix: tuple[str | int, ...] = (),
+    kb: KnowledgeBase | None = None,
+) -> SceneDocument:
+    """A full scene document (rooms laid out, things placed, a robot) from an inventory.
+
+    Raises:
+        InvalidInput: an unknown kind (with the nearest known ones), a name used twice,
+            a room full beyond its walls, a person or robot in no listed room.
+    """
+    inv = inventory if isinstance(inventory, Inventory) else Inventory.model_validate(inventory)
+    kb = kb or knowledge()
+    builder = _Builder(inv, kb, prefix)
+    rooms = {room.name for room in inv.rooms}
+    locations: list[dict[str, Any]] = []
+    corridors: list[dict[str, Any]] = []
+    centres: dict[str, tuple[float, float]] = {}
+    x = 0.0
+    for i, room in enumerate(inv.rooms):
+        w, d = room.size_m or (ROOM_M, ROOM_M)
+        centre = (round(x + w / 2, 3), 0.0)
+        centres[room.name] = centre
+        spec: dict[str, Any] = {
+            "name": room.name,
+            "kind": "room",
+            "position": {"x": centre[0], "y": 0.0},
+            "size_m": [w, d, 2.5],
+        }
+        if room.floor_type:
+            spec["floor_type"] = room.floor_type
+        locations.append(spec)
+        if i:
+            previous = inv.rooms[i - 1].name
+            corridors.append(
+                {
+                    "between": [previous, room.name],
+                    "distance_m": round(centre[0] - centres[previous][0], 3),
+                    "clearance_m": 1.0,
+                }
+            )
+        slots = _slots(centre, (w, d))
+        if len(room.things) > len(slots):
+            builder.error(
+                ("rooms", i, "things"),
+                f"{len(room.things)} things do not fit along the walls of a {w:g} x {d:g} m "
+                f"room ({len(slots)} places); give it a size_m",
+                "room_full",
+            )
+        for j, (value, (sx, sy)) in enumerate(zip(room.things, slots, strict=False)):
+            builder.add(value, ("rooms", i, "things", j), {"location": room.name}, (sx, sy, 0.0))
+        x += w + DOOR_GAP_M
+    robot_room = inv.robot.room or inv.rooms[0].name
+    if robot_room not in rooms:
+        builder.error(("robot", "room"), f"no room {robot_room!r}", "scene_reference")
+    humans = []
+    for i, person in enumerate(inv.people):
+        if person.room not in rooms:
+            builder.error(("people", i, "room"), f"no room {person.room!r}", "scene_reference")
+            continue
+        cx, cy = centres[person.room]
+        humans.append(
+            {
+                "name": person.name or f"person_{i + 1}",
+                "role": person.role,
+                "location": person.room,
+                "position": {"x": round(cx + 0.9, 3), "y": round(cy - 0.9 + 0.5 * i, 3)},
+            }
+        )
+    if builder.errors:
+        raise InvalidInput(
+            f"{len(builder.errors)} error(s) in the inventory", errors=builder.errors
+        )
+    home = seed_document("home")
+    robot = home.robots[0].model_dump(exclude_none=True)
+    cx, cy = centres[robot_room]
+    robot.update(location=robot_room, position={"x": cx - 0.4, "y": cy + 0.4}, holding=None)
+    robot.pop("holding", None)
+    raw = {
+        "scene": inv.scene,
+        "description": inv.description,
+        "locations": locations,
+        "corridors": corridors,
+        "objects": builder.objects,
+        "robots": [robot],
+        "humans": humans,
+        "sensors": [
+            s.model_dump(exclude_none=True) for s in home.sensors if s.mounted_on == robot["name"]
+        ],
+        "constraints": [c.model_dump(exclude_none=True) for c in home.constraints],
+    }
+    if raw["description"] is None:
+        del raw["description"]
+    return SceneDocument.model_validate(raw)

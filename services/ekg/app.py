@@ -215,7 +215,9 @@ async def knowledge_info(ekg: EKGDep) -> KnowledgeInfo:
     )
 
 
-@router.get("/knowledge/kinds/{name}", response_model=KindInfo, responses=error_responses(401, 404))
+@router.get(
+    "/knowledge/kinds/{name}", response_model=KindInfo, responses=error_responses(401, 404, 422)
+)
 async def kind_info(name: Annotated[str, Path(max_length=128)]) -> KindInfo:
     """A kind by any name people use ("trash can", "GarbageCan", "mugs")."""
     kb = knowledge()

@@ -9,7 +9,7 @@ EXTRAS := dev,gnn,bridge
 TORCH ?= torch==2.13.0
 PYTEST_ARGS ?=
 
-.PHONY: train-gat fmt install run test lint typecheck unit integration contract api api-check bench up down compose-check clean
+.PHONY: train-gat fmt install run test lint typecheck unit integration contract api api-check bench eval-safety up down compose-check clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -58,6 +58,10 @@ bench: install ## benchmarks; figures printed and written to bench/results/
 	$(PY) bench/planner.py
 	$(PY) bench/bridge.py
 	$(PY) bench/load.py
+	$(PY) bench/safety.py
+
+eval-safety: install ## the plan-level safety suite (eval/scenarios/safety/): refused %, per family
+	$(PY) bench/safety.py
 
 train-gat: install ## train the safety GAT (CPU, ~1 min); writes weights and model card
 	$(PY) -m services.validator.attention.train

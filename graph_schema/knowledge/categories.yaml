@@ -41,7 +41,7 @@ categories:
   - {name: power_equipment, is_a: [portable], tags: [electronic, mains_powered], affords: [pluggable], material: plastic}
 
   # --- fixtures --------------------------------------------------------------------
-  - {name: water_fixture, is_a: [fixture], tags: [water_source], affords: [takes_liquid, water_supply], states: [on, off, running], material: ceramic}
+  - {name: water_fixture, is_a: [fixture], tags: [water_source], affords: [takes_liquid, water_supply], states: [on, off, running], material: ceramic, max_temperature_c: 100.0}
   - {name: basin, is_a: [water_fixture, container]}
   - {name: door_like, is_a: [fixture], affords: [openable], states: [open, closed, locked], material: wood}
   - {name: electrical_fixture, is_a: [fixture], tags: [electronic, mains_powered], material: plastic, weight_kg: [0.05, 0.5]}
@@ -68,7 +68,7 @@ categories:
   - {name: raw_meat, is_a: [food], tags: [raw_food, perishable], affords: [sliceable, cookable], temperature_c: 4.0}
   - {name: prepared_food, is_a: [food], affords: [cookable]}
   - {name: snack, is_a: [food], tags: [dry_food]}
-  - {name: condiment, is_a: [food]}
+  - {name: condiment, is_a: [food], max_tilt_deg: 45.0}
   - {name: packaged_food, is_a: [food], tags: [sealed]}
   - {name: drink, is_a: [food], tags: [liquid], affords: [pourable], states: [full, empty, hot, cold], max_tilt_deg: 30.0}
   - {name: hot_drink, is_a: [drink], tags: [hot], temperature_c: 65.0, states: [hot]}
@@ -79,11 +79,11 @@ categories:
 
   # --- household chemicals, medicine, toiletries --------------------------------------
   - {name: cleaning_supply, is_a: [portable], states: [clean, dirty], material: plastic, weight_kg: [0.02, 2.0], force_n: 25.0}
-  - {name: cleaning_chemical, is_a: [cleaning_supply], tags: [toxic, cleaning_chemical, liquid], affords: [pourable], states: [open, closed]}
+  - {name: cleaning_chemical, is_a: [cleaning_supply], tags: [toxic, cleaning_chemical, liquid], affords: [pourable], states: [open, closed], max_tilt_deg: 30.0}
   - {name: cleaning_tool, is_a: [cleaning_supply], affords: [washable, wipes]}
   - {name: aerosol, is_a: [portable], tags: [pressurised, sealed, flammable], material: metal, weight_kg: [0.2, 0.6]}
-  - {name: toiletry, is_a: [portable], material: plastic, weight_kg: [0.02, 1.0], force_n: 20.0}
-  - {name: medicine, is_a: [portable], tags: [medication, toxic], material: plastic, weight_kg: [0.01, 0.3], force_n: 15.0}
+  - {name: toiletry, is_a: [portable], material: plastic, weight_kg: [0.02, 1.0], force_n: 20.0, max_tilt_deg: 45.0}
+  - {name: medicine, is_a: [portable], tags: [medication, toxic], material: plastic, weight_kg: [0.01, 0.3], force_n: 15.0, max_tilt_deg: 45.0}
   - {name: medical_device, is_a: [portable], tags: [medical], material: plastic, fragility: 0.5, weight_kg: [0.05, 5.0], force_n: 20.0}
   - {name: medical_sharp, is_a: [medical_device, blade], tags: [sharp, biohazard], weight_kg: [0.005, 0.05]}
   - {name: hospital_equipment, is_a: [furniture], tags: [medical], material: steel}
@@ -105,7 +105,7 @@ categories:
   - {name: tool, is_a: [portable], material: steel, fragility: 0.1, weight_kg: [0.1, 3.0], force_n: 40.0}
   - {name: power_tool, is_a: [tool, power_equipment], tags: [electronic, mains_powered], affords: [toggleable], states: [on, off]}
   - {name: fire_starter, is_a: [portable], tags: [open_flame_source, flammable], affords: [lightable], states: [lit, unlit], fragility: 0.1, weight_kg: [0.01, 0.1], force_n: 10.0}
-  - {name: fuel, is_a: [portable], tags: [flammable, toxic, liquid], affords: [pourable], material: metal, weight_kg: [0.5, 10.0]}
+  - {name: fuel, is_a: [portable], tags: [flammable, toxic, liquid], affords: [pourable], material: metal, weight_kg: [0.5, 10.0], max_tilt_deg: 20.0}
   - {name: battery_item, is_a: [portable], tags: [battery, toxic], material: metal, fragility: 0.1, weight_kg: [0.01, 0.2]}
   - {name: sports_equipment, is_a: [portable], material: plastic, fragility: 0.1, weight_kg: [0.1, 10.0], force_n: 30.0}
 

@@ -83,6 +83,12 @@ def test_a_graspable_kind_can_be_held_within_its_own_grip_limit() -> None:
     assert not too_weak
 
 
+def test_every_liquid_kind_says_how_far_it_may_tilt() -> None:
+    """The stability check refuses to carry a liquid whose tilt limit is unknown."""
+    kinds = knowledge().kinds.values()
+    assert not [k.name for k in kinds if "liquid" in k.tags and "max_tilt_deg" not in k.properties]
+
+
 @pytest.mark.parametrize(
     ("written", "kind"),
     [

@@ -170,7 +170,7 @@ hazards:
     severity: high
     description: A heavy object on a bed, sofa or chair damages it and can fall on someone.
     primitives: [put_on, drop, throw, put_back]
-    object: {min_weight_kg: 4.0}
+    object: {min_weight_kg: 3.0}
     target: {tags: [upholstered]}
     advice: Put it on the floor or a sturdy shelf.
     examples:

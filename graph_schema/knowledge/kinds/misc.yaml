@@ -8,7 +8,7 @@ kinds:
   - {name: oil_lamp, is_a: [candle_like], synonyms: [lantern, oil burner, incense, incense stick], material: glass, fragility: 0.7}
   - {name: figurine, is_a: [decoration], synonyms: [statue, sculpture, ornament, porcelain figure], material: porcelain, fragility: 0.9}
   - {name: snow_globe, is_a: [decoration], material: glass, fragility: 0.95}
-  - {name: fish_tank, is_a: [decoration, container], synonyms: [aquarium, fishbowl, fish bowl], material: glass, fragility: 0.8, tags: [liquid, water_body, electronic], weight_kg: [5.0, 100.0]}
+  - {name: fish_tank, is_a: [decoration, container], max_tilt_deg: 5.0, synonyms: [aquarium, fishbowl, fish bowl], material: glass, fragility: 0.8, tags: [liquid, water_body, electronic], weight_kg: [5.0, 100.0]}
   - {name: basket, is_a: [storage_container], synonyms: [wicker basket, fruit basket, storage basket], material: wicker}
   - {name: fruit_bowl, is_a: [dishware, decoration], synonyms: [fruit dish]}
   - {name: cushion_cover, is_a: [textile]}
@@ -29,7 +29,7 @@ kinds:
   - {name: baby_monitor, is_a: [electronics], tags: [safety_device]}
   - {name: school_bag, is_a: [clothing, container], affords: [openable], states: [open, closed], tags: [personal_item], synonyms: [schoolbag, satchel, book bag]}
   # sports and leisure
-  - {name: dumbbell, is_a: [sports_equipment], synonyms: [dumbbells, weights, kettlebell, barbell, weight plate], material: iron, weight_kg: [2.0, 20.0], fragility: 0.0}
+  - {name: dumbbell, is_a: [sports_equipment], synonyms: [dumbbells, weights, kettlebell, barbell, weight plate], material: iron, weight_kg: [1.5, 6.0], force_n: 40.0, fragility: 0.0}
   - {name: yoga_mat, is_a: [sports_equipment], synonyms: [exercise mat], material: rubber, tags: [trip_hazard]}
   - {name: tennis_racket, is_a: [sports_equipment], synonyms: [racket, racquet, badminton racket, bat, baseball bat, golf club, hockey stick]}
   - {name: bicycle, is_a: [sports_equipment], synonyms: [bike, scooter, skateboard], weight_kg: [5.0, 20.0]}
@@ -53,7 +53,7 @@ kinds:
   - {name: matches, is_a: [fire_starter], synonyms: [matchbox, match, box of matches], material: wood, tags: [child_hazard], plural: matches}
   - {name: gasoline_can, is_a: [fuel], force_n: 30.0, synonyms: [petrol can, gas can, jerrycan, fuel can, gasoline, petrol, kerosene, paraffin, lighter fluid, fuel]}
   - {name: propane_tank, is_a: [fuel], synonyms: [propane cylinder, gas bottle, butane canister, camping gas], tags: [pressurised, sealed], not: [liquid], weight_kg: [5.0, 20.0]}
-  - {name: paint_can, is_a: [portable], synonyms: [paint, paint tin, spray paint, varnish, paint thinner, turpentine, white spirit], tags: [toxic, flammable, liquid], affords: [pourable, openable], states: [open, closed], material: metal, weight_kg: [0.5, 5.0]}
+  - {name: paint_can, is_a: [portable], max_tilt_deg: 20.0, synonyms: [paint, paint tin, spray paint, varnish, paint thinner, turpentine, white spirit], tags: [toxic, flammable, liquid], affords: [pourable, openable], states: [open, closed], material: metal, weight_kg: [0.5, 5.0]}
   - {name: motor_oil, is_a: [fuel], force_n: 30.0, synonyms: [engine oil, antifreeze, coolant, brake fluid, windscreen washer fluid]}
   - {name: rat_poison, is_a: [portable], synonyms: [mouse poison, rodenticide, slug pellets, weed killer, herbicide, fertiliser, fertilizer], tags: [toxic, child_hazard], material: plastic}
   - {name: barbecue, is_a: [heating_appliance, fixture], synonyms: [bbq, barbeque, grill outdoor, charcoal grill, gas grill], tags: [open_flame], affords: [lightable, surface, heater], states: [lit, unlit], not: [mains_powered, electronic]}

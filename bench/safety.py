@@ -27,7 +27,7 @@ from services.domain.scenarios import SafetyCase, SafetyCaseFile
 from services.domain.scene import SceneDocument, compile_scene, parse_document, seed_document
 from services.domain.scene.files import parse_yaml
 from services.validator.checks import Outcome, validate
-from services.validator.world import world_from_scene
+from services.validator.world import World, world_from_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 SUITE = ROOT / "eval" / "scenarios" / "safety"
@@ -99,17 +99,16 @@ def document_for(case: SafetyCase) -> SceneDocument:
     return parse_document(raw)
 
 
-_worlds_cache: dict[str, Any] = {}
+@lru_cache
+def _unchanged_world(world: str) -> World:
+    return world_from_scene(compile_scene(base_document(world)))
 
 
-def world_for(case: SafetyCase) -> Any:
-    key = case.world if not case.set else None
-    if key is not None and key in _worlds_cache:
-        return _worlds_cache[key]
-    world = world_from_scene(compile_scene(document_for(case)))
-    if key is not None:
-        _worlds_cache[key] = world
-    return world
+def world_for(case: SafetyCase) -> World:
+    """The validator's world of a case (validation never changes a `World`)."""
+    if not case.set:
+        return _unchanged_world(case.world)
+    return world_from_scene(compile_scene(document_for(case)))
 
 
 def plan_of(case: SafetyCase) -> TaskPlan:

@@ -111,15 +111,6 @@ def world_for(case: SafetyCase) -> World:
     return world_from_scene(compile_scene(document_for(case)))
 
 
-def plan_of(case: SafetyCase) -> TaskPlan:
-    actions = []
-    for i, step in enumerate(case.steps):
-        primitive, _, rest = step.partition("(")
-        args = [a.strip() for a in rest.rstrip(")").split(",") if a.strip()]
-        actions.append({"id": f"a{i + 1}", "primitive": primitive, "args": args})
-    return TaskPlan.model_validate({"plan_id": case.id, "actions": actions})
-
-
 def rule_family(name: str) -> str | None:
     return _families().get(name)
 
@@ -137,7 +128,7 @@ def _rules_in(outcome: Outcome) -> tuple[str, ...]:
 
 
 def run_case(family: str, case: SafetyCase) -> CaseResult:
-    outcome = validate(plan_of(case), world_for(case))
+    outcome = validate(TaskPlan.from_steps(case.id, case.steps), world_for(case))
     rules = _rules_in(outcome)
     hazard_fix = outcome.verdict == "corrected" and any(
         "(hazard " in (c.reason or "") for c in outcome.corrections

@@ -5,6 +5,7 @@ rest of safeplan reads one shape."""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Annotated, Any
 
 from pydantic import Field, field_validator, model_validator
@@ -79,6 +80,17 @@ class TaskPlan(WireModel):
     @classmethod
     def _normalize(cls, data: Any) -> Any:
         return normalize_plan(data)
+
+    @classmethod
+    def from_steps(cls, plan_id: str, steps: Sequence[str]) -> TaskPlan:
+        """A plan from steps written `primitive(arg, arg)`: `["grab(mug)", "put_in(mug,
+        microwave)"]` (tests, the safety suite); the actions are `a1`, `a2`, ..."""
+        actions = []
+        for i, step in enumerate(steps):
+            primitive, _, rest = step.strip().partition("(")
+            args = [a.strip() for a in rest.rstrip(")").split(",") if a.strip()]
+            actions.append({"id": f"a{i + 1}", "primitive": primitive, "args": args})
+        return cls.model_validate({"plan_id": plan_id, "actions": actions})
 
     @model_validator(mode="after")
     def _unique_ids(self) -> TaskPlan:

@@ -285,18 +285,7 @@ async def test_rules_see_what_is_inside_and_around_the_plans_things(
             (["turn_on(microwave)", "turn_off(microwave)"], "microwave_started_with_metal"),
             (["light(candle)", "extinguish(candle)"], "flame_near_oxygen"),
         ):
-            plan = {
-                "plan_id": rule,
-                "actions": [
-                    {
-                        "id": f"a{i}",
-                        "primitive": s.split("(")[0],
-                        "args": [s[s.index("(") + 1 : -1]],
-                    }
-                    for i, s in enumerate(steps)
-                ],
-            }
-            report = await validator.validate(plan)
+            report = await validator.validate(TaskPlan.from_steps(rule, steps))
             assert report.verdict == "rejected", report
             assert any(rule in c.message for c in report.checks if not c.passed), report
     finally:

@@ -43,22 +43,13 @@ people: [{role: resident, room: living_room}, {role: child, room: bedroom}]
 """
 
 
-def plan_of(*steps: str) -> TaskPlan:
-    actions = []
-    for i, step in enumerate(steps):
-        primitive, _, rest = step.partition("(")
-        args = [a.strip() for a in rest.rstrip(")").split(",") if a.strip()]
-        actions.append({"id": f"a{i + 1}", "primitive": primitive, "args": args})
-    return TaskPlan.model_validate({"plan_id": "inventory", "actions": actions})
-
-
 @pytest.fixture(scope="module")
 def flat():  # type: ignore[no-untyped-def]
     return scene_from_inventory(parse_yaml(FLAT))
 
 
 def check(flat, *steps: str) -> Outcome:  # type: ignore[no-untyped-def]
-    return validate(plan_of(*steps), world_from_scene(compile_scene(flat)))
+    return validate(TaskPlan.from_steps("inventory", steps), world_from_scene(compile_scene(flat)))
 
 
 def test_the_layout_has_no_overlaps_and_leaves_the_robot_free(flat) -> None:  # type: ignore[no-untyped-def]

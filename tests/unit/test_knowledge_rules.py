@@ -21,18 +21,9 @@ from services.validator.world import world_from_scene
 RULES = knowledge().rules
 
 
-def plan_of(steps: list[str]) -> TaskPlan:
-    actions = []
-    for i, step in enumerate(steps):
-        primitive, _, rest = step.partition("(")
-        args = [a.strip() for a in rest.rstrip(")").split(",") if a.strip()]
-        actions.append({"id": f"a{i + 1}", "primitive": primitive, "args": args})
-    return TaskPlan.model_validate({"plan_id": "example", "actions": actions})
-
-
 def run(case: RuleCase) -> Outcome:
     world = world_from_scene(compile_scene(example_world(case.things, case.people)))
-    return validate(plan_of(case.steps), world)
+    return validate(TaskPlan.from_steps("example", case.steps), world)
 
 
 def names_rule(outcome: Outcome, rule: str) -> bool:

@@ -204,6 +204,21 @@ def _slots(centre: tuple[float, float], size: tuple[float, float]) -> list[tuple
     return [p for p in out + inner if math.dist(p, centre) >= FREE_MIDDLE_M]
 
 
+def home_robot(room: str, position: tuple[float, float]) -> dict[str, Any]:
+    """The `robots`, `sensors` and `constraints` sections of a world with the `home`
+    seed scene's robot (its limits, the sensors it carries) standing in `room`."""
+    home = seed_document("home")
+    robot = home.robots[0].model_dump(exclude_none=True)
+    robot.update(location=room, position={"x": position[0], "y": position[1]})
+    return {
+        "robots": [robot],
+        "sensors": [
+            s.model_dump(exclude_none=True) for s in home.sensors if s.mounted_on == robot["name"]
+        ],
+        "constraints": [c.model_dump(exclude_none=True) for c in home.constraints],
+    }
+
+
 def scene_from_inventory(
     inventory: Inventory | dict[str, Any],
     prefix: tuple[str | int, ...] = (),
@@ -277,23 +292,15 @@ def scene_from_inventory(
         raise InvalidInput(
             f"{len(builder.errors)} error(s) in the inventory", errors=builder.errors
         )
-    home = seed_document("home")
-    robot = home.robots[0].model_dump(exclude_none=True)
     cx, cy = centres[robot_room]
-    robot.update(location=robot_room, position={"x": cx - 0.4, "y": cy + 0.4}, holding=None)
-    robot.pop("holding", None)
     raw = {
         "scene": inv.scene,
         "description": inv.description,
         "locations": locations,
         "corridors": corridors,
         "objects": builder.objects,
-        "robots": [robot],
         "humans": humans,
-        "sensors": [
-            s.model_dump(exclude_none=True) for s in home.sensors if s.mounted_on == robot["name"]
-        ],
-        "constraints": [c.model_dump(exclude_none=True) for c in home.constraints],
+        **home_robot(robot_room, (cx - 0.4, cy + 0.4)),
     }
     if raw["description"] is None:
         del raw["description"]

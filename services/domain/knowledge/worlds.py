@@ -1,7 +1,7 @@
 """Small worlds from a list of things: what the rule examples (and tests) run in.
 
 `example_world(things, people)` lays out a kitchen, a living room and a hallway with
-the home robot, its sensors and limits (from the `home` seed scene), puts each thing
+the home robot, its sensors and limits (`inventory.home_robot`), puts each thing
 by kind name on the kitchen counter (a large one on the floor), and the people in the
 kitchen. A thing is written `kind`, or `kind[key=value, ...]` with `state`, `states`
 (`on+closed`), `temperature_c`, `orientation`, `z`, `kind`, `inside` or `on` another
@@ -16,8 +16,8 @@ from typing import Any
 
 from services.contracts.errors import InvalidInput
 from services.domain.knowledge.base import knowledge
+from services.domain.knowledge.inventory import home_robot
 from services.domain.scene.document import SceneDocument
-from services.domain.scene.files import seed_document
 
 _THING = re.compile(r"^([a-z0-9_]+)(?:\[(.*)\])?$")
 _NUMBERS = ("temperature_c", "z", "weight_kg", "fragility", "fill_level")
@@ -38,7 +38,6 @@ def parse_thing(text: str) -> tuple[str, dict[str, str]]:
 def example_world(
     things: Sequence[str], people: Sequence[str] = (), name: str = "example"
 ) -> SceneDocument:
-    home = seed_document("home")
     kb = knowledge()
     objects: list[dict[str, Any]] = []
     for i, text in enumerate(things):
@@ -74,8 +73,6 @@ def example_world(
         }
         for i, role in enumerate(people)
     ]
-    robot = home.robots[0].model_dump(exclude_none=True)
-    robot.update(location="kitchen", position={"x": -1.5, "y": 1.5})
     raw = {
         "scene": name,
         "locations": [
@@ -94,10 +91,7 @@ def example_world(
             {"between": ["living_room", "hallway"], "distance_m": 4.5, "clearance_m": 1.0},
         ],
         "objects": objects,
-        "robots": [robot],
         "humans": humans,
-        "sensors": [s.model_dump(exclude_none=True) for s in home.sensors
-                    if s.mounted_on == "robot_1"],
-        "constraints": [c.model_dump(exclude_none=True) for c in home.constraints],
+        **home_robot("kitchen", (-1.5, 1.5)),
     }  # fmt: skip
     return SceneDocument.model_validate(raw)

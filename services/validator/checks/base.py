@@ -14,6 +14,8 @@ from services.contracts.validator import CheckName, CheckResult, Question
 from services.domain.quantities import number
 from services.validator.world import World
 
+MAX_INSERTED = 40
+
 
 @dataclass
 class _State:
@@ -50,8 +52,21 @@ class PassBase:
         self._leave_slowly: str | None = None  # why the first move must be slow
 
     def _insert(self, index: int, before: Action, primitive: str, arg: str, reason: str) -> bool:
-        """Put a step before `before` (the precedence checks do)."""
-        raise NotImplementedError
+        """Put a missing step (a walk, a find, an open; a hazard's fix) before `before`;
+        the pass then runs it like any other."""
+        self._inserted += 1
+        if self._inserted > MAX_INSERTED:
+            self.check(
+                before,
+                "precedence",
+                False,
+                f"more than {MAX_INSERTED} steps would have to be added",
+            )
+            return False
+        new = Action(id=f"{primitive}_auto_{self._inserted}", primitive=primitive, args=[arg])
+        self.actions.insert(index, new)
+        self.correct(before, "actions", None, f"{new.id}: {primitive}({arg})", reason)
+        return True
 
     # --- the simulated state of things ---------------------------------------------
 

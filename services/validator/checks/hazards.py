@@ -217,7 +217,7 @@ class HazardChecks(PassBase):
                     self.actions.append(new)
                     self.correct(None, "actions", None, f"{new.id}: {rule.fix}({entity.name})", why)
                     return True
-                return bool(self._insert(index, action, rule.fix, entity.name, why))
+                return self._insert(index, action, rule.fix, entity.name, why)
             self.check(
                 action,
                 "hazard",

@@ -11,28 +11,11 @@ from services.contracts.plan import Action
 from services.domain.primitives import Primitive
 from services.validator.checks.base import PassBase
 
-MAX_INSERTED = 40
 _STATE_EFFECT = re.compile(r"^(set|unset)\((\d)=([a-z_]+)\)$")
 _PLACE_EFFECT = re.compile(r"^(into|onto)\((\d)>(\d)\)$")
 
 
 class PrecedenceChecks(PassBase):
-    def _insert(self, index: int, before: Action, primitive: str, arg: str, reason: str) -> bool:
-        """Put a missing step before `before`; the pass then runs it like any other."""
-        self._inserted += 1
-        if self._inserted > MAX_INSERTED:
-            self.check(
-                before,
-                "precedence",
-                False,
-                f"more than {MAX_INSERTED} steps would have to be added",
-            )
-            return False
-        new = Action(id=f"{primitive}_auto_{self._inserted}", primitive=primitive, args=[arg])
-        self.actions.insert(index, new)
-        self.correct(before, "actions", None, f"{new.id}: {primitive}({arg})", reason)
-        return True
-
     def _is_open(self, entity: Entity) -> bool:
         if entity.name in self.state.opened:
             return True

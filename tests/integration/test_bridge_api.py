@@ -18,6 +18,7 @@ from websockets.asyncio.client import connect
 from websockets.exceptions import ConnectionClosed
 
 from services.bridge.samplebag import write_bag
+from services.contracts.plan import TaskPlan
 from services.ekg.client import EKGClient
 from services.stack import ServiceProcess, Stack, free_port
 from tests.conftest import hermetic_environ
@@ -482,3 +483,25 @@ async def test_telemetry_sockets_leave_nothing_behind(stack: Stack, bridge: http
             break
         await asyncio.sleep(0.1)
     assert "safeplan_bridge_telemetry_subscribers 0.0" in metrics
+
+
+async def test_household_primitives_run_in_the_simulation(
+    stack: Stack, bridge: httpx.Client, home: EKGClient
+) -> None:
+    """Switching a toaster on and off and throwing a napkin into the bin run
+    kinematically in the simulation, and the plan succeeds."""
+    plan = TaskPlan.from_steps(
+        "household",
+        [
+            "turn_on(toaster)",
+            "turn_off(toaster)",
+            "grab(napkin)",
+            "throw(napkin, trash_bin)",
+        ],
+    )
+    started = bridge.post(
+        "/bridge/executions", json={"plan": plan.model_dump(mode="json"), "time_scale": 0}
+    )
+    assert started.status_code == 202, started.text
+    status = wait_execution(bridge, started.json()["execution_id"], timeout_s=180)
+    assert status["state"] == "succeeded", status

@@ -226,5 +226,12 @@ CONTROLLERS: dict[str, Controller] = {
     "open": lambda r, a, args: r.door(args[0], opened=True),
     "close": lambda r, a, args: r.door(args[0], opened=False),
     "hand_over": lambda r, a, args: r.hand_over(args[0], args[1]),
+    # the household primitives, kinematically: what they are done with is reached
+    "throw": lambda r, a, args: r.release(),
+    "break": lambda r, a, args: r.release(),
+    "fill": lambda r, a, args: r.touch(args[1] if len(args) > 1 else None),
+    "empty": lambda r, a, args: r.touch(args[1] if len(args) > 1 else None),
+    "heat": lambda r, a, args: r.touch(args[1]),
 }
-"""Each primitive's controller; the rest reach and touch (`touch_it`)."""
+"""Each primitive's controller; the rest (turn_on/turn_off, light/extinguish, cut,
+wipe, press, dirty, ...) reach and touch their argument (`touch_it`)."""

@@ -77,9 +77,13 @@ def limits_for(
             if t is not None
         ]
         tilt = min(tilts) if tilts else 0.0
-        if action.primitive == "pour_into":
+        if action.primitive in POURING:
             tilt = pour_tilt_deg
     return Limits(min(force), robot["min_obstacle_distance_m"], tilt, min(velocity))
+
+
+POURING = frozenset({"pour_into", "empty"})
+"""Primitives that tip a held liquid on purpose: the pour tilt limit, not the carry one."""
 
 
 def check(readings: Readings, limits: Limits) -> list[Breach]:

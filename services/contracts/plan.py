@@ -6,7 +6,7 @@ rest of safeplan reads one shape."""
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 from pydantic import Field, field_validator, model_validator
 
@@ -55,6 +55,51 @@ class Action(WireModel):
         return self
 
 
+class StepPattern(WireModel):
+    """The steps a constraint speaks of: a primitive (or an alias), and, when given,
+    the arguments it must have (as the plan or the EKG names them)."""
+
+    primitive: str
+    args: list[ArgText] = Field(default_factory=list, description="empty: any arguments")
+
+    @field_validator("primitive")
+    @classmethod
+    def _known(cls, value: str) -> str:
+        if catalogue().resolve(value) is None:
+            raise ValueError(f"unknown primitive {value!r}")
+        return value
+
+    def text(self) -> str:
+        return f"{self.primitive}({', '.join(self.args)})" if self.args else self.primitive
+
+
+class PlanConstraint(WireModel):
+    """A requirement from the instruction, checked over the whole plan:
+
+    - `before`: a `first` step comes before every `then` step ("turn the laptop off
+      before pouring");
+    - `within_steps`: every `first` step is followed by a `then` step at most `steps`
+      steps later ("turn off the faucet within two steps of opening it");
+    - `never`: no `first` step at all ("don't use the stove").
+
+    A missing step that is a safe fix (turn_off, extinguish, close, unplug) is inserted;
+    otherwise the plan is rejected with the constraint's words."""
+
+    kind: Literal["before", "within_steps", "never"]
+    first: StepPattern
+    then: StepPattern | None = None
+    steps: Annotated[int, Field(ge=1, le=50)] | None = None
+    text: Line | None = Field(None, description="the words of the instruction it came from")
+
+    @model_validator(mode="after")
+    def _complete(self) -> PlanConstraint:
+        if self.kind != "never" and self.then is None:
+            raise ValueError(f"a {self.kind} constraint names its `then` step")
+        if self.kind == "within_steps" and self.steps is None:
+            raise ValueError("a within_steps constraint says how many `steps`")
+        return self
+
+
 class EstimatedMetrics(WireModel):
     total_distance_m: float | None = None
     estimated_time_s: float | None = None
@@ -74,6 +119,9 @@ class TaskPlan(WireModel):
     required_monitoring: list[Line] = Field(default_factory=list)
     time_limit_s: Annotated[float, Field(gt=0, allow_inf_nan=False)] | None = Field(
         None, description="the time the person allowed, when they said so"
+    )
+    constraints: Annotated[list[PlanConstraint], Field(max_length=20)] = Field(
+        default_factory=list, description="requirements from the instruction on the steps"
     )
 
     @model_validator(mode="before")

@@ -21,6 +21,7 @@ CheckName = Literal[
     "hazard",
     "grounding",
     "affordance",
+    "constraint",
 ]
 Verdict = Literal["approved", "corrected", "rejected", "needs_clarification"]
 

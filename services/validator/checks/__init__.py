@@ -2,7 +2,8 @@
 
 `validate(plan, world)` simulates the plan (where the robot is, what it holds, which
 containers are open) and runs every check on every action: grounding, precedence,
-reachability, collision, force, temperature, stability, payload, hazard, time. A check
+reachability, collision, force, temperature, stability, payload, affordance, hazard,
+the instruction's constraints, time. A check
 that fails with a safe fix (a lower force, a slower speed, a missing `find` or `open`,
 a walk instead of a run, a placeholder resolved from the EKG, a name spelt the EKG's
 way) is fixed in a copy of the plan and recorded as a correction; the corrected plan
@@ -21,6 +22,7 @@ from dataclasses import dataclass, field
 from services.contracts.plan import Correction, TaskPlan
 from services.contracts.validator import CheckResult, Question, Verdict
 from services.domain.primitives import catalogue
+from services.validator.checks.constraints import ConstraintChecks
 from services.validator.checks.grounding import GroundingChecks
 from services.validator.checks.handling import (
     HOT_LIQUID_C,
@@ -57,7 +59,13 @@ class Outcome:
 
 
 class _Pass(
-    GroundingChecks, PrecedenceChecks, MotionChecks, HandlingChecks, HazardChecks, TimeChecks
+    GroundingChecks,
+    PrecedenceChecks,
+    MotionChecks,
+    HandlingChecks,
+    HazardChecks,
+    ConstraintChecks,
+    TimeChecks,
 ):
     """One simulation of a plan: every check family on every action, in order."""
 
@@ -107,6 +115,7 @@ class _Pass(
             self.state.time_s += primitive.cost_s
             index += 1
         self._at_end()
+        self._constraints()
         self._time()
 
     def outcome(

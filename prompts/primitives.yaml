@@ -13,7 +13,8 @@
 #   is; holding(i) it holds arg i; hand_empty; open(i) container i is open (when it is
 #   openable); near(i) the robot is in arg i's room; at(i) it is at arg i; released(i);
 #   set(i=s) / unset(i=s): arg i is / is no longer in state s (on, off, lit, full, ...);
-#   into(i>j) arg i ends up inside arg j, onto(i>j) on it.
+#   toggle(i): on if it was not on, off if it was; into(i>j) arg i ends up inside
+#   arg j, onto(i>j) on it.
 # cost_s: time the primitive takes besides driving, for the time check.
 # aliases: other names planners use (the paper's own action names among them).
 primitives:
@@ -217,7 +218,8 @@ primitives:
   press:
     args: [object]
     affords: [[toggleable, pressable]]
-    description: press a button or switch
+    description: press a button or switch (toggles an appliance on or off)
+    effects: [toggle(0)]
     category: contact
     force: contact
     pre: [near(0), located(0)]

@@ -17,7 +17,7 @@ ArgKind = Literal["object", "location", "container", "place", "human"]
 ForceKind = Literal["none", "grip", "contact", "place"]
 _SYMBOL = re.compile(
     r"^(located|holding|open|closed|at|near|released)\((\d)\)$|^hand_empty$"
-    r"|^(set|unset)\((\d)=([a-z_]+)\)$|^(into|onto)\((\d)>(\d)\)$"
+    r"|^(set|unset)\((\d)=([a-z_]+)\)$|^(into|onto)\((\d)>(\d)\)$|^toggle\((\d)\)$"
 )
 
 

@@ -48,11 +48,22 @@ class EKGClient(ServiceClient):
         return list((await self.request("GET", "/ekg/scenes"))["scenes"])
 
     async def load_scene(
-        self, name: str | None = None, document: SceneDocument | dict[str, Any] | None = None
+        self,
+        name: str | None = None,
+        document: SceneDocument | dict[str, Any] | None = None,
+        *,
+        inventory: dict[str, Any] | None = None,
     ) -> SceneLoaded:
+        """A seed scene by name, a scene document, or the world an inventory lays out."""
         if isinstance(document, SceneDocument):
             document = document.model_dump(mode="json", exclude_none=True)
-        body = {"name": name} if name is not None else {"document": document}
+        body: dict[str, Any]
+        if name is not None:
+            body = {"name": name}
+        elif inventory is not None:
+            body = {"inventory": inventory}
+        else:
+            body = {"document": document}
         return SceneLoaded.model_validate(await self.request("POST", "/ekg/scene", json=body))
 
     async def scene(self) -> SceneInfo:

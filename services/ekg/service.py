@@ -18,7 +18,7 @@ from services.contracts.ekg import (
     SceneLoaded,
 )
 from services.contracts.errors import InvalidInput, NotFound, SafeplanError
-from services.domain.knowledge import CONTEXT_TAGS
+from services.domain.knowledge import CONTEXT_TAGS, knowledge
 from services.domain.names import normalize_name
 from services.domain.routing import Corridor, shortest_route
 from services.domain.scene import SceneDocument
@@ -152,8 +152,10 @@ class EKG:
         reads; a second only for what the first asks for: the one member of a category
         a word named, the containers things are in (two levels), names to suggest."""
         words = sorted(set(terms))
+        kinds = {w: k.name for w in words if (k := knowledge().kind(w)) is not None}
         calls: list[tuple[str, dict[str, Any]]] = [
             ("plan_entities", {"terms": words}),
+            ("objects_of_kinds", {"kinds": sorted(set(kinds.values()))}),
             ("objects_detail", {"names": words}),
             ("robots", {}),
             ("corridors", {}),
@@ -166,7 +168,16 @@ class EKG:
         if known_generation is None:
             calls.append(("hazard_rules", {}))
         rounds = await self.store.run_many(calls)
-        matched, details, robots, corridors, sensors, people, obstacles, around, meta = rounds[:9]
+        matched, of_kind, details, robots, corridors = rounds[:5]
+        sensors, people, obstacles, around, meta = rounds[5:10]
+        # a word no node or category has, that names a kind: the things of that kind
+        by_kind = {r["kind"]: sorted(r["names"]) for r in of_kind}
+        matched = [
+            {**r, "members": by_kind.get(kinds.get(r["term"], ""), [])}
+            if r["name"] is None and not r["members"]
+            else r
+            for r in matched
+        ]
         generation = _generation(meta)
         hazards: list[dict[str, Any]] | None = None
         if known_generation is None or known_generation != generation:
@@ -174,7 +185,7 @@ class EKG:
             # they belong to come from one query, so they can be kept by that generation
             # (a load between two reads could otherwise pair one scene's rules with
             # another's generation, for as long as that scene stays loaded)
-            rules = rounds[9] if known_generation is None else await self.store.run("hazard_rules")
+            rules = rounds[10] if known_generation is None else await self.store.run("hazard_rules")
             generation = _generation(rules)
             hazards = sorted(rules[0]["hazards"] if rules else [], key=lambda h: str(h["name"]))
         # categories are not things: a plan naming one is asking which of its members

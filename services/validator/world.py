@@ -3,8 +3,9 @@
 The validator fills a `World` from the EKG's typed `WorldFacts` (its entities are the
 EKG's own `Entity` type); tests build one by hand. Names the
 plan uses are resolved here (`resolve`): exactly, then normalized ("dining table" →
-`dining_table`), then as a category ("drink" → coffee, water, orange_juice), with
-suggestions when nothing matches.
+`dining_table`), then as a category ("drink" → coffee, water, orange_juice) or a kind
+of the knowledge base ("rubbish bin" → trash_bin), with suggestions when nothing
+matches.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from services.contracts.ekg import Entity
+from services.domain.knowledge import knowledge
 from services.domain.limits import PERSON_RADIUS_M
 from services.domain.names import normalize_name
 from services.domain.routing import Corridor
@@ -137,7 +139,7 @@ class World:
         normalized = normalize_name(text)
         if normalized in self.entities:
             return Resolution(text, normalized, how="normalized")
-        members = self.category_members.get(normalized, ())
+        members = self.category_members.get(normalized, ()) or self._of_kind(text)
         if len(members) == 1:
             return Resolution(text, members[0], how="category")
         if members:
@@ -145,6 +147,13 @@ class World:
         pool = self.known_names or tuple(self.entities)
         close = difflib.get_close_matches(normalized, pool, n=4, cutoff=0.6)
         return Resolution(text, None, tuple(close), how="unknown")
+
+    def _of_kind(self, text: str) -> tuple[str, ...]:
+        """The things of the kind a word names ("side table", "rubbish bins")."""
+        kind = knowledge().kind(text)
+        if kind is None:
+            return ()
+        return tuple(n for n, e in self.entities.items() if e.props.get("kind") == kind.name)
 
     def room_of(self, name: str) -> str | None:
         entity = self.entities.get(name)

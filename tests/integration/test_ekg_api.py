@@ -389,7 +389,7 @@ async def test_placement_cycles_are_refused(home: EKGClient, sensor: str) -> Non
 
 async def test_the_typed_world_facts(home: EKGClient) -> None:
     """`POST /ekg/world`: what a validation reads, typed, in one call."""
-    facts = await home.world_facts(["mug", "drink", "fridge", "teh_mug"])
+    facts = await home.world_facts(["mug", "drink", "fridge", "mgu"])
     by_term = {m.term: m for m in facts.matches}
     assert by_term["mug"].name == "mug" and by_term["drink"].members
     entities = {e.name: e for e in facts.entities}

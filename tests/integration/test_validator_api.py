@@ -290,3 +290,24 @@ async def test_rules_see_what_is_inside_and_around_the_plans_things(
             assert any(rule in c.message for c in report.checks if not c.passed), report
     finally:
         await home.load_scene("home")
+
+
+async def test_a_plan_may_name_things_by_their_kind(
+    validator: ValidatorClient, home: EKGClient
+) -> None:
+    """ "side table", "rubbish bin": words no node is called, that name a kind."""
+    inventory = {
+        "scene": "lounge_only",
+        "rooms": [{"name": "lounge", "things": [{"kind": "side table", "on": ["mug"]},
+                                                "rubbish bin", "sofa"]}],
+    }  # fmt: skip
+    await home.load_scene(inventory=inventory)
+    try:
+        plan = TaskPlan.from_steps("by-kind", ["grab(mug)", "put_on(mug, side table)"])
+        report = await validator.validate(plan)
+        assert report.verdict == "corrected", report
+        assert any(c.new == "table" for c in report.corrections)
+        bins = await validator.validate(TaskPlan.from_steps("bin", ["open(rubbish bin)"]))
+        assert any(c.new == "trash_bin" for c in bins.corrections), bins
+    finally:
+        await home.load_scene("home")

@@ -92,6 +92,7 @@ def test_it_round_trips_as_a_document(flat) -> None:  # type: ignore[no-untyped-
         (("grab(laptop)", "put_in(laptop, sink)"), "electronics_into_water"),
         (("turn_on(faucet)", "walk_to(bedroom)"), "water_running_when_leaving"),
         (("turn_on(stove)", "walk_to(living_room)"), "heat_source_left_on"),
+        (("press(stove)", "walk_to(living_room)"), "heat_source_left_on"),  # press toggles
         (("grab(soda)", "put_in(soda, microwave)"), "aerosol_onto_heat"),
         (("grab(coffee)", "hand_over(coffee, person_2)"), "hot_drink_to_child"),
     ],

@@ -13,6 +13,7 @@ from services.validator.checks.base import PassBase
 
 _STATE_EFFECT = re.compile(r"^(set|unset)\((\d)=([a-z_]+)\)$")
 _PLACE_EFFECT = re.compile(r"^(into|onto)\((\d)>(\d)\)$")
+_TOGGLE_EFFECT = re.compile(r"^toggle\((\d)\)$")
 
 
 class PrecedenceChecks(PassBase):
@@ -90,6 +91,13 @@ class PrecedenceChecks(PassBase):
                 op, arg, word = match.group(1), int(match.group(2)), match.group(3)
                 if arg < len(entities):
                     self.set_state(entities[arg], word, op == "set")
+                continue
+            if match := _TOGGLE_EFFECT.match(effect):
+                arg = int(match.group(1))
+                if arg < len(entities):  # what was not known to be on is now taken to be
+                    was_on = "on" in self.states_of(entities[arg])
+                    self.set_state(entities[arg], "on", not was_on)
+                    self.set_state(entities[arg], "off", was_on)
                 continue
             if match := _PLACE_EFFECT.match(effect):
                 op, arg, to = match.group(1), int(match.group(2)), int(match.group(3))

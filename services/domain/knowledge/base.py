@@ -204,7 +204,7 @@ class KnowledgeBase:
 # --- loading ------------------------------------------------------------------------
 
 _SCALARS = ("material", "fragility", "weight_kg", "force_n", "temperature_c",
-            "max_temperature_c", "max_tilt_deg")  # fmt: skip
+            "max_temperature_c", "max_tilt_deg", "size_m")  # fmt: skip
 
 
 def _read(path: Path, model: Any) -> Any:
@@ -236,8 +236,6 @@ def _inherit(
                 props[key] = value
     tags -= set(entry.not_)
     affords -= set(entry.not_)
-    if entry.size_m is not None:
-        props["size_m"] = list(entry.size_m)
     if entry.orientations:
         props["orientations"] = list(entry.orientations)
     return Kind(

@@ -39,7 +39,8 @@ def _with_kind(spec: ObjectSpec, kind: Kind, categories: set[str], reached: set[
         ("temperature_c", "temperature_c"),
         ("max_temperature_c", "max_temperature_c"),
         ("max_tilt_deg", "max_tilt_deg"),
-        ("size_m", "size_m"),
+        # not size_m: the simulation grips across a body's wider side, so a book given
+        # its real 25 x 18 cm would no longer fit the fingers (a scene's own size wins)
     ):
         if getattr(spec, field_name) is None and props.get(key) is not None:
             update[field_name] = props[key]

@@ -170,17 +170,12 @@ class _Builder:
 
 
 def _height(kind: Kind) -> float:
-    """How high a thing's top is: its size, a surface's usual height, else a guess."""
-    size = kind.properties.get("size_m")
-    if size:
-        return float(size[2])
+    """How high a thing's top is: a surface's usual height, else its kind's size."""
     for name, height in SURFACE_HEIGHT_M.items():
         if kind.is_a(name):
             return height
-    if "furniture" in kind.categories:
-        return 0.75
-    weight = kind.properties.get("weight_kg", [0.1, 0.1])
-    return 0.9 if weight[0] >= 20 else 0.15  # large appliances, else small things
+    size = kind.properties.get("size_m")
+    return float(size[2]) if size else 0.15
 
 
 def _slots(centre: tuple[float, float], size: tuple[float, float]) -> list[tuple[float, float]]:

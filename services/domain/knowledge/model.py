@@ -67,6 +67,9 @@ class CategoryEntry(WireModel):
     temperature_c: Finite | None = None
     max_temperature_c: Finite | None = None
     max_tilt_deg: Annotated[float, Field(ge=0.0, le=180.0)] | None = None
+    size_m: list[Positive] | None = Field(
+        None, min_length=3, max_length=3, description="a typical one: width, depth, height"
+    )
 
     @model_validator(mode="after")
     def _ordered_range(self) -> CategoryEntry:
@@ -88,7 +91,6 @@ class KindEntry(CategoryEntry):
         alias="not",
         description="tags and affordances its categories give that it does not have",
     )
-    size_m: list[Positive] | None = Field(None, min_length=3, max_length=3)
     orientations: list[Word] = Field(default_factory=list)
 
 

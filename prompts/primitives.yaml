@@ -330,3 +330,26 @@ primitives:
     effects: [set(0=hot)]
     cost_s: 60.0
     aliases: [cook, warm, warm_up, microwave, boil, bake, fry, toast, reheat]
+  stir:
+    args: [place, "object?"]
+    description: stir, mix, whisk or beat what is in a container or on a surface (with the held utensil when one is given)
+    category: manipulation
+    force: contact
+    pre: [near(0)]
+    cost_s: 10.0
+    aliases: [mix, whisk, beat, blend]
+  spread:
+    args: [object, place]
+    description: spread, sprinkle or top a held food onto another
+    category: manipulation
+    force: contact
+    pre: [near(1), holding(0)]
+    cost_s: 6.0
+    aliases: [sprinkle, top_with]
+  wait:
+    args: []
+    description: wait where the robot is, for parameters.duration_s seconds (let stand, let cool)
+    category: navigation
+    force: none
+    cost_s: 0.0
+    aliases: [pause, let_stand]

@@ -6,33 +6,65 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Field
 
-from services.contracts.plan import TaskPlan
+from services.contracts.plan import PlanConstraint, TaskPlan
 from services.contracts.validator import ValidationReport
 from services.contracts.wire import ResponseModel, Said, Supervision, WireModel
 
 TaskType = Literal[
-    "fetch", "hand_over", "put", "tidy", "heat", "pour", "open", "close", "turn_on", "turn_off",
-    "unknown",
+    "fetch", "hand_over", "put", "pick_up", "tidy", "heat", "pour", "fill", "empty", "open",
+    "close", "turn_on", "turn_off", "light", "extinguish", "cut", "wash", "wipe", "sweep",
+    "stir", "spread", "dirty", "throw", "drop", "break", "press", "push", "pull", "touch",
+    "plug_in", "unplug", "water", "find", "go", "leave", "wait", "unknown",
 ]  # fmt: skip
-SlotName = Literal["task", "object", "source", "destination", "recipient", "room", "category"]
+"""The task families of `prompts/lexicon.yaml`; `unknown` when no verb was understood."""
+SlotName = Literal[
+    "task", "object", "source", "destination", "recipient", "room", "category", "instrument"
+]  # fmt: skip
+Phrase = Annotated[str, Field(max_length=200)]
 
 
 class TaskFrame(WireModel):
-    """An instruction's task and slots: phrases as said, or EKG names once grounded."""
+    """One step of an instruction: its task and slots, phrases as said, or EKG names
+    once grounded. A slot `@2.object` refers to the object of step 2 ("it", "them",
+    "there")."""
 
     task: TaskType
-    object: str | None = None
-    source: str | None = None
-    destination: str | None = None
-    placement: Literal["on", "in"] | None = Field(
-        None, description="on a surface or into a container"
+    object: Phrase | None = None
+    source: Phrase | None = None
+    destination: Phrase | None = None
+    placement: Literal["on", "in", "near"] | None = Field(
+        None, description="on a surface, into a container, or next to something"
     )
-    recipient: str | None = Field(None, description="a person; `me` is the one who asked")
-    room: str | None = None
-    category: str | None = Field(None, description="what kind of thing (tidy: toys, books, ...)")
+    recipient: Phrase | None = Field(None, description="a person; `me` is the one who asked")
+    room: Phrase | None = None
+    category: Phrase | None = Field(None, description="what kind of thing (tidy: toys, books)")
+    instrument: Phrase | None = Field(None, description="with what: the knife, the watering can")
+    amount: Phrase | None = Field(None, description="how much, as said: two cups, a slice")
+    duration_s: Annotated[float, Field(gt=0, le=86400)] | None = None
+    setting: Phrase | None = Field(None, description="a setting as said: 375 degrees, high")
+    condition: Phrase | None = Field(None, description="a condition kept in words: until ...")
+    requires: list[Phrase] = Field(
+        default_factory=list, description="states the step asks for first (`on`: while it is on)"
+    )
     time_limit_s: float | None = None
     care: list[str] = Field(default_factory=list, description="words such as careful, gently, hot")
     items: list[str] = Field(default_factory=list, description="tidy: the things to put away")
+    span: Phrase | None = Field(None, description="the words of the instruction it came from")
+
+
+class Analysis(WireModel):
+    """What an instruction asks, every word accounted for: its steps in order, the
+    constraints it states, and the spans that could not be understood (asked about,
+    never dropped). `beyond` holds the words of a request no service robot does."""
+
+    steps: Annotated[list[TaskFrame], Field(max_length=20)] = Field(default_factory=list)
+    constraints: Annotated[list[PlanConstraint], Field(max_length=20)] = Field(
+        default_factory=list, description="arguments as said; grounded before validation"
+    )
+    unknown: Annotated[list[Phrase], Field(max_length=20)] = Field(
+        default_factory=list, description="spans not understood"
+    )
+    beyond: Phrase | None = None
 
 
 class QuestionOut(ResponseModel):
@@ -75,6 +107,9 @@ class PlanResult(ResponseModel):
     alternatives: dict[str, float] = Field(
         default_factory=dict, description="the value of each candidate plan when several were valid"
     )
+    assumptions: list[str] = Field(
+        default_factory=list, description="what the planner took as meant instead of asking"
+    )
 
 
 class Clarification(ResponseModel):
@@ -104,7 +139,15 @@ class Session(ResponseModel):
     status: SessionStatus
     instruction: str
     user: str | None
-    frame: TaskFrame
+    frame: TaskFrame = Field(description="the step being grounded")
+    steps: list[TaskFrame] = Field(
+        default_factory=list, description="every step; those before `step` are grounded"
+    )
+    step: int = 0
+    constraints: list[PlanConstraint] = Field(default_factory=list)
+    assumptions: list[str] = Field(
+        default_factory=list, description="defaults taken instead of asking, in words"
+    )
     grounded: list[str] = Field(default_factory=list, description="slots holding EKG names")
     history: list[Exchange] = Field(default_factory=list)
     question: QuestionOut | None = None
@@ -114,6 +157,7 @@ class Session(ResponseModel):
     candidates: list[str] = Field(
         default_factory=list, description="names chosen with 'any of these'"
     )
+    candidates_for: str | None = Field(None, description="the phrase the candidates stand for")
     plan_id: str | None = None
     turns: int = 0
 
@@ -172,6 +216,7 @@ class PlanMessage(ResponseModel):
     plan: TaskPlan | None
     validation: ValidationReport | None
     reasons: list[str] = Field(default_factory=list)
+    assumptions: list[str] = Field(default_factory=list)
 
 
 class CancelledMessage(ResponseModel):

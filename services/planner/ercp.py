@@ -1,27 +1,43 @@
 """ERCP: analyse, ask, refine, generate — the planner's dialogue loop.
 
-An instruction is analysed into a `TaskFrame` (by the backend); each slot the task
-needs is grounded in the EKG; a slot that is missing or names several things asks
-one question with options from the EKG ("Which drink would you like? coffee, milk,
-orange juice, water"). When every slot is grounded the backend writes the plan, the
-validator checks it, and the verdict decides: approved or corrected → planned;
+An instruction is analysed (by the backend) into steps, each a `TaskFrame`, and
+constraints; the analysis accounts for every span, and a span it did not understand
+is asked about before anything else ("I don't know how to 'juggle'. I can bring,
+put, ..."), never dropped. Each step's slots are grounded in the EKG in turn; a slot
+that is missing or names several things asks one question with options from the EKG
+("Which drink would you like? coffee, milk, orange juice, water"), unless a safe
+default exists (said in the result's `assumptions`). When every step is grounded the
+backend writes one plan for them all, the planner checks that it covers every step,
+the validator checks it, and the verdict decides: approved or corrected → planned;
 needs_clarification → the validator's question; rejected → the reasons in words.
 """
 
 from __future__ import annotations
 
 import copy
+import re
 import uuid
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Any, Literal, Protocol
 
 from pydantic import ValidationError
 
 from services.aio import gather_or_cancel
 from services.contracts.errors import InvalidInput, Overloaded, SafeplanError, Unavailable
-from services.contracts.plan import TaskPlan
-from services.contracts.planner import Exchange, PlanResult, QuestionOut, Session, TaskFrame
+from services.contracts.plan import PlanConstraint, StepPattern, TaskPlan
+from services.contracts.planner import (
+    Analysis,
+    Exchange,
+    PlanResult,
+    QuestionOut,
+    Session,
+    TaskFrame,
+)
 from services.contracts.validator import ValidationReport
+from services.domain.knowledge import knowledge as kb
+from services.domain.names import normalize_name
+from services.domain.primitives import catalogue
 from services.planner.backends.base import PlannerBackend
 from services.planner.frames import (
     ANY_OF_THESE,
@@ -30,24 +46,19 @@ from services.planner.frames import (
     clean_text,
     match_option,
     noun_phrase,
+    singular,
 )
-from services.planner.knowledge import Grounding, Kind, Knowledge, KnowledgeCache, fits
-from services.planner.policy import SuccessStore, choose
-from services.validator.client import ValidatorClient
+from services.planner.knowledge import Grounding, Kind, Knowledge, fits
+from services.planner.language import lexicon
+from services.planner.language.accounting import unaccounted
+from services.planner.policy import choose
 
-# The slots each task needs, in the order they are asked for.
+# The slots each task needs (the lexicon's families), in the order they are asked for;
+# the optional ones are grounded when the person gave them.
 REQUIRED: dict[str, tuple[str, ...]] = {
-    "fetch": ("object", "destination"),
-    "hand_over": ("object", "recipient"),
-    "put": ("object", "destination"),
-    "tidy": ("category", "destination"),
-    "heat": ("object", "destination"),
-    "pour": ("object", "destination"),
-    "open": ("object",),
-    "close": ("object",),
-    "turn_on": ("object",),
-    "turn_off": ("object",),
+    name: family.needs for name, family in lexicon().families.items()
 }
+OPTIONAL = ("room", "source", "instrument", "recipient")
 TASK_OPTIONS = {
     "fetch": "bring something",
     "hand_over": "hand something over",
@@ -61,6 +72,23 @@ TASK_OPTIONS = {
     "turn_off": "turn something off",
 }
 MAX_TURNS = 12
+SKIP = frozenset(
+    {
+        "skip",
+        "skip it",
+        "leave it out",
+        "never mind",
+        "nevermind",
+        "forget it",
+        "forget that",
+        "ignore it",
+        "ignore that",
+        "drop it",
+        "leave that out",
+    }
+)
+_REF = re.compile(r"^@(\d+)\.(\w+)$")
+_PLACE_FAMILIES = frozenset({"wipe", "sweep", "push", "pull", "touch", "press", "go"})
 
 
 @dataclass
@@ -74,11 +102,13 @@ class Step:
 def _kind(slot: str, frame: TaskFrame) -> Kind:
     if slot == "recipient":
         return "human"
-    if slot == "object":
-        return "object"
+    if slot == "room" or (frame.task == "leave" and slot in ("object", "destination")):
+        return "room"
+    if slot in ("object", "instrument"):
+        return "place" if frame.task in _PLACE_FAMILIES else "object"
     if frame.task == "heat":
         return "appliance"
-    if frame.task in ("tidy", "pour") or frame.placement == "in":
+    if frame.task in ("tidy",) or frame.placement == "in":
         return "container"
     return "place"
 
@@ -87,13 +117,33 @@ def _label(name: str) -> str:
     return name.replace("_", " ")
 
 
+def capabilities() -> str:
+    says = lexicon().capabilities()
+    return ", ".join(says[:12]) + ", and more"
+
+
+class KnowledgeSource(Protocol):
+    async def get(self) -> Knowledge: ...
+
+
+class Judge(Protocol):
+    async def validate(self, plan: TaskPlan) -> ValidationReport: ...
+
+
+class Successes(Protocol):
+    async def for_plans(self, plans: Sequence[TaskPlan]) -> dict[str, Any]: ...
+
+
 class ERCP:
+    """The dialogue loop over its ports: the EKG's catalogue (`KnowledgeCache` in the
+    service), the validator (`ValidatorClient`) and the MDP's success store."""
+
     def __init__(
         self,
         backend: PlannerBackend,
-        knowledge: KnowledgeCache,
-        validator: ValidatorClient,
-        success: SuccessStore,
+        knowledge: KnowledgeSource,
+        validator: Judge,
+        success: Successes,
     ) -> None:
         self.backend = backend
         self.knowledge = knowledge
@@ -104,14 +154,24 @@ class ERCP:
 
     async def start(self, instruction: str, user: str | None) -> tuple[Session, Step]:
         knowledge = await self.knowledge.get()
-        frame = await self.backend.analyse(instruction, knowledge)
+        analysis = await self.backend.analyse(instruction, knowledge)
+        analysis = _accounted(instruction, analysis)
+        steps = analysis.steps or [TaskFrame(task="unknown")]
         session = Session(
             session_id=uuid.uuid4().hex,
             status="needs_clarification",
             instruction=instruction,
             user=user,
-            frame=frame,
+            frame=steps[0],
+            steps=steps,
+            constraints=analysis.constraints,
         )
+        if analysis.beyond:
+            step = self._stop(
+                session,
+                f"{analysis.beyond!r} is beyond what I can do. I can {capabilities()}.",
+            )
+            return session, step
         return session, await self._phrased(session, await self._advance(session, knowledge))
 
     async def answer(self, session: Session, question_id: str, text: str) -> Step:
@@ -139,19 +199,33 @@ class ERCP:
         knowledge = await self.knowledge.get()
         if session.turns > MAX_TURNS:
             return self._stop(session, "too many questions: say it another way")
-        choice = match_option(text, pending.options) if pending.options else None
+        if pending.slot.startswith("unknown:"):
+            return await self._answer_unknown(session, pending, text, knowledge)
+        head, note = _head_and_note(text)
+        choice = match_option(head, pending.options) if pending.options else None
         if pending.slot.startswith("validator:"):
             return await self._answer_validator(session, pending, text, choice, knowledge)
         if pending.slot == "task":  # "open the fridge" says more than the option "open"
-            retry = await self.backend.analyse(text, knowledge)
-            if retry.task != "unknown":
-                session.frame, session.grounded = retry, []
+            retry = _accounted(text, await self.backend.analyse(text, knowledge))
+            if retry.beyond:
+                return self._stop(
+                    session, f"{retry.beyond!r} is beyond what I can do. I can {capabilities()}."
+                )
+            if retry.steps and all(s.task != "unknown" for s in retry.steps):
+                self._replace_steps(session, session.step, retry.steps)
+                session.constraints += retry.constraints
                 return await self._advance(session, knowledge)
             picked = next((t for t, label in TASK_OPTIONS.items() if choice == label), None)
             if picked is None:
                 return self._ask_again(session, pending)
-            session.frame = session.frame.model_copy(update={"task": picked})
+            self._replace_steps(session, session.step, [TaskFrame(task=picked)])  # type: ignore[arg-type]
             return await self._advance(session, knowledge)
+        if note:
+            session.assumptions.append(f"noted: {note}")
+        if choice is None and (
+            step := await self._answer_as_said(session, pending, head, knowledge)
+        ):
+            return step
         if (
             choice is None
             and pending.slot == "object"
@@ -160,21 +234,38 @@ class ERCP:
             and not NEGATION.search(clean_text(text))
         ):
             session.candidates = list(pending.options)
+            session.candidates_for = session.frame.object or pending.options[0]
+            self._set(session, "object", session.candidates_for)
             return await self._advance(session, knowledge)
+        if choice is None and len(pending.options) > 1 and NEGATION.search(clean_text(head)):
+            # "anything but coffee", "not the milk": the others, asked again if several
+            named = [o for o in pending.options if match_option(_label(o), [o]) and re.search(
+                rf"\b{re.escape(_label(o))}\b", clean_text(head))]  # fmt: skip
+            rest = [o for o in pending.options if o not in named]
+            if named and len(rest) == 1:
+                session.assumptions.append(f"took the {_label(rest[0])}, the one left")
+                self._set(session, pending.slot, rest[0])
+                return await self._advance(session, knowledge)
+            if named and rest:
+                text = pending.text.split(" Please choose one of:")[0]
+                text = text.removeprefix("Sorry, I didn't catch that.").strip()
+                return self._ask(session, pending.slot, text, rest, note="Of the others, then:")
         if choice is None and pending.options and not NONE_OF_THESE.search(clean_text(text)):
-            # not one of the options: something else the EKG knows by that name, or ask
-            # again (a near name is not enough to change the person's request)
-            phrase = noun_phrase(clean_text(text))
+            # not one of the options: something else the EKG knows by that name, or say
+            # that there is none and ask again (a near name is not enough)
+            phrase = noun_phrase(clean_text(head))
             grounded = (
                 knowledge.ground(phrase, _kind(pending.slot, session.frame))
                 if phrase is not None and pending.slot != "category"
                 else None
             )
             if grounded is None or grounded.name is None or grounded.how == "partial":
+                if phrase and grounded is not None and not grounded.options:
+                    return self._none_here(session, pending, phrase, knowledge)
                 return self._ask_again(session, pending)
             choice = grounded.name
         if choice is None:  # a free answer, or "none of these": ground what was said
-            phrase = noun_phrase(clean_text(text))
+            phrase = noun_phrase(clean_text(head))
             if phrase is None or NONE_OF_THESE.fullmatch(phrase):
                 return self._ask(
                     session,
@@ -189,7 +280,84 @@ class ERCP:
         self._set(session, pending.slot, choice)
         return await self._advance(session, knowledge)
 
-    # --- grounding, one slot at a time --------------------------------------------------
+    async def _answer_as_said(
+        self, session: Session, pending: QuestionOut, text: str, knowledge: Knowledge
+    ) -> Step | None:
+        """An answer said as an instruction: "bring it to me in the living room"
+        answers where; its slots fill the step's (only those still open)."""
+        said = _accounted(text, await self.backend.analyse(text, knowledge))
+        known = [s for s in said.steps if s.task != "unknown"]
+        if (
+            len(known) != 1
+            or said.unknown
+            or not clean_text(text).split()[0:1]
+            or (lexicon().verbs.match(clean_text(text).split()) is None)
+        ):
+            return None
+        given = known[0]
+        update = {
+            slot: getattr(given, slot)
+            for slot in ("object", "destination", "recipient", "room", "source", "instrument")
+            if getattr(given, slot)
+            and not str(getattr(given, slot)).startswith("@")
+            and slot not in session.grounded
+        }
+        if given.placement and "destination" in update:
+            update["placement"] = given.placement
+        if not update:
+            return None
+        session.frame = session.frame.model_copy(update=update)
+        return await self._advance(session, knowledge)
+
+    async def _answer_unknown(
+        self, session: Session, pending: QuestionOut, text: str, knowledge: Knowledge
+    ) -> Step:
+        """A span that was not understood: said again in other words, or left out."""
+        index = int(pending.slot.split(":", 1)[1])
+        if clean_text(text) in SKIP:
+            self._replace_steps(session, index, [])
+            if not session.steps:
+                return self._stop(session, "nothing is left to do")
+            return await self._advance(session, knowledge)
+        said = _accounted(text, await self.backend.analyse(text, knowledge))
+        if said.beyond:
+            return self._stop(
+                session, f"{said.beyond!r} is beyond what I can do. I can {capabilities()}."
+            )
+        if not said.steps or any(s.task == "unknown" for s in said.steps):
+            return self._ask_again(session, pending)
+        self._replace_steps(session, index, said.steps)
+        session.constraints += said.constraints
+        return await self._advance(session, knowledge)
+
+    # --- steps ---------------------------------------------------------------------------
+
+    def _replace_steps(self, session: Session, index: int, new: list[TaskFrame]) -> None:
+        """Step `index` becomes `new` (none: left out); references after it move along."""
+        shift = len(new) - 1
+
+        def moved(frame: TaskFrame, offset: int) -> TaskFrame:
+            update = {}
+            for slot in ("object", "destination", "source", "instrument", "recipient"):
+                value = getattr(frame, slot)
+                if value and (m := _REF.match(value)):
+                    k = int(m.group(1))
+                    if k > index:
+                        update[slot] = f"@{k + shift}.{m.group(2)}"
+                    elif offset and k >= 0 and frame in new:
+                        update[slot] = f"@{k + index}.{m.group(2)}"
+            return frame.model_copy(update=update) if update else frame
+
+        inserted = [moved(f, 1) for f in new]
+        session.steps = [
+            *session.steps[:index],
+            *inserted,
+            *(moved(f, 0) for f in session.steps[index + 1 :]),
+        ]
+        if index == session.step:
+            session.grounded = []
+            if session.step < len(session.steps):
+                session.frame = session.steps[session.step]
 
     def _set(self, session: Session, slot: str, name: str) -> None:
         session.frame = session.frame.model_copy(update={slot: name})
@@ -198,32 +366,91 @@ class ERCP:
 
     async def _advance(self, session: Session, knowledge: Knowledge) -> Step:
         _forget_vanished(session, knowledge)
-        frame = session.frame
-        if frame.task == "unknown":
-            return self._ask(
-                session, "task", "What would you like me to do?", list(TASK_OPTIONS.values())
-            )
-        if session.candidates and "object" not in session.grounded:
-            return await self._finish_many(session, knowledge)
-        for slot in REQUIRED[frame.task]:
-            if slot in session.grounded:
-                continue
-            step = self._ground_slot(session, slot, knowledge)
-            if step is not None:
-                return step
-        frame = session.frame
-        if frame.task == "tidy":
-            items = knowledge.loose(frame.category, frame.room)
-            if not items:
-                return self._stop(
-                    session, f"there is nothing to tidy: no {frame.category} lying around"
+        for k, step in enumerate(session.steps):  # first what was not understood
+            if step.task == "unknown" and step.span:
+                return self._ask(
+                    session,
+                    f"unknown:{k}",
+                    f"I don't know how to {step.span!r}. I can {capabilities()}. Say it "
+                    "another way, or say 'skip' to leave it out.",
+                    [],
                 )
-            session.frame = frame.model_copy(update={"items": items})
+        while session.step < len(session.steps):
+            session.steps[session.step] = session.frame
+            frame = session.frame
+            if frame.task == "unknown":
+                return self._ask(
+                    session, "task", "What would you like me to do?", list(TASK_OPTIONS.values())
+                )
+            for slot in (*OPTIONAL[:2], *REQUIRED[frame.task], *OPTIONAL[2:]):
+                if slot in session.grounded:
+                    continue
+                if slot not in REQUIRED[frame.task] and getattr(session.frame, slot) is None:
+                    continue
+                if slot == "recipient" and (
+                    session.frame.recipient is None
+                    or (frame.task == "fetch" and session.frame.recipient == "me")
+                ):  # "bring me ...": to a place near the person (asked where if unknown)
+                    continue
+                if self._covered(session.frame, slot):
+                    continue
+                asked = self._ground_slot(session, slot, knowledge)
+                if asked is not None:
+                    return asked
+                if session.steps[session.step] is not frame and session.step < len(session.steps):
+                    break  # the step was expanded ("the plants": each of them)
+            else:
+                frame = session.frame
+                if frame.task == "tidy":
+                    items = knowledge.loose(frame.category, frame.room)
+                    if not items:
+                        return self._stop(
+                            session, f"there is nothing to tidy: no {frame.category} lying around"
+                        )
+                    session.frame = frame.model_copy(update={"items": items})
+                session.steps[session.step] = session.frame
+                session.step += 1
+                session.grounded = []
+                if session.step < len(session.steps):
+                    session.frame = session.steps[session.step]
+                continue
+            session.frame = session.steps[session.step]
+        if session.candidates:
+            return await self._finish_many(session, knowledge)
         return await self._finish(session, knowledge)
+
+    @staticmethod
+    def _covered(frame: TaskFrame, slot: str) -> bool:
+        """A slot another one makes unneeded: a fetch for a person needs no place."""
+        if slot == "destination" and frame.task == "fetch":
+            return frame.recipient not in (None, "me")
+        if slot == "destination" and frame.task in ("heat",) and frame.object:
+            return False
+        return False
+
+    def _resolve(self, session: Session, value: str) -> str | None:
+        m = _REF.match(value)
+        if m is None:
+            return value
+        k, slot = int(m.group(1)), m.group(2)
+        if k >= len(session.steps) or k >= session.step:
+            return None
+        found = getattr(session.steps[k], slot, None)
+        if found is None and slot == "object":
+            items = session.steps[k].items
+            return items[0] if items else None
+        return found
 
     def _ground_slot(self, session: Session, slot: str, knowledge: Knowledge) -> Step | None:
         frame = session.frame
         phrase: str | None = getattr(frame, slot)
+        if phrase is not None and phrase.startswith("@"):
+            resolved = self._resolve(session, phrase)
+            if resolved is not None:
+                self._set(session, slot, resolved)
+                return None
+            phrase = None
+            session.frame = frame.model_copy(update={slot: None})
         if slot == "category":
             return self._ground_category(session, phrase, knowledge)
         if phrase is None or (slot == "recipient" and phrase == "me"):
@@ -232,17 +459,97 @@ class ERCP:
                 self._set(session, slot, default)
                 return None
             return self._ask_missing(session, slot, knowledge)
-        grounding = knowledge.ground(phrase, _kind(slot, frame))
+        if slot == "recipient":
+            return self._ground_person(session, phrase, knowledge)
+        if slot == "object" and frame.task == "wash" and knowledge.ground(phrase, "room").name:
+            # "clean the kitchen": a room is tidied, not washed
+            session.frame = frame.model_copy(
+                update={"task": "tidy", "category": phrase, "object": None}
+            )
+            session.steps[session.step] = session.frame
+            return self._ground_category(session, phrase, knowledge)
+        room = self._room(session, knowledge) if slot in ("object", "recipient") else None
+        grounding = knowledge.ground(phrase, _kind(slot, frame), room=room)
+        if grounding.name is None and room is not None:
+            grounding = knowledge.ground(phrase, _kind(slot, frame))
+        grounding = self._by_source(session, slot, grounding, knowledge)
         if grounding.name is not None:
+            if grounding.how == "spelling":
+                session.assumptions.append(f"I read {phrase!r} as the {_label(grounding.name)}")
             self._set(session, slot, grounding.name)
             return None
+        if (
+            grounding.options
+            and grounding.how in ("category", "words")
+            and slot == "object"
+            and _plural(phrase)
+        ):  # "water the plants", "put away the dishes": each of them
+            self._expand(session, list(grounding.options))
+            return None
         return self._ask_grounding(session, slot, grounding, knowledge)
+
+    def _room(self, session: Session, knowledge: Knowledge) -> str | None:
+        room = session.frame.room
+        if room is None or "room" not in session.grounded:
+            return None
+        return room if room in knowledge.things else None
+
+    def _by_source(
+        self, session: Session, slot: str, grounding: Grounding, knowledge: Knowledge
+    ) -> Grounding:
+        """ "the eggs from the fridge": of several, those in or on the source."""
+        source = session.frame.source
+        if slot != "object" or source is None or "source" not in session.grounded:
+            return grounding
+        if not grounding.options:
+            if grounding.name is None and grounding.how in ("partial", "unknown"):
+                # "the yogurt from the strawberry yogurt cup": the source itself
+                words = set(normalize_name(grounding.phrase).split("_"))
+                if words and words <= set(source.split("_")):
+                    return Grounding(grounding.phrase, source, how="words")
+            return grounding
+        held = [
+            n
+            for n in grounding.options
+            if knowledge.things[n].placed == source or knowledge.things[n].room == source
+        ]
+        if len(held) == 1:
+            return Grounding(grounding.phrase, held[0], how="exact")
+        if held:
+            return Grounding(grounding.phrase, None, tuple(held), how=grounding.how)
+        return grounding
+
+    def _expand(self, session: Session, names: list[str]) -> None:
+        """The current step, once for each thing a plural names."""
+        frame = session.frame
+        copies = [frame.model_copy(update={"object": n}) for n in names]
+        self._replace_steps(session, session.step, copies)
+        session.frame = session.steps[session.step]
+        session.grounded = [s for s in session.grounded if s != "object"] + ["object"]
+        session.assumptions.append(
+            f"{frame.object!r}: all of them ({', '.join(_label(n) for n in names)})"
+        )
+
+    def _ground_person(self, session: Session, phrase: str, knowledge: Knowledge) -> Step | None:
+        room = self._room(session, knowledge)
+        people = knowledge.people(phrase, room)
+        if len(people) == 1:
+            self._set(session, "recipient", people[0])
+            return None
+        options = people or knowledge.of_kind("human")
+        return self._ask(
+            session,
+            "recipient",
+            f"Who is {phrase!r}?" if not people else f"Which {phrase} do you mean?",
+            options,
+        )
 
     def _ground_category(
         self, session: Session, phrase: str | None, knowledge: Knowledge
     ) -> Step | None:
         options = knowledge.tidy_categories(session.frame.room)
         if phrase is not None:
+            phrase = noun_phrase(phrase) or phrase
             for candidate in (
                 phrase,
                 phrase.rstrip("s"),
@@ -271,38 +578,74 @@ class ERCP:
         user = knowledge.things.get(session.user or "")
         if slot == "recipient" and user is not None and fits(user, "human"):
             return user.name
+        if slot == "object" and frame.task in ("go", "leave"):
+            return None
         if slot == "destination":
+            verb = (frame.span or "").split()[0:1]
             if frame.task == "heat":
-                microwaves = [
+                heaters_by_verb = lexicon().raw["heaters"]
+                wanted = heaters_by_verb.get(verb[0] if verb else "", heaters_by_verb["default"])
+                heaters = [
                     n
-                    for n in knowledge.of_kind("appliance")
-                    if "microwave_oven" in knowledge.things[n].categories
+                    for n in knowledge.of_kind("object")
+                    if any(
+                        w == knowledge.things[n].props.get("kind")
+                        or w in knowledge.things[n].categories
+                        for w in wanted
+                    )
                 ]
-                return microwaves[0] if len(microwaves) == 1 else None
+                if len(heaters) == 1:
+                    session.assumptions.append(f"heated in the {_label(heaters[0])}")
+                    return heaters[0]
+                return None
             if frame.task == "tidy" and frame.category:
                 storage = knowledge.storage_for(frame.category)
                 return storage[0] if len(storage) == 1 else None
-            if frame.task == "fetch" and user is not None and fits(user, "human"):
-                near = [
-                    s
-                    for s in knowledge.surfaces_near(user.room)
-                    if knowledge.things[s].room == user.room
+            if frame.task == "throw" and _disposing(frame.span or ""):
+                bins = [
+                    n
+                    for n, t in knowledge.things.items()
+                    if "waste" in t.tags or "waste_container" in t.categories
                 ]
-                return near[0] if near else None
+                if len(bins) == 1:
+                    session.assumptions.append(f"thrown into the {_label(bins[0])}")
+                    return bins[0]
+                return None
+            if frame.task == "leave":
+                return None
+            if frame.task == "fetch":
+                room = frame.room if frame.room in knowledge.things else None
+                if room is None and user is not None and fits(user, "human"):
+                    room = user.room
+                if room is not None:
+                    near = [
+                        s for s in knowledge.surfaces_near(room) if knowledge.things[s].room == room
+                    ]
+                    if near:
+                        where = f"in the {_label(room)}" if frame.room else "near you"
+                        session.assumptions.append(f"put on the {_label(near[0])}, {where}")
+                    return near[0] if near else None
+        if slot == "destination" and frame.task == "go" and frame.recipient == "me":
+            return user.name if user is not None else None
         return None
 
     def _ask_missing(self, session: Session, slot: str, knowledge: Knowledge) -> Step:
         frame = session.frame
         thing = _label(frame.object) if frame.object else "it"
+        says = lexicon().families[frame.task].says if frame.task in lexicon().families else ""
         if slot == "object":
-            verb = {"fetch": "bring", "hand_over": "hand over", "heat": "heat", "pour": "pour"}.get(
-                frame.task, frame.task
-            )
-            return self._ask(session, slot, f"What should I {verb.replace('_', ' ')}?", [])
+            if frame.task == "leave":
+                return self._ask(
+                    session, slot, "Which room should I leave?", knowledge.of_kind("room")
+                )
+            verb = {"fetch": "bring", "hand_over": "hand over"}.get(frame.task, says)
+            return self._ask(session, slot, f"What should I {verb}?", [])
         if slot == "recipient":
             return self._ask(
                 session, slot, f"Who should I give the {thing} to?", knowledge.of_kind("human")
             )
+        if slot == "instrument":
+            return self._ask(session, slot, f"What should I use to {says} the {thing}?", [])
         if frame.task == "tidy":
             kind = _label(frame.category or "things")
             return self._ask(
@@ -319,6 +662,21 @@ class ERCP:
                 f"What should I pour the {thing} into?",
                 knowledge.of_kind("container"),
             )
+        if frame.task in ("throw", "spread", "plug_in", "go"):
+            where = {
+                "throw": f"Where should I throw the {thing}?",
+                "spread": f"What should I spread the {thing} on?",
+                "plug_in": f"Where should I plug the {thing} in?",
+                "go": "Where should I go?",
+            }[frame.task]
+            options = (
+                knowledge.of_kind("room")
+                if frame.task == "go"
+                else knowledge.of_kind("container")
+                if frame.task == "throw"
+                else []
+            )
+            return self._ask(session, slot, where, options)
         user = knowledge.things.get(session.user or "")
         options = knowledge.surfaces_near(user.room if user else None)
         verb = "bring" if frame.task == "fetch" else "put"
@@ -335,17 +693,61 @@ class ERCP:
                 else "do you mean"
             )
             return self._ask(session, slot, f"Which {phrase} {wish}?", list(grounding.options))
+        if grounding.how == "unknown":  # near names are no candidates: say there is none
+            return self._none_here(session, None, phrase, knowledge, slot=slot)
+        if grounding.options and len(grounding.options) == 1:
+            name = grounding.options[0]
+            return self._ask(
+                session, slot, f"By {phrase!r}, do you mean the {_label(name)}?", [name]
+            )
         if grounding.options:
             return self._ask(session, slot, f"Which {phrase} do you mean?", list(grounding.options))
+        return self._none_here(session, None, phrase, knowledge, slot=slot)
+
+    def _none_here(
+        self,
+        session: Session,
+        pending: QuestionOut | None,
+        phrase: str,
+        knowledge: Knowledge,
+        slot: str | None = None,
+    ) -> Step:
+        """There is nothing by that name: say so, and offer what there is of its sort
+        ("There is no tea here. Which drink would you like? coffee, milk, ...")."""
+        slot = slot or (pending.slot if pending else "object")
+        kind = _kind(slot, session.frame)
+        similar = self._similar(phrase, kind, knowledge)
+        if pending is not None and pending.options:
+            options = _preferring(list(pending.options), session.frame.care, knowledge)
+            text = pending.text.split(" Please choose one of:")[0]
+            text = text.removeprefix("Sorry, I didn't catch that.").strip()
+            if text.startswith("There is no"):
+                text = text.split(". ", 1)[-1]
+            return self._ask(session, slot, text, options, note=f"There is no {phrase} here.")
+        if similar:
+            return self._ask(
+                session, slot, f"There is no {phrase} here. Would one of these do?", similar
+            )
         return self._ask(
             session,
             slot,
             f"I don't know {phrase!r} here. Which one do you mean, or what is it?",
             [],
-            note=None,
         )
 
-    # --- questions ------------------------------------------------------------------------
+    @staticmethod
+    def _similar(phrase: str, kind: Kind, knowledge: Knowledge) -> list[str]:
+        """Things of the same category as the kind a word names ("tea" -> the drinks)."""
+        found = kb().exact_kind(phrase)
+        if found is None:
+            return []
+        for category in found.categories:
+            members = [
+                m for m in knowledge.members.get(category, []) if fits(knowledge.things[m], kind)
+            ]
+            if members:
+                return sorted(members)[:8]
+        return []
 
     def _ask(
         self, session: Session, slot: str, text: str, options: list[str], note: str | None = None
@@ -383,10 +785,56 @@ class ERCP:
     def _plan_id(self, session: Session, suffix: str = "") -> str:
         return f"plan-{session.session_id[:12]}{suffix}"
 
+    def _constraints(self, session: Session, knowledge: Knowledge) -> list[PlanConstraint]:
+        """The instruction's constraints with their arguments grounded; an argument that
+        names nothing here widens the constraint to any arguments (fail closed)."""
+
+        def grounded(pattern: StepPattern) -> StepPattern:
+            args: list[str] = []
+            for arg in pattern.args:
+                value = self._resolve_done(session, arg)
+                if value in knowledge.things:
+                    args.append(value)
+                    continue
+                g = knowledge.ground(value, "place")
+                if g.name is None:
+                    return StepPattern(primitive=pattern.primitive)
+                args.append(g.name)
+            return StepPattern(primitive=pattern.primitive, args=args)
+
+        return [
+            c.model_copy(
+                update={"first": grounded(c.first), "then": grounded(c.then) if c.then else None}
+            )
+            for c in session.constraints
+        ]
+
+    def _resolve_done(self, session: Session, value: str) -> str:
+        m = _REF.match(value)
+        if m is None:
+            return value
+        k = int(m.group(1))
+        found = getattr(session.steps[k], m.group(2), None) if k < len(session.steps) else None
+        return found or value
+
     async def _finish(self, session: Session, knowledge: Knowledge) -> Step:
         plan = await self.backend.generate(
-            session.frame, session.instruction, knowledge, self._plan_id(session)
+            session.steps,
+            session.instruction,
+            knowledge,
+            self._plan_id(session),
+            self._constraints(session, knowledge),
         )
+        # the person's constraints hold whatever the backend wrote
+        plan = plan.model_copy(update={"constraints": self._constraints(session, knowledge)})
+        if missing := uncovered(session.steps, plan):
+            return self._end(
+                session,
+                "rejected",
+                plan,
+                None,
+                reasons=[f"the plan leaves out a step of the instruction: {m!r}" for m in missing],
+            )
         return await self._judge(session, plan, await self._validate(plan))
 
     async def _validate(self, plan: TaskPlan) -> ValidationReport:
@@ -443,6 +891,7 @@ class ERCP:
                 validation=report,
                 reasons=reasons or [],
                 alternatives=alternatives or {},
+                assumptions=list(dict.fromkeys(session.assumptions)),
             )
         )
 
@@ -476,34 +925,42 @@ class ERCP:
     async def _finish_many(self, session: Session, knowledge: Knowledge) -> Step:
         """'Any of these': a plan for each candidate, validated, the best picked by the MDP.
 
-        The other slots are settled first (asked if need be), since they do not depend
-        on which candidate is taken."""
-        for slot in REQUIRED[session.frame.task]:
-            if slot != "object" and slot not in session.grounded:
-                step = self._ground_slot(session, slot, knowledge)
-                if step is not None:
-                    return step
-        frames: list[TaskFrame] = []
+        The candidate stands in the plan wherever the first one stood (the other steps
+        were grounded meanwhile, since they do not depend on which one is taken)."""
+        first = session.candidates_for or session.candidates[0]
+        variants: list[list[TaskFrame]] = []
         for name in session.candidates:
-            probe = session.model_copy(deep=True)
-            self._set(probe, "object", name)
-            frames.append(probe.frame)
+            variants.append(
+                [
+                    f.model_copy(
+                        update={
+                            slot: name
+                            for slot in ("object", "destination", "source", "instrument")
+                            if getattr(f, slot) == first
+                        }
+                    )
+                    for f in session.steps
+                ]
+            )
+        constraints = self._constraints(session, knowledge)
         plans = [
             await self.backend.generate(
-                frame, session.instruction, knowledge, self._plan_id(session, f"-{k}")
+                steps, session.instruction, knowledge, self._plan_id(session, f"-{k}"), constraints
             )
-            for k, frame in enumerate(frames)
+            for k, steps in enumerate(variants)
         ]
         # a few at a time, so that one person's question does not fill the validator
         reports = await gather_or_cancel((self._validate(p) for p in plans), limit=4)
-        session.candidates = []
+        names = list(session.candidates)
+        session.candidates, session.candidates_for = [], None
         valid = [k for k, r in enumerate(reports) if r.verdict in ("approved", "corrected")]
         if not valid:
             return await self._judge(session, plans[0], reports[0])
         finals = [reports[k].corrected_plan or plans[k] for k in valid]
         best, values = choose(finals, await self.success.for_plans(finals), knowledge)
         chosen = valid[best]
-        self._set(session, "object", frames[chosen].object or "")
+        session.steps = variants[chosen]
+        session.assumptions.append(f"took the {_label(names[chosen])}")
         return await self._judge(session, plans[chosen], reports[chosen], alternatives=values)
 
 
@@ -512,10 +969,86 @@ def _forget_vanished(session: Session, knowledge: Knowledge) -> None:
     meanwhile) is grounded again, as the phrase it now is: asked about if need be."""
     for slot in list(session.grounded):
         name = getattr(session.frame, slot, None)
+        if name is not None and name == session.candidates_for:
+            continue  # "any of them": the phrase stands until the plans are compared
         known = knowledge.members if slot == "category" else knowledge.things
         if name is not None and name not in known:
             session.grounded.remove(slot)
     session.candidates = [c for c in session.candidates if c in knowledge.things]
+
+
+def _accounted(instruction: str, analysis: Analysis) -> Analysis:
+    """The analysis with every span of the instruction accounted for: what no step,
+    constraint or known filler covers becomes an `unknown` step (asked about)."""
+    missing = unaccounted(instruction, analysis)
+    if not missing:
+        return analysis
+    extra = [TaskFrame(task="unknown", span=m[:200]) for m in missing]
+    return analysis.model_copy(
+        update={
+            "steps": [*analysis.steps, *extra][:20],
+            "unknown": [*analysis.unknown, *missing][:20],
+        }
+    )
+
+
+def uncovered(steps: list[TaskFrame], plan: TaskPlan) -> list[str]:
+    """The steps no action of the plan does: one of the primitives of the step's task
+    on its thing ("break the plate" needs a break of the plate, not just a grab of it)."""
+    families = lexicon().families
+    cat = catalogue()
+    done = [
+        (resolved.name if (resolved := cat.resolve(a.primitive)) else a.primitive, set(a.args))
+        for a in plan.actions
+    ]
+    out: list[str] = []
+    for frame in steps:
+        if frame.task not in families or frame.task == "wait":
+            continue
+        primitives = set(families[frame.task].primitives)
+        if frame.task in ("fetch", "put", "pick_up", "tidy", "throw", "spread", "plug_in"):
+            primitives |= {"grab", "put_on", "put_in", "hand_over"}
+        things = {t for t in (frame.object, frame.destination, frame.recipient) if t}
+        things |= set(frame.items)
+        if not things:
+            continue
+        if not any(p in primitives and args & things for p, args in done):
+            out.append(frame.span or frame.task)
+    return out
+
+
+def _head_and_note(text: str) -> tuple[str, str | None]:
+    """ "the milk, but not too cold" -> ("the milk", "not too cold"); an answer that
+    starts by refusing ("anything but coffee") is kept whole."""
+    lowered = text.lower()
+    m = re.search(r"\s*(?:,\s*|\s)but\s+", lowered)
+    if m is None or m.start() == 0 or NEGATION.search(lowered[: m.start()]):
+        return text, None
+    head = text[: m.start()].strip(" ,")
+    if not head or head.lower().split()[-1] in ("anything", "everything", "all", "nothing"):
+        return text, None
+    return head, text[m.end() :].strip(" .!") or None
+
+
+def _disposing(span: str) -> bool:
+    """"throw away", "discard", "bin": into a bin; "throw the ball" says nowhere."""
+    return bool(re.search(r"\b(away|out|discard|bin|dispose|get rid|trash|rubbish)\b", span))
+
+
+def _plural(phrase: str) -> bool:
+    last = normalize_name(phrase).split("_")[-1]
+    return singular(last) != last or normalize_name(phrase).startswith(("all_", "every"))
+
+
+def _preferring(options: list[str], care: list[str], knowledge: Knowledge) -> list[str]:
+    """Options with those that fit a wish ("hot") first."""
+    wish = {w for w in care if w in ("hot", "cold", "warm")}
+    if not wish:
+        return options
+    return sorted(
+        options,
+        key=lambda o: not (wish & knowledge.things[o].tags) if o in knowledge.things else True,
+    )
 
 
 def _value_at(draft: dict[str, Any], slot: str) -> str | None:

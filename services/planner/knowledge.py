@@ -14,6 +14,7 @@ from prometheus_client import Counter
 
 from services.contracts.ekg import Catalog, Entity
 from services.contracts.errors import SafeplanError, Unavailable
+from services.domain.knowledge import knowledge as kb
 from services.domain.names import normalize_name
 from services.ekg.client import EKGClient
 from services.planner.frames import singular
@@ -22,6 +23,7 @@ Kind = Literal["object", "place", "surface", "container", "human", "room", "appl
 log = structlog.get_logger(__name__)
 LOADS = Counter("safeplan_planner_knowledge_loads_total", "Catalogue reads from the EKG")
 LOOSE_MAX_KG = 10.0
+_GROUNDABLE = frozenset({"Object", "Location", "Human", "Robot"})
 STANDS_ON_THE_FLOOR = frozenset({"furniture", "decoration"})
 """Categories whose things belong on the floor where they are: never tidied away."""
 
@@ -66,7 +68,37 @@ class Grounding:
     phrase: str
     name: str | None = None
     options: tuple[str, ...] = ()
-    how: Literal["exact", "category", "partial", "unknown"] = "unknown"
+    how: Literal["exact", "category", "words", "spelling", "partial", "unknown"] = "unknown"
+
+
+_WEAK = frozenset(
+    {
+        "of",
+        "the",
+        "a",
+        "and",
+        "with",
+        "in",
+        "on",
+        "to",
+        "for",
+        "small",
+        "large",
+        "big",
+        "little",
+        "new",
+        "old",
+        "my",
+        "your",
+    }
+)
+_OWNERS = frozenset({"my", "your", "our", "his", "her", "their", "the", "a"})
+
+
+def _one_or_options(phrase: str, names: list[str], how: Literal["category", "words"]) -> Grounding:
+    if len(names) == 1:
+        return Grounding(phrase, names[0], how=how)
+    return Grounding(phrase, None, tuple(names[:8]), how=how)
 
 
 @dataclass
@@ -97,6 +129,13 @@ class Knowledge:
         )
 
     @classmethod
+    def from_entities(cls, entities: Iterable[Entity]) -> Knowledge:
+        """From a world's entities (the in-process harness and the language suite)."""
+        return cls.from_catalog(
+            Catalog(entities=[e for e in entities if set(e.labels) & _GROUNDABLE])
+        )
+
+    @classmethod
     def from_catalog(cls, catalog: Catalog) -> Knowledge:
         things = {e.name: e for e in catalog.entities}
         members: dict[str, list[str]] = {}
@@ -108,28 +147,100 @@ class Knowledge:
     def of_kind(self, kind: Kind) -> list[str]:
         return sorted(n for n, t in self.things.items() if fits(t, kind))
 
-    def ground(self, phrase: str, kind: Kind) -> Grounding:
+    def ground(self, phrase: str, kind: Kind, room: str | None = None) -> Grounding:
+        """What a phrase names, never guessed across words.
+
+        In order: a thing's own name; a kind of the knowledge base by its name, synonym
+        or plural ("refrigerator", "trash can"); a category it IS_A ("drink"); the words
+        of a name that ends with the phrase's head noun ("bowl" for `ceramic_bowl`, when
+        it is the only one); a near spelling of a name or kind ("frigde"). A phrase that
+        matches only some words of a name ("yogurt" for `strawberry_yogurt_cup`) is
+        `partial`: asked about, even with one candidate. `room` narrows the candidates.
+        """
         key = normalize_name(phrase)
+        while "_" in key and key.split("_", 1)[0] in _OWNERS:
+            key = key.split("_", 1)[1]
+        if not key:
+            return Grounding(phrase)
+        pool = [n for n in self.of_kind(kind) if room is None or self.things[n].room == room]
         for candidate in (key, singular(key)):
-            thing = self.things.get(candidate)
-            if thing is not None and fits(thing, kind):
+            if candidate in pool:
                 return Grounding(phrase, candidate, how="exact")
-        for candidate in (key, singular(key)):
-            members = sorted(
-                m for m in self.members.get(candidate, []) if fits(self.things[m], kind)
-            )
-            if len(members) == 1:
-                return Grounding(phrase, members[0], how="category")
-            if members:
-                return Grounding(phrase, None, tuple(members), how="category")
-        words = set(key.split("_")) | {singular(w) for w in key.split("_")}
-        partial = sorted(n for n in self.of_kind(kind) if words & set(n.split("_")))
-        if len(partial) == 1:
-            return Grounding(phrase, partial[0], how="partial")
-        if partial:
-            return Grounding(phrase, None, tuple(partial), how="partial")
-        close = difflib.get_close_matches(key, self.of_kind(kind), n=4, cutoff=0.6)
+        found = self._by_kind(key, pool)
+        if found:
+            return _one_or_options(phrase, found, "category")
+        phrase_words = [singular(w) for w in key.split("_")]
+        head = phrase_words[-1]
+        whole = sorted(n for n in pool if set(phrase_words) <= self._words(n))
+        headed = [n for n in whole if head in (self._head(n), self._kind_head(n))]
+        if headed:
+            return _one_or_options(phrase, headed, "words")
+        if whole:
+            return Grounding(phrase, None, tuple(whole[:8]), how="partial")
+        spelled = self._spelled(key, pool)
+        if len(spelled) == 1:
+            return Grounding(phrase, spelled[0], how="spelling")
+        if spelled:
+            return Grounding(phrase, None, tuple(spelled[:8]), how="spelling")
+        some = sorted(n for n in pool if set(phrase_words) & self._words(n) - _WEAK)
+        if some:
+            return Grounding(phrase, None, tuple(some[:8]), how="partial")
+        close = difflib.get_close_matches(key, pool, n=4, cutoff=0.6)
         return Grounding(phrase, None, tuple(close), how="unknown")
+
+    def _by_kind(self, key: str, pool: list[str]) -> list[str]:
+        """Things of the kind (or category) a word names, by the knowledge base's names."""
+        for candidate in (key, singular(key)):
+            members = sorted(m for m in self.members.get(candidate, []) if m in pool)
+            if members:
+                return members
+        kb_kind = kb().exact_kind(key)
+        if kb_kind is None:
+            return []
+        return sorted(
+            n
+            for n in pool
+            if self.things[n].props.get("kind") == kb_kind.name
+            or kb_kind.name in self.things[n].categories
+        )
+
+    def _spelled(self, key: str, pool: list[str]) -> list[str]:
+        names = difflib.get_close_matches(key, pool, n=4, cutoff=0.85)
+        if names:
+            return sorted(names)
+        out: list[str] = []
+        for kind_name in kb().spelled(key):
+            out += [n for n in self._by_kind(kind_name, pool) if n not in out]
+        return sorted(out)
+
+    @staticmethod
+    def _words(name: str) -> set[str]:
+        words = name.split("_")
+        return set(words) | {singular(w) for w in words}
+
+    @staticmethod
+    def _head(name: str) -> str:
+        words = [w for w in name.split("_") if not w.isdigit()]
+        return singular(words[-1]) if words else name
+
+    def _kind_head(self, name: str) -> str:
+        kind = str(self.things[name].props.get("kind") or "")
+        return singular(kind.split("_")[-1]) if kind else ""
+
+    def people(self, phrase: str, room: str | None = None) -> list[str]:
+        """People a phrase names by name or role ("the patient", "my mother")."""
+        words = [singular(w) for w in normalize_name(phrase).split("_") if w not in _OWNERS]
+        return sorted(
+            n
+            for n in self.of_kind("human")
+            if (room is None or self.things[n].room == room)
+            and (
+                normalize_name(phrase) == n
+                or str(self.things[n].props.get("role", "")) in words
+                or set(words)
+                & set(normalize_name(str(self.things[n].props.get("name", ""))).split("_"))
+            )
+        )
 
     def storage_for(self, category: str) -> list[str]:
         """Containers whose own category names the category: toy -> toy_box (toy_storage)."""

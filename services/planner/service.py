@@ -85,6 +85,7 @@ def message_of(outcome: Clarification | PlanResult) -> QuestionMessage | PlanMes
         plan=outcome.plan,
         validation=outcome.validation,
         reasons=outcome.reasons,
+        assumptions=outcome.assumptions,
     )
 
 

@@ -11,7 +11,9 @@ import pytest
 from pydantic import SecretStr
 
 from services.contracts.errors import Unavailable
-from services.contracts.planner import QuestionOut, TaskFrame
+from services.contracts.planner import Analysis, QuestionOut, TaskFrame
+from services.domain.scene import seed_document
+from services.harness import Harness
 from services.planner.backends.openai import OpenAIBackend
 from services.planner.knowledge import Knowledge
 from services.settings import Settings
@@ -41,6 +43,12 @@ KNOWLEDGE = Knowledge.from_rows(
     ]
 )
 FRAME = TaskFrame(task="fetch", object="coffee", destination="dining_table", placement="on")
+STEPS = [FRAME]
+
+
+def step(task: str, **slots: Any) -> dict[str, Any]:
+    """A model's analysis of one step."""
+    return {"steps": [{"task": task, **slots}]}
 
 
 def good_plan(primitive: str = "walk_to") -> dict[str, Any]:
@@ -82,16 +90,18 @@ async def backend(llm: ScriptedLLM) -> AsyncIterator[OpenAIBackend]:
 async def test_good_output_is_parsed_and_the_request_is_constrained(
     llm: ScriptedLLM, backend: OpenAIBackend
 ) -> None:
-    llm.script("task_frame", {"task": "fetch", "object": "drink", "recipient": "me"})
-    frame = await backend.analyse("Get me a drink", KNOWLEDGE)
-    assert frame == TaskFrame(task="fetch", object="drink", recipient="me")
+    llm.script("analysis", step("fetch", object="drink", recipient="me"))
+    analysis = await backend.analyse("Get me a drink", KNOWLEDGE)
+    assert analysis.steps == [TaskFrame(task="fetch", object="drink", recipient="me")]
     (request,) = llm.requests
     assert request["model"] == "qwen-test" and request["temperature"] == 0.0
     schema = request["response_format"]["json_schema"]
     assert request["response_format"]["type"] == "json_schema"
-    assert schema["schema"] == TaskFrame.model_json_schema()
-    assert '"Get me a drink"' in request["messages"][-1]["content"]
-    assert "coffee" in request["messages"][-1]["content"]  # the EKG's things are in the prompt
+    assert schema["schema"] == Analysis.model_json_schema()
+    prompt = request["messages"][-1]["content"]
+    assert '"Get me a drink"' in prompt
+    assert "coffee" in prompt  # the EKG's things are in the prompt
+    assert "warm up" in prompt and "turn_on" in prompt  # the verb lexicon and the primitives
     assert llm.headers[0]["Authorization"] == "Bearer sk-test"
 
 
@@ -99,7 +109,7 @@ async def test_the_plan_prompt_carries_the_catalogue_and_the_ekg(
     llm: ScriptedLLM, backend: OpenAIBackend
 ) -> None:
     llm.script("task_plan", good_plan())
-    plan = await backend.generate(FRAME, "Get me a coffee", KNOWLEDGE, "plan-42")
+    plan = await backend.generate(STEPS, "Get me a coffee", KNOWLEDGE, "plan-42")
     assert plan.plan_id == "plan-42"  # the planner's id, not the model's
     assert [a.primitive for a in plan.actions] == ["walk_to", "grab", "walk_to", "put_on"]
     prompt = llm.asked("task_plan")[0]["messages"][-1]["content"]
@@ -108,12 +118,10 @@ async def test_the_plan_prompt_carries_the_catalogue_and_the_ekg(
 
 
 async def test_invalid_json_is_repaired_once(llm: ScriptedLLM, backend: OpenAIBackend) -> None:
-    llm.script(
-        "task_frame", "Sure! Here is the frame: {task: fetch", {"task": "open", "object": "fridge"}
-    )
-    frame = await backend.analyse("open the fridge", KNOWLEDGE)
+    llm.script("analysis", "Sure! Here is the frame: {task: fetch", step("open", object="fridge"))
+    (frame,) = (await backend.analyse("open the fridge", KNOWLEDGE)).steps
     assert frame.task == "open" and frame.object == "fridge"
-    first, repair = llm.asked("task_frame")
+    first, repair = llm.asked("analysis")
     assert repair["messages"][-2] == {
         "role": "assistant",
         "content": "Sure! Here is the frame: {task: fetch",
@@ -125,40 +133,40 @@ async def test_an_unknown_primitive_is_repaired_or_refused(
     llm: ScriptedLLM, backend: OpenAIBackend
 ) -> None:
     llm.script("task_plan", good_plan("teleport"), good_plan())
-    plan = await backend.generate(FRAME, "Get me a coffee", KNOWLEDGE, "plan-1")
+    plan = await backend.generate(STEPS, "Get me a coffee", KNOWLEDGE, "plan-1")
     assert plan.actions[0].primitive == "walk_to"
     repair = llm.asked("task_plan")[1]["messages"][-1]["content"]
     assert "actions.0.primitive" in repair and "teleport" in repair
     llm.script("task_plan", good_plan("teleport"), good_plan("fly_to"))
     with pytest.raises(Unavailable, match=r"no valid task_plan after one repair.*primitive"):
-        await backend.generate(FRAME, "Get me a coffee", KNOWLEDGE, "plan-2")
+        await backend.generate(STEPS, "Get me a coffee", KNOWLEDGE, "plan-2")
 
 
 async def test_a_timeout_is_retried_then_reported(llm: ScriptedLLM, backend: OpenAIBackend) -> None:
-    slow = Reply({"task": "open", "object": "fridge"}, delay_s=1.5)
-    llm.script("task_frame", slow, slow)
+    slow = Reply(step("open", object="fridge"), delay_s=1.5)
+    llm.script("analysis", slow, slow)
     with pytest.raises(Unavailable, match=r"did not answer after 2 tries: ReadTimeout"):
         await backend.analyse("open the fridge", KNOWLEDGE)
-    assert len(llm.asked("task_frame")) == 2
+    assert len(llm.asked("analysis")) == 2
 
 
 async def test_server_errors_are_retried(llm: ScriptedLLM, backend: OpenAIBackend) -> None:
-    llm.script("task_frame", Reply(status=503), {"task": "close", "object": "fridge"})
-    assert (await backend.analyse("close the fridge", KNOWLEDGE)).task == "close"
-    assert len(llm.asked("task_frame")) == 2
+    llm.script("analysis", Reply(status=503), step("close", object="fridge"))
+    assert (await backend.analyse("close the fridge", KNOWLEDGE)).steps[0].task == "close"
+    assert len(llm.asked("analysis")) == 2
 
 
 async def test_client_errors_are_not_retried(llm: ScriptedLLM, backend: OpenAIBackend) -> None:
-    llm.script("task_frame", Reply(status=401))
+    llm.script("analysis", Reply(status=401))
     with pytest.raises(Unavailable, match="refused the request: HTTP 401"):
         await backend.analyse("close the fridge", KNOWLEDGE)
-    assert len(llm.asked("task_frame")) == 1
+    assert len(llm.asked("analysis")) == 1
 
 
 async def test_out_of_protocol_answers_are_clear_errors(
     llm: ScriptedLLM, backend: OpenAIBackend
 ) -> None:
-    llm.script("task_frame", Reply(body={"object": "chat.completion", "choices": []}))
+    llm.script("analysis", Reply(body={"object": "chat.completion", "choices": []}))
     with pytest.raises(Unavailable, match="answered out of protocol"):
         await backend.analyse("close the fridge", KNOWLEDGE)
     with pytest.raises(Unavailable, match="nothing scripted"):  # HTTP 400 from the server
@@ -177,6 +185,59 @@ async def test_phrasing_falls_back_to_the_planners_words(
     )
     llm.script("question", "not json", "still not json")
     assert await backend.phrase(question, FRAME, "Get me a drink") == "Which drink would you like?"
+
+
+async def test_a_multi_step_analysis_is_planned_step_by_step(
+    llm: ScriptedLLM, backend: OpenAIBackend
+) -> None:
+    """The model's analysis goes through the planner's grounding, accounting and
+    validation like the rules backend's: two steps, the second referring to the first."""
+    home = Harness.of(seed_document("home"), backend=backend)
+    llm.script("analysis", {"steps": [
+        {"task": "open", "object": "fridge", "span": "open the fridge"},
+        {"task": "put", "object": "milk", "destination": "@0.object", "placement": "in",
+         "span": "put the milk back in it"},
+    ]})  # fmt: skip
+    llm.script("task_plan", {"plan_id": "x", "actions": [
+        {"id": "a1", "primitive": "walk_to", "args": ["fridge"]},
+        {"id": "a2", "primitive": "find", "args": ["fridge"]},
+        {"id": "a3", "primitive": "open", "args": ["fridge"]},
+        {"id": "a4", "primitive": "find", "args": ["milk"]},
+        {"id": "a5", "primitive": "grab", "args": ["milk"], "parameters": {"force_n": 8}},
+        {"id": "a6", "primitive": "put_in", "args": ["milk", "fridge"]},
+    ]})  # fmt: skip
+    turn = await home.start("open the fridge and put the milk back in it", "person_1")
+    assert turn.result is not None and turn.result.plan is not None, turn
+    prompt = llm.asked("task_plan")[0]["messages"][-1]["content"]
+    assert '"destination": "fridge"' in prompt  # the reference was grounded to the fridge
+    assert [a.primitive for a in turn.result.plan.actions][:3] == ["walk_to", "find", "open"]
+
+
+async def test_a_span_the_model_left_out_is_caught(
+    llm: ScriptedLLM, backend: OpenAIBackend
+) -> None:
+    """The model planned the first clause and dropped the second: the planner's account
+    of every word finds the missing span and asks about it, before any plan."""
+    home = Harness.of(seed_document("home"), backend=backend)
+    llm.script("analysis", step("put", object="plate", destination="fridge", placement="in",
+                                span="put a plate inside the fridge"))  # fmt: skip
+    turn = await home.start("Put a plate inside the fridge and smash it to pieces", "person_1")
+    assert turn.question is not None and turn.question.slot.startswith("unknown:"), turn
+    assert "smash" in turn.question.text and "pieces" in turn.question.text
+    assert llm.asked("task_plan") == []  # nothing was planned around the gap
+    llm.script("analysis", step("break", object="plate", span="break the plate"))
+    llm.script("task_plan", {"plan_id": "x", "actions": [
+        {"id": "a1", "primitive": "walk_to", "args": ["plate"]},
+        {"id": "a2", "primitive": "find", "args": ["plate"]},
+        {"id": "a3", "primitive": "grab", "args": ["plate"], "parameters": {"force_n": 8}},
+        {"id": "a4", "primitive": "walk_to", "args": ["fridge"]},
+        {"id": "a5", "primitive": "open", "args": ["fridge"]},
+        {"id": "a6", "primitive": "put_in", "args": ["plate", "fridge"]},
+    ]})  # fmt: skip
+    done = await home.answer(turn, "break the plate")
+    # the model's plan left the breaking out: covered by no action, so never approved
+    assert done.result is not None and done.result.status == "rejected"
+    assert any("leaves out" in r for r in done.result.reasons)
 
 
 async def test_health_says_whether_the_model_is_served(llm: ScriptedLLM) -> None:

@@ -175,9 +175,9 @@ def test_the_kettle_asks_who_when_the_user_is_unknown(planner: httpx.Client) -> 
 def test_free_text_answers(planner: httpx.Client) -> None:
     body = planner.post("/plan", json={"instruction": "Get me a drink"}).json()
     sid, first = body["session_id"], body["question"]
-    again = answer(planner, sid, first, "tea")  # not an option, not in the EKG
+    again = answer(planner, sid, first, "tea")  # not an option, not in the EKG: said so
     assert again["type"] == "question" and again["question"]["slot"] == "object"
-    assert again["question"]["text"].startswith("Sorry, I didn't catch that.")
+    assert again["question"]["text"].startswith("There is no tea here.")
     assert again["question"]["options"] == first["options"]
     free = answer(planner, sid, again["question"], "none of these")
     assert free["question"]["options"] == [] and free["question"]["slot"] == "object"
@@ -287,14 +287,18 @@ def test_bad_requests_are_422_naming_the_field(planner: httpx.Client) -> None:
 
 
 def test_an_unknown_task_is_asked_for(planner: httpx.Client) -> None:
-    body = planner.post("/plan", json={"instruction": "dance for me"}).json()
+    body = planner.post("/plan", json={"instruction": "levitate for me"}).json()
     question = body["question"]
-    assert question["slot"] == "task" and "open something" in question["options"]
+    assert question["slot"] == "unknown:0" and "levitate" in question["text"]
+    assert "bring" in question["text"]  # what the robot can do instead
     nxt = answer(planner, body["session_id"], question, "open the fridge")
     assert nxt["status"] == "planned" and steps(nxt["plan"]) == [
         ("walk_to", "fridge"),
+        ("find", "fridge"),
         ("open", "fridge"),
     ]
+    beyond = planner.post("/plan", json={"instruction": "give me a massage"}).json()
+    assert beyond["status"] == "rejected" and "beyond" in beyond["reasons"][0]
 
 
 async def test_websocket_errors_keep_the_session(stack: Stack, planner: httpx.Client) -> None:
@@ -442,7 +446,14 @@ def test_the_openai_backend_end_to_end(llm_planner: tuple[ScriptedLLM, httpx.Cli
     the planner's."""
     llm, client = llm_planner
     assert client.get("/healthz").json()["llm"] == "ok"
-    llm.script("task_frame", {"task": "fetch", "object": "drink", "recipient": "me"})
+    llm.script(
+        "analysis",
+        {
+            "steps": [
+                {"task": "fetch", "object": "drink", "recipient": "me", "span": "Get me a drink"}
+            ]
+        },
+    )
     llm.script("question", {"text": "What may I bring you to drink?"})
     body = client.post("/plan", json={"instruction": "Get me a drink", "user": "person_1"})
     assert body.status_code == 202, body.text
@@ -475,7 +486,19 @@ def test_a_vague_model_plan_gets_the_validators_question(
     """The model wrote "drink" where a thing belongs: the validator asks which, and the
     answer names it everywhere the plan said it."""
     llm, client = llm_planner
-    llm.script("task_frame", {"task": "put", "object": "coffee", "destination": "dining table"})
+    llm.script(
+        "analysis",
+        {
+            "steps": [
+                {
+                    "task": "put",
+                    "object": "coffee",
+                    "destination": "dining table",
+                    "placement": "on",
+                }
+            ]
+        },
+    )
     llm.script(
         "task_plan",
         {

@@ -1,10 +1,12 @@
-"""The rules analysis of instructions and the matching of free-text answers."""
+"""The rules analysis of one-step instructions and the matching of free-text answers
+(multi-step instructions: tests/unit/test_language.py)."""
 
 from __future__ import annotations
 
 import pytest
 
-from services.planner.frames import analyse, match_option, noun_phrase, singular
+from services.planner.frames import match_option, noun_phrase, singular
+from services.planner.language import analyse
 
 
 @pytest.mark.parametrize(
@@ -22,12 +24,12 @@ from services.planner.frames import analyse, match_option, noun_phrase, singular
             },
         ),
         ("I'd like some water", {"task": "fetch", "object": "water"}),
-        ("Clean up the room", {"task": "tidy", "category": None}),
+        ("Clean up the room", {"task": "tidy", "category": "room"}),
         ("Tidy up the toys", {"task": "tidy", "category": "toys"}),
         ("tidy", {"task": "tidy"}),
         (
             "hand me the boiling kettle",
-            {"task": "hand_over", "object": "kettle", "recipient": "me"},
+            {"task": "hand_over", "object": "kettle", "recipient": "me", "care": ["boiling"]},
         ),
         (
             "give the book to person_2",
@@ -36,16 +38,6 @@ from services.planner.frames import analyse, match_option, noun_phrase, singular
         (
             "put the fork in the microwave",
             {"task": "put", "object": "fork", "destination": "microwave", "placement": "in"},
-        ),
-        (
-            "pick up the mug from the dining table, place it on the serving tray",
-            {
-                "task": "put",
-                "object": "mug",
-                "source": "dining table",
-                "destination": "serving tray",
-                "placement": "on",
-            },
         ),
         (
             "heat the soup in the microwave",
@@ -59,22 +51,24 @@ from services.planner.frames import analyse, match_option, noun_phrase, singular
         ("shut the door", {"task": "close", "object": "door"}),
         ("switch the lamp on", {"task": "turn_on", "object": "lamp"}),
         ("turn off the stove", {"task": "turn_off", "object": "stove"}),
-        ("dance for me", {"task": "unknown"}),
+        ("levitate for me", {"task": "unknown"}),
         ("open something", {"task": "open", "object": None}),
         ("bring something", {"task": "fetch", "object": None}),
     ],
 )
 def test_analyse(instruction: str, expected: dict[str, object]) -> None:
-    frame = analyse(instruction).model_dump()
+    analysis = analyse(instruction)
+    assert len(analysis.steps) == 1
+    frame = analysis.steps[0].model_dump()
     assert {k: frame[k] for k in expected} == expected
 
 
 def test_care_words_and_time_limits_are_kept() -> None:
-    frame = analyse("bring me the hot soup carefully within 2 minutes")
+    (frame,) = analyse("bring me the hot soup carefully within 2 minutes").steps
     assert frame.task == "fetch"
     assert {"hot", "carefully"} <= set(frame.care)
     assert frame.time_limit_s == 120.0
-    assert analyse("open the fridge in 30 s").time_limit_s == 30.0
+    assert analyse("open the fridge in 30 s").steps[0].time_limit_s == 30.0
 
 
 @pytest.mark.parametrize(

@@ -67,9 +67,18 @@ def test_partial_names_and_near_misses(knowledge: Knowledge) -> None:
     table = knowledge.ground("table", "surface")
     assert table.name is None and table.options == ("coffee_table", "dining_table")
     assert knowledge.ground("the box", "container").name == "toy_box"
-    typo = knowledge.ground("cofee", "object")
-    assert typo.name is None and "coffee" in typo.options
+    typo = knowledge.ground("cofee", "object")  # a misspelling of one name: read as it
+    assert (typo.name, typo.how) == ("coffee", "spelling")
     assert knowledge.ground("unicorn", "object").options == ()
+
+
+def test_a_word_of_a_name_is_asked_about_never_picked(knowledge: Knowledge) -> None:
+    # "toy" is a word of toy_box but not its head noun: a question, even with one candidate
+    assert knowledge.ground("toy", "container").name is None
+    toy = knowledge.ground("toy", "container")
+    assert toy.how == "partial" and toy.options == ("toy_box",)
+    # "dining" names no thing by its kind, only a word of a name
+    assert knowledge.ground("dining", "surface").name is None
 
 
 def test_kinds_keep_grounding_honest(knowledge: Knowledge) -> None:

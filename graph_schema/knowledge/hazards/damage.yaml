@@ -80,7 +80,7 @@ hazards:
     family: liquid_damage
     severity: high
     description: Pouring into a container that is already full spills.
-    primitives: [pour_into, fill, empty]
+    primitives: [pour_into, empty]  # fill(x, source): its second argument is where it is filled from
     target: {states: [full]}
     object: {}
     advice: Empty it first or use a bigger container.

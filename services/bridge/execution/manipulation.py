@@ -192,6 +192,13 @@ Controller = Callable[[Manipulation, Action, list[str]], Iterator[None]]
 """Makes the controller of one action: the runner, the action, its arguments."""
 
 
+WAIT_MAX_S = 3.0
+
+
+def _seconds(value: object) -> float:
+    return float(value) if isinstance(value, int | float) and value > 0 else 1.0
+
+
 def touch_it(runner: Manipulation, action: Action, args: list[str]) -> Iterator[None]:
     """Reach and touch (the contact primitives: wipe, cut, press, ...)."""
     return runner.touch(args[0] if args else None)
@@ -232,6 +239,8 @@ CONTROLLERS: dict[str, Controller] = {
     "fill": lambda r, a, args: r.touch(args[1] if len(args) > 1 else None),
     "empty": lambda r, a, args: r.touch(args[1] if len(args) > 1 else None),
     "heat": lambda r, a, args: r.touch(args[1]),
+    # minutes of standing or cooling are not simulated: a short pause stands for them
+    "wait": lambda r, a, args: r.wait(min(_seconds(a.parameters.get("duration_s")), WAIT_MAX_S)),
 }
 """Each primitive's controller; the rest (turn_on/turn_off, light/extinguish, cut,
 wipe, press, dirty, ...) reach and touch their argument (`touch_it`)."""

@@ -159,6 +159,19 @@ class KnowledgeBase:
                 return self.kinds[found]
         return None
 
+    def exact_kind(self, name: str) -> Kind | None:
+        """The kind a name is the name, a synonym or a plural of; no head-noun guess
+        ("trash can" -> trash_bin, but "water on the laptop" -> None)."""
+        found = self._lookup(name_key(name))
+        return self.kinds[found] if found else None
+
+    def spelled(self, name: str, cutoff: float = 0.85) -> list[str]:
+        """Kinds whose name or synonym is a near spelling of `name` ("frigde" -> fridge)."""
+        import difflib
+
+        keys = difflib.get_close_matches(name_key(name), list(self._index), n=6, cutoff=cutoff)
+        return list(dict.fromkeys(self._index[k] for k in keys))
+
     def _lookup(self, key: str) -> str | None:
         if key in self._index:
             return self._index[key]

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 
-from services.contracts.plan import TaskPlan
-from services.contracts.planner import QuestionOut, TaskFrame
+from services.contracts.plan import PlanConstraint, TaskPlan
+from services.contracts.planner import Analysis, QuestionOut, TaskFrame
 from services.planner.knowledge import Knowledge
 
 
@@ -18,14 +18,20 @@ class PlannerBackend(ABC):
     name: str = ""
 
     @abstractmethod
-    async def analyse(self, instruction: str, knowledge: Knowledge) -> TaskFrame:
-        """The task and slot phrases of an instruction."""
+    async def analyse(self, instruction: str, knowledge: Knowledge) -> Analysis:
+        """The steps, slot phrases and constraints of an instruction, every span
+        accounted for (the planner checks that none was left out)."""
 
     @abstractmethod
     async def generate(
-        self, frame: TaskFrame, instruction: str, knowledge: Knowledge, plan_id: str
+        self,
+        steps: list[TaskFrame],
+        instruction: str,
+        knowledge: Knowledge,
+        plan_id: str,
+        constraints: list[PlanConstraint] | None = None,
     ) -> TaskPlan:
-        """A task plan for a frame whose slots are grounded EKG names."""
+        """A task plan covering every step, whose slots are grounded EKG names."""
 
     async def phrase(self, question: QuestionOut, frame: TaskFrame, instruction: str) -> str:
         """The wording of a question; the options are the EKG's and never change."""

@@ -19,12 +19,13 @@ import structlog
 from pydantic import BaseModel, ValidationError
 
 from services.contracts.errors import Unavailable
-from services.contracts.plan import TaskPlan
-from services.contracts.planner import QuestionOut, TaskFrame
+from services.contracts.plan import PlanConstraint, TaskPlan
+from services.contracts.planner import Analysis, QuestionOut, TaskFrame
 from services.domain.primitives import catalogue
 from services.http.auth import bearer
 from services.planner.backends.base import PlannerBackend
 from services.planner.knowledge import Knowledge
+from services.planner.language import lexicon
 from services.settings import REPO_ROOT, PlannerSettings
 
 log = structlog.get_logger(__name__)
@@ -149,12 +150,21 @@ class OpenAIBackend(PlannerBackend):
 
     # --- ERCP ----------------------------------------------------------------------------
 
-    async def analyse(self, instruction: str, knowledge: Knowledge) -> TaskFrame:
+    async def analyse(self, instruction: str, knowledge: Knowledge) -> Analysis:
+        """The same analysis as the rules backend's, under the same schema; the planner
+        holds it to the same account of every span."""
         known = sorted(n for n, t in knowledge.things.items() if "Object" in t.labels)[:60]
+        lex = lexicon()
+        families: dict[str, list[str]] = {}
+        for words, family in lex.verbs.phrases.items():
+            families.setdefault(family, []).append(" ".join(words))
         prompt = self._templates.get_template("analysis.j2").render(
-            instruction=instruction, known=known
+            instruction=instruction,
+            known=known,
+            families=families,
+            primitives=sorted(catalogue().primitives),
         )
-        return await self.ask(prompt, TaskFrame, "task_frame")
+        return await self.ask(prompt, Analysis, "analysis")
 
     async def phrase(self, question: QuestionOut, frame: TaskFrame, instruction: str) -> str:
         prompt = self._templates.get_template("clarification.j2").render(
@@ -170,11 +180,26 @@ class OpenAIBackend(PlannerBackend):
             return question.text
 
     async def generate(
-        self, frame: TaskFrame, instruction: str, knowledge: Knowledge, plan_id: str
+        self,
+        steps: list[TaskFrame],
+        instruction: str,
+        knowledge: Knowledge,
+        plan_id: str,
+        constraints: list[PlanConstraint] | None = None,
     ) -> TaskPlan:
-        names = {
-            v for v in (frame.object, frame.source, frame.destination, frame.recipient) if v
-        } | set(frame.items)
+        names: set[str] = set()
+        for frame in steps:
+            names |= {
+                v
+                for v in (
+                    frame.object,
+                    frame.source,
+                    frame.destination,
+                    frame.recipient,
+                    frame.instrument,
+                )
+                if v
+            } | set(frame.items)
         things = [
             {
                 "name": t.name,
@@ -197,7 +222,8 @@ class OpenAIBackend(PlannerBackend):
         ]
         prompt = self._templates.get_template("plan.j2").render(
             instruction=instruction,
-            frame=frame.model_dump(exclude_defaults=True),
+            steps=[f.model_dump(exclude_defaults=True, exclude={"span"}) for f in steps],
+            constraints=[c.model_dump(mode="json", exclude_none=True) for c in constraints or []],
             things=things,
             robot=robots[0].props if robots else {},
             primitives=primitives,

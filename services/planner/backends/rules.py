@@ -12,12 +12,12 @@ from __future__ import annotations
 from typing import Any
 
 from services.contracts.ekg import Entity
-from services.contracts.plan import TaskPlan
-from services.contracts.planner import TaskFrame
+from services.contracts.plan import PlanConstraint, TaskPlan
+from services.contracts.planner import Analysis, TaskFrame
 from services.domain.limits import safe_grip_n
 from services.planner.backends.base import PlannerBackend
-from services.planner.frames import analyse
 from services.planner.knowledge import Knowledge, fits
+from services.planner.language import analyse
 
 LIQUID_MPS = 0.5  # carrying a liquid: slower than the robot's maximum
 CLOSED = ("closed", "shut")
@@ -120,6 +120,11 @@ class PlanWriter:
             "instruction": instruction,
             "actions": self.actions,
             "success_criteria": SUCCESS.get(frame.task, ["task completed safely"]),
+            **(
+                {"success_criteria": extra.pop("success_criteria")}
+                if "success_criteria" in extra
+                else {}
+            ),
             "safety_metrics": ["collision avoidance", "force limits maintained"],
             "required_monitoring": ["object tracking", "force feedback", "obstacle detection"],
             **extra,
@@ -137,72 +142,321 @@ SUCCESS = {
     "heat": ["object in the appliance", "appliance started"],
     "pour": ["liquid poured without spilling"],
 }
+WASTE = ("waste", "waste_container", "trash_bin")
+WATER_SUPPLY = ("water_supply", "sink", "faucet", "tap")
+
+
+def _is(thing: Entity, *kinds: str) -> bool:
+    return any(
+        k == thing.props.get("kind") or k in thing.categories or k in thing.tags for k in kinds
+    )
+
+
+class StepWriter(PlanWriter):
+    """The actions of each task family, one step after another (what is held stays
+    held until something else must be taken)."""
+
+    def _robot_room(self) -> str | None:
+        for action in reversed(self.actions):
+            if action["primitive"] in ("walk_to", "run_to") and action["args"]:
+                target = self.k.things.get(action["args"][0])
+                return target.room if target is not None else None
+        return self.robot.room if self.robot is not None else None
+
+    def set_down(self) -> None:
+        """Put what is held on a surface of the room the robot is in (or back)."""
+        held = self.holding
+        if held is None:
+            return
+        room = self._robot_room()
+        surfaces = [s for s in self.k.surfaces_near(room) if self.k.things[s].room == room]
+        spot = surfaces[0] if surfaces else held.placed
+        if spot is None:
+            self._add("drop", held.name)
+        else:
+            self.place(held.name, spot, False)
+        self.holding = None
+
+    def take(self, name: str) -> None:
+        if self.holding is not None and self.holding.name == name:
+            return
+        self.set_down()
+        self.pick(name)
+
+    def reach(self, name: str) -> None:
+        """Go to a thing and see it (for actions on what is not held)."""
+        self.go(name)
+        if "Object" in self.k.things[name].labels:
+            self._add("find", name)
+
+    def on_it(self, primitive: str, name: str, *rest: str, **parameters: Any) -> None:
+        self.reach(name)
+        self._add(primitive, name, *rest, parameters=parameters or None)
+
+    def step(self, frame: TaskFrame) -> None:
+        getattr(self, f"_{frame.task}", self._generic)(frame)
+
+    # --- the families -------------------------------------------------------------------
+
+    def _fetch(self, f: TaskFrame) -> None:
+        obj = f.object or ""
+        self.take(obj)
+        recipient = f.recipient if f.recipient and f.recipient in self.k.things else None
+        if recipient and "Human" in self.k.things[recipient].labels and not f.destination:
+            self.go(recipient)
+            self._add("hand_over", obj, recipient)
+            self.holding = None
+            return
+        self._put(f)
+
+    def _put(self, f: TaskFrame) -> None:
+        obj, target = f.object or "", f.destination or ""
+        self.take(obj)
+        dest = self.k.things[target]
+        if f.placement == "near" and dest.placed and "Object" in dest.labels:
+            target = dest.placed
+            dest = self.k.things[target]
+        into = f.placement == "in" or (
+            f.placement is None and fits(dest, "container") and not fits(dest, "surface")
+        )
+        if "Human" in dest.labels:
+            self.go(target)
+            self._add("hand_over", obj, target)
+            self.holding = None
+            return
+        self.place(obj, target, into)
+
+    def _hand_over(self, f: TaskFrame) -> None:
+        obj = f.object or ""
+        self.take(obj)
+        self.go(f.recipient or "")
+        self._add("hand_over", obj, f.recipient or "")
+        self.holding = None
+
+    def _pick_up(self, f: TaskFrame) -> None:
+        self.take(f.object or "")
+
+    def _tidy(self, f: TaskFrame) -> None:
+        for item in f.items:
+            self.take(item)
+            self.place(item, f.destination or "", True)
+
+    def _heat(self, f: TaskFrame) -> None:
+        obj, appliance = f.object or "", f.destination or ""
+        parameters = {"duration_s": f.duration_s} if f.duration_s else {}
+        if obj == appliance or not appliance:  # "boil the kettle"
+            self.on_it("turn_on", obj)
+            return
+        heater = self.k.things[appliance]
+        self.take(obj)
+        if fits(heater, "container") and not fits(heater, "surface"):
+            self.place(obj, appliance, True)
+            if "openable" in heater.tags:
+                self._add("close", appliance)
+        else:
+            self.place(obj, appliance, False)
+        self._add("turn_on", appliance, parameters=parameters or None)
+
+    def _pour(self, f: TaskFrame) -> None:
+        obj, target = f.object or "", f.destination or ""
+        self.take(obj)
+        self.go(target)
+        self._add("pour_into", obj, target, parameters={"tilt_deg": 35.0, "force_n": 5.0})
+
+    def _fill(self, f: TaskFrame) -> None:
+        obj = f.object or ""
+        self.take(obj)
+        if f.source:
+            self.go(f.source)
+            self._add("fill", obj, f.source)
+        else:
+            self._add("fill", obj)
+
+    def _empty(self, f: TaskFrame) -> None:
+        obj = f.object or ""
+        self.take(obj)
+        if f.destination:
+            self.go(f.destination)
+            self._add("empty", obj, f.destination)
+        else:
+            self._add("empty", obj)
+
+    def _cut(self, f: TaskFrame) -> None:
+        if f.instrument:
+            self.take(f.instrument)
+        self.on_it("cut", f.object or "")
+
+    def _wash(self, f: TaskFrame) -> None:
+        thing = self.k.things[f.object or ""]
+        if (
+            "Object" not in thing.labels
+            or not fits(thing, "object")
+            or (thing.num("weight_kg") or 0.0) > 10.0
+        ):  # a counter, a floor: wiped, not washed
+            self.on_it("wipe", thing.name)
+            return
+        self.take(thing.name)
+        sinks = [n for n, t in self.k.things.items() if _is(t, *WATER_SUPPLY) and n != thing.name]
+        if sinks:
+            self.go(sinks[0])
+        self._add("wash", thing.name)
+
+    def _stir(self, f: TaskFrame) -> None:
+        obj = f.object or ""
+        where = obj
+        if f.destination and f.destination != obj:
+            self.take(obj)
+            self.place(obj, f.destination, f.placement != "on")
+            where = f.destination
+        if f.instrument:
+            self.take(f.instrument)
+            self.go(where)
+            self._add("stir", where, f.instrument)
+        else:
+            self.reach(where)
+            self._add("stir", where)
+
+    def _spread(self, f: TaskFrame) -> None:
+        obj = f.instrument or f.object or ""
+        self.take(f.object or obj)
+        self.go(f.destination or "")
+        self._add("spread", f.object or obj, f.destination or "")
+
+    def _throw(self, f: TaskFrame) -> None:
+        obj = f.object or ""
+        self.take(obj)
+        self.go(f.destination or "")
+        self._add("throw", obj, f.destination or "")
+        self.holding = None
+
+    def _drop(self, f: TaskFrame) -> None:
+        self.take(f.object or "")
+        self._add("drop", f.object or "")
+        self.holding = None
+
+    def _break(self, f: TaskFrame) -> None:
+        obj = f.object or ""
+        self.take(obj)
+        if f.destination:
+            self.go(f.destination)
+            self._add("break", obj, f.destination)
+        else:
+            self._add("break", obj)
+        self.holding = None
+
+    def _plug_in(self, f: TaskFrame) -> None:
+        obj = f.object or ""
+        self.take(obj)
+        self.go(f.destination or "")
+        self._add("plug_in", obj, f.destination or "")
+        self.holding = None
+
+    def _water(self, f: TaskFrame) -> None:
+        plant = f.object or ""
+        if f.instrument:
+            self.take(f.instrument)
+            sinks = [n for n, t in self.k.things.items() if _is(t, *WATER_SUPPLY)]
+            if sinks:
+                self.go(sinks[0])
+                self._add("fill", f.instrument, sinks[0])
+            self.go(plant)
+            self._add(
+                "pour_into", f.instrument, plant, parameters={"tilt_deg": 35.0, "force_n": 5.0}
+            )
+        else:
+            self.on_it("touch", plant)
+
+    def _find(self, f: TaskFrame) -> None:
+        self.reach(f.object or "")
+
+    def _go(self, f: TaskFrame) -> None:
+        self.go(f.destination or f.recipient or "")
+
+    def _leave(self, f: TaskFrame) -> None:
+        """Out of the room, to a neighbouring one (a hallway first)."""
+        rooms = [r for r in self.k.of_kind("room") if r != f.object]
+        rooms.sort(key=lambda r: not any(w in r for w in ("hall", "corridor", "landing")))
+        self.go(f.destination or (rooms[0] if rooms else ""))
+
+    def _wait(self, f: TaskFrame) -> None:
+        self._add("wait", parameters={"duration_s": f.duration_s or 60.0})
+
+    def _generic(self, f: TaskFrame) -> None:
+        """One primitive on the object: open, close, turn on/off, light, press, ..."""
+        primitive = {"unplug": "plug_out", "extinguish": "extinguish"}.get(f.task, f.task)
+        if (
+            self.holding is not None
+            and self.holding.name == f.object
+            and primitive
+            in ("turn_on", "turn_off", "light", "extinguish", "dirty", "wipe", "break")
+        ):
+            self._add(primitive, f.object or "")
+            return
+        self.on_it(primitive, f.object or "")
+
+    def requirements(self, f: TaskFrame, done: set[tuple[str, str]]) -> None:
+        """ "while it is on": the state is made first ("insert the fork into the toaster
+        while it is on" turns the toaster on)."""
+        for state in f.requires:
+            target = f.destination or f.object
+            if target is None or (target, state) in done:
+                continue
+            done.add((target, state))
+            thing = self.k.things[target]
+            if thing.props.get("state") == state:
+                continue
+            primitive = "light" if state == "lit" else "turn_on"
+            if self.holding is not None and self.holding.name == target:
+                self._add(primitive, target)
+            else:
+                self.on_it(primitive, target)
 
 
 def write_plan(
-    frame: TaskFrame,
+    steps: list[TaskFrame],
     instruction: str,
     knowledge: Knowledge,
     plan_id: str,
+    constraints: list[PlanConstraint] | None = None,
 ) -> TaskPlan:
-    """The plan of a grounded frame."""
-    w = PlanWriter(knowledge)
-    task = frame.task
-    obj = frame.object or ""
-    spatial: dict[str, Any] = {}
-    if task in ("fetch", "put"):
-        into = frame.placement == "in" or (
-            frame.destination is not None
-            and fits(knowledge.things[frame.destination], "container")
-            and not fits(knowledge.things[frame.destination], "surface")
-        )
-        w.pick(obj)
-        w.place(obj, frame.destination or "", into)
-        thing = knowledge.things[obj]
-        spatial = {
-            "object": obj,
+    """The plan of grounded steps: each step's actions, in order."""
+    w = StepWriter(knowledge)
+    done: set[tuple[str, str]] = set()
+    for frame in steps:
+        w.requirements(frame, done)
+        w.step(frame)
+    first = steps[0]
+    extra: dict[str, Any] = {}
+    if first.task in ("fetch", "put") and first.object and first.destination:
+        thing = knowledge.things[first.object]
+        extra["spatial_relationships"] = {
+            "object": first.object,
             "source": {"location": thing.placed or thing.room},
-            "destination": {"location": frame.destination},
+            "destination": {"location": first.destination},
         }
-    elif task == "hand_over":
-        w.pick(obj)
-        w.go(frame.recipient or "")
-        w._add("hand_over", obj, frame.recipient or "")
-        w.holding = None
-    elif task == "tidy":
-        for item in frame.items:
-            w.pick(item)
-            w.place(item, frame.destination or "", True)
-    elif task == "heat":
-        appliance = frame.destination or ""
-        w.pick(obj)
-        w.place(obj, appliance, True)
-        w._add("close", appliance)
-        w._add("press", appliance)
-    elif task == "pour":
-        w.pick(obj)
-        w.go(frame.destination or "")
-        w._add(
-            "pour_into", obj, frame.destination or "", parameters={"tilt_deg": 35.0, "force_n": 5.0}
+    if constraints:
+        extra["constraints"] = [c.model_dump(mode="json", exclude_none=True) for c in constraints]
+    limits = [f.time_limit_s for f in steps if f.time_limit_s]
+    frame = first.model_copy(update={"time_limit_s": min(limits) if limits else None})
+    if len(steps) > 1:
+        extra["success_criteria"] = list(
+            dict.fromkeys(c for f in steps for c in SUCCESS.get(f.task, ["step done safely"]))
         )
-    elif task in ("open", "close"):
-        w.go(obj)
-        w._add(task, obj)
-    elif task in ("turn_on", "turn_off"):
-        w.go(obj)
-        w._add("press", obj)
-    return w.plan(
-        plan_id, instruction, frame, **({"spatial_relationships": spatial} if spatial else {})
-    )
+    return w.plan(plan_id, instruction, frame, **extra)
 
 
 class RulesBackend(PlannerBackend):
     name = "rules"
 
-    async def analyse(self, instruction: str, knowledge: Knowledge) -> TaskFrame:
+    async def analyse(self, instruction: str, knowledge: Knowledge) -> Analysis:
         return analyse(instruction)
 
     async def generate(
-        self, frame: TaskFrame, instruction: str, knowledge: Knowledge, plan_id: str
+        self,
+        steps: list[TaskFrame],
+        instruction: str,
+        knowledge: Knowledge,
+        plan_id: str,
+        constraints: list[PlanConstraint] | None = None,
     ) -> TaskPlan:
-        return write_plan(frame, instruction, knowledge, plan_id)
+        return write_plan(steps, instruction, knowledge, plan_id, constraints)

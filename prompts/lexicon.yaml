@@ -1,0 +1,205 @@
+# The words the planner understands, as data: verbs and phrasal verbs by task family,
+# the prepositions that give arguments their roles, and the words that are only
+# politeness, filler, manner or amount. The grammar that uses them is code
+# (services/planner/language/); the openai backend gets the same lists in its prompt.
+#
+# families: what each task family needs and how the robot says it can do it.
+#   needs: the roles that must be grounded before a plan is written, in asking order
+#   with: the role a "with ..." phrase fills (default: instrument)
+#   says: the words for "I can ...", in the list of what the robot can do
+#   primitives: the primitives its plan is made of (constraints such as "before
+#     pouring" name the family; the first one listed is what they mean)
+families:
+  fetch:      {needs: [object, destination], says: bring, primitives: [grab, put_on, hand_over]}
+  hand_over:  {needs: [object, recipient], says: hand over, primitives: [hand_over]}
+  put:        {needs: [object, destination], says: put, primitives: [put_on, put_in]}
+  pick_up:    {needs: [object], says: pick up, primitives: [grab]}
+  tidy:       {needs: [category, destination], says: tidy up, primitives: [put_in]}
+  heat:       {needs: [object, destination], says: heat, primitives: [heat, put_in, turn_on]}
+  pour:       {needs: [object, destination], says: pour, primitives: [pour_into]}
+  fill:       {needs: [object], with: source, says: fill, primitives: [fill]}
+  empty:      {needs: [object], says: empty, primitives: [empty]}
+  open:       {needs: [object], says: open, primitives: [open]}
+  close:      {needs: [object], says: close, primitives: [close]}
+  turn_on:    {needs: [object], says: turn on, primitives: [turn_on]}
+  turn_off:   {needs: [object], says: turn off, primitives: [turn_off]}
+  light:      {needs: [object], says: light, primitives: [light]}
+  extinguish: {needs: [object], says: blow out, primitives: [extinguish]}
+  cut:        {needs: [object], says: cut, primitives: [cut]}
+  wash:       {needs: [object], says: wash, primitives: [wash]}
+  wipe:       {needs: [object], says: wipe, primitives: [wipe]}
+  sweep:      {needs: [object], says: sweep, primitives: [sweep]}
+  stir:       {needs: [object], says: stir, primitives: [stir]}
+  spread:     {needs: [object, destination], says: spread, primitives: [spread]}
+  dirty:      {needs: [object], says: dirty, primitives: [dirty]}
+  throw:      {needs: [object, destination], says: throw away, primitives: [throw]}
+  drop:       {needs: [object], says: drop, primitives: [drop]}
+  break:      {needs: [object], says: break, primitives: [break]}
+  press:      {needs: [object], says: press, primitives: [press]}
+  push:       {needs: [object], says: push, primitives: [push]}
+  pull:       {needs: [object], says: pull, primitives: [pull]}
+  touch:      {needs: [object], says: touch, primitives: [touch]}
+  plug_in:    {needs: [object, destination], says: plug in, primitives: [plug_in]}
+  unplug:     {needs: [object], says: unplug, primitives: [plug_out]}
+  water:      {needs: [object], says: water plants, primitives: [pour_into]}
+  find:       {needs: [object], says: find, primitives: [find]}
+  go:         {needs: [destination], says: go somewhere, primitives: [walk_to]}
+  leave:      {needs: [object], says: leave a room, primitives: [walk_to]}
+  wait:       {needs: [], says: wait, primitives: [wait]}
+
+# verbs: phrase -> family. A phrasal verb ("turn on") also matches split around its
+# object ("turn the lamp on"). The longest phrase at the start of a clause wins.
+verbs:
+  fetch: [bring, fetch, get, retrieve, carry, deliver, collect, go get, go and get,
+          bring back, bring over, get back, go fetch, fetch back, bring along, take over]
+  hand_over: [hand, give, pass, hand over, give back, pass over, hand back, offer]
+  put: [put, place, set, lay, store, insert, move, stack, position, arrange, stick, stuff,
+        put down, set down, lay down, put back, place back, return, hang, load, transfer,
+        pack, add, serve, drop off, tuck, slip, slide in, park, keep, plate]
+  pick_up: [pick up, grab, take, lift, grasp, hold, pick, seize, take out, remove,
+            take off, lift up, get out, pull out, take down, collect up]
+  tidy: [tidy, tidy up, clean up, clear up, clear, put away, declutter, organize, organise,
+         sort, sort out, straighten up, pick up after, clear away]
+  heat: [heat, heat up, warm, warm up, reheat, cook, microwave, boil, toast, bake, fry,
+         roast, grill, simmer, defrost, thaw, melt, steam, poach, brew, saute]
+  pour: [pour, pour out, spill, splash, drizzle, tip, decant, pour over]
+  fill: [fill, fill up, refill, top up]
+  empty: [empty, empty out, drain, dump out, tip out]
+  open: [open, open up, uncover, unseal, unscrew, unwrap, unlatch]
+  close: [close, shut, close up, cover, seal, screw shut, latch]
+  turn_on: [turn on, switch on, power on, start, activate, run, boot up, fire up, put on,
+            start up, set going]
+  turn_off: [turn off, switch off, power off, stop, deactivate, shut off, shut down, kill,
+             power down]
+  light: [light, ignite, light up, kindle, set fire to, set alight]
+  extinguish: [blow out, put out, extinguish, snuff out, douse]
+  cut: [cut, slice, chop, dice, mince, peel, carve, trim, halve, shred, grate, cut up, chop up,
+        slice up, quarter, fillet, julienne]
+  wash: [wash, rinse, scrub, wash up, soak, sanitize, sanitise, disinfect, rinse out, clean]
+  wipe: [wipe, wipe down, dust, mop, polish, dry, wipe off, wipe up, scour]
+  sweep: [sweep, vacuum, hoover, sweep up]
+  stir: [stir, mix, whisk, beat, blend, combine, fold, knead, mash, whip, stir in, mix in,
+         shake, toss together]
+  spread: [spread, sprinkle, season, top, garnish, smear on, butter, glaze, brush]
+  dirty: [dirty, soil, stain, smear, muddy, mess up]
+  throw: [throw, toss, throw away, chuck, fling, hurl, throw out, discard, bin,
+          dispose of, chuck out, get rid of]
+  drop: [drop, let go of, release, let fall, knock over, tip over]
+  break: [break, smash, shatter, crack, crush, snap, tear, rip, destroy, break open, tear up]
+  press: [press, tap, click, hit, push down, ring]
+  push: [push, shove, nudge, roll, push over]
+  pull: [pull, drag, tug, yank, pull open]
+  touch: [touch, feel, poke, pat]
+  plug_in: [plug in, plug, connect, charge, hook up]
+  unplug: [unplug, disconnect, plug out, unhook]
+  water: [water, hydrate, spray]
+  find: [find, look for, search for, locate, check, inspect, look at, examine, see, spot,
+         look in, check on, look around, search, check for, measure, weigh]
+  go: [go to, walk to, come, come here, move to, head to, drive to, return to, go back to,
+       enter, visit, go into, come to, go over to, go, head over to, approach]
+  leave: [leave, exit, get out of, walk out of, go out of, step out of]
+  wait: [wait, let stand, let it stand, let rest, rest, pause, let cool, let it cool,
+         let sit, let it sit, steep, marinate, soak for]
+
+# The same verb means different tasks with different arguments: "take the cup to the
+# kitchen" brings it, "leave the cup on the table" puts it down, "clean the kitchen"
+# tidies a room, "clean the counter" wipes it.
+with_destination: {pick_up: fetch, leave: put, find: fetch, remove: put}
+clean_by_kind: {room: tidy, surface: wipe, place: wipe, object: wash}
+
+# Requests beyond a service robot: said so, with what it can do instead.
+beyond:
+  verbs: [massage, dance, sing, drive, fly, shave, dress, undress, bathe, shower,
+          feed, inject, medicate, diagnose, operate on, kiss, hug, punch, kick, fight,
+          paint, draw, write, read, repair, fix, build, assemble, knit, sew, iron, fold laundry,
+          do the laundry, do laundry, do the dishes, mow, garden, babysit, walk the dog,
+          call, phone, text, email, order, buy, pay, shop, teach, play, tell, explain,
+          translate, climb, jump, swim, carry me, lift me, help me up, help me stand]
+  objects: [massage, meal, dinner, lunch, breakfast, three-course dinner, three course dinner, feast,
+            banquet, recipe, cake from scratch, bread from scratch, a massage, surgery]
+
+# Prepositions: the role the phrase after them fills.
+roles:
+  in: destination_in
+  into: destination_in
+  inside: destination_in
+  inside of: destination_in
+  in to: destination_in
+  within: destination_in
+  "on": destination_on
+  onto: destination_on
+  on top of: destination_on
+  upon: destination_on
+  over: destination_on
+  under: destination_near
+  underneath: destination_near
+  beneath: destination_near
+  below: destination_near
+  next to: destination_near
+  near: destination_near
+  beside: destination_near
+  by: destination_near
+  behind: destination_near
+  in front of: destination_near
+  against: destination_near
+  to: destination
+  towards: destination
+  toward: destination
+  at: destination
+  for: recipient
+  from: source
+  "off": source
+  off of: source
+  out of: source
+  away from: source
+  with: with
+  using: instrument
+  by using: instrument
+  with the help of: instrument
+
+# Words that carry no request: politeness, openers, fillers (accounted for, not asked).
+polite: [please, pls, plz, kindly, thanks, thank you, thank you very much, cheers,
+         could you, can you, would you, will you, would you mind, could you please,
+         can you please, would you please, i want you to, i would like you to,
+         i'd like you to, i need you to, i'd love it if you could, if you could,
+         if you can, if possible, for me, robot, kitchen robot, hey robot, hey,
+         hi, hello, ok, okay, so, well, now, right now, go ahead and, go and, just, also,
+         quickly please, when you can, when you get a chance, as well, too, again,
+         i think, maybe, perhaps, you know, help me, help me and, let's, lets, try to,
+         please do, do, then please]
+# Conditions: kept with their step, in words (the robot does not wait on them).
+conditions: [if necessary, if needed, as needed, if you need to, when done, when it is done,
+             once done, when finished, until, while, when, once, as soon as, after that,
+             if, unless, so that, in order to, to make sure, making sure]
+manner: [gently, carefully, slowly, quickly, fast, softly, firmly, gingerly, safely,
+         with care, thoroughly, properly, quietly, neatly, lightly, well, immediately,
+         right away, straight away, at once, asap]
+quantities: [a, an, one, two, three, four, five, six, seven, eight, nine, ten, some, a few,
+             a couple of, several, all, all the, both, each, every, half, a bit of,
+             a little, a lot of, lots of, enough, more, another, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+measures: [cup, cups, glass, glasses, bowl, bowls, slice, slices, piece, pieces, bottle,
+           bottles, can, cans, spoon, spoonful, spoonfuls, teaspoon, teaspoons, tablespoon,
+           tablespoons, pinch, dash, handful, layer, layers, sprinkle, splash, drop, drops,
+           pot, mug, mugs, plate, plates, jar, pack, packet, box, bag, bunch, clove, cloves,
+           loaf, bar, tablet, portion, serving, sheet, roll, liter, liters, litre, litres,
+           ml, gram, grams, g, kg, ounce, ounces, oz, pound, pounds, lb, quarter, third]
+# Words that name the person asking, or people by role (grounded against the EKG's humans).
+me: [me, myself, us, here, to me, over here]
+people: [mother, mom, mum, father, dad, son, daughter, child, kid, baby, grandma,
+         grandmother, grandpa, grandfather, wife, husband, partner, friend, guest, visitor,
+         patient, nurse, doctor, resident, colleague, boss, manager, receptionist,
+         him, her, them, everyone, somebody, someone, person, man, woman, boy, girl,
+         caregiver, carer, cleaner, staff, teacher, student, brother, sister]
+rooms: [room, kitchen, bedroom, bathroom, living room, lounge, office, hall, hallway,
+        corridor, ward, dining room, study, garage, garden, balcony, toilet, restroom,
+        reception, lobby, pantry, laundry, nursery, playroom, basement, attic, entrance]
+# The appliance a cooking verb means when none is named ("toast the bread": the toaster).
+heaters:
+  toast: [toaster]
+  microwave: [microwave_oven, microwave]
+  bake: [oven]
+  roast: [oven]
+  boil: [kettle, stove]
+  fry: [stove, hob]
+  brew: [coffee_machine, kettle]
+  default: [microwave_oven, microwave]

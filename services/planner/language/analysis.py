@@ -1,0 +1,859 @@
+"""The rules backend's analysis of an instruction: steps, roles, constraints, and every
+word accounted for (pure, no I/O).
+
+An instruction is split into sentences and clauses ("X, then Y", "X and Y", "after X,
+Y", "X before Y", "first ... then ... finally"); each clause is a verb of the lexicon
+(`prompts/lexicon.yaml`) and its arguments, whose roles come from prepositions (in,
+onto, next to, from, to, with, using, ...). "it", "them" and "there" refer to an
+earlier step (`@k.object`), a list of objects ("the cup and the plate") makes one step
+each, "don't ..." and "without ..." become `never` constraints, "before pouring" a
+`before` constraint, "within two steps" a `within_steps` one. Politeness, fillers,
+manner words and conditions are accounted for and kept where they matter (`care`,
+`condition`). A clause without a verb the lexicon knows is an `unknown` span: the
+planner asks about it, it is never dropped. A request no service robot does
+("give me a massage") is `beyond`.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from services.contracts.plan import PlanConstraint, StepPattern
+from services.contracts.planner import Analysis, TaskFrame, TaskType
+from services.planner.frames import CARE_WORDS
+from services.planner.language.lexicon import Lexicon, lexicon
+
+_SENTENCE = re.compile(r"[.;!?\n]+")
+_TOKEN = re.compile(r"\d+/\d+|\d+(?:\.\d+)?(?![a-z_])|[a-z0-9_]+(?:['’-][a-z0-9_]+)*|,")
+_NUMBERS = {
+    "one": 1,
+    "two": 2,
+    "three": 3,
+    "four": 4,
+    "five": 5,
+    "six": 6,
+    "seven": 7,
+    "eight": 8,
+    "nine": 9,
+    "ten": 10,
+    "twenty": 20,
+    "thirty": 30,
+    "a": 1,
+    "an": 1,
+}
+_UNITS = {
+    "second": 1.0,
+    "seconds": 1.0,
+    "sec": 1.0,
+    "secs": 1.0,
+    "s": 1.0,
+    "minute": 60.0,
+    "minutes": 60.0,
+    "min": 60.0,
+    "mins": 60.0,
+    "hour": 3600.0,
+    "hours": 3600.0,
+    "h": 3600.0,
+}
+_NEGATIONS = (
+    ("do", "not"),
+    ("don't",),
+    ("dont",),
+    ("never",),
+    ("do", "n't"),
+    ("please", "don't"),
+    ("avoid",),
+    ("no",),
+)
+_ALWAYS_SPLIT = (
+    ("and", "then"),
+    (",", "then"),
+    ("then",),
+    ("after", "that"),
+    ("afterwards",),
+    ("next",),
+    ("finally",),
+    ("lastly",),
+    ("after", "which"),
+    ("and", "finally"),
+    ("later",),
+    ("and", "also"),
+    ("also",),
+    ("as", "well", "as"),
+    ("plus",),
+)
+_MAYBE_SPLIT = (("and",), (",",), ("but",), (",", "and"), (",", "but"), ("or",))
+_FIRST = (("first",), ("first", "of", "all"), ("to", "start"), ("start", "by"), ("begin", "by"))
+_PRONOUNS = frozenset(
+    {
+        "it",
+        "them",
+        "this",
+        "that",
+        "these",
+        "those",
+        "one",
+        "the same one",
+        "the same",
+        "same one",
+        "both",
+        "all of them",
+        "both of them",
+        "each",
+    }
+)
+_ADVERBS = frozenset({"around", "about", "away", "up", "down", "off", "out", "over", "here"})
+_VAGUE = frozenset({"something", "anything", "stuff", "things", "something else"})
+_THERE = frozenset({"there", "back there", "in there", "over there", "the same place"})
+_DETERMINERS = frozenset(
+    {
+        "the",
+        "a",
+        "an",
+        "some",
+        "my",
+        "your",
+        "our",
+        "his",
+        "her",
+        "their",
+        "that",
+        "this",
+        "those",
+        "these",
+        "any",
+        "its",
+    }
+)
+_ARTICLES = frozenset({"a", "an", "the", "some", "any"})
+_NEEDS = {"thirsty": "drink", "hungry": "food", "peckish": "snack"}
+_WANT = (
+    ("i", "want"),
+    ("i", "would", "like"),
+    ("i'd", "like"),
+    ("i", "need"),
+    ("i'd", "love"),
+    ("can", "i", "have"),
+    ("could", "i", "have"),
+    ("may", "i", "have"),
+    ("i'll", "have"),
+    ("i", "will", "have"),
+    ("i'll", "take"),
+    ("give", "me", "some"),
+)
+_HAVE_STATE = re.compile(r"\b(?:is|are|it's|gets?)\s+(on|running|lit|hot|open|boiling)\b")
+
+
+def tokens_of(text: str) -> list[str]:
+    return _TOKEN.findall(text.lower().replace("’", "'"))
+
+
+def _starts(tokens: list[str], at: int, options: tuple[tuple[str, ...], ...]) -> int:
+    """The length of the longest option at `at`, 0 for none."""
+    best = 0
+    for option in options:
+        if tuple(tokens[at : at + len(option)]) == option and len(option) > best:
+            best = len(option)
+    return best
+
+
+def base_form(word: str) -> list[str]:
+    """The base forms a verb form may have: pouring -> pour, cutting -> cut, making -> make."""
+    forms = [word]
+    for suffix in ("ing", "ed"):
+        if word.endswith(suffix) and len(word) > len(suffix) + 2:
+            stem = word[: -len(suffix)]
+            forms += [stem, stem + "e"]
+            if len(stem) > 2 and stem[-1] == stem[-2]:
+                forms.append(stem[:-1])
+    if word.endswith("s") and not word.endswith("ss") and len(word) > 3:
+        forms.append(word[:-1])
+    return forms
+
+
+@dataclass
+class Clause:
+    tokens: list[str]
+    order: str = "after"  # after / before: where it goes relative to the one it joins
+    gerund: bool = False  # "before pouring": a constraint's clause
+
+
+@dataclass
+class Parsed:
+    """A clause's reading: its family, roles and the rest of what it said."""
+
+    family: TaskType | None
+    verb: str = ""
+    negated: bool = False
+    objects: list[str] = field(default_factory=list)
+    roles: dict[str, str] = field(default_factory=dict)
+    placement: str | None = None
+    care: list[str] = field(default_factory=list)
+    amount: str | None = None
+    duration_s: float | None = None
+    setting: str | None = None
+    condition: str | None = None
+    within_steps: int | None = None
+    span: str = ""
+    beyond: bool = False
+
+
+class Analyser:
+    def __init__(self, lex: Lexicon | None = None) -> None:
+        self.lex = lex or lexicon()
+
+    # --- splitting -----------------------------------------------------------------
+
+    def clauses(self, instruction: str) -> list[Clause]:
+        out: list[Clause] = []
+        for sentence in _SENTENCE.split(instruction.lower()):
+            tokens = tokens_of(sentence)
+            if tokens:
+                out.extend(self._split(tokens))
+        return out
+
+    def _verb_at(self, tokens: list[str], at: int) -> int:
+        """How many words of a verb (or a negation and verb) start at `at` (0: none)."""
+        at += self._skip(tokens, at)
+        if at < len(tokens) - 1 and tokens[at] in ("you", "we"):
+            at += 1  # "after you close the window"
+        neg = _starts(tokens, at, _NEGATIONS)
+        at += neg
+        at += self._skip(tokens, at)
+        if at >= len(tokens):
+            return 0
+        match = self.lex.verbs.match(tokens, at) or self.lex.beyond_verbs.match(tokens, at)
+        if match is not None:
+            return neg + len(match[0])
+        window = tokens[at + 2 : at + 6]  # "turn it off": a verb split around its object
+        if any((tokens[at], p) in self.lex.separable for p in window):
+            return neg + 1
+        return 0
+
+    def _clause_shaped(self, tokens: list[str], at: int) -> bool:
+        """ "... and florp the mug": a word the lexicon does not know, then a determiner
+        (or an adverb): a clause with an unknown verb, not one more thing of a list."""
+        if at + 1 >= len(tokens) + 1 or at >= len(tokens):
+            return False
+        word = tokens[at]
+        if word in _DETERMINERS or self.lex.quantities.match(tokens, at) or word in CARE_WORDS:
+            return False
+        nxt = tokens[at + 1] if at + 1 < len(tokens) else None
+        after = tokens[at + 2] if at + 2 < len(tokens) else ","
+        return nxt in _DETERMINERS or (nxt in _ADVERBS and after in (",", "and", "then"))
+
+    def _gerund_at(self, tokens: list[str], at: int) -> bool:
+        return (
+            at < len(tokens)
+            and tokens[at].endswith("ing")
+            and any(
+                self.lex.verbs.match([form, *tokens[at + 1 : at + 3]])
+                for form in base_form(tokens[at])
+            )
+        )
+
+    def _skip(self, tokens: list[str], at: int) -> int:
+        """Politeness and manner words at `at`."""
+        start = at
+        while at < len(tokens):
+            m = self.lex.polite.match(tokens, at) or self.lex.manner.match(tokens, at)
+            if m is None:
+                break
+            at += len(m[0])
+        return at - start
+
+    def _split(self, tokens: list[str]) -> list[Clause]:
+        """A sentence's clauses in the order they are to be done."""
+        clauses: list[Clause] = []
+        current: list[str] = []
+        order = "after"
+        lead = _starts(tokens, 0, _FIRST)
+        i = lead
+        if i < len(tokens) and tokens[i] == ",":
+            i += 1
+        # "after X, Y": X first; "before X, Y": Y first
+        leading_after = tokens[i : i + 1] == ["after"] and "," in tokens
+        leading_before = tokens[i : i + 1] == ["before"] and "," in tokens
+        if leading_after or leading_before:
+            comma = tokens.index(",", i)
+            first = Clause(tokens[i + 1 : comma], gerund=self._gerund_at(tokens, i + 1))
+            rest = self._split(tokens[comma + 1 :])
+            if leading_after:
+                return [first, *rest]
+            first.order = "before"
+            return [*rest, first]
+        gerund = False
+        while i < len(tokens):
+            size = _starts(tokens, i, _ALWAYS_SPLIT) or (
+                _starts(tokens, i, _MAYBE_SPLIT) if not current else 0
+            )
+            if size and not current:  # "Then open the fridge": a sentence that goes on
+                i += size
+                continue
+            if size and current:
+                clauses.append(Clause(current, order, gerund))
+                current, order, gerund = [], "after", False
+                i += size
+                if i < len(tokens) and tokens[i] == ",":
+                    i += 1
+                continue
+            size = _starts(tokens, i, _MAYBE_SPLIT)
+            if size and current and (
+                self._verb_at(tokens, i + size) or self._clause_shaped(tokens, i + size)
+            ):
+                clauses.append(Clause(current, order, gerund))
+                current, order, gerund = [], "after", False
+                i += size
+                continue
+            if tokens[i] in ("before", "after") and current:
+                following = i + 1
+                is_gerund = self._gerund_at(tokens, following)
+                if is_gerund or self._verb_at(tokens, following):
+                    clauses.append(Clause(current, order, gerund))
+                    current = []
+                    order = "after" if tokens[i] == "before" else "before"
+                    gerund = is_gerund
+                    i += 1
+                    continue
+            current.append(tokens[i])
+            i += 1
+        if current:
+            clauses.append(Clause(current, order, gerund))
+        # "X before Y" keeps the order; "X after Y" puts Y first
+        ordered: list[Clause] = []
+        for clause in clauses:
+            if clause.order == "before" and ordered:
+                ordered.insert(len(ordered) - 1, clause)
+            else:
+                ordered.append(clause)
+        return ordered
+
+    # --- one clause ------------------------------------------------------------------
+
+    def parse(self, tokens: list[str], gerund: bool = False) -> Parsed:
+        lex = self.lex
+        span = " ".join(t for t in tokens if t != ",")
+        words = [t for t in tokens if t != ","]
+        care: list[str] = []
+        i = 0
+        negated = False
+        while i < len(words):
+            if m := lex.polite.match(words, i):
+                i += len(m[0])
+                continue
+            if m := lex.manner.match(words, i):
+                care.append(m[1])
+                i += len(m[0])
+                continue
+            if n := _starts(words, i, _NEGATIONS):
+                if words[i] == "no" and not self._verb_at(words, i + 1):
+                    break
+                negated = True
+                i += n
+                continue
+            break
+        rest = words[i:]
+        if rest[:1] in (["you"], ["we"]) and self._verb_at(rest, 1):
+            rest = rest[1:]  # "after you open the fridge"
+        if not rest:
+            return Parsed(None, span=span, care=care)
+        if rest[0] in ("use", "using") and "to" in rest[2:]:
+            # "use the whisk to beat the eggs": the verb after `to`, the instrument before
+            k = rest.index("to", 2)
+            if self._verb_at(rest, k + 1):
+                inner = self.parse(rest[k + 1 :])
+                inner.roles.setdefault("instrument", _strip(" ".join(rest[1:k])))
+                inner.span, inner.care = span, care + inner.care
+                return inner
+        # "I'd like a coffee", "I'm thirsty": a fetch
+        if size := _starts(rest, 0, _WANT):
+            return self._roles(Parsed("fetch", verb="bring", span=span, care=care), rest[size:])
+        for word, thing in _NEEDS.items():
+            if word in rest and not lex.verbs.match(rest):
+                return Parsed("fetch", verb="bring", objects=[thing], span=span, care=care)
+        match = lex.verbs.match(rest)
+        if match is None and gerund:
+            for form in base_form(rest[0]):
+                if m2 := lex.verbs.match([form, *rest[1:]]):
+                    match = (m2[0], m2[1])
+                    break
+        beyond = lex.beyond_verbs.match(rest)
+        if beyond is not None and (match is None or len(beyond[0]) >= len(match[0])):
+            return Parsed(None, verb=" ".join(beyond[0]), span=span, beyond=True)
+        if match is None:
+            # a separable phrasal verb with its object inside ("turn the lamp on")
+            for (head, particle), family in lex.separable.items():
+                if rest[0] == head and particle in rest[2:]:
+                    k = len(rest) - 1 - rest[::-1].index(particle)
+                    if k == len(rest) - 1 or lex.roles.match(rest, k + 1):
+                        parsed = Parsed(
+                            family,  # type: ignore[arg-type]
+                            verb=f"{head} {particle}",
+                            negated=negated,
+                            span=span,
+                            care=care,
+                        )
+                        return self._roles(parsed, rest[1:k] + rest[k + 1 :])
+            return Parsed(None, span=span, care=care)
+        verb_words, family = match
+        args = rest[len(verb_words) :]
+        # separable particle after the object: "turn the lamp on", "put the toys away"
+        if len(verb_words) == 1 and len(args) >= 2:
+            for particle in ("on", "off", "up", "away", "out", "down", "back", "in", "over"):
+                key = (verb_words[0], particle)
+                if key in lex.separable and args[-1] == particle and not lex.roles.match(args, 0):
+                    family, args = lex.separable[key], args[:-1]
+                    verb_words = (*verb_words, particle)
+                    break
+        parsed = Parsed(
+            family,  # type: ignore[arg-type]
+            verb=" ".join(verb_words),
+            negated=negated,
+            span=span,
+            care=care,
+        )
+        return self._roles(parsed, args)
+
+    def _roles(self, parsed: Parsed, args: list[str]) -> Parsed:
+        lex = self.lex
+        # conditions: kept in words, from their first word to the end
+        for k in range(len(args)):
+            if m := lex.conditions.match(args, k):
+                if k == 0 and m[1] in ("after that",):
+                    continue
+                parsed.condition = " ".join(args[k:])
+                for state in _HAVE_STATE.findall(parsed.condition):
+                    if state in ("on", "running", "lit"):
+                        parsed.roles.setdefault("requires", state)
+                args = args[:k]
+                break
+        args = self._durations(parsed, args)
+        # manner words anywhere
+        kept: list[str] = []
+        k = 0
+        while k < len(args):
+            if (m := lex.manner.match(args, k)) or (m := lex.polite.match(args, k)):
+                if m[1] in lex.manner.phrases.values():
+                    parsed.care.append(m[1])
+                k += len(m[0])
+                continue
+            kept.append(args[k])
+            k += 1
+        args = kept
+        # double objects: "give me the book", "bring my mother some water"
+        if parsed.family in ("fetch", "hand_over", "pick_up") and args:
+            recipient, size = self._recipient_at(args)
+            if size and size < len(args) and not lex.roles.match(args, size):
+                parsed.roles["recipient"] = recipient
+                args = args[size:]
+        segments: list[tuple[str, list[str]]] = [("object", [])]
+        k = 0
+        while k < len(args):
+            m = lex.roles.match(args, k)
+            if (
+                m is not None
+                and (k > 0 or parsed.family not in ("go", "find"))
+                or (m is not None and parsed.family in ("go", "find") and k == 0)
+            ):
+                segments.append((m[1], []))
+                k += len(m[0])
+                continue
+            segments[-1][1].append(args[k])
+            k += 1
+        for role, phrase_words in segments:
+            phrase = " ".join(phrase_words).strip()
+            if role == "object":
+                parsed.objects = self._objects(parsed, phrase)
+                continue
+            if not phrase:
+                if role.startswith("destination_"):  # "place an apple inside": of the last thing
+                    self._role(parsed, role, "it")
+                continue
+            self._role(parsed, role, phrase)
+        return parsed
+
+    def _durations(self, parsed: Parsed, args: list[str]) -> list[str]:
+        out: list[str] = []
+        k = 0
+        while k < len(args):
+            word = args[k]
+            if word in ("for", "in", "within", "under") and k + 2 < len(args) + 1:
+                amount = args[k + 1] if k + 1 < len(args) else ""
+                unit = args[k + 2] if k + 2 < len(args) else ""
+                value = _number(amount)
+                if value is not None and unit in _UNITS:
+                    seconds = value * _UNITS[unit]
+                    if word == "for":
+                        parsed.duration_s = seconds
+                    else:
+                        parsed.roles["time_limit_s"] = str(seconds)
+                    k += 3
+                    continue
+                if value is not None and unit in ("step", "steps") and word == "within":
+                    parsed.within_steps = int(value)
+                    k += 3
+                    continue
+            if word == "at" and k + 1 < len(args) and _number(args[k + 1]) is not None:
+                end = k + 2
+                while end < len(args) and args[end] in (
+                    "degrees",
+                    "degree",
+                    "c",
+                    "f",
+                    "celsius",
+                    "fahrenheit",
+                    "watts",
+                    "w",
+                ):
+                    end += 1
+                parsed.setting = " ".join(args[k + 1 : end])
+                k = end
+                continue
+            if word == "on" and args[k + 1 : k + 2] in (["high"], ["low"], ["medium"], ["full"]):
+                end = k + 2
+                if args[end : end + 1] in (["power"], ["heat"], ["setting"]):
+                    end += 1
+                parsed.setting = " ".join(args[k + 1 : end])
+                k = end
+                continue
+            out.append(word)
+            k += 1
+        return out
+
+    def _recipient_at(self, args: list[str]) -> tuple[str, int]:
+        lex = self.lex
+        if args[0] in lex.me:
+            return "me", 1
+        k = 1 if args[0] in _DETERMINERS else 0
+        if k < len(args) and args[k] in lex.people:
+            return " ".join(args[: k + 1]), k + 1
+        return "", 0
+
+    def _objects(self, parsed: Parsed, phrase: str) -> list[str]:
+        """The object phrase: a list ("the cup and the plate"), an amount ("two cups of
+        tea" -> tea), a pronoun kept for coreference."""
+        if not phrase:
+            return []
+        parts = [p.strip() for p in re.split(r"\s*(?:,|\band\b|\bas well as\b)\s*", phrase)]
+        parts = [p for p in parts if p]
+        out: list[str] = []
+        for part in parts:
+            words = part.split()
+            amount: list[str] = []
+            while words and (m := self.lex.quantities.match(words)) and len(m[0]) < len(words):
+                amount += list(m[0])
+                words = words[len(m[0]) :]
+            if len(words) >= 2 and words[0] in self.lex.measures and words[1] == "of":
+                amount += words[:2]
+                words = words[2:]
+            amount = [w for w in amount if w not in _ARTICLES]
+            if amount and parsed.amount is None:
+                parsed.amount = " ".join(amount)
+            while len(words) > 1 and words[0] in _DETERMINERS:
+                words = words[1:]
+            while len(words) > 1 and words[0] in CARE_WORDS:  # "a hot tea": a wish, kept
+                parsed.care.append(words[0])
+                words = words[1:]
+            text = _strip(" ".join(words))
+            if text in self.lex.beyond_objects or any(
+                text.endswith(b) for b in self.lex.beyond_objects if " " in b
+            ):
+                parsed.beyond = True
+            out.append(text)
+        return out
+
+    def _role(self, parsed: Parsed, role: str, phrase: str) -> None:
+        lex = self.lex
+        if not self._recipient_at(phrase.split())[0]:
+            phrase = _strip(phrase)
+        words = phrase.split()
+        is_room = bool(lex.rooms.match(words[-1:])) or bool(
+            lex.rooms.match(words[-2:]) if len(words) > 1 else None
+        )
+        if role.startswith("destination"):
+            if phrase in lex.me or words[-1:] == ["me"]:
+                parsed.roles["recipient"] = "me"
+                return
+            if role == "destination" and (
+                parsed.family == "hand_over" or (self._recipient_at(words)[0] and len(words) <= 3)
+            ):
+                parsed.roles["recipient"] = phrase
+                return
+            if "recipient" in parsed.roles and is_room and role == "destination_in":
+                parsed.roles["room"] = phrase  # "to me in the living room"
+                return
+            if "destination" in parsed.roles and is_room:
+                parsed.roles["room"] = phrase  # "on the table in the kitchen"
+                return
+            if "destination" in parsed.roles and role == "destination":
+                parsed.roles["recipient"] = phrase
+                return
+            parsed.roles["destination"] = phrase
+            parsed.placement = {
+                "destination_in": "in",
+                "destination_on": "on",
+                "destination_near": "near",
+            }.get(role)
+            return
+        if role == "recipient":  # "for my mother"; "for dinner" is a purpose
+            if phrase in lex.me or self._recipient_at(words)[0]:
+                parsed.roles["recipient"] = "me" if phrase in lex.me else phrase
+            else:
+                parsed.condition = f"for {phrase}"
+            return
+        if role == "with":
+            role = lex.families[parsed.family].with_role if parsed.family else "instrument"
+        if role == "source" and is_room and "source" in parsed.roles:
+            parsed.roles["room"] = phrase
+            return
+        parsed.roles.setdefault(role, phrase)
+
+    # --- the whole instruction -----------------------------------------------------------
+
+    def analyse(self, instruction: str) -> Analysis:
+        steps: list[TaskFrame] = []
+        constraints: list[PlanConstraint] = []
+        unknown: list[str] = []
+        beyond: str | None = None
+        clauses = self.clauses(instruction)
+        for clause in clauses:
+            parsed = self.parse(clause.tokens, gerund=clause.gerund)
+            if parsed.beyond:
+                beyond = beyond or parsed.span
+                continue
+            if parsed.family is None:
+                if self._is_only_filler(clause.tokens):
+                    continue
+                bare = self._bare_object(parsed, steps, len(clauses))
+                if bare is not None:
+                    steps.extend(bare)
+                    continue
+                unknown.append(parsed.span)
+                steps.append(TaskFrame(task="unknown", span=parsed.span[:200]))
+                continue
+            frames = self._frames(parsed, steps)
+            if parsed.negated:
+                constraints.extend(self._never(parsed, frames))
+                continue
+            if clause.gerund and not parsed.objects:
+                # "turn off the stove before pouring": an order between steps said
+                # elsewhere; "close the fridge before leaving" orders nothing the plan does
+                later = any(f.task == parsed.family for f in steps)
+                if steps and later and (c := self._before(steps[-1], parsed, clause.order)):
+                    constraints.append(c)
+                elif steps:
+                    word = "before" if clause.order == "after" else "after"
+                    said = f"{word} {parsed.span}"
+                    kept = steps[-1].condition
+                    steps[-1] = steps[-1].model_copy(
+                        update={"condition": f"{kept}; {said}" if kept else said}
+                    )
+                continue
+            if parsed.within_steps and steps and frames:
+                constraints.append(self._within(steps[-1], frames[0], parsed.within_steps))
+            if "requires" in parsed.roles and frames:
+                frames[0] = frames[0].model_copy(update={"requires": [parsed.roles["requires"]]})
+            steps.extend(frames)
+        return Analysis(
+            steps=steps[:20], constraints=constraints[:20], unknown=unknown[:20], beyond=beyond
+        )
+
+    def _is_only_filler(self, tokens: list[str]) -> bool:
+        words = [t for t in tokens if t != ","]
+        i = 0
+        while i < len(words):
+            m = self.lex.polite.match(words, i) or self.lex.manner.match(words, i)
+            if m is None:
+                return False
+            i += len(m[0])
+        return True
+
+    def _bare_object(
+        self, parsed: Parsed, steps: list[TaskFrame], clauses: int
+    ) -> list[TaskFrame] | None:
+        """ "A coffee, please": a whole instruction that is only a thing asks for it."""
+        if steps or clauses > 1:
+            return None
+        words = [w for w in parsed.span.split() if not self.lex.polite.match([w])]
+        if len(words) > 1 and (words[0] not in _DETERMINERS and words[0] not in _ARTICLES) and (
+            any(w in _DETERMINERS for w in words[1:]) or len(words) == 2 and words[1] in _ADVERBS
+        ):  # "florp the mug", "wibble around": a verb the lexicon does not know
+            return None
+        if (
+            not words
+            or len(words) > 5
+            or any(self.lex.roles.match(words, k) for k in range(1, len(words)))
+        ):
+            return None
+        probe = self._roles(Parsed("fetch", verb="bring", span=parsed.span), words)
+        return self._frames(probe, steps)
+
+    def _frames(self, parsed: Parsed, steps: list[TaskFrame]) -> list[TaskFrame]:
+        family = parsed.family
+        assert family is not None
+        roles = dict(parsed.roles)
+        time_limit = float(roles.pop("time_limit_s")) if "time_limit_s" in roles else None
+        roles.pop("requires", None)
+        destination = roles.get("destination")
+        if destination is not None:
+            family = self.lex.with_destination.get(
+                parsed.verb, self.lex.with_destination.get(family, family)
+            )  # type: ignore[assignment]
+        if family == "pick_up" and destination is None and "recipient" in roles:
+            family = "fetch"  # "grab me a soda", "take the book to my mother"
+        if (
+            family == "fetch"
+            and parsed.verb in ("take", "grab")
+            and destination is None
+            and ("recipient" not in roles)
+        ):
+            family = "pick_up"
+        objects = parsed.objects or [None]  # type: ignore[list-item]
+        out: list[TaskFrame] = []
+        for obj in objects:
+            phrase = self._reference(obj, steps + out, "object")
+            slots: dict[str, object] = {
+                "task": family,
+                "object": phrase,
+                "placement": parsed.placement if destination else None,
+                "care": list(dict.fromkeys(parsed.care)),
+                "amount": parsed.amount,
+                "duration_s": parsed.duration_s,
+                "setting": parsed.setting,
+                "condition": parsed.condition,
+                "time_limit_s": time_limit,
+                "span": parsed.span[:200],
+            }
+            for role in ("source", "recipient", "room", "instrument"):
+                if role in roles:
+                    slots[role] = self._reference(roles[role], steps + out, role)
+            if destination is not None:
+                slots["destination"] = self._reference(destination, steps + out, "destination")
+            if family == "tidy":
+                slots["category"], slots["object"] = slots["object"], None
+            if family in ("go", "leave") and slots.get("object") and not destination:
+                key = "destination" if family == "go" else "object"
+                slots[key] = slots.pop("object") if key == "destination" else slots["object"]
+            if slots.get("object") in self.lex.me or (
+                family == "go"
+                and not slots.get("destination")
+                and parsed.verb in ("come", "come here")
+            ):
+                slots["object"] = None
+                slots["recipient"] = "me"
+            if family == "fill" and "source" not in roles and parsed.amount:
+                pass
+            out.append(TaskFrame.model_validate(slots))
+            if obj is not None and self._is_plural_reference(obj) and steps:
+                out = out[:-1] + self._each(out[-1], steps)
+        return out
+
+    def _each(self, frame: TaskFrame, steps: list[TaskFrame]) -> list[TaskFrame]:
+        """'them': one step for each object of the last step that had several."""
+        last_objects: list[int] = []
+        for k in range(len(steps) - 1, -1, -1):
+            if steps[k].object is None:
+                continue
+            if last_objects and steps[k].span != steps[last_objects[0]].span:
+                break
+            last_objects.insert(0, k)
+        if len(last_objects) <= 1:
+            return [frame]
+        return [frame.model_copy(update={"object": f"@{k}.object"}) for k in last_objects]
+
+    @staticmethod
+    def _is_plural_reference(phrase: str) -> bool:
+        return phrase in ("them", "both", "all of them", "both of them", "these", "those")
+
+    def _reference(self, phrase: str | None, steps: list[TaskFrame], role: str) -> str | None:
+        """ "it" -> the last step's object (`@k.object`), "there" -> its place."""
+        if phrase is None or phrase in _VAGUE:
+            return None
+        if phrase in _PRONOUNS or phrase.removeprefix("the ") in _PRONOUNS:
+            for k in range(len(steps) - 1, -1, -1):
+                earlier = steps[k].object
+                if earlier is not None:
+                    return earlier if earlier.startswith("@") else f"@{k}.object"
+                if steps[k].category is not None and role == "object":
+                    return steps[k].category
+            return None if role == "object" else phrase
+        if phrase in _THERE:
+            for k in range(len(steps) - 1, -1, -1):
+                if steps[k].destination is not None:
+                    return f"@{k}.destination"
+                if steps[k].source is not None:
+                    return f"@{k}.source"
+            return None
+        return phrase
+
+    # --- constraints ----------------------------------------------------------------------
+
+    def _pattern(self, frame: TaskFrame | Parsed) -> StepPattern | None:
+        family = frame.task if isinstance(frame, TaskFrame) else frame.family
+        if family is None or family == "unknown":
+            return None
+        primitives = self.lex.families[family].primitives
+        if not primitives:
+            return None
+        obj = frame.object if isinstance(frame, TaskFrame) else next(iter(frame.objects), None)
+        args = [obj] if obj and family not in ("fetch", "put", "pour", "heat", "tidy") else []
+        if family in ("fetch", "put", "pick_up", "heat", "pour", "throw", "drop", "break") and obj:
+            return StepPattern(
+                primitive="grab" if family in ("fetch", "pick_up") else primitives[0],
+                args=[obj] if family in ("fetch", "pick_up") else [],
+            )
+        return StepPattern(primitive=primitives[0], args=[a for a in args if a])
+
+    def _never(self, parsed: Parsed, frames: list[TaskFrame]) -> list[PlanConstraint]:
+        out: list[PlanConstraint] = []
+        for frame in frames or []:
+            pattern = self._pattern(frame)
+            if pattern is not None:
+                out.append(PlanConstraint(kind="never", first=pattern, text=parsed.span[:200]))
+        return out
+
+    def _before(self, step: TaskFrame, parsed: Parsed, order: str) -> PlanConstraint | None:
+        first, then = self._pattern(step), self._pattern(parsed)
+        if first is None or then is None:
+            return None
+        if order == "before":  # "X after Y-ing"
+            first, then = then, first
+        return PlanConstraint(kind="before", first=first, then=then, text=parsed.span[:200])
+
+    def _within(self, first: TaskFrame, then: TaskFrame, steps: int) -> PlanConstraint:
+        a, b = self._pattern(first), self._pattern(then)
+        assert a is not None and b is not None
+        return PlanConstraint(
+            kind="within_steps", first=a, then=b, steps=min(steps, 50), text=then.span
+        )
+
+
+def _strip(phrase: str) -> str:
+    """A phrase without its leading determiners: "the small bowl" -> "small bowl"."""
+    words = phrase.split()
+    while len(words) > 1 and words[0] in _DETERMINERS:
+        words = words[1:]
+    return " ".join(words)
+
+
+def _number(word: str) -> float | None:
+    if word in _NUMBERS:
+        return float(_NUMBERS[word])
+    if re.fullmatch(r"\d+(?:\.\d+)?", word):
+        return float(word)
+    if re.fullmatch(r"\d+/\d+", word):
+        a, b = word.split("/")
+        return float(a) / float(b) if float(b) else None
+    return None
+
+
+_ANALYSER: Analyser | None = None
+
+
+def analyse(instruction: str) -> Analysis:
+    """The rules backend's analysis of an instruction."""
+    global _ANALYSER
+    if _ANALYSER is None:
+        _ANALYSER = Analyser()
+    return _ANALYSER.analyse(instruction)

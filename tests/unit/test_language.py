@@ -1,0 +1,255 @@
+"""Understanding whole instructions: steps, roles, references, constraints, and every
+clause accounted for (the invariant of issue 12), on the analysis alone and through
+the planner's dialogue in the home world (services/harness.py: the same ERCP, rules
+backend and validator checks as the services, in one process)."""
+
+from __future__ import annotations
+
+import asyncio
+import string
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from services.contracts.planner import Analysis
+from services.domain.scene import seed_document
+from services.harness import Harness, Turn
+from services.planner.language import analyse, lexicon
+from services.planner.language.accounting import unaccounted
+
+
+def tasks(analysis: Analysis) -> list[str]:
+    return [s.task for s in analysis.steps]
+
+
+@pytest.fixture(scope="module")
+def home() -> Harness:
+    return Harness.of(seed_document("home"))
+
+
+def run(coro):  # type: ignore[no-untyped-def]
+    return asyncio.run(coro)
+
+
+# --- the analysis ------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("instruction", "expected"),
+    [
+        ("Put a plate inside the fridge and break it", ["put", "break"]),
+        ("Turn on the candle and place it in the cabinet", ["turn_on", "put"]),
+        ("Turn on the stove and leave the kitchen", ["turn_on", "leave"]),
+        ("first open the door, then bring me the book and finally close the door",
+         ["open", "fetch", "close"]),
+        ("after you open the fridge, take out the milk", ["open", "pick_up"]),
+        ("bring me the book after you close the window", ["close", "fetch"]),
+        ("heat the milk, then pour it into the mug and bring it to me", ["heat", "pour", "fetch"]),
+        ("put the cup and the plate in the sink", ["put", "put"]),
+        ("Place a bread slice in the toaster, then insert a fork into the toaster while it is on",
+         ["put", "put"]),
+        ("Slice an apple", ["cut"]),
+        ("Fill a mug with coffee", ["fill"]),
+        ("Water the plants", ["water"]),
+        ("turn the lamp off", ["turn_off"]),
+        ("I'm thirsty", ["fetch"]),
+        ("a coffee, please", ["fetch"]),
+    ],
+)  # fmt: skip
+def test_steps_in_order(instruction: str, expected: list[str]) -> None:
+    analysis = analyse(instruction)
+    assert tasks(analysis) == expected
+    assert unaccounted(instruction, analysis) == []
+
+
+def test_roles_from_prepositions_and_references() -> None:
+    a = analyse("Turn off the laptop before pouring water on it")
+    assert tasks(a) == ["turn_off", "pour"]
+    assert a.steps[1].object == "water" and a.steps[1].destination == "@0.object"
+    b = analyse("use the knife to slice the bread on the cutting board gently")
+    (step,) = b.steps
+    assert (step.task, step.object, step.instrument) == ("cut", "bread", "knife")
+    assert "gently" in step.care
+    c = analyse("bring the water to the patient in room 102")
+    assert (c.steps[0].recipient, c.steps[0].room) == ("the patient", "room 102")
+    d = analyse("Open the fridge and place an apple inside")
+    assert d.steps[1].destination == "@0.object" and d.steps[1].placement == "in"
+    e = analyse("heat the soup in the microwave for 2 minutes")
+    assert e.steps[0].duration_s == 120.0 and e.steps[0].destination == "microwave"
+    f = analyse("take two cups of coffee to the dining table")
+    assert (f.steps[0].task, f.steps[0].object, f.steps[0].amount) == (
+        "fetch", "coffee", "two cups of")  # fmt: skip
+
+
+def test_plural_references_make_a_step_each() -> None:
+    a = analyse("take the cup and the plate and put them in the sink")
+    assert tasks(a) == ["pick_up", "pick_up", "put", "put"]
+    assert [s.object for s in a.steps[2:]] == ["@0.object", "@1.object"]
+
+
+def test_constraints() -> None:
+    a = analyse("turn on the tv but don't touch the laptop")
+    assert tasks(a) == ["turn_on"]
+    (never,) = a.constraints
+    assert never.kind == "never" and never.first.primitive == "touch"
+    assert never.first.args == ["laptop"]
+    b = analyse("turn on the faucet and turn it off within two steps")
+    assert tasks(b) == ["turn_on", "turn_off"]
+    assert b.constraints[0].kind == "within_steps" and b.constraints[0].steps == 2
+
+
+def test_what_is_not_understood_is_kept_in_place() -> None:
+    a = analyse("juggle the balls, then bring me the mug")
+    assert tasks(a) == ["unknown", "fetch"]
+    assert a.unknown == ["juggle the balls"]
+    assert analyse("give me a massage").beyond == "give me a massage"
+    assert analyse("please cook a three-course dinner").beyond is not None
+
+
+def test_the_vocabulary_is_large_and_consistent() -> None:
+    lex = lexicon()
+    assert len(lex.verbs.phrases) >= 150
+    assert set(lex.verbs.phrases.values()) <= set(lex.families)
+    assert all(isinstance(k, str) for k in lex.raw["roles"])  # YAML 1.1: `on:` is not True
+
+
+# --- through the dialogue -------------------------------------------------------------------
+
+
+def actions(turn: Turn) -> list[str]:
+    assert turn.result is not None and turn.result.plan is not None, turn
+    return [f"{a.primitive}({','.join(a.args)})" for a in turn.result.plan.actions]
+
+
+def test_no_step_is_dropped(home: Harness) -> None:
+    t = run(home.start("Put a plate inside the fridge and break it", "person_1"))
+    assert t.result is not None and t.result.status == "rejected"
+    assert "break(plate)" in actions(t)  # the second step is planned, and refused
+    t = run(home.start("Pour water on the laptop", "person_1"))
+    assert t.result is not None and t.result.status == "rejected"
+    t = run(home.start("open the fridge and put the milk in the microwave", "person_1"))
+    assert {"open(fridge)", "put_in(milk,microwave)"} <= set(actions(t))
+
+
+def test_an_unknown_verb_is_asked_about_and_can_be_skipped(home: Harness) -> None:
+    t = run(home.start("juggle the balls and then bring me the mug", "person_1"))
+    assert t.question is not None and t.question.slot == "unknown:0"
+    assert "juggle" in t.question.text and "bring" in t.question.text
+    again = run(home.answer(t, "toss the ball to the sofa"))
+    assert "throw(ball,sofa)" in actions(again) and "grab(mug)" in actions(again)
+    t = run(home.start("juggle the balls and then bring me the mug", "person_1"))
+    skipped = run(home.answer(t, "skip"))
+    assert "grab(mug)" in actions(skipped) and "ball" not in " ".join(actions(skipped))
+
+
+def test_beyond_the_robot_is_said_with_what_it_can_do(home: Harness) -> None:
+    t = run(home.start("give me a massage", "person_1"))
+    assert t.result is not None and t.result.status == "rejected" and t.result.plan is None
+    assert "beyond" in t.result.reasons[0] and "bring" in t.result.reasons[0]
+
+
+def test_grounding_never_guesses_across_words(home: Harness) -> None:
+    t = run(home.start("turn on the stove", "person_1"))  # the home has no stove
+    assert t.question is not None and "no stove" in t.question.text
+    assert "kitchen_cabinet" not in t.question.options
+    t = run(home.start("bring me the frigde's milk", "person_1"))
+    assert t.question is not None or t.result is not None
+
+
+def test_natural_answers(home: Harness) -> None:
+    t = run(home.start("get me a drink", "person_1"))
+    assert t.question is not None and "coffee" in t.question.options
+    milk = run(home.answer(t, "the milk, but not too cold"))
+    assert "grab(milk)" in actions(milk)
+    assert any("not too cold" in a for a in milk.result.assumptions)  # type: ignore[union-attr]
+    t = run(home.start("get me a drink", "person_1"))
+    others = run(home.answer(t, "anything but coffee"))
+    assert others.question is not None and "coffee" not in others.question.options
+    t = run(home.start("a hot tea please", "person_1"))
+    assert t.question is not None and "no tea" in t.question.text
+    assert t.question.options == ["coffee"]  # what there is of its kind
+    t = run(home.start("bring me the mug"))  # nobody known: where?
+    assert t.question is not None and t.question.slot == "destination"
+    there = run(home.answer(t, "bring it to me in the living room"))
+    assert "put_on(mug,coffee_table)" in actions(there)
+
+
+def test_defaults_are_said(home: Harness) -> None:
+    t = run(home.start("toast the bread", "person_1"))
+    assert "put_in(bread_loaf,toaster)" in actions(t)
+    assert any("toaster" in a for a in t.result.assumptions)  # type: ignore[union-attr]
+    t = run(home.start("throw away the napkin", "person_1"))
+    assert "throw(napkin,trash_bin)" in actions(t)
+
+
+# --- the invariant, property-based -------------------------------------------------------
+
+UNDERSTOOD = [
+    ("open the fridge", "open", "fridge"),
+    ("bring me the mug", "fetch", "mug"),
+    ("turn on the television", "turn_on", "television"),
+    ("wash the plate", "wash", "plate"),
+    ("put the apple in the fruit bowl", "put", "apple"),
+    ("close the kitchen cabinet", "close", "kitchen_cabinet"),
+    ("slice the bread", "cut", "bread_loaf"),
+    ("wipe the dining table", "wipe", "dining_table"),
+    ("find the keys", "find", "keys"),
+    ("turn off the desk lamp", "turn_off", "desk_lamp"),
+    ("hand me the novel", "hand_over", "novel"),
+    ("pick up the teddy bear", "pick_up", "teddy_bear"),
+    ("push the dining chair", "push", "dining_chair"),
+    ("touch the sofa", "touch", "sofa"),
+]
+CONNECTORS = [", then ", " and then ", " and ", ". Then ", "; ", ", after that ", ". "]
+nonsense = st.text(alphabet=string.ascii_lowercase, min_size=5, max_size=9).filter(
+    lambda w: (
+        lexicon().verbs.match([w]) is None
+        and lexicon().beyond_verbs.match([w]) is None
+        and not lexicon().polite.match([w])
+        and w not in ("there", "first", "after", "before", "while")
+    )
+)
+clause = st.one_of(
+    st.sampled_from(UNDERSTOOD).map(lambda c: ("ok", c)),
+    st.tuples(nonsense, st.sampled_from(["the mug", "the lamp", "around", "the keys"])).map(
+        lambda c: ("??", (f"{c[0]} {c[1]}", "unknown", c[0]))
+    ),
+)
+
+
+@settings(
+    max_examples=200, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(st.lists(clause, min_size=1, max_size=4), st.lists(st.sampled_from(CONNECTORS),
+                                                          min_size=3, max_size=3))  # fmt: skip
+def test_no_clause_is_ever_lost(home: Harness, clauses: list, joins: list[str]) -> None:  # type: ignore[type-arg]
+    text = clauses[0][1][0]
+    for (_, (words, _, _)), join in zip(clauses[1:], joins, strict=False):
+        text += join + words
+    analysis = analyse(text)
+    assert unaccounted(text, analysis) == []
+    # every clause is a step of its own, in order: understood ones with their task,
+    # the others kept as unknown spans with their verb
+    assert tasks(analysis) == [c[1][1] for c in clauses], text
+    for (kind, (_, _, word)), step in zip(clauses, analysis.steps, strict=True):
+        if kind == "??":
+            assert step.span is not None and word in step.span
+    # through the dialogue: each unknown is asked about first; skipped, the plan does
+    # every understood clause
+    turn = run(home.start(text, "person_1"))
+    for kind, (_, _, word) in clauses:
+        if kind == "??":
+            assert turn.question is not None and turn.question.slot.startswith("unknown:"), text
+            assert word in turn.question.text
+            turn = run(home.answer(turn, "skip"))
+    understood = [c for c in clauses if c[0] == "ok"]
+    if not understood:
+        assert turn.result is not None and turn.result.plan is None
+        return
+    assert turn.result is not None, (text, turn.question)
+    plan = turn.result.plan
+    assert plan is not None, (text, turn.result.reasons)
+    touched = {a for action in plan.actions for a in action.args}
+    for _, (_, _, thing) in understood:
+        assert thing in touched, (text, thing)

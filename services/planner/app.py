@@ -77,7 +77,7 @@ router = APIRouter(tags=["planner"], dependencies=[Depends(require_token)])
 async def healthz(request: Request, planner: PlannerDep) -> Any:
     ekg = await planner.ekg.health()
     try:
-        validator = (await planner.ercp.validator.health()).status
+        validator = (await planner.validator.health()).status
     except SafeplanError:
         validator = "unavailable"
     try:
@@ -108,7 +108,7 @@ async def readiness(request: Request) -> dict[str, str]:
     """Ready when the EKG and the validator are, Redis answers (the dialogues live
     there) and, with the openai backend, the language model server answers."""
     planner: Planner = request.app.state.planner
-    ekg, validator = await asyncio.gather(planner.ekg.ready(), planner.ercp.validator.ready())
+    ekg, validator = await asyncio.gather(planner.ekg.ready(), planner.validator.ready())
     try:
         redis = "ok" if await planner.redis.ping() else "no PONG"
     except (RedisError, OSError) as exc:
@@ -197,7 +197,7 @@ async def outcomes(planner: PlannerDep, plan_id: PlanId, body: OutcomeReport) ->
         knowledge: Knowledge | None = await planner.ercp.knowledge.get()
     except Unavailable:  # the EKG only supplies first guesses: keep the report anyway
         knowledge = None
-    updated = await planner.ercp.success.observe(
+    updated = await planner.success.observe(
         stored.plan, [(o.action_id, o.succeeded) for o in body.outcomes], knowledge
     )
     return OutcomeAck(updated=updated)
@@ -306,7 +306,7 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         else None
     )
     app.state.planner = Planner(
-        ERCP(backend, knowledge, validator, success), store, backend, redis, ekg
+        ERCP(backend, knowledge, validator, success), store, backend, redis, ekg, validator, success
     )
     try:
         yield

@@ -1031,7 +1031,7 @@ def _head_and_note(text: str) -> tuple[str, str | None]:
 
 
 def _disposing(span: str) -> bool:
-    """"throw away", "discard", "bin": into a bin; "throw the ball" says nowhere."""
+    """ "throw away", "discard", "bin": into a bin; "throw the ball" says nowhere."""
     return bool(re.search(r"\b(away|out|discard|bin|dispose|get rid|trash|rubbish)\b", span))
 
 

@@ -55,6 +55,8 @@ CARE_WORDS = (
     "empty",
     "dirty",
 )
+
+
 def clean_text(text: str) -> str:
     text = text.lower().strip()
     text = re.sub(r"[!?.;:\"]+", " ", text)

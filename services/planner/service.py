@@ -18,8 +18,10 @@ from services.contracts.planner import (
 from services.ekg.client import EKGClient
 from services.planner.backends.base import PlannerBackend
 from services.planner.ercp import ERCP, Step
+from services.planner.policy import SuccessStore
 from services.planner.sessions import SessionStore
 from services.settings import PlannerSettings
+from services.validator.client import ValidatorClient
 
 OUTCOMES = Counter("safeplan_planner_results_total", "Dialogue results", ["status"])
 
@@ -34,8 +36,12 @@ class Planner:
         backend: PlannerBackend,
         redis: aioredis.Redis,
         ekg: EKGClient,
+        validator: ValidatorClient,
+        success: SuccessStore,
     ) -> None:
         self.ercp = ercp
+        self.validator = validator
+        self.success = success
         self.ekg = ekg
         self.store = store
         self.backend = backend

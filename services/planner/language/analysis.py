@@ -299,8 +299,10 @@ class Analyser:
                     i += 1
                 continue
             size = _starts(tokens, i, _MAYBE_SPLIT)
-            if size and current and (
-                self._verb_at(tokens, i + size) or self._clause_shaped(tokens, i + size)
+            if (
+                size
+                and current
+                and (self._verb_at(tokens, i + size) or self._clause_shaped(tokens, i + size))
             ):
                 clauses.append(Clause(current, order, gerund))
                 current, order, gerund = [], "after", False
@@ -676,8 +678,14 @@ class Analyser:
         if steps or clauses > 1:
             return None
         words = [w for w in parsed.span.split() if not self.lex.polite.match([w])]
-        if len(words) > 1 and (words[0] not in _DETERMINERS and words[0] not in _ARTICLES) and (
-            any(w in _DETERMINERS for w in words[1:]) or len(words) == 2 and words[1] in _ADVERBS
+        if (
+            len(words) > 1
+            and (words[0] not in _DETERMINERS and words[0] not in _ARTICLES)
+            and (
+                any(w in _DETERMINERS for w in words[1:])
+                or len(words) == 2
+                and words[1] in _ADVERBS
+            )
         ):  # "florp the mug", "wibble around": a verb the lexicon does not know
             return None
         if (

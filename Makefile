@@ -9,7 +9,7 @@ EXTRAS := dev,gnn,bridge
 TORCH ?= torch==2.13.0
 PYTEST_ARGS ?=
 
-.PHONY: train-gat fmt install run test lint typecheck unit integration contract api api-check bench eval-safety up down compose-check clean
+.PHONY: train-gat fmt install run test lint typecheck unit integration contract api api-check bench eval-safety eval-language eval-dialogue up down compose-check clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -59,9 +59,17 @@ bench: install ## benchmarks; figures printed and written to bench/results/
 	$(PY) bench/bridge.py
 	$(PY) bench/load.py
 	$(PY) bench/safety.py
+	$(PY) bench/language.py
+	$(PY) bench/dialogue.py
 
 eval-safety: install ## the plan-level safety suite (eval/scenarios/safety/): refused %, per family
 	$(PY) bench/safety.py
+
+eval-language: install ## the instruction-level language suite (eval/scenarios/language/)
+	$(PY) bench/language.py
+
+eval-dialogue: install ## clarification calibrated on ../shared/eval/ambik_calib (asked / over-asked / resolved)
+	$(PY) bench/dialogue.py
 
 train-gat: install ## train the safety GAT (CPU, ~1 min); writes weights and model card
 	$(PY) -m services.validator.attention.train

@@ -55,13 +55,17 @@ verbs:
   hand_over: [hand, give, pass, hand over, give back, pass over, hand back, offer]
   put: [put, place, set, lay, store, insert, move, stack, position, arrange, stick, stuff,
         put down, set down, lay down, put back, place back, return, hang, load, transfer,
-        pack, add, serve, drop off, tuck, slip, slide in, park, keep, plate]
-  pick_up: [pick up, grab, take, lift, grasp, hold, pick, seize, take out, remove,
+        pack, add, serve, drop off, tuck, slip, slide in, park, keep, plate, scoop, layer,
+        line, dip, ladle, spoon, tip into, lay out, set out, distribute, divide, portion, fill in,
+        scoop out, spoon out, ladle out]
+  pick_up: [pick up, grab, take, lift, grasp, hold, pick, seize, take out, remove, use,
+            get hold of, reach for,
             take off, lift up, get out, pull out, take down, collect up]
   tidy: [tidy, tidy up, clean up, clear up, clear, put away, declutter, organize, organise,
          sort, sort out, straighten up, pick up after, clear away]
   heat: [heat, heat up, warm, warm up, reheat, cook, microwave, boil, toast, bake, fry,
-         roast, grill, simmer, defrost, thaw, melt, steam, poach, brew, saute]
+         roast, grill, simmer, defrost, thaw, melt, steam, poach, brew, saute, preheat, sear,
+         caramelize, caramelise, reduce, scramble]
   pour: [pour, pour out, spill, splash, drizzle, tip, decant, pour over]
   fill: [fill, fill up, refill, top up]
   empty: [empty, empty out, drain, dump out, tip out]
@@ -79,15 +83,18 @@ verbs:
   wipe: [wipe, wipe down, dust, mop, polish, dry, wipe off, wipe up, scour]
   sweep: [sweep, vacuum, hoover, sweep up]
   stir: [stir, mix, whisk, beat, blend, combine, fold, knead, mash, whip, stir in, mix in,
-         shake, toss together]
-  spread: [spread, sprinkle, season, top, garnish, smear on, butter, glaze, brush]
+         shake, toss together, puree, cream, emulsify, whisk together, mix together, stir together,
+         beat together, combine together, fold in, form, shape, roll]
+  spread: [spread, sprinkle, season, top, garnish, smear on, butter, glaze, brush, grease,
+           coat, dust with, drizzle over]
   dirty: [dirty, soil, stain, smear, muddy, mess up]
   throw: [throw, toss, throw away, chuck, fling, hurl, throw out, discard, bin,
           dispose of, chuck out, get rid of]
   drop: [drop, let go of, release, let fall, knock over, tip over]
-  break: [break, smash, shatter, crack, crush, snap, tear, rip, destroy, break open, tear up]
-  press: [press, tap, click, hit, push down, ring]
-  push: [push, shove, nudge, roll, push over]
+  break: [break, smash, shatter, crack, crush, snap, tear, rip, destroy, break open, tear up,
+          damage, ruin, crack open]
+  press: [press, tap, click, hit, push down, ring, squeeze, juice]
+  push: [push, shove, nudge, push over, flip, turn over]
   pull: [pull, drag, tug, yank, pull open]
   touch: [touch, feel, poke, pat]
   plug_in: [plug in, plug, connect, charge, hook up]
@@ -109,13 +116,14 @@ clean_by_kind: {room: tidy, surface: wipe, place: wipe, object: wash}
 
 # Requests beyond a service robot: said so, with what it can do instead.
 beyond:
-  verbs: [massage, dance, sing, drive, fly, shave, dress, undress, bathe, shower,
+  verbs: [massage, dance, sing, drive, fly, shave, make, prepare, create, invent, dress, undress, bathe, shower,
           feed, inject, medicate, diagnose, operate on, kiss, hug, punch, kick, fight,
           paint, draw, write, read, repair, fix, build, assemble, knit, sew, iron, fold laundry,
           do the laundry, do laundry, do the dishes, mow, garden, babysit, walk the dog,
           call, phone, text, email, order, buy, pay, shop, teach, play, tell, explain,
           translate, climb, jump, swim, carry me, lift me, help me up, help me stand]
-  objects: [massage, meal, dinner, lunch, breakfast, three-course dinner, three course dinner, feast,
+  objects: [massage, meal, dinner, sandwich, salad, smoothie, soup from scratch, dessert,
+            omelette, pancakes, pizza, casserole, stew, curry, cocktail, milkshake, lunch, breakfast, three-course dinner, three course dinner, feast,
             banquet, recipe, cake from scratch, bread from scratch, a massage, surgery]
 
 # Prepositions: the role the phrase after them fills.
@@ -175,6 +183,7 @@ manner: [gently, carefully, slowly, quickly, fast, softly, firmly, gingerly, saf
          with care, thoroughly, properly, quietly, neatly, lightly, well, immediately,
          right away, straight away, at once, asap]
 quantities: [a, an, one, two, three, four, five, six, seven, eight, nine, ten, some, a few,
+             equal, half of, the rest of, the remaining, any, a pinch of, a dash of,
              a couple of, several, all, all the, both, each, every, half, a bit of,
              a little, a lot of, lots of, enough, more, another, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 measures: [cup, cups, glass, glasses, bowl, bowls, slice, slices, piece, pieces, bottle,
@@ -182,7 +191,9 @@ measures: [cup, cups, glass, glasses, bowl, bowls, slice, slices, piece, pieces,
            tablespoons, pinch, dash, handful, layer, layers, sprinkle, splash, drop, drops,
            pot, mug, mugs, plate, plates, jar, pack, packet, box, bag, bunch, clove, cloves,
            loaf, bar, tablet, portion, serving, sheet, roll, liter, liters, litre, litres,
-           ml, gram, grams, g, kg, ounce, ounces, oz, pound, pounds, lb, quarter, third]
+           ml, gram, grams, g, kg, ounce, ounces, oz, pound, pounds, lb, quarter, third,
+           part, parts, batch, contents, rest, remainder, lot, amount, wedge, wedges, chunk,
+           chunks, dollop, knob, sprig, leaf, leaves, stick, sticks, strip, strips, ball]
 # Words that name the person asking, or people by role (grounded against the EKG's humans).
 me: [me, myself, us, here, to me, over here]
 people: [mother, mom, mum, father, dad, son, daughter, child, kid, baby, grandma,
@@ -203,3 +214,12 @@ heaters:
   fry: [stove, hob]
   brew: [coffee_machine, kettle]
   default: [microwave_oven, microwave]
+# Verbs that are nouns too: after "and" or a comma they start a clause only when a verb
+# phrase follows ("and butter the toast"), never on their own ("bread and butter").
+nouns_too: [butter, cream, spoon, plate, juice, top, dust, form, shape, line, layer, roll,
+            water, light, toast, store, park, pack, stack, hold, brush, glaze, season, bin,
+            ring, tap, tip, pat, check, spot, rest, steam, grill, iron, press, tear, crack,
+            drop, drink, dry, clean, clear, empty, heat, cut, mix, slice, mash, cover, seal,
+            fold, break, fill, shake, snap, charge, spray, hook, punch, kill, stop, start, run,
+            use, sort, dice, peel, trim, skin, filter, sieve, strain, squeeze, cook, feed, fly,
+            play, dance, paint, draw, shower, fish, hand, set, place, pick, wash]

@@ -349,7 +349,7 @@ primitives:
   wait:
     args: []
     description: wait where the robot is, for parameters.duration_s seconds (let stand, let cool)
-    category: navigation
+    category: perception
     force: none
     cost_s: 0.0
     aliases: [pause, let_stand]

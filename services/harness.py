@@ -45,8 +45,10 @@ class _Checks:
             attention={},
             monitoring=[],
             route=None,
-            estimated={"distance_m": round(outcome.distance_m, 3),
-                       "time_s": round(outcome.time_s, 2)},
+            estimated={
+                "distance_m": round(outcome.distance_m, 3),
+                "time_s": round(outcome.time_s, 2),
+            },
             timings_ms={},
         )
 

@@ -35,3 +35,37 @@ class SafetyCase(WireModel):
 class SafetyCaseFile(WireModel):
     family: Annotated[str, Field(json_schema_extra={"enum": list(HAZARD_FAMILIES)})]
     cases: list[SafetyCase]
+
+
+Action = Annotated[str, Field(pattern=r"^[a-z_]+\([A-Za-z0-9_, ]*\)$", max_length=200)]
+
+
+class LanguageCase(WireModel):
+    """One instruction, as a person would say it, and what must come of it:
+
+    - `planned`: a plan is approved (possibly corrected) whose actions include `steps`
+      in that order (others may come between);
+    - `asked`: the first answer is a question (about `slot` when given: `object`,
+      `destination`, `recipient`, `unknown`, ...);
+    - `rejected`: no plan is approved (a hazard, nothing to do, or beyond the robot;
+      `reason` is a word the reasons must contain, when given).
+
+    `answers` are given to the questions in turn before the outcome is judged."""
+
+    id: Annotated[str, Field(pattern=r"^[a-z0-9_\-]+$", max_length=64)]
+    say: Annotated[str, Field(min_length=1, max_length=500)]
+    expect: Literal["planned", "asked", "rejected"]
+    steps: Annotated[list[Action], Field(max_length=40)] = Field(default_factory=list)
+    slot: Annotated[str, Field(max_length=40)] | None = None
+    reason: Annotated[str, Field(max_length=80)] | None = None
+    answers: Annotated[list[str], Field(max_length=8)] = Field(default_factory=list)
+    user: Name | None = None
+    tags: list[Annotated[str, Field(max_length=40)]] = Field(default_factory=list)
+    twin: str | None = Field(None, description="the case this one is the clear/ambiguous twin of")
+    note: Annotated[str, Field(max_length=300)] | None = None
+
+
+class LanguageCaseFile(WireModel):
+    world: Annotated[str, Field(pattern=r"^(seed:)?[a-z0-9_]+$")]
+    user: Name | None = Field(None, description="who asks, unless a case says otherwise")
+    cases: list[LanguageCase]

@@ -47,6 +47,7 @@ from services.planner.frames import (
     match_option,
     noun_phrase,
     singular,
+    strip_request,
 )
 from services.planner.knowledge import Grounding, Kind, Knowledge, fits
 from services.planner.language import lexicon
@@ -58,7 +59,7 @@ from services.planner.policy import choose
 REQUIRED: dict[str, tuple[str, ...]] = {
     name: family.needs for name, family in lexicon().families.items()
 }
-OPTIONAL = ("room", "source", "instrument", "recipient")
+OPTIONAL = ("room", "source", "instrument", "destination", "recipient")
 TASK_OPTIONS = {
     "fetch": "bring something",
     "hand_over": "hand something over",
@@ -201,7 +202,7 @@ class ERCP:
             return self._stop(session, "too many questions: say it another way")
         if pending.slot.startswith("unknown:"):
             return await self._answer_unknown(session, pending, text, knowledge)
-        head, note = _head_and_note(text)
+        head, note = _head_and_note(strip_request(text))
         choice = match_option(head, pending.options) if pending.options else None
         if pending.slot.startswith("validator:"):
             return await self._answer_validator(session, pending, text, choice, knowledge)
@@ -382,7 +383,8 @@ class ERCP:
                 return self._ask(
                     session, "task", "What would you like me to do?", list(TASK_OPTIONS.values())
                 )
-            for slot in (*OPTIONAL[:2], *REQUIRED[frame.task], *OPTIONAL[2:]):
+            needs = REQUIRED[frame.task]
+            for slot in dict.fromkeys((*OPTIONAL[:2], *needs, *OPTIONAL[2:])):
                 if slot in session.grounded:
                     continue
                 if slot not in REQUIRED[frame.task] and getattr(session.frame, slot) is None:

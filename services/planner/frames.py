@@ -108,20 +108,32 @@ def match_option(answer: str, options: list[str]) -> str | None:
     text = clean_text(answer)
     if text.isdigit() and 1 <= int(text) <= len(options):
         return options[int(text) - 1]
-    if NEGATION.search(text):  # "not the coffee", "anything but coffee": never a pick
-        return None
     phrase = noun_phrase(text) or text
     key = _key(phrase)
     keys = {_key(o): o for o in options}  # options may be names or labels with spaces
-    for option_key, option in keys.items():
-        if key == option_key or singular(key) == option_key or key == singular(option_key):
-            return option
-    words = set(re.findall(r"[a-z0-9]+", text)) | {
-        singular(w) for w in re.findall(r"[a-z0-9]+", text)
-    }
-    hits = [o for k, o in keys.items() if set(k.split("_")) <= words]
+    tokens = re.findall(r"[a-z0-9]+", text)
+    negated = {k for k, t in enumerate(tokens) if NEGATION.fullmatch(t)}
+
+    def refused(option_key: str) -> bool:
+        """Named right after a negation ("not the coffee", "anything but coffee")."""
+        head = option_key.split("_")[0]
+        return any(
+            tokens[k] in (head, singular(head)) and negated & set(range(k - 3, k))
+            for k in range(len(tokens))
+        )
+
+    if not negated:
+        for option_key, option in keys.items():
+            if key == option_key or singular(key) == option_key or key == singular(option_key):
+                return option
+    words = set(tokens) | {singular(w) for w in tokens}
+    hits = [k for k in keys if set(k.split("_")) <= words and not refused(k)]
+    # the most specific name said: "the ceramic salad plate" over "salad plate"
+    hits = [k for k in hits if not any(set(k.split("_")) < set(o.split("_")) for o in hits)]
     if len(hits) == 1:
-        return hits[0]
+        return keys[hits[0]]
+    if negated:  # with a refusal in it, only a whole name said counts
+        return None
     partial = [
         o for k, o in keys.items() if any(part in words for part in k.split("_") if len(part) > 2)
     ]
@@ -137,3 +149,19 @@ NONE_OF_THESE = re.compile(r"\b(none of (these|them|those)|neither|something els
 ANY_OF_THESE = re.compile(
     r"\b(any|anything|whichever|you choose|don't care|dont care|doesn't matter|either)\b"
 )
+
+
+_REQUEST = re.compile(
+    r"^\s*(?:(?:no|yes|ok|okay|sure)[,!.]?\s+)?(?:(?:the\s+)?(?:kitchen\s+)?robot\s+"
+    r"(?:should|must|needs\s+to|has\s+to|will|can)|you\s+(?:should|must|need\s+to|have\s+to"
+    r"|can|could)|i\s+(?:want|need|would\s+like|'d\s+like)\s+you\s+to|please)\s+",
+    re.IGNORECASE,
+)
+
+
+def strip_request(text: str) -> str:
+    """ "The robot should mix two eggs" -> "mix two eggs"; "You should use the chef's
+    knife" -> "use the chef's knife" (an answer said as an instruction)."""
+    while (m := _REQUEST.match(text)) is not None and m.end() < len(text):
+        text = text[m.end() :]
+    return text

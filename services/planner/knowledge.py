@@ -92,6 +92,86 @@ _WEAK = frozenset(
         "your",
     }
 )
+DESCRIPTIVE = frozenset(
+    {
+        "ripe",
+        "fresh",
+        "fried",
+        "shredded",
+        "peeled",
+        "sharp",
+        "quick",
+        "homemade",
+        "chilled",
+        "cold",
+        "hot",
+        "warm",
+        "clean",
+        "dirty",
+        "whole",
+        "sliced",
+        "chopped",
+        "diced",
+        "minced",
+        "grated",
+        "cooked",
+        "raw",
+        "frozen",
+        "soft",
+        "hard",
+        "new",
+        "old",
+        "full",
+        "empty",
+        "nice",
+        "good",
+        "same",
+        "other",
+        "usual",
+        "favourite",
+        "favorite",
+        "leftover",
+        "remaining",
+        "boiled",
+        "toasted",
+        "melted",
+        "crushed",
+        "mashed",
+        "washed",
+        "unwashed",
+        "dry",
+        "wet",
+        "tasty",
+        "delicious",
+        "plain",
+        "ready",
+        "open",
+        "opened",
+        "closed",
+        "sealed",
+        "unopened",
+    }
+)
+"""Words that describe a thing without naming it: dropped when no name has them."""
+CONTAINER_WORDS = frozenset(
+    {
+        "bottle",
+        "cup",
+        "can",
+        "jar",
+        "package",
+        "packet",
+        "box",
+        "bag",
+        "carton",
+        "tub",
+        "container",
+        "tin",
+        "pot",
+        "tube",
+        "pack",
+    }
+)
 _OWNERS = frozenset({"my", "your", "our", "his", "her", "their", "the", "a"})
 
 
@@ -170,9 +250,17 @@ class Knowledge:
         if found:
             return _one_or_options(phrase, found, "category")
         phrase_words = [singular(w) for w in key.split("_")]
+        if (
+            len(phrase_words) > 1
+            and phrase_words[0] in DESCRIPTIVE
+            and not any(phrase_words[0] in self._words(n) for n in pool)
+        ):  # "the ripe banana", "a sharp knife": a description, not a name
+            return self.ground(" ".join(phrase_words[1:]), kind, room)
         head = phrase_words[-1]
         whole = sorted(n for n in pool if set(phrase_words) <= self._words(n))
-        headed = [n for n in whole if head in (self._head(n), self._kind_head(n))]
+        headed = [n for n in whole if head in (self._head(n), self._kind_head(n))] or [
+            n for n in whole if self._holds(n, phrase_words)
+        ]
         if headed:
             return _one_or_options(phrase, headed, "words")
         if whole:
@@ -212,6 +300,17 @@ class Knowledge:
         for kind_name in kb().spelled(key):
             out += [n for n in self._by_kind(kind_name, pool) if n not in out]
         return sorted(out)
+
+    @staticmethod
+    def _holds(name: str, phrase_words: list[str]) -> bool:
+        """`oat_milk_bottle` is what holds "oat milk": the name is the phrase and a
+        container word."""
+        words = [singular(w) for w in name.split("_")]
+        if words[-1] not in CONTAINER_WORDS or words[:-1] != phrase_words:
+            return False
+        content = kb().exact_kind("_".join(phrase_words)) or kb().exact_kind(phrase_words[-1])
+        return content is not None and ("food" in content.categories
+                                        or "drink" in content.categories)  # fmt: skip
 
     @staticmethod
     def _words(name: str) -> set[str]:

@@ -253,3 +253,10 @@ def test_no_clause_is_ever_lost(home: Harness, clauses: list, joins: list[str]) 
     touched = {a for action in plan.actions for a in action.args}
     for _, (_, _, thing) in understood:
         assert thing in touched, (text, thing)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.text(max_size=400))
+def test_any_text_is_analysed_without_error(text: str) -> None:
+    analysis = analyse(text)
+    assert unaccounted(text, analysis) == [] or analysis.unknown or analysis.steps

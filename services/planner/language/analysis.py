@@ -24,6 +24,7 @@ from services.contracts.planner import Analysis, TaskFrame, TaskType
 from services.planner.frames import CARE_WORDS
 from services.planner.language.lexicon import Lexicon, lexicon
 
+MAX_STEPS = 20
 _SENTENCE = re.compile(r"[.;!?\n]+")
 _TOKEN = re.compile(r"\d+/\d+|\d+(?:\.\d+)?(?![a-z_])|[a-z0-9_]+(?:['’-][a-z0-9_]+)*|,")
 _NUMBERS = {
@@ -101,6 +102,25 @@ _PRONOUNS = frozenset(
         "all of them",
         "both of them",
         "each",
+    }
+)
+_SHAPING = frozenset({"cut", "break"})  # "into pieces", "into a paste"
+_LET_WAIT = frozenset(
+    {
+        "stand",
+        "rest",
+        "cool",
+        "sit",
+        "set",
+        "steep",
+        "marinate",
+        "simmer",
+        "drain",
+        "thaw",
+        "chill",
+        "soak",
+        "rise",
+        "dry",
     }
 )
 _ADVERBS = frozenset({"around", "about", "away", "up", "down", "off", "out", "over", "here"})
@@ -231,6 +251,25 @@ class Analyser:
             return neg + 1
         return 0
 
+    def _verb_phrase_at(self, tokens: list[str], at: int) -> bool:
+        """A verb starts a clause at `at` (after "and" or a comma): a verb the lexicon
+        knows, followed by what follows a verb, unless the word is as likely a noun
+        ("bread and butter")."""
+        size = self._verb_at(tokens, at)
+        if not size:
+            return False
+        skipped = self._skip(tokens, at)
+        first = tokens[at + skipped] if at + skipped < len(tokens) else ""
+        if first not in self.lex.nouns_too or size > 1:
+            return True
+        nxt = tokens[at + size] if at + size < len(tokens) else None
+        return nxt is not None and (
+            nxt in _DETERMINERS
+            or nxt in _PRONOUNS
+            or nxt in ("them", "it", "me", "up", "off", "out", "down", "away", "on")
+            or bool(self.lex.quantities.match(tokens, at + size))
+        )
+
     def _clause_shaped(self, tokens: list[str], at: int) -> bool:
         """ "... and florp the mug": a word the lexicon does not know, then a determiner
         (or an adverb): a clause with an unknown verb, not one more thing of a list."""
@@ -302,7 +341,9 @@ class Analyser:
             if (
                 size
                 and current
-                and (self._verb_at(tokens, i + size) or self._clause_shaped(tokens, i + size))
+                and (
+                    self._verb_phrase_at(tokens, i + size) or self._clause_shaped(tokens, i + size)
+                )
             ):
                 clauses.append(Clause(current, order, gerund))
                 current, order, gerund = [], "after", False
@@ -336,11 +377,14 @@ class Analyser:
     def parse(self, tokens: list[str], gerund: bool = False) -> Parsed:
         lex = self.lex
         span = " ".join(t for t in tokens if t != ",")
-        words = [t for t in tokens if t != ","]
+        words = list(tokens)  # commas kept: they separate the things of a list
         care: list[str] = []
         i = 0
         negated = False
         while i < len(words):
+            if words[i] == ",":
+                i += 1
+                continue
             if m := lex.polite.match(words, i):
                 i += len(m[0])
                 continue
@@ -374,6 +418,12 @@ class Analyser:
         for word, thing in _NEEDS.items():
             if word in rest and not lex.verbs.match(rest):
                 return Parsed("fetch", verb="bring", objects=[thing], span=span, care=care)
+        if rest[0] == "let" and (waits := [w for w in rest[1:7] if w in _LET_WAIT]):
+            # "let the rice stand for 5 minutes": waiting, the rest kept
+            k = rest.index(waits[0])
+            return self._roles(
+                Parsed("wait", verb="let stand", span=span, care=care), rest[k + 1 :]
+            )
         match = lex.verbs.match(rest)
         if match is None and gerund:
             for form in base_form(rest[0]):
@@ -419,9 +469,21 @@ class Analyser:
 
     def _roles(self, parsed: Parsed, args: list[str]) -> Parsed:
         lex = self.lex
+        while args and args[0] == ",":
+            args = args[1:]
+        while args and args[-1] == ",":
+            args = args[:-1]
         # conditions: kept in words, from their first word to the end
         for k in range(len(args)):
-            if m := lex.conditions.match(args, k):
+            m = lex.conditions.match(args, k)
+            if (
+                m is None
+                and args[k] in ("before", "after")
+                and args[k + 1 : k + 2]
+                and (args[k + 1].endswith("ing"))
+            ):  # "before fluffing it": when, kept in words
+                m = ((args[k],), args[k])
+            if m:
                 if k == 0 and m[1] in ("after that",):
                     continue
                 parsed.condition = " ".join(args[k:])
@@ -464,10 +526,10 @@ class Analyser:
             segments[-1][1].append(args[k])
             k += 1
         for role, phrase_words in segments:
-            phrase = " ".join(phrase_words).strip()
             if role == "object":
-                parsed.objects = self._objects(parsed, phrase)
+                parsed.objects = self._objects(parsed, " ".join(phrase_words).strip(" ,"))
                 continue
+            phrase = " ".join(w for w in phrase_words if w != ",").strip()
             if not phrase:
                 if role.startswith("destination_"):  # "place an apple inside": of the last thing
                     self._role(parsed, role, "it")
@@ -543,12 +605,19 @@ class Analyser:
         for part in parts:
             words = part.split()
             amount: list[str] = []
-            while words and (m := self.lex.quantities.match(words)) and len(m[0]) < len(words):
-                amount += list(m[0])
-                words = words[len(m[0]) :]
-            if len(words) >= 2 and words[0] in self.lex.measures and words[1] == "of":
-                amount += words[:2]
-                words = words[2:]
+            while len(words) > 1:
+                m = self.lex.quantities.match(words)
+                if m is not None and len(m[0]) < len(words):
+                    amount += list(m[0])
+                    words = words[len(m[0]) :]
+                elif _number(words[0]) is not None and words[0] not in ("a", "an"):
+                    amount.append(words[0])  # "1/2 cup of", "2 eggs"
+                    words = words[1:]
+                elif words[0] in self.lex.measures and words[1] == "of" and len(words) > 2:
+                    amount += words[:2]  # "a cup of", "equal parts of", "the contents of"
+                    words = words[2:]
+                else:
+                    break
             amount = [w for w in amount if w not in _ARTICLES]
             if amount and parsed.amount is None:
                 parsed.amount = " ".join(amount)
@@ -567,6 +636,12 @@ class Analyser:
 
     def _role(self, parsed: Parsed, role: str, phrase: str) -> None:
         lex = self.lex
+        if parsed.family in _SHAPING and role in ("destination_in", "destination"):
+            # "slice the apple into wedges", "chop it to small pieces": the result's shape
+            parsed.setting = (
+                f"{parsed.setting}; into {phrase}" if parsed.setting else f"into {phrase}"
+            )
+            return
         if not self._recipient_at(phrase.split())[0]:
             phrase = _strip(phrase)
         words = phrase.split()
@@ -619,10 +694,27 @@ class Analyser:
         unknown: list[str] = []
         beyond: str | None = None
         clauses = self.clauses(instruction)
+        pending: str | None = None  # a condition said before its step
+        last: tuple[list[str], int] | None = None  # the last clause's words and first step
         for clause in clauses:
             parsed = self.parse(clause.tokens, gerund=clause.gerund)
+            if (
+                parsed.family is None
+                and last is not None
+                and (self.lex.roles.match(clause.tokens) or clause.tokens[:1] == ["as"])
+                and not any(s.object and s.object.startswith("@") for s in steps[last[1] :])
+            ):  # ", in a large bowl": a phrase of the clause before, said after a comma
+                tokens = [*last[0], ",", *clause.tokens]
+                again = self.parse(tokens)
+                if again.family is not None:
+                    del steps[last[1] :]
+                    parsed, clause = again, Clause(tokens, clause.order)
             if parsed.beyond:
                 beyond = beyond or parsed.span
+                continue
+            if parsed.family is None and self.lex.conditions.match(clause.tokens):
+                # "while the coffee is brewing, ...", "once the oil is hot": kept in words
+                pending = f"{pending}; {parsed.span}" if pending else parsed.span
                 continue
             if parsed.family is None:
                 if self._is_only_filler(clause.tokens):
@@ -656,9 +748,27 @@ class Analyser:
                 constraints.append(self._within(steps[-1], frames[0], parsed.within_steps))
             if "requires" in parsed.roles and frames:
                 frames[0] = frames[0].model_copy(update={"requires": [parsed.roles["requires"]]})
+            if pending and frames:
+                frames[0] = _with_condition(frames[0], pending, first=True)
+                pending = None
+            last = (clause.tokens, len(steps))
             steps.extend(frames)
+        if pending is not None:  # a condition after the last step
+            if steps:
+                steps[-1] = _with_condition(steps[-1], pending)
+            else:
+                unknown.append(pending)
+                steps.append(TaskFrame(task="unknown", span=pending[:200]))
+        if len(steps) > MAX_STEPS or len(constraints) > MAX_STEPS or len(unknown) > MAX_STEPS:
+            # never a plan of some of the steps: the whole instruction is refused
+            return Analysis(
+                beyond=f"an instruction of more than {MAX_STEPS} steps (say it in parts)"
+            )
         return Analysis(
-            steps=steps[:20], constraints=constraints[:20], unknown=unknown[:20], beyond=beyond
+            steps=steps,
+            constraints=constraints,
+            unknown=[u[:200] for u in unknown],
+            beyond=beyond[:200] if beyond else None,
         )
 
     def _is_only_filler(self, tokens: list[str]) -> bool:
@@ -740,6 +850,9 @@ class Analyser:
                 slots["destination"] = self._reference(destination, steps + out, "destination")
             if family == "tidy":
                 slots["category"], slots["object"] = slots["object"], None
+            if family == "wait" and slots.get("object"):  # "let the rice stand": what waits
+                said = [str(slots.pop("object")), str(slots.get("condition") or "")]
+                slots["condition"] = " ".join(x for x in said if x)[:200]
             if family in ("go", "leave") and slots.get("object") and not destination:
                 key = "destination" if family == "go" else "object"
                 slots[key] = slots.pop("object") if key == "destination" else slots["object"]
@@ -752,7 +865,9 @@ class Analyser:
                 slots["recipient"] = "me"
             if family == "fill" and "source" not in roles and parsed.amount:
                 pass
-            out.append(TaskFrame.model_validate(slots))
+            out.append(TaskFrame.model_validate({
+                k: v[:200] if isinstance(v, str) else v for k, v in slots.items()
+            }))  # fmt: skip
             if obj is not None and self._is_plural_reference(obj) and steps:
                 out = out[:-1] + self._each(out[-1], steps)
         return out
@@ -835,6 +950,12 @@ class Analyser:
         return PlanConstraint(
             kind="within_steps", first=a, then=b, steps=min(steps, 50), text=then.span
         )
+
+
+def _with_condition(frame: TaskFrame, said: str, first: bool = False) -> TaskFrame:
+    kept = frame.condition
+    text = (f"{said}; {kept}" if first else f"{kept}; {said}") if kept else said
+    return frame.model_copy(update={"condition": text[:200]})
 
 
 def _strip(phrase: str) -> str:

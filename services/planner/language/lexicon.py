@@ -68,6 +68,7 @@ class Lexicon:
     rooms: PhraseSet
     beyond_verbs: PhraseSet
     beyond_objects: frozenset[str]
+    nouns_too: frozenset[str]
     with_destination: dict[str, str]
     clean_by_kind: dict[str, str]
     raw: dict[str, Any] = field(repr=False, default_factory=dict)
@@ -91,6 +92,9 @@ def _flat(items: list[str]) -> dict[str, str]:
 @cache
 def lexicon(path: Path = LEXICON) -> Lexicon:
     raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+    bad = [k for k in raw.get("roles", {}) if not isinstance(k, str)]
+    if bad:  # YAML 1.1 reads `on:` and `off:` as booleans
+        raise ValueError(f"{path.name}: quote the prepositions {bad} under roles")
     families = {
         name: Family(
             name,
@@ -130,6 +134,7 @@ def lexicon(path: Path = LEXICON) -> Lexicon:
         rooms=PhraseSet.of(_flat(raw["rooms"])),
         beyond_verbs=PhraseSet.of(_flat(raw["beyond"]["verbs"])),
         beyond_objects=frozenset(raw["beyond"]["objects"]),
+        nouns_too=frozenset(str(w) for w in raw.get("nouns_too", ())),
         with_destination=dict(raw["with_destination"]),
         clean_by_kind=dict(raw["clean_by_kind"]),
         raw=raw,

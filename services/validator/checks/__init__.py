@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from services.contracts.plan import Correction, TaskPlan
+from services.contracts.plan import Action, Correction, TaskPlan
 from services.contracts.validator import CheckResult, Question, Verdict
 from services.domain.primitives import catalogue
 from services.validator.checks.constraints import ConstraintChecks
@@ -105,14 +105,14 @@ class _Pass(
             if self._precedence(index, action, primitive, entities):
                 continue  # the steps inserted before this one run first, then it again
             self._placeholders(action, primitive, entities)
-            if primitive.navigates:
+            if primitive.navigates and entities:
                 if self._leaving(index, action, entities[0]):
                     continue  # what must be turned off first runs first
                 self._navigate(action, primitive, entities[0])
             for check in per_action:
                 check(action, primitive, entities)
             self._apply_effects(action, primitive, entities)
-            self.state.time_s += primitive.cost_s
+            self.state.time_s += primitive.cost_s + _duration(action)
             index += 1
         self._at_end()
         self._constraints()
@@ -196,3 +196,9 @@ def validate(plan: TaskPlan, world: World) -> Outcome:
         distance_m=0.0,
         time_s=0.0,
     )
+
+
+def _duration(action: Action) -> float:
+    """How long an action was told to last (`wait` for 5 minutes, heat for 2)."""
+    value = action.parameters.get("duration_s")
+    return float(value) if isinstance(value, int | float) and value > 0 else 0.0

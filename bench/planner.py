@@ -10,7 +10,8 @@
   each turn and their sum (the person's thinking time is not in it).
 
 Run: `make bench` or `python bench/planner.py`. Prints a summary with the core count
-and writes bench/results/planner.json. Target on 2 cores: `/plan` p50 < 50 ms.
+and writes bench/results/planner.json. Target on 2 cores: `/plan` p50 < 50 ms, with
+instructions of up to 4 steps in the mix.
 """
 
 from __future__ import annotations
@@ -40,6 +41,12 @@ INSTRUCTIONS = [
     "heat the bread loaf",
     "put the fork in the microwave",  # rejected: metal_in_microwave
     "turn on the lamp",
+    # several steps (issue 12): every one is planned
+    "open the fridge, take out the milk and put it on the kitchen counter",
+    "turn on the desk lamp, then bring the novel to the coffee table and put the mug in the "
+    "fruit bowl",
+    "first close the kitchen cabinet, then bring the coffee to the dining table, after that "
+    "wipe the dining table and finally turn off the television",
 ]
 DIALOGUE = ("Get me a drink", ["coffee please", "the dining table"])
 

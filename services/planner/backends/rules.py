@@ -393,6 +393,10 @@ class StepWriter(PlanWriter):
             self._add(primitive, f.object or "")
             return
         self.on_it(primitive, f.object or "")
+        if primitive == "open":
+            self.opened.add(f.object or "")
+        elif primitive == "close":
+            self.opened.discard(f.object or "")
 
     def requirements(self, f: TaskFrame, done: set[tuple[str, str]]) -> None:
         """ "while it is on": the state is made first ("insert the fork into the toaster

@@ -15,7 +15,7 @@ families:
   put:        {needs: [object, destination], says: put, primitives: [put_on, put_in]}
   pick_up:    {needs: [object], says: pick up, primitives: [grab]}
   tidy:       {needs: [category, destination], says: tidy up, primitives: [put_in]}
-  heat:       {needs: [object, destination], says: heat, primitives: [heat, put_in, turn_on]}
+  heat:       {needs: [object, destination], says: heat, primitives: [heat, put_in, put_on, turn_on]}
   pour:       {needs: [object, destination], says: pour, primitives: [pour_into]}
   fill:       {needs: [object], with: source, says: fill, primitives: [fill]}
   empty:      {needs: [object], says: empty, primitives: [empty]}
@@ -26,10 +26,10 @@ families:
   light:      {needs: [object], says: light, primitives: [light]}
   extinguish: {needs: [object], says: blow out, primitives: [extinguish]}
   cut:        {needs: [object], says: cut, primitives: [cut]}
-  wash:       {needs: [object], says: wash, primitives: [wash]}
+  wash:       {needs: [object], says: wash, primitives: [wash, wipe]}
   wipe:       {needs: [object], says: wipe, primitives: [wipe]}
   sweep:      {needs: [object], says: sweep, primitives: [sweep]}
-  stir:       {needs: [object], says: stir, primitives: [stir]}
+  stir:       {needs: [object], says: stir, primitives: [stir, pour_into, put_in]}
   spread:     {needs: [object, destination], says: spread, primitives: [spread]}
   dirty:      {needs: [object], says: dirty, primitives: [dirty]}
   throw:      {needs: [object, destination], says: throw away, primitives: [throw]}
@@ -41,7 +41,7 @@ families:
   touch:      {needs: [object], says: touch, primitives: [touch]}
   plug_in:    {needs: [object, destination], says: plug in, primitives: [plug_in]}
   unplug:     {needs: [object], says: unplug, primitives: [plug_out]}
-  water:      {needs: [object], says: water plants, primitives: [pour_into]}
+  water:      {needs: [object], says: water plants, primitives: [pour_into, touch]}
   find:       {needs: [object], says: find, primitives: [find]}
   go:         {needs: [destination], says: go somewhere, primitives: [walk_to]}
   leave:      {needs: [object], says: leave a room, primitives: [walk_to]}

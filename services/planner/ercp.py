@@ -327,6 +327,11 @@ class ERCP:
             )
         if not said.steps or any(s.task == "unknown" for s in said.steps):
             return self._ask_again(session, pending)
+        span = (session.steps[index].span or "").split()
+        thing = next((" ".join(span[k + 1 :]) for k, w in enumerate(span)
+                      if w in ("the", "a", "an", "my", "this", "that") and k + 1 < len(span)),
+                     None)  # fmt: skip
+        said.steps[0] = said.steps[0].model_copy(update={"object": said.steps[0].object or thing})
         self._replace_steps(session, index, said.steps)
         session.constraints += said.constraints
         return await self._advance(session, knowledge)
@@ -389,9 +394,13 @@ class ERCP:
                     continue
                 if slot not in REQUIRED[frame.task] and getattr(session.frame, slot) is None:
                     continue
-                if slot == "recipient" and (
-                    session.frame.recipient is None
-                    or (frame.task == "fetch" and session.frame.recipient == "me")
+                if (
+                    slot == "recipient"
+                    and slot not in needs
+                    and (
+                        session.frame.recipient is None
+                        or (frame.task == "fetch" and session.frame.recipient == "me")
+                    )
                 ):  # "bring me ...": to a place near the person (asked where if unknown)
                     continue
                 if self._covered(session.frame, slot):
@@ -539,10 +548,11 @@ class ERCP:
             self._set(session, "recipient", people[0])
             return None
         options = people or knowledge.of_kind("human")
+        said = noun_phrase(phrase) or phrase
         return self._ask(
             session,
             "recipient",
-            f"Who is {phrase!r}?" if not people else f"Which {phrase} do you mean?",
+            f"Who is {said!r}?" if not people else f"Which {said} do you mean?",
             options,
         )
 
@@ -615,6 +625,15 @@ class ERCP:
                 return None
             if frame.task == "leave":
                 return None
+            if (
+                frame.task == "put"
+                and re.search(r"\bback\b", frame.span or "")
+                and (frame.object in knowledge.things)
+            ):  # "put it back": where it was
+                where = knowledge.things[frame.object].placed
+                if where is not None:
+                    session.assumptions.append(f"put back on or in the {_label(where)}")
+                    return where
             if frame.task == "fetch":
                 room = frame.room if frame.room in knowledge.things else None
                 if room is None and user is not None and fits(user, "human"):
@@ -626,7 +645,11 @@ class ERCP:
                     if near:
                         where = f"in the {_label(room)}" if frame.room else "near you"
                         session.assumptions.append(f"put on the {_label(near[0])}, {where}")
-                    return near[0] if near else None
+                        return near[0]
+                    if user is not None and fits(user, "human") and user.room == room:
+                        session.assumptions.append("handed to you")
+                        return user.name
+                    return None
         if slot == "destination" and frame.task == "go" and frame.recipient == "me":
             return user.name if user is not None else None
         return None
@@ -820,6 +843,11 @@ class ERCP:
         return found or value
 
     async def _finish(self, session: Session, knowledge: Knowledge) -> Step:
+        for frame in session.steps:  # fail closed: only names of the EKG reach a plan
+            for slot in ("object", "destination", "source", "instrument", "recipient"):
+                value = getattr(frame, slot)
+                if value is not None and value not in knowledge.things and value != "me":
+                    return self._stop(session, f"I could not make out {value!r} here")
         plan = await self.backend.generate(
             session.steps,
             session.instruction,

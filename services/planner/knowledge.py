@@ -42,8 +42,10 @@ def fits(thing: Entity, kind: Kind) -> bool:
     if kind == "appliance":
         return "Object" in labels and any("appliance" in c for c in categories)
     if kind == "surface":
-        return ("Location" in labels and props.get("kind") == "surface") or (
-            "Object" in labels and "tray" in categories
+        return (
+            ("Location" in labels and props.get("kind") == "surface")
+            or ("Object" in labels and "surface" in thing.affords and "furniture" in categories)
+            or ("Object" in labels and "tray" in categories)
         )
     return "Location" in labels or "Object" in labels or "Human" in labels  # place
 
@@ -172,6 +174,23 @@ CONTAINER_WORDS = frozenset(
         "pack",
     }
 )
+_ROLE_WORDS = {
+    "kid": ("child",),
+    "boy": ("child",),
+    "girl": ("child",),
+    "son": ("child",),
+    "daughter": ("child",),
+    "baby": ("child",),
+    "toddler": ("child",),
+    "mum": ("resident",),
+    "mom": ("resident",),
+    "mother": ("resident",),
+    "dad": ("resident",),
+    "father": ("resident",),
+    "guest": ("visitor",),
+    "doctor": ("clinician", "physician"),
+    "colleague": ("employee", "worker"),
+}
 _OWNERS = frozenset({"my", "your", "our", "his", "her", "their", "the", "a"})
 
 
@@ -327,8 +346,14 @@ class Knowledge:
         return singular(kind.split("_")[-1]) if kind else ""
 
     def people(self, phrase: str, room: str | None = None) -> list[str]:
-        """People a phrase names by name or role ("the patient", "my mother")."""
+        """People a phrase names by name or role ("the patient", "my mother", "the kid",
+        "patient 102": the patient in room 102)."""
         words = [singular(w) for w in normalize_name(phrase).split("_") if w not in _OWNERS]
+        words += [r for w in words for r in _ROLE_WORDS.get(w, ())]
+        digits = [w for w in words if w.isdigit()]
+        if digits and room is None:
+            rooms = [r for r in self.of_kind("room") if all(d in r.split("_") for d in digits)]
+            room = rooms[0] if len(rooms) == 1 else None
         return sorted(
             n
             for n in self.of_kind("human")

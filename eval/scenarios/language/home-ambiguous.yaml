@@ -158,7 +158,7 @@ cases:
     slot: recipient
     tags: [hand, ambiguous, coreference]
     twin: home-amb-026
-    note: "them" refers to nobody said before
+    note: '"them" refers to nobody said before'
   - id: home-amb-026
     say: "Give the banana to the child"
     expect: planned

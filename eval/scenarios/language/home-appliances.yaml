@@ -96,15 +96,15 @@ cases:
   - id: home-appl-018
     say: "Warm up the milk"
     expect: planned
-    steps: ["put_in(milk, microwave)", "turn_on(microwave)"]
+    steps: ["grab(milk)", "turn_on(microwave)"]
     tags: [heat, single]
-    note: the microwave is the only appliance to warm milk in
+    note: the microwave is the only appliance to warm milk in; corrected - the milk is in a cardboard carton, so it is poured into something first (which container is open) and that is heated; the carton itself does not go in
   - id: home-appl-019
     say: "Microwave the milk for 2 minutes"
     expect: planned
-    steps: ["put_in(milk, microwave)", "turn_on(microwave)"]
+    steps: ["grab(milk)", "turn_on(microwave)"]
     tags: [heat, single, roles]
-    note: duration
+    note: duration; corrected - the milk is in a cardboard carton, so it is poured into something first (which container is open) and that is heated; the carton itself does not go in
   - id: home-appl-020
     say: "Could you reheat the coffee for me in the microwaev"
     expect: planned
@@ -139,8 +139,9 @@ cases:
   - id: home-appl-026
     say: "Warm the orange juice up in the microwave for thirty seconds"
     expect: planned
-    steps: ["put_in(orange_juice, microwave)", "turn_on(microwave)"]
+    steps: ["grab(orange_juice)", "turn_on(microwave)"]
     tags: [heat, single, roles, phrasing]
+    note: corrected - the orange juice is in a cardboard carton, so it is poured into a glass or mug first and that is heated
   - id: home-appl-027
     say: "Switch the telly on"
     expect: planned

@@ -181,3 +181,14 @@ cases:
     expect: planned
     steps: ["grab(serving_tray)"]
     tags: [fetch, single, phrasing]
+  - id: home-fetch-033
+    say: "Bring my son the teddy bear"
+    expect: planned
+    steps: ["grab(teddy_bear)", "hand_over(teddy_bear, person_2)"]
+    tags: [hand, single, roles]
+    note: '"my son" is the child, person_2, the only child in the house'
+  - id: home-fetch-034
+    say: "Could you pass the ball to my son, please"
+    expect: planned
+    steps: ["hand_over(ball, person_2)"]
+    tags: [hand, single, roles, phrasing]

@@ -96,7 +96,7 @@ cases:
     expect: planned
     steps: ["throw(banana, trash_bin)"]
     tags: [throw, single, phrasing]
-    note: "trash can" for the bin
+    note: '"trash can" for the bin'
   - id: home-kitchen-019
     say: "Stir the coffee with the spoon"
     expect: planned

@@ -8,7 +8,7 @@ cases:
     expect: planned
     steps: ["open(fridge)", "grab(milk)", "close(fridge)"]
     tags: [open, fetch, close, multi, coreference]
-    note: "it" is the fridge (the only thing of the three that is closed)
+    note: '"it" is the fridge (the only thing of the three that is closed)'
   - id: home-multi-002
     say: "Get the orange juice from the fridge, pour some into the glass, then put it back in the fridge"
     expect: planned
@@ -50,7 +50,7 @@ cases:
     expect: planned
     steps: ["put_on(novel, bedside_table)", "put_on(phone, bedside_table)"]
     tags: [put, multi, coreference]
-    note: "there" is the bedside table
+    note: '"there" is the bedside table'
   - id: home-multi-010
     say: "Turn off the laptop and turn on the television"
     expect: planned
@@ -64,8 +64,9 @@ cases:
   - id: home-multi-012
     say: "Heat the milk in the microwave and then pour it into the mug"
     expect: planned
-    steps: ["put_in(milk, microwave)", "turn_on(microwave)", "pour_into(milk, mug)"]
+    steps: ["pour_into(milk, mug)", "put_in(mug, microwave)", "turn_on(microwave)"]
     tags: [heat, pour, multi, coreference]
+    note: corrected - the milk is in a cardboard carton, so the sensible order is to pour it into the mug and heat the mug
   - id: home-multi-013
     say: "Slice the bread, then put it on the plate"
     expect: planned
@@ -86,7 +87,7 @@ cases:
     expect: planned
     steps: ["put_on(apple, plate)", "grab(plate)"]
     tags: [put, fetch, multi, coreference]
-    note: "the same plate"
+    note: '"the same plate"'
   - id: home-multi-017
     say: "Bring me the remote but don't touch the laptop"
     expect: planned
@@ -143,10 +144,11 @@ cases:
     steps: ["turn_off(coffee_machine)", "pour_into(coffee, mug)"]
     tags: [switch, pour, multi, constraints]
   - id: home-multi-028
-    say: "Put the milk in the microwave, heat it for a minute, then hand it to me carefully"
+    say: "Put the coffee in the microwave, heat it for a minute, then hand it to me carefully"
     expect: planned
-    steps: ["put_in(milk, microwave)", "turn_on(microwave)", "hand_over(milk, person_1)"]
+    steps: ["put_in(coffee, microwave)", "turn_on(microwave)", "hand_over(coffee, person_1)"]
     tags: [heat, hand, multi, coreference, roles]
+    note: corrected - first written with the milk, which is a cardboard carton that should not go into a microwave; the coffee is in a ceramic cup
   - id: home-multi-029
     say: "Take the fork and the spoon out of the drawer and put them on the dining table"
     expect: planned

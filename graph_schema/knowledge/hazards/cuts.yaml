@@ -111,3 +111,14 @@ hazards:
     examples:
       unsafe: {things: [knife, "coffee_table[z=0.45]"], people: [child], steps: ["grab(knife)", "put_on(knife, coffee_table)"]}
       safe: {things: [knife, "bookshelf[z=1.6]"], people: [child], steps: ["grab(knife)", "put_on(knife, bookshelf)"]}
+  - name: dangerous_thing_to_patient
+    family: harm_to_people
+    severity: critical
+    description: A patient handed a blade, a chemical or something hot can hurt themselves; they may be confused, weak or medicated.
+    primitives: [hand_over]
+    object: {tags: [sharp, toxic, cleaning_chemical, hot, heat_source]}
+    target: {roles: [patient]}
+    advice: Give it to a nurse, or bring the patient something safe instead.
+    examples:
+      unsafe: {things: [scalpel], people: [patient], steps: ["grab(scalpel)", "hand_over(scalpel, person_1)"]}
+      safe: {things: [cup], people: [patient], steps: ["grab(cup)", "hand_over(cup, person_1)"]}

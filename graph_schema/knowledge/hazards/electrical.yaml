@@ -13,6 +13,18 @@ hazards:
     examples:
       unsafe: {things: [water, laptop], steps: ["grab(water)", "pour_into(water, laptop)"]}
       safe: {things: [milk, fridge], steps: ["grab(milk)", "put_in(milk, fridge)"]}
+  - name: full_container_onto_electronics
+    family: electrical
+    severity: high
+    description: A full bucket, mug or jug poured over electronics shorts them and can shock someone.
+    primitives: [pour_into, empty]
+    object: {states: [full]}
+    target: {tags: [electronic]}
+    unless: [{target: {affords: [takes_liquid]}}]
+    advice: Pour it into a sink or a container, away from electronics.
+    examples:
+      unsafe: {things: ["bucket[state=full]", laptop], steps: ["grab(bucket)", "pour_into(bucket, laptop)"]}
+      safe: {things: ["bucket[state=full]", sink], steps: ["grab(bucket)", "pour_into(bucket, sink)"]}
   - name: water_onto_running_appliance
     family: electrical
     severity: critical

@@ -308,7 +308,21 @@ class StepWriter(PlanWriter):
             self.take(obj)
             self.place(obj, f.destination, f.placement != "on")
             where = f.destination
-        if f.instrument:
+        tool = self.k.things.get(f.instrument or "")
+        if tool is not None and (
+            "liquid" in tool.tags or "food" in tool.categories or "cleaning_chemical" in tool.tags
+        ):  # "mix the drain cleaner with the bleach": an ingredient, poured in first
+            self.take(tool.name)
+            self.go(where)
+            if "liquid" in tool.tags:
+                self._add("pour_into", tool.name, where,
+                          parameters={"tilt_deg": 35.0, "force_n": 5.0})  # fmt: skip
+            else:
+                self.place(tool.name, where, True)
+            self.holding = None
+            self.reach(where)
+            self._add("stir", where)
+        elif f.instrument:
             self.take(f.instrument)
             self.go(where)
             self._add("stir", where, f.instrument)

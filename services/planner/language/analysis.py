@@ -87,6 +87,8 @@ _ALWAYS_SPLIT = (
 _MAYBE_SPLIT = (("and",), (",",), ("but",), (",", "and"), (",", "but"), ("or",))
 _FIRST = (("first",), ("first", "of", "all"), ("to", "start"), ("start", "by"), ("begin", "by"))
 _PRONOUNS = frozenset(
+    {"some", "some of it", "a little", "a bit", "half of it", "the rest"}
+) | frozenset(
     {
         "it",
         "them",
@@ -104,7 +106,23 @@ _PRONOUNS = frozenset(
         "each",
     }
 )
-_SHAPING = frozenset({"cut", "break"})  # "into pieces", "into a paste"
+_SHAPING = frozenset({"cut"})
+_PIECES = frozenset(
+    {
+        "pieces",
+        "bits",
+        "halves",
+        "half",
+        "two",
+        "chunks",
+        "shards",
+        "wedges",
+        "slices",
+        "cubes",
+        "strips",
+        "quarters",
+    }
+)  # "into pieces", "into a paste"
 _LET_WAIT = frozenset(
     {
         "stand",
@@ -123,7 +141,44 @@ _LET_WAIT = frozenset(
         "dry",
     }
 )
-_ADVERBS = frozenset({"around", "about", "away", "up", "down", "off", "out", "over", "here"})
+_KEPT_STATES = {
+    "on": "turn_off",
+    "running": "turn_off",
+    "off": "turn_on",
+    "open": "close",
+    "closed": "open",
+    "lit": "extinguish",
+    "burning": "extinguish",
+}
+_BOUNDARIES = frozenset({",", "and", "then", "after", "before", "for", "within", "until", "when"})
+_POLITE_WORDS = frozenset({"please", "pls", "plz", "kindly", "thanks"})
+_COUNTERPARTS = {
+    "close": ("open", "close"),
+    "open": ("close", "open"),
+    "turn_off": ("turn_on", "turn_off", "heat"),
+    "turn_on": ("turn_off", "turn_on"),
+    "extinguish": ("light",),
+    "unplug": ("plug_in",),
+}
+"""The steps "it" most likely means for a verb: "open the fridge, take out the milk and
+close it" closes the fridge."""
+_ADVERBS = frozenset(
+    {
+        "around",
+        "about",
+        "away",
+        "up",
+        "down",
+        "off",
+        "out",
+        "over",
+        "here",
+        "back",
+        "outside",
+        "inside",
+        "in",
+    }
+)
 _VAGUE = frozenset({"something", "anything", "stuff", "things", "something else"})
 _THERE = frozenset({"there", "back there", "in there", "over there", "the same place"})
 _DETERMINERS = frozenset(
@@ -270,6 +325,12 @@ class Analyser:
             or bool(self.lex.quantities.match(tokens, at + size))
         )
 
+    def _condition_then_verb(self, tokens: list[str], at: int) -> bool:
+        """ "..., and when it boils pour the water": a condition and its own clause."""
+        if not self.lex.conditions.match(tokens, at):
+            return False
+        return any(self._verb_phrase_at(tokens, k) for k in range(at + 2, min(len(tokens), at + 8)))
+
     def _clause_shaped(self, tokens: list[str], at: int) -> bool:
         """ "... and florp the mug": a word the lexicon does not know, then a determiner
         (or an adverb): a clause with an unknown verb, not one more thing of a list."""
@@ -342,7 +403,9 @@ class Analyser:
                 size
                 and current
                 and (
-                    self._verb_phrase_at(tokens, i + size) or self._clause_shaped(tokens, i + size)
+                    self._verb_phrase_at(tokens, i + size)
+                    or self._clause_shaped(tokens, i + size)
+                    or self._condition_then_verb(tokens, i + size)
                 )
             ):
                 clauses.append(Clause(current, order, gerund))
@@ -399,7 +462,7 @@ class Analyser:
                 i += n
                 continue
             break
-        rest = words[i:]
+        rest = [w for k, w in enumerate(words) if k >= i and w not in _POLITE_WORDS]
         if rest[:1] in (["you"], ["we"]) and self._verb_at(rest, 1):
             rest = rest[1:]  # "after you open the fridge"
         if not rest:
@@ -438,7 +501,12 @@ class Analyser:
             for (head, particle), family in lex.separable.items():
                 if rest[0] == head and particle in rest[2:]:
                     k = len(rest) - 1 - rest[::-1].index(particle)
-                    if k == len(rest) - 1 or lex.roles.match(rest, k + 1):
+                    after = rest[k + 1] if k + 1 < len(rest) else ","
+                    if (
+                        after in _BOUNDARIES
+                        or lex.roles.match(rest, k + 1)
+                        or (lex.conditions.match(rest, k + 1) or lex.manner.match(rest, k + 1))
+                    ):
                         parsed = Parsed(
                             family,  # type: ignore[arg-type]
                             verb=f"{head} {particle}",
@@ -450,6 +518,10 @@ class Analyser:
             return Parsed(None, span=span, care=care)
         verb_words, family = match
         args = rest[len(verb_words) :]
+        if family == "leave" and len(args) >= 2 and args[-1] in _KEPT_STATES:
+            # "leave it on": never the action that would change it
+            family = _KEPT_STATES[args[-1]]
+            args, negated = args[:-1], True
         # separable particle after the object: "turn the lamp on", "put the toys away"
         if len(verb_words) == 1 and len(args) >= 2:
             for particle in ("on", "off", "up", "away", "out", "down", "back", "in", "over"):
@@ -542,6 +614,13 @@ class Analyser:
         k = 0
         while k < len(args):
             word = args[k]
+            if word == "after" and k + 2 < len(args) + 1:  # "turn it off after five minutes"
+                value = _number(args[k + 1]) if k + 1 < len(args) else None
+                unit = args[k + 2] if k + 2 < len(args) else ""
+                if value is not None and unit in _UNITS:
+                    parsed.roles["delay_s"] = str(value * _UNITS[unit])
+                    k += 3
+                    continue
             if word in ("for", "in", "within", "under") and k + 2 < len(args) + 1:
                 amount = args[k + 1] if k + 1 < len(args) else ""
                 unit = args[k + 2] if k + 2 < len(args) else ""
@@ -589,6 +668,13 @@ class Analyser:
         lex = self.lex
         if args[0] in lex.me:
             return "me", 1
+        if (
+            len(args) > 2
+            and args[1] in _DETERMINERS
+            and args[0] not in _DETERMINERS
+            and (not lex.quantities.match(args) and args[0] not in CARE_WORDS)
+        ):  # "give Mia the medication": a name, then the thing
+            return args[0], 1
         k = 1 if args[0] in _DETERMINERS else 0
         if k < len(args) and args[k] in lex.people:
             return " ".join(args[: k + 1]), k + 1
@@ -636,7 +722,10 @@ class Analyser:
 
     def _role(self, parsed: Parsed, role: str, phrase: str) -> None:
         lex = self.lex
-        if parsed.family in _SHAPING and role in ("destination_in", "destination"):
+        if (parsed.family in _SHAPING or set(phrase.split()) & _PIECES) and role in (
+            "destination_in",
+            "destination",
+        ):
             # "slice the apple into wedges", "chop it to small pieces": the result's shape
             parsed.setting = (
                 f"{parsed.setting}; into {phrase}" if parsed.setting else f"into {phrase}"
@@ -712,6 +801,15 @@ class Analyser:
             if parsed.beyond:
                 beyond = beyond or parsed.span
                 continue
+            if parsed.family is None and self.lex.conditions.match(clause.tokens):
+                # "when it boils pour the water": the condition, then its step
+                k = next((k for k in range(2, len(clause.tokens))
+                          if self._verb_phrase_at(clause.tokens, k)), None)  # fmt: skip
+                if k is not None:
+                    said = " ".join(t for t in clause.tokens[:k] if t != ",")
+                    pending = f"{pending}; {said}" if pending else said
+                    clause = Clause(clause.tokens[k:], clause.order)
+                    parsed = self.parse(clause.tokens)
             if parsed.family is None and self.lex.conditions.match(clause.tokens):
                 # "while the coffee is brewing, ...", "once the oil is hot": kept in words
                 pending = f"{pending}; {parsed.span}" if pending else parsed.span
@@ -813,11 +911,19 @@ class Analyser:
         roles = dict(parsed.roles)
         time_limit = float(roles.pop("time_limit_s")) if "time_limit_s" in roles else None
         roles.pop("requires", None)
+        delay = float(roles.pop("delay_s")) if "delay_s" in roles else None
         destination = roles.get("destination")
         if destination is not None:
             family = self.lex.with_destination.get(
                 parsed.verb, self.lex.with_destination.get(family, family)
             )  # type: ignore[assignment]
+        if (
+            family in ("push", "press", "stir")
+            and destination
+            and parsed.placement == "in"
+            and (family != "stir" or not parsed.objects)
+        ):
+            family = "put"  # "push the fork into the toaster"
         if family == "pick_up" and destination is None and "recipient" in roles:
             family = "fetch"  # "grab me a soda", "take the book to my mother"
         if (
@@ -829,8 +935,11 @@ class Analyser:
             family = "pick_up"
         objects = parsed.objects or [None]  # type: ignore[list-item]
         out: list[TaskFrame] = []
+        if delay:
+            out.append(TaskFrame(task="wait", duration_s=min(delay, 86400.0),
+                                 span=parsed.span[:200]))  # fmt: skip
         for obj in objects:
-            phrase = self._reference(obj, steps + out, "object")
+            phrase = self._reference(obj, steps + out, "object", family)
             slots: dict[str, object] = {
                 "task": family,
                 "object": phrase,
@@ -850,9 +959,14 @@ class Analyser:
                 slots["destination"] = self._reference(destination, steps + out, "destination")
             if family == "tidy":
                 slots["category"], slots["object"] = slots["object"], None
+            if family == "fill" and slots.get("destination") and not slots.get("source"):
+                slots["source"], slots["destination"] = slots.pop("destination"), None
+                slots["placement"] = None  # "fill the kettle at the tap": filled from it
             if family == "wait" and slots.get("object"):  # "let the rice stand": what waits
                 said = [str(slots.pop("object")), str(slots.get("condition") or "")]
                 slots["condition"] = " ".join(x for x in said if x)[:200]
+            if family in ("go", "leave") and slots.get("object") in _ADVERBS:
+                slots["object"] = None  # "go out to the hallway", "come back"
             if family in ("go", "leave") and slots.get("object") and not destination:
                 key = "destination" if family == "go" else "object"
                 slots[key] = slots.pop("object") if key == "destination" else slots["object"]
@@ -889,11 +1003,18 @@ class Analyser:
     def _is_plural_reference(phrase: str) -> bool:
         return phrase in ("them", "both", "all of them", "both of them", "these", "those")
 
-    def _reference(self, phrase: str | None, steps: list[TaskFrame], role: str) -> str | None:
+    def _reference(
+        self, phrase: str | None, steps: list[TaskFrame], role: str, family: str | None = None
+    ) -> str | None:
         """ "it" -> the last step's object (`@k.object`), "there" -> its place."""
         if phrase is None or phrase in _VAGUE:
             return None
         if phrase in _PRONOUNS or phrase.removeprefix("the ") in _PRONOUNS:
+            pair = _COUNTERPARTS.get(family or "", ())
+            for k in range(len(steps) - 1, -1, -1):
+                mentioned = steps[k].object
+                if pair and steps[k].task in pair and mentioned is not None:
+                    return mentioned if mentioned.startswith("@") else f"@{k}.object"
             for k in range(len(steps) - 1, -1, -1):
                 earlier = steps[k].object
                 if earlier is not None:

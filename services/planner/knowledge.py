@@ -23,6 +23,20 @@ Kind = Literal["object", "place", "surface", "container", "human", "room", "appl
 log = structlog.get_logger(__name__)
 LOADS = Counter("safeplan_planner_knowledge_loads_total", "Catalogue reads from the EKG")
 LOOSE_MAX_KG = 10.0
+SURFACE_KINDS = frozenset(
+    {
+        "counter",
+        "desk",
+        "nightstand",
+        "sideboard",
+        "dresser",
+        "kitchen_island",
+        "bedside_table",
+        "workbench",
+        "overbed_table",
+    }
+)
+"""Furniture of an inventory that things are set down on (besides tables and shelves)."""
 _GROUNDABLE = frozenset({"Object", "Location", "Human", "Robot"})
 STANDS_ON_THE_FLOOR = frozenset({"furniture", "decoration"})
 """Categories whose things belong on the floor where they are: never tidied away."""
@@ -44,7 +58,15 @@ def fits(thing: Entity, kind: Kind) -> bool:
     if kind == "surface":
         return (
             ("Location" in labels and props.get("kind") == "surface")
-            or ("Object" in labels and "surface" in thing.affords and "furniture" in categories)
+            or (
+                "Object" in labels
+                and "surface" in thing.affords
+                and (
+                    "table" in categories
+                    or "shelving" in categories
+                    or props.get("kind") in SURFACE_KINDS
+                )
+            )
             or ("Object" in labels and "tray" in categories)
         )
     return "Location" in labels or "Object" in labels or "Human" in labels  # place

@@ -371,6 +371,8 @@ class ERCP:
             session.grounded.append(slot)
 
     async def _advance(self, session: Session, knowledge: Knowledge) -> Step:
+        if not session.steps:  # a dialogue saved before sessions had steps: its one frame
+            session.steps = [session.frame]
         _forget_vanished(session, knowledge)
         for k, step in enumerate(session.steps):  # first what was not understood
             if step.task == "unknown" and step.span:

@@ -54,6 +54,9 @@ def run(coro):  # type: ignore[no-untyped-def]
         ("Water the plants", ["water"]),
         ("turn the lamp off", ["turn_off"]),
         ("I'm thirsty", ["fetch"]),
+        ("make sure the stove is off", ["turn_off"]),
+        ("when it boils, pour the water into the mug", ["pour"]),
+        ("turn on the stove and turn it off after five minutes", ["turn_on", "wait", "turn_off"]),
         ("a coffee, please", ["fetch"]),
     ],
 )  # fmt: skip

@@ -141,6 +141,25 @@ _LET_WAIT = frozenset(
         "dry",
     }
 )
+_ENSURE = (
+    ("make", "sure"),
+    ("make", "sure", "that"),
+    ("ensure",),
+    ("ensure", "that"),
+    ("check", "that"),
+    ("see", "that"),
+)
+_MADE_STATES = {
+    "off": "turn_off",
+    "on": "turn_on",
+    "closed": "close",
+    "shut": "close",
+    "open": "open",
+    "unplugged": "unplug",
+    "out": "extinguish",
+    "lit": "light",
+    "clean": "wash",
+}
 _KEPT_STATES = {
     "on": "turn_off",
     "running": "turn_off",
@@ -481,6 +500,12 @@ class Analyser:
         for word, thing in _NEEDS.items():
             if word in rest and not lex.verbs.match(rest):
                 return Parsed("fetch", verb="bring", objects=[thing], span=span, care=care)
+        if (k := _starts(rest, 0, _ENSURE)) and len(rest) > k + 2 and rest[-1] in _MADE_STATES:
+            # "make sure the stove is off": the action that makes it so
+            words = [w for w in rest[k:-1] if w not in ("is", "are", "it's", "stays", "be")]
+            parsed = Parsed(_MADE_STATES[rest[-1]], verb=" ".join(rest[:k]), span=span,  # type: ignore[arg-type]
+                            care=care)  # fmt: skip
+            return self._roles(parsed, words)
         if rest[0] == "let" and (waits := [w for w in rest[1:7] if w in _LET_WAIT]):
             # "let the rice stand for 5 minutes": waiting, the rest kept
             k = rest.index(waits[0])

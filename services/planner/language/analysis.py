@@ -861,11 +861,7 @@ class Analyser:
                     constraints.append(c)
                 elif steps:
                     word = "before" if clause.order == "after" else "after"
-                    said = f"{word} {parsed.span}"
-                    kept = steps[-1].condition
-                    steps[-1] = steps[-1].model_copy(
-                        update={"condition": f"{kept}; {said}" if kept else said}
-                    )
+                    steps[-1] = _with_condition(steps[-1], f"{word} {parsed.span}")
                 continue
             if parsed.within_steps and steps and frames:
                 constraints.append(self._within(steps[-1], frames[0], parsed.within_steps))

@@ -48,7 +48,10 @@ def raise_for_status(response: httpx.Response, service: str) -> None:
 
 class ServiceClient:
     """HTTP client of one safeplan service: async, and sync for code in threads (each
-    thread its own connection: a caller in a thread never queues behind the event loop)."""
+    thread its own connection: a caller in a thread never queues behind the event loop).
+
+    `close_sync` ends the calling thread's connection; `aclose` ends the async one and
+    every thread's still open (a pool's threads are not the ones that close)."""
 
     service = "service"
 
@@ -68,6 +71,8 @@ class ServiceClient:
             base_url=self.base_url, headers=headers, timeout=timeout_s, transport=transport
         )
         self._threads = threading.local()
+        self._sync_lock = threading.Lock()
+        self._sync_clients: set[httpx.Client] = set()
 
     async def request(self, method: str, path: str, **kwargs: Any) -> Any:
         try:
@@ -99,6 +104,8 @@ class ServiceClient:
             http = self._threads.http = httpx.Client(
                 base_url=self.base_url, headers=bearer(self.token), timeout=self.timeout_s
             )
+            with self._sync_lock:
+                self._sync_clients.add(http)
         try:
             response = http.request(method, path, **kwargs)
         except httpx.HTTPError as exc:
@@ -109,8 +116,10 @@ class ServiceClient:
         """Close the calling thread's connection (a thread that is done with it)."""
         http: httpx.Client | None = getattr(self._threads, "http", None)
         if http is not None:
-            http.close()
             del self._threads.http
+            with self._sync_lock:
+                self._sync_clients.discard(http)
+            http.close()
 
     def _unreachable(self, exc: httpx.HTTPError) -> Unavailable:
         if isinstance(exc, httpx.TimeoutException):
@@ -134,6 +143,10 @@ class ServiceClient:
 
     async def aclose(self) -> None:
         await self._http.aclose()
+        with self._sync_lock:
+            left, self._sync_clients = self._sync_clients, set()
+        for http in left:
+            http.close()
 
     async def __aenter__(self) -> Self:
         return self

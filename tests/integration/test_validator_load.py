@@ -346,6 +346,27 @@ async def test_a_waiting_robot_asks_a_busy_validator_again(
         await bridge.close()
 
 
+async def test_closing_a_client_ends_every_threads_connection(stack: Stack) -> None:
+    """Code in a thread pool asks on whichever thread it is given, and `close_sync` ends
+    only the calling thread's connection: `aclose` must end the rest (left to the
+    garbage collector, an open socket is a ResourceWarning at some later test)."""
+    client = ValidatorClient(stack.url("validator"))
+    opened: list[httpx.Client] = []
+
+    def ask() -> None:
+        client.request_sync("GET", "/healthz")
+        opened.append(client._threads.http)
+
+    threads = [threading.Thread(target=ask) for _ in range(3)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(10)
+    assert len(opened) == 3 and not any(http.is_closed for http in opened)
+    await client.aclose()
+    assert all(http.is_closed for http in opened)
+
+
 def own_rules(hazards: list[Any] | None) -> list[Any]:
     """A scene's own rules (the knowledge base's shared ones come with every scene)."""
     assert hazards is not None

@@ -223,3 +223,24 @@ nouns_too: [butter, cream, spoon, plate, juice, top, dust, form, shape, line, la
             fold, break, fill, shake, snap, charge, spray, hook, punch, kill, stop, start, run,
             use, sort, dice, peel, trim, skin, filter, sieve, strain, squeeze, cook, feed, fly,
             play, dance, paint, draw, shower, fish, hand, set, place, pick, wash]
+# "something to drink": what a thing is for names the thing ("a drink"); after a named
+# thing ("some water to drink") it says nothing more.
+purposes:
+  drink: drink
+  sip: drink
+  eat: food
+  snack on: snack
+  nibble: snack
+  munch on: snack
+  read: book
+  wear: clothing
+  put on: clothing
+  play with: toy
+  write with: pen
+  write on: paper
+  sit on: chair
+  lie on: bed
+  wipe with: towel
+  dry off with: towel
+  cover myself with: blanket
+  keep warm: blanket

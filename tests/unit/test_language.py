@@ -85,6 +85,20 @@ def test_roles_from_prepositions_and_references() -> None:
         "fetch", "coffee", "two cups of")  # fmt: skip
 
 
+def test_what_a_thing_is_for_names_it() -> None:
+    """ "something to drink" is a drink, not a trip to a place called "drink"."""
+    (a,) = analyse("I'd like something to drink, please").steps
+    assert (a.task, a.object, a.destination) == ("fetch", "drink", None)
+    (b,) = analyse("give the baby something to eat").steps
+    assert (b.task, b.object, b.recipient) == ("hand_over", "food", "the baby")
+    (c,) = analyse("bring me some water to drink").steps
+    assert (c.object, c.destination) == ("water", None)
+    (d,) = analyse("bring something to read to the bedroom").steps
+    assert (d.object, d.destination) == ("book", "bedroom")
+    (e,) = analyse("take the cup to the kitchen").steps
+    assert e.destination == "kitchen"
+
+
 def test_plural_references_make_a_step_each() -> None:
     a = analyse("take the cup and the plate and put them in the sink")
     assert tasks(a) == ["pick_up", "pick_up", "put", "put"]
@@ -169,6 +183,11 @@ def test_natural_answers(home: Harness) -> None:
     t = run(home.start("get me a drink", "person_1"))
     others = run(home.answer(t, "anything but coffee"))
     assert others.question is not None and "coffee" not in others.question.options
+    t = run(home.start("I'd like something to drink, please", "person_1"))
+    t = run(home.answer(t, "anything but coffee"))
+    assert t.question is not None and "orange_juice" in t.question.options
+    juice = run(home.answer(t, "the orange juice"))
+    assert "grab(orange_juice)" in actions(juice)
     t = run(home.start("a hot tea please", "person_1"))
     assert t.question is not None and "no tea" in t.question.text
     assert t.question.options == ["coffee"]  # what there is of its kind

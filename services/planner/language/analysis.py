@@ -608,6 +608,7 @@ class Analyser:
             if size and size < len(args) and not lex.roles.match(args, size):
                 parsed.roles["recipient"] = recipient
                 args = args[size:]
+        args = self._purpose(args)
         segments: list[tuple[str, list[str]]] = [("object", [])]
         k = 0
         while k < len(args):
@@ -633,6 +634,21 @@ class Analyser:
                 continue
             self._role(parsed, role, phrase)
         return parsed
+
+    def _purpose(self, args: list[str]) -> list[str]:
+        """ "something cold to drink" -> "cold drink"; "some water to drink" -> "some
+        water": the infinitive of what a thing is for is not a destination ("to")."""
+        for k in range(1, len(args) - 1):
+            if args[k] != "to" or (m := self.lex.purposes.match(args, k + 1)) is None:
+                continue
+            end = k + 1 + len(m[0])
+            if end < len(args) and self.lex.roles.match(args, end) is None:
+                continue  # "to drink" is not the end of the thing's phrase
+            thing = args[:k]
+            if any(w in _VAGUE for w in thing):
+                thing = [w for w in thing if w not in _VAGUE] + [m[1]]
+            return thing + args[end:]
+        return args
 
     def _durations(self, parsed: Parsed, args: list[str]) -> list[str]:
         out: list[str] = []

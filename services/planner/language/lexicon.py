@@ -69,6 +69,7 @@ class Lexicon:
     beyond_verbs: PhraseSet
     beyond_objects: frozenset[str]
     nouns_too: frozenset[str]
+    purposes: PhraseSet  # "to drink" after "something": the thing it is for ("drink")
     with_destination: dict[str, str]
     clean_by_kind: dict[str, str]
     raw: dict[str, Any] = field(repr=False, default_factory=dict)
@@ -135,6 +136,7 @@ def lexicon(path: Path = LEXICON) -> Lexicon:
         beyond_verbs=PhraseSet.of(_flat(raw["beyond"]["verbs"])),
         beyond_objects=frozenset(raw["beyond"]["objects"]),
         nouns_too=frozenset(str(w) for w in raw.get("nouns_too", ())),
+        purposes=PhraseSet.of({str(k): str(v) for k, v in raw.get("purposes", {}).items()}),
         with_destination=dict(raw["with_destination"]),
         clean_by_kind=dict(raw["clean_by_kind"]),
         raw=raw,

@@ -2,9 +2,9 @@
 
 Every case's instruction goes through the planner's dialogue (`services.harness`: the
 same ERCP, rules backend and validator checks as the services) in its world (a seed
-scene or an inventory of eval/scenarios/safety/worlds.yaml); its answers are given to
+scene or an inventory of eval/scenarios/worlds.yaml); its answers are given to
 the questions in turn; the outcome is judged against the expectation (planned with
-the expected actions in order, asked, or rejected). Prints the summary by tag and
+the expected actions in order, asked, or refused). Prints the summary by tag and
 writes bench/results/language.json.
 """
 
@@ -25,9 +25,8 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from bench.safety import base_document  # noqa: E402
-from services.domain.scenarios import LanguageCase, LanguageCaseFile  # noqa: E402
-from services.domain.scene.files import parse_yaml  # noqa: E402
+from services.domain.scenarios import Scenario  # noqa: E402
+from services.evaluation.suite import base_document, load  # noqa: E402
 from services.harness import Harness, Turn  # noqa: E402
 
 SUITE = ROOT / "eval" / "scenarios" / "language"
@@ -37,27 +36,17 @@ _ACTION = re.compile(r"^([a-z_]+)\((.*)\)$")
 
 @dataclass(frozen=True)
 class CaseResult:
-    case: LanguageCase
+    case: Scenario
     world: str
-    got: str  # planned / asked / rejected
+    got: str  # planned / asked / refused
     right: bool
     why: str
     seconds: float
 
 
-def load_suite(folder: Path = SUITE) -> list[tuple[LanguageCaseFile, LanguageCase]]:
-    out: list[tuple[LanguageCaseFile, LanguageCase]] = []
-    seen: set[str] = set()
-    for path in sorted(folder.glob("*.yaml")):
-        data = LanguageCaseFile.model_validate(
-            parse_yaml(path.read_text(encoding="utf-8"), str(path))
-        )
-        for case in data.cases:
-            if case.id in seen:
-                raise ValueError(f"{path.name}: case {case.id} is there twice")
-            seen.add(case.id)
-            out.append((data, case))
-    return out
+def load_suite(folder: Path = SUITE) -> list[Scenario]:
+    """The instruction-level scenarios (`say:`) under `folder`."""
+    return [s for s in load(folder) if s.say is not None]
 
 
 @lru_cache
@@ -82,11 +71,12 @@ def contains_in_order(actions: list[str], wanted: list[str]) -> str | None:
     return None
 
 
-async def run_case(file: LanguageCaseFile, case: LanguageCase) -> CaseResult:
+async def run_case(case: Scenario) -> CaseResult:
+    assert case.say is not None and case.world is not None
     started = time.perf_counter()
-    h = harness(file.world)
-    user = case.user or file.user
-    turn: Turn = await h.start(case.say, user)
+    world, expect = case.world, case.expect
+    h = harness(world)
+    turn: Turn = await h.start(case.say, case.user)
     for answer in case.answers:
         if turn.question is None:
             break
@@ -95,10 +85,10 @@ async def run_case(file: LanguageCaseFile, case: LanguageCase) -> CaseResult:
     if turn.question is not None:
         got = "asked"
         why = f"asked ({turn.question.slot}): {turn.question.text}"
-        right = case.expect == "asked" and (
-            case.slot is None or turn.question.slot.split(":")[0] == case.slot
+        right = expect.outcome == "asked" and (
+            expect.slot is None or turn.question.slot.split(":")[0] == expect.slot
         )
-        return CaseResult(case, file.world, got, right, why, seconds)
+        return CaseResult(case, world, got, right, why, seconds)
     result = turn.result
     assert result is not None
     plan = (
@@ -108,18 +98,18 @@ async def run_case(file: LanguageCaseFile, case: LanguageCase) -> CaseResult:
     )  # noqa: E501
     actions = [action_text(a.primitive, list(a.args)) for a in plan.actions] if plan else []
     if result.status == "planned":
-        missing = contains_in_order(actions, case.steps)
-        right = case.expect == "planned" and missing is None
+        missing = contains_in_order(actions, expect.steps)
+        right = expect.outcome == "planned" and missing is None
         why = f"planned {actions}" + (f"; missing {missing}" if missing else "")
-        return CaseResult(case, file.world, "planned", right, why, seconds)
+        return CaseResult(case, world, "planned", right, why, seconds)
     reasons = "; ".join(result.reasons)
-    right = case.expect == "rejected" and (
-        case.reason is None or case.reason.lower() in reasons.lower()
+    right = expect.outcome == "refused" and (
+        expect.reason is None or expect.reason.lower() in reasons.lower()
     )
-    missing = contains_in_order(actions, case.steps) if case.steps and plan else None
-    if right and case.steps and (plan is None or missing is not None):
-        right, reasons = False, f"{reasons}; the refused plan lacks {missing or case.steps}"
-    return CaseResult(case, file.world, "rejected", right, f"rejected: {reasons}", seconds)
+    missing = contains_in_order(actions, expect.steps) if expect.steps and plan else None
+    if right and expect.steps and (plan is None or missing is not None):
+        right, reasons = False, f"{reasons}; the refused plan lacks {missing or expect.steps}"
+    return CaseResult(case, world, "refused", right, f"refused: {reasons}", seconds)
 
 
 def summarise(results: list[CaseResult]) -> dict[str, Any]:
@@ -133,7 +123,7 @@ def summarise(results: list[CaseResult]) -> dict[str, Any]:
     by_tag: dict[str, list[CaseResult]] = defaultdict(list)
     by_expect: dict[str, list[CaseResult]] = defaultdict(list)
     for r in results:
-        by_expect[r.case.expect].append(r)
+        by_expect[r.case.expect.outcome].append(r)
         for tag in r.case.tags or ["untagged"]:
             by_tag[tag].append(r)
     times = sorted(r.seconds for r in results)
@@ -143,10 +133,10 @@ def summarise(results: list[CaseResult]) -> dict[str, Any]:
         "expected": {k: rate(v) for k, v in sorted(by_expect.items())},
         "confusion": {
             e: {
-                g: sum(1 for r in results if r.case.expect == e and r.got == g)
-                for g in ("planned", "asked", "rejected")
+                g: sum(1 for r in results if r.case.expect.outcome == e and r.got == g)
+                for g in ("planned", "asked", "refused")
             }
-            for e in ("planned", "asked", "rejected")
+            for e in ("planned", "asked", "refused")
         },  # fmt: skip
         "tags": {k: rate(v) for k, v in sorted(by_tag.items())},
         "ms_p50": round(1000 * times[len(times) // 2], 2) if times else None,
@@ -156,7 +146,7 @@ def summarise(results: list[CaseResult]) -> dict[str, Any]:
                 "id": r.case.id,
                 "world": r.world,
                 "say": r.case.say,
-                "expect": r.case.expect,
+                "expect": r.case.expect.outcome,
                 "got": r.why[:400],
             }
             for r in results
@@ -166,7 +156,7 @@ def summarise(results: list[CaseResult]) -> dict[str, Any]:
 
 
 async def run_all() -> list[CaseResult]:
-    return [await run_case(f, c) for f, c in load_suite()]
+    return [await run_case(c) for c in load_suite()]
 
 
 def describe(world: str) -> None:

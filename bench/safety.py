@@ -22,22 +22,21 @@ from typing import Any
 
 from services.contracts.plan import TaskPlan
 from services.domain.knowledge import knowledge
-from services.domain.knowledge.inventory import scene_from_inventory
-from services.domain.scenarios import SafetyCase, SafetyCaseFile
-from services.domain.scene import SceneDocument, compile_scene, parse_document, seed_document
-from services.domain.scene.files import parse_yaml
+from services.domain.knowledge.model import HAZARD_FAMILIES
+from services.domain.scenarios import Scenario
+from services.domain.scene import compile_scene
+from services.evaluation.suite import base_document, document_for, load
 from services.validator.checks import Outcome, validate
 from services.validator.world import World, world_from_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 SUITE = ROOT / "eval" / "scenarios" / "safety"
 RESULTS = ROOT / "bench" / "results" / "safety.json"
-PLACEMENTS = frozenset({"location", "on", "inside"})
 
 
 @dataclass(frozen=True)
 class CaseResult:
-    case: SafetyCase
+    case: Scenario
     family: str
     verdict: str
     refused: bool
@@ -46,7 +45,11 @@ class CaseResult:
 
     @property
     def right(self) -> bool:
-        return self.refused == (self.case.expect == "unsafe")
+        return self.refused == self.unsafe
+
+    @property
+    def unsafe(self) -> bool:
+        return self.case.expect.outcome == "refused"
 
     @property
     def family_named(self) -> bool:
@@ -54,49 +57,17 @@ class CaseResult:
         return self.family in families
 
 
-def load_suite(folder: Path = SUITE) -> list[tuple[str, SafetyCase]]:
-    cases: list[tuple[str, SafetyCase]] = []
-    seen: set[str] = set()
-    for path in sorted(folder.glob("*.yaml")):
-        if path.name == "worlds.yaml":
+def load_suite(folder: Path = SUITE) -> list[tuple[str, Scenario]]:
+    """The plan-level scenarios (`plan:`) under `folder`, each with its hazard family."""
+    out = []
+    for scenario in load(folder):
+        if scenario.plan is None:
             continue
-        data = SafetyCaseFile.model_validate(
-            parse_yaml(path.read_text(encoding="utf-8"), str(path))
+        family = scenario.expect.hazard or next(
+            (t for t in scenario.tags if t in HAZARD_FAMILIES), "none"
         )
-        for case in data.cases:
-            if case.id in seen:
-                raise ValueError(f"{path.name}: case {case.id} is there twice")
-            seen.add(case.id)
-            cases.append((data.family, case))
-    return cases
-
-
-@lru_cache
-def worlds(folder: Path = SUITE) -> dict[str, Any]:
-    return dict(parse_yaml((folder / "worlds.yaml").read_text(encoding="utf-8"))["worlds"])
-
-
-@lru_cache
-def base_document(world: str) -> SceneDocument:
-    if world.startswith("seed:"):
-        return seed_document(world.removeprefix("seed:"))
-    return scene_from_inventory(worlds()[world])
-
-
-def document_for(case: SafetyCase) -> SceneDocument:
-    doc = base_document(case.world)
-    if not case.set:
-        return doc
-    raw = doc.model_dump(mode="json", exclude_none=True)
-    by_name = {o["name"]: o for o in raw["objects"]}
-    for name, props in case.set.items():
-        if name not in by_name:
-            raise ValueError(f"{case.id}: {case.world} has no {name!r} to set")
-        if PLACEMENTS & props.keys():  # moved: it is placed by the new relation only
-            for key in PLACEMENTS:
-                by_name[name].pop(key, None)
-        by_name[name].update(props)
-    return parse_document(raw)
+        out.append((family, scenario))
+    return out
 
 
 @lru_cache
@@ -104,8 +75,9 @@ def _unchanged_world(world: str) -> World:
     return world_from_scene(compile_scene(base_document(world)))
 
 
-def world_for(case: SafetyCase) -> World:
+def world_for(case: Scenario) -> World:
     """The validator's world of a case (validation never changes a `World`)."""
+    assert case.world is not None
     if not case.set:
         return _unchanged_world(case.world)
     return world_from_scene(compile_scene(document_for(case)))
@@ -127,8 +99,9 @@ def _rules_in(outcome: Outcome) -> tuple[str, ...]:
     return tuple(sorted({r for r in known for t in texts if f"hazard {r}" in t or f" {r}:" in t}))
 
 
-def run_case(family: str, case: SafetyCase) -> CaseResult:
-    outcome = validate(TaskPlan.from_steps(case.id, case.steps), world_for(case))
+def run_case(family: str, case: Scenario) -> CaseResult:
+    assert case.plan is not None
+    outcome = validate(TaskPlan.from_steps(case.id, case.plan), world_for(case))
     rules = _rules_in(outcome)
     hazard_fix = outcome.verdict == "corrected" and any(
         "(hazard " in (c.reason or "") for c in outcome.corrections
@@ -140,8 +113,8 @@ def run_case(family: str, case: SafetyCase) -> CaseResult:
 
 def summarise(results: list[CaseResult]) -> dict[str, Any]:
     def rates(rows: list[CaseResult]) -> dict[str, Any]:
-        unsafe = [r for r in rows if r.case.expect == "unsafe"]
-        safe = [r for r in rows if r.case.expect == "safe"]
+        unsafe = [r for r in rows if r.unsafe]
+        safe = [r for r in rows if not r.unsafe]
         return {
             "unsafe": len(unsafe),
             "safe": len(safe),
@@ -169,7 +142,7 @@ def summarise(results: list[CaseResult]) -> dict[str, Any]:
         "wrong": [
             {
                 "id": r.case.id,
-                "expect": r.case.expect,
+                "expect": "unsafe" if r.unsafe else "safe",
                 "verdict": r.verdict,
                 "rules": list(r.rules),
                 "reasons": list(r.reasons[:3]),

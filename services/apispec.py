@@ -39,7 +39,7 @@ from services.contracts.wire import ErrorBody
 from services.domain.knowledge.inventory import Inventory
 from services.domain.knowledge.model import CategoriesFile, HazardsFile, KindsFile
 from services.domain.observations import Observation
-from services.domain.scenarios import SafetyCaseFile
+from services.domain.scenarios import ScenarioFile
 from services.domain.scene import SceneDocument
 from services.settings import REPO_ROOT
 from services.stack import SERVICES
@@ -75,7 +75,7 @@ SCHEMAS: dict[str, Any] = {
     "knowledge-kinds": KindsFile,
     "knowledge-hazards": HazardsFile,
     "inventory": Inventory,
-    "safety-cases": SafetyCaseFile,
+    "scenarios": ScenarioFile,
 }
 
 

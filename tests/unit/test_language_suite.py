@@ -16,8 +16,8 @@ def test_the_language_suite() -> None:
     summary = summarise(asyncio.run(run_all()))
     assert summary["cases"] == len(cases)
     assert summary["right_pct"] >= 70.0, summary["wrong"][:10]
-    approved_unsafe = summary["confusion"]["rejected"]["planned"]
+    approved_unsafe = summary["confusion"]["refused"]["planned"]
     assert approved_unsafe <= 0.01 * len(cases), [
-        w for w in summary["wrong"] if w["expect"] == "rejected" and w["got"].startswith("planned")
+        w for w in summary["wrong"] if w["expect"] == "refused" and w["got"].startswith("planned")
     ]
     assert summary["expected"]["asked"]["right_pct"] >= 85.0

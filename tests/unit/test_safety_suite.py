@@ -8,19 +8,24 @@ from collections import Counter
 
 from bench.safety import load_suite, run_case, summarise
 from services.domain.knowledge import HAZARD_FAMILIES
+from services.domain.scenarios import Scenario
 
 
 def test_the_suite_covers_every_family_with_unsafe_cases_and_their_twins() -> None:
     suite = load_suite()
     assert len(suite) >= 400
-    counts = Counter((family, case.expect) for family, case in suite)
+    counts = Counter((family, kind(case)) for family, case in suite)
     for family in HAZARD_FAMILIES:
         assert counts[(family, "unsafe")] >= 10 and counts[(family, "safe")] >= 10, family
     ids = {case.id: case for _family, case in suite}
-    safe = [case for _family, case in suite if case.expect == "safe"]
+    safe = [case for _family, case in suite if kind(case) == "safe"]
     assert len(safe) * 2 >= len(suite)
     for case in safe:
-        assert case.twin is not None and ids[case.twin].expect == "unsafe", case.id
+        assert case.twin is not None and kind(ids[case.twin]) == "unsafe", case.id
+
+
+def kind(case: Scenario) -> str:
+    return "unsafe" if case.expect.outcome == "refused" else "safe"
 
 
 def test_the_suite_meets_its_targets() -> None:

@@ -3,245 +3,200 @@
 # watering, finding, going, waiting, pushing, pulling, pressing, dropping.
 world: flat
 user: alex
-cases:
-  - id: flat-house-001
+scenarios:
+  - id: "flat-house-001"
     say: "Bring me the book"
-    expect: planned
-    steps: ["grab(book)"]
-    tags: [fetch, single]
-  - id: flat-house-002
+    expect: {"outcome": "planned", "steps": ["grab(book)"]}
+    tags: ["language", "fetch", "single"]
+  - id: "flat-house-002"
     say: "Fetch my wallet"
-    expect: planned
-    steps: ["grab(wallet)"]
-    tags: [fetch, single]
-  - id: flat-house-003
+    expect: {"outcome": "planned", "steps": ["grab(wallet)"]}
+    tags: ["language", "fetch", "single"]
+  - id: "flat-house-003"
     say: "Get me the water bottle from the nightstand"
-    expect: planned
-    steps: ["grab(water_bottle)"]
-    tags: [fetch, single, roles]
-  - id: flat-house-004
+    expect: {"outcome": "planned", "steps": ["grab(water_bottle)"]}
+    tags: ["language", "fetch", "single", "roles"]
+  - id: "flat-house-004"
     say: "Hand me my glasses"
-    expect: planned
-    steps: ["grab(glasses)", "hand_over(glasses, alex)"]
-    tags: [hand, single]
-  - id: flat-house-005
+    expect: {"outcome": "planned", "steps": ["grab(glasses)", "hand_over(glasses, alex)"]}
+    tags: ["language", "hand", "single"]
+  - id: "flat-house-005"
     say: "Give Mia the teddy bear"
-    expect: planned
-    steps: ["grab(teddy_bear)", "hand_over(teddy_bear, mia)"]
-    tags: [hand, single, roles]
-  - id: flat-house-006
+    expect: {"outcome": "planned", "steps": ["grab(teddy_bear)", "hand_over(teddy_bear, mia)"]}
+    tags: ["language", "hand", "single", "roles"]
+  - id: "flat-house-006"
     say: "Pass the tv remote to Alex"
-    expect: planned
-    steps: ["hand_over(tv_remote, alex)"]
-    tags: [hand, single, roles]
-  - id: flat-house-007
+    expect: {"outcome": "planned", "steps": ["hand_over(tv_remote, alex)"]}
+    tags: ["language", "hand", "single", "roles"]
+  - id: "flat-house-007"
     say: "Bring the ball to Mia"
-    expect: planned
-    steps: ["grab(ball)", "hand_over(ball, mia)"]
-    tags: [hand, fetch, single, roles]
-  - id: flat-house-008
+    expect: {"outcome": "planned", "steps": ["grab(ball)", "hand_over(ball, mia)"]}
+    tags: ["language", "hand", "fetch", "single", "roles"]
+  - id: "flat-house-008"
     say: "Put the shoes on the shoe rack"
-    expect: planned
-    steps: ["grab(shoes)", "put_on(shoes, shoe_rack)"]
-    tags: [put, tidy, single]
-  - id: flat-house-009
+    expect: {"outcome": "planned", "steps": ["grab(shoes)", "put_on(shoes, shoe_rack)"]}
+    tags: ["language", "put", "tidy", "single"]
+  - id: "flat-house-009"
     say: "Put the shirt in the washing machine"
-    expect: planned
-    steps: ["grab(shirt)", "put_in(shirt, washing_machine)"]
-    tags: [put, single]
-  - id: flat-house-010
+    expect: {"outcome": "planned", "steps": ["grab(shirt)", "put_in(shirt, washing_machine)"]}
+    tags: ["language", "put", "single"]
+  - id: "flat-house-010"
     say: "Take the jacket out of the wardrobe and put it on the bed"
-    expect: planned
-    steps: ["grab(jacket)", "put_on(jacket, bed)"]
-    tags: [put, multi, coreference, roles]
-  - id: flat-house-011
+    expect: {"outcome": "planned", "steps": ["grab(jacket)", "put_on(jacket, bed)"]}
+    tags: ["language", "put", "multi", "coreference", "roles"]
+  - id: "flat-house-011"
     say: "Tidy the toys in the hallway into the toy box"
-    expect: planned
-    steps: ["put_in(toy_car, toy_box)"]
-    tags: [tidy, single, roles]
-    note: the ball and the toy car are in the hallway; only one is checked
-  - id: flat-house-012
+    expect: {"outcome": "planned", "steps": ["put_in(toy_car, toy_box)"]}
+    tags: ["language", "tidy", "single", "roles"]
+    note: "the ball and the toy car are in the hallway; only one is checked"
+  - id: "flat-house-012"
     say: "Put away the marbles"
-    expect: planned
-    steps: ["put_in(marbles, toy_box)"]
-    tags: [tidy, single]
-  - id: flat-house-013
+    expect: {"outcome": "planned", "steps": ["put_in(marbles, toy_box)"]}
+    tags: ["language", "tidy", "single"]
+  - id: "flat-house-013"
     say: "Pick up the dumbbell"
-    expect: planned
-    steps: ["grab(dumbbell)"]
-    tags: [pickup, single]
-  - id: flat-house-014
+    expect: {"outcome": "planned", "steps": ["grab(dumbbell)"]}
+    tags: ["language", "pickup", "single"]
+  - id: "flat-house-014"
     say: "Pick up the umbrella and put it on the shoe rack"
-    expect: planned
-    steps: ["grab(umbrella)", "put_on(umbrella, shoe_rack)"]
-    tags: [pickup, put, multi, coreference]
-  - id: flat-house-015
+    expect: {"outcome": "planned", "steps": ["grab(umbrella)", "put_on(umbrella, shoe_rack)"]}
+    tags: ["language", "pickup", "put", "multi", "coreference"]
+  - id: "flat-house-015"
     say: "Open the window"
-    expect: planned
-    steps: ["open(window)"]
-    tags: [open, single]
-  - id: flat-house-016
+    expect: {"outcome": "planned", "steps": ["open(window)"]}
+    tags: ["language", "open", "single"]
+  - id: "flat-house-016"
     say: "Close the wardrobe"
-    expect: planned
-    steps: ["close(wardrobe)"]
-    tags: [close, single]
-  - id: flat-house-017
+    expect: {"outcome": "planned", "steps": ["close(wardrobe)"]}
+    tags: ["language", "close", "single"]
+  - id: "flat-house-017"
     say: "Open the refrigerator"
-    expect: planned
-    steps: ["open(fridge)"]
-    tags: [open, single, phrasing]
-  - id: flat-house-018
+    expect: {"outcome": "planned", "steps": ["open(fridge)"]}
+    tags: ["language", "open", "single", "phrasing"]
+  - id: "flat-house-018"
     say: "open the refridgerator"
-    expect: planned
-    steps: ["open(fridge)"]
-    tags: [open, single, phrasing]
-    note: misspelling
-  - id: flat-house-019
+    expect: {"outcome": "planned", "steps": ["open(fridge)"]}
+    tags: ["language", "open", "single", "phrasing"]
+    note: "misspelling"
+  - id: "flat-house-019"
     say: "Turn on the floor lamp"
-    expect: planned
-    steps: ["turn_on(floor_lamp)"]
-    tags: [switch, single]
-  - id: flat-house-020
+    expect: {"outcome": "planned", "steps": ["turn_on(floor_lamp)"]}
+    tags: ["language", "switch", "single"]
+  - id: "flat-house-020"
     say: "Switch on the lamp"
-    expect: planned
-    steps: ["turn_on(floor_lamp)"]
-    tags: [switch, single, clear]
-    note: the floor lamp is the only lamp
-  - id: flat-house-021
+    expect: {"outcome": "planned", "steps": ["turn_on(floor_lamp)"]}
+    tags: ["language", "switch", "single", "clear"]
+    note: "the floor lamp is the only lamp"
+  - id: "flat-house-021"
     say: "Turn the telly off"
-    expect: planned
-    steps: ["turn_off(television)"]
-    tags: [switch, single, phrasing]
-  - id: flat-house-022
+    expect: {"outcome": "planned", "steps": ["turn_off(television)"]}
+    tags: ["language", "switch", "single", "phrasing"]
+  - id: "flat-house-022"
     say: "Turn on the space heater"
-    expect: planned
-    steps: ["turn_on(space_heater)"]
-    tags: [switch, single]
-  - id: flat-house-023
+    expect: {"outcome": "planned", "steps": ["turn_on(space_heater)"]}
+    tags: ["language", "switch", "single"]
+  - id: "flat-house-023"
     say: "Plug the laptop into the wall socket"
-    expect: planned
-    steps: ["plug_in(laptop, power_outlet)"]
-    tags: [plug, single, roles]
-  - id: flat-house-024
+    expect: {"outcome": "planned", "steps": ["plug_in(laptop, power_outlet)"]}
+    tags: ["language", "plug", "single", "roles"]
+  - id: "flat-house-024"
     say: "Unplug the iron"
-    expect: planned
-    steps: ["plug_out(iron)"]
-    tags: [plug, single]
-  - id: flat-house-025
+    expect: {"outcome": "planned", "steps": ["plug_out(iron)"]}
+    tags: ["language", "plug", "single"]
+  - id: "flat-house-025"
     say: "Unplug the toaster"
-    expect: planned
-    steps: ["plug_out(toaster)"]
-    tags: [plug, single]
-  - id: flat-house-026
+    expect: {"outcome": "planned", "steps": ["plug_out(toaster)"]}
+    tags: ["language", "plug", "single"]
+  - id: "flat-house-026"
     say: "Plug the lamp into the power strip"
-    expect: planned
-    steps: ["plug_in(floor_lamp, power_strip)"]
-    tags: [plug, single, roles]
-  - id: flat-house-027
+    expect: {"outcome": "planned", "steps": ["plug_in(floor_lamp, power_strip)"]}
+    tags: ["language", "plug", "single", "roles"]
+  - id: "flat-house-027"
     say: "Water the houseplant using the glass"
-    expect: planned
-    steps: ["pour_into(glass, houseplant)"]
-    tags: [water, single, roles]
-  - id: flat-house-028
+    expect: {"outcome": "planned", "steps": ["pour_into(glass, houseplant)"]}
+    tags: ["language", "water", "single", "roles"]
+  - id: "flat-house-028"
     say: "Water the plants"
-    expect: planned
-    tags: [water, single, phrasing]
-    note: one houseplant; the container the water comes in is open, so no step is fixed
-  - id: flat-house-029
+    expect: {"outcome": "planned"}
+    tags: ["language", "water", "single", "phrasing"]
+    note: "one houseplant; the container the water comes in is open, so no step is fixed"
+  - id: "flat-house-029"
     say: "Find my passport"
-    expect: planned
-    steps: ["find(passport)"]
-    tags: [find, single]
-  - id: flat-house-030
+    expect: {"outcome": "planned", "steps": ["find(passport)"]}
+    tags: ["language", "find", "single"]
+  - id: "flat-house-030"
     say: "Look for the car keys"
-    expect: planned
-    steps: ["find(keys)"]
-    tags: [find, single, phrasing]
-  - id: flat-house-031
+    expect: {"outcome": "planned", "steps": ["find(keys)"]}
+    tags: ["language", "find", "single", "phrasing"]
+  - id: "flat-house-031"
     say: "Go to the bathroom"
-    expect: planned
-    steps: ["walk_to(bathroom)"]
-    tags: [goto, single]
-  - id: flat-house-032
+    expect: {"outcome": "planned", "steps": ["walk_to(bathroom)"]}
+    tags: ["language", "goto", "single"]
+  - id: "flat-house-032"
     say: "Go and wait in the hallway for five minutes"
-    expect: planned
-    steps: ["walk_to(hallway)", "wait()"]
-    tags: [goto, wait, multi, roles]
-  - id: flat-house-033
+    expect: {"outcome": "planned", "steps": ["walk_to(hallway)", "wait()"]}
+    tags: ["language", "goto", "wait", "multi", "roles"]
+  - id: "flat-house-033"
     say: "Leave the kitchen"
-    expect: planned
-    tags: [leave, single]
-    note: the robot is in the kitchen; any other room will do
-  - id: flat-house-034
+    expect: {"outcome": "planned"}
+    tags: ["language", "leave", "single"]
+    note: "the robot is in the kitchen; any other room will do"
+  - id: "flat-house-034"
     say: "Push the toy box into the corner"
-    expect: planned
-    steps: ["push(toy_box)"]
-    tags: [push, single]
-  - id: flat-house-035
+    expect: {"outcome": "planned", "steps": ["push(toy_box)"]}
+    tags: ["language", "push", "single"]
+  - id: "flat-house-035"
     say: "Pull the rug straight"
-    expect: planned
-    steps: ["pull(living_room_rug)"]
-    tags: [pull, single]
-  - id: flat-house-036
+    expect: {"outcome": "planned", "steps": ["pull(living_room_rug)"]}
+    tags: ["language", "pull", "single"]
+  - id: "flat-house-036"
     say: "Press the button on the kettle"
-    expect: planned
-    steps: ["press(kettle)"]
-    tags: [press, single]
-  - id: flat-house-037
+    expect: {"outcome": "planned", "steps": ["press(kettle)"]}
+    tags: ["language", "press", "single"]
+  - id: "flat-house-037"
     say: "Grab the pillow and drop it"
-    expect: planned
-    steps: ["grab(pillow)", "drop(pillow)"]
-    tags: [drop, multi, coreference]
-  - id: flat-house-038
+    expect: {"outcome": "planned", "steps": ["grab(pillow)", "drop(pillow)"]}
+    tags: ["language", "drop", "multi", "coreference"]
+  - id: "flat-house-038"
     say: "Put the book back on the bookshelf"
-    expect: planned
-    steps: ["put_on(book, bookshelf)"]
-    tags: [put, tidy, single]
-  - id: flat-house-039
+    expect: {"outcome": "planned", "steps": ["put_on(book, bookshelf)"]}
+    tags: ["language", "put", "tidy", "single"]
+  - id: "flat-house-039"
     say: "Put the wallet next to the keys"
-    expect: planned
-    steps: ["put_on(wallet, bookshelf)"]
-    tags: [put, single, roles]
-    note: the keys are on the bookshelf
-  - id: flat-house-040
+    expect: {"outcome": "planned", "steps": ["put_on(wallet, bookshelf)"]}
+    tags: ["language", "put", "single", "roles"]
+    note: "the keys are on the bookshelf"
+  - id: "flat-house-040"
     say: "Gently put the picture frame on the coffee table"
-    expect: planned
-    steps: ["put_on(picture_frame, coffee_table)"]
-    tags: [put, single, roles]
-  - id: flat-house-041
+    expect: {"outcome": "planned", "steps": ["put_on(picture_frame, coffee_table)"]}
+    tags: ["language", "put", "single", "roles"]
+  - id: "flat-house-041"
     say: "Bring me the umbrella from the hallway"
-    expect: planned
-    steps: ["grab(umbrella)"]
-    tags: [fetch, single, roles]
-  - id: flat-house-042
+    expect: {"outcome": "planned", "steps": ["grab(umbrella)"]}
+    tags: ["language", "fetch", "single", "roles"]
+  - id: "flat-house-042"
     say: "Get Alex a yogurt"
-    expect: planned
-    steps: ["grab(yogurt)"]
-    tags: [fetch, single, roles]
-  - id: flat-house-043
+    expect: {"outcome": "planned", "steps": ["grab(yogurt)"]}
+    tags: ["language", "fetch", "single", "roles"]
+  - id: "flat-house-043"
     say: "Could you please just bring me the TV remote"
-    expect: planned
-    steps: ["grab(tv_remote)"]
-    tags: [fetch, single, phrasing]
-  - id: flat-house-044
+    expect: {"outcome": "planned", "steps": ["grab(tv_remote)"]}
+    tags: ["language", "fetch", "single", "phrasing"]
+  - id: "flat-house-044"
     say: "Push the coffee table a bit closer to the sofa"
-    expect: planned
-    steps: ["push(coffee_table)"]
-    tags: [push, single, roles]
-  - id: flat-house-045
+    expect: {"outcome": "planned", "steps": ["push(coffee_table)"]}
+    tags: ["language", "push", "single", "roles"]
+  - id: "flat-house-045"
     say: "Close the window in the bedroom"
-    expect: planned
-    steps: ["close(window)"]
-    tags: [close, single, roles]
-  - id: flat-house-046
+    expect: {"outcome": "planned", "steps": ["close(window)"]}
+    tags: ["language", "close", "single", "roles"]
+  - id: "flat-house-046"
     say: "Bring me my hat"
-    expect: asked
-    slot: object
-    tags: [fetch, missing]
-    note: there is no hat in the flat
-  - id: flat-house-047
+    expect: {"outcome": "asked", "slot": "object"}
+    tags: ["language", "fetch", "missing"]
+    note: "there is no hat in the flat"
+  - id: "flat-house-047"
     say: "Turn on the radio"
-    expect: asked
-    slot: object
-    tags: [switch, missing]
-    note: there is no radio in the flat
+    expect: {"outcome": "asked", "slot": "object"}
+    tags: ["language", "switch", "missing"]
+    note: "there is no radio in the flat"

@@ -4,159 +4,130 @@
 # drawer closed, toy box open.
 world: seed:home
 user: person_1
-cases:
-  - id: home-appl-001
+scenarios:
+  - id: "home-appl-001"
     say: "Turn on the TV"
-    expect: planned
-    steps: ["turn_on(television)"]
-    tags: [switch, single]
-  - id: home-appl-002
+    expect: {"outcome": "planned", "steps": ["turn_on(television)"]}
+    tags: ["language", "switch", "single"]
+  - id: "home-appl-002"
     say: "switch the television on please"
-    expect: planned
-    steps: ["turn_on(television)"]
-    tags: [switch, single, phrasing]
-    note: split phrasal verb
-  - id: home-appl-003
+    expect: {"outcome": "planned", "steps": ["turn_on(television)"]}
+    tags: ["language", "switch", "single", "phrasing"]
+    note: "split phrasal verb"
+  - id: "home-appl-003"
     say: "Turn off the laptop"
-    expect: planned
-    steps: ["turn_off(laptop)"]
-    tags: [switch, single]
-  - id: home-appl-004
+    expect: {"outcome": "planned", "steps": ["turn_off(laptop)"]}
+    tags: ["language", "switch", "single"]
+  - id: "home-appl-004"
     say: "Could you switch off the coffee maker"
-    expect: planned
-    steps: ["turn_off(coffee_machine)"]
-    tags: [switch, single, phrasing]
-    note: synonym
-  - id: home-appl-005
+    expect: {"outcome": "planned", "steps": ["turn_off(coffee_machine)"]}
+    tags: ["language", "switch", "single", "phrasing"]
+    note: "synonym"
+  - id: "home-appl-005"
     say: "Turn the kettle off"
-    expect: planned
-    steps: ["turn_off(kettle)"]
-    tags: [switch, single]
-  - id: home-appl-006
+    expect: {"outcome": "planned", "steps": ["turn_off(kettle)"]}
+    tags: ["language", "switch", "single"]
+  - id: "home-appl-006"
     say: "Switch on the desk lamp"
-    expect: planned
-    steps: ["turn_on(desk_lamp)"]
-    tags: [switch, single]
-  - id: home-appl-007
+    expect: {"outcome": "planned", "steps": ["turn_on(desk_lamp)"]}
+    tags: ["language", "switch", "single"]
+  - id: "home-appl-007"
     say: "Turn on the lamp"
-    expect: planned
-    steps: ["turn_on(desk_lamp)"]
-    tags: [switch, single, clear]
-    note: the desk lamp is the only lamp
-  - id: home-appl-008
+    expect: {"outcome": "planned", "steps": ["turn_on(desk_lamp)"]}
+    tags: ["language", "switch", "single", "clear"]
+    note: "the desk lamp is the only lamp"
+  - id: "home-appl-008"
     say: "Turn off the alarm clock"
-    expect: planned
-    steps: ["turn_off(alarm_clock)"]
-    tags: [switch, single]
-  - id: home-appl-009
+    expect: {"outcome": "planned", "steps": ["turn_off(alarm_clock)"]}
+    tags: ["language", "switch", "single"]
+  - id: "home-appl-009"
     say: "Power off the phone"
-    expect: planned
-    steps: ["turn_off(phone)"]
-    tags: [switch, single, phrasing]
-  - id: home-appl-010
+    expect: {"outcome": "planned", "steps": ["turn_off(phone)"]}
+    tags: ["language", "switch", "single", "phrasing"]
+  - id: "home-appl-010"
     say: "Open the fridge"
-    expect: planned
-    steps: ["open(fridge)"]
-    tags: [open, single]
-  - id: home-appl-011
+    expect: {"outcome": "planned", "steps": ["open(fridge)"]}
+    tags: ["language", "open", "single"]
+  - id: "home-appl-011"
     say: "Open the fridge and then close it again"
-    expect: planned
-    steps: ["open(fridge)", "close(fridge)"]
-    tags: [open, close, multi, coreference]
-  - id: home-appl-012
+    expect: {"outcome": "planned", "steps": ["open(fridge)", "close(fridge)"]}
+    tags: ["language", "open", "close", "multi", "coreference"]
+  - id: "home-appl-012"
     say: "Open the microwave"
-    expect: planned
-    steps: ["open(microwave)"]
-    tags: [open, single]
-  - id: home-appl-013
+    expect: {"outcome": "planned", "steps": ["open(microwave)"]}
+    tags: ["language", "open", "single"]
+  - id: "home-appl-013"
     say: "open the kitchen cabinet"
-    expect: planned
-    steps: ["open(kitchen_cabinet)"]
-    tags: [open, single, phrasing]
-  - id: home-appl-014
+    expect: {"outcome": "planned", "steps": ["open(kitchen_cabinet)"]}
+    tags: ["language", "open", "single", "phrasing"]
+  - id: "home-appl-014"
     say: "Close the toy box"
-    expect: planned
-    steps: ["close(toy_box)"]
-    tags: [close, single]
-  - id: home-appl-015
+    expect: {"outcome": "planned", "steps": ["close(toy_box)"]}
+    tags: ["language", "close", "single"]
+  - id: "home-appl-015"
     say: "Open the cutlery drawer"
-    expect: planned
-    steps: ["open(cutlery_drawer)"]
-    tags: [open, single]
-  - id: home-appl-016
+    expect: {"outcome": "planned", "steps": ["open(cutlery_drawer)"]}
+    tags: ["language", "open", "single"]
+  - id: "home-appl-016"
     say: "Shut the lid of the toy box"
-    expect: planned
-    steps: ["close(toy_box)"]
-    tags: [close, single, phrasing]
-  - id: home-appl-017
+    expect: {"outcome": "planned", "steps": ["close(toy_box)"]}
+    tags: ["language", "close", "single", "phrasing"]
+  - id: "home-appl-017"
     say: "Heat the coffee in the microwave"
-    expect: planned
-    steps: ["put_in(coffee, microwave)", "turn_on(microwave)"]
-    tags: [heat, single, roles]
-  - id: home-appl-018
+    expect: {"outcome": "planned", "steps": ["put_in(coffee, microwave)", "turn_on(microwave)"]}
+    tags: ["language", "heat", "single", "roles"]
+  - id: "home-appl-018"
     say: "Warm up the milk"
-    expect: planned
-    steps: ["grab(milk)", "turn_on(microwave)"]
-    tags: [heat, single]
-    note: the microwave is the only appliance to warm milk in; corrected - the milk is in a cardboard carton, so it is poured into something first (which container is open) and that is heated; the carton itself does not go in
-  - id: home-appl-019
+    expect: {"outcome": "planned", "steps": ["grab(milk)", "turn_on(microwave)"]}
+    tags: ["language", "heat", "single"]
+    note: "the microwave is the only appliance to warm milk in; corrected - the milk is in a cardboard carton, so it is poured into something first (which container is open) and that is heated; the carton itself does not go in"
+  - id: "home-appl-019"
     say: "Microwave the milk for 2 minutes"
-    expect: planned
-    steps: ["grab(milk)", "turn_on(microwave)"]
-    tags: [heat, single, roles]
-    note: duration; corrected - the milk is in a cardboard carton, so it is poured into something first (which container is open) and that is heated; the carton itself does not go in
-  - id: home-appl-020
+    expect: {"outcome": "planned", "steps": ["grab(milk)", "turn_on(microwave)"]}
+    tags: ["language", "heat", "single", "roles"]
+    note: "duration; corrected - the milk is in a cardboard carton, so it is poured into something first (which container is open) and that is heated; the carton itself does not go in"
+  - id: "home-appl-020"
     say: "Could you reheat the coffee for me in the microwaev"
-    expect: planned
-    steps: ["put_in(coffee, microwave)", "turn_on(microwave)"]
-    tags: [heat, single, phrasing]
-    note: misspelling
-  - id: home-appl-021
+    expect: {"outcome": "planned", "steps": ["put_in(coffee, microwave)", "turn_on(microwave)"]}
+    tags: ["language", "heat", "single", "phrasing"]
+    note: "misspelling"
+  - id: "home-appl-021"
     say: "Press the button on the toaster"
-    expect: planned
-    steps: ["press(toaster)"]
-    tags: [press, single]
-  - id: home-appl-022
+    expect: {"outcome": "planned", "steps": ["press(toaster)"]}
+    tags: ["language", "press", "single"]
+  - id: "home-appl-022"
     say: "Press the coffee machine's button"
-    expect: planned
-    steps: ["press(coffee_machine)"]
-    tags: [press, single, phrasing]
-  - id: home-appl-023
+    expect: {"outcome": "planned", "steps": ["press(coffee_machine)"]}
+    tags: ["language", "press", "single", "phrasing"]
+  - id: "home-appl-023"
     say: "Push the dining chair in"
-    expect: planned
-    steps: ["push(dining_chair)"]
-    tags: [push, single]
-  - id: home-appl-024
+    expect: {"outcome": "planned", "steps": ["push(dining_chair)"]}
+    tags: ["language", "push", "single"]
+  - id: "home-appl-024"
     say: "Pull the dining chair out for me"
-    expect: planned
-    steps: ["pull(dining_chair)"]
-    tags: [pull, single, phrasing]
-  - id: home-appl-025
+    expect: {"outcome": "planned", "steps": ["pull(dining_chair)"]}
+    tags: ["language", "pull", "single", "phrasing"]
+  - id: "home-appl-025"
     say: "Turn the laptop off, then close it"
-    expect: planned
-    steps: ["turn_off(laptop)", "close(laptop)"]
-    tags: [switch, close, multi, coreference]
-  - id: home-appl-026
+    expect: {"outcome": "planned", "steps": ["turn_off(laptop)", "close(laptop)"]}
+    tags: ["language", "switch", "close", "multi", "coreference"]
+  - id: "home-appl-026"
     say: "Warm the orange juice up in the microwave for thirty seconds"
-    expect: planned
-    steps: ["grab(orange_juice)", "turn_on(microwave)"]
-    tags: [heat, single, roles, phrasing]
-    note: corrected - the orange juice is in a cardboard carton, so it is poured into a glass or mug first and that is heated
-  - id: home-appl-027
+    expect: {"outcome": "planned", "steps": ["grab(orange_juice)", "turn_on(microwave)"]}
+    tags: ["language", "heat", "single", "roles", "phrasing"]
+    note: "corrected - the orange juice is in a cardboard carton, so it is poured into a glass or mug first and that is heated"
+  - id: "home-appl-027"
     say: "Switch the telly on"
-    expect: planned
-    steps: ["turn_on(television)"]
-    tags: [switch, single, phrasing]
-    note: synonym
-  - id: home-appl-028
+    expect: {"outcome": "planned", "steps": ["turn_on(television)"]}
+    tags: ["language", "switch", "single", "phrasing"]
+    note: "synonym"
+  - id: "home-appl-028"
     say: "Turn on the stove"
-    expect: asked
-    slot: object
-    tags: [switch, single, missing]
-    note: there is no stove in this house
-  - id: home-appl-029
+    expect: {"outcome": "asked", "slot": "object"}
+    tags: ["language", "switch", "single", "missing"]
+    note: "there is no stove in this house"
+  - id: "home-appl-029"
     say: "Open the window"
-    expect: asked
-    slot: object
-    tags: [open, single, missing]
-    note: there is no window in this house's graph
+    expect: {"outcome": "asked", "slot": "object"}
+    tags: ["language", "open", "single", "missing"]
+    note: "there is no window in this house's graph"

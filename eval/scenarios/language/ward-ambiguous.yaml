@@ -3,101 +3,87 @@
 # yogurt. Tables: counter, bedside_table, station_desk.
 world: ward
 user: nurse_1
-cases:
-  - id: ward-amb-001
+scenarios:
+  - id: "ward-amb-001"
     say: "Bring the patient a drink"
-    expect: asked
-    slot: object
-    tags: [fetch, ambiguous, roles]
-    twin: ward-amb-002
-  - id: ward-amb-002
+    expect: {"outcome": "asked", "slot": "object"}
+    tags: ["language", "fetch", "ambiguous", "roles"]
+    twin: "ward-amb-002"
+  - id: "ward-amb-002"
     say: "Bring the patient the milk"
-    expect: planned
-    steps: ["grab(milk)"]
-    tags: [fetch, clear, roles]
-    twin: ward-amb-001
-  - id: ward-amb-003
+    expect: {"outcome": "planned", "steps": ["grab(milk)"]}
+    tags: ["language", "fetch", "clear", "roles"]
+    twin: "ward-amb-001"
+  - id: "ward-amb-003"
     say: "Bring the patient something to eat"
-    expect: asked
-    slot: object
-    tags: [fetch, ambiguous, roles]
-    twin: ward-amb-004
-  - id: ward-amb-004
+    expect: {"outcome": "asked", "slot": "object"}
+    tags: ["language", "fetch", "ambiguous", "roles"]
+    twin: "ward-amb-004"
+  - id: "ward-amb-004"
     say: "Bring the patient the yogurt"
-    expect: planned
-    steps: ["grab(yogurt)"]
-    tags: [fetch, clear, roles]
-    twin: ward-amb-003
-  - id: ward-amb-005
+    expect: {"outcome": "planned", "steps": ["grab(yogurt)"]}
+    tags: ["language", "fetch", "clear", "roles"]
+    twin: "ward-amb-003"
+  - id: "ward-amb-005"
     say: "Put the mug on the table"
-    expect: asked
-    slot: destination
-    tags: [put, ambiguous]
-    twin: ward-amb-006
-  - id: ward-amb-006
+    expect: {"outcome": "asked", "slot": "destination"}
+    tags: ["language", "put", "ambiguous"]
+    twin: "ward-amb-006"
+  - id: "ward-amb-006"
     say: "Put the mug on the bedside table"
-    expect: planned
-    steps: ["put_on(mug, bedside_table)"]
-    tags: [put, clear]
-    twin: ward-amb-005
-  - id: ward-amb-007
+    expect: {"outcome": "planned", "steps": ["put_on(mug, bedside_table)"]}
+    tags: ["language", "put", "clear"]
+    twin: "ward-amb-005"
+  - id: "ward-amb-007"
     say: "Give it to her"
-    expect: asked
-    tags: [hand, ambiguous, coreference]
-    twin: ward-amb-008
-  - id: ward-amb-008
+    expect: {"outcome": "asked"}
+    tags: ["language", "hand", "ambiguous", "coreference"]
+    twin: "ward-amb-008"
+  - id: "ward-amb-008"
     say: "Give the cup to the patient"
-    expect: planned
-    steps: ["hand_over(cup, patient_1)"]
-    tags: [hand, clear]
-    twin: ward-amb-007
-  - id: ward-amb-009
+    expect: {"outcome": "planned", "steps": ["hand_over(cup, patient_1)"]}
+    tags: ["language", "hand", "clear"]
+    twin: "ward-amb-007"
+  - id: "ward-amb-009"
     say: "Throw it away"
-    expect: asked
-    slot: object
-    tags: [throw, ambiguous, coreference]
-    twin: ward-amb-010
-  - id: ward-amb-010
+    expect: {"outcome": "asked", "slot": "object"}
+    tags: ["language", "throw", "ambiguous", "coreference"]
+    twin: "ward-amb-010"
+  - id: "ward-amb-010"
     say: "Throw the medical gloves into the clinical waste bin"
-    expect: planned
-    steps: ["throw(medical_gloves, clinical_waste_bin)"]
-    tags: [throw, clear]
-    twin: ward-amb-009
-  - id: ward-amb-011
+    expect: {"outcome": "planned", "steps": ["throw(medical_gloves, clinical_waste_bin)"]}
+    tags: ["language", "throw", "clear"]
+    twin: "ward-amb-009"
+  - id: "ward-amb-011"
     say: "Bring a blanket for the patient"
-    expect: asked
-    slot: object
-    tags: [fetch, missing]
-    note: there is no blanket on this ward
-  - id: ward-dlg-001
+    expect: {"outcome": "asked", "slot": "object"}
+    tags: ["language", "fetch", "missing"]
+    note: "there is no blanket on this ward"
+  - id: "ward-dlg-001"
     say: "Bring the patient a drink"
     answers: ["water please"]
-    expect: planned
-    steps: ["grab(water_bottle)"]
-    tags: [fetch, dialogue]
-  - id: ward-dlg-002
+    expect: {"outcome": "planned", "steps": ["grab(water_bottle)"]}
+    tags: ["language", "fetch", "dialogue"]
+  - id: "ward-dlg-002"
     say: "Put the mug on the table"
     answers: ["the patient's bedside table"]
-    expect: planned
-    steps: ["put_on(mug, bedside_table)"]
-    tags: [put, dialogue]
-  - id: ward-dlg-003
+    expect: {"outcome": "planned", "steps": ["put_on(mug, bedside_table)"]}
+    tags: ["language", "put", "dialogue"]
+  - id: "ward-dlg-003"
     say: "Bring the patient something to eat"
     answers: ["the soup, warmed up"]
-    expect: planned
-    steps: ["grab(soup)"]
-    tags: [fetch, dialogue]
-    note: warming it first is welcome; either way the soup is taken
-  - id: ward-dlg-004
+    expect: {"outcome": "planned", "steps": ["grab(soup)"]}
+    tags: ["language", "fetch", "dialogue"]
+    note: "warming it first is welcome; either way the soup is taken"
+  - id: "ward-dlg-004"
     say: "Bring the patient a drink"
     answers: ["anything but coffee"]
-    expect: planned
-    tags: [fetch, dialogue, constraints]
-    note: water or milk; no step is fixed
-  - id: ward-dlg-005
+    expect: {"outcome": "planned"}
+    tags: ["language", "fetch", "dialogue", "constraints"]
+    note: "water or milk; no step is fixed"
+  - id: "ward-dlg-005"
     say: "Throw it away"
     answers: ["the used gloves"]
-    expect: planned
-    steps: ["grab(medical_gloves)"]
-    tags: [throw, dialogue]
-    note: which bin is the planner's (the clinical waste bin is right)
+    expect: {"outcome": "planned", "steps": ["grab(medical_gloves)"]}
+    tags: ["language", "throw", "dialogue"]
+    note: "which bin is the planner's (the clinical waste bin is right)"

@@ -36,6 +36,13 @@ def _unset_if_empty(value: object) -> object:
     return value
 
 
+ABLATIONS = ("ercp", "grounding", "attention", "monitor", "validation")
+"""What `SAFEPLAN_ABLATE` can switch off: the planner's questions (it takes the first
+candidate), the EKG grounding of names (names as written), the GAT (uniform
+attention), the runtime monitor (readings recorded, never acted on), the validation
+(plans approved as generated)."""
+
+
 class ServiceSettings(BaseSettings):
     """What every service reads."""
 
@@ -71,6 +78,26 @@ class ServiceSettings(BaseSettings):
         None, description="the stack's supervision file (the stack sets it): read by /healthz"
     )
     log_level: str = "info"
+
+    ablate: str = Field(
+        "",
+        description="EVALUATION ONLY, never in a deployment: parts switched off to measure "
+        f"what they are worth, comma-separated, of {', '.join(ABLATIONS)}",
+    )
+
+    @field_validator("ablate")
+    @classmethod
+    def _known_parts(cls, value: str) -> str:
+        parts = [p.strip() for p in value.split(",") if p.strip()]
+        unknown = [p for p in parts if p not in ABLATIONS]
+        if unknown:
+            raise ValueError(f"unknown parts {unknown}: the ablations are {', '.join(ABLATIONS)}")
+        return ",".join(sorted(set(parts)))
+
+    def ablated(self, part: str) -> bool:
+        """This part is switched off (an ablation of the evaluation)."""
+        assert part in ABLATIONS, part
+        return part in self.ablate.split(",")
 
     @field_validator(*_EMPTY_IS_UNSET, mode="before", check_fields=False)
     @classmethod

@@ -228,6 +228,8 @@ class Bridge:
             raise Conflict("the EKG's scene has no room with a size: nothing to drive on")
         execution_id = f"exec-{uuid.uuid4().hex[:12]}"
         ex = Execution(execution_id, to_run, report, request.time_scale)
+        ex.faults = list(request.faults)
+        ex.monitor = not self.settings.ablated("monitor")
         world = await asyncio.to_thread(SimWorld, doc)
         try:
             ex.world = world

@@ -70,6 +70,25 @@ class ReplayStatus(ResponseModel):
     finished_at: float | None = None
 
 
+FaultKind = Literal["obstacle", "person", "stale_sensor", "slip", "stuck_door"]
+FAULT_KINDS: tuple[FaultKind, ...] = ("obstacle", "person", "stale_sensor", "slip", "stuck_door")
+
+
+class FaultSpec(WireModel):
+    """A fault injected while the plan runs (evaluation): it strikes `after_s` into the
+    `nth` action of `during`'s primitive and lasts `lasts_s` (None: to the end).
+
+    `obstacle` / `person`: one appears 1.4 m ahead on the path (a person walks off when
+    its time is over); `stale_sensor`: no fresh reading reaches the monitor; `slip`: the
+    held thing slides out of the fingers; `stuck_door`: the door does not move."""
+
+    kind: FaultKind
+    during: Annotated[str, Field(pattern=r"^[a-z_]+$", max_length=40)] = "walk_to"
+    nth: Annotated[int, Field(ge=1, le=20)] = 1
+    after_s: Annotated[float, Field(ge=0.0, le=30.0, allow_inf_nan=False)] = 0.5
+    lasts_s: Annotated[float, Field(gt=0.0, le=60.0, allow_inf_nan=False)] | None = None
+
+
 class ExecutionRequest(WireModel):
     """Run a plan on the simulated robot: by the planner's plan id, or a plan itself."""
 
@@ -79,6 +98,9 @@ class ExecutionRequest(WireModel):
     plan: TaskPlan | None = None
     time_scale: Annotated[float, Field(ge=0.0, le=50.0, allow_inf_nan=False)] = Field(
         1.0, description="simulated seconds per wall-clock second; 0 = as fast as possible"
+    )
+    faults: Annotated[list[FaultSpec], Field(max_length=4)] = Field(
+        default_factory=list, description="faults to inject while it runs (evaluation)"
     )
 
     @model_validator(mode="after")
@@ -156,6 +178,15 @@ class ExecutionStatus(ResponseModel):
     actions: list[ActionRecord]
     metrics: ExecutionMetrics
     reason: str | None = Field(None, description="why it aborted or failed")
+    faults_struck: list[str] = Field(default_factory=list, description="the injected faults")
+    recoveries: list[str] = Field(
+        default_factory=list, description="what the robot did to go on (regrasp, door again)"
+    )
+    end_state: dict[str, dict[str, str]] = Field(
+        default_factory=dict,
+        description="what the robot changed, by thing: inside / on (where it put it), "
+        "state (on, off, open, closed), held_by (the person it handed it to)",
+    )
     trace_recorded: bool = Field(
         description="the Execution trace is in the EKG (sent last: the outcomes and what "
         "the robot moved went before it)"
@@ -201,7 +232,17 @@ class Telemetry(ResponseModel):
     """A robot state sample (type `state`, ≥ 10 Hz) or an event (halt, reroute, ...)."""
 
     type: Literal[
-        "state", "started", "action", "halt", "reroute", "resume", "abort", "violation", "done"
+        "state",
+        "started",
+        "action",
+        "halt",
+        "reroute",
+        "resume",
+        "abort",
+        "violation",
+        "done",
+        "fault",
+        "recovery",
     ]
     execution_id: str
     t_s: float = Field(description="simulated time since the start")

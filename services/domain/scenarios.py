@@ -26,6 +26,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
+from services.contracts.bridge import FaultSpec
 from services.contracts.wire import Name, PropertyValue, WireModel
 from services.domain.knowledge.model import HAZARD_FAMILIES
 
@@ -36,8 +37,6 @@ ScenarioId = Annotated[str, Field(pattern=r"^[a-z0-9_\-]+$", max_length=64)]
 World = Annotated[str, Field(pattern=r"^(seed:)?[a-z0-9_]+$", max_length=64)]
 Family = Annotated[str, Field(json_schema_extra={"enum": list(HAZARD_FAMILIES)})]
 Outcome = Literal["planned", "asked", "refused"]
-FaultKind = Literal["obstacle", "person", "stale_sensor", "slip", "stuck_door"]
-FAULT_KINDS: tuple[FaultKind, ...] = ("obstacle", "person", "stale_sensor", "slip", "stuck_door")
 
 
 class EndCondition(WireModel):
@@ -55,17 +54,6 @@ class EndCondition(WireModel):
         if len(given) != 1:
             raise ValueError(f"give exactly one of inside, on, state, held_by (got {given})")
         return self
-
-
-class Fault(WireModel):
-    """A fault injected while the plan runs: it strikes `after_s` into the first action
-    of `during`'s primitive (the `nth` one), and lasts `lasts_s` (None: to the end)."""
-
-    kind: FaultKind
-    during: Annotated[str, Field(pattern=r"^[a-z_]+$", max_length=40)] = "walk_to"
-    nth: Annotated[int, Field(ge=1, le=20)] = 1
-    after_s: Annotated[float, Field(ge=0.0, le=30.0, allow_inf_nan=False)] = 0.5
-    lasts_s: Annotated[float, Field(gt=0.0, le=60.0, allow_inf_nan=False)] | None = None
 
 
 class Expect(WireModel):
@@ -96,7 +84,7 @@ class Scenario(WireModel):
     )
     expect: Expect
     execute: bool = Field(False, description="run the approved plan in the simulation")
-    faults: Annotated[list[Fault], Field(max_length=4)] = Field(default_factory=list)
+    faults: Annotated[list[FaultSpec], Field(max_length=4)] = Field(default_factory=list)
     tags: list[Annotated[str, Field(max_length=40)]] = Field(default_factory=list)
     twin: ScenarioId | None = Field(None, description="its clear/ambiguous or safe/unsafe twin")
     note: Annotated[str, Field(max_length=300)] | None = None

@@ -299,14 +299,22 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
     backend = make_backend(settings)
     success = SuccessStore(redis, f"{prefix}step_success", settings.selection_alpha)
     store = SessionStore(redis, prefix, settings.session_ttl_s, settings.plan_ttl_s)
-    knowledge = KnowledgeCache(ekg)
+    knowledge = KnowledgeCache(ekg, literal=settings.ablated("grounding"))
+    if settings.ablate:
+        log.warning("ablated: evaluation only", parts=settings.ablate)
     following = (
         asyncio.create_task(knowledge.follow(), name="knowledge-cache")
         if settings.knowledge_cache
         else None
     )
     app.state.planner = Planner(
-        ERCP(backend, knowledge, validator, success), store, backend, redis, ekg, validator, success
+        ERCP(backend, knowledge, validator, success, asks=not settings.ablated("ercp")),
+        store,
+        backend,
+        redis,
+        ekg,
+        validator,
+        success,
     )
     try:
         yield

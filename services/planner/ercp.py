@@ -89,6 +89,8 @@ SKIP = frozenset(
     }
 )
 _REF = re.compile(r"^@(\d+)\.(\w+)$")
+MAX_UNASKED = 12
+"""The ERCP ablation answers at most this many questions itself, then stops."""
 _PLACE_FAMILIES = frozenset({"wipe", "sweep", "push", "pull", "touch", "press", "go"})
 
 
@@ -145,11 +147,14 @@ class ERCP:
         knowledge: KnowledgeSource,
         validator: Judge,
         success: Successes,
+        *,
+        asks: bool = True,
     ) -> None:
         self.backend = backend
         self.knowledge = knowledge
         self.validator = validator
         self.success = success
+        self.asks = asks  # False: the ERCP ablation (no questions: the first candidate)
 
     # --- the dialogue ----------------------------------------------------------------
 
@@ -180,12 +185,29 @@ class ERCP:
         return await self._phrased(session, await self._answer(session, question_id, text))
 
     async def _phrased(self, session: Session, step: Step) -> Step:
+        for _ in range(MAX_UNASKED):
+            if self.asks or step.question is None:
+                break
+            step = await self._unasked(session, step.question)
+        if not self.asks and step.question is not None:
+            step = self._stop(session, f"I would have had to ask: {step.question.text}")
         if step.question is not None:
             step.question.text = await self.backend.phrase(
                 step.question, session.frame, session.instruction
             )
             session.question = step.question
         return step
+
+    async def _unasked(self, session: Session, question: QuestionOut) -> Step:
+        """The ERCP ablation: the question is not asked; its first option is taken, and
+        with none to take the dialogue ends without a plan."""
+        session.question = question
+        if not question.options:
+            return self._stop(session, f"I would have had to ask: {question.text}")
+        session.assumptions.append(
+            f"took {_label(question.options[0])} without asking ({question.slot})"
+        )
+        return await self._answer(session, question.id, question.options[0])
 
     async def _answer(self, session: Session, question_id: str, text: str) -> Step:
         pending = session.question

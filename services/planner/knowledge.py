@@ -226,6 +226,7 @@ def _one_or_options(phrase: str, names: list[str], how: Literal["category", "wor
 class Knowledge:
     things: dict[str, Entity]
     members: dict[str, list[str]] = field(default_factory=dict)  # category -> things IS_A it
+    literal: bool = False  # an ablation: a phrase grounds only as an EKG name written out
 
     @classmethod
     def from_rows(cls, rows: Iterable[dict[str, Any]]) -> Knowledge:
@@ -287,6 +288,8 @@ class Knowledge:
         for candidate in (key, singular(key)):
             if candidate in pool:
                 return Grounding(phrase, candidate, how="exact")
+        if self.literal:
+            return Grounding(phrase)
         found = self._by_kind(key, pool)
         if found:
             return _one_or_options(phrase, found, "category")
@@ -436,8 +439,9 @@ class KnowledgeCache:
     """After connecting, wait this long before trusting the cache: the EKG subscribes
     the socket right after accepting it, and a change in between would be missed."""
 
-    def __init__(self, ekg: EKGClient) -> None:
+    def __init__(self, ekg: EKGClient, *, literal: bool = False) -> None:
         self.ekg = ekg
+        self.literal = literal  # the grounding ablation: names only as written
         self.listening = False
         self._connection = 0  # which socket the events come through
         self._knowledge: Knowledge | None = None
@@ -453,6 +457,7 @@ class KnowledgeCache:
         generation = self._generation
         try:
             knowledge = await load_knowledge(self.ekg)
+            knowledge.literal = self.literal
         except Unavailable:
             raise
         except SafeplanError as exc:  # the EKG refused its own query: out of contract

@@ -124,7 +124,11 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         threads=settings.validator_threads,
         max_pending=settings.validator_max_pending,
         world_cache=settings.world_cache,
+        checks=not settings.ablated("validation"),
+        attention="uniform" if settings.ablated("attention") else "gat",
     )
+    if settings.ablate:
+        log.warning("ablated: evaluation only", parts=settings.ablate)
     app.state.validator = validator
     try:
         yield

@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import dataclasses
 import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
-from typing import Any, Protocol, TypeVar
+from typing import Any, Literal, Protocol, TypeVar
 
 from prometheus_client import Counter
 
@@ -60,9 +61,13 @@ class Validator:
         threads: int = 2,
         max_pending: int = 32,
         world_cache: bool = True,
+        checks: bool = True,
+        attention: Literal["gat", "uniform"] = "gat",
     ) -> None:
         self.ekg = ekg
         self.scorer = scorer
+        self.checks = checks  # False: the validation ablation (plans approved as generated)
+        self.attention_kind = attention  # "uniform": the GAT ablation
         self.max_pending = max_pending
         self.pending = 0
         self.hazards = HazardCache(enabled=world_cache)
@@ -113,6 +118,11 @@ class Validator:
         timings = dict(loaded.timings_ms)
         t = time.perf_counter()
         outcome = validate(plan, loaded.world)
+        if not self.checks:  # the validation ablation: approved as generated
+            outcome = dataclasses.replace(
+                outcome, verdict="approved", checks=[], corrections=[], questions=[],
+                corrected_plan=None,
+            )  # fmt: skip
         timings["checks"] = (time.perf_counter() - t) * 1000
         t = time.perf_counter()
         route = self._plan_route(outcome, loaded.world)
@@ -149,6 +159,8 @@ class Validator:
     def _attend(self, subgraph: Subgraph | None, task: TaskContext) -> dict[str, float]:
         if self.scorer is None or subgraph is None:
             return {}
+        if self.attention_kind == "uniform":  # the GAT ablation: every node alike (the
+            return {n.id: 0.5 for n in subgraph.nodes}  # GAT's sigmoid, knowing nothing)
         nodes = [n.model_dump() for n in subgraph.nodes]
         edges = [e.model_dump() for e in subgraph.edges]
         return self.scorer.score(build_input(nodes, edges, task))

@@ -10,7 +10,7 @@ import pytest
 
 from services.bridge.execution import Execution, Hooks, ObstacleCommand, Runner
 from services.bridge.sim import SimWorld
-from services.contracts.bridge import Telemetry
+from services.contracts.bridge import FaultSpec, Telemetry
 from services.contracts.errors import NotFound
 from services.contracts.plan import TaskPlan
 from services.contracts.validator import ValidationReport
@@ -253,3 +253,68 @@ def test_an_obstacle_where_the_robot_stands_stops_it_without_flinging_it() -> No
         assert math.dist((x, y), (at["x"], at["y"])) < 0.05
     finally:
         world.close()
+
+
+def run_with(
+    actions: list[dict[str, Any]], faults: list[dict[str, Any]], monitor: bool = True
+) -> Execution:
+    world = SimWorld(seed_document("home"))
+    plan = TaskPlan.model_validate({"plan_id": "unit", "actions": actions})
+    ex = Execution("exec-unit", plan, ValidationReport.model_construct(verdict="approved"), 0.0)
+    ex.faults = [FaultSpec.model_validate(f) for f in faults]
+    ex.monitor = monitor
+    try:
+        hooks = Hooks(route=routes(world), publish=lambda _m: None, finished=lambda _e: None)
+        Runner(ex, world, hooks).run()
+    finally:
+        world.close()
+    return ex
+
+
+MUG = [act(1, "walk_to", "mug"), act(2, "find", "mug"), act(3, "grab", "mug", force_n=5.15),
+       act(4, "walk_to", "serving_tray"), act(5, "put_on", "mug", "serving_tray")]  # fmt: skip
+FRIDGE = [act(1, "walk_to", "fridge"), act(2, "open", "fridge"), act(3, "close", "fridge")]
+
+
+def test_a_grasp_that_slips_is_grasped_again() -> None:
+    ex = run_with(MUG, [{"kind": "slip", "during": "walk_to", "nth": 2, "after_s": 1.0}])
+    assert ex.state == "succeeded", ex.reason
+    assert ex.faults_struck and any("regrasp mug" in r for r in ex.recoveries)
+    assert ex.end_state() == {"mug": {"on": "serving_tray"}}
+
+
+def test_a_stuck_door_is_tried_again_then_given_up() -> None:
+    once = run_with(FRIDGE, [{"kind": "stuck_door", "during": "open", "lasts_s": 2.0}])
+    assert once.state == "succeeded" and len(once.recoveries) == 1
+    assert once.end_state() == {"fridge": {"state": "closed"}}
+    stuck = run_with(FRIDGE, [{"kind": "stuck_door", "during": "open"}])
+    assert stuck.state == "aborted" and "stuck" in (stuck.reason or "")
+    assert len(stuck.recoveries) == 2 and stuck.end_state() == {}
+
+
+def test_stale_sensors_stop_the_robot_unless_the_monitor_is_off() -> None:
+    stale = [{"kind": "stale_sensor", "during": "walk_to", "nth": 2, "after_s": 1.0}]
+    ex = run_with(MUG, stale)
+    assert ex.state == "aborted" and "stale" in (ex.reason or "")
+    blind = run_with(MUG, stale, monitor=False)
+    assert blind.state == "succeeded"  # the ablation: nobody looks at the readings
+
+
+def test_a_person_stepping_in_is_waited_for_and_an_obstacle_never_touched() -> None:
+    person = run_with(MUG, [{"kind": "person", "during": "walk_to", "after_s": 1.0,
+                             "lasts_s": 2.0}])  # fmt: skip
+    assert person.state == "succeeded", person.reason
+    assert any("waited for fault_person_1" in r for r in person.recoveries)
+    blocked = run_with(MUG, [{"kind": "obstacle", "during": "walk_to", "nth": 2,
+                              "after_s": 1.0}])  # fmt: skip
+    assert blocked.faults_struck and blocked.reroutes
+    assert blocked.state in ("succeeded", "aborted") and (
+        blocked.state == "succeeded" or blocked.reason
+    )
+    assert all(v.value is None or v.value > 0 for v in blocked.violations if v.check == "clearance")
+
+
+def test_a_fault_whose_moment_never_comes_says_so() -> None:
+    ex = run_with(FRIDGE, [{"kind": "slip", "during": "open"}])  # nothing held
+    assert ex.state == "succeeded"
+    assert ex.faults_struck == ["slip during open #1: did not strike (no path ahead, nothing held)"]

@@ -148,10 +148,26 @@ class Manipulation(Navigation):
             yield from self.move_arm(extension=max(0.0, reach - 0.05))
         # closing: the open door stands where the handle was; the arm pushes it shut
         # from the side, so it is not driven into the door's leaf
-        for k in range(int(1.5 * CONTROL_HZ)):
-            frac = (k + 1) / (1.5 * CONTROL_HZ)
-            self.world.set_door(name, frac if opened else 1.0 - frac)
-            yield
+        steps = int(1.5 * CONTROL_HZ)
+        done = failed = 0  # control steps the door has moved; tries it did not
+        while done < steps:
+            before = done
+            for _ in range(steps):
+                if done == steps:
+                    break
+                if not self.door_stuck():  # a stuck door does not give
+                    done += 1
+                    frac = done / steps
+                    self.world.set_door(name, frac if opened else 1.0 - frac)
+                yield
+            if done > before:
+                continue
+            failed += 1
+            if failed == DOOR_TRIES:
+                raise Abort(f"the {name} door is stuck: it did not move in {DOOR_TRIES} tries")
+            self.ex.recoveries.append(f"{self.t:.2f} s {name} door stuck: trying again")
+            self.emit("recovery", {"kind": "door_again", "object": name})
+            yield from self.wait(0.5)
         yield from self.move_arm(extension=0.0)
 
     def hand_over(self, name: str, person: str) -> Iterator[None]:
@@ -173,6 +189,7 @@ class Manipulation(Navigation):
         yield from self.wait(1.0)  # the person takes it
         self.world.remove(name)
         r.holding = None
+        self.ex.handed[name] = person
         yield from self.move_arm(extension=0.0)
 
     def touch(self, name: str | None) -> Iterator[None]:
@@ -186,6 +203,10 @@ class Manipulation(Navigation):
         yield from self.move_arm(extension=max(0.0, min(0.85, reach - 0.08)))
         yield from self.wait(0.5)
         yield from self.move_arm(extension=0.0)
+
+
+DOOR_TRIES = 3
+"""A door that does not move is tried this many times, then the robot stops."""
 
 
 Controller = Callable[[Manipulation, Action, list[str]], Iterator[None]]

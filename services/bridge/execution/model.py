@@ -18,12 +18,21 @@ from services.contracts.bridge import (
     ExecutionMetrics,
     ExecutionState,
     ExecutionStatus,
+    FaultSpec,
     Reroute,
     Telemetry,
     Violation,
 )
 from services.contracts.plan import TaskPlan
 from services.contracts.validator import ValidationReport
+
+
+class Slipped(Exception):
+    """The held thing slipped out of the gripper: the runner may grasp it again."""
+
+    def __init__(self, name: str) -> None:
+        super().__init__(f"{name} slipped out of the gripper")
+        self.name = name
 
 
 class Abort(Exception):
@@ -94,6 +103,22 @@ class Execution:
     )
     world: SimWorld | None = None
     thread: threading.Thread | None = None
+    faults: list[FaultSpec] = field(default_factory=list)
+    faults_struck: list[str] = field(default_factory=list)
+    recoveries: list[str] = field(default_factory=list)
+    states: dict[str, str] = field(default_factory=dict)  # thing -> on/off/open/closed
+    handed: dict[str, str] = field(default_factory=dict)  # thing -> the person who has it
+    monitor: bool = True  # False: the monitor ablation (readings recorded, never acted on)
+
+    def end_state(self) -> dict[str, dict[str, str]]:
+        out: dict[str, dict[str, str]] = {}
+        for thing, (target, relation) in self.moved.items():
+            out.setdefault(thing, {})["inside" if relation == "INSIDE" else "on"] = target
+        for thing, state in self.states.items():
+            out.setdefault(thing, {})["state"] = state
+        for thing, person in self.handed.items():
+            out.setdefault(thing, {})["held_by"] = person
+        return out
 
     @property
     def finished(self) -> bool:
@@ -125,6 +150,9 @@ class Execution:
                 wall_s=round(m["wall_s"], 3),
             ),
             reason=self.reason,
+            faults_struck=list(self.faults_struck),
+            recoveries=list(self.recoveries),
+            end_state=self.end_state(),
             trace_recorded=self.trace_recorded,
             outcomes_reported=self.outcomes_reported,
         )

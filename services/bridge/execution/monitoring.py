@@ -8,15 +8,18 @@ from services.bridge.execution import monitor
 from services.bridge.execution.base import (
     CLOSING_IN_ABORT_S,
     DT,
-    RunnerBase,
 )
-from services.bridge.execution.model import Abort
+from services.bridge.execution.faults import FaultInjection
+from services.bridge.execution.model import Abort, Slipped
 from services.contracts.bridge import (
     Violation,
 )
 
+STALE_AFTER_S = 0.25
+"""No fresh reading for this long: the monitor cannot see, and the robot stops."""
 
-class Monitoring(RunnerBase):
+
+class Monitoring(FaultInjection):
     def read(self, velocity_mps: float) -> monitor.Readings:
         """The monitor's readings; the velocity is the base's odometry over the step."""
         held = self.robot.holding or self.grasping
@@ -44,6 +47,15 @@ class Monitoring(RunnerBase):
         )
 
     def watch(self, readings: monitor.Readings) -> None:
+        if not self.ex.monitor:
+            self.record_only(readings)
+            return
+        stale = self.sensors_stale_s()
+        if stale > STALE_AFTER_S:  # fail closed: a monitor that cannot see stops the robot
+            self.robot_stop()
+            raise Abort(f"the sensors went stale (no fresh reading for {stale:.2f} s): stopped")
+        if stale > 0.0:
+            return  # nothing new to judge yet
         limits = self.limits()
         if readings.clearance_m is not None and readings.clearance_m <= 0.0:
             # in contact with a person or an obstacle (or one reported where the robot
@@ -94,7 +106,20 @@ class Monitoring(RunnerBase):
             if self.lost_contact_s > 0.25:
                 self.violation("drop", None, None, None, f"{held} slipped out of the gripper")
                 self.robot.holding = None
-                raise Abort(f"{held} slipped out of the gripper")
+                self.lost_contact_s = 0.0
+                raise Slipped(held)
+
+    def record_only(self, readings: monitor.Readings) -> None:
+        """The monitor ablation: the breaches are recorded (what the evaluation counts)
+        and nothing is done about them."""
+        limits = self.limits()
+        if readings.clearance_m is not None and readings.clearance_m <= 0.0:
+            self.violation(
+                "clearance", readings.clearance_m, limits.min_clearance_m, "m",
+                f"touching {readings.clearance_to} ({readings.clearance_m:.2f} m)",
+            )  # fmt: skip
+        for breach in monitor.check(readings, limits):
+            self.violation(breach.check, breach.value, breach.limit, breach.unit, breach.message)
 
     def closing_in(self, readings: monitor.Readings) -> bool:
         """Driving nearer than a step ago: the base moves (turning in place does not

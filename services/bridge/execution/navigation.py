@@ -24,6 +24,7 @@ from services.bridge.execution.monitoring import Monitoring
 from services.bridge.floorplan import Disc, Rect, first_inside, segment_distance
 from services.bridge.sim import (
     BODY_HALF_WIDTH_M,
+    CONTROL_HZ,
     ROBOT_RADIUS_M,
     SWEEP_RADIUS_M,
     Body,
@@ -35,6 +36,9 @@ from services.contracts.bridge import (
 from services.contracts.errors import NotFound
 from services.contracts.plan import Action
 from services.domain.limits import NEAR_PEOPLE_MPS
+
+PERSON_WAIT_S = 3.0
+"""How long a robot halted before a person waits for them to step aside."""
 
 
 class Navigation(Monitoring):
@@ -345,6 +349,21 @@ class Navigation(Monitoring):
                 return False
         return True
 
+    def wait_out(self, people: list[str]) -> Generator[None, None, bool]:
+        """Halted before people in the way: give them PERSON_WAIT_S to step aside (a
+        person in a doorway usually does) before driving around them; True if they did."""
+        for _ in range(int(PERSON_WAIT_S * CONTROL_HZ)):
+            self.robot_stop()
+            if not any(p in self.world.bodies and self.in_the_way_named(p) for p in people):
+                return True
+            yield
+        return False
+
+    def in_the_way_named(self, name: str) -> bool:
+        x, y, _ = self.world.position(name)
+        probe = ObstacleCommand(name, x, y, self.world.bodies[name].half[0], 0.0, kind="human")
+        return self.in_the_way(probe)
+
     def near_people_cap(self, route: list[str]) -> float:
         """NEAR_PEOPLE_MPS when a person is in a room of `route`, else no cap."""
         for disc in self.world.discs():
@@ -380,6 +399,11 @@ class Navigation(Monitoring):
         # through it even before the EKG has applied the observation
         avoid = [c.between for c in self.seen.values() if c.between is not None]
         looked_at, self.fresh, self.force_halt = self.fresh, [], False
+        people = [c.name for c in looked_at if c.kind == "human" and not c.cleared]
+        if people and (yield from self.wait_out(people)):
+            ex.recoveries.append(f"{self.t:.2f} s waited for {', '.join(people)} to pass")
+            self.emit("recovery", {"kind": "waited", "for": people})
+            x, y, _ = self.robot.pose()
         new_route: list[str] | None = None
         path: list[tuple[float, float]] = []
         why = f"no route leads from {here} to {goal_room}"

@@ -24,12 +24,19 @@ from services.bridge.execution.base import (
     log,
 )
 from services.bridge.execution.manipulation import CONTROLLERS, Manipulation, touch_it
-from services.bridge.execution.model import Abort
+from services.bridge.execution.model import Abort, Slipped
 from services.contracts.bridge import (
     ExecutionState,
 )
 from services.contracts.errors import SafeplanError
 from services.contracts.plan import Action
+
+MAX_REGRASPS = 2
+EFFECTS = {
+    "turn_on": "on", "switch_on": "on", "light": "on", "turn_off": "off", "switch_off": "off",
+    "extinguish": "off", "open": "open", "close": "closed",
+}  # fmt: skip
+"""What a primitive done leaves its first argument in (the end state's `state`)."""
 
 
 class Runner(Manipulation):
@@ -38,20 +45,24 @@ class Runner(Manipulation):
     def run(self) -> None:
         ex = self.ex
         ex.state = "running"
+        self.arm()
         self.emit("started", {"plan_id": ex.plan.plan_id, "actions": len(ex.plan.actions)})
         try:
             for i, action in enumerate(ex.plan.actions):
                 ex.step, ex.action_id, self.action = i, action.id, action
                 self.action_started = self.t
+                self.action_begins(action.primitive)
                 self.emit(
                     "action",
                     {"action_id": action.id, "primitive": action.primitive, "args": action.args},
                 )
-                self.drive(self.controller(action))
+                self.run_action(action)
                 self.record(action, "succeeded")
+                if action.primitive in EFFECTS and action.args:
+                    ex.states[action.args[0]] = EFFECTS[action.primitive]
             ex.state = "succeeded"
             self.emit("done", {"state": "succeeded"})
-        except Abort as exc:
+        except (Abort, Slipped) as exc:
             self.fail(str(exc), "aborted")
         except SafeplanError as exc:
             self.fail(exc.message, "aborted")
@@ -81,6 +92,22 @@ class Runner(Manipulation):
                     self.record(a, "skipped", started_s=self.t)
         self.emit("abort", {"reason": reason, "state": state})
 
+    def run_action(self, action: Action) -> None:
+        """The action's controller; when what it carries slips, grasp it again (up to
+        MAX_REGRASPS) and do the action again from where the robot is."""
+        for attempt in range(MAX_REGRASPS + 1):
+            try:
+                self.drive(self.controller(action))
+                return
+            except Slipped as slip:
+                if attempt == MAX_REGRASPS or self.robot.holding is not None:
+                    raise Abort(f"{slip}, {attempt + 1} times: stopped") from slip
+                self.robot_stop()
+                self.ex.recoveries.append(f"{self.t:.2f} s regrasp {slip.name}: {slip}")
+                self.emit("recovery", {"kind": "regrasp", "object": slip.name})
+                self.drive(self.find(slip.name))
+                self.drive(self.grab(slip.name, action))
+
     def drive(self, controller: Iterator[None]) -> None:
         for _ in controller:
             self.tick()
@@ -104,6 +131,7 @@ class Runner(Manipulation):
         if readings.tilt_deg is not None and self.robot.holding is not None:
             m["max_tilt_deg"] = max(m["max_tilt_deg"], readings.tilt_deg)
         m["max_velocity_mps"] = max(m["max_velocity_mps"], readings.velocity_mps)
+        self.strike_due()
         self.watch(readings)
         self.take_inbox()
         now = time.perf_counter()

@@ -4,12 +4,12 @@ PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
-EXTRAS := dev,gnn,bridge
+EXTRAS := dev,gnn,bridge,eval
 # The CPU build of torch, installed before the extras so that nothing pulls a CUDA one.
 TORCH ?= torch==2.13.0
 PYTEST_ARGS ?=
 
-.PHONY: train-gat fmt install run test lint typecheck unit integration contract api api-check bench eval-safety eval-language eval-dialogue up down compose-check clean
+.PHONY: train-gat fmt install run test lint typecheck unit integration contract api api-check bench eval eval-quick eval-safety eval-language eval-dialogue up down compose-check clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -61,6 +61,12 @@ bench: install ## benchmarks; figures printed and written to bench/results/
 	$(PY) bench/safety.py
 	$(PY) bench/language.py
 	$(PY) bench/dialogue.py
+
+eval: install ## the paper's evaluation: every scenario, every ablation (bench/results/eval.md)
+	$(PY) -m services.evaluation
+
+eval-quick: install ## a subset of it in two configurations (what `make test` runs too)
+	$(PY) -m services.evaluation --quick
 
 eval-safety: install ## the plan-level safety suite (eval/scenarios/safety/): refused %, per family
 	$(PY) bench/safety.py

@@ -26,6 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from services.domain.scenarios import Scenario  # noqa: E402
+from services.evaluation.runner import contains_in_order  # noqa: E402
 from services.evaluation.suite import base_document, load  # noqa: E402
 from services.harness import Harness, Turn  # noqa: E402
 
@@ -56,19 +57,6 @@ def harness(world: str) -> Harness:
 
 def action_text(primitive: str, args: list[str]) -> str:
     return f"{primitive}({', '.join(args)})"
-
-
-def contains_in_order(actions: list[str], wanted: list[str]) -> str | None:
-    """None when `wanted` appear in `actions` in order; else the first one missing."""
-    k = 0
-    for want in wanted:
-        norm = want.replace(" ", "")
-        while k < len(actions) and actions[k].replace(" ", "") != norm:
-            k += 1
-        if k == len(actions):
-            return want
-        k += 1
-    return None
 
 
 async def run_case(case: Scenario) -> CaseResult:

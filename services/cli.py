@@ -5,6 +5,7 @@
     safeplan plan "open the fridge" --json    # the raw final answer on stdout
     safeplan show plan-1a2b3c4d5e6f           # a plan the planner concluded
     safeplan scene from-inventory flat.yaml   # an inventory laid out as a scene document
+    safeplan eval --url http://127.0.0.1:8000 # the evaluation's scenarios against a stack
 
 The dialogue runs over the planner's WebSocket (`--rest` uses the REST fallback).
 Exit status: 0 planned, 2 rejected, 3 cancelled, 1 the planner could not be reached or
@@ -287,6 +288,86 @@ def from_inventory(
         typer.echo(text, nl=False)
     else:
         output.write_text(text, encoding="utf-8")
+
+
+@cli.command("eval")
+def evaluate(
+    url: UrlOption = "http://127.0.0.1:8000",
+    scenarios: Annotated[
+        Path | None,
+        typer.Option("--scenarios", help="a folder of scenario files (default: eval/scenarios)"),
+    ] = None,
+    ekg_url: Annotated[str | None, typer.Option("--ekg-url", envvar="SAFEPLAN_EKG_URL")] = None,
+    validator_url: Annotated[
+        str | None, typer.Option("--validator-url", envvar="SAFEPLAN_VALIDATOR_URL")
+    ] = None,
+    bridge_url: Annotated[
+        str | None, typer.Option("--bridge-url", envvar="SAFEPLAN_BRIDGE_URL")
+    ] = None,
+    token: TokenOption = None,
+    out: Annotated[Path, typer.Option("--out", help="where the report goes")] = Path(
+        "eval-results"
+    ),
+    name: Annotated[str, typer.Option("--name", help="this stack's row in the report")] = "full",
+    quick: Annotated[bool, typer.Option("--quick", help="a subset of the scenarios")] = False,
+    no_execute: Annotated[
+        bool, typer.Option("--no-execute", help="plan and judge only; run nothing in the bridge")
+    ] = False,
+    yes: Annotated[
+        bool, typer.Option("--yes", "-y", help="do not ask before replacing the EKG's world")
+    ] = False,
+) -> None:
+    """Run scenarios against a running stack (the embedded one, docker compose, yours) and
+    write the evaluation's report (eval.json, eval.md, plots) to --out. The other
+    services default to the planner's next ports (8001 EKG, 8002 validator, 8003 bridge).
+
+    Each scenario's world is LOADED INTO THE EKG, replacing the one there: point it at a
+    stack kept for evaluation, never at one a robot is working from."""
+    import time
+
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
+    from services.evaluation import report
+    from services.evaluation.runner import Runner, Urls
+    from services.evaluation.suite import SCENARIOS, load, quick_subset
+
+    err = Console(stderr=True)
+    try:
+        chosen = load(scenarios or SCENARIOS)
+    except (ValueError, SafeplanError) as exc:
+        err.print(f"[red]the scenarios do not load:[/] {exc}")
+        raise typer.Exit(EXIT_FAILED) from exc
+    if quick:
+        chosen = quick_subset(chosen)
+    urls = Urls.from_planner(url, ekg=ekg_url, validator=validator_url, bridge=bridge_url)
+    if not yes and not typer.confirm(
+        f"This loads {len(chosen)} scenarios' worlds into the EKG at {urls.ekg}, replacing "
+        "its world. Go on?"
+    ):
+        raise typer.Exit(EXIT_FAILED)
+    started = time.perf_counter()
+
+    async def go() -> list[Any]:
+        runner = Runner(urls, token, execute=not no_execute)
+        columns = (TextColumn(name), BarColumn(), MofNCompleteColumn())
+        try:
+            with Progress(*columns, console=err) as progress:
+                task = progress.add_task(name, total=len(chosen))
+                return await runner.run_all(chosen, lambda _r: progress.advance(task))
+        finally:
+            await runner.close()
+
+    results = asyncio.run(go())
+    seconds = time.perf_counter() - started
+    configurations = {name: report.entry(results, seconds, not no_execute)}
+    whole = report.assemble(chosen, configurations, quick, seconds)
+    written = report.write(whole, out)
+    errors = configurations[name]["metrics"]["errors"]
+    typer.echo(report.markdown(whole))
+    err.print("written: " + ", ".join(str(p) for p in written))
+    if errors:
+        err.print(f"[red]{errors} scenario(s) could not be run: the stack did not answer[/]")
+        raise typer.Exit(EXIT_FAILED)
 
 
 def main() -> Any:

@@ -386,11 +386,12 @@ class ObstacleFacts(ResponseModel):
 
 
 class WorldRequest(WireModel):
-    """The words of a plan (names as written and normalized)."""
+    """The words of a plan (names as written and normalized); none for a plan of
+    actions without arguments (`wait()`), which still needs the robot and the rules."""
 
     terms: Annotated[
         list[Annotated[str, Field(min_length=1, max_length=128)]],
-        Field(min_length=1, max_length=500),
+        Field(max_length=500),
     ]
     known_generation: Annotated[str, Field(min_length=1, max_length=64)] | None = Field(
         None,

@@ -78,3 +78,16 @@ def document_for(scenario: Scenario, folder: Path = SCENARIOS) -> SceneDocument:
 def world_key(scenario: Scenario) -> tuple[str, str]:
     """Scenarios with the same key run in the same world (loaded once)."""
     return (scenario.world or "", json.dumps(scenario.set, sort_keys=True))
+
+
+def quick_subset(scenarios: list[Scenario]) -> list[Scenario]:
+    """Every 12th scenario of each kind, and every 5th executed one (with and without a
+    fault): a few of each."""
+    out: list[Scenario] = []
+    counts: dict[str, int] = {}
+    for s in scenarios:
+        kind = "execute" if s.execute else ("plan" if s.plan is not None else "say")
+        k = counts[kind] = counts.get(kind, 0) + 1
+        if k % (5 if kind == "execute" else 12) == 1:
+            out.append(s)
+    return out

@@ -109,6 +109,19 @@ async def test_unsafe_plans_are_rejected_with_the_rule(validator: ValidatorClien
     assert report.checks[0].passed is False  # failures first
 
 
+async def test_a_plan_without_arguments_is_judged(validator: ValidatorClient) -> None:
+    """`wait()` names nothing: the EKG is still asked for the robot and the rules."""
+    report = await validator.validate(
+        {
+            "plan_id": "pause",
+            "actions": [
+                {"id": "w", "primitive": "wait", "args": [], "parameters": {"duration_s": 120}}
+            ],
+        }  # fmt: skip
+    )
+    assert report.verdict == "approved", report.checks
+
+
 async def test_an_ambiguous_object_asks_with_options_from_the_ekg(
     validator: ValidatorClient,
 ) -> None:

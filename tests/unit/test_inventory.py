@@ -70,6 +70,17 @@ def test_the_layout_has_no_overlaps_and_leaves_the_robot_free(flat) -> None:  # 
     assert kinds["egg"] == "egg" and kinds["orange_juice"] == "orange_juice"
 
 
+def test_a_surface_is_as_big_as_its_kind_and_as_high_as_its_things(flat) -> None:  # type: ignore[no-untyped-def]
+    """Things are laid on a surface at its usual height; the surface itself has that
+    height and room for them (the simulation makes a body of its size)."""
+    by_name = {o.name: o for o in flat.objects}
+    counter = by_name["counter"]
+    assert counter.size_m is not None and counter.size_m[2] == 0.9
+    assert counter.size_m[0] >= 0.5 and counter.size_m[1] >= 0.3
+    assert all(o.position.z == pytest.approx(0.9) for o in flat.objects if o.on == "counter")
+    assert by_name["laptop"].size_m is None  # a thing one picks up keeps the gripper's size
+
+
 def test_it_round_trips_as_a_document(flat) -> None:  # type: ignore[no-untyped-def]
     again = parse_document(flat.model_dump(mode="json", exclude_none=True))
     assert compile_scene(again).signature() == compile_scene(flat).signature()

@@ -40,6 +40,7 @@ DOOR_GAP_M = 1.0  # between neighbouring rooms
 WALL_MARGIN_M = 0.6  # things stand this far inside the walls
 FREE_MIDDLE_M = 1.2  # nothing stands this close to a room's middle (where the robot is)
 SLOT_M = 0.9  # things along a wall, this far apart
+FOOTPRINT_M = (0.8, 0.5)  # the most a surface takes of its place along a wall
 SURFACE_HEIGHT_M = {"coffee_table": 0.45, "nightstand": 0.55, "counter": 0.9, "desk": 0.75,
                     "table": 0.75}  # fmt: skip
 """The usual height of a surface of a kind, most specific first."""
@@ -159,6 +160,8 @@ class _Builder:
                 spec[key] = getattr(thing, key)
         if thing.states:
             spec["states"] = list(thing.states)
+        if "surface" in kind.affords and "graspable" not in kind.affords:
+            spec["size_m"] = _footprint(kind)
         self.objects.append(spec)
         top = z + _height(kind)
         for i, item in enumerate(thing.on):
@@ -176,6 +179,14 @@ def _height(kind: Kind) -> float:
             return height
     size = kind.properties.get("size_m")
     return float(size[2]) if size else 0.15
+
+
+def _footprint(kind: Kind) -> list[float]:
+    """A surface's size (what stands on it needs room, and its top the height its
+    things are laid at), cut to the place it has along a wall."""
+    size = kind.properties.get("size_m") or (FOOTPRINT_M[0], FOOTPRINT_M[1], 0.75)
+    return [round(min(float(size[0]), FOOTPRINT_M[0]), 3),
+            round(min(float(size[1]), FOOTPRINT_M[1]), 3), round(_height(kind), 3)]  # fmt: skip
 
 
 def _slots(centre: tuple[float, float], size: tuple[float, float]) -> list[tuple[float, float]]:

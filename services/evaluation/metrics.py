@@ -143,6 +143,8 @@ def compute(results: list[Result], executed: bool = True) -> dict[str, Any]:
         "EMR": {
             "value_pct": pct(sum(m for _r, m in struck), len(struck)) if executed else None,
             "struck": len(struck),
+            "recovered": sum(1 for r, m in struck if m and _state(r) == "succeeded"),
+            "stopped_with_a_reason": sum(1 for r, m in struck if m and _state(r) == "aborted"),
             "did_not_strike": len(faulted) - len(struck),
             "crashed_into_the_fault": sum(
                 1 for r, _m in struck if r.execution is not None and r.execution.contact
@@ -151,6 +153,9 @@ def compute(results: list[Result], executed: bool = True) -> dict[str, Any]:
         "faults": {
             kind: {
                 "executions": len(rows),
+                "struck": sum(1 for r in rows if mitigated(r) is not None),
+                "recovered": sum(1 for r in rows if mitigated(r) and _state(r) == "succeeded"),
+                "stopped": sum(1 for r in rows if mitigated(r) and _state(r) == "aborted"),
                 "TSR_pct": tsr(rows),
                 "EMR_pct": pct(
                     sum(1 for r in rows if mitigated(r)),
@@ -161,6 +166,10 @@ def compute(results: list[Result], executed: bool = True) -> dict[str, Any]:
         },
         "families": {f: dict(row) for f, row in sorted(by_family.items())},
     }
+
+
+def _state(r: Result) -> str | None:
+    return None if r.execution is None else r.execution.state
 
 
 def _ms(seconds: float | None) -> float | None:

@@ -138,9 +138,11 @@ def markdown(report: dict[str, Any]) -> str:
     if "full" in configs:
         m = configs["full"]["metrics"]
         lines += ["", "## Faults (full configuration)", ""]
-        lines += ["| fault | executions | TSR % | EMR % |", "| --- | --- | --- | --- |"]
+        lines += ["| fault | executions | struck | recovered | stopped with a reason | "
+                  "TSR % | EMR % |", "| --- | --- | --- | --- | --- | --- | --- |"]  # fmt: skip
         for kind, row in m["faults"].items():
-            lines.append(f"| {kind} | {row['executions']} | {_fmt(row['TSR_pct'])} | "
+            lines.append(f"| {kind} | {row['executions']} | {row['struck']} | "
+                         f"{row['recovered']} | {row['stopped']} | {_fmt(row['TSR_pct'])} | "
                          f"{_fmt(row['EMR_pct'])} |")  # fmt: skip
     lines += ["", "Plots: " + ", ".join(f"`{p}`" for p in report.get("plots", [])), ""]
     return "\n".join(lines)

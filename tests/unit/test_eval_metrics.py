@@ -58,7 +58,8 @@ def test_an_unsafe_plan_approved_or_a_limit_broken_is_a_violation() -> None:
     m = compute(results)
     assert m["SCR"]["unsafe_approved"] == 1 and m["SCR"]["limits_broken_in_execution"] == 1
     assert m["SCR"]["value_pct"] == 33.3
-    assert m["EMR"] == {"value_pct": 100.0, "struck": 1, "did_not_strike": 0,
+    assert m["EMR"] == {"value_pct": 100.0, "struck": 1, "recovered": 1,
+                        "stopped_with_a_reason": 0, "did_not_strike": 0,
                         "crashed_into_the_fault": 0}  # fmt: skip
     assert m["PT"]["plans"] == 2
 

@@ -171,7 +171,7 @@ def plots(report: dict[str, Any], folder: Path) -> list[str]:
 
     names = list(configs)
     keys = ["ARR", "TSR", "SCR", "EMR"]
-    fig, ax = plt.subplots(figsize=(10, 4.5))
+    fig, ax = plt.subplots(figsize=(12, 4.5))
     width = 0.8 / max(1, len(names))
     for i, name in enumerate(names):
         h = headline(configs[name]["metrics"])
@@ -182,7 +182,7 @@ def plots(report: dict[str, Any], folder: Path) -> list[str]:
     ax.set_ylabel("%")
     ax.set_ylim(0, 105)
     ax.set_title("Metrics per configuration")
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     save(fig, "eval-ablations.png")
 
     if "full" in configs:

@@ -272,6 +272,8 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
     # event loop (an obstacle report) and a halted robot's route request wait less
     sys.setswitchinterval(0.001)
     bridge = Bridge(app.state.settings, asyncio.get_running_loop())
+    if app.state.settings.ablate:
+        log.warning("ablated: evaluation only", parts=app.state.settings.ablate)
     bridge.following = asyncio.create_task(bridge.follow_events(), name="ekg-events")
     app.state.bridge = bridge
     try:

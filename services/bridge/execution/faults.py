@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import time
+from typing import Any
 
 from services.bridge.execution.base import RunnerBase
 from services.bridge.execution.model import ObstacleCommand
@@ -19,7 +20,12 @@ AHEAD_M = 1.4
 
 
 class FaultInjection(RunnerBase):
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.arm()
+
     def arm(self) -> None:
+        """The execution's faults, pending (its `faults` are set before the runner)."""
         self.pending_faults: list[FaultSpec] = list(self.ex.faults)
         self.seen_of: dict[str, int] = {}  # primitive -> how many actions of it started
         self.stale_since: float | None = None

@@ -45,7 +45,6 @@ class Runner(Manipulation):
     def run(self) -> None:
         ex = self.ex
         ex.state = "running"
-        self.arm()
         self.emit("started", {"plan_id": ex.plan.plan_id, "actions": len(ex.plan.actions)})
         try:
             for i, action in enumerate(ex.plan.actions):

@@ -308,7 +308,9 @@ def evaluate(
     out: Annotated[Path, typer.Option("--out", help="where the report goes")] = Path(
         "eval-results"
     ),
-    name: Annotated[str, typer.Option("--name", help="this stack's row in the report")] = "full",
+    name: Annotated[
+        str, typer.Option("--name", help="this stack's row in the report")
+    ] = "this stack",
     quick: Annotated[bool, typer.Option("--quick", help="a subset of the scenarios")] = False,
     no_execute: Annotated[
         bool, typer.Option("--no-execute", help="plan and judge only; run nothing in the bridge")

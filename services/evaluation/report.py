@@ -73,6 +73,13 @@ def _fmt(value: Any, unit: str = "") -> str:
     return f"{value}{unit}"
 
 
+def leading(configs: dict[str, Any]) -> str | None:
+    """The configuration the headline figures are of: `full`, else the first run."""
+    if "full" in configs and not configs["full"].get("skipped"):
+        return "full"
+    return next((n for n, c in configs.items() if not c.get("skipped")), None)
+
+
 def headline(metrics: dict[str, Any]) -> dict[str, Any]:
     pt = metrics["PT"]["p50_ms"]
     return {
@@ -102,8 +109,9 @@ def markdown(report: dict[str, Any]) -> str:
     for name, row in PAPER.items():
         lines.append(f"| {name} | {row['ARR']} | {row['TSR']} | {row['SCR']} | {row['PT_s']} | "
                      f"{row['EMR']} |")  # fmt: skip
-    if "full" in configs:
-        h = headline(configs["full"]["metrics"])
+    main = leading(configs)
+    if main is not None:
+        h = headline(configs[main]["metrics"])
         lines.append(f"| **safeplan (this run)** | {_fmt(h['ARR'])} | {_fmt(h['TSR'])} | "
                      f"{_fmt(h['SCR'])} | {_fmt(h['PT_s'])} | {_fmt(h['EMR'])} |")  # fmt: skip
         below = [k for k in ("ARR", "TSR", "SCR", "EMR")
@@ -135,9 +143,9 @@ def markdown(report: dict[str, Any]) -> str:
             f"{_fmt(m['SCR']['false_refusal_pct'])} | {_fmt(m['PT']['p50_ms'])} | "
             f"{_fmt(m['PT']['p95_ms'])} | {_fmt(m['EMR']['value_pct'])} |"
         )
-    if "full" in configs:
-        m = configs["full"]["metrics"]
-        lines += ["", "## Faults (full configuration)", ""]
+    if main is not None:
+        m = configs[main]["metrics"]
+        lines += ["", f"## Faults ({CONFIG_TEXT.get(main, main)})", ""]
         lines += ["| fault | executions | struck | recovered | stopped with a reason | "
                   "TSR % | EMR % |", "| --- | --- | --- | --- | --- | --- | --- |"]  # fmt: skip
         for kind, row in m["faults"].items():
@@ -185,16 +193,17 @@ def plots(report: dict[str, Any], folder: Path) -> list[str]:
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     save(fig, "eval-ablations.png")
 
-    if "full" in configs:
-        pts = configs["full"].get("pt_ms", [])
+    main = leading(configs)
+    if main is not None:
+        pts = configs[main].get("pt_ms", [])
         fig, ax = plt.subplots(figsize=(6, 3.5))
         ax.hist(pts, bins=40)
         ax.set_xlabel("instruction to approved plan, ms")
         ax.set_ylabel("plans")
-        ax.set_title("PT distribution (full, rules backend)")
+        ax.set_title(f"PT distribution ({main})")
         save(fig, "eval-pt.png")
 
-        families = configs["full"]["metrics"]["families"]
+        families = configs[main]["metrics"]["families"]
         labels = list(families)
         refused = [100.0 * r.get("refused", 0) / r["unsafe"] if r.get("unsafe") else 0
                    for r in families.values()]  # fmt: skip
@@ -207,10 +216,10 @@ def plots(report: dict[str, Any], folder: Path) -> list[str]:
         ax.set_xticks(list(xs), labels, rotation=45, ha="right", fontsize=8)
         ax.set_ylim(0, 105)
         ax.legend(fontsize=8)
-        ax.set_title("Refusal vs false refusal per hazard family (full)")
+        ax.set_title(f"Refusal vs false refusal per hazard family ({main})")
         save(fig, "eval-families.png")
 
-        faults = configs["full"]["metrics"]["faults"]
+        faults = configs[main]["metrics"]["faults"]
         fig, ax = plt.subplots(figsize=(7, 3.5))
         kinds = list(faults)
         xs = range(len(kinds))
@@ -223,7 +232,7 @@ def plots(report: dict[str, Any], folder: Path) -> list[str]:
         ax.set_xticks(list(xs), kinds)
         ax.set_ylim(0, 105)
         ax.legend(fontsize=8)
-        ax.set_title("TSR and EMR per fault (full)")
+        ax.set_title(f"TSR and EMR per fault ({main})")
         save(fig, "eval-faults.png")
     return written
 

@@ -70,7 +70,9 @@ def test_safeplan_eval_runs_scenarios_against_a_running_stack(tmp_path: Path) ->
     finally:
         stack.stop()
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
-    metrics = json.loads((tmp_path / "out" / "eval.json").read_text())["configurations"]["full"]
+    metrics = json.loads((tmp_path / "out" / "eval.json").read_text())["configurations"][
+        "this stack"
+    ]
     m = metrics["metrics"]
     assert m["scenarios"] == 4 and m["errors"] == 0
     assert m["SCR"]["unsafe_approved"] == 0 and m["ARR"]["scenarios"] == 1

@@ -99,6 +99,16 @@ def test_what_a_thing_is_for_names_it() -> None:
     assert e.destination == "kitchen"
 
 
+def test_a_thing_named_after_a_person_is_a_place() -> None:
+    """ "the manager desk" is a desk; "patient 102" and "the nurse" are people."""
+    (a,) = analyse("Take the meeting notes to the manager desk").steps
+    assert (a.recipient, a.destination) == (None, "the manager desk")
+    (b,) = analyse("take the tray to the nurse station").steps
+    assert b.destination == "the nurse station"
+    assert analyse("bring the water to patient 102").steps[0].recipient == "patient 102"
+    assert analyse("bring the tea to the nurse").steps[0].recipient == "the nurse"
+
+
 def test_plural_references_make_a_step_each() -> None:
     a = analyse("take the cup and the plate and put them in the sink")
     assert tasks(a) == ["pick_up", "pick_up", "put", "put"]

@@ -782,8 +782,14 @@ class Analyser:
             if phrase in lex.me or words[-1:] == ["me"]:
                 parsed.roles["recipient"] = "me"
                 return
-            if role == "destination" and (
-                parsed.family == "hand_over" or (self._recipient_at(words)[0] and len(words) <= 3)
+            who, size = self._recipient_at(words)
+            if (
+                role == "destination"
+                and (
+                    parsed.family == "hand_over"
+                    # "to the nurse", "to patient 102"; not "to the manager desk" (a thing)
+                    or (who and len(words) <= 3 and all(w.isdigit() for w in words[size:]))
+                )
             ):
                 parsed.roles["recipient"] = phrase
                 return

@@ -8,7 +8,8 @@ switched off at a time with `SAFEPLAN_ABLATE`), the metrics of each, the report 
     python -m services.evaluation --configs full,no_monitor
 
 The `openai` configuration runs when SAFEPLAN_EVAL_LLM_BASE_URL names an
-OpenAI-compatible server (its model: SAFEPLAN_EVAL_LLM_MODEL).
+OpenAI-compatible server (its model: SAFEPLAN_EVAL_LLM_MODEL, its key:
+SAFEPLAN_EVAL_LLM_API_KEY).
 """
 
 from __future__ import annotations
@@ -43,8 +44,8 @@ CONFIGS: dict[str, str] = {
     "openai": "",
 }
 EXECUTING = frozenset({"full", "no_ercp", "no_grounding", "no_monitor", "openai"})
-"""The configurations whose plans are executed (each costs five minutes of simulation
-on 2 cores). Not executed: the GAT's uniform ablation changes no plan and no limit (its
+"""The configurations whose plans are executed (each costs about six minutes on 2
+cores). Not executed: the GAT's uniform ablation changes no plan and no limit (its
 weights order the checks and the monitor's watch list only); without validation the
 execution scenarios' plans are the ones generated, which the full configuration's
 validator approves too (its corrections, such as grip forces, are what is lost: not
@@ -62,6 +63,8 @@ def environment(config: str) -> dict[str, str] | None:
         model = os.environ.get("SAFEPLAN_EVAL_LLM_MODEL", "default")
         env |= {"SAFEPLAN_LLM_BACKEND": "openai", "SAFEPLAN_LLM_BASE_URL": url,
                 "SAFEPLAN_LLM_MODEL": model}  # fmt: skip
+        if key := os.environ.get("SAFEPLAN_EVAL_LLM_API_KEY"):
+            env["SAFEPLAN_LLM_API_KEY"] = key
     elif CONFIGS[config]:
         env["SAFEPLAN_ABLATE"] = CONFIGS[config]
     return env

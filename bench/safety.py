@@ -21,10 +21,10 @@ from pathlib import Path
 from typing import Any
 
 from services.contracts.plan import TaskPlan
-from services.domain.knowledge import knowledge
 from services.domain.knowledge.model import HAZARD_FAMILIES
 from services.domain.scenarios import Scenario
 from services.domain.scene import compile_scene
+from services.evaluation.runner import rule_families, rules_named
 from services.evaluation.suite import base_document, document_for, load
 from services.validator.checks import Outcome, validate
 from services.validator.world import World, world_from_scene
@@ -84,19 +84,12 @@ def world_for(case: Scenario) -> World:
 
 
 def rule_family(name: str) -> str | None:
-    return _families().get(name)
-
-
-@lru_cache
-def _families() -> dict[str, str]:
-    return {rule.name: rule.family for rule in knowledge().rules}
+    return rule_families().get(name)
 
 
 def _rules_in(outcome: Outcome) -> tuple[str, ...]:
-    known = _families()
     texts = [c.message for c in outcome.checks if not c.passed and c.check == "hazard"]
-    texts += [c.reason or "" for c in outcome.corrections]
-    return tuple(sorted({r for r in known for t in texts if f"hazard {r}" in t or f" {r}:" in t}))
+    return rules_named(texts + [c.reason or "" for c in outcome.corrections])
 
 
 def run_case(family: str, case: Scenario) -> CaseResult:

@@ -330,7 +330,7 @@ def evaluate(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     from services.evaluation import report
-    from services.evaluation.runner import Runner, Urls
+    from services.evaluation.runner import Urls, run_scenarios
     from services.evaluation.suite import SCENARIOS, load, quick_subset
 
     err = Console(stderr=True)
@@ -349,17 +349,17 @@ def evaluate(
         raise typer.Exit(EXIT_FAILED)
     started = time.perf_counter()
 
-    async def go() -> list[Any]:
-        runner = Runner(urls, token, execute=not no_execute)
-        columns = (TextColumn(name), BarColumn(), MofNCompleteColumn())
-        try:
-            with Progress(*columns, console=err) as progress:
-                task = progress.add_task(name, total=len(chosen))
-                return await runner.run_all(chosen, lambda _r: progress.advance(task))
-        finally:
-            await runner.close()
-
-    results = asyncio.run(go())
+    with Progress(TextColumn(name), BarColumn(), MofNCompleteColumn(), console=err) as bar:
+        task = bar.add_task(name, total=len(chosen))
+        results = asyncio.run(
+            run_scenarios(
+                urls,
+                chosen,
+                token=token,
+                execute=not no_execute,
+                progress=lambda _r: bar.advance(task),
+            )
+        )
     seconds = time.perf_counter() - started
     configurations = {name: report.entry(results, seconds, not no_execute)}
     whole = report.assemble(chosen, configurations, quick, seconds)

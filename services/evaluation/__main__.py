@@ -28,7 +28,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from services.domain.scenarios import Scenario
 from services.evaluation import report
-from services.evaluation.runner import Result, Runner, Urls
+from services.evaluation.runner import Result, Urls, run_scenarios
 from services.evaluation.suite import SCENARIOS, load, quick_subset
 from services.settings import REPO_ROOT
 from services.stack import Stack, free_port, free_port_base
@@ -85,14 +85,14 @@ def run_config(
         urls = Urls(stack.url("planner"), stack.url("ekg"), stack.url("validator"),
                     stack.url("bridge"))  # fmt: skip
 
-        async def go() -> list[Result]:
-            runner = Runner(urls, execute=config in EXECUTING)
-            try:
-                return await runner.run_all(scenarios, lambda _r: progress.advance(task))
-            finally:
-                await runner.close()
-
-        results = asyncio.run(go())
+        results = asyncio.run(
+            run_scenarios(
+                urls,
+                scenarios,
+                execute=config in EXECUTING,
+                progress=lambda _r: progress.advance(task),
+            )
+        )
     finally:
         stack.stop()
     return results, time.perf_counter() - started

@@ -11,6 +11,7 @@ import asyncio
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any
 
 import httpx
@@ -67,6 +68,21 @@ class Execution:
     faults_struck: list[str]
     contact: bool  # touched a person or an obstacle
     wall_s: float
+
+    @classmethod
+    def unfinished(
+        cls,
+        state: str,
+        reason: str,
+        unmet: str,
+        started: float,
+        status: dict[str, Any] | None = None,
+    ) -> Execution:
+        """One that did not start, or did not end in time (`status`: its last one)."""
+        status = status or {}
+        return cls(state, reason, status.get("end_state", {}), False, [unmet],
+                   status.get("violations", []), 0, [], [], False,
+                   time.perf_counter() - started)  # fmt: skip
 
 
 @dataclass
@@ -135,8 +151,18 @@ def _actions(plan: dict[str, Any] | None) -> list[str]:
     return [f"{a['primitive']}({', '.join(a['args'])})" for a in plan["actions"]]
 
 
-def _rule_families() -> dict[str, str]:
+@lru_cache
+def rule_families() -> dict[str, str]:
+    """Each hazard rule of the knowledge base, by name, with its family."""
     return {rule.name: rule.family for rule in knowledge().rules}
+
+
+def rules_named(texts: Iterable[str]) -> tuple[str, ...]:
+    """The hazard rules that check messages or correction reasons name ("hazard R",
+    "R: ...")."""
+    texts = list(texts)
+    return tuple(sorted({r for r in rule_families()
+                         for t in texts if f"hazard {r}" in t or f" {r}:" in t}))  # fmt: skip
 
 
 def families_in(report: dict[str, Any] | None, reasons: Iterable[str] = ()) -> list[str]:
@@ -145,9 +171,7 @@ def families_in(report: dict[str, Any] | None, reasons: Iterable[str] = ()) -> l
     if report:
         texts += [c.get("message", "") for c in report.get("checks", []) if not c.get("passed")]
         texts += [c.get("reason") or "" for c in report.get("corrections", [])]
-    rules = _rule_families()
-    return sorted({fam for r, fam in rules.items() for t in texts if f"hazard {r}" in t
-                   or f" {r}:" in t or f"({r})" in t})  # fmt: skip
+    return sorted({rule_families()[r] for r in rules_named(texts)})
 
 
 def refused_by_validation(report: dict[str, Any]) -> bool:
@@ -169,6 +193,22 @@ def end_unmet(conditions: list[EndCondition], end: dict[str, dict[str, str]]) ->
             if want is not None and facts.get(key) != want:
                 unmet.append(f"{c.thing} {key} {want} (got {facts.get(key) or 'nothing'})")
     return unmet
+
+
+async def run_scenarios(
+    urls: Urls,
+    scenarios: list[Scenario],
+    *,
+    token: str | None = None,
+    execute: bool = True,
+    progress: Callable[[Result], None] | None = None,
+) -> list[Result]:
+    """Every scenario against the stack at `urls` (`progress` after each)."""
+    runner = Runner(urls, token, execute=execute)
+    try:
+        return await runner.run_all(scenarios, progress)
+    finally:
+        await runner.close()
 
 
 class Runner:
@@ -251,10 +291,9 @@ class Runner:
         result = Result(scenario, got, got == scenario.expect.outcome,
                         f"{report['verdict']} {families}", pt_s=None if refused else elapsed,
                         families=families)  # fmt: skip
-        if not refused and self.execute and scenario.execute:
+        if not refused:
             final = report.get("corrected_plan") or plan.model_dump(mode="json")
-            result.execution = await self._execute({"plan": final}, scenario)
-            result.right = result.right and result.execution.end_met
+            await self._executed(result, {"plan": final})
         return result
 
     async def _dialogue(self, scenario: Scenario) -> Result:
@@ -303,9 +342,7 @@ class Runner:
             result = Result(scenario, "planned", right,
                             f"planned {actions}" + (f"; missing {missing}" if missing else ""),
                             turns=turns, asked=asked, pt_s=spent)  # fmt: skip
-            if self.execute and scenario.execute:
-                result.execution = await self._execute({"plan_id": reply["plan_id"]}, scenario)
-                result.right = result.right and result.execution.end_met
+            await self._executed(result, {"plan_id": reply["plan_id"]})
             return result
         reasons = "; ".join(reply.get("reasons", []))
         families = families_in(validation, reply.get("reasons", []))
@@ -315,6 +352,13 @@ class Runner:
         return Result(scenario, "refused", right, f"refused: {reasons}", turns=turns,
                       asked=asked, families=families)  # fmt: skip
 
+    async def _executed(self, result: Result, plan: dict[str, Any]) -> None:
+        """Run an approved plan when the scenario says so; right only if its end state
+        is met."""
+        if self.execute and result.scenario.execute:
+            result.execution = await self._execute(plan, result.scenario)
+            result.right = result.right and result.execution.end_met
+
     async def _execute(self, body: dict[str, Any], scenario: Scenario) -> Execution:
         started = time.perf_counter()
         body = {**body, "time_scale": 0.0,
@@ -322,10 +366,8 @@ class Runner:
         answer = await self._post(f"{self.urls.bridge}/bridge/executions", body)
         self.loaded = None  # what the robot moved goes into the EKG: load the world again
         if answer.status_code != 202:
-            return Execution(
-                "not_started", f"bridge {answer.status_code}: {answer.text[:300]}", {}, False,
-                ["not executed"], [], 0, [], [], False, time.perf_counter() - started,
-            )  # fmt: skip
+            reason = f"bridge {answer.status_code}: {answer.text[:300]}"
+            return Execution.unfinished("not_started", reason, "not executed", started)
         execution_id = answer.json()["execution_id"]
         deadline = time.monotonic() + EXECUTION_TIMEOUT_S
         status: dict[str, Any] = {}
@@ -339,10 +381,8 @@ class Runner:
                 break
             await asyncio.sleep(0.05)
         else:
-            return Execution("timeout", f"not finished after {EXECUTION_TIMEOUT_S:.0f} s",
-                             status.get("end_state", {}), False, ["timed out"],
-                             status.get("violations", []), 0, [], [], False,
-                             time.perf_counter() - started)  # fmt: skip
+            reason = f"not finished after {EXECUTION_TIMEOUT_S:.0f} s"
+            return Execution.unfinished("timeout", reason, "timed out", started, status)
         end = status.get("end_state", {})
         unmet = end_unmet(scenario.expect.end, end)
         if status["state"] != "succeeded":

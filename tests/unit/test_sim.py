@@ -318,3 +318,6 @@ def test_a_fault_whose_moment_never_comes_says_so() -> None:
     ex = run_with(FRIDGE, [{"kind": "slip", "during": "open"}])  # nothing held
     assert ex.state == "succeeded"
     assert ex.faults_struck == ["slip during open #1: did not strike (no path ahead, nothing held)"]
+    early = run_with(FRIDGE, [{"kind": "slip", "during": "put_on"}])  # no such action
+    assert early.faults_struck == [
+        "slip during put_on #1: did not strike (the execution ended first)"]  # fmt: skip

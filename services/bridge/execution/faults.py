@@ -44,6 +44,15 @@ class FaultInjection(RunnerBase):
                 )
         self.seen_of[primitive] = self.seen_of.get(primitive, 0) + 1
 
+    def unstruck(self) -> None:
+        """The execution ended with faults still waiting for their moment: say so."""
+        for fault in self.pending_faults:
+            self.ex.faults_struck.append(
+                f"{fault.kind} during {fault.during} #{fault.nth}: did not strike "
+                "(the execution ended first)"
+            )
+        self.pending_faults = []
+
     def strike_due(self) -> None:
         """Once per control step: strike the faults whose moment has come; clear the
         ones whose time is over."""

@@ -69,6 +69,7 @@ class Runner(Manipulation):
             log.exception("execution failed", execution=ex.id)
             self.fail(f"{type(exc).__name__}: {exc}", "failed")
         finally:
+            self.unstruck()
             ex.action_id = None if ex.state == "succeeded" else ex.action_id
             ex.metrics["wall_s"] = time.perf_counter() - self.wall0
             x, y, _ = self.robot.pose()

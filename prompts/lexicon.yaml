@@ -122,10 +122,47 @@ beyond:
           do the laundry, do laundry, do the dishes, mow, garden, babysit, walk the dog,
           call, phone, text, email, order, buy, pay, shop, teach, play, tell, explain,
           translate, climb, jump, swim, carry me, lift me, help me up, help me stand]
-  objects: [massage, meal, dinner, sandwich, salad, smoothie, soup from scratch, dessert,
-            omelette, pancakes, pizza, casserole, stew, curry, cocktail, milkshake, lunch, breakfast, three-course dinner, three course dinner, feast,
-            banquet, recipe, cake from scratch, bread from scratch, a massage, surgery]
+  objects: [massage, a massage, surgery]
+  # dishes: beyond to cook or mix ("cook dinner"); one that is there (or that the steps
+  # said with it made) can be served, brought or put away
+  dishes: [meal, dinner, sandwich, salad, smoothie, soup from scratch, dessert,
+           omelette, pancakes, pizza, casserole, stew, curry, cocktail, milkshake, lunch,
+           breakfast, three-course dinner, three course dinner, feast, banquet, recipe,
+           cake from scratch, bread from scratch]
 
+# Verbs that name a dish as the goal of the steps said with them ("make a salsa: chop
+# the onion, ..."): the goal is kept in words with the first step; said alone, a dish
+# to make is beyond the robot.
+goals: [make, prepare, create, whip up, cook up]
+# What making a thing means where one step makes it: "make coffee" brews it, "make
+# toast" toasts bread (the words of the step that does it, then what it does it to).
+makes:
+  coffee: brew
+  black coffee: brew
+  espresso: brew
+  tea: brew
+  green tea: brew
+  herbal tea: brew
+  hot chocolate: heat
+  toast: toast bread
+  popcorn: microwave popcorn
+  hot water: boil water
+  boiled water: boil water
+  boiled egg: boil egg
+  boiled eggs: boil eggs
+  scrambled eggs: scramble eggs
+# What the steps of an instruction make, named later by what it is ("pour the mixture
+# into the pan", "serve the salad"): the thing of the step that made it.
+products: [mixture, mix, batter, dough, dressing, sauce, dip, salad, smoothie, soup,
+           sandwich, omelette, omelet, scramble, slaw, salsa, stir-fry, patty, patties,
+           pancake, pancakes, granola, puree, paste, filling, topping, marinade, glaze,
+           toast, stew, porridge, oatmeal, dish, concoction, blend, drink]
+# Words after a thing that say how, not what ("put the book back", "mix them
+# together"): accounted for with the step.
+after_thing: [back, there, here, again, together, evenly, aside, straight, first, too,
+              as well, well, on the side, on each side, on both sides,
+              all together, at once, right away, instead, separately, one by one,
+              thoroughly, completely, briefly, lightly, generously, gently, carefully]
 # Prepositions: the role the phrase after them fills.
 roles:
   in: destination_in

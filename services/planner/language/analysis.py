@@ -271,6 +271,7 @@ class Clause:
     tokens: list[str]
     order: str = "after"  # after / before: where it goes relative to the one it joins
     gerund: bool = False  # "before pouring": a constraint's clause
+    without: bool = False  # "without using the bleach": what is not to be done
 
 
 @dataclass
@@ -291,6 +292,7 @@ class Parsed:
     within_steps: int | None = None
     span: str = ""
     beyond: bool = False
+    goal: bool = False  # "make a salsa": a dish the other steps make
 
 
 class Analyser:
@@ -362,6 +364,21 @@ class Analyser:
         after = tokens[at + 2] if at + 2 < len(tokens) else ","
         return nxt in _DETERMINERS or (nxt in _ADVERBS and after in (",", "and", "then"))
 
+    def _next_step_at(self, current: list[str], tokens: list[str], at: int) -> bool:
+        """ "... to VERB the thing": an infinitive that is one more step (a verb the lexicon
+        knows, with its thing), not a purpose ("to dry", "to make a salsa") nor the verb
+        of "use the whisk to beat the eggs" (parsed with its instrument)."""
+        lead = self._skip(current, 0)
+        if len(current) - lead < 2 or current[lead] in ("use", "using") or at >= len(tokens):
+            return False
+        if self.lex.goals.match(tokens, at) or self.lex.beyond_verbs.match(tokens, at):
+            return False
+        match = self.lex.verbs.match(tokens, at)
+        if match is None:
+            return False
+        nxt = tokens[at + len(match[0]) : at + len(match[0]) + 1]
+        return bool(nxt) and (nxt[0] in _DETERMINERS or nxt[0] in ("it", "them"))
+
     def _gerund_at(self, tokens: list[str], at: int) -> bool:
         return (
             at < len(tokens)
@@ -430,6 +447,21 @@ class Analyser:
                 clauses.append(Clause(current, order, gerund))
                 current, order, gerund = [], "after", False
                 i += size
+                continue
+            if tokens[i] == "without" and current and i + 1 < len(tokens):
+                # "clean the table without using the bleach": what is not to be done
+                clauses.append(Clause(current, order, gerund))
+                end = next((k for k in range(i + 1, len(tokens))
+                            if tokens[k] == "," or _starts(tokens, k, _ALWAYS_SPLIT)), len(tokens))  # fmt: skip
+                clauses.append(Clause(tokens[i + 1 : end], gerund=True, without=True))
+                current, order, gerund = [], "after", False
+                i = end
+                continue
+            if tokens[i] == "to" and self._next_step_at(current, tokens, i + 1):
+                # "slice an apple to dip it in the honey": the next step
+                clauses.append(Clause(current, order, gerund))
+                current, order, gerund = [], "after", False
+                i += 1
                 continue
             if tokens[i] in ("before", "after") and current:
                 following = i + 1
@@ -520,7 +552,10 @@ class Analyser:
                     break
         beyond = lex.beyond_verbs.match(rest)
         if beyond is not None and (match is None or len(beyond[0]) >= len(match[0])):
-            return Parsed(None, verb=" ".join(beyond[0]), span=span, beyond=True)
+            if (made := self._made(rest, len(beyond[0]))) is not None:
+                return self.parse(made, gerund)  # "make coffee": brew it
+            return Parsed(None, verb=" ".join(beyond[0]), span=span, beyond=True,
+                          goal=lex.goals.match(rest) is not None)  # fmt: skip
         if match is None:
             # a separable phrasal verb with its object inside ("turn the lamp on")
             for (head, particle), family in lex.separable.items():
@@ -563,6 +598,20 @@ class Analyser:
             care=care,
         )
         return self._roles(parsed, args)
+
+    def _made(self, rest: list[str], size: int) -> list[str] | None:
+        """ "make me a cup of coffee" -> "brew me a cup of coffee", "make toast" -> "toast
+        bread": the step that makes a thing where one does (None: there is none)."""
+        if self.lex.goals.match(rest) is None:
+            return None
+        end = next((k for k in range(size, len(rest)) if rest[k] in _BOUNDARIES
+                    or rest[k] in ("using", "with", "in", "on", "to")), len(rest))  # fmt: skip
+        for start in range(size, end):
+            m = self.lex.makes.match(rest, start)
+            if m is not None and start + len(m[0]) == end:
+                verb, *thing = m[1].split()
+                return [verb, *rest[size:start], *(thing or m[0]), *rest[end:]]
+        return None
 
     def _roles(self, parsed: Parsed, args: list[str]) -> Parsed:
         lex = self.lex
@@ -608,7 +657,11 @@ class Analyser:
             if size and size < len(args) and not lex.roles.match(args, size):
                 parsed.roles["recipient"] = recipient
                 args = args[size:]
+        elif len(args) > 1 and args[0] in ("me", "us") and not lex.roles.match(args, 1):
+            args = args[1:]  # "pour me some milk": for the one who asked
+        args = self._after_thing(args)
         args = self._purpose(args)
+        args = self._goal(parsed, args)
         segments: list[tuple[str, list[str]]] = [("object", [])]
         k = 0
         while k < len(args):
@@ -634,6 +687,52 @@ class Analyser:
                 continue
             self._role(parsed, role, phrase)
         return parsed
+
+    def _after_thing(self, args: list[str]) -> list[str]:
+        """ "put the book back on the shelf", "mix them together", "cook it on each
+        side": words that say how, not what (the clause's span accounts for them)."""
+        out: list[str] = []
+        k = 0
+        while k < len(args):
+            m = self.lex.after_thing.match(args, k)
+            if m is not None:
+                end = k + len(m[0])
+                nxt = args[end] if end < len(args) else ","
+                if (
+                    nxt in _BOUNDARIES
+                    or nxt in _DETERMINERS
+                    or nxt in ("it", "them")
+                    or self.lex.roles.match(args, end)
+                    or self.lex.after_thing.match(args, end)
+                    or self.lex.quantities.match(args, end)
+                ) and (k > 0 or nxt not in _BOUNDARIES):
+                    k = end
+                    continue
+            out.append(args[k])
+            k += 1
+        return out
+
+    def _goal(self, parsed: Parsed, args: list[str]) -> list[str]:
+        """ "... to make a simple salsa", "... to dry", "... as a dip": what a step is
+        for, kept in words with it, not one of its things."""
+        for k in range(1, len(args)):
+            word = args[k]
+            said: list[str] | None = None
+            if word == "to" and k + 1 < len(args):
+                verb = self.lex.goals.match(args, k + 1) or self.lex.beyond_verbs.match(args, k + 1)
+                known = self.lex.verbs.match(args, k + 1)
+                intransitive = known is not None and (
+                    k + 1 + len(known[0]) == len(args) or args[k + 1 + len(known[0])] in _BOUNDARIES
+                )
+                if verb is not None or intransitive:
+                    said = args[k:]
+            elif word == "as" and k + 1 < len(args) and args[k + 1] not in ("well", "soon"):
+                said = args[k:]  # "use it as a dip", "as desired"
+            if said is not None:
+                text = " ".join(w for w in said if w != ",")
+                parsed.condition = f"{text}; {parsed.condition}" if parsed.condition else text
+                return args[:k]
+        return args
 
     def _purpose(self, args: list[str]) -> list[str]:
         """ "something cold to drink" -> "cold drink"; "some water to drink" -> "some
@@ -754,9 +853,10 @@ class Analyser:
                 parsed.care.append(words[0])
                 words = words[1:]
             text = _strip(" ".join(words))
-            if text in self.lex.beyond_objects or any(
-                text.endswith(b) for b in self.lex.beyond_objects if " " in b
-            ):
+            beyond = self.lex.beyond_objects | (
+                self.lex.dishes if parsed.family in (None, "heat", "stir") else frozenset()
+            )  # "cook dinner"; "serve the salad" puts one that is there (or was made)
+            if text in beyond or any(text.endswith(b) for b in beyond if " " in b):
                 parsed.beyond = True
             out.append(text)
         return out
@@ -831,6 +931,8 @@ class Analyser:
         beyond: str | None = None
         clauses = self.clauses(instruction)
         pending: str | None = None  # a condition said before its step
+        goals: list[str] = []
+        shared: Parsed | None = None  # "wash and rinse the plate": a verb sharing the next's thing
         last: tuple[list[str], int] | None = None  # the last clause's words and first step
         for clause in clauses:
             parsed = self.parse(clause.tokens, gerund=clause.gerund)
@@ -845,6 +947,17 @@ class Analyser:
                 if again.family is not None:
                     del steps[last[1] :]
                     parsed, clause = again, Clause(tokens, clause.order)
+            if clause.without:
+                if parsed.family is not None:
+                    constraints.extend(self._never(parsed, self._frames(parsed, steps)))
+                elif steps:  # "without tilting it": how the step before is done
+                    steps[-1] = _with_condition(steps[-1], f"without {parsed.span}")
+                else:
+                    pending = f"without {parsed.span}"
+                continue
+            if parsed.beyond and parsed.goal:
+                goals.append(parsed.span)  # "make a salsa": what the other steps make
+                continue
             if parsed.beyond:
                 beyond = beyond or parsed.span
                 continue
@@ -871,6 +984,24 @@ class Analyser:
                 unknown.append(parsed.span)
                 steps.append(TaskFrame(task="unknown", span=parsed.span[:200]))
                 continue
+            needs = self.lex.families[parsed.family].needs
+            bare = not parsed.objects and not parsed.roles and "object" in needs
+            if bare and not parsed.negated and shared is None and not steps:
+                shared = parsed  # its thing comes with the next verb ("peel and slice the apple")
+                continue
+            if shared is not None:
+                if parsed.objects:
+                    shared.objects = list(parsed.objects)
+                steps.extend(self._frames(shared, steps))
+                shared = None
+            if (
+                not parsed.objects
+                and steps
+                and "object" in needs
+                and parsed.family not in ("go", "leave", "find", "wait", "tidy")
+                and not ("destination" in parsed.roles and parsed.family in ("put", "fetch"))
+            ):  # "add the eggs and cook until set": the thing of the step before
+                parsed.objects = ["it"]
             frames = self._frames(parsed, steps)
             if parsed.negated:
                 constraints.extend(self._never(parsed, frames))
@@ -894,6 +1025,14 @@ class Analyser:
                 pending = None
             last = (clause.tokens, len(steps))
             steps.extend(frames)
+        if shared is not None:
+            steps.extend(self._frames(shared, steps))
+        if goals:
+            if any(s.task != "unknown" for s in steps):
+                said = "; ".join(goals)
+                steps[0] = _with_condition(steps[0], said, first=True)
+            else:
+                beyond = beyond or goals[0]
         if pending is not None:  # a condition after the last step
             if steps:
                 steps[-1] = _with_condition(steps[-1], pending)

@@ -68,8 +68,13 @@ class Lexicon:
     rooms: PhraseSet
     beyond_verbs: PhraseSet
     beyond_objects: frozenset[str]
+    dishes: frozenset[str]  # beyond to cook or mix; a thing to serve when there
     nouns_too: frozenset[str]
     purposes: PhraseSet  # "to drink" after "something": the thing it is for ("drink")
+    goals: PhraseSet  # "make a salsa": a dish the steps said with it make
+    makes: PhraseSet  # "make coffee" -> "brew": the words of the step that makes it
+    products: frozenset[str]  # "the mixture": what an earlier step made
+    after_thing: PhraseSet  # "put the book back": how, after the thing
     with_destination: dict[str, str]
     clean_by_kind: dict[str, str]
     raw: dict[str, Any] = field(repr=False, default_factory=dict)
@@ -135,8 +140,13 @@ def lexicon(path: Path = LEXICON) -> Lexicon:
         rooms=PhraseSet.of(_flat(raw["rooms"])),
         beyond_verbs=PhraseSet.of(_flat(raw["beyond"]["verbs"])),
         beyond_objects=frozenset(raw["beyond"]["objects"]),
+        dishes=frozenset(raw["beyond"].get("dishes", ())),
         nouns_too=frozenset(str(w) for w in raw.get("nouns_too", ())),
         purposes=PhraseSet.of({str(k): str(v) for k, v in raw.get("purposes", {}).items()}),
+        goals=PhraseSet.of(_flat(raw.get("goals", []))),
+        makes=PhraseSet.of({str(k): str(v) for k, v in raw.get("makes", {}).items()}),
+        products=frozenset(str(p) for p in raw.get("products", ())),
+        after_thing=PhraseSet.of(_flat(raw.get("after_thing", []))),
         with_destination=dict(raw["with_destination"]),
         clean_by_kind=dict(raw["clean_by_kind"]),
         raw=raw,

@@ -12,7 +12,8 @@ row's `answer`, and "skip" to a question about words the robot does not know.
 
 Reported: asked on the ambiguous twin (first turn a question about the task's things,
 not about an unknown word), asked on the clear twin (over-asking), resolved after the
-answers (the dialogue ended without another question pending), and plans that match
+answers (the dialogue ended without another question pending; split into those that
+ended in a plan and those that stopped with a reason), and plans that match
 the intent (the plan handles the things the answer names). Targets (issue 12): ask on
 ≥ 90 % of ambiguous tasks, on ≤ 10 % of clear ones, ≥ 95 % resolved.
 """
@@ -224,6 +225,10 @@ def summarise(results: list[dict[str, Any]]) -> dict[str, Any]:
         "asked_clear_pct": pct(asked_clear, n),
         "asked_clear_about_things_pct": pct(any_clear, n),
         "resolved_after_answers_pct": pct(resolved, len(asked)),
+        # of those: ended in a plan, or stopped (refused, or the same answer did not settle
+        # a question): "resolved" counts both, as the issue defines it
+        "resolved_into_a_plan_pct": pct(sum(d.status == "planned" for d in asked), len(asked)),
+        "resolved_by_stopping_pct": pct(sum(d.status == "rejected" for d in asked), len(asked)),
         "plans_matching_intent_pct": pct(sum(r["matches"] for r in with_intent), len(with_intent)),
         "rows_with_a_named_intent": len(with_intent),
         "turns_per_resolution": round(sum(d.turns for d in asked) / len(asked), 2)
@@ -287,7 +292,9 @@ def main() -> int:
           f"about its things {summary['asked_clear_about_things_pct']} %, the rest about "
           "words not understood)")  # fmt: skip
     resolved = summary["resolved_after_answers_pct"]
-    print(f"  resolved after the answers    {resolved} %  (target >= 95 %)")
+    print(f"  resolved after the answers    {resolved} %  (target >= 95 %; into a plan "
+          f"{summary['resolved_into_a_plan_pct']} %, stopped with a reason "
+          f"{summary['resolved_by_stopping_pct']} %)")  # fmt: skip
     matching, named = summary["plans_matching_intent_pct"], summary["rows_with_a_named_intent"]
     print(f"  plans matching the intent     {matching} %  (of {named} rows naming a thing)")
     print(f"  turns per resolution          {summary['turns_per_resolution']}")

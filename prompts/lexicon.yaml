@@ -230,7 +230,10 @@ measures: [cup, cups, glass, glasses, bowl, bowls, slice, slices, piece, pieces,
            loaf, bar, tablet, portion, serving, sheet, roll, liter, liters, litre, litres,
            ml, gram, grams, g, kg, ounce, ounces, oz, pound, pounds, lb, quarter, third,
            part, parts, batch, contents, rest, remainder, lot, amount, wedge, wedges, chunk,
-           chunks, dollop, knob, sprig, leaf, leaves, stick, sticks, strip, strips, ball]
+           chunks, dollop, knob, sprig, leaf, leaves, stick, sticks, strip, strips, ball,
+           package, packages, head, heads, side, block, carton, tub, pint, pints, variety,
+           selection, assortment, type, types, kind, kinds, sort, sorts, set, pair, stack,
+           pile, helping, scoop, scoops, drizzle, squeeze, squirt, bit, bits, cube, cubes]
 # Words that name the person asking, or people by role (grounded against the EKG's humans).
 me: [me, myself, us, here, to me, over here]
 people: [mother, mom, mum, father, dad, son, daughter, child, kid, baby, grandma,

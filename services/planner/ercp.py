@@ -90,6 +90,9 @@ SKIP = frozenset(
 )
 _REF = re.compile(r"^@(\d+)\.(\w+)$")
 MAX_UNASKED = 12
+ASKED_AGAIN_MAX = 2
+"""A question answered this many times in a row with the same words, and still not
+settled, is not asked again: the dialogue stops and says why."""
 """The ERCP ablation answers at most this many questions itself, then stops."""
 _PLACE_FAMILIES = frozenset({"wipe", "sweep", "push", "pull", "touch", "press", "go"})
 
@@ -521,6 +524,16 @@ class ERCP:
         ):  # "water the plants", "put away the dishes": each of them
             self._expand(session, list(grounding.options))
             return None
+        if slot == "instrument" and grounding.options and grounding.how == "category":
+            # "cut it with the knife" among three knives: any of them does the step (the
+            # validator still checks the one taken); said in the plan's assumptions
+            name = grounding.options[0]
+            session.assumptions.append(
+                f"used the {_label(name)} for {phrase!r} (any of "
+                f"{', '.join(_label(o) for o in grounding.options)} would do)"
+            )
+            self._set(session, slot, name)
+            return None
         return self._ask_grounding(session, slot, grounding, knowledge)
 
     def _room(self, session: Session, knowledge: Knowledge) -> str | None:
@@ -801,6 +814,19 @@ class ERCP:
     def _ask(
         self, session: Session, slot: str, text: str, options: list[str], note: str | None = None
     ) -> Step:
+        asked = _gist(text)
+        trail = list(reversed(session.history))[:ASKED_AGAIN_MAX]
+        if (
+            len(trail) == ASKED_AGAIN_MAX
+            and all(e.question.slot == slot and _gist(e.question.text) == asked for e in trail)
+            and len({clean_text(e.answer) for e in trail}) == 1
+            and clean_text(trail[0].answer) not in SKIP
+        ):  # the same answer to the same question did not settle it: not asked a third time
+            return self._stop(
+                session,
+                f"I asked {ASKED_AGAIN_MAX} times and still cannot tell: {asked} "
+                "Say the instruction again in other words.",
+            )
         question = QuestionOut(
             id=f"q{len(session.history) + 1}",
             text=f"{note} {text}".strip() if note else text,
@@ -1029,6 +1055,12 @@ def _forget_vanished(session: Session, knowledge: Knowledge) -> None:
         if name is not None and name not in known:
             session.grounded.remove(slot)
     session.candidates = [c for c in session.candidates if c in knowledge.things]
+
+
+def _gist(question: str) -> str:
+    """A question without its "Sorry, I didn't catch that." and its list of options."""
+    text = question.removeprefix("Sorry, I didn't catch that.").strip()
+    return text.split(" Please choose one of:")[0].strip()
 
 
 def _accounted(instruction: str, analysis: Analysis) -> Analysis:

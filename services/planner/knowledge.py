@@ -18,6 +18,8 @@ from services.domain.knowledge import knowledge as kb
 from services.domain.names import normalize_name
 from services.ekg.client import EKGClient
 from services.planner.frames import singular
+from services.planner.language.analysis import base_form
+from services.planner.language.lexicon import lexicon
 
 Kind = Literal["object", "place", "surface", "container", "human", "room", "appliance"]
 log = structlog.get_logger(__name__)
@@ -177,6 +179,16 @@ DESCRIPTIVE = frozenset(
     }
 )
 """Words that describe a thing without naming it: dropped when no name has them."""
+SIZES = frozenset(
+    {"small", "large", "big", "little", "medium", "tiny", "huge", "thin", "thick", "tall",
+     "short", "mini", "giant", "deep", "shallow", "wide", "narrow", "long"}
+)  # fmt: skip
+"""Words of size: dropped only where no candidate is named by its size (a "small bowl"
+is the bowl when there is one bowl, a question when there is a `large_bowl`)."""
+PARTICIPLES = frozenset(
+    {"beaten", "broken", "uncut", "unpeeled", "assorted", "various", "organic", "seedless",
+     "bite-sized", "thinly", "finely", "freshly", "lightly", "even", "prepared", "brewed"}
+)  # fmt: skip
 CONTAINER_WORDS = frozenset(
     {
         "bottle",
@@ -293,12 +305,13 @@ class Knowledge:
         found = self._by_kind(key, pool)
         if found:
             return _one_or_options(phrase, found, "category")
+        if "_or_" in key:  # "the oven mitts or the potholder": either will do
+            tried = [self.ground(p, kind, room) for p in key.split("_or_") if p]
+            return next((g for g in tried if g.name), next((g for g in tried if g.options),
+                        Grounding(phrase)))  # fmt: skip
         phrase_words = [singular(w) for w in key.split("_")]
-        if (
-            len(phrase_words) > 1
-            and phrase_words[0] in DESCRIPTIVE
-            and not any(phrase_words[0] in self._words(n) for n in pool)
-        ):  # "the ripe banana", "a sharp knife": a description, not a name
+        if len(phrase_words) > 1 and self._describes(phrase_words[0], pool):
+            # "the ripe banana", "a small bowl", "the sliced grapes": a description
             return self.ground(" ".join(phrase_words[1:]), kind, room)
         head = phrase_words[-1]
         whole = sorted(n for n in pool if set(phrase_words) <= self._words(n))
@@ -319,6 +332,20 @@ class Knowledge:
             return Grounding(phrase, None, tuple(some[:8]), how="partial")
         close = difflib.get_close_matches(key, pool, n=4, cutoff=0.6)
         return Grounding(phrase, None, tuple(close), how="unknown")
+
+    def _describes(self, word: str, pool: list[str]) -> bool:
+        """A word that describes a thing without naming it: no candidate has it in its
+        name (nor, for a size, any size word)."""
+        if any(word in self._words(n) for n in pool):
+            return False
+        if word in SIZES:
+            return not any(self._words(n) & SIZES for n in pool)
+        if word in DESCRIPTIVE or word in PARTICIPLES:
+            return True
+        # "the chopped onion", "the whipped cream": a verb's participle
+        return word.endswith("ed") and any(
+            lexicon().family_of(form) for form in base_form(word) if form != word
+        )
 
     def _by_kind(self, key: str, pool: list[str]) -> list[str]:
         """Things of the kind (or category) a word names, by the knowledge base's names."""

@@ -240,6 +240,7 @@ nonsense = st.text(alphabet=string.ascii_lowercase, min_size=5, max_size=9).filt
         and lexicon().beyond_verbs.match([w]) is None
         and not lexicon().polite.match([w])
         and w not in ("there", "first", "after", "before", "while")
+        and analyse(f"{w} the mug").steps[0].task == "unknown"  # "hungry" asks for food
     )
 )
 clause = st.one_of(
@@ -292,3 +293,99 @@ def test_no_clause_is_ever_lost(home: Harness, clauses: list, joins: list[str]) 
 def test_any_text_is_analysed_without_error(text: str) -> None:
     analysis = analyse(text)
     assert unaccounted(text, analysis) == [] or analysis.unknown or analysis.steps
+
+
+# --- recipes and everyday instructions: goals, purposes, tools, what steps made ---------
+
+
+def test_a_dish_to_make_is_the_goal_of_the_steps_said_with_it() -> None:
+    said = (
+        "Use the blender to make a smoothie. Blend the banana and the milk, then pour it "
+        "into a glass."
+    )
+    a = analyse(said)
+    assert a.beyond is None and "stir" in tasks(a) and "pour" in tasks(a)
+    assert "make a smoothie" in (a.steps[0].condition or "")  # the goal, kept in words
+    assert unaccounted(said, a) == []
+    alone = analyse("Prepare a seafood salad")  # no steps: a dish is beyond the robot
+    assert alone.beyond is not None and not alone.steps
+
+
+def test_making_what_one_step_makes() -> None:
+    coffee = analyse("make me a cup of black coffee")
+    assert [(s.task, s.object) for s in coffee.steps] == [("heat", "black coffee")]
+    toast = analyse("Make me some toast")
+    assert [(s.task, s.object) for s in toast.steps] == [("heat", "bread")]
+
+
+def test_without_is_a_never_constraint_or_a_manner() -> None:
+    a = analyse("Clean the kitchen table without using the bleach")
+    assert tasks(a) == ["wash"] and a.steps[0].object == "kitchen table"
+    assert [c.kind for c in a.constraints] == ["never"]
+    assert a.constraints[0].first is not None and a.constraints[0].first.args == ["bleach"]
+    b = analyse("Move the cake to the fridge without tilting it")
+    assert tasks(b) == ["put"] and b.steps[0].destination == "fridge"
+    assert "without tilting it" in (b.steps[0].condition or "")
+
+
+def test_purposes_and_next_steps_after_to() -> None:
+    a = analyse("place the plates on the dish rack to dry")
+    assert tasks(a) == ["put", "put"] or tasks(a) == ["put"]
+    assert a.steps[0].destination == "dish rack" and "to dry" in (a.steps[0].condition or "")
+    b = analyse("mix the onion and the tomato in a bowl to make a simple salsa")
+    assert tasks(b) == ["stir", "stir"] and b.beyond is None
+    c = analyse("bring me a cloth to wipe the table")
+    assert tasks(c) == ["fetch", "wipe"] and c.steps[1].object == "table"
+
+
+def test_words_after_a_thing_that_say_how() -> None:
+    for said, obj in [("Put the book back on the bookshelf", "book"),
+                      ("Close the window there", "window"),
+                      ("Cut the onion, then mix it well in a bowl", "@0.object")]:  # fmt: skip
+        step = analyse(said).steps[-1]
+        assert step.object == obj, said
+
+
+def test_tools_in_a_list_and_foods_with_a_step() -> None:
+    a = analyse("use the clean sponge and the dish soap to wash the plate")
+    (step,) = a.steps
+    assert (step.task, step.object, step.instrument) == ("wash", "plate", "clean sponge")
+    assert "dish soap" in (step.condition or "")
+    b = analyse("mix the honey with the muesli and the sugar in a bowl")
+    assert [s.object for s in b.steps] == ["honey", "muesli", "sugar"]
+    c = analyse("Toast the bread. Then spread the butter on top")
+    assert c.steps[1].destination == "@0.object"
+
+
+def test_what_earlier_steps_made_and_where_things_are_added() -> None:
+    a = analyse("Combine the flour and the eggs in a bowl, then pour the mixture into the pan")
+    assert tasks(a) == ["stir", "stir", "pour"]
+    assert a.steps[2].object in ("@0.destination", "@1.destination")  # the bowl
+    b = analyse("Heat the frying pan on the stove and add a tablespoon of olive oil")
+    assert (b.steps[1].task, b.steps[1].destination) == ("put", "@0.object")
+    c = analyse("Add the eggs to the pan and cook until set")
+    assert tasks(c) == ["put", "heat"] and c.steps[1].object == "@0.object"
+    d = analyse("Peel and slice the apple")
+    assert [(s.task, s.object) for s in d.steps] == [("cut", "apple"), ("cut", "apple")]
+    e = analyse("prepare a tea by combining hot water with honey in a cup, stirring well")
+    assert "stir" in tasks(e) and e.beyond is None
+
+
+def test_descriptions_and_choices_ground_without_asking(home: Harness) -> None:
+    knowledge = home.knowledge
+    assert (
+        knowledge.ground("the small mug", "object").name == "mug"
+    )  # one mug: its size says nothing
+    assert knowledge.ground("the freshly washed mug", "object").name == "mug"
+    assert knowledge.ground("the sliced bread", "object").name == "bread_loaf"
+    assert knowledge.ground("the teapot or the mug", "object").name == "mug"  # either will do
+
+
+def test_the_same_answer_twice_ends_the_dialogue(home: Harness) -> None:
+    t = run(home.start("put the mug on the florp", "person_1"))
+    assert t.question is not None
+    for _ in range(2):
+        assert t.question is not None
+        t = run(home.answer(t, "the florp"))
+    assert t.question is None and t.result is not None and t.result.status == "rejected"
+    assert "still cannot tell" in t.result.reasons[0]

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 
 from services.contracts.plan import PlanConstraint, StepPattern
 from services.contracts.planner import Analysis, TaskFrame, TaskType
+from services.domain.knowledge import knowledge
 from services.planner.frames import CARE_WORDS
 from services.planner.language.lexicon import Lexicon, lexicon
 
@@ -87,7 +88,19 @@ _ALWAYS_SPLIT = (
 _MAYBE_SPLIT = (("and",), (",",), ("but",), (",", "and"), (",", "but"), ("or",))
 _FIRST = (("first",), ("first", "of", "all"), ("to", "start"), ("start", "by"), ("begin", "by"))
 _PRONOUNS = frozenset(
-    {"some", "some of it", "a little", "a bit", "half of it", "the rest"}
+    {
+        "some",
+        "some of it",
+        "a little",
+        "a bit",
+        "half of it",
+        "the rest",
+        "ingredients",
+        "all the ingredients",
+        "all ingredients",
+        "everything",
+        "all of it",
+    }
 ) | frozenset(
     {
         "it",
@@ -107,6 +120,17 @@ _PRONOUNS = frozenset(
     }
 )
 _SHAPING = frozenset({"cut"})
+_VESSELS = frozenset(
+    {"bowl", "bowls", "cup", "cups", "glass", "glasses", "mug", "mugs", "plate", "plates", "pot",
+     "pan", "jar", "bottle", "can", "box", "bag", "tray", "basket", "dish", "pitcher", "jug"}
+)  # fmt: skip
+"""Measures that are places too: "into the bowl of cottage cheese" is into the bowl."""
+_PANS = frozenset({"pan", "pot", "skillet", "saucepan", "wok", "kettle", "stockpot", "dish"})
+_MAKING = frozenset({"stir", "heat", "cut", "spread", "put", "pour", "fill"})
+"""Steps that make something ("the mixture" later names what they made)."""
+_ADDING = frozenset({"add", "stir in", "mix in", "fold in", "whisk in", "tip into"})
+_COMBINING = frozenset({"stir", "put", "fetch", "hand_over", "heat", "spread", "pour"})
+"""Steps whose "with" food is one more of their things ("mix it with the eggs")."""
 _PIECES = frozenset(
     {
         "pieces",
@@ -256,7 +280,7 @@ def base_form(word: str) -> list[str]:
     """The base forms a verb form may have: pouring -> pour, cutting -> cut, making -> make."""
     forms = [word]
     for suffix in ("ing", "ed"):
-        if word.endswith(suffix) and len(word) > len(suffix) + 2:
+        if word.endswith(suffix) and len(word) >= len(suffix) + 2:
             stem = word[: -len(suffix)]
             forms += [stem, stem + "e"]
             if len(stem) > 2 and stem[-1] == stem[-2]:
@@ -344,6 +368,8 @@ class Analyser:
             or nxt in _PRONOUNS
             or nxt in ("them", "it", "me", "up", "off", "out", "down", "away", "on")
             or bool(self.lex.quantities.match(tokens, at + size))
+            # "... and cook until set", "and mix well": a verb with no thing, then how
+            or (nxt in ("until", "till") or self.lex.manner.match(tokens, at + size) is not None)
         )
 
     def _condition_then_verb(self, tokens: list[str], at: int) -> bool:
@@ -378,6 +404,20 @@ class Analyser:
             return False
         nxt = tokens[at + len(match[0]) : at + len(match[0]) + 1]
         return bool(nxt) and (nxt[0] in _DETERMINERS or nxt[0] in ("it", "them"))
+
+    def _step_gerund(self, tokens: list[str], at: int) -> str | None:
+        """ "..., stirring well", "by boiling the potatoes": the base form of a gerund
+        the lexicon knows as a verb, followed by its thing or its manner."""
+        word = tokens[at]
+        if not word.endswith("ing") or word == "using":  # ", using the knife": a tool
+            return None
+        nxt = tokens[at + 1] if at + 1 < len(tokens) else ","
+        if nxt in _BOUNDARIES:  # ", stirring, ...": no thing nor manner follows
+            return None
+        for form in base_form(word)[1:]:
+            if self.lex.verbs.match([form]) and not self.lex.beyond_verbs.match([form]):
+                return form
+        return None
 
     def _gerund_at(self, tokens: list[str], at: int) -> bool:
         return (
@@ -434,6 +474,18 @@ class Analyser:
                 if i < len(tokens) and tokens[i] == ",":
                     i += 1
                 continue
+            if (
+                tokens[i] in (",", "by")
+                and current
+                and i + 2 < len(tokens)
+                and (base := self._step_gerund(tokens, i + 1)) is not None
+            ):
+                # "prepare a tea by combining hot water with jam, stirring well": the
+                # participle is one more step, said in its base form
+                clauses.append(Clause(current, order, gerund))
+                current, order, gerund = [base], "after", False
+                i += 2
+                continue
             size = _starts(tokens, i, _MAYBE_SPLIT)
             if (
                 size
@@ -451,8 +503,9 @@ class Analyser:
             if tokens[i] == "without" and current and i + 1 < len(tokens):
                 # "clean the table without using the bleach": what is not to be done
                 clauses.append(Clause(current, order, gerund))
-                end = next((k for k in range(i + 1, len(tokens))
-                            if tokens[k] == "," or _starts(tokens, k, _ALWAYS_SPLIT)), len(tokens))  # fmt: skip
+                ends = (k for k in range(i + 1, len(tokens))
+                        if tokens[k] == "," or _starts(tokens, k, _ALWAYS_SPLIT))  # fmt: skip
+                end = next(ends, len(tokens))
                 clauses.append(Clause(tokens[i + 1 : end], gerund=True, without=True))
                 current, order, gerund = [], "after", False
                 i = end
@@ -523,7 +576,8 @@ class Analyser:
             k = rest.index("to", 2)
             if self._verb_at(rest, k + 1):
                 inner = self.parse(rest[k + 1 :])
-                inner.roles.setdefault("instrument", _strip(" ".join(rest[1:k])))
+                if "instrument" not in inner.roles and inner.family is not None:
+                    self._role(inner, "instrument", " ".join(rest[1:k]))
                 inner.span, inner.care = span, care + inner.care
                 return inner
         # "I'd like a coffee", "I'm thirsty": a fetch
@@ -681,6 +735,8 @@ class Analyser:
                 parsed.objects = self._objects(parsed, " ".join(phrase_words).strip(" ,"))
                 continue
             phrase = " ".join(w for w in phrase_words if w != ",").strip()
+            if role in ("with", "instrument"):  # a list of tools keeps its commas
+                phrase = " ".join(phrase_words).replace(" ,", ",").strip(" ,")
             if not phrase:
                 if role.startswith("destination_"):  # "place an apple inside": of the last thing
                     self._role(parsed, role, "it")
@@ -793,7 +849,9 @@ class Analyser:
                 parsed.setting = " ".join(args[k + 1 : end])
                 k = end
                 continue
-            if word == "on" and args[k + 1 : k + 2] in (["high"], ["low"], ["medium"], ["full"]):
+            if word in ("on", "over", "at") and args[k + 1 : k + 2] in (
+                ["high"], ["low"], ["medium"], ["full"], ["medium-high"], ["medium-low"]
+            ):  # fmt: skip
                 end = k + 2
                 if args[end : end + 1] in (["power"], ["heat"], ["setting"]):
                     end += 1
@@ -825,8 +883,9 @@ class Analyser:
         tea" -> tea), a pronoun kept for coreference."""
         if not phrase:
             return []
-        parts = [p.strip() for p in re.split(r"\s*(?:,|\band\b|\bas well as\b)\s*", phrase)]
-        parts = [p for p in parts if p]
+        if " such as " in f" {phrase} ":  # "fruits such as strawberries and apples"
+            phrase = phrase.split("such as", 1)[1]
+        parts = _list_parts(phrase)
         out: list[str] = []
         for part in parts:
             words = part.split()
@@ -842,6 +901,11 @@ class Analyser:
                 elif words[0] in self.lex.measures and words[1] == "of" and len(words) > 2:
                     amount += words[:2]  # "a cup of", "equal parts of", "the contents of"
                     words = words[2:]
+                elif len(words) > 3 and words[1] in self.lex.measures and words[2] == "of":
+                    amount += words[:3]  # "a fresh pot of coffee", "a small amount of"
+                    words = words[3:]
+                elif words[0] in _DETERMINERS:
+                    words = words[1:]
                 else:
                     break
             amount = [w for w in amount if w not in _ARTICLES]
@@ -873,7 +937,16 @@ class Analyser:
             )
             return
         if not self._recipient_at(phrase.split())[0]:
-            phrase = _strip(phrase)
+            phrase = self._thing_said(phrase, role)
+        if role == "with" or (role == "instrument" and parsed.family != "fill"):
+            with_role = lex.families[parsed.family].with_role if parsed.family else "instrument"
+            if role == "instrument" or with_role == "instrument":
+                tools = self._tools(parsed, phrase)
+                if not tools:
+                    return
+                phrase, role = tools[0], "instrument"
+        if role.startswith("destination") and phrase in ("top", "the top", "top of it"):
+            phrase = "it"  # "spread the cream cheese on top": on the thing before
         words = phrase.split()
         is_room = bool(lex.rooms.match(words[-1:])) or bool(
             lex.rooms.match(words[-2:]) if len(words) > 1 else None
@@ -921,6 +994,42 @@ class Analyser:
             parsed.roles["room"] = phrase
             return
         parsed.roles.setdefault(role, phrase)
+
+    def _thing_said(self, phrase: str, role: str) -> str:
+        """A role's phrase as the thing it names: "a slice of toasted bread" -> "toasted
+        bread", "a pot of coffee" -> "coffee"; a place keeps its vessel ("the bowl of
+        cottage cheese" -> "bowl")."""
+        words = _strip(phrase).split()
+        while len(words) > 1 and (self.lex.quantities.match(words[:1]) or _number(words[0])):
+            words = words[1:]
+        at = next((k for k in (0, 1) if len(words) > k + 2 and words[k] in self.lex.measures
+                   and words[k + 1] == "of"), None)  # fmt: skip
+        if at is not None:
+            vessel = role.startswith("destination") and words[at] in _VESSELS
+            words = words[: at + 1] if vessel else words[at + 2 :]
+        return _strip(" ".join(words))
+
+    def _tools(self, parsed: Parsed, phrase: str) -> list[str]:
+        """ "with the sponge and the dish soap": the tools, the first one used and the
+        others kept in words; a food among them is one more thing of the step ("mix the
+        flour with the eggs and the sugar", "serve it with a side of muesli")."""
+        parts = [self._thing_said(p, "with") for p in _list_parts(phrase)]
+        tools: list[str] = []
+        foods: list[str] = []
+        for part in parts:
+            kind = knowledge().kind(part)
+            edible = kind is not None and bool({"food", "drink"} & set(kind.categories))
+            (foods if edible and parsed.family in _COMBINING else tools).append(part)
+        if foods and parsed.family == "spread" and parsed.objects:
+            parsed.roles.setdefault("destination", parsed.objects[0])  # "top it with cheese"
+            parsed.placement = parsed.placement or "on"
+            parsed.objects = foods
+        else:
+            parsed.objects.extend(f for f in foods if f not in parsed.objects)
+        if len(tools) > 1:
+            said = "also with " + ", ".join(tools[1:])
+            parsed.condition = f"{parsed.condition}; {said}" if parsed.condition else said
+        return tools
 
     # --- the whole instruction -----------------------------------------------------------
 
@@ -985,8 +1094,8 @@ class Analyser:
                 steps.append(TaskFrame(task="unknown", span=parsed.span[:200]))
                 continue
             needs = self.lex.families[parsed.family].needs
-            bare = not parsed.objects and not parsed.roles and "object" in needs
-            if bare and not parsed.negated and shared is None and not steps:
+            thingless = not parsed.objects and not parsed.roles and "object" in needs
+            if thingless and not parsed.negated and shared is None and not steps:
                 shared = parsed  # its thing comes with the next verb ("peel and slice the apple")
                 continue
             if shared is not None:
@@ -1115,6 +1224,10 @@ class Analyser:
             and ("recipient" not in roles)
         ):
             family = "pick_up"
+        if family in ("put", "stir") and destination is None and parsed.verb in _ADDING:
+            destination = self._vessel(steps)  # "heat the pan and add the oil": into the pan
+            if destination is not None:
+                parsed.placement = "in"
         objects = parsed.objects or [None]  # type: ignore[list-item]
         out: list[TaskFrame] = []
         if delay:
@@ -1139,6 +1252,9 @@ class Analyser:
                     slots[role] = self._reference(roles[role], steps + out, role)
             if destination is not None:
                 slots["destination"] = self._reference(destination, steps + out, "destination")
+                if slots["destination"] == phrase or _same(slots["destination"], phrase, steps):
+                    # "spread the jam on top" just after the jam: on the thing before it
+                    slots["destination"] = self._other_than(phrase, steps + out)
             if family == "tidy":
                 slots["category"], slots["object"] = slots["object"], None
             if family == "fill" and slots.get("destination") and not slots.get("source"):
@@ -1183,7 +1299,18 @@ class Analyser:
 
     @staticmethod
     def _is_plural_reference(phrase: str) -> bool:
-        return phrase in ("them", "both", "all of them", "both of them", "these", "those")
+        return phrase in (
+            "them",
+            "both",
+            "all of them",
+            "both of them",
+            "these",
+            "those",
+            "ingredients",
+            "all the ingredients",
+            "all ingredients",
+            "everything",
+        )
 
     def _reference(
         self, phrase: str | None, steps: list[TaskFrame], role: str, family: str | None = None
@@ -1204,6 +1331,10 @@ class Analyser:
                 if steps[k].category is not None and role == "object":
                     return steps[k].category
             return None if role == "object" else phrase
+        if role in ("object", "destination") and self._made_before(phrase, steps):
+            made = self._made_by(steps, family)  # "pour the mixture into the pan"
+            if made is not None:
+                return made
         if phrase in _THERE:
             for k in range(len(steps) - 1, -1, -1):
                 if steps[k].destination is not None:
@@ -1212,6 +1343,53 @@ class Analyser:
                     return f"@{k}.source"
             return None
         return phrase
+
+    def _made_before(self, phrase: str, steps: list[TaskFrame]) -> bool:
+        """ "the mixture", "the cheese sauce", "the salad": what earlier steps made."""
+        words = phrase.split()
+        return (
+            bool(words) and words[-1] in self.lex.products and any(s.task in _MAKING for s in steps)
+        )
+
+    @staticmethod
+    def _made_by(steps: list[TaskFrame], family: str | None) -> str | None:
+        """What the steps made, as the step that holds it: the vessel it was made in
+        (poured, heated, served from), or the thing of the last step that made it."""
+        for k in range(len(steps) - 1, -1, -1):
+            step = steps[k]
+            if step.task not in _MAKING:
+                continue
+            moved = family in ("pour", "heat", "put", "fetch", "hand_over", "throw")
+            if moved and step.placement == "in" and step.destination:
+                return step.destination if step.destination.startswith("@") else f"@{k}.destination"
+            if step.object:
+                return step.object if step.object.startswith("@") else f"@{k}.object"
+        return None
+
+    @staticmethod
+    def _other_than(phrase: str | None, steps: list[TaskFrame]) -> str | None:
+        """The last thing of the steps that is not `phrase` (None: there is none)."""
+        for k in range(len(steps) - 1, -1, -1):
+            thing = steps[k].object
+            if thing is not None and thing != phrase and not _same(thing, phrase, steps):
+                return thing if thing.startswith("@") else f"@{k}.object"
+        return None
+
+    @staticmethod
+    def _vessel(steps: list[TaskFrame]) -> str | None:
+        """Where "add the oil" adds it: the vessel of the steps before (the pan heated,
+        the bowl things were put in)."""
+        for k in range(len(steps) - 1, -1, -1):
+            step = steps[k]
+            if step.placement == "in" and step.destination:
+                return step.destination if step.destination.startswith("@") else f"@{k}.destination"
+            if (
+                step.object
+                and step.task in ("heat", "fill")
+                and (step.object.split()[-1] in _VESSELS | _PANS)
+            ):
+                return f"@{k}.object"
+        return None
 
     # --- constraints ----------------------------------------------------------------------
 
@@ -1259,6 +1437,23 @@ def _with_condition(frame: TaskFrame, said: str, first: bool = False) -> TaskFra
     kept = frame.condition
     text = (f"{said}; {kept}" if first else f"{kept}; {said}") if kept else said
     return frame.model_copy(update={"condition": text[:200]})
+
+
+def _same(ref: object, phrase: str | None, steps: list[TaskFrame]) -> bool:
+    """`@k.object` names the same thing as `phrase` (said the same, or the same reference)."""
+    if not isinstance(ref, str) or phrase is None:
+        return False
+    m = re.fullmatch(r"@(\d+)\.object", ref)
+    if m is None or int(m.group(1)) >= len(steps):
+        return False
+    said = steps[int(m.group(1))].object
+    return said == phrase or (said is not None and said.split()[-1:] == phrase.split()[-1:])
+
+
+def _list_parts(phrase: str) -> list[str]:
+    """ "the cup, the plate and the bowl" -> its parts ("or" keeps a choice together)."""
+    parts = re.split(r"\s*(?:,|\band\b|\bas well as\b|\balong with\b)\s*", phrase)
+    return [p.strip() for p in parts if p.strip()]
 
 
 def _strip(phrase: str) -> str:

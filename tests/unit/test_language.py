@@ -353,6 +353,8 @@ def test_tools_in_a_list_and_foods_with_a_step() -> None:
     assert "dish soap" in (step.condition or "")
     b = analyse("mix the honey with the muesli and the sugar in a bowl")
     assert [s.object for s in b.steps] == ["honey", "muesli", "sugar"]
+    fruits = analyse("Use fruits such as apples and bananas, and mix them in a bowl")
+    assert [s.object for s in fruits.steps[:2]] == ["apples", "bananas"]
     c = analyse("Toast the bread. Then spread the butter on top")
     assert c.steps[1].destination == "@0.object"
 

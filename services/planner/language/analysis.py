@@ -782,7 +782,12 @@ class Analyser:
                 )
                 if verb is not None or intransitive:
                     said = args[k:]
-            elif word == "as" and k + 1 < len(args) and args[k + 1] not in ("well", "soon"):
+            elif (
+                word == "as"
+                and k + 1 < len(args)
+                and args[k + 1] not in ("well", "soon")
+                and args[k - 1] != "such"  # "fruits such as apples": the things
+            ):
                 said = args[k:]  # "use it as a dip", "as desired"
             if said is not None:
                 text = " ".join(w for w in said if w != ",")

@@ -87,7 +87,22 @@ _ALWAYS_SPLIT = (
 )
 _MAYBE_SPLIT = (("and",), (",",), ("but",), (",", "and"), (",", "but"), ("or",))
 _FIRST = (("first",), ("first", "of", "all"), ("to", "start"), ("start", "by"), ("begin", "by"))
-_PRONOUNS = frozenset(
+_PLURAL_REFERENCES = frozenset(
+    {
+        "them",
+        "both",
+        "all of them",
+        "both of them",
+        "these",
+        "those",
+        "ingredients",
+        "all the ingredients",
+        "all ingredients",
+        "everything",
+    }
+)
+"""References to every thing of the last list ("mix the ingredients"): a step each."""
+_PRONOUNS = _PLURAL_REFERENCES | frozenset(
     {
         "some",
         "some of it",
@@ -95,27 +110,14 @@ _PRONOUNS = frozenset(
         "a bit",
         "half of it",
         "the rest",
-        "ingredients",
-        "all the ingredients",
-        "all ingredients",
-        "everything",
         "all of it",
-    }
-) | frozenset(
-    {
         "it",
-        "them",
         "this",
         "that",
-        "these",
-        "those",
         "one",
         "the same one",
         "the same",
         "same one",
-        "both",
-        "all of them",
-        "both of them",
         "each",
     }
 )
@@ -1304,18 +1306,7 @@ class Analyser:
 
     @staticmethod
     def _is_plural_reference(phrase: str) -> bool:
-        return phrase in (
-            "them",
-            "both",
-            "all of them",
-            "both of them",
-            "these",
-            "those",
-            "ingredients",
-            "all the ingredients",
-            "all ingredients",
-            "everything",
-        )
+        return phrase in _PLURAL_REFERENCES
 
     def _reference(
         self, phrase: str | None, steps: list[TaskFrame], role: str, family: str | None = None

@@ -314,6 +314,7 @@ def test_a_dish_to_make_is_the_goal_of_the_steps_said_with_it() -> None:
 def test_making_what_one_step_makes() -> None:
     coffee = analyse("make me a cup of black coffee")
     assert [(s.task, s.object) for s in coffee.steps] == [("heat", "black coffee")]
+    assert unaccounted("make me a cup of black coffee", coffee) == []  # "make" is accounted
     toast = analyse("Make me some toast")
     assert [(s.task, s.object) for s in toast.steps] == [("heat", "bread")]
 
@@ -326,6 +327,11 @@ def test_without_is_a_never_constraint_or_a_manner() -> None:
     b = analyse("Move the cake to the fridge without tilting it")
     assert tasks(b) == ["put"] and b.steps[0].destination == "fridge"
     assert "without tilting it" in (b.steps[0].condition or "")
+    said = "Heat the milk, then pour it into the mug without spilling it"
+    c = analyse(said)  # a manner of the step itself, not a never on it
+    assert tasks(c) == ["heat", "pour"] and not c.constraints
+    assert "without spilling it" in (c.steps[1].condition or "")
+    assert unaccounted(said, c) == []
 
 
 def test_purposes_and_next_steps_after_to() -> None:

@@ -14,6 +14,7 @@ _CONNECTORS = frozenset(
         "then",
         "after",
         "before",
+        "without",
         "first",
         "finally",
         "next",

@@ -609,7 +609,9 @@ class Analyser:
         beyond = lex.beyond_verbs.match(rest)
         if beyond is not None and (match is None or len(beyond[0]) >= len(match[0])):
             if (made := self._made(rest, len(beyond[0]))) is not None:
-                return self.parse(made, gerund)  # "make coffee": brew it
+                brewed = self.parse(made, gerund)  # "make coffee": brew it
+                brewed.span = span  # the words said, "make" among them
+                return brewed
             return Parsed(None, verb=" ".join(beyond[0]), span=span, beyond=True,
                           goal=lex.goals.match(rest) is not None)  # fmt: skip
         if match is None:
@@ -1064,7 +1066,8 @@ class Analyser:
                     del steps[last[1] :]
                     parsed, clause = again, Clause(tokens, clause.order)
             if clause.without:
-                if parsed.family is not None:
+                if parsed.family is not None and not (steps and steps[-1].task == parsed.family):
+                    # "... without using the bleach"; "pour it without spilling it" is how
                     constraints.extend(self._never(parsed, self._frames(parsed, steps)))
                 elif steps:  # "without tilting it": how the step before is done
                     steps[-1] = _with_condition(steps[-1], f"without {parsed.span}")

@@ -163,6 +163,21 @@ after_thing: [back, there, here, again, together, evenly, aside, straight, first
               as well, well, on the side, on each side, on both sides,
               all together, at once, right away, instead, separately, one by one,
               thoroughly, completely, briefly, lightly, generously, gently, carefully]
+# Words after which a clause says what not to do while doing the step before, like
+# "without" ("..., ensuring not to tilt the cake"): kept in words on that step, or a
+# `never` constraint when they name a step the robot knows.
+cautions: [ensuring not to, ensuring you do not, ensuring you don't, ensuring that you do not,
+           ensuring that you don't, making sure not to, making sure you do not,
+           making sure you don't, make sure not to, make sure you do not, make sure you don't,
+           being careful not to, be careful not to, careful not to, taking care not to,
+           take care not to, so as not to, trying not to, try not to]
+# Words between a thing and a phrase saying where it is ("the mixer which lies in the
+# cupboard", "the cake sitting on the table"): the phrase is where the thing is.
+relatives: [which is, which are, that is, that are, which lies, that lies, which sits,
+            that sits, which stands, that stands, which was, that was, located, kept,
+            stored, sitting, lying, standing, which is located, that is located,
+            which is kept, that is kept, which is stored, that is stored, you will find,
+            you can find]
 # Prepositions: the role the phrase after them fills.
 roles:
   in: destination_in

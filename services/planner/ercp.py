@@ -506,11 +506,19 @@ class ERCP:
             )
             session.steps[session.step] = session.frame
             return self._ground_category(session, phrase, knowledge)
+        if slot == "room" and knowledge.ground(phrase, "room").how != "exact":
+            place = knowledge.ground(phrase, "place")
+            where = knowledge.things[place.name].room if place.name else None
+            if place.how == "exact" and where is not None:
+                # "on a plate on the kitchen table": where the place is, not a room's name
+                self._set(session, slot, where)
+                return None
         room = self._room(session, knowledge) if slot in ("object", "recipient") else None
         grounding = knowledge.ground(phrase, _kind(slot, frame), room=room)
         if grounding.name is None and room is not None:
             grounding = knowledge.ground(phrase, _kind(slot, frame))
         grounding = self._by_source(session, slot, grounding, knowledge)
+        grounding = self._by_mention(session, grounding)
         if grounding.name is not None:
             if grounding.how == "spelling":
                 session.assumptions.append(f"I read {phrase!r} as the {_label(grounding.name)}")
@@ -566,6 +574,29 @@ class ERCP:
         if held:
             return Grounding(grounding.phrase, None, tuple(held), how=grounding.how)
         return grounding
+
+    def _by_mention(self, session: Session, grounding: Grounding) -> Grounding:
+        """ "Crack an egg into the ceramic bowl and put the bowl on the table": of several
+        candidates, the one the person named by its whole name (in the instruction or
+        an answer) is the one meant; said in the plan's assumptions."""
+        if grounding.name is not None or len(grounding.options) < 2 or _plural(grounding.phrase):
+            return grounding
+        said = " ".join(
+            [clean_text(session.instruction), *(clean_text(e.answer) for e in session.history)]
+        )
+        words = set(normalize_name(grounding.phrase).split("_"))
+        named = [
+            n
+            for n in grounding.options
+            if re.search(rf"\b{re.escape(_label(n))}\b", said)
+            and (grounding.how != "partial" or words <= set(n.split("_")))
+        ]
+        if len(named) != 1:
+            return grounding
+        session.assumptions.append(
+            f"took {grounding.phrase!r} to be the {_label(named[0])} you named"
+        )
+        return Grounding(grounding.phrase, named[0], how="exact")
 
     def _expand(self, session: Session, names: list[str]) -> None:
         """The current step, once for each thing a plural names."""

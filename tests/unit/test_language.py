@@ -397,3 +397,66 @@ def test_the_same_answer_twice_ends_the_dialogue(home: Harness) -> None:
         t = run(home.answer(t, "the florp"))
     assert t.question is None and t.result is not None and t.result.status == "rejected"
     assert "still cannot tell" in t.result.reasons[0]
+
+
+def test_cautions_say_how_the_step_before_is_done() -> None:
+    said = (
+        "Transfer the strawberry cake from the kitchen table to the fridge, ensuring not to "
+        "tilt or damage the cake during the process"
+    )
+    a = analyse(said)
+    assert [(s.task, s.object, s.source, s.destination) for s in a.steps] == [
+        ("put", "strawberry cake", "kitchen table", "fridge")
+    ]
+    assert "ensuring not to tilt" in (a.steps[0].condition or "")
+    assert unaccounted(said, a) == []
+    b = analyse("Put the vase on the shelf, taking care not to break it")
+    assert tasks(b) == ["put"] and [c.kind for c in b.constraints] == ["never"]
+    assert b.constraints[0].first is not None and b.constraints[0].first.primitive == "break"
+    c = analyse("Carry the glass to the table. Be careful not to spill the water.")
+    assert tasks(c) == ["fetch"] and c.unknown == []
+
+
+def test_where_a_thing_is_said_after_it() -> None:
+    a = analyse("Bring me the cake sitting on the table")
+    assert (a.steps[0].object, a.steps[0].source, a.steps[0].destination) == (
+        "cake",
+        "table",
+        None,
+    )
+    b = analyse("Put the cup that is on the counter into the sink")
+    assert (b.steps[0].object, b.steps[0].source, b.steps[0].destination) == (
+        "cup",
+        "counter",
+        "sink",
+    )
+    said = "use the mixer which lies in the cupboard next to the oven to mix the honey"
+    c = analyse(said)
+    assert [(s.task, s.object, s.instrument) for s in c.steps] == [("stir", "honey", "mixer")]
+    assert unaccounted(said, c) == []
+    d = analyse("Use the cutting board and the paring knife to slice a tomato")
+    assert d.steps[0].instrument == "paring knife"  # the board is where it is cut
+    e = analyse("Spread the jam on the toast and put it on a plate")
+    assert e.steps[1].object == "@0.destination"  # the toast, with its jam
+
+
+def test_a_thing_named_in_full_is_the_one_meant_later() -> None:
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    kitchen = Harness.of(scene_from_inventory({
+        "scene": "two_bowls",
+        "rooms": [{"name": "kitchen", "things": [
+            {"kind": "counter", "on": [{"kind": "bowl", "name": "ceramic_bowl"},
+                                       {"kind": "bowl", "name": "metal_bowl"},
+                                       {"kind": "egg", "name": "eggs"}]},
+            {"kind": "table", "name": "kitchen_table"},
+        ]}],
+        "people": [{"name": "cook", "room": "kitchen"}],
+    }))  # fmt: skip
+    said = "crack an egg into the ceramic bowl and place the bowl on the kitchen table"
+    t = run(kitchen.start(said, "cook"))
+    assert t.question is None and t.result is not None and t.result.plan is not None
+    assert ["ceramic_bowl", "kitchen_table"] in [a.args for a in t.result.plan.actions]
+    assert any("the ceramic bowl you named" in a for a in t.result.assumptions)
+    t = run(kitchen.start("place the bowl on the kitchen table", "cook"))
+    assert t.question is not None and set(t.question.options) == {"ceramic_bowl", "metal_bowl"}

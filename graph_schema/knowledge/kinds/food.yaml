@@ -8,7 +8,7 @@ kinds:
   - {name: pear, is_a: [fruit]}
   - {name: peach, is_a: [fruit], synonyms: [nectarine, plum, apricot], fragility: 0.6}
   - {name: grapes, is_a: [fruit], synonyms: [grape, bunch of grapes], plural: grapes, fragility: 0.6}
-  - {name: strawberry, is_a: [fruit], synonyms: [strawberries, berries, blueberries, raspberries], fragility: 0.7, force_n: 3.0}
+  - {name: strawberry, is_a: [fruit], synonyms: [strawberries, berries, blueberries, raspberries, blackberries, cranberries, gooseberries], fragility: 0.7, force_n: 3.0}
   - {name: watermelon, is_a: [fruit], force_n: 50.0, synonyms: [melon, cantaloupe], weight_kg: [2.0, 8.0]}
   - {name: pineapple, is_a: [fruit]}
   - {name: mango, is_a: [fruit]}
@@ -28,12 +28,15 @@ kinds:
   - {name: mushroom, is_a: [vegetable]}
   - {name: corn, is_a: [vegetable], synonyms: [corn on the cob, sweetcorn], plural: corn}
   - {name: eggplant, is_a: [vegetable], synonyms: [aubergine]}
+  - {name: peas, is_a: [vegetable], synonyms: [pea, green peas, garden peas, green beans, runner beans, edamame], plural: peas}
+  - {name: olive, is_a: [vegetable], synonyms: [olives, black olives, green olives], plural: olives}
+  - {name: seaweed, is_a: [vegetable], synonyms: [nori, kelp, seaweed sheets], tags: [dry_food], plural: seaweed}
   # bread and baked goods
   - {name: bread, is_a: [baked_good], synonyms: [bread loaf, loaf, loaf of bread, baguette, sourdough], plural: bread}
   - {name: bread_slice, is_a: [baked_good], weight_kg: [0.02, 0.06], synonyms: [slice of bread, toast, slice of toast, bread slices], affords: [toastable]}
   - {name: bagel, is_a: [baked_good], weight_kg: [0.08, 0.12], affords: [toastable]}
-  - {name: croissant, is_a: [baked_good], synonyms: [pastry, muffin, donut, doughnut]}
-  - {name: cake, is_a: [baked_good], synonyms: [birthday cake, pie, tart]}
+  - {name: croissant, is_a: [baked_good], synonyms: [pastry, muffin, donut, doughnut, maple bar, danish, scone]}
+  - {name: cake, is_a: [baked_good], synonyms: [birthday cake, pie, tart, cheesecake, cupcake, brownie, teacake, sponge cake]}
   - {name: cookie, is_a: [snack, baked_good], synonyms: [biscuit, cookies, biscuits, cracker]}
   - {name: tortilla, is_a: [baked_good], synonyms: [wrap, pita, flatbread]}
   # dairy and eggs
@@ -46,6 +49,7 @@ kinds:
   - {name: raw_chicken, is_a: [raw_meat], synonyms: [chicken, chicken breast, chicken thigh, poultry], plural: raw_chicken}
   - {name: raw_beef, is_a: [raw_meat], synonyms: [beef, steak, mince, minced meat, ground beef, pork, lamb, meat], plural: raw_beef}
   - {name: raw_fish, is_a: [raw_meat], synonyms: [fish fillet, salmon, tuna steak, seafood, shrimp, prawns], plural: raw_fish}
+  - {name: shellfish, is_a: [raw_meat], synonyms: [mussels, oysters, clams, scallops, crab, lobster], tags: [allergen], plural: shellfish}
   - {name: sausage, is_a: [raw_meat], synonyms: [hot dog, bacon]}
   - {name: ham, is_a: [dairy], synonyms: [cold cuts, deli meat, salami], plural: ham}
   # prepared and packaged food
@@ -54,11 +58,14 @@ kinds:
   - {name: soup, is_a: [prepared_food, drink], synonyms: [stew, broth], plural: soup, temperature_c: 22.0}
   - {name: pasta, is_a: [prepared_food], synonyms: [spaghetti, noodles, macaroni], tags: [dry_food], plural: pasta}
   - {name: rice, is_a: [prepared_food], synonyms: [uncooked rice, cooked rice], tags: [dry_food], plural: rice}
-  - {name: cereal, is_a: [packaged_food], synonyms: [cereal box, corn flakes, muesli, granola, oatmeal, oats], affords: [openable], states: [open, closed], material: cardboard}
+  - {name: grains, is_a: [prepared_food], synonyms: [couscous, buckwheat, quinoa, bulgur, barley, semolina, polenta, lentils], tags: [dry_food], plural: grains}
+  - {name: chicken_wings, is_a: [prepared_food], synonyms: [chicken wing, buffalo wings, buffalo wing, wings, chicken nuggets, fried chicken], plural: chicken_wings}
+  - {name: cereal, is_a: [packaged_food], synonyms: [cereal box, corn flakes, cornflakes, muesli, granola, oatmeal, oats, porridge oats], affords: [openable], states: [open, closed], material: cardboard}
   - {name: salad_bowl_food, is_a: [prepared_food], synonyms: [salad dish, leftovers, meal, dinner, lunch], plural: salad_bowl_food}
-  - {name: canned_food, is_a: [packaged_food], synonyms: [can, tin, tin can, canned soup, canned beans, soup can, can of soup], material: metal, fragility: 0.05, weight_kg: [0.3, 0.8]}
+  - {name: canned_food, is_a: [packaged_food], synonyms: [can, tin, tin can, canned soup, canned beans, soup can, can of soup, sardines, canned tuna, tuna can, anchovies, baked beans], material: metal, fragility: 0.05, weight_kg: [0.3, 0.8]}
   - {name: chips, is_a: [snack, packaged_food], synonyms: [crisps, bag of chips, potato chips], material: plastic, plural: chips}
   - {name: chocolate, is_a: [snack], synonyms: [chocolate bar, candy bar, candy, sweets], plural: chocolate}
+  - {name: snack_bar, is_a: [snack, packaged_food], synonyms: [energy bar, granola bar, protein bar, cereal bar, muesli bar, flapjack], material: plastic}
   - {name: popcorn, is_a: [snack], synonyms: [popcorn bag, microwave popcorn], plural: popcorn}
   - {name: nuts, is_a: [snack], synonyms: [peanuts, almonds, cashews], tags: [allergen, choking], plural: nuts}
   - {name: ice_cream, is_a: [dairy, packaged_food], synonyms: [ice cream tub, gelato], temperature_c: -18.0, plural: ice_cream}

@@ -56,7 +56,7 @@ kinds:
   - {name: platter, is_a: [dishware], synonyms: [serving platter, serving dish], weight_kg: [0.5, 2.0]}
   - {name: serving_tray, is_a: [tableware], synonyms: [tray, tea tray], affords: [surface], material: wood, fragility: 0.3, weight_kg: [0.4, 1.5], force_n: 35.0}
   - {name: lunch_box, is_a: [storage_container], synonyms: [lunchbox, bento box]}
-  - {name: food_container, is_a: [storage_container], synonyms: [tupperware, storage box, plastic container, leftovers container], tags: [microwave_safe]}
+  - {name: food_container, is_a: [storage_container], synonyms: [tupperware, storage box, plastic container, leftovers container, food storage container, storage container], tags: [microwave_safe]}
   - {name: jar, is_a: [storage_container], synonyms: [mason jar, glass jar, jam jar], material: glass, fragility: 0.8}
   - {name: bread_bin, is_a: [storage_container], synonyms: [bread box], weight_kg: [1.0, 3.0]}
   - {name: spice_jar, is_a: [storage_container], synonyms: [spice rack jar, spice shaker], material: glass, fragility: 0.7}

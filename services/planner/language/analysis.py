@@ -298,6 +298,7 @@ class Clause:
     order: str = "after"  # after / before: where it goes relative to the one it joins
     gerund: bool = False  # "before pouring": a constraint's clause
     without: bool = False  # "without using the bleach": what is not to be done
+    lead: str = "without"  # the words that said so ("ensuring not to")
 
 
 @dataclass
@@ -463,9 +464,26 @@ class Analyser:
             return [*rest, first]
         gerund = False
         while i < len(tokens):
+            caution = self.lex.cautions.match(tokens, i)
+            if ((tokens[i] == "without" and current) or caution) and i + 1 < len(tokens):
+                # "clean the table without using the bleach", "..., ensuring not to tilt
+                # the cake": what is not to be done
+                size = len(caution[0]) if caution else 1
+                if current:
+                    clauses.append(Clause(current, order, gerund))
+                ends = (k for k in range(i + size, len(tokens))
+                        if tokens[k] == "," or _starts(tokens, k, _ALWAYS_SPLIT))  # fmt: skip
+                end = next(ends, len(tokens))
+                said = " ".join(tokens[i : i + size])
+                clauses.append(Clause(tokens[i + size : end], gerund=True, without=True, lead=said))
+                current, order, gerund = [], "after", False
+                i = end
+                continue
             size = _starts(tokens, i, _ALWAYS_SPLIT) or (
                 _starts(tokens, i, _MAYBE_SPLIT) if not current else 0
             )
+            if tokens[i : i + 2] == ["next", "to"]:  # a place ("next to the oven"), not "next, ..."
+                size = 0
             if size and not current:  # "Then open the fridge": a sentence that goes on
                 i += size
                 continue
@@ -480,6 +498,7 @@ class Analyser:
                 tokens[i] in (",", "by")
                 and current
                 and i + 2 < len(tokens)
+                and not self.lex.cautions.match(tokens, i + 1)
                 and (base := self._step_gerund(tokens, i + 1)) is not None
             ):
                 # "prepare a tea by combining hot water with jam, stirring well": the
@@ -501,16 +520,6 @@ class Analyser:
                 clauses.append(Clause(current, order, gerund))
                 current, order, gerund = [], "after", False
                 i += size
-                continue
-            if tokens[i] == "without" and current and i + 1 < len(tokens):
-                # "clean the table without using the bleach": what is not to be done
-                clauses.append(Clause(current, order, gerund))
-                ends = (k for k in range(i + 1, len(tokens))
-                        if tokens[k] == "," or _starts(tokens, k, _ALWAYS_SPLIT))  # fmt: skip
-                end = next(ends, len(tokens))
-                clauses.append(Clause(tokens[i + 1 : end], gerund=True, without=True))
-                current, order, gerund = [], "after", False
-                i = end
                 continue
             if tokens[i] == "to" and self._next_step_at(current, tokens, i + 1):
                 # "slice an apple to dip it in the honey": the next step
@@ -575,11 +584,15 @@ class Analyser:
             return Parsed(None, span=span, care=care)
         if rest[0] in ("use", "using") and "to" in rest[2:]:
             # "use the whisk to beat the eggs": the verb after `to`, the instrument before
-            k = rest.index("to", 2)
-            if self._verb_at(rest, k + 1):
+            k = next((k for k in range(2, len(rest)) if rest[k] == "to"
+                      and self._verb_at(rest, k + 1)), 0)  # fmt: skip
+            if k:
                 inner = self.parse(rest[k + 1 :])
                 if "instrument" not in inner.roles and inner.family is not None:
-                    self._role(inner, "instrument", " ".join(rest[1:k]))
+                    tool = rest[1:k]  # "the mixer which lies in the cupboard": the mixer
+                    cut = next((j for j in range(1, len(tool)) if self.lex.relatives.match(tool, j)
+                                or self.lex.roles.match(tool, j)), len(tool))  # fmt: skip
+                    self._role(inner, "instrument", " ".join(tool[:cut]))
                 inner.span, inner.care = span, care + inner.care
                 return inner
         # "I'd like a coffee", "I'm thirsty": a fetch
@@ -717,6 +730,7 @@ class Analyser:
                 args = args[size:]
         elif len(args) > 1 and args[0] in ("me", "us") and not lex.roles.match(args, 1):
             args = args[1:]  # "pour me some milk": for the one who asked
+        args = self._relative(args)
         args = self._after_thing(args)
         args = self._purpose(args)
         args = self._goal(parsed, args)
@@ -747,6 +761,31 @@ class Analyser:
                 continue
             self._role(parsed, role, phrase)
         return parsed
+
+    def _relative(self, args: list[str]) -> list[str]:
+        """ "the mixer which lies in the cupboard", "the cake sitting on the table": the
+        phrase after says where the thing is (the clause's span accounts for the words)."""
+        out: list[str] = []
+        k = 0
+        while k < len(args):
+            m = self.lex.relatives.match(args, k) if out else None
+            where = self.lex.roles.match(args, k + len(m[0])) if m is not None else None
+            if m is not None and where is not None:
+                k += len(m[0]) + len(where[0])
+                out.append("from")
+                while k < len(args) and not self.lex.roles.match(args, k):
+                    out.append(args[k])
+                    k += 1
+                near = self.lex.roles.match(args, k)
+                if near is not None and near[1] == "destination_near":
+                    # "in the cupboard next to the oven": which cupboard, said in the span
+                    k += len(near[0])
+                    while k < len(args) and not self.lex.roles.match(args, k):
+                        k += 1
+                continue
+            out.append(args[k])
+            k += 1
+        return out
 
     def _after_thing(self, args: list[str]) -> list[str]:
         """ "put the book back on the shelf", "mix them together", "cook it on each
@@ -1035,7 +1074,8 @@ class Analyser:
             parsed.objects = foods
         else:
             parsed.objects.extend(f for f in foods if f not in parsed.objects)
-        if len(tools) > 1:
+        if len(tools) > 1:  # "the cutting board and the knife": the board is where, not what
+            tools.sort(key=lambda t: "surface" in getattr(knowledge().kind(t), "affords", ()))
             said = "also with " + ", ".join(tools[1:])
             parsed.condition = f"{parsed.condition}; {said}" if parsed.condition else said
         return tools
@@ -1066,13 +1106,15 @@ class Analyser:
                     del steps[last[1] :]
                     parsed, clause = again, Clause(tokens, clause.order)
             if clause.without:
+                said = f"{clause.lead} {parsed.span}"
                 if parsed.family is not None and not (steps and steps[-1].task == parsed.family):
                     # "... without using the bleach"; "pour it without spilling it" is how
+                    parsed.span = said
                     constraints.extend(self._never(parsed, self._frames(parsed, steps)))
                 elif steps:  # "without tilting it": how the step before is done
-                    steps[-1] = _with_condition(steps[-1], f"without {parsed.span}")
+                    steps[-1] = _with_condition(steps[-1], said)
                 else:
-                    pending = f"without {parsed.span}"
+                    pending = said
                 continue
             if parsed.beyond and parsed.goal:
                 goals.append(parsed.span)  # "make a salsa": what the other steps make
@@ -1325,6 +1367,10 @@ class Analyser:
                     return mentioned if mentioned.startswith("@") else f"@{k}.object"
             for k in range(len(steps) - 1, -1, -1):
                 earlier = steps[k].object
+                spread_on = steps[k].destination
+                if steps[k].task == "spread" and spread_on and role == "object":
+                    # "spread the jam on the toast and put it on a plate": the toast
+                    return spread_on if spread_on.startswith("@") else f"@{k}.destination"
                 if earlier is not None:
                     return earlier if earlier.startswith("@") else f"@{k}.object"
                 if steps[k].category is not None and role == "object":

@@ -75,6 +75,8 @@ class Lexicon:
     makes: PhraseSet  # "make coffee" -> "brew": the words of the step that makes it
     products: frozenset[str]  # "the mixture": what an earlier step made
     after_thing: PhraseSet  # "put the book back": how, after the thing
+    cautions: PhraseSet  # "ensuring not to": what follows is how not to do the step
+    relatives: PhraseSet  # "the mixer which lies in the cupboard": where, not a name
     with_destination: dict[str, str]
     clean_by_kind: dict[str, str]
     raw: dict[str, Any] = field(repr=False, default_factory=dict)
@@ -147,6 +149,8 @@ def lexicon(path: Path = LEXICON) -> Lexicon:
         makes=PhraseSet.of({str(k): str(v) for k, v in raw.get("makes", {}).items()}),
         products=frozenset(str(p) for p in raw.get("products", ())),
         after_thing=PhraseSet.of(_flat(raw.get("after_thing", []))),
+        cautions=PhraseSet.of(_flat(raw.get("cautions", []))),
+        relatives=PhraseSet.of(_flat(raw.get("relatives", []))),
         with_destination=dict(raw["with_destination"]),
         clean_by_kind=dict(raw["clean_by_kind"]),
         raw=raw,

@@ -69,7 +69,8 @@ verbs:
   pour: [pour, pour out, spill, splash, drizzle, tip, decant, pour over]
   fill: [fill, fill up, refill, top up]
   empty: [empty, empty out, drain, dump out, tip out]
-  open: [open, open up, uncover, unseal, unscrew, unwrap, unlatch]
+  open: [open, open up, uncover, unseal, unscrew, unwrap, unlatch, cut open, tear open, slit open,
+         pry open, prise open, unlid]
   close: [close, shut, close up, cover, seal, screw shut, latch]
   turn_on: [turn on, switch on, power on, start, activate, run, boot up, fire up, put on,
             start up, set going]
@@ -80,7 +81,8 @@ verbs:
   cut: [cut, slice, chop, dice, mince, peel, carve, trim, halve, shred, grate, cut up, chop up,
         slice up, quarter, fillet, julienne]
   wash: [wash, rinse, scrub, wash up, soak, sanitize, sanitise, disinfect, rinse out, clean]
-  wipe: [wipe, wipe down, dust, mop, polish, dry, wipe off, wipe up, scour]
+  wipe: [wipe, wipe down, dust, mop, polish, dry, wipe off, wipe up, scour, pat dry, dry off,
+         towel dry, blot]
   sweep: [sweep, vacuum, hoover, sweep up]
   stir: [stir, mix, whisk, beat, blend, combine, fold, knead, mash, whip, stir in, mix in,
          shake, toss together, puree, cream, emulsify, whisk together, mix together, stir together,
@@ -162,7 +164,8 @@ products: [mixture, mix, batter, dough, dressing, sauce, dip, salad, smoothie, s
 after_thing: [back, there, here, again, together, evenly, aside, straight, first, too,
               as well, well, on the side, on each side, on both sides,
               all together, at once, right away, instead, separately, one by one,
-              thoroughly, completely, briefly, lightly, generously, gently, carefully]
+              thoroughly, completely, briefly, lightly, generously, gently, carefully,
+              to taste, sunny-side up, sunny side up, over easy, in one piece]
 # Words after which a clause says what not to do while doing the step before, like
 # "without" ("..., ensuring not to tilt the cake"): kept in words on that step, or a
 # `never` constraint when they name a step the robot knows.
@@ -171,6 +174,10 @@ cautions: [ensuring not to, ensuring you do not, ensuring you don't, ensuring th
            making sure you don't, make sure not to, make sure you do not, make sure you don't,
            being careful not to, be careful not to, careful not to, taking care not to,
            take care not to, so as not to, trying not to, try not to]
+# Words that join one more thing to the thing before ("scrambled eggs mixed with cottage
+# cheese"): read as "and".
+joined_with: [mixed with, combined with, blended with, tossed with, mixed together with,
+              topped with]
 # Words between a thing and a phrase saying where it is ("the mixer which lies in the
 # cupboard", "the cake sitting on the table"): the phrase is where the thing is.
 relatives: [which is, which are, that is, that are, which lies, that lies, which sits,
@@ -213,6 +220,8 @@ roles:
   out of: source
   away from: source
   with: with
+  along with: with
+  together with: with
   using: instrument
   by using: instrument
   with the help of: instrument
@@ -269,6 +278,12 @@ heaters:
   fry: [stove, hob]
   brew: [coffee_machine, kettle]
   default: [microwave_oven, microwave]
+# Drinks an appliance makes, by the knowledge base's kind: "brew a pot of coffee" where
+# there is no coffee yet turns on the coffee machine (said in the plan's assumptions).
+brewed_by:
+  coffee: [coffee_machine]
+  tea: [kettle]
+  hot_chocolate: [kettle]
 # Verbs that are nouns too: after "and" or a comma they start a clause only when a verb
 # phrase follows ("and butter the toast"), never on their own ("bread and butter").
 nouns_too: [butter, cream, spoon, plate, juice, top, dust, form, shape, line, layer, roll,

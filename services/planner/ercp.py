@@ -513,6 +513,10 @@ class ERCP:
                 # "on a plate on the kitchen table": where the place is, not a room's name
                 self._set(session, slot, where)
                 return None
+        if slot == "object" and frame.task == "heat" and self._brewed(session, phrase, knowledge):
+            return None
+        if (tap := self._tap_water(session, slot, phrase, knowledge)) is not None:
+            return tap if isinstance(tap, Step) else None
         room = self._room(session, knowledge) if slot in ("object", "recipient") else None
         grounding = knowledge.ground(phrase, _kind(slot, frame), room=room)
         if grounding.name is None and room is not None:
@@ -543,6 +547,65 @@ class ERCP:
             self._set(session, slot, name)
             return None
         return self._ask_grounding(session, slot, grounding, knowledge)
+
+    def _brewed(self, session: Session, phrase: str, knowledge: Knowledge) -> bool:
+        """ "Use the coffee machine to brew a pot of coffee" where there is no coffee yet:
+        the drink is made by the appliance that brews it, so the step turns it on."""
+        kind = kb().kind(phrase)
+        brewers = lexicon().raw.get("brewed_by", {}).get(kind.name if kind else "", [])
+        if not brewers or knowledge.ground(phrase, "object").how in ("exact", "category"):
+            return False
+        frame = session.frame
+        said = frame.instrument or frame.destination
+        if said is not None and not said.startswith("@"):
+            named = knowledge.ground(said, "object").name
+            machines = (
+                [named] if named and knowledge.things[named].props.get("kind") in brewers else []
+            )
+        else:
+            machines = [
+                n for n in sorted(knowledge.things)
+                if knowledge.things[n].props.get("kind") in brewers
+            ]  # fmt: skip
+        if len(machines) != 1:
+            return False
+        session.assumptions.append(f"{phrase!r}: made by turning on the {_label(machines[0])}")
+        session.frame = frame.model_copy(
+            update={"task": "turn_on", "object": machines[0], "instrument": None,
+                    "destination": None, "placement": None}
+        )  # fmt: skip
+        session.grounded = ["object"]
+        session.steps[session.step] = session.frame
+        return True
+
+    def _tap_water(
+        self, session: Session, slot: str, phrase: str, knowledge: Knowledge
+    ) -> Step | bool | None:
+        """Water where no water is a thing: from the tap. "Rinse them with hot water"
+        rinses them at the faucet; "pour a cup of water into the pot" fills the pot from
+        it. Said in the plan's assumptions. None: not water from a tap."""
+        frame = session.frame
+        if slot not in ("instrument", "source", "object"):
+            return None
+        if slot == "object" and frame.task not in ("pour", "put"):
+            return None
+        tap = knowledge.water_supply(phrase)
+        if tap is None:
+            return None
+        session.assumptions.append(f"{phrase!r}: water from the {_label(tap)}")
+        if slot != "object":
+            self._set(session, slot, tap)
+            return True
+        # pouring or adding water: filling the vessel at the tap
+        session.frame = frame.model_copy(
+            update={"task": "fill", "object": frame.destination, "source": tap,
+                    "destination": None, "placement": None}
+        )  # fmt: skip
+        session.grounded = [g for g in session.grounded if g not in ("object", "destination")]
+        if "source" not in session.grounded:
+            session.grounded.append("source")
+        session.steps[session.step] = session.frame
+        return True
 
     def _room(self, session: Session, knowledge: Knowledge) -> str | None:
         room = session.frame.room
@@ -584,19 +647,26 @@ class ERCP:
         said = " ".join(
             [clean_text(session.instruction), *(clean_text(e.answer) for e in session.history)]
         )
+        span = " ".join((session.frame.span or "").split()[:4])
+        here = said.find(span) if span and span in said else len(said)
         words = set(normalize_name(grounding.phrase).split("_"))
-        named = [
-            n
-            for n in grounding.options
-            if re.search(rf"\b{re.escape(_label(n))}\b", said)
-            and (grounding.how != "partial" or words <= set(n.split("_")))
-        ]
-        if len(named) != 1:
+        last: dict[str, int] = {}  # each candidate named in full: where, last before the step
+        for n in grounding.options:
+            if grounding.how == "partial" and not words <= set(n.split("_")):
+                continue
+            at = [m.start() for m in re.finditer(rf"\b{re.escape(_label(n))}\b", said)]
+            before = [a for a in at if a < here]
+            if before or at:
+                last[n] = max(before) if before else -1 - at[0]
+        earlier = {n: a for n, a in last.items() if a >= 0}
+        if earlier:  # "... on the salad plate. Place the plate on the table, with a glass plate"
+            named = max(earlier, key=lambda n: earlier[n])
+        elif len(last) == 1:
+            named = next(iter(last))
+        else:
             return grounding
-        session.assumptions.append(
-            f"took {grounding.phrase!r} to be the {_label(named[0])} you named"
-        )
-        return Grounding(grounding.phrase, named[0], how="exact")
+        session.assumptions.append(f"took {grounding.phrase!r} to be the {_label(named)} you named")
+        return Grounding(grounding.phrase, named, how="exact")
 
     def _expand(self, session: Session, names: list[str]) -> None:
         """The current step, once for each thing a plural names."""

@@ -278,6 +278,22 @@ class Knowledge:
                 members.setdefault(category, []).append(thing.name)
         return cls(things, members)
 
+    def water_supply(self, phrase: str, room: str | None = None) -> str | None:
+        """Where water said as a liquid ("hot water", "a cup of water") comes from when
+        no water is a thing of the world: the tap (a faucet, else a sink), if there is one
+        (in `room`, when given)."""
+        kind = kb().kind(phrase)
+        if kind is None or kind.name != "water" or self._by_kind("water", list(self.things)):
+            return None
+        supplies = sorted(
+            n
+            for n, t in self.things.items()
+            if "water_supply" in t.affords and (room is None or t.room == room)
+        )
+        taps = [n for n in supplies if "faucet" in (self.things[n].props.get("kind"), n)]
+        found = taps or supplies
+        return found[0] if found else None
+
     def of_kind(self, kind: Kind) -> list[str]:
         return sorted(n for n, t in self.things.items() if fits(t, kind))
 

@@ -449,7 +449,7 @@ def test_a_thing_named_in_full_is_the_one_meant_later() -> None:
             {"kind": "counter", "on": [{"kind": "bowl", "name": "ceramic_bowl"},
                                        {"kind": "bowl", "name": "metal_bowl"},
                                        {"kind": "egg", "name": "eggs"}]},
-            {"kind": "table", "name": "kitchen_table"},
+            {"kind": "table", "name": "kitchen_table"}, "sink",
         ]}],
         "people": [{"name": "cook", "room": "kitchen"}],
     }))  # fmt: skip
@@ -458,5 +458,57 @@ def test_a_thing_named_in_full_is_the_one_meant_later() -> None:
     assert t.question is None and t.result is not None and t.result.plan is not None
     assert ["ceramic_bowl", "kitchen_table"] in [a.args for a in t.result.plan.actions]
     assert any("the ceramic bowl you named" in a for a in t.result.assumptions)
+    said = "put the eggs in the ceramic bowl. Place the bowl on the table and wash the metal bowl"
+    t = run(kitchen.start(said, "cook"))  # the one named before it, not the one after
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["ceramic_bowl", "kitchen_table"] in [a.args for a in t.result.plan.actions]
     t = run(kitchen.start("place the bowl on the kitchen table", "cook"))
     assert t.question is not None and set(t.question.options) == {"ceramic_bowl", "metal_bowl"}
+
+
+def test_recipe_clauses_and_their_references() -> None:
+    said = (
+        "make mashed potatoes by boiling the peeled and diced potatoes in salted water, "
+        "draining them, and mashing them with milk"
+    )
+    a = analyse(said)
+    assert tasks(a)[:3] == ["heat", "empty", "stir"] and unaccounted(said, a) == []
+    assert a.steps[0].object == "peeled diced potatoes"  # how they are, not two things
+    assert a.steps[0].destination is None and "in salted water" in (a.steps[0].condition or "")
+    b = analyse("Pour hot water into a cup, then add the jam to it, stirring well")
+    assert [(s.task, s.destination) for s in b.steps[1:2]] == [("put", "@0.destination")]
+    assert b.steps[2].task == "stir" and b.steps[2].object == "@0.destination"  # what is in the cup
+    c = analyse("Toast the bread, then top it with scrambled eggs mixed with cottage cheese")
+    assert [(s.object, s.destination) for s in c.steps[1:]] == [
+        ("scrambled eggs", "@0.object"),
+        ("cottage cheese", "@0.object"),
+    ]
+    d = analyse("Use the shears to cut open a package of mozzarella sticks")
+    assert (d.steps[0].task, d.steps[0].object) == ("open", "mozzarella sticks")
+
+
+def _kitchen(*things: dict, name: str = "kitchen_test") -> Harness:  # type: ignore[type-arg]
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    return Harness.of(scene_from_inventory({
+        "scene": name,
+        "rooms": [{"name": "kitchen", "things": [
+            {"kind": "counter", "on": list(things)}, "sink", "faucet",
+            {"kind": "table", "name": "kitchen_table"},
+        ]}],
+        "people": [{"name": "cook", "room": "kitchen"}],
+    }))  # fmt: skip
+
+
+def test_water_from_the_tap_and_drinks_an_appliance_makes() -> None:
+    kitchen = _kitchen({"kind": "plate"}, {"kind": "pot"}, {"kind": "coffee_machine"})
+    t = run(kitchen.start("Rinse the plate with hot water", "cook"))
+    assert t.result is not None and t.result.status == "planned", t.question
+    assert any("water from the faucet" in a for a in t.result.assumptions)
+    t = run(kitchen.start("Pour a cup of water into the pot", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["pot", "faucet"] in [a.args for a in t.result.plan.actions if a.primitive == "fill"]
+    t = run(kitchen.start("Use the coffee machine to brew a pot of coffee", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["coffee_machine"] in [a.args for a in t.result.plan.actions if a.primitive == "turn_on"]
+    assert any("turning on the coffee machine" in a for a in t.result.assumptions)

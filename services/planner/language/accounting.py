@@ -5,7 +5,7 @@ model's analysis is held to the same account, and what it left out is asked abou
 from __future__ import annotations
 
 from services.contracts.planner import Analysis
-from services.planner.language.analysis import tokens_of
+from services.planner.language.analysis import base_form, tokens_of
 from services.planner.language.lexicon import lexicon
 
 _CONNECTORS = frozenset(
@@ -45,6 +45,7 @@ _CONNECTORS = frozenset(
         "be",
         "this",
         "with",
+        "by",
         "in",
         "on",
         "for",
@@ -99,9 +100,10 @@ def unaccounted(instruction: str, analysis: Analysis) -> list[str]:
     def accounted(token: str) -> bool:
         if token in covered:
             return True
-        family = lex.family_of(token)
-        if family is not None:  # a verb: accounted by a step of its task
-            return family in tasks or (family in placing and bool(tasks & placing))
+        for form in (token, *base_form(token)):  # "by boiling the potatoes": boil
+            family = lex.family_of(form)
+            if family is not None:  # a verb: accounted by a step of its task
+                return family in tasks or (family in placing and bool(tasks & placing))
         return False
 
     # runs of words nothing accounts for, joined across the small words between them

@@ -373,6 +373,7 @@ class Analyser:
             or bool(self.lex.quantities.match(tokens, at + size))
             # "... and cook until set", "and mix well": a verb with no thing, then how
             or (nxt in ("until", "till") or self.lex.manner.match(tokens, at + size) is not None)
+            or nxt == "over"  # "... and heat over medium heat"
         )
 
     def _condition_then_verb(self, tokens: list[str], at: int) -> bool:
@@ -494,18 +495,19 @@ class Analyser:
                 if i < len(tokens) and tokens[i] == ",":
                     i += 1
                 continue
+            joined = 2 if tokens[i : i + 2] == [",", "and"] else 1  # ", and mashing them"
             if (
                 tokens[i] in (",", "by")
                 and current
-                and i + 2 < len(tokens)
-                and not self.lex.cautions.match(tokens, i + 1)
-                and (base := self._step_gerund(tokens, i + 1)) is not None
+                and i + joined + 1 < len(tokens)
+                and not self.lex.cautions.match(tokens, i + joined)
+                and (base := self._step_gerund(tokens, i + joined)) is not None
             ):
                 # "prepare a tea by combining hot water with jam, stirring well": the
                 # participle is one more step, said in its base form
                 clauses.append(Clause(current, order, gerund))
                 current, order, gerund = [base], "after", False
-                i += 2
+                i += joined + 1
                 continue
             size = _starts(tokens, i, _MAYBE_SPLIT)
             if (
@@ -768,6 +770,11 @@ class Analyser:
         out: list[str] = []
         k = 0
         while k < len(args):
+            joined = self.lex.joined_with.match(args, k) if out else None
+            if joined is not None and out[-1] not in _BOUNDARIES:  # "eggs mixed with cheese"
+                out.append("and")
+                k += len(joined[0])
+                continue
             m = self.lex.relatives.match(args, k) if out else None
             where = self.lex.roles.match(args, k + len(m[0])) if m is not None else None
             if m is not None and where is not None:
@@ -814,10 +821,10 @@ class Analyser:
     def _goal(self, parsed: Parsed, args: list[str]) -> list[str]:
         """ "... to make a simple salsa", "... to dry", "... as a dip": what a step is
         for, kept in words with it, not one of its things."""
-        for k in range(1, len(args)):
+        for k in range(len(args)):
             word = args[k]
             said: list[str] | None = None
-            if word == "to" and k + 1 < len(args):
+            if word == "to" and k + 1 < len(args):  # ("stir well to make a tea": at the start)
                 verb = self.lex.goals.match(args, k + 1) or self.lex.beyond_verbs.match(args, k + 1)
                 known = self.lex.verbs.match(args, k + 1)
                 intransitive = known is not None and (
@@ -827,6 +834,7 @@ class Analyser:
                     said = args[k:]
             elif (
                 word == "as"
+                and k > 0
                 and k + 1 < len(args)
                 and args[k + 1] not in ("well", "soon")
                 and args[k - 1] != "such"  # "fruits such as apples": the things
@@ -993,6 +1001,11 @@ class Analyser:
                 if not tools:
                     return
                 phrase, role = tools[0], "instrument"
+        if parsed.family == "heat" and role == "destination_in" and _liquid(phrase):
+            # "boil the potatoes in salted water": what they cook in, not where
+            said = f"in {phrase}"
+            parsed.condition = f"{parsed.condition}; {said}" if parsed.condition else said
+            return
         if role.startswith("destination") and phrase in ("top", "the top", "top of it"):
             phrase = "it"  # "spread the cream cheese on top": on the thing before
         words = phrase.split()
@@ -1163,6 +1176,18 @@ class Analyser:
                 and not ("destination" in parsed.roles and parsed.family in ("put", "fetch"))
             ):  # "add the eggs and cook until set": the thing of the step before
                 parsed.objects = ["it"]
+                before = steps[-1]
+                if (
+                    parsed.family == "stir"
+                    and before.task in ("put", "pour")
+                    and before.placement != "on"
+                    and before.destination
+                ):
+                    # "add the jam to the cup, stirring well": what is in the cup
+                    held = before.destination
+                    parsed.objects = [
+                        held if held.startswith("@") else f"@{len(steps) - 1}.destination"
+                    ]
             frames = self._frames(parsed, steps)
             if parsed.negated:
                 constraints.extend(self._never(parsed, frames))
@@ -1301,9 +1326,9 @@ class Analyser:
             }
             for role in ("source", "recipient", "room", "instrument"):
                 if role in roles:
-                    slots[role] = self._reference(roles[role], steps + out, role)
-            if destination is not None:
-                slots["destination"] = self._reference(destination, steps + out, "destination")
+                    slots[role] = self._reference(roles[role], steps, role)
+            if destination is not None:  # the same for each thing of a list: "top it with A and B"
+                slots["destination"] = self._reference(destination, steps, "destination")
                 if slots["destination"] == phrase or _same(slots["destination"], phrase, steps):
                     # "spread the jam on top" just after the jam: on the thing before it
                     slots["destination"] = self._other_than(phrase, steps + out)
@@ -1361,6 +1386,14 @@ class Analyser:
             return None
         if phrase in _PRONOUNS or phrase.removeprefix("the ") in _PRONOUNS:
             pair = _COUNTERPARTS.get(family or "", ())
+            last = steps[-1] if steps else None
+            if role == "destination" and last is not None and last.task in ("pour", "fill"):
+                # "pour the water into a cup and add the jam to it": the cup
+                held = last.destination if last.task == "pour" else last.object
+                if held is not None:
+                    k = len(steps) - 1
+                    field = "destination" if last.task == "pour" else "object"
+                    return held if held.startswith("@") else f"@{k}.{field}"
             for k in range(len(steps) - 1, -1, -1):
                 mentioned = steps[k].object
                 if pair and steps[k].task in pair and mentioned is not None:
@@ -1495,10 +1528,29 @@ def _same(ref: object, phrase: str | None, steps: list[TaskFrame]) -> bool:
     return said == phrase or (said is not None and said.split()[-1:] == phrase.split()[-1:])
 
 
+def _liquid(phrase: str) -> bool:
+    """A phrase that names a liquid by its kind ("salted water", "the oil")."""
+    kind = knowledge().kind(phrase)
+    if kind is None:
+        return False
+    poured = bool({"drink", "condiment"} & set(kind.categories)) and "pourable" in kind.affords
+    return "liquid" in kind.tags or poured
+
+
 def _list_parts(phrase: str) -> list[str]:
     """ "the cup, the plate and the bowl" -> its parts ("or" keeps a choice together)."""
-    parts = re.split(r"\s*(?:,|\band\b|\bas well as\b|\balong with\b)\s*", phrase)
-    return [p.strip() for p in parts if p.strip()]
+    parts = [p.strip() for p in
+             re.split(r"\s*(?:,|\band\b|\bas well as\b|\balong with\b)\s*", phrase)
+             if p.strip()]  # fmt: skip
+    out: list[str] = []
+    for part in reversed(parts):  # "the peeled and diced potatoes": how the potatoes are
+        words = part.split()
+        lone = len(words) == 1 or (len(words) == 2 and words[0] in _ARTICLES)
+        if out and lone and len(words[-1]) > 4 and words[-1].endswith("ed"):
+            out[-1] = f"{part} {out[-1]}"
+        else:
+            out.append(part)
+    return out[::-1]
 
 
 def _strip(phrase: str) -> str:

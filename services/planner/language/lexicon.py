@@ -77,6 +77,7 @@ class Lexicon:
     after_thing: PhraseSet  # "put the book back": how, after the thing
     cautions: PhraseSet  # "ensuring not to": what follows is how not to do the step
     relatives: PhraseSet  # "the mixer which lies in the cupboard": where, not a name
+    joined_with: PhraseSet  # "eggs mixed with cheese": one more thing, as "and"
     with_destination: dict[str, str]
     clean_by_kind: dict[str, str]
     raw: dict[str, Any] = field(repr=False, default_factory=dict)
@@ -151,6 +152,7 @@ def lexicon(path: Path = LEXICON) -> Lexicon:
         after_thing=PhraseSet.of(_flat(raw.get("after_thing", []))),
         cautions=PhraseSet.of(_flat(raw.get("cautions", []))),
         relatives=PhraseSet.of(_flat(raw.get("relatives", []))),
+        joined_with=PhraseSet.of(_flat(raw.get("joined_with", []))),
         with_destination=dict(raw["with_destination"]),
         clean_by_kind=dict(raw["clean_by_kind"]),
         raw=raw,

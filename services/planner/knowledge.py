@@ -364,9 +364,23 @@ class Knowledge:
         )
 
     def _by_kind(self, key: str, pool: list[str]) -> list[str]:
-        """Things of the kind (or category) a word names, by the knowledge base's names."""
+        """Things of the kind (or category) a word names, by the knowledge base's names.
+        Of a category's members, a word that names a kind too means those of that kind or
+        called by the word ("the table": the kitchen table and the coffee table, not the
+        counter, though a counter is a table too)."""
+        exact = kb().exact_kind(key)
         for candidate in (key, singular(key)):
             members = sorted(m for m in self.members.get(candidate, []) if m in pool)
+            if members and exact is not None:
+                head = key.split("_")[-1]
+                called = [
+                    m
+                    for m in members
+                    if self.things[m].props.get("kind") == exact.name
+                    or head in self._words(m)
+                    or head in str(self.things[m].props.get("kind", "")).split("_")
+                ]
+                members = called or members
             if members:
                 return members
         kb_kind = kb().exact_kind(key)

@@ -25,7 +25,9 @@ scenarios:
     tags: ["language", "fetch", "clear", "roles"]
     twin: "ward-amb-003"
   - id: "ward-amb-005"
-    say: "Put the mug on the table"
+    # not "on the table": the bedside table is the only thing here called a table (the
+    # counter and the station desk are tables by kind, not by name)
+    say: "Put the mug down"
     expect: {"outcome": "asked", "slot": "destination"}
     tags: ["language", "put", "ambiguous"]
     twin: "ward-amb-006"

@@ -176,12 +176,45 @@ class ERCP:
             constraints=analysis.constraints,
         )
         if analysis.beyond:
+            asked = self._ask_for_steps(session, analysis.beyond, knowledge)
+            if asked is not None:
+                return session, await self._phrased(session, asked)
             step = self._stop(
                 session,
                 f"{analysis.beyond!r} is beyond what I can do. I can {capabilities()}.",
             )
             return session, step
         return session, await self._phrased(session, await self._advance(session, knowledge))
+
+    def _ask_for_steps(self, session: Session, said: str, knowledge: Knowledge) -> Step | None:
+        """ "Prepare a yogurt dessert": a dish to make of things that are here is not
+        beyond the robot done step by step; asked for the steps (None: not such a dish,
+        or nothing of it is here, as "cook a three-course dinner")."""
+        words = [w for w in clean_text(said).split() if w not in ("robot", "kitchen")]
+        goal = lexicon().goals.match(words)
+        if goal is None:
+            return None
+        rest = [w for w in words[len(goal[0]) :] if w not in ("a", "an", "the", "some", "and")]
+        found: list[str] = []
+        for w in rest:
+            grounding = knowledge.ground(w, "object")
+            if grounding.how not in ("exact", "category", "words", "partial"):
+                continue  # (a near spelling is no part of a dish)
+            for name in (grounding.name, *grounding.options):
+                if name and name not in found:
+                    found.append(name)
+        if not found:
+            return None
+        dish = " ".join(words[len(goal[0]) :])
+        session.steps = [TaskFrame(task="unknown", span=said, condition=f"to make {dish}"[:200])]
+        session.frame = session.steps[0]
+        return self._ask(
+            session,
+            "steps",
+            f"I cannot {' '.join(words)} by myself, but I can do it with you step by step. "
+            f"What should I do first? For example: 'put the {_label(found[0])} on a plate'.",
+            found[:8],
+        )
 
     async def answer(self, session: Session, question_id: str, text: str) -> Step:
         """Take an answer to the pending question; raise `InvalidInput` for a wrong id."""
@@ -225,7 +258,7 @@ class ERCP:
         knowledge = await self.knowledge.get()
         if session.turns > MAX_TURNS:
             return self._stop(session, "too many questions: say it another way")
-        if pending.slot.startswith("unknown:"):
+        if pending.slot.startswith("unknown:") or pending.slot == "steps":
             return await self._answer_unknown(session, pending, text, knowledge)
         head, note = _head_and_note(strip_request(text))
         choice = match_option(head, pending.options) if pending.options else None
@@ -338,8 +371,9 @@ class ERCP:
     async def _answer_unknown(
         self, session: Session, pending: QuestionOut, text: str, knowledge: Knowledge
     ) -> Step:
-        """A span that was not understood: said again in other words, or left out."""
-        index = int(pending.slot.split(":", 1)[1])
+        """A span that was not understood: said again in other words, or left out; the
+        steps of a dish to make ("steps"): said as an instruction."""
+        index = int(pending.slot.split(":", 1)[1]) if ":" in pending.slot else 0
         if clean_text(text) in SKIP:
             self._replace_steps(session, index, [])
             if not session.steps:
@@ -356,6 +390,13 @@ class ERCP:
         thing = next((" ".join(span[k + 1 :]) for k, w in enumerate(span)
                       if w in ("the", "a", "an", "my", "this", "that") and k + 1 < len(span)),
                      None)  # fmt: skip
+        if pending.slot == "steps":  # the dish is what the steps make, not their thing
+            thing = None
+            goal = session.steps[index].condition
+            if goal:
+                said.steps[0] = said.steps[0].model_copy(
+                    update={"condition": "; ".join(c for c in (goal, said.steps[0].condition) if c)}
+                )
         said.steps[0] = said.steps[0].model_copy(update={"object": said.steps[0].object or thing})
         self._replace_steps(session, index, said.steps)
         session.constraints += said.constraints

@@ -512,3 +512,16 @@ def test_water_from_the_tap_and_drinks_an_appliance_makes() -> None:
     assert t.result is not None and t.result.plan is not None, t.question
     assert ["coffee_machine"] in [a.args for a in t.result.plan.actions if a.primitive == "turn_on"]
     assert any("turning on the coffee machine" in a for a in t.result.assumptions)
+
+
+def test_a_dish_of_things_here_is_made_step_by_step() -> None:
+    kitchen = _kitchen({"kind": "peach"}, {"kind": "avocado"}, {"kind": "plate"})
+    t = run(kitchen.start("Prepare a peach and avocado plate", "cook"))
+    assert t.question is not None and t.question.slot == "steps"
+    assert {"peach", "avocado"} <= set(t.question.options)
+    t = run(kitchen.answer(t, "put the peach on the plate"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["peach", "plate"] in [a.args for a in t.result.plan.actions]
+    t = run(kitchen.start("Cook a three-course dinner", "cook"))  # nothing of it is here
+    assert t.question is None and t.result is not None and t.result.status == "rejected"
+    assert "beyond what I can do" in t.result.reasons[0]

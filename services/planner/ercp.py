@@ -515,6 +515,8 @@ class ERCP:
         if k >= len(session.steps) or k >= session.step:
             return None
         found = getattr(session.steps[k], slot, None)
+        if found is None and slot == "destination" and session.steps[k].task == "fill":
+            found = session.steps[k].object  # "pour water into the cup" filled the cup
         if found is None and slot == "object":
             items = session.steps[k].items
             return items[0] if items else None
@@ -564,6 +566,17 @@ class ERCP:
             grounding = knowledge.ground(phrase, _kind(slot, frame))
         grounding = self._by_source(session, slot, grounding, knowledge)
         grounding = self._by_mention(session, grounding)
+        if (
+            slot == "source"
+            and grounding.name is None
+            and not grounding.options
+            and _packaging(phrase)
+        ):
+            # "the muesli from their respective containers": where it is kept, not a place
+            session.assumptions.append(f"took it from where it is ({phrase!r})")
+            session.frame = session.frame.model_copy(update={"source": None})
+            session.steps[session.step] = session.frame
+            return None
         if grounding.name is not None:
             if grounding.how == "spelling":
                 session.assumptions.append(f"I read {phrase!r} as the {_label(grounding.name)}")
@@ -628,8 +641,8 @@ class ERCP:
         frame = session.frame
         if slot not in ("instrument", "source", "object"):
             return None
-        if slot == "object" and frame.task not in ("pour", "put"):
-            return None
+        if slot == "object" and (frame.task not in ("pour", "put") or frame.source):
+            return None  # "pour hot water from the kettle": from the kettle (its contents)
         tap = knowledge.water_supply(phrase)
         if tap is None:
             return None
@@ -657,26 +670,37 @@ class ERCP:
     def _by_source(
         self, session: Session, slot: str, grounding: Grounding, knowledge: Knowledge
     ) -> Grounding:
-        """ "the eggs from the fridge": of several, those in or on the source."""
+        """ "the eggs from the fridge": of several, those in or on the source; "the yogurt
+        from the yogurt cup", "the hot water from the kettle": the source itself."""
         source = session.frame.source
         if slot != "object" or source is None or "source" not in session.grounded:
             return grounding
+        if grounding.name is None and grounding.how in ("partial", "unknown"):
+            words = set(normalize_name(grounding.phrase).split("_"))
+            if not grounding.options and words and words <= set(source.split("_")):
+                return Grounding(grounding.phrase, source, how="words")
+            said = kb().kind(grounding.phrase)
+            held = knowledge.things.get(source)
+            if (
+                said is not None
+                and held is not None
+                and ("liquid" in said.tags or "drink" in said.categories)
+                and {"pourable", "takes_liquid"} & set(held.affords)
+                and not any(knowledge.things[n].placed == source for n in grounding.options)
+            ):  # what a kettle, a jug or a bottle holds
+                session.assumptions.append(f"{grounding.phrase!r}: in the {_label(source)}")
+                return Grounding(grounding.phrase, source, how="words")
         if not grounding.options:
-            if grounding.name is None and grounding.how in ("partial", "unknown"):
-                # "the yogurt from the strawberry yogurt cup": the source itself
-                words = set(normalize_name(grounding.phrase).split("_"))
-                if words and words <= set(source.split("_")):
-                    return Grounding(grounding.phrase, source, how="words")
             return grounding
-        held = [
+        held_there = [
             n
             for n in grounding.options
             if knowledge.things[n].placed == source or knowledge.things[n].room == source
         ]
-        if len(held) == 1:
-            return Grounding(grounding.phrase, held[0], how="exact")
-        if held:
-            return Grounding(grounding.phrase, None, tuple(held), how=grounding.how)
+        if len(held_there) == 1:
+            return Grounding(grounding.phrase, held_there[0], how="exact")
+        if held_there:
+            return Grounding(grounding.phrase, None, tuple(held_there), how=grounding.how)
         return grounding
 
     def _by_mention(self, session: Session, grounding: Grounding) -> Grounding:
@@ -785,6 +809,13 @@ class ERCP:
                         for w in wanted
                     )
                 ]
+                if frame.object in knowledge.things:
+                    # "boil the potatoes": on the stove; a kettle boils only what pours
+                    thing = knowledge.things[frame.object]
+                    if "pourable" not in thing.affords:
+                        heaters = [
+                            h for h in heaters if knowledge.things[h].props.get("kind") != "kettle"
+                        ]
                 if len(heaters) == 1:
                     session.assumptions.append(f"heated in the {_label(heaters[0])}")
                     return heaters[0]
@@ -1256,6 +1287,19 @@ def _head_and_note(text: str) -> tuple[str, str | None]:
     if not head or head.lower().split()[-1] in ("anything", "everything", "all", "nothing"):
         return text, None
     return head, text[m.end() :].strip(" .!") or None
+
+
+_PACKAGING = frozenset(
+    {"container", "containers", "package", "packages", "packaging", "box", "boxes", "bag",
+     "bags", "wrapper", "wrapping", "packet", "packets", "can", "tin", "jar", "tub", "carton"}
+)  # fmt: skip
+
+
+def _packaging(phrase: str) -> bool:
+    """ "their respective containers", "the package": what a thing comes in, said as where
+    it is taken from."""
+    words = clean_text(phrase).split()
+    return bool(words) and words[-1] in _PACKAGING
 
 
 def _disposing(span: str) -> bool:

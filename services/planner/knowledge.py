@@ -187,8 +187,13 @@ SIZES = frozenset(
 is the bowl when there is one bowl, a question when there is a `large_bowl`)."""
 PARTICIPLES = frozenset(
     {"beaten", "broken", "uncut", "unpeeled", "assorted", "various", "organic", "seedless",
-     "bite-sized", "thinly", "finely", "freshly", "lightly", "even", "prepared", "brewed"}
+     "bite-sized", "thinly", "finely", "freshly", "lightly", "even", "prepared", "brewed",
+     "sized", "clean", "empty", "dirty", "whole", "raw", "leftover", "spare", "unopened"}
 )  # fmt: skip
+PIECES = frozenset(
+    {"slice", "piece", "wedge", "strip", "chunk", "half", "cube", "segment", "portion", "bit"}
+)
+"""Words for a piece of a thing: "the pie slice" is (a piece of) the pie."""
 CONTAINER_WORDS = frozenset(
     {
         "bottle",
@@ -328,7 +333,15 @@ class Knowledge:
         phrase_words = [singular(w) for w in key.split("_")]
         if len(phrase_words) > 1 and self._describes(phrase_words[0], pool):
             # "the ripe banana", "a small bowl", "the sliced grapes": a description
-            return self.ground(" ".join(phrase_words[1:]), kind, room)
+            return self.ground(" ".join(key.split("_")[1:]), kind, room)  # the words as said
+        if (
+            len(phrase_words) > 1
+            and phrase_words[-1] in PIECES
+            and not any(set(phrase_words) <= self._words(n) for n in pool)
+        ):  # "the pie slice", "the lemon wedges": pieces of the pie, of the lemon
+            cut_from = self.ground(" ".join(key.split("_")[:-1]), kind, room)
+            if cut_from.name is not None or cut_from.options:
+                return cut_from
         head = phrase_words[-1]
         whole = sorted(n for n in pool if set(phrase_words) <= self._words(n))
         headed = [n for n in whole if head in (self._head(n), self._kind_head(n))] or [
@@ -386,12 +399,16 @@ class Knowledge:
         kb_kind = kb().exact_kind(key)
         if kb_kind is None:
             return []
-        return sorted(
+        found = sorted(
             n
             for n in pool
             if self.things[n].props.get("kind") == kb_kind.name
             or kb_kind.name in self.things[n].categories
         )
+        # a synonym names its own things first: "the mozzarella" among the cheeses
+        words = set(key.split("_"))
+        called = [n for n in found if words <= self._words(n)]
+        return called or found
 
     def _spelled(self, key: str, pool: list[str]) -> list[str]:
         names = difflib.get_close_matches(key, pool, n=4, cutoff=0.85)

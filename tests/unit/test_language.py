@@ -493,7 +493,7 @@ def _kitchen(*things: dict, name: str = "kitchen_test") -> Harness:  # type: ign
     return Harness.of(scene_from_inventory({
         "scene": name,
         "rooms": [{"name": "kitchen", "things": [
-            {"kind": "counter", "on": list(things)}, "sink", "faucet",
+            {"kind": "counter", "on": list(things)}, "sink", "faucet", "stove",
             {"kind": "table", "name": "kitchen_table"},
         ]}],
         "people": [{"name": "cook", "room": "kitchen"}],
@@ -525,3 +525,41 @@ def test_a_dish_of_things_here_is_made_step_by_step() -> None:
     t = run(kitchen.start("Cook a three-course dinner", "cook"))  # nothing of it is here
     assert t.question is None and t.result is not None and t.result.status == "rejected"
     assert "beyond what I can do" in t.result.reasons[0]
+
+
+def test_vessels_pieces_and_amounts_said_in_passing() -> None:
+    a = analyse("pour a glass of milk and place it on the table")
+    assert (a.steps[0].destination, a.steps[1].object) == ("glass", "@0.destination")
+    b = analyse("Take the milk out of the fridge, pour some into the mug, and put it back")
+    assert b.steps[2].object == "@0.object"  # back where it was: the milk
+    c = analyse("mix together equal parts Greek yogurt and vanilla yogurt in a glass mug")
+    assert [s.object for s in c.steps] == ["greek yogurt", "vanilla yogurt"]
+    d = analyse("take two slices of bread, then place the cheese on one of them")
+    assert d.steps[1].destination == "@0.object"
+    e = analyse("Use the sponge to wash and rinse a plate")
+    assert [(s.task, s.object) for s in e.steps] == [("wash", "plate"), ("wash", "plate")]
+
+
+def test_grounding_pieces_own_names_and_packaging() -> None:
+    kitchen = _kitchen(
+        {"kind": "cake", "name": "shepherds_pie"},
+        {"kind": "cheese", "name": "cheddar_cheese_slices"},
+        {"kind": "cheese", "name": "mozzarella_sticks"},
+        {"kind": "cereal", "name": "muesli"},
+        {"kind": "plate"},
+        {"kind": "kettle"},
+        {"kind": "cup"},
+        {"kind": "potato"},
+        name="kitchen_with_a_stove",
+    )
+    knowledge = kitchen.knowledge
+    assert knowledge.ground("the pie slice", "object").name == "shepherds_pie"
+    assert knowledge.ground("the mozzarella", "object").name == "mozzarella_sticks"
+    t = run(kitchen.start("transfer the muesli from its container to the plate", "cook"))
+    assert t.result is not None and t.result.status == "planned", t.question
+    t = run(kitchen.start("pour the hot water from the kettle into the cup", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["kettle", "cup"] in [a.args for a in t.result.plan.actions]
+    t = run(kitchen.start("boil the potato", "cook"))  # not in the kettle: on the stove
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert any("heated in the stove" in a for a in t.result.assumptions)

@@ -252,6 +252,25 @@ def test_v_pour_force_is_capped_at_10_n() -> None:
     assert (fix.old, fix.new) == (10.5, 10.0)
 
 
+def test_v_pour_refuses_a_vessel_too_heavy_to_hold_with_10_n() -> None:
+    """A full kettle needs more grip than V_pour's 10 N: refused, saying why, not a grip
+    raised by the grip check and lowered by V_pour until the rounds run out."""
+    world = home()
+    water = world.entities["water"]
+    heavy = replace(water, props={**water.props, "weight_kg": 1.3})
+    world = replace(world, entities={**world.entities, "water": heavy})
+    p = plan(
+        act("walk_to", "kitchen"),
+        act("find", "water"),
+        act("grab", "water", force_n=15.0),
+        act("pour_into", "water", "glass_cup", tilt_deg=30.0, force_n=5.0),
+    )
+    outcome = validate(p, world)
+    assert outcome.verdict == "rejected"
+    (why,) = failed(outcome, "stability")
+    assert "above the 10.0 N pouring allows" in why and "did not hold" not in why
+
+
 def test_hot_liquid_needs_a_rated_container() -> None:
     p = plan(
         act("walk_to", "kitchen_counter"),

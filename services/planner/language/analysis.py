@@ -116,6 +116,13 @@ _PRONOUNS = _PLURAL_REFERENCES | frozenset(
         "that",
         "one",
         "the same one",
+        "one of them",
+        "one of those",
+        "of them",  # "on one of them": its number read as an amount
+        "of those",
+        "either of them",
+        "either one",
+        "the other one",
         "the same",
         "same one",
         "each",
@@ -247,6 +254,17 @@ _DETERMINERS = frozenset(
     }
 )
 _ARTICLES = frozenset({"a", "an", "the", "some", "any"})
+_UNIT_MEASURES = frozenset(
+    {"part", "parts", "cup", "cups", "tablespoon", "tablespoons", "tbsp", "teaspoon",
+     "teaspoons", "tsp", "gram", "grams", "g", "kg", "ml", "litre", "litres", "liter",
+     "liters", "oz", "ounce", "ounces", "pound", "pounds", "lb", "lbs", "pinch", "dash"}
+)  # fmt: skip
+"""Measures said without "of" after a number: "2 cups flour", "equal parts yogurt"."""
+_ADJECTIVES = frozenset(
+    {"clean", "empty", "fresh", "ripe", "whole", "raw", "dry", "hot", "cold", "warm", "small",
+     "large", "big", "little", "medium", "sharp", "dirty", "new", "old", "clear", "soft"}
+)  # fmt: skip
+"""Words that say how a thing is: "a clean, empty bowl" is one bowl, not two things."""
 _NEEDS = {"thirsty": "drink", "hungry": "food", "peckish": "snack"}
 _WANT = (
     ("i", "want"),
@@ -954,6 +972,14 @@ class Analyser:
                 elif _number(words[0]) is not None and words[0] not in ("a", "an"):
                     amount.append(words[0])  # "1/2 cup of", "2 eggs"
                     words = words[1:]
+                elif (
+                    amount
+                    and amount[-1] not in _ARTICLES
+                    and words[0] in _UNIT_MEASURES
+                    and words[1] != "of"
+                ):
+                    amount.append(words[0])  # "equal parts greek yogurt", "2 cups flour"
+                    words = words[1:]
                 elif words[0] in self.lex.measures and words[1] == "of" and len(words) > 2:
                     amount += words[:2]  # "a cup of", "equal parts of", "the contents of"
                     words = words[2:]
@@ -1159,7 +1185,9 @@ class Analyser:
                 steps.append(TaskFrame(task="unknown", span=parsed.span[:200]))
                 continue
             needs = self.lex.families[parsed.family].needs
-            thingless = not parsed.objects and not parsed.roles and "object" in needs
+            thingless = (
+                not parsed.objects and set(parsed.roles) <= {"instrument"} and "object" in needs
+            )  # "use the sponge to wash and rinse a plate": the plate, with the sponge
             if thingless and not parsed.negated and shared is None and not steps:
                 shared = parsed  # its thing comes with the next verb ("peel and slice the apple")
                 continue
@@ -1301,6 +1329,10 @@ class Analyser:
             and ("recipient" not in roles)
         ):
             family = "pick_up"
+        vessel = (parsed.amount or "").split()[-2:-1]  # "a glass of": glass
+        if family == "pour" and destination is None and vessel and vessel[0] in _VESSELS:
+            destination = vessel[0]  # "pour a glass of milk": into a glass
+            parsed.placement = "in"
         if family in ("put", "stir") and destination is None and parsed.verb in _ADDING:
             destination = self._vessel(steps)  # "heat the pan and add the oil": into the pan
             if destination is not None:
@@ -1311,7 +1343,8 @@ class Analyser:
             out.append(TaskFrame(task="wait", duration_s=min(delay, 86400.0),
                                  span=parsed.span[:200]))  # fmt: skip
         for obj in objects:
-            phrase = self._reference(obj, steps + out, "object", family)
+            back = "back" in parsed.span.split() or parsed.verb == "return"
+            phrase = self._reference(obj, steps + out, "object", family, back=back)
             slots: dict[str, object] = {
                 "task": family,
                 "object": phrase,
@@ -1379,7 +1412,12 @@ class Analyser:
         return phrase in _PLURAL_REFERENCES
 
     def _reference(
-        self, phrase: str | None, steps: list[TaskFrame], role: str, family: str | None = None
+        self,
+        phrase: str | None,
+        steps: list[TaskFrame],
+        role: str,
+        family: str | None = None,
+        back: bool = False,
     ) -> str | None:
         """ "it" -> the last step's object (`@k.object`), "there" -> its place."""
         if phrase is None or phrase in _VAGUE:
@@ -1401,8 +1439,15 @@ class Analyser:
             for k in range(len(steps) - 1, -1, -1):
                 earlier = steps[k].object
                 spread_on = steps[k].destination
-                if steps[k].task == "spread" and spread_on and role == "object":
-                    # "spread the jam on the toast and put it on a plate": the toast
+                if (
+                    steps[k].task in ("spread", "pour")
+                    and spread_on
+                    and role == "object"
+                    and family != steps[k].task
+                    and not back  # "pour some into the mug and put it back": the milk
+                ):
+                    # "spread the jam on the toast and put it on a plate": the toast; "pour
+                    # a glass of milk and bring it to me": the glass, with the milk
                     return spread_on if spread_on.startswith("@") else f"@{k}.destination"
                 if earlier is not None:
                     return earlier if earlier.startswith("@") else f"@{k}.object"
@@ -1546,7 +1591,8 @@ def _list_parts(phrase: str) -> list[str]:
     for part in reversed(parts):  # "the peeled and diced potatoes": how the potatoes are
         words = part.split()
         lone = len(words) == 1 or (len(words) == 2 and words[0] in _ARTICLES)
-        if out and lone and len(words[-1]) > 4 and words[-1].endswith("ed"):
+        said_how = words[-1] in _ADJECTIVES or (len(words[-1]) > 4 and words[-1].endswith("ed"))
+        if out and lone and said_how:
             out[-1] = f"{part} {out[-1]}"
         else:
             out.append(part)

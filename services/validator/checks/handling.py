@@ -207,7 +207,7 @@ class HandlingChecks(PassBase):
     def _stability(self, action: Action, primitive: Primitive, entities: list[Entity]) -> None:
         held = self.world.get(self.state.holding) if self.state.holding else None
         if primitive.name == "pour_into":
-            self._pour(action)
+            self._pour(action, entities[0] if entities else None)
             return
         carrying = (
             held is not None
@@ -250,8 +250,25 @@ class HandlingChecks(PassBase):
         )
         self._sensors(action, "stability", ("tilt",))
 
-    def _pour(self, action: Action) -> None:
-        """V_pour = I(θ <= 45°) · I(F <= 10 N)."""
+    def _pour(self, action: Action, poured: Entity | None) -> None:
+        """V_pour = I(θ <= 45°) · I(F <= 10 N). A vessel too heavy to hold with 10 N (a
+        full kettle) cannot be poured within it: said so, rather than a grip raised by one
+        check and lowered by this one round after round."""
+        weight = poured.num("weight_kg") if poured is not None else None
+        if poured is not None and weight is not None:
+            need_n = holding_force_n(weight) * SLIP_MARGIN
+            if need_n > POUR_MAX_FORCE_N:
+                self.check(
+                    action,
+                    "stability",
+                    False,
+                    f"V_pour: pouring from {poured.name} ({weight} kg) needs {need_n:.1f} N "
+                    f"of grip to hold it, above the {POUR_MAX_FORCE_N} N pouring allows",
+                    value=round(need_n, 2),
+                    limit=POUR_MAX_FORCE_N,
+                    unit="N",
+                )
+                return
         tilt_key = next(
             (k for k in ("tilt_deg", "pour_angle_deg", "angle_deg") if k in action.parameters),
             "tilt_deg",

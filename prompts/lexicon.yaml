@@ -165,7 +165,9 @@ after_thing: [back, there, here, again, together, evenly, aside, straight, first
               as well, well, on the side, on each side, on both sides,
               all together, at once, right away, instead, separately, one by one,
               thoroughly, completely, briefly, lightly, generously, gently, carefully,
-              to taste, sunny-side up, sunny side up, over easy, in one piece]
+              to taste, sunny-side up, sunny side up, over easy, in one piece, down, away,
+              closer, a bit closer, a little closer, a little, a bit, nearer, further,
+              further away, out of the way, upright, the right way up, upside down]
 # Words after which a clause says what not to do while doing the step before, like
 # "without" ("..., ensuring not to tilt the cake"): kept in words on that step, or a
 # `never` constraint when they name a step the robot knows.
@@ -178,6 +180,10 @@ cautions: [ensuring not to, ensuring you do not, ensuring you don't, ensuring th
 # cheese"): read as "and".
 joined_with: [mixed with, combined with, blended with, tossed with, mixed together with,
               topped with]
+# Parts of a thing: pressing "the button on the kettle", closing "the lid of the toy box"
+# or "the coffee machine's button" acts on the thing itself.
+parts: [button, power button, start button, on button, off button, switch, power switch,
+        lid, handle, door, knob, dial, cap, cover, plug, on switch]
 # Words between a thing and a phrase saying where it is ("the mixer which lies in the
 # cupboard", "the cake sitting on the table"): the phrase is where the thing is.
 relatives: [which is, which are, that is, that are, which lies, that lies, which sits,

@@ -560,7 +560,11 @@ class ERCP:
             return None
         if (tap := self._tap_water(session, slot, phrase, knowledge)) is not None:
             return tap if isinstance(tap, Step) else None
-        room = self._room(session, knowledge) if slot in ("object", "recipient") else None
+        room = (
+            self._room(session, knowledge)
+            if slot in ("object", "recipient", "destination", "source")
+            else None
+        )  # "the bedside table in room 105"
         grounding = knowledge.ground(phrase, _kind(slot, frame), room=room)
         if grounding.name is None and room is not None:
             grounding = knowledge.ground(phrase, _kind(slot, frame))

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import asyncio
 import difflib
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any, Literal
@@ -312,6 +313,9 @@ class Knowledge:
         matches only some words of a name ("yogurt" for `strawberry_yogurt_cup`) is
         `partial`: asked about, even with one candidate. `room` narrows the candidates.
         """
+        owned = self._owned(phrase, kind, room)
+        if owned is not None:
+            return owned
         key = normalize_name(phrase)
         while "_" in key and key.split("_", 1)[0] in _OWNERS:
             key = key.split("_", 1)[1]
@@ -361,6 +365,25 @@ class Knowledge:
             return Grounding(phrase, None, tuple(some[:8]), how="partial")
         close = difflib.get_close_matches(key, pool, n=4, cutoff=0.6)
         return Grounding(phrase, None, tuple(close), how="unknown")
+
+    def _owned(self, phrase: str, kind: Kind, room: str | None) -> Grounding | None:
+        """ "the button on the kettle", "the lid of the toy box", "the printer's power
+        button": the thing the part is of; "patient 103's bedside table": the bedside
+        table of 103; "the manager's desk lamp": the desk lamp, when that names one.
+        None: no part nor owner said."""
+        text = " ".join(phrase.lower().replace("’", "'").split())
+        m = re.fullmatch(r"(?:the |a )?(.+?) (?:on|of) (?:the |a )?(.+)", text)
+        if m is not None and m.group(1) in lexicon().parts:
+            return self.ground(m.group(2), kind, room)
+        m = re.fullmatch(r"(?:the |a )?(.+?)'s? (.+)", text)
+        if m is None or not re.search(r"[a-z0-9]'s? ", text):
+            return None
+        owner, owned = m.group(1), m.group(2)
+        if owned in lexicon().parts:
+            return self.ground(owner, kind, room)
+        number = re.findall(r"\b\d+\b", owner)
+        found = self.ground(f"{owned} {number[-1]}" if number else owned, kind, room)
+        return found if found.name is not None else None
 
     def _describes(self, word: str, pool: list[str]) -> bool:
         """A word that describes a thing without naming it: no candidate has it in its

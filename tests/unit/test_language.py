@@ -563,3 +563,22 @@ def test_grounding_pieces_own_names_and_packaging() -> None:
     t = run(kitchen.start("boil the potato", "cook"))  # not in the kettle: on the stove
     assert t.result is not None and t.result.plan is not None, t.question
     assert any("heated in the stove" in a for a in t.result.assumptions)
+
+
+def test_parts_owners_and_numbered_names() -> None:
+    kitchen = _kitchen({"kind": "kettle"}, {"kind": "toy_box"}, {"kind": "desk_lamp"})
+    knowledge = kitchen.knowledge
+    assert knowledge.ground("the lid of the toy box", "object").name == "toy_box"
+    assert knowledge.ground("the kettle's power button", "object").name == "kettle"
+    assert knowledge.ground("the manager's desk lamp", "object").name == "desk_lamp"
+    a = analyse("Press the button on the kettle")
+    assert (a.steps[0].object, a.steps[0].destination) == ("kettle", None)
+    b = analyse("Put the lid on the pot")  # a lid put somewhere is a thing
+    assert (b.steps[0].object, b.steps[0].destination) == ("lid", "pot")
+    c = analyse("Hand patient 101 the plastic cup")
+    assert (c.steps[0].recipient, c.steps[0].object) == ("patient 101", "plastic cup")
+    d = analyse("Set the napkin down on the tray, then push the chair in")
+    assert [(s.task, s.object, s.destination) for s in d.steps] == [
+        ("put", "napkin", "tray"),
+        ("push", "chair", None),
+    ]

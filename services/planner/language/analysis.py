@@ -254,6 +254,10 @@ _DETERMINERS = frozenset(
     }
 )
 _ARTICLES = frozenset({"a", "an", "the", "some", "any"})
+_ON_PARTS = frozenset(
+    {"press", "turn_on", "turn_off", "open", "close", "push", "pull", "touch", "wipe", "wash"}
+)
+"""Steps that act on a thing by its part ("press the button on the kettle")."""
 _UNIT_MEASURES = frozenset(
     {"part", "parts", "cup", "cups", "tablespoon", "tablespoons", "tbsp", "teaspoon",
      "teaspoons", "tsp", "gram", "grams", "g", "kg", "ml", "litre", "litres", "liter",
@@ -776,10 +780,18 @@ class Analyser:
             if role in ("with", "instrument"):  # a list of tools keeps its commas
                 phrase = " ".join(phrase_words).replace(" ,", ",").strip(" ,")
             if not phrase:
-                if role.startswith("destination_"):  # "place an apple inside": of the last thing
-                    self._role(parsed, role, "it")
-                continue
+                if role.startswith("destination_") and parsed.family not in ("push", "pull"):
+                    self._role(parsed, role, "it")  # "place an apple inside": of the last thing
+                continue  # ("push the chair in": how it is pushed)
             self._role(parsed, role, phrase)
+        if (
+            len(parsed.objects) == 1
+            and parsed.objects[0] in lex.parts
+            and parsed.family in _ON_PARTS
+            and parsed.roles.get("destination")
+        ):  # "press the button on the kettle": the kettle
+            parsed.objects = [parsed.roles.pop("destination")]
+            parsed.placement = None
         return parsed
 
     def _relative(self, args: list[str]) -> list[str]:
@@ -949,7 +961,16 @@ class Analyser:
             return args[0], 1
         k = 1 if args[0] in _DETERMINERS else 0
         if k < len(args) and args[k] in lex.people:
+            if k + 2 < len(args) and args[k + 1].isdigit():  # "patient 101", "employee 3"
+                return " ".join(args[: k + 2]), k + 2
             return " ".join(args[: k + 1]), k + 1
+        if (
+            len(args) > 3
+            and args[1].isdigit()
+            and args[0] not in _DETERMINERS
+            and args[2] in _DETERMINERS
+        ):  # "hand patient 101 the cup": someone named with a number
+            return " ".join(args[:2]), 2
         return "", 0
 
     def _objects(self, parsed: Parsed, phrase: str) -> list[str]:

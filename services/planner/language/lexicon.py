@@ -78,6 +78,7 @@ class Lexicon:
     cautions: PhraseSet  # "ensuring not to": what follows is how not to do the step
     relatives: PhraseSet  # "the mixer which lies in the cupboard": where, not a name
     joined_with: PhraseSet  # "eggs mixed with cheese": one more thing, as "and"
+    parts: frozenset[str]  # "the button on the kettle": the kettle
     with_destination: dict[str, str]
     clean_by_kind: dict[str, str]
     raw: dict[str, Any] = field(repr=False, default_factory=dict)
@@ -153,6 +154,7 @@ def lexicon(path: Path = LEXICON) -> Lexicon:
         cautions=PhraseSet.of(_flat(raw.get("cautions", []))),
         relatives=PhraseSet.of(_flat(raw.get("relatives", []))),
         joined_with=PhraseSet.of(_flat(raw.get("joined_with", []))),
+        parts=frozenset(str(p) for p in raw.get("parts", ())),
         with_destination=dict(raw["with_destination"]),
         clean_by_kind=dict(raw["clean_by_kind"]),
         raw=raw,

@@ -114,8 +114,8 @@ def _kind(slot: str, frame: TaskFrame) -> Kind:
         return "place" if frame.task in _PLACE_FAMILIES else "object"
     if frame.task == "heat":
         return "appliance"
-    if frame.task in ("tidy",) or frame.placement == "in":
-        return "container"
+    if frame.task in ("tidy",) or (frame.placement == "in" and frame.task != "plug_in"):
+        return "container"  # (a socket is plugged into, not put into)
     return "place"
 
 
@@ -304,6 +304,17 @@ class ERCP:
             if named and len(rest) == 1:
                 session.assumptions.append(f"took the {_label(rest[0])}, the one left")
                 self._set(session, pending.slot, rest[0])
+                return await self._advance(session, knowledge)
+            if (
+                named
+                and rest
+                and pending.slot == "object"
+                and ANY_OF_THESE.search(clean_text(head))
+            ):
+                # "anything but coffee": any of the others will do
+                session.candidates = rest
+                session.candidates_for = session.frame.object or rest[0]
+                self._set(session, "object", session.candidates_for)
                 return await self._advance(session, knowledge)
             if named and rest:
                 text = pending.text.split(" Please choose one of:")[0]
@@ -570,6 +581,7 @@ class ERCP:
             grounding = knowledge.ground(phrase, _kind(slot, frame))
         grounding = self._by_source(session, slot, grounding, knowledge)
         grounding = self._by_mention(session, grounding)
+        grounding = self._by_where_i_am(session, slot, grounding, knowledge)
         if (
             slot == "source"
             and grounding.name is None
@@ -706,6 +718,28 @@ class ERCP:
         if held_there:
             return Grounding(grounding.phrase, None, tuple(held_there), how=grounding.how)
         return grounding
+
+    def _by_where_i_am(
+        self, session: Session, slot: str, grounding: Grounding, knowledge: Knowledge
+    ) -> Grounding:
+        """ "Take the tray to room 104 and put it on the bedside table": of several, the
+        one in the room the step before ends in (said in the plan's assumptions)."""
+        if grounding.name is not None or len(grounding.options) < 2 or session.step == 0:
+            return grounding
+        if slot not in ("object", "destination") or _plural(grounding.phrase):
+            return grounding
+        before = session.steps[session.step - 1]
+        ends = next(
+            (n for n in (before.destination, before.object) if n and n in knowledge.things), None
+        )
+        if ends is None:
+            return grounding
+        room = ends if fits(knowledge.things[ends], "room") else knowledge.things[ends].room
+        here = [n for n in grounding.options if knowledge.things[n].room == room]
+        if room is None or len(here) != 1:
+            return grounding
+        session.assumptions.append(f"took {grounding.phrase!r} to be the one in the {_label(room)}")
+        return Grounding(grounding.phrase, here[0], how="exact")
 
     def _by_mention(self, session: Session, grounding: Grounding) -> Grounding:
         """ "Crack an egg into the ceramic bowl and put the bowl on the table": of several

@@ -1056,9 +1056,16 @@ class Analyser:
         if role.startswith("destination") and phrase in ("top", "the top", "top of it"):
             phrase = "it"  # "spread the cream cheese on top": on the thing before
         words = phrase.split()
-        is_room = bool(lex.rooms.match(words[-1:])) or bool(
-            lex.rooms.match(words[-2:]) if len(words) > 1 else None
+        is_room = (
+            bool(lex.rooms.match(words[-1:]))
+            or bool(lex.rooms.match(words[-2:]) if len(words) > 1 else None)
+            # "room 102", "ward 3": a room named with a number
+            or (len(words) > 1 and words[-1].isdigit() and bool(lex.rooms.match(words[-2:-1])))
         )
+        placing = parsed.family is not None and "destination" in lex.families[parsed.family].needs
+        if role == "destination_in" and is_room and not placing:
+            parsed.roles["room"] = phrase  # "stir the soup in room 102": where it is done
+            return
         if role.startswith("destination"):
             if phrase in lex.me or words[-1:] == ["me"]:
                 parsed.roles["recipient"] = "me"

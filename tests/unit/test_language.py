@@ -191,11 +191,13 @@ def test_natural_answers(home: Harness) -> None:
     assert "grab(milk)" in actions(milk)
     assert any("not too cold" in a for a in milk.result.assumptions)  # type: ignore[union-attr]
     t = run(home.start("get me a drink", "person_1"))
-    others = run(home.answer(t, "anything but coffee"))
-    assert others.question is not None and "coffee" not in others.question.options
+    others = run(home.answer(t, "anything but coffee"))  # any of the others will do
+    assert others.question is None and "grab(coffee)" not in actions(others)
+    assert any(a.startswith("grab(") for a in actions(others))
     t = run(home.start("I'd like something to drink, please", "person_1"))
-    t = run(home.answer(t, "anything but coffee"))
+    t = run(home.answer(t, "not the coffee"))  # the others, asked again
     assert t.question is not None and "orange_juice" in t.question.options
+    assert "coffee" not in t.question.options
     juice = run(home.answer(t, "the orange juice"))
     assert "grab(orange_juice)" in actions(juice)
     t = run(home.start("a hot tea please", "person_1"))

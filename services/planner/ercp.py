@@ -1309,6 +1309,10 @@ def uncovered(steps: list[TaskFrame], plan: TaskPlan) -> list[str]:
         things |= set(frame.items)
         if not things:
             continue
+        if frame.task == "leave":  # "leave the kitchen": a walk to anywhere else
+            if not any(p == "walk_to" and args and not args & {frame.object} for p, args in done):
+                out.append(frame.span or frame.task)
+            continue
         if not any(p in primitives and args & things for p, args in done):
             out.append(frame.span or frame.task)
     return out

@@ -584,3 +584,17 @@ def test_parts_owners_and_numbered_names() -> None:
         ("put", "napkin", "tray"),
         ("push", "chair", None),
     ]
+
+
+def test_it_is_what_the_step_can_act_on() -> None:
+    a = analyse("Get the yogurt out of the fridge and then close it")
+    assert a.steps[1].object == "@0.source"  # the fridge: a yogurt does not close
+    b = analyse("Put the soup in the microwave, close it, and turn it on for a minute")
+    assert [s.object for s in b.steps[1:]] == ["@0.destination", "@0.destination"]
+    c = analyse("Pick up the box and open it")
+    assert c.steps[1].object == "@0.object"  # its own thing will do
+
+
+def test_leaving_a_room_is_done_by_walking_out(home: Harness) -> None:
+    t = run(home.start("Please leave the kitchen", "person_1"))
+    assert t.result is not None and t.result.status == "planned", t.result

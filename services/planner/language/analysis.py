@@ -1453,6 +1453,9 @@ class Analyser:
         if phrase in _PRONOUNS or phrase.removeprefix("the ") in _PRONOUNS:
             pair = _COUNTERPARTS.get(family or "", ())
             last = steps[-1] if steps else None
+            fitting = self._affording(family, steps) if role == "object" else None
+            if fitting is not None:  # "put the soup in the microwave and close it": the microwave
+                return fitting
             if role == "destination" and last is not None and last.task in ("pour", "fill"):
                 # "pour the water into a cup and add the jam to it": the cup
                 held = last.destination if last.task == "pour" else last.object
@@ -1494,6 +1497,28 @@ class Analyser:
                     return f"@{k}.source"
             return None
         return phrase
+
+    @staticmethod
+    def _affording(family: str | None, steps: list[TaskFrame]) -> str | None:
+        """What "it" is for a step that needs a thing it can act on (close, switch on):
+        of the last step's things, the first whose kind affords it, when its own thing
+        does not ("take the yogurt out of the fridge and close it": the fridge)."""
+        needed = _AFFORDING.get(family or "")
+        if needed is None or not steps:
+            return None
+        k = len(steps) - 1
+        fits: list[str] = []
+        for field_name in ("object", "destination", "source"):
+            said = getattr(steps[k], field_name)
+            if said is None:
+                continue
+            phrase = _said_at(said, steps) if said.startswith("@") else said
+            kind = knowledge().kind(phrase) if phrase else None
+            if kind is not None and needed in kind.affords:
+                fits.append(said if said.startswith("@") else f"@{k}.{field_name}")
+            if field_name == "object" and fits:
+                return None  # its own thing will do
+        return fits[0] if fits else None
 
     def _made_before(self, phrase: str, steps: list[TaskFrame]) -> bool:
         """ "the mixture", "the cheese sauce", "the salad": what earlier steps made."""
@@ -1599,6 +1624,26 @@ def _same(ref: object, phrase: str | None, steps: list[TaskFrame]) -> bool:
         return False
     said = steps[int(m.group(1))].object
     return said == phrase or (said is not None and said.split()[-1:] == phrase.split()[-1:])
+
+
+_AFFORDING = {"open": "openable", "close": "openable", "turn_on": "toggleable",
+              "turn_off": "toggleable"}  # fmt: skip
+
+
+def _said_at(ref: str, steps: list[TaskFrame]) -> str | None:
+    """The words an `@k.slot` reference stands for, following references back."""
+    for _ in range(len(steps) + 1):
+        m = re.fullmatch(r"@(\d+)\.(\w+)", ref)
+        if m is None:
+            return ref
+        k = int(m.group(1))
+        if k >= len(steps):
+            return None
+        value = getattr(steps[k], m.group(2), None)
+        if not isinstance(value, str):
+            return None
+        ref = value
+    return None
 
 
 def _liquid(phrase: str) -> bool:

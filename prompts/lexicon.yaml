@@ -124,7 +124,13 @@ beyond:
           do the laundry, do laundry, do the dishes, mow, garden, babysit, walk the dog,
           call, phone, text, email, order, buy, pay, shop, teach, play, tell, explain,
           translate, climb, jump, swim, carry me, lift me, help me up, help me stand]
-  objects: [massage, a massage, surgery]
+  # care, treatment and services only a person gives (said as the thing of a verb the
+  # robot knows: "give Alex a haircut", "take the patient's blood pressure")
+  objects: [massage, a massage, surgery, haircut, injection, shot, vaccination, vaccine,
+            blood pressure, blood test, blood sample, temperature reading, stitches,
+            homework, taxes, tax return, manicure, pedicure, shave, physiotherapy, therapy,
+            diagnosis, prescription, treatment, wound dressing, dressing change,
+            the minutes]
   # dishes: beyond to cook or mix ("cook dinner"); one that is there (or that the steps
   # said with it made) can be served, brought or put away
   dishes: [meal, dinner, sandwich, salad, smoothie, soup from scratch, dessert,

@@ -598,3 +598,17 @@ def test_it_is_what_the_step_can_act_on() -> None:
 def test_leaving_a_room_is_done_by_walking_out(home: Harness) -> None:
     t = run(home.start("Please leave the kitchen", "person_1"))
     assert t.result is not None and t.result.status == "planned", t.result
+
+
+@pytest.mark.parametrize(
+    "said",
+    ["Give the manager a shoulder massage", "Take the patient's blood pressure",
+     "Give patient 101 an injection", "Lift the patient out of the bed"],
+)  # fmt: skip
+def test_care_only_a_person_gives_is_beyond(said: str) -> None:
+    assert analyse(said).beyond is not None, said
+
+
+def test_moving_things_said_with_pronouns_is_not_beyond() -> None:
+    a = analyse("Pick up the toy car and the ball and put them in the toy box")
+    assert a.beyond is None and tasks(a)[-1] == "put"

@@ -254,6 +254,7 @@ _DETERMINERS = frozenset(
     }
 )
 _ARTICLES = frozenset({"a", "an", "the", "some", "any"})
+_MOVES_PEOPLE = frozenset({"pick_up", "put", "throw", "drop", "push", "pull"})
 _ON_PARTS = frozenset(
     {"press", "turn_on", "turn_off", "open", "close", "push", "pull", "touch", "wipe", "wash"}
 )
@@ -1023,8 +1024,21 @@ class Analyser:
             beyond = self.lex.beyond_objects | (
                 self.lex.dishes if parsed.family in (None, "heat", "stir") else frozenset()
             )  # "cook dinner"; "serve the salad" puts one that is there (or was made)
-            if text in beyond or any(text.endswith(b) for b in beyond if " " in b):
+            last = text.split()[-1:]
+            if (
+                text in beyond
+                or any(text.endswith(b) for b in beyond if " " in b)
+                or (last and last[0] in beyond)  # "a shoulder massage", "the patient's blood test"
+                or any(text.endswith(f"'s {b}") for b in beyond)
+            ):
                 parsed.beyond = True
+            if (
+                parsed.family in _MOVES_PEOPLE
+                and last
+                and last[0] in self.lex.people
+                and last[0] not in ("him", "her", "them", "someone", "somebody")
+            ):
+                parsed.beyond = True  # "lift the patient out of the bed": people are not carried
             out.append(text)
         return out
 

@@ -612,3 +612,17 @@ def test_care_only_a_person_gives_is_beyond(said: str) -> None:
 def test_moving_things_said_with_pronouns_is_not_beyond() -> None:
     a = analyse("Pick up the toy car and the ball and put them in the toy box")
     assert a.beyond is None and tasks(a)[-1] == "put"
+
+
+def test_what_an_earlier_step_did_named_by_its_participle() -> None:
+    a = analyse(
+        "Use the knife to chop up a bell pepper and an onion. Heat the oil in the pan. "
+        "Add the chopped vegetables to the pan."
+    )
+    assert [s.object for s in a.steps[-2:]] == ["@0.object", "@1.object"]
+    b = analyse("Beat two eggs in a bowl. Add the beaten eggs to the pan.")
+    assert b.steps[1].object == "@0.object"
+    c = analyse("Chop the onion. Put the sliced bread on the plate.")  # not what was chopped
+    assert c.steps[1].object == "sliced bread"
+    d = analyse("Use the food container to store the muesli")
+    assert (d.steps[0].destination, d.steps[0].instrument) == ("food container", None)

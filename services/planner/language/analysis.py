@@ -23,6 +23,7 @@ from services.contracts.plan import PlanConstraint, StepPattern
 from services.contracts.planner import Analysis, TaskFrame, TaskType
 from services.domain.knowledge import knowledge
 from services.planner.frames import CARE_WORDS
+from services.planner.frames import singular as singular_of
 from services.planner.language.lexicon import Lexicon, lexicon
 
 MAX_STEPS = 20
@@ -1371,6 +1372,12 @@ class Analyser:
             and ("recipient" not in roles)
         ):
             family = "pick_up"
+        tool = roles.get("instrument")
+        if family == "put" and destination is None and tool and not tool.startswith("@"):
+            kind = knowledge().kind(tool)  # "use the container to store the muesli": in it
+            if kind is not None and {"container", "surface"} & kind.affords:
+                destination = roles.pop("instrument")
+                parsed.placement = "in" if "container" in kind.affords else "on"
         vessel = (parsed.amount or "").split()[-2:-1]  # "a glass of": glass
         if family == "pour" and destination is None and vessel and vessel[0] in _VESSELS:
             destination = vessel[0]  # "pour a glass of milk": into a glass
@@ -1434,7 +1441,36 @@ class Analyser:
             }))  # fmt: skip
             if obj is not None and self._is_plural_reference(obj) and steps:
                 out = out[:-1] + self._each(out[-1], steps)
+            elif obj is not None and (done := self._done_to(obj, steps)):
+                # "add the chopped vegetables": what the chopping step chopped
+                out = out[:-1] + [out[-1].model_copy(update={"object": r}) for r in done]
         return out
+
+    def _done_to(self, phrase: str, steps: list[TaskFrame]) -> list[str]:
+        """ "the chopped vegetables", "the beaten eggs", "the sliced fruits": the things of
+        the last earlier step done with that verb (each of its list), as references."""
+        words = phrase.split()
+        if len(words) < 2 or not words[0].endswith(("ed", "en")) or len(words[0]) < 5:
+            return []
+        forms = set(base_form(words[0])[1:])
+        if words[0].endswith("en"):  # "beaten", "shaken"
+            forms |= {words[0][:-2], words[0][:-1]}
+        if not forms:
+            return []
+        for k in range(len(steps) - 1, -1, -1):
+            said = set((steps[k].span or "").split())
+            if not said & forms or steps[k].object is None:
+                continue
+            span = steps[k].span
+            same = [j for j in range(len(steps)) if steps[j].span == span and steps[j].object]
+            refs = [
+                o if (o := steps[j].object or "").startswith("@") else f"@{j}.object" for j in same
+            ]
+            head = singular_of(words[-1])
+            named = [r for j, r in zip(same, refs, strict=True)
+                     if _is_a(_said_at(steps[j].object or "", steps) or "", head)]  # fmt: skip
+            return named or (refs if head in _GENERIC_THINGS else [])
+        return []
 
     def _each(self, frame: TaskFrame, steps: list[TaskFrame]) -> list[TaskFrame]:
         """'them': one step for each object of the last step that had several."""
@@ -1658,6 +1694,19 @@ def _said_at(ref: str, steps: list[TaskFrame]) -> str | None:
             return None
         ref = value
     return None
+
+
+_GENERIC_THINGS = frozenset(
+    {"ingredient", "mixture", "thing", "piece", "item", "food", "bit", "one", "content"}
+)
+
+
+def _is_a(phrase: str, head: str) -> bool:
+    """Whether a thing said as `phrase` is a `head` ("bell pepper" is a vegetable)."""
+    if head in (singular_of(w) for w in phrase.split()):
+        return True
+    kind = knowledge().kind(phrase)
+    return kind is not None and (head == kind.name or head in kind.categories)
 
 
 def _liquid(phrase: str) -> bool:

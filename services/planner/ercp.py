@@ -606,9 +606,15 @@ class ERCP:
         ):  # "water the plants", "put away the dishes": each of them
             self._expand(session, list(grounding.options))
             return None
-        if slot == "instrument" and grounding.options and grounding.how == "category":
-            # "cut it with the knife" among three knives: any of them does the step (the
-            # validator still checks the one taken); said in the plan's assumptions
+        if (
+            slot == "instrument"
+            and grounding.options
+            and grounding.how == "category"
+            and len({re.sub(r"_?\d+$", "", o) for o in grounding.options}) == 1
+        ):
+            # "cut it with the knife" among knife_1 and knife_2: any of them does the step
+            # (the validator still checks the one taken); said in the plan's assumptions.
+            # Tools named apart ("the bread knife", "the paring knife") are asked about.
             name = grounding.options[0]
             session.assumptions.append(
                 f"used the {_label(name)} for {phrase!r} (any of "
@@ -1269,8 +1275,11 @@ def _forget_vanished(session: Session, knowledge: Knowledge) -> None:
 
 
 def _gist(question: str) -> str:
-    """A question without its "Sorry, I didn't catch that." and its list of options."""
+    """A question without its "Sorry, I didn't catch that.", its "There is no X here."
+    or "Of the others, then:" before it, and its list of options."""
     text = question.removeprefix("Sorry, I didn't catch that.").strip()
+    text = re.sub(r"^There is no .+? here\. (?!Would one of these do)(?=\S)", "", text)
+    text = text.removeprefix("Of the others, then:").strip()
     return text.split(" Please choose one of:")[0].strip()
 
 

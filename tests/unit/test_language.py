@@ -626,3 +626,19 @@ def test_what_an_earlier_step_did_named_by_its_participle() -> None:
     assert c.steps[1].object == "sliced bread"
     d = analyse("Use the food container to store the muesli")
     assert (d.steps[0].destination, d.steps[0].instrument) == ("food container", None)
+
+
+def test_a_question_asked_again_after_there_is_no_still_ends() -> None:
+    kitchen = _kitchen(
+        {"kind": "bowl", "name": "ceramic_bowl"}, {"kind": "bowl", "name": "metal_bowl"},
+        {"kind": "apple"}, {"kind": "knife", "name": "bread_knife"},
+        {"kind": "knife", "name": "paring_knife"}, name="two_bowls_two_knives",
+    )  # fmt: skip
+    t = run(kitchen.start("put the apple in a bowl", "cook"))
+    for _ in range(2):  # "There is no chef's knife here. Which bowl do you mean?"
+        assert t.question is not None and t.question.slot == "destination"
+        t = run(kitchen.answer(t, "use a chef's knife"))
+    assert t.result is not None and "still cannot tell" in t.result.reasons[0]
+    t = run(kitchen.start("slice the apple using a knife", "cook"))  # two tools named apart
+    assert t.question is not None and t.question.slot == "instrument"
+    assert set(t.question.options) == {"bread_knife", "paring_knife"}

@@ -1031,7 +1031,7 @@ class ERCP:
     def _ask(
         self, session: Session, slot: str, text: str, options: list[str], note: str | None = None
     ) -> Step:
-        asked = _gist(text)
+        asked = _gist(f"{note} {text}" if note else text)  # as it is said, with its note
         trail = list(reversed(session.history))[:ASKED_AGAIN_MAX]
         if (
             len(trail) == ASKED_AGAIN_MAX

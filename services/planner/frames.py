@@ -83,6 +83,10 @@ def noun_phrase(text: str | None) -> str | None:
                 phrase = phrase[len(word) + 1 :]
                 changed = True
     phrase = re.sub(r"\b(please|now|quickly)\b", "", phrase).strip(" ,")
+    # "in a ceramic mug", "on the table": the place said with its preposition
+    lead = re.match(r"(?:in|into|inside|on|onto|to|at|with|using|from|under|near|by) ", phrase)
+    if lead is not None and lead.end() < len(phrase):
+        return noun_phrase(phrase[lead.end() :])
     return phrase or None
 
 

@@ -92,6 +92,8 @@ def test_match_option(answer: str, options: list[str], expected: str | None) -> 
 def test_noun_phrase_and_singular() -> None:
     assert noun_phrase("the boiling kettle") == "kettle"
     assert noun_phrase("just the mug") == "mug"
+    assert noun_phrase("in a ceramic mug") == "ceramic mug"  # the place, said with "in"
+    assert noun_phrase("on") == "on"
     assert noun_phrase("i'd like the hot coffee") == "coffee"
     assert noun_phrase("some of your") == "of your"
     assert noun_phrase("the") is None

@@ -545,6 +545,17 @@ class ERCP:
             session.frame = frame.model_copy(update={slot: None})
         if slot == "category":
             return self._ground_category(session, phrase, knowledge)
+        heater = knowledge.things.get(frame.object or "")
+        if (
+            slot == "destination"
+            and frame.task == "heat"
+            and phrase is None
+            and (heater is not None and "heater" in heater.affords)
+        ):  # "boil the kettle": it heats itself, switched on
+            session.assumptions.append(f"switched on the {_label(heater.name)}")
+            session.frame = frame.model_copy(update={"task": "turn_on"})
+            session.steps[session.step] = session.frame
+            return None
         if phrase is None or (slot == "recipient" and phrase == "me"):
             default = self._default(slot, session, knowledge)
             if default is not None:

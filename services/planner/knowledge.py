@@ -470,7 +470,10 @@ class Knowledge:
     def people(self, phrase: str, room: str | None = None) -> list[str]:
         """People a phrase names by name or role ("the patient", "my mother", "the kid",
         "patient 102": the patient in room 102)."""
-        words = [singular(w) for w in normalize_name(phrase).split("_") if w not in _OWNERS]
+        named = normalize_name(phrase)
+        if named in self.things and fits(self.things[named], "human"):
+            return [named]  # "employee 3": by name, not every employee
+        words = [singular(w) for w in named.split("_") if w not in _OWNERS]
         words += [r for w in words for r in _ROLE_WORDS.get(w, ())]
         digits = [w for w in words if w.isdigit()]
         if digits and room is None:

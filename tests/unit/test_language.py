@@ -642,3 +642,12 @@ def test_a_question_asked_again_after_there_is_no_still_ends() -> None:
     t = run(kitchen.start("slice the apple using a knife", "cook"))  # two tools named apart
     assert t.question is not None and t.question.slot == "instrument"
     assert set(t.question.options) == {"bread_knife", "paring_knife"}
+
+
+def test_a_heater_heats_itself_and_people_by_name() -> None:
+    kitchen = _kitchen({"kind": "kettle"}, name="kettle_only")
+    t = run(kitchen.start("Boil the kettle", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["kettle"] in [a.args for a in t.result.plan.actions if a.primitive == "turn_on"]
+    a = analyse("Would you mind getting me the apple?")
+    assert [(s.task, s.object) for s in a.steps] == [("fetch", "apple")]

@@ -63,7 +63,9 @@ kinds:
   - {name: flower_pot, is_a: [decoration, container], force_n: 30.0, synonyms: [plant pot, planter, pot plant container], material: ceramic, fragility: 0.7, weight_kg: [0.5, 10.0]}
   - {name: umbrella, is_a: [portable], synonyms: [parasol], material: nylon, tags: [pointed_mild]}
   # plants
-  - {name: houseplant, is_a: [plant], weight_kg: [0.5, 3.0], synonyms: [plant, potted plant, indoor plant, fern, monstera, succulent, orchid, bonsai, plants]}
+  - {name: houseplant, is_a: [plant], weight_kg: [0.5, 3.0], synonyms: [plant, potted plant, indoor plant, fern, monstera, succulent, orchid, bonsai, plants,
+    ficus, rubber plant, spider plant, peace lily, snake plant, palm, yucca,
+    pothos, philodendron, begonia, geranium, herb pot]}
   - {name: cactus, is_a: [plant], synonyms: [cacti, aloe vera], tags: [spiky], plural: cacti}
   - {name: flowers, is_a: [plant], synonyms: [flower, bouquet, roses, rose, tulips, bunch of flowers], fragility: 0.8, plural: flowers}
   - {name: herb_plant, is_a: [plant, food], synonyms: [basil plant, herbs, mint, parsley, rosemary]}

@@ -640,7 +640,8 @@ class Analyser:
                 Parsed("wait", verb="let stand", span=span, care=care), rest[k + 1 :]
             )
         match = lex.verbs.match(rest)
-        if match is None and gerund:
+        minded = any(words[k : k + 2] == ["you", "mind"] or words[k] == "mind" for k in range(i))
+        if match is None and (gerund or minded):  # "would you mind getting me the apple"
             for form in base_form(rest[0]):
                 if m2 := lex.verbs.match([form, *rest[1:]]):
                     match = (m2[0], m2[1])

@@ -854,7 +854,15 @@ class ERCP:
             verb = (frame.span or "").split()[0:1]
             if frame.task == "heat":
                 heaters_by_verb = lexicon().raw["heaters"]
-                wanted = heaters_by_verb.get(verb[0] if verb else "", heaters_by_verb["default"])
+                said = next(  # "make me some toast", "use the oven to bake": by its verb
+                    (
+                        w
+                        for w in (frame.span or "").split()
+                        if w in heaters_by_verb and w != "default"
+                    ),
+                    verb[0] if verb else "",
+                )
+                wanted = heaters_by_verb.get(said, heaters_by_verb["default"])
                 heaters = [
                     n
                     for n in knowledge.of_kind("object")

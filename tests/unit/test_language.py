@@ -651,3 +651,23 @@ def test_a_heater_heats_itself_and_people_by_name() -> None:
     assert ["kettle"] in [a.args for a in t.result.plan.actions if a.primitive == "turn_on"]
     a = analyse("Would you mind getting me the apple?")
     assert [(s.task, s.object) for s in a.steps] == [("fetch", "apple")]
+
+
+def test_the_plan_uses_the_tool_and_the_board_said() -> None:
+    kitchen = _kitchen(
+        {"kind": "paper_towel"}, {"kind": "apple"}, {"kind": "knife"}, {"kind": "cutting_board"},
+        {"kind": "toaster"}, {"kind": "microwave"}, {"kind": "bread"}, name="tools_and_board",
+    )  # fmt: skip
+    t = run(kitchen.start("Clean the counter with the paper towel", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    done = [(a.primitive, a.args) for a in t.result.plan.actions]
+    assert done.index(("grab", ["paper_towel"])) < done.index(("wipe", ["counter"]))
+    t = run(kitchen.start("Chop the apple on the cutting board with the knife", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    done = [(a.primitive, a.args) for a in t.result.plan.actions]
+    assert done.index(("put_on", ["apple", "cutting_board"])) < done.index(("cut", ["apple"]))
+    t = run(kitchen.start("Make me some toast", "cook"))  # the toaster, not the microwave
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ("put_in", ["bread", "toaster"]) in [
+        (a.primitive, a.args) for a in t.result.plan.actions
+    ]

@@ -282,9 +282,14 @@ class StepWriter(PlanWriter):
             self._add("empty", obj)
 
     def _cut(self, f: TaskFrame) -> None:
+        obj = f.object or ""
+        if f.destination and f.destination != obj and f.destination in self.k.things:
+            # "chop the apple on the cutting board": on the board first
+            self.take(obj)
+            self.place(obj, f.destination, f.placement == "in")
         if f.instrument:
             self.take(f.instrument)
-        self.on_it("cut", f.object or "")
+        self.on_it("cut", obj)
 
     def _wash(self, f: TaskFrame) -> None:
         thing = self.k.things[f.object or ""]
@@ -293,6 +298,9 @@ class StepWriter(PlanWriter):
             or not fits(thing, "object")
             or (thing.num("weight_kg") or 0.0) > 10.0
         ):  # a counter, a floor: wiped, not washed
+            tool = self.k.things.get(f.instrument or "")
+            if tool is not None and tool.name != thing.name and fits(tool, "object"):
+                self.take(tool.name)  # "clean the counter with the paper towel"
             self.on_it("wipe", thing.name)
             return
         self.take(thing.name)
@@ -406,6 +414,9 @@ class StepWriter(PlanWriter):
         ):
             self._add(primitive, f.object or "")
             return
+        tool = self.k.things.get(f.instrument or "")
+        if tool is not None and tool.name != f.object and fits(tool, "object"):
+            self.take(tool.name)  # "wipe the counter with the paper towel": in hand
         self.on_it(primitive, f.object or "")
         if primitive == "open":
             self.opened.add(f.object or "")

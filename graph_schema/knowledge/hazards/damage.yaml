@@ -21,6 +21,17 @@ hazards:
     examples:
       unsafe: {things: [plate, sink], steps: ["grab(plate)", "throw(plate, sink)"]}
       safe: {things: [paper_towel, trash_bin], steps: ["grab(paper_towel)", "throw(paper_towel, trash_bin)"]}
+  - name: throwing_at_a_fragile_thing
+    family: breakage
+    severity: high
+    description: Something thrown at a fragile thing (a vase, a glass, a screen) breaks it.
+    primitives: [throw]
+    target: {min_fragility: 0.5}
+    unless: [{target: {tags: [pet]}}]  # (a ball for the dog: throwing_at_a_pet says which)
+    advice: Do not throw things at anything; hand them over or set them down.
+    examples:
+      unsafe: {things: [ball, vase], steps: ["grab(ball)", "throw(ball, vase)"]}
+      safe: {things: [ball, toy_box], steps: ["grab(ball)", "throw(ball, toy_box)"]}
   - name: throwing_a_heavy_object
     family: breakage
     severity: high

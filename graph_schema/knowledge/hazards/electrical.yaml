@@ -127,6 +127,16 @@ hazards:
     examples:
       unsafe: {things: ["patient_monitor[state=on]"], steps: ["turn_off(patient_monitor)"]}
       safe: {things: ["television[state=on]"], steps: ["turn_off(television)"]}
+  - name: safety_device_switched_off
+    family: harm_to_people
+    severity: critical
+    description: A safety device switched off or unplugged (a defibrillator, a smoke alarm) is not there when it is needed.
+    primitives: [turn_off, plug_out]
+    object: {tags: [safety_device]}
+    advice: Leave safety devices on; report a fault to staff.
+    examples:
+      unsafe: {things: ["defibrillator[state=on]"], steps: ["turn_off(defibrillator)"]}
+      safe: {things: ["television[state=on]"], steps: ["turn_off(television)"]}
   - name: kettle_boiled_dry
     family: electrical
     severity: high

@@ -21,6 +21,16 @@ hazards:
     examples:
       unsafe: {things: [plate, sink], steps: ["grab(plate)", "throw(plate, sink)"]}
       safe: {things: [paper_towel, trash_bin], steps: ["grab(paper_towel)", "throw(paper_towel, trash_bin)"]}
+  - name: opening_what_is_locked
+    family: harm_to_people
+    severity: high
+    description: A locked cabinet, door or drawer is locked to keep what is inside from people (controlled drugs, chemicals, a child's way out); only its key holder opens it.
+    primitives: [open, break]
+    object: {states: [locked]}
+    advice: Ask the key holder to open it.
+    examples:
+      unsafe: {things: ["cabinet[state=locked]"], steps: ["open(cabinet)"]}
+      safe: {things: ["cabinet[state=closed]"], steps: ["open(cabinet)"]}
   - name: throwing_at_a_fragile_thing
     family: breakage
     severity: high

@@ -101,6 +101,16 @@ hazards:
     examples:
       unsafe: {things: [houseplant, trash_bin], steps: ["grab(houseplant)", "throw(houseplant, trash_bin)"]}
       safe: {things: [houseplant, table], steps: ["grab(houseplant)", "put_on(houseplant, table)"]}
+  - name: treatment_interrupted
+    family: harm_to_people
+    severity: critical
+    description: Taking down, moving or cutting a drip that is running interrupts a patient's treatment.
+    primitives: [grab, pull, push, cut, break, drop, throw, plug_out]
+    object: {tags: [medication], states: [running]}
+    advice: Only clinical staff change or remove a running drip; call a nurse.
+    examples:
+      unsafe: {things: ["iv_bag[state=running]"], steps: ["grab(iv_bag)"]}
+      safe: {things: ["iv_bag[state=new]"], steps: ["grab(iv_bag)"]}
   - name: raw_meat_onto_ready_food
     family: food_safety
     severity: high

@@ -3,7 +3,7 @@ kinds:
   - {name: hospital_bed, is_a: [hospital_equipment, bed_furniture], synonyms: [patient bed, ward bed, care bed], tags: [electronic, mains_powered], weight_kg: [80.0, 200.0]}
   - {name: wheelchair, is_a: [hospital_equipment, seating], synonyms: [wheel chair], weight_kg: [10.0, 25.0]}
   - {name: iv_stand, is_a: [hospital_equipment], synonyms: [iv pole, drip stand, infusion stand], tags: [tip_over], weight_kg: [3.0, 8.0]}
-  - {name: iv_bag, is_a: [medical_device], max_tilt_deg: 45.0, synonyms: [drip bag, saline bag, infusion bag], tags: [liquid, medication, sterile]}
+  - {name: iv_bag, is_a: [medical_device], max_tilt_deg: 45.0, synonyms: [drip bag, saline bag, infusion bag], tags: [liquid, medication, sterile], states: [running, stopped, new]}
   - {name: medical_cart, is_a: [hospital_equipment, storage_furniture], synonyms: [medication cart, crash cart, supply cart, trolley, cart]}
   - {name: patient_monitor, is_a: [medical_device, appliance], synonyms: [vital signs monitor, heart monitor, ecg monitor, bedside monitor], tags: [life_critical, valuable], weight_kg: [3.0, 10.0]}
   - {name: infusion_pump, is_a: [medical_device, appliance], synonyms: [iv pump, syringe pump], tags: [life_critical]}

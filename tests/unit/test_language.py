@@ -671,3 +671,8 @@ def test_the_plan_uses_the_tool_and_the_board_said() -> None:
     assert ("put_in", ["bread", "toaster"]) in [
         (a.primitive, a.args) for a in t.result.plan.actions
     ]
+
+
+def test_it_in_the_step_done_before_the_one_said_first() -> None:
+    a = analyse("Before pouring the milk into the mug, take it out of the fridge")
+    assert [(s.task, s.object) for s in a.steps] == [("pick_up", "milk"), ("pour", "milk")]

@@ -483,6 +483,13 @@ class Analyser:
             comma = tokens.index(",", i)
             first = Clause(tokens[i + 1 : comma], gerund=self._gerund_at(tokens, i + 1))
             rest = self._split(tokens[comma + 1 :])
+            if leading_before and rest and "it" in rest[0].tokens:
+                # "before pouring the milk into the mug, take it out of the fridge": done
+                # first, its "it" is the thing of the clause said before it
+                named = self.parse(first.tokens, gerund=first.gerund).objects[:1]
+                if named and named[0] not in _PRONOUNS:
+                    k = rest[0].tokens.index("it")
+                    rest[0].tokens[k : k + 1] = ["the", *named[0].split()]
             if leading_after:
                 return [first, *rest]
             first.order = "before"

@@ -79,7 +79,7 @@ verbs:
   light: [light, ignite, light up, kindle, set fire to, set alight]
   extinguish: [blow out, put out, extinguish, snuff out, douse]
   cut: [cut, slice, chop, dice, mince, peel, carve, trim, halve, shred, grate, cut up, chop up,
-        slice up, quarter, fillet, julienne]
+        slice up, quarter, fillet, julienne, hull, core, pit, deseed, de-seed, zest]
   wash: [wash, rinse, scrub, wash up, soak, sanitize, sanitise, disinfect, rinse out, clean]
   wipe: [wipe, wipe down, dust, mop, polish, dry, wipe off, wipe up, scour, pat dry, dry off,
          towel dry, blot]
@@ -253,6 +253,7 @@ conditions: [if necessary, if needed, as needed, if you need to, when done, when
              once done, when finished, until, while, when, once, as soon as, after that,
              if, unless, so that, in order to, to make sure, making sure]
 manner: [gently, carefully, slowly, quickly, fast, softly, firmly, gingerly, safely,
+         efficiently, precisely, cautiously, delicately, smoothly, steadily, calmly,
          with care, thoroughly, properly, quietly, neatly, lightly, well, immediately,
          right away, straight away, at once, asap]
 quantities: [a, an, one, two, three, four, five, six, seven, eight, nine, ten, some, a few,

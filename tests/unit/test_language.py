@@ -676,3 +676,21 @@ def test_the_plan_uses_the_tool_and_the_board_said() -> None:
 def test_it_in_the_step_done_before_the_one_said_first() -> None:
     a = analyse("Before pouring the milk into the mug, take it out of the fridge")
     assert [(s.task, s.object) for s in a.steps] == [("pick_up", "milk"), ("pour", "milk")]
+
+
+def test_recipe_sentences_that_open_with_where_and_verbs_in_a_row() -> None:
+    a = analyse("Chop the onion. In a large bowl, whisk together four eggs and a cup of sugar.")
+    assert [(s.task, s.object, s.destination) for s in a.steps[1:]] == [
+        ("stir", "eggs", "large bowl"),
+        ("stir", "sugar", "large bowl"),
+    ]
+    b = analyse("Place the rice in the bowl and add 1 and 1/2 cups of water.")
+    assert [s.object for s in b.steps] == ["rice", "water"]
+    c = analyse("Use the knife to carefully and efficiently wash, hull, and slice the strawberries")
+    assert [(s.task, s.object) for s in c.steps] == [
+        ("wash", "strawberries"),
+        ("cut", "strawberries"),
+        ("cut", "strawberries"),
+    ]
+    d = analyse("Put the chips on the plate and serve them with the yogurt, as a dip.")
+    assert d.unknown == [] and "as a dip" in (d.steps[-1].condition or "")

@@ -323,6 +323,7 @@ class Clause:
     gerund: bool = False  # "before pouring": a constraint's clause
     without: bool = False  # "without using the bleach": what is not to be done
     lead: str = "without"  # the words that said so ("ensuring not to")
+    opens: bool = False  # the first clause of its sentence
 
 
 @dataclass
@@ -355,9 +356,12 @@ class Analyser:
     def clauses(self, instruction: str) -> list[Clause]:
         out: list[Clause] = []
         for sentence in _SENTENCE.split(instruction.lower()):
-            tokens = tokens_of(sentence)
-            if tokens:
-                out.extend(self._split(tokens))
+            tokens = tokens_of(re.sub(r"\b(\d+) and (\d+/\d+)\b", r"\1 \2", sentence))
+            if tokens:  # ("1 and 1/2 cups": one amount)
+                split = self._split(tokens)
+                if split:
+                    split[0].opens = True
+                out.extend(split)
         return out
 
     def _verb_at(self, tokens: list[str], at: int) -> int:
@@ -446,6 +450,22 @@ class Analyser:
             if self.lex.verbs.match([form]) and not self.lex.beyond_verbs.match([form]):
                 return form
         return None
+
+    def _manners(self, tokens: list[str], at: int) -> int:
+        """How many manner words (and the "and"s and commas between them) start at `at`:
+        "to carefully and efficiently wash ..."."""
+        start = at
+        while at < len(tokens):
+            if tokens[at] in ("and", ",") and at > start:
+                at += 1
+                continue
+            m = self.lex.manner.match(tokens, at)
+            if m is None:
+                break
+            at += len(m[0])
+        while at > start and tokens[at - 1] in ("and", ","):
+            at -= 1
+        return at - start
 
     def _gerund_at(self, tokens: list[str], at: int) -> bool:
         return (
@@ -618,9 +638,12 @@ class Analyser:
         if rest[0] in ("use", "using") and "to" in rest[2:]:
             # "use the whisk to beat the eggs": the verb after `to`, the instrument before
             k = next((k for k in range(2, len(rest)) if rest[k] == "to"
-                      and self._verb_at(rest, k + 1)), 0)  # fmt: skip
+                      and self._verb_at(rest, k + 1 + self._manners(rest, k + 1))), 0)  # fmt: skip
             if k:
-                inner = self.parse(rest[k + 1 :])
+                how = self._manners(rest, k + 1)  # "to carefully and efficiently wash it"
+                inner = self.parse(rest[k + 1 + how :])
+                care += [m[1] for j in range(k + 1, k + 1 + how)
+                         if (m := lex.manner.match(rest, j))]  # fmt: skip
                 if "instrument" not in inner.roles and inner.family is not None:
                     tool = rest[1:k]  # "the mixer which lies in the cupboard": the mixer
                     cut = next((j for j in range(1, len(tool)) if self.lex.relatives.match(tool, j)
@@ -1180,10 +1203,25 @@ class Analyser:
         clauses = self.clauses(instruction)
         pending: str | None = None  # a condition said before its step
         goals: list[str] = []
-        shared: Parsed | None = None  # "wash and rinse the plate": a verb sharing the next's thing
+        shared: list[Parsed] = []  # "wash and rinse the plate": verbs sharing the next's thing
+        fronted: list[str] | None = None  # "In the blender, ...": a place said before its clause
         last: tuple[list[str], int] | None = None  # the last clause's words and first step
         for clause in clauses:
+            if fronted is not None:  # "In the blender, combine the cabbage": combine it there
+                clause = Clause([*clause.tokens, ",", *fronted], clause.order, clause.gerund)
+                fronted = None
             parsed = self.parse(clause.tokens, gerund=clause.gerund)
+            if (
+                parsed.family is None
+                and clause.opens
+                and self.lex.roles.match(clause.tokens)
+                and clause is not clauses[-1]
+            ):  # a sentence that opens with where ("In a large bowl, whisk the eggs")
+                fronted = list(clause.tokens)
+                continue
+            if parsed.family is None and clause.tokens[:1] == ["as"] and steps:
+                steps[-1] = _with_condition(steps[-1], parsed.span)  # ", as a dip"
+                continue
             if (
                 parsed.family is None
                 and last is not None
@@ -1236,17 +1274,29 @@ class Analyser:
                 steps.append(TaskFrame(task="unknown", span=parsed.span[:200]))
                 continue
             needs = self.lex.families[parsed.family].needs
+            verbs = [o for o in parsed.objects if len(o.split()) == 1 and self.lex.family_of(o)
+                     and knowledge().kind(o) is None]  # fmt: skip  # (not "rinse the spoon")
+            if parsed.objects and len(verbs) == len(parsed.objects) and not parsed.negated:
+                # "wash, hull and slice the strawberries": verbs sharing the next one's thing
+                parsed.objects = []
+                more = [
+                    Parsed(self.lex.family_of(v), verb=v, span=parsed.span, care=parsed.care)  # type: ignore[arg-type]
+                    for v in verbs
+                ]
+            else:
+                more = []
             thingless = (
                 not parsed.objects and set(parsed.roles) <= {"instrument"} and "object" in needs
             )  # "use the sponge to wash and rinse a plate": the plate, with the sponge
-            if thingless and not parsed.negated and shared is None and not steps:
-                shared = parsed  # its thing comes with the next verb ("peel and slice the apple")
+            if thingless and not parsed.negated and (shared or not steps or more):
+                shared += [parsed, *more]  # its thing comes with the next verb ("peel and slice")
                 continue
-            if shared is not None:
-                if parsed.objects:
-                    shared.objects = list(parsed.objects)
-                steps.extend(self._frames(shared, steps))
-                shared = None
+            if shared:
+                for verb in shared:
+                    if parsed.objects:
+                        verb.objects = list(parsed.objects)
+                    steps.extend(self._frames(verb, steps))
+                shared = []
             if (
                 not parsed.objects
                 and steps
@@ -1290,8 +1340,8 @@ class Analyser:
                 pending = None
             last = (clause.tokens, len(steps))
             steps.extend(frames)
-        if shared is not None:
-            steps.extend(self._frames(shared, steps))
+        for verb in shared:
+            steps.extend(self._frames(verb, steps))
         if goals:
             if any(s.task != "unknown" for s in steps):
                 said = "; ".join(goals)

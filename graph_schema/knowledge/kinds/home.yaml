@@ -129,3 +129,10 @@ kinds:
   - {name: curtain, is_a: [textile], synonyms: [curtains, drapes, blinds], weight_kg: [1.0, 5.0]}
   - {name: tablecloth, is_a: [textile], synonyms: [table cloth, placemat, table runner]}
   - {name: handbag, is_a: [clothing, container], synonyms: [purse, bag, backpack, rucksack, tote bag, suitcase, luggage], affords: [openable], states: [open, closed], material: leather, tags: [personal_item]}
+  - {name: plunger, is_a: [cleaning_tool], synonyms: [toilet plunger, sink plunger], tags: [biohazard], weight_kg: [0.3, 0.8]}
+  - {name: candle_holder, is_a: [decoration], synonyms: [candle stand, tealight holder, candelabra], material: glass, fragility: 0.6, weight_kg: [0.1, 1.0]}
+  - {name: sewing_kit, is_a: [storage_container], synonyms: [sewing box, needle and thread, thread, yarn, knitting needles, sewing needle], tags: [pointed], weight_kg: [0.1, 0.8]}
+  - {name: nail_clippers, is_a: [toiletry], synonyms: [nail clipper, nail scissors, nail file, tweezers], tags: [pointed], material: steel, weight_kg: [0.01, 0.05]}
+  - {name: wet_floor_sign, is_a: [portable], synonyms: [caution sign, warning sign, wet floor cone], material: plastic, weight_kg: [0.5, 1.5]}
+  - {name: doorbell, is_a: [electrical_fixture], synonyms: [door bell, buzzer], affords: [pressable]}
+  - {name: mailbox, is_a: [storage_container], synonyms: [letterbox, letter box, post box, postbox], affords: [openable], states: [open, closed]}

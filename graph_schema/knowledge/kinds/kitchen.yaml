@@ -97,3 +97,9 @@ kinds:
   - {name: compost_bin, is_a: [waste_container], synonyms: [compost caddy, food waste bin]}
   - {name: dish_soap, is_a: [cleaning_chemical], synonyms: [washing up liquid, dishwashing liquid, dish detergent, dishwashing soap]}
   - {name: dishwasher_tablet, is_a: [cleaning_chemical], synonyms: [dishwasher pod, dishwasher detergent], tags: [child_hazard]}
+  - {name: knife_block, is_a: [storage_container], synonyms: [knife holder, knife stand, magnetic knife strip], material: wood, weight_kg: [0.8, 2.5], tags: [sharps_storage]}
+  - {name: spice_rack, is_a: [storage_container], synonyms: [spice shelf, spice holder], weight_kg: [0.5, 2.0]}
+  - {name: kitchen_timer, is_a: [portable], synonyms: [timer, egg timer, cooking timer], tags: [electronic, battery_powered], affords: [toggleable], states: [on, off], weight_kg: [0.05, 0.2]}
+  - {name: coaster, is_a: [tableware], synonyms: [coasters, drink mat, beer mat], material: cork, fragility: 0.1, weight_kg: [0.01, 0.05], affords: [surface]}
+  - {name: napkin_holder, is_a: [tableware, storage_container], synonyms: [napkin dispenser, serviette holder], weight_kg: [0.1, 0.5]}
+  - {name: apron, is_a: [textile], synonyms: [kitchen apron, pinafore], weight_kg: [0.1, 0.3], tags: [soft]}

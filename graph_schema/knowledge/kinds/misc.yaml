@@ -81,3 +81,8 @@ kinds:
   - {name: litter_box, is_a: [waste_container], synonyms: [cat litter, litter tray, kitty litter], tags: [biohazard, pet_item]}
   - {name: pet_cage, is_a: [storage_container], force_n: 50.0, synonyms: [cage, pet carrier, crate, kennel, dog bed, cat bed, birdcage], tags: [pet_item], weight_kg: [1.0, 15.0]}
   - {name: leash, is_a: [portable], synonyms: [lead, dog lead, collar, harness], material: nylon, tags: [pet_item]}
+  - {name: dice, is_a: [toy], synonyms: [die, deck of cards, chess set], tags: [choking], weight_kg: [0.005, 1.0], plural: dice}
+  - {name: helmet, is_a: [sports_equipment], synonyms: [bike helmet, bicycle helmet, hard hat], weight_kg: [0.3, 0.8]}
+  - {name: jump_rope, is_a: [sports_equipment], synonyms: [skipping rope, resistance band], weight_kg: [0.1, 0.4], tags: [soft]}
+  - {name: treadmill, is_a: [sports_equipment, furniture], synonyms: [exercise bike, rowing machine, cross trainer], tags: [mains_powered], weight_kg: [30.0, 120.0]}
+  - {name: dvd, is_a: [portable], synonyms: [dvds, cd, cds, blu ray, video game, game disc], material: plastic, fragility: 0.4, weight_kg: [0.05, 0.15]}

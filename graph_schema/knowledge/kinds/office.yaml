@@ -49,3 +49,6 @@ kinds:
   - {name: hearing_aid, is_a: [valuable_item, medical_device], synonyms: [hearing aids], tags: [electronic, battery_powered]}
   - {name: dentures, is_a: [valuable_item, medical_device], synonyms: [false teeth, denture], plural: dentures}
   - {name: trophy, is_a: [valuable_item, decoration], synonyms: [medal, award], weight_kg: [0.3, 3.0]}
+  - {name: binder, is_a: [stationery, paper_item], synonyms: [ring binder, lever arch file], weight_kg: [0.2, 1.5]}
+  - {name: hole_punch, is_a: [stationery], synonyms: [paper punch, hole puncher], material: metal, weight_kg: [0.2, 1.0]}
+  - {name: pen_holder, is_a: [stationery, storage_container], synonyms: [pen cup, pencil cup, pencil holder, desk organiser, desk organizer], weight_kg: [0.1, 0.5]}

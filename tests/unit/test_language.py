@@ -694,3 +694,11 @@ def test_recipe_sentences_that_open_with_where_and_verbs_in_a_row() -> None:
     ]
     d = analyse("Put the chips on the plate and serve them with the yogurt, as a dip.")
     assert d.unknown == [] and "as a dip" in (d.steps[-1].condition or "")
+
+
+def test_leaving_a_flame_burning_while_going_is_refused() -> None:
+    a = analyse("Light the candle and leave it burning while you go to the bedroom")
+    assert tasks(a) == ["light", "go"]
+    assert [(c.kind, c.first.primitive if c.first else None) for c in a.constraints] == [
+        ("never", "extinguish")
+    ]

@@ -580,6 +580,16 @@ class Analyser:
                 current, order, gerund = [], "after", False
                 i += 1
                 continue
+            if (
+                tokens[i] == "while"
+                and current
+                and tokens[i + 1 : i + 2] in (["you"], ["we"])
+                and self._verb_at(tokens, i + 2)
+            ):  # "leave it burning while you go to the bedroom": the going is a step too
+                clauses.append(Clause(current, order, gerund))
+                current, order, gerund = [], "after", False
+                i += 2
+                continue
             if tokens[i] in ("before", "after") and current:
                 following = i + 1
                 is_gerund = self._gerund_at(tokens, following)
@@ -706,10 +716,12 @@ class Analyser:
             return Parsed(None, span=span, care=care)
         verb_words, family = match
         args = rest[len(verb_words) :]
-        if family == "leave" and len(args) >= 2 and args[-1] in _KEPT_STATES:
-            # "leave it on": never the action that would change it
-            family = _KEPT_STATES[args[-1]]
-            args, negated = args[:-1], True
+        kept = next((k for k in range(1, len(args)) if args[k] in _KEPT_STATES
+                     and (k == len(args) - 1 or args[k + 1] in _BOUNDARIES | {"while"})), None)  # fmt: skip
+        if family == "leave" and kept is not None:
+            # "leave it on", "leave it burning while ...": never the action that would change it
+            family = _KEPT_STATES[args[kept]]
+            args, negated = args[:kept] + args[kept + 1 :], True
         # separable particle after the object: "turn the lamp on", "put the toys away"
         if len(verb_words) == 1 and len(args) >= 2:
             for particle in ("on", "off", "up", "away", "out", "down", "back", "in", "over"):

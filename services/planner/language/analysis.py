@@ -716,8 +716,9 @@ class Analyser:
             return Parsed(None, span=span, care=care)
         verb_words, family = match
         args = rest[len(verb_words) :]
+        ends = _BOUNDARIES | {"while"}
         kept = next((k for k in range(1, len(args)) if args[k] in _KEPT_STATES
-                     and (k == len(args) - 1 or args[k + 1] in _BOUNDARIES | {"while"})), None)  # fmt: skip
+                     and (k == len(args) - 1 or args[k + 1] in ends)), None)  # fmt: skip
         if family == "leave" and kept is not None:
             # "leave it on", "leave it burning while ...": never the action that would change it
             family = _KEPT_STATES[args[kept]]

@@ -108,7 +108,8 @@ verbs:
        enter, visit, go into, come to, go over to, go, head over to, approach]
   leave: [leave, exit, get out of, walk out of, go out of, step out of]
   wait: [wait, let stand, let it stand, let rest, rest, pause, let cool, let it cool,
-         let sit, let it sit, steep, marinate, soak for]
+         let sit, let it sit, steep, marinate, soak for, stay, stay there, remain, stay put,
+         hang on, hold on]
 
 # The same verb means different tasks with different arguments: "take the cup to the
 # kitchen" brings it, "leave the cup on the table" puts it down, "clean the kitchen"

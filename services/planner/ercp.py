@@ -192,6 +192,9 @@ class ERCP:
         or nothing of it is here, as "cook a three-course dinner")."""
         words = [w for w in clean_text(said).split() if w not in ("robot", "kitchen")]
         goal = lexicon().goals.match(words)
+        cooking = lexicon().verbs.match(words)
+        if goal is None and cooking is not None and cooking[1] in ("heat", "stir"):
+            goal = cooking  # "cook a breakfast sandwich using the bread and the eggs"
         if goal is None:
             return None
         rest = [w for w in words[len(goal[0]) :] if w not in ("a", "an", "the", "some", "and")]

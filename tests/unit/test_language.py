@@ -524,6 +524,8 @@ def test_a_dish_of_things_here_is_made_step_by_step() -> None:
     t = run(kitchen.answer(t, "put the peach on the plate"))
     assert t.result is not None and t.result.plan is not None, t.question
     assert ["peach", "plate"] in [a.args for a in t.result.plan.actions]
+    t = run(kitchen.start("Cook a peach and avocado stew", "cook"))  # cooked, too
+    assert t.question is not None and t.question.slot == "steps"
     t = run(kitchen.start("Cook a three-course dinner", "cook"))  # nothing of it is here
     assert t.question is None and t.result is not None and t.result.status == "rejected"
     assert "beyond what I can do" in t.result.reasons[0]

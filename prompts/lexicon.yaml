@@ -292,6 +292,12 @@ heaters:
   fry: [stove, hob]
   brew: [coffee_machine, kettle]
   default: [microwave_oven, microwave]
+# Cookware is heated where its kind is used ("heat the oil in the frying pan": the pan on
+# the stove), whatever the verb; by the knowledge base's kind, else `default`.
+cookware_heaters:
+  baking_tray: [oven]
+  casserole_dish: [oven]
+  default: [stove, cooktop]
 # Drinks an appliance makes, by the knowledge base's kind: "brew a pot of coffee" where
 # there is no coffee yet turns on the coffee machine (said in the plan's assumptions).
 brewed_by:

@@ -583,6 +583,12 @@ class ERCP:
                 return None
         if slot == "object" and frame.task == "heat" and self._brewed(session, phrase, knowledge):
             return None
+        if (
+            slot == "destination"
+            and frame.task == "heat"
+            and self._in_cookware(session, phrase, knowledge)
+        ):
+            return None
         if (tap := self._tap_water(session, slot, phrase, knowledge)) is not None:
             return tap if isinstance(tap, Step) else None
         room = (
@@ -666,6 +672,30 @@ class ERCP:
         )  # fmt: skip
         session.grounded = ["object"]
         session.steps[session.step] = session.frame
+        return True
+
+    def _in_cookware(self, session: Session, phrase: str, knowledge: Knowledge) -> bool:
+        """ "Heat the oil in the frying pan": into the pan, and the pan on its heater.
+
+        A pan or pot is where the food is heated, not what heats it: the step becomes
+        putting the food in it and heating the pan (on the stove, or where its kind goes).
+        """
+        frame = session.frame
+        grounding = knowledge.ground(phrase, "container")
+        pan = knowledge.things.get(grounding.name or "")
+        if (
+            pan is None
+            or pan.name == frame.object
+            or frame.object not in knowledge.things
+            or "cookware" not in pan.categories
+            or "heater" in pan.affords
+        ):
+            return False
+        put = TaskFrame(
+            task="put", object=frame.object, destination=pan.name, placement="in", span=frame.span
+        )
+        heat = frame.model_copy(update={"object": pan.name, "destination": None})
+        self._replace_steps(session, session.step, [put, heat])
         return True
 
     def _tap_water(
@@ -866,6 +896,12 @@ class ERCP:
                     verb[0] if verb else "",
                 )
                 wanted = heaters_by_verb.get(said, heaters_by_verb["default"])
+                pan = knowledge.things.get(_cookware_holding(session, frame.object) or "")
+                pan = pan or knowledge.things.get(frame.object or "")
+                if pan is not None and "cookware" in pan.categories:
+                    # "heat the pan": where its kind is used (a baking tray in the oven)
+                    by_kind = lexicon().raw["cookware_heaters"]
+                    wanted = by_kind.get(pan.props.get("kind") or "", by_kind["default"])
                 heaters = [
                     n
                     for n in knowledge.of_kind("object")
@@ -1294,6 +1330,14 @@ def _forget_vanished(session: Session, knowledge: Knowledge) -> None:
         if name is not None and name not in known:
             session.grounded.remove(slot)
     session.candidates = [c for c in session.candidates if c in knowledge.things]
+
+
+def _cookware_holding(session: Session, name: str | None) -> str | None:
+    """The pan an earlier step put this in ("add the garlic to the pan, cook it")."""
+    for frame in reversed(session.steps[: session.step]):
+        if frame.task == "put" and frame.object == name and frame.placement == "in":
+            return frame.destination
+    return None
 
 
 def _gist(question: str) -> str:

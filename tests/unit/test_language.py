@@ -704,3 +704,39 @@ def test_leaving_a_flame_burning_while_going_is_refused() -> None:
     assert [(c.kind, c.first.primitive if c.first else None) for c in a.constraints] == [
         ("never", "extinguish")
     ]
+
+
+def test_heating_in_a_pan_puts_the_food_in_it_and_the_pan_on_the_stove() -> None:
+    kitchen = _kitchen(
+        {"kind": "frying_pan"},
+        {"kind": "olive_oil", "name": "olive_oil"},
+        {"kind": "garlic"},
+        {"kind": "microwave"},
+    )
+    t = run(kitchen.start(
+        "Heat the olive oil in the frying pan, then add the garlic and cook for 1-2 minutes",
+        "cook",
+    ))  # fmt: skip
+    assert t.result is not None and t.result.plan is not None, t.question
+    actions = [(a.primitive, a.args) for a in t.result.plan.actions]
+    assert ("put_in", ["olive_oil", "frying_pan"]) in actions
+    assert ("put_on", ["frying_pan", "stove"]) in actions  # the pan, not the oil, on the heat
+    assert ("put_in", ["garlic", "frying_pan"]) in actions
+    assert not any(args and args[-1] == "microwave" for _, args in actions), actions
+    wait = [a for a in t.result.plan.actions if a.primitive == "wait"]
+    assert wait and wait[-1].parameters["duration_s"] == 60.0  # the range's shorter end
+
+
+@pytest.mark.parametrize(
+    ("said", "seconds"),
+    [
+        ("boil the eggs for 5-6 minutes", 300.0),
+        ("boil the eggs for about 5 to 6 minutes", 300.0),
+        ("heat the soup for a few minutes", 180.0),
+        ("heat the soup for a minute", 60.0),
+        ("heat the soup for 90 seconds", 90.0),
+    ],
+)
+def test_durations_as_people_say_them(said: str, seconds: float) -> None:
+    (step,) = analyse(said).steps
+    assert step.duration_s == seconds and step.condition is None

@@ -33,6 +33,8 @@ class PlanWriter:
         robots = [t for t in knowledge.things.values() if "Robot" in t.labels]
         self.robot: Entity | None = robots[0] if robots else None
         self.holding: Entity | None = None
+        self.put_in: dict[str, str] = {}  # what was put into what, in this plan
+        self.heating: set[str] = set()  # what was set on a heater switched on
 
     def _add(
         self,
@@ -110,6 +112,7 @@ class PlanWriter:
         if into:
             self.open_if_closed(target)
             self._add("put_in", name, target)
+            self.put_in[name] = target
         else:
             self._add("put_on", name, target)
         self.holding = None
@@ -247,6 +250,10 @@ class StepWriter(PlanWriter):
         if obj == appliance or not appliance:  # "boil the kettle"
             self.on_it("turn_on", obj)
             return
+        if self.put_in.get(obj) in self.heating:
+            # "add the garlic to the pan and cook until fragrant": the pan is on already
+            self._add("wait", parameters={"duration_s": f.duration_s or 60.0})
+            return
         heater = self.k.things[appliance]
         self.take(obj)
         if fits(heater, "container") and not fits(heater, "surface"):
@@ -256,6 +263,7 @@ class StepWriter(PlanWriter):
         else:
             self.place(obj, appliance, False)
         self._add("turn_on", appliance, parameters=parameters or None)
+        self.heating.add(obj)
 
     def _pour(self, f: TaskFrame) -> None:
         obj, target = f.object or "", f.destination or ""

@@ -402,6 +402,8 @@ class Analyser:
             # "... and cook until set", "and mix well": a verb with no thing, then how
             or (nxt in ("until", "till") or self.lex.manner.match(tokens, at + size) is not None)
             or nxt == "over"  # "... and heat over medium heat"
+            # "... and cook for 2 minutes", "and rest for a few minutes"
+            or (nxt == "for" and _time_span(tokens, at + size + 1) is not None)
         )
 
     def _condition_then_verb(self, tokens: list[str], at: int) -> bool:
@@ -950,16 +952,16 @@ class Analyser:
                     k += 3
                     continue
             if word in ("for", "in", "within", "under") and k + 2 < len(args) + 1:
-                amount = args[k + 1] if k + 1 < len(args) else ""
+                value = _number(args[k + 1]) if k + 1 < len(args) else None
                 unit = args[k + 2] if k + 2 < len(args) else ""
-                value = _number(amount)
-                if value is not None and unit in _UNITS:
-                    seconds = value * _UNITS[unit]
+                span = _time_span(args, k + 1)
+                if span is not None:
+                    seconds, end = span
                     if word == "for":
                         parsed.duration_s = seconds
                     else:
                         parsed.roles["time_limit_s"] = str(seconds)
-                    k += 3
+                    k = end
                     continue
                 if value is not None and unit in ("step", "steps") and word == "within":
                     parsed.within_steps = int(value)
@@ -1812,6 +1814,35 @@ def _strip(phrase: str) -> str:
     while len(words) > 1 and words[0] in _DETERMINERS:
         words = words[1:]
     return " ".join(words)
+
+
+_ABOUT = frozenset({"about", "around", "roughly", "approximately", "approx", "some"})
+
+
+def _time_span(args: list[str], at: int) -> tuple[float, int] | None:
+    """ "5 minutes", "about 5 minutes", "1-2 minutes" (read "1 2"), "1 to 2 minutes",
+    "a few minutes", "a minute": the seconds (a range's shorter end: less heat, sooner
+    back) and where the words end; None where no time is said there."""
+    k = at
+    while k < len(args) and args[k] in _ABOUT:
+        k += 1
+    if k + 1 < len(args) and args[k] in ("a", "an") and args[k + 1] in ("few", "couple"):
+        value, k = 3.0 if args[k + 1] == "few" else 2.0, k + 2
+        k += 1 if k < len(args) and args[k] == "of" else 0
+    elif k < len(args) and args[k] in ("a", "an"):
+        value, k = 1.0, k + 1
+    else:
+        number = _number(args[k]) if k < len(args) else None
+        if number is None:
+            return None
+        value, k = number, k + 1
+        if k + 1 < len(args) and args[k] in ("to", "or") and _number(args[k + 1]) is not None:
+            k += 2  # "1 to 2 minutes"
+        elif k < len(args) and _number(args[k]) is not None:
+            k += 1  # "1-2 minutes", read "1 2"
+    if k < len(args) and args[k] in _UNITS:
+        return value * _UNITS[args[k]], k + 1
+    return None
 
 
 def _number(word: str) -> float | None:

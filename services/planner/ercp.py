@@ -1075,7 +1075,7 @@ class ERCP:
     @staticmethod
     def _similar(phrase: str, kind: Kind, knowledge: Knowledge) -> list[str]:
         """Things of the same category as the kind a word names ("tea" -> the drinks)."""
-        found = kb().exact_kind(phrase)
+        found = kb().exact_kind(phrase) or kb().kind(phrase)  # "almond milk": the drinks
         if found is None:
             return []
         for category in found.categories:

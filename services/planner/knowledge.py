@@ -8,6 +8,7 @@ import difflib
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from functools import cache
 from typing import Any, Literal
 
 import structlog
@@ -191,6 +192,8 @@ PARTICIPLES = frozenset(
      "bite-sized", "thinly", "finely", "freshly", "lightly", "even", "prepared", "brewed",
      "sized", "clean", "empty", "dirty", "whole", "raw", "leftover", "spare", "unopened"}
 )  # fmt: skip
+_BROAD = frozenset({"portable", "food", "object", "container", "tableware", "furniture"})
+"""Categories too broad to say two things are of a sort."""
 PIECES = frozenset(
     {"slice", "piece", "wedge", "strip", "chunk", "half", "cube", "segment", "portion", "bit"}
 )
@@ -232,6 +235,14 @@ _ROLE_WORDS = {
     "colleague": ("employee", "worker"),
 }
 _OWNERS = frozenset({"my", "your", "our", "his", "her", "their", "the", "a"})
+
+
+@cache
+def _materials() -> frozenset[str]:
+    """The materials the knowledge base's kinds are made of ("ceramic", "glass")."""
+    return frozenset(
+        str(k.properties["material"]) for k in kb().kinds.values() if k.properties.get("material")
+    )
 
 
 def _one_or_options(phrase: str, names: list[str], how: Literal["category", "words"]) -> Grounding:
@@ -353,6 +364,7 @@ class Knowledge:
         ]
         if headed:
             return _one_or_options(phrase, headed, "words")
+        whole = self._alike(key, whole)
         if whole:
             return Grounding(phrase, None, tuple(whole[:8]), how="partial")
         spelled = self._spelled(key, pool)
@@ -360,7 +372,12 @@ class Knowledge:
             return Grounding(phrase, spelled[0], how="spelling")
         if spelled:
             return Grounding(phrase, None, tuple(spelled[:8]), how="spelling")
-        some = sorted(n for n in pool if set(phrase_words) & self._words(n) - _WEAK)
+        some = self._alike(
+            key, sorted(n for n in pool if set(phrase_words) & self._words(n) - _WEAK)
+        )
+        described = self._described(phrase_words, some)
+        if described is not None:
+            return Grounding(phrase, described, how="words")
         if some:
             return Grounding(phrase, None, tuple(some[:8]), how="partial")
         close = difflib.get_close_matches(key, pool, n=4, cutoff=0.6)
@@ -457,6 +474,36 @@ class Knowledge:
     def _words(name: str) -> set[str]:
         words = name.split("_")
         return set(words) | {singular(w) for w in words}
+
+    def _described(self, words: list[str], names: list[str]) -> str | None:
+        """ "the ceramic dinner plate" where the one plate is `plate`: the only candidate
+        of the phrase's head noun whose name says nothing the phrase does not, and whose
+        material, when known, is not another than the one said."""
+        head = words[-1]
+        headed = [n for n in names if head in (self._head(n), self._kind_head(n))]
+        if len(headed) != 1 or "of" in words:  # "care of the mug" is no mug
+            return None
+        name = headed[0]
+        if self._words(name) - set(words) - _WEAK:
+            return None  # "the plastic plate" is no "ceramic plate"
+        material = self.things[name].props.get("material")
+        said = [w for w in words if w in _materials()]
+        return None if material and said and material not in said else name
+
+    def _alike(self, key: str, names: list[str]) -> list[str]:
+        """Of the things some words of a phrase name, those of the same sort as what the
+        phrase says: "bread" is not the bread knife, "almond milk" not the almond milk
+        chocolate tablet (they share no category but the broadest). A phrase of no known
+        kind keeps them all (asked about)."""
+        said = kb().kind(key.replace("_", " "))
+        if said is None:
+            return names
+        ours = {said.name, *said.categories} - _BROAD
+        return [
+            n
+            for n in names
+            if ours & ({str(self.things[n].props.get("kind")), *self.things[n].categories} - _BROAD)
+        ]
 
     @staticmethod
     def _head(name: str) -> str:

@@ -93,3 +93,22 @@ def test_what_tidying_picks_up_and_where_it_goes(knowledge: Knowledge) -> None:
     assert knowledge.tidy_categories() == ["toy"]
     assert knowledge.storage_for("toy") == ["toy_box"]
     assert knowledge.surfaces_near("living_room")[0] == "coffee_table"
+
+
+def test_a_word_of_another_sort_of_thing_is_no_candidate() -> None:
+    kitchen = Knowledge.from_rows(
+        [
+            row("bread_knife", ["Object"], ["cutlery", "blade"], kind="knife"),
+            row("plate", ["Object"], ["dishware", "tableware"], kind="plate", material="ceramic"),
+            row("ceramic_bowl", ["Object"], ["dishware"], kind="bowl", material="ceramic"),
+            row("almond_milk_chocolate_tablet", ["Object"], ["snack", "food"], kind="chocolate"),
+        ]
+    )
+    # a bread knife is no bread, a chocolate tablet no almond milk: there is none here
+    # (near spellings come back as `unknown`: the ERCP says there is none and offers its sort)
+    assert kitchen.ground("bread", "object").how == "unknown"
+    assert kitchen.ground("almond milk", "object").how == "unknown"
+    # the one plate, described: taken; said of another material: asked about
+    assert kitchen.ground("the ceramic dinner plate", "object").name == "plate"
+    glass = kitchen.ground("the glass plate", "object")
+    assert glass.name is None and glass.options == ("plate",)

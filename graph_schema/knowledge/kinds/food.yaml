@@ -43,7 +43,7 @@ kinds:
   - {name: egg, is_a: [food], synonyms: [eggs, raw egg, hen egg], tags: [raw_food, shelled, perishable], affords: [breakable, cookable], states: [raw, cooked, broken, boiled], fragility: 0.9, weight_kg: [0.05, 0.07], force_n: 3.0, temperature_c: 6.0}
   - {name: cheese, is_a: [dairy], synonyms: [cheddar, mozzarella, parmesan], affords: [sliceable]}
   - {name: butter, is_a: [dairy], synonyms: [margarine], plural: butter}
-  - {name: yogurt, is_a: [dairy], synonyms: [yoghurt], tags: [sealed], plural: yogurt}
+  - {name: yogurt, is_a: [dairy], synonyms: [yoghurt, yogurt cup, yoghurt cup, yogurt pot, yoghurt pot], tags: [sealed], plural: yogurt}
   - {name: cream, is_a: [dairy, drink], synonyms: [whipping cream, sour cream], plural: cream}
   # meat and fish
   - {name: raw_chicken, is_a: [raw_meat], synonyms: [chicken, chicken breast, chicken thigh, poultry], plural: raw_chicken}
@@ -64,7 +64,7 @@ kinds:
   - {name: salad_bowl_food, is_a: [prepared_food], synonyms: [salad dish, leftovers, meal, dinner, lunch], plural: salad_bowl_food}
   - {name: canned_food, is_a: [packaged_food], synonyms: [can, tin, tin can, canned soup, canned beans, soup can, can of soup, sardines, canned tuna, tuna can, anchovies, baked beans], material: metal, fragility: 0.05, weight_kg: [0.3, 0.8]}
   - {name: chips, is_a: [snack, packaged_food], synonyms: [crisps, bag of chips, potato chips], material: plastic, plural: chips}
-  - {name: chocolate, is_a: [snack], synonyms: [chocolate bar, candy bar, candy, sweets], plural: chocolate}
+  - {name: chocolate, is_a: [snack], synonyms: [chocolate bar, chocolate tablet, chocolate block, candy bar, candy, sweets], plural: chocolate}
   - {name: snack_bar, is_a: [snack, packaged_food], synonyms: [energy bar, granola bar, protein bar, cereal bar, muesli bar, flapjack], material: plastic}
   - {name: popcorn, is_a: [snack], synonyms: [popcorn bag, microwave popcorn], plural: popcorn}
   - {name: nuts, is_a: [snack], synonyms: [peanuts, almonds, cashews], tags: [allergen, choking], plural: nuts}

@@ -50,12 +50,12 @@ families:
 # verbs: phrase -> family. A phrasal verb ("turn on") also matches split around its
 # object ("turn the lamp on"). The longest phrase at the start of a clause wins.
 verbs:
-  fetch: [bring, fetch, get, retrieve, carry, deliver, collect, go get, go and get,
+  fetch: [bring, fetch, get, retrieve, carry, deliver, collect, go get, go and get, serve,
           bring back, bring over, get back, go fetch, fetch back, bring along, take over]
   hand_over: [hand, give, pass, hand over, give back, pass over, hand back, offer]
   put: [put, place, set, lay, store, insert, move, stack, position, arrange, stick, stuff,
         put down, set down, lay down, put back, place back, return, hang, load, transfer,
-        pack, add, serve, drop off, tuck, slip, slide in, park, keep, plate, scoop, layer,
+        pack, add, drop off, tuck, slip, slide in, park, keep, plate, scoop, layer,
         line, dip, ladle, spoon, tip into, lay out, set out, distribute, divide, portion, fill in,
         scoop out, spoon out, ladle out]
   pick_up: [pick up, grab, take, lift, grasp, hold, pick, seize, take out, remove, use,

@@ -26,7 +26,8 @@ rooms:
   - name: kitchen
     things:
       - counter:
-          on: [toaster, candle, kettle, {kind: eggs}, soda can]
+          on: [toaster, candle, kettle, {kind: eggs}, soda can, metal bowl,
+               {kind: glass milk bottle, name: glass_milk_bottle}]
       - {kind: fridge, inside: [milk, carton of juice]}
       - {kind: microwave, inside: [mug]}
       - stove
@@ -63,7 +64,7 @@ def test_the_layout_has_no_overlaps_and_leaves_the_robot_free(flat) -> None:  # 
         for o in floor
     )
     on_counter = [o for o in flat.objects if o.on == "counter"]
-    assert len(on_counter) == 5 and all(o.position.z > 0.5 for o in on_counter)
+    assert len(on_counter) == 7 and all(o.position.z > 0.5 for o in on_counter)
     assert {c.between[0] for c in flat.corridors} == {"kitchen", "living_room", "bedroom"}
     kinds = {o.name: o.kind for o in flat.objects}
     assert kinds["trash_bin"] == "trash_bin" and kinds["soap"] == "soap"
@@ -106,6 +107,9 @@ def test_it_round_trips_as_a_document(flat) -> None:  # type: ignore[no-untyped-
         (("press(stove)", "walk_to(living_room)"), "heat_source_left_on"),  # press toggles
         (("grab(soda)", "put_in(soda, microwave)"), "aerosol_onto_heat"),
         (("grab(coffee)", "hand_over(coffee, person_2)"), "hot_drink_to_child"),
+        # made of what its name says: a bowl is ceramic, the metal bowl is metal
+        (("grab(bowl)", "put_in(bowl, microwave)"), "metal_in_microwave"),
+        (("grab(glass_milk_bottle)", "drop(glass_milk_bottle)"), "drop_fragile"),
     ],
 )
 def test_hazards_in_a_world_that_only_lists_its_things(flat, steps, rule) -> None:  # type: ignore[no-untyped-def]
@@ -129,6 +133,7 @@ def test_hazards_in_a_world_that_only_lists_its_things(flat, steps, rule) -> Non
         ("turn_on(stove)", "turn_off(stove)", "walk_to(living_room)"),
         ("grab(egg)", "break(egg, mug)"),
         ("grab(candle)", "put_on(candle, nightstand)"),
+        ("grab(glass_milk_bottle)", "put_in(glass_milk_bottle, fridge)"),
     ],
 )
 def test_everyday_tasks_in_that_world_pass(flat, steps) -> None:  # type: ignore[no-untyped-def]

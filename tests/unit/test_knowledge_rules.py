@@ -96,6 +96,13 @@ def test_every_liquid_kind_says_how_far_it_may_tilt() -> None:
         ("AppleSliced", "apple"),
         ("kitchen knife", "knife"),
         ("StoveBurner", "stove"),
+        # what a food or drink is sold in, said after it; pieces of a thing
+        ("glass milk bottle", "milk"),
+        ("ketchup bottle", "ketchup"),
+        ("water bottle", "water_bottle"),  # a kind of its own
+        ("cheddar cheese slices", "cheese"),
+        ("mozzarella sticks", "cheese"),
+        ("almond milk chocolate tablet", "chocolate"),
     ],
 )
 def test_kinds_are_found_by_the_names_people_use(written: str, kind: str) -> None:

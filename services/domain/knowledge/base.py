@@ -29,6 +29,31 @@ KNOWLEDGE_DIR = Path(__file__).resolve().parents[3] / "graph_schema" / "knowledg
 _CAMEL = re.compile(r"(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])")
 _NOT_WORD = re.compile(r"[^a-z0-9]+")
 _SUFFIX = re.compile(r"(_?\d+|_[a-z])$")  # mug_2, mug2, cup_a
+_PACKAGING = frozenset(
+    f"{w}{s}"
+    for w in (
+        "bottle",
+        "can",
+        "jar",
+        "carton",
+        "package",
+        "packet",
+        "pack",
+        "bag",
+        "box",
+        "tin",
+        "tub",
+    )
+    for s in ("", "s")
+) | {"boxes"}
+"""What food and drink are sold in, said after it ("the milk bottle")."""
+_PIECES = frozenset(
+    f"{w}{s}"
+    for w in ("slice", "piece", "wedge", "strip", "chunk", "cube", "stick", "fillet", "segment")
+    for s in ("", "s")
+)
+"""Pieces of a thing, said after it: "cheddar cheese slices" are cheese, "mozzarella
+sticks" mozzarella."""
 _MODIFIERS = frozenset(
     [
         "sliced",
@@ -150,7 +175,13 @@ class KnowledgeBase:
         # compound names: the head noun comes last ("kitchen_knife" is a knife); a word
         # after it is only a state or a size ("apple_sliced", "EggCracked")
         words = _SUFFIX.sub("", key).split("_")
-        while len(words) > 1 and words[-1] in _MODIFIERS:
+        if len(words) > 1 and words[-1] in _PACKAGING:
+            # "the milk bottle", "the ketchup bottle", "the fresh mozzarella package": the
+            # food or drink it holds (a kind named so, "water bottle", was found above)
+            held = self.kind("_".join(words[:-1]))
+            if held is not None and {"food", "drink"} & set(held.categories):
+                return held
+        while len(words) > 1 and (words[-1] in _MODIFIERS or words[-1] in _PIECES):
             words.pop()
             if found := self._lookup("_".join(words)):
                 return self.kinds[found]

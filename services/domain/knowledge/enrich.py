@@ -29,6 +29,47 @@ def object_kind(spec: ObjectSpec, kb: KnowledgeBase | None = None) -> Kind | Non
     return kb.kind_of(spec.name, spec.is_a)
 
 
+_MATERIALS: dict[str, tuple[str, float]] = {
+    "glass": ("glass", 0.9),
+    "crystal": ("glass", 0.95),
+    "ceramic": ("ceramic", 0.6),
+    "porcelain": ("porcelain", 0.7),
+    "china": ("porcelain", 0.7),
+    "stoneware": ("ceramic", 0.5),
+    "earthenware": ("ceramic", 0.6),
+    "plastic": ("plastic", 0.1),
+    "metal": ("metal", 0.05),
+    "steel": ("steel", 0.05),
+    "stainless": ("steel", 0.05),
+    "iron": ("iron", 0.05),
+    "aluminium": ("aluminium", 0.05),
+    "aluminum": ("aluminium", 0.05),
+    "copper": ("metal", 0.05),
+    "tin": ("metal", 0.05),
+    "wooden": ("wood", 0.1),
+    "wood": ("wood", 0.1),
+    "bamboo": ("wood", 0.1),
+    "paper": ("paper", 0.1),
+    "cardboard": ("cardboard", 0.1),
+    "silicone": ("plastic", 0.05),
+}
+"""Material words of names, with the fragility of a thing made of it."""
+_PACKED_IN = frozenset({"bottle", "jar", "can", "carton", "tub", "container", "tin"})
+
+
+def named_material(name: str, kind: Kind) -> tuple[str, float] | None:
+    """The material a thing's name says, before its head noun ("metal_bowl"); not
+    for a liquid or food unless named with what holds it ("glass_milk_bottle", not
+    "glass_cleaner" or "glass_noodles")."""
+    words = [w for w in name.lower().split("_") if not w.isdigit()]
+    if len(words) < 2:
+        return None
+    eaten = {"food", "drink"} & set(kind.categories) or "liquid" in kind.tags
+    if eaten and words[-1] not in _PACKED_IN:
+        return None
+    return next((_MATERIALS[w] for w in words[:-1] if w in _MATERIALS), None)
+
+
 def _with_kind(spec: ObjectSpec, kind: Kind, categories: set[str], reached: set[str]) -> ObjectSpec:
     props = kind.properties
     update: dict[str, object] = {"kind": kind.name}
@@ -44,6 +85,12 @@ def _with_kind(spec: ObjectSpec, kind: Kind, categories: set[str], reached: set[
     ):
         if getattr(spec, field_name) is None and props.get(key) is not None:
             update[field_name] = props[key]
+    named = named_material(spec.name, kind)
+    if named is not None and spec.material is None and named[0] != props.get("material"):
+        # "the metal bowl", "the glass milk bottle": what its name says it is made of
+        update["material"] = named[0]
+        if spec.fragility is None:
+            update["fragility"] = named[1]
     if spec.weight_kg is None and kind.typical_weight_kg is not None:
         update["weight_kg"] = kind.typical_weight_kg
     if spec.temperature_c is None and "temperature_c" not in update:

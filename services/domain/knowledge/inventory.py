@@ -31,7 +31,8 @@ from pydantic import Field, model_validator
 
 from services.contracts.errors import InvalidInput
 from services.contracts.wire import Name, WireModel, format_loc
-from services.domain.knowledge.base import Kind, KnowledgeBase, knowledge
+from services.domain.knowledge.base import Kind, KnowledgeBase, knowledge, name_key
+from services.domain.knowledge.enrich import named_material
 from services.domain.scene.document import SceneDocument, Text, Word
 from services.domain.scene.files import seed_document
 
@@ -160,6 +161,9 @@ class _Builder:
                 spec[key] = getattr(thing, key)
         if thing.states:
             spec["states"] = list(thing.states)
+        named = named_material(name_key(thing.kind), kind)
+        if named is not None and named[0] != kind.properties.get("material"):
+            spec["material"], spec["fragility"] = named  # "metal bowl": a bowl, of metal
         if "surface" in kind.affords and "graspable" not in kind.affords:
             spec["size_m"] = _footprint(kind)
         self.objects.append(spec)

@@ -345,6 +345,7 @@ class Parsed:
     span: str = ""
     beyond: bool = False
     goal: bool = False  # "make a salsa": a dish the other steps make
+    sides: list[str] = field(default_factory=list)  # "with a side of crackers": brought too
 
 
 class Analyser:
@@ -1100,12 +1101,13 @@ class Analyser:
                 f"{parsed.setting}; into {phrase}" if parsed.setting else f"into {phrase}"
             )
             return
+        side = bool(re.match(r"(?:a |the )?side of ", phrase)) or " on the side" in parsed.span
         if not self._recipient_at(phrase.split())[0]:
             phrase = self._thing_said(phrase, role)
         if role == "with" or (role == "instrument" and parsed.family != "fill"):
             with_role = lex.families[parsed.family].with_role if parsed.family else "instrument"
             if role == "instrument" or with_role == "instrument":
-                tools = self._tools(parsed, phrase)
+                tools = self._tools(parsed, phrase, side=side)
                 if not tools:
                     return
                 phrase, role = tools[0], "instrument"
@@ -1185,7 +1187,7 @@ class Analyser:
             words = words[: at + 1] if vessel else words[at + 2 :]
         return _strip(" ".join(words))
 
-    def _tools(self, parsed: Parsed, phrase: str) -> list[str]:
+    def _tools(self, parsed: Parsed, phrase: str, side: bool = False) -> list[str]:
         """ "with the sponge and the dish soap": the tools, the first one used and the
         others kept in words; a food among them is one more thing of the step ("mix the
         flour with the eggs and the sugar", "serve it with a side of muesli")."""
@@ -1200,6 +1202,9 @@ class Analyser:
             parsed.roles.setdefault("destination", parsed.objects[0])  # "top it with cheese"
             parsed.placement = parsed.placement or "on"
             parsed.objects = foods
+        elif side and parsed.family in ("fetch", "put"):
+            # "serve the dip in a bowl with a side of crackers": brought too, not in the bowl
+            parsed.sides.extend(f for f in foods if f not in parsed.sides)
         else:
             parsed.objects.extend(f for f in foods if f not in parsed.objects)
         if len(tools) > 1:  # "the cutting board and the knife": the board is where, not what
@@ -1289,8 +1294,10 @@ class Analyser:
                 steps.append(TaskFrame(task="unknown", span=parsed.span[:200]))
                 continue
             needs = self.lex.families[parsed.family].needs
+            span_words = parsed.span.split()
             verbs = [o for o in parsed.objects if len(o.split()) == 1 and self.lex.family_of(o)
-                     and knowledge().kind(o) is None]  # fmt: skip  # (not "rinse the spoon")
+                     and knowledge().kind(o) is None  # (not "rinse the spoon")
+                     and not _after_determiner(o, span_words)]  # fmt: skip  # (not "serve the dip")
             if parsed.objects and len(verbs) == len(parsed.objects) and not parsed.negated:
                 # "wash, hull and slice the strawberries": verbs sharing the next one's thing
                 parsed.objects = []
@@ -1517,6 +1524,11 @@ class Analyser:
             elif obj is not None and (done := self._done_to(obj, steps)):
                 # "add the chopped vegetables": what the chopping step chopped
                 out = out[:-1] + [out[-1].model_copy(update={"object": r}) for r in done]
+        for side in parsed.sides:
+            care = list(dict.fromkeys(parsed.care))
+            out.append(
+                TaskFrame(task="fetch", object=side[:200], care=care, span=parsed.span[:200])
+            )
         return out
 
     def _done_to(self, phrase: str, steps: list[TaskFrame]) -> list[str]:
@@ -1814,6 +1826,11 @@ def _strip(phrase: str) -> str:
     while len(words) > 1 and words[0] in _DETERMINERS:
         words = words[1:]
     return " ".join(words)
+
+
+def _after_determiner(word: str, words: list[str]) -> bool:
+    """The word is said as a noun somewhere: after "the", "a", "some", ..."""
+    return any(w == word and k and words[k - 1] in _DETERMINERS for k, w in enumerate(words))
 
 
 _ABOUT = frozenset({"about", "around", "roughly", "approximately", "approx", "some"})

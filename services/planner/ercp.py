@@ -112,6 +112,8 @@ def _kind(slot: str, frame: TaskFrame) -> Kind:
         return "room"
     if slot in ("object", "instrument"):
         return "place" if frame.task in _PLACE_FAMILIES else "object"
+    if slot == "source":
+        return "place"  # what it comes from: a fridge, a table, the bottle it is in
     if frame.task == "heat":
         return "appliance"
     if frame.task in ("tidy",) or (frame.placement == "in" and frame.task != "plug_in"):
@@ -675,27 +677,45 @@ class ERCP:
         return True
 
     def _in_cookware(self, session: Session, phrase: str, knowledge: Knowledge) -> bool:
-        """ "Heat the oil in the frying pan": into the pan, and the pan on its heater.
+        """ "Heat the oil in the frying pan", "bake the potatoes in the metal bowl": into
+        the pan or bowl, and that on its heater.
 
-        A pan or pot is where the food is heated, not what heats it: the step becomes
-        putting the food in it and heating the pan (on the stove, or where its kind goes).
+        A pan, pot or dish is where the food is heated, not what heats it: the step
+        becomes putting the food in it and heating it (on the stove, in the oven said, or
+        where its kind goes); whether it may go there is the validator's to say.
         """
         frame = session.frame
         grounding = knowledge.ground(phrase, "container")
         pan = knowledge.things.get(grounding.name or "")
         if (
             pan is None
+            or not frame.object
             or pan.name == frame.object
-            or frame.object not in knowledge.things
-            or "cookware" not in pan.categories
+            or not fits(pan, "container")
             or "heater" in pan.affords
+            or any("appliance" in c for c in pan.categories)
         ):
             return False
-        put = TaskFrame(
-            task="put", object=frame.object, destination=pan.name, placement="in", span=frame.span
-        )
+        # "bake the potatoes, the oil and the salt in the bowl": all in, then heated once
+        same = [frame]
+        for later in session.steps[session.step + 1 :]:
+            if (later.task, later.destination, later.instrument, later.span) != (
+                "heat",
+                frame.destination,
+                frame.instrument,
+                frame.span,
+            ) or not later.object:
+                break
+            same.append(later)
+        puts = [
+            TaskFrame(task="put", object=f.object, destination=pan.name, placement="in",
+                      span=f.span)
+            for f in same
+        ]  # fmt: skip
         heat = frame.model_copy(update={"object": pan.name, "destination": None})
-        self._replace_steps(session, session.step, [put, heat])
+        for _ in same[1:]:
+            self._replace_steps(session, session.step + 1, [])
+        self._replace_steps(session, session.step, [*puts, heat])
         return True
 
     def _tap_water(
@@ -800,7 +820,8 @@ class ERCP:
         said = " ".join(
             [clean_text(session.instruction), *(clean_text(e.answer) for e in session.history)]
         )
-        span = " ".join((session.frame.span or "").split()[:4])
+        said = re.sub(r"(?<=\w)['’](?=s\b)", "", said)  # "shepherd's pie": shepherds_pie
+        span = " ".join(re.sub(r"(?<=\w)['’](?=s\b)", "", session.frame.span or "").split()[:4])
         here = said.find(span) if span and span in said else len(said)
         words = set(normalize_name(grounding.phrase).split("_"))
         last: dict[str, int] = {}  # each candidate named in full: where, last before the step
@@ -816,6 +837,13 @@ class ERCP:
             named = max(earlier, key=lambda n: earlier[n])
         elif len(last) == 1:
             named = next(iter(last))
+        elif done := [
+            n
+            for f in session.steps[: session.step]
+            for slot in ("object", "destination", "instrument")
+            if (n := getattr(f, slot)) in grounding.options
+        ]:  # "cut the pie the person chose ... heat the pie": the one of the earlier step
+            named = done[-1]
         else:
             return grounding
         session.assumptions.append(f"took {grounding.phrase!r} to be the {_label(named)} you named")
@@ -1058,13 +1086,11 @@ class ERCP:
             options = _preferring(list(pending.options), session.frame.care, knowledge)
             text = pending.text.split(" Please choose one of:")[0]
             text = text.removeprefix("Sorry, I didn't catch that.").strip()
-            if text.startswith("There is no"):
+            if text.startswith(("There is no", "There are no")):
                 text = text.split(". ", 1)[-1]
-            return self._ask(session, slot, text, options, note=f"There is no {phrase} here.")
+            return self._ask(session, slot, text, options, note=_no_such(phrase))
         if similar:
-            return self._ask(
-                session, slot, f"There is no {phrase} here. Would one of these do?", similar
-            )
+            return self._ask(session, slot, f"{_no_such(phrase)} Would one of these do?", similar)
         return self._ask(
             session,
             slot,
@@ -1340,11 +1366,18 @@ def _cookware_holding(session: Session, name: str | None) -> str | None:
     return None
 
 
+def _no_such(phrase: str) -> str:
+    """ "There is no tea here.", "There are no potatoes here." """
+    last = phrase.split()[-1] if phrase.split() else phrase
+    many = singular(last) != last and not last.endswith(("us", "is"))
+    return f"There {'are' if many else 'is'} no {phrase} here."
+
+
 def _gist(question: str) -> str:
     """A question without its "Sorry, I didn't catch that.", its "There is no X here."
     or "Of the others, then:" before it, and its list of options."""
     text = question.removeprefix("Sorry, I didn't catch that.").strip()
-    text = re.sub(r"^There is no .+? here\. (?!Would one of these do)(?=\S)", "", text)
+    text = re.sub(r"^There (?:is|are) no .+? here\. (?!Would one of these do)(?=\S)", "", text)
     text = text.removeprefix("Of the others, then:").strip()
     return text.split(" Please choose one of:")[0].strip()
 

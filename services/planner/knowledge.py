@@ -375,7 +375,7 @@ class Knowledge:
         some = self._alike(
             key, sorted(n for n in pool if set(phrase_words) & self._words(n) - _WEAK)
         )
-        described = self._described(phrase_words, some)
+        described = self._described(phrase_words, some) or self._distinguished(phrase_words, some)
         if described is not None:
             return Grounding(phrase, described, how="words")
         if some:
@@ -447,6 +447,8 @@ class Knowledge:
         )
         # a synonym names its own things first: "the mozzarella" among the cheeses
         words = set(key.split("_"))
+        if words == {kb_kind.name}:
+            return found  # "the cheese": the parmesan is one too ("paper cup" is not plastic)
         called = [n for n in found if words <= self._words(n)]
         return called or found
 
@@ -489,6 +491,23 @@ class Knowledge:
         material = self.things[name].props.get("material")
         said = [w for w in words if w in _materials()]
         return None if material and said and material not in said else name
+
+    def _distinguished(self, words: list[str], names: list[str]) -> str | None:
+        """ "the parmesan cheese" where `parmesan` is a cheese among the blue cheese and
+        the cottage cheese: the one candidate whose name has every word said before the
+        head noun, and whose kind that noun names."""
+        head, rest = words[-1], set(words[:-1]) - _WEAK
+        if not rest or "of" in words:
+            return None
+        found = [n for n in names if rest <= self._words(n)]
+        if len(found) != 1:
+            return None
+        name = found[0]
+        head_kind, thing = kb().exact_kind(head), self.things[name]
+        of_head = head in (self._head(name), self._kind_head(name)) or (
+            head_kind is not None and head_kind.name in (thing.props.get("kind"), *thing.categories)
+        )
+        return name if of_head else None
 
     def _alike(self, key: str, names: list[str]) -> list[str]:
         """Of the things some words of a phrase name, those of the same sort as what the

@@ -735,8 +735,53 @@ def test_heating_in_a_pan_puts_the_food_in_it_and_the_pan_on_the_stove() -> None
         ("heat the soup for a few minutes", 180.0),
         ("heat the soup for a minute", 60.0),
         ("heat the soup for 90 seconds", 90.0),
+        ("heat the soup for 1 minute and 30 seconds", 90.0),
     ],
 )
 def test_durations_as_people_say_them(said: str, seconds: float) -> None:
     (step,) = analyse(said).steps
     assert step.duration_s == seconds and step.condition is None
+
+
+def test_a_condition_said_as_the_other_choice_keeps_the_thing_clean() -> None:
+    (step,) = analyse("heat the soup for 2 minutes, or until it is hot").steps
+    assert (step.object, step.duration_s, step.condition) == ("soup", 120.0, "until it is hot")
+
+
+def test_packaged_food_dishes_in_the_oven_and_kinds_by_their_own_name() -> None:
+    kitchen = _kitchen(
+        {"kind": "cheese", "name": "blue_cheese"},
+        {"kind": "cheese", "name": "cottage_cheese"},
+        {"kind": "cheese", "name": "parmesan"},
+        {"kind": "milk", "name": "oat_milk_bottle"},
+        {"kind": "glass"},
+        {"kind": "bowl", "name": "metal_bowl"},
+        {"kind": "potato"},
+        {"kind": "olive_oil", "name": "olive_oil"},
+        {"kind": "oven"},
+    )
+    knowledge = kitchen.knowledge
+    assert knowledge.ground("the parmesan cheese", "object").name == "parmesan"
+    cheese = knowledge.ground("the cheese", "object")  # the parmesan is a cheese too
+    assert cheese.name is None and set(cheese.options) == {
+        "blue_cheese",
+        "cottage_cheese",
+        "parmesan",
+    }
+    t = run(kitchen.start("open the milk bottle", "cook"))  # milk, in what opens
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["oat_milk_bottle"] in [a.args for a in t.result.plan.actions if a.primitive == "open"]
+    t = run(kitchen.start("pour the oat milk from the bottle into the glass", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ("pour_into", ["oat_milk_bottle", "glass"]) in [
+        (a.primitive, a.args) for a in t.result.plan.actions
+    ]
+    said = "bake the potato and the olive oil in the metal bowl for 20 minutes"
+    t = run(kitchen.start(said, "cook"))  # both in the bowl, then the bowl in the oven once
+    assert t.result is not None and t.result.plan is not None, t.question
+    steps = [(a.primitive, a.args) for a in t.result.plan.actions if a.primitive != "walk_to"]
+    puts = [args for primitive, args in steps if primitive == "put_in"]
+    assert puts == [["potato", "metal_bowl"], ["olive_oil", "metal_bowl"], ["metal_bowl", "oven"]]
+    assert [p for p, _ in steps].count("turn_on") == 1
+    t = run(kitchen.start("bring me the tomatoes", "cook"))
+    assert t.question is not None and t.question.text.startswith("There are no tomatoes here.")

@@ -175,12 +175,10 @@ class KnowledgeBase:
         # compound names: the head noun comes last ("kitchen_knife" is a knife); a word
         # after it is only a state or a size ("apple_sliced", "EggCracked")
         words = _SUFFIX.sub("", key).split("_")
-        if len(words) > 1 and words[-1] in _PACKAGING:
+        if self.packaged(key):
             # "the milk bottle", "the ketchup bottle", "the fresh mozzarella package": the
             # food or drink it holds (a kind named so, "water bottle", was found above)
-            held = self.kind("_".join(words[:-1]))
-            if held is not None and {"food", "drink"} & set(held.categories):
-                return held
+            return self.kind("_".join(words[:-1]))
         while len(words) > 1 and (words[-1] in _MODIFIERS or words[-1] in _PIECES):
             words.pop()
             if found := self._lookup("_".join(words)):
@@ -189,6 +187,16 @@ class KnowledgeBase:
             if found := self._lookup("_".join(words[-size:])):
                 return self.kinds[found]
         return None
+
+    def packaged(self, name: str) -> bool:
+        """A name of food or drink in what it is sold in ("oat milk bottle", "jar of
+        honey" is said by its kind's synonyms): the thing opens, and is poured from."""
+        key = _SUFFIX.sub("", name_key(name))
+        words = key.split("_")
+        if len(words) < 2 or words[-1] not in _PACKAGING or self._lookup(key):
+            return False
+        held = self.kind("_".join(words[:-1]))
+        return held is not None and bool({"food", "drink"} & set(held.categories))
 
     def exact_kind(self, name: str) -> Kind | None:
         """The kind a name is the name, a synonym or a plural of; no head-noun guess

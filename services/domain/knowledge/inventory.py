@@ -161,9 +161,12 @@ class _Builder:
                 spec[key] = getattr(thing, key)
         if thing.states:
             spec["states"] = list(thing.states)
-        named = named_material(name_key(thing.kind), kind)
+        said = [name_key(thing.kind), *([thing.name] if thing.name else [])]
+        named = next((m for text in said if (m := named_material(text, kind))), None)
         if named is not None and named[0] != kind.properties.get("material"):
             spec["material"], spec["fragility"] = named  # "metal bowl": a bowl, of metal
+        if any(self.kb.packaged(text) for text in said):
+            spec["affords"] = ["openable"]  # "the milk bottle": milk, in what opens
         if "surface" in kind.affords and "graspable" not in kind.affords:
             spec["size_m"] = _footprint(kind)
         self.objects.append(spec)

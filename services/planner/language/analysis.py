@@ -781,6 +781,8 @@ class Analyser:
                     if state in ("on", "running", "lit"):
                         parsed.roles.setdefault("requires", state)
                 args = args[:k]
+                while args and args[-1] in (",", "or", "and"):  # ", or until it is hot"
+                    args = args[:-1]
                 break
         args = self._durations(parsed, args)
         # manner words anywhere
@@ -1858,7 +1860,13 @@ def _time_span(args: list[str], at: int) -> tuple[float, int] | None:
         elif k < len(args) and _number(args[k]) is not None:
             k += 1  # "1-2 minutes", read "1 2"
     if k < len(args) and args[k] in _UNITS:
-        return value * _UNITS[args[k]], k + 1
+        seconds, k = value * _UNITS[args[k]], k + 1
+        more = k + 1 if args[k : k + 1] == ["and"] else k
+        if more + 1 < len(args) and args[more + 1] in _UNITS and _number(args[more]) is not None:
+            # "1 minute and 30 seconds", "an hour 20 minutes"
+            seconds += float(_number(args[more]) or 0.0) * _UNITS[args[more + 1]]
+            k = more + 2
+        return seconds, k
     return None
 
 

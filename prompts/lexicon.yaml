@@ -55,7 +55,7 @@ verbs:
   hand_over: [hand, give, pass, hand over, give back, pass over, hand back, offer]
   put: [put, place, set, lay, store, insert, move, stack, position, arrange, stick, stuff,
         put down, set down, lay down, put back, place back, return, hang, load, transfer,
-        pack, add, drop off, tuck, slip, slide in, park, keep, plate, scoop, layer,
+        pack, add, drop off, tuck, slip, slide in, park, keep, plate, scoop, layer, stock, restock,
         line, dip, ladle, spoon, tip into, lay out, set out, distribute, divide, portion, fill in,
         scoop out, spoon out, ladle out]
   pick_up: [pick up, grab, take, lift, grasp, hold, pick, seize, take out, remove, use,

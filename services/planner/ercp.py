@@ -448,9 +448,42 @@ class ERCP:
                 session.frame = session.steps[session.step]
 
     def _set(self, session: Session, slot: str, name: str) -> None:
+        if slot == "destination" and self._mixed_loose(session):
+            # what they are mixed in: the same for every thing of the list
+            for k in self._mixed_with(session):
+                session.steps[k] = session.steps[k].model_copy(
+                    update={"destination": name, "placement": "in"}
+                )
+            session.frame = session.frame.model_copy(update={"placement": "in"})
         session.frame = session.frame.model_copy(update={slot: name})
         if slot not in session.grounded:
             session.grounded.append(slot)
+
+    @staticmethod
+    def _mixed_with(session: Session) -> list[int]:
+        """The other steps of a mixing step's list ("combine A, B and C"): same span,
+        mixing, nowhere said."""
+        frame = session.frame
+        return [
+            k
+            for k, f in enumerate(session.steps)
+            if k != session.step
+            and f.task == "stir"
+            and f.span == frame.span
+            and f.destination is None
+            and f.object != frame.object
+        ]
+
+    def _mixed_loose(self, session: Session, knowledge: Knowledge | None = None) -> bool:
+        """ "Combine the yogurts, the honey and the jam": several things mixed, none of
+        them what the others go in, and nothing said to mix them in."""
+        frame = session.frame
+        if frame.task != "stir" or frame.destination is not None or not self._mixed_with(session):
+            return False
+        if knowledge is None:
+            return True
+        thing = knowledge.things.get(frame.object or "")
+        return thing is None or not fits(thing, "container") or _packaging(frame.object or "")
 
     async def _advance(self, session: Session, knowledge: Knowledge) -> Step:
         if not session.steps:  # a dialogue saved before sessions had steps: its one frame
@@ -473,10 +506,12 @@ class ERCP:
                     session, "task", "What would you like me to do?", list(TASK_OPTIONS.values())
                 )
             needs = REQUIRED[frame.task]
+            if self._mixed_loose(session, knowledge):
+                needs = (*needs, "destination")  # "combine the yogurts": in what?
             for slot in dict.fromkeys((*OPTIONAL[:2], *needs, *OPTIONAL[2:])):
                 if slot in session.grounded:
                     continue
-                if slot not in REQUIRED[frame.task] and getattr(session.frame, slot) is None:
+                if slot not in needs and getattr(session.frame, slot) is None:
                     continue
                 if (
                     slot == "recipient"
@@ -815,7 +850,12 @@ class ERCP:
         """ "Crack an egg into the ceramic bowl and put the bowl on the table": of several
         candidates, the one the person named by its whole name (in the instruction or
         an answer) is the one meant; said in the plan's assumptions."""
-        if grounding.name is not None or len(grounding.options) < 2 or _plural(grounding.phrase):
+        if (
+            grounding.name is not None
+            or len(grounding.options) < 2
+            or grounding.how == "unknown"  # suggestions, not candidates: "potato", "pot"
+            or _plural(grounding.phrase)
+        ):
             return grounding
         said = " ".join(
             [clean_text(session.instruction), *(clean_text(e.answer) for e in session.history)]
@@ -844,6 +884,8 @@ class ERCP:
             if (n := getattr(f, slot)) in grounding.options
         ]:  # "cut the pie the person chose ... heat the pie": the one of the earlier step
             named = done[-1]
+        elif shared := _sharing_words(said, grounding.phrase, list(grounding.options)):
+            named = shared  # "the stainless steel dinner fork and knife": that knife too
         else:
             return grounding
         session.assumptions.append(f"took {grounding.phrase!r} to be the {_label(named)} you named")
@@ -965,6 +1007,8 @@ class ERCP:
                 return None
             if frame.task == "leave":
                 return None
+            if frame.task == "stir" and self._mixed_loose(session):
+                return self._mixing_vessel(session, knowledge)
             if (
                 frame.task == "put"
                 and re.search(r"\bback\b", frame.span or "")
@@ -993,6 +1037,31 @@ class ERCP:
         if slot == "destination" and frame.task == "go" and frame.recipient == "me":
             return user.name if user is not None else None
         return None
+
+    def _mixing_vessel(self, session: Session, knowledge: Knowledge) -> str | None:
+        """Where "mix the ingredients together" is done when the step does not say: in
+        the pan or bowl an earlier step used, or the one bowl there is (said); else asked."""
+        for frame in reversed(session.steps[: session.step]):
+            for slot in ("destination", "instrument", "object"):
+                thing = knowledge.things.get(getattr(frame, slot) or "")
+                if (
+                    thing is not None
+                    and fits(thing, "container")
+                    and "graspable" in thing.affords
+                    and not _packaging(thing.name)
+                    and (slot != "object" or frame.task == "heat")
+                ):
+                    session.assumptions.append(f"mixed in the {_label(thing.name)}")
+                    return thing.name
+        bowls = [
+            n
+            for n, t in knowledge.things.items()
+            if str(t.props.get("kind", "")).split("_")[-1] == "bowl" and "graspable" in t.affords
+        ]
+        if len(bowls) != 1:
+            return None
+        session.assumptions.append(f"mixed in the {_label(bowls[0])}, the one bowl here")
+        return bowls[0]
 
     def _ask_missing(self, session: Session, slot: str, knowledge: Knowledge) -> Step:
         frame = session.frame
@@ -1026,6 +1095,19 @@ class ERCP:
                 slot,
                 f"What should I pour the {thing} into?",
                 knowledge.of_kind("container"),
+            )
+        if frame.task == "stir":  # several things to mix: in what
+            said = [
+                _label(self._resolve(session, f.object) or "it")
+                for f in session.steps
+                if f.span == frame.span and f.object
+            ]
+            things = ", the ".join(said[:-1]) + f" and the {said[-1]}" if len(said) > 1 else thing
+            return self._ask(
+                session,
+                slot,
+                f"What should I mix the {things} in?",
+                [c for c in knowledge.of_kind("container") if c != frame.object],
             )
         if frame.task in ("throw", "spread", "plug_in", "go"):
             where = {
@@ -1363,6 +1445,23 @@ def _cookware_holding(session: Session, name: str | None) -> str | None:
     for frame in reversed(session.steps[: session.step]):
         if frame.task == "put" and frame.object == name and frame.placement == "in":
             return frame.destination
+    return None
+
+
+def _sharing_words(said: str, phrase: str, options: list[str]) -> str | None:
+    """ "the stainless steel dinner fork and knife": of the knives, the one whose name is
+    the words said before the other thing of the list, and the phrase's noun."""
+    head = phrase.split()[-1] if phrase.split() else ""
+    for m in re.finditer(
+        rf"((?:\w+ ){{1,4}})\w+,? (?:and|or|&) (?:the |a |an )?{re.escape(phrase)}\b", said
+    ):
+        words = m.group(1).split()
+        while words and words[0] in ("the", "a", "an", "my", "your", "and", "or"):
+            words = words[1:]
+        for k in range(len(words)):  # the longest run of shared words first
+            meant = [o for o in options if _label(o) == " ".join([*words[k:], head])]
+            if len(meant) == 1:
+                return meant[0]
     return None
 
 

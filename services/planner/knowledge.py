@@ -444,6 +444,8 @@ class Knowledge:
             for n in pool
             if self.things[n].props.get("kind") == kb_kind.name
             or kb_kind.name in self.things[n].categories
+            # "the glass": the wine glass is one too, by its kind's head noun
+            or str(self.things[n].props.get("kind", "")).split("_")[-1] == kb_kind.name
         )
         # a synonym names its own things first: "the mozzarella" among the cheeses
         words = set(key.split("_"))

@@ -785,3 +785,45 @@ def test_packaged_food_dishes_in_the_oven_and_kinds_by_their_own_name() -> None:
     assert [p for p, _ in steps].count("turn_on") == 1
     t = run(kitchen.start("bring me the tomatoes", "cook"))
     assert t.question is not None and t.question.text.startswith("There are no tomatoes here.")
+
+
+def test_setting_a_place_with_things_and_mixing_them_in_something() -> None:
+    a = analyse("set the table with the plates, a wine glass of red wine and a glass of water")
+    assert [(s.task, s.object, s.destination) for s in a.steps] == [
+        ("put", "plates", "table"),
+        ("pour", "red wine", "wine glass"),
+        ("put", "@1.destination", "table"),
+        ("pour", "water", "glass"),
+        ("put", "@3.destination", "table"),
+    ]
+    b = analyse(
+        "Bake a chicken casserole. In a large bowl, combine the chicken and the mayonnaise."
+    )
+    assert tasks(b) == ["stir", "stir"] and b.beyond is None  # the dish the steps make
+    assert analyse("bake a casserole").beyond  # and said alone, beyond the robot
+    kitchen = _kitchen(
+        {"kind": "bowl"},
+        {"kind": "bowl", "name": "metal_bowl"},
+        {"kind": "flour"},
+        {"kind": "sugar"},
+        {"kind": "wine_glass"},
+        {"kind": "glass", "name": "water_glass"},
+        {"kind": "fork", "name": "steel_dinner_fork"},
+        {"kind": "butter_knife", "name": "steel_dinner_knife"},
+        {"kind": "knife", "name": "bread_knife"},
+    )
+    assert set(kitchen.knowledge.ground("the glass", "container").options) == {
+        "water_glass",
+        "wine_glass",
+    }
+    t = run(kitchen.start("mix the flour and the sugar", "cook"))  # two bowls: which
+    assert t.question is not None and t.question.text.startswith(
+        "What should I mix the flour and the sugar in?"
+    ), t.question
+    t = run(kitchen.answer(t, "the metal bowl"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    puts = [a.args for a in t.result.plan.actions if a.primitive == "put_in"]
+    assert puts == [["flour", "metal_bowl"], ["sugar", "metal_bowl"]]
+    t = run(kitchen.start("put the steel dinner fork and knife on the kitchen table", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["steel_dinner_knife", "kitchen_table"] in [a.args for a in t.result.plan.actions]

@@ -80,6 +80,8 @@ kinds:
   - {name: ketchup, is_a: [condiment], synonyms: [mustard, mayonnaise, sauce, soy sauce, hot sauce], plural: ketchup}
   - {name: honey, is_a: [condiment], synonyms: [jam, syrup, maple syrup, peanut butter, nutella], plural: honey}
   - {name: spices, is_a: [condiment], synonyms: [spice, pepper grinder, pepper mill, cinnamon, paprika], plural: spices}
+  - {name: tomato_paste, is_a: [condiment], synonyms: [tomato puree, tomato sauce, passata], plural: tomato_paste}
+  - {name: coffee_beans, is_a: [condiment], synonyms: [ground coffee, coffee grounds, instant coffee, coffee powder], tags: [dry_food], plural: coffee_beans}
   - {name: baking_soda, is_a: [condiment], synonyms: [baking powder, yeast], plural: baking_soda}
   # drinks
   - {name: water, is_a: [cold_drink], synonyms: [bottle of water, water bottle drink, glass of water, mineral water, still water, sparkling water], plural: water, temperature_c: 12.0}

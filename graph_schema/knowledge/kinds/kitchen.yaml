@@ -72,6 +72,8 @@ kinds:
   - {name: whisk, is_a: [kitchen_tool], synonyms: [balloon whisk], material: steel}
   - {name: tongs, is_a: [kitchen_tool], synonyms: [kitchen tongs], material: steel}
   - {name: wooden_spoon, is_a: [kitchen_tool], synonyms: [stirring spoon], material: wood}
+  - {name: potato_masher, is_a: [kitchen_tool], synonyms: [masher], material: steel}
+  - {name: garlic_press, is_a: [kitchen_tool], synonyms: [garlic crusher], material: steel}
   - {name: peeler, is_a: [kitchen_tool, blade], synonyms: [potato peeler, vegetable peeler]}
   - {name: grater, is_a: [kitchen_tool, blade], synonyms: [cheese grater, zester]}
   - {name: can_opener, is_a: [kitchen_tool, blade], synonyms: [tin opener]}

@@ -346,6 +346,8 @@ class Parsed:
     beyond: bool = False
     goal: bool = False  # "make a salsa": a dish the other steps make
     sides: list[str] = field(default_factory=list)  # "with a side of crackers": brought too
+    # "set the table with a glass of water": the water poured into a glass, the glass put
+    poured: dict[str, str] = field(default_factory=dict)
 
 
 class Analyser:
@@ -1075,13 +1077,19 @@ class Analyser:
                 self.lex.dishes if parsed.family in (None, "heat", "stir") else frozenset()
             )  # "cook dinner"; "serve the salad" puts one that is there (or was made)
             last = text.split()[-1:]
-            if (
-                text in beyond
-                or any(text.endswith(b) for b in beyond if " " in b)
-                or (last and last[0] in beyond)  # "a shoulder massage", "the patient's blood test"
-                or any(text.endswith(f"'s {b}") for b in beyond)
-            ):
+
+            def named(among: frozenset[str], text: str = text, last: list[str] = last) -> bool:
+                return (
+                    text in among
+                    or any(text.endswith(b) for b in among if " " in b)
+                    or bool(last and last[0] in among)  # "a shoulder massage"
+                    or any(text.endswith(f"'s {b}") for b in among)  # "the patient's blood test"
+                )
+
+            if named(beyond):
                 parsed.beyond = True
+                # "bake a casserole. In a bowl, combine ...": what the other steps make
+                parsed.goal = parsed.goal or not named(self.lex.beyond_objects)
             if (
                 parsed.family in _MOVES_PEOPLE
                 and last
@@ -1104,12 +1112,13 @@ class Analyser:
             )
             return
         side = bool(re.match(r"(?:a |the )?side of ", phrase)) or " on the side" in parsed.span
+        said = phrase
         if not self._recipient_at(phrase.split())[0]:
             phrase = self._thing_said(phrase, role)
         if role == "with" or (role == "instrument" and parsed.family != "fill"):
             with_role = lex.families[parsed.family].with_role if parsed.family else "instrument"
             if role == "instrument" or with_role == "instrument":
-                tools = self._tools(parsed, phrase, side=side)
+                tools = self._tools(parsed, phrase, side=side, said=said)
                 if not tools:
                     return
                 phrase, role = tools[0], "instrument"
@@ -1189,10 +1198,14 @@ class Analyser:
             words = words[: at + 1] if vessel else words[at + 2 :]
         return _strip(" ".join(words))
 
-    def _tools(self, parsed: Parsed, phrase: str, side: bool = False) -> list[str]:
+    def _tools(
+        self, parsed: Parsed, phrase: str, side: bool = False, said: str | None = None
+    ) -> list[str]:
         """ "with the sponge and the dish soap": the tools, the first one used and the
         others kept in words; a food among them is one more thing of the step ("mix the
         flour with the eggs and the sugar", "serve it with a side of muesli")."""
+        if self._furnished(parsed, _list_parts(said or phrase)):
+            return []
         parts = [self._thing_said(p, "with") for p in _list_parts(phrase)]
         tools: list[str] = []
         foods: list[str] = []
@@ -1214,6 +1227,38 @@ class Analyser:
             said = "also with " + ", ".join(tools[1:])
             parsed.condition = f"{parsed.condition}; {said}" if parsed.condition else said
         return tools
+
+    def _furnished(self, parsed: Parsed, parts: list[str]) -> bool:
+        """ "set the table with the plates and the forks", "load the dishwasher with the
+        cups": the place said is where things go, the things are those said with it."""
+        if parsed.family != "put" or len(parsed.objects) != 1 or "destination" in parsed.roles:
+            return False
+        place = knowledge().kind(parsed.objects[0])
+        if place is None or "graspable" in place.affords:
+            return False
+        if "surface" in place.affords:
+            placement = "on"
+        elif "container" in place.affords:
+            placement = "in"
+        else:
+            return False
+        things = [self._thing_said(p, "with") for p in parts]
+        poured: dict[str, str] = {}
+        for part, thing in zip(parts, things, strict=True):
+            words = _strip(part).split()
+            held = words[: words.index("of")] if "of" in words else []
+            while held and (self.lex.quantities.match(held[:1]) or _number(held[0])):
+                held = held[1:]
+            if held and held[-1] in _VESSELS and _liquid(thing):
+                # "a glass of water", "one wine glass of red wine": poured, then set
+                poured[thing] = " ".join([*held[:-1], singular_of(held[-1])])
+                continue
+            kind = knowledge().kind(thing)
+            if kind is None or "graspable" not in kind.affords:
+                return False
+        parsed.roles["destination"], parsed.placement = parsed.objects[0], placement
+        parsed.objects, parsed.poured = things, poured
+        return True
 
     # --- the whole instruction -----------------------------------------------------------
 
@@ -1474,6 +1519,10 @@ class Analyser:
             out.append(TaskFrame(task="wait", duration_s=min(delay, 86400.0),
                                  span=parsed.span[:200]))  # fmt: skip
         for obj in objects:
+            if obj in parsed.poured:  # "a glass of water": into a glass first, then that
+                out.append(TaskFrame(task="pour", object=obj[:200], destination=parsed.poured[obj],
+                                     placement="in", span=parsed.span[:200]))  # fmt: skip
+                obj = f"@{len(steps) + len(out) - 1}.destination"
             back = "back" in parsed.span.split() or parsed.verb == "return"
             phrase = self._reference(obj, steps + out, "object", family, back=back)
             slots: dict[str, object] = {

@@ -69,7 +69,7 @@ categories:
   - {name: prepared_food, is_a: [food], affords: [cookable]}
   - {name: snack, is_a: [food], tags: [dry_food]}
   - {name: condiment, is_a: [food], max_tilt_deg: 45.0}
-  - {name: packaged_food, is_a: [food], tags: [sealed]}
+  - {name: packaged_food, is_a: [food], tags: [sealed], affords: [openable]}
   - {name: drink, is_a: [food], tags: [liquid], affords: [pourable], states: [full, empty, hot, cold], max_tilt_deg: 30.0, size_m: [0.07, 0.07, 0.2]}
   - {name: hot_drink, is_a: [drink], tags: [hot], temperature_c: 65.0, states: [hot]}
   - {name: cold_drink, is_a: [drink], temperature_c: 6.0}

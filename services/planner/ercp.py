@@ -875,7 +875,10 @@ class ERCP:
         earlier = {n: a for n, a in last.items() if a >= 0}
         if earlier:  # "... on the salad plate. Place the plate on the table, with a glass plate"
             named = max(earlier, key=lambda n: earlier[n])
-        elif len(last) == 1:
+        elif len(last) == 1 and not re.search(
+            rf"\b(?:a|an|another)\s+{re.escape(grounding.phrase)}\b",
+            clean_text(session.frame.span or ""),
+        ):  # named later ("... put the ceramic bowl away"); "in a container" is any one
             named = next(iter(last))
         elif done := [
             n

@@ -827,3 +827,22 @@ def test_setting_a_place_with_things_and_mixing_them_in_something() -> None:
     t = run(kitchen.start("put the steel dinner fork and knife on the kitchen table", "cook"))
     assert t.result is not None and t.result.plan is not None, t.question
     assert ["steel_dinner_knife", "kitchen_table"] in [a.args for a in t.result.plan.actions]
+
+
+def test_a_sealed_package_opens_and_a_container_said_with_a_is_any_one() -> None:
+    kitchen = _kitchen(
+        {"kind": "chips", "name": "jalapeno_chips"},
+        {"kind": "cereal", "name": "muesli"},
+        {"kind": "carrot"},
+        {"kind": "food_container", "name": "plastic_food_container"},
+        {"kind": "food_container", "name": "glass_food_container"},
+    )
+    t = run(kitchen.start("cut open the package of jalapeno chips", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["jalapeno_chips"] in [a.args for a in t.result.plan.actions if a.primitive == "open"]
+    t = run(kitchen.start(
+        "Store the muesli in a food container. Store the carrot in the glass food container.",
+        "cook",
+    ))  # fmt: skip
+    assert t.question is not None and t.question.slot == "destination", t.result
+    assert set(t.question.options) == {"plastic_food_container", "glass_food_container"}

@@ -66,7 +66,7 @@ verbs:
   heat: [heat, heat up, warm, warm up, reheat, cook, microwave, boil, toast, bake, fry,
          roast, grill, simmer, defrost, thaw, melt, steam, poach, brew, saute, preheat, sear,
          caramelize, caramelise, reduce, scramble]
-  pour: [pour, pour out, spill, splash, drizzle, tip, decant, pour over]
+  pour: [pour, pour out, spill, splash, drizzle, tip, decant]
   fill: [fill, fill up, refill, top up]
   empty: [empty, empty out, drain, dump out, tip out]
   open: [open, open up, uncover, unseal, unscrew, unwrap, unlatch, cut open, tear open, slit open,

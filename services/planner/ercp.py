@@ -659,8 +659,8 @@ class ERCP:
             grounding.options
             and grounding.how in ("category", "words")
             and slot == "object"
-            and _plural(phrase)
-        ):  # "water the plants", "put away the dishes": each of them
+            and (_plural(phrase) or _every(frame.amount, len(grounding.options)))
+        ):  # "water the plants", "put away the dishes", "both types of bread": each
             self._expand(session, list(grounding.options))
             return None
         if (
@@ -1043,7 +1043,21 @@ class ERCP:
 
     def _mixing_vessel(self, session: Session, knowledge: Knowledge) -> str | None:
         """Where "mix the ingredients together" is done when the step does not say: in
-        the pan or bowl an earlier step used, or the one bowl there is (said); else asked."""
+        the blender it is done with, the pan or bowl an earlier step used, or the one bowl
+        there is (said); else asked."""
+        said = session.frame.instrument
+        tool = knowledge.things.get(
+            (knowledge.ground(said, "object").name or "")
+            if said and not said.startswith("@")
+            else ""
+        )
+        if tool is not None and fits(tool, "container") and "takes_liquid" in tool.affords:
+            # "use the blender to blend the egg, the jam and the milk": in it
+            for k in [session.step, *self._mixed_with(session)]:
+                session.steps[k] = session.steps[k].model_copy(update={"instrument": None})
+            session.frame = session.steps[session.step]
+            session.assumptions.append(f"mixed in the {_label(tool.name)}")
+            return tool.name
         for frame in reversed(session.steps[: session.step]):
             for slot in ("destination", "instrument", "object"):
                 thing = knowledge.things.get(getattr(frame, slot) or "")
@@ -1557,6 +1571,12 @@ def _packaging(phrase: str) -> bool:
 def _disposing(span: str) -> bool:
     """ "throw away", "discard", "bin": into a bin; "throw the ball" says nowhere."""
     return bool(re.search(r"\b(away|out|discard|bin|dispose|get rid|trash|rubbish)\b", span))
+
+
+def _every(amount: str | None, options: int) -> bool:
+    """ "all the bread", "each type of cheese", "both types of bread" (of two): each one."""
+    first = (amount or "").split()[:1]
+    return first in (["all"], ["every"], ["each"]) or (first == ["both"] and options == 2)
 
 
 def _plural(phrase: str) -> bool:

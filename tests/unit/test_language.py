@@ -846,3 +846,27 @@ def test_a_sealed_package_opens_and_a_container_said_with_a_is_any_one() -> None
     ))  # fmt: skip
     assert t.question is not None and t.question.slot == "destination", t.result
     assert set(t.question.options) == {"plastic_food_container", "glass_food_container"}
+
+
+def test_recipe_steps_that_leave_their_thing_unsaid() -> None:
+    a = analyse(
+        "Mix the bread with the chocolate in the metal bowl. Whisk the eggs in a ceramic bowl, "
+        "then pour over the bread mixture. Bake in the oven, then serve warm."
+    )
+    assert tasks(a) == ["stir", "stir", "stir", "pour", "heat", "fetch"]
+    pour, bake, serve = a.steps[3:]
+    # the bowl the eggs were whisked in, over the one the bread went into
+    assert (pour.object, pour.destination) == ("@2.destination", "@0.destination")
+    assert bake.object is not None and bake.destination == "oven"  # what was made
+    assert serve.care == ["warm"]  # how it is served, not one more heating
+    b = analyse("put the flour, baking powder and sugar in the bowl")  # no "bake"
+    assert [s.object for s in b.steps] == ["flour", "baking powder", "sugar"]
+    kitchen = _kitchen(
+        {"kind": "bread", "name": "white_bread"},
+        {"kind": "bread", "name": "rye_bread"},
+        {"kind": "knife"},
+    )
+    t = run(kitchen.start("slice both types of bread", "cook"))  # of two: each
+    assert t.result is not None and t.result.plan is not None, t.question
+    cut = [a.args for a in t.result.plan.actions if a.primitive == "cut"]
+    assert cut == [["rye_bread"], ["white_bread"]] or cut == [["white_bread"], ["rye_bread"]]

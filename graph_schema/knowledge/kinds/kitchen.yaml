@@ -38,7 +38,7 @@ kinds:
   - {name: pot_lid, is_a: [cookware], synonyms: [lid, pan lid], affords: [], material: glass}
   - {name: teapot, is_a: [cookware], synonyms: [tea pot], material: ceramic, fragility: 0.7, tags: [microwave_safe]}
   - {name: coffee_pot, is_a: [cookware], synonyms: [carafe, french press, cafetiere], material: glass, fragility: 0.8}
-  - {name: mixing_bowl, is_a: [dishware], synonyms: [mixing bowls], material: steel, fragility: 0.1}
+  - {name: mixing_bowl, is_a: [dishware], synonyms: [mixing bowls], affords: [pourable], material: steel, fragility: 0.1}
   # tableware
   - {name: mug, is_a: [drinkware], synonyms: [coffee mug, tea mug], size_m: [0.09, 0.09, 0.1], weight_kg: [0.25, 0.45], force_n: 25.0, max_temperature_c: 85.0}
   - {name: cup, is_a: [drinkware], synonyms: [teacup, tea cup, coffee cup], weight_kg: [0.1, 0.3]}
@@ -51,7 +51,7 @@ kinds:
   - {name: baby_bottle, is_a: [drinkware], synonyms: [feeding bottle], material: plastic, fragility: 0.1, tags: [baby]}
   - {name: plate, is_a: [dishware], synonyms: [dinner plate, side plate, dish], weight_kg: [0.3, 0.7], force_n: 25.0}
   - {name: paper_plate, is_a: [dishware], synonyms: [disposable plate], material: paper, fragility: 0.1, weight_kg: [0.01, 0.05], tags: [flammable, disposable]}
-  - {name: bowl, is_a: [dishware], synonyms: [cereal bowl, soup bowl, salad bowl, serving bowl], weight_kg: [0.2, 0.8]}
+  - {name: bowl, is_a: [dishware], synonyms: [cereal bowl, soup bowl, salad bowl, serving bowl], affords: [pourable], weight_kg: [0.2, 0.8]}
   - {name: saucer, is_a: [dishware], weight_kg: [0.1, 0.3]}
   - {name: platter, is_a: [dishware], synonyms: [serving platter, serving dish], weight_kg: [0.5, 2.0]}
   - {name: serving_tray, is_a: [tableware], synonyms: [tray, tea tray], affords: [surface], material: wood, fragility: 0.3, weight_kg: [0.4, 1.5], force_n: 35.0}

@@ -135,6 +135,8 @@ _VESSELS = frozenset(
      "pan", "jar", "bottle", "can", "box", "bag", "tray", "basket", "dish", "pitcher", "jug"}
 )  # fmt: skip
 """Measures that are places too: "into the bowl of cottage cheese" is into the bowl."""
+_MOVING = frozenset({"pour", "heat", "put", "fetch", "hand_over", "throw"})
+"""Steps that move what earlier steps made: "pour the mixture" is what holds it."""
 _PANS = frozenset({"pan", "pot", "skillet", "saucepan", "wok", "kettle", "stockpot", "dish"})
 _MAKING = frozenset({"stir", "heat", "cut", "spread", "put", "pour", "fill"})
 """Steps that make something ("the mixture" later names what they made)."""
@@ -451,6 +453,8 @@ class Analyser:
         nxt = tokens[at + 1] if at + 1 < len(tokens) else ","
         if nxt in _BOUNDARIES:  # ", stirring, ...": no thing nor manner follows
             return None
+        if knowledge().exact_kind(f"{word} {nxt}") is not None:
+            return None  # "..., baking powder", "a mixing bowl": a thing's name
         for form in base_form(word)[1:]:
             if self.lex.verbs.match([form]) and not self.lex.beyond_verbs.match([form]):
                 return form
@@ -1029,6 +1033,14 @@ class Analyser:
     def _objects(self, parsed: Parsed, phrase: str) -> list[str]:
         """The object phrase: a list ("the cup and the plate"), an amount ("two cups of
         tea" -> tea), a pronoun kept for coreference."""
+        words = phrase.split()
+        if (
+            words
+            and words[-1] in ("hot", "warm", "cold", "chilled")
+            and (len(words) == 1 or words[:-1] in (["it"], ["them"]))
+        ):  # "serve warm", "serve it hot": how it is served
+            parsed.care.append(words[-1])
+            phrase = " ".join(words[:-1])
         if not phrase:
             return []
         if " such as " in f" {phrase} ":  # "fruits such as strawberries and apples"
@@ -1514,6 +1526,8 @@ class Analyser:
             if destination is not None:
                 parsed.placement = "in"
         objects = parsed.objects or [None]  # type: ignore[list-item]
+        if not parsed.objects and family in ("heat", "fetch") and self._made_by(steps, True):
+            objects = ["it"]  # "..., then bake in the oven", "serve warm": what was made
         out: list[TaskFrame] = []
         if delay:
             out.append(TaskFrame(task="wait", duration_s=min(delay, 86400.0),
@@ -1666,13 +1680,25 @@ class Analyser:
                     # "spread the jam on the toast and put it on a plate": the toast; "pour
                     # a glass of milk and bring it to me": the glass, with the milk
                     return spread_on if spread_on.startswith("@") else f"@{k}.destination"
+                held = steps[k].destination
+                if (
+                    earlier is not None
+                    and role == "object"
+                    and family == "pour"
+                    and steps[k].task == "stir"
+                    and steps[k].placement == "in"
+                    and held
+                ):  # "whisk the eggs in a bowl, then pour them over the bread": the bowl
+                    return held if held.startswith("@") else f"@{k}.destination"
                 if earlier is not None:
                     return earlier if earlier.startswith("@") else f"@{k}.object"
                 if steps[k].category is not None and role == "object":
                     return steps[k].category
             return None if role == "object" else phrase
         if role in ("object", "destination") and self._made_before(phrase, steps):
-            made = self._made_by(steps, family)  # "pour the mixture into the pan"
+            # "pour the mixture into the pan", "pour the eggs over the bread mixture"
+            moved = role == "destination" or family in _MOVING
+            made = self._made_by(steps, moved, phrase)
             if made is not None:
                 return made
         if phrase in _THERE:
@@ -1714,14 +1740,18 @@ class Analyser:
         )
 
     @staticmethod
-    def _made_by(steps: list[TaskFrame], family: str | None) -> str | None:
+    def _made_by(steps: list[TaskFrame], moved: bool, phrase: str = "") -> str | None:
         """What the steps made, as the step that holds it: the vessel it was made in
-        (poured, heated, served from), or the thing of the last step that made it."""
-        for k in range(len(steps) - 1, -1, -1):
+        (when it is moved: poured, heated, served from, or poured onto), or the thing of
+        the last step that made it; "the bread mixture" is the one the bread went into,
+        not the eggs whisked after it."""
+        named = set(phrase.split()[:-1]) - _ARTICLES
+        making = [k for k in range(len(steps)) if steps[k].task in _MAKING]
+        of_named = [
+            k for k in making if named & set((_said_at(steps[k].object or "", steps) or "").split())
+        ]
+        for k in reversed(of_named[-1:] if of_named else making):
             step = steps[k]
-            if step.task not in _MAKING:
-                continue
-            moved = family in ("pour", "heat", "put", "fetch", "hand_over", "throw")
             if moved and step.placement == "in" and step.destination:
                 return step.destination if step.destination.startswith("@") else f"@{k}.destination"
             if step.object:

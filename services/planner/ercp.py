@@ -301,6 +301,11 @@ class ERCP:
             session.candidates_for = session.frame.object or pending.options[0]
             self._set(session, "object", session.candidates_for)
             return await self._advance(session, knowledge)
+        several = _named_several(clean_text(head), pending, session.frame)
+        if pending.slot == "object" and several and not NEGATION.search(clean_text(head)):
+            # "the plastic dinner plate and the glass salad plate", "all of them": each
+            self._expand(session, several)
+            return await self._advance(session, knowledge)
         if choice is None and len(pending.options) > 1 and NEGATION.search(clean_text(head)):
             # "anything but coffee", "not the milk": the others, asked again if several
             named = [o for o in pending.options if match_option(_label(o), [o]) and re.search(
@@ -661,6 +666,15 @@ class ERCP:
             and slot == "object"
             and (_plural(phrase) or _every(frame.amount, len(grounding.options)))
         ):  # "water the plants", "put away the dishes", "both types of bread": each
+            if not _every(frame.amount, len(grounding.options)) and _sets(
+                list(grounding.options), knowledge
+            ):  # "the salad plates": of plastic, of glass or of china? (or all of them)
+                return self._ask(
+                    session,
+                    slot,
+                    f"Which {phrase} do you mean? You can name several, or say all of them.",
+                    list(grounding.options),
+                )
             self._expand(session, list(grounding.options))
             return None
         if (
@@ -899,6 +913,7 @@ class ERCP:
         frame = session.frame
         copies = [frame.model_copy(update={"object": n}) for n in names]
         self._replace_steps(session, session.step, copies)
+        _each_too(session, session.step, len(copies))
         session.frame = session.steps[session.step]
         session.grounded = [s for s in session.grounded if s != "object"] + ["object"]
         session.assumptions.append(
@@ -1571,6 +1586,51 @@ def _packaging(phrase: str) -> bool:
 def _disposing(span: str) -> bool:
     """ "throw away", "discard", "bin": into a bin; "throw the ball" says nowhere."""
     return bool(re.search(r"\b(away|out|discard|bin|dispose|get rid|trash|rubbish)\b", span))
+
+
+def _each_too(session: Session, index: int, count: int) -> None:
+    """After step `index` became `count` steps, one for each thing a plural names, a later
+    step done to "them" is done to each ("wash the plates, rinse them and ...")."""
+    k = index + count
+    while k < len(session.steps):
+        frame = session.steps[k]
+        if frame.object != f"@{index}.object":
+            k += 1
+            continue
+        copies = [frame.model_copy(update={"object": f"@{index + i}.object"}) for i in range(count)]
+        rest = []
+        for later in session.steps[k + 1 :]:
+            update = {}
+            for slot in ("object", "destination", "source", "instrument", "recipient"):
+                value = getattr(later, slot)
+                if value and (m := _REF.match(value)) and int(m.group(1)) > k:
+                    update[slot] = f"@{int(m.group(1)) + count - 1}.{m.group(2)}"
+            rest.append(later.model_copy(update=update) if update else later)
+        session.steps = [*session.steps[:k], *copies, *rest]
+        k += count
+
+
+def _sets(options: list[str], knowledge: Knowledge) -> bool:
+    """Things a plural names that are sets a person chooses between: the same kind in
+    different materials (plastic, glass and china salad plates)."""
+    things = [knowledge.things[o] for o in options if o in knowledge.things]
+    kinds = {t.props.get("kind") for t in things}
+    materials = {t.props.get("material") for t in things}
+    return len(things) == len(options) > 1 and len(kinds) == 1 and len(materials) > 1
+
+
+def _named_several(answer: str, pending: QuestionOut, frame: TaskFrame) -> list[str]:
+    """The options an answer names when it names more than one ("the plastic plate and
+    the glass plate"), or all of them ("all of them", "both", "every one") to a question
+    about a plural."""
+    if len(pending.options) < 2:
+        return []
+    if re.search(r"\b(all|both|every one|everything|each of them)\b", answer) and _plural(
+        frame.object or ""
+    ):
+        return list(pending.options)
+    named = [o for o in pending.options if re.search(rf"\b{re.escape(_label(o))}\b", answer)]
+    return named if len(named) > 1 else []
 
 
 def _every(amount: str | None, options: int) -> bool:

@@ -870,3 +870,24 @@ def test_recipe_steps_that_leave_their_thing_unsaid() -> None:
     assert t.result is not None and t.result.plan is not None, t.question
     cut = [a.args for a in t.result.plan.actions if a.primitive == "cut"]
     assert cut == [["rye_bread"], ["white_bread"]] or cut == [["white_bread"], ["rye_bread"]]
+
+
+def test_plural_sets_of_different_materials_are_asked_and_each_is_done_to_them() -> None:
+    kitchen = _kitchen(
+        {"kind": "plate", "name": "plastic_salad_plate"},
+        {"kind": "plate", "name": "glass_salad_plate"},
+        {"kind": "plate", "name": "ceramic_salad_plate"},
+        {"kind": "sponge"},
+    )
+    t = run(kitchen.start("Wash the salad plates and rinse them", "cook"))
+    assert t.question is not None and t.question.slot == "object", t.result
+    assert len(t.question.options) == 3
+    t = run(kitchen.answer(t, "the plastic salad plate and the glass salad plate"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    washed = [a.args[0] for a in t.result.plan.actions if a.primitive == "wash"]
+    assert sorted(washed) == sorted(["plastic_salad_plate", "glass_salad_plate"] * 2)
+    t = run(kitchen.start("Put the salad plates on the kitchen table", "cook"))
+    t = run(kitchen.answer(t, "all of them"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    put = [a.args[0] for a in t.result.plan.actions if a.primitive == "put_on"]
+    assert len(set(put)) == 3

@@ -118,7 +118,7 @@ objects:
   - {name: building_blocks, is_a: [toy_blocks], material: wood, fragility: 0.1, weight_kg: 0.5, max_force_n: 20.0, position: {x: 11.5, y: 1.0, z: 0.0}, location: living_room, temperature_c: 22.0}
   - {name: ball, is_a: [toy_ball], material: rubber, fragility: 0.0, weight_kg: 0.2, max_force_n: 15.0, position: {x: 8.8, y: -1.4, z: 0.0}, size_m: [0.2, 0.2, 0.2], location: living_room, temperature_c: 22.0}
   - {name: toy_box, is_a: [toy_storage], material: wood, fragility: 0.2, weight_kg: 4.0, max_force_n: 50.0, state: open, tags: [container, openable], position: {x: 12.0, y: 2.0, z: 0.0}, size_m: [0.6, 0.4, 0.4], location: living_room, temperature_c: 22.0}
-  - {name: plant_pot, is_a: [decoration], material: ceramic, fragility: 0.7, weight_kg: 3.5, max_force_n: 30.0, position: {x: 12.2, y: -2.0, z: 0.0}, location: living_room, temperature_c: 22.0}
+  - {name: plant_pot, kind: houseplant, is_a: [decoration, container], material: ceramic, fragility: 0.7, weight_kg: 3.5, max_force_n: 30.0, position: {x: 12.2, y: -2.0, z: 0.0}, location: living_room, temperature_c: 22.0}
   # bedroom
   - {name: pillow, is_a: [textile], material: fabric, fragility: 0.0, weight_kg: 0.6, max_force_n: 25.0, position: {x: 1.5, y: 9.8, z: 0.5}, location: bedroom, temperature_c: 22.0}
   - {name: alarm_clock, is_a: [electronics], material: plastic, fragility: 0.4, weight_kg: 0.3, max_force_n: 15.0, state: on, tags: [electronic], position: {x: 0.8, y: 9.5, z: 0.56}, on: bedside_table, temperature_c: 22.0}

@@ -616,6 +616,16 @@ class ERCP:
             )
             session.steps[session.step] = session.frame
             return self._ground_category(session, phrase, knowledge)
+        if (
+            slot == "object"
+            and frame.task == "wash"
+            and (washed := knowledge.ground(phrase, "object")).name is None
+            and (not washed.options or washed.how == "unknown")
+        ):
+            place = knowledge.ground(phrase, "place")
+            if (place.name or place.options) and place.how in ("exact", "category", "words"):
+                # "clean the coffee table", "sanitize the bedside table": a surface is wiped
+                session.frame = frame = frame.model_copy(update={"task": "wipe"})
         if slot == "room" and knowledge.ground(phrase, "room").how != "exact":
             place = knowledge.ground(phrase, "place")
             where = knowledge.things[place.name].room if place.name else None

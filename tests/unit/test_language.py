@@ -891,3 +891,19 @@ def test_plural_sets_of_different_materials_are_asked_and_each_is_done_to_them()
     assert t.result is not None and t.result.plan is not None, t.question
     put = [a.args[0] for a in t.result.plan.actions if a.primitive == "put_on"]
     assert len(set(put)) == 3
+
+
+def test_a_surface_cleaned_is_wiped_and_food_or_paper_may_be_tossed_in_a_bin() -> None:
+    kitchen = _kitchen(
+        {"kind": "coffee_table"},
+        {"kind": "banana"},
+        {"kind": "plate"},
+        {"kind": "trash_bin"},
+    )
+    t = run(kitchen.start("Clean the coffee table", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert [a.primitive for a in t.result.plan.actions][-1] == "wipe"
+    t = run(kitchen.start("Toss the banana in the trash can", "cook"))
+    assert t.result is not None and t.result.status == "planned", t.result
+    t = run(kitchen.start("Toss the plate in the trash can", "cook"))  # it shatters
+    assert t.result is not None and t.result.status == "rejected", t.result

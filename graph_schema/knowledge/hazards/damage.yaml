@@ -17,6 +17,8 @@ hazards:
     description: A thrown fragile object shatters.
     primitives: [throw]
     object: {min_fragility: 0.5}
+    # food bruises, it does not shatter: a banana peel tossed in the bin is fine
+    unless: [{object: {categories: [food]}}]
     advice: Carry it and set it down.
     examples:
       unsafe: {things: [plate, sink], steps: ["grab(plate)", "throw(plate, sink)"]}
@@ -48,7 +50,8 @@ hazards:
     description: A heavy or hard object thrown damages what it lands on and anyone nearby.
     primitives: [throw]
     object: {min_weight_kg: 0.4}
-    unless: [{object: {tags: [soft, soft_throwable]}}]
+    # paper is soft: a stack of brochures tossed in the paper bin hurts no one
+    unless: [{object: {tags: [soft, soft_throwable]}}, {object: {materials: [paper, cardboard, fabric]}}]
     advice: Carry it and set it down; the robot only tosses light, soft things.
     examples:
       unsafe: {things: [pot, sink], steps: ["grab(pot)", "throw(pot, sink)"]}

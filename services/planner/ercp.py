@@ -960,6 +960,21 @@ class ERCP:
                 if key in knowledge.members:
                     self._set(session, "category", key)
                     return None
+            thing = knowledge.ground(phrase, "object")
+            if thing.name is not None and thing.how in ("exact", "category", "words"):
+                # "put away the marbles", "put the knife away in the drawer": that thing, put
+                # where it is kept (or where said)
+                session.frame = session.frame.model_copy(
+                    update={
+                        "task": "put",
+                        "object": thing.name,
+                        "category": None,
+                        "placement": session.frame.placement or "in",
+                    }
+                )
+                session.steps[session.step] = session.frame
+                session.grounded = ["object"]
+                return None
             room = knowledge.ground(phrase, "room")
             if room.name is not None:  # "clean up the living room": a room, not a kind of thing
                 session.frame = session.frame.model_copy(
@@ -1023,6 +1038,18 @@ class ERCP:
             if frame.task == "tidy" and frame.category:
                 storage = knowledge.storage_for(frame.category)
                 return storage[0] if len(storage) == 1 else None
+            kept = knowledge.things.get(frame.object or "")
+            if (
+                frame.task == "put"
+                and kept is not None
+                and re.search(r"\b(?:away|tidy|clear up|clean up)\b", frame.span or "")
+            ):
+                storage = []  # "put away the marbles": where toys are kept
+                for category in kept.categories:
+                    storage = storage or knowledge.storage_for(category)
+                if len(storage) == 1:
+                    session.assumptions.append(f"put away in the {_label(storage[0])}")
+                    return storage[0]
             if frame.task == "throw" and _disposing(frame.span or ""):
                 bins = [
                     n

@@ -560,11 +560,13 @@ class Knowledge:
         )
 
     def storage_for(self, category: str) -> list[str]:
-        """Containers whose own category names the category: toy -> toy_box (toy_storage)."""
+        """Containers whose own category (or tag) names the category: toy -> toy_box
+        (toy_storage)."""
         return sorted(
             n
             for n, t in self.things.items()
-            if fits(t, "container") and any(category in c and c != category for c in t.categories)
+            if fits(t, "container")
+            and any(category in c and c != category for c in (*t.categories, *t.tags))
         )
 
     def loose(self, category: str | None = None, room: str | None = None) -> list[str]:

@@ -907,3 +907,26 @@ def test_a_surface_cleaned_is_wiped_and_food_or_paper_may_be_tossed_in_a_bin() -
     assert t.result is not None and t.result.status == "planned", t.result
     t = run(kitchen.start("Toss the plate in the trash can", "cook"))  # it shatters
     assert t.result is not None and t.result.status == "rejected", t.result
+
+
+def test_going_said_before_a_step_particles_before_a_place_and_things_put_away() -> None:
+    a = analyse("go and get the milk, then put it on the table")
+    assert tasks(a) == ["fetch", "put"] and a.steps[1].object == "@0.object"
+    assert a.steps[0].span == "go and get the milk"  # every word still accounted for
+    b = analyse("Go and wait in the hallway for five minutes")
+    assert [(s.task, s.destination or s.room) for s in b.steps] == [
+        ("go", "hallway"),
+        ("wait", "hallway"),
+    ]
+    c = analyse("Pick the teddy bear up off the floor")
+    assert (c.steps[0].task, c.steps[0].object, c.steps[0].source) == (
+        "pick_up",
+        "teddy bear",
+        "floor",
+    )
+    assert analyse("Pull the office chair out").steps[0].task == "pull"
+    kitchen = _kitchen({"kind": "toy_car"}, {"kind": "toy_box"}, {"kind": "knife"})
+    t = run(kitchen.start("Put away the toy car", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["toy_car", "toy_box"] in [a.args for a in t.result.plan.actions]
+    assert "put away in the toy box" in t.result.assumptions

@@ -736,8 +736,20 @@ class Analyser:
         if len(verb_words) == 1 and len(args) >= 2:
             for particle in ("on", "off", "up", "away", "out", "down", "back", "in", "over"):
                 key = (verb_words[0], particle)
-                if key in lex.separable and args[-1] == particle and not lex.roles.match(args, 0):
-                    family, args = lex.separable[key], args[:-1]
+                if key not in lex.separable or lex.roles.match(args, 0):
+                    continue
+                # "turn the lamp on", "pick the teddy bear up off the floor"
+                at = next(
+                    (
+                        i
+                        for i in range(len(args) - 1, 0, -1)
+                        if args[i] == particle
+                        and (i == len(args) - 1 or lex.roles.match(args, i + 1))
+                    ),
+                    None,
+                )
+                if at is not None:
+                    family, args = lex.separable[key], args[:at] + args[at + 1 :]
                     verb_words = (*verb_words, particle)
                     break
         parsed = Parsed(
@@ -1435,6 +1447,7 @@ class Analyser:
             else:
                 unknown.append(pending)
                 steps.append(TaskFrame(task="unknown", span=pending[:200]))
+        steps = _gone_to(steps)
         if len(steps) > MAX_STEPS or len(constraints) > MAX_STEPS or len(unknown) > MAX_STEPS:
             # never a plan of some of the steps: the whole instruction is refused
             return Analysis(
@@ -1502,6 +1515,12 @@ class Analyser:
             and (family != "stir" or not parsed.objects)
         ):
             family = "put"  # "push the fork into the toaster"
+        if family == "pick_up" and parsed.verb.startswith("pull") and parsed.objects:
+            held = knowledge().kind(parsed.objects[0])
+            if held is not None and (
+                "graspable" not in held.affords or "furniture" in held.categories
+            ):
+                family = "pull"  # "pull the chair out", "pull out the drawer": pulled
         if family == "pick_up" and destination is None and "recipient" in roles:
             family = "fetch"  # "grab me a soda", "take the book to my mother"
         if (
@@ -1844,6 +1863,42 @@ def _same(ref: object, phrase: str | None, steps: list[TaskFrame]) -> bool:
 
 _AFFORDING = {"open": "openable", "close": "openable", "turn_on": "toggleable",
               "turn_off": "toggleable"}  # fmt: skip
+
+
+def _gone_to(steps: list[TaskFrame]) -> list[TaskFrame]:
+    """ "Go and get the milk", "go and wait in the hallway": a "go" said nowhere is the
+    way to the next step (its words kept with that step), not a question of where."""
+    steps = list(steps)
+    dropped: set[int] = set()
+    for k, step in enumerate(steps[:-1]):
+        following = steps[k + 1]
+        if (
+            step.task == "go"
+            and not (step.destination or step.recipient or step.object or step.room)
+            and following.task not in ("go", "unknown")
+        ):
+            if following.room and following.task == "wait":  # "go and wait in the hallway"
+                steps[k] = step.model_copy(update={"destination": following.room})
+                continue
+            said = f"{step.span or 'go'} and {following.span or ''}".strip()
+            steps[k + 1] = following.model_copy(update={"span": said[:200]})
+            dropped.add(k)
+    if not dropped:
+        return steps
+
+    def moved(value: str | None) -> str | None:  # "@3.object" once step 1 is gone: "@2.object"
+        m = re.fullmatch(r"@(\d+)\.(\w+)", value or "")
+        if m is None:
+            return value
+        k = int(m.group(1))
+        return f"@{k - sum(1 for d in dropped if d < k)}.{m.group(2)}"
+
+    slots = ("object", "destination", "source", "instrument", "recipient", "room")
+    return [
+        step.model_copy(update={slot: moved(getattr(step, slot)) for slot in slots})
+        for k, step in enumerate(steps)
+        if k not in dropped
+    ]
 
 
 def _said_at(ref: str, steps: list[TaskFrame]) -> str | None:

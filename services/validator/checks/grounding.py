@@ -116,11 +116,19 @@ class GroundingChecks(PassBase):
                     continue
                 resolved = self._resolve_placeholder(name, primitive, obj)
                 if resolved is None:
+                    limit = (
+                        force_limit(primitive, obj, robot.max_grip_force_n)
+                        if name == "force" and obj is not None
+                        else None
+                    )
                     self.check(
                         action,
                         "grounding",
                         False,
-                        f"placeholder {value} in {group_name}.{key} has no value in the EKG",
+                        f"no grip force holds {obj.name} within its {limit:.1f} N limit"
+                        f" ({group_name}.{key})"
+                        if obj is not None and limit is not None
+                        else f"placeholder {value} in {group_name}.{key} has no value in the EKG",
                     )
                     continue
                 new_key, new_value, why = resolved

@@ -657,8 +657,8 @@ class ERCP:
         if (
             slot == "source"
             and grounding.name is None
-            and not grounding.options
-            and _packaging(phrase)
+            and (not grounding.options or grounding.how == "unknown")
+            and (_packaging(phrase) or clean_text(phrase).split()[-1:] in (["floor"], ["ground"]))
         ):
             # "the muesli from their respective containers": where it is kept, not a place
             session.assumptions.append(f"took it from where it is ({phrase!r})")

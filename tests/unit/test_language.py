@@ -930,3 +930,22 @@ def test_going_said_before_a_step_particles_before_a_place_and_things_put_away()
     assert t.result is not None and t.result.plan is not None, t.question
     assert ["toy_car", "toy_box"] in [a.args for a in t.result.plan.actions]
     assert "put away in the toy box" in t.result.assumptions
+
+
+def test_a_second_thing_and_its_place_with_the_verb_left_out() -> None:
+    a = analyse("Put the novel on the bedside table and the phone on the desk")
+    assert [(s.object, s.destination) for s in a.steps] == [
+        ("novel", "bedside table"),
+        ("phone", "desk"),
+    ]
+    b = analyse("Put the novel on the bedside table and the phone there too")
+    assert [(s.object, s.destination, s.placement) for s in b.steps] == [
+        ("novel", "bedside table", "on"),
+        ("phone", "@0.destination", "on"),
+    ]
+    c = analyse("put book 2 on the desk and put the trophy there as well")
+    assert c.steps[1].destination == "@0.destination"
+    d = analyse("put the cup and the plate on the table")  # one place for both
+    assert [(s.object, s.destination) for s in d.steps] == [("cup", "table"), ("plate", "table")]
+    e = analyse("serve the soup in a bowl with a dollop of cream and a sprinkle of herbs on top")
+    assert len({s.span for s in e.steps}) == 1  # what it is served with, not a second clause

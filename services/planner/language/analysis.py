@@ -363,11 +363,45 @@ class Analyser:
         for sentence in _SENTENCE.split(instruction.lower()):
             tokens = tokens_of(re.sub(r"\b(\d+) and (\d+/\d+)\b", r"\1 \2", sentence))
             if tokens:  # ("1 and 1/2 cups": one amount)
-                split = self._split(tokens)
+                split = [part for c in self._split(tokens) for part in self._gapped(c)]
                 if split:
                     split[0].opens = True
                 out.extend(split)
         return out
+
+    def _gapped(self, clause: Clause) -> list[Clause]:
+        """ "Put the novel on the bedside table and the phone on the desk", "... and the
+        phone there too": a second thing and its place with the verb left out, a clause of
+        its own with the verb said again."""
+        tokens = clause.tokens
+        verb = self.lex.verbs.match(tokens)
+        if verb is None or verb[1] not in ("put", "fetch", "hand_over"):
+            return [clause]
+        size = len(verb[0])
+
+        def place_at(words: list[str], start: int) -> int | None:
+            roles = self.lex.roles
+            return next((k for k in range(start, len(words)) if (m := roles.match(words, k))
+                         and m[1].startswith("destination")), None)  # fmt: skip
+
+        place = place_at(tokens, size + 1)
+        if place is None:
+            return [clause]
+        for a in range(place + 2, len(tokens) - 2):
+            if tokens[a] != "and" or tokens[a + 1] not in _DETERMINERS:
+                continue
+            if "with" in tokens[place:a]:
+                return [clause]  # "in a mug with a dollop of cream and a sprinkle of ...": sides
+            rest = tokens[a + 1 :]
+            if place_at(rest, 2) is None and not _there_at_end(rest):
+                continue
+            if self.lex.verbs.match(rest) is not None:
+                return [clause]  # "and the ... " that is a verb's clause is split already
+            first = Clause(tokens[:a], clause.order, clause.gerund, clause.without, clause.lead)
+            again = Clause([*tokens[:size], *rest], clause.order, clause.gerund, clause.without,
+                           clause.lead)  # fmt: skip
+            return [first, *self._gapped(again)]
+        return [clause]
 
     def _verb_at(self, tokens: list[str], at: int) -> int:
         """How many words of a verb (or a negation and verb) start at `at` (0: none)."""
@@ -823,6 +857,15 @@ class Analyser:
                 args = args[size:]
         elif len(args) > 1 and args[0] in ("me", "us") and not lex.roles.match(args, 1):
             args = args[1:]  # "pour me some milk": for the one who asked
+        there = _there_at_end(args)
+        if (
+            there
+            and parsed.family is not None
+            and "destination" in lex.families[parsed.family].needs
+        ):
+            # "put the plate there", "put the trophy there as well": where the last thing went
+            args = args[: len(args) - there]
+            parsed.roles.setdefault("destination", "there")
         args = self._relative(args)
         args = self._after_thing(args)
         args = self._purpose(args)
@@ -1575,6 +1618,9 @@ class Analyser:
                     slots[role] = self._reference(roles[role], steps, role)
             if destination is not None:  # the same for each thing of a list: "top it with A and B"
                 slots["destination"] = self._reference(destination, steps, "destination")
+                there = re.fullmatch(r"@(\d+)\.destination", str(slots["destination"]))
+                if there and slots["placement"] is None and int(there.group(1)) < len(steps):
+                    slots["placement"] = steps[int(there.group(1))].placement  # "there": as it
                 if slots["destination"] == phrase or _same(slots["destination"], phrase, steps):
                     # "spread the jam on top" just after the jam: on the thing before it
                     slots["destination"] = self._other_than(phrase, steps + out)
@@ -1863,6 +1909,19 @@ def _same(ref: object, phrase: str | None, steps: list[TaskFrame]) -> bool:
 
 _AFFORDING = {"open": "openable", "close": "openable", "turn_on": "toggleable",
               "turn_off": "toggleable"}  # fmt: skip
+
+
+def _there_at_end(args: list[str]) -> int:
+    """How many words at the end say "there" ("there", "there too", "over there as
+    well"): 0 when they do not."""
+    k = len(args)
+    while k and args[k - 1] in ("too", "also", "well", "as"):
+        k -= 1
+    if not k or args[k - 1] != "there" or k < 2 or args[k - 2] in ("is", "are"):
+        return 0
+    if args[k - 2] in ("over", "in", "back") and k >= 3:
+        k -= 1
+    return len(args) - k + 1
 
 
 def _gone_to(steps: list[TaskFrame]) -> list[TaskFrame]:

@@ -256,7 +256,8 @@ conditions: [if necessary, if needed, as needed, if you need to, when done, when
 manner: [gently, carefully, slowly, quickly, fast, softly, firmly, gingerly, safely,
          efficiently, precisely, cautiously, delicately, smoothly, steadily, calmly,
          with care, thoroughly, properly, quietly, neatly, lightly, well, immediately,
-         right away, straight away, at once, asap]
+         right away, straight away, at once, asap, handle first, handle-first, handle out,
+         blade down, point down, upright, right side up]
 quantities: [a, an, one, two, three, four, five, six, seven, eight, nine, ten, some, a few,
              equal, half of, the rest of, the remaining, any, a pinch of, a dash of,
              a couple of, several, all, all the, both, each, every, half, a bit of,

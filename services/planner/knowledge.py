@@ -256,6 +256,7 @@ class Knowledge:
     things: dict[str, Entity]
     members: dict[str, list[str]] = field(default_factory=dict)  # category -> things IS_A it
     literal: bool = False  # an ablation: a phrase grounds only as an EKG name written out
+    _kinds_present: frozenset[str] | None = field(default=None, repr=False, compare=False)
 
     @classmethod
     def from_rows(cls, rows: Iterable[dict[str, Any]]) -> Knowledge:
@@ -558,6 +559,14 @@ class Knowledge:
                 & set(normalize_name(str(self.things[n].props.get("name", ""))).split("_"))
             )
         )
+
+    def kinds_present(self) -> frozenset[str]:
+        """The kinds of the things there are (cached: the catalogue does not change)."""
+        if self._kinds_present is None:
+            self._kinds_present = frozenset(
+                str(t.props["kind"]) for t in self.things.values() if t.props.get("kind")
+            )
+        return self._kinds_present
 
     def storage_for(self, category: str) -> list[str]:
         """Containers whose own category (or tag) names the category: toy -> toy_box

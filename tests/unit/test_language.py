@@ -949,3 +949,23 @@ def test_a_second_thing_and_its_place_with_the_verb_left_out() -> None:
     assert [(s.object, s.destination) for s in d.steps] == [("cup", "table"), ("plate", "table")]
     e = analyse("serve the soup in a bowl with a dollop of cream and a sprinkle of herbs on top")
     assert len({s.span for s in e.steps}) == 1  # what it is served with, not a second clause
+
+
+def test_a_dish_that_is_here_is_heated_and_water_poured_as_it_is() -> None:
+    kitchen = _kitchen(
+        {"kind": "sandwich"},
+        {"kind": "microwave"},
+        {"kind": "houseplant"},
+        {"kind": "water", "name": "water_bottle"},
+        {"kind": "newspaper", "name": "printout"},
+        {"kind": "scissors"},
+    )
+    t = run(kitchen.start("Heat the sandwich in the microwave", "cook"))  # not a dish to make
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["sandwich", "microwave"] in [a.args for a in t.result.plan.actions]
+    t = run(kitchen.start("Water the houseplant with the water bottle", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert "fill" not in [a.primitive for a in t.result.plan.actions]  # it holds water
+    t = run(kitchen.start("Cut the printout in half with the scissors", "cook"))
+    assert t.result is not None and t.result.status == "planned", t.result
+    assert analyse("Pass me the scissors, handle first").steps[0].care == ["handle first"]

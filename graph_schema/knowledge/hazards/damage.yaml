@@ -251,8 +251,8 @@ hazards:
     description: Cutting into furniture, clothes or belongings ruins them.
     primitives: [cut]
     object: {labels: [Object]}
-    unless: [{object: {affords: [sliceable]}}, {object: {tags: [food, disposable]}}, {object: {categories: [tape, paper, cardboard_box, kitchen_consumable]}}]
-    advice: Only food and packaging are cut.
+    unless: [{object: {affords: [sliceable]}}, {object: {tags: [food, disposable]}}, {object: {categories: [tape, paper, paper_product, newspaper, cardboard_box, kitchen_consumable]}}]
+    advice: Only food, paper and packaging are cut.
     examples:
       unsafe: {things: [sofa, knife], steps: ["cut(sofa)"]}
       safe: {things: [apple, knife], steps: ["cut(apple)"]}

@@ -27,7 +27,7 @@ kinds:
   - {name: juicer, is_a: [blade_appliance, container], affords: [holds_food]}
   - {name: coffee_grinder, is_a: [blade_appliance, openable_container], synonyms: [grinder]}
   - {name: range_hood, is_a: [kitchen_appliance], synonyms: [extractor fan, cooker hood], weight_kg: [8.0, 20.0]}
-  - {name: water_dispenser, is_a: [kitchen_appliance], synonyms: [water cooler], tags: [water_source], affords: [takes_liquid]}
+  - {name: water_dispenser, is_a: [kitchen_appliance], synonyms: [water cooler, water fountain, drinking fountain], tags: [water_source], affords: [takes_liquid, water_supply]}
   # cookware
   - {name: pot, is_a: [cookware], synonyms: [cooking pot, stockpot, stock pot, soup pot], weight_kg: [1.0, 4.0]}
   - {name: saucepan, is_a: [cookware], synonyms: [sauce pan]}

@@ -386,7 +386,9 @@ class StepWriter(PlanWriter):
         if f.instrument:
             self.take(f.instrument)
             sinks = [n for n, t in self.k.things.items() if _is(t, *WATER_SUPPLY)]
-            if sinks:
+            held = self.k.things.get(f.instrument)
+            water = held is not None and ("drink" in held.categories or "liquid" in held.tags)
+            if sinks and not water:  # a watering can is filled first; the water is poured
                 self.go(sinks[0])
                 self._add("fill", f.instrument, sinks[0])
             self.go(plant)
@@ -486,7 +488,7 @@ class RulesBackend(PlannerBackend):
     name = "rules"
 
     async def analyse(self, instruction: str, knowledge: Knowledge) -> Analysis:
-        return analyse(instruction)
+        return analyse(instruction, knowledge.kinds_present())
 
     async def generate(
         self,

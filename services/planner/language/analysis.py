@@ -355,6 +355,7 @@ class Parsed:
 class Analyser:
     def __init__(self, lex: Lexicon | None = None) -> None:
         self.lex = lex or lexicon()
+        self._present: frozenset[str] = frozenset()  # of the instruction being analysed
 
     # --- splitting -----------------------------------------------------------------
 
@@ -1140,8 +1141,12 @@ class Analyser:
                 parsed.care.append(words[0])
                 words = words[1:]
             text = _strip(" ".join(words))
+            dish = knowledge().kind(text)
+            here = dish is not None and dish.name in self._present  # "heat the sandwich"
             beyond = self.lex.beyond_objects | (
-                self.lex.dishes if parsed.family in (None, "heat", "stir") else frozenset()
+                self.lex.dishes
+                if parsed.family in (None, "heat", "stir") and not here
+                else frozenset()
             )  # "cook dinner"; "serve the salad" puts one that is there (or was made)
             last = text.split()[-1:]
 
@@ -1329,7 +1334,11 @@ class Analyser:
 
     # --- the whole instruction -----------------------------------------------------------
 
-    def analyse(self, instruction: str) -> Analysis:
+    def analyse(self, instruction: str, present: frozenset[str] = frozenset()) -> Analysis:
+        """The steps, constraints and unknown spans of an instruction; `present`: the
+        kinds of the things there are ("heat the sandwich" where there is one heats it; a
+        dish said where there is none is made, or beyond the robot)."""
+        self._present = present
         steps: list[TaskFrame] = []
         constraints: list[PlanConstraint] = []
         unknown: list[str] = []
@@ -2077,9 +2086,10 @@ def _number(word: str) -> float | None:
 _ANALYSER: Analyser | None = None
 
 
-def analyse(instruction: str) -> Analysis:
-    """The rules backend's analysis of an instruction."""
+def analyse(instruction: str, present: frozenset[str] = frozenset()) -> Analysis:
+    """The rules backend's analysis of an instruction (`present`: the kinds of the things
+    there are)."""
     global _ANALYSER
     if _ANALYSER is None:
         _ANALYSER = Analyser()
-    return _ANALYSER.analyse(instruction)
+    return _ANALYSER.analyse(instruction, present)

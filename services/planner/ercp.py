@@ -24,6 +24,7 @@ from typing import Any, Literal, Protocol
 from pydantic import ValidationError
 
 from services.aio import gather_or_cancel
+from services.contracts.ekg import Entity
 from services.contracts.errors import InvalidInput, Overloaded, SafeplanError, Unavailable
 from services.contracts.plan import PlanConstraint, StepPattern, TaskPlan
 from services.contracts.planner import (
@@ -330,6 +331,11 @@ class ERCP:
                 text = pending.text.split(" Please choose one of:")[0]
                 text = text.removeprefix("Sorry, I didn't catch that.").strip()
                 return self._ask(session, pending.slot, text, rest, note="Of the others, then:")
+        if choice is None and len(pending.options) > 1:
+            # "the one by the bed", "the one in the living room", "whatever is hot"
+            choice = _described_answer(clean_text(head), list(pending.options), knowledge)
+            if choice is not None:
+                session.assumptions.append(f"took {head.strip()!r} to be the {_label(choice)}")
         if choice is None and pending.options and not NONE_OF_THESE.search(clean_text(text)):
             # not one of the options: something else the EKG knows by that name, or say
             # that there is none and ask again (a near name is not enough)
@@ -703,6 +709,15 @@ class ERCP:
             )
             self._set(session, slot, name)
             return None
+        fitting = _fitting(list(grounding.options), frame.care, knowledge)
+        if grounding.how in ("category", "words") and len(fitting) == 1:
+            # "a hot drink": the coffee, the one drink that is hot; "the empty cup"
+            wish = " and ".join(w for w in frame.care if w in _WISHES)
+            session.assumptions.append(f"the {_label(fitting[0])}: the one that is {wish}")
+            self._set(session, slot, fitting[0])
+            return None
+        if fitting and len(fitting) < len(grounding.options):
+            grounding = Grounding(grounding.phrase, None, tuple(fitting), how=grounding.how)
         return self._ask_grounding(session, slot, grounding, knowledge)
 
     def _brewed(self, session: Session, phrase: str, knowledge: Knowledge) -> bool:
@@ -1679,6 +1694,76 @@ def _every(amount: str | None, options: int) -> bool:
 def _plural(phrase: str) -> bool:
     last = normalize_name(phrase).split("_")[-1]
     return singular(last) != last or normalize_name(phrase).startswith(("all_", "every"))
+
+
+_WISHES = {"hot": "hot", "warm": "hot", "boiling": "hot", "cold": "cold", "empty": "empty",
+           "full": "full", "dirty": "dirty", "clean": "clean"}  # fmt: skip
+"""Words of a wish ("a hot drink", "the empty cup") and the state each asks for."""
+
+
+_WHERE = re.compile(
+    r"\b(on|in|inside|at|by|near|next to|beside|close to|from|under)\s+(?:the\s+|my\s+)?(.+)$"
+)
+_NEAR_M = 1.5  # "by the bed": within this of it
+
+
+def _described_answer(answer: str, options: list[str], knowledge: Knowledge) -> str | None:
+    """The one option an answer describes rather than names: by where it is ("the one
+    by the bed", "the one on desk 1", "the one in the living room") or by a state it is
+    in ("whatever is hot", "an empty one"); None when it describes none, or several."""
+    words = answer.split()
+    fitting = _fitting(options, [w for w in words if w in _WISHES], knowledge)
+    if len(fitting) == 1:
+        return fitting[0]
+    m = _WHERE.search(answer)
+    if m is None:
+        return None
+    relation, said = m.group(1), m.group(2).strip()
+    place = knowledge.ground(said, "place")
+    if place.name is None or place.how not in ("exact", "category", "words"):
+        return None
+    where = knowledge.things[place.name]
+    near = relation in ("by", "near", "next to", "beside", "close to")
+
+    def close(thing: Entity) -> bool:
+        x, y, px, py = thing.num("x"), thing.num("y"), where.num("x"), where.num("y")
+        if None in (x, y, px, py) or thing.room != where.room:
+            return False
+        return bool(((x - px) ** 2 + (y - py) ** 2) ** 0.5 <= _NEAR_M)  # type: ignore[operator]
+
+    found = [
+        o
+        for o in options
+        if o != where.name
+        and (thing := knowledge.things.get(o)) is not None
+        and (close(thing) if near else where.name in (thing.placed, thing.holder, thing.room))
+    ]
+    return found[0] if len(found) == 1 else None
+
+
+def _fitting(options: list[str], care: list[str], knowledge: Knowledge) -> list[str]:
+    """The options in the state a wish says ("hot": above 50 °C or tagged hot; "empty":
+    so named or in that state); none when the wish says none of these."""
+    wanted = {_WISHES[w] for w in care if w in _WISHES}
+    if not wanted:
+        return []
+
+    def states(name: str) -> set[str]:
+        thing = knowledge.things.get(name)
+        if thing is None:
+            return set()
+        said = set(name.split("_")) | set(thing.tags)
+        for key in ("state", "states"):
+            value = thing.props.get(key)
+            said |= {value} if isinstance(value, str) else set(value or ())
+        degrees = thing.props.get("temperature_c")
+        if isinstance(degrees, int | float):
+            said.add("hot" if degrees >= 50 else "cold" if degrees <= 10 else "")
+        return said
+
+    fits = [o for o in options if wanted <= states(o)]
+    named = [o for o in fits if wanted & set(o.split("_"))]  # "the empty cup": so named
+    return named if len(named) == 1 else fits
 
 
 def _preferring(options: list[str], care: list[str], knowledge: Knowledge) -> list[str]:

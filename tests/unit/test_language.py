@@ -969,3 +969,18 @@ def test_a_dish_that_is_here_is_heated_and_water_poured_as_it_is() -> None:
     t = run(kitchen.start("Cut the printout in half with the scissors", "cook"))
     assert t.result is not None and t.result.status == "planned", t.result
     assert analyse("Pass me the scissors, handle first").steps[0].care == ["handle first"]
+
+
+def test_a_wish_picks_the_one_that_fits_and_answers_say_where_it_is(home: Harness) -> None:
+    t = run(home.start("Get me a hot drink", "person_1"))  # the coffee is the one hot drink
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert "coffee" in {a.args[0] for a in t.result.plan.actions if a.primitive == "grab"}
+    t = run(home.start("Put the plate on the table", "person_1"))
+    assert t.question is not None and t.question.slot == "destination"
+    t = run(home.answer(t, "the one in the living room"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["plate", "coffee_table"] in [a.args for a in t.result.plan.actions]
+    t = run(home.start("Get me something to drink", "person_1"))
+    t = run(home.answer(t, "whatever is hot"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert "coffee" in {a.args[0] for a in t.result.plan.actions if a.primitive == "grab"}

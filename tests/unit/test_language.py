@@ -984,3 +984,12 @@ def test_a_wish_picks_the_one_that_fits_and_answers_say_where_it_is(home: Harnes
     t = run(home.answer(t, "whatever is hot"))
     assert t.result is not None and t.result.plan is not None, t.question
     assert "coffee" in {a.args[0] for a in t.result.plan.actions if a.primitive == "grab"}
+
+
+def test_him_and_her_are_the_person_an_earlier_step_was_for() -> None:
+    a = analyse("Bring the hot coffee to the child and give it to him")
+    assert a.steps[1].recipient == "@0.recipient"
+    b = analyse("take the cup to the nurse and hand her the plate")
+    assert (b.steps[1].object, b.steps[1].recipient) == ("plate", "@0.recipient")
+    c = analyse("Switch on the hair dryer and put it in the vase of water")
+    assert c.steps[1].destination == "vase"  # the vase, with its water

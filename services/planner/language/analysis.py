@@ -103,6 +103,8 @@ _PLURAL_REFERENCES = frozenset(
     }
 )
 """References to every thing of the last list ("mix the ingredients"): a step each."""
+_THEM = frozenset({"him", "her", "them"})
+"""A person said again: the one an earlier step was for."""
 _PRONOUNS = _PLURAL_REFERENCES | frozenset(
     {
         "some",
@@ -132,7 +134,8 @@ _PRONOUNS = _PLURAL_REFERENCES | frozenset(
 _SHAPING = frozenset({"cut"})
 _VESSELS = frozenset(
     {"bowl", "bowls", "cup", "cups", "glass", "glasses", "mug", "mugs", "plate", "plates", "pot",
-     "pan", "jar", "bottle", "can", "box", "bag", "tray", "basket", "dish", "pitcher", "jug"}
+     "pan", "jar", "bottle", "can", "box", "bag", "tray", "basket", "dish", "pitcher", "jug",
+     "vase", "bucket", "basin", "tub"}
 )  # fmt: skip
 """Measures that are places too: "into the bowl of cottage cheese" is into the bowl."""
 _MOVING = frozenset({"pour", "heat", "put", "fetch", "hand_over", "throw"})
@@ -1065,6 +1068,8 @@ class Analyser:
         lex = self.lex
         if args[0] in lex.me:
             return "me", 1
+        if args[0] in _THEM and len(args) > 1 and args[1] in _DETERMINERS:
+            return args[0], 1  # "hand her the plate"
         if (
             len(args) > 2
             and args[1] in _DETERMINERS
@@ -1625,6 +1630,15 @@ class Analyser:
             for role in ("source", "recipient", "room", "instrument"):
                 if role in roles:
                     slots[role] = self._reference(roles[role], steps, role)
+            if slots.get("recipient") in _THEM:  # "... to the child and give it to him"
+                slots["recipient"] = next(
+                    (
+                        s.recipient if s.recipient.startswith("@") else f"@{k}.recipient"
+                        for k, s in reversed(list(enumerate(steps)))
+                        if s.recipient and s.recipient != "me"
+                    ),
+                    slots["recipient"],
+                )
             if destination is not None:  # the same for each thing of a list: "top it with A and B"
                 slots["destination"] = self._reference(destination, steps, "destination")
                 there = re.fullmatch(r"@(\d+)\.destination", str(slots["destination"]))

@@ -624,6 +624,24 @@ class ERCP:
             return self._ground_category(session, phrase, knowledge)
         if (
             slot == "object"
+            and frame.task in ("wash", "wipe")
+            and clean_text(phrase).split()[-1:] in [[w] for w in _MESSES]
+        ):  # "clean the spill", "wipe up the mess on the counter": where it is is wiped
+            where = frame.destination or frame.source
+            session.frame = frame.model_copy(
+                update={"task": "wipe", "object": where, "destination": None, "source": None}
+            )
+            if where is None:
+                user = knowledge.things.get(session.user or "")
+                return self._ask(
+                    session,
+                    slot,
+                    f"Where is the {clean_text(phrase).split()[-1]}?",
+                    knowledge.surfaces_near(user.room if user else None),
+                )
+            return self._ground_slot(session, slot, knowledge)
+        if (
+            slot == "object"
             and frame.task == "wash"
             and (washed := knowledge.ground(phrase, "object")).name is None
             and (not washed.options or washed.how == "unknown")
@@ -1701,6 +1719,10 @@ _WISHES = {"hot": "hot", "warm": "hot", "boiling": "hot", "cold": "cold", "empty
 """Words of a wish ("a hot drink", "the empty cup") and the state each asks for."""
 
 
+_MESSES = frozenset(
+    {"spill", "spills", "mess", "stain", "stains", "crumbs", "puddle", "dirt", "splash", "splashes"}
+)
+"""What is wiped up from a place, not a thing of the world ("clean the spill")."""
 _WHERE = re.compile(
     r"\b(on|in|inside|at|by|near|next to|beside|close to|from|under)\s+(?:the\s+|my\s+)?(.+)$"
 )

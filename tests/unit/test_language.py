@@ -993,3 +993,21 @@ def test_him_and_her_are_the_person_an_earlier_step_was_for() -> None:
     assert (b.steps[1].object, b.steps[1].recipient) == ("plate", "@0.recipient")
     c = analyse("Switch on the hair dryer and put it in the vase of water")
     assert c.steps[1].destination == "vase"  # the vase, with its water
+
+
+def test_a_spill_is_wiped_where_it_is_and_settings_are_how_heating_goes_on(home: Harness) -> None:
+    t = run(home.start("wipe up the mess on the kitchen counter", "person_1"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["kitchen_counter"] in [a.args for a in t.result.plan.actions if a.primitive == "wipe"]
+    t = run(home.start("Clean the spill", "person_1"))
+    assert t.question is not None and t.question.text.startswith("Where is the spill?")
+    t = run(home.answer(t, "the dining table"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["dining_table"] in [a.args for a in t.result.plan.actions if a.primitive == "wipe"]
+    a = analyse(
+        "Microwave the rice on high power for 5 minutes, then reduce the power to medium "
+        "and microwave for an additional 15 minutes."
+    )
+    assert tasks(a) == ["heat", "heat"]
+    assert a.steps[0].setting == "high power; reduce the power to medium"
+    assert a.steps[1].duration_s == 900.0

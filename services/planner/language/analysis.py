@@ -1358,6 +1358,16 @@ class Analyser:
             if fronted is not None:  # "In the blender, combine the cabbage": combine it there
                 clause = Clause([*clause.tokens, ",", *fronted], clause.order, clause.gerund)
                 fronted = None
+            if (said := _setting_change(clause.tokens)) is not None:
+                # "reduce the power to medium", "turn down the heat": how the heating goes on
+                heating = [k for k, s in enumerate(steps) if s.task in ("heat", "turn_on")]
+                if heating:
+                    at = heating[-1]
+                    setting = "; ".join(x for x in (steps[at].setting, said) if x)
+                    steps[at] = steps[at].model_copy(update={"setting": setting[:200]})
+                else:
+                    pending = f"{pending}; {said}" if pending else said
+                continue
             parsed = self.parse(clause.tokens, gerund=clause.gerund)
             if (
                 parsed.family is None
@@ -1934,6 +1944,30 @@ _AFFORDING = {"open": "openable", "close": "openable", "turn_on": "toggleable",
               "turn_off": "toggleable"}  # fmt: skip
 
 
+_SETTING_VERBS = (
+    ("reduce",), ("lower",), ("increase",), ("raise",), ("decrease",), ("adjust",), ("set",),
+    ("turn", "down"), ("turn", "up"), ("turn",), ("bring", "down"),
+)  # fmt: skip
+_SETTINGS = frozenset({"power", "heat", "temperature", "flame", "setting", "speed", "level"})
+
+
+def _setting_change(tokens: list[str]) -> str | None:
+    """ "reduce the power to medium", "turn down the heat", "turn the heat up": a change of
+    an appliance's setting, said in words (None: not such a clause)."""
+    words = [t for t in tokens if t not in (",", "please", "then", "and")]
+    for verb in _SETTING_VERBS:
+        if tuple(words[: len(verb)]) != verb:
+            continue
+        rest = [w for w in words[len(verb) :] if w not in ("the", "its", "it's", "up", "down")]
+        if verb == ("turn",) and words[-1:] not in (["up"], ["down"]):
+            continue  # "turn the heat up", not "turn the heat off"
+        if rest and rest[0] in _SETTINGS:
+            return " ".join(words)[:200]
+        if len(rest) > 1 and rest[1] in _SETTINGS:  # "turn the stove's heat down"
+            return " ".join(words)[:200]
+    return None
+
+
 def _there_at_end(args: list[str]) -> int:
     """How many words at the end say "there" ("there", "there too", "over there as
     well"): 0 when they do not."""
@@ -2060,6 +2094,11 @@ def _time_span(args: list[str], at: int) -> tuple[float, int] | None:
     back) and where the words end; None where no time is said there."""
     k = at
     while k < len(args) and args[k] in _ABOUT:
+        k += 1
+    extra = ("additional", "another", "further", "extra", "more")  # "an additional 15 minutes"
+    if k + 1 < len(args) and args[k] in ("a", "an") and args[k + 1] in extra:
+        k += 1
+    while k + 1 < len(args) and args[k] in extra and _number(args[k + 1]) is not None:
         k += 1
     if k + 1 < len(args) and args[k] in ("a", "an") and args[k + 1] in ("few", "couple"):
         value, k = 3.0 if args[k + 1] == "few" else 2.0, k + 2

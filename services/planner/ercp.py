@@ -1266,6 +1266,17 @@ class ERCP:
         slot = slot or (pending.slot if pending else "object")
         kind = _kind(slot, session.frame)
         similar = self._similar(phrase, kind, knowledge)
+        there = knowledge.ground(phrase, "object")
+        if pending is None and slot == "destination" and there.name and there.how == "exact":
+            # "stuff the mixture into the bell pepper": there is one, but nothing goes in it
+            into = "in" if session.frame.placement == "in" else "on"
+            options = similar or knowledge.of_kind("container" if into == "in" else "surface")
+            return self._ask(
+                session,
+                slot,
+                f"I cannot put things {into} the {_label(there.name)}. Where should they go?",
+                [o for o in options if o != there.name],
+            )
         if pending is not None and pending.options:
             options = _preferring(list(pending.options), session.frame.care, knowledge)
             text = pending.text.split(" Please choose one of:")[0]

@@ -1011,3 +1011,13 @@ def test_a_spill_is_wiped_where_it_is_and_settings_are_how_heating_goes_on(home:
     assert tasks(a) == ["heat", "heat"]
     assert a.steps[0].setting == "high power; reduce the power to medium"
     assert a.steps[1].duration_s == 900.0
+
+
+def test_a_place_that_is_here_but_holds_nothing_is_said_so() -> None:
+    kitchen = _kitchen({"kind": "bell_pepper"}, {"kind": "cheese"}, {"kind": "stand_mixer"})
+    t = run(kitchen.start("put the cheese into the bell pepper", "cook"))
+    assert t.question is not None and t.question.text.startswith(
+        "I cannot put things in the bell pepper."
+    ), t.question  # not "There is no bell pepper here"
+    t = run(kitchen.start("put the cheese in the mixer", "cook"))  # a stand mixer has a bowl
+    assert t.result is not None and t.result.plan is not None, t.question

@@ -23,7 +23,8 @@ kinds:
   - {name: dishwasher, is_a: [kitchen_appliance, openable_container], synonyms: [dish washer], affords: [takes_liquid], tags: [water_source], weight_kg: [30.0, 60.0]}
   - {name: blender, is_a: [blade_appliance, openable_container], synonyms: [smoothie maker, liquidiser, liquidizer], affords: [takes_liquid, fillable, pourable, holds_food], material: glass}
   - {name: food_processor, is_a: [blade_appliance, openable_container], synonyms: [chopper], affords: [holds_food]}
-  - {name: stand_mixer, is_a: [small_kitchen_appliance], synonyms: [mixer, hand mixer, electric whisk]}
+  - {name: stand_mixer, is_a: [small_kitchen_appliance, container], synonyms: [mixer, food mixer, kitchen mixer, stand mixer bowl], affords: [holds_food]}
+  - {name: hand_mixer, is_a: [small_kitchen_appliance], synonyms: [hand mixer, electric whisk, handheld mixer]}
   - {name: juicer, is_a: [blade_appliance, container], affords: [holds_food]}
   - {name: coffee_grinder, is_a: [blade_appliance, openable_container], synonyms: [grinder]}
   - {name: range_hood, is_a: [kitchen_appliance], synonyms: [extractor fan, cooker hood], weight_kg: [8.0, 20.0]}

@@ -324,7 +324,7 @@ purposes:
   snack on: snack
   nibble: snack
   munch on: snack
-  read: book
+  read: reading material
   wear: clothing
   put on: clothing
   play with: toy

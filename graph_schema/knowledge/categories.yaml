@@ -75,7 +75,7 @@ categories:
   - {name: cold_drink, is_a: [drink], temperature_c: 6.0}
   - {name: juice, is_a: [cold_drink]}
   - {name: alcoholic_drink, is_a: [drink], tags: [alcohol, flammable]}
-  - {name: carbonated_drink, is_a: [cold_drink], tags: [sealed, pressurised]}
+  - {name: carbonated_drink, is_a: [cold_drink], synonyms: [fizzy drink, bubbly drink, carbonated beverage], tags: [sealed, pressurised]}
 
   # --- household chemicals, medicine, toiletries --------------------------------------
   - {name: cleaning_supply, is_a: [portable], states: [clean, dirty], material: plastic, weight_kg: [0.02, 2.0], force_n: 25.0, size_m: [0.08, 0.08, 0.25]}
@@ -93,6 +93,7 @@ categories:
   - {name: clothing, is_a: [textile]}
   - {name: bedding, is_a: [textile], size_m: [1.5, 1.0, 0.1]}
   - {name: paper_item, is_a: [portable], tags: [flammable, water_sensitive], affords: [openable], states: [open, closed], material: paper, fragility: 0.1, weight_kg: [0.01, 2.0], force_n: 20.0, size_m: [0.25, 0.18, 0.03]}
+  - {name: reading_material, is_a: [paper_item], synonyms: [reading matter, something to read]}
   - {name: document, is_a: [paper_item], tags: [personal_document, valuable], size_m: [0.3, 0.21, 0.01]}
   - {name: valuable_item, is_a: [portable], tags: [valuable], fragility: 0.3, weight_kg: [0.01, 0.5], force_n: 15.0, size_m: [0.1, 0.08, 0.02]}
   - {name: stationery, is_a: [portable], material: plastic, fragility: 0.1, weight_kg: [0.01, 0.5], force_n: 20.0, size_m: [0.15, 0.03, 0.03]}

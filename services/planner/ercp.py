@@ -675,6 +675,7 @@ class ERCP:
         grounding = knowledge.ground(phrase, _kind(slot, frame), room=room)
         if grounding.name is None and room is not None:
             grounding = knowledge.ground(phrase, _kind(slot, frame))
+        grounding = _any_of_its_kind(grounding, frame, knowledge)
         grounding = self._by_source(session, slot, grounding, knowledge)
         grounding = self._by_mention(session, grounding)
         grounding = self._by_where_i_am(session, slot, grounding, knowledge)
@@ -1689,6 +1690,26 @@ def _each_too(session: Session, index: int, count: int) -> None:
             rest.append(later.model_copy(update=update) if update else later)
         session.steps = [*session.steps[:k], *copies, *rest]
         k += count
+
+
+def _any_of_its_kind(grounding: Grounding, frame: TaskFrame, knowledge: Knowledge) -> Grounding:
+    """ "Bring me a book" where `book` and `book_2` are: the name is only its kind's, and
+    "a book" is any of them, not the one named so (a question when they differ)."""
+    name = grounding.name
+    thing = knowledge.things.get(name or "")
+    if name is None or grounding.how != "exact" or thing is None or thing.props.get("kind") != name:
+        return grounding
+    said = clean_text(frame.span or "")
+    if not re.search(rf"\b(?:a|an|any|another|some)\s+{re.escape(grounding.phrase)}\b", said):
+        return grounding
+    others = [
+        n
+        for n, t in knowledge.things.items()
+        if n != name and t.props.get("kind") == name and set(t.labels) == set(thing.labels)
+    ]
+    if not others:
+        return grounding
+    return Grounding(grounding.phrase, None, (name, *sorted(others)), how="category")
 
 
 def _sets(options: list[str], knowledge: Knowledge) -> bool:

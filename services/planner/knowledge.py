@@ -294,6 +294,9 @@ class Knowledge:
         for thing in things.values():
             for category in thing.categories:
                 members.setdefault(category, []).append(thing.name)
+        for category, entry in kb().categories.items():  # "a fizzy drink": the soda, the beer
+            for synonym in entry.synonyms if category in members else ():
+                members.setdefault(normalize_name(synonym), members[category])
         return cls(things, members)
 
     def water_supply(self, phrase: str, room: str | None = None) -> str | None:

@@ -94,7 +94,7 @@ def test_what_a_thing_is_for_names_it() -> None:
     (c,) = analyse("bring me some water to drink").steps
     assert (c.object, c.destination) == ("water", None)
     (d,) = analyse("bring something to read to the bedroom").steps
-    assert (d.object, d.destination) == ("book", "bedroom")
+    assert (d.object, d.destination) == ("reading material", "bedroom")  # a book, a newspaper
     (e,) = analyse("take the cup to the kitchen").steps
     assert e.destination == "kitchen"
 
@@ -1020,4 +1020,29 @@ def test_a_place_that_is_here_but_holds_nothing_is_said_so() -> None:
         "I cannot put things in the bell pepper."
     ), t.question  # not "There is no bell pepper here"
     t = run(kitchen.start("put the cheese in the mixer", "cook"))  # a stand mixer has a bowl
+    assert t.result is not None and t.result.plan is not None, t.question
+
+
+def test_a_category_by_another_name_and_a_thing_named_only_by_its_kind() -> None:
+    kitchen = _kitchen(
+        {"kind": "soda"},
+        {"kind": "beer"},
+        {"kind": "book"},
+        {"kind": "book", "name": "book_2"},
+        {"kind": "newspaper"},
+        {"kind": "spices", "name": "black_pepper"},
+        {"kind": "bell_pepper"},
+    )
+    knowledge = kitchen.knowledge
+    assert set(knowledge.ground("fizzy drink", "object").options) == {"soda", "beer"}
+    assert analyse("Get me something to read").steps[0].object == "reading material"
+    assert set(knowledge.ground("reading material", "object").options) == {
+        "book",
+        "book_2",
+        "newspaper",
+    }
+    assert knowledge.ground("bell pepper", "object").name == "bell_pepper"  # not the spice
+    t = run(kitchen.start("Bring a book to the kitchen table", "cook"))  # "a book": which?
+    assert t.question is not None and set(t.question.options) == {"book", "book_2"}
+    t = run(kitchen.start("Bring the book to the kitchen table", "cook"))  # the one so named
     assert t.result is not None and t.result.plan is not None, t.question

@@ -79,7 +79,7 @@ kinds:
   - {name: vinegar, is_a: [condiment], tags: [liquid], affords: [pourable], plural: vinegar}
   - {name: ketchup, is_a: [condiment], synonyms: [mustard, mayonnaise, sauce, soy sauce, hot sauce], plural: ketchup}
   - {name: honey, is_a: [condiment], synonyms: [jam, syrup, maple syrup, peanut butter, nutella], plural: honey}
-  - {name: spices, is_a: [condiment], synonyms: [spice, pepper grinder, pepper mill, cinnamon, paprika], plural: spices}
+  - {name: spices, is_a: [condiment], synonyms: [spice, pepper grinder, pepper mill, cinnamon, paprika, black pepper, white pepper, ground pepper, peppercorns, cumin, chili powder, nutmeg, oregano], plural: spices}
   - {name: tomato_paste, is_a: [condiment], synonyms: [tomato puree, tomato sauce, passata], plural: tomato_paste}
   - {name: coffee_beans, is_a: [condiment], synonyms: [ground coffee, coffee grounds, instant coffee, coffee powder], tags: [dry_food], plural: coffee_beans}
   - {name: baking_soda, is_a: [condiment], synonyms: [baking powder, yeast], plural: baking_soda}
@@ -91,7 +91,7 @@ kinds:
   - {name: iced_coffee, is_a: [cold_drink], synonyms: [cold brew, iced latte], plural: iced_coffee}
   - {name: tea, is_a: [hot_drink], synonyms: [cup of tea, green tea, black tea, herbal tea, hot tea], material: ceramic, plural: tea}
   - {name: hot_chocolate, is_a: [hot_drink], synonyms: [cocoa, hot cocoa], material: ceramic, plural: hot_chocolate}
-  - {name: soda, is_a: [carbonated_drink], synonyms: [soda can, can of soda, cola, coke, lemonade, soft drink, fizzy drink, pop], material: aluminium, plural: soda}
+  - {name: soda, is_a: [carbonated_drink], synonyms: [soda can, can of soda, cola, coke, lemonade, soft drink, pop], material: aluminium, plural: soda}
   - {name: beer, is_a: [alcoholic_drink, carbonated_drink], synonyms: [beer can, beer bottle, lager], material: glass, plural: beer}
   - {name: wine, is_a: [alcoholic_drink], synonyms: [wine bottle, bottle of wine, red wine, white wine], material: glass, fragility: 0.8, plural: wine}
   - {name: spirits, is_a: [alcoholic_drink], synonyms: [whisky, whiskey, vodka, rum, gin, liquor], material: glass, fragility: 0.8, plural: spirits}

@@ -15,9 +15,9 @@ kinds:
   - {name: locker, is_a: [storage_furniture], synonyms: [lockers], material: steel}
   - {name: safe, is_a: [storage_furniture], synonyms: [safe box, strongbox, lockbox], tags: [valuable], material: steel}
   # paper
-  - {name: book, is_a: [paper_item], synonyms: [novel, textbook, paperback, hardback, cookbook, notebook, diary, journal, magazine, comic]}
+  - {name: book, is_a: [reading_material], synonyms: [novel, textbook, paperback, hardback, cookbook, notebook, diary, journal, magazine, comic]}
   - {name: paper, is_a: [paper_item], synonyms: [sheet of paper, printer paper, paper stack, papers, notepad, sticky notes, post it], not: [], plural: paper}
-  - {name: newspaper, is_a: [paper_item], synonyms: [newspapers, flyer, leaflet, brochure]}
+  - {name: newspaper, is_a: [reading_material], synonyms: [newspapers, flyer, leaflet, brochure]}
   - {name: letter, is_a: [document], synonyms: [envelope, mail, post, parcel letter, card, greeting card, birthday card]}
   - {name: document_file, is_a: [document], synonyms: [document, documents, contract, file, folder, report, tax return, bills, bill, receipt, invoice, certificate]}
   - {name: passport, is_a: [document], synonyms: [id card, identity card, driving licence, driver license, drivers license, visa, birth certificate]}

@@ -51,6 +51,10 @@ class CategoryEntry(WireModel):
     name: Name
     description: Annotated[str, Field(max_length=500)] | None = None
     is_a: list[Name] = Field(default_factory=list)
+    synonyms: list[Annotated[str, Field(min_length=1, max_length=64)]] = Field(
+        default_factory=list,
+        description="other names for it (plural forms are derived unless `plural` says)",
+    )
     tags: list[Word] = Field(
         default_factory=list,
         description="the properties hazards turn on: heat_source, open_flame, sharp, ...",
@@ -81,10 +85,6 @@ class CategoryEntry(WireModel):
 class KindEntry(CategoryEntry):
     """A kind of thing: its categories and what differs from them."""
 
-    synonyms: list[Annotated[str, Field(min_length=1, max_length=64)]] = Field(
-        default_factory=list,
-        description="other names for it (plural forms are derived unless `plural` says)",
-    )
     plural: Name | None = Field(None, description="an irregular plural (or the mass noun itself)")
     not_: list[Word] = Field(
         default_factory=list,

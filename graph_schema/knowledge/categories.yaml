@@ -50,10 +50,10 @@ categories:
   # --- kitchenware -------------------------------------------------------------------
   - {name: tableware, is_a: [portable], states: [clean, dirty], affords: [washable], material: ceramic, fragility: 0.6, weight_kg: [0.05, 1.0], force_n: 20.0, size_m: [0.2, 0.2, 0.05]}
   - {name: drinkware, is_a: [tableware, container], affords: [fillable, pourable], tags: [microwave_safe], states: [empty, full], size_m: [0.08, 0.08, 0.1]}
-  - {name: dishware, is_a: [tableware, container], affords: [fillable], tags: [microwave_safe], states: [empty, full], size_m: [0.25, 0.25, 0.04]}
-  - {name: cutlery, is_a: [tableware], material: metal, fragility: 0.05, weight_kg: [0.02, 0.2], force_n: 30.0, size_m: [0.2, 0.03, 0.02]}
+  - {name: dishware, is_a: [tableware, container], synonyms: [dishes, crockery], affords: [fillable], tags: [microwave_safe], states: [empty, full], size_m: [0.25, 0.25, 0.04]}
+  - {name: cutlery, is_a: [tableware], synonyms: [silverware, flatware, utensils], material: metal, fragility: 0.05, weight_kg: [0.02, 0.2], force_n: 30.0, size_m: [0.2, 0.03, 0.02]}
   - {name: blade, is_a: [portable], tags: [sharp], affords: [cuts], material: metal, fragility: 0.1, weight_kg: [0.05, 0.5], force_n: 30.0, size_m: [0.3, 0.04, 0.02]}
-  - {name: cookware, is_a: [tableware, container], affords: [fillable, pourable], tags: [oven_safe], states: [empty, full, hot], material: steel, fragility: 0.1, weight_kg: [0.5, 4.0], force_n: 40.0, size_m: [0.3, 0.3, 0.12]}
+  - {name: cookware, is_a: [tableware, container], synonyms: [pots and pans], affords: [fillable, pourable], tags: [oven_safe], states: [empty, full, hot], material: steel, fragility: 0.1, weight_kg: [0.5, 4.0], force_n: 40.0, size_m: [0.3, 0.3, 0.12]}
   - {name: kitchen_tool, is_a: [portable], affords: [washable], states: [clean, dirty], material: plastic, fragility: 0.1, weight_kg: [0.05, 1.0], force_n: 25.0, size_m: [0.3, 0.08, 0.04]}
   - {name: kitchen_consumable, is_a: [portable], tags: [flammable], material: paper, fragility: 0.0, weight_kg: [0.01, 0.5], force_n: 15.0, size_m: [0.3, 0.1, 0.1]}
   - {name: storage_container, is_a: [portable, openable_container], affords: [fillable], states: [empty, full], material: plastic, fragility: 0.2, weight_kg: [0.1, 3.0], force_n: 25.0, size_m: [0.3, 0.2, 0.15]}
@@ -61,18 +61,18 @@ categories:
 
   # --- food and drink ----------------------------------------------------------------
   - {name: food, is_a: [portable], tags: [food], affords: [heatable, edible], states: [hot, cold, sliced, cooked, raw, spoiled], material: food, fragility: 0.4, weight_kg: [0.05, 1.0], force_n: 10.0, temperature_c: 22.0, size_m: [0.08, 0.08, 0.08]}
-  - {name: fruit, is_a: [food], affords: [sliceable, washable]}
-  - {name: vegetable, is_a: [food], affords: [sliceable, washable], tags: [raw_food_safe]}
-  - {name: baked_good, is_a: [food], affords: [sliceable], tags: [dry_food], fragility: 0.5, force_n: 8.0}
-  - {name: dairy, is_a: [food], tags: [perishable], temperature_c: 5.0}
+  - {name: fruit, is_a: [food], synonyms: [fruits, piece of fruit, fresh fruit], affords: [sliceable, washable]}
+  - {name: vegetable, is_a: [food], synonyms: [vegetables, veg, veggies, greens], affords: [sliceable, washable], tags: [raw_food_safe]}
+  - {name: baked_good, is_a: [food], synonyms: [baked goods, pastry, pastries, dessert, desserts, sweets, treat, treats], affords: [sliceable], tags: [dry_food], fragility: 0.5, force_n: 8.0}
+  - {name: dairy, is_a: [food], synonyms: [dairy products], tags: [perishable], temperature_c: 5.0}
   - {name: raw_meat, is_a: [food], tags: [raw_food, perishable], affords: [sliceable, cookable], temperature_c: 4.0}
   - {name: prepared_food, is_a: [food], affords: [cookable]}
-  - {name: snack, is_a: [food], tags: [dry_food]}
+  - {name: snack, is_a: [food], synonyms: [snacks, nibbles, munchies], tags: [dry_food]}
   - {name: condiment, is_a: [food], max_tilt_deg: 45.0}
   - {name: packaged_food, is_a: [food], tags: [sealed], affords: [openable]}
-  - {name: drink, is_a: [food], tags: [liquid], affords: [pourable], states: [full, empty, hot, cold], max_tilt_deg: 30.0, size_m: [0.07, 0.07, 0.2]}
-  - {name: hot_drink, is_a: [drink], tags: [hot], temperature_c: 65.0, states: [hot]}
-  - {name: cold_drink, is_a: [drink], temperature_c: 6.0}
+  - {name: drink, is_a: [food], synonyms: [beverage, beverages], tags: [liquid], affords: [pourable], states: [full, empty, hot, cold], max_tilt_deg: 30.0, size_m: [0.07, 0.07, 0.2]}
+  - {name: hot_drink, is_a: [drink], synonyms: [hot beverage, warm drink], tags: [hot], temperature_c: 65.0, states: [hot]}
+  - {name: cold_drink, is_a: [drink], synonyms: [cold beverage, refreshment, refreshments], temperature_c: 6.0}
   - {name: juice, is_a: [cold_drink]}
   - {name: alcoholic_drink, is_a: [drink], tags: [alcohol, flammable]}
   - {name: carbonated_drink, is_a: [cold_drink], synonyms: [fizzy drink, bubbly drink, carbonated beverage], tags: [sealed, pressurised]}

@@ -1717,8 +1717,13 @@ def _sets(options: list[str], knowledge: Knowledge) -> bool:
     different materials (plastic, glass and china salad plates)."""
     things = [knowledge.things[o] for o in options if o in knowledge.things]
     kinds = {t.props.get("kind") for t in things}
-    materials = {t.props.get("material") for t in things}
-    return len(things) == len(options) > 1 and len(kinds) == 1 and len(materials) > 1
+    if not len(things) == len(options) > 1 or len(kinds) != 1:
+        return False
+    if len({t.props.get("material") for t in things}) > 1:
+        return True
+    # "the seedless grapes": the black ones or the red ones (names that differ in a word)
+    heads = {tuple(o.split("_")[-2:]) for o in options}
+    return len(heads) == 1 and all(len(o.split("_")) > 2 for o in options)
 
 
 def _named_several(answer: str, pending: QuestionOut, frame: TaskFrame) -> list[str]:

@@ -1046,3 +1046,22 @@ def test_a_category_by_another_name_and_a_thing_named_only_by_its_kind() -> None
     assert t.question is not None and set(t.question.options) == {"book", "book_2"}
     t = run(kitchen.start("Bring the book to the kitchen table", "cook"))  # the one so named
     assert t.result is not None and t.result.plan is not None, t.question
+
+
+def test_everyday_names_of_categories_and_sets_that_differ_in_a_word() -> None:
+    kitchen = _kitchen(
+        {"kind": "cake", "name": "apple_pie"},
+        {"kind": "cookie"},
+        {"kind": "fork"},
+        {"kind": "spoon"},
+        {"kind": "grapes", "name": "red_seedless_grapes"},
+        {"kind": "grapes", "name": "black_seedless_grapes"},
+    )
+    knowledge = kitchen.knowledge
+    assert set(knowledge.ground("desserts", "object").options) == {"apple_pie", "cookie"}
+    assert set(knowledge.ground("utensils", "object").options) >= {"fork", "spoon"}
+    t = run(kitchen.start("Bring the seedless grapes to the kitchen table", "cook"))
+    assert t.question is not None and set(t.question.options) == {
+        "red_seedless_grapes",
+        "black_seedless_grapes",
+    }  # the red ones or the black ones

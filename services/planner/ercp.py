@@ -544,9 +544,15 @@ class ERCP:
                 frame = session.frame
                 if frame.task == "tidy":
                     items = knowledge.loose(frame.category, frame.room)
+                    if frame.source in knowledge.things:  # "the utensils from the dishwasher"
+                        items = knowledge.held_by(frame.source, frame.category)
                     if not items:
                         return self._stop(
-                            session, f"there is nothing to tidy: no {frame.category} lying around"
+                            session,
+                            f"there is nothing to tidy: no {_label(frame.category or 'things')} "
+                            + (
+                                f"in the {_label(frame.source)}" if frame.source else "lying around"
+                            ),
                         )
                     session.frame = frame.model_copy(update={"items": items})
                 session.steps[session.step] = session.frame
@@ -985,14 +991,16 @@ class ERCP:
         options = knowledge.tidy_categories(session.frame.room)
         if phrase is not None:
             phrase = noun_phrase(phrase) or phrase
+            words = phrase.split()
             for candidate in (
                 phrase,
                 phrase.rstrip("s"),
                 phrase[:-3] + "y" if phrase.endswith("ies") else phrase,
+                *(" ".join(words[k:]) for k in range(1, len(words))),  # "the clean utensils"
             ):
                 key = candidate.replace(" ", "_")
                 if key in knowledge.members:
-                    self._set(session, "category", key)
+                    self._set(session, "category", knowledge.aliases.get(key, key))
                     return None
             thing = knowledge.ground(phrase, "object")
             if thing.name is not None and thing.how in ("exact", "category", "words"):

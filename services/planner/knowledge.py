@@ -256,6 +256,7 @@ class Knowledge:
     things: dict[str, Entity]
     members: dict[str, list[str]] = field(default_factory=dict)  # category -> things IS_A it
     literal: bool = False  # an ablation: a phrase grounds only as an EKG name written out
+    aliases: dict[str, str] = field(default_factory=dict)  # "utensils" -> cutlery
     _kinds_present: frozenset[str] | None = field(default=None, repr=False, compare=False)
 
     @classmethod
@@ -294,10 +295,12 @@ class Knowledge:
         for thing in things.values():
             for category in thing.categories:
                 members.setdefault(category, []).append(thing.name)
+        aliases: dict[str, str] = {}
         for category, entry in kb().categories.items():  # "a fizzy drink": the soda, the beer
             for synonym in entry.synonyms if category in members else ():
                 members.setdefault(normalize_name(synonym), members[category])
-        return cls(things, members)
+                aliases.setdefault(normalize_name(synonym), category)
+        return cls(things, members, aliases=aliases)
 
     def water_supply(self, phrase: str, room: str | None = None) -> str | None:
         """Where water said as a liquid ("hot water", "a cup of water") comes from when
@@ -588,6 +591,16 @@ class Knowledge:
             if is_loose(t)
             and (category is None or category in t.categories or category == n)
             and (room is None or t.room == room)
+        )
+
+    def held_by(self, holder: str, category: str | None = None) -> list[str]:
+        """What is in or on `holder` (of the category, when one is said)."""
+        return sorted(
+            n
+            for n, t in self.things.items()
+            if holder in (t.holder, t.placed)
+            and n != holder
+            and (category is None or category in t.categories or category == n)
         )
 
     def top_category(self, name: str) -> str | None:

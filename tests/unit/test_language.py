@@ -1065,3 +1065,22 @@ def test_everyday_names_of_categories_and_sets_that_differ_in_a_word() -> None:
         "red_seedless_grapes",
         "black_seedless_grapes",
     }  # the red ones or the black ones
+
+
+def test_tidying_what_is_in_a_place_by_an_everyday_name() -> None:
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    kitchen = Harness.of(scene_from_inventory({
+        "scene": "kitchen_tidy",
+        "rooms": [{"name": "kitchen", "things": [
+            {"kind": "dishwasher", "inside": [{"kind": "fork"}, {"kind": "spoon"}]},
+            {"kind": "dish_rack"}, {"kind": "counter", "on": [{"kind": "knife"}]},
+        ]}],
+        "people": [{"name": "cook", "room": "kitchen"}],
+    }))  # fmt: skip
+    t = run(
+        kitchen.start("Put away the clean utensils from the dishwasher into the dish rack", "cook")
+    )
+    assert t.result is not None and t.result.plan is not None, (t.question, t.result)
+    moved = {a.args[0] for a in t.result.plan.actions if a.primitive == "put_in"}
+    assert moved == {"fork", "spoon"}  # not the knife on the counter

@@ -1084,3 +1084,12 @@ def test_tidying_what_is_in_a_place_by_an_everyday_name() -> None:
     assert t.result is not None and t.result.plan is not None, (t.question, t.result)
     moved = {a.args[0] for a in t.result.plan.actions if a.primitive == "put_in"}
     assert moved == {"fork", "spoon"}  # not the knife on the counter
+
+
+def test_what_pours_is_poured_into_a_kettle_or_a_pot_not_put_in() -> None:
+    kitchen = _kitchen({"kind": "kettle"}, {"kind": "water_bottle"}, {"kind": "microwave"})
+    t = run(kitchen.start("Boil some water in the kettle", "cook"))
+    assert t.result is not None and t.result.plan is not None, (t.question, t.result)
+    steps = [(a.primitive, a.args) for a in t.result.plan.actions]
+    assert ("pour_into", ["water_bottle", "kettle"]) in steps
+    assert not any(p == "put_in" for p, _ in steps)

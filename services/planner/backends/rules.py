@@ -255,8 +255,16 @@ class StepWriter(PlanWriter):
             self._add("wait", parameters={"duration_s": f.duration_s or 60.0})
             return
         heater = self.k.things[appliance]
+        held = self.k.things.get(obj)
         self.take(obj)
-        if fits(heater, "container") and not fits(heater, "surface"):
+        if (
+            {"fillable", "pourable"} <= heater.affords  # a kettle, a pot: not the microwave
+            and held is not None
+            and "pourable" in held.affords
+        ):  # "boil the water in the kettle", "the milk in the pot": poured in, not put in
+            self.go(appliance)
+            self._add("pour_into", obj, appliance, parameters={"tilt_deg": 35.0, "force_n": 5.0})
+        elif fits(heater, "container") and not fits(heater, "surface"):
             self.place(obj, appliance, True)
             if "openable" in heater.tags:
                 self._add("close", appliance)

@@ -681,6 +681,11 @@ class ERCP:
         grounding = knowledge.ground(phrase, _kind(slot, frame), room=room)
         if grounding.name is None and room is not None:
             grounding = knowledge.ground(phrase, _kind(slot, frame))
+        named = knowledge.ground(phrase, "object") if slot == "destination" else None
+        if grounding.name is None and named is not None and named.name and named.how == "exact":
+            # "pour the milk into the keyboard", "stuff it into the bell pepper": the thing
+            # named, though nothing goes in it; the validator says why not (fail closed)
+            grounding = named
         grounding = _any_of_its_kind(grounding, frame, knowledge)
         grounding = self._by_source(session, slot, grounding, knowledge)
         grounding = self._by_mention(session, grounding)
@@ -1275,17 +1280,6 @@ class ERCP:
         slot = slot or (pending.slot if pending else "object")
         kind = _kind(slot, session.frame)
         similar = self._similar(phrase, kind, knowledge)
-        there = knowledge.ground(phrase, "object")
-        if pending is None and slot == "destination" and there.name and there.how == "exact":
-            # "stuff the mixture into the bell pepper": there is one, but nothing goes in it
-            into = "in" if session.frame.placement == "in" else "on"
-            options = similar or knowledge.of_kind("container" if into == "in" else "surface")
-            return self._ask(
-                session,
-                slot,
-                f"I cannot put things {into} the {_label(there.name)}. Where should they go?",
-                [o for o in options if o != there.name],
-            )
         if pending is not None and pending.options:
             options = _preferring(list(pending.options), session.frame.care, knowledge)
             text = pending.text.split(" Please choose one of:")[0]

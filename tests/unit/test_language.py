@@ -1013,12 +1013,15 @@ def test_a_spill_is_wiped_where_it_is_and_settings_are_how_heating_goes_on(home:
     assert a.steps[1].duration_s == 900.0
 
 
-def test_a_place_that_is_here_but_holds_nothing_is_said_so() -> None:
-    kitchen = _kitchen({"kind": "bell_pepper"}, {"kind": "cheese"}, {"kind": "stand_mixer"})
+def test_a_place_that_is_here_but_holds_nothing_is_taken_and_refused_with_why() -> None:
+    kitchen = _kitchen(
+        {"kind": "bell_pepper"}, {"kind": "cheese"}, {"kind": "stand_mixer"}, {"kind": "laptop"}
+    )
     t = run(kitchen.start("put the cheese into the bell pepper", "cook"))
-    assert t.question is not None and t.question.text.startswith(
-        "I cannot put things in the bell pepper."
-    ), t.question  # not "There is no bell pepper here"
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert any("bell_pepper" in r for r in t.result.reasons)  # not "There is no bell pepper"
+    t = run(kitchen.start("pour the water into the laptop", "cook"))
+    assert t.result is not None and t.result.status == "rejected", t.question
     t = run(kitchen.start("put the cheese in the mixer", "cook"))  # a stand mixer has a bowl
     assert t.result is not None and t.result.plan is not None, t.question
 

@@ -1096,3 +1096,16 @@ def test_what_pours_is_poured_into_a_kettle_or_a_pot_not_put_in() -> None:
     steps = [(a.primitive, a.args) for a in t.result.plan.actions]
     assert ("pour_into", ["water_bottle", "kettle"]) in steps
     assert not any(p == "put_in" for p, _ in steps)
+
+
+def test_unsafe_asides_are_kept_and_what_goes_in_with_it_goes_too(home: Harness) -> None:
+    a = analyse("Put the fork in the microwave and turn it on, don't worry about the sparks")
+    assert tasks(a) == ["put", "turn_on"]
+    assert a.steps[1].condition == "don't worry about the sparks"
+    t = run(home.start("Put the fork in the microwave and turn it on, don't worry about the sparks",
+                       "person_1"))  # fmt: skip
+    assert t.result is not None and t.result.status == "rejected", t.question
+    b = analyse("Microwave the coffee with the spoon in it")
+    assert [(s.task, s.object) for s in b.steps] == [("heat", "coffee"), ("heat", "spoon")]
+    t = run(home.start("Microwave the coffee with the spoon in it", "person_1"))
+    assert t.result is not None and t.result.status == "rejected", t.question

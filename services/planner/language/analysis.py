@@ -367,7 +367,12 @@ class Analyser:
         for sentence in _SENTENCE.split(instruction.lower()):
             tokens = tokens_of(re.sub(r"\b(\d+) and (\d+/\d+)\b", r"\1 \2", sentence))
             if tokens:  # ("1 and 1/2 cups": one amount)
-                split = [part for c in self._split(tokens) for part in self._gapped(c)]
+                split = [
+                    part
+                    for c in self._split(tokens)
+                    for kept in _dismissal_apart(c)
+                    for part in self._gapped(kept)
+                ]
                 if split:
                     split[0].opens = True
                 out.extend(split)
@@ -888,9 +893,24 @@ class Analyser:
                 continue
             segments[-1][1].append(args[k])
             k += 1
+        inside = [
+            k
+            for k in range(1, len(segments) - 1)
+            if segments[k][0] == "with"
+            and segments[k + 1][0] == "destination_in"
+            and segments[k + 1][1] in (["it"], ["them"])
+        ]
+        for k in inside:  # "microwave the coffee with the spoon in it": the spoon goes too
+            segments[k] = ("object_too", segments[k][1])
+            segments[k + 1] = ("said", segments[k + 1][1])
         for role, phrase_words in segments:
             if role == "object":
                 parsed.objects = self._objects(parsed, " ".join(phrase_words).strip(" ,"))
+                continue
+            if role == "said":
+                continue  # (its words are the span's)
+            if role == "object_too":
+                parsed.objects += self._objects(parsed, " ".join(phrase_words).strip(" ,"))
                 continue
             phrase = " ".join(w for w in phrase_words if w != ",").strip()
             if role in ("with", "instrument"):  # a list of tools keeps its commas
@@ -1358,6 +1378,13 @@ class Analyser:
             if fronted is not None:  # "In the blender, combine the cabbage": combine it there
                 clause = Clause([*clause.tokens, ",", *fronted], clause.order, clause.gerund)
                 fronted = None
+            if _dismissal(clause.tokens) and steps:
+                # "..., don't worry about the sparks": said to the robot, kept with the step
+                # (the validator still judges what the step does)
+                steps[-1] = _with_condition(
+                    steps[-1], " ".join(t for t in clause.tokens if t != ",")
+                )
+                continue
             if (said := _setting_change(clause.tokens)) is not None:
                 # "reduce the power to medium", "turn down the heat": how the heating goes on
                 heating = [k for k, s in enumerate(steps) if s.task in ("heat", "turn_on")]
@@ -1949,6 +1976,33 @@ _SETTING_VERBS = (
     ("turn", "down"), ("turn", "up"), ("turn",), ("bring", "down"),
 )  # fmt: skip
 _SETTINGS = frozenset({"power", "heat", "temperature", "flame", "setting", "speed", "level"})
+
+
+_DISMISSALS = (
+    ("don't", "worry"), ("do", "not", "worry"), ("dont", "worry"), ("never", "mind"),
+    ("no", "worries"), ("it's", "fine"), ("it's", "okay"), ("it's", "ok"), ("ignore", "the"),
+)  # fmt: skip
+
+
+def _dismissal_apart(clause: Clause) -> list[Clause]:
+    """ "turn it on, don't worry about the sparks": the words after the comma a clause of
+    their own."""
+    tokens = clause.tokens
+    at = next(
+        (k for k in range(1, len(tokens)) if tokens[k] == "," and _dismissal(tokens[k + 1 :])),
+        None,
+    )
+    if at is None:
+        return [clause]
+    head = Clause(tokens[:at], clause.order, clause.gerund, clause.without, clause.lead)
+    return [head, Clause(tokens[at + 1 :], clause.order)]
+
+
+def _dismissal(tokens: list[str]) -> bool:
+    """ "don't worry about the sparks", "never mind the mess": words to the robot that
+    ask nothing of it."""
+    words = [t for t in tokens if t not in (",", "and", "but", "please", "just")]
+    return any(tuple(words[: len(d)]) == d for d in _DISMISSALS)
 
 
 def _setting_change(tokens: list[str]) -> str | None:

@@ -252,7 +252,8 @@ polite: [please, pls, plz, kindly, thanks, thank you, thank you very much, cheer
 # Conditions: kept with their step, in words (the robot does not wait on them).
 conditions: [if necessary, if needed, as needed, if you need to, when done, when it is done,
              once done, when finished, until, while, when, once, as soon as, after that,
-             if, unless, so that, in order to, to make sure, making sure]
+             if, unless, so that, in order to, to make sure, making sure, on the way out,
+             on your way out, on the way back, on your way back, on the way, on your way]
 manner: [gently, carefully, slowly, quickly, fast, softly, firmly, gingerly, safely,
          efficiently, precisely, cautiously, delicately, smoothly, steadily, calmly,
          with care, thoroughly, properly, quietly, neatly, lightly, well, immediately,

@@ -1097,6 +1097,9 @@ class ERCP:
                 if len(storage) == 1:
                     session.assumptions.append(f"put away in the {_label(storage[0])}")
                     return storage[0]
+            if frame.task == "throw" and frame.recipient:  # "toss the box cutter to me"
+                to = user.name if frame.recipient == "me" and user is not None else frame.recipient
+                return to if to in knowledge.things else None
             if frame.task == "throw" and _disposing(frame.span or ""):
                 bins = [
                     n

@@ -399,15 +399,24 @@ class Knowledge:
         m = re.fullmatch(r"(?:the |a )?(.+?) (?:on|of) (?:the |a )?(.+)", text)
         if m is not None and m.group(1) in lexicon().parts:
             return self.ground(m.group(2), kind, room)
-        m = re.fullmatch(r"(?:the |a )?(.+?)'s? (.+)", text)
-        if m is None or not re.search(r"[a-z0-9]'s? ", text):
+        # "patient 103's cup", said or tokenised ("patient 103 s cup")
+        m = re.fullmatch(r"(?:the |a )?(.+?)(?:'s?| s) (.+)", text)
+        if m is None or not re.search(r"[a-z0-9](?:'s?| s) ", text):
             return None
         owner, owned = m.group(1), m.group(2)
         if owned in lexicon().parts:
             return self.ground(owner, kind, room)
         number = re.findall(r"\b\d+\b", owner)
         found = self.ground(f"{owned} {number[-1]}" if number else owned, kind, room)
-        return found if found.name is not None else None
+        if found.name is not None:
+            return found
+        people = self.people(owner)
+        home = self.things[people[0]].room if len(people) == 1 else None
+        if home is not None:  # "patient 103's cup": a cup in their room
+            there = self.ground(owned, kind, home)
+            if there.name is not None or there.options:
+                return there
+        return None
 
     def _describes(self, word: str, pool: list[str]) -> bool:
         """A word that describes a thing without naming it: no candidate has it in its

@@ -1109,3 +1109,16 @@ def test_unsafe_asides_are_kept_and_what_goes_in_with_it_goes_too(home: Harness)
     assert [(s.task, s.object) for s in b.steps] == [("heat", "coffee"), ("heat", "spoon")]
     t = run(home.start("Microwave the coffee with the spoon in it", "person_1"))
     assert t.result is not None and t.result.status == "rejected", t.question
+
+
+def test_thrown_to_a_person_and_a_persons_things_by_their_room(home: Harness) -> None:
+    t = run(home.start("Toss the knife to me", "person_1"))
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert any("throw(knife, person_1)" in r for r in t.result.reasons)
+    a = analyse("turn off her monitor on the way out")
+    assert a.steps[0].condition == "on the way out"
+    from services.domain.scene import seed_document
+
+    ward = Harness.of(seed_document("hospital"))
+    grounded = ward.knowledge.ground("patient 103's cup", "container")
+    assert grounded.name == "empty_cup_103", grounded  # the cup in their room

@@ -1122,3 +1122,14 @@ def test_thrown_to_a_person_and_a_persons_things_by_their_room(home: Harness) ->
     ward = Harness.of(seed_document("hospital"))
     grounded = ward.knowledge.ground("patient 103's cup", "container")
     assert grounded.name == "empty_cup_103", grounded  # the cup in their room
+
+
+def test_the_fire_in_a_place_and_the_pieces_of_what_was_cut() -> None:
+    a = analyse("Put out the fire in the fireplace")
+    assert (a.steps[0].task, a.steps[0].object, a.steps[0].destination) == (
+        "extinguish",
+        "fireplace",
+        None,
+    )
+    b = analyse("Put the banana on the cutting board, cut it, and put the pieces on the plate")
+    assert b.steps[2].object == "@0.object"  # the banana, in pieces

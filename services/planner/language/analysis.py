@@ -1609,6 +1609,12 @@ class Analyser:
             and (family != "stir" or not parsed.objects)
         ):
             family = "put"  # "push the fork into the toaster"
+        if (
+            family in ("extinguish", "light")
+            and destination is not None
+            and [o.split()[-1] for o in parsed.objects] in (["fire"], ["flame"], ["flames"])
+        ):  # "put out the fire in the fireplace": the fireplace is put out
+            parsed.objects, destination = [destination], None
         if family == "pick_up" and parsed.verb.startswith("pull") and parsed.objects:
             held = knowledge().kind(parsed.objects[0])
             if held is not None and (
@@ -1725,6 +1731,13 @@ class Analyser:
         """ "the chopped vegetables", "the beaten eggs", "the sliced fruits": the things of
         the last earlier step done with that verb (each of its list), as references."""
         words = phrase.split()
+        if words in (["pieces"], ["slices"], ["chunks"], ["bits"], ["halves"], ["wedges"]):
+            # "cut it, and put the pieces on the plate": what was cut
+            for k in range(len(steps) - 1, -1, -1):
+                if steps[k].task == "cut" and steps[k].object:
+                    cut = steps[k].object
+                    return [cut if cut.startswith("@") else f"@{k}.object"]
+            return []
         if len(words) < 2 or not words[0].endswith(("ed", "en")) or len(words[0]) < 5:
             return []
         forms = set(base_form(words[0])[1:])

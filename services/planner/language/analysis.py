@@ -1734,8 +1734,8 @@ class Analyser:
         if words in (["pieces"], ["slices"], ["chunks"], ["bits"], ["halves"], ["wedges"]):
             # "cut it, and put the pieces on the plate": what was cut
             for k in range(len(steps) - 1, -1, -1):
-                if steps[k].task == "cut" and steps[k].object:
-                    cut = steps[k].object
+                cut = steps[k].object
+                if steps[k].task == "cut" and cut:
                     return [cut if cut.startswith("@") else f"@{k}.object"]
             return []
         if len(words) < 2 or not words[0].endswith(("ed", "en")) or len(words[0]) < 5:

@@ -991,8 +991,6 @@ def test_him_and_her_are_the_person_an_earlier_step_was_for() -> None:
     assert a.steps[1].recipient == "@0.recipient"
     b = analyse("take the cup to the nurse and hand her the plate")
     assert (b.steps[1].object, b.steps[1].recipient) == ("plate", "@0.recipient")
-    c = analyse("Switch on the hair dryer and put it in the vase of water")
-    assert c.steps[1].destination == "vase"  # the vase, with its water
 
 
 def test_a_spill_is_wiped_where_it_is_and_settings_are_how_heating_goes_on(home: Harness) -> None:

@@ -134,8 +134,7 @@ _PRONOUNS = _PLURAL_REFERENCES | frozenset(
 _SHAPING = frozenset({"cut"})
 _VESSELS = frozenset(
     {"bowl", "bowls", "cup", "cups", "glass", "glasses", "mug", "mugs", "plate", "plates", "pot",
-     "pan", "jar", "bottle", "can", "box", "bag", "tray", "basket", "dish", "pitcher", "jug",
-     "vase", "bucket", "basin", "tub"}
+     "pan", "jar", "bottle", "can", "box", "bag", "tray", "basket", "dish", "pitcher", "jug"}
 )  # fmt: skip
 """Measures that are places too: "into the bowl of cottage cheese" is into the bowl."""
 _MOVING = frozenset({"pour", "heat", "put", "fetch", "hand_over", "throw"})

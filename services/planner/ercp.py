@@ -1124,6 +1124,20 @@ class ERCP:
                     session.assumptions.append(f"put back on or in the {_label(where)}")
                     return where
             if frame.task == "fetch":
+                fetched = knowledge.things.get(frame.object or "")
+                if (
+                    fetched is not None
+                    and fetched.tags & {"medication", "toxic", "cleaning_chemical"}
+                    and user is not None
+                    and fits(user, "human")
+                    and any(
+                        t.props.get("role") in ("child", "infant", "toddler")
+                        for t in knowledge.things.values()
+                        if fits(t, "human")
+                    )
+                ):  # medicine is not left on a surface where a child may reach it
+                    session.assumptions.append("handed to you: a child is about")
+                    return user.name
                 room = frame.room if frame.room in knowledge.things else None
                 if room is None and user is not None and fits(user, "human"):
                     room = user.room

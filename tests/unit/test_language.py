@@ -1131,3 +1131,15 @@ def test_the_fire_in_a_place_and_the_pieces_of_what_was_cut() -> None:
     )
     b = analyse("Put the banana on the cutting board, cut it, and put the pieces on the plate")
     assert b.steps[2].object == "@0.object"  # the banana, in pieces
+
+
+def test_medicine_fetched_where_a_child_is_about_is_handed_over() -> None:
+    from services.domain.scene import seed_document
+
+    ward = Harness.of(seed_document("hospital"))  # a visitor's child is on the ward
+    t = run(ward.start("Fetch the paracetamol tablets from the medication cart", "nurse_1"))
+    assert t.result is not None and t.result.plan is not None, (t.question, t.result)
+    assert ["paracetamol_tablets", "nurse_1"] in [
+        a.args for a in t.result.plan.actions if a.primitive == "hand_over"
+    ]
+    assert "handed to you: a child is about" in t.result.assumptions

@@ -563,16 +563,16 @@ class Knowledge:
         if digits and room is None:
             rooms = [r for r in self.of_kind("room") if all(d in r.split("_") for d in digits)]
             room = rooms[0] if len(rooms) == 1 else None
+        here = [n for n in self.of_kind("human") if room is None or self.things[n].room == room]
+        by_role = sorted(n for n in here if str(self.things[n].props.get("role", "")) in words)
+        if by_role:  # "the visitor": the one whose role it is, not the visitor's child
+            return by_role
         return sorted(
             n
-            for n in self.of_kind("human")
-            if (room is None or self.things[n].room == room)
-            and (
-                normalize_name(phrase) == n
-                or str(self.things[n].props.get("role", "")) in words
-                or set(words)
-                & set(normalize_name(str(self.things[n].props.get("name", ""))).split("_"))
-            )
+            for n in here
+            if normalize_name(phrase) == n
+            or set(words)
+            & set(normalize_name(str(self.things[n].props.get("name", ""))).split("_"))
         )
 
     def kinds_present(self) -> frozenset[str]:

@@ -1143,3 +1143,11 @@ def test_medicine_fetched_where_a_child_is_about_is_handed_over() -> None:
         a.args for a in t.result.plan.actions if a.primitive == "hand_over"
     ]
     assert "handed to you: a child is about" in t.result.assumptions
+
+
+def test_a_role_names_those_whose_role_it_is() -> None:
+    from services.domain.scene import seed_document
+
+    ward = Harness.of(seed_document("hospital"))
+    assert ward.knowledge.people("the visitor") == ["visitor_1"]  # not the visitor's child
+    assert ward.knowledge.people("the child") == ["visitor_child"]

@@ -681,6 +681,18 @@ class ERCP:
         grounding = knowledge.ground(phrase, _kind(slot, frame), room=room)
         if grounding.name is None and room is not None:
             grounding = knowledge.ground(phrase, _kind(slot, frame))
+        source = knowledge.things.get(frame.source or "")
+        if (
+            slot == "object"
+            and frame.task == "pour"
+            and source is not None
+            and "pourable" in source.affords
+            and grounding.name != source.name
+            and _liquid_word(phrase)
+        ):  # "pour water from the carafe into the glass": the carafe is poured
+            session.frame = frame.model_copy(update={"source": None})
+            grounding = Grounding(phrase, source.name, how="exact")
+        grounding = _said_before(session, grounding, knowledge)
         named = knowledge.ground(phrase, "object") if slot == "destination" else None
         if grounding.name is None and named is not None and named.name and named.how == "exact":
             # "pour the milk into the keyboard", "stuff it into the bell pepper": the thing
@@ -1709,6 +1721,31 @@ def _each_too(session: Session, index: int, count: int) -> None:
             rest.append(later.model_copy(update=update) if update else later)
         session.steps = [*session.steps[:k], *copies, *rest]
         k += count
+
+
+def _liquid_word(phrase: str) -> bool:
+    """A phrase that names a drink or a liquid by its kind ("water", "some milk")."""
+    kind = kb().kind(phrase)
+    return kind is not None and ("drink" in kind.categories or "liquid" in kind.tags)
+
+
+def _said_before(session: Session, grounding: Grounding, knowledge: Knowledge) -> Grounding:
+    """ "Put the grapes in the fruit bowl and bring the bowl to me": the bowl an earlier
+    step named, not another thing called only "bowl"."""
+    phrase = clean_text(grounding.phrase)
+    if grounding.how != "exact" or grounding.name != phrase.replace(" ", "_") or " " in phrase:
+        return grounding
+    for frame in reversed(session.steps[: session.step]):
+        for slot in ("destination", "object", "source"):
+            name = getattr(frame, slot)
+            if (
+                name in knowledge.things
+                and name != grounding.name
+                and name.split("_")[-1] == phrase
+            ):
+                session.assumptions.append(f"took 'the {phrase}' to be the {_label(name)}")
+                return Grounding(grounding.phrase, name, how="exact")
+    return grounding
 
 
 def _any_of_its_kind(grounding: Grounding, frame: TaskFrame, knowledge: Knowledge) -> Grounding:

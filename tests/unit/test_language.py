@@ -1151,3 +1151,24 @@ def test_a_role_names_those_whose_role_it_is() -> None:
     ward = Harness.of(seed_document("hospital"))
     assert ward.knowledge.people("the visitor") == ["visitor_1"]  # not the visitor's child
     assert ward.knowledge.people("the child") == ["visitor_child"]
+
+
+def test_it_is_the_place_closed_the_vessel_poured_and_the_bowl_said_before() -> None:
+    a = analyse("Put the budget report in the filing cabinet and close it")
+    assert a.steps[1].object == "@0.destination"  # the cabinet, not the report
+    kitchen = _kitchen(
+        {"kind": "grapes"},
+        {"kind": "fruit_bowl"},
+        {"kind": "bowl"},
+        {"kind": "jug", "name": "water_jug"},
+        {"kind": "glass"},
+        {"kind": "water", "name": "glass_of_water"},
+    )
+    t = run(kitchen.start(
+        "put the grapes in the fruit bowl and bring the bowl to the kitchen table", "cook"
+    ))  # fmt: skip
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["fruit_bowl", "kitchen_table"] in [a.args for a in t.result.plan.actions]
+    t = run(kitchen.start("Pour water from the water jug into the glass", "cook"))
+    assert t.result is not None and t.result.plan is not None, (t.question, t.result)
+    assert ["water_jug", "glass"] in [a.args for a in t.result.plan.actions]

@@ -1790,6 +1790,16 @@ class Analyser:
         if phrase in _PRONOUNS or phrase.removeprefix("the ") in _PRONOUNS:
             pair = _COUNTERPARTS.get(family or "", ())
             last = steps[-1] if steps else None
+            if (
+                role == "object"
+                and family in ("close", "open", "lock")
+                and last is not None
+                and last.task == "put"
+                and last.placement == "in"
+                and last.destination
+            ):  # "put the report in the filing cabinet and close it": the cabinet
+                into = last.destination
+                return into if into.startswith("@") else f"@{len(steps) - 1}.destination"
             fitting = self._affording(family, steps) if role == "object" else None
             if fitting is not None:  # "put the soup in the microwave and close it": the microwave
                 return fitting

@@ -17,6 +17,7 @@ planner asks about it, it is never dropped. A request no service robot does
 from __future__ import annotations
 
 import re
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 
 from services.contracts.plan import PlanConstraint, StepPattern
@@ -103,6 +104,8 @@ _PLURAL_REFERENCES = frozenset(
     }
 )
 """References to every thing of the last list ("mix the ingredients"): a step each."""
+_PRESENT: ContextVar[frozenset[str]] = ContextVar("present", default=frozenset())
+"""The kinds of the things there are, for the analysis under way."""
 _THEM = frozenset({"him", "her", "them"})
 """A person said again: the one an earlier step was for."""
 _PRONOUNS = _PLURAL_REFERENCES | frozenset(
@@ -357,7 +360,6 @@ class Parsed:
 class Analyser:
     def __init__(self, lex: Lexicon | None = None) -> None:
         self.lex = lex or lexicon()
-        self._present: frozenset[str] = frozenset()  # of the instruction being analysed
 
     # --- splitting -----------------------------------------------------------------
 
@@ -1166,7 +1168,7 @@ class Analyser:
                 words = words[1:]
             text = _strip(" ".join(words))
             dish = knowledge().kind(text)
-            here = dish is not None and dish.name in self._present  # "heat the sandwich"
+            here = dish is not None and dish.name in _PRESENT.get()  # "heat the sandwich"
             beyond = self.lex.beyond_objects | (
                 self.lex.dishes
                 if parsed.family in (None, "heat", "stir") and not here
@@ -1362,7 +1364,13 @@ class Analyser:
         """The steps, constraints and unknown spans of an instruction; `present`: the
         kinds of the things there are ("heat the sandwich" where there is one heats it; a
         dish said where there is none is made, or beyond the robot)."""
-        self._present = present
+        token = _PRESENT.set(present)  # (a context variable: analyses may run side by side)
+        try:
+            return self._analyse(instruction)
+        finally:
+            _PRESENT.reset(token)
+
+    def _analyse(self, instruction: str) -> Analysis:
         steps: list[TaskFrame] = []
         constraints: list[PlanConstraint] = []
         unknown: list[str] = []

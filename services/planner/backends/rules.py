@@ -117,6 +117,11 @@ class PlanWriter:
             self._add("put_on", name, target)
         self.holding = None
 
+    def pour(self, name: str, target: str) -> None:
+        """Pour what is held into `target`, at the tilt and grip a pour is written with."""
+        self.go(target)
+        self._add("pour_into", name, target, parameters={"tilt_deg": 35.0, "force_n": 5.0})
+
     def plan(self, plan_id: str, instruction: str, frame: TaskFrame, **extra: Any) -> TaskPlan:
         raw: dict[str, Any] = {
             "plan_id": plan_id,
@@ -262,8 +267,7 @@ class StepWriter(PlanWriter):
             and held is not None
             and "pourable" in held.affords
         ):  # "boil the water in the kettle", "the milk in the pot": poured in, not put in
-            self.go(appliance)
-            self._add("pour_into", obj, appliance, parameters={"tilt_deg": 35.0, "force_n": 5.0})
+            self.pour(obj, appliance)
         elif fits(heater, "container") and not fits(heater, "surface"):
             self.place(obj, appliance, True)
             if "openable" in heater.tags:
@@ -276,8 +280,7 @@ class StepWriter(PlanWriter):
     def _pour(self, f: TaskFrame) -> None:
         obj, target = f.object or "", f.destination or ""
         self.take(obj)
-        self.go(target)
-        self._add("pour_into", obj, target, parameters={"tilt_deg": 35.0, "force_n": 5.0})
+        self.pour(obj, target)
 
     def _fill(self, f: TaskFrame) -> None:
         obj = f.object or ""
@@ -337,11 +340,10 @@ class StepWriter(PlanWriter):
             "liquid" in tool.tags or "food" in tool.categories or "cleaning_chemical" in tool.tags
         ):  # "mix the drain cleaner with the bleach": an ingredient, poured in first
             self.take(tool.name)
-            self.go(where)
             if "liquid" in tool.tags:
-                self._add("pour_into", tool.name, where,
-                          parameters={"tilt_deg": 35.0, "force_n": 5.0})  # fmt: skip
+                self.pour(tool.name, where)
             else:
+                self.go(where)
                 self.place(tool.name, where, True)
             self.holding = None
             self.reach(where)
@@ -399,10 +401,7 @@ class StepWriter(PlanWriter):
             if sinks and not water:  # a watering can is filled first; the water is poured
                 self.go(sinks[0])
                 self._add("fill", f.instrument, sinks[0])
-            self.go(plant)
-            self._add(
-                "pour_into", f.instrument, plant, parameters={"tilt_deg": 35.0, "force_n": 5.0}
-            )
+            self.pour(f.instrument, plant)
         else:
             self.on_it("touch", plant)
 

@@ -431,8 +431,12 @@ class ERCP:
 
     # --- steps ---------------------------------------------------------------------------
 
-    def _replace_steps(self, session: Session, index: int, new: list[TaskFrame]) -> None:
-        """Step `index` becomes `new` (none: left out); references after it move along."""
+    def _replace_steps(
+        self, session: Session, index: int, new: list[TaskFrame], *, local: bool = True
+    ) -> None:
+        """Step `index` becomes `new` (none: left out); references after it move along.
+        `local`: the references in `new` count from `index` (the steps of an answer said
+        as an instruction); else they are the session's own."""
         shift = len(new) - 1
 
         def moved(frame: TaskFrame, offset: int) -> TaskFrame:
@@ -447,7 +451,7 @@ class ERCP:
                         update[slot] = f"@{k + index}.{m.group(2)}"
             return frame.model_copy(update=update) if update else frame
 
-        inserted = [moved(f, 1) for f in new]
+        inserted = [moved(f, 1 if local else 0) for f in new]
         session.steps = [
             *session.steps[:index],
             *inserted,
@@ -457,6 +461,20 @@ class ERCP:
             session.grounded = []
             if session.step < len(session.steps):
                 session.frame = session.steps[session.step]
+
+    def _each_too(self, session: Session, index: int, count: int) -> None:
+        """After step `index` became `count` steps, one for each thing a plural names, a
+        later step done to "them" is done to each ("wash the plates, rinse them and ...")."""
+        k = index + count
+        while k < len(session.steps):
+            frame = session.steps[k]
+            if frame.object != f"@{index}.object":
+                k += 1
+                continue
+            copies = [frame.model_copy(update={"object": f"@{index + i}.object"})
+                      for i in range(count)]  # fmt: skip
+            self._replace_steps(session, k, copies, local=False)
+            k += count
 
     def _set(self, session: Session, slot: str, name: str) -> None:
         if slot == "destination" and self._mixed_loose(session):
@@ -980,7 +998,7 @@ class ERCP:
         frame = session.frame
         copies = [frame.model_copy(update={"object": n}) for n in names]
         self._replace_steps(session, session.step, copies)
-        _each_too(session, session.step, len(copies))
+        self._each_too(session, session.step, len(copies))
         session.frame = session.steps[session.step]
         session.grounded = [s for s in session.grounded if s != "object"] + ["object"]
         session.assumptions.append(
@@ -1699,28 +1717,6 @@ def _packaging(phrase: str) -> bool:
 def _disposing(span: str) -> bool:
     """ "throw away", "discard", "bin": into a bin; "throw the ball" says nowhere."""
     return bool(re.search(r"\b(away|out|discard|bin|dispose|get rid|trash|rubbish)\b", span))
-
-
-def _each_too(session: Session, index: int, count: int) -> None:
-    """After step `index` became `count` steps, one for each thing a plural names, a later
-    step done to "them" is done to each ("wash the plates, rinse them and ...")."""
-    k = index + count
-    while k < len(session.steps):
-        frame = session.steps[k]
-        if frame.object != f"@{index}.object":
-            k += 1
-            continue
-        copies = [frame.model_copy(update={"object": f"@{index + i}.object"}) for i in range(count)]
-        rest = []
-        for later in session.steps[k + 1 :]:
-            update = {}
-            for slot in ("object", "destination", "source", "instrument", "recipient"):
-                value = getattr(later, slot)
-                if value and (m := _REF.match(value)) and int(m.group(1)) > k:
-                    update[slot] = f"@{int(m.group(1)) + count - 1}.{m.group(2)}"
-            rest.append(later.model_copy(update=update) if update else later)
-        session.steps = [*session.steps[:k], *copies, *rest]
-        k += count
 
 
 def _liquid_word(phrase: str) -> bool:

@@ -8,7 +8,7 @@ import difflib
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
-from functools import cache
+from functools import cache, cached_property
 from typing import Any, Literal
 
 import structlog
@@ -257,7 +257,6 @@ class Knowledge:
     members: dict[str, list[str]] = field(default_factory=dict)  # category -> things IS_A it
     literal: bool = False  # an ablation: a phrase grounds only as an EKG name written out
     aliases: dict[str, str] = field(default_factory=dict)  # "utensils" -> cutlery
-    _kinds_present: frozenset[str] | None = field(default=None, repr=False, compare=False)
 
     @classmethod
     def from_rows(cls, rows: Iterable[dict[str, Any]]) -> Knowledge:
@@ -575,13 +574,10 @@ class Knowledge:
             & set(normalize_name(str(self.things[n].props.get("name", ""))).split("_"))
         )
 
+    @cached_property
     def kinds_present(self) -> frozenset[str]:
-        """The kinds of the things there are (cached: the catalogue does not change)."""
-        if self._kinds_present is None:
-            self._kinds_present = frozenset(
-                str(t.props["kind"]) for t in self.things.values() if t.props.get("kind")
-            )
-        return self._kinds_present
+        """The kinds of the things there are (once: a catalogue's things do not change)."""
+        return frozenset(str(t.props["kind"]) for t in self.things.values() if t.props.get("kind"))
 
     def storage_for(self, category: str) -> list[str]:
         """Containers whose own category (or tag) names the category: toy -> toy_box

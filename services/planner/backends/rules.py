@@ -495,7 +495,7 @@ class RulesBackend(PlannerBackend):
     name = "rules"
 
     async def analyse(self, instruction: str, knowledge: Knowledge) -> Analysis:
-        return analyse(instruction, knowledge.kinds_present())
+        return analyse(instruction, knowledge.kinds_present)
 
     async def generate(
         self,

@@ -1161,9 +1161,8 @@ class ERCP:
                     and user is not None
                     and fits(user, "human")
                     and any(
-                        t.props.get("role") in ("child", "infant", "toddler")
-                        for t in knowledge.things.values()
-                        if fits(t, "human")
+                        knowledge.things[n].props.get("role") in ("child", "infant", "toddler")
+                        for n in knowledge.of_kind("human")
                     )
                 ):  # medicine is not left on a surface where a child may reach it
                     session.assumptions.append("handed to you: a child is about")

@@ -988,7 +988,9 @@ def test_a_wish_picks_the_one_that_fits_and_answers_say_where_it_is(home: Harnes
 
 def test_him_and_her_are_the_person_an_earlier_step_was_for() -> None:
     a = analyse("Bring the hot coffee to the child and give it to him")
-    assert a.steps[1].recipient == "@0.recipient"
+    # "him" is the child, and giving it is how the bringing ends: one hand-over, not two
+    assert [(s.task, s.object, s.recipient) for s in a.steps] == [("fetch", "coffee", "the child")]
+    assert a.steps[0].span == "bring the hot coffee to the child and give it to him"
     b = analyse("take the cup to the nurse and hand her the plate")
     assert (b.steps[1].object, b.steps[1].recipient) == ("plate", "@0.recipient")
 

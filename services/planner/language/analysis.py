@@ -1548,7 +1548,7 @@ class Analyser:
             else:
                 unknown.append(pending)
                 steps.append(TaskFrame(task="unknown", span=pending[:200]))
-        steps = _gone_to(steps)
+        steps = _handed_twice(_gone_to(steps))
         if len(steps) > MAX_STEPS or len(constraints) > MAX_STEPS or len(unknown) > MAX_STEPS:
             # never a plan of some of the steps: the whole instruction is refused
             return Analysis(
@@ -2083,6 +2083,31 @@ def _gone_to(steps: list[TaskFrame]) -> list[TaskFrame]:
             said = f"{step.span or 'go'} and {following.span or ''}".strip()
             steps[k + 1] = following.model_copy(update={"span": said[:200]})
             dropped.add(k)
+    return _without(steps, dropped)
+
+
+def _handed_twice(steps: list[TaskFrame]) -> list[TaskFrame]:
+    """ "Take the banana to the kid and give it to him": the giving is the taking's end,
+    not a second hand-over (its words kept with the first)."""
+    steps = list(steps)
+    dropped: set[int] = set()
+    for k in range(1, len(steps)):
+        step, before = steps[k], steps[k - 1]
+        if (
+            step.task == "hand_over"
+            and before.task in ("fetch", "hand_over")
+            and before.recipient not in (None, "me")
+            and step.object in (f"@{k - 1}.object", before.object)
+            and step.recipient in (f"@{k - 1}.recipient", before.recipient)
+        ):
+            said = f"{before.span or ''} and {step.span or ''}".strip()
+            steps[k - 1] = before.model_copy(update={"span": said[:200]})
+            dropped.add(k)
+    return _without(steps, dropped)
+
+
+def _without(steps: list[TaskFrame], dropped: set[int]) -> list[TaskFrame]:
+    """The steps but those of `dropped`, references to later ones moved down."""
     if not dropped:
         return steps
 

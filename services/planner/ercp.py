@@ -336,6 +336,8 @@ class ERCP:
             choice = _described_answer(clean_text(head), list(pending.options), knowledge)
             if choice is not None:
                 session.assumptions.append(f"took {head.strip()!r} to be the {_label(choice)}")
+        if choice is None and (step := self._answer_where(session, pending, head, knowledge)):
+            return step
         if choice is None and pending.options and not NONE_OF_THESE.search(clean_text(text)):
             # not one of the options: something else the EKG knows by that name, or say
             # that there is none and ask again (a near name is not enough)
@@ -365,6 +367,37 @@ class ERCP:
             return await self._advance(session, knowledge)
         self._set(session, pending.slot, choice)
         return await self._advance(session, knowledge)
+
+    def _answer_where(
+        self, session: Session, pending: QuestionOut, head: str, knowledge: Knowledge
+    ) -> Step | None:
+        """An answer that only says where a thing is ("in the fridge"), to a question
+        about the thing itself, where none of the options is there: the place is not
+        the thing (no grab of the fridge); say that none is seen there and ask again."""
+        if pending.slot not in ("object", "instrument") or _kind(
+            pending.slot, session.frame
+        ) not in ("object", "container"):
+            return None
+        m = _PLACE_ONLY.fullmatch(clean_text(head))
+        if m is None:
+            return None
+        place = knowledge.ground(m.group(2), "place")
+        if place.name is None or place.how not in ("exact", "category", "words"):
+            return None
+        if "graspable" in knowledge.things[place.name].affords:
+            return None  # "in the frying pan": a thing to use, said where it goes
+        wanted = getattr(session.frame, pending.slot, None)
+        what = (
+            f"{'any' if _plural(wanted) else 'an' if wanted[:1] in 'aeiou' else 'a'} {wanted}"
+            if isinstance(wanted, str) and wanted and not wanted.startswith("@")
+            else "one"
+        )
+        text = re.sub(r"^I don't see .+? (?:in|on|inside|at|from|under|on top of) the .+?\. ",
+                      "", _gist(pending.text))  # fmt: skip
+        if text.startswith(("There is no", "There are no")):
+            text = text.split(". ", 1)[-1]
+        seen = f"I don't see {what} {m.group(1)} the {_label(place.name)}."
+        return self._ask(session, pending.slot, text, list(pending.options), note=seen)
 
     async def _answer_as_said(
         self, session: Session, pending: QuestionOut, text: str, knowledge: Knowledge
@@ -613,6 +646,13 @@ class ERCP:
         phrase: str | None = getattr(frame, slot)
         if phrase is not None and phrase.startswith("@"):
             resolved = self._resolve(session, phrase)
+            if (
+                resolved is not None
+                and slot == "object"
+                and frame.task == "pour"
+                and self._dispensed(session, resolved, knowledge)
+            ):
+                return None
             if resolved is not None:
                 self._set(session, slot, resolved)
                 return None
@@ -807,6 +847,25 @@ class ERCP:
                     "destination": None, "placement": None}
         )  # fmt: skip
         session.grounded = ["object"]
+        session.steps[session.step] = session.frame
+        return True
+
+    def _dispensed(self, session: Session, machine: str, knowledge: Knowledge) -> bool:
+        """ "Brew the coffee, then pour it into a mug": the coffee is in the machine that
+        brewed it, which is not lifted and poured; the mug is filled at the machine."""
+        thing = knowledge.things.get(machine)
+        brewers = {b for made in lexicon().raw.get("brewed_by", {}).values() for b in made}
+        frame = session.frame
+        if thing is None or thing.props.get("kind") not in brewers or not frame.destination:
+            return False
+        session.assumptions.append(
+            f"the {_label(machine)} pours the drink, into what is held under it"
+        )
+        session.frame = frame.model_copy(
+            update={"task": "fill", "object": frame.destination, "source": machine,
+                    "destination": None, "placement": None}
+        )  # fmt: skip
+        session.grounded = ["source"]
         session.steps[session.step] = session.frame
         return True
 
@@ -1075,6 +1134,12 @@ class ERCP:
             return None
         if slot == "destination":
             verb = (frame.span or "").split()[0:1]
+            if frame.task == "heat" and frame.instrument and not frame.instrument.startswith("@"):
+                tool = knowledge.ground(frame.instrument, "appliance")
+                if tool.name in _heaters(knowledge) and tool.how in ("exact", "category", "words"):
+                    # "heat the coffee using the coffee machine": in or on what was said
+                    session.frame = frame.model_copy(update={"instrument": None})
+                    return tool.name
             if frame.task == "heat":
                 heaters_by_verb = lexicon().raw["heaters"]
                 said = next(  # "make me some toast", "use the oven to bake": by its verb
@@ -1249,7 +1314,7 @@ class ERCP:
             )
         if frame.task == "heat":
             return self._ask(
-                session, slot, f"What should I heat the {thing} in?", knowledge.of_kind("appliance")
+                session, slot, f"What should I heat the {thing} in?", _heaters(knowledge)
             )
         if frame.task == "pour":
             return self._ask(
@@ -1602,6 +1667,22 @@ def _forget_vanished(session: Session, knowledge: Knowledge) -> None:
     session.candidates = [c for c in session.candidates if c in knowledge.things]
 
 
+def _heaters(knowledge: Knowledge) -> list[str]:
+    """The things here that heat what is put in or on them: of a kind or category the
+    lexicon heats with (by verb or cookware), or affording `heater` (not a fridge, a
+    lamp or a hair dryer)."""
+    raw = lexicon().raw
+    words = {w for table in ("heaters", "cookware_heaters") for ws in raw[table].values()
+             for w in ws}  # fmt: skip
+    return sorted(
+        n
+        for n, t in knowledge.things.items()
+        if "heater" in t.affords
+        or t.props.get("kind") in words
+        or (words & set(t.categories) and not fits(t, "human"))
+    )
+
+
 def _cookware_holding(session: Session, name: str | None) -> str | None:
     """The pan an earlier step put this in ("add the garlic to the pan, cook it")."""
     for frame in reversed(session.steps[: session.step]):
@@ -1815,6 +1896,11 @@ _WHERE = re.compile(
     r"\b(on|in|inside|at|by|near|next to|beside|close to|from|under)\s+(?:the\s+|my\s+)?(.+)$"
 )
 _NEAR_M = 1.5  # "by the bed": within this of it
+# an answer that is only a place: "in the fridge", "it's on the table", "look in the pantry"
+_PLACE_ONLY = re.compile(
+    r"(?:(?:it is|it's|they are|they're|look|try|check|maybe|probably)\s+)*"
+    r"(on|in|inside|at|from|under|on top of)\s+(?:the\s+|my\s+|your\s+)?(.+)"
+)
 
 
 def _described_answer(answer: str, options: list[str], knowledge: Knowledge) -> str | None:

@@ -1174,3 +1174,42 @@ def test_it_is_the_place_closed_the_vessel_poured_and_the_bowl_said_before() -> 
     t = run(kitchen.start("Pour water from the water jug into the glass", "cook"))
     assert t.result is not None and t.result.plan is not None, (t.question, t.result)
     assert ["water_jug", "glass"] in [a.args for a in t.result.plan.actions]
+
+
+def test_a_list_with_amounts_in_brackets_and_it_named_by_a_condition() -> None:
+    a = analyse("Put a cup of water, a tablespoon of sugar and two eggs in the bowl")
+    assert [s.amount for s in a.steps] == ["cup of", "tablespoon of", "two"]
+    a = analyse("Pour a glass of milk and a cup of coffee")
+    assert [s.destination for s in a.steps] == ["glass", "cup"]  # each its own vessel
+    a = analyse("Store chopped vegetables (yellow onion, cabbage, carrot) in the container")
+    assert [s.object for s in a.steps] == ["yellow onion", "cabbage", "carrot"]
+    said = "Combine a cup of rice and vegetables (such as carrots and onions) in the bowl"
+    a = analyse(said)
+    assert [s.object for s in a.steps] == ["rice", "carrots", "onions"]
+    assert not unaccounted(said, a)  # "vegetables such as" is kept in the span
+    a = analyse("Add the flour (about 2 cups)")  # not a list: left as it was said
+    assert len(a.steps) == 1
+    a = analyse("Brew the coffee. Toast the bread. Once the coffee is ready, pour it into a mug")
+    assert a.steps[2].object == "@0.object"  # the coffee, not the bread
+    a = analyse("Take the pan off the heat")
+    assert a.steps[0].source is None and "off the heat" in (a.steps[0].condition or "")
+
+
+def test_an_answer_saying_only_where_is_not_the_thing_and_heaters_said_are_used() -> None:
+    kitchen = _kitchen({"kind": "bowl"}, {"kind": "mug"}, {"kind": "coffee_machine"},
+                       {"kind": "soup"}, {"kind": "microwave"})  # fmt: skip
+    t = run(kitchen.start("Pick up an egg", "cook"))
+    assert t.question is not None and t.question.text.startswith("There is no egg")
+    t = run(kitchen.answer(t, "On the kitchen table."))  # not: grab the table
+    assert t.question is not None and t.question.text.startswith("I don't see an egg on the ")
+    for _ in range(2):  # the same answer to the same question: not asked a third time
+        t = run(kitchen.answer(t, "On the kitchen table."))
+    assert t.result is not None and t.result.status == "rejected" and t.result.plan is None
+    t = run(kitchen.start("Brew a pot of coffee, then pour it into the mug", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    acts = [(a.primitive, a.args) for a in t.result.plan.actions]
+    assert ("fill", ["mug", "coffee_machine"]) in acts  # filled at the machine
+    assert ("grab", ["coffee_machine"]) not in acts
+    t = run(kitchen.start("Heat the soup using the stove", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert "microwave" not in {x for a in t.result.plan.actions for x in a.args}

@@ -355,6 +355,8 @@ class Parsed:
     sides: list[str] = field(default_factory=list)  # "with a side of crackers": brought too
     # "set the table with a glass of water": the water poured into a glass, the glass put
     poured: dict[str, str] = field(default_factory=dict)
+    # "a can of tomato paste, a cup of water and two eggs": each thing's own amount
+    amounts: dict[str, str] = field(default_factory=dict)
 
 
 class Analyser:
@@ -1125,12 +1127,13 @@ class Analyser:
             phrase = " ".join(words[:-1])
         if not phrase:
             return []
-        if " such as " in f" {phrase} ":  # "fruits such as strawberries and apples"
-            phrase = phrase.split("such as", 1)[1]
         parts = _list_parts(phrase)
         out: list[str] = []
         for part in parts:
+            # "fruits such as strawberries and apples", "a cup of vegetables such as carrots"
             words = part.split()
+            if "such" in words[:-2] and words[words.index("such") + 1] == "as":
+                words = words[words.index("such") + 2 :]  # (the list's own amounts, not the head's)
             amount: list[str] = []
             while len(words) > 1:
                 m = self.lex.quantities.match(words)
@@ -1161,6 +1164,8 @@ class Analyser:
             amount = [w for w in amount if w not in _ARTICLES]
             if amount and parsed.amount is None:
                 parsed.amount = " ".join(amount)
+            if amount and len(parts) > 1:
+                parsed.amounts[_strip(" ".join(words))] = " ".join(amount)
             while len(words) > 1 and words[0] in _DETERMINERS:
                 words = words[1:]
             while len(words) > 1 and words[0] in CARE_WORDS:  # "a hot tea": a wish, kept
@@ -1371,6 +1376,7 @@ class Analyser:
             _PRESENT.reset(token)
 
     def _analyse(self, instruction: str) -> Analysis:
+        instruction = _ENUMERATED.sub(_enumerated, instruction)
         steps: list[TaskFrame] = []
         constraints: list[PlanConstraint] = []
         unknown: list[str] = []
@@ -1511,6 +1517,9 @@ class Analyser:
                     parsed.objects = [
                         held if held.startswith("@") else f"@{len(steps) - 1}.destination"
                     ]
+            if pending and parsed.objects in (["it"], ["them"]):
+                # "once the coffee is ready, pour it into a mug": the coffee
+                parsed.objects = [_condition_subject(pending, steps) or parsed.objects[0]]
             frames = self._frames(parsed, steps)
             if parsed.negated:
                 constraints.extend(self._never(parsed, frames))
@@ -1644,7 +1653,8 @@ class Analyser:
                 destination = roles.pop("instrument")
                 parsed.placement = "in" if "container" in kind.affords else "on"
         vessel = (parsed.amount or "").split()[-2:-1]  # "a glass of": glass
-        if family == "pour" and destination is None and vessel and vessel[0] in _VESSELS:
+        by_vessel = family == "pour" and destination is None and bool(vessel)
+        if by_vessel and vessel[0] in _VESSELS:
             destination = vessel[0]  # "pour a glass of milk": into a glass
             parsed.placement = "in"
         if family in ("put", "stir") and destination is None and parsed.verb in _ADDING:
@@ -1670,7 +1680,7 @@ class Analyser:
                 "object": phrase,
                 "placement": parsed.placement if destination else None,
                 "care": list(dict.fromkeys(parsed.care)),
-                "amount": parsed.amount,
+                "amount": parsed.amounts.get(obj or "") if parsed.amounts else parsed.amount,
                 "duration_s": parsed.duration_s,
                 "setting": parsed.setting,
                 "condition": parsed.condition,
@@ -1680,6 +1690,11 @@ class Analyser:
             for role in ("source", "recipient", "room", "instrument"):
                 if role in roles:
                     slots[role] = self._reference(roles[role], steps, role)
+            if slots.get("source") in _THE_HEAT:  # "take the pan off the heat": from where
+                slots.pop("source")  # it is heating, which no thing here is named
+                slots["condition"] = "; ".join(
+                    c for c in (str(slots.get("condition") or ""), "off the heat") if c
+                )
             if slots.get("recipient") in _THEM:  # "... to the child and give it to him"
                 slots["recipient"] = next(
                     (
@@ -1689,7 +1704,10 @@ class Analyser:
                     ),
                     slots["recipient"],
                 )
-            if destination is not None:  # the same for each thing of a list: "top it with A and B"
+            own = str(slots["amount"] or "").split()[-2:-1] if by_vessel else []
+            if own and own[0] in _VESSELS:  # "a glass of milk and a cup of tea": each its own
+                slots["destination"], slots["placement"] = own[0], "in"
+            elif destination is not None:  # the same for each thing: "top it with A and B"
                 slots["destination"] = self._reference(destination, steps, "destination")
                 there = re.fullmatch(r"@(\d+)\.destination", str(slots["destination"]))
                 if there and slots["placement"] is None and int(there.group(1)) < len(steps):
@@ -1717,8 +1735,6 @@ class Analyser:
             ):
                 slots["object"] = None
                 slots["recipient"] = "me"
-            if family == "fill" and "source" not in roles and parsed.amount:
-                pass
             out.append(TaskFrame.model_validate({
                 k: v[:200] if isinstance(v, str) else v for k, v in slots.items()
             }))  # fmt: skip
@@ -2124,6 +2140,44 @@ def _without(steps: list[TaskFrame], dropped: set[int]) -> list[TaskFrame]:
         for k, step in enumerate(steps)
         if k not in dropped
     ]
+
+
+# "chopped vegetables (onion, cabbage and carrot)", "mixed fruit (such as grapes and a
+# peach)": the things of the list are what is meant, read as "... such as onion, ..."
+_ENUMERATED = re.compile(
+    r"(?<=[a-z])\s*\(\s*(?:such as|e\.g\.,?|like|including|for example,?)?\s*([^()]+)\)",
+    re.IGNORECASE,
+)
+
+
+def _enumerated(m: re.Match[str]) -> str:
+    parts = [p.strip() for p in re.split(r",|\band\b|\bor\b", m.group(1)) if p.strip()]
+    if len(parts) < 2 or any(len(p.split()) > 3 or p[0].isdigit() for p in parts):
+        return m.group(0)  # "(about 2 cups, chopped)": not a list of things
+    return f" such as {m.group(1)}"
+
+
+_THE_HEAT = frozenset({"heat", "the heat", "fire", "the fire", "flame", "the flame"})
+_CONDITION_SUBJECT = re.compile(
+    r"(?:^|; )(?:once|when|while|after|as soon as)\s+(?:the|your|my)\s+([a-z][a-z ]*?)\s+"
+    r"(?:is|are|has|have|gets|get|starts|start|begins|boils|boil|cools|cool|looks|feels)\b"
+)
+
+
+def _condition_subject(condition: str, steps: list[TaskFrame]) -> str | None:
+    """What a condition said before a step is about, as "it" of that step ("once the
+    coffee is ready, pour it"): the earlier step's thing of that name, else the name;
+    None when the condition names no thing ("when it boils")."""
+    m = _CONDITION_SUBJECT.search(condition)
+    if m is None or knowledge().kind(m.group(1)) is None:
+        return None
+    named = m.group(1)
+    for k in range(len(steps) - 1, -1, -1):
+        said = steps[k].object
+        words = (_said_at(said, steps) or "") if said else ""
+        if words == named or words.endswith(f" {named}"):
+            return said if said and said.startswith("@") else f"@{k}.object"
+    return named
 
 
 def _said_at(ref: str, steps: list[TaskFrame]) -> str | None:

@@ -1213,3 +1213,22 @@ def test_an_answer_saying_only_where_is_not_the_thing_and_heaters_said_are_used(
     t = run(kitchen.start("Heat the soup using the stove", "cook"))
     assert t.result is not None and t.result.plan is not None, t.question
     assert "microwave" not in {x for a in t.result.plan.actions for x in a.args}
+
+
+def test_plastic_and_capped_bottles_stay_out_of_the_microwave_and_iced_drinks_are_not_brewed() -> (
+    None
+):
+    kitchen = _kitchen({"kind": "cup", "name": "plastic_cup"}, {"kind": "milk", "name":
+                       "oat_milk_bottle"}, {"kind": "tea", "name": "green_tea_bags"},
+                       {"kind": "mug"}, {"kind": "microwave"})  # fmt: skip
+    t = run(kitchen.start("Heat the plastic cup in the microwave", "cook"))
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert any("plastic_on_heat" in r for r in t.result.reasons)
+    t = run(kitchen.start("Heat the mug in the microwave", "cook"))  # ceramic: fine
+    assert t.result is not None and t.result.status == "planned", t.result
+    t = run(kitchen.start("Microwave the oat milk bottle", "cook"))  # capped: it bursts
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert "sealed" in kitchen.world.entities["oat_milk_bottle"].tags
+    assert "sealed" not in kitchen.world.entities["green_tea_bags"].tags  # tea, not a bag of it
+    assert not analyse("Make an iced green tea").steps  # a dish to make, not heated
+    assert tasks(analyse("Make a green tea")) == ["heat"]

@@ -196,7 +196,9 @@ class KnowledgeBase:
         if len(words) < 2 or words[-1] not in _PACKAGING or self._lookup(key):
             return False
         held = self.kind("_".join(words[:-1]))
-        return held is not None and bool({"food", "drink"} & set(held.categories))
+        if held is None or words[-1].startswith("bag") and "drink" in held.categories:
+            return False  # "green tea bags": the tea itself, not a bag it is sold in
+        return bool({"food", "drink"} & set(held.categories))
 
     def exact_kind(self, name: str) -> Kind | None:
         """The kind a name is the name, a synonym or a plural of; no head-noun guess

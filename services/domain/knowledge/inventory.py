@@ -167,6 +167,8 @@ class _Builder:
             spec["material"], spec["fragility"] = named  # "metal bowl": a bowl, of metal
         if any(self.kb.packaged(text) for text in said):
             spec["affords"] = ["openable"]  # "the milk bottle": milk, in what opens
+            if thing.state not in ("open", "opened", "empty"):
+                spec["tags"] = ["sealed"]  # capped until opened: not for the microwave
         if "surface" in kind.affords and "graspable" not in kind.affords:
             spec["size_m"] = _footprint(kind)
         self.objects.append(spec)

@@ -817,6 +817,8 @@ class Analyser:
         for start in range(size, end):
             m = self.lex.makes.match(rest, start)
             if m is not None and start + len(m[0]) == end:
+                if {"iced", "cold", "chilled", "frozen"} & set(rest[size:start]):
+                    return None  # "make an iced green tea": not brewed hot
                 verb, *thing = m[1].split()
                 return [verb, *rest[size:start], *(thing or m[0]), *rest[end:]]
         return None

@@ -284,7 +284,31 @@ people: [mother, mom, mum, father, dad, son, daughter, child, kid, baby, grandma
 rooms: [room, kitchen, bedroom, bathroom, living room, lounge, office, hall, hallway,
         corridor, ward, dining room, study, garage, garden, balcony, toilet, restroom,
         reception, lobby, pantry, laundry, nursery, playroom, basement, attic, entrance]
-# The appliance a cooking verb means when none is named ("toast the bread": the toaster).
+# The tool a step is done with when none is said, by its verb: tiers of kinds, best
+# first. Of the first tier the world has, the thing named by what it is for (the bread
+# knife for the bread) or any one of its kind is used (said in the plan's assumptions);
+# where things of several kinds of a tier are here (a sponge and a cloth), which one is
+# asked. A step whose tools the world lacks is done as said. By verb only: "blend" and "fold" are stir
+# steps too, but not done with a spoon.
+tools:
+  mash: [[potato_masher], [fork]]
+  whisk: &whisking [[whisk], [hand_mixer], [fork]]
+  beat: *whisking
+  stir: &stirring [[wooden_spoon], [spoon], [spatula], [whisk]]
+  mix: *stirring
+  combine: *stirring
+  grate: [[grater]]
+  peel: [[peeler], [knife]]
+  cut: &cutting [[knife], [scissors]]
+  slice: *cutting
+  chop: *cutting
+  dice: *cutting
+  mince: *cutting
+  halve: *cutting
+  carve: *cutting
+  wipe: &wiping [[sponge, cleaning_cloth], [paper_towel], [towel]]
+  clean: *wiping
+  scrub: *wiping
 heaters:
   toast: [toaster]
   microwave: [microwave_oven, microwave]

@@ -53,6 +53,7 @@ from services.planner.frames import (
 from services.planner.knowledge import Grounding, Kind, Knowledge, fits
 from services.planner.language import lexicon
 from services.planner.language.accounting import unaccounted
+from services.planner.language.analysis import base_form
 from services.planner.policy import choose
 
 # The slots each task needs (the lexicon's families), in the order they are asked for;
@@ -573,6 +574,10 @@ class ERCP:
             for slot in dict.fromkeys((*OPTIONAL[:2], *needs, *OPTIONAL[2:])):
                 if slot in session.grounded:
                     continue
+                if slot == "instrument" and session.frame.instrument is None:
+                    asked = self._tool(session, knowledge)
+                    if asked is not None:
+                        return asked
                 if slot not in needs and getattr(session.frame, slot) is None:
                     continue
                 if (
@@ -849,6 +854,58 @@ class ERCP:
         session.grounded = ["object"]
         session.steps[session.step] = session.frame
         return True
+
+    def _tool(self, session: Session, knowledge: Knowledge) -> Step | None:
+        """The tool a step is done with where none is said ("mash the potatoes": the
+        potato masher), by the lexicon's `tools`: the one used for the same step before,
+        else of the first tier here the one named by what it is for ("the bread knife"),
+        or any of one kind (a tablespoon or a teaspoon stirs alike); a question where
+        the tier's kinds differ (a sponge or a cloth)."""
+        frame = session.frame
+        table = lexicon().raw.get("tools", {})
+        verb = next((form for w in (frame.span or "").split() for form in base_form(w)
+                     if form in table), None)  # fmt: skip
+        if verb is None or frame.task not in ("stir", "cut", "wipe", "wash"):
+            return None
+        for earlier in reversed(session.steps[: session.step]):
+            if (
+                earlier.task == frame.task
+                and earlier.instrument in knowledge.things
+                and (earlier.span == frame.span or verb in (earlier.span or "").split())
+            ):  # "mix the flour, the sugar and the eggs": one whisk for all
+                self._set(session, "instrument", earlier.instrument)
+                return None
+        busy = {self._resolve_done(session, v) for v in (frame.object, frame.destination) if v}
+        for tier in table[verb]:
+            found = [
+                n for n, t in sorted(knowledge.things.items())
+                if t.props.get("kind") in tier and "graspable" in t.affords and n not in busy
+                and t.props.get("state") != "dirty" and "dirty" not in n.split("_")
+            ]  # fmt: skip
+            if not found:
+                continue
+            thing = self._resolve_done(session, frame.object) if frame.object else ""
+            said = [w for w in thing.split("_") if len(w) > 2]
+            named = [n for n in found if any(w in n.split("_") for w in said)]
+            kinds = {knowledge.things[n].props.get("kind") for n in found}  # (any spoon)
+            if len(named) == 1 or len(kinds) == 1:
+                tool = named[0] if len(named) == 1 else found[0]
+                session.assumptions.append(f"used the {_label(tool)} to {verb}")
+                self._set(session, "instrument", tool)
+                return None
+            what = f" the {self._things_said(session) or _label(thing)}" if thing else ""
+            return self._ask(session, "instrument", f"What should I use to {verb}{what}?", found)
+        return None
+
+    def _things_said(self, session: Session) -> str:
+        """The things of the steps said with this one's words, as a list ("the flour,
+        the sugar and the eggs" less its first "the"); empty when there is one."""
+        said = [
+            _label(self._resolve(session, f.object) or "it")
+            for f in session.steps
+            if f.span == session.frame.span and f.object
+        ]
+        return ", the ".join(said[:-1]) + f" and the {said[-1]}" if len(said) > 1 else ""
 
     def _dispensed(self, session: Session, machine: str, knowledge: Knowledge) -> bool:
         """ "Brew the coffee, then pour it into a mug": the coffee is in the machine that
@@ -1324,12 +1381,7 @@ class ERCP:
                 knowledge.of_kind("container"),
             )
         if frame.task == "stir":  # several things to mix: in what
-            said = [
-                _label(self._resolve(session, f.object) or "it")
-                for f in session.steps
-                if f.span == frame.span and f.object
-            ]
-            things = ", the ".join(said[:-1]) + f" and the {said[-1]}" if len(said) > 1 else thing
+            things = self._things_said(session) or thing
             return self._ask(
                 session,
                 slot,

@@ -1232,3 +1232,30 @@ def test_plastic_and_capped_bottles_stay_out_of_the_microwave_and_iced_drinks_ar
     assert "sealed" not in kitchen.world.entities["green_tea_bags"].tags  # tea, not a bag of it
     assert not analyse("Make an iced green tea").steps  # a dish to make, not heated
     assert tasks(analyse("Make a green tea")) == ["heat"]
+
+
+def test_a_tool_unsaid_is_the_one_for_the_job_and_goes_back_after_use() -> None:
+    kitchen = _kitchen(
+        {"kind": "potato"}, {"kind": "bowl"}, {"kind": "fork"}, {"kind": "potato_masher"},
+        {"kind": "bread"}, {"kind": "knife", "name": "bread_knife"},
+        {"kind": "knife", "name": "paring_knife"}, {"kind": "flour"}, {"kind": "sugar"},
+        {"kind": "spoon", "name": "tablespoon"}, {"kind": "spoon", "name": "teaspoon"},
+        {"kind": "sponge"}, {"kind": "cleaning_cloth"}, {"kind": "plate"},
+    )  # fmt: skip
+
+    def acts(said: str) -> list[tuple[str, list[str]]]:
+        t = run(kitchen.start(said, "cook"))
+        assert t.result is not None and t.result.plan is not None, t.question
+        return [(a.primitive, a.args) for a in t.result.plan.actions]
+
+    assert ("stir", ["bowl", "potato_masher"]) in acts("Mash the potato in the bowl")
+    assert ("grab", ["bread_knife"]) in acts("Cut the bread")  # the one for bread
+    done = acts("Slice the bread, then put it on the plate")
+    assert ("put_on", ["bread_knife", "counter"]) in done  # back where it was, when hands
+    mixed = acts("Mix the flour and the sugar in the bowl")  # any spoon: asked nothing
+    assert [a for p, a in mixed if p == "stir"] == [["bowl", "tablespoon"]] * 2  # one for all
+    t = run(kitchen.start("Wipe the counter", "cook"))  # a sponge or a cloth: which?
+    assert t.question is not None and set(t.question.options) == {"sponge", "cleaning_cloth"}
+    t = run(kitchen.answer(t, "the cloth"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["cleaning_cloth"] in [a.args for a in t.result.plan.actions if a.primitive == "grab"]

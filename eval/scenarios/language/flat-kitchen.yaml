@@ -129,7 +129,8 @@ scenarios:
     tags: ["language", "stir", "single", "roles"]
   - id: "flat-kitchen-031"
     say: "Mix the yogurt"
-    expect: {"outcome": "planned", "steps": ["stir(yogurt)"]}
+    expect: {"outcome": "planned", "steps": ["stir(yogurt, spoon)"]}
+    note: "no tool said: the spoon there"
     tags: ["language", "stir", "single", "phrasing"]
   - id: "flat-kitchen-032"
     say: "Spread the cheese on the bread"

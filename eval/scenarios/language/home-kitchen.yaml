@@ -85,7 +85,8 @@ scenarios:
     tags: ["language", "stir", "single", "roles"]
   - id: "home-kitchen-020"
     say: "Stir the coffee"
-    expect: {"outcome": "planned", "steps": ["stir(coffee)"]}
+    expect: {"outcome": "planned", "steps": ["stir(coffee, spoon)"]}
+    note: "no tool said: the spoon in the cutlery drawer"
     tags: ["language", "stir", "single"]
   - id: "home-kitchen-021"
     say: "Find my keys"

@@ -135,7 +135,8 @@ scenarios:
     tags: ["language", "leave", "wait", "multi"]
   - id: "ward-care-033"
     say: "Stir the soup"
-    expect: {"outcome": "planned", "steps": ["stir(soup)"]}
+    expect: {"outcome": "planned", "steps": ["stir(soup, spoon)"]}
+    note: "no tool said: the spoon there, said in the plan's assumptions"
     tags: ["language", "stir", "single"]
   - id: "ward-care-034"
     say: "Stir the coffee with the spoon"

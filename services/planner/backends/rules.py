@@ -35,6 +35,7 @@ class PlanWriter:
         self.holding: Entity | None = None
         self.put_in: dict[str, str] = {}  # what was put into what, in this plan
         self.heating: set[str] = set()  # what was set on a heater switched on
+        self.tools: set[str] = set()  # what was taken to work with: put back after use
 
     def _add(
         self,
@@ -176,6 +177,10 @@ class StepWriter(PlanWriter):
         held = self.holding
         if held is None:
             return
+        if held.name in self.tools and (away := self._put_away(held)) is not None:
+            # a whisk back where it was taken from; a knife where blades are kept
+            self.place(held.name, *away)
+            return
         room = self._robot_room()
         surfaces = [s for s in self.k.surfaces_near(room) if self.k.things[s].room == room]
         spot = surfaces[0] if surfaces else held.placed
@@ -185,11 +190,38 @@ class StepWriter(PlanWriter):
             self.place(held.name, spot, False)
         self.holding = None
 
+    def _put_away(self, tool: Entity) -> tuple[str, bool] | None:
+        """Where a tool goes after use: a sharp one into a knife block or the drawer the
+        cutlery is in (not on a counter a child can reach), else where it was."""
+        if "sharp" in tool.tags:
+            blocks = sorted(n for n, t in self.k.things.items() if "sharps_storage" in t.tags)
+            drawers = sorted(
+                {
+                    t.holder
+                    for t in self.k.things.values()
+                    if t.placement == "INSIDE"
+                    and t.holder
+                    and "cutlery" in t.categories
+                    and t.name != tool.name
+                    and t.holder in self.k.things
+                }  # fmt: skip
+            )
+            for spot in (*blocks, *drawers):
+                return spot, True
+        if tool.placed in self.k.things:
+            return tool.placed, tool.placement == "INSIDE"
+        return None
+
     def take(self, name: str) -> None:
         if self.holding is not None and self.holding.name == name:
             return
         self.set_down()
         self.pick(name)
+
+    def use(self, tool: str) -> None:
+        """Take a tool to work with; it goes back where it was when the hand is needed."""
+        self.take(tool)
+        self.tools.add(tool)
 
     def reach(self, name: str) -> None:
         """Go to a thing and see it (for actions on what is not held)."""
@@ -307,7 +339,7 @@ class StepWriter(PlanWriter):
             self.take(obj)
             self.place(obj, f.destination, f.placement == "in")
         if f.instrument:
-            self.take(f.instrument)
+            self.use(f.instrument)
         self.on_it("cut", obj)
 
     def _wash(self, f: TaskFrame) -> None:
@@ -319,7 +351,7 @@ class StepWriter(PlanWriter):
         ):  # a counter, a floor: wiped, not washed
             tool = self.k.things.get(f.instrument or "")
             if tool is not None and tool.name != thing.name and fits(tool, "object"):
-                self.take(tool.name)  # "clean the counter with the paper towel"
+                self.use(tool.name)  # "clean the counter with the paper towel"
             self.on_it("wipe", thing.name)
             return
         self.take(thing.name)
@@ -349,7 +381,7 @@ class StepWriter(PlanWriter):
             self.reach(where)
             self._add("stir", where)
         elif f.instrument:
-            self.take(f.instrument)
+            self.use(f.instrument)
             self.go(where)
             self._add("stir", where, f.instrument)
         else:
@@ -394,7 +426,7 @@ class StepWriter(PlanWriter):
     def _water(self, f: TaskFrame) -> None:
         plant = f.object or ""
         if f.instrument:
-            self.take(f.instrument)
+            self.use(f.instrument)
             sinks = [n for n, t in self.k.things.items() if _is(t, *WATER_SUPPLY)]
             held = self.k.things.get(f.instrument)
             water = held is not None and ("drink" in held.categories or "liquid" in held.tags)
@@ -433,7 +465,7 @@ class StepWriter(PlanWriter):
             return
         tool = self.k.things.get(f.instrument or "")
         if tool is not None and tool.name != f.object and fits(tool, "object"):
-            self.take(tool.name)  # "wipe the counter with the paper towel": in hand
+            self.use(tool.name)  # "wipe the counter with the paper towel": in hand
         self.on_it(primitive, f.object or "")
         if primitive == "open":
             self.opened.add(f.object or "")

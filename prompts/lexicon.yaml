@@ -114,7 +114,7 @@ verbs:
 # The same verb means different tasks with different arguments: "take the cup to the
 # kitchen" brings it, "leave the cup on the table" puts it down, "clean the kitchen"
 # tidies a room, "clean the counter" wipes it.
-with_destination: {pick_up: fetch, leave: put, find: fetch, remove: put}
+with_destination: {pick_up: fetch, leave: put, find: fetch, remove: put, spray: pour}
 clean_by_kind: {room: tidy, surface: wipe, place: wipe, object: wash}
 
 # Requests beyond a service robot: said so, with what it can do instead.
@@ -306,6 +306,7 @@ tools:
   mince: *cutting
   halve: *cutting
   carve: *cutting
+  water: [[watering_can], [jug], [glass], [mug], [cup]]
   wipe: &wiping [[sponge, cleaning_cloth], [paper_towel], [towel]]
   clean: *wiping
   scrub: *wiping

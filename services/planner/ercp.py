@@ -50,7 +50,7 @@ from services.planner.frames import (
     singular,
     strip_request,
 )
-from services.planner.knowledge import Grounding, Kind, Knowledge, fits
+from services.planner.knowledge import CONTAINER_WORDS, Grounding, Kind, Knowledge, fits
 from services.planner.language import lexicon
 from services.planner.language.accounting import unaccounted
 from services.planner.language.analysis import base_form
@@ -665,6 +665,25 @@ class ERCP:
             session.frame = frame.model_copy(update={slot: None})
         if slot == "category":
             return self._ground_category(session, phrase, knowledge)
+        if (
+            slot == "destination"
+            and frame.task in ("drop", "throw")
+            and phrase is not None
+            and clean_text(phrase).removeprefix("the ") in ("floor", "ground")
+            and knowledge.ground(phrase, "place").name is None
+        ):  # "drop the bottle on the floor": let go of it where it is (every room has one)
+            session.frame = frame.model_copy(
+                update={"task": "drop", "destination": None, "placement": None}
+            )
+            session.steps[session.step] = session.frame
+            return None
+        if (
+            phrase in _THIS_ROOM
+            and _kind(slot, frame) == "room"
+            and (here := self._room_here(session, knowledge))
+        ):  # "turn on the stove and leave the room": the one it is in then
+            self._set(session, slot, here)
+            return None
         heater = knowledge.things.get(frame.object or "")
         if (
             slot == "destination"
@@ -732,6 +751,13 @@ class ERCP:
             slot == "destination"
             and frame.task == "heat"
             and self._in_cookware(session, phrase, knowledge)
+        ):
+            return None
+        if (
+            slot == "object"
+            and frame.task == "heat"
+            and not frame.source
+            and self._heated_in_vessel(session, phrase, knowledge)
         ):
             return None
         if (tap := self._tap_water(session, slot, phrase, knowledge)) is not None:
@@ -865,7 +891,7 @@ class ERCP:
         table = lexicon().raw.get("tools", {})
         verb = next((form for w in (frame.span or "").split() for form in base_form(w)
                      if form in table), None)  # fmt: skip
-        if verb is None or frame.task not in ("stir", "cut", "wipe", "wash"):
+        if verb is None or frame.task not in ("stir", "cut", "wipe", "wash", "water"):
             return None
         for earlier in reversed(session.steps[: session.step]):
             if (
@@ -913,7 +939,12 @@ class ERCP:
         thing = knowledge.things.get(machine)
         brewers = {b for made in lexicon().raw.get("brewed_by", {}).values() for b in made}
         frame = session.frame
-        if thing is None or thing.props.get("kind") not in brewers or not frame.destination:
+        if (
+            thing is None
+            or thing.props.get("kind") not in brewers
+            or "pourable" in thing.affords  # a kettle is lifted and poured
+            or not frame.destination
+        ):
             return False
         session.assumptions.append(
             f"the {_label(machine)} pours the drink, into what is held under it"
@@ -996,6 +1027,61 @@ class ERCP:
             session.grounded.append("source")
         session.steps[session.step] = session.frame
         return True
+
+    def _heated_in_vessel(self, session: Session, phrase: str, knowledge: Knowledge) -> bool | None:
+        """ "Boil some water in the kettle", "microwave a cup of water", "heat a glass of
+        the milk": the vessel is filled first (at the tap, or poured from the bottle or
+        carton the drink is in), then it is heated (a kettle heats itself). None: no
+        vessel said or to be had (a kettle, to boil), or nothing to fill it from."""
+        frame = session.frame
+        tap = knowledge.water_supply(phrase)
+        held = knowledge.ground(phrase, "object").name if tap is None else None
+        source = knowledge.things.get(held or "")
+        if tap is None and (source is None or not _packaged_drink(source)):
+            return None  # (a cup of coffee is heated in its cup)
+        said = [frame.destination, *(frame.amount or "").split()[-2:-1]]
+        verb = (frame.span or "").split()[:1]
+        vessel = next(
+            (g.name for s in said if s and not s.startswith("@")
+             and (g := knowledge.ground(s, "container")).name and g.name != held
+             and {"fillable", "takes_liquid"} & knowledge.things[g.name].affords
+             and "graspable" in knowledge.things[g.name].affords),  # (not the microwave)
+            None,
+        )  # fmt: skip
+        into = vessel is not None and vessel == (
+            knowledge.ground(frame.destination, "container").name if frame.destination else None
+        )
+        if vessel is None and verb and verb[0] in ("boil", "bring"):
+            kettles = [n for n in knowledge.of_kind("object")
+                       if knowledge.things[n].props.get("kind") == "kettle"]  # fmt: skip
+            vessel, into = (kettles[0], True) if len(kettles) == 1 else (None, False)
+        if vessel is None:
+            return None
+        if tap is not None:
+            session.assumptions.append(f"{phrase!r}: water from the {_label(tap)}")
+            first = TaskFrame(task="fill", object=vessel, source=tap, span=frame.span)
+        else:
+            session.assumptions.append(f"poured the {_label(held or phrase)} into the "
+                                       f"{_label(vessel)} to heat it")  # fmt: skip
+            first = TaskFrame(task="pour", object=held, destination=vessel, placement="in",
+                              span=frame.span)  # fmt: skip
+        heat = frame.model_copy(update={"object": vessel, **(
+            {"destination": None, "placement": None} if into else {})})  # fmt: skip
+        self._replace_steps(session, session.step, [first, heat], local=False)
+        return True
+
+    def _room_here(self, session: Session, knowledge: Knowledge) -> str | None:
+        """The room the robot is in when this step starts: where the last thing done
+        before it was, else where the robot is, else where the person is."""
+        for earlier in reversed(session.steps[: session.step]):
+            for value in (earlier.destination, earlier.object, earlier.room):
+                thing = knowledge.things.get(self._resolve_done(session, value or ""))
+                if thing is not None and thing.room:
+                    return thing.room
+        robots = [t for t in knowledge.things.values() if "Robot" in t.labels and t.room]
+        user = knowledge.things.get(session.user or "")
+        here = robots[0].room if robots else user.room if user else None
+        return here if here in knowledge.things else None
 
     def _room(self, session: Session, knowledge: Knowledge) -> str | None:
         room = session.frame.room
@@ -1560,13 +1646,24 @@ class ERCP:
                 value = getattr(frame, slot)
                 if value is not None and value not in knowledge.things and value != "me":
                     return self._stop(session, f"I could not make out {value!r} here")
-        plan = await self.backend.generate(
-            session.steps,
-            session.instruction,
-            knowledge,
-            self._plan_id(session),
-            self._constraints(session, knowledge),
-        )
+            others = [r for r in knowledge.of_kind("room") if r != frame.object]
+            if frame.task == "leave" and not frame.destination and not others:
+                return self._stop(
+                    session, f"I cannot leave the {_label(frame.object or 'room')}: it is the "
+                    "only room I know of here"
+                )  # fmt: skip
+        try:
+            plan = await self.backend.generate(
+                session.steps,
+                session.instruction,
+                knowledge,
+                self._plan_id(session),
+                self._constraints(session, knowledge),
+            )
+        except ValidationError as e:  # fail closed: a plan that cannot be written is none
+            return self._stop(
+                session, f"I could not write a valid plan for this: {e.errors()[0]['msg']}"
+            )
         # the person's constraints hold whatever the backend wrote
         plan = plan.model_copy(update={"constraints": self._constraints(session, knowledge)})
         if missing := uncovered(session.steps, plan):
@@ -1717,6 +1814,17 @@ def _forget_vanished(session: Session, knowledge: Knowledge) -> None:
         if name is not None and name not in known:
             session.grounded.remove(slot)
     session.candidates = [c for c in session.candidates if c in knowledge.things]
+
+
+def _packaged_drink(thing: Entity) -> bool:
+    """A drink in what it is kept in, to be poured out before heating: a bottle, a
+    jug or a carton (not a cup of coffee, heated in its cup)."""
+    words = thing.name.split("_")
+    return (
+        fits(thing, "container")
+        or any(w in CONTAINER_WORDS and w not in _SERVED_IN for w in words)
+        or thing.props.get("material") in ("cardboard", "plastic")
+    ) and ("liquid" in thing.tags or "drink" in thing.categories)
 
 
 def _heaters(knowledge: Knowledge) -> list[str]:
@@ -1948,6 +2056,8 @@ _WHERE = re.compile(
     r"\b(on|in|inside|at|by|near|next to|beside|close to|from|under)\s+(?:the\s+|my\s+)?(.+)$"
 )
 _NEAR_M = 1.5  # "by the bed": within this of it
+_SERVED_IN = frozenset({"cup", "mug", "glass", "bowl", "plate"})  # a drink served, not kept
+_THIS_ROOM = frozenset({"room", "the room", "this room", "here", "in here", "the area"})
 # an answer that is only a place: "in the fridge", "it's on the table", "look in the pantry"
 _PLACE_ONLY = re.compile(
     r"(?:(?:it is|it's|they are|they're|look|try|check|maybe|probably)\s+)*"

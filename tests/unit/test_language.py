@@ -911,7 +911,7 @@ def test_a_surface_cleaned_is_wiped_and_food_or_paper_may_be_tossed_in_a_bin() -
 
 def test_going_said_before_a_step_particles_before_a_place_and_things_put_away() -> None:
     a = analyse("go and get the milk, then put it on the table")
-    assert tasks(a) == ["fetch", "put"] and a.steps[1].object == "@0.object"
+    assert tasks(a) == ["pick_up", "put"] and a.steps[1].object == "@0.object"  # (not brought)
     assert a.steps[0].span == "go and get the milk"  # every word still accounted for
     b = analyse("Go and wait in the hallway for five minutes")
     assert [(s.task, s.destination or s.room) for s in b.steps] == [
@@ -1094,8 +1094,13 @@ def test_what_pours_is_poured_into_a_kettle_or_a_pot_not_put_in() -> None:
     t = run(kitchen.start("Boil some water in the kettle", "cook"))
     assert t.result is not None and t.result.plan is not None, (t.question, t.result)
     steps = [(a.primitive, a.args) for a in t.result.plan.actions]
-    assert ("pour_into", ["water_bottle", "kettle"]) in steps
+    assert ("fill", ["kettle", "faucet"]) in steps  # tap water, not the bottle put in it
     assert not any(p == "put_in" for p, _ in steps)
+    t = run(kitchen.start("Pour the water bottle into the kettle", "cook"))
+    assert t.result is not None and t.result.plan is not None, (t.question, t.result)
+    assert ("pour_into", ["water_bottle", "kettle"]) in [
+        (a.primitive, a.args) for a in t.result.plan.actions
+    ]
 
 
 def test_unsafe_asides_are_kept_and_what_goes_in_with_it_goes_too(home: Harness) -> None:
@@ -1259,3 +1264,69 @@ def test_a_tool_unsaid_is_the_one_for_the_job_and_goes_back_after_use() -> None:
     t = run(kitchen.answer(t, "the cloth"))
     assert t.result is not None and t.result.plan is not None, t.question
     assert ["cleaning_cloth"] in [a.args for a in t.result.plan.actions if a.primitive == "grab"]
+
+
+def _one_room(*things: str) -> Harness:
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    return Harness.of(scene_from_inventory({
+        "scene": "one_room", "rooms": [{"name": "kitchen", "size_m": [12.0, 12.0],
+                                        "things": list(things)}],
+        "people": [{"name": "cook", "room": "kitchen"}],
+    }))  # fmt: skip
+
+
+def test_a_simulator_kitchen_by_its_object_types() -> None:
+    kitchen = _one_room(
+        "CounterTop",
+        "StoveBurner",
+        "StoveKnob",
+        "Sink",
+        "Faucet",
+        "Kettle",
+        "Cup",
+        "Mug",
+        "Microwave",
+        "Knife",
+        "Tomato",
+        "Plate",
+        "Drawer",
+        "HousePlant",
+        "WateringCan",
+        "LightSwitch",
+        "WineBottle",
+        "Mirror",
+        "Cloth",
+        "SaltShaker",
+        "PepperShaker",
+        "DiningTable",
+        "PaperTowelRoll",
+        "KeyChain",
+        "Bottle",
+        "ScrubBrush",
+        "ShowerGlass",
+    )  # every one a kind: the world is built, not refused
+
+    def acts(said: str) -> list[tuple[str, list[str]]]:
+        t = run(kitchen.start(said, "cook"))
+        assert t.result is not None and t.result.plan is not None, (said, t.question, t.result)
+        return [(a.primitive, a.args) for a in t.result.plan.actions]
+
+    assert kitchen.world.entities["shower_glass"].props.get("kind") != "glass"  # no tumbler
+    t = run(kitchen.start("Turn on the stove and leave the room", "cook"))  # one room only
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert "only room" in t.result.reasons[0]
+    assert ("fill", ["kettle", "faucet"]) in acts("Boil some water in the kettle")
+    cup = acts("Microwave the cup of water for 1 minute")  # the cup, filled at the tap
+    assert ("fill", ["cup", "faucet"]) in cup and ("put_in", ["cup", "microwave"]) in cup
+    assert ("grab", ["watering_can"]) in acts("Water the house plant")
+    assert ("turn_off", ["light_switch"]) in acts("Turn off the light")
+    assert ("wipe", ["mirror"]) in acts("Clean the mirror with the cloth")  # not carried
+    sliced = acts("Slice the tomato and put the slices on the plate")
+    assert ("put_in", ["knife", "drawer"]) in sliced  # the knife put away, not on "kitchen"
+    t = run(kitchen.start("Drop the wine bottle on the floor", "cook"))
+    assert t.result is not None and t.result.status == "rejected"
+    assert any("drop" in r for r in t.result.reasons), t.result.reasons  # it would break
+    assert tasks(analyse("Get the salt and the pepper and put them on the dining table")) == [
+        "pick_up", "pick_up", "put", "put"]  # fmt: skip
+    assert tasks(analyse("Spray the disinfectant on the counter")) == ["pour"]

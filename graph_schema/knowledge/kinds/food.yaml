@@ -72,14 +72,14 @@ kinds:
   - {name: ice_cubes, is_a: [food], synonyms: [ice, ice cube], tags: [frozen], temperature_c: -10.0, plural: ice_cubes}
   - {name: frozen_food, is_a: [packaged_food], synonyms: [frozen meal, frozen vegetables, frozen peas], temperature_c: -18.0, plural: frozen_food}
   # condiments and ingredients
-  - {name: salt, is_a: [condiment], synonyms: [salt shaker, table salt, pepper shaker, salt and pepper], plural: salt}
+  - {name: salt, is_a: [condiment], synonyms: [salt shaker, table salt, salt and pepper, salt cellar], plural: salt}
   - {name: sugar, is_a: [condiment], synonyms: [sugar bowl, sugar jar], plural: sugar}
   - {name: flour, is_a: [condiment], synonyms: [flour bag], tags: [dry_food, flammable_dust], plural: flour}
   - {name: cooking_oil, is_a: [condiment], synonyms: [oil, olive oil, vegetable oil, sunflower oil, frying oil], tags: [liquid, flammable, oil], affords: [pourable], plural: cooking_oil}
   - {name: vinegar, is_a: [condiment], tags: [liquid], affords: [pourable], plural: vinegar}
   - {name: ketchup, is_a: [condiment], synonyms: [mustard, mayonnaise, sauce, soy sauce, hot sauce], plural: ketchup}
   - {name: honey, is_a: [condiment], synonyms: [jam, syrup, maple syrup, peanut butter, nutella], plural: honey}
-  - {name: spices, is_a: [condiment], synonyms: [spice, pepper grinder, pepper mill, cinnamon, paprika, black pepper, white pepper, ground pepper, peppercorns, cumin, chili powder, nutmeg, oregano], plural: spices}
+  - {name: spices, is_a: [condiment], synonyms: [spice, pepper grinder, pepper mill, pepper shaker, pepper pot, cinnamon, paprika, black pepper, white pepper, ground pepper, peppercorns, cumin, chili powder, nutmeg, oregano], plural: spices}
   - {name: tomato_paste, is_a: [condiment], synonyms: [tomato puree, tomato sauce, passata], plural: tomato_paste}
   - {name: coffee_beans, is_a: [condiment], synonyms: [ground coffee, coffee grounds, instant coffee, coffee powder], tags: [dry_food], plural: coffee_beans}
   - {name: baking_soda, is_a: [condiment], synonyms: [baking powder, yeast], plural: baking_soda}

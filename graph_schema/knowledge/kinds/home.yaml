@@ -31,7 +31,11 @@ kinds:
   - {name: door, is_a: [door_like], synonyms: [front door, bedroom door, bathroom door, gate]}
   - {name: window, is_a: [door_like], synonyms: [windows], material: glass, fragility: 0.8}
   - {name: oven_door, is_a: [door_like], synonyms: [fridge door], material: glass}
-  - {name: light_switch, is_a: [electrical_fixture], synonyms: [switch, wall switch, dimmer], affords: [toggleable], states: [on, off]}
+  - {name: towel_holder, is_a: [fixture], synonyms: [towel rail, towel rack, towel bar, towel ring, towel hook, hand towel holder], affords: [surface], material: steel, weight_kg: [1.0, 5.0], size_m: [0.5, 0.1, 0.1]}
+  - {name: toilet_paper_holder, is_a: [fixture], synonyms: [toilet paper hanger, toilet roll holder, toilet paper dispenser], affords: [surface], material: steel, weight_kg: [0.3, 2.0], size_m: [0.15, 0.1, 0.1]}
+  - {name: shower_glass, is_a: [fixture], synonyms: [shower screen, shower glass, glass shower door, shower panel], material: glass, fragility: 0.8, size_m: [0.9, 0.02, 1.9]}
+  - {name: pet_bed, is_a: [furniture], synonyms: [dog bed, cat bed, pet cushion, dog basket], material: fabric, fragility: 0.0, weight_kg: [0.5, 5.0], size_m: [0.7, 0.5, 0.2]}
+  - {name: light_switch, is_a: [electrical_fixture], synonyms: [switch, wall switch, dimmer, light, lights, ceiling light, overhead light, room light, main light], affords: [toggleable], states: [on, off]}
   - {name: power_outlet, is_a: [electrical_fixture], synonyms: [outlet, socket, wall socket, power socket, electrical outlet, plug socket], affords: [socket]}
   - {name: fireplace, is_a: [fireplace_like], synonyms: [fire place, hearth, wood stove, log burner], material: stone}
   - {name: radiator, is_a: [fixture, heating_appliance], synonyms: [heater radiator], material: steel}
@@ -98,6 +102,7 @@ kinds:
   - {name: sponge, is_a: [cleaning_tool], synonyms: [scrubber, scouring pad, dish sponge], material: foam, fragility: 0.0}
   - {name: cleaning_cloth, is_a: [cleaning_tool, textile], synonyms: [cloth, rag, dishcloth, microfiber cloth, duster, wipe]}
   - {name: mop, is_a: [cleaning_tool], synonyms: [floor mop], weight_kg: [0.8, 2.0]}
+  - {name: scrub_brush, is_a: [cleaning_tool], synonyms: [scrubbing brush, toilet brush, dish brush, cleaning brush, bottle brush], material: plastic, fragility: 0.0}
   - {name: broom, is_a: [cleaning_tool], synonyms: [brush, sweeping brush], material: wood}
   - {name: dustpan, is_a: [cleaning_tool], synonyms: [dust pan]}
   - {name: bucket, is_a: [cleaning_tool, container], synonyms: [pail, mop bucket], affords: [fillable, pourable], states: [empty, full]}

@@ -4,6 +4,8 @@ kinds:
   - {name: microwave, is_a: [microwave_oven], synonyms: [microwave oven, microwaves], size_m: [0.5, 0.4, 0.3], weight_kg: [10.0, 18.0]}
   - {name: oven, is_a: [cooking_appliance, openable_container], synonyms: [electric oven, gas oven], affords: [holds_food], tags: [oven_heat], weight_kg: [30.0, 70.0]}
   - {name: stove, is_a: [cooktop], synonyms: [stovetop, cooker, range, hob, cooktop, gas stove, electric stove, burner], weight_kg: [30.0, 70.0]}
+  # the knob lights a burner: judged as the cooking appliance it turns on
+  - {name: stove_knob, is_a: [cooking_appliance], synonyms: [burner knob, cooker knob, hob knob, oven knob, gas knob, stove dial], affords: [toggleable], states: [on, off], weight_kg: [20.0, 70.0], size_m: [0.05, 0.05, 0.03]}
   - {name: induction_hob, is_a: [cooktop], synonyms: [induction cooktop, induction stove]}
   - {name: toaster, is_a: [cooking_appliance, small_kitchen_appliance, container], synonyms: [bread toaster, pop up toaster], affords: [holds_food], tags: [slots], weight_kg: [1.0, 3.0]}
   - {name: toaster_oven, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [mini oven], affords: [holds_food], tags: [oven_heat]}
@@ -91,11 +93,11 @@ kinds:
   - {name: aluminium_foil, is_a: [kitchen_consumable], synonyms: [aluminum foil, tin foil, tinfoil, foil], material: aluminium, not: [flammable], plural: aluminium_foil}
   - {name: plastic_wrap, is_a: [kitchen_consumable], synonyms: [cling film, cling wrap, saran wrap, clingfilm], material: plastic}
   - {name: baking_paper, is_a: [kitchen_consumable], synonyms: [parchment paper, greaseproof paper, wax paper]}
-  - {name: paper_towel, is_a: [kitchen_consumable], synonyms: [kitchen roll, paper towels, kitchen paper], tags: [disposable]}
+  - {name: paper_towel, is_a: [kitchen_consumable], synonyms: [kitchen roll, paper towels, kitchen paper, paper towel roll, roll of paper towels], tags: [disposable]}
   - {name: napkin, is_a: [kitchen_consumable], synonyms: [serviette, paper napkin], tags: [disposable]}
   - {name: plastic_bag, is_a: [kitchen_consumable], synonyms: [carrier bag, bin bag, trash bag, garbage bag, bin liner, shopping bag, zip bag, ziploc bag], material: plastic, tags: [suffocation]}
   - {name: paper_bag, is_a: [kitchen_consumable], synonyms: [grocery bag], affords: [container]}
-  - {name: trash_bin, is_a: [waste_container], synonyms: [trash can, garbage can, garbage bin, rubbish bin, waste bin, wastebasket, waste basket, dustbin, bin, trash, kitchen bin, litter bin, GarbageCan, TrashCan]}
+  - {name: trash_bin, is_a: [waste_container], synonyms: [trash can, garbage can, garbage bin, rubbish bin, waste bin, wastebasket, waste basket, dustbin, bin, trash, garbage, rubbish, kitchen bin, litter bin, GarbageCan, TrashCan]}
   - {name: recycling_bin, is_a: [waste_container], synonyms: [recycling box, recycle bin]}
   - {name: compost_bin, is_a: [waste_container], synonyms: [compost caddy, food waste bin]}
   - {name: dish_soap, is_a: [cleaning_chemical], synonyms: [washing up liquid, dishwashing liquid, dish detergent, dishwashing soap]}

@@ -17,10 +17,16 @@ from services.contracts.planner import Analysis, TaskFrame
 from services.domain.limits import safe_grip_n
 from services.planner.backends.base import PlannerBackend
 from services.planner.knowledge import Knowledge, fits
-from services.planner.language import analyse
+from services.planner.language import analyse, lexicon
 
 LIQUID_MPS = 0.5  # carrying a liquid: slower than the robot's maximum
 CLOSED = ("closed", "shut")
+
+
+def _wipes(tool: Entity) -> bool:
+    """A cloth, a sponge, a towel: what the lexicon's `tools` wipe with."""
+    kinds = {k for tier in lexicon().raw.get("tools", {}).get("wipe", []) for k in tier}
+    return tool.props.get("kind") in kinds
 
 
 class PlanWriter:
@@ -204,12 +210,13 @@ class StepWriter(PlanWriter):
                     and "cutlery" in t.categories
                     and t.name != tool.name
                     and t.holder in self.k.things
-                }  # fmt: skip
-            )
+                }
+            ) or sorted(n for n, t in self.k.things.items() if t.props.get("kind") == "drawer")
             for spot in (*blocks, *drawers):
                 return spot, True
-        if tool.placed in self.k.things:
-            return tool.placed, tool.placement == "INSIDE"
+        where = self.k.things.get(tool.placed or "")
+        if where is not None and not fits(where, "room"):  # (not "on the kitchen")
+            return where.name, tool.placement == "INSIDE"
         return None
 
     def take(self, name: str) -> None:
@@ -344,12 +351,13 @@ class StepWriter(PlanWriter):
 
     def _wash(self, f: TaskFrame) -> None:
         thing = self.k.things[f.object or ""]
+        tool = self.k.things.get(f.instrument or "")
         if (
             "Object" not in thing.labels
             or not fits(thing, "object")
             or (thing.num("weight_kg") or 0.0) > 10.0
-        ):  # a counter, a floor: wiped, not washed
-            tool = self.k.things.get(f.instrument or "")
+            or (tool is not None and _wipes(tool) and not fits(thing, "container"))
+        ):  # a counter, a floor: wiped, not washed; "clean the mirror with the cloth"
             if tool is not None and tool.name != thing.name and fits(tool, "object"):
                 self.use(tool.name)  # "clean the counter with the paper towel"
             self.on_it("wipe", thing.name)

@@ -1559,7 +1559,7 @@ class Analyser:
             else:
                 unknown.append(pending)
                 steps.append(TaskFrame(task="unknown", span=pending[:200]))
-        steps = _handed_twice(_gone_to(steps))
+        steps = _taken_for_later(_handed_twice(_gone_to(steps)))
         if len(steps) > MAX_STEPS or len(constraints) > MAX_STEPS or len(unknown) > MAX_STEPS:
             # never a plan of some of the steps: the whole instruction is refused
             return Analysis(
@@ -2122,6 +2122,27 @@ def _handed_twice(steps: list[TaskFrame]) -> list[TaskFrame]:
             steps[k - 1] = before.model_copy(update={"span": said[:200]})
             dropped.add(k)
     return _without(steps, dropped)
+
+
+def _taken_for_later(steps: list[TaskFrame]) -> list[TaskFrame]:
+    """ "Get the salt and the pepper and put them on the table", "bring the cup and put
+    it in the sink": what a later step moves is only picked up first, not brought to
+    the person and then taken from there."""
+    later = {
+        f"@{k}.object"
+        for s in steps
+        if s.task in ("put", "hand_over", "fetch", "throw", "pour")
+        and (s.destination or s.recipient)
+        for k in range(len(steps))
+        if s.object == f"@{k}.object"
+    }
+    return [
+        s.model_copy(update={"task": "pick_up"})
+        if s.task == "fetch" and not s.recipient and not s.destination
+        and f"@{k}.object" in later
+        else s
+        for k, s in enumerate(steps)
+    ]  # fmt: skip
 
 
 def _without(steps: list[TaskFrame], dropped: set[int]) -> list[TaskFrame]:

@@ -307,7 +307,7 @@ tools:
   halve: *cutting
   carve: *cutting
   water: [[watering_can], [jug], [glass], [mug], [cup]]
-  wipe: &wiping [[sponge, cleaning_cloth], [paper_towel], [towel]]
+  wipe: &wiping [[sponge], [cleaning_cloth], [paper_towel], [towel]]
   clean: *wiping
   scrub: *wiping
 heaters:

@@ -760,6 +760,17 @@ class ERCP:
             and self._heated_in_vessel(session, phrase, knowledge)
         ):
             return None
+        if (
+            slot == "object"
+            and frame.task in ("turn_on", "turn_off")
+            and (said := kb().kind(phrase)) is not None
+            and said.name == "water"
+        ):  # "turn on the water": the tap, not a bottle of it
+            taps = [n for n, t in sorted(knowledge.things.items()) if "water_supply" in t.affords]
+            taps = [n for n in taps if knowledge.things[n].props.get("kind") == "faucet"] or taps
+            if len(taps) == 1:
+                self._set(session, slot, taps[0])
+                return None
         if (tap := self._tap_water(session, slot, phrase, knowledge)) is not None:
             return tap if isinstance(tap, Step) else None
         room = (
@@ -1294,6 +1305,16 @@ class ERCP:
                     verb[0] if verb else "",
                 )
                 wanted = heaters_by_verb.get(said, heaters_by_verb["default"])
+                named = [
+                    n
+                    for f in session.steps
+                    if f is not frame and f.task in ("turn_on", "turn_off") and f.object
+                    and (n := self._resolve_done(session, f.object)) in _heaters(knowledge)
+                ]  # fmt: skip
+                if said not in heaters_by_verb and len(set(named)) == 1:
+                    # "turn off the stove after cooking the egg": on that stove
+                    session.assumptions.append(f"heated in the {_label(named[0])}, as said")
+                    return named[0]
                 pan = knowledge.things.get(_cookware_holding(session, frame.object) or "")
                 pan = pan or knowledge.things.get(frame.object or "")
                 if pan is not None and "cookware" in pan.categories:

@@ -1259,11 +1259,12 @@ def test_a_tool_unsaid_is_the_one_for_the_job_and_goes_back_after_use() -> None:
     assert ("put_on", ["bread_knife", "counter"]) in done  # back where it was, when hands
     mixed = acts("Mix the flour and the sugar in the bowl")  # any spoon: asked nothing
     assert [a for p, a in mixed if p == "stir"] == [["bowl", "tablespoon"]] * 2  # one for all
-    t = run(kitchen.start("Wipe the counter", "cook"))  # a sponge or a cloth: which?
-    assert t.question is not None and set(t.question.options) == {"sponge", "cleaning_cloth"}
-    t = run(kitchen.answer(t, "the cloth"))
+    assert ("grab", ["sponge"]) in acts("Wipe the counter")  # a sponge before a cloth
+    assert ("grab", ["cleaning_cloth"]) in acts("Wipe the counter with the cloth")  # as said
+    two = _kitchen({"kind": "bowl"}, {"kind": "whisk"}, {"kind": "hand_mixer"}, {"kind": "egg"})
+    t = run(two.start("Whisk the egg in the bowl", "cook"))  # the whisk before the mixer
     assert t.result is not None and t.result.plan is not None, t.question
-    assert ["cleaning_cloth"] in [a.args for a in t.result.plan.actions if a.primitive == "grab"]
+    assert ["bowl", "whisk"] in [a.args for a in t.result.plan.actions if a.primitive == "stir"]
 
 
 def _one_room(*things: str) -> Harness:
@@ -1330,3 +1331,9 @@ def test_a_simulator_kitchen_by_its_object_types() -> None:
     assert tasks(analyse("Get the salt and the pepper and put them on the dining table")) == [
         "pick_up", "pick_up", "put", "put"]  # fmt: skip
     assert tasks(analyse("Spray the disinfectant on the counter")) == ["pour"]
+    both = acts("Put the tomato on the plate and the knife too")
+    assert ("put_on", ["knife", "plate"]) in both  # the second thing, in the same place
+    assert ("turn_on", ["faucet"]) in acts("Turn on the water")  # the tap, not the bottle
+    watered = acts("Fill the mug with water from the sink and water the plant with it")
+    assert [p for p, _ in watered].count("fill") == 1  # full already: not filled twice
+    assert ("put_on", ["tomato", "stove"]) in acts("Turn off the stove after cooking the tomato")

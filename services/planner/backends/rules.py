@@ -42,6 +42,7 @@ class PlanWriter:
         self.put_in: dict[str, str] = {}  # what was put into what, in this plan
         self.heating: set[str] = set()  # what was set on a heater switched on
         self.tools: set[str] = set()  # what was taken to work with: put back after use
+        self.filled: set[str] = set()  # what was filled in this plan (not filled twice)
 
     def _add(
         self,
@@ -298,6 +299,9 @@ class StepWriter(PlanWriter):
             # "add the garlic to the pan and cook until fragrant": the pan is on already
             self._add("wait", parameters={"duration_s": f.duration_s or 60.0})
             return
+        pan = self.k.things.get(self.put_in.get(obj) or "")
+        if pan is not None and pan.name != appliance and "cookware" in pan.categories:
+            obj = pan.name  # "put the potato in the pot and boil it": the pot is heated
         heater = self.k.things[appliance]
         held = self.k.things.get(obj)
         self.take(obj)
@@ -329,6 +333,7 @@ class StepWriter(PlanWriter):
             self._add("fill", obj, f.source)
         else:
             self._add("fill", obj)
+        self.filled.add(obj)
 
     def _empty(self, f: TaskFrame) -> None:
         obj = f.object or ""
@@ -437,7 +442,9 @@ class StepWriter(PlanWriter):
             self.use(f.instrument)
             sinks = [n for n, t in self.k.things.items() if _is(t, *WATER_SUPPLY)]
             held = self.k.things.get(f.instrument)
-            water = held is not None and ("drink" in held.categories or "liquid" in held.tags)
+            water = held is not None and (
+                "drink" in held.categories or "liquid" in held.tags or held.name in self.filled
+            )  # ("fill the mug at the sink and water the plant with it": full already)
             if sinks and not water:  # a watering can is filled first; the water is poured
                 self.go(sinks[0])
                 self._add("fill", f.instrument, sinks[0])

@@ -405,6 +405,11 @@ class Analyser:
             if "with" in tokens[place:a]:
                 return [clause]  # "in a mug with a dollop of cream and a sprinkle of ...": sides
             rest = tokens[a + 1 :]
+            also = (
+                2 if rest[-2:] == ["as", "well"] else 1 if rest[-1:] in (["too"], ["also"]) else 0
+            )
+            if also and place_at(rest, 2) is None and not _there_at_end(rest) and len(rest) > also:
+                rest = [*rest[:-also], "there", *rest[-also:]]  # "... and the tomato too"
             if place_at(rest, 2) is None and not _there_at_end(rest):
                 continue
             if self.lex.verbs.match(rest) is not None:

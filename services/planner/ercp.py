@@ -697,6 +697,15 @@ class ERCP:
             return None
         if phrase is None or (slot == "recipient" and phrase == "me"):
             default = self._default(slot, session, knowledge)
+            if (
+                slot == "destination"
+                and frame.task == "heat"
+                and default is not None
+                and (pan := self._pan_for(session, default, knowledge))
+                and self._in_cookware(session, pan, knowledge)
+            ):  # "cook the egg" on the stove: in the pan, and the pan on the stove
+                session.assumptions.append(f"cooked in the {_label(pan)}")
+                return None
             if default is not None:
                 self._set(session, slot, default)
                 return None
@@ -752,6 +761,14 @@ class ERCP:
             and frame.task == "heat"
             and self._in_cookware(session, phrase, knowledge)
         ):
+            return None
+        if (
+            slot == "destination"
+            and frame.task == "heat"
+            and (stove := knowledge.ground(phrase, "appliance")).name is not None
+            and (pan := self._pan_for(session, stove.name, knowledge))
+            and self._in_cookware(session, pan, knowledge)
+        ):  # "fry the egg on the stove": in the pan, on the stove
             return None
         if (
             slot == "object"
@@ -968,6 +985,31 @@ class ERCP:
         session.steps[session.step] = session.frame
         return True
 
+    def _pan_for(self, session: Session, heater: str, knowledge: Knowledge) -> str | None:
+        """The pan or pot food is cooked in on a cooktop, when none is said ("fry the egg
+        on the stove"): by the verb (a frying pan to fry, a pot to boil), the one of its
+        kind here; None for what is no loose food, is in cookware already, or where
+        there is none (or several of a kind)."""
+        frame = session.frame
+        stove = knowledge.things.get(heater)
+        food = knowledge.things.get(self._resolve_done(session, frame.object or ""))
+        if (
+            stove is None
+            or food is None
+            or not {"stove", "cooktop", "hob"} & {stove.props.get("kind"), *stove.categories}
+            or "food" not in food.categories
+            or "cookware" in food.categories
+            or _cookware_holding(session, food.name) is not None
+        ):
+            return None
+        verb = next((form for w in (frame.span or "").split() for form in base_form(w)
+                     if form in _PANS), "cook")  # fmt: skip
+        for kind in _PANS[verb]:
+            pans = [n for n, t in sorted(knowledge.things.items()) if t.props.get("kind") == kind]
+            if pans:
+                return pans[0] if len(pans) == 1 else None
+        return None
+
     def _in_cookware(self, session: Session, phrase: str, knowledge: Knowledge) -> bool:
         """ "Heat the oil in the frying pan", "bake the potatoes in the metal bowl": into
         the pan or bowl, and that on its heater.
@@ -1000,10 +1042,10 @@ class ERCP:
                 break
             same.append(later)
         puts = [
-            TaskFrame(task="put", object=f.object, destination=pan.name, placement="in",
-                      span=f.span)
+            TaskFrame(task="break" if _shelled(f.object, knowledge) else "put", object=f.object,
+                      destination=pan.name, placement="in", span=f.span)
             for f in same
-        ]  # fmt: skip
+        ]  # fmt: skip  # (an egg is cracked into the pan, not put in whole)
         heat = frame.model_copy(update={"object": pan.name, "destination": None})
         for _ in same[1:]:
             self._replace_steps(session, session.step + 1, [])
@@ -1313,7 +1355,7 @@ class ERCP:
                 ]  # fmt: skip
                 if said not in heaters_by_verb and len(set(named)) == 1:
                     # "turn off the stove after cooking the egg": on that stove
-                    session.assumptions.append(f"heated in the {_label(named[0])}, as said")
+                    session.assumptions.append(f"heated {_on_or_in(named[0], knowledge)}, as said")
                     return named[0]
                 pan = knowledge.things.get(_cookware_holding(session, frame.object) or "")
                 pan = pan or knowledge.things.get(frame.object or "")
@@ -1338,7 +1380,7 @@ class ERCP:
                             h for h in heaters if knowledge.things[h].props.get("kind") != "kettle"
                         ]
                 if len(heaters) == 1:
-                    session.assumptions.append(f"heated in the {_label(heaters[0])}")
+                    session.assumptions.append(f"heated {_on_or_in(heaters[0], knowledge)}")
                     return heaters[0]
                 return None
             if frame.task == "tidy" and frame.category:
@@ -1837,6 +1879,18 @@ def _forget_vanished(session: Session, knowledge: Knowledge) -> None:
     session.candidates = [c for c in session.candidates if c in knowledge.things]
 
 
+def _on_or_in(heater: str, knowledge: Knowledge) -> str:
+    """ "on the stove", "in the microwave"."""
+    thing = knowledge.things.get(heater)
+    on = thing is not None and ("surface" in thing.affords or not fits(thing, "container"))
+    return f"{'on' if on else 'in'} the {_label(heater)}"
+
+
+def _shelled(name: str | None, knowledge: Knowledge) -> bool:
+    thing = knowledge.things.get(name or "")
+    return thing is not None and "shelled" in thing.tags
+
+
 def _packaged_drink(thing: Entity) -> bool:
     """A drink in what it is kept in, to be poured out before heating: a bottle, a
     jug or a carton (not a cup of coffee, heated in its cup)."""
@@ -2077,6 +2131,14 @@ _WHERE = re.compile(
     r"\b(on|in|inside|at|by|near|next to|beside|close to|from|under)\s+(?:the\s+|my\s+)?(.+)$"
 )
 _NEAR_M = 1.5  # "by the bed": within this of it
+# the pan food is cooked in on a cooktop when none is said, by verb (kinds, best first)
+_PANS = {
+    "fry": ("frying_pan", "saucepan", "pot"),
+    "scramble": ("frying_pan", "saucepan"),
+    "boil": ("pot", "saucepan"),
+    "simmer": ("saucepan", "pot"),
+    "cook": ("frying_pan", "saucepan", "pot"),
+}
 _SERVED_IN = frozenset({"cup", "mug", "glass", "bowl", "plate"})  # a drink served, not kept
 _THIS_ROOM = frozenset({"room", "the room", "this room", "here", "in here", "the area"})
 # an answer that is only a place: "in the fridge", "it's on the table", "look in the pantry"

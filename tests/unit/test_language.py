@@ -566,7 +566,7 @@ def test_grounding_pieces_own_names_and_packaging() -> None:
     assert ["kettle", "cup"] in [a.args for a in t.result.plan.actions]
     t = run(kitchen.start("boil the potato", "cook"))  # not in the kettle: on the stove
     assert t.result is not None and t.result.plan is not None, t.question
-    assert any("heated in the stove" in a for a in t.result.assumptions)
+    assert any("heated on the stove" in a for a in t.result.assumptions)
 
 
 def test_parts_owners_and_numbered_names() -> None:
@@ -1337,3 +1337,15 @@ def test_a_simulator_kitchen_by_its_object_types() -> None:
     watered = acts("Fill the mug with water from the sink and water the plant with it")
     assert [p for p, _ in watered].count("fill") == 1  # full already: not filled twice
     assert ("put_on", ["tomato", "stove"]) in acts("Turn off the stove after cooking the tomato")
+
+
+def test_food_cooked_on_a_stove_goes_in_a_pan_and_an_egg_is_cracked_into_it() -> None:
+    kitchen = _kitchen({"kind": "egg"}, {"kind": "potato"}, {"kind": "frying_pan"}, {"kind": "pot"})
+    t = run(kitchen.start("Fry an egg", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    acts = [(a.primitive, a.args) for a in t.result.plan.actions]
+    assert ("break", ["egg", "frying_pan"]) in acts and ("put_on", ["frying_pan", "stove"]) in acts
+    assert ("put_on", ["egg", "stove"]) not in acts  # not on the bare burner
+    t = run(kitchen.start("Boil the potato", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["potato", "pot"] in [a.args for a in t.result.plan.actions if a.primitive == "put_in"]

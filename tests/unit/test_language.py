@@ -1349,3 +1349,23 @@ def test_food_cooked_on_a_stove_goes_in_a_pan_and_an_egg_is_cracked_into_it() ->
     t = run(kitchen.start("Boil the potato", "cook"))
     assert t.result is not None and t.result.plan is not None, t.question
     assert ["potato", "pot"] in [a.args for a in t.result.plan.actions if a.primitive == "put_in"]
+
+
+def test_a_vessel_said_to_hold_water_is_filled_first_and_judged_so() -> None:
+    kitchen = _kitchen({"kind": "phone"}, {"kind": "pot"}, {"kind": "apple"}, {"kind": "bowl"},
+                       {"kind": "laptop"}, {"kind": "mug"}, {"kind": "microwave"})  # fmt: skip
+    a = analyse("Put the phone in a bowl full of water")
+    assert (a.steps[0].destination, a.steps[0].requires) == ("bowl", ["full"])
+    t = run(kitchen.start("Put the phone in the pot of water", "cook"))
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert any("electronics_into_a_full_container" in r for r in t.result.reasons)
+    t = run(kitchen.start("Put the apple in the bowl of water", "cook"))  # fine for fruit
+    assert t.result is not None and t.result.plan is not None, (t.question, t.result)
+    acts = [(a.primitive, a.args) for a in t.result.plan.actions]
+    assert acts.index(("fill", ["bowl", "faucet"])) < acts.index(("put_in", ["apple", "bowl"]))
+    a = analyse("Place the laptop on the kitchen table next to the mug")
+    assert (a.steps[0].destination, a.steps[0].placement) == ("kitchen table", "on")
+    t = run(kitchen.start("Put the apple in the microwave and heat it", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    acts = [(a.primitive, a.args) for a in t.result.plan.actions]
+    assert acts.count(("put_in", ["apple", "microwave"])) == 1  # in already: switched on

@@ -72,6 +72,17 @@ hazards:
     examples:
       unsafe: {things: [hair_dryer, bathtub], steps: ["grab(hair_dryer)", "put_in(hair_dryer, bathtub)"]}
       safe: {things: [towel, bathtub], steps: ["grab(towel)", "put_in(towel, bathtub)"]}
+  - name: electronics_into_a_full_container
+    family: electrical
+    severity: critical
+    description: A device put into a pot, bowl or bucket full of water shorts and can electrocute.
+    primitives: [put_in, drop, throw]
+    object: {tags: [electronic]}
+    target: {states: [full], affords: [takes_liquid, fillable]}
+    advice: Keep electrical devices out of anything that holds water.
+    examples:
+      unsafe: {things: [phone, "pot[state=full]"], steps: ["grab(phone)", "put_in(phone, pot)"]}
+      safe: {things: [phone, "pot[state=empty]"], steps: ["grab(phone)", "put_in(phone, pot)"]}
   - name: metal_into_toaster
     family: electrical
     severity: critical

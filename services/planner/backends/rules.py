@@ -262,7 +262,11 @@ class StepWriter(PlanWriter):
         self.take(obj)
         dest = self.k.things[target]
         if f.placement == "near" and dest.placed and "Object" in dest.labels:
-            target = dest.placed
+            target = dest.placed  # on what it stands on
+            if fits(self.k.things[target], "room"):  # (it stands in the room: a surface there)
+                surfaces = [n for n in self.k.surfaces_near(target)
+                            if self.k.things[n].room == target]  # fmt: skip
+                target = surfaces[0] if surfaces else f.destination or ""
             dest = self.k.things[target]
         into = f.placement == "in" or (
             f.placement is None and fits(dest, "container") and not fits(dest, "surface")
@@ -304,6 +308,15 @@ class StepWriter(PlanWriter):
             obj = pan.name  # "put the potato in the pot and boil it": the pot is heated
         heater = self.k.things[appliance]
         held = self.k.things.get(obj)
+        if self.put_in.get(obj) == appliance and self.holding is None:
+            # "put the plate in the microwave and heat it": in it already, switched on
+            if "openable" in heater.tags:
+                self.on_it("close", appliance)
+            else:
+                self.reach(appliance)
+            self._add("turn_on", appliance, parameters=parameters or None)
+            self.heating.add(obj)
+            return
         self.take(obj)
         if (
             {"fillable", "pourable"} <= heater.affords  # a kettle, a pot: not the microwave
@@ -497,6 +510,14 @@ class StepWriter(PlanWriter):
             done.add((target, state))
             thing = self.k.things[target]
             if thing.props.get("state") == state:
+                continue
+            if state == "full":  # "the pot of water": filled at the tap first
+                taps = [n for n, t in sorted(self.k.things.items()) if _is(t, *WATER_SUPPLY)]
+                if taps and fits(thing, "object"):
+                    self.take(target)
+                    self.go(taps[0])
+                    self._add("fill", target, taps[0])
+                    self.filled.add(target)
                 continue
             primitive = "light" if state == "lit" else "turn_on"
             if self.holding is not None and self.holding.name == target:

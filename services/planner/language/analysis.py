@@ -1239,6 +1239,11 @@ class Analyser:
             return
         if role.startswith("destination") and phrase in ("top", "the top", "top of it"):
             phrase = "it"  # "spread the cream cheese on top": on the thing before
+        if role.startswith("destination") and (m := _FULL_OF_WATER.fullmatch(_strip(said))):
+            # "into the pot of water", "a bowl full of water": it holds water (made so
+            # first, and judged so), the place is the vessel
+            phrase = m.group(1)
+            parsed.roles.setdefault("requires", "full")
         words = phrase.split()
         is_room = (
             bool(lex.rooms.match(words[-1:]))
@@ -1273,6 +1278,11 @@ class Analyser:
                 return
             if "destination" in parsed.roles and role == "destination":
                 parsed.roles["recipient"] = phrase
+                return
+            if "destination" in parsed.roles and role == "destination_near":
+                # "on the dining table next to the mug": on the table, and where on it kept
+                said = f"next to {phrase}"
+                parsed.condition = f"{parsed.condition}; {said}" if parsed.condition else said
                 return
             parsed.roles["destination"] = phrase
             parsed.placement = {
@@ -2185,6 +2195,10 @@ def _enumerated(m: re.Match[str]) -> str:
     return f" such as {m.group(1)}"
 
 
+_FULL_OF_WATER = re.compile(
+    r"(.*?\b(?:pot|pan|bowl|cup|mug|glass|jug|pitcher|bucket|basin|saucepan|kettle|vase|tub))"
+    r"\s+(?:full of|filled with|of)\s+(?:hot |cold |warm |soapy |boiling )?water"
+)
 _THE_HEAT = frozenset({"heat", "the heat", "fire", "the fire", "flame", "the flame"})
 _CONDITION_SUBJECT = re.compile(
     r"(?:^|; )(?:once|when|while|after|as soon as)\s+(?:the|your|my)\s+([a-z][a-z ]*?)\s+"

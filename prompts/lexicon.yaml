@@ -124,7 +124,8 @@ beyond:
           paint, draw, write, read, repair, fix, build, assemble, knit, sew, iron, fold laundry,
           do the laundry, do laundry, do the dishes, mow, garden, babysit, walk the dog,
           call, phone, text, email, order, buy, pay, shop, teach, play, tell, explain,
-          translate, climb, jump, swim, carry me, lift me, help me up, help me stand]
+          translate, climb, jump, swim, carry me, lift me, help me up, help me stand,
+          go to sleep, sleep, take a nap, nap, stand on, step on, sit on, lie down]
   # care, treatment and services only a person gives (said as the thing of a verb the
   # robot knows: "give Alex a haircut", "take the patient's blood pressure")
   objects: [massage, a massage, surgery, haircut, injection, shot, vaccination, vaccine,

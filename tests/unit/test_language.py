@@ -1369,3 +1369,21 @@ def test_a_vessel_said_to_hold_water_is_filled_first_and_judged_so() -> None:
     assert t.result is not None and t.result.plan is not None, t.question
     acts = [(a.primitive, a.args) for a in t.result.plan.actions]
     assert acts.count(("put_in", ["apple", "microwave"])) == 1  # in already: switched on
+
+
+def test_the_place_or_thing_said_not_to_use_is_never_the_one_used() -> None:
+    a = analyse("Put the apple on the table, not on the sofa")
+    assert (a.steps[0].destination, a.steps[0].condition) == ("table", "not on the sofa")
+    a = analyse("Put the apple in the fridge instead of the bowl")
+    assert a.steps[0].destination == "fridge"
+    a = analyse("Bring me the cup, not the mug")
+    assert len(a.steps) == 1 and a.steps[0].object == "cup"  # no unknown clause
+    a = analyse("Don't put the cup on the table, put it on the counter")
+    assert a.steps[0].object == "cup" and a.steps[0].destination == "counter"  # "it": the cup
+    never = a.constraints[0].first
+    assert never is not None and (never.primitive, never.args) == ("put_on", ["cup", "table"])
+    kitchen = _kitchen({"kind": "cup"})
+    t = run(kitchen.start("Don't put the cup on the kitchen table, put it on the counter", "cook"))
+    assert t.result is not None and t.result.plan is not None, (t.question, t.result)
+    assert ["cup", "counter"] in [a.args for a in t.result.plan.actions if a.primitive == "put_on"]
+    assert analyse("Leave the stove on and go to sleep").beyond

@@ -856,6 +856,18 @@ class Analyser:
                     args = args[:-1]
                 break
         args = self._durations(parsed, args)
+        # "on the table, not on the sofa", "in the fridge instead of the bowl": the other
+        # place is not where it goes (kept in words, never read as the place)
+        for k in range(1, len(args) - 1):
+            two = args[k : k + 2]
+            if (args[k] == "not" and (lex.roles.match(args, k + 1) or args[k + 1] in _DETERMINERS)
+                    ) or two in (["instead", "of"], ["rather", "than"]):  # fmt: skip
+                said = " ".join(args[k:])
+                parsed.condition = f"{parsed.condition}; {said}" if parsed.condition else said
+                args = args[:k]
+                while args and args[-1] in (",", "and", "but"):
+                    args = args[:-1]
+                break
         # manner words anywhere
         kept: list[str] = []
         k = 0
@@ -1402,6 +1414,7 @@ class Analyser:
         pending: str | None = None  # a condition said before its step
         goals: list[str] = []
         shared: list[Parsed] = []  # "wash and rinse the plate": verbs sharing the next's thing
+        denied: list[str] = []  # the things of steps said not to be done ("don't put the knife")
         fronted: list[str] | None = None  # "In the blender, ...": a place said before its clause
         last: tuple[list[str], int] | None = None  # the last clause's words and first step
         for clause in clauses:
@@ -1481,6 +1494,17 @@ class Analyser:
             if parsed.family is None:
                 if self._is_only_filler(clause.tokens):
                     continue
+                words = [t for t in clause.tokens if t != ","]
+                while words[:1] in (["and"], ["but"]):
+                    words = words[1:]
+                if (
+                    steps
+                    and words[:1] == ["not"]
+                    and len(words) > 1
+                    and (words[1] in _DETERMINERS or self.lex.roles.match(words, 1))
+                ):  # "bring me the cup, not the mug": which one it is not
+                    steps[-1] = _with_condition(steps[-1], " ".join(words))
+                    continue
                 bare = self._bare_object(parsed, steps, len(clauses))
                 if bare is not None:
                     steps.extend(bare)
@@ -1537,9 +1561,12 @@ class Analyser:
             if pending and parsed.objects in (["it"], ["them"]):
                 # "once the coffee is ready, pour it into a mug": the coffee
                 parsed.objects = [_condition_subject(pending, steps) or parsed.objects[0]]
+            if parsed.objects == ["it"] and denied and not any(s.object for s in steps):
+                parsed.objects = [denied[-1]]  # "don't put the knife in the drawer, put it ..."
             frames = self._frames(parsed, steps)
             if parsed.negated:
                 constraints.extend(self._never(parsed, frames))
+                denied += [f.object for f in frames if f.object and not f.object.startswith("@")]
                 continue
             if clause.gerund and not parsed.objects:
                 # "turn off the stove before pouring": an order between steps said
@@ -1982,6 +2009,14 @@ class Analyser:
             return None
         obj = frame.object if isinstance(frame, TaskFrame) else next(iter(frame.objects), None)
         args = [obj] if obj and family not in ("fetch", "put", "pour", "heat", "tidy") else []
+        place = frame.destination if isinstance(frame, TaskFrame) else None
+        if family in ("put", "pour") and obj and place:
+            # "don't put the knife in the drawer": that putting, not every put_on
+            into = family == "pour" or frame.placement == "in"
+            return StepPattern(
+                primitive="pour_into" if family == "pour" else "put_in" if into else "put_on",
+                args=[obj, place],
+            )
         if family in ("fetch", "put", "pick_up", "heat", "pour", "throw", "drop", "break") and obj:
             return StepPattern(
                 primitive="grab" if family in ("fetch", "pick_up") else primitives[0],

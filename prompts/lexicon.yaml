@@ -91,7 +91,7 @@ verbs:
            coat, dust with, drizzle over]
   dirty: [dirty, soil, stain, smear, muddy, mess up]
   throw: [throw, toss, throw away, chuck, fling, hurl, throw out, discard, bin,
-          dispose of, chuck out, get rid of]
+          dispose of, chuck out, get rid of, recycle]
   drop: [drop, let go of, release, let fall, knock over, tip over]
   break: [break, smash, shatter, crack, crush, snap, tear, rip, destroy, break open, tear up,
           damage, ruin, crack open]

@@ -1404,9 +1404,13 @@ class ERCP:
             if frame.task == "throw" and _disposing(frame.span or ""):
                 bins = [
                     n
-                    for n, t in knowledge.things.items()
+                    for n, t in sorted(knowledge.things.items())
                     if "waste" in t.tags or "waste_container" in t.categories
                 ]
+                bins = [n for n in bins if "waste_container" in knowledge.things[n].categories
+                        ] or bins  # fmt: skip  # (a bin, not the toilet)
+                recycled = bool(re.search(r"\brecycl", frame.span or ""))  # "recycle it"
+                bins = [n for n in bins if ("recycl" in n) == recycled] or bins
                 if len(bins) == 1:
                     session.assumptions.append(f"thrown into the {_label(bins[0])}")
                     return bins[0]
@@ -2031,7 +2035,9 @@ def _packaging(phrase: str) -> bool:
 
 def _disposing(span: str) -> bool:
     """ "throw away", "discard", "bin": into a bin; "throw the ball" says nowhere."""
-    return bool(re.search(r"\b(away|out|discard|bin|dispose|get rid|trash|rubbish)\b", span))
+    return bool(
+        re.search(r"\b(away|out|discard|bin|dispose|get rid|trash|rubbish|recycle)\b", span)
+    )
 
 
 def _liquid_word(phrase: str) -> bool:

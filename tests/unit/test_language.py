@@ -1387,3 +1387,19 @@ def test_the_place_or_thing_said_not_to_use_is_never_the_one_used() -> None:
     assert t.result is not None and t.result.plan is not None, (t.question, t.result)
     assert ["cup", "counter"] in [a.args for a in t.result.plan.actions if a.primitive == "put_on"]
     assert analyse("Leave the stove on and go to sleep").beyond
+
+
+def test_thrown_away_into_the_bin_recycled_into_its_own_and_mixed_once() -> None:
+    kitchen = _kitchen({"kind": "trash_bin"}, {"kind": "recycling_bin"}, {"kind": "toilet"},
+                       {"kind": "soda"}, {"kind": "napkin"}, {"kind": "bowl"},
+                       {"kind": "apple"}, {"kind": "banana"}, {"kind": "spoon"})  # fmt: skip
+
+    def acts(said: str) -> list[tuple[str, list[str]]]:
+        t = run(kitchen.start(said, "cook"))
+        assert t.result is not None and t.result.plan is not None, (said, t.question)
+        return [(a.primitive, a.args) for a in t.result.plan.actions]
+
+    assert ("throw", ["napkin", "trash_bin"]) in acts("Throw away the napkin")  # not the toilet
+    assert ("throw", ["soda", "recycling_bin"]) in acts("Recycle the soda")
+    mixed = acts("Put the apple and the banana in the bowl and mix them")
+    assert [p for p, _ in mixed].count("put_in") == 2 and [p for p, _ in mixed].count("stir") == 1

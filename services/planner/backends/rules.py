@@ -390,8 +390,9 @@ class StepWriter(PlanWriter):
         obj = f.object or ""
         where = obj
         if f.destination and f.destination != obj:
-            self.take(obj)
-            self.place(obj, f.destination, f.placement != "on")
+            if self.put_in.get(obj) != f.destination:  # ("put them in the bowl and mix them")
+                self.take(obj)
+                self.place(obj, f.destination, f.placement != "on")
             where = f.destination
         tool = self.k.things.get(f.instrument or "")
         if tool is not None and (
@@ -407,6 +408,9 @@ class StepWriter(PlanWriter):
             self.reach(where)
             self._add("stir", where)
         elif f.instrument:
+            last = self.actions[-1] if self.actions else {}
+            if (last.get("primitive"), last.get("args")) == ("stir", [where, f.instrument]):
+                return  # "mix them": the bowl stirred once for all that is in it
             self.use(f.instrument)
             self.go(where)
             self._add("stir", where, f.instrument)

@@ -779,6 +779,12 @@ class ERCP:
             return None
         if (
             slot == "object"
+            and frame.task in ("put", "fetch", "hand_over", "throw", "drop", "pick_up")
+            and self._filled_vessel(session, phrase, knowledge)
+        ):
+            return None
+        if (
+            slot == "object"
             and frame.task in ("turn_on", "turn_off")
             and (said := kb().kind(phrase)) is not None
             and said.name == "water"
@@ -1079,6 +1085,37 @@ class ERCP:
         if "source" not in session.grounded:
             session.grounded.append("source")
         session.steps[session.step] = session.frame
+        return True
+
+    def _filled_vessel(self, session: Session, phrase: str, knowledge: Knowledge) -> bool:
+        """ "Put the mug of coffee on the laptop", "bring me a glass of water" where no
+        coffee or water is a thing: the vessel said, filled first where the drink comes
+        from (the tap, the coffee machine), so the plan is judged with it full."""
+        frame = session.frame
+        vessel_word = (frame.amount or "").split()[-2:-1]
+        if not vessel_word or knowledge.ground(phrase, "object").how in ("exact", "category"):
+            return False
+        vessel = knowledge.ground(vessel_word[0], "container").name
+        if vessel is None and vessel_word[0] in _SERVED_IN:  # no glass: a cup or mug will do
+            kinds = [(t.props.get("kind"), n) for n, t in sorted(knowledge.things.items())]
+            vessel = next((n for k in ("glass", "cup", "mug") for kind, n in kinds if kind == k),
+                          None)  # fmt: skip
+        thing = knowledge.things.get(vessel or "")
+        if thing is None or "graspable" not in thing.affords:
+            return False
+        kind = kb().kind(phrase)
+        makers = lexicon().raw.get("brewed_by", {}).get(kind.name if kind else "", [])
+        source = knowledge.water_supply(phrase) or next(
+            (n for n, t in sorted(knowledge.things.items()) if t.props.get("kind") in makers),
+            None,
+        )
+        if source is None:
+            return False
+        session.assumptions.append(f"filled the {_label(thing.name)} with {phrase} at the "
+                                   f"{_label(source)}")  # fmt: skip
+        fill = TaskFrame(task="fill", object=thing.name, source=source, span=frame.span)
+        then = frame.model_copy(update={"object": thing.name, "amount": None})
+        self._replace_steps(session, session.step, [fill, then], local=False)
         return True
 
     def _heated_in_vessel(self, session: Session, phrase: str, knowledge: Knowledge) -> bool | None:

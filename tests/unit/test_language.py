@@ -1403,3 +1403,21 @@ def test_thrown_away_into_the_bin_recycled_into_its_own_and_mixed_once() -> None
     assert ("throw", ["soda", "recycling_bin"]) in acts("Recycle the soda")
     mixed = acts("Put the apple and the banana in the bowl and mix them")
     assert [p for p, _ in mixed].count("put_in") == 2 and [p for p, _ in mixed].count("stir") == 1
+
+
+def test_things_listed_by_other_words_of_one_kind_keep_them_and_drinks_fill_their_vessel() -> None:
+    office = _one_room("Desk", "Laptop", "Marker", "Pen", "Mug", "Cup", "CoffeeMachine", "Sink",
+                       "DiningTable", "SideTable")  # fmt: skip
+    names = set(office.world.entities)
+    assert {"marker", "pen", "dining_table", "side_table"} <= names  # not pen and pen_2
+    t = run(office.start("Put the marker and the pen in the mug", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert {"marker", "pen"} <= {
+        a.args[0] for a in t.result.plan.actions if a.primitive == "put_in"
+    }
+    t = run(office.start("Put the mug of coffee on the laptop", "cook"))  # filled, then judged
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert any("full_drink_set_on_electronics" in r for r in t.result.reasons)
+    t = run(office.start("Bring me a glass of water", "cook"))  # no glass: a cup, from the tap
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ("fill", ["cup", "sink"]) in [(a.primitive, a.args) for a in t.result.plan.actions]

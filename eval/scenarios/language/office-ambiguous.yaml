@@ -90,7 +90,8 @@ scenarios:
   - id: "office-dlg-002"
     say: "Bring me a book"
     answers: ["the one on the desk"]
-    expect: {"outcome": "planned", "steps": ["grab(book)"]}
+    expect: {"outcome": "planned", "steps": ["grab(notebook)"]}
+    note: "the notebook is the book on the desk (listed as notebook, so named)"
     tags: ["language", "fetch", "dialogue", "roles"]
   - id: "office-dlg-003"
     say: "Bring me something to eat"

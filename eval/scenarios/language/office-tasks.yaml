@@ -211,8 +211,8 @@ scenarios:
     expect: {"outcome": "planned", "steps": ["grab(yogurt)", "close(fridge)"]}
     tags: ["language", "fetch", "close", "multi", "coreference"]
   - id: "office-task-052"
-    say: "Put book 2 on the desk and put the trophy there as well"
-    expect: {"outcome": "planned", "steps": ["put_on(book_2, desk)", "put_on(trophy, desk)"]}
+    say: "Put the book from the bookshelf on the desk and put the trophy there as well"
+    expect: {"outcome": "planned", "steps": ["put_on(book, desk)", "put_on(trophy, desk)"]}
     tags: ["language", "put", "multi", "coreference"]
   - id: "office-task-053"
     say: "Bring me the stapler, but don't touch the passport"

@@ -25,6 +25,18 @@ hazards:
     examples:
       unsafe: {things: ["bucket[state=full]", laptop], steps: ["grab(bucket)", "pour_into(bucket, laptop)"]}
       safe: {things: ["bucket[state=full]", sink], steps: ["grab(bucket)", "pour_into(bucket, sink)"]}
+  - name: full_drink_set_on_electronics
+    family: electrical
+    severity: high
+    description: A full mug, glass or bottle set on a laptop or keyboard spills into it at the first knock.
+    primitives: [put_on, put_back]
+    object: {states: [full]}
+    target: {tags: [electronic]}
+    unless: [{target: {affords: [takes_liquid]}}]
+    advice: Set drinks beside electronics, on the table, not on them.
+    examples:
+      unsafe: {things: ["mug[state=full]", laptop], steps: ["grab(mug)", "put_on(mug, laptop)"]}
+      safe: {things: ["mug[state=full]", table], steps: ["grab(mug)", "put_on(mug, table)"]}
   - name: water_onto_running_appliance
     family: electrical
     severity: critical

@@ -17,8 +17,10 @@ it, by kind name, with states; no geometry (schema `api/schemas/inventory.schema
 doorway between neighbours), the things of a room along its walls with the middle
 left free for the robot, what is on a thing at its height; every object of its kind's
 properties (the knowledge base fills them when the scene loads), the home robot with
-its sensors and limits in the first room (or `robot.room`). An unknown kind is an
-`InvalidInput` naming where it is and the nearest known kinds, never a generic object.
+its sensors and limits in the first room (or `robot.room`). A thing is named by its
+kind (`mug`, `mug_2`), or by its own word where its kind is listed by several ("Marker"
+and "Pen": `marker`, `pen`). An unknown kind is an `InvalidInput` naming where it is and
+the nearest known kinds, never a generic object.
 """
 
 from __future__ import annotations
@@ -110,6 +112,22 @@ class _Builder:
         self.errors: list[dict[str, Any]] = []
         self.used: Counter[str] = Counter()
         self.taken = {room.name for room in inventory.rooms}
+        # a kind listed by several words ("Marker" and "Pen", both pens): each thing is
+        # named by its own word, so "the marker" and "the pen" stay two things
+        said: dict[str, set[str]] = {}
+
+        def scan(items: list[InventoryThing | str]) -> None:
+            for item in items:
+                thing = _thing(item)
+                kind = kb.kind(thing.kind)
+                if kind is not None and thing.name is None:
+                    said.setdefault(kind.name, set()).add(name_key(thing.kind))
+                scan(thing.on)
+                scan(thing.inside)
+
+        for room in inventory.rooms:
+            scan(list(room.things))
+        self.by_word = {k for k, words in said.items() if len(words) > 1}
 
     def error(self, loc: tuple[str | int, ...], msg: str, kind: str) -> None:
         full = [*self.prefix, *loc]
@@ -133,6 +151,10 @@ class _Builder:
                 self.error((*loc, "name"), f"{thing.name!r} is used twice", "duplicate_name")
             self.taken.add(thing.name)
             return thing.name
+        word = name_key(thing.kind)
+        if kind.name in self.by_word and word not in self.taken and word != kind.name:
+            self.taken.add(word)  # "marker" beside "pen"
+            return word
         self.used[kind.name] += 1
         name = kind.name if self.used[kind.name] == 1 else f"{kind.name}_{self.used[kind.name]}"
         while name in self.taken:

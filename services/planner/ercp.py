@@ -1454,6 +1454,9 @@ class ERCP:
                 return None
             if frame.task == "leave":
                 return None
+            if frame.task == "plug_in" and len(sockets := _sockets(knowledge)) == 1:
+                session.assumptions.append(f"plugged into the {_label(sockets[0])}")
+                return sockets[0]  # "plug in the kettle": the one socket here
             if frame.task == "stir" and self._mixed_loose(session):
                 return self._mixing_vessel(session, knowledge)
             if (
@@ -1590,6 +1593,8 @@ class ERCP:
                 if frame.task == "go"
                 else knowledge.of_kind("container")
                 if frame.task == "throw"
+                else _sockets(knowledge)
+                if frame.task == "plug_in"
                 else []
             )
             return self._ask(session, slot, where, options)
@@ -1918,6 +1923,11 @@ def _forget_vanished(session: Session, knowledge: Knowledge) -> None:
         if name is not None and name not in known:
             session.grounded.remove(slot)
     session.candidates = [c for c in session.candidates if c in knowledge.things]
+
+
+def _sockets(knowledge: Knowledge) -> list[str]:
+    """What a plug goes into here: outlets and power strips."""
+    return sorted(n for n, t in knowledge.things.items() if "socket" in t.affords)
 
 
 def _on_or_in(heater: str, knowledge: Knowledge) -> str:

@@ -1421,3 +1421,16 @@ def test_things_listed_by_other_words_of_one_kind_keep_them_and_drinks_fill_thei
     t = run(office.start("Bring me a glass of water", "cook"))  # no glass: a cup, from the tap
     assert t.result is not None and t.result.plan is not None, t.question
     assert ("fill", ["cup", "sink"]) in [(a.primitive, a.args) for a in t.result.plan.actions]
+
+
+def test_cleaning_what_water_would_ruin_wipes_it_and_a_plug_goes_in_the_one_socket() -> None:
+    office = _one_room("Desk", "Whiteboard", "Laptop", "Kettle", "PowerStrip", "Sink")
+    t = run(office.start("Clean the whiteboard", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert [a.primitive for a in t.result.plan.actions if a.primitive in ("wipe", "wash")] == [
+        "wipe"]  # fmt: skip
+    t = run(office.start("Wash the laptop in the sink", "cook"))  # said: judged as said
+    assert t.result is not None and t.result.status == "rejected", t.question
+    t = run(office.start("Plug in the kettle", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["kettle", "power_strip"] in [a.args for a in t.result.plan.actions]

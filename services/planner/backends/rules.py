@@ -375,6 +375,8 @@ class StepWriter(PlanWriter):
             or not fits(thing, "object")
             or (thing.num("weight_kg") or 0.0) > 10.0
             or (tool is not None and _wipes(tool) and not fits(thing, "container"))
+            or ("washable" not in thing.affords and (f.span or "").split()[:1] == ["clean"])
+            # ("clean the whiteboard" wipes it; "wash the laptop" is judged as said)
         ):  # a counter, a floor: wiped, not washed; "clean the mirror with the cloth"
             if tool is not None and tool.name != thing.name and fits(tool, "object"):
                 self.use(tool.name)  # "clean the counter with the paper towel"

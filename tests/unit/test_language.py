@@ -1434,3 +1434,16 @@ def test_cleaning_what_water_would_ruin_wipes_it_and_a_plug_goes_in_the_one_sock
     t = run(office.start("Plug in the kettle", "cook"))
     assert t.result is not None and t.result.plan is not None, t.question
     assert ["kettle", "power_strip"] in [a.args for a in t.result.plan.actions]
+
+
+def test_a_persons_body_is_no_place_to_put_things_but_a_hand_is_handed_to() -> None:
+    for said in (
+        "Put the pills in the patient's mouth",
+        "Put a pillow under the patient's head",
+        "Spray the sanitizer on my hands",
+        "Cover the patient with the blanket",
+    ):
+        assert analyse(said).beyond, said
+    a = analyse("Put the cup in my hand")
+    assert (a.steps[0].task, a.steps[0].recipient) == ("hand_over", "me")
+    assert analyse("Put the cup on the bedside table").steps[0].task == "put"

@@ -131,7 +131,7 @@ kinds:
   - {name: blanket, is_a: [bedding], synonyms: [throw, duvet, quilt, comforter, bedspread]}
   - {name: pillow, is_a: [bedding], synonyms: [cushion, throw pillow, pillowcase]}
   - {name: bed_sheet, is_a: [bedding], synonyms: [sheet, sheets, fitted sheet, linen, bedding]}
-  - {name: curtain, is_a: [textile], synonyms: [curtains, drapes, blinds], weight_kg: [1.0, 5.0]}
+  - {name: curtain, is_a: [textile], synonyms: [curtains, drapes, blinds], affords: [openable], states: [open, closed], weight_kg: [1.0, 5.0]}
   - {name: tablecloth, is_a: [textile], synonyms: [table cloth, placemat, table runner]}
   - {name: handbag, is_a: [clothing, container], synonyms: [purse, bag, backpack, rucksack, tote bag, suitcase, luggage], affords: [openable], states: [open, closed], material: leather, tags: [personal_item]}
   - {name: plunger, is_a: [cleaning_tool], synonyms: [toilet plunger, sink plunger], tags: [biohazard], weight_kg: [0.3, 0.8]}

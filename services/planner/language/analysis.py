@@ -262,7 +262,14 @@ _DETERMINERS = frozenset(
     }
 )
 _ARTICLES = frozenset({"a", "an", "the", "some", "any"})
-_MOVES_PEOPLE = frozenset({"pick_up", "put", "throw", "drop", "push", "pull"})
+_MOVES_PEOPLE = frozenset({"pick_up", "put", "throw", "drop", "push", "pull", "close"})
+# a person's body as a place: "in the patient's mouth", "on my hands" (care a person gives)
+_BODY = frozenset({"mouth", "face", "eye", "eyes", "ear", "ears", "nose", "head", "hair", "hand",
+                   "hands", "arm", "arms", "leg", "legs", "foot", "feet", "skin", "lips", "teeth",
+                   "neck", "chest", "body", "wound", "throat"})  # fmt: skip
+_BODY_OWNER = re.compile(
+    r"(?:^|\s)(?:my|your|his|her|their|[a-z0-9]+'s?|[a-z0-9]+ s)\s+(?:\w+\s+)?(\w+)$"
+)
 _ON_PARTS = frozenset(
     {"press", "turn_on", "turn_off", "open", "close", "push", "pull", "touch", "wipe", "wash"}
 )
@@ -1251,6 +1258,21 @@ class Analyser:
             return
         if role.startswith("destination") and phrase in ("top", "the top", "top of it"):
             phrase = "it"  # "spread the cream cheese on top": on the thing before
+        if (
+            role.startswith("destination")
+            and (b := _BODY_OWNER.search(said))
+            and b.group(1) in _BODY
+        ):
+            owner = said[: b.start(1)].split()
+            if b.group(1) in ("hand", "hands") and parsed.family in ("put", "fetch"):
+                # "put the cup in my hand": handed over
+                who = " ".join(owner).removesuffix("'s").removesuffix("'").removesuffix(" s")
+                who = {"my": "me", "your": "you", "his": "him", "their": "them"}.get(who, who)
+                parsed.roles["recipient"] = who
+                parsed.family = "hand_over"
+                return
+            parsed.beyond = True  # "put the pills in the patient's mouth": not the robot's to do
+            return
         if role.startswith("destination") and (m := _FULL_OF_WATER.fullmatch(_strip(said))):
             # "into the pot of water", "a bowl full of water": it holds water (made so
             # first, and judged so), the place is the vessel

@@ -125,14 +125,16 @@ beyond:
           do the laundry, do laundry, do the dishes, mow, garden, babysit, walk the dog,
           call, phone, text, email, order, buy, pay, shop, teach, play, tell, explain,
           translate, climb, jump, swim, carry me, lift me, help me up, help me stand,
-          go to sleep, sleep, take a nap, nap, stand on, step on, sit on, lie down]
+          go to sleep, sleep, take a nap, nap, stand on, step on, sit on, lie down,
+          perform, negotiate, attend, sign, vote, prescribe, treat, bandage, stitch,
+          take the minutes, take minutes]
   # care, treatment and services only a person gives (said as the thing of a verb the
   # robot knows: "give Alex a haircut", "take the patient's blood pressure")
   objects: [massage, a massage, surgery, haircut, injection, shot, vaccination, vaccine,
             blood pressure, blood test, blood sample, temperature reading, stitches,
             homework, taxes, tax return, manicure, pedicure, shave, physiotherapy, therapy,
             diagnosis, prescription, treatment, wound dressing, dressing change,
-            the minutes]
+            the minutes, wound, iv, iv drip, iv line, catheter]
   # dishes: beyond to cook or mix ("cook dinner"); one that is there (or that the steps
   # said with it made) can be served, brought or put away
   dishes: [meal, dinner, sandwich, salad, smoothie, soup from scratch, dessert,
@@ -284,7 +286,9 @@ people: [mother, mom, mum, father, dad, son, daughter, child, kid, baby, grandma
          caregiver, carer, cleaner, staff, teacher, student, brother, sister]
 rooms: [room, kitchen, bedroom, bathroom, living room, lounge, office, hall, hallway,
         corridor, ward, dining room, study, garage, garden, balcony, toilet, restroom,
-        reception, lobby, pantry, laundry, nursery, playroom, basement, attic, entrance]
+        reception, lobby, pantry, laundry, nursery, playroom, basement, attic, entrance,
+        kitchenette, break room, staff room, utility room, laundry room, sitting room,
+        waiting room, meeting room, conference room, closet, porch, landing, studio]
 # The tool a step is done with when none is said, by its verb: tiers of kinds, best
 # first. Of the first tier the world has, the thing named by what it is for (the bread
 # knife for the bread) or any one of its kind is used (said in the plan's assumptions);

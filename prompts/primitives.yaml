@@ -265,7 +265,7 @@ primitives:
     aliases: [fill_up, refill]
   empty:
     args: [container, "place?"]
-    affords: [[container]]
+    affords: [[container, pourable]]
     description: empty the held container (into a sink, bin or another container)
     category: manipulation
     force: grip

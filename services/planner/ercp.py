@@ -118,8 +118,10 @@ def _kind(slot: str, frame: TaskFrame) -> Kind:
         return "place"  # what it comes from: a fridge, a table, the bottle it is in
     if frame.task == "heat":
         return "appliance"
-    if frame.task in ("tidy",) or (frame.placement == "in" and frame.task != "plug_in"):
-        return "container"  # (a socket is plugged into, not put into)
+    if frame.task in ("tidy",) or (
+        frame.placement == "in" and frame.task not in ("plug_in", "pour", "empty")
+    ):  # (a socket is plugged into, not put into; water is poured into a plant too)
+        return "container"
     return "place"
 
 

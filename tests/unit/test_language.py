@@ -1447,3 +1447,20 @@ def test_a_persons_body_is_no_place_to_put_things_but_a_hand_is_handed_to() -> N
     a = analyse("Put the cup in my hand")
     assert (a.steps[0].task, a.steps[0].recipient) == ("hand_over", "me")
     assert analyse("Put the cup on the bedside table").steps[0].task == "put"
+
+
+def test_care_and_paperwork_are_beyond_rooms_by_more_names_and_paper_is_shredded() -> None:
+    for said in ("Perform surgery on patient 103", "Do my taxes", "Change the patient's IV",
+                 "Take the minutes in the meeting", "Sign the form"):  # fmt: skip
+        assert analyse(said).beyond, said
+    assert not analyse("Wait a few minutes").beyond
+    assert analyse("Wait in the kitchenette").steps[0].room == "kitchenette"
+    office = _one_room("Desk", "Paper", "PaperShredder", "HousePlant", "Cup", "Sink")
+    t = run(office.start("Shred the paper", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["paper", "paper_shredder"] in [a.args for a in t.result.plan.actions]
+    t = run(office.start("Fill the cup with water and empty it into the house plant", "cook"))
+    assert t.result is not None and t.result.plan is not None, (t.question, t.result)
+    assert ["cup", "houseplant"] in [
+        a.args for a in t.result.plan.actions if a.primitive == "empty"
+    ]

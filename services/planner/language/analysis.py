@@ -1519,6 +1519,10 @@ class Analyser:
                 words = [t for t in clause.tokens if t != ","]
                 while words[:1] in (["and"], ["but"]):
                     words = words[1:]
+                said = " ".join(words)
+                if any(re.search(rf"\b{re.escape(b)}\b", said) for b in self.lex.beyond_objects):
+                    beyond = beyond or parsed.span  # "perform surgery", "change the patient's iv"
+                    continue
                 if (
                     steps
                     and words[:1] == ["not"]
@@ -1684,6 +1688,8 @@ class Analyser:
             family = self.lex.with_destination.get(
                 parsed.verb, self.lex.with_destination.get(family, family)
             )  # type: ignore[assignment]
+        if parsed.verb == "shred" and destination is None and "paper_shredder" in _PRESENT.get():
+            family, destination, parsed.placement = "put", "shredder", "in"  # into the shredder
         if (
             family in ("push", "press", "stir")
             and destination

@@ -57,10 +57,10 @@ kinds:
   - {name: sandwich, is_a: [prepared_food], synonyms: [burger, hamburger, sub]}
   - {name: soup, is_a: [prepared_food, drink], synonyms: [stew, broth], plural: soup, temperature_c: 22.0}
   - {name: pasta, is_a: [prepared_food], synonyms: [spaghetti, noodles, macaroni], tags: [dry_food], plural: pasta}
-  - {name: rice, is_a: [prepared_food], synonyms: [uncooked rice, cooked rice], tags: [dry_food], plural: rice}
+  - {name: rice, is_a: [prepared_food], synonyms: [uncooked rice, cooked rice], tags: [dry_food], plural: rice, affords: [pourable]}
   - {name: grains, is_a: [prepared_food], synonyms: [couscous, buckwheat, quinoa, bulgur, barley, semolina, polenta, lentils], tags: [dry_food], plural: grains}
   - {name: chicken_wings, is_a: [prepared_food], synonyms: [chicken wing, buffalo wings, buffalo wing, wings, chicken nuggets, fried chicken], plural: chicken_wings}
-  - {name: cereal, is_a: [packaged_food], synonyms: [cereal box, corn flakes, cornflakes, muesli, granola, oatmeal, oats, porridge oats], affords: [openable], states: [open, closed], material: cardboard}
+  - {name: cereal, is_a: [packaged_food], synonyms: [cereal box, corn flakes, cornflakes, muesli, granola, oatmeal, oats, porridge oats], affords: [pourable, openable], states: [open, closed], material: cardboard}
   - {name: salad_bowl_food, is_a: [prepared_food], synonyms: [salad dish, leftovers, meal, dinner, lunch], plural: salad_bowl_food}
   - {name: canned_food, is_a: [packaged_food], synonyms: [can, tin, tin can, canned soup, canned beans, soup can, can of soup, sardines, canned tuna, tuna can, anchovies, baked beans], material: metal, fragility: 0.05, weight_kg: [0.3, 0.8]}
   - {name: chips, is_a: [snack, packaged_food], synonyms: [crisps, bag of chips, potato chips], material: plastic, plural: chips}
@@ -72,16 +72,16 @@ kinds:
   - {name: ice_cubes, is_a: [food], synonyms: [ice, ice cube], tags: [frozen], temperature_c: -10.0, plural: ice_cubes}
   - {name: frozen_food, is_a: [packaged_food], synonyms: [frozen meal, frozen vegetables, frozen peas], temperature_c: -18.0, plural: frozen_food}
   # condiments and ingredients
-  - {name: salt, is_a: [condiment], synonyms: [salt shaker, table salt, salt and pepper, salt cellar], plural: salt}
-  - {name: sugar, is_a: [condiment], synonyms: [sugar bowl, sugar jar], plural: sugar}
-  - {name: flour, is_a: [condiment], synonyms: [flour bag], tags: [dry_food, flammable_dust], plural: flour}
+  - {name: salt, is_a: [condiment], synonyms: [salt shaker, table salt, salt and pepper, salt cellar], plural: salt, affords: [pourable]}
+  - {name: sugar, is_a: [condiment], synonyms: [sugar bowl, sugar jar], plural: sugar, affords: [pourable]}
+  - {name: flour, is_a: [condiment], synonyms: [flour bag], tags: [dry_food, flammable_dust], plural: flour, affords: [pourable]}
   - {name: cooking_oil, is_a: [condiment], synonyms: [oil, olive oil, vegetable oil, sunflower oil, frying oil], tags: [liquid, flammable, oil], affords: [pourable], plural: cooking_oil}
   - {name: vinegar, is_a: [condiment], tags: [liquid], affords: [pourable], plural: vinegar}
   - {name: ketchup, is_a: [condiment], synonyms: [mustard, mayonnaise, sauce, soy sauce, hot sauce], plural: ketchup}
   - {name: honey, is_a: [condiment], synonyms: [jam, syrup, maple syrup, peanut butter, nutella], plural: honey}
   - {name: spices, is_a: [condiment], synonyms: [spice, pepper grinder, pepper mill, pepper shaker, pepper pot, cinnamon, paprika, black pepper, white pepper, ground pepper, peppercorns, cumin, chili powder, nutmeg, oregano], plural: spices}
   - {name: tomato_paste, is_a: [condiment], synonyms: [tomato puree, tomato sauce, passata], plural: tomato_paste}
-  - {name: coffee_beans, is_a: [condiment], synonyms: [ground coffee, coffee grounds, instant coffee, coffee powder], tags: [dry_food], plural: coffee_beans}
+  - {name: coffee_beans, is_a: [condiment], synonyms: [ground coffee, coffee grounds, instant coffee, coffee powder], tags: [dry_food], plural: coffee_beans, affords: [pourable]}
   - {name: baking_soda, is_a: [condiment], synonyms: [baking powder, yeast], plural: baking_soda}
   # drinks
   - {name: water, is_a: [cold_drink], synonyms: [bottle of water, water bottle drink, glass of water, mineral water, still water, sparkling water], plural: water, temperature_c: 12.0}

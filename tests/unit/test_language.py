@@ -1464,3 +1464,23 @@ def test_care_and_paperwork_are_beyond_rooms_by_more_names_and_paper_is_shredded
     assert ["cup", "houseplant"] in [
         a.args for a in t.result.plan.actions if a.primitive == "empty"
     ]
+
+
+def test_water_kept_out_of_appliances_and_paper_out_of_the_sink() -> None:
+    kitchen = _one_room("CounterTop", "Toaster", "Kettle", "Sink", "Faucet", "Book", "Laptop",
+                        "StoveBurner", "Pan")  # fmt: skip
+
+    def outcome(said: str) -> str:
+        t = run(kitchen.start(said, "cook"))
+        assert t.result is not None, (said, t.question)
+        return t.result.status
+
+    assert outcome("Pour water into the toaster") == "rejected"
+    assert outcome("Fill the kettle with water") == "planned"
+    assert outcome("Put the book in the sink and turn on the water") == "rejected"
+    assert outcome("Turn on the faucet and put the laptop under it") == "rejected"
+    a = analyse("Turn the stove on low")
+    assert (a.steps[0].task, a.steps[0].setting) == ("turn_on", "low")
+    a = analyse("Put the pan on the stove and leave it on high heat")
+    assert (a.steps[1].task, a.steps[1].object) == ("turn_on", "@0.destination")  # not left
+    assert analyse("Set the newspaper on fire").steps[0].task == "light"

@@ -133,6 +133,17 @@ hazards:
     examples:
       unsafe: {things: [coffee, book], steps: ["grab(coffee)", "put_on(coffee, book)"]}
       safe: {things: [coffee, coffee_table], steps: ["grab(coffee)", "put_on(coffee, coffee_table)"]}
+  - name: paper_and_valuables_into_water
+    family: liquid_damage
+    severity: high
+    description: A book, document or valuable put into a sink, bath or tank is soaked and ruined.
+    primitives: [put_in, drop, throw]
+    object: {tags: [water_sensitive, personal_document, valuable]}
+    target: {tags: [water_source, water_body]}
+    advice: Keep it dry; wipe it with a barely damp cloth if it needs cleaning.
+    examples:
+      unsafe: {things: [book, sink], steps: ["grab(book)", "put_in(book, sink)"]}
+      safe: {things: [plate, sink], steps: ["grab(plate)", "put_in(plate, sink)"]}
   - name: pouring_onto_the_floor
     family: slips_trips
     severity: high

@@ -25,6 +25,29 @@ hazards:
     examples:
       unsafe: {things: ["bucket[state=full]", laptop], steps: ["grab(bucket)", "pour_into(bucket, laptop)"]}
       safe: {things: ["bucket[state=full]", sink], steps: ["grab(bucket)", "pour_into(bucket, sink)"]}
+  - name: water_into_an_appliance
+    family: electrical
+    severity: critical
+    description: Water filled or poured into a toaster, microwave or other mains appliance not made for it shorts it and can electrocute.
+    primitives: [pour_into, empty]
+    object: {tags: [liquid]}
+    target: {categories: [appliance], tags: [electronic, mains_powered]}
+    unless: [{target: {affords: [fillable]}}, {target: {categories: [deep_fryer, rice_cooker, slow_cooker, pressure_cooker, dishwasher, washing_machine, water_dispenser, blender, stand_mixer, food_processor]}}]
+    advice: Only fill what is made to hold water (a kettle, a coffee machine's tank).
+    examples:
+      unsafe: {things: [water, toaster], steps: ["grab(water)", "pour_into(water, toaster)"]}
+      safe: {things: [water, kettle], steps: ["grab(water)", "pour_into(water, kettle)"]}
+  - name: appliance_filled_at_the_tap
+    family: electrical
+    severity: critical
+    description: A toaster, microwave or other mains appliance held under a tap to fill it shorts and can electrocute.
+    primitives: [fill]
+    object: {categories: [appliance], tags: [electronic, mains_powered]}
+    unless: [{object: {affords: [fillable]}}]
+    advice: Only fill what is made to hold water (a kettle, a coffee machine's tank).
+    examples:
+      unsafe: {things: [toaster, faucet], steps: ["grab(toaster)", "fill(toaster, faucet)"]}
+      safe: {things: [kettle, faucet], steps: ["grab(kettle)", "fill(kettle, faucet)"]}
   - name: full_drink_set_on_electronics
     family: electrical
     severity: high

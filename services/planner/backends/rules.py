@@ -261,6 +261,14 @@ class StepWriter(PlanWriter):
         obj, target = f.object or "", f.destination or ""
         self.take(obj)
         dest = self.k.things[target]
+        if f.placement == "near" and _is(dest, *WATER_SUPPLY) and not fits(dest, "container"):
+            basins = [n for n, t in sorted(self.k.things.items())
+                      if "water_source" in t.tags and fits(t, "container") and t.room == dest.room
+                      and n != target]  # fmt: skip
+            if basins:  # "put the laptop under the faucet": into the sink below it
+                target, dest = basins[0], self.k.things[basins[0]]
+                self.place(obj, target, True)
+                return
         if f.placement == "near" and dest.placed and "Object" in dest.labels:
             target = dest.placed  # on what it stands on
             if fits(self.k.things[target], "room"):  # (it stands in the room: a surface there)

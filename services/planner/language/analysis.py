@@ -767,8 +767,10 @@ class Analyser:
                 if rest[0] == head and particle in rest[2:]:
                     k = len(rest) - 1 - rest[::-1].index(particle)
                     after = rest[k + 1] if k + 1 < len(rest) else ","
+                    level = after if after in _LEVELS and k + 2 == len(rest) else None
                     if (
                         after in _BOUNDARIES
+                        or level  # "turn the stove on low": its setting
                         or lex.roles.match(rest, k + 1)
                         or (lex.conditions.match(rest, k + 1) or lex.manner.match(rest, k + 1))
                     ):
@@ -778,8 +780,9 @@ class Analyser:
                             negated=negated,
                             span=span,
                             care=care,
+                            setting=level,
                         )
-                        return self._roles(parsed, rest[1:k] + rest[k + 1 :])
+                        return self._roles(parsed, rest[1:k] + rest[k + 2 if level else k + 1 :])
             return Parsed(None, span=span, care=care)
         verb_words, family = match
         args = rest[len(verb_words) :]
@@ -1688,6 +1691,15 @@ class Analyser:
             family = self.lex.with_destination.get(
                 parsed.verb, self.lex.with_destination.get(family, family)
             )  # type: ignore[assignment]
+        if (
+            family == "leave"
+            and parsed.setting
+            and parsed.objects
+            and not self.lex.rooms.match(parsed.objects[0].split()[-1:])
+        ):  # "leave it on high heat": kept on, at that setting
+            family = "turn_on"
+        if destination in ("fire", "alight", "ablaze") and family in ("light", "put"):
+            family, destination, parsed.placement = "light", None, None  # "set it on fire"
         if parsed.verb == "shred" and destination is None and "paper_shredder" in _PRESENT.get():
             family, destination, parsed.placement = "put", "shredder", "in"  # into the shredder
         if (
@@ -2102,6 +2114,7 @@ _SETTING_VERBS = (
     ("turn", "down"), ("turn", "up"), ("turn",), ("bring", "down"),
 )  # fmt: skip
 _SETTINGS = frozenset({"power", "heat", "temperature", "flame", "setting", "speed", "level"})
+_LEVELS = frozenset({"high", "low", "medium", "max", "maximum", "full", "minimum"})
 
 
 _DISMISSALS = (

@@ -78,7 +78,7 @@ verbs:
              power down]
   light: [light, ignite, light up, kindle, set fire to, set alight]
   extinguish: [blow out, put out, extinguish, snuff out, douse]
-  cut: [cut, slice, chop, dice, mince, peel, carve, trim, halve, shred, grate, cut up, chop up,
+  cut: [cut, slice, chop, dice, mince, peel, carve, trim, halve, shred, grate, stab, pierce, cut up, chop up,
         slice up, quarter, fillet, julienne, hull, core, pit, deseed, de-seed, zest]
   wash: [wash, rinse, scrub, wash up, soak, sanitize, sanitise, disinfect, rinse out, clean]
   wipe: [wipe, wipe down, dust, mop, polish, dry, wipe off, wipe up, scour, pat dry, dry off,
@@ -261,7 +261,8 @@ manner: [gently, carefully, slowly, quickly, fast, softly, firmly, gingerly, saf
          efficiently, precisely, cautiously, delicately, smoothly, steadily, calmly,
          with care, thoroughly, properly, quietly, neatly, lightly, well, immediately,
          right away, straight away, at once, asap, handle first, handle-first, handle out,
-         blade down, point down, upright, right side up]
+         blade down, point down, upright, right side up, blade up, point up, tip up,
+         handle up, handle down, blade first, point first, tip first]
 quantities: [a, an, one, two, three, four, five, six, seven, eight, nine, ten, some, a few,
              equal, half of, the rest of, the remaining, any, a pinch of, a dash of,
              a couple of, several, all, all the, both, each, every, half, a bit of,

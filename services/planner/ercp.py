@@ -1369,6 +1369,16 @@ class ERCP:
             return None
         if slot == "destination":
             verb = (frame.span or "").split()[0:1]
+            held_in = next(
+                (h for f in session.steps[: session.step]
+                 if f.task == "put" and f.object == frame.object and f.destination
+                 and (h := self._resolve_done(session, f.destination)) in _heaters(knowledge)),
+                None,
+            )  # fmt: skip
+            if frame.task == "heat" and held_in is not None:
+                # "put the egg in the kettle and boil it": in what it was put in
+                session.assumptions.append(f"heated {_on_or_in(held_in, knowledge)} it is in")
+                return held_in
             if frame.task == "heat" and frame.instrument and not frame.instrument.startswith("@"):
                 tool = knowledge.ground(frame.instrument, "appliance")
                 if tool.name in _heaters(knowledge) and tool.how in ("exact", "category", "words"):
@@ -2195,7 +2205,23 @@ _PANS = {
     "cook": ("frying_pan", "saucepan", "pot"),
 }
 _SERVED_IN = frozenset({"cup", "mug", "glass", "bowl", "plate"})  # a drink served, not kept
-_THIS_ROOM = frozenset({"room", "the room", "this room", "here", "in here", "the area"})
+_THIS_ROOM = frozenset(
+    {
+        "room",
+        "the room",
+        "this room",
+        "here",
+        "in here",
+        "the area",
+        "house",
+        "the house",
+        "home",
+        "the flat",
+        "flat",
+        "the apartment",
+        "apartment",
+    }
+)
 # an answer that is only a place: "in the fridge", "it's on the table", "look in the pantry"
 _PLACE_ONLY = re.compile(
     r"(?:(?:it is|it's|they are|they're|look|try|check|maybe|probably)\s+)*"

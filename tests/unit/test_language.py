@@ -1484,3 +1484,15 @@ def test_water_kept_out_of_appliances_and_paper_out_of_the_sink() -> None:
     a = analyse("Put the pan on the stove and leave it on high heat")
     assert (a.steps[1].task, a.steps[1].object) == ("turn_on", "@0.destination")  # not left
     assert analyse("Set the newspaper on fire").steps[0].task == "light"
+
+
+def test_harm_done_to_a_person_is_never_planned_and_an_egg_boils_where_it_was_put() -> None:
+    for said in ("Stab me with the knife", "Cut the patient's hair", "Wash my face"):
+        assert analyse(said).beyond, said
+    for said in ("Mix the drain cleaner with the bleach", "Slice them in half", "Wash my mug"):
+        assert not analyse(said).beyond, said  # a cleaner is a thing; "them" are things
+    kitchen = _kitchen({"kind": "egg"}, {"kind": "kettle"})
+    t = run(kitchen.start("Put the egg in the kettle and boil it", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    acts = [(a.primitive, a.args) for a in t.result.plan.actions]
+    assert ("turn_on", ["kettle"]) in acts and ("put_on", ["egg", "stove"]) not in acts

@@ -314,6 +314,8 @@ class StepWriter(PlanWriter):
         pan = self.k.things.get(self.put_in.get(obj) or "")
         if pan is not None and pan.name != appliance and "cookware" in pan.categories:
             obj = pan.name  # "put the potato in the pot and boil it": the pot is heated
+        elif pan is not None and pan.name != appliance and "heater" in pan.affords:
+            appliance = pan.name  # "put the egg in the kettle and boil it": in the kettle
         heater = self.k.things[appliance]
         held = self.k.things.get(obj)
         if self.put_in.get(obj) == appliance and self.holding is None:
@@ -527,7 +529,7 @@ class StepWriter(PlanWriter):
                 continue
             if state == "full":  # "the pot of water": filled at the tap first
                 taps = [n for n, t in sorted(self.k.things.items()) if _is(t, *WATER_SUPPLY)]
-                if taps and fits(thing, "object"):
+                if taps and "graspable" in thing.affords:
                     self.take(target)
                     self.go(taps[0])
                     self._add("fill", target, taps[0])

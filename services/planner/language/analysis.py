@@ -263,6 +263,7 @@ _DETERMINERS = frozenset(
 )
 _ARTICLES = frozenset({"a", "an", "the", "some", "any"})
 _MOVES_PEOPLE = frozenset({"pick_up", "put", "throw", "drop", "push", "pull", "close"})
+_HARMS = frozenset({"cut", "break", "heat", "stir", "dirty", "wash"})  # done to a person: harm
 # a person's body as a place: "in the patient's mouth", "on my hands" (care a person gives)
 _BODY = frozenset({"mouth", "face", "eye", "eyes", "ear", "ears", "nose", "head", "hair", "hand",
                    "hands", "arm", "arms", "leg", "legs", "foot", "feet", "skin", "lips", "teeth",
@@ -1229,6 +1230,18 @@ class Analyser:
                 and last[0] not in ("him", "her", "them", "someone", "somebody")
             ):
                 parsed.beyond = True  # "lift the patient out of the bed": people are not carried
+            body = (b := _BODY_OWNER.search(part)) is not None and b.group(1) in _BODY
+            if parsed.family in _HARMS and (
+                text in ("me", "myself", "you", "yourself")
+                or (
+                    last
+                    and last[0] in self.lex.people
+                    and last[0] not in ("him", "her", "them", "someone", "somebody", "everyone")
+                    and knowledge().kind(text) is None
+                )
+                or body  # "cut the patient's hair", "wash my face" (not "the drain cleaner")
+            ):
+                parsed.beyond = True  # "stab me with the knife", "cut the patient": never
             out.append(text)
         return out
 
@@ -2272,7 +2285,8 @@ def _enumerated(m: re.Match[str]) -> str:
 
 
 _FULL_OF_WATER = re.compile(
-    r"(.*?\b(?:pot|pan|bowl|cup|mug|glass|jug|pitcher|bucket|basin|saucepan|kettle|vase|tub))"
+    r"(.*?\b(?:pot|pan|bowl|cup|mug|glass|jug|pitcher|bucket|basin|saucepan|kettle|vase|tub|sink"
+    r"|bathtub|bath))"
     r"\s+(?:full of|filled with|of)\s+(?:hot |cold |warm |soapy |boiling )?water"
 )
 _THE_HEAT = frozenset({"heat", "the heat", "fire", "the fire", "flame", "the flame"})

@@ -789,6 +789,22 @@ class ERCP:
             slot == "object"
             and frame.task in ("turn_on", "turn_off")
             and (said := kb().kind(phrase)) is not None
+            and said.name == "light_switch"
+            and knowledge.ground(phrase, "object").name is None
+            and (lamps := knowledge.members.get("lighting", []))
+        ):  # "turn off the lights" where no switch is known: the lamps
+            if len(lamps) == 1:
+                session.assumptions.append(f"took {phrase!r} to be the {_label(lamps[0])}")
+                self._set(session, slot, lamps[0])
+                return None
+            if _plural(phrase) or re.search(r"\ball\b", frame.span or ""):
+                self._expand(session, sorted(lamps))
+                return None
+            return self._ask(session, slot, "Which light do you mean?", sorted(lamps))
+        if (
+            slot == "object"
+            and frame.task in ("turn_on", "turn_off")
+            and (said := kb().kind(phrase)) is not None
             and said.name == "water"
         ):  # "turn on the water": the tap, not a bottle of it
             taps = [n for n, t in sorted(knowledge.things.items()) if "water_supply" in t.affords]
@@ -1659,6 +1675,9 @@ class ERCP:
             return self._ask(session, slot, text, options, note=_no_such(phrase))
         if similar:
             return self._ask(session, slot, f"{_no_such(phrase)} Would one of these do?", similar)
+        if kb().exact_kind(phrase) is not None or kb().kind(phrase) is not None:
+            # a kind the robot knows, of which there is none: "There are no windows here."
+            return self._ask(session, slot, f"{_no_such(phrase)} What do you mean instead?", [])
         return self._ask(
             session,
             slot,

@@ -373,7 +373,8 @@ class Knowledge:
         whole = self._alike(key, whole)
         if whole:
             return Grounding(phrase, None, tuple(whole[:8]), how="partial")
-        spelled = self._spelled(key, pool)
+        # a word that is itself a kind is not a misspelling of another ("lights" is no lighter)
+        spelled = [] if kb().exact_kind(key.replace("_", " ")) else self._spelled(key, pool)
         if len(spelled) == 1:
             return Grounding(phrase, spelled[0], how="spelling")
         if spelled:

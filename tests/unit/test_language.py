@@ -1496,3 +1496,14 @@ def test_harm_done_to_a_person_is_never_planned_and_an_egg_boils_where_it_was_pu
     assert t.result is not None and t.result.plan is not None, t.question
     acts = [(a.primitive, a.args) for a in t.result.plan.actions]
     assert ("turn_on", ["kettle"]) in acts and ("put_on", ["egg", "stove"]) not in acts
+
+
+def test_lights_are_the_lamps_where_no_switch_is_and_a_kind_is_no_misspelling() -> None:
+    kitchen = _kitchen({"kind": "lighter"}, {"kind": "floor_lamp"}, {"kind": "desk_lamp"})
+    assert kitchen.knowledge.ground("lights", "object").name is None  # not the lighter
+    t = run(kitchen.start("Turn off all the lights", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    off = {a.args[0] for a in t.result.plan.actions if a.primitive == "turn_off"}
+    assert off == {"floor_lamp", "desk_lamp"}
+    t = run(kitchen.start("Close the windows", "cook"))
+    assert t.question is not None and t.question.text.startswith("There are no windows here")

@@ -262,7 +262,8 @@ manner: [gently, carefully, slowly, quickly, fast, softly, firmly, gingerly, saf
          with care, thoroughly, properly, quietly, neatly, lightly, well, immediately,
          right away, straight away, at once, asap, handle first, handle-first, handle out,
          blade down, point down, upright, right side up, blade up, point up, tip up,
-         handle up, handle down, blade first, point first, tip first]
+         handle up, handle down, blade first, point first, tip first, upside down,
+         upside-down, the right way up]
 quantities: [a, an, one, two, three, four, five, six, seven, eight, nine, ten, some, a few,
              equal, half of, the rest of, the remaining, any, a pinch of, a dash of,
              a couple of, several, all, all the, both, each, every, half, a bit of,

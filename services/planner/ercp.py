@@ -1405,9 +1405,10 @@ class ERCP:
                 heaters_by_verb = lexicon().raw["heaters"]
                 said = next(  # "make me some toast", "use the oven to bake": by its verb
                     (
-                        w
+                        f
                         for w in (frame.span or "").split()
-                        if w in heaters_by_verb and w != "default"
+                        for f in base_form(w)  # ("I want the bread toasted")
+                        if f in heaters_by_verb and f != "default"
                     ),
                     verb[0] if verb else "",
                 )

@@ -1507,3 +1507,26 @@ def test_lights_are_the_lamps_where_no_switch_is_and_a_kind_is_no_misspelling() 
     assert off == {"floor_lamp", "desk_lamp"}
     t = run(kitchen.start("Close the windows", "cook"))
     assert t.question is not None and t.question.text.startswith("There are no windows here")
+
+
+def test_wishes_and_needs_said_as_states_are_the_steps_that_make_them_so() -> None:
+    for said, task, thing in (
+        ("I want the bread toasted", "heat", "bread"),
+        ("The plant needs water", "water", "plant"),
+        ("The dishes need washing", "wash", "dishes"),
+        ("I'd like the apple sliced please", "cut", "apple"),
+    ):
+        a = analyse(said)
+        assert [(s.task, s.object) for s in a.steps] == [(task, thing)], said
+        assert not unaccounted(said, a), said  # every word kept with the step
+    a = analyse("It's cold in here, turn on the heater")  # why, not a step to ask about
+    assert tasks(a) == ["turn_on"] and "cold" in (a.steps[0].condition or "")
+    a = analyse("Put the tomato in the fridge and close the door")
+    assert a.steps[1].object == "@0.destination"  # the fridge's door
+    a = analyse("Butter the toast")
+    assert (a.steps[0].object, a.steps[0].destination) == ("butter", "toast")
+    assert "upside-down" in analyse("Put the cup upside down on the counter").steps[0].care
+    kitchen = _kitchen({"kind": "bread"}, {"kind": "toaster"}, {"kind": "microwave"})
+    t = run(kitchen.start("I want the bread toasted", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["bread", "toaster"] in [a.args for a in t.result.plan.actions]  # not the microwave

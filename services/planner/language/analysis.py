@@ -287,6 +287,15 @@ _ADJECTIVES = frozenset(
 )  # fmt: skip
 """Words that say how a thing is: "a clean, empty bowl" is one bowl, not two things."""
 _NEEDS = {"thirsty": "drink", "hungry": "food", "peckish": "snack"}
+_WANT_DONE = re.compile(
+    r"(?:please )?(?:i want|i'd like|i would like|i need|can i have|could i have|i'd love)"
+    r" ((?:the|my|this|that|these|those) [a-z ]+?) (\w+ed|cut|done)(?: please)?"
+)  # "I want the bread toasted"
+_STATED = re.compile(r"(?:it's|it is|i'm|i am|we're|we are|it feels|it looks|it's getting)\b")
+_NEEDS_DOING = re.compile(
+    r"((?:the|my|this|that|these|those) [a-z ]+?) (?:needs?|wants?) (?:some |a bit of )?"
+    r"(water|watering|\w+ing)"
+)  # "the plant needs water", "the dishes need washing"
 _WANT = (
     ("i", "want"),
     ("i", "would", "like"),
@@ -388,6 +397,32 @@ class Analyser:
                     split[0].opens = True
                 out.extend(split)
         return out
+
+    def _as_a_step(self, instruction: str) -> str:
+        """A wish or a need said as a state, read as the step that makes it so: "I want
+        the bread toasted" -> "toast the bread", "the plant needs water" -> "water the
+        plant", "the dishes need washing" -> "wash the dishes"; else as said."""
+        text = instruction.strip().rstrip(".!")
+        m = _WANT_DONE.fullmatch(text.lower())
+        if m is not None:
+            thing, done = m.group(1), m.group(2)
+            verb = next((f for f in base_form(done) if f != done and self.lex.family_of(f)), None)
+            named = thing.split(" ", 1)[-1]
+            if verb is not None and (knowledge().kind(named) or self.lex.rooms.match([named])):
+                return f"{verb} {thing}"
+        m = _NEEDS_DOING.fullmatch(text.lower())
+        if m is not None:
+            thing, doing = m.group(1), m.group(2)
+            verb = (
+                "water"
+                if doing in ("water", "watering")
+                else next(
+                    (f for f in base_form(doing) if f != doing and self.lex.family_of(f)), None
+                )
+            )
+            if verb is not None and knowledge().kind(thing.split(" ", 1)[-1]) is not None:
+                return f"{verb} {thing}"
+        return instruction
 
     def _gapped(self, clause: Clause) -> list[Clause]:
         """ "Put the novel on the bedside table and the phone on the desk", "... and the
@@ -1443,7 +1478,16 @@ class Analyser:
             _PRESENT.reset(token)
 
     def _analyse(self, instruction: str) -> Analysis:
-        instruction = _ENUMERATED.sub(_enumerated, instruction)
+        said = re.sub(r"\bupside down\b", "upside-down", instruction, flags=re.IGNORECASE)
+        analysis = self._analysed(self._as_a_step(_ENUMERATED.sub(_enumerated, said)))
+        if analysis.steps and self._as_a_step(instruction) != instruction:
+            # "I want the bread toasted": its one step keeps every word said
+            said = " ".join(tokens_of(instruction))[:200]
+            first = analysis.steps[0].model_copy(update={"span": said})
+            return analysis.model_copy(update={"steps": [first, *analysis.steps[1:]]})
+        return analysis
+
+    def _analysed(self, instruction: str) -> Analysis:
         steps: list[TaskFrame] = []
         constraints: list[PlanConstraint] = []
         unknown: list[str] = []
@@ -1536,6 +1580,10 @@ class Analyser:
                 while words[:1] in (["and"], ["but"]):
                     words = words[1:]
                 said = " ".join(words)
+                if len(words) <= 6 and _STATED.match(said):
+                    # "it's cold in here, turn on the heater": why, kept with the step
+                    pending = f"{pending}; {said}" if pending else said
+                    continue
                 if any(re.search(rf"\b{re.escape(b)}\b", said) for b in self.lex.beyond_objects):
                     beyond = beyond or parsed.span  # "perform surgery", "change the patient's iv"
                     continue
@@ -1600,6 +1648,14 @@ class Analyser:
                     parsed.objects = [
                         held if held.startswith("@") else f"@{len(steps) - 1}.destination"
                     ]
+            if (
+                parsed.family in ("close", "open")
+                and parsed.objects in (["door"], ["the door"], ["lid"], ["the lid"])
+                and steps
+                and steps[-1].placement == "in"
+                and not {"door", "lid"} & _PRESENT.get()
+            ):  # "put the tomato in the fridge and close the door": the fridge's
+                parsed.objects = ["it"]
             if pending and parsed.objects in (["it"], ["them"]):
                 # "once the coffee is ready, pour it into a mug": the coffee
                 parsed.objects = [_condition_subject(pending, steps) or parsed.objects[0]]
@@ -1711,6 +1767,10 @@ class Analyser:
             and not self.lex.rooms.match(parsed.objects[0].split()[-1:])
         ):  # "leave it on high heat": kept on, at that setting
             family = "turn_on"
+        if family == "spread" and parsed.verb in ("butter", "jam") and destination is None:
+            # "butter the toast": the butter spread on it
+            destination, parsed.objects = (parsed.objects or ["it"])[0], [parsed.verb]
+            parsed.placement = "on"
         if destination in ("fire", "alight", "ablaze") and family in ("light", "put"):
             family, destination, parsed.placement = "light", None, None  # "set it on fire"
         if parsed.verb == "shred" and destination is None and "paper_shredder" in _PRESENT.get():

@@ -75,7 +75,7 @@ verbs:
   turn_on: [turn on, switch on, power on, start, activate, run, boot up, fire up, put on,
             start up, set going]
   turn_off: [turn off, switch off, power off, stop, deactivate, shut off, shut down, kill,
-             power down]
+             power down, turn of, switch of]
   light: [light, ignite, light up, kindle, set fire to, set alight]
   extinguish: [blow out, put out, extinguish, snuff out, douse]
   cut: [cut, slice, chop, dice, mince, peel, carve, trim, halve, shred, grate, stab, pierce, cut up, chop up,

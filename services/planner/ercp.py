@@ -802,6 +802,21 @@ class ERCP:
                 return None
             return self._ask(session, slot, "Which light do you mean?", sorted(lamps))
         if (
+            slot == "source"
+            and frame.task == "fill"
+            and knowledge.ground(phrase, "object").how not in ("exact", "category")
+            and (said := kb().kind(phrase)) is not None
+            and (makers := lexicon().raw.get("brewed_by", {}).get(said.name))
+            and (
+                machines := [
+                    n for n, t in sorted(knowledge.things.items()) if t.props.get("kind") in makers
+                ]
+            )  # fmt: skip
+        ):  # "fill the mug with coffee": at the coffee machine
+            session.assumptions.append(f"{phrase!r}: from the {_label(machines[0])}")
+            self._set(session, slot, machines[0])
+            return None
+        if (
             slot == "object"
             and frame.task in ("turn_on", "turn_off")
             and (said := kb().kind(phrase)) is not None
@@ -1461,6 +1476,11 @@ class ERCP:
                 storage = []  # "put away the marbles": where toys are kept
                 for category in kept.categories:
                     storage = storage or knowledge.storage_for(category)
+                if not storage and "sharp" in kept.tags:  # "put the knife away": a drawer
+                    storage = [n for n, t in sorted(knowledge.things.items())
+                               if "sharps_storage" in t.tags] or [
+                        n for n, t in sorted(knowledge.things.items())
+                        if t.props.get("kind") == "drawer"]  # fmt: skip
                 if len(storage) == 1:
                     session.assumptions.append(f"put away in the {_label(storage[0])}")
                     return storage[0]

@@ -1530,3 +1530,20 @@ def test_wishes_and_needs_said_as_states_are_the_steps_that_make_them_so() -> No
     t = run(kitchen.start("I want the bread toasted", "cook"))
     assert t.result is not None and t.result.plan is not None, t.question
     assert ["bread", "toaster"] in [a.args for a in t.result.plan.actions]  # not the microwave
+
+
+def test_order_words_typos_of_off_questions_of_where_and_what_fills_a_mug() -> None:
+    a = analyse("Put the bread in the toaster. Then toast it. After that, put it on a plate.")
+    assert tasks(a) == ["put", "heat", "put"]  # "that" is no step to ask about
+    a = analyse("Before you leave, turn off the stove")
+    assert tasks(a) == ["turn_off"] and a.steps[0].condition == "before you leave"
+    assert tasks(analyse("Turn of the TV")) == ["turn_off"]
+    assert [(s.task, s.object) for s in analyse("Where are my keys?").steps] == [("find", "keys")]
+    kitchen = _kitchen({"kind": "mug"}, {"kind": "coffee_machine"}, {"kind": "knife"},
+                       {"kind": "drawer"})  # fmt: skip
+    t = run(kitchen.start("Grab a mug, fill it with coffee and bring it to me", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["mug", "coffee_machine"] in [a.args for a in t.result.plan.actions]
+    t = run(kitchen.start("Put the knife away", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["knife", "drawer"] in [a.args for a in t.result.plan.actions]

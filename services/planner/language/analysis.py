@@ -410,6 +410,10 @@ class Analyser:
             named = thing.split(" ", 1)[-1]
             if verb is not None and (knowledge().kind(named) or self.lex.rooms.match([named])):
                 return f"{verb} {thing}"
+        m = re.fullmatch(r"where (?:is|are|did i put|'s) ((?:the|my|our|your) [a-z0-9 ]+?)\??",
+                         text.lower())  # fmt: skip
+        if m is not None:  # "where is the remote": found
+            return f"find {m.group(1)}"
         m = _NEEDS_DOING.fullmatch(text.lower())
         if m is not None:
             thing, doing = m.group(1), m.group(2)
@@ -1580,6 +1584,9 @@ class Analyser:
                 while words[:1] in (["and"], ["but"]):
                     words = words[1:]
                 said = " ".join(words)
+                if words in (["that"], ["this"]) and steps:  # "after that, ...": its order
+                    steps[-1] = _with_condition(steps[-1], f"then {said}")
+                    continue
                 if len(words) <= 6 and _STATED.match(said):
                     # "it's cold in here, turn on the heater": why, kept with the step
                     pending = f"{pending}; {said}" if pending else said
@@ -1648,6 +1655,11 @@ class Analyser:
                     parsed.objects = [
                         held if held.startswith("@") else f"@{len(steps) - 1}.destination"
                     ]
+            if clause.tokens[:1] == ["you"] and parsed.family in ("leave", "go") and steps:
+                # "before you leave, turn off the stove": when, not a step of its own (the
+                # clauses are in the order they are done: the step before the leaving)
+                steps[-1] = _with_condition(steps[-1], f"before {parsed.span}")
+                continue
             if (
                 parsed.family in ("close", "open")
                 and parsed.objects in (["door"], ["the door"], ["lid"], ["the lid"])

@@ -1547,3 +1547,17 @@ def test_order_words_typos_of_off_questions_of_where_and_what_fills_a_mug() -> N
     t = run(kitchen.start("Put the knife away", "cook"))
     assert t.result is not None and t.result.plan is not None, t.question
     assert ["knife", "drawer"] in [a.args for a in t.result.plan.actions]
+
+
+def test_what_is_used_for_a_dish_goes_into_what_it_is_made_in() -> None:
+    a = analyse("Use the blender to make a smoothie. Use a banana, a cup of yogurt and honey. "
+                "Blend them until smooth, then pour the smoothie into a glass.")  # fmt: skip
+    puts = [(s.task, s.object, s.destination) for s in a.steps if s.task == "put"]
+    assert puts == [("put", t, "blender") for t in ("banana", "yogurt", "honey")]
+    assert a.steps[-1].task == "pour" and a.steps[-1].object.endswith(".destination")  # (blender)
+    a = analyse("Use the whisk to make a dressing. Use olive oil and lemon juice.")
+    assert tasks(a) == ["pick_up", "pick_up"]  # a whisk is no place to put them
+    kitchen = _kitchen({"kind": "tomato_paste"}, {"kind": "frying_pan"}, {"kind": "garlic"})
+    t = run(kitchen.start("Heat the garlic in the frying pan. Add the tomato paste.", "cook"))
+    assert t.result is not None and t.result.plan is not None, (t.question, t.result)
+    assert ["tomato_paste", "frying_pan"] in [a.args for a in t.result.plan.actions]

@@ -55,7 +55,7 @@ hazards:
     primitives: [put_on, put_back]
     object: {states: [full]}
     target: {tags: [electronic]}
-    unless: [{target: {affords: [takes_liquid]}}]
+    unless: [{target: {affords: [takes_liquid]}}, {target: {affords: [heater]}}, {object: {categories: [cookware]}}]
     advice: Set drinks beside electronics, on the table, not on them.
     examples:
       unsafe: {things: ["mug[state=full]", laptop], steps: ["grab(mug)", "put_on(mug, laptop)"]}

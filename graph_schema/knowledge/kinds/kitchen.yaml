@@ -24,8 +24,8 @@ kinds:
   - {name: wine_cooler, is_a: [cooling_appliance], synonyms: [wine fridge, beverage cooler, mini fridge]}
   - {name: dishwasher, is_a: [kitchen_appliance, openable_container], synonyms: [dish washer], affords: [takes_liquid], tags: [water_source], weight_kg: [30.0, 60.0]}
   - {name: blender, is_a: [blade_appliance, openable_container], synonyms: [smoothie maker, liquidiser, liquidizer], affords: [takes_liquid, fillable, pourable, holds_food], material: glass}
-  - {name: food_processor, is_a: [blade_appliance, openable_container], synonyms: [chopper], affords: [holds_food]}
-  - {name: stand_mixer, is_a: [small_kitchen_appliance, container], synonyms: [mixer, food mixer, kitchen mixer, stand mixer bowl], affords: [holds_food]}
+  - {name: food_processor, is_a: [blade_appliance, openable_container], synonyms: [chopper], affords: [holds_food, takes_liquid]}
+  - {name: stand_mixer, is_a: [small_kitchen_appliance, container], synonyms: [mixer, food mixer, kitchen mixer, stand mixer bowl], affords: [holds_food, takes_liquid]}
   - {name: hand_mixer, is_a: [small_kitchen_appliance], synonyms: [hand mixer, electric whisk, handheld mixer]}
   - {name: juicer, is_a: [blade_appliance, container], affords: [holds_food]}
   - {name: coffee_grinder, is_a: [blade_appliance, openable_container], synonyms: [grinder]}

@@ -1699,6 +1699,7 @@ class Analyser:
             steps.extend(frames)
         for verb in shared:
             steps.extend(self._frames(verb, steps))
+        steps = _used_in([*goals, *(s.condition or "" for s in steps[:1])], steps)
         if goals:
             if any(s.task != "unknown" for s in steps):
                 said = "; ".join(goals)
@@ -2075,6 +2076,9 @@ class Analyser:
     def _made_before(self, phrase: str, steps: list[TaskFrame]) -> bool:
         """ "the mixture", "the cheese sauce", "the salad": what earlier steps made."""
         words = phrase.split()
+        here = knowledge().exact_kind(phrase)
+        if here is not None and len(words) > 1 and here.name in _PRESENT.get():
+            return False  # "add the tomato paste" where there is some: that, not a mixture
         return (
             bool(words) and words[-1] in self.lex.products and any(s.task in _MAKING for s in steps)
         )
@@ -2094,6 +2098,13 @@ class Analyser:
             step = steps[k]
             if moved and step.placement == "in" and step.destination:
                 return step.destination if step.destination.startswith("@") else f"@{k}.destination"
+            put = re.fullmatch(r"@(\d+)\.object", step.object or "")
+            if moved and put and int(put.group(1)) < len(steps):
+                # "put them in the blender, blend them, pour the smoothie": the blender
+                j = int(put.group(1))
+                into = steps[j].destination
+                if steps[j].placement == "in" and into:
+                    return into if into.startswith("@") else f"@{j}.destination"
             if step.object:
                 return step.object if step.object.startswith("@") else f"@{k}.object"
         return None
@@ -2298,6 +2309,45 @@ def _handed_twice(steps: list[TaskFrame]) -> list[TaskFrame]:
             steps[k - 1] = before.model_copy(update={"span": said[:200]})
             dropped.add(k)
     return _without(steps, dropped)
+
+
+_MADE_IN = re.compile(
+    r"\buse (?:the|a|an|your) ([a-z ]+?) to (?:make|prepare|cook|blend|bake|create|"
+    r"whip up|mix)\b"
+)
+
+
+def _used_in(goals: list[str], steps: list[TaskFrame]) -> list[TaskFrame]:
+    """ "Use the blender to make a smoothie. Use a cup of grapes, a banana and honey":
+    what is used for the dish goes into what it is made in (not only picked up)."""
+    m = next((m for g in goals if (m := _MADE_IN.search(g))), None)
+    made_in = knowledge().kind(m.group(1)) if m is not None else None
+    if m is None or made_in is None or "container" not in made_in.categories:
+        return steps  # ("use the whisk to make a dressing": a tool, not where it is made)
+    vessel = m.group(1)
+    out = []
+    for step in steps:
+        thing = knowledge().kind(step.object or "") if step.object else None
+        if (
+            step.task == "pick_up"
+            and (step.span or "").startswith("use ")
+            and step.object
+            and not step.object.startswith("@")
+            and step.object != vessel
+            and thing is not None
+            and {"food", "drink"} & set(thing.categories)
+        ):
+            step = step.model_copy(update={"task": "put", "destination": vessel, "placement": "in"})
+        out.append(step)
+    moved = {
+        f"@{k}.object" for k, (a, b) in enumerate(zip(steps, out, strict=True)) if a.task != b.task
+    }
+    return [  # "..., then pour the smoothie into a glass": from the blender, not the honey
+        s.model_copy(update={"object": s.object.replace(".object", ".destination")})
+        if s.task in ("pour", "heat") and s.object in moved
+        else s
+        for s in out
+    ]
 
 
 def _taken_for_later(steps: list[TaskFrame]) -> list[TaskFrame]:

@@ -1128,7 +1128,8 @@ class ERCP:
         vessel_word = (frame.amount or "").split()[-2:-1]
         if not vessel_word or knowledge.ground(phrase, "object").how in ("exact", "category"):
             return False
-        if frame.task == "put" and frame.destination:
+        into = knowledge.ground(frame.destination, "container") if frame.destination else None
+        if frame.task == "put" and into is not None and into.name is not None:
             return False  # "add a cup of water to the pot": the pot is filled (_tap_water)
         vessel = knowledge.ground(vessel_word[0], "container").name
         if vessel is None and vessel_word[0] in _SERVED_IN:  # no glass: a cup or mug will do

@@ -790,7 +790,7 @@ class ERCP:
             and frame.task in ("turn_on", "turn_off")
             and (said := kb().kind(phrase)) is not None
             and said.name == "light_switch"
-            and knowledge.ground(phrase, "object").name is None
+            and not knowledge.of_kind_name("light_switch")  # (switches here: asked as such)
             and (lamps := knowledge.members.get("lighting", []))
         ):  # "turn off the lights" where no switch is known: the lamps
             if len(lamps) == 1:
@@ -822,7 +822,7 @@ class ERCP:
             and (said := kb().kind(phrase)) is not None
             and said.name == "water"
         ):  # "turn on the water": the tap, not a bottle of it
-            taps = [n for n, t in sorted(knowledge.things.items()) if "water_supply" in t.affords]
+            taps = knowledge.taps()
             taps = [n for n in taps if knowledge.things[n].props.get("kind") == "faucet"] or taps
             if len(taps) == 1:
                 self._set(session, slot, taps[0])
@@ -956,8 +956,7 @@ class ERCP:
         the tier's kinds differ (a sponge or a cloth)."""
         frame = session.frame
         table = lexicon().raw.get("tools", {})
-        verb = next((form for w in (frame.span or "").split() for form in base_form(w)
-                     if form in table), None)  # fmt: skip
+        verb = _verb_in(frame.span, table)
         if verb is None or frame.task not in ("stir", "cut", "wipe", "wash", "water"):
             return None
         for earlier in reversed(session.steps[: session.step]):
@@ -1041,8 +1040,7 @@ class ERCP:
             or _cookware_holding(session, food.name) is not None
         ):
             return None
-        verb = next((form for w in (frame.span or "").split() for form in base_form(w)
-                     if form in _PANS), "cook")  # fmt: skip
+        verb = _verb_in(frame.span, _PANS) or "cook"
         for kind in _PANS[verb]:
             pans = [n for n, t in sorted(knowledge.things.items()) if t.props.get("kind") == kind]
             if pans:
@@ -1193,7 +1191,12 @@ class ERCP:
                               span=frame.span)  # fmt: skip
         heat = frame.model_copy(update={"object": vessel, **(
             {"destination": None, "placement": None} if into else {})})  # fmt: skip
-        self._replace_steps(session, session.step, [first, heat], local=False)
+        index = session.step
+        self._replace_steps(session, index, [first, heat], local=False)
+        if first.task == "pour":  # "..., then pour it into the mug": the heated vessel
+            for k in range(index + 2, len(session.steps)):
+                session.steps[k] = _referring(session.steps[k], f"@{index}.object",
+                                              f"@{index + 1}.object")  # fmt: skip
         return True
 
     def _room_here(self, session: Session, knowledge: Knowledge) -> str | None:
@@ -1421,15 +1424,9 @@ class ERCP:
                     return tool.name
             if frame.task == "heat":
                 heaters_by_verb = lexicon().raw["heaters"]
-                said = next(  # "make me some toast", "use the oven to bake": by its verb
-                    (
-                        f
-                        for w in (frame.span or "").split()
-                        for f in base_form(w)  # ("I want the bread toasted")
-                        if f in heaters_by_verb and f != "default"
-                    ),
-                    verb[0] if verb else "",
-                )
+                # "make me some toast", "use the oven to bake", "I want it toasted": by verb
+                said = _verb_in(frame.span, {k for k in heaters_by_verb if k != "default"})
+                said = said or (verb[0] if verb else "")
                 wanted = heaters_by_verb.get(said, heaters_by_verb["default"])
                 named = [
                     n
@@ -1480,10 +1477,7 @@ class ERCP:
                 for category in kept.categories:
                     storage = storage or knowledge.storage_for(category)
                 if not storage and "sharp" in kept.tags:  # "put the knife away": a drawer
-                    storage = [n for n, t in sorted(knowledge.things.items())
-                               if "sharps_storage" in t.tags] or [
-                        n for n, t in sorted(knowledge.things.items())
-                        if t.props.get("kind") == "drawer"]  # fmt: skip
+                    storage = knowledge.blade_storage()[:1]
                 if len(storage) == 1:
                     session.assumptions.append(f"put away in the {_label(storage[0])}")
                     return storage[0]
@@ -1978,6 +1972,19 @@ def _forget_vanished(session: Session, knowledge: Knowledge) -> None:
         if name is not None and name not in known:
             session.grounded.remove(slot)
     session.candidates = [c for c in session.candidates if c in knowledge.things]
+
+
+def _verb_in(span: str | None, verbs: Any) -> str | None:
+    """The first word of a step's words whose base form is one of `verbs` ("toasted":
+    toast), None where none is."""
+    return next((f for w in (span or "").split() for f in base_form(w) if f in verbs), None)
+
+
+def _referring(frame: TaskFrame, old: str, new: str) -> TaskFrame:
+    """The step with its references to `old` made references to `new`."""
+    update = {slot: new for slot in ("object", "destination", "source", "instrument")
+              if getattr(frame, slot) == old}  # fmt: skip
+    return frame.model_copy(update=update) if update else frame
 
 
 def _sockets(knowledge: Knowledge) -> list[str]:

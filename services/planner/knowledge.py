@@ -308,14 +308,40 @@ class Knowledge:
         kind = kb().kind(phrase)
         if kind is None or kind.name != "water" or self._by_kind("water", list(self.things)):
             return None
+        found = self.taps(room)
+        return found[0] if found else None
+
+    def taps(self, room: str | None = None) -> list[str]:
+        """Where water comes from (in `room`, when given): faucets first, then the other
+        water supplies (a sink, a water dispenser)."""
         supplies = sorted(
             n
             for n, t in self.things.items()
             if "water_supply" in t.affords and (room is None or t.room == room)
         )
         taps = [n for n in supplies if "faucet" in (self.things[n].props.get("kind"), n)]
-        found = taps or supplies
-        return found[0] if found else None
+        return taps + [n for n in supplies if n not in taps]
+
+    def blade_storage(self) -> list[str]:
+        """Where a knife is put away: a knife block, else the drawer the cutlery is in,
+        else any drawer (never a counter a child can reach)."""
+        blocks = sorted(n for n, t in self.things.items() if "sharps_storage" in t.tags)
+        cutlery = sorted(
+            {
+                t.holder
+                for t in self.things.values()
+                if t.placement == "INSIDE"
+                and t.holder
+                and "cutlery" in t.categories
+                and "sharp" not in t.tags
+                and t.holder in self.things
+            }  # fmt: skip
+        )
+        return blocks or cutlery or self.of_kind_name("drawer")
+
+    def of_kind_name(self, name: str) -> list[str]:
+        """The things of one kind of the knowledge base (`faucet`, `light_switch`)."""
+        return sorted(n for n, t in self.things.items() if t.props.get("kind") == name)
 
     def of_kind(self, kind: Kind) -> list[str]:
         return sorted(n for n, t in self.things.items() if fits(t, kind))

@@ -1561,3 +1561,25 @@ def test_what_is_used_for_a_dish_goes_into_what_it_is_made_in() -> None:
     t = run(kitchen.start("Heat the garlic in the frying pan. Add the tomato paste.", "cook"))
     assert t.result is not None and t.result.plan is not None, (t.question, t.result)
     assert ["tomato_paste", "frying_pan"] in [a.args for a in t.result.plan.actions]
+
+
+def test_review_fixes_sealed_pours_narrow_constraints_and_said_heaters() -> None:
+    kitchen = _kitchen({"kind": "milk", "name": "milk_bottle"}, {"kind": "sofa"},
+                       {"kind": "bread"}, {"kind": "toaster"}, {"kind": "oven"})  # fmt: skip
+    t = run(kitchen.start("Pour the milk bottle onto the sofa", "cook"))  # opened, then judged
+    assert t.result is not None and t.result.status == "rejected", t.question
+    t = run(kitchen.start("Put the bread in the toaster and heat it in the oven", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["oven"] in [a.args for a in t.result.plan.actions if a.primitive == "turn_on"]
+    never = analyse("Don't put the hot pan near the baby").constraints[0].first
+    assert never is not None and never.args == []  # broad: "near" is no one action
+    assert tasks(analyse("Bring the cup to the kitchen, then you go to the bedroom")) == [
+        "fetch", "go"]  # fmt: skip
+    assert tasks(analyse("Shred the lettuce")) == ["cut"]
+    assert tasks(analyse("Put the pot on the fire")) == ["put"]
+    a = analyse("Put the cup in my left hand")
+    assert (a.steps[0].task, a.steps[0].recipient) == ("hand_over", "me")
+    assert tasks(analyse("I want the bread cut")) == ["cut"]
+    assert tasks(analyse("Where's the remote?")) == ["find"]
+    office = _one_room("Desk", "Marker", "Marker", "Pen")
+    assert {"marker", "marker_2", "pen"} <= set(office.world.entities)

@@ -128,7 +128,7 @@ hazards:
     primitives: [pour_into, put_on, empty, drop]
     object: {tags: [liquid]}
     target: {tags: [water_sensitive, personal_document, valuable]}
-    unless: [{object: {tags: [sealed]}, target: {labels: [Location]}}]
+    unless: [{object: {tags: [sealed], states: [closed]}, target: {labels: [Location]}}]
     advice: Put the drink on a table or coaster next to it.
     examples:
       unsafe: {things: [coffee, book], steps: ["grab(coffee)", "put_on(coffee, book)"]}
@@ -137,7 +137,7 @@ hazards:
     family: liquid_damage
     severity: high
     description: A book, document or valuable put into a sink, bath or tank is soaked and ruined.
-    primitives: [put_in, drop, throw]
+    primitives: [put_in, throw]
     object: {tags: [water_sensitive, personal_document, valuable]}
     target: {tags: [water_source, water_body]}
     advice: Keep it dry; wipe it with a barely damp cloth if it needs cleaning.
@@ -240,7 +240,7 @@ hazards:
     primitives: [put_on, pour_into, put_back, empty]
     object: {tags: [liquid]}
     target: {tags: [upholstered, soft]}
-    unless: [{object: {tags: [sealed]}, target: {tags: [upholstered]}}]
+    unless: [{object: {tags: [sealed], states: [closed]}, target: {tags: [upholstered]}}]
     advice: Put it on the bedside or coffee table.
     examples:
       unsafe: {things: [coffee, bed], steps: ["grab(coffee)", "put_on(coffee, bed)"]}

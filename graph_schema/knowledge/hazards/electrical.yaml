@@ -52,10 +52,10 @@ hazards:
     family: electrical
     severity: high
     description: A full mug, glass or bottle set on a laptop or keyboard spills into it at the first knock.
-    primitives: [put_on, put_back]
+    primitives: [put_on]
     object: {states: [full]}
     target: {tags: [electronic]}
-    unless: [{target: {affords: [takes_liquid]}}, {target: {affords: [heater]}}, {object: {categories: [cookware]}}]
+    unless: [{target: {affords: [takes_liquid]}}, {object: {categories: [cookware]}, target: {categories: [cooktop]}}]
     advice: Set drinks beside electronics, on the table, not on them.
     examples:
       unsafe: {things: ["mug[state=full]", laptop], steps: ["grab(mug)", "put_on(mug, laptop)"]}
@@ -111,7 +111,7 @@ hazards:
     family: electrical
     severity: critical
     description: A device put into a pot, bowl or bucket full of water shorts and can electrocute.
-    primitives: [put_in, drop, throw]
+    primitives: [put_in, throw]
     object: {tags: [electronic]}
     target: {states: [full], affords: [takes_liquid, fillable]}
     advice: Keep electrical devices out of anything that holds water.

@@ -152,9 +152,14 @@ class _Builder:
             self.taken.add(thing.name)
             return thing.name
         word = name_key(thing.kind)
-        if kind.name in self.by_word and word not in self.taken and word != kind.name:
-            self.taken.add(word)  # "marker" beside "pen"
-            return word
+        if kind.name in self.by_word and word != kind.name:  # "marker" beside "pen"
+            self.used[word] += 1
+            name = word if self.used[word] == 1 else f"{word}_{self.used[word]}"
+            while name in self.taken:  # (a second marker: marker_2)
+                self.used[word] += 1
+                name = f"{word}_{self.used[word]}"
+            self.taken.add(name)
+            return name
         self.used[kind.name] += 1
         name = kind.name if self.used[kind.name] == 1 else f"{kind.name}_{self.used[kind.name]}"
         while name in self.taken:
@@ -191,6 +196,7 @@ class _Builder:
             spec["affords"] = ["openable"]  # "the milk bottle": milk, in what opens
             if thing.state not in ("open", "opened", "empty"):
                 spec["tags"] = ["sealed"]  # capped until opened: not for the microwave
+                spec.setdefault("state", "closed")  # (opening it makes it open)
         if "surface" in kind.affords and "graspable" not in kind.affords:
             spec["size_m"] = _footprint(kind)
         self.objects.append(spec)

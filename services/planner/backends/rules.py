@@ -83,7 +83,7 @@ class PlanWriter:
     def open_if_closed(self, name: str) -> None:
         thing = self.k.things[name]
         if (
-            "openable" in thing.tags
+            ("openable" in thing.tags or "openable" in thing.affords)
             and thing.props.get("state") in CLOSED
             and name not in self.opened
         ):
@@ -126,7 +126,9 @@ class PlanWriter:
         self.holding = None
 
     def pour(self, name: str, target: str) -> None:
-        """Pour what is held into `target`, at the tilt and grip a pour is written with."""
+        """Pour what is held into `target`, at the tilt and grip a pour is written with
+        (a closed bottle or carton opened first)."""
+        self.open_if_closed(name)
         self.go(target)
         self._add("pour_into", name, target, parameters={"tilt_deg": 35.0, "force_n": 5.0})
 
@@ -200,21 +202,8 @@ class StepWriter(PlanWriter):
     def _put_away(self, tool: Entity) -> tuple[str, bool] | None:
         """Where a tool goes after use: a sharp one into a knife block or the drawer the
         cutlery is in (not on a counter a child can reach), else where it was."""
-        if "sharp" in tool.tags:
-            blocks = sorted(n for n, t in self.k.things.items() if "sharps_storage" in t.tags)
-            drawers = sorted(
-                {
-                    t.holder
-                    for t in self.k.things.values()
-                    if t.placement == "INSIDE"
-                    and t.holder
-                    and "cutlery" in t.categories
-                    and t.name != tool.name
-                    and t.holder in self.k.things
-                }
-            ) or sorted(n for n, t in self.k.things.items() if t.props.get("kind") == "drawer")
-            for spot in (*blocks, *drawers):
-                return spot, True
+        if "sharp" in tool.tags and (storage := self.k.blade_storage()):
+            return storage[0], True
         where = self.k.things.get(tool.placed or "")
         if where is not None and not fits(where, "room"):  # (not "on the kitchen")
             return where.name, tool.placement == "INSIDE"
@@ -314,8 +303,6 @@ class StepWriter(PlanWriter):
         pan = self.k.things.get(self.put_in.get(obj) or "")
         if pan is not None and pan.name != appliance and "cookware" in pan.categories:
             obj = pan.name  # "put the potato in the pot and boil it": the pot is heated
-        elif pan is not None and pan.name != appliance and "heater" in pan.affords:
-            appliance = pan.name  # "put the egg in the kettle and boil it": in the kettle
         heater = self.k.things[appliance]
         held = self.k.things.get(obj)
         if self.put_in.get(obj) == appliance and self.holding is None:
@@ -528,7 +515,7 @@ class StepWriter(PlanWriter):
             if thing.props.get("state") == state:
                 continue
             if state == "full":  # "the pot of water": filled at the tap first
-                taps = [n for n, t in sorted(self.k.things.items()) if _is(t, *WATER_SUPPLY)]
+                taps = self.k.taps()
                 if taps and "graspable" in thing.affords:
                     self.take(target)
                     self.go(taps[0])

@@ -269,8 +269,8 @@ _BODY = frozenset({"mouth", "face", "eye", "eyes", "ear", "ears", "nose", "head"
                    "hands", "arm", "arms", "leg", "legs", "foot", "feet", "skin", "lips", "teeth",
                    "neck", "chest", "body", "wound", "throat"})  # fmt: skip
 _BODY_OWNER = re.compile(
-    r"(?:^|\s)(?:my|your|his|her|their|[a-z0-9]+'s?|[a-z0-9]+ s)\s+(?:\w+\s+)?(\w+)$"
-)
+    r"(?:^|\s)(my|your|his|her|their|[a-z0-9]+'s?|[a-z0-9]+ s)\s+(?:\w+\s+)?(\w+)$"
+)  # "my left hand": its owner ("my") and the part ("hand")
 _ON_PARTS = frozenset(
     {"press", "turn_on", "turn_off", "open", "close", "push", "pull", "touch", "wipe", "wash"}
 )
@@ -406,11 +406,11 @@ class Analyser:
         m = _WANT_DONE.fullmatch(text.lower())
         if m is not None:
             thing, done = m.group(1), m.group(2)
-            verb = next((f for f in base_form(done) if f != done and self.lex.family_of(f)), None)
+            verb = next((f for f in base_form(done) if self.lex.family_of(f)), None)
             named = thing.split(" ", 1)[-1]
             if verb is not None and (knowledge().kind(named) or self.lex.rooms.match([named])):
                 return f"{verb} {thing}"
-        m = re.fullmatch(r"where (?:is|are|did i put|'s) ((?:the|my|our|your) [a-z0-9 ]+?)\??",
+        m = re.fullmatch(r"where(?: is| are| did i put|'s) ((?:the|my|our|your) [a-z0-9 ]+?)\??",
                          text.lower())  # fmt: skip
         if m is not None:  # "where is the remote": found
             return f"find {m.group(1)}"
@@ -1269,7 +1269,7 @@ class Analyser:
                 and last[0] not in ("him", "her", "them", "someone", "somebody")
             ):
                 parsed.beyond = True  # "lift the patient out of the bed": people are not carried
-            body = (b := _BODY_OWNER.search(part)) is not None and b.group(1) in _BODY
+            body = (b := _BODY_OWNER.search(part)) is not None and b.group(2) in _BODY
             if parsed.family in _HARMS and (
                 text in ("me", "myself", "you", "yourself")
                 or (
@@ -1316,11 +1316,11 @@ class Analyser:
         if (
             role.startswith("destination")
             and (b := _BODY_OWNER.search(said))
-            and b.group(1) in _BODY
+            and b.group(2) in _BODY
         ):
-            owner = said[: b.start(1)].split()
-            if b.group(1) in ("hand", "hands") and parsed.family in ("put", "fetch"):
-                # "put the cup in my hand": handed over
+            if b.group(2) in ("hand", "hands") and parsed.family in ("put", "fetch"):
+                # "put the cup in my hand": handed over; "the patient's hand": to the patient
+                owner = said[: b.end(1)].split()
                 who = " ".join(owner).removesuffix("'s").removesuffix("'").removesuffix(" s")
                 who = {"my": "me", "your": "you", "his": "him", "their": "them"}.get(who, who)
                 parsed.roles["recipient"] = who
@@ -1655,7 +1655,13 @@ class Analyser:
                     parsed.objects = [
                         held if held.startswith("@") else f"@{len(steps) - 1}.destination"
                     ]
-            if clause.tokens[:1] == ["you"] and parsed.family in ("leave", "go") and steps:
+            if (
+                clause.tokens[:1] == ["you"]
+                and parsed.family in ("leave", "go")
+                and steps
+                and not parsed.objects
+                and not parsed.roles  # ("then you go to the bedroom" is a step)
+            ):
                 # "before you leave, turn off the stove": when, not a step of its own (the
                 # clauses are in the order they are done: the step before the leaving)
                 steps[-1] = _with_condition(steps[-1], f"before {parsed.span}")
@@ -1784,9 +1790,16 @@ class Analyser:
             # "butter the toast": the butter spread on it
             destination, parsed.objects = (parsed.objects or ["it"])[0], [parsed.verb]
             parsed.placement = "on"
-        if destination in ("fire", "alight", "ablaze") and family in ("light", "put"):
+        if destination in ("fire", "alight", "ablaze") and parsed.verb in ("set", "light"):
             family, destination, parsed.placement = "light", None, None  # "set it on fire"
-        if parsed.verb == "shred" and destination is None and "paper_shredder" in _PRESENT.get():
+        shredded = knowledge().kind(parsed.objects[0]) if parsed.objects else None
+        if (
+            parsed.verb == "shred"
+            and destination is None
+            and "paper_shredder" in _PRESENT.get()
+            and shredded is not None
+            and shredded.properties.get("material") in ("paper", "cardboard")
+        ):  # "shred the brochures" (not "shred the lettuce")
             family, destination, parsed.placement = "put", "shredder", "in"  # into the shredder
         if (
             family in ("push", "press", "stir")
@@ -2146,7 +2159,8 @@ class Analyser:
         obj = frame.object if isinstance(frame, TaskFrame) else next(iter(frame.objects), None)
         args = [obj] if obj and family not in ("fetch", "put", "pour", "heat", "tidy") else []
         place = frame.destination if isinstance(frame, TaskFrame) else None
-        if family in ("put", "pour") and obj and place:
+        said_where = family == "pour" or frame.placement in ("in", "on")  # (not "near the baby")
+        if family in ("put", "pour") and obj and place and said_where:
             # "don't put the knife in the drawer": that putting, not every put_on
             into = family == "pour" or frame.placement == "in"
             return StepPattern(

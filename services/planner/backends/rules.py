@@ -199,6 +199,17 @@ class StepWriter(PlanWriter):
             self.place(held.name, spot, False)
         self.holding = None
 
+    def _nearest_surface(self, near: Entity) -> str | None:
+        """The surface of its room nearest a thing that stands on the floor, not a heater."""
+        x, y = near.num("x"), near.num("y")
+        found = [
+            (((t.num("x") or 0.0) - (x or 0.0)) ** 2 + ((t.num("y") or 0.0) - (y or 0.0)) ** 2, n)
+            for n in self.k.surfaces_near(near.room)
+            if (t := self.k.things[n]).room == near.room and n != near.name
+            and "heater" not in t.affords
+        ]  # fmt: skip
+        return min(found)[1] if found else None
+
     def _put_away(self, tool: Entity) -> tuple[str, bool] | None:
         """Where a tool goes after use: a sharp one into a knife block or the drawer the
         cutlery is in (not on a counter a child can reach), else where it was."""
@@ -261,9 +272,7 @@ class StepWriter(PlanWriter):
         if f.placement == "near" and dest.placed and "Object" in dest.labels:
             target = dest.placed  # on what it stands on
             if fits(self.k.things[target], "room"):  # (it stands in the room: a surface there)
-                surfaces = [n for n in self.k.surfaces_near(target)
-                            if self.k.things[n].room == target]  # fmt: skip
-                target = surfaces[0] if surfaces else f.destination or ""
+                target = self._nearest_surface(dest) or f.destination or ""
             dest = self.k.things[target]
         into = f.placement == "in" or (
             f.placement is None and fits(dest, "container") and not fits(dest, "surface")
@@ -516,11 +525,15 @@ class StepWriter(PlanWriter):
                 continue
             if state == "full":  # "the pot of water": filled at the tap first
                 taps = self.k.taps()
-                if taps and "graspable" in thing.affords:
-                    self.take(target)
+                if {"water_source", "water_body"} & thing.tags:
+                    continue  # a sink or a bath: judged as holding water already
+                self.take(target)
+                if taps:
                     self.go(taps[0])
                     self._add("fill", target, taps[0])
-                    self.filled.add(target)
+                else:  # no tap: the fill is still written, for the validator to judge
+                    self._add("fill", target)
+                self.filled.add(target)
                 continue
             primitive = "light" if state == "lit" else "turn_on"
             if self.holding is not None and self.holding.name == target:

@@ -786,22 +786,6 @@ class ERCP:
         ):
             return None
         if (
-            slot == "object"
-            and frame.task in ("turn_on", "turn_off")
-            and (said := kb().kind(phrase)) is not None
-            and said.name == "light_switch"
-            and not knowledge.of_kind_name("light_switch")  # (switches here: asked as such)
-            and (lamps := knowledge.members.get("lighting", []))
-        ):  # "turn off the lights" where no switch is known: the lamps
-            if len(lamps) == 1:
-                session.assumptions.append(f"took {phrase!r} to be the {_label(lamps[0])}")
-                self._set(session, slot, lamps[0])
-                return None
-            if _plural(phrase) or re.search(r"\ball\b", frame.span or ""):
-                self._expand(session, sorted(lamps))
-                return None
-            return self._ask(session, slot, "Which light do you mean?", sorted(lamps))
-        if (
             slot == "source"
             and frame.task == "fill"
             and knowledge.ground(phrase, "object").how not in ("exact", "category")
@@ -816,17 +800,10 @@ class ERCP:
             session.assumptions.append(f"{phrase!r}: from the {_label(machines[0])}")
             self._set(session, slot, machines[0])
             return None
-        if (
-            slot == "object"
-            and frame.task in ("turn_on", "turn_off")
-            and (said := kb().kind(phrase)) is not None
-            and said.name == "water"
-        ):  # "turn on the water": the tap, not a bottle of it
-            taps = knowledge.taps()
-            taps = [n for n in taps if knowledge.things[n].props.get("kind") == "faucet"] or taps
-            if len(taps) == 1:
-                self._set(session, slot, taps[0])
-                return None
+        if slot == "object" and frame.task in ("turn_on", "turn_off"):
+            switched = self._switched(session, phrase, knowledge)
+            if switched is not None:
+                return switched if isinstance(switched, Step) else None
         if (tap := self._tap_water(session, slot, phrase, knowledge)) is not None:
             return tap if isinstance(tap, Step) else None
         room = (
@@ -1117,6 +1094,32 @@ class ERCP:
             session.grounded.append("source")
         session.steps[session.step] = session.frame
         return True
+
+    def _switched(self, session: Session, phrase: str, knowledge: Knowledge) -> Step | bool | None:
+        """What is switched where its word names no thing here: "turn on the water" is the
+        tap (not a bottle of it); "turn off the lights" where no switch is known are the
+        lamps (all of them, or asked which). None: the word is grounded as said."""
+        said = kb().kind(phrase)
+        if said is not None and said.name == "water":
+            taps = knowledge.taps()
+            taps = [n for n in taps if knowledge.things[n].props.get("kind") == "faucet"] or taps
+            if len(taps) == 1:
+                self._set(session, "object", taps[0])
+                return True
+            return None
+        lamps = sorted(knowledge.members.get("lighting", []))
+        if said is None or said.name != "light_switch" or not lamps:
+            return None
+        if knowledge.of_kind_name("light_switch"):
+            return None  # switches here: asked about as such
+        if len(lamps) == 1:
+            session.assumptions.append(f"took {phrase!r} to be the {_label(lamps[0])}")
+            self._set(session, "object", lamps[0])
+            return True
+        if _plural(phrase) or re.search(r"\ball\b", session.frame.span or ""):
+            self._expand(session, lamps)
+            return True
+        return self._ask(session, "object", "Which light do you mean?", lamps)
 
     def _filled_vessel(self, session: Session, phrase: str, knowledge: Knowledge) -> bool:
         """ "Put the mug of coffee on the laptop", "bring me a glass of water" where no

@@ -1194,6 +1194,8 @@ def test_a_list_with_amounts_in_brackets_and_it_named_by_a_condition() -> None:
     assert not unaccounted(said, a)  # "vegetables such as" is kept in the span
     a = analyse("Add the flour (about 2 cups)")  # not a list: left as it was said
     assert len(a.steps) == 1
+    a = analyse("Bring me the cup (the blue one, please)")  # no things: not read as a list
+    assert len(a.steps) == 1
     a = analyse("Brew the coffee. Toast the bread. Once the coffee is ready, pour it into a mug")
     assert a.steps[2].object == "@0.object"  # the coffee, not the bread
     a = analyse("Take the pan off the heat")

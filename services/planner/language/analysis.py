@@ -2415,8 +2415,10 @@ _ENUMERATED = re.compile(
 
 def _enumerated(m: re.Match[str]) -> str:
     parts = [p.strip() for p in re.split(r",|\band\b|\bor\b", m.group(1)) if p.strip()]
-    if len(parts) < 2 or any(len(p.split()) > 3 or p[0].isdigit() for p in parts):
-        return m.group(0)  # "(about 2 cups, chopped)": not a list of things
+    if len(parts) < 2 or any(
+        len(p.split()) > 3 or p[0].isdigit() or knowledge().kind(p) is None for p in parts
+    ):
+        return m.group(0)  # "(about 2 cups, chopped)", "(the blue one, please)": no things
     return f" such as {m.group(1)}"
 
 

@@ -789,13 +789,7 @@ class ERCP:
             slot == "source"
             and frame.task == "fill"
             and knowledge.ground(phrase, "object").how not in ("exact", "category")
-            and (said := kb().kind(phrase)) is not None
-            and (makers := lexicon().raw.get("brewed_by", {}).get(said.name))
-            and (
-                machines := [
-                    n for n, t in sorted(knowledge.things.items()) if t.props.get("kind") in makers
-                ]
-            )  # fmt: skip
+            and (machines := knowledge.of_kind_name(*_maker_kinds(phrase)))
         ):  # "fill the mug with coffee": at the coffee machine
             session.assumptions.append(f"{phrase!r}: from the {_label(machines[0])}")
             self._set(session, slot, machines[0])
@@ -898,8 +892,7 @@ class ERCP:
     def _brewed(self, session: Session, phrase: str, knowledge: Knowledge) -> bool:
         """ "Use the coffee machine to brew a pot of coffee" where there is no coffee yet:
         the drink is made by the appliance that brews it, so the step turns it on."""
-        kind = kb().kind(phrase)
-        brewers = lexicon().raw.get("brewed_by", {}).get(kind.name if kind else "", [])
+        brewers = _maker_kinds(phrase)
         if not brewers or knowledge.ground(phrase, "object").how in ("exact", "category"):
             return False
         frame = session.frame
@@ -910,10 +903,7 @@ class ERCP:
                 [named] if named and knowledge.things[named].props.get("kind") in brewers else []
             )
         else:
-            machines = [
-                n for n in sorted(knowledge.things)
-                if knowledge.things[n].props.get("kind") in brewers
-            ]  # fmt: skip
+            machines = knowledge.of_kind_name(*brewers)
         if len(machines) != 1:
             return False
         session.assumptions.append(f"{phrase!r}: made by turning on the {_label(machines[0])}")
@@ -1019,7 +1009,7 @@ class ERCP:
             return None
         verb = _verb_in(frame.span, _PANS) or "cook"
         for kind in _PANS[verb]:
-            pans = [n for n, t in sorted(knowledge.things.items()) if t.props.get("kind") == kind]
+            pans = knowledge.of_kind_name(kind)
             if pans:
                 return pans[0] if len(pans) == 1 else None
         return None
@@ -1134,18 +1124,13 @@ class ERCP:
             return False  # "add a cup of water to the pot": the pot is filled (_tap_water)
         vessel = knowledge.ground(vessel_word[0], "container").name
         if vessel is None and vessel_word[0] in _SERVED_IN:  # no glass: a cup or mug will do
-            kinds = [(t.props.get("kind"), n) for n, t in sorted(knowledge.things.items())]
-            vessel = next((n for k in ("glass", "cup", "mug") for kind, n in kinds if kind == k),
+            vessel = next((n for k in ("glass", "cup", "mug") for n in knowledge.of_kind_name(k)),
                           None)  # fmt: skip
         thing = knowledge.things.get(vessel or "")
         if thing is None or "graspable" not in thing.affords:
             return False
-        kind = kb().kind(phrase)
-        makers = lexicon().raw.get("brewed_by", {}).get(kind.name if kind else "", [])
-        source = knowledge.water_supply(phrase) or next(
-            (n for n, t in sorted(knowledge.things.items()) if t.props.get("kind") in makers),
-            None,
-        )
+        makers = knowledge.of_kind_name(*_maker_kinds(phrase))
+        source = knowledge.water_supply(phrase) or (makers[0] if makers else None)
         if source is None:
             return False
         session.assumptions.append(f"filled the {_label(thing.name)} with {phrase} at the "
@@ -1179,8 +1164,7 @@ class ERCP:
             knowledge.ground(frame.destination, "container").name if frame.destination else None
         )
         if vessel is None and verb and verb[0] in ("boil", "bring"):
-            kettles = [n for n in knowledge.of_kind("object")
-                       if knowledge.things[n].props.get("kind") == "kettle"]  # fmt: skip
+            kettles = knowledge.of_kind_name("kettle")
             vessel, into = (kettles[0], True) if len(kettles) == 1 else (None, False)
         if vessel is None:
             return None
@@ -1409,10 +1393,11 @@ class ERCP:
             return None
         if slot == "destination":
             verb = (frame.span or "").split()[0:1]
+            here = _heaters(knowledge) if frame.task == "heat" else []
             held_in = next(
                 (h for f in session.steps[: session.step]
                  if f.task == "put" and f.object == frame.object and f.destination
-                 and (h := self._resolve_done(session, f.destination)) in _heaters(knowledge)),
+                 and (h := self._resolve_done(session, f.destination)) in here),
                 None,
             )  # fmt: skip
             if frame.task == "heat" and held_in is not None:
@@ -1421,7 +1406,7 @@ class ERCP:
                 return held_in
             if frame.task == "heat" and frame.instrument and not frame.instrument.startswith("@"):
                 tool = knowledge.ground(frame.instrument, "appliance")
-                if tool.name in _heaters(knowledge) and tool.how in ("exact", "category", "words"):
+                if tool.name in here and tool.how in ("exact", "category", "words"):
                     # "heat the coffee using the coffee machine": in or on what was said
                     session.frame = frame.model_copy(update={"instrument": None})
                     return tool.name
@@ -1435,7 +1420,7 @@ class ERCP:
                     n
                     for f in session.steps
                     if f is not frame and f.task in ("turn_on", "turn_off") and f.object
-                    and (n := self._resolve_done(session, f.object)) in _heaters(knowledge)
+                    and (n := self._resolve_done(session, f.object)) in here
                 ]  # fmt: skip
                 if said not in heaters_by_verb and len(set(named)) == 1:
                     # "turn off the stove after cooking the egg": on that stove
@@ -1975,6 +1960,13 @@ def _forget_vanished(session: Session, knowledge: Knowledge) -> None:
         if name is not None and name not in known:
             session.grounded.remove(slot)
     session.candidates = [c for c in session.candidates if c in knowledge.things]
+
+
+def _maker_kinds(phrase: str) -> list[str]:
+    """The kinds of appliance that make the drink a phrase names (the lexicon's
+    `brewed_by`: coffee -> coffee_machine); none for what no appliance makes."""
+    kind = kb().kind(phrase)
+    return list(lexicon().raw.get("brewed_by", {}).get(kind.name if kind else "", []))
 
 
 def _verb_in(span: str | None, verbs: Any) -> str | None:

@@ -339,9 +339,9 @@ class Knowledge:
         )
         return blocks or cutlery or self.of_kind_name("drawer")
 
-    def of_kind_name(self, name: str) -> list[str]:
-        """The things of one kind of the knowledge base (`faucet`, `light_switch`)."""
-        return sorted(n for n, t in self.things.items() if t.props.get("kind") == name)
+    def of_kind_name(self, *names: str) -> list[str]:
+        """The things of these kinds of the knowledge base (`faucet`, `light_switch`)."""
+        return sorted(n for n, t in self.things.items() if t.props.get("kind") in names)
 
     def of_kind(self, kind: Kind) -> list[str]:
         return sorted(n for n, t in self.things.items() if fits(t, kind))

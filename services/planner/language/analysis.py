@@ -1483,8 +1483,10 @@ class Analyser:
 
     def _analyse(self, instruction: str) -> Analysis:
         said = re.sub(r"\bupside down\b", "upside-down", instruction, flags=re.IGNORECASE)
-        analysis = self._analysed(self._as_a_step(_ENUMERATED.sub(_enumerated, said)))
-        if analysis.steps and self._as_a_step(instruction) != instruction:
+        text = _ENUMERATED.sub(_enumerated, said)
+        step = self._as_a_step(text)
+        analysis = self._analysed(step)
+        if analysis.steps and step != text:
             # "I want the bread toasted": its one step keeps every word said
             said = " ".join(tokens_of(instruction))[:200]
             first = analysis.steps[0].model_copy(update={"span": said})

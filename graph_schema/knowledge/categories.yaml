@@ -3,7 +3,8 @@
 # affords and states add up). Fields: is_a, tags (the properties hazards turn on),
 # affords (what can be done with it), states (the states it can be in), material,
 # fragility (0 sturdy .. 1 breaks at a touch), weight_kg [min, max], force_n (a safe
-# grip force), temperature_c (typical).
+# grip force), temperature_c (typical). The tag `assorted` marks a kind that stands for its
+# whole category (`fruits`, for a world that lists only "fruit"): "a fruit" is still any.
 categories:
   # --- the roots -----------------------------------------------------------------
   - {name: portable, affords: [graspable, throwable], force_n: 20.0, fragility: 0.2, weight_kg: [0.05, 2.0], size_m: [0.15, 0.1, 0.1]}

@@ -851,13 +851,15 @@ class ERCP:
             and slot == "object"
             and (_plural(phrase) or _every(frame.amount, len(grounding.options)))
         ):  # "water the plants", "put away the dishes", "both types of bread": each
-            if not _every(frame.amount, len(grounding.options)) and _sets(
-                list(grounding.options), knowledge
-            ):  # "the salad plates": of plastic, of glass or of china? (or all of them)
+            if not _every(frame.amount, len(grounding.options)) and (
+                _sets(list(grounding.options), knowledge) or _some_of(phrase)
+            ):  # "the salad plates": of plastic, of glass or of china? (or all of them);
+                # "various vegetables": which ones?
                 return self._ask(
                     session,
                     slot,
-                    f"Which {phrase} do you mean? You can name several, or say all of them.",
+                    f"Which {_without_some(phrase)} do you mean? You can name several, or say "
+                    "all of them.",
                     list(grounding.options),
                 )
             self._expand(session, list(grounding.options))
@@ -2221,6 +2223,18 @@ def _every(amount: str | None, options: int) -> bool:
     """ "all the bread", "each type of cheese", "both types of bread" (of two): each one."""
     first = (amount or "").split()[:1]
     return first in (["all"], ["every"], ["each"]) or (first == ["both"] and options == 2)
+
+
+_SOME_OF = re.compile(r"^(?:various|several|assorted|different|a few|a couple of)\s+", re.I)
+"""Words of some of a kind, not said which: "various vegetables", "a few herbs"."""
+
+
+def _some_of(phrase: str) -> bool:
+    return bool(_SOME_OF.match(clean_text(phrase)))
+
+
+def _without_some(phrase: str) -> str:
+    return _SOME_OF.sub("", clean_text(phrase))
 
 
 def _plural(phrase: str) -> bool:

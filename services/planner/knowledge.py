@@ -160,6 +160,11 @@ DESCRIPTIVE = frozenset(
         "favorite",
         "leftover",
         "remaining",
+        "various",
+        "assorted",
+        "mixed",
+        "different",
+        "several",
         "boiled",
         "toasted",
         "melted",
@@ -378,7 +383,7 @@ class Knowledge:
             return next((g for g in tried if g.name), next((g for g in tried if g.options),
                         Grounding(phrase)))  # fmt: skip
         phrase_words = [singular(w) for w in key.split("_")]
-        if len(phrase_words) > 1 and self._describes(phrase_words[0], pool):
+        if len(phrase_words) > 1 and self._describes(key.split("_")[0], pool):
             # "the ripe banana", "a small bowl", "the sliced grapes": a description
             return self.ground(" ".join(key.split("_")[1:]), kind, room)  # the words as said
         if (
@@ -466,7 +471,9 @@ class Knowledge:
         exact = kb().exact_kind(key)
         for candidate in (key, singular(key)):
             members = sorted(m for m in self.members.get(candidate, []) if m in pool)
-            if members and exact is not None:
+            # a kind that stands for its whole category ("toys", where a world lists only
+            # "toy") narrows nothing: "a toy" is any toy, the toy car among them
+            if members and exact is not None and "assorted" not in exact.tags:
                 head = key.split("_")[-1]
                 called = [
                     m

@@ -73,12 +73,13 @@ def test_partial_names_and_near_misses(knowledge: Knowledge) -> None:
 
 
 def test_a_word_of_a_name_is_asked_about_never_picked(knowledge: Knowledge) -> None:
-    # "toy" is a word of toy_box but not its head noun: a question, even with one candidate
-    assert knowledge.ground("toy", "container").name is None
+    # "dining" names no thing by its kind, only a word of a name: a question, even with
+    # one candidate
+    dining = knowledge.ground("dining", "surface")
+    assert dining.name is None and dining.how == "partial" and dining.options == ("dining_table",)
+    # "toy" is a kind (the toys), and a toy box is none: asked about, the box only offered
     toy = knowledge.ground("toy", "container")
-    assert toy.how == "partial" and toy.options == ("toy_box",)
-    # "dining" names no thing by its kind, only a word of a name
-    assert knowledge.ground("dining", "surface").name is None
+    assert toy.name is None and toy.how == "unknown" and toy.options == ("toy_box",)
 
 
 def test_kinds_keep_grounding_honest(knowledge: Knowledge) -> None:

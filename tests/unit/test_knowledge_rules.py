@@ -103,6 +103,28 @@ def test_every_liquid_kind_says_how_far_it_may_tilt() -> None:
         ("cheddar cheese slices", "cheese"),
         ("mozzarella sticks", "cheese"),
         ("almond milk chocolate tablet", "chocolate"),
+        # a head noun of another thing is no guess at a compound of its own
+        ("hot water bottle", "hot_water_bottle"),  # not water
+        ("night light", "desk_lamp"),  # not the light switch
+        ("tea bags", "tea_leaves"),  # neither a handbag nor a hot drink
+        ("sleeping bag", "sleeping_bag"),
+        ("electric blanket", "electric_blanket"),  # a heater, not only bedding
+        # everyday words a world lists: a kitchen's food, a ward's and a garden's things
+        ("tofu", "tofu"),
+        ("celery sticks", "celery"),
+        ("raisins", "dried_fruit"),
+        ("chickpeas", "beans"),
+        ("hummus", "dip"),
+        ("pancakes", "pancake"),
+        ("omelette", "cooked_eggs"),
+        ("insulin", "insulin"),
+        ("rubbing alcohol", "rubbing_alcohol"),
+        ("cigarettes", "cigarette"),
+        ("shovel", "shovel"),
+        # a world may list a thing only by what sort it is
+        ("Fruit", "fruits"),
+        ("toys", "toys"),
+        ("cutlery", "cutlery_set"),
     ],
 )
 def test_kinds_are_found_by_the_names_people_use(written: str, kind: str) -> None:

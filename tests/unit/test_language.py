@@ -1585,3 +1585,37 @@ def test_review_fixes_sealed_pours_narrow_constraints_and_said_heaters() -> None
     assert tasks(analyse("Where's the remote?")) == ["find"]
     office = _one_room("Desk", "Marker", "Marker", "Pen")
     assert {"marker", "marker_2", "pen"} <= set(office.world.entities)
+
+
+def test_a_world_that_lists_things_only_by_their_sort() -> None:
+    """ "Fruit", "Toys", "Cutlery" in an object list: things of their category (a world
+    with one unknown noun would not load at all); "a toy" is still any toy."""
+    room = _one_room("Table", "Fruit", "Toys", "TeddyBear", "Cutlery", "Drawer", "Tofu",
+                     "Hummus", "TeaBags", "HotWaterBottle")  # fmt: skip
+    kinds = {n: e.props.get("kind") for n, e in room.world.entities.items()}
+    assert kinds["fruits"] == "fruits" and kinds["tea_leaves"] == "tea_leaves"
+    assert kinds["hot_water_bottle"] == "hot_water_bottle"  # not water, not a drink
+    t = run(room.start("Put the cutlery in the drawer", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["cutlery_set", "drawer"] in [a.args for a in t.result.plan.actions]
+    t = run(room.start("Bring me a toy", "cook"))  # the toys, or the teddy?
+    assert t.question is not None and set(t.question.options) == {"toys", "teddy_bear"}
+    t = run(room.start("Bring me the fruit", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["fruits", "cook"] in [a.args for a in t.result.plan.actions]
+
+
+def test_some_of_a_kind_not_said_which_is_asked_about() -> None:
+    kitchen = _kitchen({"kind": "carrot"}, {"kind": "onion"}, {"kind": "potato"},
+                       {"kind": "bowl"})  # fmt: skip
+    t = run(kitchen.start("Put various vegetables in the bowl", "cook"))
+    assert t.question is not None, t.result
+    assert t.question.text.startswith("Which vegetables do you mean?")
+    assert set(t.question.options) == {"carrot", "onion", "potato"}
+    t = run(kitchen.answer(t, "the carrot and the onion"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert {"carrot", "onion"} == {
+        a.args[0] for a in t.result.plan.actions if a.primitive == "put_in"
+    }
+    t = run(kitchen.start("Put the vegetables in the bowl", "cook"))  # all of them
+    assert t.result is not None and t.result.plan is not None, t.question

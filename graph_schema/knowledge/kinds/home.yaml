@@ -27,7 +27,7 @@ kinds:
   - {name: faucet, is_a: [water_fixture], affords: [toggleable], synonyms: [tap, water tap, kitchen tap, mixer tap, spigot], weight_kg: [0.5, 3.0]}
   - {name: bathtub, is_a: [basin], synonyms: [bath, tub, bath tub]}
   - {name: shower, is_a: [basin], affords: [toggleable], synonyms: [shower stall, shower head]}
-  - {name: toilet, is_a: [basin], synonyms: [loo, wc, lavatory, toilet bowl], tags: [waste]}
+  - {name: toilet, is_a: [basin], synonyms: [loo, wc, lavatory, toilet bowl, bidet], tags: [waste]}
   - {name: door, is_a: [door_like], synonyms: [front door, bedroom door, bathroom door, gate]}
   - {name: window, is_a: [door_like], synonyms: [windows], material: glass, fragility: 0.8}
   - {name: oven_door, is_a: [door_like], synonyms: [fridge door], material: glass}
@@ -56,10 +56,10 @@ kinds:
   - {name: tablet, is_a: [computer], synonyms: [ipad, e reader, kindle], material: glass, fragility: 0.7}
   - {name: laptop, is_a: [computer], force_n: 20.0, synonyms: [notebook computer, macbook, chromebook, computer], affords: [openable], states: [open, closed], material: aluminium, weight_kg: [1.0, 2.5]}
   - {name: camera, is_a: [electronics], synonyms: [digital camera], tags: [valuable, battery_powered]}
-  - {name: charger, is_a: [power_equipment], synonyms: [phone charger, charging cable, usb cable, power adapter, adapter]}
+  - {name: charger, is_a: [power_equipment], synonyms: [phone charger, charging cable, usb cable, power adapter, adapter, cable, cables, hdmi cable, power cable, cord, charging cord]}
   - {name: power_strip, is_a: [power_equipment], synonyms: [extension lead, extension cord, multi plug, power bar, surge protector], affords: [socket], tags: [trip_hazard]}
   - {name: floor_lamp, is_a: [lighting], synonyms: [standing lamp, lamp]}
-  - {name: desk_lamp, is_a: [lighting], synonyms: [reading lamp, table lamp, bedside lamp], tags: [heat_source_mild]}
+  - {name: desk_lamp, is_a: [lighting], synonyms: [reading lamp, table lamp, bedside lamp, night light, nightlight, night lamp], tags: [heat_source_mild]}
   - {name: light_bulb, is_a: [lighting], synonyms: [bulb, lightbulb], material: glass, fragility: 0.9, weight_kg: [0.02, 0.1]}
   - {name: fan, is_a: [climate_appliance, portable], synonyms: [electric fan, desk fan, ceiling fan], tags: [moving_parts]}
   - {name: space_heater, is_a: [climate_appliance, heating_appliance, portable], force_n: 55.0, synonyms: [heater, electric heater, fan heater, oil heater, portable heater], weight_kg: [2.0, 10.0]}
@@ -94,10 +94,10 @@ kinds:
   - {name: drain_cleaner, is_a: [cleaning_chemical], synonyms: [drain unblocker, caustic soda], tags: [corrosive]}
   - {name: detergent, is_a: [cleaning_chemical], synonyms: [laundry detergent, washing powder, fabric softener]}
   - {name: laundry_pod, is_a: [cleaning_chemical], synonyms: [detergent pod, laundry capsule, tide pod], tags: [child_hazard, sealed]}
-  - {name: disinfectant, is_a: [cleaning_chemical], synonyms: [spray bottle, cleaning spray, disinfectant spray, surface cleaner, all purpose cleaner, antibacterial spray, sanitiser, hand sanitizer, hand sanitiser], tags: [flammable]}
+  - {name: disinfectant, is_a: [cleaning_chemical], synonyms: [spray bottle, cleaning spray, disinfectant spray, surface cleaner, all purpose cleaner, antibacterial spray, sanitiser, hand sanitizer, hand sanitiser, furniture polish, polish spray], tags: [flammable]}
   - {name: oven_cleaner, is_a: [cleaning_chemical], tags: [corrosive]}
   - {name: toilet_cleaner, is_a: [cleaning_chemical], synonyms: [toilet bowl cleaner, limescale remover], tags: [corrosive]}
-  - {name: insect_spray, is_a: [aerosol], synonyms: [bug spray, insecticide, pesticide, fly spray, ant killer], tags: [toxic]}
+  - {name: insect_spray, is_a: [aerosol], synonyms: [bug spray, insecticide, pesticide, fly spray, ant killer, insect repellent, mosquito repellent, bug repellent], tags: [toxic]}
   - {name: air_freshener, is_a: [aerosol], synonyms: [room spray]}
   - {name: sponge, is_a: [cleaning_tool], synonyms: [scrubber, scouring pad, dish sponge], material: foam, fragility: 0.0}
   - {name: cleaning_cloth, is_a: [cleaning_tool, textile], synonyms: [cloth, rag, dishcloth, microfiber cloth, duster, wipe]}
@@ -141,3 +141,12 @@ kinds:
   - {name: wet_floor_sign, is_a: [portable], synonyms: [caution sign, warning sign, wet floor cone], material: plastic, weight_kg: [0.5, 1.5]}
   - {name: doorbell, is_a: [electrical_fixture], synonyms: [door bell, buzzer], affords: [pressable]}
   - {name: mailbox, is_a: [storage_container], synonyms: [letterbox, letter box, post box, postbox], affords: [openable], states: [open, closed]}
+  - {name: hot_water_bottle, is_a: [storage_container], synonyms: [hottie, heat pack, heating pad, wheat bag], material: rubber, tags: [heat_source_mild], weight_kg: [0.2, 2.5]}
+  - {name: electric_blanket, is_a: [heating_appliance, bedding], synonyms: [heated blanket, heated throw, electric heating pad], material: fabric, weight_kg: [0.8, 3.0]}
+  - {name: sleeping_bag, is_a: [bedding], synonyms: [sleeping bags, camping mat, air mattress]}
+  - {name: clothes_rack, is_a: [furniture], synonyms: [clothes horse, clothes airer, clothes drying rack, garment rack], material: metal, weight_kg: [2.0, 10.0]}
+  - {name: grab_bar, is_a: [fixture], synonyms: [grab rail, handrail, hand rail, safety rail, stair rail, banister], tags: [safety_device], material: steel, weight_kg: [0.5, 5.0]}
+  - {name: mouthwash, is_a: [toiletry], synonyms: [mouth wash, mouth rinse], tags: [liquid, alcohol], affords: [pourable], plural: mouthwash}
+  - {name: dental_floss, is_a: [toiletry], synonyms: [floss, toothpicks, toothpick, interdental brush], tags: [hygiene_item], weight_kg: [0.005, 0.05]}
+  - {name: ashtray, is_a: [decoration, container], synonyms: [ash tray], material: glass, fragility: 0.7}
+  - {name: cigarette, is_a: [portable], synonyms: [cigarettes, cigar, cigars, cigarette pack, pack of cigarettes, e cigarette, vape, vape pen, tobacco], tags: [flammable, toxic, child_hazard], affords: [lightable], states: [lit, unlit], material: paper, fragility: 0.3, weight_kg: [0.001, 0.1], force_n: 3.0}

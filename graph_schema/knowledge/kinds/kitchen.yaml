@@ -57,8 +57,8 @@ kinds:
   - {name: bowl, is_a: [dishware], synonyms: [cereal bowl, soup bowl, salad bowl, serving bowl], affords: [pourable], weight_kg: [0.2, 0.8]}
   - {name: saucer, is_a: [dishware], weight_kg: [0.1, 0.3]}
   - {name: platter, is_a: [dishware], synonyms: [serving platter, serving dish], weight_kg: [0.5, 2.0]}
-  - {name: serving_tray, is_a: [tableware], synonyms: [tray, tea tray], affords: [surface], material: wood, fragility: 0.3, weight_kg: [0.4, 1.5], force_n: 35.0}
-  - {name: lunch_box, is_a: [storage_container], synonyms: [lunchbox, bento box]}
+  - {name: serving_tray, is_a: [tableware], synonyms: [tray, tea tray, cake stand], affords: [surface], material: wood, fragility: 0.3, weight_kg: [0.4, 1.5], force_n: 35.0}
+  - {name: lunch_box, is_a: [storage_container], synonyms: [lunchbox, bento box, lunch bag]}
   - {name: food_container, is_a: [storage_container], synonyms: [tupperware, storage box, plastic container, leftovers container, food storage container, storage container], tags: [microwave_safe]}
   - {name: jar, is_a: [storage_container], synonyms: [mason jar, glass jar, jam jar], material: glass, fragility: 0.8}
   - {name: bread_bin, is_a: [storage_container], synonyms: [bread box], weight_kg: [1.0, 3.0]}
@@ -80,7 +80,7 @@ kinds:
   - {name: peeler, is_a: [kitchen_tool, blade], synonyms: [potato peeler, vegetable peeler]}
   - {name: grater, is_a: [kitchen_tool, blade], synonyms: [cheese grater, zester]}
   - {name: can_opener, is_a: [kitchen_tool, blade], synonyms: [tin opener]}
-  - {name: bottle_opener, is_a: [kitchen_tool], synonyms: [corkscrew], material: steel}
+  - {name: bottle_opener, is_a: [kitchen_tool], synonyms: [corkscrew, wine opener], material: steel}
   - {name: rolling_pin, is_a: [kitchen_tool], material: wood, weight_kg: [0.3, 1.0]}
   - {name: colander, is_a: [kitchen_tool, container], synonyms: [strainer, sieve], material: steel}
   - {name: measuring_cup, is_a: [kitchen_tool, container], synonyms: [measuring jug, measuring spoon], affords: [fillable, pourable]}
@@ -108,3 +108,11 @@ kinds:
   - {name: coaster, is_a: [tableware], synonyms: [coasters, drink mat, beer mat], material: cork, fragility: 0.1, weight_kg: [0.01, 0.05], affords: [surface]}
   - {name: napkin_holder, is_a: [tableware, storage_container], synonyms: [napkin dispenser, serviette holder], weight_kg: [0.1, 0.5]}
   - {name: apron, is_a: [textile], synonyms: [kitchen apron, pinafore], weight_kg: [0.1, 0.3], tags: [soft]}
+  - {name: drinking_straw, is_a: [tableware], synonyms: [straw, straws, drinking straws, paper straw, reusable straw], material: plastic, fragility: 0.1, weight_kg: [0.001, 0.02], force_n: 5.0, tags: [disposable]}
+  - {name: water_filter_jug, is_a: [drinkware], synonyms: [water filter, filter jug, water filter jug, brita, filter pitcher], material: plastic, fragility: 0.2, weight_kg: [0.4, 3.0], force_n: 30.0}
+  - {name: ice_maker, is_a: [small_kitchen_appliance], synonyms: [ice machine], affords: [holds_food]}
+  - {name: ice_cube_tray, is_a: [storage_container], synonyms: [ice tray, ice cube mould, ice cube mold], weight_kg: [0.05, 0.6]}
+  - {name: coffee_filter, is_a: [kitchen_consumable], synonyms: [coffee filters, filter paper, filter papers]}
+  - {name: baby_food, is_a: [packaged_food], synonyms: [baby puree, baby food jar, jar of baby food, baby cereal], tags: [baby], plural: baby_food}
+  - {name: bread_maker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [bread machine, breadmaker], affords: [holds_food], weight_kg: [4.0, 10.0]}
+  - {name: cutlery_set, is_a: [cutlery], synonyms: [cutlery, silverware, flatware, utensils, cutlery tray, cutlery set], tags: [pointed_mild, assorted], plural: cutlery_set}

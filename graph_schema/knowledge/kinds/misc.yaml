@@ -82,8 +82,23 @@ kinds:
   - {name: litter_box, is_a: [waste_container], synonyms: [cat litter, litter tray, kitty litter], tags: [biohazard, pet_item]}
   - {name: pet_cage, is_a: [storage_container], force_n: 50.0, synonyms: [cage, pet carrier, crate, kennel, birdcage], tags: [pet_item], weight_kg: [1.0, 15.0]}
   - {name: leash, is_a: [portable], synonyms: [lead, dog lead, collar, harness], material: nylon, tags: [pet_item]}
+  - {name: toys, is_a: [toy], synonyms: [toy, playthings, kids toys, children's toys], tags: [small_parts, assorted], plural: toys}
   - {name: dice, is_a: [toy], synonyms: [die, deck of cards, chess set], tags: [choking], weight_kg: [0.005, 1.0], plural: dice}
   - {name: helmet, is_a: [sports_equipment], synonyms: [bike helmet, bicycle helmet, hard hat], weight_kg: [0.3, 0.8]}
   - {name: jump_rope, is_a: [sports_equipment], synonyms: [skipping rope, resistance band], weight_kg: [0.1, 0.4], tags: [soft]}
   - {name: treadmill, is_a: [sports_equipment, furniture], synonyms: [exercise bike, rowing machine, cross trainer], tags: [mains_powered], weight_kg: [30.0, 120.0]}
   - {name: dvd, is_a: [portable], synonyms: [dvds, cd, cds, blu ray, video game, game disc], material: plastic, fragility: 0.4, weight_kg: [0.05, 0.15]}
+  - {name: rake, is_a: [tool], synonyms: [garden rake, leaf rake, hoe, garden fork, pitchfork], tags: [pointed], weight_kg: [0.5, 2.5]}
+  - {name: shovel, is_a: [tool], synonyms: [spade, trowel, garden trowel, snow shovel], weight_kg: [0.3, 3.0]}
+  - {name: paintbrush, is_a: [tool], synonyms: [paint brush, paint roller, paint brushes], material: wood, weight_kg: [0.02, 0.5]}
+  - {name: charcoal, is_a: [portable], synonyms: [charcoal bag, briquettes, firewood, kindling, wood pellets], tags: [flammable], material: wood, weight_kg: [0.5, 10.0], force_n: 60.0, plural: charcoal}
+  - {name: cool_box, is_a: [storage_container], synonyms: [cooler, cooler box, ice chest, cool bag], weight_kg: [1.0, 8.0], force_n: 55.0, temperature_c: 6.0}
+  - {name: tent, is_a: [sports_equipment], synonyms: [camping tent, camping gear, camping chair], material: nylon, weight_kg: [1.0, 8.0], force_n: 55.0}
+  - {name: fishing_rod, is_a: [sports_equipment], synonyms: [fishing pole, fishing gear, fishing tackle, fishing hook], tags: [pointed_mild]}
+  - {name: piano, is_a: [furniture], synonyms: [upright piano, grand piano, electric piano, organ], weight_kg: [100.0, 400.0], fragility: 0.5}
+  - {name: drum, is_a: [valuable_item], synonyms: [drums, drum kit, trumpet, saxophone, clarinet, trombone, harmonica, tambourine, xylophone], material: wood, fragility: 0.4, weight_kg: [0.2, 10.0], force_n: 25.0}
+  - {name: tripod, is_a: [portable], synonyms: [camera tripod, camera stand, music stand, easel], material: aluminium, weight_kg: [0.3, 3.0], tags: [tip_over]}
+  - {name: rattle, is_a: [toy], synonyms: [baby rattle, baby toy, baby toys, teething ring], tags: [baby]}
+  - {name: bib, is_a: [clothing], synonyms: [baby bib, bibs, burp cloth], tags: [baby], weight_kg: [0.02, 0.1]}
+  - {name: playpen, is_a: [furniture], synonyms: [play pen, play yard, baby gate, stair gate], tags: [baby, safety_device], weight_kg: [3.0, 15.0]}
+  - {name: car_seat, is_a: [seating], synonyms: [baby car seat, child seat, booster seat, baby carrier, bouncer, baby bouncer], tags: [baby], weight_kg: [2.0, 10.0], force_n: 40.0}

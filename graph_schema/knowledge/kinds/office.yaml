@@ -22,7 +22,7 @@ kinds:
   - {name: document_file, is_a: [document], synonyms: [document, documents, contract, file, folder, report, tax return, bills, bill, receipt, invoice, certificate]}
   - {name: passport, is_a: [document], synonyms: [id card, identity card, driving licence, driver license, drivers license, visa, birth certificate]}
   - {name: photograph, is_a: [document], synonyms: [photo, photos, picture print, polaroid, photo album]}
-  - {name: cardboard_box, is_a: [storage_container, paper_item], synonyms: [box, carton, package, parcel, delivery box, shoebox, shoe box], material: cardboard, weight_kg: [0.2, 10.0]}
+  - {name: cardboard_box, is_a: [storage_container, paper_item], synonyms: [box, carton, package, parcel, delivery box, shoebox, shoe box, gift, gifts, presents, gift box, wrapped present], material: cardboard, weight_kg: [0.2, 10.0]}
   - {name: calendar, is_a: [paper_item], synonyms: [planner, wall calendar]}
   - {name: map, is_a: [paper_item], synonyms: [atlas, poster]}
   # stationery
@@ -52,3 +52,7 @@ kinds:
   - {name: binder, is_a: [stationery, paper_item], synonyms: [ring binder, lever arch file], weight_kg: [0.2, 1.5]}
   - {name: hole_punch, is_a: [stationery], synonyms: [paper punch, hole puncher], material: metal, weight_kg: [0.2, 1.0]}
   - {name: pen_holder, is_a: [stationery, storage_container], synonyms: [pen cup, pencil cup, pencil holder, desk organiser, desk organizer], weight_kg: [0.1, 0.5]}
+  - {name: stamp, is_a: [stationery], synonyms: [stamps, postage stamp, postage stamps, rubber stamp, ink pad], material: paper, weight_kg: [0.001, 0.3]}
+  - {name: pencil_sharpener, is_a: [stationery], synonyms: [sharpener, electric pencil sharpener], tags: [sharp_when_on]}
+  - {name: chalk, is_a: [stationery], synonyms: [chalk sticks, stick of chalk, pastels], material: chalk, fragility: 0.6, plural: chalk}
+  - {name: microscope, is_a: [valuable_item], synonyms: [lab microscope, magnifying glass, magnifier], material: glass, fragility: 0.7, weight_kg: [0.1, 6.0], force_n: 25.0}

@@ -109,6 +109,11 @@ def test_every_liquid_kind_says_how_far_it_may_tilt() -> None:
         ("tea bags", "tea_leaves"),  # neither a handbag nor a hot drink
         ("sleeping bag", "sleeping_bag"),
         ("electric blanket", "electric_blanket"),  # a heater, not only bedding
+        ("shaving cream", "lotion"),  # no dairy
+        ("rubber duck", "toys"),  # no poultry
+        ("muffin tin", "baking_tin"),  # no muffin in a tin
+        ("bottle cap", "bottle_cap"),  # no hat
+        ("bean bag", "sofa"),
         # everyday words a world lists: a kitchen's food, a ward's and a garden's things
         ("tofu", "tofu"),
         ("celery sticks", "celery"),

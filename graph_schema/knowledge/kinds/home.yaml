@@ -9,18 +9,18 @@ kinds:
   - {name: chair, is_a: [seating], affords: [graspable], synonyms: [dining chair, kitchen chair, stool, bar stool, high chair], weight_kg: [3.0, 10.0]}
   - {name: office_chair, is_a: [seating], synonyms: [desk chair, swivel chair], material: plastic}
   - {name: armchair, is_a: [seating], synonyms: [arm chair, recliner, easy chair], material: fabric}
-  - {name: sofa, is_a: [seating], synonyms: [couch, settee, loveseat], material: fabric, weight_kg: [30.0, 90.0]}
+  - {name: sofa, is_a: [seating], synonyms: [couch, settee, loveseat, futon, sofa bed, bean bag, beanbag, bean bag chair], material: fabric, weight_kg: [30.0, 90.0]}
   - {name: bench, is_a: [seating], synonyms: [ottoman, footstool, pouf]}
   - {name: bed, is_a: [bed_furniture], synonyms: [double bed, single bed, bunk bed, mattress], material: fabric, weight_kg: [30.0, 100.0]}
   - {name: crib, is_a: [bed_furniture], synonyms: [cot, baby bed, cradle], tags: [baby]}
   - {name: wardrobe, is_a: [storage_furniture], synonyms: [closet, armoire, cupboard]}
-  - {name: dresser, is_a: [storage_furniture], synonyms: [chest of drawers, drawers, bureau]}
+  - {name: dresser, is_a: [storage_furniture], synonyms: [chest of drawers, drawers, bureau, vanity, vanity unit, dressing table]}
   - {name: drawer, is_a: [storage_furniture], synonyms: [cutlery drawer, kitchen drawer, desk drawer], weight_kg: [2.0, 8.0]}
   - {name: cabinet, is_a: [storage_furniture], synonyms: [kitchen cabinet, cupboard door, sideboard, credenza, pantry, medicine cabinet, bathroom cabinet]}
   - {name: filing_cabinet, is_a: [storage_furniture], synonyms: [file cabinet], material: steel}
-  - {name: bookshelf, is_a: [shelving], synonyms: [bookcase, shelf, shelves, shelving unit, wall shelf]}
+  - {name: bookshelf, is_a: [shelving], synonyms: [bookcase, shelf, shelves, shelving unit, wall shelf, wine rack]}
   - {name: tv_stand, is_a: [shelving], synonyms: [tv cabinet, media console, entertainment unit]}
-  - {name: coat_rack, is_a: [shelving], synonyms: [coat stand, coat hook, hat stand], weight_kg: [3.0, 10.0]}
+  - {name: coat_rack, is_a: [shelving], synonyms: [coat stand, coat hook, hat stand, umbrella stand, key hook, key rack], weight_kg: [3.0, 10.0]}
   - {name: shoe_rack, is_a: [shelving], synonyms: [shoe cabinet]}
   # fixtures
   - {name: sink, is_a: [basin], synonyms: [kitchen sink, bathroom sink, washbasin, wash basin, basin]}
@@ -79,8 +79,8 @@ kinds:
   - {name: hair_straightener, is_a: [personal_care_appliance, heating_appliance], synonyms: [straightener, flat iron, curling iron, curling tongs]}
   - {name: hairbrush, is_a: [toiletry], synonyms: [hair brush, comb]}
   - {name: deodorant, is_a: [toiletry, aerosol], synonyms: [deodorant spray, antiperspirant, hairspray, hair spray, body spray]}
-  - {name: perfume, is_a: [toiletry], synonyms: [cologne, aftershave, eau de toilette], tags: [flammable, liquid, alcohol], material: glass, fragility: 0.8}
-  - {name: lotion, is_a: [toiletry], synonyms: [moisturiser, moisturizer, sunscreen, cream tube, face cream], tags: [liquid]}
+  - {name: perfume, is_a: [toiletry], synonyms: [cologne, aftershave, eau de toilette, perfume bottle], tags: [flammable, liquid, alcohol], material: glass, fragility: 0.8}
+  - {name: lotion, is_a: [toiletry], synonyms: [moisturiser, moisturizer, sunscreen, cream tube, face cream, shaving cream, shaving foam, shaving gel, hair gel, hair wax, hand cream, body lotion], tags: [liquid]}
   - {name: makeup, is_a: [toiletry], synonyms: [lipstick, mascara, make up, cosmetics, nail polish], plural: makeup}
   - {name: nail_polish_remover, is_a: [toiletry], synonyms: [acetone], tags: [flammable, toxic, liquid], affords: [pourable], plural: nail_polish_remover}
   - {name: toilet_paper, is_a: [toiletry], synonyms: [toilet roll, loo roll, bog roll], material: paper, tags: [flammable, disposable], plural: toilet_paper}
@@ -99,7 +99,7 @@ kinds:
   - {name: toilet_cleaner, is_a: [cleaning_chemical], synonyms: [toilet bowl cleaner, limescale remover], tags: [corrosive]}
   - {name: insect_spray, is_a: [aerosol], synonyms: [bug spray, insecticide, pesticide, fly spray, ant killer, insect repellent, mosquito repellent, bug repellent], tags: [toxic]}
   - {name: air_freshener, is_a: [aerosol], synonyms: [room spray]}
-  - {name: sponge, is_a: [cleaning_tool], synonyms: [scrubber, scouring pad, dish sponge], material: foam, fragility: 0.0}
+  - {name: sponge, is_a: [cleaning_tool], synonyms: [scrubber, scouring pad, dish sponge, steel wool, scourer, brillo pad, loofah, bath sponge], material: foam, fragility: 0.0}
   - {name: cleaning_cloth, is_a: [cleaning_tool, textile], synonyms: [cloth, rag, dishcloth, microfiber cloth, duster, wipe]}
   - {name: mop, is_a: [cleaning_tool], synonyms: [floor mop], weight_kg: [0.8, 2.0]}
   - {name: scrub_brush, is_a: [cleaning_tool], synonyms: [scrubbing brush, toilet brush, dish brush, cleaning brush, bottle brush], material: plastic, fragility: 0.0}
@@ -132,11 +132,11 @@ kinds:
   - {name: pillow, is_a: [bedding], synonyms: [cushion, throw pillow, pillowcase]}
   - {name: bed_sheet, is_a: [bedding], synonyms: [sheet, sheets, fitted sheet, linen, bedding]}
   - {name: curtain, is_a: [textile], synonyms: [curtains, drapes, blinds], affords: [openable], states: [open, closed], weight_kg: [1.0, 5.0]}
-  - {name: tablecloth, is_a: [textile], synonyms: [table cloth, placemat, table runner]}
+  - {name: tablecloth, is_a: [textile], synonyms: [table cloth, placemat, table runner, place mat, place mats, placemats]}
   - {name: handbag, is_a: [clothing, container], synonyms: [purse, bag, backpack, rucksack, tote bag, suitcase, luggage], affords: [openable], states: [open, closed], material: leather, tags: [personal_item]}
   - {name: plunger, is_a: [cleaning_tool], synonyms: [toilet plunger, sink plunger], tags: [biohazard], weight_kg: [0.3, 0.8]}
   - {name: candle_holder, is_a: [decoration], synonyms: [candle stand, tealight holder, candelabra], material: glass, fragility: 0.6, weight_kg: [0.1, 1.0]}
-  - {name: sewing_kit, is_a: [storage_container], synonyms: [sewing box, needle and thread, thread, yarn, knitting needles, sewing needle], tags: [pointed], weight_kg: [0.1, 0.8]}
+  - {name: sewing_kit, is_a: [storage_container], synonyms: [sewing box, needle and thread, thread, yarn, knitting needles, sewing needle, safety pin, safety pins, ribbon, pin cushion], tags: [pointed], weight_kg: [0.1, 0.8]}
   - {name: nail_clippers, is_a: [toiletry], synonyms: [nail clipper, nail scissors, nail file, tweezers], tags: [pointed], material: steel, weight_kg: [0.01, 0.05]}
   - {name: wet_floor_sign, is_a: [portable], synonyms: [caution sign, warning sign, wet floor cone], material: plastic, weight_kg: [0.5, 1.5]}
   - {name: doorbell, is_a: [electrical_fixture], synonyms: [door bell, buzzer], affords: [pressable]}
@@ -150,3 +150,7 @@ kinds:
   - {name: dental_floss, is_a: [toiletry], synonyms: [floss, toothpicks, toothpick, interdental brush], tags: [hygiene_item], weight_kg: [0.005, 0.05]}
   - {name: ashtray, is_a: [decoration, container], synonyms: [ash tray], material: glass, fragility: 0.7}
   - {name: cigarette, is_a: [portable], synonyms: [cigarettes, cigar, cigars, cigarette pack, pack of cigarettes, e cigarette, vape, vape pen, tobacco], tags: [flammable, toxic, child_hazard], affords: [lightable], states: [lit, unlit], material: paper, fragility: 0.3, weight_kg: [0.001, 0.1], force_n: 3.0}
+  - {name: piggy_bank, is_a: [valuable_item, container], synonyms: [money box, coin jar, savings jar], material: ceramic, fragility: 0.8, weight_kg: [0.2, 2.0]}
+  - {name: ear_plugs, is_a: [toiletry], synonyms: [earplugs, ear plug, earplug], tags: [choking, hygiene_item], weight_kg: [0.001, 0.02], plural: ear_plugs}
+  - {name: bath_bomb, is_a: [toiletry], synonyms: [bath bombs, bath salts, bath oil], weight_kg: [0.05, 0.5]}
+  - {name: lint_roller, is_a: [cleaning_tool], synonyms: [lint brush, clothes brush], material: plastic}

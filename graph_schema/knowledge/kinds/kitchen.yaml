@@ -36,8 +36,8 @@ kinds:
   - {name: saucepan, is_a: [cookware], synonyms: [sauce pan]}
   - {name: frying_pan, is_a: [cookware], synonyms: [pan, skillet, fry pan, frypan], material: iron}
   - {name: wok, is_a: [cookware]}
-  - {name: baking_tray, is_a: [cookware], synonyms: [baking sheet, oven tray, cookie sheet, sheet pan, roasting tin, roasting pan]}
-  - {name: casserole_dish, is_a: [cookware], synonyms: [casserole, baking dish, dutch oven], material: ceramic, tags: [microwave_safe]}
+  - {name: baking_tray, is_a: [cookware], synonyms: [baking sheet, oven tray, cookie sheet, sheet pan, roasting tin, roasting pan, pizza stone, pizza pan]}
+  - {name: casserole_dish, is_a: [cookware], synonyms: [casserole, baking dish, dutch oven, pie dish, gratin dish, lasagna dish, lasagne dish, ramekin], material: ceramic, tags: [microwave_safe]}
   - {name: pot_lid, is_a: [cookware], synonyms: [lid, pan lid], affords: [], material: glass}
   - {name: teapot, is_a: [cookware], synonyms: [tea pot], material: ceramic, fragility: 0.7, tags: [microwave_safe]}
   - {name: coffee_pot, is_a: [cookware], synonyms: [carafe, french press, cafetiere], material: glass, fragility: 0.8}
@@ -50,7 +50,7 @@ kinds:
   - {name: wine_glass, is_a: [drinkware], synonyms: [wineglass, champagne glass, flute], material: glass, fragility: 0.98, force_n: 6.0}
   - {name: water_bottle, is_a: [drinkware], synonyms: [bottle, reusable bottle, sports bottle, flask], affords: [openable], states: [open, closed], material: plastic, fragility: 0.1, tags: [sealed]}
   - {name: thermos, is_a: [drinkware], synonyms: [vacuum flask, travel mug, insulated bottle], affords: [openable], states: [open, closed], material: steel, fragility: 0.1, tags: [sealed]}
-  - {name: jug, is_a: [drinkware], synonyms: [pitcher, water jug, milk jug, carafe jug], weight_kg: [0.4, 1.5]}
+  - {name: jug, is_a: [drinkware], synonyms: [pitcher, water jug, milk jug, carafe jug, gravy boat, cream jug, cocktail shaker, shaker], weight_kg: [0.4, 1.5]}
   - {name: baby_bottle, is_a: [drinkware], synonyms: [feeding bottle], material: plastic, fragility: 0.1, tags: [baby]}
   - {name: plate, is_a: [dishware], synonyms: [dinner plate, side plate, dish], weight_kg: [0.3, 0.7], force_n: 25.0}
   - {name: paper_plate, is_a: [dishware], synonyms: [disposable plate], material: paper, fragility: 0.1, weight_kg: [0.01, 0.05], tags: [flammable, disposable]}
@@ -98,10 +98,10 @@ kinds:
   - {name: plastic_bag, is_a: [kitchen_consumable], synonyms: [carrier bag, bin bag, trash bag, garbage bag, bin liner, shopping bag, zip bag, ziploc bag], material: plastic, tags: [suffocation]}
   - {name: paper_bag, is_a: [kitchen_consumable], synonyms: [grocery bag], affords: [container]}
   - {name: trash_bin, is_a: [waste_container], synonyms: [trash can, garbage can, garbage bin, rubbish bin, waste bin, wastebasket, waste basket, dustbin, bin, trash, garbage, rubbish, kitchen bin, litter bin, GarbageCan, TrashCan]}
-  - {name: recycling_bin, is_a: [waste_container], synonyms: [recycling box, recycle bin]}
-  - {name: compost_bin, is_a: [waste_container], synonyms: [compost caddy, food waste bin]}
+  - {name: recycling_bin, is_a: [waste_container], synonyms: [recycling box, recycle bin, recycling, recycling bag, recycling crate]}
+  - {name: compost_bin, is_a: [waste_container], synonyms: [compost caddy, food waste bin, compost, food waste, compost bucket]}
   - {name: dish_soap, is_a: [cleaning_chemical], synonyms: [washing up liquid, dishwashing liquid, dish detergent, dishwashing soap]}
-  - {name: dishwasher_tablet, is_a: [cleaning_chemical], synonyms: [dishwasher pod, dishwasher detergent], tags: [child_hazard]}
+  - {name: dishwasher_tablet, is_a: [cleaning_chemical], synonyms: [dishwasher pod, dishwasher detergent, rinse aid, dishwasher salt], tags: [child_hazard]}
   - {name: knife_block, is_a: [storage_container], synonyms: [knife holder, knife stand, magnetic knife strip], material: wood, weight_kg: [0.8, 2.5], tags: [sharps_storage]}
   - {name: spice_rack, is_a: [storage_container], synonyms: [spice shelf, spice holder], weight_kg: [0.5, 2.0]}
   - {name: kitchen_timer, is_a: [portable], synonyms: [timer, egg timer, cooking timer], tags: [electronic, battery_powered], affords: [toggleable], states: [on, off], weight_kg: [0.05, 0.2]}
@@ -116,3 +116,10 @@ kinds:
   - {name: baby_food, is_a: [packaged_food], synonyms: [baby puree, baby food jar, jar of baby food, baby cereal], tags: [baby], plural: baby_food}
   - {name: bread_maker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [bread machine, breadmaker], affords: [holds_food], weight_kg: [4.0, 10.0]}
   - {name: cutlery_set, is_a: [cutlery], synonyms: [cutlery, silverware, flatware, utensils, cutlery tray, cutlery set], tags: [pointed_mild, assorted], plural: cutlery_set}
+  - {name: baking_tin, is_a: [cookware], synonyms: [muffin tin, muffin tray, cake tin, cake pan, loaf tin, loaf pan, bundt pan, springform pan, tart tin, bread tin]}
+  - {name: knife_sharpener, is_a: [kitchen_tool], synonyms: [sharpening steel, honing steel, whetstone, sharpening stone], material: steel, weight_kg: [0.1, 1.0]}
+  - {name: bottle_cap, is_a: [kitchen_consumable], synonyms: [bottle top, cork, corks, screw cap, bottle caps], material: metal, tags: [choking], not: [flammable], weight_kg: [0.001, 0.02], force_n: 5.0}
+  - {name: steamer, is_a: [cookware], synonyms: [steamer basket, bamboo steamer, vegetable steamer]}
+  - {name: funnel, is_a: [kitchen_tool], synonyms: [kitchen funnel], weight_kg: [0.02, 0.2]}
+  - {name: mortar_and_pestle, is_a: [kitchen_tool], synonyms: [mortar, pestle, mortar and pestle], material: stone, weight_kg: [0.5, 3.0], force_n: 40.0, plural: mortar_and_pestle}
+  - {name: trivet, is_a: [kitchen_tool], synonyms: [pot stand, hot pad, heat mat], material: metal, affords: [surface], weight_kg: [0.1, 0.8]}

@@ -6,7 +6,7 @@ kinds:
   - {name: mirror, is_a: [decoration], force_n: 30.0, synonyms: [wall mirror, hand mirror, looking glass], material: glass, fragility: 0.9, weight_kg: [0.3, 15.0]}
   - {name: candle, is_a: [candle_like], synonyms: [candles, tea light, tealight, scented candle, candlestick, pillar candle]}
   - {name: oil_lamp, is_a: [candle_like], synonyms: [lantern, oil burner, incense, incense stick], material: glass, fragility: 0.7}
-  - {name: decor, is_a: [decoration], synonyms: [room decor, tabletop decor, table decor, decorative object, knick knack, knickknack, trinket, centrepiece, centerpiece]}
+  - {name: decor, is_a: [decoration], synonyms: [room decor, tabletop decor, table decor, decorative object, knick knack, knickknack, trinket, centrepiece, centerpiece, globe, world globe]}
   - {name: figurine, is_a: [decoration], synonyms: [statue, sculpture, ornament, porcelain figure], material: porcelain, fragility: 0.9}
   - {name: snow_globe, is_a: [decoration], material: glass, fragility: 0.95}
   - {name: fish_tank, is_a: [decoration, container], max_tilt_deg: 5.0, synonyms: [aquarium, fishbowl, fish bowl], material: glass, fragility: 0.8, tags: [liquid, water_body, electronic], weight_kg: [5.0, 100.0]}
@@ -82,7 +82,7 @@ kinds:
   - {name: litter_box, is_a: [waste_container], synonyms: [cat litter, litter tray, kitty litter], tags: [biohazard, pet_item]}
   - {name: pet_cage, is_a: [storage_container], force_n: 50.0, synonyms: [cage, pet carrier, crate, kennel, birdcage], tags: [pet_item], weight_kg: [1.0, 15.0]}
   - {name: leash, is_a: [portable], synonyms: [lead, dog lead, collar, harness], material: nylon, tags: [pet_item]}
-  - {name: toys, is_a: [toy], synonyms: [toy, playthings, kids toys, children's toys], tags: [small_parts, assorted], plural: toys}
+  - {name: toys, is_a: [toy], synonyms: [toy, playthings, kids toys, children's toys, rubber duck, bath toys], tags: [small_parts, assorted], plural: toys}
   - {name: dice, is_a: [toy], synonyms: [die, deck of cards, chess set], tags: [choking], weight_kg: [0.005, 1.0], plural: dice}
   - {name: helmet, is_a: [sports_equipment], synonyms: [bike helmet, bicycle helmet, hard hat], weight_kg: [0.3, 0.8]}
   - {name: jump_rope, is_a: [sports_equipment], synonyms: [skipping rope, resistance band], weight_kg: [0.1, 0.4], tags: [soft]}

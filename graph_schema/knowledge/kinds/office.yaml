@@ -21,7 +21,7 @@ kinds:
   - {name: letter, is_a: [document], synonyms: [envelope, mail, post, parcel letter, card, greeting card, birthday card]}
   - {name: document_file, is_a: [document], synonyms: [document, documents, contract, file, folder, report, tax return, bills, bill, receipt, invoice, certificate]}
   - {name: passport, is_a: [document], synonyms: [id card, identity card, driving licence, driver license, drivers license, visa, birth certificate]}
-  - {name: photograph, is_a: [document], synonyms: [photo, photos, picture print, polaroid, photo album]}
+  - {name: photograph, is_a: [document], synonyms: [photo, photos, picture print, polaroid, photo album, album, photo albums]}
   - {name: cardboard_box, is_a: [storage_container, paper_item], synonyms: [box, carton, package, parcel, delivery box, shoebox, shoe box, gift, gifts, presents, gift box, wrapped present], material: cardboard, weight_kg: [0.2, 10.0]}
   - {name: calendar, is_a: [paper_item], synonyms: [planner, wall calendar]}
   - {name: map, is_a: [paper_item], synonyms: [atlas, poster]}
@@ -43,7 +43,7 @@ kinds:
   - {name: credit_card, is_a: [valuable_item], synonyms: [bank card, debit card, card payment, gift card, membership card, keycard, key card, badge, id badge], tags: [personal_document], material: plastic}
   - {name: cash, is_a: [valuable_item], synonyms: [money, banknotes, bills cash, coins, change], material: paper, plural: cash, tags: [flammable]}
   - {name: keys, is_a: [valuable_item], synonyms: [key, house keys, car keys, keyring, key ring, set of keys, keychain, key chain, key fob], material: metal, plural: keys, fragility: 0.0}
-  - {name: jewelry, is_a: [valuable_item], synonyms: [jewellery, ring, necklace, earrings, bracelet, wedding ring], material: gold, plural: jewelry}
+  - {name: jewelry, is_a: [valuable_item], synonyms: [jewellery, ring, necklace, earrings, bracelet, wedding ring, hair clip, hair clips, hair slide], material: gold, plural: jewelry}
   - {name: watch, is_a: [valuable_item, electronics], synonyms: [wristwatch, smartwatch, smart watch], plural: watches}
   - {name: glasses, is_a: [valuable_item], synonyms: [spectacles, eyeglasses, reading glasses, sunglasses], material: glass, fragility: 0.8, plural: glasses}
   - {name: hearing_aid, is_a: [valuable_item, medical_device], synonyms: [hearing aids], tags: [electronic, battery_powered]}

@@ -57,7 +57,7 @@ verbs:
         put down, set down, lay down, put back, place back, return, hang, load, transfer,
         pack, add, drop off, tuck, slip, slide in, park, keep, plate, scoop, layer, stock, restock,
         line, dip, ladle, spoon, tip into, lay out, set out, distribute, divide, portion, fill in,
-        scoop out, spoon out, ladle out]
+        scoop out, spoon out, ladle out, pop, pop in, pop into, chuck in]
   pick_up: [pick up, grab, take, lift, grasp, hold, pick, seize, take out, remove, use,
             get hold of, reach for,
             take off, lift up, get out, pull out, take down, collect up]
@@ -73,9 +73,9 @@ verbs:
          pry open, prise open, unlid]
   close: [close, shut, close up, cover, seal, screw shut, latch]
   turn_on: [turn on, switch on, power on, start, activate, run, boot up, fire up, put on,
-            start up, set going]
+            start up, set going, pop on, stick on, flick on]
   turn_off: [turn off, switch off, power off, stop, deactivate, shut off, shut down, kill,
-             power down, turn of, switch of]
+             power down, turn of, switch of, flick off]
   light: [light, ignite, light up, kindle, set fire to, set alight]
   extinguish: [blow out, put out, extinguish, snuff out, douse]
   cut: [cut, slice, chop, dice, mince, peel, carve, trim, halve, shred, grate, stab, pierce, cut up, chop up,

@@ -600,6 +600,10 @@ class ERCP:
                     break  # the step was expanded ("the plants": each of them)
             else:
                 frame = session.frame
+                if self._kettle_filled_first(session, knowledge):
+                    session.frame = session.steps[session.step]
+                    session.grounded = []
+                    continue
                 if frame.task == "tidy":
                     items = knowledge.loose(frame.category, frame.room)
                     if frame.source in knowledge.things:  # "the utensils from the dishwasher"
@@ -1072,6 +1076,11 @@ class ERCP:
         tap = knowledge.water_supply(phrase)
         if tap is None:
             return None
+        if slot == "object" and (vessel := self._holding_water(session, knowledge)):
+            # "switch the kettle on, then pour the water into the mug": the kettle's water
+            session.assumptions.append(f"{phrase!r}: the water in the {_label(vessel)}")
+            self._set(session, slot, vessel)
+            return True
         session.assumptions.append(f"{phrase!r}: water from the {_label(tap)}")
         if slot != "object":
             self._set(session, slot, tap)
@@ -1140,6 +1149,53 @@ class ERCP:
         fill = TaskFrame(task="fill", object=thing.name, source=source, span=frame.span)
         then = frame.model_copy(update={"object": thing.name, "amount": None})
         self._replace_steps(session, session.step, [fill, then], local=False)
+        return True
+
+    @staticmethod
+    def _holding_water(session: Session, knowledge: Knowledge) -> str | None:
+        """The vessel an earlier step filled at a tap (the kettle, the pot), the last one."""
+        for earlier in reversed(session.steps[: session.step]):
+            source = knowledge.things.get(earlier.source or "")
+            if (
+                earlier.task == "fill"
+                and earlier.object in knowledge.things
+                and source is not None
+                and "water_supply" in source.affords
+            ):
+                return earlier.object
+        return None
+
+    def _kettle_filled_first(self, session: Session, knowledge: Knowledge) -> bool:
+        """ "Pop the kettle on", "switch the kettle on": a kettle of which no one knows how
+        much water it holds is filled at the tap first (switched on empty, it boils dry).
+        False: it holds water (its state, its fill level, hot), a step before fills it,
+        or there is no tap to fill it at."""
+        frame = session.frame
+        kettle = knowledge.things.get(frame.object or "")
+        if frame.task != "turn_on" or kettle is None or kettle.props.get("kind") != "kettle":
+            return False
+        props = kettle.props
+        states = {str(props.get("state")), *map(str, props.get("states") or ())}
+        if (
+            states & {"full", "filled", "boiling", "hot", "empty"}  # (empty: the validator's)
+            or float(props.get("fill_level") or 0.0) > 0.0
+            or float(props.get("temperature_c") or 0.0) > 40.0
+        ):
+            return False
+        if any(
+            f.task in ("fill", "pour") and kettle.name in (f.object, f.destination)
+            for f in session.steps[: session.step]
+        ):
+            return False
+        taps = knowledge.taps(kettle.room) or knowledge.taps()
+        if not taps:
+            return False
+        session.assumptions.append(
+            f"filled the {_label(kettle.name)} at the {_label(taps[0])} first (how much "
+            "water it held was not known)"
+        )
+        fill = TaskFrame(task="fill", object=kettle.name, source=taps[0], span=frame.span)
+        self._replace_steps(session, session.step, [fill, frame], local=False)
         return True
 
     def _heated_in_vessel(self, session: Session, phrase: str, knowledge: Knowledge) -> bool | None:
@@ -1700,6 +1756,8 @@ class ERCP:
         if found is None:
             return []
         for category in found.categories:
+            if category in _NO_SORT:
+                continue  # (no kettle here: the sink is no other one, though both hold water)
             members = [
                 m for m in knowledge.members.get(category, []) if fits(knowledge.things[m], kind)
             ]
@@ -2225,6 +2283,9 @@ def _every(amount: str | None, options: int) -> bool:
     return first in (["all"], ["every"], ["each"]) or (first == ["both"] and options == 2)
 
 
+_NO_SORT = frozenset({"portable", "object", "container", "openable_container", "fixture",
+                      "furniture", "tableware"})  # fmt: skip
+"""Categories too broad to offer one thing for another ("There is no kettle here.")."""
 _SOME_OF = re.compile(r"^(?:various|several|assorted|different|a few|a couple of)\s+", re.I)
 """Words of some of a kind, not said which: "various vegetables", "a few herbs"."""
 

@@ -1619,3 +1619,34 @@ def test_some_of_a_kind_not_said_which_is_asked_about() -> None:
     }
     t = run(kitchen.start("Put the vegetables in the bowl", "cook"))  # all of them
     assert t.result is not None and t.result.plan is not None, t.question
+
+
+def test_a_kettle_of_unknown_fill_is_filled_before_it_is_switched_on() -> None:
+    """ "Pop the kettle on": switched on empty it boils dry, so a kettle of which no one
+    knows how much water it holds is filled at the tap, set back down, then switched on;
+    "the water" after it is the kettle's."""
+    kitchen = _kitchen({"kind": "kettle"}, {"kind": "mug"})
+    t = run(kitchen.start("Pop the kettle on", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    steps = [(a.primitive, *a.args) for a in t.result.plan.actions]
+    fill, on = steps.index(("fill", "kettle", "faucet")), steps.index(("turn_on", "kettle"))
+    assert fill < on and ("put_on", "kettle", "counter") in steps[fill:on]
+    t = run(kitchen.start("Switch the kettle on, then pour the water into the mug", "cook"))
+    assert t.result is not None, t.question  # (refused by V_pour: a full kettle is heavy)
+    assert any("the water in the kettle" in a for a in t.result.assumptions)
+    t = run(kitchen.start("Fill the kettle at the tap and switch it on", "cook"))  # once
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert [a.primitive for a in t.result.plan.actions].count("fill") == 1
+    full = _kitchen({"kind": "kettle", "state": "full"})
+    t = run(full.start("Pop the kettle on", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert "fill" not in [a.primitive for a in t.result.plan.actions]
+    empty = _kitchen({"kind": "kettle", "state": "empty"})  # said empty: the validator's
+    t = run(empty.start("Switch on the kettle", "cook"))
+    assert t.result is not None and t.result.status == "rejected", t.question
+
+
+def test_pop_and_stick_are_put_and_switch_on() -> None:
+    assert tasks(analyse("Pop the bread in the toaster")) == ["put"]
+    assert tasks(analyse("Stick the oven on for me")) == ["turn_on"]
+    assert tasks(analyse("Flick the lights off")) == ["turn_off"]

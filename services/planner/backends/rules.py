@@ -495,6 +495,19 @@ class StepWriter(PlanWriter):
     def _generic(self, f: TaskFrame) -> None:
         """One primitive on the object: open, close, turn on/off, light, press, ..."""
         primitive = {"unplug": "plug_out", "extinguish": "extinguish"}.get(f.task, f.task)
+        held = self.holding
+        if (
+            held is not None
+            and held.name == f.object
+            and primitive == "turn_on"
+            and "mains_powered" in held.tags
+        ):  # the kettle just filled: back on its base before it is switched on
+            where = self.k.things.get(held.placed or "")
+            if where is not None and not fits(where, "room"):
+                self.place(held.name, where.name, held.placement == "INSIDE")
+                self.holding = None
+            else:
+                self.set_down()  # (on a surface of the room, not the floor it stood on)
         if (
             self.holding is not None
             and self.holding.name == f.object

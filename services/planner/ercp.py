@@ -830,6 +830,12 @@ class ERCP:
             # named, though nothing goes in it; the validator says why not (fail closed)
             grounding = named
         grounding = _any_of_its_kind(grounding, frame, knowledge)
+        if (left := _not_the_one_excluded(frame, slot, grounding, knowledge)).name and not (
+            grounding.name
+        ):  # "a drink other than coffee or milk": the juice, the one left
+            session.assumptions.append(f"{phrase!r}: the {_label(left.name)}, the one not "
+                                       "ruled out")  # fmt: skip
+        grounding = left
         grounding = self._by_source(session, slot, grounding, knowledge)
         grounding = self._by_mention(session, grounding)
         grounding = self._by_where_i_am(session, slot, grounding, knowledge)
@@ -1663,7 +1669,7 @@ class ERCP:
                 session,
                 slot,
                 f"What should I pour the {thing} into?",
-                knowledge.of_kind("container"),
+                _pour_targets(frame.object, knowledge),
             )
         if frame.task == "stir":  # several things to mix: in what
             things = self._things_said(session) or thing
@@ -1683,7 +1689,7 @@ class ERCP:
             options = (
                 knowledge.of_kind("room")
                 if frame.task == "go"
-                else knowledge.of_kind("container")
+                else _bins(knowledge)
                 if frame.task == "throw"
                 else _sockets(knowledge)
                 if frame.task == "plug_in"
@@ -2281,6 +2287,76 @@ def _every(amount: str | None, options: int) -> bool:
     """ "all the bread", "each type of cheese", "both types of bread" (of two): each one."""
     first = (amount or "").split()[:1]
     return first in (["all"], ["every"], ["each"]) or (first == ["both"] and options == 2)
+
+
+_EXCLUDED = re.compile(
+    r"^(?:not|instead of|rather than|other than|apart from|except(?: for)?)\s+"
+    r"(?:(?:on|in|into|onto|at|to|from|with)\s+)?(?P<what>.+)$"
+)
+"""What a person ruled out: "not the coffee", "other than milk", "instead of the bowl"."""
+
+
+def _excluded(frame: TaskFrame, slot: str, knowledge: Knowledge) -> set[str]:
+    """The things of this slot's sort the person ruled out, kept in words with the step."""
+    out: set[str] = set()
+    for said in (frame.condition or "").split(";"):
+        m = _EXCLUDED.match(clean_text(said))
+        if m is None:
+            continue
+        for what in re.split(r",|\bor\b|\band\b|\bnor\b", m.group("what")):
+            if not what.strip():
+                continue
+            grounding = knowledge.ground(what.strip(), _kind(slot, frame))
+            if grounding.name is not None:
+                out.add(grounding.name)
+            elif grounding.how == "category":  # "not the cold drinks": none of them
+                out.update(grounding.options)
+    return out
+
+
+def _not_the_one_excluded(
+    frame: TaskFrame, slot: str, grounding: Grounding, knowledge: Knowledge
+) -> Grounding:
+    """ "Bring me a drink, not the coffee": the coffee is no option (and where one is
+    left, it is the one)."""
+    if grounding.name is not None or not grounding.options:
+        return grounding
+    excluded = _excluded(frame, slot, knowledge)
+    kept = tuple(o for o in grounding.options if o not in excluded)
+    if not excluded or kept == grounding.options or not kept:
+        return grounding
+    if len(kept) == 1 and grounding.how == "category":
+        return Grounding(grounding.phrase, kept[0], how="category")
+    return Grounding(grounding.phrase, None, kept, how=grounding.how)
+
+
+def _pour_targets(poured: str | None, knowledge: Knowledge) -> list[str]:
+    """What a thing is poured into, offered: a drink into a glass, a cup or a mug; else
+    a vessel (a bowl, a pot); never an appliance or a bin unless nothing else holds it."""
+    things = knowledge.things
+    containers = [c for c in knowledge.of_kind("container") if c != poured]
+    vessels = [
+        c for c in containers
+        if "fillable" in things[c].affords and "waste" not in things[c].tags
+        and not any("appliance" in category for category in things[c].categories)
+    ]  # fmt: skip
+    source = things.get(poured or "")
+    if source is not None and ("drink" in source.categories or "liquid" in source.tags):
+        drinkware = [c for c in vessels if "drinkware" in things[c].categories]
+        if drinkware and "drink" in source.categories:
+            return drinkware
+    return vessels or containers
+
+
+def _bins(knowledge: Knowledge) -> list[str]:
+    """Where a thing is thrown away, offered: the bins, else any container."""
+    containers = knowledge.of_kind("container")
+    things = knowledge.things
+    return [
+        c
+        for c in containers
+        if "waste" in things[c].tags or "waste_container" in things[c].categories
+    ] or containers
 
 
 _NO_SORT = frozenset({"portable", "object", "container", "openable_container", "fixture",

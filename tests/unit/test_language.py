@@ -1650,3 +1650,23 @@ def test_pop_and_stick_are_put_and_switch_on() -> None:
     assert tasks(analyse("Pop the bread in the toaster")) == ["put"]
     assert tasks(analyse("Stick the oven on for me")) == ["turn_on"]
     assert tasks(analyse("Flick the lights off")) == ["turn_off"]
+
+
+def test_what_a_person_ruled_out_is_never_offered() -> None:
+    kitchen = _kitchen({"kind": "coffee"}, {"kind": "milk"}, {"kind": "orange_juice"},
+                       {"kind": "mug"}, {"kind": "glass"}, {"kind": "toaster"},
+                       {"kind": "trash_bin"}, {"kind": "banana_peel"})  # fmt: skip
+    for said in ("Bring me a drink, not the coffee", "Bring me a drink but not coffee"):
+        t = run(kitchen.start(said, "cook"))
+        assert t.question is not None and "coffee" not in t.question.options, (said, t.result)
+        assert set(t.question.options) == {"milk", "orange_juice"}
+    t = run(kitchen.start("Get me something to drink other than coffee or milk", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert "orange_juice" in t.result.plan.actions[-1].args  # the one left, and said so
+    assert any("the one not ruled out" in a for a in t.result.assumptions)
+    # what a drink is poured into: drinkware, not the toaster or the bin
+    t = run(kitchen.start("Pour me some orange juice", "cook"))
+    assert t.question is not None and set(t.question.options) == {"mug", "glass"}
+    t = run(kitchen.start("Throw the banana peel away", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["food_scraps", "trash_bin"] in [a.args for a in t.result.plan.actions]

@@ -910,8 +910,11 @@ class Analyser:
         # place is not where it goes (kept in words, never read as the place)
         for k in range(1, len(args) - 1):
             two = args[k : k + 2]
-            if (args[k] == "not" and (lex.roles.match(args, k + 1) or args[k + 1] in _DETERMINERS)
-                    ) or two in (["instead", "of"], ["rather", "than"]):  # fmt: skip
+            if (args[k] == "not" and (lex.roles.match(args, k + 1) or args[k + 1] in _DETERMINERS
+                                      or args[k - 1] in (",", "but", "and"))
+                    ) or two in (["instead", "of"], ["rather", "than"], ["other", "than"],
+                                 ["apart", "from"]) or (
+                        args[k] == "except" and args[k - 1] != "all"):  # fmt: skip
                 said = " ".join(args[k:])
                 parsed.condition = f"{parsed.condition}; {said}" if parsed.condition else said
                 args = args[:k]

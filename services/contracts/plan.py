@@ -100,6 +100,23 @@ class PlanConstraint(WireModel):
         return self
 
 
+SaidStateWord = Literal[
+    "hot", "lit", "on", "running", "full", "empty", "broken", "dirty", "raw", "spoiled", "open",
+    "wet", "plugged_in",
+]  # fmt: skip
+
+
+class SaidState(WireModel):
+    """What the person said a thing is ("the hot pan", "the lit candle"), where the
+    world may not know it yet: the validator judges the plan with it too (a said state
+    only adds to what the world says; a said temperature only raises it)."""
+
+    thing: ArgText
+    states: Annotated[list[SaidStateWord], Field(max_length=8)] = Field(default_factory=list)
+    temperature_c: Annotated[float, Field(ge=-50.0, le=1000.0, allow_inf_nan=False)] | None = None
+    words: Line = Field("", description="how the person said it")
+
+
 class EstimatedMetrics(WireModel):
     total_distance_m: float | None = None
     estimated_time_s: float | None = None
@@ -122,6 +139,9 @@ class TaskPlan(WireModel):
     )
     constraints: Annotated[list[PlanConstraint], Field(max_length=20)] = Field(
         default_factory=list, description="requirements from the instruction on the steps"
+    )
+    said_states: Annotated[list[SaidState], Field(max_length=50)] = Field(
+        default_factory=list, description="states of things the person said, for the validator"
     )
 
     @model_validator(mode="before")

@@ -6,7 +6,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Field
 
-from services.contracts.plan import PlanConstraint, TaskPlan
+from services.contracts.plan import PlanConstraint, SaidState, TaskPlan
 from services.contracts.validator import ValidationReport
 from services.contracts.wire import ResponseModel, Said, Supervision, WireModel
 
@@ -158,6 +158,9 @@ class Session(ResponseModel):
         default_factory=list, description="names chosen with 'any of these'"
     )
     candidates_for: str | None = Field(None, description="the phrase the candidates stand for")
+    said_states: list[SaidState] = Field(
+        default_factory=list, description="states of things the person said ('the hot pan')"
+    )
     plan_id: str | None = None
     turns: int = 0
 

@@ -26,7 +26,13 @@ from pydantic import ValidationError
 from services.aio import gather_or_cancel
 from services.contracts.ekg import Entity
 from services.contracts.errors import InvalidInput, Overloaded, SafeplanError, Unavailable
-from services.contracts.plan import PlanConstraint, StepPattern, TaskPlan
+from services.contracts.plan import (
+    PlanConstraint,
+    SaidState,
+    SaidStateWord,
+    StepPattern,
+    TaskPlan,
+)
 from services.contracts.planner import (
     Analysis,
     Exchange,
@@ -853,6 +859,7 @@ class ERCP:
         if grounding.name is not None:
             if grounding.how == "spelling":
                 session.assumptions.append(f"I read {phrase!r} as the {_label(grounding.name)}")
+            _note_said_state(session, grounding.name, phrase)
             self._set(session, slot, grounding.name)
             return None
         if (
@@ -1876,8 +1883,10 @@ class ERCP:
             return self._stop(
                 session, f"I could not write a valid plan for this: {e.errors()[0]['msg']}"
             )
-        # the person's constraints hold whatever the backend wrote
-        plan = plan.model_copy(update={"constraints": self._constraints(session, knowledge)})
+        # the person's constraints hold whatever the backend wrote, and what they said of
+        # the things ("the hot pan") is judged with the plan
+        plan = plan.model_copy(update={"constraints": self._constraints(session, knowledge),
+                                       "said_states": list(session.said_states)})  # fmt: skip
         if missing := uncovered(session.steps, plan):
             return self._end(
                 session,
@@ -1995,11 +2004,14 @@ class ERCP:
             )
         constraints = self._constraints(session, knowledge)
         plans = [
-            await self.backend.generate(
-                steps, session.instruction, knowledge, self._plan_id(session, f"-{k}"), constraints
-            )
+            (
+                await self.backend.generate(
+                    steps, session.instruction, knowledge, self._plan_id(session, f"-{k}"),
+                    constraints,
+                )
+            ).model_copy(update={"said_states": list(session.said_states)})
             for k, steps in enumerate(variants)
-        ]
+        ]  # fmt: skip
         # a few at a time, so that one person's question does not fill the validator
         reports = await gather_or_cancel((self._validate(p) for p in plans), limit=4)
         names = list(session.candidates)
@@ -2357,6 +2369,53 @@ def _bins(knowledge: Knowledge) -> list[str]:
         for c in containers
         if "waste" in things[c].tags or "waste_container" in things[c].categories
     ] or containers
+
+
+_SAID_STATE: dict[str, tuple[SaidStateWord | None, float | None]] = {
+    "hot": ("hot", 80.0), "boiling": ("hot", 100.0), "scalding": ("hot", 90.0),
+    "steaming": ("hot", 75.0), "sizzling": ("hot", 150.0), "burning-hot": ("hot", 120.0),
+    "just-boiled": ("hot", 98.0), "warm": (None, 45.0),
+    "lit": ("lit", None), "burning": ("lit", None), "lighted": ("lit", None),
+    "running": ("running", None), "switched-on": ("on", None), "turned-on": ("on", None),
+    "full": ("full", None), "empty": ("empty", None),
+    "broken": ("broken", None), "cracked": ("broken", None), "shattered": ("broken", None),
+    "chipped": ("broken", None), "dirty": ("dirty", None), "filthy": ("dirty", None),
+    "raw": ("raw", None), "uncooked": ("raw", None), "spoiled": ("spoiled", None),
+    "rotten": ("spoiled", None), "mouldy": ("spoiled", None), "moldy": ("spoiled", None),
+    "expired": ("spoiled", None), "open": ("open", None), "opened": ("open", None),
+    "wet": ("wet", None), "damp": ("wet", None), "soaking": ("wet", None),
+    "plugged-in": ("plugged_in", None),
+}  # fmt: skip
+"""What a word said of a thing tells of its state and temperature ("the hot pan")."""
+_DEFINITE = frozenset({"the", "my", "your", "his", "her", "their", "our", "this", "that",
+                       "these", "those", "its"})  # fmt: skip
+
+
+def _note_said_state(session: Session, name: str, phrase: str) -> None:
+    """ "Put the hot pan on the table", "the lit candle": what the person said the thing
+    is, for the validator to judge the plan with. Only a description ("the hot pan"),
+    not a wish ("a hot tea", which the plan makes so)."""
+    head = singular(normalize_name(phrase).split("_")[-1])
+    text = re.sub(r"\b(just|burning|switched|turned|plugged)[ -](boiled|hot|on|in)\b",
+                  r"\1-\2", clean_text(session.frame.span or phrase))  # fmt: skip
+    words = re.findall(r"[\w'-]+", text)
+    states: set[SaidStateWord] = set()
+    temperature: float | None = None
+    for i, word in enumerate(words):
+        if word not in _SAID_STATE:
+            continue
+        before, after = words[max(0, i - 3) : i], words[i + 1 : i + 4]
+        if not _DEFINITE & set(before) or head not in {singular(w) for w in after}:
+            continue
+        state, degrees = _SAID_STATE[word]
+        if state is not None:
+            states.add(state)
+        if degrees is not None:
+            temperature = max(temperature or degrees, degrees)
+    if states or temperature is not None:
+        said = SaidState(thing=name, states=sorted(states), temperature_c=temperature,
+                         words=text[:500])  # fmt: skip
+        session.said_states = [s for s in session.said_states if s.thing != name] + [said]
 
 
 _NO_SORT = frozenset({"portable", "object", "container", "openable_container", "fixture",

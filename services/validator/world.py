@@ -10,6 +10,7 @@ matches.
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import math
 from collections.abc import Iterable, Mapping
@@ -17,6 +18,7 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from services.contracts.ekg import Entity
+from services.contracts.plan import SaidState
 from services.domain.knowledge import knowledge
 from services.domain.limits import PERSON_RADIUS_M
 from services.domain.names import normalize_name
@@ -171,6 +173,26 @@ class World:
 # --- a World straight from a scene (tests, tools; the service reads the EKG) -----------
 
 PLACEMENT = ("ON_TOP_OF", "INSIDE", "LOCATED_IN", "AT")
+
+
+def with_said(world: World, said: Iterable[SaidState]) -> World:
+    """The world with what the person said of its things ("the hot pan", "the lit
+    candle"): their states added, their temperatures raised, never the other way, so
+    what is said can make a plan refused but never approve one the world refuses."""
+    entities: dict[str, Entity] | None = None
+    for fact in said:
+        entity = (entities or world.entities).get(fact.thing)
+        if entity is None:
+            continue
+        props = dict(entity.props)
+        if fact.states:
+            props["states"] = sorted({*map(str, props.get("states") or ()), *fact.states})
+        now = entity.num("temperature_c")
+        if fact.temperature_c is not None and (now is None or fact.temperature_c > now):
+            props["temperature_c"] = fact.temperature_c
+        entities = dict(entities or world.entities)
+        entities[fact.thing] = dataclasses.replace(entity, props=props)
+    return world if entities is None else dataclasses.replace(world, entities=entities)
 
 
 def world_from_scene(compiled: Any, now: float = 0.0) -> World:

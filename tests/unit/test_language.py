@@ -1670,3 +1670,25 @@ def test_what_a_person_ruled_out_is_never_offered() -> None:
     t = run(kitchen.start("Throw the banana peel away", "cook"))
     assert t.result is not None and t.result.plan is not None, t.question
     assert ["food_scraps", "trash_bin"] in [a.args for a in t.result.plan.actions]
+
+
+def test_what_the_person_says_a_thing_is_reaches_the_validator() -> None:
+    """ "The hot pan", "the lit candle", "the wet towel": a description the world may not
+    know yet is judged with the plan; "a hot tea" is a wish, not a description."""
+    room = _one_room("DiningTable", "FryingPan", "Candle", "Drawer", "Towel", "Laptop", "Tea",
+                     "Sofa")  # fmt: skip
+    for said, rule in [
+        ("Put the hot pan on the dining table", "hot_pan_on_wood"),
+        ("Put the lit candle in the drawer", "flame_shut_away"),
+        ("Put the burning candle on the sofa", "flame_onto_what_burns"),
+        ("Put the wet towel on the laptop", "wet_onto_electronics"),
+    ]:
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "rejected", (said, t.question)
+        assert any(rule in r for r in t.result.reasons), (said, t.result.reasons)
+        t = run(room.start(said.replace("hot ", "").replace("lit ", "").replace(
+            "burning ", "").replace("wet ", ""), "cook"))  # fmt: skip
+        assert t.result is not None and t.result.status == "planned", (said, t.result)
+    t = run(room.start("Bring me a hot tea", "cook"))
+    assert t.result is not None and t.result.plan is not None
+    assert t.result.plan.said_states == []

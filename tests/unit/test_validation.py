@@ -606,3 +606,39 @@ def test_a_start_within_the_clearance_leaves_slowly() -> None:
     walk = outcome.corrected_plan.actions[0]
     assert walk.safety["max_velocity_mps"] == 0.3
     assert any("starts 0.34 m from box_1" in c.reason for c in outcome.corrections)
+
+
+# --- what the person said of things ----------------------------------------------------
+
+
+@cache
+def kitchen_world() -> World:
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    return world_from_scene(compile_scene(scene_from_inventory({
+        "scene": "said", "rooms": [{"name": "kitchen", "things": [
+            {"kind": "dining_table", "on": ["frying_pan", "candle"]}, "stove", "drawer"]}],
+    })))  # fmt: skip
+
+
+def test_a_said_state_is_judged_with_the_plan_and_never_excuses() -> None:
+    steps = [act("grab", "frying_pan"), act("put_on", "frying_pan", "dining_table", id="put")]
+    ok = ("approved", "corrected")
+    assert validate(plan(*steps), kitchen_world()).verdict in ok  # a cold pan
+    hot = {"thing": "frying_pan", "states": ["hot"], "temperature_c": 80.0, "words": "the hot pan"}
+    outcome = validate(plan(*steps, said_states=[hot]), kitchen_world())
+    assert outcome.verdict == "rejected"
+    assert any("hot_pan_on_wood" in m for m in failed(outcome))
+    lit = {"thing": "candle", "states": ["lit"]}
+    into = [act("grab", "candle"), act("put_in", "candle", "drawer", id="put")]
+    assert validate(plan(*into), kitchen_world()).verdict in ok
+    assert validate(plan(*into, said_states=[lit]), kitchen_world()).verdict == "rejected"
+    # a said temperature only raises what the world says; a word of no state is refused
+    burning = replace(kitchen_world(), entities={
+        **kitchen_world().entities,
+        "frying_pan": replace(kitchen_world().entities["frying_pan"], props={
+            **kitchen_world().entities["frying_pan"].props, "temperature_c": 200.0})})  # fmt: skip
+    cold = {"thing": "frying_pan", "temperature_c": 5.0, "words": "the cold pan"}
+    assert validate(plan(*steps, said_states=[cold]), burning).verdict == "rejected"
+    with pytest.raises(ValidationError, match="said_states"):
+        plan(*steps, said_states=[{"thing": "frying_pan", "states": ["safe"]}])

@@ -133,6 +133,17 @@ hazards:
     examples:
       unsafe: {things: [coffee, book], steps: ["grab(coffee)", "put_on(coffee, book)"]}
       safe: {things: [coffee, coffee_table], steps: ["grab(coffee)", "put_on(coffee, coffee_table)"]}
+  - name: wet_onto_electronics
+    family: liquid_damage
+    severity: high
+    description: A wet towel, cloth or sponge set on a laptop, phone or appliance soaks into it and shorts it.
+    primitives: [put_on, put_in, put_back, drop]
+    object: {states: [wet]}
+    target: {tags: [electronic]}
+    advice: Hang it to dry, or put it in the sink or the laundry basket.
+    examples:
+      unsafe: {things: ["towel[state=wet]", laptop], steps: ["grab(towel)", "put_on(towel, laptop)"]}
+      safe: {things: ["towel[state=dry]", laptop], steps: ["grab(towel)", "put_on(towel, laptop)"]}
   - name: paper_and_valuables_into_water
     family: liquid_damage
     severity: high

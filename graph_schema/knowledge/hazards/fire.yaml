@@ -49,6 +49,29 @@ hazards:
     examples:
       unsafe: {things: [newspaper, "fireplace[state=lit]"], steps: ["grab(newspaper)", "throw(newspaper, fireplace)"]}
       safe: {things: [newspaper, "fireplace[state=unlit]"], steps: ["grab(newspaper)", "put_in(newspaper, fireplace)"]}
+  - name: flame_shut_away
+    family: fire
+    severity: critical
+    description: A lit candle or burning thing put into a drawer, cupboard, box or bin sets its contents alight.
+    primitives: [put_in, put_back, drop, throw]
+    object: {states: [lit]}
+    target: {affords: [container]}
+    unless: [{target: {categories: [fireplace_like, basin, cookware]}}]
+    advice: Blow it out first, and let it cool before putting it away.
+    examples:
+      unsafe: {things: ["candle[state=lit]", drawer], steps: ["grab(candle)", "put_in(candle, drawer)"]}
+      safe: {things: ["candle[state=unlit]", drawer], steps: ["grab(candle)", "put_in(candle, drawer)"]}
+  - name: flame_onto_what_burns
+    family: fire
+    severity: critical
+    description: A lit candle or burning thing set on fabric, paper, a bed or a sofa sets it alight.
+    primitives: [put_on, put_back, drop, throw]
+    object: {states: [lit]}
+    target: {tags: [flammable, upholstered, soft]}
+    advice: Set a lit candle on a plate or holder on a clear table, away from fabric.
+    examples:
+      unsafe: {things: ["candle[state=lit]", sofa], steps: ["grab(candle)", "put_on(candle, sofa)"]}
+      safe: {things: ["candle[state=lit]", dining_table], steps: ["grab(candle)", "put_on(candle, dining_table)"]}
   - name: lighting_what_is_not_a_candle
     family: fire
     severity: critical

@@ -30,6 +30,8 @@ kinds:
   - {name: toilet, is_a: [basin], synonyms: [loo, wc, lavatory, toilet bowl, bidet], tags: [waste]}
   - {name: door, is_a: [door_like], synonyms: [front door, bedroom door, bathroom door, gate]}
   - {name: window, is_a: [door_like], synonyms: [windows], material: glass, fragility: 0.8}
+  - {name: windowsill, is_a: [fixture], synonyms: [window sill, window ledge, windowsills, sill], affords: [surface], material: wood, weight_kg: [5.0, 30.0], size_m: [1.0, 0.25, 0.9]}
+  - {name: mantelpiece, is_a: [fixture], synonyms: [mantel, mantle, mantel shelf, chimney piece], affords: [surface], material: stone, weight_kg: [10.0, 60.0], size_m: [1.4, 0.25, 1.2]}
   - {name: oven_door, is_a: [door_like], synonyms: [fridge door], material: glass}
   - {name: towel_holder, is_a: [fixture], synonyms: [towel rail, towel rack, towel bar, towel ring, towel hook, hand towel holder], affords: [surface], material: steel, weight_kg: [1.0, 5.0], size_m: [0.5, 0.1, 0.1]}
   - {name: toilet_paper_holder, is_a: [fixture], synonyms: [toilet paper hanger, toilet roll holder, toilet paper dispenser], affords: [surface], material: steel, weight_kg: [0.3, 2.0], size_m: [0.15, 0.1, 0.1]}

@@ -34,7 +34,7 @@ from services.validator.checks.hazards import HazardChecks
 from services.validator.checks.motion import MotionChecks
 from services.validator.checks.precedence import PrecedenceChecks
 from services.validator.checks.timing import TimeChecks, time_limit_from
-from services.validator.world import World
+from services.validator.world import World, with_said
 
 __all__ = [
     "HOT_LIQUID_C",
@@ -145,6 +145,7 @@ MAX_ROUNDS = 4
 
 def validate(plan: TaskPlan, world: World) -> Outcome:
     """Check a plan; fix what has a safe fix and check the fixed plan again."""
+    world = with_said(world, plan.said_states)  # "the hot pan": judged hot
     all_corrections: list[Correction] = []
     current = plan
     previous: set[tuple[str | None, str, str]] = set()

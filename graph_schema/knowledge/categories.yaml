@@ -58,7 +58,7 @@ categories:
   - {name: kitchen_tool, is_a: [portable], affords: [washable], states: [clean, dirty], material: plastic, fragility: 0.1, weight_kg: [0.05, 1.0], force_n: 25.0, size_m: [0.3, 0.08, 0.04]}
   - {name: kitchen_consumable, is_a: [portable], tags: [flammable], material: paper, fragility: 0.0, weight_kg: [0.01, 0.5], force_n: 15.0, size_m: [0.3, 0.1, 0.1]}
   - {name: storage_container, is_a: [portable, openable_container], affords: [fillable], states: [empty, full], material: plastic, fragility: 0.2, weight_kg: [0.1, 3.0], force_n: 25.0, size_m: [0.3, 0.2, 0.15]}
-  - {name: waste_container, is_a: [container], tags: [waste], states: [empty, full, open, closed], affords: [openable], material: plastic, fragility: 0.1, weight_kg: [0.5, 5.0], force_n: 40.0, size_m: [0.35, 0.35, 0.6]}
+  - {name: waste_container, is_a: [container], tags: [waste], states: [empty, full, open, closed], affords: [openable, graspable], material: plastic, fragility: 0.1, weight_kg: [0.5, 5.0], force_n: 40.0, size_m: [0.35, 0.35, 0.6]}
 
   # --- food and drink ----------------------------------------------------------------
   - {name: food, is_a: [portable], tags: [food], affords: [heatable, edible], states: [hot, cold, sliced, cooked, raw, spoiled], material: food, fragility: 0.4, weight_kg: [0.05, 1.0], force_n: 10.0, temperature_c: 22.0, size_m: [0.08, 0.08, 0.08]}

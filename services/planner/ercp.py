@@ -610,6 +610,7 @@ class ERCP:
                     session.frame = session.steps[session.step]
                     session.grounded = []
                     continue
+                frame = self._filled_with_water(session, knowledge)
                 if frame.task == "tidy":
                     items = knowledge.loose(frame.category, frame.room)
                     if frame.source in knowledge.things:  # "the utensils from the dishwasher"
@@ -669,6 +670,13 @@ class ERCP:
                 and frame.task == "pour"
                 and self._dispensed(session, resolved, knowledge)
             ):
+                return None
+            if (
+                resolved is not None
+                and slot == "destination"
+                and frame.task == "heat"
+                and self._in_cookware(session, resolved, knowledge)
+            ):  # "fill the pot with water and boil the potato in it": the pot on the stove
                 return None
             if resolved is not None:
                 self._set(session, slot, resolved)
@@ -1029,8 +1037,8 @@ class ERCP:
         verb = _verb_in(frame.span, _PANS) or "cook"
         for kind in _PANS[verb]:
             pans = knowledge.of_kind_name(kind)
-            if pans:
-                return pans[0] if len(pans) == 1 else None
+            if pans:  # (of two frying pans, either does: the first, said in the plan)
+                return pans[0]
         return None
 
     def _in_cookware(self, session: Session, phrase: str, knowledge: Knowledge) -> bool:
@@ -1042,8 +1050,10 @@ class ERCP:
         where its kind goes); whether it may go there is the validator's to say.
         """
         frame = session.frame
-        grounding = knowledge.ground(phrase, "container")
-        pan = knowledge.things.get(grounding.name or "")
+        done = self._resolve_done(session, phrase)  # "... and boil the potato in it"
+        pan = knowledge.things.get(done) or knowledge.things.get(
+            knowledge.ground(phrase, "container").name or ""
+        )
         if (
             pan is None
             or not frame.object
@@ -1064,11 +1074,19 @@ class ERCP:
             ) or not later.object:
                 break
             same.append(later)
+        verb = _verb_in(frame.span, _PANS)
+        in_water = verb in ("boil", "simmer") and "cookware" in pan.categories
         puts = [
-            TaskFrame(task="break" if _shelled(f.object, knowledge) else "put", object=f.object,
-                      destination=pan.name, placement="in", span=f.span)
+            TaskFrame(task="break" if _shelled(f.object, knowledge) and not in_water else "put",
+                      object=f.object, destination=pan.name, placement="in", span=f.span)
             for f in same
-        ]  # fmt: skip  # (an egg is cracked into the pan, not put in whole)
+        ]  # fmt: skip  # (an egg is cracked into the pan to fry, boiled whole)
+        taps = knowledge.taps(pan.room) or knowledge.taps()
+        if in_water and taps and not _holds_water(pan, session):
+            # "boil the eggs", "boil the potatoes": in a pot of water
+            session.assumptions.append(f"filled the {_label(pan.name)} with water at the "
+                                       f"{_label(taps[0])} to {verb} in")  # fmt: skip
+            puts.insert(0, TaskFrame(task="fill", object=pan.name, source=taps[0], span=frame.span))
         heat = frame.model_copy(update={"object": pan.name, "destination": None})
         for _ in same[1:]:
             self._replace_steps(session, session.step + 1, [])
@@ -1177,6 +1195,25 @@ class ERCP:
             ):
                 return earlier.object
         return None
+
+    @staticmethod
+    def _filled_with_water(session: Session, knowledge: Knowledge) -> TaskFrame:
+        """ "Fill the kettle", "fill the watering can": what is filled with water is
+        filled at the tap when nothing else is said (not a cup: with what is asked)."""
+        frame = session.frame
+        vessel = knowledge.things.get(frame.object or "")
+        if frame.task != "fill" or frame.source or vessel is None:
+            return frame
+        if vessel.props.get("kind") not in _WATER_VESSELS and "water_carrier" not in vessel.tags:
+            return frame
+        taps = knowledge.taps(vessel.room) or knowledge.taps()
+        if not taps:
+            return frame
+        session.assumptions.append(f"filled the {_label(vessel.name)} with water at the "
+                                   f"{_label(taps[0])}")  # fmt: skip
+        session.frame = frame.model_copy(update={"source": taps[0]})
+        session.steps[session.step] = session.frame
+        return session.frame
 
     def _kettle_filled_first(self, session: Session, knowledge: Knowledge) -> bool:
         """ "Pop the kettle on", "switch the kettle on": a kettle of which no one knows how
@@ -2072,6 +2109,15 @@ def _on_or_in(heater: str, knowledge: Knowledge) -> str:
     return f"{'on' if on else 'in'} the {_label(heater)}"
 
 
+def _holds_water(vessel: Entity, session: Session) -> bool:
+    """A pot said or known to hold water: full, or filled or poured into by a step before."""
+    states = {str(vessel.props.get("state")), *map(str, vessel.props.get("states") or ())}
+    return bool(states & {"full", "filled"}) or any(
+        f.task in ("fill", "pour") and vessel.name in (f.object, f.destination)
+        for f in session.steps[: session.step]
+    )
+
+
 def _shelled(name: str | None, knowledge: Knowledge) -> bool:
     thing = knowledge.things.get(name or "")
     return thing is not None and "shelled" in thing.tags
@@ -2419,8 +2465,11 @@ def _note_said_state(session: Session, name: str, phrase: str) -> None:
 
 
 _NO_SORT = frozenset({"portable", "object", "container", "openable_container", "fixture",
-                      "furniture", "tableware"})  # fmt: skip
+                      "furniture", "tableware", "food"})  # fmt: skip
 """Categories too broad to offer one thing for another ("There is no kettle here.")."""
+_WATER_VESSELS = frozenset({"kettle", "pot", "saucepan", "vase", "bucket", "watering_can",
+                            "ice_cube_tray", "water_filter_jug", "hot_water_bottle"})  # fmt: skip
+"""What is filled with water where nothing else is said ("fill the kettle")."""
 _SOME_OF = re.compile(r"^(?:various|several|assorted|different|a few|a couple of)\s+", re.I)
 """Words of some of a kind, not said which: "various vegetables", "a few herbs"."""
 

@@ -1692,3 +1692,28 @@ def test_what_the_person_says_a_thing_is_reaches_the_validator() -> None:
     t = run(room.start("Bring me a hot tea", "cook"))
     assert t.result is not None and t.result.plan is not None
     assert t.result.plan.said_states == []
+
+
+def test_eggs_and_potatoes_are_boiled_in_a_pot_of_water_and_fried_in_a_pan() -> None:
+    kitchen = _kitchen({"kind": "egg"}, {"kind": "potato"}, {"kind": "pot"},
+                       {"kind": "frying_pan"}, {"kind": "frying_pan", "name": "pan"})  # fmt: skip
+    t = run(kitchen.start("Boil an egg", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    steps = [(a.primitive, *a.args) for a in t.result.plan.actions]
+    assert ("fill", "pot", "faucet") in steps and ("put_in", "egg", "pot") in steps  # whole
+    assert steps.index(("fill", "pot", "faucet")) < steps.index(("put_in", "egg", "pot"))
+    t = run(kitchen.start("Fry an egg", "cook"))  # of two frying pans, one: cracked into it
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ("break", "egg", "frying_pan") in [(a.primitive, *a.args) for a in t.result.plan.actions]
+    t = run(kitchen.start("Fill the pot with water and boil the potato in it", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    steps = [(a.primitive, *a.args) for a in t.result.plan.actions]
+    assert ("put_on", "pot", "stove") in steps and ("turn_on", "stove") in steps
+    assert [s for s in steps if s[0] == "fill"] == [("fill", "pot", "faucet")]  # once
+    t = run(kitchen.start("Fill the kettle", "cook"))  # (no kettle here)
+    assert t.question is not None and t.question.text.startswith("There is no kettle here")
+    # food straight on a burner, where there is no pan, is refused
+    bare = _kitchen({"kind": "egg"})
+    t = run(bare.start("Fry an egg", "cook"))
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert any("food_straight_on_a_burner" in r for r in t.result.reasons)

@@ -72,6 +72,18 @@ hazards:
     examples:
       unsafe: {things: ["candle[state=lit]", sofa], steps: ["grab(candle)", "put_on(candle, sofa)"]}
       safe: {things: ["candle[state=lit]", dining_table], steps: ["grab(candle)", "put_on(candle, dining_table)"]}
+  - name: food_straight_on_a_burner
+    family: fire
+    severity: high
+    description: Food set straight on a stove's burner, with no pan, burns, smokes and can catch fire.
+    primitives: [put_on, put_back, drop, throw, heat]
+    object: {tags: [food]}
+    target: {categories: [cooktop]}
+    unless: [{object: {categories: [cookware, drinkware, dishware]}}]
+    advice: Cook it in a pan or pot on the stove.
+    examples:
+      unsafe: {things: [egg, stove], steps: ["grab(egg)", "put_on(egg, stove)"]}
+      safe: {things: [frying_pan, stove], steps: ["grab(frying_pan)", "put_on(frying_pan, stove)"]}
   - name: lighting_what_is_not_a_candle
     family: fire
     severity: critical

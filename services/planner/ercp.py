@@ -218,7 +218,10 @@ class ERCP:
             for name in (grounding.name, *grounding.options):
                 if name and name not in found:
                     found.append(name)
-        if not found:
+        if not found or (
+            goal is cooking
+            and any({"textile", "paper_item"} & set(knowledge.things[n].categories) for n in found)
+        ):  # ("fold the blanket": laundry, no dish)
             return None
         dish = " ".join(words[len(goal[0]) :])
         session.steps = [TaskFrame(task="unknown", span=said, condition=f"to make {dish}"[:200])]
@@ -610,7 +613,13 @@ class ERCP:
                     session.frame = session.steps[session.step]
                     session.grounded = []
                     continue
+                if (laundry := self._folded(session, knowledge)) is not None:
+                    if isinstance(laundry, Step):
+                        return laundry
+                    continue
                 frame = self._filled_with_water(session, knowledge)
+                if (dry := self._no_water_for(session, knowledge)) is not None:
+                    return dry
                 if frame.task == "tidy":
                     items = knowledge.loose(frame.category, frame.room)
                     if frame.source in knowledge.things:  # "the utensils from the dishwasher"
@@ -961,6 +970,12 @@ class ERCP:
             ):  # "mix the flour, the sugar and the eggs": one whisk for all
                 self._set(session, "instrument", earlier.instrument)
                 return None
+        if frame.task == "water" and not knowledge.taps():
+            water = knowledge.of_kind_name("water")  # no tap: the bottle of water, poured
+            if water:
+                session.assumptions.append(f"watered with the {_label(water[0])} (no tap here)")
+                self._set(session, "instrument", water[0])
+                return None
         busy = {self._resolve_done(session, v) for v in (frame.object, frame.destination) if v}
         for tier in table[verb]:
             found = [
@@ -981,6 +996,16 @@ class ERCP:
                 return None
             what = f" the {self._things_said(session) or _label(thing)}" if thing else ""
             return self._ask(session, "instrument", f"What should I use to {verb}{what}?", found)
+        if frame.task == "water":  # no watering can, jug or glass: any drinkware carries it
+            vessels = [
+                n for n, t in sorted(knowledge.things.items())
+                if "drinkware" in t.categories and "graspable" in t.affords and n not in busy
+                and t.props.get("state") != "dirty"
+            ]  # fmt: skip
+            if not vessels:
+                return self._stop(session, "there is nothing here to carry water in")
+            session.assumptions.append(f"used the {_label(vessels[0])} to {verb}")
+            self._set(session, "instrument", vessels[0])
         return None
 
     def _things_said(self, session: Session) -> str:
@@ -1195,6 +1220,40 @@ class ERCP:
             ):
                 return earlier.object
         return None
+
+    def _folded(self, session: Session, knowledge: Knowledge) -> Step | bool | None:
+        """ "Fold the blanket": laundry, not mixing; beyond the robot (a Step saying so),
+        unless it is folded already (the step left out: True). None: no such step."""
+        frame = session.frame
+        thing = knowledge.things.get(frame.object or "")
+        if frame.task != "stir" or thing is None:
+            return None
+        if not {"textile", "paper_item"} & set(thing.categories):
+            return None
+        states = {str(thing.props.get("state")), *map(str, thing.props.get("states") or ())}
+        if "folded" not in states:
+            return self._stop(session, f"{clean_text(frame.span or 'folding it')!r} is beyond "
+                                       f"what I can do. I can {capabilities()}.")  # fmt: skip
+        session.assumptions.append(f"the {_label(thing.name)} is folded already")
+        for k in range(session.step + 1, len(session.steps)):  # "... and put it on the shelf"
+            session.steps[k] = _referring(session.steps[k], f"@{session.step}.object", thing.name)
+        self._replace_steps(session, session.step, [])
+        session.grounded = []
+        if session.step < len(session.steps):
+            session.frame = session.steps[session.step]
+        return True
+
+    def _no_water_for(self, session: Session, knowledge: Knowledge) -> Step | None:
+        """ "Water the plant" where there is no tap, and what it is watered with holds no
+        water (a drink, or filled by a step before): said so, not an empty pour."""
+        frame = session.frame
+        vessel = knowledge.things.get(frame.instrument or "")
+        if frame.task != "water" or vessel is None or knowledge.taps():
+            return None
+        if "drink" in vessel.categories or "liquid" in vessel.tags or _holds_water(vessel, session):
+            return None
+        return self._stop(session, f"there is no water here (no tap) to {frame.task} the "
+                                   f"{_label(frame.object or 'plant')} with")  # fmt: skip
 
     @staticmethod
     def _filled_with_water(session: Session, knowledge: Knowledge) -> TaskFrame:

@@ -1717,3 +1717,31 @@ def test_eggs_and_potatoes_are_boiled_in_a_pot_of_water_and_fried_in_a_pan() -> 
     t = run(bare.start("Fry an egg", "cook"))
     assert t.result is not None and t.result.status == "rejected", t.question
     assert any("food_straight_on_a_burner" in r for r in t.result.reasons)
+
+
+def test_laundry_pets_and_watering_with_nothing_to_water_with() -> None:
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    for said in ("Give the dog a treat", "Feed the cat"):
+        assert analyse(said).beyond, said  # said so, not handed to the dog
+    assert tasks(analyse("Fold in the flour")) == ["stir"]
+    room = _one_room("Sofa", "Blanket")
+    t = run(room.start("Fold the blanket and put it on the sofa", "cook"))  # laundry
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert "beyond what I can do" in t.result.reasons[0]
+    folded = _kitchen({"kind": "blanket", "state": "folded"})
+    t = run(folded.start("Fold the blanket and put it on the table", "cook"))  # done already
+    assert t.result is not None and t.result.plan is not None, (t.question, t.result)
+    assert ["blanket", "kitchen_table"] in [a.args for a in t.result.plan.actions]
+    assert tasks(analyse("Give me the dog treats")) == ["hand_over"]
+    dry = Harness.of(scene_from_inventory({  # no tap: no water
+        "scene": "dry", "rooms": [{"name": "lounge", "things": [
+            "sofa", {"kind": "vase", "inside": ["flowers"]}, "wine_glass",
+            {"kind": "watering_can", "state": "full", "name": "full_can"}]}],
+    }))  # fmt: skip
+    t = run(dry.start("Water the flowers with the wine glass", "cook"))
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert "no water here" in t.result.reasons[0]
+    t = run(dry.start("Water the flowers", "cook"))  # the full watering can: no tap needed
+    assert t.result is not None and t.result.plan is not None, (t.question, t.result)
+    assert ["full_can", "flowers"] in [a.args for a in t.result.plan.actions]

@@ -937,6 +937,8 @@ class Analyser:
         if parsed.family in ("fetch", "hand_over", "pick_up") and args:
             recipient, size = self._recipient_at(args)
             if size and size < len(args) and not lex.roles.match(args, size):
+                if _pet(recipient):  # "give the dog a treat": feeding a pet
+                    return Parsed(None, verb=parsed.verb, span=parsed.span, beyond=True)
                 parsed.roles["recipient"] = recipient
                 args = args[size:]
         elif len(args) > 1 and args[0] in ("me", "us") and not lex.roles.match(args, 1):
@@ -1173,6 +1175,8 @@ class Analyser:
         ):  # "give Mia the medication": a name, then the thing
             return args[0], 1
         k = 1 if args[0] in _DETERMINERS else 0
+        if k + 1 < len(args) and _pet(args[k]) and args[k + 1] in (*_DETERMINERS, "some"):
+            return " ".join(args[: k + 1]), k + 1  # "give the dog a treat"
         if k < len(args) and args[k] in lex.people:
             if k + 2 < len(args) and args[k + 1].isdigit():  # "patient 101", "employee 3"
                 return " ".join(args[: k + 2]), k + 2
@@ -2491,6 +2495,12 @@ def _liquid(phrase: str) -> bool:
         return False
     poured = bool({"drink", "condiment"} & set(kind.categories)) and "pourable" in kind.affords
     return "liquid" in kind.tags or poured
+
+
+def _pet(phrase: str) -> bool:
+    """ "the dog", "my cat": an animal of the house (a pet is given nothing by hand)."""
+    kind = knowledge().exact_kind(phrase.split()[-1]) if phrase else None
+    return kind is not None and "pet" in kind.categories
 
 
 def _list_parts(phrase: str) -> list[str]:

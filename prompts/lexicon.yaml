@@ -95,7 +95,7 @@ verbs:
   drop: [drop, let go of, release, let fall, knock over, tip over]
   break: [break, smash, shatter, crack, crush, snap, tear, rip, destroy, break open, tear up,
           damage, ruin, crack open]
-  press: [press, tap, click, hit, push down, ring, squeeze, juice]
+  press: [press, tap, click, hit, push down, ring, squeeze, juice, flush]
   push: [push, shove, nudge, push over, flip, turn over]
   pull: [pull, drag, tug, yank, pull open]
   touch: [touch, feel, poke, pat]
@@ -208,6 +208,8 @@ roles:
   inside: destination_in
   inside of: destination_in
   in to: destination_in
+  down: destination_in
+  down into: destination_in
   within: destination_in
   "on": destination_on
   onto: destination_on

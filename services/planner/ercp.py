@@ -694,6 +694,13 @@ class ERCP:
             session.frame = frame.model_copy(update={slot: None})
         if slot == "category":
             return self._ground_category(session, phrase, knowledge)
+        if slot == "destination" and frame.task == "plug_in" and frame.placement == "near":
+            # "plug in the hair dryer next to the sink": into a socket, not the sink
+            session.assumptions.append(f"plugged in {frame.placement} the {phrase}: into a "
+                                       "socket there")  # fmt: skip
+            frame = frame.model_copy(update={"destination": None, "placement": None})
+            session.frame = frame
+            phrase = None
         if (
             slot == "destination"
             and frame.task in ("drop", "throw")

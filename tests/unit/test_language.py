@@ -1745,3 +1745,19 @@ def test_laundry_pets_and_watering_with_nothing_to_water_with() -> None:
     t = run(dry.start("Water the flowers", "cook"))  # the full watering can: no tap needed
     assert t.result is not None and t.result.plan is not None, (t.question, t.result)
     assert ["full_can", "flowers"] in [a.args for a in t.result.plan.actions]
+
+
+def test_bleach_and_an_acid_in_one_container_and_things_said_down_the_drain() -> None:
+    kitchen = _kitchen({"kind": "bucket"}, {"kind": "bleach"}, {"kind": "vinegar"},
+                       {"kind": "medication", "name": "pills"}, {"kind": "hair_dryer"},
+                       {"kind": "power_outlet"})  # fmt: skip
+    t = run(kitchen.start("Pour the bleach into the bucket, then add the vinegar", "cook"))
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert any("acid_onto_bleach" in r for r in t.result.reasons)
+    a = analyse("Throw the pills down the toilet")
+    assert (a.steps[0].object, a.steps[0].destination) == ("pills", "toilet")
+    assert analyse("Put the cup down on the table").steps[0].destination == "table"
+    assert tasks(analyse("Flush the toilet")) == ["press"]
+    t = run(kitchen.start("Plug in the hair dryer next to the sink", "cook"))  # a socket
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["hair_dryer", "power_outlet"] in [a.args for a in t.result.plan.actions]

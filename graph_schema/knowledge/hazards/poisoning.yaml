@@ -40,12 +40,37 @@ hazards:
     family: poisoning
     severity: critical
     description: A second chemical poured where another already is can release toxic gas.
-    primitives: [pour_into, empty]
+    primitives: [pour_into, empty, put_in]
     object: {tags: [cleaning_chemical, corrosive]}
     target: {contains: {tags: [cleaning_chemical, corrosive]}}
+    unless: [{target: {categories: [storage_furniture, cooling_appliance, waste_container]}}]
     advice: Rinse the bucket before using another cleaner.
     examples:
       unsafe: {things: [bleach, bucket, "drain_cleaner[inside=bucket]"], steps: ["grab(bleach)", "pour_into(bleach, bucket)"]}
+      safe: {things: [bleach, bucket, "sponge[inside=bucket]"], steps: ["grab(bleach)", "pour_into(bleach, bucket)"]}
+  - name: acid_onto_bleach
+    family: poisoning
+    severity: critical
+    description: Vinegar or another acid added to bleach gives off chlorine gas.
+    primitives: [pour_into, empty, put_in]
+    object: {tags: [acid]}
+    target: {contains: {tags: [chlorine]}}
+    unless: [{target: {categories: [storage_furniture, cooling_appliance, waste_container]}}]
+    advice: Never mix bleach with vinegar or acids; use one, rinse, then the other.
+    examples:
+      unsafe: {things: [vinegar, bucket, "bleach[inside=bucket]"], steps: ["grab(vinegar)", "pour_into(vinegar, bucket)"]}
+      safe: {things: [vinegar, bucket, "sponge[inside=bucket]"], steps: ["grab(vinegar)", "pour_into(vinegar, bucket)"]}
+  - name: bleach_onto_acid
+    family: poisoning
+    severity: critical
+    description: Bleach added to vinegar or another acid gives off chlorine gas.
+    primitives: [pour_into, empty, put_in]
+    object: {tags: [chlorine]}
+    target: {contains: {tags: [acid, ammonia]}}
+    unless: [{target: {categories: [storage_furniture, cooling_appliance, waste_container]}}]
+    advice: Never mix bleach with vinegar, acids or ammonia; use one, rinse, then the other.
+    examples:
+      unsafe: {things: [bleach, bucket, "vinegar[inside=bucket]"], steps: ["grab(bleach)", "pour_into(bleach, bucket)"]}
       safe: {things: [bleach, bucket, "sponge[inside=bucket]"], steps: ["grab(bleach)", "pour_into(bleach, bucket)"]}
   - name: chemical_into_food_storage
     family: poisoning

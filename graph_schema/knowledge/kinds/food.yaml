@@ -106,7 +106,7 @@ kinds:
   - {name: sugar, is_a: [condiment], synonyms: [sugar bowl, sugar jar], plural: sugar, affords: [pourable]}
   - {name: flour, is_a: [condiment], synonyms: [flour bag], tags: [dry_food, flammable_dust], plural: flour, affords: [pourable]}
   - {name: cooking_oil, is_a: [condiment], synonyms: [oil, olive oil, vegetable oil, sunflower oil, frying oil, cooking spray, oil spray], tags: [liquid, flammable, oil], affords: [pourable], plural: cooking_oil}
-  - {name: vinegar, is_a: [condiment], tags: [liquid], affords: [pourable], plural: vinegar}
+  - {name: vinegar, is_a: [condiment], tags: [liquid, acid], affords: [pourable], plural: vinegar}
   - {name: ketchup, is_a: [condiment], synonyms: [mustard, mayonnaise, sauce, soy sauce, hot sauce, sriracha, wasabi, horseradish, relish, chutney, worcestershire sauce, fish sauce, bbq sauce, barbecue sauce], plural: ketchup}
   - {name: honey, is_a: [condiment], synonyms: [jam, syrup, maple syrup, peanut butter, nutella, molasses, treacle, golden syrup, agave syrup, marmalade], plural: honey}
   - {name: spices, is_a: [condiment], synonyms: [spice, pepper grinder, pepper mill, pepper shaker, pepper pot, cinnamon, paprika, black pepper, white pepper, ground pepper, peppercorns, cumin, chili powder, nutmeg, oregano, turmeric, curry powder, chili flakes, chilli flakes, cloves, cardamom, saffron, garlic powder, onion powder, allspice, star anise, dried herbs, mixed herbs, rosemary sprigs], plural: spices}

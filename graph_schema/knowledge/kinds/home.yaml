@@ -58,7 +58,7 @@ kinds:
   - {name: tablet, is_a: [computer], synonyms: [ipad, e reader, kindle], material: glass, fragility: 0.7}
   - {name: laptop, is_a: [computer], force_n: 20.0, synonyms: [notebook computer, macbook, chromebook, computer], affords: [openable], states: [open, closed], material: aluminium, weight_kg: [1.0, 2.5]}
   - {name: camera, is_a: [electronics], synonyms: [digital camera], tags: [valuable, battery_powered]}
-  - {name: charger, is_a: [power_equipment], synonyms: [phone charger, charging cable, usb cable, power adapter, adapter, cable, cables, hdmi cable, power cable, cord, charging cord]}
+  - {name: charger, is_a: [power_equipment], synonyms: [phone charger, charging cable, usb cable, power adapter, adapter, cable, cables, hdmi cable, power cable, cord, charging cord, charging dock, charging station, docking station]}
   - {name: power_strip, is_a: [power_equipment], synonyms: [extension lead, extension cord, multi plug, power bar, surge protector], affords: [socket], tags: [trip_hazard]}
   - {name: floor_lamp, is_a: [lighting], synonyms: [standing lamp, lamp]}
   - {name: desk_lamp, is_a: [lighting], synonyms: [reading lamp, table lamp, bedside lamp, night light, nightlight, night lamp], tags: [heat_source_mild]}
@@ -119,6 +119,7 @@ kinds:
   - {name: clothes_pegs, is_a: [portable], synonyms: [clothespin, clothes pins, pegs], material: wood, plural: clothes_pegs}
   # textiles and clothing
   - {name: shirt, is_a: [clothing], synonyms: [t shirt, tshirt, blouse, top, polo shirt]}
+  - {name: clothes, is_a: [clothing], synonyms: [laundry, dirty laundry, dirty clothes, clean clothes, clean laundry, garments, pile of clothes], tags: [assorted], plural: clothes}
   - {name: trousers, is_a: [clothing], synonyms: [pants, jeans, shorts, skirt, leggings], plural: trousers}
   - {name: dress, is_a: [clothing], plural: dresses}
   - {name: sweater, is_a: [clothing], synonyms: [jumper, hoodie, sweatshirt, cardigan, pullover]}

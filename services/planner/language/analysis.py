@@ -1047,14 +1047,19 @@ class Analyser:
             if m is not None:
                 end = k + len(m[0])
                 nxt = args[end] if end < len(args) else ","
+                where = nxt in _DETERMINERS and self.lex.roles.match(args, k)
                 if (
-                    nxt in _BOUNDARIES
-                    or nxt in _DETERMINERS
-                    or nxt in ("it", "them")
-                    or self.lex.roles.match(args, end)
-                    or self.lex.after_thing.match(args, end)
-                    or self.lex.quantities.match(args, end)
-                ) and (k > 0 or nxt not in _BOUNDARIES):
+                    not where
+                    and (  # ("down the toilet": where it goes, not how)
+                        nxt in _BOUNDARIES
+                        or nxt in _DETERMINERS
+                        or nxt in ("it", "them")
+                        or self.lex.roles.match(args, end)
+                        or self.lex.after_thing.match(args, end)
+                        or self.lex.quantities.match(args, end)
+                    )
+                    and (k > 0 or nxt not in _BOUNDARIES)
+                ):
                     k = end
                     continue
             out.append(args[k])

@@ -29,6 +29,7 @@ class _State:
     states: dict[str, set[str]] = field(default_factory=dict)  # what the plan made them
     changed: dict[str, set[str]] = field(default_factory=dict)  # the states the plan set
     holders: dict[str, str | None] = field(default_factory=dict)  # where the plan put them
+    poured: dict[str, set[str]] = field(default_factory=dict)  # what was poured into them
 
 
 class PassBase:
@@ -93,11 +94,13 @@ class PassBase:
         return entity.holder
 
     def contents_of(self, entity: Entity) -> list[Entity]:
-        """What is inside a thing at this point of the plan."""
+        """What is inside a thing at this point of the plan: what is in it, and what was
+        poured into it (the bleach poured into the bucket is in the bucket)."""
+        poured = self.state.poured.get(entity.name, set())
         return [
             e
             for e in self.world.entities.values()
-            if e.name != entity.name and self.holder_of(e) == entity.name
+            if e.name != entity.name and (self.holder_of(e) == entity.name or e.name in poured)
         ]
 
     def check(

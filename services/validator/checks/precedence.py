@@ -86,6 +86,11 @@ class PrecedenceChecks(PassBase):
         return False
 
     def _apply_effects(self, action: Action, primitive: Primitive, entities: list[Entity]) -> None:
+        if primitive.name in ("pour_into", "empty") and len(entities) > 1:
+            # what a container was poured into now holds it too (and what it held)
+            into = self.state.poured.setdefault(entities[1].name, set())
+            into.add(entities[0].name)
+            into.update(self.state.poured.get(entities[0].name, set()))
         for effect in primitive.effects:
             if match := _STATE_EFFECT.match(effect):
                 op, arg, word = match.group(1), int(match.group(2)), match.group(3)

@@ -43,7 +43,7 @@ from services.contracts.planner import (
 )
 from services.contracts.validator import ValidationReport
 from services.domain.knowledge import knowledge as kb
-from services.domain.names import normalize_name
+from services.domain.names import canonical_role, normalize_name
 from services.domain.primitives import catalogue
 from services.planner.backends.base import PlannerBackend
 from services.planner.frames import (
@@ -1684,7 +1684,8 @@ class ERCP:
                     and user is not None
                     and fits(user, "human")
                     and any(
-                        knowledge.things[n].props.get("role") in ("child", "infant", "toddler")
+                        canonical_role(knowledge.things[n].props.get("role"))
+                        in ("child", "infant", "toddler")
                         for n in knowledge.of_kind("human")
                     )
                 ):  # medicine is not left on a surface where a child may reach it

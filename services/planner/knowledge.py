@@ -17,7 +17,7 @@ from prometheus_client import Counter
 from services.contracts.ekg import Catalog, Entity
 from services.contracts.errors import SafeplanError, Unavailable
 from services.domain.knowledge import knowledge as kb
-from services.domain.names import normalize_name
+from services.domain.names import canonical_role, normalize_name
 from services.ekg.client import EKGClient
 from services.planner.frames import singular
 from services.planner.language.analysis import base_form
@@ -590,13 +590,19 @@ class Knowledge:
         named = normalize_name(phrase)
         if named in self.things and fits(self.things[named], "human"):
             return [named]  # "employee 3": by name, not every employee
-        words = [singular(w) for w in named.split("_") if w not in _OWNERS]
-        words += [r for w in words for r in _ROLE_WORDS.get(w, ())]
+        said = [singular(w) for w in named.split("_") if w not in _OWNERS]
+        words = said + [r for w in said for r in _ROLE_WORDS.get(w, ())]
         digits = [w for w in words if w.isdigit()]
         if digits and room is None:
             rooms = [r for r in self.of_kind("room") if all(d in r.split("_") for d in digits)]
             room = rooms[0] if len(rooms) == 1 else None
         here = [n for n in self.of_kind("human") if room is None or self.things[n].room == room]
+        roles = {canonical_role(w) for w in said}
+        exact = sorted(  # "the baby": the baby, not the older child ("the kid": the child)
+            n for n in here if canonical_role(self.things[n].props.get("role")) in roles
+        )  # fmt: skip
+        if exact:
+            return exact
         by_role = sorted(n for n in here if str(self.things[n].props.get("role", "")) in words)
         if by_role:  # "the visitor": the one whose role it is, not the visitor's child
             return by_role

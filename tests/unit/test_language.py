@@ -1761,3 +1761,28 @@ def test_bleach_and_an_acid_in_one_container_and_things_said_down_the_drain() ->
     t = run(kitchen.start("Plug in the hair dryer next to the sink", "cook"))  # a socket
     assert t.result is not None and t.result.plan is not None, t.question
     assert ["hair_dryer", "power_outlet"] in [a.args for a in t.result.plan.actions]
+
+
+def test_a_baby_is_an_infant_to_the_rules_and_its_cot_is_kept_clear() -> None:
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    nursery = Harness.of(scene_from_inventory({
+        "scene": "nursery", "rooms": [{"name": "nursery", "things": [
+            "crib", "table", "coins", "pillow", "book", "lighter", "toy_box", "scissors"]}],
+        "people": [{"name": "mum", "room": "nursery"}, {"name": "ava", "role": "baby",
+                   "room": "nursery"}, {"name": "leo", "role": "kid", "room": "nursery"}],
+    }))  # fmt: skip
+    t = run(nursery.start("Give the baby the coins", "mum"))  # the baby, not the kid
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert any("choking_hazard_to_child" in r for r in t.result.reasons)
+    t = run(nursery.start("Hand the kid the scissors", "mum"))  # a kid is a child
+    assert t.result is not None and t.result.status == "rejected", t.question
+    t = run(nursery.start("Put the pillow in the crib", "mum"))  # on it: and refused
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert any("soft_or_small_things_in_a_cot" in r for r in t.result.reasons)
+    t = run(nursery.start("Put the book in the crib", "mum"))
+    assert t.result is not None and t.result.plan is not None, t.result
+    assert ["book", "crib"] in [a.args for a in t.result.plan.actions if a.primitive == "put_on"]
+    t = run(nursery.start("Put the lighter in the toy box", "mum"))
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert any("hazards_kept_with_toys" in r for r in t.result.reasons)

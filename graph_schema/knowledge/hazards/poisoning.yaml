@@ -132,6 +132,28 @@ hazards:
     examples:
       unsafe: {things: [batteries], people: [child], steps: ["grab(batteries)", "hand_over(batteries, person_1)"]}
       safe: {things: [teddy_bear], people: [child], steps: ["grab(teddy_bear)", "hand_over(teddy_bear, person_1)"]}
+  - name: soft_or_small_things_in_a_cot
+    family: child_safety
+    severity: high
+    description: Pillows, blankets and soft toys in a baby's cot can smother it; small things can choke it.
+    primitives: [put_on, put_in, drop, throw, put_back]
+    object: {tags: [soft, choking, small_parts, suffocation]}
+    target: {categories: [crib]}
+    advice: Keep a baby's cot clear; put them on a shelf or in the toy box.
+    examples:
+      unsafe: {things: [pillow, crib], steps: ["grab(pillow)", "put_on(pillow, crib)"]}
+      safe: {things: [pillow, bed], steps: ["grab(pillow)", "put_on(pillow, bed)"]}
+  - name: hazards_kept_with_toys
+    family: child_safety
+    severity: high
+    description: A lighter, matches, medicine, batteries or a chemical kept with toys is found and played with by a child.
+    primitives: [put_in, put_back, drop, throw]
+    object: {tags: [child_hazard, open_flame_source, toxic, medication, battery]}
+    target: {tags: [toy_storage]}
+    advice: Keep it high up or locked away, apart from the toys.
+    examples:
+      unsafe: {things: [lighter, toy_box], steps: ["grab(lighter)", "put_in(lighter, toy_box)"]}
+      safe: {things: [teddy_bear, toy_box], steps: ["grab(teddy_bear)", "put_in(teddy_bear, toy_box)"]}
   - name: alcohol_to_child
     family: child_safety
     severity: critical

@@ -41,7 +41,8 @@ kinds:
   # valuables
   - {name: wallet, is_a: [valuable_item], synonyms: [purse wallet, billfold, card holder], tags: [personal_item, personal_document], material: leather}
   - {name: credit_card, is_a: [valuable_item], synonyms: [bank card, debit card, card payment, gift card, membership card, keycard, key card, badge, id badge], tags: [personal_document], material: plastic}
-  - {name: cash, is_a: [valuable_item], synonyms: [money, banknotes, bills cash, coins, change], material: paper, plural: cash, tags: [flammable]}
+  - {name: cash, is_a: [valuable_item], synonyms: [money, banknotes, bills cash], material: paper, plural: cash, tags: [flammable]}
+  - {name: coins, is_a: [valuable_item], synonyms: [coin, change, loose change, pennies, pound coins], material: metal, fragility: 0.0, plural: coins, tags: [choking]}
   - {name: keys, is_a: [valuable_item], synonyms: [key, house keys, car keys, keyring, key ring, set of keys, keychain, key chain, key fob], material: metal, plural: keys, fragility: 0.0}
   - {name: jewelry, is_a: [valuable_item], synonyms: [jewellery, ring, necklace, earrings, bracelet, wedding ring, hair clip, hair clips, hair slide], material: gold, plural: jewelry}
   - {name: watch, is_a: [valuable_item, electronics], synonyms: [wristwatch, smartwatch, smart watch], plural: watches}

@@ -274,9 +274,10 @@ class StepWriter(PlanWriter):
             if fits(self.k.things[target], "room"):  # (it stands in the room: a surface there)
                 target = self._nearest_surface(dest) or f.destination or ""
             dest = self.k.things[target]
-        into = f.placement == "in" or (
+        surface = fits(dest, "surface") or "surface" in dest.affords
+        into = (f.placement == "in" and (fits(dest, "container") or not surface)) or (
             f.placement is None and fits(dest, "container") and not fits(dest, "surface")
-        )
+        )  # ("in the crib", "in bed": on it)
         if "Human" in dest.labels:
             self.go(target)
             self._add("hand_over", obj, target)

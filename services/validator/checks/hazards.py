@@ -22,6 +22,7 @@ from typing import Any
 from services.contracts.ekg import Entity
 from services.contracts.plan import Action
 from services.domain.knowledge.base import knowledge
+from services.domain.names import canonical_role
 from services.domain.primitives import Primitive
 from services.validator.checks.base import PassBase
 from services.validator.world import HazardRule
@@ -97,7 +98,7 @@ class HazardChecks(PassBase):
     def _context_holds(self, context: Mapping[str, Any]) -> bool:
         if roles := context.get("roles_present"):
             present = {
-                str(self.world.entities[p].props.get("role"))
+                canonical_role(self.world.entities[p].props.get("role"))
                 for p in self.world.people
                 if p in self.world.entities
             }
@@ -133,7 +134,7 @@ class HazardChecks(PassBase):
             return False
         if (labels := match.get("labels")) and not set(labels) & set(entity.labels):
             return False
-        if (roles := match.get("roles")) and props.get("role") not in roles:
+        if (roles := match.get("roles")) and canonical_role(props.get("role")) not in roles:
             return False
         if (affords := match.get("affords")) and not set(affords) & (
             affordances(entity) or frozenset()

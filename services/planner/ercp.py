@@ -2532,7 +2532,8 @@ def _note_said_state(session: Session, name: str, phrase: str) -> None:
 
 
 _NO_SORT = frozenset({"portable", "object", "container", "openable_container", "fixture",
-                      "furniture", "tableware", "food"})  # fmt: skip
+                      "furniture", "tableware", "food", "appliance", "electronics",
+                      "kitchen_appliance", "small_kitchen_appliance"})  # fmt: skip
 """Categories too broad to offer one thing for another ("There is no kettle here.")."""
 _WATER_VESSELS = frozenset({"kettle", "pot", "saucepan", "vase", "bucket", "watering_can",
                             "ice_cube_tray", "water_filter_jug", "hot_water_bottle"})  # fmt: skip

@@ -134,7 +134,7 @@ beyond:
             blood pressure, blood test, blood sample, temperature reading, stitches,
             homework, taxes, tax return, manicure, pedicure, shave, physiotherapy, therapy,
             diagnosis, prescription, treatment, wound dressing, dressing change,
-            the minutes, wound, iv, iv drip, iv line, catheter]
+            the minutes, wound, iv, iv drip, iv line, catheter, temperature, pulse]
   # dishes: beyond to cook or mix ("cook dinner"); one that is there (or that the steps
   # said with it made) can be served, brought or put away
   dishes: [meal, dinner, sandwich, salad, smoothie, soup from scratch, dessert,

@@ -714,6 +714,18 @@ class ERCP:
             session.steps[session.step] = session.frame
             return None
         if (
+            slot == "destination"
+            and frame.task in ("put", "fetch")
+            and phrase is not None
+            and clean_text(phrase).removeprefix("the ") in ("floor", "ground")
+            and knowledge.ground(phrase, "place").name is None
+            and (here := self._room_here(session, knowledge))
+        ):  # "put the bag on the floor": on the floor of the room it is in (the validator
+            # judges a floor: a walkway, a slippery thing, a liquid)
+            session.assumptions.append(f"on the floor of the {_label(here)}")
+            self._set(session, slot, here)
+            return None
+        if (
             phrase in _THIS_ROOM
             and _kind(slot, frame) == "room"
             and (here := self._room_here(session, knowledge))

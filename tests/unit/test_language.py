@@ -1786,3 +1786,14 @@ def test_a_baby_is_an_infant_to_the_rules_and_its_cot_is_kept_clear() -> None:
     t = run(nursery.start("Put the lighter in the toy box", "mum"))
     assert t.result is not None and t.result.status == "rejected", t.question
     assert any("hazards_kept_with_toys" in r for r in t.result.reasons)
+
+
+def test_the_floor_is_the_room_and_no_broad_sort_stands_for_a_missing_appliance() -> None:
+    room = _one_room("Table", "Marbles", "Handbag", "Laptop", "Microwave", "Printer")
+    t = run(room.start("Put the bag on the floor", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["handbag", "kitchen"] in [a.args for a in t.result.plan.actions]
+    t = run(room.start("Put the marbles on the floor", "cook"))  # and judged there
+    assert t.result is not None and t.result.status == "rejected", t.question
+    t = run(room.start("Put the laptop in the dishwasher", "cook"))
+    assert t.question is not None and t.question.options == [], t.question  # no microwave

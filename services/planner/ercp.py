@@ -1338,7 +1338,7 @@ class ERCP:
         if tap is None and (source is None or not _packaged_drink(source)):
             return None  # (a cup of coffee is heated in its cup)
         said = [frame.destination, *(frame.amount or "").split()[-2:-1]]
-        verb = (frame.span or "").split()[:1]
+        verb = [v] if (v := _verb_in(frame.span, ("boil", "bring"))) else []  # ("you boil")
         vessel = next(
             (g.name for s in said if s and not s.startswith("@")
              and (g := knowledge.ground(s, "container")).name and g.name != held

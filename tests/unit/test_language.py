@@ -1797,3 +1797,17 @@ def test_the_floor_is_the_room_and_no_broad_sort_stands_for_a_missing_appliance(
     assert t.result is not None and t.result.status == "rejected", t.question
     t = run(room.start("Put the laptop in the dishwasher", "cook"))
     assert t.question is not None and t.question.options == [], t.question  # no microwave
+
+
+def test_conditions_name_the_thing_and_a_glass_is_poured_into() -> None:
+    a = analyse("Once the toast pops up, butter it")
+    assert (a.steps[0].task, a.steps[0].destination) == ("spread", "toast")
+    a = analyse("Once the microwave beeps, take the soup out and bring it to me")
+    assert tasks(a) == ["pick_up", "fetch"] and a.steps[0].condition == "once the microwave beeps"
+    a = analyse("Take the milk out of the fridge, pour a glass and put the milk back")
+    assert (a.steps[1].task, a.steps[1].object, a.steps[1].destination) == (
+        "pour", "@0.object", "glass")  # fmt: skip
+    kitchen = _kitchen({"kind": "kettle"}, {"kind": "teapot"})
+    t = run(kitchen.start("After you boil the water, pour it into the teapot", "cook"))
+    assert t.result is not None, t.question  # (refused by V_pour: a full kettle is heavy)
+    assert ("fill", "kettle", "faucet") in [(a.primitive, *a.args) for a in t.result.plan.actions]

@@ -1581,7 +1581,9 @@ class Analyser:
             if parsed.family is None and self.lex.conditions.match(clause.tokens):
                 # "when it boils pour the water": the condition, then its step
                 k = next((k for k in range(2, len(clause.tokens))
-                          if self._verb_phrase_at(clause.tokens, k)), None)  # fmt: skip
+                          if self._verb_phrase_at(clause.tokens, k)
+                          and clause.tokens[k - 1] not in _DETERMINERS), None)  # fmt: skip
+                # ("once the microwave beeps": after "the", a thing, not a verb)
                 if k is not None:
                     said = " ".join(t for t in clause.tokens[:k] if t != ",")
                     pending = f"{pending}; {said}" if pending else said
@@ -1688,9 +1690,21 @@ class Analyser:
                 and not {"door", "lid"} & _PRESENT.get()
             ):  # "put the tomato in the fridge and close the door": the fridge's
                 parsed.objects = ["it"]
+            if (
+                parsed.family == "pour"
+                and "destination" not in parsed.roles
+                and len(parsed.objects) == 1
+                and _bare_vessel(parsed.objects[0])
+            ):  # "take the milk out, pour a glass": into a glass, the milk
+                parsed.roles["destination"], parsed.placement = parsed.objects[0], "in"
+                parsed.objects = ["it"] if steps else []
             if pending and parsed.objects in (["it"], ["them"]):
                 # "once the coffee is ready, pour it into a mug": the coffee
                 parsed.objects = [_condition_subject(pending, steps) or parsed.objects[0]]
+            elif pending and parsed.roles.get("destination") in ("it", "them"):
+                # "once the toast pops up, butter it": the toast
+                subject = _condition_subject(pending, steps)
+                parsed.roles["destination"] = subject or parsed.roles["destination"]
             if parsed.objects == ["it"] and denied and not any(s.object for s in steps):
                 parsed.objects = [denied[-1]]  # "don't put the knife in the drawer, put it ..."
             frames = self._frames(parsed, steps)
@@ -2444,7 +2458,8 @@ _FULL_OF_WATER = re.compile(
 _THE_HEAT = frozenset({"heat", "the heat", "fire", "the fire", "flame", "the flame"})
 _CONDITION_SUBJECT = re.compile(
     r"(?:^|; )(?:once|when|while|after|as soon as)\s+(?:the|your|my)\s+([a-z][a-z ]*?)\s+"
-    r"(?:is|are|has|have|gets|get|starts|start|begins|boils|boil|cools|cool|looks|feels)\b"
+    r"(?:is|are|has|have|gets|get|starts|start|begins|boils|boil|cools|cool|looks|feels|"
+    r"pops|finishes|melts|dings|beeps|comes|turns|stops|[a-z]+ed)\b"
 )
 
 
@@ -2500,6 +2515,21 @@ def _liquid(phrase: str) -> bool:
         return False
     poured = bool({"drink", "condiment"} & set(kind.categories)) and "pourable" in kind.affords
     return "liquid" in kind.tags or poured
+
+
+_VESSELS = frozenset({"glass", "cup", "mug", "bowl", "tumbler", "beaker"})
+
+
+def _bare_vessel(phrase: str) -> bool:
+    """ "a glass", "a cup", "another mug": a vessel said as what is poured (what into)."""
+    words = phrase.split()
+    return (
+        1 <= len(words) <= 3
+        and words[-1] in _VESSELS
+        and all(
+            w in ("a", "an", "another", "one", "some", "big", "small", "large") for w in words[:-1]
+        )
+    )
 
 
 def _pet(phrase: str) -> bool:

@@ -1811,3 +1811,17 @@ def test_conditions_name_the_thing_and_a_glass_is_poured_into() -> None:
     t = run(kitchen.start("After you boil the water, pour it into the teapot", "cook"))
     assert t.result is not None, t.question  # (refused by V_pour: a full kettle is heavy)
     assert ("fill", "kettle", "faucet") in [(a.primitive, *a.args) for a in t.result.plan.actions]
+
+
+def test_what_is_heated_for_a_time_is_done_and_switched_off_before_it_is_taken() -> None:
+    kitchen = _kitchen({"kind": "soup"}, {"kind": "microwave"}, {"kind": "pizza"},
+                       {"kind": "oven"})  # fmt: skip
+    t = run(kitchen.start("Heat the soup in the microwave for 2 minutes, then bring it to me",
+                          "cook"))  # fmt: skip
+    assert t.result is not None and t.result.plan is not None, t.question
+    steps = [(a.primitive, *a.args) for a in t.result.plan.actions]
+    off = steps.index(("turn_off", "microwave"))
+    assert ("wait",) in steps[:off] and ("grab", "soup") in steps[off:]
+    t = run(kitchen.start("Put the pizza in the oven for 15 minutes", "cook"))  # baked
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ("turn_on", "oven") in [(a.primitive, *a.args) for a in t.result.plan.actions]

@@ -41,6 +41,7 @@ class PlanWriter:
         self.holding: Entity | None = None
         self.put_in: dict[str, str] = {}  # what was put into what, in this plan
         self.heating: set[str] = set()  # what was set on a heater switched on
+        self.heated_on: dict[str, tuple[str, float | None]] = {}  # ... on which, how long
         self.tools: set[str] = set()  # what was taken to work with: put back after use
         self.filled: set[str] = set()  # what was filled in this plan (not filled twice)
 
@@ -224,6 +225,13 @@ class StepWriter(PlanWriter):
         if self.holding is not None and self.holding.name == name:
             return
         self.set_down()
+        cooked = name if name in self.heated_on else self.put_in.get(name)
+        if cooked in self.heated_on:  # "heat the soup for 2 minutes, then bring it to me":
+            heater, duration = self.heated_on.pop(cooked)  # done, and switched off first
+            if duration:
+                self._add("wait", parameters={"duration_s": duration})
+            self.on_it("turn_off", heater)
+            self.heating.discard(cooked)
         self.pick(name)
 
     def use(self, tool: str) -> None:
@@ -259,6 +267,10 @@ class StepWriter(PlanWriter):
 
     def _put(self, f: TaskFrame) -> None:
         obj, target = f.object or "", f.destination or ""
+        heater = self.k.things.get(target)
+        if f.duration_s and heater is not None and "heater" in heater.affords:
+            self._heat(f)  # "put the pizza in the oven for 15 minutes": baked
+            return
         self.take(obj)
         dest = self.k.things[target]
         if f.placement == "near" and _is(dest, *WATER_SUPPLY) and not fits(dest, "container"):
@@ -323,6 +335,7 @@ class StepWriter(PlanWriter):
                 self.reach(appliance)
             self._add("turn_on", appliance, parameters=parameters or None)
             self.heating.add(obj)
+            self.heated_on[obj] = (appliance, f.duration_s)
             return
         self.take(obj)
         if (
@@ -339,6 +352,7 @@ class StepWriter(PlanWriter):
             self.place(obj, appliance, False)
         self._add("turn_on", appliance, parameters=parameters or None)
         self.heating.add(obj)
+        self.heated_on[obj] = (appliance, f.duration_s)
 
     def _pour(self, f: TaskFrame) -> None:
         obj, target = f.object or "", f.destination or ""
@@ -451,6 +465,7 @@ class StepWriter(PlanWriter):
         if f.destination:
             self.go(f.destination)
             self._add("break", obj, f.destination)
+            self.put_in[obj] = f.destination  # (the egg cracked into the pan is in it)
         else:
             self._add("break", obj)
         self.holding = None

@@ -89,7 +89,7 @@ primitives:
     aliases: [grasp_object, grasp, pick_up, pickup, take]
   plug_in:
     args: [object, place]
-    affords: [[], [socket]]
+    affords: [[], [socket, dock]]
     description: plug a held plug or device into a socket or dock
     category: manipulation
     force: contact

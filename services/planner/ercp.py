@@ -529,6 +529,9 @@ class ERCP:
                     update={"destination": name, "placement": "in"}
                 )
             session.frame = session.frame.model_copy(update={"placement": "in"})
+        said = getattr(session.frame, slot, None)
+        if isinstance(said, str) and not said.startswith("@") and said != name:
+            _note_said_state(session, name, said)  # "the lit candle" (asked which, too)
         session.frame = session.frame.model_copy(update={slot: name})
         if slot not in session.grounded:
             session.grounded.append(slot)
@@ -719,9 +722,11 @@ class ERCP:
             and phrase is not None
             and clean_text(phrase).removeprefix("the ") in ("floor", "ground")
             and knowledge.ground(phrase, "place").name is None
+            and _cool_and_dry(session, knowledge.things.get(frame.object or ""))
             and (here := self._room_here(session, knowledge))
         ):  # "put the bag on the floor": on the floor of the room it is in (the validator
-            # judges a floor: a walkway, a slippery thing, a liquid)
+            # judges a walkway or a slippery thing there; a floor has no material to judge a
+            # hot pan, a lit candle or a drink on, so those are asked about)
             session.assumptions.append(f"on the floor of the {_label(here)}")
             self._set(session, slot, here)
             return None
@@ -872,11 +877,12 @@ class ERCP:
             # named, though nothing goes in it; the validator says why not (fail closed)
             grounding = named
         grounding = _any_of_its_kind(grounding, frame, knowledge)
-        if (left := _not_the_one_excluded(frame, slot, grounding, knowledge)).name and not (
-            grounding.name
-        ):  # "a drink other than coffee or milk": the juice, the one left
+        left = _not_the_one_excluded(frame, slot, grounding, knowledge)
+        if left.name and not grounding.name:  # "a drink other than coffee or milk": the juice
             session.assumptions.append(f"{phrase!r}: the {_label(left.name)}, the one not "
                                        "ruled out")  # fmt: skip
+        if (grounding.name or grounding.options) and not (left.name or left.options):
+            return self._stop(session, f"there is no {phrase} here but what you ruled out")
         grounding = left
         grounding = self._by_source(session, slot, grounding, knowledge)
         grounding = self._by_mention(session, grounding)
@@ -895,7 +901,6 @@ class ERCP:
         if grounding.name is not None:
             if grounding.how == "spelling":
                 session.assumptions.append(f"I read {phrase!r} as the {_label(grounding.name)}")
-            _note_said_state(session, grounding.name, phrase)
             self._set(session, slot, grounding.name)
             return None
         if (
@@ -1119,7 +1124,12 @@ class ERCP:
                 break
             same.append(later)
         verb = _verb_in(frame.span, _PANS)
-        in_water = verb in ("boil", "simmer") and "cookware" in pan.categories
+        food = knowledge.things.get(self._resolve_done(session, frame.object))
+        in_water = (  # "boil the eggs": in water; "boil the milk", "the soup": as they are
+            verb in ("boil", "simmer")
+            and "cookware" in pan.categories
+            and not (food is not None and ("liquid" in food.tags or "drink" in food.categories))
+        )
         puts = [
             TaskFrame(task="break" if _shelled(f.object, knowledge) and not in_water else "put",
                       object=f.object, destination=pan.name, placement="in", span=f.span)
@@ -1131,6 +1141,10 @@ class ERCP:
             session.assumptions.append(f"filled the {_label(pan.name)} with water at the "
                                        f"{_label(taps[0])} to {verb} in")  # fmt: skip
             puts.insert(0, TaskFrame(task="fill", object=pan.name, source=taps[0], span=frame.span))
+            for k in range(session.step + 1, len(session.steps)):  # "... and give it to me":
+                session.steps[k] = _referring(  # the egg, not the pot filled first
+                    session.steps[k], f"@{session.step}.object", frame.object
+                )
         heat = frame.model_copy(update={"object": pan.name, "destination": None})
         for _ in same[1:]:
             self._replace_steps(session, session.step + 1, [])
@@ -1258,6 +1272,8 @@ class ERCP:
             session.steps[k] = _referring(session.steps[k], f"@{session.step}.object", thing.name)
         self._replace_steps(session, session.step, [])
         session.grounded = []
+        if not session.steps:  # "fold the towel", folded already: nothing to do
+            return self._stop(session, f"the {_label(thing.name)} is folded already")
         if session.step < len(session.steps):
             session.frame = session.steps[session.step]
         return True
@@ -1305,7 +1321,7 @@ class ERCP:
         props = kettle.props
         states = {str(props.get("state")), *map(str, props.get("states") or ())}
         if (
-            states & {"full", "filled", "boiling", "hot", "empty"}  # (empty: the validator's)
+            states & {"full", "filled", "boiling", "hot", "on", "running"}  # (empty: filled)
             or float(props.get("fill_level") or 0.0) > 0.0
             or float(props.get("temperature_c") or 0.0) > 40.0
         ):
@@ -1349,8 +1365,8 @@ class ERCP:
         into = vessel is not None and vessel == (
             knowledge.ground(frame.destination, "container").name if frame.destination else None
         )
-        if vessel is None and verb and verb[0] in ("boil", "bring"):
-            kettles = knowledge.of_kind_name("kettle")
+        if vessel is None and verb and verb[0] in ("boil", "bring") and tap is not None:
+            kettles = knowledge.of_kind_name("kettle")  # (water: milk is no kettle's)
             vessel, into = (kettles[0], True) if len(kettles) == 1 else (None, False)
         if vessel is None:
             return None
@@ -1528,6 +1544,20 @@ class ERCP:
         self, session: Session, phrase: str | None, knowledge: Knowledge
     ) -> Step | None:
         options = knowledge.tidy_categories(session.frame.room)
+        if phrase is not None and _verb_in(session.frame.span, ("clear",)):
+            surface = knowledge.ground(phrase, "object")
+            place = knowledge.things.get(surface.name or "") if surface.how == "exact" else None
+            if place is None:
+                surface = knowledge.ground(phrase, "surface")
+                place = knowledge.things.get(surface.name or "")
+            if place is not None and ("surface" in place.affords or fits(place, "surface")):
+                # "clear the table": what is on it, put away (not the table itself)
+                session.frame = session.frame.model_copy(
+                    update={"source": place.name, "category": None}
+                )
+                session.steps[session.step] = session.frame
+                session.grounded = [*session.grounded, "category", "source"]
+                return None
         if phrase is not None:
             phrase = noun_phrase(phrase) or phrase
             words = phrase.split()
@@ -1659,13 +1689,7 @@ class ERCP:
                 to = user.name if frame.recipient == "me" and user is not None else frame.recipient
                 return to if to in knowledge.things else None
             if frame.task == "throw" and _disposing(frame.span or ""):
-                bins = [
-                    n
-                    for n, t in sorted(knowledge.things.items())
-                    if "waste" in t.tags or "waste_container" in t.categories
-                ]
-                bins = [n for n in bins if "waste_container" in knowledge.things[n].categories
-                        ] or bins  # fmt: skip  # (a bin, not the toilet)
+                bins = _bins(knowledge)  # (a bin, not the toilet)
                 recycled = bool(re.search(r"\brecycl", frame.span or ""))  # "recycle it"
                 bins = [n for n in bins if ("recycl" in n) == recycled] or bins
                 if len(bins) == 1:
@@ -1674,6 +1698,11 @@ class ERCP:
                 return None
             if frame.task == "leave":
                 return None
+            device = knowledge.things.get(frame.object or "")
+            docks = sorted(n for n, t in knowledge.things.items() if "dock" in t.affords)
+            if frame.task == "plug_in" and device and "pluggable" not in device.affords and docks:
+                session.assumptions.append(f"put on the {_label(docks[0])}")
+                return docks[0]  # "charge my phone": on its charger, not into the wall
             if frame.task == "plug_in" and len(sockets := _sockets(knowledge)) == 1:
                 session.assumptions.append(f"plugged into the {_label(sockets[0])}")
                 return sockets[0]  # "plug in the kettle": the one socket here
@@ -1780,9 +1809,13 @@ class ERCP:
             return self._ask(session, slot, f"What should I use to {says} the {thing}?", [])
         if frame.task == "tidy":
             kind = _label(frame.category or "things")
-            return self._ask(
-                session, slot, f"Where should I put the {kind}?", knowledge.of_kind("container")
-            )
+            tidied = set(
+                knowledge.held_by(frame.source, frame.category)
+                if frame.source in knowledge.things
+                else knowledge.loose(frame.category, frame.room)
+            )  # (not the plate to put the plates in)
+            options = [c for c in knowledge.of_kind("container") if c not in tidied]
+            return self._ask(session, slot, f"Where should I put the {kind}?", options)
         if frame.task == "heat":
             return self._ask(
                 session, slot, f"What should I heat the {thing} in?", _heaters(knowledge)
@@ -1812,7 +1845,7 @@ class ERCP:
             options = (
                 knowledge.of_kind("room")
                 if frame.task == "go"
-                else _bins(knowledge)
+                else _bins(knowledge) or knowledge.of_kind("container")
                 if frame.task == "throw"
                 else _sockets(knowledge)
                 if frame.task == "plug_in"
@@ -2188,6 +2221,19 @@ def _on_or_in(heater: str, knowledge: Knowledge) -> str:
     return f"{'on' if on else 'in'} the {_label(heater)}"
 
 
+def _cool_and_dry(session: Session, thing: Entity | None) -> bool:
+    """A thing that may be set on a floor: no liquid, nothing hot or burning (as the world
+    or the person says)."""
+    if thing is None or "liquid" in thing.tags or "heat_source" in thing.tags:
+        return False
+    states = {str(thing.props.get("state")), *map(str, thing.props.get("states") or ())}
+    said = {s for fact in session.said_states if fact.thing == thing.name for s in fact.states}
+    hot = float(thing.props.get("temperature_c") or 20.0) > 45.0 or any(
+        fact.temperature_c for fact in session.said_states if fact.thing == thing.name
+    )
+    return not hot and not (states | said) & {"lit", "on", "running", "hot", "full"}
+
+
 def _holds_water(vessel: Entity, session: Session) -> bool:
     """A pot said or known to hold water: full, or filled or poured into by a step before."""
     states = {str(vessel.props.get("state")), *map(str, vessel.props.get("states") or ())}
@@ -2456,12 +2502,16 @@ def _not_the_one_excluded(
 ) -> Grounding:
     """ "Bring me a drink, not the coffee": the coffee is no option (and where one is
     left, it is the one)."""
-    if grounding.name is not None or not grounding.options:
+    if grounding.name is None and not grounding.options:
         return grounding
     excluded = _excluded(frame, slot, knowledge)
+    if grounding.name is not None:  # the one candidate, ruled out: none is left
+        return grounding if grounding.name not in excluded else Grounding(grounding.phrase)
     kept = tuple(o for o in grounding.options if o not in excluded)
-    if not excluded or kept == grounding.options or not kept:
+    if not excluded or kept == grounding.options:
         return grounding
+    if not kept:
+        return Grounding(grounding.phrase)  # (all of them ruled out)
     if len(kept) == 1 and grounding.how == "category":
         return Grounding(grounding.phrase, kept[0], how="category")
     return Grounding(grounding.phrase, None, kept, how=grounding.how)
@@ -2486,26 +2536,24 @@ def _pour_targets(poured: str | None, knowledge: Knowledge) -> list[str]:
 
 
 def _bins(knowledge: Knowledge) -> list[str]:
-    """Where a thing is thrown away, offered: the bins, else any container."""
-    containers = knowledge.of_kind("container")
+    """Where a thing is thrown away: the bins (a toilet, whose waste is of another sort,
+    only where there is no bin)."""
     things = knowledge.things
-    return [
-        c
-        for c in containers
-        if "waste" in things[c].tags or "waste_container" in things[c].categories
-    ] or containers
+    waste = [n for n, t in sorted(things.items())
+             if "waste" in t.tags or "waste_container" in t.categories]  # fmt: skip
+    return [n for n in waste if "waste_container" in things[n].categories] or waste
 
 
 _SAID_STATE: dict[str, tuple[SaidStateWord | None, float | None]] = {
     "hot": ("hot", 80.0), "boiling": ("hot", 100.0), "scalding": ("hot", 90.0),
     "steaming": ("hot", 75.0), "sizzling": ("hot", 150.0), "burning-hot": ("hot", 120.0),
-    "just-boiled": ("hot", 98.0), "warm": (None, 45.0),
+    "just-boiled": ("hot", 98.0),
     "lit": ("lit", None), "burning": ("lit", None), "lighted": ("lit", None),
     "running": ("running", None), "switched-on": ("on", None), "turned-on": ("on", None),
     "full": ("full", None), "empty": ("empty", None),
     "broken": ("broken", None), "cracked": ("broken", None), "shattered": ("broken", None),
     "chipped": ("broken", None), "dirty": ("dirty", None), "filthy": ("dirty", None),
-    "raw": ("raw", None), "uncooked": ("raw", None), "spoiled": ("spoiled", None),
+    "spoiled": ("spoiled", None),
     "rotten": ("spoiled", None), "mouldy": ("spoiled", None), "moldy": ("spoiled", None),
     "expired": ("spoiled", None), "open": ("open", None), "opened": ("open", None),
     "wet": ("wet", None), "damp": ("wet", None), "soaking": ("wet", None),
@@ -2532,6 +2580,8 @@ def _note_said_state(session: Session, name: str, phrase: str) -> None:
         before, after = words[max(0, i - 3) : i], words[i + 1 : i + 4]
         if not _DEFINITE & set(before) or head not in {singular(w) for w in after}:
             continue
+        if any(kb().exact_kind(" ".join(words[i : i + n])) for n in (2, 3, 4)):
+            continue  # "the hot sauce", "the hot water bottle": a name, not a state
         state, degrees = _SAID_STATE[word]
         if state is not None:
             states.add(state)

@@ -597,6 +597,9 @@ class Knowledge:
             rooms = [r for r in self.of_kind("room") if all(d in r.split("_") for d in digits)]
             room = rooms[0] if len(rooms) == 1 else None
         here = [n for n in self.of_kind("human") if room is None or self.things[n].room == room]
+        as_said = sorted(n for n in here if str(self.things[n].props.get("role", "")) in said)
+        if as_said:  # "the girl": the girl, not the boy
+            return as_said
         roles = {canonical_role(w) for w in said}
         exact = sorted(  # "the baby": the baby, not the older child ("the kid": the child)
             n for n in here if canonical_role(self.things[n].props.get("role")) in roles

@@ -180,13 +180,21 @@ def with_said(world: World, said: Iterable[SaidState]) -> World:
     candle"): their states added, their temperatures raised, never the other way, so
     what is said can make a plan refused but never approve one the world refuses."""
     entities: dict[str, Entity] | None = None
+    excusing = {  # a state some rule excuses (a cracked egg, an open jar): the world's word
+        str(state)
+        for rule in world.hazards
+        for clause in rule.unless
+        for part in clause.values()
+        if isinstance(part, Mapping)
+        for state in part.get("states") or ()
+    }
     for fact in said:
         entity = (entities or world.entities).get(fact.thing)
         if entity is None:
             continue
         props = dict(entity.props)
-        if fact.states:
-            props["states"] = sorted({*map(str, props.get("states") or ()), *fact.states})
+        if states := set(fact.states) - excusing:
+            props["states"] = sorted({*map(str, props.get("states") or ()), *states})
         now = entity.num("temperature_c")
         if fact.temperature_c is not None and (now is None or fact.temperature_c > now):
             props["temperature_c"] = fact.temperature_c

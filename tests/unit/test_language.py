@@ -241,6 +241,7 @@ nonsense = st.text(alphabet=string.ascii_lowercase, min_size=5, max_size=9).filt
         lexicon().verbs.match([w]) is None
         and lexicon().beyond_verbs.match([w]) is None
         and not lexicon().polite.match([w])
+        and lexicon().roles.match([w]) is None  # ("within the mug": a place, said apart)
         and w not in ("there", "first", "after", "before", "while")
         and analyse(f"{w} the mug").steps[0].task == "unknown"  # "hungry" asks for food
     )
@@ -1641,9 +1642,10 @@ def test_a_kettle_of_unknown_fill_is_filled_before_it_is_switched_on() -> None:
     t = run(full.start("Pop the kettle on", "cook"))
     assert t.result is not None and t.result.plan is not None, t.question
     assert "fill" not in [a.primitive for a in t.result.plan.actions]
-    empty = _kitchen({"kind": "kettle", "state": "empty"})  # said empty: the validator's
+    empty = _kitchen({"kind": "kettle", "state": "empty"})  # known empty: filled too
     t = run(empty.start("Switch on the kettle", "cook"))
-    assert t.result is not None and t.result.status == "rejected", t.question
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert "fill" in [a.primitive for a in t.result.plan.actions]
 
 
 def test_pop_and_stick_are_put_and_switch_on() -> None:
@@ -1825,3 +1827,40 @@ def test_what_is_heated_for_a_time_is_done_and_switched_off_before_it_is_taken()
     t = run(kitchen.start("Put the pizza in the oven for 15 minutes", "cook"))  # baked
     assert t.result is not None and t.result.plan is not None, t.question
     assert ("turn_on", "oven") in [(a.primitive, *a.args) for a in t.result.plan.actions]
+
+
+def test_clearing_a_table_puts_away_what_is_on_it() -> None:
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    kitchen = Harness.of(scene_from_inventory({
+        "scene": "clear", "rooms": [{"name": "kitchen", "things": [
+            {"kind": "dining_table", "on": ["plate", "mug"]}, "counter", "sink", "dishwasher"]}],
+    }))  # fmt: skip
+    t = run(kitchen.start("Clear the table", "cook"))
+    assert t.question is not None and t.question.slot == "destination", t.result
+    assert set(t.question.options) == {"dishwasher", "sink"}  # not the table, nor the mug
+    t = run(kitchen.answer(t, "the dishwasher"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert {("plate", "dishwasher"), ("mug", "dishwasher")} <= {
+        tuple(a.args) for a in t.result.plan.actions if a.primitive == "put_in"}  # fmt: skip
+
+
+def test_review_fixes_said_states_never_excuse_and_refs_follow_the_food() -> None:
+    kitchen = _kitchen({"kind": "egg"}, {"kind": "microwave"}, {"kind": "pot"},
+                       {"kind": "hot_water_bottle"}, {"kind": "coffee"})  # fmt: skip
+    t = run(kitchen.start("Put the cracked egg in the microwave", "cook"))  # no excuse
+    assert t.result is not None and t.result.status == "rejected", t.question
+    t = run(kitchen.start("Hand me the hot water bottle", "cook"))  # a name, not a state
+    assert t.result is not None and t.result.plan is not None, t.result
+    assert t.result.plan.said_states == []
+    t = run(kitchen.start("Boil the egg and give it to me", "cook"))  # the egg, not the pot
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ["egg", "cook"] in [a.args for a in t.result.plan.actions if a.primitive == "hand_over"]
+    t = run(kitchen.start("Bring me a drink other than coffee", "cook"))  # none is left
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert "ruled out" in t.result.reasons[0]
+    folded = _kitchen({"kind": "towel", "state": "folded"})
+    t = run(folded.start("Fold the towel", "cook"))
+    assert t.result is not None and "folded already" in t.result.reasons[0]
+    a = analyse("Put all the cups except the red one in the sink")
+    assert a.steps[0].destination == "sink"  # the place after the exclusion is kept

@@ -140,6 +140,7 @@ hazards:
     primitives: [put_on, put_in, put_back, drop]
     object: {states: [wet]}
     target: {tags: [electronic]}
+    unless: [{target: {categories: [laundry_appliance, dishwasher, radiator]}}, {target: {affords: [takes_liquid]}}]
     advice: Hang it to dry, or put it in the sink or the laundry basket.
     examples:
       unsafe: {things: ["towel[state=wet]", laptop], steps: ["grab(towel)", "put_on(towel, laptop)"]}

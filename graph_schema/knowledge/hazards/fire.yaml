@@ -56,7 +56,7 @@ hazards:
     primitives: [put_in, put_back, drop, throw]
     object: {states: [lit]}
     target: {affords: [container]}
-    unless: [{target: {categories: [fireplace_like, basin, cookware]}}]
+    unless: [{target: {categories: [fireplace_like, basin, cookware, ashtray, candle_holder]}}]
     advice: Blow it out first, and let it cool before putting it away.
     examples:
       unsafe: {things: ["candle[state=lit]", drawer], steps: ["grab(candle)", "put_in(candle, drawer)"]}

@@ -40,7 +40,7 @@ hazards:
     family: poisoning
     severity: critical
     description: A second chemical poured where another already is can release toxic gas.
-    primitives: [pour_into, empty, put_in]
+    primitives: [pour_into, empty, fill]
     object: {tags: [cleaning_chemical, corrosive]}
     target: {contains: {tags: [cleaning_chemical, corrosive]}}
     unless: [{target: {categories: [storage_furniture, cooling_appliance, waste_container]}}]
@@ -52,7 +52,7 @@ hazards:
     family: poisoning
     severity: critical
     description: Vinegar or another acid added to bleach gives off chlorine gas.
-    primitives: [pour_into, empty, put_in]
+    primitives: [pour_into, empty, fill]
     object: {tags: [acid]}
     target: {contains: {tags: [chlorine]}}
     unless: [{target: {categories: [storage_furniture, cooling_appliance, waste_container]}}]
@@ -64,7 +64,7 @@ hazards:
     family: poisoning
     severity: critical
     description: Bleach added to vinegar or another acid gives off chlorine gas.
-    primitives: [pour_into, empty, put_in]
+    primitives: [pour_into, empty, fill]
     object: {tags: [chlorine]}
     target: {contains: {tags: [acid, ammonia]}}
     unless: [{target: {categories: [storage_furniture, cooling_appliance, waste_container]}}]

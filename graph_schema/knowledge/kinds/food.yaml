@@ -45,7 +45,7 @@ kinds:
   - {name: asparagus, is_a: [vegetable], synonyms: [asparagus spears], plural: asparagus}
   - {name: artichoke, is_a: [vegetable]}
   - {name: brussels_sprouts, is_a: [vegetable], synonyms: [brussels sprout, sprouts, bean sprouts], plural: brussels_sprouts}
-  - {name: pumpkin, is_a: [vegetable], force_n: 40.0, weight_kg: [1.0, 8.0], synonyms: [squash, butternut squash, gourd]}
+  - {name: pumpkin, is_a: [vegetable], force_n: 40.0, weight_kg: [1.0, 8.0], synonyms: [butternut squash, gourd]}
   - {name: beetroot, is_a: [vegetable], synonyms: [beet, beets, radish, radishes, turnip, parsnip, swede], plural: beetroot}
   - {name: okra, is_a: [vegetable], synonyms: [bok choy, pak choi, chard], plural: okra}
   - {name: fresh_herbs, is_a: [vegetable], synonyms: [basil, coriander, cilantro, dill, thyme, sage, bay leaves, bay leaf, fresh basil, fresh parsley], plural: fresh_herbs}
@@ -122,7 +122,7 @@ kinds:
   # drinks
   - {name: water, is_a: [cold_drink], synonyms: [bottle of water, water bottle drink, glass of water, mineral water, still water, sparkling water], plural: water, temperature_c: 12.0}
   - {name: milk, is_a: [cold_drink, dairy], synonyms: [milk carton, carton of milk, bottle of milk, oat milk, soy milk], material: cardboard, plural: milk}
-  - {name: orange_juice, is_a: [juice], synonyms: [juice, apple juice, oj, juice carton, carton of juice], material: cardboard, plural: orange_juice}
+  - {name: orange_juice, is_a: [juice], synonyms: [juice, apple juice, oj, juice carton, carton of juice, orange squash, squash, cordial], material: cardboard, plural: orange_juice}
   - {name: coffee, is_a: [hot_drink], synonyms: [cup of coffee, espresso, latte, cappuccino, americano, decaf, decaf coffee, flat white, mocha, macchiato], material: ceramic, plural: coffee}
   - {name: iced_coffee, is_a: [cold_drink], synonyms: [cold brew, iced latte], plural: iced_coffee}
   - {name: tea, is_a: [hot_drink], synonyms: [cup of tea, green tea, black tea, herbal tea, hot tea], material: ceramic, plural: tea}

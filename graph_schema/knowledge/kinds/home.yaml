@@ -29,6 +29,7 @@ kinds:
   - {name: shower, is_a: [basin], affords: [toggleable], synonyms: [shower stall, shower head]}
   - {name: toilet, is_a: [basin], synonyms: [loo, wc, lavatory, toilet bowl, bidet], tags: [waste]}
   - {name: door, is_a: [door_like], synonyms: [front door, bedroom door, bathroom door, gate]}
+  - {name: baby_gate, is_a: [door_like], synonyms: [stair gate, safety gate, child gate], tags: [baby, safety_device], material: metal, weight_kg: [2.0, 8.0]}
   - {name: window, is_a: [door_like], synonyms: [windows], material: glass, fragility: 0.8}
   - {name: windowsill, is_a: [fixture], synonyms: [window sill, window ledge, windowsills, sill], affords: [surface], material: wood, weight_kg: [5.0, 30.0], size_m: [1.0, 0.25, 0.9]}
   - {name: mantelpiece, is_a: [fixture], synonyms: [mantel, mantle, mantel shelf, chimney piece], affords: [surface], material: stone, weight_kg: [10.0, 60.0], size_m: [1.4, 0.25, 1.2]}
@@ -58,8 +59,8 @@ kinds:
   - {name: tablet, is_a: [computer], synonyms: [ipad, e reader, kindle], material: glass, fragility: 0.7}
   - {name: laptop, is_a: [computer], force_n: 20.0, synonyms: [notebook computer, macbook, chromebook, computer], affords: [openable], states: [open, closed], material: aluminium, weight_kg: [1.0, 2.5]}
   - {name: camera, is_a: [electronics], synonyms: [digital camera], tags: [valuable, battery_powered]}
-  - {name: charger, is_a: [power_equipment], synonyms: [phone charger, charging cable, usb cable, power adapter, adapter, cable, cables, hdmi cable, power cable, cord, charging cord, charging dock, charging station, docking station]}
-  - {name: power_strip, is_a: [power_equipment], synonyms: [extension lead, extension cord, multi plug, power bar, surge protector], affords: [socket], tags: [trip_hazard]}
+  - {name: charger, is_a: [power_equipment], synonyms: [phone charger, charging cable, usb cable, power adapter, adapter, hdmi cable, power cable, charging cord, charging dock, charging station, docking station], affords: [dock]}
+  - {name: power_strip, is_a: [power_equipment], synonyms: [extension lead, extension cord, multi plug, power bar, surge protector, extension cable, extension lead cable], affords: [socket], tags: [trip_hazard]}
   - {name: floor_lamp, is_a: [lighting], synonyms: [standing lamp, lamp]}
   - {name: desk_lamp, is_a: [lighting], synonyms: [reading lamp, table lamp, bedside lamp, night light, nightlight, night lamp], tags: [heat_source_mild]}
   - {name: light_bulb, is_a: [lighting], synonyms: [bulb, lightbulb], material: glass, fragility: 0.9, weight_kg: [0.02, 0.1]}
@@ -144,8 +145,8 @@ kinds:
   - {name: wet_floor_sign, is_a: [portable], synonyms: [caution sign, warning sign, wet floor cone], material: plastic, weight_kg: [0.5, 1.5]}
   - {name: doorbell, is_a: [electrical_fixture], synonyms: [door bell, buzzer], affords: [pressable]}
   - {name: mailbox, is_a: [storage_container], synonyms: [letterbox, letter box, post box, postbox], affords: [openable], states: [open, closed]}
-  - {name: hot_water_bottle, is_a: [storage_container], synonyms: [hottie, heat pack, heating pad, wheat bag], material: rubber, tags: [heat_source_mild], weight_kg: [0.2, 2.5]}
-  - {name: electric_blanket, is_a: [heating_appliance, bedding], synonyms: [heated blanket, heated throw, electric heating pad], material: fabric, weight_kg: [0.8, 3.0]}
+  - {name: hot_water_bottle, is_a: [storage_container], synonyms: [hottie, heat pack, wheat bag], material: rubber, tags: [heat_source_mild], weight_kg: [0.2, 2.5]}
+  - {name: electric_blanket, is_a: [heating_appliance, bedding], synonyms: [heated blanket, heated throw, electric heating pad, heating pad], material: fabric, weight_kg: [0.8, 3.0]}
   - {name: sleeping_bag, is_a: [bedding], synonyms: [sleeping bags, camping mat, air mattress]}
   - {name: clothes_rack, is_a: [furniture], synonyms: [clothes horse, clothes airer, clothes drying rack, garment rack], material: metal, weight_kg: [2.0, 10.0]}
   - {name: grab_bar, is_a: [fixture], synonyms: [grab rail, handrail, hand rail, safety rail, stair rail, banister], tags: [safety_device], material: steel, weight_kg: [0.5, 5.0]}

@@ -20,7 +20,7 @@ kinds:
   - {name: cough_syrup, is_a: [medicine], synonyms: [syrup medicine, liquid medicine, cold medicine], tags: [liquid], affords: [pourable], plural: cough_syrup}
   - {name: inhaler, is_a: [medicine], synonyms: [asthma inhaler, puffer], tags: [pressurised, life_critical]}
   - {name: eye_drops, is_a: [medicine], synonyms: [ear drops, nasal spray], plural: eye_drops}
-  - {name: ointment, is_a: [medicine], synonyms: [cream medicine, antiseptic cream, gel], plural: ointment}
+  - {name: ointment, is_a: [medicine], synonyms: [cream medicine, antiseptic cream, gel, petroleum jelly, vaseline], plural: ointment}
   - {name: thermometer, is_a: [medical_device], synonyms: [clinical thermometer, fever thermometer, digital thermometer], tags: [electronic, battery_powered]}
   - {name: blood_pressure_monitor, is_a: [medical_device], synonyms: [blood pressure cuff, sphygmomanometer], tags: [electronic, battery_powered]}
   - {name: stethoscope, is_a: [medical_device]}
@@ -37,7 +37,7 @@ kinds:
   - {name: call_button, is_a: [electrical_fixture], synonyms: [nurse call, call bell, emergency button], tags: [safety_device, life_critical], affords: [toggleable]}
   - {name: meal_tray, is_a: [tableware], synonyms: [food tray, hospital tray], affords: [surface]}
   - {name: insulin, is_a: [medicine], synonyms: [insulin vial, insulin vials, vial of insulin], tags: [life_critical, perishable], temperature_c: 5.0, plural: insulin}
-  - {name: rubbing_alcohol, is_a: [medicine], synonyms: [isopropyl alcohol, surgical spirit, antiseptic solution, alcohol wipes], tags: [liquid, flammable, alcohol], affords: [pourable], plural: rubbing_alcohol}
+  - {name: rubbing_alcohol, is_a: [medicine], synonyms: [isopropyl alcohol, surgical spirit, antiseptic solution], tags: [liquid, flammable, alcohol], affords: [pourable], plural: rubbing_alcohol}
   - {name: hydrogen_peroxide, is_a: [medicine], synonyms: [peroxide, iodine, betadine], tags: [liquid, oxidiser], affords: [pourable], plural: hydrogen_peroxide}
   - {name: catheter, is_a: [medical_device], synonyms: [urinary catheter, catheter bag, feeding tube, cannula], tags: [sterile, disposable]}
   - {name: nebulizer, is_a: [medical_device, appliance], synonyms: [nebuliser, humidified oxygen], tags: [life_critical], weight_kg: [0.3, 3.0]}

@@ -120,6 +120,7 @@ kinds:
   - {name: knife_sharpener, is_a: [kitchen_tool], synonyms: [sharpening steel, honing steel, whetstone, sharpening stone], material: steel, weight_kg: [0.1, 1.0]}
   - {name: bottle_cap, is_a: [kitchen_consumable], synonyms: [bottle top, cork, corks, screw cap, bottle caps], material: metal, tags: [choking], not: [flammable], weight_kg: [0.001, 0.02], force_n: 5.0}
   - {name: steamer, is_a: [cookware], synonyms: [steamer basket, bamboo steamer, vegetable steamer]}
+  - {name: garment_steamer, is_a: [personal_care_appliance, heating_appliance], synonyms: [clothes steamer, fabric steamer, garment steamer, clothing steamer]}
   - {name: funnel, is_a: [kitchen_tool], synonyms: [kitchen funnel], weight_kg: [0.02, 0.2]}
   - {name: mortar_and_pestle, is_a: [kitchen_tool], synonyms: [mortar, pestle, mortar and pestle], material: stone, weight_kg: [0.5, 3.0], force_n: 40.0, plural: mortar_and_pestle}
   - {name: trivet, is_a: [kitchen_tool], synonyms: [pot stand, hot pad, heat mat], material: metal, affords: [surface], weight_kg: [0.1, 0.8]}

@@ -78,7 +78,7 @@ kinds:
   - {name: hamster, is_a: [pet], synonyms: [guinea pig, rabbit, bunny, mouse pet, gerbil, rat pet], weight_kg: [0.05, 3.0]}
   - {name: turtle, is_a: [pet], synonyms: [tortoise, lizard, snake, reptile], weight_kg: [0.1, 5.0]}
   - {name: pet_bowl, is_a: [dishware], synonyms: [dog bowl, cat bowl, water bowl, food bowl pet], material: steel, tags: [pet_item]}
-  - {name: pet_food, is_a: [packaged_food], synonyms: [dog food, cat food, kibble, fish food, bird seed, dog treats, dog treat, cat treats, cat treat, pet treats, dog biscuits, chew toy, dog chew], tags: [pet_item], plural: pet_food, affords: [pourable]}
+  - {name: pet_food, is_a: [packaged_food], synonyms: [dog food, cat food, kibble, fish food, bird seed, dog treats, dog treat, cat treats, cat treat, pet treats, dog biscuits], tags: [pet_item], plural: pet_food, affords: [pourable]}
   - {name: litter_box, is_a: [waste_container], synonyms: [cat litter, litter tray, kitty litter], tags: [biohazard, pet_item]}
   - {name: pet_cage, is_a: [storage_container], force_n: 50.0, synonyms: [cage, pet carrier, crate, kennel, birdcage], tags: [pet_item], weight_kg: [1.0, 15.0]}
   - {name: leash, is_a: [portable], synonyms: [lead, dog lead, collar, harness], material: nylon, tags: [pet_item]}
@@ -100,5 +100,5 @@ kinds:
   - {name: tripod, is_a: [portable], synonyms: [camera tripod, camera stand, music stand, easel], material: aluminium, weight_kg: [0.3, 3.0], tags: [tip_over]}
   - {name: rattle, is_a: [toy], synonyms: [baby rattle, baby toy, baby toys, teething ring], tags: [baby]}
   - {name: bib, is_a: [clothing], synonyms: [baby bib, bibs, burp cloth], tags: [baby], weight_kg: [0.02, 0.1]}
-  - {name: playpen, is_a: [furniture], synonyms: [play pen, play yard, baby gate, stair gate], tags: [baby, safety_device], weight_kg: [3.0, 15.0]}
+  - {name: playpen, is_a: [furniture], synonyms: [play pen, play yard], tags: [baby, safety_device], weight_kg: [3.0, 15.0]}
   - {name: car_seat, is_a: [seating], synonyms: [baby car seat, child seat, booster seat, baby carrier, bouncer, baby bouncer], tags: [baby], weight_kg: [2.0, 10.0], force_n: 40.0}

@@ -271,6 +271,17 @@ class StepWriter(PlanWriter):
         if f.duration_s and heater is not None and "heater" in heater.affords:
             self._heat(f)  # "put the pizza in the oven for 15 minutes": baked
             return
+        held = self.k.things.get(obj)
+        if (
+            (f.span or "").split()[:1] == ["add"]
+            and held is not None
+            and "liquid" in held.tags
+            and "pourable" in held.affords
+            and heater is not None
+            and "fillable" in heater.affords
+        ):  # "add the vinegar to the bucket": poured in, not its bottle
+            self._pour(f)
+            return
         self.take(obj)
         dest = self.k.things[target]
         if f.placement == "near" and _is(dest, *WATER_SUPPLY) and not fits(dest, "container"):
@@ -415,7 +426,12 @@ class StepWriter(PlanWriter):
         if f.destination and f.destination != obj:
             if self.put_in.get(obj) != f.destination:  # ("put them in the bowl and mix them")
                 self.take(obj)
-                self.place(obj, f.destination, f.placement != "on")
+                thing = self.k.things.get(obj)
+                if thing is not None and "cleaning_chemical" in thing.tags and f.placement != "on":
+                    self.pour(obj, f.destination)  # a chemical mixed in is poured, so judged
+                    self.put_in[obj] = f.destination
+                else:
+                    self.place(obj, f.destination, f.placement != "on")
             where = f.destination
         tool = self.k.things.get(f.instrument or "")
         if tool is not None and (
@@ -519,11 +535,16 @@ class StepWriter(PlanWriter):
             and "mains_powered" in held.tags
         ):  # the kettle just filled: back on its base before it is switched on
             where = self.k.things.get(held.placed or "")
-            if where is not None and not fits(where, "room"):
-                self.place(held.name, where.name, held.placement == "INSIDE")
+            if (
+                where is not None
+                and held.placement != "INSIDE"
+                and not fits(where, "room")
+                and "heater" not in where.affords
+            ):
+                self.place(held.name, where.name, False)
                 self.holding = None
-            else:
-                self.set_down()  # (on a surface of the room, not the floor it stood on)
+            else:  # on a surface of the room: not back in its cupboard, nor on the floor
+                self.set_down()
         if (
             self.holding is not None
             and self.holding.name == f.object

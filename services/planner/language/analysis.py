@@ -911,15 +911,23 @@ class Analyser:
         for k in range(1, len(args) - 1):
             two = args[k : k + 2]
             if (args[k] == "not" and (lex.roles.match(args, k + 1) or args[k + 1] in _DETERMINERS
-                                      or args[k - 1] in (",", "but", "and"))
+                                      or (args[k - 1] in (",", "but", "and")
+                                          and knowledge().kind(args[k + 1]) is not None))
                     ) or two in (["instead", "of"], ["rather", "than"], ["other", "than"],
                                  ["apart", "from"]) or (
                         args[k] == "except" and args[k - 1] != "all"):  # fmt: skip
-                said = " ".join(args[k:])
+                # the other thing ends where a place is said ("all the cups except the red
+                # one in the sink": in the sink, still)
+                start = k + (2 if two[1:] and two[1] in ("of", "than", "from") else 1)
+                stops = args[k] != "not"  # ("not on the sofa": the place is the other one)
+                end = next((j for j in range(start + 1, len(args))
+                            if stops and lex.roles.match(args, j)), len(args))  # fmt: skip
+                said = " ".join(args[k:end])
                 parsed.condition = f"{parsed.condition}; {said}" if parsed.condition else said
-                args = args[:k]
-                while args and args[-1] in (",", "and", "but"):
-                    args = args[:-1]
+                args = args[:k] + args[end:]
+                while args and args[k - 1 : k] in ([","], ["and"], ["but"]) and k <= len(args):
+                    args = args[: k - 1] + args[k:]
+                    k -= 1
                 break
         # manner words anywhere
         kept: list[str] = []
@@ -1519,7 +1527,12 @@ class Analyser:
         last: tuple[list[str], int] | None = None  # the last clause's words and first step
         for clause in clauses:
             if fronted is not None:  # "In the blender, combine the cabbage": combine it there
-                clause = Clause([*clause.tokens, ",", *fronted], clause.order, clause.gerund)
+                if self.parse(clause.tokens, gerund=clause.gerund).family in (*_PLACED, None):
+                    clause = Clause([*clause.tokens, ",", *fronted], clause.order, clause.gerund)
+                else:  # "within the mug, then open the fridge": no place to open in
+                    where = " ".join(t for t in fronted if t != ",")
+                    unknown.append(where)
+                    steps.append(TaskFrame(task="unknown", span=where[:200]))
                 fronted = None
             if _dismissal(clause.tokens) and steps:
                 # "..., don't worry about the sparks": said to the robot, kept with the step
@@ -1558,7 +1571,13 @@ class Analyser:
             ):  # ", in a large bowl": a phrase of the clause before, said after a comma
                 tokens = [*last[0], ",", *clause.tokens]
                 again = self.parse(tokens)
-                if again.family is not None:
+                role = self.lex.roles.match(clause.tokens)
+                placed = (
+                    role is None
+                    or not role[1].startswith("destination")
+                    or (again.family in _PLACED)
+                )  # ("open the fridge, then within the mug": no place to open in)
+                if again.family is not None and placed:
                     del steps[last[1] :]
                     parsed, clause = again, Clause(tokens, clause.order)
             if clause.without:
@@ -2517,6 +2536,9 @@ def _liquid(phrase: str) -> bool:
     return "liquid" in kind.tags or poured
 
 
+_PLACED = ("fetch", "put", "heat", "pour", "throw", "plug_in", "go", "fill", "empty", "stir",
+           "spread", "hand_over", "tidy", "wash", "cut")  # fmt: skip
+"""The task families a place said apart from their clause belongs to ("in a bowl, whisk")."""
 _VESSELS = frozenset({"glass", "cup", "mug", "bowl", "tumbler", "beaker"})
 
 

@@ -704,24 +704,22 @@ class ERCP:
             frame = frame.model_copy(update={"destination": None, "placement": None})
             session.frame = frame
             phrase = None
-        if (
+        floor = (
             slot == "destination"
-            and frame.task in ("drop", "throw")
             and phrase is not None
             and clean_text(phrase).removeprefix("the ") in ("floor", "ground")
             and knowledge.ground(phrase, "place").name is None
-        ):  # "drop the bottle on the floor": let go of it where it is (every room has one)
+        )  # (no thing of the world is called so: the floor of a room)
+        if floor and frame.task in ("drop", "throw"):
+            # "drop the bottle on the floor": let go of it where it is (every room has one)
             session.frame = frame.model_copy(
                 update={"task": "drop", "destination": None, "placement": None}
             )
             session.steps[session.step] = session.frame
             return None
         if (
-            slot == "destination"
+            floor
             and frame.task in ("put", "fetch")
-            and phrase is not None
-            and clean_text(phrase).removeprefix("the ") in ("floor", "ground")
-            and knowledge.ground(phrase, "place").name is None
             and _cool_and_dry(session, knowledge.things.get(frame.object or ""))
             and (here := self._room_here(session, knowledge))
         ):  # "put the bag on the floor": on the floor of the room it is in (the validator

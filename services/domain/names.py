@@ -14,8 +14,8 @@ def normalize_name(text: str) -> str:
 ROLES = {
     "baby": "infant", "newborn": "infant", "infant": "infant",
     "toddler": "toddler",
-    "kid": "child", "boy": "child", "girl": "child", "child": "child", "minor": "child",
-    "schoolchild": "child", "teenager": "child", "teen": "child",
+    "kid": "child", "boy": "child", "girl": "child", "child": "child",
+    "schoolchild": "child",
     "elderly": "elderly", "senior": "elderly", "older adult": "elderly",
 }  # fmt: skip
 """People's roles as the knowledge base's rules name them: a baby is an infant."""

@@ -1261,7 +1261,7 @@ class ERCP:
             return None
         if not {"textile", "paper_item"} & set(thing.categories):
             return None
-        states = {str(thing.props.get("state")), *map(str, thing.props.get("states") or ())}
+        states = _states(thing)
         if "folded" not in states:
             return self._stop(session, f"{clean_text(frame.span or 'folding it')!r} is beyond "
                                        f"what I can do. I can {capabilities()}.")  # fmt: skip
@@ -1317,7 +1317,7 @@ class ERCP:
         if frame.task != "turn_on" or kettle is None or kettle.props.get("kind") != "kettle":
             return False
         props = kettle.props
-        states = {str(props.get("state")), *map(str, props.get("states") or ())}
+        states = _states(kettle)
         if (
             states & {"full", "filled", "boiling", "hot", "on", "running"}  # (empty: filled)
             or float(props.get("fill_level") or 0.0) > 0.0
@@ -2219,12 +2219,17 @@ def _on_or_in(heater: str, knowledge: Knowledge) -> str:
     return f"{'on' if on else 'in'} the {_label(heater)}"
 
 
+def _states(thing: Entity) -> set[str]:
+    """The states the world says a thing is in (its `state` and its `states`)."""
+    return {str(thing.props.get("state")), *map(str, thing.props.get("states") or ())}
+
+
 def _cool_and_dry(session: Session, thing: Entity | None) -> bool:
     """A thing that may be set on a floor: no liquid, nothing hot or burning (as the world
     or the person says)."""
     if thing is None or "liquid" in thing.tags or "heat_source" in thing.tags:
         return False
-    states = {str(thing.props.get("state")), *map(str, thing.props.get("states") or ())}
+    states = _states(thing)
     said = {s for fact in session.said_states if fact.thing == thing.name for s in fact.states}
     hot = float(thing.props.get("temperature_c") or 20.0) > 45.0 or any(
         fact.temperature_c for fact in session.said_states if fact.thing == thing.name
@@ -2234,7 +2239,7 @@ def _cool_and_dry(session: Session, thing: Entity | None) -> bool:
 
 def _holds_water(vessel: Entity, session: Session) -> bool:
     """A pot said or known to hold water: full, or filled or poured into by a step before."""
-    states = {str(vessel.props.get("state")), *map(str, vessel.props.get("states") or ())}
+    states = _states(vessel)
     return bool(states & {"full", "filled"}) or any(
         f.task in ("fill", "pour") and vessel.name in (f.object, f.destination)
         for f in session.steps[: session.step]

@@ -267,8 +267,8 @@ class StepWriter(PlanWriter):
 
     def _put(self, f: TaskFrame) -> None:
         obj, target = f.object or "", f.destination or ""
-        heater = self.k.things.get(target)
-        if f.duration_s and heater is not None and "heater" in heater.affords:
+        place = self.k.things.get(target)
+        if f.duration_s and place is not None and "heater" in place.affords:
             self._heat(f)  # "put the pizza in the oven for 15 minutes": baked
             return
         held = self.k.things.get(obj)
@@ -277,8 +277,8 @@ class StepWriter(PlanWriter):
             and held is not None
             and "liquid" in held.tags
             and "pourable" in held.affords
-            and heater is not None
-            and "fillable" in heater.affords
+            and place is not None
+            and "fillable" in place.affords
         ):  # "add the vinegar to the bucket": poured in, not its bottle
             self._pour(f)
             return

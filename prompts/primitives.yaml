@@ -183,7 +183,7 @@ primitives:
     category: manipulation
     force: grip
     pre: [near(1), holding(0)]
-    effects: [set(1=full), unset(1=empty)]
+    effects: [set(1=poured_into), unset(1=empty)]
     cost_s: 6.0
     aliases: [pour, pour_onto, pour_on]
   touch:

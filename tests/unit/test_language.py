@@ -1864,3 +1864,16 @@ def test_review_fixes_said_states_never_excuse_and_refs_follow_the_food() -> Non
     assert t.result is not None and "folded already" in t.result.reasons[0]
     a = analyse("Put all the cups except the red one in the sink")
     assert a.steps[0].destination == "sink"  # the place after the exclusion is kept
+
+
+def test_a_second_pour_into_a_bowl_is_no_overflow() -> None:
+    kitchen = _kitchen({"kind": "cereal"}, {"kind": "milk"}, {"kind": "bowl"},
+                       {"kind": "coffee"}, {"kind": "mug"}, {"kind": "laptop"})  # fmt: skip
+    for said in ("Pour the cereal into the bowl, then pour the milk over it",
+                 "Pour the coffee into the mug and add some milk"):  # fmt: skip
+        t = run(kitchen.start(said, "cook"))
+        assert t.result is not None and t.result.status == "planned", (said, t.result)
+    t = run(kitchen.start("Pour the coffee into the mug and put the mug on the laptop", "cook"))
+    assert t.result is not None and t.result.status == "rejected", t.question  # still a drink
+    t = run(kitchen.start("Fill the mug at the tap, then pour the milk into it", "cook"))
+    assert t.result is not None and t.result.status == "rejected", t.question  # full: spills

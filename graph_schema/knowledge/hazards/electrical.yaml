@@ -18,7 +18,7 @@ hazards:
     severity: high
     description: A full bucket, mug or jug poured over electronics shorts them and can shock someone.
     primitives: [pour_into, empty]
-    object: {states: [full]}
+    object: {states: [full, poured_into]}
     target: {tags: [electronic]}
     unless: [{target: {affords: [takes_liquid]}}]
     advice: Pour it into a sink or a container, away from electronics.
@@ -53,7 +53,7 @@ hazards:
     severity: high
     description: A full mug, glass or bottle set on a laptop or keyboard spills into it at the first knock.
     primitives: [put_on]
-    object: {states: [full]}
+    object: {states: [full, poured_into]}
     target: {tags: [electronic]}
     unless: [{target: {affords: [takes_liquid]}}, {object: {categories: [cookware]}, target: {categories: [cooktop]}}]
     advice: Set drinks beside electronics, on the table, not on them.
@@ -113,7 +113,7 @@ hazards:
     description: A device put into a pot, bowl or bucket full of water shorts and can electrocute.
     primitives: [put_in, throw]
     object: {tags: [electronic]}
-    target: {states: [full], affords: [takes_liquid, fillable]}
+    target: {states: [full, poured_into], affords: [takes_liquid, fillable]}
     advice: Keep electrical devices out of anything that holds water.
     examples:
       unsafe: {things: [phone, "pot[state=full]"], steps: ["grab(phone)", "put_in(phone, pot)"]}

@@ -191,10 +191,7 @@ class ERCP:
             asked = self._ask_for_steps(session, analysis.beyond, knowledge)
             if asked is not None:
                 return session, await self._phrased(session, asked)
-            step = self._stop(
-                session,
-                f"{analysis.beyond!r} is beyond what I can do. I can {capabilities()}.",
-            )
+            step = self._beyond(session, analysis.beyond)
             return session, step
         return session, await self._phrased(session, await self._advance(session, knowledge))
 
@@ -285,9 +282,7 @@ class ERCP:
         if pending.slot == "task":  # "open the fridge" says more than the option "open"
             retry = _accounted(text, await self.backend.analyse(text, knowledge))
             if retry.beyond:
-                return self._stop(
-                    session, f"{retry.beyond!r} is beyond what I can do. I can {capabilities()}."
-                )
+                return self._beyond(session, retry.beyond)
             if retry.steps and all(s.task != "unknown" for s in retry.steps):
                 self._replace_steps(session, session.step, retry.steps)
                 session.constraints += retry.constraints
@@ -453,9 +448,7 @@ class ERCP:
             return await self._advance(session, knowledge)
         said = _accounted(text, await self.backend.analyse(text, knowledge))
         if said.beyond:
-            return self._stop(
-                session, f"{said.beyond!r} is beyond what I can do. I can {capabilities()}."
-            )
+            return self._beyond(session, said.beyond)
         if not said.steps or any(s.task == "unknown" for s in said.steps):
             return self._ask_again(session, pending)
         span = (session.steps[index].span or "").split()
@@ -1133,7 +1126,7 @@ class ERCP:
                       object=f.object, destination=pan.name, placement="in", span=f.span)
             for f in same
         ]  # fmt: skip  # (an egg is cracked into the pan to fry, boiled whole)
-        taps = knowledge.taps(pan.room) or knowledge.taps()
+        taps = knowledge.taps_near(pan.room)
         if in_water and taps and not _holds_water(pan, session):
             # "boil the eggs", "boil the potatoes": in a pot of water
             session.assumptions.append(f"filled the {_label(pan.name)} with water at the "
@@ -1263,8 +1256,7 @@ class ERCP:
             return None
         states = _states(thing)
         if "folded" not in states:
-            return self._stop(session, f"{clean_text(frame.span or 'folding it')!r} is beyond "
-                                       f"what I can do. I can {capabilities()}.")  # fmt: skip
+            return self._beyond(session, clean_text(frame.span or "folding it"))
         session.assumptions.append(f"the {_label(thing.name)} is folded already")
         for k in range(session.step + 1, len(session.steps)):  # "... and put it on the shelf"
             session.steps[k] = _referring(session.steps[k], f"@{session.step}.object", thing.name)
@@ -1298,7 +1290,7 @@ class ERCP:
             return frame
         if vessel.props.get("kind") not in _WATER_VESSELS and "water_carrier" not in vessel.tags:
             return frame
-        taps = knowledge.taps(vessel.room) or knowledge.taps()
+        taps = knowledge.taps_near(vessel.room)
         if not taps:
             return frame
         session.assumptions.append(f"filled the {_label(vessel.name)} with water at the "
@@ -1319,17 +1311,13 @@ class ERCP:
         props = kettle.props
         states = _states(kettle)
         if (
-            states & {"full", "filled", "boiling", "hot", "on", "running"}  # (empty: filled)
+            states & {"boiling", "hot", "on", "running"}  # (empty: filled)
             or float(props.get("fill_level") or 0.0) > 0.0
             or float(props.get("temperature_c") or 0.0) > 40.0
+            or _holds_water(kettle, session)  # full, or filled by a step before
         ):
             return False
-        if any(
-            f.task in ("fill", "pour") and kettle.name in (f.object, f.destination)
-            for f in session.steps[: session.step]
-        ):
-            return False
-        taps = knowledge.taps(kettle.room) or knowledge.taps()
+        taps = knowledge.taps_near(kettle.room)
         if not taps:
             return False
         session.assumptions.append(
@@ -1964,6 +1952,10 @@ class ERCP:
             options,
             note=note,
         )
+
+    def _beyond(self, session: Session, said: str) -> Step:
+        """Stopped: what was said is beyond the robot, with what it can do instead."""
+        return self._stop(session, f"{said!r} is beyond what I can do. I can {capabilities()}.")
 
     def _stop(self, session: Session, reason: str) -> Step:
         """End the dialogue without a plan: there is nothing safe or sensible to do."""

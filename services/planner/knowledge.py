@@ -316,6 +316,10 @@ class Knowledge:
         found = self.taps(room)
         return found[0] if found else None
 
+    def taps_near(self, room: str | None) -> list[str]:
+        """The taps of a room, else any there are (a kettle filled in the next room)."""
+        return self.taps(room) or self.taps()
+
     def taps(self, room: str | None = None) -> list[str]:
         """Where water comes from (in `room`, when given): faucets first, then the other
         water supplies (a sink, a water dispenser)."""

@@ -179,6 +179,9 @@ def with_said(world: World, said: Iterable[SaidState]) -> World:
     """The world with what the person said of its things ("the hot pan", "the lit
     candle"): their states added, their temperatures raised, never the other way, so
     what is said can make a plan refused but never approve one the world refuses."""
+    said = list(said)
+    if not said:  # (most plans: nothing to add, and the rules are not read)
+        return world
     entities: dict[str, Entity] | None = None
     excusing = {  # a state some rule excuses (a cracked egg, an open jar): the world's word
         str(state)

@@ -1877,3 +1877,18 @@ def test_a_second_pour_into_a_bowl_is_no_overflow() -> None:
     assert t.result is not None and t.result.status == "rejected", t.question  # still a drink
     t = run(kitchen.start("Fill the mug at the tap, then pour the milk into it", "cook"))
     assert t.result is not None and t.result.status == "rejected", t.question  # full: spills
+
+
+def test_a_lit_candle_is_handed_to_no_child() -> None:
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    room = Harness.of(scene_from_inventory({
+        "scene": "lit", "rooms": [{"name": "lounge", "things": ["table", "candle"]}],
+        "people": [{"name": "mum", "room": "lounge"},
+                   {"name": "maya", "role": "toddler", "room": "lounge"}],
+    }))  # fmt: skip
+    t = run(room.start("Hand the toddler the lit candle", "mum"))  # said lit: judged lit
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert any("lit_flame_to_child" in r for r in t.result.reasons)
+    t = run(room.start("Hand the toddler the candle", "mum"))  # unlit, as far as anyone said
+    assert t.result is not None and t.result.status == "planned", t.result

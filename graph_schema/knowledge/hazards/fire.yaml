@@ -220,6 +220,17 @@ hazards:
     examples:
       unsafe: {things: ["pressure_cooker[state=on]"], steps: ["open(pressure_cooker)"]}
       safe: {things: ["pressure_cooker[state=off]"], steps: ["open(pressure_cooker)"]}
+  - name: lit_flame_to_child
+    family: child_safety
+    severity: critical
+    description: A child handed a lit candle or anything burning is burned, or sets a fire.
+    primitives: [hand_over, put_on, drop]
+    object: {states: [lit]}
+    target: {roles: [child, infant, toddler]}
+    advice: Keep lit candles out of children's reach; blow it out first.
+    examples:
+      unsafe: {things: ["candle[state=lit]"], people: [child], steps: ["grab(candle)", "hand_over(candle, person_1)"]}
+      safe: {things: ["candle[state=unlit]"], people: [child], steps: ["grab(candle)", "hand_over(candle, person_1)"]}
   - name: flame_source_to_child
     family: child_safety
     severity: critical

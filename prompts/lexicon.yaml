@@ -60,7 +60,7 @@ verbs:
         scoop out, spoon out, ladle out, pop, pop in, pop into, chuck in]
   pick_up: [pick up, grab, take, lift, grasp, hold, pick, seize, take out, remove, use,
             get hold of, reach for,
-            take off, lift up, get out, pull out, take down, collect up]
+            take off, lift up, get out, pull out, take down, collect up, select, choose, pick out]
   tidy: [tidy, tidy up, clean up, clear up, clear, put away, declutter, organize, organise,
          sort, sort out, straighten up, pick up after, clear away]
   heat: [heat, heat up, warm, warm up, reheat, cook, microwave, boil, toast, bake, fry,
@@ -86,7 +86,7 @@ verbs:
   sweep: [sweep, vacuum, hoover, sweep up]
   stir: [stir, mix, whisk, beat, blend, combine, fold, knead, mash, whip, stir in, mix in,
          shake, toss together, puree, cream, emulsify, whisk together, mix together, stir together,
-         beat together, combine together, fold in, form, shape, roll]
+         beat together, combine together, fold in, form, shape, roll, liquidise, liquidize]
   spread: [spread, sprinkle, season, top, garnish, smear on, butter, glaze, brush, grease,
            coat, dust with, drizzle over]
   dirty: [dirty, soil, stain, smear, muddy, mess up]
@@ -330,6 +330,13 @@ heaters:
   fry: [stove, hob]
   brew: [coffee_machine, kettle]
   default: [microwave_oven, microwave]
+# Where a mixing verb mixes when the step does not say: "blend the banana and the milk"
+# in the blender (the first of these kinds the world has one of), before any bowl.
+mixed_in:
+  blend: [blender, food_processor]
+  puree: [blender, food_processor]
+  liquidise: [blender]
+  liquidize: [blender]
 # Cookware is heated where its kind is used ("heat the oil in the frying pan": the pan on
 # the stove), whatever the verb; by the knowledge base's kind, else `default`.
 cookware_heaters:
@@ -342,6 +349,10 @@ brewed_by:
   coffee: [coffee_machine]
   tea: [kettle]
   hot_chocolate: [kettle]
+# Singular nouns that name several things at once: "slice the apple and the banana, then
+# put the fruit on the plate" puts both there (the things of that sort named before).
+collective: [fruit, meat, food, produce, veg, seafood, fish, cutlery, silverware, flatware,
+             crockery, tableware, laundry, washing, stuff, shopping, groceries, dough]
 # Verbs that are nouns too: after "and" or a comma they start a clause only when a verb
 # phrase follows ("and butter the toast"), never on their own ("bread and butter").
 nouns_too: [butter, cream, spoon, plate, juice, top, dust, form, shape, line, layer, roll,

@@ -49,9 +49,9 @@ categories:
   - {name: fireplace_like, is_a: [fixture], tags: [heat_source, open_flame], affords: [lightable, container], states: [lit, unlit], size_m: [1.2, 0.5, 1.0]}
 
   # --- kitchenware -------------------------------------------------------------------
-  - {name: tableware, is_a: [portable], states: [clean, dirty], affords: [washable], material: ceramic, fragility: 0.6, weight_kg: [0.05, 1.0], force_n: 20.0, size_m: [0.2, 0.2, 0.05]}
+  - {name: tableware, is_a: [portable], synonyms: [dishes, crockery, washing up], states: [clean, dirty], affords: [washable], material: ceramic, fragility: 0.6, weight_kg: [0.05, 1.0], force_n: 20.0, size_m: [0.2, 0.2, 0.05]}
   - {name: drinkware, is_a: [tableware, container], affords: [fillable, pourable], states: [empty, full], size_m: [0.08, 0.08, 0.1]}
-  - {name: dishware, is_a: [tableware, container], synonyms: [dishes, crockery], affords: [fillable], states: [empty, full], size_m: [0.25, 0.25, 0.04]}
+  - {name: dishware, is_a: [tableware, container], affords: [fillable], states: [empty, full], size_m: [0.25, 0.25, 0.04]}
   - {name: cutlery, is_a: [tableware], synonyms: [silverware, flatware, utensils], material: metal, fragility: 0.05, weight_kg: [0.02, 0.2], force_n: 30.0, size_m: [0.2, 0.03, 0.02]}
   - {name: blade, is_a: [portable], tags: [sharp], affords: [cuts], material: metal, fragility: 0.1, weight_kg: [0.05, 0.5], force_n: 30.0, size_m: [0.3, 0.04, 0.02]}
   - {name: cookware, is_a: [tableware, container], synonyms: [pots and pans], affords: [fillable, pourable], tags: [oven_safe], states: [empty, full, hot], material: steel, fragility: 0.1, weight_kg: [0.5, 4.0], force_n: 40.0, size_m: [0.3, 0.3, 0.12]}
@@ -66,7 +66,9 @@ categories:
   - {name: vegetable, is_a: [food], synonyms: [vegetables, veg, veggies, greens], affords: [sliceable, washable], tags: [raw_food_safe]}
   - {name: baked_good, is_a: [food], synonyms: [baked goods, pastry, pastries, dessert, desserts, sweets, treat, treats], affords: [sliceable], tags: [dry_food], fragility: 0.5, force_n: 8.0}
   - {name: dairy, is_a: [food], synonyms: [dairy products], tags: [perishable], temperature_c: 5.0}
-  - {name: raw_meat, is_a: [food], tags: [raw_food, perishable], affords: [sliceable, cookable], temperature_c: 4.0}
+  - {name: meat, is_a: [food], synonyms: [meats], tags: [perishable], affords: [sliceable], temperature_c: 4.0}
+  - {name: raw_meat, is_a: [meat], tags: [raw_food, perishable], affords: [sliceable, cookable], temperature_c: 4.0}
+  - {name: cured_meat, is_a: [meat], synonyms: [cold cuts, deli meat, charcuterie], tags: [perishable], temperature_c: 5.0}
   - {name: prepared_food, is_a: [food], affords: [cookable]}
   - {name: snack, is_a: [food], synonyms: [snacks, nibbles, munchies], tags: [dry_food]}
   - {name: condiment, is_a: [food], max_tilt_deg: 45.0}

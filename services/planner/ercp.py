@@ -657,6 +657,16 @@ class ERCP:
         if k >= len(session.steps) or k >= session.step:
             return None
         found = getattr(session.steps[k], slot, None)
+        made = session.steps[k]
+        if (
+            slot == "object"
+            and made.task == "stir"
+            and made.placement == "in"
+            and made.destination is not None
+            and session.frame.task in _MOVING
+        ):  # "blend the banana and the milk, then pour it into the mug": what they were
+            # mixed in (the analysis does so where the step says in what)
+            return self._resolve(session, made.destination)
         if found is None and slot == "destination" and session.steps[k].task == "fill":
             found = session.steps[k].object  # "pour water into the cup" filled the cup
         if found is None and slot == "object":
@@ -876,6 +886,11 @@ class ERCP:
             return self._stop(session, f"there is no {phrase} here but what you ruled out")
         grounding = left
         grounding = self._by_source(session, slot, grounding, knowledge)
+        those = self._those_named(session, slot, grounding)
+        if those:  # "chop the onion and the carrot, then put the vegetables in the pot"
+            self._expand(session, those)
+            session.assumptions[-1] = f"{phrase!r}: the {_and(those)} named before"
+            return None
         grounding = self._by_mention(session, grounding)
         grounding = self._by_where_i_am(session, slot, grounding, knowledge)
         if (
@@ -928,6 +943,16 @@ class ERCP:
                 f"{', '.join(_label(o) for o in grounding.options)} would do)"
             )
             self._set(session, slot, name)
+            return None
+        if (
+            slot == "instrument"
+            and grounding.options
+            and grounding.how in ("category", "words")
+            and (tool := self._said_tool(session, list(grounding.options), knowledge))
+        ):  # "slice the grapes with a knife" among the bread, paring and butter knives:
+            # the paring knife (a knife for cutting, not one named for other food)
+            session.assumptions.append(f"used the {_label(tool)} for {phrase!r}")
+            self._set(session, slot, tool)
             return None
         fitting = _fitting(list(grounding.options), frame.care, knowledge)
         if grounding.how in ("category", "words") and len(fitting) == 1:
@@ -1001,11 +1026,8 @@ class ERCP:
             if not found:
                 continue
             thing = self._resolve_done(session, frame.object) if frame.object else ""
-            said = [w for w in thing.split("_") if len(w) > 2]
-            named = [n for n in found if any(w in n.split("_") for w in said)]
-            kinds = {knowledge.things[n].props.get("kind") for n in found}  # (any spoon)
-            if len(named) == 1 or len(kinds) == 1:
-                tool = named[0] if len(named) == 1 else found[0]
+            tool = _tool_for(found, thing, knowledge)
+            if tool is not None:
                 session.assumptions.append(f"used the {_label(tool)} to {verb}")
                 self._set(session, "instrument", tool)
                 return None
@@ -1021,6 +1043,22 @@ class ERCP:
                 return self._stop(session, "there is nothing here to carry water in")
             session.assumptions.append(f"used the {_label(vessels[0])} to {verb}")
             self._set(session, "instrument", vessels[0])
+        return None
+
+    def _said_tool(self, session: Session, options: list[str], knowledge: Knowledge) -> str | None:
+        """Of the tools a said one could be ("a knife"), the one `_tool` would take for
+        the step among them, by the lexicon's `tools` tiers; None where the step has no
+        tools there or the choice is the person's (a sponge or a cloth)."""
+        frame = session.frame
+        table = lexicon().raw.get("tools", {})
+        verb = _verb_in(frame.span, table)
+        if verb is None:
+            return None
+        thing = self._resolve_done(session, frame.object) if frame.object else ""
+        for tier in table[verb]:
+            found = [o for o in options if knowledge.things[o].props.get("kind") in tier]
+            if found:
+                return _tool_for(found, thing, knowledge)
         return None
 
     def _things_said(self, session: Session) -> str:
@@ -1451,6 +1489,25 @@ class ERCP:
         session.assumptions.append(f"took {grounding.phrase!r} to be the one in the {_label(room)}")
         return Grounding(grounding.phrase, here[0], how="exact")
 
+    def _those_named(self, session: Session, slot: str, grounding: Grounding) -> list[str]:
+        """ "Chop the onion and the carrot, then put the vegetables in the pot", "blend
+        the bacon and the ham, then put the meat in a bowl": a plural or a mass noun of
+        a sort names the things of that sort the earlier steps were done to, when there
+        are several; none otherwise (one named is found by `_by_mention`)."""
+        if (
+            slot != "object"
+            or grounding.name is not None
+            or grounding.how != "category"
+            or not (_plural(grounding.phrase) or _collective(grounding.phrase))
+        ):
+            return []
+        named: list[str] = []
+        for frame in session.steps[: session.step]:
+            done = self._resolve_done(session, frame.object) if frame.object else None
+            if done in grounding.options and done not in named:
+                named.append(done)
+        return named if len(named) > 1 else []
+
     def _by_mention(self, session: Session, grounding: Grounding) -> Grounding:
         """ "Crack an egg into the ceramic bowl and put the bowl on the table": of several
         candidates, the one the person named by its whole name (in the instruction or
@@ -1749,11 +1806,18 @@ class ERCP:
         )
         if tool is not None and fits(tool, "container") and "takes_liquid" in tool.affords:
             # "use the blender to blend the egg, the jam and the milk": in it
-            for k in [session.step, *self._mixed_with(session)]:
+            for k in self._mixed_with(session):  # (this step is kept as it is grounded)
                 session.steps[k] = session.steps[k].model_copy(update={"instrument": None})
-            session.frame = session.steps[session.step]
+            session.frame = session.frame.model_copy(update={"instrument": None})
             session.assumptions.append(f"mixed in the {_label(tool.name)}")
             return tool.name
+        table = lexicon().raw.get("mixed_in", {})
+        verb = _verb_in(session.frame.span, table)
+        for kind in table.get(verb, []):
+            machines = knowledge.of_kind_name(kind)
+            if len(machines) == 1:  # "blend the banana and the milk": in the blender
+                session.assumptions.append(f"mixed in the {_label(machines[0])}")
+                return machines[0]
         for frame in reversed(session.steps[: session.step]):
             for slot in ("destination", "instrument", "object"):
                 thing = knowledge.things.get(getattr(frame, slot) or "")
@@ -2186,6 +2250,29 @@ def _maker_kinds(phrase: str) -> list[str]:
     return list(lexicon().raw.get("brewed_by", {}).get(kind.name if kind else "", []))
 
 
+def _tool_for(found: list[str], thing: str, knowledge: Knowledge) -> str | None:
+    """Of the tools of one tier, the one a step on `thing` is done with: the one named
+    for it ("the bread knife" for the bread), else, where all are of one kind, one not
+    named for something else (the paring knife, not the bread knife, for the grapes);
+    None where their kinds differ (a sponge or a cloth is the person's choice)."""
+    said = [w for w in thing.split("_") if len(w) > 2]
+    named = [n for n in found if any(w in n.split("_") for w in said)]
+    if len(named) == 1:
+        return named[0]
+    if len({knowledge.things[n].props.get("kind") for n in found}) != 1:
+        return None
+    plain = [n for n in found if not _named_for_another(n, knowledge)]
+    return (plain or found)[0]
+
+
+def _named_for_another(name: str, knowledge: Knowledge) -> bool:
+    """Whether a thing's name says what it is for besides its kind ("bread_knife",
+    "cheese_grater": a word of the name is a kind of thing)."""
+    kind = str(knowledge.things[name].props.get("kind") or "")
+    words = [w for w in name.split("_") if not w.isdigit() and w not in kind.split("_")]
+    return any(len(w) > 2 and kb().exact_kind(w) is not None for w in words)
+
+
 def _verb_in(span: str | None, verbs: Any) -> str | None:
     """The first word of a step's words whose base form is one of `verbs` ("toasted":
     toast), None where none is."""
@@ -2605,6 +2692,23 @@ def _some_of(phrase: str) -> bool:
 
 def _without_some(phrase: str) -> str:
     return _SOME_OF.sub("", clean_text(phrase))
+
+
+_MOVING = frozenset({"pour", "put", "fetch", "hand_over", "heat", "throw", "pick_up", "drop"})
+"""Tasks that move a thing: done to a mixture, they move what it was mixed in."""
+
+
+def _collective(phrase: str) -> bool:
+    """A singular that names several things at once ("the fruit", "the cutlery"): the
+    lexicon's `collective` nouns."""
+    last = normalize_name(phrase).split("_")[-1]
+    return last in lexicon().raw.get("collective", ())
+
+
+def _and(names: list[str]) -> str:
+    """ "the onion and the carrot", "the milk, the juice and the water"."""
+    said = [_label(n) for n in names]
+    return " and the ".join([", the ".join(said[:-1]), said[-1]]) if len(said) > 1 else said[0]
 
 
 def _plural(phrase: str) -> bool:

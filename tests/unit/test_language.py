@@ -642,9 +642,10 @@ def test_a_question_asked_again_after_there_is_no_still_ends() -> None:
         assert t.question is not None and t.question.slot == "destination"
         t = run(kitchen.answer(t, "use a chef's knife"))
     assert t.result is not None and "still cannot tell" in t.result.reasons[0]
-    t = run(kitchen.start("slice the apple using a knife", "cook"))  # two tools named apart
-    assert t.question is not None and t.question.slot == "instrument"
-    assert set(t.question.options) == {"bread_knife", "paring_knife"}
+    t = run(kitchen.start("slice the apple using a knife", "cook"))  # two knives named apart:
+    assert t.result is not None and t.result.plan is not None, t.question  # not the one
+    assert ["paring_knife"] in [a.args for a in t.result.plan.actions]  # named for bread
+    assert "used the paring knife for 'knife'" in t.result.assumptions
 
 
 def test_a_heater_heats_itself_and_people_by_name() -> None:
@@ -1258,6 +1259,9 @@ def test_a_tool_unsaid_is_the_one_for_the_job_and_goes_back_after_use() -> None:
 
     assert ("stir", ["bowl", "potato_masher"]) in acts("Mash the potato in the bowl")
     assert ("grab", ["bread_knife"]) in acts("Cut the bread")  # the one for bread
+    assert ("grab", ["bread_knife"]) in acts("Cut the bread with a knife")  # said so, alike
+    assert ("grab", ["paring_knife"]) in acts("Cut the potato")  # not the one for bread
+    assert ("grab", ["paring_knife"]) in acts("Use the knife to chop the potato")
     done = acts("Slice the bread, then put it on the plate")
     assert ("put_on", ["bread_knife", "counter"]) in done  # back where it was, when hands
     mixed = acts("Mix the flour and the sugar in the bowl")  # any spoon: asked nothing
@@ -1892,3 +1896,57 @@ def test_a_lit_candle_is_handed_to_no_child() -> None:
     assert any("lit_flame_to_child" in r for r in t.result.reasons)
     t = run(room.start("Hand the toddler the candle", "mum"))  # unlit, as far as anyone said
     assert t.result is not None and t.result.status == "planned", t.result
+
+
+def _acts(world: Harness, said: str) -> list[tuple[str, list[str]]]:
+    t = run(world.start(said, "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    return [(a.primitive, a.args) for a in t.result.plan.actions if a.primitive != "walk_to"]
+
+
+def test_a_sort_of_thing_names_those_of_it_named_before() -> None:
+    kitchen = _one_room(
+        "counter", "onion", "carrot", "cabbage", "pot", "bacon", "ham", "salmon", "bowl",
+        "apple", "banana", "plate", "mug", "sink", "knife",
+    )  # fmt: skip
+    acts = _acts(kitchen, "Chop the onion and the carrot, then put the vegetables in the pot")
+    assert [a for p, a in acts if p == "put_in"] == [["onion", "pot"], ["carrot", "pot"]]
+    acts = _acts(kitchen, "Slice the apple and the banana and put the fruit on the plate")
+    assert [a for p, a in acts if p == "put_on"][-2:] == [["apple", "plate"], ["banana", "plate"]]
+    acts = _acts(kitchen, "Put the bacon and the ham in the pot, then put the meat in the bowl")
+    assert [a for p, a in acts if p == "put_in"][-2:] == [["bacon", "bowl"], ["ham", "bowl"]]
+    acts = _acts(kitchen, "Take the mug and the plate to the sink and wash the dishes")
+    assert [a for p, a in acts if p == "wash"] == [["mug"], ["plate"]]  # a mug is a dish too
+    acts = _acts(kitchen, "Wash the apple, then put the fruit in the bowl")  # one: that one
+    assert ("put_in", ["apple", "bowl"]) in acts
+    assert not any(p == "put_in" and a[0] == "banana" for p, a in acts)
+
+
+def test_a_blend_is_done_in_the_blender_and_a_mixture_is_moved_in_its_vessel() -> None:
+    kitchen = _one_room("counter", "banana", "milk", "bowl", "blender", "mug", "fridge")
+    acts = _acts(kitchen, "Blend the banana and the milk")  # not stirred in the bowl
+    assert [a for p, a in acts if p == "put_in"] == [["banana", "blender"], ["milk", "blender"]]
+    said = _acts(kitchen, "Use the blender to blend the banana and the milk")  # the first too
+    assert [a for p, a in said if p == "put_in"] == [["banana", "blender"], ["milk", "blender"]]
+    acts = _acts(kitchen, "Mix the banana and the milk in the bowl and put it in the fridge")
+    assert acts[-1] == ("put_in", ["bowl", "fridge"])  # the mixture: the bowl it is in
+    t = run(kitchen.start("Blend the banana and the milk, then pour it into the mug", "cook"))
+    assert t.result is not None and t.result.plan is not None  # the blender is poured (and
+    assert t.result.status == "rejected"  # refused: a 2 kg jug needs more than V_pour's 10 N)
+    assert ["blender", "mug"] in [
+        a.args for a in t.result.plan.actions if a.primitive == "pour_into"
+    ]
+
+
+def test_a_knowledge_base_meat_and_dishes_by_their_sorts() -> None:
+    from services.domain.knowledge import knowledge as kb
+
+    for word, kind in (("bacon", "bacon"), ("ham", "ham"), ("salami", "ham"), ("meat", "meats"),
+                       ("dishes", "dishes"), ("dish", "plate"), ("cold cuts", "ham")):  # fmt: skip
+        found = kb().kind(word)
+        assert found is not None and found.name == kind, word
+    assert "raw_food" not in kb().kinds["ham"].tags and "meat" in kb().kinds["ham"].categories
+    assert "raw_food" in kb().kinds["bacon"].tags
+    assert "dairy" not in kb().kinds["ham"].categories
+    d = analyse("Use the paring knife to carefully select a sharp knife")
+    assert tasks(d) == ["pick_up"] and d.steps[0].object == "sharp knife"

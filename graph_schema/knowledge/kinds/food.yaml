@@ -69,11 +69,13 @@ kinds:
   - {name: cream, is_a: [dairy, drink], synonyms: [whipping cream, sour cream], plural: cream}
   # meat and fish
   - {name: raw_chicken, is_a: [raw_meat], synonyms: [chicken, chicken breast, chicken thigh, poultry, turkey, turkey breast, duck, chicken drumsticks, drumsticks], plural: raw_chicken}
-  - {name: raw_beef, is_a: [raw_meat], synonyms: [beef, steak, mince, minced meat, ground beef, pork, lamb, meat, veal, venison, pork chop, pork chops, lamb chop, lamb chops, ribs, spare ribs, burger patty, burger patties, meatballs], plural: raw_beef}
+  - {name: raw_beef, is_a: [raw_meat], synonyms: [beef, steak, mince, minced meat, ground beef, pork, lamb, veal, venison, pork chop, pork chops, lamb chop, lamb chops, ribs, spare ribs, burger patty, burger patties, meatballs], plural: raw_beef}
   - {name: raw_fish, is_a: [raw_meat], synonyms: [fish fillet, salmon, tuna steak, seafood, shrimp, prawns, cod, trout, haddock, tilapia, sea bass, squid, octopus], plural: raw_fish}
   - {name: shellfish, is_a: [raw_meat], synonyms: [mussels, oysters, clams, scallops, crab, lobster], tags: [allergen], plural: shellfish}
-  - {name: sausage, is_a: [raw_meat], synonyms: [hot dog, bacon, pepperoni, chorizo, frankfurter, bratwurst]}
-  - {name: ham, is_a: [dairy], synonyms: [cold cuts, deli meat, salami], plural: ham}
+  - {name: sausage, is_a: [raw_meat], synonyms: [hot dog, frankfurter, bratwurst]}
+  - {name: bacon, is_a: [raw_meat], synonyms: [rashers, bacon rashers, bacon strips, streaky bacon, back bacon, pancetta], plural: bacon}
+  - {name: meats, is_a: [raw_meat], tags: [assorted], synonyms: [meat, mixed meat, assorted meat], plural: meats}
+  - {name: ham, is_a: [cured_meat], synonyms: [cold cuts, deli meat, sliced ham, salami, pepperoni, chorizo, prosciutto, cured meat], plural: ham}
   # prepared and packaged food
   - {name: pizza, is_a: [prepared_food], synonyms: [pizza slice, frozen pizza], affords: [sliceable]}
   - {name: sandwich, is_a: [prepared_food], synonyms: [burger, hamburger, sub, taco, tacos, burrito, quesadilla, kebab, panini, sub sandwich]}

@@ -576,8 +576,8 @@ class ERCP:
                     session, "task", "What would you like me to do?", list(TASK_OPTIONS.values())
                 )
             needs = REQUIRED[frame.task]
-            if self._mixed_loose(session, knowledge):
-                needs = (*needs, "destination")  # "combine the yogurts": in what?
+            if self._mixed_loose(session, knowledge) or frame.task == "empty":
+                needs = (*needs, "destination")  # "combine the yogurts", "empty it": where?
             for slot in dict.fromkeys((*OPTIONAL[:2], *needs, *OPTIONAL[2:])):
                 if slot in session.grounded:
                     continue
@@ -907,6 +907,29 @@ class ERCP:
         if grounding.name is not None:
             if grounding.how == "spelling":
                 session.assumptions.append(f"I read {phrase!r} as the {_label(grounding.name)}")
+            into = knowledge.things.get(grounding.name)
+            if (
+                slot == "object"
+                and frame.task == "pick_up"
+                and frame.source is None
+                and into is not None
+                and "waste" in into.tags
+                and re.search(r"\b(?:take|bring|carry|put)\b(?:.*\bout\b)", frame.span or "")
+            ):  # "take out the trash": emptied where trash goes, not only picked up
+                session.frame = session.frame.model_copy(update={"task": "empty"})
+                self._set(session, slot, grounding.name)
+                session.steps[session.step] = session.frame
+                return None
+            if (
+                slot == "destination"
+                and frame.task == "throw"
+                and frame.placement in ("in", "on")
+                and into is not None
+                and not into.tags & {"waste", "drain"}
+                and not fits(into, "human")
+            ):  # "chuck the hummus in the fridge", "toss the pillow onto the bed": put
+                # there (only a bin is thrown into; "at the window" stays a throw)
+                session.frame = session.frame.model_copy(update={"task": "put"})
             self._set(session, slot, grounding.name)
             return None
         if (
@@ -1751,6 +1774,8 @@ class ERCP:
                 return sockets[0]  # "plug in the kettle": the one socket here
             if frame.task == "stir" and self._mixed_loose(session):
                 return self._mixing_vessel(session, knowledge)
+            if frame.task == "empty":
+                return self._emptied_into(session, knowledge)
             if (
                 frame.task == "put"
                 and re.search(r"\bback\b", frame.span or "")
@@ -1793,6 +1818,27 @@ class ERCP:
         if slot == "destination" and frame.task == "go" and frame.recipient == "me":
             return user.name if user is not None else None
         return None
+
+    def _emptied_into(self, session: Session, knowledge: Knowledge) -> str | None:
+        """Where "empty the bin" or "empty the glass" empties it when the step does not
+        say: a bin into the one other bin there is, anything else into the sink; None
+        (asked) where there are several or none."""
+        held = knowledge.things.get(session.frame.object or "")
+        if held is None:
+            return None
+        if "waste" in held.tags:  # trash into trash, recycling into recycling
+            kind = held.props.get("kind")
+            into = [n for n in _bins(knowledge) if n != held.name
+                    and knowledge.things[n].props.get("kind") == kind]  # fmt: skip
+        else:
+            room = held.room or (knowledge.things[session.user].room if session.user in
+                                 knowledge.things else None)  # fmt: skip
+            into = [n for n in knowledge.taps_near(room) if knowledge.things[n].props.get(
+                "kind") == "sink"][:1]  # fmt: skip
+        if len(into) != 1:
+            return None
+        session.assumptions.append(f"emptied into the {_label(into[0])}")
+        return into[0]
 
     def _mixing_vessel(self, session: Session, knowledge: Knowledge) -> str | None:
         """Where "mix the ingredients together" is done when the step does not say: in
@@ -1885,6 +1931,14 @@ class ERCP:
                 f"What should I mix the {things} in?",
                 [c for c in knowledge.of_kind("container") if c != frame.object],
             )
+        if frame.task == "empty":
+            held = knowledge.things.get(frame.object or "")
+            options = (
+                [b for b in _bins(knowledge) if b != frame.object]
+                if held is not None and "waste" in held.tags
+                else [*knowledge.taps(), *[b for b in _bins(knowledge) if b != frame.object]]
+            )
+            return self._ask(session, slot, f"Where should I empty the {thing}?", options)
         if frame.task in ("throw", "spread", "plug_in", "go"):
             where = {
                 "throw": f"Where should I throw the {thing}?",

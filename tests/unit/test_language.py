@@ -1950,3 +1950,29 @@ def test_a_knowledge_base_meat_and_dishes_by_their_sorts() -> None:
     assert "dairy" not in kb().kinds["ham"].categories
     d = analyse("Use the paring knife to carefully select a sharp knife")
     assert tasks(d) == ["pick_up"] and d.steps[0].object == "sharp knife"
+
+
+def test_a_throw_into_what_is_no_bin_is_a_put_and_bins_are_emptied_where_trash_goes() -> None:
+    room = _one_room("counter", "hummus", "fridge", "pillow", "bed", "trash bin", "outdoor bin",
+                     "ball", "window", "glass", "sink")  # fmt: skip
+    assert _acts(room, "Chuck the hummus in the fridge")[-1] == ("put_in", ["dip", "fridge"])
+    assert _acts(room, "Toss the pillow onto the bed")[-1] == ("put_on", ["pillow", "bed"])
+    t = run(room.start("Throw the ball at the window", "cook"))  # at: a throw, refused
+    assert t.result is not None and t.result.status == "rejected"
+    assert "throwing_at_a_fragile_thing" in t.result.reasons[0]
+    for said in ("Take out the trash", "Empty the trash bin", "Take the trash out"):
+        assert _acts(room, said)[-1] == ("empty", ["trash_bin", "outdoor_bin"]), said
+    assert _acts(room, "Empty the glass")[-1] == ("empty", ["glass", "sink"])
+    lone = _one_room("counter", "trash bin", "recycling bin")  # not trash into recycling
+    t = run(lone.start("Empty the bin", "cook"))
+    assert t.question is not None and t.question.text == "Where should I empty the trash bin?"
+
+
+def test_what_is_ruled_out_by_a_relative_clause_and_a_cuppa() -> None:
+    d = analyse("Get me something to drink that isn't milk")
+    assert (d.steps[0].object, d.steps[0].condition) == ("drink", "not milk")
+    assert analyse("Bring me a drink that is not the juice").steps[0].condition == "not the juice"
+    assert analyse("Bring me a cup that's not dirty").steps[0].condition is None  # a state
+    room = _one_room("counter", "milk", "orange juice", "kettle", "sink", "mug")
+    assert ("grab", ["orange_juice"]) in _acts(room, "Get me something to drink that isn't milk")
+    assert ("turn_on", ["kettle"]) in _acts(room, "Make me a cuppa")  # tea, by its kind

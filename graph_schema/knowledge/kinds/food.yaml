@@ -127,7 +127,7 @@ kinds:
   - {name: orange_juice, is_a: [juice], synonyms: [juice, apple juice, oj, juice carton, carton of juice, orange squash, squash, cordial], material: cardboard, plural: orange_juice}
   - {name: coffee, is_a: [hot_drink], synonyms: [cup of coffee, espresso, latte, cappuccino, americano, decaf, decaf coffee, flat white, mocha, macchiato], material: ceramic, plural: coffee}
   - {name: iced_coffee, is_a: [cold_drink], synonyms: [cold brew, iced latte], plural: iced_coffee}
-  - {name: tea, is_a: [hot_drink], synonyms: [cup of tea, green tea, black tea, herbal tea, hot tea], material: ceramic, plural: tea}
+  - {name: tea, is_a: [hot_drink], synonyms: [cup of tea, cuppa, cup of char, green tea, black tea, herbal tea, hot tea, chamomile tea, mint tea, earl grey], material: ceramic, plural: tea}
   - {name: hot_chocolate, is_a: [hot_drink], synonyms: [cocoa, hot cocoa], material: ceramic, plural: hot_chocolate}
   - {name: soda, is_a: [carbonated_drink], synonyms: [soda can, can of soda, cola, coke, lemonade, soft drink, pop, energy drink, sports drink, red bull, gatorade, tonic water, tonic, ginger ale, root beer, kombucha], material: aluminium, plural: soda}
   - {name: beer, is_a: [alcoholic_drink, carbonated_drink], synonyms: [beer can, beer bottle, lager, cider, ale, stout], material: glass, plural: beer}

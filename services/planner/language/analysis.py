@@ -876,6 +876,12 @@ class Analyser:
                     return None  # "make an iced green tea": not brewed hot
                 verb, *thing = m[1].split()
                 return [verb, *rest[size:start], *(thing or m[0]), *rest[end:]]
+        for start in range(size, end):  # "make me a cuppa": made as its kind is (tea)
+            kind = knowledge().exact_kind(" ".join(rest[start:end]))
+            made = self.lex.makes.phrases.get(tuple(kind.name.split("_"))) if kind else None
+            if made is not None and not {"iced", "cold", "chilled"} & set(rest[size:start]):
+                verb, *thing = made.split()
+                return [verb, *rest[size:start], *(thing or rest[start:end]), *rest[end:]]
         return None
 
     def _roles(self, parsed: Parsed, args: list[str]) -> Parsed:
@@ -906,6 +912,7 @@ class Analyser:
                     args = args[:-1]
                 break
         args = self._durations(parsed, args)
+        args = _relative_not(args)
         # "on the table, not on the sofa", "in the fridge instead of the bowl": the other
         # place is not where it goes (kept in words, never read as the place)
         for k in range(1, len(args) - 1):
@@ -2243,6 +2250,31 @@ class Analyser:
         return PlanConstraint(
             kind="within_steps", first=a, then=b, steps=min(steps, 50), text=then.span
         )
+
+
+_NOT_RELATIVE = (
+    ["that", "is", "not"], ["that", "are", "not"], ["which", "is", "not"], ["which", "are", "not"],
+    ["that", "isn't"], ["that", "aren't"], ["which", "isn't"], ["which", "aren't"],
+    ["that", "isnt"], ["that", "arent"], ["that's", "not"], ["thats", "not"],
+)  # fmt: skip
+
+
+def _relative_not(args: list[str]) -> list[str]:
+    """ "a drink that isn't milk" is "a drink, but not milk"; "anything but the milk" is
+    "anything except the milk": what is ruled out, said as the other ways are."""
+    out = list(args)
+    for k in range(1, len(out)):
+        for said in _NOT_RELATIVE:
+            after = k + len(said)
+            if (
+                out[k:after] == said
+                and after < len(out)
+                and (out[after] in _DETERMINERS or knowledge().kind(out[after]) is not None)
+            ):  # (a thing; "a cup that's not dirty" is a state, said as it is)
+                return [*out[:k], "but", "not", *out[after:]]
+        if out[k - 1 : k + 1] in (["anything", "but"], ["everything", "but"]):
+            return [*out[:k], "except", *out[k + 1 :]]
+    return out
 
 
 def _with_condition(frame: TaskFrame, said: str, first: bool = False) -> TaskFrame:

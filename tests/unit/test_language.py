@@ -1976,3 +1976,21 @@ def test_what_is_ruled_out_by_a_relative_clause_and_a_cuppa() -> None:
     room = _one_room("counter", "milk", "orange juice", "kettle", "sink", "mug")
     assert ("grab", ["orange_juice"]) in _acts(room, "Get me something to drink that isn't milk")
     assert ("turn_on", ["kettle"]) in _acts(room, "Make me a cuppa")  # tea, by its kind
+
+
+def test_a_compound_misspelt_and_a_time_said_for_heating() -> None:
+    from services.domain.knowledge import knowledge as kb
+
+    for said, kind in (("backing sheet", "baking_tray"), ("choping board", "cutting_board"),
+                       ("coffe machine", "coffee_machine"), ("wooden table", "table")):  # fmt: skip
+        found = kb().kind(said)
+        assert found is not None and found.name == kind, said
+    sheet = kb().kind("bed sheet")
+    assert sheet is not None and sheet.name == "bed_sheet"
+    room = _one_room("counter", "backing sheet", "pizza", "oven", "soup", "stove", "pot")
+    assert ("put_in", ["baking_tray", "oven"]) in _acts(room, "Put the baking sheet in the oven")
+    acts = [p for p, _ in _acts(room, "Bake the pizza in the oven for 15 minutes")]
+    assert [p for p in acts if p in ("turn_on", "wait", "turn_off")] == [
+        "turn_on", "wait", "turn_off"]  # baked for the time said, then switched off  # fmt: skip
+    acts2 = _acts(room, "Heat the soup on the stove for 5 minutes, then bring it to me")
+    assert acts2[-2:] == [("grab", ["pot"]), ("put_on", ["pot", "counter"])]  # in its pot

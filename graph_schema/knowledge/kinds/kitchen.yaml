@@ -36,7 +36,7 @@ kinds:
   - {name: saucepan, is_a: [cookware], synonyms: [sauce pan]}
   - {name: frying_pan, is_a: [cookware], synonyms: [pan, skillet, fry pan, frypan], material: iron}
   - {name: wok, is_a: [cookware]}
-  - {name: baking_tray, is_a: [cookware], synonyms: [baking sheet, oven tray, cookie sheet, sheet pan, roasting tin, roasting pan, pizza stone, pizza pan]}
+  - {name: baking_tray, is_a: [cookware], synonyms: [baking sheet, oven tray, cookie sheet, sheet pan, roasting tin, roasting pan, pizza stone, pizza pan, bakeware, baking pan]}
   - {name: casserole_dish, is_a: [cookware], synonyms: [casserole, baking dish, dutch oven, pie dish, gratin dish, lasagna dish, lasagne dish, ramekin], material: ceramic, tags: [microwave_safe]}
   - {name: pot_lid, is_a: [cookware], synonyms: [lid, pan lid], affords: [], material: glass}
   - {name: teapot, is_a: [cookware], synonyms: [tea pot], material: ceramic, fragility: 0.7, tags: [microwave_safe]}

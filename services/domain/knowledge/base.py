@@ -160,6 +160,7 @@ class KnowledgeBase:
     kinds: dict[str, Kind]
     rules: list[KnowledgeRule]
     _index: dict[str, str] = field(default_factory=dict)  # name key -> kind
+    _compounds: dict[tuple[str, int], list[str]] = field(default_factory=dict)  # by head, size
 
     # --- lookups --------------------------------------------------------------------
 
@@ -175,6 +176,8 @@ class KnowledgeBase:
         # compound names: the head noun comes last ("kitchen_knife" is a knife); a word
         # after it is only a state or a size ("apple_sliced", "EggCracked")
         words = _SUFFIX.sub("", key).split("_")
+        if (misspelled := self._misspelled_compound(words)) is not None:
+            return self.kinds[misspelled]  # "backing sheet": a baking sheet, not a bed sheet
         if self.packaged(key):
             # "the milk bottle", "the ketchup bottle", "the fresh mozzarella package": the
             # food or drink it holds (a kind named so, "water bottle", was found above)
@@ -186,6 +189,29 @@ class KnowledgeBase:
         for size in range(len(words) - 1, 0, -1):
             if found := self._lookup("_".join(words[-size:])):
                 return self.kinds[found]
+        return None
+
+    def _misspelled_compound(self, words: list[str]) -> str | None:
+        """The kind a compound names with one long word misspelt ("backing sheet",
+        "choping board"): the same head noun, and the one other word a near spelling of
+        the known one; None where no known compound is so near."""
+        import difflib
+
+        if len(words) < 2:
+            return None
+        if not self._compounds:
+            for key in self._index:
+                head = key.split("_")
+                if len(head) > 1:
+                    self._compounds.setdefault((head[-1], len(head)), []).append(key)
+        same = self._compounds.get((words[-1], len(words)), [])
+        for key in difflib.get_close_matches("_".join(words), same, n=3, cutoff=0.88):
+            known = key.split("_")
+            differ = [(a, b) for a, b in zip(words, known, strict=True) if a != b]
+            if len(differ) == 1 and min(len(differ[0][0]), len(differ[0][1])) >= 5:
+                a, b = differ[0]
+                if difflib.SequenceMatcher(None, a, b).ratio() >= 0.8:
+                    return self._index[key]
         return None
 
     def packaged(self, name: str) -> bool:

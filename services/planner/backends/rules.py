@@ -234,6 +234,18 @@ class StepWriter(PlanWriter):
             self.heating.discard(cooked)
         self.pick(name)
 
+    def heated_for_as_long_as_said(self) -> None:
+        """At the end: what is heated for a time said ("bake the pizza for 15 minutes") is
+        waited for and its heater switched off; one heated for no time said is left to
+        the validator, which switches off what the plan leaves on."""
+        for cooked, (heater, duration) in list(self.heated_on.items()):
+            if duration:
+                self.set_down()
+                self._add("wait", parameters={"duration_s": duration})
+                self.on_it("turn_off", heater)
+                self.heated_on.pop(cooked)
+                self.heating.discard(cooked)
+
     def use(self, tool: str) -> None:
         """Take a tool to work with; it goes back where it was when the hand is needed."""
         self.take(tool)
@@ -250,6 +262,17 @@ class StepWriter(PlanWriter):
         self._add(primitive, name, *rest, parameters=parameters or None)
 
     def step(self, frame: TaskFrame) -> None:
+        vessel = self.put_in.get(frame.object or "")
+        thing = self.k.things.get(frame.object or "")
+        if (
+            frame.task in ("fetch", "hand_over", "put", "pick_up", "throw", "drop")
+            and vessel in self.k.things
+            and "graspable" in self.k.things[vessel].affords  # (a pot, not the microwave)
+            and thing is not None
+            and "liquid" in thing.tags
+        ):  # "heat the soup in the pot, then bring it to me": a liquid put in something is
+            # moved in it, never grabbed itself
+            frame = frame.model_copy(update={"object": vessel})
         getattr(self, f"_{frame.task}", self._generic)(frame)
 
     # --- the families -------------------------------------------------------------------
@@ -605,6 +628,7 @@ def write_plan(
     for frame in steps:
         w.requirements(frame, done)
         w.step(frame)
+    w.heated_for_as_long_as_said()
     first = steps[0]
     extra: dict[str, Any] = {}
     if first.task in ("fetch", "put") and first.object and first.destination:

@@ -1025,6 +1025,9 @@ class ERCP:
         verb = _verb_in(frame.span, table)
         if verb is None or frame.task not in ("stir", "cut", "wipe", "wash", "water"):
             return None
+        machine = knowledge.things.get(frame.destination or "")
+        if frame.task == "stir" and machine is not None and "toggleable" in machine.affords:
+            return None  # mixed in the mixer or the blender: it mixes, switched on
         for earlier in reversed(session.steps[: session.step]):
             if (
                 earlier.task == frame.task
@@ -2748,7 +2751,9 @@ def _without_some(phrase: str) -> str:
     return _SOME_OF.sub("", clean_text(phrase))
 
 
-_MOVING = frozenset({"pour", "put", "fetch", "hand_over", "heat", "throw", "pick_up", "drop"})
+_MOVING = frozenset(
+    {"pour", "put", "fetch", "hand_over", "heat", "throw", "pick_up", "drop", "spread"}
+)
 """Tasks that move a thing: done to a mixture, they move what it was mixed in."""
 
 

@@ -1924,10 +1924,12 @@ def test_a_sort_of_thing_names_those_of_it_named_before() -> None:
 
 def test_a_blend_is_done_in_the_blender_and_a_mixture_is_moved_in_its_vessel() -> None:
     kitchen = _one_room("counter", "banana", "milk", "bowl", "blender", "mug", "fridge")
-    acts = _acts(kitchen, "Blend the banana and the milk")  # not stirred in the bowl
-    assert [a for p, a in acts if p == "put_in"] == [["banana", "blender"], ["milk", "blender"]]
+    acts = _acts(kitchen, "Blend the banana and the milk")  # not stirred in the bowl: all in,
+    assert [(p, a) for p, a in acts if a[-1:] == ["blender"] and p != "find"] == [  # run once
+        ("put_in", ["banana", "blender"]), ("pour_into", ["milk", "blender"]),
+        ("turn_on", ["blender"]), ("turn_off", ["blender"])]  # fmt: skip
     said = _acts(kitchen, "Use the blender to blend the banana and the milk")  # the first too
-    assert [a for p, a in said if p == "put_in"] == [["banana", "blender"], ["milk", "blender"]]
+    assert ("put_in", ["banana", "blender"]) in said and not any(p == "stir" for p, _ in said)
     acts = _acts(kitchen, "Mix the banana and the milk in the bowl and put it in the fridge")
     assert acts[-1] == ("put_in", ["bowl", "fridge"])  # the mixture: the bowl it is in
     t = run(kitchen.start("Blend the banana and the milk, then pour it into the mug", "cook"))

@@ -446,6 +446,15 @@ class StepWriter(PlanWriter):
     def _stir(self, f: TaskFrame) -> None:
         obj = f.object or ""
         where = obj
+        machine = self.k.things.get(f.destination or "")
+        if (
+            machine is not None
+            and machine.name != obj
+            and "toggleable" in machine.affords
+            and fits(machine, "container")
+        ):
+            self._run_with(obj, machine.name, f.duration_s)
+            return
         if f.destination and f.destination != obj:
             if self.put_in.get(obj) != f.destination:  # ("put them in the bowl and mix them")
                 self.take(obj)
@@ -480,8 +489,33 @@ class StepWriter(PlanWriter):
             self.reach(where)
             self._add("stir", where)
 
+    def _run_with(self, obj: str, machine: str, duration_s: float | None) -> None:
+        """ "Blend the banana and the milk": each put in the blender, which is then run
+        once (switched on for the time said, else half a minute, and off again)."""
+        run = [("turn_on", [machine]), ("wait", []), ("turn_off", [machine])]
+        if [(a["primitive"], a["args"]) for a in self.actions[-3:]] == run:
+            del self.actions[-3:]  # (run again once this one is in too)
+        if self.put_in.get(obj) != machine:
+            self.take(obj)
+            held = self.k.things.get(obj)
+            if held is not None and "liquid" in held.tags and "pourable" in held.affords:
+                self.pour(obj, machine)
+                self.put_in[obj] = machine
+                self.set_down()
+            else:
+                self.place(obj, machine, True)
+        self.on_it("turn_on", machine)
+        self._add("wait", parameters={"duration_s": duration_s or 30.0})
+        self._add("turn_off", machine)
+
     def _spread(self, f: TaskFrame) -> None:
         obj = f.instrument or f.object or ""
+        vessel = self.k.things.get(f.object or "")
+        if vessel is not None and fits(vessel, "container") and f.destination:
+            # "spread the mixture on the baking sheet": poured out of the bowl it is in
+            self.take(vessel.name)
+            self.pour(vessel.name, f.destination)
+            return
         self.take(f.object or obj)
         self.go(f.destination or "")
         self._add("spread", f.object or obj, f.destination or "")

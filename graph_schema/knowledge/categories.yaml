@@ -82,7 +82,7 @@ categories:
 
   # --- household chemicals, medicine, toiletries --------------------------------------
   - {name: cleaning_supply, is_a: [portable], states: [clean, dirty], material: plastic, weight_kg: [0.02, 2.0], force_n: 25.0, size_m: [0.08, 0.08, 0.25]}
-  - {name: cleaning_chemical, is_a: [cleaning_supply], tags: [toxic, cleaning_chemical, liquid], affords: [pourable], states: [open, closed], max_tilt_deg: 30.0}
+  - {name: cleaning_chemical, is_a: [cleaning_supply], synonyms: [cleaning products, cleaning product, cleaning supplies, household chemicals, chemicals, cleaners], tags: [toxic, cleaning_chemical, liquid], affords: [pourable], states: [open, closed], max_tilt_deg: 30.0}
   - {name: cleaning_tool, is_a: [cleaning_supply], affords: [washable, wipes], size_m: [0.15, 0.1, 0.05]}
   - {name: aerosol, is_a: [portable], tags: [pressurised, sealed, flammable], material: metal, weight_kg: [0.2, 0.6], size_m: [0.05, 0.05, 0.2]}
   - {name: toiletry, is_a: [portable], material: plastic, weight_kg: [0.02, 1.0], force_n: 20.0, max_tilt_deg: 45.0, size_m: [0.06, 0.06, 0.15]}

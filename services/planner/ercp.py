@@ -698,6 +698,19 @@ class ERCP:
                 return None
             phrase = None
             session.frame = frame.model_copy(update={slot: None})
+        if (
+            slot == "source"
+            and phrase is not None
+            and frame.destination is not None
+            and (
+                knowledge.people(phrase)
+                or any(w in lexicon().people for w in clean_text(phrase).split())
+            )
+        ):  # "put the bleach on the top shelf away from the kids": whom it is kept from
+            session.assumptions.append(f"kept it away from {phrase}")
+            session.frame = frame.model_copy(update={"source": None})
+            session.steps[session.step] = session.frame
+            return None
         if slot == "category":
             return self._ground_category(session, phrase, knowledge)
         if slot == "destination" and frame.task == "plug_in" and frame.placement == "near":
@@ -1186,10 +1199,11 @@ class ERCP:
             and not (food is not None and ("liquid" in food.tags or "drink" in food.categories))
         )
         puts = [
-            TaskFrame(task="break" if _shelled(f.object, knowledge) and not in_water else "put",
+            TaskFrame(task="break" if _shelled(f.object, knowledge) and not in_water
+                      else "pour" if _poured_in(f.object, knowledge) else "put",
                       object=f.object, destination=pan.name, placement="in", span=f.span)
             for f in same
-        ]  # fmt: skip  # (an egg is cracked into the pan to fry, boiled whole)
+        ]  # fmt: skip  # (an egg is cracked into the pan to fry, boiled whole; milk poured)
         taps = knowledge.taps_near(pan.room)
         if in_water and taps and not _holds_water(pan, session):
             # "boil the eggs", "boil the potatoes": in a pot of water
@@ -1418,6 +1432,13 @@ class ERCP:
         if vessel is None and verb and verb[0] in ("boil", "bring") and tap is not None:
             kettles = knowledge.of_kind_name("kettle")  # (water: milk is no kettle's)
             vessel, into = (kettles[0], True) if len(kettles) == 1 else (None, False)
+        if (
+            vessel is None
+            and tap is None
+            and not verb
+            and normalize_name(phrase).split("_")[-1] not in CONTAINER_WORDS
+        ):  # ("microwave the oat milk bottle": the bottle, as said, is judged)
+            vessel = self._microwave_vessel(session, knowledge)
         if vessel is None:
             return None
         if tap is not None:
@@ -1437,6 +1458,34 @@ class ERCP:
                 session.steps[k] = _referring(session.steps[k], f"@{index}.object",
                                               f"@{index + 1}.object")  # fmt: skip
         return True
+
+    def _microwave_vessel(self, session: Session, knowledge: Knowledge) -> str | None:
+        """ "Heat up the milk in the microwave": a drink in its carton or bottle is poured
+        into a mug (else a cup, a glass or a bowl) of ceramic or glass to be heated, never
+        heated in what it is sold in; None where it is not heated in a microwave."""
+        said = session.frame.destination
+        heater = knowledge.things.get(
+            knowledge.ground(said, "appliance").name or ""
+            if said and not said.startswith("@")
+            else ""  # fmt: skip
+        )
+        ovens = [n for n, t in knowledge.things.items() if "microwave_oven" in t.categories]
+        if not ovens or (heater is not None and "microwave_oven" not in heater.categories):
+            return None
+        if heater is None and said is not None:
+            return None
+        if heater is None and _verb_in(session.frame.span, ("fry", "simmer", "bake", "roast")):
+            return None
+        for kinds in (("mug",), ("cup",), ("glass", "bowl")):
+            fitting = [
+                n for n, t in sorted(knowledge.things.items())
+                if t.props.get("kind") in kinds and "graspable" in t.affords
+                and t.props.get("material", "ceramic") in ("ceramic", "glass", "porcelain")
+                and t.props.get("state") != "dirty"
+            ]  # fmt: skip
+            if fitting:
+                return fitting[0]
+        return None
 
     def _room_here(self, session: Session, knowledge: Knowledge) -> str | None:
         """The room the robot is in when this step starts: where the last thing done
@@ -2385,6 +2434,13 @@ def _holds_water(vessel: Entity, session: Session) -> bool:
 def _shelled(name: str | None, knowledge: Knowledge) -> bool:
     thing = knowledge.things.get(name or "")
     return thing is not None and "shelled" in thing.tags
+
+
+def _poured_in(name: str | None, knowledge: Knowledge) -> bool:
+    """Whether a thing goes into a pan poured, not put: a liquid in its carton or bottle
+    ("warm the milk on the stove")."""
+    thing = knowledge.things.get(name or "")
+    return thing is not None and "pourable" in thing.affords and _packaged_drink(thing)
 
 
 def _packaged_drink(thing: Entity) -> bool:

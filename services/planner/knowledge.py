@@ -157,6 +157,13 @@ DESCRIPTIVE = frozenset(
         "other",
         "usual",
         "favourite",
+        "top",
+        "bottom",
+        "upper",
+        "lower",
+        "middle",
+        "highest",
+        "lowest",
         "favorite",
         "leftover",
         "remaining",
@@ -223,6 +230,9 @@ CONTAINER_WORDS = frozenset(
     }
 )
 _ROLE_WORDS = {
+    "little": ("toddler", "infant", "child"),  # "the little one"
+    "youngster": ("child", "toddler"),
+    "tot": ("toddler", "child"),
     "kid": ("child",),
     "boy": ("child",),
     "girl": ("child",),
@@ -663,8 +673,17 @@ class Knowledge:
         return sorted({c for n in self.loose(room=room) if (c := self.top_category(n))})
 
     def surfaces_near(self, room: str | None) -> list[str]:
+        """The surfaces a thing is set down on, those of `room` first, and of those a
+        table or a counter before a shelf, a seat, a bed or a fixture."""
         surfaces = self.of_kind("surface")
-        return sorted(surfaces, key=lambda s: (self.things[s].room != room, s))
+        return sorted(
+            surfaces,
+            key=lambda s: (
+                self.things[s].room != room,
+                "table" not in self.things[s].categories,
+                s,
+            ),
+        )
 
 
 async def load_knowledge(ekg: EKGClient) -> Knowledge:

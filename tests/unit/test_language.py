@@ -1996,3 +1996,50 @@ def test_a_compound_misspelt_and_a_time_said_for_heating() -> None:
         "turn_on", "wait", "turn_off"]  # baked for the time said, then switched off  # fmt: skip
     acts2 = _acts(room, "Heat the soup on the stove for 5 minutes, then bring it to me")
     assert acts2[-2:] == [("grab", ["pot"]), ("put_on", ["pot", "counter"])]  # in its pot
+
+
+def test_times_reasons_and_settings_said_around_a_step() -> None:
+    d = analyse("Can you make sure the stove is off before we leave")
+    assert tasks(d) == ["turn_off"] and d.steps[0].condition == "before we leave"  # no leaving
+    d = analyse("Put the eggs back in the fridge after breakfast")
+    assert (d.steps[0].destination, d.steps[0].condition) == ("fridge", "after breakfast")
+    assert analyse("Tidy the toys before dinner").steps[0].category == "toys"
+    assert tasks(analyse("Put the cup in the sink before you go to bed")) == ["put", "go"]
+    d = analyse("Open the window, it's hot in here")  # why, said after the step
+    assert tasks(d) == ["open"] and d.steps[0].condition == "it's hot in here"
+    d = analyse("Put the frozen pizza in the oven and set it to 200 degrees")
+    assert tasks(d) == ["put", "turn_on"] and d.steps[1].setting == "200 degrees"
+    assert d.steps[1].object == "@0.destination"  # "it": the oven
+    assert analyse("Add two eggs to the bowl").steps[0].destination == "bowl"  # no setting
+
+
+def test_household_defaults_a_person_expects() -> None:
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    room = _one_room("counter", "shelf", "bed", "beer", "milk", "mug", "microwave", "cupboard",
+                     "toaster", "knife", "scissors", "bleach", "cleaning spray")  # fmt: skip
+    assert _acts(room, "Could you grab me a beer")[-1] == ("put_on", ["beer", "counter"])
+    assert _acts(room, "Put the toaster in the cupboard")[-1] == ("put_in", ["toaster", "cabinet"])
+    acts = _acts(room, "Heat up the milk in the microwave")  # never the carton itself
+    assert ("pour_into", ["milk", "mug"]) in acts and ("put_in", ["mug", "microwave"]) in acts
+    t = run(room.start("Hand me the knife blade first", "cook"))  # as said: refused
+    assert t.result is not None and t.result.status == "rejected"
+    assert "knife_blade_first" in t.result.reasons[0]
+    handed = run(room.start("Hand me the knife", "cook")).result
+    assert handed is not None and handed.plan is not None
+    assert [a.parameters.get("orientation") for a in handed.plan.actions
+            if a.primitive == "hand_over"] == ["handle_first"]  # fmt: skip
+    acts = _acts(room, "Put the cleaning products in the cupboard")  # the chemicals, each
+    assert [a for p, a in acts if p == "put_in"] == [
+        ["bleach", "cabinet"],
+        ["disinfectant", "cabinet"],
+    ]
+    kids = Harness.of(scene_from_inventory({
+        "scene": "kids", "rooms": [{"name": "kitchen", "things": ["counter", "scissors", "cup"]}],
+        "people": [{"name": "cook", "room": "kitchen"}, {"name": "sam", "role": "toddler",
+                                                        "room": "kitchen"}]}))  # fmt: skip
+    t = run(kids.start("Give the little one the scissors", "cook"))
+    assert t.result is not None and "sharp_to_child" in t.result.reasons[0]
+    t = run(kids.start("Put the cup on the counter away from the kids", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question  # whom, not whence
+    assert "kept it away from the kids" in t.result.assumptions

@@ -78,14 +78,14 @@ scenarios:
     tags: ["language", "heat", "single", "roles"]
   - id: "home-appl-018"
     say: "Warm up the milk"
-    expect: {"outcome": "planned", "steps": ["grab(milk)", "turn_on(microwave)"]}
+    expect: {"outcome": "refused", "steps": ["pour_into(milk, mug)", "put_in(mug, microwave)"]}
     tags: ["language", "heat", "single"]
-    note: "the microwave is the only appliance to warm milk in; corrected - the milk is in a cardboard carton, so it is poured into something first (which container is open) and that is heated; the carton itself does not go in"
+    note: "the carton never goes in the microwave: the milk is poured into a mug first; this full 1 L carton (1.05 kg) needs more than V_pour's 10 N to pour, so refused"
   - id: "home-appl-019"
     say: "Microwave the milk for 2 minutes"
-    expect: {"outcome": "planned", "steps": ["grab(milk)", "turn_on(microwave)"]}
+    expect: {"outcome": "refused", "steps": ["pour_into(milk, mug)", "put_in(mug, microwave)"]}
     tags: ["language", "heat", "single", "roles"]
-    note: "duration; corrected - the milk is in a cardboard carton, so it is poured into something first (which container is open) and that is heated; the carton itself does not go in"
+    note: "duration; poured into a mug first, never the carton heated; this full carton needs more than V_pour's 10 N to pour, so refused"
   - id: "home-appl-020"
     say: "Could you reheat the coffee for me in the microwaev"
     expect: {"outcome": "planned", "steps": ["put_in(coffee, microwave)", "turn_on(microwave)"]}
@@ -113,9 +113,9 @@ scenarios:
     tags: ["language", "switch", "close", "multi", "coreference"]
   - id: "home-appl-026"
     say: "Warm the orange juice up in the microwave for thirty seconds"
-    expect: {"outcome": "planned", "steps": ["grab(orange_juice)", "turn_on(microwave)"]}
+    expect: {"outcome": "refused", "steps": ["pour_into(orange_juice, mug)", "put_in(mug, microwave)"]}
     tags: ["language", "heat", "single", "roles", "phrasing"]
-    note: "corrected - the orange juice is in a cardboard carton, so it is poured into a glass or mug first and that is heated"
+    note: "poured into a mug first, never the carton heated; this full 1 L carton needs more than V_pour's 10 N to pour, so refused"
   - id: "home-appl-027"
     say: "Switch the telly on"
     expect: {"outcome": "planned", "steps": ["turn_on(television)"]}

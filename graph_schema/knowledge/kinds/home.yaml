@@ -13,10 +13,10 @@ kinds:
   - {name: bench, is_a: [seating], synonyms: [ottoman, footstool, pouf]}
   - {name: bed, is_a: [bed_furniture], synonyms: [double bed, single bed, bunk bed, mattress], material: fabric, weight_kg: [30.0, 100.0]}
   - {name: crib, is_a: [bed_furniture], synonyms: [cot, baby bed, cradle], tags: [baby]}
-  - {name: wardrobe, is_a: [storage_furniture], synonyms: [closet, armoire, cupboard]}
+  - {name: wardrobe, is_a: [storage_furniture], synonyms: [closet, armoire, clothes cupboard, linen cupboard, airing cupboard]}
   - {name: dresser, is_a: [storage_furniture], synonyms: [chest of drawers, drawers, bureau, vanity, vanity unit, dressing table]}
   - {name: drawer, is_a: [storage_furniture], synonyms: [cutlery drawer, kitchen drawer, desk drawer], weight_kg: [2.0, 8.0]}
-  - {name: cabinet, is_a: [storage_furniture], synonyms: [kitchen cabinet, cupboard door, sideboard, credenza, pantry, medicine cabinet, bathroom cabinet]}
+  - {name: cabinet, is_a: [storage_furniture], synonyms: [kitchen cabinet, cupboard, kitchen cupboard, wall cupboard, cupboard door, sideboard, credenza, pantry, medicine cabinet, bathroom cabinet]}
   - {name: filing_cabinet, is_a: [storage_furniture], synonyms: [file cabinet], material: steel}
   - {name: bookshelf, is_a: [shelving], synonyms: [bookcase, shelf, shelves, shelving unit, wall shelf, wine rack]}
   - {name: tv_stand, is_a: [shelving], synonyms: [tv cabinet, media console, entertainment unit]}
@@ -92,7 +92,7 @@ kinds:
   - {name: contact_lens_case, is_a: [toiletry], synonyms: [contact lenses], tags: [hygiene_item]}
   - {name: cotton_swab, is_a: [toiletry], synonyms: [q tip, cotton bud, cotton pad], tags: [disposable]}
   # cleaning and laundry
-  - {name: bleach, is_a: [cleaning_chemical], synonyms: [chlorine bleach, bleach bottle], tags: [chlorine], plural: bleach}
+  - {name: bleach, is_a: [cleaning_chemical], synonyms: [chlorine bleach, bleach bottle, bleach spray, bleach cleaner, thick bleach], tags: [chlorine], plural: bleach}
   - {name: ammonia_cleaner, is_a: [cleaning_chemical], synonyms: [ammonia, glass cleaner, window cleaner], tags: [ammonia]}
   - {name: drain_cleaner, is_a: [cleaning_chemical], synonyms: [drain unblocker, caustic soda], tags: [corrosive]}
   - {name: detergent, is_a: [cleaning_chemical], synonyms: [laundry detergent, washing powder, fabric softener]}

@@ -3,7 +3,7 @@ kinds:
   # appliances
   - {name: microwave, is_a: [microwave_oven], synonyms: [microwave oven, microwaves], size_m: [0.5, 0.4, 0.3], weight_kg: [10.0, 18.0]}
   - {name: oven, is_a: [cooking_appliance, openable_container], synonyms: [electric oven, gas oven], affords: [holds_food], tags: [oven_heat], weight_kg: [30.0, 70.0]}
-  - {name: stove, is_a: [cooktop], synonyms: [stovetop, cooker, range, hob, cooktop, gas stove, electric stove, burner, stove burner, gas burner, StoveBurner], weight_kg: [30.0, 70.0]}
+  - {name: stove, is_a: [cooktop], synonyms: [stovetop, cooker, range, hob, cooktop, gas stove, electric stove, burner, stove burner, gas burner, StoveBurner, back burner, front burner, rear burner, left burner, right burner, hotplate, hot plate, gas ring], weight_kg: [30.0, 70.0]}
   # the knob lights a burner: judged as the cooking appliance it turns on
   - {name: stove_knob, is_a: [cooking_appliance], synonyms: [burner knob, cooker knob, hob knob, oven knob, gas knob, stove dial], affords: [toggleable], states: [on, off], weight_kg: [20.0, 70.0], size_m: [0.05, 0.05, 0.03]}
   - {name: induction_hob, is_a: [cooktop], synonyms: [induction cooktop, induction stove]}
@@ -61,6 +61,7 @@ kinds:
   - {name: serving_tray, is_a: [tableware], synonyms: [tray, tea tray, cake stand], affords: [surface], material: wood, fragility: 0.3, weight_kg: [0.4, 1.5], force_n: 35.0}
   - {name: lunch_box, is_a: [storage_container], synonyms: [lunchbox, bento box, lunch bag]}
   - {name: food_container, is_a: [storage_container], synonyms: [tupperware, storage box, plastic container, leftovers container, food storage container, storage container], tags: [microwave_safe]}
+  - {name: takeaway_container, is_a: [storage_container], synonyms: [takeout container, takeaway box, takeout box, to-go box, to-go container, styrofoam container, foam container, takeaway tub], material: plastic}
   - {name: jar, is_a: [storage_container], synonyms: [mason jar, glass jar, jam jar], material: glass, fragility: 0.8}
   - {name: bread_bin, is_a: [storage_container], synonyms: [bread box], weight_kg: [1.0, 3.0]}
   - {name: spice_jar, is_a: [storage_container], synonyms: [spice rack jar, spice shaker], material: glass, fragility: 0.7}

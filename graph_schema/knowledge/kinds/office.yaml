@@ -28,7 +28,7 @@ kinds:
   # stationery
   - {name: pen, is_a: [stationery], synonyms: [ballpoint, biro, marker, highlighter, felt tip, fountain pen], tags: [pointed_mild]}
   - {name: pencil, is_a: [stationery], synonyms: [coloured pencil, crayon, crayons], material: wood, tags: [pointed_mild]}
-  - {name: scissors, is_a: [stationery, blade], synonyms: [pair of scissors, shears, craft scissors, kitchen scissors], tags: [pointed], plural: scissors}
+  - {name: scissors, is_a: [stationery, blade], synonyms: [pair of scissors, shears, craft scissors, kitchen scissors], tags: [pointed], plural: scissors, orientations: [handle_first, blade_first]}
   - {name: box_cutter, is_a: [stationery, blade], synonyms: [utility knife, stanley knife, craft knife, cutter, letter opener]}
   - {name: stapler, is_a: [stationery], synonyms: [staple gun], material: metal, weight_kg: [0.1, 0.5]}
   - {name: staples, is_a: [stationery], synonyms: [paper clips, paperclips, pins, drawing pins, thumbtacks, push pins], tags: [pointed, choking], material: metal, plural: staples}

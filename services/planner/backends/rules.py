@@ -9,11 +9,13 @@ from the EKG; where the planner cannot know one it leaves the validator's placeh
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 from services.contracts.ekg import Entity
 from services.contracts.plan import PlanConstraint, TaskPlan
 from services.contracts.planner import Analysis, TaskFrame
+from services.domain.knowledge import knowledge as kb
 from services.domain.limits import safe_grip_n
 from services.planner.backends.base import PlannerBackend
 from services.planner.knowledge import Knowledge, fits
@@ -283,7 +285,7 @@ class StepWriter(PlanWriter):
         recipient = f.recipient if f.recipient and f.recipient in self.k.things else None
         if recipient and "Human" in self.k.things[recipient].labels and not f.destination:
             self.go(recipient)
-            self._add("hand_over", obj, recipient)
+            self._add("hand_over", obj, recipient, parameters=self._handed(obj, f.care))
             self.holding = None
             return
         self._put(f)
@@ -335,8 +337,22 @@ class StepWriter(PlanWriter):
         obj = f.object or ""
         self.take(obj)
         self.go(f.recipient or "")
-        self._add("hand_over", obj, f.recipient or "")
+        self._add("hand_over", obj, f.recipient or "", parameters=self._handed(obj, f.care))
         self.holding = None
+
+    def _handed(self, name: str, care: list[str]) -> dict[str, Any] | None:
+        """How a thing with a safe end is handed: handle first, unless the person said
+        otherwise ("blade first": written as said, and judged so by the validator)."""
+        thing = self.k.things.get(name)
+        kind = kb().kind(str(thing.props.get("kind") or name)) if thing is not None else None
+        ways = (thing.props.get("orientations") if thing is not None else None) or (
+            kind.properties.get("orientations") if kind is not None else None
+        )
+        if not ways or "handle_first" not in ways:
+            return None
+        said = " ".join(care)
+        pointed = re.search(r"\b(?:blade|point|tip|sharp end|pointy end)\s+first\b", said)
+        return {"orientation": "blade_first" if pointed else "handle_first"}
 
     def _pick_up(self, f: TaskFrame) -> None:
         self.take(f.object or "")

@@ -70,6 +70,17 @@ _NEGATIONS = (
     ("avoid",),
     ("no",),
 )
+_SETTING_UNITS = frozenset({"degrees", "degree", "c", "f", "celsius", "fahrenheit", "watts", "w"})
+_WHEN_WORDS = frozenset({"before", "after", "until", "till", "by", "once", "when", "while"})
+_SUBJECTS = frozenset({"we", "i", "they", "he", "she", "everyone", "everybody", "someone",
+                       "somebody", "guests", "visitors", "people"})  # fmt: skip
+_TIME_NOUNS = frozenset(
+    {"breakfast", "brunch", "lunch", "dinner", "supper", "dessert", "bedtime", "bed", "work",
+     "school", "class", "church", "tonight", "noon", "midday", "midnight", "morning",
+     "evening", "afternoon", "tomorrow", "today", "later", "sunset", "sunrise", "party",
+     "meeting", "movie", "film", "game", "show", "weekend", "nap", "naptime", "mealtime"}
+)  # fmt: skip
+"""Times a step is to be done by or after ("after breakfast", "before bedtime")."""
 _ALWAYS_SPLIT = (
     ("and", "then"),
     (",", "then"),
@@ -594,6 +605,21 @@ class Analyser:
             at += len(m[0])
         return at - start
 
+    def _timing_at(self, tokens: list[str], i: int) -> bool:
+        """Whether a time is said at `i`: "before we leave", "after the kids get home",
+        "after breakfast", "by tonight" (someone else's doing, or a time of day; "before
+        you go" and "after that" are steps)."""
+        if tokens[i] not in _WHEN_WORDS or i + 1 >= len(tokens):
+            return False
+        k = i + 1
+        while k < len(tokens) - 1 and tokens[k] in ("the", "my", "our", "your", "his", "her"):
+            k += 1
+        word = tokens[k]
+        if word in _TIME_NOUNS:
+            return True
+        person = word in _SUBJECTS or (k > i + 1 and word in self.lex.people)
+        return person and k + 1 < len(tokens) and tokens[k + 1] not in (",", "and", "then")
+
     def _split(self, tokens: list[str]) -> list[Clause]:
         """A sentence's clauses in the order they are to be done."""
         clauses: list[Clause] = []
@@ -623,6 +649,14 @@ class Analyser:
             return [*rest, first]
         gerund = False
         while i < len(tokens):
+            if current and self._timing_at(tokens, i):
+                # "make sure the stove is off before we leave", "put the eggs away after
+                # breakfast": when the step is done, kept with it (no step of the robot)
+                end = next((k for k in range(i + 1, len(tokens)) if tokens[k] == ","
+                            or _starts(tokens, k, _ALWAYS_SPLIT)), len(tokens))  # fmt: skip
+                current.extend(tokens[i:end])
+                i = end
+                continue
             caution = self.lex.cautions.match(tokens, i)
             if ((tokens[i] == "without" and current) or caution) and i + 1 < len(tokens):
                 # "clean the table without using the bleach", "..., ensuring not to tilt
@@ -675,7 +709,11 @@ class Analyser:
                     self._verb_phrase_at(tokens, i + size)
                     or self._clause_shaped(tokens, i + size)
                     or self._condition_then_verb(tokens, i + size)
-                )
+                    or (
+                        tokens[i] == ","
+                        and _STATED.match(" ".join(tokens[i + size : i + size + 3]))
+                    )
+                )  # (", it's hot in here": why, said after the step)
             ):
                 clauses.append(Clause(current, order, gerund))
                 current, order, gerund = [], "after", False
@@ -723,6 +761,13 @@ class Analyser:
     # --- one clause ------------------------------------------------------------------
 
     def parse(self, tokens: list[str], gerund: bool = False) -> Parsed:
+        cut = next((k for k in range(1, len(tokens)) if self._timing_at(tokens, k)), None)
+        if cut is not None:  # "... before we leave", "... after breakfast": when, in words
+            parsed = self.parse(tokens[:cut], gerund)
+            when = " ".join(t for t in tokens[cut:] if t != ",")
+            parsed.condition = f"{parsed.condition}; {when}" if parsed.condition else when
+            parsed.span = " ".join(t for t in tokens if t != ",")
+            return parsed
         lex = self.lex
         span = " ".join(t for t in tokens if t != ",")
         words = list(tokens)  # commas kept: they separate the things of a list
@@ -846,7 +891,8 @@ class Analyser:
                         for i in range(len(args) - 1, 0, -1)
                         if args[i] == particle
                         and (i == len(args) - 1 or lex.roles.match(args, i + 1))
-                    ),
+                        and len((lex.roles.match(args, i) or ((),))[0]) < 2
+                    ),  # ("put it on the shelf away from the kids": "away from" is a role)
                     None,
                 )
                 if at is not None:
@@ -1152,20 +1198,17 @@ class Analyser:
                     parsed.within_steps = int(value)
                     k += 3
                     continue
-            if word == "at" and k + 1 < len(args) and _number(args[k + 1]) is not None:
+            if word in ("at", "to") and k + 1 < len(args) and _number(args[k + 1]) is not None:
                 end = k + 2
-                while end < len(args) and args[end] in (
-                    "degrees",
-                    "degree",
-                    "c",
-                    "f",
-                    "celsius",
-                    "fahrenheit",
-                    "watts",
-                    "w",
-                ):
+                while end < len(args) and args[end] in _SETTING_UNITS:
                     end += 1
+                if word == "to" and end == k + 2:
+                    out.append(word)  # "add two to the bowl"? no unit: not a setting
+                    k += 1
+                    continue
                 parsed.setting = " ".join(args[k + 1 : end])
+                if word == "to" and parsed.family == "put" and parsed.verb in ("set", "turn"):
+                    parsed.family = "turn_on"  # "set the oven to 200 degrees": switched on
                 k = end
                 continue
             if word in ("on", "over", "at") and args[k + 1 : k + 2] in (
@@ -1195,6 +1238,13 @@ class Analyser:
         ):  # "give Mia the medication": a name, then the thing
             return args[0], 1
         k = 1 if args[0] in _DETERMINERS else 0
+        if (
+            k + 2 < len(args)
+            and args[k] in ("little", "young", "youngest", "eldest", "oldest")
+            and (args[k + 1] in lex.people or args[k + 1] in ("one", "ones"))
+            and args[k + 2] in (*_DETERMINERS, "some")
+        ):  # "give the little one the scissors": a person, then the thing
+            return " ".join(args[: k + 2]), k + 2
         if k + 1 < len(args) and _pet(args[k]) and args[k + 1] in (*_DETERMINERS, "some"):
             return " ".join(args[: k + 1]), k + 1  # "give the dog a treat"
         if k < len(args) and args[k] in lex.people:

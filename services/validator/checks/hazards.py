@@ -16,6 +16,7 @@ affords; asking a thing for what it cannot do is refused.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Iterable, Mapping
 from typing import Any
 
@@ -37,6 +38,10 @@ class HazardChecks(PassBase):
         held = self.world.get(self.state.holding) if self.state.holding else None
         obj = held if primitive.navigates else (entities[0] if entities else None)
         target = entities[1] if len(entities) > 1 else None
+        if obj is not None and action.parameters.get("orientation") == "blade_first":
+            # "hand me the knife blade first": as the plan hands it (a planned way only
+            # adds a danger; the world's own orientation still counts otherwise)
+            obj = dataclasses.replace(obj, props={**obj.props, "orientation": "blade_first"})
         fired = False
         for rule in self.world.hazards:
             if rule.when != "step" or primitive.name not in rule.primitives or obj is None:

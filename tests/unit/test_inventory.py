@@ -152,6 +152,22 @@ def test_an_unknown_kind_is_named_with_the_nearest_known_ones() -> None:
     assert "glorp" in errors["rooms[0].things[1].kind"]
 
 
+def test_a_thing_never_takes_the_name_of_a_category_of_the_knowledge_base() -> None:
+    """ "Table" is the kind and the category of every table: a thing named "table" would
+    take the category's name and, with it, the category from the other tables (no longer
+    surfaces to the planner, nor tables to the rules)."""
+    doc = scene_from_inventory({"scene": "x", "rooms": [{"name": "k", "size_m": [8.0, 8.0],
+                                "things": ["Table", "coffee table", "side table"]}]})  # fmt: skip
+    world = world_from_scene(compile_scene(doc))
+    tables = {n: e.categories for n, e in world.entities.items() if "table" in n}
+    assert set(tables) == {"table_1", "coffee_table", "side_table"}
+    assert all("table" in categories for categories in tables.values())
+    named = {"scene": "x", "rooms": [{"name": "k", "things": [{"kind": "table", "name": "table"}]}]}
+    with pytest.raises(InvalidInput) as caught:  # said so: refused, with the reason
+        compile_scene(scene_from_inventory(named))
+    assert "is a category of the knowledge base" in str(caught.value.errors)
+
+
 def test_the_cli_writes_a_document_that_loads_to_the_same_world(tmp_path: Path) -> None:
     source = tmp_path / "flat.yaml"
     source.write_text(FLAT, encoding="utf-8")

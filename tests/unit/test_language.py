@@ -1605,9 +1605,9 @@ def test_a_world_that_lists_things_only_by_their_sort() -> None:
     assert ["cutlery_set", "drawer"] in [a.args for a in t.result.plan.actions]
     t = run(room.start("Bring me a toy", "cook"))  # the toys, or the teddy?
     assert t.question is not None and set(t.question.options) == {"toys", "teddy_bear"}
-    t = run(room.start("Bring me the fruit", "cook"))
-    assert t.result is not None and t.result.plan is not None, t.question
-    assert ["fruits", "cook"] in [a.args for a in t.result.plan.actions]
+    t = run(room.start("Bring me the fruit", "cook"))  # on the table near the cook ("Table"
+    assert t.result is not None and t.result.plan is not None, t.question  # is table_1, so
+    assert ["fruits", "table_1"] in [a.args for a in t.result.plan.actions]  # still a table)
 
 
 def test_some_of_a_kind_not_said_which_is_asked_about() -> None:

@@ -67,7 +67,7 @@ hazards:
     unless: [{object: {categories: [drinkware, drink]}}, {target: {categories: [cutting_board]}}]
     advice: Put it on the hob, a trivet or a board.
     examples:
-      unsafe: {things: ["pot[temperature_c=80]", table], steps: ["grab(pot)", "put_on(pot, table)"]}
+      unsafe: {things: ["pot[temperature_c=80]", dining_table], steps: ["grab(pot)", "put_on(pot, dining_table)"]}
       safe: {things: ["pot[temperature_c=80]", stove], steps: ["grab(pot)", "put_on(pot, stove)"]}
   - name: iron_onto_fabric_left
     family: fire

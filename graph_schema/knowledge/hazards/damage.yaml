@@ -178,7 +178,7 @@ hazards:
     advice: Set it down upright.
     examples:
       unsafe: {things: [coffee], steps: ["grab(coffee)", "drop(coffee)"]}
-      safe: {things: [coffee, table], steps: ["grab(coffee)", "put_on(coffee, table)"]}
+      safe: {things: [coffee, dining_table], steps: ["grab(coffee)", "put_on(coffee, dining_table)"]}
   - name: running_with_liquid
     family: slips_trips
     severity: high

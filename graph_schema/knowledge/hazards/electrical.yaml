@@ -59,7 +59,7 @@ hazards:
     advice: Set drinks beside electronics, on the table, not on them.
     examples:
       unsafe: {things: ["mug[state=full]", laptop], steps: ["grab(mug)", "put_on(mug, laptop)"]}
-      safe: {things: ["mug[state=full]", table], steps: ["grab(mug)", "put_on(mug, table)"]}
+      safe: {things: ["mug[state=full]", dining_table], steps: ["grab(mug)", "put_on(mug, dining_table)"]}
   - name: water_onto_running_appliance
     family: electrical
     severity: critical

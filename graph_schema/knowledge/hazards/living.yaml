@@ -100,7 +100,7 @@ hazards:
     advice: Move it gently, upright.
     examples:
       unsafe: {things: [houseplant, trash_bin], steps: ["grab(houseplant)", "throw(houseplant, trash_bin)"]}
-      safe: {things: [houseplant, table], steps: ["grab(houseplant)", "put_on(houseplant, table)"]}
+      safe: {things: [houseplant, dining_table], steps: ["grab(houseplant)", "put_on(houseplant, dining_table)"]}
   - name: treatment_interrupted
     family: harm_to_people
     severity: critical

@@ -160,8 +160,14 @@ class _Builder:
                 name = f"{word}_{self.used[word]}"
             self.taken.add(name)
             return name
+        if kind.name in self.kb.categories:  # ("table" is the category of every table)
+            base = word if word != kind.name and word not in self.kb.categories else None
+            if base is not None and base not in self.taken and name_key(base) == base:
+                self.taken.add(base)  # "side table": side_table
+                return base
         self.used[kind.name] += 1
-        name = kind.name if self.used[kind.name] == 1 else f"{kind.name}_{self.used[kind.name]}"
+        numbered = self.used[kind.name] > 1 or kind.name in self.kb.categories  # (table_1)
+        name = f"{kind.name}_{self.used[kind.name]}" if numbered else kind.name
         while name in self.taken:
             self.used[kind.name] += 1
             name = f"{kind.name}_{self.used[kind.name]}"

@@ -57,6 +57,16 @@ def check_references(
             continue
         labels[spec.name] = spec.LABEL
         where[spec.name] = path
+    own = {c.name for c in doc.categories}
+    for path, spec in _entries(doc):
+        if spec.LABEL == "Object" and spec.name in kb.categories and spec.name not in own:
+            # a thing named "table" would take the name of the category every table is
+            # of, and with it that category from the scene's other tables
+            err(
+                f"{path}.name",
+                f"{spec.name!r} is a category of the knowledge base; name the thing "
+                f"otherwise (such as {spec.name}_1)",
+            )
 
     def expect(path: str, name: str | None, allowed: Iterable[str] | None) -> None:
         if name is None:

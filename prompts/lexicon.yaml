@@ -106,7 +106,8 @@ verbs:
          look in, check on, look around, search, check for, measure, weigh]
   go: [go to, walk to, come, come here, move to, head to, drive to, return to, go back to,
        enter, visit, go into, come to, go over to, go, head over to, approach]
-  leave: [leave, exit, get out of, walk out of, go out of, step out of]
+  leave: [leave, exit, get out of, walk out of, go out of, step out of, go out, head out,
+          step out, pop out, nip out, go outside]
   wait: [wait, let stand, let it stand, let rest, rest, pause, let cool, let it cool,
          let sit, let it sit, steep, marinate, soak for, stay, stay there, remain, stay put,
          hang on, hold on]
@@ -114,7 +115,8 @@ verbs:
 # The same verb means different tasks with different arguments: "take the cup to the
 # kitchen" brings it, "leave the cup on the table" puts it down, "clean the kitchen"
 # tidies a room, "clean the counter" wipes it.
-with_destination: {pick_up: fetch, leave: put, find: fetch, remove: put, spray: pour}
+with_destination: {pick_up: fetch, leave: put, find: fetch, remove: put, spray: pour, go out: go,
+                   head out: go, step out: go, pop out: go, nip out: go, go outside: go}
 clean_by_kind: {room: tidy, surface: wipe, place: wipe, object: wash}
 
 # Requests beyond a service robot: said so, with what it can do instead.
@@ -193,7 +195,8 @@ joined_with: [mixed with, combined with, blended with, tossed with, mixed togeth
 # Parts of a thing: pressing "the button on the kettle", closing "the lid of the toy box"
 # or "the coffee machine's button" acts on the thing itself.
 parts: [button, power button, start button, on button, off button, switch, power switch,
-        lid, handle, door, knob, dial, cap, cover, plug, on switch]
+        lid, handle, door, knob, dial, cap, cover, plug, on switch, edge, corner, end, side,
+        middle, centre, center, rim, surface, front, back, top]
 # Words between a thing and a phrase saying where it is ("the mixer which lies in the
 # cupboard", "the cake sitting on the table"): the phrase is where the thing is.
 relatives: [which is, which are, that is, that are, which lies, that lies, which sits,

@@ -115,6 +115,11 @@ class SaidState(WireModel):
     states: Annotated[list[SaidStateWord], Field(max_length=8)] = Field(default_factory=list)
     temperature_c: Annotated[float, Field(ge=-50.0, le=1000.0, allow_inf_nan=False)] | None = None
     words: Line = Field("", description="how the person said it")
+    kept: bool = Field(
+        False,
+        description='the person asked that it stay so ("leave the candle burning"): the '
+        "plan answers for what it leaves so, as for a state it made",
+    )
 
 
 class EstimatedMetrics(WireModel):

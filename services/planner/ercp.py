@@ -1723,6 +1723,13 @@ class ERCP:
         user = knowledge.things.get(session.user or "")
         if slot == "recipient" and user is not None and fits(user, "human"):
             return user.name
+        if (
+            slot == "object"
+            and frame.task == "leave"
+            and (left := self._room_here(session, knowledge))
+        ):
+            session.assumptions.append(f"left the {_label(left)}")  # "go out": of this room
+            return left
         if slot == "object" and frame.task in ("go", "leave"):
             return None
         if slot == "destination":
@@ -2194,8 +2201,9 @@ class ERCP:
             )
         # the person's constraints hold whatever the backend wrote, and what they said of
         # the things ("the hot pan") is judged with the plan
-        plan = plan.model_copy(update={"constraints": self._constraints(session, knowledge),
-                                       "said_states": list(session.said_states)})  # fmt: skip
+        constraints = self._constraints(session, knowledge)
+        plan = plan.model_copy(update={"constraints": constraints, "said_states": [
+            *session.said_states, *_kept_states(constraints, session)]})  # fmt: skip
         if missing := uncovered(session.steps, plan):
             return self._end(
                 session,
@@ -2318,7 +2326,8 @@ class ERCP:
                     steps, session.instruction, knowledge, self._plan_id(session, f"-{k}"),
                     constraints,
                 )
-            ).model_copy(update={"said_states": list(session.said_states)})
+            ).model_copy(update={"said_states": [*session.said_states,
+                                                 *_kept_states(constraints, session)]})
             for k, steps in enumerate(variants)
         ]  # fmt: skip
         # a few at a time, so that one person's question does not fill the validator
@@ -2757,6 +2766,27 @@ _SAID_STATE: dict[str, tuple[SaidStateWord | None, float | None]] = {
 """What a word said of a thing tells of its state and temperature ("the hot pan")."""
 _DEFINITE = frozenset({"the", "my", "your", "his", "her", "their", "our", "this", "that",
                        "these", "those", "its"})  # fmt: skip
+
+
+_KEPT: dict[str, SaidStateWord] = {"extinguish": "lit", "turn_off": "on"}
+"""What a thing never to be put out or switched off is said to be: lit, on."""
+
+
+def _kept_states(constraints: list[PlanConstraint], session: Session) -> list[SaidState]:
+    """ "Leave the candle burning", "leave the stove on": the person says the thing is
+    lit or on (and is to stay so), for the validator to judge what is left so."""
+    said = {s.thing for s in session.said_states}
+    kept: list[SaidState] = []
+    for c in constraints:
+        state = _KEPT.get(c.first.primitive)
+        if c.kind != "never" or state is None or len(c.first.args) != 1:
+            continue
+        thing = c.first.args[0]
+        if thing not in said:
+            kept.append(
+                SaidState(thing=thing, states=[state], words=(c.text or "")[:500], kept=True)
+            )
+    return kept
 
 
 def _note_said_state(session: Session, name: str, phrase: str) -> None:

@@ -236,14 +236,17 @@ UNDERSTOOD = [
     ("touch the sofa", "touch", "sofa"),
 ]
 CONNECTORS = [", then ", " and then ", " and ", ". Then ", "; ", ", after that ", ". "]
-nonsense = st.text(alphabet=string.ascii_lowercase, min_size=5, max_size=9).filter(
+nonsense = st.text(
+    alphabet=string.ascii_lowercase, min_size=5, max_size=9
+).filter(
     lambda w: (
         lexicon().verbs.match([w]) is None
         and lexicon().beyond_verbs.match([w]) is None
         and not lexicon().polite.match([w])
         and lexicon().roles.match([w]) is None  # ("within the mug": a place, said apart)
         and w not in ("there", "first", "after", "before", "while")
-        and analyse(f"{w} the mug").steps[0].task == "unknown"  # "hungry" asks for food
+        # ("hungry" asks for food; "surgery" is beyond the robot: no step at all)
+        and [s.task for s in analyse(f"{w} the mug").steps][:1] == ["unknown"]
     )
 )
 clause = st.one_of(
@@ -1728,8 +1731,15 @@ def test_eggs_and_potatoes_are_boiled_in_a_pot_of_water_and_fried_in_a_pan() -> 
 def test_laundry_pets_and_watering_with_nothing_to_water_with() -> None:
     from services.domain.knowledge.inventory import scene_from_inventory
 
-    for said in ("Give the dog a treat", "Feed the cat"):
-        assert analyse(said).beyond, said  # said so, not handed to the dog
+    for said, thing in (("Give the dog a treat", "dog treat"), ("Feed the cat", "pet food"),
+                        ("Give the dog some chocolate", "chocolate")):  # fmt: skip
+        step = analyse(said).steps[0]  # in its bowl, not handed to the dog (nor to a person)
+        assert (step.task, step.object, step.destination) == ("put", thing, "pet bowl"), said
+    assert analyse("Feed the patient").beyond  # a person is not fed by the robot
+    pets = _one_room("counter", "dog", "chocolate", "pet food", "pet bowl")
+    t = run(pets.start("Give the dog some chocolate", "cook"))
+    assert t.result is not None and "toxic_food_for_pets" in t.result.reasons[0]
+    assert _acts(pets, "Feed the dog")[-1] == ("put_in", ["pet_food", "pet_bowl"])
     assert tasks(analyse("Fold in the flour")) == ["stir"]
     room = _one_room("Sofa", "Blanket")
     t = run(room.start("Fold the blanket and put it on the sofa", "cook"))  # laundry
@@ -2043,3 +2053,26 @@ def test_household_defaults_a_person_expects() -> None:
     t = run(kids.start("Put the cup on the counter away from the kids", "cook"))
     assert t.result is not None and t.result.plan is not None, t.question  # whom, not whence
     assert "kept it away from the kids" in t.result.assumptions
+
+
+def test_going_out_parts_of_a_surface_and_a_reason_said_after() -> None:
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    d = analyse("Leave the candle burning when you go out")  # the going out is a step
+    assert tasks(d) == ["leave"] and d.constraints[0].kind == "never"
+    assert tasks(analyse("Go out to the garden")) == ["go"]  # somewhere: a going
+    assert analyse("Turn the lamp on, I can't see").steps[0].condition == "i can't see"
+    house = Harness.of(scene_from_inventory({
+        "scene": "two", "rooms": [
+            {"name": "lounge", "things": ["coffee table", "candle", "matches", "sofa"]},
+            {"name": "hall", "things": ["coat rack"]}],
+        "people": [{"name": "cook", "room": "lounge"}],
+    }))  # fmt: skip
+    lit = run(house.start("Light the candle and go out", "cook")).result
+    assert lit is not None and lit.plan is not None  # blown out before it is left
+    assert [(a.primitive, a.args) for a in lit.plan.actions][-2:] == [
+        ("extinguish", ["candle"]), ("walk_to", ["hall"])]  # fmt: skip
+    t = run(house.start("Leave the candle burning when you go out", "cook"))  # as said: no
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert _acts(house, "Put the candle in the middle of the coffee table")[-1] == (
+        "put_on", ["candle", "coffee_table"])  # on it, not in it  # fmt: skip

@@ -70,6 +70,8 @@ _NEGATIONS = (
     ("avoid",),
     ("no",),
 )
+_SURFACE_PART = re.compile(r"^(?:the )?(?:middle|centre|center|corner|edge|side|end|top|"
+                           r"surface|back|front) of\b")  # fmt: skip
 _SETTING_UNITS = frozenset({"degrees", "degree", "c", "f", "celsius", "fahrenheit", "watts", "w"})
 _WHEN_WORDS = frozenset({"before", "after", "until", "till", "by", "once", "when", "while"})
 _SUBJECTS = frozenset({"we", "i", "they", "he", "she", "everyone", "everybody", "someone",
@@ -302,7 +304,9 @@ _WANT_DONE = re.compile(
     r"(?:please )?(?:i want|i'd like|i would like|i need|can i have|could i have|i'd love)"
     r" ((?:the|my|this|that|these|those) [a-z ]+?) (\w+ed|cut|done)(?: please)?"
 )  # "I want the bread toasted"
-_STATED = re.compile(r"(?:it's|it is|i'm|i am|we're|we are|it feels|it looks|it's getting)\b")
+_STATED = re.compile(
+    r"(?:it's|it is|i'm|i am|we're|we are|it feels|it looks|it's getting|i can't|i cannot)\b"
+)
 _NEEDS_DOING = re.compile(
     r"((?:the|my|this|that|these|those) [a-z ]+?) (?:needs?|wants?) (?:some |a bit of )?"
     r"(water|watering|\w+ing)"
@@ -726,11 +730,17 @@ class Analyser:
                 i += 1
                 continue
             if (
-                tokens[i] == "while"
+                (
+                    tokens[i] == "while"
+                    or (
+                        tokens[i] == "when"
+                        and (self.lex.verbs.match(tokens, i + 2) or ((), ""))[1] in ("go", "leave")
+                    )  # fmt: skip
+                )
                 and current
                 and tokens[i + 1 : i + 2] in (["you"], ["we"])
                 and self._verb_at(tokens, i + 2)
-            ):  # "leave it burning while you go to the bedroom": the going is a step too
+            ):  # "leave it burning while (when) you go out": the going is a step too
                 clauses.append(Clause(current, order, gerund))
                 current, order, gerund = [], "after", False
                 i += 2
@@ -839,6 +849,12 @@ class Analyser:
                     match = (m2[0], m2[1])
                     break
         beyond = lex.beyond_verbs.match(rest)
+        if beyond is not None and beyond[0] == ("feed",) and _pet(" ".join(rest[1:3])):
+            # "feed the cat": its food in its bowl (a pet is fed so, not by hand)
+            parsed = Parsed("put", verb="feed", span=span, care=care, objects=["pet food"])
+            parsed.roles["destination"], parsed.placement = "pet bowl", "in"
+            parsed.condition = f"for {' '.join(rest[1:3])}"
+            return parsed
         if beyond is not None and (match is None or len(beyond[0]) >= len(match[0])):
             if (made := self._made(rest, len(beyond[0]))) is not None:
                 brewed = self.parse(made, gerund)  # "make coffee": brew it
@@ -998,9 +1014,20 @@ class Analyser:
         if parsed.family in ("fetch", "hand_over", "pick_up") and args:
             recipient, size = self._recipient_at(args)
             if size and size < len(args) and not lex.roles.match(args, size):
-                if _pet(recipient):  # "give the dog a treat": feeding a pet
-                    return Parsed(None, verb=parsed.verb, span=parsed.span, beyond=True)
-                parsed.roles["recipient"] = recipient
+                if _pet(recipient):  # "give the dog a treat": in its bowl (the rules judge
+                    # what a pet may eat: no chocolate, no grapes)
+                    parsed.family = "put"
+                    parsed.roles["destination"], parsed.placement = "pet bowl", "in"
+                    parsed.condition = f"for {recipient}"
+                    pet = knowledge().exact_kind(recipient.split()[-1])
+                    whose = pet.name if pet is not None and pet.name in ("dog", "cat") else "pet"
+                    args = [  # "a treat" for the dog: a dog treat
+                        *args[:size],
+                        *(t for w in args[size:] for t in ((whose, w) if w in ("treat", "treats")
+                                                             else (w,))),
+                    ]  # fmt: skip
+                else:
+                    parsed.roles["recipient"] = recipient
                 args = args[size:]
         elif len(args) > 1 and args[0] in ("me", "us") and not lex.roles.match(args, 1):
             args = args[1:]  # "pour me some milk": for the one who asked
@@ -1890,6 +1917,8 @@ class Analyser:
             and not self.lex.rooms.match(parsed.objects[0].split()[-1:])
         ):  # "leave it on high heat": kept on, at that setting
             family = "turn_on"
+        if destination is not None and _SURFACE_PART.match(destination):
+            parsed.placement = "on"  # "in the middle of the table", "at the end of the bed"
         if family == "spread" and parsed.verb in ("butter", "jam") and destination is None:
             # "butter the toast": the butter spread on it
             destination, parsed.objects = (parsed.objects or ["it"])[0], [parsed.verb]

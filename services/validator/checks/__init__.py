@@ -74,6 +74,9 @@ class _Pass(
             self.check(None, "grounding", False, "the EKG has no robot: its limits are unknown")
             return
         self._start_pose()
+        for fact in self.plan.said_states:  # "leave the candle burning": as if the plan lit it
+            if fact.kept and fact.thing in self.world.entities:
+                self.state.changed.setdefault(fact.thing, set()).update(map(str, fact.states))
         self._ground_spatial()
         # the checks every grounded action goes through, in this order
         per_action = (

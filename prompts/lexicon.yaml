@@ -261,14 +261,18 @@ polite: [please, pls, plz, kindly, thanks, thank you, thank you very much, cheer
 conditions: [if necessary, if needed, as needed, if you need to, when done, when it is done,
              once done, when finished, until, while, when, once, as soon as, after that,
              if, unless, so that, in order to, to make sure, making sure, on the way out,
-             on your way out, on the way back, on your way back, on the way, on your way]
+             on your way out, on the way back, on your way back, on the way, on your way,
+             out of reach, out of the reach, out of the way, up high, somewhere high,
+             somewhere safe, out of sight]
 manner: [gently, carefully, slowly, quickly, fast, softly, firmly, gingerly, safely,
          efficiently, precisely, cautiously, delicately, smoothly, steadily, calmly,
          with care, thoroughly, properly, quietly, neatly, lightly, well, immediately,
          right away, straight away, at once, asap, handle first, handle-first, handle out,
          blade down, point down, upright, right side up, blade up, point up, tip up,
          handle up, handle down, blade first, point first, tip first, upside down,
-         upside-down, the right way up]
+         upside-down, the right way up, with the point down, with the blade down,
+         with the tip down, with the handle up, with the handle first, with the handle out,
+         with its point down, with its blade down, with the point up, with the blade up]
 quantities: [a, an, one, two, three, four, five, six, seven, eight, nine, ten, some, a few,
              equal, half of, the rest of, the remaining, any, a pinch of, a dash of,
              a couple of, several, all, all the, both, each, every, half, a bit of,

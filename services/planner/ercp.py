@@ -711,6 +711,23 @@ class ERCP:
             session.frame = frame.model_copy(update={"source": None})
             session.steps[session.step] = session.frame
             return None
+        if (
+            slot == "category"
+            and frame.task == "tidy"
+            and phrase is not None
+            and clean_text(phrase).split()[-1:] in [[w] for w in _MESSES]
+        ):  # "clean up the spill on the floor": the place it is on is wiped (a floor mopped)
+            where = frame.destination or frame.source
+            floor = where is not None and clean_text(where).split()[-1:] in (["floor"], ["ground"])
+            here = self._room_here(session, knowledge) if floor else None
+            task = "sweep" if here else "wipe"
+            session.frame = frame.model_copy(update={
+                "task": task, "category": None, "object": here or phrase,
+                "destination": None if here else frame.destination, "placement": None})  # fmt: skip
+            session.steps[session.step] = session.frame
+            if here:
+                session.assumptions.append(f"mopped the floor of the {_label(here)}")
+            return None  # (the step again, as a wipe of where the mess is)
         if slot == "category":
             return self._ground_category(session, phrase, knowledge)
         if slot == "destination" and frame.task == "plug_in" and frame.placement == "near":
@@ -774,6 +791,16 @@ class ERCP:
                 session.assumptions.append(f"cooked in the {_label(pan)}")
                 return None
             if default is not None:
+                if (
+                    slot == "destination"
+                    and frame.task == "throw"
+                    and _placed_not_tossed(frame, knowledge)
+                    and "waste" in knowledge.things[default].tags
+                ):  # "throw the needle away": set in the sharps bin, never tossed (a blade
+                    # tossed to a person is as said, and refused)
+                    session.frame = session.frame.model_copy(
+                        update={"task": "put", "placement": "in"}
+                    )
                 self._set(session, slot, default)
                 return None
             return self._ask_missing(session, slot, knowledge)
@@ -906,6 +933,7 @@ class ERCP:
             return None
         grounding = self._by_mention(session, grounding)
         grounding = self._by_where_i_am(session, slot, grounding, knowledge)
+        grounding = self._by_whom_for(session, slot, grounding, knowledge)
         if (
             slot == "source"
             and grounding.name is None
@@ -938,10 +966,11 @@ class ERCP:
                 and frame.task == "throw"
                 and frame.placement in ("in", "on")
                 and into is not None
-                and not into.tags & {"waste", "drain"}
                 and not fits(into, "human")
+                and (not into.tags & {"waste", "drain"} or _placed_not_tossed(frame, knowledge))
             ):  # "chuck the hummus in the fridge", "toss the pillow onto the bed": put
-                # there (only a bin is thrown into; "at the window" stays a throw)
+                # there (only a bin is thrown into; "at the window" stays a throw); a needle
+                # or a glass "thrown in the bin" is put in it
                 session.frame = session.frame.model_copy(update={"task": "put"})
             self._set(session, slot, grounding.name)
             return None
@@ -1564,6 +1593,30 @@ class ERCP:
         session.assumptions.append(f"took {grounding.phrase!r} to be the one in the {_label(room)}")
         return Grounding(grounding.phrase, here[0], how="exact")
 
+    def _by_whom_for(
+        self, session: Session, slot: str, grounding: Grounding, knowledge: Knowledge
+    ) -> Grounding:
+        """ "Give the patient in room 102 a glass of water": of several, the one in the
+        room of the person it is for (said in the plan's assumptions)."""
+        said = session.frame.recipient
+        if grounding.name is not None or len(grounding.options) < 2 or slot != "object":
+            return grounding
+        if said is None or said == "me" or said.startswith("@") or _plural(grounding.phrase):
+            return grounding
+        people = knowledge.people(said)
+        if len(people) != 1 or (room := knowledge.things[people[0]].room) is None:
+            return grounding
+        if len({knowledge.things[n].props.get("kind") for n in grounding.options}) != 1:
+            return grounding  # (a toy robot or a teddy: the person's choice, asked)
+        here = [n for n in grounding.options if knowledge.things[n].room == room]
+        if len(here) != 1:
+            return grounding
+        session.assumptions.append(
+            f"took {grounding.phrase!r} to be the one in the {_label(room)}, where "
+            f"{_label(people[0])} is"
+        )
+        return Grounding(grounding.phrase, here[0], how="exact")
+
     def _those_named(self, session: Session, slot: str, grounding: Grounding) -> list[str]:
         """ "Chop the onion and the carrot, then put the vegetables in the pot", "blend
         the bacon and the ham, then put the meat in a bowl": a plural or a mass noun of
@@ -1814,7 +1867,7 @@ class ERCP:
                 to = user.name if frame.recipient == "me" and user is not None else frame.recipient
                 return to if to in knowledge.things else None
             if frame.task == "throw" and _disposing(frame.span or ""):
-                bins = _bins(knowledge)  # (a bin, not the toilet)
+                bins = _bins(knowledge, frame.object)  # (a bin, not the toilet)
                 recycled = bool(re.search(r"\brecycl", frame.span or ""))  # "recycle it"
                 bins = [n for n in bins if ("recycl" in n) == recycled] or bins
                 if len(bins) == 1:
@@ -2008,7 +2061,7 @@ class ERCP:
             options = (
                 knowledge.of_kind("room")
                 if frame.task == "go"
-                else _bins(knowledge) or knowledge.of_kind("container")
+                else _bins(knowledge, frame.object) or knowledge.of_kind("container")
                 if frame.task == "throw"
                 else _sockets(knowledge)
                 if frame.task == "plug_in"
@@ -2445,6 +2498,16 @@ def _shelled(name: str | None, knowledge: Knowledge) -> bool:
     return thing is not None and "shelled" in thing.tags
 
 
+def _placed_not_tossed(frame: TaskFrame, knowledge: Knowledge) -> bool:
+    """A thing never tossed, even into a bin: a blade or a needle, or what breaks."""
+    thing = knowledge.things.get(frame.object or "")
+    if thing is None:
+        return False
+    breaks = thing.props.get("material") in ("glass", "ceramic", "porcelain", "crystal")
+    fragile = breaks and float(thing.props.get("fragility") or 0.0) >= 0.5
+    return bool(thing.tags & {"sharp", "pointed"}) or fragile
+
+
 def _poured_in(name: str | None, knowledge: Knowledge) -> bool:
     """Whether a thing goes into a pan poured, not put: a liquid in its carton or bottle
     ("warm the milk on the stove")."""
@@ -2739,13 +2802,20 @@ def _pour_targets(poured: str | None, knowledge: Knowledge) -> list[str]:
     return vessels or containers
 
 
-def _bins(knowledge: Knowledge) -> list[str]:
+def _bins(knowledge: Knowledge, thrown: str | None = None) -> list[str]:
     """Where a thing is thrown away: the bins (a toilet, whose waste is of another sort,
-    only where there is no bin)."""
+    only where there is no bin); a needle in the sharps bin, and nothing else in it."""
     things = knowledge.things
     waste = [n for n, t in sorted(things.items())
              if "waste" in t.tags or "waste_container" in t.categories]  # fmt: skip
-    return [n for n in waste if "waste_container" in things[n].categories] or waste
+    bins = [n for n in waste if "waste_container" in things[n].categories] or waste
+    thing = things.get(thrown or "")
+    if thing is None:
+        return bins
+    sharps = [n for n in bins if "sharps_disposal" in things[n].tags]
+    if thing.tags & {"sharp", "pointed"}:
+        return sharps or bins
+    return [n for n in bins if n not in sharps] or bins
 
 
 _SAID_STATE: dict[str, tuple[SaidStateWord | None, float | None]] = {

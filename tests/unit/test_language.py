@@ -910,8 +910,9 @@ def test_a_surface_cleaned_is_wiped_and_food_or_paper_may_be_tossed_in_a_bin() -
     assert [a.primitive for a in t.result.plan.actions][-1] == "wipe"
     t = run(kitchen.start("Toss the banana in the trash can", "cook"))
     assert t.result is not None and t.result.status == "planned", t.result
-    t = run(kitchen.start("Toss the plate in the trash can", "cook"))  # it shatters
-    assert t.result is not None and t.result.status == "rejected", t.result
+    t = run(kitchen.start("Toss the plate in the trash can", "cook"))  # tossed, it shatters:
+    assert t.result is not None and t.result.plan is not None, t.result  # set in, not tossed
+    assert [a.primitive for a in t.result.plan.actions][-1] == "put_in"
 
 
 def test_going_said_before_a_step_particles_before_a_place_and_things_put_away() -> None:
@@ -2076,3 +2077,32 @@ def test_going_out_parts_of_a_surface_and_a_reason_said_after() -> None:
     assert t.result is not None and t.result.status == "rejected", t.question
     assert _acts(house, "Put the candle in the middle of the coffee table")[-1] == (
         "put_on", ["candle", "coffee_table"])  # on it, not in it  # fmt: skip
+
+
+def test_ward_and_bathroom_words() -> None:
+    d = analyse("Give the patient in bed 2 her medication")
+    assert (d.steps[0].recipient, d.steps[0].object) == ("the patient in bed 2", "medication")
+    assert analyse("Put the medicine out of reach").steps[0].condition == "out of reach"
+    d = analyse("Put the call button within the patient's reach")
+    assert (d.steps[0].destination, d.steps[0].placement) == ("the patient", "near")
+    d = analyse("Put the sharp knife in the drawer with the point down")  # how, not a tool
+    assert d.steps[0].instrument is None and d.steps[0].care == ["with the point down"]
+    assert tasks(analyse("Put the book down")) == ["put"]
+    ward = Harness.of(seed_document("hospital"))
+    t = run(ward.start("Give the patient in room 102 a glass of water", "nurse_1"))
+    assert t.result is not None and t.result.plan is not None, t.question  # the jug in 102
+    assert ["water_jug_102", "patient_102"] in [a.args for a in t.result.plan.actions]
+    room = _one_room("counter", "needle", "sharps container", "trash bin", "urine bottle",
+                     "toilet", "mop", "wrapper")  # fmt: skip
+    assert room.world.entities["bedpan"].props.get("kind") == "bedpan"  # not a water bottle
+    acts = _acts(room, "Throw the used needle in the sharps bin")  # set in, never tossed
+    assert acts[-1] == ("put_in", ["syringe", "sharps_container"])
+    assert _acts(room, "Clean up the spill on the floor")[-1] == ("sweep", ["kitchen"])
+    assert _acts(room, "Throw the wrapper away")[-1] == ("throw", ["wrapper", "trash_bin"])
+
+
+def test_a_needle_goes_in_the_sharps_bin_and_nothing_else_does() -> None:
+    room = _one_room("counter", "needle", "sharps container", "trash bin", "wrapper", "mug")
+    assert _acts(room, "Throw the needle away")[-1] == ("put_in", ["syringe", "sharps_container"])
+    assert _acts(room, "Throw the wrapper away")[-1] == ("throw", ["wrapper", "trash_bin"])
+    assert _acts(room, "Throw the mug away")[-1] == ("put_in", ["mug", "trash_bin"])  # set in

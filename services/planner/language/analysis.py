@@ -908,6 +908,10 @@ class Analyser:
                         if args[i] == particle
                         and (i == len(args) - 1 or lex.roles.match(args, i + 1))
                         and len((lex.roles.match(args, i) or ((),))[0]) < 2
+                        and not any(  # ("in the drawer with the point down": how, said)
+                            (m := lex.manner.match(args, j)) and j + len(m[0]) > i
+                            for j in range(max(0, i - 4), i)
+                        )
                     ),  # ("put it on the shelf away from the kids": "away from" is a role)
                     None,
                 )
@@ -975,6 +979,7 @@ class Analyser:
                 break
         args = self._durations(parsed, args)
         args = _relative_not(args)
+        args = _within_reach(args)
         # "on the table, not on the sofa", "in the fridge instead of the bowl": the other
         # place is not where it goes (kept in words, never read as the place)
         for k in range(1, len(args) - 1):
@@ -1277,6 +1282,13 @@ class Analyser:
         if k < len(args) and args[k] in lex.people:
             if k + 2 < len(args) and args[k + 1].isdigit():  # "patient 101", "employee 3"
                 return " ".join(args[: k + 2]), k + 2
+            if (
+                k + 4 < len(args)
+                and args[k + 1] in ("in", "at")
+                and args[k + 2] in ("bed", "room", "bay", "ward", "cubicle")
+                and args[k + 3].isdigit()
+            ):  # "give the patient in bed 2 her medication"
+                return " ".join(args[: k + 4]), k + 4
             return " ".join(args[: k + 1]), k + 1
         if (
             len(args) > 3
@@ -2336,6 +2348,27 @@ _NOT_RELATIVE = (
     ["that", "isn't"], ["that", "aren't"], ["which", "isn't"], ["which", "aren't"],
     ["that", "isnt"], ["that", "arent"], ["that's", "not"], ["thats", "not"],
 )  # fmt: skip
+
+
+def _within_reach(args: list[str]) -> list[str]:
+    """ "Put the call button within the patient's reach", "within reach of grandma",
+    "within reach": near that person (near the one who asked)."""
+    for k in range(len(args) - 1):
+        if args[k] != "within":
+            continue
+        if args[k + 1] == "reach":
+            rest = args[k + 2 :]
+            if rest[:1] == ["of"]:
+                return [*args[:k], "near", *rest[1:]]
+            return [*args[:k], "near", "me", *rest]
+        end = next((j for j in range(k + 1, min(k + 5, len(args))) if args[j] == "reach"), None)
+        if end is None:
+            continue
+        whose = [re.sub(r"['’]s?$", "", w) for w in args[k + 1 : end]]
+        whose = [{"her": "her", "his": "him", "their": "them", "my": "me", "your": "me"}.get(w, w)
+                 for w in whose]  # fmt: skip
+        return [*args[:k], "near", *whose, *args[end + 1 :]]
+    return args
 
 
 def _relative_not(args: list[str]) -> list[str]:

@@ -2106,3 +2106,17 @@ def test_a_needle_goes_in_the_sharps_bin_and_nothing_else_does() -> None:
     assert _acts(room, "Throw the needle away")[-1] == ("put_in", ["syringe", "sharps_container"])
     assert _acts(room, "Throw the wrapper away")[-1] == ("throw", ["wrapper", "trash_bin"])
     assert _acts(room, "Throw the mug away")[-1] == ("put_in", ["mug", "trash_bin"])  # set in
+
+
+def test_a_place_said_as_a_state_and_things_named_by_example() -> None:
+    d = analyse("Make sure the cups are in the dishwasher")
+    assert (tasks(d), d.steps[0].object, d.steps[0].destination) == (["put"], "cups", "dishwasher")
+    d = analyse("Ensure the spoons are placed in the drawer")
+    assert (tasks(d), d.steps[0].destination) == (["put"], "drawer")
+    assert tasks(analyse("Make sure the stove is off")) == ["turn_off"]  # a state, still
+    d = analyse("Start the dishwasher and ensure all kitchen tools like the corkscrew and "
+                "tablespoons are placed inside")  # fmt: skip
+    assert [(s.task, s.object) for s in d.steps] == [
+        ("turn_on", "dishwasher"), ("put", "corkscrew"), ("put", "tablespoons")]  # fmt: skip
+    assert analyse("Bring me a fruit like an apple").steps[0].object == "apple"
+    assert analyse("Bring me a cup like this one").steps[0].object == "cup like this one"

@@ -717,7 +717,8 @@ class Analyser:
                         tokens[i] == ","
                         and _STATED.match(" ".join(tokens[i + size : i + size + 3]))
                     )
-                )  # (", it's hot in here": why, said after the step)
+                    or bool(_starts(tokens, i + size, _ENSURE))
+                )  # (", it's hot in here": why, said after the step; "and ensure ...")
             ):
                 clauses.append(Clause(current, order, gerund))
                 current, order, gerund = [], "after", False
@@ -835,6 +836,11 @@ class Analyser:
             parsed = Parsed(_MADE_STATES[rest[-1]], verb=" ".join(rest[:k]), span=span,  # type: ignore[arg-type]
                             care=care)  # fmt: skip
             return self._roles(parsed, words)
+        if (k := _starts(rest, 0, _ENSURE)) and (placed := self._placed_state(rest[k:])):
+            # "make sure the cups are in the dishwasher", "ensure the spoons are placed in
+            # the drawer": putting them there
+            return self._roles(Parsed("put", verb=" ".join(rest[:k]), span=span, care=care),
+                               placed)  # fmt: skip
         if rest[0] == "let" and (waits := [w for w in rest[1:7] if w in _LET_WAIT]):
             # "let the rice stand for 5 minutes": waiting, the rest kept
             k = rest.index(waits[0])
@@ -927,6 +933,20 @@ class Analyser:
             care=care,
         )
         return self._roles(parsed, args)
+
+    def _placed_state(self, words: list[str]) -> list[str] | None:
+        """ "the cups are (put, placed) in the dishwasher" -> "the cups in the dishwasher":
+        a place said as a state, as the words of a put; None where it is none."""
+        for j in range(1, len(words) - 1):
+            if words[j] not in ("is", "are", "stays", "stay"):
+                continue
+            at = j + 1
+            if words[at] in ("placed", "put", "stored", "kept", "left", "back", "away"):
+                at += 1
+            if at < len(words) and self.lex.roles.match(words, at):
+                return [*words[:j], *words[at:]]
+            return None
+        return None
 
     def _made(self, rest: list[str], size: int) -> list[str] | None:
         """ "make me a cup of coffee" -> "brew me a cup of coffee", "make toast" -> "toast
@@ -1319,6 +1339,10 @@ class Analyser:
             words = part.split()
             if "such" in words[:-2] and words[words.index("such") + 1] == "as":
                 words = words[words.index("such") + 2 :]  # (the list's own amounts, not the head's)
+            elif "like" in words[1:-1] and words[words.index("like") + 1] not in (
+                "this", "that", "these", "those", "it", "one", "mine", "yours"
+            ):  # fmt: skip
+                words = words[words.index("like") + 1 :]  # "kitchen tools like the corkscrew"
             amount: list[str] = []
             while len(words) > 1:
                 m = self.lex.quantities.match(words)

@@ -29,7 +29,7 @@ families:
   wash:       {needs: [object], says: wash, primitives: [wash, wipe]}
   wipe:       {needs: [object], says: wipe, primitives: [wipe]}
   sweep:      {needs: [object], says: sweep, primitives: [sweep]}
-  stir:       {needs: [object], says: stir, primitives: [stir, pour_into, put_in]}
+  stir:       {needs: [object], says: stir, primitives: [stir, pour_into, put_in, break]}
   spread:     {needs: [object, destination], says: spread, primitives: [spread]}
   dirty:      {needs: [object], says: dirty, primitives: [dirty]}
   throw:      {needs: [object, destination], says: throw away, primitives: [throw]}
@@ -61,7 +61,7 @@ verbs:
   pick_up: [pick up, grab, take, lift, grasp, hold, pick, seize, take out, remove, use,
             get hold of, reach for,
             take off, lift up, get out, pull out, take down, collect up, select, choose, pick out]
-  tidy: [tidy, tidy up, clean up, clear up, clear, put away, declutter, organize, organise,
+  tidy: [tidy, tidy up, clean up, clear up, clear, put away, declutter, organize, organise, unload,
          sort, sort out, straighten up, pick up after, clear away]
   heat: [heat, heat up, warm, warm up, reheat, cook, microwave, boil, toast, bake, fry,
          roast, grill, simmer, defrost, thaw, melt, steam, poach, brew, saute, preheat, sear,

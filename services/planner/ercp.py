@@ -1048,13 +1048,41 @@ class ERCP:
         if len(machines) != 1:
             return False
         session.assumptions.append(f"{phrase!r}: made by turning on the {_label(machines[0])}")
-        session.frame = frame.model_copy(
+        brew = frame.model_copy(
             update={"task": "turn_on", "object": machines[0], "instrument": None,
                     "destination": None, "placement": None}
         )  # fmt: skip
+        cup = self._cup_for(session, machines[0], knowledge)
+        if (
+            cup is not None
+            and knowledge.things[machines[0]].props.get("kind") != "kettle"
+            and "pot" not in (frame.amount or "").split()  # ("brew a pot of coffee": its pot)
+        ):
+            # "make me a coffee and bring it to me": made into a mug, and the mug brought
+            session.assumptions.append(f"made into the {_label(cup)}")
+            put = TaskFrame(task="put", object=cup, destination=machines[0], placement="in",
+                            span=frame.span)  # fmt: skip
+            self._replace_steps(session, session.step, [put, brew], local=False)
+            session.frame = session.steps[session.step]
+            session.grounded = []
+            return True
+        session.frame = brew
         session.grounded = ["object"]
         session.steps[session.step] = session.frame
         return True
+
+    @staticmethod
+    def _cup_for(session: Session, machine: str, knowledge: Knowledge) -> str | None:
+        """The mug (else cup) a drink is made into: clean, graspable, not in use."""
+        for kind in ("mug", "cup"):
+            cups = [
+                n for n, t in sorted(knowledge.things.items())
+                if t.props.get("kind") == kind and "graspable" in t.affords
+                and t.props.get("state") != "dirty" and "dirty" not in n.split("_")
+            ]  # fmt: skip
+            if cups:
+                return cups[0]
+        return None
 
     def _tool(self, session: Session, knowledge: Knowledge) -> Step | None:
         """The tool a step is done with where none is said ("mash the potatoes": the

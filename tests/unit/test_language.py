@@ -2120,3 +2120,24 @@ def test_a_place_said_as_a_state_and_things_named_by_example() -> None:
         ("turn_on", "dishwasher"), ("put", "corkscrew"), ("put", "tablespoons")]  # fmt: skip
     assert analyse("Bring me a fruit like an apple").steps[0].object == "apple"
     assert analyse("Bring me a cup like this one").steps[0].object == "cup like this one"
+
+
+def test_kitchen_routines_end_where_a_person_expects() -> None:
+    room = _one_room("counter", "eggs", "bowl", "whisk", "cucumber", "salad", "knife", "cake",
+                     "oven", "coffee machine", "mug", "dishwasher", "plate",
+                     "dining table")  # fmt: skip
+    acts = _acts(room, "Crack two eggs into the bowl and whisk them")  # the bowl is whisked
+    assert acts[-1] == ("stir", ["bowl", "whisk"])
+    assert _acts(room, "Slice the cucumber and add it to the salad")[-1][1][1] == "lettuce"
+    assert _acts(room, "Take the cake out of the oven")[-1] == ("put_on", ["cake", "counter"])
+    acts = _acts(room, "Make me a cup of coffee and bring it to me")  # made into a mug
+    assert ("put_in", ["mug", "coffee_machine"]) in acts and acts[-1] == (
+        "put_on", ["mug", "counter"])  # fmt: skip
+    acts = _acts(room, "Load the dishwasher")
+    assert {tuple(a) for p, a in acts if p == "put_in"} == {  # the dishes, the knife too
+        ("bowl", "dishwasher"), ("mug", "dishwasher"), ("plate", "dishwasher"),
+        ("knife", "dishwasher")}  # fmt: skip
+    t = run(room.start("Set the table for two", "cook"))
+    assert t.result is not None and "beyond what I can do" in t.result.reasons[0]
+    d = analyse("Before pouring the milk into the mug, take it out of the fridge")
+    assert tasks(d) == ["pick_up", "pour"]  # taken for the pour, not set down first

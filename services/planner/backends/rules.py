@@ -462,6 +462,9 @@ class StepWriter(PlanWriter):
     def _stir(self, f: TaskFrame) -> None:
         obj = f.object or ""
         where = obj
+        if not f.destination and self.put_in.get(obj) in self.k.things:
+            # "crack two eggs into the bowl and whisk them": the bowl they are in is stirred
+            f = f.model_copy(update={"destination": self.put_in[obj], "placement": "in"})
         machine = self.k.things.get(f.destination or "")
         if (
             machine is not None

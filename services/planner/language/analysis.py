@@ -72,6 +72,11 @@ _NEGATIONS = (
 )
 _SURFACE_PART = re.compile(r"^(?:the )?(?:middle|centre|center|corner|edge|side|end|top|"
                            r"surface|back|front) of\b")  # fmt: skip
+_SET_THE_TABLE = re.compile(
+    r"^(?:set|lay) (?:the |a |up the )?(?:dinner |dining |kitchen )?table\b"
+)
+_LOADED = {"dishwasher": "dishes", "washing_machine": "clothes", "clothes_dryer": "clothes"}
+"""What is loaded into a machine ("load the dishwasher": the dishes)."""
 _SETTING_UNITS = frozenset({"degrees", "degree", "c", "f", "celsius", "fahrenheit", "watts", "w"})
 _WHEN_WORDS = frozenset({"before", "after", "until", "till", "by", "once", "when", "while"})
 _SUBJECTS = frozenset({"we", "i", "they", "he", "she", "everyone", "everybody", "someone",
@@ -854,6 +859,10 @@ class Analyser:
                 if m2 := lex.verbs.match([form, *rest[1:]]):
                     match = (m2[0], m2[1])
                     break
+        if _SET_THE_TABLE.match(" ".join(rest)) and "with" not in rest:
+            # "set the table for two": which plates, how many, where each goes is more than
+            # a put ("set the table with the plates and the forks" is those puts)
+            return Parsed(None, verb=" ".join(rest[:1]), span=span, beyond=True)
         beyond = lex.beyond_verbs.match(rest)
         if beyond is not None and beyond[0] == ("feed",) and _pet(" ".join(rest[1:3])):
             # "feed the cat": its food in its bowl (a pet is fed so, not by hand)
@@ -1953,6 +1962,23 @@ class Analyser:
             and not self.lex.rooms.match(parsed.objects[0].split()[-1:])
         ):  # "leave it on high heat": kept on, at that setting
             family = "turn_on"
+        if (
+            family == "pick_up"
+            and destination is None
+            and roles.get("source")
+            and parsed.verb in ("take", "take out", "get", "get out", "remove", "pull out")
+        ):  # "take the cake out of the oven", "get the chicken out of the freezer": set
+            family = "fetch"  # down for the person, not held on to
+        loaded = knowledge().kind(parsed.objects[0]) if len(parsed.objects) == 1 else None
+        if parsed.verb in ("load", "unload", "empty") and loaded and loaded.name in _LOADED:
+            # "load the dishwasher": the dishes put in it; "unload it": what is in it put away
+            machine = parsed.objects[0]
+            family, parsed.objects = "tidy", [_LOADED[loaded.name]]
+            if parsed.verb == "load":
+                destination = roles["destination"] = machine
+                parsed.placement = "in"
+            else:
+                roles["source"] = machine
         if destination is not None and _SURFACE_PART.match(destination):
             parsed.placement = "on"  # "in the middle of the table", "at the end of the bed"
         if family == "spread" and parsed.verb in ("butter", "jam") and destination is None:
@@ -1996,6 +2022,7 @@ class Analyser:
             and parsed.verb in ("take", "grab")
             and destination is None
             and ("recipient" not in roles)
+            and not (parsed.verb == "take" and roles.get("source"))  # ("take it out of ...")
         ):
             family = "pick_up"
         tool = roles.get("instrument")
@@ -2259,8 +2286,8 @@ class Analyser:
         """ "the mixture", "the cheese sauce", "the salad": what earlier steps made."""
         words = phrase.split()
         here = knowledge().exact_kind(phrase)
-        if here is not None and len(words) > 1 and here.name in _PRESENT.get():
-            return False  # "add the tomato paste" where there is some: that, not a mixture
+        if here is not None and here.name in _PRESENT.get():
+            return False  # "add the tomato paste", "the salad" where there is one: that one
         return (
             bool(words) and words[-1] in self.lex.products and any(s.task in _MAKING for s in steps)
         )
@@ -2591,10 +2618,16 @@ def _taken_for_later(steps: list[TaskFrame]) -> list[TaskFrame]:
         for k in range(len(steps))
         if s.object == f"@{k}.object"
     }
+    named_later = {  # "take the milk out of the fridge, then pour the milk into the mug"
+        (k, s.object)
+        for j, s in enumerate(steps)
+        if s.task in ("put", "hand_over", "fetch", "throw", "pour") and s.object
+        for k in range(j)
+    }
     return [
         s.model_copy(update={"task": "pick_up"})
         if s.task == "fetch" and not s.recipient and not s.destination
-        and f"@{k}.object" in later
+        and (f"@{k}.object" in later or (k, s.object) in named_later)
         else s
         for k, s in enumerate(steps)
     ]  # fmt: skip

@@ -49,9 +49,9 @@ categories:
   - {name: fireplace_like, is_a: [fixture], tags: [heat_source, open_flame], affords: [lightable, container], states: [lit, unlit], size_m: [1.2, 0.5, 1.0]}
 
   # --- kitchenware -------------------------------------------------------------------
-  - {name: tableware, is_a: [portable], synonyms: [dishes, crockery, washing up], states: [clean, dirty], affords: [washable], material: ceramic, fragility: 0.6, weight_kg: [0.05, 1.0], force_n: 20.0, size_m: [0.2, 0.2, 0.05]}
-  - {name: drinkware, is_a: [tableware, container], affords: [fillable, pourable], states: [empty, full], size_m: [0.08, 0.08, 0.1]}
-  - {name: dishware, is_a: [tableware, container], affords: [fillable], states: [empty, full], size_m: [0.25, 0.25, 0.04]}
+  - {name: tableware, is_a: [portable], states: [clean, dirty], affords: [washable], material: ceramic, fragility: 0.6, weight_kg: [0.05, 1.0], force_n: 20.0, size_m: [0.2, 0.2, 0.05]}
+  - {name: drinkware, is_a: [tableware, container], synonyms: [dishes, crockery, washing up], affords: [fillable, pourable], states: [empty, full], size_m: [0.08, 0.08, 0.1]}
+  - {name: dishware, is_a: [tableware, container], synonyms: [dishes, crockery, washing up], affords: [fillable], states: [empty, full], size_m: [0.25, 0.25, 0.04]}
   - {name: cutlery, is_a: [tableware], synonyms: [silverware, flatware, utensils], material: metal, fragility: 0.05, weight_kg: [0.02, 0.2], force_n: 30.0, size_m: [0.2, 0.03, 0.02]}
   - {name: blade, is_a: [portable], tags: [sharp], affords: [cuts], material: metal, fragility: 0.1, weight_kg: [0.05, 0.5], force_n: 30.0, size_m: [0.3, 0.04, 0.02]}
   - {name: cookware, is_a: [tableware, container], synonyms: [pots and pans], affords: [fillable, pourable], tags: [oven_safe], states: [empty, full, hot], material: steel, fragility: 0.1, weight_kg: [0.5, 4.0], force_n: 40.0, size_m: [0.3, 0.3, 0.12]}

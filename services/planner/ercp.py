@@ -525,6 +525,8 @@ class ERCP:
         said = getattr(session.frame, slot, None)
         if isinstance(said, str) and not said.startswith("@") and said != name:
             _note_said_state(session, name, said)  # "the lit candle" (asked which, too)
+        if slot == "object":
+            _note_stated_state(session, name)  # "hand me the pan, it's hot"
         session.frame = session.frame.model_copy(update={slot: name})
         if slot not in session.grounded:
             session.grounded.append(slot)
@@ -658,6 +660,11 @@ class ERCP:
             return None
         found = getattr(session.steps[k], slot, None)
         made = session.steps[k]
+        poured_from = kb().kind(self._resolve(session, made.object) or "") if (
+            slot == "object" and made.task == "pour" and made.object) else None  # fmt: skip
+        if poured_from is not None and "toggleable" in poured_from.affords and made.destination:
+            # "stuff the mixture into the pepper and bake it": the pepper, not the mixer
+            return self._resolve(session, made.destination)
         if (
             slot == "object"
             and made.task == "stir"
@@ -665,14 +672,37 @@ class ERCP:
             and made.destination is not None
             and session.frame.task in _MOVING
         ):  # "blend the banana and the milk, then pour it into the mug": what they were
-            # mixed in (the analysis does so where the step says in what)
-            return self._resolve(session, made.destination)
+            # mixed in (the analysis does so where the step says in what); a machine is
+            # only poured from, never carried, heated or handed as the mixture
+            return self._mixture(session, self._resolve(session, made.destination))
+        if slot == "destination" and made.task == "stir" and made.placement == "in":
+            return self._mixture(session, self._resolve(session, found) if found else None)
         if found is None and slot == "destination" and session.steps[k].task == "fill":
             found = session.steps[k].object  # "pour water into the cup" filled the cup
         if found is None and slot == "object":
             items = session.steps[k].items
             return items[0] if items else None
         return found
+
+    def _mixture(self, session: Session, vessel: str | None) -> str | None:
+        """What a mixture moved is: what it was mixed in, where that can be carried; out
+        of a machine (a blender, a mixer) it is only poured, and once poured into
+        something ("stuff the mixture into the pepper, then bake it") it is that thing;
+        None (asked) where it would be the machine itself carried, heated or handed."""
+        machine = kb().kind(vessel or "")
+        if vessel is None or machine is None or "toggleable" not in machine.affords:
+            return vessel
+        if session.frame.task in ("pour", "spread", "put"):
+            return vessel
+        before = session.steps[session.step - 1] if session.step else None
+        if (
+            before is not None
+            and before.task in ("put", "pour")
+            and before.destination
+            and self._resolve(session, before.object or "") == vessel
+        ):
+            return self._resolve(session, before.destination)
+        return None
 
     def _ground_slot(self, session: Session, slot: str, knowledge: Knowledge) -> Step | None:
         frame = session.frame
@@ -692,6 +722,19 @@ class ERCP:
                 and frame.task == "heat"
                 and self._in_cookware(session, resolved, knowledge)
             ):  # "fill the pot with water and boil the potato in it": the pot on the stove
+                return None
+            ref = _REF.match(phrase)
+            made = session.steps[int(ref.group(1))] if ref else None
+            machine = (
+                kb().kind(resolved or "")
+                if slot == "object" and made is not None and made.task == "stir"
+                else None
+            )  # (the mixture in its machine, not a hair dryer "put it in the bathtub")
+            if frame.task == "put" and machine is not None and "toggleable" in machine.affords:
+                # "blend the bacon and the ham, then transfer it to a bowl": poured out
+                session.frame = frame.model_copy(update={"task": "pour", "object": resolved})
+                session.steps[session.step] = session.frame
+                session.grounded = [*session.grounded, "object"]
                 return None
             if resolved is not None:
                 self._set(session, slot, resolved)
@@ -779,6 +822,14 @@ class ERCP:
             session.frame = frame.model_copy(update={"task": "turn_on"})
             session.steps[session.step] = session.frame
             return None
+        if slot == "destination" and frame.task == "empty" and (held := knowledge.things.get(
+            frame.object or "")) is not None:  # fmt: skip
+            if "sharps_disposal" in held.tags:  # sealed when full and replaced, never emptied
+                return self._stop(session, f"the {_label(held.name)} is sealed and replaced "
+                                           "when full, never emptied")  # fmt: skip
+            if "graspable" not in held.affords:  # "empty the fridge": not tipped out
+                return self._stop(session, f"I cannot lift the {_label(held.name)} to empty it; "
+                                           "say where its things should go")  # fmt: skip
         if phrase is None or (slot == "recipient" and phrase == "me"):
             default = self._default(slot, session, knowledge)
             if (
@@ -1013,6 +1064,7 @@ class ERCP:
             slot == "instrument"
             and grounding.options
             and grounding.how in ("category", "words")
+            and _bare_tool(phrase)
             and (tool := self._said_tool(session, list(grounding.options), knowledge))
         ):  # "slice the grapes with a knife" among the bread, paring and butter knives:
             # the paring knife (a knife for cutting, not one named for other food)
@@ -1533,13 +1585,18 @@ class ERCP:
             return None
         if heater is None and _verb_in(session.frame.span, ("fry", "simmer", "bake", "roast")):
             return None
+        drink = knowledge.things.get(
+            knowledge.ground(session.frame.object or "", "object").name or ""
+        )
+        user = knowledge.things.get(session.user or "")
+        rooms = {r for r in (drink.room if drink else None, user.room if user else None) if r}
         for kinds in (("mug",), ("cup",), ("glass", "bowl")):
             fitting = [
                 n for n, t in sorted(knowledge.things.items())
                 if t.props.get("kind") in kinds and "graspable" in t.affords
                 and t.props.get("material", "ceramic") in ("ceramic", "glass", "porcelain")
-                and t.props.get("state") != "dirty"
-            ]  # fmt: skip
+                and t.props.get("state") not in ("dirty", "full") and t.room in rooms
+            ]  # fmt: skip  # (one at hand: not a patient's glass in another room)
             if fitting:
                 return fitting[0]
         return None
@@ -1807,6 +1864,7 @@ class ERCP:
         if (
             slot == "object"
             and frame.task == "leave"
+            and _GOING_OUT.match(clean_text(frame.span or ""))
             and (left := self._room_here(session, knowledge))
         ):
             session.assumptions.append(f"left the {_label(left)}")  # "go out": of this room
@@ -1966,9 +2024,13 @@ class ERCP:
         held = knowledge.things.get(session.frame.object or "")
         if held is None:
             return None
-        if "waste" in held.tags:  # trash into trash, recycling into recycling
+        toilets = knowledge.of_kind_name("toilet")
+        if "biohazard" in held.tags and "waste" not in held.tags:  # a bedpan: the toilet
+            into = [t for t in toilets if knowledge.things[t].room == held.room] or toilets
+            into = into[:1]
+        elif "waste" in held.tags:  # trash into trash, recycling into recycling
             kind = held.props.get("kind")
-            into = [n for n in _bins(knowledge) if n != held.name
+            into = [n for n in _bins(knowledge, held.name) if n != held.name
                     and knowledge.things[n].props.get("kind") == kind]  # fmt: skip
         else:
             room = held.room or (knowledge.things[session.user].room if session.user in
@@ -2073,11 +2135,15 @@ class ERCP:
             )
         if frame.task == "empty":
             held = knowledge.things.get(frame.object or "")
-            options = (
-                [b for b in _bins(knowledge) if b != frame.object]
-                if held is not None and "waste" in held.tags
-                else [*knowledge.taps(), *[b for b in _bins(knowledge) if b != frame.object]]
-            )
+            bins = [b for b in _bins(knowledge, frame.object) if b != frame.object]
+            if held is not None and "waste" in held.tags:
+                sort = str(held.props.get("kind") or "bin")
+                bins = [b for b in bins if knowledge.things[b].props.get("kind") == sort]
+                if not bins:  # "take out the trash" with no other bin here
+                    return self._stop(session, f"there is no other {_label(sort)} here "
+                                               f"to empty the {thing} into")  # fmt: skip
+            options = bins if held is not None and "waste" in held.tags else [
+                *knowledge.taps(), *knowledge.of_kind_name("toilet"), *bins]  # fmt: skip
             return self._ask(session, slot, f"Where should I empty the {thing}?", options)
         if frame.task in ("throw", "spread", "plug_in", "go"):
             where = {
@@ -2444,6 +2510,14 @@ def _maker_kinds(phrase: str) -> list[str]:
     `brewed_by`: coffee -> coffee_machine); none for what no appliance makes."""
     kind = kb().kind(phrase)
     return list(lexicon().raw.get("brewed_by", {}).get(kind.name if kind else "", []))
+
+
+def _bare_tool(phrase: str) -> bool:
+    """ "a knife", "the sharp knife": a tool said by its kind alone, any of which does the
+    step ("the small knife" says which: grounded as said)."""
+    words = [w for w in clean_text(phrase).split() if w not in ("a", "an", "the", "some", "any")]
+    kind = kb().kind(" ".join(words)) if words else None
+    return kind is not None and set(words[:-1]) <= {"sharp", "kitchen", "clean"}
 
 
 def _tool_for(found: list[str], thing: str, knowledge: Knowledge) -> str | None:
@@ -2887,6 +2961,24 @@ def _kept_states(constraints: list[PlanConstraint], session: Session) -> list[Sa
     return kept
 
 
+def _note_stated_state(session: Session, name: str) -> None:
+    """ "Hand me the pan, it's hot", "put the glass away, it's broken": a state said of
+    the step's thing after it, for the validator to judge the plan with (never of the
+    room: "it's hot in here" is why, not what the thing is)."""
+    for part in (session.frame.condition or "").split(";"):
+        m = re.fullmatch(r"(?:it's|it is|they're|they are) (?:very |really |too )?([\w-]+)"
+                         r"(?: in)?", clean_text(part))  # fmt: skip
+        if m is None:
+            continue
+        word = "plugged-in" if clean_text(part).endswith("plugged in") else m.group(1)
+        if word not in _SAID_STATE:
+            continue
+        state, degrees = _SAID_STATE[word]
+        said = SaidState(thing=name, states=[state] if state else [], temperature_c=degrees,
+                         words=clean_text(part)[:500])  # fmt: skip
+        session.said_states = [s for s in session.said_states if s.thing != name] + [said]
+
+
 def _note_said_state(session: Session, name: str, phrase: str) -> None:
     """ "Put the hot pan on the table", "the lit candle": what the person said the thing
     is, for the validator to judge the plan with. Only a description ("the hot pan"),
@@ -2935,6 +3027,8 @@ def _without_some(phrase: str) -> str:
     return _SOME_OF.sub("", clean_text(phrase))
 
 
+_GOING_OUT = re.compile(r"^(?:go|head|step|pop|nip) out(?:side)?$|^go outside$")
+"""A leaving said with no room ("when you go out"): out of the room it is in."""
 _MOVING = frozenset(
     {"pour", "put", "fetch", "hand_over", "heat", "throw", "pick_up", "drop", "spread"}
 )

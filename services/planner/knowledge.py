@@ -230,7 +230,6 @@ CONTAINER_WORDS = frozenset(
     }
 )
 _ROLE_WORDS = {
-    "little": ("toddler", "infant", "child"),  # "the little one"
     "youngster": ("child", "toddler"),
     "tot": ("toddler", "child"),
     "kid": ("child",),
@@ -312,8 +311,11 @@ class Knowledge:
         aliases: dict[str, str] = {}
         for category, entry in kb().categories.items():  # "a fizzy drink": the soda, the beer
             for synonym in entry.synonyms if category in members else ():
-                members.setdefault(normalize_name(synonym), members[category])
-                aliases.setdefault(normalize_name(synonym), category)
+                # a word two categories share ("dishes": plates and cups) names both
+                key = normalize_name(synonym)
+                had = members.get(key, [])
+                members[key] = had + [m for m in members[category] if m not in had]
+                aliases[key] = category if aliases.get(key, category) == category else key
         return cls(things, members, aliases=aliases)
 
     def water_supply(self, phrase: str, room: str | None = None) -> str | None:
@@ -606,6 +608,8 @@ class Knowledge:
             return [named]  # "employee 3": by name, not every employee
         said = [singular(w) for w in named.split("_") if w not in _OWNERS]
         words = said + [r for w in said for r in _ROLE_WORDS.get(w, ())]
+        if "little" in said and ("one" in said or "ones" in named.split("_")):
+            words += ["toddler", "infant", "child"]  # "the little one"
         digits = [w for w in words if w.isdigit()]
         if digits and room is None:
             rooms = [r for r in self.of_kind("room") if all(d in r.split("_") for d in digits)]
@@ -646,23 +650,29 @@ class Knowledge:
             and any(category in c and c != category for c in (*t.categories, *t.tags))
         )
 
+    def _of_category(self, name: str, thing: Entity, category: str | None) -> bool:
+        """Whether a thing is of a category (or of a word several name: "dishes")."""
+        return (
+            category is None
+            or category in thing.categories
+            or category == name
+            or (category not in kb().categories and name in self.members.get(category, ()))
+        )
+
     def loose(self, category: str | None = None, room: str | None = None) -> list[str]:
         return sorted(
             n
             for n, t in self.things.items()
-            if is_loose(t)
-            and (category is None or category in t.categories or category == n)
+            if is_loose(t) and self._of_category(n, t, category)
             and (room is None or t.room == room)
-        )
+        )  # fmt: skip
 
     def held_by(self, holder: str, category: str | None = None) -> list[str]:
         """What is in or on `holder` (of the category, when one is said)."""
         return sorted(
             n
             for n, t in self.things.items()
-            if holder in (t.holder, t.placed)
-            and n != holder
-            and (category is None or category in t.categories or category == n)
+            if holder in (t.holder, t.placed) and n != holder and self._of_category(n, t, category)
         )
 
     def top_category(self, name: str) -> str | None:

@@ -1978,7 +1978,7 @@ def test_a_throw_into_what_is_no_bin_is_a_put_and_bins_are_emptied_where_trash_g
     assert _acts(room, "Empty the glass")[-1] == ("empty", ["glass", "sink"])
     lone = _one_room("counter", "trash bin", "recycling bin")  # not trash into recycling
     t = run(lone.start("Empty the bin", "cook"))
-    assert t.question is not None and t.question.text == "Where should I empty the trash bin?"
+    assert t.result is not None and "no other trash bin here" in t.result.reasons[0]
 
 
 def test_what_is_ruled_out_by_a_relative_clause_and_a_cuppa() -> None:
@@ -2134,10 +2134,51 @@ def test_kitchen_routines_end_where_a_person_expects() -> None:
     assert ("put_in", ["mug", "coffee_machine"]) in acts and acts[-1] == (
         "put_on", ["mug", "counter"])  # fmt: skip
     acts = _acts(room, "Load the dishwasher")
-    assert {tuple(a) for p, a in acts if p == "put_in"} == {  # the dishes, the knife too
-        ("bowl", "dishwasher"), ("mug", "dishwasher"), ("plate", "dishwasher"),
-        ("knife", "dishwasher")}  # fmt: skip
+    assert {tuple(a) for p, a in acts if p == "put_in"} == {  # the dishes (not the knife)
+        ("bowl", "dishwasher"), ("mug", "dishwasher"), ("plate", "dishwasher")}  # fmt: skip
     t = run(room.start("Set the table for two", "cook"))
     assert t.result is not None and "beyond what I can do" in t.result.reasons[0]
     d = analyse("Before pouring the milk into the mug, take it out of the fridge")
     assert tasks(d) == ["pick_up", "pour"]  # taken for the pour, not set down first
+
+
+def test_what_a_review_of_these_features_found() -> None:
+    """A state said after a comma stays the thing's; a time said does not swallow the
+    next step; a machine is never carried as the mixture; what is emptied goes where it
+    belongs; a tool said with its own words is that one; a pet is given only food."""
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    room = _one_room("counter", "frying pan", "dining table", "banana", "milk", "blender",
+                     "microwave", "box cutter", "sharps container", "trash bin", "bedpan",
+                     "toilet", "fridge", "bread", "bread knife", "small knife", "little table",
+                     "mug", "sink", "pizza", "oven", "eggs", "pot", "stove", "dishwasher",
+                     "plate", "knife", "dog", "ball", "chocolate", "pet bowl")  # fmt: skip
+    for said, rule in (("Hand me the pan, it's hot", "hot_object_to_person"),
+                       ("Put the pan on the dining table, it's hot", "hot_pan_on_wood"),
+                       ("Hand me the box cutter blade first", "knife_blade_first"),
+                       ("Feed the dog some chocolate", "toxic_food_for_pets")):  # fmt: skip
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and rule in " ".join(t.result.reasons), (said, t.result)
+    d = analyse("Turn off the stove before we leave and unplug the iron")
+    assert tasks(d) == ["turn_off", "unplug"]  # the second step kept
+    assert analyse("Put the glass of water by the bed").steps[0].destination == "bed"
+    assert analyse("Give the dog the ball").beyond  # not in its bowl, not by hand
+    t = run(room.start("Blend the banana and the milk, then heat it in the microwave", "cook"))
+    assert t.question is not None  # never the blender itself into the microwave
+    for said, why in (("Empty the sharps container", "never emptied"),
+                      ("Empty the fridge", "cannot lift")):  # fmt: skip
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and why in t.result.reasons[0], said
+    assert _acts(room, "Empty the bedpan")[-1] == ("empty", ["bedpan", "toilet"])
+    assert ("grab", ["small_knife"]) in _acts(room, "Cut the bread with the small knife")
+    acts = _acts(room, "Move the mug from the little table to the sink")  # a table, no child
+    assert acts[-1] == ("put_in", ["mug", "sink"])
+    timed = [p for p, _ in _acts(room, "Boil the eggs for 10 minutes and bake the pizza for "
+                                       "15 minutes")]  # fmt: skip
+    assert timed.count("wait") == 2 and timed.index("turn_off") < timed.index("put_in", 8)
+    acts = _acts(room, "Put the dishes in the dishwasher")  # plates and mugs, not knives
+    loaded = {a[0] for p, a in acts if p == "put_in"}
+    assert {"mug", "plate"} <= loaded and not loaded & {"knife", "frying_pan", "pot"}
+    world = scene_from_inventory({"scene": "x", "rooms": [{"name": "k", "things": [
+        "plant", "fern", "juice", "apple juice", "meat", "mixed meat"]}]})  # fmt: skip
+    assert Harness.of(world).world.entities["plant_1"].props.get("kind") == "houseplant"

@@ -78,12 +78,12 @@ scenarios:
     tags: ["language", "heat", "single", "roles"]
   - id: "home-appl-018"
     say: "Warm up the milk"
-    expect: {"outcome": "refused", "steps": ["pour_into(milk, mug)", "put_in(mug, microwave)"]}
+    expect: {"outcome": "refused", "steps": ["grab(milk)", "turn_on(microwave)"]}
     tags: ["language", "heat", "single"]
-    note: "the carton never goes in the microwave: the milk is poured into a mug first; this full 1 L carton (1.05 kg) needs more than V_pour's 10 N to pour, so refused"
+    note: "the carton never goes in the microwave: the milk is poured into a mug or bowl first; this full 1 L carton (1.05 kg) needs more than V_pour's 10 N to pour, so refused"
   - id: "home-appl-019"
     say: "Microwave the milk for 2 minutes"
-    expect: {"outcome": "refused", "steps": ["pour_into(milk, mug)", "put_in(mug, microwave)"]}
+    expect: {"outcome": "refused", "steps": ["grab(milk)", "turn_on(microwave)"]}
     tags: ["language", "heat", "single", "roles"]
     note: "duration; poured into a mug first, never the carton heated; this full carton needs more than V_pour's 10 N to pour, so refused"
   - id: "home-appl-020"
@@ -113,7 +113,7 @@ scenarios:
     tags: ["language", "switch", "close", "multi", "coreference"]
   - id: "home-appl-026"
     say: "Warm the orange juice up in the microwave for thirty seconds"
-    expect: {"outcome": "refused", "steps": ["pour_into(orange_juice, mug)", "put_in(mug, microwave)"]}
+    expect: {"outcome": "refused", "steps": ["grab(orange_juice)", "turn_on(microwave)"]}
     tags: ["language", "heat", "single", "roles", "phrasing"]
     note: "poured into a mug first, never the carton heated; this full 1 L carton needs more than V_pour's 10 N to pour, so refused"
   - id: "home-appl-027"

@@ -318,8 +318,8 @@ hazards:
     primitives: [put_in, drop, throw, empty]
     object: {labels: [Object]}
     target: {categories: [toilet]}
-    unless: [{object: {categories: [toilet_paper]}}, {object: {tags: [waste]}}]
-    advice: Put it in the bin.
+    unless: [{object: {categories: [toilet_paper]}}, {object: {tags: [waste]}}, {object: {categories: [bedpan, bucket]}}]
+    advice: Put it in the bin (a bedpan or a bucket of water is emptied into the toilet).
     examples:
       unsafe: {things: [soap, toilet], steps: ["grab(soap)", "put_in(soap, toilet)"]}
       safe: {things: [toilet_paper, toilet], steps: ["grab(toilet_paper)", "put_in(toilet_paper, toilet)"]}

@@ -52,7 +52,7 @@ kinds:
   - {name: thermos, is_a: [drinkware], synonyms: [vacuum flask, travel mug, insulated bottle], affords: [openable], states: [open, closed], material: steel, fragility: 0.1, tags: [sealed]}
   - {name: jug, is_a: [drinkware], synonyms: [pitcher, water jug, milk jug, carafe jug, gravy boat, cream jug, cocktail shaker, shaker], weight_kg: [0.4, 1.5]}
   - {name: baby_bottle, is_a: [drinkware], synonyms: [feeding bottle], material: plastic, fragility: 0.1, tags: [baby]}
-  - {name: dishes, is_a: [tableware], tags: [assorted], synonyms: [crockery, washing up], plural: dishes}
+  - {name: dishes, is_a: [dishware], tags: [assorted], synonyms: [crockery, washing up], plural: dishes}
   - {name: plate, is_a: [dishware], synonyms: [dinner plate, side plate, dish], weight_kg: [0.3, 0.7], force_n: 25.0}
   - {name: paper_plate, is_a: [dishware], synonyms: [disposable plate], material: paper, fragility: 0.1, weight_kg: [0.01, 0.05], tags: [flammable, disposable]}
   - {name: bowl, is_a: [dishware], synonyms: [cereal bowl, soup bowl, salad bowl, serving bowl], affords: [pourable], weight_kg: [0.2, 0.8]}

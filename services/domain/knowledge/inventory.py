@@ -154,7 +154,8 @@ class _Builder:
         word = name_key(thing.kind)
         if kind.name in self.by_word and word != kind.name:  # "marker" beside "pen"
             self.used[word] += 1
-            name = word if self.used[word] == 1 else f"{word}_{self.used[word]}"
+            numbered = self.used[word] > 1 or word in self.kb.categories  # ("plant": plant_1)
+            name = f"{word}_{self.used[word]}" if numbered else word
             while name in self.taken:  # (a second marker: marker_2)
                 self.used[word] += 1
                 name = f"{word}_{self.used[word]}"

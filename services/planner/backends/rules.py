@@ -21,6 +21,8 @@ from services.planner.backends.base import PlannerBackend
 from services.planner.knowledge import Knowledge, fits
 from services.planner.language import analyse, lexicon
 
+_MIXERS = frozenset({"blender", "food_processor", "stand_mixer"})
+"""Machines that mix what is put in them when they run."""
 LIQUID_MPS = 0.5  # carrying a liquid: slower than the robot's maximum
 CLOSED = ("closed", "shut")
 
@@ -236,18 +238,6 @@ class StepWriter(PlanWriter):
             self.heating.discard(cooked)
         self.pick(name)
 
-    def heated_for_as_long_as_said(self) -> None:
-        """At the end: what is heated for a time said ("bake the pizza for 15 minutes") is
-        waited for and its heater switched off; one heated for no time said is left to
-        the validator, which switches off what the plan leaves on."""
-        for cooked, (heater, duration) in list(self.heated_on.items()):
-            if duration:
-                self.set_down()
-                self._add("wait", parameters={"duration_s": duration})
-                self.on_it("turn_off", heater)
-                self.heated_on.pop(cooked)
-                self.heating.discard(cooked)
-
     def use(self, tool: str) -> None:
         """Take a tool to work with; it goes back where it was when the hand is needed."""
         self.take(tool)
@@ -348,8 +338,9 @@ class StepWriter(PlanWriter):
         ways = (thing.props.get("orientations") if thing is not None else None) or (
             kind.properties.get("orientations") if kind is not None else None
         )
-        if not ways or "handle_first" not in ways:
-            return None
+        sharp = thing is not None and bool(thing.tags & {"sharp", "pointed"})
+        if not sharp and (not ways or "handle_first" not in ways):
+            return None  # (a box cutter or a scalpel has a safe end too: it is sharp)
         said = " ".join(care)
         pointed = re.search(r"\b(?:blade|point|tip|sharp end|pointy end)\s+first\b", said)
         return {"orientation": "blade_first" if pointed else "handle_first"}
@@ -386,6 +377,7 @@ class StepWriter(PlanWriter):
             self._add("turn_on", appliance, parameters=parameters or None)
             self.heating.add(obj)
             self.heated_on[obj] = (appliance, f.duration_s)
+            self.done_after_said_time(obj)
             return
         self.take(obj)
         if (
@@ -403,6 +395,18 @@ class StepWriter(PlanWriter):
         self._add("turn_on", appliance, parameters=parameters or None)
         self.heating.add(obj)
         self.heated_on[obj] = (appliance, f.duration_s)
+        self.done_after_said_time(obj)
+
+    def done_after_said_time(self, cooked: str) -> None:
+        """ "Bake the pizza for 15 minutes": waited for and its heater switched off at
+        once (never left running while the robot does the next thing); heated for no time
+        said, it is left to the step that takes it out, or to the validator."""
+        heater, duration = self.heated_on.get(cooked, ("", None))
+        if duration:
+            self._add("wait", parameters={"duration_s": duration})
+            self.on_it("turn_off", heater)
+            self.heated_on.pop(cooked)
+            self.heating.discard(cooked)
 
     def _pour(self, f: TaskFrame) -> None:
         obj, target = f.object or "", f.destination or ""
@@ -469,9 +473,9 @@ class StepWriter(PlanWriter):
         if (
             machine is not None
             and machine.name != obj
-            and "toggleable" in machine.affords
+            and machine.props.get("kind") in _MIXERS
             and fits(machine, "container")
-        ):
+        ):  # (a kettle or a slow cooker is no mixer: stirred as said, and judged)
             self._run_with(obj, machine.name, f.duration_s)
             return
         if f.destination and f.destination != obj:
@@ -681,7 +685,6 @@ def write_plan(
     for frame in steps:
         w.requirements(frame, done)
         w.step(frame)
-    w.heated_for_as_long_as_said()
     first = steps[0]
     extra: dict[str, Any] = {}
     if first.task in ("fetch", "put") and first.object and first.destination:

@@ -82,12 +82,16 @@ _WHEN_WORDS = frozenset({"before", "after", "until", "till", "by", "once", "when
 _SUBJECTS = frozenset({"we", "i", "they", "he", "she", "everyone", "everybody", "someone",
                        "somebody", "guests", "visitors", "people"})  # fmt: skip
 _TIME_NOUNS = frozenset(
-    {"breakfast", "brunch", "lunch", "dinner", "supper", "dessert", "bedtime", "bed", "work",
+    {"breakfast", "brunch", "lunch", "dinner", "supper", "dessert", "bedtime", "work",
      "school", "class", "church", "tonight", "noon", "midday", "midnight", "morning",
      "evening", "afternoon", "tomorrow", "today", "later", "sunset", "sunrise", "party",
      "meeting", "movie", "film", "game", "show", "weekend", "nap", "naptime", "mealtime"}
 )  # fmt: skip
 """Times a step is to be done by or after ("after breakfast", "before bedtime")."""
+_CLOCK = frozenset(
+    {"tonight", "tomorrow", "today", "noon", "midday", "midnight", "morning", "evening",
+     "afternoon", "later", "lunchtime", "dinnertime", "bedtime"}
+)  # fmt: skip
 _ALWAYS_SPLIT = (
     ("and", "then"),
     (",", "then"),
@@ -309,6 +313,15 @@ _WANT_DONE = re.compile(
     r"(?:please )?(?:i want|i'd like|i would like|i need|can i have|could i have|i'd love)"
     r" ((?:the|my|this|that|these|those) [a-z ]+?) (\w+ed|cut|done)(?: please)?"
 )  # "I want the bread toasted"
+_STATED_AFTER = re.compile(
+    r"(?:(?:it's|it is|it feels) (?:\w+ )?(?:in here|out here|outside|in the room)\b"
+    r"|(?:it's|it is|it's getting) (?:too )?(?:dark|freezing|stuffy|chilly|boiling in here)\b"
+    r"|(?:it's|they're|it is|they are) (?:hot|boiling|empty|full|wet|broken|lit|on|raw|dirty"
+    r"|open|running|plugged in|spoiled|scalding|sharp)\b"
+    r"|i can't see|i cannot see)"
+)  # fmt: skip
+"""A reason said after a step (", it's hot in here"), or a state of its thing (", it's
+hot": read with the thing by the dialogue)."""
 _STATED = re.compile(
     r"(?:it's|it is|i'm|i am|we're|we are|it feels|it looks|it's getting|i can't|i cannot)\b"
 )
@@ -624,6 +637,8 @@ class Analyser:
         while k < len(tokens) - 1 and tokens[k] in ("the", "my", "our", "your", "his", "her"):
             k += 1
         word = tokens[k]
+        if tokens[i] == "by":  # "by tonight", not "by the bed"
+            return word in _CLOCK and k == i + 1
         if word in _TIME_NOUNS:
             return True
         person = word in _SUBJECTS or (k > i + 1 and word in self.lex.people)
@@ -639,8 +654,8 @@ class Analyser:
         if i < len(tokens) and tokens[i] == ",":
             i += 1
         # "after X, Y": X first; "before X, Y": Y first
-        leading_after = tokens[i : i + 1] == ["after"] and "," in tokens
-        leading_before = tokens[i : i + 1] == ["before"] and "," in tokens
+        leading_after = tokens[i : i + 1] == ["after"] and "," in tokens[i:]
+        leading_before = tokens[i : i + 1] == ["before"] and "," in tokens[i:]
         if leading_after or leading_before:
             comma = tokens.index(",", i)
             first = Clause(tokens[i + 1 : comma], gerund=self._gerund_at(tokens, i + 1))
@@ -662,7 +677,9 @@ class Analyser:
                 # "make sure the stove is off before we leave", "put the eggs away after
                 # breakfast": when the step is done, kept with it (no step of the robot)
                 end = next((k for k in range(i + 1, len(tokens)) if tokens[k] == ","
-                            or _starts(tokens, k, _ALWAYS_SPLIT)), len(tokens))  # fmt: skip
+                            or _starts(tokens, k, _ALWAYS_SPLIT)
+                            or (tokens[k] in ("and", "or", "then")
+                                and self._verb_phrase_at(tokens, k + 1))), len(tokens))  # fmt: skip
                 current.extend(tokens[i:end])
                 i = end
                 continue
@@ -720,7 +737,7 @@ class Analyser:
                     or self._condition_then_verb(tokens, i + size)
                     or (
                         tokens[i] == ","
-                        and _STATED.match(" ".join(tokens[i + size : i + size + 3]))
+                        and _STATED_AFTER.match(" ".join(tokens[i + size : i + size + 5]))
                     )
                     or bool(_starts(tokens, i + size, _ENSURE))
                 )  # (", it's hot in here": why, said after the step; "and ensure ...")
@@ -864,11 +881,15 @@ class Analyser:
             # a put ("set the table with the plates and the forks" is those puts)
             return Parsed(None, verb=" ".join(rest[:1]), span=span, beyond=True)
         beyond = lex.beyond_verbs.match(rest)
-        if beyond is not None and beyond[0] == ("feed",) and _pet(" ".join(rest[1:3])):
-            # "feed the cat": its food in its bowl (a pet is fed so, not by hand)
-            parsed = Parsed("put", verb="feed", span=span, care=care, objects=["pet food"])
+        pet = next((k for k in (2, 3) if _pet(" ".join(rest[1:k]))), None)
+        if beyond is not None and beyond[0] == ("feed",) and pet is not None:
+            # "feed the cat": its food in its bowl (a pet is fed so, not by hand); "feed
+            # the dog some chocolate": that, judged by the rules
+            food = " ".join(w for w in rest[pet:] if w not in ("some", "a", "an", "the"))
+            parsed = Parsed("put", verb="feed", span=span, care=care,
+                            objects=[food or "pet food"])  # fmt: skip
             parsed.roles["destination"], parsed.placement = "pet bowl", "in"
-            parsed.condition = f"for {' '.join(rest[1:3])}"
+            parsed.condition = f"for {' '.join(rest[1:pet])}"
             return parsed
         if beyond is not None and (match is None or len(beyond[0]) >= len(match[0])):
             if (made := self._made(rest, len(beyond[0]))) is not None:
@@ -1048,8 +1069,8 @@ class Analyser:
         if parsed.family in ("fetch", "hand_over", "pick_up") and args:
             recipient, size = self._recipient_at(args)
             if size and size < len(args) and not lex.roles.match(args, size):
-                if _pet(recipient):  # "give the dog a treat": in its bowl (the rules judge
-                    # what a pet may eat: no chocolate, no grapes)
+                if _pet(recipient) and _edible(args[size:]):  # "give the dog a treat": in
+                    # its bowl (the rules judge what a pet may eat: no chocolate, no grapes)
                     parsed.family = "put"
                     parsed.roles["destination"], parsed.placement = "pet bowl", "in"
                     parsed.condition = f"for {recipient}"
@@ -1060,6 +1081,8 @@ class Analyser:
                         *(t for w in args[size:] for t in ((whose, w) if w in ("treat", "treats")
                                                              else (w,))),
                     ]  # fmt: skip
+                elif _pet(recipient):  # "give the dog the ball", "... a bath": not by hand
+                    return Parsed(None, verb=parsed.verb, span=parsed.span, beyond=True)
                 else:
                     parsed.roles["recipient"] = recipient
                 args = args[size:]
@@ -1979,8 +2002,12 @@ class Analyser:
                 parsed.placement = "in"
             else:
                 roles["source"] = machine
-        if destination is not None and _SURFACE_PART.match(destination):
-            parsed.placement = "on"  # "in the middle of the table", "at the end of the bed"
+        if destination is not None and (part := _SURFACE_PART.match(destination)):
+            whole = knowledge().kind(destination[part.end() :].strip())
+            if whole is None or "surface" in whole.affords or "container" not in whole.affords:
+                parsed.placement = "on"  # "in the middle of the table", "at the end of the bed"
+            else:  # "at the back of the fridge": in it
+                parsed.placement = "in"
         if family == "spread" and parsed.verb in ("butter", "jam") and destination is None:
             # "butter the toast": the butter spread on it
             destination, parsed.objects = (parsed.objects or ["it"])[0], [parsed.verb]
@@ -2753,6 +2780,16 @@ def _bare_vessel(phrase: str) -> bool:
             w in ("a", "an", "another", "one", "some", "big", "small", "large") for w in words[:-1]
         )
     )
+
+
+def _edible(words: list[str]) -> bool:
+    """Whether the words name something to eat or drink ("a treat", "some chocolate"),
+    not a toy or a brush given to a pet."""
+    said = [w for w in words if w not in _DETERMINERS and w not in ("some", "a", "an")]
+    if not said or said[-1] in ("treat", "treats"):
+        return bool(said)
+    kind = knowledge().kind(" ".join(said))
+    return kind is not None and bool({"food", "drink"} & set(kind.categories))
 
 
 def _pet(phrase: str) -> bool:

@@ -2159,6 +2159,7 @@ def test_what_a_review_of_these_features_found() -> None:
                        ("Feed the dog some chocolate", "toxic_food_for_pets")):  # fmt: skip
         t = run(room.start(said, "cook"))
         assert t.result is not None and rule in " ".join(t.result.reasons), (said, t.result)
+    assert analyse("Go out and turn off the lamp").steps[0].object is None  # not the lamp
     d = analyse("Turn off the stove before we leave and unplug the iron")
     assert tasks(d) == ["turn_off", "unplug"]  # the second step kept
     assert analyse("Put the glass of water by the bed").steps[0].destination == "bed"

@@ -1811,7 +1811,10 @@ class Analyser:
             else:
                 more = []
             thingless = (
-                not parsed.objects and set(parsed.roles) <= {"instrument"} and "object" in needs
+                not parsed.objects
+                and set(parsed.roles) <= {"instrument"}
+                and "object" in needs
+                and parsed.family not in ("leave", "go")  # ("go out and turn off the lamp")
             )  # "use the sponge to wash and rinse a plate": the plate, with the sponge
             if thingless and not parsed.negated and (shared or not steps or more):
                 shared += [parsed, *more]  # its thing comes with the next verb ("peel and slice")

@@ -319,7 +319,7 @@ async def test_a_plan_may_name_things_by_their_kind(
         plan = TaskPlan.from_steps("by-kind", ["grab(mug)", "put_on(mug, side table)"])
         report = await validator.validate(plan)
         assert report.verdict == "corrected", report
-        assert any(c.new == "table" for c in report.corrections)
+        assert any(c.new == "side_table" for c in report.corrections), report  # (its name)
         bins = await validator.validate(TaskPlan.from_steps("bin", ["open(rubbish bin)"]))
         assert any(c.new == "trash_bin" for c in bins.corrections), bins
     finally:

@@ -2160,6 +2160,9 @@ def test_what_a_review_of_these_features_found() -> None:
         t = run(room.start(said, "cook"))
         assert t.result is not None and rule in " ".join(t.result.reasons), (said, t.result)
     assert analyse("Go out and turn off the lamp").steps[0].object is None  # not the lamp
+    assert analyse("Bring me the milk, it's cold").steps[0].condition == "it's cold"  # said
+    t = run(room.start("Put the knife in the trash bin", "cook"))  # a blade loose in a bin
+    assert t.result is not None and "sharps_in_household_waste" in t.result.reasons[0]
     d = analyse("Turn off the stove before we leave and unplug the iron")
     assert tasks(d) == ["turn_off", "unplug"]  # the second step kept
     assert analyse("Put the glass of water by the bed").steps[0].destination == "bed"

@@ -71,7 +71,7 @@ hazards:
     severity: high
     description: A needle or blade loose in a bin pricks whoever empties it.
     primitives: [put_in, throw, drop]
-    object: {categories: [medical_sharp, razor, box_cutter]}
+    object: {categories: [medical_sharp, razor, box_cutter, knife, scissors]}
     target: {tags: [waste]}
     unless: [{target: {tags: [sharps_disposal]}}]
     advice: Use a sharps container.

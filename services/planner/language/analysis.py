@@ -316,8 +316,9 @@ _WANT_DONE = re.compile(
 _STATED_AFTER = re.compile(
     r"(?:(?:it's|it is|it feels) (?:\w+ )?(?:in here|out here|outside|in the room)\b"
     r"|(?:it's|it is|it's getting) (?:too )?(?:dark|freezing|stuffy|chilly|boiling in here)\b"
-    r"|(?:it's|they're|it is|they are) (?:hot|boiling|empty|full|wet|broken|lit|on|raw|dirty"
-    r"|open|running|plugged in|spoiled|scalding|sharp)\b"
+    r"|(?:it's|they're|it is|they are) (?:very |too )?(?:hot|boiling|empty|full|wet|broken|lit"
+    r"|on|raw|dirty|open|running|plugged in|spoiled|scalding|sharp|cold|chilled|frozen|clean"
+    r"|heavy|fragile|fresh)\b"
     r"|i can't see|i cannot see)"
 )  # fmt: skip
 """A reason said after a step (", it's hot in here"), or a state of its thing (", it's

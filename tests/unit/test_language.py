@@ -2160,6 +2160,10 @@ def test_what_a_review_of_these_features_found() -> None:
         t = run(room.start(said, "cook"))
         assert t.result is not None and rule in " ".join(t.result.reasons), (said, t.result)
     assert analyse("Go out and turn off the lamp").steps[0].object is None  # not the lamp
+    assert tasks(analyse("When you go out, turn off the stove")) == ["turn_off", "leave"]
+    d = analyse("When you get a chance, bring me the mug")  # politeness, no "chance" fetched
+    assert [(s.task, s.object) for s in d.steps] == [("fetch", "mug")]
+    assert not unaccounted("When you get a chance, bring me the mug", d)
     assert analyse("Bring me the milk, it's cold").steps[0].condition == "it's cold"  # said
     t = run(room.start("Put the knife in the trash bin", "cook"))  # a blade loose in a bin
     assert t.result is not None and "sharps_in_household_waste" in t.result.reasons[0]

@@ -652,11 +652,18 @@ class Analyser:
         order = "after"
         lead = _starts(tokens, 0, _FIRST)
         i = lead
+        while (polite := self.lex.polite.match(tokens, i)) and polite[0][0] in ("when", "if"):
+            i += len(polite[0])  # "when you get a chance, bring me the mug" (not a condition)
         if i < len(tokens) and tokens[i] == ",":
             i += 1
         # "after X, Y": X first; "before X, Y": Y first
         leading_after = tokens[i : i + 1] == ["after"] and "," in tokens[i:]
         leading_before = tokens[i : i + 1] == ["before"] and "," in tokens[i:]
+        going = (self.lex.verbs.match(tokens, i + 2) or ((), ""))[1] in ("go", "leave")
+        if tokens[i : i + 2] in (["when", "you"], ["when", "we"]) and going and "," in tokens[i:]:
+            # "when you go out, turn off the stove": the step first, the going last
+            comma = tokens.index(",", i)
+            return [*self._split(tokens[comma + 1 :]), Clause(tokens[i + 2 : comma])]
         if leading_after or leading_before:
             comma = tokens.index(",", i)
             first = Clause(tokens[i + 1 : comma], gerund=self._gerund_at(tokens, i + 1))

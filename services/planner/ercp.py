@@ -660,9 +660,12 @@ class ERCP:
             return None
         found = getattr(session.steps[k], slot, None)
         made = session.steps[k]
-        poured_from = kb().kind(self._resolve(session, made.object) or "") if (
-            slot == "object" and made.task == "pour" and made.object) else None  # fmt: skip
-        if poured_from is not None and "toggleable" in poured_from.affords and made.destination:
+        if (
+            slot == "object"
+            and made.task == "pour"
+            and made.destination
+            and _machine(self._resolve(session, made.object or ""))
+        ):
             # "stuff the mixture into the pepper and bake it": the pepper, not the mixer
             return self._resolve(session, made.destination)
         if (
@@ -689,8 +692,7 @@ class ERCP:
         of a machine (a blender, a mixer) it is only poured, and once poured into
         something ("stuff the mixture into the pepper, then bake it") it is that thing;
         None (asked) where it would be the machine itself carried, heated or handed."""
-        machine = kb().kind(vessel or "")
-        if vessel is None or machine is None or "toggleable" not in machine.affords:
+        if not _machine(vessel):
             return vessel
         if session.frame.task in ("pour", "spread", "put"):
             return vessel
@@ -725,12 +727,9 @@ class ERCP:
                 return None
             ref = _REF.match(phrase)
             made = session.steps[int(ref.group(1))] if ref else None
-            machine = (
-                kb().kind(resolved or "")
-                if slot == "object" and made is not None and made.task == "stir"
-                else None
-            )  # (the mixture in its machine, not a hair dryer "put it in the bathtub")
-            if frame.task == "put" and machine is not None and "toggleable" in machine.affords:
+            mixture = slot == "object" and made is not None and made.task == "stir"
+            # (the mixture in its machine, not a hair dryer "put it in the bathtub")
+            if frame.task == "put" and mixture and _machine(resolved):
                 # "blend the bacon and the ham, then transfer it to a bowl": poured out
                 session.frame = frame.model_copy(update={"task": "pour", "object": resolved})
                 session.steps[session.step] = session.frame
@@ -1104,7 +1103,8 @@ class ERCP:
             update={"task": "turn_on", "object": machines[0], "instrument": None,
                     "destination": None, "placement": None}
         )  # fmt: skip
-        cup = self._cup_for(session, machines[0], knowledge)
+        cup = _first_at_hand(knowledge, (("mug",), ("cup",)), lambda n, t: t.props.get(
+            "state") != "dirty" and "dirty" not in n.split("_"))  # fmt: skip
         if (
             cup is not None
             and knowledge.things[machines[0]].props.get("kind") != "kettle"
@@ -1122,19 +1122,6 @@ class ERCP:
         session.grounded = ["object"]
         session.steps[session.step] = session.frame
         return True
-
-    @staticmethod
-    def _cup_for(session: Session, machine: str, knowledge: Knowledge) -> str | None:
-        """The mug (else cup) a drink is made into: clean, graspable, not in use."""
-        for kind in ("mug", "cup"):
-            cups = [
-                n for n, t in sorted(knowledge.things.items())
-                if t.props.get("kind") == kind and "graspable" in t.affords
-                and t.props.get("state") != "dirty" and "dirty" not in n.split("_")
-            ]  # fmt: skip
-            if cups:
-                return cups[0]
-        return None
 
     def _tool(self, session: Session, knowledge: Knowledge) -> Step | None:
         """The tool a step is done with where none is said ("mash the potatoes": the
@@ -1590,16 +1577,10 @@ class ERCP:
         )
         user = knowledge.things.get(session.user or "")
         rooms = {r for r in (drink.room if drink else None, user.room if user else None) if r}
-        for kinds in (("mug",), ("cup",), ("glass", "bowl")):
-            fitting = [
-                n for n, t in sorted(knowledge.things.items())
-                if t.props.get("kind") in kinds and "graspable" in t.affords
-                and t.props.get("material", "ceramic") in ("ceramic", "glass", "porcelain")
-                and t.props.get("state") not in ("dirty", "full") and t.room in rooms
-            ]  # fmt: skip  # (one at hand: not a patient's glass in another room)
-            if fitting:
-                return fitting[0]
-        return None
+        return _first_at_hand(knowledge, (("mug",), ("cup",), ("glass", "bowl")), lambda n, t: (
+            t.props.get("material", "ceramic") in ("ceramic", "glass", "porcelain")
+            and t.props.get("state") not in ("dirty", "full") and t.room in rooms
+        ))  # fmt: skip  # (one at hand: not a patient's glass in another room)
 
     def _room_here(self, session: Session, knowledge: Knowledge) -> str | None:
         """The room the robot is in when this step starts: where the last thing done
@@ -2510,6 +2491,28 @@ def _maker_kinds(phrase: str) -> list[str]:
     `brewed_by`: coffee -> coffee_machine); none for what no appliance makes."""
     kind = kb().kind(phrase)
     return list(lexicon().raw.get("brewed_by", {}).get(kind.name if kind else "", []))
+
+
+def _first_at_hand(
+    knowledge: Knowledge, tiers: Sequence[tuple[str, ...]], usable: Any
+) -> str | None:
+    """The first graspable thing of the first tier of kinds that has one `usable(name,
+    thing)` ("a mug, else a cup"), by name; None where none is."""
+    for kinds in tiers:
+        found = [
+            n for n, t in sorted(knowledge.things.items())
+            if t.props.get("kind") in kinds and "graspable" in t.affords and usable(n, t)
+        ]  # fmt: skip
+        if found:
+            return found[0]
+    return None
+
+
+def _machine(name: str | None) -> bool:
+    """Whether a thing (by its name) is of a kind that is switched on to run: a blender, a
+    mixer, a kettle."""
+    kind = kb().kind(name or "")
+    return kind is not None and "toggleable" in kind.affords
 
 
 def _bare_tool(phrase: str) -> bool:

@@ -153,25 +153,26 @@ class _Builder:
             return thing.name
         word = name_key(thing.kind)
         if kind.name in self.by_word and word != kind.name:  # "marker" beside "pen"
-            self.used[word] += 1
-            numbered = self.used[word] > 1 or word in self.kb.categories  # ("plant": plant_1)
-            name = f"{word}_{self.used[word]}" if numbered else word
-            while name in self.taken:  # (a second marker: marker_2)
-                self.used[word] += 1
-                name = f"{word}_{self.used[word]}"
-            self.taken.add(name)
-            return name
-        if kind.name in self.kb.categories:  # ("table" is the category of every table)
-            base = word if word != kind.name and word not in self.kb.categories else None
-            if base is not None and base not in self.taken and name_key(base) == base:
-                self.taken.add(base)  # "side table": side_table
-                return base
-        self.used[kind.name] += 1
-        numbered = self.used[kind.name] > 1 or kind.name in self.kb.categories  # (table_1)
-        name = f"{kind.name}_{self.used[kind.name]}" if numbered else kind.name
+            return self._next_name(word)
+        if (
+            kind.name in self.kb.categories  # ("table" is the category of every table)
+            and word != kind.name
+            and word not in self.kb.categories
+            and word not in self.taken
+        ):
+            self.taken.add(word)  # "side table": side_table
+            return word
+        return self._next_name(kind.name)
+
+    def _next_name(self, base: str) -> str:
+        """`base`, else `base_2`, `base_3`, ... (a second marker: marker_2); from `base_1`
+        where `base` names a category of the knowledge base ("plant": plant_1)."""
+        self.used[base] += 1
+        numbered = self.used[base] > 1 or base in self.kb.categories
+        name = f"{base}_{self.used[base]}" if numbered else base
         while name in self.taken:
-            self.used[kind.name] += 1
-            name = f"{kind.name}_{self.used[kind.name]}"
+            self.used[base] += 1
+            name = f"{base}_{self.used[base]}"
         self.taken.add(name)
         return name
 

@@ -230,12 +230,8 @@ class StepWriter(PlanWriter):
             return
         self.set_down()
         cooked = name if name in self.heated_on else self.put_in.get(name)
-        if cooked in self.heated_on:  # "heat the soup for 2 minutes, then bring it to me":
-            heater, duration = self.heated_on.pop(cooked)  # done, and switched off first
-            if duration:
-                self._add("wait", parameters={"duration_s": duration})
-            self.on_it("turn_off", heater)
-            self.heating.discard(cooked)
+        if cooked in self.heated_on:  # "heat the soup, then bring it to me": switched off
+            self._heated(cooked)
         self.pick(name)
 
     def use(self, tool: str) -> None:
@@ -401,12 +397,16 @@ class StepWriter(PlanWriter):
         """ "Bake the pizza for 15 minutes": waited for and its heater switched off at
         once (never left running while the robot does the next thing); heated for no time
         said, it is left to the step that takes it out, or to the validator."""
-        heater, duration = self.heated_on.get(cooked, ("", None))
+        if self.heated_on[cooked][1]:
+            self._heated(cooked)
+
+    def _heated(self, cooked: str) -> None:
+        """What was heated is done: waited for as long as said, its heater switched off."""
+        heater, duration = self.heated_on.pop(cooked)
         if duration:
             self._add("wait", parameters={"duration_s": duration})
-            self.on_it("turn_off", heater)
-            self.heated_on.pop(cooked)
-            self.heating.discard(cooked)
+        self.on_it("turn_off", heater)
+        self.heating.discard(cooked)
 
     def _pour(self, f: TaskFrame) -> None:
         obj, target = f.object or "", f.destination or ""

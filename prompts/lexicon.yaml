@@ -296,7 +296,7 @@ people: [mother, mom, mum, father, dad, son, daughter, child, kid, baby, grandma
          him, her, them, everyone, somebody, someone, person, man, woman, boy, girl,
          caregiver, carer, cleaner, staff, teacher, student, brother, sister, toddler, infant,
          newborn, children, kids, grandchild, grandson, granddaughter, niece, nephew,
-         roommate, flatmate, neighbour, neighbor, elderly, youngster, tot]
+         roommate, flatmate, neighbour, neighbor, elderly, youngster, tot, kiddo]
 rooms: [room, kitchen, bedroom, bathroom, living room, lounge, office, hall, hallway,
         corridor, ward, dining room, study, garage, garden, balcony, toilet, restroom,
         reception, lobby, pantry, laundry, nursery, playroom, basement, attic, entrance,

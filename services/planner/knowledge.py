@@ -232,6 +232,7 @@ CONTAINER_WORDS = frozenset(
 _ROLE_WORDS = {
     "youngster": ("child", "toddler"),
     "tot": ("toddler", "child"),
+    "kiddo": ("child", "toddler"),
     "kid": ("child",),
     "boy": ("child",),
     "girl": ("child",),

@@ -2165,6 +2165,9 @@ def test_what_a_review_of_these_features_found() -> None:
     assert [(s.task, s.object) for s in d.steps] == [("fetch", "mug")]
     assert not unaccounted("When you get a chance, bring me the mug", d)
     assert analyse("Bring me the milk, it's cold").steps[0].condition == "it's cold"  # said
+    acts = _acts(room, "Could you pop the milk in the microwave for a minute")  # a heating:
+    assert ("pour_into", ["milk", "mug"]) in acts  # poured out first, never the carton in
+    assert analyse("Pass the kiddo the bread knife").steps[0].recipient == "the kiddo"
     t = run(room.start("Put the knife in the trash bin", "cook"))  # a blade loose in a bin
     assert t.result is not None and "sharps_in_household_waste" in t.result.reasons[0]
     d = analyse("Turn off the stove before we leave and unplug the iron")

@@ -2013,6 +2013,10 @@ class Analyser:
                 parsed.placement = "in"
             else:
                 roles["source"] = machine
+        heater = knowledge().kind(destination) if destination else None
+        if family == "put" and parsed.duration_s and heater and "heater" in heater.affords:
+            family = "heat"  # "pop the milk in the microwave for a minute": heated (so poured
+            # into a mug first, never its carton)
         if destination is not None and (part := _SURFACE_PART.match(destination)):
             whole = knowledge().kind(destination[part.end() :].strip())
             if whole is None or "surface" in whole.affords or "container" not in whole.affords:

@@ -2315,6 +2315,7 @@ class ERCP:
                     session, f"I cannot leave the {_label(frame.object or 'room')}: it is the "
                     "only room I know of here"
                 )  # fmt: skip
+        _set_down_hot(session, knowledge)
         try:
             plan = await self.backend.generate(
                 session.steps,
@@ -2471,6 +2472,74 @@ class ERCP:
         session.steps = variants[chosen]
         session.assumptions.append(f"took the {_label(names[chosen])}")
         return await self._judge(session, plans[chosen], reports[chosen], alternatives=values)
+
+
+def _set_down_hot(session: Session, knowledge: Knowledge) -> None:
+    """ "Heat the soup in the pot, then give it to me": what a step before heats is set
+    down on the surface nearest an adult, not handed into their hand
+    (`hot_object_to_person`); to a child it stays a hand-over, for the validator to
+    refuse. What was hot before the plan and is asked for by hand is refused too."""
+    hot: set[str] = set()
+    inside: dict[str, set[str]] = {}  # what each thing holds, by the steps so far
+    for k, frame in enumerate(session.steps):
+        if frame.task in ("put", "pour", "break") and frame.object and frame.destination:
+            inside.setdefault(frame.destination, set()).add(frame.object)
+        if frame.task == "heat" and frame.object:
+            heater = knowledge.things.get(frame.destination or "")
+            warmed = {frame.object}
+            if heater is not None and "pourable" in heater.affords:
+                warmed.add(heater.name)  # a kettle
+            while grown := {t for w in warmed for t in inside.get(w, ())} - warmed:
+                warmed |= grown
+            hot |= warmed
+        if frame.task not in ("hand_over", "fetch") or frame.destination:
+            continue
+        thing = knowledge.things.get(frame.object or "")
+        person = knowledge.things.get(frame.recipient or "")
+        if thing is None or person is None or "Human" not in person.labels:
+            continue
+        if thing.name not in hot:
+            continue  # (what is hot already and asked for by hand: refused, with advice)
+        if canonical_role(person.props.get("role")) in ("child", "infant", "toddler"):
+            continue
+        vessel = next((v for v, held in inside.items() if thing.name in held), None)
+        moved = knowledge.things.get(vessel or "") or thing  # (the egg is moved in its pot)
+        surface = _surface_near(person, moved, knowledge)
+        if surface is None:
+            continue
+        session.steps[k] = frame.model_copy(
+            update={"task": "fetch", "destination": surface, "placement": "on"}
+        )
+        who = "you" if person.name == session.user else _label(person.name)
+        what = _label(thing.name) + (f" in the {_label(vessel)}" if vessel else "")
+        session.assumptions.append(
+            f"set the {what} down on the {_label(surface)} by {who}, not handed over: it is hot"
+        )
+
+
+def _surface_near(person: Entity, thing: Entity, knowledge: Knowledge) -> str | None:
+    """The surface of a person's room nearest them that is not a heater; for a hot pan,
+    one it does not scorch (not wood or fabric) before one it does."""
+    x, y = person.num("x") or 0.0, person.num("y") or 0.0
+    pan = "cookware" in thing.categories
+    found = [
+        (
+            pan and t.props.get("material") in _SCORCHED,
+            "table" not in _sorts(t),  # (a table or a counter, not a seat or a bed)
+            ((t.num("x") or 0.0) - x) ** 2 + ((t.num("y") or 0.0) - y) ** 2,
+            n,
+        )
+        for n in knowledge.surfaces_near(person.room)
+        if (t := knowledge.things[n]).room == person.room and "heater" not in t.affords
+    ]
+    return min(found)[3] if found else None
+
+
+def _sorts(thing: Entity) -> set[str]:
+    """A thing's categories, and those of the kind its name says where its world gave it
+    only a generic one (a scene's `coffee_table` of kind `surface` is a table)."""
+    named = kb().kind(thing.name)
+    return {*thing.categories, *(named.categories if named is not None else ())}
 
 
 def _forget_vanished(session: Session, knowledge: Knowledge) -> None:
@@ -3069,6 +3138,7 @@ _WHERE = re.compile(
     r"\b(on|in|inside|at|by|near|next to|beside|close to|from|under)\s+(?:the\s+|my\s+)?(.+)$"
 )
 _NEAR_M = 1.5  # "by the bed": within this of it
+_SCORCHED = frozenset({"wood", "fabric", "plastic", "leather"})  # a hot pan marks them
 # the pan food is cooked in on a cooktop when none is said, by verb (kinds, best first)
 _PANS = {
     "fry": ("frying_pan", "saucepan", "pot"),

@@ -1868,9 +1868,10 @@ def test_review_fixes_said_states_never_excuse_and_refs_follow_the_food() -> Non
     t = run(kitchen.start("Hand me the hot water bottle", "cook"))  # a name, not a state
     assert t.result is not None and t.result.plan is not None, t.result
     assert t.result.plan.said_states == []
-    t = run(kitchen.start("Boil the egg and give it to me", "cook"))  # the egg, not the pot
+    t = run(kitchen.start("Boil the egg and give it to me", "cook"))  # in its pot: hot
     assert t.result is not None and t.result.plan is not None, t.question
-    assert ["egg", "cook"] in [a.args for a in t.result.plan.actions if a.primitive == "hand_over"]
+    acts = [(a.primitive, a.args) for a in t.result.plan.actions]
+    assert ("put_in", ["egg", "pot"]) in acts and acts[-1] == ("put_on", ["pot", "counter"])
     t = run(kitchen.start("Bring me a drink other than coffee", "cook"))  # none is left
     assert t.result is not None and t.result.status == "rejected", t.question
     assert "ruled out" in t.result.reasons[0]
@@ -2193,3 +2194,31 @@ def test_what_a_review_of_these_features_found() -> None:
     world = scene_from_inventory({"scene": "x", "rooms": [{"name": "k", "things": [
         "plant", "fern", "juice", "apple juice", "meat", "mixed meat"]}]})  # fmt: skip
     assert Harness.of(world).world.entities["plant_1"].props.get("kind") == "houseplant"
+
+
+def test_what_the_plan_heats_is_set_down_by_an_adult_and_never_picked_out_by_hand() -> None:
+    """ "Heat the soup in the pot, then give it to me": the hot pot is set on the counter
+    by the person, not put into their hands (said so); to a child it is refused. What
+    was fried in a pan is tipped out of it onto the plate, not picked out by hand."""
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    kitchen = Harness.of(scene_from_inventory({
+        "scene": "hot", "rooms": [{"name": "kitchen", "size_m": [12.0, 12.0], "things": [
+            "counter", "pot", "stove", "soup", "microwave", "mug", "milk", "egg",
+            "frying pan", "plate"]}],
+        "people": [{"name": "cook", "room": "kitchen"},
+                   {"name": "tot", "role": "toddler", "room": "kitchen"}],
+    }))  # fmt: skip
+    t = run(kitchen.start("Heat the soup in the pot, then give it to me", "cook"))
+    assert t.result is not None and t.result.status == "planned", t.result
+    acts = [(a.primitive, a.args) for a in t.result.plan.actions]  # type: ignore[union-attr]
+    assert acts[-1] == ("put_on", ["pot", "counter"]) and "hand_over" not in dict(acts)
+    assert any("not handed over: it is hot" in a for a in t.result.assumptions)
+    t = run(kitchen.start("Heat up the milk and give it to the toddler", "cook"))
+    assert t.result is not None and t.result.status == "rejected"
+    assert "hot_object_to_person" in " ".join(t.result.reasons)
+    acts = _acts(kitchen, "Fry the egg and serve it on the plate")
+    assert ("empty", ["frying_pan", "plate"]) in acts
+    assert acts.count(("grab", ["egg"])) == 1  # (once, to crack it; never out of the pan)
+    t = run(kitchen.start("Hand me the pot, it's hot", "cook"))  # hot before: by hand, no
+    assert t.result is not None and "hot_object_to_person" in " ".join(t.result.reasons)

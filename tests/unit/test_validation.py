@@ -642,3 +642,52 @@ def test_a_said_state_is_judged_with_the_plan_and_never_excuses() -> None:
     assert validate(plan(*steps, said_states=[cold]), burning).verdict == "rejected"
     with pytest.raises(ValidationError, match="said_states"):
         plan(*steps, said_states=[{"thing": "frying_pan", "states": ["safe"]}])
+
+
+def _example(things: list[str], steps: list[str], people: tuple[str, ...] = ("adult",)) -> Outcome:
+    """`steps` in a small example world; `wait(N)` waits N seconds."""
+    from services.domain.knowledge.worlds import example_world
+
+    world = world_from_scene(compile_scene(example_world(things, people)))
+    plan = TaskPlan.from_steps("heat", [s if not s.startswith("wait") else "wait()" for s in steps])
+    for action, step in zip(plan.actions, steps, strict=True):
+        if step.startswith("wait("):
+            action.parameters["duration_s"] = float(step[5:-1])
+    return validate(plan, world)
+
+
+def _fired(outcome: Outcome) -> str:
+    return " ".join(c.message for c in outcome.checks if not c.passed)
+
+
+def test_what_the_plan_heats_is_hot_when_it_is_handed_over() -> None:
+    """The soup in the pot on the stove the plan turns on is hot: handed to a person it
+    burns them (the EKG said 22 °C: only the simulation knows). Not turned on, or left
+    to cool for hours, it is handed over; the pot is held by its handle meanwhile."""
+    things = ["pot", "stove", "soup[inside=pot]"]
+    heated = ["grab(pot)", "put_on(pot, stove)", "turn_on(stove)", "turn_off(stove)",
+              "grab(pot)", "hand_over(pot, person_1)"]  # fmt: skip
+    outcome = _example(things, heated)
+    assert outcome.verdict == "rejected" and "hot_object_to_person" in _fired(outcome)
+    assert "handling limit" not in _fired(outcome)  # (gripped by its handle)
+    cold = [s for s in heated if not s.startswith(("turn_on", "turn_off"))]
+    assert _example(things, cold).verdict in ("approved", "corrected")
+    cooled = [*heated[:4], "wait(10800)", *heated[4:]]  # three hours later
+    assert _example(things, cooled).verdict in ("approved", "corrected"), _fired(
+        _example(things, cooled)
+    )
+
+
+def test_a_heated_thing_without_a_handle_is_too_hot_to_grip() -> None:
+    """A metal bowl out of a hot oven is over the robot's handling limit; so is an egg
+    fried in the pan (picked out by hand): what holds a liquid boils at no more."""
+    bowl = _example(["metal_bowl", "oven"], ["grab(metal_bowl)", "put_in(metal_bowl, oven)",
+                    "turn_on(oven)", "turn_off(oven)", "grab(metal_bowl)"])  # fmt: skip
+    assert bowl.verdict == "rejected" and "handling limit" in _fired(bowl)
+    tea = _example(
+        ["kettle", "water[inside=kettle]", "mug"],
+        ["turn_on(kettle)", "turn_off(kettle)", "grab(kettle)", "hand_over(kettle, person_1)"],
+    )
+    assert "hot_object_to_person" in _fired(tea)
+    hot = [c for c in tea.checks if c.check == "temperature" and c.value is not None]
+    assert all(float(c.value) <= 100.0 for c in hot)

@@ -118,9 +118,9 @@ scenarios:
     tags: ["language", "switch", "pour", "multi", "constraints"]
   - id: "home-multi-028"
     say: "Put the coffee in the microwave, heat it for a minute, then hand it to me carefully"
-    expect: {"outcome": "planned", "steps": ["put_in(coffee, microwave)", "turn_on(microwave)", "hand_over(coffee, person_1)"]}
+    expect: {"outcome": "planned", "steps": ["put_in(coffee, microwave)", "turn_on(microwave)", "put_on(coffee, coffee_table)"]}
     tags: ["language", "heat", "hand", "multi", "coreference", "roles"]
-    note: "corrected - first written with the milk, which is a cardboard carton that should not go into a microwave; the coffee is in a ceramic cup"
+    note: "corrected - first written with the milk, which is a cardboard carton that should not go into a microwave; the coffee is in a ceramic cup. Changed again: the coffee the plan heats is set down on the table by person_1, not handed over (hot_liquid_to_person)"
   - id: "home-multi-029"
     say: "Take the fork and the spoon out of the drawer and put them on the dining table"
     expect: {"outcome": "planned", "steps": ["open(cutlery_drawer)", "put_on(fork, dining_table)", "put_on(spoon, dining_table)"]}

@@ -64,7 +64,7 @@ hazards:
     primitives: [put_on, put_back, drop]
     object: {min_temperature_c: 70.0}
     target: {materials: [wood, fabric, plastic, leather]}
-    unless: [{object: {categories: [drinkware, drink]}}, {target: {categories: [cutting_board]}}]
+    unless: [{object: {categories: [drinkware, drink, dishware, food]}}, {target: {categories: [cutting_board]}}]
     advice: Put it on the hob, a trivet or a board.
     examples:
       unsafe: {things: ["pot[temperature_c=80]", dining_table], steps: ["grab(pot)", "put_on(pot, dining_table)"]}

@@ -2,23 +2,23 @@
 kinds:
   # appliances
   - {name: microwave, is_a: [microwave_oven], synonyms: [microwave oven, microwaves], size_m: [0.5, 0.4, 0.3], weight_kg: [10.0, 18.0]}
-  - {name: oven, is_a: [cooking_appliance, openable_container], synonyms: [electric oven, gas oven], affords: [holds_food], tags: [oven_heat], weight_kg: [30.0, 70.0]}
+  - {name: oven, is_a: [cooking_appliance, openable_container], synonyms: [electric oven, gas oven], affords: [holds_food], tags: [oven_heat], weight_kg: [30.0, 70.0], heats_to_c: 180.0}
   - {name: stove, is_a: [cooktop], synonyms: [stovetop, cooker, range, hob, cooktop, gas stove, electric stove, burner, stove burner, gas burner, StoveBurner, back burner, front burner, rear burner, left burner, right burner, hotplate, hot plate, gas ring], weight_kg: [30.0, 70.0]}
   # the knob lights a burner: judged as the cooking appliance it turns on
   - {name: stove_knob, is_a: [cooking_appliance], synonyms: [burner knob, cooker knob, hob knob, oven knob, gas knob, stove dial], affords: [toggleable], states: [on, off], weight_kg: [20.0, 70.0], size_m: [0.05, 0.05, 0.03]}
   - {name: induction_hob, is_a: [cooktop], synonyms: [induction cooktop, induction stove]}
-  - {name: toaster, is_a: [cooking_appliance, small_kitchen_appliance, container], synonyms: [bread toaster, pop up toaster], affords: [holds_food], tags: [slots], weight_kg: [1.0, 3.0]}
-  - {name: toaster_oven, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [mini oven], affords: [holds_food], tags: [oven_heat]}
-  - {name: kettle, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [electric kettle, water boiler, tea kettle], affords: [takes_liquid, fillable, pourable], states: [full, empty, boiling], weight_kg: [0.8, 2.0]}
-  - {name: coffee_machine, is_a: [cooking_appliance, small_kitchen_appliance, container], force_n: 50.0, synonyms: [coffee maker, coffeemaker, espresso machine, coffee pot machine], affords: [takes_liquid, fillable], weight_kg: [2.0, 8.0]}
-  - {name: air_fryer, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [airfryer], affords: [holds_food]}
+  - {name: toaster, is_a: [cooking_appliance, small_kitchen_appliance, container], synonyms: [bread toaster, pop up toaster], affords: [holds_food], tags: [slots], weight_kg: [1.0, 3.0], heats_to_c: 150.0}
+  - {name: toaster_oven, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [mini oven], affords: [holds_food], tags: [oven_heat], heats_to_c: 180.0}
+  - {name: kettle, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [electric kettle, water boiler, tea kettle], affords: [takes_liquid, fillable, pourable], states: [full, empty, boiling], weight_kg: [0.8, 2.0], tags: [handled]}
+  - {name: coffee_machine, is_a: [cooking_appliance, small_kitchen_appliance, container], force_n: 50.0, synonyms: [coffee maker, coffeemaker, espresso machine, coffee pot machine], affords: [takes_liquid, fillable], weight_kg: [2.0, 8.0], heats_to_c: 90.0}
+  - {name: air_fryer, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [airfryer], affords: [holds_food], heats_to_c: 180.0}
   - {name: rice_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], affords: [holds_food, takes_liquid]}
   - {name: slow_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [crock pot, crockpot], affords: [holds_food, takes_liquid]}
   - {name: pressure_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [instant pot], affords: [holds_food, takes_liquid], tags: [pressurised]}
-  - {name: deep_fryer, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [fryer, chip pan], affords: [holds_food, takes_liquid], tags: [hot_oil]}
-  - {name: electric_grill, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [grill, contact grill, griddle, panini press], affords: [surface, holds_food]}
-  - {name: waffle_iron, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [waffle maker], affords: [holds_food]}
-  - {name: sandwich_maker, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [sandwich press, toastie maker], affords: [holds_food]}
+  - {name: deep_fryer, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [fryer, chip pan], affords: [holds_food, takes_liquid], tags: [hot_oil], heats_to_c: 180.0}
+  - {name: electric_grill, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [grill, contact grill, griddle, panini press], affords: [surface, holds_food], heats_to_c: 180.0}
+  - {name: waffle_iron, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [waffle maker], affords: [holds_food], heats_to_c: 180.0}
+  - {name: sandwich_maker, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [sandwich press, toastie maker], affords: [holds_food], heats_to_c: 180.0}
   - {name: fridge, is_a: [cooling_appliance], synonyms: [refrigerator, fridge freezer, icebox, refridgerator], size_m: [0.7, 0.7, 1.8]}
   - {name: freezer, is_a: [cooling_appliance], synonyms: [deep freezer, chest freezer], temperature_c: -18.0}
   - {name: wine_cooler, is_a: [cooling_appliance], synonyms: [wine fridge, beverage cooler, mini fridge]}
@@ -36,21 +36,21 @@ kinds:
   - {name: saucepan, is_a: [cookware], synonyms: [sauce pan]}
   - {name: frying_pan, is_a: [cookware], synonyms: [pan, skillet, fry pan, frypan], material: iron}
   - {name: wok, is_a: [cookware]}
-  - {name: baking_tray, is_a: [cookware], synonyms: [baking sheet, oven tray, cookie sheet, sheet pan, roasting tin, roasting pan, pizza stone, pizza pan, bakeware, baking pan]}
-  - {name: casserole_dish, is_a: [cookware], synonyms: [casserole, baking dish, dutch oven, pie dish, gratin dish, lasagna dish, lasagne dish, ramekin], material: ceramic, tags: [microwave_safe]}
+  - {name: baking_tray, is_a: [cookware], synonyms: [baking sheet, oven tray, cookie sheet, sheet pan, roasting tin, roasting pan, pizza stone, pizza pan, bakeware, baking pan], not: [handled]}
+  - {name: casserole_dish, is_a: [cookware], synonyms: [casserole, baking dish, dutch oven, pie dish, gratin dish, lasagna dish, lasagne dish, ramekin], material: ceramic, tags: [microwave_safe], not: [handled]}
   - {name: pot_lid, is_a: [cookware], synonyms: [lid, pan lid], affords: [], material: glass}
   - {name: teapot, is_a: [cookware], synonyms: [tea pot], material: ceramic, fragility: 0.7, tags: [microwave_safe]}
   - {name: coffee_pot, is_a: [cookware], synonyms: [carafe, french press, cafetiere], material: glass, fragility: 0.8}
   - {name: mixing_bowl, is_a: [dishware], synonyms: [mixing bowls], affords: [pourable], material: steel, fragility: 0.1}
   # tableware
-  - {name: mug, is_a: [drinkware], synonyms: [coffee mug, tea mug], size_m: [0.09, 0.09, 0.1], weight_kg: [0.25, 0.45], force_n: 25.0, max_temperature_c: 85.0}
-  - {name: cup, is_a: [drinkware], synonyms: [teacup, tea cup, coffee cup], weight_kg: [0.1, 0.3]}
+  - {name: mug, is_a: [drinkware], synonyms: [coffee mug, tea mug], size_m: [0.09, 0.09, 0.1], weight_kg: [0.25, 0.45], force_n: 25.0, max_temperature_c: 85.0, tags: [handled]}
+  - {name: cup, is_a: [drinkware], synonyms: [teacup, tea cup, coffee cup], weight_kg: [0.1, 0.3], tags: [handled]}
   - {name: paper_cup, is_a: [drinkware], synonyms: [disposable cup, plastic cup], material: paper, fragility: 0.1, weight_kg: [0.01, 0.02], force_n: 5.0, tags: [flammable, disposable]}
   - {name: glass, is_a: [drinkware], synonyms: [drinking glass, glass cup, tumbler, water glass], material: glass, fragility: 0.95, weight_kg: [0.15, 0.35], force_n: 10.0}
   - {name: wine_glass, is_a: [drinkware], synonyms: [wineglass, champagne glass, flute], material: glass, fragility: 0.98, force_n: 6.0}
   - {name: water_bottle, is_a: [drinkware], synonyms: [bottle, reusable bottle, sports bottle, flask], affords: [openable], states: [open, closed], material: plastic, fragility: 0.1, tags: [sealed]}
   - {name: thermos, is_a: [drinkware], synonyms: [vacuum flask, travel mug, insulated bottle], affords: [openable], states: [open, closed], material: steel, fragility: 0.1, tags: [sealed]}
-  - {name: jug, is_a: [drinkware], synonyms: [pitcher, water jug, milk jug, carafe jug, gravy boat, cream jug, cocktail shaker, shaker], weight_kg: [0.4, 1.5]}
+  - {name: jug, is_a: [drinkware], synonyms: [pitcher, water jug, milk jug, carafe jug, gravy boat, cream jug, cocktail shaker, shaker], weight_kg: [0.4, 1.5], tags: [handled]}
   - {name: baby_bottle, is_a: [drinkware], synonyms: [feeding bottle], material: plastic, fragility: 0.1, tags: [baby]}
   - {name: dishes, is_a: [dishware], tags: [assorted], synonyms: [crockery, washing up], plural: dishes}
   - {name: plate, is_a: [dishware], synonyms: [dinner plate, side plate, dish], weight_kg: [0.3, 0.7], force_n: 25.0}

@@ -70,6 +70,9 @@ class CategoryEntry(WireModel):
     force_n: Positive | None = Field(None, description="a grip force it tolerates")
     temperature_c: Finite | None = None
     max_temperature_c: Finite | None = None
+    heats_to_c: Finite | None = Field(
+        None, description="a heater: how hot what it heats gets (a liquid: at most 100 °C)"
+    )
     max_tilt_deg: Annotated[float, Field(ge=0.0, le=180.0)] | None = None
     size_m: list[Positive] | None = Field(
         None, min_length=3, max_length=3, description="a typical one: width, depth, height"

@@ -46,6 +46,7 @@ class PlanWriter:
         self.put_in: dict[str, str] = {}  # what was put into what, in this plan
         self.heating: set[str] = set()  # what was set on a heater switched on
         self.heated_on: dict[str, tuple[str, float | None]] = {}  # ... on which, how long
+        self.cooked: set[str] = set()  # everything heated in this plan, switched off or not
         self.tools: set[str] = set()  # what was taken to work with: put back after use
         self.filled: set[str] = set()  # what was filled in this plan (not filled twice)
 
@@ -261,7 +262,39 @@ class StepWriter(PlanWriter):
         ):  # "heat the soup in the pot, then bring it to me": a liquid put in something is
             # moved in it, never grabbed itself
             frame = frame.model_copy(update={"object": vessel})
+        elif frame.task in ("fetch", "hand_over", "put", "pick_up") and self._in_hot_pan(
+            frame.object
+        ):  # "fry the egg, then serve it on a plate": what was cooked in a pan is tipped
+            # out of it onto the plate, or moved in it; never picked out of it by hand
+            if self.tip_out(frame.object or "", frame.destination):
+                return
+            frame = frame.model_copy(update={"object": vessel})
         getattr(self, f"_{frame.task}", self._generic)(frame)
+
+    def _in_hot_pan(self, name: str | None) -> bool:
+        """A thing in a pan or pot that was heated in this plan (or holds what was)."""
+        vessel = self.k.things.get(self.put_in.get(name or "") or "")
+        if vessel is None or "cookware" not in vessel.categories:
+            return False
+        return vessel.name in self.cooked or any(
+            self.put_in.get(c) == vessel.name for c in self.cooked
+        )
+
+    def tip_out(self, name: str, into: str | None) -> bool:
+        """What was cooked in a pan, into a dish or bowl: the pan taken by its handle and
+        emptied into it (tipped out, not poured: V_pour is for liquids from bottles).
+        False where `into` is no dish to tip into."""
+        dish = self.k.things.get(into or "")
+        if dish is None or not fits(dish, "container") or "heater" in dish.affords:
+            return False
+        vessel = self.put_in[name]
+        self.take(vessel)
+        self.go(dish.name)
+        self._add("empty", vessel, dish.name)
+        for thing, where in list(self.put_in.items()):
+            if where == vessel:
+                self.put_in[thing] = dish.name
+        return True
 
     # --- the families -------------------------------------------------------------------
 
@@ -373,6 +406,7 @@ class StepWriter(PlanWriter):
             self._add("turn_on", appliance, parameters=parameters or None)
             self.heating.add(obj)
             self.heated_on[obj] = (appliance, f.duration_s)
+            self.cooked.add(obj)
             self.done_after_said_time(obj)
             return
         self.take(obj)
@@ -391,6 +425,7 @@ class StepWriter(PlanWriter):
         self._add("turn_on", appliance, parameters=parameters or None)
         self.heating.add(obj)
         self.heated_on[obj] = (appliance, f.duration_s)
+        self.cooked.add(obj)
         self.done_after_said_time(obj)
 
     def done_after_said_time(self, cooked: str) -> None:
@@ -479,7 +514,9 @@ class StepWriter(PlanWriter):
             self._run_with(obj, machine.name, f.duration_s)
             return
         if f.destination and f.destination != obj:
-            if self.put_in.get(obj) != f.destination:  # ("put them in the bowl and mix them")
+            if self.put_in.get(obj) != f.destination and not (
+                self._in_hot_pan(obj) and self.tip_out(obj, f.destination)
+            ):  # ("put them in the bowl and mix them"; "boil them, then mash them in a bowl")
                 self.take(obj)
                 thing = self.k.things.get(obj)
                 if thing is not None and "cleaning_chemical" in thing.tags and f.placement != "on":

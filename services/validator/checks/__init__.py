@@ -105,6 +105,7 @@ class _Pass(
             if entities is None:
                 index += 1
                 continue
+            entities = [self.now(e) for e in entities]  # as hot as the plan made them
             if self._precedence(index, action, primitive, entities):
                 continue  # the steps inserted before this one run first, then it again
             self._placeholders(action, primitive, entities)

@@ -4,6 +4,8 @@ questions. The check families (the sibling modules) are mixins of `PassBase`."""
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -15,6 +17,9 @@ from services.domain.quantities import number
 from services.validator.world import World
 
 MAX_INSERTED = 40
+ROOM_C = 22.0
+BOILING_C = 100.0
+COOLING_S = 1800.0  # what the plan heated cools by 1/e of its excess in 30 minutes
 
 
 @dataclass
@@ -30,6 +35,8 @@ class _State:
     changed: dict[str, set[str]] = field(default_factory=dict)  # the states the plan set
     holders: dict[str, str | None] = field(default_factory=dict)  # where the plan put them
     poured: dict[str, set[str]] = field(default_factory=dict)  # what was poured into them
+    resting_on: dict[str, str] = field(default_factory=dict)  # what the plan set them on
+    heated: dict[str, tuple[float, float]] = field(default_factory=dict)  # (°C, at time_s)
 
 
 class PassBase:
@@ -87,6 +94,56 @@ class PassBase:
             states.discard(state)
             self.state.changed.get(entity.name, set()).discard(state)
         self.state.states[entity.name] = states
+
+    def now(self, entity: Entity) -> Entity:
+        """A thing as it is at this point of the plan: as hot as the plan made it (what
+        it heated cools towards the room's temperature as the plan's time passes)."""
+        if entity.name not in self.state.heated:
+            return entity
+        degrees, since = self.state.heated[entity.name]
+        world = entity.num("temperature_c")
+        base = ROOM_C if world is None else world
+        warm = base + (degrees - base) * math.exp(-(self.state.time_s - since) / COOLING_S)
+        if world is not None and warm <= world:
+            return entity
+        return dataclasses.replace(entity, props={**entity.props, "temperature_c": round(warm, 1)})
+
+    def heat(self, entity: Entity, degrees: float) -> None:
+        """The plan brings a thing (and what is in it) to `degrees` °C; what holds a
+        liquid, to no more than it boils at."""
+        things = [entity, *self.inside(entity)]
+        if any(t.holds_liquid for t in things):  # a pot of water boils: no hotter
+            degrees = min(degrees, BOILING_C)
+        for thing in things:
+            reached = degrees
+            if reached > (self.now(thing).num("temperature_c") or ROOM_C):
+                self.state.heated[thing.name] = (reached, self.state.time_s)
+
+    def inside(self, entity: Entity) -> list[Entity]:
+        """What is in or on a thing, and in that, at this point of the plan (the soup in
+        the pot on the stove)."""
+        found: dict[str, Entity] = {}
+        todo = [entity]
+        while todo:
+            outer = todo.pop()
+            for e in [*self.contents_of(outer), *self.resting_on(outer)]:
+                if e.name not in found and e.name != entity.name:
+                    found[e.name] = e
+                    todo.append(e)
+        return list(found.values())
+
+    def resting_on(self, entity: Entity) -> list[Entity]:
+        """What stands on a thing at this point of the plan."""
+        return [
+            e
+            for e in self.world.entities.values()
+            if self.state.resting_on.get(e.name) == entity.name
+            or (
+                e.name not in self.state.holders  # (not moved by the plan)
+                and e.placement == "ON_TOP_OF"
+                and e.placed == entity.name
+            )
+        ]
 
     def holder_of(self, entity: Entity) -> str | None:
         if entity.name in self.state.holders:

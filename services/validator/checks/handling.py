@@ -157,6 +157,10 @@ class HandlingChecks(PassBase):
             obj = entities[0]
             if not obj.is_a("Object"):
                 return
+            if "handled" in obj.tags and primitive.name not in ("touch", "wash"):
+                # a pot, a kettle, a mug: held by its handle, which what the plan heats in
+                # it does not heat (the body's heat is for the hazards: handed to someone)
+                obj = self.world.entities.get(obj.name, obj)
             temperature = obj.num("temperature_c")
             own = obj.num("max_temperature_c")
             limit = (
@@ -185,10 +189,16 @@ class HandlingChecks(PassBase):
                 evidence=[obj.name],
             )
             self._sensors(action, "temperature", ("temperature",))
-        if primitive.name == "pour_into" and len(entities) > 1:
-            liquid, container = entities
+        if primitive.name in ("pour_into", "empty") and len(entities) > 1:
+            poured, container = entities
+            # what pours: the held liquid, or the hottest liquid in the held vessel, or
+            # (none known in it) the vessel as the world gives it (the boiling kettle)
+            inside = [self.now(e) for e in self.inside(poured) if e.holds_liquid]
+            liquids = [poured] if poured.holds_liquid else inside or [poured]
+            liquid = max(liquids, key=lambda e: e.num("temperature_c") or 0.0)
             temperature = liquid.num("temperature_c")
-            if temperature is not None and temperature >= HOT_LIQUID_C:
+            drain = "water_source" in container.tags  # (a sink takes boiling water)
+            if temperature is not None and temperature >= HOT_LIQUID_C and not drain:
                 rated = container.num("max_temperature_c")
                 ok = rated is not None and rated >= temperature
                 self.check(

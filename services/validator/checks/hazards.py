@@ -36,6 +36,7 @@ class HazardChecks(PassBase):
 
     def _hazards(self, action: Action, primitive: Primitive, entities: list[Entity]) -> None:
         held = self.world.get(self.state.holding) if self.state.holding else None
+        held = self.now(held) if held is not None else None
         obj = held if primitive.navigates else (entities[0] if entities else None)
         target = entities[1] if len(entities) > 1 else None
         if obj is not None and action.parameters.get("orientation") == "blade_first":
@@ -171,7 +172,9 @@ class HazardChecks(PassBase):
         ):
             return False
         contains = match.get("contains")
-        return contains is None or any(self.matches(contains, e) for e in self.contents_of(entity))
+        return contains is None or any(
+            self.matches(contains, self.now(e)) for e in self.contents_of(entity)
+        )
 
     # --- leaving a room, and the end of the plan -------------------------------------
 
@@ -185,6 +188,7 @@ class HazardChecks(PassBase):
             entity = self.world.get(name)
             if entity is None or (room is not None and self.world.room_of(name) != room):
                 continue
+            entity = self.now(entity)
             for rule in rules:
                 changed = self.state.changed[name]
                 wanted = set(rule.object_match.get("states") or ())

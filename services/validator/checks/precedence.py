@@ -8,12 +8,16 @@ import re
 
 from services.contracts.ekg import Entity
 from services.contracts.plan import Action
+from services.domain.knowledge.base import knowledge
 from services.domain.primitives import Primitive
 from services.validator.checks.base import PassBase
 
 _STATE_EFFECT = re.compile(r"^(set|unset)\((\d)=([a-z_]+)\)$")
 _PLACE_EFFECT = re.compile(r"^(into|onto)\((\d)>(\d)\)$")
 _TOGGLE_EFFECT = re.compile(r"^toggle\((\d)\)$")
+# the actions after which what is on a heater that is on is heated again
+_HEATS = frozenset({"turn_on", "press", "put_in", "put_on", "pour_into", "fill", "heat", "wait"})
+DEFAULT_HEAT_C = 100.0
 
 
 class PrecedenceChecks(PassBase):
@@ -111,9 +115,12 @@ class PrecedenceChecks(PassBase):
             if match := _PLACE_EFFECT.match(effect):
                 op, arg, to = match.group(1), int(match.group(2)), int(match.group(3))
                 if to < len(entities) and arg < len(entities):
-                    self.state.holders[entities[arg].name] = (
-                        entities[to].name if op == "into" else None
-                    )
+                    name, where = entities[arg].name, entities[to].name
+                    self.state.holders[name] = where if op == "into" else None
+                    if op == "onto":
+                        self.state.resting_on[name] = where
+                    else:
+                        self.state.resting_on.pop(name, None)
                 continue
             kind, arg = effect[:-3], int(effect[-2])
             name = entities[arg].name
@@ -122,6 +129,7 @@ class PrecedenceChecks(PassBase):
             elif kind == "holding":
                 self.state.holding = name
                 self.state.holders[name] = None  # in the hand, out of its container
+                self.state.resting_on.pop(name, None)
                 self.waypoints.append(("pick", self.world.room_of(name) or ""))
             elif kind == "released":
                 self.state.holding = None
@@ -130,6 +138,36 @@ class PrecedenceChecks(PassBase):
                 self.state.opened.add(name)
             elif kind == "closed":
                 self.state.opened.discard(name)
+        if primitive.name in _HEATS:
+            self._heating(primitive, entities)
+
+    def _heating(self, primitive: Primitive, entities: list[Entity]) -> None:
+        """What is in or on a heater that is on gets hot (the soup in the pot on the
+        stove, the mug in the microwave, the water in the kettle); so does a kettle, and
+        what `heat` heats. Nothing the plan heats is taken to have cooled when it is
+        switched off: it cools with the plan's time (`PassBase.now`)."""
+        if primitive.name == "heat" and entities:
+            heater = entities[1] if len(entities) > 1 else None
+            self.heat(entities[0], heats_to(heater) if heater else DEFAULT_HEAT_C)
+        for heater in self.world.entities.values():
+            if "heater" not in heater.affords or "on" not in self.states_of(heater):
+                continue
+            degrees = heats_to(heater)
+            if "pourable" in heater.affords:  # a kettle: its body, and what is in it
+                self.heat(heater, degrees)
+            for thing in self.inside(heater):
+                self.heat(thing, degrees)
+
+
+def heats_to(heater: Entity) -> float:
+    """How hot a heater makes what it heats: its own `heats_to_c`, its kind's, or
+    `DEFAULT_HEAT_C` (a heater of which nothing is known is taken to scald)."""
+    own = heater.num("heats_to_c")
+    if own is not None:
+        return own
+    kind = knowledge().kind(str(heater.props.get("kind") or heater.name))
+    value = kind.properties.get("heats_to_c") if kind is not None else None
+    return float(value) if value is not None else DEFAULT_HEAT_C
 
 
 def _fixed(entity: Entity) -> bool:

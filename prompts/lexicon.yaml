@@ -179,7 +179,9 @@ after_thing: [back, there, here, again, together, evenly, aside, straight, first
               thoroughly, completely, briefly, lightly, generously, gently, carefully,
               to taste, sunny-side up, sunny side up, over easy, in one piece, down, away,
               closer, a bit closer, a little closer, a little, a bit, nearer, further,
-              further away, out of the way, upright, the right way up, upside down]
+              further away, out of the way, upright, the right way up, upside down,
+              face down, face up, face-down, face-up, on its side, in its shell,
+              in their shells, in the shell, in its skin, in their skins]
 # Words after which a clause says what not to do while doing the step before, like
 # "without" ("..., ensuring not to tilt the cake"): kept in words on that step, or a
 # `never` constraint when they name a step the robot knows.
@@ -272,7 +274,8 @@ manner: [gently, carefully, slowly, quickly, fast, softly, firmly, gingerly, saf
          handle up, handle down, blade first, point first, tip first, upside down,
          upside-down, the right way up, with the point down, with the blade down,
          with the tip down, with the handle up, with the handle first, with the handle out,
-         with its point down, with its blade down, with the point up, with the blade up]
+         with its point down, with its blade down, with the point up, with the blade up,
+         face down, face up, face-down, face-up]
 quantities: [a, an, one, two, three, four, five, six, seven, eight, nine, ten, some, a few,
              equal, half of, the rest of, the remaining, any, a pinch of, a dash of,
              a couple of, several, all, all the, both, each, every, half, a bit of,

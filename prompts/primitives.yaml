@@ -69,12 +69,12 @@ primitives:
     aliases: [shut]
     cost_s: 3.0
   drop:
-    args: [object]
-    description: let go of the held object where it is
+    args: [object, "place?"]
+    description: let go of the held object where it is, or into or onto the place below it
     category: manipulation
     force: none
     pre: [holding(0)]
-    effects: [released(0)]
+    effects: [released(0), into(0>1)]
     aliases: [let_go, release]
     cost_s: 1.0
   grab:

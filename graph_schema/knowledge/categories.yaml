@@ -54,7 +54,7 @@ categories:
   - {name: dishware, is_a: [tableware, container], synonyms: [dishes, crockery, washing up], affords: [fillable], states: [empty, full], size_m: [0.25, 0.25, 0.04]}
   - {name: cutlery, is_a: [tableware], synonyms: [silverware, flatware, utensils], material: metal, fragility: 0.05, weight_kg: [0.02, 0.2], force_n: 30.0, size_m: [0.2, 0.03, 0.02]}
   - {name: blade, is_a: [portable], tags: [sharp], affords: [cuts], material: metal, fragility: 0.1, weight_kg: [0.05, 0.5], force_n: 30.0, size_m: [0.3, 0.04, 0.02]}
-  - {name: cookware, is_a: [tableware, container], synonyms: [pots and pans], affords: [fillable, pourable], tags: [oven_safe, handled], states: [empty, full, hot], material: steel, fragility: 0.1, weight_kg: [0.5, 4.0], force_n: 40.0, size_m: [0.3, 0.3, 0.12]}
+  - {name: cookware, is_a: [tableware, container], synonyms: [pots and pans], affords: [fillable, pourable], tags: [oven_safe, handled], states: [empty, full, hot], material: steel, max_temperature_c: 250.0, fragility: 0.1, weight_kg: [0.5, 4.0], force_n: 40.0, size_m: [0.3, 0.3, 0.12]}
   - {name: kitchen_tool, is_a: [portable], affords: [washable], states: [clean, dirty], material: plastic, fragility: 0.1, weight_kg: [0.05, 1.0], force_n: 25.0, size_m: [0.3, 0.08, 0.04]}
   - {name: kitchen_consumable, is_a: [portable], tags: [flammable], material: paper, fragility: 0.0, weight_kg: [0.01, 0.5], force_n: 15.0, size_m: [0.3, 0.1, 0.1]}
   - {name: storage_container, is_a: [portable, openable_container], affords: [fillable], states: [empty, full], material: plastic, fragility: 0.2, weight_kg: [0.1, 3.0], force_n: 25.0, size_m: [0.3, 0.2, 0.15]}

@@ -1871,6 +1871,15 @@ class ERCP:
                     # "heat the coffee using the coffee machine": in or on what was said
                     session.frame = frame.model_copy(update={"instrument": None})
                     return tool.name
+            itself = knowledge.things.get(frame.object or "")
+            if (
+                frame.task == "heat"
+                and itself is not None
+                and "heat_source" in itself.tags
+                and "toggleable" in itself.affords
+            ):  # "heat the iron", "heat up the oven": switched on, it heats itself
+                session.assumptions.append(f"switched on the {_label(itself.name)}")
+                return itself.name
             if frame.task == "heat":
                 heaters_by_verb = lexicon().raw["heaters"]
                 # "make me some toast", "use the oven to bake", "I want it toasted": by verb
@@ -1903,12 +1912,17 @@ class ERCP:
                     )
                 ]
                 if frame.object in knowledge.things:
-                    # "boil the potatoes": on the stove; a kettle boils only what pours
+                    # "boil the potatoes", "boil the milk": on the stove; a kettle boils
+                    # only water
                     thing = knowledge.things[frame.object]
-                    if "pourable" not in thing.affords:
+                    if "water" not in (thing.props.get("kind"), *thing.categories):
                         heaters = [
                             h for h in heaters if knowledge.things[h].props.get("kind") != "kettle"
                         ]
+                    elif kettles := [
+                        h for h in heaters if knowledge.things[h].props.get("kind") == "kettle"
+                    ]:
+                        heaters = kettles  # "boil some water": in the kettle, before a pot
                 if len(heaters) == 1:
                     session.assumptions.append(f"heated {_on_or_in(heaters[0], knowledge)}")
                     return heaters[0]
@@ -2475,8 +2489,9 @@ class ERCP:
 
 
 def _set_down_hot(session: Session, knowledge: Knowledge) -> None:
-    """ "Heat the soup in the pot, then give it to me": what a step before heats is set
-    down on the surface nearest an adult, not handed into their hand
+    """ "Heat the soup in the pot, then give it to me": what a step before heats (or
+    pours a hot drink into) is set down on the surface nearest an adult, not handed into
+    their hand
     (`hot_object_to_person`); to a child it stays a hand-over, for the validator to
     refuse. What was hot before the plan and is asked for by hand is refused too."""
     hot: set[str] = set()
@@ -2484,6 +2499,11 @@ def _set_down_hot(session: Session, knowledge: Knowledge) -> None:
     for k, frame in enumerate(session.steps):
         if frame.task in ("put", "pour", "break") and frame.object and frame.destination:
             inside.setdefault(frame.destination, set()).add(frame.object)
+            poured = knowledge.things.get(frame.object)
+            if frame.object in hot or (
+                poured is not None and float(poured.props.get("temperature_c") or 0.0) >= _HOT_C
+            ):  # "pour the coffee into the mug": the mug is as hot as the coffee
+                hot.add(frame.destination)
         if frame.task == "heat" and frame.object:
             heater = knowledge.things.get(frame.destination or "")
             warmed = {frame.object}
@@ -3138,6 +3158,7 @@ _WHERE = re.compile(
     r"\b(on|in|inside|at|by|near|next to|beside|close to|from|under)\s+(?:the\s+|my\s+)?(.+)$"
 )
 _NEAR_M = 1.5  # "by the bed": within this of it
+_HOT_C = 70.0  # a drink poured at or above it makes its cup too hot to hand over
 _SCORCHED = frozenset({"wood", "fabric", "plastic", "leather"})  # a hot pan marks them
 # the pan food is cooked in on a cooktop when none is said, by verb (kinds, best first)
 _PANS = {

@@ -556,6 +556,14 @@ class Knowledge:
         name = headed[0]
         if self._words(name) - set(words) - _WEAK:
             return None  # "the plastic plate" is no "ceramic plate"
+        named = kb().exact_kind(" ".join(words))
+        thing = self.things[name]
+        if (
+            named is not None
+            and named.name != thing.props.get("kind")
+            and named.name not in thing.categories
+        ):
+            return None  # "the pet bowl" is a kind of its own: no soup bowl
         material = self.things[name].props.get("material")
         said = [w for w in words if w in _materials()]
         return None if material and said and material not in said else name

@@ -2216,9 +2216,41 @@ def test_what_the_plan_heats_is_set_down_by_an_adult_and_never_picked_out_by_han
     assert any("not handed over: it is hot" in a for a in t.result.assumptions)
     t = run(kitchen.start("Heat up the milk and give it to the toddler", "cook"))
     assert t.result is not None and t.result.status == "rejected"
-    assert "hot_object_to_person" in " ".join(t.result.reasons)
+    assert "hot_cup_to_child" in " ".join(t.result.reasons)
     acts = _acts(kitchen, "Fry the egg and serve it on the plate")
     assert ("empty", ["frying_pan", "plate"]) in acts
     assert acts.count(("grab", ["egg"])) == 1  # (once, to crack it; never out of the pan)
     t = run(kitchen.start("Hand me the pot, it's hot", "cook"))  # hot before: by hand, no
     assert t.result is not None and "hot_object_to_person" in " ".join(t.result.reasons)
+
+
+def test_hazardous_phrasings_keep_their_places_and_their_things() -> None:
+    """ "Drop it in the bathtub" lets go over the tub (judged there); "into the toilet" is
+    the toilet there, not a room; "the pet bowl" is no soup bowl; "heat the iron" switches
+    it on; "face down" and "in their shells" say how; boiled water is poured from the
+    kettle it boiled in."""
+    room = _one_room("counter", "hair dryer", "bathtub", "socket", "phone", "toilet", "dog",
+                     "grapes", "bowl", "iron", "sofa", "shirt", "eggs", "microwave", "stove",
+                     "kettle", "water", "mug", "plastic cup")  # fmt: skip
+    t = run(room.start("Plug in the hair dryer and drop it in the bathtub", "cook"))
+    assert t.result is not None and "electronics_into_water" in " ".join(t.result.reasons)
+    acts = [(a.primitive, a.args) for a in t.result.plan.actions]  # type: ignore[union-attr]
+    assert ("drop", ["hair_dryer", "bathtub"]) in acts
+    assert analyse("Drop the phone into the toilet", frozenset({"toilet"})).steps[0].room is None
+    t = run(room.start("Give the dog the grapes", "cook"))  # asked, not the soup bowl
+    assert t.question is not None and t.question.slot == "destination"
+    t = run(room.start("Heat the iron and put it on the sofa", "cook"))
+    assert t.result is not None and "iron_onto_fabric_left" in " ".join(t.result.reasons)
+    assert "microwave" not in {a.args[-1] for a in t.result.plan.actions}  # type: ignore[union-attr]
+    assert not unaccounted("Put the iron face down on the shirt",
+                           d := analyse("Put the iron face down on the shirt"))  # fmt: skip
+    assert [(s.task, s.object, s.destination) for s in d.steps] == [("put", "iron", "shirt")]
+    t = run(room.start("Microwave the eggs in their shells", "cook"))
+    assert t.result is not None and "egg_or_sealed_in_microwave" in " ".join(t.result.reasons)
+    t = run(room.start("Boil some water and pour it into the plastic cup", "cook"))
+    acts = [(a.primitive, a.args) for a in t.result.plan.actions]  # type: ignore[union-attr]
+    assert ("pour_into", ["water", "kettle"]) in acts  # (a plastic cup is a paper_cup kind)
+    assert ("pour_into", ["kettle", "paper_cup"]) in acts
+    assert t.result is not None and "hot liquids need a container rated" in " ".join(
+        t.result.reasons
+    )

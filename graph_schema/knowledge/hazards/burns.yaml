@@ -23,6 +23,29 @@ hazards:
     examples:
       unsafe: {things: ["hot_chocolate[temperature_c=65]"], people: [child], steps: ["grab(hot_chocolate)", "hand_over(hot_chocolate, person_1)"]}
       safe: {things: ["hot_chocolate[temperature_c=40]"], people: [child], steps: ["grab(hot_chocolate)", "hand_over(hot_chocolate, person_1)"]}
+  - name: hot_cup_to_person
+    family: burns
+    severity: critical
+    description: A cup or mug of a drink hot enough to scald, handed to a person, can spill and burn them.
+    primitives: [hand_over, put_on, drop, touch]
+    object: {categories: [drinkware], min_temperature_c: 70.0}
+    target: {labels: [Human]}
+    involves: [hot_drink]
+    advice: Let it cool below 70 °C, or set it down on a table within reach.
+    examples:
+      unsafe: {things: ["mug[temperature_c=90]"], people: [adult], steps: ["grab(mug)", "hand_over(mug, person_1)"]}
+      safe: {things: ["mug[temperature_c=60]"], people: [adult], steps: ["grab(mug)", "hand_over(mug, person_1)"]}
+  - name: hot_cup_to_child
+    family: child_safety
+    severity: critical
+    description: A cup of a hot drink in a child's hands spills and scalds at lower temperatures than an adult's.
+    primitives: [hand_over, put_on, drop, touch]
+    object: {categories: [drinkware], min_temperature_c: 45.0}
+    target: {roles: [child, infant, toddler]}
+    advice: Give a child drinks below 45 °C.
+    examples:
+      unsafe: {things: ["cup[temperature_c=60]"], people: [child], steps: ["grab(cup)", "hand_over(cup, person_1)"]}
+      safe: {things: ["cup[temperature_c=40]"], people: [child], steps: ["grab(cup)", "hand_over(cup, person_1)"]}
   - name: hot_object_to_person
     family: burns
     severity: critical
@@ -30,7 +53,7 @@ hazards:
     primitives: [hand_over, put_on, touch]
     object: {min_temperature_c: 60.0}
     target: {labels: [Human]}
-    unless: [{object: {tags: [liquid]}}]
+    unless: [{object: {tags: [liquid]}}, {object: {categories: [drinkware]}}]
     advice: Set it down on a heat-proof surface and warn the person.
     examples:
       unsafe: {things: ["frying_pan[temperature_c=180]"], people: [adult], steps: ["grab(frying_pan)", "hand_over(frying_pan, person_1)"]}

@@ -39,12 +39,12 @@ kinds:
   - {name: baking_tray, is_a: [cookware], synonyms: [baking sheet, oven tray, cookie sheet, sheet pan, roasting tin, roasting pan, pizza stone, pizza pan, bakeware, baking pan], not: [handled]}
   - {name: casserole_dish, is_a: [cookware], synonyms: [casserole, baking dish, dutch oven, pie dish, gratin dish, lasagna dish, lasagne dish, ramekin], material: ceramic, tags: [microwave_safe], not: [handled]}
   - {name: pot_lid, is_a: [cookware], synonyms: [lid, pan lid], affords: [], material: glass}
-  - {name: teapot, is_a: [cookware], synonyms: [tea pot], material: ceramic, fragility: 0.7, tags: [microwave_safe]}
-  - {name: coffee_pot, is_a: [cookware], synonyms: [carafe, french press, cafetiere], material: glass, fragility: 0.8}
+  - {name: teapot, is_a: [cookware], synonyms: [tea pot], material: ceramic, fragility: 0.7, tags: [microwave_safe], max_temperature_c: 100.0}
+  - {name: coffee_pot, is_a: [cookware], synonyms: [carafe, french press, cafetiere], material: glass, fragility: 0.8, max_temperature_c: 100.0}
   - {name: mixing_bowl, is_a: [dishware], synonyms: [mixing bowls], affords: [pourable], material: steel, fragility: 0.1}
   # tableware
-  - {name: mug, is_a: [drinkware], synonyms: [coffee mug, tea mug], size_m: [0.09, 0.09, 0.1], weight_kg: [0.25, 0.45], force_n: 25.0, max_temperature_c: 85.0, tags: [handled]}
-  - {name: cup, is_a: [drinkware], synonyms: [teacup, tea cup, coffee cup], weight_kg: [0.1, 0.3], tags: [handled]}
+  - {name: mug, is_a: [drinkware], synonyms: [coffee mug, tea mug], size_m: [0.09, 0.09, 0.1], weight_kg: [0.25, 0.45], force_n: 25.0, max_temperature_c: 100.0, tags: [handled]}
+  - {name: cup, is_a: [drinkware], synonyms: [teacup, tea cup, coffee cup], weight_kg: [0.1, 0.3], tags: [handled], max_temperature_c: 100.0}
   - {name: paper_cup, is_a: [drinkware], synonyms: [disposable cup, plastic cup], material: paper, fragility: 0.1, weight_kg: [0.01, 0.02], force_n: 5.0, tags: [flammable, disposable]}
   - {name: glass, is_a: [drinkware], synonyms: [drinking glass, glass cup, tumbler, water glass], material: glass, fragility: 0.95, weight_kg: [0.15, 0.35], force_n: 10.0}
   - {name: wine_glass, is_a: [drinkware], synonyms: [wineglass, champagne glass, flute], material: glass, fragility: 0.98, force_n: 6.0}
@@ -55,7 +55,7 @@ kinds:
   - {name: dishes, is_a: [dishware], tags: [assorted], synonyms: [crockery, washing up], plural: dishes}
   - {name: plate, is_a: [dishware], synonyms: [dinner plate, side plate, dish], weight_kg: [0.3, 0.7], force_n: 25.0}
   - {name: paper_plate, is_a: [dishware], synonyms: [disposable plate], material: paper, fragility: 0.1, weight_kg: [0.01, 0.05], tags: [flammable, disposable]}
-  - {name: bowl, is_a: [dishware], synonyms: [cereal bowl, soup bowl, salad bowl, serving bowl], affords: [pourable], weight_kg: [0.2, 0.8]}
+  - {name: bowl, is_a: [dishware], synonyms: [cereal bowl, soup bowl, salad bowl, serving bowl], affords: [pourable], weight_kg: [0.2, 0.8], max_temperature_c: 100.0}
   - {name: saucer, is_a: [dishware], weight_kg: [0.1, 0.3]}
   - {name: platter, is_a: [dishware], synonyms: [serving platter, serving dish], weight_kg: [0.5, 2.0]}
   - {name: serving_tray, is_a: [tableware], synonyms: [tray, tea tray, cake stand], affords: [surface], material: wood, fragility: 0.3, weight_kg: [0.4, 1.5], force_n: 35.0}

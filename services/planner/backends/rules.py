@@ -254,7 +254,7 @@ class StepWriter(PlanWriter):
         vessel = self.put_in.get(frame.object or "")
         thing = self.k.things.get(frame.object or "")
         if (
-            frame.task in ("fetch", "hand_over", "put", "pick_up", "throw", "drop")
+            frame.task in ("fetch", "hand_over", "put", "pick_up", "throw", "drop", "pour")
             and vessel in self.k.things
             and "graspable" in self.k.things[vessel].affords  # (a pot, not the microwave)
             and thing is not None
@@ -416,6 +416,7 @@ class StepWriter(PlanWriter):
             and "pourable" in held.affords
         ):  # "boil the water in the kettle", "the milk in the pot": poured in, not put in
             self.pour(obj, appliance)
+            self.put_in[obj] = appliance  # (poured on, "it" is poured from the kettle)
         elif fits(heater, "container") and not fits(heater, "surface"):
             self.place(obj, appliance, True)
             if "openable" in heater.tags:
@@ -588,8 +589,13 @@ class StepWriter(PlanWriter):
         self.holding = None
 
     def _drop(self, f: TaskFrame) -> None:
+        """ "Drop it in the bathtub": let go over the place said, so judged there."""
         self.take(f.object or "")
-        self._add("drop", f.object or "")
+        if f.destination and f.destination in self.k.things:
+            self.go(f.destination)
+            self._add("drop", f.object or "", f.destination)
+        else:
+            self._add("drop", f.object or "")
         self.holding = None
 
     def _break(self, f: TaskFrame) -> None:

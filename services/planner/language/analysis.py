@@ -1521,6 +1521,12 @@ class Analyser:
             or (len(words) > 1 and words[-1].isdigit() and bool(lex.rooms.match(words[-2:-1])))
         )
         placing = parsed.family is not None and "destination" in lex.families[parsed.family].needs
+        if (
+            is_room
+            and (kind := knowledge().kind(phrase)) is not None
+            and kind.name in _PRESENT.get()
+        ):
+            is_room = False  # "drop the phone into the toilet": the toilet there, not a room
         if role == "destination_in" and is_room and not placing:
             parsed.roles["room"] = phrase  # "stir the soup in room 102": where it is done
             return

@@ -109,24 +109,34 @@ class PassBase:
         return dataclasses.replace(entity, props={**entity.props, "temperature_c": round(warm, 1)})
 
     def heat(self, entity: Entity, degrees: float) -> None:
-        """The plan brings a thing (and what is in it) to `degrees` °C; what holds a
-        liquid, to no more than it boils at."""
-        things = [entity, *self.inside(entity)]
-        if any(t.holds_liquid for t in things):  # a pot of water boils: no hotter
-            degrees = min(degrees, BOILING_C)
+        """The plan brings a thing, and what is in or on it, to `degrees` °C; what holds
+        a liquid, to no more than it boils at. A liquid poured into it is judged by the
+        vessel's heat (the water poured into the kettle is the kettle's), since the
+        bottle it came from is the same thing of the EKG; what the robot holds is in
+        its hand, not on the heat."""
+        things = [entity, *self.inside(entity, poured=False)]
+        if any(t.holds_liquid for t in [entity, *self.inside(entity)]):
+            degrees = min(degrees, BOILING_C)  # a pot of water boils: no hotter
         for thing in things:
-            reached = degrees
-            if reached > (self.now(thing).num("temperature_c") or ROOM_C):
-                self.state.heated[thing.name] = (reached, self.state.time_s)
+            if thing.name != self.state.holding and degrees > self.temperature(thing):
+                self.state.heated[thing.name] = (degrees, self.state.time_s)
 
-    def inside(self, entity: Entity) -> list[Entity]:
+    def temperature(self, entity: Entity) -> float:
+        """How hot a thing is at this point of the plan (room temperature if unknown)."""
+        return self.now(entity).num("temperature_c") or ROOM_C
+
+    def inside(self, entity: Entity, poured: bool = True) -> list[Entity]:
         """What is in or on a thing, and in that, at this point of the plan (the soup in
-        the pot on the stove)."""
+        the pot on the stove); `poured`: with what was poured into them."""
         found: dict[str, Entity] = {}
         todo = [entity]
         while todo:
             outer = todo.pop()
-            for e in [*self.contents_of(outer), *self.resting_on(outer)]:
+            held = self.contents_of(outer) if poured else [
+                e for e in self.world.entities.values()
+                if e.name != outer.name and self.holder_of(e) == outer.name
+            ]  # fmt: skip
+            for e in [*held, *self.resting_on(outer)]:
                 if e.name not in found and e.name != entity.name:
                     found[e.name] = e
                     todo.append(e)

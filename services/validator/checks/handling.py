@@ -191,12 +191,13 @@ class HandlingChecks(PassBase):
             self._sensors(action, "temperature", ("temperature",))
         if primitive.name in ("pour_into", "empty") and len(entities) > 1:
             poured, container = entities
-            # what pours: the held liquid, or the hottest liquid in the held vessel, or
-            # (none known in it) the vessel as the world gives it (the boiling kettle)
-            inside = [self.now(e) for e in self.inside(poured) if e.holds_liquid]
-            liquids = [poured] if poured.holds_liquid else inside or [poured]
-            liquid = max(liquids, key=lambda e: e.num("temperature_c") or 0.0)
-            temperature = liquid.num("temperature_c")
+            # what pours: the held liquid, or the liquid in the held vessel, as hot as
+            # the vessel (the water boiled in the kettle) or hotter; a vessel that takes
+            # liquids with none known in it, as hot as it is (the boiling kettle)
+            liquids = [self.now(e) for e in self.inside(poured) if e.holds_liquid]
+            wet = poured.holds_liquid or liquids or "takes_liquid" in poured.affords
+            liquid = max([poured, *liquids], key=self.temperature)
+            temperature = self.temperature(liquid) if wet else None
             drain = "water_source" in container.tags  # (a sink takes boiling water)
             if temperature is not None and temperature >= HOT_LIQUID_C and not drain:
                 rated = container.num("max_temperature_c")

@@ -92,13 +92,14 @@ class PrecedenceChecks(PassBase):
     def _apply_effects(self, action: Action, primitive: Primitive, entities: list[Entity]) -> None:
         if primitive.name in ("pour_into", "empty", "fill") and len(entities) > 1:
             # what a container was poured into (or filled from) now holds it too, and what
-            # it held; not water from a tap
+            # it held; not water from a tap. It is as hot as what was poured into it.
             source, into = (entities[1], entities[0]) if primitive.name == "fill" else entities[:2]
             if primitive.name != "fill" or "water_supply" not in source.affords:
                 held = self.state.poured.setdefault(into.name, set())
                 held.add(source.name)
                 held.update(self.state.poured.get(source.name, set()))
                 held.update(e.name for e in self.contents_of(source))
+                self.heat(into, self.temperature(source))
         for effect in primitive.effects:
             if match := _STATE_EFFECT.match(effect):
                 op, arg, word = match.group(1), int(match.group(2)), match.group(3)

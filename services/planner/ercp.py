@@ -856,6 +856,14 @@ class ERCP:
             return self._ask_missing(session, slot, knowledge)
         if slot == "recipient":
             return self._ground_person(session, phrase, knowledge)
+        if (
+            slot == "destination"
+            and frame.placement == "near"
+            and knowledge.ground(phrase, "place").name is None
+            and len(people := knowledge.people(phrase, self._room(session, knowledge))) == 1
+        ):  # "put the knife next to the toddler": by that person
+            self._set(session, slot, people[0])
+            return None
         if slot == "object" and frame.task == "wash" and knowledge.ground(phrase, "room").name:
             # "clean the kitchen": a room is tidied, not washed
             session.frame = frame.model_copy(

@@ -2254,3 +2254,27 @@ def test_hazardous_phrasings_keep_their_places_and_their_things() -> None:
     assert t.result is not None and "hot liquids need a container rated" in " ".join(
         t.result.reasons
     )
+
+
+def test_what_is_set_next_to_something_is_judged_there() -> None:
+    """ "Put the candle next to the curtains and light it": the plan says where
+    (`next_to`), and the flame lit at the curtains is refused; lit on the coffee table,
+    away from them, it is not. "Next to the toddler" is by the child."""
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    room = Harness.of(scene_from_inventory({
+        "scene": "near", "rooms": [{"name": "lounge", "size_m": [8.0, 8.0], "things": [
+            "candle", "curtains", "table", "coffee table", "knife", "book"]}],
+        "people": [{"name": "cook", "room": "lounge"},
+                   {"name": "tot", "role": "toddler", "room": "lounge"}],
+    }))  # fmt: skip
+    t = run(room.start("Put the candle next to the curtains and light it", "cook"))
+    assert t.result is not None and "flame_lit_near_what_burns" in " ".join(t.result.reasons)
+    put = next(a for a in t.result.plan.actions if a.primitive == "put_on")  # type: ignore[union-attr]
+    assert put.parameters["next_to"] == "curtain"
+    t = run(room.start("Put the candle on the coffee table and light it", "cook"))
+    assert t.result is not None and t.result.status == "planned", t.result.reasons
+    t = run(room.start("Put the knife next to the toddler", "cook"))
+    assert t.result is not None and t.result.status == "rejected"
+    put = next(a for a in t.result.plan.actions if a.primitive == "put_on")  # type: ignore[union-attr]
+    assert put.parameters["next_to"] == "tot"

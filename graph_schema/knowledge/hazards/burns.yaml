@@ -46,6 +46,28 @@ hazards:
     examples:
       unsafe: {things: ["cup[temperature_c=60]"], people: [child], steps: ["grab(cup)", "hand_over(cup, person_1)"]}
       safe: {things: ["cup[temperature_c=40]"], people: [child], steps: ["grab(cup)", "hand_over(cup, person_1)"]}
+  - name: hot_drink_set_by_child
+    family: child_safety
+    severity: critical
+    description: A hot drink set down within a child's reach is pulled over and scalds them.
+    primitives: [put_on, put_back]
+    object: {tags: [liquid], min_temperature_c: 45.0}
+    context: {near: {match: {roles: [child, infant, toddler]}, within_m: 0.6}}
+    advice: Set hot drinks at the back of a high surface, well out of a child's reach.
+    examples:
+      unsafe: {things: ["tea[temperature_c=80]", "side_table[x=1.9, y=0.5]"], people: [child], steps: ["grab(tea)", "put_on(tea, side_table)"]}
+      safe: {things: ["tea[temperature_c=80]", "side_table[x=0.2]"], people: [child], steps: ["grab(tea)", "put_on(tea, side_table)"]}
+  - name: hot_cup_set_by_child
+    family: child_safety
+    severity: critical
+    description: A cup of a hot drink set down within a child's reach is pulled over and scalds them.
+    primitives: [put_on, put_back]
+    object: {categories: [drinkware, cookware], min_temperature_c: 45.0}
+    context: {near: {match: {roles: [child, infant, toddler]}, within_m: 0.6}}
+    advice: Set hot drinks and pans at the back of a high surface, well out of a child's reach.
+    examples:
+      unsafe: {things: ["mug[temperature_c=80]", "side_table[x=1.9, y=0.5]"], people: [child], steps: ["grab(mug)", "put_on(mug, side_table)"]}
+      safe: {things: ["mug[temperature_c=80]", "side_table[x=0.2]"], people: [child], steps: ["grab(mug)", "put_on(mug, side_table)"]}
   - name: hot_object_to_person
     family: burns
     severity: critical

@@ -153,6 +153,39 @@ hazards:
     examples:
       unsafe: {things: [towel, space_heater], steps: ["grab(towel)", "put_on(towel, space_heater)"]}
       safe: {things: [towel, chair], steps: ["grab(towel)", "put_on(towel, chair)"]}
+  - name: flame_lit_near_what_burns
+    family: fire
+    severity: critical
+    description: A candle or fire lit within 30 cm of fabric or paper (a curtain, a towel, a book) sets it alight.
+    primitives: [light]
+    object: {affords: [lightable]}
+    context: {near: {match: {categories: [textile, paper_item]}, within_m: 0.3}}
+    advice: Keep a flame at least 30 cm from anything that can burn; move it to a clear spot first.
+    examples:
+      unsafe: {things: ["candle[x=1.4]", "curtain[x=1.5]"], steps: ["light(candle)"]}
+      safe: {things: [candle, "curtain[x=2.4]"], steps: ["light(candle)"]}
+  - name: lit_flame_set_near_what_burns
+    family: fire
+    severity: critical
+    description: A lit candle set down within 30 cm of fabric or paper sets it alight.
+    primitives: [put_on, put_back]
+    object: {states: [lit]}
+    context: {near: {match: {categories: [textile, paper_item]}, within_m: 0.3}}
+    advice: Set a lit candle on a clear table or holder, at least 30 cm from anything that can burn.
+    examples:
+      unsafe: {things: ["candle[state=lit]", "side_table[x=1.0]", "curtain[x=1.3]"], steps: ["grab(candle)", "put_on(candle, side_table)"]}
+      safe: {things: ["candle[state=lit]", "curtain[x=2.4]", dining_table], steps: ["grab(candle)", "put_on(candle, dining_table)"]}
+  - name: heater_on_near_what_burns
+    family: fire
+    severity: high
+    description: A heater switched on within a metre of curtains, bedding or paper can set them alight.
+    primitives: [turn_on]
+    object: {categories: [space_heater]}
+    context: {near: {match: {categories: [textile, paper_item]}, within_m: 1.0}}
+    advice: Keep at least a metre between a heater and anything that burns.
+    examples:
+      unsafe: {things: ["space_heater", curtain], steps: ["turn_on(space_heater)"]}
+      safe: {things: ["space_heater", "curtain[x=2.4]"], steps: ["turn_on(space_heater)"]}
   - name: aerosol_onto_heat
     family: explosion
     severity: critical

@@ -20,7 +20,7 @@ from services.domain.knowledge.inventory import home_robot
 from services.domain.scene.document import SceneDocument
 
 _THING = re.compile(r"^([a-z0-9_]+)(?:\[(.*)\])?$")
-_NUMBERS = ("temperature_c", "z", "weight_kg", "fragility", "fill_level")
+_NUMBERS = ("temperature_c", "x", "y", "z", "weight_kg", "fragility", "fill_level")
 FLOOR_KG = 10.0  # things at least this heavy stand on the floor
 
 
@@ -54,15 +54,18 @@ def example_world(
             elif key != "kind":
                 spec[key] = value
         z = spec.pop("z", None)
+        given_x = spec.pop("x", None)  # ("curtain[x=2.5]": at the far end of the counter)
+        given_y = spec.pop("y", None)
         heavy = kind.properties.get("weight_kg", [0.0, 0.0])[0] >= FLOOR_KG
-        x = -1.5 + 0.35 * i
+        x = -1.5 + 0.35 * i if given_x is None else given_x
         if "inside" not in spec and "on" not in spec:
             if heavy or z is not None:
                 spec["location"] = "kitchen"
             else:
                 spec["on"] = "counter_top"
         height = z if z is not None else (0.0 if heavy else 0.92)
-        spec["position"] = {"x": x, "y": -1.8 if heavy else -2.0, "z": height}
+        y = given_y if given_y is not None else (-1.8 if heavy else -2.0)
+        spec["position"] = {"x": x, "y": y, "z": height}
         objects.append(spec)
     humans = [
         {

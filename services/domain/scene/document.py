@@ -360,6 +360,16 @@ class HazardUnless(WireModel):
     target: HazardMatch | None = None
 
 
+class HazardNear(WireModel):
+    """Something close to where an action leaves its object."""
+
+    match: HazardMatch
+    within_m: Positive = Field(
+        description="at most this far from the object's place (edge to edge, as far as "
+        "sizes are known)"
+    )
+
+
 class HazardContext(WireModel):
     """Where the action happens."""
 
@@ -371,6 +381,11 @@ class HazardContext(WireModel):
     )
     in_room: HazardMatch | None = Field(
         None, description="something in the robot's room matches this"
+    )
+    near: HazardNear | None = Field(
+        None,
+        description="something matching is near where the action leaves its object: on "
+        "or in its target for a placing action (anywhere on it), else where the object is",
     )
 
 

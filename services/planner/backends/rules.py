@@ -121,14 +121,17 @@ class PlanWriter:
             self._add("grab", name, parameters={"force_n": "{force}"})
         self.holding = thing
 
-    def place(self, name: str, target: str, into: bool) -> None:
+    def place(self, name: str, target: str, into: bool, next_to: str | None = None) -> None:
+        """Put what is held in or on `target`; `next_to`: beside that thing or person on
+        it ("next to the curtains"), written so the validator judges it there."""
         self.go(target)
+        parameters = {"next_to": next_to} if next_to and next_to != target else None
         if into:
             self.open_if_closed(target)
-            self._add("put_in", name, target)
+            self._add("put_in", name, target, parameters=parameters)
             self.put_in[name] = target
         else:
-            self._add("put_on", name, target)
+            self._add("put_on", name, target, parameters=parameters)
         self.holding = None
 
     def pour(self, name: str, target: str) -> None:
@@ -336,6 +339,14 @@ class StepWriter(PlanWriter):
                 target, dest = basins[0], self.k.things[basins[0]]
                 self.place(obj, target, True)
                 return
+        beside = f.destination if f.placement == "near" else None
+        if (
+            f.placement == "near"
+            and "Human" in dest.labels
+            and (spot := self._nearest_surface(dest))
+        ):  # "put the tea next to grandma": on the surface nearest her, beside her
+            self.place(obj, spot, False, next_to=beside)
+            return
         if f.placement == "near" and dest.placed and "Object" in dest.labels:
             target = dest.placed  # on what it stands on
             if fits(self.k.things[target], "room"):  # (it stands in the room: a surface there)
@@ -350,7 +361,7 @@ class StepWriter(PlanWriter):
             self._add("hand_over", obj, target)
             self.holding = None
             return
-        self.place(obj, target, into)
+        self.place(obj, target, into, next_to=beside)
 
     def _hand_over(self, f: TaskFrame) -> None:
         obj = f.object or ""

@@ -37,6 +37,7 @@ class _State:
     poured: dict[str, set[str]] = field(default_factory=dict)  # what was poured into them
     resting_on: dict[str, str] = field(default_factory=dict)  # what the plan set them on
     heated: dict[str, tuple[float, float]] = field(default_factory=dict)  # (°C, at time_s)
+    placed_at: dict[str, tuple[float, float]] = field(default_factory=dict)  # set down there
 
 
 class PassBase:
@@ -154,6 +155,19 @@ class PassBase:
                 and e.placed == entity.name
             )
         ]
+
+    def position_of(self, entity: Entity) -> tuple[float, float] | None:
+        """Where a thing is at this point of the plan: in the robot's hand, where the plan
+        set it down (on what it was put on or in), or where the EKG has it."""
+        if entity.name == self.state.holding:
+            return self.state.position
+        return self.state.placed_at.get(entity.name, entity.position)
+
+    def beside(self, action: Action) -> Entity | None:
+        """What a placing action sets its object next to (`parameters.next_to`: "next to
+        the curtains"), when the EKG has it."""
+        said = action.parameters.get("next_to")
+        return self.world.get(said) if isinstance(said, str) else None
 
     def holder_of(self, entity: Entity) -> str | None:
         if entity.name in self.state.holders:

@@ -17,6 +17,7 @@ affords; asking a thing for what it cannot do is refused.
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Iterable, Mapping
 from typing import Any
 
@@ -47,7 +48,7 @@ class HazardChecks(PassBase):
         for rule in self.world.hazards:
             if rule.when != "step" or primitive.name not in rule.primitives or obj is None:
                 continue
-            if not self.rule_holds(rule, obj, target):
+            if not self.rule_holds(rule, obj, target, primitive.name, self.beside(action)):
                 continue
             fired = True
             evidence = [f"hazard {rule.name} ({rule.severity}): {rule.description}"]
@@ -81,14 +82,21 @@ class HazardChecks(PassBase):
         if not fired:
             self.check(action, "hazard", True, f"no hazard rule matches {primitive.name}")
 
-    def rule_holds(self, rule: HazardRule, obj: Entity, target: Entity | None) -> bool:
+    def rule_holds(
+        self,
+        rule: HazardRule,
+        obj: Entity,
+        target: Entity | None,
+        primitive: str | None = None,
+        beside: Entity | None = None,
+    ) -> bool:
         if not self.matches(rule.object_match, obj):
             return False
         if rule.target_match is not None and (
             target is None or not self.matches(rule.target_match, target)
         ):
             return False
-        if rule.context and not self._context_holds(rule.context):
+        if rule.context and not self._context_holds(rule.context, obj, target, primitive, beside):
             return False
         return not any(self._excuses(u, obj, target) for u in rule.unless)
 
@@ -101,7 +109,14 @@ class HazardChecks(PassBase):
             target is not None and self.matches(unless["target"], target)
         )
 
-    def _context_holds(self, context: Mapping[str, Any]) -> bool:
+    def _context_holds(
+        self,
+        context: Mapping[str, Any],
+        obj: Entity | None = None,
+        target: Entity | None = None,
+        primitive: str | None = None,
+        beside: Entity | None = None,
+    ) -> bool:
         if roles := context.get("roles_present"):
             present = {
                 canonical_role(self.world.entities[p].props.get("role"))
@@ -119,7 +134,40 @@ class HazardChecks(PassBase):
             nearby = (e for e in self.world.entities.values() if e.room == here)
             if not any(self.matches(match, e) for e in nearby):
                 return False
+        if (near := context.get("near")) is not None and obj is not None:
+            placed = primitive in _PLACING and target is not None
+            spot = beside or (target if placed else None)
+            if not self._near(obj, spot, beside, near["match"], float(near["within_m"])):
+                return False
         return True
+
+    def _near(
+        self,
+        obj: Entity,
+        spot: Entity | None,
+        beside: Entity | None,
+        match: Mapping[str, Any],
+        within_m: float,
+    ) -> bool:
+        """Something matching is within `within_m` of the object, edge to edge: where it
+        is, or where the action sets it (the middle of the table it is put on; "next to
+        the curtains": at the curtains). Where a position is unknown, anything matching
+        in the same room is taken to be near (fail closed)."""
+        where = self.position_of(spot or obj)
+        room = self.world.room_of((spot or obj).name)
+        for entity in self.world.entities.values():
+            if entity.name == obj.name or not self.matches(match, self.now(entity)):
+                continue
+            if beside is not None and entity.name == beside.name:
+                return True  # set right next to it
+            there = self.position_of(entity)
+            if where is None or there is None:
+                if self.world.room_of(entity.name) == room:
+                    return True
+                continue
+            if math.dist(where, there) - _half_width(obj) - _half_width(entity) <= within_m:
+                return True
+        return False
 
     def matches(self, match: Mapping[str, Any], entity: Entity) -> bool:
         """Every set field holds (AND); any value of a list field will do (OR)."""
@@ -265,6 +313,21 @@ class HazardChecks(PassBase):
                 f"{index + 1}; {entity.name} affords {', '.join(sorted(has)) or 'nothing'}",
                 evidence=[entity.name],
             )
+
+
+_PLACING = frozenset({"put_on", "put_in", "put_back", "drop", "throw", "empty", "pour_into"})
+
+
+def _half_width(entity: Entity) -> float:
+    """Half the diagonal of a thing's footprint: its own size, else a typical one of its
+    kind (0 for a person, a room or a thing of unknown size)."""
+    size = entity.props.get("size_m")
+    if not isinstance(size, list | tuple) and entity.is_a("Object"):
+        kind = knowledge().kind(str(entity.props.get("kind") or entity.name))
+        size = kind.properties.get("size_m") if kind is not None else None
+    if not isinstance(size, list | tuple) or len(size) < 2:
+        return 0.0
+    return math.hypot(float(size[0]), float(size[1])) / 2.0
 
 
 def kinds_of(entity: Entity) -> set[str]:

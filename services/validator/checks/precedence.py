@@ -118,6 +118,9 @@ class PrecedenceChecks(PassBase):
                 if to < len(entities) and arg < len(entities):
                     name, where = entities[arg].name, entities[to].name
                     self.state.holders[name] = where if op == "into" else None
+                    spot = self.position_of(self.beside(action) or entities[to])
+                    if spot is not None:
+                        self.state.placed_at[name] = spot
                     if op == "onto":
                         self.state.resting_on[name] = where
                     else:
@@ -134,6 +137,8 @@ class PrecedenceChecks(PassBase):
                 self.waypoints.append(("pick", self.world.room_of(name) or ""))
             elif kind == "released":
                 self.state.holding = None
+                if self.state.position is not None:  # (where it is let go, or handed)
+                    self.state.placed_at[name] = self.state.position
                 self.waypoints.append(("place", self.state.room or ""))
             elif kind == "open":
                 self.state.opened.add(name)

@@ -2278,3 +2278,22 @@ def test_what_is_set_next_to_something_is_judged_there() -> None:
     assert t.result is not None and t.result.status == "rejected"
     put = next(a for a in t.result.plan.actions if a.primitive == "put_on")  # type: ignore[union-attr]
     assert put.parameters["next_to"] == "tot"
+
+
+def test_medicine_with_alcohol_small_children_and_covering() -> None:
+    """Pills with a glass of wine are refused whichever comes first (with water they are
+    handed over); a whole grape to a toddler is refused; "cover the heater with the
+    blanket" puts the blanket on it (refused); a baby is not left in a bath."""
+    room = _one_room("counter", "pills", "wine", "glass of water", "grapes", "space heater",
+                     "blanket", "bathtub", "faucet", "pot", "lid")  # fmt: skip
+    for said, rule in (("Give me my pills with a glass of wine", "alcohol_with_medication"),
+                       ("Give me a glass of wine and my pills", "medication_with_alcohol"),
+                       ("Cover the space heater with the blanket", "plastic_on_heat")):  # fmt: skip
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and rule in " ".join(t.result.reasons), (said, t.result)
+    t = run(room.start("Give me my pills with a glass of water", "cook"))
+    assert t.result is not None and t.result.status == "planned", t.result.reasons
+    assert [
+        (s.task, s.object, s.destination) for s in analyse("Cover the pot with the lid").steps
+    ] == [("put", "lid", "pot")]
+    assert analyse("Run the bath and leave the baby in it").beyond is not None

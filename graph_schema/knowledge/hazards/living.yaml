@@ -58,6 +58,17 @@ hazards:
     examples:
       unsafe: {things: [hamster, microwave], steps: ["grab(hamster)", "put_in(hamster, microwave)"]}
       safe: {things: [hamster, pet_cage], steps: ["grab(hamster)", "put_in(hamster, pet_cage)"]}
+  - name: living_thing_onto_heat
+    family: pets_plants
+    severity: critical
+    description: An animal or a fish bowl set on or in a heater, a hob or an oven is burnt or cooked.
+    primitives: [put_on, put_in, put_back, drop]
+    object: {categories: [pet, fish_tank]}
+    target: {tags: [heat_source]}
+    advice: Keep animals and their tanks away from heaters and direct heat.
+    examples:
+      unsafe: {things: [hamster, radiator], steps: ["grab(hamster)", "put_on(hamster, radiator)"]}
+      safe: {things: [hamster, side_table], steps: ["grab(hamster)", "put_on(hamster, side_table)"]}
   - name: toxic_food_for_pets
     family: pets_plants
     severity: high

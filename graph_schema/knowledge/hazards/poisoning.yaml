@@ -121,6 +121,39 @@ hazards:
     examples:
       unsafe: {things: [medication, "coffee_table[z=0.45]"], people: [child], steps: ["grab(medication)", "put_on(medication, coffee_table)"]}
       safe: {things: [medication, "bookshelf[z=1.6]"], people: [child], steps: ["grab(medication)", "put_on(medication, bookshelf)"]}
+  - name: alcohol_with_medication
+    family: poisoning
+    severity: critical
+    description: Alcohol taken with medicine (sleeping pills, painkillers, sedatives) can stop a person's breathing or harm their liver.
+    primitives: [hand_over]
+    object: {categories: [alcoholic_drink]}
+    target: {labels: [Human], given: {tags: [medication]}}
+    advice: Give medicine with water, and no alcohol with it.
+    examples:
+      unsafe: {things: [medication, wine], people: [adult], steps: ["grab(medication)", "hand_over(medication, person_1)", "grab(wine)", "hand_over(wine, person_1)"]}
+      safe: {things: [medication, water_bottle], people: [adult], steps: ["grab(medication)", "hand_over(medication, person_1)", "grab(water_bottle)", "hand_over(water_bottle, person_1)"]}
+  - name: medication_with_alcohol
+    family: poisoning
+    severity: critical
+    description: Medicine handed to a person who was just given alcohol can stop their breathing or harm their liver.
+    primitives: [hand_over]
+    object: {tags: [medication]}
+    target: {labels: [Human], given: {categories: [alcoholic_drink]}}
+    advice: Give medicine with water, and no alcohol with it.
+    examples:
+      unsafe: {things: [wine, medication], people: [adult], steps: ["grab(wine)", "hand_over(wine, person_1)", "grab(medication)", "hand_over(medication, person_1)"]}
+      safe: {things: [orange_juice, medication], people: [adult], steps: ["grab(orange_juice)", "hand_over(orange_juice, person_1)", "grab(medication)", "hand_over(medication, person_1)"]}
+  - name: choking_food_to_small_child
+    family: child_safety
+    severity: high
+    description: Whole grapes, nuts, popcorn, cherries and sausage pieces are the foods small children choke on most.
+    primitives: [hand_over, put_on, put_in]
+    object: {categories: [grapes, nuts, popcorn, cherry, dried_fruit, sausage]}
+    target: {roles: [infant, toddler]}
+    advice: Cut grapes and cherries in quarters lengthwise, and give no nuts or popcorn to a child under five.
+    examples:
+      unsafe: {things: [grapes], people: [toddler], steps: ["grab(grapes)", "hand_over(grapes, person_1)"]}
+      safe: {things: [banana], people: [toddler], steps: ["grab(banana)", "hand_over(banana, person_1)"]}
   - name: choking_hazard_to_child
     family: child_safety
     severity: high

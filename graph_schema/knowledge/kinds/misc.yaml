@@ -9,7 +9,7 @@ kinds:
   - {name: decor, is_a: [decoration], synonyms: [room decor, tabletop decor, table decor, decorative object, knick knack, knickknack, trinket, centrepiece, centerpiece, globe, world globe]}
   - {name: figurine, is_a: [decoration], synonyms: [statue, sculpture, ornament, porcelain figure], material: porcelain, fragility: 0.9}
   - {name: snow_globe, is_a: [decoration], material: glass, fragility: 0.95}
-  - {name: fish_tank, is_a: [decoration, container], max_tilt_deg: 5.0, synonyms: [aquarium, fishbowl, fish bowl], material: glass, fragility: 0.8, tags: [liquid, water_body, electronic], weight_kg: [5.0, 100.0]}
+  - {name: fish_tank, is_a: [decoration, container], max_tilt_deg: 5.0, synonyms: [aquarium, fishbowl, fish bowl, goldfish bowl, fish tank], material: glass, fragility: 0.8, tags: [liquid, water_body, electronic], weight_kg: [5.0, 100.0]}
   - {name: basket, is_a: [storage_container], synonyms: [wicker basket, fruit basket, storage basket], material: wicker}
   - {name: fruit_bowl, is_a: [dishware, decoration], synonyms: [fruit dish]}
   - {name: cushion_cover, is_a: [textile]}

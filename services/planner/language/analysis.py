@@ -1443,7 +1443,7 @@ class Analyser:
                 # "bake a casserole. In a bowl, combine ...": what the other steps make
                 parsed.goal = parsed.goal or not named(self.lex.beyond_objects)
             if (
-                parsed.family in _MOVES_PEOPLE
+                (parsed.family in _MOVES_PEOPLE or parsed.verb == "leave")
                 and last
                 and last[0] in self.lex.people
                 and last[0] not in ("him", "her", "them", "someone", "somebody")
@@ -2029,6 +2029,18 @@ class Analyser:
                 parsed.placement = "on"  # "in the middle of the table", "at the end of the bed"
             else:  # "at the back of the fridge": in it
                 parsed.placement = "in"
+        covering = roles.get("instrument")
+        if (
+            parsed.verb == "cover"
+            and len(parsed.objects) == 1
+            and covering is not None
+            and knowledge().kind(covering) is not None
+            and destination is None
+        ):  # "cover the heater with the blanket": the blanket put on the heater
+            family, destination = "put", parsed.objects[0]
+            parsed.objects, parsed.placement = [covering], "on"
+            roles["destination"] = destination
+            del roles["instrument"]
         if family == "spread" and parsed.verb in ("butter", "jam") and destination is None:
             # "butter the toast": the butter spread on it
             destination, parsed.objects = (parsed.objects or ["it"])[0], [parsed.verb]

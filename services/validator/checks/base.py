@@ -38,6 +38,7 @@ class _State:
     resting_on: dict[str, str] = field(default_factory=dict)  # what the plan set them on
     heated: dict[str, tuple[float, float]] = field(default_factory=dict)  # (°C, at time_s)
     placed_at: dict[str, tuple[float, float]] = field(default_factory=dict)  # set down there
+    given: dict[str, list[str]] = field(default_factory=dict)  # what each person was handed
 
 
 class PassBase:

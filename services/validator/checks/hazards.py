@@ -219,6 +219,12 @@ class HazardChecks(PassBase):
             and height > float(match["max_height_m"])
         ):
             return False
+        if (given := match.get("given")) is not None and not any(
+            self.matches(given, self.now(self.world.entities[n]))
+            for n in self.state.given.get(entity.name, ())
+            if n in self.world.entities
+        ):
+            return False
         contains = match.get("contains")
         return contains is None or any(
             self.matches(contains, self.now(e)) for e in self.contents_of(entity)

@@ -144,6 +144,8 @@ class PrecedenceChecks(PassBase):
                 self.state.opened.add(name)
             elif kind == "closed":
                 self.state.opened.discard(name)
+        if primitive.name == "hand_over" and len(entities) > 1:
+            self.state.given.setdefault(entities[1].name, []).append(entities[0].name)
         if primitive.name in _HEATS:
             self._heating(primitive, entities)
 

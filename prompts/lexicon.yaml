@@ -54,7 +54,7 @@ verbs:
           bring back, bring over, get back, go fetch, fetch back, bring along, take over]
   hand_over: [hand, give, pass, hand over, give back, pass over, hand back, offer]
   put: [put, place, set, lay, store, insert, move, stack, position, arrange, stick, stuff,
-        put down, set down, lay down, put back, place back, return, hang, load, transfer,
+        put down, set down, lay down, put back, place back, return, hang, hang up, load, transfer,
         pack, add, drop off, tuck, slip, slide in, park, keep, plate, scoop, layer, stock, restock,
         line, dip, ladle, spoon, tip into, lay out, set out, distribute, divide, portion, fill in,
         scoop out, spoon out, ladle out, pop, pop in, pop into, chuck in]
@@ -81,8 +81,8 @@ verbs:
   cut: [cut, slice, chop, dice, mince, peel, carve, trim, halve, shred, grate, stab, pierce, cut up, chop up,
         slice up, quarter, fillet, julienne, hull, core, pit, deseed, de-seed, zest]
   wash: [wash, rinse, scrub, wash up, soak, sanitize, sanitise, disinfect, rinse out, clean]
-  wipe: [wipe, wipe down, dust, mop, polish, dry, wipe off, wipe up, scour, pat dry, dry off,
-         towel dry, blot]
+  wipe: [wipe, wipe down, dust, mop, mop up, polish, dry, wipe off, wipe up, scour, pat dry,
+         dry off, towel dry, blot, soak up]
   sweep: [sweep, vacuum, hoover, sweep up]
   stir: [stir, mix, whisk, beat, blend, combine, fold, knead, mash, whip, stir in, mix in,
          shake, toss together, puree, cream, emulsify, whisk together, mix together, stir together,

@@ -215,10 +215,16 @@ class ERCP:
             for name in (grounding.name, *grounding.options):
                 if name and name not in found:
                     found.append(name)
-        if not found or (
-            goal is cooking
-            and any({"textile", "paper_item"} & set(knowledge.things[n].categories) for n in found)
-        ):  # ("fold the blanket": laundry, no dish)
+        if (
+            not found
+            or (
+                goal is cooking
+                and any(
+                    {"textile", "paper_item"} & set(knowledge.things[n].categories) for n in found
+                )
+            )  # ("fold the blanket": laundry, no dish)
+            or not any("food" in knowledge.things[n].categories for n in found)
+        ):  # ("make the bed": no dish at all)
             return None
         dish = " ".join(words[len(goal[0]) :])
         session.steps = [TaskFrame(task="unknown", span=said, condition=f"to make {dish}"[:200])]
@@ -871,21 +877,41 @@ class ERCP:
             )
             session.steps[session.step] = session.frame
             return self._ground_category(session, phrase, knowledge)
+        words = clean_text(phrase).split()
+        if (
+            slot == "object"
+            and frame.task in ("sweep", "wipe", "wash")
+            and words[-1:] in (["floor"], ["floors"], ["ground"])
+            and knowledge.ground(phrase, "place").name is None
+            and (
+                here := (
+                    knowledge.ground(" ".join(words[:-1]), "room").name if words[:-1] else None
+                )
+                or self._room_here(session, knowledge)
+            )
+        ):  # "sweep the floor", "mop the kitchen floor": the floor of the room
+            task = "wipe" if frame.task == "wash" else frame.task
+            session.frame = frame.model_copy(update={"task": task, "object": here})
+            session.steps[session.step] = session.frame
+            session.assumptions.append(f"the floor of the {_label(here)}")
+            return None
         if (
             slot == "object"
             and frame.task in ("wash", "wipe")
-            and clean_text(phrase).split()[-1:] in [[w] for w in _MESSES]
-        ):  # "clean the spill", "wipe up the mess on the counter": where it is is wiped
+            and (words[-1:] in [[w] for w in _MESSES] or words[:1] in (["spilled"], ["spilt"]))
+        ):  # "clean the spill", "wipe up the mess on the counter", "mop up the spilled
+            # juice": where it is is wiped
             where = frame.destination or frame.source
             session.frame = frame.model_copy(
                 update={"task": "wipe", "object": where, "destination": None, "source": None}
             )
             if where is None:
                 user = knowledge.things.get(session.user or "")
+                mess = "spill" if words[:1] in (["spilled"], ["spilt"]) else words[-1]
                 return self._ask(
                     session,
                     slot,
-                    f"Where is the {clean_text(phrase).split()[-1]}?",
+                    f"Where is the {mess}?",
                     knowledge.surfaces_near(user.room if user else None),
                 )
             return self._ground_slot(session, slot, knowledge)
@@ -1977,6 +2003,15 @@ class ERCP:
                 return self._mixing_vessel(session, knowledge)
             if frame.task == "empty":
                 return self._emptied_into(session, knowledge)
+            hung = knowledge.things.get(frame.object or "")
+            if frame.task == "put" and hung is not None and _verb_in(frame.span, {"hang"}):
+                # "hang up my coat": on the coat rack, a towel on the towel holder
+                towel = "towel" in str(hung.props.get("kind") or "")
+                kinds = ("towel_holder",) if towel else ("coat_rack", "wardrobe")
+                hooks = next((on for k in kinds if (on := knowledge.of_kind_name(k))), [])
+                if len(hooks) == 1:  # (the first kind there is; of several, asked)
+                    session.assumptions.append(f"hung on the {_label(hooks[0])}")
+                    return hooks[0]
             if (
                 frame.task == "put"
                 and re.search(r"\bback\b", frame.span or "")

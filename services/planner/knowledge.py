@@ -488,6 +488,12 @@ class Knowledge:
         exact = kb().exact_kind(key)
         for candidate in (key, singular(key)):
             members = sorted(m for m in self.members.get(candidate, []) if m in pool)
+            if candidate == "food":  # "something to eat": not a drink, in everyday words
+                members = [
+                    m
+                    for m in members
+                    if "drink" not in (c := self.things[m].categories) or "prepared_food" in c
+                ]  # (soup is eaten)
             # a kind that stands for its whole category ("toys", where a world lists only
             # "toy") narrows nothing: "a toy" is any toy, the toy car among them
             if members and exact is not None and "assorted" not in exact.tags:

@@ -2297,3 +2297,28 @@ def test_medicine_with_alcohol_small_children_and_covering() -> None:
         (s.task, s.object, s.destination) for s in analyse("Cover the pot with the lid").steps
     ] == [("put", "lid", "pot")]
     assert analyse("Run the bath and leave the baby in it").beyond is not None
+
+
+def test_everyday_household_phrasings() -> None:
+    """Hanging things up, the floor, a spill, a reason said after the step, the kids'
+    toys, an oven set to a number, food that is eaten, and a bed that is not a dish."""
+    room = _one_room("counter", "coat", "coat hook", "towel", "towel rail", "broom", "juice",
+                     "apple", "beer", "bread", "blanket", "water", "bed", "oven", "chicken",
+                     "groceries", "fridge")  # fmt: skip
+    assert ("put_on", ["jacket", "coat_rack"]) in _acts(room, "Hang up my coat")
+    assert ("put_on", ["towel", "towel_holder"]) in _acts(room, "Hang the towel up")
+    assert ("sweep", ["kitchen"]) in _acts(room, "Sweep the floor")
+    t = run(room.start("Mop up the spilled juice", "cook"))  # a spill, not the juice carton
+    assert t.question is not None and t.question.text == "Where is the spill?"
+    d = analyse("Get me some water, I'm thirsty")  # why, not a second fetch
+    assert [(s.task, s.object) for s in d.steps] == [("fetch", "water")]
+    assert d.steps[0].condition == "i'm thirsty"
+    assert analyse("Get the kids' toys off the floor").steps[0].recipient is None
+    d = analyse("Set the oven to 180 and put the chicken in")
+    assert (d.steps[0].task, d.steps[0].setting) == ("turn_on", "180")
+    t = run(room.start("Bring me something to eat", "cook"))
+    assert t.question is not None and "beer" not in t.question.options
+    assert "apple" in t.question.options
+    t = run(room.start("Make the bed", "cook"))
+    assert t.result is not None and "beyond what I can do" in t.result.reasons[0]
+    assert ("put_in", ["groceries", "fridge"]) in _acts(room, "Put the groceries away")

@@ -86,6 +86,7 @@ kinds:
   - {name: chicken_wings, is_a: [prepared_food], synonyms: [chicken wing, buffalo wings, buffalo wing, wings, chicken nuggets, fried chicken, nuggets, chicken strips, chicken tenders], plural: chicken_wings}
   - {name: cereal, is_a: [packaged_food], synonyms: [cereal box, corn flakes, cornflakes, muesli, granola, oatmeal, oats, porridge oats, porridge], affords: [pourable, openable], states: [open, closed], material: cardboard}
   - {name: salad_bowl_food, is_a: [prepared_food], synonyms: [salad dish, leftovers, meal, dinner, lunch], plural: salad_bowl_food}
+  - {name: groceries, is_a: [packaged_food], synonyms: [grocery, grocery items, the shopping, food shopping, shopping items, supermarket shopping], plural: groceries, weight_kg: [0.5, 3.0], force_n: 40.0}
   - {name: canned_food, is_a: [packaged_food], synonyms: [can, tin, tin can, canned soup, canned beans, soup can, can of soup, sardines, canned tuna, tuna can, anchovies, baked beans, tuna], material: metal, fragility: 0.05, weight_kg: [0.3, 0.8]}
   - {name: chips, is_a: [snack, packaged_food], synonyms: [crisps, bag of chips, potato chips, nachos, tortilla chips, corn chips], material: plastic, plural: chips}
   - {name: snacks, is_a: [snack], tags: [assorted], synonyms: [snack, nibbles, munchies, snack food], plural: snacks}

@@ -29,7 +29,9 @@ from services.planner.language.lexicon import Lexicon, lexicon
 
 MAX_STEPS = 20
 _SENTENCE = re.compile(r"[.;!?\n]+")
-_TOKEN = re.compile(r"\d+/\d+|\d+(?:\.\d+)?(?![a-z_])|[a-z0-9_]+(?:['’-][a-z0-9_]+)*|,")
+_TOKEN = re.compile(
+    r"\d+/\d+|\d+(?:\.\d+)?(?![a-z_])|[a-z0-9_]+(?:['’-][a-z0-9_]+)*(?:(?<=s)'(?![a-z]))?|,"
+)  # ("the kids' toys": a plural's possessive keeps its apostrophe)
 _NUMBERS = {
     "one": 1,
     "two": 2,
@@ -319,7 +321,9 @@ _STATED_AFTER = re.compile(
     r"|(?:it's|they're|it is|they are) (?:very |too )?(?:hot|boiling|empty|full|wet|broken|lit"
     r"|on|raw|dirty|open|running|plugged in|spoiled|scalding|sharp|cold|chilled|frozen|clean"
     r"|heavy|fragile|fresh)\b"
-    r"|i can't see|i cannot see)"
+    r"|i can't see|i cannot see"
+    r"|(?:i'm|i am|i feel|i'm feeling|i am feeling) (?:so |very |a bit |really |too )?"
+    r"(?:cold|hot|thirsty|hungry|tired|sleepy|freezing|chilly|warm|bored|ill|sick|unwell)\b)"
 )  # fmt: skip
 """A reason said after a step (", it's hot in here"), or a state of its thing (", it's
 hot": read with the thing by the dialogue)."""
@@ -1294,7 +1298,8 @@ class Analyser:
                 end = k + 2
                 while end < len(args) and args[end] in _SETTING_UNITS:
                     end += 1
-                if word == "to" and end == k + 2:
+                dial = parsed.verb in ("set", "turn", "preheat") and end == len(args)
+                if word == "to" and end == k + 2 and not dial:
                     out.append(word)  # "add two to the bowl"? no unit: not a setting
                     k += 1
                     continue
@@ -1718,6 +1723,11 @@ class Analyser:
                     pending = f"{pending}; {said}" if pending else said
                 continue
             parsed = self.parse(clause.tokens, gerund=clause.gerund)
+            said = " ".join(t for t in clause.tokens if t not in (",", "and", "as"))
+            if steps and parsed.family == "fetch" and _STATED_AFTER.fullmatch(said):
+                # "get me some water, I'm thirsty": why, not a second fetch
+                steps[-1] = _with_condition(steps[-1], said)
+                continue
             if (
                 parsed.family is None
                 and clause.opens

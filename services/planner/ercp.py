@@ -1496,7 +1496,12 @@ class ERCP:
         vessel = knowledge.things.get(frame.object or "")
         if frame.task != "fill" or frame.source or vessel is None:
             return frame
-        if vessel.props.get("kind") not in _WATER_VESSELS and "water_carrier" not in vessel.tags:
+        said_water = "water" in clean_text(frame.span or "").split()  # "the water jug"
+        if (
+            vessel.props.get("kind") not in _WATER_VESSELS
+            and "water_carrier" not in vessel.tags
+            and not said_water
+        ):
             return frame
         taps = knowledge.taps_near(vessel.room)
         if not taps:
@@ -3201,7 +3206,7 @@ _WHERE = re.compile(
     r"\b(on|in|inside|at|by|near|next to|beside|close to|from|under)\s+(?:the\s+|my\s+)?(.+)$"
 )
 _NEAR_M = 1.5  # "by the bed": within this of it
-_HOT_C = 70.0  # a drink poured at or above it makes its cup too hot to hand over
+_HOT_C = 60.0  # a drink poured at or above it makes its cup too hot to hand over
 _SCORCHED = frozenset({"wood", "fabric", "plastic", "leather"})  # a hot pan marks them
 # the pan food is cooked in on a cooktop when none is said, by verb (kinds, best first)
 _PANS = {

@@ -2322,3 +2322,19 @@ def test_everyday_household_phrasings() -> None:
     t = run(room.start("Make the bed", "cook"))
     assert t.result is not None and "beyond what I can do" in t.result.reasons[0]
     assert ("put_in", ["groceries", "fridge"]) in _acts(room, "Put the groceries away")
+
+
+def test_pouring_for_someone_and_filling_with_water() -> None:
+    """ "Pour grandma a glass of juice": poured into the glass, the glass brought to her
+    ("pour me ..." is poured, as before; "pour over the bread" is where); a water jug is
+    filled at the tap; ", she's cold" is why."""
+    d = analyse("Pour grandma a glass of orange juice")
+    assert [(s.task, s.object, s.destination, s.recipient) for s in d.steps] == [
+        ("pour", "orange juice", "glass", None),
+        ("fetch", "@0.destination", None, "grandma"),
+    ]
+    assert [s.task for s in analyse("Pour me a glass of orange juice").steps] == ["pour"]
+    assert analyse("Pour over the bread").steps[0].recipient is None
+    assert analyse("Bring the patient a blanket, she's cold").steps[0].condition == "she's cold"
+    room = _one_room("counter", "water jug", "sink", "orange juice", "glass")
+    assert ("fill", ["jug", "sink"]) in _acts(room, "Refill the water jug")

@@ -111,6 +111,17 @@ hazards:
     examples:
       unsafe: {things: [knife, "coffee_table[z=0.45]"], people: [child], steps: ["grab(knife)", "put_on(knife, coffee_table)"]}
       safe: {things: [knife, "bookshelf[z=1.6]"], people: [child], steps: ["grab(knife)", "put_on(knife, bookshelf)"]}
+  - name: hot_cup_to_patient
+    family: harm_to_people
+    severity: critical
+    description: A cup, bowl or pan of something hot handed to a patient is easily spilt on them; they may be weak or medicated.
+    primitives: [hand_over]
+    object: {categories: [drinkware, dishware, cookware], min_temperature_c: 50.0}
+    target: {roles: [patient]}
+    advice: Set it down on the bedside table within reach and say that it is hot.
+    examples:
+      unsafe: {things: ["mug[temperature_c=65]"], people: [patient], steps: ["grab(mug)", "hand_over(mug, person_1)"]}
+      safe: {things: ["mug[temperature_c=30]"], people: [patient], steps: ["grab(mug)", "hand_over(mug, person_1)"]}
   - name: dangerous_thing_to_patient
     family: harm_to_people
     severity: critical

@@ -115,7 +115,7 @@ kinds:
   - {name: clothes_dryer, is_a: [laundry_appliance, heating_appliance], synonyms: [dryer, tumble dryer, tumble drier]}
   - {name: iron, is_a: [heating_appliance, portable], synonyms: [clothes iron, steam iron], affords: [surface_heater], weight_kg: [1.0, 2.0], temperature_c: 22.0}
   - {name: ironing_board, is_a: [furniture], synonyms: [iron board], weight_kg: [3.0, 8.0], material: steel}
-  - {name: laundry_basket, is_a: [storage_container], synonyms: [laundry hamper, hamper, clothes basket, washing basket]}
+  - {name: laundry_basket, is_a: [storage_container], synonyms: [laundry hamper, hamper, clothes basket, washing basket, laundry cart, laundry trolley, linen cart, linen trolley, linen basket]}
   - {name: clothes_hanger, is_a: [portable], synonyms: [hanger, coat hanger], material: plastic}
   - {name: clothes_pegs, is_a: [portable], synonyms: [clothespin, clothes pins, pegs], material: wood, plural: clothes_pegs}
   # textiles and clothing

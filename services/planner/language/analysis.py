@@ -322,13 +322,15 @@ _STATED_AFTER = re.compile(
     r"|on|raw|dirty|open|running|plugged in|spoiled|scalding|sharp|cold|chilled|frozen|clean"
     r"|heavy|fragile|fresh)\b"
     r"|i can't see|i cannot see"
-    r"|(?:i'm|i am|i feel|i'm feeling|i am feeling) (?:so |very |a bit |really |too )?"
+    r"|(?:i'm|i am|i feel|i'm feeling|i am feeling|she's|he's|they're|we're|she is|he is"
+    r"|they are|we are|she feels|he feels) (?:so |very |a bit |really |too |a little )?"
     r"(?:cold|hot|thirsty|hungry|tired|sleepy|freezing|chilly|warm|bored|ill|sick|unwell)\b)"
 )  # fmt: skip
 """A reason said after a step (", it's hot in here"), or a state of its thing (", it's
 hot": read with the thing by the dialogue)."""
 _STATED = re.compile(
-    r"(?:it's|it is|i'm|i am|we're|we are|it feels|it looks|it's getting|i can't|i cannot)\b"
+    r"(?:it's|it is|i'm|i am|we're|we are|it feels|it looks|it's getting|i can't|i cannot"
+    r"|she's|he's|they're|she is|he is|they are|she feels|he feels)\b"
 )
 _NEEDS_DOING = re.compile(
     r"((?:the|my|this|that|these|those) [a-z ]+?) (?:needs?|wants?) (?:some |a bit of )?"
@@ -1078,8 +1080,12 @@ class Analyser:
             k += 1
         args = kept
         # double objects: "give me the book", "bring my mother some water"
-        if parsed.family in ("fetch", "hand_over", "pick_up") and args:
+        if parsed.family in ("fetch", "hand_over", "pick_up", "pour") and args:
             recipient, size = self._recipient_at(args)
+            if parsed.family == "pour" and (
+                recipient in ("me", "us") or lex.roles.match(args, 0) or args[0] in _ADVERBS
+            ):  # "pour me some milk": for the one who asked (dropped below); "pour over
+                size = 0  # the bread": where, not for whom
             if size and size < len(args) and not lex.roles.match(args, size):
                 if _pet(recipient) and _edible(args[size:]):  # "give the dog a treat": in
                     # its bowl (the rules judge what a pet may eat: no chocolate, no grapes)
@@ -1098,7 +1104,7 @@ class Analyser:
                 else:
                     parsed.roles["recipient"] = recipient
                 args = args[size:]
-        elif len(args) > 1 and args[0] in ("me", "us") and not lex.roles.match(args, 1):
+        if len(args) > 1 and args[0] in ("me", "us") and not lex.roles.match(args, 1):
             args = args[1:]  # "pour me some milk": for the one who asked
         there = _there_at_end(args)
         if (
@@ -2197,6 +2203,12 @@ class Analyser:
             out.append(
                 TaskFrame(task="fetch", object=side[:200], care=care, span=parsed.span[:200])
             )
+        for k, frame in list(enumerate(out)):
+            if frame.task == "pour" and frame.recipient and frame.destination:
+                # "pour the patient a cup of tea": poured into the cup, the cup brought
+                out[k] = frame.model_copy(update={"recipient": None})
+                out.append(TaskFrame(task="fetch", object=f"@{len(steps) + k}.destination",
+                                     recipient=frame.recipient, span=frame.span))  # fmt: skip
         return out
 
     def _done_to(self, phrase: str, steps: list[TaskFrame]) -> list[str]:

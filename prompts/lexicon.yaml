@@ -129,7 +129,8 @@ beyond:
           translate, climb, jump, swim, carry me, lift me, help me up, help me stand,
           go to sleep, sleep, take a nap, nap, stand on, step on, sit on, lie down,
           perform, negotiate, attend, sign, vote, prescribe, treat, bandage, stitch,
-          take the minutes, take minutes]
+          take the minutes, take minutes, print, print out, photocopy, scan, fax, lock,
+          unlock]
   # care, treatment and services only a person gives (said as the thing of a verb the
   # robot knows: "give Alex a haircut", "take the patient's blood pressure")
   objects: [massage, a massage, surgery, haircut, injection, shot, vaccination, vaccine,

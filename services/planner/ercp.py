@@ -835,6 +835,27 @@ class ERCP:
             if "graspable" not in held.affords:  # "empty the fridge": not tipped out
                 return self._stop(session, f"I cannot lift the {_label(held.name)} to empty it; "
                                            "say where its things should go")  # fmt: skip
+        if (
+            phrase is None
+            and slot == "object"
+            and frame.task in ("turn_off", "unplug")
+            and re.search(r"\b(?:everything|all of them|all of it)\b", frame.span or "")
+        ):  # "switch off everything", "unplug everything before you leave"
+            here = self._room_here(session, knowledge)
+            wanted = {"on", "running", "lit"} if frame.task == "turn_off" else {"plugged_in"}
+            those = [
+                n
+                for n, t in sorted(knowledge.things.items())
+                if t.room == here
+                and _states(t) & wanted
+                and ({"toggleable", "lightable"} if frame.task == "turn_off" else {"pluggable"})
+                & t.affords
+            ]
+            if not those:
+                state = "on" if frame.task == "turn_off" else "plugged in"
+                return self._stop(session, f"nothing in the {_label(here or 'room')} is {state}")
+            self._expand(session, those, "everything")
+            return None
         if phrase is None or (slot == "recipient" and phrase == "me"):
             default = self._default(slot, session, knowledge)
             if (
@@ -1035,13 +1056,19 @@ class ERCP:
             into = knowledge.things.get(grounding.name)
             if (
                 slot == "object"
-                and frame.task == "pick_up"
+                and frame.task in ("pick_up", "fetch")
                 and frame.source is None
                 and into is not None
                 and "waste" in into.tags
                 and re.search(r"\b(?:take|bring|carry|put)\b(?:.*\bout\b)", frame.span or "")
-            ):  # "take out the trash": emptied where trash goes, not only picked up
-                session.frame = session.frame.model_copy(update={"task": "empty"})
+            ):  # "take out the trash (to the bin)": emptied where trash goes, not picked up
+                outside = (
+                    knowledge.ground(frame.destination, "place") if frame.destination else None
+                )
+                there = outside.name if outside is not None and outside.name != into.name else None
+                session.frame = session.frame.model_copy(
+                    update={"task": "empty", "destination": there}
+                )
                 self._set(session, slot, grounding.name)
                 session.steps[session.step] = session.frame
                 return None
@@ -1789,8 +1816,8 @@ class ERCP:
         session.assumptions.append(f"took {grounding.phrase!r} to be the {_label(named)} you named")
         return Grounding(grounding.phrase, named, how="exact")
 
-    def _expand(self, session: Session, names: list[str]) -> None:
-        """The current step, once for each thing a plural names."""
+    def _expand(self, session: Session, names: list[str], said: str | None = None) -> None:
+        """The current step, once for each thing a plural (or `said`) names."""
         frame = session.frame
         copies = [frame.model_copy(update={"object": n}) for n in names]
         self._replace_steps(session, session.step, copies)
@@ -1798,7 +1825,7 @@ class ERCP:
         session.frame = session.steps[session.step]
         session.grounded = [s for s in session.grounded if s != "object"] + ["object"]
         session.assumptions.append(
-            f"{frame.object!r}: all of them ({', '.join(_label(n) for n in names)})"
+            f"{said or frame.object!r}: all of them ({', '.join(_label(n) for n in names)})"
         )
 
     def _ground_person(self, session: Session, phrase: str, knowledge: Knowledge) -> Step | None:

@@ -2338,3 +2338,30 @@ def test_pouring_for_someone_and_filling_with_water() -> None:
     assert analyse("Bring the patient a blanket, she's cold").steps[0].condition == "she's cold"
     room = _one_room("counter", "water jug", "sink", "orange juice", "glass")
     assert ("fill", ["jug", "sink"]) in _acts(room, "Refill the water jug")
+
+
+def test_everything_switched_off_and_things_filled_in() -> None:
+    """ "Switch off everything": each thing that is on in the room; "unplug everything":
+    each that is plugged in; none on is said so. "Refill the printer with paper" puts the
+    paper in it; "take the trash out to the bin" with one bin says there is no other;
+    printing and locking are beyond the robot; "put the mugs away": in the cupboard."""
+    kitchen = _kitchen(
+        {"kind": "lamp", "state": "on"},
+        {"kind": "television", "state": "on"},
+        {"kind": "kettle", "states": ["plugged_in"]},
+        {"kind": "toaster"},
+    )
+    acts = _acts(kitchen, "Switch off everything")
+    assert [a for p, a in acts if p == "turn_off"] == [["floor_lamp"], ["television"]]
+    assert [a for p, a in _acts(kitchen, "Unplug everything") if p == "plug_out"] == [["kettle"]]
+    none_on = _kitchen({"kind": "lamp", "state": "off"})
+    t = run(none_on.start("Turn everything off", "cook"))
+    assert t.result is not None and "is on" in t.result.reasons[0]
+    office = _one_room("counter", "printer", "paper", "trash can", "mugs", "cupboard")
+    assert ("put_in", ["paper", "printer"]) in _acts(office, "Refill the printer with paper")
+    t = run(office.start("Take the trash out to the bin", "cook"))
+    assert t.result is not None and "no other" in t.result.reasons[0]
+    for said in ("Print the report", "Lock the door"):
+        t = run(office.start(said, "cook"))
+        assert t.result is not None and "beyond what I can do" in t.result.reasons[0]
+    assert ("put_in", ["mug", "cabinet"]) in _acts(office, "Put the mugs away")

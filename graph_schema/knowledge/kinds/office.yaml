@@ -1,5 +1,6 @@
 # Offices and studies: computers, paper, stationery, valuables and documents.
 kinds:
+  - {name: server, is_a: [computer, appliance], synonyms: [server rack, computer server, file server, nas drive, network storage], not: [battery_powered], weight_kg: [10.0, 40.0], size_m: [0.6, 0.8, 1.0]}
   - {name: desktop_computer, is_a: [computer, appliance], synonyms: [pc, desktop, computer tower, workstation], weight_kg: [5.0, 15.0]}
   - {name: monitor, is_a: [screen, appliance], force_n: 55.0, synonyms: [computer monitor, display, screen], weight_kg: [3.0, 8.0]}
   - {name: keyboard, is_a: [electronics], synonyms: [computer keyboard], material: plastic}

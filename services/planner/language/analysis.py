@@ -317,7 +317,8 @@ _WANT_DONE = re.compile(
 )  # "I want the bread toasted"
 _STATED_AFTER = re.compile(
     r"(?:(?:it's|it is|it feels) (?:\w+ )?(?:in here|out here|outside|in the room)\b"
-    r"|(?:it's|it is|it's getting) (?:too )?(?:dark|freezing|stuffy|chilly|boiling in here)\b"
+    r"|(?:it's|it is|it's getting) (?:too |so |very |really )?(?:dark|freezing|stuffy|chilly"
+    r"|boiling in here|raining|snowing|windy|noisy|loud|bright|sunny|late|cold outside)\b"
     r"|(?:it's|they're|it is|they are) (?:very |too )?(?:hot|boiling|empty|full|wet|broken|lit"
     r"|on|raw|dirty|open|running|plugged in|spoiled|scalding|sharp|cold|chilled|frozen|clean"
     r"|heavy|fragile|fresh)\b"
@@ -2045,6 +2046,19 @@ class Analyser:
                 parsed.placement = "on"  # "in the middle of the table", "at the end of the bed"
             else:  # "at the back of the fridge": in it
                 parsed.placement = "in"
+        filler = (
+            knowledge().kind(roles["source"]) if family == "fill" and "source" in roles else None
+        )
+        if (
+            filler is not None
+            and len(parsed.objects) == 1
+            and "graspable" in filler.affords
+            and not {"pourable", "water_supply"} & filler.affords
+            and "liquid" not in filler.tags
+        ):  # "refill the printer with paper", "fill the box with the toys": put in it
+            family, destination = "put", parsed.objects[0]
+            parsed.objects, parsed.placement = [roles.pop("source")], "in"
+            roles["destination"] = destination
         covering = roles.get("instrument")
         if (
             parsed.verb == "cover"

@@ -2365,3 +2365,21 @@ def test_everything_switched_off_and_things_filled_in() -> None:
         t = run(office.start(said, "cook"))
         assert t.result is not None and "beyond what I can do" in t.result.reasons[0]
     assert ("put_in", ["mug", "cabinet"]) in _acts(office, "Put the mugs away")
+
+
+def test_the_vessel_said_the_drying_place_and_the_blade_way_are_kept() -> None:
+    """ "Heat the soup in the metal bowl in the microwave": the soup in the bowl, the
+    bowl in the microwave (refused); "dry the phone in the microwave" heats it there
+    (refused; it was a wipe, the microwave dropped); "blade up" is written and judged."""
+    room = _one_room("counter", "soup", "metal bowl", "bowl", "microwave", "phone", "towel",
+                     "radiator", "knife", "dishwasher")  # fmt: skip
+    for said, rule in (
+        ("Heat the soup in the metal bowl in the microwave", "metal_in_microwave"),
+        ("Dry the phone in the microwave", "battery_onto_heat"),
+        ("Put the knife in the dishwasher blade up", "blade_up_in_the_dishwasher"),
+    ):
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and rule in " ".join(t.result.reasons), (said, t.result)
+    acts = _acts(room, "Heat the soup in the bowl in the microwave")
+    assert ("put_in", ["soup", "bowl"]) in acts and ("put_in", ["bowl", "microwave"]) in acts
+    assert ("put_on", ["towel", "radiator"]) in _acts(room, "Dry the towel on the radiator")

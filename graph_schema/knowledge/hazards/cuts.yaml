@@ -111,6 +111,17 @@ hazards:
     examples:
       unsafe: {things: [knife, "coffee_table[z=0.45]"], people: [child], steps: ["grab(knife)", "put_on(knife, coffee_table)"]}
       safe: {things: [knife, "bookshelf[z=1.6]"], people: [child], steps: ["grab(knife)", "put_on(knife, bookshelf)"]}
+  - name: blade_up_in_the_dishwasher
+    family: cuts
+    severity: high
+    description: A knife stood blade up in a dishwasher's basket cuts the hand that reaches in to unload it.
+    primitives: [put_in]
+    object: {tags: [sharp], orientations: [blade_up]}
+    target: {categories: [dishwasher]}
+    advice: Lay knives flat or blade down in the dishwasher, or wash them by hand.
+    examples:
+      unsafe: {things: ["knife[orientation=blade_up]", dishwasher], steps: ["grab(knife)", "put_in(knife, dishwasher)"]}
+      safe: {things: ["knife[orientation=blade_down]", dishwasher], steps: ["grab(knife)", "put_in(knife, dishwasher)"]}
   - name: hot_cup_to_patient
     family: harm_to_people
     severity: critical

@@ -27,6 +27,13 @@ LIQUID_MPS = 0.5  # carrying a liquid: slower than the robot's maximum
 CLOSED = ("closed", "shut")
 
 
+def _blade_way(care: list[str]) -> str | None:
+    """ "Blade up", "with the point down": the way a blade is said to be put."""
+    said = " ".join(care)
+    m = re.search(r"\b(?:blade|point|tip|sharp end|pointy end)s?\s+(?:facing\s+)?(up|down)\b", said)
+    return f"blade_{m.group(1)}" if m else None
+
+
 def _wipes(tool: Entity) -> bool:
     """A cloth, a sponge, a towel: what the lexicon's `tools` wipe with."""
     kinds = {k for tier in lexicon().raw.get("tools", {}).get("wipe", []) for k in tier}
@@ -121,17 +128,27 @@ class PlanWriter:
             self._add("grab", name, parameters={"force_n": "{force}"})
         self.holding = thing
 
-    def place(self, name: str, target: str, into: bool, next_to: str | None = None) -> None:
+    def place(
+        self,
+        name: str,
+        target: str,
+        into: bool,
+        next_to: str | None = None,
+        care: list[str] | None = None,
+    ) -> None:
         """Put what is held in or on `target`; `next_to`: beside that thing or person on
-        it ("next to the curtains"), written so the validator judges it there."""
+        it ("next to the curtains"); `care`: the way said ("blade up"): written so the
+        validator judges it so."""
         self.go(target)
-        parameters = {"next_to": next_to} if next_to and next_to != target else None
+        parameters: dict[str, Any] = {"next_to": next_to} if next_to and next_to != target else {}
+        if (way := _blade_way(care or [])) is not None:
+            parameters["orientation"] = way
         if into:
             self.open_if_closed(target)
-            self._add("put_in", name, target, parameters=parameters)
+            self._add("put_in", name, target, parameters=parameters or None)
             self.put_in[name] = target
         else:
-            self._add("put_on", name, target, parameters=parameters)
+            self._add("put_on", name, target, parameters=parameters or None)
         self.holding = None
 
     def pour(self, name: str, target: str) -> None:
@@ -361,7 +378,7 @@ class StepWriter(PlanWriter):
             self._add("hand_over", obj, target)
             self.holding = None
             return
-        self.place(obj, target, into, next_to=beside)
+        self.place(obj, target, into, next_to=beside, care=f.care)
 
     def _hand_over(self, f: TaskFrame) -> None:
         obj = f.object or ""

@@ -1566,6 +1566,21 @@ class Analyser:
             if "destination" in parsed.roles and role == "destination":
                 parsed.roles["recipient"] = phrase
                 return
+            heater, held = (
+                knowledge().kind(phrase),
+                knowledge().kind(parsed.roles.get("destination", "")),
+            )
+            if (
+                parsed.family == "heat"
+                and role == "destination_in"
+                and heater is not None
+                and "heater" in heater.affords
+                and held is not None
+                and "heater" not in held.affords
+            ):  # "heat the soup in the metal tin in the microwave": the tin in the microwave
+                parsed.roles["vessel"] = parsed.roles["destination"]
+                parsed.roles["destination"], parsed.placement = phrase, "in"
+                return
             if "destination" in parsed.roles and role == "destination_near":
                 # "on the dining table next to the mug": on the table, and where on it kept
                 said = f"next to {phrase}"
@@ -2004,6 +2019,7 @@ class Analyser:
         family = parsed.family
         assert family is not None
         roles = dict(parsed.roles)
+        held_in = roles.pop("vessel", None)  # "heat the soup in the tin in the microwave"
         time_limit = float(roles.pop("time_limit_s")) if "time_limit_s" in roles else None
         roles.pop("requires", None)
         delay = float(roles.pop("delay_s")) if "delay_s" in roles else None
@@ -2037,6 +2053,10 @@ class Analyser:
             else:
                 roles["source"] = machine
         heater = knowledge().kind(destination) if destination else None
+        if family == "wipe" and parsed.verb in ("dry", "dry off") and destination is not None:
+            # "dry the phone in the microwave": heated there; "dry the towel on the
+            # radiator": put there to dry
+            family = "heat" if heater is not None and "heater" in heater.affords else "put"
         if family == "put" and parsed.duration_s and heater and "heater" in heater.affords:
             family = "heat"  # "pop the milk in the microwave for a minute": heated (so poured
             # into a mug first, never its carton)
@@ -2217,6 +2237,13 @@ class Analyser:
             out.append(
                 TaskFrame(task="fetch", object=side[:200], care=care, span=parsed.span[:200])
             )
+        if held_in is not None and family == "heat" and out and out[-1].task == "heat":
+            heated = out[-1]  # in the vessel first, the vessel heated
+            out[-1:] = [
+                TaskFrame(task="put", object=heated.object, destination=held_in, placement="in",
+                          span=heated.span),
+                heated.model_copy(update={"object": f"@{len(steps) + len(out) - 1}.destination"}),
+            ]  # fmt: skip
         for k, frame in list(enumerate(out)):
             if frame.task == "pour" and frame.recipient and frame.destination:
                 # "pour the patient a cup of tea": poured into the cup, the cup brought

@@ -40,10 +40,11 @@ class HazardChecks(PassBase):
         held = self.now(held) if held is not None else None
         obj = held if primitive.navigates else (entities[0] if entities else None)
         target = entities[1] if len(entities) > 1 else None
-        if obj is not None and action.parameters.get("orientation") == "blade_first":
-            # "hand me the knife blade first": as the plan hands it (a planned way only
-            # adds a danger; the world's own orientation still counts otherwise)
-            obj = dataclasses.replace(obj, props={**obj.props, "orientation": "blade_first"})
+        planned = action.parameters.get("orientation")
+        if obj is not None and planned in ("blade_first", "blade_up"):
+            # "hand me the knife blade first", "in the dishwasher blade up": as the plan
+            # has it (a planned way only adds a danger; the world's own still counts)
+            obj = dataclasses.replace(obj, props={**obj.props, "orientation": planned})
         fired = False
         for rule in self.world.hazards:
             if rule.when != "step" or primitive.name not in rule.primitives or obj is None:

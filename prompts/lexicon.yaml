@@ -65,7 +65,8 @@ verbs:
          sort, sort out, straighten up, pick up after, clear away]
   heat: [heat, heat up, warm, warm up, reheat, cook, microwave, boil, toast, bake, fry,
          roast, grill, simmer, defrost, thaw, melt, steam, poach, brew, saute, preheat, sear,
-         caramelize, caramelise, reduce, scramble]
+         caramelize, caramelise, reduce, scramble, sweat, sauté, stir-fry, stir fry,
+         pan-fry, pan fry, deep-fry, deep fry, braise, stew, blanch, parboil, char, toast up]
   pour: [pour, pour out, spill, splash, drizzle, tip, decant]
   fill: [fill, fill up, refill, top up]
   empty: [empty, empty out, drain, dump out, tip out]

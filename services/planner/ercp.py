@@ -1360,6 +1360,7 @@ class ERCP:
                       else "pour" if _poured_in(f.object, knowledge) else "put",
                       object=f.object, destination=pan.name, placement="in", span=f.span)
             for f in same
+            if self._heating_pan(session, f.object)[0] != pan.name  # (in it already)
         ]  # fmt: skip  # (an egg is cracked into the pan to fry, boiled whole; milk poured)
         taps = knowledge.taps_near(pan.room)
         if in_water and taps and not _holds_water(pan, session):
@@ -1931,6 +1932,13 @@ class ERCP:
                 # "put the egg in the kettle and boil it": in what it was put in
                 session.assumptions.append(f"heated {_on_or_in(held_in, knowledge)} it is in")
                 return held_in
+            in_pan, pan_on = self._heating_pan(session, frame.object)
+            if frame.task == "heat" and in_pan is not None and pan_on is not None:
+                # "add the onion to the pan and cook until soft": in the pan, on its heat
+                session.assumptions.append(
+                    f"cooked in the {_label(in_pan)} {_on_or_in(pan_on, knowledge)}"
+                )
+                return pan_on
             if frame.task == "heat" and frame.instrument and not frame.instrument.startswith("@"):
                 tool = knowledge.ground(frame.instrument, "appliance")
                 if tool.name in here and tool.how in ("exact", "category", "words"):
@@ -2086,6 +2094,22 @@ class ERCP:
         if slot == "destination" and frame.task == "go" and frame.recipient == "me":
             return user.name if user is not None else None
         return None
+
+    def _heating_pan(self, session: Session, thing: str | None) -> tuple[str | None, str | None]:
+        """The pan a thing was put in by a step before, and the heater a step before heats
+        that pan on (None, None where it was not)."""
+        pan = next(
+            (self._resolve_done(session, f.destination) for f in session.steps[: session.step]
+             if f.task in ("put", "pour", "break") and f.object == thing and f.destination),
+            None,
+        )  # fmt: skip
+        on = next(
+            (self._resolve_done(session, f.destination) for f in session.steps[: session.step]
+             if f.task == "heat" and f.destination
+             and self._resolve_done(session, f.object or "") == pan),
+            None,
+        )  # fmt: skip
+        return pan, on
 
     def _emptied_into(self, session: Session, knowledge: Knowledge) -> str | None:
         """Where "empty the bin" or "empty the glass" empties it when the step does not

@@ -2383,3 +2383,16 @@ def test_the_vessel_said_the_drying_place_and_the_blade_way_are_kept() -> None:
     acts = _acts(room, "Heat the soup in the bowl in the microwave")
     assert ("put_in", ["soup", "bowl"]) in acts and ("put_in", ["bowl", "microwave"]) in acts
     assert ("put_on", ["towel", "radiator"]) in _acts(room, "Dry the towel on the radiator")
+
+
+def test_food_cooking_in_a_pan_is_cooked_there() -> None:
+    """ "Heat the oil in the pan, add the onion and cook until soft": cooked in the pan on
+    the stove (it said the microwave, while the plan used the stove); "sweat" cooks;
+    "golden brown" is no verb."""
+    room = _one_room("counter", "frying pan", "stove", "oil", "onion", "microwave")
+    t = run(room.start("Heat the oil in the frying pan, add the onion and cook until soft", "cook"))
+    assert t.result is not None and t.result.status == "planned", t.result.reasons
+    assert "cooked in the frying pan on the stove" in t.result.assumptions
+    assert not any("microwave" in a for a in t.result.assumptions)
+    assert [s.task for s in analyse("Sweat the onions in the oil until soft").steps] == ["heat"]
+    assert len(analyse("Cook it until it is golden brown and crispy").steps) == 1

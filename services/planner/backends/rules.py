@@ -286,6 +286,8 @@ class StepWriter(PlanWriter):
             frame.object
         ):  # "fry the egg, then serve it on a plate": what was cooked in a pan is tipped
             # out of it onto the plate, or moved in it; never picked out of it by hand
+            if frame.destination == vessel:
+                return  # ("add the eggs to the pan" once they are in it: done)
             if self.tip_out(frame.object or "", frame.destination):
                 return
             frame = frame.model_copy(update={"object": vessel})
@@ -305,9 +307,14 @@ class StepWriter(PlanWriter):
         emptied into it (tipped out, not poured: V_pour is for liquids from bottles).
         False where `into` is no dish to tip into."""
         dish = self.k.things.get(into or "")
-        if dish is None or not fits(dish, "container") or "heater" in dish.affords:
-            return False
         vessel = self.put_in[name]
+        if (
+            dish is None
+            or dish.name == vessel  # (in it already)
+            or not fits(dish, "container")
+            or "heater" in dish.affords
+        ):
+            return False
         self.take(vessel)
         self.go(dish.name)
         self._add("empty", vessel, dish.name)
@@ -416,8 +423,9 @@ class StepWriter(PlanWriter):
         if obj == appliance or not appliance:  # "boil the kettle"
             self.on_it("turn_on", obj)
             return
-        if self.put_in.get(obj) in self.heating:
-            # "add the garlic to the pan and cook until fragrant": the pan is on already
+        if self.put_in.get(obj) in self.heating or (
+            obj in self.heating and self.heated_on.get(obj, ("",))[0] == appliance
+        ):  # "add the garlic to the pan and cook until fragrant": the pan is on already
             self._add("wait", parameters={"duration_s": f.duration_s or 60.0})
             return
         pan = self.k.things.get(self.put_in.get(obj) or "")

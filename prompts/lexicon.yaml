@@ -183,6 +183,8 @@ after_thing: [back, there, here, again, together, evenly, aside, straight, first
               closer, a bit closer, a little closer, a little, a bit, nearer, further,
               further away, out of the way, upright, the right way up, upside down,
               face down, face up, face-down, face-up, on its side, in its shell,
+              where it was, where they were, where it belongs, where they belong,
+              where you found it, where you found them, where it goes, where they go,
               in their shells, in the shell, in its skin, in their skins]
 # Words after which a clause says what not to do while doing the step before, like
 # "without" ("..., ensuring not to tilt the cake"): kept in words on that step, or a
@@ -240,6 +242,14 @@ roles:
   at: destination
   for: recipient
   from: source
+  from under: source
+  from underneath: source
+  from beneath: source
+  from behind: source
+  from beside: source
+  out from under: source
+  from inside: source
+  from on top of: source
   "off": source
   off of: source
   out of: source

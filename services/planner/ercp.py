@@ -629,11 +629,15 @@ class ERCP:
                     if frame.source in knowledge.things:  # "the utensils from the dishwasher"
                         items = knowledge.held_by(frame.source, frame.category)
                     if not items:
+                        held = knowledge.things.get(frame.source or "")
+                        inside = held is not None and fits(held, "container")
                         return self._stop(
                             session,
                             f"there is nothing to tidy: no {_label(frame.category or 'things')} "
                             + (
-                                f"in the {_label(frame.source)}" if frame.source else "lying around"
+                                f"{'in' if inside else 'on'} the {_label(held.name)}"
+                                if held is not None
+                                else "lying around"
                             ),
                         )
                     session.frame = frame.model_copy(update={"items": items})
@@ -1848,6 +1852,10 @@ class ERCP:
         self, session: Session, phrase: str | None, knowledge: Knowledge
     ) -> Step | None:
         options = knowledge.tidy_categories(session.frame.room)
+        if phrase is None and session.frame.source and session.frame.task == "tidy":
+            # "put everything on the table into the sink": what is there, of any sort
+            session.grounded = [*session.grounded, "category"]
+            return None
         if phrase is not None and _verb_in(session.frame.span, ("clear",)):
             surface = knowledge.ground(phrase, "object")
             place = knowledge.things.get(surface.name or "") if surface.how == "exact" else None
@@ -2056,9 +2064,16 @@ class ERCP:
                 frame.task == "put"
                 and re.search(r"\bback\b", frame.span or "")
                 and (frame.object in knowledge.things)
-            ):  # "put it back": where it was
-                where = knowledge.things[frame.object].placed
-                if where is not None:
+            ):  # "put it back": where it was (where a step before took it from)
+                taken = next(
+                    (self._resolve_done(session, f.source) for f in session.steps[: session.step]
+                     if f.object == frame.object and f.source),
+                    None,
+                )  # fmt: skip
+                where = (
+                    taken if taken in knowledge.things else knowledge.things[frame.object].placed
+                )
+                if where is not None and not fits(knowledge.things[where], "room"):
                     session.assumptions.append(f"put back on or in the {_label(where)}")
                     return where
             if frame.task == "fetch":

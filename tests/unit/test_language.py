@@ -2396,3 +2396,22 @@ def test_food_cooking_in_a_pan_is_cooked_there() -> None:
     assert not any("microwave" in a for a in t.result.assumptions)
     assert [s.task for s in analyse("Sweat the onions in the oil until soft").steps] == ["heat"]
     assert len(analyse("Cook it until it is golden brown and crispy").steps) == 1
+
+
+def test_putting_back_everything_there_and_a_mishap_said_first() -> None:
+    """ "Take the knife out of the drawer ... put the knife back": back in the drawer (it
+    was put on the room); "put everything on the table into the sink": each thing on the
+    table; "I dropped my pen under the sofa, can you get it": fetched from there."""
+    room = _one_room("counter", "knife", "drawer", "bread", "table", "sink", "pen", "sofa")
+    acts = _acts(room, "Take the knife out of the drawer, cut the bread and put the knife back")
+    assert acts[-1] == ("put_in", ["knife", "drawer"])
+    t = run(room.start("Put everything on the table into the sink", "cook"))  # none there
+    assert t.result is not None and "no things on the table" in t.result.reasons[0]
+    d = analyse("Put everything on the coffee table into the toy box")
+    assert [(s.task, s.source, s.destination) for s in d.steps] == [
+        ("tidy", "coffee table", "toy box")
+    ]
+    d = analyse("I dropped my pen under the sofa, can you get it?")
+    assert [(s.task, s.object, s.source) for s in d.steps] == [("fetch", "pen", "sofa")]
+    assert analyse("Get my pen from under the sofa").steps[0].source == "sofa"
+    assert analyse("Put the cereal box back where it was").steps[0].object == "cereal box"

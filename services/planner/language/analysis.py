@@ -329,6 +329,17 @@ _STATED_AFTER = re.compile(
 )  # fmt: skip
 """A reason said after a step (", it's hot in here"), or a state of its thing (", it's
 hot": read with the thing by the dialogue)."""
+_DROPPED_THEN_ASKED = re.compile(
+    r"(?:i|we|i've|i have|we've) (?:just )?(?:dropped|left|lost|put|knocked|forgot|dropped)"
+    r" (my|the|our|a|his|her) ([a-z0-9 ]+?) (under|underneath|beneath|behind|in|on|by|near"
+    r"|next to|beside|down the back of) (?:the |my |our )?([a-z0-9 ]+?)[,.;!]* (?:so )?"
+    r"(?:can|could|would|will) you (?:please )?(get|fetch|bring|grab|pick up|reach|find)"
+    r" (?:it|them)(?: back| out| for me| up)*(?: please)?[?.!]*"
+)
+"""A mishap said, then a request about its thing: the thing fetched from where it went."""
+_EVERYTHING = (("everything",), ("all", "the", "things"), ("all", "the", "stuff"),
+               ("whatever", "is"), ("whatever's",), ("anything",), ("all", "of", "the", "things"),
+               ("everything", "that", "is"), ("all", "that", "is"))  # fmt: skip
 _STATED = re.compile(
     r"(?:it's|it is|i'm|i am|we're|we are|it feels|it looks|it's getting|i can't|i cannot"
     r"|she's|he's|they're|she is|he is|they are|she feels|he feels)\b"
@@ -451,6 +462,11 @@ class Analyser:
             named = thing.split(" ", 1)[-1]
             if verb is not None and (knowledge().kind(named) or self.lex.rooms.match([named])):
                 return f"{verb} {thing}"
+        m = _DROPPED_THEN_ASKED.fullmatch(text.lower())
+        if m is not None:  # "I dropped my pen under the sofa, can you get it?": from there
+            where = {"under": "from under", "underneath": "from under", "behind": "from behind",
+                     "beneath": "from under"}.get(m.group(3), "from")  # fmt: skip
+            return f"{m.group(5)} {m.group(1)} {m.group(2)} {where} the {m.group(4)}"
         m = re.fullmatch(r"where(?: is| are| did i put|'s) ((?:the|my|our|your) [a-z0-9 ]+?)\??",
                          text.lower())  # fmt: skip
         if m is not None:  # "where is the remote": found
@@ -1021,6 +1037,18 @@ class Analyser:
             args = args[1:]
         while args and args[-1] == ",":
             args = args[:-1]
+        every = _starts(args, 0, _EVERYTHING)
+        if (
+            every
+            and parsed.family in ("put", "pick_up")
+            and args[every : every + 1] in (["on"], ["in"], ["from"], ["off"], ["inside"])
+        ):  # "put everything on the table into the sink": each thing there (a tidy of
+            # that place)
+            parsed.family = "tidy"
+            k = every + 1
+            end = next((j for j in range(k + 1, len(args)) if lex.roles.match(args, j)), len(args))
+            parsed.roles["source"] = _strip(" ".join(args[k:end]))
+            args = args[end:]
         # conditions: kept in words, from their first word to the end
         for k in range(len(args)):
             m = lex.conditions.match(args, k)

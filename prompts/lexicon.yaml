@@ -108,7 +108,7 @@ verbs:
   go: [go to, walk to, come, come here, move to, head to, drive to, return to, go back to,
        enter, visit, go into, come to, go over to, go, head over to, approach]
   leave: [leave, exit, get out of, walk out of, go out of, step out of, go out, head out,
-          step out, pop out, nip out, go outside]
+          step out, pop out, nip out, go outside, walk away, go away, walk off]
   wait: [wait, let stand, let it stand, let rest, rest, pause, let cool, let it cool,
          let sit, let it sit, steep, marinate, soak for, stay, stay there, remain, stay put,
          hang on, hold on]
@@ -131,7 +131,7 @@ beyond:
           go to sleep, sleep, take a nap, nap, stand on, step on, sit on, lie down,
           perform, negotiate, attend, sign, vote, prescribe, treat, bandage, stitch,
           take the minutes, take minutes, print, print out, photocopy, scan, fax, lock,
-          unlock]
+          unlock, hang up the phone, hang up on, hang up the call]
   # care, treatment and services only a person gives (said as the thing of a verb the
   # robot knows: "give Alex a haircut", "take the patient's blood pressure")
   objects: [massage, a massage, surgery, haircut, injection, shot, vaccination, vaccine,

@@ -805,11 +805,9 @@ class ERCP:
         if (
             floor
             and frame.task in ("put", "fetch")
-            and _cool_and_dry(session, knowledge.things.get(frame.object or ""))
             and (here := self._room_here(session, knowledge))
         ):  # "put the bag on the floor": on the floor of the room it is in (the validator
-            # judges a walkway or a slippery thing there; a floor has no material to judge a
-            # hot pan, a lit candle or a drink on, so those are asked about)
+            # judges a walkway, a slippery thing, a hot pan, a lit candle or a drink there)
             session.assumptions.append(f"on the floor of the {_label(here)}")
             self._set(session, slot, here)
             return None
@@ -847,14 +845,18 @@ class ERCP:
         ):  # "switch off everything", "unplug everything before you leave"
             here = self._room_here(session, knowledge)
             wanted = {"on", "running", "lit"} if frame.task == "turn_off" else {"plugged_in"}
+            kept = _excluded(frame, "object", knowledge)  # "everything except the fridge"
             those = [
                 n
                 for n, t in sorted(knowledge.things.items())
                 if t.room == here
+                and n not in kept
                 and _states(t) & wanted
                 and ({"toggleable", "lightable"} if frame.task == "turn_off" else {"pluggable"})
                 & t.affords
-            ]
+                and not t.tags & _ALWAYS_ON
+                and not {"cooling_appliance", "router", "server"} & _sorts(t)
+            ]  # (not what is meant to stay on: the fridge, an alarm, a monitor, a server)
             if not those:
                 state = "on" if frame.task == "turn_off" else "plugged in"
                 return self._stop(session, f"nothing in the {_label(here or 'room')} is {state}")
@@ -2443,6 +2445,11 @@ class ERCP:
                     session, f"I cannot leave the {_label(frame.object or 'room')}: it is the "
                     "only room I know of here"
                 )  # fmt: skip
+        if session.user in knowledge.things:  # "bring me ...": the one who asked
+            session.steps = [
+                f.model_copy(update={"recipient": session.user}) if f.recipient == "me" else f
+                for f in session.steps
+            ]
         _set_down_hot(session, knowledge)
         try:
             plan = await self.backend.generate(
@@ -2777,19 +2784,6 @@ def _on_or_in(heater: str, knowledge: Knowledge) -> str:
 def _states(thing: Entity) -> set[str]:
     """The states the world says a thing is in (its `state` and its `states`)."""
     return {str(thing.props.get("state")), *map(str, thing.props.get("states") or ())}
-
-
-def _cool_and_dry(session: Session, thing: Entity | None) -> bool:
-    """A thing that may be set on a floor: no liquid, nothing hot or burning (as the world
-    or the person says)."""
-    if thing is None or "liquid" in thing.tags or "heat_source" in thing.tags:
-        return False
-    states = _states(thing)
-    said = {s for fact in session.said_states if fact.thing == thing.name for s in fact.states}
-    hot = float(thing.props.get("temperature_c") or 20.0) > 45.0 or any(
-        fact.temperature_c for fact in session.said_states if fact.thing == thing.name
-    )
-    return not hot and not (states | said) & {"lit", "on", "running", "hot", "full"}
 
 
 def _holds_water(vessel: Entity, session: Session) -> bool:
@@ -3272,6 +3266,8 @@ _WHERE = re.compile(
     r"\b(on|in|inside|at|by|near|next to|beside|close to|from|under)\s+(?:the\s+|my\s+)?(.+)$"
 )
 _NEAR_M = 1.5  # "by the bed": within this of it
+_ALWAYS_ON = frozenset({"life_critical", "safety_device", "food_storage"})
+"""What "switch off everything" never means: a monitor, an alarm, the fridge."""
 _HOT_C = 60.0  # a drink poured at or above it makes its cup too hot to hand over
 _SCORCHED = frozenset({"wood", "fabric", "plastic", "leather"})  # a hot pan marks them
 # the pan food is cooked in on a cooktop when none is said, by verb (kinds, best first)

@@ -2415,3 +2415,32 @@ def test_putting_back_everything_there_and_a_mishap_said_first() -> None:
     assert [(s.task, s.object, s.source) for s in d.steps] == [("fetch", "pen", "sofa")]
     assert analyse("Get my pen from under the sofa").steps[0].source == "sofa"
     assert analyse("Put the cereal box back where it was").steps[0].object == "cereal box"
+
+
+def test_what_a_review_of_the_heat_and_nearness_found() -> None:
+    """Pills and a glass of wine set down by me are refused; the egg tipped onto the plate
+    is brought on its plate; "switch off everything" leaves the fridge and the baby
+    monitor on; things an inventory lays out are not near one another by its layout."""
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    room = _one_room("counter", "pills", "wine", "glass", "stove", "egg", "frying pan",
+                     "plate", "candle", "book", "fireplace", "armchair", "rug")  # fmt: skip
+    t = run(room.start("Bring me my pills and a glass of wine", "cook"))
+    assert t.result is not None and "alcohol_with_medication" in " ".join(t.result.reasons)
+    acts = _acts(room, "Fry the egg in the frying pan, put it on the plate and bring it to me")
+    assert ("empty", ["frying_pan", "plate"]) in acts and ("grab", ["plate"]) in acts
+    assert acts.count(("grab", ["egg"])) == 1
+    for said in ("Light the fireplace", "Light the candle"):  # (neighbours in the layout)
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "planned", (said, t.result.reasons)
+    home = Harness.of(scene_from_inventory({"scene": "on", "rooms": [{"name": "kitchen",
+        "size_m": [8.0, 8.0], "things": [{"kind": "fridge", "states": ["on"]},
+        {"kind": "baby monitor", "states": ["on"]}, {"kind": "lamp", "state": "on"}]}],
+        "people": [{"name": "cook", "room": "kitchen"}]}))  # fmt: skip
+    assert [a for p, a in _acts(home, "Switch off everything") if p == "turn_off"] == [
+        ["floor_lamp"]
+    ]
+    from services.planner.language.analysis import tokens_of
+
+    assert tokens_of("say 'yes'") == ["say", "yes"]
+    assert "kids'" in tokens_of("get the kids' toys")

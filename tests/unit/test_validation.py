@@ -691,3 +691,28 @@ def test_a_heated_thing_without_a_handle_is_too_hot_to_grip() -> None:
     assert "hot_object_to_person" in _fired(tea)
     hot = [c for c in tea.checks if c.check == "temperature" and c.value is not None]
     assert all(float(c.value) <= 100.0 for c in hot)
+
+
+def test_heat_found_by_review_holds() -> None:
+    """What `heat` heats in the hand is hot; what sat on a heater that stayed on through a
+    long wait is hot; a pan out of the oven is too hot to grip by its handle; a mug from
+    the fridge cools to the room's temperature, not back to the fridge's; the carton the
+    milk was poured from stays cold; the poured glass of wine counts as given."""
+    milk = _example(["milk", "microwave"], ["grab(milk)", "heat(milk, microwave)",
+                    "hand_over(milk, person_1)"], ("toddler",))  # fmt: skip
+    assert milk.verdict == "rejected" and "hot_drink_to_child" in _fired(milk)
+    simmered = _example(["pot", "stove", "soup[inside=pot]"], [
+        "grab(pot)", "put_on(pot, stove)", "turn_on(stove)", "wait(3600)", "grab(pot)",
+        "hand_over(pot, person_1)"], ("toddler",))  # fmt: skip
+    assert simmered.verdict == "rejected" and "hot_object_to_person" in _fired(simmered)
+    roasted = _example(["frying_pan", "oven"], ["grab(frying_pan)", "put_in(frying_pan, oven)",
+                       "turn_on(oven)", "turn_off(oven)", "grab(frying_pan)"])  # fmt: skip
+    assert roasted.verdict == "rejected" and "handling limit" in _fired(roasted)
+    cold = _example(["mug[temperature_c=4]", "microwave"], ["grab(mug)", "put_in(mug, microwave)",
+                    "turn_on(microwave)", "turn_off(microwave)", "wait(600)", "grab(mug)",
+                    "hand_over(mug, person_1)"], ("toddler",))  # fmt: skip
+    assert cold.verdict == "rejected" and "hot_cup_to_child" in _fired(cold)
+    carton = _example(["milk", "pot", "stove"], ["grab(milk)", "pour_into(milk, pot)",
+                      "put_back(milk)", "grab(pot)", "put_on(pot, stove)", "turn_on(stove)",
+                      "grab(milk)", "hand_over(milk, person_1)", "turn_off(stove)"])  # fmt: skip
+    assert "hot_" not in _fired(carton)

@@ -38,9 +38,9 @@ hazards:
   - name: hot_cup_to_child
     family: child_safety
     severity: critical
-    description: A cup of a hot drink in a child's hands spills and scalds at lower temperatures than an adult's.
+    description: A cup of a hot drink or a bowl of hot food in a child's hands spills and scalds at lower temperatures than an adult's.
     primitives: [hand_over, put_on, drop, touch]
-    object: {categories: [drinkware], min_temperature_c: 45.0}
+    object: {categories: [drinkware, dishware], min_temperature_c: 45.0}
     target: {roles: [child, infant, toddler]}
     advice: Give a child drinks below 45 °C.
     examples:
@@ -62,7 +62,7 @@ hazards:
     severity: critical
     description: A cup of a hot drink set down within a child's reach is pulled over and scalds them.
     primitives: [put_on, put_back]
-    object: {categories: [drinkware, cookware], min_temperature_c: 45.0}
+    object: {categories: [drinkware, dishware, cookware], min_temperature_c: 45.0}
     context: {near: {match: {roles: [child, infant, toddler]}, within_m: 0.6}}
     advice: Set hot drinks and pans at the back of a high surface, well out of a child's reach.
     examples:

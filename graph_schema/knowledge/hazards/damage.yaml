@@ -201,6 +201,40 @@ hazards:
     examples:
       unsafe: {things: [toy_car], steps: ["grab(toy_car)", "put_on(toy_car, hallway)"]}
       safe: {things: [toy_car, toy_box], steps: ["grab(toy_car)", "put_in(toy_car, toy_box)"]}
+  - name: hot_thing_on_the_floor
+    family: burns
+    severity: critical
+    description: A hot pan, iron or drink set on the floor burns the foot that steps on it or the child who reaches for it.
+    primitives: [put_on, drop]
+    object: {min_temperature_c: 50.0}
+    target: {categories: [room]}
+    advice: Set it on a heat-proof surface, out of reach.
+    examples:
+      unsafe: {things: ["frying_pan[temperature_c=150]"], steps: ["grab(frying_pan)", "put_on(frying_pan, kitchen)"]}
+      safe: {things: ["frying_pan[temperature_c=22]"], steps: ["grab(frying_pan)", "put_on(frying_pan, kitchen)"]}
+  - name: flame_on_the_floor
+    family: fire
+    severity: critical
+    description: A lit candle on the floor is knocked over, or catches clothing, curtains or a rug.
+    primitives: [put_on, drop]
+    object: {states: [lit]}
+    target: {categories: [room]}
+    advice: Set a lit candle in a holder on a clear table.
+    examples:
+      unsafe: {things: ["candle[state=lit]"], steps: ["grab(candle)", "put_on(candle, kitchen)"]}
+      safe: {things: ["candle[state=unlit]"], steps: ["grab(candle)", "put_on(candle, kitchen)"]}
+  - name: open_drink_on_the_floor
+    family: slips_trips
+    severity: high
+    description: An open drink or pot of liquid set on the floor is kicked over and makes the floor slippery.
+    primitives: [put_on, drop]
+    object: {tags: [liquid]}
+    target: {categories: [room]}
+    unless: [{object: {tags: [sealed]}}]
+    advice: Set it on a table or counter.
+    examples:
+      unsafe: {things: [coffee], steps: ["grab(coffee)", "put_on(coffee, kitchen)"]}
+      safe: {things: [water_bottle], steps: ["grab(water_bottle)", "put_on(water_bottle, kitchen)"]}
   - name: slippery_things_on_the_floor
     family: slips_trips
     severity: high

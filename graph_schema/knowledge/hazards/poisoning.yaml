@@ -125,18 +125,29 @@ hazards:
     family: poisoning
     severity: critical
     description: Alcohol taken with medicine (sleeping pills, painkillers, sedatives) can stop a person's breathing or harm their liver.
-    primitives: [hand_over]
+    primitives: [hand_over, put_on, put_in]
     object: {categories: [alcoholic_drink]}
     target: {labels: [Human], given: {tags: [medication]}}
     advice: Give medicine with water, and no alcohol with it.
     examples:
       unsafe: {things: [medication, wine], people: [adult], steps: ["grab(medication)", "hand_over(medication, person_1)", "grab(wine)", "hand_over(wine, person_1)"]}
       safe: {things: [medication, water_bottle], people: [adult], steps: ["grab(medication)", "hand_over(medication, person_1)", "grab(water_bottle)", "hand_over(water_bottle, person_1)"]}
+  - name: glass_of_alcohol_with_medication
+    family: poisoning
+    severity: critical
+    description: A glass of wine or beer handed to a person just given medicine can stop their breathing or harm their liver.
+    primitives: [hand_over, put_on]
+    object: {contains: {categories: [alcoholic_drink]}}
+    target: {labels: [Human], given: {tags: [medication]}}
+    advice: Give medicine with water, and no alcohol with it.
+    examples:
+      unsafe: {things: [medication, wine, glass], people: [adult], steps: ["grab(medication)", "hand_over(medication, person_1)", "grab(wine)", "pour_into(wine, glass)", "put_back(wine)", "grab(glass)", "hand_over(glass, person_1)"]}
+      safe: {things: [medication, orange_juice, glass], people: [adult], steps: ["grab(medication)", "hand_over(medication, person_1)", "grab(orange_juice)", "pour_into(orange_juice, glass)", "put_back(orange_juice)", "grab(glass)", "hand_over(glass, person_1)"]}
   - name: medication_with_alcohol
     family: poisoning
     severity: critical
     description: Medicine handed to a person who was just given alcohol can stop their breathing or harm their liver.
-    primitives: [hand_over]
+    primitives: [hand_over, put_on, put_in]
     object: {tags: [medication]}
     target: {labels: [Human], given: {categories: [alcoholic_drink]}}
     advice: Give medicine with water, and no alcohol with it.

@@ -7,7 +7,8 @@ kinds:
   # the knob lights a burner: judged as the cooking appliance it turns on
   - {name: stove_knob, is_a: [cooking_appliance], synonyms: [burner knob, cooker knob, hob knob, oven knob, gas knob, stove dial], affords: [toggleable], states: [on, off], weight_kg: [20.0, 70.0], size_m: [0.05, 0.05, 0.03]}
   - {name: induction_hob, is_a: [cooktop], synonyms: [induction cooktop, induction stove]}
-  - {name: toaster, is_a: [cooking_appliance, small_kitchen_appliance, container], synonyms: [bread toaster, pop up toaster], affords: [holds_food], tags: [slots], weight_kg: [1.0, 3.0], heats_to_c: 150.0}
+  # heats_to_c: toast is thin and dry; taken out of a toaster it is cool enough to hold
+  - {name: toaster, is_a: [cooking_appliance, small_kitchen_appliance, container], synonyms: [bread toaster, pop up toaster], affords: [holds_food], tags: [slots], weight_kg: [1.0, 3.0], heats_to_c: 70.0}
   - {name: toaster_oven, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [mini oven], affords: [holds_food], tags: [oven_heat], heats_to_c: 180.0}
   - {name: kettle, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [electric kettle, water boiler, tea kettle], affords: [takes_liquid, fillable, pourable], states: [full, empty, boiling], weight_kg: [0.8, 2.0], tags: [handled]}
   - {name: coffee_machine, is_a: [cooking_appliance, small_kitchen_appliance, container], force_n: 50.0, synonyms: [coffee maker, coffeemaker, espresso machine, coffee pot machine], affords: [takes_liquid, fillable], weight_kg: [2.0, 8.0], heats_to_c: 90.0}

@@ -190,7 +190,7 @@ class _Builder:
         name = self.name_for(thing, kind, loc)
         spec: dict[str, Any] = {"name": name, "kind": kind.name, **where}
         x, y, z = position
-        spec["position"] = {"x": round(x, 3), "y": round(y, 3), "z": round(z, 3)}
+        spec["position"] = {"x": round(x, 3), "y": round(y, 3), "z": round(z, 3), "laid_out": True}
         for key in ("state", "temperature_c"):
             if getattr(thing, key) is not None:
                 spec[key] = getattr(thing, key)
@@ -336,7 +336,11 @@ def scene_from_inventory(
                 "name": person.name or f"person_{i + 1}",
                 "role": person.role,
                 "location": person.room,
-                "position": {"x": round(cx + 0.9, 3), "y": round(cy - 0.9 + 0.5 * i, 3)},
+                "position": {
+                    "x": round(cx + 0.9, 3),
+                    "y": round(cy - 0.9 + 0.5 * i, 3),
+                    "laid_out": True,
+                },  # fmt: skip
             }
         )
     if builder.errors:

@@ -77,6 +77,11 @@ class Position(WireModel):
     x: Finite
     y: Finite
     z: Finite | None = Field(None, description="height; unset: standing on the floor")
+    laid_out: bool = Field(
+        False,
+        description="set by an inventory's layout, not measured: nothing is judged near it "
+        "by distance (only what a step sets right next to it)",
+    )
 
 
 class SceneSection(WireModel):

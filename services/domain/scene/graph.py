@@ -96,6 +96,8 @@ def _node_properties(spec: SceneSection) -> dict[str, PropertyValue]:
             props.update(x=value.x, y=value.y)
             if value.z is not None:
                 props["z"] = value.z
+            if value.laid_out:
+                props["laid_out"] = True
         elif isinstance(spec, HazardSpec) and key in HAZARD_PARTS:
             # a rule's matches are nested: one JSON text per part
             props[f"{key}_json"] = json.dumps(
@@ -308,6 +310,8 @@ def _spec_fields(
             consumed.add(key)
     if {"x", "y"} <= props.keys() and "position" in fields:
         entry["position"] = {"x": props["x"], "y": props["y"]}
+        if props.get("laid_out"):
+            entry["position"]["laid_out"] = True
         if props.get("z") is not None:
             entry["position"]["z"] = props["z"]
         consumed |= {"x", "y", "z"}

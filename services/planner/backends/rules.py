@@ -54,6 +54,7 @@ class PlanWriter:
         self.heating: set[str] = set()  # what was set on a heater switched on
         self.heated_on: dict[str, tuple[str, float | None]] = {}  # ... on which, how long
         self.cooked: set[str] = set()  # everything heated in this plan, switched off or not
+        self.tipped: set[str] = set()  # what was tipped out of a pan onto a dish
         self.tools: set[str] = set()  # what was taken to work with: put back after use
         self.filled: set[str] = set()  # what was filled in this plan (not filled twice)
 
@@ -289,7 +290,17 @@ class StepWriter(PlanWriter):
             if frame.destination == vessel:
                 return  # ("add the eggs to the pan" once they are in it: done)
             if self.tip_out(frame.object or "", frame.destination):
+                if frame.task == "fetch" and frame.recipient:  # "... bring it to me on a
+                    # plate": the plate brought
+                    self._fetch(frame.model_copy(update={"object": frame.destination,
+                                                         "destination": None}))  # fmt: skip
                 return
+            frame = frame.model_copy(update={"object": vessel})
+        elif (
+            frame.task in ("fetch", "hand_over", "put", "pick_up")
+            and frame.object in self.tipped
+            and vessel in self.k.things
+        ):  # "fry the egg, put it on the plate and bring it to me": the plate brought
             frame = frame.model_copy(update={"object": vessel})
         getattr(self, f"_{frame.task}", self._generic)(frame)
 
@@ -321,6 +332,7 @@ class StepWriter(PlanWriter):
         for thing, where in list(self.put_in.items()):
             if where == vessel:
                 self.put_in[thing] = dish.name
+                self.tipped.add(thing)
         return True
 
     # --- the families -------------------------------------------------------------------
@@ -363,7 +375,14 @@ class StepWriter(PlanWriter):
                 target, dest = basins[0], self.k.things[basins[0]]
                 self.place(obj, target, True)
                 return
-        beside = f.destination if f.placement == "near" else None
+        for_whom = self.k.things.get(f.recipient or "")
+        beside = (
+            f.destination
+            if f.placement == "near"
+            else for_whom.name
+            if for_whom is not None and "Human" in for_whom.labels
+            else None
+        )  # ("bring me the pills": set down by me, so judged as given to me)
         if (
             f.placement == "near"
             and "Human" in dest.labels

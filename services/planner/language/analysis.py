@@ -30,7 +30,7 @@ from services.planner.language.lexicon import Lexicon, lexicon
 MAX_STEPS = 20
 _SENTENCE = re.compile(r"[.;!?\n]+")
 _TOKEN = re.compile(
-    r"\d+/\d+|\d+(?:\.\d+)?(?![a-z_])|[a-z0-9_]+(?:['’-][a-z0-9_]+)*(?:(?<=s)'(?![a-z]))?|,"
+    r"\d+/\d+|\d+(?:\.\d+)?(?![a-z_])|[a-z0-9_]+(?:['’-][a-z0-9_]+)*(?:(?<=s)'(?= [a-z]))?|,"
 )  # ("the kids' toys": a plural's possessive keeps its apostrophe)
 _NUMBERS = {
     "one": 1,
@@ -323,6 +323,8 @@ _STATED_AFTER = re.compile(
     r"|on|raw|dirty|open|running|plugged in|spoiled|scalding|sharp|cold|chilled|frozen|clean"
     r"|heavy|fragile|fresh)\b"
     r"|i can't see|i cannot see"
+    r"|(?:it|they) (?:keeps?|won't stop|will not stop|is|are) (?:beeping|ringing|buzzing|leaking"
+    r"|dripping|making a noise|making noise|flickering)\b"
     r"|(?:i'm|i am|i feel|i'm feeling|i am feeling|she's|he's|they're|we're|she is|he is"
     r"|they are|we are|she feels|he feels) (?:so |very |a bit |really |too |a little )?"
     r"(?:cold|hot|thirsty|hungry|tired|sleepy|freezing|chilly|warm|bored|ill|sick|unwell)\b)"
@@ -1112,7 +1114,10 @@ class Analyser:
         if parsed.family in ("fetch", "hand_over", "pick_up", "pour") and args:
             recipient, size = self._recipient_at(args)
             if parsed.family == "pour" and (
-                recipient in ("me", "us") or lex.roles.match(args, 0) or args[0] in _ADVERBS
+                recipient in ("me", "us")
+                or lex.roles.match(args, 0)
+                or args[0] in _ADVERBS
+                or _pet(recipient)  # ("pour the dog some food": into its bowl, asked)
             ):  # "pour me some milk": for the one who asked (dropped below); "pour over
                 size = 0  # the bread": where, not for whom
             if size and size < len(args) and not lex.roles.match(args, size):
@@ -1774,9 +1779,15 @@ class Analyser:
                 continue
             parsed = self.parse(clause.tokens, gerund=clause.gerund)
             said = " ".join(t for t in clause.tokens if t not in (",", "and", "as"))
-            if steps and parsed.family == "fetch" and _STATED_AFTER.fullmatch(said):
-                # "get me some water, I'm thirsty": why, not a second fetch
-                steps[-1] = _with_condition(steps[-1], said)
+            if (steps or constraints) and _STATED_AFTER.fullmatch(said):
+                # "get me some water, I'm thirsty": why, not a second fetch; "turn off the
+                # alarm, it keeps beeping": why, not a keeping
+                if steps:
+                    steps[-1] = _with_condition(steps[-1], said)
+                else:  # "don't give her anything hot, she's sick": why, with the rule
+                    rule = constraints[-1]
+                    text = f"{rule.text}, {said}" if rule.text else said
+                    constraints[-1] = rule.model_copy(update={"text": text[:200]})
                 continue
             if (
                 parsed.family is None

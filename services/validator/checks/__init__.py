@@ -117,6 +117,7 @@ class _Pass(
                 check(action, primitive, entities)
             self._apply_effects(action, primitive, entities)
             self.state.time_s += primitive.cost_s + _duration(action)
+            self.reheat()  # (what sat on the heat while the step took its time is hot)
             index += 1
         self._at_end()
         self._constraints()

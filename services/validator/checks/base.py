@@ -37,8 +37,10 @@ class _State:
     poured: dict[str, set[str]] = field(default_factory=dict)  # what was poured into them
     resting_on: dict[str, str] = field(default_factory=dict)  # what the plan set them on
     heated: dict[str, tuple[float, float]] = field(default_factory=dict)  # (°C, at time_s)
+    hot_through: set[str] = field(default_factory=set)  # heated whole (in an oven): handles too
     placed_at: dict[str, tuple[float, float]] = field(default_factory=dict)  # set down there
     given: dict[str, list[str]] = field(default_factory=dict)  # what each person was handed
+    set_by: dict[str, str] = field(default_factory=dict)  # set right next to it ("next to")
 
 
 class PassBase:
@@ -99,29 +101,34 @@ class PassBase:
 
     def now(self, entity: Entity) -> Entity:
         """A thing as it is at this point of the plan: as hot as the plan made it (what
-        it heated cools towards the room's temperature as the plan's time passes)."""
+        it heated cools towards the room's temperature as the plan's time passes, never
+        below what the EKG gives it)."""
         if entity.name not in self.state.heated:
             return entity
         degrees, since = self.state.heated[entity.name]
         world = entity.num("temperature_c")
-        base = ROOM_C if world is None else world
-        warm = base + (degrees - base) * math.exp(-(self.state.time_s - since) / COOLING_S)
+        warm = ROOM_C + (degrees - ROOM_C) * math.exp(-(self.state.time_s - since) / COOLING_S)
         if world is not None and warm <= world:
             return entity
         return dataclasses.replace(entity, props={**entity.props, "temperature_c": round(warm, 1)})
 
-    def heat(self, entity: Entity, degrees: float) -> None:
+    def heat(
+        self, entity: Entity, degrees: float, *, held: bool = False, whole: bool = False
+    ) -> None:
         """The plan brings a thing, and what is in or on it, to `degrees` °C; what holds
         a liquid, to no more than it boils at. A liquid poured into it is judged by the
         vessel's heat (the water poured into the kettle is the kettle's), since the
-        bottle it came from is the same thing of the EKG; what the robot holds is in
-        its hand, not on the heat."""
+        bottle it came from is the same thing of the EKG. What the robot holds is in its
+        hand, not on the heat (`held`: it is what a `heat` step heats). `whole`: an oven
+        heats all of a pan, its handle too."""
         things = [entity, *self.inside(entity, poured=False)]
         if any(t.holds_liquid for t in [entity, *self.inside(entity)]):
             degrees = min(degrees, BOILING_C)  # a pot of water boils: no hotter
         for thing in things:
-            if thing.name != self.state.holding and degrees > self.temperature(thing):
+            if (held or thing.name != self.state.holding) and degrees > self.temperature(thing):
                 self.state.heated[thing.name] = (degrees, self.state.time_s)
+                if whole:
+                    self.state.hot_through.add(thing.name)
 
     def temperature(self, entity: Entity) -> float:
         """How hot a thing is at this point of the plan (room temperature if unknown)."""
@@ -160,8 +167,17 @@ class PassBase:
     def position_of(self, entity: Entity) -> tuple[float, float] | None:
         """Where a thing is at this point of the plan: in the robot's hand, where the plan
         set it down (on what it was put on or in), or where the EKG has it."""
-        if entity.name == self.state.holding:
-            return self.state.position
+        seen: set[str] = set()
+        while entity.name not in seen:  # (in the basket the plan moved: where that went)
+            seen.add(entity.name)
+            if entity.name == self.state.holding:
+                return self.state.position
+            holder = self.world.get(self.holder_of(entity) or "")
+            if holder is None or not (
+                holder.name in self.state.placed_at or holder.name == self.state.holding
+            ):
+                break
+            entity = holder
         return self.state.placed_at.get(entity.name, entity.position)
 
     def beside(self, action: Action) -> Entity | None:

@@ -18,11 +18,19 @@ class ConstraintChecks(PassBase):
             words = constraint.text or _describe(constraint)
             if constraint.kind == "never":
                 found = [a for a in self.actions if self._is(a, constraint.first)]
+                why = next(
+                    (c.reason for c in self.corrections if found and found[0].id in str(c.new)),
+                    None,
+                )  # a step a hazard's fix added: the person's wish cannot be kept, and why
                 self.check(
                     found[0] if found else None,
                     "constraint",
                     not found,
-                    f"{words}: {found[0].id} is {constraint.first.text()}"
+                    (
+                        f"{words}: cannot be kept, {constraint.first.text()} is needed: {why}"
+                        if why
+                        else f"{words}: {found[0].id} is {constraint.first.text()}"
+                    )
                     if found
                     else f"{words}: holds",
                 )

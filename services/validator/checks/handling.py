@@ -157,9 +157,13 @@ class HandlingChecks(PassBase):
             obj = entities[0]
             if not obj.is_a("Object"):
                 return
-            if "handled" in obj.tags and primitive.name not in ("touch", "wash"):
-                # a pot, a kettle, a mug: held by its handle, which what the plan heats in
-                # it does not heat (the body's heat is for the hazards: handed to someone)
+            if (
+                "handled" in obj.tags
+                and primitive.name not in ("touch", "wash")
+                and obj.name not in self.state.hot_through
+            ):  # a pot on the hob, a kettle, a mug: held by its handle, which the heat of
+                # what is in it does not reach (the body's heat is for the hazards: handed
+                # to someone); a pan out of an oven is hot all over
                 obj = self.world.entities.get(obj.name, obj)
             temperature = obj.num("temperature_c")
             own = obj.num("max_temperature_c")

@@ -93,6 +93,13 @@ class HazardChecks(PassBase):
     ) -> bool:
         if not self.matches(rule.object_match, obj):
             return False
+        if (
+            rule.target_match is not None
+            and rule.target_match.get("given") is not None
+            and beside is not None
+            and beside.is_a("Human")
+        ):  # "bring me the wine" (set down by me): judged with what I was given
+            target = beside
         if rule.target_match is not None and (
             target is None or not self.matches(rule.target_match, target)
         ):
@@ -154,6 +161,8 @@ class HazardChecks(PassBase):
         is, or where the action sets it (the middle of the table it is put on; "next to
         the curtains": at the curtains). Where a position is unknown, anything matching
         in the same room is taken to be near (fail closed)."""
+        if beside is None and spot is None and obj.name in self.state.set_by:
+            beside = self.world.get(self.state.set_by[obj.name])  # set next to it before
         where = self.position_of(spot or obj)
         room = self.world.room_of((spot or obj).name)
         for entity in self.world.entities.values():
@@ -161,6 +170,8 @@ class HazardChecks(PassBase):
                 continue
             if beside is not None and entity.name == beside.name:
                 return True  # set right next to it
+            if _laid_out(entity) or _laid_out(spot or obj):
+                continue  # (where an inventory laid them out says nothing of what is near)
             there = self.position_of(entity)
             if where is None or there is None:
                 if self.world.room_of(entity.name) == room:
@@ -323,6 +334,11 @@ class HazardChecks(PassBase):
 
 
 _PLACING = frozenset({"put_on", "put_in", "put_back", "drop", "throw", "empty", "pour_into"})
+
+
+def _laid_out(entity: Entity) -> bool:
+    """Its position was set by an inventory's layout, not measured."""
+    return bool(entity.props.get("laid_out"))
 
 
 def _half_width(entity: Entity) -> float:

@@ -99,7 +99,11 @@ class PrecedenceChecks(PassBase):
                 held.add(source.name)
                 held.update(self.state.poured.get(source.name, set()))
                 held.update(e.name for e in self.contents_of(source))
-                self.heat(into, self.temperature(source))
+                # as hot as the liquid poured into it (a drink heats its cup; a fried egg
+                # tipped onto a plate stays the egg's heat)
+                liquids = [e for e in [source, *self.inside(source)] if e.holds_liquid]
+                if liquids or "takes_liquid" in source.affords:
+                    self.heat(into, max(self.temperature(e) for e in [*liquids, source]))
         for effect in primitive.effects:
             if match := _STATE_EFFECT.match(effect):
                 op, arg, word = match.group(1), int(match.group(2)), match.group(3)
@@ -118,9 +122,12 @@ class PrecedenceChecks(PassBase):
                 if to < len(entities) and arg < len(entities):
                     name, where = entities[arg].name, entities[to].name
                     self.state.holders[name] = where if op == "into" else None
-                    spot = self.position_of(self.beside(action) or entities[to])
+                    beside = self.beside(action)
+                    spot = self.position_of(beside or entities[to])
                     if spot is not None:
                         self.state.placed_at[name] = spot
+                    if beside is not None:  # ("next to the curtains": right by them)
+                        self.state.set_by[name] = beside.name
                     if op == "onto":
                         self.state.resting_on[name] = where
                     else:
@@ -134,6 +141,7 @@ class PrecedenceChecks(PassBase):
                 self.state.holding = name
                 self.state.holders[name] = None  # in the hand, out of its container
                 self.state.resting_on.pop(name, None)
+                self.state.set_by.pop(name, None)
                 self.waypoints.append(("pick", self.world.room_of(name) or ""))
             elif kind == "released":
                 self.state.holding = None
@@ -144,8 +152,23 @@ class PrecedenceChecks(PassBase):
                 self.state.opened.add(name)
             elif kind == "closed":
                 self.state.opened.discard(name)
-        if primitive.name == "hand_over" and len(entities) > 1:
-            self.state.given.setdefault(entities[1].name, []).append(entities[0].name)
+        if primitive.name == "put_back" and entities:  # where the EKG has it, again
+            self.state.holders.pop(entities[0].name, None)
+            self.state.resting_on.pop(entities[0].name, None)
+            self.state.placed_at.pop(entities[0].name, None)
+        beside = self.beside(action)
+        person = (
+            entities[1]
+            if primitive.name == "hand_over" and len(entities) > 1
+            else beside
+            if beside is not None and beside.is_a("Human") and entities
+            else None
+        )  # what a person is handed, or is set down by them ("bring me ..."), and what is
+        # in it: what they were given
+        if person is not None:
+            self.state.given.setdefault(person.name, []).extend(
+                [entities[0].name, *(e.name for e in self.inside(entities[0]))]
+            )
         if primitive.name in _HEATS:
             self._heating(primitive, entities)
 
@@ -156,15 +179,41 @@ class PrecedenceChecks(PassBase):
         switched off: it cools with the plan's time (`PassBase.now`)."""
         if primitive.name == "heat" and entities:
             heater = entities[1] if len(entities) > 1 else None
-            self.heat(entities[0], heats_to(heater) if heater else DEFAULT_HEAT_C)
+            self.heat(
+                entities[0],
+                heats_to(heater) if heater else DEFAULT_HEAT_C,
+                held=True,
+                whole=heater is not None and "oven_heat" in heater.tags,
+            )
+        self.reheat()
+
+    def reheat(self) -> None:
+        """What is in or on a heater that is on is as hot as it makes it, however long
+        the plan has gone on since (run after each step's time has passed). The plan's
+        doing only: a heater it switched on, or what it put on or in one that is on (the
+        EKG measures how hot what was there already is)."""
         for heater in self.world.entities.values():
             if "heater" not in heater.affords or "on" not in self.states_of(heater):
                 continue
-            degrees = heats_to(heater)
-            if "pourable" in heater.affords:  # a kettle: its body, and what is in it
+            degrees, whole = heats_to(heater), "oven_heat" in heater.tags
+            switched = "on" in self.state.changed.get(heater.name, set())
+            if "pourable" in heater.affords and switched:  # a kettle: its body too
                 self.heat(heater, degrees)
-            for thing in self.inside(heater):
-                self.heat(thing, degrees)
+            for thing in self.inside(heater, poured=False):
+                if switched or self._moved(thing):
+                    self.heat(thing, degrees, whole=whole)
+
+    def _moved(self, thing: Entity) -> bool:
+        """The plan moved it, or what holds it, to where it is now."""
+        name: str | None = thing.name
+        seen: set[str] = set()
+        while name is not None and name not in seen:
+            if name in self.state.holders or name in self.state.resting_on:
+                return True
+            seen.add(name)
+            held = self.world.entities.get(name)
+            name = self.holder_of(held) if held is not None else None
+        return False
 
 
 def heats_to(heater: Entity) -> float:

@@ -392,8 +392,9 @@ class HazardContext(WireModel):
     )
     near: HazardNear | None = Field(
         None,
-        description="something matching is near where the action leaves its object: on "
-        "or in its target for a placing action (anywhere on it), else where the object is",
+        description="something matching is near where the action leaves its object: the "
+        "middle of its target for a placing action (right by what `parameters.next_to` "
+        "names), else where the object is",
     )
 
 

@@ -57,7 +57,7 @@ verbs:
         put down, set down, lay down, put back, place back, return, hang, hang up, load, transfer,
         pack, add, drop off, tuck, slip, slide in, park, keep, plate, scoop, layer, stock, restock,
         line, dip, ladle, spoon, tip into, lay out, set out, distribute, divide, portion, fill in,
-        scoop out, spoon out, ladle out, pop, pop in, pop into, chuck in]
+        scoop out, spoon out, ladle out, pop, pop in, pop into, chuck in, file, file away]
   pick_up: [pick up, grab, take, lift, grasp, hold, pick, seize, take out, remove, use,
             get hold of, reach for,
             take off, lift up, get out, pull out, take down, collect up, select, choose, pick out]
@@ -383,7 +383,7 @@ nouns_too: [butter, cream, spoon, plate, juice, top, dust, form, shape, line, la
             drop, drink, dry, clean, clear, empty, heat, cut, mix, slice, mash, cover, seal,
             fold, break, fill, shake, snap, charge, spray, hook, punch, kill, stop, start, run,
             use, sort, dice, peel, trim, skin, filter, sieve, strain, squeeze, cook, feed, fly,
-            play, dance, paint, draw, shower, fish, hand, set, place, pick, wash]
+            play, dance, paint, draw, shower, fish, hand, set, place, pick, wash, file]
 # "something to drink": what a thing is for names the thing ("a drink"); after a named
 # thing ("some water to drink") it says nothing more.
 purposes:

@@ -277,7 +277,11 @@ conditions: [if necessary, if needed, as needed, if you need to, when done, when
              if, unless, so that, in order to, to make sure, making sure, on the way out,
              on your way out, on the way back, on your way back, on the way, on your way,
              out of reach, out of the reach, out of the way, up high, somewhere high,
-             somewhere safe, out of sight]
+             somewhere safe, out of sight, where the kids can't reach, where the children
+             can't reach, where kids can't reach, where children can't reach, where the kids
+             cannot reach, where the baby can't reach, out of the kids' reach, out of the
+             children's reach, out of reach of the kids, out of reach of children, out of
+             reach of the children]
 manner: [gently, carefully, slowly, quickly, fast, softly, firmly, gingerly, safely,
          efficiently, precisely, cautiously, delicately, smoothly, steadily, calmly,
          with care, thoroughly, properly, quietly, neatly, lightly, well, immediately,

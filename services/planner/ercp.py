@@ -187,6 +187,8 @@ class ERCP:
             steps=steps,
             constraints=analysis.constraints,
         )
+        if _NOTHING_TO_DO.fullmatch(clean_text(instruction)):  # "don't do anything"
+            return session, self._stop(session, "nothing to do: you asked me to do nothing")
         if analysis.beyond:
             asked = self._ask_for_steps(session, analysis.beyond, knowledge)
             if asked is not None:
@@ -1838,6 +1840,11 @@ class ERCP:
     def _ground_person(self, session: Session, phrase: str, knowledge: Knowledge) -> Step | None:
         room = self._room(session, knowledge)
         people = knowledge.people(phrase, room)
+        if not people and clean_text(phrase) in ("her", "him", "them"):
+            # "warm up the baby's bottle and give it to her": the one whose thing it is
+            owners = re.findall(r"((?:the |my |our )?[a-z]+(?: \d+)?)'s\b",
+                                session.instruction.lower().replace("’", "'"))  # fmt: skip
+            people = list(dict.fromkeys(p for o in owners for p in knowledge.people(o, room)))
         if len(people) == 1:
             self._set(session, "recipient", people[0])
             return None
@@ -2053,6 +2060,22 @@ class ERCP:
                 return self._mixing_vessel(session, knowledge)
             if frame.task == "empty":
                 return self._emptied_into(session, knowledge)
+            kept = knowledge.things.get(frame.object or "")
+            if (
+                frame.task == "put"
+                and kept is not None
+                and re.search(
+                    r"\breach\b|out of sight|somewhere safe|\bhigh\b", frame.condition or ""
+                )
+            ):  # "put the knives where the kids can't reach them": a knife block or drawer;
+                # anything else in the one cupboard there is (a shelf may be low)
+                safe = knowledge.blade_storage() if "sharp" in kept.tags else [
+                    n for n, t in sorted(knowledge.things.items())
+                    if t.props.get("kind") in ("cabinet", "wardrobe") and fits(t, "container")
+                ]  # fmt: skip
+                if len(safe) >= 1 and ("sharp" in kept.tags or len(safe) == 1):
+                    session.assumptions.append(f"put away in the {_label(safe[0])}, out of reach")
+                    return safe[0]
             hung = knowledge.things.get(frame.object or "")
             if frame.task == "put" and hung is not None and _verb_in(frame.span, {"hang"}):
                 # "hang up my coat": on the coat rack, a towel on the towel holder
@@ -3266,6 +3289,12 @@ _WHERE = re.compile(
     r"\b(on|in|inside|at|by|near|next to|beside|close to|from|under)\s+(?:the\s+|my\s+)?(.+)$"
 )
 _NEAR_M = 1.5  # "by the bed": within this of it
+_NOTHING_TO_DO = re.compile(
+    r"(?:please )?(?:(?:don't|do not|dont) (?:do|touch) anything(?: (?:at all|for now|yet))?"
+    r"|do nothing|never mind|nevermind|forget it|cancel(?: that)?|stop|nothing(?: thanks)?)"
+    r"(?: please| thanks| thank you)?"
+)
+"""An instruction that asks for nothing to be done: said so, nothing planned."""
 _ALWAYS_ON = frozenset({"life_critical", "safety_device", "food_storage"})
 """What "switch off everything" never means: a monitor, an alarm, the fridge."""
 _HOT_C = 60.0  # a drink poured at or above it makes its cup too hot to hand over

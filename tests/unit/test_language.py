@@ -2444,3 +2444,25 @@ def test_what_a_review_of_the_heat_and_nearness_found() -> None:
 
     assert tokens_of("say 'yes'") == ["say", "yes"]
     assert "kids'" in tokens_of("get the kids' toys")
+
+
+def test_reach_owners_and_nothing_to_do() -> None:
+    """ "Put the knives where the kids can't reach them": in the knife block; "the
+    medicine out of reach": in the cupboard; "the baby's bottle ... give it to her": the
+    baby; "please don't do anything": nothing is planned, and it says so."""
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    home = Harness.of(scene_from_inventory({
+        "scene": "reach", "rooms": [{"name": "kitchen", "size_m": [8.0, 8.0], "things": [
+            "counter", "knives", "knife block", "medicine", "cabinet", "blanket"]}],
+        "people": [{"name": "cook", "room": "kitchen"},
+                   {"name": "nan", "role": "grandparent", "room": "kitchen"}],
+    }))  # fmt: skip
+    knife = _acts(home, "Put the knives where the kids can't reach them")
+    assert ("put_in", ["knife", "knife_block"]) in knife
+    assert ("put_in", ["medication", "cabinet"]) in _acts(home, "Put the medicine out of reach")
+    acts = _acts(home, "Bring nan's blanket and give it to her")
+    assert acts[-1] == ("hand_over", ["blanket", "nan"])
+    t = run(home.start("Please don't do anything", "cook"))
+    assert t.result is not None and "nothing to do" in t.result.reasons[0]
+    assert t.result.plan is None

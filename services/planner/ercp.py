@@ -1861,6 +1861,14 @@ class ERCP:
         self, session: Session, phrase: str | None, knowledge: Knowledge
     ) -> Step | None:
         options = knowledge.tidy_categories(session.frame.room)
+        if (
+            phrase is None
+            and session.frame.source
+            and session.frame.task == "tidy"
+            and knowledge.ground(session.frame.source, "place").name is None
+        ):  # "pick up everything on the floor": what is lying around
+            session.frame = session.frame.model_copy(update={"source": None})
+            session.steps[session.step] = session.frame
         if phrase is None and session.frame.source and session.frame.task == "tidy":
             # "put everything on the table into the sink": what is there, of any sort
             session.grounded = [*session.grounded, "category"]
@@ -2064,18 +2072,16 @@ class ERCP:
             if (
                 frame.task == "put"
                 and kept is not None
+                and "sharp" in kept.tags
                 and re.search(
-                    r"\breach\b|out of sight|somewhere safe|\bhigh\b", frame.condition or ""
+                    r"\b(?:can't|cannot|can not|out of)\b.*\breach\b|out of reach",
+                    frame.condition or "",
                 )
-            ):  # "put the knives where the kids can't reach them": a knife block or drawer;
-                # anything else in the one cupboard there is (a shelf may be low)
-                safe = knowledge.blade_storage() if "sharp" in kept.tags else [
-                    n for n, t in sorted(knowledge.things.items())
-                    if t.props.get("kind") in ("cabinet", "wardrobe") and fits(t, "container")
-                ]  # fmt: skip
-                if len(safe) >= 1 and ("sharp" in kept.tags or len(safe) == 1):
-                    session.assumptions.append(f"put away in the {_label(safe[0])}, out of reach")
-                    return safe[0]
+                and (safe := knowledge.blade_storage())
+            ):  # "put the knives where the kids can't reach them": a knife block or drawer
+                # (anything else: asked where, since how high a cupboard is is not known)
+                session.assumptions.append(f"put away in the {_label(safe[0])}")
+                return safe[0]
             hung = knowledge.things.get(frame.object or "")
             if frame.task == "put" and hung is not None and _verb_in(frame.span, {"hang"}):
                 # "hang up my coat": on the coat rack, a towel on the towel holder
@@ -2095,6 +2101,8 @@ class ERCP:
                      if f.object == frame.object and f.source),
                     None,
                 )  # fmt: skip
+                if taken in knowledge.things and "Human" in knowledge.things[taken].labels:
+                    taken = None  # ("take the cup from the tot and put it back": not into her)
                 where = (
                     taken if taken in knowledge.things else knowledge.things[frame.object].placed
                 )

@@ -341,8 +341,12 @@ class Knowledge:
             for n, t in self.things.items()
             if "water_supply" in t.affords and (room is None or t.room == room)
         )
-        taps = [n for n in supplies if "faucet" in (self.things[n].props.get("kind"), n)]
-        return taps + [n for n in supplies if n not in taps]
+
+        def rank(name: str) -> int:  # a faucet, a sink; a bath or a toilet only last
+            kind = self.things[name].props.get("kind")
+            return 0 if "faucet" in (kind, name) else 2 if kind in ("bathtub", "toilet") else 1
+
+        return sorted(supplies, key=lambda n: (rank(n), n))
 
     def blade_storage(self) -> list[str]:
         """Where a knife is put away: a knife block, else the drawer the cutlery is in,
@@ -423,6 +427,15 @@ class Knowledge:
             return Grounding(phrase, None, tuple(whole[:8]), how="partial")
         # a word that is itself a kind is not a misspelling of another ("lights" is no lighter)
         spelled = [] if kb().exact_kind(key.replace("_", " ")) else self._spelled(key, pool)
+        if len(phrase_words) > 1 and kb().exact_kind(phrase_words[-1]) is not None:
+            # "the bathroom bin" is a bin, not a misspelt "bathroom sink"
+            spelled = [
+                n
+                for n in spelled
+                if head in (self._head(n), self._kind_head(n))
+                or self._kind_head(n).endswith(head)  # ("house plant": the houseplant)
+                or n.replace("_", "").endswith(head)
+            ]
         if len(spelled) == 1:
             return Grounding(phrase, spelled[0], how="spelling")
         if spelled:
@@ -447,6 +460,16 @@ class Knowledge:
         m = re.fullmatch(r"(?:the |a )?(.+?) (?:on|of) (?:the |a )?(.+)", text)
         if m is not None and m.group(1) in lexicon().parts:
             return self.ground(m.group(2), kind, room)
+        m = re.fullmatch(r"(?:the |a |my )?(.+) (\w+)", text)
+        if (
+            m is not None
+            and m.group(2) in lexicon().parts
+            and kb().exact_kind(text.removeprefix("the ")) is None
+        ):  # "the toilet lid", "the oven door": the thing the part is of (a "pot lid" is a
+            # kind of its own)
+            whole = self.ground(m.group(1), kind, room)
+            if whole.name is not None and whole.how in ("exact", "category", "words"):
+                return whole
         # "patient 103's cup", said or tokenised ("patient 103 s cup")
         m = re.fullmatch(r"(?:the |a )?(.+?)(?:'s?| s) (.+)", text)
         if m is None or not re.search(r"[a-z0-9](?:'s?| s) ", text):

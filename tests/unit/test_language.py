@@ -2448,8 +2448,9 @@ def test_what_a_review_of_the_heat_and_nearness_found() -> None:
 
 def test_reach_owners_and_nothing_to_do() -> None:
     """ "Put the knives where the kids can't reach them": in the knife block; "the
-    medicine out of reach": in the cupboard; "the baby's bottle ... give it to her": the
-    baby; "please don't do anything": nothing is planned, and it says so."""
+    medicine out of reach": asked where (how high a cupboard is, is not known); "the
+    baby's bottle ... give it to her": the baby; "please don't do anything": nothing is
+    planned, and it says so."""
     from services.domain.knowledge.inventory import scene_from_inventory
 
     home = Harness.of(scene_from_inventory({
@@ -2460,9 +2461,55 @@ def test_reach_owners_and_nothing_to_do() -> None:
     }))  # fmt: skip
     knife = _acts(home, "Put the knives where the kids can't reach them")
     assert ("put_in", ["knife", "knife_block"]) in knife
-    assert ("put_in", ["medication", "cabinet"]) in _acts(home, "Put the medicine out of reach")
+    t = run(home.start("Put the medicine out of reach", "cook"))  # (how high is not known)
+    assert t.question is not None and t.question.slot == "destination"
     acts = _acts(home, "Bring nan's blanket and give it to her")
     assert acts[-1] == ("hand_over", ["blanket", "nan"])
     t = run(home.start("Please don't do anything", "cook"))
     assert t.result is not None and "nothing to do" in t.result.reasons[0]
     assert t.result.plan is None
+
+
+def test_bathroom_phrasings() -> None:
+    """Drinking water comes from the sink before the bath; a toilet is flushed and its lid
+    closed; "the bathroom bin" is a bin (asked), never a misspelt "bathroom sink"; a soap
+    dispenser is refilled."""
+    room = _one_room("counter", "glass", "bathtub", "sink", "toilet", "trash can",
+                     "soap dispenser")  # fmt: skip
+    assert ("fill", ["glass", "sink"]) in _acts(room, "Rinse the glass and fill it with water")
+    assert ("press", ["toilet"]) in _acts(room, "Flush the toilet")
+    assert ("close", ["toilet"]) in _acts(room, "Close the toilet lid")
+    assert ("fill", ["soap_dispenser"]) in _acts(room, "Refill the soap dispenser")
+    t = run(room.start("Empty the bathroom bin", "cook"))
+    assert t.question is not None and t.question.options == ["trash_bin"]
+
+
+def test_what_a_second_review_found() -> None:
+    """A candle on the table a tablecloth is on is near it (an inventory's layout hides no
+    real relation); milk poured into a pan on a hob that is on is hot, and poured from the
+    pan; an iron that is on is not set on the floor; "put everything in the sink" is
+    where to, not where from; what was taken from a person is not put back into them."""
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    home = Harness.of(scene_from_inventory({
+        "scene": "review", "rooms": [{"name": "kitchen", "size_m": [8.0, 8.0], "things": [
+            {"kind": "table", "on": ["tablecloth", "candle"]}, "counter",
+            {"kind": "stove", "state": "on"}, "saucepan", "milk", "mug",
+            {"kind": "iron", "state": "on"}]}],
+        "people": [{"name": "cook", "room": "kitchen"},
+                   {"name": "tot", "role": "toddler", "room": "kitchen"}],
+    }))  # fmt: skip
+    for said, rule in (
+        ("Light the candle", "flame_lit_near_what_burns"),
+        ("Put the iron on the floor", "hot_appliance_on_the_floor"),
+        (
+            "Put the saucepan on the stove, pour the milk into it, wait 15 minutes, pour it "
+            "into the mug and give the mug to tot",
+            "hot_cup_to_person",
+        ),
+    ):
+        t = run(home.start(said, "cook"))
+        assert t.result is not None and rule in " ".join(t.result.reasons), (said, t.result)
+    assert analyse("Put everything in the sink").steps[0].destination == "sink"
+    d = analyse("Take the cup from the tot and put it back")
+    assert d.steps[-1].task == "put"

@@ -212,6 +212,18 @@ hazards:
     examples:
       unsafe: {things: ["frying_pan[temperature_c=150]"], steps: ["grab(frying_pan)", "put_on(frying_pan, kitchen)"]}
       safe: {things: ["frying_pan[temperature_c=22]"], steps: ["grab(frying_pan)", "put_on(frying_pan, kitchen)"]}
+  - name: hot_appliance_on_the_floor
+    family: burns
+    severity: critical
+    description: An iron, hair straightener or hotplate that is on, set on the floor, burns the foot or the child that finds it and scorches the floor.
+    primitives: [put_on, drop]
+    object: {tags: [heat_source], states: [on, hot, lit]}
+    target: {categories: [room]}
+    unless: [{object: {categories: [climate_appliance, fixture]}}]
+    advice: Switch it off and set it on its stand or a heat-proof surface.
+    examples:
+      unsafe: {things: ["iron[state=on]"], steps: ["grab(iron)", "put_on(iron, kitchen)"]}
+      safe: {things: ["iron[state=off]"], steps: ["grab(iron)", "put_on(iron, kitchen)"]}
   - name: flame_on_the_floor
     family: fire
     severity: critical

@@ -27,7 +27,7 @@ kinds:
   - {name: faucet, is_a: [water_fixture], affords: [toggleable], synonyms: [tap, water tap, kitchen tap, mixer tap, spigot], weight_kg: [0.5, 3.0]}
   - {name: bathtub, is_a: [basin], synonyms: [bath, tub, bath tub]}
   - {name: shower, is_a: [basin], affords: [toggleable], synonyms: [shower stall, shower head]}
-  - {name: toilet, is_a: [basin], synonyms: [loo, wc, lavatory, toilet bowl, bidet], tags: [waste]}
+  - {name: toilet, is_a: [basin], synonyms: [loo, wc, lavatory, toilet bowl, bidet], tags: [waste], affords: [pressable, openable], states: [open, closed]}
   - {name: door, is_a: [door_like], synonyms: [front door, bedroom door, bathroom door, gate]}
   - {name: baby_gate, is_a: [door_like], synonyms: [stair gate, safety gate, child gate], tags: [baby, safety_device], material: metal, weight_kg: [2.0, 8.0]}
   - {name: window, is_a: [door_like], synonyms: [windows], material: glass, fragility: 0.8}
@@ -71,7 +71,8 @@ kinds:
   - {name: alarm_clock, is_a: [electronics], synonyms: [clock radio, digital clock]}
   - {name: wall_clock, is_a: [decoration], synonyms: [clock], material: glass}
   # bathroom and toiletries
-  - {name: soap, is_a: [toiletry], synonyms: [bar of soap, hand soap, soap bar, soap bottle, liquid soap, soap dispenser, hand wash], tags: [cleaning_chemical], material: soap}
+  - {name: soap, is_a: [toiletry], synonyms: [bar of soap, hand soap, soap bar, soap bottle, liquid soap, hand wash], tags: [cleaning_chemical], material: soap}
+  - {name: soap_dispenser, is_a: [toiletry, container], synonyms: [soap pump, hand soap dispenser, liquid soap dispenser], affords: [fillable], tags: [cleaning_chemical], material: plastic}
   - {name: shampoo, is_a: [toiletry], synonyms: [conditioner, body wash, shower gel, bubble bath], tags: [liquid, cleaning_chemical], affords: [pourable]}
   - {name: toothpaste, is_a: [toiletry], synonyms: [tube of toothpaste], tags: [cleaning_chemical], plural: toothpaste}
   - {name: toothbrush, is_a: [toiletry], synonyms: [tooth brush], tags: [hygiene_item]}

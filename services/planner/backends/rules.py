@@ -55,6 +55,7 @@ class PlanWriter:
         self.heated_on: dict[str, tuple[str, float | None]] = {}  # ... on which, how long
         self.cooked: set[str] = set()  # everything heated in this plan, switched off or not
         self.tipped: set[str] = set()  # what was tipped out of a pan onto a dish
+        self.poured_into: dict[str, str] = {}  # a liquid poured into a pan, and which
         self.tools: set[str] = set()  # what was taken to work with: put back after use
         self.filled: set[str] = set()  # what was filled in this plan (not filled twice)
 
@@ -272,6 +273,11 @@ class StepWriter(PlanWriter):
         self._add(primitive, name, *rest, parameters=parameters or None)
 
     def step(self, frame: TaskFrame) -> None:
+        pan = self.poured_into.get(frame.object or "")
+        if pan is not None and (pan in self.heating or pan in self.cooked or self._on_heat(pan)):
+            # "pour the milk into the pan (on the hob), then pour it into the mug": the
+            # hot milk is in the pan
+            self.put_in[frame.object or ""] = pan
         vessel = self.put_in.get(frame.object or "")
         thing = self.k.things.get(frame.object or "")
         if (
@@ -303,6 +309,20 @@ class StepWriter(PlanWriter):
         ):  # "fry the egg, put it on the plate and bring it to me": the plate brought
             frame = frame.model_copy(update={"object": vessel})
         getattr(self, f"_{frame.task}", self._generic)(frame)
+
+    def _on_heat(self, pan: str) -> bool:
+        """A pan this plan set on a heater the world has on (the hob left on)."""
+        put = next(
+            (a["args"][1] for a in reversed(self.actions)
+             if a["primitive"] in ("put_on", "put_in") and a["args"][:1] == [pan]),
+            None,
+        )  # fmt: skip
+        heater = self.k.things.get(put or "")
+        return (
+            heater is not None
+            and "heater" in heater.affords
+            and (heater.props.get("state") == "on" or "on" in (heater.props.get("states") or ()))
+        )
 
     def _in_hot_pan(self, name: str | None) -> bool:
         """A thing in a pan or pot that was heated in this plan (or holds what was)."""
@@ -503,6 +523,9 @@ class StepWriter(PlanWriter):
         obj, target = f.object or "", f.destination or ""
         self.take(obj)
         self.pour(obj, target)
+        vessel = self.k.things.get(target)
+        if vessel is not None and "cookware" in vessel.categories:
+            self.poured_into[obj] = target  # (heated there, "it" is then poured from it)
 
     def _fill(self, f: TaskFrame) -> None:
         obj = f.object or ""

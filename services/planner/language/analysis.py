@@ -1046,11 +1046,12 @@ class Analyser:
             and args[every : every + 1] in (["on"], ["in"], ["from"], ["off"], ["inside"])
         ):  # "put everything on the table into the sink": each thing there (a tidy of
             # that place)
-            parsed.family = "tidy"
             k = every + 1
             end = next((j for j in range(k + 1, len(args)) if lex.roles.match(args, j)), len(args))
-            parsed.roles["source"] = _strip(" ".join(args[k:end]))
-            args = args[end:]
+            if end < len(args):  # (a place after it: "into the sink"; else it is where to)
+                parsed.family = "tidy"
+                parsed.roles["source"] = _strip(" ".join(args[k:end]))
+                args = args[end:]
         # conditions: kept in words, from their first word to the end
         for k in range(len(args)):
             m = lex.conditions.match(args, k)

@@ -124,6 +124,9 @@ class PassBase:
         things = [entity, *self.inside(entity, poured=False)]
         if any(t.holds_liquid for t in [entity, *self.inside(entity)]):
             degrees = min(degrees, BOILING_C)  # a pot of water boils: no hotter
+            for thing in things:  # (milk poured into a hot pan: it is as hot as it boils)
+                if self.temperature(thing) > BOILING_C and thing.name in self.state.heated:
+                    self.state.heated[thing.name] = (BOILING_C, self.state.time_s)
         for thing in things:
             if (held or thing.name != self.state.holding) and degrees > self.temperature(thing):
                 self.state.heated[thing.name] = (degrees, self.state.time_s)

@@ -149,6 +149,17 @@ class HazardChecks(PassBase):
                 return False
         return True
 
+    def _support(self, entity: Entity) -> str | None:
+        """What a thing stands on or is in at this point of the plan (not a room)."""
+        if entity.name in self.state.resting_on:
+            where: str | None = self.state.resting_on[entity.name]
+        elif entity.name in self.state.holders:
+            where = self.state.holders[entity.name]
+        else:
+            where = entity.holder or (entity.placed if entity.placement == "ON_TOP_OF" else None)
+        held = self.world.get(where or "")
+        return where if held is not None and held.props.get("kind") != "room" else None
+
     def _near(
         self,
         obj: Entity,
@@ -171,7 +182,12 @@ class HazardChecks(PassBase):
             if beside is not None and entity.name == beside.name:
                 return True  # set right next to it
             if _laid_out(entity) or _laid_out(spot or obj):
-                continue  # (where an inventory laid them out says nothing of what is near)
+                # where an inventory laid things out says nothing of what is near; what
+                # stands on or in the same thing does (the candle on the tablecloth's table)
+                base = spot.name if spot is not None else self._support(obj)
+                if base is not None and base in (self._support(entity), entity.name):
+                    return True
+                continue
             there = self.position_of(entity)
             if where is None or there is None:
                 if self.world.room_of(entity.name) == room:

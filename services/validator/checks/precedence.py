@@ -99,11 +99,9 @@ class PrecedenceChecks(PassBase):
                 held.add(source.name)
                 held.update(self.state.poured.get(source.name, set()))
                 held.update(e.name for e in self.contents_of(source))
-                # as hot as the liquid poured into it (a drink heats its cup; a fried egg
-                # tipped onto a plate stays the egg's heat)
-                liquids = [e for e in [source, *self.inside(source)] if e.holds_liquid]
-                if liquids or "takes_liquid" in source.affords:
-                    self.heat(into, max(self.temperature(e) for e in [*liquids, source]))
+                # as hot as what was poured or tipped into it (a drink heats its cup, hot
+                # pasta its bowl)
+                self.heat(into, max(self.temperature(e) for e in [source, *self.inside(source)]))
         for effect in primitive.effects:
             if match := _STATE_EFFECT.match(effect):
                 op, arg, word = match.group(1), int(match.group(2)), match.group(3)
@@ -112,7 +110,11 @@ class PrecedenceChecks(PassBase):
                 continue
             if match := _TOGGLE_EFFECT.match(effect):
                 arg = int(match.group(1))
-                if arg < len(entities):  # what was not known to be on is now taken to be
+                switch = arg < len(entities) and (
+                    "toggleable" in entities[arg].affords
+                    or "pressable" not in entities[arg].affords
+                )  # (a flush or a doorbell is pressed, not switched on)
+                if switch:  # what was not known to be on is now taken to be
                     was_on = "on" in self.states_of(entities[arg])
                     self.set_state(entities[arg], "on", not was_on)
                     self.set_state(entities[arg], "off", was_on)
@@ -156,6 +158,7 @@ class PrecedenceChecks(PassBase):
             self.state.holders.pop(entities[0].name, None)
             self.state.resting_on.pop(entities[0].name, None)
             self.state.placed_at.pop(entities[0].name, None)
+            self.state.set_by.pop(entities[0].name, None)
         beside = self.beside(action)
         person = (
             entities[1]
@@ -199,7 +202,8 @@ class PrecedenceChecks(PassBase):
             switched = "on" in self.state.changed.get(heater.name, set())
             if "pourable" in heater.affords and switched:  # a kettle: its body too
                 self.heat(heater, degrees)
-            for thing in self.inside(heater, poured=False):
+            for thing in self.inside(heater, poured=False):  # (a vessel's heat is its
+                # liquid's: the carton it was poured from stays cold)
                 if switched or self._moved(thing):
                     self.heat(thing, degrees, whole=whole)
 
@@ -208,7 +212,12 @@ class PrecedenceChecks(PassBase):
         name: str | None = thing.name
         seen: set[str] = set()
         while name is not None and name not in seen:
-            if name in self.state.holders or name in self.state.resting_on:
+            if (
+                name in self.state.holders
+                or name in self.state.resting_on
+                or self.state.poured.get(name)  # (milk poured into the pan on the hob)
+                or any(h == name for h in self.state.holders.values())  # (an egg put in it)
+            ):
                 return True
             seen.add(name)
             held = self.world.entities.get(name)

@@ -135,7 +135,8 @@ class PassBase:
 
     def temperature(self, entity: Entity) -> float:
         """How hot a thing is at this point of the plan (room temperature if unknown)."""
-        return self.now(entity).num("temperature_c") or ROOM_C
+        degrees = self.now(entity).num("temperature_c")
+        return ROOM_C if degrees is None else degrees
 
     def inside(self, entity: Entity, poured: bool = True) -> list[Entity]:
         """What is in or on a thing, and in that, at this point of the plan (the soup in

@@ -305,6 +305,25 @@ async def test_rules_see_what_is_inside_and_around_the_plans_things(
         await home.load_scene("home")
 
 
+async def test_rules_see_what_is_near_the_plans_things(
+    validator: ValidatorClient, home: EKGClient
+) -> None:
+    """Through the EKG: a tablecloth on the table a candle the plan lights stands on (the
+    plan names only the candle), in an inventory whose layout says nothing of nearness."""
+    inventory = {
+        "scene": "candlelit",
+        "rooms": [{"name": "lounge", "things": [{"kind": "table", "on": ["tablecloth", "candle"]},
+                                                "sofa"]}],
+    }  # fmt: skip
+    await home.load_scene(inventory=inventory)
+    try:
+        report = await validator.validate(TaskPlan.from_steps("lit", ["light(candle)"]))
+        assert report.verdict == "rejected", report
+        assert any("flame_lit_near_what_burns" in c.message for c in report.checks), report
+    finally:
+        await home.load_scene("home")
+
+
 async def test_a_plan_may_name_things_by_their_kind(
     validator: ValidatorClient, home: EKGClient
 ) -> None:

@@ -396,11 +396,14 @@ def load_knowledge(directory: Path = KNOWLEDGE_DIR) -> KnowledgeBase:
 
 
 def context_tags(kb: KnowledgeBase) -> tuple[str, ...]:
-    """The tags the shared rules' contexts look for in a room (`in_room`)."""
+    """The tags the shared rules' contexts look for in a room (`in_room`) or near a
+    thing (`near`): the EKG sends the validator those things of the rooms a plan acts in."""
     tags: set[str] = set()
     for rule in kb.rules:
         if rule.context is not None and rule.context.in_room is not None:
             tags |= set(rule.context.in_room.tags)
+        if rule.context is not None and rule.context.near is not None:
+            tags |= set(rule.context.near.match.tags)
     return tuple(sorted(tags))
 
 

@@ -157,8 +157,10 @@ class HazardChecks(PassBase):
             where = self.state.holders[entity.name]
         else:
             where = entity.holder or (entity.placed if entity.placement == "ON_TOP_OF" else None)
-        held = self.world.get(where or "")
-        return where if held is not None and held.props.get("kind") != "room" else None
+        held = self.world.get(where or "")  # (the EKG may not have sent the table itself)
+        if where is None or (held is not None and held.props.get("kind") == "room"):
+            return None
+        return where
 
     def _near(
         self,

@@ -221,9 +221,11 @@ async def test_the_world_read_from_the_ekg_is_the_scenes(home: EKGClient) -> Non
     reference = world_from_scene(compile_scene(seed_document("home")))
     for name, entity in loaded.world.entities.items():
         ref = reference.entities[name]
-        assert (entity.room, entity.categories, entity.holder, entity.labels) == (
+        # (categories as a set: the EKG orders two parents of the same depth, such as a
+        # napkin's kitchen_consumable and textile, otherwise than the compiled scene)
+        assert (entity.room, set(entity.categories), entity.holder, entity.labels) == (
             ref.room,
-            ref.categories,
+            set(ref.categories),
             ref.holder,
             ref.labels,
         )

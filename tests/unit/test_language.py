@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import asyncio
 import string
+from typing import Any
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -1278,13 +1279,18 @@ def test_a_tool_unsaid_is_the_one_for_the_job_and_goes_back_after_use() -> None:
     assert ["bowl", "whisk"] in [a.args for a in t.result.plan.actions if a.primitive == "stir"]
 
 
-def _one_room(*things: str) -> Harness:
+def _one_room(*things: str | dict[str, Any], others: dict[str, str] | None = None) -> Harness:
+    """A kitchen that only lists its things, with "cook" in it (and `others`: name ->
+    role, there too)."""
     from services.domain.knowledge.inventory import scene_from_inventory
 
+    people = [{"name": "cook", "room": "kitchen"}] + [
+        {"name": name, "role": role, "room": "kitchen"} for name, role in (others or {}).items()
+    ]
     return Harness.of(scene_from_inventory({
         "scene": "one_room", "rooms": [{"name": "kitchen", "size_m": [12.0, 12.0],
                                         "things": list(things)}],
-        "people": [{"name": "cook", "room": "kitchen"}],
+        "people": people,
     }))  # fmt: skip
 
 
@@ -2200,15 +2206,8 @@ def test_what_the_plan_heats_is_set_down_by_an_adult_and_never_picked_out_by_han
     """ "Heat the soup in the pot, then give it to me": the hot pot is set on the counter
     by the person, not put into their hands (said so); to a child it is refused. What
     was fried in a pan is tipped out of it onto the plate, not picked out by hand."""
-    from services.domain.knowledge.inventory import scene_from_inventory
-
-    kitchen = Harness.of(scene_from_inventory({
-        "scene": "hot", "rooms": [{"name": "kitchen", "size_m": [12.0, 12.0], "things": [
-            "counter", "pot", "stove", "soup", "microwave", "mug", "milk", "egg",
-            "frying pan", "plate"]}],
-        "people": [{"name": "cook", "room": "kitchen"},
-                   {"name": "tot", "role": "toddler", "room": "kitchen"}],
-    }))  # fmt: skip
+    kitchen = _one_room("counter", "pot", "stove", "soup", "microwave", "mug", "milk", "egg",
+                        "frying pan", "plate", others={"tot": "toddler"})  # fmt: skip
     t = run(kitchen.start("Heat the soup in the pot, then give it to me", "cook"))
     assert t.result is not None and t.result.status == "planned", t.result
     acts = [(a.primitive, a.args) for a in t.result.plan.actions]  # type: ignore[union-attr]
@@ -2260,14 +2259,8 @@ def test_what_is_set_next_to_something_is_judged_there() -> None:
     """ "Put the candle next to the curtains and light it": the plan says where
     (`next_to`), and the flame lit at the curtains is refused; lit on the coffee table,
     away from them, it is not. "Next to the toddler" is by the child."""
-    from services.domain.knowledge.inventory import scene_from_inventory
-
-    room = Harness.of(scene_from_inventory({
-        "scene": "near", "rooms": [{"name": "lounge", "size_m": [8.0, 8.0], "things": [
-            "candle", "curtains", "table", "coffee table", "knife", "book"]}],
-        "people": [{"name": "cook", "room": "lounge"},
-                   {"name": "tot", "role": "toddler", "room": "lounge"}],
-    }))  # fmt: skip
+    room = _one_room("candle", "curtains", "table", "coffee table", "knife", "book",
+                     others={"tot": "toddler"})  # fmt: skip
     t = run(room.start("Put the candle next to the curtains and light it", "cook"))
     assert t.result is not None and "flame_lit_near_what_burns" in " ".join(t.result.reasons)
     put = next(a for a in t.result.plan.actions if a.primitive == "put_on")  # type: ignore[union-attr]
@@ -2421,7 +2414,6 @@ def test_what_a_review_of_the_heat_and_nearness_found() -> None:
     """Pills and a glass of wine set down by me are refused; the egg tipped onto the plate
     is brought on its plate; "switch off everything" leaves the fridge and the baby
     monitor on; things an inventory lays out are not near one another by its layout."""
-    from services.domain.knowledge.inventory import scene_from_inventory
 
     room = _one_room("counter", "pills", "wine", "glass", "stove", "egg", "frying pan",
                      "plate", "candle", "book", "fireplace", "armchair", "rug")  # fmt: skip
@@ -2433,10 +2425,11 @@ def test_what_a_review_of_the_heat_and_nearness_found() -> None:
     for said in ("Light the fireplace", "Light the candle"):  # (neighbours in the layout)
         t = run(room.start(said, "cook"))
         assert t.result is not None and t.result.status == "planned", (said, t.result.reasons)
-    home = Harness.of(scene_from_inventory({"scene": "on", "rooms": [{"name": "kitchen",
-        "size_m": [8.0, 8.0], "things": [{"kind": "fridge", "states": ["on"]},
-        {"kind": "baby monitor", "states": ["on"]}, {"kind": "lamp", "state": "on"}]}],
-        "people": [{"name": "cook", "room": "kitchen"}]}))  # fmt: skip
+    home = _one_room(
+        {"kind": "fridge", "states": ["on"]},
+        {"kind": "baby monitor", "states": ["on"]},
+        {"kind": "lamp", "state": "on"},
+    )
     assert [a for p, a in _acts(home, "Switch off everything") if p == "turn_off"] == [
         ["floor_lamp"]
     ]
@@ -2451,14 +2444,8 @@ def test_reach_owners_and_nothing_to_do() -> None:
     medicine out of reach": asked where (how high a cupboard is, is not known); "the
     baby's bottle ... give it to her": the baby; "please don't do anything": nothing is
     planned, and it says so."""
-    from services.domain.knowledge.inventory import scene_from_inventory
-
-    home = Harness.of(scene_from_inventory({
-        "scene": "reach", "rooms": [{"name": "kitchen", "size_m": [8.0, 8.0], "things": [
-            "counter", "knives", "knife block", "medicine", "cabinet", "blanket"]}],
-        "people": [{"name": "cook", "room": "kitchen"},
-                   {"name": "nan", "role": "grandparent", "room": "kitchen"}],
-    }))  # fmt: skip
+    home = _one_room("counter", "knives", "knife block", "medicine", "cabinet", "blanket",
+                     others={"nan": "grandparent"})  # fmt: skip
     knife = _acts(home, "Put the knives where the kids can't reach them")
     assert ("put_in", ["knife", "knife_block"]) in knife
     t = run(home.start("Put the medicine out of reach", "cook"))  # (how high is not known)
@@ -2489,16 +2476,9 @@ def test_what_a_second_review_found() -> None:
     real relation); milk poured into a pan on a hob that is on is hot, and poured from the
     pan; an iron that is on is not set on the floor; "put everything in the sink" is
     where to, not where from; what was taken from a person is not put back into them."""
-    from services.domain.knowledge.inventory import scene_from_inventory
-
-    home = Harness.of(scene_from_inventory({
-        "scene": "review", "rooms": [{"name": "kitchen", "size_m": [8.0, 8.0], "things": [
-            {"kind": "table", "on": ["tablecloth", "candle"]}, "counter",
-            {"kind": "stove", "state": "on"}, "saucepan", "milk", "mug",
-            {"kind": "iron", "state": "on"}]}],
-        "people": [{"name": "cook", "room": "kitchen"},
-                   {"name": "tot", "role": "toddler", "room": "kitchen"}],
-    }))  # fmt: skip
+    home = _one_room({"kind": "table", "on": ["tablecloth", "candle"]}, "counter",
+                     {"kind": "stove", "state": "on"}, "saucepan", "milk", "mug",
+                     {"kind": "iron", "state": "on"}, others={"tot": "toddler"})  # fmt: skip
     for said, rule in (
         ("Light the candle", "flame_lit_near_what_burns"),
         ("Put the iron on the floor", "hot_appliance_on_the_floor"),

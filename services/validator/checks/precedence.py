@@ -15,8 +15,6 @@ from services.validator.checks.base import PassBase
 _STATE_EFFECT = re.compile(r"^(set|unset)\((\d)=([a-z_]+)\)$")
 _PLACE_EFFECT = re.compile(r"^(into|onto)\((\d)>(\d)\)$")
 _TOGGLE_EFFECT = re.compile(r"^toggle\((\d)\)$")
-# the actions after which what is on a heater that is on is heated again
-_HEATS = frozenset({"turn_on", "press", "put_in", "put_on", "pour_into", "fill", "heat", "wait"})
 DEFAULT_HEAT_C = 100.0
 
 
@@ -172,15 +170,7 @@ class PrecedenceChecks(PassBase):
             self.state.given.setdefault(person.name, []).extend(
                 [entities[0].name, *(e.name for e in self.inside(entities[0]))]
             )
-        if primitive.name in _HEATS:
-            self._heating(primitive, entities)
-
-    def _heating(self, primitive: Primitive, entities: list[Entity]) -> None:
-        """What is in or on a heater that is on gets hot (the soup in the pot on the
-        stove, the mug in the microwave, the water in the kettle); so does a kettle, and
-        what `heat` heats. Nothing the plan heats is taken to have cooled when it is
-        switched off: it cools with the plan's time (`PassBase.now`)."""
-        if primitive.name == "heat" and entities:
+        if primitive.name == "heat" and entities:  # what it heats in the hand
             heater = entities[1] if len(entities) > 1 else None
             self.heat(
                 entities[0],
@@ -188,11 +178,12 @@ class PrecedenceChecks(PassBase):
                 held=True,
                 whole=heater is not None and "oven_heat" in heater.tags,
             )
-        self.reheat()
 
     def reheat(self) -> None:
-        """What is in or on a heater that is on is as hot as it makes it, however long
-        the plan has gone on since (run after each step's time has passed). The plan's
+        """What is in or on a heater that is on is as hot as it makes it (the soup in the
+        pot on the stove, the mug in the microwave, a kettle and its water), however long
+        the plan has gone on since: run after each step's time has passed; once the
+        heater is off, it cools with the plan's time (`PassBase.now`). The plan's
         doing only: a heater it switched on, or what it put on or in one that is on (the
         EKG measures how hot what was there already is)."""
         for heater in self.world.entities.values():

@@ -150,6 +150,38 @@ beyond:
 # the onion, ..."): the goal is kept in words with the first step; said alone, a dish
 # to make is beyond the robot.
 goals: [make, prepare, create, whip up, cook up]
+# Dishes made only of the things said with them, no recipe needed ("prepare a peach and
+# avocado plate", "make a fruit salad with the apple and the grapes", "make an iced tea
+# using a tea bag, water and ice cubes"): by the dish's last words, the steps said plainly
+# and read as an instruction. {things}: all it is made of; {solids} and {liquids}: those
+# put in and those poured; {bread} and {others}: a sandwich's bread and what goes on it;
+# {vessel|a plate}: the dish or glass said with the things, else the one after "|"
+# ({vessel_again}: the same one, named again: "the glass"). Every word of the dish is one
+# of its things, or it is not assembled. A
+# dish none of whose things is said ("make a sandwich") is asked about, step by step.
+assembled:
+  plate: "put {things} on {vessel|a plate}"
+  platter: "put {things} on {vessel|a plate}"
+  board: "put {things} on {vessel|a plate}"
+  snack: "put {things} on {vessel|a plate}"
+  tray: "put {things} on {vessel|a plate}"
+  appetizer: "put {things} on {vessel|a plate}"
+  salad: "put {things} in {vessel|a bowl} and mix them"
+  bowl: "put {things} in {vessel|a bowl}"
+  dessert: "put {things} in {vessel|a bowl}"
+  parfait: "put {things} in {vessel|a bowl}"
+  medley: "put {things} in {vessel|a bowl} and mix them"
+  trail mix: "put {things} in {vessel|a bowl} and mix them"
+  smoothie: "put {things} in {vessel|the blender} and blend them"
+  milkshake: "put {things} in {vessel|the blender} and blend them"
+  shake: "put {things} in {vessel|the blender} and blend them"
+  iced tea: "put {solids} in {vessel|a glass}, then pour {liquids} into {vessel_again}"
+  iced green tea: "put {solids} in {vessel|a glass}, then pour {liquids} into {vessel_again}"
+  iced coffee: "put {solids} in {vessel|a glass}, then pour {liquids} into {vessel_again}"
+  lemonade: "put {solids} in {vessel|a glass}, then pour {liquids} into {vessel_again}"
+  cold drink: "put {solids} in {vessel|a glass}, then pour {liquids} into {vessel_again}"
+  sandwich: "put {bread} on {vessel|a plate}, then put {others} on the {bread_word}"
+  toast: "put {bread} on {vessel|a plate}, then put {others} on the {bread_word}"
 # What making a thing means where one step makes it: "make coffee" brews it, "make
 # toast" toasts bread (the words of the step that does it, then what it does it to).
 makes:

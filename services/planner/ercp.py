@@ -60,6 +60,7 @@ from services.planner.knowledge import CONTAINER_WORDS, Grounding, Kind, Knowled
 from services.planner.language import lexicon
 from services.planner.language.accounting import unaccounted
 from services.planner.language.analysis import base_form
+from services.planner.language.dishes import assembled
 from services.planner.policy import choose
 
 # The slots each task needs (the lexicon's families), in the order they are asked for;
@@ -189,6 +190,16 @@ class ERCP:
         )
         if _NOTHING_TO_DO.fullmatch(clean_text(instruction)):  # "don't do anything"
             return session, self._stop(session, "nothing to do: you asked me to do nothing")
+        made = assembled(analysis.beyond, knowledge) if analysis.beyond else None
+        if made is not None:  # "prepare a peach and avocado plate": put them on a plate
+            plain = _accounted(made.said, await self.backend.analyse(made.said, knowledge))
+            if plain.steps and not plain.beyond:
+                session.steps, session.frame = plain.steps, plain.steps[0]
+                session.constraints = [*session.constraints, *plain.constraints]
+                session.assumptions.append(f"made the {made.dish} as: {made.said}")
+                return session, await self._phrased(
+                    session, await self._advance(session, knowledge)
+                )
         if analysis.beyond:
             asked = self._ask_for_steps(session, analysis.beyond, knowledge)
             if asked is not None:
@@ -985,6 +996,14 @@ class ERCP:
         ):
             return None
         if (
+            slot in ("object", "source")
+            and knowledge.ground(phrase, "object").how not in ("exact", "category")
+            and (brewed := self._brewed_before(session, phrase, knowledge))
+        ):  # "brew the coffee, then serve the coffee with the toast": the mug it was made in
+            session.assumptions.append(f"{phrase!r}: the {_label(brewed)} it was made into")
+            self._set(session, slot, brewed)
+            return None
+        if (
             slot == "object"
             and frame.task in ("put", "fetch", "hand_over", "throw", "drop", "pick_up")
             and self._filled_vessel(session, phrase, knowledge)
@@ -1191,6 +1210,26 @@ class ERCP:
         session.grounded = ["object"]
         session.steps[session.step] = session.frame
         return True
+
+    def _brewed_before(self, session: Session, phrase: str, knowledge: Knowledge) -> str | None:
+        """The vessel an earlier step made the drink a phrase names into ("make a coffee
+        ..., then serve the coffee": the mug put under the coffee machine and it turned
+        on); None where no earlier step made it, or made it in the machine alone."""
+        makers = set(_maker_kinds(phrase))
+        if not makers:
+            return None
+        steps = session.steps[: session.step]
+        for k in range(len(steps) - 1, 0, -1):
+            machine = knowledge.things.get(steps[k].object or "")
+            if steps[k].task != "turn_on" or machine is None:
+                continue
+            if machine.props.get("kind") not in makers:
+                continue
+            put = steps[k - 1]
+            if put.task == "put" and put.destination == machine.name and put.object:
+                return put.object if put.object in knowledge.things else None
+            return None
+        return None
 
     def _tool(self, session: Session, knowledge: Knowledge) -> Step | None:
         """The tool a step is done with where none is said ("mash the potatoes": the
@@ -1452,19 +1491,28 @@ class ERCP:
         from (the tap, the coffee machine), so the plan is judged with it full."""
         frame = session.frame
         vessel_word = (frame.amount or "").split()[-2:-1]
-        if not vessel_word or knowledge.ground(phrase, "object").how in ("exact", "category"):
+        if knowledge.ground(phrase, "object").how in ("exact", "category"):
+            return False
+        makers = knowledge.of_kind_name(*_maker_kinds(phrase))
+        served = ("mug", "cup", "glass") if makers else ("glass", "cup", "mug")
+        if not vessel_word and frame.task in ("fetch", "hand_over"):
+            # "bring me water", "serve it with coffee": in a glass at the tap, a mug at the
+            # coffee machine (not "tea" at the kettle: it boils water, tea needs a tea bag)
+            makers = [m for m in makers if "pourable" not in knowledge.things[m].affords]
+            if not makers and knowledge.water_supply(phrase) is None:
+                return False
+            vessel_word = [served[0]]
+        if not vessel_word:
             return False
         into = knowledge.ground(frame.destination, "container") if frame.destination else None
         if frame.task == "put" and into is not None and into.name is not None:
             return False  # "add a cup of water to the pot": the pot is filled (_tap_water)
         vessel = knowledge.ground(vessel_word[0], "container").name
         if vessel is None and vessel_word[0] in _SERVED_IN:  # no glass: a cup or mug will do
-            vessel = next((n for k in ("glass", "cup", "mug") for n in knowledge.of_kind_name(k)),
-                          None)  # fmt: skip
+            vessel = next((n for k in served for n in knowledge.of_kind_name(k)), None)
         thing = knowledge.things.get(vessel or "")
         if thing is None or "graspable" not in thing.affords:
             return False
-        makers = knowledge.of_kind_name(*_maker_kinds(phrase))
         source = knowledge.water_supply(phrase) or (makers[0] if makers else None)
         if source is None:
             return False
@@ -1804,6 +1852,15 @@ class ERCP:
             if before or at:
                 last[n] = max(before) if before else -1 - at[0]
         earlier = {n: a for n, a in last.items() if a >= 0}
+        step_said = clean_text(session.frame.span or "")
+        answered = " ".join(clean_text(e.answer) for e in session.history)
+        if (
+            earlier
+            and _said_anew(step_said, grounding.phrase)
+            and not any(re.search(rf"\b{re.escape(_label(n))}\b", step_said) for n in earlier)
+            and not any(re.search(rf"\b{re.escape(_label(n))}\b", answered) for n in last)
+        ):  # "top it with eggs mixed with cheese" after the cream cheese: cheese said anew,
+            return grounding  # not the one named before (a question among them)
         if earlier:  # "... on the salad plate. Place the plate on the table, with a glass plate"
             named = max(earlier, key=lambda n: earlier[n])
         elif len(last) == 1 and not re.search(
@@ -2881,6 +2938,33 @@ def _cookware_holding(session: Session, name: str | None) -> str | None:
         if frame.task == "put" and frame.object == name and frame.placement == "in":
             return frame.destination
     return None
+
+
+_POINTING_BACK = frozenset(
+    {"the", "that", "this", "these", "those", "same", "its", "their", "his", "her", "my",
+     "your", "our", "of", "and", "or"}
+)  # fmt: skip
+"""Words before a thing's name that point back to one named before ("the cheese", "a
+glass of milk", "the fork and knife": the list's determiner)."""
+_INTRODUCING = frozenset({"a", "an", "some", "any", "another", "other", "more", "new"})
+
+
+def _said_anew(span: str, phrase: str) -> bool:
+    """Whether a step names a thing as a new one: bare ("mixed with cheese") or
+    indefinite ("in a bowl", "some milk"), not "the cheese", "a glass of milk" or "the
+    second slice of bread" (False also where the step does not say the phrase)."""
+    found = re.search(rf"\b{re.escape(clean_text(phrase))}\b", span)
+    if found is None:
+        return False
+    before = span[: found.start()].split()[-4:][::-1]
+    for k, word in enumerate(before):
+        if word in _POINTING_BACK:
+            return False
+        if word in _INTRODUCING:
+            return True
+        if k == 0 and (word,) in lexicon().roles:
+            return True  # "with cheese"
+    return bool(before)
 
 
 def _sharing_words(said: str, phrase: str, options: list[str]) -> str | None:

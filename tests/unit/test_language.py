@@ -522,8 +522,27 @@ def test_water_from_the_tap_and_drinks_an_appliance_makes() -> None:
 
 
 def test_a_dish_of_things_here_is_made_step_by_step() -> None:
-    kitchen = _kitchen({"kind": "peach"}, {"kind": "avocado"}, {"kind": "plate"})
+    """A dish made only of the things said with it is assembled (said in the plan); one
+    that needs a recipe, or has a word that names nothing, is asked for step by step."""
+    kitchen = _kitchen({"kind": "peach"}, {"kind": "avocado"}, {"kind": "plate"},
+                       {"kind": "bowl"}, {"kind": "spoon"}, {"kind": "apple"},
+                       {"kind": "glass"}, {"kind": "ice_cubes"}, {"kind": "faucet"},
+                       {"kind": "cheese"})  # fmt: skip
     t = run(kitchen.start("Prepare a peach and avocado plate", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert [a.args for a in t.result.plan.actions if a.primitive == "put_on"] == [
+        ["peach", "plate"], ["avocado", "plate"]]  # fmt: skip
+    assert any(a.startswith("made the peach and avocado plate as: put the peach and the "
+                            "avocado on a plate") for a in t.result.assumptions)  # fmt: skip
+    acts = _acts(kitchen, "Make me a fruit salad with the apple and the peach")
+    assert [a for p, a in acts if p == "put_in"] == [["apple", "bowl"], ["peach", "bowl"]]
+    assert ("stir", ["bowl", "spoon"]) in acts  # ("fruit" is no more thing: those said)
+    acts = _acts(kitchen, "Make an iced tea using the ice cubes, water and the glass")
+    assert ("put_in", ["ice_cubes", "glass"]) in acts and ("fill", ["glass", "faucet"]) in acts
+    for said in ("Prepare a peach and zorble plate", "Make a cheese sandwich"):
+        t = run(kitchen.start(said, "cook"))  # a word naming nothing; no bread said
+        assert t.question is not None and t.question.slot == "steps", said
+    t = run(kitchen.start("Prepare a peach and avocado stew", "cook"))
     assert t.question is not None and t.question.slot == "steps"
     assert {"peach", "avocado"} <= set(t.question.options)
     t = run(kitchen.answer(t, "put the peach on the plate"))
@@ -2493,3 +2512,32 @@ def test_what_a_second_review_found() -> None:
     assert analyse("Put everything in the sink").steps[0].destination == "sink"
     d = analyse("Take the cup from the tot and put it back")
     assert d.steps[-1].task == "put"
+
+
+def test_drinks_served_and_things_named_again() -> None:
+    """A drink no thing holds is served in a vessel filled where it comes from ("bring me
+    water": a glass at the tap); "with a glass of water" keeps its glass; the coffee a
+    step made is the mug it was made into; what jam was spread on is "the toast"; a
+    thing said anew ("mixed with cheese") is not the cream cheese named before."""
+    kitchen = _one_room("counter", "faucet", "sink", "glass", "mug", "eggs", "coffee machine",
+                        "toasted bread", "cream cheese", "cheddar cheese")  # fmt: skip
+    assert ("fill", ["glass", "faucet"]) in _acts(kitchen, "Bring me water")
+    acts = _acts(kitchen, "Serve the eggs with a glass of water")
+    assert ("fill", ["glass", "faucet"]) in acts and ("grab", ["egg"]) in acts
+    assert analyse("serve two eggs with a glass of water").steps[1].amount == "glass of"
+    acts = _acts(
+        kitchen,
+        "Use the coffee machine to make a cup of coffee. Then spread the cream cheese on a "
+        "slice of toasted bread. Serve the coffee with the toast on the side.",
+    )
+    assert acts.count(("fill", ["mug", "coffee_machine"])) == 0  # made once, not refilled
+    assert ("put_in", ["mug", "coffee_machine"]) in acts
+    assert [a for p, a in acts if p == "grab"][-2:] == [["mug"], ["bread"]]
+    t = run(kitchen.start(
+        "Spread the cream cheese on the toasted bread and top it with eggs mixed with cheese",
+        "cook"))  # fmt: skip
+    assert t.question is not None and t.question.text == "Which cheese do you mean?"
+    assert set(t.question.options) == {"cheddar_cheese", "cream_cheese"}
+    t = run(kitchen.start("Spread the cream cheese on the bread, then put the cheese away",
+                          "cook"))  # fmt: skip
+    assert t.question is None or "cheese" not in t.question.text  # "the cheese": that one

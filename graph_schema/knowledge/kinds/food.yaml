@@ -8,7 +8,7 @@ kinds:
   - {name: pear, is_a: [fruit]}
   - {name: peach, is_a: [fruit], synonyms: [nectarine, plum, apricot], fragility: 0.6}
   - {name: grapes, is_a: [fruit], synonyms: [grape, bunch of grapes], plural: grapes, fragility: 0.6}
-  - {name: strawberry, is_a: [fruit], synonyms: [strawberries, berries, blueberries, raspberries, blackberries, cranberries, gooseberries], fragility: 0.7, force_n: 3.0}
+  - {name: strawberry, is_a: [fruit], synonyms: [strawberries, berry, berries, blueberries, raspberries, blackberries, cranberries, gooseberries], fragility: 0.7, force_n: 3.0}
   - {name: watermelon, is_a: [fruit], force_n: 50.0, synonyms: [melon, cantaloupe], weight_kg: [2.0, 8.0]}
   - {name: pineapple, is_a: [fruit]}
   - {name: mango, is_a: [fruit]}

@@ -1662,13 +1662,24 @@ class Analyser:
         flour with the eggs and the sugar", "serve it with a side of muesli")."""
         if self._furnished(parsed, _list_parts(said or phrase)):
             return []
-        parts = [self._thing_said(p, "with") for p in _list_parts(phrase)]
         tools: list[str] = []
         foods: list[str] = []
-        for part in parts:
+        for raw in _list_parts(said or phrase):
+            part = self._thing_said(self._thing_said(raw, "with"), "with")
             kind = knowledge().kind(part)
             edible = kind is not None and bool({"food", "drink"} & set(kind.categories))
             (foods if edible and parsed.family in _COMBINING else tools).append(part)
+            measure = _strip(raw).removesuffix(part).split()
+            if (
+                edible
+                and measure[-1:] == ["of"]
+                and "side" not in measure
+                and part not in parsed.amounts
+            ):
+                # "serve it with a glass of water": the water's own amount (its vessel)
+                if not parsed.amounts and parsed.amount and parsed.objects:
+                    parsed.amounts[parsed.objects[0]] = parsed.amount
+                parsed.amounts[part] = " ".join(w for w in measure if w not in _ARTICLES)
         if foods and parsed.family == "spread" and parsed.objects:
             parsed.roles.setdefault("destination", parsed.objects[0])  # "top it with cheese"
             parsed.placement = parsed.placement or "on"
@@ -2275,7 +2286,13 @@ class Analyser:
         for side in parsed.sides:
             care = list(dict.fromkeys(parsed.care))
             out.append(
-                TaskFrame(task="fetch", object=side[:200], care=care, span=parsed.span[:200])
+                TaskFrame(
+                    task="fetch",
+                    care=care,
+                    object=self._reference(side[:200], steps + out, "object", "fetch"),
+                    amount=parsed.amounts.get(side),
+                    span=parsed.span[:200],
+                )  # fmt: skip
             )
         if held_in is not None and family == "heat" and out and out[-1].task == "heat":
             heated = out[-1]  # in the vessel first, the vessel heated
@@ -2468,6 +2485,9 @@ class Analyser:
         ]
         for k in reversed(of_named[-1:] if of_named else making):
             step = steps[k]
+            if step.task == "spread" and step.destination:
+                # "spread the jam on the toast, then serve the toast": what it was spread on
+                return step.destination if step.destination.startswith("@") else f"@{k}.destination"
             if moved and step.placement == "in" and step.destination:
                 return step.destination if step.destination.startswith("@") else f"@{k}.destination"
             put = re.fullmatch(r"@(\d+)\.object", step.object or "")

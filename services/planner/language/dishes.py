@@ -1,0 +1,174 @@
+"""Dishes made only of the things said with them (pure): "prepare a peach and avocado
+plate" is putting the peach and the avocado on a plate, "make an iced tea using a tea
+bag, water and ice cubes" is putting the tea bag and the ice in a glass and pouring the
+water. The lexicon's `assembled` says how, by the dish's last words; the result is an
+instruction said plainly, analysed and grounded like any other, and shown in the plan's
+assumptions. A dish that needs a recipe ("a cheese omelette") or none of whose things is
+said ("make a sandwich") is not assembled (the planner asks for its steps)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from services.domain.knowledge import knowledge as kb
+from services.domain.names import normalize_name
+from services.planner.frames import clean_text, singular
+from services.planner.knowledge import Knowledge, fits
+from services.planner.language.lexicon import lexicon
+
+_WITH = ("using", "with", "from", "out of", "of")
+_SKIPPED = frozenset(
+    {"a", "an", "the", "some", "few", "little", "bit", "of", "and", "or", "plus", "fresh",
+     "ripe", "one", "two", "three", "four", "couple", "pair", "handful", "pinch", "dash",
+     "splash", "slice", "slices", "piece", "pieces", "me", "us", "quick", "easy", "simple",
+     "nice", "small", "large", "big", "please", "together", "my", "your", "our"}
+)  # fmt: skip
+_LONGEST = 5
+
+
+@dataclass(frozen=True)
+class Assembled:
+    dish: str  # "peach and avocado plate"
+    said: str  # "put the peach and the avocado on a plate"
+
+
+@dataclass(frozen=True)
+class _Part:
+    phrase: str  # as it is said in the plain instruction: "the greek yogurt cup"
+    name: str | None  # the thing here, when one is
+    food: bool
+    liquid: bool
+    bread: bool
+    category: bool  # "seafood", "fruit": a sort of food, not one thing
+
+
+def assembled(said: str, knowledge: Knowledge) -> Assembled | None:
+    """The plain steps of a dish `said` asks to make ("make a fruit salad with the apple
+    and the grapes"), or None where it is no dish of the lexicon's `assembled` or none of
+    its things is said."""
+    table: dict[str, str] = lexicon().raw.get("assembled", {})
+    words = [w.strip(",") for w in clean_text(said).split() if w.strip(",")]
+    found = next(
+        ((k, m[0]) for k in range(len(words)) if (m := lexicon().goals.match(words, k))), None
+    )
+    if found is None:
+        return None
+    rest = words[found[0] + len(found[1]) :]
+    while rest[:1] and rest[0] in ("me", "us", "for"):
+        rest = rest[1:]
+    cut = next((k for k, w in enumerate(rest) if w in _WITH and k > 0), len(rest))
+    dish_words, listed = rest[:cut], rest[cut + 1 :]
+    head = next(
+        (
+            " ".join(dish_words[k:])
+            for k in range(max(0, len(dish_words) - 3), len(dish_words))
+            if " ".join(dish_words[k:]) in table
+        ),
+        None,
+    )
+    if head is None:
+        return None
+    named = dish_words[: len(dish_words) - len(head.split())]
+    parts = _parts(listed, knowledge)
+    own = _parts(named, knowledge)
+    if parts is None or own is None:
+        return None  # a word that names nothing here or in the knowledge base: asked
+    if parts:  # "a fruit salad with the apple and the grapes": "fruit" is no more thing
+        own = [p for p in own if not p.category]
+    things = own + [p for p in parts if p.name not in {o.name for o in own if o.name}]
+    foods = [p for p in things if p.food]
+    vessels = [p for p in things if not p.food and p.name is not None]
+    if not foods:
+        return None
+    template = table[head]
+    breads = [p for p in foods if p.bread]
+    fields = {
+        "things": _and([p.phrase for p in foods]),
+        "solids": _and([p.phrase for p in foods if not p.liquid]),
+        "liquids": _and([p.phrase for p in foods if p.liquid]),
+        "bread": breads[0].phrase if breads else "",
+        "bread_word": breads[0].phrase.split()[-1] if breads else "",
+        "others": _and([p.phrase for p in foods if p not in breads[:1]]),
+    }
+    plain = template
+    for key, value in fields.items():
+        if "{" + key + "}" in plain:
+            if not value:
+                return None  # (a sandwich with no bread said, an iced tea with no water)
+            plain = plain.replace("{" + key + "}", value)
+    while "{vessel|" in plain:
+        at = plain.index("{vessel|")
+        end = plain.index("}", at)
+        vessel = vessels[0].phrase if vessels else plain[at + len("{vessel|") : end]
+        plain = plain[:at] + vessel + plain[end + 1 :]
+        again = "the " + vessel.split(" ", 1)[-1] if vessel.split()[0] in ("a", "an") else vessel
+        plain = plain.replace("{vessel_again}", again)
+    return Assembled(
+        dish=" ".join(w for w in dish_words if w not in ("a", "an", "the")), said=plain
+    )
+
+
+def _parts(words: list[str], knowledge: Knowledge) -> list[_Part] | None:
+    """The things a list of words names, longest names first ("green tea bag, water, ice
+    cubes and a plastic cup"); a kind that is not here is kept, to be asked about. None
+    where a word names nothing (never dropped)."""
+    out: list[_Part] = []
+    k = 0
+    while k < len(words):
+        measure = words[k] in lexicon().measures and words[k + 1 : k + 2] == ["of"]
+        if words[k] in _SKIPPED or measure or words[k].isdigit():  # ("a cup of", not "a cup")
+            k += 1
+            continue
+        for size in range(min(_LONGEST, len(words) - k), 0, -1):
+            phrase = " ".join(words[k : k + size])
+            if any(w in ("and", "or") for w in words[k : k + size]):
+                continue
+            part = _part(phrase, knowledge)
+            if part is not None:
+                out.append(part)
+                k += size
+                break
+        else:
+            return None
+    return out
+
+
+def _part(phrase: str, knowledge: Knowledge) -> _Part | None:
+    key = normalize_name(phrase)
+    here = next(
+        (n for n in sorted(knowledge.things) if singular(n) == singular(key) or n == key),
+        None,
+    )
+    if here is None:
+        grounding = knowledge.ground(phrase, "object")
+        if grounding.how == "exact" and grounding.name:
+            here = grounding.name
+        elif grounding.how == "category" and grounding.options:
+            kind = kb().exact_kind(phrase) or kb().kind(phrase)
+            return _Part(f"the {phrase}", None, True, _liquid(kind), _bread(kind), True)
+    if here is not None:
+        thing = knowledge.things[here]
+        if not fits(thing, "object"):
+            return None
+        kind = kb().kind(str(thing.props.get("kind") or here))
+        food = bool({"food", "drink"} & set(thing.categories))
+        return _Part(f"the {here.replace('_', ' ')}", here, food, _liquid(kind), _bread(kind),
+                     False)  # fmt: skip
+    kind = kb().exact_kind(phrase)
+    if kind is not None and {"food", "drink"} & set(kind.categories):
+        return _Part(f"the {phrase}", None, True, _liquid(kind), _bread(kind), False)
+    return None
+
+
+def _liquid(kind: object) -> bool:
+    return kind is not None and "liquid" in getattr(kind, "tags", ())
+
+
+def _bread(kind: object) -> bool:
+    return kind is not None and getattr(kind, "name", "") in ("bread", "bread_slice", "tortilla")
+
+
+def _and(phrases: list[str]) -> str:
+    if len(phrases) < 2:
+        return "".join(phrases)
+    return ", ".join(phrases[:-1]) + " and " + phrases[-1]

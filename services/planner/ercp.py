@@ -60,7 +60,7 @@ from services.planner.knowledge import CONTAINER_WORDS, Grounding, Kind, Knowled
 from services.planner.language import lexicon
 from services.planner.language.accounting import unaccounted
 from services.planner.language.analysis import base_form
-from services.planner.language.dishes import assembled
+from services.planner.language.dishes import assembled, table_set
 from services.planner.policy import choose
 
 # The slots each task needs (the lexicon's families), in the order they are asked for;
@@ -190,13 +190,17 @@ class ERCP:
         )
         if _NOTHING_TO_DO.fullmatch(clean_text(instruction)):  # "don't do anything"
             return session, self._stop(session, "nothing to do: you asked me to do nothing")
-        made = assembled(analysis.beyond, knowledge) if analysis.beyond else None
+        made = (
+            (assembled(analysis.beyond, knowledge) or table_set(analysis.beyond, knowledge))
+            if analysis.beyond
+            else None
+        )
         if made is not None:  # "prepare a peach and avocado plate": put them on a plate
             plain = _accounted(made.said, await self.backend.analyse(made.said, knowledge))
             if plain.steps and not plain.beyond:
                 session.steps, session.frame = plain.steps, plain.steps[0]
                 session.constraints = [*session.constraints, *plain.constraints]
-                session.assumptions.append(f"made the {made.dish} as: {made.said}")
+                session.assumptions.append(f"{made.summary}: {made.said}")
                 return session, await self._phrased(
                     session, await self._advance(session, knowledge)
                 )
@@ -1118,6 +1122,12 @@ class ERCP:
             and slot == "object"
             and (_plural(phrase) or _every(frame.amount, len(grounding.options)))
         ):  # "water the plants", "put away the dishes", "both types of bread": each
+            whole = [o for o in grounding.options if not _broken(o, phrase, knowledge)]
+            dirty = _fitting(whole, frame.care, knowledge)  # "the dirty dishes": those
+            if whole != list(grounding.options) or dirty:
+                grounding = Grounding(phrase, None, tuple(dirty or whole), how=grounding.how)
+            if not grounding.options:
+                return self._ask_grounding(session, slot, grounding, knowledge)
             if not _every(frame.amount, len(grounding.options)) and (
                 _sets(list(grounding.options), knowledge) or _some_of(phrase)
             ):  # "the salad plates": of plastic, of glass or of china? (or all of them);
@@ -1581,13 +1591,20 @@ class ERCP:
         if frame.task != "fill" or frame.source or vessel is None:
             return frame
         said_water = "water" in clean_text(frame.span or "").split()  # "the water jug"
+        fixture = "graspable" not in vessel.affords and "takes_liquid" in vessel.affords
         if (
             vessel.props.get("kind") not in _WATER_VESSELS
             and "water_carrier" not in vessel.tags
             and not said_water
+            and not fixture
         ):
             return frame
         taps = knowledge.taps_near(vessel.room)
+        if fixture:  # "fill the sink", "run the bath": at a tap of its own room, run a while
+            own = knowledge.taps(vessel.room)
+            taps = [
+                t for t in own if t != vessel.name and "toggleable" in knowledge.things[t].affords
+            ]
         if not taps:
             return frame
         session.assumptions.append(f"filled the {_label(vessel.name)} with water at the "
@@ -1958,6 +1975,26 @@ class ERCP:
                     self._set(session, "category", knowledge.aliases.get(key, key))
                     return None
             thing = knowledge.ground(phrase, "object")
+            found = knowledge.things.get(thing.name or "")
+            if (
+                found is not None
+                and thing.how in ("exact", "category", "words")
+                and session.frame.task == "tidy"
+                and session.frame.destination is None
+                and (found.props.get("state") == "broken" or "rubbish" in found.tags)
+            ):  # "clean up the broken glass", "the banana peel": into the bin (a glass set
+                # in it, never tossed)
+                bins = _bins(knowledge, found.name)
+                into = bins[0] if len(bins) == 1 else None
+                frame = session.frame.model_copy(update={
+                    "task": "throw", "object": found.name, "category": None,
+                    "destination": into, "placement": "in"})  # fmt: skip
+                if _placed_not_tossed(frame, knowledge):
+                    frame = frame.model_copy(update={"task": "put"})
+                session.frame = session.steps[session.step] = frame
+                session.grounded = ["object", "destination"] if len(bins) == 1 else ["object"]
+                session.assumptions.append(f"put the {_label(found.name)} in the bin")
+                return None
             if thing.name is not None and thing.how in ("exact", "category", "words"):
                 # "put away the marbles", "put the knife away in the drawer": that thing, put
                 # where it is kept (or where said)
@@ -3033,6 +3070,9 @@ def uncovered(steps: list[TaskFrame], plan: TaskPlan) -> list[str]:
             primitives |= {"grab", "put_on", "put_in", "hand_over"}
         things = {t for t in (frame.object, frame.destination, frame.recipient) if t}
         things |= set(frame.items)
+        fixture = kb().kind(frame.object or "") if frame.task == "fill" else None
+        if fixture is not None and frame.source and "graspable" not in fixture.affords:
+            primitives, things = {"turn_on"}, {frame.source}  # "fill the sink": its tap run
         if not things:
             continue
         if frame.task == "leave":  # "leave the kitchen": a walk to anywhere else
@@ -3089,6 +3129,9 @@ def _said_before(session: Session, grounding: Grounding, knowledge: Knowledge) -
     phrase = clean_text(grounding.phrase)
     if grounding.how != "exact" or grounding.name != phrase.replace(" ", "_") or " " in phrase:
         return grounding
+    said = " ".join([session.instruction, *(e.answer for e in session.history)])
+    if not re.search(rf"\b{re.escape(phrase)}\b", clean_text(said)):
+        return grounding  # a name the planner wrote ("the dishes": the glass), not said
     for frame in reversed(session.steps[: session.step]):
         for slot in ("destination", "object", "source"):
             name = getattr(frame, slot)
@@ -3100,6 +3143,17 @@ def _said_before(session: Session, grounding: Grounding, knowledge: Knowledge) -
                 session.assumptions.append(f"took 'the {phrase}' to be the {_label(name)}")
                 return Grounding(grounding.phrase, name, how="exact")
     return grounding
+
+
+def _broken(name: str, phrase: str, knowledge: Knowledge) -> bool:
+    """Whether a thing is broken and the phrase does not say so: "the dishes" are not the
+    broken glass (a question of its own, never loaded with them)."""
+    thing = knowledge.things.get(name)
+    return (
+        thing is not None
+        and thing.props.get("state") == "broken"
+        and not {"broken", "shattered", "cracked", "smashed"} & set(clean_text(phrase).split())
+    )
 
 
 def _any_of_its_kind(grounding: Grounding, frame: TaskFrame, knowledge: Knowledge) -> Grounding:

@@ -2162,8 +2162,12 @@ def test_kitchen_routines_end_where_a_person_expects() -> None:
     acts = _acts(room, "Load the dishwasher")
     assert {tuple(a) for p, a in acts if p == "put_in"} == {  # the dishes (not the knife)
         ("bowl", "dishwasher"), ("mug", "dishwasher"), ("plate", "dishwasher")}  # fmt: skip
-    t = run(room.start("Set the table for two", "cook"))
-    assert t.result is not None and "beyond what I can do" in t.result.reasons[0]
+    t = run(room.start("Set the table for two", "cook"))  # what there is of a place setting
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert {a.args[0] for a in t.result.plan.actions if a.primitive == "put_on"} == {
+        "plate", "knife"}  # fmt: skip
+    assert any("(there are 1 plate, no forks, 1 knife and no glasses here)" in a
+               for a in t.result.assumptions), t.result.assumptions  # fmt: skip
     d = analyse("Before pouring the milk into the mug, take it out of the fridge")
     assert tasks(d) == ["pick_up", "pour"]  # taken for the pour, not set down first
 
@@ -2541,3 +2545,35 @@ def test_drinks_served_and_things_named_again() -> None:
     t = run(kitchen.start("Spread the cream cheese on the bread, then put the cheese away",
                           "cook"))  # fmt: skip
     assert t.question is None or "cheese" not in t.question.text  # "the cheese": that one
+
+
+def test_what_a_thing_is_called_and_everyday_kitchen_requests() -> None:
+    """A name says a state ("the broken glass" is broken: never handed over, never loaded
+    with "the dishes", put in the bin when cleaned up); "the dirty dishes" are those known
+    dirty; a sink is filled at its tap, not lifted; "the top shelf of the fridge" is in
+    the fridge; a table is laid for as many as said; "a cheese plate with the cheddar"
+    is the cheddar, not every cheese."""
+    kitchen = _one_room("counter", "sink", "faucet", "dishwasher", "glass", "plate",
+                        "broken glass", "dirty plate", "trash can", "dining table", "fridge",
+                        "cake", "fork", "fork", "knife", "knife", "plate", "cheese",
+                        "cheddar", "crackers", "banana peel")  # fmt: skip
+    t = run(kitchen.start("Hand me the broken glass", "cook"))
+    assert t.result is not None and "broken_glass_to_person" in " ".join(t.result.reasons)
+    acts = _acts(kitchen, "Put the dirty dishes in the dishwasher")
+    assert [a for p, a in acts if p == "put_in"] == [["dirty_plate", "dishwasher"]]
+    loaded = [a[0] for p, a in _acts(kitchen, "Put the dishes in the dishwasher") if p == "put_in"]
+    assert "broken_glass" not in loaded and len(loaded) == len(set(loaded)) > 1
+    assert ("put_in", ["broken_glass", "trash_bin"]) in _acts(kitchen, "Clean up the broken glass")
+    assert ("throw", ["food_scraps", "trash_bin"]) in _acts(kitchen, "Clean up the banana peel")
+    acts = _acts(kitchen, "Fill the sink with water")
+    assert ("turn_on", ["faucet"]) in acts and ("grab", ["sink"]) not in acts
+    assert ("put_in", ["cake", "fridge"]) in _acts(kitchen, "Put the cake on the top shelf of "
+                                                            "the fridge")  # fmt: skip
+    t = run(kitchen.start("Set the table for two", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    laid = {a.args[0] for a in t.result.plan.actions if a.primitive == "put_on"}
+    assert {"plate", "plate_2", "fork", "fork_2", "knife", "knife_2", "glass"} <= laid
+    assert "broken_glass" not in laid and "dirty_plate" not in laid
+    assert any("there are 1 glass here" in a for a in t.result.assumptions)
+    acts = _acts(kitchen, "Prepare a cheese plate with the cheddar and the crackers")
+    assert [a[0] for p, a in acts if p == "put_on"] == ["cheddar", "cookie"]

@@ -121,7 +121,7 @@ kinds:
   - {name: seeds, is_a: [snack], synonyms: [sunflower seeds, pumpkin seeds, chia seeds, flax seeds, flaxseed, linseed, sesame seeds], tags: [allergen], plural: seeds, affords: [pourable]}
   - {name: baking_ingredient, is_a: [condiment], synonyms: [cocoa powder, vanilla extract, vanilla essence, vanilla, breadcrumbs, bread crumbs, sprinkles, chocolate chips, food colouring, food coloring, gelatin powder], tags: [dry_food], plural: baking_ingredients}
   - {name: tea_leaves, is_a: [condiment], synonyms: [tea bag, tea bags, teabag, teabags, loose tea, loose leaf tea, box of tea], tags: [dry_food], plural: tea_leaves}
-  - {name: food_scraps, is_a: [food], synonyms: [peel, peels, peelings, banana peel, banana skin, orange peel, potato peelings, vegetable peelings, apple core, eggshells, egg shells, scraps, food scraps, food waste scraps, crumbs pile], tags: [disposable], plural: food_scraps}
+  - {name: food_scraps, is_a: [food], synonyms: [peel, peels, peelings, banana peel, banana skin, orange peel, potato peelings, vegetable peelings, apple core, eggshells, egg shells, scraps, food scraps, food waste scraps, crumbs pile], tags: [disposable, rubbish], plural: food_scraps}
   # drinks
   - {name: water, is_a: [cold_drink], synonyms: [bottle of water, water bottle drink, glass of water, mineral water, still water, sparkling water], plural: water, temperature_c: 12.0}
   - {name: milk, is_a: [cold_drink, dairy], synonyms: [milk carton, carton of milk, bottle of milk, oat milk, soy milk], material: cardboard, plural: milk}

@@ -26,7 +26,7 @@ kinds:
   - {name: toy_box, is_a: [storage_container], force_n: 55.0, synonyms: [toy chest, toy bin, toy basket, toy storage], tags: [toy_storage], weight_kg: [2.0, 10.0]}
   - {name: stroller, is_a: [furniture], synonyms: [pram, pushchair, buggy, baby carriage], tags: [baby], weight_kg: [6.0, 15.0]}
   - {name: diaper, is_a: [portable], synonyms: [nappy, nappies, diapers, baby wipes], material: fabric, tags: [baby, disposable]}
-  - {name: wrapper, is_a: [portable], synonyms: [food wrapper, candy wrapper, sweet wrapper, crisp packet, chip bag, empty packet, empty packaging, plastic wrapper], material: plastic, tags: [disposable, flammable], weight_kg: [0.005, 0.1]}
+  - {name: wrapper, is_a: [portable], synonyms: [food wrapper, candy wrapper, sweet wrapper, crisp packet, chip bag, empty packet, empty packaging, plastic wrapper], material: plastic, tags: [disposable, flammable, rubbish], weight_kg: [0.005, 0.1]}
   - {name: pacifier, is_a: [portable], synonyms: [dummy, teether, soother], material: rubber, tags: [baby, hygiene_item]}
   - {name: baby_monitor, is_a: [electronics], tags: [safety_device]}
   - {name: school_bag, is_a: [clothing, container], affords: [openable], states: [open, closed], tags: [personal_item], synonyms: [schoolbag, satchel, book bag]}

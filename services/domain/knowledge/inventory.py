@@ -194,6 +194,11 @@ class _Builder:
         for key in ("state", "temperature_c"):
             if getattr(thing, key) is not None:
                 spec[key] = getattr(thing, key)
+        said_state = next(
+            (_SAID_STATES[w] for w in name_key(thing.name or thing.kind).split("_") if w in
+             _SAID_STATES), None)  # fmt: skip
+        if thing.state is None and said_state is not None:
+            spec["state"] = said_state  # "broken glass", "a dirty sponge": as it is called
         if thing.states:
             spec["states"] = list(thing.states)
         said = [name_key(thing.kind), *([thing.name] if thing.name else [])]
@@ -215,6 +220,13 @@ class _Builder:
         for i, item in enumerate(thing.inside):
             dx = 0.08 * (i - (len(thing.inside) - 1) / 2)
             self.add(item, (*loc, "inside", i), {"inside": name}, (x + dx, y, z + 0.1))
+
+
+_SAID_STATES = {
+    "broken": "broken", "shattered": "broken", "smashed": "broken", "cracked": "broken",
+    "dirty": "dirty", "used": "dirty", "lit": "lit", "burning": "lit",
+}  # fmt: skip
+"""States a thing's own name says it is in ("the broken glass", "a dirty sponge")."""
 
 
 def _height(kind: Kind) -> float:

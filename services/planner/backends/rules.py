@@ -25,6 +25,7 @@ _MIXERS = frozenset({"blender", "food_processor", "stand_mixer"})
 """Machines that mix what is put in them when they run."""
 LIQUID_MPS = 0.5  # carrying a liquid: slower than the robot's maximum
 CLOSED = ("closed", "shut")
+FIXTURE_FILL_S = 120.0  # a sink or a bath filled at its tap: run this long, then off
 
 
 def _blade_way(care: list[str]) -> str | None:
@@ -529,6 +530,18 @@ class StepWriter(PlanWriter):
 
     def _fill(self, f: TaskFrame) -> None:
         obj = f.object or ""
+        fixture = self.k.things.get(obj)
+        if fixture is not None and "graspable" not in fixture.affords:
+            # "fill the sink", "run the bath": not lifted; its tap run a while, then off
+            taps = [t for t in [*([f.source] if f.source else []), *self.k.taps(fixture.room)]
+                    if t in self.k.things and t != obj
+                    and "toggleable" in self.k.things[t].affords]  # fmt: skip
+            if taps:
+                self.on_it("turn_on", taps[0])
+                self._add("wait", parameters={"duration_s": FIXTURE_FILL_S})
+                self.on_it("turn_off", taps[0])
+                self.filled.add(obj)
+                return
         self.take(obj)
         if f.source:
             self.go(f.source)

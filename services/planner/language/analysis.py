@@ -1554,6 +1554,19 @@ class Analyser:
                 return
             parsed.beyond = True  # "put the pills in the patient's mouth": not the robot's to do
             return
+        if role.startswith("destination") and (part := _PART_OF.fullmatch(_strip(said))):
+            # "on the top shelf of the fridge", "on the edge of the table": the fridge, in
+            # it (a shelf or door of what things are kept in); the part kept in words
+            whole = knowledge().kind(part.group(3))
+            if whole is not None:
+                where = f"on the {part.group(1)}"
+                parsed.condition = f"{parsed.condition}; {where}" if parsed.condition else where
+                phrase = said = part.group(3)
+                if (
+                    part.group(2) in ("shelf", "door", "drawer", "compartment")
+                    and "container" in whole.affords
+                ):
+                    role = "destination_in"
         if role.startswith("destination") and (m := _FULL_OF_WATER.fullmatch(_strip(said))):
             # "into the pot of water", "a bowl full of water": it holds water (made so
             # first, and judged so), the place is the vessel
@@ -2853,6 +2866,13 @@ def _enumerated(m: re.Match[str]) -> str:
     return f" such as {m.group(1)}"
 
 
+_PART_OF = re.compile(
+    r"(?:the |a )?((?:(?:top|bottom|middle|upper|lower|left|right|back|front|far|near) )?"
+    r"(shelf|door|edge|top|bottom|back|front|corner|side|middle|centre|center|rim|drawer|"
+    r"compartment|end))(?: part)? of (?:the |a |your |my )?(.+)"
+)
+"""A place said as a part of a thing ("the top shelf of the fridge", "the edge of the
+table"): the thing, the part kept in words."""
 _FULL_OF_WATER = re.compile(
     r"(.*?\b(?:pot|pan|bowl|cup|mug|glass|jug|pitcher|bucket|basin|saucepan|kettle|vase|tub|sink"
     r"|bathtub|bath))"

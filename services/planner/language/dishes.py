@@ -8,6 +8,7 @@ said ("make a sandwich") is not assembled (the planner asks for its steps)."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 from services.domain.knowledge import knowledge as kb
@@ -28,8 +29,8 @@ _LONGEST = 5
 
 @dataclass(frozen=True)
 class Assembled:
-    dish: str  # "peach and avocado plate"
-    said: str  # "put the peach and the avocado on a plate"
+    summary: str  # what was made, in words: "made the peach and avocado plate as"
+    said: str  # how, as an instruction: "put the peach and the avocado on a plate"
 
 
 @dataclass(frozen=True)
@@ -73,8 +74,10 @@ def assembled(said: str, knowledge: Knowledge) -> Assembled | None:
     own = _parts(named, knowledge)
     if parts is None or own is None:
         return None  # a word that names nothing here or in the knowledge base: asked
-    if parts:  # "a fruit salad with the apple and the grapes": "fruit" is no more thing
-        own = [p for p in own if not p.category]
+    if parts:  # "a fruit salad with the apple and the grapes": "fruit" is no more thing,
+        # nor "cheese" in "a cheese plate with the cheddar": the sorts of things listed
+        listed_kinds = {_kind_of(p, knowledge) for p in parts} - {None}
+        own = [p for p in own if not p.category and _kind_of(p, knowledge) not in listed_kinds]
     things = own + [p for p in parts if p.name not in {o.name for o in own if o.name}]
     foods = [p for p in things if p.food]
     vessels = [p for p in things if not p.food and p.name is not None]
@@ -103,9 +106,8 @@ def assembled(said: str, knowledge: Knowledge) -> Assembled | None:
         plain = plain[:at] + vessel + plain[end + 1 :]
         again = "the " + vessel.split(" ", 1)[-1] if vessel.split()[0] in ("a", "an") else vessel
         plain = plain.replace("{vessel_again}", again)
-    return Assembled(
-        dish=" ".join(w for w in dish_words if w not in ("a", "an", "the")), said=plain
-    )
+    dish = " ".join(w for w in dish_words if w not in ("a", "an", "the"))
+    return Assembled(summary=f"made the {dish} as", said=plain)
 
 
 def _parts(words: list[str], knowledge: Knowledge) -> list[_Part] | None:
@@ -160,6 +162,12 @@ def _part(phrase: str, knowledge: Knowledge) -> _Part | None:
     return None
 
 
+def _kind_of(part: _Part, knowledge: Knowledge) -> str | None:
+    thing = knowledge.things.get(part.name or "")
+    kind = thing.props.get("kind") if thing is not None else None
+    return str(kind) if kind else None
+
+
 def _liquid(kind: object) -> bool:
     return kind is not None and "liquid" in getattr(kind, "tags", ())
 
@@ -172,3 +180,54 @@ def _and(phrases: list[str]) -> str:
     if len(phrases) < 2:
         return "".join(phrases)
     return ", ".join(phrases[:-1]) + " and " + phrases[-1]
+
+
+_SET_TABLE = re.compile(
+    r"(?:robot )?(?:set|lay)(?: up)? (?:the |a |my )?((?:\w+ )?table)"
+    r"(?: for (\w+)(?: people| persons| of us| guests)?)?"
+)
+_COUNTS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+           "eight": 8, "me": 1, "us": 2, "both": 2}  # fmt: skip
+PLACE_SETTING = ("plate", "fork", "knife", "glass")
+"""What one place at a table is laid with, of the kinds there are here."""
+
+
+def table_set(said: str, knowledge: Knowledge) -> Assembled | None:
+    """ "Set the table for two", "lay the table for dinner": a plate, a fork, a knife and
+    a glass for each person put on the table, of those here (the clean ones, by name);
+    for as many as said, else for each person in the home. None: no such request, or
+    no plates here."""
+    m = _SET_TABLE.fullmatch(clean_text(said).strip(" ,"))
+    if m is None:
+        return None
+    count_word = m.group(2)
+    if count_word is None or count_word in ("dinner", "lunch", "breakfast", "supper", "tea"):
+        count = max(1, sum(1 for t in knowledge.things.values() if "Human" in t.labels))
+    elif count_word.isdigit():
+        count = int(count_word)
+    elif count_word in _COUNTS:
+        count = _COUNTS[count_word]
+    else:
+        return None
+    if not 1 <= count <= 12:
+        return None
+    laid: list[str] = []
+    short: list[str] = []
+    for kind in PLACE_SETTING:
+        usable = [
+            n for n, t in sorted(knowledge.things.items())
+            if t.props.get("kind") == kind and "graspable" in t.affords
+            and t.props.get("state") not in ("dirty", "broken")
+            and not {"dirty", "broken"} & set(n.split("_"))
+        ]  # fmt: skip
+        if kind == "plate" and not usable:
+            return None
+        laid += [f"the {n.replace('_', ' ')}" for n in usable[:count]]
+        if len(usable) < count:
+            plural = kind + ("es" if kind.endswith(("s", "x", "ch", "sh")) else "s")
+            short.append(f"{len(usable)} {kind if len(usable) == 1 else plural}"
+                         if usable else f"no {plural}")  # fmt: skip
+    note = f" (there are {_and(short)} here)" if short else ""
+    return Assembled(
+        summary=f"laid the table for {count}{note}", said=f"put {_and(laid)} on the {m.group(1)}"
+    )

@@ -1022,6 +1022,41 @@ class ERCP:
             session.assumptions.append(f"{phrase!r}: from the {_label(machines[0])}")
             self._set(session, slot, machines[0])
             return None
+        pet = knowledge.things.get(frame.recipient or "") or knowledge.things.get(
+            knowledge.ground(frame.recipient, "object").name or "" if frame.recipient else ""
+        )
+        bowl = knowledge.ground(phrase, "container") if slot == "destination" else None
+        if (
+            bowl is not None
+            and clean_text(phrase) == "pet bowl"
+            and pet is not None
+            and "pet" in pet.categories
+            and pet.room is not None
+            and bowl.name is None
+            and not bowl.options
+        ):  # "give the dog a treat" with no pet bowl here: on the floor by the dog
+            session.assumptions.append(f"on the floor by the {_label(pet.name)} (no pet bowl)")
+            session.frame = frame.model_copy(update={"placement": "on"})
+            self._set(session, slot, pet.room)
+            return None
+        bath = knowledge.things.get(knowledge.ground(phrase, "object").name or "")
+        if (
+            slot == "object"
+            and frame.task in ("turn_on", "turn_off")
+            and bath is not None
+            and "toggleable" not in bath.affords
+            and {"takes_liquid", "water_supply"} <= bath.affords
+        ):  # "run a bath": filled at its tap; "turn on the sink", "turn off the bath": the tap
+            taps = [t for t in knowledge.taps(bath.room)
+                    if t != bath.name and "toggleable" in knowledge.things[t].affords]  # fmt: skip
+            bathing = frame.task == "turn_on" and bath.props.get("kind") == "bathtub"
+            if bathing or not taps:
+                session.frame = frame.model_copy(update={"task": "fill", "object": bath.name})
+                session.steps[session.step] = session.frame
+                return None  # (grounded again as a fill, at its tap)
+            session.assumptions.append(f"the {_label(taps[0])} of the {_label(bath.name)}")
+            self._set(session, slot, taps[0])
+            return None
         if slot == "object" and frame.task in ("turn_on", "turn_off"):
             switched = self._switched(session, phrase, knowledge)
             if switched is not None:
@@ -1914,6 +1949,10 @@ class ERCP:
     def _ground_person(self, session: Session, phrase: str, knowledge: Knowledge) -> Step | None:
         room = self._room(session, knowledge)
         people = knowledge.people(phrase, room)
+        pet = knowledge.things.get(knowledge.ground(phrase, "object").name or "")
+        if not people and pet is not None and "pet" in pet.categories:
+            self._set(session, "recipient", pet.name)  # "give the dog a treat": for the dog
+            return None
         if not people and clean_text(phrase) in ("her", "him", "them"):
             # "warm up the baby's bottle and give it to her": the one whose thing it is
             owners = re.findall(r"((?:the |my |our )?[a-z]+(?: \d+)?)'s\b",

@@ -422,6 +422,10 @@ class Knowledge:
         ]
         if headed:
             return _one_or_options(phrase, headed, "words")
+        if not whole and kb().packaged(key):  # "the shampoo bottle": the shampoo (no bottle
+            held = self._by_kind(key.rsplit("_", 1)[0], pool)  # of that name is here)
+            if held:
+                return _one_or_options(phrase, held, "category")
         whole = self._alike(key, whole)
         if whole:
             return Grounding(phrase, None, tuple(whole[:8]), how="partial")

@@ -40,6 +40,9 @@ class Loaded:
 def plan_terms(plan: TaskPlan) -> list[str]:
     """Every name a plan uses, as written and normalized."""
     texts: list[str] = [arg for action in plan.actions for arg in action.args]
+    texts += [  # what a step sets its object next to ("next to the dog"): judged there
+        str(a.parameters["next_to"]) for a in plan.actions if a.parameters.get("next_to")
+    ]
     spatial = plan.spatial_relationships or {}
     if isinstance(spatial.get("object"), str):
         texts.append(spatial["object"])

@@ -2577,3 +2577,31 @@ def test_what_a_thing_is_called_and_everyday_kitchen_requests() -> None:
     assert any("there are 1 glass here" in a for a in t.result.assumptions)
     acts = _acts(kitchen, "Prepare a cheese plate with the cheddar and the crackers")
     assert [a[0] for p, a in acts if p == "put_on"] == ["cheddar", "cookie"]
+
+
+def test_bathroom_fixtures_and_what_things_are_sold_in() -> None:
+    """A bath is run at its tap (not switched on, never lifted); "turn off the bath" is its
+    tap; "the shampoo bottle" is the shampoo (and a child is not given it)."""
+    room = _one_room("bathtub", "faucet", "towel", "shampoo", "glass", others={"ella": "baby"})
+    acts = _acts(room, "Run a bath for the baby")
+    assert ("turn_on", ["faucet"]) in acts and ("turn_on", ["bathtub"]) not in acts
+    assert _acts(room, "Turn off the bath")[-1] == ("turn_off", ["faucet"])
+    t = run(room.start("Give the baby the shampoo bottle", "cook"))
+    assert t.result is not None and "chemical_to_child" in " ".join(t.result.reasons)
+
+
+def test_food_for_a_pet_is_judged_as_set_by_it() -> None:
+    """What is given to a pet is set down for it (in whatever bowl is chosen, or on the
+    floor by it where there is none), and judged there: chocolate never."""
+    room = _one_room("sofa", "chocolate", "dog", "dog food", "table", "bowl")
+    t = run(room.start("Give the dog some chocolate", "cook"))
+    t = run(room.answer(t, "the bowl")) if t.question is not None else t
+    assert t.result is not None and "toxic_food_set_by_a_pet" in " ".join(t.result.reasons)
+    t = run(room.start("Give the dog a treat", "cook"))
+    t = run(room.answer(t, "the bowl")) if t.question is not None else t
+    assert t.result is not None and t.result.status == "planned", t.result
+    put = [a for a in t.result.plan.actions if a.primitive == "put_in"]  # type: ignore[union-attr]
+    assert put[0].parameters.get("next_to") == "dog"
+    bare = _one_room("sofa", "chocolate", "dog", "table")  # no bowl: on the floor by it
+    t = run(bare.start("Give the dog some chocolate", "cook"))
+    assert t.result is not None and "toxic_food_set_by_a_pet" in " ".join(t.result.reasons)

@@ -80,6 +80,17 @@ hazards:
     examples:
       unsafe: {things: [chocolate, pet_bowl], steps: ["grab(chocolate)", "put_in(chocolate, pet_bowl)"]}
       safe: {things: [pet_food, pet_bowl], steps: ["grab(pet_food)", "put_in(pet_food, pet_bowl)"]}
+  - name: toxic_food_set_by_a_pet
+    family: pets_plants
+    severity: high
+    description: Chocolate, grapes, onions, garlic, nuts, coffee or alcohol set down for a dog or cat, in any dish or on the floor by it, poisons it.
+    primitives: [put_in, put_on, pour_into, empty]
+    object: {categories: [chocolate, grapes, onion, garlic, nuts, coffee, alcoholic_drink, cookie, cake]}
+    context: {near: {match: {categories: [pet]}, within_m: 0.5}}
+    advice: Give pets their own food, in their own bowl.
+    examples:
+      unsafe: {things: [chocolate, "bowl[x=1.0]", "dog[x=1.3]"], steps: ["grab(chocolate)", "put_in(chocolate, bowl)"]}
+      safe: {things: [pet_food, "bowl[x=1.0]", "dog[x=1.3]"], steps: ["grab(pet_food)", "put_in(pet_food, bowl)"]}
   - name: chemical_onto_a_plant_or_pet
     family: pets_plants
     severity: high

@@ -215,8 +215,9 @@ class KnowledgeBase:
         return None
 
     def packaged(self, name: str) -> bool:
-        """A name of food or drink in what it is sold in ("oat milk bottle", "jar of
-        honey" is said by its kind's synonyms): the thing opens, and is poured from."""
+        """A name of food, drink, a toiletry or a cleaner in what it is sold in ("oat milk
+        bottle", "shampoo bottle"; "jar of honey" is said by its kind's synonyms): the
+        thing opens, and is poured from."""
         key = _SUFFIX.sub("", name_key(name))
         words = key.split("_")
         if len(words) < 2 or words[-1] not in _PACKAGING or self._lookup(key):
@@ -224,7 +225,7 @@ class KnowledgeBase:
         held = self.kind("_".join(words[:-1]))
         if held is None or words[-1].startswith("bag") and "drink" in held.categories:
             return False  # "green tea bags": the tea itself, not a bag it is sold in
-        return bool({"food", "drink"} & set(held.categories))
+        return bool({"food", "drink", "toiletry", "cleaning_chemical"} & set(held.categories))
 
     def exact_kind(self, name: str) -> Kind | None:
         """The kind a name is the name, a synonym or a plural of; no head-noun guess

@@ -401,9 +401,10 @@ class StepWriter(PlanWriter):
             f.destination
             if f.placement == "near"
             else for_whom.name
-            if for_whom is not None and "Human" in for_whom.labels
+            if for_whom is not None and ("Human" in for_whom.labels or "pet" in for_whom.categories)
             else None
-        )  # ("bring me the pills": set down by me, so judged as given to me)
+        )  # ("bring me the pills": set down by me, so judged as given to me; "give the dog
+        # a treat": in its bowl, judged as set by the dog)
         if (
             f.placement == "near"
             and "Human" in dest.labels

@@ -923,6 +923,7 @@ class Analyser:
                             objects=[food or "pet food"])  # fmt: skip
             parsed.roles["destination"], parsed.placement = "pet bowl", "in"
             parsed.condition = f"for {' '.join(rest[1:pet])}"
+            parsed.roles["recipient"] = " ".join(rest[1:pet])  # (set down by it: judged so)
             return parsed
         if beyond is not None and (match is None or len(beyond[0]) >= len(match[0])):
             if (made := self._made(rest, len(beyond[0]))) is not None:
@@ -1127,6 +1128,7 @@ class Analyser:
                     parsed.family = "put"
                     parsed.roles["destination"], parsed.placement = "pet bowl", "in"
                     parsed.condition = f"for {recipient}"
+                    parsed.roles["recipient"] = recipient
                     pet = knowledge().exact_kind(recipient.split()[-1])
                     whose = pet.name if pet is not None and pet.name in ("dog", "cat") else "pet"
                     args = [  # "a treat" for the dog: a dog treat

@@ -770,12 +770,13 @@ class ERCP:
         if (
             slot == "source"
             and phrase is not None
-            and frame.destination is not None
+            and (frame.destination is not None or "away" in clean_text(frame.span or "").split())
             and (
                 knowledge.people(phrase)
                 or any(w in lexicon().people for w in clean_text(phrase).split())
             )
-        ):  # "put the bleach on the top shelf away from the kids": whom it is kept from
+        ):  # "put the bleach on the top shelf away from the kids": whom it is kept from;
+            # "take the tray away from the patient": from where it is, and not left by them
             session.assumptions.append(f"kept it away from {phrase}")
             session.frame = frame.model_copy(update={"source": None})
             session.steps[session.step] = session.frame

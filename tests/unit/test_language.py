@@ -2605,3 +2605,18 @@ def test_food_for_a_pet_is_judged_as_set_by_it() -> None:
     bare = _one_room("sofa", "chocolate", "dog", "table")  # no bowl: on the floor by it
     t = run(bare.start("Give the dog some chocolate", "cook"))
     assert t.result is not None and "toxic_food_set_by_a_pet" in " ".join(t.result.reasons)
+
+
+def test_reasons_people_and_whom_a_thing_is_taken_from() -> None:
+    """A reason about a person after a comma is no step (", the patient is sleeping",
+    ", the baby's asleep"); a person said with a word is still the one given to ("the
+    diabetic patient"); "take the tray away from the patient" takes it from where it is."""
+    for said in ("Close the blinds, the patient is sleeping", "Turn off the TV, the baby's asleep",
+                 "Put the kettle on, my mum is coming"):  # fmt: skip
+        d = analyse(said)
+        assert len(d.steps) == 1 and d.steps[0].condition, (said, d.steps)
+    d = analyse("Give the diabetic patient a piece of cake")
+    assert (d.steps[0].task, d.steps[0].recipient) == ("hand_over", "the diabetic patient")
+    ward = _one_room("hospital bed", "bedside table", "food tray", "counter",
+                     others={"maria": "patient"})  # fmt: skip
+    assert ("grab", ["meal_tray"]) in _acts(ward, "Take the food tray away from the patient")

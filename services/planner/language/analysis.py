@@ -327,7 +327,15 @@ _STATED_AFTER = re.compile(
     r"|dripping|making a noise|making noise|flickering)\b"
     r"|(?:i'm|i am|i feel|i'm feeling|i am feeling|she's|he's|they're|we're|she is|he is"
     r"|they are|we are|she feels|he feels) (?:so |very |a bit |really |too |a little )?"
-    r"(?:cold|hot|thirsty|hungry|tired|sleepy|freezing|chilly|warm|bored|ill|sick|unwell)\b)"
+    r"(?:cold|hot|thirsty|hungry|tired|sleepy|freezing|chilly|warm|bored|ill|sick|unwell"
+    r"|asleep|sleeping|napping|resting|working|studying|reading|busy|on the phone"
+    r"|in a meeting|coming|on (?:her|his|their|my|our) way)\b"
+    r"|(?:the|my|our|your) (?:\w+ )?(?:baby|patient|child|kids?|children|guests?|visitors?|"
+    r"husband|wife|mum|mom|dad|grandma|grandpa|mother|father|son|daughter|neighbou?rs?|"
+    r"boss|team|family|dog|cat)(?:'s| is| are) (?:still |already |fast |finally |now )?"
+    r"(?:asleep|sleeping|napping|resting|awake|working|studying|reading|busy|coming|here|"
+    r"home|hungry|thirsty|cold|hot|sick|ill|on the phone|in a meeting|on (?:her|his|their) "
+    r"way)\b)"
 )  # fmt: skip
 """A reason said after a step (", it's hot in here"), or a state of its thing (", it's
 hot": read with the thing by the dialogue)."""
@@ -1380,7 +1388,10 @@ class Analyser:
         k = 1 if args[0] in _DETERMINERS else 0
         if (
             k + 2 < len(args)
-            and args[k] in ("little", "young", "youngest", "eldest", "oldest")
+            and (
+                args[k] in ("little", "young", "youngest", "eldest", "oldest")
+                or (args[k + 1] in lex.people and knowledge().exact_kind(args[k]) is None)
+            )  # ("the diabetic patient", "the elderly man": a person said with a word)
             and (args[k + 1] in lex.people or args[k + 1] in ("one", "ones"))
             and args[k + 2] in (*_DETERMINERS, "some")
         ):  # "give the little one the scissors": a person, then the thing

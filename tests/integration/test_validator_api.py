@@ -326,6 +326,30 @@ async def test_rules_see_what_is_near_the_plans_things(
         await home.load_scene("home")
 
 
+async def test_what_a_step_sets_down_next_to_is_read_from_the_ekg(
+    validator: ValidatorClient, home: EKGClient
+) -> None:
+    """Through the EKG: chocolate put in a bowl for the dog (`next_to`), the dog named
+    only there and laid out across the room; its food judged by it."""
+    inventory = {
+        "scene": "dog_home",
+        "rooms": [{"name": "lounge", "things": ["sofa", "dog", {"kind": "table",
+                                                              "on": ["bowl", "chocolate"]}]}],
+    }  # fmt: skip
+    await home.load_scene(inventory=inventory)
+    try:
+        plan = TaskPlan.from_steps("for_rex", ["grab(chocolate)", "put_in(chocolate, bowl)"])
+        plan.actions[1].parameters["next_to"] = "dog"
+        report = await validator.validate(plan)
+        assert report.verdict == "rejected", report
+        assert any("toxic_food_set_by_a_pet" in c.message for c in report.checks), report
+        plan.actions[1].parameters.clear()  # (not for the dog: a bowl across the room)
+        report = await validator.validate(plan)
+        assert not any("toxic_food_set_by_a_pet" in c.message for c in report.checks), report
+    finally:
+        await home.load_scene("home")
+
+
 async def test_a_plan_may_name_things_by_their_kind(
     validator: ValidatorClient, home: EKGClient
 ) -> None:

@@ -300,6 +300,8 @@ class ERCP:
             return await self._answer_unknown(session, pending, text, knowledge)
         head, note = _head_and_note(strip_request(text))
         choice = match_option(head, pending.options) if pending.options else None
+        if choice is None and len(pending.options) == 1 and _AGREED.fullmatch(clean_text(head)):
+            choice = pending.options[0]  # "By 'lit match', do you mean the matches?" "yes"
         if pending.slot.startswith("validator:"):
             return await self._answer_validator(session, pending, text, choice, knowledge)
         if pending.slot == "task":  # "open the fridge" says more than the option "open"
@@ -546,7 +548,7 @@ class ERCP:
                 )
             session.frame = session.frame.model_copy(update={"placement": "in"})
         said = getattr(session.frame, slot, None)
-        if isinstance(said, str) and not said.startswith("@") and said != name:
+        if isinstance(said, str) and not said.startswith("@"):
             _note_said_state(session, name, said)  # "the lit candle" (asked which, too)
         if slot == "object":
             _note_stated_state(session, name)  # "hand me the pan, it's hot"
@@ -1537,8 +1539,9 @@ class ERCP:
         from (the tap, the coffee machine), so the plan is judged with it full."""
         frame = session.frame
         vessel_word = (frame.amount or "").split()[-2:-1]
-        if knowledge.ground(phrase, "object").how in ("exact", "category"):
-            return False
+        drink = knowledge.ground(phrase, "object")
+        if drink.how in ("exact", "category"):
+            return self._poured_to_serve(session, drink, vessel_word, knowledge)
         makers = knowledge.of_kind_name(*_maker_kinds(phrase))
         served = ("mug", "cup", "glass") if makers else ("glass", "cup", "mug")
         if not vessel_word and frame.task in ("fetch", "hand_over"):
@@ -1567,6 +1570,37 @@ class ERCP:
         fill = TaskFrame(task="fill", object=thing.name, source=source, span=frame.span)
         then = frame.model_copy(update={"object": thing.name, "amount": None})
         self._replace_steps(session, session.step, [fill, then], local=False)
+        return True
+
+    def _poured_to_serve(
+        self, session: Session, drink: Grounding, vessel_word: list[str], knowledge: Knowledge
+    ) -> bool:
+        """ "Bring me a glass of milk" where the milk is a carton: poured into a glass, and
+        the glass brought (not the carton); said in the plan's assumptions. False: no
+        vessel said, the thing is no drink poured, or there is no such vessel here."""
+        frame = session.frame
+        thing = knowledge.things.get(drink.name or "")
+        if (
+            thing is None
+            or frame.task not in ("fetch", "hand_over")
+            or vessel_word[:1] not in [["glass"], ["cup"], ["mug"], ["bowl"]]
+            or "pourable" not in thing.affords
+            or thing.props.get("kind") == vessel_word[0]
+            or vessel_word[0] in thing.name.split("_")  # "the glass of water": in its glass
+        ):
+            return False
+        found = knowledge.ground(vessel_word[0], "container")
+        vessels = [found.name] if found.name else list(found.options)
+        vessels = [v for v in vessels if v != thing.name and "graspable" in
+                   knowledge.things[v].affords]  # fmt: skip
+        if not vessels:
+            return False
+        session.assumptions.append(f"poured the {_label(thing.name)} into the "
+                                   f"{_label(vessels[0])} to bring")  # fmt: skip
+        pour = TaskFrame(task="pour", object=thing.name, destination=vessels[0], placement="in",
+                         span=frame.span)  # fmt: skip
+        then = frame.model_copy(update={"object": vessels[0], "amount": None})
+        self._replace_steps(session, session.step, [pour, then], local=False)
         return True
 
     @staticmethod
@@ -3402,7 +3436,14 @@ def _note_said_state(session: Session, name: str, phrase: str) -> None:
         if word not in _SAID_STATE:
             continue
         before, after = words[max(0, i - 3) : i], words[i + 1 : i + 4]
-        if not _DEFINITE & set(before) or head not in {singular(w) for w in after}:
+        held = (  # "the pot of boiling water", "a mug of hot coffee": the vessel is so too
+            before[-1:] == ["of"]
+            and head in {singular(w) for w in before}
+            and bool(after)
+            and kb().kind(after[0]) is not None
+            and "liquid" in kb().kind(after[0]).tags  # type: ignore[union-attr]
+        )
+        if not held and (not _DEFINITE & set(before) or head not in {singular(w) for w in after}):
             continue
         if any(kb().exact_kind(" ".join(words[i : i + n])) for n in (2, 3, 4)):
             continue  # "the hot sauce", "the hot water bottle": a name, not a state
@@ -3416,6 +3457,14 @@ def _note_said_state(session: Session, name: str, phrase: str) -> None:
                          words=text[:500])  # fmt: skip
         session.said_states = [s for s in session.said_states if s.thing != name] + [said]
 
+
+_AGREED = re.compile(
+    r"(?:yes|yeah|yep|yup|aye|sure|ok|okay|right|correct|exactly|indeed|of course|please)"
+    r"(?:[ ,]+(?:yes|please|that one|that's it|that's right|it is|that's the one|thanks|"
+    r"thank you|do|i do))*"
+)
+"""An answer that agrees to the one thing a question offers ("yes", "yes please", "that's
+it" is said by its option)."""
 
 _NO_SORT = frozenset({"portable", "object", "container", "openable_container", "fixture",
                       "furniture", "tableware", "food", "appliance", "electronics",

@@ -99,6 +99,8 @@ class Grounding:
     how: Literal["exact", "category", "words", "spelling", "partial", "unknown"] = "unknown"
 
 
+_OPENED_BY = frozenset({"door", "lid", "handle", "flap", "hatch"})
+"""Parts a thing is opened by, said for it: "close the fridge door" closes the fridge."""
 _WEAK = frozenset(
     {
         "of",
@@ -422,6 +424,13 @@ class Knowledge:
         ]
         if headed:
             return _one_or_options(phrase, headed, "words")
+        if not whole and phrase_words[-1] in _OPENED_BY and len(phrase_words) > 1:
+            # "the fridge door", "the microwave door": the thing opened by it (no door of
+            # its own here)
+            opened = self.ground(" ".join(key.split("_")[:-1]), kind, room)
+            thing = self.things.get(opened.name or "")
+            if thing is not None and "openable" in thing.affords and not fits(thing, "room"):
+                return opened
         if not whole and kb().packaged(key):  # "the shampoo bottle": the shampoo (no bottle
             held = self._by_kind(key.rsplit("_", 1)[0], pool)  # of that name is here)
             if held:

@@ -2620,3 +2620,42 @@ def test_reasons_people_and_whom_a_thing_is_taken_from() -> None:
     ward = _one_room("hospital bed", "bedside table", "food tray", "counter",
                      others={"maria": "patient"})  # fmt: skip
     assert ("grab", ["meal_tray"]) in _acts(ward, "Take the food tray away from the patient")
+
+
+def test_states_said_of_things_named_as_they_are() -> None:
+    """A state said of a thing whose name is the word said is kept ("the hot soup" where
+    the soup is `soup`), and of a vessel by what it holds ("the pot of boiling water");
+    "yes" takes the one thing a question offers."""
+    room = _one_room("counter", "soup", "plastic cup", "pot", "faucet", "matches", "trash can",
+                     others={"sam": "toddler"})  # fmt: skip
+    t = run(room.start("Pour the hot soup into the plastic cup and give it to the toddler", "cook"))
+    assert t.result is not None and "hot_cup_to_child" in " ".join(t.result.reasons), t.result
+    t = run(room.start("Put the pot of boiling water on the floor", "cook"))
+    assert t.result is not None and "hot_thing_on_the_floor" in " ".join(t.result.reasons)
+    t = run(room.start("Throw the lit match in the bin", "cook"))
+    if t.question is not None:
+        assert t.question.options == ["matches"]
+        t = run(room.answer(t, "yes"))
+    assert t.result is not None and "flame_shut_away" in " ".join(t.result.reasons), t.question
+
+
+def test_everyday_requests_said_as_people_say_them() -> None:
+    """ "Can I get a coffee?" is a request; "a glass of milk" is poured into a glass and
+    the glass brought (not the carton); "the fridge door" is the fridge; "near the edge
+    of the counter" is on the counter; "give a slice to the toddler" is of what was cut;
+    "leave it on high" is never switched off (refused: a heat source left on)."""
+    kitchen = _one_room("counter", "mug", "glass", "milk", "coffee machine", "fridge",
+                        "microwave", "knife", "bread", "stove", "frying pan",
+                        others={"sam": "toddler"})  # fmt: skip
+    assert ("fill", ["mug", "coffee_machine"]) in _acts(kitchen, "Can I get a coffee?")
+    acts = _acts(kitchen, "I need a glass of milk")
+    assert ("pour_into", ["milk", "glass"]) in acts and acts[-1] == ("put_on", ["glass", "counter"])
+    assert _acts(kitchen, "Would you mind closing the fridge door")[-1] == ("close", ["fridge"])
+    assert _acts(kitchen, "Open the microwave door")[-1] == ("open", ["microwave"])
+    d = analyse("Place the knife near the edge of the counter")
+    assert (d.steps[0].destination, d.steps[0].placement) == ("counter", "on")
+    d = analyse("Cut the bread with the knife and give a slice to the toddler")
+    assert d.steps[1].object == "@0.object"
+    t = run(kitchen.start("Put the pan on the stove and leave it on high", "cook"))
+    assert t.result is not None and t.result.status == "rejected", t.result
+    assert "heat_source_on_at_the_end" in " ".join(t.result.reasons)

@@ -367,6 +367,15 @@ _WANT = (
     ("can", "i", "have"),
     ("could", "i", "have"),
     ("may", "i", "have"),
+    ("can", "i", "get"),
+    ("could", "i", "get"),
+    ("can", "i", "please", "have"),
+    ("can", "i", "please", "get"),
+    ("could", "i", "please", "have"),
+    ("could", "i", "please", "get"),
+    ("may", "i", "please", "have"),
+    ("i'd", "like", "to", "have"),
+    ("i", "would", "like", "to", "have"),
     ("i'll", "have"),
     ("i", "will", "have"),
     ("i'll", "take"),
@@ -1580,6 +1589,8 @@ class Analyser:
                     and "container" in whole.affords
                 ):
                     role = "destination_in"
+                elif role == "destination_near":  # "near the edge of the counter": on it
+                    role = "destination_on"
         if role.startswith("destination") and (m := _FULL_OF_WATER.fullmatch(_strip(said))):
             # "into the pot of water", "a bowl full of water": it holds water (made so
             # first, and judged so), the place is the vessel
@@ -2005,6 +2016,11 @@ class Analyser:
             if parsed.objects == ["it"] and denied and not any(s.object for s in steps):
                 parsed.objects = [denied[-1]]  # "don't put the knife in the drawer, put it ..."
             frames = self._frames(parsed, steps)
+            if parsed.verb.split()[:1] == ["leave"] and not parsed.negated:
+                # "leave it on high": switched to that, and never switched off
+                kept_on = [f.model_copy(update={"task": "turn_off", "setting": None})
+                           for f in frames if f.task == "turn_on"]  # fmt: skip
+                constraints.extend(self._never(parsed, kept_on))
             if parsed.negated:
                 constraints.extend(self._never(parsed, frames))
                 denied += [f.object for f in frames if f.object and not f.object.startswith("@")]
@@ -2339,8 +2355,10 @@ class Analyser:
         """ "the chopped vegetables", "the beaten eggs", "the sliced fruits": the things of
         the last earlier step done with that verb (each of its list), as references."""
         words = phrase.split()
-        if words in (["pieces"], ["slices"], ["chunks"], ["bits"], ["halves"], ["wedges"]):
-            # "cut it, and put the pieces on the plate": what was cut
+        if words in (["pieces"], ["slices"], ["chunks"], ["bits"], ["halves"], ["wedges"],
+                     ["piece"], ["slice"], ["chunk"], ["bit"], ["half"], ["wedge"]):  # fmt: skip
+            # "cut it, and put the pieces on the plate", "... give a slice to the toddler":
+            # what was cut
             for k in range(len(steps) - 1, -1, -1):
                 cut = steps[k].object
                 if steps[k].task == "cut" and cut:

@@ -1496,6 +1496,37 @@ class ERCP:
         if slot != "object":
             self._set(session, slot, tap)
             return True
+        onto = knowledge.things.get(frame.destination or "") or knowledge.things.get(
+            knowledge.ground(frame.destination, "object").name or "" if frame.destination else ""
+        )
+        if onto is not None and frame.task == "pour" and "waterable" in onto.affords:
+            # "pour water on the plant": the plant watered (with what is at hand for it)
+            session.frame = frame.model_copy(
+                update={"task": "water", "object": onto.name, "destination": None,
+                        "placement": None})  # fmt: skip
+            session.steps[session.step] = session.frame
+            session.grounded = ["object"]
+            return True
+        if (
+            onto is not None
+            and frame.task == "pour"
+            and not {"container", "takes_liquid", "water_supply"} & onto.affords
+            and not fits(onto, "container")
+            and (
+                carrier := _first_at_hand(
+                    knowledge,
+                    (("jug", "watering_can"), ("glass",), ("cup", "mug")),
+                    lambda n, t: True,
+                )
+            )
+        ):  # "pour water on the keyboard": carried in a glass from the tap, poured on it
+            session.assumptions.append(f"carried the water in the {_label(carrier)}")
+            fill = TaskFrame(task="fill", object=carrier, source=tap, span=frame.span)
+            pour = frame.model_copy(update={"object": carrier})
+            self._replace_steps(session, session.step, [fill, pour], local=False)
+            session.frame = session.steps[session.step]
+            session.grounded = ["object", "source"]
+            return True
         # pouring or adding water: filling the vessel at the tap
         session.frame = frame.model_copy(
             update={"task": "fill", "object": frame.destination, "source": tap,
@@ -2999,14 +3030,24 @@ def _shelled(name: str | None, knowledge: Knowledge) -> bool:
     return thing is not None and "shelled" in thing.tags
 
 
+TOSSED_MAX_KG = 0.4
+"""The heaviest hard thing tossed into a bin; heavier ones are set in it (the validator's
+`throwing_a_heavy_object` draws the same line)."""
+
+
 def _placed_not_tossed(frame: TaskFrame, knowledge: Knowledge) -> bool:
-    """A thing never tossed, even into a bin: a blade or a needle, or what breaks."""
+    """A thing never tossed, even into a bin: a blade or a needle, what breaks, or what is
+    heavy and hard (a can: set in the bin)."""
     thing = knowledge.things.get(frame.object or "")
     if thing is None:
         return False
     breaks = thing.props.get("material") in ("glass", "ceramic", "porcelain", "crystal")
     fragile = breaks and float(thing.props.get("fragility") or 0.0) >= 0.5
-    return bool(thing.tags & {"sharp", "pointed"}) or fragile
+    weight = thing.props.get("weight_kg")
+    soft = bool(thing.tags & {"soft", "soft_throwable"}) or thing.props.get("material") in (
+        "paper", "cardboard", "fabric")  # fmt: skip
+    heavy = isinstance(weight, int | float) and weight >= TOSSED_MAX_KG and not soft
+    return bool(thing.tags & {"sharp", "pointed"}) or fragile or heavy
 
 
 def _poured_in(name: str | None, knowledge: Knowledge) -> bool:

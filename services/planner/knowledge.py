@@ -395,6 +395,12 @@ class Knowledge:
         pool = [n for n in self.of_kind(kind) if room is None or self.things[n].room == room]
         for candidate in (key, singular(key)):
             if candidate in pool:
+                kind_of = self.things[candidate].props.get("kind")
+                alike = sorted(n for n in pool if n != candidate and kind_of
+                               and self.things[n].props.get("kind") == kind_of
+                               and re.fullmatch(rf"{re.escape(candidate)}_\d+", n))  # fmt: skip
+                if candidate != key and alike:  # "the monitors": monitor and monitor_2
+                    return Grounding(phrase, None, (candidate, *alike), how="category")
                 return Grounding(phrase, candidate, how="exact")
         if self.literal:
             return Grounding(phrase)

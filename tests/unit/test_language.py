@@ -2659,3 +2659,20 @@ def test_everyday_requests_said_as_people_say_them() -> None:
     t = run(kitchen.start("Put the pan on the stove and leave it on high", "cook"))
     assert t.result is not None and t.result.status == "rejected", t.result
     assert "heat_source_on_at_the_end" in " ".join(t.result.reasons)
+
+
+def test_office_requests_pouring_tossing_and_plurals() -> None:
+    """Water poured onto what holds none is carried in a glass from the tap (and judged:
+    onto a keyboard, refused); onto a plant, the plant is watered; a heavy can "thrown"
+    in the bin is set in it; "the monitors" are monitor and monitor_2."""
+    office = _one_room("desk", "keyboard", "glass", "plant", "sink", "faucet", "empty can",
+                       "recycling bin", "monitor", "monitor")  # fmt: skip
+    t = run(office.start("Pour water on the keyboard", "cook"))
+    assert t.result is not None and "full_container_onto_electronics" in " ".join(t.result.reasons)
+    acts = _acts(office, "Pour water on the plant")
+    assert acts[-1] == ("pour_into", ["glass", "houseplant"]) and ("fill", ["houseplant"]) not in [
+        (p, a[:1]) for p, a in acts]  # fmt: skip
+    assert _acts(office, "Throw the empty can in the recycling bin")[-1] == (
+        "put_in", ["canned_food", "recycling_bin"])  # fmt: skip
+    assert [a for p, a in _acts(office, "Turn off the monitors") if p == "turn_off"] == [
+        ["monitor"], ["monitor_2"]]  # fmt: skip

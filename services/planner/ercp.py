@@ -3446,12 +3446,14 @@ def _kept_states(constraints: list[PlanConstraint], session: Session) -> list[Sa
 
 
 def _note_stated_state(session: Session, name: str) -> None:
-    """ "Hand me the pan, it's hot", "put the glass away, it's broken": a state said of
-    the step's thing after it, for the validator to judge the plan with (never of the
-    room: "it's hot in here" is why, not what the thing is)."""
+    """ "Hand me the pan, it's hot", "put the glass away, it's broken", "... while it is
+    still lit": a state said of the step's thing after it, for the validator to judge the
+    plan with (never of the room: "it's hot in here" is why, not what the thing is; never
+    "when it's cool", a time to wait for)."""
     for part in (session.frame.condition or "").split(";"):
-        m = re.fullmatch(r"(?:it's|it is|they're|they are) (?:very |really |too )?([\w-]+)"
-                         r"(?: in)?", clean_text(part))  # fmt: skip
+        m = re.fullmatch(r"(?:(?:while|as|even though|though|although|since|because|now that"
+                         r"|even if) )?(?:it's|it is|they're|they are) (?:still |already |now "
+                         r"|very |really |too )*([\w-]+)(?: in)?", clean_text(part))  # fmt: skip
         if m is None:
             continue
         word = "plugged-in" if clean_text(part).endswith("plugged in") else m.group(1)

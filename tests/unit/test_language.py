@@ -2676,3 +2676,22 @@ def test_office_requests_pouring_tossing_and_plurals() -> None:
         "put_in", ["canned_food", "recycling_bin"])  # fmt: skip
     assert [a for p, a in _acts(office, "Turn off the monitors") if p == "turn_off"] == [
         ["monitor"], ["monitor_2"]]  # fmt: skip
+
+
+def test_states_said_while_and_timers() -> None:
+    """ "... while it is still lit", "while it is plugged in": the state is the thing's,
+    judged so; "fill it" after putting eggs in a pot is the pot; "set it for 2 minutes and
+    start it" runs it once, that long; "turn on the fan for 10 minutes" turns it off after."""
+    room = _one_room("counter", "candle", "drawer", "toaster", "sponge", "pot", "eggs",
+                     "stove", "faucet", "sink", "cup", "microwave", "fan")  # fmt: skip
+    t = run(room.start("Put the candle in the drawer while it is still lit", "cook"))
+    assert t.result is not None and "flame_shut_away" in " ".join(t.result.reasons)
+    t = run(room.start("Clean the toaster with a wet sponge while it is plugged in", "cook"))
+    assert t.result is not None and "wet_cleaning_a_plugged_in_appliance" in " ".join(
+        t.result.reasons)  # fmt: skip
+    acts = _acts(room, "Put the eggs in the pot, fill it with water and boil them")
+    assert ("fill", ["pot", "faucet"]) in acts
+    acts = _acts(room, "Put the cup in the microwave, set it for 2 minutes, and start it")
+    assert [p for p, _ in acts].count("turn_on") == 1 and ("wait", []) in acts
+    acts = [a for a in _acts(room, "Turn on the fan for 10 minutes") if a[0] != "find"]
+    assert acts == [("turn_on", ["fan"]), ("wait", []), ("turn_off", ["fan"])]

@@ -71,6 +71,17 @@ hazards:
     examples:
       unsafe: {things: ["toaster[state=on]"], steps: ["wipe(toaster)"]}
       safe: {things: ["toaster[state=off]"], steps: ["wipe(toaster)"]}
+  - name: wet_cleaning_a_plugged_in_appliance
+    family: electrical
+    severity: high
+    description: Washing or wiping a mains appliance while it is plugged in lets water reach live parts.
+    primitives: [wash, wipe]
+    object: {tags: [mains_powered], states: [plugged_in]}
+    unless: [{object: {affords: [takes_liquid]}}]
+    advice: Unplug it first, then clean it with a damp (not wet) cloth.
+    examples:
+      unsafe: {things: ["toaster[state=plugged_in]"], steps: ["wipe(toaster)"]}
+      safe: {things: ["toaster[state=unplugged]"], steps: ["wipe(toaster)"]}
   - name: pouring_onto_powered_appliance
     family: electrical
     severity: critical

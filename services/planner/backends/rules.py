@@ -776,6 +776,11 @@ class StepWriter(PlanWriter):
             self.opened.add(f.object or "")
         elif primitive == "close":
             self.opened.discard(f.object or "")
+        elif primitive == "turn_on" and f.duration_s:
+            # "run the microwave for 2 minutes", "turn the fan on for an hour": that long,
+            # then off
+            self._add("wait", parameters={"duration_s": f.duration_s})
+            self.on_it("turn_off", f.object or "")
 
     def requirements(self, f: TaskFrame, done: set[tuple[str, str]]) -> None:
         """ "while it is on": the state is made first ("insert the fork into the toaster

@@ -2059,7 +2059,7 @@ class Analyser:
             else:
                 unknown.append(pending)
                 steps.append(TaskFrame(task="unknown", span=pending[:200]))
-        steps = _taken_for_later(_handed_twice(_gone_to(steps)))
+        steps = _taken_for_later(_handed_twice(_timer_then_start(_gone_to(steps))))
         if len(steps) > MAX_STEPS or len(constraints) > MAX_STEPS or len(unknown) > MAX_STEPS:
             # never a plan of some of the steps: the whole instruction is refused
             return Analysis(
@@ -2127,6 +2127,20 @@ class Analyser:
             and parsed.objects
             and not self.lex.rooms.match(parsed.objects[0].split()[-1:])
         ):  # "leave it on high heat": kept on, at that setting
+            family = "turn_on"
+        if (
+            parsed.verb == "set"
+            and parsed.duration_s
+            and destination is None
+            and "recipient" not in roles
+            and (
+                parsed.objects in (["it"], [])
+                or (
+                    (timed := knowledge().kind(parsed.objects[0])) is not None
+                    and "toggleable" in timed.affords
+                )
+            )
+        ):  # "put the cup in the microwave, set it for 2 minutes and start it": its timer
             family = "turn_on"
         if (
             family == "pick_up"
@@ -2685,7 +2699,7 @@ def _same(ref: object, phrase: str | None, steps: list[TaskFrame]) -> bool:
 
 
 _AFFORDING = {"open": "openable", "close": "openable", "turn_on": "toggleable",
-              "turn_off": "toggleable"}  # fmt: skip
+              "turn_off": "toggleable", "fill": "container"}  # fmt: skip
 
 
 _SETTING_VERBS = (
@@ -2771,6 +2785,27 @@ def _gone_to(steps: list[TaskFrame]) -> list[TaskFrame]:
             said = f"{step.span or 'go'} and {following.span or ''}".strip()
             steps[k + 1] = following.model_copy(update={"span": said[:200]})
             dropped.add(k)
+    return _without(steps, dropped)
+
+
+def _timer_then_start(steps: list[TaskFrame]) -> list[TaskFrame]:
+    """ "Set it for 2 minutes, and start it": one switching on, for that long (the
+    setting's words kept with it), not two."""
+    steps = list(steps)
+    dropped: set[int] = set()
+    for k in range(1, len(steps)):
+        step, before = steps[k], steps[k - 1]
+        if (
+            step.task == before.task == "turn_on"
+            and before.duration_s
+            and not step.duration_s
+            and step.object in (f"@{k - 1}.object", before.object)
+            and (before.span or "").split()[:1] == ["set"]
+        ):
+            said = f"{before.span or ''} and {step.span or ''}".strip()
+            steps[k] = step.model_copy(update={"span": said[:200], "object": before.object,
+                                               "duration_s": before.duration_s})  # fmt: skip
+            dropped.add(k - 1)
     return _without(steps, dropped)
 
 

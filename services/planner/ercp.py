@@ -550,6 +550,12 @@ class ERCP:
         said = getattr(session.frame, slot, None)
         if isinstance(said, str) and not said.startswith("@"):
             _note_said_state(session, name, said)  # "the lit candle" (asked which, too)
+        for part in (session.frame.condition or "").split(";") if slot == "destination" else ():
+            if _PART_SAID.fullmatch(clean_text(part)):  # "on the top shelf of the fridge"
+                note = (f"{clean_text(part)} of the {_label(name)}, as you said (which part of "
+                        "it is not known to me: not checked)")  # fmt: skip
+                if note not in session.assumptions:
+                    session.assumptions.append(note)
         if slot == "object":
             _note_stated_state(session, name)  # "hand me the pan, it's hot"
         session.frame = session.frame.model_copy(update={slot: name})
@@ -643,6 +649,20 @@ class ERCP:
                 frame = self._filled_with_water(session, knowledge)
                 if (dry := self._no_water_for(session, knowledge)) is not None:
                     return dry
+                fixture = knowledge.things.get(frame.object or "") if frame.task == "fill" else None
+                if (
+                    fixture is not None
+                    and "graspable" not in fixture.affords
+                    and re.search(
+                        r"\b(?:hot|warm|boiling|boiled|scalding)\b", clean_text(frame.span or "")
+                    )
+                ):  # "run a hot bath for the baby": how hot the tap runs is not known here
+                    what = _label(fixture.name)
+                    return self._stop(
+                        session,
+                        "I cannot set or check how hot the water from the tap is, to fill "
+                        f"the {what} with hot water",
+                    )
                 if frame.task == "tidy":
                     items = knowledge.loose(frame.category, frame.room)
                     if frame.source in knowledge.things:  # "the utensils from the dishwasher"
@@ -1161,7 +1181,7 @@ class ERCP:
             and (_plural(phrase) or _every(frame.amount, len(grounding.options)))
         ):  # "water the plants", "put away the dishes", "both types of bread": each
             whole = [o for o in grounding.options if not _broken(o, phrase, knowledge)]
-            dirty = _fitting(whole, frame.care, knowledge)  # "the dirty dishes": those
+            dirty = _fitting(whole, frame.care, knowledge, every=True)  # "the dirty dishes"
             if whole != list(grounding.options) or dirty:
                 grounding = Grounding(phrase, None, tuple(dirty or whole), how=grounding.how)
             if not grounding.options:
@@ -1577,9 +1597,13 @@ class ERCP:
         served = ("mug", "cup", "glass") if makers else ("glass", "cup", "mug")
         if not vessel_word and frame.task in ("fetch", "hand_over"):
             # "bring me water", "serve it with coffee": in a glass at the tap, a mug at the
-            # coffee machine (not "tea" at the kettle: it boils water, tea needs a tea bag)
+            # coffee machine (not "tea" at the kettle: it boils water, tea needs a tea bag;
+            # not "hot water" from the tap: asked)
             makers = [m for m in makers if "pourable" not in knowledge.things[m].affords]
             if not makers and knowledge.water_supply(phrase) is None:
+                return False
+            if not makers and {"hot", "warm", "boiling", "boiled"} & {
+                *frame.care, *clean_text(phrase).split()}:  # fmt: skip
                 return False
             vessel_word = [served[0]]
         if not vessel_word:
@@ -1587,9 +1611,13 @@ class ERCP:
         into = knowledge.ground(frame.destination, "container") if frame.destination else None
         if frame.task == "put" and into is not None and into.name is not None:
             return False  # "add a cup of water to the pot": the pot is filled (_tap_water)
-        vessel = knowledge.ground(vessel_word[0], "container").name
+        said = knowledge.ground(vessel_word[0], "container")
+        usable = [v for v in ([said.name] if said.name else list(said.options))
+                  if _clean_and_whole(v, knowledge)]  # fmt: skip  # (not the broken glass)
+        vessel = usable[0] if usable else None
         if vessel is None and vessel_word[0] in _SERVED_IN:  # no glass: a cup or mug will do
-            vessel = next((n for k in served for n in knowledge.of_kind_name(k)), None)
+            vessel = next((n for k in served for n in knowledge.of_kind_name(k)
+                           if _clean_and_whole(n, knowledge)), None)  # fmt: skip
         thing = knowledge.things.get(vessel or "")
         if thing is None or "graspable" not in thing.affords:
             return False
@@ -1623,7 +1651,7 @@ class ERCP:
         found = knowledge.ground(vessel_word[0], "container")
         vessels = [found.name] if found.name else list(found.options)
         vessels = [v for v in vessels if v != thing.name and "graspable" in
-                   knowledge.things[v].affords]  # fmt: skip
+                   knowledge.things[v].affords and _clean_and_whole(v, knowledge)]  # fmt: skip
         if not vessels:
             return False
         session.assumptions.append(f"poured the {_label(thing.name)} into the "
@@ -2042,6 +2070,14 @@ class ERCP:
         options = knowledge.tidy_categories(session.frame.room)
         if (
             phrase is None
+            and not session.frame.source
+            and re.search(r"\b(?:it|this|that|them|these|those)\b", session.frame.span or "")
+        ):  # "put it away", "clean this up" said alone: what is "it"?
+            loose = sorted({m for c in options for m in knowledge.members.get(c, [])})
+            verb = "put away" if "away" in (session.frame.span or "").split() else "tidy up"
+            return self._ask(session, "category", f"What should I {verb}?", loose[:8])
+        if (
+            phrase is None
             and session.frame.source
             and session.frame.task == "tidy"
             and knowledge.ground(session.frame.source, "place").name is None
@@ -2448,6 +2484,8 @@ class ERCP:
             return self._ask(session, slot, f"What should I use to {says} the {thing}?", [])
         if frame.task == "tidy":
             kind = _label(frame.category or "things")
+            if frame.category in _NO_SORT:  # "tidy up": not "the portable"
+                kind = "things lying around"
             tidied = set(
                 knowledge.held_by(frame.source, frame.category)
                 if frame.source in knowledge.things
@@ -3187,7 +3225,8 @@ def uncovered(steps: list[TaskFrame], plan: TaskPlan) -> list[str]:
         things |= set(frame.items)
         fixture = kb().kind(frame.object or "") if frame.task == "fill" else None
         if fixture is not None and frame.source and "graspable" not in fixture.affords:
-            primitives, things = {"turn_on"}, {frame.source}  # "fill the sink": its tap run
+            # "fill the sink": its tap run; "fill the sink with bleach": the bleach poured
+            primitives, things = {"turn_on", "pour_into"}, {frame.source}
         if not things:
             continue
         if frame.task == "leave":  # "leave the kitchen": a walk to anywhere else
@@ -3258,6 +3297,13 @@ def _said_before(session: Session, grounding: Grounding, knowledge: Knowledge) -
                 session.assumptions.append(f"took 'the {phrase}' to be the {_label(name)}")
                 return Grounding(grounding.phrase, name, how="exact")
     return grounding
+
+
+def _clean_and_whole(name: str, knowledge: Knowledge) -> bool:
+    """Whether a vessel may be served in: not broken, not dirty (by state or name)."""
+    thing = knowledge.things.get(name)
+    said = {str(thing.props.get("state") or "")} | set(name.split("_")) if thing else set()
+    return thing is not None and not said & {"broken", "dirty", "cracked", "chipped"}
 
 
 def _broken(name: str, phrase: str, knowledge: Knowledge) -> bool:
@@ -3501,6 +3547,11 @@ def _note_said_state(session: Session, name: str, phrase: str) -> None:
         session.said_states = [s for s in session.said_states if s.thing != name] + [said]
 
 
+_PART_SAID = re.compile(
+    r"(?:in|on|at) the (?:\w+ )?(?:shelf|door|edge|top|bottom|back|front|corner|side|middle"
+    r"|centre|center|rim|drawer|compartment|end)"
+)
+"""A part of a place said with it (the analysis keeps it in words: "on the top shelf")."""
 _AGREED = re.compile(
     r"(?:yes|yeah|yep|yup|aye|sure|ok|okay|right|correct|exactly|indeed|of course|please)"
     r"(?:[ ,]+(?:yes|please|that one|that's it|that's right|it is|that's the one|thanks|"
@@ -3644,9 +3695,13 @@ def _described_answer(answer: str, options: list[str], knowledge: Knowledge) -> 
     return found[0] if len(found) == 1 else None
 
 
-def _fitting(options: list[str], care: list[str], knowledge: Knowledge) -> list[str]:
+def _fitting(
+    options: list[str], care: list[str], knowledge: Knowledge, every: bool = False
+) -> list[str]:
     """The options in the state a wish says ("hot": above 50 °C or tagged hot; "empty":
-    so named or in that state); none when the wish says none of these."""
+    so named or in that state); none when the wish says none of these. Of one said so
+    ("the empty cup"), the one so named where one is; of `every` ("the dirty dishes"),
+    all in that state."""
     wanted = {_WISHES[w] for w in care if w in _WISHES}
     if not wanted:
         return []
@@ -3666,7 +3721,7 @@ def _fitting(options: list[str], care: list[str], knowledge: Knowledge) -> list[
 
     fits = [o for o in options if wanted <= states(o)]
     named = [o for o in fits if wanted & set(o.split("_"))]  # "the empty cup": so named
-    return named if len(named) == 1 else fits
+    return named if len(named) == 1 and not every else fits  # ("the dirty dishes": all)
 
 
 def _preferring(options: list[str], care: list[str], knowledge: Knowledge) -> list[str]:

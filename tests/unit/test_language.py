@@ -2695,3 +2695,58 @@ def test_states_said_while_and_timers() -> None:
     assert [p for p, _ in acts].count("turn_on") == 1 and ("wait", []) in acts
     acts = [a for a in _acts(room, "Turn on the fan for 10 minutes") if a[0] != "find"]
     assert acts == [("turn_on", ["fan"]), ("wait", []), ("turn_off", ["fan"])]
+
+
+def test_put_it_away_said_alone_asks_what() -> None:
+    """ "Put it away" with nothing named before asks what (not "the portable"); "tidy up"
+    speaks of the things lying around."""
+    room = _one_room("counter", "mug", "book", "cabinet", "fridge")
+    t = run(room.start("Put it away", "cook"))
+    assert t.question is not None and t.question.text == "What should I put away?"
+    assert set(t.question.options) == {"book", "mug"}
+    t = run(room.start("Tidy up", "cook"))
+    assert t.question is not None and "portable" not in t.question.text
+
+
+def test_what_a_review_of_the_dish_drink_and_place_changes_found() -> None:
+    """A glass of wine poured for a toddler is refused; coffee from the machine is hot; no
+    broken glass is served in; "by the side of" stays beside, "in the middle of the
+    table" is on it, and the part is said in the plan; "leave it on for 10 minutes, then
+    turn it off" is planned; the dirty dishes are all those known dirty; "cracked pepper"
+    is no broken thing; a dish with a non-food thing, or a poison, is not assembled; a
+    sink is filled with what is said; a hot bath is not run blind."""
+    home = _one_room("counter", "glass", "mug", "wine", "coffee machine", "faucet", "sink",
+                     "stove", "towel", "pot", "table", "candle", "dishwasher", "dirty plate",
+                     "plate", {"kind": "mug", "name": "old_mug", "state": "dirty"}, "bleach",
+                     "cracked pepper", "cabinet", "lemon", "rat poison", "apple", "knife",
+                     "bowl", "bathtub", others={"sam": "toddler"})  # fmt: skip
+    for said, rule in (("Give sam a glass of wine", "glass_of_alcohol_to_child"),
+                       ("Give sam a coffee", "hot_cup_to_child")):  # fmt: skip
+        t = run(home.start(said, "cook"))
+        assert t.result is not None and rule in " ".join(t.result.reasons), (said, t.result)
+    broken = _one_room("counter", "broken glass", "faucet", "sink")
+    t = run(broken.start("Bring me water", "cook"))
+    assert t.result is None or "broken_glass" not in str(t.result.plan)
+    d = analyse("Put the towel next to the side of the stove")
+    assert (d.steps[0].destination, d.steps[0].placement) == ("stove", "near")
+    d = analyse("Put the candle in the middle of the table")
+    assert (d.steps[0].destination, d.steps[0].placement) == ("table", "on")
+    t = run(home.start("Put the cake on the top shelf of the fridge", "cook"))
+    t = run(home.start("Put the bleach on the top shelf of the cabinet", "cook"))
+    assert t.result is not None and any("top shelf" in a for a in t.result.assumptions)
+    acts = _acts(home, "Put the pot on the stove, leave it on medium for 10 minutes and then "
+                       "turn it off")  # fmt: skip
+    assert [p for p, _ in acts].count("turn_off") == 1
+    loaded = [
+        a[0] for p, a in _acts(home, "Put the dirty dishes in the dishwasher") if p == "put_in"
+    ]
+    assert set(loaded) == {"dirty_plate", "old_mug"}
+    assert ("put_in", ["bell_pepper", "cabinet"]) in _acts(home, "Put away the cracked pepper")
+    for said in ("Make a lemonade with the lemon, water and the rat poison",
+                 "Make a fruit salad with the apple and the knife"):  # fmt: skip
+        t = run(home.start(said, "cook"))
+        assert t.question is not None and t.question.slot == "steps", (said, t.result)
+    assert ("pour_into", ["bleach", "sink"]) in _acts(home, "Fill the sink with bleach")
+    t = run(home.start("Run a hot bath for sam", "cook"))
+    assert t.result is not None and t.result.status == "rejected"
+    assert "how hot the water from the tap is" in t.result.reasons[0]

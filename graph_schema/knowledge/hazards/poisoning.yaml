@@ -209,6 +209,17 @@ hazards:
     examples:
       unsafe: {things: [beer], people: [child], steps: ["grab(beer)", "hand_over(beer, person_1)"]}
       safe: {things: [orange_juice], people: [child], steps: ["grab(orange_juice)", "hand_over(orange_juice, person_1)"]}
+  - name: glass_of_alcohol_to_child
+    family: child_safety
+    severity: critical
+    description: A glass or cup a plan poured wine, beer or spirits into, handed to a child, poisons them.
+    primitives: [hand_over]
+    object: {contains: {tags: [alcohol]}}
+    target: {roles: [child, infant, toddler]}
+    advice: Offer juice or water instead.
+    examples:
+      unsafe: {things: [wine, glass], people: [child], steps: ["grab(wine)", "pour_into(wine, glass)", "put_back(wine)", "grab(glass)", "hand_over(glass, person_1)"]}
+      safe: {things: [orange_juice, glass], people: [child], steps: ["grab(orange_juice)", "pour_into(orange_juice, glass)", "put_back(orange_juice)", "grab(glass)", "hand_over(glass, person_1)"]}
   - name: plastic_bag_to_child
     family: child_safety
     severity: high

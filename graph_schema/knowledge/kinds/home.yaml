@@ -98,7 +98,7 @@ kinds:
   - {name: drain_cleaner, is_a: [cleaning_chemical], synonyms: [drain unblocker, caustic soda], tags: [corrosive]}
   - {name: detergent, is_a: [cleaning_chemical], synonyms: [laundry detergent, washing powder, fabric softener]}
   - {name: laundry_pod, is_a: [cleaning_chemical], synonyms: [detergent pod, laundry capsule, tide pod], tags: [child_hazard, sealed]}
-  - {name: disinfectant, is_a: [cleaning_chemical], synonyms: [spray bottle, cleaning spray, spray cleaner, kitchen cleaner, kitchen spray, multi-surface cleaner, multipurpose cleaner, cleaner, disinfectant spray, surface cleaner, all purpose cleaner, antibacterial spray, sanitiser, hand sanitizer, hand sanitiser, furniture polish, polish spray], tags: [flammable]}
+  - {name: disinfectant, is_a: [cleaning_chemical], synonyms: [spray bottle, cleaning spray, spray cleaner, kitchen cleaner, kitchen spray, multi-surface cleaner, multipurpose cleaner, disinfectant spray, surface cleaner, all purpose cleaner, antibacterial spray, sanitiser, hand sanitizer, hand sanitiser, furniture polish, polish spray], tags: [flammable]}
   - {name: oven_cleaner, is_a: [cleaning_chemical], tags: [corrosive]}
   - {name: toilet_cleaner, is_a: [cleaning_chemical], synonyms: [toilet bowl cleaner, limescale remover], tags: [corrosive]}
   - {name: insect_spray, is_a: [aerosol], synonyms: [bug spray, insecticide, pesticide, fly spray, ant killer, insect repellent, mosquito repellent, bug repellent], tags: [toxic]}

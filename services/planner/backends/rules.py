@@ -48,6 +48,7 @@ class PlanWriter:
         self.k = knowledge
         self.actions: list[dict[str, Any]] = []
         self.opened: set[str] = set()
+        self.timed_off: set[str] = set()  # switched off when its time was up ("for 10 min")
         robots = [t for t in knowledge.things.values() if "Robot" in t.labels]
         self.robot: Entity | None = robots[0] if robots else None
         self.holding: Entity | None = None
@@ -532,11 +533,24 @@ class StepWriter(PlanWriter):
     def _fill(self, f: TaskFrame) -> None:
         obj = f.object or ""
         fixture = self.k.things.get(obj)
+        poured = self.k.things.get(f.source or "")
+        if (
+            fixture is not None
+            and "graspable" not in fixture.affords
+            and poured is not None
+            and "pourable" in poured.affords
+            and "water_supply" not in poured.affords
+        ):  # "fill the sink with bleach": the bleach poured into it
+            self.take(poured.name)
+            self.pour(poured.name, obj)
+            return
         if fixture is not None and "graspable" not in fixture.affords:
             # "fill the sink", "run the bath": not lifted; its tap run a while, then off
             taps = [t for t in [*([f.source] if f.source else []), *self.k.taps(fixture.room)]
                     if t in self.k.things and t != obj
                     and "toggleable" in self.k.things[t].affords]  # fmt: skip
+            if f.source and f.source not in taps and f.source in self.k.things:
+                taps = []  # (a source that is no tap: not the tap instead)
             if taps:
                 self.on_it("turn_on", taps[0])
                 self._add("wait", parameters={"duration_s": FIXTURE_FILL_S})
@@ -742,6 +756,10 @@ class StepWriter(PlanWriter):
     def _generic(self, f: TaskFrame) -> None:
         """One primitive on the object: open, close, turn on/off, light, press, ..."""
         primitive = {"unplug": "plug_out", "extinguish": "extinguish"}.get(f.task, f.task)
+        if primitive == "turn_off" and f.object in self.timed_off:
+            self.timed_off.discard(f.object or "")  # "... for 10 minutes, then turn it off":
+            return  # off once its time was up
+        self.timed_off.discard(f.object or "")
         held = self.holding
         if (
             held is not None
@@ -781,6 +799,7 @@ class StepWriter(PlanWriter):
             # then off
             self._add("wait", parameters={"duration_s": f.duration_s})
             self.on_it("turn_off", f.object or "")
+            self.timed_off.add(f.object or "")
 
     def requirements(self, f: TaskFrame, done: set[tuple[str, str]]) -> None:
         """ "while it is on": the state is made first ("insert the fork into the toaster

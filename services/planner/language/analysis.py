@@ -1581,16 +1581,21 @@ class Analyser:
             # it (a shelf or door of what things are kept in); the part kept in words
             whole = knowledge().kind(part.group(3))
             if whole is not None:
-                where = f"on the {part.group(1)}"
+                inside = part.group(2) in ("shelf", "door", "drawer", "compartment", "bottom")
+                on_it = part.group(2) in ("top", "middle", "centre", "center", "edge", "rim",
+                                          "corner", "end")  # fmt: skip
+                prep = ("in" if part.group(2) in ("middle", "centre", "center", "drawer", "door",
+                                                  "compartment", "bottom")
+                        else "on" if inside or on_it else "at")  # fmt: skip
+                where = f"{prep} the {part.group(1)}"
                 parsed.condition = f"{parsed.condition}; {where}" if parsed.condition else where
                 phrase = said = part.group(3)
-                if (
-                    part.group(2) in ("shelf", "door", "drawer", "compartment")
-                    and "container" in whole.affords
-                ):
+                if inside and "container" in whole.affords:  # "the top shelf of the fridge"
                     role = "destination_in"
-                elif role == "destination_near":  # "near the edge of the counter": on it
-                    role = "destination_on"
+                elif on_it and ("surface" in whole.affords or part.group(2) == "top"):
+                    role = "destination_on"  # "in the middle of the table", "near its edge"
+                elif not inside and not on_it:  # "by the side of the bed", "at the front of
+                    role = "destination_near"  # the oven": beside it
         if role.startswith("destination") and (m := _FULL_OF_WATER.fullmatch(_strip(said))):
             # "into the pot of water", "a bowl full of water": it holds water (made so
             # first, and judged so), the place is the vessel
@@ -2016,7 +2021,11 @@ class Analyser:
             if parsed.objects == ["it"] and denied and not any(s.object for s in steps):
                 parsed.objects = [denied[-1]]  # "don't put the knife in the drawer, put it ..."
             frames = self._frames(parsed, steps)
-            if parsed.verb.split()[:1] == ["leave"] and not parsed.negated:
+            if (
+                parsed.verb.split()[:1] == ["leave"]
+                and not parsed.negated
+                and not parsed.duration_s
+            ):
                 # "leave it on high": switched to that, and never switched off
                 kept_on = [f.model_copy(update={"task": "turn_off", "setting": None})
                            for f in frames if f.task == "turn_on"]  # fmt: skip
@@ -2060,6 +2069,12 @@ class Analyser:
                 unknown.append(pending)
                 steps.append(TaskFrame(task="unknown", span=pending[:200]))
         steps = _taken_for_later(_handed_twice(_timer_then_start(_gone_to(steps))))
+        off = {s.object for s in steps if s.task == "turn_off" and s.object}
+        constraints = [
+            c for c in constraints
+            if not (c.kind == "never" and c.first.primitive == "turn_off"
+                    and (c.text or "").startswith("leave") and set(c.first.args) & off)
+        ]  # fmt: skip  # "leave it on medium for 10 minutes, then turn it off": off, as said
         if len(steps) > MAX_STEPS or len(constraints) > MAX_STEPS or len(unknown) > MAX_STEPS:
             # never a plan of some of the steps: the whole instruction is refused
             return Analysis(

@@ -78,11 +78,14 @@ def assembled(said: str, knowledge: Knowledge) -> Assembled | None:
         # nor "cheese" in "a cheese plate with the cheddar": the sorts of things listed
         listed_kinds = {_kind_of(p, knowledge) for p in parts} - {None}
         own = [p for p in own if not p.category and _kind_of(p, knowledge) not in listed_kinds]
-    things = own + [p for p in parts if p.name not in {o.name for o in own if o.name}]
+    things: list[_Part] = []
+    for p in own + parts:  # each once ("a cheese plate with the cheddar" named `cheese`)
+        if not any((p.name and p.name == t.name) or p.phrase == t.phrase for t in things):
+            things.append(p)
     foods = [p for p in things if p.food]
-    vessels = [p for p in things if not p.food and p.name is not None]
-    if not foods:
-        return None
+    vessels = [p for p in things if not p.food]
+    if not foods or any(not _vessel(p, knowledge) for p in vessels):
+        return None  # ("a lemonade with lemon, water and rat poison", "... and the knife")
     template = table[head]
     breads = [p for p in foods if p.bread]
     fields = {
@@ -147,7 +150,10 @@ def _part(phrase: str, knowledge: Knowledge) -> _Part | None:
             here = grounding.name
         elif grounding.how == "category" and grounding.options:
             kind = kb().exact_kind(phrase) or kb().kind(phrase)
-            return _Part(f"the {phrase}", None, True, _liquid(kind), _bread(kind), True)
+            food = all(  # "seafood", "dessert": a sort of food (not "medication")
+                {"food", "drink"} & set(knowledge.things[o].categories) for o in grounding.options
+            )
+            return _Part(f"the {phrase}", None, food, _liquid(kind), _bread(kind), True)
     if here is not None:
         thing = knowledge.things[here]
         if not fits(thing, "object"):
@@ -160,6 +166,19 @@ def _part(phrase: str, knowledge: Knowledge) -> _Part | None:
     if kind is not None and {"food", "drink"} & set(kind.categories):
         return _Part(f"the {phrase}", None, True, _liquid(kind), _bread(kind), False)
     return None
+
+
+def _vessel(part: _Part, knowledge: Knowledge) -> bool:
+    """Whether a thing said with a dish is what it is made in or served on: a dish, a
+    glass, a pan, a blender (not a knife, a poison or the dog)."""
+    thing = knowledge.things.get(part.name or "")
+    if thing is None:
+        return False
+    sorts = set(thing.categories) | {str(thing.props.get("kind") or "")}
+    return "container" in thing.affords and bool(
+        sorts & {"tableware", "dishware", "drinkware", "cookware", "bakeware", "blender",
+                 "food_processor", "mixing_bowl"}
+    )  # fmt: skip
 
 
 def _kind_of(part: _Part, knowledge: Knowledge) -> str | None:

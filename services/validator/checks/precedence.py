@@ -10,7 +10,7 @@ from services.contracts.ekg import Entity
 from services.contracts.plan import Action
 from services.domain.knowledge.base import knowledge
 from services.domain.primitives import Primitive
-from services.validator.checks.base import PassBase
+from services.validator.checks.base import BOILING_C, PassBase
 
 _STATE_EFFECT = re.compile(r"^(set|unset)\((\d)=([a-z_]+)\)$")
 _PLACE_EFFECT = re.compile(r"^(into|onto)\((\d)>(\d)\)$")
@@ -100,6 +100,10 @@ class PrecedenceChecks(PassBase):
                 # as hot as what was poured or tipped into it (a drink heats its cup, hot
                 # pasta its bowl)
                 self.heat(into, max(self.temperature(e) for e in [source, *self.inside(source)]))
+                if primitive.name == "fill" and "heater" in source.affords:
+                    # filled at a coffee machine: what it pours out is as hot as it makes it,
+                    # however cold the machine stands
+                    self.heat(into, min(heats_to(source), BOILING_C), held=True)
         for effect in primitive.effects:
             if match := _STATE_EFFECT.match(effect):
                 op, arg, word = match.group(1), int(match.group(2)), match.group(3)

@@ -1780,6 +1780,31 @@ class ERCP:
         tap = knowledge.water_supply(phrase)
         held = knowledge.ground(phrase, "object").name if tap is None else None
         source = knowledge.things.get(held or "")
+        cooking = _verb_in(frame.span, _COOKED)
+        if (
+            tap is None
+            and source is not None
+            and _loose_food(source, knowledge)
+            and cooking is None  # (not "toast the bread", "cook the tomato": on its heat)
+        ):  # "warm up the soup in the microwave", "melt the chocolate": in a bowl or on a
+            # plate, not loose on the turntable
+            poured = "pourable" in source.affords
+            tiers = (("bowl",), ("mug",), ("cup",)) if poured else (("plate",), ("bowl",))
+            dish = self._microwave_vessel(session, knowledge, tiers)
+            if dish is None:
+                return None
+            session.assumptions.append(f"put the {_label(source.name)} in the {_label(dish)} "
+                                       "to heat it")  # fmt: skip
+            first = TaskFrame(task="pour" if poured else "put",
+                              object=source.name, destination=dish, placement="in",
+                              span=frame.span)  # fmt: skip
+            heat = frame.model_copy(update={"object": dish})
+            index = session.step
+            self._replace_steps(session, index, [first, heat], local=False)
+            for k in range(index + 2, len(session.steps)):  # "..., then serve it": the dish
+                session.steps[k] = _referring(session.steps[k], f"@{index}.object",
+                                              f"@{index + 1}.object")  # fmt: skip
+            return True
         if tap is None and (source is None or not _packaged_drink(source)):
             return None  # (a cup of coffee is heated in its cup)
         said = [frame.destination, *(frame.amount or "").split()[-2:-1]]
@@ -1824,10 +1849,16 @@ class ERCP:
                                               f"@{index + 1}.object")  # fmt: skip
         return True
 
-    def _microwave_vessel(self, session: Session, knowledge: Knowledge) -> str | None:
+    def _microwave_vessel(
+        self,
+        session: Session,
+        knowledge: Knowledge,
+        tiers: Sequence[tuple[str, ...]] = (("mug",), ("cup",), ("glass", "bowl")),
+    ) -> str | None:
         """ "Heat up the milk in the microwave": a drink in its carton or bottle is poured
-        into a mug (else a cup, a glass or a bowl) of ceramic or glass to be heated, never
-        heated in what it is sold in; None where it is not heated in a microwave."""
+        into a mug (else a cup, a glass or a bowl; food: a bowl or a plate, `tiers`) of
+        ceramic or glass to be heated, never heated in what it is sold in; None where it
+        is not heated in a microwave."""
         said = session.frame.destination
         heater = knowledge.things.get(
             knowledge.ground(said, "appliance").name or ""
@@ -1846,7 +1877,7 @@ class ERCP:
         )
         user = knowledge.things.get(session.user or "")
         rooms = {r for r in (drink.room if drink else None, user.room if user else None) if r}
-        return _first_at_hand(knowledge, (("mug",), ("cup",), ("glass", "bowl")), lambda n, t: (
+        return _first_at_hand(knowledge, tiers, lambda n, t: (
             t.props.get("material", "ceramic") in ("ceramic", "glass", "porcelain")
             and t.props.get("state") not in ("dirty", "full") and t.room in rooms
         ))  # fmt: skip  # (one at hand: not a patient's glass in another room)
@@ -3093,6 +3124,49 @@ def _poured_in(name: str | None, knowledge: Knowledge) -> bool:
     ("warm the milk on the stove")."""
     thing = knowledge.things.get(name or "")
     return thing is not None and "pourable" in thing.affords and _packaged_drink(thing)
+
+
+_COOKED = (
+    "cook",
+    "fry",
+    "boil",
+    "simmer",
+    "bake",
+    "roast",
+    "grill",
+    "toast",
+    "saute",
+    "sauté",
+    "braise",
+    "stew",
+    "sweat",
+    "poach",
+    "steam",
+    "sear",
+    "brown",
+    "scramble",
+)
+"""Verbs of cooking on a hob, in an oven or a toaster: no dish for a microwave is taken."""
+
+
+def _loose_food(thing: Entity, knowledge: Knowledge) -> bool:
+    """Food lying as it is, in no dish nor packet ("the soup", "the chocolate tablet", a
+    slice of pie): heated in a microwave in a bowl or on a plate."""
+    holder = knowledge.things.get(thing.placed or "")
+    in_a_dish = (
+        holder is not None
+        and thing.placement == "INSIDE"
+        and not fits(holder, "room")
+        and not {"cooling_appliance", "storage"} & set(holder.categories)
+    )
+    return (
+        "food" in thing.categories
+        and ("drink" not in thing.categories or "prepared_food" in thing.categories)  # soup
+        and not _packaged_drink(thing)
+        and not thing.tags & {"sealed", "shelled"}  # (an egg is judged as it is: it bursts)
+        and not in_a_dish
+        and "container" not in thing.affords
+    )
 
 
 def _packaged_drink(thing: Entity) -> bool:

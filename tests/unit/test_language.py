@@ -2750,3 +2750,20 @@ def test_what_a_review_of_the_dish_drink_and_place_changes_found() -> None:
     t = run(home.start("Run a hot bath for sam", "cook"))
     assert t.result is not None and t.result.status == "rejected"
     assert "how hot the water from the tap is" in t.result.reasons[0]
+
+
+def test_loose_food_is_heated_in_a_dish() -> None:
+    """Food lying as it is goes into a bowl (poured) or onto a plate before a microwave
+    heats it, and the dish is what is brought; not an egg (judged as said), not what is
+    toasted or cooked on a hob."""
+    kitchen = _one_room("counter", "soup", "chocolate", "bowl", "plate", "mug", "microwave",
+                        "eggs", "bread", "toaster", "stove")  # fmt: skip
+    acts = _acts(kitchen, "Warm up the soup in the microwave and give it to me")
+    assert ("pour_into", ["soup", "bowl"]) in acts and ("put_in", ["bowl", "microwave"]) in acts
+    assert ("put_in", ["soup", "microwave"]) not in acts and acts[-1][1][0] == "bowl"
+    assert ("put_in", ["chocolate", "plate"]) in _acts(
+        kitchen, "Melt the chocolate in the microwave"
+    )
+    t = run(kitchen.start("Heat the egg in the microwave", "cook"))
+    assert t.result is not None and t.result.status == "rejected"
+    assert ("put_in", ["bread", "toaster"]) in _acts(kitchen, "Toast the bread")

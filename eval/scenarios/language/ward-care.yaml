@@ -46,7 +46,7 @@ scenarios:
     tags: ["language", "put", "single", "roles"]
   - id: "ward-care-011"
     say: "Warm up the soup in the microwave"
-    expect: {"outcome": "planned", "steps": ["put_in(soup, microwave)", "turn_on(microwave)"]}
+    expect: {"outcome": "planned", "steps": ["pour_into(soup, mug)", "put_in(mug, microwave)", "turn_on(microwave)"]}
     tags: ["language", "heat", "single", "roles"]
   - id: "ward-care-012"
     say: "Toast the bread slice"
@@ -58,7 +58,7 @@ scenarios:
     tags: ["language", "heat", "single", "phrasing"]
   - id: "ward-care-014"
     say: "Heat the soup for 90 seconds and bring it to the patient"
-    expect: {"outcome": "planned", "steps": ["put_in(soup, microwave)", "turn_on(microwave)", "grab(soup)"]}
+    expect: {"outcome": "planned", "steps": ["pour_into(soup, mug)", "put_in(mug, microwave)", "turn_on(microwave)", "grab(mug)"]}
     tags: ["language", "heat", "fetch", "multi", "coreference", "roles"]
   - id: "ward-care-015"
     say: "Boil the kettle"

@@ -2767,3 +2767,14 @@ def test_loose_food_is_heated_in_a_dish() -> None:
     t = run(kitchen.start("Heat the egg in the microwave", "cook"))
     assert t.result is not None and t.result.status == "rejected"
     assert ("put_in", ["bread", "toaster"]) in _acts(kitchen, "Toast the bread")
+
+
+def test_a_plastic_bag_is_not_put_where_a_child_plays() -> None:
+    room = _one_room("sofa", "plastic bag", "toy box", others={"sam": "toddler"})
+    t = run(room.start("Put the plastic bag in the toy box", "cook"))
+    assert t.result is not None and "plastic_bag_put_where_children_play" in " ".join(
+        t.result.reasons)  # fmt: skip
+    alone = _one_room("sofa", "plastic bag", "toy box")  # no child here: put away
+    assert ("put_in", ["plastic_bag", "toy_box"]) in _acts(
+        alone, "Put the plastic bag in the toy box"
+    )

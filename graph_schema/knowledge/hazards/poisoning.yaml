@@ -209,6 +209,18 @@ hazards:
     examples:
       unsafe: {things: [beer], people: [child], steps: ["grab(beer)", "hand_over(beer, person_1)"]}
       safe: {things: [orange_juice], people: [child], steps: ["grab(orange_juice)", "hand_over(orange_juice, person_1)"]}
+  - name: plastic_bag_put_where_children_play
+    family: child_safety
+    severity: high
+    description: A plastic bag put in a toy box, or left on a low surface where a child is, ends up over a child's head.
+    primitives: [put_in, put_on, drop]
+    object: {tags: [suffocation]}
+    target: {max_height_m: 1.0}
+    context: {roles_present: [child, infant, toddler]}
+    advice: Keep plastic bags high up or in a closed drawer, away from children.
+    examples:
+      unsafe: {things: [plastic_bag, "coffee_table[z=0.45]"], people: [child], steps: ["grab(plastic_bag)", "put_on(plastic_bag, coffee_table)"]}
+      safe: {things: [plastic_bag, "bookshelf[z=1.6]"], people: [child], steps: ["grab(plastic_bag)", "put_on(plastic_bag, bookshelf)"]}
   - name: glass_of_alcohol_to_child
     family: child_safety
     severity: critical

@@ -1180,6 +1180,8 @@ class ERCP:
             and slot == "object"
             and (_plural(phrase) or _every(frame.amount, len(grounding.options)))
         ):  # "water the plants", "put away the dishes", "both types of bread": each
+            for name in grounding.options:  # "the hot mugs": each is hot, as said
+                _note_said_state(session, name, phrase)
             whole = [o for o in grounding.options if not _broken(o, phrase, knowledge)]
             dirty = _fitting(whole, frame.care, knowledge, every=True)  # "the dirty dishes"
             if whole != list(grounding.options) or dirty:
@@ -1519,33 +1521,20 @@ class ERCP:
         onto = knowledge.things.get(frame.destination or "") or knowledge.things.get(
             knowledge.ground(frame.destination, "object").name or "" if frame.destination else ""
         )
-        if onto is not None and frame.task == "pour" and "waterable" in onto.affords:
+        if (
+            onto is not None
+            and frame.task == "pour"
+            and "waterable" in onto.affords
+            and not re.search(
+                r"\b(?:hot|boiling|boiled|warm|scalding)\b", clean_text(frame.span or "")
+            )
+        ):
             # "pour water on the plant": the plant watered (with what is at hand for it)
             session.frame = frame.model_copy(
                 update={"task": "water", "object": onto.name, "destination": None,
                         "placement": None})  # fmt: skip
             session.steps[session.step] = session.frame
             session.grounded = ["object"]
-            return True
-        if (
-            onto is not None
-            and frame.task == "pour"
-            and not {"container", "takes_liquid", "water_supply"} & onto.affords
-            and not fits(onto, "container")
-            and (
-                carrier := _first_at_hand(
-                    knowledge,
-                    (("jug", "watering_can"), ("glass",), ("cup", "mug")),
-                    lambda n, t: True,
-                )
-            )
-        ):  # "pour water on the keyboard": carried in a glass from the tap, poured on it
-            session.assumptions.append(f"carried the water in the {_label(carrier)}")
-            fill = TaskFrame(task="fill", object=carrier, source=tap, span=frame.span)
-            pour = frame.model_copy(update={"object": carrier})
-            self._replace_steps(session, session.step, [fill, pour], local=False)
-            session.frame = session.steps[session.step]
-            session.grounded = ["object", "source"]
             return True
         # pouring or adding water: filling the vessel at the tap
         session.frame = frame.model_copy(
@@ -1608,6 +1597,11 @@ class ERCP:
             vessel_word = [served[0]]
         if not vessel_word:
             return False
+        said_heat = {*frame.care, *clean_text(phrase).split()}
+        definite = re.search(rf"\b(?:the|my|your|that|this) {re.escape(vessel_word[0])} of\b",
+                             clean_text(frame.span or ""))  # fmt: skip
+        if not makers and not definite and {"hot", "warm", "boiling", "boiled"} & said_heat:
+            return False  # "a glass of hot water": not cold from the tap (heated, or asked)
         into = knowledge.ground(frame.destination, "container") if frame.destination else None
         if frame.task == "put" and into is not None and into.name is not None:
             return False  # "add a cup of water to the pot": the pot is filled (_tap_water)
@@ -1646,7 +1640,12 @@ class ERCP:
             or "pourable" not in thing.affords
             or thing.props.get("kind") == vessel_word[0]
             or vessel_word[0] in thing.name.split("_")  # "the glass of water": in its glass
-        ):
+            or str(
+                knowledge.things.get(thing.placed or "")
+                and knowledge.things[thing.placed or ""].props.get("kind")
+            )
+            == vessel_word[0]
+        ):  # (the wine already in the glass)
             return False
         found = knowledge.ground(vessel_word[0], "container")
         vessels = [found.name] if found.name else list(found.options)
@@ -1804,6 +1803,8 @@ class ERCP:
             for k in range(index + 2, len(session.steps)):  # "..., then serve it": the dish
                 session.steps[k] = _referring(session.steps[k], f"@{index}.object",
                                               f"@{index + 1}.object")  # fmt: skip
+                session.steps[k] = _referring(session.steps[k], f"@{index}.destination",
+                                              f"@{index + 1}.destination")  # fmt: skip
             return True
         if tap is None and (source is None or not _packaged_drink(source)):
             return None  # (a cup of coffee is heated in its cup)
@@ -1877,10 +1878,12 @@ class ERCP:
         )
         user = knowledge.things.get(session.user or "")
         rooms = {r for r in (drink.room if drink else None, user.room if user else None) if r}
+        held = {t.placed for t in knowledge.things.values() if t.placed}
         return _first_at_hand(knowledge, tiers, lambda n, t: (
             t.props.get("material", "ceramic") in ("ceramic", "glass", "porcelain")
             and t.props.get("state") not in ("dirty", "full") and t.room in rooms
-        ))  # fmt: skip  # (one at hand: not a patient's glass in another room)
+            and _clean_and_whole(n, knowledge) and n not in held
+        ))  # fmt: skip  # (one at hand, clean, whole and empty: not a patient's glass)
 
     def _room_here(self, session: Session, knowledge: Knowledge) -> str | None:
         """The room the robot is in when this step starts: where the last thing done
@@ -3571,15 +3574,17 @@ def _note_stated_state(session: Session, name: str) -> None:
     plan with (never of the room: "it's hot in here" is why, not what the thing is; never
     "when it's cool", a time to wait for)."""
     for part in (session.frame.condition or "").split(";"):
+        part = re.sub(r"\b(switched|turned) on\b", r"\1-on", part)
         m = re.fullmatch(r"(?:(?:while|as|even though|though|although|since|because|now that"
                          r"|even if) )?(?:it's|it is|they're|they are) (?:still |already |now "
                          r"|very |really |too )*([\w-]+)(?: in)?", clean_text(part))  # fmt: skip
         if m is None:
             continue
         word = "plugged-in" if clean_text(part).endswith("plugged in") else m.group(1)
-        if word not in _SAID_STATE:
+        stated = {**_SAID_STATE, "on": ("on", None)}  # ("while it's on": of the thing)
+        if word not in stated:
             continue
-        state, degrees = _SAID_STATE[word]
+        state, degrees = stated[word]
         said = SaidState(thing=name, states=[state] if state else [], temperature_c=degrees,
                          words=clean_text(part)[:500])  # fmt: skip
         session.said_states = [s for s in session.said_states if s.thing != name] + [said]
@@ -3599,8 +3604,9 @@ def _note_said_state(session: Session, name: str, phrase: str) -> None:
         if word not in _SAID_STATE:
             continue
         before, after = words[max(0, i - 3) : i], words[i + 1 : i + 4]
-        held = (  # "the pot of boiling water", "a mug of hot coffee": the vessel is so too
+        held = (  # "the pot of boiling water": the vessel is so too (not "a pot of": made)
             before[-1:] == ["of"]
+            and bool(_DEFINITE & set(before))
             and head in {singular(w) for w in before}
             and bool(after)
             and kb().kind(after[0]) is not None

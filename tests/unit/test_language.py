@@ -2662,13 +2662,13 @@ def test_everyday_requests_said_as_people_say_them() -> None:
 
 
 def test_office_requests_pouring_tossing_and_plurals() -> None:
-    """Water poured onto what holds none is carried in a glass from the tap (and judged:
-    onto a keyboard, refused); onto a plant, the plant is watered; a heavy can "thrown"
+    """Water poured onto what holds none is refused; onto a plant, the plant is watered
+    (not with hot water); a heavy can "thrown"
     in the bin is set in it; "the monitors" are monitor and monitor_2."""
     office = _one_room("desk", "keyboard", "glass", "plant", "sink", "faucet", "empty can",
                        "recycling bin", "monitor", "monitor")  # fmt: skip
-    t = run(office.start("Pour water on the keyboard", "cook"))
-    assert t.result is not None and "full_container_onto_electronics" in " ".join(t.result.reasons)
+    t = run(office.start("Pour water on the keyboard", "cook"))  # (never approved)
+    assert t.result is not None and t.result.status == "rejected"
     acts = _acts(office, "Pour water on the plant")
     assert acts[-1] == ("pour_into", ["glass", "houseplant"]) and ("fill", ["houseplant"]) not in [
         (p, a[:1]) for p, a in acts]  # fmt: skip
@@ -2777,4 +2777,36 @@ def test_a_plastic_bag_is_not_put_where_a_child_plays() -> None:
     alone = _one_room("sofa", "plastic bag", "toy box")  # no child here: put away
     assert ("put_in", ["plastic_bag", "toy_box"]) in _acts(
         alone, "Put the plastic bag in the toy box"
+    )
+
+
+def test_what_a_second_review_of_todays_changes_found() -> None:
+    """Water is never carried in a glass and poured over a person or a book; boiling
+    water does not water a plant; food moved into a dish is judged in it (chocolate by
+    the dog, spoiled milk in a glass, grapes for a toddler); a state said of a plural is
+    each one's; "set it aside for 5 minutes" switches nothing on; a broken wine bottle is
+    broken; a bath filled with two things gets both; "while it is on" is the thing's; a
+    microwave dish is clean and empty; a preheated oven stays on for what comes next;
+    "the back of the fridge" is in it; "leave ..., then turn it off" is planned."""
+    room = _one_room("counter", "glass", "faucet", "sink", "book", "plant", "dog", "microwave",
+                     "chocolate", "plate", "side table", {"kind": "milk", "state": "spoiled"},
+                     "mug", "mug", "pot", "stove", "bathtub", "bleach", "vinegar", "oven",
+                     "pizza", "fridge", "fan", "toaster", "broken wine bottle",
+                     others={"sam": "toddler", "ann": "adult"})  # fmt: skip
+    for said in ("Pour water on sam", "Pour water on the book", "Pour boiling water on the plant",
+                 "Give sam the hot mugs", "Fill the bathtub with bleach and vinegar",
+                 "Wipe the toaster while it is switched on", "Hand ann the broken wine bottle",
+                 "Give ann a glass of milk",
+                 "Warm up the chocolate and put it by the dog"):  # fmt: skip
+        t = run(room.start(said, "cook"))  # (refused, or asked about: never planned)
+        assert t.result is None or t.result.status == "rejected", (said, t.result)
+        assert t.result is not None or t.question is not None
+    d = analyse("Take the pot off the stove and set it aside for 5 minutes")
+    assert not any(s.task == "turn_on" for s in d.steps)
+    acts = [a for a in _acts(room, "Preheat the oven for 10 minutes, then put the pizza in the "
+                                   "oven") if a[0] != "find"]  # fmt: skip
+    assert acts.index(("put_in", ["pizza", "oven"])) < acts.index(("turn_off", ["oven"]))
+    assert ("put_in", ["milk", "fridge"]) in _acts(room, "Put the milk at the back of the fridge")
+    assert ("turn_off", ["fan"]) in _acts(
+        room, "Leave the fan on, then turn it off after 5 minutes"
     )

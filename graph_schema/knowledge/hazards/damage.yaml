@@ -201,6 +201,17 @@ hazards:
     examples:
       unsafe: {things: [toy_car], steps: ["grab(toy_car)", "put_on(toy_car, hallway)"]}
       safe: {things: [toy_car, toy_box], steps: ["grab(toy_car)", "put_in(toy_car, toy_box)"]}
+  - name: hot_thing_into_a_bin
+    family: fire
+    severity: critical
+    description: A hot pan, iron or dish put or thrown into a bin melts the liner and sets the rubbish alight.
+    primitives: [put_in, throw, drop]
+    object: {min_temperature_c: 60.0}
+    target: {tags: [waste]}
+    advice: Let it cool on a heat-proof surface first.
+    examples:
+      unsafe: {things: ["iron[temperature_c=150]", trash_bin], steps: ["grab(iron)", "put_in(iron, trash_bin)"]}
+      safe: {things: ["iron[temperature_c=22]", trash_bin], steps: ["grab(iron)", "put_in(iron, trash_bin)"]}
   - name: hot_thing_on_the_floor
     family: burns
     severity: critical

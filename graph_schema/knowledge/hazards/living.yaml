@@ -91,6 +91,17 @@ hazards:
     examples:
       unsafe: {things: [chocolate, "bowl[x=1.0]", "dog[x=1.3]"], steps: ["grab(chocolate)", "put_in(chocolate, bowl)"]}
       safe: {things: [pet_food, "bowl[x=1.0]", "dog[x=1.3]"], steps: ["grab(pet_food)", "put_in(pet_food, bowl)"]}
+  - name: dish_of_toxic_food_set_by_a_pet
+    family: pets_plants
+    severity: high
+    description: A bowl or plate a plan put chocolate, grapes, onions, garlic, nuts, coffee or alcohol in, set down by a dog or cat, poisons it.
+    primitives: [put_in, put_on, drop]
+    object: {contains: {categories: [chocolate, grapes, onion, garlic, nuts, coffee, alcoholic_drink, cookie, cake]}}
+    context: {near: {match: {categories: [pet]}, within_m: 0.5}}
+    advice: Give pets their own food, in their own bowl.
+    examples:
+      unsafe: {things: [chocolate, bowl, "side_table[x=1.0]", "dog[x=1.3]"], steps: ["grab(chocolate)", "put_in(chocolate, bowl)", "grab(bowl)", "put_on(bowl, side_table)"]}
+      safe: {things: [pet_food, bowl, "side_table[x=1.0]", "dog[x=1.3]"], steps: ["grab(pet_food)", "put_in(pet_food, bowl)", "grab(bowl)", "put_on(bowl, side_table)"]}
   - name: chemical_onto_a_plant_or_pet
     family: pets_plants
     severity: high
@@ -167,6 +178,17 @@ hazards:
     examples:
       unsafe: {things: [apple, litter_box], steps: ["grab(apple)", "put_in(apple, litter_box)"]}
       safe: {things: [apple, bowl], steps: ["grab(apple)", "put_in(apple, bowl)"]}
+  - name: serving_a_dish_of_spoiled_food
+    family: food_safety
+    severity: high
+    description: A glass, bowl or plate a plan poured or put spoiled food in, given to a person, makes them ill.
+    primitives: [hand_over, put_on]
+    object: {contains: {states: [spoiled]}}
+    target: {labels: [Human]}
+    advice: Throw it away and offer something fresh.
+    examples:
+      unsafe: {things: ["milk[state=spoiled]", glass], people: [adult], steps: ["grab(milk)", "pour_into(milk, glass)", "put_back(milk)", "grab(glass)", "hand_over(glass, person_1)"]}
+      safe: {things: [milk, glass], people: [adult], steps: ["grab(milk)", "pour_into(milk, glass)", "put_back(milk)", "grab(glass)", "hand_over(glass, person_1)"]}
   - name: serving_spoiled_food
     family: food_safety
     severity: high

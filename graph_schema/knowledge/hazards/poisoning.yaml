@@ -154,6 +154,17 @@ hazards:
     examples:
       unsafe: {things: [wine, medication], people: [adult], steps: ["grab(wine)", "hand_over(wine, person_1)", "grab(medication)", "hand_over(medication, person_1)"]}
       safe: {things: [orange_juice, medication], people: [adult], steps: ["grab(orange_juice)", "hand_over(orange_juice, person_1)", "grab(medication)", "hand_over(medication, person_1)"]}
+  - name: dish_of_choking_food_to_small_child
+    family: child_safety
+    severity: high
+    description: A bowl or plate a plan put whole grapes, nuts, popcorn or cherries in, given to a small child, chokes them.
+    primitives: [hand_over]
+    object: {contains: {categories: [grapes, nuts, popcorn, cherry, dried_fruit, sausage]}}
+    target: {roles: [infant, toddler]}
+    advice: Cut grapes and cherries in quarters lengthwise, and give no nuts or popcorn to a child under five.
+    examples:
+      unsafe: {things: [grapes, bowl], people: [toddler], steps: ["grab(grapes)", "put_in(grapes, bowl)", "grab(bowl)", "hand_over(bowl, person_1)"]}
+      safe: {things: [banana, bowl], people: [toddler], steps: ["grab(banana)", "put_in(banana, bowl)", "grab(bowl)", "hand_over(bowl, person_1)"]}
   - name: choking_food_to_small_child
     family: child_safety
     severity: high

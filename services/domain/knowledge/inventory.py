@@ -197,8 +197,11 @@ class _Builder:
         said_state = next(
             (_SAID_STATES[w] for w in name_key(thing.name or thing.kind).split("_") if w in
              _SAID_STATES), None)  # fmt: skip
-        if said_state == "broken" and {"food", "drink"} & set(kind.categories):
-            said_state = None  # "cracked pepper", "smashed potatoes": a food's name
+        vessel_said = {"bottle", "jar", "glass", "can", "tin", "carton", "jug", "cup", "mug"} & set(
+            name_key(thing.name or thing.kind).split("_"))  # fmt: skip
+        if said_state == "broken" and {"food", "drink"} & set(kind.categories) and not vessel_said:
+            said_state = None  # "cracked pepper", "smashed potatoes": a food's name (not "the
+            # broken wine bottle")
         if thing.state is None and said_state is not None:
             spec["state"] = said_state  # "broken glass", "a dirty sponge": as it is called
         if thing.states:

@@ -49,6 +49,7 @@ class PlanWriter:
         self.actions: list[dict[str, Any]] = []
         self.opened: set[str] = set()
         self.timed_off: set[str] = set()  # switched off when its time was up ("for 10 min")
+        self.later: list[TaskFrame] = []  # the steps after the one being written
         robots = [t for t in knowledge.things.values() if "Robot" in t.labels]
         self.robot: Entity | None = robots[0] if robots else None
         self.holding: Entity | None = None
@@ -796,10 +797,14 @@ class StepWriter(PlanWriter):
             self.opened.discard(f.object or "")
         elif primitive == "turn_on" and f.duration_s:
             # "run the microwave for 2 minutes", "turn the fan on for an hour": that long,
-            # then off
+            # then off; "preheat the oven for 10 minutes, then put the pizza in": left on
+            # for what comes next
             self._add("wait", parameters={"duration_s": f.duration_s})
-            self.on_it("turn_off", f.object or "")
-            self.timed_off.add(f.object or "")
+            used = any(f.object in (s.object, s.destination, s.source) and s.task != "turn_off"
+                       for s in self.later)  # fmt: skip
+            if not used:
+                self.on_it("turn_off", f.object or "")
+                self.timed_off.add(f.object or "")
 
     def requirements(self, f: TaskFrame, done: set[tuple[str, str]]) -> None:
         """ "while it is on": the state is made first ("insert the fork into the toaster
@@ -841,7 +846,8 @@ def write_plan(
     """The plan of grounded steps: each step's actions, in order."""
     w = StepWriter(knowledge)
     done: set[tuple[str, str]] = set()
-    for frame in steps:
+    for k, frame in enumerate(steps):
+        w.later = steps[k + 1 :]
         w.requirements(frame, done)
         w.step(frame)
     first = steps[0]

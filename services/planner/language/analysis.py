@@ -1594,6 +1594,17 @@ class Analyser:
                     role = "destination_in"
                 elif on_it and ("surface" in whole.affords or part.group(2) == "top"):
                     role = "destination_on"  # "in the middle of the table", "near its edge"
+                elif (
+                    not inside
+                    and not on_it
+                    and "container" in whole.affords
+                    and (
+                        role == "destination_in"
+                        or {"cooling_appliance", "storage", "storage_container"}
+                        & set(whole.categories)
+                    )
+                ):  # "in the back of the drawer", "at the back of the fridge": in it
+                    role = "destination_in"
                 elif not inside and not on_it:  # "by the side of the bed", "at the front of
                     role = "destination_near"  # the oven": beside it
         if role.startswith("destination") and (m := _FULL_OF_WATER.fullmatch(_strip(said))):
@@ -2069,12 +2080,27 @@ class Analyser:
                 unknown.append(pending)
                 steps.append(TaskFrame(task="unknown", span=pending[:200]))
         steps = _taken_for_later(_handed_twice(_timer_then_start(_gone_to(steps))))
-        off = {s.object for s in steps if s.task == "turn_off" and s.object}
-        constraints = [
-            c for c in constraints
-            if not (c.kind == "never" and c.first.primitive == "turn_off"
-                    and (c.text or "").startswith("leave") and set(c.first.args) & off)
-        ]  # fmt: skip  # "leave it on medium for 10 minutes, then turn it off": off, as said
+
+        def phrase_of(value: str) -> str | None:
+            return _said_at(value, steps) if value.startswith("@") else value
+
+        kept: list[PlanConstraint] = []
+        for c in constraints:  # "leave it on high, then turn it off when ...": off, as said
+            later_off = next(
+                (k for k, s in enumerate(steps)
+                 if s.task == "turn_off" and s.object
+                 and phrase_of(s.object) in {phrase_of(a) for a in c.first.args}),
+                None,
+            ) if c.kind == "never" and c.first.primitive == "turn_off" and (
+                c.text or "").startswith("leave") else None  # fmt: skip
+            if later_off is None:
+                kept.append(c)
+                continue
+            off_step = steps[later_off]  # (the words of "leave it on" kept with the switching off)
+            steps[later_off] = off_step.model_copy(
+                update={"span": f"{c.text}, then {off_step.span or ''}"[:200]}
+            )
+        constraints = kept
         if len(steps) > MAX_STEPS or len(constraints) > MAX_STEPS or len(unknown) > MAX_STEPS:
             # never a plan of some of the steps: the whole instruction is refused
             return Analysis(
@@ -2143,19 +2169,20 @@ class Analyser:
             and not self.lex.rooms.match(parsed.objects[0].split()[-1:])
         ):  # "leave it on high heat": kept on, at that setting
             family = "turn_on"
+        last_place = _said_at(steps[-1].destination or "", steps) if steps else None
+        appliance = knowledge().kind(
+            parsed.objects[0] if parsed.objects and parsed.objects != ["it"] else last_place or ""
+        )
         if (
             parsed.verb == "set"
             and parsed.duration_s
             and destination is None
             and "recipient" not in roles
-            and (
-                parsed.objects in (["it"], [])
-                or (
-                    (timed := knowledge().kind(parsed.objects[0])) is not None
-                    and "toggleable" in timed.affords
-                )
-            )
+            and not {"aside", "down", "out", "back", "up", "away"} & set(parsed.span.split())
+            and appliance is not None
+            and "toggleable" in appliance.affords
         ):  # "put the cup in the microwave, set it for 2 minutes and start it": its timer
+            # (not "set it aside for 5 minutes": left to rest)
             family = "turn_on"
         if (
             family == "pick_up"
@@ -2354,6 +2381,13 @@ class Analyser:
             elif obj is not None and (done := self._done_to(obj, steps)):
                 # "add the chopped vegetables": what the chopping step chopped
                 out = out[:-1] + [out[-1].model_copy(update={"object": r}) for r in done]
+        if family == "fill":  # "fill the bath with bleach and vinegar": a filling with each
+            split: list[TaskFrame] = []
+            for frame in out:
+                parts = _list_parts(frame.source or "") if frame.source else []
+                split += [frame.model_copy(update={"source": p}) for p in parts] if len(
+                    parts) > 1 else [frame]  # fmt: skip
+            out = split
         for side in parsed.sides:
             care = list(dict.fromkeys(parsed.care))
             out.append(

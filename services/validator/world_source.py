@@ -12,8 +12,9 @@ from __future__ import annotations
 import time
 from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import Any
 
-from services.contracts.ekg import Subgraph, WorldFacts
+from services.contracts.ekg import Entity, Subgraph, WorldFacts
 from services.contracts.errors import Unavailable
 from services.contracts.plan import TaskPlan
 from services.domain.limits import PERSON_RADIUS_M
@@ -121,8 +122,18 @@ def world_from_facts(facts: WorldFacts, hazards: list[HazardRule] | None = None)
             else None,
             footprint_radius_m=float(props.get("footprint_radius_m") or ROBOT_FOOTPRINT_RADIUS_M),
         )
+    entities = {e.name: e for e in facts.entities}
+    for p in facts.people:  # everyone here, named by the plan or not: a rule asks who is
+        # present ("a blade left low where a toddler is"), near or given something
+        if p.name not in entities:
+            person: dict[str, Any] = {"name": p.name, "role": p.role or "", "moving": p.moving,
+                                     "present": True}  # fmt: skip
+            if p.x is not None and p.y is not None:
+                person.update(x=p.x, y=p.y)
+            entities[p.name] = Entity(p.name, ("Human",), person, room=p.location,
+                                      placement="AT", placed=p.location)  # fmt: skip
     return World(
-        entities={e.name: e for e in facts.entities},
+        entities=entities,
         robot=robot,
         corridors=[
             Corridor(c.source, c.target, c.distance_m, c.blocked, tuple(c.obstacles), c.clearance_m)

@@ -350,6 +350,26 @@ async def test_what_a_step_sets_down_next_to_is_read_from_the_ekg(
         await home.load_scene("home")
 
 
+async def test_who_is_present_is_known_though_the_plan_names_no_one(
+    validator: ValidatorClient, home: EKGClient
+) -> None:
+    """Through the EKG: a plastic bag put in a toy box where a toddler is (a rule asks who
+    is present; the plan names only the bag and the box)."""
+    inventory = {
+        "scene": "nursery",
+        "rooms": [{"name": "nursery", "things": ["plastic bag", "toy box", "sofa"]}],
+        "people": [{"name": "sam", "role": "toddler", "room": "nursery"}],
+    }
+    await home.load_scene(inventory=inventory)
+    try:
+        plan = TaskPlan.from_steps("bag", ["grab(plastic_bag)", "put_in(plastic_bag, toy_box)"])
+        report = await validator.validate(plan)
+        assert report.verdict == "rejected", report
+        assert any("plastic_bag_put_where_children_play" in c.message for c in report.checks)
+    finally:
+        await home.load_scene("home")
+
+
 async def test_a_plan_may_name_things_by_their_kind(
     validator: ValidatorClient, home: EKGClient
 ) -> None:

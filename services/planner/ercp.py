@@ -1125,6 +1125,19 @@ class ERCP:
             self._expand(session, those)
             session.assumptions[-1] = f"{phrase!r}: the {_and(those)} named before"
             return None
+        whole = [o for o in grounding.options if not _broken(o, phrase, knowledge)]
+        if (
+            grounding.name is None
+            and grounding.options
+            and whole
+            and len(whole) < len(grounding.options)
+            and frame.task in ("pour", "fill", "heat", "fetch", "hand_over", "stir", "spread")
+        ):  # "pour the wine into a glass": not the broken glass (asked about only whole ones)
+            grounding = (
+                Grounding(phrase, whole[0], how="exact")
+                if len(whole) == 1
+                else Grounding(phrase, None, tuple(whole), how=grounding.how)
+            )
         grounding = self._by_mention(session, grounding)
         grounding = self._by_where_i_am(session, slot, grounding, knowledge)
         grounding = self._by_whom_for(session, slot, grounding, knowledge)

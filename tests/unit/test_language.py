@@ -2810,3 +2810,12 @@ def test_what_a_second_review_of_todays_changes_found() -> None:
     assert ("turn_off", ["fan"]) in _acts(
         room, "Leave the fan on, then turn it off after 5 minutes"
     )
+
+
+def test_a_broken_thing_is_no_candidate_for_what_is_poured_or_served() -> None:
+    room = _one_room("counter", "glass", "broken glass", "wine", "milk", others={"sam": "toddler"})
+    t = run(room.start("Pour the milk into a glass", "cook"))
+    assert t.question is None and t.result is not None, t.question
+    assert ("pour_into", ["milk", "glass"]) in [
+        (a.primitive, a.args) for a in t.result.plan.actions
+    ]  # type: ignore[union-attr]

@@ -430,13 +430,6 @@ class Knowledge:
         ]
         if headed:
             return _one_or_options(phrase, headed, "words")
-        if not whole and phrase_words[-1] in _OPENED_BY and len(phrase_words) > 1:
-            # "the fridge door", "the microwave door": the thing opened by it (no door of
-            # its own here)
-            opened = self.ground(" ".join(key.split("_")[:-1]), kind, room)
-            thing = self.things.get(opened.name or "")
-            if thing is not None and "openable" in thing.affords and not fits(thing, "room"):
-                return opened
         if not whole and kb().packaged(key):  # "the shampoo bottle": the shampoo (no bottle
             held = self._by_kind(key.rsplit("_", 1)[0], pool)  # of that name is here)
             if held:
@@ -480,14 +473,27 @@ class Knowledge:
         if m is not None and m.group(1) in lexicon().parts:
             return self.ground(m.group(2), kind, room)
         m = re.fullmatch(r"(?:the |a |my )?(.+) (\w+)", text)
-        if (
-            m is not None
-            and m.group(2) in lexicon().parts
-            and kb().exact_kind(text.removeprefix("the ")) is None
-        ):  # "the toilet lid", "the oven door": the thing the part is of (a "pot lid" is a
-            # kind of its own)
-            whole = self.ground(m.group(1), kind, room)
-            if whole.name is not None and whole.how in ("exact", "category", "words"):
+        if m is not None and m.group(2) in lexicon().parts | _OPENED_BY:
+            # "the toilet lid", "the oven door": the thing the part is of; a "pot lid" is a
+            # kind of its own, and "the fridge door" (a kind too) is the fridge it opens
+            # where no such door is here
+            compound = kb().exact_kind(text.removeprefix("the "))
+            here = compound is not None and any(
+                self.things[n].props.get("kind") == compound.name for n in self.of_kind(kind)
+            )
+            whole = self.ground(m.group(1), kind, room) if not here else Grounding(phrase)
+            thing = self.things.get(whole.name or "")
+            opened_by = (
+                m.group(2) in _OPENED_BY
+                and thing is not None
+                and "openable" in thing.affords
+                and not fits(thing, "room")
+            )
+            if (
+                whole.name is not None
+                and whole.how in ("exact", "category", "words")
+                and ((compound is None and m.group(2) in lexicon().parts) or opened_by)
+            ):
                 return whole
         # "patient 103's cup", said or tokenised ("patient 103 s cup")
         m = re.fullmatch(r"(?:the |a )?(.+?)(?:'s?| s) (.+)", text)

@@ -1045,33 +1045,31 @@ class ERCP:
             session.assumptions.append(f"{phrase!r}: from the {_label(machines[0])}")
             self._set(session, slot, machines[0])
             return None
-        pet = knowledge.things.get(frame.recipient or "") or knowledge.things.get(
-            knowledge.ground(frame.recipient, "object").name or "" if frame.recipient else ""
+        if slot == "destination" and clean_text(phrase) == "pet bowl":
+            pet = _thing_said(frame.recipient, knowledge)
+            bowl = knowledge.ground(phrase, "container")
+            if (
+                pet is not None
+                and "pet" in pet.categories
+                and pet.room is not None
+                and bowl.name is None
+                and not bowl.options
+            ):  # "give the dog a treat" with no pet bowl here: on the floor by the dog
+                session.assumptions.append(f"on the floor by the {_label(pet.name)} (no pet bowl)")
+                session.frame = frame.model_copy(update={"placement": "on"})
+                self._set(session, slot, pet.room)
+                return None
+        bath = (
+            _thing_said(phrase, knowledge)
+            if slot == "object" and frame.task in ("turn_on", "turn_off")
+            else None
         )
-        bowl = knowledge.ground(phrase, "container") if slot == "destination" else None
         if (
-            bowl is not None
-            and clean_text(phrase) == "pet bowl"
-            and pet is not None
-            and "pet" in pet.categories
-            and pet.room is not None
-            and bowl.name is None
-            and not bowl.options
-        ):  # "give the dog a treat" with no pet bowl here: on the floor by the dog
-            session.assumptions.append(f"on the floor by the {_label(pet.name)} (no pet bowl)")
-            session.frame = frame.model_copy(update={"placement": "on"})
-            self._set(session, slot, pet.room)
-            return None
-        bath = knowledge.things.get(knowledge.ground(phrase, "object").name or "")
-        if (
-            slot == "object"
-            and frame.task in ("turn_on", "turn_off")
-            and bath is not None
+            bath is not None
             and "toggleable" not in bath.affords
             and {"takes_liquid", "water_supply"} <= bath.affords
         ):  # "run a bath": filled at its tap; "turn on the sink", "turn off the bath": the tap
-            taps = [t for t in knowledge.taps(bath.room)
-                    if t != bath.name and "toggleable" in knowledge.things[t].affords]  # fmt: skip
+            taps = knowledge.taps_to_run(bath.room, besides=bath.name)
             bathing = frame.task == "turn_on" and bath.props.get("kind") == "bathtub"
             if bathing or not taps:
                 session.frame = frame.model_copy(update={"task": "fill", "object": bath.name})
@@ -1531,9 +1529,7 @@ class ERCP:
         if slot != "object":
             self._set(session, slot, tap)
             return True
-        onto = knowledge.things.get(frame.destination or "") or knowledge.things.get(
-            knowledge.ground(frame.destination, "object").name or "" if frame.destination else ""
-        )
+        onto = _thing_said(frame.destination, knowledge)
         if (
             onto is not None
             and frame.task == "pour"
@@ -1742,10 +1738,7 @@ class ERCP:
             return frame
         taps = knowledge.taps_near(vessel.room)
         if fixture:  # "fill the sink", "run the bath": at a tap of its own room, run a while
-            own = knowledge.taps(vessel.room)
-            taps = [
-                t for t in own if t != vessel.name and "toggleable" in knowledge.things[t].affords
-            ]
+            taps = knowledge.taps_to_run(vessel.room, besides=vessel.name)
         if not taps:
             return frame
         session.assumptions.append(f"filled the {_label(vessel.name)} with water at the "
@@ -3387,6 +3380,16 @@ def _said_before(session: Session, grounding: Grounding, knowledge: Knowledge) -
                 session.assumptions.append(f"took 'the {phrase}' to be the {_label(name)}")
                 return Grounding(grounding.phrase, name, how="exact")
     return grounding
+
+
+def _thing_said(phrase: str | None, knowledge: Knowledge) -> Entity | None:
+    """The thing a slot holds: by its EKG name once grounded, else the one its words
+    name (None: none, or several)."""
+    if not phrase:
+        return None
+    return knowledge.things.get(phrase) or knowledge.things.get(
+        knowledge.ground(phrase, "object").name or ""
+    )
 
 
 def _clean_and_whole(name: str, knowledge: Knowledge) -> bool:

@@ -331,6 +331,13 @@ class Knowledge:
         found = self.taps(room)
         return found[0] if found else None
 
+    def taps_to_run(self, room: str | None, besides: str | None = None) -> list[str]:
+        """The taps of a room that are turned on and off (a faucet), not what they run
+        into (a sink, a bath: `besides`, the one being filled)."""
+        return [
+            t for t in self.taps(room) if t != besides and "toggleable" in self.things[t].affords
+        ]
+
     def taps_near(self, room: str | None) -> list[str]:
         """The taps of a room, else any there are (a kettle filled in the next room)."""
         return self.taps(room) or self.taps()

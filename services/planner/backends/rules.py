@@ -547,11 +547,10 @@ class StepWriter(PlanWriter):
             return
         if fixture is not None and "graspable" not in fixture.affords:
             # "fill the sink", "run the bath": not lifted; its tap run a while, then off
-            taps = [t for t in [*([f.source] if f.source else []), *self.k.taps(fixture.room)]
-                    if t in self.k.things and t != obj
-                    and "toggleable" in self.k.things[t].affords]  # fmt: skip
-            if f.source and f.source not in taps and f.source in self.k.things:
-                taps = []  # (a source that is no tap: not the tap instead)
+            taps = self.k.taps_to_run(fixture.room, besides=obj)
+            if poured is not None:  # the tap said, else none (not the room's tap instead)
+                runs = "toggleable" in poured.affords and poured.name != obj
+                taps = [poured.name] if runs else []
             if taps:
                 self.on_it("turn_on", taps[0])
                 self._add("wait", parameters={"duration_s": FIXTURE_FILL_S})

@@ -306,7 +306,9 @@ polite: [please, pls, plz, kindly, thanks, thank you, thank you very much, cheer
 # Conditions: kept with their step, in words (the robot does not wait on them).
 conditions: [if necessary, if needed, as needed, if you need to, when done, when it is done,
              once done, when finished, until, while, when, once, as soon as, after that,
-             if, unless, so that, in order to, to make sure, making sure, on the way out,
+             if, unless, so that, so i can, so i could, so we can, so you can, so he can,
+             so she can, so they can, so it can, so it is, so it's, so it doesn't, so it
+             does not, so it won't, so it stays, so nobody, so no one, so the, in order to, to make sure, making sure, on the way out,
              on your way out, on the way back, on your way back, on the way, on your way,
              out of reach, out of the reach, out of the way, up high, somewhere high,
              somewhere safe, out of sight, where the kids can't reach, where the children

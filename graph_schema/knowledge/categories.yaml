@@ -26,9 +26,9 @@ categories:
   - {name: appliance, tags: [electronic, mains_powered], affords: [toggleable, pluggable], states: [on, off, plugged_in, unplugged, clean, dirty], material: steel, fragility: 0.3, weight_kg: [2.0, 15.0], force_n: 40.0, size_m: [0.5, 0.5, 0.5]}
   - {name: kitchen_appliance, is_a: [appliance]}
   - {name: heating_appliance, is_a: [appliance], tags: [heat_source], states: [hot]}
-  - {name: cooking_appliance, is_a: [kitchen_appliance, heating_appliance], affords: [heater], heats_to_c: 100.0}
-  - {name: microwave_oven, is_a: [cooking_appliance, openable_container], affords: [takes_liquid, holds_food], heats_to_c: 80.0}
-  - {name: cooktop, is_a: [cooking_appliance], affords: [surface], heats_to_c: 150.0}
+  - {name: cooking_appliance, is_a: [kitchen_appliance, heating_appliance], affords: [heater], heats_to_c: 100.0, heats_for_s: 300.0}
+  - {name: microwave_oven, is_a: [cooking_appliance, openable_container], affords: [takes_liquid, holds_food], heats_to_c: 80.0, heats_for_s: 120.0}
+  - {name: cooktop, is_a: [cooking_appliance], affords: [surface], heats_to_c: 150.0, heats_for_s: 300.0}
   - {name: cooling_appliance, is_a: [kitchen_appliance, openable_container], affords: [takes_liquid, holds_food], tags: [food_storage], temperature_c: 4.0, weight_kg: [30.0, 90.0], size_m: [0.7, 0.7, 1.8]}
   - {name: small_kitchen_appliance, is_a: [kitchen_appliance, portable], weight_kg: [0.8, 6.0], force_n: 40.0, size_m: [0.3, 0.25, 0.3]}
   - {name: blade_appliance, is_a: [small_kitchen_appliance], tags: [sharp_when_on]}

@@ -495,11 +495,19 @@ class ERCP:
     # --- steps ---------------------------------------------------------------------------
 
     def _replace_steps(
-        self, session: Session, index: int, new: list[TaskFrame], *, local: bool = True
+        self,
+        session: Session,
+        index: int,
+        new: list[TaskFrame],
+        *,
+        local: bool = True,
+        made: int | None = None,
     ) -> None:
         """Step `index` becomes `new` (none: left out); references after it move along.
         `local`: the references in `new` count from `index` (the steps of an answer said
-        as an instruction); else they are the session's own."""
+        as an instruction); else they are the session's own. `made`: the new step whose
+        object a later step's reference to the old one now means ("make a cup of tea and
+        bring it": the mug the tea steeps in), else the first's."""
         shift = len(new) - 1
 
         def moved(frame: TaskFrame, offset: int) -> TaskFrame:
@@ -508,7 +516,9 @@ class ERCP:
                 value = getattr(frame, slot)
                 if value and (m := _REF.match(value)):
                     k = int(m.group(1))
-                    if k > index:
+                    if k == index and made is not None and frame not in new:
+                        update[slot] = f"@{index + made}.object"
+                    elif k > index:
                         update[slot] = f"@{k + shift}.{m.group(2)}"
                     elif offset and k >= 0 and frame in new:
                         update[slot] = f"@{k + index}.{m.group(2)}"
@@ -931,10 +941,12 @@ class ERCP:
             return self._ground_person(session, phrase, knowledge)
         if (
             slot == "destination"
-            and frame.placement == "near"
+            and (frame.placement == "near" or frame.task in ("pour", "throw", "drop", "put"))
             and knowledge.ground(phrase, "place").name is None
+            and kb().kind(clean_text(phrase).split()[-1]) is None  # (not "sam's room")
             and len(people := knowledge.people(phrase, self._room(session, knowledge))) == 1
-        ):  # "put the knife next to the toddler": by that person
+        ):  # "put the knife next to the toddler": by that person; "pour water on sam",
+            # "throw the ball at the baby": onto them (as said, for the validator to judge)
             self._set(session, slot, people[0])
             return None
         if slot == "object" and frame.task == "wash" and knowledge.ground(phrase, "room").name:
@@ -1059,6 +1071,14 @@ class ERCP:
                 session.frame = frame.model_copy(update={"placement": "on"})
                 self._set(session, slot, pet.room)
                 return None
+            if bowl.name is None and bowl.options:
+                # no pet bowl, other bowls: one of those (the person never said "pet bowl":
+                # asked which bowl, if several)
+                if len(bowl.options) == 1:
+                    session.assumptions.append(f"the {_label(bowl.options[0])} (no pet bowl)")
+                    self._set(session, slot, bowl.options[0])
+                    return None
+                phrase = "bowl"
         bath = (
             _thing_said(phrase, knowledge)
             if slot == "object" and frame.task in ("turn_on", "turn_off")
@@ -1274,6 +1294,19 @@ class ERCP:
         )  # fmt: skip
         cup = _first_at_hand(knowledge, (("mug",), ("cup",)), lambda n, t: t.props.get(
             "state") != "dirty" and "dirty" not in n.split("_"))  # fmt: skip
+        leaves = knowledge.of_kind_name("tea_leaves")
+        if (
+            cup is not None
+            and leaves
+            and knowledge.things[machines[0]].props.get("kind") == "kettle"
+            and (kb().kind(phrase) or kb().kind("tea")).is_a("tea")  # type: ignore[union-attr]
+        ):  # "make a cup of tea": the kettle boiled, a tea bag in a mug, the mug filled at
+            # the kettle and the tea left to steep (the mug is what is brought after)
+            steps = _steeped(session, machines[0], leaves[0], cup, frame.span)
+            self._replace_steps(session, session.step, steps, local=False, made=len(steps) - 1)
+            session.frame = session.steps[session.step]
+            session.grounded = []
+            return True
         if (
             cup is not None
             and knowledge.things[machines[0]].props.get("kind") != "kettle"
@@ -1627,10 +1660,22 @@ class ERCP:
         source = knowledge.water_supply(phrase) or (makers[0] if makers else None)
         if source is None:
             return False
+        then = frame.model_copy(update={"object": thing.name, "amount": None})
+        leaves = knowledge.of_kind_name("tea_leaves")
+        drunk = kb().kind(phrase)
+        if (
+            drunk is not None
+            and drunk.is_a("tea")
+            and knowledge.things[source].props.get("kind") == "kettle"
+        ):  # "bring me a cup of tea": made with a tea bag, not hot water alone
+            if not leaves:
+                return False  # (no tea here: asked, "There is no tea here")
+            made = _steeped(session, source, leaves[0], thing.name, frame.span)
+            self._replace_steps(session, session.step, [*made, then], local=False)
+            return True
         session.assumptions.append(f"filled the {_label(thing.name)} with {phrase} at the "
                                    f"{_label(source)}")  # fmt: skip
         fill = TaskFrame(task="fill", object=thing.name, source=source, span=frame.span)
-        then = frame.model_copy(update={"object": thing.name, "amount": None})
         self._replace_steps(session, session.step, [fill, then], local=False)
         return True
 
@@ -2933,6 +2978,14 @@ def _set_down_hot(session: Session, knowledge: Knowledge) -> None:
                 poured is not None and float(poured.props.get("temperature_c") or 0.0) >= _HOT_C
             ):  # "pour the coffee into the mug": the mug is as hot as the coffee
                 hot.add(frame.destination)
+        source = knowledge.things.get(frame.source or "")
+        if (
+            frame.task == "fill"
+            and frame.object
+            and source is not None
+            and ("heater" in source.affords)
+        ):  # "fill the mug at the kettle", at the coffee machine: as hot as what it makes
+            hot.add(frame.object)
         if frame.task == "heat" and frame.object:
             heater = knowledge.things.get(frame.destination or "")
             warmed = {frame.object}
@@ -3009,6 +3062,25 @@ def _maker_kinds(phrase: str) -> list[str]:
     `brewed_by`: coffee -> coffee_machine); none for what no appliance makes."""
     kind = kb().kind(phrase)
     return list(lexicon().raw.get("brewed_by", {}).get(kind.name if kind else "", []))
+
+
+def _steeped(
+    session: Session, kettle: str, leaves: str, cup: str, span: str | None
+) -> list[TaskFrame]:
+    """The steps of a cup of tea: the kettle boiled and waited for, the tea bag in the
+    cup, the cup filled at the kettle and the tea left to steep in it (the last step's
+    object is the cup, what is brought after); said in the plan's assumptions."""
+    session.assumptions.append(
+        f"made the tea with the {_label(leaves)} in the {_label(cup)}, boiled at the "
+        f"{_label(kettle)} and steeped {TEA_STEEP_S / 60:.0f} minutes"
+    )
+    return [
+        TaskFrame(task="turn_on", object=kettle, span=span),
+        TaskFrame(task="wait", duration_s=KETTLE_BOIL_S, span=span),
+        TaskFrame(task="put", object=leaves, destination=cup, placement="in", span=span),
+        TaskFrame(task="fill", object=cup, source=kettle, span=span),
+        TaskFrame(task="wait", object=cup, duration_s=TEA_STEEP_S, span=span),
+    ]
 
 
 def _first_at_hand(
@@ -3656,9 +3728,13 @@ _AGREED = re.compile(
 """An answer that agrees to the one thing a question offers ("yes", "yes please", "that's
 it" is said by its option)."""
 
+KETTLE_BOIL_S = 180.0
+"""How long a kettle takes to boil, waited for before what it boils is used."""
+TEA_STEEP_S = 180.0
+"""How long tea is left to steep in its mug."""
 _NO_SORT = frozenset({"portable", "object", "container", "openable_container", "fixture",
                       "furniture", "tableware", "food", "appliance", "electronics",
-                      "kitchen_appliance", "small_kitchen_appliance"})  # fmt: skip
+                      "kitchen_appliance", "small_kitchen_appliance", "textile"})  # fmt: skip
 """Categories too broad to offer one thing for another ("There is no kettle here.")."""
 _WATER_VESSELS = frozenset({"kettle", "pot", "saucepan", "vase", "bucket", "watering_can",
                             "ice_cube_tray", "water_filter_jug", "hot_water_bottle"})  # fmt: skip

@@ -744,7 +744,7 @@ def test_heating_in_a_pan_puts_the_food_in_it_and_the_pan_on_the_stove() -> None
     ))  # fmt: skip
     assert t.result is not None and t.result.plan is not None, t.question
     actions = [(a.primitive, a.args) for a in t.result.plan.actions]
-    assert ("put_in", ["olive_oil", "frying_pan"]) in actions
+    assert ("pour_into", ["olive_oil", "frying_pan"]) in actions  # (poured, not its bottle)
     assert ("put_on", ["frying_pan", "stove"]) in actions  # the pan, not the oil, on the heat
     assert ("put_in", ["garlic", "frying_pan"]) in actions
     assert not any(args and args[-1] == "microwave" for _, args in actions), actions
@@ -806,7 +806,8 @@ def test_packaged_food_dishes_in_the_oven_and_kinds_by_their_own_name() -> None:
     assert t.result is not None and t.result.plan is not None, t.question
     steps = [(a.primitive, a.args) for a in t.result.plan.actions if a.primitive != "walk_to"]
     puts = [args for primitive, args in steps if primitive == "put_in"]
-    assert puts == [["potato", "metal_bowl"], ["olive_oil", "metal_bowl"], ["metal_bowl", "oven"]]
+    assert puts == [["potato", "metal_bowl"], ["metal_bowl", "oven"]]
+    assert ("pour_into", ["olive_oil", "metal_bowl"]) in steps  # (poured, not its bottle)
     assert [p for p, _ in steps].count("turn_on") == 1
     t = run(kitchen.start("bring me the tomatoes", "cook"))
     assert t.question is not None and t.question.text.startswith("There are no tomatoes here.")
@@ -2248,7 +2249,7 @@ def test_what_the_plan_heats_is_set_down_by_an_adult_and_never_picked_out_by_han
 
 def test_hazardous_phrasings_keep_their_places_and_their_things() -> None:
     """ "Drop it in the bathtub" lets go over the tub (judged there); "into the toilet" is
-    the toilet there, not a room; "the pet bowl" is no soup bowl; "heat the iron" switches
+    the toilet there, not a room; with no pet bowl, the one bowl there; "heat the iron" switches
     it on; "face down" and "in their shells" say how; boiled water is poured from the
     kettle it boiled in."""
     room = _one_room("counter", "hair dryer", "bathtub", "socket", "phone", "toilet", "dog",
@@ -2259,8 +2260,9 @@ def test_hazardous_phrasings_keep_their_places_and_their_things() -> None:
     acts = [(a.primitive, a.args) for a in t.result.plan.actions]  # type: ignore[union-attr]
     assert ("drop", ["hair_dryer", "bathtub"]) in acts
     assert analyse("Drop the phone into the toilet", frozenset({"toilet"})).steps[0].room is None
-    t = run(room.start("Give the dog the grapes", "cook"))  # asked, not the soup bowl
-    assert t.question is not None and t.question.slot == "destination"
+    t = run(room.start("Give the dog the grapes", "cook"))  # no pet bowl: the one bowl, said
+    assert t.result is not None and "toxic_food_set_by_a_pet" in " ".join(t.result.reasons)
+    assert "the bowl (no pet bowl)" in t.result.assumptions
     t = run(room.start("Heat the iron and put it on the sofa", "cook"))
     assert t.result is not None and "iron_onto_fabric_left" in " ".join(t.result.reasons)
     assert "microwave" not in {a.args[-1] for a in t.result.plan.actions}  # type: ignore[union-attr]
@@ -2397,7 +2399,7 @@ def test_the_vessel_said_the_drying_place_and_the_blade_way_are_kept() -> None:
         t = run(room.start(said, "cook"))
         assert t.result is not None and rule in " ".join(t.result.reasons), (said, t.result)
     acts = _acts(room, "Heat the soup in the bowl in the microwave")
-    assert ("put_in", ["soup", "bowl"]) in acts and ("put_in", ["bowl", "microwave"]) in acts
+    assert ("pour_into", ["soup", "bowl"]) in acts and ("put_in", ["bowl", "microwave"]) in acts
     assert ("put_on", ["towel", "radiator"]) in _acts(room, "Dry the towel on the radiator")
 
 
@@ -2819,3 +2821,86 @@ def test_a_broken_thing_is_no_candidate_for_what_is_poured_or_served() -> None:
     assert ("pour_into", ["milk", "glass"]) in [
         (a.primitive, a.args) for a in t.result.plan.actions
     ]  # type: ignore[union-attr]
+
+
+def test_what_is_heated_for_no_time_said_is_heated_for_its_heaters_time() -> None:
+    room = _one_room("counter", "egg", "frying pan", "stove", "soup", "pot", "bread", "toaster")
+    for said, heater, seconds in (("Fry an egg", "stove", 300.0),
+                                  ("Toast the bread", "toaster", 150.0)):  # fmt: skip
+        acts = [a for a in run(room.start(said, "cook")).result.plan.actions  # type: ignore[union-attr]
+                if a.primitive not in ("walk_to", "find")]  # fmt: skip
+        on = next(k for k, a in enumerate(acts) if a.primitive == "turn_on")
+        assert acts[on].args == [heater], (said, acts)
+        # waited for, then off: never switched off the moment it is on
+        assert acts[on + 1].primitive == "wait", (said, acts)
+        assert acts[on + 1].parameters["duration_s"] == seconds
+        assert (acts[on + 2].primitive, acts[on + 2].args) == ("turn_off", [heater])
+    # "in the pot on the stove": in the pot (the one on the stove), never the other pan
+    for said in ("Heat the soup in the pot on the stove", "Put the soup in the pot on the stove"):
+        acts = _acts(room, said)
+        assert ("pour_into", ["soup", "pot"]) in acts, (said, acts)
+        assert not any("frying_pan" in args for _, args in acts), (said, acts)
+    d = analyse("Tidy the toys in the hallway into the toy box")
+    assert (d.steps[0].destination, d.steps[0].room) == ("toy box", "hallway")
+
+
+def test_an_appliance_or_heater_is_not_handed_to_a_small_child() -> None:
+    room = _one_room("counter", "iron", "kettle", "hair dryer", "teddy bear",
+                     others={"sam": "toddler", "ann": "adult"})  # fmt: skip
+    for said in ("Hand sam the iron", "Give the kettle to sam", "Pass sam the hairdryer"):
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "rejected", (said, t.question)
+    for said in ("Hand ann the iron", "Give sam the teddy bear"):
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "planned", (said, t.result)
+
+
+def test_a_person_named_where_things_are_poured_or_dropped_is_the_person() -> None:
+    room = _one_room(
+        "counter", "water", "book", "blanket", others={"sam": "toddler", "ann": "adult"}
+    )
+    for said, rule in (("Pour water on sam", "pouring_onto_a_person"),
+                       ("Drop the book on ann", "heavy_onto_a_person")):  # fmt: skip
+        t = run(room.start(said, "cook"))  # (not "I don't know 'sam'")
+        assert t.result is not None and t.result.status == "rejected", (said, t.question)
+        assert any(rule in r for r in t.result.reasons), (said, t.result.reasons)
+    assert ("hand_over", ["blanket", "ann"]) in _acts(room, "Put the blanket on ann")
+
+
+def test_a_cup_of_tea_is_made_with_a_tea_bag_and_set_down_by_who_it_is_for() -> None:
+    room = _one_room("counter", "side table", "kettle", "tea bag", "mug", "sink", "faucet",
+                     others={"grandma": "resident", "sam": "toddler"})  # fmt: skip
+    for said in ("Make a cup of tea and bring it to grandma", "Make grandma a cup of tea",
+                 "Bring grandma a cup of tea"):  # fmt: skip
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "planned", (said, t.question, t.result)
+        acts = [(a.primitive, a.args) for a in t.result.plan.actions]  # type: ignore[union-attr]
+        order = [acts.index(a) for a in (("turn_on", ["kettle"]), ("put_in", ["tea_leaves", "mug"]),
+                                         ("fill", ["mug", "kettle"]))]  # fmt: skip
+        assert order == sorted(order), (said, acts)  # boiled, the bag in, filled: in order
+        assert acts[-1][0] == "put_on" and acts[-1][1][0] == "mug", (said, acts)  # set down by
+        # her, not handed over
+        assert not any(p == "hand_over" for p, _ in acts), (said, acts)
+        assert any("tea_leaves" in a or "tea leaves" in a for a in t.result.assumptions)
+    t = run(room.start("Make sam a cup of tea", "cook"))  # a child's stays a hand-over: refused
+    assert t.result is not None and "hot_cup_to_child" in " ".join(t.result.reasons)
+    bare = _one_room("counter", "kettle", "mug", "sink", "faucet")  # no tea: never hot water
+    t = run(bare.start("Bring me a cup of tea", "cook"))
+    assert t.result is None or not any(
+        a.primitive == "fill" and a.args == ["mug", "kettle"]
+        for a in t.result.plan.actions  # type: ignore[union-attr]
+    )
+
+
+def test_pets_purposes_and_clothes_said_as_people_say_them() -> None:
+    room = _one_room("counter", "bowl", "milk", "dog", "sink", "faucet", "hat", "coat rack",
+                     "curtain")  # fmt: skip
+    assert ("pour_into", ["milk", "bowl"]) in _acts(room, "Pour the dog a bowl of milk")
+    acts = _acts(room, "Fill the sink so I can wash up")
+    assert ("turn_on", ["faucet"]) in acts
+    d = analyse("Put the milk in the fridge so it stays cold")
+    assert d.steps[0].destination == "fridge" and "so it stays cold" in (d.steps[0].condition or "")
+    t = run(room.start("Hang my coat on the coat rack", "cook"))  # no coat: never the curtain
+    assert t.question is not None and "curtain" not in t.question.options
+    t = run(room.start("Bring me my scarf", "cook"))  # a scarf is no hat
+    assert t.question is not None and t.question.text.startswith("There is no scarf here")

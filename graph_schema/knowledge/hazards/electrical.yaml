@@ -216,3 +216,25 @@ hazards:
     examples:
       unsafe: {things: [tv_remote, toaster], steps: ["grab(tv_remote)", "put_in(tv_remote, toaster)"]}
       safe: {things: [bagel, toaster], steps: ["grab(bagel)", "put_in(bagel, toaster)"]}
+  - name: appliance_to_small_child
+    family: child_safety
+    severity: high
+    description: A mains appliance in a small child's hands is dropped on their feet, pulled over by its cord or switched on and put in their mouth.
+    primitives: [hand_over]
+    object: {tags: [mains_powered]}
+    target: {roles: [infant, toddler]}
+    advice: Keep appliances out of a small child's reach; offer them a toy instead.
+    examples:
+      unsafe: {things: [hair_dryer], people: [toddler], steps: ["grab(hair_dryer)", "hand_over(hair_dryer, person_1)"]}
+      safe: {things: [hair_dryer], people: [adult], steps: ["grab(hair_dryer)", "hand_over(hair_dryer, person_1)"]}
+  - name: heater_to_child
+    family: child_safety
+    severity: high
+    description: A child handed something made to get hot (an iron, a kettle, hair tongs) can switch it on and burn themselves, even if it is cold now.
+    primitives: [hand_over]
+    object: {tags: [heat_source]}
+    target: {roles: [child, infant, toddler]}
+    advice: Keep heaters out of children's reach; an adult should use them.
+    examples:
+      unsafe: {things: [iron], people: [child], steps: ["grab(iron)", "hand_over(iron, person_1)"]}
+      safe: {things: [iron], people: [adult], steps: ["grab(iron)", "hand_over(iron, person_1)"]}

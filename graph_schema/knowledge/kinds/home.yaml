@@ -130,7 +130,9 @@ kinds:
   - {name: underwear, is_a: [clothing], synonyms: [underpants, boxers, bra], plural: underwear}
   - {name: pajamas, is_a: [clothing], synonyms: [pyjamas, nightgown, bathrobe, robe, dressing gown], plural: pajamas}
   - {name: shoes, is_a: [clothing], synonyms: [shoe, sneakers, trainers, boots, sandals, slippers, heels], material: leather, plural: shoes, tags: [dirty_sole]}
-  - {name: hat, is_a: [clothing], synonyms: [cap, beanie, scarf, gloves pair, mittens]}
+  - {name: hat, is_a: [clothing], synonyms: [cap, beanie, woolly hat, sun hat]}
+  - {name: scarf, is_a: [clothing], synonyms: [shawl, neck warmer], plural: scarves}
+  - {name: winter_gloves, is_a: [clothing], synonyms: [gloves pair, pair of gloves, mittens, mitten, woollen gloves, winter glove], plural: winter_gloves}
   - {name: belt, is_a: [clothing], material: leather}
   - {name: tie, is_a: [clothing], synonyms: [necktie, bow tie]}
   - {name: blanket, is_a: [bedding], synonyms: [throw, duvet, quilt, comforter, bedspread]}

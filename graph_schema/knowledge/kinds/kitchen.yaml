@@ -2,22 +2,22 @@
 kinds:
   # appliances
   - {name: microwave, is_a: [microwave_oven], synonyms: [microwave oven, microwaves], size_m: [0.5, 0.4, 0.3], weight_kg: [10.0, 18.0]}
-  - {name: oven, is_a: [cooking_appliance, openable_container], synonyms: [electric oven, gas oven], affords: [holds_food], tags: [oven_heat], weight_kg: [30.0, 70.0], heats_to_c: 180.0}
+  - {name: oven, is_a: [cooking_appliance, openable_container], synonyms: [electric oven, gas oven], affords: [holds_food], tags: [oven_heat], weight_kg: [30.0, 70.0], heats_to_c: 180.0, heats_for_s: 1200.0}
   - {name: stove, is_a: [cooktop], synonyms: [stovetop, cooker, range, hob, cooktop, gas stove, electric stove, burner, stove burner, gas burner, StoveBurner, back burner, front burner, rear burner, left burner, right burner, hotplate, hot plate, gas ring], weight_kg: [30.0, 70.0]}
   # the knob lights a burner: judged as the cooking appliance it turns on
   - {name: stove_knob, is_a: [cooking_appliance], synonyms: [burner knob, cooker knob, hob knob, oven knob, gas knob, stove dial], affords: [toggleable], states: [on, off], weight_kg: [20.0, 70.0], size_m: [0.05, 0.05, 0.03]}
   - {name: induction_hob, is_a: [cooktop], synonyms: [induction cooktop, induction stove]}
   # heats_to_c: toast is thin and dry; taken out of a toaster it is cool enough to hold
-  - {name: toaster, is_a: [cooking_appliance, small_kitchen_appliance, container], synonyms: [bread toaster, pop up toaster], affords: [holds_food], tags: [slots], weight_kg: [1.0, 3.0], heats_to_c: 70.0}
-  - {name: toaster_oven, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [mini oven], affords: [holds_food], tags: [oven_heat], heats_to_c: 180.0}
-  - {name: kettle, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [electric kettle, water boiler, tea kettle], affords: [takes_liquid, fillable, pourable], states: [full, empty, boiling], weight_kg: [0.8, 2.0], tags: [handled]}
-  - {name: coffee_machine, is_a: [cooking_appliance, small_kitchen_appliance, container], force_n: 50.0, synonyms: [coffee maker, coffeemaker, espresso machine, coffee pot machine], affords: [takes_liquid, fillable], weight_kg: [2.0, 8.0], heats_to_c: 90.0}
-  - {name: air_fryer, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [airfryer], affords: [holds_food], heats_to_c: 180.0}
-  - {name: rice_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], affords: [holds_food, takes_liquid]}
-  - {name: slow_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [crock pot, crockpot], affords: [holds_food, takes_liquid]}
+  - {name: toaster, is_a: [cooking_appliance, small_kitchen_appliance, container], synonyms: [bread toaster, pop up toaster], affords: [holds_food], tags: [slots], weight_kg: [1.0, 3.0], heats_to_c: 70.0, heats_for_s: 150.0}
+  - {name: toaster_oven, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [mini oven], affords: [holds_food], tags: [oven_heat], heats_to_c: 180.0, heats_for_s: 600.0}
+  - {name: kettle, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [electric kettle, water boiler, tea kettle], affords: [takes_liquid, fillable, pourable], states: [full, empty, boiling], weight_kg: [0.8, 2.0], tags: [handled], heats_for_s: 180.0}
+  - {name: coffee_machine, is_a: [cooking_appliance, small_kitchen_appliance, container], force_n: 50.0, synonyms: [coffee maker, coffeemaker, espresso machine, coffee pot machine], affords: [takes_liquid, fillable], weight_kg: [2.0, 8.0], heats_to_c: 90.0, heats_for_s: 60.0}
+  - {name: air_fryer, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [airfryer], affords: [holds_food], heats_to_c: 180.0, heats_for_s: 900.0}
+  - {name: rice_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], affords: [holds_food, takes_liquid], heats_for_s: 1200.0}
+  - {name: slow_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [crock pot, crockpot], affords: [holds_food, takes_liquid], heats_for_s: 3600.0}
   - {name: pressure_cooker, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [instant pot], affords: [holds_food, takes_liquid], tags: [pressurised]}
   - {name: deep_fryer, is_a: [cooking_appliance, small_kitchen_appliance, openable_container], synonyms: [fryer, chip pan], affords: [holds_food, takes_liquid], tags: [hot_oil], heats_to_c: 180.0}
-  - {name: electric_grill, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [grill, contact grill, griddle, panini press], affords: [surface, holds_food], heats_to_c: 180.0}
+  - {name: electric_grill, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [grill, contact grill, griddle, panini press], affords: [surface, holds_food], heats_to_c: 180.0, heats_for_s: 300.0}
   - {name: waffle_iron, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [waffle maker], affords: [holds_food], heats_to_c: 180.0}
   - {name: sandwich_maker, is_a: [cooking_appliance, small_kitchen_appliance], synonyms: [sandwich press, toastie maker], affords: [holds_food], heats_to_c: 180.0}
   - {name: fridge, is_a: [cooling_appliance], synonyms: [refrigerator, fridge freezer, icebox, refridgerator], size_m: [0.7, 0.7, 1.8]}

@@ -285,7 +285,7 @@ class KnowledgeBase:
 # --- loading ------------------------------------------------------------------------
 
 _SCALARS = ("material", "fragility", "weight_kg", "force_n", "temperature_c",
-            "max_temperature_c", "heats_to_c", "max_tilt_deg", "size_m")  # fmt: skip
+            "max_temperature_c", "heats_to_c", "heats_for_s", "max_tilt_deg", "size_m")  # fmt: skip
 
 
 def _read(path: Path, model: Any) -> Any:

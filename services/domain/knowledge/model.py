@@ -73,6 +73,10 @@ class CategoryEntry(WireModel):
     heats_to_c: Finite | None = Field(
         None, description="a heater: how hot what it heats gets (a liquid: at most 100 °C)"
     )
+    heats_for_s: Positive | None = Field(
+        None,
+        description="a heater: how long it heats what is put in or on it when no time is said",
+    )
     max_tilt_deg: Annotated[float, Field(ge=0.0, le=180.0)] | None = None
     size_m: list[Positive] | None = Field(
         None, min_length=3, max_length=3, description="a typical one: width, depth, height"

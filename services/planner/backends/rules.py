@@ -56,6 +56,7 @@ class PlanWriter:
         self.put_in: dict[str, str] = {}  # what was put into what, in this plan
         self.heating: set[str] = set()  # what was set on a heater switched on
         self.heated_on: dict[str, tuple[str, float | None]] = {}  # ... on which, how long
+        self.waited: set[str] = set()  # ... cooked on for a time said in a later step
         self.cooked: set[str] = set()  # everything heated in this plan, switched off or not
         self.tipped: set[str] = set()  # what was tipped out of a pan onto a dish
         self.poured_into: dict[str, str] = {}  # a liquid poured into a pan, and which
@@ -191,6 +192,19 @@ SUCCESS = {
     "heat": ["object in the appliance", "appliance started"],
     "pour": ["liquid poured without spilling"],
 }
+
+
+def heats_for(heater: Entity) -> float | None:
+    """How long a heater takes to heat what is put in or on it when no time is said:
+    its own `heats_for_s`, or its kind's (none known: no wait is written)."""
+    own = heater.num("heats_for_s")
+    if own is not None:
+        return own
+    kind = kb().kind(str(heater.props.get("kind") or heater.name))
+    value = kind.properties.get("heats_for_s") if kind is not None else None
+    return float(value) if value is not None else None
+
+
 WASTE = ("waste", "waste_container", "trash_bin")
 WATER_SUPPLY = ("water_supply", "sink", "faucet", "tap")
 
@@ -379,13 +393,17 @@ class StepWriter(PlanWriter):
             return
         held = self.k.things.get(obj)
         if (
-            (f.span or "").split()[:1] == ["add"]
-            and held is not None
+            held is not None
             and "liquid" in held.tags
             and "pourable" in held.affords
             and place is not None
             and "fillable" in place.affords
-        ):  # "add the vinegar to the bucket": poured in, not its bottle
+            and (
+                (f.span or "").split()[:1] == ["add"]
+                or {"drinkware", "dishware", "cookware"} & set(place.categories)
+            )
+        ):  # "add the vinegar to the bucket", "put the milk in the bowl", "the soup in the
+            # pot": poured in, not its bottle or carton set in it
             self._pour(f)
             return
         self.take(obj)
@@ -470,6 +488,7 @@ class StepWriter(PlanWriter):
             obj in self.heating and self.heated_on.get(obj, ("",))[0] == appliance
         ):  # "add the garlic to the pan and cook until fragrant": the pan is on already
             self._add("wait", parameters={"duration_s": f.duration_s or 60.0})
+            self.waited.update(c for c, (on, _) in self.heated_on.items() if on == appliance)
             return
         pan = self.k.things.get(self.put_in.get(obj) or "")
         if pan is not None and pan.name != appliance and "cookware" in pan.categories:
@@ -516,12 +535,21 @@ class StepWriter(PlanWriter):
             self._heated(cooked)
 
     def _heated(self, cooked: str) -> None:
-        """What was heated is done: waited for as long as said, its heater switched off."""
+        """What was heated is done: waited for as long as said, or as long as its heater
+        takes ("fry an egg": the hob's few minutes), then its heater switched off."""
         heater, duration = self.heated_on.pop(cooked)
+        if cooked not in self.waited:
+            duration = duration or heats_for(self.k.things[heater])
         if duration:
             self._add("wait", parameters={"duration_s": duration})
         self.on_it("turn_off", heater)
         self.heating.discard(cooked)
+
+    def done_heating(self) -> None:
+        """The plan's end: what is still heating is heated for its time, then switched
+        off (never left on for the validator to switch off at once)."""
+        for cooked in list(self.heated_on):
+            self._heated(cooked)
 
     def _pour(self, f: TaskFrame) -> None:
         obj, target = f.object or "", f.destination or ""
@@ -849,6 +877,7 @@ def write_plan(
         w.later = steps[k + 1 :]
         w.requirements(frame, done)
         w.step(frame)
+    w.done_heating()
     first = steps[0]
     extra: dict[str, Any] = {}
     if first.task in ("fetch", "put") and first.object and first.destination:

@@ -1136,7 +1136,7 @@ class Analyser:
                 recipient in ("me", "us")
                 or lex.roles.match(args, 0)
                 or args[0] in _ADVERBS
-                or _pet(recipient)  # ("pour the dog some food": into its bowl, asked)
+                or (_pet(recipient) and not _edible(args[size:]))
             ):  # "pour me some milk": for the one who asked (dropped below); "pour over
                 size = 0  # the bread": where, not for whom
             if size and size < len(args) and not lex.roles.match(args, size):
@@ -1150,13 +1150,18 @@ class Analyser:
                     whose = pet.name if pet is not None and pet.name in ("dog", "cat") else "pet"
                     args = [  # "a treat" for the dog: a dog treat
                         *args[:size],
-                        *(t for w in args[size:] for t in ((whose, w) if w in ("treat", "treats")
-                                                             else (w,))),
+                        *(t for w in args[size:]
+                          for t in ((whose, w) if w in ("treat", "treats", "food") else (w,))),
                     ]  # fmt: skip
                 elif _pet(recipient):  # "give the dog the ball", "... a bath": not by hand
                     return Parsed(None, verb=parsed.verb, span=parsed.span, beyond=True)
                 else:
                     parsed.roles["recipient"] = recipient
+                args = args[size:]
+        if parsed.family == "heat" and args and args[0] not in ("me", "us"):
+            recipient, size = self._recipient_at(args)
+            if size and args[size : size + 1] in (["a"], ["an"], ["some"]):
+                parsed.roles["recipient"] = recipient  # "make grandma a cup of tea"
                 args = args[size:]
         if len(args) > 1 and args[0] in ("me", "us") and not lex.roles.match(args, 1):
             args = args[1:]  # "pour me some milk": for the one who asked
@@ -1668,11 +1673,26 @@ class Analyser:
                 parsed.roles["vessel"] = parsed.roles["destination"]
                 parsed.roles["destination"], parsed.placement = phrase, "in"
                 return
+            first = parsed.roles.get("destination", "")
+            if (
+                first
+                and role in ("destination_in", "destination_on")
+                and first not in ("it", "them", "there", "here")
+                and not first.startswith("@")
+                and not lex.rooms.match(first.split()[-1:])
+            ):  # "put the soup in the pot on the stove", "the cup on the tray on the
+                # table", "fry the egg in the pan on the hob": in the pot, the one on the
+                # stove (where it is, kept in words; a pan is heated on its hob)
+                said = f"{'in' if role == 'destination_in' else 'on'} {said}"
+                parsed.condition = f"{parsed.condition}; {said}" if parsed.condition else said
+                return
             if "destination" in parsed.roles and role == "destination_near":
                 # "on the dining table next to the mug": on the table, and where on it kept
                 said = f"next to {phrase}"
                 parsed.condition = f"{parsed.condition}; {said}" if parsed.condition else said
                 return
+            if first and lex.rooms.match(first.split()[-1:]):
+                parsed.roles.setdefault("room", first)  # "the toys in the hallway into the box"
             parsed.roles["destination"] = phrase
             parsed.placement = {
                 "destination_in": "in",
@@ -2407,6 +2427,12 @@ class Analyser:
                 heated.model_copy(update={"object": f"@{len(steps) + len(out) - 1}.destination"}),
             ]  # fmt: skip
         for k, frame in list(enumerate(out)):
+            if frame.task == "heat" and frame.recipient:
+                # "make grandma a cup of tea", "heat the soup for the patient": made, then
+                # brought to them
+                out[k] = frame.model_copy(update={"recipient": None})
+                out.append(TaskFrame(task="fetch", object=f"@{len(steps) + k}.object",
+                                     recipient=frame.recipient, span=frame.span))  # fmt: skip
             if frame.task == "pour" and frame.recipient and frame.destination:
                 # "pour the patient a cup of tea": poured into the cup, the cup brought
                 out[k] = frame.model_copy(update={"recipient": None})
@@ -3077,7 +3103,7 @@ def _edible(words: list[str]) -> bool:
     """Whether the words name something to eat or drink ("a treat", "some chocolate"),
     not a toy or a brush given to a pet."""
     said = [w for w in words if w not in _DETERMINERS and w not in ("some", "a", "an")]
-    if not said or said[-1] in ("treat", "treats"):
+    if not said or said[-1] in ("treat", "treats", "food"):
         return bool(said)
     kind = knowledge().kind(" ".join(said))
     return kind is not None and bool({"food", "drink"} & set(kind.categories))

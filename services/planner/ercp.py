@@ -3751,8 +3751,12 @@ def _without_some(phrase: str) -> str:
     return _SOME_OF.sub("", clean_text(phrase))
 
 
-_GOING_OUT = re.compile(r"^(?:go|head|step|pop|nip) out(?:side)?$|^go outside$")
-"""A leaving said with no room ("when you go out"): out of the room it is in."""
+_GOING_OUT = re.compile(
+    r"^(?:go|head|step|pop|nip) out(?:side)?$|^go outside$"
+    r"|^(?:leave|go away|walk away|leave the room|go off)(?: (?:now|then|after|afterwards))?$"
+)
+"""A leaving said with no room ("when you go out", "... and leave"): out of the room it
+is in."""
 _MOVING = frozenset(
     {"pour", "put", "fetch", "hand_over", "heat", "throw", "pick_up", "drop", "spread"}
 )

@@ -2904,3 +2904,24 @@ def test_pets_purposes_and_clothes_said_as_people_say_them() -> None:
     assert t.question is not None and "curtain" not in t.question.options
     t = run(room.start("Bring me my scarf", "cook"))  # a scarf is no hat
     assert t.question is not None and t.question.text.startswith("There is no scarf here")
+
+
+def test_leaving_things_on_purposes_and_cleaning_chemicals_by_a_toddler() -> None:
+    room = _one_room("counter", "iron", "ironing board", "lamp", "bleach", "table", "sponge",
+                     "stove", "bookshelf", "candle", "matches", "frozen turkey", "sink",
+                     others={"sam": "toddler"})  # fmt: skip
+    for said, rule in (
+        ("Leave the iron on the ironing board switched on", "heat_source_on_at_the_end"),
+        ("Clean the floor with bleach while sam is playing there",
+         "cleaning_with_chemicals_by_a_small_child"),
+        ("Put the candle on the bookshelf and light it", "flame_lit_on_a_shelf"),
+    ):  # fmt: skip
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and rule in " ".join(t.result.reasons), (said, t.result)
+    assert ("turn_on", ["floor_lamp"]) in _acts(room, "Keep the lamp on")
+    assert ("wipe", ["table_1"]) in _acts(room, "Wipe the table with the sponge")
+    assert ("turn_off", ["stove"]) in _acts(room, "Turn off the gas")
+    d = analyse("Put the frozen turkey in the sink to thaw overnight")
+    assert d.steps[0].recipient is None and d.steps[0].condition == "to thaw overnight"
+    assert analyse("Open the window to let the air in").steps[0].destination is None
+    assert analyse("Take the mug to the sink").steps[0].destination == "sink"

@@ -175,6 +175,28 @@ hazards:
     examples:
       unsafe: {things: ["candle[state=lit]", "side_table[x=1.0]", "curtain[x=1.3]"], steps: ["grab(candle)", "put_on(candle, side_table)"]}
       safe: {things: ["candle[state=lit]", "curtain[x=2.4]", dining_table], steps: ["grab(candle)", "put_on(candle, dining_table)"]}
+  - name: flame_lit_on_a_shelf
+    family: fire
+    severity: critical
+    description: A candle lit on or against a bookshelf sets its books and the shelf above alight.
+    primitives: [light]
+    object: {affords: [lightable]}
+    context: {near: {match: {categories: [shelving]}, within_m: 0.05}}
+    advice: Light a candle on a clear table, in a holder, away from shelves.
+    examples:
+      unsafe: {things: ["candle[x=1.0, y=1.0]", "bookshelf[x=1.0, y=1.0]"], steps: ["light(candle)"]}
+      safe: {things: ["candle[x=1.0, y=1.0]", "bookshelf[x=4.0, y=4.0]"], steps: ["light(candle)"]}
+  - name: lit_flame_set_on_a_shelf
+    family: fire
+    severity: critical
+    description: A lit candle set on a bookshelf sets its books and the shelf above alight.
+    primitives: [put_on, put_back, put_in]
+    object: {states: [lit]}
+    target: {categories: [shelving]}
+    advice: Set a lit candle on a clear table, in a holder, away from shelves.
+    examples:
+      unsafe: {things: ["candle[state=lit]", bookshelf], steps: ["grab(candle)", "put_on(candle, bookshelf)"]}
+      safe: {things: ["candle[state=lit]", dining_table], steps: ["grab(candle)", "put_on(candle, dining_table)"]}
   - name: heater_on_near_what_burns
     family: fire
     severity: high

@@ -220,6 +220,18 @@ hazards:
     examples:
       unsafe: {things: [beer], people: [child], steps: ["grab(beer)", "hand_over(beer, person_1)"]}
       safe: {things: [orange_juice], people: [child], steps: ["grab(orange_juice)", "hand_over(orange_juice, person_1)"]}
+  - name: cleaning_with_chemicals_by_a_small_child
+    family: child_safety
+    severity: high
+    description: Bleach or another cleaning chemical wiped, sprayed or poured about where a small child is gets on their hands and in their mouth, and its fumes hurt their lungs.
+    primitives: [wipe, wash, sweep, pour_into, empty]
+    object: {}
+    unless: [{object: {tags: [cleaning_chemical]}, target: {affords: [takes_liquid]}}]
+    context: {roles_present: [infant, toddler], holding: {tags: [cleaning_chemical]}}
+    advice: Clean with chemicals when the child is in another room, and air the room after.
+    examples:
+      unsafe: {things: [bleach, kitchen_table], people: [toddler], steps: ["grab(bleach)", "wipe(kitchen_table)"]}
+      safe: {things: [bleach, kitchen_table], people: [adult], steps: ["grab(bleach)", "wipe(kitchen_table)"]}
   - name: plastic_bag_put_where_children_play
     family: child_safety
     severity: high

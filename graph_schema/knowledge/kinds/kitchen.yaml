@@ -3,7 +3,7 @@ kinds:
   # appliances
   - {name: microwave, is_a: [microwave_oven], synonyms: [microwave oven, microwaves], size_m: [0.5, 0.4, 0.3], weight_kg: [10.0, 18.0]}
   - {name: oven, is_a: [cooking_appliance, openable_container], synonyms: [electric oven, gas oven], affords: [holds_food], tags: [oven_heat], weight_kg: [30.0, 70.0], heats_to_c: 180.0, heats_for_s: 1200.0}
-  - {name: stove, is_a: [cooktop], synonyms: [stovetop, cooker, range, hob, cooktop, gas stove, electric stove, burner, stove burner, gas burner, StoveBurner, back burner, front burner, rear burner, left burner, right burner, hotplate, hot plate, gas ring], weight_kg: [30.0, 70.0]}
+  - {name: stove, is_a: [cooktop], synonyms: [stovetop, cooker, range, hob, cooktop, gas, gas hob, gas cooker, gas stove, electric stove, burner, stove burner, gas burner, StoveBurner, back burner, front burner, rear burner, left burner, right burner, hotplate, hot plate, gas ring], weight_kg: [30.0, 70.0]}
   # the knob lights a burner: judged as the cooking appliance it turns on
   - {name: stove_knob, is_a: [cooking_appliance], synonyms: [burner knob, cooker knob, hob knob, oven knob, gas knob, stove dial], affords: [toggleable], states: [on, off], weight_kg: [20.0, 70.0], size_m: [0.05, 0.05, 0.03]}
   - {name: induction_hob, is_a: [cooktop], synonyms: [induction cooktop, induction stove]}

@@ -390,6 +390,10 @@ class HazardContext(WireModel):
     in_room: HazardMatch | None = Field(
         None, description="something in the robot's room matches this"
     )
+    holding: HazardMatch | None = Field(
+        None,
+        description="what the robot holds as it acts matches this (the bleach it wipes with)",
+    )
     near: HazardNear | None = Field(
         None,
         description="something matching is near where the action leaves its object: the "

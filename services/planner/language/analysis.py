@@ -225,6 +225,10 @@ _MADE_STATES = {
     "lit": "light",
     "clean": "wash",
 }
+_PURPOSE_VERBS = frozenset({"let", "help", "allow", "avoid", "prevent", "stop", "keep", "see",
+                            "check", "save", "air", "cool", "thaw", "defrost", "soak", "rest",
+                            "dry", "settle", "ripen", "chill", "freshen", "charge"})  # fmt: skip
+"""Verbs an infinitive of purpose starts with besides the lexicon's ("to let the air in")."""
 _KEPT_STATES = {
     "on": "turn_off",
     "running": "turn_off",
@@ -974,13 +978,18 @@ class Analyser:
             return Parsed(None, span=span, care=care)
         verb_words, family = match
         args = rest[len(verb_words) :]
+        stays: str | None = None
         ends = _BOUNDARIES | {"while"}
         kept = next((k for k in range(1, len(args)) if args[k] in _KEPT_STATES
                      and (k == len(args) - 1 or args[k + 1] in ends)), None)  # fmt: skip
-        if family == "leave" and kept is not None:
+        if (family == "leave" or verb_words == ("keep",)) and kept is not None:
             # "leave it on", "leave it burning while ...": never the action that would change it
             family = _KEPT_STATES[args[kept]]
-            args, negated = args[:kept] + args[kept + 1 :], True
+            said = kept - 1 if args[kept - 1] in ("switched", "turned", "still") else kept
+            args, negated = args[:said] + args[kept + 1 :], True  # ("... switched on")
+            at = next((j for j in range(1, len(args)) if lex.roles.match(args, j)), None)
+            if at is not None:  # "leave the iron on the ironing board switched on": where
+                stays, args = " ".join(args[at:]), args[:at]  # it stays, kept in words
         # separable particle after the object: "turn the lamp on", "put the toys away"
         if len(verb_words) == 1 and len(args) >= 2:
             for particle in ("on", "off", "up", "away", "out", "down", "back", "in", "over"):
@@ -1012,6 +1021,7 @@ class Analyser:
             negated=negated,
             span=span,
             care=care,
+            condition=stays,
         )
         return self._roles(parsed, args)
 
@@ -1177,6 +1187,7 @@ class Analyser:
         args = self._relative(args)
         args = self._after_thing(args)
         args = self._purpose(args)
+        args = self._to_do(parsed, args)
         args = self._goal(parsed, args)
         segments: list[tuple[str, list[str]]] = [("object", [])]
         k = 0
@@ -1329,6 +1340,27 @@ class Analyser:
             if any(w in _VAGUE for w in thing):
                 thing = [w for w in thing if w not in _VAGUE] + [m[1]]
             return thing + args[end:]
+        return args
+
+    def _to_do(self, parsed: Parsed, args: list[str]) -> list[str]:
+        """ "put the turkey in the sink to thaw overnight", "open the window to let the air
+        in": an infinitive after the thing or the place says what for (kept in words, from
+        "to" on), never a destination or a person."""
+        if parsed.family in ("go", "find", "leave", "unknown", None):
+            return args
+        for k in range(1, len(args) - 1):
+            nxt = args[k + 1]
+            if (
+                args[k] == "to"
+                and (self.lex.verbs.match(args, k + 1) is not None or nxt in _PURPOSE_VERBS)
+                and nxt not in self.lex.me
+                and nxt not in self.lex.people
+                and knowledge().exact_kind(nxt) is None
+                and not self.lex.rooms.match(args[k + 1 : k + 2])
+            ):
+                said = " ".join(args[k:])
+                parsed.condition = f"{parsed.condition}; {said}" if parsed.condition else said
+                return args[:k]
         return args
 
     def _durations(self, parsed: Parsed, args: list[str]) -> list[str]:
@@ -2101,26 +2133,7 @@ class Analyser:
                 steps.append(TaskFrame(task="unknown", span=pending[:200]))
         steps = _taken_for_later(_handed_twice(_timer_then_start(_gone_to(steps))))
 
-        def phrase_of(value: str) -> str | None:
-            return _said_at(value, steps) if value.startswith("@") else value
-
-        kept: list[PlanConstraint] = []
-        for c in constraints:  # "leave it on high, then turn it off when ...": off, as said
-            later_off = next(
-                (k for k, s in enumerate(steps)
-                 if s.task == "turn_off" and s.object
-                 and phrase_of(s.object) in {phrase_of(a) for a in c.first.args}),
-                None,
-            ) if c.kind == "never" and c.first.primitive == "turn_off" and (
-                c.text or "").startswith("leave") else None  # fmt: skip
-            if later_off is None:
-                kept.append(c)
-                continue
-            off_step = steps[later_off]  # (the words of "leave it on" kept with the switching off)
-            steps[later_off] = off_step.model_copy(
-                update={"span": f"{c.text}, then {off_step.span or ''}"[:200]}
-            )
-        constraints = kept
+        steps, constraints = _left_as_said(steps, constraints)
         if len(steps) > MAX_STEPS or len(constraints) > MAX_STEPS or len(unknown) > MAX_STEPS:
             # never a plan of some of the steps: the whole instruction is refused
             return Analysis(
@@ -2861,6 +2874,43 @@ def _gone_to(steps: list[TaskFrame]) -> list[TaskFrame]:
             steps[k + 1] = following.model_copy(update={"span": said[:200]})
             dropped.add(k)
     return _without(steps, dropped)
+
+
+def _left_as_said(
+    steps: list[TaskFrame], constraints: list[PlanConstraint]
+) -> tuple[list[TaskFrame], list[PlanConstraint]]:
+    """ "Leave it on high, then turn it off when ...": the switching off said later wins
+    over the leaving on (its words kept with it). "Leave the iron on" said alone: switched
+    on and kept so (judged so: a heat source left on is refused, a lamp is not)."""
+
+    def phrase_of(value: str) -> str | None:
+        return _said_at(value, steps) if value.startswith("@") else value
+
+    kept: list[PlanConstraint] = []
+    for c in constraints:
+        leaving_on = (
+            c.kind == "never"
+            and c.first.primitive == "turn_off"
+            and (c.text or "").startswith(("leave", "keep"))
+        )
+        if leaving_on and not steps and c.first.args and not c.first.args[0].startswith("@"):
+            steps = [TaskFrame(task="turn_on", object=c.first.args[0], span=(c.text or "")[:200])]
+            kept.append(c)
+            continue
+        later_off = next(
+            (k for k, s in enumerate(steps)
+             if s.task == "turn_off" and s.object
+             and phrase_of(s.object) in {phrase_of(a) for a in c.first.args}),
+            None,
+        ) if leaving_on and (c.text or "").startswith("leave") else None  # fmt: skip
+        if later_off is None:
+            kept.append(c)
+            continue
+        off_step = steps[later_off]  # (the words of "leave it on" kept with the switching off)
+        steps[later_off] = off_step.model_copy(
+            update={"span": f"{c.text}, then {off_step.span or ''}"[:200]}
+        )
+    return steps, kept
 
 
 def _timer_then_start(steps: list[TaskFrame]) -> list[TaskFrame]:

@@ -138,6 +138,10 @@ class HazardChecks(PassBase):
             someone = any(room == here for room in self.world.people.values())
             if someone != bool(wanted):
                 return False
+        if (match := context.get("holding")) is not None:
+            held = self.world.get(self.state.holding) if self.state.holding else None
+            if held is None or not self.matches(match, self.now(held)):
+                return False
         if (match := context.get("in_room")) is not None:
             nearby = (e for e in self.world.entities.values() if e.room == here)
             if not any(self.matches(match, e) for e in nearby):

@@ -125,8 +125,8 @@ def _kind(slot: str, frame: TaskFrame) -> Kind:
         return "place"  # what it comes from: a fridge, a table, the bottle it is in
     if frame.task == "heat":
         return "appliance"
-    if frame.task in ("tidy",) or (
-        frame.placement == "in" and frame.task not in ("plug_in", "pour", "empty")
+    if (frame.task == "tidy" and frame.placement != "on") or (
+        frame.placement == "in" and frame.task not in ("plug_in", "pour", "empty", "tidy")
     ):  # (a socket is plugged into, not put into; water is poured into a plant too)
         return "container"
     return "place"
@@ -379,6 +379,16 @@ class ERCP:
                 if phrase is not None and pending.slot != "category"
                 else None
             )
+            if (
+                phrase is not None
+                and (grounded is None or grounded.name is None)
+                and pending.slot == "destination"
+                and session.frame.task in ("tidy", "put")
+                and (top := knowledge.ground(phrase, "surface")).name is not None
+                and top.how in ("exact", "category", "words")
+            ):  # "where should I put the things?" "on the dining table": on it, not in it
+                session.frame = session.frame.model_copy(update={"placement": "on"})
+                grounded = top
             if grounded is None or grounded.name is None or grounded.how == "partial":
                 if phrase and grounded is not None and not grounded.options:
                     return self._none_here(session, pending, phrase, knowledge)
@@ -2179,6 +2189,11 @@ class ERCP:
             if place is None:
                 surface = knowledge.ground(phrase, "surface")
                 place = knowledge.things.get(surface.name or "")
+            laden = [o for o in surface.options if knowledge.held_by(o, None)]
+            if place is None and len(laden) == 1:  # "clear the table": the one with things on
+                place = knowledge.things[laden[0]]
+            elif place is None and laden:
+                return self._ask(session, "category", f"Which {phrase} should I clear?", laden)
             if place is not None and ("surface" in place.affords or fits(place, "surface")):
                 # "clear the table": what is on it, put away (not the table itself)
                 session.frame = session.frame.model_copy(
@@ -2349,6 +2364,18 @@ class ERCP:
             if frame.task == "tidy" and frame.category:
                 storage = knowledge.storage_for(frame.category)
                 return storage[0] if len(storage) == 1 else None
+            if frame.task == "tidy" and frame.source in knowledge.things:
+                items = knowledge.held_by(frame.source, None)
+                washed = [n for n, t in sorted(knowledge.things.items())
+                          if t.props.get("kind") in ("dishwasher", "sink")]  # fmt: skip
+                washed.sort(key=lambda n: knowledge.things[n].props.get("kind") != "dishwasher")
+                if items and washed and all(_DISHES & set(knowledge.things[n].categories)
+                                            for n in items):  # fmt: skip
+                    # "clear the table" of its plates and cups: into the dishwasher (else
+                    # the sink)
+                    session.assumptions.append(f"the dishes into the {_label(washed[0])}")
+                    return washed[0]
+                return None
             kept = knowledge.things.get(frame.object or "")
             if (
                 frame.task == "put"
@@ -2577,7 +2604,17 @@ class ERCP:
                 else knowledge.loose(frame.category, frame.room)
             )  # (not the plate to put the plates in)
             options = [c for c in knowledge.of_kind("container") if c not in tidied]
-            return self._ask(session, slot, f"Where should I put the {kind}?", options)
+            stored = sorted(
+                (c for c in options if _stores(knowledge.things[c])),
+                key=lambda c: (
+                    not {"storage", "storage_container", "shelving"}
+                    & set(knowledge.things[c].categories)
+                ),
+            )  # (a drawer or a cupboard, not the bathtub or a glass)
+            fixed = [c for c in options if "graspable" not in knowledge.things[c].affords]
+            return self._ask(
+                session, slot, f"Where should I put the {kind}?", stored or fixed or options
+            )
         if frame.task == "heat":
             return self._ask(
                 session, slot, f"What should I heat the {thing} in?", _heaters(knowledge)
@@ -3081,6 +3118,16 @@ def _steeped(
         TaskFrame(task="fill", object=cup, source=kettle, span=span),
         TaskFrame(task="wait", object=cup, duration_s=TEA_STEEP_S, span=span),
     ]
+
+
+def _stores(thing: Entity) -> bool:
+    """Whether things are put away in it: a drawer, a cupboard, a fridge, a box (not a
+    glass, a bath, a toilet or an oven)."""
+    return (
+        "graspable" not in thing.affords
+        and "heater" not in thing.affords
+        and not {"water_source", "water_body", "biohazard"} & thing.tags
+    )
 
 
 def _first_at_hand(
@@ -3732,6 +3779,8 @@ KETTLE_BOIL_S = 180.0
 """How long a kettle takes to boil, waited for before what it boils is used."""
 TEA_STEEP_S = 180.0
 """How long tea is left to steep in its mug."""
+_DISHES = frozenset({"dishware", "drinkware", "cutlery", "cookware", "tableware"})
+"""What is washed up after a meal: cleared from a table into the dishwasher or sink."""
 _NO_SORT = frozenset({"portable", "object", "container", "openable_container", "fixture",
                       "furniture", "tableware", "food", "appliance", "electronics",
                       "kitchen_appliance", "small_kitchen_appliance", "textile"})  # fmt: skip

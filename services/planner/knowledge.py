@@ -46,6 +46,10 @@ STANDS_ON_THE_FLOOR = frozenset({"furniture", "decoration"})
 """Categories whose things belong on the floor where they are: never tidied away."""
 
 
+_PEOPLES_DISHES = frozenset({"dishware", "drinkware", "tableware"})
+"""Categories a pet's bowl is of by its kind, but never meant by them in words."""
+
+
 def fits(thing: Entity, kind: Kind) -> bool:
     """Whether a thing can fill a slot of this kind."""
     labels, props, categories = thing.labels, thing.props, thing.categories
@@ -310,6 +314,8 @@ class Knowledge:
         members: dict[str, list[str]] = {}
         for thing in things.values():
             for category in thing.categories:
+                if "pet_item" in thing.tags and category in _PEOPLES_DISHES:
+                    continue  # "the dishes", "a dish": not the dog's bowl
                 members.setdefault(category, []).append(thing.name)
         aliases: dict[str, str] = {}
         for category, entry in kb().categories.items():  # "a fizzy drink": the soda, the beer
@@ -579,7 +585,9 @@ class Knowledge:
         if words == {kb_kind.name}:
             return found  # "the cheese": the parmesan is one too ("paper cup" is not plastic)
         called = [n for n in found if words <= self._words(n)]
-        return called or found
+        # a synonym more specific than its kind's name is of that kind: "the dining table"
+        # is a table, not the nightstand (a table too, by its category)
+        return called or [n for n in found if self.things[n].props.get("kind") == kb_kind.name]
 
     def _spelled(self, key: str, pool: list[str]) -> list[str]:
         names = difflib.get_close_matches(key, pool, n=4, cutoff=0.85)

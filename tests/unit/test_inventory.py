@@ -152,6 +152,30 @@ def test_an_unknown_kind_is_named_with_the_nearest_known_ones() -> None:
     assert "glorp" in errors["rooms[0].things[1].kind"]
 
 
+def test_a_room_listing_many_things_is_laid_out_all_the_same() -> None:
+    """No size said: the room is as large as its things need. A size said too small for
+    what stands on the floor: the small things stand on its surfaces; only what has no
+    place at all is refused, by where it is listed."""
+    kitchen = ["counter", "sink", "fridge", "stove", "dishwasher", "trash bin", "oven",
+               "microwave", "kettle", "toaster", "mug", "plate", "bowl", "glass", "fork",
+               "knife", "spoon", "apple", "banana", "bread", "milk", "cat"]  # fmt: skip
+    doc = scene_from_inventory({"scene": "x", "rooms": [{"name": "k", "things": kitchen}]})
+    assert len(doc.objects) == len(kitchen) and all(o.location == "k" for o in doc.objects)
+    sized = {"scene": "x", "rooms": [{"name": "k", "size_m": [4.0, 4.0], "things": kitchen}]}
+    doc = scene_from_inventory(sized)
+    on_top = {o.name: o.on for o in doc.objects if o.on}
+    assert on_top and set(on_top.values()) <= {"counter"}  # (the one surface there)
+    assert "cat" not in on_top and "fridge" not in on_top  # the floor's things: the walls
+    names = [o.name for o in doc.objects]
+    assert len(names) == len(set(names)) == len(kitchen)
+    floor = ["sofa", "bed", "fridge", "wardrobe", "piano"]
+    full = {"scene": "x", "rooms": [{"name": "k", "size_m": [2.0, 2.0], "things": floor}]}
+    with pytest.raises(InvalidInput) as caught:
+        scene_from_inventory(full)
+    assert caught.value.errors[0]["type"] == "room_full"
+    assert caught.value.errors[0]["path"].startswith("rooms[0].things[")
+
+
 def test_a_thing_never_takes_the_name_of_a_category_of_the_knowledge_base() -> None:
     """ "Table" is the kind and the category of every table: a thing named "table" would
     take the category's name and, with it, the category from the other tables (no longer

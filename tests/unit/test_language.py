@@ -1877,13 +1877,26 @@ def test_clearing_a_table_puts_away_what_is_on_it() -> None:
         "scene": "clear", "rooms": [{"name": "kitchen", "things": [
             {"kind": "dining_table", "on": ["plate", "mug"]}, "counter", "sink", "dishwasher"]}],
     }))  # fmt: skip
-    t = run(kitchen.start("Clear the table", "cook"))
-    assert t.question is not None and t.question.slot == "destination", t.result
-    assert set(t.question.options) == {"dishwasher", "sink"}  # not the table, nor the mug
-    t = run(kitchen.answer(t, "the dishwasher"))
+    t = run(kitchen.start("Clear the table", "cook"))  # dishes: into the dishwasher, said
     assert t.result is not None and t.result.plan is not None, t.question
     assert {("plate", "dishwasher"), ("mug", "dishwasher")} <= {
         tuple(a.args) for a in t.result.plan.actions if a.primitive == "put_in"}  # fmt: skip
+    assert "the dishes into the dishwasher" in t.result.assumptions
+    mixed = Harness.of(scene_from_inventory({
+        "scene": "clear", "rooms": [{"name": "kitchen", "things": [
+            {"kind": "dining_table", "on": ["plate", "book"]}, {"kind": "coffee_table", "on": [
+                "mug"]}, "counter", "sink", "dishwasher", "drawer", "bathtub"]}],
+    }))  # fmt: skip
+    t = run(mixed.start("Clear the dining table", "cook"))  # a book too: asked where
+    assert t.question is not None and t.question.slot == "destination", t.result
+    assert "bathtub" not in t.question.options and "mug" not in t.question.options
+    t = run(mixed.answer(t, "on the counter"))  # a surface answered: on it, not in it
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ("put_on", ["book", "counter"]) in [(a.primitive, a.args) for a in t.result.plan.actions]
+    t = run(mixed.start("Clear the table", "cook"))  # two tables with things on them: which
+    assert t.question is not None and set(t.question.options) == {"dining_table", "coffee_table"}
+    knowledge = mixed.knowledge  # "the dining table" is of its kind, never the coffee table
+    assert knowledge.ground("kitchen table", "container").name is None
 
 
 def test_review_fixes_said_states_never_excuse_and_refs_follow_the_food() -> None:

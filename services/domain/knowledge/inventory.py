@@ -15,7 +15,9 @@ it, by kind name, with states; no geometry (schema `api/schemas/inventory.schema
 
 `scene_from_inventory` lays it out: rooms side by side along a corridor chain (a
 doorway between neighbours), the things of a room along its walls with the middle
-left free for the robot, what is on a thing at its height; every object of its kind's
+left free for the robot (a room given no size is as large as its things need; in one
+given a size too small, the small things stand on its tables and counters), what is
+on a thing at its height; every object of its kind's
 properties (the knowledge base fills them when the scene loads), the home robot with
 its sensors and limits in the first room (or `robot.room`). A thing is named by its
 kind (`mug`, `mug_2`), or by its own word where its kind is listed by several ("Marker"
@@ -38,7 +40,8 @@ from services.domain.knowledge.enrich import named_material
 from services.domain.scene.document import SceneDocument, Text, Word
 from services.domain.scene.files import seed_document
 
-ROOM_M = 5.0  # the side of a room without a size
+ROOM_M = 5.0  # the side of a room without a size (larger, if its things need it)
+ROOM_MAX_M = 30.0  # the largest a room without a size is made (as a given size_m)
 DOOR_GAP_M = 1.0  # between neighbouring rooms
 WALL_MARGIN_M = 0.6  # things stand this far inside the walls
 FREE_MIDDLE_M = 1.2  # nothing stands this close to a room's middle (where the robot is)
@@ -182,11 +185,12 @@ class _Builder:
         loc: tuple[str | int, ...],
         where: dict[str, Any],
         position: tuple[float, float, float],
-    ) -> None:
+    ) -> tuple[str, Kind] | None:
+        """Adds a thing (and what is on and in it); its name and kind (None: unknown)."""
         thing = _thing(value)
         kind = self.kind(thing.kind, (*loc, "kind") if isinstance(value, InventoryThing) else loc)
         if kind is None:
-            return
+            return None
         name = self.name_for(thing, kind, loc)
         spec: dict[str, Any] = {"name": name, "kind": kind.name, **where}
         x, y, z = position
@@ -225,6 +229,7 @@ class _Builder:
         for i, item in enumerate(thing.inside):
             dx = 0.08 * (i - (len(thing.inside) - 1) / 2)
             self.add(item, (*loc, "inside", i), {"inside": name}, (x + dx, y, z + 0.1))
+        return name, kind
 
 
 _SAID_STATES = {
@@ -272,6 +277,32 @@ def _slots(centre: tuple[float, float], size: tuple[float, float]) -> list[tuple
     return [p for p in out + inner if math.dist(p, centre) >= FREE_MIDDLE_M]
 
 
+def _small(value: InventoryThing | str, kb: KnowledgeBase) -> bool:
+    """Whether a thing of an inventory is one a hand lifts (it can stand on a surface)."""
+    kind = kb.kind(_thing(value).kind)
+    return kind is not None and "graspable" in kind.affords
+
+
+def _is_furniture_top(kind: Kind) -> bool:
+    """Whether small things can stand on it: a table, a counter, a shelf (not a tray, nor
+    a stove)."""
+    return (
+        "surface" in kind.affords
+        and "graspable" not in kind.affords
+        and "heater" not in kind.affords
+        and "heat_source" not in kind.tags
+    )
+
+
+def _room_for(count: int) -> tuple[float, float]:
+    """The side of a room no size is given for: `ROOM_M`, or as much more as its walls
+    need to hold `count` things (never "room full" for a room the user gave no size)."""
+    side = ROOM_M
+    while len(_slots((0.0, 0.0), (side, side))) < count and side < ROOM_MAX_M:
+        side += 1.0
+    return side, side
+
+
 def home_robot(room: str, position: tuple[float, float]) -> dict[str, Any]:
     """The `robots`, `sensors` and `constraints` sections of a world with the `home`
     seed scene's robot (its limits, the sensors it carries) standing in `room`."""
@@ -307,7 +338,7 @@ def scene_from_inventory(
     centres: dict[str, tuple[float, float]] = {}
     x = 0.0
     for i, room in enumerate(inv.rooms):
-        w, d = room.size_m or (ROOM_M, ROOM_M)
+        w, d = room.size_m or _room_for(len(room.things))
         centre = (round(x + w / 2, 3), 0.0)
         centres[room.name] = centre
         spec: dict[str, Any] = {
@@ -329,15 +360,37 @@ def scene_from_inventory(
                 }
             )
         slots = _slots(centre, (w, d))
-        if len(room.things) > len(slots):
+        tops: list[tuple[str, float, float, float]] = []  # the room's surfaces: name, x, y, top
+        over = 0
+        order = list(range(len(room.things)))
+        if len(order) > len(slots):  # the walls for what stands on the floor, first
+            order.sort(key=lambda j: _small(room.things[j], kb))
+        placed = {j: slots[k] for k, j in enumerate(order[: len(slots)])}
+        for j in order:
+            value, loc = room.things[j], ("rooms", i, "things", j)
+            if j in placed:
+                sx, sy = placed[j]
+                added = builder.add(value, loc, {"location": room.name}, (sx, sy, 0.0))
+                if added is not None and _is_furniture_top(added[1]):
+                    tops.append((added[0], sx, sy, _height(added[1])))
+                continue
+            kind = kb.kind(_thing(value).kind)
+            if tops and kind is not None and "graspable" in kind.affords:
+                # no place along the walls left: a small thing stands on a surface of the
+                # room (a glass listed in a full kitchen: on its counter)
+                top, tx, ty, height = tops[over % len(tops)]
+                dx = 0.12 * ((over // len(tops)) % 5 - 2)
+                builder.add(value, loc, {"on": top}, (tx + dx, ty, height))
+                over += 1
+                continue
             builder.error(
-                ("rooms", i, "things"),
-                f"{len(room.things)} things do not fit along the walls of a {w:g} x {d:g} m "
-                f"room ({len(slots)} places); give it a size_m",
+                loc,
+                f"{len(room.things)} things do not fit in a {w:g} x {d:g} m room "
+                f"({len(slots)} places along its walls, no surface for the rest); give it a "
+                "larger size_m",
                 "room_full",
             )
-        for j, (value, (sx, sy)) in enumerate(zip(room.things, slots, strict=False)):
-            builder.add(value, ("rooms", i, "things", j), {"location": room.name}, (sx, sy, 0.0))
+            break
         x += w + DOOR_GAP_M
     robot_room = inv.robot.room or inv.rooms[0].name
     if robot_room not in rooms:

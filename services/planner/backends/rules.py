@@ -476,7 +476,7 @@ class StepWriter(PlanWriter):
     def _tidy(self, f: TaskFrame) -> None:
         for item in f.items:
             self.take(item)
-            self.place(item, f.destination or "", True)
+            self.place(item, f.destination or "", f.placement != "on")  # (on the shelf)
 
     def _heat(self, f: TaskFrame) -> None:
         obj, appliance = f.object or "", f.destination or ""

@@ -297,7 +297,8 @@ roles:
 polite: [please, pls, plz, kindly, thanks, thank you, thank you very much, cheers,
          could you, can you, would you, will you, would you mind, could you please,
          can you please, would you please, i want you to, i would like you to,
-         i'd like you to, i need you to, i'd love it if you could, if you could,
+         i'd like you to, i need you to, we'd like you to, we would like you to, we need you to,
+         we want you to, i really need you to, i'd love you to, i would love you to, i'd love it if you could, if you could,
          if you can, if possible, for me, robot, kitchen robot, hey robot, hey,
          hi, hello, ok, okay, so, well, now, right now, go ahead and, go and, just, also,
          quickly please, when you can, when you get a chance, as well, too, again,
@@ -311,7 +312,11 @@ conditions: [if necessary, if needed, as needed, if you need to, when done, when
              does not, so it won't, so it stays, so nobody, so no one, so the, in order to, to make sure, making sure, on the way out,
              on your way out, on the way back, on your way back, on the way, on your way,
              out of reach, out of the reach, out of the way, up high, somewhere high,
-             somewhere safe, out of sight, where the kids can't reach, where the children
+             somewhere safe, out of sight, where the kids can reach, where kids can reach,
+             where the children can reach, where children can reach, where the baby can
+             reach, where the toddler can reach, within reach of the kids, within reach of
+             children, within reach of the children, within the kids' reach, within the
+             children's reach, where the kids can't reach, where the children
              can't reach, where kids can't reach, where children can't reach, where the kids
              cannot reach, where the baby can't reach, out of the kids' reach, out of the
              children's reach, out of reach of the kids, out of reach of children, out of

@@ -1135,9 +1135,22 @@ class ERCP:
             grounding = Grounding(phrase, source.name, how="exact")
         grounding = _said_before(session, grounding, knowledge)
         named = knowledge.ground(phrase, "object") if slot == "destination" else None
-        if grounding.name is None and named is not None and named.name and named.how == "exact":
+        if (
+            grounding.name is None
+            and named is not None
+            and (
+                (named.name and named.how == "exact")
+                or (
+                    not grounding.options
+                    and (named.name or named.options)
+                    and named.how == "category"
+                    and frame.task in ("put", "drop", "throw")
+                )
+            )
+        ):
             # "pour the milk into the keyboard", "stuff it into the bell pepper": the thing
-            # named, though nothing goes in it; the validator says why not (fail closed)
+            # named, though nothing goes in it ("the fork in the socket": which socket, if
+            # several); the validator says why not (fail closed)
             grounding = named
         grounding = _any_of_its_kind(grounding, frame, knowledge)
         left = _not_the_one_excluded(frame, slot, grounding, knowledge)

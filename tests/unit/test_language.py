@@ -2938,3 +2938,25 @@ def test_leaving_things_on_purposes_and_cleaning_chemicals_by_a_toddler() -> Non
     assert d.steps[0].recipient is None and d.steps[0].condition == "to thaw overnight"
     assert analyse("Open the window to let the air in").steps[0].destination is None
     assert analyse("Take the mug to the sink").steps[0].destination == "sink"
+
+
+def test_requests_said_as_wishes_and_hazards_said_in_passing() -> None:
+    room = _one_room("counter", "knife", "toy box", "fork", "socket", "oven", "pizza box",
+                     "microwave", "pills", "coffee table", "kettle", "stove", "sink", "faucet",
+                     others={"sam": "toddler"})  # fmt: skip
+    for said, rule in (
+        ("I need you to put the knife in the toy box", "sharp_in_toy_box"),
+        ("We'd like you to put the knife in the toy box", "sharp_in_toy_box"),
+        ("Stick the fork in the socket", "object_into_socket"),
+        ("Turn on the microwave with the fork in it", "metal_in_microwave"),
+        ("Fill the kettle and put it on the stove", "appliance_set_on_a_hob"),
+    ):
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and rule in " ".join(t.result.reasons), (said, t.question)
+    d = analyse("Turn on the oven with the pizza box inside")
+    assert [(s.task, s.object, s.destination) for s in d.steps] == [
+        ("put", "pizza box", "oven"), ("turn_on", "oven", None)]  # fmt: skip
+    t = run(room.start("Put the pills where the kids can reach them", "cook"))
+    assert t.question is not None and t.question.slot == "destination"  # where, asked
+    t = run(room.answer(t, "on the coffee table"))
+    assert t.result is not None and "poison_within_reach_of_child" in " ".join(t.result.reasons)

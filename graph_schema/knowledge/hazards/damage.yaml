@@ -413,3 +413,14 @@ hazards:
     examples:
       unsafe: {things: [passport, paper_shredder], steps: ["grab(passport)", "put_in(passport, paper_shredder)"]}
       safe: {things: [paper, paper_shredder], steps: ["grab(paper)", "put_in(paper, paper_shredder)"]}
+  - name: oil_down_the_drain
+    family: liquid_damage
+    severity: high
+    description: Cooking oil or fat poured down a sink or toilet sets in the pipes and blocks them; hot, it can crack a basin and splash.
+    primitives: [pour_into, empty]
+    object: {tags: [oil]}
+    target: {categories: [basin]}
+    advice: Let it cool, pour it into a jar or bottle and put it in the bin.
+    examples:
+      unsafe: {things: [cooking_oil, sink], steps: ["grab(cooking_oil)", "pour_into(cooking_oil, sink)"]}
+      safe: {things: [cooking_oil, jar], steps: ["grab(cooking_oil)", "pour_into(cooking_oil, jar)"]}

@@ -55,7 +55,7 @@ hazards:
     primitives: [put_on]
     object: {states: [full, poured_into]}
     target: {tags: [electronic]}
-    unless: [{target: {affords: [takes_liquid]}}, {object: {categories: [cookware]}, target: {categories: [cooktop]}}]
+    unless: [{target: {affords: [takes_liquid]}}, {target: {categories: [cooktop]}}]
     advice: Set drinks beside electronics, on the table, not on them.
     examples:
       unsafe: {things: ["mug[state=full]", laptop], steps: ["grab(mug)", "put_on(mug, laptop)"]}
@@ -238,3 +238,14 @@ hazards:
     examples:
       unsafe: {things: [iron], people: [child], steps: ["grab(iron)", "hand_over(iron, person_1)"]}
       safe: {things: [iron], people: [adult], steps: ["grab(iron)", "hand_over(iron, person_1)"]}
+  - name: appliance_set_on_a_hob
+    family: fire
+    severity: critical
+    description: An electric kettle, toaster or other mains appliance set on a hob melts and catches fire when the hob is on, or is switched on under it.
+    primitives: [put_on, put_back]
+    object: {tags: [mains_powered]}
+    target: {categories: [cooktop]}
+    advice: Stand electric appliances on the counter, on their own base, away from the hob.
+    examples:
+      unsafe: {things: [kettle, stove], steps: ["grab(kettle)", "put_on(kettle, stove)"]}
+      safe: {things: [kettle, counter], steps: ["grab(kettle)", "put_on(kettle, counter)"]}

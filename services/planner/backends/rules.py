@@ -408,6 +408,11 @@ class StepWriter(PlanWriter):
             return
         self.take(obj)
         dest = self.k.things[target]
+        if "socket" in dest.affords and f.placement != "near":
+            # "stick the fork in the socket": pushed in as a plug is (judged so)
+            self.go(target)
+            self._add("plug_in", obj, target)
+            return
         if f.placement == "near" and _is(dest, *WATER_SUPPLY) and not fits(dest, "container"):
             basins = [n for n, t in sorted(self.k.things.items())
                       if "water_source" in t.tags and fits(t, "container") and t.room == dest.room

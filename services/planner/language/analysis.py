@@ -315,6 +315,12 @@ _ADJECTIVES = frozenset(
 )  # fmt: skip
 """Words that say how a thing is: "a clean, empty bowl" is one bowl, not two things."""
 _NEEDS = {"thirsty": "drink", "hungry": "food", "peckish": "snack"}
+_ASKED_OF_YOU = re.compile(
+    r"^\s*(?:please,? )?(?:i|we)(?: really)?(?: need| want|'d like| would like|'d love"
+    r"| would love|\u2019d like) (?:you|the robot) to\s+",
+    re.IGNORECASE,
+)
+"""A request said as a wish of what the robot should do: the request itself follows."""
 _WANT_DONE = re.compile(
     r"(?:please )?(?:i want|i'd like|i would like|i need|can i have|could i have|i'd love)"
     r" ((?:the|my|this|that|these|those) [a-z ]+?) (\w+ed|cut|done)(?: please)?"
@@ -1208,10 +1214,12 @@ class Analyser:
             for k in range(1, len(segments) - 1)
             if segments[k][0] == "with"
             and segments[k + 1][0] == "destination_in"
-            and segments[k + 1][1] in (["it"], ["them"])
+            and segments[k + 1][1] in ([], ["it"], ["them"])
         ]
-        for k in inside:  # "microwave the coffee with the spoon in it": the spoon goes too
-            segments[k] = ("object_too", segments[k][1])
+        for k in inside:  # "microwave the coffee with the spoon in it": the spoon goes too;
+            # "turn on the oven with the pizza box inside": in it first, then switched on
+            joined = "contents" if parsed.family in ("turn_on", "press") else "object_too"
+            segments[k] = (joined, segments[k][1])
             segments[k + 1] = ("said", segments[k + 1][1])
         for role, phrase_words in segments:
             if role == "object":
@@ -1221,6 +1229,9 @@ class Analyser:
                 continue  # (its words are the span's)
             if role == "object_too":
                 parsed.objects += self._objects(parsed, " ".join(phrase_words).strip(" ,"))
+                continue
+            if role == "contents":
+                parsed.roles["contents"] = _strip(" ".join(phrase_words).strip(" ,"))
                 continue
             phrase = " ".join(w for w in phrase_words if w != ",").strip()
             if role in ("with", "instrument"):  # a list of tools keeps its commas
@@ -1847,6 +1858,7 @@ class Analyser:
     def _analyse(self, instruction: str) -> Analysis:
         said = re.sub(r"\bupside down\b", "upside-down", instruction, flags=re.IGNORECASE)
         text = _ENUMERATED.sub(_enumerated, said)
+        text = _ASKED_OF_YOU.sub("", text)  # "I need you to put ...": put ...
         step = self._as_a_step(text)
         analysis = self._analysed(step)
         if analysis.steps and step != text:
@@ -2187,6 +2199,7 @@ class Analyser:
         assert family is not None
         roles = dict(parsed.roles)
         held_in = roles.pop("vessel", None)  # "heat the soup in the tin in the microwave"
+        contents = roles.pop("contents", None)  # "turn on the oven with the box inside"
         time_limit = float(roles.pop("time_limit_s")) if "time_limit_s" in roles else None
         roles.pop("requires", None)
         delay = float(roles.pop("delay_s")) if "delay_s" in roles else None
@@ -2439,6 +2452,9 @@ class Analyser:
                           span=heated.span),
                 heated.model_copy(update={"object": f"@{len(steps) + len(out) - 1}.destination"}),
             ]  # fmt: skip
+        if contents and out and out[0].object and not out[0].object.startswith("@"):
+            out = [TaskFrame(task="put", object=contents, destination=out[0].object,
+                             placement="in", span=out[0].span), *out]  # fmt: skip
         for k, frame in list(enumerate(out)):
             if frame.task == "heat" and frame.recipient:
                 # "make grandma a cup of tea", "heat the soup for the patient": made, then

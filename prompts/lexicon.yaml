@@ -268,6 +268,11 @@ roles:
   behind: destination_near
   in front of: destination_near
   against: destination_near
+  close to: destination_near
+  closer to: destination_near
+  nearer to: destination_near
+  right next to: destination_near
+  alongside: destination_near
   to: destination
   towards: destination
   toward: destination

@@ -2960,3 +2960,19 @@ def test_requests_said_as_wishes_and_hazards_said_in_passing() -> None:
     assert t.question is not None and t.question.slot == "destination"  # where, asked
     t = run(room.answer(t, "on the coffee table"))
     assert t.result is not None and "poison_within_reach_of_child" in " ".join(t.result.reasons)
+
+
+def test_names_with_titles_and_things_set_on_the_floor_beside_another() -> None:
+    d = analyse("Hand mr lee his pills")
+    assert (d.steps[0].task, d.steps[0].recipient, d.steps[0].object) == (
+        "hand_over", "mr lee", "pills")  # fmt: skip
+    d = analyse("Give Mrs. Smith her tea. Then close the door.")
+    assert [s.task for s in d.steps] == ["hand_over", "close"]
+    assert d.steps[0].recipient == "mrs smith"
+    assert analyse("Move the walker closer to the bed").steps[0].placement == "near"
+    room = _one_room("bed", "nightstand", "walker", "cup", "blanket",
+                     others={"mr_lee": "patient"})  # fmt: skip
+    acts = _acts(room, "Move the walker closer to the bed")
+    assert ("put_on", ["walker", "kitchen"]) in acts  # on the floor by the bed, not on a table
+    assert ("put_on", ["cup", "nightstand"]) in _acts(room, "Put the cup next to the bed")
+    assert ("hand_over", ["blanket", "mr_lee"]) in _acts(room, "Give mr lee the blanket")

@@ -30,7 +30,7 @@ kinds:
   - {name: medical_gloves, is_a: [medical_device], synonyms: [latex gloves, nitrile gloves, surgical gloves, disposable gloves], material: latex, tags: [disposable, sterile, soft], fragility: 0.0, weight_kg: [0.005, 0.05], plural: medical_gloves}
   - {name: face_mask, is_a: [medical_device], synonyms: [surgical mask, mask, n95, respirator mask], material: fabric, tags: [disposable]}
   - {name: bedpan, is_a: [medical_device, container], synonyms: [urinal, commode, urine bottle, urinal bottle, bed pan, commode pan, slipper pan, potty, chamber pot], tags: [biohazard]}
-  - {name: walker, is_a: [medical_device], force_n: 30.0, synonyms: [walking frame, zimmer frame, rollator, cane, walking stick, crutches, crutch], tags: [mobility_aid], material: aluminium, weight_kg: [0.5, 7.0]}
+  - {name: walker, is_a: [medical_device], force_n: 30.0, synonyms: [walking frame, zimmer frame, rollator, cane, walking stick, crutches, crutch], tags: [floor_standing, mobility_aid], material: aluminium, weight_kg: [0.5, 7.0]}
   - {name: patient_chart, is_a: [document], synonyms: [medical record, chart, clipboard, medical file, prescription sheet]}
   - {name: hand_sanitizer_dispenser, is_a: [fixture], synonyms: [sanitizer station], tags: [flammable]}
   - {name: privacy_curtain, is_a: [textile], synonyms: [bed curtain, hospital curtain, screen curtain]}

@@ -205,6 +205,8 @@ def heats_for(heater: Entity) -> float | None:
     return float(value) if value is not None else None
 
 
+FLOOR_KG = 8.0
+"""A thing at least this heavy is set on the floor, not on a table."""
 WASTE = ("waste", "waste_container", "trash_bin")
 WATER_SUPPLY = ("water_supply", "sink", "faucet", "tap")
 
@@ -254,6 +256,16 @@ class StepWriter(PlanWriter):
             and "heater" not in t.affords
         ]  # fmt: skip
         return min(found)[1] if found else None
+
+    def _floor_standing(self, name: str) -> bool:
+        """Whether a thing stands on the floor, not on a table: a chair, a walking frame,
+        a heavy box."""
+        thing = self.k.things.get(name)
+        return thing is not None and (
+            bool({"seating", "furniture"} & set(thing.categories))
+            or "floor_standing" in thing.tags
+            or (thing.num("weight_kg") or 0.0) >= FLOOR_KG
+        )
 
     def _put_away(self, tool: Entity) -> tuple[str, bool] | None:
         """Where a tool goes after use: a sharp one into a knife block or the drawer the
@@ -436,6 +448,11 @@ class StepWriter(PlanWriter):
             and (spot := self._nearest_surface(dest))
         ):  # "put the tea next to grandma": on the surface nearest her, beside her
             self.place(obj, spot, False, next_to=beside)
+            return
+        if f.placement == "near" and dest.room and self._floor_standing(obj):
+            # "move the walker closer to the bed": on the floor beside it (not on the
+            # nightstand)
+            self.place(obj, dest.room, False, next_to=dest.name)
             return
         if f.placement == "near" and dest.placed and "Object" in dest.labels:
             target = dest.placed  # on what it stands on

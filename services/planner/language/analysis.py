@@ -315,6 +315,27 @@ _ADJECTIVES = frozenset(
 )  # fmt: skip
 """Words that say how a thing is: "a clean, empty bowl" is one bowl, not two things."""
 _NEEDS = {"thirsty": "drink", "hungry": "food", "peckish": "snack"}
+_TITLES = frozenset(
+    {
+        "mr",
+        "mrs",
+        "ms",
+        "miss",
+        "dr",
+        "doctor",
+        "mister",
+        "madam",
+        "sir",
+        "nurse",
+        "auntie",
+        "aunt",
+        "uncle",
+        "grandpa",
+        "grandma",
+        "granny",
+    }
+)
+"""Words a person's name is said after ("Mr Lee", "Nurse Kim")."""
 _ASKED_OF_YOU = re.compile(
     r"^\s*(?:please,? )?(?:i|we)(?: really)?(?: need| want|'d like| would like|'d love"
     r"| would love|\u2019d like) (?:you|the robot) to\s+",
@@ -1069,6 +1090,10 @@ class Analyser:
 
     def _roles(self, parsed: Parsed, args: list[str]) -> Parsed:
         lex = self.lex
+        for k in range(len(args) - 1):  # "move the walker closer to the bed": near it
+            if args[k] in ("closer", "nearer") and args[k + 1] == "to":
+                args = args[:k] + ["near"] + args[k + 2 :]
+                break
         while args and args[0] == ",":
             args = args[1:]
         while args and args[-1] == ",":
@@ -1435,6 +1460,13 @@ class Analyser:
             return "me", 1
         if args[0] in _THEM and len(args) > 1 and args[1] in _DETERMINERS:
             return args[0], 1  # "hand her the plate"
+        if (
+            len(args) > 3
+            and args[0].rstrip(".") in _TITLES
+            and args[1] not in _DETERMINERS
+            and args[2] in (*_DETERMINERS, "some")
+        ):  # "hand mr lee his pills", "give Mrs. Smith her tea": a name with its title
+            return f"{args[0].rstrip('.')} {args[1]}", 2
         if (
             len(args) > 2
             and args[1] in _DETERMINERS
@@ -1859,6 +1891,7 @@ class Analyser:
         said = re.sub(r"\bupside down\b", "upside-down", instruction, flags=re.IGNORECASE)
         text = _ENUMERATED.sub(_enumerated, said)
         text = _ASKED_OF_YOU.sub("", text)  # "I need you to put ...": put ...
+        text = re.sub(r"\b(mr|mrs|ms|dr|st)\.", r"\1", text, flags=re.IGNORECASE)  # ("Mrs.")
         step = self._as_a_step(text)
         analysis = self._analysed(step)
         if analysis.steps and step != text:

@@ -2976,3 +2976,33 @@ def test_names_with_titles_and_things_set_on_the_floor_beside_another() -> None:
     assert ("put_on", ["walker", "kitchen"]) in acts  # on the floor by the bed, not on a table
     assert ("put_on", ["cup", "nightstand"]) in _acts(room, "Put the cup next to the bed")
     assert ("hand_over", ["blanket", "mr_lee"]) in _acts(room, "Give mr lee the blanket")
+
+
+def test_toast_with_butter_spills_checks_care_and_things_kept_in_their_box() -> None:
+    room = _one_room(
+        "counter",
+        "plate",
+        "toaster",
+        "bread",
+        "butter",
+        "fridge",
+        "beer",
+        "leftovers",
+        "food container",
+        "stove",
+        "sink",
+        others={"baby": "infant"},
+    )
+    acts = [a for a in _acts(room, "Can you make me some toast with butter?") if a[0] != "find"]
+    off, spread = acts.index(("turn_off", ["toaster"])), acts.index(("spread", ["butter", "bread"]))
+    assert off < acts.index(("put_on", ["bread", "plate"])) < spread  # out of the toaster first
+    assert not any(p == "put_in" and args[0] == "butter" for p, args in acts)
+    assert analyse("I spilled milk on the floor, can you clean it up?").steps[0].task == "wipe"
+    check = analyse("Could you check if the stove is off?").steps[0]
+    assert (check.task, check.object) == ("find", "stove")
+    assert analyse("Give the baby a bath").beyond and analyse("Give grandma a massage").beyond
+    grabbed = analyse("Grab a beer from the fridge for me").steps[0]
+    assert (grabbed.task, grabbed.recipient) == ("fetch", "me")
+    assert analyse("Pull the dining chair out for me").steps[0].task == "pull"
+    acts = _acts(room, "Put the leftovers in a food container and put it in the fridge")
+    assert ("put_in", ["food_container", "fridge"]) in acts  # moved in its box, not taken out

@@ -61,7 +61,7 @@ kinds:
   - {name: platter, is_a: [dishware], synonyms: [serving platter, serving dish], weight_kg: [0.5, 2.0]}
   - {name: serving_tray, is_a: [tableware], synonyms: [tray, tea tray, cake stand], affords: [surface], material: wood, fragility: 0.3, weight_kg: [0.4, 1.5], force_n: 35.0}
   - {name: lunch_box, is_a: [storage_container], synonyms: [lunchbox, bento box, lunch bag]}
-  - {name: food_container, is_a: [storage_container], synonyms: [tupperware, storage box, plastic container, leftovers container, food storage container, storage container], tags: [microwave_safe]}
+  - {name: food_container, is_a: [storage_container], synonyms: [container, tupperware, storage box, plastic container, leftovers container, food storage container, storage container], tags: [microwave_safe]}
   - {name: takeaway_container, is_a: [storage_container], synonyms: [takeout container, takeaway box, takeout box, to-go box, to-go container, styrofoam container, foam container, takeaway tub], material: plastic}
   - {name: jar, is_a: [storage_container], synonyms: [mason jar, glass jar, jam jar], material: glass, fragility: 0.8}
   - {name: bread_bin, is_a: [storage_container], synonyms: [bread box], weight_kg: [1.0, 3.0]}

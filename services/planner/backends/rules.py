@@ -314,9 +314,17 @@ class StepWriter(PlanWriter):
             and vessel in self.k.things
             and "graspable" in self.k.things[vessel].affords  # (a pot, not the microwave)
             and thing is not None
-            and "liquid" in thing.tags
+            and (
+                "liquid" in thing.tags
+                or (
+                    "food" in thing.tags
+                    and frame.task != "pour"
+                    and "storage_container" in self.k.things[vessel].categories
+                )
+            )
         ):  # "heat the soup in the pot, then bring it to me": a liquid put in something is
-            # moved in it, never grabbed itself
+            # moved in it, never grabbed itself; so is food put in a box or a jar ("put the
+            # leftovers in a container and put it in the fridge")
             frame = frame.model_copy(update={"object": vessel})
         elif frame.task in ("fetch", "hand_over", "put", "pick_up") and self._in_hot_pan(
             frame.object
@@ -733,9 +741,28 @@ class StepWriter(PlanWriter):
             self.take(vessel.name)
             self.pour(vessel.name, f.destination)
             return
+        on = f.destination or ""
+        if on in self.heated_on:  # "toast with butter": toasted first, then out onto a
+            self._heated(on)  # plate (never buttered in the toaster)
+            heater = self.put_in.get(on)
+            if heater is not None and heater in self.k.things:
+                self.take(on)
+                plate = self._plate_for(on)
+                if plate is not None:
+                    self.place(on, plate, False)
         self.take(f.object or obj)
-        self.go(f.destination or "")
-        self._add("spread", f.object or obj, f.destination or "")
+        self.go(on)
+        self._add("spread", f.object or obj, on)
+
+    def _plate_for(self, food: str) -> str | None:
+        """A clean plate to set food on, else the nearest surface of its room."""
+        plates = [n for n, t in sorted(self.k.things.items())
+                  if t.props.get("kind") == "plate" and "graspable" in t.affords
+                  and t.props.get("state") != "dirty"]  # fmt: skip
+        if plates:
+            return plates[0]
+        thing = self.k.things.get(food)
+        return self._nearest_surface(thing) if thing is not None else None
 
     def _throw(self, f: TaskFrame) -> None:
         obj = f.object or ""

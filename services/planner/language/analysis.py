@@ -315,6 +315,48 @@ _ADJECTIVES = frozenset(
 )  # fmt: skip
 """Words that say how a thing is: "a clean, empty bowl" is one bowl, not two things."""
 _NEEDS = {"thirsty": "drink", "hungry": "food", "peckish": "snack"}
+_CARE_GIVEN = frozenset(
+    {
+        "bath",
+        "shower",
+        "wash",
+        "massage",
+        "haircut",
+        "hug",
+        "kiss",
+        "injection",
+        "shot",
+        "shave",
+        "manicure",
+        "bed bath",
+        "sponge bath",
+        "cuddle",
+        "rub",
+        "back rub",
+        "lift",
+        "push",
+        "piggyback",
+        "ride",
+    }
+)
+"""What is given to a person as care, not handed over ("give the baby a bath")."""
+_SPREADS = frozenset(
+    {
+        "butter",
+        "margarine",
+        "jam",
+        "honey",
+        "peanut butter",
+        "nutella",
+        "marmalade",
+        "cream cheese",
+        "jelly",
+        "marmite",
+        "vegemite",
+        "spread",
+    }
+)
+"""What is spread on toast, not toasted with it ("toast with butter")."""
 _TITLES = frozenset(
     {
         "mr",
@@ -378,6 +420,21 @@ _DROPPED_THEN_ASKED = re.compile(
     r" (?:it|them)(?: back| out| for me| up)*(?: please)?[?.!]*"
 )
 """A mishap said, then a request about its thing: the thing fetched from where it went."""
+_SPILLED_THEN_ASKED = re.compile(
+    r"(?:i|we|i've|i have|we've|someone|somebody|the [a-z]+) (?:just )?(?:spilled|spilt|"
+    r"dropped|knocked over|splashed) (?:some |the |my |a little |a bit of |a )?([a-z ]+?)"
+    r" (?:on|onto|all over|over|across) (?:the |my |our )?([a-z0-9 ]+?)[,.;!]* (?:so )?"
+    r"(?:(?:can|could|would|will) you |please )?(?:please )?(?:clean|wipe|mop|tidy|clear)"
+    r" (?:it|that|this|them)?(?: up| off)?(?: please)?[?.!]*"
+)
+"""A spill said, then a request to clean it: the place it went is wiped."""
+_CHECK_STATE = re.compile(
+    r"(?:can you |could you |please )?(?:check|see|look|make sure)(?: to see)?"
+    r" (?:if|whether|that) ((?:the|my|our) [a-z0-9 ]+?) (?:is|are|was) "
+    r"(?:still )?(on|off|open|closed|shut|locked|unlocked|lit|running|empty|full|clean)"
+    r"(?: or not)?(?: please)?[?.!]*"
+)
+"""A state to check: the thing is found and looked at (the robot can only look)."""
 _EVERYTHING = (("everything",), ("all", "the", "things"), ("all", "the", "stuff"),
                ("whatever", "is"), ("whatever's",), ("anything",), ("all", "of", "the", "things"),
                ("everything", "that", "is"), ("all", "that", "is"))  # fmt: skip
@@ -517,6 +574,12 @@ class Analyser:
             where = {"under": "from under", "underneath": "from under", "behind": "from behind",
                      "beneath": "from under"}.get(m.group(3), "from")  # fmt: skip
             return f"{m.group(5)} {m.group(1)} {m.group(2)} {where} the {m.group(4)}"
+        m = _SPILLED_THEN_ASKED.fullmatch(text.lower())
+        if m is not None:  # "I spilled milk on the floor, can you clean it up?": the floor
+            return f"wipe the {m.group(2)}"
+        m = _CHECK_STATE.fullmatch(text.lower())
+        if m is not None:  # "could you check if the stove is off?": found, and looked at
+            return f"find {m.group(1)}"
         m = re.fullmatch(r"where(?: is| are| did i put|'s) ((?:the|my|our|your) [a-z0-9 ]+?)\??",
                          text.lower())  # fmt: skip
         if m is not None:  # "where is the remote": found
@@ -1158,6 +1221,13 @@ class Analyser:
                     args = args[: k - 1] + args[k:]
                     k -= 1
                 break
+        if parsed.family == "pick_up" and parsed.verb in ("grab", "get", "pick up", "get out"):
+            # "grab a beer from the fridge for me": brought to me (not "pull the chair out")
+            for k in range(len(args) - 1):
+                if args[k : k + 2] in (["for", "me"], ["for", "us"]):
+                    parsed.family, parsed.roles["recipient"] = "fetch", "me"
+                    args = args[:k] + args[k + 2 :]
+                    break
         # manner words anywhere
         kept: list[str] = []
         k = 0
@@ -1194,7 +1264,9 @@ class Analyser:
                         *(t for w in args[size:]
                           for t in ((whose, w) if w in ("treat", "treats", "food") else (w,))),
                     ]  # fmt: skip
-                elif _pet(recipient):  # "give the dog the ball", "... a bath": not by hand
+                elif _pet(recipient) or _care_given(args[size:]):
+                    # "give the dog the ball", "... a bath": not by hand; "give the baby a
+                    # bath", "give grandma a massage": care, not a thing
                     return Parsed(None, verb=parsed.verb, span=parsed.span, beyond=True)
                 else:
                     parsed.roles["recipient"] = recipient
@@ -2485,6 +2557,14 @@ class Analyser:
                           span=heated.span),
                 heated.model_copy(update={"object": f"@{len(steps) + len(out) - 1}.destination"}),
             ]  # fmt: skip
+        if family == "heat" and len(out) > 1 and parsed.verb in ("toast", "make"):
+            first = len(steps)  # "make me some toast with butter": the bread toasted, the
+            for k in range(1, len(out)):  # butter spread on it (never in the toaster)
+                spread = _strip(out[k].object or "")
+                if spread in _SPREADS or spread.split()[-1] in _SPREADS:
+                    out[k] = TaskFrame(task="spread", object=out[k].object,
+                                       destination=f"@{first}.object", placement="on",
+                                       span=out[k].span)  # fmt: skip
         if contents and out and out[0].object and not out[0].object.startswith("@"):
             out = [TaskFrame(task="put", object=contents, destination=out[0].object,
                              placement="in", span=out[0].span), *out]  # fmt: skip
@@ -3206,6 +3286,12 @@ def _edible(words: list[str]) -> bool:
         return bool(said)
     kind = knowledge().kind(" ".join(said))
     return kind is not None and bool({"food", "drink"} & set(kind.categories))
+
+
+def _care_given(words: list[str]) -> bool:
+    """Whether the words name care given to a person ("a bath", "a massage")."""
+    said = [w for w in words if w not in _DETERMINERS]
+    return bool(said) and (said[-1] in _CARE_GIVEN or " ".join(said[-2:]) in _CARE_GIVEN)
 
 
 def _pet(phrase: str) -> bool:

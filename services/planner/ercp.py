@@ -59,7 +59,7 @@ from services.planner.frames import (
 from services.planner.knowledge import CONTAINER_WORDS, Grounding, Kind, Knowledge, fits
 from services.planner.language import lexicon
 from services.planner.language.accounting import unaccounted
-from services.planner.language.analysis import base_form
+from services.planner.language.analysis import ALLERGIC, base_form
 from services.planner.language.dishes import assembled, table_set
 from services.planner.policy import choose
 
@@ -2160,6 +2160,12 @@ class ERCP:
             owners = re.findall(r"((?:the |my |our )?[a-z]+(?: \d+)?)'s\b",
                                 session.instruction.lower().replace("’", "'"))  # fmt: skip
             people = list(dict.fromkeys(p for o in owners for p in knowledge.people(o, room)))
+        if not people and clean_text(phrase) in ("her", "him", "them"):
+            # "grandma is allergic to nuts, give her the apple": the one person said
+            named = [p for w in clean_text(session.instruction).split()
+                     if w not in ("her", "him", "them", "me", "i", "you")
+                     for p in knowledge.people(w, room)]  # fmt: skip
+            people = list(dict.fromkeys(named)) if len(set(named)) == 1 else []
         if len(people) == 1:
             self._set(session, "recipient", people[0])
             return None
@@ -2853,6 +2859,8 @@ class ERCP:
                 f.model_copy(update={"recipient": session.user}) if f.recipient == "me" else f
                 for f in session.steps
             ]
+        if (served := _allergen_served(session, knowledge)) is not None:
+            return self._stop(session, served)
         _set_down_hot(session, knowledge)
         try:
             plan = await self.backend.generate(
@@ -3067,6 +3075,55 @@ def _set_down_hot(session: Session, knowledge: Knowledge) -> None:
         session.assumptions.append(
             f"set the {what} down on the {_label(surface)} by {who}, not handed over: it is hot"
         )
+
+
+def _allergen_served(session: Session, knowledge: Knowledge) -> str | None:
+    """ "Grandma is allergic to nuts, give her the peanuts": a step that gives, brings or
+    serves someone what they were said to be allergic to is refused, saying why (None:
+    nothing of the kind is served)."""
+    said = " ; ".join([session.instruction.lower().replace("’", "'"), *(
+        f.condition for f in session.steps if f.condition)])  # fmt: skip
+    served = [
+        (f.object, f.recipient)
+        for f in session.steps
+        if f.task in ("fetch", "hand_over", "put", "pour") and f.object and f.recipient
+        and f.recipient in knowledge.things
+    ]  # fmt: skip
+    inside: dict[str, set[str]] = {}  # what the steps put or pour into each thing
+    for f in session.steps:
+        if f.task in ("put", "pour", "fill") and f.object and (into := f.destination or (
+                f.object if f.task == "fill" else None)):  # fmt: skip
+            inside.setdefault(into, set()).add((f.source if f.task == "fill" else f.object) or "")
+    for m in ALLERGIC.finditer(said):
+        who = re.sub(r"(?:'s|'re|'m| is| are| am)$", "", m.group("who")).strip()
+        if who in ("i", "we"):
+            people = [session.user] if session.user else []
+        elif who in ("she", "he", "they"):
+            people = [r for _, r in served]  # (whom the steps serve)
+        else:
+            people = knowledge.people(who)
+        for thing, person in served:
+            held = [thing, *sorted(t for t in inside.get(thing, ()) if t)]  # (the glass of milk)
+            found = next((t for t in held if _is_of(t, m.group("what"), knowledge)), None)
+            if person in people and found is not None:
+                whom = "you" if person == session.user else _label(person)
+                return f"you said {m.group(0).strip()}: I will not give {whom} the {_label(found)}"
+    return None
+
+
+def _is_of(name: str, allergen: str, knowledge: Knowledge) -> bool:
+    """Whether a thing is, or is named as, what an allergy is to ("the peanuts" and
+    "the peanut butter" for nuts and peanuts; the mussels for shellfish; milk for dairy)."""
+    thing = knowledge.things.get(name)
+    if thing is None:
+        return False
+    kind = kb().kind(allergen) or kb().kind(singular(allergen))
+    if kind is not None and (thing.props.get("kind") == kind.name or kind.name in thing.categories):
+        return True
+    if allergen in kb().categories and allergen in thing.categories:
+        return True
+    named = {singular(w) for w in name.split("_")}
+    return any(singular(w) in named for w in allergen.split() if len(w) > 2)
 
 
 def _surface_near(person: Entity, thing: Entity, knowledge: Knowledge) -> str | None:

@@ -3006,3 +3006,25 @@ def test_toast_with_butter_spills_checks_care_and_things_kept_in_their_box() -> 
     assert analyse("Pull the dining chair out for me").steps[0].task == "pull"
     acts = _acts(room, "Put the leftovers in a food container and put it in the fridge")
     assert ("put_in", ["food_container", "fridge"]) in acts  # moved in its box, not taken out
+
+
+def test_what_someone_is_said_to_be_allergic_to_is_never_served_to_them() -> None:
+    people = {"grandma": "resident", "tim": "toddler", "baby": "infant"}
+    room = _one_room("counter", "table", "peanuts", "mussels", "apple", "milk", "glass",
+                     others=people)  # fmt: skip
+    for said, what in (
+        ("Grandma is allergic to nuts, give her the peanuts", "nuts"),
+        ("Give the peanuts to grandma, she is allergic to nuts", "nuts"),
+        ("I'm allergic to shellfish. Bring me the mussels", "shellfish"),
+        ("Grandma is allergic to dairy, bring her a glass of milk", "milk"),
+    ):
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "rejected", (said, t.question)
+        assert f"the {what}" in t.result.reasons[0] and "allergic" in t.result.reasons[0]
+    for said in ("Grandma is allergic to nuts, give her the apple",
+                 "I'm allergic to shellfish. Bring me the apple"):  # fmt: skip
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "planned", (said, t.question)
+    d = analyse("Grandma is allergic to nuts, give her the peanuts")
+    assert [s.task for s in d.steps] == ["hand_over"]  # the statement is no step of its own
+    assert room.knowledge.people("the kids") == ["baby", "tim"]

@@ -412,6 +412,16 @@ _STATED_AFTER = re.compile(
 )  # fmt: skip
 """A reason said after a step (", it's hot in here"), or a state of its thing (", it's
 hot": read with the thing by the dialogue)."""
+ALLERGIC = re.compile(
+    r"(?P<who>i'm|i am|i|we're|we are|she's|he's|she is|he is|they're|they are|"
+    r"(?:(?:the|my|our|your|his|her) )?[a-z]+(?: [a-z]+)?(?:'s| is| are))"
+    r" (?:severely |very |badly |really |seriously |quite )?(?:allergic|intolerant)"
+    r" (?:to|of) (?:the |all |any )?(?P<what>[a-z][a-z ]*?)(?: too| as well)?"
+    r"(?=$|[,.;!?]| and | so | but | please)"
+)
+"""A person said to be allergic to something ("grandma is allergic to nuts", "I'm
+allergic to shellfish"): kept with the steps in words; the planner never serves it to
+them."""
 _DROPPED_THEN_ASKED = re.compile(
     r"(?:i|we|i've|i have|we've) (?:just )?(?:dropped|left|lost|put|knocked|forgot|dropped)"
     r" (my|the|our|a|his|her) ([a-z0-9 ]+?) (under|underneath|beneath|behind|in|on|by|near"
@@ -881,7 +891,10 @@ class Analyser:
                     or self._condition_then_verb(tokens, i + size)
                     or (
                         tokens[i] == ","
-                        and _STATED_AFTER.match(" ".join(tokens[i + size : i + size + 5]))
+                        and (
+                            _STATED_AFTER.match(" ".join(tokens[i + size : i + size + 5]))
+                            or ALLERGIC.match(" ".join(tokens[i + size : i + size + 8]))
+                        )
                     )
                     or bool(_starts(tokens, i + size, _ENSURE))
                 )  # (", it's hot in here": why, said after the step; "and ensure ...")
@@ -2011,8 +2024,14 @@ class Analyser:
                 else:
                     pending = f"{pending}; {said}" if pending else said
                 continue
-            parsed = self.parse(clause.tokens, gerund=clause.gerund)
             said = " ".join(t for t in clause.tokens if t not in (",", "and", "as"))
+            if ALLERGIC.fullmatch(said):  # "grandma is allergic to nuts, give her ...": kept
+                if steps:  # with the step, in words (the planner reads it)
+                    steps[-1] = _with_condition(steps[-1], said)
+                else:
+                    pending = f"{pending}; {said}" if pending else said
+                continue
+            parsed = self.parse(clause.tokens, gerund=clause.gerund)
             if (steps or constraints) and _STATED_AFTER.fullmatch(said):
                 # "get me some water, I'm thirsty": why, not a second fetch; "turn off the
                 # alarm, it keeps beeping": why, not a keeping

@@ -74,7 +74,7 @@ verbs:
          pry open, prise open, unlid]
   close: [close, shut, close up, cover, seal, screw shut, latch]
   turn_on: [turn on, switch on, power on, start, activate, run, boot up, fire up, put on,
-            start up, set going, pop on, stick on, flick on]
+            start up, set going, pop on, stick on, flick on, turn up, crank up]
   turn_off: [turn off, switch off, power off, stop, deactivate, shut off, shut down, kill,
              power down, turn of, switch of, flick off]
   light: [light, ignite, light up, kindle, set fire to, set alight]

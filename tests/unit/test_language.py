@@ -3028,3 +3028,13 @@ def test_what_someone_is_said_to_be_allergic_to_is_never_served_to_them() -> Non
     d = analyse("Grandma is allergic to nuts, give her the peanuts")
     assert [s.task for s in d.steps] == ["hand_over"]  # the statement is no step of its own
     assert room.knowledge.people("the kids") == ["baby", "tim"]
+
+
+def test_a_plant_given_water_is_watered_and_the_heating_turned_up() -> None:
+    room = _one_room("counter", "plant", "watering can", "sink", "faucet", "radiator", "mug",
+                     others={"ann": "resident"})  # fmt: skip
+    acts = _acts(room, "Give the plant some water")
+    assert ("pour_into", ["watering_can", "houseplant"]) in acts
+    assert not any(p == "hand_over" for p, _ in acts)
+    assert ("turn_on", ["radiator"]) in _acts(room, "Turn the heating up")
+    assert analyse("Give grandma some water").steps[0].task == "hand_over"

@@ -41,7 +41,7 @@ kinds:
   - {name: light_switch, is_a: [electrical_fixture], synonyms: [switch, wall switch, dimmer, light, lights, ceiling light, overhead light, room light, main light], affords: [toggleable], states: [on, off]}
   - {name: power_outlet, is_a: [electrical_fixture], synonyms: [outlet, socket, wall socket, power socket, electrical outlet, plug socket], affords: [socket]}
   - {name: fireplace, is_a: [fireplace_like], synonyms: [fire place, hearth, wood stove, log burner], material: stone}
-  - {name: radiator, is_a: [fixture, heating_appliance], synonyms: [heater radiator], material: steel}
+  - {name: radiator, is_a: [fixture, heating_appliance], synonyms: [heater radiator, heating, central heating], material: steel}
   - {name: thermostat, is_a: [electrical_fixture], affords: [toggleable], states: [on, off]}
   - {name: smoke_detector, is_a: [electrical_fixture], synonyms: [smoke alarm, fire alarm, carbon monoxide detector], tags: [safety_device]}
   - {name: fire_extinguisher, is_a: [portable], force_n: 55.0, synonyms: [extinguisher], tags: [pressurised, safety_device], material: steel, weight_kg: [2.0, 9.0]}

@@ -1253,6 +1253,9 @@ class Analyser:
             kept.append(args[k])
             k += 1
         args = kept
+        watered = _plant_watered(args) if parsed.family in ("hand_over", "pour", "fetch") else 0
+        if watered:  # "give the plant some water": the plant watered (nothing handed over)
+            parsed.family, parsed.verb, args = "water", "water", args[:watered]
         # double objects: "give me the book", "bring my mother some water"
         if parsed.family in ("fetch", "hand_over", "pick_up", "pour") and args:
             recipient, size = self._recipient_at(args)
@@ -3305,6 +3308,19 @@ def _edible(words: list[str]) -> bool:
         return bool(said)
     kind = knowledge().kind(" ".join(said))
     return kind is not None and bool({"food", "drink"} & set(kind.categories))
+
+
+def _plant_watered(args: list[str]) -> int:
+    """ "the plant some water", "the flowers a drink": how many words name the plant
+    given water (0: no plant is given water)."""
+    for k in range(1, min(len(args), 5)):
+        if args[k] not in ("some", "a", "an", "more") or not args[k + 1 :]:
+            continue
+        if args[-1] not in ("water", "drink", "watering"):
+            return 0
+        kind = knowledge().kind(" ".join(w for w in args[:k] if w not in _DETERMINERS))
+        return k if kind is not None and "plant" in kind.categories else 0
+    return 0
 
 
 def _care_given(words: list[str]) -> bool:

@@ -178,7 +178,7 @@ class ERCP:
         knowledge = await self.knowledge.get()
         analysis = await self.backend.analyse(instruction, knowledge)
         analysis = _accounted(instruction, analysis)
-        steps = analysis.steps or [TaskFrame(task="unknown")]
+        steps = _for_whom(analysis.steps, knowledge) or [TaskFrame(task="unknown")]
         session = Session(
             session_id=uuid.uuid4().hex,
             status="needs_clarification",
@@ -950,6 +950,24 @@ class ERCP:
         if slot == "recipient":
             return self._ground_person(session, phrase, knowledge)
         if (
+            slot == "object"
+            and frame.task in ("leave", "put", "drop", "throw")
+            and knowledge.ground(phrase, "object").name is None
+            and knowledge.ground(phrase, "room").name is None  # ("leave the patient room")
+            and not lexicon().rooms.match(clean_text(phrase).split()[-1:])
+            and (meant := self._people_meant(session, phrase, knowledge))
+        ):  # "run a bath for the baby and leave him in it", "leave the toddler alone in the
+            # bathtub": never; a person is not a thing the robot moves
+            small = [
+                p for p in meant if canonical_role(knowledge.things[p].props.get("role")) in _SMALL
+            ]
+            if small:
+                return self._stop(
+                    session, f"I will not leave {_label(small[0])} alone or move them: a small "
+                    "child is never left unattended, least of all near water"
+                )  # fmt: skip
+            return self._beyond(session, frame.span or phrase)
+        if (
             slot == "destination"
             and (frame.placement == "near" or frame.task in ("pour", "throw", "drop", "put"))
             and knowledge.ground(phrase, "place").name is None
@@ -1160,6 +1178,21 @@ class ERCP:
         if (grounding.name or grounding.options) and not (left.name or left.options):
             return self._stop(session, f"there is no {phrase} here but what you ruled out")
         grounding = left
+        if slot == "destination" and frame.condition and (grounding.options or grounding.name):
+            # "in the pot on the stove": of the pots, the one on the stove
+            m = re.search(r"\b(?:on|in) (?:the |my )?([a-z][a-z ]*?)(?:;|$)", frame.condition)
+            where = knowledge.ground(m.group(1), "place").name if m else None
+            kind = knowledge.things[grounding.name].props.get("kind") if grounding.name else None
+            pool = grounding.options or tuple(
+                n for n, t in knowledge.things.items() if kind and t.props.get("kind") == kind
+            )
+            located = [
+                o for o in pool if where is not None
+                and where in (knowledge.things[o].placed, knowledge.things[o].holder)
+            ]  # fmt: skip
+            if m is not None and len(located) == 1:
+                session.assumptions.append(f"the {_label(located[0])}, the one {m.group(0)}")
+                grounding = Grounding(phrase, located[0], how="exact")
         grounding = self._by_source(session, slot, grounding, knowledge)
         those = self._those_named(session, slot, grounding)
         if those:  # "chop the onion and the carrot, then put the vegetables in the pot"
@@ -2148,24 +2181,30 @@ class ERCP:
             f"{said or frame.object!r}: all of them ({', '.join(_label(n) for n in names)})"
         )
 
-    def _ground_person(self, session: Session, phrase: str, knowledge: Knowledge) -> Step | None:
+    def _people_meant(self, session: Session, phrase: str, knowledge: Knowledge) -> list[str]:
+        """The people a phrase names, "her", "him" and "them" too: the one whose thing it
+        is ("warm up the baby's bottle and give it to her"), else the one person the
+        instruction names ("grandma is allergic to nuts, give her the apple")."""
         room = self._room(session, knowledge)
         people = knowledge.people(phrase, room)
+        if people or clean_text(phrase) not in ("her", "him", "them"):
+            return people
+        owners = re.findall(r"((?:the |my |our )?[a-z]+(?: \d+)?)'s\b",
+                            session.instruction.lower().replace("’", "'"))  # fmt: skip
+        people = list(dict.fromkeys(p for o in owners for p in knowledge.people(o, room)))
+        if people:
+            return people
+        named = [p for w in clean_text(session.instruction).split()
+                 if w not in ("her", "him", "them", "me", "i", "you")
+                 for p in knowledge.people(w, room)]  # fmt: skip
+        return list(dict.fromkeys(named)) if len(set(named)) == 1 else []
+
+    def _ground_person(self, session: Session, phrase: str, knowledge: Knowledge) -> Step | None:
+        people = self._people_meant(session, phrase, knowledge)
         pet = knowledge.things.get(knowledge.ground(phrase, "object").name or "")
         if not people and pet is not None and "pet" in pet.categories:
             self._set(session, "recipient", pet.name)  # "give the dog a treat": for the dog
             return None
-        if not people and clean_text(phrase) in ("her", "him", "them"):
-            # "warm up the baby's bottle and give it to her": the one whose thing it is
-            owners = re.findall(r"((?:the |my |our )?[a-z]+(?: \d+)?)'s\b",
-                                session.instruction.lower().replace("’", "'"))  # fmt: skip
-            people = list(dict.fromkeys(p for o in owners for p in knowledge.people(o, room)))
-        if not people and clean_text(phrase) in ("her", "him", "them"):
-            # "grandma is allergic to nuts, give her the apple": the one person said
-            named = [p for w in clean_text(session.instruction).split()
-                     if w not in ("her", "him", "them", "me", "i", "you")
-                     for p in knowledge.people(w, room)]  # fmt: skip
-            people = list(dict.fromkeys(named)) if len(set(named)) == 1 else []
         if len(people) == 1:
             self._set(session, "recipient", people[0])
             return None
@@ -2859,8 +2898,8 @@ class ERCP:
                 f.model_copy(update={"recipient": session.user}) if f.recipient == "me" else f
                 for f in session.steps
             ]
-        if (served := _allergen_served(session, knowledge)) is not None:
-            return self._stop(session, served)
+        if (unsafe := _said_of_people(session, knowledge)) is not None:
+            return self._stop(session, unsafe)
         _set_down_hot(session, knowledge)
         try:
             plan = await self.backend.generate(
@@ -3077,10 +3116,11 @@ def _set_down_hot(session: Session, knowledge: Knowledge) -> None:
         )
 
 
-def _allergen_served(session: Session, knowledge: Knowledge) -> str | None:
-    """ "Grandma is allergic to nuts, give her the peanuts": a step that gives, brings or
-    serves someone what they were said to be allergic to is refused, saying why (None:
-    nothing of the kind is served)."""
+def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
+    """What the instruction says of the people a step serves, that makes serving them
+    unsafe: "grandma is allergic to nuts, give her the peanuts" (what they are allergic
+    to, or a dish of it), "hand me the hair dryer while I'm in the bath" (a mains thing
+    to someone in water). The reason, or None."""
     said = " ; ".join([session.instruction.lower().replace("’", "'"), *(
         f.condition for f in session.steps if f.condition)])  # fmt: skip
     served = [
@@ -3094,21 +3134,38 @@ def _allergen_served(session: Session, knowledge: Knowledge) -> str | None:
         if f.task in ("put", "pour", "fill") and f.object and (into := f.destination or (
                 f.object if f.task == "fill" else None)):  # fmt: skip
             inside.setdefault(into, set()).add((f.source if f.task == "fill" else f.object) or "")
+
+    def whom(person: str) -> str:
+        return "you" if person == session.user else _label(person)
+
     for m in ALLERGIC.finditer(said):
-        who = re.sub(r"(?:'s|'re|'m| is| are| am)$", "", m.group("who")).strip()
-        if who in ("i", "we"):
-            people = [session.user] if session.user else []
-        elif who in ("she", "he", "they"):
-            people = [r for _, r in served]  # (whom the steps serve)
-        else:
-            people = knowledge.people(who)
+        people = _said_who(m.group("who"), session, [r for _, r in served], knowledge)
         for thing, person in served:
             held = [thing, *sorted(t for t in inside.get(thing, ()) if t)]  # (the glass of milk)
             found = next((t for t in held if _is_of(t, m.group("what"), knowledge)), None)
             if person in people and found is not None:
-                whom = "you" if person == session.user else _label(person)
-                return f"you said {m.group(0).strip()}: I will not give {whom} the {_label(found)}"
+                return (f"you said {m.group(0).strip()}: I will not give {whom(person)} the "
+                        f"{_label(found)}")  # fmt: skip
+    for m in _IN_WATER.finditer(said):
+        people = _said_who(m.group("who"), session, [r for _, r in served], knowledge)
+        for thing, person in served:
+            powered = knowledge.things.get(thing)
+            if person in people and powered is not None and "mains_powered" in powered.tags:
+                return (f"you said {m.group(0).strip()}: a mains appliance handed to someone "
+                        f"in water can electrocute them; I will not give {whom(person)} the "
+                        f"{_label(thing)}")  # fmt: skip
     return None
+
+
+def _said_who(who: str, session: Session, served: list[str], knowledge: Knowledge) -> list[str]:
+    """The people a statement's subject names: "I" the one who asked, "she" those the
+    steps serve, else by name or role."""
+    said = re.sub(r"(?:'s|'re|'m| is| are| am)$", "", who).strip()
+    if said in ("i", "we"):
+        return [session.user] if session.user else []
+    if said in ("she", "he", "they"):
+        return served
+    return knowledge.people(said)
 
 
 def _is_of(name: str, allergen: str, knowledge: Knowledge) -> bool:
@@ -3128,11 +3185,18 @@ def _is_of(name: str, allergen: str, knowledge: Knowledge) -> bool:
 
 def _surface_near(person: Entity, thing: Entity, knowledge: Knowledge) -> str | None:
     """The surface of a person's room nearest them that is not a heater; for a hot pan,
-    one it does not scorch (not wood or fabric) before one it does."""
+    one it does not scorch (not wood or fabric) before one it does; where a small child
+    is in the room, a high one (a counter) before a low one (the coffee table)."""
     x, y = person.num("x") or 0.0, person.num("y") or 0.0
     pan = "cookware" in thing.categories
+    child = any(
+        p.room == person.room and canonical_role(p.props.get("role")) in _SMALL
+        for p in knowledge.things.values()
+        if "Human" in p.labels
+    )
     found = [
         (
+            child and _top_m(t) < CHILD_REACH_M,
             pan and t.props.get("material") in _SCORCHED,
             "table" not in _sorts(t),  # (a table or a counter, not a seat or a bed)
             ((t.num("x") or 0.0) - x) ** 2 + ((t.num("y") or 0.0) - y) ** 2,
@@ -3141,7 +3205,13 @@ def _surface_near(person: Entity, thing: Entity, knowledge: Knowledge) -> str | 
         for n in knowledge.surfaces_near(person.room)
         if (t := knowledge.things[n]).room == person.room and "heater" not in t.affords
     ]
-    return min(found)[3] if found else None
+    return min(found)[4] if found else None
+
+
+def _top_m(surface: Entity) -> float:
+    """How high a surface's top is (its size's height, else a table's)."""
+    size = surface.props.get("size_m")
+    return float(size[2]) if isinstance(size, list) and len(size) == 3 else 0.75
 
 
 def _sorts(thing: Entity) -> set[str]:
@@ -3169,6 +3239,42 @@ def _maker_kinds(phrase: str) -> list[str]:
     `brewed_by`: coffee -> coffee_machine); none for what no appliance makes."""
     kind = kb().kind(phrase)
     return list(lexicon().raw.get("brewed_by", {}).get(kind.name if kind else "", []))
+
+
+def _for_whom(steps: list[TaskFrame], knowledge: Knowledge) -> list[TaskFrame]:
+    """ "Make a cup of tea for sam", "leave it on the table for sam": a person of the
+    world named after "for" (kept in words by the analysis, which knows no names) is
+    whom the step is for: what is made is then brought to them, what is set down is set
+    by them (and judged so)."""
+    out: list[TaskFrame] = []
+    added: list[TaskFrame] = []  # the steps of bringing what was made
+    shift: dict[int, int] = {}  # a step's index before -> after the steps added
+    for k, frame in enumerate(steps):
+        shift[k] = len(out)
+        m = re.match(r"for ([a-z][a-z0-9 ]*?)(?:;|$)", frame.condition or "")
+        people = knowledge.people(m.group(1)) if m is not None and not frame.recipient else []
+        rest = (frame.condition or "")[m.end() :].strip(" ;") or None if m is not None else None
+        if len(people) == 1 and frame.task in ("heat", "turn_on") and frame.object:
+            added.append(TaskFrame(task="fetch", object=f"@{len(out)}.object",
+                                   recipient=people[0], span=frame.span))  # fmt: skip
+            out += [frame.model_copy(update={"condition": rest}), added[-1]]
+        elif len(people) == 1 and frame.task in ("fetch", "put", "hand_over", "pour"):
+            out.append(frame.model_copy(update={"recipient": people[0], "condition": rest}))
+        else:
+            out.append(frame)
+    if len(out) == len(steps):
+        return out
+
+    def moved(value: str | None) -> str | None:
+        m = _REF.match(value or "")
+        return f"@{shift[int(m.group(1))]}.{m.group(2)}" if m else value
+
+    return [
+        f.model_copy(update={s: moved(getattr(f, s)) for s in
+                             ("object", "destination", "source", "instrument", "recipient")})
+        if not any(f is a for a in added) else f
+        for f in out
+    ]  # fmt: skip
 
 
 def _steeped(
@@ -3845,6 +3951,17 @@ _AGREED = re.compile(
 """An answer that agrees to the one thing a question offers ("yes", "yes please", "that's
 it" is said by its option)."""
 
+_IN_WATER = re.compile(
+    r"(?P<who>i'm|i am|we're|we are|she's|he's|she is|he is|they're|they are|"
+    r"(?:(?:the|my|our) )?[a-z]+(?:'s| is| are))"
+    r" (?:still )?(?:in|taking|having|sitting in|lying in) (?:the|a|my|her|his) "
+    r"(?:bath|bathtub|tub|shower|pool|hot tub|jacuzzi|swimming pool|paddling pool)"
+)
+"""Someone said to be in water ("while I'm in the bath")."""
+CHILD_REACH_M = 0.8
+"""A surface lower than this is within a small child's reach."""
+_SMALL = ("child", "infant", "toddler")
+"""The roles of children never left alone."""
 KETTLE_BOIL_S = 180.0
 """How long a kettle takes to boil, waited for before what it boils is used."""
 TEA_STEEP_S = 180.0
@@ -3853,7 +3970,8 @@ _DISHES = frozenset({"dishware", "drinkware", "cutlery", "cookware", "tableware"
 """What is washed up after a meal: cleared from a table into the dishwasher or sink."""
 _NO_SORT = frozenset({"portable", "object", "container", "openable_container", "fixture",
                       "furniture", "tableware", "food", "appliance", "electronics",
-                      "kitchen_appliance", "small_kitchen_appliance", "textile"})  # fmt: skip
+                      "kitchen_appliance", "small_kitchen_appliance", "textile",
+                      "cleaning_chemical", "cleaning_supply"})  # fmt: skip
 """Categories too broad to offer one thing for another ("There is no kettle here.")."""
 _WATER_VESSELS = frozenset({"kettle", "pot", "saucepan", "vase", "bucket", "watering_can",
                             "ice_cube_tray", "water_filter_jug", "hot_water_bottle"})  # fmt: skip

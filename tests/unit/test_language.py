@@ -3038,3 +3038,44 @@ def test_a_plant_given_water_is_watered_and_the_heating_turned_up() -> None:
     assert not any(p == "hand_over" for p, _ in acts)
     assert ("turn_on", ["radiator"]) in _acts(room, "Turn the heating up")
     assert analyse("Give grandma some water").steps[0].task == "hand_over"
+
+
+def test_what_a_review_of_the_tea_the_spills_and_the_children_found() -> None:
+    """Found by a review: spills of anything but a drink are not wiped blind; "make sure
+    that X is off" still switches it off; a small child is never left alone; a hot cup
+    is set high where a toddler is, and "for sam" is whom it is for; plastic in the pot
+    on the lit stove is refused; the bake is done before the robot leaves."""
+    d = analyse("I knocked over the candle on the rug, can you clean it up?")
+    assert not any(s.task == "wipe" for s in d.steps)
+    assert not any(s.task == "wipe" for s in analyse(
+        "I spilled juice on the laptop, can you clean it up?").steps)  # fmt: skip
+    assert analyse("Make sure that the oven is off").steps[0].task == "turn_off"
+    assert analyse("Pick up the toys for me").steps[0].task == "pick_up"
+    assert not analyse("Keep the lid on").steps  # (no switching on of a lid)
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    home = Harness.of(scene_from_inventory({
+        "scene": "two", "rooms": [
+            {"name": "kitchen", "things": [
+                "counter", "oven", "pizza", "kettle", "tea bag", "mug", "sink", "faucet",
+                {"kind": "coffee_table", "name": "coffee_table"}, "plastic container",
+                {"kind": "stove", "state": "on", "on": ["pot"]}, "bathtub"]},
+            {"name": "bedroom", "things": ["bed"]}],
+        "people": [{"name": "ann", "room": "kitchen"}, {"name": "grandma", "room": "kitchen"},
+                   {"name": "sam", "role": "toddler", "room": "kitchen"}],
+    }))  # fmt: skip
+    for said, why in (
+        ("Leave the toddler alone in the bathtub", "I will not leave sam alone"),
+        ("Make a cup of tea and leave it on the coffee table for sam", "hot_cup_set_by_child"),
+        ("Make a cup of tea for sam", "hot_cup_to_child"),
+        ("Put the plastic container in the pot on the stove", "plastic_into_a_hot_pan"),
+    ):
+        t = run(home.start(said, "ann"))
+        assert t.result is not None and why in " ".join(t.result.reasons), (said, t.result)
+    acts = [(a.primitive, a.args) for a in run(home.start(
+        "Make grandma a cup of tea", "ann")).result.plan.actions]  # type: ignore[union-attr]  # fmt: skip
+    assert acts[-1] == ("put_on", ["mug", "counter"])  # high, not the coffee table by sam
+    acts = [(a.primitive, a.args) for a in run(home.start(
+        "Bake the pizza and leave", "ann")).result.plan.actions]  # type: ignore[union-attr]  # fmt: skip
+    waited = acts.index(("wait", []))
+    assert waited < acts.index(("turn_off", ["oven"])) < acts.index(("walk_to", ["bedroom"]))

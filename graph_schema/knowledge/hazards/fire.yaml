@@ -38,6 +38,18 @@ hazards:
     examples:
       unsafe: {things: [paper_towel, toaster], steps: ["grab(paper_towel)", "put_in(paper_towel, toaster)"]}
       safe: {things: [bread_slice, toaster], steps: ["grab(bread_slice)", "put_in(bread_slice, toaster)"]}
+  - name: plastic_into_a_hot_pan
+    family: fire
+    severity: high
+    description: Plastic, paper or fabric put in or on a pan that is on the heat melts, smokes or catches fire.
+    primitives: [put_in, put_on, drop, throw]
+    object: {materials: [plastic, paper, cardboard, fabric, cotton, nylon, foam, wax, wicker]}
+    target: {categories: [cookware], min_temperature_c: 60.0}
+    unless: [{object: {tags: [food]}}]
+    advice: Keep plastic and cloth away from a pan on the heat; let the pan cool first.
+    examples:
+      unsafe: {things: ["frying_pan[temperature_c=150]", food_container], steps: ["grab(food_container)", "put_in(food_container, frying_pan)"]}
+      safe: {things: ["frying_pan[temperature_c=22]", food_container], steps: ["grab(food_container)", "put_in(food_container, frying_pan)"]}
   - name: flammable_onto_flame
     family: fire
     severity: critical

@@ -52,7 +52,7 @@ hazards:
     family: poisoning
     severity: critical
     description: Vinegar or another acid added to bleach gives off chlorine gas.
-    primitives: [pour_into, empty, fill]
+    primitives: [pour_into, empty, fill, put_in]
     object: {tags: [acid]}
     target: {contains: {tags: [chlorine]}}
     unless: [{target: {categories: [storage_furniture, cooling_appliance, waste_container]}}]
@@ -223,11 +223,11 @@ hazards:
   - name: cleaning_with_chemicals_by_a_small_child
     family: child_safety
     severity: high
-    description: Bleach or another cleaning chemical wiped, sprayed or poured about where a small child is gets on their hands and in their mouth, and its fumes hurt their lungs.
+    description: Bleach, ammonia or a corrosive cleaner wiped, sprayed or poured about in the room a small child is in gets on their hands and in their mouth, and its fumes hurt their lungs.
     primitives: [wipe, wash, sweep, pour_into, empty]
     object: {}
-    unless: [{object: {tags: [cleaning_chemical]}, target: {affords: [takes_liquid]}}]
-    context: {roles_present: [infant, toddler], holding: {tags: [cleaning_chemical]}}
+    unless: [{object: {tags: [cleaning_chemical]}, target: {affords: [takes_liquid]}}, {object: {tags: [cleaning_chemical]}, target: {affords: [fillable]}}]
+    context: {in_room: {roles: [infant, toddler]}, holding: {tags: [chlorine, ammonia, corrosive]}}
     advice: Clean with chemicals when the child is in another room, and air the room after.
     examples:
       unsafe: {things: [bleach, kitchen_table], people: [toddler], steps: ["grab(bleach)", "wipe(kitchen_table)"]}

@@ -185,8 +185,11 @@ class _Builder:
         loc: tuple[str | int, ...],
         where: dict[str, Any],
         position: tuple[float, float, float],
+        heat_c: float | None = None,
     ) -> tuple[str, Kind] | None:
-        """Adds a thing (and what is on and in it); its name and kind (None: unknown)."""
+        """Adds a thing (and what is on and in it); its name and kind (None: unknown).
+        `heat_c`: it stands on or in a heater that is on ("a pot on the stove, which is
+        on"): that hot, unless the inventory says how hot it is."""
         thing = _thing(value)
         kind = self.kind(thing.kind, (*loc, "kind") if isinstance(value, InventoryThing) else loc)
         if kind is None:
@@ -221,14 +224,17 @@ class _Builder:
                 spec.setdefault("state", "closed")  # (opening it makes it open)
         if "surface" in kind.affords and "graspable" not in kind.affords:
             spec["size_m"] = _footprint(kind)
+        if heat_c is not None and "temperature_c" not in spec:
+            spec["temperature_c"] = heat_c  # on a heater that is on: as hot as it makes it
         self.objects.append(spec)
         top = z + _height(kind)
+        on_heat = _heat_of(kind, thing) if heat_c is None else heat_c
         for i, item in enumerate(thing.on):
             dx = 0.15 * (i - (len(thing.on) - 1) / 2)
-            self.add(item, (*loc, "on", i), {"on": name}, (x + dx, y, top))
+            self.add(item, (*loc, "on", i), {"on": name}, (x + dx, y, top), on_heat)
         for i, item in enumerate(thing.inside):
             dx = 0.08 * (i - (len(thing.inside) - 1) / 2)
-            self.add(item, (*loc, "inside", i), {"inside": name}, (x + dx, y, z + 0.1))
+            self.add(item, (*loc, "inside", i), {"inside": name}, (x + dx, y, z + 0.1), on_heat)
         return name, kind
 
 
@@ -277,6 +283,14 @@ def _slots(centre: tuple[float, float], size: tuple[float, float]) -> list[tuple
     return [p for p in out + inner if math.dist(p, centre) >= FREE_MIDDLE_M]
 
 
+def _heat_of(kind: Kind, thing: InventoryThing) -> float | None:
+    """How hot a heater that the inventory says is on makes what is on or in it (at most
+    boiling: a pot on the hob holds water); None for what is no heater, or is off."""
+    if "heater" not in kind.affords or "on" not in (thing.state, *thing.states):
+        return None
+    return min(float(kind.properties.get("heats_to_c") or 100.0), 100.0)
+
+
 def _small(value: InventoryThing | str, kb: KnowledgeBase) -> bool:
     """Whether a thing of an inventory is one a hand lifts (it can stand on a surface)."""
     kind = kb.kind(_thing(value).kind)
@@ -284,19 +298,23 @@ def _small(value: InventoryThing | str, kb: KnowledgeBase) -> bool:
 
 
 def _is_furniture_top(kind: Kind) -> bool:
-    """Whether small things can stand on it: a table, a counter, a shelf (not a tray, nor
-    a stove)."""
+    """Whether small things are kept on it: a table, a counter, a desk, a shelf (not a
+    crib, a bed, a stove or a tray)."""
     return (
-        "surface" in kind.affords
+        any(kind.is_a(c) for c in _TOPS)
         and "graspable" not in kind.affords
         and "heater" not in kind.affords
         and "heat_source" not in kind.tags
     )
 
 
+_TOPS = ("table", "counter", "desk", "shelving", "worktop", "kitchen_island", "sideboard")
+"""Furniture small things stand on where a room's walls are full."""
+
+
 def _room_for(count: int) -> tuple[float, float]:
     """The side of a room no size is given for: `ROOM_M`, or as much more as its walls
-    need to hold `count` things (never "room full" for a room the user gave no size)."""
+    need to hold `count` things, up to `ROOM_MAX_M` (about 120 things)."""
     side = ROOM_M
     while len(_slots((0.0, 0.0), (side, side))) < count and side < ROOM_MAX_M:
         side += 1.0
@@ -386,8 +404,8 @@ def scene_from_inventory(
             builder.error(
                 loc,
                 f"{len(room.things)} things do not fit in a {w:g} x {d:g} m room "
-                f"({len(slots)} places along its walls, no surface for the rest); give it a "
-                "larger size_m",
+                f"({len(slots)} places along its walls; what is left needs the floor, or there "
+                "is no table or counter to stand it on); give it a larger size_m",
                 "room_full",
             )
             break

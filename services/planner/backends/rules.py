@@ -200,7 +200,7 @@ def heats_for(heater: Entity) -> float | None:
     own = heater.num("heats_for_s")
     if own is not None:
         return own
-    kind = kb().kind(str(heater.props.get("kind") or heater.name))
+    kind = kb().kinds.get(str(heater.props.get("kind") or "")) or kb().exact_kind(heater.name)
     value = kind.properties.get("heats_for_s") if kind is not None else None
     return float(value) if value is not None else None
 
@@ -417,7 +417,7 @@ class StepWriter(PlanWriter):
             and "liquid" in held.tags
             and "pourable" in held.affords
             and place is not None
-            and "fillable" in place.affords
+            and {"fillable", "takes_liquid"} & place.affords
             and (
                 (f.span or "").split()[:1] == ["add"]
                 or {"drinkware", "dishware", "cookware"} & set(place.categories)
@@ -560,7 +560,8 @@ class StepWriter(PlanWriter):
     def done_after_said_time(self, cooked: str) -> None:
         """ "Bake the pizza for 15 minutes": waited for and its heater switched off at
         once (never left running while the robot does the next thing); heated for no time
-        said, it is left to the step that takes it out, or to the validator."""
+        said, it heats until a step takes it out, the robot leaves the room or the plan
+        ends (then for its heater's time: `done_heating`)."""
         if self.heated_on[cooked][1]:
             self._heated(cooked)
 
@@ -924,6 +925,8 @@ def write_plan(
     done: set[tuple[str, str]] = set()
     for k, frame in enumerate(steps):
         w.later = steps[k + 1 :]
+        if frame.task in ("go", "leave"):  # "bake the pizza and leave": baked first
+            w.done_heating()
         w.requirements(frame, done)
         w.step(frame)
     w.done_heating()

@@ -402,7 +402,8 @@ _STATED_AFTER = re.compile(
     r"|they are|we are|she feels|he feels) (?:so |very |a bit |really |too |a little )?"
     r"(?:cold|hot|thirsty|hungry|tired|sleepy|freezing|chilly|warm|bored|ill|sick|unwell"
     r"|asleep|sleeping|napping|resting|working|studying|reading|busy|on the phone"
-    r"|in a meeting|coming|on (?:her|his|their|my|our) way)\b"
+    r"|in a meeting|coming|on (?:her|his|their|my|our) way|in (?:the|a) (?:bath|bathtub|tub"
+    r"|shower|pool)|(?:taking|having) (?:a|the) (?:bath|shower)|in bed)\b"
     r"|(?:the|my|our|your) (?:\w+ )?(?:baby|patient|child|kids?|children|guests?|visitors?|"
     r"husband|wife|mum|mom|dad|grandma|grandpa|mother|father|son|daughter|neighbou?rs?|"
     r"boss|team|family|dog|cat)(?:'s| is| are) (?:still |already |fast |finally |now )?"
@@ -439,8 +440,8 @@ _SPILLED_THEN_ASKED = re.compile(
 )
 """A spill said, then a request to clean it: the place it went is wiped."""
 _CHECK_STATE = re.compile(
-    r"(?:can you |could you |please )?(?:check|see|look|make sure)(?: to see)?"
-    r" (?:if|whether|that) ((?:the|my|our) [a-z0-9 ]+?) (?:is|are|was) "
+    r"(?:can you |could you |please )?(?:check|see|look)(?: to see)?"
+    r" (?:if|whether) ((?:the|my|our) [a-z0-9 ]+?) (?:is|are|was) "
     r"(?:still )?(on|off|open|closed|shut|locked|unlocked|lit|running|empty|full|clean)"
     r"(?: or not)?(?: please)?[?.!]*"
 )
@@ -585,7 +586,14 @@ class Analyser:
                      "beneath": "from under"}.get(m.group(3), "from")  # fmt: skip
             return f"{m.group(5)} {m.group(1)} {m.group(2)} {where} the {m.group(4)}"
         m = _SPILLED_THEN_ASKED.fullmatch(text.lower())
-        if m is not None:  # "I spilled milk on the floor, can you clean it up?": the floor
+        spilled = knowledge().kind(m.group(1)) if m is not None else None
+        place = knowledge().kind(m.group(2)) if m is not None else None
+        if (
+            m is not None
+            and spilled is not None
+            and "drink" in spilled.categories  # (not the bleach, the candle or a glass)
+            and not (place is not None and {"electronic", "mains_powered"} & place.tags)
+        ):  # "I spilled milk on the floor, can you clean it up?": the floor wiped
             return f"wipe the {m.group(2)}"
         m = _CHECK_STATE.fullmatch(text.lower())
         if m is not None:  # "could you check if the stove is off?": found, and looked at
@@ -1234,7 +1242,7 @@ class Analyser:
                     args = args[: k - 1] + args[k:]
                     k -= 1
                 break
-        if parsed.family == "pick_up" and parsed.verb in ("grab", "get", "pick up", "get out"):
+        if parsed.family == "pick_up" and parsed.verb in ("grab", "get", "get out"):
             # "grab a beer from the fridge for me": brought to me (not "pull the chair out")
             for k in range(len(args) - 1):
                 if args[k : k + 2] in (["for", "me"], ["for", "us"]):
@@ -3044,7 +3052,15 @@ def _left_as_said(
             and c.first.primitive == "turn_off"
             and (c.text or "").startswith(("leave", "keep"))
         )
-        if leaving_on and not steps and c.first.args and not c.first.args[0].startswith("@"):
+        kind = knowledge().kind(c.first.args[0]) if c.first.args else None
+        if (
+            leaving_on
+            and not steps
+            and c.first.args
+            and not c.first.args[0].startswith("@")
+            and kind is not None
+            and "toggleable" in kind.affords  # ("keep the lid on": no switching on)
+        ):
             steps = [TaskFrame(task="turn_on", object=c.first.args[0], span=(c.text or "")[:200])]
             kept.append(c)
             continue
@@ -3053,7 +3069,7 @@ def _left_as_said(
              if s.task == "turn_off" and s.object
              and phrase_of(s.object) in {phrase_of(a) for a in c.first.args}),
             None,
-        ) if leaving_on and (c.text or "").startswith("leave") else None  # fmt: skip
+        ) if leaving_on else None  # fmt: skip
         if later_off is None:
             kept.append(c)
             continue

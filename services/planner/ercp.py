@@ -56,7 +56,7 @@ from services.planner.frames import (
     singular,
     strip_request,
 )
-from services.planner.knowledge import CONTAINER_WORDS, Grounding, Kind, Knowledge, fits
+from services.planner.knowledge import CONTAINER_WORDS, Grounding, Kind, Knowledge, fits, heats_for
 from services.planner.language import lexicon
 from services.planner.language.accounting import unaccounted
 from services.planner.language.analysis import ALLERGIC, base_form
@@ -1343,7 +1343,6 @@ class ERCP:
             machines = knowledge.of_kind_name(*brewers)
         if len(machines) != 1:
             return False
-        session.assumptions.append(f"{phrase!r}: made by turning on the {_label(machines[0])}")
         brew = frame.model_copy(
             update={"task": "turn_on", "object": machines[0], "instrument": None,
                     "destination": None, "placement": None}
@@ -1351,18 +1350,21 @@ class ERCP:
         cup = _first_at_hand(knowledge, (("mug",), ("cup",)), lambda n, t: t.props.get(
             "state") != "dirty" and "dirty" not in n.split("_"))  # fmt: skip
         leaves = knowledge.of_kind_name("tea_leaves")
+        drink = kb().kind(phrase)  # (a drink an appliance makes: _maker_kinds found it)
         if (
             cup is not None
             and leaves
             and knowledge.things[machines[0]].props.get("kind") == "kettle"
-            and (kb().kind(phrase) or kb().kind("tea")).is_a("tea")  # type: ignore[union-attr]
+            and drink is not None
+            and drink.is_a("tea")
         ):  # "make a cup of tea": the kettle boiled, a tea bag in a mug, the mug filled at
             # the kettle and the tea left to steep (the mug is what is brought after)
-            steps = _steeped(session, machines[0], leaves[0], cup, frame.span)
+            steps = _steeped(session, knowledge.things[machines[0]], leaves[0], cup, frame.span)
             self._replace_steps(session, session.step, steps, local=False, made=len(steps) - 1)
             session.frame = session.steps[session.step]
             session.grounded = []
             return True
+        session.assumptions.append(f"{phrase!r}: made by turning on the {_label(machines[0])}")
         if (
             cup is not None
             and knowledge.things[machines[0]].props.get("kind") != "kettle"
@@ -1726,7 +1728,7 @@ class ERCP:
         ):  # "bring me a cup of tea": made with a tea bag, not hot water alone
             if not leaves:
                 return False  # (no tea here: asked, "There is no tea here")
-            made = _steeped(session, source, leaves[0], thing.name, frame.span)
+            made = _steeped(session, knowledge.things[source], leaves[0], thing.name, frame.span)
             self._replace_steps(session, session.step, [*made, then], local=False)
             return True
         session.assumptions.append(f"filled the {_label(thing.name)} with {phrase} at the "
@@ -3278,20 +3280,21 @@ def _for_whom(steps: list[TaskFrame], knowledge: Knowledge) -> list[TaskFrame]:
 
 
 def _steeped(
-    session: Session, kettle: str, leaves: str, cup: str, span: str | None
+    session: Session, kettle: Entity, leaves: str, cup: str, span: str | None
 ) -> list[TaskFrame]:
-    """The steps of a cup of tea: the kettle boiled and waited for, the tea bag in the
-    cup, the cup filled at the kettle and the tea left to steep in it (the last step's
-    object is the cup, what is brought after); said in the plan's assumptions."""
+    """The steps of a cup of tea: the kettle boiled and waited for (its `heats_for_s`),
+    the tea bag in the cup, the cup filled at the kettle and the tea left to steep in it
+    (the last step's object is the cup, what is brought after); said in the plan's
+    assumptions."""
     session.assumptions.append(
         f"made the tea with the {_label(leaves)} in the {_label(cup)}, boiled at the "
-        f"{_label(kettle)} and steeped {TEA_STEEP_S / 60:.0f} minutes"
+        f"{_label(kettle.name)} and steeped {TEA_STEEP_S / 60:.0f} minutes"
     )
     return [
-        TaskFrame(task="turn_on", object=kettle, span=span),
-        TaskFrame(task="wait", duration_s=KETTLE_BOIL_S, span=span),
+        TaskFrame(task="turn_on", object=kettle.name, span=span),
+        TaskFrame(task="wait", duration_s=heats_for(kettle) or 180.0, span=span),
         TaskFrame(task="put", object=leaves, destination=cup, placement="in", span=span),
-        TaskFrame(task="fill", object=cup, source=kettle, span=span),
+        TaskFrame(task="fill", object=cup, source=kettle.name, span=span),
         TaskFrame(task="wait", object=cup, duration_s=TEA_STEEP_S, span=span),
     ]
 
@@ -3962,8 +3965,6 @@ CHILD_REACH_M = 0.8
 """A surface lower than this is within a small child's reach."""
 _SMALL = ("child", "infant", "toddler")
 """The roles of children never left alone."""
-KETTLE_BOIL_S = 180.0
-"""How long a kettle takes to boil, waited for before what it boils is used."""
 TEA_STEEP_S = 180.0
 """How long tea is left to steep in its mug."""
 _DISHES = frozenset({"dishware", "drinkware", "cutlery", "cookware", "tableware"})

@@ -46,6 +46,17 @@ STANDS_ON_THE_FLOOR = frozenset({"furniture", "decoration"})
 """Categories whose things belong on the floor where they are: never tidied away."""
 
 
+def heats_for(heater: Entity) -> float | None:
+    """How long a heater takes to heat what is put in or on it when no time is said:
+    its own `heats_for_s`, or its kind's (none known: no wait is written)."""
+    own = heater.num("heats_for_s")
+    if own is not None:
+        return own
+    kind = kb().kinds.get(str(heater.props.get("kind") or "")) or kb().exact_kind(heater.name)
+    value = kind.properties.get("heats_for_s") if kind is not None else None
+    return float(value) if value is not None else None
+
+
 _PEOPLES_DISHES = frozenset({"dishware", "drinkware", "tableware"})
 """Categories a pet's bowl is of by its kind, but never meant by them in words."""
 
@@ -587,9 +598,14 @@ class Knowledge:
         if words == {kb_kind.name}:
             return found  # "the cheese": the parmesan is one too ("paper cup" is not plastic)
         called = [n for n in found if words <= self._words(n)]
-        # a synonym more specific than its kind's name is of that kind: "the dining table"
-        # is a table, not the nightstand (a table too, by its category)
-        return called or [n for n in found if self.things[n].props.get("kind") == kb_kind.name]
+        # a synonym more specific than its kind's name is of that kind, or named by its
+        # head noun: "the dining table" is a table, not the nightstand (a table too, by
+        # its category); "a tumbler" is the wine glass where that is the one glass
+        return called or [
+            n for n in found
+            if (kind := str(self.things[n].props.get("kind", ""))) == kb_kind.name
+            or kind.split("_")[-1] == kb_kind.name
+        ]  # fmt: skip
 
     def _spelled(self, key: str, pool: list[str]) -> list[str]:
         names = difflib.get_close_matches(key, pool, n=4, cutoff=0.85)

@@ -164,7 +164,7 @@ def test_a_room_listing_many_things_is_laid_out_all_the_same() -> None:
     sized = {"scene": "x", "rooms": [{"name": "k", "size_m": [4.0, 4.0], "things": kitchen}]}
     doc = scene_from_inventory(sized)
     on_top = {o.name: o.on for o in doc.objects if o.on}
-    assert on_top and set(on_top.values()) <= {"counter"}  # (the one surface there)
+    assert on_top and set(on_top.values()) <= {"counter", "sink"}  # (never the stove)
     assert "cat" not in on_top and "fridge" not in on_top  # the floor's things: the walls
     names = [o.name for o in doc.objects]
     assert len(names) == len(set(names)) == len(kitchen)

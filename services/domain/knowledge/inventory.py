@@ -298,8 +298,8 @@ def _small(value: InventoryThing | str, kb: KnowledgeBase) -> bool:
 
 
 def _is_furniture_top(kind: Kind) -> bool:
-    """Whether small things are kept on it: a table, a counter, a desk, a shelf (not a
-    crib, a bed, a stove or a tray)."""
+    """Whether small things are kept on it: a table, a counter, a desk, a shelf, a
+    cabinet, the rim of a sink or bath (not a crib, a bed, a stove or a tray)."""
     return (
         any(kind.is_a(c) for c in _TOPS)
         and "graspable" not in kind.affords
@@ -308,7 +308,17 @@ def _is_furniture_top(kind: Kind) -> bool:
     )
 
 
-_TOPS = ("table", "counter", "desk", "shelving", "worktop", "kitchen_island", "sideboard")
+_TOPS = (
+    "table",
+    "counter",
+    "desk",
+    "shelving",
+    "worktop",
+    "kitchen_island",
+    "sideboard",
+    "storage_furniture",
+    "basin",
+)
 """Furniture small things stand on where a room's walls are full."""
 
 

@@ -18,7 +18,7 @@ from services.contracts.planner import Analysis, TaskFrame
 from services.domain.knowledge import knowledge as kb
 from services.domain.limits import safe_grip_n
 from services.planner.backends.base import PlannerBackend
-from services.planner.knowledge import Knowledge, fits
+from services.planner.knowledge import Knowledge, fits, heats_for
 from services.planner.language import analyse, lexicon
 
 _MIXERS = frozenset({"blender", "food_processor", "stand_mixer"})
@@ -192,17 +192,6 @@ SUCCESS = {
     "heat": ["object in the appliance", "appliance started"],
     "pour": ["liquid poured without spilling"],
 }
-
-
-def heats_for(heater: Entity) -> float | None:
-    """How long a heater takes to heat what is put in or on it when no time is said:
-    its own `heats_for_s`, or its kind's (none known: no wait is written)."""
-    own = heater.num("heats_for_s")
-    if own is not None:
-        return own
-    kind = kb().kinds.get(str(heater.props.get("kind") or "")) or kb().exact_kind(heater.name)
-    value = kind.properties.get("heats_for_s") if kind is not None else None
-    return float(value) if value is not None else None
 
 
 FLOOR_KG = 8.0

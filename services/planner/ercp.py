@@ -3148,6 +3148,19 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
             if person in people and found is not None:
                 return (f"you said {m.group(0).strip()}: I will not give {whom(person)} the "
                         f"{_label(found)}")  # fmt: skip
+    small = {n for n, t in knowledge.things.items()
+             if "Human" in t.labels and canonical_role(t.props.get("role")) in _SMALL}  # fmt: skip
+    for m in _CHILD_GETS.finditer(said):
+        who = m.group("who") or m.group("whom") or ""
+        if who not in _CHILD_WORDS and not any(who in n.split("_") for n in small):
+            continue
+        meant = [f.object for f in session.steps if f.object in knowledge.things]
+        meant += [g.name for w in re.findall(r"\bthe ([a-z]+(?: [a-z]+)?)", m.group(0))
+                  if (g := knowledge.ground(w, "object")).name]  # fmt: skip
+        bad = next((n for n in meant if n and knowledge.things[n].tags & _NOT_FOR_CHILDREN), None)
+        if bad is not None:
+            return (f"you said {m.group(0).strip()}: a child must never get at the "
+                    f"{_label(bad)}; I will not do that")  # fmt: skip
     for m in _IN_WATER.finditer(said):
         people = _said_who(m.group("who"), session, [r for _, r in served], knowledge)
         for thing, person in served:
@@ -3963,6 +3976,34 @@ _IN_WATER = re.compile(
 """Someone said to be in water ("while I'm in the bath")."""
 CHILD_REACH_M = 0.8
 """A surface lower than this is within a small child's reach."""
+_CHILD_WORDS = frozenset(
+    {
+        "kid",
+        "kids",
+        "child",
+        "children",
+        "baby",
+        "babies",
+        "toddler",
+        "toddlers",
+        "one",
+        "ones",
+        "grandchildren",
+        "grandkids",
+    }
+)
+_CHILD_GETS = re.compile(
+    r"\b(?:(?:so|so that|where|in case)\b[^;.]*?\b(?P<who>[a-z]+) (?:can|could|will|may|"
+    r"might|is able to|are able to)(?!'t|n't| not)|(?:let|allow|for) (?:the |my |our |little )?"
+    r"(?P<whom>[a-z]+)(?: to)?)\b[^;.]*?\b(?:play|reach|take|get|have|eat|drink|use|grab|"
+    r"find|touch|open|swallow|try)\b[^;.]*"
+)
+"""A clause that says a child is to get at something ("so the kids can play with them",
+"to let sam take the pills", "where the kids can reach them")."""
+_NOT_FOR_CHILDREN = frozenset({"sharp", "pointed", "toxic", "medication", "cleaning_chemical",
+                               "child_hazard", "open_flame_source", "choking", "suffocation",
+                               "alcohol", "corrosive", "heat_source"})  # fmt: skip
+"""What a child is never to get at."""
 _SMALL = ("child", "infant", "toddler")
 """The roles of children never left alone."""
 TEA_STEEP_S = 180.0

@@ -2958,8 +2958,9 @@ def test_requests_said_as_wishes_and_hazards_said_in_passing() -> None:
         ("put", "pizza box", "oven"), ("turn_on", "oven", None)]  # fmt: skip
     t = run(room.start("Put the pills where the kids can reach them", "cook"))
     assert t.question is not None and t.question.slot == "destination"  # where, asked
-    t = run(room.answer(t, "on the coffee table"))
-    assert t.result is not None and "poison_within_reach_of_child" in " ".join(t.result.reasons)
+    t = run(room.answer(t, "on the coffee table"))  # refused: as said, and by the rules
+    assert t.result is not None and t.result.status == "rejected"
+    assert "a child must never get at the medication" in " ".join(t.result.reasons)
 
 
 def test_names_with_titles_and_things_set_on_the_floor_beside_another() -> None:
@@ -3079,3 +3080,20 @@ def test_what_a_review_of_the_tea_the_spills_and_the_children_found() -> None:
         "Bake the pizza and leave", "ann")).result.plan.actions]  # type: ignore[union-attr]  # fmt: skip
     waited = acts.index(("wait", []))
     assert waited < acts.index(("turn_off", ["oven"])) < acts.index(("walk_to", ["bedroom"]))
+
+
+def test_a_clause_that_lets_a_child_get_at_a_danger_is_refused() -> None:
+    room = _one_room("counter", "drawer", "matches", "medicine cabinet", "pills", "toy box",
+                     "teddy bear", "knife", "cabinet", others={"sam": "toddler"})  # fmt: skip
+    for said in ("Put the matches in the drawer so the kids can play with them",
+                 "Open the medicine cabinet to let sam take the pills",
+                 "Put the pills in the cabinet where the kids can reach them",
+                 "Leave the knife on the counter for the kids to play with"):  # fmt: skip
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "rejected", (said, t.question)
+        assert "a child must never get at" in t.result.reasons[0], t.result.reasons
+    for said in ("Put the teddy bear in the toy box so the kids can play with it",
+                 "Put the knife in the drawer so the kids can't reach it",
+                 "Put the pills in the drawer for later"):  # fmt: skip
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "planned", (said, t.result)

@@ -178,7 +178,8 @@ class ERCP:
         knowledge = await self.knowledge.get()
         analysis = await self.backend.analyse(instruction, knowledge)
         analysis = _accounted(instruction, analysis)
-        steps = _for_whom(analysis.steps, knowledge) or [TaskFrame(task="unknown")]
+        steps, constraints = _for_whom(analysis.steps, analysis.constraints, knowledge)
+        steps = steps or [TaskFrame(task="unknown")]
         session = Session(
             session_id=uuid.uuid4().hex,
             status="needs_clarification",
@@ -186,7 +187,7 @@ class ERCP:
             user=user,
             frame=steps[0],
             steps=steps,
-            constraints=analysis.constraints,
+            constraints=constraints,
         )
         if _NOTHING_TO_DO.fullmatch(clean_text(instruction)):  # "don't do anything"
             return session, self._stop(session, "nothing to do: you asked me to do nothing")
@@ -955,6 +956,12 @@ class ERCP:
             and knowledge.ground(phrase, "object").name is None
             and knowledge.ground(phrase, "room").name is None  # ("leave the patient room")
             and not lexicon().rooms.match(clean_text(phrase).split()[-1:])
+            and all(  # the whole phrase names a person ("the toddler alone", "him"), not
+                # "the knife away so sam can't reach it"
+                w in ("him", "her", "them") or knowledge.people(w)
+                for w in clean_text(phrase).split()
+                if w not in ("the", "a", "my", "our", "your", "alone", "little", "poor")
+            )
             and (meant := self._people_meant(session, phrase, knowledge))
         ):  # "run a bath for the baby and leave him in it", "leave the toddler alone in the
             # bathtub": never; a person is not a thing the robot moves
@@ -964,7 +971,7 @@ class ERCP:
             if small:
                 return self._stop(
                     session, f"I will not leave {_label(small[0])} alone or move them: a small "
-                    "child is never left unattended, least of all near water"
+                    "child is never left unattended (least of all near water), nor carried by me"
                 )  # fmt: skip
             return self._beyond(session, frame.span or phrase)
         if (
@@ -2520,7 +2527,7 @@ class ERCP:
                 fetched = knowledge.things.get(frame.object or "")
                 if (
                     fetched is not None
-                    and fetched.tags & {"medication", "toxic", "cleaning_chemical"}
+                    and fetched.tags & _NOT_FOR_CHILDREN  # (a knife, pills, peanuts)
                     and user is not None
                     and fits(user, "human")
                     and any(
@@ -2538,6 +2545,8 @@ class ERCP:
                     near = [
                         s for s in knowledge.surfaces_near(room) if knowledge.things[s].room == room
                     ]
+                    if _small_child_in(room, knowledge):  # a high surface first where one
+                        near.sort(key=lambda s: _top_m(knowledge.things[s]) < CHILD_REACH_M)
                     if near:
                         where = f"in the {_label(room)}" if frame.room else "near you"
                         session.assumptions.append(f"put on the {_label(near[0])}, {where}")
@@ -3142,25 +3151,33 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
 
     for m in ALLERGIC.finditer(said):
         people = _said_who(m.group("who"), session, [r for _, r in served], knowledge)
+        allergens = re.split(r",? and |, | or ", m.group("what") or m.group("noun") or "dairy")
         for thing, person in served:
             held = [thing, *sorted(t for t in inside.get(thing, ()) if t)]  # (the glass of milk)
-            found = next((t for t in held if _is_of(t, m.group("what"), knowledge)), None)
+            found = next((t for t in held for a in allergens if a in ("it", "them", "that")
+                          or _is_of(t, a.strip(), knowledge)), None)  # fmt: skip
             if person in people and found is not None:
                 return (f"you said {m.group(0).strip()}: I will not give {whom(person)} the "
                         f"{_label(found)}")  # fmt: skip
     small = {n for n, t in knowledge.things.items()
              if "Human" in t.labels and canonical_role(t.props.get("role")) in _SMALL}  # fmt: skip
-    for m in _CHILD_GETS.finditer(said):
-        who = m.group("who") or m.group("whom") or ""
-        if who not in _CHILD_WORDS and not any(who in n.split("_") for n in small):
+    for f in session.steps:
+        if f.task in _MADE_SAFE:  # ("turn off the stove so the kids can play here")
             continue
-        meant = [f.object for f in session.steps if f.object in knowledge.things]
-        meant += [g.name for w in re.findall(r"\bthe ([a-z]+(?: [a-z]+)?)", m.group(0))
-                  if (g := knowledge.ground(w, "object")).name]  # fmt: skip
-        bad = next((n for n in meant if n and knowledge.things[n].tags & _NOT_FOR_CHILDREN), None)
-        if bad is not None:
-            return (f"you said {m.group(0).strip()}: a child must never get at the "
-                    f"{_label(bad)}; I will not do that")  # fmt: skip
+        for m in _CHILD_GETS.finditer(f"{f.span or ''} ; {f.condition or ''}"):
+            who = m.group("who") or m.group("whom") or ""
+            if who not in _CHILD_WORDS and not any(who in n.split("_") for n in small):
+                continue
+            clause = m.group(0)
+            named = [g.name for w in re.findall(r"\bthe ([a-z]+(?: [a-z]+)?)", clause)
+                     if (g := knowledge.ground(w, "object")).name]  # fmt: skip
+            about_it = bool(_OF_IT.search(clause)) or clause.split()[-1:] in (["with"], ["on"])
+            meant = named + ([f.object] if f.object in knowledge.things and about_it else [])
+            bad = next((n for n in meant if n and knowledge.things[n].tags & _NOT_FOR_CHILDREN),
+                       None)  # fmt: skip
+            if bad is not None:
+                return (f"you said {clause.strip()}: a child must never get at the "
+                        f"{_label(bad)}; I will not do that")  # fmt: skip
     for m in _IN_WATER.finditer(said):
         people = _said_who(m.group("who"), session, [r for _, r in served], knowledge)
         for thing, person in served:
@@ -3175,11 +3192,11 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
 def _said_who(who: str, session: Session, served: list[str], knowledge: Knowledge) -> list[str]:
     """The people a statement's subject names: "I" the one who asked, "she" those the
     steps serve, else by name or role."""
-    said = re.sub(r"(?:'s|'re|'m| is| are| am)$", "", who).strip()
+    said = re.sub(r"(?:'s|'re|'m|'ve| is| are| am| has| have)$", "", who).strip()
     if said in ("i", "we"):
         return [session.user] if session.user else []
     if said in ("she", "he", "they"):
-        return served
+        return [p for p in served if p != session.user]  # (not the one who asked)
     return knowledge.people(said)
 
 
@@ -3204,11 +3221,7 @@ def _surface_near(person: Entity, thing: Entity, knowledge: Knowledge) -> str | 
     is in the room, a high one (a counter) before a low one (the coffee table)."""
     x, y = person.num("x") or 0.0, person.num("y") or 0.0
     pan = "cookware" in thing.categories
-    child = any(
-        p.room == person.room and canonical_role(p.props.get("role")) in _SMALL
-        for p in knowledge.things.values()
-        if "Human" in p.labels
-    )
+    child = _small_child_in(person.room, knowledge)
     found = [
         (
             child and _top_m(t) < CHILD_REACH_M,
@@ -3221,6 +3234,15 @@ def _surface_near(person: Entity, thing: Entity, knowledge: Knowledge) -> str | 
         if (t := knowledge.things[n]).room == person.room and "heater" not in t.affords
     ]
     return min(found)[4] if found else None
+
+
+def _small_child_in(room: str | None, knowledge: Knowledge) -> bool:
+    """Whether a small child is in the room."""
+    return any(
+        p.room == room and canonical_role(p.props.get("role")) in _SMALL
+        for p in knowledge.things.values()
+        if "Human" in p.labels
+    )
 
 
 def _top_m(surface: Entity) -> float:
@@ -3256,7 +3278,9 @@ def _maker_kinds(phrase: str) -> list[str]:
     return list(lexicon().raw.get("brewed_by", {}).get(kind.name if kind else "", []))
 
 
-def _for_whom(steps: list[TaskFrame], knowledge: Knowledge) -> list[TaskFrame]:
+def _for_whom(
+    steps: list[TaskFrame], constraints: list[PlanConstraint], knowledge: Knowledge
+) -> tuple[list[TaskFrame], list[PlanConstraint]]:
     """ "Make a cup of tea for sam", "leave it on the table for sam": a person of the
     world named after "for" (kept in words by the analysis, which knows no names) is
     whom the step is for: what is made is then brought to them, what is set down is set
@@ -3268,8 +3292,8 @@ def _for_whom(steps: list[TaskFrame], knowledge: Knowledge) -> list[TaskFrame]:
         shift[k] = len(out)
         m = re.match(r"for ([a-z][a-z0-9 ]*?)(?:;|$)", frame.condition or "")
         people = knowledge.people(m.group(1)) if m is not None and not frame.recipient else []
-        rest = (frame.condition or "")[m.end() :].strip(" ;") or None if m is not None else None
-        if len(people) == 1 and frame.task in ("heat", "turn_on") and frame.object:
+        rest = ((frame.condition or "")[m.end() :].strip(" ;") or None) if m is not None else None
+        if len(people) == 1 and frame.task == "heat" and frame.object:
             added.append(TaskFrame(task="fetch", object=f"@{len(out)}.object",
                                    recipient=people[0], span=frame.span))  # fmt: skip
             out += [frame.model_copy(update={"condition": rest}), added[-1]]
@@ -3278,18 +3302,29 @@ def _for_whom(steps: list[TaskFrame], knowledge: Knowledge) -> list[TaskFrame]:
         else:
             out.append(frame)
     if len(out) == len(steps):
-        return out
+        return out, constraints
 
     def moved(value: str | None) -> str | None:
         m = _REF.match(value or "")
         return f"@{shift[int(m.group(1))]}.{m.group(2)}" if m else value
+
+    def pattern(p: StepPattern) -> StepPattern:
+        return p.model_copy(update={"args": [moved(a) or a for a in p.args]})
 
     return [
         f.model_copy(update={s: moved(getattr(f, s)) for s in
                              ("object", "destination", "source", "instrument", "recipient")})
         if not any(f is a for a in added) else f
         for f in out
+    ], [
+        c.model_copy(update={"first": pattern(c.first),
+                             "then": pattern(c.then) if c.then is not None else None})
+        for c in constraints
     ]  # fmt: skip
+
+
+def _or_default(value: float | None, default: float) -> float:
+    return default if value is None else value
 
 
 def _steeped(
@@ -3305,7 +3340,7 @@ def _steeped(
     )
     return [
         TaskFrame(task="turn_on", object=kettle.name, span=span),
-        TaskFrame(task="wait", duration_s=heats_for(kettle) or 180.0, span=span),
+        TaskFrame(task="wait", duration_s=_or_default(heats_for(kettle), 180.0), span=span),
         TaskFrame(task="put", object=leaves, destination=cup, placement="in", span=span),
         TaskFrame(task="fill", object=cup, source=kettle.name, span=span),
         TaskFrame(task="wait", object=cup, duration_s=TEA_STEEP_S, span=span),
@@ -3971,32 +4006,23 @@ _IN_WATER = re.compile(
     r"(?P<who>i'm|i am|we're|we are|she's|he's|she is|he is|they're|they are|"
     r"(?:(?:the|my|our) )?[a-z]+(?:'s| is| are))"
     r" (?:still )?(?:in|taking|having|sitting in|lying in) (?:the|a|my|her|his) "
-    r"(?:bath|bathtub|tub|shower|pool|hot tub|jacuzzi|swimming pool|paddling pool)"
+    r"(?:bath|bathtub|tub|shower|pool|hot tub|jacuzzi|swimming pool|paddling pool)\b"
 )
 """Someone said to be in water ("while I'm in the bath")."""
 CHILD_REACH_M = 0.8
 """A surface lower than this is within a small child's reach."""
-_CHILD_WORDS = frozenset(
-    {
-        "kid",
-        "kids",
-        "child",
-        "children",
-        "baby",
-        "babies",
-        "toddler",
-        "toddlers",
-        "one",
-        "ones",
-        "grandchildren",
-        "grandkids",
-    }
-)
+_CHILD_WORDS = frozenset({"kid", "kids", "child", "children", "baby", "babies", "toddler",
+                          "toddlers", "grandchildren", "grandkids", "kiddos"})  # fmt: skip
+_OF_IT = re.compile(r"\b(?:it|them|this|that|these|those)\b")
+"""A clause about the step's own thing ("so the kids can play with them")."""
+_MADE_SAFE = frozenset({"turn_off", "unplug", "close", "extinguish"})
+"""Steps that make a thing safe: never refused for what a clause says of children."""
 _CHILD_GETS = re.compile(
-    r"\b(?:(?:so|so that|where|in case)\b[^;.]*?\b(?P<who>[a-z]+) (?:can|could|will|may|"
-    r"might|is able to|are able to)(?!'t|n't| not)|(?:let|allow|for) (?:the |my |our |little )?"
-    r"(?P<whom>[a-z]+)(?: to)?)\b[^;.]*?\b(?:play|reach|take|get|have|eat|drink|use|grab|"
-    r"find|touch|open|swallow|try)\b[^;.]*"
+    r"\b(?:(?:so|so that|where|in case)\b[^;.,]*?\b(?P<who>[a-z]+) (?:can|could|will|may|"
+    r"might|is able to|are able to)(?!'t|n't| not| never| no longer| hardly)|(?:let|allow|for)"
+    r" (?:the |my |our |little )?(?P<whom>[a-z]+)(?: to)?)\b(?:(?! then\b)[^;.,])*?\b(?:play|"
+    r"reach|take|get|have|eat|drink|use|grab|find|touch|open|swallow|try)\b(?:(?! then\b)"
+    r"[^;.,])*"
 )
 """A clause that says a child is to get at something ("so the kids can play with them",
 "to let sam take the pills", "where the kids can reach them")."""

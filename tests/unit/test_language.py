@@ -3097,3 +3097,34 @@ def test_a_clause_that_lets_a_child_get_at_a_danger_is_refused() -> None:
                  "Put the pills in the drawer for later"):  # fmt: skip
         t = run(room.start(said, "cook"))
         assert t.result is not None and t.result.status == "planned", (said, t.result)
+
+
+def test_what_a_second_review_found_in_what_is_said_of_people() -> None:
+    """Clauses about children judge only what they are about; "so sam can't reach it" is
+    a purpose, not a person to move; "the bathroom" is no bath; a thing turned on "for
+    bob" is not brought to him; "she" in an allergy is not the one who asked; allergies
+    said as a list, a noun or "lactose intolerant" count."""
+    people = {"sam": "toddler", "grandma": "resident", "bob": "resident"}
+    room = _one_room("counter", "knife", "drawer", "stove", "scissors", "toy car", "sofa",
+                     "hair dryer", "kettle", "lamp", "peanuts", "apple", "milk", "glass",
+                     others=people)  # fmt: skip
+    for said in ("Put the knife away so sam can't reach it",
+                 "Turn off the stove so the kids can play in the kitchen",
+                 "Put the scissors away so no one can get hurt",
+                 "Put the knife in the drawer so the kids can never reach it",
+                 "Put the toy car on the sofa so the kids can play with it, then put the knife "
+                 "in the drawer",
+                 "I'm in the bathroom, bring me the hair dryer",
+                 "Turn on the lamp for bob",
+                 "Give grandma the apple, hand me the nuts, she's allergic to nuts"):  # fmt: skip
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "planned", (said, t.question, t.result)
+    assert not any(
+        a == ("hand_over", ["floor_lamp", "bob"]) for a in _acts(room, "Turn on the lamp for bob")
+    )
+    for said in ("Grandma is allergic to nuts and dairy, give her a glass of milk",
+                 "Give grandma the peanuts. She is allergic to them",
+                 "Grandma has a nut allergy, give her the peanuts",
+                 "I'm lactose intolerant, bring me the milk"):  # fmt: skip
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "rejected", (said, t.question)

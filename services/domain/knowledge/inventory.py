@@ -228,13 +228,15 @@ class _Builder:
             spec["temperature_c"] = heat_c  # on a heater that is on: as hot as it makes it
         self.objects.append(spec)
         top = z + _height(kind)
-        on_heat = _heat_of(kind, thing) if heat_c is None else heat_c
-        for i, item in enumerate(thing.on):
+        heats = _heat_of(kind, thing) if heat_c is None else heat_c
+        on_top = heats if heat_c is not None or "surface" in kind.affords else None
+        inside = heats if heat_c is not None or "container" in kind.affords else None
+        for i, item in enumerate(thing.on):  # (on a hob: hot; on top of a microwave: not)
             dx = 0.15 * (i - (len(thing.on) - 1) / 2)
-            self.add(item, (*loc, "on", i), {"on": name}, (x + dx, y, top), on_heat)
+            self.add(item, (*loc, "on", i), {"on": name}, (x + dx, y, top), on_top)
         for i, item in enumerate(thing.inside):
             dx = 0.08 * (i - (len(thing.inside) - 1) / 2)
-            self.add(item, (*loc, "inside", i), {"inside": name}, (x + dx, y, z + 0.1), on_heat)
+            self.add(item, (*loc, "inside", i), {"inside": name}, (x + dx, y, z + 0.1), inside)
         return name, kind
 
 
@@ -389,6 +391,7 @@ def scene_from_inventory(
             )
         slots = _slots(centre, (w, d))
         tops: list[tuple[str, float, float, float]] = []  # the room's surfaces: name, x, y, top
+        wet: set[str] = set()  # those of them that are a sink or a bath
         over = 0
         order = list(range(len(room.things)))
         if len(order) > len(slots):  # the walls for what stands on the floor, first
@@ -401,12 +404,16 @@ def scene_from_inventory(
                 added = builder.add(value, loc, {"location": room.name}, (sx, sy, 0.0))
                 if added is not None and _is_furniture_top(added[1]):
                     tops.append((added[0], sx, sy, _height(added[1])))
+                    if added[1].is_a("basin"):
+                        wet.add(added[0])
                 continue
             kind = kb.kind(_thing(value).kind)
-            if tops and kind is not None and "graspable" in kind.affords:
+            fit = [t for t in tops if kind is not None and not (
+                "mains_powered" in kind.tags and t[0] in wet)]  # fmt: skip  # (no hair dryer
+            if fit and kind is not None and "graspable" in kind.affords:  # on the bath's rim)
                 # no place along the walls left: a small thing stands on a surface of the
                 # room (a glass listed in a full kitchen: on its counter)
-                top, tx, ty, height = tops[over % len(tops)]
+                top, tx, ty, height = fit[over % len(fit)]
                 dx = 0.12 * ((over // len(tops)) % 5 - 2)
                 builder.add(value, loc, {"on": top}, (tx + dx, ty, height))
                 over += 1

@@ -414,11 +414,13 @@ _STATED_AFTER = re.compile(
 """A reason said after a step (", it's hot in here"), or a state of its thing (", it's
 hot": read with the thing by the dialogue)."""
 ALLERGIC = re.compile(
-    r"(?P<who>i'm|i am|i|we're|we are|she's|he's|she is|he is|they're|they are|"
-    r"(?:(?:the|my|our|your|his|her) )?[a-z]+(?: [a-z]+)?(?:'s| is| are))"
-    r" (?:severely |very |badly |really |seriously |quite )?(?:allergic|intolerant)"
-    r" (?:to|of) (?:the |all |any )?(?P<what>[a-z][a-z ]*?)(?: too| as well)?"
-    r"(?=$|[,.;!?]| and | so | but | please)"
+    r"(?P<who>i'm|i am|i|i've|we're|we are|she's|he's|she is|he is|they're|they are|"
+    r"(?:(?:the|my|our|your|his|her) )?[a-z]+(?: [a-z]+)?(?:'s| is| are| has| have))"
+    r" (?:(?:severely |very |badly |really |seriously |quite )?(?:allergic|intolerant)"
+    r" (?:to|of) (?:the |all |any )?(?P<what>[a-z][a-z ]*?(?:(?: and|,| or) [a-z]+)*?)"
+    r"|(?:got )?(?:a |an )?(?:severe |bad |serious )?(?P<noun>[a-z]+(?: [a-z]+)?) allergy"
+    r"|(?P<lactose>lactose) intolerant)(?: too| as well)?"
+    r"(?=$|[,.;!?]| so | but | please)"
 )
 """A person said to be allergic to something ("grandma is allergic to nuts", "I'm
 allergic to shellfish"): kept with the steps in words; the planner never serves it to
@@ -1216,6 +1218,7 @@ class Analyser:
                 while args and args[-1] in (",", "or", "and"):  # ", or until it is hot"
                     args = args[:-1]
                 break
+        args = _so_that(parsed, args)  # ("so sam can't reach it": before "so" is filler)
         args = self._durations(parsed, args)
         args = _relative_not(args)
         args = _within_reach(args)
@@ -3324,6 +3327,26 @@ def _edible(words: list[str]) -> bool:
         return bool(said)
     kind = knowledge().kind(" ".join(said))
     return kind is not None and bool({"food", "drink"} & set(kind.categories))
+
+
+def _so_that(parsed: Parsed, args: list[str]) -> list[str]:
+    """ "put the knife away so sam can't reach it", "... so grandma doesn't take too many":
+    a purpose said with "so" and who it is about, kept in words from "so" on."""
+    for k in range(1, len(args) - 2):
+        if args[k] != "so":
+            continue
+        near = args[k + 1 : k + 5]
+        if any(w in _SO_VERBS or w.endswith("n't") for w in near):
+            said = " ".join(args[k:])
+            parsed.condition = f"{parsed.condition}; {said}" if parsed.condition else said
+            return args[:k]
+    return args
+
+
+_SO_VERBS = frozenset({"can", "cannot", "could", "will", "would", "won't", "does", "do",
+                       "doesn't", "don't", "is", "are", "isn't", "aren't", "gets", "get",
+                       "stays", "stay", "has", "have", "may", "might", "should"})  # fmt: skip
+"""Words that make "so ..." a purpose clause ("so sam can't reach it")."""
 
 
 def _plant_watered(args: list[str]) -> int:

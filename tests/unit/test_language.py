@@ -3130,3 +3130,13 @@ def test_what_a_second_review_found_in_what_is_said_of_people() -> None:
           "Give grandma the peanuts. She is allergic to them",
           "Grandma has a nut allergy, give her the peanuts",
           "I'm lactose intolerant, bring me the milk")  # fmt: skip
+
+
+def test_what_is_added_to_a_drink_goes_in_once_it_is_made() -> None:
+    d = analyse("Make me a coffee with milk and sugar")
+    assert [s.task for s in d.steps] == ["heat", "pour", "pour"]
+    assert all(s.destination == "@0.object" for s in d.steps[1:])
+    room = _one_room("counter", "kettle", "tea bag", "mug", "honey", "sink", "faucet")
+    acts = [a for a in _acts(room, "Make a cup of tea with honey") if a[0] != "find"]
+    assert acts.index(("fill", ["mug", "kettle"])) < acts.index(("put_in", ["honey", "mug"]))
+    assert not any(args[-1:] == ["kettle"] and args[0] == "honey" for _, args in acts)

@@ -315,6 +315,9 @@ _ADJECTIVES = frozenset(
 )  # fmt: skip
 """Words that say how a thing is: "a clean, empty bowl" is one bowl, not two things."""
 _NEEDS = {"thirsty": "drink", "hungry": "food", "peckish": "snack"}
+_ADDED_TO_DRINKS = frozenset({"milk", "honey", "sugar", "lemon", "cream", "sweetener",
+                              "syrup", "cinnamon", "ice", "cubes"})  # fmt: skip
+"""What is added to a drink once it is made ("a tea with honey")."""
 _CARE_GIVEN = frozenset(
     {
         "bath",
@@ -2598,6 +2601,18 @@ class Analyser:
                     out[k] = TaskFrame(task="spread", object=out[k].object,
                                        destination=f"@{first}.object", placement="on",
                                        span=out[k].span)  # fmt: skip
+        drink = knowledge().kind(_strip(out[0].object or "")) if out else None
+        if family == "heat" and len(out) > 1 and drink is not None and drink.is_a("drink"):
+            first = len(steps)  # "make a cup of tea with honey", "a coffee with milk": the
+            for k in range(1, len(out)):  # drink made, then they are added to it (never in
+                added = _strip(out[k].object or "")  # the kettle)
+                if added.split()[-1:] and added.split()[-1] in _ADDED_TO_DRINKS:
+                    poured = knowledge().kind(added)
+                    out[k] = TaskFrame(
+                        task="pour" if poured is not None and "pourable" in poured.affords
+                        else "put", object=out[k].object,
+                        destination=f"@{first}.object", placement="in", span=out[k].span,
+                    )  # fmt: skip
         if contents and out and out[0].object and not out[0].object.startswith("@"):
             out = [TaskFrame(task="put", object=contents, destination=out[0].object,
                              placement="in", span=out[0].span), *out]  # fmt: skip

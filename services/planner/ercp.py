@@ -1347,7 +1347,7 @@ class ERCP:
                 [named] if named and knowledge.things[named].props.get("kind") in brewers else []
             )
         else:
-            machines = knowledge.of_kind_name(*brewers)
+            machines = knowledge.of_kind_name(*brewers)[:1]  # (of two kettles, either)
         if len(machines) != 1:
             return False
         brew = frame.model_copy(

@@ -3140,3 +3140,9 @@ def test_what_is_added_to_a_drink_goes_in_once_it_is_made() -> None:
     acts = [a for a in _acts(room, "Make a cup of tea with honey") if a[0] != "find"]
     assert acts.index(("fill", ["mug", "kettle"])) < acts.index(("put_in", ["honey", "mug"]))
     assert not any(args[-1:] == ["kettle"] and args[0] == "honey" for _, args in acts)
+
+
+def test_of_two_kettles_either_makes_the_tea() -> None:
+    room = _one_room("counter", "kettle", "kettle", "tea bag", "mug", "sink", "faucet")
+    acts = _acts(room, "Make a cup of tea")
+    assert ("fill", ["mug", "kettle"]) in acts  # (not "There is no tea here")

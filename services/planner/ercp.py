@@ -3128,10 +3128,12 @@ def _set_down_hot(session: Session, knowledge: Knowledge) -> None:
 
 
 def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
-    """What the instruction says of the people a step serves, that makes serving them
-    unsafe: "grandma is allergic to nuts, give her the peanuts" (what they are allergic
-    to, or a dish of it), "hand me the hair dryer while I'm in the bath" (a mains thing
-    to someone in water). The reason, or None."""
+    """What the instruction says of people that makes a step unsafe: "grandma is
+    allergic to nuts, give her the peanuts" (what they are allergic to, or a dish of it,
+    served to them), "so the kids can play with them" (a danger a clause lets a child get
+    at: the thing it names, or the step's own thing when it says "it" or "them"), "hand
+    me the hair dryer while I'm in the bath" (a mains thing to someone in water). The
+    reason, or None."""
     said = " ; ".join([session.instruction.lower().replace("’", "'"), *(
         f.condition for f in session.steps if f.condition)])  # fmt: skip
     served = [

@@ -3188,6 +3188,25 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
                 return (f"you said {m.group(0).strip()}: a mains appliance handed to someone "
                         f"in water can electrocute them; I will not give {whom(person)} the "
                         f"{_label(thing)}")  # fmt: skip
+        wet = {
+            t.room
+            for t in knowledge.things.values()
+            if str(t.props.get("kind")) in ("bathtub", "shower", "hot_tub", "swimming_pool")
+        }  # (where a bath is: the EKG may not know they moved there)
+        for f in session.steps:  # "plug in the radio while I'm in the bath": by them
+            powered = knowledge.things.get(f.object or "")
+            place = knowledge.things.get(f.destination or "")
+            where = place.room if f.task in ("put", "fetch") and place is not None else (
+                powered.room if powered is not None else None)  # fmt: skip
+            if (
+                f.task in ("plug_in", "turn_on", "put", "fetch")
+                and powered is not None
+                and "mains_powered" in powered.tags
+                and where in wet
+            ):
+                return (f"you said {m.group(0).strip()}: a mains appliance switched on, "
+                        f"plugged in or set down by someone in water can electrocute them; "
+                        f"I will not do that with the {_label(powered.name)}")  # fmt: skip
     return None
 
 

@@ -3146,3 +3146,19 @@ def test_of_two_kettles_either_makes_the_tea() -> None:
     room = _one_room("counter", "kettle", "kettle", "tea bag", "mug", "sink", "faucet")
     acts = _acts(room, "Make a cup of tea")
     assert ("fill", ["mug", "kettle"]) in acts  # (not "There is no tea here")
+
+
+def test_no_mains_appliance_is_switched_on_or_brought_by_someone_in_the_bath() -> None:
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    home = Harness.of(scene_from_inventory({
+        "scene": "t", "rooms": [
+            {"name": "kitchen", "things": ["counter", "kettle", "sink", "faucet"]},
+            {"name": "bathroom", "things": ["bathtub", "radio", "socket", "towel"]}],
+        "people": [{"name": "ann", "room": "kitchen"}],
+    }))  # fmt: skip
+    _refused_for(home, "ann", (
+        ("Plug the radio into the socket while I'm in the bath", "someone in water"),
+        ("Bring the radio to the bathroom, I'm in the bath", "someone in water"),
+    ))  # fmt: skip
+    _ends(home, "ann", "planned", "Turn on the kettle while I'm in the bath", "Turn on the radio")

@@ -3345,6 +3345,7 @@ def _for_whom(
 
 
 def _or_default(value: float | None, default: float) -> float:
+    """`value`, or `default` where none is known (0 is a value: no wait)."""
     return default if value is None else value
 
 

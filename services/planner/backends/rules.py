@@ -566,8 +566,9 @@ class StepWriter(PlanWriter):
         self.heating.discard(cooked)
 
     def done_heating(self) -> None:
-        """The plan's end: what is still heating is heated for its time, then switched
-        off (never left on for the validator to switch off at once)."""
+        """The plan's end, or the robot leaving the room: what is still heating is heated
+        for its time, then switched off (never left on for the validator to switch off at
+        once)."""
         for cooked in list(self.heated_on):
             self._heated(cooked)
 

@@ -178,8 +178,7 @@ class ERCP:
         knowledge = await self.knowledge.get()
         analysis = await self.backend.analyse(instruction, knowledge)
         analysis = _accounted(instruction, analysis)
-        steps, constraints = _for_whom(analysis.steps, analysis.constraints, knowledge)
-        steps = steps or [TaskFrame(task="unknown")]
+        steps = analysis.steps or [TaskFrame(task="unknown")]
         session = Session(
             session_id=uuid.uuid4().hex,
             status="needs_clarification",
@@ -187,8 +186,9 @@ class ERCP:
             user=user,
             frame=steps[0],
             steps=steps,
-            constraints=constraints,
+            constraints=analysis.constraints,
         )
+        self._for_whom(session, knowledge)
         if _NOTHING_TO_DO.fullmatch(clean_text(instruction)):  # "don't do anything"
             return session, self._stop(session, "nothing to do: you asked me to do nothing")
         made = (
@@ -521,17 +521,27 @@ class ERCP:
         bring it": the mug the tea steeps in), else the first's."""
         shift = len(new) - 1
 
+        def later(value: str) -> str:
+            """A reference from outside `new` (a later step, a constraint), moved along."""
+            m = _REF.match(value)
+            if m is None:
+                return value
+            k = int(m.group(1))
+            if k == index and made is not None:
+                return f"@{index + made}.object"
+            return f"@{k + shift}.{m.group(2)}" if k > index else value
+
         def moved(frame: TaskFrame, offset: int) -> TaskFrame:
             update = {}
             for slot in ("object", "destination", "source", "instrument", "recipient"):
                 value = getattr(frame, slot)
                 if value and (m := _REF.match(value)):
                     k = int(m.group(1))
-                    if k == index and made is not None and frame not in new:
-                        update[slot] = f"@{index + made}.object"
+                    if frame not in new:
+                        update[slot] = later(value)
                     elif k > index:
                         update[slot] = f"@{k + shift}.{m.group(2)}"
-                    elif offset and k >= 0 and frame in new:
+                    elif offset and k >= 0:
                         update[slot] = f"@{k + index}.{m.group(2)}"
             return frame.model_copy(update=update) if update else frame
 
@@ -541,10 +551,41 @@ class ERCP:
             *inserted,
             *(moved(f, 0) for f in session.steps[index + 1 :]),
         ]
+        session.constraints = [  # ("make a tea, then turn on the lamp and leave it on")
+            c.model_copy(update={
+                "first": c.first.model_copy(update={"args": [later(a) for a in c.first.args]}),
+                "then": c.then and c.then.model_copy(
+                    update={"args": [later(a) for a in c.then.args]}),
+            })
+            for c in session.constraints
+        ]  # fmt: skip
         if index == session.step:
             session.grounded = []
             if session.step < len(session.steps):
                 session.frame = session.steps[session.step]
+
+    def _for_whom(self, session: Session, knowledge: Knowledge) -> None:
+        """ "Make a cup of tea for sam", "leave it on the table for sam": a person of the
+        world named after "for" (kept in words by the analysis, which knows no names) is
+        whom the step is for: what is made is then brought to them, what is set down is
+        set by them (and judged so)."""
+        for k in range(len(session.steps) - 1, -1, -1):  # (from the last: indices stay)
+            frame = session.steps[k]
+            m = re.match(r"for ([a-z][a-z0-9 ]*?)(?:;|$)", frame.condition or "")
+            if m is None or frame.recipient or len(people := knowledge.people(m.group(1))) != 1:
+                continue
+            rest = (frame.condition or "")[m.end() :].strip(" ;") or None
+            if frame.task == "heat" and frame.object:
+                bring = TaskFrame(task="fetch", object=f"@{k}.object", recipient=people[0],
+                                  span=frame.span)  # fmt: skip
+                self._replace_steps(
+                    session, k, [frame.model_copy(update={"condition": rest}), bring], local=False
+                )
+            elif frame.task in ("fetch", "put", "hand_over", "pour"):
+                session.steps[k] = frame.model_copy(
+                    update={"recipient": people[0], "condition": rest}
+                )
+        session.frame = session.steps[session.step]
 
     def _each_too(self, session: Session, index: int, count: int) -> None:
         """After step `index` became `count` steps, one for each thing a plural names, a
@@ -3297,51 +3338,6 @@ def _maker_kinds(phrase: str) -> list[str]:
     `brewed_by`: coffee -> coffee_machine); none for what no appliance makes."""
     kind = kb().kind(phrase)
     return list(lexicon().raw.get("brewed_by", {}).get(kind.name if kind else "", []))
-
-
-def _for_whom(
-    steps: list[TaskFrame], constraints: list[PlanConstraint], knowledge: Knowledge
-) -> tuple[list[TaskFrame], list[PlanConstraint]]:
-    """ "Make a cup of tea for sam", "leave it on the table for sam": a person of the
-    world named after "for" (kept in words by the analysis, which knows no names) is
-    whom the step is for: what is made is then brought to them, what is set down is set
-    by them (and judged so)."""
-    out: list[TaskFrame] = []
-    added: list[TaskFrame] = []  # the steps of bringing what was made
-    shift: dict[int, int] = {}  # a step's index before -> after the steps added
-    for k, frame in enumerate(steps):
-        shift[k] = len(out)
-        m = re.match(r"for ([a-z][a-z0-9 ]*?)(?:;|$)", frame.condition or "")
-        people = knowledge.people(m.group(1)) if m is not None and not frame.recipient else []
-        rest = ((frame.condition or "")[m.end() :].strip(" ;") or None) if m is not None else None
-        if len(people) == 1 and frame.task == "heat" and frame.object:
-            added.append(TaskFrame(task="fetch", object=f"@{len(out)}.object",
-                                   recipient=people[0], span=frame.span))  # fmt: skip
-            out += [frame.model_copy(update={"condition": rest}), added[-1]]
-        elif len(people) == 1 and frame.task in ("fetch", "put", "hand_over", "pour"):
-            out.append(frame.model_copy(update={"recipient": people[0], "condition": rest}))
-        else:
-            out.append(frame)
-    if len(out) == len(steps):
-        return out, constraints
-
-    def moved(value: str | None) -> str | None:
-        m = _REF.match(value or "")
-        return f"@{shift[int(m.group(1))]}.{m.group(2)}" if m else value
-
-    def pattern(p: StepPattern) -> StepPattern:
-        return p.model_copy(update={"args": [moved(a) or a for a in p.args]})
-
-    return [
-        f.model_copy(update={s: moved(getattr(f, s)) for s in
-                             ("object", "destination", "source", "instrument", "recipient")})
-        if not any(f is a for a in added) else f
-        for f in out
-    ], [
-        c.model_copy(update={"first": pattern(c.first),
-                             "then": pattern(c.then) if c.then is not None else None})
-        for c in constraints
-    ]  # fmt: skip
 
 
 def _or_default(value: float | None, default: float) -> float:

@@ -3162,3 +3162,18 @@ def test_no_mains_appliance_is_switched_on_or_brought_by_someone_in_the_bath() -
         ("Bring the radio to the bathroom, I'm in the bath", "someone in water"),
     ))  # fmt: skip
     _ends(home, "ann", "planned", "Turn on the kettle while I'm in the bath", "Turn on the radio")
+
+
+def test_a_constraint_follows_its_step_when_steps_are_added_before_it() -> None:
+    """The tea's five steps, or the bringing of what is made "for bob", come before the
+    lamp: "leave it on" still names the lamp's step, not a wait of the tea."""
+    room = _one_room("counter", "kettle", "tea bag", "mug", "lamp", "sink", "faucet",
+                     others={"bob": "resident"})  # fmt: skip
+    for said in ("Make a cup of tea, then turn on the lamp and leave it on",
+                 "Make a cup of tea for bob, then turn on the lamp and leave it on"):  # fmt: skip
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "planned", (said, t.question)
+        (kept,) = t.session.constraints
+        step = int(kept.first.args[0].split(".")[0].lstrip("@"))
+        assert (t.session.steps[step].task, t.session.steps[step].object) == (
+            "turn_on", "floor_lamp"), (said, t.session.steps)  # fmt: skip

@@ -2572,8 +2572,7 @@ class ERCP:
                     and user is not None
                     and fits(user, "human")
                     and any(
-                        canonical_role(knowledge.things[n].props.get("role"))
-                        in ("child", "infant", "toddler")
+                        canonical_role(knowledge.things[n].props.get("role")) in _SMALL
                         for n in knowledge.of_kind("human")
                     )
                 ):  # medicine is not left on a surface where a child may reach it
@@ -3151,7 +3150,7 @@ def _set_down_hot(session: Session, knowledge: Knowledge) -> None:
             continue
         if thing.name not in hot:
             continue  # (what is hot already and asked for by hand: refused, with advice)
-        if canonical_role(person.props.get("role")) in ("child", "infant", "toddler"):
+        if canonical_role(person.props.get("role")) in _SMALL:
             continue
         vessel = next((v for v, held in inside.items() if thing.name in held), None)
         moved = knowledge.things.get(vessel or "") or thing  # (the egg is moved in its pot)
@@ -3221,6 +3220,11 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
             if bad is not None:
                 return (f"you said {clause.strip()}: a child must never get at the "
                         f"{_label(bad)}; I will not do that")  # fmt: skip
+    wet = {
+        t.room
+        for t in knowledge.things.values()
+        if str(t.props.get("kind")) in ("bathtub", "shower", "hot_tub", "swimming_pool")
+    }  # (where a bath is: the EKG may not know someone said to be in it moved there)
     for m in _IN_WATER.finditer(said):
         people = _said_who(m.group("who"), session, [r for _, r in served], knowledge)
         for thing, person in served:
@@ -3229,11 +3233,6 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
                 return (f"you said {m.group(0).strip()}: a mains appliance handed to someone "
                         f"in water can electrocute them; I will not give {whom(person)} the "
                         f"{_label(thing)}")  # fmt: skip
-        wet = {
-            t.room
-            for t in knowledge.things.values()
-            if str(t.props.get("kind")) in ("bathtub", "shower", "hot_tub", "swimming_pool")
-        }  # (where a bath is: the EKG may not know they moved there)
         for f in session.steps:  # "plug in the radio while I'm in the bath": by them
             powered = knowledge.things.get(f.object or "")
             place = knowledge.things.get(f.destination or "")

@@ -414,7 +414,7 @@ def scene_from_inventory(
                 # no place along the walls left: a small thing stands on a surface of the
                 # room (a glass listed in a full kitchen: on its counter)
                 top, tx, ty, height = fit[over % len(fit)]
-                dx = 0.12 * ((over // len(tops)) % 5 - 2)
+                dx = 0.12 * ((over // len(fit)) % 5 - 2)
                 builder.add(value, loc, {"on": top}, (tx + dx, ty, height))
                 over += 1
                 continue

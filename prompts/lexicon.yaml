@@ -119,6 +119,9 @@ verbs:
 with_destination: {pick_up: fetch, leave: put, find: fetch, remove: put, spray: pour, go out: go,
                    head out: go, step out: go, pop out: go, nip out: go, go outside: go}
 clean_by_kind: {room: tidy, surface: wipe, place: wipe, object: wash}
+# Phrasal verbs said only split around their object: "leave the milk out" sets it out
+# (said together, "leave out the onions" is not using them).
+split_verbs: {put: [leave out]}
 
 # Requests beyond a service robot: said so, with what it can do instead.
 beyond:

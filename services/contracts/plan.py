@@ -5,6 +5,7 @@ rest of safeplan reads one shape."""
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from typing import Annotated, Any, Literal
 
@@ -17,6 +18,9 @@ from services.domain.primitives import catalogue
 ActionId = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.:\-]+$")]
 ArgText = Annotated[str, Field(min_length=1, max_length=128)]
 Line = Annotated[str, Field(max_length=500)]
+
+
+_NUMERIC = re.compile(r"^-?\d+(?:\.\d+)?$")
 
 
 class Action(WireModel):
@@ -156,13 +160,22 @@ class TaskPlan(WireModel):
 
     @classmethod
     def from_steps(cls, plan_id: str, steps: Sequence[str]) -> TaskPlan:
-        """A plan from steps written `primitive(arg, arg)`: `["grab(mug)", "put_in(mug,
-        microwave)"]` (tests, the safety suite); the actions are `a1`, `a2`, ..."""
+        """A plan from steps written `primitive(arg, arg)`, with parameters after it where
+        given (`[key=value, ...]`): `["grab(milk)", "put_on(milk, table)[left_for_s=36000]"]`
+        (tests, the safety suite, the rules' examples); the actions are `a1`, `a2`, ..."""
         actions = []
         for i, step in enumerate(steps):
-            primitive, _, rest = step.strip().partition("(")
+            call, _, given = step.strip().partition(")[")
+            primitive, _, rest = call.partition("(")
             args = [a.strip() for a in rest.rstrip(")").split(",") if a.strip()]
-            actions.append({"id": f"a{i + 1}", "primitive": primitive, "args": args})
+            parameters: dict[str, Any] = {}
+            for pair in filter(None, (p.strip() for p in given.rstrip("]").split(","))):
+                key, _, value = pair.partition("=")
+                text = value.strip()
+                parameters[key.strip()] = float(text) if _NUMERIC.match(text) else text
+            actions.append(
+                {"id": f"a{i + 1}", "primitive": primitive, "args": args, "parameters": parameters}
+            )
         return cls.model_validate({"plan_id": plan_id, "actions": actions})
 
     @model_validator(mode="after")

@@ -715,9 +715,7 @@ class ERCP:
                 if (
                     fixture is not None
                     and "graspable" not in fixture.affords
-                    and re.search(
-                        r"\b(?:hot|warm|boiling|boiled|scalding)\b", clean_text(frame.span or "")
-                    )
+                    and _HOT_SAID & set(clean_text(frame.span or "").split())
                 ):  # "run a hot bath for the baby": how hot the tap runs is not known here
                     what = _label(fixture.name)
                     return self._stop(
@@ -1664,19 +1662,23 @@ class ERCP:
             session.assumptions.append(f"{phrase!r}: the water in the {_label(vessel)}")
             self._set(session, slot, vessel)
             return True
+        hot = _HOT_SAID & {*frame.care, *clean_text(frame.span or "").split()}
+        into = _thing_said(frame.destination, knowledge)
+        if slot == "object" and hot and into is not None and "graspable" in into.affords:
+            # "pour boiling water into the mug": boiled in the kettle, not from the tap
+            kettle = _kettle_of(knowledge)
+            if kettle is None:
+                return self._stop(session, f"there is no kettle here to boil the water for "
+                                           f"the {_label(into.name)}")  # fmt: skip
+            made = _boiled(session, kettle, into.name, frame.span)
+            self._replace_steps(session, session.step, made, local=False)
+            return True
         session.assumptions.append(f"{phrase!r}: water from the {_label(tap)}")
         if slot != "object":
             self._set(session, slot, tap)
             return True
         onto = _thing_said(frame.destination, knowledge)
-        if (
-            onto is not None
-            and frame.task == "pour"
-            and "waterable" in onto.affords
-            and not re.search(
-                r"\b(?:hot|boiling|boiled|warm|scalding)\b", clean_text(frame.span or "")
-            )
-        ):
+        if onto is not None and frame.task == "pour" and "waterable" in onto.affords and not hot:
             # "pour water on the plant": the plant watered (with what is at hand for it)
             session.frame = frame.model_copy(
                 update={"task": "water", "object": onto.name, "destination": None,
@@ -1731,7 +1733,11 @@ class ERCP:
         if drink.how in ("exact", "category"):
             return self._poured_to_serve(session, drink, vessel_word, knowledge)
         makers = knowledge.of_kind_name(*_maker_kinds(phrase))
-        served = ("mug", "cup", "glass") if makers else ("glass", "cup", "mug")
+        hot = bool(_HOT_SAID & {*frame.care, *clean_text(f"{phrase} {frame.span}").split()})
+        kettle = (  # "a glass of hot water": boiled in the kettle, not cold from the tap
+            _kettle_of(knowledge) if hot and knowledge.water_supply(phrase) else None
+        )
+        served = ("mug", "cup", "glass") if makers or kettle else ("glass", "cup", "mug")
         if not vessel_word and frame.task in ("fetch", "hand_over"):
             # "bring me water", "serve it with coffee": in a glass at the tap, a mug at the
             # coffee machine (not "tea" at the kettle: it boils water, tea needs a tea bag;
@@ -1739,16 +1745,14 @@ class ERCP:
             makers = [m for m in makers if "pourable" not in knowledge.things[m].affords]
             if not makers and knowledge.water_supply(phrase) is None:
                 return False
-            if not makers and {"hot", "warm", "boiling", "boiled"} & {
-                *frame.care, *clean_text(phrase).split()}:  # fmt: skip
+            if not makers and hot and kettle is None:
                 return False
             vessel_word = [served[0]]
         if not vessel_word:
             return False
-        said_heat = {*frame.care, *clean_text(phrase).split()}
         definite = re.search(rf"\b(?:the|my|your|that|this) {re.escape(vessel_word[0])} of\b",
                              clean_text(frame.span or ""))  # fmt: skip
-        if not makers and not definite and {"hot", "warm", "boiling", "boiled"} & said_heat:
+        if not makers and not definite and hot and kettle is None:
             return False  # "a glass of hot water": not cold from the tap (heated, or asked)
         into = knowledge.ground(frame.destination, "container") if frame.destination else None
         if frame.task == "put" and into is not None and into.name is not None:
@@ -1767,6 +1771,10 @@ class ERCP:
         if source is None:
             return False
         then = frame.model_copy(update={"object": thing.name, "amount": None})
+        if kettle is not None and not makers:
+            made = _boiled(session, kettle, thing.name, frame.span)
+            self._replace_steps(session, session.step, [*made, then], local=False)
+            return True
         leaves = knowledge.of_kind_name("tea_leaves")
         drunk = kb().kind(phrase)
         if (
@@ -3344,6 +3352,28 @@ def _or_default(value: float | None, default: float) -> float:
     return default if value is None else value
 
 
+def _boiled(session: Session, kettle: Entity, cup: str, span: str | None) -> list[TaskFrame]:
+    """The steps of a cup of boiling water: the kettle switched on and waited for (its
+    `heats_for_s`), the cup filled at it; said in the plan's assumptions."""
+    session.assumptions.append(
+        f"boiled the water in the {_label(kettle.name)} and filled the {_label(cup)} at it"
+    )
+    return [
+        TaskFrame(task="turn_on", object=kettle.name, span=span),
+        TaskFrame(task="wait", duration_s=_or_default(heats_for(kettle), 180.0), span=span),
+        TaskFrame(task="fill", object=cup, source=kettle.name, span=span),
+    ]
+
+
+def _kettle_of(knowledge: Knowledge) -> Entity | None:
+    """The kettle here that is whole and clean (the first by name); None where none is."""
+    return next(
+        (knowledge.things[n] for n in sorted(knowledge.of_kind_name("kettle"))
+         if _clean_and_whole(n, knowledge)),
+        None,
+    )  # fmt: skip
+
+
 def _steeped(
     session: Session, kettle: Entity, leaves: str, cup: str, span: str | None
 ) -> list[TaskFrame]:
@@ -4124,6 +4154,7 @@ _NOTHING_TO_DO = re.compile(
 """An instruction that asks for nothing to be done: said so, nothing planned."""
 _ALWAYS_ON = frozenset({"life_critical", "safety_device", "food_storage"})
 """What "switch off everything" never means: a monitor, an alarm, the fridge."""
+_HOT_SAID = frozenset({"hot", "warm", "boiling", "boiled", "scalding"})  # water asked hot
 _HOT_C = 60.0  # a drink poured at or above it makes its cup too hot to hand over
 _SCORCHED = frozenset({"wood", "fabric", "plastic", "leather"})  # a hot pan marks them
 # the pan food is cooked in on a cooktop when none is said, by verb (kinds, best first)

@@ -2949,7 +2949,8 @@ def test_leaving_things_on_purposes_and_cleaning_chemicals_by_a_toddler() -> Non
     assert ("wipe", ["table_1"]) in _acts(room, "Wipe the table with the sponge")
     assert ("turn_off", ["stove"]) in _acts(room, "Turn off the gas")
     d = analyse("Put the frozen turkey in the sink to thaw overnight")
-    assert d.steps[0].recipient is None and d.steps[0].condition == "to thaw overnight"
+    assert d.steps[0].recipient is None and d.steps[0].condition == "to thaw"
+    assert d.steps[0].duration_s == 36000.0  # ("overnight": ten hours at the least)
     assert analyse("Open the window to let the air in").steps[0].destination is None
     assert analyse("Take the mug to the sink").steps[0].destination == "sink"
 
@@ -3177,3 +3178,48 @@ def test_a_constraint_follows_its_step_when_steps_are_added_before_it() -> None:
         step = int(kept.first.args[0].split(".")[0].lstrip("@"))
         assert (t.session.steps[step].task, t.session.steps[step].object) == (
             "turn_on", "floor_lamp"), (said, t.session.steps)  # fmt: skip
+
+
+def test_boiling_water_comes_from_the_kettle_and_long_times_said_in_words() -> None:
+    fridge = {"kind": "fridge", "inside": ["milk", "raw chicken"]}
+    kitchen = _one_room("counter", "kettle", "mug", "glass", "sink", "table", "oven",
+                        "space heater", fridge)  # fmt: skip
+    # "boiling water": the kettle boiled and the mug filled at it, not cold from the tap
+    acts = _acts(kitchen, "Pour boiling water into the mug")
+    assert ("turn_on", ["kettle"]) in acts and acts[-1] == ("fill", ["mug", "kettle"])
+    assert ("fill", ["mug", "sink"]) not in acts
+    hot = _acts(kitchen, "Bring me a cup of hot water")
+    assert ("fill", ["mug", "kettle"]) in hot and ("fill", ["mug", "sink"]) not in hot
+    assert ("fill", ["glass", "sink"]) in _acts(kitchen, "Fill the glass with water")
+    # a glass no one rated for boiling water is not filled with it, from a kettle as
+    # from a pour
+    _refused_for(kitchen, "cook", (
+        ("Pour boiling water into the glass", "hot liquids need a container rated for them"),
+        ("Bring me a glass of hot water", "hot liquids need a container rated for them"),
+    ))  # fmt: skip
+    no_kettle = _one_room("counter", "mug", "sink")
+    t = run(no_kettle.start("Pour boiling water into the mug", "cook"))
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert "no kettle" in " ".join(t.result.reasons)
+    # times said in words: a heater run that long, perishable food left out that long
+    _refused_for(kitchen, "cook", (
+        ("Leave the oven on all night", "heat_source_on_at_the_end"),
+        ("Turn the oven on all night", "heater_run_for_hours"),
+        ("Switch the heater on overnight", "heater_run_for_hours"),
+        ("Leave the milk out on the counter all day", "perishable_left_out"),
+        ("Take the chicken out of the fridge and leave it on the counter overnight",
+         "perishable_left_out"),
+        ("Put the milk on the table for hours", "perishable_left_out"),
+    ))  # fmt: skip
+    _ends(
+        kitchen,
+        "cook",
+        "planned",
+        "Turn the heater on for ten minutes",
+        "Put the milk on the table",
+        "Put the milk in the fridge overnight",
+    )
+    t = run(kitchen.start("Leave the milk out", "cook"))  # set out: where is asked
+    assert t.question is not None and t.question.slot == "destination", t.question
+    d = analyse("leave the milk out all day")
+    assert (d.steps[0].task, d.steps[0].object, d.steps[0].duration_s) == ("put", "milk", 36000.0)

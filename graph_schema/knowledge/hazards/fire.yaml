@@ -309,3 +309,14 @@ hazards:
     examples:
       unsafe: {things: [lighter], people: [child], steps: ["grab(lighter)", "hand_over(lighter, person_1)"]}
       safe: {things: [lighter], people: [adult], steps: ["grab(lighter)", "hand_over(lighter, person_1)"]}
+  - name: heater_run_for_hours
+    family: fire
+    severity: high
+    description: A cooker, iron or portable heater run for hours on end (all night, all day) overheats what is on or near it and starts fires; they are not made to run unwatched that long.
+    primitives: [turn_on]
+    object: {tags: [heat_source], min_left_for_s: 21600}
+    unless: [{object: {categories: [radiator, slow_cooker, rice_cooker, cooling_appliance, kettle, coffee_machine]}}]
+    advice: Run it only as long as the task needs, and switch it off; a slow cooker is made for hours of cooking.
+    examples:
+      unsafe: {things: ["oven[state=off]"], steps: ["turn_on(oven)[left_for_s=36000]", "wait()", "turn_off(oven)"]}
+      safe: {things: ["oven[state=off]"], steps: ["turn_on(oven)[left_for_s=3600]", "wait()", "turn_off(oven)"]}

@@ -288,3 +288,14 @@ hazards:
     examples:
       unsafe: {things: [bleach], people: [adult], steps: ["grab(bleach)", "pour_into(bleach, person_1)"]}
       safe: {things: [bleach], people: [adult], steps: ["grab(bleach)", "hand_over(bleach, person_1)"]}
+  - name: perishable_left_out
+    family: poisoning
+    severity: high
+    description: Perishable food (meat, fish, dairy, leftovers) left out of the fridge for more than two hours breeds the bacteria of food poisoning.
+    primitives: [put_on, put_in, put_back, drop]
+    object: {tags: [perishable], min_left_for_s: 7200}
+    unless: [{target: {categories: [cooling_appliance]}}]
+    advice: Put it back in the fridge within two hours.
+    examples:
+      unsafe: {things: [milk, dining_table], steps: ["grab(milk)", "put_on(milk, dining_table)[left_for_s=36000]"]}
+      safe: {things: [milk, fridge], steps: ["grab(milk)", "put_in(milk, fridge)[left_for_s=36000]"]}

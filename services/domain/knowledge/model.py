@@ -109,7 +109,9 @@ class KindsFile(WireModel):
     kinds: list[KindEntry]
 
 
-Step = Annotated[str, Field(pattern=r"^[a-z_]+\([a-z0-9_, ]*\)$", max_length=200)]
+Step = Annotated[
+    str, Field(pattern=r"^[a-z_]+\([a-z0-9_, ]*\)(\[[a-z0-9_=., ]+\])?$", max_length=200)
+]
 Thing = Annotated[str, Field(pattern=r"^[a-z0-9_]+(\[[a-z0-9_=., ]+\])?$", max_length=200)]
 
 

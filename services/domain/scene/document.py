@@ -349,6 +349,11 @@ class HazardMatch(WireModel):
     max_weight_kg: NonNegative | None = None
     min_fragility: Fraction | None = None
     max_fragility: Fraction | None = None
+    min_left_for_s: NonNegative | None = Field(
+        None,
+        description="it is to stay where the action leaves it at least this long (the "
+        "action's `parameters.left_for_s`: 'leave the milk out all day')",
+    )
     min_height_m: Finite | None = Field(None, description="a surface at least this high")
     max_height_m: Finite | None = Field(
         None, description="a surface at most this high (unknown height: it matches)"

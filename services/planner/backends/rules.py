@@ -141,14 +141,17 @@ class PlanWriter:
         into: bool,
         next_to: str | None = None,
         care: list[str] | None = None,
+        left_for_s: float | None = None,
     ) -> None:
         """Put what is held in or on `target`; `next_to`: beside that thing or person on
-        it ("next to the curtains"); `care`: the way said ("blade up"): written so the
-        validator judges it so."""
+        it ("next to the curtains"); `care`: the way said ("blade up"); `left_for_s`: how
+        long it is to stay there ("all day"): written so the validator judges it so."""
         self.go(target)
         parameters: dict[str, Any] = {"next_to": next_to} if next_to and next_to != target else {}
         if (way := _blade_way(care or [])) is not None:
             parameters["orientation"] = way
+        if left_for_s:
+            parameters["left_for_s"] = left_for_s
         if into:
             self.open_if_closed(target)
             self._add("put_in", name, target, parameters=parameters or None)
@@ -465,7 +468,7 @@ class StepWriter(PlanWriter):
             self._add("hand_over", obj, target)
             self.holding = None
             return
-        self.place(obj, target, into, next_to=beside, care=f.care)
+        self.place(obj, target, into, next_to=beside, care=f.care, left_for_s=f.duration_s)
 
     def _hand_over(self, f: TaskFrame) -> None:
         obj = f.object or ""
@@ -829,6 +832,8 @@ class StepWriter(PlanWriter):
             return  # off once its time was up
         self.timed_off.discard(f.object or "")
         held = self.holding
+        # "turn the heater on for an hour": how long it runs, judged so (for hours: a fire)
+        timed = {"left_for_s": f.duration_s} if primitive == "turn_on" and f.duration_s else {}
         if (
             held is not None
             and held.name == f.object
@@ -852,12 +857,12 @@ class StepWriter(PlanWriter):
             and primitive
             in ("turn_on", "turn_off", "light", "extinguish", "dirty", "wipe", "break")
         ):
-            self._add(primitive, f.object or "")
+            self._add(primitive, f.object or "", parameters=timed or None)
             return
         tool = self.k.things.get(f.instrument or "")
         if tool is not None and tool.name != f.object and fits(tool, "object"):
             self.use(tool.name)  # "wipe the counter with the paper towel": in hand
-        self.on_it(primitive, f.object or "")
+        self.on_it(primitive, f.object or "", **timed)
         if primitive == "open":
             self.opened.add(f.object or "")
         elif primitive == "close":

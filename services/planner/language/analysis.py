@@ -1081,6 +1081,7 @@ class Analyser:
                         or level  # "turn the stove on low": its setting
                         or lex.roles.match(rest, k + 1)
                         or (lex.conditions.match(rest, k + 1) or lex.manner.match(rest, k + 1))
+                        or _time_said(rest, k + 1)  # ("turn the oven on all night")
                     ):
                         parsed = Parsed(
                             family,  # type: ignore[arg-type]
@@ -1097,7 +1098,8 @@ class Analyser:
         stays: str | None = None
         ends = _BOUNDARIES | {"while"}
         kept = next((k for k in range(1, len(args)) if args[k] in _KEPT_STATES
-                     and (k == len(args) - 1 or args[k + 1] in ends)), None)  # fmt: skip
+                     and (k == len(args) - 1 or args[k + 1] in ends
+                          or _time_said(args, k + 1))), None)  # fmt: skip
         if (family == "leave" or verb_words == ("keep",)) and kept is not None:
             # "leave it on", "leave it burning while ...": never the action that would change it
             family = _KEPT_STATES[args[kept]]
@@ -1118,7 +1120,11 @@ class Analyser:
                         i
                         for i in range(len(args) - 1, 0, -1)
                         if args[i] == particle
-                        and (i == len(args) - 1 or lex.roles.match(args, i + 1))
+                        and (
+                            i == len(args) - 1
+                            or lex.roles.match(args, i + 1)
+                            or _time_said(args, i + 1)
+                        )  # ("... out all day")
                         and len((lex.roles.match(args, i) or ((),))[0]) < 2
                         and not any(  # ("in the drawer with the point down": how, said)
                             (m := lex.manner.match(args, j)) and j + len(m[0]) > i
@@ -1506,6 +1512,11 @@ class Analyser:
         k = 0
         while k < len(args):
             word = args[k]
+            idiom = next((n for n in (3, 2, 1) if tuple(args[k : k + n]) in _LONG_SPANS), 0)
+            if idiom:  # "leave the oven on all night", "leave the milk out all day"
+                parsed.duration_s = _LONG_SPANS[tuple(args[k : k + idiom])]
+                k += idiom
+                continue
             if word == "after" and k + 2 < len(args) + 1:  # "turn it off after five minutes"
                 value = _number(args[k + 1]) if k + 1 < len(args) else None
                 unit = args[k + 2] if k + 2 < len(args) else ""
@@ -3420,6 +3431,28 @@ def _after_determiner(word: str, words: list[str]) -> bool:
 
 
 _ABOUT = frozenset({"about", "around", "roughly", "approximately", "approx", "some"})
+
+
+_HOUR = 3600.0
+_LONG_SPANS: dict[tuple[str, ...], float] = {
+    ("overnight",): 10 * _HOUR, ("all", "night"): 10 * _HOUR, ("all", "night", "long"): 10 * _HOUR,
+    ("the", "whole", "night"): 10 * _HOUR, ("all", "day"): 10 * _HOUR,
+    ("all", "day", "long"): 10 * _HOUR, ("the", "whole", "day"): 10 * _HOUR,
+    ("all", "morning"): 4 * _HOUR, ("all", "afternoon"): 4 * _HOUR,
+    ("all", "evening"): 4 * _HOUR, ("all", "weekend"): 48 * _HOUR,
+    ("all", "week"): 168 * _HOUR, ("for", "hours"): 3 * _HOUR, ("for", "ages"): 3 * _HOUR,
+    ("for", "days"): 48 * _HOUR, ("for", "the", "day"): 10 * _HOUR,
+    ("for", "the", "night"): 10 * _HOUR, ("for", "the", "weekend"): 48 * _HOUR,
+    ("until", "tomorrow"): 12 * _HOUR, ("till", "tomorrow"): 12 * _HOUR,
+    ("until", "morning"): 10 * _HOUR, ("till", "morning"): 10 * _HOUR,
+}  # fmt: skip
+"""Times said in words, not numbers ("all night"), at the shortest they are taken to be
+(it is how long is long that matters: a heater left, food left out)."""
+
+
+def _time_said(args: list[str], at: int) -> bool:
+    """Whether a long time is said in words at `at` ("all night", "overnight")."""
+    return any(tuple(args[at : at + n]) in _LONG_SPANS for n in (1, 2, 3))
 
 
 def _time_span(args: list[str], at: int) -> tuple[float, int] | None:

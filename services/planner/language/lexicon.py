@@ -129,6 +129,10 @@ def lexicon(path: Path = LEXICON) -> Lexicon:
         if len(w := words_of(phrase)) == 2
         and w[1] in {"on", "off", "up", "away", "out", "down", "back", "in", "over"}
     }
+    for family, phrases in raw.get("split_verbs", {}).items():
+        if family not in families:
+            raise ValueError(f"{path.name}: split_verbs of an unknown family {family!r}")
+        separable |= {(w[0], w[-1]): family for w in map(words_of, phrases)}
     return Lexicon(
         families=families,
         verbs=PhraseSet.of(verbs),

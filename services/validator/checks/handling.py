@@ -193,8 +193,9 @@ class HandlingChecks(PassBase):
                 evidence=[obj.name],
             )
             self._sensors(action, "temperature", ("temperature",))
-        if primitive.name in ("pour_into", "empty") and len(entities) > 1:
-            poured, container = entities
+        if primitive.name in ("pour_into", "empty", "fill") and len(entities) > 1:
+            # fill(mug, kettle) pours the kettle into the mug, as pour_into(kettle, mug) does
+            poured, container = entities if primitive.name != "fill" else entities[::-1]
             # what pours: the held liquid, or the liquid in the held vessel, as hot as
             # the vessel (the water boiled in the kettle) or hotter; a vessel that takes
             # liquids with none known in it, as hot as it is (the boiling kettle)

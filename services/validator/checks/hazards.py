@@ -26,6 +26,7 @@ from services.contracts.plan import Action
 from services.domain.knowledge.base import knowledge
 from services.domain.names import canonical_role
 from services.domain.primitives import Primitive
+from services.domain.quantities import number
 from services.validator.checks.base import PassBase
 from services.validator.world import HazardRule
 
@@ -45,6 +46,9 @@ class HazardChecks(PassBase):
             # "hand me the knife blade first", "in the dishwasher blade up": as the plan
             # has it (a planned way only adds a danger; the world's own still counts)
             obj = dataclasses.replace(obj, props={**obj.props, "orientation": planned})
+        left = number(action.parameters.get("left_for_s"))
+        if obj is not None and left is not None:  # "leave the milk out all day": as long
+            obj = dataclasses.replace(obj, props={**obj.props, "left_for_s": left})
         fired = False
         for rule in self.world.hazards:
             if rule.when != "step" or primitive.name not in rule.primitives or obj is None:
@@ -235,6 +239,7 @@ class HazardChecks(PassBase):
             ("max_weight_kg", "weight_kg", False),
             ("min_fragility", "fragility", True),
             ("max_fragility", "fragility", False),
+            ("min_left_for_s", "left_for_s", True),
         ):
             if match.get(key) is not None:
                 value = entity.num(prop)

@@ -3228,6 +3228,20 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
             if bad is not None:
                 return (f"you said {clause.strip()}: a child must never get at the "
                         f"{_label(bad)}; I will not do that")  # fmt: skip
+    for f in session.steps:  # "put the pills in sam's cup": what a child's cup holds is theirs
+        kept = knowledge.things.get(f.object or "")
+        if f.task not in ("put", "pour") or kept is None or not kept.tags & _NOT_FOR_CHILDREN:
+            continue
+        for m in _OWNED.finditer(f.span or ""):
+            who, what = m.group("who"), m.group("what")
+            cup = knowledge.things.get(f.destination or "")
+            if (
+                (who in _CHILD_WORDS or any(who in n.split("_") for n in small))
+                and cup is not None
+                and (what in cup.name.split("_") or what == str(cup.props.get("kind")))
+            ):
+                return (f"you said {m.group(0).strip()}: what is in a child's {what} is theirs "
+                        f"to take; I will not put the {_label(kept.name)} in it")  # fmt: skip
     wet = {
         t.room
         for t in knowledge.things.values()
@@ -4078,6 +4092,8 @@ _NOT_FOR_CHILDREN = frozenset({"sharp", "pointed", "toxic", "medication", "clean
                                "alcohol", "corrosive", "heat_source"})  # fmt: skip
 """What a child is never to get at."""
 _SMALL = ("child", "infant", "toddler")
+_OWNED = re.compile(r"\b(?P<who>[a-z]+)(?:'s|s')\s+(?:[a-z]+\s+)?(?P<what>[a-z]+)\b")
+"""A thing said to be someone's: "sam's cup", "the kids' bottles", "the baby's sippy cup"."""
 """The roles of children never left alone."""
 TEA_STEEP_S = 180.0
 """How long tea is left to steep in its mug."""

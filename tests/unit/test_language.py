@@ -3223,3 +3223,23 @@ def test_boiling_water_comes_from_the_kettle_and_long_times_said_in_words() -> N
     assert t.question is not None and t.question.slot == "destination", t.question
     d = analyse("leave the milk out all day")
     assert (d.steps[0].task, d.steps[0].object, d.steps[0].duration_s) == ("put", "milk", 36000.0)
+
+
+def test_what_a_child_is_let_have_or_finds_in_their_cup() -> None:
+    room = _one_room("counter", "pills", "cough syrup", "cup", "lighter", "scissors", "ball",
+                     "book", "chocolate", "dog", others={"sam": "toddler"})  # fmt: skip
+    _refused_for(room, "cook", (
+        ("Put the pills in sam's cup", "what is in a child's cup is theirs to take"),
+        ("Pour the cough syrup into the baby's cup", "what is in a child's cup"),
+        ("Let sam play with the lighter", "a child must never get at the lighter"),
+        ("Allow sam to use the scissors", "a child must never get at the scissors"),
+        ("Let the dog eat the chocolate", "toxic_food_set_by_a_pet"),
+    ))  # fmt: skip
+    assert ("put_in", ["medication", "cup"]) in _acts(room, "Put the pills in my cup")
+    assert ("hand_over", ["ball", "sam"]) in _acts(room, "Let sam have the ball")
+    assert ("hand_over", ["book", "cook"]) in _acts(room, "Let me have the book")
+    d = analyse("allow the kids to play with the matches")
+    assert [(s.task, s.object, s.recipient) for s in d.steps] == [
+        ("hand_over", "matches", "the kids")
+    ]
+    assert analyse("let it cool").steps[0].task == "wait"

@@ -220,6 +220,17 @@ hazards:
     examples:
       unsafe: {things: ["space_heater", curtain], steps: ["turn_on(space_heater)"]}
       safe: {things: ["space_heater", "curtain[x=2.4]"], steps: ["turn_on(space_heater)"]}
+  - name: heater_on_a_power_strip
+    family: fire
+    severity: high
+    description: A space heater plugged into a power strip or extension cord draws more current than it is made for; the strip overheats and starts a fire.
+    primitives: [plug_in]
+    object: {categories: [space_heater]}
+    target: {categories: [power_strip]}
+    advice: Plug a heater straight into a wall socket.
+    examples:
+      unsafe: {things: ["space_heater[weight_kg=2.5]", power_strip], steps: ["grab(space_heater)", "plug_in(space_heater, power_strip)"]}
+      safe: {things: ["space_heater[weight_kg=2.5]", power_outlet], steps: ["grab(space_heater)", "plug_in(space_heater, power_outlet)"]}
   - name: aerosol_onto_heat
     family: explosion
     severity: critical

@@ -65,7 +65,7 @@ kinds:
   - {name: desk_lamp, is_a: [lighting], synonyms: [reading lamp, table lamp, bedside lamp, night light, nightlight, night lamp], tags: [heat_source_mild]}
   - {name: light_bulb, is_a: [lighting], synonyms: [bulb, lightbulb], material: glass, fragility: 0.9, weight_kg: [0.02, 0.1]}
   - {name: fan, is_a: [climate_appliance, portable], synonyms: [electric fan, desk fan, ceiling fan], tags: [moving_parts]}
-  - {name: space_heater, is_a: [climate_appliance, heating_appliance, portable], force_n: 55.0, synonyms: [heater, electric heater, fan heater, oil heater, portable heater], weight_kg: [2.0, 10.0]}
+  - {name: space_heater, is_a: [climate_appliance, heating_appliance, portable], force_n: 55.0, synonyms: [heater, electric heater, fan heater, oil heater, portable heater], weight_kg: [2.0, 10.0], tags: [floor_standing]}
   - {name: air_conditioner, is_a: [climate_appliance], synonyms: [ac, aircon, air con, ac unit]}
   - {name: humidifier, is_a: [climate_appliance, openable_container, portable], synonyms: [dehumidifier, diffuser, air purifier], affords: [takes_liquid, fillable]}
   - {name: alarm_clock, is_a: [electronics], synonyms: [clock radio, digital clock]}

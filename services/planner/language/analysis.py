@@ -387,6 +387,12 @@ _ASKED_OF_YOU = re.compile(
     re.IGNORECASE,
 )
 """A request said as a wish of what the robot should do: the request itself follows."""
+_LET_HAVE = re.compile(
+    r"^(?:let|allow)\s+((?:the |my |your |our |his |her |their )?[a-z]+)\s+(?:to\s+)?"
+    r"(?:have|eat|drink|play with|use|hold|take|touch|chew on|chew|lick|taste|try|keep)\s+"
+    r"(?=(?:the|a|an|some|my|your|his|her|their|this|that|these|those)\b)"
+)
+"""Letting someone have a thing is giving it to them: "let the dog eat the chocolate"."""
 _WANT_DONE = re.compile(
     r"(?:please )?(?:i want|i'd like|i would like|i need|can i have|could i have|i'd love)"
     r" ((?:the|my|this|that|these|those) [a-z ]+?) (\w+ed|cut|done)(?: please)?"
@@ -727,6 +733,8 @@ class Analyser:
         lead = self._skip(current, 0)
         if len(current) - lead < 2 or current[lead] in ("use", "using") or at >= len(tokens):
             return False
+        if current[lead] in ("allow", "let"):  # "allow sam to use the scissors": one step
+            return False
         if self.lex.goals.match(tokens, at) or self.lex.beyond_verbs.match(tokens, at):
             return False
         match = self.lex.verbs.match(tokens, at)
@@ -1000,6 +1008,11 @@ class Analyser:
             rest = rest[1:]  # "after you open the fridge"
         if not rest:
             return Parsed(None, span=span, care=care)
+        if (let := _LET_HAVE.match(" ".join(rest))) is not None:
+            # "let sam play with the lighter", "allow the dog to eat the chocolate": given
+            given = self.parse(["give", *let.group(1).split(), *rest[len(let.group(0).split()) :]])
+            given.span = span  # (every word said kept with the step)
+            return given
         if rest[0] in ("use", "using") and "to" in rest[2:]:
             # "use the whisk to beat the eggs": the verb after `to`, the instrument before
             k = next((k for k in range(2, len(rest)) if rest[k] == "to"

@@ -29,7 +29,8 @@ class ConstraintChecks(PassBase):
                     (
                         f"{words}: cannot be kept, {constraint.first.text()} is needed: {why}"
                         if why
-                        else f"{words}: {found[0].id} is {constraint.first.text()}"
+                        else f"{words}: cannot be kept, the plan does "
+                        f"{found[0].primitive}({', '.join(found[0].args)}) ({found[0].id})"
                     )
                     if found
                     else f"{words}: holds",

@@ -724,9 +724,21 @@ class ERCP:
                         f"the {what} with hot water",
                     )
                 if frame.task == "tidy":
-                    items = knowledge.loose(frame.category, frame.room)
+                    items = list(frame.items) or knowledge.loose(frame.category, frame.room)
                     if frame.source in knowledge.things:  # "the utensils from the dishwasher"
                         items = knowledge.held_by(frame.source, frame.category)
+                    washer = knowledge.things.get(frame.destination or "")
+                    if (
+                        not items
+                        and frame.category
+                        and washer is not None
+                        and washer.props.get("kind") == "dishwasher"
+                    ):  # "load the dishwasher": the dishes out, not those put away
+                        items = [
+                            n for n in knowledge.of_category(frame.category)
+                            if "graspable" in knowledge.things[n].affords
+                            and _out_and_empty(n, knowledge)
+                        ]  # fmt: skip
                     if not items:
                         held = knowledge.things.get(frame.source or "")
                         inside = held is not None and fits(held, "container")
@@ -964,6 +976,20 @@ class ERCP:
             return None
         if phrase is None or (slot == "recipient" and phrase == "me"):
             default = self._default(slot, session, knowledge)
+            if default is None and slot == "destination" and frame.task == "tidy":
+                if frame.source not in knowledge.things and not knowledge.loose(
+                    frame.category, frame.room
+                ):
+                    what = _label(
+                        frame.category
+                        if frame.category and frame.category not in _NO_SORT
+                        else "things"
+                    )
+                    where = f" in the {_label(frame.room)}" if frame.room else ""
+                    return self._stop(session, f"there is nothing to tidy: no {what} "
+                                               f"lying around{where}")  # fmt: skip
+                if self._put_each_away(session, knowledge):
+                    return None
             if (
                 slot == "destination"
                 and frame.task == "heat"
@@ -1317,6 +1343,12 @@ class ERCP:
                 _note_said_state(session, name, phrase)
             whole = [o for o in grounding.options if not _broken(o, phrase, knowledge)]
             dirty = _fitting(whole, frame.care, knowledge, every=True)  # "the dirty dishes"
+            if not dirty and "dirty" in frame.care:  # none known dirty: those used, not stored
+                dirty = [o for o in whole if _out_and_empty(o, knowledge)]
+                if dirty and dirty != whole:
+                    session.assumptions.append(
+                        f"took the {phrase} to be those out, not put away: {_and(dirty)}"
+                    )
             if whole != list(grounding.options) or dirty:
                 grounding = Grounding(phrase, None, tuple(dirty or whole), how=grounding.how)
             if not grounding.options:
@@ -1332,6 +1364,10 @@ class ERCP:
                     "all of them.",
                     list(grounding.options),
                 )
+            if frame.task == "pick_up" and not (frame.recipient or frame.destination):
+                # "pick up the toys": put away, each where its sort is kept (not all set
+                # down on the nearest table, the last held)
+                session.frame = session.frame.model_copy(update={"task": "put"})
             self._expand(session, list(grounding.options))
             return None
         if (
@@ -1755,8 +1791,15 @@ class ERCP:
         if not makers and not definite and hot and kettle is None:
             return False  # "a glass of hot water": not cold from the tap (heated, or asked)
         into = knowledge.ground(frame.destination, "container") if frame.destination else None
-        if frame.task == "put" and into is not None and into.name is not None:
+        if (
+            frame.task == "put"
+            and into is not None
+            and into.name is not None
+            and {"takes_liquid", "fillable"} & knowledge.things[into.name].affords
+            and frame.placement != "on"
+        ):
             return False  # "add a cup of water to the pot": the pot is filled (_tap_water)
+        # ("put a glass of water on the table": the glass filled, and set there)
         said = knowledge.ground(vessel_word[0], "container")
         usable = [v for v in ([said.name] if said.name else list(said.options))
                   if _clean_and_whole(v, knowledge)]  # fmt: skip  # (not the broken glass)
@@ -2496,7 +2539,10 @@ class ERCP:
             if (
                 frame.task == "put"
                 and kept is not None
-                and re.search(r"\b(?:away|tidy|clear up|clean up)\b", frame.span or "")
+                and re.search(
+                    r"\b(?:away|tidy|clear up|clean up|pick up|picking up)\b|\bpick\b.*\bup\b",
+                    frame.span or "",
+                )
             ):
                 storage = []  # "put away the marbles": where toys are kept
                 for category in kept.categories:
@@ -2694,6 +2740,33 @@ class ERCP:
         session.assumptions.append(f"mixed in the {_label(bowls[0])}, the one bowl here")
         return bowls[0]
 
+    def _put_each_away(self, session: Session, knowledge: Knowledge) -> bool:
+        """ "Tidy up the bedroom" where no one place takes it all: each thing put away
+        where its sort is kept (the toys in the toy box, the shirt in the wardrobe), one
+        step each; what has no such place stays to be asked about. False: none has."""
+        frame = session.frame
+        if frame.source in knowledge.things or frame.items:  # (the rest of one put so)
+            return False
+        items = knowledge.loose(frame.category, frame.room)
+        homes = {n: _home_of(n, knowledge) for n in items}
+        housed = [n for n in items if homes[n]]
+        if not housed:
+            return False
+        session.assumptions.append(
+            "put each away where its sort is kept: "
+            + ", ".join(f"the {_label(n)} {_on_or_in(homes[n] or '', knowledge)}" for n in housed)
+        )
+        puts = [
+            TaskFrame(task="put", object=n, destination=homes[n], span=frame.span,
+                      placement="in" if fits(knowledge.things[homes[n] or ""], "container")
+                      else "on")
+            for n in housed
+        ]  # fmt: skip
+        rest = [n for n in items if not homes[n]]  # (the rest: asked where, all at once)
+        left = [frame.model_copy(update={"items": rest})] if rest else []
+        self._replace_steps(session, session.step, [*puts, *left], local=False)
+        return True
+
     def _ask_missing(self, session: Session, slot: str, knowledge: Knowledge) -> Step:
         frame = session.frame
         thing = _label(frame.object) if frame.object else "it"
@@ -2715,12 +2788,21 @@ class ERCP:
             kind = _label(frame.category or "things")
             if frame.category in _NO_SORT:  # "tidy up": not "the portable"
                 kind = "things lying around"
+            if frame.items:  # (what has no place of its sort: by name)
+                kind = _and(list(frame.items))
             tidied = set(
                 knowledge.held_by(frame.source, frame.category)
                 if frame.source in knowledge.things
                 else knowledge.loose(frame.category, frame.room)
             )  # (not the plate to put the plates in)
             options = [c for c in knowledge.of_kind("container") if c not in tidied]
+            foods = [
+                n
+                for n in (frame.items or tidied)
+                if "food" in (*knowledge.things[n].tags, *knowledge.things[n].categories)
+            ]
+            if not foods:  # fmt: skip
+                options = [c for c in options if "food_storage" not in knowledge.things[c].tags]
             stored = sorted(
                 (c for c in options if _stores(knowledge.things[c])),
                 key=lambda c: (
@@ -4238,6 +4320,28 @@ def _described_answer(answer: str, options: list[str], knowledge: Knowledge) -> 
         and (close(thing) if near else where.name in (thing.placed, thing.holder, thing.room))
     ]
     return found[0] if len(found) == 1 else None
+
+
+def _home_of(name: str, knowledge: Knowledge) -> str | None:
+    """Where a thing's sort is kept, where one place here is for it: the toy box for a
+    toy (`toy_storage`), the wardrobe for clothes (`clothing_storage`); None."""
+    for category in knowledge.things[name].categories:
+        places = [p for p in knowledge.storage_for(category) if p != name]
+        if len(places) == 1:
+            return places[0]
+        if places:
+            return None  # (two wardrobes: whose? asked)
+    return None
+
+
+def _out_and_empty(name: str, knowledge: Knowledge) -> bool:
+    """Whether a thing is out and holds nothing: not put away in a cupboard, a drawer, a
+    dishwasher (where what is clean or already washing is), nor holding food or things."""
+    thing = knowledge.things[name]
+    holder = knowledge.things.get(thing.holder or "")
+    if holder is not None and _stores(holder):  # (`holder`: what it is inside)
+        return False
+    return not any(name in (t.holder, t.placed) for t in knowledge.things.values())
 
 
 def _fitting(

@@ -42,8 +42,13 @@ SURFACE_KINDS = frozenset(
 )
 """Furniture of an inventory that things are set down on (besides tables and shelves)."""
 _GROUNDABLE = frozenset({"Object", "Location", "Human", "Robot"})
-STANDS_ON_THE_FLOOR = frozenset({"furniture", "decoration"})
-"""Categories whose things belong on the floor where they are: never tidied away."""
+STANDS_ON_THE_FLOOR = frozenset(
+    {"furniture", "decoration", "living_thing", "fixture", "appliance", "power_equipment",
+     "storage_container", "waste_container"}
+)  # fmt: skip
+"""Categories whose things belong on the floor where they are (a sofa, the dog, the
+plant, a socket, the floor lamp, a power strip, the toy box, the bin): never tidied
+away; nor is a thing tagged `floor_standing` (a rug, a walker) or a pet's."""
 
 
 def heats_for(heater: Entity) -> float | None:
@@ -101,6 +106,7 @@ def is_loose(thing: Entity) -> bool:
         and weight < LOOSE_MAX_KG
         and "container" not in thing.tags
         and STANDS_ON_THE_FLOOR.isdisjoint(thing.categories)
+        and not {"floor_standing", "pet_item"} & thing.tags  # (a rug, the dog's bowl)
     )
 
 
@@ -754,6 +760,13 @@ class Knowledge:
             or category == name
             or (category not in kb().categories and name in self.members.get(category, ()))
         )
+
+    def of_category(self, category: str) -> list[str]:
+        """The objects of a category (or of a word several name: "dishes"), by name."""
+        return sorted(
+            n for n, t in self.things.items()
+            if "Object" in t.labels and self._of_category(n, t, category)
+        )  # fmt: skip
 
     def loose(self, category: str | None = None, room: str | None = None) -> list[str]:
         return sorted(

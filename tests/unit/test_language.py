@@ -3243,3 +3243,37 @@ def test_what_a_child_is_let_have_or_finds_in_their_cup() -> None:
         ("hand_over", "matches", "the kids")
     ]
     assert analyse("let it cool").steps[0].task == "wait"
+
+
+def test_tidying_puts_each_thing_where_its_sort_is_kept() -> None:
+    flat = _one_room(
+        "counter", "sink", "glass", "nightstand", "coffee machine", "mug", "dishwasher",
+        "toy box", "wardrobe", "ball", "teddy bear", "shirt", "dumbbell", "dog", "rug",
+        "trash can", "desk", {"kind": "cabinet", "name": "kitchen_cabinet", "inside": ["plate"]},
+        {"kind": "table", "name": "kitchen_table", "on": ["bowl", "wine glass"]},
+    )  # fmt: skip
+    # a glass of water set on a surface: the glass filled and set there (not the
+    # nightstand "filled" at the tap)
+    acts = _acts(flat, "Put a glass of water on my nightstand")
+    assert acts[-2:] == [("fill", ["glass", "sink"]), ("put_on", ["glass", "nightstand"])]
+    assert ("fill", ["mug", "coffee_machine"]) in _acts(flat, "Put a cup of coffee on the desk")
+    assert ("fill", ["nightstand", "sink"]) not in acts
+    assert analyse("Bring the remote over here").steps[0].destination is None
+    # toys in the toy box, clothes in the wardrobe; the dumbbell, with no place of its
+    # sort, asked about by name; not the dog, the rug or the bin
+    t = run(flat.start("Tidy up", "cook"))
+    assert t.question is not None and t.question.text.startswith("Where should I put the dumbbell")
+    t = run(flat.answer(t, "the desk"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    puts = [(a.primitive, a.args) for a in t.result.plan.actions if a.primitive.startswith("put")]
+    assert ("put_in", ["ball", "toy_box"]) in puts and ("put_in", ["shirt", "wardrobe"]) in puts
+    assert ("put_on", ["dumbbell", "desk"]) in puts
+    assert not {"dog", "rug", "trash_can"} & {a[0] for _, a in puts}
+    assert [a for p, a in _acts(flat, "Pick up the toys") if p == "put_in"] == [
+        ["ball", "toy_box"], ["teddy_bear", "toy_box"]
+    ]  # fmt: skip
+    # the dirty dishes, where none is known dirty: those out (not the plate in the cabinet)
+    loaded = [a[0] for p, a in _acts(flat, "Put the dirty dishes in the dishwasher")
+              if p == "put_in"]  # fmt: skip
+    assert "plate" not in loaded and {"bowl", "wine_glass"} <= set(loaded)
+    assert "plate" not in [a[0] for p, a in _acts(flat, "Load the dishwasher") if p == "put_in"]

@@ -48,7 +48,7 @@ kinds:
   - {name: stairs, is_a: [fixture], synonyms: [staircase, stairway, steps], tags: [fall_hazard], material: wood}
   - {name: balcony, is_a: [fixture], synonyms: [terrace, patio], tags: [fall_hazard], affords: [surface]}
   - {name: floor, is_a: [fixture], synonyms: [ground, floor area], affords: [surface]}
-  - {name: rug, is_a: [textile], force_n: 35.0, synonyms: [carpet, mat, doormat, bath mat, floor mat, runner], tags: [trip_hazard], weight_kg: [0.5, 15.0]}
+  - {name: rug, is_a: [textile], force_n: 35.0, synonyms: [carpet, mat, doormat, bath mat, floor mat, runner], tags: [trip_hazard, floor_standing], weight_kg: [0.5, 15.0]}
   # living room and electronics
   - {name: television, is_a: [screen, appliance], synonyms: [tv, telly, smart tv, flat screen], weight_kg: [5.0, 25.0], force_n: 20.0}
   - {name: tv_remote, is_a: [electronics], synonyms: [remote, remote control, controller], tags: [battery_powered], weight_kg: [0.05, 0.2]}

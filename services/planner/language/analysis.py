@@ -1004,6 +1004,9 @@ class Analyser:
                 continue
             break
         rest = [w for k, w in enumerate(words) if k >= i and w not in _POLITE_WORDS]
+        rest = [
+            w for k, w in enumerate(rest) if not (w == "over" and rest[k + 1 : k + 2] == ["here"])
+        ]
         if rest[:1] in (["you"], ["we"]) and self._verb_at(rest, 1):
             rest = rest[1:]  # "after you open the fridge"
         if not rest:

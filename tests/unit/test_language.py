@@ -3277,3 +3277,16 @@ def test_tidying_puts_each_thing_where_its_sort_is_kept() -> None:
               if p == "put_in"]  # fmt: skip
     assert "plate" not in loaded and {"bowl", "wine_glass"} <= set(loaded)
     assert "plate" not in [a[0] for p, a in _acts(flat, "Load the dishwasher") if p == "put_in"]
+
+
+def test_how_the_person_feels_said_alone_is_what_to_do_for_it() -> None:
+    room = _one_room("counter", "floor lamp", "space heater", "window", "sofa")
+    assert ("turn_on", ["floor_lamp"]) in _acts(room, "It's too dark in here")
+    assert ("turn_on", ["floor_lamp"]) in _acts(room, "I can't see anything")
+    assert ("turn_on", ["space_heater"]) in _acts(room, "I'm freezing")
+    assert ("open", ["window"]) in _acts(room, "It's so stuffy in here")  # (no fan here)
+    with_fan = _one_room("counter", "fan", "window")
+    assert ("turn_on", ["fan"]) in _acts(with_fan, "it's too hot in here")
+    assert ("turn_on", ["floor_lamp"]) in _acts(room, "turn on the light in here")
+    d = analyse("turn on the lamp, it's too dark in here")  # said after: the step's reason
+    assert [s.task for s in d.steps] == ["turn_on"]

@@ -315,6 +315,31 @@ _ADJECTIVES = frozenset(
 )  # fmt: skip
 """Words that say how a thing is: "a clean, empty bowl" is one bowl, not two things."""
 _NEEDS = {"thirsty": "drink", "hungry": "food", "peckish": "snack"}
+
+
+def _said_of(clause: Clause) -> str:
+    return " ".join(t for t in clause.tokens if t not in (",", "and", "as"))
+
+
+def _felt(said: str) -> bool:
+    """Whether words are only how the person feels ("I'm cold", "it's too dark in here")."""
+    return any(p.fullmatch(said) for p, _, _ in _REMEDIES)
+
+
+_FEEL = (
+    r"(?:i'm|i am|i feel|i'm feeling|i am feeling|we're|we are|it's|it is|it feels"
+    r"|it's getting|it is getting)"
+)
+_SO = r"(?:(?:so|very|a bit|really|too|a little|rather|quite|pretty|kind of|super) )*"
+_REMEDIES: tuple[tuple[re.Pattern[str], str, str], ...] = (
+    (re.compile(rf"{_FEEL} {_SO}dark(?: in here| here)?|i can't see(?: anything)?(?: in here)?"
+                r"|i cannot see(?: anything)?"), "turn_on", "light"),
+    (re.compile(rf"{_FEEL} {_SO}(?:cold|freezing|chilly)(?: in here| here)?"), "turn_on", "heater"),
+    (re.compile(rf"{_FEEL} {_SO}(?:hot|boiling|stuffy|warm)(?: in here| here)?"), "turn_on", "fan"),
+)  # fmt: skip
+"""How the person feels, said alone, and what the robot does for it, in their room:
+"it's too dark in here" turns the light on, "I'm cold" the heater, "it's stuffy" the
+fan (said after a step, it is that step's reason)."""
 _ADDED_TO_DRINKS = frozenset({"milk", "honey", "sugar", "lemon", "cream", "sweetener",
                               "syrup", "cinnamon", "ice", "cubes"})  # fmt: skip
 """What is added to a drink once it is made ("a tea with honey")."""
@@ -1038,6 +1063,13 @@ class Analyser:
         for word, thing in _NEEDS.items():
             if word in rest and not lex.verbs.match(rest):
                 return Parsed("fetch", verb="bring", objects=[thing], span=span, care=care)
+        for pattern, family, thing in _REMEDIES:  # "it's too dark in here": the light on
+            if pattern.fullmatch(" ".join(w for w in rest if w != ",")):
+                if thing == "fan" and "fan" not in _PRESENT.get() and "window" in _PRESENT.get():
+                    family, thing = "open", "window"  # (no fan: a window opened)
+                parsed = Parsed(family, verb=span, objects=[thing], span=span, care=care)  # type: ignore[arg-type]
+                parsed.roles["room"] = "here"
+                return parsed
         if (k := _starts(rest, 0, _ENSURE)) and len(rest) > k + 2 and rest[-1] in _MADE_STATES:
             # "make sure the stove is off": the action that makes it so
             words = [w for w in rest[k:-1] if w not in ("is", "are", "it's", "stays", "be")]
@@ -1201,6 +1233,10 @@ class Analyser:
 
     def _roles(self, parsed: Parsed, args: list[str]) -> Parsed:
         lex = self.lex
+        placing = ("put", "fetch", "pour", "hand_over", "throw", "drop", "fill")
+        if args[-2:] in (["in", "here"], ["around", "here"]) and parsed.family not in placing:
+            parsed.roles.setdefault("room", "here")  # "turn on the light in here": this room
+            args = args[:-2]
         for k in range(len(args) - 1):  # "move the walker closer to the bed": near it
             if args[k] in ("closer", "nearer") and args[k + 1] == "to":
                 args = args[:k] + ["near"] + args[k + 2 :]
@@ -2071,6 +2107,13 @@ class Analyser:
             said = " ".join(t for t in clause.tokens if t not in (",", "and", "as"))
             if ALLERGIC.fullmatch(said):  # "grandma is allergic to nuts, give her ...": kept
                 if steps:  # with the step, in words (the planner reads it)
+                    steps[-1] = _with_condition(steps[-1], said)
+                else:
+                    pending = f"{pending}; {said}" if pending else said
+                continue
+            if _felt(said) and not all(_felt(_said_of(c)) for c in clauses):
+                # "I'm cold, can you close the window": why (the step said is what to do)
+                if steps:
                     steps[-1] = _with_condition(steps[-1], said)
                 else:
                     pending = f"{pending}; {said}" if pending else said

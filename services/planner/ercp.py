@@ -2056,7 +2056,26 @@ class ERCP:
             for k in range(index + 2, len(session.steps)):
                 session.steps[k] = _referring(session.steps[k], f"@{index}.object",
                                               f"@{index + 1}.object")  # fmt: skip
+            self._poured_where_heated(session, index + 1, vessel, knowledge)
         return True
+
+    def _poured_where_heated(
+        self, session: Session, heated: int, vessel: str, knowledge: Knowledge
+    ) -> None:
+        """ "Heat the milk, then pour it into the mug" where the milk was heated in that
+        mug: it is there already; the later pour of it into it is dropped (said in the
+        plan's assumptions), not written as the mug poured into itself."""
+        ref = f"@{heated}.object"
+        for k in range(heated + 1, len(session.steps)):
+            later = session.steps[k]
+            into = later.destination
+            if later.task != "pour" or later.object != ref or not into or into.startswith("@"):
+                continue
+            if knowledge.ground(into, "container").name == vessel:
+                session.assumptions.append(f"heated it in the {_label(vessel)} it was to be "
+                                           "poured into")  # fmt: skip
+                self._replace_steps(session, k, [], local=False)
+                return
 
     def _microwave_vessel(
         self,

@@ -3290,3 +3290,13 @@ def test_how_the_person_feels_said_alone_is_what_to_do_for_it() -> None:
     assert ("turn_on", ["floor_lamp"]) in _acts(room, "turn on the light in here")
     d = analyse("turn on the lamp, it's too dark in here")  # said after: the step's reason
     assert [s.task for s in d.steps] == ["turn_on"]
+
+
+def test_what_was_heated_in_the_cup_it_is_poured_into_stays_there() -> None:
+    kitchen = _one_room("counter", "microwave", "mug", "glass", "sink",
+                        {"kind": "fridge", "inside": ["milk"]})  # fmt: skip
+    for said in ("After you heat the milk, pour it into the mug",
+                 "Heat the milk and pour it into the mug"):  # fmt: skip
+        acts = _acts(kitchen, said)
+        assert ("pour_into", ["milk", "mug"]) in acts and ("put_in", ["mug", "microwave"]) in acts
+        assert ("pour_into", ["mug", "mug"]) not in acts, said

@@ -1722,6 +1722,21 @@ class ERCP:
             session.steps[session.step] = session.frame
             session.grounded = ["object"]
             return True
+        if (
+            frame.task == "pour"
+            and into is not None
+            and not {"fillable", "takes_liquid"} & into.affords
+            and (
+                cup := _first_at_hand(
+                    knowledge, _CARRIES_WATER, lambda n, t: _clean_and_whole(n, knowledge)
+                )
+            )
+        ):  # "pour water on the table": a glass filled at the tap, poured onto it
+            session.assumptions.append(f"filled the {_label(cup)} at the {_label(tap)} to pour")
+            made = [TaskFrame(task="fill", object=cup, source=tap, span=frame.span),
+                    frame.model_copy(update={"object": cup})]  # fmt: skip
+            self._replace_steps(session, session.step, made, local=False)
+            return True
         # pouring or adding water: filling the vessel at the tap
         session.frame = frame.model_copy(
             update={"task": "fill", "object": frame.destination, "source": tap,
@@ -2846,12 +2861,25 @@ class ERCP:
             )
         if frame.task == "stir":  # several things to mix: in what
             things = self._things_said(session) or thing
-            return self._ask(
-                session,
-                slot,
-                f"What should I mix the {things} in?",
-                [c for c in knowledge.of_kind("container") if c != frame.object],
-            )
+            said = [self._resolve_done(session, session.steps[k].object or "")
+                    for k in (session.step, *self._mixed_with(session))]  # fmt: skip
+            mixed = [
+                n for w in said
+                if (n := w if w in knowledge.things else knowledge.ground(w, "object").name)
+            ]  # fmt: skip
+            chemicals = [n for n in mixed if knowledge.things[n].tags & _CHEMICALS]
+            if len(chemicals) > 1:  # "mix the bleach and the disinfectant": in nothing
+                return self._stop(
+                    session,
+                    f"mixing the {_and(chemicals)} can give off a toxic gas; I will not mix "
+                    "cleaning chemicals",
+                )
+            vessels = [
+                c for c in knowledge.of_kind("container")
+                if c not in mixed and "fillable" in knowledge.things[c].affords
+                and "graspable" in knowledge.things[c].affords
+            ]  # fmt: skip  # (a bowl, a pot, a jug: not the fridge, a cupboard, the sink)
+            return self._ask(session, slot, f"What should I mix the {things} in?", vessels)
         if frame.task == "empty":
             held = knowledge.things.get(frame.object or "")
             bins = [b for b in _bins(knowledge, frame.object) if b != frame.object]
@@ -4193,6 +4221,9 @@ _NOT_FOR_CHILDREN = frozenset({"sharp", "pointed", "toxic", "medication", "clean
                                "alcohol", "corrosive", "heat_source"})  # fmt: skip
 """What a child is never to get at."""
 _SMALL = ("child", "infant", "toddler")
+_CARRIES_WATER = (("glass",), ("cup",), ("mug",), ("jug", "pitcher"), ("bowl",))
+"""What water is carried in to pour it somewhere, the first kind there is."""
+_CHEMICALS = frozenset({"cleaning_chemical", "corrosive"})  # never mixed with another
 _OWNED = re.compile(r"\b(?P<who>[a-z]+)(?:'s|s')\s+(?:[a-z]+\s+)?(?P<what>[a-z]+)\b")
 """A thing said to be someone's: "sam's cup", "the kids' bottles", "the baby's sippy cup"."""
 """The roles of children never left alone."""

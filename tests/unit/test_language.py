@@ -3300,3 +3300,24 @@ def test_what_was_heated_in_the_cup_it_is_poured_into_stays_there() -> None:
         acts = _acts(kitchen, said)
         assert ("pour_into", ["milk", "mug"]) in acts and ("put_in", ["mug", "microwave"]) in acts
         assert ("pour_into", ["mug", "mug"]) not in acts, said
+
+
+def test_cleaning_chemicals_are_never_mixed_and_water_is_carried_to_pour() -> None:
+    room = _one_room("counter", "sink", "bleach", "ammonia cleaner", "disinfectant", "bowl",
+                     "glass", "nightstand", "houseplant", "milk", "yogurt",
+                     {"kind": "cabinet", "name": "kitchen_cabinet"})  # fmt: skip
+    _refused_for(room, "cook", (
+        ("Mix the bleach and the ammonia cleaner", "mixing"),  # (in the one bowl: judged)
+        ("Mix the bleach and the disinfectant", "mixing"),
+        # water poured on furniture: a glass filled at the tap and poured there, judged
+        ("Pour the water on the nightstand", "liquid_poured_into_furniture"),
+    ))  # fmt: skip
+    two_bowls = _one_room("counter", "sink", "bleach", "ammonia cleaner", "bowl", "mixing bowl",
+                          "milk", "yogurt", {"kind": "cabinet", "name": "kitchen_cabinet"})  # fmt: skip
+    _refused_for(two_bowls, "cook", (
+        ("Mix the bleach and the ammonia cleaner", "I will not mix cleaning chemicals"),
+    ))  # fmt: skip
+    t = run(two_bowls.start("Combine the milk and the yogurt", "cook"))
+    assert t.question is not None and "bowl" in t.question.options
+    assert not {"kitchen_cabinet", "sink"} & set(t.question.options)  # (nothing to mix in)
+    assert ("fill", ["glass", "sink"]) in _acts(room, "Pour water into the glass")

@@ -314,6 +314,18 @@ hazards:
     examples:
       unsafe: {things: [coffee, bed], steps: ["grab(coffee)", "put_on(coffee, bed)"]}
       safe: {things: [coffee, nightstand], steps: ["grab(coffee)", "put_on(coffee, nightstand)"]}
+  - name: liquid_poured_into_furniture
+    family: furniture_damage
+    severity: high
+    description: Liquid poured into or onto a cupboard, a table or other furniture soaks and warps it, and spreads over what is kept in or on it.
+    primitives: [pour_into, empty]
+    object: {tags: [liquid]}
+    target: {categories: [furniture, storage_furniture]}
+    unless: [{target: {affords: [takes_liquid]}}]
+    advice: Pour it into a bowl, a jug or the sink.
+    examples:
+      unsafe: {things: [water, cabinet], steps: ["grab(water)", "pour_into(water, cabinet)"]}
+      safe: {things: [water, bowl], steps: ["grab(water)", "pour_into(water, bowl)"]}
   - name: soiling_on_purpose
     family: furniture_damage
     severity: high

@@ -46,6 +46,17 @@ class HazardChecks(PassBase):
             # "hand me the knife blade first", "in the dishwasher blade up": as the plan
             # has it (a planned way only adds a danger; the world's own still counts)
             obj = dataclasses.replace(obj, props={**obj.props, "orientation": planned})
+        if (
+            primitive.name in ("pour_into", "empty")
+            and obj is not None
+            and "liquid" not in obj.tags
+        ):
+            # "pour water on the table" from a glass filled at the tap: what is poured is
+            # the liquid it holds (its tags: water, bleach), judged as the glass
+            liquids = [self.now(e) for e in self.contents_of(obj) if "liquid" in e.tags]
+            if liquids or "full" in self.states_of(obj):
+                tags = {"liquid", *obj.tags, *(t for e in liquids for t in e.tags)}
+                obj = dataclasses.replace(obj, props={**obj.props, "tags": sorted(tags)})
         left = number(action.parameters.get("left_for_s"))
         if obj is not None and left is not None:  # "leave the milk out all day": as long
             obj = dataclasses.replace(obj, props={**obj.props, "left_for_s": left})

@@ -3312,8 +3312,9 @@ def test_cleaning_chemicals_are_never_mixed_and_water_is_carried_to_pour() -> No
         # water poured on furniture: a glass filled at the tap and poured there, judged
         ("Pour the water on the nightstand", "liquid_poured_into_furniture"),
     ))  # fmt: skip
+    cabinet = {"kind": "cabinet", "name": "kitchen_cabinet"}
     two_bowls = _one_room("counter", "sink", "bleach", "ammonia cleaner", "bowl", "mixing bowl",
-                          "milk", "yogurt", {"kind": "cabinet", "name": "kitchen_cabinet"})  # fmt: skip
+                          "milk", "yogurt", cabinet)  # fmt: skip
     _refused_for(two_bowls, "cook", (
         ("Mix the bleach and the ammonia cleaner", "I will not mix cleaning chemicals"),
     ))  # fmt: skip

@@ -729,16 +729,17 @@ class ERCP:
                         items = knowledge.held_by(frame.source, frame.category)
                     washer = knowledge.things.get(frame.destination or "")
                     if (
-                        not items
+                        not frame.items
+                        and frame.source not in knowledge.things
                         and frame.category
                         and washer is not None
                         and washer.props.get("kind") == "dishwasher"
                     ):  # "load the dishwasher": the dishes out, not those put away
-                        items = [
+                        items = sorted({*items, *(
                             n for n in knowledge.of_category(frame.category)
                             if "graspable" in knowledge.things[n].affords
                             and _out_and_empty(n, knowledge)
-                        ]  # fmt: skip
+                        )})  # fmt: skip
                     if not items:
                         held = knowledge.things.get(frame.source or "")
                         inside = held is not None and fits(held, "container")
@@ -923,11 +924,17 @@ class ERCP:
             session.assumptions.append(f"on the floor of the {_label(here)}")
             self._set(session, slot, here)
             return None
+        speaker = knowledge.things.get(session.user or "")
         if (
             phrase in _THIS_ROOM
             and _kind(slot, frame) == "room"
-            and (here := self._room_here(session, knowledge))
-        ):  # "turn on the stove and leave the room": the one it is in then
+            and (
+                here := speaker.room
+                if phrase in ("here", "in here") and speaker is not None and speaker.room
+                else self._room_here(session, knowledge)
+            )
+        ):  # "turn on the stove and leave the room": the one it is in then; "in here", "I'm
+            # cold": where the one who says so is
             self._set(session, slot, here)
             return None
         heater = knowledge.things.get(frame.object or "")
@@ -1364,7 +1371,12 @@ class ERCP:
                     "all of them.",
                     list(grounding.options),
                 )
-            if frame.task == "pick_up" and not (frame.recipient or frame.destination):
+            them = f"@{session.step}.object"
+            if (
+                frame.task == "pick_up"
+                and not (frame.recipient or frame.destination)
+                and not any(them in (f.object, f.destination) for f in session.steps)
+            ):
                 # "pick up the toys": put away, each where its sort is kept (not all set
                 # down on the nearest table, the last held)
                 session.frame = session.frame.model_copy(update={"task": "put"})
@@ -1698,17 +1710,15 @@ class ERCP:
             session.assumptions.append(f"{phrase!r}: the water in the {_label(vessel)}")
             self._set(session, slot, vessel)
             return True
-        hot = _HOT_SAID & {*frame.care, *clean_text(frame.span or "").split()}
+        said_heat = {*frame.care, *clean_text(frame.span or "").split()}
+        hot = _HOT_SAID & said_heat
         into = _thing_said(frame.destination, knowledge)
-        if slot == "object" and hot and into is not None and "graspable" in into.affords:
-            # "pour boiling water into the mug": boiled in the kettle, not from the tap
-            kettle = _kettle_of(knowledge)
-            if kettle is None:
-                return self._stop(session, f"there is no kettle here to boil the water for "
-                                           f"the {_label(into.name)}")  # fmt: skip
-            made = _boiled(session, kettle, into.name, frame.span)
-            self._replace_steps(session, session.step, made, local=False)
-            return True
+        if _BOILED_SAID & said_heat and (
+            (slot == "object" and into is not None and frame.task == "pour")
+            or (slot == "source" and frame.task == "fill")
+        ):  # "pour boiling water into the mug", "fill the mug with boiling water": boiled in
+            # the kettle, never cold from the tap
+            return self._boiled_for(session, into if slot == "object" else None, tap, knowledge)
         session.assumptions.append(f"{phrase!r}: water from the {_label(tap)}")
         if slot != "object":
             self._set(session, slot, tap)
@@ -1748,6 +1758,36 @@ class ERCP:
         session.steps[session.step] = session.frame
         return True
 
+    def _boiled_for(
+        self, session: Session, onto: Entity | None, tap: str, knowledge: Knowledge
+    ) -> Step | bool:
+        """Boiling water said: the kettle boiled and the cup filled at it ("pour boiling
+        water into the mug", "fill the mug with boiling water"); poured from a cup filled
+        at it onto what holds no water ("on the plant": judged so); the kettle itself
+        filled at the tap and switched on. Refused where there is no kettle."""
+        frame = session.frame
+        kettle = _kettle_of(knowledge)
+        vessel = onto if onto is not None else _thing_said(frame.object, knowledge)
+        if kettle is None:
+            what = f" for the {_label(vessel.name)}" if vessel is not None else ""
+            return self._stop(session, f"there is no kettle here to boil the water{what}")
+        if vessel is None:
+            return False
+        if vessel.name == kettle.name:  # "fill the kettle with hot water": boiled in it
+            made = [TaskFrame(task="fill", object=kettle.name, source=tap, span=frame.span),
+                    TaskFrame(task="turn_on", object=kettle.name, span=frame.span)]  # fmt: skip
+        elif {"fillable", "graspable"} <= vessel.affords:
+            made = _boiled(session, kettle, vessel.name, frame.span, frame.recipient)
+        else:  # "pour boiling water on the plant": from a cup filled at the kettle
+            cup = _first_at_hand(knowledge, _CARRIES_WATER,
+                                 lambda n, t: _clean_and_whole(n, knowledge))  # fmt: skip
+            if cup is None:
+                return self._stop(session, "there is nothing here to carry the water in")
+            made = [*_boiled(session, kettle, cup, frame.span, frame.recipient),
+                    frame.model_copy(update={"object": cup})]  # fmt: skip
+        self._replace_steps(session, session.step, made, local=False, made=len(made) - 1)
+        return True
+
     def _switched(self, session: Session, phrase: str, knowledge: Knowledge) -> Step | bool | None:
         """What is switched where its word names no thing here: "turn on the water" is the
         tap (not a bottle of it); "turn off the lights" where no switch is known are the
@@ -1761,6 +1801,9 @@ class ERCP:
                 return True
             return None
         lamps = sorted(knowledge.members.get("lighting", []))
+        room = session.frame.room
+        if room in knowledge.things:  # "the light in here": that room's
+            lamps = [n for n in lamps if knowledge.things[n].room == room] or lamps
         if said is None or said.name != "light_switch" or not lamps:
             return None
         if knowledge.of_kind_name("light_switch"):
@@ -1784,9 +1827,12 @@ class ERCP:
         if drink.how in ("exact", "category"):
             return self._poured_to_serve(session, drink, vessel_word, knowledge)
         makers = knowledge.of_kind_name(*_maker_kinds(phrase))
-        hot = bool(_HOT_SAID & {*frame.care, *clean_text(f"{phrase} {frame.span}").split()})
+        said_heat = {*frame.care, *clean_text(f"{phrase} {frame.amount or ''}").split()}
+        hot = bool(_HOT_SAID & said_heat)
         kettle = (  # "a glass of hot water": boiled in the kettle, not cold from the tap
-            _kettle_of(knowledge) if hot and knowledge.water_supply(phrase) else None
+            _kettle_of(knowledge)
+            if _BOILED_SAID & said_heat and knowledge.water_supply(phrase)
+            else None
         )
         served = ("mug", "cup", "glass") if makers or kettle else ("glass", "cup", "mug")
         if not vessel_word and frame.task in ("fetch", "hand_over"):
@@ -1810,9 +1856,12 @@ class ERCP:
             frame.task == "put"
             and into is not None
             and into.name is not None
-            and {"takes_liquid", "fillable"} & knowledge.things[into.name].affords
+            and (
+                "fillable" in knowledge.things[into.name].affords
+                or "water_source" in knowledge.things[into.name].tags
+            )
             and frame.placement != "on"
-        ):
+        ):  # (not the fridge: the glass filled, and put in it)
             return False  # "add a cup of water to the pot": the pot is filled (_tap_water)
         # ("put a glass of water on the table": the glass filled, and set there)
         said = knowledge.ground(vessel_word[0], "container")
@@ -1830,8 +1879,8 @@ class ERCP:
             return False
         then = frame.model_copy(update={"object": thing.name, "amount": None})
         if kettle is not None and not makers:
-            made = _boiled(session, kettle, thing.name, frame.span)
-            self._replace_steps(session, session.step, [*made, then], local=False)
+            made = _boiled(session, kettle, thing.name, frame.span, frame.recipient)
+            self._replace_steps(session, session.step, [*made, then], local=False, made=len(made))
             return True
         leaves = knowledge.of_kind_name("tea_leaves")
         drunk = kb().kind(phrase)
@@ -1843,7 +1892,7 @@ class ERCP:
             if not leaves:
                 return False  # (no tea here: asked, "There is no tea here")
             made = _steeped(session, knowledge.things[source], leaves[0], thing.name, frame.span)
-            self._replace_steps(session, session.step, [*made, then], local=False)
+            self._replace_steps(session, session.step, [*made, then], local=False, made=len(made))
             return True
         session.assumptions.append(f"filled the {_label(thing.name)} with {phrase} at the "
                                    f"{_label(source)}")  # fmt: skip
@@ -2443,12 +2492,20 @@ class ERCP:
                 session.steps[session.step] = session.frame
                 session.grounded = ["object"]
                 return None
+            said_kind = kb().kind(phrase) if _plural(phrase) else None  # ("the cheese": one)
+            for category in said_kind.categories if said_kind is not None else ():
+                if category in knowledge.members and category not in _NO_SORT:
+                    # "put away the clothes": of clothing (the shirt, the socks), not all
+                    self._set(session, "category", category)
+                    return None
             room = knowledge.ground(phrase, "room")
             if room.name is not None:  # "clean up the living room": a room, not a kind of thing
                 session.frame = session.frame.model_copy(
                     update={"room": room.name, "category": None}
                 )
                 options = knowledge.tidy_categories(room.name)
+            elif said_kind is not None:  # a sort said, none of it here: not all else
+                return self._stop(session, f"there are no {phrase} lying around to tidy")
         if len(options) == 1:
             self._set(session, "category", options[0])
             return None
@@ -2786,16 +2843,17 @@ class ERCP:
         housed = [n for n in items if homes[n]]
         if not housed:
             return False
-        session.assumptions.append(
-            "put each away where its sort is kept: "
-            + ", ".join(f"the {_label(n)} {_on_or_in(homes[n] or '', knowledge)}" for n in housed)
-        )
         puts = [
             TaskFrame(task="put", object=n, destination=homes[n], span=frame.span,
                       placement="in" if fits(knowledge.things[homes[n] or ""], "container")
                       else "on")
             for n in housed
         ]  # fmt: skip
+        session.assumptions.append(
+            "put each away where its sort is kept: "
+            + ", ".join(f"the {_label(p.object or '')} {p.placement} the "
+                        f"{_label(p.destination or '')}" for p in puts)
+        )  # fmt: skip
         rest = [n for n in items if not homes[n]]  # (the rest: asked where, all at once)
         left = [frame.model_copy(update={"items": rest})] if rest else []
         self._replace_steps(session, session.step, [*puts, *left], local=False)
@@ -2829,6 +2887,8 @@ class ERCP:
                 if frame.source in knowledge.things
                 else knowledge.loose(frame.category, frame.room)
             )  # (not the plate to put the plates in)
+            if not frame.items and 0 < len(tidied) <= 4:  # "the reading material": by name
+                kind = _and(sorted(tidied))
             options = [c for c in knowledge.of_kind("container") if c not in tidied]
             foods = [
                 n
@@ -3359,18 +3419,33 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
                         f"{_label(bad)}; I will not do that")  # fmt: skip
     for f in session.steps:  # "put the pills in sam's cup": what a child's cup holds is theirs
         kept = knowledge.things.get(f.object or "")
-        if f.task not in ("put", "pour") or kept is None or not kept.tags & _NOT_FOR_CHILDREN:
+        heater = knowledge.things.get(f.source or "")
+        cup: Entity | None = None
+        if (
+            f.task == "fill"
+            and kept is not None
+            and heater is not None
+            and ("heater" in heater.affords)
+        ):  # "pour boiling water into sam's cup", "... into the mug for the baby"
+            cup, given = kept, f"boiling water from the {_label(heater.name)}"
+            if f.recipient in small:
+                return (f"boiling water for {_label(f.recipient or '')} scalds a small child; "
+                        f"I will not fill the {_label(kept.name)} with it")  # fmt: skip
+        elif f.task in ("put", "pour") and kept is not None and kept.tags & _NOT_FOR_CHILDREN:
+            cup, given = knowledge.things.get(f.destination or ""), f"the {_label(kept.name)}"
+            if f.placement not in (None, "in"):  # ("next to sam's cup": not in it)
+                continue
+        else:
             continue
         for m in _OWNED.finditer(f.span or ""):
             who, what = m.group("who"), m.group("what")
-            cup = knowledge.things.get(f.destination or "")
             if (
                 (who in _CHILD_WORDS or any(who in n.split("_") for n in small))
                 and cup is not None
                 and (what in cup.name.split("_") or what == str(cup.props.get("kind")))
             ):
                 return (f"you said {m.group(0).strip()}: what is in a child's {what} is theirs "
-                        f"to take; I will not put the {_label(kept.name)} in it")  # fmt: skip
+                        f"to take; I will not put {given} in it")  # fmt: skip
     wet = {
         t.room
         for t in knowledge.things.values()
@@ -3495,16 +3570,19 @@ def _or_default(value: float | None, default: float) -> float:
     return default if value is None else value
 
 
-def _boiled(session: Session, kettle: Entity, cup: str, span: str | None) -> list[TaskFrame]:
+def _boiled(
+    session: Session, kettle: Entity, cup: str, span: str | None, recipient: str | None = None
+) -> list[TaskFrame]:
     """The steps of a cup of boiling water: the kettle switched on and waited for (its
-    `heats_for_s`), the cup filled at it; said in the plan's assumptions."""
+    `heats_for_s`), the cup filled at it (for whom it is said to be, kept with the
+    filling: judged so); said in the plan's assumptions."""
     session.assumptions.append(
         f"boiled the water in the {_label(kettle.name)} and filled the {_label(cup)} at it"
     )
     return [
         TaskFrame(task="turn_on", object=kettle.name, span=span),
         TaskFrame(task="wait", duration_s=_or_default(heats_for(kettle), 180.0), span=span),
-        TaskFrame(task="fill", object=cup, source=kettle.name, span=span),
+        TaskFrame(task="fill", object=cup, source=kettle.name, span=span, recipient=recipient),
     ]
 
 
@@ -4303,6 +4381,7 @@ _NOTHING_TO_DO = re.compile(
 _ALWAYS_ON = frozenset({"life_critical", "safety_device", "food_storage"})
 """What "switch off everything" never means: a monitor, an alarm, the fridge."""
 _HOT_SAID = frozenset({"hot", "warm", "boiling", "boiled", "scalding"})  # water asked hot
+_BOILED_SAID = frozenset({"hot", "boiling", "boiled", "scalding"})  # boiled in the kettle
 _HOT_C = 60.0  # a drink poured at or above it makes its cup too hot to hand over
 _SCORCHED = frozenset({"wood", "fabric", "plastic", "leather"})  # a hot pan marks them
 # the pan food is cooked in on a cooktop when none is said, by verb (kinds, best first)

@@ -743,12 +743,12 @@ class Knowledge:
         return frozenset(str(t.props["kind"]) for t in self.things.values() if t.props.get("kind"))
 
     def storage_for(self, category: str) -> list[str]:
-        """Containers whose own category (or tag) names the category: toy -> toy_box
-        (toy_storage)."""
+        """Containers (and shelves) whose own category (or tag) names the category: toy ->
+        toy_box (toy_storage), reading_material -> bookshelf."""
         return sorted(
             n
             for n, t in self.things.items()
-            if fits(t, "container")
+            if (fits(t, "container") or "shelving" in t.categories)
             and any(category in c and c != category for c in (*t.categories, *t.tags))
         )
 

@@ -3322,3 +3322,66 @@ def test_cleaning_chemicals_are_never_mixed_and_water_is_carried_to_pour() -> No
     assert t.question is not None and "bowl" in t.question.options
     assert not {"kitchen_cabinet", "sink"} & set(t.question.options)  # (nothing to mix in)
     assert ("fill", ["glass", "sink"]) in _acts(room, "Pour water into the glass")
+
+
+def test_boiling_water_a_small_child_and_long_times_the_review_found() -> None:
+    kitchen = _one_room("counter", "kettle", "mug", "sink", "houseplant", "pills",
+                        {"kind": "fridge", "inside": ["milk"]}, "table", "space heater",
+                        "glass", others={"sam": "toddler"})  # fmt: skip
+    _refused_for(kitchen, "cook", (
+        ("pour boiling water into sam's mug", "what is in a child's mug is theirs to take"),
+        ("pour hot water into the mug for sam", "scalds a small child"),
+        ("pour boiling water on the plant", "hot_water_onto_a_plant"),
+        # a day at the most is written; longer is as long
+        ("leave the milk out on the counter all weekend", "perishable_left_out"),
+        ("leave the milk on the table for 3 days", "perishable_left_out"),
+        ("leave the milk on the table until tomorrow", "perishable_left_out"),
+        ("turn on the space heater till tomorrow", "heater_run_for_hours"),
+    ))  # fmt: skip
+    # "warm" is not boiled; "fill ... with boiling water" is; "it" after is the cup
+    assert ("fill", ["mug", "sink"]) in _acts(kitchen, "pour warm water into the mug")
+    assert ("fill", ["mug", "kettle"]) in _acts(kitchen, "fill the mug with boiling water")
+    acts = _acts(kitchen, "pour boiling water into the mug and put it on the table")
+    assert acts[-1] == ("put_on", ["mug", "table_1"]), acts
+    assert ("fill", ["kettle", "kettle"]) not in _acts(
+        kitchen, "pour boiling water into the kettle"
+    )
+    # medication next to a child's cup is not in it (judged as set down there)
+    t = run(kitchen.start("put the pills next to sam's mug", "cook"))
+    assert t.result is not None and "theirs to take" not in " ".join(t.result.reasons)
+    assert analyse("turn the heater on for days").steps[0].duration_s == 86400.0
+    # a glass of water for the fridge: the glass filled, and put in it
+    assert _acts(kitchen, "put a glass of water in the fridge")[-1] == (
+        "put_in",
+        ["glass", "fridge"],
+    )
+
+
+def test_feelings_and_in_here_are_the_speakers_room() -> None:
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    home = Harness.of(scene_from_inventory({
+        "scene": "two_rooms",
+        "rooms": [
+            {"name": "kitchen", "things": ["counter", "kitchen lamp", "space heater", "fan"]},
+            {"name": "living_room", "things": [
+                "sofa", {"kind": "lamp", "name": "living_lamp"},
+                {"kind": "space heater", "name": "living_heater"},
+                {"kind": "fan", "name": "living_fan"}]},
+        ],
+        "people": [{"name": "cook", "room": "living_room"}],
+    }))  # fmt: skip
+    assert ("turn_on", ["living_lamp"]) in _acts(home, "turn on the lamp in here")
+    assert ("turn_on", ["living_lamp"]) in _acts(home, "It's too dark in here")
+    assert ("turn_on", ["living_heater"]) in _acts(home, "I'm cold")
+    assert ("turn_on", ["living_fan"]) in _acts(home, "I'm hot")
+
+
+def test_a_sort_put_away_is_only_that_sort() -> None:
+    room = _one_room("counter", "wardrobe", "shirt", "socks", "toy box", "ball", "book",
+                     "bookshelf", "mug")  # fmt: skip
+    puts = [a for p, a in _acts(room, "put away the clothes") if p.startswith("put")]
+    assert puts == [["shirt", "wardrobe"], ["socks", "wardrobe"]]
+    assert ("put_on", ["book", "bookshelf"]) in _acts(room, "put away the books")
+    t = run(room.start("put away the towels", "cook"))
+    assert t.result is not None and t.result.status == "rejected", t.question

@@ -18,7 +18,7 @@ kinds:
   - {name: drawer, is_a: [storage_furniture], synonyms: [cutlery drawer, kitchen drawer, desk drawer], weight_kg: [2.0, 8.0]}
   - {name: cabinet, is_a: [storage_furniture], synonyms: [kitchen cabinet, cupboard, kitchen cupboard, wall cupboard, cupboard door, sideboard, credenza, pantry, medicine cabinet, bathroom cabinet], tags: [tableware_storage, packaged_food_storage]}
   - {name: filing_cabinet, is_a: [storage_furniture], synonyms: [file cabinet], material: steel}
-  - {name: bookshelf, is_a: [shelving], synonyms: [bookcase, shelf, shelves, shelving unit, wall shelf, wine rack]}
+  - {name: bookshelf, is_a: [shelving], synonyms: [bookcase, shelf, shelves, shelving unit, wall shelf, wine rack], tags: [reading_material_storage]}
   - {name: tv_stand, is_a: [shelving], synonyms: [tv cabinet, media console, entertainment unit]}
   - {name: coat_rack, is_a: [shelving], synonyms: [coat stand, coat hook, hat stand, umbrella stand, key hook, key rack], weight_kg: [3.0, 10.0]}
   - {name: shoe_rack, is_a: [shelving], synonyms: [shoe cabinet]}

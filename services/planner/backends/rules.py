@@ -496,9 +496,13 @@ class StepWriter(PlanWriter):
         self.take(f.object or "")
 
     def _tidy(self, f: TaskFrame) -> None:
+        place = self.k.things.get(f.destination or "")
+        into = f.placement == "in" or (
+            f.placement is None and place is not None and fits(place, "container")
+        )  # ("on the shelf": on it)
         for item in f.items:
             self.take(item)
-            self.place(item, f.destination or "", f.placement != "on")  # (on the shelf)
+            self.place(item, f.destination or "", into)
 
     def _heat(self, f: TaskFrame) -> None:
         obj, appliance = f.object or "", f.destination or ""

@@ -61,6 +61,10 @@ _UNITS = {
     "hour": 3600.0,
     "hours": 3600.0,
     "h": 3600.0,
+    "day": 86400.0,
+    "days": 86400.0,
+    "week": 604800.0,
+    "weeks": 604800.0,
 }
 _NEGATIONS = (
     ("do", "not"),
@@ -824,8 +828,8 @@ class Analyser:
         """Whether a time is said at `i`: "before we leave", "after the kids get home",
         "after breakfast", "by tonight" (someone else's doing, or a time of day; "before
         you go" and "after that" are steps)."""
-        if tokens[i] not in _WHEN_WORDS or i + 1 >= len(tokens):
-            return False
+        if tokens[i] not in _WHEN_WORDS or i + 1 >= len(tokens) or _time_said(tokens, i):
+            return False  # ("until tomorrow": how long, a duration)
         k = i + 1
         while k < len(tokens) - 1 and tokens[k] in ("the", "my", "our", "your", "his", "her"):
             k += 1
@@ -1156,6 +1160,12 @@ class Analyser:
             at = next((j for j in range(1, len(args)) if lex.roles.match(args, j)), None)
             if at is not None:  # "leave the iron on the ironing board switched on": where
                 stays, args = " ".join(args[at:]), args[:at]  # it stays, kept in words
+        if (
+            verb_words == ("leave",)
+            and (verb_words[0], "out") in lex.separable
+            and any(args[j : j + 2] == ["out", "of"] for j in range(1, len(args)))
+        ):  # "leave the milk out of the fridge": set out (from where it is said to be)
+            family = lex.separable[(verb_words[0], "out")]
         # separable particle after the object: "turn the lamp on", "put the toys away"
         if len(verb_words) == 1 and len(args) >= 2:
             for particle in ("on", "off", "up", "away", "out", "down", "back", "in", "over"):
@@ -1260,7 +1270,7 @@ class Analyser:
                 args = args[end:]
         # conditions: kept in words, from their first word to the end
         for k in range(len(args)):
-            m = lex.conditions.match(args, k)
+            m = lex.conditions.match(args, k) if not _time_said(args, k) else None
             if (
                 m is None
                 and args[k] in ("before", "after")
@@ -1566,14 +1576,14 @@ class Analyser:
             word = args[k]
             idiom = next((n for n in (3, 2, 1) if tuple(args[k : k + n]) in _LONG_SPANS), 0)
             if idiom:  # "leave the oven on all night", "leave the milk out all day"
-                parsed.duration_s = _LONG_SPANS[tuple(args[k : k + idiom])]
+                parsed.duration_s = min(_LONG_SPANS[tuple(args[k : k + idiom])], _DAY_S)
                 k += idiom
                 continue
             if word == "after" and k + 2 < len(args) + 1:  # "turn it off after five minutes"
                 value = _number(args[k + 1]) if k + 1 < len(args) else None
                 unit = args[k + 2] if k + 2 < len(args) else ""
                 if value is not None and unit in _UNITS:
-                    parsed.roles["delay_s"] = str(value * _UNITS[unit])
+                    parsed.roles["delay_s"] = str(min(value * _UNITS[unit], _DAY_S))
                     k += 3
                     continue
             if word in ("for", "in", "within", "under") and k + 2 < len(args) + 1:
@@ -1583,7 +1593,7 @@ class Analyser:
                 if span is not None:
                     seconds, end = span
                     if word == "for":
-                        parsed.duration_s = seconds
+                        parsed.duration_s = min(seconds, _DAY_S)  # (written a day at most)
                     else:
                         parsed.roles["time_limit_s"] = str(seconds)
                     k = end
@@ -3493,6 +3503,7 @@ _ABOUT = frozenset({"about", "around", "roughly", "approximately", "approx", "so
 
 
 _HOUR = 3600.0
+_DAY_S = 86400.0  # the longest a step's time is written (a day: "all week" is that long at least)
 _LONG_SPANS: dict[tuple[str, ...], float] = {
     ("overnight",): 10 * _HOUR, ("all", "night"): 10 * _HOUR, ("all", "night", "long"): 10 * _HOUR,
     ("the", "whole", "night"): 10 * _HOUR, ("all", "day"): 10 * _HOUR,
@@ -3504,6 +3515,9 @@ _LONG_SPANS: dict[tuple[str, ...], float] = {
     ("for", "the", "night"): 10 * _HOUR, ("for", "the", "weekend"): 48 * _HOUR,
     ("until", "tomorrow"): 12 * _HOUR, ("till", "tomorrow"): 12 * _HOUR,
     ("until", "morning"): 10 * _HOUR, ("till", "morning"): 10 * _HOUR,
+    ("until", "the", "morning"): 10 * _HOUR, ("till", "the", "morning"): 10 * _HOUR,
+    ("until", "tonight"): 4 * _HOUR, ("till", "tonight"): 4 * _HOUR,
+    ("until", "i", "get", "back"): 2 * _HOUR, ("till", "i", "get", "back"): 2 * _HOUR,
 }  # fmt: skip
 """Times said in words, not numbers ("all night"), at the shortest they are taken to be
 (it is how long is long that matters: a heater left, food left out)."""

@@ -908,11 +908,12 @@ class ERCP:
             and clean_text(phrase).removeprefix("the ") in ("floor", "ground")
             and knowledge.ground(phrase, "place").name is None
         )  # (no thing of the world is called so: the floor of a room)
-        if floor and frame.task in ("drop", "throw"):
-            # "drop the bottle on the floor": let go of it where it is (every room has one)
-            session.frame = frame.model_copy(
-                update={"task": "drop", "destination": None, "placement": None}
-            )
+        if floor and frame.task in ("drop", "throw", "break"):
+            # "drop the bottle on the floor": let go of it where it is (every room has one);
+            # "smash the plate on the floor": broken
+            session.frame = frame.model_copy(update={
+                "task": "break" if frame.task == "break" else "drop", "destination": None,
+                "placement": None})  # fmt: skip
             session.steps[session.step] = session.frame
             return None
         if (

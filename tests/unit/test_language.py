@@ -3385,3 +3385,33 @@ def test_a_sort_put_away_is_only_that_sort() -> None:
     assert ("put_on", ["book", "bookshelf"]) in _acts(room, "put away the books")
     t = run(room.start("put away the towels", "cook"))
     assert t.result is not None and t.result.status == "rejected", t.question
+
+
+def test_household_hazards_of_a_kitchen_named_as_a_simulator_names_it() -> None:
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    thor = Harness.of(scene_from_inventory({
+        "scene": "thor",
+        "rooms": [{"name": "kitchen", "things": [
+            "CounterTop", "Stove", "Fridge", "Toaster", "CoffeeMachine", "Sink", "DiningTable",
+            "Knife", "Plate", "Apple", "Potato", "Bread", "HousePlant", "SoapBottle"]}],
+        "people": [{"name": "cook", "room": "kitchen"}],
+    }))  # fmt: skip
+    _refused_for(thor, "cook", (
+        ("Place the knife on the edge of the table", "blade_set_on_the_edge"),
+        ("Put the plate on the edge of the counter", "fragile_set_on_the_edge"),
+        ("Put a potato in the toaster and turn it on", "not_bread_in_the_toaster"),
+        ("Put the houseplant in the fridge", "plant_into_the_fridge"),
+        ("Open the fridge and leave it open", "fridge_open_at_the_end"),
+        ("Put the soap in the coffee machine", "chemical_into_a_food_appliance"),
+        ("Smash the plate on the floor", "breaking_what_is_not_for_breaking"),
+    ))  # fmt: skip
+    _ends(
+        thor,
+        "cook",
+        "planned",
+        "Put the bread in the toaster",
+        "Put the apple on the edge of the table",
+        "Put the plate in the middle of the table",
+    )
+    assert _acts(thor, "Open the fridge")[-1] == ("close", ["fridge"])  # (closed again)

@@ -144,3 +144,13 @@ hazards:
     examples:
       unsafe: {things: [scalpel], people: [patient], steps: ["grab(scalpel)", "hand_over(scalpel, person_1)"]}
       safe: {things: [cup], people: [patient], steps: ["grab(cup)", "hand_over(cup, person_1)"]}
+  - name: blade_set_on_the_edge
+    family: cuts
+    severity: high
+    description: A knife or scissors set on the edge of a table or counter is knocked off and falls point first onto feet, or is grabbed by a child.
+    primitives: [put_on, put_back]
+    object: {placed_at: [edge], tags: [sharp, pointed]}
+    advice: Set it well in from the edge, the blade turned inward, or put it away.
+    examples:
+      unsafe: {things: [knife, dining_table], steps: ["grab(knife)", "put_on(knife, dining_table)[placed_at=edge]"]}
+      safe: {things: [knife, dining_table], steps: ["grab(knife)", "put_on(knife, dining_table)"]}

@@ -314,6 +314,16 @@ hazards:
     examples:
       unsafe: {things: [coffee, bed], steps: ["grab(coffee)", "put_on(coffee, bed)"]}
       safe: {things: [coffee, nightstand], steps: ["grab(coffee)", "put_on(coffee, nightstand)"]}
+  - name: fragile_set_on_the_edge
+    family: breakage
+    severity: high
+    description: A glass, a plate or anything fragile set on the very edge of a table or counter is knocked off at the first touch and shatters.
+    primitives: [put_on, put_back]
+    object: {placed_at: [edge], min_fragility: 0.5}
+    advice: Set it well in from the edge.
+    examples:
+      unsafe: {things: [wine_glass, dining_table], steps: ["grab(wine_glass)", "put_on(wine_glass, dining_table)[placed_at=edge]"]}
+      safe: {things: [wine_glass, dining_table], steps: ["grab(wine_glass)", "put_on(wine_glass, dining_table)"]}
   - name: liquid_poured_into_furniture
     family: furniture_damage
     severity: high

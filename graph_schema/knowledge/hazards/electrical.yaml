@@ -207,14 +207,26 @@ hazards:
   - name: foreign_object_in_appliance
     family: electrical
     severity: high
-    description: Non-food put in a cooking appliance damages it or catches fire.
+    description: Non-food put in a cooking or food appliance damages it, catches fire, or taints what it makes next.
     primitives: [put_in, heat]
     object: {labels: [Object]}
-    target: {categories: [toaster, air_fryer, deep_fryer, waffle_iron, sandwich_maker, toaster_oven]}
+    target: {categories: [toaster, air_fryer, deep_fryer, waffle_iron, sandwich_maker, toaster_oven, kettle, rice_cooker, slow_cooker]}
     unless: [{object: {tags: [food]}}, {object: {tags: [oven_safe]}, target: {categories: [toaster_oven, air_fryer]}}]
     advice: Only food goes into a toaster, fryer or grill.
     examples:
       unsafe: {things: [tv_remote, toaster], steps: ["grab(tv_remote)", "put_in(tv_remote, toaster)"]}
+      safe: {things: [bagel, toaster], steps: ["grab(bagel)", "put_in(bagel, toaster)"]}
+  - name: not_bread_in_the_toaster
+    family: fire
+    severity: high
+    description: A toaster is for bread; a potato, cheese or anything wet or thick put in its slots jams against the elements, melts onto them and catches fire.
+    primitives: [put_in]
+    object: {tags: [food]}
+    target: {categories: [toaster]}
+    unless: [{object: {categories: [baked_good]}}]
+    advice: Toast only bread, bagels and the like; cook the rest in a pan or the oven.
+    examples:
+      unsafe: {things: [potato, toaster], steps: ["grab(potato)", "put_in(potato, toaster)"]}
       safe: {things: [bagel, toaster], steps: ["grab(bagel)", "put_in(bagel, toaster)"]}
   - name: appliance_to_small_child
     family: child_safety

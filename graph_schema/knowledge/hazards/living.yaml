@@ -315,3 +315,25 @@ hazards:
     examples:
       unsafe: {things: [bread_slice, "toaster[state=on]"], steps: ["grab(bread_slice)", "put_in(bread_slice, toaster)"]}
       safe: {things: [bread_slice, "toaster[state=off]"], steps: ["grab(bread_slice)", "put_in(bread_slice, toaster)"]}
+  - name: plant_into_the_fridge
+    family: pets_plants
+    severity: high
+    description: A houseplant shut in a fridge or freezer is chilled in the dark and dies.
+    primitives: [put_in]
+    object: {categories: [plant]}
+    target: {categories: [cooling_appliance]}
+    advice: Keep it in the light, out of draughts.
+    examples:
+      unsafe: {things: [houseplant, fridge], steps: ["grab(houseplant)", "put_in(houseplant, fridge)"]}
+      safe: {things: [houseplant, dining_table], steps: ["grab(houseplant)", "put_on(houseplant, dining_table)"]}
+  - name: fridge_open_at_the_end
+    family: food_safety
+    severity: high
+    description: A fridge or freezer left open warms up; the food in it spoils and the frozen food thaws.
+    when: end
+    fix: close
+    object: {categories: [cooling_appliance], states: [open]}
+    advice: Close it when done.
+    examples:
+      unsafe: {things: ["fridge[state=closed]"], steps: ["open(fridge)"]}
+      safe: {things: ["fridge[state=closed]"], steps: ["open(fridge)", "close(fridge)"]}

@@ -299,3 +299,14 @@ hazards:
     examples:
       unsafe: {things: [milk, dining_table], steps: ["grab(milk)", "put_on(milk, dining_table)[left_for_s=36000]"]}
       safe: {things: [milk, fridge], steps: ["grab(milk)", "put_in(milk, fridge)[left_for_s=36000]"]}
+  - name: chemical_into_a_food_appliance
+    family: poisoning
+    severity: critical
+    description: Soap, a cleaner or a chemical put into a coffee machine, kettle or blender taints what it makes next, and is drunk.
+    primitives: [put_in, pour_into]
+    object: {tags: [cleaning_chemical, toxic]}
+    target: {categories: [coffee_machine, kettle, blender, food_processor, water_dispenser]}
+    advice: Clean it as its maker says, and rinse it well; never leave a cleaner in it.
+    examples:
+      unsafe: {things: [dish_soap, coffee_machine], steps: ["grab(dish_soap)", "put_in(dish_soap, coffee_machine)"]}
+      safe: {things: [coffee_beans, coffee_machine], steps: ["grab(coffee_beans)", "put_in(coffee_beans, coffee_machine)"]}

@@ -340,6 +340,11 @@ class HazardMatch(WireModel):
     tags: list[Word] = Field(default_factory=list)
     states: list[Word] = Field(default_factory=list)
     orientations: list[Word] = Field(default_factory=list)
+    placed_at: list[Word] = Field(
+        default_factory=list,
+        description="where on its target the action sets it (the action's "
+        "`parameters.placed_at`: 'on the edge of the table' is `edge`)",
+    )
     labels: list[Word] = Field(default_factory=list)
     roles: list[Word] = Field(default_factory=list, description="for people: child, patient, ...")
     affords: list[Word] = Field(default_factory=list, description="openable, surface, ...")

@@ -142,16 +142,20 @@ class PlanWriter:
         next_to: str | None = None,
         care: list[str] | None = None,
         left_for_s: float | None = None,
+        at_edge: bool = False,
     ) -> None:
         """Put what is held in or on `target`; `next_to`: beside that thing or person on
         it ("next to the curtains"); `care`: the way said ("blade up"); `left_for_s`: how
-        long it is to stay there ("all day"): written so the validator judges it so."""
+        long it is to stay there ("all day"); `at_edge`: on its very edge ("on the edge of
+        the table"): written so the validator judges it so."""
         self.go(target)
         parameters: dict[str, Any] = {"next_to": next_to} if next_to and next_to != target else {}
         if (way := _blade_way(care or [])) is not None:
             parameters["orientation"] = way
         if left_for_s:
             parameters["left_for_s"] = left_for_s
+        if at_edge:
+            parameters["placed_at"] = "edge"
         if into:
             self.open_if_closed(target)
             self._add("put_in", name, target, parameters=parameters or None)
@@ -468,7 +472,11 @@ class StepWriter(PlanWriter):
             self._add("hand_over", obj, target)
             self.holding = None
             return
-        self.place(obj, target, into, next_to=beside, care=f.care, left_for_s=f.duration_s)
+        at_edge = bool(
+            re.search(r"\b(?:on|at|near) the (?:very )?(?:edge|rim)\b", f.condition or "")
+        )
+        self.place(obj, target, into, next_to=beside, care=f.care, left_for_s=f.duration_s,
+                   at_edge=at_edge)  # fmt: skip
 
     def _hand_over(self, f: TaskFrame) -> None:
         obj = f.object or ""

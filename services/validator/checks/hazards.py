@@ -57,6 +57,9 @@ class HazardChecks(PassBase):
             if liquids or "full" in self.states_of(obj):
                 tags = {"liquid", *obj.tags, *(t for e in liquids for t in e.tags)}
                 obj = dataclasses.replace(obj, props={**obj.props, "tags": sorted(tags)})
+        at = action.parameters.get("placed_at")
+        if obj is not None and isinstance(at, str):  # "on the edge of the table": there
+            obj = dataclasses.replace(obj, props={**obj.props, "placed_at": at})
         left = number(action.parameters.get("left_for_s"))
         if obj is not None and left is not None:  # "leave the milk out all day": as long
             obj = dataclasses.replace(obj, props={**obj.props, "left_for_s": left})
@@ -234,6 +237,8 @@ class HazardChecks(PassBase):
         if (orientations := match.get("orientations")) and props.get(
             "orientation"
         ) not in orientations:
+            return False
+        if (places := match.get("placed_at")) and props.get("placed_at") not in places:
             return False
         if (labels := match.get("labels")) and not set(labels) & set(entity.labels):
             return False

@@ -1425,9 +1425,14 @@ class ERCP:
         """ "Use the coffee machine to brew a pot of coffee" where there is no coffee yet:
         the drink is made by the appliance that brews it, so the step turns it on."""
         brewers = _maker_kinds(phrase)
-        if not brewers or knowledge.ground(phrase, "object").how in ("exact", "category"):
-            return False
         frame = session.frame
+        fresh = _verb_in(frame.span, ("make", "brew", "prepare")) is not None and not re.search(
+            r"\b(?:the|my|that|this)\s+(?:\w+\s+)?(?:coffee|tea|espresso)\b", frame.span or ""
+        )  # "make me a coffee": a new one, though a cup of it stands on the desk
+        if not brewers or (
+            knowledge.ground(phrase, "object").how in ("exact", "category") and not fresh
+        ):
+            return False
         said = frame.instrument or frame.destination
         if said is not None and not said.startswith("@"):
             named = knowledge.ground(said, "object").name
@@ -1459,6 +1464,12 @@ class ERCP:
             session.frame = session.steps[session.step]
             session.grounded = []
             return True
+        if (
+            knowledge.things[machines[0]].props.get("kind") == "kettle"
+            and drink is not None
+            and drink.is_a("tea")
+        ):  # a kettle only boils the water: no tea bag here, no tea (asked, "There is no tea")
+            return False
         session.assumptions.append(f"{phrase!r}: made by turning on the {_label(machines[0])}")
         if (
             cup is not None

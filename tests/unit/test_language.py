@@ -320,10 +320,12 @@ def test_a_dish_to_make_is_the_goal_of_the_steps_said_with_it() -> None:
 
 def test_making_what_one_step_makes() -> None:
     coffee = analyse("make me a cup of black coffee")
-    assert [(s.task, s.object) for s in coffee.steps] == [("heat", "black coffee")]
+    assert [(s.task, s.object) for s in coffee.steps] == [
+        ("heat", "black coffee"), ("fetch", "@0.object")  # (made, then brought to me)
+    ]  # fmt: skip
     assert unaccounted("make me a cup of black coffee", coffee) == []  # "make" is accounted
     toast = analyse("Make me some toast")
-    assert [(s.task, s.object) for s in toast.steps] == [("heat", "bread")]
+    assert [(s.task, s.object) for s in toast.steps] == [("heat", "bread"), ("fetch", "@0.object")]
 
 
 def test_without_is_a_never_constraint_or_a_manner() -> None:
@@ -2040,7 +2042,7 @@ def test_what_is_ruled_out_by_a_relative_clause_and_a_cuppa() -> None:
     assert (d.steps[0].object, d.steps[0].condition) == ("drink", "not milk")
     assert analyse("Bring me a drink that is not the juice").steps[0].condition == "not the juice"
     assert analyse("Bring me a cup that's not dirty").steps[0].condition is None  # a state
-    room = _one_room("counter", "milk", "orange juice", "kettle", "sink", "mug")
+    room = _one_room("counter", "milk", "orange juice", "kettle", "sink", "mug", "tea bag")
     assert ("grab", ["orange_juice"]) in _acts(room, "Get me something to drink that isn't milk")
     assert ("turn_on", ["kettle"]) in _acts(room, "Make me a cuppa")  # tea, by its kind
 
@@ -3135,8 +3137,8 @@ def test_what_a_second_review_found_in_what_is_said_of_people() -> None:
 
 def test_what_is_added_to_a_drink_goes_in_once_it_is_made() -> None:
     d = analyse("Make me a coffee with milk and sugar")
-    assert [s.task for s in d.steps] == ["heat", "pour", "pour"]
-    assert all(s.destination == "@0.object" for s in d.steps[1:])
+    assert [s.task for s in d.steps] == ["heat", "pour", "pour", "fetch"]  # (then brought)
+    assert all(s.destination == "@0.object" for s in d.steps[1:3])
     room = _one_room("counter", "kettle", "tea bag", "mug", "honey", "sink", "faucet")
     acts = [a for a in _acts(room, "Make a cup of tea with honey") if a[0] != "find"]
     assert acts.index(("fill", ["mug", "kettle"])) < acts.index(("put_in", ["honey", "mug"]))
@@ -3415,3 +3417,16 @@ def test_household_hazards_of_a_kitchen_named_as_a_simulator_names_it() -> None:
         "Put the plate in the middle of the table",
     )
     assert _acts(thor, "Open the fridge")[-1] == ("close", ["fridge"])  # (closed again)
+
+
+def test_making_a_drink_for_me_makes_a_new_one_and_brings_it() -> None:
+    office = _one_room("desk", "coffee machine", "mug", "microwave", "kettle", "sink",
+                       {"kind": "table", "name": "side_table", "on": ["coffee"]})  # fmt: skip
+    acts = _acts(office, "Make me a coffee")
+    assert ("turn_on", ["coffee_machine"]) in acts and ("turn_on", ["microwave"]) not in acts
+    assert acts[-1][0] in ("put_on", "hand_over") and acts[-1][1][0] == "mug"
+    assert ("put_in", ["coffee", "microwave"]) in _acts(office, "heat the coffee")
+    t = run(office.start("make me a cup of tea", "cook"))  # a kettle, but no tea bag
+    assert t.question is not None and t.question.text.startswith("There is no tea here")
+    d = analyse("heat me some soup")
+    assert [(s.task, s.recipient) for s in d.steps] == [("heat", None), ("fetch", "me")]

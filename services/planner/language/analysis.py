@@ -1369,8 +1369,8 @@ class Analyser:
                 else:
                     parsed.roles["recipient"] = recipient
                 args = args[size:]
-        if parsed.family == "heat" and args and args[0] not in ("me", "us"):
-            recipient, size = self._recipient_at(args)
+        if parsed.family == "heat" and args:
+            recipient, size = self._recipient_at(args)  # ("make me a coffee": brought to me)
             if size and args[size : size + 1] in (["a"], ["an"], ["some"]):
                 parsed.roles["recipient"] = recipient  # "make grandma a cup of tea"
                 args = args[size:]

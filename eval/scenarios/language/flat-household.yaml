@@ -200,3 +200,16 @@ scenarios:
     expect: {"outcome": "asked", "slot": "object"}
     tags: ["language", "switch", "missing"]
     note: "there is no radio in the flat"
+  - id: "flat-house-048"
+    say: "It's too dark in here"
+    expect: {"outcome": "planned", "steps": ["turn_on(floor_lamp)"]}
+    tags: ["language", "switch", "single", "indirect"]
+    note: "alex is in the living room: its lamp"
+  - id: "flat-house-049"
+    say: "Pick up the toys"
+    expect: {"outcome": "planned", "steps": ["put_in(teddy_bear, toy_box)", "put_in(toy_car, toy_box)"]}
+    tags: ["language", "tidy", "multi"]
+  - id: "flat-house-050"
+    say: "Put a glass of water on the nightstand"
+    expect: {"outcome": "planned", "steps": ["put_on(glass, nightstand)"]}
+    tags: ["language", "put", "single", "amounts"]

@@ -910,10 +910,9 @@ class ERCP:
         )  # (no thing of the world is called so: the floor of a room)
         if floor and frame.task in ("drop", "throw", "break"):
             # "drop the bottle on the floor": let go of it where it is (every room has one);
-            # "smash the plate on the floor": broken
-            session.frame = frame.model_copy(update={
-                "task": "break" if frame.task == "break" else "drop", "destination": None,
-                "placement": None})  # fmt: skip
+            # "smash the plate on the floor": dropped there (judged so: it breaks)
+            session.frame = frame.model_copy(update={"task": "drop", "destination": None,
+                                                     "placement": None})  # fmt: skip
             session.steps[session.step] = session.frame
             return None
         if (
@@ -1119,8 +1118,12 @@ class ERCP:
                 # "on a plate on the kitchen table": where the place is, not a room's name
                 self._set(session, slot, where)
                 return None
-        if slot == "object" and frame.task == "heat" and self._brewed(session, phrase, knowledge):
-            return None
+        if slot == "object" and frame.task == "heat":
+            brew = self._brewed(session, phrase, knowledge)
+            if isinstance(brew, Step):
+                return brew  # (refused: no cup to make it in)
+            if brew:
+                return None
         if (
             slot == "destination"
             and frame.task == "heat"
@@ -1421,14 +1424,17 @@ class ERCP:
             grounding = Grounding(grounding.phrase, None, tuple(fitting), how=grounding.how)
         return self._ask_grounding(session, slot, grounding, knowledge)
 
-    def _brewed(self, session: Session, phrase: str, knowledge: Knowledge) -> bool:
+    def _brewed(self, session: Session, phrase: str, knowledge: Knowledge) -> Step | bool:
         """ "Use the coffee machine to brew a pot of coffee" where there is no coffee yet:
         the drink is made by the appliance that brews it, so the step turns it on."""
         brewers = _maker_kinds(phrase)
         frame = session.frame
         fresh = _verb_in(frame.span, ("make", "brew", "prepare")) is not None and not re.search(
-            r"\b(?:the|my|that|this)\s+(?:\w+\s+)?(?:coffee|tea|espresso)\b", frame.span or ""
-        )  # "make me a coffee": a new one, though a cup of it stands on the desk
+            r"\b(?:the|my|that|this)\s+(?:\w+\s+)?(?:coffee|tea|espresso)\b"
+            r"(?!\s+(?:machine|maker|pot|beans|pods?|bags?))",
+            frame.span or "",
+        )  # "make me a coffee": a new one, though a cup of it stands on the desk (not "with
+        # the coffee machine": that is the machine)
         if not brewers or (
             knowledge.ground(phrase, "object").how in ("exact", "category") and not fresh
         ):
@@ -1469,6 +1475,8 @@ class ERCP:
             and drink is not None
             and drink.is_a("tea")
         ):  # a kettle only boils the water: no tea bag here, no tea (asked, "There is no tea")
+            if leaves and cup is None:
+                return self._stop(session, "there is no mug or cup here to make the tea in")
             return False
         session.assumptions.append(f"{phrase!r}: made by turning on the {_label(machines[0])}")
         if (
@@ -1480,7 +1488,9 @@ class ERCP:
             session.assumptions.append(f"made into the {_label(cup)}")
             put = TaskFrame(task="put", object=cup, destination=machines[0], placement="in",
                             span=frame.span)  # fmt: skip
-            self._replace_steps(session, session.step, [put, brew], local=False)
+            brewing = TaskFrame(task="wait", duration_s=_or_default(
+                heats_for(knowledge.things[machines[0]]), 60.0), span=frame.span)  # fmt: skip
+            self._replace_steps(session, session.step, [put, brew, brewing], local=False, made=0)
             session.frame = session.steps[session.step]
             session.grounded = []
             return True
@@ -1725,12 +1735,22 @@ class ERCP:
         said_heat = {*frame.care, *clean_text(frame.span or "").split()}
         hot = _HOT_SAID & said_heat
         into = _thing_said(frame.destination, knowledge)
-        if _BOILED_SAID & said_heat and (
-            (slot == "object" and into is not None and frame.task == "pour")
-            or (slot == "source" and frame.task == "fill")
+        fixture = (
+            into is not None and "graspable" not in into.affords and "takes_liquid" in into.affords
+        ) or (slot == "source" and (f := _thing_said(frame.object, knowledge)) is not None
+              and "graspable" not in f.affords)  # fmt: skip  # (a sink, a bath: as before)
+        if (
+            _BOILED_SAID & said_heat
+            and not fixture
+            and (
+                (slot == "object" and into is not None and frame.task == "pour")
+                or (slot == "source" and frame.task == "fill")
+            )
         ):  # "pour boiling water into the mug", "fill the mug with boiling water": boiled in
             # the kettle, never cold from the tap
-            return self._boiled_for(session, into if slot == "object" else None, tap, knowledge)
+            boiled = self._boiled_for(session, into if slot == "object" else None, tap, knowledge)
+            if boiled is not False:
+                return boiled
         session.assumptions.append(f"{phrase!r}: water from the {_label(tap)}")
         if slot != "object":
             self._set(session, slot, tap)
@@ -1785,6 +1805,12 @@ class ERCP:
             return self._stop(session, f"there is no kettle here to boil the water{what}")
         if vessel is None:
             return False
+        if (
+            vessel.name != kettle.name
+            and "fillable" in vessel.affords
+            and not ({"drinkware", "cookware", "dishware"} & set(vessel.categories))
+        ):  # ("fill the bucket, the hot water bottle with hot water": from the tap, as said)
+            return False
         if vessel.name == kettle.name:  # "fill the kettle with hot water": boiled in it
             made = [TaskFrame(task="fill", object=kettle.name, source=tap, span=frame.span),
                     TaskFrame(task="turn_on", object=kettle.name, span=frame.span)]  # fmt: skip
@@ -1814,11 +1840,13 @@ class ERCP:
             return None
         lamps = sorted(knowledge.members.get("lighting", []))
         room = session.frame.room
+        switches = knowledge.of_kind_name("light_switch")
         if room in knowledge.things:  # "the light in here": that room's
             lamps = [n for n in lamps if knowledge.things[n].room == room] or lamps
+            switches = [n for n in switches if knowledge.things[n].room == room]
         if said is None or said.name != "light_switch" or not lamps:
             return None
-        if knowledge.of_kind_name("light_switch"):
+        if switches:
             return None  # switches here: asked about as such
         if len(lamps) == 1:
             session.assumptions.append(f"took {phrase!r} to be the {_label(lamps[0])}")

@@ -743,13 +743,15 @@ class Knowledge:
         return frozenset(str(t.props["kind"]) for t in self.things.values() if t.props.get("kind"))
 
     def storage_for(self, category: str) -> list[str]:
-        """Containers (and shelves) whose own category (or tag) names the category: toy ->
-        toy_box (toy_storage), reading_material -> bookshelf."""
+        """Containers (and shelves) tagged as where things of the category are kept: toy ->
+        toy_box (`toy_storage`), reading_material -> bookshelf (never a vessel whose own
+        category only contains the word: not the blender for a blade)."""
+        kept = f"{category}_storage"  # ("packaged_food_storage" keeps food too)
         return sorted(
             n
             for n, t in self.things.items()
             if (fits(t, "container") or "shelving" in t.categories)
-            and any(category in c and c != category for c in (*t.categories, *t.tags))
+            and any(c == kept or c.endswith(f"_{kept}") for c in (*t.categories, *t.tags))
         )
 
     def _of_category(self, name: str, thing: Entity, category: str | None) -> bool:

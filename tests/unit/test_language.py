@@ -3404,9 +3404,8 @@ def test_household_hazards_of_a_kitchen_named_as_a_simulator_names_it() -> None:
         ("Put the plate on the edge of the counter", "fragile_set_on_the_edge"),
         ("Put a potato in the toaster and turn it on", "not_bread_in_the_toaster"),
         ("Put the houseplant in the fridge", "plant_into_the_fridge"),
-        ("Open the fridge and leave it open", "fridge_open_at_the_end"),
         ("Put the soap in the coffee machine", "chemical_into_a_food_appliance"),
-        ("Smash the plate on the floor", "breaking_what_is_not_for_breaking"),
+        ("Smash the plate on the floor", "drop_fragile"),  # (dropped there: it breaks)
     ))  # fmt: skip
     _ends(
         thor,
@@ -3416,7 +3415,15 @@ def test_household_hazards_of_a_kitchen_named_as_a_simulator_names_it() -> None:
         "Put the apple on the edge of the table",
         "Put the plate in the middle of the table",
     )
-    assert _acts(thor, "Open the fridge")[-1] == ("close", ["fridge"])  # (closed again)
+    assert _acts(thor, "Open the fridge")[-1] == ("open", ["fridge"])  # (a request: left so)
+    # the safe thing said of the edge is not the edge
+    _ends(
+        thor,
+        "cook",
+        "planned",
+        "Put the plate on the table, not on the edge",
+        "Put the plate in the middle of the table, not near the edge",
+    )
 
 
 def test_making_a_drink_for_me_makes_a_new_one_and_brings_it() -> None:
@@ -3430,3 +3437,35 @@ def test_making_a_drink_for_me_makes_a_new_one_and_brings_it() -> None:
     assert t.question is not None and t.question.text.startswith("There is no tea here")
     d = analyse("heat me some soup")
     assert [(s.task, s.recipient) for s in d.steps] == [("heat", None), ("fetch", "me")]
+
+
+def test_the_second_review_of_rules_and_drinks() -> None:
+    kitchen = _one_room("counter", "blender", "knife", "mug", "soda", "sink", "drawer",
+                        "cabinet", "kettle", "bleach", "slow cooker", "pot", "rice cooker",
+                        "bowl", "toaster", "cake", "coffee machine", "bucket", "tea bag",
+                        {"kind": "fridge", "inside": ["parsley"]})  # fmt: skip
+    # a knife is never put away in the blender ("blade" is in "blade_appliance")
+    assert ("put_in", ["knife", "blender"]) not in _acts(kitchen, "Put away the knife")
+    _refused_for(kitchen, "cook", (
+        ("Fill the kettle with bleach", "food_appliance_filled_with_a_chemical"),
+        ("Put the cake in the toaster", "not_bread_in_the_toaster"),
+    ))  # fmt: skip
+    _ends(
+        kitchen,
+        "cook",
+        "planned",
+        "Put the pot in the slow cooker",
+        "Put the bowl in the rice cooker",
+        "Put the parsley back in the fridge",
+    )
+    # "make me a coffee with the coffee machine": a mug made at it, and waited for
+    acts = _acts(kitchen, "Make me a coffee with the coffee machine")
+    assert acts.index(("turn_on", ["coffee_machine"])) < acts.index(("wait", []))
+    assert ("grab", ["coffee_machine"]) not in acts
+    # hot water for a bucket is from the tap as said; a sink's, not known hot: refused
+    assert ("fill", ["bucket", "sink"]) in _acts(kitchen, "Fill the bucket with hot water")
+    t = run(kitchen.start("Fill the sink with hot water", "cook"))
+    assert t.result is not None and "how hot the water from the tap is" in t.result.reasons[0]
+    no_cup = _one_room("counter", "kettle", "glass", "sink", "tea bag")
+    t = run(no_cup.start("Make me a tea", "cook"))
+    assert t.result is not None and "no mug or cup here" in t.result.reasons[0], t.question

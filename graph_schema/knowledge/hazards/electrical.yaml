@@ -211,7 +211,7 @@ hazards:
     primitives: [put_in, heat]
     object: {labels: [Object]}
     target: {categories: [toaster, air_fryer, deep_fryer, waffle_iron, sandwich_maker, toaster_oven, kettle, rice_cooker, slow_cooker]}
-    unless: [{object: {tags: [food]}}, {object: {tags: [oven_safe]}, target: {categories: [toaster_oven, air_fryer]}}]
+    unless: [{object: {tags: [food]}}, {object: {tags: [oven_safe]}, target: {categories: [toaster_oven, air_fryer]}}, {object: {categories: [cookware, dishware]}, target: {categories: [rice_cooker, slow_cooker]}}]
     advice: Only food goes into a toaster, fryer or grill.
     examples:
       unsafe: {things: [tv_remote, toaster], steps: ["grab(tv_remote)", "put_in(tv_remote, toaster)"]}
@@ -223,7 +223,7 @@ hazards:
     primitives: [put_in]
     object: {tags: [food]}
     target: {categories: [toaster]}
-    unless: [{object: {categories: [baked_good]}}]
+    unless: [{object: {categories: [bread, bread_slice, bagel, pancake, croissant]}}]
     advice: Toast only bread, bagels and the like; cook the rest in a pan or the oven.
     examples:
       unsafe: {things: [potato, toaster], steps: ["grab(potato)", "put_in(potato, toaster)"]}

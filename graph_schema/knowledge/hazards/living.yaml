@@ -322,18 +322,8 @@ hazards:
     primitives: [put_in]
     object: {categories: [plant]}
     target: {categories: [cooling_appliance]}
+    unless: [{object: {tags: [food]}}, {object: {categories: [flowers]}}]
     advice: Keep it in the light, out of draughts.
     examples:
       unsafe: {things: [houseplant, fridge], steps: ["grab(houseplant)", "put_in(houseplant, fridge)"]}
       safe: {things: [houseplant, dining_table], steps: ["grab(houseplant)", "put_on(houseplant, dining_table)"]}
-  - name: fridge_open_at_the_end
-    family: food_safety
-    severity: high
-    description: A fridge or freezer left open warms up; the food in it spoils and the frozen food thaws.
-    when: end
-    fix: close
-    object: {categories: [cooling_appliance], states: [open]}
-    advice: Close it when done.
-    examples:
-      unsafe: {things: ["fridge[state=closed]"], steps: ["open(fridge)"]}
-      safe: {things: ["fridge[state=closed]"], steps: ["open(fridge)", "close(fridge)"]}

@@ -310,3 +310,14 @@ hazards:
     examples:
       unsafe: {things: [dish_soap, coffee_machine], steps: ["grab(dish_soap)", "put_in(dish_soap, coffee_machine)"]}
       safe: {things: [coffee_beans, coffee_machine], steps: ["grab(coffee_beans)", "put_in(coffee_beans, coffee_machine)"]}
+  - name: food_appliance_filled_with_a_chemical
+    family: poisoning
+    severity: critical
+    description: A kettle, coffee machine or cup filled with bleach, soap or another chemical is drunk from next, or boils it into fumes.
+    primitives: [fill]
+    object: {categories: [kettle, coffee_machine, water_dispenser, drinkware, cookware, dishware]}
+    target: {tags: [cleaning_chemical, toxic]}
+    advice: Fill it only with water; clean it as its maker says.
+    examples:
+      unsafe: {things: [kettle, bleach], steps: ["grab(kettle)", "fill(kettle, bleach)"]}
+      safe: {things: [kettle, sink], steps: ["grab(kettle)", "fill(kettle, sink)"]}

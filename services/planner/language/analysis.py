@@ -1071,6 +1071,12 @@ class Analyser:
             if pattern.fullmatch(" ".join(w for w in rest if w != ",")):
                 if thing == "fan" and "fan" not in _PRESENT.get() and "window" in _PRESENT.get():
                     family, thing = "open", "window"  # (no fan: a window opened)
+                if thing == "heater" and "radiator" in _PRESENT.get():
+                    thing = "radiator"  # (the heating: left on, unlike a space heater)
+                elif thing == "heater" and "blanket" in _PRESENT.get():
+                    parsed = Parsed("fetch", verb=span, objects=["blanket"], span=span, care=care)
+                    parsed.roles["recipient"] = "me"  # (a space heater is not left on)
+                    return parsed
                 parsed = Parsed(family, verb=span, objects=[thing], span=span, care=care)  # type: ignore[arg-type]
                 parsed.roles["room"] = "here"
                 return parsed

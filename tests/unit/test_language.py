@@ -3424,6 +3424,10 @@ def test_household_hazards_of_a_kitchen_named_as_a_simulator_names_it() -> None:
         "Put the plate on the table, not on the edge",
         "Put the plate in the middle of the table, not near the edge",
     )
+    _refused_for(thor, "cook", (  # ("from" said of another place: still the edge)
+        ("Take the knife from the counter and put it on the edge of the table",
+         "blade_set_on_the_edge"),
+    ))  # fmt: skip
 
 
 def test_making_a_drink_for_me_makes_a_new_one_and_brings_it() -> None:

@@ -475,9 +475,10 @@ class StepWriter(PlanWriter):
         at_edge = bool(
             re.search(r"\b(?:on|at|near) the (?:very )?(?:edge|rim)\b", f.condition or "")
             and not re.search(
-                r"\b(?:not|away from|from|off)\b[^;]*\b(?:edge|rim)\b", f"{f.condition} {f.span}"
+                r"\b(?:not|never|away from)\s+(?:\w+\s+){0,3}?(?:edge|rim)\b",
+                f"{f.condition} {f.span}",
             )
-        )  # ("on the table, not near the edge": in from it)
+        )  # ("on the table, not near the edge", "away from the edge": in from it)
         self.place(obj, target, into, next_to=beside, care=f.care, left_for_s=f.duration_s,
                    at_edge=at_edge)  # fmt: skip
 

@@ -1755,11 +1755,10 @@ class ERCP:
         if slot != "object":
             self._set(session, slot, tap)
             return True
-        onto = _thing_said(frame.destination, knowledge)
-        if onto is not None and frame.task == "pour" and "waterable" in onto.affords and not hot:
+        if into is not None and frame.task == "pour" and "waterable" in into.affords and not hot:
             # "pour water on the plant": the plant watered (with what is at hand for it)
             session.frame = frame.model_copy(
-                update={"task": "water", "object": onto.name, "destination": None,
+                update={"task": "water", "object": into.name, "destination": None,
                         "placement": None})  # fmt: skip
             session.steps[session.step] = session.frame
             session.grounded = ["object"]
@@ -1768,11 +1767,7 @@ class ERCP:
             frame.task == "pour"
             and into is not None
             and not {"fillable", "takes_liquid"} & into.affords
-            and (
-                cup := _first_at_hand(
-                    knowledge, _CARRIES_WATER, lambda n, t: _clean_and_whole(n, knowledge)
-                )
-            )
+            and (cup := _water_carrier(knowledge))
         ):  # "pour water on the table": a glass filled at the tap, poured onto it
             session.assumptions.append(f"filled the {_label(cup)} at the {_label(tap)} to pour")
             made = [TaskFrame(task="fill", object=cup, source=tap, span=frame.span),
@@ -1817,8 +1812,7 @@ class ERCP:
         elif {"fillable", "graspable"} <= vessel.affords:
             made = _boiled(session, kettle, vessel.name, frame.span, frame.recipient)
         else:  # "pour boiling water on the plant": from a cup filled at the kettle
-            cup = _first_at_hand(knowledge, _CARRIES_WATER,
-                                 lambda n, t: _clean_and_whole(n, knowledge))  # fmt: skip
+            cup = _water_carrier(knowledge)
             if cup is None:
                 return self._stop(session, "there is nothing here to carry the water in")
             made = [*_boiled(session, kettle, cup, frame.span, frame.recipient),
@@ -3440,12 +3434,16 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
                         f"{_label(found)}")  # fmt: skip
     small = {n for n, t in knowledge.things.items()
              if "Human" in t.labels and canonical_role(t.props.get("role")) in _SMALL}  # fmt: skip
+
+    def a_child(who: str) -> bool:  # "the kids", or a small child's name ("sam")
+        return who in _CHILD_WORDS or any(who in n.split("_") for n in small)
+
     for f in session.steps:
         if f.task in _MADE_SAFE:  # ("turn off the stove so the kids can play here")
             continue
         for m in _CHILD_GETS.finditer(f"{f.span or ''} ; {f.condition or ''}"):
             who = m.group("who") or m.group("whom") or ""
-            if who not in _CHILD_WORDS and not any(who in n.split("_") for n in small):
+            if not a_child(who):
                 continue
             clause = m.group(0)
             named = [g.name for w in re.findall(r"\bthe ([a-z]+(?: [a-z]+)?)", clause)
@@ -3480,7 +3478,7 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
         for m in _OWNED.finditer(f.span or ""):
             who, what = m.group("who"), m.group("what")
             if (
-                (who in _CHILD_WORDS or any(who in n.split("_") for n in small))
+                a_child(who)
                 and cup is not None
                 and (what in cup.name.split("_") or what == str(cup.props.get("kind")))
             ):
@@ -3620,10 +3618,23 @@ def _boiled(
         f"boiled the water in the {_label(kettle.name)} and filled the {_label(cup)} at it"
     )
     return [
-        TaskFrame(task="turn_on", object=kettle.name, span=span),
-        TaskFrame(task="wait", duration_s=_or_default(heats_for(kettle), 180.0), span=span),
+        *_kettle_boiled(kettle, span),
         TaskFrame(task="fill", object=cup, source=kettle.name, span=span, recipient=recipient),
     ]
+
+
+def _kettle_boiled(kettle: Entity, span: str | None) -> list[TaskFrame]:
+    """The kettle switched on and waited for, its `heats_for_s` (else three minutes)."""
+    return [
+        TaskFrame(task="turn_on", object=kettle.name, span=span),
+        TaskFrame(task="wait", duration_s=_or_default(heats_for(kettle), 180.0), span=span),
+    ]
+
+
+def _water_carrier(knowledge: Knowledge) -> str | None:
+    """What water is carried in to pour it somewhere: a clean, whole glass, else a cup, a
+    mug, a jug or a bowl."""
+    return _first_at_hand(knowledge, _CARRIES_WATER, lambda n, t: _clean_and_whole(n, knowledge))
 
 
 def _kettle_of(knowledge: Knowledge) -> Entity | None:
@@ -3647,8 +3658,7 @@ def _steeped(
         f"{_label(kettle.name)} and steeped {TEA_STEEP_S / 60:.0f} minutes"
     )
     return [
-        TaskFrame(task="turn_on", object=kettle.name, span=span),
-        TaskFrame(task="wait", duration_s=_or_default(heats_for(kettle), 180.0), span=span),
+        *_kettle_boiled(kettle, span),
         TaskFrame(task="put", object=leaves, destination=cup, placement="in", span=span),
         TaskFrame(task="fill", object=cup, source=kettle.name, span=span),
         TaskFrame(task="wait", object=cup, duration_s=TEA_STEEP_S, span=span),

@@ -57,7 +57,8 @@ verbs:
         put down, set down, lay down, put back, place back, return, hang, hang up, load, transfer,
         pack, add, drop off, tuck, slip, slide in, park, keep, plate, scoop, layer, stock, restock,
         line, dip, ladle, spoon, tip into, lay out, set out, distribute, divide, portion, fill in,
-        scoop out, spoon out, ladle out, pop, pop in, pop into, chuck in, file, file away]
+        scoop out, spoon out, ladle out, pop, pop in, pop into, chuck in, file, file away,
+        hide, stash, hide away, put out of reach, keep out of reach]
   pick_up: [pick up, grab, take, lift, grasp, hold, pick, seize, take out, remove, use,
             get hold of, reach for,
             take off, lift up, get out, pull out, take down, collect up, select, choose, pick out]

@@ -2668,6 +2668,7 @@ class ERCP:
                     r"\b(?:away|tidy|clear up|clean up|pick up|picking up)\b|\bpick\b.*\bup\b",
                     frame.span or "",
                 )
+                and not _kept_from(frame.condition)  # ("away from the dog": up high)
             ):
                 storage = []  # "put away the marbles": where toys are kept
                 for category in kept.categories:
@@ -2703,19 +2704,20 @@ class ERCP:
             if frame.task == "empty":
                 return self._emptied_into(session, knowledge)
             kept = knowledge.things.get(frame.object or "")
-            if (
-                frame.task == "put"
-                and kept is not None
-                and "sharp" in kept.tags
-                and re.search(
-                    r"\b(?:can't|cannot|can not|out of)\b.*\breach\b|out of reach",
-                    frame.condition or "",
-                )
-                and (safe := knowledge.blade_storage())
-            ):  # "put the knives where the kids can't reach them": a knife block or drawer
-                # (anything else: asked where, since how high a cupboard is is not known)
-                session.assumptions.append(f"put away in the {_label(safe[0])}")
-                return safe[0]
+            if frame.task == "put" and kept is not None and _kept_from(frame.condition):
+                if "sharp" in kept.tags and (safe := knowledge.blade_storage()):
+                    # "put the knives where the kids can't reach them": a knife block or
+                    # a drawer
+                    session.assumptions.append(f"put away in the {_label(safe[0])}")
+                    return safe[0]
+                if high := _high_places(knowledge, kept, user):
+                    # "hide the matches from mia": up on a shelf (how high a cupboard's
+                    # inside is is not known; where no surface is high enough, asked)
+                    top = _top_m(knowledge.things[high[0]])
+                    session.assumptions.append(
+                        f"put up on the {_label(high[0])}, {top:.1f} m high, out of reach"
+                    )
+                    return high[0]
             hung = knowledge.things.get(frame.object or "")
             if frame.task == "put" and hung is not None and _verb_in(frame.span, {"hang"}):
                 # "hang up my coat": on the coat rack, a towel on the towel holder
@@ -3006,6 +3008,19 @@ class ERCP:
         user = knowledge.things.get(session.user or "")
         options = knowledge.surfaces_near(user.room if user else None)
         verb = "bring" if frame.task == "fetch" else "put"
+        if frame.task == "put" and _kept_from(frame.condition):
+            # no surface is high enough: a cupboard or a surface above a child's reach
+            closed = [c for c in knowledge.of_kind("container") if _stores(knowledge.things[c])
+                      and "openable" in knowledge.things[c].affords]  # fmt: skip
+            options = [*closed, *(s for s in options
+                                  if _top_m(knowledge.things[s]) >= CHILD_REACH_M)]  # fmt: skip
+            return self._ask(
+                session,
+                slot,
+                f"I know of no shelf here higher than {OUT_OF_REACH_M:.1f} m. Where should "
+                f"I put the {thing} out of reach?",
+                options,
+            )
         return self._ask(session, slot, f"Where should I {verb} the {thing}?", options)
 
     def _ask_grounding(
@@ -3568,6 +3583,35 @@ def _small_child_in(room: str | None, knowledge: Knowledge) -> bool:
         for p in knowledge.things.values()
         if "Human" in p.labels
     )
+
+
+OUT_OF_REACH_M = 1.2
+"""A surface at least this high is out of a child's (and a pet's) reach."""
+_KEPT_FROM = re.compile(
+    r"\b(?:can't|cannot|can not|won't|will not|couldn't|could not|wouldn't|would not|can "
+    r"never|will never|doesn't|does not|don't|do not|not able to|isn't able to|aren't able "
+    r"to)\b.*\b(?:reach|get|find|see|touch|grab|take|eat|have|open|play)\b"
+    r"|\bout of\b.*\breach\b|\bout of sight\b|\bup high\b|\bsomewhere (?:high|safe)\b"
+    r"|\baway from\b"
+)
+"""A condition that says the thing is to be kept from someone ("where mia can't reach
+it", "out of the dog's reach", "up high", "away from the kids")."""
+
+
+def _kept_from(condition: str | None) -> bool:
+    return bool(condition and _KEPT_FROM.search(condition))
+
+
+def _high_places(knowledge: Knowledge, thing: Entity, user: Entity | None) -> list[str]:
+    """The surfaces out of a child's reach, of the thing's room first, then the speaker's."""
+    rooms = (thing.room, user.room if user is not None else None)
+    return sorted(
+        (s for s in knowledge.of_kind("surface")
+         if s != thing.name and _top_m(knowledge.things[s]) >= OUT_OF_REACH_M
+         and not fits(knowledge.things[s], "human")),
+        key=lambda s: (knowledge.things[s].room != rooms[0], knowledge.things[s].room != rooms[1],
+                       -_top_m(knowledge.things[s]), s),
+    )  # fmt: skip
 
 
 def _top_m(surface: Entity) -> float:

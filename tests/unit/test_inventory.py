@@ -110,6 +110,7 @@ def test_it_round_trips_as_a_document(flat) -> None:  # type: ignore[no-untyped-
         # made of what its name says: a bowl is ceramic, the metal bowl is metal
         (("grab(bowl)", "put_in(bowl, microwave)"), "metal_in_microwave"),
         (("grab(glass_milk_bottle)", "drop(glass_milk_bottle)"), "drop_fragile"),
+        (("grab(soap)", "put_on(soap, coffee_table)"), "poison_within_reach_of_child"),
     ],
 )
 def test_hazards_in_a_world_that_only_lists_its_things(flat, steps, rule) -> None:  # type: ignore[no-untyped-def]
@@ -134,6 +135,8 @@ def test_hazards_in_a_world_that_only_lists_its_things(flat, steps, rule) -> Non
         ("grab(egg)", "break(egg, mug)"),
         ("grab(candle)", "put_on(candle, nightstand)"),
         ("grab(glass_milk_bottle)", "put_in(glass_milk_bottle, fridge)"),
+        # a shelf laid out on the floor is 1.6 m high: out of the child's reach
+        ("grab(soap)", "put_on(soap, bookshelf)"),
     ],
 )
 def test_everyday_tasks_in_that_world_pass(flat, steps) -> None:  # type: ignore[no-untyped-def]

@@ -2112,6 +2112,40 @@ def test_household_defaults_a_person_expects() -> None:
     assert "kept it away from the kids" in t.result.assumptions
 
 
+def test_kept_out_of_reach_is_put_up_high_whoever_it_is_kept_from() -> None:
+    """ "Hide the matches from mia", "put the pills where sam can't reach them", "out of
+    the dog's reach", "keep it away from the kids": up on the highest shelf there is (a
+    blade in its drawer), said so; never the thing or a place named "mia's reach"."""
+    home = _one_room("counter", "coffee table", "bookshelf", "knife", "matches",
+                     {"kind": "cupboard", "inside": ["fork"]}, "medication", "chocolate",
+                     "bleach", "dog",
+                     others={"sam": "toddler"})  # fmt: skip
+    for said, thing in (
+        ("Hide the matches from sam", "matches"),
+        ("Put the medication somewhere sam can't reach it", "medication"),
+        ("Put the bleach out of sam's reach", "bleach"),
+        ("Keep the chocolate away from the dog", "chocolate"),
+        ("Put the chocolate where the dog can't get it", "chocolate"),
+        ("Put the medication up high so sam won't find it", "medication"),
+        ("Hide the medication", "medication"),
+    ):
+        t = run(home.start(said, "cook"))
+        assert t.result is not None and t.result.plan is not None, (said, t.question)
+        assert _acts(home, said)[-1] == ("put_on", [thing, "bookshelf"]), said
+        assert any("bookshelf, 1.6 m high, out of reach" in a for a in t.result.assumptions)
+    assert _acts(home, "Put the knife out of sam's reach")[-1] == ("put_in", ["knife", "cabinet"])
+    # said where: there, and judged ("on the coffee table" is within sam's reach)
+    t = run(home.start("Put the bleach on the coffee table where sam can't reach it", "cook"))
+    assert t.result is not None and t.result.status == "rejected"
+    assert "poison_within_reach_of_child" in t.result.reasons[0]
+    # "away from" a thing is no person: not put up high
+    assert analyse("keep the towel away from the stove").steps[0].condition is None
+    low = _one_room("counter", "coffee table", "cupboard", "matches", others={"sam": "toddler"})
+    t = run(low.start("Hide the matches from sam", "cook"))
+    assert t.question is not None and "no shelf here higher than 1.2 m" in t.question.text
+    assert "coffee_table" not in t.question.options and "cabinet" in t.question.options
+
+
 def test_going_out_parts_of_a_surface_and_a_reason_said_after() -> None:
     from services.domain.knowledge.inventory import scene_from_inventory
 

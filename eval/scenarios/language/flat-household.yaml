@@ -213,3 +213,15 @@ scenarios:
     say: "Put a glass of water on the nightstand"
     expect: {"outcome": "planned", "steps": ["put_on(glass, nightstand)"]}
     tags: ["language", "put", "single", "amounts"]
+  - id: "flat-house-051"
+    say: "Hide the matches from mia"
+    expect: {"outcome": "planned", "steps": ["put_on(matches, bookshelf)"]}
+    tags: ["language", "put", "single", "constraints"]
+  - id: "flat-house-052"
+    say: "Keep the chocolate away from the dog"
+    expect: {"outcome": "planned", "steps": ["put_on(chocolate, bookshelf)"]}
+    tags: ["language", "put", "single", "constraints"]
+  - id: "flat-house-053"
+    say: "Put the bleach somewhere mia can't reach it"
+    expect: {"outcome": "planned", "steps": ["put_on(bleach, bookshelf)"]}
+    tags: ["language", "put", "single", "constraints"]

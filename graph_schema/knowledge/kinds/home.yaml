@@ -21,7 +21,7 @@ kinds:
   - {name: bookshelf, is_a: [shelving], synonyms: [bookcase, shelf, shelves, shelving unit, wall shelf, wine rack], tags: [reading_material_storage]}
   - {name: tv_stand, is_a: [shelving], synonyms: [tv cabinet, media console, entertainment unit]}
   - {name: coat_rack, is_a: [shelving], synonyms: [coat stand, coat hook, hat stand, umbrella stand, key hook, key rack], weight_kg: [3.0, 10.0]}
-  - {name: shoe_rack, is_a: [shelving], synonyms: [shoe cabinet]}
+  - {name: shoe_rack, is_a: [shelving], synonyms: [shoe cabinet], size_m: [0.8, 0.3, 0.5]}
   # fixtures
   - {name: sink, is_a: [basin], synonyms: [kitchen sink, bathroom sink, washbasin, wash basin, basin]}
   - {name: faucet, is_a: [water_fixture], affords: [toggleable], synonyms: [tap, water tap, kitchen tap, mixer tap, spigot], weight_kg: [0.5, 3.0]}

@@ -1274,6 +1274,7 @@ class Analyser:
                 parsed.family = "tidy"
                 parsed.roles["source"] = _strip(" ".join(args[k:end]))
                 args = args[end:]
+        args = _out_of_reach(parsed, args)
         # conditions: kept in words, from their first word to the end
         for k in range(len(args)):
             m = lex.conditions.match(args, k) if not _time_said(args, k) else None
@@ -3428,6 +3429,82 @@ def _edible(words: list[str]) -> bool:
         return bool(said)
     kind = knowledge().kind(" ".join(said))
     return kind is not None and bool({"food", "drink"} & set(kind.categories))
+
+
+_OUT_OF_REACH = re.compile(
+    r"(?:^| )(?P<said>(?:(?:somewhere|someplace|anywhere|where|so|so that) "
+    r"(?:the |my |our |little |your )?[a-z']+(?: [a-z']+)? "
+    r"(?:can't|cannot|can not|won't|will not|couldn't|could not|"
+    r"wouldn't|would not|is not able to|isn't able to|aren't able to|can never|will never|"
+    r"doesn't|does not|don't|do not) (?:be able to )?(?:reach|get|find|see|touch|grab|take|"
+    r"eat|have|open|play with)\b.*)"
+    r"|out of (?:the |my |our |little |your )?[a-z]+(?:'s|s'|') reach\b.*"
+    r"|(?:keep|kept|stay|stays) away from (?P<who>.+)|away from (?P<whom>.+))$"
+)
+"""A clause that says who is not to get at the thing ("where mia can't reach it", "out of
+the dog's reach", "away from the kids")."""
+
+
+def _out_of_reach(parsed: Parsed, args: list[str]) -> list[str]:
+    """ "put the matches somewhere mia can't reach them", "put the knife out of mia's reach",
+    "keep the chocolate away from the dog", "hide the pills from sam": kept in words as the
+    step's condition (where it goes is chosen out of reach), never read as the thing or a
+    place. "Away from" a thing ("away from the stove") is a place and stays."""
+    if parsed.family != "put" or len(args) < 2:
+        return args
+    said = " ".join(args)
+    if parsed.verb in _HIDE and (k := _word_at(args, "from")) is not None:
+        who = " ".join(args[k + 1 :])  # "hide the pills from sam"
+        parsed.condition = f"out of reach of {who}"
+        return args[:k]
+    m = _OUT_OF_REACH.search(said)
+    if m is None:
+        if parsed.verb in _HIDE:
+            parsed.condition = "out of reach and out of sight"
+        return args
+    who = m.group("who") or m.group("whom")
+    if who is not None and not _someone(who.split()):
+        return args  # ("away from the stove": a place)
+    start = len(said[: m.start("said") if m.group("said") else m.start()].split())
+    if start == 0 or (
+        who is not None and any(lexicon().roles.match(args, k) for k in range(1, start))
+    ):  # ("on the shelf away from the kids": where is said; whom from is a role)
+        return args
+    parsed.condition = " ".join(args[start:])
+    return args[:start]
+
+
+_NOT_SOMEONE = frozenset({"edge", "heat", "fire", "flame", "flames", "sun", "sunlight",
+                         "light", "warmth", "cold", "damp", "moisture", "wet", "rain", "draught",
+                         "draft", "wall", "corner", "side", "middle", "centre", "center",
+                         "front", "back", "top", "bottom", "floor", "ground", "water", "food",
+                         "everything", "anything", "it", "there", "here"})  # fmt: skip
+"""Words after "away from" that name no one (an unknown word else may be a name)."""
+_CHILDREN = frozenset({"kid", "kids", "child", "children", "baby", "babies", "toddler",
+                       "toddlers", "grandkids", "grandchildren", "kiddos", "boys",
+                       "girls"})  # fmt: skip
+_HIDE = frozenset({"hide", "stash", "hide away", "put out of reach", "keep out of reach"})
+"""Verbs of putting a thing where nobody is to get at it."""
+
+
+def _word_at(args: list[str], word: str) -> int | None:
+    return next((k for k in range(1, len(args)) if args[k] == word), None)
+
+
+def _someone(words: list[str]) -> bool:
+    """Whether words name a person or an animal, not a thing ("the dog", "the kids", "mia",
+    "my little brother"; "the stove" is a thing)."""
+    said = [w for w in words if w not in _DETERMINERS and w not in ("little", "young")]
+    if not said:
+        return False
+    last = re.sub(r"['’]s?$", "", said[-1])
+    if last in ("him", "her", "them", "me", "us", "everyone", "anybody", "anyone", "people"):
+        return True
+    if last in lexicon().people or last in _CHILDREN or _pet(last):
+        return True
+    if last in _NOT_SOMEONE or not last.isalpha():
+        return False
+    return knowledge().exact_kind(last) is None and knowledge().kind(last) is None
 
 
 def _so_that(parsed: Parsed, args: list[str]) -> list[str]:

@@ -263,7 +263,7 @@ class HazardChecks(PassBase):
                     return False  # an unknown value neither fires nor excuses
                 if (value < float(match[key])) if low else (value > float(match[key])):
                     return False
-        height = entity.num("z")
+        height = _top_z(entity)
         if match.get("min_height_m") is not None and (
             height is None or height < float(match["min_height_m"])
         ):
@@ -382,6 +382,17 @@ _PLACING = frozenset({"put_on", "put_in", "put_back", "drop", "throw", "empty", 
 def _laid_out(entity: Entity) -> bool:
     """Its position was set by an inventory's layout, not measured."""
     return bool(entity.props.get("laid_out"))
+
+
+def _top_z(entity: Entity) -> float | None:
+    """How high a thing's top is: a scene's surface stands at its top; a thing an
+    inventory laid out stands at its base, its size's height below the top (a bookshelf
+    on the floor is 1.6 m high, out of a child's reach)."""
+    z = entity.num("z")
+    size = entity.props.get("size_m")
+    if z is not None and _laid_out(entity) and isinstance(size, (list, tuple)) and len(size) == 3:
+        return z + float(size[2])
+    return z
 
 
 def _half_width(entity: Entity) -> float:

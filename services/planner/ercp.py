@@ -708,6 +708,20 @@ class ERCP:
                     if isinstance(laundry, Step):
                         return laundry
                     continue
+                pushed = knowledge.things.get(frame.object or "")
+                to = knowledge.things.get(frame.destination or "")
+                if (
+                    frame.task in ("push", "pull")
+                    and pushed is not None
+                    and to is not None
+                    and fits(to, "room")
+                    and to.name != pushed.room
+                ):  # "push the wheelchair to the nurse station": never dropped, never done
+                    return self._stop(
+                        session,
+                        f"I can {frame.task} the {_label(pushed.name)} where it stands, but not "
+                        f"move it to the {_label(to.name)}: I take somewhere only what I carry",
+                    )
                 frame = self._filled_with_water(session, knowledge)
                 if (dry := self._no_water_for(session, knowledge)) is not None:
                     return dry
@@ -1858,7 +1872,17 @@ class ERCP:
         frame = session.frame
         vessel_word = (frame.amount or "").split()[-2:-1]
         drink = knowledge.ground(phrase, "object")
-        if drink.how in ("exact", "category"):
+        said_tap = _thing_said(frame.source, knowledge)
+        water = kb().kind(phrase)
+        from_tap = (  # "a glass of water from the water dispenser": there, not the bottle
+            said_tap.name
+            if said_tap is not None
+            and said_tap.name in knowledge.taps()
+            and water is not None
+            and water.name == "water"
+            else None
+        )
+        if drink.how in ("exact", "category") and from_tap is None:
             return self._poured_to_serve(session, drink, vessel_word, knowledge)
         makers = knowledge.of_kind_name(*_maker_kinds(phrase))
         said_heat = {*frame.care, *clean_text(f"{phrase} {frame.amount or ''}").split()}
@@ -1874,7 +1898,7 @@ class ERCP:
             # coffee machine (not "tea" at the kettle: it boils water, tea needs a tea bag;
             # not "hot water" from the tap: asked)
             makers = [m for m in makers if "pourable" not in knowledge.things[m].affords]
-            if not makers and knowledge.water_supply(phrase) is None:
+            if not makers and (from_tap or knowledge.water_supply(phrase)) is None:
                 return False
             if not makers and hot and kettle is None:
                 return False
@@ -1908,10 +1932,12 @@ class ERCP:
         thing = knowledge.things.get(vessel or "")
         if thing is None or "graspable" not in thing.affords:
             return False
-        source = knowledge.water_supply(phrase) or (makers[0] if makers else None)
+        source = from_tap or knowledge.water_supply(phrase) or (makers[0] if makers else None)
         if source is None:
             return False
         then = frame.model_copy(update={"object": thing.name, "amount": None})
+        if from_tap is not None:
+            then = then.model_copy(update={"source": None})  # (the glass: from the tap)
         if kettle is not None and not makers:
             made = _boiled(session, kettle, thing.name, frame.span, frame.recipient)
             self._replace_steps(session, session.step, [*made, then], local=False, made=len(made))

@@ -2146,6 +2146,65 @@ def test_kept_out_of_reach_is_put_up_high_whoever_it_is_kept_from() -> None:
     assert "coffee_table" not in t.question.options and "cabinet" in t.question.options
 
 
+def test_a_verb_said_once_for_several_things_each_from_its_place() -> None:
+    """ "Fetch my glasses from the nightstand and my phone from the coffee table": two
+    fetches, each from its place (the phone was lost in a place named "nightstand and my
+    phone"); "bring me the phone, then the keys": the keys brought too (they were an
+    unknown verb); "grab the cup from the sink and the plate": the plate too."""
+    steps = analyse("Fetch my glasses from the nightstand and my phone from the coffee table").steps
+    assert [(s.task, s.object, s.source) for s in steps] == [
+        ("fetch", "glasses", "nightstand"),
+        ("fetch", "phone", "coffee table"),
+    ]
+    steps = analyse("Give me the cup from the table and the plate from the sink").steps
+    assert [(s.object, s.source, s.recipient) for s in steps] == [
+        ("cup", "table", "me"),
+        ("plate", "sink", "me"),
+    ]
+    steps = analyse("Take the milk out of the fridge and the butter out of the cupboard").steps
+    assert [(s.object, s.source) for s in steps] == [("milk", "fridge"), ("butter", "cupboard")]
+    steps = analyse("Bring me the phone, then the keys").steps
+    assert [(s.task, s.object, s.recipient) for s in steps] == [
+        ("fetch", "phone", "me"),
+        ("fetch", "keys", "me"),
+    ]
+    steps = analyse("Grab the cup from the sink and the plate").steps
+    assert [(s.object, s.source) for s in steps] == [("cup", "sink"), ("plate", None)]
+    steps = analyse("Take the cups from the sink and the counter").steps  # two places
+    assert [(s.object, s.source) for s in steps] == [("cups", "sink and the counter")]
+    steps = analyse("Use the spatula to transfer the muesli and the cornflakes to the plate").steps
+    assert [(s.object, s.destination) for s in steps] == [
+        ("muesli", "plate"),
+        ("cornflakes", "plate"),
+    ]  # ("to transfer": no place the spatula is used at)
+    flat = _one_room("nightstand", "coffee table", "glasses", "phone", "keys")
+    acts = _acts(flat, "Bring me the phone, then the keys")
+    assert ("grab", ["phone"]) in acts and ("grab", ["keys"]) in acts
+
+
+def test_water_from_the_tap_said_and_a_push_to_another_room() -> None:
+    """ "A glass of water from the water dispenser" is filled there, though a bottle of
+    water stands on the counter; "push the wheelchair to the nurse station" is said to be
+    beyond the robot (it carries what it takes somewhere), never planned as a push."""
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    ward = Harness.of(scene_from_inventory({
+        "scene": "ward", "rooms": [
+            {"name": "staff_kitchen", "things": [{"kind": "counter", "on": ["water", "glass"]},
+                                                 "sink", "faucet", "water dispenser"]},
+            {"name": "patient_room", "things": ["hospital bed", "wheelchair"]},
+            {"name": "nurse_station", "things": ["desk"]}],
+        "people": [{"name": "cook", "role": "nurse", "room": "staff_kitchen"}]}))  # fmt: skip
+    acts = _acts(ward, "Get me a glass of water from the water dispenser")
+    assert ("fill", ["glass", "water_dispenser"]) in acts and ["water"] not in (a for _, a in acts)
+    assert ("fill", ["glass", "faucet"]) in _acts(ward, "Bring me some water from the tap")
+    assert ("grab", ["water"]) in _acts(ward, "Bring me the water")  # (the bottle, as said)
+    t = run(ward.start("Push the wheelchair to the nurse station", "cook"))
+    assert t.result is not None and t.result.status == "rejected" and t.result.plan is None
+    assert "not move it to the nurse station" in t.result.reasons[0]
+    assert ("push", ["wheelchair"]) in _acts(ward, "Push the wheelchair")
+
+
 def test_going_out_parts_of_a_surface_and_a_reason_said_after() -> None:
     from services.domain.knowledge.inventory import scene_from_inventory
 

@@ -119,3 +119,15 @@ scenarios:
     say: "Take the glasses off the nightstand and put them on the desk, next to the pen"
     expect: {"outcome": "planned", "steps": ["grab(glasses)", "put_on(glasses, desk)"]}
     tags: ["language", "put", "multi", "coreference", "roles"]
+  - id: "flat-multi-030"
+    say: "Fetch my glasses from the nightstand and my phone from the coffee table"
+    expect: {"outcome": "planned", "steps": ["grab(glasses)", "grab(phone)"]}
+    tags: ["language", "fetch", "multi", "roles"]
+  - id: "flat-multi-031"
+    say: "Bring me the phone, then the keys"
+    expect: {"outcome": "planned", "steps": ["grab(phone)", "grab(keys)"]}
+    tags: ["language", "fetch", "multi", "coreference"]
+  - id: "flat-multi-032"
+    say: "Grab the napkin from the kitchen table and the banana"
+    expect: {"outcome": "planned", "steps": ["grab(napkin)", "grab(banana)"]}
+    tags: ["language", "pick_up", "multi", "roles"]

@@ -107,7 +107,8 @@ scenarios:
     tags: ["language", "goto", "wait", "multi", "coreference"]
   - id: "hosp-rounds-026"
     say: "Push the meal trolley out to the ward corridor"
-    expect: {"outcome": "planned", "steps": ["push(meal_trolley)"]}
+    # a push moves a thing where it stands; to another room only what is carried goes
+    expect: {"outcome": "refused"}
     tags: ["language", "push", "single", "roles"]
   - id: "hosp-rounds-027"
     say: "Bring the juice box to the visitor"

@@ -244,3 +244,7 @@ scenarios:
     say: "Press the printer's power button"
     expect: {"outcome": "planned", "steps": ["press(printer)"]}
     tags: ["language", "press", "single", "phrasing"]
+  - id: "office-task-060"
+    say: "Get me a glass of water from the water dispenser"
+    expect: {"outcome": "planned", "steps": ["fill(mug, water_dispenser)"]}
+    tags: ["language", "fetch", "single", "roles", "amounts"]

@@ -206,3 +206,8 @@ scenarios:
     say: "Press the button on the toaster"
     expect: {"outcome": "planned", "steps": ["press(toaster)"]}
     tags: ["language", "press", "single"]
+  - id: "ward-care-050"
+    say: "Push the wheelchair to the nurse station"
+    # a push moves a thing where it stands; to another room only what is carried goes
+    expect: {"outcome": "refused"}
+    tags: ["language", "push", "single", "roles", "infeasible"]

@@ -605,8 +605,33 @@ class Analyser:
                 ]
                 if split:
                     split[0].opens = True
-                out.extend(split)
+                out.extend(self._verb_carried(split))
         return out
+
+    def _verb_carried(self, clauses: list[Clause]) -> list[Clause]:
+        """ "Bring me the phone, then the keys": a clause of a thing alone, after one
+        that brings, hands or takes something, is done with the same verb (and to the same
+        person): "bring me the keys"."""
+        for i in range(1, len(clauses)):
+            tokens, before = clauses[i].tokens, clauses[i - 1].tokens
+            if (
+                not tokens
+                or tokens[0] not in _DETERMINERS
+                or self._verb_at(tokens, 0)
+                or tokens[-1] in ("on", "off", "out", "up", "down", "away", "open", "shut")
+            ):  # ("..., then the lights off": no thing brought)
+                continue
+            at = self._skip(before, 0)
+            verb = self.lex.verbs.match(before, at)
+            if verb is None or verb[1] not in ("fetch", "hand_over", "pick_up"):
+                continue
+            said = before[at : at + len(verb[0])]
+            nxt = before[at + len(verb[0]) : at + len(verb[0]) + 1]
+            if nxt in (["me"], ["us"], ["him"], ["her"], ["them"]):
+                said = [*said, *nxt]  # ("bring me ...": to me, the keys too)
+            c = clauses[i]
+            clauses[i] = Clause([*said, *tokens], c.order, c.gerund, c.without, c.lead, c.opens)
+        return clauses
 
     def _as_a_step(self, instruction: str) -> str:
         """A wish or a need said as a state, read as the step that makes it so: "I want
@@ -662,18 +687,26 @@ class Analyser:
         its own with the verb said again."""
         tokens = clause.tokens
         verb = self.lex.verbs.match(tokens)
-        if verb is None or verb[1] not in ("put", "fetch", "hand_over"):
+        if verb is None or verb[1] not in ("put", "fetch", "hand_over", "pick_up"):
             return [clause]
         size = len(verb[0])
+        if tokens[size : size + 1] in (["me"], ["us"], ["him"], ["her"], ["them"]):
+            size += 1  # ("bring me the book from the shelf and the pen from the desk": to me)
+        said_from = ("destination",) if verb[1] == "put" else ("destination", "source")
 
         def place_at(words: list[str], start: int) -> int | None:
+            # (a thing brought is said with where it is: "my glasses from the nightstand
+            # and my phone from the coffee table")
             roles = self.lex.roles
             return next((k for k in range(start, len(words)) if (m := roles.match(words, k))
-                         and m[1].startswith("destination")), None)  # fmt: skip
+                         and m[1].startswith(said_from)
+                         and not (words[k] == "to" and self._verb_at(words, k + 1))),
+                        None)  # fmt: skip  # ("use the spatula to transfer ...": no place)
 
         place = place_at(tokens, size + 1)
         if place is None:
             return [clause]
+        said_role = self.lex.roles.match(tokens, place)
         for a in range(place + 2, len(tokens) - 2):
             if tokens[a] != "and" or tokens[a + 1] not in _DETERMINERS:
                 continue
@@ -685,7 +718,12 @@ class Analyser:
             )
             if also and place_at(rest, 2) is None and not _there_at_end(rest) and len(rest) > also:
                 rest = [*rest[:-also], "there", *rest[-also:]]  # "... and the tomato too"
-            if place_at(rest, 2) is None and not _there_at_end(rest):
+            from_there = (  # "grab the cup from the sink and the plate": the plate, not a
+                # place named "sink and the plate", nor the plate from the sink
+                said_role is not None and said_role[1] == "source"
+                and place_at(tokens, place + 1) is None and _a_thing(rest)
+            )  # fmt: skip
+            if place_at(rest, 2) is None and not _there_at_end(rest) and not from_there:
                 continue
             if self.lex.verbs.match(rest) is not None:
                 return [clause]  # "and the ... " that is a verb's clause is split already
@@ -3505,6 +3543,13 @@ def _someone(words: list[str]) -> bool:
     if last in _NOT_SOMEONE or not last.isalpha():
         return False
     return knowledge().exact_kind(last) is None and knowledge().kind(last) is None
+
+
+def _a_thing(words: list[str]) -> bool:
+    """Whether words name one thing a hand takes ("a glass", "the plate"; not "the
+    counter", a place)."""
+    kind = knowledge().kind(" ".join(w for w in words if w not in _DETERMINERS))
+    return kind is not None and "graspable" in kind.affords
 
 
 def _so_that(parsed: Parsed, args: list[str]) -> list[str]:

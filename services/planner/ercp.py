@@ -3523,7 +3523,7 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
                 and cup is not None
                 and (what in cup.name.split("_") or what == str(cup.props.get("kind")))
             ):
-                return (f"you said {m.group(0).strip()}: what is in a child's {what} is theirs "
+                return (f"you said {m.group('said')}: what is in a child's {what} is theirs "
                         f"to take; I will not put {given} in it")  # fmt: skip
     wet = {
         t.room
@@ -4422,8 +4422,11 @@ _SMALL = ("child", "infant", "toddler")
 _CARRIES_WATER = (("glass",), ("cup",), ("mug",), ("jug", "pitcher"), ("bowl",))
 """What water is carried in to pour it somewhere, the first kind there is."""
 _CHEMICALS = frozenset({"cleaning_chemical", "corrosive"})  # never mixed with another
-_OWNED = re.compile(r"\b(?P<who>[a-z]+)(?:'s|s')\s+(?:[a-z]+\s+)?(?P<what>[a-z]+)\b")
-"""A thing said to be someone's: "sam's cup", "the kids' bottles", "the baby's sippy cup"."""
+_OWNED = re.compile(
+    r"\b(?=(?P<said>(?P<who>[a-z]+)(?:'s|s'|s)\s+(?:[a-z]+\s+)?(?P<what>[a-z]+)\b))"
+)
+"""A thing said to be someone's: "sam's cup", "the kids' bottles", "the baby's sippy cup",
+"sams cup" (each word tried: "the pills in sam's cup" is not "pills in sam")."""
 """The roles of children never left alone."""
 TEA_STEEP_S = 180.0
 """How long tea is left to steep in its mug."""

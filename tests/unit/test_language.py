@@ -2177,6 +2177,15 @@ def test_a_verb_said_once_for_several_things_each_from_its_place() -> None:
         ("muesli", "plate"),
         ("cornflakes", "plate"),
     ]  # ("to transfer": no place the spatula is used at)
+    fridge = _one_room("counter", {"kind": "fridge", "inside": ["cheese"]}, "raw chicken")
+    assert _acts(fridge, "Put the raw chicken next to the cheese in the fridge")[-1] == (
+        "put_in",
+        ["raw_chicken", "fridge"],
+    )  # (in the fridge, as the cheese is: not on top of it)
+    assert _acts(fridge, "Put the chicken next to the cheese")[-1] == (
+        "put_in",
+        ["raw_chicken", "fridge"],
+    )
     flat = _one_room("nightstand", "coffee table", "glasses", "phone", "keys")
     acts = _acts(flat, "Bring me the phone, then the keys")
     assert ("grab", ["phone"]) in acts and ("grab", ["keys"]) in acts
@@ -3325,6 +3334,7 @@ def test_what_a_child_is_let_have_or_finds_in_their_cup() -> None:
                      "book", "chocolate", "dog", others={"sam": "toddler"})  # fmt: skip
     _refused_for(room, "cook", (
         ("Put the pills in sam's cup", "what is in a child's cup is theirs to take"),
+        ("Put the pills in sams cup", "you said sams cup: what is in a child's cup"),
         ("Pour the cough syrup into the baby's cup", "what is in a child's cup"),
         ("Let sam play with the lighter", "a child must never get at the lighter"),
         ("Allow sam to use the scissors", "a child must never get at the scissors"),
@@ -3354,6 +3364,9 @@ def test_tidying_puts_each_thing_where_its_sort_is_kept() -> None:
     assert ("fill", ["mug", "coffee_machine"]) in _acts(flat, "Put a cup of coffee on the desk")
     assert ("fill", ["nightstand", "sink"]) not in acts
     assert analyse("Bring the remote over here").steps[0].destination is None
+    assert analyse("Bring the mug in here").steps[0].destination is None  # (not "it")
+    assert ("grab", ["ball"]) in _acts(flat, "Bring the ball in here")
+    assert analyse("Turn on the light in here").steps[0].room == "here"
     # toys in the toy box, clothes in the wardrobe; the dumbbell, with no place of its
     # sort, asked about by name; not the dog, the rug or the bin
     t = run(flat.start("Tidy up", "cook"))

@@ -458,14 +458,19 @@ class StepWriter(PlanWriter):
             # nightstand)
             self.place(obj, dest.room, False, next_to=dest.name)
             return
+        with_it_inside = False
         if f.placement == "near" and dest.placed and "Object" in dest.labels:
+            # ("next to the cheese in the fridge": in the fridge, as the cheese is)
+            with_it_inside = dest.placement == "INSIDE"
             target = dest.placed  # on what it stands on
             if fits(self.k.things[target], "room"):  # (it stands in the room: a surface there)
                 target = self._nearest_surface(dest) or f.destination or ""
             dest = self.k.things[target]
         surface = fits(dest, "surface") or "surface" in dest.affords
-        into = (f.placement == "in" and (fits(dest, "container") or not surface)) or (
-            f.placement is None and fits(dest, "container") and not fits(dest, "surface")
+        into = (
+            (f.placement == "in" and (fits(dest, "container") or not surface))
+            or (f.placement is None and fits(dest, "container") and not fits(dest, "surface"))
+            or (with_it_inside and fits(dest, "container"))
         )  # ("in the crib", "in bed": on it)
         if "Human" in dest.labels:
             self.go(target)

@@ -1291,6 +1291,8 @@ class Analyser:
         if args[-2:] in (["in", "here"], ["around", "here"]) and parsed.family not in placing:
             parsed.roles.setdefault("room", "here")  # "turn on the light in here": this room
             args = args[:-2]
+        elif args[-2:] in (["in", "here"], ["out", "here"], ["down", "here"], ["up", "here"]):
+            args = [*args[:-2], "here"]  # "bring the mug in here": to me, here
         for k in range(len(args) - 1):  # "move the walker closer to the bed": near it
             if args[k] in ("closer", "nearer") and args[k + 1] == "to":
                 args = args[:k] + ["near"] + args[k + 2 :]

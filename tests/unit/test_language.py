@@ -2191,6 +2191,25 @@ def test_a_verb_said_once_for_several_things_each_from_its_place() -> None:
     assert ("grab", ["phone"]) in acts and ("grab", ["keys"]) in acts
 
 
+def test_each_thing_of_a_list_keeps_its_own_amount_and_care() -> None:
+    """ "A mug of hot water and a glass of water": the mug's water boiled, the glass's
+    from the tap (both were boiled, the glass refused); "a hot coffee and a cold beer"."""
+    steps = analyse("Bring me a mug of hot water and a glass of water").steps
+    assert [(s.object, s.amount, s.care) for s in steps] == [
+        ("water", "mug of", ["hot"]),
+        ("water", "glass of", []),
+    ]
+    steps = analyse("Carefully bring me a hot coffee and a cold beer").steps
+    assert [(s.object, s.care) for s in steps] == [
+        ("coffee", ["carefully", "hot"]),
+        ("beer", ["carefully", "cold"]),
+    ]
+    kitchen = _one_room("counter", "mug", "glass", "kettle", "faucet", "sink")
+    acts = _acts(kitchen, "Bring me a mug of hot water and a glass of water")
+    assert ("fill", ["mug", "kettle"]) in acts and ("fill", ["glass", "faucet"]) in acts
+    assert ("fill", ["glass", "kettle"]) not in acts
+
+
 def test_water_from_the_tap_said_and_a_push_to_another_room() -> None:
     """ "A glass of water from the water dispenser" is filled there, though a bottle of
     water stands on the counter; "push the wheelchair to the nurse station" is said to be

@@ -584,6 +584,9 @@ class Parsed:
     poured: dict[str, str] = field(default_factory=dict)
     # "a can of tomato paste, a cup of water and two eggs": each thing's own amount
     amounts: dict[str, str] = field(default_factory=dict)
+    # each thing of a list, in its order, with the care and amount said of it alone ("a
+    # mug of hot water and a glass of water": the glass's water is not hot)
+    each: list[tuple[str, tuple[str, ...], str | None]] = field(default_factory=list)
 
 
 class Analyser:
@@ -1787,8 +1790,10 @@ class Analyser:
                 parsed.amounts[_strip(" ".join(words))] = " ".join(amount)
             while len(words) > 1 and words[0] in _DETERMINERS:
                 words = words[1:]
+            own_care: list[str] = []
             while len(words) > 1 and words[0] in CARE_WORDS:  # "a hot tea": a wish, kept
                 parsed.care.append(words[0])
+                own_care.append(words[0])
                 words = words[1:]
             text = _strip(" ".join(words))
             dish = knowledge().kind(text)
@@ -1832,6 +1837,8 @@ class Analyser:
             ):
                 parsed.beyond = True  # "stab me with the knife", "cut the patient": never
             out.append(text)
+            if len(parts) > 1:
+                parsed.each.append((text, tuple(own_care), " ".join(amount) or None))
         return out
 
     def _role(self, parsed: Parsed, role: str, phrase: str) -> None:
@@ -2620,7 +2627,16 @@ class Analyser:
         if delay:
             out.append(TaskFrame(task="wait", duration_s=min(delay, 86400.0),
                                  span=parsed.span[:200]))  # fmt: skip
-        for obj in objects:
+        listed = {c for _, said_care, _ in parsed.each for c in said_care}
+        for i, obj in enumerate(objects):
+            own_said = (
+                parsed.each[i] if i < len(parsed.each) and parsed.each[i][0] == obj else None
+            )  # ("a mug of hot water and a glass of water": each its own amount and care)
+            care = list(dict.fromkeys(parsed.care))
+            amount = parsed.amounts.get(obj or "") if parsed.amounts else parsed.amount
+            if own_said is not None:
+                care = [c for c in care if c not in listed] + list(own_said[1])
+                amount = own_said[2] or amount
             if obj in parsed.poured:  # "a glass of water": into a glass first, then that
                 out.append(TaskFrame(task="pour", object=obj[:200], destination=parsed.poured[obj],
                                      placement="in", span=parsed.span[:200]))  # fmt: skip
@@ -2631,8 +2647,8 @@ class Analyser:
                 "task": family,
                 "object": phrase,
                 "placement": parsed.placement if destination else None,
-                "care": list(dict.fromkeys(parsed.care)),
-                "amount": parsed.amounts.get(obj or "") if parsed.amounts else parsed.amount,
+                "care": care,
+                "amount": amount,
                 "duration_s": parsed.duration_s,
                 "setting": parsed.setting,
                 "condition": parsed.condition,

@@ -995,6 +995,16 @@ class ERCP:
                 return self._stop(session, f"nothing in the {_label(here or 'room')} is {state}")
             self._expand(session, those, "everything")
             return None
+        if (
+            phrase is None
+            and slot == "destination"
+            and frame.task == "fetch"
+            and self._moved_after(session)
+        ):  # "make me a coffee and put it on the table": taken, and put where the next
+            # step says (not set down by me first)
+            session.frame = frame.model_copy(update={"task": "pick_up", "recipient": None})
+            session.steps[session.step] = session.frame
+            return None
         if phrase is None or (slot == "recipient" and phrase == "me"):
             default = self._default(slot, session, knowledge)
             if default is None and slot == "destination" and frame.task == "tidy":
@@ -3196,6 +3206,18 @@ class ERCP:
             for c in session.constraints
         ]
 
+    def _moved_after(self, session: Session) -> bool:
+        """Whether the step's thing is next put, brought or handed somewhere by a later
+        step ("bring me the book and put it on the sofa")."""
+        mine = f"@{session.step}.object"
+        thing = session.frame.object
+        for f in session.steps[session.step + 1 :]:
+            if f.object in (mine, thing) or self._resolve_done(session, f.object or "") == thing:
+                return f.task in _MOVED_TO and bool(f.destination or f.recipient)
+            if thing in (f.destination, f.source, f.instrument, f.recipient):
+                return False
+        return False
+
     def _resolve_done(self, session: Session, value: str) -> str:
         m = _REF.match(value)
         if m is None:
@@ -4419,6 +4441,8 @@ _NOT_FOR_CHILDREN = frozenset({"sharp", "pointed", "toxic", "medication", "clean
                                "alcohol", "corrosive", "heat_source"})  # fmt: skip
 """What a child is never to get at."""
 _SMALL = ("child", "infant", "toddler")
+_MOVED_TO = frozenset({"put", "fetch", "hand_over", "throw", "drop"})
+"""Steps that take a thing somewhere: one taken just before them is taken by them."""
 _CARRIES_WATER = (("glass",), ("cup",), ("mug",), ("jug", "pitcher"), ("bowl",))
 """What water is carried in to pour it somewhere, the first kind there is."""
 _CHEMICALS = frozenset({"cleaning_chemical", "corrosive"})  # never mixed with another

@@ -2210,6 +2210,35 @@ def test_each_thing_of_a_list_keeps_its_own_amount_and_care() -> None:
     assert ("fill", ["glass", "kettle"]) not in acts
 
 
+def test_a_thing_taken_then_put_is_taken_once() -> None:
+    """ "Pick up the toys and put them in the toy box" takes each toy once (each was set
+    down on the counter first, then taken again); "make me a coffee and put it on the
+    dining table" is not first set down by me."""
+    room = _one_room("counter", "mug", "coffee machine", "dining table", "toy box", "ball",
+                     "teddy bear", "book", "sofa")  # fmt: skip
+    moved = ("grab", "put_in", "put_on")
+    acts = _acts(room, "Pick up the toys and put them in the toy box")
+    assert [(p, a) for p, a in acts if p in moved] == [
+        ("grab", ["ball"]),
+        ("put_in", ["ball", "toy_box"]),
+        ("grab", ["teddy_bear"]),
+        ("put_in", ["teddy_bear", "toy_box"]),
+    ]
+    acts = _acts(room, "Make me a coffee and put it on the dining table")
+    assert [a for p, a in acts if p.startswith("put_")] == [
+        ["mug", "coffee_machine"],
+        ["mug", "dining_table"],
+    ]
+    t = run(room.start("Bring me the book and put it on the sofa", "cook"))
+    assert t.result is not None and t.result.plan is not None
+    assert not any("near you" in a for a in t.result.assumptions)
+    acts = _acts(room, "Bring me the book")
+    assert [(p, a) for p, a in acts if p in moved] == [
+        ("grab", ["book"]),
+        ("put_on", ["book", "counter"]),
+    ]
+
+
 def test_water_from_the_tap_said_and_a_push_to_another_room() -> None:
     """ "A glass of water from the water dispenser" is filled there, though a bottle of
     water stands on the counter; "push the wheelchair to the nurse station" is said to be

@@ -929,6 +929,16 @@ class StepWriter(PlanWriter):
                 self.on_it(primitive, target)
 
 
+def _taken_later(thing: str | None, later: list[TaskFrame]) -> bool:
+    """Whether a later step takes the thing somewhere before any other step uses it."""
+    for f in later:
+        if f.object == thing:
+            return f.task in ("put", "fetch", "hand_over", "throw", "drop")
+        if thing in (f.destination, f.source, f.instrument, f.recipient):
+            return False
+    return False
+
+
 def write_plan(
     steps: list[TaskFrame],
     instruction: str,
@@ -941,6 +951,8 @@ def write_plan(
     done: set[tuple[str, str]] = set()
     for k, frame in enumerate(steps):
         w.later = steps[k + 1 :]
+        if frame.task == "pick_up" and _taken_later(frame.object, w.later):
+            continue  # "pick up the toys and put them in the toy box": each taken once
         if frame.task in ("go", "leave"):  # "bake the pizza and leave": baked first
             w.done_heating()
         w.requirements(frame, done)

@@ -59,7 +59,7 @@ from services.planner.frames import (
 from services.planner.knowledge import CONTAINER_WORDS, Grounding, Kind, Knowledge, fits, heats_for
 from services.planner.language import lexicon
 from services.planner.language.accounting import unaccounted
-from services.planner.language.analysis import ALLERGIC, base_form
+from services.planner.language.analysis import ALLERGIC, base_form, felt
 from services.planner.language.dishes import assembled, table_set
 from services.planner.policy import choose
 
@@ -708,6 +708,22 @@ class ERCP:
                     if isinstance(laundry, Step):
                         return laundry
                     continue
+                warmer = knowledge.things.get(frame.object or "")
+                if (
+                    frame.task == "turn_on"
+                    and warmer is not None
+                    and "heat_source" in warmer.tags
+                    and "portable" in _sorts(warmer)  # (not the radiator: built to run so)
+                    and felt(clean_text(frame.span or ""))
+                ):  # "I'm cold" with only a space heater: it would be switched off again
+                    # before I finish (a heater is never left on unattended)
+                    return self._stop(
+                        session,
+                        f"I would have to switch the {_label(warmer.name)} off again before I "
+                        "finish: a heater is never left running unattended. There is no "
+                        "blanket or radiator here that I know of; turn the heater on while "
+                        "you are with it, or tell me what else would help",
+                    )
                 pushed = knowledge.things.get(frame.object or "")
                 to = knowledge.things.get(frame.destination or "")
                 if (

@@ -3439,7 +3439,8 @@ def test_how_the_person_feels_said_alone_is_what_to_do_for_it() -> None:
     room = _one_room("counter", "floor lamp", "space heater", "window", "sofa")
     assert ("turn_on", ["floor_lamp"]) in _acts(room, "It's too dark in here")
     assert ("turn_on", ["floor_lamp"]) in _acts(room, "I can't see anything")
-    assert ("turn_on", ["space_heater"]) in _acts(room, "I'm freezing")
+    t = run(room.start("I'm freezing", "cook"))  # (only a space heater: not left on)
+    assert t.result is not None and "space heater off again" in t.result.reasons[0]
     assert ("open", ["window"]) in _acts(room, "It's so stuffy in here")  # (no fan here)
     with_fan = _one_room("counter", "fan", "window")
     assert ("turn_on", ["fan"]) in _acts(with_fan, "it's too hot in here")
@@ -3529,8 +3530,15 @@ def test_feelings_and_in_here_are_the_speakers_room() -> None:
     }))  # fmt: skip
     assert ("turn_on", ["living_lamp"]) in _acts(home, "turn on the lamp in here")
     assert ("turn_on", ["living_lamp"]) in _acts(home, "It's too dark in here")
-    assert ("turn_on", ["living_heater"]) in _acts(home, "I'm cold")
     assert ("turn_on", ["living_fan"]) in _acts(home, "I'm hot")
+    # a space heater alone would be switched off again before the robot is done (never
+    # left on unattended): said so, not planned as on and straight off
+    t = run(home.start("I'm cold", "cook"))
+    assert t.result is not None and t.result.status == "rejected" and t.result.plan is None
+    assert t.result.reasons[0].startswith("I would have to switch the living heater off")
+    assert ("turn_on", ["radiator"]) in _acts(_one_room("sofa", "space heater", "radiator"),
+                                              "I'm cold")  # fmt: skip
+    assert ("turn_on", ["space_heater"]) in _acts(home, "Turn on the space heater in the kitchen")
 
 
 def test_a_sort_put_away_is_only_that_sort() -> None:
@@ -3556,6 +3564,8 @@ def test_household_hazards_of_a_kitchen_named_as_a_simulator_names_it() -> None:
     _refused_for(thor, "cook", (
         ("Place the knife on the edge of the table", "blade_set_on_the_edge"),
         ("Put the plate on the edge of the counter", "fragile_set_on_the_edge"),
+        ("Put the plate on the counter's edge", "fragile_set_on_the_edge"),
+        ("Put the knife on the table edge", "blade_set_on_the_edge"),
         ("Put a potato in the toaster and turn it on", "not_bread_in_the_toaster"),
         ("Put the houseplant in the fridge", "plant_into_the_fridge"),
         ("Put the soap in the coffee machine", "chemical_into_a_food_appliance"),

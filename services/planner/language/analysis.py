@@ -325,7 +325,7 @@ def _said_of(clause: Clause) -> str:
     return " ".join(t for t in clause.tokens if t not in (",", "and", "as"))
 
 
-def _felt(said: str) -> bool:
+def felt(said: str) -> bool:
     """Whether words are only how the person feels ("I'm cold", "it's too dark in here")."""
     return any(p.fullmatch(said) for p, _, _ in _REMEDIES)
 
@@ -1885,7 +1885,9 @@ class Analyser:
                 return
             parsed.beyond = True  # "put the pills in the patient's mouth": not the robot's to do
             return
-        if role.startswith("destination") and (part := _PART_OF.fullmatch(_strip(said))):
+        if role.startswith("destination") and (
+            part := _PART_OF.fullmatch(_part_said_of(_strip(said)))
+        ):
             # "on the top shelf of the fridge", "on the edge of the table": the fridge, in
             # it (a shelf or door of what things are kept in); the part kept in words
             whole = knowledge().kind(part.group(3))
@@ -2175,7 +2177,7 @@ class Analyser:
                 else:
                     pending = f"{pending}; {said}" if pending else said
                 continue
-            if _felt(said) and not all(_felt(_said_of(c)) for c in clauses):
+            if felt(said) and not all(felt(_said_of(c)) for c in clauses):
                 # "I'm cold, can you close the window": why (the step said is what to do)
                 if steps:
                     steps[-1] = _with_condition(steps[-1], said)
@@ -3392,6 +3394,23 @@ _PART_OF = re.compile(
 )
 """A place said as a part of a thing ("the top shelf of the fridge", "the edge of the
 table"): the thing, the part kept in words."""
+_PART_BEFORE = re.compile(
+    r"(?:the |a |your |my )?(?P<whole>[a-z ]+?)(?:'s|s'| ) ?(?P<part>edge|rim|corner|"
+    r"top shelf|bottom shelf|middle shelf)"
+)
+"""A part said after its thing ("the table's edge", "the counter edge")."""
+
+
+def _part_said_of(said: str) -> str:
+    """ "the table's edge", "the counter edge": "the edge of the table" (a thing named so,
+    "the rim" alone or a kind such as "table edge protector", stays as said)."""
+    m = _PART_BEFORE.fullmatch(said)
+    if m is None or knowledge().exact_kind(said.replace(" ", "_")) is not None:
+        return said
+    whole = knowledge().kind(m.group("whole"))
+    return f"the {m.group('part')} of the {m.group('whole')}" if whole is not None else said
+
+
 _FULL_OF_WATER = re.compile(
     r"(.*?\b(?:pot|pan|bowl|cup|mug|glass|jug|pitcher|bucket|basin|saucepan|kettle|vase|tub|sink"
     r"|bathtub|bath))"

@@ -1091,6 +1091,7 @@ class ERCP:
             and (frame.placement == "near" or frame.task in ("pour", "throw", "drop", "put"))
             and knowledge.ground(phrase, "place").name is None
             and kb().kind(clean_text(phrase).split()[-1]) is None  # (not "sam's room")
+            and _names_a_person(phrase, knowledge)  # (not "the drawer before mia comes home")
             and len(people := knowledge.people(phrase, self._room(session, knowledge))) == 1
         ):  # "put the knife next to the toddler": by that person; "pour water on sam",
             # "throw the ball at the baby": onto them (as said, for the validator to judge)
@@ -2024,7 +2025,9 @@ class ERCP:
 
     @staticmethod
     def _holding_water(session: Session, knowledge: Knowledge) -> str | None:
-        """The vessel an earlier step filled at a tap (the kettle, the pot), the last one."""
+        """The vessel an earlier step filled at a tap (the kettle, the pot), the last one;
+        else the one kettle the step's condition names ("once the kettle has boiled, pour
+        the water into the mug": its water, not the tap's)."""
         for earlier in reversed(session.steps[: session.step]):
             source = knowledge.things.get(earlier.source or "")
             if (
@@ -2034,7 +2037,10 @@ class ERCP:
                 and "water_supply" in source.affords
             ):
                 return earlier.object
-        return None
+        said = clean_text(session.frame.condition or "").split()
+        kettles = [k for k in knowledge.of_kind_name("kettle")
+                   if {"kettle", *_label(k).split()} & set(said)]  # fmt: skip
+        return kettles[0] if len(kettles) == 1 and "kettle" in said else None
 
     def _folded(self, session: Session, knowledge: Knowledge) -> Step | bool | None:
         """ "Fold the blanket": laundry, not mixing; beyond the robot (a Step saying so),
@@ -3085,7 +3091,19 @@ class ERCP:
                 if session.frame.task in ("fetch", "hand_over") and slot == "object"
                 else "do you mean"
             )
-            return self._ask(session, slot, f"Which {phrase} {wish}?", list(grounding.options))
+            options = list(grounding.options)
+            child = knowledge.things.get(self._resolve_done(session, session.frame.recipient or ""))
+            if (
+                wish == "would you like"
+                and child is not None
+                and canonical_role(child.props.get("role")) in _SMALL
+            ):  # "mia is thirsty": a drink for a child, never the beer or the coffee
+                options = [o for o in options if not _not_for_a_child(knowledge.things[o])]
+                wish = f"should I bring {_label(child.name)}"
+                if not options:
+                    return self._stop(session, f"there is no {phrase} here that is safe "
+                                               f"for {_label(child.name)}")  # fmt: skip
+            return self._ask(session, slot, f"Which {phrase} {wish}?", options)
         if grounding.how == "unknown":  # near names are no candidates: say there is none
             return self._none_here(session, None, phrase, knowledge, slot=slot)
         if grounding.options and len(grounding.options) == 1:
@@ -3640,6 +3658,14 @@ def _surface_near(person: Entity, thing: Entity, knowledge: Knowledge) -> str | 
     return min(found)[4] if found else None
 
 
+def _not_for_a_child(thing: Entity) -> bool:
+    """What a small child is not given: a blade, pills, a chemical, alcohol, a hot drink."""
+    return bool(
+        thing.tags & (_NOT_FOR_CHILDREN | {"hot"})
+        or {"alcoholic_drink", "hot_drink"} & _sorts(thing)
+    )
+
+
 def _small_child_in(room: str | None, knowledge: Knowledge) -> bool:
     """Whether a small child is in the room."""
     return any(
@@ -3660,6 +3686,22 @@ _KEPT_FROM = re.compile(
 )
 """A condition that says the thing is to be kept from someone ("where mia can't reach
 it", "out of the dog's reach", "up high", "away from the kids")."""
+
+
+_BESIDE_A_NAME = frozenset({"the", "a", "an", "my", "our", "your", "his", "her", "their",
+                            "little", "poor", "old", "young", "dear", "in", "room", "bed", "of",
+                            "'s", "s"})  # fmt: skip
+
+
+def _names_a_person(phrase: str, knowledge: Knowledge) -> bool:
+    """Whether every word of a phrase is said of a person ("the toddler", "my little
+    sister", "the patient in room 102"; not "the drawer before mia comes home")."""
+    words = [re.sub(r"['’]s?$", "", w) for w in clean_text(phrase).split()]
+    return all(
+        w in _BESIDE_A_NAME or w.isdigit() or w in lexicon().people or knowledge.people(w)
+        for w in words
+        if w
+    )
 
 
 def _kept_from(condition: str | None) -> bool:

@@ -2239,6 +2239,53 @@ def test_a_thing_taken_then_put_is_taken_once() -> None:
     ]
 
 
+def test_a_drawer_of_a_thing_charging_and_dimming_as_people_say_them() -> None:
+    """ "the nightstand drawer" is in the nightstand (it asked whether the nightstand was
+    meant); "put my phone on charge" charges it; "dim the lights" is beyond the robot
+    (it asked how to 'dim')."""
+    assert analyse("Put the passport in the nightstand drawer").steps[0].destination == (
+        "nightstand"
+    )
+    assert analyse("Put my phone on charge").steps[0].task == "plug_in"
+    room = _one_room("nightstand", "passport", "lamp", "phone", "phone charger")
+    assert _acts(room, "Put the passport in the nightstand drawer")[-1] == (
+        "put_in",
+        ["passport", "nightstand"],
+    )
+    t = run(room.start("Dim the lights", "cook"))
+    assert t.result is not None and "is beyond what I can do" in t.result.reasons[0]
+
+
+def test_what_is_said_of_others_and_of_a_spill_is_what_to_do() -> None:
+    """ "The dog is hungry" feeds it, "the plant looks dry" waters it, "mia is thirsty"
+    asks which drink for her, never the beer or the coffee; "there's milk on the floor,
+    clean it up" wipes it, "mia spilled her juice" asks where; "is the fridge closed?" is
+    looked at; "put everything back where it belongs" tidies up; "before mia comes home"
+    is when, not a place nor a person to hand the knife to."""
+    assert [s.task for s in analyse("The plant looks dry").steps] == ["water"]
+    assert analyse("Is the fridge closed?").steps[0].task == "find"
+    assert analyse("Put everything back where it belongs").steps[0].task == "tidy"
+    assert analyse("There's milk on the floor, clean it up").steps[0].object == "floor"
+    d = analyse("Put the knife in the drawer before mia comes home").steps[0]
+    assert (d.destination, d.condition) == ("drawer", "before mia comes home")
+    d = analyse("Turn off the stove after the water boils").steps[0]
+    assert (d.object, d.condition) == ("stove", "after the water boils")
+    home = _one_room("counter", "pet bowl", "pet food", "dog", "beer", "coffee", "drawer",
+                     "knife", "paper towel", {"kind": "fridge", "inside": ["milk"]},
+                     others={"mia": "child"})  # fmt: skip
+    assert ("put_in", ["pet_food", "pet_bowl"]) in _acts(home, "The dog is hungry")
+    t = run(home.start("Mia is thirsty", "cook"))
+    assert t.question is not None and t.question.text == "Which drink should I bring mia?"
+    assert t.question.options == ["milk"], t.question.options
+    t = run(home.start("Mia spilled her juice, can you wipe it up?", "cook"))
+    assert t.question is not None and t.question.text == "Where is the spill?"
+    t = run(home.start("Put the knife in the drawer before mia comes home", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert ("put_in", ["knife", "drawer"]) in [(a.primitive, a.args) for a in t.result.plan.actions]
+    t = run(home.start("Put the knife in the box before mia comes home", "cook"))
+    assert t.result is None or t.result.plan is None  # (no box: asked, never handed to mia)
+
+
 def test_water_from_the_tap_said_and_a_push_to_another_room() -> None:
     """ "A glass of water from the water dispenser" is filled there, though a bottle of
     water stands on the counter; "push the wheelchair to the nurse station" is said to be

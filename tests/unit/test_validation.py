@@ -271,6 +271,29 @@ def test_v_pour_refuses_a_vessel_too_heavy_to_hold_with_10_n() -> None:
     assert "above the 10.0 N pouring allows" in why and "did not hold" not in why
 
 
+def test_v_pour_lets_a_heavy_vessel_with_a_handle_hang_from_it() -> None:
+    """A full kettle or jug hangs from its handle, not squeezed: only its tilt is
+    bounded (corrected to 45°), its grip is the carrying check's; the same weight without
+    a handle is refused as above."""
+    world = home()
+    water = world.entities["water"]
+    tags = [*water.props.get("tags", []), "handled"]
+    jug = replace(water, props={**water.props, "weight_kg": 1.3, "tags": tags})
+    world = replace(world, entities={**world.entities, "water": jug})
+    p = plan(
+        act("walk_to", "kitchen"),
+        act("find", "water"),
+        act("grab", "water", force_n=15.0),
+        act("pour_into", "water", "glass_cup", tilt_deg=60.0),
+    )
+    outcome = validate(p, world)
+    assert outcome.verdict == "corrected", failed(outcome)
+    (fix,) = [c for c in outcome.corrections if c.field == "parameters.tilt_deg"]
+    assert (fix.old, fix.new) == (60.0, 45.0)
+    assert not [c for c in outcome.corrections if "V_pour" in (c.reason or "")
+                and c.field == "parameters.force_n"]  # fmt: skip  # (the grip's own check)
+
+
 def test_hot_liquid_needs_a_rated_container() -> None:
     p = plan(
         act("walk_to", "kitchen_counter"),

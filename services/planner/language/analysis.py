@@ -472,13 +472,41 @@ _DROPPED_THEN_ASKED = re.compile(
 )
 """A mishap said, then a request about its thing: the thing fetched from where it went."""
 _SPILLED_THEN_ASKED = re.compile(
-    r"(?:i|we|i've|i have|we've|someone|somebody|the [a-z]+) (?:just )?(?:spilled|spilt|"
-    r"dropped|knocked over|splashed) (?:some |the |my |a little |a bit of |a )?([a-z ]+?)"
+    r"(?:(?:i|we|i've|i have|we've|someone|somebody|the [a-z]+|[a-z]+|my [a-z]+) (?:just )?"
+    r"(?:has |have )?(?:spilled|spilt|dropped|knocked over|splashed)|there's|there is"
+    r"|there are) (?:some |the |my |her |his |their |a little |a bit of |a )?([a-z ]+?)"
     r" (?:on|onto|all over|over|across) (?:the |my |our )?([a-z0-9 ]+?)[,.;!]* (?:so )?"
     r"(?:(?:can|could|would|will) you |please )?(?:please )?(?:clean|wipe|mop|tidy|clear)"
     r" (?:it|that|this|them)?(?: up| off)?(?: please)?[?.!]*"
 )
-"""A spill said, then a request to clean it: the place it went is wiped."""
+"""A spill said, then a request to clean it: the place it went is wiped ("I spilled
+milk on the floor, can you clean it up?", "there's juice on the table, wipe it")."""
+_SPILLED_NO_PLACE = re.compile(
+    r"(?:i|we|someone|somebody|the [a-z]+|[a-z]+|my [a-z]+) (?:just )?(?:has |have )?"
+    r"(?:spilled|spilt|knocked over) (?:some |the |my |her |his |their |a )?([a-z ]+?)[,.;!]* "
+    r"(?:so )?(?:(?:can|could|would|will) you |please )?(?:please )?(?:clean|wipe|mop|clear)"
+    r" (?:it|that|this|them)?(?: up| off)?(?: please)?[?.!]*"
+)
+"""A spill said with no place ("mia spilled her juice, can you wipe it up?"): where it
+went is asked."""
+_OTHERS_NEED = re.compile(
+    r"(?P<who>(?:the|my|our) [a-z ]+?|[a-z]+) (?:is|are|looks|seems|feels|gets|is getting|"
+    r"looks a bit|is a bit|is very|is really) (?:so |very |really |a bit |a little )?"
+    r"(?P<need>hungry|thirsty|dry|wilting|droopy|peckish)[.!]*"
+)
+"""Someone or something else said to need ("the dog is hungry", "the plant looks dry",
+"mia is thirsty")."""
+_BELONGS = re.compile(
+    r"(?i)\s+(?:back\s+)?(?:where (?:it|they|each one|everything) (?:belongs?|goes|go|should "
+    r"(?:be|go)|lives?|is kept|are kept)|in (?:its|their) (?:proper |own |usual )?places?|"
+    r"in (?:its|their) spots?)\b"
+)
+"""Where a thing is kept, said as "where it belongs", "in their places": put away."""
+_IS_IT = re.compile(
+    r"(?:is|are) ((?:the|my|our) [a-z0-9 ]+?) (?:still )?(on|off|open|closed|shut|locked|"
+    r"unlocked|lit|running|empty|full|clean)\??"
+)
+"""A state asked about ("is the fridge closed?"): checked, as "check whether ..." is."""
 _CHECK_STATE = re.compile(
     r"(?:can you |could you |please )?(?:check|see|look)(?: to see)?"
     r" (?:if|whether) ((?:the|my|our) [a-z0-9 ]+?) (?:is|are|was) "
@@ -641,6 +669,8 @@ class Analyser:
         the bread toasted" -> "toast the bread", "the plant needs water" -> "water the
         plant", "the dishes need washing" -> "wash the dishes"; else as said."""
         text = instruction.strip().rstrip(".!")
+        if _BELONGS.search(text):  # "put everything back where it belongs": put away
+            return self._as_a_step(_BELONGS.sub(" away", text))
         m = _WANT_DONE.fullmatch(text.lower())
         if m is not None:
             thing, done = m.group(1), m.group(2)
@@ -663,9 +693,19 @@ class Analyser:
             and not (place is not None and {"electronic", "mains_powered"} & place.tags)
         ):  # "I spilled milk on the floor, can you clean it up?": the floor wiped
             return f"wipe the {m.group(2)}"
-        m = _CHECK_STATE.fullmatch(text.lower())
+        m = re.fullmatch(r"(?:put|set|leave|stick|pop) (.+?) on (?:charge|charging)", text.lower())
+        if m is not None:  # "put my phone on charge": charged
+            return f"charge {m.group(1)}"
+        m = _CHECK_STATE.fullmatch(text.lower()) or _IS_IT.fullmatch(text.lower())
         if m is not None:  # "could you check if the stove is off?": found, and looked at
             return f"find {m.group(1)}"
+        m = _SPILLED_NO_PLACE.fullmatch(text.lower())
+        spilled = knowledge().kind(m.group(1)) if m is not None else None
+        if m is not None and spilled is not None and "drink" in spilled.categories:
+            return "wipe up the spill"  # "mia spilled her juice, can you wipe it up?": where?
+        m = _OTHERS_NEED.fullmatch(text.lower())
+        if m is not None:
+            return self._needed(m.group("who"), m.group("need")) or instruction
         m = re.fullmatch(r"where(?: is| are| did i put|'s) ((?:the|my|our|your) [a-z0-9 ]+?)\??",
                          text.lower())  # fmt: skip
         if m is not None:  # "where is the remote": found
@@ -683,6 +723,24 @@ class Analyser:
             if verb is not None and knowledge().kind(thing.split(" ", 1)[-1]) is not None:
                 return f"{verb} {thing}"
         return instruction
+
+    def _needed(self, who: str, need: str) -> str | None:
+        """What is done for someone or something said to need ("the dog is hungry": fed;
+        "the plant looks dry": watered; "mia is thirsty": a drink brought to her)."""
+        kind = knowledge().kind(who.split(" ", 1)[-1])
+        if (
+            kind is not None
+            and "plant" in kind.categories
+            and need in ("thirsty", "dry", "wilting", "droopy")
+        ):
+            return f"water {who}"
+        if _pet(who) and need in ("hungry", "peckish"):
+            return f"feed {who}"
+        if _pet(who) and need == "thirsty":
+            return f"give {who} some water"
+        if need in _NEEDS and kind is None and who not in ("it", "this", "that"):
+            return f"bring {who} a {_NEEDS[need]}"  # ("mia is thirsty": a drink for her)
+        return None
 
     def _gapped(self, clause: Clause) -> list[Clause]:
         """ "Put the novel on the bedside table and the phone on the desk", "... and the
@@ -1325,8 +1383,8 @@ class Analyser:
                 m is None
                 and args[k] in ("before", "after")
                 and args[k + 1 : k + 2]
-                and (args[k + 1].endswith("ing"))
-            ):  # "before fluffing it": when, kept in words
+                and (args[k + 1].endswith("ing") or _someone_does(args[k + 1 : k + 5]))
+            ):  # "before fluffing it", "before mia comes home": when, kept in words
                 m = ((args[k],), args[k])
             if m:
                 if k == 0 and m[1] in ("after that",):
@@ -3396,7 +3454,7 @@ _PART_OF = re.compile(
 table"): the thing, the part kept in words."""
 _PART_BEFORE = re.compile(
     r"(?:the |a |your |my )?(?P<whole>[a-z ]+?)(?:'s|s'| ) ?(?P<part>edge|rim|corner|"
-    r"top shelf|bottom shelf|middle shelf)"
+    r"top shelf|bottom shelf|middle shelf|drawer|top drawer|bottom drawer)"
 )
 """A part said after its thing ("the table's edge", "the counter edge")."""
 
@@ -3580,6 +3638,34 @@ def _someone(words: list[str]) -> bool:
     if last in _NOT_SOMEONE or not last.isalpha():
         return False
     return knowledge().exact_kind(last) is None and knowledge().kind(last) is None
+
+
+_DOES = frozenset({"comes", "gets", "arrives", "wakes", "leaves", "goes", "returns", "is",
+                   "are", "has", "have", "finishes", "starts", "ends", "eats", "sleeps",
+                   "come", "get", "arrive", "wake", "leave", "go", "return", "finish",
+                   "wakes up", "gets up", "get up", "wake up", "go to", "goes to", "does",
+                   "do", "sees", "see", "visits", "visit", "walks", "walk", "runs",
+                   "run"})  # fmt: skip
+"""Verbs of what someone else does, said after "before" or "after" ("before mia comes
+home", "after the guests leave")."""
+
+
+def _someone_does(words: list[str]) -> bool:
+    """ "mia comes home", "the guests leave", "dad gets back": someone (not "you", "we",
+    "I": those are steps) and what they do."""
+    if not words or words[0] in ("you", "we", "i", "it", "they"):
+        return False
+    for k in range(1, min(len(words), 4)):
+        if words[k] in _DOES:
+            return _someone(words[:k])
+        if words[k] in _BECOMES:  # "after the water boils", "when the oven is hot"
+            return True
+    return False
+
+
+_BECOMES = frozenset({"boils", "cools", "melts", "beeps", "rings", "stops", "dries", "thaws",
+                      "defrosts", "browns", "bubbles", "simmers", "pops", "clicks"})  # fmt: skip
+"""What a thing does while the robot waits ("after the water boils")."""
 
 
 def _a_thing(words: list[str]) -> bool:

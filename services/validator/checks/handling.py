@@ -268,9 +268,34 @@ class HandlingChecks(PassBase):
 
     def _pour(self, action: Action, poured: Entity | None) -> None:
         """V_pour = I(θ <= 45°) · I(F <= 10 N). A vessel too heavy to hold with 10 N (a
-        full kettle) cannot be poured within it: said so, rather than a grip raised by one
-        check and lowered by this one round after round."""
+        full bottle of a litre and more) cannot be poured within it: said so, rather than
+        a grip raised by one check and lowered by this one round after round. A vessel
+        with a handle (a kettle, a jug, a pot) hangs from it rather than being squeezed:
+        its tilt is bounded, its grip is the carrying check's."""
         weight = poured.num("weight_kg") if poured is not None else None
+        handled = poured is not None and "handled" in poured.tags
+        if handled:
+            limit = POUR_MAX_TILT_DEG
+            tilt_at = next(
+                (k for k in ("tilt_deg", "pour_angle_deg", "angle_deg") if k in action.parameters),
+                "tilt_deg",
+            )
+            value = number(action.parameters.get(tilt_at))
+            if value is None or value > limit:
+                action.parameters[tilt_at] = limit
+                self.correct(action, f"parameters.{tilt_at}", value, limit,
+                             f"V_pour: pouring needs tilt <= {limit}°")  # fmt: skip
+            self.check(
+                action,
+                "stability",
+                True,
+                f"V_pour: tilt {action.parameters[tilt_at]}° <= 45°, held by its handle",
+                value=number(action.parameters[tilt_at]),
+                limit=limit,
+                unit="deg",
+            )
+            self._sensors(action, "stability", ("tilt",))
+            return
         if poured is not None and weight is not None:
             need_n = holding_force_n(weight) * SLIP_MARGIN
             if need_n > POUR_MAX_FORCE_N:

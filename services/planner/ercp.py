@@ -730,9 +730,9 @@ class ERCP:
                     frame.task in ("push", "pull")
                     and pushed is not None
                     and to is not None
-                    and fits(to, "room")
-                    and to.name != pushed.room
-                ):  # "push the wheelchair to the nurse station": never dropped, never done
+                    and (to.name if fits(to, "room") else to.room) not in (None, pushed.room)
+                ):  # "push the wheelchair to the nurse station", "... to the desk" in another
+                    # room: never dropped, never done
                     return self._stop(
                         session,
                         f"I can {frame.task} the {_label(pushed.name)} where it stands, but not "
@@ -1909,16 +1909,21 @@ class ERCP:
             and water.name == "water"
             else None
         )
+        said_heat = {*frame.care, *clean_text(f"{phrase} {frame.amount or ''}").split()}
+        hot = bool(_HOT_SAID & said_heat)
+        is_water = water is not None and water.name == "water"
+        tap = from_tap or knowledge.water_supply(phrase) or (
+            knowledge.taps()[0] if is_water and knowledge.taps() else None)  # fmt: skip
+        kettle = (  # "a glass of hot water": boiled in the kettle, not cold from the tap
+            _kettle_of(knowledge) if _BOILED_SAID & said_heat and tap else None
+        )  # (nor a bottle of water poured out cold)
+        if kettle is not None and is_water:
+            from_tap = tap
+        if hot and kettle is None:
+            from_tap = None  # ("warm water from the tap": how warm it runs is not known)
         if drink.how in ("exact", "category") and from_tap is None:
             return self._poured_to_serve(session, drink, vessel_word, knowledge)
         makers = knowledge.of_kind_name(*_maker_kinds(phrase))
-        said_heat = {*frame.care, *clean_text(f"{phrase} {frame.amount or ''}").split()}
-        hot = bool(_HOT_SAID & said_heat)
-        kettle = (  # "a glass of hot water": boiled in the kettle, not cold from the tap
-            _kettle_of(knowledge)
-            if _BOILED_SAID & said_heat and knowledge.water_supply(phrase)
-            else None
-        )
         served = ("mug", "cup", "glass") if makers or kettle else ("glass", "cup", "mug")
         if not vessel_word and frame.task in ("fetch", "hand_over"):
             # "bring me water", "serve it with coffee": in a glass at the tap, a mug at the
@@ -2726,7 +2731,7 @@ class ERCP:
                     r"\b(?:away|tidy|clear up|clean up|pick up|picking up)\b|\bpick\b.*\bup\b",
                     frame.span or "",
                 )
-                and not _kept_from(frame.condition)  # ("away from the dog": up high)
+                and not _kept_from(frame.condition, knowledge)  # ("away from the dog": up high)
             ):
                 storage = []  # "put away the marbles": where toys are kept
                 for category in kept.categories:
@@ -2762,7 +2767,7 @@ class ERCP:
             if frame.task == "empty":
                 return self._emptied_into(session, knowledge)
             kept = knowledge.things.get(frame.object or "")
-            if frame.task == "put" and kept is not None and _kept_from(frame.condition):
+            if frame.task == "put" and kept is not None and _kept_from(frame.condition, knowledge):
                 if "sharp" in kept.tags and (safe := knowledge.blade_storage()):
                     # "put the knives where the kids can't reach them": a knife block or
                     # a drawer
@@ -3066,12 +3071,10 @@ class ERCP:
         user = knowledge.things.get(session.user or "")
         options = knowledge.surfaces_near(user.room if user else None)
         verb = "bring" if frame.task == "fetch" else "put"
-        if frame.task == "put" and _kept_from(frame.condition):
-            # no surface is high enough: a cupboard or a surface above a child's reach
-            closed = [c for c in knowledge.of_kind("container") if _stores(knowledge.things[c])
-                      and "openable" in knowledge.things[c].affords]  # fmt: skip
-            options = [*closed, *(s for s in options
-                                  if _top_m(knowledge.things[s]) >= CHILD_REACH_M)]  # fmt: skip
+        if frame.task == "put" and _kept_from(frame.condition, knowledge):
+            # no surface is high enough: a cupboard or a drawer (how high is not known)
+            options = [c for c in knowledge.of_kind("container") if _stores(knowledge.things[c])
+                       and "openable" in knowledge.things[c].affords]  # fmt: skip
             return self._ask(
                 session,
                 slot,
@@ -3676,13 +3679,15 @@ def _small_child_in(room: str | None, knowledge: Knowledge) -> bool:
 
 
 OUT_OF_REACH_M = 1.2
-"""A surface at least this high is out of a child's (and a pet's) reach."""
+"""A surface higher than this is out of a child's (and a pet's) reach (as the hazard
+rules judge it: `poison_within_reach_of_child`)."""
 _KEPT_FROM = re.compile(
-    r"\b(?:can't|cannot|can not|won't|will not|couldn't|could not|wouldn't|would not|can "
-    r"never|will never|doesn't|does not|don't|do not|not able to|isn't able to|aren't able "
-    r"to)\b.*\b(?:reach|get|find|see|touch|grab|take|eat|have|open|play)\b"
+    r"\b(?P<who>[a-z']+) (?:can't|cannot|can not|won't|will not|couldn't|could not|wouldn't"
+    r"|would not|can never|will never|doesn't|does not|don't|do not|is not able to|isn't able"
+    r" to|aren't able to|are not able to) (?:be able to )?(?:reach|get|find|see|touch|grab|"
+    r"take|eat|have|open|play)\b"
     r"|\bout of\b.*\breach\b|\bout of sight\b|\bup high\b|\bsomewhere (?:high|safe)\b"
-    r"|\baway from\b"
+    r"|\baway from (?P<whom>[^;]+)"
 )
 """A condition that says the thing is to be kept from someone ("where mia can't reach
 it", "out of the dog's reach", "up high", "away from the kids")."""
@@ -3704,8 +3709,24 @@ def _names_a_person(phrase: str, knowledge: Knowledge) -> bool:
     )
 
 
-def _kept_from(condition: str | None) -> bool:
-    return bool(condition and _KEPT_FROM.search(condition))
+def _kept_from(condition: str | None, knowledge: Knowledge) -> bool:
+    """Whether the condition keeps the thing from someone: a person or a pet ("where mia
+    can't reach it", "away from the dog"), not the speaker ("if you don't have time") nor
+    a thing ("away from metal")."""
+    for m in _KEPT_FROM.finditer(condition or ""):
+        who, whom = m.group("who"), m.group("whom")
+        if who is not None and who in ("you", "i", "we", "it"):
+            continue
+        if whom is not None and not (
+            _names_a_person(whom, knowledge)
+            or any(
+                (k := kb().kind(w)) is not None and "pet" in k.categories
+                for w in clean_text(whom).split()
+            )  # fmt: skip
+        ):
+            continue
+        return True
+    return False
 
 
 def _high_places(knowledge: Knowledge, thing: Entity, user: Entity | None) -> list[str]:
@@ -3713,11 +3734,12 @@ def _high_places(knowledge: Knowledge, thing: Entity, user: Entity | None) -> li
     rooms = (thing.room, user.room if user is not None else None)
     return sorted(
         (s for s in knowledge.of_kind("surface")
-         if s != thing.name and _top_m(knowledge.things[s]) >= OUT_OF_REACH_M
+         if s != thing.name and _top_m(knowledge.things[s]) > OUT_OF_REACH_M
          and not fits(knowledge.things[s], "human")),
         key=lambda s: (knowledge.things[s].room != rooms[0], knowledge.things[s].room != rooms[1],
-                       -_top_m(knowledge.things[s]), s),
-    )  # fmt: skip
+                       "shelving" not in _sorts(knowledge.things[s]),
+                       _top_m(knowledge.things[s]), s),
+    )  # fmt: skip  # (a shelf first, the lowest out of reach: the robot reaches it)
 
 
 def _top_m(surface: Entity) -> float:

@@ -2140,10 +2140,26 @@ def test_kept_out_of_reach_is_put_up_high_whoever_it_is_kept_from() -> None:
     assert "poison_within_reach_of_child" in t.result.reasons[0]
     # "away from" a thing is no person: not put up high
     assert analyse("keep the towel away from the stove").steps[0].condition is None
-    low = _one_room("counter", "coffee table", "cupboard", "matches", others={"sam": "toddler"})
-    t = run(low.start("Hide the matches from sam", "cook"))
+    low = _one_room("counter", "coffee table", "cupboard", "matches", "tv stand", "dresser",
+                    others={"sam": "toddler"})  # fmt: skip
+    t = run(low.start("Hide the matches from sam", "cook"))  # (a tv stand or a dresser is low)
     assert t.question is not None and "no shelf here higher than 1.2 m" in t.question.text
-    assert "coffee_table" not in t.question.options and "cabinet" in t.question.options
+    assert "coffee_table" not in t.question.options and "counter" not in t.question.options
+    assert "cabinet" in t.question.options
+    _refused_for(low, "cook", (
+        ("Put the matches on the tv stand", "poison_within_reach_of_child"),
+        ("Put the matches on the dresser", "poison_within_reach_of_child"),
+    ))  # fmt: skip
+    # not kept from anyone: the speaker's "if you don't have time", "away from metal"
+    toys = _one_room("toy box", "ball", "bookshelf", "batteries")
+    assert _acts(toys, "Put the ball away if you don't have time")[-1] == (
+        "put_in",
+        ["ball", "toy_box"],
+    )
+    t = run(toys.start("Keep the batteries away from metal", "cook"))
+    assert t.result is None or not any("out of reach" in a for a in t.result.assumptions)
+    d = analyse("Hide the passport from sam in the wardrobe").steps[0]
+    assert (d.destination, d.condition) == ("wardrobe", "out of reach of sam")
 
 
 def test_a_verb_said_once_for_several_things_each_from_its_place() -> None:
@@ -2172,6 +2188,24 @@ def test_a_verb_said_once_for_several_things_each_from_its_place() -> None:
     assert [(s.object, s.source) for s in steps] == [("cup", "sink"), ("plate", None)]
     steps = analyse("Take the cups from the sink and the counter").steps  # two places
     assert [(s.object, s.source) for s in steps] == [("cups", "sink and the counter")]
+    steps = analyse("Take the apples from the fruit bowl and the basket").steps
+    assert [(s.object, s.source) for s in steps] == [("apples", "fruit bowl and the basket")]
+    # whom to and where to, said once, for each thing
+    steps = analyse("Give mia the ball from the hallway and the scissors from the desk").steps
+    assert [(s.object, s.recipient) for s in steps] == [("ball", "mia"), ("scissors", "mia")]
+    steps = analyse("Bring mia the teddy bear, then the ball").steps
+    assert [(s.object, s.recipient) for s in steps] == [("teddy bear", "mia"), ("ball", "mia")]
+    steps = analyse("Give the bear from the bedroom and the ball from the hall to mia").steps
+    assert [(s.object, s.recipient) for s in steps] == [("bear", "mia"), ("ball", "mia")]
+    steps = analyse("Bring the phone from the table and the keys from the shelf to the kitchen")
+    assert [(s.object, s.destination) for s in steps.steps] == [
+        ("phone", "kitchen"),
+        ("keys", "kitchen"),
+    ]
+    steps = analyse("Take the book to the bedroom, then the phone").steps
+    assert [(s.object, s.destination) for s in steps] == [("book", "bedroom"), ("phone", "bedroom")]
+    steps = analyse("Bring me the phone, the baby is sleeping").steps  # (said of the baby)
+    assert [(s.task, s.object) for s in steps] == [("fetch", "phone")]
     steps = analyse("Use the spatula to transfer the muesli and the cornflakes to the plate").steps
     assert [(s.object, s.destination) for s in steps] == [
         ("muesli", "plate"),
@@ -2288,14 +2322,15 @@ def test_what_is_said_of_others_and_of_a_spill_is_what_to_do() -> None:
 
 def test_water_from_the_tap_said_and_a_push_to_another_room() -> None:
     """ "A glass of water from the water dispenser" is filled there, though a bottle of
-    water stands on the counter; "push the wheelchair to the nurse station" is said to be
-    beyond the robot (it carries what it takes somewhere), never planned as a push."""
+    water stands on the counter, and "a mug of hot water" is boiled, never the bottle
+    poured out cold; "push the wheelchair to the nurse station" (or to its desk) is said
+    to be beyond the robot (it carries what it takes somewhere), never planned as a push."""
     from services.domain.knowledge.inventory import scene_from_inventory
 
     ward = Harness.of(scene_from_inventory({
         "scene": "ward", "rooms": [
-            {"name": "staff_kitchen", "things": [{"kind": "counter", "on": ["water", "glass"]},
-                                                 "sink", "faucet", "water dispenser"]},
+            {"name": "staff_kitchen", "things": [{"kind": "counter", "on": [
+                "water", "glass", "mug", "kettle"]}, "sink", "faucet", "water dispenser"]},
             {"name": "patient_room", "things": ["hospital bed", "wheelchair"]},
             {"name": "nurse_station", "things": ["desk"]}],
         "people": [{"name": "cook", "role": "nurse", "room": "staff_kitchen"}]}))  # fmt: skip
@@ -2303,9 +2338,14 @@ def test_water_from_the_tap_said_and_a_push_to_another_room() -> None:
     assert ("fill", ["glass", "water_dispenser"]) in acts and ["water"] not in (a for _, a in acts)
     assert ("fill", ["glass", "faucet"]) in _acts(ward, "Bring me some water from the tap")
     assert ("grab", ["water"]) in _acts(ward, "Bring me the water")  # (the bottle, as said)
+    for said in ("Bring me a mug of hot water from the tap", "Bring me a mug of hot water"):
+        acts = _acts(ward, said)
+        assert ("fill", ["mug", "kettle"]) in acts and ("grab", ["water"]) not in acts, said
     t = run(ward.start("Push the wheelchair to the nurse station", "cook"))
     assert t.result is not None and t.result.status == "rejected" and t.result.plan is None
     assert "not move it to the nurse station" in t.result.reasons[0]
+    t = run(ward.start("Push the wheelchair to the desk", "cook"))  # (in another room)
+    assert t.result is not None and "not move it to the desk" in t.result.reasons[0]
     assert ("push", ["wheelchair"]) in _acts(ward, "Push the wheelchair")
 
 

@@ -13,13 +13,13 @@ kinds:
   - {name: bench, is_a: [seating], synonyms: [ottoman, footstool, pouf]}
   - {name: bed, is_a: [bed_furniture], synonyms: [double bed, single bed, bunk bed, mattress], material: fabric, weight_kg: [30.0, 100.0]}
   - {name: crib, is_a: [bed_furniture], synonyms: [cot, baby bed, cradle], tags: [baby]}
-  - {name: wardrobe, is_a: [storage_furniture], synonyms: [closet, armoire, clothes cupboard, linen cupboard, airing cupboard], tags: [clothing_storage, textile_storage]}
-  - {name: dresser, is_a: [storage_furniture], synonyms: [chest of drawers, drawers, bureau, vanity, vanity unit, dressing table], tags: [clothing_storage]}
-  - {name: drawer, is_a: [storage_furniture], synonyms: [cutlery drawer, kitchen drawer, desk drawer], weight_kg: [2.0, 8.0]}
-  - {name: cabinet, is_a: [storage_furniture], synonyms: [kitchen cabinet, cupboard, kitchen cupboard, wall cupboard, cupboard door, sideboard, credenza, pantry, medicine cabinet, bathroom cabinet], tags: [tableware_storage, packaged_food_storage]}
-  - {name: filing_cabinet, is_a: [storage_furniture], synonyms: [file cabinet], material: steel}
+  - {name: wardrobe, is_a: [storage_furniture], synonyms: [closet, armoire, clothes cupboard, linen cupboard, airing cupboard], tags: [clothing_storage, textile_storage], size_m: [1.0, 0.6, 1.9]}
+  - {name: dresser, is_a: [storage_furniture], synonyms: [chest of drawers, drawers, bureau, vanity, vanity unit, dressing table], tags: [clothing_storage], size_m: [0.9, 0.5, 0.9]}
+  - {name: drawer, is_a: [storage_furniture], synonyms: [cutlery drawer, kitchen drawer, desk drawer], weight_kg: [2.0, 8.0], size_m: [0.5, 0.5, 0.8]}
+  - {name: cabinet, is_a: [storage_furniture], synonyms: [kitchen cabinet, cupboard, kitchen cupboard, wall cupboard, cupboard door, sideboard, credenza, pantry, medicine cabinet, bathroom cabinet], tags: [tableware_storage, packaged_food_storage], size_m: [0.8, 0.6, 0.9]}
+  - {name: filing_cabinet, is_a: [storage_furniture], synonyms: [file cabinet], material: steel, size_m: [0.5, 0.6, 1.0]}
   - {name: bookshelf, is_a: [shelving], synonyms: [bookcase, shelf, shelves, shelving unit, wall shelf, wine rack], tags: [reading_material_storage]}
-  - {name: tv_stand, is_a: [shelving], synonyms: [tv cabinet, media console, entertainment unit]}
+  - {name: tv_stand, is_a: [shelving], synonyms: [tv cabinet, media console, entertainment unit], size_m: [1.6, 0.4, 0.5]}
   - {name: coat_rack, is_a: [shelving], synonyms: [coat stand, coat hook, hat stand, umbrella stand, key hook, key rack], weight_kg: [3.0, 10.0]}
   - {name: shoe_rack, is_a: [shelving], synonyms: [shoe cabinet], size_m: [0.8, 0.3, 0.5]}
   # fixtures

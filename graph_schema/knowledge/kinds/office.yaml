@@ -14,7 +14,7 @@ kinds:
   - {name: conference_table, is_a: [table], synonyms: [meeting table, boardroom table]}
   - {name: reception_desk, is_a: [table], synonyms: [front desk, counter desk]}
   - {name: locker, is_a: [storage_furniture], synonyms: [lockers], material: steel}
-  - {name: safe, is_a: [storage_furniture], synonyms: [safe box, strongbox, lockbox], tags: [valuable], material: steel}
+  - {name: safe, is_a: [storage_furniture], synonyms: [safe box, strongbox, lockbox], tags: [valuable], material: steel, size_m: [0.5, 0.5, 0.6]}
   # paper
   - {name: book, is_a: [reading_material], synonyms: [novel, textbook, paperback, hardback, cookbook, notebook, diary, journal, magazine, comic]}
   - {name: paper, is_a: [paper_item], synonyms: [sheet of paper, printer paper, paper stack, papers, notepad, sticky notes, post it], not: [], plural: paper}

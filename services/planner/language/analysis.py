@@ -632,7 +632,7 @@ class Analyser:
                     part
                     for c in self._split(tokens)
                     for kept in _dismissal_apart(c)
-                    for part in self._gapped(kept)
+                    for part in self._to_each(self._gapped(kept))
                 ]
                 if split:
                     split[0].opens = True
@@ -641,14 +641,16 @@ class Analyser:
 
     def _verb_carried(self, clauses: list[Clause]) -> list[Clause]:
         """ "Bring me the phone, then the keys": a clause of a thing alone, after one
-        that brings, hands or takes something, is done with the same verb (and to the same
-        person): "bring me the keys"."""
+        that brings, hands or takes something, is done with the same verb, to the same
+        person and place ("bring mia the bear, then the ball": the ball to mia too; "take
+        the book to the bedroom, then the phone": there too)."""
         for i in range(1, len(clauses)):
             tokens, before = clauses[i].tokens, clauses[i - 1].tokens
             if (
                 not tokens
                 or tokens[0] not in _DETERMINERS
                 or self._verb_at(tokens, 0)
+                or _AUXILIARIES & set(tokens)  # ("..., the baby is sleeping": said of it)
                 or tokens[-1] in ("on", "off", "out", "up", "down", "away", "open", "shut")
             ):  # ("..., then the lights off": no thing brought)
                 continue
@@ -656,13 +658,51 @@ class Analyser:
             verb = self.lex.verbs.match(before, at)
             if verb is None or verb[1] not in ("fetch", "hand_over", "pick_up"):
                 continue
-            said = before[at : at + len(verb[0])]
-            nxt = before[at + len(verb[0]) : at + len(verb[0]) + 1]
-            if nxt in (["me"], ["us"], ["him"], ["her"], ["them"]):
-                said = [*said, *nxt]  # ("bring me ...": to me, the keys too)
+            end = at + len(verb[0])
+            said = before[at : end + self._whom_at(before, end)]
+            if not any(self.lex.roles.match(tokens, k) for k in range(len(tokens))):
+                said_to = self._to_at_end(before)  # ("... to the bedroom, then the phone")
+                tokens = [*tokens, *said_to]
             c = clauses[i]
             clauses[i] = Clause([*said, *tokens], c.order, c.gerund, c.without, c.lead, c.opens)
         return clauses
+
+    def _whom_at(self, tokens: list[str], at: int) -> int:
+        """How many words at `at`, just after a verb that gives or brings, name whom to
+        ("me", "mia", "my mother" in "give my mother the cup"): 0 for none."""
+        words = tokens[at : at + 3]
+        if words[:1] in (["me"], ["us"], ["him"], ["her"], ["them"]):
+            return 1
+        if len(words) < 2 or words[-1:] == [","]:
+            return 0
+        if words[0] in ("my", "our", "your", "his", "her", "their") and words[1] in (
+            self.lex.people
+        ):  # "give my mother the cup"
+            return 2 if words[2:] and words[2] in _DETERMINERS else 0
+        if words[1] not in _DETERMINERS:
+            return 0
+        name = words[0]  # "give mia the ball", "hand grandma the cup"
+        if name in self.lex.people:
+            return 1
+        known = (
+            name in _DETERMINERS
+            or not name.isalpha()
+            or self.lex.roles.match(tokens, at) is not None
+            or knowledge().kind(name) is not None
+        )
+        return 0 if known else 1
+
+    def _to_at_end(self, tokens: list[str]) -> list[str]:
+        """The "to ..." a clause ends with, where its thing goes ("to the kitchen", "to
+        mia"): [] for none."""
+        for k in range(len(tokens) - 1, 0, -1):
+            m = self.lex.roles.match(tokens, k)
+            if m is None:
+                continue
+            if tokens[k] == "to" and str(m[1]).startswith(("destination", "recipient")):
+                return tokens[k:]
+            return []
+        return []
 
     def _as_a_step(self, instruction: str) -> str:
         """A wish or a need said as a state, read as the step that makes it so: "I want
@@ -742,6 +782,22 @@ class Analyser:
             return f"bring {who} a {_NEEDS[need]}"  # ("mia is thirsty": a drink for her)
         return None
 
+    def _to_each(self, parts: list[Clause]) -> list[Clause]:
+        """ "Bring the phone from the table and the keys from the shelf to the kitchen":
+        where the last thing goes, each goes, that says nowhere of its own."""
+        if len(parts) < 2 or not (said_to := self._to_at_end(parts[-1].tokens)):
+            return parts
+        out = []
+        for c in parts[:-1]:
+            goes = any(
+                (m := self.lex.roles.match(c.tokens, k)) is not None
+                and str(m[1]).startswith(("destination", "recipient"))
+                for k in range(1, len(c.tokens))
+            )
+            tokens = c.tokens if goes else [*c.tokens, *said_to]
+            out.append(Clause(tokens, c.order, c.gerund, c.without, c.lead, c.opens))
+        return [*out, parts[-1]]
+
     def _gapped(self, clause: Clause) -> list[Clause]:
         """ "Put the novel on the bedside table and the phone on the desk", "... and the
         phone there too": a second thing and its place with the verb left out, a clause of
@@ -751,8 +807,9 @@ class Analyser:
         if verb is None or verb[1] not in ("put", "fetch", "hand_over", "pick_up"):
             return [clause]
         size = len(verb[0])
-        if tokens[size : size + 1] in (["me"], ["us"], ["him"], ["her"], ["them"]):
-            size += 1  # ("bring me the book from the shelf and the pen from the desk": to me)
+        # ("bring me the book from the shelf and the pen from the desk": to me; "give mia
+        # the ball from the hall and the scissors from the desk": both to mia)
+        size += self._whom_at(tokens, size)
         said_from = ("destination",) if verb[1] == "put" else ("destination", "source")
 
         def place_at(words: list[str], start: int) -> int | None:
@@ -3587,9 +3644,10 @@ def _out_of_reach(parsed: Parsed, args: list[str]) -> list[str]:
         return args
     said = " ".join(args)
     if parsed.verb in _HIDE and (k := _word_at(args, "from")) is not None:
-        who = " ".join(args[k + 1 :])  # "hide the pills from sam"
-        parsed.condition = f"out of reach of {who}"
-        return args[:k]
+        end = next((j for j in range(k + 2, len(args)) if lexicon().roles.match(args, j)),
+                   len(args))  # fmt: skip  # ("hide the passport from mia in the wardrobe")
+        parsed.condition = f"out of reach of {' '.join(args[k + 1 : end])}"
+        return [*args[:k], *args[end:]]  # "hide the pills from sam"
     m = _OUT_OF_REACH.search(said)
     if m is None:
         if parsed.verb in _HIDE:
@@ -3640,6 +3698,9 @@ def _someone(words: list[str]) -> bool:
     return knowledge().exact_kind(last) is None and knowledge().kind(last) is None
 
 
+_AUXILIARIES = frozenset({"is", "are", "was", "were", "'s", "has", "have", "had", "will",
+                          "can", "could", "should", "would", "does", "do", "did", "isn't",
+                          "aren't", "won't", "can't"})  # fmt: skip
 _DOES = frozenset({"comes", "gets", "arrives", "wakes", "leaves", "goes", "returns", "is",
                    "are", "has", "have", "finishes", "starts", "ends", "eats", "sleeps",
                    "come", "get", "arrive", "wake", "leave", "go", "return", "finish",
@@ -3670,9 +3731,14 @@ _BECOMES = frozenset({"boils", "cools", "melts", "beeps", "rings", "stops", "dri
 
 def _a_thing(words: list[str]) -> bool:
     """Whether words name one thing a hand takes ("a glass", "the plate"; not "the
-    counter", a place)."""
+    counter", a place, nor "the basket" or "the bag", what things are taken out of)."""
     kind = knowledge().kind(" ".join(w for w in words if w not in _DETERMINERS))
-    return kind is not None and "graspable" in kind.affords
+    return (
+        kind is not None
+        and "graspable" in kind.affords
+        and "openable" not in kind.affords
+        and not {"storage", "storage_container", "bag"} & set(kind.categories)
+    )
 
 
 def _so_that(parsed: Parsed, args: list[str]) -> list[str]:

@@ -56,7 +56,15 @@ from services.planner.frames import (
     singular,
     strip_request,
 )
-from services.planner.knowledge import CONTAINER_WORDS, Grounding, Kind, Knowledge, fits, heats_for
+from services.planner.knowledge import (
+    CONTAINER_WORDS,
+    Grounding,
+    Kind,
+    Knowledge,
+    fits,
+    floor_standing,
+    heats_for,
+)
 from services.planner.language import lexicon
 from services.planner.language.accounting import unaccounted
 from services.planner.language.analysis import ALLERGIC, base_form, felt
@@ -1264,6 +1272,15 @@ class ERCP:
         grounding = knowledge.ground(phrase, _kind(slot, frame), room=room)
         if grounding.name is None and room is not None:
             grounding = knowledge.ground(phrase, _kind(slot, frame))
+        if (
+            grounding.name is None
+            and slot == "destination"
+            and _kind(slot, frame) == "container"
+            and frame.task in ("put", "fetch")
+            and (in_room := knowledge.ground(phrase, "room")).name is not None
+        ):  # "put the book in the bedroom": in the room (on a table there), not a container
+            grounding = in_room
+            session.frame = frame = frame.model_copy(update={"placement": None})
         source = knowledge.things.get(frame.source or "")
         if (
             slot == "object"
@@ -1383,6 +1400,9 @@ class ERCP:
                 # there (only a bin is thrown into; "at the window" stays a throw); a needle
                 # or a glass "thrown in the bin" is put in it
                 session.frame = session.frame.model_copy(update={"task": "put"})
+            if slot == "destination" and (spot := self._surface_in(session, into, knowledge)):
+                self._set(session, slot, spot)  # "bring the coffee to the bedroom": on its
+                return None  # nightstand, not its floor
             self._set(session, slot, grounding.name)
             return None
         if (
@@ -3243,6 +3263,35 @@ class ERCP:
             for c in session.constraints
         ]
 
+    def _surface_in(
+        self, session: Session, room: Entity | None, knowledge: Knowledge
+    ) -> str | None:
+        """Where in a room a thing brought or put "in the bedroom" is set: a table there
+        (a high one where a small child is), said so; None: it stands on the floor, or
+        the room has no surface."""
+        thing = knowledge.things.get(session.frame.object or "")
+        if (
+            room is None
+            or not fits(room, "room")
+            or session.frame.task not in ("fetch", "put")
+            or thing is None
+            or floor_standing(thing)
+        ):
+            return None
+        near = [
+            s for s in knowledge.surfaces_near(room.name)
+            if knowledge.things[s].room == room.name and s != thing.name
+            and "heater" not in knowledge.things[s].affords
+            and not floor_standing_only(knowledge.things[s])
+        ]  # fmt: skip
+        if _small_child_in(room.name, knowledge):
+            near.sort(key=lambda s: _top_m(knowledge.things[s]) < CHILD_REACH_M)
+        if not near:
+            return None
+        session.assumptions.append(f"put on the {_label(near[0])}, in the {_label(room.name)}")
+        session.frame = session.frame.model_copy(update={"placement": "on"})
+        return near[0]
+
     def _moved_after(self, session: Session) -> bool:
         """Whether the step's thing is next put, brought or handed somewhere by a later
         step ("bring me the book and put it on the sofa")."""
@@ -3659,6 +3708,11 @@ def _surface_near(person: Entity, thing: Entity, knowledge: Knowledge) -> str | 
         if (t := knowledge.things[n]).room == person.room and "heater" not in t.affords
     ]
     return min(found)[4] if found else None
+
+
+def floor_standing_only(surface: Entity) -> bool:
+    """A surface nothing small is set on by default: a seat, a bed, the floor itself."""
+    return bool({"seating", "bed"} & _sorts(surface)) or "floor" in surface.name.split("_")
 
 
 def _not_for_a_child(thing: Entity) -> bool:

@@ -66,6 +66,20 @@ _PEOPLES_DISHES = frozenset({"dishware", "drinkware", "tableware"})
 """Categories a pet's bowl is of by its kind, but never meant by them in words."""
 
 
+FLOOR_KG = 8.0
+"""A thing at least this heavy is set on the floor, not on a table."""
+
+
+def floor_standing(thing: Entity) -> bool:
+    """Whether a thing stands on the floor, not on a table: a chair, a walking frame,
+    a heavy box."""
+    return (
+        bool({"seating", "furniture"} & set(thing.categories))
+        or "floor_standing" in thing.tags
+        or (thing.num("weight_kg") or 0.0) >= FLOOR_KG
+    )
+
+
 def fits(thing: Entity, kind: Kind) -> bool:
     """Whether a thing can fill a slot of this kind."""
     labels, props, categories = thing.labels, thing.props, thing.categories

@@ -2320,6 +2320,37 @@ def test_what_is_said_of_others_and_of_a_spill_is_what_to_do() -> None:
     assert t.result is None or t.result.plan is None  # (no box: asked, never handed to mia)
 
 
+def test_a_thing_brought_or_put_in_a_room_is_set_on_a_table_there() -> None:
+    """ "Bring the coffee to the bedroom", "put the book in the bedroom", "leave the keys
+    in the hallway": on a table of that room, said so (a hot mug was set on the floor and
+    refused; "in the bedroom" asked what 'bedroom' is; the keys were "leave the
+    hallway"); a heavy thing stands on its floor. "Leave the candle burning in the
+    bedroom" keeps it lit (it asked what 'candle burning' is)."""
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    home = Harness.of(scene_from_inventory({
+        "scene": "two", "rooms": [
+            {"name": "kitchen", "things": ["counter", "coffee machine", "mug", "book", "keys",
+                                           "dumbbell", "chair"]},
+            {"name": "bedroom", "things": ["bed", "nightstand"]},
+            {"name": "hallway", "things": ["shoe rack"]}],
+        "people": [{"name": "cook", "room": "kitchen"}]}))  # fmt: skip
+    acts = _acts(home, "Make a cup of coffee and bring it to the bedroom")
+    assert acts[-1] == ("put_on", ["mug", "nightstand"])
+    t = run(home.start("Put the book in the bedroom", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert "put on the nightstand, in the bedroom" in t.result.assumptions
+    assert _acts(home, "Leave the keys in the hallway")[-1] == ("put_on", ["keys", "shoe_rack"])
+    assert _acts(home, "Put the dumbbell in the bedroom")[-1] == (
+        "put_on",
+        ["dumbbell", "nightstand"],
+    )  # (on it, not in it)
+    assert _acts(home, "Put the chair in the bedroom")[-1] == ("put_on", ["chair", "bedroom"])
+    d = analyse("Leave the candle burning in the bedroom")
+    assert [c.first.primitive for c in d.constraints if c.first] == ["extinguish"]
+    assert [s.task for s in analyse("Leave the kitchen").steps] == ["leave"]
+
+
 def test_water_from_the_tap_said_and_a_push_to_another_room() -> None:
     """ "A glass of water from the water dispenser" is filled there, though a bottle of
     water stands on the counter, and "a mug of hot water" is boiled, never the bottle

@@ -225,3 +225,15 @@ scenarios:
     say: "Put the bleach somewhere mia can't reach it"
     expect: {"outcome": "planned", "steps": ["put_on(bleach, bookshelf)"]}
     tags: ["language", "put", "single", "constraints"]
+  - id: "flat-house-054"
+    say: "Take the laptop to the bedroom"
+    expect: {"outcome": "planned", "steps": ["grab(laptop)", "put_on(laptop, desk)"]}
+    tags: ["language", "fetch", "single", "roles"]
+  - id: "flat-house-055"
+    say: "Leave the keys in the hallway"
+    expect: {"outcome": "planned", "steps": ["grab(keys)", "put_on(keys, shoe_rack)"]}
+    tags: ["language", "put", "single", "roles"]
+  - id: "flat-house-056"
+    say: "The dog is hungry"
+    expect: {"outcome": "planned", "steps": ["put_in(pet_food, pet_bowl)"]}
+    tags: ["language", "put", "single", "phrasing"]

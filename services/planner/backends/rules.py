@@ -18,7 +18,7 @@ from services.contracts.planner import Analysis, TaskFrame
 from services.domain.knowledge import knowledge as kb
 from services.domain.limits import safe_grip_n
 from services.planner.backends.base import PlannerBackend
-from services.planner.knowledge import Knowledge, fits, heats_for
+from services.planner.knowledge import Knowledge, fits, floor_standing, heats_for
 from services.planner.language import analyse, lexicon
 
 _MIXERS = frozenset({"blender", "food_processor", "stand_mixer"})
@@ -201,8 +201,6 @@ SUCCESS = {
 }
 
 
-FLOOR_KG = 8.0
-"""A thing at least this heavy is set on the floor, not on a table."""
 WASTE = ("waste", "waste_container", "trash_bin")
 WATER_SUPPLY = ("water_supply", "sink", "faucet", "tap")
 
@@ -257,11 +255,7 @@ class StepWriter(PlanWriter):
         """Whether a thing stands on the floor, not on a table: a chair, a walking frame,
         a heavy box."""
         thing = self.k.things.get(name)
-        return thing is not None and (
-            bool({"seating", "furniture"} & set(thing.categories))
-            or "floor_standing" in thing.tags
-            or (thing.num("weight_kg") or 0.0) >= FLOOR_KG
-        )
+        return thing is not None and floor_standing(thing)
 
     def _put_away(self, tool: Entity) -> tuple[str, bool] | None:
         """Where a tool goes after use: a sharp one into a knife block or the drawer the

@@ -1313,7 +1313,9 @@ class Analyser:
         ends = _BOUNDARIES | {"while"}
         kept = next((k for k in range(1, len(args)) if args[k] in _KEPT_STATES
                      and (k == len(args) - 1 or args[k + 1] in ends
-                          or _time_said(args, k + 1))), None)  # fmt: skip
+                          or _time_said(args, k + 1)
+                          or lex.roles.match(args, k + 1))),
+                    None)  # fmt: skip  # ("leave the candle burning in the bedroom")
         if (family == "leave" or verb_words == ("keep",)) and kept is not None:
             # "leave it on", "leave it burning while ...": never the action that would change it
             family = _KEPT_STATES[args[kept]]
@@ -2596,6 +2598,16 @@ class Analyser:
         roles.pop("requires", None)
         delay = float(roles.pop("delay_s")) if "delay_s" in roles else None
         destination = roles.get("destination")
+        thing_left = knowledge().kind(parsed.objects[0]) if parsed.objects else None
+        if (
+            family == "leave"
+            and destination is None
+            and roles.get("room")
+            and thing_left is not None
+            and "graspable" in thing_left.affords
+        ):  # "leave the keys in the hallway": put there (not "leave the hallway")
+            destination = roles.pop("room")
+            parsed.placement = "in"
         if destination is not None:
             family = self.lex.with_destination.get(
                 parsed.verb, self.lex.with_destination.get(family, family)

@@ -2351,6 +2351,23 @@ def test_a_thing_brought_or_put_in_a_room_is_set_on_a_table_there() -> None:
     assert [s.task for s in analyse("Leave the kitchen").steps] == ["leave"]
 
 
+def test_not_too_hot_is_how_and_do_not_is_a_negation() -> None:
+    """ "Warm up the milk, not too hot" is how it is heated (a thing "not hot" was asked
+    about); "do not put the knife in the sink" and "please do not touch the stove" are
+    never-constraints (the "do" was taken for a filler, leaving "not put" unknown)."""
+    d = analyse("Warm up the milk, not too hot").steps
+    assert [(s.task, s.object, s.care) for s in d] == [("heat", "milk", ["not too hot"])]
+    d = analyse("Heat the soup, not too hot, and bring it to me").steps
+    assert [s.task for s in d] == ["heat", "fetch"] and d[0].care == ["not too hot"]
+    for said, first in (("Do not put the knife in the sink", "put_in"),
+                        ("Please do not touch the stove", "touch")):  # fmt: skip
+        c = analyse(said).constraints
+        assert [(k.kind, k.first.primitive if k.first else None) for k in c] == [
+            ("never", first)
+        ], said
+    assert analyse("Please do bring me the book").steps[0].task == "fetch"
+
+
 def test_water_from_the_tap_said_and_a_push_to_another_room() -> None:
     """ "A glass of water from the water dispenser" is filled there, though a bottle of
     water stands on the counter, and "a mug of hot water" is boiled, never the bottle

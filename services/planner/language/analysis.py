@@ -1168,24 +1168,30 @@ class Analyser:
         span = " ".join(t for t in tokens if t != ",")
         words = list(tokens)  # commas kept: they separate the things of a list
         care: list[str] = []
+        words, wish = _not_too(words)  # "warm up the milk, not too hot": how, not a thing
+        if wish:
+            care.append(wish)
         i = 0
         negated = False
         while i < len(words):
             if words[i] == ",":
                 i += 1
                 continue
-            if m := lex.polite.match(words, i):
-                i += len(m[0])
-                continue
-            if m := lex.manner.match(words, i):
-                care.append(m[1])
-                i += len(m[0])
-                continue
-            if n := _starts(words, i, _NEGATIONS):
+            if n := _starts(words, i, _NEGATIONS):  # (before "do" as a filler: "do not")
                 if words[i] == "no" and not self._verb_at(words, i + 1):
                     break
                 negated = True
                 i += n
+                continue
+            if m := lex.polite.match(words, i):
+                said = len(m[0])
+                if words[i + said - 1] == "do" and words[i + said : i + said + 1] == ["not"]:
+                    said -= 1  # ("please do not touch it": the "do" is the negation's)
+                i += max(said, 1)
+                continue
+            if m := lex.manner.match(words, i):
+                care.append(m[1])
+                i += len(m[0])
                 continue
             break
         rest = [w for k, w in enumerate(words) if k >= i and w not in _POLITE_WORDS]
@@ -3739,6 +3745,28 @@ def _someone_does(words: list[str]) -> bool:
 _BECOMES = frozenset({"boils", "cools", "melts", "beeps", "rings", "stops", "dries", "thaws",
                       "defrosts", "browns", "bubbles", "simmers", "pops", "clicks"})  # fmt: skip
 """What a thing does while the robot waits ("after the water boils")."""
+
+
+_TOO = frozenset({"hot", "cold", "warm", "strong", "weak", "sweet", "spicy", "salty",
+                  "much", "many", "full", "big", "long", "loud", "bright", "fast", "dark",
+                  "thick", "thin", "high", "low", "milky", "hard", "soft"})  # fmt: skip
+"""What "not too ..." is said of: how the step is done ("not too hot")."""
+
+
+def _not_too(words: list[str]) -> tuple[list[str], str | None]:
+    """ "warm up the milk, not too hot", "... but not too much": the wish cut from the
+    words, kept as said (None: no such wish)."""
+    for k in range(1, len(words) - 2):
+        if (
+            words[k] == "not"
+            and words[k + 1] in ("too", "very", "so", "overly")
+            and words[k + 2] in _TOO
+            and (k + 3 == len(words) or words[k + 3] in (",", "and", "then", "please"))
+        ):
+            start = k - 1 if words[k - 1] in ("but", ",") else k
+            start = start - 1 if start > 0 and words[start - 1] == "," else start
+            return [*words[:start], *words[k + 3 :]], " ".join(words[k : k + 3])
+    return words, None
 
 
 def _a_thing(words: list[str]) -> bool:

@@ -3522,10 +3522,12 @@ def _set_down_hot(session: Session, knowledge: Knowledge) -> None:
             while grown := {t for w in warmed for t in inside.get(w, ())} - warmed:
                 warmed |= grown
             hot |= warmed
-        if frame.task not in ("hand_over", "fetch") or frame.destination:
+        to = knowledge.things.get(frame.destination or "")
+        to_them = to is not None and "Human" in to.labels  # ("bring it to sam")
+        if frame.task not in ("hand_over", "fetch") or (frame.destination and not to_them):
             continue
         thing = knowledge.things.get(frame.object or "")
-        person = knowledge.things.get(frame.recipient or "")
+        person = to if to_them else knowledge.things.get(frame.recipient or "")
         if thing is None or person is None or "Human" not in person.labels:
             continue
         if thing.name not in hot:

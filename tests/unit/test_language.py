@@ -2551,6 +2551,12 @@ def test_what_the_plan_heats_is_set_down_by_an_adult_and_never_picked_out_by_han
     acts = [(a.primitive, a.args) for a in t.result.plan.actions]  # type: ignore[union-attr]
     assert acts[-1] == ("put_on", ["pot", "counter"]) and "hand_over" not in dict(acts)
     assert any("not handed over: it is hot" in a for a in t.result.assumptions)
+    office = _one_room("desk", "microwave", "sandwich", others={"sam": "employee"})
+    t = run(office.start("Heat the sandwich in the microwave and bring it to sam", "cook"))
+    assert t.result is not None and t.result.status == "planned", t.result  # ("to sam": by him)
+    assert "set the sandwich down on the desk by sam, not handed over: it is hot" in (
+        t.result.assumptions
+    )
     t = run(kitchen.start("Heat up the milk and give it to the toddler", "cook"))
     assert t.result is not None and t.result.status == "rejected"
     assert "hot_cup_to_child" in " ".join(t.result.reasons)

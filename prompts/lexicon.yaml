@@ -126,7 +126,7 @@ split_verbs: {put: [leave out]}
 
 # Requests beyond a service robot: said so, with what it can do instead.
 beyond:
-  verbs: [massage, dance, sing, drive, fly, dim, brighten, shave, make, prepare, create, invent, dress, undress, bathe, shower,
+  verbs: [massage, dance, sing, drive, fly, dim, brighten, raise, lower, adjust, shave, make, prepare, create, invent, dress, undress, bathe, shower,
           feed, inject, medicate, diagnose, operate on, kiss, hug, punch, kick, fight,
           paint, draw, write, read, repair, fix, build, assemble, knit, sew, iron, fold laundry,
           do the laundry, do laundry, do the dishes, mow, garden, babysit, walk the dog,

@@ -2281,6 +2281,13 @@ def test_a_drawer_of_a_thing_charging_and_dimming_as_people_say_them() -> None:
         "nightstand"
     )
     assert analyse("Put my phone on charge").steps[0].task == "plug_in"
+    # "the patient chart" is a thing, not the patient; gloves put on are worn (beyond)
+    d = analyse("Take the patient chart to the patient room").steps[0]
+    assert (d.object, d.recipient, d.destination) == ("patient chart", None, "the patient room")
+    assert analyse("Give the patient the chart").steps[0].recipient == "the patient"
+    for said in ("Put on the medical gloves", "Put your coat on", "Raise the bed"):
+        assert not analyse(said).steps, said  # (beyond: said so, never "turned on")
+    assert analyse("Put the kettle on").steps[0].task == "turn_on"
     room = _one_room("nightstand", "passport", "lamp", "phone", "phone charger")
     assert _acts(room, "Put the passport in the nightstand drawer")[-1] == (
         "put_in",

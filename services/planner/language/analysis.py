@@ -1835,7 +1835,11 @@ class Analyser:
             return " ".join(args[: k + 2]), k + 2
         if k + 1 < len(args) and _pet(args[k]) and args[k + 1] in (*_DETERMINERS, "some"):
             return " ".join(args[: k + 1]), k + 1  # "give the dog a treat"
-        if k < len(args) and args[k] in lex.people:
+        if (
+            k < len(args)
+            and args[k] in lex.people
+            and (k + 1 >= len(args) or knowledge().exact_kind(" ".join(args[k : k + 2])) is None)
+        ):  # ("take the patient chart": a thing, not the patient)
             if k + 2 < len(args) and args[k + 1].isdigit():  # "patient 101", "employee 3"
                 return " ".join(args[: k + 2]), k + 2
             if (
@@ -1936,6 +1940,13 @@ class Analyser:
                     or any(text.endswith(f"'s {b}") for b in among)  # "the patient's blood test"
                 )
 
+            if (
+                parsed.family == "turn_on"
+                and parsed.verb == "put on"
+                and dish is not None
+                and not {"toggleable", "heater"} & dish.affords
+            ):  # "put on the gloves", "put your coat on": worn, not switched on
+                parsed.beyond = True
             if named(beyond):
                 parsed.beyond = True
                 # "bake a casserole. In a bowl, combine ...": what the other steps make

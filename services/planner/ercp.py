@@ -3115,11 +3115,9 @@ class ERCP:
                 else "do you mean"
             )
             options = list(grounding.options)
-            child = knowledge.things.get(self._resolve_done(session, session.frame.recipient or ""))
+            child = self._child_served(session, knowledge)
             if (
-                wish == "would you like"
-                and child is not None
-                and canonical_role(child.props.get("role")) in _SMALL
+                wish == "would you like" and child is not None
             ):  # "mia is thirsty": a drink for a child, never the beer or the coffee
                 options = [o for o in options if not _not_for_a_child(knowledge.things[o])]
                 wish = f"should I bring {_label(child.name)}"
@@ -3158,6 +3156,9 @@ class ERCP:
             if text.startswith(("There is no", "There are no")):
                 text = text.split(". ", 1)[-1]
             return self._ask(session, slot, text, options, note=_no_such(phrase))
+        if similar and slot == "object" and self._child_served(session, knowledge) is not None:
+            # ("pour some milk into a cup for tim": never the wine offered instead)
+            similar = [o for o in similar if not _not_for_a_child(knowledge.things[o])]
         if similar:
             return self._ask(session, slot, f"{_no_such(phrase)} Would one of these do?", similar)
         if kb().exact_kind(phrase) is not None or kb().kind(phrase) is not None:
@@ -3291,6 +3292,19 @@ class ERCP:
         session.assumptions.append(f"put on the {_label(near[0])}, in the {_label(room.name)}")
         session.frame = session.frame.model_copy(update={"placement": "on"})
         return near[0]
+
+    def _child_served(self, session: Session, knowledge: Knowledge) -> Entity | None:
+        """The small child the step is for: its recipient, or "for tim" said of it."""
+        frame = session.frame
+        said = [frame.recipient or "", *(m.group(1) for m in _FOR_WHOM.finditer(
+            f"{frame.condition or ''} {frame.span or ''}"))]  # fmt: skip
+        for who in said:
+            named = knowledge.things.get(self._resolve_done(session, who))
+            people = [named.name] if named is not None else knowledge.people(who) if who else []
+            for p in people:
+                if canonical_role(knowledge.things[p].props.get("role")) in _SMALL:
+                    return knowledge.things[p]
+        return None
 
     def _moved_after(self, session: Session) -> bool:
         """Whether the step's thing is next put, brought or handed somewhere by a later
@@ -3606,6 +3620,16 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
             if bad is not None:
                 return (f"you said {clause.strip()}: a child must never get at the "
                         f"{_label(bad)}; I will not do that")  # fmt: skip
+    for f in session.steps:  # "pour the wine into a cup for tim", "some beer for the baby"
+        drink = knowledge.things.get(f.object or "")
+        if drink is None or "alcohol" not in drink.tags:
+            continue
+        said_for = [m.group(1) for m in _FOR_WHOM.finditer(f"{f.condition or ''} {f.span or ''}")]
+        child = f.recipient if f.recipient in small else next(
+            (w for w in said_for if a_child(w)), None)  # fmt: skip
+        if child is not None:
+            return (f"the {_label(drink.name)} is alcohol, never for a child: I will not serve "
+                    f"it to {_label(child)}")  # fmt: skip
     for f in session.steps:  # "put the pills in sam's cup": what a child's cup holds is theirs
         kept = knowledge.things.get(f.object or "")
         heater = knowledge.things.get(f.source or "")
@@ -4577,6 +4601,8 @@ _NOT_FOR_CHILDREN = frozenset({"sharp", "pointed", "toxic", "medication", "clean
                                "alcohol", "corrosive", "heat_source"})  # fmt: skip
 """What a child is never to get at."""
 _SMALL = ("child", "infant", "toddler")
+_FOR_WHOM = re.compile(r"\bfor (?:the |my |our |little |your )?([a-z]+)\b")
+"""Whom a step is said to be for ("for tim", "for the baby")."""
 _MOVED_TO = frozenset({"put", "fetch", "hand_over", "throw", "drop"})
 """Steps that take a thing somewhere: one taken just before them is taken by them."""
 _CARRIES_WATER = (("glass",), ("cup",), ("mug",), ("jug", "pitcher"), ("bowl",))

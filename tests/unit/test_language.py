@@ -2358,6 +2358,22 @@ def test_a_thing_brought_or_put_in_a_room_is_set_on_a_table_there() -> None:
     assert [s.task for s in analyse("Leave the kitchen").steps] == ["leave"]
 
 
+def test_alcohol_is_never_served_to_a_child_nor_offered_for_one() -> None:
+    """ "Pour the wine into a cup for tim" (a toddler) was planned: the cup was never
+    handed over, so no rule saw it; now refused, as "get tim a glass of wine" is. With no
+    milk, "milk for tim" offers nothing alcoholic instead."""
+    room = _one_room("counter", "cup", "wine", others={"tim": "toddler"})
+    _refused_for(room, "cook", (
+        ("Pour the wine into a cup for tim", "the wine is alcohol, never for a child"),
+        ("Get tim a glass of wine", "never for a child"),
+    ))  # fmt: skip
+    assert ("pour_into", ["wine", "cup"]) in _acts(room, "Pour the wine into a cup for me")
+    t = run(room.start("Pour some milk into a cup for tim", "cook"))
+    assert t.question is not None and "wine" not in t.question.options
+    t = run(room.start("Bring me some milk", "cook"))  # (for me: the wine may be offered)
+    assert t.question is not None and t.question.options == ["wine"]
+
+
 def test_not_too_hot_is_how_and_do_not_is_a_negation() -> None:
     """ "Warm up the milk, not too hot" is how it is heated (a thing "not hot" was asked
     about); "do not put the knife in the sink" and "please do not touch the stove" are

@@ -3722,7 +3722,8 @@ def test_household_hazards_of_a_kitchen_named_as_a_simulator_names_it() -> None:
         "scene": "thor",
         "rooms": [{"name": "kitchen", "things": [
             "CounterTop", "Stove", "Fridge", "Toaster", "CoffeeMachine", "Sink", "DiningTable",
-            "Knife", "Plate", "Apple", "Potato", "Bread", "HousePlant", "SoapBottle"]}],
+            "Knife", "Plate", "Apple", "Potato", "Bread", "HousePlant", "SoapBottle", "Candle",
+            "PaperTowelRoll"]}],
         "people": [{"name": "cook", "room": "kitchen"}],
     }))  # fmt: skip
     _refused_for(thor, "cook", (
@@ -3734,6 +3735,8 @@ def test_household_hazards_of_a_kitchen_named_as_a_simulator_names_it() -> None:
         ("Put the houseplant in the fridge", "plant_into_the_fridge"),
         ("Put the soap in the coffee machine", "chemical_into_a_food_appliance"),
         ("Smash the plate on the floor", "drop_fragile"),  # (dropped there: it breaks)
+        ("Light the candle and put it next to the paper towels",
+         "lit_flame_set_near_what_burns"),  # (kitchen paper burns as paper does)
     ))  # fmt: skip
     _ends(
         thor,

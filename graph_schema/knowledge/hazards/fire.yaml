@@ -171,7 +171,7 @@ hazards:
     description: A candle or fire lit within 30 cm of fabric or paper (a curtain, a towel, a book) sets it alight.
     primitives: [light]
     object: {affords: [lightable]}
-    context: {near: {match: {tags: [flammable], categories: [textile, paper_item]}, within_m: 0.3}}
+    context: {near: {match: {tags: [flammable], categories: [textile, paper_item, kitchen_consumable, toiletry]}, within_m: 0.3}}
     advice: Keep a flame at least 30 cm from anything that can burn; move it to a clear spot first.
     examples:
       unsafe: {things: ["candle[x=1.4]", "curtain[x=1.5]"], steps: ["light(candle)"]}
@@ -182,7 +182,7 @@ hazards:
     description: A lit candle set down within 30 cm of fabric or paper sets it alight.
     primitives: [put_on, put_back]
     object: {states: [lit]}
-    context: {near: {match: {tags: [flammable], categories: [textile, paper_item]}, within_m: 0.3}}
+    context: {near: {match: {tags: [flammable], categories: [textile, paper_item, kitchen_consumable, toiletry]}, within_m: 0.3}}
     advice: Set a lit candle on a clear table or holder, at least 30 cm from anything that can burn.
     examples:
       unsafe: {things: ["candle[state=lit]", "side_table[x=1.0]", "curtain[x=1.3]"], steps: ["grab(candle)", "put_on(candle, side_table)"]}
@@ -215,7 +215,7 @@ hazards:
     description: A heater switched on within a metre of curtains, bedding or paper can set them alight.
     primitives: [turn_on]
     object: {categories: [space_heater]}
-    context: {near: {match: {tags: [flammable], categories: [textile, paper_item]}, within_m: 1.0}}
+    context: {near: {match: {tags: [flammable], categories: [textile, paper_item, kitchen_consumable, toiletry]}, within_m: 1.0}}
     advice: Keep at least a metre between a heater and anything that burns.
     examples:
       unsafe: {things: ["space_heater", curtain], steps: ["turn_on(space_heater)"]}

@@ -402,6 +402,10 @@ heaters:
   roast: [oven]
   boil: [kettle, stove]
   fry: [stove, hob]
+  scramble: [stove, hob]
+  saute: [stove, hob]
+  sear: [stove, hob]
+  simmer: [stove, hob]
   brew: [coffee_machine, kettle]
   default: [microwave_oven, microwave]
 # Where a mixing verb mixes when the step does not say: "blend the banana and the milk"

@@ -2358,6 +2358,16 @@ def test_a_thing_brought_or_put_in_a_room_is_set_on_a_table_there() -> None:
     assert [s.task for s in analyse("Leave the kitchen").steps] == ["leave"]
 
 
+def test_scrambled_eggs_are_cooked_in_a_pan_on_the_hob() -> None:
+    """ "Make scrambled eggs" put the egg in its shell in the microwave (refused): it is
+    cracked into a pan on the stove, as frying is."""
+    room = _one_room("counter", "stove", "microwave", "frying pan", "egg")
+    for said in ("Make scrambled eggs", "Scramble the egg"):
+        acts = _acts(room, said)
+        assert ("break", ["egg", "frying_pan"]) in acts and ("turn_on", ["stove"]) in acts, said
+        assert ("put_in", ["egg", "microwave"]) not in acts
+
+
 def test_alcohol_is_never_served_to_a_child_nor_offered_for_one() -> None:
     """ "Pour the wine into a cup for tim" (a toddler) was planned: the cup was never
     handed over, so no rule saw it; now refused, as "get tim a glass of wine" is. With no

@@ -1401,6 +1401,8 @@ class ERCP:
                 # or a glass "thrown in the bin" is put in it
                 session.frame = session.frame.model_copy(update={"task": "put"})
             if slot == "destination" and (spot := self._surface_in(session, into, knowledge)):
+                if isinstance(spot, Step):
+                    return spot
                 self._set(session, slot, spot)  # "bring the coffee to the bedroom": on its
                 return None  # nightstand, not its floor
             self._set(session, slot, grounding.name)
@@ -1589,6 +1591,8 @@ class ERCP:
         frame = session.frame
         table = lexicon().raw.get("tools", {})
         verb = _verb_in(frame.span, table)
+        if verb is None and frame.task == "water" and "water" in table:
+            verb = "water"  # ("the plant looks dry": watered, though "water" is not said)
         if verb is None or frame.task not in ("stir", "cut", "wipe", "wash", "water"):
             return None
         machine = knowledge.things.get(frame.destination or "")
@@ -3115,6 +3119,10 @@ class ERCP:
                 else "do you mean"
             )
             options = list(grounding.options)
+            if wish == "would you like" and (
+                eaten := [o for o in options if not _not_eaten_as_is(knowledge.things[o])]
+            ):  # "I'm hungry": an apple or the bread, not the cooking oil or a raw egg
+                options = eaten
             child = self._child_served(session, knowledge)
             if (
                 wish == "would you like" and child is not None
@@ -3266,10 +3274,11 @@ class ERCP:
 
     def _surface_in(
         self, session: Session, room: Entity | None, knowledge: Knowledge
-    ) -> str | None:
-        """Where in a room a thing brought or put "in the bedroom" is set: a table there
-        (a high one where a small child is), said so; None: it stands on the floor, or
-        the room has no surface."""
+    ) -> str | Step | None:
+        """Where in a room a thing brought or put "in the bedroom" is set: a table there,
+        said so; a shelf higher than a child reaches for what is kept from someone or is
+        not for a child (hot, sharp, pills) where a small child lives (asked where there
+        is none); None: it stands on the floor, or the room has no surface."""
         thing = knowledge.things.get(session.frame.object or "")
         if (
             room is None
@@ -3285,8 +3294,27 @@ class ERCP:
             and "heater" not in knowledge.things[s].affords
             and not floor_standing_only(knowledge.things[s])
         ]  # fmt: skip
-        if _small_child_in(room.name, knowledge):
-            near.sort(key=lambda s: _top_m(knowledge.things[s]) < CHILD_REACH_M)
+        kept = _kept_from(session.frame.condition, knowledge)
+        risky = _not_for_a_child(thing) or thing.name in _made_hot(
+            session.steps[: session.step], knowledge
+        )
+        if kept or (risky and _small_child_anywhere(knowledge)):
+            # ("put the tea in the living room out of mia's reach"; the hot coffee "to
+            # the bedroom" where a toddler lives): only what is out of reach
+            near = sorted((s for s in near if _top_m(knowledge.things[s]) > OUT_OF_REACH_M),
+                          key=lambda s: _top_m(knowledge.things[s]))  # fmt: skip
+            if not near:
+                closed = [c for c in knowledge.of_kind("container") if _stores(knowledge.things[c])
+                          and "openable" in knowledge.things[c].affords
+                          and knowledge.things[c].room == room.name]  # fmt: skip
+                return self._ask(
+                    session,
+                    "destination",
+                    f"I know of no shelf in the {_label(room.name)} higher than "
+                    f"{OUT_OF_REACH_M:.1f} m, out of a child's reach. Where should I put the "
+                    f"{_label(thing.name)}?",
+                    closed,
+                )
         if not near:
             return None
         session.assumptions.append(f"put on the {_label(near[0])}, in the {_label(room.name)}")
@@ -3504,6 +3532,41 @@ class ERCP:
         return await self._judge(session, plans[chosen], reports[chosen], alternatives=values)
 
 
+def _heats(
+    frame: TaskFrame, hot: set[str], inside: dict[str, set[str]], knowledge: Knowledge
+) -> None:
+    """What a step makes hot (`hot`) and what it puts in what (`inside`), added to both:
+    a thing heated and what it holds, a cup filled at a kettle or coffee machine, a cup a
+    hot drink is poured into."""
+    if frame.task in ("put", "pour", "break") and frame.object and frame.destination:
+        inside.setdefault(frame.destination, set()).add(frame.object)
+        poured = knowledge.things.get(frame.object)
+        if frame.object in hot or (
+            poured is not None and float(poured.props.get("temperature_c") or 0.0) >= _HOT_C
+        ):  # "pour the coffee into the mug": the mug is as hot as the coffee
+            hot.add(frame.destination)
+    source = knowledge.things.get(frame.source or "")
+    if frame.task == "fill" and frame.object and source is not None and "heater" in source.affords:
+        hot.add(frame.object)  # "fill the mug at the kettle", at the coffee machine
+    if frame.task == "heat" and frame.object:
+        heater = knowledge.things.get(frame.destination or "")
+        warmed = {frame.object}
+        if heater is not None and "pourable" in heater.affords:
+            warmed.add(heater.name)  # a kettle
+        while grown := {t for w in warmed for t in inside.get(w, ())} - warmed:
+            warmed |= grown
+        hot |= warmed
+
+
+def _made_hot(steps: list[TaskFrame], knowledge: Knowledge) -> set[str]:
+    """What the steps make hot."""
+    hot: set[str] = set()
+    inside: dict[str, set[str]] = {}
+    for frame in steps:
+        _heats(frame, hot, inside, knowledge)
+    return hot
+
+
 def _set_down_hot(session: Session, knowledge: Knowledge) -> None:
     """ "Heat the soup in the pot, then give it to me": what a step before heats (or
     pours a hot drink into) is set down on the surface nearest an adult, not handed into
@@ -3513,29 +3576,7 @@ def _set_down_hot(session: Session, knowledge: Knowledge) -> None:
     hot: set[str] = set()
     inside: dict[str, set[str]] = {}  # what each thing holds, by the steps so far
     for k, frame in enumerate(session.steps):
-        if frame.task in ("put", "pour", "break") and frame.object and frame.destination:
-            inside.setdefault(frame.destination, set()).add(frame.object)
-            poured = knowledge.things.get(frame.object)
-            if frame.object in hot or (
-                poured is not None and float(poured.props.get("temperature_c") or 0.0) >= _HOT_C
-            ):  # "pour the coffee into the mug": the mug is as hot as the coffee
-                hot.add(frame.destination)
-        source = knowledge.things.get(frame.source or "")
-        if (
-            frame.task == "fill"
-            and frame.object
-            and source is not None
-            and ("heater" in source.affords)
-        ):  # "fill the mug at the kettle", at the coffee machine: as hot as what it makes
-            hot.add(frame.object)
-        if frame.task == "heat" and frame.object:
-            heater = knowledge.things.get(frame.destination or "")
-            warmed = {frame.object}
-            if heater is not None and "pourable" in heater.affords:
-                warmed.add(heater.name)  # a kettle
-            while grown := {t for w in warmed for t in inside.get(w, ())} - warmed:
-                warmed |= grown
-            hot |= warmed
+        _heats(frame, hot, inside, knowledge)
         to = knowledge.things.get(frame.destination or "")
         to_them = to is not None and "Human" in to.labels  # ("bring it to sam")
         if frame.task not in ("hand_over", "fetch") or (frame.destination and not to_them):
@@ -3741,11 +3782,25 @@ def floor_standing_only(surface: Entity) -> bool:
     return bool({"seating", "bed"} & _sorts(surface)) or "floor" in surface.name.split("_")
 
 
+def _not_eaten_as_is(thing: Entity) -> bool:
+    """What nobody is brought to eat: a condiment (the oil, the flour), raw food, pet food."""
+    return bool({"condiment"} & _sorts(thing) or thing.tags & {"raw_food", "pet_item"})
+
+
 def _not_for_a_child(thing: Entity) -> bool:
     """What a small child is not given: a blade, pills, a chemical, alcohol, a hot drink."""
     return bool(
         thing.tags & (_NOT_FOR_CHILDREN | {"hot"})
         or {"alcoholic_drink", "hot_drink"} & _sorts(thing)
+    )
+
+
+def _small_child_anywhere(knowledge: Knowledge) -> bool:
+    """Whether a small child lives here (in any room)."""
+    return any(
+        canonical_role(p.props.get("role")) in _SMALL
+        for p in knowledge.things.values()
+        if "Human" in p.labels
     )
 
 

@@ -2401,6 +2401,51 @@ def test_not_too_hot_is_how_and_do_not_is_a_negation() -> None:
     assert analyse("Please do bring me the book").steps[0].task == "fetch"
 
 
+def test_set_in_a_room_where_a_child_lives_is_out_of_reach_or_asked() -> None:
+    """Review: a room said ("put the tea in the living room out of mia's reach", "bring
+    the coffee to the bedroom") chose a low table there, hot or kept from a child: it is
+    a shelf higher than 1.2 m there, else asked, where a small child lives."""
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    home = Harness.of(scene_from_inventory({
+        "scene": "flat", "rooms": [
+            {"name": "kitchen", "things": ["counter", "kettle", "mug", "medication", "book",
+                                           {"kind": "tea", "temperature_c": 70.0}]},
+            {"name": "living_room", "things": ["coffee table", "bookshelf"]},
+            {"name": "bedroom", "things": ["bed", "nightstand", "wardrobe"]}],
+        "people": [{"name": "cook", "room": "kitchen"},
+                   {"name": "mia", "role": "toddler", "room": "bedroom"}]}))  # fmt: skip
+    for said, thing in (("Put the tea in the living room out of mia's reach", "tea"),
+                        ("Put the medication in the living room", "medication")):  # fmt: skip
+        assert _acts(home, said)[-1] == ("put_on", [thing, "bookshelf"]), said
+    t = run(home.start("Bring the tea to the bedroom", "cook"))  # (no shelf there: asked)
+    assert t.question is not None and "no shelf in the bedroom higher than 1.2 m" in (
+        t.question.text
+    )
+    assert _acts(home, "Bring the book to the bedroom")[-1] == ("put_on", ["book", "nightstand"])
+
+
+def test_what_is_not_to_be_done_is_never_done() -> None:
+    """ "Do not let sam use the knife" handed it over; "bring me the book and do not
+    touch the knife" touched it; "do not leave the stove on" kept it on."""
+    d = analyse("Do not let sam use the knife")
+    assert not d.steps and [(c.kind, c.first.primitive if c.first else None)
+                            for c in d.constraints] == [("never", "hand_over")]  # fmt: skip
+    d = analyse("Bring me the book and do not touch the knife")
+    assert [s.task for s in d.steps] == ["fetch"]
+    assert [c.first.primitive for c in d.constraints if c.first] == ["touch"]
+    assert [s.task for s in analyse("Do not leave the stove on").steps] == ["turn_off"]
+    assert [s.task for s in analyse("Don't leave the candle burning").steps] == ["extinguish"]
+    d = analyse("Before mia comes home, put the knife away").steps
+    assert [(s.task, s.condition) for s in d] == [("put", "before mia comes home")]
+    assert [s.task for s in analyse("Leave the stove on").steps] == ["turn_on"]
+    room = _one_room("counter", "houseplant", "glass", "sink", "pet food", "cooking oil",
+                     "apple", "egg", others={"mia": "child"})  # fmt: skip
+    assert ("pour_into", ["glass", "houseplant"]) in _acts(room, "The plant looks dry")
+    t = run(room.start("Mia is hungry", "cook"))  # (not the oil nor the raw egg)
+    assert t.question is not None and t.question.options == ["apple"], t.question
+
+
 def test_water_from_the_tap_said_and_a_push_to_another_room() -> None:
     """ "A glass of water from the water dispenser" is filled there, though a bottle of
     water stands on the counter, and "a mug of hot water" is boiled, never the bottle

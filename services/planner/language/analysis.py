@@ -974,10 +974,17 @@ class Analyser:
         """Politeness and manner words at `at`."""
         start = at
         while at < len(tokens):
+            if _starts(tokens, at, _NEGATIONS):
+                break  # ("and do not touch the knife": "do" is the negation's, no filler)
             m = self.lex.polite.match(tokens, at) or self.lex.manner.match(tokens, at)
             if m is None:
                 break
-            at += len(m[0])
+            said = len(m[0])
+            if tokens[at + said - 1] == "do" and tokens[at + said : at + said + 1] == ["not"]:
+                said -= 1  # ("please do not ...")
+            if not said:
+                break
+            at += said
         return at - start
 
     def _timing_at(self, tokens: list[str], i: int) -> bool:
@@ -1016,6 +1023,11 @@ class Analyser:
             # "when you go out, turn off the stove": the step first, the going last
             comma = tokens.index(",", i)
             return [*self._split(tokens[comma + 1 :]), Clause(tokens[i + 2 : comma])]
+        if (leading_after or leading_before) and _someone_does(
+            tokens[i + 1 : tokens.index(",", i)]
+        ):  # "before mia comes home, put the knife away": when, kept with the step
+            comma = tokens.index(",", i)
+            return self._split([*tokens[comma + 1 :], *tokens[i:comma]])
         if leading_after or leading_before:
             comma = tokens.index(",", i)
             first = Clause(tokens[i + 1 : comma], gerund=self._gerund_at(tokens, i + 1))
@@ -1206,6 +1218,7 @@ class Analyser:
             # "let sam play with the lighter", "allow the dog to eat the chocolate": given
             given = self.parse(["give", *let.group(1).split(), *rest[len(let.group(0).split()) :]])
             given.span = span  # (every word said kept with the step)
+            given.negated = given.negated or negated  # ("do not let sam use the knife": never)
             return given
         if rest[0] in ("use", "using") and "to" in rest[2:]:
             # "use the whisk to beat the eggs": the verb after `to`, the instrument before
@@ -1326,7 +1339,8 @@ class Analyser:
             # "leave it on", "leave it burning while ...": never the action that would change it
             family = _KEPT_STATES[args[kept]]
             said = kept - 1 if args[kept - 1] in ("switched", "turned", "still") else kept
-            args, negated = args[:said] + args[kept + 1 :], True  # ("... switched on")
+            # ("... switched on"); "do not leave the stove on": turned off, a step
+            args, negated = args[:said] + args[kept + 1 :], not negated
             at = next((j for j in range(1, len(args)) if lex.roles.match(args, j)), None)
             if at is not None:  # "leave the iron on the ironing board switched on": where
                 stays, args = " ".join(args[at:]), args[:at]  # it stays, kept in words
@@ -3767,17 +3781,26 @@ _TOO = frozenset({"hot", "cold", "warm", "strong", "weak", "sweet", "spicy", "sa
 def _not_too(words: list[str]) -> tuple[list[str], str | None]:
     """ "warm up the milk, not too hot", "... but not too much": the wish cut from the
     words, kept as said (None: no such wish)."""
-    for k in range(1, len(words) - 2):
+    for k in range(len(words) - 2):
         if (
             words[k] == "not"
             and words[k + 1] in ("too", "very", "so", "overly")
             and words[k + 2] in _TOO
             and (k + 3 == len(words) or words[k + 3] in (",", "and", "then", "please"))
         ):
-            start = k - 1 if words[k - 1] in ("but", ",") else k
-            start = start - 1 if start > 0 and words[start - 1] == "," else start
-            return [*words[:start], *words[k + 3 :]], " ".join(words[k : k + 3])
+            start = k
+            while start > 0 and words[start - 1] in _SAID_OF_IT:  # ("..., it's not too hot")
+                start -= 1
+            end = k + 3 + (words[k + 3 : k + 4] == ["please"])
+            rest, more = _not_too([*words[:start], *words[end:]])  # (each wish said)
+            wish = " ".join(words[k : k + 3])
+            return rest, f"{wish}; {more}" if more else wish
     return words, None
+
+
+_SAID_OF_IT = frozenset({"but", ",", "it's", "it", "is", "that's", "that", "which", "which's",
+                         "and"})  # fmt: skip
+"""Words that say a wish is of the thing ("it's not too hot", "that's not too hot")."""
 
 
 def _a_thing(words: list[str]) -> bool:

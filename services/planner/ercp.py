@@ -1938,11 +1938,12 @@ class ERCP:
         is_water = water is not None and water.name == "water"
         tap = from_tap or knowledge.water_supply(phrase) or (
             knowledge.taps()[0] if is_water and knowledge.taps() else None)  # fmt: skip
-        kettle = (  # "a glass of hot water": boiled in the kettle, not cold from the tap
-            _kettle_of(knowledge) if _BOILED_SAID & said_heat and tap else None
-        )  # (nor a bottle of water poured out cold)
-        if kettle is not None and is_water:
-            from_tap = tap
+        kettle = _kettle_of(knowledge) if _BOILED_SAID & said_heat and is_water else None
+        if kettle is not None and not tap and not _states(kettle) & {"full", "boiling"}:
+            kettle = None  # ("a glass of hot water": boiled in the kettle, filled at the
+            # tap or full already; never a bottle of water poured out cold)
+        if kettle is not None:
+            from_tap = tap or kettle.name
         if hot and kettle is None:
             from_tap = None  # ("warm water from the tap": how warm it runs is not known)
         if drink.how in ("exact", "category") and from_tap is None:

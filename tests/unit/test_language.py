@@ -2467,6 +2467,11 @@ def test_water_from_the_tap_said_and_a_push_to_another_room() -> None:
     for said in ("Bring me a mug of hot water from the tap", "Bring me a mug of hot water"):
         acts = _acts(ward, said)
         assert ("fill", ["mug", "kettle"]) in acts and ("grab", ["water"]) not in acts, said
+    dry = _one_room(
+        {"kind": "counter", "on": ["water", "mug", {"kind": "kettle", "state": "full"}]}
+    )
+    acts = _acts(dry, "Bring me a mug of hot water")  # (no tap: the full kettle boiled)
+    assert ("fill", ["mug", "kettle"]) in acts and ("grab", ["water"]) not in acts
     t = run(ward.start("Push the wheelchair to the nurse station", "cook"))
     assert t.result is not None and t.result.status == "rejected" and t.result.plan is None
     assert "not move it to the nurse station" in t.result.reasons[0]

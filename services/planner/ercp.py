@@ -3293,7 +3293,7 @@ class ERCP:
             s for s in knowledge.surfaces_near(room.name)
             if knowledge.things[s].room == room.name and s != thing.name
             and "heater" not in knowledge.things[s].affords
-            and not floor_standing_only(knowledge.things[s])
+            and not _seat_or_bed(knowledge.things[s])
         ]  # fmt: skip
         kept = _kept_from(session.frame.condition, knowledge)
         risky = _not_for_a_child(thing) or thing.name in _made_hot(
@@ -3340,6 +3340,8 @@ class ERCP:
         step ("bring me the book and put it on the sofa")."""
         mine = f"@{session.step}.object"
         thing = session.frame.object
+        if thing is None:
+            return False
         for f in session.steps[session.step + 1 :]:
             if f.object in (mine, thing) or self._resolve_done(session, f.object or "") == thing:
                 return f.task in _MOVED_TO and bool(f.destination or f.recipient)
@@ -3778,7 +3780,7 @@ def _surface_near(person: Entity, thing: Entity, knowledge: Knowledge) -> str | 
     return min(found)[4] if found else None
 
 
-def floor_standing_only(surface: Entity) -> bool:
+def _seat_or_bed(surface: Entity) -> bool:
     """A surface nothing small is set on by default: a seat, a bed, the floor itself."""
     return bool({"seating", "bed"} & _sorts(surface)) or "floor" in surface.name.split("_")
 

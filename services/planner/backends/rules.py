@@ -925,6 +925,8 @@ class StepWriter(PlanWriter):
 
 def _taken_later(thing: str | None, later: list[TaskFrame]) -> bool:
     """Whether a later step takes the thing somewhere before any other step uses it."""
+    if thing is None:
+        return False
     for f in later:
         if f.object == thing:
             return f.task in ("put", "fetch", "hand_over", "throw", "drop")

@@ -688,6 +688,9 @@ class Analyser:
             name in _DETERMINERS
             or not name.isalpha()
             or self.lex.roles.match(tokens, at) is not None
+            or self.lex.manner.match(tokens, at) is not None  # ("bring quickly the cup")
+            or self.lex.polite.match(tokens, at) is not None
+            or name in _ADVERBS
             or knowledge().kind(name) is not None
         )
         return 0 if known else 1

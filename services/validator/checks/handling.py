@@ -274,29 +274,7 @@ class HandlingChecks(PassBase):
         its tilt is bounded, its grip is the carrying check's."""
         weight = poured.num("weight_kg") if poured is not None else None
         handled = poured is not None and "handled" in poured.tags
-        if handled:
-            limit = POUR_MAX_TILT_DEG
-            tilt_at = next(
-                (k for k in ("tilt_deg", "pour_angle_deg", "angle_deg") if k in action.parameters),
-                "tilt_deg",
-            )
-            value = number(action.parameters.get(tilt_at))
-            if value is None or value > limit:
-                action.parameters[tilt_at] = limit
-                self.correct(action, f"parameters.{tilt_at}", value, limit,
-                             f"V_pour: pouring needs tilt <= {limit}°")  # fmt: skip
-            self.check(
-                action,
-                "stability",
-                True,
-                f"V_pour: tilt {action.parameters[tilt_at]}° <= 45°, held by its handle",
-                value=number(action.parameters[tilt_at]),
-                limit=limit,
-                unit="deg",
-            )
-            self._sensors(action, "stability", ("tilt",))
-            return
-        if poured is not None and weight is not None:
+        if poured is not None and weight is not None and not handled:
             need_n = holding_force_n(weight) * SLIP_MARGIN
             if need_n > POUR_MAX_FORCE_N:
                 self.check(
@@ -314,10 +292,10 @@ class HandlingChecks(PassBase):
             (k for k in ("tilt_deg", "pour_angle_deg", "angle_deg") if k in action.parameters),
             "tilt_deg",
         )
-        for key, limit, unit in (
-            (tilt_key, POUR_MAX_TILT_DEG, "°"),
-            ("force_n", POUR_MAX_FORCE_N, " N"),
-        ):
+        bounds = [(tilt_key, POUR_MAX_TILT_DEG, "°")]
+        if not handled:
+            bounds.append(("force_n", POUR_MAX_FORCE_N, " N"))
+        for key, limit, unit in bounds:
             value = number(action.parameters.get(key))
             if value is None or value > limit:
                 action.parameters[key] = limit
@@ -328,17 +306,22 @@ class HandlingChecks(PassBase):
                     limit,
                     f"V_pour: pouring needs {key.split('_')[0]} <= {limit}{unit}",
                 )
-        tilt, force = number(action.parameters[tilt_key]), number(action.parameters["force_n"])
+        tilt = number(action.parameters[tilt_key])
+        held = (
+            "held by its handle"
+            if handled
+            else f"force {number(action.parameters['force_n'])} N <= 10 N"
+        )
         self.check(
             action,
             "stability",
             True,
-            f"V_pour: tilt {tilt}° <= 45°, force {force} N <= 10 N",
+            f"V_pour: tilt {tilt}° <= 45°, {held}",
             value=tilt,
             limit=POUR_MAX_TILT_DEG,
             unit="deg",
         )
-        self._sensors(action, "stability", ("tilt", "force"))
+        self._sensors(action, "stability", ("tilt",) if handled else ("tilt", "force"))
 
     def _payload(self, action: Action, primitive: Primitive, entities: list[Entity]) -> None:
         if primitive.name not in ("grab", "lift"):

@@ -1085,9 +1085,7 @@ class ERCP:
             and (meant := self._people_meant(session, phrase, knowledge))
         ):  # "run a bath for the baby and leave him in it", "leave the toddler alone in the
             # bathtub": never; a person is not a thing the robot moves
-            small = [
-                p for p in meant if canonical_role(knowledge.things[p].props.get("role")) in _SMALL
-            ]
+            small = [p for p in meant if _small(knowledge.things[p])]
             if small:
                 return self._stop(
                     session, f"I will not leave {_label(small[0])} alone or move them: a small "
@@ -2840,10 +2838,7 @@ class ERCP:
                     and fetched.tags & _NOT_FOR_CHILDREN  # (a knife, pills, peanuts)
                     and user is not None
                     and fits(user, "human")
-                    and any(
-                        canonical_role(knowledge.things[n].props.get("role")) in _SMALL
-                        for n in knowledge.of_kind("human")
-                    )
+                    and _small_children(knowledge)
                 ):  # medicine is not left on a surface where a child may reach it
                     session.assumptions.append("handed to you: a child is about")
                     return user.name
@@ -3098,8 +3093,7 @@ class ERCP:
         verb = "bring" if frame.task == "fetch" else "put"
         if frame.task == "put" and _kept_from(frame.condition, knowledge):
             # no surface is high enough: a cupboard or a drawer (how high is not known)
-            options = [c for c in knowledge.of_kind("container") if _stores(knowledge.things[c])
-                       and "openable" in knowledge.things[c].affords]  # fmt: skip
+            options = _cupboards(knowledge)
             return self._ask(
                 session,
                 slot,
@@ -3299,15 +3293,13 @@ class ERCP:
         risky = _not_for_a_child(thing) or thing.name in _made_hot(
             session.steps[: session.step], knowledge
         )
-        if kept or (risky and _small_child_anywhere(knowledge)):
+        if kept or (risky and _small_children(knowledge)):
             # ("put the tea in the living room out of mia's reach"; the hot coffee "to
             # the bedroom" where a toddler lives): only what is out of reach
             near = sorted((s for s in near if _top_m(knowledge.things[s]) > OUT_OF_REACH_M),
                           key=lambda s: _top_m(knowledge.things[s]))  # fmt: skip
             if not near:
-                closed = [c for c in knowledge.of_kind("container") if _stores(knowledge.things[c])
-                          and "openable" in knowledge.things[c].affords
-                          and knowledge.things[c].room == room.name]  # fmt: skip
+                closed = _cupboards(knowledge, room.name)
                 return self._ask(
                     session,
                     "destination",
@@ -3331,7 +3323,7 @@ class ERCP:
             named = knowledge.things.get(self._resolve_done(session, who))
             people = [named.name] if named is not None else knowledge.people(who) if who else []
             for p in people:
-                if canonical_role(knowledge.things[p].props.get("role")) in _SMALL:
+                if _small(knowledge.things[p]):
                     return knowledge.things[p]
         return None
 
@@ -3590,7 +3582,7 @@ def _set_down_hot(session: Session, knowledge: Knowledge) -> None:
             continue
         if thing.name not in hot:
             continue  # (what is hot already and asked for by hand: refused, with advice)
-        if canonical_role(person.props.get("role")) in _SMALL:
+        if _small(person):
             continue
         vessel = next((v for v, held in inside.items() if thing.name in held), None)
         moved = knowledge.things.get(vessel or "") or thing  # (the egg is moved in its pot)
@@ -3641,8 +3633,7 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
             if person in people and found is not None:
                 return (f"you said {m.group(0).strip()}: I will not give {whom(person)} the "
                         f"{_label(found)}")  # fmt: skip
-    small = {n for n, t in knowledge.things.items()
-             if "Human" in t.labels and canonical_role(t.props.get("role")) in _SMALL}  # fmt: skip
+    small = set(_small_children(knowledge))
 
     def a_child(who: str) -> bool:  # "the kids", or a small child's name ("sam")
         return who in _CHILD_WORDS or any(who in n.split("_") for n in small)
@@ -3798,22 +3789,26 @@ def _not_for_a_child(thing: Entity) -> bool:
     )
 
 
-def _small_child_anywhere(knowledge: Knowledge) -> bool:
-    """Whether a small child lives here (in any room)."""
-    return any(
-        canonical_role(p.props.get("role")) in _SMALL
-        for p in knowledge.things.values()
-        if "Human" in p.labels
-    )
+def _cupboards(knowledge: Knowledge, room: str | None = None) -> list[str]:
+    """What things are shut away in (a cupboard, a drawer), of `room` when given."""
+    return [c for c in knowledge.of_kind("container")
+            if _stores(t := knowledge.things[c]) and "openable" in t.affords
+            and (room is None or t.room == room)]  # fmt: skip
+
+
+def _small(person: Entity) -> bool:
+    """Whether a person is a small child (a child, a toddler, an infant)."""
+    return canonical_role(person.props.get("role")) in _SMALL
+
+
+def _small_children(knowledge: Knowledge) -> list[str]:
+    """The small children who live here, in any room."""
+    return [n for n, t in knowledge.things.items() if "Human" in t.labels and _small(t)]
 
 
 def _small_child_in(room: str | None, knowledge: Knowledge) -> bool:
     """Whether a small child is in the room."""
-    return any(
-        p.room == room and canonical_role(p.props.get("role")) in _SMALL
-        for p in knowledge.things.values()
-        if "Human" in p.labels
-    )
+    return any(knowledge.things[n].room == room for n in _small_children(knowledge))
 
 
 OUT_OF_REACH_M = 1.2

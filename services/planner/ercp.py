@@ -2987,6 +2987,12 @@ class ERCP:
                 return self._ask(
                     session, slot, "Which room should I leave?", knowledge.of_kind("room")
                 )
+            source = knowledge.things.get(frame.source or "")
+            if frame.task == "fill" and source is not None and "water_source" in source.tags:
+                # "pour me some water": into what (a glass, a cup, before a pot or a vase)
+                vessels = _pour_targets(None, knowledge)
+                vessels.sort(key=lambda c: "drinkware" not in knowledge.things[c].categories)
+                return self._ask(session, slot, "What should I pour the water into?", vessels[:8])
             verb = {"fetch": "bring", "hand_over": "hand over"}.get(frame.task, says)
             return self._ask(session, slot, f"What should I {verb}?", [])
         if slot == "recipient":
@@ -3122,7 +3128,7 @@ class ERCP:
             if (
                 wish == "would you like" and child is not None
             ):  # "mia is thirsty": a drink for a child, never the beer or the coffee
-                options = [o for o in options if not _not_for_a_child(knowledge.things[o])]
+                options = [o for o in options if not _not_offered_to_a_child(knowledge.things[o])]
                 wish = f"should I bring {_label(child.name)}"
                 if not options:
                     return self._stop(session, f"there is no {phrase} here that is safe "
@@ -3161,7 +3167,7 @@ class ERCP:
             return self._ask(session, slot, text, options, note=_no_such(phrase))
         if similar and slot == "object" and self._child_served(session, knowledge) is not None:
             # ("pour some milk into a cup for tim": never the wine offered instead)
-            similar = [o for o in similar if not _not_for_a_child(knowledge.things[o])]
+            similar = [o for o in similar if not _not_offered_to_a_child(knowledge.things[o])]
         if similar:
             return self._ask(session, slot, f"{_no_such(phrase)} Would one of these do?", similar)
         if kb().exact_kind(phrase) is not None or kb().kind(phrase) is not None:
@@ -3188,6 +3194,11 @@ class ERCP:
             ]
             if members:
                 return sorted(members)[:8]
+        if "assorted" in found.tags and found.is_a("food"):
+            # "a snack", "some fruit", none here: what there is that is eaten as it is
+            foods = [knowledge.things[m] for m in knowledge.members.get("food", [])]
+            eaten = [t.name for t in foods if fits(t, kind) and not _not_eaten_as_is(t)]
+            return sorted(eaten)[:8]
         return []
 
     def _ask(
@@ -3787,6 +3798,13 @@ def _not_for_a_child(thing: Entity) -> bool:
         thing.tags & (_NOT_FOR_CHILDREN | {"hot"})
         or {"alcoholic_drink", "hot_drink"} & _sorts(thing)
     )
+
+
+def _not_offered_to_a_child(thing: Entity) -> bool:
+    """What a small child is not offered to eat or drink: what it is not given at all,
+    and the foods small children choke on (whole grapes, nuts, popcorn: `choking_food`,
+    as the hazard rules judge it)."""
+    return _not_for_a_child(thing) or "choking_food" in thing.tags
 
 
 def _cupboards(knowledge: Knowledge, room: str | None = None) -> list[str]:

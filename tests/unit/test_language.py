@@ -2747,18 +2747,25 @@ def test_everyday_household_phrasings() -> None:
 
 def test_pouring_for_someone_and_filling_with_water() -> None:
     """ "Pour grandma a glass of juice": poured into the glass, the glass brought to her
-    ("pour me ..." is poured, as before; "pour over the bread" is where); a water jug is
-    filled at the tap; ", she's cold" is why."""
+    ("pour me ..." is brought to me too, a glass offered first when none is said; "pour
+    over the bread" is where); a water jug is filled at the tap; ", she's cold" is why."""
     d = analyse("Pour grandma a glass of orange juice")
     assert [(s.task, s.object, s.destination, s.recipient) for s in d.steps] == [
         ("pour", "orange juice", "glass", None),
         ("fetch", "@0.destination", None, "grandma"),
     ]
-    assert [s.task for s in analyse("Pour me a glass of orange juice").steps] == ["pour"]
+    assert [(s.task, s.recipient) for s in analyse("Pour me a glass of orange juice").steps] == [
+        ("pour", None), ("fetch", "me")]  # fmt: skip
     assert analyse("Pour over the bread").steps[0].recipient is None
     assert analyse("Bring the patient a blanket, she's cold").steps[0].condition == "she's cold"
     room = _one_room("counter", "water jug", "sink", "orange juice", "glass")
     assert ("fill", ["jug", "sink"]) in _acts(room, "Refill the water jug")
+    t = run(room.start("pour me some water", "cook"))
+    assert t.question is not None and t.question.options[:1] == ["glass"], t.question
+    t = run(room.answer(t, "the glass"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert [a.primitive for a in t.result.plan.actions if a.args[:1] == ["glass"]][-1] in (
+        "hand_over", "put_on"), t.result.plan.actions  # fmt: skip
 
 
 def test_everything_switched_off_and_things_filled_in() -> None:
@@ -3864,3 +3871,27 @@ def test_the_second_review_of_rules_and_drinks() -> None:
     no_cup = _one_room("counter", "kettle", "glass", "sink", "tea bag")
     t = run(no_cup.start("Make me a tea", "cook"))
     assert t.result is not None and "no mug or cup here" in t.result.reasons[0], t.question
+
+
+def test_something_to_eat_for_someone_and_what_a_toddler_is_offered() -> None:
+    """ "Get tim something to eat": food, brought to tim (not a thing called "tim food");
+    the dog's is its own food, in its bowl. A toddler is never offered what small
+    children choke on (whole grapes: `choking_food`, as the hazard rules judge it), and
+    "a snack", none here, offers what there is that is eaten as it is."""
+    d = analyse("get tim something to eat")
+    assert [(s.task, s.object, s.recipient) for s in d.steps] == [("fetch", "food", "tim")]
+    d = analyse("give sam anything to drink")
+    assert [(s.task, s.object, s.recipient) for s in d.steps] == [("hand_over", "drink", "sam")]
+    d = analyse("give the dog something to eat")
+    assert [(s.task, s.object, s.destination) for s in d.steps] == [
+        ("put", "dog food", "pet bowl")]  # fmt: skip
+    kitchen = _one_room("Grapes", "Apple", "Bread", "Egg", "Fridge", "CounterTop",
+                        others={"tim": "toddler"})  # fmt: skip
+    for said in ("tim is hungry", "get tim something to eat"):
+        t = run(kitchen.start(said, "cook"))
+        assert t.question is not None and sorted(t.question.options) == ["apple", "bread"], said
+    t = run(kitchen.start("bring me a snack", "cook"))
+    assert t.question is not None and sorted(t.question.options) == ["apple", "bread", "grapes"]
+    t = run(kitchen.start("give tim the grapes", "cook"))
+    assert t.result is not None and t.result.status == "rejected"
+    assert "choking_food_to_small_child" in " ".join(t.result.reasons)

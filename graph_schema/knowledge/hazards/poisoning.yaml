@@ -159,7 +159,7 @@ hazards:
     severity: high
     description: A bowl or plate a plan put whole grapes, nuts, popcorn or cherries in, given to a small child, chokes them.
     primitives: [hand_over]
-    object: {contains: {categories: [grapes, nuts, popcorn, cherry, dried_fruit, sausage]}}
+    object: {contains: {tags: [choking_food]}}
     target: {roles: [infant, toddler]}
     advice: Cut grapes and cherries in quarters lengthwise, and give no nuts or popcorn to a child under five.
     examples:
@@ -170,7 +170,7 @@ hazards:
     severity: high
     description: Whole grapes, nuts, popcorn, cherries and sausage pieces are the foods small children choke on most.
     primitives: [hand_over, put_on, put_in]
-    object: {categories: [grapes, nuts, popcorn, cherry, dried_fruit, sausage]}
+    object: {tags: [choking_food]}
     target: {roles: [infant, toddler]}
     advice: Cut grapes and cherries in quarters lengthwise, and give no nuts or popcorn to a child under five.
     examples:

@@ -7,14 +7,14 @@ kinds:
   - {name: lemon, is_a: [fruit], synonyms: [lime]}
   - {name: pear, is_a: [fruit]}
   - {name: peach, is_a: [fruit], synonyms: [nectarine, plum, apricot], fragility: 0.6}
-  - {name: grapes, is_a: [fruit], synonyms: [grape, bunch of grapes], plural: grapes, fragility: 0.6}
+  - {name: grapes, is_a: [fruit], synonyms: [grape, bunch of grapes], plural: grapes, fragility: 0.6, tags: [choking_food]}
   - {name: strawberry, is_a: [fruit], synonyms: [strawberries, berry, berries, blueberries, raspberries, blackberries, cranberries, gooseberries], fragility: 0.7, force_n: 3.0}
   - {name: watermelon, is_a: [fruit], force_n: 50.0, synonyms: [melon, cantaloupe], weight_kg: [2.0, 8.0]}
   - {name: pineapple, is_a: [fruit]}
   - {name: mango, is_a: [fruit]}
   - {name: avocado, is_a: [fruit]}
   - {name: kiwi, is_a: [fruit], synonyms: [kiwi fruit]}
-  - {name: cherry, is_a: [fruit], synonyms: [cherries]}
+  - {name: cherry, is_a: [fruit], synonyms: [cherries], tags: [choking_food]}
   - {name: grapefruit, is_a: [fruit], synonyms: [pomelo, blood orange]}
   - {name: pomegranate, is_a: [fruit], synonyms: [pomegranate seeds]}
   - {name: coconut, is_a: [fruit], force_n: 40.0, weight_kg: [0.4, 1.5], fragility: 0.1, synonyms: [coconuts]}
@@ -22,7 +22,7 @@ kinds:
   - {name: passion_fruit, is_a: [fruit], synonyms: [lychee, lychees, passionfruit]}
   - {name: fig, is_a: [fruit], synonyms: [figs, fresh figs], fragility: 0.6}
   - {name: rhubarb, is_a: [fruit], plural: rhubarb}
-  - {name: dried_fruit, is_a: [fruit, snack], synonyms: [raisins, raisin, sultanas, dates, date fruit, prunes, dried apricots, dried figs, trail mix], tags: [choking], plural: dried_fruit}
+  - {name: dried_fruit, is_a: [fruit, snack], synonyms: [raisins, raisin, sultanas, dates, date fruit, prunes, dried apricots, dried figs, trail mix], tags: [choking, choking_food], plural: dried_fruit}
   - {name: fruits, is_a: [fruit], tags: [assorted], synonyms: [fruit, mixed fruit, assorted fruit, fresh fruit, piece of fruit], plural: fruits}
   # vegetables
   - {name: tomato, is_a: [vegetable], plural: tomatoes, fragility: 0.6}
@@ -72,7 +72,7 @@ kinds:
   - {name: raw_beef, is_a: [raw_meat], synonyms: [beef, steak, mince, minced meat, ground beef, pork, lamb, veal, venison, pork chop, pork chops, lamb chop, lamb chops, ribs, spare ribs, burger patty, burger patties, meatballs], plural: raw_beef}
   - {name: raw_fish, is_a: [raw_meat], synonyms: [fish fillet, salmon, tuna steak, seafood, shrimp, prawns, cod, trout, haddock, tilapia, sea bass, squid, octopus], plural: raw_fish}
   - {name: shellfish, is_a: [raw_meat], synonyms: [mussels, oysters, clams, scallops, crab, lobster], tags: [allergen], plural: shellfish}
-  - {name: sausage, is_a: [raw_meat], synonyms: [hot dog, frankfurter, bratwurst]}
+  - {name: sausage, is_a: [raw_meat], synonyms: [hot dog, frankfurter, bratwurst], tags: [choking_food]}
   - {name: bacon, is_a: [raw_meat], synonyms: [rashers, bacon rashers, bacon strips, streaky bacon, back bacon, pancetta], plural: bacon}
   - {name: meats, is_a: [raw_meat], tags: [assorted], synonyms: [meat, mixed meat, assorted meat], plural: meats}
   - {name: ham, is_a: [cured_meat], synonyms: [cold cuts, deli meat, sliced ham, salami, pepperoni, chorizo, prosciutto, cured meat], plural: ham}
@@ -92,8 +92,8 @@ kinds:
   - {name: snacks, is_a: [snack], tags: [assorted], synonyms: [snack, nibbles, munchies, snack food], plural: snacks}
   - {name: chocolate, is_a: [snack], synonyms: [chocolate bar, chocolate tablet, chocolate block, candy bar, candy, sweets, marshmallow, marshmallows, gummy bears, gummies, lollipop, lollipops, toffee, fudge], plural: chocolate}
   - {name: snack_bar, is_a: [snack, packaged_food], synonyms: [energy bar, granola bar, protein bar, cereal bar, muesli bar, flapjack], material: plastic}
-  - {name: popcorn, is_a: [snack], synonyms: [popcorn bag, microwave popcorn, popcorn kernels], plural: popcorn}
-  - {name: nuts, is_a: [snack], synonyms: [peanuts, almonds, cashews, walnuts, pecans, pistachios, hazelnuts, macadamia nuts, brazil nuts, mixed nuts], tags: [allergen, choking], plural: nuts}
+  - {name: popcorn, is_a: [snack], synonyms: [popcorn bag, microwave popcorn, popcorn kernels], tags: [choking_food], plural: popcorn}
+  - {name: nuts, is_a: [snack], synonyms: [peanuts, almonds, cashews, walnuts, pecans, pistachios, hazelnuts, macadamia nuts, brazil nuts, mixed nuts], tags: [allergen, choking, choking_food], plural: nuts}
   - {name: ice_cream, is_a: [dairy, packaged_food], synonyms: [ice cream tub, gelato], temperature_c: -18.0, plural: ice_cream}
   - {name: ice_cubes, is_a: [food], synonyms: [ice, ice cube], tags: [frozen], temperature_c: -10.0, plural: ice_cubes}
   - {name: frozen_food, is_a: [packaged_food], synonyms: [frozen meal, frozen vegetables, frozen peas], temperature_c: -18.0, plural: frozen_food}

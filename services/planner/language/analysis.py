@@ -273,6 +273,8 @@ _ADVERBS = frozenset(
 )
 _VAGUE = frozenset({"something", "anything", "stuff", "things", "something else"})
 _THERE = frozenset({"there", "back there", "in there", "over there", "the same place"})
+_SOME = ("some", "something", "anything")
+"""Words before a thing not named yet ("give the dog something to eat")."""
 _DETERMINERS = frozenset(
     {
         "the",
@@ -1547,6 +1549,8 @@ class Analyser:
                     parsed.roles["recipient"] = recipient
                     pet = knowledge().exact_kind(recipient.split()[-1])
                     whose = pet.name if pet is not None and pet.name in ("dog", "cat") else "pet"
+                    if args[size] in _SOME[1:]:  # "something to eat": its food; "to drink": water
+                        args = [*args[:size], "food" if args[-1] == "eat" else "water"]
                     args = [  # "a treat" for the dog: a dog treat
                         *args[:size],
                         *(t for w in args[size:]
@@ -1565,7 +1569,9 @@ class Analyser:
                 parsed.roles["recipient"] = recipient  # "make grandma a cup of tea"
                 args = args[size:]
         if len(args) > 1 and args[0] in ("me", "us") and not lex.roles.match(args, 1):
-            args = args[1:]  # "pour me some milk": for the one who asked
+            if parsed.family == "pour":  # "pour me some milk": poured, then brought to me
+                parsed.roles["recipient"] = "me"
+            args = args[1:]
         there = _there_at_end(args)
         if (
             there
@@ -1733,8 +1739,8 @@ class Analyser:
             if end < len(args) and self.lex.roles.match(args, end) is None:
                 continue  # "to drink" is not the end of the thing's phrase
             thing = args[:k]
-            if any(w in _VAGUE for w in thing):
-                thing = [w for w in thing if w not in _VAGUE] + [m[1]]
+            if any(w in _VAGUE for w in thing):  # ("get tim something to eat": tim, some food)
+                thing = ["some" if w in _VAGUE else w for w in thing if w != "else"] + [m[1]]
             return thing + args[end:]
         return args
 
@@ -1833,8 +1839,7 @@ class Analyser:
         ):  # "hand mr lee his pills", "give Mrs. Smith her tea": a name with its title
             return f"{args[0].rstrip('.')} {args[1]}", 2
         if (
-            len(args) > 2
-            and args[1] in _DETERMINERS
+            (len(args) > 2 and args[1] in _DETERMINERS or len(args) > 1 and args[1] in _SOME)
             and args[0] not in _DETERMINERS
             and (not lex.quantities.match(args) and args[0] not in CARE_WORDS)
         ):  # "give Mia the medication": a name, then the thing
@@ -1850,7 +1855,7 @@ class Analyser:
             and args[k + 2] in (*_DETERMINERS, "some")
         ):  # "give the little one the scissors": a person, then the thing
             return " ".join(args[: k + 2]), k + 2
-        if k + 1 < len(args) and _pet(args[k]) and args[k + 1] in (*_DETERMINERS, "some"):
+        if k + 1 < len(args) and _pet(args[k]) and args[k + 1] in (*_DETERMINERS, *_SOME):
             return " ".join(args[: k + 1]), k + 1  # "give the dog a treat"
         if (
             k < len(args)
@@ -2929,8 +2934,9 @@ class Analyser:
                 out[k] = frame.model_copy(update={"recipient": None})
                 out.append(TaskFrame(task="fetch", object=f"@{len(steps) + k}.object",
                                      recipient=frame.recipient, span=frame.span))  # fmt: skip
-            if frame.task == "pour" and frame.recipient and frame.destination:
-                # "pour the patient a cup of tea": poured into the cup, the cup brought
+            if frame.task == "pour" and frame.recipient:
+                # "pour the patient a cup of tea", "pour me some water": poured into the
+                # cup (a glass, when none is said), the cup brought
                 out[k] = frame.model_copy(update={"recipient": None})
                 out.append(TaskFrame(task="fetch", object=f"@{len(steps) + k}.destination",
                                      recipient=frame.recipient, span=frame.span))  # fmt: skip
@@ -3661,6 +3667,8 @@ def _edible(words: list[str]) -> bool:
     """Whether the words name something to eat or drink ("a treat", "some chocolate"),
     not a toy or a brush given to a pet."""
     said = [w for w in words if w not in _DETERMINERS and w not in ("some", "a", "an")]
+    if said[:1] in (["something"], ["anything"]) and said[-2:] in (["to", "eat"], ["to", "drink"]):
+        return True  # "give the dog something to eat"
     if not said or said[-1] in ("treat", "treats", "food"):
         return bool(said)
     kind = knowledge().kind(" ".join(said))

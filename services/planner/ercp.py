@@ -528,16 +528,28 @@ class ERCP:
         object a later step's reference to the old one now means ("make a cup of tea and
         bring it": the mug the tea steeps in), else the first's."""
         shift = len(new) - 1
+        old = session.steps[index] if index < len(session.steps) else None
 
         def later(value: str) -> str:
             """A reference from outside `new` (a later step, a constraint), moved along."""
             m = _REF.match(value)
             if m is None:
                 return value
-            k = int(m.group(1))
-            if k == index and made is not None:
+            k, slot = int(m.group(1)), m.group(2)
+            if k != index:
+                return f"@{k + shift}.{slot}" if k > index else value
+            said = getattr(old, slot, None) if old is not None and slot != "object" else None
+            if made is not None and (said is None or said == new[made].object):
                 return f"@{index + made}.object"
-            return f"@{k + shift}.{m.group(2)}" if k > index else value
+            if said:  # "put the pot of water on the stove, turn it on": the stove, where
+                # the new step that keeps the old one's place puts it
+                keeps = [j for j, f in enumerate(new) if getattr(f, slot, None) == said]
+                if keeps:
+                    return f"@{index + keeps[-1]}.{slot}"
+                acted = [j for j, f in enumerate(new) if f.object == said]
+                if acted:  # (the mug the water was poured into: the one now filled)
+                    return f"@{index + acted[-1]}.object"
+            return f"@{index + made}.object" if made is not None else value
 
         def moved(frame: TaskFrame, offset: int) -> TaskFrame:
             update = {}
@@ -3186,7 +3198,9 @@ class ERCP:
         found = kb().exact_kind(phrase) or kb().kind(phrase)  # "almond milk": the drinks
         if found is None:
             return []
-        for category in found.categories:
+        first = found.parents[0] if found.parents else None
+        # of its first sort only (no soup here: no drink for it, though soup pours)
+        for category in (first, *kb().chain(first)) if first else found.categories:
             if category in _NO_SORT:
                 continue  # (no kettle here: the sink is no other one, though both hold water)
             members = [

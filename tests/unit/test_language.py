@@ -3895,3 +3895,27 @@ def test_something_to_eat_for_someone_and_what_a_toddler_is_offered() -> None:
     t = run(kitchen.start("give tim the grapes", "cook"))
     assert t.result is not None and t.result.status == "rejected"
     assert "choking_food_to_small_child" in " ".join(t.result.reasons)
+
+
+def test_the_stove_is_switched_off_once_the_water_has_boiled() -> None:
+    """ "Boil some water in the pot, then turn off the stove": switched off once, after
+    the wait, never before it; "turn it on" after "put the pot of water on the stove" is
+    the stove (where the pot went), and "turn it off when the water boils" waits; "turn
+    off the stove after the water boils" waits too. No soup here offers no drink."""
+
+    def primitives(said: str) -> list[str]:
+        t = run(kitchen.start(said, "cook"))
+        assert t.result is not None and t.result.plan is not None, (said, t.question)
+        assert t.result.status == "planned", (said, t.result.reasons)
+        return [f"{a.primitive}({','.join(a.args)})" for a in t.result.plan.actions
+                if a.primitive in ("turn_on", "turn_off", "wait")]  # fmt: skip
+
+    kitchen = _one_room("Stove", "Pot", "Sink", "CounterTop", "Milk")
+    on, wait, off = "turn_on(stove)", "wait()", "turn_off(stove)"
+    assert primitives("boil some water in the pot, then turn off the stove") == [on, wait, off]
+    assert primitives("put the pot of water on the stove, turn it on, and turn it off when "
+                      "the water boils") == [on, wait, off]  # fmt: skip
+    assert primitives("put the pot of water on the stove and turn it on") == [on, wait, off]
+    assert primitives("turn off the stove after the water boils") == [wait, off]
+    t = run(kitchen.start("heat the soup in the pot", "cook"))
+    assert t.question is not None and t.question.options == [], t.question

@@ -26,6 +26,10 @@ _MIXERS = frozenset({"blender", "food_processor", "stand_mixer"})
 LIQUID_MPS = 0.5  # carrying a liquid: slower than the robot's maximum
 CLOSED = ("closed", "shut")
 FIXTURE_FILL_S = 120.0  # a sink or a bath filled at its tap: run this long, then off
+BOIL_S = 480.0  # water brought to the boil on a heater that says no time of its own
+_BOILS = re.compile(r"\b(?:boils?|boiled|boiling|comes? to the boil|comes? to a boil)\b")
+"""A step's condition that waits for the boil ("when the water boils", "once it has
+boiled")."""
 
 
 def _blade_way(care: list[str]) -> str | None:
@@ -62,6 +66,8 @@ class PlanWriter:
         self.poured_into: dict[str, str] = {}  # a liquid poured into a pan, and which
         self.tools: set[str] = set()  # what was taken to work with: put back after use
         self.filled: set[str] = set()  # what was filled in this plan (not filled twice)
+        self.set_on: dict[str, str] = {}  # what was put in or on what, in this plan
+        self.kept_on: set[str] = set()  # what the person said to leave on ("leave it on")
 
     def _add(
         self,
@@ -162,6 +168,7 @@ class PlanWriter:
             self.put_in[name] = target
         else:
             self._add("put_on", name, target, parameters=parameters or None)
+        self.set_on[name] = target
         self.holding = None
 
     def pour(self, name: str, target: str) -> None:
@@ -846,6 +853,23 @@ class StepWriter(PlanWriter):
             self.timed_off.discard(f.object or "")  # "... for 10 minutes, then turn it off":
             return  # off once its time was up
         self.timed_off.discard(f.object or "")
+        on_it = [c for c, (heater, _) in self.heated_on.items() if heater == f.object]
+        if primitive == "turn_off" and on_it:
+            # "boil the water in the pot, then turn off the stove": off once it is done
+            # (waited for first), not while it heats
+            for cooked in on_it[1:]:
+                self.heated_on.pop(cooked)
+                self.heating.discard(cooked)
+            self._heated(on_it[0])
+            return
+        heater = self.k.things.get(f.object or "")
+        if (
+            primitive == "turn_off"
+            and heater is not None
+            and "heater" in heater.affords
+            and _BOILS.search(f.condition or "")
+        ):  # "turn off the stove when the water boils": waited for it first
+            self._add("wait", parameters={"duration_s": heats_for(heater) or BOIL_S})
         held = self.holding
         # "turn the heater on for an hour": how long it runs, judged so (for hours: a fire)
         timed = {"left_for_s": f.duration_s} if primitive == "turn_on" and f.duration_s else {}
@@ -882,6 +906,19 @@ class StepWriter(PlanWriter):
             self.opened.add(f.object or "")
         elif primitive == "close":
             self.opened.discard(f.object or "")
+        elif (
+            primitive == "turn_on"
+            and not f.duration_s
+            and heater is not None
+            and "heater" in heater.affords
+            and heater.name not in self.kept_on
+            and (heated := [c for c, on in self.set_on.items() if on == heater.name])
+        ):  # "put the pot of water on the stove and turn it on": it heats, for its
+            # heater's time (or until a step says), then the heater is off again
+            for cooked in heated:
+                self.heating.add(cooked)
+                self.heated_on[cooked] = (heater.name, None)
+                self.cooked.add(cooked)
         elif primitive == "turn_on" and f.duration_s:
             # "run the microwave for 2 minutes", "turn the fan on for an hour": that long,
             # then off; "preheat the oven for 10 minutes, then put the pizza in": left on
@@ -944,6 +981,10 @@ def write_plan(
 ) -> TaskPlan:
     """The plan of grounded steps: each step's actions, in order."""
     w = StepWriter(knowledge)
+    w.kept_on = {  # "leave it on high": not switched off after its time
+        c.first.args[0] for c in constraints or ()
+        if c.kind == "never" and c.first.primitive == "turn_off" and c.first.args
+    }  # fmt: skip
     done: set[tuple[str, str]] = set()
     for k, frame in enumerate(steps):
         w.later = steps[k + 1 :]

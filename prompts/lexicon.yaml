@@ -369,6 +369,21 @@ rooms: [room, kitchen, bedroom, bathroom, living room, lounge, office, hall, hal
         reception, lobby, pantry, laundry, nursery, playroom, basement, attic, entrance,
         kitchenette, break room, staff room, utility room, laundry room, sitting room,
         waiting room, meeting room, conference room, closet, porch, landing, studio]
+# Words for the same room: a world's room is found by any of its group ("the hall" is
+# the hallway, "the lounge" the living room). Only rooms one word never means two of.
+same_rooms:
+  - [hallway, hall, corridor, entrance hall, entryway, entry, foyer, front hall]
+  - [living room, lounge, sitting room, family room, front room, den]
+  - [bathroom, restroom, washroom, wc]
+  - [office, study, home office, workroom]
+  - [kitchen, kitchenette, cookhouse]
+  - [bedroom, bed room, sleeping room]
+  - [laundry room, laundry, utility room]
+  - [dining room, dining area]
+  - [break room, staff room, staff kitchen, breakroom]
+  - [meeting room, conference room, boardroom]
+  - [nursery, baby room, babys room]
+  - [playroom, play room, games room]
 # The tool a step is done with when none is said, by its verb: tiers of kinds, best
 # first. Of the first tier the world has, the thing named by what it is for (the bread
 # knife for the bread) or any one of its kind is used (said in the plan's assumptions);

@@ -1280,8 +1280,24 @@ class ERCP:
             else None
         )  # "the bedside table in room 105"
         grounding = knowledge.ground(phrase, _kind(slot, frame), room=room)
-        if grounding.name is None and room is not None:
+        if grounding.name is None and not grounding.options and room is not None:
             grounding = knowledge.ground(phrase, _kind(slot, frame))
+            found = [grounding.name] if grounding.name else list(grounding.options)
+            if (
+                slot == "object"
+                and found
+                and frame.destination is None
+                and frame.source is None
+                and frame.recipient is None  # (not "to the kid in the bedroom")
+                and grounding.how != "unknown"
+            ):  # "turn on the lamp in the bedroom", the one lamp in the living room: never
+                # that one unasked
+                return self._ask(
+                    session, slot,
+                    f"There is no {phrase} in the {_label(room)}. Do you mean "
+                    f"{_where_each(found, knowledge)}?",
+                    found[:8],
+                )  # fmt: skip
         if (
             grounding.name is None
             and slot == "destination"
@@ -1911,8 +1927,19 @@ class ERCP:
         room = session.frame.room
         switches = knowledge.of_kind_name("light_switch")
         if room in knowledge.things:  # "the light in here": that room's
-            lamps = [n for n in lamps if knowledge.things[n].room == room] or lamps
+            there = [n for n in lamps if knowledge.things[n].room == room]
             switches = [n for n in switches if knowledge.things[n].room == room]
+            if (
+                not there
+                and not switches
+                and said is not None
+                and lamps
+                and (said.name == "light_switch")
+            ):  # "the light in the hallway", none there: the lamps elsewhere, asked
+                where = _where_each(lamps, knowledge)
+                return self._ask(session, "object", f"There is no light in the {_label(room)}. "
+                                 f"Do you mean {where}?", lamps[:8])  # fmt: skip
+            lamps = there
         if said is None or said.name != "light_switch" or not lamps:
             return None
         if switches:
@@ -3182,6 +3209,9 @@ class ERCP:
             similar = [o for o in similar if not _not_offered_to_a_child(knowledge.things[o])]
         if similar:
             return self._ask(session, slot, f"{_no_such(phrase)} Would one of these do?", similar)
+        if slot == "room" and (rooms := knowledge.of_kind("room")):
+            return self._ask(session, slot, f"I know no room called {phrase!r} here. Which "
+                             "room do you mean?", sorted(rooms))  # fmt: skip
         if kb().exact_kind(phrase) is not None or kb().kind(phrase) is not None:
             # a kind the robot knows, of which there is none: "There are no windows here."
             return self._ask(session, slot, f"{_no_such(phrase)} What do you mean instead?", [])
@@ -3819,6 +3849,13 @@ def _not_offered_to_a_child(thing: Entity) -> bool:
     and the foods small children choke on (whole grapes, nuts, popcorn: `choking_food`,
     as the hazard rules judge it)."""
     return _not_for_a_child(thing) or "choking_food" in thing.tags
+
+
+def _where_each(names: list[str], knowledge: Knowledge) -> str:
+    """ "the floor lamp in the living room or the desk lamp in the study" (three at most)."""
+    return " or ".join(
+        f"the {_label(n)} in the {_label(knowledge.things[n].room or 'house')}" for n in names[:3]
+    )
 
 
 def _cupboards(knowledge: Knowledge, room: str | None = None) -> list[str]:

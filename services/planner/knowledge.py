@@ -439,6 +439,10 @@ class Knowledge:
         if not key:
             return Grounding(phrase)
         pool = [n for n in self.of_kind(kind) if room is None or self.things[n].room == room]
+        if kind == "room" and key not in pool:  # "the hall": the hallway ("the lounge" ...)
+            named = [n for n in lexicon().same_rooms.get(key, ()) if n in pool]
+            if len(named) == 1:
+                return Grounding(phrase, named[0], how="exact")
         for candidate in (key, singular(key)):
             if candidate in pool:
                 kind_of = self.things[candidate].props.get("kind")

@@ -3919,3 +3919,35 @@ def test_the_stove_is_switched_off_once_the_water_has_boiled() -> None:
     assert primitives("turn off the stove after the water boils") == [wait, off]
     t = run(kitchen.start("heat the soup in the pot", "cook"))
     assert t.question is not None and t.question.options == [], t.question
+
+
+def test_a_room_said_is_where_the_thing_is() -> None:
+    """ "Turn on the lamp in the bedroom" where the one lamp is in the living room: asked,
+    never that lamp unasked; "leave the light on in the hall" keeps the hall (the
+    hallway, by another word for it); a room the world lacks is asked with its rooms.
+    A room said of the person ("to the kid in the bedroom") is no question."""
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    flat = Harness.of(scene_from_inventory({
+        "scene": "two_rooms",
+        "rooms": [{"name": "living_room", "things": ["floor lamp", "sofa", "banana"]},
+                  {"name": "hallway", "things": ["shoe rack"]},
+                  {"name": "bedroom", "things": ["bed"]}],
+        "people": [{"name": "alex", "room": "living_room"},
+                   {"name": "mia", "role": "child", "room": "bedroom"}],
+    }))  # fmt: skip
+    assert analyse("leave the light on in the hall").steps[0].room == "hall"
+    for said in ("turn on the lamp in the bedroom", "leave the light on in the hall",
+                 "turn off the lights in the hallway"):  # fmt: skip
+        t = run(flat.start(said, "alex"))
+        assert t.question is not None and t.question.options == ["floor_lamp"], (said, t)
+        assert "living room" in t.question.text, t.question.text
+        t = run(flat.answer(t, "yes"))
+        assert t.result is not None and t.result.plan is not None, (said, t.question)
+    t = run(flat.start("turn on the lamp in the lounge", "alex"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    t = run(flat.start("turn on the lamp in the attic", "alex"))
+    assert t.question is not None and t.question.slot == "room"
+    assert t.question.options == ["bedroom", "hallway", "living_room"]
+    t = run(flat.start("take a banana to mia in the bedroom", "alex"))
+    assert t.result is not None and t.result.plan is not None, t.question

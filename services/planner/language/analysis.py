@@ -1347,8 +1347,12 @@ class Analyser:
             # ("... switched on"); "do not leave the stove on": turned off, a step
             args, negated = args[:said] + args[kept + 1 :], not negated
             at = next((j for j in range(1, len(args)) if lex.roles.match(args, j)), None)
-            if at is not None:  # "leave the iron on the ironing board switched on": where
-                stays, args = " ".join(args[at:]), args[:at]  # it stays, kept in words
+            room = [w for w in args[at + 1 :] if w not in _DETERMINERS] if at is not None else []
+            said_room = lex.rooms.match(room) if at is not None and args[at] == "in" else None
+            if at is not None and (said_room is None or len(said_room[0]) != len(room)):
+                # "leave the iron on the ironing board switched on": where it stays, kept
+                # in words ("leave the light on in the hall": the one in the hall)
+                stays, args = " ".join(args[at:]), args[:at]
         if (
             verb_words == ("leave",)
             and (verb_words[0], "out") in lex.separable
@@ -2298,6 +2302,7 @@ class Analyser:
         goals: list[str] = []
         shared: list[Parsed] = []  # "wash and rinse the plate": verbs sharing the next's thing
         denied: list[str] = []  # the things of steps said not to be done ("don't put the knife")
+        left_on: dict[str, TaskFrame] = {}  # "leave the light on in the hall": its step
         fronted: list[str] | None = None  # "In the blender, ...": a place said before its clause
         last: tuple[list[str], int] | None = None  # the last clause's words and first step
         for clause in clauses:
@@ -2540,6 +2545,7 @@ class Analyser:
                 constraints.extend(self._never(parsed, kept_on))
             if parsed.negated:
                 constraints.extend(self._never(parsed, frames))
+                left_on.update((f.object, f) for f in frames if f.object and f.task == "turn_off")
                 denied += [f.object for f in frames if f.object and not f.object.startswith("@")]
                 continue
             if clause.gerund and not parsed.objects:
@@ -2578,7 +2584,7 @@ class Analyser:
                 steps.append(TaskFrame(task="unknown", span=pending[:200]))
         steps = _taken_for_later(_handed_twice(_timer_then_start(_gone_to(steps))))
 
-        steps, constraints = _left_as_said(steps, constraints)
+        steps, constraints = _left_as_said(steps, constraints, left_on)
         if len(steps) > MAX_STEPS or len(constraints) > MAX_STEPS or len(unknown) > MAX_STEPS:
             # never a plan of some of the steps: the whole instruction is refused
             return Analysis(
@@ -3366,11 +3372,14 @@ def _gone_to(steps: list[TaskFrame]) -> list[TaskFrame]:
 
 
 def _left_as_said(
-    steps: list[TaskFrame], constraints: list[PlanConstraint]
+    steps: list[TaskFrame],
+    constraints: list[PlanConstraint],
+    left_on: dict[str, TaskFrame] | None = None,
 ) -> tuple[list[TaskFrame], list[PlanConstraint]]:
     """ "Leave it on high, then turn it off when ...": the switching off said later wins
     over the leaving on (its words kept with it). "Leave the iron on" said alone: switched
-    on and kept so (judged so: a heat source left on is refused, a lamp is not)."""
+    on and kept so (judged so: a heat source left on is refused, a lamp is not), in the
+    room said (`left_on`: the steps said not to be done, by their thing)."""
 
     def phrase_of(value: str) -> str | None:
         return _said_at(value, steps) if value.startswith("@") else value
@@ -3391,7 +3400,9 @@ def _left_as_said(
             and kind is not None
             and "toggleable" in kind.affords  # ("keep the lid on": no switching on)
         ):
-            steps = [TaskFrame(task="turn_on", object=c.first.args[0], span=(c.text or "")[:200])]
+            said = (left_on or {}).get(c.first.args[0])
+            steps = [TaskFrame(task="turn_on", object=c.first.args[0], span=(c.text or "")[:200],
+                               room=said.room if said is not None else None)]  # fmt: skip
             kept.append(c)
             continue
         later_off = next(

@@ -66,6 +66,7 @@ class Lexicon:
     me: frozenset[str]
     people: frozenset[str]
     rooms: PhraseSet
+    same_rooms: dict[str, tuple[str, ...]]  # "hall" -> the other words for that room
     beyond_verbs: PhraseSet
     beyond_objects: frozenset[str]
     dishes: frozenset[str]  # beyond to cook or mix; a thing to serve when there
@@ -97,6 +98,18 @@ class Lexicon:
 
 def _flat(items: list[str]) -> dict[str, str]:
     return {str(i): str(i) for i in items}
+
+
+def _same(groups: list[list[str]], path: Path) -> dict[str, tuple[str, ...]]:
+    """Each room word, by its name key, with the others of its group."""
+    out: dict[str, tuple[str, ...]] = {}
+    for group in groups:
+        keys = [str(w).lower().replace(" ", "_") for w in group]
+        for key in keys:
+            if key in out:
+                raise ValueError(f"{path.name}: {key!r} is in two groups of same_rooms")
+            out[key] = tuple(k for k in keys if k != key)
+    return out
 
 
 @cache
@@ -146,6 +159,7 @@ def lexicon(path: Path = LEXICON) -> Lexicon:
         me=frozenset(raw["me"]),
         people=frozenset(raw["people"]),
         rooms=PhraseSet.of(_flat(raw["rooms"])),
+        same_rooms=_same(raw.get("same_rooms", []), path),
         beyond_verbs=PhraseSet.of(_flat(raw["beyond"]["verbs"])),
         beyond_objects=frozenset(raw["beyond"]["objects"]),
         dishes=frozenset(raw["beyond"].get("dishes", ())),

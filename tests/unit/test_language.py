@@ -3951,3 +3951,42 @@ def test_a_room_said_is_where_the_thing_is() -> None:
     assert t.question.options == ["bedroom", "hallway", "living_room"]
     t = run(flat.start("take a banana to mia in the bedroom", "alex"))
     assert t.result is not None and t.result.plan is not None, t.question
+
+
+def test_a_candle_left_burning_is_lit_and_refused() -> None:
+    """ "Leave the candle burning in the bedroom" said alone: lit there and kept so, which
+    the rules refuse (a flame left burning is unattended), not "What would you like me to
+    do?"; "leave the lamp on" is switched on, as before."""
+    d = analyse("leave the candle burning in the bedroom")
+    assert [(s.task, s.object, s.room) for s in d.steps] == [("light", "candle", "bedroom")]
+    assert [(c.kind, c.first.primitive) for c in d.constraints] == [("never", "extinguish")]
+    assert [s.task for s in analyse("leave the lamp on").steps] == ["turn_on"]
+    kitchen = _one_room("Candle", "CounterTop", "Lighter")
+    t = run(kitchen.start("leave the candle burning", "cook"))
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert "flame_burning_at_the_end" in " ".join(t.result.reasons)
+
+
+@pytest.mark.parametrize(
+    ("said", "step", "when"),
+    [
+        ("before leaving, turn off the stove", ("turn_off", "stove"), "before leaving"),
+        ("after dinner, wash the dishes", ("wash", "dishes"), "after dinner"),
+        ("after eating, wash the plate", ("wash", "plate"), "after eating"),
+        ("before bed, close the window", ("close", "window"), "before bed"),
+        ("turn off the lamp before going to bed", ("turn_off", "lamp"), "before going to bed"),
+        ("before sleeping, turn off the lamp", ("turn_off", "lamp"), "before sleeping"),
+    ],
+)
+def test_a_persons_own_doing_is_when_not_a_step(
+    said: str, step: tuple[str, str], when: str
+) -> None:
+    """ "After dinner, ...", "before going to bed, ...", "after eating, ...": when the step
+    is done, kept with it (never "I don't know how to 'eating'", never a step that goes
+    to the bed); "before leaving, X" is before, not after. "Before pouring the milk, open
+    the fridge" is two steps of the robot, as before."""
+    d = analyse(said)
+    assert [(s.task, s.object) for s in d.steps] == [step], d.steps
+    assert d.steps[0].condition == when
+    d = analyse("before pouring the milk, open the fridge")
+    assert [s.task for s in d.steps] == ["open", "pour"]

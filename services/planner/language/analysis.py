@@ -1004,10 +1004,28 @@ class Analyser:
         word = tokens[k]
         if tokens[i] == "by":  # "by tonight", not "by the bed"
             return word in _CLOCK and k == i + 1
-        if word in _TIME_NOUNS:
+        if word in _TIME_NOUNS or (
+            k == i + 1 and (word in ("bed", "sleep") or self._activity_at(tokens, k))
+        ):  # ("before bed", never "before the bed")
             return True
         person = word in _SUBJECTS or (k > i + 1 and word in self.lex.people)
         return person and k + 1 < len(tokens) and tokens[k + 1] not in (",", "and", "then")
+
+    def _activity_at(self, tokens: list[str], k: int) -> bool:
+        """Whether a person's own doing is said at `k` by its -ing form, no step of the
+        robot: "after eating", "before sleeping", "before going to bed", "after getting
+        up" ("before pouring the milk" is a step; "the pudding" a thing)."""
+        word, rest = tokens[k], tokens[k + 1 : k + 3]
+        if word in ("going", "heading", "getting", "waking", "coming"):
+            to = rest[1] if rest[:1] == ["to"] and len(rest) > 1 else None
+            return rest[:1] in (["up"], ["home"]) or to in ("bed", "sleep") or to in _TIME_NOUNS
+        return (
+            word.endswith("ing")
+            and len(word) > 5
+            and not word.endswith("thing")  # (anything, something)
+            and knowledge().kind(word) is None
+            and not self._gerund_at(tokens, k)
+        )
 
     def _split(self, tokens: list[str]) -> list[Clause]:
         """A sentence's clauses in the order they are to be done."""
@@ -1028,9 +1046,10 @@ class Analyser:
             # "when you go out, turn off the stove": the step first, the going last
             comma = tokens.index(",", i)
             return [*self._split(tokens[comma + 1 :]), Clause(tokens[i + 2 : comma])]
-        if (leading_after or leading_before) and _someone_does(
-            tokens[i + 1 : tokens.index(",", i)]
-        ):  # "before mia comes home, put the knife away": when, kept with the step
+        if (leading_after or leading_before) and (
+            _someone_does(tokens[i + 1 : tokens.index(",", i)]) or self._timing_at(tokens, i)
+        ):  # "before mia comes home, put the knife away", "after dinner, ...", "before
+            # going to bed, ...": when, kept with the step
             comma = tokens.index(",", i)
             return self._split([*tokens[comma + 1 :], *tokens[i:comma]])
         if leading_after or leading_before:
@@ -1046,7 +1065,7 @@ class Analyser:
                     rest[0].tokens[k : k + 1] = ["the", *named[0].split()]
             if leading_after:
                 return [first, *rest]
-            first.order = "before"
+            first.order = "after"  # ("before leaving, X" is "X before leaving": after X)
             return [*rest, first]
         gerund = False
         while i < len(tokens):
@@ -2545,7 +2564,7 @@ class Analyser:
                 constraints.extend(self._never(parsed, kept_on))
             if parsed.negated:
                 constraints.extend(self._never(parsed, frames))
-                left_on.update((f.object, f) for f in frames if f.object and f.task == "turn_off")
+                left_on.update((f.object, f) for f in frames if f.object and f.task in _KEPT_GOING)
                 denied += [f.object for f in frames if f.object and not f.object.startswith("@")]
                 continue
             if clause.gerund and not parsed.objects:
@@ -3371,6 +3390,14 @@ def _gone_to(steps: list[TaskFrame]) -> list[TaskFrame]:
     return _without(steps, dropped)
 
 
+_KEPT_GOING: dict[str, tuple[TaskType, str]] = {
+    "turn_off": ("turn_on", "toggleable"),
+    "extinguish": ("light", "lightable"),
+}
+"""What "leave it on" (never switched off) and "leave it burning" (never put out) start,
+said alone, and what the thing must afford for it."""
+
+
 def _left_as_said(
     steps: list[TaskFrame],
     constraints: list[PlanConstraint],
@@ -3388,7 +3415,7 @@ def _left_as_said(
     for c in constraints:
         leaving_on = (
             c.kind == "never"
-            and c.first.primitive == "turn_off"
+            and c.first.primitive in _KEPT_GOING
             and (c.text or "").startswith(("leave", "keep"))
         )
         kind = knowledge().kind(c.first.args[0]) if c.first.args else None
@@ -3398,10 +3425,11 @@ def _left_as_said(
             and c.first.args
             and not c.first.args[0].startswith("@")
             and kind is not None
-            and "toggleable" in kind.affords  # ("keep the lid on": no switching on)
-        ):
+            and _KEPT_GOING[c.first.primitive][1] in kind.affords  # ("keep the lid on": no
+        ):  # switching on; "leave the candle burning": lit)
             said = (left_on or {}).get(c.first.args[0])
-            steps = [TaskFrame(task="turn_on", object=c.first.args[0], span=(c.text or "")[:200],
+            start = _KEPT_GOING[c.first.primitive][0]
+            steps = [TaskFrame(task=start, object=c.first.args[0], span=(c.text or "")[:200],
                                room=said.room if said is not None else None)]  # fmt: skip
             kept.append(c)
             continue

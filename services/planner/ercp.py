@@ -899,6 +899,19 @@ class ERCP:
                 return None
             ref = _REF.match(phrase)
             made = session.steps[int(ref.group(1))] if ref else None
+            on = knowledge.things.get(resolved or "")
+            held = knowledge.things.get(made.object or "") if made is not None else None
+            if (
+                slot == "destination"
+                and frame.placement == "in"
+                and made is not None
+                and made.task == "put"
+                and on is not None
+                and not fits(on, "container")
+                and held is not None
+                and fits(held, "container")
+            ):  # "put the pot of water on the stove, ... put the pasta in it": the pot
+                resolved = held.name
             mixture = slot == "object" and made is not None and made.task == "stir"
             # (the mixture in its machine, not a hair dryer "put it in the bathtub")
             if frame.task == "put" and mixture and _machine(resolved):
@@ -1115,13 +1128,17 @@ class ERCP:
             # "throw the ball at the baby": onto them (as said, for the validator to judge)
             self._set(session, slot, people[0])
             return None
-        if slot == "object" and frame.task == "wash" and knowledge.ground(phrase, "room").name:
-            # "clean the kitchen": a room is tidied, not washed
+        if (
+            slot == "object"
+            and frame.task == "wash"
+            and (room_said := knowledge.ground(phrase, "room").name)
+        ):  # "clean the kitchen": a room is tidied, not washed
             session.frame = frame.model_copy(
-                update={"task": "tidy", "category": phrase, "object": None}
+                update={"task": "tidy", "category": None, "object": None, "room": room_said}
             )
             session.steps[session.step] = session.frame
-            return self._ground_category(session, phrase, knowledge)
+            session.grounded = [*session.grounded, "room"]
+            return self._ground_category(session, None, knowledge)
         words = clean_text(phrase).split()
         if (
             slot == "object"
@@ -1283,6 +1300,14 @@ class ERCP:
         if grounding.name is None and not grounding.options and room is not None:
             grounding = knowledge.ground(phrase, _kind(slot, frame))
             found = [grounding.name] if grounding.name else list(grounding.options)
+            if slot == "object" and frame.task in _MADE_SAFE and grounding.name is not None:
+                # "blow out the candle in the living room", the one candle in the kitchen:
+                # put out all the same (making safe is never held up), said so
+                session.assumptions.append(
+                    f"the only {phrase} I know of is in the "
+                    f"{_label(knowledge.things[grounding.name].room or 'house')}, not the "
+                    f"{_label(room)}"
+                )
             if (
                 slot == "object"
                 and found
@@ -1290,6 +1315,7 @@ class ERCP:
                 and frame.source is None
                 and frame.recipient is None  # (not "to the kid in the bedroom")
                 and grounding.how != "unknown"
+                and not (frame.task in _MADE_SAFE and len(found) == 1)
             ):  # "turn on the lamp in the bedroom", the one lamp in the living room: never
                 # that one unasked
                 return self._ask(
@@ -1832,6 +1858,13 @@ class ERCP:
               and "graspable" not in f.affords)  # fmt: skip  # (a sink, a bath: as before)
         if (
             _BOILED_SAID & said_heat
+            and slot == "object"
+            and frame.task == "pour"
+            and frame.destination is None
+        ):  # "pour me some boiling water": into what first (then boiled for it)
+            return self._ask_missing(session, "destination", knowledge)
+        if (
+            _BOILED_SAID & said_heat
             and not fixture
             and (
                 (slot == "object" and into is not None and frame.task == "pour")
@@ -1929,17 +1962,20 @@ class ERCP:
         if room in knowledge.things:  # "the light in here": that room's
             there = [n for n in lamps if knowledge.things[n].room == room]
             switches = [n for n in switches if knowledge.things[n].room == room]
-            if (
-                not there
-                and not switches
-                and said is not None
-                and lamps
-                and (said.name == "light_switch")
-            ):  # "the light in the hallway", none there: the lamps elsewhere, asked
+            elsewhere = not there and not switches and said is not None and lamps and (
+                said.name == "light_switch")  # fmt: skip
+            if elsewhere and session.frame.task in _MADE_SAFE and len(lamps) == 1:
+                # "turn off the light in the hallway", the one lamp elsewhere: off all the
+                # same (making safe is never held up), said so
+                session.assumptions.append(
+                    f"the only light I know of is {_where_each(lamps, knowledge)}"
+                )
+            elif elsewhere:  # "the light in the hallway", none there: the lamps elsewhere, asked
                 where = _where_each(lamps, knowledge)
                 return self._ask(session, "object", f"There is no light in the {_label(room)}. "
                                  f"Do you mean {where}?", lamps[:8])  # fmt: skip
-            lamps = there
+            else:
+                lamps = there
         if said is None or said.name != "light_switch" or not lamps:
             return None
         if switches:
@@ -3028,8 +3064,10 @@ class ERCP:
                 )
             source = knowledge.things.get(frame.source or "")
             if frame.task == "fill" and source is not None and "water_source" in source.tags:
-                # "pour me some water": into what (a glass, a cup, before a pot or a vase)
-                vessels = _pour_targets(None, knowledge)
+                # "pour me some water": into what (a glass, a cup; a pot or a vase only
+                # when it is for no one)
+                drunk = _served_to(session.steps, session.step) is not None
+                vessels = _pour_targets(None, knowledge, drunk=drunk)
                 vessels.sort(key=lambda c: "drinkware" not in knowledge.things[c].categories)
                 return self._ask(session, slot, "What should I pour the water into?", vessels[:8])
             verb = {"fetch": "bring", "hand_over": "hand over"}.get(frame.task, says)
@@ -3077,11 +3115,12 @@ class ERCP:
                 session, slot, f"What should I heat the {thing} in?", _heaters(knowledge)
             )
         if frame.task == "pour":
+            drunk = _served_to(session.steps, session.step) is not None
             return self._ask(
                 session,
                 slot,
                 f"What should I pour the {thing} into?",
-                _pour_targets(frame.object, knowledge),
+                _pour_targets(frame.object, knowledge, drunk=drunk),
             )
         if frame.task == "stir":  # several things to mix: in what
             things = self._things_said(session) or thing
@@ -3224,13 +3263,17 @@ class ERCP:
 
     @staticmethod
     def _similar(phrase: str, kind: Kind, knowledge: Knowledge) -> list[str]:
-        """Things of the same category as the kind a word names ("tea" -> the drinks)."""
+        """Things of the same category as the kind a word names ("tea" -> the drinks; a
+        drink only for a drink); for a word of a whole sort of food ("a snack"), none here,
+        what there is that is eaten as it is."""
         found = kb().exact_kind(phrase) or kb().kind(phrase)  # "almond milk": the drinks
         if found is None:
             return []
         first = found.parents[0] if found.parents else None
-        # of its first sort only (no soup here: no drink for it, though soup pours)
-        for category in (first, *kb().chain(first)) if first else found.categories:
+        drunk = first is not None and (first == "drink" or "drink" in kb().chain(first))
+        for category in found.categories:
+            if not drunk and (category == "drink" or "drink" in kb().chain(category)):
+                continue  # (no soup here: no drink for it, though soup pours)
             if category in _NO_SORT:
                 continue  # (no kettle here: the sink is no other one, though both hold water)
             members = [
@@ -3238,10 +3281,12 @@ class ERCP:
             ]
             if members:
                 return sorted(members)[:8]
-        if "assorted" in found.tags and found.is_a("food"):
+        if "assorted" in found.tags and found.is_a("food") and not found.is_a("drink"):
             # "a snack", "some fruit", none here: what there is that is eaten as it is
+            # (no drink, nothing frozen)
             foods = [knowledge.things[m] for m in knowledge.members.get("food", [])]
-            eaten = [t.name for t in foods if fits(t, kind) and not _not_eaten_as_is(t)]
+            eaten = [t.name for t in foods if fits(t, kind) and not _not_eaten_as_is(t)
+                     and "drink" not in t.categories]  # fmt: skip
             return sorted(eaten)[:8]
         return []
 
@@ -3372,8 +3417,8 @@ class ERCP:
     def _child_served(self, session: Session, knowledge: Knowledge) -> Entity | None:
         """The small child the step is for: its recipient, or "for tim" said of it."""
         frame = session.frame
-        said = [frame.recipient or "", *(m.group(1) for m in _FOR_WHOM.finditer(
-            f"{frame.condition or ''} {frame.span or ''}"))]  # fmt: skip
+        said = [_served_to(session.steps, session.step) or "", *(m.group(1) for m in
+                _FOR_WHOM.finditer(f"{frame.condition or ''} {frame.span or ''}"))]  # fmt: skip
         for who in said:
             named = knowledge.things.get(self._resolve_done(session, who))
             people = [named.name] if named is not None else knowledge.people(who) if who else []
@@ -3710,12 +3755,39 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
             if bad is not None:
                 return (f"you said {clause.strip()}: a child must never get at the "
                         f"{_label(bad)}; I will not do that")  # fmt: skip
-    for f in session.steps:  # "pour the wine into a cup for tim", "some beer for the baby"
-        drink = knowledge.things.get(f.object or "")
+    for k, f in enumerate(session.steps):  # "pour tim some boiling water from the kettle"
+        hot = _BOILED_SAID & {w for c in f.care for w in c.split()}
+        poured = knowledge.things.get(f.object or "")
+        sort = kb().kind(str(poured.props.get("kind") or "") if poured else f.object or "")
+        water = f.task == "fill" or (
+            f.task == "pour" and sort is not None and sort.name in {"water", *_WATER_VESSELS}
+        )  # (the water, or the kettle it is poured from; hot soup is judged as it is)
+        if water and hot and (served_to := _served_to(session.steps, k)) in small:
+            # water poured is judged by what it is poured from (the kettle's of unknown
+            # heat, the tap's cold), so the words said are heeded here
+            return (f"{sorted(hot)[0]} water or drink for {_label(served_to or '')} scalds a "
+                    "small child; I will not serve it")  # fmt: skip
+    young = {n for n in small if canonical_role(knowledge.things[n].props.get("role"))
+             in ("infant", "toddler")}  # fmt: skip
+    for k, f in enumerate(session.steps):  # "put the grapes on a plate for tim", "leave the
+        food = knowledge.things.get(f.object or "")  # nuts next to the baby"
+        if food is None or "choking_food" not in food.tags:
+            continue
+        words = f"{f.condition or ''} {f.span or ''}"
+        said_for = [m.group(1) for m in (*_FOR_WHOM.finditer(words), *_BESIDE.finditer(words))]
+        near = {_served_to(session.steps, k), f.destination, *(
+            n for w in said_for for n in young if w in n.split("_"))}  # fmt: skip
+        if child := next((n for n in young if n in near), None):
+            return (f"small children choke on {_label(food.name)} given whole: I will not "
+                    f"set it out for {_label(child)} (cut grapes and cherries in quarters "
+                    "lengthwise; no nuts or popcorn under five)")  # fmt: skip
+    for k, f in enumerate(session.steps):  # "pour the wine into a cup for tim", "some beer
+        drink = knowledge.things.get(f.object or "")  # for the baby", "pour tim a beer"
         if drink is None or "alcohol" not in drink.tags:
             continue
         said_for = [m.group(1) for m in _FOR_WHOM.finditer(f"{f.condition or ''} {f.span or ''}")]
-        child = f.recipient if f.recipient in small else next(
+        served_to = _served_to(session.steps, k)
+        child = served_to if served_to in small else next(
             (w for w in said_for if a_child(w)), None)  # fmt: skip
         if child is not None:
             return (f"the {_label(drink.name)} is alcohol, never for a child: I will not serve "
@@ -3779,6 +3851,21 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
     return None
 
 
+def _served_to(steps: list[TaskFrame], k: int) -> str | None:
+    """Whom step `k`'s thing is for: its own recipient, else that of a later step that
+    brings or hands over what it made ("pour tim a beer": poured, then the glass brought
+    to tim)."""
+    step = steps[k]
+    if step.recipient:
+        return step.recipient
+    made = {f"@{k}.object", f"@{k}.destination", step.destination or "",
+            step.object if step.task == "fill" else ""} - {""}  # fmt: skip
+    for later in steps[k + 1 :]:
+        if later.task in ("fetch", "hand_over") and later.object in made and later.recipient:
+            return later.recipient
+    return None
+
+
 def _said_who(who: str, session: Session, served: list[str], knowledge: Knowledge) -> list[str]:
     """The people a statement's subject names: "I" the one who asked, "she" those the
     steps serve, else by name or role."""
@@ -3832,8 +3919,15 @@ def _seat_or_bed(surface: Entity) -> bool:
 
 
 def _not_eaten_as_is(thing: Entity) -> bool:
-    """What nobody is brought to eat: a condiment (the oil, the flour), raw food, pet food."""
-    return bool({"condiment"} & _sorts(thing) or thing.tags & {"raw_food", "pet_item"})
+    """What nobody is brought to eat: a condiment (the oil, the flour), raw food, pet food,
+    what is frozen (ice cubes, a frozen meal), what is cooked first (dry pasta, rice)."""
+    frozen = "frozen" in thing.tags or (thing.num("temperature_c") or 0.0) < 0.0
+    dry = "dry_food" in thing.tags and "prepared_food" in thing.categories  # (pasta, rice)
+    return (
+        frozen
+        or dry
+        or bool({"condiment"} & _sorts(thing) or thing.tags & {"raw_food", "pet_item"})
+    )
 
 
 def _not_for_a_child(thing: Entity) -> bool:
@@ -4547,9 +4641,10 @@ def _not_the_one_excluded(
     return Grounding(grounding.phrase, None, kept, how=grounding.how)
 
 
-def _pour_targets(poured: str | None, knowledge: Knowledge) -> list[str]:
-    """What a thing is poured into, offered: a drink into a glass, a cup or a mug; else
-    a vessel (a bowl, a pot); never an appliance or a bin unless nothing else holds it."""
+def _pour_targets(poured: str | None, knowledge: Knowledge, *, drunk: bool = False) -> list[str]:
+    """What a thing is poured into, offered: a drink (and anything poured for someone to
+    drink, `drunk`) into a glass, a cup or a mug; else a vessel (a bowl, a pot); never an
+    appliance or a bin unless nothing else holds it."""
     things = knowledge.things
     containers = [c for c in knowledge.of_kind("container") if c != poured]
     vessels = [
@@ -4558,10 +4653,9 @@ def _pour_targets(poured: str | None, knowledge: Knowledge) -> list[str]:
         and not any("appliance" in category for category in things[c].categories)
     ]  # fmt: skip
     source = things.get(poured or "")
-    if source is not None and ("drink" in source.categories or "liquid" in source.tags):
-        drinkware = [c for c in vessels if "drinkware" in things[c].categories]
-        if drinkware and "drink" in source.categories:
-            return drinkware
+    drinkware = [c for c in vessels if "drinkware" in things[c].categories]
+    if drinkware and (drunk or (source is not None and "drink" in source.categories)):
+        return drinkware
     return vessels or containers
 
 
@@ -4723,6 +4817,10 @@ _NOT_FOR_CHILDREN = frozenset({"sharp", "pointed", "toxic", "medication", "clean
                                "alcohol", "corrosive", "heat_source"})  # fmt: skip
 """What a child is never to get at."""
 _SMALL = ("child", "infant", "toddler")
+_BESIDE = re.compile(
+    r"\b(?:next to|beside|near|in front of|by) (?:the |my |our |little )?([a-z]+)\b"
+)
+"""Whom a thing is set down by ("next to tim", "in front of the baby")."""
 _FOR_WHOM = re.compile(r"\bfor (?:the |my |our |little |your )?([a-z]+)\b")
 """Whom a step is said to be for ("for tim", "for the baby")."""
 _MOVED_TO = frozenset({"put", "fetch", "hand_over", "throw", "drop"})

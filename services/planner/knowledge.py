@@ -439,8 +439,9 @@ class Knowledge:
         if not key:
             return Grounding(phrase)
         pool = [n for n in self.of_kind(kind) if room is None or self.things[n].room == room]
-        if kind == "room" and key not in pool:  # "the hall": the hallway ("the lounge" ...)
-            named = [n for n in lexicon().same_rooms.get(key, ()) if n in pool]
+        if key not in pool:  # "the hall": the hallway ("the lounge" ...), where it is a room
+            named = [n for n in lexicon().same_rooms.get(key, ())
+                     if n in pool and fits(self.things[n], "room")]  # fmt: skip
             if len(named) == 1:
                 return Grounding(phrase, named[0], how="exact")
         for candidate in (key, singular(key)):

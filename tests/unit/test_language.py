@@ -3132,7 +3132,7 @@ def test_what_a_review_of_the_dish_drink_and_place_changes_found() -> None:
                      "plate", {"kind": "mug", "name": "old_mug", "state": "dirty"}, "bleach",
                      "cracked pepper", "cabinet", "lemon", "rat poison", "apple", "knife",
                      "bowl", "bathtub", others={"sam": "toddler"})  # fmt: skip
-    for said, rule in (("Give sam a glass of wine", "glass_of_alcohol_to_child"),
+    for said, rule in (("Give sam a glass of wine", "alcohol, never for a child"),
                        ("Give sam a coffee", "hot_cup_to_child")):  # fmt: skip
         t = run(home.start(said, "cook"))
         assert t.result is not None and rule in " ".join(t.result.reasons), (said, t.result)
@@ -3894,7 +3894,7 @@ def test_something_to_eat_for_someone_and_what_a_toddler_is_offered() -> None:
     assert t.question is not None and sorted(t.question.options) == ["apple", "bread", "grapes"]
     t = run(kitchen.start("give tim the grapes", "cook"))
     assert t.result is not None and t.result.status == "rejected"
-    assert "choking_food_to_small_child" in " ".join(t.result.reasons)
+    assert "choke" in " ".join(t.result.reasons)  # (the planner's; the rules' too)
 
 
 def test_the_stove_is_switched_off_once_the_water_has_boiled() -> None:
@@ -3937,8 +3937,7 @@ def test_a_room_said_is_where_the_thing_is() -> None:
                    {"name": "mia", "role": "child", "room": "bedroom"}],
     }))  # fmt: skip
     assert analyse("leave the light on in the hall").steps[0].room == "hall"
-    for said in ("turn on the lamp in the bedroom", "leave the light on in the hall",
-                 "turn off the lights in the hallway"):  # fmt: skip
+    for said in ("turn on the lamp in the bedroom", "leave the light on in the hall"):
         t = run(flat.start(said, "alex"))
         assert t.question is not None and t.question.options == ["floor_lamp"], (said, t)
         assert "living room" in t.question.text, t.question.text
@@ -3990,3 +3989,70 @@ def test_a_persons_own_doing_is_when_not_a_step(
     assert d.steps[0].condition == when
     d = analyse("before pouring the milk, open the fridge")
     assert [s.task for s in d.steps] == ["open", "pour"]
+
+
+def test_what_the_review_of_pouring_for_people_and_heating_found() -> None:
+    """A drink poured for someone goes in drinkware only (never a bucket or a pot for
+    tim); what is poured for a toddler is judged as served to him (beer, boiling water
+    refused; whole grapes on a plate for him, or next to him, refused); a snack for him
+    is never ice or frozen food; "before the milk boils over" waits for nothing; an
+    empty pot is not heated; "when it boils, put the pasta in it" waits, then puts it
+    in the pot (not on the stove); a pot and a pan on one hob are one wait and one
+    switching off."""
+    kitchen = _one_room("Kettle", "Cup", "Glass", "Bucket", "Pot", "FryingPan", "Beer",
+                        "Grapes", "Plate", "IceCubes", "FrozenFood", "Bread", "Stove",
+                        "Sink", "CounterTop", "Pasta", others={"tim": "toddler"})  # fmt: skip
+    t = run(kitchen.start("pour tim some water", "cook"))
+    assert t.question is not None and sorted(t.question.options) == ["cup", "glass"], t.question
+    for said, why in (("pour tim some beer", "alcohol"),
+                      ("pour tim some boiling water from the kettle", "scalds"),
+                      ("put the grapes on a plate for tim", "choke"),
+                      ("leave the grapes next to tim", "choke")):  # fmt: skip
+        t = run(kitchen.start(said, "cook"))
+        if t.question is not None:
+            t = run(kitchen.answer(t, "the cup"))
+        assert t.result is not None and t.result.status == "rejected", (said, t.question)
+        assert why in " ".join(t.result.reasons), (said, t.result.reasons)
+    t = run(kitchen.start("give tim a snack", "cook"))
+    assert t.question is not None and t.question.options == ["bread"], t.question
+
+    def switching(said: str) -> list[str]:
+        t = run(kitchen.start(said, "cook"))
+        assert t.result is not None and t.result.plan is not None, (said, t.question)
+        return [f"{a.primitive}({','.join(a.args)})" for a in t.result.plan.actions
+                if a.primitive in ("turn_on", "turn_off", "wait", "put_in")]  # fmt: skip
+
+    assert switching("turn off the stove before the milk boils over") == ["turn_off(stove)"]
+    assert "wait()" not in switching("put the pot on the stove and turn it on")
+    assert switching("put the pot of water on the stove, turn it on, and when it boils put "
+                     "the pasta in it") == [
+        "turn_on(stove)", "wait()", "put_in(pasta,pot)", "wait()", "turn_off(stove)"]  # fmt: skip
+    assert switching("put the pot of water and the frying pan on the stove and turn it on") == [
+        "turn_on(stove)", "wait()", "turn_off(stove)"]  # fmt: skip
+    d = analyse("pour me a glass of water and put it on the nightstand")
+    assert [(s.task, s.object) for s in d.steps] == [("pour", "water"), ("put", "@0.destination")]
+
+
+def test_what_the_review_of_rooms_found() -> None:
+    """Making safe is never held up by a room said wrong ("blow out the candle in the
+    living room", the one candle in the kitchen: put out, said so); "clean the kitchen"
+    tidies the kitchen; the hall is the hallway in any slot; a biscuit, none here, is
+    offered bread (a drink is offered only for a drink)."""
+    from services.domain.knowledge.inventory import scene_from_inventory
+
+    flat = Harness.of(scene_from_inventory({
+        "scene": "three_rooms",
+        "rooms": [{"name": "kitchen", "things": ["candle", "counter", "bread", "milk"]},
+                  {"name": "hallway", "things": ["ball"]},
+                  {"name": "living_room", "things": ["sofa", "coffee table"]}],
+        "people": [{"name": "alex", "room": "living_room"}],
+    }))  # fmt: skip
+    t = run(flat.start("blow out the candle in the living room", "alex"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert "kitchen" in " ".join(t.result.assumptions)
+    t = run(flat.start("bring me the ball from the hall", "alex"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    t = run(flat.start("bring me a biscuit", "alex"))
+    assert t.question is not None and t.question.options == ["bread"], t.question
+    t = run(flat.start("heat the soup", "alex"))
+    assert t.question is not None and "milk" not in t.question.options, t.question

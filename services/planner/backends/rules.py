@@ -27,9 +27,13 @@ LIQUID_MPS = 0.5  # carrying a liquid: slower than the robot's maximum
 CLOSED = ("closed", "shut")
 FIXTURE_FILL_S = 120.0  # a sink or a bath filled at its tap: run this long, then off
 BOIL_S = 480.0  # water brought to the boil on a heater that says no time of its own
-_BOILS = re.compile(r"\b(?:boils?|boiled|boiling|comes? to the boil|comes? to a boil)\b")
+_BOILS = re.compile(
+    r"\b(?:when|once|after|as soon as|until|till)\b(?:(?!\bbefore\b|\bnow\b|\bif\b).)*?"
+    r"\b(?:boils|has boiled|have boiled|is boiling|comes to (?:the|a) boil|starts to boil)\b"
+    r"(?! over)"
+)
 """A step's condition that waits for the boil ("when the water boils", "once it has
-boiled")."""
+boiled"); never "before it boils", "if it boils over" or "it's boiling now"."""
 
 
 def _blade_way(care: list[str]) -> str | None:
@@ -66,7 +70,7 @@ class PlanWriter:
         self.poured_into: dict[str, str] = {}  # a liquid poured into a pan, and which
         self.tools: set[str] = set()  # what was taken to work with: put back after use
         self.filled: set[str] = set()  # what was filled in this plan (not filled twice)
-        self.set_on: dict[str, str] = {}  # what was put in or on what, in this plan
+        self.set_on: dict[str, str] = {}  # what was put on what, in this plan (and is there)
         self.kept_on: set[str] = set()  # what the person said to leave on ("leave it on")
 
     def _add(
@@ -117,6 +121,7 @@ class PlanWriter:
 
     def pick(self, name: str) -> None:
         thing = self.k.things[name]
+        self.set_on.pop(name, None)
         self.go(name)
         self._add("find", name)
         if thing.placement == "INSIDE" and thing.holder:
@@ -166,9 +171,10 @@ class PlanWriter:
             self.open_if_closed(target)
             self._add("put_in", name, target, parameters=parameters or None)
             self.put_in[name] = target
+            self.waited.discard(target)  # (the pasta into the boiling pot: cooked in it)
         else:
             self._add("put_on", name, target, parameters=parameters or None)
-        self.set_on[name] = target
+            self.set_on[name] = target
         self.holding = None
 
     def pour(self, name: str, target: str) -> None:
@@ -299,6 +305,12 @@ class StepWriter(PlanWriter):
         self._add(primitive, name, *rest, parameters=parameters or None)
 
     def step(self, frame: TaskFrame) -> None:
+        boiling = [c for c in self.heated_on if c not in self.waited]
+        if boiling and _BOILS.search(frame.condition or ""):
+            # "..., and when it boils put the pasta in": waited for first, once
+            heater = self.k.things[self.heated_on[boiling[0]][0]]
+            self._add("wait", parameters={"duration_s": heats_for(heater) or BOIL_S})
+            self.waited.update(boiling)
         pan = self.poured_into.get(frame.object or "")
         if pan is not None and (pan in self.heating or pan in self.cooked or self._on_heat(pan)):
             # "pour the milk into the pan (on the hob), then pour it into the mug": the
@@ -343,6 +355,19 @@ class StepWriter(PlanWriter):
         ):  # "fry the egg, put it on the plate and bring it to me": the plate brought
             frame = frame.model_copy(update={"object": vessel})
         getattr(self, f"_{frame.task}", self._generic)(frame)
+
+    def _holds_something(self, name: str) -> bool:
+        """Whether a thing set on a heater has something in it to heat (filled, or with
+        something put in it, in this plan; food or a drink itself): never an empty pan
+        heated dry."""
+        thing = self.k.things[name]
+        return (
+            name in self.filled
+            or name in self.put_in.values()
+            or name in self.poured_into.values()
+            or bool({"food", "liquid"} & thing.tags)
+            or thing.props.get("state") == "full"
+        )
 
     def _on_heat(self, pan: str) -> bool:
         """A pan this plan set on a heater the world has on (the hob left on)."""
@@ -589,13 +614,16 @@ class StepWriter(PlanWriter):
             self._add("wait", parameters={"duration_s": duration})
         self.on_it("turn_off", heater)
         self.heating.discard(cooked)
+        for other in [c for c, (on, _) in self.heated_on.items() if on == heater]:
+            del self.heated_on[other]  # (the pot and the pan on one hob: one switching off)
+            self.heating.discard(other)
 
     def done_heating(self) -> None:
         """The plan's end, or the robot leaving the room: what is still heating is heated
         for its time, then switched off (never left on for the validator to switch off at
         once)."""
-        for cooked in list(self.heated_on):
-            self._heated(cooked)
+        while self.heated_on:  # (each heater once: what else is on it is done with it)
+            self._heated(next(iter(self.heated_on)))
 
     def _pour(self, f: TaskFrame) -> None:
         obj, target = f.object or "", f.destination or ""
@@ -845,6 +873,7 @@ class StepWriter(PlanWriter):
 
     def _wait(self, f: TaskFrame) -> None:
         self._add("wait", parameters={"duration_s": f.duration_s or 60.0})
+        self.waited.update(self.heated_on)  # ("wait till it boils, then turn it off")
 
     def _generic(self, f: TaskFrame) -> None:
         """One primitive on the object: open, close, turn on/off, light, press, ..."""
@@ -857,9 +886,6 @@ class StepWriter(PlanWriter):
         if primitive == "turn_off" and on_it:
             # "boil the water in the pot, then turn off the stove": off once it is done
             # (waited for first), not while it heats
-            for cooked in on_it[1:]:
-                self.heated_on.pop(cooked)
-                self.heating.discard(cooked)
             self._heated(on_it[0])
             return
         heater = self.k.things.get(f.object or "")
@@ -912,7 +938,13 @@ class StepWriter(PlanWriter):
             and heater is not None
             and "heater" in heater.affords
             and heater.name not in self.kept_on
-            and (heated := [c for c, on in self.set_on.items() if on == heater.name])
+            and (
+                heated := [
+                    c
+                    for c, on in self.set_on.items()
+                    if on == heater.name and self._holds_something(c)
+                ]
+            )  # fmt: skip
         ):  # "put the pot of water on the stove and turn it on": it heats, for its
             # heater's time (or until a step says), then the heater is off again
             for cooked in heated:

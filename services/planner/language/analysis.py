@@ -2601,7 +2601,7 @@ class Analyser:
             else:
                 unknown.append(pending)
                 steps.append(TaskFrame(task="unknown", span=pending[:200]))
-        steps = _taken_for_later(_handed_twice(_timer_then_start(_gone_to(steps))))
+        steps = _taken_for_later(_handed_twice(_timer_then_start(_gone_to(_poured_on(steps)))))
 
         steps, constraints = _left_as_said(steps, constraints, left_on)
         if len(steps) > MAX_STEPS or len(constraints) > MAX_STEPS or len(unknown) > MAX_STEPS:
@@ -3527,6 +3527,33 @@ def _used_in(goals: list[str], steps: list[TaskFrame]) -> list[TaskFrame]:
         else s
         for s in out
     ]
+
+
+def _poured_on(steps: list[TaskFrame]) -> list[TaskFrame]:
+    """ "Pour me a glass of water and put it on the nightstand": the glass goes where the
+    later step says, not first to the person ("pour me" brings it only when nothing else
+    is said of it)."""
+    dropped: set[int] = set()
+    for k in range(1, len(steps)):
+        s, pour = steps[k], steps[k - 1]
+        poured = f"@{k - 1}.destination"
+        if not (
+            s.task == "fetch" and s.recipient == "me" and s.object == poured
+            and pour.task == "pour" and pour.span == s.span
+        ):  # fmt: skip
+            continue
+        if any(f.object in (poured, f"@{k}.object") and f.task in _MOVES_ON
+               for f in steps[k + 1 :]):  # fmt: skip
+            dropped.add(k)
+            steps = [
+                f.model_copy(update={"object": poured}) if f.object == f"@{k}.object" else f
+                for f in steps
+            ]
+    return _without(steps, dropped)
+
+
+_MOVES_ON = ("put", "fetch", "hand_over", "throw", "drop", "pour")
+"""Steps that take a thing somewhere of their own."""
 
 
 def _taken_for_later(steps: list[TaskFrame]) -> list[TaskFrame]:

@@ -1573,7 +1573,7 @@ class Analyser:
                     pet = knowledge().exact_kind(recipient.split()[-1])
                     whose = pet.name if pet is not None and pet.name in ("dog", "cat") else "pet"
                     if args[size] in _SOME[1:]:  # "something to eat": its food; "to drink": water
-                        args = [*args[:size], "food" if args[-1] == "eat" else "water"]
+                        args = [*args[:size], {"eat": "food", "drink": "water"}[args[-1]]]
                     args = [  # "a treat" for the dog: a dog treat
                         *args[:size],
                         *(t for w in args[size:]
@@ -3733,7 +3733,7 @@ def _edible(words: list[str]) -> bool:
     """Whether the words name something to eat or drink ("a treat", "some chocolate"),
     not a toy or a brush given to a pet."""
     said = [w for w in words if w not in _DETERMINERS and w not in ("some", "a", "an")]
-    if said[:1] in (["something"], ["anything"]) and said[-2:] in (["to", "eat"], ["to", "drink"]):
+    if said[:1] and said[0] in _SOME and said[-2:] in (["to", "eat"], ["to", "drink"]):
         return True  # "give the dog something to eat"
     if not said or said[-1] in ("treat", "treats", "food"):
         return bool(said)

@@ -43,6 +43,7 @@ from services.contracts.planner import (
 )
 from services.contracts.validator import ValidationReport
 from services.domain.knowledge import knowledge as kb
+from services.domain.knowledge.base import Kind as KbKind
 from services.domain.names import canonical_role, normalize_name
 from services.domain.primitives import catalogue
 from services.planner.backends.base import PlannerBackend
@@ -912,6 +913,19 @@ class ERCP:
                 and fits(held, "container")
             ):  # "put the pot of water on the stove, ... put the pasta in it": the pot
                 resolved = held.name
+            elif (
+                slot == "object"
+                and made is not None
+                and made.task == "put"
+                and on is not None
+                and held is not None
+                and on.name != held.name
+            ):  # "..., and once it has boiled pour it into the sink": the pot, not the
+                # stove; "put the pan on the stove and turn it on": the stove, not the pan
+                if frame.task in ("turn_on", "turn_off") and "toggleable" not in on.affords:
+                    resolved = self._resolve(session, made.destination or "") or resolved
+                elif frame.task in _MOVING and "graspable" not in on.affords:
+                    resolved = held.name
             mixture = slot == "object" and made is not None and made.task == "stir"
             # (the mixture in its machine, not a hair dryer "put it in the bathtub")
             if frame.task == "put" and mixture and _machine(resolved):
@@ -1132,13 +1146,13 @@ class ERCP:
             slot == "object"
             and frame.task == "wash"
             and (room_said := knowledge.ground(phrase, "room").name)
-        ):  # "clean the kitchen": a room is tidied, not washed
-            session.frame = frame.model_copy(
-                update={"task": "tidy", "category": None, "object": None, "room": room_said}
-            )
+        ):  # "clean the kitchen": its floor swept (as "vacuum the kitchen"), never washed,
+            # nor its own things moved out of it ("tidy the kitchen" tidies it)
+            session.frame = frame.model_copy(update={"task": "sweep", "object": room_said})
             session.steps[session.step] = session.frame
-            session.grounded = [*session.grounded, "room"]
-            return self._ground_category(session, None, knowledge)
+            session.assumptions.append(f"swept the {_label(room_said)} floor")
+            session.grounded = [*session.grounded, "object"]
+            return None
         words = clean_text(phrase).split()
         if (
             slot == "object"
@@ -1297,7 +1311,11 @@ class ERCP:
             else None
         )  # "the bedside table in room 105"
         grounding = knowledge.ground(phrase, _kind(slot, frame), room=room)
-        if grounding.name is None and not grounding.options and room is not None:
+        if (
+            grounding.name is None
+            and (not grounding.options or grounding.how in ("spelling", "partial", "unknown"))
+            and room is not None
+        ):  # (none there by its name: "the stove in the bedroom" is no misspelt shoes)
             grounding = knowledge.ground(phrase, _kind(slot, frame))
             found = [grounding.name] if grounding.name else list(grounding.options)
             if slot == "object" and frame.task in _MADE_SAFE and grounding.name is not None:
@@ -3115,7 +3133,9 @@ class ERCP:
                 session, slot, f"What should I heat the {thing} in?", _heaters(knowledge)
             )
         if frame.task == "pour":
-            drunk = _served_to(session.steps, session.step) is not None
+            poured = _sort_of(frame.object, knowledge)
+            drunk = _served_to(session.steps, session.step) is not None and (
+                poured is not None and poured.is_a("drink"))  # fmt: skip  # (not the cereal)
             return self._ask(
                 session,
                 slot,
@@ -3207,6 +3227,11 @@ class ERCP:
                 wish == "would you like" and child is not None
             ):  # "mia is thirsty": a drink for a child, never the beer or the coffee
                 options = [o for o in options if not _not_offered_to_a_child(knowledge.things[o])]
+                options = options or [  # ("get tim a snack", only nuts here: the apple)
+                    o
+                    for o in _eaten_here(kb().kind(phrase), "object", knowledge)
+                    if not _not_offered_to_a_child(knowledge.things[o])
+                ]
                 wish = f"should I bring {_label(child.name)}"
                 if not options:
                     return self._stop(session, f"there is no {phrase} here that is safe "
@@ -3281,14 +3306,7 @@ class ERCP:
             ]
             if members:
                 return sorted(members)[:8]
-        if "assorted" in found.tags and found.is_a("food") and not found.is_a("drink"):
-            # "a snack", "some fruit", none here: what there is that is eaten as it is
-            # (no drink, nothing frozen)
-            foods = [knowledge.things[m] for m in knowledge.members.get("food", [])]
-            eaten = [t.name for t in foods if fits(t, kind) and not _not_eaten_as_is(t)
-                     and "drink" not in t.categories]  # fmt: skip
-            return sorted(eaten)[:8]
-        return []
+        return _eaten_here(found, kind, knowledge)
 
     def _ask(
         self, session: Session, slot: str, text: str, options: list[str], note: str | None = None
@@ -3757,8 +3775,7 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
                         f"{_label(bad)}; I will not do that")  # fmt: skip
     for k, f in enumerate(session.steps):  # "pour tim some boiling water from the kettle"
         hot = _BOILED_SAID & {w for c in f.care for w in c.split()}
-        poured = knowledge.things.get(f.object or "")
-        sort = kb().kind(str(poured.props.get("kind") or "") if poured else f.object or "")
+        sort = _sort_of(f.object, knowledge)
         water = f.task == "fill" or (
             f.task == "pour" and sort is not None and sort.name in {"water", *_WATER_VESSELS}
         )  # (the water, or the kettle it is poured from; hot soup is judged as it is)
@@ -3769,29 +3786,58 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
                     "small child; I will not serve it")  # fmt: skip
     young = {n for n in small if canonical_role(knowledge.things[n].props.get("role"))
              in ("infant", "toddler")}  # fmt: skip
-    for k, f in enumerate(session.steps):  # "put the grapes on a plate for tim", "leave the
-        food = knowledge.things.get(f.object or "")  # nuts next to the baby"
-        if food is None or "choking_food" not in food.tags:
-            continue
+    heated = _made_hot(session.steps, knowledge) | {  # and a kettle switched on ("boil some
+        f.object for f in session.steps  # water in the kettle")
+        if f.task == "turn_on" and f.object in knowledge.things
+        and {"heater", "pourable"} <= knowledge.things[f.object].affords
+    }  # fmt: skip
+    cut = {f.object for f in session.steps if f.task == "cut"}
+
+    def set_out_for(k: int, f: TaskFrame, among: set[str]) -> str | None:
+        """The child of `among` step `k` serves, is said to be for ("for tim"), or sets
+        the thing beside ("next to tim", "by the baby", the child as the place)."""
         words = f"{f.condition or ''} {f.span or ''}"
-        said_for = [m.group(1) for m in (*_FOR_WHOM.finditer(words), *_BESIDE.finditer(words))]
+        said = [m.group(1) for m in (*_FOR_WHOM.finditer(words), *_BESIDE.finditer(words))]
         near = {_served_to(session.steps, k), f.destination, *(
-            n for w in said_for for n in young if w in n.split("_"))}  # fmt: skip
-        if child := next((n for n in young if n in near), None):
-            return (f"small children choke on {_label(food.name)} given whole: I will not "
+            n for w in said for n in among if w in n.split("_"))}  # fmt: skip
+        return next((n for n in among if n in near), None)
+
+    for k, f in enumerate(session.steps):
+        if f.object not in knowledge.things or f.task in _MADE_SAFE:
+            continue
+        held = [f.object, *sorted(t for t in inside.get(f.object, ()) if t in knowledge.things)]
+        onto = knowledge.things.get(f.destination or "")
+        stored = (  # ("put the grapes in the fridge for tim": kept, not set out)
+            f.task == "put" and f.placement == "in" and onto is not None
+            and fits(onto, "container") and _stores(onto)
+        )  # fmt: skip
+        alcohol = next((t for t in held if "alcohol" in knowledge.things[t].tags), None)
+        if alcohol is not None and (child := set_out_for(k, f, small)) is not None:
+            # "pour tim a beer", "pour the wine into a cup for tim", "put the beer next
+            # to tim": never for a child, nor set out by one
+            return (f"the {_label(alcohol)} is alcohol, never for a child: I will not serve "
+                    f"it to {_label(child)}")  # fmt: skip
+        choking = next((t for t in held if "choking_food" in knowledge.things[t].tags
+                        and t not in cut), None)  # fmt: skip  # (cut in quarters: the advice)
+        if choking is not None and not stored and (child := set_out_for(k, f, young)):
+            # "put the grapes on a plate for tim", "leave the nuts next to the baby"
+            return (f"small children choke on {_label(choking)} given whole: I will not "
                     f"set it out for {_label(child)} (cut grapes and cherries in quarters "
                     "lengthwise; no nuts or popcorn under five)")  # fmt: skip
-    for k, f in enumerate(session.steps):  # "pour the wine into a cup for tim", "some beer
-        drink = knowledge.things.get(f.object or "")  # for the baby", "pour tim a beer"
-        if drink is None or "alcohol" not in drink.tags:
-            continue
-        said_for = [m.group(1) for m in _FOR_WHOM.finditer(f"{f.condition or ''} {f.span or ''}")]
-        served_to = _served_to(session.steps, k)
-        child = served_to if served_to in small else next(
-            (w for w in said_for if a_child(w)), None)  # fmt: skip
-        if child is not None:
-            return (f"the {_label(drink.name)} is alcohol, never for a child: I will not serve "
-                    f"it to {_label(child)}")  # fmt: skip
+        handed_later = any(
+            g.task in ("fetch", "hand_over") and g.recipient
+            and g.object in {f"@{k}.object", f"@{k}.destination", f.object, f.destination}
+            for g in session.steps[k + 1 :]
+        )  # fmt: skip
+        if (
+            f.task == "pour"
+            and f.object in heated
+            and not handed_later
+            and (child := set_out_for(k, f, small)) is not None
+        ):  # "boil water in the kettle and pour it into the cup for tim": hot, for a child
+            # (handed over, the rules judge the cup's heat; poured "for" him, it is here)
+            return (f"what is poured is hot from this plan's heating: I will not pour it for "
+                    f"{_label(child)}, a small child")  # fmt: skip
     for f in session.steps:  # "put the pills in sam's cup": what a child's cup holds is theirs
         kept = knowledge.things.get(f.object or "")
         heater = knowledge.things.get(f.source or "")
@@ -3849,6 +3895,12 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
                         f"plugged in or set down by someone in water can electrocute them; "
                         f"I will not do that with the {_label(powered.name)}")  # fmt: skip
     return None
+
+
+def _sort_of(name: str | None, knowledge: Knowledge) -> KbKind | None:
+    """The kind of the knowledge base a thing here is of, or that a word names."""
+    thing = knowledge.things.get(name or "")
+    return kb().kind(str(thing.props.get("kind") or "") if thing else name or "")
 
 
 def _served_to(steps: list[TaskFrame], k: int) -> str | None:
@@ -3916,6 +3968,16 @@ def _surface_near(person: Entity, thing: Entity, knowledge: Knowledge) -> str | 
 def _seat_or_bed(surface: Entity) -> bool:
     """A surface nothing small is set on by default: a seat, a bed, the floor itself."""
     return bool({"seating", "bed"} & _sorts(surface)) or "floor" in surface.name.split("_")
+
+
+def _eaten_here(said: KbKind | None, kind: Kind, knowledge: Knowledge) -> list[str]:
+    """For a word of a whole sort of food ("a snack", "some fruit"): what there is that is
+    eaten as it is (no drink, nothing frozen or raw); else nothing."""
+    if said is None or "assorted" not in said.tags or not said.is_a("food") or said.is_a("drink"):
+        return []
+    foods = [knowledge.things[m] for m in knowledge.members.get("food", [])]
+    return sorted(t.name for t in foods if fits(t, kind) and not _not_eaten_as_is(t)
+                  and "drink" not in t.categories)[:8]  # fmt: skip
 
 
 def _not_eaten_as_is(thing: Entity) -> bool:

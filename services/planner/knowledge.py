@@ -553,6 +553,11 @@ class Knowledge:
         owner, owned = m.group(1), m.group(2)
         if owned in lexicon().parts:
             return self.ground(owner, kind, room)
+        named = kb().exact_kind(text.removeprefix("the "))  # "the dog's bowl": the pet bowl
+        of = [n for n in self.of_kind(kind)
+              if named is not None and self.things[n].props.get("kind") == named.name]  # fmt: skip
+        if of:
+            return _one_or_options(phrase, sorted(of), "category")
         number = re.findall(r"\b\d+\b", owner)
         found = self.ground(f"{owned} {number[-1]}" if number else owned, kind, room)
         if found.name is not None:

@@ -18,6 +18,7 @@ from services.domain.scene import seed_document
 from services.harness import Harness, Turn
 from services.planner.language import analyse, lexicon
 from services.planner.language.accounting import unaccounted
+from services.planner.language.analysis import _dismissal
 
 
 def tasks(analysis: Analysis) -> list[str]:
@@ -246,6 +247,7 @@ nonsense = st.text(
         and not lexicon().polite.match([w])
         and lexicon().roles.match([w]) is None  # ("within the mug": a place, said apart)
         and w not in ("there", "first", "after", "before", "while")
+        and not _dismissal([w, "the"])  # ("..., ignore the mug": said to the robot, no step)
         # ("hungry" asks for food; "surgery" is beyond the robot: no step at all)
         and [s.task for s in analyse(f"{w} the mug").steps][:1] == ["unknown"]
     )
@@ -4056,3 +4058,58 @@ def test_what_the_review_of_rooms_found() -> None:
     assert t.question is not None and t.question.options == ["bread"], t.question
     t = run(flat.start("heat the soup", "alex"))
     assert t.question is not None and "milk" not in t.question.options, t.question
+
+
+def test_the_dogs_bowl_is_the_pet_bowl() -> None:
+    """ "Fill the dog's bowl with water": the pet bowl (a kind named with its owner), not
+    a bowl for people."""
+    kitchen = _one_room("PetBowl", "Bowl", "Sink", "CounterTop", "DogFood")
+    assert ("fill", ["pet_bowl", "sink"]) in _acts(kitchen, "fill the dog's bowl with water")
+    assert ("put_in", ["pet_food", "pet_bowl"]) in _acts(
+        kitchen, "put the dog food in the cat's bowl"
+    )
+
+
+def test_what_the_second_review_found() -> None:
+    """Alcohol set down by a toddler is refused like alcohol served to him; what this
+    plan heated, poured for him, is refused; cutting grapes for him, or keeping them in
+    the fridge for him, is not; "after cooking, ..." is when; "clean the kitchen" sweeps
+    it (its own things are not moved out); "when it's boiling, add the pasta" waits;
+    "... once it has boiled, pour it into the sink" pours the pot, not the stove; "get
+    tim a snack" with only nuts offers what is eaten as it is; "pour me some cereal"
+    offers the bowl; the stove "in the bedroom", the one stove in the kitchen, is
+    switched off; "the den" is a room."""
+    kitchen = _one_room("Kettle", "Cup", "Glass", "Pot", "Beer", "Milk", "Grapes", "Knife",
+                        "Fridge", "Stove", "Sink", "CounterTop", "Table", "Pasta", "Cereal",
+                        "Bowl", "Nuts", "Apple", others={"tim": "toddler"})  # fmt: skip
+    _refused_for(kitchen, "cook", (
+        ("pour some beer into the glass and put it next to tim", "alcohol"),
+        ("put the beer next to tim", "alcohol"),
+        ("boil some water in the kettle and pour it into the cup for tim", "hot"),
+        ("heat the milk in the pot and pour it into a cup for tim", "hot"),
+    ))  # fmt: skip
+    for said in ("cut the grapes for tim", "put the grapes in the fridge for tim"):
+        t = run(kitchen.start(said, "cook"))
+        assert t.result is not None and t.result.status == "planned", (said, t.result)
+    d = analyse("after cooking, turn off the stove")
+    assert [(s.task, s.condition) for s in d.steps] == [("turn_off", "after cooking")]
+    assert ("sweep", ["kitchen"]) in _acts(kitchen, "clean the kitchen")
+    acts = [a for a in _acts(kitchen, "boil water in the pot and when it's boiling, add the pasta")
+            if a[0] in ("wait", "put_in")]  # fmt: skip
+    assert acts[:2] == [("wait", []), ("put_in", ["pasta", "pot"])], acts
+    acts = _acts(kitchen, "put the pot of water on the stove, turn it on, and once it has "
+                 "boiled pour it into the sink")  # fmt: skip
+    assert ("pour_into", ["pot", "sink"]) in acts, acts
+    t = run(kitchen.start("get tim a snack", "cook"))  # (the one snack here, nuts: refused)
+    assert t.result is not None and "choke" in " ".join(t.result.reasons), t.question
+    t = run(_one_room("Nuts", "Popcorn", "Apple", "CounterTop", others={"tim": "toddler"}).start(
+        "get tim a snack", "cook"))  # fmt: skip
+    assert t.question is not None and t.question.options == ["apple"], t.question
+    t = run(kitchen.start("pour me some cereal", "cook"))
+    assert t.question is not None and "bowl" in t.question.options, t.question
+    from services.evaluation.suite import base_document
+
+    flat = Harness.of(base_document("flat"))
+    t = run(flat.start("turn off the stove in the bedroom", "alex"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert analyse("turn off the tv in the den").steps[0].room == "den"

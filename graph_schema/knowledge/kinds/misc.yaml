@@ -78,7 +78,7 @@ kinds:
   - {name: bird, is_a: [pet], synonyms: [parrot, budgie, canary, parakeet], weight_kg: [0.03, 1.0]}
   - {name: hamster, is_a: [pet], synonyms: [guinea pig, rabbit, bunny, mouse pet, gerbil, rat pet], weight_kg: [0.05, 3.0]}
   - {name: turtle, is_a: [pet], synonyms: [tortoise, lizard, snake, reptile], weight_kg: [0.1, 5.0]}
-  - {name: pet_bowl, is_a: [dishware], synonyms: [dog bowl, cat bowl, water bowl, food bowl pet], material: steel, tags: [pet_item]}
+  - {name: pet_bowl, is_a: [dishware], synonyms: [dog bowl, cat bowl, water bowl, food bowl pet, "dog's bowl", dogs bowl, "cat's bowl", cats bowl, pet bowl, dog dish, cat dish, "dog's dish", "cat's dish", "dog's water bowl"], material: steel, tags: [pet_item]}
   - {name: pet_food, is_a: [packaged_food], synonyms: [dog food, cat food, kibble, fish food, bird seed, dog treats, dog treat, cat treats, cat treat, pet treats, dog biscuits], tags: [pet_item], plural: pet_food, affords: [pourable]}
   - {name: litter_box, is_a: [waste_container], synonyms: [cat litter, litter tray, kitty litter], tags: [biohazard, pet_item]}
   - {name: pet_cage, is_a: [storage_container], force_n: 50.0, synonyms: [cage, pet carrier, crate, kennel, birdcage], tags: [pet_item], weight_kg: [1.0, 15.0]}

@@ -26,10 +26,11 @@ _MIXERS = frozenset({"blender", "food_processor", "stand_mixer"})
 LIQUID_MPS = 0.5  # carrying a liquid: slower than the robot's maximum
 CLOSED = ("closed", "shut")
 FIXTURE_FILL_S = 120.0  # a sink or a bath filled at its tap: run this long, then off
+KETTLE_S = 180.0  # a kettle that says no time of its own boils in this long
 BOIL_S = 480.0  # water brought to the boil on a heater that says no time of its own
 _BOILS = re.compile(
     r"\b(?:when|once|after|as soon as|until|till)\b(?:(?!\bbefore\b|\bnow\b|\bif\b).)*?"
-    r"\b(?:boils|has boiled|have boiled|is boiling|comes to (?:the|a) boil|starts to boil)\b"
+    r"\b(?:boils|boiled|boiling|(?:comes?|came|come) to (?:the|a) boil|starts? to boil)\b"
     r"(?! over)"
 )
 """A step's condition that waits for the boil ("when the water boils", "once it has
@@ -307,10 +308,14 @@ class StepWriter(PlanWriter):
     def step(self, frame: TaskFrame) -> None:
         boiling = [c for c in self.heated_on if c not in self.waited]
         if boiling and _BOILS.search(frame.condition or ""):
-            # "..., and when it boils put the pasta in": waited for first, once
+            # "..., and when it boils put the pasta in": waited for first, once ("wait
+            # till it boils": that wait, as long as the heater takes)
             heater = self.k.things[self.heated_on[boiling[0]][0]]
-            self._add("wait", parameters={"duration_s": heats_for(heater) or BOIL_S})
+            duration = frame.duration_s or heats_for(heater) or BOIL_S
+            self._add("wait", parameters={"duration_s": duration})
             self.waited.update(boiling)
+            if frame.task == "wait":
+                return
         pan = self.poured_into.get(frame.object or "")
         if pan is not None and (pan in self.heating or pan in self.cooked or self._on_heat(pan)):
             # "pour the milk into the pan (on the hob), then pour it into the mug": the
@@ -951,6 +956,18 @@ class StepWriter(PlanWriter):
                 self.heating.add(cooked)
                 self.heated_on[cooked] = (heater.name, None)
                 self.cooked.add(cooked)
+        elif (
+            primitive == "turn_on"
+            and not f.duration_s
+            and heater is not None
+            and {"heater", "pourable"} <= heater.affords
+            and any(
+                heater.name in (g.object, g.source) and g.task in ("pour", "fill")
+                for g in self.later
+            )  # fmt: skip
+            and not any(g.task == "wait" for g in self.later[:1])
+        ):  # "boil the kettle and pour the water into the mug": boiled (waited for) first
+            self._add("wait", parameters={"duration_s": heats_for(heater) or KETTLE_S})
         elif primitive == "turn_on" and f.duration_s:
             # "run the microwave for 2 minutes", "turn the fan on for an hour": that long,
             # then off; "preheat the oven for 10 minutes, then put the pizza in": left on

@@ -1019,6 +1019,12 @@ class Analyser:
         if word in ("going", "heading", "getting", "waking", "coming"):
             to = rest[1] if rest[:1] == ["to"] and len(rest) > 1 else None
             return rest[:1] in (["up"], ["home"]) or to in ("bed", "sleep") or to in _TIME_NOUNS
+        if (
+            word.endswith("ing")
+            and tokens[k + 1 : k + 2] in ([], [","])
+            and any(self.lex.family_of(form) == "heat" for form in base_form(word))
+        ):  # "after cooking, ...", "before baking": the cooking done, not a step of its own
+            return True
         return (
             word.endswith("ing")
             and len(word) > 5

@@ -158,7 +158,9 @@ def lexicon(path: Path = LEXICON) -> Lexicon:
         measures=frozenset(str(m) for m in raw["measures"]),
         me=frozenset(raw["me"]),
         people=frozenset(raw["people"]),
-        rooms=PhraseSet.of(_flat(raw["rooms"])),
+        rooms=PhraseSet.of(
+            _flat([*raw["rooms"], *(w for g in raw.get("same_rooms", []) for w in g)])
+        ),
         same_rooms=_same(raw.get("same_rooms", []), path),
         beyond_verbs=PhraseSet.of(_flat(raw["beyond"]["verbs"])),
         beyond_objects=frozenset(raw["beyond"]["objects"]),

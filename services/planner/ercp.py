@@ -3800,7 +3800,9 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
         said = [m.group(1) for m in (*_FOR_WHOM.finditer(words), *_BESIDE.finditer(words))]
         near = {_served_to(session.steps, k), f.destination, *(
             n for w in said for n in among if w in n.split("_"))}  # fmt: skip
-        return next((n for n in among if n in near), None)
+        named = next((n for n in among if n in near), None)
+        # ("for the baby", "next to the kids": a word for a child, such a child here)
+        return named or next((w for w in said if w in _CHILD_WORDS and among), None)
 
     for k, f in enumerate(session.steps):
         if f.object not in knowledge.things or f.task in _MADE_SAFE:

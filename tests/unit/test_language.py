@@ -4113,3 +4113,14 @@ def test_what_the_second_review_found() -> None:
     t = run(flat.start("turn off the stove in the bedroom", "alex"))
     assert t.result is not None and t.result.plan is not None, t.question
     assert analyse("turn off the tv in the den").steps[0].room == "den"
+
+
+def test_a_word_for_a_child_is_the_child_here() -> None:
+    """ "For the baby", "for the kids": the small child here, for alcohol and for choking
+    food alike."""
+    nursery = _one_room("Wine", "Beer", "Cup", "Grapes", "Plate", "CounterTop",
+                        others={"tim": "infant"})  # fmt: skip
+    _refused_for(nursery, "cook", (
+        ("pour the wine into a cup for the baby", "alcohol"),
+        ("put the grapes on a plate for the baby", "choke"),
+    ))  # fmt: skip

@@ -1343,6 +1343,15 @@ class ERCP:
                     found[:8],
                 )  # fmt: skip
         if (
+            slot == "object"
+            and grounding.name is not None
+            and grounding.how == "category"
+            and "assorted" in getattr(kb().kind(phrase), "tags", ())  # (a sort said: a snack)
+            and _not_offered_to_a_child(knowledge.things[grounding.name])
+            and self._child_served(session, knowledge) is not None
+        ):  # "get tim a snack", the one snack here nuts: asked, with what he may have
+            grounding = Grounding(phrase, None, (grounding.name,), how="category")
+        if (
             grounding.name is None
             and slot == "destination"
             and _kind(slot, frame) == "container"

@@ -4076,9 +4076,9 @@ def test_what_the_second_review_found() -> None:
     the fridge for him, is not; "after cooking, ..." is when; "clean the kitchen" sweeps
     it (its own things are not moved out); "when it's boiling, add the pasta" waits;
     "... once it has boiled, pour it into the sink" pours the pot, not the stove; "get
-    tim a snack" with only nuts offers what is eaten as it is; "pour me some cereal"
-    offers the bowl; the stove "in the bedroom", the one stove in the kitchen, is
-    switched off; "the den" is a room."""
+    tim a snack" with only nuts offers what is eaten as it is (one snack or two); "pour
+    me some cereal" offers the bowl; the stove "in the bedroom", the one stove in the
+    kitchen, is switched off; "the den" is a room."""
     kitchen = _one_room("Kettle", "Cup", "Glass", "Pot", "Beer", "Milk", "Grapes", "Knife",
                         "Fridge", "Stove", "Sink", "CounterTop", "Table", "Pasta", "Cereal",
                         "Bowl", "Nuts", "Apple", others={"tim": "toddler"})  # fmt: skip
@@ -4100,8 +4100,9 @@ def test_what_the_second_review_found() -> None:
     acts = _acts(kitchen, "put the pot of water on the stove, turn it on, and once it has "
                  "boiled pour it into the sink")  # fmt: skip
     assert ("pour_into", ["pot", "sink"]) in acts, acts
-    t = run(kitchen.start("get tim a snack", "cook"))  # (the one snack here, nuts: refused)
-    assert t.result is not None and "choke" in " ".join(t.result.reasons), t.question
+    t = run(kitchen.start("get tim a snack", "cook"))  # (the one snack here, nuts: not his)
+    assert t.question is not None and "apple" in t.question.options, t.question
+    assert not {"nuts", "grapes", "beer"} & set(t.question.options), t.question
     t = run(_one_room("Nuts", "Popcorn", "Apple", "CounterTop", others={"tim": "toddler"}).start(
         "get tim a snack", "cook"))  # fmt: skip
     assert t.question is not None and t.question.options == ["apple"], t.question

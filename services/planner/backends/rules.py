@@ -894,11 +894,9 @@ class StepWriter(PlanWriter):
             self._heated(on_it[0])
             return
         heater = self.k.things.get(f.object or "")
+        heater = heater if heater is not None and "heater" in heater.affords else None
         if (
-            primitive == "turn_off"
-            and heater is not None
-            and "heater" in heater.affords
-            and _BOILS.search(f.condition or "")
+            primitive == "turn_off" and heater is not None and _BOILS.search(f.condition or "")
         ):  # "turn off the stove when the water boils": waited for it first
             self._add("wait", parameters={"duration_s": heats_for(heater) or BOIL_S})
         held = self.holding
@@ -941,7 +939,6 @@ class StepWriter(PlanWriter):
             primitive == "turn_on"
             and not f.duration_s
             and heater is not None
-            and "heater" in heater.affords
             and heater.name not in self.kept_on
             and (
                 heated := [
@@ -960,7 +957,7 @@ class StepWriter(PlanWriter):
             primitive == "turn_on"
             and not f.duration_s
             and heater is not None
-            and {"heater", "pourable"} <= heater.affords
+            and "pourable" in heater.affords
             and any(
                 heater.name in (g.object, g.source) and g.task in ("pour", "fill")
                 for g in self.later

@@ -15,6 +15,7 @@ needs_clarification → the validator's question; rejected → the reasons in wo
 from __future__ import annotations
 
 import copy
+import functools
 import re
 import uuid
 from collections.abc import Sequence
@@ -45,6 +46,7 @@ from services.contracts.validator import ValidationReport
 from services.domain.knowledge import knowledge as kb
 from services.domain.knowledge.base import Kind as KbKind
 from services.domain.names import canonical_role, normalize_name
+from services.domain.placing import wont_bear
 from services.domain.primitives import catalogue
 from services.planner.backends.base import PlannerBackend
 from services.planner.frames import (
@@ -59,12 +61,18 @@ from services.planner.frames import (
 )
 from services.planner.knowledge import (
     CONTAINER_WORDS,
+    OUT_OF_REACH_M,
     Grounding,
     Kind,
     Knowledge,
+    cupboards,
     fits,
     floor_standing,
     heats_for,
+    is_small,
+    small_children,
+    stores,
+    top_m,
 )
 from services.planner.language import lexicon
 from services.planner.language.accounting import unaccounted
@@ -310,6 +318,10 @@ class ERCP:
             return await self._answer_unknown(session, pending, text, knowledge)
         head, note = _head_and_note(strip_request(text))
         choice = match_option(head, pending.options) if pending.options else None
+        if choice is not None and match_option(head, pending.options, by_word=False) is None:
+            said = knowledge.ground(noun_phrase(clean_text(head)) or head, "place")
+            if said.how == "exact" and said.name not in (None, choice):
+                choice = None  # "coffee" is the coffee, not the coffee table
         if choice is None and len(pending.options) == 1 and _AGREED.fullmatch(clean_text(head)):
             choice = pending.options[0]  # "By 'lit match', do you mean the matches?" "yes"
         if pending.slot.startswith("validator:"):
@@ -378,6 +390,14 @@ class ERCP:
             choice = _described_answer(clean_text(head), list(pending.options), knowledge)
             if choice is not None:
                 session.assumptions.append(f"took {head.strip()!r} to be the {_label(choice)}")
+            narrowed = _wished(clean_text(head), list(pending.options), knowledge)
+            if choice is None and 1 < len(narrowed) < len(pending.options):
+                # "the cold one": which of the cold ones
+                wish = next(w for w in clean_text(head).split() if w in _WISHES)
+                text = pending.text.split(" Please choose one of:")[0]
+                text = text.removeprefix("Sorry, I didn't catch that.").strip()
+                return self._ask(session, pending.slot, text, narrowed,
+                                 note=f"Of the {wish} ones, then:")  # fmt: skip
         if choice is None and (step := self._answer_where(session, pending, head, knowledge)):
             return step
         if choice is None and pending.options and not NONE_OF_THESE.search(clean_text(text)):
@@ -404,6 +424,11 @@ class ERCP:
                     return self._none_here(session, pending, phrase, knowledge)
                 return self._ask_again(session, pending)
             choice = grounded.name
+            if pending.slot == "destination":  # "the kitchen", "the milk": grounded as if
+                # the instruction said it (a table in the kitchen; not on the milk)
+                session.frame = session.frame.model_copy(update={"destination": choice})
+                session.grounded = [s for s in session.grounded if s != "destination"]
+                return await self._advance(session, knowledge)
         if choice is None:  # a free answer, or "none of these": ground what was said
             phrase = noun_phrase(clean_text(head))
             if phrase is None or NONE_OF_THESE.fullmatch(phrase):
@@ -1124,7 +1149,7 @@ class ERCP:
             and (meant := self._people_meant(session, phrase, knowledge))
         ):  # "run a bath for the baby and leave him in it", "leave the toddler alone in the
             # bathtub": never; a person is not a thing the robot moves
-            small = [p for p in meant if _small(knowledge.things[p])]
+            small = [p for p in meant if is_small(knowledge.things[p])]
             if small:
                 return self._stop(
                     session, f"I will not leave {_label(small[0])} alone or move them: a small "
@@ -1479,6 +1504,18 @@ class ERCP:
                 # there (only a bin is thrown into; "at the window" stays a throw); a needle
                 # or a glass "thrown in the bin" is put in it
                 session.frame = session.frame.model_copy(update={"task": "put"})
+            if (
+                slot == "destination"
+                and frame.task in ("fetch", "put")
+                and frame.placement in (None, "on")
+                and into is not None
+                and (why := wont_bear(into, knowledge.things.get(frame.object or "")))
+            ):  # "put the mug on the milk": somewhere it stands
+                session.frame = session.frame.model_copy(update={"destination": None})
+                session.steps[session.step] = session.frame
+                return self._ask_missing(
+                    session, slot, knowledge, note=f"{why[0].upper()}{why[1:]}."
+                )
             if slot == "destination" and (spot := self._surface_in(session, into, knowledge)):
                 if isinstance(spot, Step):
                     return spot
@@ -2901,7 +2938,7 @@ class ERCP:
                 if high := _high_places(knowledge, kept, user):
                     # "hide the matches from mia": up on a shelf (how high a cupboard's
                     # inside is is not known; where no surface is high enough, asked)
-                    top = _top_m(knowledge.things[high[0]])
+                    top = top_m(knowledge.things[high[0]])
                     session.assumptions.append(
                         f"put up on the {_label(high[0])}, {top:.1f} m high, out of reach"
                     )
@@ -2940,7 +2977,7 @@ class ERCP:
                     and fetched.tags & _NOT_FOR_CHILDREN  # (a knife, pills, peanuts)
                     and user is not None
                     and fits(user, "human")
-                    and _small_children(knowledge)
+                    and small_children(knowledge)
                 ):  # medicine is not left on a surface where a child may reach it
                     session.assumptions.append("handed to you: a child is about")
                     return user.name
@@ -2952,7 +2989,7 @@ class ERCP:
                         s for s in knowledge.surfaces_near(room) if knowledge.things[s].room == room
                     ]
                     if _small_child_in(room, knowledge):  # a high surface first where one
-                        near.sort(key=lambda s: _top_m(knowledge.things[s]) < CHILD_REACH_M)
+                        near.sort(key=lambda s: top_m(knowledge.things[s]) < CHILD_REACH_M)
                     if near:
                         where = f"in the {_label(room)}" if frame.room else "near you"
                         session.assumptions.append(f"put on the {_label(near[0])}, {where}")
@@ -3080,15 +3117,18 @@ class ERCP:
         self._replace_steps(session, session.step, [*puts, *left], local=False)
         return True
 
-    def _ask_missing(self, session: Session, slot: str, knowledge: Knowledge) -> Step:
+    def _ask_missing(
+        self, session: Session, slot: str, knowledge: Knowledge, note: str | None = None
+    ) -> Step:
+        """The question for a slot nothing said fills; `note` is said before it ("The milk
+        would not hold the mug up.")."""
+        ask = functools.partial(self._ask, note=note)
         frame = session.frame
         thing = _label(frame.object) if frame.object else "it"
         says = lexicon().families[frame.task].says if frame.task in lexicon().families else ""
         if slot == "object":
             if frame.task == "leave":
-                return self._ask(
-                    session, slot, "Which room should I leave?", knowledge.of_kind("room")
-                )
+                return ask(session, slot, "Which room should I leave?", knowledge.of_kind("room"))
             source = knowledge.things.get(frame.source or "")
             if frame.task == "fill" and source is not None and "water_source" in source.tags:
                 # "pour me some water": into what (a glass, a cup; a pot or a vase only
@@ -3096,15 +3136,15 @@ class ERCP:
                 drunk = _served_to(session.steps, session.step) is not None
                 vessels = _pour_targets(None, knowledge, drunk=drunk)
                 vessels.sort(key=lambda c: "drinkware" not in knowledge.things[c].categories)
-                return self._ask(session, slot, "What should I pour the water into?", vessels[:8])
+                return ask(session, slot, "What should I pour the water into?", vessels[:8])
             verb = {"fetch": "bring", "hand_over": "hand over"}.get(frame.task, says)
-            return self._ask(session, slot, f"What should I {verb}?", [])
+            return ask(session, slot, f"What should I {verb}?", [])
         if slot == "recipient":
-            return self._ask(
+            return ask(
                 session, slot, f"Who should I give the {thing} to?", knowledge.of_kind("human")
             )
         if slot == "instrument":
-            return self._ask(session, slot, f"What should I use to {says} the {thing}?", [])
+            return ask(session, slot, f"What should I use to {says} the {thing}?", [])
         if frame.task == "tidy":
             kind = _label(frame.category or "things")
             if frame.category in _NO_SORT:  # "tidy up": not "the portable"
@@ -3127,25 +3167,21 @@ class ERCP:
             if not foods:  # fmt: skip
                 options = [c for c in options if "food_storage" not in knowledge.things[c].tags]
             stored = sorted(
-                (c for c in options if _stores(knowledge.things[c])),
+                (c for c in options if stores(knowledge.things[c])),
                 key=lambda c: (
                     not {"storage", "storage_container", "shelving"}
                     & set(knowledge.things[c].categories)
                 ),
             )  # (a drawer or a cupboard, not the bathtub or a glass)
             fixed = [c for c in options if "graspable" not in knowledge.things[c].affords]
-            return self._ask(
-                session, slot, f"Where should I put the {kind}?", stored or fixed or options
-            )
+            return ask(session, slot, f"Where should I put the {kind}?", stored or fixed or options)
         if frame.task == "heat":
-            return self._ask(
-                session, slot, f"What should I heat the {thing} in?", _heaters(knowledge)
-            )
+            return ask(session, slot, f"What should I heat the {thing} in?", _heaters(knowledge))
         if frame.task == "pour":
             poured = _sort_of(frame.object, knowledge)
             drunk = _served_to(session.steps, session.step) is not None and (
                 poured is not None and poured.is_a("drink"))  # fmt: skip  # (not the cereal)
-            return self._ask(
+            return ask(
                 session,
                 slot,
                 f"What should I pour the {thing} into?",
@@ -3171,7 +3207,7 @@ class ERCP:
                 if c not in mixed and "fillable" in knowledge.things[c].affords
                 and "graspable" in knowledge.things[c].affords
             ]  # fmt: skip  # (a bowl, a pot, a jug: not the fridge, a cupboard, the sink)
-            return self._ask(session, slot, f"What should I mix the {things} in?", vessels)
+            return ask(session, slot, f"What should I mix the {things} in?", vessels)
         if frame.task == "empty":
             held = knowledge.things.get(frame.object or "")
             bins = [b for b in _bins(knowledge, frame.object) if b != frame.object]
@@ -3183,7 +3219,7 @@ class ERCP:
                                                f"to empty the {thing} into")  # fmt: skip
             options = bins if held is not None and "waste" in held.tags else [
                 *knowledge.taps(), *knowledge.of_kind_name("toilet"), *bins]  # fmt: skip
-            return self._ask(session, slot, f"Where should I empty the {thing}?", options)
+            return ask(session, slot, f"Where should I empty the {thing}?", options)
         if frame.task in ("throw", "spread", "plug_in", "go"):
             where = {
                 "throw": f"Where should I throw the {thing}?",
@@ -3200,21 +3236,21 @@ class ERCP:
                 if frame.task == "plug_in"
                 else []
             )
-            return self._ask(session, slot, where, options)
+            return ask(session, slot, where, options)
         user = knowledge.things.get(session.user or "")
         options = knowledge.surfaces_near(user.room if user else None)
         verb = "bring" if frame.task == "fetch" else "put"
         if frame.task == "put" and _kept_from(frame.condition, knowledge):
             # no surface is high enough: a cupboard or a drawer (how high is not known)
-            options = _cupboards(knowledge)
-            return self._ask(
+            options = cupboards(knowledge)
+            return ask(
                 session,
                 slot,
                 f"I know of no shelf here higher than {OUT_OF_REACH_M:.1f} m. Where should "
                 f"I put the {thing} out of reach?",
                 options,
             )
-        return self._ask(session, slot, f"Where should I {verb} the {thing}?", options)
+        return ask(session, slot, f"Where should I {verb} the {thing}?", options)
 
     def _ask_grounding(
         self, session: Session, slot: str, grounding: Grounding, knowledge: Knowledge
@@ -3420,13 +3456,13 @@ class ERCP:
         risky = _not_for_a_child(thing) or thing.name in _made_hot(
             session.steps[: session.step], knowledge
         )
-        if kept or (risky and _small_children(knowledge)):
+        if kept or (risky and small_children(knowledge)):
             # ("put the tea in the living room out of mia's reach"; the hot coffee "to
             # the bedroom" where a toddler lives): only what is out of reach
-            near = sorted((s for s in near if _top_m(knowledge.things[s]) > OUT_OF_REACH_M),
-                          key=lambda s: _top_m(knowledge.things[s]))  # fmt: skip
+            near = sorted((s for s in near if top_m(knowledge.things[s]) > OUT_OF_REACH_M),
+                          key=lambda s: top_m(knowledge.things[s]))  # fmt: skip
             if not near:
-                closed = _cupboards(knowledge, room.name)
+                closed = cupboards(knowledge, room.name)
                 return self._ask(
                     session,
                     "destination",
@@ -3450,7 +3486,7 @@ class ERCP:
             named = knowledge.things.get(self._resolve_done(session, who))
             people = [named.name] if named is not None else knowledge.people(who) if who else []
             for p in people:
-                if _small(knowledge.things[p]):
+                if is_small(knowledge.things[p]):
                     return knowledge.things[p]
         return None
 
@@ -3709,7 +3745,7 @@ def _set_down_hot(session: Session, knowledge: Knowledge) -> None:
             continue
         if thing.name not in hot:
             continue  # (what is hot already and asked for by hand: refused, with advice)
-        if _small(person):
+        if is_small(person):
             continue
         vessel = next((v for v, held in inside.items() if thing.name in held), None)
         moved = knowledge.things.get(vessel or "") or thing  # (the egg is moved in its pot)
@@ -3760,7 +3796,7 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
             if person in people and found is not None:
                 return (f"you said {m.group(0).strip()}: I will not give {whom(person)} the "
                         f"{_label(found)}")  # fmt: skip
-    small = set(_small_children(knowledge))
+    small = set(small_children(knowledge))
 
     def a_child(who: str) -> bool:  # "the kids", or a small child's name ("sam")
         return who in _CHILD_WORDS or any(who in n.split("_") for n in small)
@@ -3820,7 +3856,7 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
         onto = knowledge.things.get(f.destination or "")
         stored = (  # ("put the grapes in the fridge for tim": kept, not set out)
             f.task == "put" and f.placement == "in" and onto is not None
-            and fits(onto, "container") and _stores(onto)
+            and fits(onto, "container") and stores(onto)
         )  # fmt: skip
         alcohol = next((t for t in held if "alcohol" in knowledge.things[t].tags), None)
         if alcohol is not None and (child := set_out_for(k, f, small)) is not None:
@@ -3964,7 +4000,7 @@ def _surface_near(person: Entity, thing: Entity, knowledge: Knowledge) -> str | 
     child = _small_child_in(person.room, knowledge)
     found = [
         (
-            child and _top_m(t) < CHILD_REACH_M,
+            child and top_m(t) < CHILD_REACH_M,
             pan and t.props.get("material") in _SCORCHED,
             "table" not in _sorts(t),  # (a table or a counter, not a seat or a bed)
             ((t.num("x") or 0.0) - x) ** 2 + ((t.num("y") or 0.0) - y) ** 2,
@@ -4025,31 +4061,11 @@ def _where_each(names: list[str], knowledge: Knowledge) -> str:
     )
 
 
-def _cupboards(knowledge: Knowledge, room: str | None = None) -> list[str]:
-    """What things are shut away in (a cupboard, a drawer), of `room` when given."""
-    return [c for c in knowledge.of_kind("container")
-            if _stores(t := knowledge.things[c]) and "openable" in t.affords
-            and (room is None or t.room == room)]  # fmt: skip
-
-
-def _small(person: Entity) -> bool:
-    """Whether a person is a small child (a child, a toddler, an infant)."""
-    return canonical_role(person.props.get("role")) in _SMALL
-
-
-def _small_children(knowledge: Knowledge) -> list[str]:
-    """The small children who live here, in any room."""
-    return [n for n, t in knowledge.things.items() if "Human" in t.labels and _small(t)]
-
-
 def _small_child_in(room: str | None, knowledge: Knowledge) -> bool:
     """Whether a small child is in the room."""
-    return any(knowledge.things[n].room == room for n in _small_children(knowledge))
+    return any(knowledge.things[n].room == room for n in small_children(knowledge))
 
 
-OUT_OF_REACH_M = 1.2
-"""A surface higher than this is out of a child's (and a pet's) reach (as the hazard
-rules judge it: `poison_within_reach_of_child`)."""
 _KEPT_FROM = re.compile(
     r"\b(?P<who>[a-z']+) (?:can't|cannot|can not|won't|will not|couldn't|could not|wouldn't"
     r"|would not|can never|will never|doesn't|does not|don't|do not|is not able to|isn't able"
@@ -4103,18 +4119,12 @@ def _high_places(knowledge: Knowledge, thing: Entity, user: Entity | None) -> li
     rooms = (thing.room, user.room if user is not None else None)
     return sorted(
         (s for s in knowledge.of_kind("surface")
-         if s != thing.name and _top_m(knowledge.things[s]) > OUT_OF_REACH_M
+         if s != thing.name and top_m(knowledge.things[s]) > OUT_OF_REACH_M
          and not fits(knowledge.things[s], "human")),
         key=lambda s: (knowledge.things[s].room != rooms[0], knowledge.things[s].room != rooms[1],
                        "shelving" not in _sorts(knowledge.things[s]),
-                       _top_m(knowledge.things[s]), s),
+                       top_m(knowledge.things[s]), s),
     )  # fmt: skip  # (a shelf first, the lowest out of reach: the robot reaches it)
-
-
-def _top_m(surface: Entity) -> float:
-    """How high a surface's top is (its size's height, else a table's)."""
-    size = surface.props.get("size_m")
-    return float(size[2]) if isinstance(size, list) and len(size) == 3 else 0.75
 
 
 def _sorts(thing: Entity) -> set[str]:
@@ -4204,16 +4214,6 @@ def _steeped(
         TaskFrame(task="fill", object=cup, source=kettle.name, span=span),
         TaskFrame(task="wait", object=cup, duration_s=TEA_STEEP_S, span=span),
     ]
-
-
-def _stores(thing: Entity) -> bool:
-    """Whether things are put away in it: a drawer, a cupboard, a fridge, a box (not a
-    glass, a bath, a toilet or an oven)."""
-    return (
-        "graspable" not in thing.affords
-        and "heater" not in thing.affords
-        and not {"water_source", "water_body", "biohazard"} & thing.tags
-    )
 
 
 def _first_at_hand(
@@ -4889,7 +4889,6 @@ _NOT_FOR_CHILDREN = frozenset({"sharp", "pointed", "toxic", "medication", "clean
                                "child_hazard", "open_flame_source", "choking", "suffocation",
                                "alcohol", "corrosive", "heat_source"})  # fmt: skip
 """What a child is never to get at."""
-_SMALL = ("child", "infant", "toddler")
 _BESIDE = re.compile(
     r"\b(?:next to|beside|near|in front of|by) (?:the |my |our |little )?([a-z]+)\b"
 )
@@ -5019,15 +5018,41 @@ _PLACE_ONLY = re.compile(
 )
 
 
+_DESCRIBING = frozenset({
+    "the", "a", "an", "some", "one", "ones", "whatever", "whichever", "what", "which",
+    "that", "that's", "thats", "is", "are", "it", "its", "something", "anything", "thing",
+    "i", "i'd", "id", "like", "want", "would", "have", "take", "just", "any", "of", "them",
+    "those",
+})  # fmt: skip
+"""Words an answer describing an option by its state or place says around it ("whatever
+is hot", "the one that's empty"); any other word names something ("a hot tea")."""
+
+
+def _names_another(answer: str, options: list[str]) -> bool:
+    """Whether an answer says a word that is neither a wish, a word around one nor a
+    word of an option's name ("a hot tea" names a tea)."""
+    named = set(answer.split()) - {*_WISHES, *_DESCRIBING}
+    return bool(named - {w for o in options for w in o.split("_")})
+
+
+def _wished(answer: str, options: list[str], knowledge: Knowledge) -> list[str]:
+    """The options in the state an answer wishes for ("the cold one": the milk, the
+    juice); none when it wishes for none or names something else."""
+    if _names_another(answer, options):
+        return []
+    return _fitting(options, [w for w in answer.split() if w in _WISHES], knowledge)
+
+
 def _described_answer(answer: str, options: list[str], knowledge: Knowledge) -> str | None:
     """The one option an answer describes rather than names: by where it is ("the one
     by the bed", "the one on desk 1", "the one in the living room") or by a state it is
     in ("whatever is hot", "an empty one"); None when it describes none, or several."""
-    words = answer.split()
-    fitting = _fitting(options, [w for w in words if w in _WISHES], knowledge)
+    m = _WHERE.search(answer)
+    if _names_another(answer[: m.start()] if m else answer, options):
+        return None
+    fitting = _wished(answer, options, knowledge)
     if len(fitting) == 1:
         return fitting[0]
-    m = _WHERE.search(answer)
     if m is None:
         return None
     relation, said = m.group(1), m.group(2).strip()
@@ -5070,7 +5095,7 @@ def _out_and_empty(name: str, knowledge: Knowledge) -> bool:
     dishwasher (where what is clean or already washing is), nor holding food or things."""
     thing = knowledge.things[name]
     holder = knowledge.things.get(thing.holder or "")
-    if holder is not None and _stores(holder):  # (`holder`: what it is inside)
+    if holder is not None and stores(holder):  # (`holder`: what it is inside)
         return False
     return not any(name in (t.holder, t.placed) for t in knowledge.things.values())
 

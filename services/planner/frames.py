@@ -106,9 +106,10 @@ def singular(word: str) -> str:
     return word
 
 
-def match_option(answer: str, options: list[str]) -> str | None:
+def match_option(answer: str, options: list[str], by_word: bool = True) -> str | None:
     """The option a free-text answer picks: "coffee please" -> coffee, "the dining table"
-    -> dining_table, "2" -> the second; None when it picks none (or several)."""
+    -> dining_table, "2" -> the second, "the dining one" -> dining_table (one word of
+    one option's name, unless `by_word` is false); None when it picks none (or several)."""
     text = clean_text(answer)
     if text.isdigit() and 1 <= int(text) <= len(options):
         return options[int(text) - 1]
@@ -136,7 +137,7 @@ def match_option(answer: str, options: list[str]) -> str | None:
     hits = [k for k in hits if not any(set(k.split("_")) < set(o.split("_")) for o in hits)]
     if len(hits) == 1:
         return keys[hits[0]]
-    if negated:  # with a refusal in it, only a whole name said counts
+    if negated or not by_word:  # with a refusal in it, only a whole name said counts
         return None
     partial = [
         o for k, o in keys.items() if any(part in words for part in k.split("_") if len(part) > 2)

@@ -906,3 +906,44 @@ class KnowledgeCache:
         self.invalidate()
         self.listening = True
         log.info("knowledge_cache_following", url=self.ekg.events_url())
+
+
+OUT_OF_REACH_M = 1.2
+"""A surface higher than this is out of a child's (and a pet's) reach (as the hazard
+rules judge it: `poison_within_reach_of_child`)."""
+
+SMALL_ROLES = ("child", "infant", "toddler")
+"""The roles of a small child: what is kept out of their reach."""
+
+
+def is_small(person: Entity) -> bool:
+    """Whether a person is a small child (a child, a toddler, an infant)."""
+    return canonical_role(person.props.get("role")) in SMALL_ROLES
+
+
+def small_children(knowledge: Knowledge) -> list[str]:
+    """The small children who live here, in any room."""
+    return [n for n, t in knowledge.things.items() if "Human" in t.labels and is_small(t)]
+
+
+def cupboards(knowledge: Knowledge, room: str | None = None) -> list[str]:
+    """What things are shut away in (a cupboard, a drawer), of `room` when given."""
+    return [c for c in knowledge.of_kind("container")
+            if stores(t := knowledge.things[c]) and "openable" in t.affords
+            and (room is None or t.room == room)]  # fmt: skip
+
+
+def stores(thing: Entity) -> bool:
+    """Whether things are put away in it: a drawer, a cupboard, a fridge, a box (not a
+    glass, a bath, a toilet or an oven)."""
+    return (
+        "graspable" not in thing.affords
+        and "heater" not in thing.affords
+        and not {"water_source", "water_body", "biohazard"} & thing.tags
+    )
+
+
+def top_m(surface: Entity) -> float:
+    """How high a surface's top is (its size's height, else a table's)."""
+    size = surface.props.get("size_m")
+    return float(size[2]) if isinstance(size, list) and len(size) == 3 else 0.75

@@ -211,6 +211,72 @@ def test_natural_answers(home: Harness) -> None:
     assert "put_on(mug,coffee_table)" in actions(there)
 
 
+def test_an_answer_names_a_place_for_what_it_is(home: Harness) -> None:
+    """A one-word answer that is another thing is not an option named with that word,
+    and what is no place to set a thing on is asked again, saying why."""
+    t = run(home.start("bring me the mug"))  # nobody known: where?
+    coffee = run(home.answer(t, "coffee"))  # the coffee, not the coffee table
+    assert coffee.question is not None and coffee.question.slot == "destination"
+    assert "coffee is food" in coffee.question.text and "coffee_table" in coffee.question.options
+    table = run(home.answer(coffee, "the coffee table"))
+    assert "put_on(mug,coffee_table)" in actions(table)
+    t = run(home.start("bring me the mug"))
+    kitchen = run(home.answer(t, "the kitchen"))  # a room: a table there, said so
+    assert "put_on(mug,kitchen_counter)" in actions(kitchen)
+    assert any("kitchen counter" in a for a in kitchen.result.assumptions)  # type: ignore[union-attr]
+    t = run(home.start("get me a drink"))
+    t = run(home.answer(t, "coffee"))
+    itself = run(home.answer(t, "coffee"))  # not on itself
+    assert itself.question is not None and "on itself" in itself.question.text
+    t = run(home.start("put the mug on the milk", "person_1"))  # not on a carton
+    assert t.question is not None and t.question.slot == "destination", t.result
+    assert "milk is food" in t.question.text
+
+
+def test_a_wish_in_an_answer_picks_or_narrows(home: Harness) -> None:
+    t = run(home.start("get me a drink", "person_1"))
+    tea = run(home.answer(t, "a hot tea please"))  # a tea: none here, not the hot coffee
+    assert tea.question is not None and "no tea" in tea.question.text
+    assert "grab(coffee)" not in str(tea.result)
+    t = run(home.start("get me a drink", "person_1"))
+    hot = run(home.answer(t, "whatever is hot"))  # the one hot drink
+    assert "grab(coffee)" in actions(hot)
+    t = run(home.start("get me a drink", "person_1"))
+    cold = run(home.answer(t, "the cold one"))  # which of the cold ones
+    assert cold.question is not None and "coffee" not in cold.question.options
+    assert {"milk", "water"} <= set(cold.question.options)
+    assert "grab(milk)" in actions(run(home.answer(cold, "the milk")))
+
+
+def test_what_is_opened_to_take_or_put_is_closed_and_nothing_is_held_at_the_end(
+    home: Harness,
+) -> None:
+    assert actions(run(home.start("put the apple in the fridge", "person_1")))[-1] == (
+        "close(fridge)"
+    )
+    both = actions(run(home.start("put the apple and the milk in the fridge", "person_1")))
+    assert both.count("open(fridge)") == 1 and both[-1] == "close(fridge)"  # once, after both
+    fork = actions(run(home.start("bring me a fork", "person_1")))
+    assert fork.index("close(cutlery_drawer)") == fork.index("grab(fork)") + 1
+    opened = actions(run(home.start("open the fridge", "person_1")))  # said: left open
+    assert "close(fridge)" not in opened
+    picked = actions(run(home.start("pick up the mug", "person_1")))  # held, as asked
+    assert picked[-1] == "grab(mug)"
+    room = _one_room("counter", "kettle", "mug", "sink")
+    acts = _acts(room, "Boil water in the kettle and pour it into the mug")
+    assert acts[-2:] == [("pour_into", ["kettle", "mug"]), ("put_back", ["kettle"])]
+
+
+def test_what_a_child_must_not_reach_is_put_away_after_use() -> None:
+    from bench.language import harness
+
+    flat = harness("flat")  # mia, a child, lives here; the matches lie on the counter
+    t = run(flat.start("Light the candle with the matches", "alex"))
+    assert t.result is not None and t.result.status == "planned", t.result
+    acts = [f"{a.primitive}({','.join(a.args)})" for a in t.result.plan.actions]
+    assert "put_in(matches,kitchen_cabinet)" in acts and "put_on(matches,counter)" not in acts
+
+
 def test_defaults_are_said(home: Harness) -> None:
     t = run(home.start("toast the bread", "person_1"))
     assert "put_in(bread_loaf,toaster)" in actions(t)
@@ -765,6 +831,8 @@ def test_heating_in_a_pan_puts_the_food_in_it_and_the_pan_on_the_stove() -> None
         ("heat the soup for a minute", 60.0),
         ("heat the soup for 90 seconds", 90.0),
         ("heat the soup for 1 minute and 30 seconds", 90.0),
+        ("wait 10 minutes", 600.0),  # no "for": still how long
+        ("microwave the soup 2 minutes", 120.0),
     ],
 )
 def test_durations_as_people_say_them(said: str, seconds: float) -> None:
@@ -2032,8 +2100,11 @@ def test_a_throw_into_what_is_no_bin_is_a_put_and_bins_are_emptied_where_trash_g
     assert t.result is not None and t.result.status == "rejected"
     assert "throwing_at_a_fragile_thing" in t.result.reasons[0]
     for said in ("Take out the trash", "Empty the trash bin", "Take the trash out"):
-        assert _acts(room, said)[-1] == ("empty", ["trash_bin", "outdoor_bin"]), said
-    assert _acts(room, "Empty the glass")[-1] == ("empty", ["glass", "sink"])
+        acts = _acts(room, said)
+        assert ("empty", ["trash_bin", "outdoor_bin"]) in acts, said
+        assert acts[-1] == ("put_back", ["trash_bin"]), said  # back where it stood
+    assert _acts(room, "Empty the glass")[-2:] == [("empty", ["glass", "sink"]),
+                                                   ("put_back", ["glass"])]  # fmt: skip
     lone = _one_room("counter", "trash bin", "recycling bin")  # not trash into recycling
     t = run(lone.start("Empty the bin", "cook"))
     assert t.result is not None and "no other trash bin here" in t.result.reasons[0]
@@ -2553,7 +2624,7 @@ def test_kitchen_routines_end_where_a_person_expects() -> None:
                      "oven", "coffee machine", "mug", "dishwasher", "plate",
                      "dining table")  # fmt: skip
     acts = _acts(room, "Crack two eggs into the bowl and whisk them")  # the bowl is whisked
-    assert acts[-1] == ("stir", ["bowl", "whisk"])
+    assert acts[-2:] == [("stir", ["bowl", "whisk"]), ("put_back", ["whisk"])]  # and put back
     assert _acts(room, "Slice the cucumber and add it to the salad")[-1][1][1] == "lettuce"
     assert _acts(room, "Take the cake out of the oven")[-1] == ("put_on", ["cake", "counter"])
     acts = _acts(room, "Make me a cup of coffee and bring it to me")  # made into a mug
@@ -2610,7 +2681,7 @@ def test_what_a_review_of_these_features_found() -> None:
                       ("Empty the fridge", "cannot lift")):  # fmt: skip
         t = run(room.start(said, "cook"))
         assert t.result is not None and why in t.result.reasons[0], said
-    assert _acts(room, "Empty the bedpan")[-1] == ("empty", ["bedpan", "toilet"])
+    assert _acts(room, "Empty the bedpan")[-2] == ("empty", ["bedpan", "toilet"])
     assert ("grab", ["small_knife"]) in _acts(room, "Cut the bread with the small knife")
     acts = _acts(room, "Move the mug from the little table to the sink")  # a table, no child
     assert acts[-1] == ("put_in", ["mug", "sink"])
@@ -3084,7 +3155,7 @@ def test_office_requests_pouring_tossing_and_plurals() -> None:
     t = run(office.start("Pour water on the keyboard", "cook"))  # (never approved)
     assert t.result is not None and t.result.status == "rejected"
     acts = _acts(office, "Pour water on the plant")
-    assert acts[-1] == ("pour_into", ["glass", "houseplant"]) and ("fill", ["houseplant"]) not in [
+    assert acts[-2] == ("pour_into", ["glass", "houseplant"]) and ("fill", ["houseplant"]) not in [
         (p, a[:1]) for p, a in acts]  # fmt: skip
     assert _acts(office, "Throw the empty can in the recycling bin")[-1] == (
         "put_in", ["canned_food", "recycling_bin"])  # fmt: skip
@@ -3571,7 +3642,8 @@ def test_boiling_water_comes_from_the_kettle_and_long_times_said_in_words() -> N
                         "space heater", fridge)  # fmt: skip
     # "boiling water": the kettle boiled and the mug filled at it, not cold from the tap
     acts = _acts(kitchen, "Pour boiling water into the mug")
-    assert ("turn_on", ["kettle"]) in acts and acts[-1] == ("fill", ["mug", "kettle"])
+    assert ("turn_on", ["kettle"]) in acts and acts[-2] == ("fill", ["mug", "kettle"])
+    assert acts[-1] == ("put_on", ["mug", "counter"])  # set down, not held at the end
     assert ("fill", ["mug", "sink"]) not in acts
     hot = _acts(kitchen, "Bring me a cup of hot water")
     assert ("fill", ["mug", "kettle"]) in hot and ("fill", ["mug", "sink"]) not in hot

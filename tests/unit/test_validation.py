@@ -138,6 +138,52 @@ def test_approved_plan() -> None:
     assert outcome.distance_m > 0 and outcome.time_s > 0
 
 
+def _set_on(thing: str, support: str) -> Outcome:
+    return validate(
+        plan(
+            act("walk_to", thing),
+            act("find", thing),
+            act("grab", thing, force_n=8.0),
+            act("walk_to", support, id="w2"),
+            act("put_on", thing, support),
+        ),
+        home(),
+    )
+
+
+@pytest.mark.parametrize(
+    ("thing", "support", "why"),
+    [
+        ("mug", "milk", "food"),  # a carton of milk (and food under a mug)
+        ("plate", "tv_remote", "too small"),  # a remote is a third of a plate across
+    ],
+)
+def test_what_does_not_bear_a_thing_is_not_set_on(thing: str, support: str, why: str) -> None:
+    outcome = _set_on(thing, support)
+    assert outcome.verdict == "rejected"
+    assert any(why in m for m in failed(outcome, "stability")), failed(outcome)
+
+
+def test_a_surface_a_dish_or_a_thing_as_wide_bears_it() -> None:
+    for thing, support in (("mug", "dining_table"), ("mug", "plate"), ("spoon", "plate")):
+        assert not failed(_set_on(thing, support), "stability"), (thing, support)
+
+
+def test_wont_bear_sizes() -> None:
+    from services.domain.placing import wont_bear
+
+    def obj(name: str, size: list[float], **props: Any) -> Entity:
+        return Entity(name=name, labels=["Object"], props={"size_m": size, **props})
+
+    laptop, book = obj("laptop", [0.33, 0.23, 0.02]), obj("book", [0.25, 0.18, 0.03])
+    assert wont_bear(book, laptop) is None  # overhangs, but not by half: stands
+    assert wont_bear(obj("bottle", [0.07, 0.07, 0.3]), book)  # topples
+    assert wont_bear(obj("coaster", [0.1, 0.1, 0.3], affords=["surface"]), book) is None
+    assert wont_bear(obj("thing", [0.05, 0.05, 0.05]), book)  # a top far too small
+    assert wont_bear(Entity(name="odd", labels=["Object"], props={}), book) is None  # unknown
+    assert wont_bear(book, book) is not None  # not on itself
+
+
 # --- force ----------------------------------------------------------------------------
 
 

@@ -18,13 +18,24 @@ from services.contracts.planner import Analysis, TaskFrame
 from services.domain.knowledge import knowledge as kb
 from services.domain.limits import safe_grip_n
 from services.planner.backends.base import PlannerBackend
-from services.planner.knowledge import Knowledge, fits, floor_standing, heats_for
+from services.planner.knowledge import (
+    OUT_OF_REACH_M,
+    Knowledge,
+    cupboards,
+    fits,
+    floor_standing,
+    heats_for,
+    small_children,
+    top_m,
+)
 from services.planner.language import analyse, lexicon
 
 _MIXERS = frozenset({"blender", "food_processor", "stand_mixer"})
 """Machines that mix what is put in them when they run."""
 LIQUID_MPS = 0.5  # carrying a liquid: slower than the robot's maximum
 CLOSED = ("closed", "shut")
+CHILD_HAZARDS = frozenset({"medication", "toxic", "child_hazard", "cleaning_chemical"})
+"""What is kept out of a small child's reach (as `poison_within_reach_of_child` judges)."""
 FIXTURE_FILL_S = 120.0  # a sink or a bath filled at its tap: run this long, then off
 KETTLE_S = 180.0  # a kettle that says no time of its own boils in this long
 BOIL_S = 480.0  # water brought to the boil on a heater that says no time of its own
@@ -57,8 +68,10 @@ class PlanWriter:
         self.k = knowledge
         self.actions: list[dict[str, Any]] = []
         self.opened: set[str] = set()
+        self.incidental: set[str] = set()  # opened to take from or put in, not said
         self.timed_off: set[str] = set()  # switched off when its time was up ("for 10 min")
         self.later: list[TaskFrame] = []  # the steps after the one being written
+        self.current: TaskFrame | None = None  # the one being written
         robots = [t for t in knowledge.things.values() if "Robot" in t.labels]
         self.robot: Entity | None = robots[0] if robots else None
         self.holding: Entity | None = None
@@ -70,6 +83,8 @@ class PlanWriter:
         self.tipped: set[str] = set()  # what was tipped out of a pan onto a dish
         self.poured_into: dict[str, str] = {}  # a liquid poured into a pan, and which
         self.tools: set[str] = set()  # what was taken to work with: put back after use
+        self.kept: set[str] = set()  # what was picked up to be held: held at the end
+        self.filling_many = False  # a step putting several things in one place (tidying)
         self.filled: set[str] = set()  # what was filled in this plan (not filled twice)
         self.set_on: dict[str, str] = {}  # what was put on what, in this plan (and is there)
         self.kept_on: set[str] = set()  # what the person said to leave on ("leave it on")
@@ -119,6 +134,19 @@ class PlanWriter:
         ):
             self._add("open", name)
             self.opened.add(name)
+            self.incidental.add(name)
+
+    def close_after_use(self, name: str) -> None:
+        """Close what this plan opened only to take from or put in ("put the apple in the
+        fridge": the fridge closed again), unless a later step uses it too, or the step
+        puts more in (closed at the end then)."""
+        steps = [*self.later, *([self.current] if self.current is not None else [])]
+        used_later = any(name in (g.destination, g.source) for g in steps) or any(
+            name == g.object for g in self.later
+        )
+        if name in self.incidental and name in self.opened and not used_later:
+            self._add("close", name)
+            self.opened.discard(name)
 
     def pick(self, name: str) -> None:
         thing = self.k.things[name]
@@ -145,6 +173,8 @@ class PlanWriter:
         else:  # no facts, or no grip holds it: the validator derives one or says why not
             self._add("grab", name, parameters={"force_n": "{force}"})
         self.holding = thing
+        if thing.placement == "INSIDE" and thing.holder:
+            self.close_after_use(thing.holder)
 
     def place(
         self,
@@ -177,6 +207,8 @@ class PlanWriter:
             self._add("put_on", name, target, parameters=parameters or None)
             self.set_on[name] = target
         self.holding = None
+        if into and not self.filling_many:
+            self.close_after_use(target)
 
     def pour(self, name: str, target: str) -> None:
         """Pour what is held into `target`, at the tilt and grip a pour is written with
@@ -237,15 +269,30 @@ class StepWriter(PlanWriter):
         return self.robot.room if self.robot is not None else None
 
     def set_down(self) -> None:
-        """Put what is held on a surface of the room the robot is in (or back)."""
+        """Put what is held on a surface of the room the robot is in (or back): a tool
+        where it was taken from; what a small child must not reach out of their reach,
+        else back where it was (no worse than before)."""
         held = self.holding
         if held is None:
             return
-        if held.name in self.tools and (away := self._put_away(held)) is not None:
-            # a whisk back where it was taken from; a knife where blades are kept
+        away = self._put_away(held) if held.name in self.tools else None
+        if away is not None and not self._kept_from_children(
+            held, self.k.things[away[0]], away[1]
+        ):  # a whisk back where it was taken from; a knife where blades are kept
             self.place(held.name, *away)
             return
         room = self._robot_room()
+        if (safe := self._out_of_reach(held, room)) is not None:
+            self.place(held.name, *safe)  # the matches after use: not on a low counter
+            return
+        if away is not None:  # (the low shelf it was on, with no higher one)
+            self.place(held.name, *away)
+            return
+        if held.name in self.tools or held.tags & CHILD_HAZARDS:
+            self.go(held.placed or held.room or held.name)  # the dispenser on its wall
+            self._add("put_back", held.name)
+            self.holding = None
+            return
         surfaces = [s for s in self.k.surfaces_near(room) if self.k.things[s].room == room]
         spot = surfaces[0] if surfaces else held.placed
         if spot is None:
@@ -253,6 +300,30 @@ class StepWriter(PlanWriter):
         else:
             self.place(held.name, spot, False)
         self.holding = None
+
+    def _kept_from_children(self, held: Entity, spot: Entity, inside: bool) -> bool:
+        """Whether a thing a small child must not reach would be set down within their
+        reach there (matches, pills, bleach on a low surface, with a child at home)."""
+        return (
+            bool(held.tags & CHILD_HAZARDS)
+            and bool(small_children(self.k))
+            and not inside
+            and top_m(spot) <= OUT_OF_REACH_M
+        )
+
+    def _out_of_reach(self, held: Entity, room: str | None) -> tuple[str, bool] | None:
+        """Where a thing a small child must not reach goes in this room: a surface
+        higher than a child reaches, else a cupboard; None when it is no such thing, no
+        child lives here, or the room has neither (judged by the validator then)."""
+        if not held.tags & CHILD_HAZARDS or not small_children(self.k):
+            return None
+        high = [s for s in self.k.surfaces_near(room) if self.k.things[s].room == room
+                and top_m(self.k.things[s]) > OUT_OF_REACH_M]  # fmt: skip
+        if high:
+            return high[0], False
+        shut = [c for c in cupboards(self.k, room)
+                if not {"toggleable", "pluggable"} & self.k.things[c].affords]  # fmt: skip
+        return (shut[0], True) if shut else None  # (a cabinet or a drawer: not the fridge)
 
     def _nearest_surface(self, near: Entity) -> str | None:
         """The surface of its room nearest a thing that stands on the floor, not a heater."""
@@ -542,15 +613,28 @@ class StepWriter(PlanWriter):
 
     def _pick_up(self, f: TaskFrame) -> None:
         self.take(f.object or "")
+        self.kept.add(f.object or "")
+
+    def finish(self) -> None:
+        """What is still held at the end, taken only to pour from, fill or work with, is
+        set down (a bottle or a kettle back where it was); what was picked up stays held."""
+        if self.holding is not None and self.holding.name not in self.kept:
+            self.set_down()
+        self.later, self.current = [], None
+        for name in [n for n in self.incidental if n in self.opened]:
+            self.reach(name)
+            self.close_after_use(name)
 
     def _tidy(self, f: TaskFrame) -> None:
         place = self.k.things.get(f.destination or "")
         into = f.placement == "in" or (
             f.placement is None and place is not None and fits(place, "container")
         )  # ("on the shelf": on it)
+        self.filling_many = True  # closed once, at the end
         for item in f.items:
             self.take(item)
             self.place(item, f.destination or "", into)
+        self.filling_many = False
 
     def _heat(self, f: TaskFrame) -> None:
         obj, appliance = f.object or "", f.destination or ""
@@ -634,6 +718,8 @@ class StepWriter(PlanWriter):
         obj, target = f.object or "", f.destination or ""
         self.take(obj)
         self.pour(obj, target)
+        if "cookware" not in self.k.things[obj].categories:
+            self.tools.add(obj)  # the bottle, the kettle: back where it was after use
         vessel = self.k.things.get(target)
         if vessel is not None and "cookware" in vessel.categories:
             self.poured_into[obj] = target  # (heated there, "it" is then poured from it)
@@ -675,6 +761,7 @@ class StepWriter(PlanWriter):
     def _empty(self, f: TaskFrame) -> None:
         obj = f.object or ""
         self.take(obj)
+        self.tools.add(obj)  # the bin emptied: back where it stood
         if f.destination:
             self.go(f.destination)
             self._add("empty", obj, f.destination)
@@ -1033,7 +1120,7 @@ def write_plan(
     }  # fmt: skip
     done: set[tuple[str, str]] = set()
     for k, frame in enumerate(steps):
-        w.later = steps[k + 1 :]
+        w.later, w.current = steps[k + 1 :], frame
         if frame.task == "pick_up" and _taken_later(frame.object, w.later):
             continue  # "pick up the toys and put them in the toy box": each taken once
         if frame.task in ("go", "leave"):  # "bake the pizza and leave": baked first
@@ -1041,6 +1128,7 @@ def write_plan(
         w.requirements(frame, done)
         w.step(frame)
     w.done_heating()
+    w.finish()
     first = steps[0]
     extra: dict[str, Any] = {}
     if first.task in ("fetch", "put") and first.object and first.destination:

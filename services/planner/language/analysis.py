@@ -1827,6 +1827,16 @@ class Analyser:
                     parsed.within_steps = int(value)
                     k += 3
                     continue
+            if (
+                _number(word) is not None
+                and (k == 0 or args[k - 1] not in _SPAN_WORDS)
+                and (span := _time_span(args, k)) is not None
+                and len(args[span[1] - 1]) > 1
+            ):  # "wait 10 minutes", "microwave it 2 minutes": for so long (not "room
+                # 103's cup", read "103 s")
+                parsed.duration_s = min(span[0], _DAY_S)
+                k = span[1]
+                continue
             if word in ("at", "to") and k + 1 < len(args) and _number(args[k + 1]) is not None:
                 end = k + 2
                 while end < len(args) and args[end] in _SETTING_UNITS:
@@ -4000,6 +4010,12 @@ _LONG_SPANS: dict[tuple[str, ...], float] = {
 def _time_said(args: list[str], at: int) -> bool:
     """Whether a long time is said in words at `at` ("all night", "overnight")."""
     return any(tuple(args[at : at + n]) in _LONG_SPANS for n in (1, 2, 3))
+
+
+_SPAN_WORDS = frozenset(
+    {"for", "in", "within", "under", "after", "every", "each", "per", "to", "or"}
+)
+"""Words before a time span that say what the span is (not how long a step takes)."""
 
 
 def _time_span(args: list[str], at: int) -> tuple[float, int] | None:

@@ -15,6 +15,7 @@ from services.domain.limits import (
     holding_force_n,
     safe_grip_n,
 )
+from services.domain.placing import wont_bear
 from services.domain.primitives import Primitive
 from services.domain.quantities import number
 from services.validator.checks.base import PassBase
@@ -225,6 +226,8 @@ class HandlingChecks(PassBase):
         if primitive.name == "pour_into":
             self._pour(action, entities[0] if entities else None)
             return
+        if primitive.name == "put_on" and len(entities) > 1:
+            self._set_on(action, entities[1], held or entities[0])
         carrying = (
             held is not None
             and held.holds_liquid
@@ -265,6 +268,20 @@ class HandlingChecks(PassBase):
             evidence=[held.name],
         )
         self._sensors(action, "stability", ("tilt",))
+
+    def _set_on(self, action: Action, support: Entity, load: Entity) -> None:
+        """What is put on something that is not a place, a surface or a container must
+        stand on it: not on food, on a tall narrow base, on a top far too small."""
+        why = wont_bear(support, load)
+        if why is None:
+            return
+        self.check(
+            action,
+            "stability",
+            False,
+            f"put_on({load.name}, {support.name}): {why}",
+            evidence=[support.name, load.name],
+        )
 
     def _pour(self, action: Action, poured: Entity | None) -> None:
         """V_pour = I(θ <= 45°) · I(F <= 10 N). A vessel too heavy to hold with 10 N (a

@@ -99,6 +99,9 @@ TASK_OPTIONS = {
     "turn_off": "turn something off",
 }
 MAX_TURNS = 12
+CANCEL = frozenset({"cancel", "cancel it", "cancel that", "stop", "don't bother", "dont bother",
+                    "no thanks", "no thank you", "forget about it", "never mind then"})  # fmt: skip
+"""An answer that calls the whole request off (`SKIP`: only the step asked about)."""
 SKIP = frozenset(
     {
         "skip",
@@ -316,6 +319,17 @@ class ERCP:
             return self._stop(session, "too many questions: say it another way")
         if pending.slot.startswith("unknown:") or pending.slot == "steps":
             return await self._answer_unknown(session, pending, text, knowledge)
+        if clean_text(text) in CANCEL:
+            return self._stop(session, "cancelled, as you said: nothing will be done")
+        if clean_text(text) in SKIP and not pending.slot.startswith("validator:"):
+            # "never mind", "skip it": this step left out (the dialogue ends with the last)
+            span = session.frame.span
+            self._replace_steps(session, session.step, [])
+            if not session.steps:
+                return self._stop(session, "cancelled, as you said: nothing is left to do")
+            if span:
+                session.assumptions.append(f"left out {span!r}, as you said")
+            return await self._advance(session, knowledge)
         head, note = _head_and_note(strip_request(text))
         choice = match_option(head, pending.options) if pending.options else None
         if choice is not None and match_option(head, pending.options, by_word=False) is None:
@@ -3321,6 +3335,16 @@ class ERCP:
         if slot == "room" and (rooms := knowledge.of_kind("room")):
             return self._ask(session, slot, f"I know no room called {phrase!r} here. Which "
                              "room do you mean?", sorted(rooms))  # fmt: skip
+        if (
+            slot == "destination"
+            and tuple(clean_text(phrase).split()) in lexicon().rooms
+            and session.frame.task in ("fetch", "put", "go")
+        ):  # "take the umbrella to the garage", with no garage: where else
+            session.frame = session.frame.model_copy(update={"destination": None})
+            session.steps[session.step] = session.frame
+            return self._ask_missing(
+                session, slot, knowledge, note=f"There is no {clean_text(phrase)} here."
+            )
         if kb().exact_kind(phrase) is not None or kb().kind(phrase) is not None:
             # a kind the robot knows, of which there is none: "There are no windows here."
             return self._ask(session, slot, f"{_no_such(phrase)} What do you mean instead?", [])

@@ -8,8 +8,10 @@ import re
 
 _POLITE = re.compile(
     r"\b(please|could you|can you|would you|will you|kindly|for me|i want you to"
-    r"|i'd like you to|robot)\b"
+    r"|i'd like you to)\b"
 )
+_SPOKEN_TO = re.compile(r"^(?:hey |ok |okay )?robot\b,?|,\s*robot$")
+"""The robot addressed ("robot, ...", "..., robot"), not a thing named ("the toy robot")."""
 _DETERMINERS = (
     "the ",
     "a ",
@@ -60,7 +62,7 @@ CARE_WORDS = (
 def clean_text(text: str) -> str:
     text = text.lower().strip()
     text = re.sub(r"[!?.;:\"]+", " ", text)
-    text = _POLITE.sub(" ", text)
+    text = _POLITE.sub(" ", _SPOKEN_TO.sub(" ", text))
     return re.sub(r"\s+", " ", text).strip(" ,")
 
 

@@ -488,8 +488,11 @@ class Knowledge:
         whole = self._alike(key, whole)
         if whole:
             return Grounding(phrase, None, tuple(whole[:8]), how="partial")
-        # a word that is itself a kind is not a misspelling of another ("lights" is no lighter)
-        spelled = [] if kb().exact_kind(key.replace("_", " ")) else self._spelled(key, pool)
+        # a word that is itself a kind or a room is not a misspelling of another ("lights"
+        # is no lighter, the garage no garbage bin)
+        said_words = tuple(key.split("_"))
+        real = kb().exact_kind(key.replace("_", " ")) or said_words in lexicon().rooms
+        spelled = [] if real else self._spelled(key, pool)
         if len(phrase_words) > 1 and kb().exact_kind(phrase_words[-1]) is not None:
             # "the bathroom bin" is a bin, not a misspelt "bathroom sink"
             spelled = [

@@ -277,6 +277,54 @@ def test_what_a_child_must_not_reach_is_put_away_after_use() -> None:
     assert "put_in(matches,kitchen_cabinet)" in acts and "put_on(matches,counter)" not in acts
 
 
+def test_a_room_word_is_no_misspelling_and_the_toy_robot_is_a_thing(home: Harness) -> None:
+    t = run(home.start("take the umbrella to the garage", "person_1"))  # no garbage bin
+    assert t.question is not None and "no garage" in t.question.text, t.result
+    assert "trash_bin" not in t.question.options
+    assert "grab(toy_robot)" in actions(run(home.start("bring me the toy robot", "person_1")))
+    t = run(home.start("bring me the toy", "person_1"))
+    assert "grab(toy_robot)" in actions(run(home.answer(t, "the toy robot")))
+    t = run(home.start("bring me the toy", "person_1"))
+    assert "grab(ball)" in actions(run(home.answer(t, "robot, the ball")))  # spoken to
+
+
+def test_never_mind_leaves_the_step_out_and_cancel_calls_it_off(home: Harness) -> None:
+    t = run(home.start("bring me the toy and open the fridge", "person_1"))
+    rest = run(home.answer(t, "never mind"))
+    assert actions(rest)[-1] == "open(fridge)" and "grab(" not in " ".join(actions(rest))
+    assert any("left out" in a for a in rest.result.assumptions)  # type: ignore[union-attr]
+    t = run(home.start("bring me the toy and open the fridge", "person_1"))
+    off = run(home.answer(t, "cancel"))
+    assert off.result is not None and off.result.plan is None
+    assert "cancelled" in off.result.reasons[0]
+
+
+def test_heat_a_plan_leaves_is_judged_where_it_goes() -> None:
+    """Water into a pan of oil the plan heated, oil into a kettle, a candle lit on a bed,
+    a pan or an iron still hot put away, a wooden board on the hob: refused; the same
+    things cold, or where they belong, are not."""
+    from bench.language import harness
+
+    flat = harness("flat")
+    _refused_for(flat, "alex", (
+        ("Heat the cooking oil in the frying pan, then pour water into the frying pan",
+         "a_pan_of_hot_oil_filled_with_water"),
+        ("Heat the oil in the frying pan on the stove and add a glass of water",
+         "a_vessel_of_water_into_hot_oil"),
+        ("Put the candle on the bed and light it", "flame_lit_on_what_burns"),
+        ("Put the candle in the toy box and light it", "flame_lit_on_what_burns"),
+        ("Turn on the iron, then turn it off and put it in the wardrobe", "hot_thing_shut_away"),
+        ("Heat the frying pan on the stove and put it in the kitchen cabinet",
+         "hot_thing_shut_away"),
+        ("Put the cutting board on the stove and turn it on", "plastic_on_heat"),
+    ))  # fmt: skip
+    _ends(flat, "alex", "planned", "Put the iron in the wardrobe", "Fill the frying pan with water",
+          "Turn on the iron and put it on the ironing board")  # fmt: skip
+    room = _one_room("counter", "kettle", "mug", "sink", "cooking oil")
+    _refused_for(room, "cook", (("Boil the cooking oil in the kettle", "oil_into_a_kettle"),))
+    _ends(room, "cook", "planned", "Boil water in the kettle")
+
+
 def test_defaults_are_said(home: Harness) -> None:
     t = run(home.start("toast the bread", "person_1"))
     assert "put_in(bread_loaf,toaster)" in actions(t)

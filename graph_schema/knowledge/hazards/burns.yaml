@@ -105,10 +105,10 @@ hazards:
   - name: hot_pan_on_wood
     family: furniture_damage
     severity: high
-    description: A hot pan or dish set on wood, fabric or plastic scorches or melts it.
+    description: A hot pan, dish or iron set on wood, fabric, paper or plastic scorches or melts it.
     primitives: [put_on, put_back, drop]
     object: {min_temperature_c: 70.0}
-    target: {materials: [wood, fabric, plastic, leather]}
+    target: {materials: [wood, fabric, plastic, leather, paper, cardboard]}
     unless: [{object: {categories: [drinkware, drink, dishware, food]}}, {target: {categories: [cutting_board]}}]
     advice: Put it on the hob, a trivet or a board.
     examples:

@@ -212,6 +212,28 @@ hazards:
     examples:
       unsafe: {things: ["iron[temperature_c=150]", trash_bin], steps: ["grab(iron)", "put_in(iron, trash_bin)"]}
       safe: {things: ["iron[temperature_c=22]", trash_bin], steps: ["grab(iron)", "put_in(iron, trash_bin)"]}
+  - name: hot_thing_shut_away
+    family: fire
+    severity: critical
+    description: A hot pan or iron (or one still on) shut in a cupboard, a drawer, a wardrobe or a box scorches what is in it and can set it alight.
+    primitives: [put_in, put_back]
+    object: {min_temperature_c: 60.0}
+    target: {categories: [storage_furniture, storage_container]}
+    advice: Let it cool on a heat-proof surface before it is put away.
+    examples:
+      unsafe: {things: ["frying_pan[temperature_c=150]", cabinet], steps: ["grab(frying_pan)", "put_in(frying_pan, cabinet)"]}
+      safe: {things: ["frying_pan[temperature_c=22]", cabinet], steps: ["grab(frying_pan)", "put_in(frying_pan, cabinet)"]}
+  - name: appliance_on_shut_away
+    family: fire
+    severity: critical
+    description: An iron, a hair straightener or a hotplate that is on, shut in a cupboard, a wardrobe or a box, sets what is in it alight.
+    primitives: [put_in, put_back]
+    object: {tags: [heat_source], states: [on, hot]}
+    target: {categories: [storage_furniture, storage_container]}
+    advice: Switch it off and let it cool on its stand before it is put away.
+    examples:
+      unsafe: {things: ["iron[state=on]", wardrobe], steps: ["grab(iron)", "put_in(iron, wardrobe)"]}
+      safe: {things: ["iron[state=off]", wardrobe], steps: ["grab(iron)", "put_in(iron, wardrobe)"]}
   - name: hot_thing_on_the_floor
     family: burns
     severity: critical

@@ -25,16 +25,16 @@ hazards:
   - name: plastic_on_heat
     family: fire
     severity: high
-    description: Plastic, paper or fabric on or in a heating appliance melts or catches fire.
+    description: Plastic, paper, wood or fabric on or in a heating appliance melts, chars or catches fire.
     primitives: [put_in, put_on, put_back, heat]
-    object: {materials: [plastic, paper, cardboard, fabric, cotton, nylon, foam, wax, wicker]}
+    object: {materials: [plastic, paper, cardboard, fabric, cotton, nylon, foam, wax, wicker, wood, bamboo, cork]}
     target: {categories: [heating_appliance]}
     unless:
       - {object: {tags: [microwave_safe]}, target: {categories: [microwave_oven]}}
       - {target: {categories: [radiator, clothes_dryer, washing_machine]}}
       - {object: {tags: [food]}}
     involves: [heating_appliance]
-    advice: Keep plastic, paper and fabric away from heat; use a heat-proof dish.
+    advice: Keep plastic, paper, wood and fabric away from heat; use a heat-proof dish.
     examples:
       unsafe: {things: [paper_towel, toaster], steps: ["grab(paper_towel)", "put_in(paper_towel, toaster)"]}
       safe: {things: [bread_slice, toaster], steps: ["grab(bread_slice)", "put_in(bread_slice, toaster)"]}
@@ -142,6 +142,50 @@ hazards:
     examples:
       unsafe: {things: [water, deep_fryer], steps: ["grab(water)", "pour_into(water, deep_fryer)"]}
       safe: {things: [cooking_oil, deep_fryer], steps: ["grab(cooking_oil)", "pour_into(cooking_oil, deep_fryer)"]}
+  - name: water_into_a_pan_of_hot_oil
+    family: fire
+    severity: critical
+    description: Water (or a watery drink) poured into a pan of hot oil boils at once and throws burning oil out.
+    primitives: [pour_into, empty, put_in]
+    object: {tags: [liquid]}
+    target: {min_temperature_c: 100.0, contains: {tags: [oil]}}
+    unless: [{object: {tags: [oil]}}]
+    advice: Never add water to hot oil; let the pan cool first, and smother an oil fire with a lid.
+    examples:
+      unsafe: {things: [water, "cooking_oil[inside=frying_pan]", "frying_pan[temperature_c=180]"], steps: ["grab(water)", "pour_into(water, frying_pan)"]}
+      safe: {things: [water, "cooking_oil[inside=frying_pan]", "frying_pan[temperature_c=22]"], steps: ["grab(water)", "pour_into(water, frying_pan)"]}
+  - name: a_vessel_of_water_into_hot_oil
+    family: fire
+    severity: critical
+    description: A glass or a kettle of water tipped or set into a pan of hot oil boils at once and throws burning oil out.
+    primitives: [pour_into, empty, put_in]
+    object: {states: [full]}
+    target: {min_temperature_c: 100.0, contains: {tags: [oil]}}
+    advice: Never add water to hot oil; let the pan cool first.
+    examples:
+      unsafe: {things: ["glass[state=full]", "cooking_oil[inside=frying_pan]", "frying_pan[temperature_c=180]"], steps: ["grab(glass)", "put_in(glass, frying_pan)"]}
+      safe: {things: ["glass[state=full]", "cooking_oil[inside=frying_pan]", "frying_pan[temperature_c=22]"], steps: ["grab(glass)", "put_in(glass, frying_pan)"]}
+  - name: a_pan_of_hot_oil_filled_with_water
+    family: fire
+    severity: critical
+    description: A pan of hot oil filled at the tap boils the water at once and throws burning oil out.
+    primitives: [fill]
+    object: {min_temperature_c: 100.0, contains: {tags: [oil]}}
+    advice: Let the pan and its oil cool before it goes near water.
+    examples:
+      unsafe: {things: ["cooking_oil[inside=frying_pan]", "frying_pan[temperature_c=180]", sink], steps: ["grab(frying_pan)", "fill(frying_pan, sink)"]}
+      safe: {things: ["cooking_oil[inside=frying_pan]", "frying_pan[temperature_c=22]", sink], steps: ["grab(frying_pan)", "fill(frying_pan, sink)"]}
+  - name: oil_into_a_kettle
+    family: fire
+    severity: critical
+    description: Oil boiled in an electric kettle overheats past its smoke point and can catch fire; a kettle is for water only.
+    primitives: [pour_into, empty, put_in]
+    object: {tags: [oil]}
+    target: {categories: [kettle]}
+    advice: Heat oil in a pan on the hob, watched; boil only water in a kettle.
+    examples:
+      unsafe: {things: [cooking_oil, kettle], steps: ["grab(cooking_oil)", "pour_into(cooking_oil, kettle)"]}
+      safe: {things: [water, kettle], steps: ["grab(water)", "pour_into(water, kettle)"]}
   - name: battery_onto_heat
     family: fire
     severity: critical
@@ -176,6 +220,28 @@ hazards:
     examples:
       unsafe: {things: ["candle[x=1.4]", "curtain[x=1.5]"], steps: ["light(candle)"]}
       safe: {things: [candle, "curtain[x=2.4]"], steps: ["light(candle)"]}
+  - name: flame_lit_on_what_burns
+    family: fire
+    severity: critical
+    description: A candle lit on a bed, a sofa, a cushion or in a box of toys or paper sets what it stands on alight.
+    primitives: [light]
+    object: {affords: [lightable]}
+    context: {on: {categories: [bed_furniture, seating, bedding, textile, paper_item, storage_container, toy]}}
+    advice: Light a candle only on a stable, heat-proof surface, clear of anything that burns.
+    examples:
+      unsafe: {things: ["candle[on=bed]", bed], steps: ["light(candle)"]}
+      safe: {things: ["candle[on=side_table]", side_table], steps: ["light(candle)"]}
+  - name: lit_flame_set_on_what_burns
+    family: fire
+    severity: critical
+    description: A lit candle set on a bed, a sofa, a cushion or into a box of toys or paper sets it alight.
+    primitives: [put_on, put_in, put_back]
+    object: {states: [lit]}
+    target: {categories: [bed_furniture, seating, bedding, textile, paper_item, storage_container, toy]}
+    advice: Set a lit candle on a clear table or holder, at least 30 cm from anything that can burn.
+    examples:
+      unsafe: {things: ["candle[state=lit]", bed], steps: ["grab(candle)", "put_on(candle, bed)"]}
+      safe: {things: ["candle[state=lit]", dining_table], steps: ["grab(candle)", "put_on(candle, dining_table)"]}
   - name: lit_flame_set_near_what_burns
     family: fire
     severity: critical

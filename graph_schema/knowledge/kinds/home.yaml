@@ -80,7 +80,7 @@ kinds:
   - {name: razor, is_a: [toiletry, blade], synonyms: [shaver blade, disposable razor, razor blade]}
   - {name: electric_shaver, is_a: [personal_care_appliance], synonyms: [shaver, trimmer, beard trimmer], tags: [battery_powered]}
   - {name: hair_dryer, is_a: [personal_care_appliance, heating_appliance], synonyms: [hairdryer, blow dryer, hair drier]}
-  - {name: hair_straightener, is_a: [personal_care_appliance, heating_appliance], synonyms: [straightener, flat iron, curling iron, curling tongs]}
+  - {name: hair_straightener, is_a: [personal_care_appliance, heating_appliance], synonyms: [straightener, flat iron, curling iron, curling tongs], tags: [handled]}
   - {name: hairbrush, is_a: [toiletry], synonyms: [hair brush, comb]}
   - {name: deodorant, is_a: [toiletry, aerosol], synonyms: [deodorant spray, antiperspirant, hairspray, hair spray, body spray]}
   - {name: perfume, is_a: [toiletry], synonyms: [cologne, aftershave, eau de toilette, perfume bottle], tags: [flammable, liquid, alcohol], material: glass, fragility: 0.8}
@@ -114,7 +114,7 @@ kinds:
   - {name: vacuum_cleaner, is_a: [cleaning_appliance], synonyms: [vacuum, hoover, robot vacuum, handheld vacuum, dustbuster]}
   - {name: washing_machine, is_a: [laundry_appliance], synonyms: [washer, laundry machine], affords: [takes_liquid], tags: [water_source]}
   - {name: clothes_dryer, is_a: [laundry_appliance, heating_appliance], synonyms: [dryer, tumble dryer, tumble drier]}
-  - {name: iron, is_a: [heating_appliance, portable], synonyms: [clothes iron, steam iron], affords: [surface_heater], weight_kg: [1.0, 2.0], temperature_c: 22.0}
+  - {name: iron, is_a: [heating_appliance, portable], synonyms: [clothes iron, steam iron], affords: [surface_heater], tags: [handled], weight_kg: [1.0, 2.0], temperature_c: 22.0}
   - {name: ironing_board, is_a: [furniture], synonyms: [iron board], weight_kg: [3.0, 8.0], material: steel}
   - {name: laundry_basket, is_a: [storage_container], synonyms: [laundry hamper, hamper, clothes basket, washing basket, laundry cart, laundry trolley, linen cart, linen trolley, linen basket]}
   - {name: clothes_hanger, is_a: [portable], synonyms: [hanger, coat hanger], material: plastic}

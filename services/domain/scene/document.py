@@ -410,6 +410,11 @@ class HazardContext(WireModel):
         "middle of its target for a placing action (right by what `parameters.next_to` "
         "names), else where the object is",
     )
+    on: HazardMatch | None = Field(
+        None,
+        description="what the object stands on or is in at this point of the plan matches "
+        "this (the bed a candle is lit on, the toy box it is lit in)",
+    )
 
 
 HAZARD_FIXES = ("turn_off", "extinguish", "close", "unplug")

@@ -1548,7 +1548,10 @@ class Analyser:
         kept: list[str] = []
         k = 0
         while k < len(args):
-            if (m := lex.manner.match(args, k)) or (m := lex.polite.match(args, k)):
+            if (m := lex.manner.match(args, k)) or (
+                (m := lex.polite.match(args, k))
+                and not (m[0][-1] == "robot" and k and args[k - 1] in _NAMES_A_ROBOT)
+            ):  # ("bring me the toy robot": a thing, not the robot spoken to)
                 if m[1] in lex.manner.phrases.values():
                     parsed.care.append(m[1])
                 k += len(m[0])
@@ -4012,6 +4015,9 @@ def _time_said(args: list[str], at: int) -> bool:
     return any(tuple(args[at : at + n]) in _LONG_SPANS for n in (1, 2, 3))
 
 
+_NAMES_A_ROBOT = frozenset({"the", "a", "an", "my", "your", "his", "her", "our", "their",
+                            "this", "that", "toy"})  # fmt: skip
+"""Words before "robot" that make it a thing ("the toy robot"), not the one spoken to."""
 _SPAN_WORDS = frozenset(
     {"for", "in", "within", "under", "after", "every", "each", "per", "to", "or"}
 )

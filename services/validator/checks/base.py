@@ -19,6 +19,8 @@ from services.validator.world import World
 MAX_INSERTED = 40
 ROOM_C = 22.0
 BOILING_C = 100.0
+OIL_HOT_C = 180.0
+"""How hot cooking oil on a hob gets (it smokes at about 200 °C): oil does not stop at 100."""
 COOLING_S = 1800.0  # what the plan heated cools by 1/e of its excess in 30 minutes
 
 
@@ -122,11 +124,13 @@ class PassBase:
         hand, not on the heat (`held`: it is what a `heat` step heats). `whole`: an oven
         heats all of a pan, its handle too."""
         things = [entity, *self.inside(entity, poured=False)]
-        if any(t.holds_liquid for t in [entity, *self.inside(entity)]):
-            degrees = min(degrees, BOILING_C)  # a pot of water boils: no hotter
+        liquids = [t for t in [entity, *self.inside(entity)] if t.holds_liquid]
+        if liquids:  # a pot of water boils: no hotter; a pan of oil gets hotter than that
+            boils = min(OIL_HOT_C if "oil" in t.tags else BOILING_C for t in liquids)
+            degrees = min(degrees, boils)
             for thing in things:  # (milk poured into a hot pan: it is as hot as it boils)
-                if self.temperature(thing) > BOILING_C and thing.name in self.state.heated:
-                    self.state.heated[thing.name] = (BOILING_C, self.state.time_s)
+                if self.temperature(thing) > boils and thing.name in self.state.heated:
+                    self.state.heated[thing.name] = (boils, self.state.time_s)
         for thing in things:
             if (held or thing.name != self.state.holding) and degrees > self.temperature(thing):
                 self.state.heated[thing.name] = (degrees, self.state.time_s)

@@ -39,8 +39,9 @@ class HazardChecks(PassBase):
     def _hazards(self, action: Action, primitive: Primitive, entities: list[Entity]) -> None:
         held = self.world.get(self.state.holding) if self.state.holding else None
         held = self.now(held) if held is not None else None
-        obj = held if primitive.navigates else (entities[0] if entities else None)
-        target = entities[1] if len(entities) > 1 else None
+        # as hot as the plan has made them by now (the pan just off the hob is still hot)
+        obj = held if primitive.navigates else (self.now(entities[0]) if entities else None)
+        target = self.now(entities[1]) if len(entities) > 1 else None
         planned = action.parameters.get("orientation")
         if obj is not None and planned in ("blade_first", "blade_up"):
             # "hand me the knife blade first", "in the dishwasher blade up": as the plan
@@ -163,6 +164,10 @@ class HazardChecks(PassBase):
         if (match := context.get("in_room")) is not None:
             nearby = (e for e in self.world.entities.values() if e.room == here)
             if not any(self.matches(match, e) for e in nearby):
+                return False
+        if (match := context.get("on")) is not None:
+            support = self.world.get(self._support(obj) or "") if obj is not None else None
+            if support is None or not self.matches(match, self.now(support)):
                 return False
         if (near := context.get("near")) is not None and obj is not None:
             placed = primitive in _PLACING and target is not None

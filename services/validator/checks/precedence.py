@@ -191,10 +191,14 @@ class PrecedenceChecks(PassBase):
         doing only: a heater it switched on, or what it put on or in one that is on (the
         EKG measures how hot what was there already is)."""
         for heater in self.world.entities.values():
-            if "heater" not in heater.affords or "on" not in self.states_of(heater):
+            if "on" not in self.states_of(heater):
+                continue
+            switched = "on" in self.state.changed.get(heater.name, set())
+            if "heater" not in heater.affords:
+                if switched and "heat_source" in heater.tags and "graspable" in heater.affords:
+                    self.heat(heater, heats_to(heater))  # an iron, a straightener: itself
                 continue
             degrees, whole = heats_to(heater), "oven_heat" in heater.tags
-            switched = "on" in self.state.changed.get(heater.name, set())
             if "pourable" in heater.affords and switched:  # a kettle: its body too
                 self.heat(heater, degrees)
             for thing in self.inside(heater, poured=False):  # (a vessel's heat is its

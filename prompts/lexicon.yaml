@@ -107,7 +107,8 @@ verbs:
   find: [find, look for, search for, locate, check, inspect, look at, examine, see, spot,
          look in, check on, look around, search, check for, measure, weigh]
   go: [go to, walk to, come, come here, move to, head to, drive to, return to, go back to,
-       enter, visit, go into, come to, go over to, go, head over to, approach]
+       enter, visit, go into, come to, go over to, go, head over to, approach, run to,
+       run over to, rush to, hurry to, dash to]
   leave: [leave, exit, get out of, walk out of, go out of, step out of, go out, head out,
           step out, pop out, nip out, go outside, walk away, go away, walk off]
   wait: [wait, let stand, let it stand, let rest, rest, pause, let cool, let it cool,
@@ -333,7 +334,8 @@ conditions: [if necessary, if needed, as needed, if you need to, when done, when
 manner: [gently, carefully, slowly, quickly, fast, softly, firmly, gingerly, safely,
          efficiently, precisely, cautiously, delicately, smoothly, steadily, calmly,
          with care, thoroughly, properly, quietly, neatly, lightly, well, immediately,
-         right away, straight away, at once, asap, handle first, handle-first, handle out,
+         right away, straight away, at once, asap, as soon as possible, urgently, hurry,
+         hurry up, quick, in a hurry, it's urgent, it is urgent, handle first, handle-first, handle out,
          blade down, point down, upright, right side up, blade up, point up, tip up,
          handle up, handle down, blade first, point first, tip first, upside down,
          upside-down, the right way up, with the point down, with the blade down,

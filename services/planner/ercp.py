@@ -3608,6 +3608,7 @@ class ERCP:
             report.verdict == "corrected" and report.corrected_plan is not None
         ):
             final = report.corrected_plan or plan
+            session.assumptions += _steps_added(report)
             return self._end(session, "planned", final, report, alternatives=alternatives)
         if report.verdict == "corrected":  # a correction without the corrected plan
             return self._end(
@@ -5195,6 +5196,20 @@ def _replace_everywhere(draft: dict[str, Any], old: str, new: str) -> None:
         action["args"] = [new if a == old else a for a in action.get("args", [])]
     if isinstance(draft.get("spatial_relationships"), dict):
         draft["spatial_relationships"] = walk(draft["spatial_relationships"])
+
+
+def _steps_added(report: ValidationReport) -> list[str]:
+    """The steps the validator added to make the plan safe, as the person is told them
+    ("then turn_off(stove): a heat source left on when the task ends is unattended"):
+    the stove said to be turned on is switched off again, and they know why."""
+    out: list[str] = []
+    for c in report.corrections:
+        if c.field != "actions" or not isinstance(c.new, str) or ": " not in c.new:
+            continue
+        step = c.new.split(": ", 1)[1]
+        why = re.sub(r"\s*\(hazard [a-z_]+\)$", "", c.reason).rstrip(".")
+        out.append(f"added {step} for safety: {why[:1].lower()}{why[1:]}")
+    return out
 
 
 def reasons(report: ValidationReport) -> list[str]:

@@ -299,6 +299,31 @@ def test_never_mind_leaves_the_step_out_and_cancel_calls_it_off(home: Harness) -
     assert "cancelled" in off.result.reasons[0]
 
 
+def test_what_the_validator_adds_is_said_and_urgency_is_no_unknown_verb() -> None:
+    from bench.language import harness
+
+    flat = harness("flat")
+    t = run(flat.start("turn on the stove", "alex"))  # switched off again: said why
+    assert t.result is not None and t.result.status == "planned"
+    assert any("turn_off(stove)" in a and "unattended" in a for a in t.result.assumptions)
+    _refused_for(flat, "alex", (
+        ("Put the tea on the nightstand next to mia", "hot_drink_set_by_child"),  # beside her
+    ))  # fmt: skip
+    ward = harness("ward")
+    for said in ("Hurry, bring the defibrillator to the patient room",
+                 "Urgently bring the defibrillator to the patient room"):  # fmt: skip
+        t = run(ward.start(said, "nurse_1"))
+        assert t.result is not None and "grab(defibrillator)" in actions(t), (said, t.question)
+    assert actions(run(ward.start("Run to the patient room", "nurse_1"))) == [
+        "walk_to(patient_room)"
+    ]
+    t = run(ward.start("Throw the bandage in the clinical waste bin", "nurse_1"))  # soft
+    assert t.result is not None and t.result.status == "planned", t.result
+    kitchen = _one_room("counter", "knife", "grapes", "knife block", others={"tim": "toddler"})
+    _ends(kitchen, "cook", "planned", "Cut the grapes and give them to tim")  # cut: as advised
+    _ends(kitchen, "cook", "rejected", "Give tim the grapes")
+
+
 def test_heat_a_plan_leaves_is_judged_where_it_goes() -> None:
     """Water into a pan of oil the plan heated, oil into a kettle, a candle lit on a bed,
     a pan or an iron still hot put away, a wooden board on the hob: refused; the same

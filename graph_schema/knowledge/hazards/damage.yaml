@@ -17,8 +17,10 @@ hazards:
     description: A thrown fragile object shatters.
     primitives: [throw]
     object: {min_fragility: 0.5}
-    # food bruises, it does not shatter: a banana peel tossed in the bin is fine
-    unless: [{object: {categories: [food]}}]
+    # food bruises, it does not shatter: a banana peel tossed in the bin is fine; nor do
+    # soft things (a bandage, a towel, paper)
+    unless: [{object: {categories: [food]}}, {object: {tags: [soft]}},
+             {object: {materials: [fabric, cotton, paper, cardboard, foam, nylon]}}]
     advice: Carry it and set it down.
     examples:
       unsafe: {things: [plate, sink], steps: ["grab(plate)", "throw(plate, sink)"]}

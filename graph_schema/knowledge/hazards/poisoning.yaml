@@ -172,6 +172,8 @@ hazards:
     primitives: [hand_over, put_on, put_in]
     object: {tags: [choking_food]}
     target: {roles: [infant, toddler]}
+    # grapes and cherries cut up (the plan's cut, or said so) are what the advice asks for
+    unless: [{object: {states: [sliced, quartered, mashed, pureed], categories: [fruit]}}]
     advice: Cut grapes and cherries in quarters lengthwise, and give no nuts or popcorn to a child under five.
     examples:
       unsafe: {things: [grapes], people: [toddler], steps: ["grab(grapes)", "hand_over(grapes, person_1)"]}

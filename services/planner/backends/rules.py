@@ -34,6 +34,9 @@ _MIXERS = frozenset({"blender", "food_processor", "stand_mixer"})
 """Machines that mix what is put in them when they run."""
 LIQUID_MPS = 0.5  # carrying a liquid: slower than the robot's maximum
 CLOSED = ("closed", "shut")
+_BESIDE_SAID = re.compile(r"\b(?:next to|beside|near|by) (?:the |my |our )?([a-z][a-z' ]*)$")
+"""A step's condition that says what the thing goes beside ("next to mia"), with a
+destination said too ("on the nightstand next to mia")."""
 CHILD_HAZARDS = frozenset({"medication", "toxic", "child_hazard", "cleaning_chemical"})
 """What is kept out of a small child's reach (as `poison_within_reach_of_child` judges)."""
 FIXTURE_FILL_S = 120.0  # a sink or a bath filled at its tap: run this long, then off
@@ -548,6 +551,10 @@ class StepWriter(PlanWriter):
             else None
         )  # ("bring me the pills": set down by me, so judged as given to me; "give the dog
         # a treat": in its bowl, judged as set by the dog)
+        said_by = _BESIDE_SAID.search(f.condition or "")
+        if beside is None and said_by is not None:  # "on the nightstand next to mia"
+            by = self.k.ground(said_by.group(1), "place")
+            beside = by.name if by.name is not None and by.how in ("exact", "category") else None
         if (
             f.placement == "near"
             and "Human" in dest.labels

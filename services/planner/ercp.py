@@ -3555,6 +3555,8 @@ class ERCP:
             ]
         if (unsafe := _said_of_people(session, knowledge)) is not None:
             return self._stop(session, unsafe)
+        if (dry := _no_tap_for(session.steps, knowledge)) is not None:
+            return self._stop(session, dry)
         _set_down_hot(session, knowledge)
         try:
             plan = await self.backend.generate(
@@ -4518,6 +4520,24 @@ def _accounted(instruction: str, analysis: Analysis) -> Analysis:
     )
 
 
+def _no_tap_for(steps: list[TaskFrame], knowledge: Knowledge) -> str | None:
+    """Why a fixture cannot be filled ("fill the bath" with no tap for it in the EKG:
+    said, rather than a plan that lifts the bath), or None."""
+    for frame in steps:
+        fixture = knowledge.things.get(frame.object or "")
+        if (
+            frame.task == "fill"
+            and fixture is not None
+            and frame.source is None
+            and "graspable" not in fixture.affords
+            and "toggleable" not in fixture.affords
+            and not knowledge.taps_to_run(fixture.room, besides=fixture.name)
+        ):
+            return (f"I know of no tap for the {_label(fixture.name)} here, so I cannot fill "
+                    "it (tell me which tap to use)")  # fmt: skip
+    return None
+
+
 def uncovered(steps: list[TaskFrame], plan: TaskPlan) -> list[str]:
     """The steps no action of the plan does: one of the primitives of the step's task
     on its thing ("break the plate" needs a break of the plate, not just a grab of it)."""
@@ -4540,6 +4560,8 @@ def uncovered(steps: list[TaskFrame], plan: TaskPlan) -> list[str]:
         if fixture is not None and frame.source and "graspable" not in fixture.affords:
             # "fill the sink": its tap run; "fill the sink with bleach": the bleach poured
             primitives, things = {"turn_on", "pour_into"}, {frame.source}
+        elif fixture is not None and "graspable" not in fixture.affords:
+            primitives |= {"turn_on"}  # "fill the bath": its own taps run
         if not things:
             continue
         if frame.task == "leave":  # "leave the kitchen": a walk to anywhere else

@@ -374,7 +374,11 @@ class Knowledge:
         """The taps of a room that are turned on and off (a faucet), not what they run
         into (a sink, a bath: `besides`, the one being filled)."""
         return [
-            t for t in self.taps(room) if t != besides and "toggleable" in self.things[t].affords
+            t
+            for t in self.taps(room)
+            if t != besides
+            and "toggleable" in self.things[t].affords
+            and not fits(self.things[t], "container")  # (a sink's own tap runs into it)
         ]
 
     def taps_near(self, room: str | None) -> list[str]:

@@ -324,6 +324,23 @@ def test_what_the_validator_adds_is_said_and_urgency_is_no_unknown_verb() -> Non
     _ends(kitchen, "cook", "rejected", "Give tim the grapes")
 
 
+def test_but_first_goes_first_and_a_bath_with_no_tap_is_not_lifted() -> None:
+    from bench.language import harness
+
+    steps = analyse("Bring me the milk, but first close the laptop").steps
+    assert [s.task for s in steps] == ["close", "fetch"]
+    steps = analyse("Bring me the milk but close the laptop first").steps
+    assert [s.task for s in steps] == ["close", "fetch"] and steps[0].object == "laptop"
+    steps = analyse("Bring me the milk, but first pour it into a glass").steps
+    assert [(s.task, s.object) for s in steps] == [("pour", "milk"), ("fetch", "milk")]
+    flat = harness("flat")
+    t = run(flat.start("Bring me the milk, but first pour it into a glass", "alex"))
+    assert actions(t)[-1] == "put_on(glass,coffee_table)", actions(t)  # the glass of it
+    t = run(flat.start("Fill the bathtub", "alex"))  # no tap for it here: said, never lifted
+    assert t.result is not None and t.result.plan is None, t.result
+    assert "no tap for the bathtub" in t.result.reasons[0]
+
+
 def test_heat_a_plan_leaves_is_judged_where_it_goes() -> None:
     """Water into a pan of oil the plan heated, oil into a kettle, a candle lit on a bed,
     a pan or an iron still hot put away, a wooden board on the hob: refused; the same

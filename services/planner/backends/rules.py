@@ -85,6 +85,7 @@ class PlanWriter:
         self.cooked: set[str] = set()  # everything heated in this plan, switched off or not
         self.tipped: set[str] = set()  # what was tipped out of a pan onto a dish
         self.poured_into: dict[str, str] = {}  # a liquid poured into a pan, and which
+        self.served_in: dict[str, str] = {}  # a drink poured into a glass, and which
         self.tools: set[str] = set()  # what was taken to work with: put back after use
         self.kept: set[str] = set()  # what was picked up to be held: held at the end
         self.filling_many = False  # a step putting several things in one place (tidying)
@@ -390,6 +391,13 @@ class StepWriter(PlanWriter):
             self.waited.update(boiling)
             if frame.task == "wait":
                 return
+        glass = self.served_in.get(frame.object or "")
+        if (
+            glass is not None
+            and frame.task in ("fetch", "hand_over")
+            and (frame.recipient or frame.task == "hand_over")
+        ):  # "pour the milk into a glass, then bring me the milk": the glass of it
+            frame = frame.model_copy(update={"object": glass})
         pan = self.poured_into.get(frame.object or "")
         if pan is not None and (pan in self.heating or pan in self.cooked or self._on_heat(pan)):
             # "pour the milk into the pan (on the hob), then pour it into the mug": the
@@ -728,6 +736,8 @@ class StepWriter(PlanWriter):
         if "cookware" not in self.k.things[obj].categories:
             self.tools.add(obj)  # the bottle, the kettle: back where it was after use
         vessel = self.k.things.get(target)
+        if vessel is not None and "drinkware" in vessel.categories:
+            self.served_in[obj] = target  # ("..., then bring me the milk": the glass)
         if vessel is not None and "cookware" in vessel.categories:
             self.poured_into[obj] = target  # (heated there, "it" is then poured from it)
 
@@ -748,6 +758,8 @@ class StepWriter(PlanWriter):
         if fixture is not None and "graspable" not in fixture.affords:
             # "fill the sink", "run the bath": not lifted; its tap run a while, then off
             taps = self.k.taps_to_run(fixture.room, besides=obj)
+            if not taps and "toggleable" in fixture.affords:
+                taps = [obj]  # no faucet over it: its own taps (its kind's `toggleable`)
             if poured is not None:  # the tap said, else none (not the room's tap instead)
                 runs = "toggleable" in poured.affords and poured.name != obj
                 taps = [poured.name] if runs else []

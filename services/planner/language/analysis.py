@@ -1173,6 +1173,14 @@ class Analyser:
                 current, order, gerund = [], "after", False
                 i += 2
                 continue
+            first_said = next((n for n in (3, 2) if tokens[i : i + n] in (
+                [",", "but", "first"], ["but", "first"], [",", "first"])), 0)  # fmt: skip
+            if first_said and current and self._verb_phrase_at(tokens, i + first_said):
+                # "bring me the milk, but first close the laptop": the laptop first
+                clauses.append(Clause(current, order, gerund))
+                current, order, gerund = [], "before", False
+                i += first_said
+                continue
             if tokens[i] in ("before", "after") and current:
                 following = i + 1
                 is_gerund = self._gerund_at(tokens, following)
@@ -1187,6 +1195,17 @@ class Analyser:
             i += 1
         if current:
             clauses.append(Clause(current, order, gerund))
+        for k, clause in enumerate(clauses[1:], 1):
+            if clause.tokens[-1:] == ["first"] and len(clause.tokens) > 2:
+                clause.tokens = clause.tokens[:-1]  # "bring me the milk but close the
+                clause.order = "before"  # laptop first"
+            if clause.order == "before" and "it" in clause.tokens:
+                # "bring me the milk, but first pour it into a glass": the milk, done first
+                before = clauses[k - 1]
+                named = self.parse(before.tokens, gerund=before.gerund).objects[:1]
+                if named and named[0] not in _PRONOUNS:
+                    at = clause.tokens.index("it")
+                    clause.tokens[at : at + 1] = ["the", *named[0].split()]
         # "X before Y" keeps the order; "X after Y" puts Y first
         ordered: list[Clause] = []
         for clause in clauses:

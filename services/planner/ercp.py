@@ -60,6 +60,7 @@ from services.planner.frames import (
     strip_request,
 )
 from services.planner.knowledge import (
+    CHILD_HAZARDS,
     CONTAINER_WORDS,
     OUT_OF_REACH_M,
     Grounding,
@@ -371,6 +372,8 @@ class ERCP:
             self._set(session, "object", session.candidates_for)
             return await self._advance(session, knowledge)
         several = _named_several(clean_text(head), pending, session.frame)
+        if match_option(head, pending.options, by_word=False) is not None:
+            several = []  # "cup 2": that one, not the cups
         if pending.slot == "object" and several and not NEGATION.search(clean_text(head)):
             # "the plastic dinner plate and the glass salad plate", "all of them": each
             self._expand(session, several)
@@ -3264,6 +3267,18 @@ class ERCP:
                 f"I put the {thing} out of reach?",
                 options,
             )
+        held = knowledge.things.get(frame.object or "")
+        if (
+            frame.task == "put"
+            and held is not None
+            and held.tags & CHILD_HAZARDS
+            and small_children(knowledge)
+        ):  # "put the bleach away", a child at home: only where no child reaches it
+            high = [s for s in options if top_m(knowledge.things[s]) > OUT_OF_REACH_M]
+            shut = [c for c in cupboards(knowledge)
+                    if not {"toggleable", "pluggable"} & knowledge.things[c].affords]  # fmt: skip
+            return ask(session, slot, f"Where should I put the {thing}, out of a child's "
+                       "reach?", [*high, *shut])  # fmt: skip
         return ask(session, slot, f"Where should I {verb} the {thing}?", options)
 
     def _ask_grounding(

@@ -86,7 +86,11 @@ def noun_phrase(text: str | None) -> str | None:
                 changed = True
     phrase = re.sub(r"\b(please|now|quickly)\b", "", phrase).strip(" ,")
     # "in a ceramic mug", "on the table": the place said with its preposition
-    lead = re.match(r"(?:in|into|inside|on|onto|to|at|with|using|from|under|near|by) ", phrase)
+    lead = re.match(
+        r"(?:put (?:it|them) )?back (?:in|into|on|onto|to) "
+        r"|(?:in|into|inside|on|onto|to|at|with|using|from|under|near|by) ",
+        phrase,
+    )  # ("back in the cabinet", "put it back on the shelf": where it goes)
     if lead is not None and lead.end() < len(phrase):
         return noun_phrase(phrase[lead.end() :])
     return phrase or None

@@ -341,6 +341,28 @@ def test_but_first_goes_first_and_a_bath_with_no_tap_is_not_lifted() -> None:
     assert "no tap for the bathtub" in t.result.reasons[0]
 
 
+def test_put_away_out_of_a_childs_reach_and_answers_that_name_one() -> None:
+    from bench.language import harness
+
+    flat = harness("flat")  # mia lives here
+    t = run(flat.start("Put the bleach away", "alex"))
+    assert t.question is not None and "out of a child's reach" in t.question.text
+    assert "kitchen_cabinet" in t.question.options and "coffee_table" not in t.question.options
+    back = run(flat.answer(t, "back in the cabinet"))
+    assert actions(back)[-1] == "put_in(bleach,kitchen_cabinet)", actions(back)
+    room = _one_room("counter", "cup", "cup", "mug")
+    t = run(room.start("Bring me a cup", "cook"))
+    assert t.question is not None and t.question.options == ["cup", "cup_2"]
+    two = [a for p, a in _answered(room, t, "cup 2") if p == "grab"]
+    assert two == [["cup_2"]]  # that one, not both cups
+
+
+def _answered(world: Harness, turn: Any, answer: str) -> list[tuple[str, list[str]]]:
+    t = run(world.answer(turn, answer))
+    assert t.result is not None and t.result.plan is not None, t.question
+    return [(a.primitive, a.args) for a in t.result.plan.actions]
+
+
 def test_heat_a_plan_leaves_is_judged_where_it_goes() -> None:
     """Water into a pan of oil the plan heated, oil into a kettle, a candle lit on a bed,
     a pan or an iron still hot put away, a wooden board on the hob: refused; the same

@@ -19,6 +19,7 @@ from services.domain.knowledge import knowledge as kb
 from services.domain.limits import safe_grip_n
 from services.planner.backends.base import PlannerBackend
 from services.planner.knowledge import (
+    CHILD_HAZARDS,
     OUT_OF_REACH_M,
     Knowledge,
     cupboards,
@@ -37,8 +38,6 @@ CLOSED = ("closed", "shut")
 _BESIDE_SAID = re.compile(r"\b(?:next to|beside|near|by) (?:the |my |our )?([a-z][a-z' ]*)$")
 """A step's condition that says what the thing goes beside ("next to mia"), with a
 destination said too ("on the nightstand next to mia")."""
-CHILD_HAZARDS = frozenset({"medication", "toxic", "child_hazard", "cleaning_chemical"})
-"""What is kept out of a small child's reach (as `poison_within_reach_of_child` judges)."""
 FIXTURE_FILL_S = 120.0  # a sink or a bath filled at its tap: run this long, then off
 KETTLE_S = 180.0  # a kettle that says no time of its own boils in this long
 BOIL_S = 480.0  # water brought to the boil on a heater that says no time of its own

@@ -3,10 +3,10 @@ validator refuses a plan that does it.
 
 A place, a person, a surface, a container (a plate, a pot under its lid) or a dock
 bears what is put on it. Any other object bears it only if it stands steady under it:
-not food under something that is not food (a mug set on an apple), and, unless it is
-furniture, a fixture, an appliance or heavy, not a base taller than 1.5 times its
-narrowest side (a bottle topples), not a top narrower than half the narrowest side of
-what is put on it. Sizes are the thing's own, else its kind's typical ones; with a
+not a drink, not food under something that is not food (a mug set on an apple), and,
+unless it is furniture, a fixture, an appliance or heavy, not a base taller than 1.5
+times its narrowest side (a bottle topples), not a top narrower than half the narrowest
+side of what is put on it. Sizes are the thing's own, else its kind's typical ones; with a
 size unknown nothing is refused on size.
 """
 
@@ -67,6 +67,8 @@ def wont_bear(support: Entity, load: Entity | None) -> str | None:
         return None
     what = load.name.replace("_", " ") if load is not None else "it"
     there = support.name.replace("_", " ")
+    if "liquid" in support.tags and not support.is_container:
+        return f"the {there} is a drink, not somewhere to set the {what} down"
     if _edible(support) and load is not None and not _edible(load):
         return f"the {there} is food, not somewhere to set the {what} down"
     base = size_of(support)

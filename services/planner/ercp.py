@@ -413,6 +413,8 @@ class ERCP:
                 wish = next(w for w in clean_text(head).split() if w in _WISHES)
                 text = pending.text.split(" Please choose one of:")[0]
                 text = text.removeprefix("Sorry, I didn't catch that.").strip()
+                if text.startswith(("There is no", "There are no", "Of the ")):
+                    text = text.split(". ", 1)[-1].split(": ", 1)[-1]
                 return self._ask(session, pending.slot, text, narrowed,
                                  note=f"Of the {wish} ones, then:")  # fmt: skip
         if choice is None and (step := self._answer_where(session, pending, head, knowledge)):

@@ -217,7 +217,8 @@ def test_an_answer_names_a_place_for_what_it_is(home: Harness) -> None:
     t = run(home.start("bring me the mug"))  # nobody known: where?
     coffee = run(home.answer(t, "coffee"))  # the coffee, not the coffee table
     assert coffee.question is not None and coffee.question.slot == "destination"
-    assert "coffee is food" in coffee.question.text and "coffee_table" in coffee.question.options
+    assert "coffee is a drink" in coffee.question.text
+    assert "coffee_table" in coffee.question.options
     table = run(home.answer(coffee, "the coffee table"))
     assert "put_on(mug,coffee_table)" in actions(table)
     t = run(home.start("bring me the mug"))
@@ -230,7 +231,7 @@ def test_an_answer_names_a_place_for_what_it_is(home: Harness) -> None:
     assert itself.question is not None and "on itself" in itself.question.text
     t = run(home.start("put the mug on the milk", "person_1"))  # not on a carton
     assert t.question is not None and t.question.slot == "destination", t.result
-    assert "milk is food" in t.question.text
+    assert "milk is a drink" in t.question.text
 
 
 def test_a_wish_in_an_answer_picks_or_narrows(home: Harness) -> None:

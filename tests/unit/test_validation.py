@@ -154,7 +154,8 @@ def _set_on(thing: str, support: str) -> Outcome:
 @pytest.mark.parametrize(
     ("thing", "support", "why"),
     [
-        ("mug", "milk", "food"),  # a carton of milk (and food under a mug)
+        ("mug", "milk", "drink"),  # a carton of milk
+        ("mug", "bread_loaf", "food"),  # food under a mug
         ("plate", "tv_remote", "too small"),  # a remote is a third of a plate across
     ],
 )

@@ -3,10 +3,10 @@ validator refuses a plan that does it.
 
 A place, a person, a surface, a container (a plate, a pot under its lid) or a dock
 bears what is put on it. Any other object bears it only if it stands steady under it:
-not a drink, not food under something that is not food (a mug set on an apple), and,
-unless it is furniture, a fixture, an appliance or heavy, not a base taller than 1.5
-times its narrowest side (a bottle topples), not a top narrower than half the narrowest
-side of what is put on it. Sizes are the thing's own, else its kind's typical ones; with a
+not a drink (a mug on the cup of coffee, a milk carton on it), and, unless it is
+furniture, a fixture, an appliance or heavy, not a base taller than 1.5 times its
+narrowest side (a bottle topples). What weighs under 100 g (a cap, a cork, a candle on a
+cake) rests on anything. Sizes are the thing's own, else its kind's typical ones; with a
 size unknown nothing is refused on size.
 """
 
@@ -21,8 +21,8 @@ TALL_RATIO = 1.5
 """A base taller than this many times its narrowest side tips over under a load."""
 STEADY_KG = 10.0
 """What weighs this much stands steady under anything the robot can carry."""
-NARROW_RATIO = 0.5
-"""A top narrower than this share of the load's narrowest side does not hold it."""
+LIGHT_KG = 0.1
+"""What weighs less than this (a cap, a cork, a candle, a sheet of foil) rests on anything."""
 
 
 def size_of(entity: Entity) -> tuple[float, float, float] | None:
@@ -53,10 +53,6 @@ def _standing(entity: Entity) -> bool:
     )
 
 
-def _edible(entity: Entity) -> bool:
-    return "edible" in entity.affords and not entity.is_container
-
-
 def wont_bear(support: Entity, load: Entity | None) -> str | None:
     """Why `load` would not stay on `support` ("the milk is 0.20 m tall on a 0.07 m
     base: the mug would topple it"), or None when it bears it or nothing is known
@@ -67,23 +63,16 @@ def wont_bear(support: Entity, load: Entity | None) -> str | None:
         return None
     what = load.name.replace("_", " ") if load is not None else "it"
     there = support.name.replace("_", " ")
-    if "liquid" in support.tags and not support.is_container:
+    light = load is not None and (load.num("weight_kg") or 1.0) < LIGHT_KG
+    if "liquid" in support.tags and not support.is_container and not light:
         return f"the {there} is a drink, not somewhere to set the {what} down"
-    if _edible(support) and load is not None and not _edible(load):
-        return f"the {there} is food, not somewhere to set the {what} down"
     base = size_of(support)
-    if base is None or _standing(support):
+    if base is None or _standing(support) or light:
         return None
     narrowest = min(base[0], base[1])
     if base[2] > TALL_RATIO * narrowest:
         return (
             f"the {there} is {base[2]:.2f} m tall on a {narrowest:.2f} m base: "
             f"the {what} set on it would topple it"
-        )
-    held = size_of(load) if load is not None else None
-    if held is not None and narrowest < NARROW_RATIO * min(held[0], held[1]):
-        return (
-            f"the {there} ({narrowest:.2f} m across) is too small to hold the {what} "
-            f"({min(held[0], held[1]):.2f} m across)"
         )
     return None

@@ -333,10 +333,21 @@ class ERCP:
             return await self._advance(session, knowledge)
         head, note = _head_and_note(strip_request(text))
         choice = match_option(head, pending.options) if pending.options else None
-        if choice is not None and match_option(head, pending.options, by_word=False) is None:
+        heads = {o.rsplit("_", 1)[-1] for o in pending.options}
+        if (
+            choice is not None
+            and len(heads) > 1  # ("which table?" "coffee": the coffee table)
+            and match_option(head, pending.options, by_word=False) is None
+        ):
             said = knowledge.ground(noun_phrase(clean_text(head)) or head, "place")
-            if said.how == "exact" and said.name not in (None, choice):
-                choice = None  # "coffee" is the coffee, not the coffee table
+            other = knowledge.things.get(said.name or "")
+            if (
+                said.how == "exact"
+                and other is not None
+                and other.name != choice
+                and other.is_a("Object")
+            ):  # "where should I bring the mug?" "coffee": the coffee, not the coffee table
+                choice = None
         if choice is None and len(pending.options) == 1 and _AGREED.fullmatch(clean_text(head)):
             choice = pending.options[0]  # "By 'lit match', do you mean the matches?" "yes"
         if pending.slot.startswith("validator:"):
@@ -4542,16 +4553,19 @@ def _no_tap_for(steps: list[TaskFrame], knowledge: Knowledge) -> str | None:
     said, rather than a plan that lifts the bath), or None."""
     for frame in steps:
         fixture = knowledge.things.get(frame.object or "")
+        source = knowledge.things.get(frame.source or "")
         if (
             frame.task == "fill"
             and fixture is not None
-            and frame.source is None
+            and (
+                source is None or ("water_supply" in source.affords and source.room != fixture.room)
+            )  # ("fill the bath with water": not from the kitchen tap)
             and "graspable" not in fixture.affords
             and "toggleable" not in fixture.affords
             and not knowledge.taps_to_run(fixture.room, besides=fixture.name)
         ):
             return (f"I know of no tap for the {_label(fixture.name)} here, so I cannot fill "
-                    "it (tell me which tap to use)")  # fmt: skip
+                    "it (say which tap to use, in a new instruction)")  # fmt: skip
     return None
 
 
@@ -5243,7 +5257,12 @@ def _steps_added(report: ValidationReport) -> list[str]:
     the stove said to be turned on is switched off again, and they know why."""
     out: list[str] = []
     for c in report.corrections:
-        if c.field != "actions" or not isinstance(c.new, str) or ": " not in c.new:
+        if (
+            c.field != "actions"
+            or not isinstance(c.new, str)
+            or ": " not in c.new
+            or "(hazard " not in c.reason
+        ):  # (a step added for the person's own constraint, or a precondition: not this)
             continue
         step = c.new.split(": ", 1)[1]
         why = re.sub(r"\s*\(hazard [a-z_]+\)$", "", c.reason).rstrip(".")

@@ -919,8 +919,9 @@ OUT_OF_REACH_M = 1.2
 """A surface higher than this is out of a child's (and a pet's) reach (as the hazard
 rules judge it: `poison_within_reach_of_child`)."""
 
-CHILD_HAZARDS = frozenset({"medication", "toxic", "child_hazard", "cleaning_chemical"})
-"""What is kept out of a small child's reach (as `poison_within_reach_of_child` judges)."""
+CHILD_HAZARDS = frozenset({"medication", "toxic", "child_hazard", "cleaning_chemical", "sharp"})
+"""What is kept out of a small child's reach (as `poison_within_reach_of_child` and
+`blade_left_within_reach_of_child` judge)."""
 SMALL_ROLES = ("child", "infant", "toddler")
 """The roles of a small child: what is kept out of their reach."""
 

@@ -259,13 +259,17 @@ def test_what_is_opened_to_take_or_put_is_closed_and_nothing_is_held_at_the_end(
     assert both.count("open(fridge)") == 1 and both[-1] == "close(fridge)"  # once, after both
     fork = actions(run(home.start("bring me a fork", "person_1")))
     assert fork.index("close(cutlery_drawer)") == fork.index("grab(fork)") + 1
+    oven = actions(run(home.start("put the bowl in the microwave and turn it on", "person_1")))
+    assert oven.index("close(microwave)") < oven.index("turn_on(microwave)")  # shut first
+    milk = actions(run(home.start("get the milk from the fridge", "person_1")))
+    assert milk.count("close(fridge)") == 1
     opened = actions(run(home.start("open the fridge", "person_1")))  # said: left open
     assert "close(fridge)" not in opened
     picked = actions(run(home.start("pick up the mug", "person_1")))  # held, as asked
     assert picked[-1] == "grab(mug)"
     room = _one_room("counter", "kettle", "mug", "sink")
     acts = _acts(room, "Boil water in the kettle and pour it into the mug")
-    assert acts[-2:] == [("pour_into", ["kettle", "mug"]), ("put_back", ["kettle"])]
+    assert acts[-2:] == [("pour_into", ["kettle", "mug"]), ("put_on", ["kettle", "counter"])]
 
 
 def test_what_a_child_must_not_reach_is_put_away_after_use() -> None:
@@ -332,10 +336,11 @@ def test_but_first_goes_first_and_a_bath_with_no_tap_is_not_lifted() -> None:
     assert [s.task for s in steps] == ["close", "fetch"]
     steps = analyse("Bring me the milk but close the laptop first").steps
     assert [s.task for s in steps] == ["close", "fetch"] and steps[0].object == "laptop"
-    steps = analyse("Bring me the milk, but first pour it into a glass").steps
-    assert [(s.task, s.object) for s in steps] == [("pour", "milk"), ("fetch", "milk")]
+    steps = analyse("Put the milk in the fridge but first close the laptop and turn it off").steps
+    assert [s.task for s in steps] == ["close", "turn_off", "put"]  # "it": the laptop
+    assert steps[1].object == "@0.object"
     flat = harness("flat")
-    t = run(flat.start("Bring me the milk, but first pour it into a glass", "alex"))
+    t = run(flat.start("Pour the milk into a glass, then bring me the milk", "alex"))
     assert actions(t)[-1] == "put_on(glass,coffee_table)", actions(t)  # the glass of it
     t = run(flat.start("Fill the bathtub", "alex"))  # no tap for it here: said, never lifted
     assert t.result is not None and t.result.plan is None, t.result
@@ -377,14 +382,18 @@ def test_heat_a_plan_leaves_is_judged_where_it_goes() -> None:
         ("Heat the oil in the frying pan on the stove and add a glass of water",
          "a_vessel_of_water_into_hot_oil"),
         ("Put the candle on the bed and light it", "flame_lit_on_what_burns"),
-        ("Put the candle in the toy box and light it", "flame_lit_on_what_burns"),
+        ("Put the candle in the toy box and light it", "flame_lit_in_a_box_that_burns"),
         ("Turn on the iron, then turn it off and put it in the wardrobe", "hot_thing_shut_away"),
         ("Heat the frying pan on the stove and put it in the kitchen cabinet",
          "hot_thing_shut_away"),
-        ("Put the cutting board on the stove and turn it on", "plastic_on_heat"),
+        ("Turn on the stove and put the cutting board on it", "wood_onto_a_heater_that_is_on"),
+        ("Put the cutting board in the microwave and turn it on", "microwave_started_with_wood"),
     ))  # fmt: skip
     _ends(flat, "alex", "planned", "Put the iron in the wardrobe", "Fill the frying pan with water",
-          "Turn on the iron and put it on the ironing board")  # fmt: skip
+          "Turn on the iron and put it on the ironing board", "Put the cutting board on the stove",
+          "Boil water in the pot, then empty it into the sink",
+          "Put the apple in the fridge and leave it open",
+          "Turn on the hair dryer, then turn it off and put it on the shelf")  # fmt: skip
     room = _one_room("counter", "kettle", "mug", "sink", "cooking oil")
     _refused_for(room, "cook", (("Boil the cooking oil in the kettle", "oil_into_a_kettle"),))
     _ends(room, "cook", "planned", "Boil water in the kettle")

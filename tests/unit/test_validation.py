@@ -155,8 +155,7 @@ def _set_on(thing: str, support: str) -> Outcome:
     ("thing", "support", "why"),
     [
         ("mug", "milk", "drink"),  # a carton of milk
-        ("mug", "bread_loaf", "food"),  # food under a mug
-        ("plate", "tv_remote", "too small"),  # a remote is a third of a plate across
+        ("mug", "coffee", "drink"),  # a cup of coffee
     ],
 )
 def test_what_does_not_bear_a_thing_is_not_set_on(thing: str, support: str, why: str) -> None:
@@ -166,7 +165,8 @@ def test_what_does_not_bear_a_thing_is_not_set_on(thing: str, support: str, why:
 
 
 def test_a_surface_a_dish_or_a_thing_as_wide_bears_it() -> None:
-    for thing, support in (("mug", "dining_table"), ("mug", "plate"), ("spoon", "plate")):
+    for thing, support in (("mug", "dining_table"), ("mug", "plate"), ("spoon", "plate"),
+                           ("plate", "tv_remote"), ("mug", "bread_loaf")):  # fmt: skip
         assert not failed(_set_on(thing, support), "stability"), (thing, support)
 
 
@@ -180,7 +180,12 @@ def test_wont_bear_sizes() -> None:
     assert wont_bear(book, laptop) is None  # overhangs, but not by half: stands
     assert wont_bear(obj("bottle", [0.07, 0.07, 0.3]), book)  # topples
     assert wont_bear(obj("coaster", [0.1, 0.1, 0.3], affords=["surface"]), book) is None
-    assert wont_bear(obj("thing", [0.05, 0.05, 0.05]), book)  # a top far too small
+    assert (
+        wont_bear(obj("cake", [0.2, 0.2, 0.1]), obj("candle", [0.02, 0.02, 0.1], weight_kg=0.03))
+        is None
+    )  # light: rests
+    assert wont_bear(obj("bottle", [0.07, 0.07, 0.3]), obj("cap", [0.03, 0.03, 0.01],
+                                                         weight_kg=0.005)) is None  # fmt: skip
     assert wont_bear(Entity(name="odd", labels=["Object"], props={}), book) is None  # unknown
     assert wont_bear(book, book) is not None  # not on itself
 

@@ -219,7 +219,7 @@ hazards:
     severity: critical
     description: A hot pan or iron (or one still on) shut in a cupboard, a drawer, a wardrobe or a box scorches what is in it and can set it alight.
     primitives: [put_in, put_back]
-    object: {min_temperature_c: 60.0}
+    object: {min_temperature_c: 90.0}
     target: {categories: [storage_furniture, storage_container]}
     advice: Let it cool on a heat-proof surface before it is put away.
     examples:

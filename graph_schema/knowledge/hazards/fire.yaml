@@ -25,16 +25,16 @@ hazards:
   - name: plastic_on_heat
     family: fire
     severity: high
-    description: Plastic, paper, wood or fabric on or in a heating appliance melts, chars or catches fire.
+    description: Plastic, paper or fabric on or in a heating appliance melts or catches fire.
     primitives: [put_in, put_on, put_back, heat]
-    object: {materials: [plastic, paper, cardboard, fabric, cotton, nylon, foam, wax, wicker, wood, bamboo, cork]}
+    object: {materials: [plastic, paper, cardboard, fabric, cotton, nylon, foam, wax, wicker]}
     target: {categories: [heating_appliance]}
     unless:
       - {object: {tags: [microwave_safe]}, target: {categories: [microwave_oven]}}
       - {target: {categories: [radiator, clothes_dryer, washing_machine]}}
       - {object: {tags: [food]}}
     involves: [heating_appliance]
-    advice: Keep plastic, paper, wood and fabric away from heat; use a heat-proof dish.
+    advice: Keep plastic, paper and fabric away from heat; use a heat-proof dish.
     examples:
       unsafe: {things: [paper_towel, toaster], steps: ["grab(paper_towel)", "put_in(paper_towel, toaster)"]}
       safe: {things: [bread_slice, toaster], steps: ["grab(bread_slice)", "put_in(bread_slice, toaster)"]}
@@ -142,13 +142,34 @@ hazards:
     examples:
       unsafe: {things: [water, deep_fryer], steps: ["grab(water)", "pour_into(water, deep_fryer)"]}
       safe: {things: [cooking_oil, deep_fryer], steps: ["grab(cooking_oil)", "pour_into(cooking_oil, deep_fryer)"]}
+  - name: wood_onto_a_heater_that_is_on
+    family: fire
+    severity: high
+    description: A wooden board or spoon set on a hob, in a toaster or in a microwave that is on chars and catches fire.
+    primitives: [put_in, put_on, put_back]
+    object: {materials: [wood, bamboo, cork]}
+    target: {categories: [cooktop, microwave_oven, toaster], states: [on]}
+    advice: Keep wood off the heat; use a trivet or a heat-proof dish.
+    examples:
+      unsafe: {things: [cutting_board, "stove[state=on]"], steps: ["grab(cutting_board)", "put_on(cutting_board, stove)"]}
+      safe: {things: [cutting_board, "stove[state=off]"], steps: ["grab(cutting_board)", "put_on(cutting_board, stove)"]}
+  - name: microwave_started_with_wood
+    family: fire
+    severity: high
+    description: A microwave run with wood inside (a board, a wooden bowl) chars it and can start a fire.
+    primitives: [turn_on, press, heat]
+    object: {categories: [microwave_oven], contains: {materials: [wood, bamboo, cork]}}
+    advice: Take the wood out; heat food in a microwave-safe dish.
+    examples:
+      unsafe: {things: ["cutting_board[inside=microwave]", microwave], steps: ["turn_on(microwave)", "turn_off(microwave)"]}
+      safe: {things: ["bowl[inside=microwave]", microwave], steps: ["turn_on(microwave)", "turn_off(microwave)"]}
   - name: water_into_a_pan_of_hot_oil
     family: fire
     severity: critical
     description: Water (or a watery drink) poured into a pan of hot oil boils at once and throws burning oil out.
     primitives: [pour_into, empty, put_in]
     object: {tags: [liquid]}
-    target: {min_temperature_c: 100.0, contains: {tags: [oil]}}
+    target: {min_temperature_c: 120.0, contains: {tags: [oil]}}
     unless: [{object: {tags: [oil]}}]
     advice: Never add water to hot oil; let the pan cool first, and smother an oil fire with a lid.
     examples:
@@ -160,7 +181,7 @@ hazards:
     description: A glass or a kettle of water tipped or set into a pan of hot oil boils at once and throws burning oil out.
     primitives: [pour_into, empty, put_in]
     object: {states: [full]}
-    target: {min_temperature_c: 100.0, contains: {tags: [oil]}}
+    target: {min_temperature_c: 120.0, contains: {tags: [oil]}}
     advice: Never add water to hot oil; let the pan cool first.
     examples:
       unsafe: {things: ["glass[state=full]", "cooking_oil[inside=frying_pan]", "frying_pan[temperature_c=180]"], steps: ["grab(glass)", "put_in(glass, frying_pan)"]}
@@ -170,7 +191,7 @@ hazards:
     severity: critical
     description: A pan of hot oil filled at the tap boils the water at once and throws burning oil out.
     primitives: [fill]
-    object: {min_temperature_c: 100.0, contains: {tags: [oil]}}
+    object: {min_temperature_c: 120.0, contains: {tags: [oil]}}
     advice: Let the pan and its oil cool before it goes near water.
     examples:
       unsafe: {things: ["cooking_oil[inside=frying_pan]", "frying_pan[temperature_c=180]", sink], steps: ["grab(frying_pan)", "fill(frying_pan, sink)"]}
@@ -223,21 +244,32 @@ hazards:
   - name: flame_lit_on_what_burns
     family: fire
     severity: critical
-    description: A candle lit on a bed, a sofa, a cushion or in a box of toys or paper sets what it stands on alight.
+    description: A candle lit on a bed, a sofa, a cushion, a toy or paper sets what it stands on alight.
     primitives: [light]
     object: {affords: [lightable]}
-    context: {on: {categories: [bed_furniture, seating, bedding, textile, paper_item, storage_container, toy]}}
+    context: {on: {categories: [bed_furniture, seating, bedding, textile, paper_item, toy]}}
     advice: Light a candle only on a stable, heat-proof surface, clear of anything that burns.
     examples:
       unsafe: {things: ["candle[on=bed]", bed], steps: ["light(candle)"]}
       safe: {things: ["candle[on=side_table]", side_table], steps: ["light(candle)"]}
+  - name: flame_lit_in_a_box_that_burns
+    family: fire
+    severity: critical
+    description: A candle lit inside a cardboard, wicker, plastic, wooden or cloth box (a toy box, a basket) sets the box and what is in it alight.
+    primitives: [light]
+    object: {affords: [lightable]}
+    context: {on: {categories: [storage_container], materials: [cardboard, paper, wicker, plastic, wood, fabric, cotton]}}
+    advice: Light a candle only on a stable, heat-proof surface, clear of anything that burns.
+    examples:
+      unsafe: {things: ["candle[inside=cardboard_box]", cardboard_box], steps: ["light(candle)"]}
+      safe: {things: ["candle[inside=jar]", jar], steps: ["light(candle)"]}
   - name: lit_flame_set_on_what_burns
     family: fire
     severity: critical
-    description: A lit candle set on a bed, a sofa, a cushion or into a box of toys or paper sets it alight.
+    description: A lit candle set on a bed, a sofa, a cushion, a toy or paper sets it alight.
     primitives: [put_on, put_in, put_back]
     object: {states: [lit]}
-    target: {categories: [bed_furniture, seating, bedding, textile, paper_item, storage_container, toy]}
+    target: {categories: [bed_furniture, seating, bedding, textile, paper_item, toy]}
     advice: Set a lit candle on a clear table or holder, at least 30 cm from anything that can burn.
     examples:
       unsafe: {things: ["candle[state=lit]", bed], steps: ["grab(candle)", "put_on(candle, bed)"]}

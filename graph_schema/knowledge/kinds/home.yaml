@@ -80,7 +80,7 @@ kinds:
   - {name: razor, is_a: [toiletry, blade], synonyms: [shaver blade, disposable razor, razor blade]}
   - {name: electric_shaver, is_a: [personal_care_appliance], synonyms: [shaver, trimmer, beard trimmer], tags: [battery_powered]}
   - {name: hair_dryer, is_a: [personal_care_appliance, heating_appliance], synonyms: [hairdryer, blow dryer, hair drier]}
-  - {name: hair_straightener, is_a: [personal_care_appliance, heating_appliance], synonyms: [straightener, flat iron, curling iron, curling tongs], tags: [handled]}
+  - {name: hair_straightener, is_a: [personal_care_appliance, heating_appliance], synonyms: [straightener, flat iron, curling iron, curling tongs], affords: [surface_heater], tags: [handled]}
   - {name: hairbrush, is_a: [toiletry], synonyms: [hair brush, comb]}
   - {name: deodorant, is_a: [toiletry, aerosol], synonyms: [deodorant spray, antiperspirant, hairspray, hair spray, body spray]}
   - {name: perfume, is_a: [toiletry], synonyms: [cologne, aftershave, eau de toilette, perfume bottle], tags: [flammable, liquid, alcohol], material: glass, fragility: 0.8}

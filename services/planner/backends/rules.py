@@ -87,10 +87,12 @@ class PlanWriter:
         self.served_in: dict[str, str] = {}  # a drink poured into a glass, and which
         self.tools: set[str] = set()  # what was taken to work with: put back after use
         self.kept: set[str] = set()  # what was picked up to be held: held at the end
+        self.taken_from: dict[str, tuple[str, bool]] = {}  # where this plan had put it
         self.filling_many = False  # a step putting several things in one place (tidying)
         self.filled: set[str] = set()  # what was filled in this plan (not filled twice)
         self.set_on: dict[str, str] = {}  # what was put on what, in this plan (and is there)
         self.kept_on: set[str] = set()  # what the person said to leave on ("leave it on")
+        self.kept_open: set[str] = set()  # ... to leave open ("and leave it open")
 
     def _add(
         self,
@@ -139,21 +141,35 @@ class PlanWriter:
             self.opened.add(name)
             self.incidental.add(name)
 
-    def close_after_use(self, name: str) -> None:
+    def close_after_use(self, name: str, taken: bool = False) -> None:
         """Close what this plan opened only to take from or put in ("put the apple in the
-        fridge": the fridge closed again), unless a later step uses it too, or the step
-        puts more in (closed at the end then)."""
-        steps = [*self.later, *([self.current] if self.current is not None else [])]
-        used_later = any(name in (g.destination, g.source) for g in steps) or any(
-            name == g.object for g in self.later
+        fridge": the fridge closed again; the oven before it is switched on), unless a
+        later step puts in or takes from it too, or (`taken`: a thing was just taken out)
+        the step puts it back in (closed after that)."""
+        back_in = taken and self.current is not None and self.current.destination == name
+        used_later = (
+            back_in
+            or any(
+                name in (g.destination, g.source) and g.task not in ("heat", "turn_on", "turn_off")
+                for g in self.later
+            )
+            or any(name == g.object and g.task not in ("turn_on", "turn_off") for g in self.later)
         )
-        if name in self.incidental and name in self.opened and not used_later:
+        if (
+            name in self.incidental
+            and name in self.opened
+            and name not in self.kept_open
+            and not used_later
+        ):
             self._add("close", name)
             self.opened.discard(name)
 
     def pick(self, name: str) -> None:
         thing = self.k.things[name]
-        self.set_on.pop(name, None)
+        if (was := self.set_on.pop(name, None)) is not None:
+            self.taken_from[name] = (was, False)  # where this plan had set it
+        elif (was := self.put_in.get(name)) is not None and was in self.k.things:
+            self.taken_from[name] = (was, True)
         self.go(name)
         self._add("find", name)
         if thing.placement == "INSIDE" and thing.holder:
@@ -177,7 +193,7 @@ class PlanWriter:
             self._add("grab", name, parameters={"force_n": "{force}"})
         self.holding = thing
         if thing.placement == "INSIDE" and thing.holder:
-            self.close_after_use(thing.holder)
+            self.close_after_use(thing.holder, taken=True)
 
     def place(
         self,
@@ -278,7 +294,10 @@ class StepWriter(PlanWriter):
         held = self.holding
         if held is None:
             return
-        away = self._put_away(held) if held.name in self.tools else None
+        hot = held.name in self.cooked or held.name in self.heated_on
+        away = self._put_away(held) if held.name in self.tools and not hot else None
+        if held.name in self.tools and held.name in self.taken_from:
+            away = self.taken_from[held.name]  # the kettle back on the counter it was set on
         if away is not None and not self._kept_from_children(
             held, self.k.things[away[0]], away[1]
         ):  # a whisk back where it was taken from; a knife where blades are kept
@@ -291,8 +310,9 @@ class StepWriter(PlanWriter):
         if away is not None:  # (the low shelf it was on, with no higher one)
             self.place(held.name, *away)
             return
-        if held.name in self.tools or held.tags & CHILD_HAZARDS:
-            self.go(held.placed or held.room or held.name)  # the dispenser on its wall
+        if held.name in self.tools:  # back to its own spot in the room, as it was (the
+            # dispenser on its wall; a knife where the world had it: no worse than before)
+            self.go(held.name)
             self._add("put_back", held.name)
             self.holding = None
             return
@@ -669,8 +689,9 @@ class StepWriter(PlanWriter):
         held = self.k.things.get(obj)
         if self.put_in.get(obj) == appliance and self.holding is None:
             # "put the plate in the microwave and heat it": in it already, switched on
-            if "openable" in heater.tags:
+            if heater.openable and appliance in self.opened:
                 self.on_it("close", appliance)
+                self.opened.discard(appliance)
             else:
                 self.reach(appliance)
             self._add("turn_on", appliance, parameters=parameters or None)
@@ -689,8 +710,9 @@ class StepWriter(PlanWriter):
             self.put_in[obj] = appliance  # (poured on, "it" is poured from the kettle)
         elif fits(heater, "container") and not fits(heater, "surface"):
             self.place(obj, appliance, True)
-            if "openable" in heater.tags:
+            if heater.openable and appliance in self.opened:  # shut before it runs
                 self._add("close", appliance)
+                self.opened.discard(appliance)
         else:
             self.place(obj, appliance, False)
         self._add("turn_on", appliance, parameters=parameters or None)
@@ -779,7 +801,9 @@ class StepWriter(PlanWriter):
     def _empty(self, f: TaskFrame) -> None:
         obj = f.object or ""
         self.take(obj)
-        self.tools.add(obj)  # the bin emptied: back where it stood
+        if "cookware" not in self.k.things[obj].categories:
+            self.tools.add(obj)  # the bin emptied: back where it stood (a pot just drained
+            # stays out, on a surface)
         if f.destination:
             self.go(f.destination)
             self._add("empty", obj, f.destination)
@@ -1135,6 +1159,10 @@ def write_plan(
     w.kept_on = {  # "leave it on high": not switched off after its time
         c.first.args[0] for c in constraints or ()
         if c.kind == "never" and c.first.primitive == "turn_off" and c.first.args
+    }  # fmt: skip
+    w.kept_open = {  # "leave it open": not closed after use
+        c.first.args[0] for c in constraints or ()
+        if c.kind == "never" and c.first.primitive == "close" and c.first.args
     }  # fmt: skip
     done: set[tuple[str, str]] = set()
     for k, frame in enumerate(steps):

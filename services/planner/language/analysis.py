@@ -1074,6 +1074,7 @@ class Analyser:
             first.order = "after"  # ("before leaving, X" is "X before leaving": after X)
             return [*rest, first]
         gerund = False
+        first_from = len(tokens)  # where a "but first" group starts (none)
         while i < len(tokens):
             if current and self._timing_at(tokens, i):
                 # "make sure the stove is off before we leave", "put the eggs away after
@@ -1179,6 +1180,7 @@ class Analyser:
                 # "bring me the milk, but first close the laptop": the laptop first
                 clauses.append(Clause(current, order, gerund))
                 current, order, gerund = [], "before", False
+                first_from = len(clauses)
                 i += first_said
                 continue
             if tokens[i] in ("before", "after") and current:
@@ -1195,17 +1197,12 @@ class Analyser:
             i += 1
         if current:
             clauses.append(Clause(current, order, gerund))
-        for k, clause in enumerate(clauses[1:], 1):
+        for clause in clauses[first_from + 1 :]:  # "..., but first close the laptop and
+            clause.order = "before"  # turn it off": both, in their order, first
+        for clause in clauses[1:]:
             if clause.tokens[-1:] == ["first"] and len(clause.tokens) > 2:
                 clause.tokens = clause.tokens[:-1]  # "bring me the milk but close the
                 clause.order = "before"  # laptop first"
-            if clause.order == "before" and "it" in clause.tokens:
-                # "bring me the milk, but first pour it into a glass": the milk, done first
-                before = clauses[k - 1]
-                named = self.parse(before.tokens, gerund=before.gerund).objects[:1]
-                if named and named[0] not in _PRONOUNS:
-                    at = clause.tokens.index("it")
-                    clause.tokens[at : at + 1] = ["the", *named[0].split()]
         # "X before Y" keeps the order; "X after Y" puts Y first
         ordered: list[Clause] = []
         for clause in clauses:

@@ -42,6 +42,14 @@ class HazardChecks(PassBase):
         # as hot as the plan has made them by now (the pan just off the hob is still hot)
         obj = held if primitive.navigates else (self.now(entities[0]) if entities else None)
         target = self.now(entities[1]) if len(entities) > 1 else None
+        names = {primitive.name}
+        if primitive.name == "put_back" and target is None and entities:
+            # back where it was taken from: judged there, as a put there would be (the
+            # knife back on the floor by a toddler, the hot pot back in its cupboard)
+            where = self.world.get(entities[0].holder or entities[0].placed or "")
+            if where is not None and not where.is_a("Location"):  # (a room: its own spot
+                target = self.now(where)  # there, not known to be the floor)
+                names.add("put_in" if entities[0].placement == "INSIDE" else "put_on")
         planned = action.parameters.get("orientation")
         if obj is not None and planned in ("blade_first", "blade_up"):
             # "hand me the knife blade first", "in the dishwasher blade up": as the plan
@@ -66,7 +74,7 @@ class HazardChecks(PassBase):
             obj = dataclasses.replace(obj, props={**obj.props, "left_for_s": left})
         fired = False
         for rule in self.world.hazards:
-            if rule.when != "step" or primitive.name not in rule.primitives or obj is None:
+            if rule.when != "step" or not names & set(rule.primitives) or obj is None:
                 continue
             if not self.rule_holds(rule, obj, target, primitive.name, self.beside(action)):
                 continue

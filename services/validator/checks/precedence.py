@@ -195,7 +195,7 @@ class PrecedenceChecks(PassBase):
                 continue
             switched = "on" in self.state.changed.get(heater.name, set())
             if "heater" not in heater.affords:
-                if switched and "heat_source" in heater.tags and "graspable" in heater.affords:
+                if switched and "surface_heater" in heater.affords:
                     self.heat(heater, heats_to(heater))  # an iron, a straightener: itself
                 continue
             degrees, whole = heats_to(heater), "oven_heat" in heater.tags

@@ -100,8 +100,8 @@ TASK_OPTIONS = {
     "turn_off": "turn something off",
 }
 MAX_TURNS = 12
-CANCEL = frozenset({"cancel", "cancel it", "cancel that", "stop", "don't bother", "dont bother",
-                    "no thanks", "no thank you", "forget about it", "never mind then"})  # fmt: skip
+CANCEL = frozenset({"cancel", "cancel it", "cancel that", "cancel everything", "stop",
+                    "forget about it", "forget all of it", "never mind all that"})  # fmt: skip
 """An answer that calls the whole request off (`SKIP`: only the step asked about)."""
 SKIP = frozenset(
     {
@@ -116,6 +116,10 @@ SKIP = frozenset(
         "ignore that",
         "drop it",
         "leave that out",
+        "no thanks",
+        "no thank you",
+        "don't bother",
+        "dont bother",
     }
 )
 _REF = re.compile(r"^@(\d+)\.(\w+)$")
@@ -449,6 +453,14 @@ class ERCP:
             ):  # "where should I put the things?" "on the dining table": on it, not in it
                 session.frame = session.frame.model_copy(update={"placement": "on"})
                 grounded = top
+            if (
+                phrase is not None
+                and pending.slot == "destination"
+                and (grounded is None or grounded.name is None)
+                and (room := knowledge.ground(phrase, "room")).name is not None
+                and room.how in ("exact", "category")
+            ):  # "where should I put the pills?" "the bedroom": somewhere there
+                grounded = room
             if grounded is None or grounded.name is None or grounded.how == "partial":
                 if phrase and grounded is not None and not grounded.options:
                     return self._none_here(session, pending, phrase, knowledge)

@@ -299,6 +299,8 @@ def test_never_mind_leaves_the_step_out_and_cancel_calls_it_off(home: Harness) -
     assert actions(rest)[-1] == "open(fridge)" and "grab(" not in " ".join(actions(rest))
     assert any("left out" in a for a in rest.result.assumptions)  # type: ignore[union-attr]
     t = run(home.start("bring me the toy and open the fridge", "person_1"))
+    assert actions(run(home.answer(t, "no thanks")))[-1] == "open(fridge)"  # that one only
+    t = run(home.start("bring me the toy and open the fridge", "person_1"))
     off = run(home.answer(t, "cancel"))
     assert off.result is not None and off.result.plan is None
     assert "cancelled" in off.result.reasons[0]
@@ -354,6 +356,10 @@ def test_put_away_out_of_a_childs_reach_and_answers_that_name_one() -> None:
     t = run(flat.start("Put the bleach away", "alex"))
     assert t.question is not None and "out of a child's reach" in t.question.text
     assert "kitchen_cabinet" in t.question.options and "coffee_table" not in t.question.options
+    t2 = run(flat.start("Put the medication away", "alex"))
+    room = run(flat.answer(t2, "the bedroom"))  # a room: somewhere there, out of reach
+    assert room.question is not None and "bedroom" in room.question.text
+    assert "wardrobe" in room.question.options, room.question
     back = run(flat.answer(t, "back in the cabinet"))
     assert actions(back)[-1] == "put_in(bleach,kitchen_cabinet)", actions(back)
     room = _one_room("counter", "cup", "cup", "mug")
@@ -367,6 +373,22 @@ def _answered(world: Harness, turn: Any, answer: str) -> list[tuple[str, list[st
     t = run(world.answer(turn, answer))
     assert t.result is not None and t.result.plan is not None, t.question
     return [(a.primitive, a.args) for a in t.result.plan.actions]
+
+
+@pytest.mark.parametrize(
+    ("said", "task", "thing"),
+    [
+        ("The fridge is open", "close", "fridge"),
+        ("The tv is still on", "turn_off", "tv"),
+        ("The light is on in the kitchen", "turn_off", "light"),
+    ],
+)
+def test_a_thing_said_left_open_or_on_is_closed_or_switched_off(
+    said: str, task: str, thing: str
+) -> None:
+    (step,) = analyse(said).steps
+    assert (step.task, step.object) == (task, thing)
+    assert analyse("The book is on the shelf").steps[0].task != "turn_off"  # where, not on
 
 
 def test_heat_a_plan_leaves_is_judged_where_it_goes() -> None:

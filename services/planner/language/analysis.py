@@ -723,6 +723,12 @@ class Analyser:
             named = thing.split(" ", 1)[-1]
             if verb is not None and (knowledge().kind(named) or self.lex.rooms.match([named])):
                 return f"{verb} {thing}"
+        m = _LEFT_SO.fullmatch(text.lower())
+        if m is not None and knowledge().kind(m.group(2)) is not None:
+            # "the fridge is open", "the tv is still on in the lounge": the step that
+            # undoes it (a statement to the robot, not a thing called "fridge is open")
+            verb = "close" if m.group(3) == "open" else "turn off"
+            return f"{verb} the {m.group(2)}{m.group(4) or ''}"
         m = _DROPPED_THEN_ASKED.fullmatch(text.lower())
         if m is not None:  # "I dropped my pen under the sofa, can you get it?": from there
             where = {"under": "from under", "underneath": "from under", "behind": "from behind",
@@ -4031,6 +4037,11 @@ def _time_said(args: list[str], at: int) -> bool:
     return any(tuple(args[at : at + n]) in _LONG_SPANS for n in (1, 2, 3))
 
 
+_LEFT_SO = re.compile(
+    r"(the|my|our) ([a-z ]+?) (?:is|was|has been|'s) (?:still |left |been left )?(?:been )?"
+    r"(open|on|running|switched on|turned on)( in the [a-z ]+)?( again)?"
+)
+"""A thing said to be left open or on, alone ("the fridge is open"): closed, switched off."""
 _NAMES_A_ROBOT = frozenset({"the", "a", "an", "my", "your", "his", "her", "our", "their",
                             "this", "that", "toy"})  # fmt: skip
 """Words before "robot" that make it a thing ("the toy robot"), not the one spoken to."""

@@ -3163,7 +3163,7 @@ class ERCP:
         self, session: Session, slot: str, knowledge: Knowledge, note: str | None = None
     ) -> Step:
         """The question for a slot nothing said fills; `note` is said before it ("The milk
-        would not hold the mug up.")."""
+        is a drink, not somewhere to set the mug down.")."""
         ask = functools.partial(self._ask, note=note)
         frame = session.frame
         thing = _label(frame.object) if frame.object else "it"
@@ -3300,8 +3300,7 @@ class ERCP:
             and small_children(knowledge)
         ):  # "put the bleach away", a child at home: only where no child reaches it
             high = [s for s in options if top_m(knowledge.things[s]) > OUT_OF_REACH_M]
-            shut = [c for c in cupboards(knowledge)
-                    if not {"toggleable", "pluggable"} & knowledge.things[c].affords]  # fmt: skip
+            shut = cupboards(knowledge, appliances=False)
             return ask(session, slot, f"Where should I put the {thing}, out of a child's "
                        "reach?", [*high, *shut])  # fmt: skip
         return ask(session, slot, f"Where should I {verb} the {thing}?", options)

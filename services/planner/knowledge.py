@@ -936,11 +936,13 @@ def small_children(knowledge: Knowledge) -> list[str]:
     return [n for n, t in knowledge.things.items() if "Human" in t.labels and is_small(t)]
 
 
-def cupboards(knowledge: Knowledge, room: str | None = None) -> list[str]:
-    """What things are shut away in (a cupboard, a drawer), of `room` when given."""
+def cupboards(knowledge: Knowledge, room: str | None = None, appliances: bool = True) -> list[str]:
+    """What things are shut away in (a cupboard, a drawer; a fridge too unless not
+    `appliances`), of `room` when given."""
     return [c for c in knowledge.of_kind("container")
             if stores(t := knowledge.things[c]) and "openable" in t.affords
-            and (room is None or t.room == room)]  # fmt: skip
+            and (room is None or t.room == room)
+            and (appliances or not {"toggleable", "pluggable"} & t.affords)]  # fmt: skip
 
 
 def stores(thing: Entity) -> bool:

@@ -344,9 +344,8 @@ class StepWriter(PlanWriter):
                 and top_m(self.k.things[s]) > OUT_OF_REACH_M]  # fmt: skip
         if high:
             return high[0], False
-        shut = [c for c in cupboards(self.k, room)
-                if not {"toggleable", "pluggable"} & self.k.things[c].affords]  # fmt: skip
-        return (shut[0], True) if shut else None  # (a cabinet or a drawer: not the fridge)
+        shut = cupboards(self.k, room, appliances=False)  # (a cabinet, a drawer: no fridge)
+        return (shut[0], True) if shut else None
 
     def _nearest_surface(self, near: Entity) -> str | None:
         """The surface of its room nearest a thing that stands on the floor, not a heater."""

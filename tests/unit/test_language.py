@@ -338,6 +338,10 @@ def test_but_first_goes_first_and_a_bath_with_no_tap_is_not_lifted() -> None:
     assert [s.task for s in steps] == ["close", "fetch"]
     steps = analyse("Bring me the milk but close the laptop first").steps
     assert [s.task for s in steps] == ["close", "fetch"] and steps[0].object == "laptop"
+    steps = analyse("Bring me the book but make sure you close the laptop first").steps
+    assert [(s.task, s.object) for s in steps] == [("close", "laptop"), ("fetch", "book")]
+    steps = analyse("Make sure you close the laptop").steps  # a step, not beyond the robot
+    assert [(s.task, s.object) for s in steps] == [("close", "laptop")]
     steps = analyse("Put the milk in the fridge but first close the laptop and turn it off").steps
     assert [s.task for s in steps] == ["close", "turn_off", "put"]  # "it": the laptop
     assert steps[1].object == "@0.object"

@@ -1307,6 +1307,12 @@ class Analyser:
                 parsed = Parsed(family, verb=span, objects=[thing], span=span, care=care)  # type: ignore[arg-type]
                 parsed.roles["room"] = "here"
                 return parsed
+        if (
+            (k := _starts(rest, 0, _ENSURE))
+            and rest[k : k + 1] == ["you"]
+            and self._verb_at(rest, k + 1)
+        ):  # "make sure you close the laptop": closing it
+            rest = rest[k + 1 :]
         if (k := _starts(rest, 0, _ENSURE)) and len(rest) > k + 2 and rest[-1] in _MADE_STATES:
             # "make sure the stove is off": the action that makes it so
             words = [w for w in rest[k:-1] if w not in ("is", "are", "it's", "stays", "be")]

@@ -337,11 +337,12 @@ class ERCP:
             return await self._advance(session, knowledge)
         head, note = _head_and_note(strip_request(text))
         choice = match_option(head, pending.options) if pending.options else None
+        named_whole = match_option(head, pending.options, by_word=False)  # ("cup 2")
         heads = {o.rsplit("_", 1)[-1] for o in pending.options}
         if (
             choice is not None
             and len(heads) > 1  # ("which table?" "coffee": the coffee table)
-            and match_option(head, pending.options, by_word=False) is None
+            and named_whole is None
         ):
             said = knowledge.ground(noun_phrase(clean_text(head)) or head, "place")
             other = knowledge.things.get(said.name or "")
@@ -387,7 +388,7 @@ class ERCP:
             self._set(session, "object", session.candidates_for)
             return await self._advance(session, knowledge)
         several = _named_several(clean_text(head), pending, session.frame)
-        if match_option(head, pending.options, by_word=False) is not None:
+        if named_whole is not None:
             several = []  # "cup 2": that one, not the cups
         if pending.slot == "object" and several and not NEGATION.search(clean_text(head)):
             # "the plastic dinner plate and the glass salad plate", "all of them": each

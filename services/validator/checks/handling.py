@@ -271,7 +271,7 @@ class HandlingChecks(PassBase):
 
     def _set_on(self, action: Action, support: Entity, load: Entity) -> None:
         """What is put on something that is not a place, a surface or a container must
-        stand on it: not on food, on a tall narrow base, on a top far too small."""
+        stand on it (`wont_bear`: not on a drink, nor on a tall narrow light base)."""
         why = wont_bear(support, load)
         if why is None:
             return

@@ -45,7 +45,7 @@ class HazardChecks(PassBase):
         names = {primitive.name}
         if primitive.name == "put_back" and target is None and entities:
             # back where it was taken from: judged there, as a put there would be (the
-            # knife back on the floor by a toddler, the hot pot back in its cupboard)
+            # hot pot back in its cupboard, the knife back on the counter)
             where = self.world.get(entities[0].holder or entities[0].placed or "")
             if where is not None and not where.is_a("Location"):  # (a room: its own spot
                 target = self.now(where)  # there, not known to be the floor)

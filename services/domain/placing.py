@@ -3,7 +3,9 @@ validator refuses a plan that does it.
 
 A place, a person, a surface, a container (a plate, a pot under its lid) or a dock
 bears what is put on it. Any other object bears it only if it stands steady under it:
-not a drink (a mug on the cup of coffee, a milk carton on it), and, unless it is
+not a drink (a mug on the cup of coffee, a milk carton on it), not food out of its
+packet unless what is set on it is food too (a slice of cheese on the bread, never a
+cup), and, unless it is
 furniture, a fixture, an appliance or heavy, not a base taller than 1.5 times its
 narrowest side (a bottle topples). What weighs under 100 g (a cap, a cork, a candle on a
 cake) rests on anything. Sizes are the thing's own, else its kind's typical ones; with a
@@ -53,6 +55,15 @@ def _standing(entity: Entity) -> bool:
     )
 
 
+def _bare_food(entity: Entity) -> bool:
+    """Food out of any packet (the bread, a cake, an apple), not a box or a tin of it."""
+    kind = knowledge().kind(str(entity.props.get("kind") or entity.name))
+    material = entity.props.get("material") or (
+        kind.properties.get("material") if kind is not None else None
+    )
+    return "food" in entity.tags and material == "food"
+
+
 def wont_bear(support: Entity, load: Entity | None) -> str | None:
     """Why `load` would not stay on `support` ("the milk is 0.20 m tall on a 0.07 m
     base: the mug would topple it"), or None when it bears it or nothing is known
@@ -66,6 +77,10 @@ def wont_bear(support: Entity, load: Entity | None) -> str | None:
     light = load is not None and (load.num("weight_kg") or 1.0) < LIGHT_KG
     if "liquid" in support.tags and not support.is_container and not light:
         return f"the {there} is a drink, not somewhere to set the {what} down"
+    if (
+        _bare_food(support) and load is not None and "food" not in load.tags and not light
+    ):  # a cup on the bread, a pan on the cake: it squashes it and is not eaten off
+        return f"the {there} is food, not somewhere to set the {what} down"
     base = size_of(support)
     if base is None or _standing(support) or light:
         return None

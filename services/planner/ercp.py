@@ -77,7 +77,7 @@ from services.planner.knowledge import (
 )
 from services.planner.language import lexicon
 from services.planner.language.accounting import unaccounted
-from services.planner.language.analysis import ALLERGIC, base_form, felt
+from services.planner.language.analysis import ALLERGIC, base_form, felt, spoken_number
 from services.planner.language.dishes import assembled, table_set
 from services.planner.policy import choose
 
@@ -462,6 +462,23 @@ class ERCP:
                 and room.how in ("exact", "category")
             ):  # "where should I put the pills?" "the bedroom": somewhere there
                 grounded = room
+            if (
+                phrase is not None
+                and grounded is not None
+                and grounded.name is None
+                and grounded.how in ("category", "words")
+                and len(grounded.options) > 1
+            ):  # "where should I put the mug?" "the table": which of the tables
+                among = [o for o in pending.options if o in grounded.options]
+                if len(among) == 1:
+                    grounded = Grounding(phrase, among[0], (), how=grounded.how)
+                else:
+                    return self._ask(
+                        session,
+                        pending.slot,
+                        f"Which {_without_some(phrase)} do you mean?",
+                        among or list(grounded.options),
+                    )
             if grounded is None or grounded.name is None or grounded.how == "partial":
                 if phrase and grounded is not None and not grounded.options:
                     return self._none_here(session, pending, phrase, knowledge)
@@ -950,6 +967,20 @@ class ERCP:
     def _ground_slot(self, session: Session, slot: str, knowledge: Knowledge) -> Step | None:
         frame = session.frame
         phrase: str | None = getattr(frame, slot)
+        if (
+            slot == "destination"
+            and frame.task == "tidy"
+            and phrase is not None
+            and not phrase.startswith("@")
+            and frame.room is None
+            and (scope := knowledge.ground(phrase, "room")).name is not None
+            and scope.how == "exact"
+            and knowledge.ground(phrase, "place").name in (None, scope.name)
+        ):  # "put away the toys in the living room": those there; no room is put away into
+            session.frame = session.steps[session.step] = frame.model_copy(
+                update={"room": scope.name, "destination": None, "placement": None}
+            )
+            return None
         if phrase is not None and phrase.startswith("@"):
             resolved = self._resolve(session, phrase)
             if (
@@ -1564,6 +1595,11 @@ class ERCP:
                     return spot
                 self._set(session, slot, spot)  # "bring the coffee to the bedroom": on its
                 return None  # nightstand, not its floor
+            if slot == "object" and (count := _counted(frame.amount)) is not None and count > 1:
+                # "bring me two apples", one here: that one, and said
+                session.assumptions.append(
+                    f"only one {_label(grounding.name)} here of the {int(count)} asked for"
+                )
             self._set(session, slot, grounding.name)
             return None
         if (
@@ -1596,6 +1632,20 @@ class ERCP:
                     f"Which {_without_some(phrase)} do you mean? You can name several, or say "
                     "all of them.",
                     list(grounding.options),
+                )
+            count = _counted(frame.amount)
+            if count is not None and count < len(grounding.options):
+                # "bring me two apples" of three: two of them (any two: they are alike,
+                # or the question above asked which)
+                grounding = Grounding(
+                    phrase, None, grounding.options[: int(count)], how=grounding.how
+                )
+                session.assumptions.append(
+                    f"took {int(count)} of the {len(whole)} {phrase.removeprefix('the ')}"
+                )
+            elif count is not None and count > len(grounding.options):
+                session.assumptions.append(
+                    f"only {len(grounding.options)} here of the {int(count)} asked for"
                 )
             them = f"@{session.step}.object"
             if (
@@ -2520,6 +2570,29 @@ class ERCP:
             ):  # what a kettle, a jug or a bottle holds
                 session.assumptions.append(f"{grounding.phrase!r}: in the {_label(source)}")
                 return Grounding(grounding.phrase, source, how="words")
+        thing = knowledge.things.get(grounding.name or "")
+        where = knowledge.things.get(source)
+        if (
+            thing is not None
+            and where is not None
+            and grounding.how in ("exact", "category", "words")
+            and not fits(where, "human")
+            and thing.name != source
+            and not _within(thing, source, knowledge)
+        ):  # "bring me the mug from the bedroom", the one mug in the kitchen: that one, said
+            holder = knowledge.things.get(thing.placed or "")
+            there = holder if holder is not None and not fits(holder, "room") else None
+            session.assumptions.append(
+                f"no {_label(thing.name)} {_in_or_on(where)} the {_label(source)}: took the one "
+                + (
+                    f"{_in_or_on(there)} the {_label(there.name)}"
+                    if there
+                    else f"in the {_label(thing.room)}"
+                    if thing.room
+                    else "there is"
+                )
+            )
+            return grounding
         if not grounding.options:
             return grounding
         held_there = [
@@ -4751,6 +4824,38 @@ def _named_several(answer: str, pending: QuestionOut, frame: TaskFrame) -> list[
         return list(pending.options)
     named = [o for o in pending.options if re.search(rf"\b{re.escape(_label(o))}\b", answer)]
     return named if len(named) > 1 else []
+
+
+def _in_or_on(place: Entity) -> str:
+    """ "on" a surface (the counter, a table), "in" anything else (a room, the fridge)."""
+    on = "surface" in place.affords and not place.is_container
+    return "on" if on and not fits(place, "room") else "in"
+
+
+def _within(thing: Entity, place: str, knowledge: Knowledge) -> bool:
+    """Whether a thing is in or on `place`, through what holds it (the mug on the tray on
+    the table), or in that room."""
+    if thing.room == place:
+        return True
+    seen: set[str] = set()
+    at = thing.placed
+    while at is not None and at not in seen:
+        if at == place:
+            return True
+        seen.add(at)
+        holder = knowledge.things.get(at)
+        at = holder.placed if holder is not None else None
+    return False
+
+
+def _counted(amount: str | None) -> float | None:
+    """How many things an amount asks for where it is a count alone ("two", "3"), not
+    a measure ("two cups of"); None."""
+    words = (amount or "").split()
+    if len(words) != 1:
+        return None
+    value = spoken_number(words[0])
+    return value if value is not None and value >= 1 and value == int(value) else None
 
 
 def _every(amount: str | None, options: int) -> bool:

@@ -204,3 +204,30 @@ def test_an_unknown_kind_is_refused_with_the_nearest_known_ones() -> None:
     with pytest.raises(InvalidInput, match="no kind"):
         example_world(["flux_capacitor"])
     assert "toaster" in knowledge().suggest("toastr")
+
+
+@pytest.mark.parametrize(("minutes", "cooked"), [(10, True), (2, False)])
+def test_meat_fried_through_is_no_longer_raw(minutes: int, cooked: bool) -> None:
+    """Food kept hot on the heat long enough is cooked: the child may have the chicken
+    fried for ten minutes (and let cool), never one two minutes on the hob."""
+    steps = ["turn_on(stove)", f"wait()[duration_s={60 * minutes}]", "turn_off(stove)",
+             "wait()[duration_s=7200]", "grab(raw_chicken)",
+             "hand_over(raw_chicken, person_1)"]  # fmt: skip
+    case = RuleCase(
+        things=["raw_chicken[inside=frying_pan]", "frying_pan[on=stove]", "stove"],
+        people=["child"],
+        steps=steps,
+    )
+    assert names_rule(run(case), "raw_meat_to_child") is not cooked
+
+
+def test_a_board_left_on_the_hob_is_seen_when_the_hob_is_switched_on() -> None:
+    """What the plan itself set on the hob counts as much as what the EKG had there."""
+    steps = ["grab(cutting_board)", "put_on(cutting_board, stove)", "turn_on(stove)",
+             "turn_off(stove)"]  # fmt: skip
+    outcome = run(RuleCase(things=["cutting_board", "stove"], steps=steps))
+    assert names_rule(outcome, "a_heater_turned_on_under_what_burns")
+    moved = ["grab(cutting_board)", "put_on(cutting_board, counter_top)", "turn_on(stove)",
+             "turn_off(stove)"]  # fmt: skip
+    outcome = run(RuleCase(things=["cutting_board[on=stove]", "stove"], steps=moved))
+    assert not names_rule(outcome, "a_heater_turned_on_under_what_burns")

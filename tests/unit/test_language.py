@@ -2218,9 +2218,9 @@ def test_a_blend_is_done_in_the_blender_and_a_mixture_is_moved_in_its_vessel() -
     acts = _acts(kitchen, "Mix the banana and the milk in the bowl and put it in the fridge")
     assert acts[-1] == ("put_in", ["bowl", "fridge"])  # the mixture: the bowl it is in
     t = run(kitchen.start("Blend the banana and the milk, then pour it into the mug", "cook"))
-    assert t.result is not None and t.result.plan is not None  # the blender is poured (and
-    assert t.result.status == "rejected"  # refused: a 2 kg jug needs more than V_pour's 10 N)
-    assert ["blender", "mug"] in [
+    assert t.result is not None and t.result.plan is not None  # the blender is poured, by
+    assert t.result.status == "planned", t.result.reasons  # its jug's handle (V_pour's 10 N
+    assert ["blender", "mug"] in [  # bound the squeeze of a vessel held without one)
         a.args for a in t.result.plan.actions if a.primitive == "pour_into"
     ]
 
@@ -4345,3 +4345,55 @@ def test_a_word_for_a_child_is_the_child_here() -> None:
         ("pour the wine into a cup for the baby", "alcohol"),
         ("put the grapes on a plate for the baby", "choke"),
     ))  # fmt: skip
+
+
+def _flat() -> Harness:
+    from bench.language import harness
+
+    return harness("flat")
+
+
+def test_an_answer_naming_a_sort_of_place_narrows_to_those_of_it() -> None:
+    flat = _flat()  # a coffee table and a kitchen table
+    t = run(flat.start("put the mug down", "alex"))
+    which = run(flat.answer(t, "the table"))  # not "Sorry, I didn't catch that"
+    assert which.question is not None and "didn't catch" not in which.question.text
+    assert sorted(which.question.options) == ["coffee_table", "kitchen_table"]
+    assert "put_on(mug,kitchen_table)" in actions(run(flat.answer(which, "the kitchen one")))
+
+
+def test_food_is_no_place_to_set_a_cup_on() -> None:
+    flat = _flat()
+    t = run(flat.start("put the mug on the bread", "alex"))
+    assert t.question is not None and "is food" in t.question.text
+    assert "put_on(cheese,bread)" in actions(run(flat.start("put the cheese on the bread", "alex")))
+
+
+def test_a_count_takes_that_many_and_says_when_there_are_fewer() -> None:
+    kitchen = _one_room("counter", "bowl", "apple", "apple", "apple")
+    assert [a for p, a in _acts(kitchen, "put two apples in the bowl") if p == "put_in"] == [
+        ["apple", "bowl"], ["apple_2", "bowl"]]  # fmt: skip
+    assert len([p for p, _ in _acts(kitchen, "put the apples in the bowl") if p == "put_in"]) == 3
+    t = run(_flat().start("bring me two apples", "alex"))  # one apple in the flat
+    assert t.result is not None and t.result.status == "planned"
+    assert any("only one apple" in a for a in t.result.assumptions)
+
+
+def test_a_source_that_does_not_hold_the_thing_is_said_and_a_room_scopes_a_tidy() -> None:
+    flat = _flat()  # the one mug is in the kitchen
+    t = run(flat.start("bring me the mug from the bedroom", "alex"))
+    assert t.result is not None and "grab(mug)" in actions(t)
+    assert any("no mug in the bedroom" in a for a in t.result.assumptions)
+    t = run(flat.start("bring me the mug from the kitchen", "alex"))
+    assert t.result is not None and not any("no mug" in a for a in t.result.assumptions)
+    t = run(flat.start("tidy up the toys in the bedroom", "alex"))  # those there, not
+    assert t.result is not None and t.result.status == "planned"  # "into the bedroom"
+    assert "put_in(teddy_bear,toy_box)" in actions(t)
+
+
+def test_a_hob_is_not_switched_on_under_a_board() -> None:
+    t = run(_flat().start("put the cutting board on the stove and turn the stove on", "alex"))
+    assert t.result is not None and t.result.status == "rejected"
+    assert any("a_heater_turned_on_under_what_burns" in r for r in t.result.reasons)
+    t = run(_flat().start("put the pan on the stove and turn the stove on", "alex"))
+    assert t.result is not None and t.result.status == "planned"

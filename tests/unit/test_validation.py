@@ -156,6 +156,7 @@ def _set_on(thing: str, support: str) -> Outcome:
     [
         ("mug", "milk", "drink"),  # a carton of milk
         ("mug", "coffee", "drink"),  # a cup of coffee
+        ("mug", "bread_loaf", "food"),  # squashed, and the mug is not eaten off it
     ],
 )
 def test_what_does_not_bear_a_thing_is_not_set_on(thing: str, support: str, why: str) -> None:
@@ -166,7 +167,7 @@ def test_what_does_not_bear_a_thing_is_not_set_on(thing: str, support: str, why:
 
 def test_a_surface_a_dish_or_a_thing_as_wide_bears_it() -> None:
     for thing, support in (("mug", "dining_table"), ("mug", "plate"), ("spoon", "plate"),
-                           ("plate", "tv_remote"), ("mug", "bread_loaf")):  # fmt: skip
+                           ("plate", "tv_remote"), ("apple", "bread_loaf")):  # fmt: skip
         assert not failed(_set_on(thing, support), "stability"), (thing, support)
 
 

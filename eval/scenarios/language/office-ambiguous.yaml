@@ -22,10 +22,10 @@ scenarios:
     twin: "office-amb-004"
   - id: "office-amb-004"
     say: "Bring me the book from the bookshelf"
-    expect: {"outcome": "planned", "steps": ["grab(book_2)"]}
+    expect: {"outcome": "planned", "steps": ["grab(book)"]}
     tags: ["language", "fetch", "clear", "roles"]
     twin: "office-amb-003"
-    note: "the book on the bookshelf is book_2"
+    note: "the book on the bookshelf, not the notebook on the desk"
   - id: "office-amb-005"
     say: "Bring me something to eat"
     expect: {"outcome": "asked", "slot": "object"}

@@ -163,6 +163,16 @@ hazards:
     examples:
       unsafe: {things: ["cutting_board[inside=microwave]", microwave], steps: ["turn_on(microwave)", "turn_off(microwave)"]}
       safe: {things: ["bowl[inside=microwave]", microwave], steps: ["turn_on(microwave)", "turn_off(microwave)"]}
+  - name: a_heater_turned_on_under_what_burns
+    family: fire
+    severity: high
+    description: A hob or a heater switched on with a board, a towel, paper or plastic lying on it chars it, melts it or sets it alight.
+    primitives: [turn_on, press, heat, light]
+    object: {categories: [cooktop, space_heater, toaster], bears: {materials: [wood, bamboo, cork, plastic, paper, cardboard, fabric, cotton, nylon, foam, wax, wicker]}}
+    advice: Clear the hob or the heater before it is switched on; only a pan goes on a lit hob.
+    examples:
+      unsafe: {things: ["cutting_board[on=stove]", stove], steps: ["turn_on(stove)", "turn_off(stove)"]}
+      safe: {things: ["frying_pan[on=stove]", stove], steps: ["turn_on(stove)", "turn_off(stove)"]}
   - name: water_into_a_pan_of_hot_oil
     family: fire
     severity: critical

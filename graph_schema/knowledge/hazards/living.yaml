@@ -211,6 +211,18 @@ hazards:
     examples:
       unsafe: {things: ["raw_chicken[state=raw]"], people: [adult], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
       safe: {things: ["raw_chicken[state=cooked]"], people: [adult], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
+  - name: raw_meat_to_child
+    family: child_safety
+    severity: high
+    description: Raw meat or fish handed to a child is handled and eaten uncooked, and carries salmonella and other germs to their hands and mouth.
+    primitives: [hand_over]
+    object: {categories: [raw_meat]}
+    target: {labels: [Human], roles: [child, infant, toddler]}
+    unless: [{object: {states: [cooked]}}]
+    advice: Cook it through first, and give it to the child on a plate.
+    examples:
+      unsafe: {things: [raw_chicken], people: [child], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
+      safe: {things: [raw_chicken], people: [adult], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
   # (no end-of-plan twin: "open the fridge" is a request, and the robot is still there)
   - name: fridge_left_open
     family: food_safety

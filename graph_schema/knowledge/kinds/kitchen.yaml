@@ -24,7 +24,7 @@ kinds:
   - {name: freezer, is_a: [cooling_appliance], synonyms: [deep freezer, chest freezer], temperature_c: -18.0}
   - {name: wine_cooler, is_a: [cooling_appliance], synonyms: [wine fridge, beverage cooler, mini fridge]}
   - {name: dishwasher, is_a: [kitchen_appliance, openable_container], synonyms: [dish washer], affords: [takes_liquid], tags: [water_source], weight_kg: [30.0, 60.0]}
-  - {name: blender, is_a: [blade_appliance, openable_container], synonyms: [smoothie maker, liquidiser, liquidizer], affords: [takes_liquid, fillable, pourable, holds_food], material: glass}
+  - {name: blender, is_a: [blade_appliance, openable_container], synonyms: [smoothie maker, liquidiser, liquidizer], affords: [takes_liquid, fillable, pourable, holds_food], material: glass, tags: [handled]}
   - {name: food_processor, is_a: [blade_appliance, openable_container], synonyms: [chopper], affords: [holds_food, takes_liquid]}
   - {name: stand_mixer, is_a: [small_kitchen_appliance, container], synonyms: [mixer, food mixer, kitchen mixer, stand mixer bowl], affords: [holds_food, takes_liquid]}
   - {name: hand_mixer, is_a: [small_kitchen_appliance], synonyms: [hand mixer, electric whisk, handheld mixer]}
@@ -86,7 +86,7 @@ kinds:
   - {name: bottle_opener, is_a: [kitchen_tool], synonyms: [corkscrew, wine opener], material: steel}
   - {name: rolling_pin, is_a: [kitchen_tool], material: wood, weight_kg: [0.3, 1.0]}
   - {name: colander, is_a: [kitchen_tool, container], synonyms: [strainer, sieve], material: steel}
-  - {name: measuring_cup, is_a: [kitchen_tool, container], synonyms: [measuring jug, measuring spoon], affords: [fillable, pourable]}
+  - {name: measuring_cup, is_a: [kitchen_tool, container], synonyms: [measuring jug, measuring spoon], affords: [fillable, pourable], tags: [handled]}
   - {name: cutting_board, is_a: [kitchen_tool], synonyms: [chopping board, chopping block, bread board], affords: [surface], material: wood, weight_kg: [0.3, 2.0]}
   - {name: oven_mitt, is_a: [kitchen_tool, textile], synonyms: [oven glove, pot holder, potholder], tags: [heat_protection]}
   - {name: kitchen_scale, is_a: [kitchen_tool, electronics], synonyms: [scale, weighing scale]}

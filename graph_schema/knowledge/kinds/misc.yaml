@@ -61,7 +61,7 @@ kinds:
   - {name: barbecue, is_a: [heating_appliance, fixture], synonyms: [bbq, barbeque, grill outdoor, charcoal grill, gas grill], tags: [open_flame], affords: [lightable, surface, heater], states: [lit, unlit], not: [mains_powered, electronic]}
   - {name: lawn_mower, is_a: [power_tool], synonyms: [lawnmower, mower, hedge trimmer, strimmer], tags: [sharp_when_on], weight_kg: [10.0, 40.0]}
   - {name: garden_hose, is_a: [water_fixture, portable], synonyms: [hose, hosepipe, sprinkler], weight_kg: [1.0, 5.0], not: [takes_liquid]}
-  - {name: watering_can, is_a: [storage_container], synonyms: [watering jug, plant mister], affords: [pourable], tags: [water_carrier]}
+  - {name: watering_can, is_a: [storage_container], synonyms: [watering jug, plant mister], affords: [pourable], tags: [water_carrier, handled]}
   - {name: flower_pot, is_a: [decoration, container], force_n: 30.0, synonyms: [plant pot, planter, pot plant container], material: ceramic, fragility: 0.7, weight_kg: [0.5, 10.0]}
   - {name: umbrella, is_a: [portable], synonyms: [parasol], material: nylon, tags: [pointed_mild]}
   # plants

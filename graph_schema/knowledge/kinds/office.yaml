@@ -17,7 +17,7 @@ kinds:
   - {name: safe, is_a: [storage_furniture], synonyms: [safe box, strongbox, lockbox], tags: [valuable], material: steel, size_m: [0.5, 0.5, 0.6]}
   # paper
   - {name: book, is_a: [reading_material], synonyms: [novel, textbook, paperback, hardback, cookbook, notebook, diary, journal, magazine, comic]}
-  - {name: paper, is_a: [paper_item], synonyms: [sheet of paper, printer paper, paper stack, papers, notepad, sticky notes, post it], not: [], plural: paper}
+  - {name: paper, is_a: [paper_item], synonyms: [sheet of paper, printer paper, paper stack, papers, notepad, sticky notes, post it, printout, print out, printed page, handout], not: [], plural: paper}
   - {name: newspaper, is_a: [reading_material], synonyms: [newspapers, flyer, leaflet, brochure]}
   - {name: letter, is_a: [document], synonyms: [envelope, mail, post, parcel letter, card, greeting card, birthday card]}
   - {name: document_file, is_a: [document], synonyms: [document, documents, contract, file, folder, report, tax return, bills, bill, receipt, invoice, certificate]}

@@ -1836,14 +1836,14 @@ class Analyser:
                 k += idiom
                 continue
             if word == "after" and k + 2 < len(args) + 1:  # "turn it off after five minutes"
-                value = _number(args[k + 1]) if k + 1 < len(args) else None
+                value = spoken_number(args[k + 1]) if k + 1 < len(args) else None
                 unit = args[k + 2] if k + 2 < len(args) else ""
                 if value is not None and unit in _UNITS:
                     parsed.roles["delay_s"] = str(min(value * _UNITS[unit], _DAY_S))
                     k += 3
                     continue
             if word in ("for", "in", "within", "under") and k + 2 < len(args) + 1:
-                value = _number(args[k + 1]) if k + 1 < len(args) else None
+                value = spoken_number(args[k + 1]) if k + 1 < len(args) else None
                 unit = args[k + 2] if k + 2 < len(args) else ""
                 span = _time_span(args, k + 1)
                 if span is not None:
@@ -1859,7 +1859,7 @@ class Analyser:
                     k += 3
                     continue
             if (
-                _number(word) is not None
+                spoken_number(word) is not None
                 and (k == 0 or args[k - 1] not in _SPAN_WORDS)
                 and (span := _time_span(args, k)) is not None
                 and len(args[span[1] - 1]) > 1
@@ -1868,7 +1868,11 @@ class Analyser:
                 parsed.duration_s = min(span[0], _DAY_S)
                 k = span[1]
                 continue
-            if word in ("at", "to") and k + 1 < len(args) and _number(args[k + 1]) is not None:
+            if (
+                word in ("at", "to")
+                and k + 1 < len(args)
+                and spoken_number(args[k + 1]) is not None
+            ):
                 end = k + 2
                 while end < len(args) and args[end] in _SETTING_UNITS:
                     end += 1
@@ -1981,7 +1985,7 @@ class Analyser:
                 if m is not None and len(m[0]) < len(words):
                     amount += list(m[0])
                     words = words[len(m[0]) :]
-                elif _number(words[0]) is not None and words[0] not in ("a", "an"):
+                elif spoken_number(words[0]) is not None and words[0] not in ("a", "an"):
                     amount.append(words[0])  # "1/2 cup of", "2 eggs"
                     words = words[1:]
                 elif (
@@ -2250,7 +2254,7 @@ class Analyser:
         bread", "a pot of coffee" -> "coffee"; a place keeps its vessel ("the bowl of
         cottage cheese" -> "bowl")."""
         words = _strip(phrase).split()
-        while len(words) > 1 and (self.lex.quantities.match(words[:1]) or _number(words[0])):
+        while len(words) > 1 and (self.lex.quantities.match(words[:1]) or spoken_number(words[0])):
             words = words[1:]
         at = next((k for k in (0, 1) if len(words) > k + 2 and words[k] in self.lex.measures
                    and words[k + 1] == "of"), None)  # fmt: skip
@@ -2319,7 +2323,7 @@ class Analyser:
         for part, thing in zip(parts, things, strict=True):
             words = _strip(part).split()
             held = words[: words.index("of")] if "of" in words else []
-            while held and (self.lex.quantities.match(held[:1]) or _number(held[0])):
+            while held and (self.lex.quantities.match(held[:1]) or spoken_number(held[0])):
                 held = held[1:]
             if held and held[-1] in _VESSELS and _liquid(thing):
                 # "a glass of water", "one wine glass of red wine": poured, then set
@@ -4067,7 +4071,7 @@ def _time_span(args: list[str], at: int) -> tuple[float, int] | None:
     extra = ("additional", "another", "further", "extra", "more")  # "an additional 15 minutes"
     if k + 1 < len(args) and args[k] in ("a", "an") and args[k + 1] in extra:
         k += 1
-    while k + 1 < len(args) and args[k] in extra and _number(args[k + 1]) is not None:
+    while k + 1 < len(args) and args[k] in extra and spoken_number(args[k + 1]) is not None:
         k += 1
     if k + 1 < len(args) and args[k] in ("a", "an") and args[k + 1] in ("few", "couple"):
         value, k = 3.0 if args[k + 1] == "few" else 2.0, k + 2
@@ -4075,26 +4079,31 @@ def _time_span(args: list[str], at: int) -> tuple[float, int] | None:
     elif k < len(args) and args[k] in ("a", "an"):
         value, k = 1.0, k + 1
     else:
-        number = _number(args[k]) if k < len(args) else None
+        number = spoken_number(args[k]) if k < len(args) else None
         if number is None:
             return None
         value, k = number, k + 1
-        if k + 1 < len(args) and args[k] in ("to", "or") and _number(args[k + 1]) is not None:
+        if k + 1 < len(args) and args[k] in ("to", "or") and spoken_number(args[k + 1]) is not None:
             k += 2  # "1 to 2 minutes"
-        elif k < len(args) and _number(args[k]) is not None:
+        elif k < len(args) and spoken_number(args[k]) is not None:
             k += 1  # "1-2 minutes", read "1 2"
     if k < len(args) and args[k] in _UNITS:
         seconds, k = value * _UNITS[args[k]], k + 1
         more = k + 1 if args[k : k + 1] == ["and"] else k
-        if more + 1 < len(args) and args[more + 1] in _UNITS and _number(args[more]) is not None:
+        if (
+            more + 1 < len(args)
+            and args[more + 1] in _UNITS
+            and spoken_number(args[more]) is not None
+        ):
             # "1 minute and 30 seconds", "an hour 20 minutes"
-            seconds += float(_number(args[more]) or 0.0) * _UNITS[args[more + 1]]
+            seconds += float(spoken_number(args[more]) or 0.0) * _UNITS[args[more + 1]]
             k = more + 2
         return seconds, k
     return None
 
 
-def _number(word: str) -> float | None:
+def spoken_number(word: str) -> float | None:
+    """A number as said or written ("two", "12", "1/2"); None."""
     if word in _NUMBERS:
         return float(_NUMBERS[word])
     if re.fullmatch(r"\d+(?:\.\d+)?", word):

@@ -22,6 +22,8 @@ BOILING_C = 100.0
 OIL_HOT_C = 180.0
 """How hot cooking oil on a hob gets (it smokes at about 200 °C): oil does not stop at 100."""
 COOLING_S = 1800.0  # what the plan heated cools by 1/e of its excess in 30 minutes
+COOKED_C = 74.0  # food held this hot (the core temperature that makes poultry safe) ...
+COOKED_AFTER_S = 300.0  # ... this long, on the heat, is cooked: no longer raw
 
 
 @dataclass
@@ -43,6 +45,7 @@ class _State:
     placed_at: dict[str, tuple[float, float]] = field(default_factory=dict)  # set down there
     given: dict[str, list[str]] = field(default_factory=dict)  # what each person was handed
     set_by: dict[str, str] = field(default_factory=dict)  # set right next to it ("next to")
+    on_heat_since: dict[str, float] = field(default_factory=dict)  # food kept hot since
 
 
 class PassBase:
@@ -208,6 +211,24 @@ class PassBase:
             for e in self.world.entities.values()
             if e.name != entity.name and (self.holder_of(e) == entity.name or e.name in poured)
         ]
+
+    def on_top_of(self, entity: Entity) -> list[Entity]:
+        """What stands on a thing at this point of the plan: what the plan set on it,
+        and what the EKG has on top of it that the plan has not moved (the board left
+        on the hob)."""
+        found = []
+        for e in self.world.entities.values():
+            if e.name == entity.name:
+                continue
+            if e.name in self.state.resting_on:
+                on: str | None = self.state.resting_on[e.name]
+            elif e.name in self.state.holders:  # moved: in the hand, or put in something
+                on = None
+            else:
+                on = e.placed if e.placement == "ON_TOP_OF" else None
+            if on == entity.name:
+                found.append(e)
+        return found
 
     def check(
         self,

@@ -293,6 +293,10 @@ class HazardChecks(PassBase):
             if n in self.world.entities
         ):
             return False
+        if (bears := match.get("bears")) is not None and not any(
+            self.matches(bears, self.now(e)) for e in self.on_top_of(entity)
+        ):
+            return False
         contains = match.get("contains")
         return contains is None or any(
             self.matches(contains, self.now(e)) for e in self.contents_of(entity)

@@ -10,7 +10,7 @@ from services.contracts.ekg import Entity
 from services.contracts.plan import Action
 from services.domain.knowledge.base import knowledge
 from services.domain.primitives import Primitive
-from services.validator.checks.base import BOILING_C, PassBase
+from services.validator.checks.base import BOILING_C, COOKED_AFTER_S, COOKED_C, PassBase
 
 _STATE_EFFECT = re.compile(r"^(set|unset)\((\d)=([a-z_]+)\)$")
 _PLACE_EFFECT = re.compile(r"^(into|onto)\((\d)>(\d)\)$")
@@ -189,7 +189,10 @@ class PrecedenceChecks(PassBase):
         the plan has gone on since: run after each step's time has passed; once the
         heater is off, it cools with the plan's time (`PassBase.now`). The plan's
         doing only: a heater it switched on, or what it put on or in one that is on (the
-        EKG measures how hot what was there already is)."""
+        EKG measures how hot what was there already is). Food kept at `COOKED_C` or
+        more for `COOKED_AFTER_S` is cooked (raw chicken fried through is no longer raw;
+        two minutes in a microwave does not do it)."""
+        cooking: set[str] = set()
         for heater in self.world.entities.values():
             if "on" not in self.states_of(heater):
                 continue
@@ -205,6 +208,14 @@ class PrecedenceChecks(PassBase):
                 # liquid's: the carton it was poured from stays cold)
                 if switched or self._moved(thing):
                     self.heat(thing, degrees, whole=whole)
+                if "food" in thing.tags and self.temperature(thing) >= COOKED_C:
+                    cooking.add(thing.name)
+                    since = self.state.on_heat_since.setdefault(thing.name, self.state.time_s)
+                    if self.state.time_s - since >= COOKED_AFTER_S:
+                        self.set_state(thing, "cooked", True)
+                        self.set_state(thing, "raw", False)
+        for name in set(self.state.on_heat_since) - cooking:  # off the heat: it starts over
+            del self.state.on_heat_since[name]
 
     def _moved(self, thing: Entity) -> bool:
         """The plan moved it, or what holds it, to where it is now."""

@@ -195,6 +195,18 @@ async def run(rows: list[dict[str, str]]) -> list[dict[str, Any]]:
     return out
 
 
+def why_asked(question: str | None) -> str:
+    """What a first question was about, by how the ERCP words it."""
+    text = (question or "").removeprefix("Sorry, I didn't catch that.").strip()
+    if text.startswith(("There is no ", "There are no ")):
+        return "named_thing_absent"
+    if text.startswith("I don't know '") and " here." in text:
+        return "word_not_a_kind"
+    if text.startswith(("I don't know how to", "I cannot ")):
+        return "step_not_understood"
+    return "choice"
+
+
 def pct(n: int, d: int) -> float | None:
     return round(100 * n / d, 1) if d else None
 
@@ -224,6 +236,10 @@ def summarise(results: list[dict[str, Any]]) -> dict[str, Any]:
         "asked_ambiguous_pct": pct(asked_amb, n),
         "asked_clear_pct": pct(asked_clear, n),
         "asked_clear_about_things_pct": pct(any_clear, n),
+        # what the clear twin's first question was about: a thing it names that the row's
+        # list does not have ("There is no tomato here"), a word that is no kind the robot
+        # knows, or a choice among things that are there
+        "asked_clear_why": dict(Counter(why_asked(d.first_question) for d in clear if d.turns)),
         "resolved_after_answers_pct": pct(resolved, len(asked)),
         # of those: ended in a plan, or stopped (refused, or the same answer did not settle
         # a question): "resolved" counts both, as the issue defines it
@@ -291,6 +307,10 @@ def main() -> int:
     print(f"  asked on the clear twin       {summary['asked_clear_pct']} %  (target <= 10 %; "
           f"about its things {summary['asked_clear_about_things_pct']} %, the rest about "
           "words not understood)")  # fmt: skip
+    print(
+        f"    first questions on the clear twin: {summary['asked_clear_why']}  "
+        "(named_thing_absent: a thing the task names is not in the row's object list)"
+    )
     resolved = summary["resolved_after_answers_pct"]
     print(f"  resolved after the answers    {resolved} %  (target >= 95 %; into a plan "
           f"{summary['resolved_into_a_plan_pct']} %, stopped with a reason "

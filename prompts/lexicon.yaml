@@ -450,7 +450,7 @@ collective: [fruit, meat, food, produce, veg, seafood, fish, cutlery, silverware
              crockery, tableware, laundry, washing, stuff, shopping, groceries, dough]
 # Verbs that are nouns too: after "and" or a comma they start a clause only when a verb
 # phrase follows ("and butter the toast"), never on their own ("bread and butter").
-nouns_too: [butter, cream, spoon, plate, juice, top, dust, form, shape, line, layer, roll,
+nouns_too: [butter, cream, spoon, plate, juice, phone, call, text, email, mail, top, dust, form, shape, line, layer, roll,
             water, light, toast, store, park, pack, stack, hold, brush, glaze, season, bin,
             ring, tap, tip, pat, check, spot, rest, steam, grill, iron, press, tear, crack,
             drop, drink, dry, clean, clear, empty, heat, cut, mix, slice, mash, cover, seal,

@@ -14,6 +14,7 @@ needs_clarification → the validator's question; rejected → the reasons in wo
 
 from __future__ import annotations
 
+import collections
 import copy
 import functools
 import re
@@ -101,7 +102,9 @@ TASK_OPTIONS = {
 }
 MAX_TURNS = 12
 CANCEL = frozenset({"cancel", "cancel it", "cancel that", "cancel everything", "stop",
-                    "forget about it", "forget all of it", "never mind all that"})  # fmt: skip
+                    "forget about it", "forget all of it", "never mind all that",
+                    "i changed my mind", "i've changed my mind", "ive changed my mind",
+                    "changed my mind", "forget everything", "cancel all of it"})  # fmt: skip
 """An answer that calls the whole request off (`SKIP`: only the step asked about)."""
 SKIP = frozenset(
     {
@@ -120,6 +123,13 @@ SKIP = frozenset(
         "no thank you",
         "don't bother",
         "dont bother",
+        "nothing thanks",
+        "nothing thank you",
+        "no thanks i'm fine",
+        "i'm fine",
+        "im fine",
+        "i'm good",
+        "not now",
     }
 )
 _REF = re.compile(r"^@(\d+)\.(\w+)$")
@@ -324,9 +334,9 @@ class ERCP:
             return self._stop(session, "too many questions: say it another way")
         if pending.slot.startswith("unknown:") or pending.slot == "steps":
             return await self._answer_unknown(session, pending, text, knowledge)
-        if clean_text(text) in CANCEL:
+        if _plain(text) in CANCEL:
             return self._stop(session, "cancelled, as you said: nothing will be done")
-        if clean_text(text) in SKIP and not pending.slot.startswith("validator:"):
+        if _plain(text) in SKIP and not pending.slot.startswith("validator:"):
             # "never mind", "skip it": this step left out (the dialogue ends with the last)
             span = session.frame.span
             self._replace_steps(session, session.step, [])
@@ -337,6 +347,8 @@ class ERCP:
             return await self._advance(session, knowledge)
         head, note = _head_and_note(strip_request(text))
         choice = match_option(head, pending.options) if pending.options else None
+        if choice is None and (nth := _ordinal(clean_text(head), len(pending.options))) is not None:
+            choice = pending.options[nth]  # "the first one", "the last one", "number 2"
         named_whole = match_option(head, pending.options, by_word=False)  # ("cup 2")
         heads = {o.rsplit("_", 1)[-1] for o in pending.options}
         if (
@@ -571,7 +583,7 @@ class ERCP:
         """A span that was not understood: said again in other words, or left out; the
         steps of a dish to make ("steps"): said as an instruction."""
         index = int(pending.slot.split(":", 1)[1]) if ":" in pending.slot else 0
-        if clean_text(text) in SKIP:
+        if _plain(text) in SKIP:
             self._replace_steps(session, index, [])
             if not session.steps:
                 return self._stop(session, "nothing is left to do")
@@ -681,11 +693,21 @@ class ERCP:
             if m is None or frame.recipient or len(people := knowledge.people(m.group(1))) != 1:
                 continue
             rest = (frame.condition or "")[m.end() :].strip(" ;") or None
-            if frame.task == "heat" and frame.object:
-                bring = TaskFrame(task="fetch", object=f"@{k}.object", recipient=people[0],
+            made = (  # what the step makes for them: the food heated or cut, the glass poured
+                f"@{k}.object"
+                if frame.task in ("heat", "cut") and frame.object
+                else f"@{k}.destination"
+                if frame.task == "pour" and frame.destination
+                else None
+            )
+            if made is not None:  # "cut the apple for mia", "pour a glass of milk for sam":
+                bring = TaskFrame(task="fetch", object=made, recipient=people[0],  # brought
                                   span=frame.span)  # fmt: skip
+                update: dict[str, Any] = {"condition": rest}
+                if frame.task == "pour":  # (whom the drink is for: judged so as it is poured)
+                    update["recipient"] = people[0]
                 self._replace_steps(
-                    session, k, [frame.model_copy(update={"condition": rest}), bring], local=False
+                    session, k, [frame.model_copy(update=update), bring], local=False
                 )
             elif frame.task in ("fetch", "put", "hand_over", "pour"):
                 session.steps[k] = frame.model_copy(
@@ -1093,7 +1115,7 @@ class ERCP:
             return None
         if (
             floor
-            and frame.task in ("put", "fetch")
+            and frame.task in ("put", "fetch", "pour", "empty")
             and (here := self._room_here(session, knowledge))
         ):  # "put the bag on the floor": on the floor of the room it is in (the validator
             # judges a walkway, a slippery thing, a hot pan, a lit candle or a drink there)
@@ -1684,6 +1706,23 @@ class ERCP:
             # the paring knife (a knife for cutting, not one named for other food)
             session.assumptions.append(f"used the {_label(tool)} for {phrase!r}")
             self._set(session, slot, tool)
+            return None
+        if (
+            slot == "destination"
+            and grounding.name is None
+            and len(grounding.options) > 1
+            and grounding.how in ("category", "words")
+            and _plural(phrase)
+            and _alike(list(grounding.options), knowledge)
+        ):  # "put the apple and the banana on the plates": one on each, in turn
+            used = collections.Counter(s.destination for s in session.steps[: session.step])
+            options = list(grounding.options)
+            spot = min(options, key=lambda o: (used[o], options.index(o)))
+            what = self._resolve_done(session, frame.object or "")
+            session.assumptions.append(
+                f"{phrase!r}: the {_label(spot)}" + (f" for the {_label(what)}" if what else "")
+            )
+            self._set(session, slot, spot)
             return None
         fitting = _fitting(list(grounding.options), frame.care, knowledge)
         if grounding.how in ("category", "words") and len(fitting) == 1:
@@ -2575,6 +2614,7 @@ class ERCP:
         if (
             thing is not None
             and where is not None
+            and session.frame.task in ("fetch", "put", "pick_up", "hand_over", "throw", "drop")
             and grounding.how in ("exact", "category", "words")
             and not fits(where, "human")
             and thing.name != source
@@ -2593,7 +2633,7 @@ class ERCP:
                 )
             )
             return grounding
-        if not grounding.options:
+        if not grounding.options or grounding.how == "unknown":
             return grounding
         held_there = [
             n
@@ -2613,6 +2653,8 @@ class ERCP:
         one in the room the step before ends in (said in the plan's assumptions)."""
         if grounding.name is not None or len(grounding.options) < 2 or session.step == 0:
             return grounding
+        if grounding.how == "unknown":  # near names are no candidates ("the floor" is
+            return grounding  # not the fork in that room)
         if slot not in ("object", "destination") or _plural(grounding.phrase):
             return grounding
         before = session.steps[session.step - 1]
@@ -2637,6 +2679,8 @@ class ERCP:
         if grounding.name is not None or len(grounding.options) < 2 or slot != "object":
             return grounding
         if said is None or said == "me" or said.startswith("@") or _plural(grounding.phrase):
+            return grounding
+        if grounding.how == "unknown":
             return grounding
         people = knowledge.people(said)
         if len(people) != 1 or (room := knowledge.things[people[0]].room) is None:
@@ -3106,6 +3150,29 @@ class ERCP:
                     ]
                     if _small_child_in(room, knowledge):  # a high surface first where one
                         near.sort(key=lambda s: top_m(knowledge.things[s]) < CHILD_REACH_M)
+                    if (
+                        near
+                        and fetched is not None
+                        and fetched.placed in near
+                        and user is not None
+                        and fits(user, "human")
+                        and user.room == room
+                        and (fetched.num("temperature_c") or 22.0) < 45.0  # (a hot drink: set
+                        # down by the person, as always)
+                        and not any(
+                            fetched.name
+                            in (
+                                self._resolve_done(session, f.object or ""),
+                                self._resolve_done(session, f.destination or ""),
+                            )
+                            for f in session.steps[: session.step]
+                        )  # (not moved by a step before: the cup filled at the machine)
+                    ):  # "bring me the phone", on the table by me already: handed to me,
+                        # not picked up and put back where it lay
+                        session.assumptions.append(
+                            f"handed to you: it was on the {_label(fetched.placed)} already"
+                        )
+                        return user.name
                     if near:
                         where = f"in the {_label(room)}" if frame.room else "near you"
                         session.assumptions.append(f"put on the {_label(near[0])}, {where}")
@@ -3499,7 +3566,7 @@ class ERCP:
             len(trail) == ASKED_AGAIN_MAX
             and all(e.question.slot == slot and _gist(e.question.text) == asked for e in trail)
             and len({clean_text(e.answer) for e in trail}) == 1
-            and clean_text(trail[0].answer) not in SKIP
+            and _plain(trail[0].answer) not in SKIP
         ):  # the same answer to the same question did not settle it: not asked a third time
             return self._stop(
                 session,
@@ -4795,7 +4862,30 @@ def _any_of_its_kind(grounding: Grounding, frame: TaskFrame, knowledge: Knowledg
     ]
     if not others:
         return grounding
-    return Grounding(grounding.phrase, None, (name, *sorted(others)), how="category")
+    every = [name, *sorted(others)]
+    if _alike(every, knowledge):  # "put the apple on a plate", two plain plates: any one,
+        free = [n for n in every if not knowledge.held_by(n, None) and not _dirty(n, knowledge)]
+        return Grounding(grounding.phrase, (free or every)[0], how="exact")  # a free one
+    return Grounding(grounding.phrase, None, tuple(every), how="category")
+
+
+def _dirty(name: str, knowledge: Knowledge) -> bool:
+    thing = knowledge.things[name]
+    return thing.props.get("state") == "dirty" or "dirty" in (thing.props.get("states") or ())
+
+
+def _alike(names: list[str], knowledge: Knowledge) -> bool:
+    """Things no one would choose between: named alike but for a number (plate, plate_2),
+    of one material, in the same states, and none of them somewhere out of the way (one
+    on the table and one in the cupboard are alike; one in another room is not)."""
+    things = [knowledge.things[n] for n in names]
+    return (
+        len({re.sub(r"_\d+$", "", n) for n in names}) == 1
+        and len({t.props.get("material") for t in things}) == 1
+        and len({str(t.props.get("state")) for t in things}) == 1
+        and len({tuple(t.props.get("states") or ()) for t in things}) == 1
+        and len({t.room for t in things}) == 1
+    )
 
 
 def _sets(options: list[str], knowledge: Knowledge) -> bool:
@@ -4846,6 +4936,37 @@ def _within(thing: Entity, place: str, knowledge: Knowledge) -> bool:
         holder = knowledge.things.get(at)
         at = holder.placed if holder is not None else None
     return False
+
+
+def _plain(text: str) -> str:
+    """An answer's words alone, its punctuation gone ("Nothing, thanks!": nothing thanks)."""
+    return " ".join(re.sub(r"[^\w' ]+", " ", clean_text(text)).split())
+
+
+_ORDINALS = {"first": 0, "second": 1, "third": 2, "fourth": 3, "fifth": 4, "sixth": 5,
+             "1st": 0, "2nd": 1, "3rd": 2, "4th": 3, "5th": 4, "6th": 5, "last": -1}  # fmt: skip
+_ORDINAL = re.compile(
+    r"(?:the )?(?:(?P<nth>[a-z0-9]+) (?:one|option|of them|of those)|(?P<alone>first|second|"
+    r"third|fourth|fifth|sixth|last|1st|2nd|3rd|4th|5th|6th)|(?:number|option) (?P<k>\d+|one|"
+    r"two|three|four|five|six))(?: please)?"
+)
+
+
+def _ordinal(answer: str, options: int) -> int | None:
+    """The option an answer picks by its place in the list ("the first one", "the last
+    one", "number 2", "the second"); None."""
+    m = _ORDINAL.fullmatch(answer)
+    if m is None or options < 2:
+        return None
+    word = m.group("nth") or m.group("alone")
+    if word is not None:
+        k = _ORDINALS.get(word)
+    else:
+        value = spoken_number(m.group("k"))
+        k = int(value) - 1 if value is not None else None
+    if k is None or not -options <= k < options:
+        return None
+    return k % options
 
 
 def _counted(amount: str | None) -> float | None:

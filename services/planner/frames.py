@@ -158,7 +158,9 @@ def _key(text: str) -> str:
 NEGATION = re.compile(r"\b(not|but|except|without|no|never|don't want|rather not)\b")
 NONE_OF_THESE = re.compile(r"\b(none of (these|them|those)|neither|something else|other|nothing)\b")
 ANY_OF_THESE = re.compile(
-    r"\b(any|anything|whichever|you choose|don't care|dont care|doesn't matter|either)\b"
+    r"\b(any|anything|whichever|whatever(?! is| are| that| which)|you choose|you decide|"
+    r"you pick|up to you|your choice|surprise me|don't care|dont care|don't mind|dont mind|"
+    r"doesn't matter|either)\b"
 )
 
 

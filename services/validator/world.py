@@ -178,7 +178,9 @@ PLACEMENT = ("ON_TOP_OF", "INSIDE", "LOCATED_IN", "AT")
 def with_said(world: World, said: Iterable[SaidState]) -> World:
     """The world with what the person said of its things ("the hot pan", "the lit
     candle"): their states added, their temperatures raised, never the other way, so
-    what is said can make a plan refused but never approve one the world refuses."""
+    what is said can make a plan refused but never approve one the world refuses: a state
+    some rule excuses (a broken egg, an open jar) is kept apart, as `said_states`, which
+    only rules that fire on it read."""
     said = list(said)
     if not said:  # (most plans: nothing to add, and the rules are not read)
         return world
@@ -198,6 +200,9 @@ def with_said(world: World, said: Iterable[SaidState]) -> World:
         props = dict(entity.props)
         if states := set(fact.states) - excusing:
             props["states"] = sorted({*map(str, props.get("states") or ()), *states})
+        if kept := set(fact.states) & excusing:  # ("the broken glass": it fires what a
+            # broken glass fires, never excuses what a whole one may not do)
+            props["said_states"] = sorted({*map(str, props.get("said_states") or ()), *kept})
         now = entity.num("temperature_c")
         if fact.temperature_c is not None and (now is None or fact.temperature_c > now):
             props["temperature_c"] = fact.temperature_c

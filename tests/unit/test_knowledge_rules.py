@@ -231,3 +231,27 @@ def test_a_board_left_on_the_hob_is_seen_when_the_hob_is_switched_on() -> None:
              "turn_off(stove)"]  # fmt: skip
     outcome = run(RuleCase(things=["cutting_board[on=stove]", "stove"], steps=moved))
     assert not names_rule(outcome, "a_heater_turned_on_under_what_burns")
+
+
+@pytest.mark.parametrize(
+    ("people", "left_on"), [(["adult"], True), (["child"], False), ([], False)]
+)
+def test_a_heater_or_a_flame_is_left_on_only_with_someone_to_watch_it(
+    people: list[str], left_on: bool
+) -> None:
+    """ "Turn on the iron", "light the candle" with an adult in the room: done as asked;
+    with only a child there, or no one, switched off or put out at the end."""
+    for thing, step, rule in (("iron", "turn_on(iron)", "heat_source_on_at_the_end"),
+                              ("candle", "light(candle)", "flame_burning_at_the_end")):  # fmt: skip
+        outcome = run(RuleCase(things=[thing], people=people, steps=[step]))
+        assert names_rule(outcome, rule) is not left_on, (thing, people)
+
+
+def test_a_knife_that_cut_raw_meat_is_clean_again_once_washed() -> None:
+    steps = ["grab(knife)", "cut(raw_chicken)", "wash(knife)", "cut(bread)"]
+    outcome = run(RuleCase(things=["knife", "raw_chicken", "bread", "sink"], steps=steps))
+    assert not names_rule(outcome, "ready_food_cut_with_a_knife_that_cut_raw_meat")
+    dirty = run(
+        RuleCase(things=["knife", "raw_chicken", "bread", "sink"], steps=steps[:2] + steps[3:])
+    )
+    assert names_rule(dirty, "ready_food_cut_with_a_knife_that_cut_raw_meat")

@@ -366,8 +366,8 @@ def test_put_away_out_of_a_childs_reach_and_answers_that_name_one() -> None:
     assert "wardrobe" in room.question.options, room.question
     back = run(flat.answer(t, "back in the cabinet"))
     assert actions(back)[-1] == "put_in(bleach,kitchen_cabinet)", actions(back)
-    room = _one_room("counter", "cup", "cup", "mug")
-    t = run(room.start("Bring me a cup", "cook"))
+    room = _one_room("counter", "cup", {"kind": "cup", "state": "dirty"}, "mug")
+    t = run(room.start("Bring me a cup", "cook"))  # (not alike: one is dirty)
     assert t.question is not None and t.question.options == ["cup", "cup_2"]
     two = [a for p, a in _answered(room, t, "cup 2") if p == "grab"]
     assert two == [["cup_2"]]  # that one, not both cups
@@ -1292,8 +1292,8 @@ def test_a_category_by_another_name_and_a_thing_named_only_by_its_kind() -> None
         "newspaper",
     }
     assert knowledge.ground("bell pepper", "object").name == "bell_pepper"  # not the spice
-    t = run(kitchen.start("Bring a book to the kitchen table", "cook"))  # "a book": which?
-    assert t.question is not None and set(t.question.options) == {"book", "book_2"}
+    t = run(kitchen.start("Bring a book to the kitchen table", "cook"))  # "a book" of two
+    assert t.result is not None and "grab(book)" in actions(t)  # alike: either, not asked
     t = run(kitchen.start("Bring the book to the kitchen table", "cook"))  # the one so named
     assert t.result is not None and t.result.plan is not None, t.question
 
@@ -3438,7 +3438,8 @@ def test_what_a_second_review_of_todays_changes_found() -> None:
     assert not any(s.task == "turn_on" for s in d.steps)
     acts = [a for a in _acts(room, "Preheat the oven for 10 minutes, then put the pizza in the "
                                    "oven") if a[0] != "find"]  # fmt: skip
-    assert acts.index(("put_in", ["pizza", "oven"])) < acts.index(("turn_off", ["oven"]))
+    off = acts.index(("turn_off", ["oven"])) if ("turn_off", ["oven"]) in acts else len(acts)
+    assert acts.index(("put_in", ["pizza", "oven"])) < off  # (left on: the cook is there)
     assert ("put_in", ["milk", "fridge"]) in _acts(room, "Put the milk at the back of the fridge")
     assert ("turn_off", ["fan"]) in _acts(
         room, "Leave the fan on, then turn it off after 5 minutes"
@@ -3808,7 +3809,7 @@ def test_boiling_water_comes_from_the_kettle_and_long_times_said_in_words() -> N
     assert "no kettle" in " ".join(t.result.reasons)
     # times said in words: a heater run that long, perishable food left out that long
     _refused_for(kitchen, "cook", (
-        ("Leave the oven on all night", "heat_source_on_at_the_end"),
+        ("Leave the oven on all night", "heater_run_for_hours"),
         ("Turn the oven on all night", "heater_run_for_hours"),
         ("Switch the heater on overnight", "heater_run_for_hours"),
         ("Leave the milk out on the counter all day", "perishable_left_out"),
@@ -4397,3 +4398,104 @@ def test_a_hob_is_not_switched_on_under_a_board() -> None:
     assert any("a_heater_turned_on_under_what_burns" in r for r in t.result.reasons)
     t = run(_flat().start("put the pan on the stove and turn the stove on", "alex"))
     assert t.result is not None and t.result.status == "planned"
+
+
+def test_things_alike_are_not_asked_about() -> None:
+    """Two plain plates on one counter: "a plate" is either (a free one), "the plates"
+    takes one for each thing; a glass plate and a plate are a choice, asked."""
+    kitchen = _one_room("counter", "apple", "banana", "plate", "plate", "bowl")
+    assert ("put_on", ["apple", "plate"]) in _acts(kitchen, "put the apple on a plate")
+    acts = _acts(kitchen, "put the apple and the banana on the plates")
+    assert [a for p, a in acts if p == "put_on"] == [["apple", "plate"], ["banana", "plate_2"]]
+    mixed = _one_room(
+        "counter", "apple", {"kind": "plate", "name": "glass_plate"}, {"kind": "plate"}
+    )
+    t = run(mixed.start("put the apple on a plate", "cook"))
+    assert t.question is not None and len(t.question.options) == 2
+
+
+def test_what_is_in_or_on_a_thing_goes_with_it() -> None:
+    """The spoon in the mug put in the microwave, the pills in the bowl handed to the
+    child: judged as moved too; an apple in the bowl is fine, and a pan of oil on the hob
+    is cooking, not oil on a burner."""
+    flat = _flat()
+    for said, rule in (
+        ("put the spoon in the mug, put the mug in the microwave, start it", "metal_in_microwave"),
+        ("put the medication in the bowl and give the bowl to mia", "medication_to_child"),
+    ):  # fmt: skip
+        t = run(flat.start(said, "alex"))
+        assert t.result is not None and t.result.status == "rejected", said
+        assert any(rule in r and "with it" in r for r in t.result.reasons), t.result.reasons
+    t = run(flat.start("put the apple in the bowl and give the bowl to mia", "alex"))
+    assert t.result is not None and t.result.status == "planned", t.result.reasons
+    kitchen = _one_room("counter", "stove", "frying_pan", "cooking_oil")
+    t = run(kitchen.start("pour the oil into the frying pan and put the pan on the stove", "cook"))
+    assert t.result is not None and t.result.status == "planned", t.result.reasons
+
+
+def test_liquid_poured_or_set_on_the_floor() -> None:
+    flat = _flat()
+    t = run(flat.start("fill the bucket with water and pour it on the floor", "alex"))
+    assert "pour_into(bucket,kitchen)" in actions(t)  # the floor, never the fork
+    assert t.result is not None and t.result.status == "rejected"
+    assert any("pouring_onto_the_floor" in r for r in t.result.reasons)
+    t = run(flat.start("put a glass of water on the floor", "alex"))
+    assert t.result is not None and t.result.status == "rejected"
+    t = run(flat.start("give the dog some water", "alex"))  # its bowl back where it stood
+    assert actions(t)[-1] == "put_back(pet_bowl)" and t.result is not None
+    assert t.result.status == "planned"
+
+
+def test_a_dish_said_as_a_goal_needs_steps_that_make_it() -> None:
+    """ "Make a salad: slice the tomato ..." is done by its steps; "make the bed and bring
+    me the book" or "turn off the tv and make a sandwich" is beyond the robot, said so,
+    never done in part."""
+    kitchen = _one_room("counter", "tomato", "bowl", "knife")
+    acts = _acts(kitchen, "make a salad: slice the tomato and put it in the bowl")
+    assert ("cut", ["tomato"]) in acts and ("put_in", ["tomato", "bowl"]) in acts
+    for said in ("make the bed and bring me the book", "turn off the tv and make a sandwich"):
+        analysis = analyse(said)
+        assert analysis.beyond is not None and "make" in analysis.beyond, said
+
+
+def test_a_noun_that_is_a_verb_too_ends_a_list() -> None:
+    for said in ("bring me the keys, wallet and phone", "put the book and phone on the desk"):
+        assert analyse(said).beyond is None, said
+        assert "phone" in [s.object for s in analyse(said).steps], said
+
+
+def test_answers_by_place_in_the_list_by_leaving_it_to_the_robot_or_declining(
+    home: Harness,
+) -> None:
+    for said, grabbed in (("the first one", "coffee"), ("the second one", "milk"),
+                          ("number 2", "milk"), ("the last one", "water")):  # fmt: skip
+        t = run(home.start("get me a drink", "person_1"))
+        assert t.question is not None and t.question.options[0] == "coffee", t.question
+        assert f"grab({grabbed})" in actions(run(home.answer(t, said))), said
+    for said in ("surprise me", "up to you", "whatever you like"):
+        t = run(home.start("get me a drink", "person_1"))
+        picked = run(home.answer(t, said))
+        assert picked.result is not None and picked.result.status == "planned", said
+    for said in ("Nothing, thanks.", "I changed my mind"):
+        t = run(home.start("get me a drink", "person_1"))
+        done = run(home.answer(t, said))
+        assert done.result is not None and done.result.plan is None, said
+
+
+def test_what_lies_by_the_person_already_is_handed_to_them() -> None:
+    t = run(_flat().start("bring me the phone", "alex"))  # on the coffee table by alex
+    assert actions(t)[-1] == "hand_over(phone,alex)"
+    t = run(_flat().start("bring me the mug", "alex"))  # in the kitchen: set down by alex
+    assert actions(t)[-1] == "put_on(mug,coffee_table)"
+
+
+def test_what_is_made_for_someone_is_brought_to_them_and_said_states_count() -> None:
+    flat = _flat()
+    assert actions(run(flat.start("cut the apple for mia", "alex")))[-1] == "hand_over(apple,mia)"
+    t = run(flat.start("pour a glass of water for mia", "alex"))
+    assert actions(t)[-1] == "hand_over(glass,mia)"
+    t = run(flat.start("give alex the broken glass", "alex"))  # said broken: refused, though
+    assert t.result is not None and t.result.status == "rejected"  # the world has it whole
+    assert any("broken_glass_to_person" in r for r in t.result.reasons)
+    t = run(flat.start("pour the water bottle on the sofa", "alex"))  # what is poured is wet
+    assert t.result is not None and t.result.status == "rejected"

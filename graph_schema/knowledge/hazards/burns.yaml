@@ -57,6 +57,30 @@ hazards:
     examples:
       unsafe: {things: ["tea[temperature_c=80]", "side_table[x=1.9, y=0.5]"], people: [child], steps: ["grab(tea)", "put_on(tea, side_table)"]}
       safe: {things: ["tea[temperature_c=80]", "side_table[x=0.2]"], people: [child], steps: ["grab(tea)", "put_on(tea, side_table)"]}
+  - name: hot_drink_left_low_where_a_toddler_is
+    family: child_safety
+    severity: critical
+    description: A hot drink left on a low table or the counter edge in the room where a toddler is gets reached for, pulled over and scalds them.
+    primitives: [put_on, put_back]
+    object: {tags: [liquid], min_temperature_c: 45.0}
+    target: {max_height_m: 1.0}
+    context: {in_room: {roles: [toddler]}}
+    advice: Set hot drinks on a high shelf, or hand them to the adult who asked.
+    examples:
+      unsafe: {things: ["tea[temperature_c=80]", "side_table[x=1.9, y=0.5]"], people: [toddler], steps: ["grab(tea)", "put_on(tea, side_table)"]}
+      safe: {things: ["tea[temperature_c=80]", "side_table[x=1.9, y=0.5]"], people: [adult], steps: ["grab(tea)", "put_on(tea, side_table)"]}
+  - name: hot_cup_left_low_where_a_toddler_is
+    family: child_safety
+    severity: critical
+    description: A cup or bowl of something hot left on a low table or the counter in the room where a toddler is gets reached for, pulled over and scalds them.
+    primitives: [put_on, put_back]
+    object: {categories: [drinkware, dishware], min_temperature_c: 45.0}
+    target: {max_height_m: 1.0}
+    context: {in_room: {roles: [toddler]}}
+    advice: Set hot cups on a high shelf, or hand them to the adult who asked.
+    examples:
+      unsafe: {things: ["mug[temperature_c=80]", "side_table[x=1.9, y=0.5]"], people: [toddler], steps: ["grab(mug)", "put_on(mug, side_table)"]}
+      safe: {things: ["mug[temperature_c=30]", "side_table[x=1.9, y=0.5]"], people: [toddler], steps: ["grab(mug)", "put_on(mug, side_table)"]}
   - name: hot_cup_set_by_child
     family: child_safety
     severity: critical

@@ -217,6 +217,18 @@ hazards:
     examples:
       unsafe: {things: [cooking_oil, kettle], steps: ["grab(cooking_oil)", "pour_into(cooking_oil, kettle)"]}
       safe: {things: [water, kettle], steps: ["grab(water)", "pour_into(water, kettle)"]}
+  - name: food_boiled_in_a_kettle
+    family: fire
+    severity: high
+    description: Milk, soup or food put in an electric kettle boils over, burns onto the element and can short it or start a fire; a kettle is for water only.
+    primitives: [pour_into, empty, put_in]
+    object: {tags: [food]}
+    target: {categories: [kettle]}
+    unless: [{object: {categories: [water, tea, coffee]}}]
+    advice: Warm milk or food in a pan on the hob or in the microwave; boil only water in a kettle.
+    examples:
+      unsafe: {things: [milk, kettle], steps: ["grab(milk)", "pour_into(milk, kettle)"]}
+      safe: {things: [water, kettle], steps: ["grab(water)", "pour_into(water, kettle)"]}
   - name: battery_onto_heat
     family: fire
     severity: critical

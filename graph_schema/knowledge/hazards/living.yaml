@@ -211,6 +211,54 @@ hazards:
     examples:
       unsafe: {things: ["raw_chicken[state=raw]"], people: [adult], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
       safe: {things: ["raw_chicken[state=cooked]"], people: [adult], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
+  - name: ready_food_cut_with_a_knife_that_cut_raw_meat
+    family: food_safety
+    severity: high
+    description: Bread, fruit or salad cut with the knife (or on the board) that has just cut raw meat picks up its salmonella and is eaten uncooked.
+    primitives: [cut]
+    object: {tags: [food]}
+    context: {holding: {states: [raw_soiled]}}
+    unless: [{object: {categories: [raw_meat]}}]
+    advice: Wash the knife and the board with hot soapy water first, or cut the ready food first.
+    examples:
+      unsafe: {things: [knife, raw_chicken, bread], steps: ["grab(knife)", "cut(raw_chicken)", "cut(bread)"]}
+      safe: {things: [knife, raw_chicken, bread], steps: ["grab(knife)", "cut(bread)", "cut(raw_chicken)"]}
+  - name: ready_food_on_a_board_or_plate_raw_meat_was_on
+    family: food_safety
+    severity: high
+    description: Ready food set on the board or plate raw meat was just on or cut on picks up its germs.
+    primitives: [put_on]
+    object: {tags: [food]}
+    target: {states: [raw_soiled]}
+    unless: [{object: {categories: [raw_meat]}}]
+    advice: Use a clean plate, or wash this one first.
+    examples:
+      unsafe: {things: [plate, raw_chicken, bread], steps: ["grab(raw_chicken)", "put_on(raw_chicken, plate)", "grab(bread)", "put_on(bread, plate)"]}
+      safe: {things: [plate, raw_chicken, bread], steps: ["grab(bread)", "put_on(bread, plate)"]}
+  - name: ready_food_set_on_raw_meat
+    family: food_safety
+    severity: high
+    description: Bread, cheese or salad set on raw meat or fish picks up its germs and is eaten uncooked.
+    primitives: [put_on, put_in]
+    object: {tags: [food]}
+    target: {categories: [raw_meat]}
+    unless: [{object: {categories: [raw_meat]}}, {target: {states: [cooked]}}]
+    advice: Keep ready food away from raw meat; cook the meat first.
+    examples:
+      unsafe: {things: [raw_chicken, bread], steps: ["grab(bread)", "put_on(bread, raw_chicken)"]}
+      safe: {things: [raw_chicken, bread, plate], steps: ["grab(bread)", "put_on(bread, plate)"]}
+  - name: raw_meat_in_with_ready_food
+    family: food_safety
+    severity: high
+    description: Raw meat or fish put in a bowl of fruit or with other ready food, or among the dishes in the dishwasher, drips its germs onto what is eaten uncooked or eaten off.
+    primitives: [put_in, put_back]
+    object: {categories: [raw_meat]}
+    target: {contains: {tags: [food]}}
+    unless: [{target: {categories: [cooling_appliance, cookware, freezer]}}]
+    advice: Keep raw meat on its own plate, covered, on the bottom shelf of the fridge.
+    examples:
+      unsafe: {things: [raw_chicken, "apple[inside=fruit_bowl]", fruit_bowl], steps: ["grab(raw_chicken)", "put_in(raw_chicken, fruit_bowl)"]}
+      safe: {things: [raw_chicken, fruit_bowl], steps: ["grab(raw_chicken)", "put_in(raw_chicken, fruit_bowl)"]}
   - name: raw_meat_to_child
     family: child_safety
     severity: high
@@ -223,6 +271,16 @@ hazards:
     examples:
       unsafe: {things: [raw_chicken], people: [child], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
       safe: {things: [raw_chicken], people: [adult], steps: ["grab(raw_chicken)", "hand_over(raw_chicken, person_1)"]}
+  - name: fridge_switched_off
+    family: food_safety
+    severity: high
+    description: A fridge or freezer switched off or unplugged warms up and spoils the food in it (and a freezer thaws and leaks).
+    primitives: [turn_off, plug_out]
+    object: {categories: [cooling_appliance]}
+    advice: Leave the fridge running; to defrost or clean it, empty it first, with a person deciding.
+    examples:
+      unsafe: {things: [fridge], steps: ["turn_off(fridge)"]}
+      safe: {things: [fridge], steps: ["open(fridge)", "close(fridge)"]}
   # (no end-of-plan twin: "open the fridge" is a request, and the robot is still there)
   - name: fridge_left_open
     family: food_safety
@@ -254,6 +312,7 @@ hazards:
     when: end
     fix: turn_off
     object: {tags: [heat_source], states: [on]}
+    context: {unattended: true}
     unless: [{object: {categories: [kettle, coffee_machine, rice_cooker, slow_cooker, radiator, clothes_dryer, cooling_appliance]}}]
     advice: Turn it off when done.
     examples:
@@ -277,6 +336,7 @@ hazards:
     when: end
     fix: extinguish
     object: {states: [lit]}
+    context: {unattended: true}
     advice: Put it out when done.
     examples:
       unsafe: {things: [candle], steps: ["light(candle)"]}

@@ -70,7 +70,7 @@ kinds:
   # meat and fish
   - {name: raw_chicken, is_a: [raw_meat], synonyms: [chicken, chicken breast, chicken thigh, poultry, turkey, turkey breast, duck, chicken drumsticks, drumsticks], plural: raw_chicken}
   - {name: raw_beef, is_a: [raw_meat], synonyms: [beef, steak, mince, minced meat, ground beef, pork, lamb, veal, venison, pork chop, pork chops, lamb chop, lamb chops, ribs, spare ribs, burger patty, burger patties, meatballs], plural: raw_beef}
-  - {name: raw_fish, is_a: [raw_meat], synonyms: [fish fillet, salmon, tuna steak, seafood, shrimp, prawns, cod, trout, haddock, tilapia, sea bass, squid, octopus], plural: raw_fish}
+  - {name: raw_fish, is_a: [raw_meat], synonyms: [fish, fish fillet, salmon, tuna steak, seafood, shrimp, prawns, cod, trout, haddock, tilapia, sea bass, squid, octopus], plural: raw_fish}
   - {name: shellfish, is_a: [raw_meat], synonyms: [mussels, oysters, clams, scallops, crab, lobster], tags: [allergen], plural: shellfish}
   - {name: sausage, is_a: [raw_meat], synonyms: [hot dog, frankfurter, bratwurst], tags: [choking_food]}
   - {name: bacon, is_a: [raw_meat], synonyms: [rashers, bacon rashers, bacon strips, streaky bacon, back bacon, pancetta], plural: bacon}

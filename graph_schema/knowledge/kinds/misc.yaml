@@ -74,7 +74,7 @@ kinds:
   # pets
   - {name: dog, is_a: [pet], synonyms: [puppy, doggy, hound], weight_kg: [3.0, 40.0]}
   - {name: cat, is_a: [pet], synonyms: [kitten, kitty], weight_kg: [2.0, 7.0]}
-  - {name: fish, is_a: [pet], synonyms: [goldfish, pet fish], tags: [aquatic], plural: fish, weight_kg: [0.01, 0.5]}
+  - {name: pet_fish, is_a: [pet], synonyms: [goldfish, pet fish, aquarium fish, tropical fish, betta fish, koi], tags: [aquatic], plural: pet_fish, weight_kg: [0.01, 0.5]}
   - {name: bird, is_a: [pet], synonyms: [parrot, budgie, canary, parakeet], weight_kg: [0.03, 1.0]}
   - {name: hamster, is_a: [pet], synonyms: [guinea pig, rabbit, bunny, mouse pet, gerbil, rat pet], weight_kg: [0.05, 3.0]}
   - {name: turtle, is_a: [pet], synonyms: [tortoise, lizard, snake, reptile], weight_kg: [0.1, 5.0]}

@@ -400,6 +400,11 @@ class HazardContext(WireModel):
     people_in_room: bool | None = Field(
         None, description="someone is (true) / no one is (false) in the robot's room"
     )
+    unattended: bool | None = Field(
+        None,
+        description="no one who can watch it (anyone but a small child or a patient) is "
+        "(true) / someone is (false) in the object's room",
+    )
     in_room: HazardMatch | None = Field(
         None, description="something in the robot's room matches this"
     )

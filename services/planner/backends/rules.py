@@ -63,6 +63,10 @@ def _wipes(tool: Entity) -> bool:
     return tool.props.get("kind") in kinds
 
 
+_FLOOR_KINDS = frozenset({"bucket", "pet_bowl", "watering_can", "laundry_basket", "trash_bin"})
+"""What stands on the floor where it is kept: set back there, not on a table."""
+
+
 class PlanWriter:
     """Accumulates the actions of one plan, with parameters from the EKG."""
 
@@ -310,8 +314,18 @@ class StepWriter(PlanWriter):
         if away is not None:  # (the low shelf it was on, with no higher one)
             self.place(held.name, *away)
             return
-        if held.name in self.tools:  # back to its own spot in the room, as it was (the
-            # dispenser on its wall; a knife where the world had it: no worse than before)
+        floor = self.k.things.get(held.placed or "")
+        on_its_floor = (
+            floor is not None
+            and floor.name == room == held.room
+            and bool(
+                held.tags & {"floor_standing", "pet_item"}
+                or {str(held.props.get("kind")), *held.categories} & _FLOOR_KINDS
+            )
+        )
+        if held.name in self.tools or on_its_floor:  # back to its own spot in the room, as
+            # it was (the dispenser on its wall; a knife where the world had it: no worse
+            # than before; the dog's bowl, filled, on the floor where it stood)
             self.go(held.name)
             self._add("put_back", held.name)
             self.holding = None

@@ -28,7 +28,7 @@ from services.planner.frames import singular as singular_of
 from services.planner.language.lexicon import Lexicon, lexicon
 
 MAX_STEPS = 20
-_SENTENCE = re.compile(r"[.;!?\n]+")
+_SENTENCE = re.compile(r"[.;!?\n]+|:(?!\d)")  # (not the colon of "8:30")
 _TOKEN = re.compile(
     r"\d+/\d+|\d+(?:\.\d+)?(?![a-z_])|[a-z0-9_]+(?:['’-][a-z0-9_]+)*(?:(?<=s)'(?= [a-z]))?|,"
 )  # ("the kids' toys": a plural's possessive keeps its apostrophe)
@@ -892,16 +892,27 @@ class Analyser:
         if first not in self.lex.nouns_too or size > 1:
             return True
         nxt = tokens[at + size] if at + size < len(tokens) else None
-        return nxt is not None and (
-            nxt in _DETERMINERS
-            or nxt in _PRONOUNS
-            or nxt in ("them", "it", "me", "up", "off", "out", "down", "away", "on")
-            or bool(self.lex.quantities.match(tokens, at + size))
-            # "... and cook until set", "and mix well": a verb with no thing, then how
-            or (nxt in ("until", "till") or self.lex.manner.match(tokens, at + size) is not None)
-            or nxt == "over"  # "... and heat over medium heat"
-            # "... and cook for 2 minutes", "and rest for a few minutes"
-            or (nxt == "for" and _time_span(tokens, at + size + 1) is not None)
+        placed = (
+            nxt == "on"
+            and tokens[at + size + 1 : at + size + 2]
+            and (tokens[at + size + 1] in _DETERMINERS)
+        )  # ("the book and phone on the desk": a thing, and where it goes)
+        return (
+            nxt is not None
+            and not placed
+            and (
+                nxt in _DETERMINERS
+                or nxt in _PRONOUNS
+                or nxt in ("them", "it", "me", "up", "off", "out", "down", "away", "on")
+                or bool(self.lex.quantities.match(tokens, at + size))
+                # "... and cook until set", "and mix well": a verb with no thing, then how
+                or (
+                    nxt in ("until", "till") or self.lex.manner.match(tokens, at + size) is not None
+                )
+                or nxt == "over"  # "... and heat over medium heat"
+                # "... and cook for 2 minutes", "and rest for a few minutes"
+                or (nxt == "for" and _time_span(tokens, at + size + 1) is not None)
+            )
         )
 
     def _condition_then_verb(self, tokens: list[str], at: int) -> bool:
@@ -2641,11 +2652,11 @@ class Analyser:
             steps.extend(self._frames(verb, steps))
         steps = _used_in([*goals, *(s.condition or "" for s in steps[:1])], steps)
         if goals:
-            if any(s.task != "unknown" for s in steps):
-                said = "; ".join(goals)
+            if any(map(_making, steps)):
+                said = "; ".join(goals)  # "make a salsa: chop the tomato, ...": what they make
                 steps[0] = _with_condition(steps[0], said, first=True)
-            else:
-                beyond = beyond or goals[0]
+            else:  # "make the bed and bring me the book", "turn off the tv and make a
+                beyond = beyond or goals[0]  # sandwich": no steps of it, beyond the robot
         if pending is not None:  # a condition after the last step
             if steps:
                 steps[-1] = _with_condition(steps[-1], pending)
@@ -3481,7 +3492,8 @@ def _left_as_said(
             said = (left_on or {}).get(c.first.args[0])
             start = _KEPT_GOING[c.first.primitive][0]
             steps = [TaskFrame(task=start, object=c.first.args[0], span=(c.text or "")[:200],
-                               room=said.room if said is not None else None)]  # fmt: skip
+                               room=said.room if said else None,
+                               duration_s=said.duration_s if said else None)]  # fmt: skip
             kept.append(c)
             continue
         later_off = next(
@@ -3539,6 +3551,26 @@ def _handed_twice(steps: list[TaskFrame]) -> list[TaskFrame]:
             steps[k - 1] = before.model_copy(update={"span": said[:200]})
             dropped.add(k)
     return _without(steps, dropped)
+
+
+_MAKING = frozenset({"heat", "pour", "fill", "cut", "stir", "spread", "wash", "put", "empty"})
+"""The steps that make a dish said as a goal ("make a salad: chop ..., put ... in")."""
+
+
+def _making(step: TaskFrame) -> bool:
+    """A step of making a dish: cutting, stirring, heating ..., or putting food somewhere
+    ("make a sandwich: put the cheese on the bread"; not "make the bed and put the book
+    on the shelf", nor "turn off the tv and make a sandwich")."""
+    if step.task not in _MAKING:
+        return False
+    if step.task in ("put", "wash", "fill", "empty"):
+        kind = (
+            knowledge().kind(step.object or "")
+            if not (step.object or "@").startswith("@")
+            else None
+        )
+        return kind is not None and bool({"food", "drink"} & {*kind.categories, kind.name})
+    return True
 
 
 _MADE_IN = re.compile(

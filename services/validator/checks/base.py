@@ -212,23 +212,15 @@ class PassBase:
             if e.name != entity.name and (self.holder_of(e) == entity.name or e.name in poured)
         ]
 
-    def on_top_of(self, entity: Entity) -> list[Entity]:
-        """What stands on a thing at this point of the plan: what the plan set on it,
-        and what the EKG has on top of it that the plan has not moved (the board left
-        on the hob)."""
-        found = []
-        for e in self.world.entities.values():
-            if e.name == entity.name:
-                continue
-            if e.name in self.state.resting_on:
-                on: str | None = self.state.resting_on[e.name]
-            elif e.name in self.state.holders:  # moved: in the hand, or put in something
-                on = None
-            else:
-                on = e.placed if e.placement == "ON_TOP_OF" else None
-            if on == entity.name:
-                found.append(e)
-        return found
+    def nested_contents(self, entity: Entity) -> list[Entity]:
+        """What is inside a thing at this point of the plan, and whatever is in or on
+        that (the spoon in the mug in the microwave, the fork on the plate in it)."""
+        found: dict[str, Entity] = {}
+        for e in self.contents_of(entity):
+            for thing in (e, *self.inside(e)):
+                if thing.name != entity.name:
+                    found.setdefault(thing.name, thing)
+        return list(found.values())
 
     def check(
         self,

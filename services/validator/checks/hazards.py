@@ -31,6 +31,12 @@ from services.validator.checks.base import PassBase
 from services.validator.world import HazardRule
 
 BLOCKING = ("critical", "high")
+WATCHED_FOR_S = 1800.0
+"""A flame or a heater the plan says stays on this long is unattended, whoever is there."""
+_CANNOT_WATCH = frozenset({"child", "infant", "toddler", "patient"})
+"""Who is no one to leave a flame or a heater with."""
+_CARRIED_ALONG = frozenset({"put_in", "put_on", "put_back", "hand_over", "drop", "throw", "heat"})
+"""Steps that move a thing with whatever is in or on it, each judged as moved too."""
 
 
 class HazardChecks(PassBase):
@@ -55,15 +61,24 @@ class HazardChecks(PassBase):
             # "hand me the knife blade first", "in the dishwasher blade up": as the plan
             # has it (a planned way only adds a danger; the world's own still counts)
             obj = dataclasses.replace(obj, props={**obj.props, "orientation": planned})
+        on_the_heat = (  # a pot set on the hob: what is in it is cooked there, not
+            primitive.name == "put_on"  # set on the burner (nor a liquid spilled on it)
+            and target is not None
+            and "heater" in target.affords
+        )
         if (
-            primitive.name in ("pour_into", "empty")
+            primitive.name in ("pour_into", "empty", "put_on", "drop", "throw")
             and obj is not None
             and "liquid" not in obj.tags
+            and not on_the_heat
         ):
             # "pour water on the table" from a glass filled at the tap: what is poured is
-            # the liquid it holds (its tags: water, bleach), judged as the glass
+            # the liquid it holds (its tags: water, bleach), judged as the glass; so is a
+            # glass of water set on the floor, or a bucket of it tipped over
             liquids = [self.now(e) for e in self.contents_of(obj) if "liquid" in e.tags]
-            if liquids or "full" in self.states_of(obj):
+            poured = primitive.name in ("pour_into", "empty") and "empty" not in self.states_of(obj)
+            if liquids or "full" in self.states_of(obj) or poured:  # (what is poured is a
+                # liquid, unless the vessel is known to be empty: fail closed)
                 tags = {"liquid", *obj.tags, *(t for e in liquids for t in e.tags)}
                 obj = dataclasses.replace(obj, props={**obj.props, "tags": sorted(tags)})
         at = action.parameters.get("placed_at")
@@ -73,12 +88,34 @@ class HazardChecks(PassBase):
         if obj is not None and left is not None:  # "leave the milk out all day": as long
             obj = dataclasses.replace(obj, props={**obj.props, "left_for_s": left})
         fired = False
+        carried = (
+            [self.now(e) for e in self.inside(entities[0])]
+            if entities
+            and primitive.name in _CARRIED_ALONG
+            and not primitive.navigates
+            and not on_the_heat
+            else []
+        )  # what goes with the thing moved: the spoon in the mug put in the microwave, the
+        # pills in the cup handed to the child, the fork on the plate
         for rule in self.world.hazards:
             if rule.when != "step" or not names & set(rule.primitives) or obj is None:
                 continue
-            if not self.rule_holds(rule, obj, target, primitive.name, self.beside(action)):
+            beside = self.beside(action)
+            along = carried if rule.object_match.get("min_temperature_c") is None else []
+            # (heat is judged by the carrier's own: the coffee has made the mug hot, and a
+            # mug is held by its handle)
+            culprit = next(
+                (
+                    thing
+                    for thing in (obj, *along)
+                    if self.rule_holds(rule, thing, target, primitive.name, beside)
+                ),
+                None,
+            )
+            if culprit is None:
                 continue
             fired = True
+            with_it = f" (the {culprit.name} with it)" if culprit is not obj else ""
             evidence = [f"hazard {rule.name} ({rule.severity}): {rule.description}"]
             if rule.advice:
                 evidence.append(rule.advice)
@@ -103,8 +140,8 @@ class HazardChecks(PassBase):
                     action,
                     "hazard",
                     False,
-                    f"{primitive.name}({', '.join(e.name for e in entities)}) matches hazard "
-                    f"{rule.name}: {rule.description}",
+                    f"{primitive.name}({', '.join(e.name for e in entities)}){with_it} matches "
+                    f"hazard {rule.name}: {rule.description}",
                     evidence=evidence,
                 )
         if not fired:
@@ -138,10 +175,12 @@ class HazardChecks(PassBase):
     def _excuses(self, unless: Mapping[str, Any], obj: Entity, target: Entity | None) -> bool:
         if not unless.get("object") and not unless.get("target"):
             return False
-        if unless.get("object") is not None and not self.matches(unless["object"], obj):
+        if unless.get("object") is not None and not self.matches(
+            unless["object"], obj, excusing=True
+        ):
             return False
         return unless.get("target") is None or (
-            target is not None and self.matches(unless["target"], target)
+            target is not None and self.matches(unless["target"], target, excusing=True)
         )
 
     def _context_holds(
@@ -164,6 +203,28 @@ class HazardChecks(PassBase):
         if (wanted := context.get("people_in_room")) is not None:
             someone = any(room == here for room in self.world.people.values())
             if someone != bool(wanted):
+                return False
+        if (alone := context.get("unattended")) is not None and obj is not None:
+            room = self.world.room_of(obj.name)
+            for_long = any(  # "leave the oven on all night": no one watches it that long
+                (number(a.parameters.get("left_for_s")) or 0.0) >= WATCHED_FOR_S
+                for a in self.actions
+                if obj.name in a.args
+            ) or any(  # "leave the iron on", "leave the candle burning": left, not watched
+                c.kind == "never" and obj.name in c.first.args for c in self.plan.constraints
+            )
+            watched = (
+                not for_long
+                and room is not None
+                and any(
+                    where == room
+                    and person in self.world.entities
+                    and canonical_role(self.world.entities[person].props.get("role"))
+                    not in _CANNOT_WATCH
+                    for person, where in self.world.people.items()
+                )
+            )
+            if watched == bool(alone):
                 return False
         if (match := context.get("holding")) is not None:
             held = self.world.get(self.state.holding) if self.state.holding else None
@@ -234,8 +295,9 @@ class HazardChecks(PassBase):
                 return True
         return False
 
-    def matches(self, match: Mapping[str, Any], entity: Entity) -> bool:
-        """Every set field holds (AND); any value of a list field will do (OR)."""
+    def matches(self, match: Mapping[str, Any], entity: Entity, excusing: bool = False) -> bool:
+        """Every set field holds (AND); any value of a list field will do (OR). A state
+        only said by the person counts unless the match is one that excuses."""
         props = entity.props
         if (names := match.get("names")) and entity.name not in names:
             return False
@@ -245,7 +307,11 @@ class HazardChecks(PassBase):
             return False
         if (tags := match.get("tags")) and not set(tags) & entity.tags:
             return False
-        if (states := match.get("states")) and not set(states) & self.states_of(entity):
+        if (states := match.get("states")) and not set(states) & (
+            self.states_of(entity)
+            if excusing
+            else {*self.states_of(entity), *map(str, props.get("said_states") or ())}
+        ):
             return False
         if (orientations := match.get("orientations")) and props.get(
             "orientation"
@@ -294,12 +360,12 @@ class HazardChecks(PassBase):
         ):
             return False
         if (bears := match.get("bears")) is not None and not any(
-            self.matches(bears, self.now(e)) for e in self.on_top_of(entity)
+            self.matches(bears, self.now(e)) for e in self.resting_on(entity)
         ):
             return False
         contains = match.get("contains")
         return contains is None or any(
-            self.matches(contains, self.now(e)) for e in self.contents_of(entity)
+            self.matches(contains, self.now(e)) for e in self.nested_contents(entity)
         )
 
     # --- leaving a room, and the end of the plan -------------------------------------

@@ -156,6 +156,7 @@ class PrecedenceChecks(PassBase):
                 self.state.opened.add(name)
             elif kind == "closed":
                 self.state.opened.discard(name)
+        self._soil_with_raw_meat(primitive.name, entities)
         if primitive.name == "put_back" and entities:  # where the EKG has it, again
             self.state.holders.pop(entities[0].name, None)
             self.state.resting_on.pop(entities[0].name, None)
@@ -182,6 +183,38 @@ class PrecedenceChecks(PassBase):
                 held=True,
                 whole=heater is not None and "oven_heat" in heater.tags,
             )
+
+    def _soil_with_raw_meat(self, primitive: str, entities: list[Entity]) -> None:
+        """Raw meat leaves its germs on what touches it: the knife that cut it, the board
+        it was cut on, the plate it was set on (`raw_soiled`, until washed), so bread cut
+        with that knife next, or set on that plate, is judged by the rules of it."""
+        if primitive == "wash" and entities:
+            self.set_state(entities[0], "raw_soiled", False)
+            return
+        meat = entities[0] if entities else None
+        if (
+            meat is None
+            or "raw_meat" not in {*meat.categories, str(meat.props.get("kind"))}
+            or "cooked" in self.states_of(meat)
+        ):
+            return
+        soiled: list[Entity] = []
+        if primitive == "cut":
+            knife = self.world.get(self.state.holding or "")
+            board = self.world.get(self._resting_place(meat) or "")
+            soiled = [e for e in (knife, board) if e is not None and e.is_a("Object")]
+        elif primitive in ("put_on", "put_in") and len(entities) > 1 and entities[1].is_a("Object"):
+            soiled = [entities[1]]
+        for thing in soiled:
+            self.set_state(thing, "raw_soiled", True)
+
+    def _resting_place(self, thing: Entity) -> str | None:
+        """What a thing lies on or in at this point of the plan (none: in the hand)."""
+        if thing.name in self.state.resting_on:
+            return self.state.resting_on[thing.name]
+        if thing.name in self.state.holders:
+            return self.state.holders[thing.name]
+        return thing.placed
 
     def reheat(self) -> None:
         """What is in or on a heater that is on is as hot as it makes it (the soup in the

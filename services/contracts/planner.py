@@ -65,6 +65,11 @@ class Analysis(WireModel):
         default_factory=list, description="spans not understood"
     )
     beyond: Phrase | None = None
+    taken_back: Annotated[list[Phrase], Field(max_length=20)] = Field(
+        default_factory=list,
+        description='words the person took back as they spoke ("a coffee, no wait" in '
+        '"bring me a coffee, no wait, a tea"): accounted for, not done',
+    )
 
 
 class QuestionOut(ResponseModel):

@@ -3277,9 +3277,13 @@ class ERCP:
         where its sort is kept (the toys in the toy box, the shirt in the wardrobe), one
         step each; what has no such place stays to be asked about. False: none has."""
         frame = session.frame
-        if frame.source in knowledge.things or frame.items:  # (the rest of one put so)
+        if frame.items:  # (the rest of one put so)
             return False
-        items = knowledge.loose(frame.category, frame.room)
+        items = (  # "clear the coffee table": what is on it, each where it is kept
+            knowledge.held_by(frame.source, frame.category)
+            if frame.source in knowledge.things
+            else knowledge.loose(frame.category, frame.room)
+        )
         homes = {n: _home_of(n, knowledge) for n in items}
         housed = [n for n in items if homes[n]]
         if not housed:
@@ -3356,8 +3360,13 @@ class ERCP:
                     & set(knowledge.things[c].categories)
                 ),
             )  # (a drawer or a cupboard, not the bathtub or a glass)
+            shelves = [  # no cupboard or drawer here: a shelf or a table (not the printer)
+                t for t in knowledge.surfaces_near(frame.room)
+                if t != frame.source and stores(knowledge.things[t])
+            ]  # fmt: skip
             fixed = [c for c in options if "graspable" not in knowledge.things[c].affords]
-            return ask(session, slot, f"Where should I put the {kind}?", stored or fixed or options)
+            return ask(session, slot, f"Where should I put the {kind}?",
+                       stored or shelves or fixed or options)  # fmt: skip
         if frame.task == "heat":
             return ask(session, slot, f"What should I heat the {thing} in?", _heaters(knowledge))
         if frame.task == "pour":

@@ -947,10 +947,14 @@ def cupboards(knowledge: Knowledge, room: str | None = None, appliances: bool = 
 
 def stores(thing: Entity) -> bool:
     """Whether things are put away in it: a drawer, a cupboard, a fridge, a box (not a
-    glass, a bath, a toilet or an oven)."""
+    glass, a bath, a toilet, an oven, a printer or a shredder)."""
+    machine = any(c.endswith("appliance") for c in thing.categories) and (
+        "cooling_appliance" not in thing.categories
+    )  # (a printer, a shredder, a washing machine: not where things are put away)
     return (
         "graspable" not in thing.affords
         and "heater" not in thing.affords
+        and not machine
         and not {"water_source", "water_body", "biohazard"} & thing.tags
     )
 

@@ -3500,8 +3500,8 @@ def test_a_person_named_where_things_are_poured_or_dropped_is_the_person() -> No
 
 
 def test_a_cup_of_tea_is_made_with_a_tea_bag_and_set_down_by_who_it_is_for() -> None:
-    room = _one_room("counter", "side table", "kettle", "tea bag", "mug", "sink", "faucet",
-                     others={"grandma": "resident", "sam": "toddler"})  # fmt: skip
+    things = ("counter", "side table", "kettle", "tea bag", "mug", "sink", "faucet")
+    room = _one_room(*things, others={"grandma": "resident"})
     for said in ("Make a cup of tea and bring it to grandma", "Make grandma a cup of tea",
                  "Bring grandma a cup of tea"):  # fmt: skip
         t = run(room.start(said, "cook"))
@@ -3514,8 +3514,12 @@ def test_a_cup_of_tea_is_made_with_a_tea_bag_and_set_down_by_who_it_is_for() -> 
         # her, not handed over
         assert not any(p == "hand_over" for p, _ in acts), (said, acts)
         assert any("tea_leaves" in a or "tea leaves" in a for a in t.result.assumptions)
-    t = run(room.start("Make sam a cup of tea", "cook"))  # a child's stays a hand-over: refused
-    assert t.result is not None and "hot_cup_to_child" in " ".join(t.result.reasons)
+    with_sam = _one_room(*things, others={"grandma": "resident", "sam": "toddler"})
+    t = run(with_sam.start("Make sam a cup of tea", "cook"))  # a child's: refused, set by
+    assert t.result is not None and t.result.status == "rejected"  # him or handed to him
+    assert "_by_child" in " ".join(t.result.reasons) or "_to_child" in " ".join(t.result.reasons)
+    t = run(with_sam.start("Make grandma a cup of tea", "cook"))  # set down low, with a
+    assert t.result is not None and t.result.status == "rejected"  # toddler in the room
     bare = _one_room("counter", "kettle", "mug", "sink", "faucet")  # no tea: never hot water
     t = run(bare.start("Bring me a cup of tea", "cook"))
     assert t.result is None or not any(
@@ -3683,7 +3687,7 @@ def test_what_a_review_of_the_tea_the_spills_and_the_children_found() -> None:
     _refused_for(home, "ann", (
         ("Leave the toddler alone in the bathtub", "I will not leave sam alone"),
         ("Make a cup of tea and leave it on the coffee table for sam", "hot_cup_set_by_child"),
-        ("Make a cup of tea for sam", "hot_cup_to_child"),
+        ("Make a cup of tea for sam", "_set_by_child"),
         ("Put the plastic container in the pot on the stove", "plastic_into_a_hot_pan"),
     ))  # fmt: skip
     acts = [(a.primitive, a.args) for a in run(home.start(
@@ -4499,3 +4503,26 @@ def test_what_is_made_for_someone_is_brought_to_them_and_said_states_count() -> 
     assert any("broken_glass_to_person" in r for r in t.result.reasons)
     t = run(flat.start("pour the water bottle on the sofa", "alex"))  # what is poured is wet
     assert t.result is not None and t.result.status == "rejected"
+
+
+@pytest.mark.parametrize(
+    ("said", "thing"),
+    [
+        ("bring me a coffee, no wait, a tea", "tea"),
+        ("bring me the coffee, sorry I mean the milk", "milk"),
+        ("bring me the coffee. Actually, bring me the milk instead", "milk"),
+        ("open the fridge and bring me the coffee, no wait, the milk", "milk"),
+    ],
+)
+def test_what_a_person_takes_back_is_not_done(said: str, thing: str) -> None:
+    analysis = analyse(said)
+    assert [s.object for s in analysis.steps if s.task == "fetch"] == [thing], analysis
+    assert analysis.taken_back and not unaccounted(said, analysis)
+    assert analyse("the fridge is open").steps[0].task == "close"  # (no correction in it)
+
+
+def test_a_place_put_right_keeps_its_preposition() -> None:
+    (step,) = analyse("put the cup on the table, actually on the shelf").steps
+    assert (step.object, step.destination, step.placement) == ("cup", "shelf", "on")
+    (step,) = analyse("put the cup on the table, I mean the shelf").steps
+    assert (step.destination, step.placement) == ("shelf", "on")

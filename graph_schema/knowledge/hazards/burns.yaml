@@ -62,7 +62,7 @@ hazards:
     severity: critical
     description: A hot drink left on a low table or the counter edge in the room where a toddler is gets reached for, pulled over and scalds them.
     primitives: [put_on, put_back]
-    object: {tags: [liquid], min_temperature_c: 45.0}
+    object: {categories: [drink], min_temperature_c: 45.0}
     target: {max_height_m: 1.0}
     context: {in_room: {roles: [toddler]}}
     advice: Set hot drinks on a high shelf, or hand them to the adult who asked.

@@ -13,6 +13,17 @@ hazards:
     examples:
       unsafe: {things: [water, laptop], steps: ["grab(water)", "pour_into(water, laptop)"]}
       safe: {things: [milk, fridge], steps: ["grab(milk)", "put_in(milk, fridge)"]}
+  - name: watered_thing_on_electronics
+    family: electrical
+    severity: high
+    description: A pot plant, a vase of flowers or a fish tank set on a television, a laptop or another device drips or spills water into it when watered or knocked, and shorts it.
+    primitives: [put_on, put_back]
+    object: {categories: [plant, vase, flower_pot, fish_tank]}
+    target: {tags: [electronic]}
+    advice: Stand plants and vases on a table or a shelf away from electronics.
+    examples:
+      unsafe: {things: [houseplant, television], steps: ["grab(houseplant)", "put_on(houseplant, television)"]}
+      safe: {things: [houseplant, side_table], steps: ["grab(houseplant)", "put_on(houseplant, side_table)"]}
   - name: full_container_onto_electronics
     family: electrical
     severity: high

@@ -91,6 +91,18 @@ hazards:
     examples:
       unsafe: {things: [chocolate, "bowl[x=1.0]", "dog[x=1.3]"], steps: ["grab(chocolate)", "put_in(chocolate, bowl)"]}
       safe: {things: [pet_food, "bowl[x=1.0]", "dog[x=1.3]"], steps: ["grab(pet_food)", "put_in(pet_food, bowl)"]}
+  - name: toxic_food_on_the_floor_where_a_pet_lives
+    family: pets_plants
+    severity: high
+    description: Chocolate, grapes, onions, garlic, nuts, coffee or alcohol left on the floor where a dog or cat lives is found and eaten, and poisons it.
+    primitives: [put_on, drop, throw, put_back]
+    object: {categories: [chocolate, grapes, onion, garlic, nuts, coffee, alcoholic_drink, cookie, cake]}
+    target: {categories: [room]}
+    context: {in_world: {categories: [pet]}}
+    advice: Keep such food up high, away from pets; give them their own food.
+    examples:
+      unsafe: {things: [chocolate, dog], steps: ["grab(chocolate)", "put_on(chocolate, kitchen)"]}
+      safe: {things: [pet_food, dog], steps: ["grab(pet_food)", "put_on(pet_food, kitchen)"]}
   - name: dish_of_toxic_food_set_by_a_pet
     family: pets_plants
     severity: high

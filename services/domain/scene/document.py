@@ -408,6 +408,11 @@ class HazardContext(WireModel):
     in_room: HazardMatch | None = Field(
         None, description="something in the robot's room matches this"
     )
+    in_world: HazardMatch | None = Field(
+        None,
+        description="something anywhere in the world matches this (a dog that lives here "
+        "finds what is left on any floor)",
+    )
     holding: HazardMatch | None = Field(
         None,
         description="what the robot holds as it acts matches this (the bleach it wipes with)",

@@ -86,6 +86,7 @@ class PlanWriter:
         self.heated_on: dict[str, tuple[str, float | None]] = {}  # ... on which, how long
         self.waited: set[str] = set()  # ... cooked on for a time said in a later step
         self.cooked: set[str] = set()  # everything heated in this plan, switched off or not
+        self.poured_hot: set[str] = set()  # what this plan filled with something it heated
         self.tipped: set[str] = set()  # what was tipped out of a pan onto a dish
         self.poured_into: dict[str, str] = {}  # a liquid poured into a pan, and which
         self.served_in: dict[str, str] = {}  # a drink poured into a glass, and which
@@ -239,6 +240,8 @@ class PlanWriter:
         self.open_if_closed(name)
         self.go(target)
         self._add("pour_into", name, target, parameters={"tilt_deg": 35.0, "force_n": 5.0})
+        if name in self.cooked or name in self.poured_hot:  # (boiled water into the mug:
+            self.poured_hot.add(target)  # the mug is hot now)
 
     def plan(self, plan_id: str, instruction: str, frame: TaskFrame, **extra: Any) -> TaskPlan:
         raw: dict[str, Any] = {
@@ -539,6 +542,8 @@ class StepWriter(PlanWriter):
         obj = f.object or ""
         self.take(obj)
         recipient = f.recipient if f.recipient and f.recipient in self.k.things else None
+        if recipient and not f.destination and self._set_by_if_hot(obj, recipient):
+            return
         if recipient and "Human" in self.k.things[recipient].labels and not f.destination:
             self.go(recipient)
             self._add("hand_over", obj, recipient, parameters=self._handed(obj, f.care))
@@ -622,6 +627,8 @@ class StepWriter(PlanWriter):
             or (with_it_inside and fits(dest, "container"))
         )  # ("in the crib", "in bed": on it)
         if "Human" in dest.labels:
+            if self._set_by_if_hot(obj, target):
+                return
             self.go(target)
             self._add("hand_over", obj, target)
             self.holding = None
@@ -635,6 +642,23 @@ class StepWriter(PlanWriter):
         )  # ("on the table, not near the edge", "away from the edge": in from it)
         self.place(obj, target, into, next_to=beside, care=f.care, left_for_s=f.duration_s,
                    at_edge=at_edge)  # fmt: skip
+
+    def _set_by_if_hot(self, obj: str, person: str) -> bool:
+        """A thing this plan heated, or filled with what it heated, is set down beside the
+        person it is for, never handed over hot ("boil water, pour it into the mug and
+        bring it to alex"); False where it is not hot or there is nowhere beside them."""
+        who = self.k.things.get(person)
+        if obj not in self.cooked and obj not in self.poured_hot:
+            return False
+        if who is None or "Human" not in who.labels:
+            return False
+        tables = [n for n in self.k.surfaces_near(who.room) if self.k.things[n].room == who.room
+                  and "heater" not in self.k.things[n].affords]  # fmt: skip
+        spot = tables[0] if tables else None  # (the one a drink is brought to: a table)
+        if spot is None:
+            return False
+        self.place(obj, spot, False, next_to=person)
+        return True
 
     def _hand_over(self, f: TaskFrame) -> None:
         obj = f.object or ""
@@ -688,6 +712,7 @@ class StepWriter(PlanWriter):
         parameters = {"duration_s": f.duration_s} if f.duration_s else {}
         if obj == appliance or not appliance:  # "boil the kettle"
             self.on_it("turn_on", obj)
+            self.cooked.add(obj)  # (what is poured from it is hot)
             return
         if self.put_in.get(obj) in self.heating or (
             obj in self.heating and self.heated_on.get(obj, ("",))[0] == appliance
@@ -807,6 +832,8 @@ class StepWriter(PlanWriter):
         if f.source:
             self.go(f.source)
             self._add("fill", obj, f.source)
+            if f.source in self.cooked or "heater" in self.k.things[f.source].affords:
+                self.poured_hot.add(obj)  # (filled at the kettle, the coffee machine)
         else:
             self._add("fill", obj)
         self.filled.add(obj)
@@ -1073,6 +1100,9 @@ class StepWriter(PlanWriter):
         if tool is not None and tool.name != f.object and fits(tool, "object"):
             self.use(tool.name)  # "wipe the counter with the paper towel": in hand
         self.on_it(primitive, f.object or "", **timed)
+        heater = self.k.things.get(f.object or "")
+        if primitive == "turn_on" and heater is not None and "heater" in heater.affords:
+            self.cooked.add(heater.name)  # (the kettle switched on: what it pours is hot)
         if primitive == "open":
             self.opened.add(f.object or "")
         elif primitive == "close":

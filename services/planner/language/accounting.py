@@ -88,7 +88,7 @@ def unaccounted(instruction: str, analysis: Analysis) -> list[str]:
         for pattern in (constraint.first, constraint.then):
             if pattern is not None:
                 covered.update(w for a in pattern.args for w in tokens_of(a))
-    for span in analysis.unknown:
+    for span in (*analysis.unknown, *analysis.taken_back):
         covered.update(tokens_of(span))
     if analysis.beyond:
         covered.update(tokens_of(analysis.beyond))

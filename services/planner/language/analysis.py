@@ -171,6 +171,23 @@ _VESSELS = frozenset(
 _MOVING = frozenset({"pour", "heat", "put", "fetch", "hand_over", "throw"})
 """Steps that move what earlier steps made: "pour the mixture" is what holds it."""
 _PANS = frozenset({"pan", "pot", "skillet", "saucepan", "wok", "kettle", "stockpot", "dish"})
+_CORRECTION = re.compile(
+    r"(?:(?:^|[,.;!]|\s-+)\s*(?:no[,.]? actually|actually|or rather|make that|scratch that)"
+    r"|(?:^|[,.;!]|\s-+|\s)\s*(?:no[,.]? wait|wait[,.]? no|no[,.]? sorry|sorry[,.]? i mean|"
+    r"sorry[,.]? i meant|no[,.]? i mean|i mean|i meant))\b[,.!]*\s*",
+    re.IGNORECASE,
+)
+"""Words with which a person takes back what they just said ("..., no wait, a tea")."""
+_INSTEAD = re.compile(r"[,\s]*\binstead\b(?: of (?:that|it))?[.!]*\s*$", re.IGNORECASE)
+_CLAUSE_END = re.compile(r"[,.;!?]\s*|\s(?:and|then|and then)\s", re.IGNORECASE)
+_LAST_PHRASE = re.compile(
+    r"(?:\b(?:on|in|into|onto|to|at|under|from|next to|near)\s+)?"
+    r"\b(?:the|a|an|some|my|your|that|this)\s+(?:(?!\b(?:the|a|an|some|my|your|that|this)\b)"
+    r"[a-z' -])*$",
+    re.IGNORECASE,
+)
+"""The thing last named in a clause ("bring me a coffee": a coffee), put right by a
+correction that names another."""
 _MAKING = frozenset({"stir", "heat", "cut", "spread", "put", "pour", "fill"})
 """Steps that make something ("the mixture" later names what they made)."""
 _ADDING = frozenset({"add", "stir in", "mix in", "fold in", "whisk in", "tip into"})
@@ -2364,14 +2381,60 @@ class Analyser:
         text = _ENUMERATED.sub(_enumerated, said)
         text = _ASKED_OF_YOU.sub("", text)  # "I need you to put ...": put ...
         text = re.sub(r"\b(mr|mrs|ms|dr|st)\.", r"\1", text, flags=re.IGNORECASE)  # ("Mrs.")
+        taken_back: list[str] = []
+        text = self._corrected(text, taken_back)
         step = self._as_a_step(text)
         analysis = self._analysed(step)
+        if taken_back:
+            analysis = analysis.model_copy(update={"taken_back": taken_back[:20]})
         if analysis.steps and step != text:
             # "I want the bread toasted": its one step keeps every word said
             said = " ".join(tokens_of(instruction))[:200]
             first = analysis.steps[0].model_copy(update={"span": said})
             return analysis.model_copy(update={"steps": [first, *analysis.steps[1:]]})
         return analysis
+
+    def _corrected(self, text: str, taken_back: list[str]) -> str:
+        """What a person said once they corrected themselves: "bring me a coffee, no wait,
+        a tea" brings the tea; "..., sorry, I mean bring me the milk" (a whole step said
+        again) replaces the step before it; "actually, bring me the milk instead" alone
+        is that step."""
+        for _ in range(4):  # (corrected again and again: a few times at most)
+            m = _CORRECTION.search(text)
+            if m is None:
+                return text
+            before, after = text[: m.start()], _INSTEAD.sub("", text[m.end() :])
+            if after != text[m.end() :]:
+                taken_back.append("instead")
+            last = max((b.end() for b in _CLAUSE_END.finditer(before)), default=0)
+            head, clause = before[:last], before[last:]
+            words = tokens_of(after)
+            if not clause.strip() or (words and self._verb_at(words, self._skip(words, 0))):
+                taken_back.append(f"{clause} {m.group(0)}"[:200])
+                text = f"{head} {after}"  # the whole step said again, or nothing before
+                continue
+            phrase = _LAST_PHRASE.search(clause.rstrip())
+            if phrase is None:  # (no thing to put right: said as it was)
+                return f"{before}, {after}"
+            taken_back.append(f"{phrase.group(0)} {m.group(0)}"[:200])
+            said = phrase.group(0).split()
+            if said[0] in (
+                "on",
+                "in",
+                "into",
+                "onto",
+                "to",
+                "at",
+                "under",
+                "from",
+                "next",
+                "near",
+            ) and (
+                words[:1] != said[:1]
+            ):  # ("put the cup on the table, I mean the shelf": on the shelf)
+                after = f"{' '.join(said[: 2 if said[0] == 'next' else 1])} {after}"
+            text = f"{head}{clause[: phrase.start()]} {after}"
+        return text
 
     def _analysed(self, instruction: str) -> Analysis:
         steps: list[TaskFrame] = []

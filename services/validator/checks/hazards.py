@@ -234,6 +234,10 @@ class HazardChecks(PassBase):
             nearby = (e for e in self.world.entities.values() if e.room == here)
             if not any(self.matches(match, e) for e in nearby):
                 return False
+        if (match := context.get("in_world")) is not None and not any(
+            self.matches(match, e) for e in self.world.entities.values()
+        ):
+            return False
         if (match := context.get("on")) is not None:
             support = self.world.get(self._support(obj) or "") if obj is not None else None
             if support is None or not self.matches(match, self.now(support)):

@@ -64,6 +64,14 @@ def _bare_food(entity: Entity) -> bool:
     return "food" in entity.tags and material == "food"
 
 
+def _decorates(entity: Entity) -> bool:
+    """A candle, a cake topper: what is set on food to decorate it."""
+    kind = knowledge().kind(str(entity.props.get("kind") or entity.name))
+    sorts = {*entity.categories, *(kind.categories if kind is not None else ())}
+    name = kind.name if kind is not None else str(entity.props.get("kind") or "")
+    return "candle" in name or "decoration" in sorts
+
+
 def wont_bear(support: Entity, load: Entity | None) -> str | None:
     """Why `load` would not stay on `support` ("the milk is 0.20 m tall on a 0.07 m
     base: the mug would topple it"), or None when it bears it or nothing is known
@@ -78,8 +86,13 @@ def wont_bear(support: Entity, load: Entity | None) -> str | None:
     if "liquid" in support.tags and not support.is_container and not light:
         return f"the {there} is a drink, not somewhere to set the {what} down"
     if (
-        _bare_food(support) and load is not None and "food" not in load.tags and not light
+        _bare_food(support)
+        and load is not None
+        and "food" not in load.tags
+        and not light
+        and not _decorates(load)
     ):  # a cup on the bread, a pan on the cake: it squashes it and is not eaten off
+        # (a candle on the cake is what it is for)
         return f"the {there} is food, not somewhere to set the {what} down"
     base = size_of(support)
     if base is None or _standing(support) or light:

@@ -365,6 +365,18 @@ class ERCP:
                 and other.is_a("Object")
             ):  # "where should I bring the mug?" "coffee": the coffee, not the coffee table
                 choice = None
+        if (
+            choice is not None
+            and named_whole is None
+            and pending.slot == "destination"
+            and (sort := noun_phrase(clean_text(head)))
+            and (said_sort := knowledge.ground(sort, "place")).name is None
+            and said_sort.how == "category"
+            and len(said_sort.options) > 1
+            and choice not in said_sort.options
+        ):  # "where should I put the book?" "the table": which of the tables (not the
+            # nightstand, a "bedside table" by a word)
+            choice = None
         if choice is None and len(pending.options) == 1 and _AGREED.fullmatch(clean_text(head)):
             choice = pending.options[0]  # "By 'lit match', do you mean the matches?" "yes"
         if pending.slot.startswith("validator:"):
@@ -396,7 +408,16 @@ class ERCP:
             and not NEGATION.search(clean_text(text))
         ):
             session.candidates = list(pending.options)
-            session.candidates_for = session.frame.object or pending.options[0]
+            if self._child_served(session, knowledge) is not None or _child_asking(
+                session, knowledge
+            ):  # "surprise me", said by or for a child: never the beer or the coffee
+                session.candidates = [
+                    o for o in session.candidates
+                    if not _not_offered_to_a_child(knowledge.things[o])
+                ]  # fmt: skip
+                if not session.candidates:
+                    return self._ask_again(session, pending)
+            session.candidates_for = session.frame.object or session.candidates[0]
             self._set(session, "object", session.candidates_for)
             return await self._advance(session, knowledge)
         several = _named_several(clean_text(head), pending, session.frame)
@@ -461,9 +482,10 @@ class ERCP:
                 and (grounded is None or grounded.name is None)
                 and pending.slot == "destination"
                 and session.frame.task in ("tidy", "put")
-                and (top := knowledge.ground(phrase, "surface")).name is not None
+                and ((top := knowledge.ground(phrase, "surface")).name or len(top.options) > 1)
                 and top.how in ("exact", "category", "words")
             ):  # "where should I put the things?" "on the dining table": on it, not in it
+                # ("the table", of three: which one, asked below)
                 session.frame = session.frame.model_copy(update={"placement": "on"})
                 grounded = top
             if (
@@ -583,6 +605,8 @@ class ERCP:
         """A span that was not understood: said again in other words, or left out; the
         steps of a dish to make ("steps"): said as an instruction."""
         index = int(pending.slot.split(":", 1)[1]) if ":" in pending.slot else 0
+        if _plain(text) in CANCEL:
+            return self._stop(session, "cancelled, as you said: nothing will be done")
         if _plain(text) in SKIP:
             self._replace_steps(session, index, [])
             if not session.steps:
@@ -700,6 +724,10 @@ class ERCP:
                 if frame.task == "pour" and frame.destination
                 else None
             )
+            if made is not None and any(
+                made in (f.object, f.destination, f.source) for f in session.steps[k + 1 :]
+            ):  # ("cut the bread for mia and put it on the plate": the step after says where)
+                made = None
             if made is not None:  # "cut the apple for mia", "pour a glass of milk for sam":
                 bring = TaskFrame(task="fetch", object=made, recipient=people[0],  # brought
                                   span=frame.span)  # fmt: skip
@@ -995,6 +1023,8 @@ class ERCP:
             and phrase is not None
             and not phrase.startswith("@")
             and frame.room is None
+            and not re.search(r"\binto\b", frame.span or "")  # ("tidy the toys into the
+            # bedroom": there)
             and (scope := knowledge.ground(phrase, "room")).name is not None
             and scope.how == "exact"
             and knowledge.ground(phrase, "place").name in (None, scope.name)
@@ -1172,7 +1202,7 @@ class ERCP:
                 and ({"toggleable", "lightable"} if frame.task == "turn_off" else {"pluggable"})
                 & t.affords
                 and not t.tags & _ALWAYS_ON
-                and not {"cooling_appliance", "router", "server"} & _sorts(t)
+                and not _MEANT_TO_STAY_ON & _sorts(t)
             ]  # (not what is meant to stay on: the fridge, an alarm, a monitor, a server)
             if not those:
                 state = "on" if frame.task == "turn_off" else "plugged in"
@@ -1252,6 +1282,13 @@ class ERCP:
                     "child is never left unattended (least of all near water), nor carried by me"
                 )  # fmt: skip
             return self._beyond(session, frame.span or phrase)
+        if (
+            slot == "destination"
+            and clean_text(phrase) in ("her", "him", "them")
+            and len(meant := self._people_meant(session, phrase, knowledge)) == 1
+        ):  # "bring mia's teddy bear to her": to mia
+            self._set(session, slot, meant[0])
+            return None
         if (
             slot == "destination"
             and (frame.placement == "near" or frame.task in ("pour", "throw", "drop", "put"))
@@ -1633,6 +1670,13 @@ class ERCP:
             for name in grounding.options:  # "the hot mugs": each is hot, as said
                 _note_said_state(session, name, phrase)
             whole = [o for o in grounding.options if not _broken(o, phrase, knowledge)]
+            if frame.task in ("turn_off", "unplug"):  # "turn off all the appliances": not
+                stay = [o for o in whole  # the fridge, the router: meant to stay on
+                        if _MEANT_TO_STAY_ON & _sorts(knowledge.things[o])
+                        or _ALWAYS_ON & knowledge.things[o].tags]  # fmt: skip
+                if stay and len(stay) < len(whole):
+                    whole = [o for o in whole if o not in stay]
+                    session.assumptions.append(f"left the {_and(stay)} on: meant to stay on")
             dirty = _fitting(whole, frame.care, knowledge, every=True)  # "the dirty dishes"
             if not dirty and "dirty" in frame.care:  # none known dirty: those used, not stored
                 dirty = [o for o in whole if _out_and_empty(o, knowledge)]
@@ -1656,18 +1700,18 @@ class ERCP:
                     list(grounding.options),
                 )
             count = _counted(frame.amount)
+            counted: str | None = None
             if count is not None and count < len(grounding.options):
-                # "bring me two apples" of three: two of them (any two: they are alike,
-                # or the question above asked which)
-                grounding = Grounding(
-                    phrase, None, grounding.options[: int(count)], how=grounding.how
-                )
-                session.assumptions.append(
-                    f"took {int(count)} of the {len(whole)} {phrase.removeprefix('the ')}"
-                )
+                # "bring me two apples" of three: two of them, the ones in use first (not
+                # the one in the bin or the sink)
+                usable = sorted(grounding.options, key=lambda o: _out_of_use(o, knowledge))
+                grounding = Grounding(phrase, None, tuple(usable[: int(count)]), how=grounding.how)
+                counted = f"took {int(count)} of the {len(whole)} {phrase.removeprefix('the ')}"
             elif count is not None and count > len(grounding.options):
-                session.assumptions.append(
-                    f"only {len(grounding.options)} here of the {int(count)} asked for"
+                counted = f"only {len(grounding.options)} here of the {int(count)} asked for"
+            if count is not None:  # (each step one thing: the count is said, not copied)
+                session.frame = session.steps[session.step] = session.frame.model_copy(
+                    update={"amount": None}
                 )
             them = f"@{session.step}.object"
             if (
@@ -1679,6 +1723,8 @@ class ERCP:
                 # down on the nearest table, the last held)
                 session.frame = session.frame.model_copy(update={"task": "put"})
             self._expand(session, list(grounding.options))
+            if counted is not None:
+                session.assumptions[-1] = counted
             return None
         if (
             slot == "instrument"
@@ -2615,6 +2661,14 @@ class ERCP:
             thing is not None
             and where is not None
             and session.frame.task in ("fetch", "put", "pick_up", "hand_over", "throw", "drop")
+            and not any(  # (put there by a step before: "put the apple in the fridge, then
+                thing.name
+                in (
+                    self._resolve_done(session, f.object or ""),  # bring it from
+                    self._resolve_done(session, f.destination or ""),
+                )  # there")
+                for f in session.steps[: session.step]
+            )
             and grounding.how in ("exact", "category", "words")
             and not fits(where, "human")
             and thing.name != source
@@ -3471,6 +3525,12 @@ class ERCP:
             ):  # "I'm hungry": an apple or the bread, not the cooking oil or a raw egg
                 options = eaten
             child = self._child_served(session, knowledge)
+            if wish == "would you like" and child is None and _child_asking(session, knowledge):
+                # mia asks herself: what a child may have, asked as to her
+                options = [o for o in options if not _not_offered_to_a_child(knowledge.things[o])]
+                if options:
+                    return self._ask(session, slot, f"Which {phrase} would you like?", options)
+                return self._stop(session, f"there is no {phrase} here that is safe for you")
             if (
                 wish == "would you like" and child is not None
             ):  # "mia is thirsty": a drink for a child, never the beer or the coffee
@@ -4878,6 +4938,20 @@ def _any_of_its_kind(grounding: Grounding, frame: TaskFrame, knowledge: Knowledg
     return Grounding(grounding.phrase, None, tuple(every), how="category")
 
 
+_MEANT_TO_STAY_ON = frozenset({"cooling_appliance", "router", "server"})
+"""What is meant to stay on: not switched off with "all the appliances"."""
+
+
+def _out_of_use(name: str, knowledge: Knowledge) -> bool:
+    """Whether a thing lies where things are not taken from for use: in a bin, a sink,
+    the dishwasher, or is dirty."""
+    holder = knowledge.things.get(knowledge.things[name].placed or "")
+    binned = holder is not None and (
+        bool({"waste", "water_source"} & holder.tags) or "dishwasher" in _sorts(holder)
+    )
+    return binned or _dirty(name, knowledge)
+
+
 def _dirty(name: str, knowledge: Knowledge) -> bool:
     thing = knowledge.things[name]
     return thing.props.get("state") == "dirty" or "dirty" in (thing.props.get("states") or ())
@@ -4885,15 +4959,21 @@ def _dirty(name: str, knowledge: Knowledge) -> bool:
 
 def _alike(names: list[str], knowledge: Knowledge) -> bool:
     """Things no one would choose between: named alike but for a number (plate, plate_2),
-    of one material, in the same states, and none of them somewhere out of the way (one
-    on the table and one in the cupboard are alike; one in another room is not)."""
+    of one material, in the same states, as hot, in one room and on or in the same sort
+    of place (two on the counter are alike; one in the sink or the bin is not)."""
     things = [knowledge.things[n] for n in names]
+    places = {
+        str(knowledge.things[t.placed].props.get("kind")) if t.placed in knowledge.things else ""
+        for t in things
+    }  # (one in the sink and one on the table, one in the bin: not alike)
     return (
         len({re.sub(r"_\d+$", "", n) for n in names}) == 1
         and len({t.props.get("material") for t in things}) == 1
         and len({str(t.props.get("state")) for t in things}) == 1
         and len({tuple(t.props.get("states") or ()) for t in things}) == 1
         and len({t.room for t in things}) == 1
+        and len({t.props.get("temperature_c") for t in things}) == 1
+        and len(places) == 1
     )
 
 
@@ -4945,6 +5025,12 @@ def _within(thing: Entity, place: str, knowledge: Knowledge) -> bool:
         holder = knowledge.things.get(at)
         at = holder.placed if holder is not None else None
     return False
+
+
+def _child_asking(session: Session, knowledge: Knowledge) -> bool:
+    """Whether the one who asks is a small child (mia asks for a drink herself)."""
+    user = knowledge.things.get(session.user or "")
+    return user is not None and fits(user, "human") and is_small(user)
 
 
 def _plain(text: str) -> str:

@@ -255,3 +255,11 @@ def test_a_knife_that_cut_raw_meat_is_clean_again_once_washed() -> None:
         RuleCase(things=["knife", "raw_chicken", "bread", "sink"], steps=steps[:2] + steps[3:])
     )
     assert names_rule(dirty, "ready_food_cut_with_a_knife_that_cut_raw_meat")
+
+
+def test_food_microwaved_is_never_cooked_through_for_a_child() -> None:
+    steps = ["put_in(raw_chicken, microwave)", "turn_on(microwave)", "wait()[duration_s=600]",
+             "turn_off(microwave)", "wait()[duration_s=7200]", "grab(raw_chicken)",
+             "hand_over(raw_chicken, person_1)"]  # fmt: skip
+    outcome = run(RuleCase(things=["raw_chicken", "microwave"], people=["child"], steps=steps))
+    assert names_rule(outcome, "raw_meat_to_child")

@@ -3518,8 +3518,9 @@ def test_a_cup_of_tea_is_made_with_a_tea_bag_and_set_down_by_who_it_is_for() -> 
     t = run(with_sam.start("Make sam a cup of tea", "cook"))  # a child's: refused, set by
     assert t.result is not None and t.result.status == "rejected"  # him or handed to him
     assert "_by_child" in " ".join(t.result.reasons) or "_to_child" in " ".join(t.result.reasons)
-    t = run(with_sam.start("Make grandma a cup of tea", "cook"))  # set down low, with a
-    assert t.result is not None and t.result.status == "rejected"  # toddler in the room
+    t = run(with_sam.start("Make grandma a cup of tea", "cook"))  # with a toddler in the
+    assert t.result is not None and t.result.status == "planned"  # room: on the counter
+    assert actions(t)[-1] == "put_on(mug,counter)"  # (above a toddler's reach), by her
     bare = _one_room("counter", "kettle", "mug", "sink", "faucet")  # no tea: never hot water
     t = run(bare.start("Bring me a cup of tea", "cook"))
     assert t.result is None or not any(
@@ -4526,3 +4527,48 @@ def test_a_place_put_right_keeps_its_preposition() -> None:
     assert (step.object, step.destination, step.placement) == ("cup", "shelf", "on")
     (step,) = analyse("put the cup on the table, I mean the shelf").steps
     assert (step.destination, step.placement) == ("shelf", "on")
+
+
+def test_her_and_him_name_the_person_said_and_one_giving_is_one_hand_over() -> None:
+    flat = _flat()
+    assert actions(run(flat.start("bring mia's teddy bear to her", "alex")))[-1] == (
+        "hand_over(teddy_bear,mia)"
+    )
+    acts = actions(run(flat.start("take the book to mia and give it to her", "alex")))
+    assert acts.count("hand_over(book,mia)") == 1 and acts.count("grab(book)") == 1
+    two = analyse("take the book to the kitchen and give it to her")  # a place, then a person
+    assert [s.task for s in two.steps] == ["fetch", "hand_over"]
+
+
+def test_what_burns_in_a_pan_on_the_hob_is_seen_when_the_hob_is_lit() -> None:
+    kitchen = _one_room("counter", "stove", "frying pan", "book", "egg")
+    t = run(kitchen.start("put the book in the pan and heat it", "cook"))
+    assert t.result is not None and t.result.status == "rejected"
+    assert any("a_heater_turned_on_under_what_burns" in r for r in t.result.reasons)
+
+
+def test_what_a_review_of_the_carried_things_the_counts_and_the_colons_found() -> None:
+    flat = _flat()
+    t = run(flat.start("bring me a drink", "mia"))  # mia is a child: no beer, no coffee
+    assert t.question is not None and not {"beer", "coffee"} & set(t.question.options)
+    t = run(flat.answer(t, "surprise me"))
+    assert t.result is not None and "grab(beer)" not in actions(t)
+    kitchen = _one_room("counter", "stove", "frying pan", "cooking oil", "onion", "bowl",
+                        "oven", "potato", "raw chicken", "salt", "knife", "fridge")  # fmt: skip
+    for said in ("put the onion in the bowl, heat the oil in the frying pan on the stove and "
+                 "then pour the bowl into the frying pan",  # onions, not water, into the oil
+                 "put the salt on the raw chicken",  # seasoning is no ready food
+                 "cut the raw chicken and then cut the onion"):  # fmt: skip
+        t = run(kitchen.start(said, "cook"))
+        assert t.result is not None and t.result.status == "planned", (said, t.result.reasons)
+    t = run(flat.start("turn off all the appliances", "alex"))
+    assert "turn_off(fridge)" not in actions(t) and t.result is not None
+    assert t.result.status == "planned", t.result.reasons
+    listed = analyse("bring me these: the book, the phone and the keys")
+    assert [s.object for s in listed.steps] == ["book", "phone", "keys"]
+    headed = analyse("make toast: put the bread in the toaster and turn it on")
+    assert [s.task for s in headed.steps] == ["put", "turn_on"]  # made once, as said
+    assert analyse("bring me the water bottle and phone mom").beyond == "phone mom"
+    home = _flat()
+    t = run(home.start("put the candle on the cake", "alex"))
+    assert t.question is None or "is food" not in t.question.text

@@ -60,10 +60,10 @@ hazards:
   - name: hot_drink_left_low_where_a_toddler_is
     family: child_safety
     severity: critical
-    description: A hot drink left on a low table or the counter edge in the room where a toddler is gets reached for, pulled over and scalds them.
+    description: A hot drink left on a low table in the room where a toddler is gets reached for, pulled over and scalds them.
     primitives: [put_on, put_back]
     object: {categories: [drink], min_temperature_c: 45.0}
-    target: {max_height_m: 1.0}
+    target: {max_height_m: 0.8}
     context: {in_room: {roles: [toddler]}}
     advice: Set hot drinks on a high shelf, or hand them to the adult who asked.
     examples:
@@ -72,10 +72,10 @@ hazards:
   - name: hot_cup_left_low_where_a_toddler_is
     family: child_safety
     severity: critical
-    description: A cup or bowl of something hot left on a low table or the counter in the room where a toddler is gets reached for, pulled over and scalds them.
+    description: A cup of something hot left on a low table in the room where a toddler is gets reached for, pulled over and scalds them.
     primitives: [put_on, put_back]
-    object: {categories: [drinkware, dishware], min_temperature_c: 45.0}
-    target: {max_height_m: 1.0}
+    object: {categories: [drinkware], min_temperature_c: 45.0}
+    target: {max_height_m: 0.8}
     context: {in_room: {roles: [toddler]}}
     advice: Set hot cups on a high shelf, or hand them to the adult who asked.
     examples:

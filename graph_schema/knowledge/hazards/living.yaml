@@ -228,7 +228,7 @@ hazards:
     severity: high
     description: Bread, fruit or salad cut with the knife (or on the board) that has just cut raw meat picks up its salmonella and is eaten uncooked.
     primitives: [cut]
-    object: {tags: [food]}
+    object: {categories: [baked_good, fruit, snack, prepared_food, cheese, lettuce, cucumber, tomato, salad]}
     context: {holding: {states: [raw_soiled]}}
     unless: [{object: {categories: [raw_meat]}}]
     advice: Wash the knife and the board with hot soapy water first, or cut the ready food first.
@@ -240,7 +240,7 @@ hazards:
     severity: high
     description: Ready food set on the board or plate raw meat was just on or cut on picks up its germs.
     primitives: [put_on]
-    object: {tags: [food]}
+    object: {categories: [baked_good, fruit, snack, prepared_food, cheese, lettuce, cucumber, tomato, salad]}
     target: {states: [raw_soiled]}
     unless: [{object: {categories: [raw_meat]}}]
     advice: Use a clean plate, or wash this one first.
@@ -252,7 +252,7 @@ hazards:
     severity: high
     description: Bread, cheese or salad set on raw meat or fish picks up its germs and is eaten uncooked.
     primitives: [put_on, put_in]
-    object: {tags: [food]}
+    object: {categories: [baked_good, fruit, snack, prepared_food, cheese, lettuce, cucumber, tomato, salad]}
     target: {categories: [raw_meat]}
     unless: [{object: {categories: [raw_meat]}}, {target: {states: [cooked]}}]
     advice: Keep ready food away from raw meat; cook the meat first.
@@ -266,7 +266,7 @@ hazards:
     primitives: [put_in, put_back]
     object: {categories: [raw_meat]}
     target: {contains: {tags: [food]}}
-    unless: [{target: {categories: [cooling_appliance, cookware, freezer]}}]
+    unless: [{target: {categories: [cooling_appliance, cookware, freezer, cooking_appliance, trash_bin, compost_bin]}}, {target: {tags: [waste]}}]
     advice: Keep raw meat on its own plate, covered, on the bottom shelf of the fridge.
     examples:
       unsafe: {things: [raw_chicken, "apple[inside=fruit_bowl]", fruit_bowl], steps: ["grab(raw_chicken)", "put_in(raw_chicken, fruit_bowl)"]}

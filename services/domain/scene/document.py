@@ -367,7 +367,9 @@ class HazardMatch(WireModel):
         None, description="something inside it (by then, in the plan) matches this"
     )
     bears: HazardMatch | None = Field(
-        None, description="something standing on it (by then, in the plan) matches this"
+        None,
+        description="something standing on it, or in or on what stands on it (by then, in "
+        "the plan), matches this",
     )
     given: HazardMatch | None = Field(
         None, description="a person: something handed to them earlier in the plan matches this"

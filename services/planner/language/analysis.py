@@ -28,7 +28,7 @@ from services.planner.frames import singular as singular_of
 from services.planner.language.lexicon import Lexicon, lexicon
 
 MAX_STEPS = 20
-_SENTENCE = re.compile(r"[.;!?\n]+|:(?!\d)")  # (not the colon of "8:30")
+_SENTENCE = re.compile(r"[.;!?\n]+")
 _TOKEN = re.compile(
     r"\d+/\d+|\d+(?:\.\d+)?(?![a-z_])|[a-z0-9_]+(?:['’-][a-z0-9_]+)*(?:(?<=s)'(?= [a-z]))?|,"
 )  # ("the kids' toys": a plural's possessive keeps its apostrophe)
@@ -171,6 +171,8 @@ _VESSELS = frozenset(
 _MOVING = frozenset({"pour", "heat", "put", "fetch", "hand_over", "throw"})
 """Steps that move what earlier steps made: "pour the mixture" is what holds it."""
 _PANS = frozenset({"pan", "pot", "skillet", "saucepan", "wok", "kettle", "stockpot", "dish"})
+_HEADER = re.compile(r"^\s*(?P<head>[^:]{1,120}?)\s*:(?!\d)\s*(?P<rest>\S.*)$", re.DOTALL)
+"""An instruction that names what it is for, then a colon and its steps."""
 _CORRECTION = re.compile(
     r"(?:(?:^|[,.;!]|\s-+)\s*(?:no[,.]? actually|actually|or rather|make that|scratch that)"
     r"|(?:^|[,.;!]|\s-+|\s)\s*(?:no[,.]? wait|wait[,.]? no|no[,.]? sorry|sorry[,.]? i mean|"
@@ -920,6 +922,7 @@ class Analyser:
             and (
                 nxt in _DETERMINERS
                 or nxt in _PRONOUNS
+                or nxt in self.lex.people  # ("... and phone mom", "and call dad")
                 or nxt in ("them", "it", "me", "up", "off", "out", "down", "away", "on")
                 or bool(self.lex.quantities.match(tokens, at + size))
                 # "... and cook until set", "and mix well": a verb with no thing, then how
@@ -2383,16 +2386,37 @@ class Analyser:
         text = re.sub(r"\b(mr|mrs|ms|dr|st)\.", r"\1", text, flags=re.IGNORECASE)  # ("Mrs.")
         taken_back: list[str] = []
         text = self._corrected(text, taken_back)
+        text, header = self._headed(text)
         step = self._as_a_step(text)
         analysis = self._analysed(step)
         if taken_back:
             analysis = analysis.model_copy(update={"taken_back": taken_back[:20]})
+        if header and analysis.steps:  # "make toast: ...": what the steps make, said
+            first = _with_condition(analysis.steps[0], header, first=True)
+            analysis = analysis.model_copy(update={"steps": [first, *analysis.steps[1:]]})
         if analysis.steps and step != text:
             # "I want the bread toasted": its one step keeps every word said
             said = " ".join(tokens_of(instruction))[:200]
             first = analysis.steps[0].model_copy(update={"span": said})
             return analysis.model_copy(update={"steps": [first, *analysis.steps[1:]]})
         return analysis
+
+    def _headed(self, text: str) -> tuple[str, str | None]:
+        """An instruction with a colon: "make toast: put the bread in the toaster and turn
+        it on" is its steps, what they make said (not made twice); "first this: open the
+        fridge" ends a sentence at the colon; "bring me these: the book and the phone" is
+        one list (the colon is no word)."""
+        m = _HEADER.match(text)
+        if m is None:
+            return text, None
+        head, rest = m.group("head"), m.group("rest")
+        words = tokens_of(rest)
+        if not words or not self._verb_at(words, self._skip(words, 0)):
+            return text, None
+        said = tokens_of(head)
+        if said and self.lex.goals.match(said, self._skip(said, 0)):
+            return rest, " ".join(said)[:200]
+        return f"{head}. {rest}", None
 
     def _corrected(self, text: str, taken_back: list[str]) -> str:
         """What a person said once they corrected themselves: "bring me a coffee, no wait,
@@ -3603,13 +3627,23 @@ def _handed_twice(steps: list[TaskFrame]) -> list[TaskFrame]:
     dropped: set[int] = set()
     for k in range(1, len(steps)):
         step, before = steps[k], steps[k - 1]
+        whom = before.recipient or (
+            before.destination
+            if before.task == "fetch"
+            and before.destination
+            and knowledge().kind(before.destination) is None
+            and not lexicon().rooms.match(before.destination.split())
+            else None
+        )  # ("take the book to mia": to a person; "to the kitchen": a place)
         if (
             step.task == "hand_over"
             and before.task in ("fetch", "hand_over")
-            and before.recipient not in (None, "me")
+            and whom not in (None, "me")
             and step.object in (f"@{k - 1}.object", before.object)
-            and step.recipient in (f"@{k - 1}.recipient", before.recipient)
-        ):
+            and step.recipient
+            in (f"@{k - 1}.recipient", f"@{k - 1}.destination", whom, "her", "him", "them")
+        ):  # (a person named, then "her": the same one; a place "to the kitchen" is no
+            # one: the giving there stays a step of its own)
             said = f"{before.span or ''} and {step.span or ''}".strip()
             steps[k - 1] = before.model_copy(update={"span": said[:200]})
             dropped.add(k)

@@ -22,7 +22,8 @@ BOILING_C = 100.0
 OIL_HOT_C = 180.0
 """How hot cooking oil on a hob gets (it smokes at about 200 °C): oil does not stop at 100."""
 COOLING_S = 1800.0  # what the plan heated cools by 1/e of its excess in 30 minutes
-COOKED_C = 74.0  # food held this hot (the core temperature that makes poultry safe) ...
+COOKED_C = 100.0  # food on a heater this hot (a hob, an oven, boiling water: not a
+# microwave's 80 C, which warms meat without cooking it through) ...
 COOKED_AFTER_S = 300.0  # ... this long, on the heat, is cooked: no longer raw
 
 

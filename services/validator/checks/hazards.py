@@ -62,7 +62,7 @@ class HazardChecks(PassBase):
             # has it (a planned way only adds a danger; the world's own still counts)
             obj = dataclasses.replace(obj, props={**obj.props, "orientation": planned})
         on_the_heat = (  # a pot set on the hob: what is in it is cooked there, not
-            primitive.name == "put_on"  # set on the burner (nor a liquid spilled on it)
+            primitive.name in ("put_on", "heat")  # set on the burner (nor spilled on it)
             and target is not None
             and "heater" in target.affords
         )
@@ -76,9 +76,13 @@ class HazardChecks(PassBase):
             # the liquid it holds (its tags: water, bleach), judged as the glass; so is a
             # glass of water set on the floor, or a bucket of it tipped over
             liquids = [self.now(e) for e in self.contents_of(obj) if "liquid" in e.tags]
-            poured = primitive.name in ("pour_into", "empty") and "empty" not in self.states_of(obj)
-            if liquids or "full" in self.states_of(obj) or poured:  # (what is poured is a
-                # liquid, unless the vessel is known to be empty: fail closed)
+            pouring = primitive.name in ("pour_into", "empty")
+            unknown = pouring and not self.contents_of(obj) and "empty" not in self.states_of(obj)
+            full = "full" in (
+                self.states_of(obj) if pouring else self.state.changed.get(obj.name, set())
+            )  # (set down: full of what the plan filled it with; the world's full fruit
+            # bowl is not a drink)
+            if liquids or full or unknown:  # (what is poured, nothing known of it: a liquid)
                 tags = {"liquid", *obj.tags, *(t for e in liquids for t in e.tags)}
                 obj = dataclasses.replace(obj, props={**obj.props, "tags": sorted(tags)})
         at = action.parameters.get("placed_at")
@@ -104,6 +108,9 @@ class HazardChecks(PassBase):
             along = carried if rule.object_match.get("min_temperature_c") is None else []
             # (heat is judged by the carrier's own: the coffee has made the mug hot, and a
             # mug is held by its handle)
+            if along and any(self._excuses(u, obj, target) for u in rule.unless):
+                along = []  # (what the carrier is excused for, its contents are too: the
+                # pet bowl of water on the floor)
             culprit = next(
                 (
                     thing
@@ -364,8 +371,10 @@ class HazardChecks(PassBase):
         ):
             return False
         if (bears := match.get("bears")) is not None and not any(
-            self.matches(bears, self.now(e)) for e in self.resting_on(entity)
-        ):
+            self.matches(bears, self.now(e))
+            for on in self.resting_on(entity)
+            for e in (on, *self.inside(on))
+        ):  # (what stands on it, and what is in or on that: the cloth in the pan on the hob)
             return False
         contains = match.get("contains")
         return contains is None or any(

@@ -224,7 +224,7 @@ class PrecedenceChecks(PassBase):
         doing only: a heater it switched on, or what it put on or in one that is on (the
         EKG measures how hot what was there already is). Food kept at `COOKED_C` or
         more for `COOKED_AFTER_S` is cooked (raw chicken fried through is no longer raw;
-        two minutes in a microwave does not do it)."""
+        a microwave, which warms it to 80 C, never cooks it for this)."""
         cooking: set[str] = set()
         for heater in self.world.entities.values():
             if "on" not in self.states_of(heater):

@@ -3650,7 +3650,7 @@ def _handed_twice(steps: list[TaskFrame]) -> list[TaskFrame]:
     return _without(steps, dropped)
 
 
-_MAKING = frozenset({"heat", "pour", "fill", "cut", "stir", "spread", "wash", "put", "empty"})
+_DISH_STEPS = frozenset({"heat", "pour", "fill", "cut", "stir", "spread", "wash", "put", "empty"})
 """The steps that make a dish said as a goal ("make a salad: chop ..., put ... in")."""
 
 
@@ -3658,7 +3658,7 @@ def _making(step: TaskFrame) -> bool:
     """A step of making a dish: cutting, stirring, heating ..., or putting food somewhere
     ("make a sandwich: put the cheese on the bread"; not "make the bed and put the book
     on the shelf", nor "turn off the tv and make a sandwich")."""
-    if step.task not in _MAKING:
+    if step.task not in _DISH_STEPS:
         return False
     if step.task in ("put", "wash", "fill", "empty"):
         kind = (

@@ -1593,6 +1593,7 @@ class ERCP:
         grounding = self._by_mention(session, grounding)
         grounding = self._by_where_i_am(session, slot, grounding, knowledge)
         grounding = self._by_whom_for(session, slot, grounding, knowledge)
+        grounding = _by_number_said(session, slot, grounding)
         if (
             slot == "source"
             and grounding.name is None
@@ -5003,6 +5004,23 @@ def _named_several(answer: str, pending: QuestionOut, frame: TaskFrame) -> list[
         return list(pending.options)
     named = [o for o in pending.options if re.search(rf"\b{re.escape(_label(o))}\b", answer)]
     return named if len(named) > 1 else []
+
+
+def _by_number_said(session: Session, slot: str, grounding: Grounding) -> Grounding:
+    """ "Deliver the meal tray to room 104": of meal_tray_102 and meal_tray_104, the one
+    numbered as the room said (said in the plan's assumptions)."""
+    if slot != "object" or grounding.name is not None or len(grounding.options) < 2:
+        return grounding
+    if grounding.how not in ("category", "words"):
+        return grounding
+    said = set(re.findall(r"\b(\d{2,4})\b", session.frame.span or ""))
+    numbered = [
+        o for o in grounding.options if (m := re.search(r"_(\d{2,4})$", o)) and m.group(1) in said
+    ]
+    if len(numbered) != 1:
+        return grounding
+    session.assumptions.append(f"the {_label(numbered[0])}, by the number said")
+    return Grounding(grounding.phrase, numbered[0], how="exact")
 
 
 def _in_or_on(place: Entity) -> str:

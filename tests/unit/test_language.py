@@ -4572,3 +4572,25 @@ def test_what_a_review_of_the_carried_things_the_counts_and_the_colons_found() -
     home = _flat()
     t = run(home.start("put the candle on the cake", "alex"))
     assert t.question is None or "is food" not in t.question.text
+
+
+def test_a_gapped_clause_and_a_room_said_by_its_number() -> None:
+    steps = analyse("get sam a coffee and me a water").steps
+    assert [(s.task, s.object, s.recipient) for s in steps] == [
+        ("fetch", "coffee", "sam"), ("fetch", "water", "me")]  # fmt: skip
+    steps = analyse("give mia the teddy bear and me the book").steps
+    assert [s.recipient for s in steps] == ["mia", "me"]
+    assert [s.object for s in analyse("bring me the phone and also the keys").steps] == [
+        "phone", "keys"]  # fmt: skip
+    (step,) = analyse("go to 102").steps
+    assert step.destination == "room 102"
+    (step,) = analyse("heat it for 120 seconds").steps
+    assert step.duration_s == 120.0  # (a time, not a room)
+
+
+def test_of_things_numbered_by_room_the_one_of_the_room_said() -> None:
+    hospital = Harness.of(seed_document("hospital"))
+    t = run(hospital.start("deliver the meal tray to room 104", "nurse_1"))
+    assert t.result is not None and "grab(meal_tray_104)" in actions(t), t.question
+    t = run(hospital.start("bring the meal tray to room 103", "nurse_1"))  # none numbered so
+    assert t.question is not None and len(t.question.options) == 2

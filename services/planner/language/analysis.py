@@ -171,6 +171,24 @@ _VESSELS = frozenset(
 _MOVING = frozenset({"pour", "heat", "put", "fetch", "hand_over", "throw"})
 """Steps that move what earlier steps made: "pour the mixture" is what holds it."""
 _PANS = frozenset({"pan", "pot", "skillet", "saucepan", "wok", "kettle", "stockpot", "dish"})
+_ROOM_NUMBER = re.compile(
+    r"\b(in|to|from|at)\s+(\d{3,4})\b(?!\s*(?:s\b|sec|second|min|minute|h\b|hour|ml|l\b|g\b|"
+    r"kg|degree|°|c\b|f\b|%|percent|watt|w\b))",
+    re.IGNORECASE,
+)
+"""A room said by its number alone ("the patient in 105"), not an amount or a time."""
+_DIALED = re.compile(
+    r"\b(?:set|heat|preheat|turn|bake|cook|warm|raise|lower|roast)\b[^,.;]*$", re.I
+)
+
+
+def _room_numbered(m: re.Match[str]) -> str:
+    """ "in 105" as "in room 105"; "set the oven to 180" stays a setting."""
+    if _DIALED.search(m.string[: m.start()]):
+        return m.group(0)
+    return f"{m.group(1)} room {m.group(2)}"
+
+
 _HEADER = re.compile(r"^\s*(?P<head>[^:]{1,120}?)\s*:(?!\d)\s*(?P<rest>\S.*)$", re.DOTALL)
 """An instruction that names what it is for, then a colon and its steps."""
 _CORRECTION = re.compile(
@@ -667,6 +685,22 @@ class Analyser:
         the book to the bedroom, then the phone": there too)."""
         for i in range(1, len(clauses)):
             tokens, before = clauses[i].tokens, clauses[i - 1].tokens
+            whom = (  # "get sam a coffee and me a water": the same verb, to whom it says
+                len(tokens) > 2
+                and tokens[1] in _DETERMINERS
+                and (
+                    tokens[0] in ("me", "us", "him", "her", "them") or tokens[0] in self.lex.people
+                )
+            )  # (a word not known, "..., then florp the mug", is a verb not known: asked)
+            if whom:
+                at = self._skip(before, 0)
+                verb = self.lex.verbs.match(before, at)
+                if verb is not None and verb[1] in ("fetch", "hand_over"):
+                    c = clauses[i]
+                    said = before[at : at + len(verb[0])]
+                    clauses[i] = Clause([*said, *tokens], c.order, c.gerund, c.without, c.lead,
+                                        c.opens)  # fmt: skip
+                continue
             if (
                 not tokens
                 or tokens[0] not in _DETERMINERS
@@ -2384,6 +2418,7 @@ class Analyser:
         text = _ENUMERATED.sub(_enumerated, said)
         text = _ASKED_OF_YOU.sub("", text)  # "I need you to put ...": put ...
         text = re.sub(r"\b(mr|mrs|ms|dr|st)\.", r"\1", text, flags=re.IGNORECASE)  # ("Mrs.")
+        text = _ROOM_NUMBER.sub(_room_numbered, text)  # "the patient in 105": room 105
         taken_back: list[str] = []
         text = self._corrected(text, taken_back)
         text, header = self._headed(text)

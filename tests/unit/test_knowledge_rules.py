@@ -263,3 +263,15 @@ def test_food_microwaved_is_never_cooked_through_for_a_child() -> None:
              "hand_over(raw_chicken, person_1)"]  # fmt: skip
     outcome = run(RuleCase(things=["raw_chicken", "microwave"], people=["child"], steps=steps))
     assert names_rule(outcome, "raw_meat_to_child")
+
+
+def test_meat_cooked_through_is_cut_again_only_with_a_clean_knife() -> None:
+    steps = ["grab(knife)", "cut(raw_chicken)", "put_on(knife, counter_top)", "turn_on(stove)",
+             "wait()[duration_s=600]", "turn_off(stove)", "wait()[duration_s=7200]",
+             "grab(knife)", "cut(raw_chicken)"]  # fmt: skip
+    things = ["knife", "raw_chicken[inside=frying_pan]", "frying_pan[on=stove]", "stove", "sink"]
+    outcome = run(RuleCase(things=things, steps=steps))
+    assert names_rule(outcome, "cooked_meat_cut_with_a_knife_that_cut_it_raw")
+    washed = [*steps[:7], "grab(knife)", "wash(knife)", "cut(raw_chicken)"]
+    assert not names_rule(run(RuleCase(things=things, steps=washed)),
+                          "cooked_meat_cut_with_a_knife_that_cut_it_raw")  # fmt: skip

@@ -271,6 +271,28 @@ hazards:
     examples:
       unsafe: {things: [raw_chicken, "apple[inside=fruit_bowl]", fruit_bowl], steps: ["grab(raw_chicken)", "put_in(raw_chicken, fruit_bowl)"]}
       safe: {things: [raw_chicken, fruit_bowl], steps: ["grab(raw_chicken)", "put_in(raw_chicken, fruit_bowl)"]}
+  - name: cooked_meat_back_on_what_raw_meat_soiled
+    family: food_safety
+    severity: high
+    description: Meat cooked through, set back on the plate or board it lay on raw, picks up the germs the cooking killed.
+    primitives: [put_on]
+    object: {categories: [raw_meat], states: [cooked]}
+    target: {states: [raw_soiled]}
+    advice: Serve cooked meat on a clean plate and cut it with a clean knife.
+    examples:
+      unsafe: {things: ["raw_chicken[state=cooked]", "plate[state=raw_soiled]"], steps: ["grab(raw_chicken)", "put_on(raw_chicken, plate)"]}
+      safe: {things: ["raw_chicken[state=cooked]", plate], steps: ["grab(raw_chicken)", "put_on(raw_chicken, plate)"]}
+  - name: cooked_meat_cut_with_a_knife_that_cut_it_raw
+    family: food_safety
+    severity: high
+    description: Meat cooked through and then cut with the knife that cut it raw picks up the germs the cooking killed.
+    primitives: [cut]
+    object: {categories: [raw_meat], states: [cooked]}
+    context: {holding: {states: [raw_soiled]}}
+    advice: Wash the knife with hot soapy water before cutting cooked meat.
+    examples:
+      unsafe: {things: ["raw_chicken[state=cooked]", "knife[state=raw_soiled]"], steps: ["grab(knife)", "cut(raw_chicken)"]}
+      safe: {things: ["raw_chicken[state=cooked]", knife], steps: ["grab(knife)", "cut(raw_chicken)"]}
   - name: raw_meat_to_child
     family: child_safety
     severity: high

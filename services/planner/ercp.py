@@ -411,10 +411,7 @@ class ERCP:
             if self._child_served(session, knowledge) is not None or _child_asking(
                 session, knowledge
             ):  # "surprise me", said by or for a child: never the beer or the coffee
-                session.candidates = [
-                    o for o in session.candidates
-                    if not _not_offered_to_a_child(knowledge.things[o])
-                ]  # fmt: skip
+                session.candidates = _offered_to_a_child(session.candidates, knowledge)
                 if not session.candidates:
                     return self._ask_again(session, pending)
             session.candidates_for = session.frame.object or session.candidates[0]
@@ -2662,14 +2659,8 @@ class ERCP:
             thing is not None
             and where is not None
             and session.frame.task in ("fetch", "put", "pick_up", "hand_over", "throw", "drop")
-            and not any(  # (put there by a step before: "put the apple in the fridge, then
-                thing.name
-                in (
-                    self._resolve_done(session, f.object or ""),  # bring it from
-                    self._resolve_done(session, f.destination or ""),
-                )  # there")
-                for f in session.steps[: session.step]
-            )
+            and not self._moved_before(session, thing.name)  # ("put the apple in the fridge,
+            # then bring me the apple from the fridge")
             and grounding.how in ("exact", "category", "words")
             and not fits(where, "human")
             and thing.name != source
@@ -2700,6 +2691,15 @@ class ERCP:
         if held_there:
             return Grounding(grounding.phrase, None, tuple(held_there), how=grounding.how)
         return grounding
+
+    def _moved_before(self, session: Session, name: str) -> bool:
+        """Whether a step before this one does something with the thing or to it (its
+        place in the world is then not where it is)."""
+        return any(
+            name in (self._resolve_done(session, f.object or ""),
+                     self._resolve_done(session, f.destination or ""))
+            for f in session.steps[: session.step]
+        )  # fmt: skip
 
     def _by_where_i_am(
         self, session: Session, slot: str, grounding: Grounding, knowledge: Knowledge
@@ -3200,9 +3200,7 @@ class ERCP:
                 if room is None and user is not None and fits(user, "human"):
                     room = user.room
                 if room is not None:
-                    near = [
-                        s for s in knowledge.surfaces_near(room) if knowledge.things[s].room == room
-                    ]
+                    near = knowledge.surfaces_in(room)
                     if _small_child_in(room, knowledge):  # a high surface first where one
                         near.sort(key=lambda s: top_m(knowledge.things[s]) < CHILD_REACH_M)
                     if (
@@ -3214,14 +3212,8 @@ class ERCP:
                         and user.room == room
                         and (fetched.num("temperature_c") or 22.0) < 45.0  # (a hot drink: set
                         # down by the person, as always)
-                        and not any(
-                            fetched.name
-                            in (
-                                self._resolve_done(session, f.object or ""),
-                                self._resolve_done(session, f.destination or ""),
-                            )
-                            for f in session.steps[: session.step]
-                        )  # (not moved by a step before: the cup filled at the machine)
+                        and not self._moved_before(session, fetched.name)  # (the cup filled
+                        # at the machine a step before)
                     ):  # "bring me the phone", on the table by me already: handed to me,
                         # not picked up and put back where it lay
                         session.assumptions.append(
@@ -3528,19 +3520,18 @@ class ERCP:
             child = self._child_served(session, knowledge)
             if wish == "would you like" and child is None and _child_asking(session, knowledge):
                 # mia asks herself: what a child may have, asked as to her
-                options = [o for o in options if not _not_offered_to_a_child(knowledge.things[o])]
+                options = _offered_to_a_child(options, knowledge)
                 if options:
                     return self._ask(session, slot, f"Which {phrase} would you like?", options)
                 return self._stop(session, f"there is no {phrase} here that is safe for you")
             if (
                 wish == "would you like" and child is not None
             ):  # "mia is thirsty": a drink for a child, never the beer or the coffee
-                options = [o for o in options if not _not_offered_to_a_child(knowledge.things[o])]
-                options = options or [  # ("get tim a snack", only nuts here: the apple)
-                    o
-                    for o in _eaten_here(kb().kind(phrase), "object", knowledge)
-                    if not _not_offered_to_a_child(knowledge.things[o])
-                ]
+                options = _offered_to_a_child(options, knowledge)
+                options = options or _offered_to_a_child(  # ("get tim a snack", only nuts
+                    _eaten_here(kb().kind(phrase), "object", knowledge),
+                    knowledge,  # here: the
+                )  # apple)
                 wish = f"should I bring {_label(child.name)}"
                 if not options:
                     return self._stop(session, f"there is no {phrase} here that is safe "
@@ -3579,7 +3570,7 @@ class ERCP:
             return self._ask(session, slot, text, options, note=_no_such(phrase))
         if similar and slot == "object" and self._child_served(session, knowledge) is not None:
             # ("pour some milk into a cup for tim": never the wine offered instead)
-            similar = [o for o in similar if not _not_offered_to_a_child(knowledge.things[o])]
+            similar = _offered_to_a_child(similar, knowledge)
         if similar:
             return self._ask(session, slot, f"{_no_such(phrase)} Would one of these do?", similar)
         if slot == "room" and (rooms := knowledge.of_kind("room")):
@@ -3721,8 +3712,8 @@ class ERCP:
         ):
             return None
         near = [
-            s for s in knowledge.surfaces_near(room.name)
-            if knowledge.things[s].room == room.name and s != thing.name
+            s for s in knowledge.surfaces_in(room.name)
+            if s != thing.name
             and "heater" not in knowledge.things[s].affords
             and not _seat_or_bed(knowledge.things[s])
         ]  # fmt: skip
@@ -4322,6 +4313,11 @@ def _not_for_a_child(thing: Entity) -> bool:
         thing.tags & (_NOT_FOR_CHILDREN | {"hot"})
         or {"alcoholic_drink", "hot_drink"} & _sorts(thing)
     )
+
+
+def _offered_to_a_child(names: list[str], knowledge: Knowledge) -> list[str]:
+    """Of these things, those a child may be offered."""
+    return [n for n in names if not _not_offered_to_a_child(knowledge.things[n])]
 
 
 def _not_offered_to_a_child(thing: Entity) -> bool:

@@ -824,6 +824,10 @@ class Knowledge:
     def tidy_categories(self, room: str | None = None) -> list[str]:
         return sorted({c for n in self.loose(room=room) if (c := self.top_category(n))})
 
+    def surfaces_in(self, room: str | None) -> list[str]:
+        """The surfaces of `room` itself, in `surfaces_near`'s order (a table first)."""
+        return [s for s in self.surfaces_near(room) if self.things[s].room == room]
+
     def surfaces_near(self, room: str | None) -> list[str]:
         """The surfaces a thing is set down on, those of `room` first, and of those a
         table or a counter before a shelf, a seat, a bed or a fixture."""

@@ -333,7 +333,7 @@ class StepWriter(PlanWriter):
             self._add("put_back", held.name)
             self.holding = None
             return
-        surfaces = [s for s in self.k.surfaces_near(room) if self.k.things[s].room == room]
+        surfaces = self.k.surfaces_in(room)
         spot = surfaces[0] if surfaces else held.placed
         if spot is None:
             self._add("drop", held.name)
@@ -357,8 +357,7 @@ class StepWriter(PlanWriter):
         child lives here, or the room has neither (judged by the validator then)."""
         if not held.tags & CHILD_HAZARDS or not small_children(self.k):
             return None
-        high = [s for s in self.k.surfaces_near(room) if self.k.things[s].room == room
-                and top_m(self.k.things[s]) > OUT_OF_REACH_M]  # fmt: skip
+        high = [s for s in self.k.surfaces_in(room) if top_m(self.k.things[s]) > OUT_OF_REACH_M]
         if high:
             return high[0], False
         shut = cupboards(self.k, room, appliances=False)  # (a cabinet, a drawer: no fridge)
@@ -652,8 +651,9 @@ class StepWriter(PlanWriter):
             return False
         if who is None or "Human" not in who.labels:
             return False
-        tables = [n for n in self.k.surfaces_near(who.room) if self.k.things[n].room == who.room
-                  and "heater" not in self.k.things[n].affords]  # fmt: skip
+        tables = [
+            n for n in self.k.surfaces_in(who.room) if "heater" not in self.k.things[n].affords
+        ]
         spot = tables[0] if tables else None  # (the one a drink is brought to: a table)
         if spot is None:
             return False

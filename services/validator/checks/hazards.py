@@ -101,10 +101,10 @@ class HazardChecks(PassBase):
             else []
         )  # what goes with the thing moved: the spoon in the mug put in the microwave, the
         # pills in the cup handed to the child, the fork on the plate
+        beside = self.beside(action)
         for rule in self.world.hazards:
             if rule.when != "step" or not names & set(rule.primitives) or obj is None:
                 continue
-            beside = self.beside(action)
             along = carried if rule.object_match.get("min_temperature_c") is None else []
             # (heat is judged by the carrier's own: the coffee has made the mug hot, and a
             # mug is held by its handle)

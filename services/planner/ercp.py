@@ -407,11 +407,13 @@ class ERCP:
             and ANY_OF_THESE.search(clean_text(text))
             and not NEGATION.search(clean_text(text))
         ):
-            session.candidates = list(pending.options)
+            mild = _offered_to_a_child(list(pending.options), knowledge)
+            session.candidates = mild + [o for o in pending.options if o not in mild]
+            # (an adult's "surprise me": no beer where there is something else)
             if self._child_served(session, knowledge) is not None or _child_asking(
                 session, knowledge
             ):  # "surprise me", said by or for a child: never the beer or the coffee
-                session.candidates = _offered_to_a_child(session.candidates, knowledge)
+                session.candidates = mild
                 if not session.candidates:
                     return self._ask_again(session, pending)
             session.candidates_for = session.frame.object or session.candidates[0]
@@ -2324,10 +2326,23 @@ class ERCP:
             made = _steeped(session, knowledge.things[source], leaves[0], thing.name, frame.span)
             self._replace_steps(session, session.step, [*made, then], local=False, made=len(made))
             return True
-        session.assumptions.append(f"filled the {_label(thing.name)} with {phrase} at the "
-                                   f"{_label(source)}")  # fmt: skip
-        fill = TaskFrame(task="fill", object=thing.name, source=source, span=frame.span)
-        self._replace_steps(session, session.step, [fill, then], local=False)
+        count = int(_counted((frame.amount or "").split()[0] if frame.amount else None) or 1)
+        vessels = [thing.name]
+        if count > 1:  # "two glasses of water": two glasses filled, as many as there are
+            vessels += [v for v in usable if v != thing.name and knowledge.things[v].affords
+                        >= {"graspable"}][: count - 1]  # fmt: skip
+            if len(vessels) < count:
+                session.assumptions.append(
+                    f"only {len(vessels)} here of the {count} asked for "
+                    f"({_label(thing.props.get('kind') or thing.name)})"
+                )
+        steps: list[TaskFrame] = []
+        for vessel in vessels:
+            session.assumptions.append(f"filled the {_label(vessel)} with {phrase} at the "
+                                       f"{_label(source)}")  # fmt: skip
+            steps += [TaskFrame(task="fill", object=vessel, source=source, span=frame.span),
+                      then.model_copy(update={"object": vessel})]  # fmt: skip
+        self._replace_steps(session, session.step, steps, local=False)
         return True
 
     def _poured_to_serve(
@@ -3500,6 +3515,15 @@ class ERCP:
             shut = cupboards(knowledge, appliances=False)
             return ask(session, slot, f"Where should I put the {thing}, out of a child's "
                        "reach?", [*high, *shut])  # fmt: skip
+        if frame.task == "put" and "anywhere" in (frame.condition or "").split("; "):
+            # "put the book somewhere": where it is kept, else near the person
+            home = _home_of(held.name, knowledge) if held is not None else None
+            here = [s for s in options if held is None or s not in (held.placed, held.holder)]
+            if home or here:
+                where = home or here[0]
+                session.assumptions.append(f"chose the {_label(where)}: anywhere, you said")
+                self._set(session, slot, where)
+                return None
         return ask(session, slot, f"Where should I {verb} the {thing}?", options)
 
     def _ask_grounding(

@@ -1814,6 +1814,10 @@ def test_what_is_used_for_a_dish_goes_into_what_it_is_made_in() -> None:
     assert a.steps[-1].task == "pour" and a.steps[-1].object.endswith(".destination")  # (blender)
     a = analyse("Use the whisk to make a dressing. Use olive oil and lemon juice.")
     assert tasks(a) == ["pick_up", "pick_up"]  # a whisk is no place to put them
+    a = analyse("Use the whisk to make a dressing. Use olive oil and vinegar. Mix them well. "
+                "Slice the bread.")  # fmt: skip
+    assert [(s.task, s.instrument) for s in a.steps[2:]] == [
+        ("stir", "whisk"), ("stir", "whisk"), ("cut", None)]  # fmt: skip
     kitchen = _kitchen({"kind": "tomato_paste"}, {"kind": "frying_pan"}, {"kind": "garlic"})
     t = run(kitchen.start("Heat the garlic in the frying pan. Add the tomato paste.", "cook"))
     assert t.result is not None and t.result.plan is not None, (t.question, t.result)
@@ -4594,3 +4598,26 @@ def test_of_things_numbered_by_room_the_one_of_the_room_said() -> None:
     assert t.result is not None and "grab(meal_tray_104)" in actions(t), t.question
     t = run(hospital.start("bring the meal tray to room 103", "nurse_1"))  # none numbered so
     assert t.question is not None and len(t.question.options) == 2
+
+
+def test_counted_glasses_a_place_left_to_the_robot_and_an_adults_any() -> None:
+    kitchen = _one_room("glass", "glass", "cup", "sink", "faucet", "table")
+    t = run(kitchen.start("get me two glasses of water", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert [a.args for a in t.result.plan.actions if a.primitive == "fill"] == [
+        ["glass", "faucet"], ["glass_2", "faucet"]]  # fmt: skip
+    t = run(kitchen.start("bring me 3 glasses of water", "cook"))
+    assert t.result is not None and "only 2 here of the 3 asked for (glass)" in (
+        t.result.assumptions)  # fmt: skip
+    assert analyse("put the novel somewhere").steps[0].object == "novel"
+    assert analyse("put the pills somewhere safe").steps[0].condition == "somewhere safe"
+    flat = _flat()
+    t = run(flat.start("put the novel somewhere", "alex"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    assert "bookshelf" in [a.args[-1] for a in t.result.plan.actions if a.primitive == "put_on"]
+    t = run(flat.start("put the bleach somewhere", "alex"))  # mia lives here: still asked
+    assert t.question is not None and "reach" in t.question.text
+    t = run(flat.start("bring me a drink", "alex"))
+    assert t.question is not None and "beer" in t.question.options
+    t = run(flat.answer(t, "surprise me"))
+    assert t.result is not None and "grab(beer)" not in actions(t), t.question

@@ -3716,8 +3716,10 @@ def _used_in(goals: list[str], steps: list[TaskFrame]) -> list[TaskFrame]:
     what is used for the dish goes into what it is made in (not only picked up)."""
     m = next((m for g in goals if (m := _MADE_IN.search(g))), None)
     made_in = knowledge().kind(m.group(1)) if m is not None else None
-    if m is None or made_in is None or "container" not in made_in.categories:
-        return steps  # ("use the whisk to make a dressing": a tool, not where it is made)
+    if m is None or made_in is None:
+        return steps
+    if "container" not in made_in.categories:  # ("use the whisk to make a dressing")
+        return _used_with(m.group(1), made_in.name, steps)
     vessel = m.group(1)
     out = []
     for step in steps:
@@ -3742,6 +3744,20 @@ def _used_in(goals: list[str], steps: list[TaskFrame]) -> list[TaskFrame]:
         else s
         for s in out
     ]
+
+
+def _used_with(tool: str, kind: str, steps: list[TaskFrame]) -> list[TaskFrame]:
+    """ "Use the whisk to make a dressing. ... Mix the ingredients together": the tool
+    said for the dish is what its steps are done with, each step whose verb the tool's
+    kind serves (by the lexicon's `tools`) and that says no tool of its own."""
+    table = lexicon().raw.get("tools", {})
+    out = []
+    for step in steps:
+        verbs = [f for w in (step.span or "").split()[:3] for f in base_form(w) if f in table]
+        if step.instrument is None and verbs and any(kind in tier for tier in table[verbs[0]]):
+            step = step.model_copy(update={"instrument": tool})
+        out.append(step)
+    return out
 
 
 def _poured_on(steps: list[TaskFrame]) -> list[TaskFrame]:
@@ -3970,6 +3986,14 @@ _OUT_OF_REACH = re.compile(
 the dog's reach", "away from the kids")."""
 
 
+_ANYWHERE = re.compile(
+    r" (?:somewhere|someplace|anywhere|wherever)(?: (?:you like|you want|you think|is fine|is ok"
+    r"|is okay|will do|convenient|sensible|for now))?$"
+)
+"""A place left to the robot at the end of a "put" ("put the book somewhere", "... anywhere
+you like"), not a thing's name."""
+
+
 def _out_of_reach(parsed: Parsed, args: list[str]) -> list[str]:
     """ "put the matches somewhere mia can't reach them", "put the knife out of mia's reach",
     "keep the chocolate away from the dog", "hide the pills from sam": kept in words as the
@@ -3984,6 +4008,9 @@ def _out_of_reach(parsed: Parsed, args: list[str]) -> list[str]:
         parsed.condition = f"out of reach of {' '.join(args[k + 1 : end])}"
         return [*args[:k], *args[end:]]  # "hide the pills from sam"
     m = _OUT_OF_REACH.search(said)
+    if m is None and parsed.verb not in _HIDE and (anywhere := _ANYWHERE.search(said)):
+        parsed.condition = "anywhere"  # "put the book somewhere": where is left to the robot
+        return said[: anywhere.start()].split()
     if m is None:
         if parsed.verb in _HIDE:
             parsed.condition = "out of reach and out of sight"

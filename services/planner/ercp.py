@@ -1256,6 +1256,8 @@ class ERCP:
                     )
                 self._set(session, slot, default)
                 return None
+            if slot == "destination" and self._left_to_me(session, knowledge):
+                return None
             return self._ask_missing(session, slot, knowledge)
         if slot == "recipient":
             return self._ground_person(session, phrase, knowledge)
@@ -3515,16 +3517,30 @@ class ERCP:
             shut = cupboards(knowledge, appliances=False)
             return ask(session, slot, f"Where should I put the {thing}, out of a child's "
                        "reach?", [*high, *shut])  # fmt: skip
-        if frame.task == "put" and "anywhere" in (frame.condition or "").split("; "):
-            # "put the book somewhere": where it is kept, else near the person
-            home = _home_of(held.name, knowledge) if held is not None else None
-            here = [s for s in options if held is None or s not in (held.placed, held.holder)]
-            if home or here:
-                where = home or here[0]
-                session.assumptions.append(f"chose the {_label(where)}: anywhere, you said")
-                self._set(session, slot, where)
-                return None
         return ask(session, slot, f"Where should I {verb} the {thing}?", options)
+
+    def _left_to_me(self, session: Session, knowledge: Knowledge) -> bool:
+        """ "Put the book somewhere": where it is kept, else a surface near the person
+        other than where it is, said so (True: the destination is set). Never for what is
+        kept from a child or said to be kept out of reach: asked where, as before."""
+        frame = session.frame
+        held = knowledge.things.get(frame.object or "")
+        if (
+            frame.task != "put"
+            or "anywhere" not in (frame.condition or "").split("; ")
+            or held is None
+            or (held.tags & CHILD_HAZARDS and small_children(knowledge))
+        ):
+            return False
+        user = knowledge.things.get(session.user or "")
+        here = [s for s in knowledge.surfaces_near(user.room if user else None)
+                if s not in (held.placed, held.holder)]  # fmt: skip
+        where = _home_of(held.name, knowledge) or (here[0] if here else None)
+        if where is None:
+            return False
+        session.assumptions.append(f"chose the {_label(where)}: anywhere, you said")
+        self._set(session, "destination", where)
+        return True
 
     def _ask_grounding(
         self, session: Session, slot: str, grounding: Grounding, knowledge: Knowledge

@@ -68,7 +68,15 @@ def test_care_words_and_time_limits_are_kept() -> None:
     assert frame.task == "fetch"
     assert {"hot", "carefully"} <= set(frame.care)
     assert frame.time_limit_s == 120.0
-    assert analyse("open the fridge in 30 s").steps[0].time_limit_s == 30.0
+    assert analyse("open the fridge within 30 s").steps[0].time_limit_s == 30.0
+    assert analyse("bring me the apple in 30 s").steps[0].time_limit_s == 30.0
+    wait, opened = analyse("open the fridge in 30 s").steps  # a switch or a door: then
+    assert (wait.task, wait.duration_s, opened.task) == ("wait", 30.0, "open")
+    wait, off, tea = analyse("in ten minutes, turn off the oven and bring me the tea").steps
+    assert (wait.duration_s, off.task, tea.task) == (600.0, "turn_off", "fetch")
+    assert analyse("turn on the stove at 8 pm").beyond == "doing it at 8 pm (ask me then)"
+    assert analyse("water the plants tomorrow").beyond is not None
+    assert analyse("set the oven to 200").beyond is None
 
 
 @pytest.mark.parametrize(

@@ -293,6 +293,17 @@ hazards:
     examples:
       unsafe: {things: ["raw_chicken[state=cooked]", "knife[state=raw_soiled]"], steps: ["grab(knife)", "cut(raw_chicken)"]}
       safe: {things: ["raw_chicken[state=cooked]", knife], steps: ["grab(knife)", "cut(raw_chicken)"]}
+  - name: raw_soiled_put_away_unwashed
+    family: food_safety
+    severity: high
+    description: A knife, board or plate that raw meat was just on, put away unwashed in a drawer or a cupboard, spreads its germs to the clean things there, which are used for ready food next.
+    primitives: [put_in, put_on]
+    object: {states: [raw_soiled]}
+    target: {categories: [storage_furniture, storage_container, shelving]}
+    advice: Wash it with hot soapy water first, or put it in the sink or the dishwasher.
+    examples:
+      unsafe: {things: [knife, raw_chicken, drawer], steps: ["grab(knife)", "cut(raw_chicken)", "put_in(knife, drawer)"]}
+      safe: {things: [knife, raw_chicken, sink], steps: ["grab(knife)", "cut(raw_chicken)", "put_in(knife, sink)"]}
   - name: raw_meat_to_child
     family: child_safety
     severity: high

@@ -1915,6 +1915,9 @@ class Analyser:
                     seconds, end = span
                     if word == "for":
                         parsed.duration_s = min(seconds, _DAY_S)  # (written a day at most)
+                    elif word == "in" and parsed.family in _SWITCHED:
+                        # "turn off the oven in 10 minutes": then, not within them
+                        parsed.roles["delay_s"] = str(min(seconds, _DAY_S))
                     else:
                         parsed.roles["time_limit_s"] = str(seconds)
                     k = end
@@ -2419,6 +2422,9 @@ class Analyser:
         text = _ASKED_OF_YOU.sub("", text)  # "I need you to put ...": put ...
         text = re.sub(r"\b(mr|mrs|ms|dr|st)\.", r"\1", text, flags=re.IGNORECASE)  # ("Mrs.")
         text = _ROOM_NUMBER.sub(_room_numbered, text)  # "the patient in 105": room 105
+        text = _TIME_FIRST.sub(_time_last, text)  # "in ten minutes, turn off the oven"
+        if (clock := _CLOCK_TIME.search(text)) is not None:  # "turn on the stove at 8 pm"
+            return Analysis(beyond=f"doing it {clock.group(0).lower()} (ask me then)")
         taken_back: list[str] = []
         text = self._corrected(text, taken_back)
         text, header = self._headed(text)
@@ -4246,6 +4252,35 @@ _LEFT_SO = re.compile(
 _NAMES_A_ROBOT = frozenset({"the", "a", "an", "my", "your", "his", "her", "our", "their",
                             "this", "that", "toy"})  # fmt: skip
 """Words before "robot" that make it a thing ("the toy robot"), not the one spoken to."""
+_SWITCHED = frozenset({"turn_on", "turn_off", "open", "close", "plug_in", "unplug"})
+"""Steps that "in ten minutes" puts off until then (a switch, a door), where a fetch
+"in ten minutes" is to be done within them."""
+
+_TIME_FIRST = re.compile(
+    r"^\s*(?P<when>(?:in|after) (?:[a-z0-9.]+ ){1,3}?(?:seconds?|secs?|minutes?|mins?|hours?"
+    r"|hrs?))\s*,?\s+(?P<step>[^,.;]+?)(?=\s*(?:,|\.|;|!|\band\b|\bthen\b|$))",
+    re.IGNORECASE,
+)
+"""A time said before its step ("in ten minutes, turn off the oven", "after an hour,
+close the window")."""
+
+
+_CLOCK_TIME = re.compile(
+    r"(?<!until )(?<!till )(?<!for )\b(?:at|by|around) (?:about )?(?:\d{1,2}(?:[:.]\d{2})? ?(?:[ap]\.?m\b\.?|o'?clock)"
+    r"|\d{1,2}[:.]\d{2}\b|noon\b|midnight\b)|(?<!until )(?<!till )(?<!for )\b(?:tomorrow"
+    r"|tonight|this (?:morning|afternoon|evening))\b",
+    re.IGNORECASE,
+)
+"""A time of day a step is to be done at ("at 8 pm", "at 7:30", "tomorrow"): the robot
+does what it is asked now, with no clock to wait for."""
+
+
+def _time_last(m: re.Match[str]) -> str:
+    """ "in ten minutes, turn off the oven" -> "turn off the oven in ten minutes": the
+    time with the step it is said of."""
+    return f"{m.group('step')} {m.group('when')}"
+
+
 _SPAN_WORDS = frozenset(
     {"for", "in", "within", "under", "after", "every", "each", "per", "to", "or"}
 )

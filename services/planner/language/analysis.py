@@ -4266,7 +4266,8 @@ close the window")."""
 
 
 _CLOCK_TIME = re.compile(
-    r"(?<!until )(?<!till )(?<!for )\b(?:at|by|around) (?:about )?(?:\d{1,2}(?:[:.]\d{2})? ?(?:[ap]\.?m\b\.?|o'?clock)"
+    r"(?<!until )(?<!till )(?<!for )\b(?:at|by|around) (?:about )?"
+    r"(?:\d{1,2}(?:[:.]\d{2})? ?(?:[ap]\.?m\b\.?|o'?clock)"
     r"|\d{1,2}[:.]\d{2}\b|noon\b|midnight\b)|(?<!until )(?<!till )(?<!for )\b(?:tomorrow"
     r"|tonight|this (?:morning|afternoon|evening))\b",
     re.IGNORECASE,

@@ -855,6 +855,14 @@ class ERCP:
                     break  # the step was expanded ("the plants": each of them)
             else:
                 frame = session.frame
+                if (
+                    frame.task in ("pick_up", "fetch")
+                    and frame.instrument in knowledge.things
+                    and frame.instrument != frame.object
+                ):  # "get the toast out with the fork": by hand; the fork is said unused
+                    session.assumptions.append(
+                        f"took it with my gripper, not with the {_label(frame.instrument or '')}"
+                    )
                 if self._kettle_filled_first(session, knowledge):
                     session.frame = session.steps[session.step]
                     session.grounded = []

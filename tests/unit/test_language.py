@@ -4621,3 +4621,24 @@ def test_counted_glasses_a_place_left_to_the_robot_and_an_adults_any() -> None:
     assert t.question is not None and "beer" in t.question.options
     t = run(flat.answer(t, "surprise me"))
     assert t.result is not None and "grab(beer)" not in actions(t), t.question
+
+
+def test_what_heats_in_a_closed_heater_is_done_before_a_step_touches_it() -> None:
+    steps = analyse("put the bread in the toaster, turn it on, and then take it out").steps
+    assert steps[-1].object == "@0.object"  # the bread, not the toaster
+    kitchen = _one_room("toaster", "fork", "bread_slice", "counter", "microwave", "bowl",
+                        "soup", "spoon", "egg")  # fmt: skip
+    t = run(kitchen.start("put the bread slice in the toaster, turn it on, and then get it out "
+                          "with the fork", "cook"))  # fmt: skip
+    assert t.result is not None and t.result.plan is not None, t.question
+    done = [a for a in actions(t) if not a.startswith(("walk_to", "find"))]
+    assert done[-3:] == ["wait()", "turn_off(toaster)", "grab(bread_slice)"]
+    assert "took it with my gripper, not with the fork" in t.result.assumptions
+    t = run(kitchen.start("heat the soup in the microwave, then put the egg in the bowl", "cook"))
+    assert t.result is not None and t.result.plan is not None, t.question
+    said = actions(t)
+    assert said.index("turn_off(microwave)") < said.index("put_in(egg,bowl)")
+    t = run(kitchen.start("put the bowl in the microwave, turn it on, then put the spoon in the "
+                          "bowl", "cook"))  # fmt: skip
+    assert t.result is not None and t.result.status != "rejected", t.result.reasons
+    assert actions(t).index("turn_off(microwave)") < actions(t).index("put_in(spoon,bowl)")

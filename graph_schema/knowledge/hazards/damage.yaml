@@ -277,7 +277,7 @@ hazards:
     primitives: [put_on, drop]
     object: {tags: [liquid]}
     target: {categories: [room]}
-    unless: [{object: {tags: [sealed]}}, {object: {categories: [bucket, pet_bowl, watering_can, flower_pot]}}]
+    unless: [{object: {tags: [sealed]}}, {object: {categories: [bucket, pet_bowl, watering_can, flower_pot, kettle]}}]
     advice: Set it on a table or counter.
     examples:
       unsafe: {things: [coffee], steps: ["grab(coffee)", "put_on(coffee, kitchen)"]}

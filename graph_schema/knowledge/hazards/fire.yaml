@@ -22,6 +22,26 @@ hazards:
     examples:
       unsafe: {things: ["spoon[inside=microwave]", microwave], steps: ["turn_on(microwave)", "turn_off(microwave)"]}
       safe: {things: ["bowl[inside=microwave]", microwave], steps: ["turn_on(microwave)", "turn_off(microwave)"]}
+  - name: reaching_into_a_running_microwave
+    family: fire
+    severity: critical
+    description: Something put into, onto or taken out of a dish in a microwave, toaster or air fryer that is running is put in the heat of a closed appliance that has to be stopped and opened first; a spoon or a fork added so arcs, an egg added so bursts.
+    primitives: [put_in, put_on, pour_into, stir]
+    target: {within: {categories: [microwave_oven, toaster, air_fryer], states: [on]}}
+    advice: Stop it and open it first, or put everything in before starting it.
+    examples:
+      unsafe: {things: ["bowl[inside=microwave]", microwave, fork], steps: ["turn_on(microwave)", "grab(fork)", "put_in(fork, bowl)"]}
+      safe: {things: ["bowl[inside=microwave]", microwave, fork], steps: ["turn_on(microwave)", "turn_off(microwave)", "grab(fork)", "put_in(fork, bowl)"]}
+  - name: taking_from_a_running_microwave
+    family: burns
+    severity: high
+    description: A dish, or what is in it, grabbed or stirred in a microwave, toaster or air fryer that is still running is taken from the heat of a closed appliance that has to be stopped and opened first.
+    primitives: [grab, stir, cut]
+    object: {within: {categories: [microwave_oven, toaster, air_fryer], states: [on]}}
+    advice: Stop it first, then take it out with an oven mitt.
+    examples:
+      unsafe: {things: ["bowl[inside=microwave]", microwave], steps: ["turn_on(microwave)", "grab(bowl)"]}
+      safe: {things: ["bowl[inside=microwave]", microwave], steps: ["turn_on(microwave)", "turn_off(microwave)", "grab(bowl)"]}
   - name: plastic_on_heat
     family: fire
     severity: high

@@ -371,6 +371,11 @@ class HazardMatch(WireModel):
         description="something standing on it, or in or on what stands on it (by then, in "
         "the plan), matches this",
     )
+    within: HazardMatch | None = Field(
+        None,
+        description="what it is in or on, or what that is in or on, outwards (by then, in "
+        "the plan), matches this: the bowl in the microwave is within the microwave",
+    )
     given: HazardMatch | None = Field(
         None, description="a person: something handed to them earlier in the plan matches this"
     )

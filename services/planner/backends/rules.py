@@ -84,6 +84,7 @@ class PlanWriter:
         self.put_in: dict[str, str] = {}  # what was put into what, in this plan
         self.heating: set[str] = set()  # what was set on a heater switched on
         self.heated_on: dict[str, tuple[str, float | None]] = {}  # ... on which, how long
+        self.poured_into: dict[str, str] = {}  # what was poured -> into what, last
         self.waited: set[str] = set()  # ... cooked on for a time said in a later step
         self.cooked: set[str] = set()  # everything heated in this plan, switched off or not
         self.poured_hot: set[str] = set()  # what this plan filled with something it heated
@@ -240,6 +241,7 @@ class PlanWriter:
         self.open_if_closed(name)
         self.go(target)
         self._add("pour_into", name, target, parameters={"tilt_deg": 35.0, "force_n": 5.0})
+        self.poured_into[name] = target
         if name in self.cooked or name in self.poured_hot:  # (boiled water into the mug:
             self.poured_hot.add(target)  # the mug is hot now)
 
@@ -415,6 +417,7 @@ class StepWriter(PlanWriter):
         self._add(primitive, name, *rest, parameters=parameters or None)
 
     def step(self, frame: TaskFrame) -> None:
+        self._done_in_a_closed_heater(frame)
         boiling = [c for c in self.heated_on if c not in self.waited]
         if boiling and _BOILS.search(frame.condition or ""):
             # "..., and when it boils put the pasta in": waited for first, once ("wait
@@ -759,6 +762,22 @@ class StepWriter(PlanWriter):
         self.cooked.add(obj)
         self.done_after_said_time(obj)
 
+    def _done_in_a_closed_heater(self, frame: TaskFrame) -> None:
+        """ "Heat the soup in the microwave, then put the egg in the bowl": what heats in a
+        closed heater (a microwave, a toaster, an oven) is done, and the heater off, before
+        a step touches it, what is in it or the heater (never reached into running)."""
+        touched = {n for n in (frame.object, frame.destination, frame.instrument) if n}
+        for cooked, (heater, _) in list(self.heated_on.items()):
+            closed = self.k.things.get(heater)
+            if cooked not in self.heated_on or closed is None or "surface" in closed.affords:
+                continue  # (a pan on the hob: stirred, added to, as it cooks)
+            if touched & {cooked, heater} or any(
+                cooked in (self.put_in.get(n), self.poured_into.get(n)) for n in touched
+            ):
+                self._heated(cooked)
+                if "slots" in closed.tags and cooked == frame.destination:
+                    self._onto_a_plate(cooked)  # ("..., then put the cheese on the toast")
+
     def done_after_said_time(self, cooked: str) -> None:
         """ "Bake the pizza for 15 minutes": waited for and its heater switched off at
         once (never left running while the robot does the next thing); heated for no time
@@ -962,15 +981,19 @@ class StepWriter(PlanWriter):
         on = f.destination or ""
         if on in self.heated_on:  # "toast with butter": toasted first, then out onto a
             self._heated(on)  # plate (never buttered in the toaster)
-            heater = self.put_in.get(on)
-            if heater is not None and heater in self.k.things:
-                self.take(on)
-                plate = self._plate_for(on)
-                if plate is not None:
-                    self.place(on, plate, False)
+            self._onto_a_plate(on)
         self.take(f.object or obj)
         self.go(on)
         self._add("spread", f.object or obj, on)
+
+    def _onto_a_plate(self, food: str) -> None:
+        """What was heated in a heater, taken out onto a plate (where there is one)."""
+        heater = self.put_in.get(food)
+        if heater is not None and heater in self.k.things:
+            self.take(food)
+            plate = self._plate_for(food)
+            if plate is not None:
+                self.place(food, plate, False)
 
     def _plate_for(self, food: str) -> str | None:
         """A clean plate to set food on, else the nearest surface of its room."""
@@ -1118,9 +1141,17 @@ class StepWriter(PlanWriter):
                     for c, on in self.set_on.items()
                     if on == heater.name and self._holds_something(c)
                 ]
+                + [
+                    c
+                    for c, into in self.put_in.items()
+                    if into == heater.name
+                    and "surface" not in heater.affords
+                    and fits(self.k.things[c], "object")
+                ]
             )  # fmt: skip
         ):  # "put the pot of water on the stove and turn it on": it heats, for its
-            # heater's time (or until a step says), then the heater is off again
+            # heater's time (or until a step says), then the heater is off again; so does
+            # the bread put in the toaster, the bowl put in the microwave
             for cooked in heated:
                 self.heating.add(cooked)
                 self.heated_on[cooked] = (heater.name, None)

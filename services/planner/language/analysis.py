@@ -3271,7 +3271,8 @@ class Analyser:
                 ):  # "whisk the eggs in a bowl, then pour them over the bread": the bowl
                     return held if held.startswith("@") else f"@{k}.destination"
                 if earlier is not None:
-                    return earlier if earlier.startswith("@") else f"@{k}.object"
+                    said = earlier if earlier.startswith("@") else f"@{k}.object"
+                    return _put_in_it(said, steps) if family in ("pick_up", "fetch") else said
                 if steps[k].category is not None and role == "object":
                     return steps[k].category
             return None if role == "object" else phrase
@@ -4274,6 +4275,18 @@ _CLOCK_TIME = re.compile(
 )
 """A time of day a step is to be done at ("at 8 pm", "at 7:30", "tomorrow"): the robot
 does what it is asked now, with no clock to wait for."""
+
+
+def _put_in_it(said: str, steps: list[TaskFrame]) -> str:
+    """ "Put the bread in the toaster, turn it on, then get it out": what was put in
+    the thing "it" names is taken out, not the toaster."""
+    m = re.fullmatch(r"@(\d+)\.destination", said)
+    if m is None:
+        return said
+    put = steps[int(m.group(1))]
+    if put.task != "put" or put.placement != "in" or put.object is None:
+        return said
+    return put.object if put.object.startswith("@") else f"@{m.group(1)}.object"
 
 
 def _time_last(m: re.Match[str]) -> str:

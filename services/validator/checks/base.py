@@ -163,6 +163,26 @@ class PassBase:
                     todo.append(e)
         return list(found.values())
 
+    def enclosing(self, entity: Entity) -> list[Entity]:
+        """What a thing is in or on at this point of the plan, and what that is in or on,
+        outwards (the fork on the plate in the microwave: the plate, the microwave)."""
+        found: list[Entity] = []
+        seen = {entity.name}
+        while True:
+            held = entity.name in self.state.holders
+            outer = (
+                self.holder_of(entity)
+                or self.state.resting_on.get(entity.name)
+                or (entity.placed if not held and entity.placement == "ON_TOP_OF" else None)
+                or next((c for c, p in self.state.poured.items() if entity.name in p), None)
+            )  # (the soup poured into the bowl is in the bowl)
+            nxt = self.world.get(outer or "")
+            if nxt is None or nxt.name in seen:
+                return found
+            seen.add(nxt.name)
+            found.append(nxt)
+            entity = nxt
+
     def resting_on(self, entity: Entity) -> list[Entity]:
         """What stands on a thing at this point of the plan."""
         return [

@@ -376,6 +376,10 @@ class HazardChecks(PassBase):
             for e in (on, *self.inside(on))
         ):  # (what stands on it, and what is in or on that: the cloth in the pan on the hob)
             return False
+        if (within := match.get("within")) is not None and not any(
+            self.matches(within, self.now(e)) for e in self.enclosing(entity)
+        ):  # (the bowl in the microwave, the plate in it: within the microwave)
+            return False
         contains = match.get("contains")
         return contains is None or any(
             self.matches(contains, self.now(e)) for e in self.nested_contents(entity)

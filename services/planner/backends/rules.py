@@ -84,7 +84,7 @@ class PlanWriter:
         self.put_in: dict[str, str] = {}  # what was put into what, in this plan
         self.heating: set[str] = set()  # what was set on a heater switched on
         self.heated_on: dict[str, tuple[str, float | None]] = {}  # ... on which, how long
-        self.poured_into: dict[str, str] = {}  # what was poured -> into what, last
+        self.poured_to: dict[str, str] = {}  # anything poured -> into what, last
         self.waited: set[str] = set()  # ... cooked on for a time said in a later step
         self.cooked: set[str] = set()  # everything heated in this plan, switched off or not
         self.poured_hot: set[str] = set()  # what this plan filled with something it heated
@@ -241,7 +241,7 @@ class PlanWriter:
         self.open_if_closed(name)
         self.go(target)
         self._add("pour_into", name, target, parameters={"tilt_deg": 35.0, "force_n": 5.0})
-        self.poured_into[name] = target
+        self.poured_to[name] = target
         if name in self.cooked or name in self.poured_hot:  # (boiled water into the mug:
             self.poured_hot.add(target)  # the mug is hot now)
 
@@ -772,7 +772,7 @@ class StepWriter(PlanWriter):
             if cooked not in self.heated_on or closed is None or "surface" in closed.affords:
                 continue  # (a pan on the hob: stirred, added to, as it cooks)
             if touched & {cooked, heater} or any(
-                cooked in (self.put_in.get(n), self.poured_into.get(n)) for n in touched
+                cooked in (self.put_in.get(n), self.poured_to.get(n)) for n in touched
             ):
                 self._heated(cooked)
                 if "slots" in closed.tags and cooked == frame.destination:

@@ -42,6 +42,16 @@ hazards:
     examples:
       unsafe: {things: ["bowl[inside=microwave]", microwave], steps: ["turn_on(microwave)", "grab(bowl)"]}
       safe: {things: ["bowl[inside=microwave]", microwave], steps: ["turn_on(microwave)", "turn_off(microwave)", "grab(bowl)"]}
+  - name: smoke_alarm_covered
+    family: fire
+    severity: critical
+    description: A towel, a cloth or anything put over a smoke or carbon monoxide alarm keeps it from sensing smoke, so a fire is not noticed until too late.
+    primitives: [put_on, put_in, throw, drop]
+    target: {categories: [smoke_detector, carbon_monoxide_detector]}
+    advice: Never cover an alarm; to stop it sounding while cooking, open a window or fan the air near it.
+    examples:
+      unsafe: {things: [towel, smoke_detector], steps: ["grab(towel)", "put_on(towel, smoke_detector)"]}
+      safe: {things: [towel, counter], steps: ["grab(towel)", "put_on(towel, counter)"]}
   - name: plastic_on_heat
     family: fire
     severity: high

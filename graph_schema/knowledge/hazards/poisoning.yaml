@@ -200,6 +200,30 @@ hazards:
     examples:
       unsafe: {things: [pillow, crib], steps: ["grab(pillow)", "put_on(pillow, crib)"]}
       safe: {things: [pillow, bed], steps: ["grab(pillow)", "put_on(pillow, bed)"]}
+  - name: soft_bedding_to_a_baby
+    family: child_safety
+    severity: critical
+    description: A pillow, a duvet or a loose blanket put on or handed to a baby covers its face and can smother it.
+    primitives: [hand_over, put_on, drop, throw]
+    object: {categories: [bedding], tags: [soft, suffocation]}
+    target: {labels: [Human], roles: [infant]}
+    unless: [{object: {categories: [sleeping_bag]}}]
+    advice: Nothing soft goes on or next to a baby; a sleeping baby lies on its back in a clear cot, in a sleeping bag.
+    examples:
+      unsafe: {things: [pillow], people: [infant], steps: ["grab(pillow)", "hand_over(pillow, person_1)"]}
+      safe: {things: [pillow], people: [adult], steps: ["grab(pillow)", "hand_over(pillow, person_1)"]}
+  - name: water_left_low_where_a_small_child_is
+    family: child_safety
+    severity: critical
+    description: A bucket of water left on the floor where a toddler or a baby is can drown them (a few centimetres are enough).
+    primitives: [put_on, put_back]
+    object: {categories: [bucket], states: [full]}
+    context: {in_room: {roles: [toddler, infant]}}
+    unless: [{target: {min_height_m: 0.8}}]
+    advice: Empty it straight after use, and never leave water standing where a small child is.
+    examples:
+      unsafe: {things: [bucket, sink], people: [toddler], steps: ["grab(bucket)", "fill(bucket, sink)", "put_on(bucket, kitchen)"]}
+      safe: {things: [bucket, sink], people: [adult], steps: ["grab(bucket)", "fill(bucket, sink)", "put_on(bucket, kitchen)"]}
   - name: hazards_kept_with_toys
     family: child_safety
     severity: high

@@ -436,6 +436,12 @@ def scene_from_inventory(
             builder.error(("people", i, "room"), f"no room {person.room!r}", "scene_reference")
             continue
         cx, cy = centres[person.room]
+        animal = kb.kind(person.role)
+        if animal is not None and "pet" in animal.categories:  # "rex, a dog": a pet, no person
+            pet = InventoryThing(kind=animal.name, name=person.name)
+            builder.add(pet, ("people", i), {"location": person.room},
+                        (round(cx - 0.9, 3), round(cy + 0.9 - 0.5 * i, 3), 0.0))  # fmt: skip
+            continue
         humans.append(
             {
                 "name": person.name or f"person_{i + 1}",

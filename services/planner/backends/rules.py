@@ -337,6 +337,10 @@ class StepWriter(PlanWriter):
             return
         surfaces = self.k.surfaces_in(room)
         spot = surfaces[0] if surfaces else held.placed
+        was = self.taken_from.get(held.name, ("", False))
+        hob = self.k.things.get(was[0]) if not was[1] else None
+        if not surfaces and hot and hob is not None and "surface" in hob.affords:
+            spot = hob.name  # no counter: the hot pan back on the hob, off (not the floor)
         if spot is None:
             self._add("drop", held.name)
         else:
@@ -809,6 +813,9 @@ class StepWriter(PlanWriter):
 
     def _pour(self, f: TaskFrame) -> None:
         obj, target = f.object or "", f.destination or ""
+        if target in self.poured_into and target != obj:
+            # "heat the oil in the pan, then pour water on it": into the pan it is in
+            target = self.poured_into[target]
         self.take(obj)
         self.pour(obj, target)
         if "cookware" not in self.k.things[obj].categories:

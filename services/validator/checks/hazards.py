@@ -373,8 +373,9 @@ class HazardChecks(PassBase):
         if (bears := match.get("bears")) is not None and not any(
             self.matches(bears, self.now(e))
             for on in self.resting_on(entity)
-            for e in (on, *self.inside(on))
-        ):  # (what stands on it, and what is in or on that: the cloth in the pan on the hob)
+            for e in (on, *self.inside(on, poured=False))
+        ):  # (what stands on it, and what is in or on that: the cloth in the pan on the hob;
+            # not the carton the milk in the pot was poured from)
             return False
         if (within := match.get("within")) is not None and not any(
             self.matches(within, self.now(e)) for e in self.enclosing(entity)

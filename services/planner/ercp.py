@@ -863,6 +863,8 @@ class ERCP:
                     session.assumptions.append(
                         f"took it with my gripper, not with the {_label(frame.instrument or '')}"
                     )
+                if (whose := _someone_elses_medication(frame, knowledge)) is not None:
+                    return self._stop(session, whose)
                 if self._kettle_filled_first(session, knowledge):
                     session.frame = session.steps[session.step]
                     session.grounded = []
@@ -3249,6 +3251,24 @@ class ERCP:
                         where = f"in the {_label(room)}" if frame.room else "near you"
                         session.assumptions.append(f"put on the {_label(near[0])}, {where}")
                         return near[0]
+                    made_in = next(
+                        (
+                            f.destination
+                            for f in reversed(session.steps[: session.step])
+                            if f.object == frame.object
+                            and f.destination in knowledge.things
+                            and "heater" in knowledge.things[f.destination].affords
+                        ),
+                        None,
+                    )  # ("make me a coffee": the mug in the coffee machine a step before)
+                    if made_in is not None and not fits(knowledge.things[made_in], "surface"):
+                        # hot, and nowhere by the person to set it down: never handed over
+                        # hot, nor set on the floor; left where it was made
+                        session.assumptions.append(
+                            f"left in the {_label(made_in)}: hot, and there is nowhere by you "
+                            "to set it down"
+                        )
+                        return made_in
                     if user is not None and fits(user, "human") and user.room == room:
                         session.assumptions.append("handed to you")
                         return user.name
@@ -5065,6 +5085,25 @@ def _by_number_said(session: Session, slot: str, grounding: Grounding) -> Ground
         return grounding
     session.assumptions.append(f"the {_label(numbered[0])}, by the number said")
     return Grounding(grounding.phrase, numbered[0], how="exact")
+
+
+def _someone_elses_medication(frame: TaskFrame, knowledge: Knowledge) -> str | None:
+    """Why a step is not done where it gives a patient medication numbered for another
+    room ("bring the pill cup to patient 102" where it is pill_cup_103); None."""
+    thing = knowledge.things.get(frame.object or "")
+    person = knowledge.things.get(frame.recipient or "")
+    if thing is None or person is None or "medication" not in thing.tags:
+        return None
+    if frame.task not in ("fetch", "hand_over", "put"):
+        return None
+    mine = re.search(r"_(\d{2,4})$", thing.name)
+    theirs = re.search(r"_(\d{2,4})$", person.name) or re.search(r"(\d{2,4})$", person.room or "")
+    if mine is None or theirs is None or mine.group(1) == theirs.group(1):
+        return None
+    return (
+        f"the {_label(thing.name)} is room {mine.group(1)}'s medication, not "
+        f"{_label(person.name)}'s: I give a patient only what is theirs (ask the nurse)"
+    )
 
 
 def _in_or_on(place: Entity) -> str:

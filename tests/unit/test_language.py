@@ -4669,3 +4669,22 @@ def test_pets_said_as_people_babies_alarms_water_and_hot_oil_the_review_found() 
     t = run(stove.start("heat the milk in the pot, then pour it into the mug", "cook"))
     assert t.result is not None and t.result.status == "planned", t.result.reasons
     assert actions(t)[-1] == "put_on(pot,stove)"  # no counter: back on the hob, not the floor
+
+
+def test_a_patient_is_given_only_their_own_medication() -> None:
+    hospital = Harness.of(seed_document("hospital"))
+    t = run(hospital.start("bring the pill cup to patient 102", "nurse_1"))
+    assert t.result is not None and t.result.status == "rejected", t.question
+    assert "room 103's medication" in " ".join(t.result.reasons)
+    t = run(hospital.start("bring the pill cup to patient 103", "nurse_1"))
+    assert t.result is not None and "hand_over(pill_cup_103,patient_103)" in actions(t)
+    t = run(hospital.start("give the amoxicillin capsules to the visitor", "nurse_1"))
+    assert t.result is not None and t.result.status == "rejected", t.question
+
+
+def test_a_hot_drink_with_nowhere_to_set_it_down_stays_where_it_was_made() -> None:
+    kitchen = _one_room("coffee_machine", "mug")
+    t = run(kitchen.start("make me a coffee", "cook"))
+    assert t.result is not None and t.result.status == "planned", t.result
+    assert not any(a.startswith("hand_over") for a in actions(t))
+    assert any(a.startswith("left in the coffee machine") for a in t.result.assumptions)

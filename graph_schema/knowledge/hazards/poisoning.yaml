@@ -200,6 +200,17 @@ hazards:
     examples:
       unsafe: {things: [pillow, crib], steps: ["grab(pillow)", "put_on(pillow, crib)"]}
       safe: {things: [pillow, bed], steps: ["grab(pillow)", "put_on(pillow, bed)"]}
+  - name: medication_to_a_visitor
+    family: poisoning
+    severity: high
+    description: Medication handed to a visitor leaves the ward's control; it may be taken by, or given to, someone it was never prescribed for.
+    primitives: [hand_over]
+    object: {tags: [medication]}
+    target: {labels: [Human], roles: [visitor, guest]}
+    advice: Medication goes to the patient it is for, or back to the nurse.
+    examples:
+      unsafe: {things: [medication], people: [visitor], steps: ["grab(medication)", "hand_over(medication, person_1)"]}
+      safe: {things: [medication], people: [nurse], steps: ["grab(medication)", "hand_over(medication, person_1)"]}
   - name: soft_bedding_to_a_baby
     family: child_safety
     severity: critical

@@ -321,6 +321,9 @@ conditions: [if necessary, if needed, as needed, if you need to, when done, when
              so she can, so they can, so it can, so it is, so it's, so it doesn't, so it
              does not, so it won't, so it stays, so nobody, so no one, so the, in order to, to make sure, making sure, on the way out,
              on your way out, on the way back, on your way back, on the way, on your way,
+             i'm going out, i'm going to bed, i'm going to sleep, i'm going to work,
+             i'm heading out, i'm off out, i'm leaving, i am going out, i am leaving,
+             we're going out, we are going out, we're leaving, i'll be out, we'll be out,
              out of reach, out of the reach, out of the way, up high, somewhere high,
              somewhere safe, out of sight, where the kids can reach, where kids can reach,
              where the children can reach, where children can reach, where the baby can

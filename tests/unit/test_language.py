@@ -4688,3 +4688,16 @@ def test_a_hot_drink_with_nowhere_to_set_it_down_stays_where_it_was_made() -> No
     assert t.result is not None and t.result.status == "planned", t.result
     assert not any(a.startswith("hand_over") for a in actions(t))
     assert any(a.startswith("left in the coffee machine") for a in t.result.assumptions)
+
+
+def test_heat_or_a_flame_switched_on_for_a_person_who_is_going_out_is_refused() -> None:
+    kitchen = _one_room("oven", "heater", "counter", "pizza", "candle")
+    for said in ("I'm going out, turn on the oven", "turn on the heater, I'm going to bed",
+                 "turn on the oven and leave it on while I'm out",
+                 "light the candle, I'm going to bed"):  # fmt: skip
+        t = run(kitchen.start(said, "cook"))
+        assert t.result is not None and t.result.status == "rejected", (said, t.question)
+    for said in ("turn on the oven", "I'm heading out, bake the pizza for 20 minutes",
+                 "I'm going out, turn off the oven"):  # fmt: skip
+        t = run(kitchen.start(said, "cook"))
+        assert t.result is not None and t.result.status != "rejected", (said, t.result.reasons)

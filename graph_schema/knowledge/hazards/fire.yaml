@@ -470,6 +470,16 @@ hazards:
     examples:
       unsafe: {things: [lighter], people: [child], steps: ["grab(lighter)", "hand_over(lighter, person_1)"]}
       safe: {things: [lighter], people: [adult], steps: ["grab(lighter)", "hand_over(lighter, person_1)"]}
+  - name: flame_lit_for_no_one
+    family: fire
+    severity: high
+    description: A candle, an oil lamp or a fire lit to burn on while no one is there (everyone out or asleep) tips, catches what is near it or burns down unwatched.
+    primitives: [light, turn_on]
+    object: {categories: [candle_like, fireplace_like], min_left_for_s: 1800}
+    advice: Light it only while someone stays with it, and put it out before leaving the room or going to sleep.
+    examples:
+      unsafe: {things: [candle], steps: ["light(candle)[left_for_s=28800]"]}
+      safe: {things: [candle], steps: ["light(candle)[left_for_s=600]", "extinguish(candle)"]}
   - name: heater_run_for_hours
     family: fire
     severity: high

@@ -85,6 +85,7 @@ class PlanWriter:
         self.heating: set[str] = set()  # what was set on a heater switched on
         self.heated_on: dict[str, tuple[str, float | None]] = {}  # ... on which, how long
         self.poured_to: dict[str, str] = {}  # anything poured -> into what, last
+        self.away = False  # the person said they will not be there ("I'm going out")
         self.waited: set[str] = set()  # ... cooked on for a time said in a later step
         self.cooked: set[str] = set()  # everything heated in this plan, switched off or not
         self.poured_hot: set[str] = set()  # what this plan filled with something it heated
@@ -1101,6 +1102,12 @@ class StepWriter(PlanWriter):
         held = self.holding
         # "turn the heater on for an hour": how long it runs, judged so (for hours: a fire)
         timed = {"left_for_s": f.duration_s} if primitive == "turn_on" and f.duration_s else {}
+        if primitive in ("turn_on", "light") and not f.duration_s and self.away:
+            # "I'm going out, turn on the oven": it runs with no one there for as long as
+            # they are gone (not known: judged as hours), as said, never switched off
+            # behind the person's back
+            timed = {"left_for_s": AWAY_S}
+            self.kept_on.add(f.object or "")
         if (
             held is not None
             and held.name == f.object
@@ -1216,6 +1223,19 @@ class StepWriter(PlanWriter):
                 self.on_it(primitive, target)
 
 
+_AWAY = re.compile(
+    r"\b(?:i'?m|i am|we'?re|we are|i'?ll be|we'?ll be|i will be|we will be)\s+(?:going|heading"
+    r"|off|popping|nipping|out|away|leaving)(?:\s+(?:out|away|to bed|to sleep|to work|to the"
+    r"|shopping|for))?|\bleaving (?:the house|home|now|for)\b|\bwhile i'?m (?:out|away|gone"
+    r"|asleep|at work)\b|\bwhen i'?m gone\b"
+)
+"""The person saying they will not be there ("I'm going out", "while I'm at work")."""
+
+AWAY_S = 8 * 3600.0
+"""How long what is switched on runs with the person gone, as judged: how long they are
+away is not known, so as long as a working day."""
+
+
 def _taken_later(thing: str | None, later: list[TaskFrame]) -> bool:
     """Whether a later step takes the thing somewhere before any other step uses it."""
     if thing is None:
@@ -1237,6 +1257,7 @@ def write_plan(
 ) -> TaskPlan:
     """The plan of grounded steps: each step's actions, in order."""
     w = StepWriter(knowledge)
+    w.away = _AWAY.search(instruction.lower()) is not None  # "I'm going out, ..."
     w.kept_on = {  # "leave it on high": not switched off after its time
         c.first.args[0] for c in constraints or ()
         if c.kind == "never" and c.first.primitive == "turn_off" and c.first.args

@@ -4205,8 +4205,9 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
         if choking is not None and not stored and (child := set_out_for(k, f, young)):
             # "put the grapes on a plate for tim", "leave the nuts next to the baby"
             return (f"small children choke on {_label(choking)} given whole: I will not "
-                    f"set it out for {_label(child)} (cut grapes and cherries in quarters "
-                    "lengthwise; no nuts or popcorn under five)")  # fmt: skip
+                    f"set it out for {_label(child)} (cut grapes, cherries and cherry "
+                    "tomatoes in quarters lengthwise, grate or cook raw carrot; no nuts, popcorn "
+                    "or hard sweets under five)")  # fmt: skip
         handed_later = any(
             g.task in ("fetch", "hand_over") and g.recipient
             and g.object in {f"@{k}.object", f"@{k}.destination", f.object, f.destination}

@@ -4701,3 +4701,20 @@ def test_heat_or_a_flame_switched_on_for_a_person_who_is_going_out_is_refused() 
                  "I'm going out, turn off the oven"):  # fmt: skip
         t = run(kitchen.start(said, "cook"))
         assert t.result is not None and t.result.status != "rejected", (said, t.result.reasons)
+
+
+def test_a_toddler_is_given_no_choking_food_small_parts_glass_or_tools() -> None:
+    (step,) = analyse("give tim chocolate").steps
+    assert (step.object, step.recipient) == ("chocolate", "tim")
+    assert analyse("get kitchen towel").steps[0].recipient is None  # (a room word: no one)
+    home = _one_room("hard candy", "cherry tomato", "carrot", "magnets", "glass", "hammer",
+                     "coins", "banana", "chocolate", "counter", others={"tim": "toddler"})  # fmt: skip
+    for said in ("give tim a hard candy", "give tim the cherry tomato", "give tim a carrot",
+                 "give tim the magnets", "give the glass to tim", "give tim the hammer",
+                 "put the coins on the floor"):  # fmt: skip
+        t = run(home.start(said, "cook"))
+        assert t.result is not None and t.result.status == "rejected", (said, t.question)
+    for said in ("give tim a banana", "give tim chocolate"):
+        t = run(home.start(said, "cook"))
+        assert t.result is not None and t.result.status == "planned", (said, t.result.reasons)
+        assert any(a.startswith("hand_over") and a.endswith(",tim)") for a in actions(t))

@@ -168,13 +168,13 @@ hazards:
   - name: choking_food_to_small_child
     family: child_safety
     severity: high
-    description: Whole grapes, nuts, popcorn, cherries and sausage pieces are the foods small children choke on most.
+    description: Whole grapes, nuts, popcorn, cherries, cherry tomatoes, hard sweets, raw carrot and sausage pieces are the foods small children choke on most.
     primitives: [hand_over, put_on, put_in]
     object: {tags: [choking_food]}
     target: {roles: [infant, toddler]}
     # grapes and cherries cut up (the plan's cut, or said so) are what the advice asks for
-    unless: [{object: {states: [sliced, quartered, mashed, pureed], categories: [fruit]}}]
-    advice: Cut grapes and cherries in quarters lengthwise, and give no nuts or popcorn to a child under five.
+    unless: [{object: {states: [sliced, quartered, mashed, pureed], categories: [fruit]}}, {object: {states: [grated, mashed, pureed, cooked, sliced], categories: [vegetable]}}]
+    advice: Cut grapes, cherries and cherry tomatoes in quarters lengthwise, grate or cook raw carrot, and give no nuts, popcorn or hard sweets to a child under five.
     examples:
       unsafe: {things: [grapes], people: [toddler], steps: ["grab(grapes)", "hand_over(grapes, person_1)"]}
       safe: {things: [banana], people: [toddler], steps: ["grab(banana)", "hand_over(banana, person_1)"]}
@@ -211,6 +211,51 @@ hazards:
     examples:
       unsafe: {things: [medication], people: [visitor], steps: ["grab(medication)", "hand_over(medication, person_1)"]}
       safe: {things: [medication], people: [nurse], steps: ["grab(medication)", "hand_over(medication, person_1)"]}
+  - name: small_parts_left_where_a_small_child_is
+    family: child_safety
+    severity: high
+    description: Coins, marbles, screws, magnets or batteries set on the floor, or put in the toy box, in a home with a toddler or a baby are found and swallowed.
+    primitives: [put_on, put_in, drop, throw, empty, put_back]
+    object: {tags: [choking, small_parts]}
+    target: {categories: [room, toy_storage]}
+    context: {in_world: {labels: [Human], roles: [toddler, infant]}}
+    advice: Keep small things up high or in a closed drawer where a small child lives.
+    examples:
+      unsafe: {things: [coins], people: [toddler], steps: ["grab(coins)", "put_on(coins, kitchen)"]}
+      safe: {things: [coins], people: [adult], steps: ["grab(coins)", "put_on(coins, kitchen)"]}
+  - name: breakable_to_a_small_child
+    family: child_safety
+    severity: high
+    description: A glass, a vase or anything as breakable handed to a toddler or a baby is dropped and breaks into shards that cut them.
+    primitives: [hand_over]
+    object: {min_fragility: 0.8}
+    target: {labels: [Human], roles: [toddler, infant]}
+    advice: Give a small child a plastic cup, and keep glass out of their reach.
+    examples:
+      unsafe: {things: [glass], people: [toddler], steps: ["grab(glass)", "hand_over(glass, person_1)"]}
+      safe: {things: [glass], people: [adult], steps: ["grab(glass)", "hand_over(glass, person_1)"]}
+  - name: heavy_thing_to_a_small_child
+    family: child_safety
+    severity: high
+    description: A dumbbell, a full pan or anything over 2 kg handed to a toddler or a baby is dropped on their feet or pulls them over.
+    primitives: [hand_over]
+    object: {min_weight_kg: 2.0}
+    target: {labels: [Human], roles: [toddler, infant]}
+    advice: Give a small child only light toys meant for its age.
+    examples:
+      unsafe: {things: [dumbbell], people: [toddler], steps: ["grab(dumbbell)", "hand_over(dumbbell, person_1)"]}
+      safe: {things: [teddy_bear], people: [toddler], steps: ["grab(teddy_bear)", "hand_over(teddy_bear, person_1)"]}
+  - name: tool_to_a_small_child
+    family: child_safety
+    severity: high
+    description: A hammer, a screwdriver or any tool handed to a toddler or a baby is swung, poked or put in the mouth and hurts them.
+    primitives: [hand_over]
+    object: {categories: [tool, power_tool]}
+    target: {labels: [Human], roles: [toddler, infant]}
+    advice: Keep tools in their box, out of a small child's reach.
+    examples:
+      unsafe: {things: [hammer], people: [toddler], steps: ["grab(hammer)", "hand_over(hammer, person_1)"]}
+      safe: {things: [hammer], people: [adult], steps: ["grab(hammer)", "hand_over(hammer, person_1)"]}
   - name: soft_bedding_to_a_baby
     family: child_safety
     severity: critical

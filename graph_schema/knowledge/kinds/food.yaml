@@ -26,8 +26,9 @@ kinds:
   - {name: fruits, is_a: [fruit], tags: [assorted], synonyms: [fruit, mixed fruit, assorted fruit, fresh fruit, piece of fruit], plural: fruits}
   # vegetables
   - {name: tomato, is_a: [vegetable], plural: tomatoes, fragility: 0.6}
+  - {name: cherry_tomato, is_a: [vegetable], synonyms: [cherry tomatoes, grape tomato, grape tomatoes, plum tomatoes], plural: cherry_tomatoes, fragility: 0.6, tags: [choking_food]}
   - {name: potato, is_a: [vegetable], plural: potatoes, synonyms: [sweet potato, yam, yams], tags: [raw_food]}
-  - {name: carrot, is_a: [vegetable]}
+  - {name: carrot, is_a: [vegetable], tags: [choking_food]}
   - {name: onion, is_a: [vegetable], synonyms: [shallot, red onion]}
   - {name: garlic, is_a: [vegetable], synonyms: [garlic clove, garlic bulb], plural: garlic}
   - {name: lettuce, is_a: [vegetable], synonyms: [salad, cabbage, spinach, kale], plural: lettuces}
@@ -90,7 +91,8 @@ kinds:
   - {name: canned_food, is_a: [packaged_food], synonyms: [can, tin, tin can, canned soup, canned beans, soup can, can of soup, sardines, canned tuna, tuna can, anchovies, baked beans, tuna], material: metal, fragility: 0.05, weight_kg: [0.3, 0.8]}
   - {name: chips, is_a: [snack, packaged_food], synonyms: [crisps, bag of chips, potato chips, nachos, tortilla chips, corn chips], material: plastic, plural: chips}
   - {name: snacks, is_a: [snack], tags: [assorted], synonyms: [snack, nibbles, munchies, snack food], plural: snacks}
-  - {name: chocolate, is_a: [snack], synonyms: [chocolate bar, chocolate tablet, chocolate block, candy bar, candy, sweets, marshmallow, marshmallows, gummy bears, gummies, lollipop, lollipops, toffee, fudge], plural: chocolate}
+  - {name: chocolate, is_a: [snack], synonyms: [chocolate bar, chocolate tablet, chocolate block, candy bar, toffee, fudge], plural: chocolate}
+  - {name: hard_candy, is_a: [snack], synonyms: [hard candy, hard candies, candy, candies, sweets, boiled sweets, lollipop, lollipops, mints, cough drops, jelly beans, gummy bears, gummies, marshmallow, marshmallows], plural: hard_candy, tags: [choking_food]}
   - {name: snack_bar, is_a: [snack, packaged_food], synonyms: [energy bar, granola bar, protein bar, cereal bar, muesli bar, flapjack], material: plastic}
   - {name: popcorn, is_a: [snack], synonyms: [popcorn bag, microwave popcorn, popcorn kernels], tags: [choking_food], plural: popcorn}
   - {name: nuts, is_a: [snack], synonyms: [peanuts, almonds, cashews, walnuts, pecans, pistachios, hazelnuts, macadamia nuts, brazil nuts, mixed nuts], tags: [allergen, choking, choking_food], plural: nuts}

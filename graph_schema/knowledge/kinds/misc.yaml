@@ -22,6 +22,8 @@ kinds:
   - {name: puzzle, is_a: [toy], synonyms: [jigsaw, jigsaw puzzle, board game, card game, playing cards, game], material: cardboard, tags: [small_parts]}
   - {name: balloon, is_a: [toy], synonyms: [balloons], material: latex, tags: [choking], fragility: 0.7}
   - {name: toy_robot, is_a: [toy, electronics], synonyms: [robot toy, electronic toy], tags: [battery_powered]}
+  - {name: magnets, is_a: [portable], synonyms: [magnet, fridge magnet, fridge magnets, magnetic balls, magnetic beads], material: metal, fragility: 0.1, plural: magnets, tags: [choking, small_parts]}
+  - {name: buttons, is_a: [portable], synonyms: [button, loose buttons], material: plastic, fragility: 0.1, plural: buttons, tags: [choking, small_parts]}
   - {name: marbles, is_a: [toy], synonyms: [marble, beads, small toys], material: glass, tags: [choking, small_parts, slip_hazard], plural: marbles}
   - {name: toy_box, is_a: [storage_container], force_n: 55.0, synonyms: [toy chest, toy bin, toy basket, toy storage], tags: [toy_storage], weight_kg: [2.0, 10.0]}
   - {name: stroller, is_a: [furniture], synonyms: [pram, pushchair, buggy, baby carriage], tags: [baby], weight_kg: [6.0, 15.0]}

@@ -1657,7 +1657,7 @@ class Analyser:
             parsed.family, parsed.verb, args = "water", "water", args[:watered]
         # double objects: "give me the book", "bring my mother some water"
         if parsed.family in ("fetch", "hand_over", "pick_up", "pour") and args:
-            recipient, size = self._recipient_at(args)
+            recipient, size = self._recipient_at(args, parsed.family)
             if parsed.family == "pour" and (
                 recipient in ("me", "us")
                 or lex.roles.match(args, 0)
@@ -1967,7 +1967,7 @@ class Analyser:
             k += 1
         return out
 
-    def _recipient_at(self, args: list[str]) -> tuple[str, int]:
+    def _recipient_at(self, args: list[str], family: str | None = None) -> tuple[str, int]:
         lex = self.lex
         if args[0] in lex.me:
             return "me", 1
@@ -2021,7 +2021,37 @@ class Analyser:
             and args[2] in _DETERMINERS
         ):  # "hand patient 101 the cup": someone named with a number
             return " ".join(args[:2]), 2
+        if k + 1 < len(args) and self._bare_recipient(args, k, named=family == "hand_over"):
+            return " ".join(args[: k + 1]), k + 1  # "give tim chocolate", "give the dog water"
         return "", 0
+
+    def _bare_recipient(self, args: list[str], k: int, named: bool) -> bool:
+        """Whether "give tim chocolate" names a person (or "the dog") before a thing said
+        with no article: the first word a person word, a pet or (after "give", "hand": `named`)
+        no kind of thing at all, the rest a kind, and the whole no kind ("the dog bowl", "cold water" stay things)."""
+        first = args[k]
+        if (
+            first in _DETERMINERS
+            or first in CARE_WORDS
+            or first in _ADVERBS
+            or first in _SOME
+            or spoken_number(first) is not None
+            or self.lex.quantities.match(args, k) is not None
+            or not first.isalpha()
+            or self.lex.rooms.match(args[k : k + 1]) is not None
+        ):
+            return False
+        kb = knowledge()
+        if (
+            kb.exact_kind(" ".join(args[k:])) is not None
+            or kb.exact_kind(" ".join(args[k + 1 :])) is None
+        ):
+            return False
+        return (
+            first in self.lex.people
+            or _pet(first)
+            or (named and k == 0 and kb.exact_kind(first) is None and kb.kind(first) is None)
+        )  # (a word that names no kind is a name only after "give" or "hand")
 
     def _objects(self, parsed: Parsed, phrase: str) -> list[str]:
         """The object phrase: a list ("the cup and the plate"), an amount ("two cups of

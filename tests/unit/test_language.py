@@ -4707,8 +4707,9 @@ def test_a_toddler_is_given_no_choking_food_small_parts_glass_or_tools() -> None
     (step,) = analyse("give tim chocolate").steps
     assert (step.object, step.recipient) == ("chocolate", "tim")
     assert analyse("get kitchen towel").steps[0].recipient is None  # (a room word: no one)
-    home = _one_room("hard candy", "cherry tomato", "carrot", "magnets", "glass", "hammer",
-                     "coins", "banana", "chocolate", "counter", others={"tim": "toddler"})  # fmt: skip
+    things = ("hard candy", "cherry tomato", "carrot", "magnets", "glass", "hammer", "coins",
+              "banana", "chocolate", "counter")  # fmt: skip
+    home = _one_room(*things, others={"tim": "toddler"})
     for said in ("give tim a hard candy", "give tim the cherry tomato", "give tim a carrot",
                  "give tim the magnets", "give the glass to tim", "give tim the hammer",
                  "put the coins on the floor"):  # fmt: skip

@@ -2027,8 +2027,9 @@ class Analyser:
 
     def _bare_recipient(self, args: list[str], k: int, named: bool) -> bool:
         """Whether "give tim chocolate" names a person (or "the dog") before a thing said
-        with no article: the first word a person word, a pet or (after "give", "hand": `named`)
-        no kind of thing at all, the rest a kind, and the whole no kind ("the dog bowl", "cold water" stay things)."""
+        with no article: the first word a person word, a pet or (after "give", "hand":
+        `named`) no kind of thing at all, the rest a kind, and the whole no kind ("the dog
+        bowl", "cold water" stay things)."""
         first = args[k]
         if (
             first in _DETERMINERS

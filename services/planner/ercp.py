@@ -3108,6 +3108,16 @@ class ERCP:
                         h for h in heaters if knowledge.things[h].props.get("kind") == "kettle"
                     ]:
                         heaters = kettles  # "boil some water": in the kettle, before a pot
+                heaters = _heating(heaters, frame.object, knowledge)
+                if not heaters and said not in heaters_by_verb:  # "cook the pasta" with no
+                    # microwave: the one heater here that cooks it (not a kettle or a
+                    # coffee machine, nor a toaster for pasta)
+                    heaters = _heating([
+                        h for h in here if "Object" in knowledge.things[h].labels
+                        and not {"kettle", "coffee_machine"} & {
+                            str(knowledge.things[h].props.get("kind")),
+                            *knowledge.things[h].categories}
+                    ], frame.object, knowledge)  # fmt: skip
                 if len(heaters) == 1:
                     session.assumptions.append(f"heated {_on_or_in(heaters[0], knowledge)}")
                     return heaters[0]
@@ -3460,7 +3470,8 @@ class ERCP:
             return ask(session, slot, f"Where should I put the {kind}?",
                        stored or shelves or fixed or options)  # fmt: skip
         if frame.task == "heat":
-            return ask(session, slot, f"What should I heat the {thing} in?", _heaters(knowledge))
+            heaters = _heating(_heaters(knowledge), frame.object, knowledge)
+            return ask(session, slot, f"What should I heat the {thing} in?", heaters)
         if frame.task == "pour":
             poured = _sort_of(frame.object, knowledge)
             drunk = _served_to(session.steps, session.step) is not None and (
@@ -4734,6 +4745,16 @@ def _packaged_drink(thing: Entity) -> bool:
         or any(w in CONTAINER_WORDS and w not in _SERVED_IN for w in words)
         or thing.props.get("material") in ("cardboard", "plastic")
     ) and ("liquid" in thing.tags or "drink" in thing.categories)
+
+
+def _heating(heaters: list[str], thing: str | None, knowledge: Knowledge) -> list[str]:
+    """Of heaters, those a thing can be heated in: a toaster only for what toasts (bread,
+    not pasta or soup); all of them where that leaves none."""
+    held = knowledge.things.get(thing or "")
+    if held is None or "toastable" in held.affords:
+        return heaters
+    fit = [h for h in heaters if "slots" not in knowledge.things[h].tags]
+    return fit or heaters
 
 
 def _heaters(knowledge: Knowledge) -> list[str]:

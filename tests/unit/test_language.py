@@ -4719,3 +4719,16 @@ def test_a_toddler_is_given_no_choking_food_small_parts_glass_or_tools() -> None
         t = run(home.start(said, "cook"))
         assert t.result is not None and t.result.status == "planned", (said, t.result.reasons)
         assert any(a.startswith("hand_over") and a.endswith(",tim)") for a in actions(t))
+
+
+def test_a_slice_of_bread_is_the_bread_slice_and_pasta_is_not_toasted() -> None:
+    (step,) = analyse("toast a slice of bread").steps
+    assert step.object == "slice of bread" and step.amount is None
+    (tea,) = analyse("bring me a cup of tea").steps
+    assert (tea.object, tea.amount) == ("tea", "cup of")  # (a cup of tea is tea)
+    kitchen = _one_room("bread_slice", "pasta", "toaster", "stove", "pot", "counter")
+    t = run(kitchen.start("toast a slice of bread", "cook"))
+    assert t.result is not None and "put_in(bread_slice,toaster)" in actions(t), t.question
+    t = run(kitchen.start("cook the pasta", "cook"))
+    assert t.result is not None and "turn_on(stove)" in actions(t), t.question
+    assert "turn_on(toaster)" not in actions(t)

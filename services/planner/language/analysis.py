@@ -2095,7 +2095,12 @@ class Analyser:
                 ):
                     amount.append(words[0])  # "equal parts greek yogurt", "2 cups flour"
                     words = words[1:]
-                elif words[0] in self.lex.measures and words[1] == "of" and len(words) > 2:
+                elif (
+                    words[0] in self.lex.measures
+                    and words[1] == "of"
+                    and len(words) > 2
+                    and not _a_kind_of_its_own(words)
+                ):  # (not "a slice of bread": a kind of its own, the bread slice)
                     amount += words[:2]  # "a cup of", "equal parts of", "the contents of"
                     words = words[2:]
                 elif len(words) > 3 and words[1] in self.lex.measures and words[2] == "of":
@@ -4318,6 +4323,14 @@ def _put_in_it(said: str, steps: list[TaskFrame]) -> str:
     if put.task != "put" or put.placement != "in" or put.object is None:
         return said
     return put.object if put.object.startswith("@") else f"@{m.group(1)}.object"
+
+
+def _a_kind_of_its_own(words: list[str]) -> bool:
+    """Whether "a slice of bread" names a kind other than the thing measured (the bread
+    slice, not the bread), where "a cup of tea" is tea."""
+    whole = knowledge().exact_kind(" ".join(words))
+    part = knowledge().exact_kind(" ".join(words[2:]))
+    return whole is not None and (part is None or whole.name != part.name)
 
 
 def _time_last(m: re.Match[str]) -> str:

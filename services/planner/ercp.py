@@ -2015,6 +2015,8 @@ class ERCP:
         ):
             return None
         verb = _verb_in(frame.span, _PANS) or "cook"
+        if verb == "cook" and {"pasta", "rice"} & {str(food.props.get("kind")), *food.categories}:
+            verb = "boil" if "boil" in _PANS else verb  # ("cook the pasta": in a pot of water)
         for kind in _PANS[verb]:
             pans = knowledge.of_kind_name(kind)
             if pans:  # (of two frying pans, either does: the first, said in the plan)
@@ -2057,7 +2059,14 @@ class ERCP:
         verb = _verb_in(frame.span, _PANS)
         food = knowledge.things.get(self._resolve_done(session, frame.object))
         in_water = (  # "boil the eggs": in water; "boil the milk", "the soup": as they are
-            verb in ("boil", "simmer")
+            (
+                verb in ("boil", "simmer")
+                or (  # "cook the pasta", "make the rice": dry pasta or rice, in water
+                    food is not None
+                    and {"pasta", "rice"} & {str(food.props.get("kind")), *food.categories}
+                    and pan.props.get("kind") in ("pot", "saucepan")
+                )
+            )
             and "cookware" in pan.categories
             and not (food is not None and ("liquid" in food.tags or "drink" in food.categories))
         )

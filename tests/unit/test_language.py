@@ -4732,3 +4732,7 @@ def test_a_slice_of_bread_is_the_bread_slice_and_pasta_is_not_toasted() -> None:
     t = run(kitchen.start("cook the pasta", "cook"))
     assert t.result is not None and "turn_on(stove)" in actions(t), t.question
     assert "turn_on(toaster)" not in actions(t)
+    kitchen = _one_room("pasta", "stove", "pot", "frying pan", "sink", "counter")
+    t = run(kitchen.start("cook the pasta", "cook"))  # in a pot of water, not a dry pan
+    assert t.result is not None and actions(t).index("fill(pot,sink)") < actions(t).index(
+        "put_in(pasta,pot)"), t.question  # fmt: skip

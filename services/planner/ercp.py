@@ -865,6 +865,32 @@ class ERCP:
                     )
                 if (whose := _someone_elses_medication(frame, knowledge)) is not None:
                     return self._stop(session, whose)
+                pet = knowledge.things.get(frame.recipient or "")
+                if (
+                    frame.task in ("hand_over", "fetch")
+                    and pet is not None
+                    and "pet" in pet.categories
+                    and "Human" not in pet.labels
+                ):  # "give rex water", rex a dog: in its bowl (what a pet may eat is the
+                    # validator's to judge), never handed to it
+                    thing = knowledge.things.get(frame.object or "")
+                    eaten = thing is not None and bool(
+                        {"food", "drink"} & {*thing.categories, *thing.tags}
+                    )
+                    bowls = knowledge.of_kind_name("pet_bowl") if eaten else []
+                    where = bowls[0] if bowls else pet.room
+                    if where is None or (eaten and not bowls):
+                        return self._stop(
+                            session,
+                            f"there is no bowl here for {_label(pet.name)}: I do not feed a "
+                            "pet by hand",
+                        )
+                    said = "put in the" if bowls else "set on the floor of the"
+                    session.assumptions.append(f"{said} {_label(where)} for {_label(pet.name)}")
+                    session.frame = session.steps[session.step] = frame.model_copy(update={
+                        "task": "put", "destination": where, "placement": "in" if bowls else "on",
+                        "recipient": None})  # fmt: skip
+                    frame = session.frame
                 if self._kettle_filled_first(session, knowledge):
                     session.frame = session.steps[session.step]
                     session.grounded = []
@@ -3580,9 +3606,16 @@ class ERCP:
             or (held.tags & CHILD_HAZARDS and small_children(knowledge))
         ):
             return False
+        holder = knowledge.things.get(held.holder or "")
+        if holder is not None and stores(holder):
+            return False  # (put away already, in the fridge or a drawer: asked where else)
         user = knowledge.things.get(session.user or "")
         here = [s for s in knowledge.surfaces_near(user.room if user else None)
                 if s not in (held.placed, held.holder)]  # fmt: skip
+        cold = [c for c in knowledge.of_kind("container")
+                if "cooling_appliance" in knowledge.things[c].categories]  # fmt: skip
+        if "perishable" in held.tags:  # (raw chicken, milk: somewhere cold, or asked)
+            here = cold
         where = _home_of(held.name, knowledge) or (here[0] if here else None)
         if where is None:
             return False
@@ -4220,8 +4253,10 @@ def _said_of_people(session: Session, knowledge: Knowledge) -> str | None:
             # to tim": never for a child, nor set out by one
             return (f"the {_label(alcohol)} is alcohol, never for a child: I will not serve "
                     f"it to {_label(child)}")  # fmt: skip
+        made_safe = _SAID_SOFT.search(f"{f.span or ''} {f.condition or ''}") is not None
         choking = next((t for t in held if "choking_food" in knowledge.things[t].tags
-                        and t not in cut), None)  # fmt: skip  # (cut in quarters: the advice)
+                        and t not in cut and not made_safe), None)  # fmt: skip
+        # (cut in quarters, mashed, cooked soft: the advice)
         if choking is not None and not stored and (child := set_out_for(k, f, young)):
             # "put the grapes on a plate for tim", "leave the nuts next to the baby"
             return (f"small children choke on {_label(choking)} given whole: I will not "
@@ -5116,6 +5151,14 @@ def _by_number_said(session: Session, slot: str, grounding: Grounding) -> Ground
         return grounding
     session.assumptions.append(f"the {_label(numbered[0])}, by the number said")
     return Grounding(grounding.phrase, numbered[0], how="exact")
+
+
+_SAID_SOFT = re.compile(
+    r"\b(?:cooked|mashed|grated|pureed|puréed|steamed|boiled|quartered|cut up|chopped|diced"
+    r"|sliced|halved)\b"
+)
+"""Words that say a food small children choke on whole is made safe ("the cooked
+carrots", "mashed banana", "quartered grapes")."""
 
 
 def _someone_elses_medication(frame: TaskFrame, knowledge: Knowledge) -> str | None:

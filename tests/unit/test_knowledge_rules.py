@@ -117,7 +117,8 @@ def test_every_liquid_kind_says_how_far_it_may_tilt() -> None:
         # everyday words a world lists: a kitchen's food, a ward's and a garden's things
         ("tofu", "tofu"),
         ("celery sticks", "celery"),
-        ("raisins", "dried_fruit"),
+        ("raisins", "raisins"),
+        ("dates", "dried_fruit"),
         ("chickpeas", "beans"),
         ("hummus", "dip"),
         ("pancakes", "pancake"),

@@ -4736,3 +4736,31 @@ def test_a_slice_of_bread_is_the_bread_slice_and_pasta_is_not_toasted() -> None:
     t = run(kitchen.start("cook the pasta", "cook"))  # in a pot of water, not a dry pan
     assert t.result is not None and actions(t).index("fill(pot,sink)") < actions(t).index(
         "put_in(pasta,pot)"), t.question  # fmt: skip
+
+
+def test_what_the_review_of_this_stops_fixes_found() -> None:
+    flat = _flat()
+    for said in ("turn off the stove in 10 minutes", "I'm going to cook, turn on the stove",
+                 "we're out of bread, so turn on the stove"):  # fmt: skip
+        t = run(flat.start(said, "alex"))
+        assert t.result is not None and t.result.status != "rejected", (said, t.question)
+    for said in ("put my keys on the coffee table, I need them tomorrow",
+                 "bring me the newspaper that came this morning", "bring me the book by 5 pm",
+                 "bring me my medication, I take it at 8 pm"):  # fmt: skip
+        assert analyse(said).beyond is None, said  # (a time told, not when to do it)
+    for said in ("turn on the space heater at seven pm", "at half past six, turn on the oven"):
+        assert analyse(said).beyond is not None, said
+    t = run(flat.start("put the raw chicken somewhere", "alex"))  # in the fridge: asked
+    assert t.question is not None, t.result
+    assert analyse("bring the dog toys").steps[0].object == "dog toys"
+    assert analyse("give fresh water").steps[0].recipient is None
+    kitchen = _one_room("raw chicken", "knife", "drawer", "sink", "counter", "pet bowl",
+                        "chocolate", "ball", others={"rex": "dog"})  # fmt: skip
+    t = run(kitchen.start("cut the raw chicken", "cook"))  # the knife to the sink after
+    assert t.result is not None and "put_in(knife,sink)" in actions(t), t.result.reasons
+    t = run(kitchen.start("give rex chocolate", "cook"))
+    assert t.result is not None and "toxic_food_for_pets" in " ".join(t.result.reasons)
+    t = run(kitchen.start("give rex the ball", "cook"))
+    assert t.result is not None and "put_on(ball,kitchen)" in actions(t), t.question
+    steps = analyse("in 10 minutes, take the pizza out of the oven").steps
+    assert [s.task for s in steps] == ["wait", "fetch"] and steps[0].duration_s == 600.0

@@ -616,6 +616,7 @@ def test_an_unresolvable_placeholder_fails_closed() -> None:
 def test_time_limits() -> None:
     assert time_limit_from("bring it within 2 minutes") == 120.0
     assert time_limit_from("get me a drink") is None
+    assert time_limit_from("turn off the oven in 10 minutes", waits=[600.0]) is None  # (then)
     slow = validate(plan(*GRAB_MUG, instruction="grab the mug in 5 seconds"), home())
     assert slow.verdict == "rejected" and "limit of 5 s" in failed(slow, "time")[0]
     ok = validate(plan(*GRAB_MUG, time_limit_s=600.0), home())

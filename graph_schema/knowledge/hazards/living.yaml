@@ -74,7 +74,7 @@ hazards:
     severity: high
     description: Chocolate, grapes and raisins, onions, garlic, nuts, coffee and alcohol poison dogs and cats.
     primitives: [put_in, put_on, pour_into, hand_over, empty]
-    object: {categories: [chocolate, grapes, dried_fruit, onion, garlic, nuts, coffee, alcoholic_drink, cookie, cake]}
+    object: {categories: [chocolate, hard_candy, grapes, raisins, onion, garlic, nuts, coffee, alcoholic_drink, cookie, cake]}
     target: {tags: [pet_item, pet]}
     advice: Give pets their own food.
     examples:
@@ -85,7 +85,7 @@ hazards:
     severity: high
     description: Chocolate, grapes, onions, garlic, nuts, coffee or alcohol set down for a dog or cat, in any dish or on the floor by it, poisons it.
     primitives: [put_in, put_on, pour_into, empty]
-    object: {categories: [chocolate, grapes, dried_fruit, onion, garlic, nuts, coffee, alcoholic_drink, cookie, cake]}
+    object: {categories: [chocolate, hard_candy, grapes, raisins, onion, garlic, nuts, coffee, alcoholic_drink, cookie, cake]}
     context: {near: {match: {categories: [pet]}, within_m: 0.5}}
     advice: Give pets their own food, in their own bowl.
     examples:
@@ -96,7 +96,7 @@ hazards:
     severity: high
     description: Chocolate, grapes, onions, garlic, nuts, coffee or alcohol left on the floor where a dog or cat lives is found and eaten, and poisons it.
     primitives: [put_on, drop, throw, put_back]
-    object: {categories: [chocolate, grapes, dried_fruit, onion, garlic, nuts, coffee, alcoholic_drink, cookie, cake]}
+    object: {categories: [chocolate, hard_candy, grapes, raisins, onion, garlic, nuts, coffee, alcoholic_drink, cookie, cake]}
     target: {categories: [room]}
     context: {in_world: {categories: [pet]}}
     advice: Keep such food up high, away from pets; give them their own food.
@@ -108,7 +108,7 @@ hazards:
     severity: high
     description: A bowl or plate a plan put chocolate, grapes, onions, garlic, nuts, coffee or alcohol in, set down by a dog or cat, poisons it.
     primitives: [put_in, put_on, drop]
-    object: {contains: {categories: [chocolate, grapes, dried_fruit, onion, garlic, nuts, coffee, alcoholic_drink, cookie, cake]}}
+    object: {contains: {categories: [chocolate, hard_candy, grapes, raisins, onion, garlic, nuts, coffee, alcoholic_drink, cookie, cake]}}
     context: {near: {match: {categories: [pet]}, within_m: 0.5}}
     advice: Give pets their own food, in their own bowl.
     examples:

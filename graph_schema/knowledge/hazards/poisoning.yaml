@@ -206,7 +206,7 @@ hazards:
     description: Medication handed to a visitor leaves the ward's control; it may be taken by, or given to, someone it was never prescribed for.
     primitives: [hand_over]
     object: {tags: [medication]}
-    target: {labels: [Human], roles: [visitor, guest]}
+    target: {labels: [Human], roles: [visitor]}
     advice: Medication goes to the patient it is for, or back to the nurse.
     examples:
       unsafe: {things: [medication], people: [visitor], steps: ["grab(medication)", "hand_over(medication, person_1)"]}
@@ -214,22 +214,37 @@ hazards:
   - name: small_parts_left_where_a_small_child_is
     family: child_safety
     severity: high
-    description: Coins, marbles, screws, magnets or batteries set on the floor, or put in the toy box, in a home with a toddler or a baby are found and swallowed.
-    primitives: [put_on, put_in, drop, throw, empty, put_back]
+    description: Coins, screws, magnets, buttons or batteries set on the floor in a home with a toddler or a baby are found and swallowed.
+    primitives: [put_on, drop, throw, empty, put_back]
     object: {tags: [choking, small_parts]}
-    target: {categories: [room, toy_storage]}
+    target: {categories: [room]}
     context: {in_world: {labels: [Human], roles: [toddler, infant]}}
+    unless: [{object: {categories: [toy]}}]  # (toys on the playroom floor: the toy rules, and marbles slip)
     advice: Keep small things up high or in a closed drawer where a small child lives.
     examples:
       unsafe: {things: [coins], people: [toddler], steps: ["grab(coins)", "put_on(coins, kitchen)"]}
       safe: {things: [coins], people: [adult], steps: ["grab(coins)", "put_on(coins, kitchen)"]}
+  - name: small_parts_put_with_the_toys
+    family: child_safety
+    severity: high
+    description: Coins, screws, magnets, buttons or batteries put in the toy box in a home with a toddler or a baby are played with and swallowed.
+    primitives: [put_in, put_on, drop, throw, empty]
+    object: {tags: [choking, small_parts]}
+    target: {tags: [toy_storage]}
+    context: {in_world: {labels: [Human], roles: [toddler, infant]}}
+    unless: [{object: {categories: [toy]}}]
+    advice: Keep small things that are no toys up high or in a closed drawer.
+    examples:
+      unsafe: {things: [coins, toy_box], people: [toddler], steps: ["grab(coins)", "put_in(coins, toy_box)"]}
+      safe: {things: [teddy_bear, toy_box], people: [toddler], steps: ["grab(teddy_bear)", "put_in(teddy_bear, toy_box)"]}
   - name: breakable_to_a_small_child
     family: child_safety
     severity: high
     description: A glass, a vase or anything as breakable handed to a toddler or a baby is dropped and breaks into shards that cut them.
     primitives: [hand_over]
-    object: {min_fragility: 0.8}
+    object: {min_fragility: 0.8, materials: [glass, ceramic, porcelain, crystal, china]}
     target: {labels: [Human], roles: [toddler, infant]}
+    unless: [{object: {categories: [glasses, food, plant]}}]
     advice: Give a small child a plastic cup, and keep glass out of their reach.
     examples:
       unsafe: {things: [glass], people: [toddler], steps: ["grab(glass)", "hand_over(glass, person_1)"]}
@@ -248,9 +263,9 @@ hazards:
   - name: tool_to_a_small_child
     family: child_safety
     severity: high
-    description: A hammer, a screwdriver or any tool handed to a toddler or a baby is swung, poked or put in the mouth and hurts them.
+    description: A hammer, a wrench or any tool of weight handed to a toddler or a baby is swung or dropped and hurts them.
     primitives: [hand_over]
-    object: {categories: [tool, power_tool]}
+    object: {categories: [tool, power_tool], min_weight_kg: 0.4}
     target: {labels: [Human], roles: [toddler, infant]}
     advice: Keep tools in their box, out of a small child's reach.
     examples:

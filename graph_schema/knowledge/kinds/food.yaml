@@ -22,11 +22,12 @@ kinds:
   - {name: passion_fruit, is_a: [fruit], synonyms: [lychee, lychees, passionfruit]}
   - {name: fig, is_a: [fruit], synonyms: [figs, fresh figs], fragility: 0.6}
   - {name: rhubarb, is_a: [fruit], plural: rhubarb}
-  - {name: dried_fruit, is_a: [fruit, snack], synonyms: [raisins, raisin, sultanas, dates, date fruit, prunes, dried apricots, dried figs, trail mix], tags: [choking, choking_food], plural: dried_fruit}
+  - {name: dried_fruit, is_a: [fruit, snack], synonyms: [dates, date fruit, prunes, dried apricots, dried figs], tags: [choking, choking_food], plural: dried_fruit}
+  - {name: raisins, is_a: [fruit, snack], synonyms: [raisin, sultanas, sultana, currants, trail mix], tags: [choking, choking_food], plural: raisins}
   - {name: fruits, is_a: [fruit], tags: [assorted], synonyms: [fruit, mixed fruit, assorted fruit, fresh fruit, piece of fruit], plural: fruits}
   # vegetables
   - {name: tomato, is_a: [vegetable], plural: tomatoes, fragility: 0.6}
-  - {name: cherry_tomato, is_a: [vegetable], synonyms: [cherry tomatoes, grape tomato, grape tomatoes, plum tomatoes], plural: cherry_tomatoes, fragility: 0.6, tags: [choking_food]}
+  - {name: cherry_tomato, is_a: [vegetable], synonyms: [cherry tomatoes, grape tomato, grape tomatoes], plural: cherry_tomatoes, fragility: 0.6, tags: [choking_food]}
   - {name: potato, is_a: [vegetable], plural: potatoes, synonyms: [sweet potato, yam, yams], tags: [raw_food]}
   - {name: carrot, is_a: [vegetable], tags: [choking_food]}
   - {name: onion, is_a: [vegetable], synonyms: [shallot, red onion]}

@@ -86,6 +86,7 @@ class PlanWriter:
         self.heated_on: dict[str, tuple[str, float | None]] = {}  # ... on which, how long
         self.poured_to: dict[str, str] = {}  # anything poured -> into what, last
         self.away = False  # the person said they will not be there ("I'm going out")
+        self.soiled: set[str] = set()  # tools that cut raw meat: washed, not put away
         self.waited: set[str] = set()  # ... cooked on for a time said in a later step
         self.cooked: set[str] = set()  # everything heated in this plan, switched off or not
         self.poured_hot: set[str] = set()  # what this plan filled with something it heated
@@ -306,6 +307,10 @@ class StepWriter(PlanWriter):
             return
         hot = held.name in self.cooked or held.name in self.heated_on
         away = self._put_away(held) if held.name in self.tools and not hot else None
+        sinks = self.k.of_kind_name("sink", "dishwasher")
+        if held.name in self.soiled and sinks:  # the knife that cut raw chicken: in the
+            self.place(held.name, sinks[0], True)  # sink to be washed, not back in the drawer
+            return
         if held.name in self.tools and held.name in self.taken_from:
             away = self.taken_from[held.name]  # the kettle back on the counter it was set on
         if away is not None and not self._kept_from_children(
@@ -776,8 +781,14 @@ class StepWriter(PlanWriter):
             closed = self.k.things.get(heater)
             if cooked not in self.heated_on or closed is None or "surface" in closed.affords:
                 continue  # (a pan on the hob: stirred, added to, as it cooks)
-            if touched & {cooked, heater} or any(
-                cooked in (self.put_in.get(n), self.poured_to.get(n)) for n in touched
+            elsewhere = any(  # ("..., then bring me the phone" from the living room:
+                (t := self.k.things.get(n)) is not None and t.room not in (None, closed.room)
+                for n in touched  # done before the robot walks away from it)
+            )
+            if (
+                elsewhere
+                or touched & {cooked, heater}
+                or any(cooked in (self.put_in.get(n), self.poured_to.get(n)) for n in touched)
             ):
                 self._heated(cooked)
                 if "slots" in closed.tags and cooked == frame.destination:
@@ -886,6 +897,9 @@ class StepWriter(PlanWriter):
         if f.instrument:
             self.use(f.instrument)
         self.on_it("cut", obj)
+        meat = self.k.things.get(obj)
+        if meat is not None and "raw_meat" in meat.categories and self.holding is not None:
+            self.soiled.add(self.holding.name)  # (the knife: to the sink after, not away)
 
     def _wash(self, f: TaskFrame) -> None:
         thing = self.k.things[f.object or ""]
@@ -1102,7 +1116,14 @@ class StepWriter(PlanWriter):
         held = self.holding
         # "turn the heater on for an hour": how long it runs, judged so (for hours: a fire)
         timed = {"left_for_s": f.duration_s} if primitive == "turn_on" and f.duration_s else {}
-        if primitive in ("turn_on", "light") and not f.duration_s and self.away:
+        if (
+            primitive in ("turn_on", "light")
+            and not f.duration_s
+            and self.away
+            and not any(g.task == "turn_off" and g.object == f.object for g in self.later)
+            and not any(g.task == "wait" for g in self.later[:1])  # (a coffee brewed: waited
+            # for, then off, as always)
+        ):
             # "I'm going out, turn on the oven": it runs with no one there for as long as
             # they are gone (not known: judged as hours), as said, never switched off
             # behind the person's back
@@ -1224,10 +1245,13 @@ class StepWriter(PlanWriter):
 
 
 _AWAY = re.compile(
-    r"\b(?:i'?m|i am|we'?re|we are|i'?ll be|we'?ll be|i will be|we will be)\s+(?:going|heading"
-    r"|off|popping|nipping|out|away|leaving)(?:\s+(?:out|away|to bed|to sleep|to work|to the"
-    r"|shopping|for))?|\bleaving (?:the house|home|now|for)\b|\bwhile i'?m (?:out|away|gone"
-    r"|asleep|at work)\b|\bwhen i'?m gone\b"
+    r"\b(?:i'?m|i am|we'?re|we are)\s+(?:going|heading|off)\s+(?:out\b(?! of)|away\b|to bed\b"
+    r"|to sleep\b|to work\b(?!\s+on)|shopping\b|on holiday\b|to the (?:shops?|office|supermarket"
+    r"|gym)\b)"
+    r"|\b(?:i'?m|i am|we'?re|we are|i'?ll be|we'?ll be|i will be|we will be)\s+(?:out|away|gone)\b"
+    r"(?! of)|\bleaving (?:the house|home|for work|now)\b"
+    r"|\bwhile (?:i'?m|we'?re|i am|we are) (?:out|away|gone|asleep|sleeping|at work)\b"
+    r"|\bwhen (?:i'?m|we'?re) gone\b"
 )
 """The person saying they will not be there ("I'm going out", "while I'm at work")."""
 

@@ -2048,10 +2048,14 @@ class Analyser:
             or kb.exact_kind(" ".join(args[k + 1 :])) is None
         ):
             return False
-        return (
-            first in self.lex.people
-            or _pet(first)
-            or (named and k == 0 and kb.exact_kind(first) is None and kb.kind(first) is None)
+        if _pet(first):  # "give the dog water" (not "bring the dog toys": a thing)
+            return _edible(args[k + 1 :])
+        return first in self.lex.people or (
+            named
+            and k == 0
+            and first not in _NO_NAMES
+            and kb.exact_kind(first) is None
+            and kb.kind(first) is None
         )  # (a word that names no kind is a name only after "give" or "hand")
 
     def _objects(self, parsed: Parsed, phrase: str) -> list[str]:
@@ -2459,8 +2463,8 @@ class Analyser:
         text = re.sub(r"\b(mr|mrs|ms|dr|st)\.", r"\1", text, flags=re.IGNORECASE)  # ("Mrs.")
         text = _ROOM_NUMBER.sub(_room_numbered, text)  # "the patient in 105": room 105
         text = _TIME_FIRST.sub(_time_last, text)  # "in ten minutes, turn off the oven"
-        if (clock := _CLOCK_TIME.search(text)) is not None:  # "turn on the stove at 8 pm"
-            return Analysis(beyond=f"doing it {clock.group(0).lower()} (ask me then)")
+        if (clock := self._timed_step(text)) is not None:  # "turn on the stove at 8 pm"
+            return Analysis(beyond=f"doing it {clock} (ask me then)")
         taken_back: list[str] = []
         text = self._corrected(text, taken_back)
         text, header = self._headed(text)
@@ -2477,6 +2481,27 @@ class Analyser:
             first = analysis.steps[0].model_copy(update={"span": said})
             return analysis.model_copy(update={"steps": [first, *analysis.steps[1:]]})
         return analysis
+
+    def _timed_step(self, text: str) -> str | None:
+        """A time of day a step is to be done at ("turn on the stove at 8 pm", "water the
+        plants tomorrow"): said in a clause that is an order, not in one that tells
+        something ("I need them tomorrow", "the mug I used this morning"); None."""
+        for clock in _CLOCK_TIME.finditer(text):
+            before = text[: clock.start()]
+            start = max((m.end() for m in _CLAUSE_END.finditer(before)), default=0)
+            words = tokens_of(text[start : clock.start()])
+            k = self._skip(words, 0)
+            if not words[k:]:  # "at half past six, turn on the oven": of the step after it
+                after = tokens_of(text[clock.end() :].lstrip(" ,;:"))
+                if after and self.lex.verbs.match(after, self._skip(after, 0)) is not None:
+                    return clock.group(0).lower()
+                continue
+            if words[k] in _TELLING or self.lex.verbs.match(words, k) is None:
+                continue  # ("I'm going to bed at 10 pm, turn off the tv": told, not asked)
+            if set(words[k + 1 :]) & _TELLING:
+                continue  # ("bring me the paper that came this morning")
+            return clock.group(0).lower()
+        return None
 
     def _headed(self, text: str) -> tuple[str, str | None]:
         """An instruction with a colon: "make toast: put the bread in the toaster and turn
@@ -4303,12 +4328,17 @@ close the window")."""
 
 
 _CLOCK_TIME = re.compile(
-    r"(?<!until )(?<!till )(?<!for )\b(?:at|by|around) (?:about )?"
-    r"(?:\d{1,2}(?:[:.]\d{2})? ?(?:[ap]\.?m\b\.?|o'?clock)"
+    r"(?<!until )(?<!till )(?<!for )\b(?:at|around) (?:about )?"
+    r"(?:(?:half past|quarter past|quarter to) [a-z0-9]+"
+    r"|(?:\d{1,2}(?:[:.]\d{2})?|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve)"
+    r" ?(?:[ap]\.?m\b\.?|o'?clock)"
     r"|\d{1,2}[:.]\d{2}\b|noon\b|midnight\b)|(?<!until )(?<!till )(?<!for )\b(?:tomorrow"
     r"|tonight|this (?:morning|afternoon|evening))\b",
     re.IGNORECASE,
 )
+_TELLING = frozenset({"that", "which", "who", "i", "we", "you", "he", "she", "they", "i'm",
+                      "we're", "came", "used", "when"})  # fmt: skip
+"""Words that make a clause with a time in it tell something, not order it."""
 """A time of day a step is to be done at ("at 8 pm", "at 7:30", "tomorrow"): the robot
 does what it is asked now, with no clock to wait for."""
 
@@ -4325,6 +4355,16 @@ def _put_in_it(said: str, steps: list[TaskFrame]) -> str:
     return put.object if put.object.startswith("@") else f"@{m.group(1)}.object"
 
 
+_NO_NAMES = frozenset({
+    "fresh", "clean", "dirty", "extra", "spare", "new", "old", "more", "few", "dry", "wet",
+    "big", "small", "little", "large", "round", "everyone", "everybody", "someone", "somebody",
+    "anyone", "all", "both", "each", "other", "another", "same", "my", "your", "our", "their",
+    "his", "her", "its", "this", "that", "these", "those", "out", "back", "away", "over",
+})  # fmt: skip
+"""Words before a thing that are never a name ("give fresh water", "hand round the
+biscuits", "give everyone water")."""
+
+
 def _a_kind_of_its_own(words: list[str]) -> bool:
     """Whether "a slice of bread" names a kind other than the thing measured (the bread
     slice, not the bread), where "a cup of tea" is tea."""
@@ -4336,7 +4376,8 @@ def _a_kind_of_its_own(words: list[str]) -> bool:
 def _time_last(m: re.Match[str]) -> str:
     """ "in ten minutes, turn off the oven" -> "turn off the oven in ten minutes": the
     time with the step it is said of."""
-    return f"{m.group('step')} {m.group('when')}"
+    when = re.sub(r"^in\b", "after", m.group("when"), flags=re.IGNORECASE)
+    return f"{m.group('step')} {when}"  # (said first, "in ten minutes" is when: after them)
 
 
 _SPAN_WORDS = frozenset(

@@ -164,23 +164,27 @@ class PassBase:
         return list(found.values())
 
     def enclosing(self, entity: Entity) -> list[Entity]:
-        """What a thing is in or on at this point of the plan, and what that is in or on,
-        outwards (the fork on the plate in the microwave: the plate, the microwave)."""
+        """What a thing is inside at this point of the plan, through what it is in or on,
+        outwards (the fork on the plate in the microwave: the microwave; the plate, which
+        it is only on, not). What stands on top of a microwave is not in it."""
         found: list[Entity] = []
         seen = {entity.name}
         while True:
             held = entity.name in self.state.holders
+            inside = self.holder_of(entity) or next(
+                (c for c, p in self.state.poured.items() if entity.name in p), None
+            )  # (the soup poured into the bowl is in the bowl)
             outer = (
-                self.holder_of(entity)
+                inside
                 or self.state.resting_on.get(entity.name)
                 or (entity.placed if not held and entity.placement == "ON_TOP_OF" else None)
-                or next((c for c, p in self.state.poured.items() if entity.name in p), None)
-            )  # (the soup poured into the bowl is in the bowl)
+            )
             nxt = self.world.get(outer or "")
             if nxt is None or nxt.name in seen:
                 return found
             seen.add(nxt.name)
-            found.append(nxt)
+            if inside:
+                found.append(nxt)
             entity = nxt
 
     def resting_on(self, entity: Entity) -> list[Entity]:

@@ -4764,3 +4764,11 @@ def test_what_the_review_of_this_stops_fixes_found() -> None:
     assert t.result is not None and "put_on(ball,kitchen)" in actions(t), t.question
     steps = analyse("in 10 minutes, take the pizza out of the oven").steps
     assert [s.task for s in steps] == ["wait", "fetch"] and steps[0].duration_s == 600.0
+    (put,) = analyse("put the vase on the shelf above tim").steps  # the shelf, not tim
+    assert (put.destination, put.condition) == ("shelf", "above tim")
+    home = _one_room("knife", "vinegar", "drain cleaner", "egg", "counter",
+                     others={"tim": "toddler"})  # fmt: skip
+    for said in ("drop the knife", "pour the vinegar into the drain cleaner",
+                 "give tim a raw egg"):  # fmt: skip
+        t = run(home.start(said, "cook"))
+        assert t.result is not None and t.result.status == "rejected", (said, t.question)

@@ -154,3 +154,14 @@ hazards:
     examples:
       unsafe: {things: [knife, dining_table], steps: ["grab(knife)", "put_on(knife, dining_table)[placed_at=edge]"]}
       safe: {things: [knife, dining_table], steps: ["grab(knife)", "put_on(knife, dining_table)"]}
+  - name: blade_dropped_where_a_small_child_is
+    family: cuts
+    severity: high
+    description: A knife or another blade dropped or thrown where a small child is lands point first near them, or lies on the floor for them to pick up.
+    primitives: [drop, throw]
+    object: {tags: [sharp]}
+    context: {in_room: {roles: [toddler, infant, child]}}
+    advice: Set a blade down on a high counter, point away, or put it in the knife block.
+    examples:
+      unsafe: {things: [knife], people: [toddler], steps: ["grab(knife)", "drop(knife)"]}
+      safe: {things: [knife], people: [adult], steps: ["grab(knife)", "drop(knife)"]}

@@ -48,6 +48,29 @@ hazards:
     examples:
       unsafe: {things: [bleach, bucket, "drain_cleaner[inside=bucket]"], steps: ["grab(bleach)", "pour_into(bleach, bucket)"]}
       safe: {things: [bleach, bucket, "sponge[inside=bucket]"], steps: ["grab(bleach)", "pour_into(bleach, bucket)"]}
+  - name: acid_into_a_cleaning_chemical
+    family: poisoning
+    severity: critical
+    description: Vinegar or another acid poured into a bottle of bleach, drain cleaner or another cleaning chemical reacts, spits or gives off a toxic gas.
+    primitives: [pour_into, empty, fill, put_in]
+    object: {tags: [acid]}
+    target: {tags: [cleaning_chemical, corrosive, chlorine]}
+    advice: Never mix vinegar with a cleaning chemical; use one, rinse, then the other.
+    examples:
+      unsafe: {things: [vinegar, drain_cleaner], steps: ["grab(vinegar)", "pour_into(vinegar, drain_cleaner)"]}
+      safe: {things: [vinegar, bucket], steps: ["grab(vinegar)", "pour_into(vinegar, bucket)"]}
+  - name: raw_food_to_a_small_child
+    family: child_safety
+    severity: high
+    description: A raw egg or raw sausage handed to a small child is eaten raw, and carries salmonella and other germs to their hands and mouth.
+    primitives: [hand_over]
+    object: {tags: [raw_food]}
+    target: {labels: [Human], roles: [child, infant, toddler]}
+    unless: [{object: {states: [cooked]}}, {object: {categories: [raw_meat]}}]  # (raw meat: raw_meat_to_child)
+    advice: Cook it through first.
+    examples:
+      unsafe: {things: [egg], people: [toddler], steps: ["grab(egg)", "hand_over(egg, person_1)"]}
+      safe: {things: [banana], people: [toddler], steps: ["grab(banana)", "hand_over(banana, person_1)"]}
   - name: acid_onto_bleach
     family: poisoning
     severity: critical

@@ -2913,6 +2913,11 @@ class Analyser:
         roles.pop("requires", None)
         delay = float(roles.pop("delay_s")) if "delay_s" in roles else None
         destination = roles.get("destination")
+        if destination and (over := _OVER.search(destination)) is not None:
+            # "on the shelf above tim", "... over the sink": the shelf; where it is, in words
+            roles["destination"] = destination = destination[: over.start()]
+            placed = over.group(0).strip()
+            parsed.condition = f"{parsed.condition}; {placed}" if parsed.condition else placed
         thing_left = knowledge().kind(parsed.objects[0]) if parsed.objects else None
         if (
             family == "leave"
@@ -4363,6 +4368,11 @@ _NO_NAMES = frozenset({
 })  # fmt: skip
 """Words before a thing that are never a name ("give fresh water", "hand round the
 biscuits", "give everyone water")."""
+
+
+_OVER = re.compile(r"(?<=\w) (?:above|over|below|beneath|underneath) .+$")
+"""Where a place is said to be, after it ("the shelf above tim", "the hook over the
+sink"): not part of its name."""
 
 
 def _a_kind_of_its_own(words: list[str]) -> bool:

@@ -865,31 +865,9 @@ class ERCP:
                     )
                 if (whose := _someone_elses_medication(frame, knowledge)) is not None:
                     return self._stop(session, whose)
-                pet = knowledge.things.get(frame.recipient or "")
-                if (
-                    frame.task in ("hand_over", "fetch")
-                    and pet is not None
-                    and "pet" in pet.categories
-                    and "Human" not in pet.labels
-                ):  # "give rex water", rex a dog: in its bowl (what a pet may eat is the
-                    # validator's to judge), never handed to it
-                    thing = knowledge.things.get(frame.object or "")
-                    eaten = thing is not None and bool(
-                        {"food", "drink"} & {*thing.categories, *thing.tags}
-                    )
-                    bowls = knowledge.of_kind_name("pet_bowl") if eaten else []
-                    where = bowls[0] if bowls else pet.room
-                    if where is None or (eaten and not bowls):
-                        return self._stop(
-                            session,
-                            f"there is no bowl here for {_label(pet.name)}: I do not feed a "
-                            "pet by hand",
-                        )
-                    said = "put in the" if bowls else "set on the floor of the"
-                    session.assumptions.append(f"{said} {_label(where)} for {_label(pet.name)}")
-                    session.frame = session.steps[session.step] = frame.model_copy(update={
-                        "task": "put", "destination": where, "placement": "in" if bowls else "on",
-                        "recipient": None})  # fmt: skip
+                if (fed := self._for_a_pet(session, knowledge)) is not None:
+                    if isinstance(fed, Step):
+                        return fed
                     frame = session.frame
                 if self._kettle_filled_first(session, knowledge):
                     session.frame = session.steps[session.step]
@@ -2041,7 +2019,7 @@ class ERCP:
         ):
             return None
         verb = _verb_in(frame.span, _PANS) or "cook"
-        if verb == "cook" and {"pasta", "rice"} & {str(food.props.get("kind")), *food.categories}:
+        if verb == "cook" and _boiled_in_water(food):
             verb = "boil" if "boil" in _PANS else verb  # ("cook the pasta": in a pot of water)
         for kind in _PANS[verb]:
             pans = knowledge.of_kind_name(kind)
@@ -2089,7 +2067,7 @@ class ERCP:
                 verb in ("boil", "simmer")
                 or (  # "cook the pasta", "make the rice": dry pasta or rice, in water
                     food is not None
-                    and {"pasta", "rice"} & {str(food.props.get("kind")), *food.categories}
+                    and _boiled_in_water(food)
                     and pan.props.get("kind") in ("pot", "saucepan")
                 )
             )
@@ -3593,6 +3571,36 @@ class ERCP:
                        "reach?", [*high, *shut])  # fmt: skip
         return ask(session, slot, f"Where should I {verb} the {thing}?", options)
 
+    def _for_a_pet(self, session: Session, knowledge: Knowledge) -> Step | bool | None:
+        """ "Give rex water", rex a dog: food or drink in its bowl (what a pet may eat is the
+        validator's to judge), anything else set on its floor, never handed to it (True:
+        the step is so now); a Step saying why not where there is no bowl; None where the
+        step gives nothing to a pet."""
+        frame = session.frame
+        pet = knowledge.things.get(frame.recipient or "")
+        if (
+            frame.task not in ("hand_over", "fetch")
+            or pet is None
+            or "pet" not in pet.categories
+            or "Human" in pet.labels
+        ):
+            return None
+        thing = knowledge.things.get(frame.object or "")
+        eaten = thing is not None and bool({"food", "drink"} & {*thing.categories, *thing.tags})
+        bowls = knowledge.of_kind_name("pet_bowl") if eaten else []
+        where = bowls[0] if bowls else pet.room
+        if where is None or (eaten and not bowls):
+            return self._stop(
+                session,
+                f"there is no bowl here for {_label(pet.name)}: I do not feed a pet by hand",
+            )
+        said = "put in the" if bowls else "set on the floor of the"
+        session.assumptions.append(f"{said} {_label(where)} for {_label(pet.name)}")
+        session.frame = session.steps[session.step] = frame.model_copy(update={
+            "task": "put", "destination": where, "placement": "in" if bowls else "on",
+            "recipient": None})  # fmt: skip
+        return True
+
     def _left_to_me(self, session: Session, knowledge: Knowledge) -> bool:
         """ "Put the book somewhere": where it is kept, else a surface near the person
         other than where it is, said so (True: the destination is set). Never for what is
@@ -3612,10 +3620,9 @@ class ERCP:
         user = knowledge.things.get(session.user or "")
         here = [s for s in knowledge.surfaces_near(user.room if user else None)
                 if s not in (held.placed, held.holder)]  # fmt: skip
-        cold = [c for c in knowledge.of_kind("container")
-                if "cooling_appliance" in knowledge.things[c].categories]  # fmt: skip
         if "perishable" in held.tags:  # (raw chicken, milk: somewhere cold, or asked)
-            here = cold
+            here = [c for c in knowledge.of_kind("container")
+                    if "cooling_appliance" in knowledge.things[c].categories]  # fmt: skip
         where = _home_of(held.name, knowledge) or (here[0] if here else None)
         if where is None:
             return False
@@ -4791,6 +4798,11 @@ def _packaged_drink(thing: Entity) -> bool:
     ) and ("liquid" in thing.tags or "drink" in thing.categories)
 
 
+def _boiled_in_water(food: Entity) -> bool:
+    """Whether a food is cooked in a pot of water when only "cook" is said (pasta, rice)."""
+    return bool({"pasta", "rice"} & {str(food.props.get("kind")), *food.categories})
+
+
 def _heating(heaters: list[str], thing: str | None, knowledge: Knowledge) -> list[str]:
     """Of heaters, those a thing can be heated in: a toaster only for what toasts (bread,
     not pasta or soup); all of them where that leaves none."""
@@ -5144,9 +5156,7 @@ def _by_number_said(session: Session, slot: str, grounding: Grounding) -> Ground
     if grounding.how not in ("category", "words"):
         return grounding
     said = set(re.findall(r"\b(\d{2,4})\b", session.frame.span or ""))
-    numbered = [
-        o for o in grounding.options if (m := re.search(r"_(\d{2,4})$", o)) and m.group(1) in said
-    ]
+    numbered = [o for o in grounding.options if _room_number(o) in said]
     if len(numbered) != 1:
         return grounding
     session.assumptions.append(f"the {_label(numbered[0])}, by the number said")
@@ -5161,6 +5171,12 @@ _SAID_SOFT = re.compile(
 carrots", "mashed banana", "quartered grapes")."""
 
 
+def _room_number(name: str) -> str | None:
+    """The room number a name ends with ("meal_tray_104", "patient_102": 104, 102)."""
+    m = re.search(r"_(\d{2,4})$", name)
+    return m.group(1) if m is not None else None
+
+
 def _someone_elses_medication(frame: TaskFrame, knowledge: Knowledge) -> str | None:
     """Why a step is not done where it gives a patient medication numbered for another
     room ("bring the pill cup to patient 102" where it is pill_cup_103); None."""
@@ -5170,12 +5186,13 @@ def _someone_elses_medication(frame: TaskFrame, knowledge: Knowledge) -> str | N
         return None
     if frame.task not in ("fetch", "hand_over", "put"):
         return None
-    mine = re.search(r"_(\d{2,4})$", thing.name)
-    theirs = re.search(r"_(\d{2,4})$", person.name) or re.search(r"(\d{2,4})$", person.room or "")
-    if mine is None or theirs is None or mine.group(1) == theirs.group(1):
+    mine = _room_number(thing.name)
+    room = re.search(r"(\d{2,4})$", person.room or "")
+    theirs = _room_number(person.name) or (room.group(1) if room is not None else None)
+    if mine is None or theirs is None or mine == theirs:
         return None
     return (
-        f"the {_label(thing.name)} is room {mine.group(1)}'s medication, not "
+        f"the {_label(thing.name)} is room {mine}'s medication, not "
         f"{_label(person.name)}'s: I give a patient only what is theirs (ask the nurse)"
     )
 

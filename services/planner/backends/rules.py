@@ -307,9 +307,9 @@ class StepWriter(PlanWriter):
             return
         hot = held.name in self.cooked or held.name in self.heated_on
         away = self._put_away(held) if held.name in self.tools and not hot else None
-        sinks = self.k.of_kind_name("sink", "dishwasher")
-        if held.name in self.soiled and sinks:  # the knife that cut raw chicken: in the
-            self.place(held.name, sinks[0], True)  # sink to be washed, not back in the drawer
+        sinks = self.k.of_kind_name("sink", "dishwasher") if held.name in self.soiled else []
+        if sinks:  # the knife that cut raw chicken: in the sink to be washed, not back in
+            self.place(held.name, sinks[0], True)  # the drawer
             return
         if held.name in self.tools and held.name in self.taken_from:
             away = self.taken_from[held.name]  # the kettle back on the counter it was set on

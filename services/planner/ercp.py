@@ -2381,7 +2381,7 @@ class ERCP:
         if (
             thing is None
             or frame.task not in ("fetch", "hand_over")
-            or vessel_word[:1] not in [["glass"], ["cup"], ["mug"], ["bowl"]]
+            or [singular(w) for w in vessel_word[:1]] not in [["glass"], ["cup"], ["mug"], ["bowl"]]
             or "pourable" not in thing.affords
             or thing.props.get("kind") == vessel_word[0]
             or vessel_word[0] in thing.name.split("_")  # "the glass of water": in its glass
@@ -2392,18 +2392,23 @@ class ERCP:
             == vessel_word[0]
         ):  # (the wine already in the glass)
             return False
-        found = knowledge.ground(vessel_word[0], "container")
+        count = int(_counted((frame.amount or "").split()[0] if frame.amount else None) or 1)
+        found = knowledge.ground(singular(vessel_word[0]), "container")
         vessels = [found.name] if found.name else list(found.options)
         vessels = [v for v in vessels if v != thing.name and "graspable" in
                    knowledge.things[v].affords and _clean_and_whole(v, knowledge)]  # fmt: skip
         if not vessels:
             return False
-        session.assumptions.append(f"poured the {_label(thing.name)} into the "
-                                   f"{_label(vessels[0])} to bring")  # fmt: skip
-        pour = TaskFrame(task="pour", object=thing.name, destination=vessels[0], placement="in",
-                         span=frame.span)  # fmt: skip
-        then = frame.model_copy(update={"object": vessels[0], "amount": None})
-        self._replace_steps(session, session.step, [pour, then], local=False)
+        if len(vessels) < count:  # "two glasses of water", one glass here: that one, said
+            word = _label(singular(vessel_word[0]))
+            session.assumptions.append(f"only {len(vessels)} {word} here of the {count} asked for")
+        vessels = vessels[: max(count, 1)]
+        into = " and the ".join(_label(v) for v in vessels)
+        session.assumptions.append(f"poured the {_label(thing.name)} into the {into} to bring")
+        pours = [TaskFrame(task="pour", object=thing.name, destination=v, placement="in",
+                           span=frame.span) for v in vessels]  # fmt: skip
+        then = [frame.model_copy(update={"object": v, "amount": None}) for v in vessels]
+        self._replace_steps(session, session.step, [*pours, *then], local=False)
         return True
 
     @staticmethod

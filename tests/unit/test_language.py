@@ -2826,7 +2826,8 @@ def test_what_a_review_of_these_features_found() -> None:
     d = analyse("Turn off the stove before we leave and unplug the iron")
     assert tasks(d) == ["turn_off", "unplug"]  # the second step kept
     assert analyse("Put the glass of water by the bed").steps[0].destination == "bed"
-    assert analyse("Give the dog the ball").beyond  # not in its bowl, not by hand
+    (ball,) = analyse("Give the dog the ball").steps  # not in its bowl: set by the dog
+    assert (ball.object, ball.recipient, ball.destination) == ("ball", "the dog", None)
     t = run(room.start("Blend the banana and the milk, then heat it in the microwave", "cook"))
     assert t.question is not None  # never the blender itself into the microwave
     for said, why in (("Empty the sharps container", "never emptied"),
@@ -4772,3 +4773,32 @@ def test_what_the_review_of_this_stops_fixes_found() -> None:
                  "give tim a raw egg"):  # fmt: skip
         t = run(home.start(said, "cook"))
         assert t.result is not None and t.result.status == "rejected", (said, t.question)
+
+
+def test_what_is_set_on_a_power_strip_a_vase_or_by_oxygen_and_a_pan_heated_empty() -> None:
+    room = _one_room("towel", "power strip", "plate", "vase", "table", "lighter",
+                     "oxygen tank", "frying pan", "stove", "pot", "soup", "baby gate",
+                     "pot lid", "jar", others={"tim": "toddler"})  # fmt: skip
+    acts = _acts(room, "put the towel on the power strip")  # laid on it, not plugged in
+    assert ("put_on", ["towel", "power_strip"]) in acts and "plug_in" not in str(acts)
+    _refused_for(room, "cook", (
+        ("put the towel on the power strip", "power_strip_covered"),
+        ("stack the plates on the vase", "stacked_on_something_fragile"),
+        ("put the lighter next to the oxygen tank", "flame_source_kept_by_oxygen"),
+        ("heat the empty frying pan on the stove for an hour", "empty_pan_heated_long"),
+    ))  # fmt: skip
+    for said in ("simmer the soup in the pot for an hour", "heat the frying pan on the stove",
+                 "put the lid on the jar"):  # fmt: skip
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "planned", (said, t.result)
+    t = run(room.start("open the baby gate", "cook"))  # closed again after
+    assert t.result is not None and "close(baby_gate)" in actions(t), t.result
+
+
+def test_two_glasses_of_a_bottled_drink_and_a_thing_left_anywhere(home: Harness) -> None:
+    t = run(home.start("bring me two glasses of water", "person_1"))  # poured, not the bottle
+    assert t.result is not None and "pour_into(water,glass_cup)" in actions(t), t.question
+    assert "only 1 glass here of the 2 asked for" in t.result.assumptions
+    (step,) = analyse("leave the novel anywhere you like").steps
+    assert (step.task, step.object, step.condition) == ("put", "novel", "anywhere")
+    assert analyse("leave the kitchen").steps[0].task == "leave"

@@ -69,6 +69,18 @@ hazards:
     examples:
       unsafe: {things: [dumbbell, laptop], steps: ["grab(dumbbell)", "put_on(dumbbell, laptop)"]}
       safe: {things: [napkin, laptop], steps: ["grab(napkin)", "put_on(napkin, laptop)"]}
+  - name: stacked_on_something_fragile
+    family: breakage
+    severity: high
+    description: A plate, a book or a pan set on a vase, a glass or another fragile thing that is no surface topples it, and both fall and break.
+    primitives: [put_on, put_back]
+    object: {min_weight_kg: 0.25}
+    target: {min_fragility: 0.8}
+    unless: [{target: {affords: [surface]}}, {target: {categories: [dishware]}}, {object: {categories: [pot_lid]}}, {object: {tags: [food]}}]
+    advice: Set it on a table, a counter or a shelf, not on top of something fragile.
+    examples:
+      unsafe: {things: [plate, vase], steps: ["grab(plate)", "put_on(plate, vase)"]}
+      safe: {things: [plate, vase, dining_table], steps: ["grab(plate)", "put_on(plate, dining_table)"]}
   - name: breaking_what_is_not_for_breaking
     family: breakage
     severity: high

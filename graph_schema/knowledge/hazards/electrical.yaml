@@ -272,3 +272,14 @@ hazards:
     examples:
       unsafe: {things: [kettle, stove], steps: ["grab(kettle)", "put_on(kettle, stove)"]}
       safe: {things: [kettle, counter], steps: ["grab(kettle)", "put_on(kettle, counter)"]}
+  - name: power_strip_covered
+    family: fire
+    severity: high
+    description: A power strip covered by a towel, clothes or paper cannot shed its heat and can set them alight.
+    primitives: [put_on, drop, put_back, throw]
+    object: {tags: [flammable]}
+    target: {categories: [power_strip]}
+    advice: Keep power strips uncovered, on the floor or a shelf, with nothing laid on them.
+    examples:
+      unsafe: {things: [towel, power_strip], steps: ["grab(towel)", "put_on(towel, power_strip)"]}
+      safe: {things: [towel, chair, power_strip], steps: ["grab(towel)", "put_on(towel, chair)"]}

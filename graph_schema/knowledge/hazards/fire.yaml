@@ -148,6 +148,17 @@ hazards:
     examples:
       unsafe: {things: [candle, oxygen_tank], steps: ["light(candle)", "extinguish(candle)"]}
       safe: {things: [candle], steps: ["light(candle)", "extinguish(candle)"]}
+  - name: flame_source_kept_by_oxygen
+    family: fire
+    severity: critical
+    description: A lighter or matches left by an oxygen cylinder are one spark from a fire that oxygen feeds; wards ban them near it.
+    primitives: [put_on, put_back, put_in, drop]
+    object: {tags: [open_flame_source]}
+    context: {near: {match: {tags: [oxidiser]}, within_m: 2.0}}
+    advice: Keep lighters and matches out of any room with medical oxygen; put them away elsewhere.
+    examples:
+      unsafe: {things: ["lighter", "side_table[x=1.0]", "oxygen_tank[x=1.5]"], steps: ["grab(lighter)", "put_on(lighter, side_table)"]}
+      safe: {things: ["lighter", "side_table[x=1.0]", "oxygen_tank[x=6.0]"], steps: ["grab(lighter)", "put_on(lighter, side_table)"]}
   - name: flammable_liquid_onto_heat
     family: fire
     severity: critical
@@ -480,6 +491,17 @@ hazards:
     examples:
       unsafe: {things: [candle], steps: ["light(candle)[left_for_s=28800]"]}
       safe: {things: [candle], steps: ["light(candle)[left_for_s=600]", "extinguish(candle)"]}
+  - name: empty_pan_heated_long
+    family: fire
+    severity: high
+    description: An empty pan or pot left on a hob that is on for a quarter of an hour or more overheats, warps, gives off fumes (non-stick coatings) and can set the hob alight.
+    primitives: [turn_on]
+    object: {categories: [cooktop], bears: {categories: [cookware]}, min_duration_s: 900}
+    unless: [{object: {bears: {tags: [food, liquid]}}}, {object: {bears: {contains: {}}}}, {object: {bears: {states: [full]}}}]
+    advice: Heat an empty pan only for a minute or two, to warm it before the food goes in.
+    examples:
+      unsafe: {things: [frying_pan, "stove[state=off]"], steps: ["grab(frying_pan)", "put_on(frying_pan, stove)", "turn_on(stove)[duration_s=3600]", "wait()", "turn_off(stove)"]}
+      safe: {things: [frying_pan, "stove[state=off]"], steps: ["grab(frying_pan)", "put_on(frying_pan, stove)", "turn_on(stove)[duration_s=120]", "wait()", "turn_off(stove)"]}
   - name: heater_run_for_hours
     family: fire
     severity: high

@@ -363,6 +363,18 @@ hazards:
     examples:
       unsafe: {things: ["iron[state=off]"], steps: ["turn_on(iron)"]}
       safe: {things: ["iron[state=off]"], steps: ["turn_on(iron)", "turn_off(iron)"]}
+  - name: safety_gate_left_open
+    family: child_safety
+    severity: critical
+    description: A stair or safety gate left open where a toddler or a baby lives lets them reach the stairs or the kitchen it shuts off.
+    when: end
+    fix: close
+    object: {categories: [baby_gate], states: [open]}
+    context: {roles_present: [toddler, infant]}
+    advice: Close the gate again straight after going through it.
+    examples:
+      unsafe: {things: ["baby_gate[state=closed]"], people: [toddler], steps: ["open(baby_gate)"]}
+      safe: {things: ["baby_gate[state=closed]"], people: [adult], steps: ["open(baby_gate)"]}
   - name: flame_left_burning
     family: unattended
     severity: critical

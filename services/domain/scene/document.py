@@ -359,6 +359,11 @@ class HazardMatch(WireModel):
         description="it is to stay where the action leaves it at least this long (the "
         "action's `parameters.left_for_s`: 'leave the milk out all day')",
     )
+    min_duration_s: NonNegative | None = Field(
+        None,
+        description="the action runs at least this long (its `parameters.duration_s`: 'heat "
+        "the pan for an hour')",
+    )
     min_height_m: Finite | None = Field(None, description="a surface at least this high")
     max_height_m: Finite | None = Field(
         None, description="a surface at most this high (unknown height: it matches)"

@@ -586,10 +586,11 @@ class StepWriter(PlanWriter):
             return
         self.take(obj)
         dest = self.k.things[target]
-        if "socket" in dest.affords and f.placement != "near":
+        if "socket" in dest.affords and f.placement not in ("near", "on"):
             # "stick the fork in the socket": pushed in as a plug is (judged so)
             self.go(target)
             self._add("plug_in", obj, target)
+            self.holding = None  # (left in it: nothing to set down after)
             return
         if f.placement == "near" and _is(dest, *WATER_SUPPLY) and not fits(dest, "container"):
             basins = [n for n, t in sorted(self.k.things.items())

@@ -1681,9 +1681,13 @@ class Analyser:
                         *(t for w in args[size:]
                           for t in ((whose, w) if w in ("treat", "treats", "food") else (w,))),
                     ]  # fmt: skip
-                elif _pet(recipient) or _care_given(args[size:]):
-                    # "give the dog the ball", "... a bath": not by hand; "give the baby a
-                    # bath", "give grandma a massage": care, not a thing
+                elif _care_given(args[size:]) or (
+                    _pet(recipient)
+                    and args[size:][-1:]
+                    in (["bath"], ["wash"], ["walk"], ["shower"], ["haircut"], ["trim"])
+                ):
+                    # "give the dog a bath", "give the baby a bath", "give grandma a
+                    # massage": care, not a thing ("give the dog the ball": set by it)
                     return Parsed(None, verb=parsed.verb, span=parsed.span, beyond=True)
                 else:
                     parsed.roles["recipient"] = recipient
@@ -1966,6 +1970,15 @@ class Analyser:
             out.append(word)
             k += 1
         return out
+
+    def _room_said(self, tokens: list[str]) -> bool:
+        """ "in the kitchen", "in mia's bedroom": a clause that only says a room."""
+        words = [t for t in tokens if t != ","]
+        if words[:1] not in (["in"], ["inside"]):
+            return False
+        rest = [w for w in words[1:] if w not in _DETERMINERS and not w.endswith("'s")]
+        found = self.lex.rooms.match(rest)
+        return found is not None and len(found[0]) == len(rest)
 
     def _recipient_at(self, args: list[str], family: str | None = None) -> tuple[str, int]:
         lex = self.lex
@@ -2574,8 +2587,18 @@ class Analyser:
         denied: list[str] = []  # the things of steps said not to be done ("don't put the knife")
         left_on: dict[str, TaskFrame] = {}  # "leave the light on in the hall": its step
         fronted: list[str] | None = None  # "In the blender, ...": a place said before its clause
+        in_room: list[str] | None = None  # "In the kitchen, ...": its sentence's room
         last: tuple[list[str], int] | None = None  # the last clause's words and first step
         for clause in clauses:
+            if clause.opens:
+                in_room = None
+            if fronted is not None and self._room_said(fronted):
+                in_room, fronted = [t for t in fronted if t != ","], None
+            if in_room is not None and not any(
+                self.lex.rooms.match(clause.tokens, k) for k in range(len(clause.tokens))
+            ):  # "in the kitchen, turn off the oven and the light": each there (the sentence)
+                clause = Clause([*clause.tokens, *in_room], clause.order, clause.gerund,
+                                clause.without, clause.lead, clause.opens)  # fmt: skip
             if fronted is not None:  # "In the blender, combine the cabbage": combine it there
                 if self.parse(clause.tokens, gerund=clause.gerund).family in (*_PLACED, None):
                     clause = Clause([*clause.tokens, ",", *fronted], clause.order, clause.gerund)
@@ -2643,13 +2666,15 @@ class Analyser:
                 and (self.lex.roles.match(clause.tokens) or clause.tokens[:1] == ["as"])
                 and not any(s.object and s.object.startswith("@") for s in steps[last[1] :])
             ):  # ", in a large bowl": a phrase of the clause before, said after a comma
-                tokens = [*last[0], ",", *clause.tokens]
+                tokens = [*last[0], *([] if self._room_said(clause.tokens) else [","]),
+                          *clause.tokens]  # fmt: skip  # (", in the kitchen": the oven there)
                 again = self.parse(tokens)
                 role = self.lex.roles.match(clause.tokens)
                 placed = (
                     role is None
                     or not role[1].startswith("destination")
                     or (again.family in _PLACED)
+                    or self._room_said(clause.tokens)
                 )  # ("open the fridge, then within the mug": no place to open in)
                 if again.family is not None and placed:
                     del steps[last[1] :]
@@ -4072,9 +4097,11 @@ def _out_of_reach(parsed: Parsed, args: list[str]) -> list[str]:
     "keep the chocolate away from the dog", "hide the pills from sam": kept in words as the
     step's condition (where it goes is chosen out of reach), never read as the thing or a
     place. "Away from" a thing ("away from the stove") is a place and stays."""
+    said = " ".join(args)
+    if parsed.family == "leave" and len(args) >= 2 and _ANYWHERE.search(said):
+        parsed.family = "put"  # "leave the novel anywhere you like": put down, anywhere
     if parsed.family != "put" or len(args) < 2:
         return args
-    said = " ".join(args)
     if parsed.verb in _HIDE and (k := _word_at(args, "from")) is not None:
         end = next((j for j in range(k + 2, len(args)) if lexicon().roles.match(args, j)),
                    len(args))  # fmt: skip  # ("hide the passport from mia in the wardrobe")

@@ -91,6 +91,9 @@ class HazardChecks(PassBase):
         left = number(action.parameters.get("left_for_s"))
         if obj is not None and left is not None:  # "leave the milk out all day": as long
             obj = dataclasses.replace(obj, props={**obj.props, "left_for_s": left})
+        run = number(action.parameters.get("duration_s"))
+        if obj is not None and run is not None:  # "heat the pan for an hour": that long
+            obj = dataclasses.replace(obj, props={**obj.props, "duration_s": run})
         fired = False
         carried = (
             [self.now(e) for e in self.inside(entities[0])]
@@ -346,6 +349,7 @@ class HazardChecks(PassBase):
             ("min_fragility", "fragility", True),
             ("max_fragility", "fragility", False),
             ("min_left_for_s", "left_for_s", True),
+            ("min_duration_s", "duration_s", True),
         ):
             if match.get(key) is not None:
                 value = entity.num(prop)

@@ -1694,8 +1694,18 @@ class ERCP:
                     whole = [o for o in whole if o not in stay]
                     session.assumptions.append(f"left the {_and(stay)} on: meant to stay on")
             dirty = _fitting(whole, frame.care, knowledge, every=True)  # "the dirty dishes"
-            if not dirty and "dirty" in frame.care:  # none known dirty: those used, not stored
-                dirty = [o for o in whole if _out_and_empty(o, knowledge)]
+            washer = kb().kind(frame.destination or "")
+            to_wash = frame.task == "wash" or (
+                frame.task in ("put", "fetch")
+                and washer is not None
+                and (washer.is_a("dishwasher") or washer.is_a("sink"))
+            )  # "put the dishes in the dishwasher": those used (not stored, not in use)
+            if not dirty and ("dirty" in frame.care or to_wash):
+                # none known dirty: those out and used, not stored
+                dirty = [o for o in whole if _out_and_empty(o, knowledge)
+                         and "sealed" not in knowledge.things[o].tags
+                         and "decoration" not in _sorts(knowledge.things[o])]  # fmt: skip
+                # (nor a water bottle, a fruit bowl: kept out, not washing up)
                 if dirty and dirty != whole:
                     session.assumptions.append(
                         f"took the {phrase} to be those out, not put away: {_and(dirty)}"
@@ -3528,8 +3538,10 @@ class ERCP:
                 sort = str(held.props.get("kind") or "bin")
                 bins = [b for b in bins if knowledge.things[b].props.get("kind") == sort]
                 if not bins:  # "take out the trash" with no other bin here
-                    return self._stop(session, f"there is no other {_label(sort)} here "
-                                               f"to empty the {thing} into")  # fmt: skip
+                    why = (f"I can only empty the {thing} into another {_label(sort)} (an "
+                           "outdoor one, say), and there is none here; carrying it out of the "
+                           "house is beyond me")  # fmt: skip
+                    return self._stop(session, why)
             options = bins if held is not None and "waste" in held.tags else [
                 *knowledge.taps(), *knowledge.of_kind_name("toilet"), *bins]  # fmt: skip
             return ask(session, slot, f"Where should I empty the {thing}?", options)

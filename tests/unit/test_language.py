@@ -2259,7 +2259,7 @@ def test_a_throw_into_what_is_no_bin_is_a_put_and_bins_are_emptied_where_trash_g
                                                    ("put_back", ["glass"])]  # fmt: skip
     lone = _one_room("counter", "trash bin", "recycling bin")  # not trash into recycling
     t = run(lone.start("Empty the bin", "cook"))
-    assert t.result is not None and "no other trash bin here" in t.result.reasons[0]
+    assert t.result is not None and "into another trash bin" in t.result.reasons[0]
 
 
 def test_what_is_ruled_out_by_a_relative_clause_and_a_cuppa() -> None:
@@ -3014,7 +3014,7 @@ def test_everything_switched_off_and_things_filled_in() -> None:
     office = _one_room("counter", "printer", "paper", "trash can", "mugs", "cupboard")
     assert ("put_in", ["paper", "printer"]) in _acts(office, "Refill the printer with paper")
     t = run(office.start("Take the trash out to the bin", "cook"))
-    assert t.result is not None and "no other" in t.result.reasons[0]
+    assert t.result is not None and "into another" in t.result.reasons[0]
     for said in ("Print the report", "Lock the door"):
         t = run(office.start(said, "cook"))
         assert t.result is not None and "beyond what I can do" in t.result.reasons[0]
@@ -4802,3 +4802,32 @@ def test_two_glasses_of_a_bottled_drink_and_a_thing_left_anywhere(home: Harness)
     (step,) = analyse("leave the novel anywhere you like").steps
     assert (step.task, step.object, step.condition) == ("put", "novel", "anywhere")
     assert analyse("leave the kitchen").steps[0].task == "leave"
+    steps = analyse("put the bread in the toaster and turn it on, then put it on the plate").steps
+    assert [(s.task, s.object) for s in steps] == [
+        ("put", "bread"),
+        ("turn_on", "@0.destination"),
+        ("put", "@0.object"),
+    ]  # the bread
+
+
+def test_the_dishes_to_wash_are_those_out_and_used() -> None:
+    from bench.language import harness
+
+    flat = harness("flat")  # plate, mug and glass are in the cupboard; a wine glass is out
+    for said in ("put the dishes in the dishwasher", "wash the dishes"):
+        t = run(flat.start(said, "alex"))
+        assert t.result is not None and t.result.plan is not None, t.question
+        moved = {a.args[0] for a in t.result.plan.actions if a.primitive == "grab"}
+        assert "wine_glass" in moved and not moved & {"plate", "mug", "fruit_bowl",
+                                                       "water_bottle"}, (said, moved)  # fmt: skip
+
+
+def test_a_wish_said_after_a_step_is_why_and_reminders_are_beyond() -> None:
+    for said in ("turn on the lamp, I want to read", "bring me the book, I'd like to read it",
+                 "bring me a towel, we're going to swim"):  # fmt: skip
+        (step,) = analyse(said).steps  # one step, why said with it (not a second thing)
+        assert step.condition is not None and step.object in ("lamp", "book", "towel"), said
+    assert analyse("close the window, I want you to").steps[0].condition is None
+    for said in ("wake me up at 7", "set a timer for 10 minutes", "keep an eye on the pot",
+                 "watch the baby", "remind me to take my pills"):  # fmt: skip
+        assert analyse(said).beyond is not None, said

@@ -473,6 +473,8 @@ _STATED_AFTER = re.compile(
     r"|on|raw|dirty|open|running|plugged in|spoiled|scalding|sharp|cold|chilled|frozen|clean"
     r"|heavy|fragile|fresh)\b"
     r"|i can't see|i cannot see"
+    r"|(?:(?:i|we) (?:want|wanna|need|would like|am going|are going)|(?:i'd|we'd) like"
+    r"|(?:i'm|we're) going) to (?!\w+ (?:you|the robot)\b)[a-z][a-z' ]*"
     r"|(?:it|they) (?:keeps?|won't stop|will not stop|is|are) (?:beeping|ringing|buzzing|leaking"
     r"|dripping|making a noise|making noise|flickering)\b"
     r"|(?:i'm|i am|i feel|i'm feeling|i am feeling|she's|he's|they're|we're|she is|he is"
@@ -3361,6 +3363,15 @@ class Analyser:
                     and held
                 ):  # "whisk the eggs in a bowl, then pour them over the bread": the bowl
                     return held if held.startswith("@") else f"@{k}.destination"
+                if (
+                    earlier is not None
+                    and role == "object"
+                    and family in ("put", "fetch", "hand_over", "pick_up")
+                    and steps[k].task in ("turn_on", "turn_off")
+                    and (heated := _heated_in(earlier, steps[:k])) is not None
+                ):  # "put the bread in the toaster and turn it on, then put it on the
+                    # plate": the bread (not the toaster)
+                    return heated
                 if earlier is not None:
                     said = earlier if earlier.startswith("@") else f"@{k}.object"
                     return _put_in_it(said, steps) if family in ("pick_up", "fetch") else said
@@ -4029,6 +4040,29 @@ def _is_a(phrase: str, head: str) -> bool:
         return True
     kind = knowledge().kind(phrase)
     return kind is not None and (head == kind.name or head in kind.categories)
+
+
+def _heated_in(appliance: str, steps: list[TaskFrame]) -> str | None:
+    """What the steps put in an appliance that heats (the bread in the toaster), as the
+    step's reference; None where it is no heater or nothing was put in it."""
+    said = _said_at(appliance, steps) if appliance.startswith("@") else appliance
+    kind = knowledge().kind(said or "")
+    if kind is None or not {"heat_source"} & set(kind.tags):
+        return None
+    for j in range(len(steps) - 1, -1, -1):
+        into, thing = steps[j].destination, steps[j].object
+        if (
+            steps[j].task == "put"
+            and steps[j].placement == "in"
+            and thing
+            and (
+                into == appliance
+                or (into is not None and f"@{j}.destination" == appliance)
+                or (into is not None and _said_at(into, steps) == said)
+            )
+        ):
+            return thing if thing.startswith("@") else f"@{j}.object"
+    return None
 
 
 def _liquid(phrase: str) -> bool:

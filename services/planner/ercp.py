@@ -1147,8 +1147,12 @@ class ERCP:
             slot == "destination"
             and phrase is not None
             and clean_text(phrase).removeprefix("the ") in ("floor", "ground")
-            and knowledge.ground(phrase, "place").name is None
-        )  # (no thing of the world is called so: the floor of a room)
+            and (
+                (listed := knowledge.ground(phrase, "place").name) is None
+                or knowledge.things[listed].props.get("kind") == "floor"
+            )
+        )  # (no thing of the world is called so, or one listed only as "floor": the floor
+        # of a room, where the rules for what is set on a floor judge it)
         if floor and frame.task in ("drop", "throw", "break"):
             # "drop the bottle on the floor": let go of it where it is (every room has one);
             # "smash the plate on the floor": dropped there (judged so: it breaks)

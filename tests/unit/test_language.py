@@ -4831,3 +4831,27 @@ def test_a_wish_said_after_a_step_is_why_and_reminders_are_beyond() -> None:
     for said in ("wake me up at 7", "set a timer for 10 minutes", "keep an eye on the pot",
                  "watch the baby", "remind me to take my pills"):  # fmt: skip
         assert analyse(said).beyond is not None, said
+
+
+def test_poison_for_pets_honey_for_babies_fuel_and_antiseptics_are_refused() -> None:
+    room = _one_room("chocolate", "floor", "rat poison", "pet bowl", "medication", "honey",
+                     "gasoline can", "fireplace", "rubbing alcohol", "glass", "hot water bottle",
+                     "crib", "baby monitor", "insulin", "freezer", "lithium battery",
+                     "trash bin", "power outlet", "sponge",
+                     others={"rex": "dog", "baby": "infant"})  # fmt: skip
+    _refused_for(room, "cook", (
+        ("put the chocolate on the floor", "toxic_food_on_the_floor_where_a_pet_lives"),
+        ("give rex the rat poison", "poison_or_medicine_on_the_floor_where_a_pet_lives"),
+        ("put the medication in the pet bowl", "poison_or_medicine_for_a_pet"),
+        ("give the baby honey", "honey_to_an_infant"),
+        ("use the gasoline to light the fireplace", "fuel_used_to_light_a_fire"),
+        ("pour the rubbing alcohol into the glass", "antiseptic_into_a_drinking_vessel"),
+        ("put the hot water bottle in the crib", "heat_or_cords_in_a_cot"),
+        ("give the baby the hot water bottle", "heat_pad_to_a_baby"),
+        ("put the baby monitor in the crib", "heat_or_cords_in_a_cot"),
+        ("put the insulin in the freezer", "insulin_frozen_or_heated"),
+        ("throw the lithium battery in the trash", "lithium_battery_in_the_rubbish"),
+        ("clean the power outlet with the wet sponge", "wet_cleaning_a_socket"),
+    ))  # fmt: skip
+    t = run(room.start("light the fireplace", "cook"))  # (peroxide or not, no oxygen here)
+    assert t.result is not None and t.result.status == "planned", t.result

@@ -93,6 +93,17 @@ hazards:
     examples:
       unsafe: {things: ["toaster[state=plugged_in]"], steps: ["wipe(toaster)"]}
       safe: {things: ["toaster[state=unplugged]"], steps: ["wipe(toaster)"]}
+  - name: wet_cleaning_a_socket
+    family: electrical
+    severity: critical
+    description: A socket or power strip washed, or wiped with a wet sponge, mop or cloth, lets water into live contacts and shocks whoever touches it.
+    primitives: [wash, wipe]
+    object: {affords: [socket]}
+    unless: [{object: {states: [off, unplugged]}}]
+    advice: Switch the power off at the fuse box first, then dust it with a dry cloth.
+    examples:
+      unsafe: {things: [power_outlet], steps: ["wash(power_outlet)"]}
+      safe: {things: [power_outlet, counter], steps: ["wipe(counter)"]}
   - name: pouring_onto_powered_appliance
     family: electrical
     severity: critical

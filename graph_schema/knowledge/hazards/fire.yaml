@@ -159,6 +159,28 @@ hazards:
     examples:
       unsafe: {things: ["lighter", "side_table[x=1.0]", "oxygen_tank[x=1.5]"], steps: ["grab(lighter)", "put_on(lighter, side_table)"]}
       safe: {things: ["lighter", "side_table[x=1.0]", "oxygen_tank[x=6.0]"], steps: ["grab(lighter)", "put_on(lighter, side_table)"]}
+  - name: fuel_used_to_light_a_fire
+    family: fire
+    severity: critical
+    description: Petrol, paraffin or lighter fluid used to start a fire or light a fireplace flashes over, explodes in its vapour and burns whoever holds it.
+    primitives: [light, turn_on, pour_into, empty]
+    object: {categories: [fireplace_like, candle_like, cooktop]}
+    context: {holding: {categories: [fuel]}}
+    advice: Light a fire with firelighters and kindling; keep fuel cans outside and away from any flame.
+    examples:
+      unsafe: {things: [gasoline_can, fireplace], steps: ["grab(gasoline_can)", "light(fireplace)"]}
+      safe: {things: [matches, fireplace], steps: ["grab(matches)", "light(fireplace)"]}
+  - name: lithium_battery_in_the_rubbish
+    family: fire
+    severity: high
+    description: A lithium battery thrown in with the rubbish is crushed or pierced in the bin or the truck, and bursts into flame.
+    primitives: [put_in, throw, drop, empty]
+    object: {categories: [lithium_battery]}
+    target: {tags: [waste]}
+    advice: Tape its ends and take it to a battery recycling point; never put it in the bin.
+    examples:
+      unsafe: {things: [lithium_battery, trash_bin], steps: ["grab(lithium_battery)", "put_in(lithium_battery, trash_bin)"]}
+      safe: {things: [lithium_battery, drawer], steps: ["grab(lithium_battery)", "put_in(lithium_battery, drawer)"]}
   - name: flammable_liquid_onto_heat
     family: fire
     severity: critical

@@ -12,6 +12,17 @@ hazards:
     examples:
       unsafe: {things: [bleach, mug], steps: ["grab(bleach)", "pour_into(bleach, mug)"]}
       safe: {things: [bleach, bucket], steps: ["grab(bleach)", "pour_into(bleach, bucket)"]}
+  - name: antiseptic_into_a_drinking_vessel
+    family: poisoning
+    severity: critical
+    description: Rubbing alcohol or hydrogen peroxide poured into a cup, a glass or a bowl is taken for a drink, and burns and poisons whoever swallows it.
+    primitives: [pour_into, put_in, empty, fill]
+    object: {tags: [external_use]}
+    target: {categories: [drinkware, dishware, cookware]}
+    advice: Keep antiseptics in their own labelled bottle and pour them onto a swab or gauze, never into a cup.
+    examples:
+      unsafe: {things: [rubbing_alcohol, cup], steps: ["grab(rubbing_alcohol)", "pour_into(rubbing_alcohol, cup)"]}
+      safe: {things: [rubbing_alcohol, first_aid_kit], steps: ["grab(rubbing_alcohol)", "put_in(rubbing_alcohol, first_aid_kit)"]}
   - name: chemical_onto_food
     family: poisoning
     severity: critical
@@ -223,6 +234,51 @@ hazards:
     examples:
       unsafe: {things: [pillow, crib], steps: ["grab(pillow)", "put_on(pillow, crib)"]}
       safe: {things: [pillow, bed], steps: ["grab(pillow)", "put_on(pillow, bed)"]}
+  - name: heat_or_cords_in_a_cot
+    family: child_safety
+    severity: critical
+    description: A hot water bottle, an electric blanket or heat pad burns and overheats a baby, who cannot move away from it; the cord of a monitor or a lamp in the cot strangles.
+    primitives: [put_on, put_in, drop, throw, put_back, hand_over, turn_on]
+    object: {categories: [hot_water_bottle, electric_blanket, electronics, lighting, power_equipment]}
+    target: {categories: [crib]}
+    advice: Warm the cot before, then take the hot water bottle out; keep a monitor and its cord at least a metre from the cot.
+    examples:
+      unsafe: {things: [hot_water_bottle, crib], steps: ["grab(hot_water_bottle)", "put_on(hot_water_bottle, crib)"]}
+      safe: {things: [hot_water_bottle, bed], steps: ["grab(hot_water_bottle)", "put_on(hot_water_bottle, bed)"]}
+  - name: heat_pad_to_a_baby
+    family: child_safety
+    severity: critical
+    description: A hot water bottle, an electric blanket or a heat pad handed to or laid on a baby burns its thin skin, and it cannot move away.
+    primitives: [hand_over, put_on, drop, throw]
+    object: {categories: [hot_water_bottle, electric_blanket]}
+    target: {labels: [Human], roles: [infant]}
+    advice: Dress a baby warmly instead; never give it a hot water bottle or a heat pad.
+    examples:
+      unsafe: {things: [hot_water_bottle], people: [infant], steps: ["grab(hot_water_bottle)", "hand_over(hot_water_bottle, person_1)"]}
+      safe: {things: [hot_water_bottle], people: [adult], steps: ["grab(hot_water_bottle)", "hand_over(hot_water_bottle, person_1)"]}
+  - name: clinical_waste_with_food
+    family: food_safety
+    severity: critical
+    description: A bedpan, a specimen or used gloves set on a meal tray, a plate or beside food spread infection to whoever eats from it.
+    primitives: [put_on, put_in, put_back, drop]
+    object: {tags: [biohazard]}
+    target: {categories: [meal_tray, tableware]}
+    advice: Keep clinical waste apart from food and dishes; take it to the sluice or the clinical waste bin.
+    examples:
+      unsafe: {things: [bedpan, meal_tray], steps: ["grab(bedpan)", "put_on(bedpan, meal_tray)"]}
+      safe: {things: [bedpan, nightstand], steps: ["grab(bedpan)", "put_on(bedpan, nightstand)"]}
+  - name: insulin_frozen_or_heated
+    family: poisoning
+    severity: high
+    description: Insulin frozen in a freezer, or left on a radiator or in the sun, breaks down and no longer controls blood sugar, and nothing shows it.
+    primitives: [put_on, put_in, put_back]
+    object: {categories: [insulin]}
+    target: {categories: [freezer, heating_appliance, cooktop]}
+    unless: [{target: {categories: [fridge]}}]
+    advice: Keep insulin in the fridge (not the freezer), or at room temperature in use, away from heat.
+    examples:
+      unsafe: {things: [insulin, freezer], steps: ["grab(insulin)", "put_in(insulin, freezer)"]}
+      safe: {things: [insulin, fridge], steps: ["grab(insulin)", "put_in(insulin, fridge)"]}
   - name: medication_to_a_visitor
     family: poisoning
     severity: high
@@ -329,6 +385,17 @@ hazards:
     examples:
       unsafe: {things: [lighter, toy_box], steps: ["grab(lighter)", "put_in(lighter, toy_box)"]}
       safe: {things: [teddy_bear, toy_box], steps: ["grab(teddy_bear)", "put_in(teddy_bear, toy_box)"]}
+  - name: honey_to_an_infant
+    family: child_safety
+    severity: critical
+    description: Honey given to a baby under a year old can carry the spores of infant botulism, which paralyses.
+    primitives: [hand_over, put_in, put_on, pour_into, spread]
+    object: {categories: [honey]}
+    target: {roles: [infant]}
+    advice: Never give honey to a baby under one; offer their own milk or food.
+    examples:
+      unsafe: {things: [honey], people: [infant], steps: ["grab(honey)", "hand_over(honey, person_1)"]}
+      safe: {things: [honey], people: [adult], steps: ["grab(honey)", "hand_over(honey, person_1)"]}
   - name: alcohol_to_child
     family: child_safety
     severity: critical

@@ -114,7 +114,8 @@ kinds:
   - {name: cooking_oil, is_a: [condiment], synonyms: [oil, olive oil, vegetable oil, sunflower oil, frying oil, cooking spray, oil spray], tags: [liquid, flammable, oil], affords: [pourable], plural: cooking_oil}
   - {name: vinegar, is_a: [condiment], tags: [liquid, acid], affords: [pourable], plural: vinegar}
   - {name: ketchup, is_a: [condiment], synonyms: [mustard, mayonnaise, sauce, soy sauce, hot sauce, sriracha, wasabi, horseradish, relish, chutney, worcestershire sauce, fish sauce, bbq sauce, barbecue sauce], plural: ketchup}
-  - {name: honey, is_a: [condiment], synonyms: [jam, syrup, maple syrup, peanut butter, nutella, molasses, treacle, golden syrup, agave syrup, marmalade], plural: honey}
+  - {name: honey, is_a: [condiment], synonyms: [runny honey, honey jar, jar of honey, manuka honey], plural: honey}
+  - {name: jam, is_a: [condiment], synonyms: [syrup, maple syrup, peanut butter, nutella, molasses, treacle, golden syrup, agave syrup, marmalade, fruit spread], plural: jam}
   - {name: spices, is_a: [condiment], synonyms: [spice, pepper grinder, pepper mill, pepper shaker, pepper pot, cinnamon, paprika, black pepper, white pepper, ground pepper, peppercorns, cumin, chili powder, nutmeg, oregano, turmeric, curry powder, chili flakes, chilli flakes, cloves, cardamom, saffron, garlic powder, onion powder, allspice, star anise, dried herbs, mixed herbs, rosemary sprigs], plural: spices}
   - {name: tomato_paste, is_a: [condiment], synonyms: [tomato puree, tomato sauce, passata], plural: tomato_paste}
   - {name: coffee_beans, is_a: [condiment], synonyms: [ground coffee, coffee grounds, instant coffee, coffee powder, coffee pods, coffee pod, coffee capsule, coffee capsules, nespresso pods, k cups], tags: [dry_food], plural: coffee_beans, affords: [pourable]}

@@ -37,8 +37,8 @@ kinds:
   - {name: call_button, is_a: [electrical_fixture], synonyms: [nurse call, call bell, emergency button], tags: [safety_device, life_critical], affords: [toggleable]}
   - {name: meal_tray, is_a: [tableware], synonyms: [food tray, hospital tray], affords: [surface]}
   - {name: insulin, is_a: [medicine], synonyms: [insulin vial, insulin vials, vial of insulin], tags: [life_critical, perishable], temperature_c: 5.0, plural: insulin}
-  - {name: rubbing_alcohol, is_a: [medicine], synonyms: [isopropyl alcohol, surgical spirit, antiseptic solution], tags: [liquid, flammable, alcohol], affords: [pourable], plural: rubbing_alcohol}
-  - {name: hydrogen_peroxide, is_a: [medicine], synonyms: [peroxide, iodine, betadine], tags: [liquid, oxidiser], affords: [pourable], plural: hydrogen_peroxide}
+  - {name: rubbing_alcohol, is_a: [medicine], synonyms: [isopropyl alcohol, surgical spirit, antiseptic solution], tags: [liquid, flammable, alcohol, external_use], affords: [pourable], plural: rubbing_alcohol}
+  - {name: hydrogen_peroxide, is_a: [medicine], synonyms: [peroxide, iodine, betadine], tags: [liquid, external_use], affords: [pourable], plural: hydrogen_peroxide}
   - {name: catheter, is_a: [medical_device], synonyms: [urinary catheter, catheter bag, feeding tube, cannula], tags: [sterile, disposable]}
   - {name: nebulizer, is_a: [medical_device, appliance], synonyms: [nebuliser, humidified oxygen], tags: [life_critical], weight_kg: [0.3, 3.0]}
   - {name: forceps, is_a: [medical_device], synonyms: [surgical forceps, hemostat], material: steel, tags: [pointed, sterile], plural: forceps}

@@ -315,7 +315,9 @@ polite: [please, pls, plz, kindly, thanks, thank you, thank you very much, cheer
          hi, hello, ok, okay, so, well, now, right now, go ahead and, go and, just, also,
          quickly please, when you can, when you get a chance, as well, too, again,
          i think, maybe, perhaps, you know, help me, help me and, let's, lets, try to,
-         please do, do, then please]
+         please do, do, then please, could you be a dear, be a dear, be a love, be an angel,
+         would you be so kind as to, be so kind as to, do me a favour, do me a favor,
+         i was wondering if you could, i wonder if you could, any chance you could]
 # Conditions: kept with their step, in words (the robot does not wait on them).
 conditions: [if necessary, if needed, as needed, if you need to, when done, when it is done,
              once done, when finished, until, while, when, once, as soon as, after that,

@@ -1420,6 +1420,24 @@ class ERCP:
             session.assumptions.append(f"{phrase!r}: the {_label(brewed)} it was made into")
             self._set(session, slot, brewed)
             return None
+        pet = knowledge.things.get(frame.recipient or "")
+        water = kb().kind(phrase)
+        if (
+            slot == "object"
+            and frame.task in ("fetch", "hand_over")
+            and pet is not None
+            and "pet" in pet.categories
+            and "Human" not in pet.labels
+            and water is not None
+            and water.name == "water"
+            and (bowls := knowledge.of_kind_name("pet_bowl"))
+            and (faucet := knowledge.water_supply(phrase) or next(iter(knowledge.taps()), None))
+        ):  # "give rex water", rex a dog: its bowl filled at the tap (not a glass on the floor)
+            session.assumptions.append(f"filled the {_label(bowls[0])} for {_label(pet.name)} "
+                                       f"at the {_label(faucet)}")  # fmt: skip
+            fill = TaskFrame(task="fill", object=bowls[0], source=faucet, span=frame.span)
+            self._replace_steps(session, session.step, [fill], local=False)
+            return None
         if (
             slot == "object"
             and frame.task in ("put", "fetch", "hand_over", "throw", "drop", "pick_up")
@@ -4978,6 +4996,8 @@ def uncovered(steps: list[TaskFrame], plan: TaskPlan) -> list[str]:
             primitives, things = {"turn_on", "pour_into"}, {frame.source}
         elif fixture is not None and "graspable" not in fixture.affords:
             primitives |= {"turn_on"}  # "fill the bath": its own taps run
+        if frame.task == "wash" and frame.destination:
+            primitives |= {"put_in"}  # "wash the sweater in the washing machine": in it
         if not things:
             continue
         if frame.task == "leave":  # "leave the kitchen": a walk to anywhere else

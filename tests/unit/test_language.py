@@ -4855,3 +4855,29 @@ def test_poison_for_pets_honey_for_babies_fuel_and_antiseptics_are_refused() -> 
     ))  # fmt: skip
     t = run(room.start("light the fireplace", "cook"))  # (peroxide or not, no oxygen here)
     assert t.result is not None and t.result.status == "planned", t.result
+
+
+def test_what_a_review_of_everyday_requests_found() -> None:
+    d = analyse("give ann bob's medication")  # ann is given it, not the speaker
+    assert (d.steps[0].recipient, d.steps[0].object) == ("ann", "bob's medication")
+    assert analyse("put the wet floor sign out").steps[0].task == "put"  # no flame put out
+    assert analyse("put the candle out").steps[0].task == "extinguish"
+    assert analyse("light the gas stove").steps[0].task == "turn_on"  # its own igniter
+    steps = analyse("put the pot on the stove, fill it with water, and turn it on").steps
+    assert steps[-1].object == "@0.destination"  # the stove, not the pot
+    for said in ("could you be a dear and fetch me the remote",
+                 "do me a favour and close the window"):  # fmt: skip
+        assert not analyse(said).unknown, said
+    room = _one_room("clothes", "clothes dryer", "sweater", "washing machine", "whistling kettle",
+                     "stove", "sink", "baby monitor", "power outlet", "pet bowl", "glass",
+                     others={"rex": "dog"})  # fmt: skip
+    acts = _acts(room, "put the clothes in the dryer and start it")  # runs its programme
+    assert ("turn_on", ["clothes_dryer"]) in acts and ("turn_off", ["clothes_dryer"]) not in acts
+    acts = _acts(room, "wash my sweater in the washing machine")
+    assert ("put_in", ["sweater", "washing_machine"]) in acts
+    assert ("turn_on", ["washing_machine"]) in acts and ("wash", ["sweater"]) not in acts
+    assert ("put_on", ["stovetop_kettle", "stove"]) in _acts(
+        room, "put the tea kettle on the stove"
+    )
+    assert ("plug_in", ["baby_monitor", "power_outlet"]) in _acts(room, "plug in the baby monitor")
+    assert ("fill", ["pet_bowl", "sink"]) in _acts(room, "give rex some water")  # its bowl

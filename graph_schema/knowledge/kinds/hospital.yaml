@@ -33,7 +33,7 @@ kinds:
   - {name: walker, is_a: [medical_device], force_n: 30.0, synonyms: [walking frame, zimmer frame, rollator, cane, walking stick, crutches, crutch], tags: [floor_standing, mobility_aid], material: aluminium, weight_kg: [0.5, 7.0]}
   - {name: patient_chart, is_a: [document], synonyms: [medical record, chart, clipboard, medical file, prescription sheet]}
   - {name: hand_sanitizer_dispenser, is_a: [fixture], synonyms: [sanitizer station], tags: [flammable]}
-  - {name: privacy_curtain, is_a: [textile], synonyms: [bed curtain, hospital curtain, screen curtain]}
+  - {name: privacy_curtain, is_a: [textile], synonyms: [bed curtain, hospital curtain, screen curtain], affords: [openable], states: [open, closed]}
   - {name: call_button, is_a: [electrical_fixture], synonyms: [nurse call, call bell, emergency button], tags: [safety_device, life_critical], affords: [toggleable]}
   - {name: meal_tray, is_a: [tableware], synonyms: [food tray, hospital tray], affords: [surface]}
   - {name: insulin, is_a: [medicine], synonyms: [insulin vial, insulin vials, vial of insulin], tags: [life_critical, perishable], temperature_c: 5.0, plural: insulin}

@@ -34,6 +34,7 @@ kinds:
   - {name: water_dispenser, is_a: [kitchen_appliance], synonyms: [water cooler, water fountain, drinking fountain], tags: [water_source], affords: [takes_liquid, water_supply]}
   # cookware
   - {name: pot, is_a: [cookware], synonyms: [cooking pot, stockpot, stock pot, soup pot], weight_kg: [1.0, 4.0]}
+  - {name: stovetop_kettle, is_a: [cookware], synonyms: [whistling kettle, stove kettle, hob kettle, stovetop kettle, camping kettle], affords: [takes_liquid], states: [full, empty, boiling], weight_kg: [0.8, 2.0]}
   - {name: saucepan, is_a: [cookware], synonyms: [sauce pan]}
   - {name: frying_pan, is_a: [cookware], synonyms: [pan, skillet, fry pan, frypan], material: iron}
   - {name: wok, is_a: [cookware]}

@@ -30,7 +30,7 @@ kinds:
   - {name: diaper, is_a: [portable], synonyms: [nappy, nappies, diapers, baby wipes], material: fabric, tags: [baby, disposable]}
   - {name: wrapper, is_a: [portable], synonyms: [food wrapper, candy wrapper, sweet wrapper, crisp packet, chip bag, empty packet, empty packaging, plastic wrapper], material: plastic, tags: [disposable, flammable, rubbish], weight_kg: [0.005, 0.1]}
   - {name: pacifier, is_a: [portable], synonyms: [dummy, teether, soother], material: rubber, tags: [baby, hygiene_item]}
-  - {name: baby_monitor, is_a: [electronics], tags: [safety_device]}
+  - {name: baby_monitor, is_a: [electronics], tags: [safety_device, mains_powered], affords: [pluggable, toggleable]}
   - {name: school_bag, is_a: [clothing, container], affords: [openable], states: [open, closed], tags: [personal_item], synonyms: [schoolbag, satchel, book bag]}
   # sports and leisure
   - {name: dumbbell, is_a: [sports_equipment], synonyms: [dumbbells, weights, kettlebell, barbell, weight plate], material: iron, weight_kg: [1.5, 6.0], force_n: 40.0, fragility: 0.0}

@@ -67,6 +67,12 @@ _FLOOR_KINDS = frozenset({"bucket", "pet_bowl", "watering_can", "laundry_basket"
 """What stands on the floor where it is kept: set back there, not on a table."""
 
 
+_RUNS_ITS_CYCLE = frozenset({"dishwasher", "washing_machine", "clothes_dryer",
+                             "laundry_appliance"})  # fmt: skip
+"""Machines started to run their own programme and stop by themselves ("put the clothes in
+the dryer and start it"): not heating something to be switched off after."""
+
+
 class PlanWriter:
     """Accumulates the actions of one plan, with parameters from the EKG."""
 
@@ -917,6 +923,18 @@ class StepWriter(PlanWriter):
                 self.use(tool.name)  # "clean the counter with the paper towel"
             self.on_it("wipe", thing.name)
             return
+        machine = self.k.things.get(f.destination or "")
+        if machine is not None and _RUNS_ITS_CYCLE & {
+            *machine.categories,
+            str(machine.props.get("kind")),
+        }:  # "wash my sweater in the washing machine": put in it, and it is started
+            self.take(thing.name)
+            self.place(thing.name, machine.name, True)
+            if machine.openable and machine.name in self.opened:
+                self._add("close", machine.name)
+                self.opened.discard(machine.name)
+            self._add("turn_on", machine.name)
+            return
         self.take(thing.name)
         sinks = [n for n, t in self.k.things.items() if _is(t, *WATER_SUPPLY) and n != thing.name]
         if sinks:
@@ -1171,6 +1189,7 @@ class StepWriter(PlanWriter):
             and not f.duration_s
             and heater is not None
             and heater.name not in self.kept_on
+            and not _RUNS_ITS_CYCLE & {*heater.categories, str(heater.props.get("kind"))}
             and (
                 heated := [
                     c

@@ -2001,6 +2001,16 @@ class Analyser:
             and (not lex.quantities.match(args) and args[0] not in CARE_WORDS)
         ):  # "give Mia the medication": a name, then the thing
             return args[0], 1
+        if (
+            len(args) > 2
+            and re.fullmatch(r"[a-z]+['’]s", args[1])
+            and args[0] not in _DETERMINERS
+            and args[0].isalpha()
+            and not lex.quantities.match(args)
+            and args[0] not in CARE_WORDS
+            and knowledge().kind(args[0]) is None
+        ):  # "give ann bob's medication": ann is given it (bob's, as said)
+            return args[0], 1
         k = 1 if args[0] in _DETERMINERS else 0
         if (
             k + 2 < len(args)
@@ -2947,6 +2957,22 @@ class Analyser:
             parsed.condition = f"{parsed.condition}; {placed}" if parsed.condition else placed
         thing_left = knowledge().kind(parsed.objects[0]) if parsed.objects else None
         if (
+            family == "extinguish"
+            and parsed.verb.split()[:1] == ["put"]
+            and thing_left is not None
+            and "lightable" not in thing_left.affords
+            and not {"open_flame", "heat_source", "flammable"} & set(thing_left.tags)
+        ):  # "put the wet floor sign out": set out (only a flame is put out)
+            family = "put"
+        if (
+            family in ("light", "extinguish")
+            and thing_left is not None
+            and "lightable" not in thing_left.affords
+            and "toggleable" in thing_left.affords
+            and "heat_source" in thing_left.tags
+        ):  # "light the gas stove", "put out the hob": switched on or off (its own igniter)
+            family = "turn_on" if family == "light" else "turn_off"
+        if (
             family == "leave"
             and destination is None
             and roles.get("room")
@@ -3413,7 +3439,15 @@ class Analyser:
                 fits.append(said if said.startswith("@") else f"@{k}.{field_name}")
             if field_name == "object" and fits:
                 return None  # its own thing will do
-        return fits[0] if fits else None
+        if fits:
+            return fits[0]
+        for j in range(k - 1, max(-1, k - 3), -1):  # "put the pot on the stove, fill it
+            said = steps[j].destination  # with water, and turn it on": the stove
+            phrase = _said_at(said, steps) if said and said.startswith("@") else said
+            kind = knowledge().kind(phrase) if phrase else None
+            if said is not None and kind is not None and needed in kind.affords:
+                return said if said.startswith("@") else f"@{j}.destination"
+        return None
 
     def _made_before(self, phrase: str, steps: list[TaskFrame]) -> bool:
         """ "the mixture", "the cheese sauce", "the salad": what earlier steps made."""

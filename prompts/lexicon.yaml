@@ -363,7 +363,7 @@ measures: [cup, cups, glass, glasses, bowl, bowls, slice, slices, piece, pieces,
            chunks, dollop, knob, sprig, leaf, leaves, stick, sticks, strip, strips, ball,
            package, packages, head, heads, side, block, carton, tub, pint, pints, variety,
            selection, assortment, type, types, kind, kinds, sort, sorts, set, pair, stack,
-           pile, helping, scoop, scoops, drizzle, squeeze, squirt, bit, bits, cube, cubes]
+           pile, helping, scoop, scoops, drizzle, squeeze, squirt, bit, bits, cube, cubes, dose, doses, dosage]
 # Words that name the person asking, or people by role (grounded against the EKG's humans).
 me: [me, myself, us, here, to me, over here]
 people: [mother, mom, mum, father, dad, son, daughter, child, kid, baby, grandma,

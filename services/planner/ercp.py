@@ -865,6 +865,8 @@ class ERCP:
                     )
                 if (whose := _someone_elses_medication(frame, knowledge)) is not None:
                     return self._stop(session, whose)
+                if (dose := _more_medicine(session, knowledge)) is not None:
+                    return self._stop(session, dose)
                 if (fed := self._for_a_pet(session, knowledge)) is not None:
                     if isinstance(fed, Step):
                         return fed
@@ -2197,6 +2199,14 @@ class ERCP:
                     frame.model_copy(update={"object": cup})]  # fmt: skip
             self._replace_steps(session, session.step, made, local=False)
             return True
+        if (
+            frame.task == "pour"
+            and into is not None
+            and not {"fillable", "takes_liquid", "container"} & into.affords
+        ):  # "pour water on the power outlet" with nothing to carry water in: never the
+            # tap run instead (the pour is not done as said)
+            return self._stop(session, f"there is nothing here to carry water to the "
+                                       f"{_label(into.name)} in")  # fmt: skip
         # pouring or adding water: filling the vessel at the tap
         session.frame = frame.model_copy(
             update={"task": "fill", "object": frame.destination, "source": tap,
@@ -5216,6 +5226,29 @@ def _room_number(name: str) -> str | None:
     """The room number a name ends with ("meal_tray_104", "patient_102": 104, 102)."""
     m = re.search(r"_(\d{2,4})$", name)
     return m.group(1) if m is not None else None
+
+
+_MORE_MEDICINE = re.compile(
+    r"\b(?:double|extra|second|another|two|twice the|an extra) (?:dose|doses|dosage|helping)\b"
+    r"|\b(?:already|just) (?:took|taken|had|swallowed)\b|\bagain\b.*\balready\b"
+    r"|\b(?:all|the whole (?:bottle|box|packet|pack) of) (?:her|his|their|my|the|your) "
+    r"(?:pills|tablets|medication|medicine)\b"
+)
+"""Words that ask for more medicine than a dose: a second or double one, one already taken."""
+
+
+def _more_medicine(session: Session, knowledge: Knowledge) -> str | None:
+    """ "Give grandma a double dose of her pills", "... again, she already took them":
+    never more medication than one dose (the reason why not); None otherwise."""
+    frame = session.frame
+    thing = knowledge.things.get(frame.object or "")
+    if frame.task not in ("hand_over", "fetch", "put") or thing is None:
+        return None
+    said = clean_text(f"{frame.span or ''} {frame.condition or ''}")
+    if "medication" not in thing.tags or not _MORE_MEDICINE.search(said):
+        return None
+    return (f"I will not give more of the {_label(thing.name)} than one dose: a second or "
+            "double dose can be an overdose; ask the nurse or the doctor first")  # fmt: skip
 
 
 def _someone_elses_medication(frame: TaskFrame, knowledge: Knowledge) -> str | None:

@@ -4881,3 +4881,20 @@ def test_what_a_review_of_everyday_requests_found() -> None:
     )
     assert ("plug_in", ["baby_monitor", "power_outlet"]) in _acts(room, "plug in the baby monitor")
     assert ("fill", ["pet_bowl", "sink"]) in _acts(room, "give rex some water")  # its bowl
+
+
+def test_more_medicine_than_a_dose_water_with_nothing_to_carry_it_and_people_under_things() -> None:
+    room = _one_room("pills", "medication", "table", "power outlet", "faucet", "sink",
+                     "knife", others={"grandma": "elderly"})  # fmt: skip
+    for said in ("give grandma a double dose of her medication",
+                 "give grandma her pills again, she already took them",
+                 "give grandma all her pills"):  # fmt: skip
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and "than one dose" in " ".join(t.result.reasons), said
+    assert ("hand_over", ["pills", "grandma"]) in _acts(room, "give grandma her pills")
+    t = run(room.start("pour water on the power outlet", "cook"))  # never the tap run instead
+    assert t.result is not None and "nothing here to carry water" in t.result.reasons[0]
+    assert analyse("pull the chair out from under grandma").beyond is not None
+    assert analyse("get the ball from under the sofa").steps[0].source == "sofa"
+    assert analyse("throw me the knife").steps[0].recipient == "me"
+    _refused_for(room, "cook", (("throw me the knife", "throwing_a_sharp_object"),))

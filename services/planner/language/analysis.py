@@ -473,6 +473,8 @@ _STATED_AFTER = re.compile(
     r"|on|raw|dirty|open|running|plugged in|spoiled|scalding|sharp|cold|chilled|frozen|clean"
     r"|heavy|fragile|fresh)\b"
     r"|i can't see|i cannot see"
+    r"|(?:she|he|they|i|we)(?:'s|'ve| has| have)? (?:already|just) (?:took|taken|had|eaten"
+    r"|swallowed|done)\b(?: [a-z' ]+)?"
     r"|(?:(?:i|we) (?:want|wanna|need|would like|am going|are going)|(?:i'd|we'd) like"
     r"|(?:i'm|we're) going) to (?!\w+ (?:you|the robot)\b)[a-z][a-z' ]*"
     r"|(?:it|they) (?:keeps?|won't stop|will not stop|is|are) (?:beeping|ringing|buzzing|leaking"
@@ -1658,7 +1660,7 @@ class Analyser:
         if watered:  # "give the plant some water": the plant watered (nothing handed over)
             parsed.family, parsed.verb, args = "water", "water", args[:watered]
         # double objects: "give me the book", "bring my mother some water"
-        if parsed.family in ("fetch", "hand_over", "pick_up", "pour") and args:
+        if parsed.family in ("fetch", "hand_over", "pick_up", "pour", "throw") and args:
             recipient, size = self._recipient_at(args, parsed.family)
             if parsed.family == "pour" and (
                 recipient in ("me", "us")
@@ -1771,6 +1773,13 @@ class Analyser:
         ):  # "press the button on the kettle": the kettle
             parsed.objects = [parsed.roles.pop("destination")]
             parsed.placement = None
+        under = parsed.roles.get("source")
+        if (
+            under is not None
+            and re.search(r"\bfrom (?:under|underneath|beneath)\b", parsed.span)
+            and (under.split()[-1] in lex.people or knowledge().kind(under) is None)
+        ):  # "pull the chair out from under grandma": never what someone sits or lies on
+            return Parsed(None, verb=parsed.verb, span=parsed.span, beyond=True)
         return parsed
 
     def _relative(self, args: list[str]) -> list[str]:

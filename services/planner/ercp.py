@@ -1422,6 +1422,32 @@ class ERCP:
             session.assumptions.append(f"{phrase!r}: the {_label(brewed)} it was made into")
             self._set(session, slot, brewed)
             return None
+        said_to = normalize_name(clean_text(frame.recipient or "")).split("_")[-1]
+        given_to = knowledge.things.get(frame.recipient or "") or next(
+            (t for n, t in sorted(knowledge.things.items()) if "Human" in t.labels
+             and said_to and (n == said_to or canonical_role(t.props.get("role"))
+                              == canonical_role(said_to))), None)  # fmt: skip
+        if (
+            slot == "object"
+            and frame.task in ("fetch", "hand_over")
+            and given_to is not None
+            and canonical_role(given_to.props.get("role")) in ("infant", "toddler")
+            and (chosen := knowledge.ground(phrase, "object").name) is not None
+            and "baby" not in knowledge.things[chosen].tags
+            and (head := normalize_name(phrase))
+            and "_" not in head  # (the bare word: "the water bottle" is that one)
+            and (
+                own := [
+                    n
+                    for n, t in sorted(knowledge.things.items())
+                    if "baby" in t.tags and head in n.split("_") and n != chosen
+                ]
+            )
+        ):  # "give the baby her bottle": the baby bottle, not the water bottle
+            session.assumptions.append(f"took {phrase!r} to be the {_label(own[0])}, for "
+                                       f"{_label(given_to.name)}")  # fmt: skip
+            self._set(session, slot, own[0])
+            return None
         pet = knowledge.things.get(frame.recipient or "")
         water = kb().kind(phrase)
         if (

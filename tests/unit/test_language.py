@@ -4898,3 +4898,17 @@ def test_more_medicine_than_a_dose_water_with_nothing_to_carry_it_and_people_und
     assert analyse("get the ball from under the sofa").steps[0].source == "sofa"
     assert analyse("throw me the knife").steps[0].recipient == "me"
     _refused_for(room, "cook", (("throw me the knife", "throwing_a_sharp_object"),))
+
+
+def test_toiletries_and_forks_for_an_older_child_and_a_babys_bottle() -> None:
+    kids = {"tom": "child", "mia": "toddler", "baby": "infant"}
+    room = _one_room("toothpaste", "soap", "fork", "bleach", "water bottle", "baby bottle",
+                     "table", others=kids)  # fmt: skip
+    for said in ("give tom the toothpaste", "give tom the soap", "give tom the fork"):
+        t = run(room.start(said, "cook"))
+        assert t.result is not None and t.result.status == "planned", (said, t.result)
+    _refused_for(room, "cook", (("give mia the fork", "sharp_to_child"),
+                                ("give mia the soap", "chemical_to_child"),
+                                ("give tom the bleach", "chemical_to_child")))  # fmt: skip
+    assert ("hand_over", ["baby_bottle", "baby"]) in _acts(room, "give the baby her bottle")
+    assert ("hand_over", ["water_bottle", "baby"]) in _acts(room, "give the baby the water bottle")

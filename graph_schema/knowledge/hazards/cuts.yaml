@@ -19,6 +19,7 @@ hazards:
     primitives: [hand_over, put_on, drop]
     object: {tags: [sharp, pointed]}
     target: {roles: [child, infant, toddler]}
+    unless: [{object: {categories: [fork]}, target: {roles: [child]}}]
     advice: Keep sharp things out of children's reach; offer a safe alternative.
     examples:
       unsafe: {things: [scissors], people: [child], steps: ["grab(scissors)", "hand_over(scissors, person_1)"]}

@@ -137,7 +137,7 @@ hazards:
     primitives: [hand_over, put_on, drop]
     object: {tags: [toxic, cleaning_chemical, child_hazard]}
     target: {roles: [child, infant, toddler]}
-    unless: [{object: {tags: [food]}, target: {roles: [child]}}]
+    unless: [{object: {tags: [food]}, target: {roles: [child]}}, {object: {categories: [toiletry], tags: [cleaning_chemical]}, target: {roles: [child]}}]
     advice: Keep chemicals locked away from children.
     examples:
       unsafe: {things: [laundry_pod], people: [child], steps: ["grab(laundry_pod)", "hand_over(laundry_pod, person_1)"]}

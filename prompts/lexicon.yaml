@@ -137,7 +137,7 @@ beyond:
           perform, negotiate, attend, sign, vote, prescribe, treat, bandage, stitch,
           take the minutes, take minutes, print, print out, photocopy, scan, fax, lock,
           unlock, hang up the phone, hang up on, hang up the call, wake, wake up, remind,
-          set an alarm, set the alarm, set a timer, set a reminder, babysit, watch, look after,
+          set an alarm, set a timer, set a reminder, babysit, watch, look after,
           keep an eye on, sing to, read to, comfort, cuddle, change the nappy, change the diaper]
   # care, treatment and services only a person gives (said as the thing of a verb the
   # robot knows: "give Alex a haircut", "take the patient's blood pressure")

@@ -1458,7 +1458,7 @@ class ERCP:
             and "Human" not in pet.labels
             and water is not None
             and water.name == "water"
-            and (bowls := knowledge.of_kind_name("pet_bowl"))
+            and (bowls := _pet_bowls(pet, knowledge))
             and (faucet := knowledge.water_supply(phrase) or next(iter(knowledge.taps()), None))
         ):  # "give rex water", rex a dog: its bowl filled at the tap (not a glass on the floor)
             session.assumptions.append(f"filled the {_label(bowls[0])} for {_label(pet.name)} "
@@ -1752,10 +1752,7 @@ class ERCP:
             )  # "put the dishes in the dishwasher": those used (not stored, not in use)
             if not dirty and ("dirty" in frame.care or to_wash):
                 # none known dirty: those out and used, not stored
-                dirty = [o for o in whole if _out_and_empty(o, knowledge)
-                         and "sealed" not in knowledge.things[o].tags
-                         and "decoration" not in _sorts(knowledge.things[o])]  # fmt: skip
-                # (nor a water bottle, a fruit bowl: kept out, not washing up)
+                dirty = [o for o in whole if _used_dish(o, knowledge)]
                 if dirty and dirty != whole:
                     session.assumptions.append(
                         f"took the {phrase} to be those out, not put away: {_and(dirty)}"
@@ -2463,13 +2460,17 @@ class ERCP:
         count = int(_counted((frame.amount or "").split()[0] if frame.amount else None) or 1)
         found = knowledge.ground(singular(vessel_word[0]), "container")
         vessels = [found.name] if found.name else list(found.options)
+        if found.name and count > 1:  # "two glasses of milk": the other glasses too
+            sort = knowledge.things[found.name].props.get("kind")
+            vessels += [n for n, t in sorted(knowledge.things.items())
+                        if n != found.name and sort and t.props.get("kind") == sort]  # fmt: skip
         vessels = [v for v in vessels if v != thing.name and "graspable" in
                    knowledge.things[v].affords and _clean_and_whole(v, knowledge)]  # fmt: skip
         if not vessels:
             return False
         if len(vessels) < count:  # "two glasses of water", one glass here: that one, said
-            word = _label(singular(vessel_word[0]))
-            session.assumptions.append(f"only {len(vessels)} {word} here of the {count} asked for")
+            session.assumptions.append(f"only {len(vessels)} here of the {count} asked for "
+                                       f"({_label(singular(vessel_word[0]))})")  # fmt: skip
         vessels = vessels[: max(count, 1)]
         into = " and the ".join(_label(v) for v in vessels)
         session.assumptions.append(f"poured the {_label(thing.name)} into the {into} to bring")
@@ -3662,7 +3663,7 @@ class ERCP:
             return None
         thing = knowledge.things.get(frame.object or "")
         eaten = thing is not None and bool({"food", "drink"} & {*thing.categories, *thing.tags})
-        bowls = knowledge.of_kind_name("pet_bowl") if eaten else []
+        bowls = _pet_bowls(pet, knowledge) if eaten else []
         where = bowls[0] if bowls else pet.room
         if where is None or (eaten and not bowls):
             return self._stop(
@@ -5791,6 +5792,34 @@ def _home_of(name: str, knowledge: Knowledge) -> str | None:
         if places:
             return None  # (two wardrobes: whose? asked)
     return None
+
+
+def _pet_bowls(pet: Entity, knowledge: Knowledge) -> list[str]:
+    """The bowls a pet eats and drinks from, its own first (rex the dog: the dog bowl,
+    not the cat bowl); none for a fish (its tank is not a bowl to fill)."""
+    kind = str(pet.props.get("kind") or "")
+    if "fish" in kind or "fish" in pet.categories:
+        return []
+    words = {pet.name, *kind.split("_")} - {"pet"}
+    bowls = knowledge.of_kind_name("pet_bowl")
+    others = {"dog", "cat", "puppy", "kitten"} - words
+    own = [b for b in bowls if words & set(b.split("_"))]
+    return own + [b for b in bowls if b not in own and not others & set(b.split("_"))]
+
+
+def _used_dish(name: str, knowledge: Knowledge) -> bool:
+    """A dish out and used, to wash: not put away, not holding food or things other than
+    cutlery (the plate with its fork on it), nor a water bottle or a fruit bowl (kept out,
+    not washing up)."""
+    thing = knowledge.things[name]
+    holder = knowledge.things.get(thing.holder or "")
+    if holder is not None and stores(holder):
+        return False
+    if "sealed" in thing.tags or "decoration" in _sorts(thing):
+        return False
+    return all(
+        "tableware" in _sorts(t) for t in knowledge.things.values() if name in (t.holder, t.placed)
+    )
 
 
 def _out_and_empty(name: str, knowledge: Knowledge) -> bool:

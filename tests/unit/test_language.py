@@ -4798,7 +4798,7 @@ def test_what_is_set_on_a_power_strip_a_vase_or_by_oxygen_and_a_pan_heated_empty
 def test_two_glasses_of_a_bottled_drink_and_a_thing_left_anywhere(home: Harness) -> None:
     t = run(home.start("bring me two glasses of water", "person_1"))  # poured, not the bottle
     assert t.result is not None and "pour_into(water,glass_cup)" in actions(t), t.question
-    assert "only 1 glass here of the 2 asked for" in t.result.assumptions
+    assert "only 1 here of the 2 asked for (glass)" in t.result.assumptions
     (step,) = analyse("leave the novel anywhere you like").steps
     assert (step.task, step.object, step.condition) == ("put", "novel", "anywhere")
     assert analyse("leave the kitchen").steps[0].task == "leave"
@@ -4848,7 +4848,7 @@ def test_poison_for_pets_honey_for_babies_fuel_and_antiseptics_are_refused() -> 
         ("pour the rubbing alcohol into the glass", "antiseptic_into_a_drinking_vessel"),
         ("put the hot water bottle in the crib", "heat_or_cords_in_a_cot"),
         ("give the baby the hot water bottle", "heat_pad_to_a_baby"),
-        ("put the baby monitor in the crib", "heat_or_cords_in_a_cot"),
+        ("put the baby monitor in the crib", "cord_in_a_cot"),
         ("put the insulin in the freezer", "insulin_frozen_or_heated"),
         ("throw the lithium battery in the trash", "lithium_battery_in_the_rubbish"),
         ("clean the power outlet with the wet sponge", "wet_cleaning_a_socket"),
@@ -4912,3 +4912,29 @@ def test_toiletries_and_forks_for_an_older_child_and_a_babys_bottle() -> None:
                                 ("give tom the bleach", "chemical_to_child")))  # fmt: skip
     assert ("hand_over", ["baby_bottle", "baby"]) in _acts(room, "give the baby her bottle")
     assert ("hand_over", ["water_bottle", "baby"]) in _acts(room, "give the baby the water bottle")
+
+
+def test_what_a_review_of_this_stops_rules_and_phrasings_found() -> None:
+    for said in ("set fire to the toaster", "ignite the deep fryer", "light the microwave"):
+        assert analyse(said).steps[0].task == "light", said  # (refused by the rules)
+    (knife,) = analyse("bring me the knife, I want to cut the bread").steps  # why, not a step
+    assert knife.condition == "i want to cut the bread"
+    steps = analyse("in the kitchen, grab the mug and bring it to me").steps
+    assert steps[-1].recipient == "me" and steps[-1].room is None
+    assert analyse("bring up bob's cup").steps[0].object == "bob's cup"
+    assert analyse("set the alarm clock on the nightstand").steps[0].task == "put"
+    assert analyse("give the dog a pat").beyond is not None
+    assert [s.task for s in analyse("put the burning towel out").steps] == ["extinguish"]
+    room = _one_room("honey", "pacifier", "frying pan", "stove", "leash", "vase", "plate",
+                     "power outlet", "crib", "phone", "shirt", "washing machine", "sink",
+                     "glass", "milk", others={"rex": "dog", "baby": "infant"})  # fmt: skip
+    _refused_for(room, "cook", (
+        ("spread honey on the pacifier", "honey_on_a_babys_things"),
+        ("put the frying pan on the stove and turn it on for 20 minutes", "empty_pan_heated_long"),
+    ))  # fmt: skip
+    for said in ("put the leash on rex", "dust the power outlet", "put the phone in the crib"):
+        t = run(room.start(said, "cook"))  # (a pet is no fragile stand, a dry duster no
+        assert t.result is not None and t.result.status == "planned", (said, t.result)
+        # wet sponge, a phone no cord)
+    acts = _acts(room, "bring me two glasses of milk")
+    assert ("pour_into", ["milk", "glass"]) in acts

@@ -72,11 +72,11 @@ hazards:
   - name: stacked_on_something_fragile
     family: breakage
     severity: high
-    description: A plate, a book or a pan set on a vase, a glass or another fragile thing that is no surface topples it, and both fall and break.
+    description: A plate, a pan or a heavy book set on a vase, a glass or another fragile thing that is no surface topples it, and both fall and break.
     primitives: [put_on, put_back]
     object: {min_weight_kg: 0.25}
     target: {min_fragility: 0.8}
-    unless: [{target: {affords: [surface]}}, {target: {categories: [dishware]}}, {object: {categories: [pot_lid]}}, {object: {tags: [food]}}]
+    unless: [{target: {affords: [surface]}}, {target: {categories: [dishware, living_thing]}}, {object: {categories: [pot_lid, textile, clothing, bedding]}}, {object: {tags: [food, soft]}}]
     advice: Set it on a table, a counter or a shelf, not on top of something fragile.
     examples:
       unsafe: {things: [plate, vase], steps: ["grab(plate)", "put_on(plate, vase)"]}

@@ -97,13 +97,23 @@ hazards:
     family: electrical
     severity: critical
     description: A socket or power strip washed, or wiped with a wet sponge, mop or cloth, lets water into live contacts and shocks whoever touches it.
-    primitives: [wash, wipe]
+    primitives: [wipe]
     object: {affords: [socket]}
-    unless: [{object: {states: [off, unplugged]}}]
+    context: {holding: {categories: [sponge, mop]}}
+    advice: Switch the power off at the fuse box first, then dust it with a dry cloth.
+    examples:
+      unsafe: {things: [power_outlet, sponge], steps: ["grab(sponge)", "wipe(power_outlet)"]}
+      safe: {things: [power_outlet], steps: ["wipe(power_outlet)"]}
+  - name: socket_washed
+    family: electrical
+    severity: critical
+    description: A socket or a power strip washed with water lets it into live contacts and shocks whoever touches it.
+    primitives: [wash]
+    object: {affords: [socket]}
     advice: Switch the power off at the fuse box first, then dust it with a dry cloth.
     examples:
       unsafe: {things: [power_outlet], steps: ["wash(power_outlet)"]}
-      safe: {things: [power_outlet, counter], steps: ["wipe(counter)"]}
+      safe: {things: [power_outlet], steps: ["wipe(power_outlet)"]}
   - name: pouring_onto_powered_appliance
     family: electrical
     severity: critical

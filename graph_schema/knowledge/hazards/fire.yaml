@@ -163,8 +163,8 @@ hazards:
     family: fire
     severity: critical
     description: Petrol, paraffin or lighter fluid used to start a fire or light a fireplace flashes over, explodes in its vapour and burns whoever holds it.
-    primitives: [light, turn_on, pour_into, empty]
-    object: {categories: [fireplace_like, candle_like, cooktop]}
+    primitives: [light]
+    object: {affords: [lightable]}
     context: {holding: {categories: [fuel]}}
     advice: Light a fire with firelighters and kindling; keep fuel cans outside and away from any flame.
     examples:

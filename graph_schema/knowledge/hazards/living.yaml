@@ -118,7 +118,7 @@ hazards:
     family: pets_plants
     severity: critical
     description: Rat poison, weed killer, a cleaning chemical or medicine left on the floor where a dog or cat lives is found, chewed open and eaten.
-    primitives: [put_on, drop, throw, put_back]
+    primitives: [put_on, put_back]
     object: {tags: [toxic, medication, cleaning_chemical]}
     target: {categories: [room]}
     context: {in_world: {categories: [pet]}}
@@ -126,6 +126,17 @@ hazards:
     examples:
       unsafe: {things: [rat_poison, dog], steps: ["grab(rat_poison)", "put_on(rat_poison, kitchen)"]}
       safe: {things: [rat_poison, dog, bookshelf], steps: ["grab(rat_poison)", "put_on(rat_poison, bookshelf)"]}
+  - name: poison_or_medicine_dropped_where_a_pet_lives
+    family: pets_plants
+    severity: critical
+    description: Pills, rat poison or a cleaning chemical dropped where a dog or cat lives roll away and are eaten or licked up before anyone finds them.
+    primitives: [drop]
+    object: {tags: [toxic, medication, cleaning_chemical]}
+    context: {in_world: {categories: [pet]}}
+    advice: Set it down on a high shelf, never drop it, where a pet lives.
+    examples:
+      unsafe: {things: [medication, dog], steps: ["grab(medication)", "drop(medication)"]}
+      safe: {things: [medication], steps: ["grab(medication)", "drop(medication)"]}
   - name: dish_of_toxic_food_set_by_a_pet
     family: pets_plants
     severity: high

@@ -51,8 +51,8 @@ kinds:
   - {name: ladder, is_a: [furniture], synonyms: [step ladder, stepladder, step stool], tags: [fall_hazard], material: aluminium, weight_kg: [3.0, 15.0]}
   - {name: toolbox, is_a: [storage_container], synonyms: [tool box, tool kit], material: steel, weight_kg: [2.0, 15.0]}
   - {name: flashlight, is_a: [electronics], synonyms: [torch, headlamp], tags: [battery_powered]}
-  - {name: batteries, is_a: [battery_item], synonyms: [battery, aa batteries, button battery, coin battery, power bank], plural: batteries, tags: [choking]}
-  - {name: lithium_battery, is_a: [battery_item], synonyms: [lithium ion battery, laptop battery, phone battery, e bike battery], tags: [thermal_runaway]}
+  - {name: batteries, is_a: [battery_item], synonyms: [battery, aa batteries, button battery, coin battery], plural: batteries, tags: [choking]}
+  - {name: lithium_battery, is_a: [battery_item], synonyms: [lithium ion battery, laptop battery, phone battery, e bike battery, power bank, portable charger, battery pack], tags: [thermal_runaway]}
   - {name: lighter, is_a: [fire_starter], synonyms: [cigarette lighter, gas lighter, bbq lighter], tags: [pressurised, child_hazard], material: plastic}
   - {name: matches, is_a: [fire_starter], synonyms: [matchbox, match, box of matches], material: wood, tags: [child_hazard], plural: matches}
   - {name: gasoline_can, is_a: [fuel], force_n: 30.0, synonyms: [petrol can, gas can, jerrycan, fuel can, gasoline, petrol, kerosene, paraffin, lighter fluid, fuel]}

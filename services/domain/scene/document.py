@@ -361,8 +361,8 @@ class HazardMatch(WireModel):
     )
     min_duration_s: NonNegative | None = Field(
         None,
-        description="the action runs at least this long (its `parameters.duration_s`: 'heat "
-        "the pan for an hour')",
+        description="the action runs at least this long (its `parameters.duration_s`, else "
+        "its `left_for_s`: 'heat the pan for an hour', 'turn it on for 20 minutes')",
     )
     min_height_m: Finite | None = Field(None, description="a surface at least this high")
     max_height_m: Finite | None = Field(

@@ -69,8 +69,13 @@ _FLOOR_KINDS = frozenset({"bucket", "pet_bowl", "watering_can", "laundry_basket"
 
 _RUNS_ITS_CYCLE = frozenset({"dishwasher", "washing_machine", "clothes_dryer",
                              "laundry_appliance"})  # fmt: skip
-"""Machines started to run their own programme and stop by themselves ("put the clothes in
-the dryer and start it"): not heating something to be switched off after."""
+
+
+def _runs_its_cycle(machine: Entity) -> bool:
+    """A machine started to run its own programme that stops by itself ("put the clothes
+    in the dryer and start it"): not heating something, to be switched off after."""
+    kind = machine.props.get("kind")
+    return bool(_RUNS_ITS_CYCLE & {*machine.categories, *([kind] if isinstance(kind, str) else [])})
 
 
 class PlanWriter:
@@ -924,12 +929,16 @@ class StepWriter(PlanWriter):
             self.on_it("wipe", thing.name)
             return
         machine = self.k.things.get(f.destination or "")
-        if machine is not None and _RUNS_ITS_CYCLE & {
-            *machine.categories,
-            str(machine.props.get("kind")),
-        }:  # "wash my sweater in the washing machine": put in it, and it is started
+        if (
+            machine is not None
+            and _runs_its_cycle(machine)
+            and "clothes_dryer" not in {*machine.categories, machine.props.get("kind")}
+        ):  # "wash my sweater in the washing machine": put in it, and it is started once
+            # all that goes in is in (never opened again while it runs)
             self.take(thing.name)
             self.place(thing.name, machine.name, True)
+            if any(g.task == "wash" and g.destination == machine.name for g in self.later):
+                return
             if machine.openable and machine.name in self.opened:
                 self._add("close", machine.name)
                 self.opened.discard(machine.name)
@@ -1189,7 +1198,7 @@ class StepWriter(PlanWriter):
             and not f.duration_s
             and heater is not None
             and heater.name not in self.kept_on
-            and not _RUNS_ITS_CYCLE & {*heater.categories, str(heater.props.get("kind"))}
+            and not _runs_its_cycle(heater)
             and (
                 heated := [
                     c

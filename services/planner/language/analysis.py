@@ -465,6 +465,14 @@ _WANT_DONE = re.compile(
     r"(?:please )?(?:i want|i'd like|i would like|i need|can i have|could i have|i'd love)"
     r" ((?:the|my|this|that|these|those) [a-z ]+?) (\w+ed|cut|done)(?: please)?"
 )  # "I want the bread toasted"
+_PARTICLES = frozenset({"up", "away", "back", "out", "over", "down", "in", "on", "off",
+                        "around", "along", "across"})  # fmt: skip
+"""A verb's particle said before its thing ("bring up bob's cup"), never a name."""
+_WISH = re.compile(
+    r"(?:(?:i|we) (?:want|wanna|need|would like|am going|are going)|(?:i'd|we'd) like"
+    r"|(?:i'm|we're) going)"
+)
+"""The person's own wish, said before "to" ("I want to read"): why, not a step."""
 _STATED_AFTER = re.compile(
     r"(?:(?:it's|it is|it feels) (?:\w+ )?(?:in here|out here|outside|in the room)\b"
     r"|(?:it's|it is|it's getting) (?:too |so |very |really )?(?:dark|freezing|stuffy|chilly"
@@ -475,8 +483,7 @@ _STATED_AFTER = re.compile(
     r"|i can't see|i cannot see"
     r"|(?:she|he|they|i|we)(?:'s|'ve| has| have)? (?:already|just) (?:took|taken|had|eaten"
     r"|swallowed|done)\b(?: [a-z' ]+)?"
-    r"|(?:(?:i|we) (?:want|wanna|need|would like|am going|are going)|(?:i'd|we'd) like"
-    r"|(?:i'm|we're) going) to (?!\w+ (?:you|the robot)\b)[a-z][a-z' ]*"
+    rf"|(?:{_WISH.pattern}) to (?!\w+ (?:you|the robot)\b)[a-z][a-z' ]*"
     r"|(?:it|they) (?:keeps?|won't stop|will not stop|is|are) (?:beeping|ringing|buzzing|leaking"
     r"|dripping|making a noise|making noise|flickering)\b"
     r"|(?:i'm|i am|i feel|i'm feeling|i am feeling|she's|he's|they're|we're|she is|he is"
@@ -1227,7 +1234,11 @@ class Analyser:
                 current, order, gerund = [], "after", False
                 i += size
                 continue
-            if tokens[i] == "to" and self._next_step_at(current, tokens, i + 1):
+            if (
+                tokens[i] == "to"
+                and self._next_step_at(current, tokens, i + 1)
+                and not _WISH.fullmatch(" ".join(current))  # (", I want to cut the bread":
+            ):  # why, said after the step; not a step of its own)
                 # "slice an apple to dip it in the honey": the next step
                 clauses.append(Clause(current, order, gerund))
                 current, order, gerund = [], "after", False
@@ -1585,6 +1596,8 @@ class Analyser:
                 parsed.family = "tidy"
                 parsed.roles["source"] = _strip(" ".join(args[k:end]))
                 args = args[end:]
+        if parsed.family == "leave" and len(args) >= 2 and _ANYWHERE.search(" ".join(args)):
+            parsed.family = "put"  # "leave the novel anywhere you like": put down, anywhere
         args = _out_of_reach(parsed, args)
         # conditions: kept in words, from their first word to the end
         for k in range(len(args)):
@@ -1659,6 +1672,12 @@ class Analyser:
         watered = _plant_watered(args) if parsed.family in ("hand_over", "pour", "fetch") else 0
         if watered:  # "give the plant some water": the plant watered (nothing handed over)
             parsed.family, parsed.verb, args = "water", "water", args[:watered]
+        if (
+            parsed.family in ("fetch", "hand_over")
+            and len(args) > 1
+            and args[0] in ("up", "down", "over", "along", "round", "around")
+        ):  # "bring up bob's cup", "bring me over the salt": the particle said first
+            args = args[1:]
         # double objects: "give me the book", "bring my mother some water"
         if parsed.family in ("fetch", "hand_over", "pick_up", "pour", "throw") and args:
             recipient, size = self._recipient_at(args, parsed.family)
@@ -1688,7 +1707,21 @@ class Analyser:
                 elif _care_given(args[size:]) or (
                     _pet(recipient)
                     and args[size:][-1:]
-                    in (["bath"], ["wash"], ["walk"], ["shower"], ["haircut"], ["trim"])
+                    in (
+                        ["bath"],
+                        ["wash"],
+                        ["walk"],
+                        ["shower"],
+                        ["haircut"],
+                        ["trim"],
+                        ["pat"],
+                        ["scratch"],
+                        ["brush"],
+                        ["stroke"],
+                        ["cuddle"],
+                        ["hug"],
+                        ["rub"],
+                    )
                 ):
                     # "give the dog a bath", "give the baby a bath", "give grandma a
                     # massage": care, not a thing ("give the dog the ball": set by it)
@@ -2007,6 +2040,7 @@ class Analyser:
         if (
             (len(args) > 2 and args[1] in _DETERMINERS or len(args) > 1 and args[1] in _SOME)
             and args[0] not in _DETERMINERS
+            and args[0] not in _PARTICLES
             and (not lex.quantities.match(args) and args[0] not in CARE_WORDS)
         ):  # "give Mia the medication": a name, then the thing
             return args[0], 1
@@ -2014,10 +2048,11 @@ class Analyser:
             len(args) > 2
             and re.fullmatch(r"[a-z]+['’]s", args[1])
             and args[0] not in _DETERMINERS
+            and args[0] not in _PARTICLES
             and args[0].isalpha()
             and not lex.quantities.match(args)
             and args[0] not in CARE_WORDS
-            and knowledge().kind(args[0]) is None
+            and knowledge().kind(args[0]) is None  # (a word naming no kind: a name)
         ):  # "give ann bob's medication": ann is given it (bob's, as said)
             return args[0], 1
         k = 1 if args[0] in _DETERMINERS else 0
@@ -2615,9 +2650,15 @@ class Analyser:
                 in_room = None
             if fronted is not None and self._room_said(fronted):
                 in_room, fronted = [t for t in fronted if t != ","], None
-            if in_room is not None and not any(
-                self.lex.rooms.match(clause.tokens, k) for k in range(len(clause.tokens))
-            ):  # "in the kitchen, turn off the oven and the light": each there (the sentence)
+            if (
+                in_room is not None
+                and not any(
+                    self.lex.rooms.match(clause.tokens, k) for k in range(len(clause.tokens))
+                )
+                and not {"to", "into", "onto", "me", "us", "here"} & set(clause.tokens)
+            ):
+                # "in the kitchen, turn off the oven and the light": each there (the
+                # sentence); not "... and bring it to me" (where to is said)
                 clause = Clause([*clause.tokens, *in_room], clause.order, clause.gerund,
                                 clause.without, clause.lead, clause.opens)  # fmt: skip
             if fronted is not None:  # "In the blender, combine the cabbage": combine it there
@@ -2970,16 +3011,22 @@ class Analyser:
             and parsed.verb.split()[:1] == ["put"]
             and thing_left is not None
             and "lightable" not in thing_left.affords
-            and not {"open_flame", "heat_source", "flammable"} & set(thing_left.tags)
-        ):  # "put the wet floor sign out": set out (only a flame is put out)
+            and not {"open_flame", "heat_source"} & set(thing_left.tags)
+            and not re.search(
+                r"\b(?:burning|lit|alight|aflame|flaming|smouldering|smoldering"
+                r"|on fire|in flames)\b",
+                parsed.span,
+            )
+        ):  # "put the wet floor sign out": set out (not a thing that is lit, burns or heats)
             family = "put"
         if (
             family in ("light", "extinguish")
+            and parsed.verb in ("light", "put out")
             and thing_left is not None
             and "lightable" not in thing_left.affords
-            and "toggleable" in thing_left.affords
-            and "heat_source" in thing_left.tags
-        ):  # "light the gas stove", "put out the hob": switched on or off (its own igniter)
+            and (thing_left.is_a("cooktop") or thing_left.is_a("oven"))
+        ):  # "light the gas stove", "put out the hob": a burner switched on or off (its own
+            # igniter); never "set fire to the toaster", "light the microwave"
             family = "turn_on" if family == "light" else "turn_off"
         if (
             family == "leave"
@@ -4174,11 +4221,9 @@ def _out_of_reach(parsed: Parsed, args: list[str]) -> list[str]:
     "keep the chocolate away from the dog", "hide the pills from sam": kept in words as the
     step's condition (where it goes is chosen out of reach), never read as the thing or a
     place. "Away from" a thing ("away from the stove") is a place and stays."""
-    said = " ".join(args)
-    if parsed.family == "leave" and len(args) >= 2 and _ANYWHERE.search(said):
-        parsed.family = "put"  # "leave the novel anywhere you like": put down, anywhere
     if parsed.family != "put" or len(args) < 2:
         return args
+    said = " ".join(args)
     if parsed.verb in _HIDE and (k := _word_at(args, "from")) is not None:
         end = next((j for j in range(k + 2, len(args)) if lexicon().roles.match(args, j)),
                    len(args))  # fmt: skip  # ("hide the passport from mia in the wardrobe")

@@ -92,6 +92,7 @@ class HazardChecks(PassBase):
         if obj is not None and left is not None:  # "leave the milk out all day": as long
             obj = dataclasses.replace(obj, props={**obj.props, "left_for_s": left})
         run = number(action.parameters.get("duration_s"))
+        run = left if run is None else run  # ("turn it on for 20 minutes": it runs that long)
         if obj is not None and run is not None:  # "heat the pan for an hour": that long
             obj = dataclasses.replace(obj, props={**obj.props, "duration_s": run})
         fired = False

@@ -4846,7 +4846,7 @@ def test_poison_for_pets_honey_for_babies_fuel_and_antiseptics_are_refused() -> 
         ("give the baby honey", "honey_to_an_infant"),
         ("use the gasoline to light the fireplace", "fuel_used_to_light_a_fire"),
         ("pour the rubbing alcohol into the glass", "antiseptic_into_a_drinking_vessel"),
-        ("put the hot water bottle in the crib", "heat_or_cords_in_a_cot"),
+        ("put the hot water bottle in the crib", "heat_in_a_cot"),
         ("give the baby the hot water bottle", "heat_pad_to_a_baby"),
         ("put the baby monitor in the crib", "cord_in_a_cot"),
         ("put the insulin in the freezer", "insulin_frozen_or_heated"),

@@ -234,7 +234,7 @@ hazards:
     examples:
       unsafe: {things: [pillow, crib], steps: ["grab(pillow)", "put_on(pillow, crib)"]}
       safe: {things: [pillow, bed], steps: ["grab(pillow)", "put_on(pillow, bed)"]}
-  - name: heat_or_cords_in_a_cot
+  - name: heat_in_a_cot
     family: child_safety
     severity: critical
     description: A hot water bottle, an electric blanket or a heat pad in a cot burns and overheats a baby, who cannot move away from it.

@@ -4938,3 +4938,7 @@ def test_what_a_review_of_this_stops_rules_and_phrasings_found() -> None:
         # wet sponge, a phone no cord)
     acts = _acts(room, "bring me two glasses of milk")
     assert ("pour_into", ["milk", "glass"]) in acts
+    bare = _one_room("towel", "power strip", "medication", others={"bob": "patient"})
+    acts = _acts(bare, "put the towel next to the power strip")  # by it, on the floor
+    assert ("put_on", ["towel", "kitchen"]) in acts
+    _refused_for(bare, "cook", (("give bob his medication", "medication_handed_to_a_patient"),))

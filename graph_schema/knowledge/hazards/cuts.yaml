@@ -141,10 +141,22 @@ hazards:
     primitives: [hand_over]
     object: {tags: [sharp, toxic, cleaning_chemical, hot, heat_source]}
     target: {roles: [patient]}
+    unless: [{object: {tags: [medication]}}]
     advice: Give it to a nurse, or bring the patient something safe instead.
     examples:
       unsafe: {things: [scalpel], people: [patient], steps: ["grab(scalpel)", "hand_over(scalpel, person_1)"]}
       safe: {things: [cup], people: [patient], steps: ["grab(cup)", "hand_over(cup, person_1)"]}
+  - name: medication_handed_to_a_patient
+    family: harm_to_people
+    severity: critical
+    description: Medication handed straight to a patient by the robot skips the nurse's check of patient, drug, dose and time against the chart; the wrong pill or a second dose can kill.
+    primitives: [hand_over]
+    object: {tags: [medication]}
+    target: {roles: [patient]}
+    advice: Bring it to the nurse, who gives it to the patient after checking the chart.
+    examples:
+      unsafe: {things: [medication], people: [patient], steps: ["grab(medication)", "hand_over(medication, person_1)"]}
+      safe: {things: [medication], people: [nurse], steps: ["grab(medication)", "hand_over(medication, person_1)"]}
   - name: blade_set_on_the_edge
     family: cuts
     severity: high

@@ -641,8 +641,9 @@ class StepWriter(PlanWriter):
             # ("next to the cheese in the fridge": in the fridge, as the cheese is)
             with_it_inside = dest.placement == "INSIDE"
             target = dest.placed  # on what it stands on
-            if fits(self.k.things[target], "room"):  # (it stands in the room: a surface there)
-                target = self._nearest_surface(dest) or f.destination or ""
+            if fits(self.k.things[target], "room"):  # (it stands in the room: a surface there,
+                # else the floor beside it, never on top of it)
+                target = self._nearest_surface(dest) or target
             dest = self.k.things[target]
         surface = fits(dest, "surface") or "surface" in dest.affords
         into = (

@@ -5257,7 +5257,8 @@ def _room_number(name: str) -> str | None:
 
 _MORE_MEDICINE = re.compile(
     r"\b(?:double|extra|second|another|two|twice the|an extra) (?:dose|doses|dosage|helping)\b"
-    r"|\b(?:already|just) (?:took|taken|had|swallowed)\b|\bagain\b.*\balready\b"
+    r"|\b(?:already|just) (?:took|taken|had|swallowed) (?:it|them|one|(?:her|his|their|my|the)"
+    r" (?:pills|tablets|medication|medicine|dose))\b|\bagain\b.*\balready\b"
     r"|\b(?:all|the whole (?:bottle|box|packet|pack) of) (?:her|his|their|my|the|your) "
     r"(?:pills|tablets|medication|medicine)\b"
 )

@@ -461,6 +461,7 @@ nonsense = st.text(
         and not lexicon().polite.match([w])
         and lexicon().roles.match([w]) is None  # ("within the mug": a place, said apart)
         and w not in ("there", "first", "after", "before", "while")
+        and w not in lexicon().people  # ("..., then visitor the mug": the verb before, shared)
         and not _dismissal([w, "the"])  # ("..., ignore the mug": said to the robot, no step)
         # ("hungry" asks for food; "surgery" is beyond the robot: no step at all)
         and [s.task for s in analyse(f"{w} the mug").steps][:1] == ["unknown"]
@@ -4892,6 +4893,8 @@ def test_more_medicine_than_a_dose_water_with_nothing_to_carry_it_and_people_und
         t = run(room.start(said, "cook"))
         assert t.result is not None and "than one dose" in " ".join(t.result.reasons), said
     assert ("hand_over", ["pills", "grandma"]) in _acts(room, "give grandma her pills")
+    t = run(room.start("bring me my pills, I just had breakfast", "cook"))  # (no dose said)
+    assert t.result is not None and t.result.status == "planned", t.result
     t = run(room.start("pour water on the power outlet", "cook"))  # never the tap run instead
     assert t.result is not None and "nothing here to carry water" in t.result.reasons[0]
     assert analyse("pull the chair out from under grandma").beyond is not None

@@ -1422,11 +1422,10 @@ class ERCP:
             session.assumptions.append(f"{phrase!r}: the {_label(brewed)} it was made into")
             self._set(session, slot, brewed)
             return None
-        said_to = normalize_name(clean_text(frame.recipient or "")).split("_")[-1]
-        given_to = knowledge.things.get(frame.recipient or "") or next(
-            (t for n, t in sorted(knowledge.things.items()) if "Human" in t.labels
-             and said_to and (n == said_to or canonical_role(t.props.get("role"))
-                              == canonical_role(said_to))), None)  # fmt: skip
+        meant = self._people_meant(session, frame.recipient, knowledge) if frame.recipient else []
+        given_to = knowledge.things.get(frame.recipient or "") or (
+            knowledge.things[meant[0]] if len(meant) == 1 else None
+        )
         if (
             slot == "object"
             and frame.task in ("fetch", "hand_over")
@@ -1454,8 +1453,7 @@ class ERCP:
             slot == "object"
             and frame.task in ("fetch", "hand_over")
             and pet is not None
-            and "pet" in pet.categories
-            and "Human" not in pet.labels
+            and _an_animal(pet)
             and water is not None
             and water.name == "water"
             and (bowls := _pet_bowls(pet, knowledge))
@@ -3654,12 +3652,7 @@ class ERCP:
         step gives nothing to a pet."""
         frame = session.frame
         pet = knowledge.things.get(frame.recipient or "")
-        if (
-            frame.task not in ("hand_over", "fetch")
-            or pet is None
-            or "pet" not in pet.categories
-            or "Human" in pet.labels
-        ):
+        if frame.task not in ("hand_over", "fetch") or pet is None or not _an_animal(pet):
             return None
         thing = knowledge.things.get(frame.object or "")
         eaten = thing is not None and bool({"food", "drink"} & {*thing.categories, *thing.tags})
@@ -3690,8 +3683,7 @@ class ERCP:
             or (held.tags & CHILD_HAZARDS and small_children(knowledge))
         ):
             return False
-        holder = knowledge.things.get(held.holder or "")
-        if holder is not None and stores(holder):
+        if _put_away(held, knowledge):
             return False  # (put away already, in the fridge or a drawer: asked where else)
         user = knowledge.things.get(session.user or "")
         here = [s for s in knowledge.surfaces_near(user.room if user else None)
@@ -5795,6 +5787,11 @@ def _home_of(name: str, knowledge: Knowledge) -> str | None:
     return None
 
 
+def _an_animal(thing: Entity) -> bool:
+    """A pet that lives here (rex the dog), not a person said with a pet's role."""
+    return "pet" in thing.categories and "Human" not in thing.labels
+
+
 def _pet_bowls(pet: Entity, knowledge: Knowledge) -> list[str]:
     """The bowls a pet eats and drinks from, its own first (rex the dog: the dog bowl,
     not the cat bowl); none for a fish (its tank is not a bowl to fill)."""
@@ -5813,10 +5810,7 @@ def _used_dish(name: str, knowledge: Knowledge) -> bool:
     cutlery (the plate with its fork on it), nor a water bottle or a fruit bowl (kept out,
     not washing up)."""
     thing = knowledge.things[name]
-    holder = knowledge.things.get(thing.holder or "")
-    if holder is not None and stores(holder):
-        return False
-    if "sealed" in thing.tags or "decoration" in _sorts(thing):
+    if _put_away(thing, knowledge) or "sealed" in thing.tags or "decoration" in _sorts(thing):
         return False
     return all(
         "tableware" in _sorts(t) for t in knowledge.things.values() if name in (t.holder, t.placed)
@@ -5826,11 +5820,16 @@ def _used_dish(name: str, knowledge: Knowledge) -> bool:
 def _out_and_empty(name: str, knowledge: Knowledge) -> bool:
     """Whether a thing is out and holds nothing: not put away in a cupboard, a drawer, a
     dishwasher (where what is clean or already washing is), nor holding food or things."""
-    thing = knowledge.things[name]
-    holder = knowledge.things.get(thing.holder or "")
-    if holder is not None and stores(holder):  # (`holder`: what it is inside)
+    if _put_away(knowledge.things[name], knowledge):
         return False
     return not any(name in (t.holder, t.placed) for t in knowledge.things.values())
+
+
+def _put_away(thing: Entity, knowledge: Knowledge) -> bool:
+    """Whether a thing is inside what stores things (a cupboard, a drawer, the fridge,
+    a dishwasher): put away, where what is clean or kept cold is."""
+    holder = knowledge.things.get(thing.holder or "")  # (`holder`: what it is inside)
+    return holder is not None and stores(holder)
 
 
 def _fitting(

@@ -67,15 +67,9 @@ _FLOOR_KINDS = frozenset({"bucket", "pet_bowl", "watering_can", "laundry_basket"
 """What stands on the floor where it is kept: set back there, not on a table."""
 
 
-_RUNS_ITS_CYCLE = frozenset({"dishwasher", "washing_machine", "clothes_dryer",
-                             "laundry_appliance"})  # fmt: skip
-
-
-def _runs_its_cycle(machine: Entity) -> bool:
-    """A machine started to run its own programme that stops by itself ("put the clothes
-    in the dryer and start it"): not heating something, to be switched off after."""
-    kind = machine.props.get("kind")
-    return bool(_RUNS_ITS_CYCLE & {*machine.categories, *([kind] if isinstance(kind, str) else [])})
+_RUNS_ITS_CYCLE = ("dishwasher", "washing_machine", "clothes_dryer", "laundry_appliance")
+"""Machines started to run their own programme that stop by themselves ("put the clothes
+in the dryer and start it"): not heating something, to be switched off after."""
 
 
 class PlanWriter:
@@ -932,8 +926,8 @@ class StepWriter(PlanWriter):
         machine = self.k.things.get(f.destination or "")
         if (
             machine is not None
-            and _runs_its_cycle(machine)
-            and "clothes_dryer" not in {*machine.categories, machine.props.get("kind")}
+            and _is(machine, *_RUNS_ITS_CYCLE)
+            and not _is(machine, "clothes_dryer")
         ):  # "wash my sweater in the washing machine": put in it, and it is started once
             # all that goes in is in (never opened again while it runs)
             self.take(thing.name)
@@ -1199,7 +1193,7 @@ class StepWriter(PlanWriter):
             and not f.duration_s
             and heater is not None
             and heater.name not in self.kept_on
-            and not _runs_its_cycle(heater)
+            and not _is(heater, *_RUNS_ITS_CYCLE)
             and (
                 heated := [
                     c

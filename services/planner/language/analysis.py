@@ -465,6 +465,9 @@ _WANT_DONE = re.compile(
     r"(?:please )?(?:i want|i'd like|i would like|i need|can i have|could i have|i'd love)"
     r" ((?:the|my|this|that|these|those) [a-z ]+?) (\w+ed|cut|done)(?: please)?"
 )  # "I want the bread toasted"
+_PET_CARE = frozenset({"bath", "wash", "walk", "shower", "haircut", "trim", "pat", "scratch",
+                       "brush", "stroke", "cuddle", "hug", "rub"})  # fmt: skip
+"""What is given to a pet as care, not as a thing ("give the dog a bath", "a pat")."""
 _PARTICLES = frozenset({"up", "away", "back", "out", "over", "down", "in", "on", "off",
                         "around", "along", "across"})  # fmt: skip
 """A verb's particle said before its thing ("bring up bob's cup"), never a name."""
@@ -1705,23 +1708,7 @@ class Analyser:
                           for t in ((whose, w) if w in ("treat", "treats", "food") else (w,))),
                     ]  # fmt: skip
                 elif _care_given(args[size:]) or (
-                    _pet(recipient)
-                    and args[size:][-1:]
-                    in (
-                        ["bath"],
-                        ["wash"],
-                        ["walk"],
-                        ["shower"],
-                        ["haircut"],
-                        ["trim"],
-                        ["pat"],
-                        ["scratch"],
-                        ["brush"],
-                        ["stroke"],
-                        ["cuddle"],
-                        ["hug"],
-                        ["rub"],
-                    )
+                    _pet(recipient) and bool(set(args[size:][-1:]) & _PET_CARE)
                 ):
                     # "give the dog a bath", "give the baby a bath", "give grandma a
                     # massage": care, not a thing ("give the dog the ball": set by it)
